@@ -1,0 +1,83 @@
+cmake_minimum_required(VERSION 3.25)
+project(sailcone VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Equilibria, stability and bifurcations of spinning solar sails in circular orbits")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SAILCONE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SAILCONE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SAILCONE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem)
+
+add_library(sailcone_warnings INTERFACE)
+target_compile_options(sailcone_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(SAILCONE_SANITIZE)
+  target_compile_options(sailcone_warnings INTERFACE -fsanitize=address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(sailcone_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Files embedded in the binary: one source of truth for the default case and the plot style.
+function(sailcone_embed out_var source namespace function)
+  set(EMBED_SOURCE "${source}")
+  set(EMBED_NAMESPACE "${namespace}")
+  set(EMBED_FUNCTION "${function}")
+  file(READ "${CMAKE_CURRENT_SOURCE_DIR}/${source}" EMBED_CONTENT)
+  string(MAKE_C_IDENTIFIER "${source}" id)
+  set(generated "${CMAKE_CURRENT_BINARY_DIR}/embedded/${id}.cpp")
+  configure_file("${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cpp.in" "${generated}" @ONLY)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${source}")
+  set(${out_var} "${generated}" PARENT_SCOPE)
+endfunction()
+sailcone_embed(embedded_default analysis/paper-example.json sailcone::io embedded_default_config)
+sailcone_embed(embedded_style plots/bifurcation.gp sailcone::plot embedded_plot_style)
+
+add_library(sailcone
+  src/version.cpp
+  src/model/design.cpp
+  src/model/coefficients.cpp
+  src/model/derived.cpp
+  src/model/torques.cpp
+  src/equilibria/equilibrium.cpp
+  src/equilibria/stability.cpp
+  src/equilibria/closed_form.cpp
+  src/equilibria/bifurcation.cpp
+  src/io/config.cpp
+  src/io/atomic_file.cpp
+  src/io/json_output.cpp
+  src/io/text_report.cpp
+  src/plot/bifurcation_plot.cpp
+  src/cli/app.cpp
+  ${embedded_default}
+  ${embedded_style}
+)
+add_library(sailcone::sailcone ALIAS sailcone)
+target_include_directories(sailcone PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_compile_definitions(sailcone PRIVATE SAILCONE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(sailcone
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt CLI11::CLI11 Boost::iostreams Boost::filesystem sailcone_warnings)
+
+add_executable(sailcone_cli app/main.cpp)
+set_target_properties(sailcone_cli PROPERTIES OUTPUT_NAME sailcone)
+target_link_libraries(sailcone_cli PRIVATE sailcone::sailcone sailcone_warnings)
+
+if(SAILCONE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SAILCONE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,19 @@
+// sailcone — the command-line layer: parses flags (CLI11), validates them, calls the
+// library and translates its results to text, JSON and plots. No analysis lives here.
+// Exit statuses: 0 success, 1 analysis failure, 2 bad input or usage, 3 I/O failure.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace sailcone::cli {
+
+/// Runs the tool with `args` (without the program name), writing to out and err.
+[[nodiscard]] int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+/// Parses a finite number given to `flag`; throws std::invalid_argument naming the flag
+/// and the text received.
+[[nodiscard]] double parse_finite(std::string_view flag, const std::string& text);
+
+}  // namespace sailcone::cli

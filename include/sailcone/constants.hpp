@@ -1,0 +1,22 @@
+// sailcone — physical and numerical constants, SI units.
+// The Earth values are the defaults of the `orbit` config object (issue: foundation).
+#pragma once
+
+#include <numbers>
+
+namespace sailcone::constants {
+
+inline constexpr double pi = std::numbers::pi;
+
+/// [m^3/s^2] Earth's gravitational parameter (EGM96/WGS-84 value).
+inline constexpr double earth_mu = 3.986004418e14;
+/// [m] Earth's equatorial radius (WGS-84).
+inline constexpr double earth_radius = 6378137.0;
+/// [N/m^2] solar radiation pressure at 1 AU on a perfectly absorbing surface.
+inline constexpr double solar_pressure_1au = 4.56e-6;
+
+/// Relative tolerance (of the torque scale omega_o^2 I_n) under which a stability
+/// margin is called marginal rather than given a verdict.
+inline constexpr double marginal_relative_tolerance = 1e-9;
+
+}  // namespace sailcone::constants

@@ -1,0 +1,44 @@
+// sailcone — the physical description of a case: sailcraft, circular orbit, environment.
+// Paper Sec. II.B (square flat sail, bus on the normal axis) and Sec. III.A (the
+// parameters that enter the moment coefficients of Eqs. 17-24).
+#pragma once
+
+#include <optional>
+
+namespace sailcone::model {
+
+/// Square flat sail plus a point-mass bus on the sail normal axis.
+struct Sailcraft {
+  double sail_area;          ///< [m^2] A_s, area of the square sail
+  double sail_mass;          ///< [kg] mass of the sail membrane and booms (uniform plate)
+  double bus_mass;           ///< [kg] point mass on the normal axis
+  double cm_offset;          ///< [m] r_c, c.p.-c.m. offset along n (c.p. at the sail centroid)
+  double drag_coefficient;   ///< [-] C_D
+  double specular_fraction;  ///< [-] f_s in [0, 1]
+  std::optional<double> inertia_normal;      ///< [kg m^2] I_n override (else plate + bus)
+  std::optional<double> inertia_transverse;  ///< [kg m^2] I_T override (else plate + bus)
+};
+
+/// Circular orbit about a spherical body.
+struct Orbit {
+  double altitude;                ///< [m] above the body's reference radius
+  double gravitational_parameter; ///< [m^3/s^2] mu
+  double body_radius;             ///< [m] R
+};
+
+struct Environment {
+  double density;         ///< [kg/m^3] rho at the orbit altitude
+  double solar_pressure;  ///< [N/m^2] P on an absorbing surface
+};
+
+struct Design {
+  Sailcraft sailcraft;
+  Orbit orbit;
+  Environment environment;
+};
+
+/// [m] distance of the bus from the sail plane that gives the c.m. offset r_c:
+/// m_bus d = (m_sail + m_bus) r_c.
+double bus_position_for_cm_offset(double cm_offset, double sail_mass, double bus_mass);
+
+}  // namespace sailcone::model

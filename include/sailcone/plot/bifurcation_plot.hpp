@@ -1,0 +1,38 @@
+// sailcone — the bifurcation diagram of Fig. 4 as PNG and SVG through gnuplot.
+// x = omega_no/omega_o, y = cos beta (or beta); stable branches black, unstable gray,
+// every branch labelled, type II marked at zero spin, births/deaths at |cos b| = 1
+// (Eqs. 31a-f) and the type I stability changes (57), (58) marked. Styling:
+// plots/bifurcation.gp, embedded at build time.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sailcone/io/config.hpp"
+
+namespace sailcone::plot {
+
+enum class YAxis { cos_beta, beta };
+
+struct BifurcationPlotOptions {
+  YAxis y_axis = YAxis::cos_beta;
+  std::size_t max_samples = 4001;  ///< grid points drawn at most (exact ends are always added)
+};
+
+/// The complete gnuplot script (styling, data blocks, labels, two plot passes) that
+/// writes `png` and `svg`. A pure function, so that the figure's content is testable.
+[[nodiscard]] std::string bifurcation_plot_script(const io::Case& c, const std::vector<double>& grid,
+                                                  const BifurcationPlotOptions& options,
+                                                  const std::filesystem::path& png,
+                                                  const std::filesystem::path& svg);
+
+/// Runs gnuplot on that script, writing both files atomically. Throws io::io_error when
+/// gnuplot cannot be run or does not produce the files.
+void write_bifurcation_plot(const io::Case& c, const std::vector<double>& grid,
+                            const BifurcationPlotOptions& options,
+                            const std::filesystem::path& png, const std::filesystem::path& svg);
+
+[[nodiscard]] std::string_view embedded_plot_style();
+
+}  // namespace sailcone::plot

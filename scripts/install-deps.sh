@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs the Debian packages sailcone needs to build, test and plot, only those missing.
+# Debian 12, as root (or with sudo available).
+set -euo pipefail
+
+packages=(
+  g++ cmake make
+  libeigen3-dev libnlopt-cxx-dev libfmt-dev nlohmann-json3-dev
+  libgnuplot-iostream-dev gnuplot-nox
+  libboost-dev libboost-iostreams-dev
+  libcli11-dev libgtest-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+echo "install-deps: installing ${missing[*]}"
+"${sudo_cmd[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,102 @@
+#include "sailcone/io/text_report.hpp"
+
+#include <fmt/format.h>
+
+#include "sailcone/constants.hpp"
+#include "sailcone/equilibria/bifurcation.hpp"
+#include "sailcone/equilibria/closed_form.hpp"
+#include "sailcone/model/derived.hpp"
+
+namespace sailcone::io {
+
+namespace {
+std::string case_header(const Case& c) {
+  std::string s = fmt::format("case: {}\n", c.origin);
+  s += fmt::format("coefficients from: {}{}\n", source_label(c.source),
+                   c.source == CoefficientSource::coefficients && c.design
+                       ? " (the coefficients object wins over the physical keys)"
+                       : "");
+  return s;
+}
+}  // namespace
+
+std::string params_text(const Case& c) {
+  const auto d = model::derive_quantities(c.design, c.coefficients);
+  std::string s = case_header(c);
+  auto row = [&](std::string_view name, double v, std::string_view unit) {
+    s += fmt::format("  {:<28} {:>24.10g}  {}\n", name, v, unit);
+  };
+  row("omega_o (orbit rate)", d.orbit_rate, "rad/s");
+  row("orbit period", d.orbit_period, "s");
+  if (d.orbit) {
+    row("a (orbit radius)", d.orbit->radius, "m");
+    row("v (orbit speed)", d.orbit->speed, "m/s");
+  }
+  if (d.mass) {
+    row("total mass", d.mass->total_mass, "kg");
+    row("bus position from sail", d.mass->bus_position, "m");
+  }
+  row("I_n", d.inertia_normal, "kg m^2");
+  row("I_T", d.inertia_transverse, "kg m^2");
+  row("tau_am (Eq. 17)", d.tau_am, "N m");
+  row("tau_sm (Eq. 19)", d.tau_sm, "N m");
+  row("tau_gm (Eq. 24)", d.tau_gm, "N m");
+  row("omega_o^2 I_n", d.torque_scale, "N m");
+  row("tau_am / (omega_o^2 I_n)", d.tau_am_ratio, "-");
+  row("tau_sm / (omega_o^2 I_n)", d.tau_sm_ratio, "-");
+  row("tau_gm / (omega_o^2 I_n)", d.tau_gm_ratio, "-");
+  row("3 tau_gm / (omega_o^2 I_n)", 3.0 * d.tau_gm_ratio, "-");
+  row("I_T / I_n", d.inertia_ratio, "-");
+  return s;
+}
+
+std::string equilibria_text(const Case& c, double spin_ratio) {
+  const auto& k = c.coefficients;
+  const auto set = equilibria::closed_form_equilibria(k, spin_ratio * k.orbit_rate);
+  std::string s = case_header(c);
+  s += fmt::format("spin omega_no/omega_o = {} (omega_no = {:.10g} rad/s): {} equilibria\n",
+                   spin_ratio, spin_ratio * k.orbit_rate, set.size());
+  s += "stability: closed form, Eqs. (57)-(64), for the damped system (Eq. 66)\n";
+  s += fmt::format("  {:<16} {:>4} {:>11} {:>11}  {:<34} {:<26} {}\n", "type", "cosb", "beta[rad]",
+                   "phi[rad]", "n_L (r, v, o)", "margins [N m]", "verdict");
+  for (const auto& e : set) {
+    const std::string sign = e.cos_beta_sign > 0 ? "+" : (e.cos_beta_sign < 0 ? "-" : "0");
+    const std::string n = fmt::format("({:+.5f}, {:+.5f}, {:+.5f})", e.n_L.x(), e.n_L.y(), e.n_L.z());
+    const std::string m = fmt::format("{} {:+.3e}, {} {:+.3e}", e.margins.conditions[0].id,
+                                      e.margins.conditions[0].value, e.margins.conditions[1].id,
+                                      e.margins.conditions[1].value);
+    s += fmt::format("  {:<16} {:>4} {:>11.6f} {:>11.6f}  {:<34} {:<26} {}\n",
+                     equilibria::type_id(e.type), sign, e.beta, e.phi, n, m,
+                     equilibria::verdict_label(e.margins.verdict));
+  }
+  return s;
+}
+
+std::string bifurcation_summary_text(const Case& c, const std::vector<double>& grid) {
+  const auto& k = c.coefficients;
+  const double w_o = k.orbit_rate;
+  std::string s = case_header(c);
+  s += fmt::format("grid: {} spins, omega_no/omega_o from {} to {}\n", grid.size(), grid.front(),
+                   grid.back());
+  s += "type III branches (closed form, Eqs. 28-31; stability Eqs. 62-64, damped):\n";
+  s += fmt::format("  {:<14} {:>4} {:>6} {:>24}  {}\n", "type", "cosb", "eq.", "exists for spin ratio in",
+                   "verdict");
+  for (const auto& b : equilibria::type_iii_branches(k)) {
+    const std::string interval = b.degenerate || !(b.spin_lo < b.spin_hi)
+                                     ? std::string("(never)")
+                                     : fmt::format("({:.6f}, {:.6f})", b.spin_lo / w_o, b.spin_hi / w_o);
+    s += fmt::format("  {:<14} {:>4} {:>6} {:>24}  {}\n", equilibria::type_id(b.type),
+                     b.cos_beta_sign > 0 ? "+" : "-", b.end_equation, interval,
+                     equilibria::verdict_label(b.margins.verdict));
+  }
+  const auto th = equilibria::type_i_thresholds(k);
+  s += fmt::format("I.A stable for omega_no/omega_o > {:.6f} ({}); I.B stable for < {:.6f} ({})\n",
+                   th.i_a_stable_above / w_o, th.i_a_binding, th.i_b_stable_below / w_o,
+                   th.i_b_binding);
+  const auto r = equilibria::type_iii_existence_range(k);
+  s += fmt::format("only the two type I equilibria exist above {:.6f} and below {:.6f}\n",
+                   r.max_spin / w_o, r.min_spin / w_o);
+  return s;
+}
+
+}  // namespace sailcone::io

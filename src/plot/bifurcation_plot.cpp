@@ -1,0 +1,260 @@
+#include "sailcone/plot/bifurcation_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include <fmt/format.h>
+#include <gnuplot-iostream.h>
+
+#include "sailcone/equilibria/bifurcation.hpp"
+#include "sailcone/equilibria/closed_form.hpp"
+#include "sailcone/equilibria/stability.hpp"
+#include "sailcone/io/atomic_file.hpp"
+#include "sailcone/io/errors.hpp"
+
+namespace sailcone::plot {
+
+namespace {
+
+using equilibria::EquilibriumType;
+using equilibria::Verdict;
+
+struct Point {
+  double x;
+  double y;
+};
+using Polyline = std::vector<Point>;
+
+struct Series {
+  std::vector<Polyline> stable;
+  std::vector<Polyline> unstable;
+};
+
+double y_of(double cos_beta, YAxis axis) {
+  const double c = std::clamp(cos_beta, -1.0, 1.0);
+  return axis == YAxis::cos_beta ? c : std::acos(c);
+}
+
+std::string quote(const std::filesystem::path& p) {
+  std::string s = p.string();
+  std::string out = "'";
+  for (char ch : s) {
+    if (ch == '\'') out += "''";  // gnuplot escapes a quote in '...' by doubling it
+    else out += ch;
+  }
+  return out + "'";
+}
+
+std::string shell_quote(const std::filesystem::path& p) {
+  std::string out = "'";
+  for (char ch : p.string()) {
+    if (ch == '\'') out += "'\\''";
+    else out += ch;
+  }
+  return out + "'";
+}
+
+std::vector<double> decimate(const std::vector<double>& grid, std::size_t max_samples) {
+  if (grid.size() <= max_samples || max_samples < 2) return grid;
+  std::vector<double> out;
+  const std::size_t stride = (grid.size() + max_samples - 2) / (max_samples - 1);
+  for (std::size_t i = 0; i < grid.size(); i += stride) out.push_back(grid[i]);
+  if (out.back() != grid.back()) out.push_back(grid.back());
+  if (grid.front() < 0.0 && grid.back() > 0.0) out.push_back(0.0);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+/// Adds one branch, coloured piece by piece by the verdict at each piece's midpoint, so a
+/// stability change between two samples falls at the exact threshold sample.
+void add_branch(Series& series, const model::Coefficients& k, EquilibriumType type, int sign,
+                const std::vector<double>& xs, const std::vector<double>& ys) {
+  Polyline current;
+  bool current_stable = false;
+  for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
+    const double mid = 0.5 * (xs[i] + xs[i + 1]) * k.orbit_rate;
+    const bool stable =
+        equilibria::closed_form_margins(k, type, sign, mid).verdict == Verdict::stable;
+    if (current.empty() || stable != current_stable) {
+      if (!current.empty()) (current_stable ? series.stable : series.unstable).push_back(current);
+      current = {{xs[i], ys[i]}};
+      current_stable = stable;
+    }
+    current.push_back({xs[i + 1], ys[i + 1]});
+  }
+  if (current.size() > 1) (current_stable ? series.stable : series.unstable).push_back(current);
+}
+
+void write_block(std::ostringstream& s, std::string_view name, const std::vector<Polyline>& lines) {
+  s << '$' << name << " << EOD\n";
+  for (const Polyline& l : lines) {
+    for (const Point& p : l) s << fmt::format("{} {}\n", p.x, p.y);
+    s << '\n';
+  }
+  if (lines.empty()) s << "NaN NaN\n";  // keeps the plot command valid with no data
+  s << "EOD\n";
+}
+
+std::string branch_label(EquilibriumType t, int sign) {
+  // The paper's + / - designations are the sign of cos beta.
+  const std::string id = t == EquilibriumType::iii_b_plus ? std::string("III.B(±π/2)")
+                                                          : std::string(equilibria::type_label(t));
+  return fmt::format("{}{}", id, sign > 0 ? "+" : "−");
+}
+
+}  // namespace
+
+std::string bifurcation_plot_script(const io::Case& c, const std::vector<double>& grid,
+                                    const BifurcationPlotOptions& options,
+                                    const std::filesystem::path& png,
+                                    const std::filesystem::path& svg) {
+  const model::Coefficients& k = c.coefficients;
+  const YAxis axis = options.y_axis;
+  const double x_min = grid.front();
+  const double x_max = grid.back();
+  const std::vector<double> xs = decimate(grid, options.max_samples);
+  const auto th = equilibria::type_i_thresholds(k);
+  const double th_a = th.i_a_stable_above / k.orbit_rate;
+  const double th_b = th.i_b_stable_below / k.orbit_rate;
+  auto inside = [&](double x) { return x >= x_min && x <= x_max; };
+
+  Series series;
+  std::ostringstream labels;
+  std::vector<Point> ends;
+  std::vector<Point> changes;
+
+  // Type I exist at every spin; add the exact thresholds so the colour changes there.
+  for (const auto& [type, sign] : {std::pair{EquilibriumType::i_a, +1}, std::pair{EquilibriumType::i_b, -1}}) {
+    std::vector<double> bx = xs;
+    const double t = sign > 0 ? th_a : th_b;
+    if (inside(t)) bx.push_back(t);
+    std::sort(bx.begin(), bx.end());
+    bx.erase(std::unique(bx.begin(), bx.end()), bx.end());
+    const double y = y_of(sign, axis);
+    add_branch(series, k, type, sign, bx, std::vector<double>(bx.size(), y));
+    if (inside(t)) changes.push_back({t, y});
+    const double ly = axis == YAxis::cos_beta ? y + 0.07 * sign : y - 0.12 * sign;
+    labels << fmt::format("set label \"{}\" at {},{} right font ',11' tc rgb '#000000'\n",
+                          sign > 0 ? "I.A" : "I.B", x_max - 0.02 * (x_max - x_min), ly);
+  }
+
+  for (const equilibria::Branch& b : equilibria::type_iii_branches(k)) {
+    if (b.degenerate || !(b.spin_lo < b.spin_hi)) continue;
+    const double lo = b.spin_lo / k.orbit_rate;
+    const double hi = b.spin_hi / k.orbit_rate;
+    const double end = b.end_spin / k.orbit_rate;
+    std::vector<double> bx;
+    for (double x : {lo, hi}) {
+      if (inside(x)) bx.push_back(x);
+    }
+    for (double x : xs) {
+      if (x > lo && x < hi) bx.push_back(x);
+    }
+    if (bx.size() < 2) continue;
+    std::sort(bx.begin(), bx.end());
+    bx.erase(std::unique(bx.begin(), bx.end()), bx.end());
+    std::vector<double> by;
+    for (double x : bx) by.push_back(y_of(x * k.orbit_rate * k.orbit_rate * k.inertia_normal / b.stiffness, axis));
+    add_branch(series, k, b.type, b.cos_beta_sign, bx, by);
+    if (inside(end)) {
+      ends.push_back({end, y_of(b.cos_beta_sign, axis)});
+      const double ly = axis == YAxis::cos_beta ? b.cos_beta_sign * 1.12 : (b.cos_beta_sign > 0 ? -0.14 : 3.28);
+      labels << fmt::format("set label \"{:.3f}\" at {},{} center font ',9' tc rgb '#b22222'\n", end, end, ly);
+    }
+    if (b.type == EquilibriumType::iii_b_minus) continue;  // drawn under III.B(+pi/2), same curve
+    // Labels sit part of the way from zero spin toward the |cos b| = 1 end, a different
+    // fraction per family so that branches sharing an end region do not share a label spot.
+    const double fraction = b.type == EquilibriumType::iii_a_1   ? 0.62
+                            : b.type == EquilibriumType::iii_a_2 ? 0.42
+                                                                 : 0.80;
+    double lx = fraction * end;
+    lx = std::clamp(lx, std::max(lo, x_min), std::min(hi, x_max));
+    const double ly = y_of(lx * k.orbit_rate * k.orbit_rate * k.inertia_normal / b.stiffness, axis);
+    labels << fmt::format("set label \"{}\" at {},{} left offset 0.6,0.7 font ',10' tc rgb '#202020'\n",
+                          branch_label(b.type, b.cos_beta_sign), lx, ly);
+  }
+
+  std::ostringstream s;
+  s << embedded_plot_style();
+  write_block(s, "stable", series.stable);
+  write_block(s, "unstable", series.unstable);
+  write_block(s, "ends", ends.empty() ? std::vector<Polyline>{} : std::vector<Polyline>{ends});
+  write_block(s, "changes", changes.empty() ? std::vector<Polyline>{} : std::vector<Polyline>{changes});
+
+  // Type II at zero spin, one marker per kind, filled when stable.
+  const bool zero_in = inside(0.0);
+  const double y0 = y_of(0.0, axis);
+  auto ii_verdict = [&](EquilibriumType t) {
+    return equilibria::closed_form_margins(k, t, 0, 0.0).verdict == Verdict::stable;
+  };
+  const bool a1 = ii_verdict(EquilibriumType::ii_a_1);
+  const bool a2 = ii_verdict(EquilibriumType::ii_a_2);
+  const bool bb = ii_verdict(EquilibriumType::ii_b_nadir);
+  s << "$typeii << EOD\n" << (zero_in ? fmt::format("0 {}\n", y0) : "NaN NaN\n") << "EOD\n";
+
+  s << labels.str();
+  const double tam = k.tau_am / k.torque_scale();
+  const double tsm = k.tau_sm / k.torque_scale();
+  const double tgm = k.tau_gm() / k.torque_scale();
+  s << fmt::format(
+      "set title \"Equilibria of the sail normal vs inertial spin (closed form, damped system)\\n"
+      "{{/*0.8 τ_{{am}}/ω_o^2I_n = {:.3f},  τ_{{sm}}/ω_o^2I_n = {:.3f},  3τ_{{gm}}/ω_o^2I_n = {:.3f},  "
+      "I_T/I_n = {:.3f}}}\" font ',13'\n",
+      tam, tsm, 3.0 * tgm, k.inertia_transverse / k.inertia_normal);
+  s << "set xlabel \"ω_{no} / ω_o\" font ',12'\n";
+  if (axis == YAxis::cos_beta) {
+    s << "set ylabel \"cos β\" font ',12'\nset yrange [-1.2:1.2]\nset ytics -1,0.5,1\n";
+  } else {
+    s << "set ylabel \"β [rad]\" font ',12'\nset yrange [-0.25:3.4]\n"
+         "set ytics ('0' 0, 'π/4' pi/4, 'π/2' pi/2, '3π/4' 3*pi/4, 'π' pi)\n";
+  }
+  s << fmt::format("set xrange [{}:{}]\n", x_min, x_max);
+  const std::string plot_cmd = fmt::format(
+      "plot $unstable using 1:2 with lines ls 2 title 'unstable', \\\n"
+      "     $stable using 1:2 with lines ls 1 title 'stable', \\\n"
+      "     $typeii using 1:2 with points ls 5 title 'II.B nadir/antinadir ({})', \\\n"
+      "     $typeii using 1:2 with points ls {} title 'II.A.2 antivelocity ({})', \\\n"
+      "     $typeii using 1:2 with points ls {} title 'II.A.1 velocity ({})', \\\n"
+      "     $ends using 1:2 with points ls 7 title 'branch meets type I (31a-f)', \\\n"
+      "     $changes using 1:2 with points ls 8 title 'type I stability change (57, 58)'\n",
+      bb ? "stable" : "unstable", a2 ? 3 : 4, a2 ? "stable" : "unstable", a1 ? 3 : 4,
+      a1 ? "stable" : "unstable");
+  s << "set terminal pngcairo size 1500,900 enhanced font 'Sans,12'\n";
+  s << "set output " << quote(png) << "\n" << plot_cmd << "unset output\n";
+  s << "set terminal svg size 1200,720 dynamic enhanced font 'Sans,12' background '#ffffff'\n";
+  s << "set output " << quote(svg) << "\n" << plot_cmd << "unset output\n";
+  return s.str();
+}
+
+void write_bifurcation_plot(const io::Case& c, const std::vector<double>& grid,
+                            const BifurcationPlotOptions& options, const std::filesystem::path& png,
+                            const std::filesystem::path& svg) {
+  io::AtomicFile png_file(png);
+  io::AtomicFile svg_file(svg);
+  const io::AtomicFile err_file(png.parent_path() / "gnuplot-stderr.txt");
+  const std::string script =
+      bifurcation_plot_script(c, grid, options, png_file.temp_path(), svg_file.temp_path());
+  {
+    // gnuplot's complaints go to a temporary file so they can be reported, not lost.
+    Gnuplot gp("gnuplot 2>" + shell_quote(err_file.temp_path()));
+    gp << script << std::flush;
+  }  // pclose: gnuplot has finished writing here
+  std::error_code ec;
+  for (const auto* f : {&png_file, &svg_file}) {
+    const auto size = std::filesystem::file_size(f->temp_path(), ec);
+    if (ec || size == 0) {
+      std::ifstream err(err_file.temp_path());
+      std::string first;
+      std::getline(err, first);
+      throw io::io_error(fmt::format("gnuplot did not write '{}'{}", f->target().string(),
+                                     first.empty() ? "" : ": " + first));
+    }
+  }
+  png_file.commit();
+  svg_file.commit();
+}
+
+}  // namespace sailcone::plot

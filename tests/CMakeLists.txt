@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(sailcone_tests
+  support/paper_reference.cpp
+  model/coefficients_test.cpp
+  model/torques_test.cpp
+  equilibria/equilibrium_test.cpp
+  equilibria/closed_form_test.cpp
+  equilibria/stability_test.cpp
+  equilibria/bifurcation_test.cpp
+  io/config_test.cpp
+  io/atomic_file_test.cpp
+  io/json_output_test.cpp
+  plot/bifurcation_plot_test.cpp
+  cli/app_test.cpp
+)
+target_include_directories(sailcone_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sailcone_tests PRIVATE sailcone::sailcone GTest::gtest GTest::gtest_main
+                      sailcone_warnings)
+target_compile_definitions(sailcone_tests PRIVATE
+  SAILCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(sailcone_tests DISCOVERY_TIMEOUT 60)
