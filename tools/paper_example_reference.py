@@ -84,3 +84,21 @@ for key in sorted(E):
     print(f"  {key[0]:8s} {'+' if key[1] > 0 else '-'} stable: {stable(*key)}")
 print(f"II.A.1 stable: {A_n - s_n + t > 0 and A_n + 3 * (1 - t) > 0}")
 print(f"II.A.2 stable: {-A_n - s_n + t > 0 and -A_n + 3 * (1 - t) > 0}")
+
+# --- Stable set on each spin interval of Fig. 4 (damped system), from the conditions above.
+def stable_set(w):
+    out = []
+    if A_n - s_n + t - 0 < w and (s_n + 3 - 4 * t) + w > 0:
+        out.append('I.A')
+    if -(A_n + s_n + t) > w and (3 * (1 - t) - s_n - t) - w > 0:
+        out.append('I.B')
+    for key, end in sorted(E.items()):
+        lo, hi = min(0.0, end), max(0.0, end)
+        if lo < w < hi and stable(*key):
+            out.append(f"{key[0]}{'+' if key[1] > 0 else '-'}")
+    return out
+cuts = sorted(set(round(c, 12) for c in [0.0] + list(E.values()) + [A_n - s_n + t, -(A_n + s_n + t)]))
+pts = [cuts[0] - 0.5] + [0.5 * (a + b) for a, b in zip(cuts, cuts[1:])] + [cuts[-1] + 0.5]
+print("stable sets (spin ratio: stable equilibria):")
+for w in pts:
+    print(f"  {w:+.6f}: {stable_set(w)}")

@@ -1,6 +1,7 @@
 #include "sailcone/equilibria/closed_form.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/stability.hpp"
@@ -83,8 +84,9 @@ EquilibriumSet closed_form_equilibria(const model::Coefficients& k, double omega
       const double kk = branch_stiffness(k, t, sign);
       if (kk == 0.0) continue;
       const double c = w / kk;
-      // Strict: |cos b| = 1 is type I, cos b = 0 needs omega_n = 0.
-      if (!(c * sign > 0.0 && std::abs(c) < 1.0)) continue;
+      // Strict: |cos b| = 1 is type I, cos b = 0 needs omega_n = 0. Within a few ulps of
+      // |cos b| = 1 (a spin on a (31) end up to rounding) the branch is the type I point.
+      if (!(c * sign > 0.0 && std::abs(c) < 1.0 - 4.0 * std::numeric_limits<double>::epsilon())) continue;
       const double sb = std::sqrt((1.0 - c) * (1.0 + c));
       Eigen::Vector3d n_L;
       switch (t) {

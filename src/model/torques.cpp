@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include <Eigen/Geometry>
 
 namespace sailcone::model {
 

@@ -1,1 +1,151 @@
+// The command line: help and version, the three commands, and bad input (exit status 2,
+// a one-line message naming the flag or key, nothing written).
+#include "sailcone/cli/app.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+namespace sailcone::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+Result call(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = run(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("sailcone_cli_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  fs::path dir;
+};
+
+TEST_F(Cli, HelpAndVersion) {
+  EXPECT_EQ(call({"--help"}).code, 0);
+  EXPECT_NE(call({"--help"}).out.find("bifurcation"), std::string::npos);
+  EXPECT_EQ(call({"--version"}).code, 0);
+  for (const char* sub : {"params", "equilibria", "bifurcation"}) {
+    const auto r = call({sub, "--help"});
+    EXPECT_EQ(r.code, 0) << sub;
+    EXPECT_NE(r.out.find("--config"), std::string::npos) << sub;
+  }
+  EXPECT_EQ(call({}).code, 2);               // a subcommand is required
+  EXPECT_EQ(call({"frobnicate"}).code, 2);   // unknown subcommand
+}
+
+TEST_F(Cli, ParamsAndEquilibriaJson) {
+  const auto p = call({"params", "--json"});
+  ASSERT_EQ(p.code, 0) << p.err;
+  EXPECT_EQ(nlohmann::json::parse(p.out)["schema"], "sailcone.params");
+  const auto e = call({"equilibria", "--spin", "-1.036", "--json"});
+  ASSERT_EQ(e.code, 0) << e.err;
+  const auto doc = nlohmann::json::parse(e.out);
+  EXPECT_EQ(doc["count"], 6);
+  const auto t = call({"equilibria", "--spin", "1.5"});
+  EXPECT_NE(t.out.find("I.A"), std::string::npos);
+  EXPECT_NE(t.out.find("stable"), std::string::npos);
+}
+
+TEST_F(Cli, BifurcationWritesJsonPngSvg) {
+  const auto out = dir / "run";
+  const auto r = call({"bifurcation", "--points", "401", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"bifurcation.json", "bifurcation.png", "bifurcation.svg"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  std::ifstream in(out / "bifurcation.json");
+  const auto doc = nlohmann::json::parse(in);
+  EXPECT_EQ(doc["grid"]["points"], 401);
+  EXPECT_EQ(doc["grid"]["spin_ratio_min"], -3.0);  // default: covers every branch end
+}
+
+struct BadFlags {
+  std::string name;
+  std::vector<std::string> args;
+  std::string message;  // the whole error line, without "sailcone: error: "
+};
+
+void PrintTo(const BadFlags& c, std::ostream* os) { *os << c.name; }
+
+class CliBad : public Cli, public ::testing::WithParamInterface<BadFlags> {};
+
+TEST_P(CliBad, ExitsTwoWithOneLineAndWritesNothing) {
+  const auto out = dir / "never";
+  std::vector<std::string> args = GetParam().args;
+  for (auto& a : args) {
+    if (a == "@OUT") a = out.string();
+    if (a == "@DIR") a = dir.string();
+  }
+  const auto r = call(args);
+  EXPECT_EQ(r.code, 2);
+  if (!GetParam().message.empty()) {
+    EXPECT_EQ(r.err, "sailcone: error: " + GetParam().message + "\n");
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+const BadFlags bad_flags[] = {
+    {"min_ge_max", {"bifurcation", "--spin-min", "1", "--spin-max", "1", "--out", "@OUT"},
+     "--spin-min: must be < --spin-max, got --spin-min 1 and --spin-max 1"},
+    {"points_one", {"bifurcation", "--points", "1", "--out", "@OUT"},
+     "--points: must be an integer in [2, 10000000], got '1'"},
+    {"points_huge", {"bifurcation", "--points", "10000001", "--out", "@OUT"},
+     "--points: must be an integer in [2, 10000000], got '10000001'"},
+    {"points_text", {"bifurcation", "--points", "many", "--out", "@OUT"},
+     "--points: must be an integer in [2, 10000000], got 'many'"},
+    {"points_negative", {"bifurcation", "--points", "-5", "--out", "@OUT"},
+     "--points: must be an integer in [2, 10000000], got '-5'"},
+    {"spin_nan", {"bifurcation", "--spin-min", "nan", "--out", "@OUT"},
+     "--spin-min: must be a finite number (omega_no/omega_o), got 'nan'"},
+    {"spin_inf", {"bifurcation", "--spin-max", "inf", "--out", "@OUT"},
+     "--spin-max: must be a finite number (omega_no/omega_o), got 'inf'"},
+    {"y_axis", {"bifurcation", "--y", "sin_beta", "--out", "@OUT"},
+     "--y: must be one of cos_beta, beta, got 'sin_beta'"},
+    {"missing_config", {"bifurcation", "--config", "/nonexistent/c.json", "--out", "@OUT"},
+     "--config: cannot read '/nonexistent/c.json': no such file"},
+    {"config_is_dir", {"bifurcation", "--config", "@DIR", "--out", "@OUT"}, ""},
+    {"eq_spin_text", {"equilibria", "--spin", "fast"},
+     "--spin: must be a finite number (omega_no/omega_o), got 'fast'"},
+    {"eq_no_spin", {"equilibria"}, ""},
+    {"unknown_flag", {"bifurcation", "--pionts", "5"}, ""},
+};
+INSTANTIATE_TEST_SUITE_P(Catalogue, CliBad, ::testing::ValuesIn(bad_flags),
+                         [](const auto& info) { return info.param.name; });
+
+TEST_F(Cli, UnwritableOutIsBadInput) {
+  const auto file = dir / "a_file";
+  std::ofstream(file) << "x";
+  const auto r = call({"bifurcation", "--out", file.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--out: '" + file.string() + "' exists and is not a directory"), std::string::npos);
+}
+
+TEST_F(Cli, BadConfigKeyIsBadInput) {
+  const auto cfg = dir / "c.json";
+  std::ofstream(cfg) << R"({"coefficients": {"tau_am": 1e-6, "tau_sm": 1e-6, "inertia_normal": 10,
+                           "inertia_transverse": 6, "orbit_rat": 1e-3}})";
+  const auto r = call({"params", "--config", cfg.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "sailcone: error: coefficients.orbit_rat: unknown key; did you mean 'orbit_rate'?\n");
+}
+
+}  // namespace
+}  // namespace sailcone::cli

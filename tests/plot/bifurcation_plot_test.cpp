@@ -1,1 +1,54 @@
+// The Fig. 4 diagram: the script's content (labels, markers, styles) and the files.
+#include "sailcone/plot/bifurcation_plot.hpp"
+
+#include <filesystem>
+#include <fstream>
+
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "sailcone/equilibria/bifurcation.hpp"
+
+namespace sailcone::plot {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(BifurcationPlot, ScriptLabelsEveryBranchAndMarksTypeII) {
+  const auto c = io::default_case();
+  const auto grid = equilibria::spin_ratio_grid(-3.0, 3.0, 601);
+  const std::string s = bifurcation_plot_script(c, grid, {}, "a.png", "a.svg");
+  for (const char* label : {"\"I.A\"", "\"I.B\"", "\"III.A.1+\"", "\"III.A.1−\"", "\"III.A.2+\"",
+                            "\"III.A.2−\"", "\"III.B(±π/2)+\"", "\"III.B(±π/2)−\""}) {
+    EXPECT_NE(s.find(label), std::string::npos) << label;
+  }
+  EXPECT_NE(s.find("II.A.1 velocity (stable)"), std::string::npos);
+  EXPECT_NE(s.find("II.A.2 antivelocity (unstable)"), std::string::npos);
+  EXPECT_NE(s.find("\"0.720\""), std::string::npos);   // birth of III.A.1+ (31a)
+  EXPECT_NE(s.find("\"-2.203\""), std::string::npos);  // death of III.A.1- (31b)
+  EXPECT_NE(s.find("set output 'a.png'"), std::string::npos);
+  EXPECT_NE(s.find("set output 'a.svg'"), std::string::npos);
+  const std::string b = bifurcation_plot_script(c, grid, {YAxis::beta, 4001}, "a.png", "a.svg");
+  EXPECT_NE(b.find("β [rad]"), std::string::npos);
+}
+
+TEST(BifurcationPlot, WritesPngAndSvg) {
+  const fs::path dir = fs::temp_directory_path() / ("sailcone_plot_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto c = io::default_case();
+  write_bifurcation_plot(c, equilibria::spin_ratio_grid(-3.0, 3.0, 301), {}, dir / "b.png", dir / "b.svg");
+  std::ifstream png(dir / "b.png", std::ios::binary);
+  char magic[8] = {};
+  png.read(magic, 8);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+  std::ifstream svg(dir / "b.svg");
+  std::string all((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  EXPECT_NE(all.find("<svg"), std::string::npos);
+  EXPECT_NE(all.find("III.A.1"), std::string::npos);
+  // Only the two outputs remain: temporaries renamed or removed.
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sailcone::plot
