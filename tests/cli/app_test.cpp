@@ -138,6 +138,13 @@ TEST_F(Cli, UnwritableOutIsBadInput) {
   EXPECT_NE(r.err.find("--out: '" + file.string() + "' exists and is not a directory"), std::string::npos);
 }
 
+TEST_F(Cli, UncreatableOutIsBadInput) {
+  // /proc refuses new directories even to root.
+  const auto r = call({"bifurcation", "--out", "/proc/sailcone-test/out"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.rfind("sailcone: error: --out: cannot create directory '/proc/sailcone-test/out'", 0), 0u) << r.err;
+}
+
 TEST_F(Cli, BadConfigKeyIsBadInput) {
   const auto cfg = dir / "c.json";
   std::ofstream(cfg) << R"({"coefficients": {"tau_am": 1e-6, "tau_sm": 1e-6, "inertia_normal": 10,
