@@ -48,11 +48,17 @@ add_library(sailcone
   src/model/design.cpp
   src/model/coefficients.cpp
   src/model/derived.cpp
+  src/model/potential.cpp
+  src/model/sun.cpp
   src/model/torques.cpp
+  src/model/reduced_dynamics.cpp
   src/equilibria/equilibrium.cpp
   src/equilibria/stability.cpp
   src/equilibria/closed_form.cpp
   src/equilibria/bifurcation.cpp
+  src/numeric/sphere_roots.cpp
+  src/numeric/stability.cpp
+  src/numeric/verification.cpp
   src/io/config.cpp
   src/io/atomic_file.cpp
   src/io/json_output.cpp

@@ -15,3 +15,4 @@ set style line 5 lc rgb '#9a9a9a' pt 4 ps 2.6 lw 2  # type II.B (open square)
 set style line 6 lc rgb '#000000' pt 5 ps 2.6 lw 2  # type II.B, stable (filled square)
 set style line 7 lc rgb '#b22222' pt 9 ps 1.2       # birth/death at |cos beta| = 1
 set style line 8 lc rgb '#1f5fa8' pt 13 ps 1.2      # type I stability change
+set style line 9 lc rgb '#e00000' pt 2 ps 2.0 lw 2.5     # closed form vs numerical disagreement

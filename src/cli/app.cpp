@@ -9,7 +9,11 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <limits>
+#include <random>
+
 #include "sailcone/equilibria/bifurcation.hpp"
+#include "sailcone/numeric/verification.hpp"
 #include "sailcone/io/atomic_file.hpp"
 #include "sailcone/io/config.hpp"
 #include "sailcone/io/errors.hpp"
@@ -59,43 +63,183 @@ struct BifurcationArgs {
   std::string points = "2001";
   std::string out_dir = "out";
   std::string y_axis = "cos_beta";
+  bool verify = false;
+  std::string damping_gain;
 };
+
+constexpr long long max_verify_points = 100'001;
+
+double parse_damping_gain(const std::string& text) {
+  if (text.empty()) return numeric::default_damping_gain;
+  const double v = parse_finite_value("--damping-gain", text, "N m s/rad");
+  if (!(v > 0.0)) {
+    throw std::invalid_argument(fmt::format("--damping-gain: must be > 0 [N m s/rad], got {}", v));
+  }
+  return v;
+}
+
+/// The spin grid from the grid flags (shared by bifurcation and verify).
+struct GridArgs {
+  double lo;
+  double hi;
+  long long points;
+};
+GridArgs parse_grid(const model::Coefficients& k, const std::string& spin_min,
+                    const std::string& spin_max, const std::string& points) {
+  GridArgs g{};
+  g.points = parse_points(points);
+  const double half = default_half_range(k);
+  g.lo = spin_min.empty() ? -half : parse_finite("--spin-min", spin_min);
+  g.hi = spin_max.empty() ? half : parse_finite("--spin-max", spin_max);
+  if (!(g.lo < g.hi)) {
+    throw std::invalid_argument(fmt::format(
+        "--spin-min: must be < --spin-max, got --spin-min {} and --spin-max {}", g.lo, g.hi));
+  }
+  return g;
+}
 
 int run_bifurcation(const BifurcationArgs& a, std::ostream& out) {
   // Every input is validated before anything is created or written.
   const io::Case c = load(a.config);
-  const long long points = parse_points(a.points);
-  const double half = default_half_range(c.coefficients);
-  const double lo = a.spin_min.empty() ? -half : parse_finite("--spin-min", a.spin_min);
-  const double hi = a.spin_max.empty() ? half : parse_finite("--spin-max", a.spin_max);
-  if (!(lo < hi)) {
-    throw std::invalid_argument(fmt::format(
-        "--spin-min: must be < --spin-max, got --spin-min {} and --spin-max {}", lo, hi));
-  }
+  const GridArgs g = parse_grid(c.coefficients, a.spin_min, a.spin_max, a.points);
+  const double k_d = parse_damping_gain(a.damping_gain);
   plot::BifurcationPlotOptions opt;
   if (a.y_axis == "beta") opt.y_axis = plot::YAxis::beta;
   else if (a.y_axis != "cos_beta")
     throw std::invalid_argument(fmt::format("--y: must be one of cos_beta, beta, got '{}'", a.y_axis));
+  if (a.verify && g.points > max_verify_points) {
+    throw std::invalid_argument(fmt::format("--points: with --verify must be an integer in [2, {}], got '{}'",
+                                            max_verify_points, a.points));
+  }
+  const auto app = numeric::closed_form_applicability(c.coefficients, c.sun);
+  if (!app.applicable) {
+    throw std::invalid_argument(fmt::format(
+        "sun_direction: the bifurcation diagram is drawn from the closed forms, which do not apply "
+        "here ({}); use `sailcone equilibria` or `sailcone verify`, which use the numerical engine",
+        app.reason));
+  }
   const std::filesystem::path dir(a.out_dir);
   io::prepare_output_directory(dir, "--out");
 
   const std::vector<double> grid =
-      equilibria::spin_ratio_grid(lo, hi, static_cast<std::size_t>(points));
+      equilibria::spin_ratio_grid(g.lo, g.hi, static_cast<std::size_t>(g.points));
+  std::vector<numeric::SpinComparison> comparisons;
+  if (a.verify) {
+    comparisons.reserve(grid.size());
+    for (double w : grid) comparisons.push_back(numeric::compare_at_spin(c.coefficients, w * c.coefficients.orbit_rate, k_d));
+  }
+  const auto* cmp = a.verify ? &comparisons : nullptr;
   {
     io::AtomicFile json(dir / "bifurcation.json");
-    io::write_bifurcation_document(json.stream(), c, grid, lo, hi, static_cast<std::size_t>(points));
+    io::write_bifurcation_document(json.stream(), c, grid, g.lo, g.hi, static_cast<std::size_t>(g.points), cmp, k_d);
     json.commit();
   }
+  if (a.verify) opt.disagreements = plot::disagreement_points(c, comparisons, opt.y_axis);
   plot::write_bifurcation_plot(c, grid, opt, dir / "bifurcation.png", dir / "bifurcation.svg");
   out << io::bifurcation_summary_text(c, grid);
+  if (a.verify) {
+    numeric::VerificationTotals t;
+    for (const auto& x : comparisons) t.add(x);
+    out << io::verification_text(t);
+  }
   out << fmt::format("wrote {}, {}, {}\n", (dir / "bifurcation.json").string(),
                      (dir / "bifurcation.png").string(), (dir / "bifurcation.svg").string());
   return io::exit_success;
 }
 
+struct VerifyArgs {
+  std::string config;
+  std::string spin_min;
+  std::string spin_max;
+  std::string points = "2001";
+  std::string random;
+  std::string seed = "1";
+  std::string random_spins = "4";
+  std::string damping_gain;
+  bool json = false;
+};
+
+long long parse_count(std::string_view flag, const std::string& text, long long lo, long long hi) {
+  long long v = 0;
+  const char* last = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), last, v);
+  if (ec != std::errc() || ptr != last || v < lo || v > hi) {
+    throw std::invalid_argument(fmt::format("{}: must be an integer in [{}, {}], got '{}'", flag, lo, hi, text));
+  }
+  return v;
+}
+
+int run_verify(const VerifyArgs& a, std::ostream& out) {
+  const io::Case c = load(a.config);
+  const double k_d = parse_damping_gain(a.damping_gain);
+  numeric::VerificationTotals totals;
+  io::ojson failures = io::ojson::array();
+  std::size_t hessian_eigen_disagree = 0;
+  auto record = [&](const model::Coefficients& k, double w, const numeric::SpinComparison& cmp) {
+    totals.add(cmp);
+    if (cmp.agrees() || failures.size() >= 50) return;
+    failures.push_back(io::verification_failure_json(k, w, cmp));
+  };
+  if (!a.random.empty()) {
+    const long long n = parse_count("--random", a.random, 1, 1'000'000);
+    const long long seed = parse_count("--seed", a.seed, 0, std::numeric_limits<long long>::max());
+    const long long spins = parse_count("--random-spins", a.random_spins, 1, 1000);
+    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
+    std::uniform_real_distribution<double> uw(-1.0, 1.0);
+    for (long long i = 0; i < n; ++i) {
+      const model::Coefficients k = numeric::random_coefficients(rng);
+      const auto r = equilibria::type_iii_existence_range(k);
+      const double span = 1.2 * std::max({std::abs(r.max_spin), std::abs(r.min_spin), 1e-3 * k.orbit_rate});
+      for (long long j = 0; j < spins; ++j) {
+        const double w = j == 0 ? 0.0 : uw(rng) * span;
+        record(k, w, numeric::compare_at_spin(k, w, k_d));
+      }
+    }
+  } else {
+    const GridArgs g = parse_grid(c.coefficients, a.spin_min, a.spin_max, a.points);
+    if (g.points > max_verify_points) {
+      throw std::invalid_argument(fmt::format("--points: must be an integer in [2, {}], got '{}'",
+                                              max_verify_points, a.points));
+    }
+    const auto app = numeric::closed_form_applicability(c.coefficients, c.sun);
+    for (double ratio : equilibria::spin_ratio_grid(g.lo, g.hi, static_cast<std::size_t>(g.points))) {
+      const double w = ratio * c.coefficients.orbit_rate;
+      if (!app.applicable) {
+        // No closed form: the Hessian and the eigenvalues must still agree with each other.
+        ++totals.spins;
+        for (const auto& e : numeric::numerical_equilibria(c.coefficients, c.sun, w, k_d)) {
+          ++totals.numeric_equilibria;
+          const bool marginal = e.hessian.verdict == equilibria::Verdict::marginal ||
+                                e.eigen.verdict == equilibria::Verdict::marginal;
+          if (marginal) { ++totals.marginal; continue; }
+          ++totals.verdicts_compared;
+          if (e.hessian.verdict == e.eigen.verdict) ++totals.verdicts_agree;
+          else { ++totals.disagreements; ++hessian_eigen_disagree; }
+        }
+        continue;
+      }
+      record(c.coefficients, w, numeric::compare_at_spin(c.coefficients, w, k_d));
+    }
+  }
+  const bool ok = totals.all_agree();
+  if (a.json) {
+    io::ojson j = io::verification_document(c, totals, failures, !a.random.empty(), k_d);
+    out << j.dump(2) << '\n';
+  } else {
+    out << io::verification_text(totals);
+    for (const auto& f : failures) out << "disagreement: " << f.dump() << '\n';
+    out << (ok ? "verification: all agree\n" : "verification: DISAGREEMENT (exit status 1)\n");
+  }
+  return ok ? io::exit_success : io::exit_analysis_failure;
+}
+
 }  // namespace
 
 double parse_finite(std::string_view flag, const std::string& text) {
+  return parse_finite_value(flag, text, "omega_no/omega_o");
+}
+
+double parse_finite_value(std::string_view flag, const std::string& text, std::string_view unit) {
   double v = 0.0;
   const char* first = text.data();
   const char* last = text.data() + text.size();
@@ -103,7 +247,7 @@ double parse_finite(std::string_view flag, const std::string& text) {
   const auto [ptr, ec] = std::from_chars(first, last, v);
   if (ec != std::errc() || ptr != last || !std::isfinite(v)) {
     throw std::invalid_argument(
-        fmt::format("{}: must be a finite number (omega_no/omega_o), got '{}'", flag, text));
+        fmt::format("{}: must be a finite number ({}), got '{}'", flag, unit, text));
   }
   return v;
 }
@@ -144,6 +288,30 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   bifc->add_option("--out", bif.out_dir, "Output directory")->capture_default_str();
   bifc->add_option("--y", bif.y_axis, "Diagram y axis: cos_beta or beta")->capture_default_str();
 
+  bifc->add_flag("--verify", bif.verify,
+                 "Add the numerical engine's verdicts (roots, Hessian, eigenvalues) and mark disagreements");
+  bifc->add_option("--damping-gain", bif.damping_gain,
+                   "k_d of Eq. (66) for the eigenvalues [N m s/rad] (default 3e-3, Figs. 5-7)");
+
+  bool eq_verify = false;
+  std::string eq_damping;
+  eqs->add_flag("--verify", eq_verify, "Add the numerical engine's verdicts");
+  eqs->add_option("--damping-gain", eq_damping, "k_d of Eq. (66) for the eigenvalues [N m s/rad]");
+
+  VerifyArgs ver;
+  auto* verc = app.add_subcommand(
+      "verify", "Closed form against the numerical engine (roots, Hessian, eigenvalues); exit 1 on disagreement");
+  verc->add_option("--config", ver.config, config_help);
+  verc->add_option("--spin-min", ver.spin_min, "Lowest omega_no/omega_o of the grid");
+  verc->add_option("--spin-max", ver.spin_max, "Highest omega_no/omega_o of the grid");
+  verc->add_option("--points", ver.points, "Grid points, 2 to 100001")->capture_default_str();
+  verc->add_option("--random", ver.random, "Instead of the grid: N random parameter sets");
+  verc->add_option("--seed", ver.seed, "Seed of the random parameter sets")->capture_default_str();
+  verc->add_option("--random-spins", ver.random_spins, "Spins per random set (the first is 0)")
+      ->capture_default_str();
+  verc->add_option("--damping-gain", ver.damping_gain, "k_d of Eq. (66) [N m s/rad]");
+  verc->add_flag("--json", ver.json, "Print a sailcone.verification JSON document");
+
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     app.parse(reversed);
@@ -162,11 +330,13 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     if (*eqs) {
       const io::Case c = load(eq_config);
       const double spin = parse_finite("--spin", eq_spin);
-      if (eq_json) out << io::equilibria_document(c, spin).dump(2) << '\n';
-      else out << io::equilibria_text(c, spin);
+      const double k_d = parse_damping_gain(eq_damping);
+      if (eq_json) out << io::equilibria_document(c, spin, eq_verify, k_d).dump(2) << '\n';
+      else out << io::equilibria_text(c, spin, eq_verify, k_d);
       return io::exit_success;
     }
     if (*bifc) return run_bifurcation(bif, out);
+    if (*verc) return run_verify(ver, out);
   } catch (const std::invalid_argument& e) {
     err << "sailcone: error: " << e.what() << '\n';
     return io::exit_bad_input;

@@ -59,8 +59,8 @@ constexpr std::array<NumberKey, 5> coefficient_keys{{
     {"inertia_transverse", "kg m^2", 0.0, false, inf, false, true},
     {"orbit_rate", "rad/s", 0.0, false, inf, false, true},
 }};
-constexpr std::array<std::string_view, 5> top_keys{"description", "sailcraft", "orbit",
-                                                   "environment", "coefficients"};
+constexpr std::array<std::string_view, 6> top_keys{"description", "sun_direction", "sailcraft",
+                                                   "orbit", "environment", "coefficients"};
 
 std::string format_number(double v) { return fmt::format("{}", v); }
 
@@ -264,6 +264,16 @@ Case parse_case(const json& config, std::string origin) {
   if (const auto it = config.find("description"); it != config.end()) {
     if (!it->is_string()) fail("description", fmt::format("must be a string, got {}", type_name(*it)));
     c.description = it->get<std::string>();
+  }
+  c.sun = model::SunDirection::orbit_normal;
+  if (const auto it = config.find("sun_direction"); it != config.end()) {
+    const auto bad = [&](const std::string& got) {
+      fail("sun_direction", fmt::format("must be one of \"orbit_normal\", \"anti_orbit_normal\", got {}", got));
+    };
+    if (!it->is_string()) bad(type_name(*it));
+    const auto sun = model::sun_direction_from_label(it->get<std::string>());
+    if (!sun) bad("\"" + it->get<std::string>() + "\"");
+    c.sun = *sun;
   }
   const json* coeffs = require_object(config, "coefficients", false);
   const bool need_physical = coeffs == nullptr;

@@ -1,6 +1,9 @@
 #include "sailcone/io/json_output.hpp"
 
+#include <optional>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
@@ -19,16 +22,33 @@ ojson header(std::string_view schema) {
   return j;
 }
 
-ojson method_json() {
-  return {
-      {"equilibria", "closed form, Eqs. (28)-(31); sun along the orbit normal (s = o)"},
-      {"stability",
-       "closed form, Eqs. (57)-(64) re-derived as curvatures of V_2 (Eq. 34 with ERRATA 7-8); "
-       "the verdict is for the damped system (Eq. 66), where the conditions are necessary and "
-       "sufficient; on a kink the worse one-sided branch decides"},
-      {"marginal_tolerance", {{"relative_to", "omega_o^2 I_n"},
-                              {"value", constants::marginal_relative_tolerance}}},
-  };
+ojson method_json(const Case& c, bool verify, double damping_gain) {
+  const auto app = numeric::closed_form_applicability(c.coefficients, c.sun);
+  ojson j;
+  if (app.applicable) {
+    j["equilibria"] = "closed form, Eqs. (28)-(31); sun along the orbit normal (s = o)";
+    j["stability"] =
+        "closed form, Eqs. (57)-(64) re-derived as curvatures of V_2 (Eq. 34 with ERRATA 7-8); "
+        "the verdict is for the damped system (Eq. 66), where the conditions are necessary and "
+        "sufficient; on a kink the worse one-sided branch decides";
+    j["closed_form_applicable"] = true;
+  } else {
+    j["equilibria"] = "numerical: roots of the torque balance on the unit sphere";
+    j["stability"] = "numerical: damped linearization eigenvalues (Eq. 66), with the Hessian of V_2 as a check";
+    j["closed_form_applicable"] = false;
+    j["closed_form_not_applicable_because"] = app.reason;
+  }
+  if (verify || !app.applicable) {
+    j["numerical"] = {{"roots", "Newton on the sphere from a Fibonacci lattice, plus searches along kink "
+                                "and symmetry circles"},
+                      {"hessian", "Riemannian Hessian of V_2 in the tangent plane, every one-sided branch"},
+                      {"eigenvalues", "linearized rigid-body dynamics with damping (66), reduced state "
+                                      "(n, omega_BL), every one-sided branch"},
+                      {"damping_gain", damping_gain}};
+  }
+  j["marginal_tolerance"] = {{"relative_to", "omega_o^2 I_n"},
+                             {"value", constants::marginal_relative_tolerance}};
+  return j;
 }
 
 ojson margins_json(const equilibria::StabilityMargins& m) {
@@ -44,6 +64,7 @@ ojson case_json(const Case& c) {
   j["origin"] = c.origin;
   j["description"] = c.description;
   j["coefficient_source"] = source_label(c.source);
+  j["sun_direction"] = model::sun_direction_label(c.sun);
   if (c.source == CoefficientSource::coefficients && c.design) {
     j["note"] = "the coefficients object was given and wins over the physical keys";
   }
@@ -169,6 +190,139 @@ ojson type_i_thresholds_json(const model::Coefficients& k) {
                    {"binding_condition", th.i_b_binding}}}};
 }
 
+ojson numerical_json(const numeric::NumericalEquilibrium& e, double damping_gain) {
+  ojson ev = ojson::array();
+  for (const auto& l : e.eigen.eigenvalues) ev.push_back({l.real(), l.imag()});
+  return {
+      {"residual", e.residual},
+      {"hessian", {{"verdict", equilibria::verdict_label(e.hessian.verdict)},
+                   {"min_eigenvalue", e.hessian.min_eigenvalue},
+                   {"branches", e.hessian.branches}}},
+      {"eigenvalues", {{"verdict", equilibria::verdict_label(e.eigen.verdict)},
+                       {"max_real_part_over_omega_o", e.eigen.max_real_part},
+                       {"worst_branch_over_omega_o", ev},
+                       {"branches", e.eigen.branches},
+                       {"damping_gain", damping_gain}}},
+  };
+}
+
+ojson numerical_equilibrium_json(const numeric::NumericalEquilibrium& e, double omega_n,
+                                 double orbit_rate, double damping_gain) {
+  ojson j;
+  j["type"] = e.type ? ojson(equilibria::type_label(*e.type)) : ojson("none");
+  j["variant"] = e.type ? equilibria::type_variant(*e.type) : "";
+  j["id"] = e.type ? ojson(equilibria::type_id(*e.type)) : ojson("unclassified");
+  j["cos_beta_sign"] = e.cos_beta_sign;
+  j["beta"] = e.beta;
+  j["phi"] = e.phi;
+  j["n_L"] = {e.n_L.x(), e.n_L.y(), e.n_L.z()};
+  j["omega_n"] = omega_n;
+  j["spin_ratio"] = omega_n / orbit_rate;
+  // The eigenvalue verdict is the damped system's; the Hessian one is its energy check.
+  j["stable"] = e.eigen.verdict == equilibria::Verdict::stable;
+  j["verdict"] = equilibria::verdict_label(e.eigen.verdict);
+  j["method"] = "numerical";
+  j["numerical"] = numerical_json(e, damping_gain);
+  return j;
+}
+
+ojson spin_json(const Case& c, double spin_ratio, const numeric::SpinComparison* cmp,
+                double damping_gain) {
+  const model::Coefficients& k = c.coefficients;
+  const double w = spin_ratio * k.orbit_rate;
+  ojson s;
+  s["spin_ratio"] = spin_ratio;
+  s["omega_n"] = w;
+  ojson list = ojson::array();
+  const auto app = numeric::closed_form_applicability(k, c.sun);
+  if (!app.applicable) {
+    for (const auto& e : numeric::numerical_equilibria(k, c.sun, w, damping_gain)) {
+      list.push_back(numerical_equilibrium_json(e, w, k.orbit_rate, damping_gain));
+    }
+  } else if (cmp == nullptr) {
+    for (const auto& e : equilibria::closed_form_equilibria(k, w)) list.push_back(equilibrium_json(e, k.orbit_rate));
+  } else {
+    for (const auto& m : cmp->matched) {
+      ojson e = equilibrium_json(m.closed, k.orbit_rate);
+      ojson n = numerical_json(m.numeric, damping_gain);
+      n["location_error"] = m.location_error;
+      n["agree"] = m.verdicts_agree;
+      n["marginal"] = m.marginal;
+      e["numerical"] = std::move(n);
+      list.push_back(std::move(e));
+    }
+    for (const auto& e : cmp->closed_only) {
+      ojson j = equilibrium_json(e, k.orbit_rate);
+      j["numerical"] = {{"found", false}, {"agree", false}};
+      list.push_back(std::move(j));
+    }
+    ojson extra = ojson::array();
+    for (const auto& e : cmp->numeric_only) extra.push_back(numerical_equilibrium_json(e, w, k.orbit_rate, damping_gain));
+    s["numerical_only"] = std::move(extra);
+    s["agree"] = cmp->agrees();
+  }
+  s["count"] = list.size();
+  s["equilibria"] = std::move(list);
+  return s;
+}
+
+ojson totals_json(const numeric::VerificationTotals& t) {
+  return {{"spins", t.spins},
+          {"closed_form_equilibria", t.closed_equilibria},
+          {"numerical_equilibria", t.numeric_equilibria},
+          {"matched", t.matched},
+          {"closed_form_only", t.closed_only},
+          {"numerical_only", t.numeric_only},
+          {"max_location_error", t.max_location_error},
+          {"verdicts_compared", t.verdicts_compared},
+          {"verdicts_agree", t.verdicts_agree},
+          {"marginal", t.marginal},
+          {"disagreements", t.disagreements},
+          {"all_agree", t.all_agree()}};
+}
+
+ojson verification_failure_json(const model::Coefficients& k, double omega_n,
+                                const numeric::SpinComparison& cmp) {
+  ojson j;
+  j["config"] = {{"coefficients", {{"tau_am", k.tau_am}, {"tau_sm", k.tau_sm},
+                                   {"inertia_normal", k.inertia_normal},
+                                   {"inertia_transverse", k.inertia_transverse},
+                                   {"orbit_rate", k.orbit_rate}}}};
+  j["spin_ratio"] = omega_n / k.orbit_rate;
+  ojson closed_only = ojson::array();
+  for (const auto& e : cmp.closed_only) {
+    closed_only.push_back(fmt::format("{}{}", equilibria::type_id(e.type), e.cos_beta_sign > 0 ? "+" : (e.cos_beta_sign < 0 ? "-" : "")));
+  }
+  ojson numeric_only = ojson::array();
+  for (const auto& e : cmp.numeric_only) numeric_only.push_back({e.n_L.x(), e.n_L.y(), e.n_L.z()});
+  ojson verdicts = ojson::array();
+  for (const auto& m : cmp.matched) {
+    if (m.verdicts_agree || m.marginal) continue;
+    verdicts.push_back({{"id", equilibria::type_id(m.closed.type)}, {"cos_beta_sign", m.closed.cos_beta_sign},
+                        {"closed_form", equilibria::verdict_label(m.closed.margins.verdict)},
+                        {"hessian", equilibria::verdict_label(m.numeric.hessian.verdict)},
+                        {"eigenvalues", equilibria::verdict_label(m.numeric.eigen.verdict)},
+                        {"numerical_type", m.numeric.type ? equilibria::type_id(*m.numeric.type) : "unclassified"}});
+  }
+  j["closed_form_only"] = closed_only;
+  j["numerical_only"] = numeric_only;
+  j["verdict_disagreements"] = verdicts;
+  j["rerun"] = "save `config` to F.json, then: sailcone equilibria --config F.json --spin <spin_ratio> --verify";
+  return j;
+}
+
+ojson verification_document(const Case& c, const numeric::VerificationTotals& t, const ojson& failures,
+                            bool random, double damping_gain) {
+  ojson j = header("sailcone.verification");
+  if (!random) j["case"] = case_json(c);
+  j["mode"] = random ? "random parameter sets" : "spin grid";
+  j["method"] = method_json(c, true, damping_gain);
+  j["totals"] = totals_json(t);
+  j["failures"] = failures;
+  j["all_agree"] = t.all_agree();
+  return j;
+}
+
 ojson params_document(const Case& c) {
   ojson j = header("sailcone.params");
   j["case"] = case_json(c);
@@ -176,36 +330,36 @@ ojson params_document(const Case& c) {
   return j;
 }
 
-ojson equilibria_document(const Case& c, double spin_ratio) {
+ojson equilibria_document(const Case& c, double spin_ratio, bool verify, double damping_gain) {
   ojson j = header("sailcone.equilibria");
   j["case"] = case_json(c);
   j["derived"] = derived_json(c);
-  j["method"] = method_json();
+  j["method"] = method_json(c, verify, damping_gain);
   j["units"] = {{"spin_ratio", "omega_no/omega_o"}, {"omega_n", "rad/s"}, {"beta", "rad"},
-                {"phi", "rad"}, {"n_L", "unit vector in LVLH (r, v, o)"}, {"margins", "N m"}};
+                {"phi", "rad"}, {"n_L", "unit vector in LVLH (r, v, o)"}, {"margins", "N m"},
+                {"min_eigenvalue", "N m"}, {"damping_gain", "N m s/rad"}};
   const double w = spin_ratio * c.coefficients.orbit_rate;
-  j["spin_ratio"] = spin_ratio;
-  j["omega_n"] = w;
-  ojson list = ojson::array();
-  for (const auto& e : equilibria::closed_form_equilibria(c.coefficients, w)) {
-    list.push_back(equilibrium_json(e, c.coefficients.orbit_rate));
-  }
-  j["count"] = list.size();
-  j["equilibria"] = std::move(list);
+  const bool applies = numeric::closed_form_applicability(c.coefficients, c.sun).applicable;
+  std::optional<numeric::SpinComparison> cmp;
+  if (verify && applies) cmp = numeric::compare_at_spin(c.coefficients, w, damping_gain);
+  ojson s = spin_json(c, spin_ratio, cmp ? &*cmp : nullptr, damping_gain);
+  for (auto& [key, value] : s.items()) j[key] = value;
   return j;
 }
 
 void write_bifurcation_document(std::ostream& out, const Case& c, const std::vector<double>& grid,
                                 double spin_ratio_min, double spin_ratio_max,
-                                std::size_t points_requested) {
+                                std::size_t points_requested,
+                                const std::vector<numeric::SpinComparison>* verification,
+                                double damping_gain) {
   const model::Coefficients& k = c.coefficients;
   ojson j = header("sailcone.bifurcation");
   j["case"] = case_json(c);
   j["derived"] = derived_json(c);
-  j["method"] = method_json();
+  j["method"] = method_json(c, verification != nullptr, damping_gain);
   j["units"] = {{"spin_ratio", "omega_no/omega_o"}, {"omega_n", "rad/s"}, {"beta", "rad"},
                 {"phi", "rad"}, {"n_L", "unit vector in LVLH (r, v, o)"}, {"margins", "N m"},
-                {"stiffness_K", "N m"}};
+                {"stiffness_K", "N m"}, {"min_eigenvalue", "N m"}, {"damping_gain", "N m s/rad"}};
   const bool has_zero = std::find(grid.begin(), grid.end(), 0.0) != grid.end();
   j["grid"] = {{"spin_ratio_min", spin_ratio_min}, {"spin_ratio_max", spin_ratio_max},
                {"points_requested", points_requested}, {"points", grid.size()},
@@ -215,20 +369,16 @@ void write_bifurcation_document(std::ostream& out, const Case& c, const std::vec
   j["only_type_I_below_spin_ratio"] = range.min_spin / k.orbit_rate;
   j["branches"] = branches_json(k);
   j["type_I_thresholds"] = type_i_thresholds_json(k);
+  if (verification) {
+    numeric::VerificationTotals t;
+    for (const auto& cmp : *verification) t.add(cmp);
+    j["verification"] = totals_json(t);
+  }
   std::string head = j.dump(2);
   head.resize(head.size() - 2);  // drop the closing "\n}" to append the streamed spins
   out << head << ",\n  \"spins\": [\n";
   for (std::size_t i = 0; i < grid.size(); ++i) {
-    const double w = grid[i] * k.orbit_rate;
-    ojson s;
-    s["spin_ratio"] = grid[i];
-    s["omega_n"] = w;
-    ojson list = ojson::array();
-    for (const auto& e : equilibria::closed_form_equilibria(k, w)) {
-      list.push_back(equilibrium_json(e, k.orbit_rate));
-    }
-    s["count"] = list.size();
-    s["equilibria"] = std::move(list);
+    const ojson s = spin_json(c, grid[i], verification ? &(*verification)[i] : nullptr, damping_gain);
     out << "    " << s.dump() << (i + 1 < grid.size() ? ",\n" : "\n");
   }
   out << "  ]\n}\n";

@@ -1,5 +1,8 @@
 #include "sailcone/io/text_report.hpp"
 
+#include <algorithm>
+#include <optional>
+
 #include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
@@ -50,25 +53,79 @@ std::string params_text(const Case& c) {
   return s;
 }
 
-std::string equilibria_text(const Case& c, double spin_ratio) {
+std::string equilibria_text(const Case& c, double spin_ratio, bool verify, double damping_gain) {
   const auto& k = c.coefficients;
-  const auto set = equilibria::closed_form_equilibria(k, spin_ratio * k.orbit_rate);
+  const double w = spin_ratio * k.orbit_rate;
   std::string s = case_header(c);
+  const auto app = numeric::closed_form_applicability(k, c.sun);
+  auto n_text = [](const Eigen::Vector3d& n) {
+    return fmt::format("({:+.5f}, {:+.5f}, {:+.5f})", n.x(), n.y(), n.z());
+  };
+  if (!app.applicable) {
+    const auto list = numeric::numerical_equilibria(k, c.sun, w, damping_gain);
+    s += fmt::format("spin omega_no/omega_o = {} (omega_no = {:.10g} rad/s): {} equilibria\n", spin_ratio, w, list.size());
+    s += fmt::format("closed form not applicable: {}\n", app.reason);
+    s += fmt::format("stability: numerical (eigenvalues of the damped linearization, k_d = {} N m s/rad; Hessian of V_2 as a check)\n", damping_gain);
+    s += fmt::format("  {:<16} {:>4} {:>11} {:>11}  {:<34} {:>14} {:>14}  {}\n", "type", "cosb", "beta[rad]",
+                     "phi[rad]", "n_L (r, v, o)", "minHess[N m]", "maxRe/w_o", "verdict");
+    for (const auto& e : list) {
+      s += fmt::format("  {:<16} {:>4} {:>11.6f} {:>11.6f}  {:<34} {:>+14.4e} {:>+14.4e}  {}{}\n",
+                       e.type ? equilibria::type_id(*e.type) : "unclassified",
+                       e.cos_beta_sign > 0 ? "+" : (e.cos_beta_sign < 0 ? "-" : "0"), e.beta, e.phi,
+                       n_text(e.n_L), e.hessian.min_eigenvalue, e.eigen.max_real_part,
+                       equilibria::verdict_label(e.eigen.verdict),
+                       e.hessian.verdict == e.eigen.verdict ? "" : " (Hessian disagrees)");
+    }
+    return s;
+  }
+  const auto set = equilibria::closed_form_equilibria(k, w);
+  std::optional<numeric::SpinComparison> cmp;
+  if (verify) cmp = numeric::compare_at_spin(k, w, damping_gain);
   s += fmt::format("spin omega_no/omega_o = {} (omega_no = {:.10g} rad/s): {} equilibria\n",
-                   spin_ratio, spin_ratio * k.orbit_rate, set.size());
+                   spin_ratio, w, set.size());
   s += "stability: closed form, Eqs. (57)-(64), for the damped system (Eq. 66)\n";
+  if (verify) s += fmt::format("numerical check: Hessian of V_2 and eigenvalues with k_d = {} N m s/rad\n", damping_gain);
   s += fmt::format("  {:<16} {:>4} {:>11} {:>11}  {:<34} {:<26} {}\n", "type", "cosb", "beta[rad]",
                    "phi[rad]", "n_L (r, v, o)", "margins [N m]", "verdict");
   for (const auto& e : set) {
     const std::string sign = e.cos_beta_sign > 0 ? "+" : (e.cos_beta_sign < 0 ? "-" : "0");
-    const std::string n = fmt::format("({:+.5f}, {:+.5f}, {:+.5f})", e.n_L.x(), e.n_L.y(), e.n_L.z());
     const std::string m = fmt::format("{} {:+.3e}, {} {:+.3e}", e.margins.conditions[0].id,
                                       e.margins.conditions[0].value, e.margins.conditions[1].id,
                                       e.margins.conditions[1].value);
-    s += fmt::format("  {:<16} {:>4} {:>11.6f} {:>11.6f}  {:<34} {:<26} {}\n",
-                     equilibria::type_id(e.type), sign, e.beta, e.phi, n, m,
-                     equilibria::verdict_label(e.margins.verdict));
+    std::string check;
+    if (cmp) {
+      const auto it = std::find_if(cmp->matched.begin(), cmp->matched.end(), [&](const auto& x) {
+        return x.closed.type == e.type && x.closed.cos_beta_sign == e.cos_beta_sign;
+      });
+      check = it == cmp->matched.end()
+                  ? "  | numerical: NOT FOUND"
+                  : fmt::format("  | Hessian {} ({:+.3e}), eigen {} ({:+.3e}){}",
+                                equilibria::verdict_label(it->numeric.hessian.verdict),
+                                it->numeric.hessian.min_eigenvalue,
+                                equilibria::verdict_label(it->numeric.eigen.verdict),
+                                it->numeric.eigen.max_real_part,
+                                it->verdicts_agree ? "" : (it->marginal ? " marginal" : " DISAGREE"));
+    }
+    s += fmt::format("  {:<16} {:>4} {:>11.6f} {:>11.6f}  {:<34} {:<26} {}{}\n",
+                     equilibria::type_id(e.type), sign, e.beta, e.phi, n_text(e.n_L), m,
+                     equilibria::verdict_label(e.margins.verdict), check);
   }
+  if (cmp) {
+    for (const auto& e : cmp->numeric_only) {
+      s += fmt::format("  numerical only: n_L = {} (no closed-form equilibrium there)\n", n_text(e.n_L));
+    }
+  }
+  return s;
+}
+
+std::string verification_text(const numeric::VerificationTotals& t) {
+  std::string s = "verification (closed form vs numerical roots, Hessian, eigenvalues):\n";
+  s += fmt::format("  spins {}, closed-form equilibria {}, numerical {}, matched {}\n", t.spins,
+                   t.closed_equilibria, t.numeric_equilibria, t.matched);
+  s += fmt::format("  closed-form only {}, numerical only {}, max location error {:.3e} rad\n",
+                   t.closed_only, t.numeric_only, t.max_location_error);
+  s += fmt::format("  verdicts compared {}, all three agree {}, marginal (excluded) {}, disagreements {}\n",
+                   t.verdicts_compared, t.verdicts_agree, t.marginal, t.disagreements);
   return s;
 }
 

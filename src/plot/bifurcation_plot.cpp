@@ -107,6 +107,21 @@ std::string branch_label(EquilibriumType t, int sign) {
 
 }  // namespace
 
+std::vector<PlotPoint> disagreement_points(const io::Case& c,
+                                           const std::vector<numeric::SpinComparison>& cmp, YAxis axis) {
+  std::vector<PlotPoint> out;
+  const double w_o = c.coefficients.orbit_rate;
+  for (const auto& s : cmp) {
+    const double x = s.omega_n / w_o;
+    for (const auto& m : s.matched) {
+      if (!m.verdicts_agree && !m.marginal) out.push_back({x, y_of(m.closed.n_L.z(), axis)});
+    }
+    for (const auto& e : s.closed_only) out.push_back({x, y_of(e.n_L.z(), axis)});
+    for (const auto& e : s.numeric_only) out.push_back({x, y_of(e.n_L.z(), axis)});
+  }
+  return out;
+}
+
 std::string bifurcation_plot_script(const io::Case& c, const std::vector<double>& grid,
                                     const BifurcationPlotOptions& options,
                                     const std::filesystem::path& png,
@@ -183,6 +198,9 @@ std::string bifurcation_plot_script(const io::Case& c, const std::vector<double>
   write_block(s, "unstable", series.unstable);
   write_block(s, "ends", ends.empty() ? std::vector<Polyline>{} : std::vector<Polyline>{ends});
   write_block(s, "changes", changes.empty() ? std::vector<Polyline>{} : std::vector<Polyline>{changes});
+  std::vector<Point> bad;
+  for (const PlotPoint& p : options.disagreements) bad.push_back({p.x, p.y});
+  write_block(s, "disagree", bad.empty() ? std::vector<Polyline>{} : std::vector<Polyline>{bad});
 
   // Type II at zero spin, one marker per kind, filled when stable.
   const bool zero_in = inside(0.0);
@@ -219,9 +237,13 @@ std::string bifurcation_plot_script(const io::Case& c, const std::vector<double>
       "     $typeii using 1:2 with points ls {} title 'II.A.2 antivelocity ({})', \\\n"
       "     $typeii using 1:2 with points ls {} title 'II.A.1 velocity ({})', \\\n"
       "     $ends using 1:2 with points ls 7 title 'branch meets type I (31a-f)', \\\n"
-      "     $changes using 1:2 with points ls 8 title 'type I stability change (57, 58)'\n",
+      "     $changes using 1:2 with points ls 8 title 'type I stability change (57, 58)'{}\n",
       bb ? "stable" : "unstable", a2 ? 3 : 4, a2 ? "stable" : "unstable", a1 ? 3 : 4,
-      a1 ? "stable" : "unstable");
+      a1 ? "stable" : "unstable",
+      options.disagreements.empty()
+          ? ""
+          : fmt::format(", \\\n     $disagree using 1:2 with points ls 9 title 'closed form and numerical "
+                        "disagree ({})'", options.disagreements.size()));
   s << "set terminal pngcairo size 1500,900 enhanced font 'Sans,12'\n";
   s << "set output " << quote(png) << "\n" << plot_cmd << "unset output\n";
   s << "set terminal svg size 1200,720 dynamic enhanced font 'Sans,12' background '#ffffff'\n";

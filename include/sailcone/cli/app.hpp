@@ -15,5 +15,8 @@ namespace sailcone::cli {
 /// Parses a finite number given to `flag`; throws std::invalid_argument naming the flag
 /// and the text received.
 [[nodiscard]] double parse_finite(std::string_view flag, const std::string& text);
+/// The same with the unit named in the message.
+[[nodiscard]] double parse_finite_value(std::string_view flag, const std::string& text,
+                                        std::string_view unit);
 
 }  // namespace sailcone::cli

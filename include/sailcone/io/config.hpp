@@ -15,6 +15,7 @@
 
 #include "sailcone/model/coefficients.hpp"
 #include "sailcone/model/design.hpp"
+#include "sailcone/model/sun.hpp"
 
 namespace sailcone::io {
 
@@ -28,6 +29,7 @@ struct Case {
   bool cm_offset_from_bus_position;     ///< r_c was derived from sailcraft.bus_position
   model::Coefficients coefficients;     ///< what every analysis uses
   CoefficientSource source;             ///< which form the coefficients came from
+  model::SunDirection sun;              ///< top-level `sun_direction`, default orbit_normal
 };
 
 /// Validates a parsed config. `origin` names it in the Case.

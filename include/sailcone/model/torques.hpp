@@ -9,8 +9,9 @@
 // holds. The same balance is the stationarity of the effective potential at fixed omega_n
 //   U(n) = Psi_a + Psi_s + Psi_g + 1/2 omega_o^2 I_T (o.n)^2 - omega_o omega_n I_n (o.n)
 // which is V_2 of Eq. (34) with ERRATA items 7-8 (Psi_g with 3/2, Eq. 40 with omega_o^2),
-// up to a constant. The closed forms (equilibria/) are a separate derivation; the tests
-// hold one against the other.
+// up to a constant. The torques are those of the potential terms of model/potential.hpp
+// (one physics); the precession torque is written out here and the tests hold it against
+// the spin terms of U. The closed forms (equilibria/) are a separate derivation.
 #pragma once
 
 #include <Eigen/Core>

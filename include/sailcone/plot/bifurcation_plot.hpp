@@ -10,15 +10,28 @@
 #include <vector>
 
 #include "sailcone/io/config.hpp"
+#include "sailcone/numeric/verification.hpp"
 
 namespace sailcone::plot {
 
 enum class YAxis { cos_beta, beta };
 
+struct PlotPoint {
+  double x;  ///< omega_no/omega_o
+  double y;  ///< cos beta or beta [rad]
+};
+
 struct BifurcationPlotOptions {
   YAxis y_axis = YAxis::cos_beta;
   std::size_t max_samples = 4001;  ///< grid points drawn at most (exact ends are always added)
+  std::vector<PlotPoint> disagreements;  ///< marked in red (bifurcation --verify)
 };
+
+/// Where the closed form and the numerical engine disagree (or a root is missing on either
+/// side), in plot coordinates.
+[[nodiscard]] std::vector<PlotPoint> disagreement_points(const io::Case& c,
+                                                         const std::vector<numeric::SpinComparison>& cmp,
+                                                         YAxis axis);
 
 /// The complete gnuplot script (styling, data blocks, labels, two plot passes) that
 /// writes `png` and `svg`. A pure function, so that the figure's content is testable.
