@@ -5,10 +5,16 @@ add_executable(sailcone_tests
   support/paper_reference.cpp
   model/coefficients_test.cpp
   model/torques_test.cpp
+  model/potential_test.cpp
+  model/sun_test.cpp
+  model/reduced_dynamics_test.cpp
   equilibria/equilibrium_test.cpp
   equilibria/closed_form_test.cpp
   equilibria/stability_test.cpp
   equilibria/bifurcation_test.cpp
+  numeric/sphere_roots_test.cpp
+  numeric/stability_test.cpp
+  numeric/verification_test.cpp
   io/config_test.cpp
   io/atomic_file_test.cpp
   io/json_output_test.cpp
