@@ -126,9 +126,71 @@ const BadFlags bad_flags[] = {
      "--spin: must be a finite number (omega_no/omega_o), got 'fast'"},
     {"eq_no_spin", {"equilibria"}, ""},
     {"unknown_flag", {"bifurcation", "--pionts", "5"}, ""},
+    {"damping_zero", {"bifurcation", "--damping-gain", "0", "--out", "@OUT"},
+     "--damping-gain: must be > 0 [N m s/rad], got 0"},
+    {"damping_text", {"equilibria", "--spin", "1", "--damping-gain", "x"},
+     "--damping-gain: must be a finite number (N m s/rad), got 'x'"},
+    {"verify_points", {"bifurcation", "--verify", "--points", "200000", "--out", "@OUT"},
+     "--points: with --verify must be an integer in [2, 100001], got '200000'"},
+    {"verify_random_zero", {"verify", "--random", "0"}, "--random: must be an integer in [1, 1000000], got '0'"},
+    {"verify_seed_text", {"verify", "--random", "3", "--seed", "abc"},
+     "--seed: must be an integer in [0, 9223372036854775807], got 'abc'"},
 };
 INSTANTIATE_TEST_SUITE_P(Catalogue, CliBad, ::testing::ValuesIn(bad_flags),
                          [](const auto& info) { return info.param.name; });
+
+TEST_F(Cli, VerifyAgreesOnThePaperExampleAndOnRandomSets) {
+  const auto grid = call({"verify", "--points", "401"});
+  EXPECT_EQ(grid.code, 0) << grid.out << grid.err;
+  EXPECT_NE(grid.out.find("verification: all agree"), std::string::npos);
+  const auto rnd = call({"verify", "--random", "40", "--seed", "3", "--json"});
+  ASSERT_EQ(rnd.code, 0) << rnd.err;
+  const auto doc = nlohmann::json::parse(rnd.out);
+  EXPECT_EQ(doc["schema"], "sailcone.verification");
+  EXPECT_EQ(doc["totals"]["spins"], 160);
+  EXPECT_EQ(doc["totals"]["disagreements"], 0);
+  EXPECT_TRUE(doc["all_agree"].get<bool>());
+}
+
+TEST_F(Cli, EquilibriaVerifyAddsNumericalVerdicts) {
+  const auto r = call({"equilibria", "--spin", "-1.036", "--verify", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(doc["agree"].get<bool>());
+  for (const auto& e : doc["equilibria"]) {
+    EXPECT_EQ(e["numerical"]["hessian"]["verdict"], e["verdict"]);
+    EXPECT_EQ(e["numerical"]["eigenvalues"]["verdict"], e["verdict"]);
+  }
+}
+
+TEST_F(Cli, AntiSunUsesTheNumericalEngine) {
+  const auto cfg = dir / "anti.json";
+  nlohmann::json j = nlohmann::json::parse(R"({"sun_direction": "anti_orbit_normal",
+      "coefficients": {"tau_am": 1.2e-5, "tau_sm": 9.4e-6, "inertia_normal": 11.3,
+                       "inertia_transverse": 5.7, "orbit_rate": 1.06e-3}})");
+  std::ofstream(cfg) << j.dump();
+  const auto e = call({"equilibria", "--config", cfg.string(), "--spin", "-1.0", "--json"});
+  ASSERT_EQ(e.code, 0) << e.err;
+  const auto doc = nlohmann::json::parse(e.out);
+  EXPECT_FALSE(doc["method"]["closed_form_applicable"].get<bool>());
+  for (const auto& x : doc["equilibria"]) EXPECT_EQ(x["method"], "numerical");
+  const auto v = call({"verify", "--config", cfg.string(), "--points", "101"});
+  EXPECT_EQ(v.code, 0) << v.out;
+  const auto b = call({"bifurcation", "--config", cfg.string(), "--out", (dir / "never").string()});
+  EXPECT_EQ(b.code, 2);
+  EXPECT_EQ(b.err.rfind("sailcone: error: sun_direction: the bifurcation diagram is drawn from the closed forms", 0), 0u);
+  EXPECT_FALSE(fs::exists(dir / "never"));
+}
+
+TEST_F(Cli, BifurcationVerifyWritesNumericalVerdicts) {
+  const auto out = dir / "v";
+  const auto r = call({"bifurcation", "--points", "201", "--verify", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(out / "bifurcation.json");
+  const auto doc = nlohmann::json::parse(in);
+  EXPECT_TRUE(doc["verification"]["all_agree"].get<bool>());
+  EXPECT_TRUE(doc["spins"][0]["equilibria"][0].contains("numerical"));
+}
 
 TEST_F(Cli, UnwritableOutIsBadInput) {
   const auto file = dir / "a_file";

@@ -132,6 +132,10 @@ const BadCase bad_cases[] = {
      "sailcraft.drag_coefficient: must be in [0, 10], got 1e+300"},
     {"derived_overflow", [](json& j) { j["sailcraft"]["sail_area"] = 1e300; j["sailcraft"]["sail_mass"] = 1e300; },
      "sailcraft: the physical inputs give a derived inertia_normal of inf, outside its valid range (finite, > 0)"},
+    {"sun_value", [](json& j) { j["sun_direction"] = "sideways"; },
+     "sun_direction: must be one of \"orbit_normal\", \"anti_orbit_normal\", got \"sideways\""},
+    {"sun_type", [](json& j) { j["sun_direction"] = 1; },
+     "sun_direction: must be one of \"orbit_normal\", \"anti_orbit_normal\", got a number"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, ConfigBad, ::testing::ValuesIn(bad_cases),

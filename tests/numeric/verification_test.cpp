@@ -143,3 +143,22 @@ TEST(Verification, ClassifyNormal) {
 
 }  // namespace
 }  // namespace sailcone::numeric
+
+namespace sailcone::numeric {
+namespace {
+
+TEST(Verification, TotalsCountMissingRootsAsFailures) {
+  SpinComparison c;
+  VerificationTotals ok;
+  ok.add(c);
+  EXPECT_TRUE(ok.all_agree());
+  c.closed_only.push_back(*equilibria::closed_form_equilibria(io::default_case().coefficients, 0.0).begin());
+  EXPECT_FALSE(c.agrees());
+  VerificationTotals bad;
+  bad.add(c);
+  EXPECT_FALSE(bad.all_agree());
+  EXPECT_EQ(bad.closed_only, 1u);
+}
+
+}  // namespace
+}  // namespace sailcone::numeric

@@ -28,8 +28,12 @@ TEST(BifurcationPlot, ScriptLabelsEveryBranchAndMarksTypeII) {
   EXPECT_NE(s.find("\"-2.203\""), std::string::npos);  // death of III.A.1- (31b)
   EXPECT_NE(s.find("set output 'a.png'"), std::string::npos);
   EXPECT_NE(s.find("set output 'a.svg'"), std::string::npos);
-  const std::string b = bifurcation_plot_script(c, grid, {YAxis::beta, 4001}, "a.png", "a.svg");
+  const std::string b = bifurcation_plot_script(c, grid, {YAxis::beta, 4001, {}}, "a.png", "a.svg");
   EXPECT_NE(b.find("β [rad]"), std::string::npos);
+  EXPECT_EQ(s.find("disagree ("), std::string::npos);
+  const std::string d = bifurcation_plot_script(c, grid, {YAxis::cos_beta, 4001, {{0.5, 0.2}}}, "a.png", "a.svg");
+  EXPECT_NE(d.find("closed form and numerical disagree (1)"), std::string::npos);
+  EXPECT_NE(d.find("0.5 0.2"), std::string::npos);
 }
 
 TEST(BifurcationPlot, WritesPngAndSvg) {
