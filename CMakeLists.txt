@@ -19,6 +19,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem)
+find_package(NLopt 2.7 REQUIRED)
 
 add_library(sailcone_warnings INTERFACE)
 target_compile_options(sailcone_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -50,6 +51,7 @@ add_library(sailcone
   src/model/derived.cpp
   src/model/potential.cpp
   src/model/sun.cpp
+  src/model/solar_force.cpp
   src/model/torques.cpp
   src/model/reduced_dynamics.cpp
   src/equilibria/equilibrium.cpp
@@ -59,11 +61,19 @@ add_library(sailcone
   src/numeric/sphere_roots.cpp
   src/numeric/stability.cpp
   src/numeric/verification.cpp
+  src/numeric/nlopt_optimizer.cpp
+  src/control/potential_control.cpp
+  src/control/controlled_margins.cpp
+  src/control/min_gain.cpp
+  src/control/robust_gain.cpp
   src/io/config.cpp
   src/io/atomic_file.cpp
   src/io/json_output.cpp
   src/io/text_report.cpp
+  src/io/uncertainty.cpp
+  src/io/control_json.cpp
   src/plot/bifurcation_plot.cpp
+  src/plot/min_gain_plot.cpp
   src/cli/app.cpp
   ${embedded_default}
   ${embedded_style}
@@ -73,7 +83,7 @@ target_include_directories(sailcone PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_definitions(sailcone PRIVATE SAILCONE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sailcone
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt
   PRIVATE fmt::fmt CLI11::CLI11 Boost::iostreams Boost::filesystem sailcone_warnings)
 
 add_executable(sailcone_cli app/main.cpp)

@@ -14,6 +14,12 @@
 
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/numeric/verification.hpp"
+#include "sailcone/constants.hpp"
+#include "sailcone/control/min_gain.hpp"
+#include "sailcone/control/potential_control.hpp"
+#include "sailcone/io/control_json.hpp"
+#include "sailcone/io/uncertainty.hpp"
+#include "sailcone/plot/min_gain_plot.hpp"
 #include "sailcone/io/atomic_file.hpp"
 #include "sailcone/io/config.hpp"
 #include "sailcone/io/errors.hpp"
@@ -233,6 +239,136 @@ int run_verify(const VerifyArgs& a, std::ostream& out) {
   return ok ? io::exit_success : io::exit_analysis_failure;
 }
 
+struct MinGainArgs {
+  std::string config;
+  std::string target;
+  std::string beta;
+  std::string phi;
+  std::string spin;
+  std::string gain;
+  std::string gain_kp;
+  std::string unique_min;
+  std::string unique_max;
+  std::string damping_gain;
+  std::string uncertainty;
+  std::string pointing_tol;
+  std::string spin_min;
+  std::string spin_max;
+  std::string points = "2001";
+  std::string out_dir;
+  bool json = false;
+};
+
+double parse_positive(std::string_view flag, const std::string& text, std::string_view unit, bool allow_zero) {
+  const double v = parse_finite_value(flag, text, unit);
+  if (allow_zero ? v < 0.0 : v <= 0.0) {
+    throw std::invalid_argument(fmt::format("{}: must be {} 0 [{}], got {}", flag, allow_zero ? ">=" : ">", unit, v));
+  }
+  return v;
+}
+
+control::TargetSpec parse_target(const MinGainArgs& a) {
+  control::TargetSpec spec;
+  if (!a.target.empty()) {
+    std::string id = a.target;
+    if (!id.empty() && (id.back() == '+' || id.back() == '-')) {
+      spec.cos_beta_sign = id.back() == '+' ? 1 : -1;
+      id.pop_back();
+    }
+    spec.type = equilibria::type_from_id(id);
+    if (!spec.type) {
+      std::vector<std::string_view> ids;
+      for (auto t : equilibria::all_equilibrium_types) ids.push_back(equilibria::type_id(t));
+      throw std::invalid_argument(fmt::format("--target: unknown type '{}'; did you mean '{}'? (types: I.A, I.B, "
+                                              "II.A.1, II.A.2, II.B.nadir, II.B.antinadir, III.A.1, III.A.2, "
+                                              "III.B(+pi/2), III.B(-pi/2), with an optional + or - for the sign of cos beta)",
+                                              a.target, io::nearest_key(id, ids)));
+    }
+  }
+  if (!a.beta.empty()) spec.beta = parse_finite_value("--beta", a.beta, "rad");
+  if (!a.phi.empty()) spec.phi = parse_finite_value("--phi", a.phi, "rad");
+  if (!a.spin.empty()) spec.spin_ratio = parse_finite("--spin", a.spin);
+  return spec;
+}
+
+int run_min_gain(const MinGainArgs& a, std::ostream& out) {
+  const io::Case c = load(a.config);
+  const auto& k = c.coefficients;
+  const double k_d = parse_damping_gain(a.damping_gain);
+  if (!a.gain.empty() && !a.gain_kp.empty()) {
+    throw std::invalid_argument("--gain: give the gain once, as --gain (k_n [N m/rad]) or --gain-kp (k_p [N m]), not both");
+  }
+  double chosen_gain = -1.0;  // < 0: not given
+  if (!a.gain.empty()) chosen_gain = parse_positive("--gain", a.gain, "N m/rad", true);
+  if (!a.gain_kp.empty()) chosen_gain = control::kn_from_kp(parse_positive("--gain-kp", a.gain_kp, "N m", true));
+  if (a.unique_min.empty() != a.unique_max.empty()) {
+    throw std::invalid_argument("--unique-min: give both --unique-min and --unique-max (k_n [N m/rad])");
+  }
+  std::optional<std::pair<double, double>> unique_range;
+  if (!a.unique_min.empty()) {
+    unique_range = {parse_positive("--unique-min", a.unique_min, "N m/rad", false),
+                    parse_positive("--unique-max", a.unique_max, "N m/rad", false)};
+    if (!(unique_range->first < unique_range->second)) {
+      throw std::invalid_argument(fmt::format("--unique-min: must be < --unique-max, got {} and {}",
+                                              unique_range->first, unique_range->second));
+    }
+  }
+  if (a.uncertainty.empty() != a.pointing_tol.empty()) {
+    throw std::invalid_argument("--uncertainty: give both --uncertainty FILE and --pointing-tol DEG");
+  }
+  double tol = 0.0;
+  if (!a.pointing_tol.empty()) {
+    const double deg = parse_positive("--pointing-tol", a.pointing_tol, "deg", false);
+    if (deg >= 180.0) throw std::invalid_argument(fmt::format("--pointing-tol: must be in (0, 180) deg, got {}", deg));
+    tol = deg * constants::pi / 180.0;
+  }
+  const control::Target target = control::resolve_target(k, c.sun, parse_target(a));
+  std::optional<control::ParameterBox> box;
+  if (!a.uncertainty.empty()) {
+    box = io::load_uncertainty_file(a.uncertainty, {k.tau_am, k.tau_sm, k.inertia_normal, k.inertia_transverse,
+                                                    k.orbit_rate, target.omega_n});
+  }
+  std::optional<GridArgs> grid_args;
+  if (!a.out_dir.empty()) {
+    grid_args = parse_grid(k, a.spin_min, a.spin_max, a.points);
+    io::prepare_output_directory(a.out_dir, "--out");
+  }
+
+  io::MinGainReport r{};
+  r.result = control::min_gain(k, c.sun, target, k_d);
+  r.damping_gain = k_d;
+  // Without a chosen gain the picture is drawn at twice k_min (0 when already stable).
+  r.chosen_gain = chosen_gain >= 0.0 ? chosen_gain : 2.0 * r.result.k_min;
+  r.picture = control::global_picture(k, c.sun, target, r.chosen_gain, k_d);
+  if (unique_range) {
+    r.unique = control::unique_stable_gain(k, c.sun, target, k_d, unique_range->first, unique_range->second);
+  }
+  if (box) {
+    control::RobustGainOptions opt;
+    opt.pointing_tolerance = tol;
+    r.box = box;
+    r.robust = control::robust_min_gain(*box, c.sun, target.n_L, r.result.k_min, opt);
+    r.pointing_tolerance = tol;
+  }
+  const io::ojson doc = io::min_gain_document(c, r);
+  if (grid_args) {
+    const std::filesystem::path dir(a.out_dir);
+    const auto grid = equilibria::spin_ratio_grid(grid_args->lo, grid_args->hi, static_cast<std::size_t>(grid_args->points));
+    const auto curves = control::min_gain_along_branches(k, grid);
+    io::write_file_atomically(dir / "min_gain.json", doc.dump(2) + "\n");
+    io::write_file_atomically(dir / "min_gain_branches.json", io::branch_gain_document(c, curves).dump(2) + "\n");
+    plot::write_min_gain_plot(curves, plot::GainAbscissa::spin_ratio, dir / "min_gain_spin.png", dir / "min_gain_spin.svg");
+    plot::write_min_gain_plot(curves, plot::GainAbscissa::cone_angle, dir / "min_gain_cone.png", dir / "min_gain_cone.svg");
+  }
+  if (a.json) out << doc.dump(2) << '\n';
+  else out << io::min_gain_text(c, r);
+  if (grid_args) out << fmt::format("wrote {}/min_gain.json, min_gain_branches.json, min_gain_spin.png/.svg, min_gain_cone.png/.svg\n", a.out_dir);
+  // Numerical and closed form disagreeing on k_min is an analysis failure, said in words.
+  if (!r.result.agree) return io::exit_analysis_failure;
+  if (r.robust && (!r.robust->found || r.robust->sampled_max_violation > 0.0)) return io::exit_analysis_failure;
+  return io::exit_success;
+}
+
 }  // namespace
 
 double parse_finite(std::string_view flag, const std::string& text) {
@@ -312,6 +448,27 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   verc->add_option("--damping-gain", ver.damping_gain, "k_d of Eq. (66) [N m s/rad]");
   verc->add_flag("--json", ver.json, "Print a sailcone.verification JSON document");
 
+  MinGainArgs mg;
+  auto* mgc = app.add_subcommand("min-gain",
+                                 "Minimum stabilizing potential gain k_n (Eq. 70) for a target; robust gain with --uncertainty");
+  mgc->add_option("--config", mg.config, config_help);
+  mgc->add_option("--target", mg.target, "Equilibrium type, e.g. III.A.2, III.A.2+ (sign of cos beta), I.A, II.A.1");
+  mgc->add_option("--beta", mg.beta, "Cone angle of the target [rad] (the spin then follows from Eqs. 28-30)");
+  mgc->add_option("--phi", mg.phi, "Clock angle [rad] (with --beta: any point of Fig. 3)");
+  mgc->add_option("--spin", mg.spin, "Spin omega_no/omega_o (with --target: the type at that spin)");
+  mgc->add_option("--gain", mg.gain, "Gain k_n [N m/rad] for the global picture (default 2 k_min)");
+  mgc->add_option("--gain-kp", mg.gain_kp, "The same gain as k_p of Eq. (68) [N m]; converted, k_n = 2 k_p");
+  mgc->add_option("--unique-min", mg.unique_min, "Search [min, max] k_n for a gain making the target the only stable equilibrium");
+  mgc->add_option("--unique-max", mg.unique_max, "Upper end of that search [N m/rad]");
+  mgc->add_option("--damping-gain", mg.damping_gain, "k_d of Eq. (66) [N m s/rad] (default 3e-3)");
+  mgc->add_option("--uncertainty", mg.uncertainty, "JSON box of parameter uncertainty (README) for the robust gain");
+  mgc->add_option("--pointing-tol", mg.pointing_tol, "Pointing tolerance of the robust gain [deg]");
+  mgc->add_option("--spin-min", mg.spin_min, "Branch plots: lowest omega_no/omega_o");
+  mgc->add_option("--spin-max", mg.spin_max, "Branch plots: highest omega_no/omega_o");
+  mgc->add_option("--points", mg.points, "Branch plots: grid points")->capture_default_str();
+  mgc->add_option("--out", mg.out_dir, "Write min_gain.json, k_min along the branches (JSON, PNG, SVG) here");
+  mgc->add_flag("--json", mg.json, "Print the sailcone.min_gain JSON document");
+
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     app.parse(reversed);
@@ -337,6 +494,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     }
     if (*bifc) return run_bifurcation(bif, out);
     if (*verc) return run_verify(ver, out);
+    if (*mgc) return run_min_gain(mg, out);
   } catch (const std::invalid_argument& e) {
     err << "sailcone: error: " << e.what() << '\n';
     return io::exit_bad_input;

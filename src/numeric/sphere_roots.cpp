@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <Eigen/Dense>
 
@@ -57,7 +58,52 @@ void add_root(std::vector<SphereRoot>& roots, const SphereRoot& r, double merge_
   roots.push_back(r);
 }
 
+/// Damped Newton in the tangent plane. With `known`, a run that enters a known root's
+/// capture neighbourhood stops (it would only find that root again).
+std::optional<SphereRoot> newton_from(const Field& f, const Eigen::Vector3d& start, double tol,
+                                      const RootOptions& opt, const std::vector<SphereRoot>* known) {
+  Eigen::Vector3d n = start.normalized();
+  Eigen::Vector3d g = f.value(n);
+  double gn = g.norm();
+  for (int it = 0; it < opt.max_iterations && gn > tol; ++it) {
+    const auto [e1, e2] = tangent_basis(n);
+    const Eigen::Matrix2d j = f.jacobian(n, e1, e2);
+    const Eigen::Vector2d rhs(-e1.dot(g), -e2.dot(g));
+    Eigen::Vector2d step = j.fullPivLu().solve(rhs);
+    if (!step.allFinite()) break;
+    const double len = step.norm();
+    if (len > 0.5) step *= 0.5 / len;  // a trust region keeps seeds in their basin
+    // Backtrack while the residual grows (kinks make full steps overshoot).
+    double scale = 1.0;
+    Eigen::Vector3d trial;
+    Eigen::Vector3d gt;
+    for (int k = 0; k < 8; ++k) {
+      trial = (n + scale * (step.x() * e1 + step.y() * e2)).normalized();
+      gt = f.value(trial);
+      if (gt.norm() < gn || k == 7) break;
+      scale *= 0.5;
+    }
+    n = trial;
+    g = gt;
+    gn = g.norm();
+    if (known && gn > tol && std::any_of(known->begin(), known->end(), [&](const SphereRoot& r) {
+          return (r.n_L - n).norm() < opt.capture_chord;
+        })) {
+      return std::nullopt;
+    }
+  }
+  if (gn <= tol) return SphereRoot{n, gn, false};
+  return std::nullopt;
+}
+
 }  // namespace
+
+std::optional<SphereRoot> newton_root(const model::Potential& u, const ExtraTorque& extra,
+                                      const Eigen::Vector3d& start, double torque_scale,
+                                      const RootOptions& opt) {
+  const Field f{u, extra};
+  return newton_from(f, start, opt.tolerance * torque_scale, opt, nullptr);
+}
 
 std::vector<Eigen::Vector3d> fibonacci_sphere(std::size_t n) {
   std::vector<Eigen::Vector3d> pts;
@@ -214,42 +260,9 @@ std::vector<SphereRoot> find_equilibria(const model::Potential& u, const ExtraTo
   }
   // Newton from the seeds last, so that seeds heading for a root already found stop early.
   for (const Eigen::Vector3d& seed : fibonacci_sphere(opt.seeds)) {
-    Eigen::Vector3d n = seed;
-    bool captured = false;
-    Eigen::Vector3d g = f.value(n);
-    double gn = g.norm();
-    for (int it = 0; it < opt.max_iterations && gn > tol; ++it) {
-      const auto [e1, e2] = tangent_basis(n);
-      const Eigen::Matrix2d j = f.jacobian(n, e1, e2);
-      const Eigen::Vector2d rhs(-e1.dot(g), -e2.dot(g));
-      Eigen::Vector2d step = j.fullPivLu().solve(rhs);
-      if (!step.allFinite()) break;
-      const double len = step.norm();
-      if (len > 0.5) step *= 0.5 / len;  // a trust region keeps seeds in their basin
-      // Backtrack while the residual grows (kinks make full steps overshoot).
-      double scale = 1.0;
-      Eigen::Vector3d trial;
-      Eigen::Vector3d gt;
-      for (int k = 0; k < 8; ++k) {
-        trial = (n + scale * (step.x() * e1 + step.y() * e2)).normalized();
-        gt = f.value(trial);
-        if (gt.norm() < gn || k == 7) break;
-        scale *= 0.5;
-      }
-      n = trial;
-      g = gt;
-      gn = g.norm();
-      // A seed already inside a known root's small neighbourhood converges to it: stop.
-      if (gn > tol && std::any_of(roots.begin(), roots.end(), [&](const SphereRoot& r) {
-            return (r.n_L - n).norm() < opt.capture_chord;
-          })) {
-        captured = true;
-        break;
-      }
-    }
-    if (!captured && gn <= tol) add_root(roots, {n, gn, false}, opt.merge_angle, f, tol);
+    const auto r = newton_from(f, seed, tol, opt, &roots);
+    if (r) add_root(roots, *r, opt.merge_angle, f, tol);
   }
-
   return roots;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sailcone/constants.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
 #include "sailcone/model/potential.hpp"
 
@@ -40,17 +41,23 @@ std::optional<EquilibriumType> classify_normal(const Eigen::Vector3d& n, double 
 
 std::vector<NumericalEquilibrium> numerical_equilibria(const model::Coefficients& k,
                                                        model::SunDirection sun, double omega_n,
-                                                       double damping_gain, const RootOptions& opt) {
+                                                       double damping_gain, const RootOptions& opt,
+                                                       const std::vector<model::PotentialTerm>& control) {
   const Eigen::Vector3d s_L = model::sun_vector_L(sun);
-  const model::Potential u = model::effective_potential_terms(k, s_L, omega_n);
-  const model::Potential env = model::environment_potential(k, s_L);
+  model::Potential u = model::effective_potential_terms(k, s_L, omega_n);
+  model::Potential env = model::environment_potential(k, s_L);
+  for (const model::PotentialTerm& t : control) {
+    u.add(t.kind, t.axis_L, t.gain);
+    env.add(t.kind, t.axis_L, t.gain);
+  }
   const double scale = k.torque_scale();
   std::vector<NumericalEquilibrium> out;
   for (const SphereRoot& r : find_equilibria(u, {}, scale, opt)) {
     NumericalEquilibrium e{};
     e.n_L = r.n_L;
     e.beta = std::acos(std::clamp(r.n_L.z(), -1.0, 1.0));
-    e.phi = std::atan2(-r.n_L.x(), r.n_L.y());
+    e.phi = std::atan2(-r.n_L.x(), r.n_L.y()) + 0.0;  // + 0.0 turns -0 into 0
+    if (e.phi <= -constants::pi + 1e-12) e.phi = constants::pi;  // report phi in (-pi, pi]
     e.type = classify_normal(r.n_L);
     if (e.type && equilibria::is_type_i(*e.type)) e.phi = 0.0;  // undefined on the axis
     e.cos_beta_sign = std::abs(r.n_L.z()) <= 1e-7 ? 0 : (r.n_L.z() > 0 ? 1 : -1);

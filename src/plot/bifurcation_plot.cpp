@@ -251,18 +251,17 @@ std::string bifurcation_plot_script(const io::Case& c, const std::vector<double>
   return s.str();
 }
 
-void write_bifurcation_plot(const io::Case& c, const std::vector<double>& grid,
-                            const BifurcationPlotOptions& options, const std::filesystem::path& png,
-                            const std::filesystem::path& svg) {
+void run_gnuplot_two_outputs(const std::function<std::string(const std::filesystem::path&,
+                                                             const std::filesystem::path&)>& script,
+                             const std::filesystem::path& png, const std::filesystem::path& svg) {
   io::AtomicFile png_file(png);
   io::AtomicFile svg_file(svg);
   const io::AtomicFile err_file(png.parent_path() / "gnuplot-stderr.txt");
-  const std::string script =
-      bifurcation_plot_script(c, grid, options, png_file.temp_path(), svg_file.temp_path());
+  const std::string text = script(png_file.temp_path(), svg_file.temp_path());
   {
     // gnuplot's complaints go to a temporary file so they can be reported, not lost.
     Gnuplot gp("gnuplot 2>" + shell_quote(err_file.temp_path()));
-    gp << script << std::flush;
+    gp << text << std::flush;
   }  // pclose: gnuplot has finished writing here
   std::error_code ec;
   for (const auto* f : {&png_file, &svg_file}) {
@@ -277,6 +276,18 @@ void write_bifurcation_plot(const io::Case& c, const std::vector<double>& grid,
   }
   png_file.commit();
   svg_file.commit();
+}
+
+std::string gnuplot_quote(const std::filesystem::path& p) { return quote(p); }
+
+void write_bifurcation_plot(const io::Case& c, const std::vector<double>& grid,
+                            const BifurcationPlotOptions& options, const std::filesystem::path& png,
+                            const std::filesystem::path& svg) {
+  run_gnuplot_two_outputs(
+      [&](const auto& png_tmp, const auto& svg_tmp) {
+        return bifurcation_plot_script(c, grid, options, png_tmp, svg_tmp);
+      },
+      png, svg);
 }
 
 }  // namespace sailcone::plot

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -49,6 +50,12 @@ struct SphereRoot {
 [[nodiscard]] std::vector<SphereRoot> find_equilibria(const model::Potential& u,
                                                      const ExtraTorque& extra, double torque_scale,
                                                      const RootOptions& options = {});
+
+/// Newton in the tangent plane from `start` (the continuation of a known equilibrium under
+/// perturbed parameters); nullopt when it does not converge.
+[[nodiscard]] std::optional<SphereRoot> newton_root(const model::Potential& u, const ExtraTorque& extra,
+                                                    const Eigen::Vector3d& start, double torque_scale,
+                                                    const RootOptions& options = {});
 
 /// N points of the Fibonacci lattice on the unit sphere (near-uniform, deterministic).
 [[nodiscard]] std::vector<Eigen::Vector3d> fibonacci_sphere(std::size_t n);

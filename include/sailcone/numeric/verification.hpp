@@ -42,9 +42,11 @@ struct NumericalEquilibrium {
 };
 
 /// Every equilibrium at inertial spin omega_n [rad/s] by the numerical engine alone.
+/// `control_terms` (e.g. the control potential of Eq. 68) act as torques on the body and
+/// enter the potential; the damping (66) with gain k_d [N m s/rad] is always on.
 [[nodiscard]] std::vector<NumericalEquilibrium> numerical_equilibria(
     const model::Coefficients& k, model::SunDirection sun, double omega_n, double damping_gain,
-    const RootOptions& options = {});
+    const RootOptions& options = {}, const std::vector<model::PotentialTerm>& control_terms = {});
 
 /// Geometric type of a unit normal, to within `tol` in its components.
 [[nodiscard]] std::optional<equilibria::EquilibriumType> classify_normal(const Eigen::Vector3d& n_L,

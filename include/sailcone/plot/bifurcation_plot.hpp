@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -47,5 +48,14 @@ void write_bifurcation_plot(const io::Case& c, const std::vector<double>& grid,
                             const std::filesystem::path& png, const std::filesystem::path& svg);
 
 [[nodiscard]] std::string_view embedded_plot_style();
+
+/// Runs gnuplot on a script that writes the two temporary paths it is given, then renames
+/// both outputs into place (shared by every plot). Throws io::io_error on failure.
+void run_gnuplot_two_outputs(const std::function<std::string(const std::filesystem::path&,
+                                                             const std::filesystem::path&)>& script,
+                             const std::filesystem::path& png, const std::filesystem::path& svg);
+
+/// ' quoted for gnuplot.
+[[nodiscard]] std::string gnuplot_quote(const std::filesystem::path& p);
 
 }  // namespace sailcone::plot

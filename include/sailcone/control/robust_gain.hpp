@@ -1,0 +1,77 @@
+// sailcone — the least potential gain that holds the target under parameter uncertainty.
+// The commanded spin stays at its nominal value; the true tau_am, tau_sm, I_n, I_T, omega_o
+// and spin lie anywhere in a box. For a parameter vector p the controlled system's
+// equilibrium near n_o (Newton continuation from n_o) moves by the pointing error e(p). The
+// gain k is robust when, for every p in the box, that equilibrium exists, is stable (Hessian
+// of V_2 + Psi_c positive definite; equivalent to the damped eigenvalues, Sec. V.B) and
+// e(p) <= tolerance. The worst case over the box is a global maximization of the
+// violation (NLopt: a global algorithm, then local polishing), run inside a bisection on k
+// and confirmed by sampling the box (corners plus random points).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "sailcone/model/coefficients.hpp"
+#include "sailcone/model/sun.hpp"
+
+namespace sailcone::control {
+
+/// Order of the uncertain parameters.
+inline constexpr std::array<const char*, 6> uncertain_parameter_names{
+    "tau_am", "tau_sm", "inertia_normal", "inertia_transverse", "orbit_rate", "spin"};
+inline constexpr std::array<const char*, 6> uncertain_parameter_units{
+    "N m", "N m", "kg m^2", "kg m^2", "rad/s", "rad/s"};
+
+struct ParameterBox {
+  std::array<double, 6> nominal;  ///< SI, order as above (spin = omega_n [rad/s])
+  std::array<double, 6> lower;
+  std::array<double, 6> upper;
+};
+
+struct RobustGainOptions {
+  double pointing_tolerance;        ///< [rad]
+  int global_evaluations = 1200;    ///< NLopt GN_DIRECT_L budget per gain
+  int local_evaluations = 200;      ///< NLopt LN_BOBYQA polish budget per gain
+  std::size_t confirm_samples = 4000;
+  std::uint64_t seed = 1;
+  double relative_tolerance = 1e-3; ///< on the gain
+};
+
+struct RobustGainResult {
+  bool found;                          ///< a robust gain exists below the search limit
+  double k_robust;                     ///< [N m/rad]
+  double k_nominal;                    ///< [N m/rad] k_min at the nominal parameters
+  std::array<double, 6> worst;         ///< worst-case parameters at k_robust
+  double worst_pointing_error;         ///< [rad] there
+  double worst_hessian_min;            ///< [N m] smallest Hessian eigenvalue there
+  double worst_violation;              ///< <= 0 when robust
+  std::size_t samples_checked;         ///< confirmation sampling
+  double sampled_max_violation;        ///< <= 0 confirms
+  double sampled_max_pointing_error;   ///< [rad]
+  std::string global_algorithm;
+  std::string local_algorithm;
+  std::string last_global_code;        ///< NLopt result texts of the final run
+  std::string last_local_code;
+  long evaluations;                    ///< objective calls in all
+};
+
+/// The violation at parameters p and gain k_n: max(e/tol - 1, -lambda_min/(1e-3 omega_o^2 I_n));
+/// 1e3 when no equilibrium near n_o is found. Feasible iff <= 0.
+struct PointEvaluation {
+  double violation;
+  double pointing_error;  ///< [rad], infinity when not found
+  double hessian_min;     ///< [N m]
+};
+[[nodiscard]] PointEvaluation evaluate_point(const std::array<double, 6>& p, model::SunDirection sun,
+                                             const Eigen::Vector3d& n_o, double k_n,
+                                             double pointing_tolerance, double torque_scale);
+
+[[nodiscard]] RobustGainResult robust_min_gain(const ParameterBox& box, model::SunDirection sun,
+                                               const Eigen::Vector3d& n_o, double k_nominal,
+                                               const RobustGainOptions& options);
+
+}  // namespace sailcone::control

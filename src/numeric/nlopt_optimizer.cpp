@@ -1,0 +1,82 @@
+#include "sailcone/numeric/nlopt_optimizer.hpp"
+
+#include <exception>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace sailcone::numeric {
+
+namespace {
+
+void check(nlopt_result r, const char* what) {
+  if (r < 0) throw std::runtime_error(fmt::format("NLopt {} failed: {}", what, nlopt_result_text(r)));
+}
+
+struct Context {
+  const Objective* f;
+  nlopt_opt opt;
+  int evaluations;
+  std::exception_ptr error;
+};
+
+double trampoline(unsigned n, const double* x, double* grad, void* data) {
+  auto* ctx = static_cast<Context*>(data);
+  (void)grad;  // gradient-free algorithms only
+  ++ctx->evaluations;
+  // An exception must not unwind through NLopt's C frames: keep it, stop, rethrow after.
+  try {
+    return (*ctx->f)(std::vector<double>(x, x + n));
+  } catch (...) {
+    ctx->error = std::current_exception();
+    nlopt_force_stop(ctx->opt);
+    return 0.0;
+  }
+}
+
+}  // namespace
+
+std::string nlopt_result_text(nlopt_result r) {
+  const char* s = nlopt_result_to_string(r);
+  return s ? std::string(s) : fmt::format("unknown NLopt result {}", static_cast<int>(r));
+}
+
+NloptOptimizer::NloptOptimizer(nlopt_algorithm algorithm, unsigned dimension)
+    : opt_(nlopt_create(algorithm, dimension)), dimension_(dimension) {
+  if (!opt_) {
+    throw std::runtime_error(fmt::format("NLopt could not create algorithm {} in {} dimensions",
+                                         nlopt_algorithm_name(algorithm), dimension));
+  }
+}
+
+void NloptOptimizer::set_bounds(const std::vector<double>& lower, const std::vector<double>& upper) {
+  if (lower.size() != dimension_ || upper.size() != dimension_) {
+    throw std::invalid_argument("NLopt bounds: dimension mismatch");
+  }
+  check(nlopt_set_lower_bounds(opt_.get(), lower.data()), "set_lower_bounds");
+  check(nlopt_set_upper_bounds(opt_.get(), upper.data()), "set_upper_bounds");
+}
+
+void NloptOptimizer::set_max_evaluations(int n) { check(nlopt_set_maxeval(opt_.get(), n), "set_maxeval"); }
+void NloptOptimizer::set_relative_x_tolerance(double tol) { check(nlopt_set_xtol_rel(opt_.get(), tol), "set_xtol_rel"); }
+void NloptOptimizer::set_max_time(double seconds) { check(nlopt_set_maxtime(opt_.get(), seconds), "set_maxtime"); }
+
+std::string NloptOptimizer::algorithm_name() const {
+  return nlopt_algorithm_name(nlopt_get_algorithm(opt_.get()));
+}
+
+OptimizationResult NloptOptimizer::maximize(const Objective& f, std::vector<double> x0) {
+  if (x0.size() != dimension_) throw std::invalid_argument("NLopt start point: dimension mismatch");
+  Context ctx{&f, opt_.get(), 0, nullptr};
+  check(nlopt_set_max_objective(opt_.get(), &trampoline, &ctx), "set_max_objective");
+  double value = 0.0;
+  const nlopt_result r = nlopt_optimize(opt_.get(), x0.data(), &value);
+  if (ctx.error) std::rethrow_exception(ctx.error);
+  // Stopping on the evaluation or time budget is a normal end for a global search.
+  if (r < 0 && r != NLOPT_ROUNDOFF_LIMITED) {
+    throw std::runtime_error(fmt::format("NLopt {} did not finish: {}", algorithm_name(), nlopt_result_text(r)));
+  }
+  return {x0, value, r, nlopt_result_text(r), ctx.evaluations};
+}
+
+}  // namespace sailcone::numeric
