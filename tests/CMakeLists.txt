@@ -15,8 +15,14 @@ add_executable(sailcone_tests
   numeric/sphere_roots_test.cpp
   numeric/stability_test.cpp
   numeric/verification_test.cpp
+  numeric/nlopt_optimizer_test.cpp
+  control/controlled_margins_test.cpp
+  control/min_gain_test.cpp
+  control/robust_gain_test.cpp
+  model/solar_force_test.cpp
   io/config_test.cpp
   io/atomic_file_test.cpp
+  io/uncertainty_test.cpp
   io/json_output_test.cpp
   plot/bifurcation_plot_test.cpp
   cli/app_test.cpp
