@@ -362,7 +362,7 @@ int run_min_gain(const MinGainArgs& a, std::ostream& out) {
   }
   if (a.json) out << doc.dump(2) << '\n';
   else out << io::min_gain_text(c, r);
-  if (grid_args) out << fmt::format("wrote {}/min_gain.json, min_gain_branches.json, min_gain_spin.png/.svg, min_gain_cone.png/.svg\n", a.out_dir);
+  if (grid_args && !a.json) out << fmt::format("wrote {}/min_gain.json, min_gain_branches.json, min_gain_spin.png/.svg, min_gain_cone.png/.svg\n", a.out_dir);
   // Numerical and closed form disagreeing on k_min is an analysis failure, said in words.
   if (!r.result.agree) return io::exit_analysis_failure;
   if (r.robust && (!r.robust->found || r.robust->sampled_max_violation > 0.0)) return io::exit_analysis_failure;

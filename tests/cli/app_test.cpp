@@ -126,6 +126,23 @@ const BadFlags bad_flags[] = {
      "--spin: must be a finite number (omega_no/omega_o), got 'fast'"},
     {"eq_no_spin", {"equilibria"}, ""},
     {"unknown_flag", {"bifurcation", "--pionts", "5"}, ""},
+    {"mg_both_gains", {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--gain", "1", "--gain-kp", "1"},
+     "--gain: give the gain once, as --gain (k_n [N m/rad]) or --gain-kp (k_p [N m]), not both"},
+    {"mg_negative_gain", {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--gain", "-1"},
+     "--gain: must be >= 0 [N m/rad], got -1"},
+    {"mg_bad_type", {"min-gain", "--target", "III.A.3", "--beta", "0.524"}, ""},
+    {"mg_not_equilibrium", {"min-gain", "--beta", "1.0", "--phi", "0.3"},
+     "--phi: (beta, phi) = (1, 0.3) is not an equilibrium at any spin: Fig. 3 needs cos phi sin phi = 0 (phi in {0, pi, +-pi/2})"},
+    {"mg_tol_without_file", {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--pointing-tol", "5"},
+     "--uncertainty: give both --uncertainty FILE and --pointing-tol DEG"},
+    {"mg_missing_unc", {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--pointing-tol", "5",
+                        "--uncertainty", "/nonexistent.json", "--out", "@OUT"},
+     "--uncertainty: cannot read '/nonexistent.json': no such regular file"},
+    {"mg_tol_range", {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--pointing-tol", "200",
+                      "--uncertainty", "/nonexistent.json"},
+     "--pointing-tol: must be in (0, 180) deg, got 200"},
+    {"mg_unique_half", {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--unique-min", "1e-6"},
+     "--unique-min: give both --unique-min and --unique-max (k_n [N m/rad])"},
     {"damping_zero", {"bifurcation", "--damping-gain", "0", "--out", "@OUT"},
      "--damping-gain: must be > 0 [N m s/rad], got 0"},
     {"damping_text", {"equilibria", "--spin", "1", "--damping-gain", "x"},
@@ -190,6 +207,36 @@ TEST_F(Cli, BifurcationVerifyWritesNumericalVerdicts) {
   const auto doc = nlohmann::json::parse(in);
   EXPECT_TRUE(doc["verification"]["all_agree"].get<bool>());
   EXPECT_TRUE(doc["spins"][0]["equilibria"][0].contains("numerical"));
+}
+
+TEST_F(Cli, MinGainForTheOrbitRaisingEquilibrium) {
+  const auto out = dir / "mg";
+  const auto unc = dir / "unc.json";
+  std::ofstream(unc) << R"({"tau_am": {"relative": 0.3}, "tau_sm": {"relative": 0.2},
+      "inertia_normal": {"relative": 0.003}, "inertia_transverse": {"relative": 0.003},
+      "orbit_rate": {"relative": 0.005}, "spin": {"relative": 0.05}})";
+  const auto r = call({"min-gain", "--target", "III.A.2", "--beta", "0.524", "--gain", "1e-4", "--json",
+                       "--uncertainty", unc.string(), "--pointing-tol", "5", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["schema"], "sailcone.min_gain");
+  EXPECT_NE(doc["gain_convention"].get<std::string>().find("k_n"), std::string::npos);
+  EXPECT_NEAR(doc["k_min"]["value"].get<double>(), 3.816029e-6, 1e-11);
+  EXPECT_EQ(doc["k_min"]["closed_form"]["binding_condition"], "63a");
+  EXPECT_TRUE(doc["k_min"]["agree"].get<bool>());
+  EXPECT_TRUE(doc["global_picture"]["target_stable"].get<bool>());
+  EXPECT_FALSE(doc["global_picture"]["target_only_stable"].get<bool>());
+  EXPECT_GE(doc["global_picture"]["other_stable_equilibria"].size(), 1u);
+  EXPECT_TRUE(doc["robust"]["confirmation"]["confirmed"].get<bool>());
+  EXPECT_GE(doc["robust"]["gain"].get<double>(), doc["k_min"]["value"].get<double>());
+  for (const char* f : {"min_gain.json", "min_gain_branches.json", "min_gain_spin.png", "min_gain_spin.svg",
+                        "min_gain_cone.png", "min_gain_cone.svg"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  // The other gain name is accepted only explicitly, and converted (k_n = 2 k_p).
+  const auto kp = call({"min-gain", "--target", "III.A.2", "--beta", "0.524", "--gain-kp", "5e-5", "--json"});
+  ASSERT_EQ(kp.code, 0) << kp.err;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(kp.out)["global_picture"]["gain"].get<double>(), 1e-4);
 }
 
 TEST_F(Cli, UnwritableOutIsBadInput) {

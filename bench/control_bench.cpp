@@ -1,0 +1,55 @@
+// Speed of the min-gain analyses (issue: control potential): k_min for one target <= 1 ms
+// (closed form with both numerical checks); k_min along a 2001-point branch <= 0.5 s;
+// a robust gain over a 6-parameter box <= 30 s.
+#include <benchmark/benchmark.h>
+
+#include "sailcone/control/min_gain.hpp"
+#include "sailcone/control/robust_gain.hpp"
+#include "sailcone/equilibria/bifurcation.hpp"
+#include "sailcone/io/config.hpp"
+
+namespace {
+
+using namespace sailcone;
+const auto sun = model::SunDirection::orbit_normal;
+
+control::Target paper_target() {
+  control::TargetSpec s;
+  s.type = equilibria::EquilibriumType::iii_a_2;
+  s.beta = 0.524;
+  return control::resolve_target(io::default_case().coefficients, sun, s);
+}
+
+void BM_kmin_one_target_with_checks(benchmark::State& state) {
+  const auto k = io::default_case().coefficients;
+  const auto t = paper_target();
+  for (auto _ : state) benchmark::DoNotOptimize(control::min_gain(k, sun, t, 3e-3));
+}
+BENCHMARK(BM_kmin_one_target_with_checks)->Unit(benchmark::kMicrosecond);
+
+void BM_kmin_along_2001_point_branches(benchmark::State& state) {
+  const auto k = io::default_case().coefficients;
+  const auto grid = equilibria::spin_ratio_grid(-3.0, 3.0, 2001);
+  for (auto _ : state) benchmark::DoNotOptimize(control::min_gain_along_branches(k, grid));
+  state.counters["branches"] = 10;
+}
+BENCHMARK(BM_kmin_along_2001_point_branches)->Unit(benchmark::kMillisecond);
+
+void BM_robust_gain_6_parameter_box(benchmark::State& state) {
+  const auto k = io::default_case().coefficients;
+  const auto t = paper_target();
+  const double k_nom = control::min_gain(k, sun, t, 3e-3).k_min;
+  control::ParameterBox box{{k.tau_am, k.tau_sm, k.inertia_normal, k.inertia_transverse, k.orbit_rate, t.omega_n}, {}, {}};
+  const std::array<double, 6> rel{0.3, 0.2, 0.003, 0.003, 0.005, 0.05};
+  for (std::size_t i = 0; i < 6; ++i) {
+    const double a = box.nominal[i] * (1 - rel[i]), b = box.nominal[i] * (1 + rel[i]);
+    box.lower[i] = std::min(a, b);
+    box.upper[i] = std::max(a, b);
+  }
+  control::RobustGainOptions opt;
+  opt.pointing_tolerance = 5.0 * 3.141592653589793 / 180.0;
+  for (auto _ : state) benchmark::DoNotOptimize(control::robust_min_gain(box, sun, t.n_L, k_nom, opt));
+}
+BENCHMARK(BM_robust_gain_6_parameter_box)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
