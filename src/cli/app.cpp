@@ -118,14 +118,30 @@ int run_bifurcation(const BifurcationArgs& a, std::ostream& out) {
                                             max_verify_points, a.points));
   }
   const auto app = numeric::closed_form_applicability(c.coefficients, c.sun);
-  if (!app.applicable) {
+  if (!app.applicable && g.points > max_verify_points) {
     throw std::invalid_argument(fmt::format(
-        "sun_direction: the bifurcation diagram is drawn from the closed forms, which do not apply "
-        "here ({}); use `sailcone equilibria` or `sailcone verify`, which use the numerical engine",
-        app.reason));
+        "--points: without closed forms (sun_direction) the diagram is numerical: must be an integer in [2, {}], got '{}'",
+        max_verify_points, a.points));
   }
   const std::filesystem::path dir(a.out_dir);
   io::prepare_output_directory(dir, "--out");
+  if (!app.applicable) {
+    // The numerical engine gives the diagram: every root at every grid spin.
+    const std::vector<double> grid = equilibria::spin_ratio_grid(g.lo, g.hi, static_cast<std::size_t>(g.points));
+    std::vector<std::vector<numeric::NumericalEquilibrium>> per_spin;
+    per_spin.reserve(grid.size());
+    for (double w : grid) per_spin.push_back(numeric::numerical_equilibria(c.coefficients, c.sun, w * c.coefficients.orbit_rate, k_d));
+    {
+      io::AtomicFile json(dir / "bifurcation.json");
+      io::write_bifurcation_document(json.stream(), c, grid, g.lo, g.hi, static_cast<std::size_t>(g.points), nullptr, k_d);
+      json.commit();
+    }
+    plot::write_numerical_bifurcation_plot(c, grid, per_spin, opt.y_axis, dir / "bifurcation.png", dir / "bifurcation.svg");
+    out << fmt::format("closed forms not applicable ({}); numerical engine: {} spins\n", app.reason, grid.size());
+    out << fmt::format("wrote {}, {}, {}\n", (dir / "bifurcation.json").string(),
+                       (dir / "bifurcation.png").string(), (dir / "bifurcation.svg").string());
+    return io::exit_success;
+  }
 
   const std::vector<double> grid =
       equilibria::spin_ratio_grid(g.lo, g.hi, static_cast<std::size_t>(g.points));

@@ -364,11 +364,17 @@ void write_bifurcation_document(std::ostream& out, const Case& c, const std::vec
   j["grid"] = {{"spin_ratio_min", spin_ratio_min}, {"spin_ratio_max", spin_ratio_max},
                {"points_requested", points_requested}, {"points", grid.size()},
                {"contains_zero", has_zero}};
-  const auto range = equilibria::type_iii_existence_range(k);
-  j["only_type_I_above_spin_ratio"] = range.max_spin / k.orbit_rate;
-  j["only_type_I_below_spin_ratio"] = range.min_spin / k.orbit_rate;
-  j["branches"] = branches_json(k);
-  j["type_I_thresholds"] = type_i_thresholds_json(k);
+  if (numeric::closed_form_applicability(k, c.sun).applicable) {
+    const auto range = equilibria::type_iii_existence_range(k);
+    j["only_type_I_above_spin_ratio"] = range.max_spin / k.orbit_rate;
+    j["only_type_I_below_spin_ratio"] = range.min_spin / k.orbit_rate;
+    j["branches"] = branches_json(k);
+    j["type_I_thresholds"] = type_i_thresholds_json(k);
+  } else {
+    // Branch ends and thresholds are closed-form results: not given where those do not apply.
+    j["branches"] = nullptr;
+    j["type_I_thresholds"] = nullptr;
+  }
   if (verification) {
     numeric::VerificationTotals t;
     for (const auto& cmp : *verification) t.add(cmp);

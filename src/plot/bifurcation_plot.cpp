@@ -251,6 +251,60 @@ std::string bifurcation_plot_script(const io::Case& c, const std::vector<double>
   return s.str();
 }
 
+std::string numerical_bifurcation_plot_script(
+    const io::Case& c, const std::vector<double>& grid,
+    const std::vector<std::vector<numeric::NumericalEquilibrium>>& per_spin, YAxis axis,
+    const std::filesystem::path& png, const std::filesystem::path& svg) {
+  std::ostringstream st, un;
+  std::size_t n_st = 0, n_un = 0;
+  for (std::size_t i = 0; i < grid.size() && i < per_spin.size(); ++i) {
+    for (const auto& e : per_spin[i]) {
+      const std::string row = fmt::format("{} {}\n", grid[i], y_of(e.n_L.z(), axis));
+      if (e.eigen.verdict == Verdict::stable) {
+        st << row;
+        ++n_st;
+      } else {
+        un << row;
+        ++n_un;
+      }
+    }
+  }
+  std::ostringstream s;
+  s << embedded_plot_style();
+  s << "$stable << EOD\n" << (n_st ? st.str() : "NaN NaN\n") << "EOD\n";
+  s << "$unstable << EOD\n" << (n_un ? un.str() : "NaN NaN\n") << "EOD\n";
+  const auto app = numeric::closed_form_applicability(c.coefficients, c.sun);
+  s << fmt::format("set title \"Equilibria of the sail normal vs inertial spin (numerical engine, damped system)\\n"
+                   "{{/*0.8 sun direction: {}; closed forms not applicable}}\" font ',13'\n",
+                   [&] {
+                     std::string label(model::sun_direction_label(c.sun));
+                     std::replace(label.begin(), label.end(), '_', ' ');  // '_' is a subscript in enhanced text
+                     return label;
+                   }());
+  (void)app;
+  s << "set xlabel \"ω_{no} / ω_o\" font ',12'\n";
+  if (axis == YAxis::cos_beta) s << "set ylabel \"cos β\" font ',12'\nset yrange [-1.2:1.2]\n";
+  else s << "set ylabel \"β [rad]\" font ',12'\nset yrange [-0.25:3.4]\n";
+  s << fmt::format("set xrange [{}:{}]\n", grid.front(), grid.back());
+  const std::string cmd =
+      "plot $unstable using 1:2 with points pt 7 ps 0.35 lc rgb '#9a9a9a' title 'unstable', \\\n"
+      "     $stable using 1:2 with points pt 7 ps 0.35 lc rgb '#000000' title 'stable'\n";
+  s << "set terminal pngcairo size 1500,900 enhanced font 'Sans,12'\n";
+  s << "set output " << quote(png) << "\n" << cmd << "unset output\n";
+  s << "set terminal svg size 1200,720 dynamic enhanced font 'Sans,12' background '#ffffff'\n";
+  s << "set output " << quote(svg) << "\n" << cmd << "unset output\n";
+  return s.str();
+}
+
+void write_numerical_bifurcation_plot(const io::Case& c, const std::vector<double>& grid,
+                                      const std::vector<std::vector<numeric::NumericalEquilibrium>>& per_spin,
+                                      YAxis axis, const std::filesystem::path& png,
+                                      const std::filesystem::path& svg) {
+  run_gnuplot_two_outputs(
+      [&](const auto& p, const auto& v) { return numerical_bifurcation_plot_script(c, grid, per_spin, axis, p, v); },
+      png, svg);
+}
+
 void run_gnuplot_two_outputs(const std::function<std::string(const std::filesystem::path&,
                                                              const std::filesystem::path&)>& script,
                              const std::filesystem::path& png, const std::filesystem::path& svg) {

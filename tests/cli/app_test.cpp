@@ -193,10 +193,13 @@ TEST_F(Cli, AntiSunUsesTheNumericalEngine) {
   for (const auto& x : doc["equilibria"]) EXPECT_EQ(x["method"], "numerical");
   const auto v = call({"verify", "--config", cfg.string(), "--points", "101"});
   EXPECT_EQ(v.code, 0) << v.out;
-  const auto b = call({"bifurcation", "--config", cfg.string(), "--out", (dir / "never").string()});
-  EXPECT_EQ(b.code, 2);
-  EXPECT_EQ(b.err.rfind("sailcone: error: sun_direction: the bifurcation diagram is drawn from the closed forms", 0), 0u);
-  EXPECT_FALSE(fs::exists(dir / "never"));
+  const auto b = call({"bifurcation", "--config", cfg.string(), "--points", "101", "--out", (dir / "anti").string()});
+  ASSERT_EQ(b.code, 0) << b.err;
+  std::ifstream in(dir / "anti" / "bifurcation.json");
+  const auto bd = nlohmann::json::parse(in);
+  EXPECT_TRUE(bd["branches"].is_null());  // closed-form results are not given
+  EXPECT_EQ(bd["spins"][0]["equilibria"][0]["method"], "numerical");
+  EXPECT_TRUE(fs::exists(dir / "anti" / "bifurcation.png"));
 }
 
 TEST_F(Cli, BifurcationVerifyWritesNumericalVerdicts) {

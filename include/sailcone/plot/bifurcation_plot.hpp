@@ -41,6 +41,17 @@ struct BifurcationPlotOptions {
                                                   const std::filesystem::path& png,
                                                   const std::filesystem::path& svg);
 
+/// The diagram from the numerical engine alone (where the closed forms do not apply): every
+/// equilibrium found at each grid spin as a point, black when stable (damped eigenvalues).
+[[nodiscard]] std::string numerical_bifurcation_plot_script(
+    const io::Case& c, const std::vector<double>& grid,
+    const std::vector<std::vector<numeric::NumericalEquilibrium>>& per_spin, YAxis axis,
+    const std::filesystem::path& png, const std::filesystem::path& svg);
+void write_numerical_bifurcation_plot(const io::Case& c, const std::vector<double>& grid,
+                                      const std::vector<std::vector<numeric::NumericalEquilibrium>>& per_spin,
+                                      YAxis axis, const std::filesystem::path& png,
+                                      const std::filesystem::path& svg);
+
 /// Runs gnuplot on that script, writing both files atomically. Throws io::io_error when
 /// gnuplot cannot be run or does not produce the files.
 void write_bifurcation_plot(const io::Case& c, const std::vector<double>& grid,
