@@ -6,4 +6,4 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake --preset release
 cmake --build --preset release -j "$(nproc)"
-./build/release/sailcone bifurcation --out out
+./build/release/sailcone bifurcation --out out --force

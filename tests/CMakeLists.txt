@@ -26,10 +26,15 @@ add_executable(sailcone_tests
   io/json_output_test.cpp
   plot/bifurcation_plot_test.cpp
   cli/app_test.cpp
+  cli/bad_input_test.cpp
+  cli/outputs_test.cpp
+  equilibria/edge_cases_test.cpp
 )
 target_include_directories(sailcone_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sailcone_tests PRIVATE sailcone::sailcone GTest::gtest GTest::gtest_main
                       sailcone_warnings)
 target_compile_definitions(sailcone_tests PRIVATE
-  SAILCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  SAILCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SAILCONE_CLI_PATH="$<TARGET_FILE:sailcone_cli>")
+add_dependencies(sailcone_tests sailcone_cli)
 gtest_discover_tests(sailcone_tests DISCOVERY_TIMEOUT 60)

@@ -62,6 +62,25 @@ double default_half_range(const model::Coefficients& k) {
   return std::ceil(m * 2.0) / 2.0;
 }
 
+/// How a command runs: validate only (for the fuzz target and dry runs), and whether
+/// existing outputs may be replaced.
+struct RunContext {
+  bool validate_only = false;
+  bool force = false;
+};
+
+/// Refuses to overwrite an existing output unless --force (bad input, exit 2).
+void check_outputs(const std::filesystem::path& dir, std::initializer_list<const char*> names, bool force) {
+  if (force) return;
+  for (const char* n : names) {
+    std::error_code ec;
+    if (std::filesystem::exists(dir / n, ec)) {
+      throw std::invalid_argument(fmt::format(
+          "--out: '{}' exists; pass --force to replace it, or choose a new --out directory", (dir / n).string()));
+    }
+  }
+}
+
 struct BifurcationArgs {
   std::string config;
   std::string spin_min;
@@ -104,7 +123,7 @@ GridArgs parse_grid(const model::Coefficients& k, const std::string& spin_min,
   return g;
 }
 
-int run_bifurcation(const BifurcationArgs& a, std::ostream& out) {
+int run_bifurcation(const BifurcationArgs& a, const RunContext& ctx, std::ostream& out) {
   // Every input is validated before anything is created or written.
   const io::Case c = load(a.config);
   const GridArgs g = parse_grid(c.coefficients, a.spin_min, a.spin_max, a.points);
@@ -124,6 +143,8 @@ int run_bifurcation(const BifurcationArgs& a, std::ostream& out) {
         max_verify_points, a.points));
   }
   const std::filesystem::path dir(a.out_dir);
+  check_outputs(dir, {"bifurcation.json", "bifurcation.png", "bifurcation.svg"}, ctx.force);
+  if (ctx.validate_only) return io::exit_success;
   io::prepare_output_directory(dir, "--out");
   if (!app.applicable) {
     // The numerical engine gives the diagram: every root at every grid spin.
@@ -191,9 +212,24 @@ long long parse_count(std::string_view flag, const std::string& text, long long 
   return v;
 }
 
-int run_verify(const VerifyArgs& a, std::ostream& out) {
+int run_verify(const VerifyArgs& a, const RunContext& ctx, std::ostream& out) {
   const io::Case c = load(a.config);
   const double k_d = parse_damping_gain(a.damping_gain);
+  // Validate every flag before any work.
+  long long n_random = 0, seed = 0, spins = 0;
+  std::optional<GridArgs> grid_args;
+  if (!a.random.empty()) {
+    n_random = parse_count("--random", a.random, 1, 1'000'000);
+    seed = parse_count("--seed", a.seed, 0, std::numeric_limits<long long>::max());
+    spins = parse_count("--random-spins", a.random_spins, 1, 1000);
+  } else {
+    grid_args = parse_grid(c.coefficients, a.spin_min, a.spin_max, a.points);
+    if (grid_args->points > max_verify_points) {
+      throw std::invalid_argument(fmt::format("--points: must be an integer in [2, {}], got '{}'",
+                                              max_verify_points, a.points));
+    }
+  }
+  if (ctx.validate_only) return io::exit_success;
   numeric::VerificationTotals totals;
   io::ojson failures = io::ojson::array();
   std::size_t hessian_eigen_disagree = 0;
@@ -203,9 +239,7 @@ int run_verify(const VerifyArgs& a, std::ostream& out) {
     failures.push_back(io::verification_failure_json(k, w, cmp));
   };
   if (!a.random.empty()) {
-    const long long n = parse_count("--random", a.random, 1, 1'000'000);
-    const long long seed = parse_count("--seed", a.seed, 0, std::numeric_limits<long long>::max());
-    const long long spins = parse_count("--random-spins", a.random_spins, 1, 1000);
+    const long long n = n_random;
     std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
     std::uniform_real_distribution<double> uw(-1.0, 1.0);
     for (long long i = 0; i < n; ++i) {
@@ -218,11 +252,7 @@ int run_verify(const VerifyArgs& a, std::ostream& out) {
       }
     }
   } else {
-    const GridArgs g = parse_grid(c.coefficients, a.spin_min, a.spin_max, a.points);
-    if (g.points > max_verify_points) {
-      throw std::invalid_argument(fmt::format("--points: must be an integer in [2, {}], got '{}'",
-                                              max_verify_points, a.points));
-    }
+    const GridArgs g = *grid_args;
     const auto app = numeric::closed_form_applicability(c.coefficients, c.sun);
     for (double ratio : equilibria::spin_ratio_grid(g.lo, g.hi, static_cast<std::size_t>(g.points))) {
       const double w = ratio * c.coefficients.orbit_rate;
@@ -307,7 +337,7 @@ control::TargetSpec parse_target(const MinGainArgs& a) {
   return spec;
 }
 
-int run_min_gain(const MinGainArgs& a, std::ostream& out) {
+int run_min_gain(const MinGainArgs& a, const RunContext& ctx, std::ostream& out) {
   const io::Case c = load(a.config);
   const auto& k = c.coefficients;
   const double k_d = parse_damping_gain(a.damping_gain);
@@ -347,8 +377,11 @@ int run_min_gain(const MinGainArgs& a, std::ostream& out) {
   std::optional<GridArgs> grid_args;
   if (!a.out_dir.empty()) {
     grid_args = parse_grid(k, a.spin_min, a.spin_max, a.points);
-    io::prepare_output_directory(a.out_dir, "--out");
+    check_outputs(a.out_dir, {"min_gain.json", "min_gain_branches.json", "min_gain_spin.png", "min_gain_spin.svg",
+                              "min_gain_cone.png", "min_gain_cone.svg"}, ctx.force);
   }
+  if (ctx.validate_only) return io::exit_success;
+  if (grid_args) io::prepare_output_directory(a.out_dir, "--out");
 
   io::MinGainReport r{};
   r.result = control::min_gain(k, c.sun, target, k_d);
@@ -404,7 +437,9 @@ double parse_finite_value(std::string_view flag, const std::string& text, std::s
   return v;
 }
 
-int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool validate_only) {
+  RunContext ctx;
+  ctx.validate_only = validate_only;
   CLI::App app{"sailcone: equilibria, stability and bifurcations of spinning solar sails in "
                "circular orbits (Lawrence & Whorton). Exit status: 0 success, 1 analysis "
                "failure, 2 bad input or usage, 3 I/O failure.",
@@ -440,6 +475,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   bifc->add_option("--out", bif.out_dir, "Output directory")->capture_default_str();
   bifc->add_option("--y", bif.y_axis, "Diagram y axis: cos_beta or beta")->capture_default_str();
 
+  bifc->add_flag("--force", ctx.force, "Replace existing outputs in --out");
   bifc->add_flag("--verify", bif.verify,
                  "Add the numerical engine's verdicts (roots, Hessian, eigenvalues) and mark disagreements");
   bifc->add_option("--damping-gain", bif.damping_gain,
@@ -484,6 +520,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   mgc->add_option("--points", mg.points, "Branch plots: grid points")->capture_default_str();
   mgc->add_option("--out", mg.out_dir, "Write min_gain.json, k_min along the branches (JSON, PNG, SVG) here");
   mgc->add_flag("--json", mg.json, "Print the sailcone.min_gain JSON document");
+  mgc->add_flag("--force", ctx.force, "Replace existing outputs in --out");
 
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());
@@ -496,6 +533,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   try {
     if (*params) {
       const io::Case c = load(params_config);
+      if (ctx.validate_only) return io::exit_success;
       if (params_json) out << io::params_document(c).dump(2) << '\n';
       else out << io::params_text(c);
       return io::exit_success;
@@ -504,13 +542,14 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
       const io::Case c = load(eq_config);
       const double spin = parse_finite("--spin", eq_spin);
       const double k_d = parse_damping_gain(eq_damping);
+      if (ctx.validate_only) return io::exit_success;
       if (eq_json) out << io::equilibria_document(c, spin, eq_verify, k_d).dump(2) << '\n';
       else out << io::equilibria_text(c, spin, eq_verify, k_d);
       return io::exit_success;
     }
-    if (*bifc) return run_bifurcation(bif, out);
-    if (*verc) return run_verify(ver, out);
-    if (*mgc) return run_min_gain(mg, out);
+    if (*bifc) return run_bifurcation(bif, ctx, out);
+    if (*verc) return run_verify(ver, ctx, out);
+    if (*mgc) return run_min_gain(mg, ctx, out);
   } catch (const std::invalid_argument& e) {
     err << "sailcone: error: " << e.what() << '\n';
     return io::exit_bad_input;

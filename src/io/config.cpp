@@ -1,6 +1,8 @@
 #include "sailcone/io/config.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -320,7 +322,9 @@ Case load_case_file(const std::string& path) {
         "--config: '{}' is {} bytes; a config must be at most {} bytes", path, size, max_config_bytes));
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(fmt::format("--config: cannot open '{}' for reading", path));
+  if (!in) {
+    throw std::invalid_argument(fmt::format("--config: cannot open '{}' for reading: {}", path, std::strerror(errno)));
+  }
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw std::invalid_argument(fmt::format("--config: error reading '{}'", path));

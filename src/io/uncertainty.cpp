@@ -1,6 +1,8 @@
 #include "sailcone/io/uncertainty.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -101,6 +103,9 @@ control::ParameterBox load_uncertainty_file(const std::string& path, const std::
     throw std::invalid_argument(fmt::format("--uncertainty: '{}' is larger than {} bytes", path, max_config_bytes));
   }
   std::ifstream in(path);
+  if (!in) {
+    throw std::invalid_argument(fmt::format("--uncertainty: cannot open '{}' for reading: {}", path, std::strerror(errno)));
+  }
   std::ostringstream text;
   text << in.rdbuf();
   nlohmann::json j;

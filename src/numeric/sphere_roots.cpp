@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include <Eigen/Dense>
@@ -15,6 +16,25 @@ namespace {
 struct Field {
   const model::Potential& u;
   const ExtraTorque& extra;
+  double relative_tolerance;  // of the local torque scale below
+  double base_scale;          // [N m] omega_o^2 I_n
+
+  /// [N m] the residual a root may keep: relative to the sum of the magnitudes of the
+  /// terms that make up G at n (rounding in their cancellation), not to one global scale,
+  /// so that a huge aerodynamic term loosens the test only where it acts.
+  double tolerance(const Eigen::Vector3d& n) const {
+    double sum = base_scale;
+    double stiffness = 0.0;  // ~ |dG/dn|: what rounding of n itself (a few ulps) costs
+    for (std::size_t i = 0; i < u.count; ++i) {
+      const model::PotentialTerm& t = u.terms[i];
+      const double x = t.axis_L.dot(n);
+      const double w = t.kind == model::TermKind::linear ? 1.0 : std::abs(x);
+      sum += std::abs(t.gain) * w * (t.axis_L - x * n).norm();
+      stiffness += std::abs(t.gain);
+    }
+    if (extra) sum += extra(n).norm();
+    return relative_tolerance * sum + 16.0 * std::numeric_limits<double>::epsilon() * stiffness;
+  }
 
   Eigen::Vector3d value(const Eigen::Vector3d& n) const {
     Eigen::Vector3d g = u.sphere_gradient(n);
@@ -44,12 +64,14 @@ struct Field {
 /// Adds r unless it is a root already known: closer than merge_angle, or joined to it by a
 /// segment whose midpoint is also a root to tolerance (a degenerate root, e.g. at a
 /// bifurcation spin, is a small flat patch where |G| <= tol, not many roots).
-void add_root(std::vector<SphereRoot>& roots, const SphereRoot& r, double merge_angle, const Field& f,
-              double tol) {
+void add_root(std::vector<SphereRoot>& roots, const SphereRoot& r, double merge_angle, const Field& f) {
   for (SphereRoot& o : roots) {
     const double chord = (o.n_L - r.n_L).norm();  // ~ the angle for small angles
     const bool same = chord < merge_angle ||
-                      (chord < 1e-2 && f.value((o.n_L + r.n_L).normalized()).norm() <= tol);
+                      (chord < 1e-2 && [&] {
+                        const Eigen::Vector3d mid = (o.n_L + r.n_L).normalized();
+                        return f.value(mid).norm() <= f.tolerance(mid);
+                      }());
     if (same) {
       if (r.residual < o.residual) o = r;
       return;
@@ -60,12 +82,12 @@ void add_root(std::vector<SphereRoot>& roots, const SphereRoot& r, double merge_
 
 /// Damped Newton in the tangent plane. With `known`, a run that enters a known root's
 /// capture neighbourhood stops (it would only find that root again).
-std::optional<SphereRoot> newton_from(const Field& f, const Eigen::Vector3d& start, double tol,
+std::optional<SphereRoot> newton_from(const Field& f, const Eigen::Vector3d& start,
                                       const RootOptions& opt, const std::vector<SphereRoot>* known) {
   Eigen::Vector3d n = start.normalized();
   Eigen::Vector3d g = f.value(n);
   double gn = g.norm();
-  for (int it = 0; it < opt.max_iterations && gn > tol; ++it) {
+  for (int it = 0; it < opt.max_iterations && gn > f.tolerance(n); ++it) {
     const auto [e1, e2] = tangent_basis(n);
     const Eigen::Matrix2d j = f.jacobian(n, e1, e2);
     const Eigen::Vector2d rhs(-e1.dot(g), -e2.dot(g));
@@ -86,13 +108,13 @@ std::optional<SphereRoot> newton_from(const Field& f, const Eigen::Vector3d& sta
     n = trial;
     g = gt;
     gn = g.norm();
-    if (known && gn > tol && std::any_of(known->begin(), known->end(), [&](const SphereRoot& r) {
+    if (known && gn > f.tolerance(n) && std::any_of(known->begin(), known->end(), [&](const SphereRoot& r) {
           return (r.n_L - n).norm() < opt.capture_chord;
         })) {
       return std::nullopt;
     }
   }
-  if (gn <= tol) return SphereRoot{n, gn, false};
+  if (gn <= f.tolerance(n)) return SphereRoot{n, gn, false};
   return std::nullopt;
 }
 
@@ -101,8 +123,8 @@ std::optional<SphereRoot> newton_from(const Field& f, const Eigen::Vector3d& sta
 std::optional<SphereRoot> newton_root(const model::Potential& u, const ExtraTorque& extra,
                                       const Eigen::Vector3d& start, double torque_scale,
                                       const RootOptions& opt) {
-  const Field f{u, extra};
-  return newton_from(f, start, opt.tolerance * torque_scale, opt, nullptr);
+  const Field f{u, extra, opt.tolerance, torque_scale};
+  return newton_from(f, start, opt, nullptr);
 }
 
 std::vector<Eigen::Vector3d> fibonacci_sphere(std::size_t n) {
@@ -129,8 +151,7 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> tangent_basis(const Eigen::Vector3d&
 
 std::vector<SphereRoot> find_equilibria(const model::Potential& u, const ExtraTorque& extra,
                                         double torque_scale, const RootOptions& opt) {
-  const Field f{u, extra};
-  const double tol = opt.tolerance * torque_scale;
+  const Field f{u, extra, opt.tolerance, torque_scale};
   std::vector<SphereRoot> roots;
 
   // Symmetry points: the +- axes of the terms and the +- cross products of pairs of axes
@@ -154,7 +175,7 @@ std::vector<SphereRoot> find_equilibria(const model::Potential& u, const ExtraTo
     }
     for (const Eigen::Vector3d& n : candidates) {
       const double gn = f.value(n).norm();
-      if (gn <= tol) add_root(roots, {n, gn, true}, opt.merge_angle, f, tol);
+      if (gn <= f.tolerance(n)) add_root(roots, {n, gn, true}, opt.merge_angle, f);
     }
   }
 
@@ -233,9 +254,9 @@ std::vector<SphereRoot> find_equilibria(const model::Potential& u, const ExtraTo
           const double th = a0 == 0.0 ? th0 : x;
           const Eigen::Vector3d n = point(th);
           const double gn = f.value(n).norm();
-          if (gn <= tol) {
+          if (gn <= f.tolerance(n)) {
             const std::size_t before = roots.size();
-            add_root(roots, {n, gn, true}, opt.merge_angle, f, tol);
+            add_root(roots, {n, gn, true}, opt.merge_angle, f);
             if (roots.size() > before) found.push_back(th);
           }
         }
@@ -260,8 +281,8 @@ std::vector<SphereRoot> find_equilibria(const model::Potential& u, const ExtraTo
   }
   // Newton from the seeds last, so that seeds heading for a root already found stop early.
   for (const Eigen::Vector3d& seed : fibonacci_sphere(opt.seeds)) {
-    const auto r = newton_from(f, seed, tol, opt, &roots);
-    if (r) add_root(roots, *r, opt.merge_angle, f, tol);
+    const auto r = newton_from(f, seed, opt, &roots);
+    if (r) add_root(roots, *r, opt.merge_angle, f);
   }
   return roots;
 }

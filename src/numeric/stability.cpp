@@ -52,7 +52,10 @@ HessianResult hessian_stability(const model::Potential& u, const Eigen::Vector3d
 Eigen::Matrix4d damped_linearization(const model::Coefficients& k, double omega_n,
                                      const model::Potential& src, const model::Branch& branch,
                                      const Eigen::Vector3d& n0, double k_d) {
-  const auto [e1, e2] = tangent_basis(n0);
+  // Plain variables, not a structured binding: the lambda below captures them.
+  const auto basis = tangent_basis(n0);
+  const Eigen::Vector3d e1 = basis.first;
+  const Eigen::Vector3d e2 = basis.second;
   auto rates = [&](const Eigen::Vector3d& n, const Eigen::Vector3d& w) {
     const Eigen::Vector3d tau = src.torque(n, branch) - k_d * w;
     const model::ReducedRates r = model::reduced_dynamics(k, omega_n, n, w, tau);
@@ -87,8 +90,12 @@ EigenResult eigen_stability(const model::Coefficients& k, double omega_n, const 
   res.max_real_part = -std::numeric_limits<double>::infinity();
   const auto branches = kink_branches(src, n);
   res.branches = branches.size();
+  double tol = eigen_marginal_tolerance;
   for (const model::Branch& b : branches) {
     const Eigen::Matrix4d a = damped_linearization(k, omega_n, src, b, n, k_d) / k.orbit_rate;
+    // Rounding in the eigenvalues scales with the matrix: a damping far stronger than the
+    // inertia (k_d >> I_T omega_o) cannot resolve a slow mode's sign below this.
+    tol = std::max(tol, 256.0 * std::numeric_limits<double>::epsilon() * a.norm());
     const Eigen::Vector4cd ev = Eigen::EigenSolver<Eigen::Matrix4d>(a, false).eigenvalues();
     double m = -std::numeric_limits<double>::infinity();
     for (int i = 0; i < 4; ++i) m = std::max(m, ev[i].real());
@@ -97,7 +104,6 @@ EigenResult eigen_stability(const model::Coefficients& k, double omega_n, const 
       for (int i = 0; i < 4; ++i) res.eigenvalues[static_cast<std::size_t>(i)] = ev[i];
     }
   }
-  const double tol = eigen_marginal_tolerance;
   res.verdict = res.max_real_part < -tol ? Verdict::stable
                                          : (res.max_real_part > tol ? Verdict::unstable : Verdict::marginal);
   return res;

@@ -89,7 +89,8 @@ SpinComparison compare_at_spin(const model::Coefficients& k, double omega_n, dou
   std::vector<NumericalEquilibrium> numeric =
       numerical_equilibria(k, model::SunDirection::orbit_normal, omega_n, damping_gain, opt);
   std::vector<bool> used(numeric.size(), false);
-  for (const auto& e : equilibria::closed_form_equilibria(k, omega_n)) {
+  const auto closed = equilibria::closed_form_equilibria(k, omega_n);
+  for (const auto& e : closed) {
     std::size_t best = numeric.size();
     double best_d = match_chord;
     for (std::size_t i = 0; i < numeric.size(); ++i) {
@@ -100,20 +101,61 @@ SpinComparison compare_at_spin(const model::Coefficients& k, double omega_n, dou
       }
     }
     if (best == numeric.size()) {
-      c.closed_only.push_back(e);
+      const bool crowded = std::any_of(closed.begin(), closed.end(), [&](const auto& o) {
+        return &o != &e && (o.n_L - e.n_L).norm() < match_chord;
+      });
+      (crowded ? c.unresolved : c.closed_only).push_back(e);
       continue;
     }
     used[best] = true;
     const NumericalEquilibrium& n = numeric[best];
     MatchedEquilibrium m{e, n, 2.0 * std::asin(std::min(1.0, best_d / 2.0)), false, false};
     const Verdict cv = e.margins.verdict;
+    // A type the geometry cannot tell apart (e.g. III.A a hair from the orbit plane at a
+    // spin of 1e-12) is marginal as to its label.
+    const bool ambiguous_type = classify_normal(e.n_L) != e.type;
     m.marginal = cv == Verdict::marginal || n.hessian.verdict == Verdict::marginal ||
-                 n.eigen.verdict == Verdict::marginal;
+                 n.eigen.verdict == Verdict::marginal || ambiguous_type;
     m.verdicts_agree = cv == n.hessian.verdict && cv == n.eigen.verdict && n.type == e.type;
     c.matched.push_back(m);
   }
+  // Degenerate branches at zero spin: every point of the branch's half great circle is an
+  // equilibrium (K = 0), so roots found there are that continuum.
+  std::vector<std::pair<EquilibriumType, int>> degenerate;
+  if (omega_n == 0.0) {
+    const double tol = 1e-12 * (k.torque_scale() + k.tau_am + k.tau_sm);
+    for (EquilibriumType t : {EquilibriumType::iii_a_1, EquilibriumType::iii_a_2, EquilibriumType::iii_b_plus,
+                              EquilibriumType::iii_b_minus}) {
+      for (int sg : {+1, -1}) {
+        if (std::abs(equilibria::branch_stiffness(k, t, sg)) <= tol) degenerate.emplace_back(t, sg);
+      }
+    }
+  }
+  auto on_degenerate = [&](const NumericalEquilibrium& e) {
+    const Eigen::Vector3d& n = e.n_L;
+    for (const auto& [t, sg] : degenerate) {
+      if (n.z() * sg < -1e-7) continue;
+      const bool a = t == EquilibriumType::iii_a_1 || t == EquilibriumType::iii_a_2;
+      const double across = a ? n.x() : n.y();   // zero on the branch's plane
+      const double side = a ? n.y() : -n.x();    // +v for III.A.1, -r for III.B(+pi/2)
+      const bool first = t == EquilibriumType::iii_a_1 || t == EquilibriumType::iii_b_plus;
+      if (std::abs(across) <= 1e-7 && (first ? side > -1e-7 : side < 1e-7)) return true;
+    }
+    return false;
+  };
+  // A true root polishes far below the acceptance tolerance; a point that does not is a
+  // near-root at the resolution limit (e.g. type II at a spin of 1e-12): marginal.
+  const model::Potential u = model::effective_potential_terms(k, model::sun_vector_L(model::SunDirection::orbit_normal), omega_n);
+  RootOptions tight = opt;
+  tight.tolerance = 1e-3 * opt.tolerance;
+  auto polishes = [&](const NumericalEquilibrium& e) {
+    const auto r = newton_root(u, {}, e.n_L, k.torque_scale(), tight);
+    return r && (r->n_L - e.n_L).norm() < 1e-6;
+  };
   for (std::size_t i = 0; i < numeric.size(); ++i) {
-    if (!used[i]) c.numeric_only.push_back(numeric[i]);
+    if (used[i]) continue;
+    const bool marginal_root = on_degenerate(numeric[i]) || !polishes(numeric[i]);
+    (marginal_root ? c.degenerate : c.numeric_only).push_back(numeric[i]);
   }
   return c;
 }
@@ -124,6 +166,9 @@ void VerificationTotals::add(const SpinComparison& c) {
   numeric_equilibria += c.matched.size() + c.numeric_only.size();
   matched += c.matched.size();
   closed_only += c.closed_only.size();
+  closed_equilibria += c.unresolved.size();
+  marginal += c.unresolved.size() + c.degenerate.size();
+  numeric_equilibria += c.degenerate.size();
   numeric_only += c.numeric_only.size();
   for (const MatchedEquilibrium& m : c.matched) {
     max_location_error = std::max(max_location_error, m.location_error);

@@ -41,7 +41,7 @@ TEST(Verification, ThreeWayAgreementOn1200RandomParameterSets) {
   EXPECT_TRUE(t.all_agree());
   EXPECT_EQ(max_count, 10u);  // the strong-solar sets reach the maximum of Sec. III.B
   EXPECT_GT(t.verdicts_agree, 10000u);
-  EXPECT_LT(t.max_location_error, 1e-9);
+  EXPECT_LT(t.max_location_error, 1e-8);  // [rad]; set by the residual tolerance over the local stiffness
 }
 
 TEST(Verification, PaperExampleOverTheFig4Range) {

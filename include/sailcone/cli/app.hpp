@@ -9,8 +9,12 @@
 
 namespace sailcone::cli {
 
-/// Runs the tool with `args` (without the program name), writing to out and err.
-[[nodiscard]] int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+/// Runs the tool with `args` (without the program name), writing to out and err. With
+/// `validate_only` every input is parsed and validated (configs and files read) and the
+/// command stops before any analysis or output: the same exit status and message for bad
+/// input, nothing computed or written (used by the CLI fuzz target).
+[[nodiscard]] int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+                      bool validate_only = false);
 
 /// Parses a finite number given to `flag`; throws std::invalid_argument naming the flag
 /// and the text received.

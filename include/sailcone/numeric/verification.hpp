@@ -65,6 +65,13 @@ struct SpinComparison {
   std::vector<MatchedEquilibrium> matched;
   std::vector<equilibria::Equilibrium> closed_only;      ///< no numerical root near it
   std::vector<NumericalEquilibrium> numeric_only;        ///< no closed-form equilibrium near it
+  /// Closed-form equilibria closer to another one than the root finder resolves (e.g. a
+  /// branch a hair from type II at a spin of 1e-12): marginal, not missing.
+  std::vector<equilibria::Equilibrium> unresolved;
+  /// Numerical roots on a degenerate branch (K of Eqs. 28-30 zero to rounding, at zero spin:
+  /// a continuum the paper excludes as non-generic), or roots only to the acceptance
+  /// tolerance (at the resolution limit): marginal, not extra.
+  std::vector<NumericalEquilibrium> degenerate;
   [[nodiscard]] bool agrees() const;                     ///< all matched and agreeing (or marginal)
 };
 
