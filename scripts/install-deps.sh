@@ -9,6 +9,7 @@ packages=(
   libgnuplot-iostream-dev gnuplot-nox
   libboost-dev libboost-iostreams-dev
   libcli11-dev libgtest-dev libbenchmark-dev
+  clang libclang-rt-14-dev   # the libFuzzer targets (preset fuzz)
 )
 
 missing=()

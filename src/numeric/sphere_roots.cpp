@@ -35,6 +35,19 @@ struct Field {
     if (extra) sum += extra(n).norm();
     return relative_tolerance * sum + 16.0 * std::numeric_limits<double>::epsilon() * stiffness;
   }
+  /// |G| small enough for a root at n; the local tolerance is only computed when |G| is
+  /// below its upper bound (every term's weight is at most 1), which keeps Newton cheap.
+  bool is_root(const Eigen::Vector3d& n, double gn) const {
+    if (gn > upper_tolerance) return false;
+    return gn <= tolerance(n);
+  }
+  double upper_tolerance = std::numeric_limits<double>::infinity();
+  void set_upper_tolerance() {
+    double gains = 0.0;
+    for (std::size_t i = 0; i < u.count; ++i) gains += std::abs(u.terms[i].gain);
+    upper_tolerance = extra ? std::numeric_limits<double>::infinity()
+                            : relative_tolerance * (base_scale + gains) + 16.0 * std::numeric_limits<double>::epsilon() * gains;
+  }
 
   Eigen::Vector3d value(const Eigen::Vector3d& n) const {
     Eigen::Vector3d g = u.sphere_gradient(n);
@@ -70,7 +83,7 @@ void add_root(std::vector<SphereRoot>& roots, const SphereRoot& r, double merge_
     const bool same = chord < merge_angle ||
                       (chord < 1e-2 && [&] {
                         const Eigen::Vector3d mid = (o.n_L + r.n_L).normalized();
-                        return f.value(mid).norm() <= f.tolerance(mid);
+                        return f.is_root(mid, f.value(mid).norm());
                       }());
     if (same) {
       if (r.residual < o.residual) o = r;
@@ -87,7 +100,7 @@ std::optional<SphereRoot> newton_from(const Field& f, const Eigen::Vector3d& sta
   Eigen::Vector3d n = start.normalized();
   Eigen::Vector3d g = f.value(n);
   double gn = g.norm();
-  for (int it = 0; it < opt.max_iterations && gn > f.tolerance(n); ++it) {
+  for (int it = 0; it < opt.max_iterations && !f.is_root(n, gn); ++it) {
     const auto [e1, e2] = tangent_basis(n);
     const Eigen::Matrix2d j = f.jacobian(n, e1, e2);
     const Eigen::Vector2d rhs(-e1.dot(g), -e2.dot(g));
@@ -108,13 +121,13 @@ std::optional<SphereRoot> newton_from(const Field& f, const Eigen::Vector3d& sta
     n = trial;
     g = gt;
     gn = g.norm();
-    if (known && gn > f.tolerance(n) && std::any_of(known->begin(), known->end(), [&](const SphereRoot& r) {
+    if (known && !f.is_root(n, gn) && std::any_of(known->begin(), known->end(), [&](const SphereRoot& r) {
           return (r.n_L - n).norm() < opt.capture_chord;
         })) {
       return std::nullopt;
     }
   }
-  if (gn <= f.tolerance(n)) return SphereRoot{n, gn, false};
+  if (f.is_root(n, gn)) return SphereRoot{n, gn, false};
   return std::nullopt;
 }
 
@@ -123,7 +136,8 @@ std::optional<SphereRoot> newton_from(const Field& f, const Eigen::Vector3d& sta
 std::optional<SphereRoot> newton_root(const model::Potential& u, const ExtraTorque& extra,
                                       const Eigen::Vector3d& start, double torque_scale,
                                       const RootOptions& opt) {
-  const Field f{u, extra, opt.tolerance, torque_scale};
+  Field f{u, extra, opt.tolerance, torque_scale};
+  f.set_upper_tolerance();
   return newton_from(f, start, opt, nullptr);
 }
 
@@ -151,7 +165,8 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> tangent_basis(const Eigen::Vector3d&
 
 std::vector<SphereRoot> find_equilibria(const model::Potential& u, const ExtraTorque& extra,
                                         double torque_scale, const RootOptions& opt) {
-  const Field f{u, extra, opt.tolerance, torque_scale};
+  Field f{u, extra, opt.tolerance, torque_scale};
+  f.set_upper_tolerance();
   std::vector<SphereRoot> roots;
 
   // Symmetry points: the +- axes of the terms and the +- cross products of pairs of axes
@@ -175,7 +190,7 @@ std::vector<SphereRoot> find_equilibria(const model::Potential& u, const ExtraTo
     }
     for (const Eigen::Vector3d& n : candidates) {
       const double gn = f.value(n).norm();
-      if (gn <= f.tolerance(n)) add_root(roots, {n, gn, true}, opt.merge_angle, f);
+      if (f.is_root(n, gn)) add_root(roots, {n, gn, true}, opt.merge_angle, f);
     }
   }
 
@@ -254,7 +269,7 @@ std::vector<SphereRoot> find_equilibria(const model::Potential& u, const ExtraTo
           const double th = a0 == 0.0 ? th0 : x;
           const Eigen::Vector3d n = point(th);
           const double gn = f.value(n).norm();
-          if (gn <= f.tolerance(n)) {
+          if (f.is_root(n, gn)) {
             const std::size_t before = roots.size();
             add_root(roots, {n, gn, true}, opt.merge_angle, f);
             if (roots.size() > before) found.push_back(th);
