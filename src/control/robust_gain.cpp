@@ -72,6 +72,14 @@ WorstCase worst_case(const ParameterBox& box, model::SunDirection sun, const Eig
   return best;
 }
 
+void record_worst(RobustGainResult& r, double k, const WorstCase& w) {
+  r.k_robust = k;
+  r.worst = w.p;
+  r.worst_pointing_error = w.eval.pointing_error;
+  r.worst_hessian_min = w.eval.hessian_min;
+  r.worst_violation = w.eval.violation;
+}
+
 }  // namespace
 
 PointEvaluation evaluate_point(const std::array<double, 6>& p, model::SunDirection sun,
@@ -109,11 +117,7 @@ RobustGainResult robust_min_gain(const ParameterBox& box, model::SunDirection su
     hi *= 2.0;
     if (++guard > 60) {
       r.found = false;
-      r.k_robust = hi;
-      r.worst = w.p;
-      r.worst_pointing_error = w.eval.pointing_error;
-      r.worst_hessian_min = w.eval.hessian_min;
-      r.worst_violation = w.eval.violation;
+      record_worst(r, hi, w);
       r.evaluations = evals;
       return r;
     }
@@ -151,11 +155,7 @@ RobustGainResult robust_min_gain(const ParameterBox& box, model::SunDirection su
     (void)feasible(hi, at_hi);
   }
   r.found = true;
-  r.k_robust = hi;
-  r.worst = at_hi.p;
-  r.worst_pointing_error = at_hi.eval.pointing_error;
-  r.worst_hessian_min = at_hi.eval.hessian_min;
-  r.worst_violation = at_hi.eval.violation;
+  record_worst(r, hi, at_hi);
   r.last_global_code = gcode;
   r.last_local_code = lcode;
   r.evaluations = evals;

@@ -7,17 +7,13 @@
 #include "sailcone/constants.hpp"
 #include "sailcone/control/controlled_margins.hpp"
 #include "sailcone/control/potential_control.hpp"
-#include "sailcone/version.hpp"
 
 namespace sailcone::io {
 
 namespace {
 
 ojson header(std::string_view schema) {
-  ojson j;
-  j["schema"] = schema;
-  j["schema_version"] = schema_version;
-  j["generator"] = {{"name", "sailcone"}, {"version", std::string(version())}};
+  ojson j = document_header(schema);
   j["gain_convention"] = control::gain_convention;
   return j;
 }

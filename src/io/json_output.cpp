@@ -12,15 +12,17 @@
 
 namespace sailcone::io {
 
-namespace {
-
-ojson header(std::string_view schema) {
+ojson document_header(std::string_view schema) {
   ojson j;
   j["schema"] = schema;
   j["schema_version"] = schema_version;
   j["generator"] = {{"name", "sailcone"}, {"version", std::string(version())}};
   return j;
 }
+
+namespace {
+
+ojson header(std::string_view schema) { return document_header(schema); }
 
 ojson method_json(const Case& c, bool verify, double damping_gain) {
   const auto app = numeric::closed_form_applicability(c.coefficients, c.sun);

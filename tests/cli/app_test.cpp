@@ -1,6 +1,7 @@
 // The command line: help and version, the three commands, and bad input (exit status 2,
 // a one-line message naming the flag or key, nothing written).
 #include "sailcone/cli/app.hpp"
+#include "support/cli_call.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -15,17 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string out;
-  std::string err;
-};
-
-Result call(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = run(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using Result = test::CliResult;
+Result call(const std::vector<std::string>& args) { return test::call_cli(args); }
 
 class Cli : public ::testing::Test {
  protected:

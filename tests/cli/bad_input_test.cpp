@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/cli/app.hpp"
+#include "support/cli_call.hpp"
 #include "sailcone/io/config.hpp"
 
 namespace sailcone::cli {
@@ -22,17 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct Result {
-  int code;
-  std::string out;
-  std::string err;
-};
-
-Result call(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = run(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using Result = test::CliResult;
+Result call(const std::vector<std::string>& args) { return test::call_cli(args); }
 
 fs::path scratch() {
   static const fs::path dir = [] {

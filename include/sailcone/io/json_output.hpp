@@ -19,6 +19,9 @@ using ojson = nlohmann::ordered_json;
 
 inline constexpr int schema_version = 1;
 
+/// `schema`, `schema_version` and `generator` of every document.
+[[nodiscard]] ojson document_header(std::string_view schema);
+
 /// The case: origin, the validated inputs, which form the coefficients came from.
 [[nodiscard]] ojson case_json(const Case& c);
 /// Every derived quantity with its unit.
