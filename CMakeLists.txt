@@ -76,6 +76,8 @@ add_library(sailcone
   src/control/controlled_margins.cpp
   src/control/min_gain.cpp
   src/control/robust_gain.cpp
+  src/sim/attitude_dynamics.cpp
+  src/sim/simulator.cpp
   src/io/config.cpp
   src/io/atomic_file.cpp
   src/io/json_output.cpp

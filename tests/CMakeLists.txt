@@ -19,6 +19,8 @@ add_executable(sailcone_tests
   control/controlled_margins_test.cpp
   control/min_gain_test.cpp
   control/robust_gain_test.cpp
+  sim/simulator_test.cpp
+  sim/attitude_dynamics_test.cpp
   model/solar_force_test.cpp
   io/config_test.cpp
   io/atomic_file_test.cpp

@@ -1,0 +1,115 @@
+#include "sailcone/sim/attitude_dynamics.hpp"
+
+#include <cmath>
+
+#include "sailcone/control/potential_control.hpp"
+#include "sailcone/model/torques.hpp"
+
+namespace sailcone::sim {
+
+namespace {
+Eigen::Quaterniond quat(const State& x) { return Eigen::Quaterniond(x[0], x[1], x[2], x[3]).normalized(); }
+}  // namespace
+
+Eigen::Matrix3d axisymmetric_inertia(double i_n, double i_t) {
+  return Eigen::Vector3d(i_t, i_t, i_n).asDiagonal();
+}
+
+AttitudeDynamics::AttitudeDynamics(const Plant& plant) : plant_(plant) {
+  inertia_inv_ = plant_.inertia_C.inverse();
+  const auto& im = plant_.imperfections;
+  misalign_ = Eigen::AngleAxisd(im.misalign_tilt, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+              Eigen::AngleAxisd(im.misalign_rotation, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  sun_A_ = Eigen::Vector3d(std::sin(im.sun_offset), 0.0, std::cos(im.sun_offset));
+}
+
+Eigen::Matrix3d AttitudeDynamics::lvlh_from_inertial(double t) const {
+  const double u = plant_.coefficients.orbit_rate * t;
+  Eigen::Matrix3d r_al;  // columns: r, v, o in A
+  r_al << std::cos(u), -std::sin(u), 0.0, std::sin(u), std::cos(u), 0.0, 0.0, 0.0, 1.0;
+  return r_al.transpose();
+}
+
+Eigen::Vector3d AttitudeDynamics::body_torque(const Eigen::Matrix3d& r_ac, const Eigen::Vector3d& w_c,
+                                              double t, Snapshot* out) const {
+  const model::Coefficients& k = plant_.coefficients;
+  const Controls& c = plant_.controls;
+  const Eigen::Matrix3d r_la = lvlh_from_inertial(t);
+  const Eigen::Matrix3d r_lc = r_la * r_ac;
+  const Eigen::Vector3d n_L = r_lc.col(2);
+  const Eigen::Vector3d s_L = r_la * sun_A_;
+  const Eigen::Vector3d o_L(0.0, 0.0, 1.0);
+  // ^L omega_C = ^A omega_C - omega_o o; ^L omega_B is its part transverse to n.
+  const Eigen::Vector3d w_lc_L = r_lc * w_c - k.orbit_rate * o_L;
+  const Eigen::Vector3d w_bl_L = w_lc_L - n_L.dot(w_lc_L) * n_L;
+  const double omega_n = w_c.z();
+
+  const Eigen::Vector3d t_aero = model::aero_torque_L(k, n_L);
+  const Eigen::Vector3d t_solar = model::solar_torque_L(k, n_L, s_L);
+  // Eq. (21) with the full tensor: 3 omega_o^2 r x (I r), evaluated in C.
+  const Eigen::Vector3d r_C = r_lc.transpose().col(0);
+  const Eigen::Vector3d t_grav_C = 3.0 * k.orbit_rate * k.orbit_rate * r_C.cross(plant_.inertia_C * r_C);
+
+  const double setpoint = c.spin_setpoint * (1.0 + plant_.imperfections.spin_setpoint_error);
+  const Eigen::Vector3d t_spin_L = c.spin_gain * (setpoint - omega_n) * n_L;
+  const Eigen::Vector3d t_damp_L = -c.damping_gain * w_bl_L;
+  const Eigen::Vector3d t_pot_L = c.potential_gain > 0.0 ? control::control_torque_L(n_L, c.target_L, c.potential_gain)
+                                                         : Eigen::Vector3d::Zero();
+  // The actuators' error acts in the body frame.
+  const Eigen::Matrix3d r_cl = r_lc.transpose();
+  const Eigen::Vector3d spin_C = misalign_ * (r_cl * t_spin_L);
+  const Eigen::Vector3d damp_C = misalign_ * (r_cl * t_damp_L);
+  const Eigen::Vector3d pot_C = misalign_ * (r_cl * t_pot_L);
+  if (out) {
+    out->n_L = n_L;
+    out->omega_BL_L = w_bl_L;
+    out->omega_n = omega_n;
+    out->tau_aero_L = t_aero;
+    out->tau_solar_L = t_solar;
+    out->tau_gravity_L = r_lc * t_grav_C;
+    out->tau_spin_L = r_lc * spin_C;
+    out->tau_damping_L = r_lc * damp_C;
+    out->tau_potential_L = r_lc * pot_C;
+    out->s_L = s_L;
+  }
+  return r_cl * (t_aero + t_solar) + t_grav_C + spin_C + damp_C + pot_C;
+}
+
+void AttitudeDynamics::operator()(const State& x, State& dxdt, double t) {
+  ++calls_;
+  const Eigen::Quaterniond q = quat(x);
+  const Eigen::Vector3d w(x[4], x[5], x[6]);
+  const Eigen::Vector3d tau = body_torque(q.toRotationMatrix(), w, t, nullptr);
+  const Eigen::Vector3d w_dot = inertia_inv_ * (tau - w.cross(plant_.inertia_C * w));
+  // dq/dt = 1/2 q (0, w), with the raw (unnormalized) components so the flow is smooth.
+  const Eigen::Quaterniond qr(x[0], x[1], x[2], x[3]);
+  const Eigen::Quaterniond dq = qr * Eigen::Quaterniond(0.0, w.x(), w.y(), w.z());
+  dxdt = {0.5 * dq.w(), 0.5 * dq.x(), 0.5 * dq.y(), 0.5 * dq.z(), w_dot.x(), w_dot.y(), w_dot.z()};
+}
+
+Snapshot AttitudeDynamics::snapshot(const State& x, double t) const {
+  Snapshot s{};
+  (void)body_torque(quat(x).toRotationMatrix(), Eigen::Vector3d(x[4], x[5], x[6]), t, &s);
+  return s;
+}
+
+State initial_state(const Plant& plant, double beta, double phi, const Eigen::Vector3d& omega_BL_L, double omega_n) {
+  const model::Coefficients& k = plant.coefficients;
+  // At t = 0, L = A. Body z = n; body x = the component of r (or v) normal to n.
+  const Eigen::Vector3d n = model::normal_from_angles(beta, phi);
+  Eigen::Vector3d ref = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d x = (ref - n.dot(ref) * n).normalized();
+  Eigen::Matrix3d r_ac;
+  r_ac.col(0) = x;
+  r_ac.col(1) = n.cross(x);
+  r_ac.col(2) = n;
+  const Eigen::Quaterniond q(r_ac);
+  // ^A omega_C = omega_o o + ^L omega_B + omega_s n, with omega_s = omega_n - omega_o o.n.
+  const Eigen::Vector3d o(0.0, 0.0, 1.0);
+  const Eigen::Vector3d w_bl = omega_BL_L - n.dot(omega_BL_L) * n;
+  const Eigen::Vector3d w_A = k.orbit_rate * o + w_bl + (omega_n - k.orbit_rate * o.dot(n)) * n;
+  const Eigen::Vector3d w_C = r_ac.transpose() * w_A;
+  return {q.w(), q.x(), q.y(), q.z(), w_C.x(), w_C.y(), w_C.z()};
+}
+
+}  // namespace sailcone::sim

@@ -1,0 +1,79 @@
+// The full rigid-body right-hand side: the torques it applies are the model's (Eqs. 17, 19,
+// 21/23, 65, 66, 70), an equilibrium in L stays put, and the initial state has the asked spin.
+#include "sailcone/sim/attitude_dynamics.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "sailcone/constants.hpp"
+#include "sailcone/control/potential_control.hpp"
+#include "sailcone/io/config.hpp"
+#include "sailcone/model/torques.hpp"
+
+namespace sailcone::sim {
+namespace {
+
+Plant paper_plant() {
+  const auto k = io::default_case().coefficients;
+  return {k, axisymmetric_inertia(k.inertia_normal, k.inertia_transverse), {}, {}};
+}
+
+TEST(AttitudeDynamics, TorquesAreTheModelsOnes) {
+  Plant p = paper_plant();
+  p.controls.damping_gain = 3e-3;
+  p.controls.potential_gain = 1e-4;
+  p.controls.target_L = model::normal_from_angles(0.524, constants::pi);
+  p.controls.spin_gain = 0.02;
+  p.controls.spin_setpoint = -1.0 * p.coefficients.orbit_rate;
+  const auto& k = p.coefficients;
+  const AttitudeDynamics dyn(p);
+  const State x = initial_state(p, 1.1, 0.4, Eigen::Vector3d(0.2, -0.1, 0.3) * k.orbit_rate, -1.2 * k.orbit_rate);
+  const Snapshot s = dyn.snapshot(x, 0.0);
+  EXPECT_NEAR((s.n_L - model::normal_from_angles(1.1, 0.4)).norm(), 0.0, 1e-14);
+  EXPECT_NEAR(s.omega_n, -1.2 * k.orbit_rate, 1e-15);
+  EXPECT_NEAR(s.omega_BL_L.dot(s.n_L), 0.0, 1e-18);
+  EXPECT_NEAR((s.tau_aero_L - model::aero_torque_L(k, s.n_L)).norm(), 0.0, 1e-20);
+  EXPECT_NEAR((s.tau_solar_L - model::solar_torque_L(k, s.n_L, model::o_hat_L)).norm(), 0.0, 1e-20);
+  // Eq. (21) with the tensor equals Eq. (23) for the axisymmetric craft.
+  EXPECT_NEAR((s.tau_gravity_L - model::gravity_torque_L(k, s.n_L)).norm(), 0.0, 1e-18);
+  EXPECT_NEAR((s.tau_damping_L + 3e-3 * s.omega_BL_L).norm(), 0.0, 1e-20);
+  EXPECT_NEAR((s.tau_potential_L - control::control_torque_L(s.n_L, p.controls.target_L, 1e-4)).norm(), 0.0, 1e-20);
+  EXPECT_NEAR((s.tau_spin_L - 0.02 * (-1.0 + 1.2) * k.orbit_rate * s.n_L).norm(), 0.0, 1e-18);
+}
+
+TEST(AttitudeDynamics, MisalignmentRotatesTheControlTorqueInTheBody) {
+  Plant p = paper_plant();
+  p.controls.damping_gain = 3e-3;
+  const State x = initial_state(p, 1.0, 0.0, Eigen::Vector3d(0.5, 0.2, 0.0) * p.coefficients.orbit_rate, 0.0);
+  const Snapshot ideal = AttitudeDynamics(p).snapshot(x, 0.0);
+  p.imperfections.misalign_rotation = 6.0 * constants::pi / 180.0;  // Fig. 10
+  p.imperfections.misalign_tilt = 6.0 * constants::pi / 180.0;
+  const Snapshot bent = AttitudeDynamics(p).snapshot(x, 0.0);
+  EXPECT_NEAR(bent.tau_damping_L.norm(), ideal.tau_damping_L.norm(), 1e-18);
+  const double angle = std::acos(bent.tau_damping_L.normalized().dot(ideal.tau_damping_L.normalized()));
+  EXPECT_GT(angle, 0.05);  // turned by several degrees
+  EXPECT_GT(std::abs(bent.tau_damping_L.dot(bent.n_L)), 1e-3 * bent.tau_damping_L.norm());  // tilted off n
+}
+
+TEST(AttitudeDynamics, EquilibriumInLStaysAtRest) {
+  // III.A.1- at -1.036 (Fig. 6's end): ^L omega_B = 0 and n fixed in L, so d(omega)/dt is
+  // the rotation of omega with L, and the body rates seen in L do not change.
+  const Plant p = paper_plant();
+  const auto& k = p.coefficients;
+  AttitudeDynamics dyn(p);
+  const State x = initial_state(p, 2.0604401121835068, 0.0, Eigen::Vector3d::Zero(), -1.036 * k.orbit_rate);
+  State dx{};
+  dyn(x, dx, 0.0);
+  // ^A omega_C = omega_o o + omega_s n is constant in L, so in C its rate equals
+  // -(^C omega_L) x w = -(omega_s n) x w ... simplest: the torque balances the gyroscopic term.
+  const Eigen::Vector3d w(x[4], x[5], x[6]);
+  const Eigen::Vector3d w_dot(dx[4], dx[5], dx[6]);
+  // In L the body's angular velocity is fixed; in C it rotates at -omega_s about n.
+  const double omega_s = -1.036 * k.orbit_rate - k.orbit_rate * std::cos(2.0604401121835068);
+  const Eigen::Vector3d expected = -Eigen::Vector3d(0, 0, omega_s).cross(w);
+  EXPECT_NEAR((w_dot - expected).norm(), 0.0, 1e-12 * k.orbit_rate * k.orbit_rate);
+}
+
+}  // namespace
+}  // namespace sailcone::sim

@@ -1,0 +1,151 @@
+// The attitude simulator against the paper's simulations (Figs. 5-7) and two invariants:
+// V of Eq. (53) conserved without damping or spin control, and the decay of a small offset
+// at the rate of the damped linearization's slowest eigenvalue (numeric/stability).
+#include "sailcone/sim/simulator.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "sailcone/constants.hpp"
+#include "sailcone/io/config.hpp"
+#include "sailcone/model/potential.hpp"
+#include "sailcone/model/torques.hpp"
+#include "sailcone/numeric/stability.hpp"
+#include "sailcone/numeric/verification.hpp"
+
+namespace sailcone::sim {
+namespace {
+
+constexpr double pi = constants::pi;
+
+Plant paper_plant(double k_d) {
+  const auto k = io::default_case().coefficients;
+  Plant p{k, axisymmetric_inertia(k.inertia_normal, k.inertia_transverse), {}, {}};
+  p.controls.damping_gain = k_d;
+  return p;
+}
+
+TEST(Simulator, VIsConservedWithoutDampingAndSpinControl) {
+  // Eq. (53): V = 1/2 I_T |^L omega_B|^2 + V_2(n) at fixed omega_n. Relative drift measured
+  // against omega_o^2 I_n, the scale of V's variations; <= 1e-8 over 3 orbits.
+  const Plant p = paper_plant(0.0);
+  const auto& k = p.coefficients;
+  const double w_n = -1.036 * k.orbit_rate;
+  const State x0 = initial_state(p, 1.0, 0.7, Eigen::Vector3d(0.3, -0.2, 0.0) * k.orbit_rate, w_n);
+  IntegrationOptions o;
+  o.duration_orbits = 3.0;
+  o.samples_per_orbit = 50.0;
+  o.relative_tolerance = 1e-12;
+  o.absolute_tolerance = 1e-14;
+  const Trajectory tr = simulate(p, x0, o);
+  const auto u = model::effective_potential_terms(k, model::o_hat_L, w_n);
+  auto energy = [&](const Sample& s) {
+    return 0.5 * k.inertia_transverse * s.snapshot.omega_BL_L.squaredNorm() + u.value(s.snapshot.n_L);
+  };
+  const double v0 = energy(tr.samples.front());
+  double drift = 0.0, swing = 0.0;
+  for (const Sample& s : tr.samples) {
+    drift = std::max(drift, std::abs(energy(s) - v0));
+    swing = std::max(swing, std::abs(u.value(s.snapshot.n_L) - u.value(tr.samples.front().snapshot.n_L)));
+    EXPECT_NEAR(s.snapshot.omega_n, w_n, 1e-12 * k.orbit_rate);  // Eq. (10): no normal torque
+  }
+  EXPECT_LE(drift, 1e-8 * k.torque_scale());
+  EXPECT_GT(swing, 1e-2 * k.torque_scale());  // the attitude really moved
+}
+
+TEST(Simulator, SmallOffsetDecaysAtTheLinearizationsRate) {
+  // III.A.1- at omega_no/omega_o = -1.036 with k_d = 3e-3 (Fig. 6's end state, off every
+  // kink): the pointing error decays as exp(sigma t), sigma the largest real part of the
+  // damped linearization (numeric/stability), within 5 %.
+  const Plant p = paper_plant(3e-3);
+  const auto& k = p.coefficients;
+  const double w_n = -1.036 * k.orbit_rate;
+  const double beta_eq = 2.0604401121835068;  // tools/paper_example_reference.py
+  const Eigen::Vector3d n_eq = model::normal_from_angles(beta_eq, 0.0);
+  const auto ev = numeric::eigen_stability(k, w_n, model::environment_potential(k, model::o_hat_L), n_eq, 3e-3);
+  ASSERT_EQ(ev.verdict, equilibria::Verdict::stable);
+  ASSERT_EQ(ev.branches, 1u);
+  const double sigma = ev.max_real_part * k.orbit_rate;  // [1/s]
+  const State x0 = initial_state(p, beta_eq + 1e-4, 1e-4, Eigen::Vector3d::Zero(), w_n);
+  IntegrationOptions o;
+  o.duration_orbits = 8.0;
+  o.samples_per_orbit = 200.0;
+  o.relative_tolerance = 1e-12;
+  o.absolute_tolerance = 1e-15;
+  const Trajectory tr = simulate(p, x0, o);
+  // Least-squares slope of the log pointing error after the faster modes died; the
+  // oscillation of a complex pair averages out over whole periods.
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  std::size_t m = 0;
+  for (const Sample& s : tr.samples) {
+    if (s.t_orbits < 3.0) continue;
+    const double err = std::atan2(s.snapshot.n_L.cross(n_eq).norm(), s.snapshot.n_L.dot(n_eq));
+    const double y = std::log(err);
+    sx += s.t;
+    sy += y;
+    sxx += s.t * s.t;
+    sxy += s.t * y;
+    ++m;
+  }
+  const double mm = static_cast<double>(m);
+  const double slope = (mm * sxy - sx * sy) / (mm * sxx - sx * sx);
+  EXPECT_NEAR(slope, sigma, 0.05 * std::abs(sigma));
+}
+
+struct FigureRun {
+  double beta0, phi0, spin_ratio, k_n, orbits;
+  double beta_end, phi_end;  // the paper's stated end state
+};
+
+Sample run_figure(const FigureRun& f) {
+  Plant p = paper_plant(3e-3);
+  const auto& k = p.coefficients;
+  if (f.k_n > 0.0) {
+    p.controls.potential_gain = f.k_n;
+    p.controls.target_L = model::normal_from_angles(0.524, pi);
+  }
+  IntegrationOptions o;
+  o.duration_orbits = f.orbits;
+  o.samples_per_orbit = 20.0;
+  return simulate(p, initial_state(p, f.beta0, f.phi0, Eigen::Vector3d::Zero(), f.spin_ratio * k.orbit_rate), o)
+      .samples.back();
+}
+
+TEST(Simulator, Fig5ConvergesToIAfromNearIB) {
+  // Fig. 5: omega_no/omega_o = 1.5, start 0.001 rad from beta = pi, reaches beta = 0 in
+  // about 14 orbits (k_d = 3e-3). The offset direction is not given (ERRATA 15): beta.
+  const Sample s = run_figure({pi - 0.001, 0.0, 1.5, 0.0, 14.0, 0.0, 0.0});
+  EXPECT_NEAR(s.beta, 0.0, 0.01);
+}
+
+TEST(Simulator, Fig6LeavesTheUnstableOrbitRaiserForIIIA1) {
+  // Fig. 6: from 0.01 rad off III.A.2+ (beta 0.524, phi pi) at -1.036 to beta = 2.06, phi = 0
+  // in about 8 orbits.
+  const Sample s = run_figure({0.524 + 0.01, pi, -1.036, 0.0, 12.0, 2.06, 0.0});
+  EXPECT_NEAR(s.beta, 2.06, 0.01);
+  EXPECT_NEAR(s.phi, 0.0, 0.01);
+  // The end state is the equilibrium the analysis engine calls the only stable one there.
+  const auto k = io::default_case().coefficients;
+  const auto eqs = numeric::numerical_equilibria(k, model::SunDirection::orbit_normal, -1.036 * k.orbit_rate, 3e-3);
+  bool matched = false;
+  for (const auto& e : eqs) {
+    if ((e.n_L - s.snapshot.n_L).norm() < 1e-3) matched = e.eigen.verdict == equilibria::Verdict::stable;
+  }
+  EXPECT_TRUE(matched);
+}
+
+TEST(Simulator, Fig7PotentialControlHoldsTheOrbitRaiser) {
+  // Fig. 7: k_n = 1e-4 toward III.A.2+ (0.524, pi), start near III.A.1- (2.06, 0): reaches
+  // beta = 0.524, phi = pi. The start offset is -0.01 rad in beta (ERRATA 15): with +0.01 the
+  // same run ends at the controlled system's other stable equilibrium (beta 2.186, phi pi),
+  // the one min-gain lists (ERRATA 13).
+  const Sample s = run_figure({2.0604401 - 0.01, 0.0, -1.036, 1e-4, 10.0, 0.524, pi});
+  EXPECT_NEAR(s.beta, 0.524, 0.01);
+  EXPECT_NEAR(std::abs(s.phi), pi, 0.01);
+  const Sample other = run_figure({2.0604401 + 0.01, 0.0, -1.036, 1e-4, 10.0, 2.186, pi});
+  EXPECT_NEAR(other.beta, 2.1859, 0.01);
+}
+
+}  // namespace
+}  // namespace sailcone::sim
