@@ -33,7 +33,8 @@ add_executable(sailcone_tests
   equilibria/edge_cases_test.cpp
 )
 target_include_directories(sailcone_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sailcone_tests PRIVATE sailcone::sailcone GTest::gtest GTest::gtest_main
+find_package(fmt REQUIRED)
+target_link_libraries(sailcone_tests PRIVATE sailcone::sailcone fmt::fmt GTest::gtest GTest::gtest_main
                       sailcone_warnings)
 target_compile_definitions(sailcone_tests PRIVATE
   SAILCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

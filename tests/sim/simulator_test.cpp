@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "sailcone/constants.hpp"
@@ -51,6 +52,7 @@ TEST(Simulator, VIsConservedWithoutDampingAndSpinControl) {
     EXPECT_NEAR(s.snapshot.omega_n, w_n, 1e-12 * k.orbit_rate);  // Eq. (10): no normal torque
   }
   EXPECT_LE(drift, 1e-8 * k.torque_scale());
+  RecordProperty("relative_drift", fmt::format("{:.3e}", drift / k.torque_scale()));
   EXPECT_GT(swing, 1e-2 * k.torque_scale());  // the attitude really moved
 }
 
