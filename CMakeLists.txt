@@ -78,14 +78,18 @@ add_library(sailcone
   src/control/robust_gain.cpp
   src/sim/attitude_dynamics.cpp
   src/sim/simulator.cpp
+  src/sim/metrics.cpp
   src/io/config.cpp
   src/io/atomic_file.cpp
   src/io/json_output.cpp
   src/io/text_report.cpp
   src/io/uncertainty.cpp
   src/io/control_json.cpp
+  src/io/simulation_config.cpp
+  src/io/simulation_output.cpp
   src/plot/bifurcation_plot.cpp
   src/plot/min_gain_plot.cpp
+  src/plot/simulation_plot.cpp
   src/cli/app.cpp
   ${embedded_default}
   ${embedded_style}

@@ -21,6 +21,7 @@ add_executable(sailcone_tests
   control/robust_gain_test.cpp
   sim/simulator_test.cpp
   sim/attitude_dynamics_test.cpp
+  sim/metrics_test.cpp
   model/solar_force_test.cpp
   io/config_test.cpp
   io/atomic_file_test.cpp

@@ -20,6 +20,10 @@
 #include "sailcone/io/control_json.hpp"
 #include "sailcone/io/uncertainty.hpp"
 #include "sailcone/plot/min_gain_plot.hpp"
+#include "sailcone/io/simulation_config.hpp"
+#include "sailcone/io/simulation_output.hpp"
+#include "sailcone/plot/simulation_plot.hpp"
+#include "sailcone/sim/metrics.hpp"
 #include "sailcone/io/atomic_file.hpp"
 #include "sailcone/io/config.hpp"
 #include "sailcone/io/errors.hpp"
@@ -418,6 +422,38 @@ int run_min_gain(const MinGainArgs& a, const RunContext& ctx, std::ostream& out)
   return io::exit_success;
 }
 
+struct SimulateArgs {
+  std::string file;
+  std::string out_dir = "out";
+};
+
+int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out) {
+  io::SimulationSpec spec = io::load_simulation_file(a.file);
+  const std::filesystem::path dir(a.out_dir);
+  check_outputs(dir, {"trajectory.csv", "trajectory.json", "metrics.json", "path.png", "path.svg", "torques.png",
+                      "torques.svg"}, ctx.force);
+  if (ctx.validate_only) return io::exit_success;
+  io::prepare_output_directory(dir, "--out");
+  const sim::Trajectory tr = sim::simulate(spec.plant, spec.initial, spec.integration);
+  if (!spec.reference_given) spec.metrics.reference_L = tr.samples.back().snapshot.n_L;
+  const sim::RunMetrics m = sim::run_metrics(spec.plant, tr, spec.metrics);
+  {
+    io::AtomicFile csv(dir / "trajectory.csv");
+    io::write_trajectory_csv(csv.stream(), tr);
+    csv.commit();
+  }
+  {
+    io::AtomicFile js(dir / "trajectory.json");
+    io::write_trajectory_json(js.stream(), spec, tr);
+    js.commit();
+  }
+  io::write_file_atomically(dir / "metrics.json", io::metrics_document(spec, m).dump(2) + "\n");
+  plot::write_simulation_plots(tr, spec.c.description.empty() ? a.file : spec.c.description.substr(0, 80), dir);
+  out << io::metrics_text(m);
+  out << fmt::format("wrote {}/trajectory.csv, trajectory.json, metrics.json, path.png/.svg, torques.png/.svg\n", a.out_dir);
+  return io::exit_success;
+}
+
 }  // namespace
 
 double parse_finite(std::string_view flag, const std::string& text) {
@@ -522,6 +558,12 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   mgc->add_flag("--json", mg.json, "Print the sailcone.min_gain JSON document");
   mgc->add_flag("--force", ctx.force, "Replace existing outputs in --out");
 
+  SimulateArgs simargs;
+  auto* simc = app.add_subcommand("simulate", "Simulate the attitude (Eq. 1) with its controls; time series, metrics and plots");
+  simc->add_option("FILE", simargs.file, "Simulation config (README: Simulation config)")->required();
+  simc->add_option("--out", simargs.out_dir, "Output directory")->capture_default_str();
+  simc->add_flag("--force", ctx.force, "Replace existing outputs in --out");
+
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     app.parse(reversed);
@@ -550,6 +592,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     if (*bifc) return run_bifurcation(bif, ctx, out);
     if (*verc) return run_verify(ver, ctx, out);
     if (*mgc) return run_min_gain(mg, ctx, out);
+    if (*simc) return run_simulate(simargs, ctx, out);
   } catch (const std::invalid_argument& e) {
     err << "sailcone: error: " << e.what() << '\n';
     return io::exit_bad_input;

@@ -234,6 +234,27 @@ TEST_F(Cli, MinGainForTheOrbitRaisingEquilibrium) {
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(kp.out)["global_picture"]["gain"].get<double>(), 1e-4);
 }
 
+TEST_F(Cli, SimulateWritesSeriesMetricsAndPlots) {
+  const auto out = dir / "sim";
+  const auto r = call({"simulate", std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig6-orbit-raiser-unstable.json",
+                       "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"trajectory.csv", "trajectory.json", "metrics.json", "path.png", "path.svg", "torques.png", "torques.svg"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  std::ifstream in(out / "metrics.json");
+  const auto m = nlohmann::json::parse(in);
+  EXPECT_EQ(m["schema"], "sailcone.simulation_metrics");
+  EXPECT_EQ(m["reached"]["equilibrium"], "III.A.1-");  // Fig. 6
+  EXPECT_NEAR(m["final_beta"].get<double>(), 2.06, 0.01);
+  std::ifstream csv(out / "trajectory.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t_orbits,beta_rad,phi_rad,n_r,n_v,n_o,omega_n_rad_s,tau_aero_r_Nm", 0), 0u);
+  EXPECT_EQ(call({"simulate", "/nonexistent.json", "--out", (dir / "never").string()}).code, 2);
+  EXPECT_FALSE(fs::exists(dir / "never"));
+}
+
 TEST_F(Cli, UnwritableOutIsBadInput) {
   const auto file = dir / "a_file";
   std::ofstream(file) << "x";

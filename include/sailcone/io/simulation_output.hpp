@@ -1,0 +1,19 @@
+// sailcone — the outputs of `sailcone simulate`: the time series (t in orbits, beta, phi, n_L,
+// omega_n, each torque in L) as CSV and as a sailcone.trajectory JSON document, and the
+// sailcone.simulation_metrics document. Units in the CSV header and the JSON `units`.
+#pragma once
+
+#include <ostream>
+
+#include "sailcone/io/json_output.hpp"
+#include "sailcone/io/simulation_config.hpp"
+#include "sailcone/sim/metrics.hpp"
+
+namespace sailcone::io {
+
+void write_trajectory_csv(std::ostream& out, const sim::Trajectory& tr);
+void write_trajectory_json(std::ostream& out, const SimulationSpec& spec, const sim::Trajectory& tr);
+[[nodiscard]] ojson metrics_document(const SimulationSpec& spec, const sim::RunMetrics& m);
+[[nodiscard]] std::string metrics_text(const sim::RunMetrics& m);
+
+}  // namespace sailcone::io

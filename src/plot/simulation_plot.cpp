@@ -1,0 +1,87 @@
+#include "sailcone/plot/simulation_plot.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "sailcone/plot/bifurcation_plot.hpp"
+
+namespace sailcone::plot {
+
+namespace {
+std::string plain(std::string s) {
+  std::replace(s.begin(), s.end(), '_', ' ');  // '_' is a subscript in enhanced text
+  std::replace(s.begin(), s.end(), '"', '\'');
+  return s;
+}
+std::string terminals(const std::string& cmd, const std::filesystem::path& png, const std::filesystem::path& svg) {
+  return "set terminal pngcairo size 1400,900 enhanced font 'Sans,12'\nset output " + gnuplot_quote(png) + "\n" + cmd +
+         "unset output\nset terminal svg size 1100,700 dynamic enhanced font 'Sans,12' background '#ffffff'\nset output " +
+         gnuplot_quote(svg) + "\n" + cmd + "unset output\n";
+}
+}  // namespace
+
+std::string path_plot_script(const sim::Trajectory& tr, const std::string& title, const std::filesystem::path& png,
+                             const std::filesystem::path& svg) {
+  std::ostringstream s;
+  s << embedded_plot_style();
+  s << "$path << EOD\n";
+  double prev = 0.0;
+  for (std::size_t i = 0; i < tr.samples.size(); ++i) {
+    const auto& p = tr.samples[i];
+    // Break the line where phi wraps around +-pi.
+    if (i > 0 && std::abs(p.phi - prev) > 3.0) s << "\n";
+    s << fmt::format("{} {}\n", p.phi, p.beta);
+    prev = p.phi;
+  }
+  s << "EOD\n";
+  const auto& a = tr.samples.front();
+  const auto& b = tr.samples.back();
+  s << fmt::format("$start << EOD\n{} {}\nEOD\n$end << EOD\n{} {}\nEOD\n", a.phi, a.beta, b.phi, b.beta);
+  s << fmt::format("set title \"Path of the sail normal in L: {}\" font ',13'\n", plain(title));
+  s << "set xlabel \"clock angle φ [rad]\" font ',12'\nset ylabel \"cone angle β [rad]\" font ',12'\n"
+       "set xrange [-pi:pi]\nset yrange [0:pi]\n"
+       "set xtics ('-π' -pi, '-π/2' -pi/2, '0' 0, 'π/2' pi/2, 'π' pi)\n"
+       "set ytics ('0' 0, 'π/4' pi/4, 'π/2' pi/2, '3π/4' 3*pi/4, 'π' pi)\n";
+  const std::string cmd =
+      "plot $path using 1:2 with lines lw 1.8 lc rgb '#1f5fa8' title 'n(t)', \\\n"
+      "     $start using 1:2 with points pt 6 ps 2.5 lw 2 lc rgb '#000000' title 'start', \\\n"
+      "     $end using 1:2 with points pt 4 ps 2.5 lw 2 lc rgb '#b22222' title 'end'\n";
+  s << terminals(cmd, png, svg);
+  return s.str();
+}
+
+std::string torque_plot_script(const sim::Trajectory& tr, const std::string& title, const std::filesystem::path& png,
+                               const std::filesystem::path& svg) {
+  std::ostringstream s;
+  s << embedded_plot_style();
+  s << "$tq << EOD\n";
+  for (const auto& p : tr.samples) {
+    const auto& n = p.snapshot;
+    s << fmt::format("{} {} {} {} {} {} {}\n", p.t_orbits, n.tau_aero_L.norm(), n.tau_solar_L.norm(), n.tau_gravity_L.norm(),
+                     (n.tau_aero_L + n.tau_solar_L + n.tau_gravity_L).norm(),
+                     (n.tau_spin_L + n.tau_damping_L).norm(), n.tau_potential_L.norm());
+  }
+  s << "EOD\n";
+  s << fmt::format("set title \"Torques: {}\" font ',13'\n", plain(title));
+  s << "set xlabel \"t [orbits]\" font ',12'\nset ylabel \"|τ| [N m]\" font ',12'\nset format y '%.1e'\n";
+  const std::string cmd =
+      "plot $tq using 1:2 with lines lw 1.5 lc rgb '#8b4513' title 'aerodynamic (17)', \\\n"
+      "     $tq using 1:3 with lines lw 1.5 lc rgb '#ff7f00' title 'solar (19)', \\\n"
+      "     $tq using 1:4 with lines lw 1.5 lc rgb '#2e8b57' title 'gravity gradient (21)', \\\n"
+      "     $tq using 1:5 with lines lw 2.2 lc rgb '#000000' title 'environment total', \\\n"
+      "     $tq using 1:6 with lines lw 1.8 lc rgb '#1f5fa8' title 'spin + damping (65, 66)', \\\n"
+      "     $tq using 1:7 with lines lw 1.8 lc rgb '#b22222' title 'potential (70)'\n";
+  s << terminals(cmd, png, svg);
+  return s.str();
+}
+
+void write_simulation_plots(const sim::Trajectory& tr, const std::string& title, const std::filesystem::path& dir) {
+  run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return path_plot_script(tr, title, p, v); },
+                          dir / "path.png", dir / "path.svg");
+  run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return torque_plot_script(tr, title, p, v); },
+                          dir / "torques.png", dir / "torques.svg");
+}
+
+}  // namespace sailcone::plot

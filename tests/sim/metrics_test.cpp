@@ -1,0 +1,82 @@
+// Run metrics and the robustness cases of Sec. V.D: Fig. 8's steady error and ripple within
+// the paper's stated bounds, from the shipped config analysis/fig8-*.json.
+#include "sailcone/sim/metrics.hpp"
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sailcone/constants.hpp"
+#include "sailcone/io/simulation_config.hpp"
+
+namespace sailcone::sim {
+namespace {
+
+constexpr double deg = constants::pi / 180.0;
+
+io::SimulationSpec shipped(const std::string& name) {
+  return io::load_simulation_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/" + name + ".json");
+}
+
+TEST(Metrics, Fig8SteadyOffsetAndRippleWithinThePapersBounds) {
+  // Sec. V.D / Fig. 8: 40 deg sun offset and a spin setpoint 50 % too large: "pointing error
+  // has an offset of approximately 4 deg and an orbit-periodic ripple of less than 2 deg".
+  const auto spec = shipped("fig8-robust-sun-offset-spin-error");
+  const auto tr = simulate(spec.plant, spec.initial, spec.integration);
+  const auto m = run_metrics(spec.plant, tr, spec.metrics);
+  EXPECT_NEAR(m.steady_mean_error, 4.0 * deg, 1.0 * deg);
+  EXPECT_LT(m.steady_ripple, 2.0 * deg);
+  EXPECT_NEAR(m.control_dominant_frequency, 1.0, 0.01);  // orbit-periodic
+  EXPECT_NEAR(tr.samples.back().snapshot.omega_n / spec.plant.coefficients.orbit_rate, -1.5 * 1.036, 0.01);
+}
+
+TEST(Metrics, Fig5SettlesAndReachesTheStableIA) {
+  const auto spec = shipped("fig5-type-IA-acquisition");
+  const auto tr = simulate(spec.plant, spec.initial, spec.integration);
+  const auto m = run_metrics(spec.plant, tr, spec.metrics);
+  EXPECT_EQ(m.reached, "I.A+");
+  EXPECT_TRUE(m.reached_is_stable);  // the analysis engine calls it stable
+  ASSERT_TRUE(m.settle.front().orbit.has_value());
+  EXPECT_LT(*m.settle.front().orbit, 14.0);  // Fig. 5: "in approximately 14 orbits"
+  EXPECT_GT(*m.settle.front().orbit, 8.0);
+  EXPECT_LT(m.final_beta, 0.01);
+}
+
+TEST(Metrics, Fig7ReachesTheControlledOrbitRaiser) {
+  const auto spec = shipped("fig7-potential-control");
+  const auto tr = simulate(spec.plant, spec.initial, spec.integration);
+  const auto m = run_metrics(spec.plant, tr, spec.metrics);
+  EXPECT_EQ(m.reached, "III.A.2+");
+  EXPECT_TRUE(m.reached_is_stable);
+  EXPECT_NEAR(m.final_beta, 0.524, 0.01);
+  EXPECT_NEAR(std::abs(m.final_phi), constants::pi, 0.01);
+}
+
+TEST(Metrics, BadSimulationConfigsNameTheKey) {
+  auto error_of = [](const std::string& sim) {
+    nlohmann::json j = nlohmann::json::parse(io::embedded_default_config());
+    j["simulation"] = nlohmann::json::parse(sim);
+    try {
+      (void)io::parse_simulation(j, "test");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of(R"({"initial": {"beta": 4}})"), "simulation.initial.beta: must be in [0, 3.141592653589793] [rad], got 4");
+  EXPECT_EQ(error_of(R"({"initial": {"beta": 1, "beta_deg": 50}})"), "simulation.initial: give beta or beta_deg, not both");
+  EXPECT_EQ(error_of(R"({"initial": {"beta": 1}, "controls": {"dampin_gain": 1}})"),
+            "simulation.controls.dampin_gain: unknown key; did you mean 'damping_gain'?");
+  EXPECT_EQ(error_of(R"({"initial": {"beta": 1}, "controls": {"potential_gain": 1e-4}})"),
+            "simulation.controls.target: required with a potential gain");
+  EXPECT_EQ(error_of(R"({"initial": {"beta": 1}, "imperfections": {"sun_offset": 40}})"),
+            "simulation.imperfections.sun_offset: unknown key; did you mean 'sun_offset_deg'?");
+  EXPECT_EQ(error_of(R"({"initial": {"beta": 1}, "inertia_tensor": [[1, 0, 0], [0, 1, 0], [0, 0, 3]]})"),
+            "simulation.inertia_tensor: breaks the triangle inequality of a rigid body");
+  EXPECT_EQ(error_of(R"({"initial": {"beta": 1}, "duration_orbits": -1})"),
+            "simulation.duration_orbits: must be in [1e-06, 10000] [orbits], got -1");
+}
+
+}  // namespace
+}  // namespace sailcone::sim
