@@ -1,6 +1,7 @@
 #include "sailcone/plot/simulation_plot.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -24,26 +25,25 @@ std::string terminals(const std::string& cmd, const std::filesystem::path& png, 
 
 std::string path_plot_script(const sim::Trajectory& tr, const std::string& title, const std::filesystem::path& png,
                              const std::filesystem::path& svg) {
+  // Azimuthal equidistant view from o: radius beta, angle phi. Continuous through phi = +-pi
+  // and over both hemispheres (beta = pi is the outer circle); phi = 0 points along +v.
   std::ostringstream s;
   s << embedded_plot_style();
   s << "$path << EOD\n";
-  double prev = 0.0;
-  for (std::size_t i = 0; i < tr.samples.size(); ++i) {
-    const auto& p = tr.samples[i];
-    // Break the line where phi wraps around +-pi.
-    if (i > 0 && std::abs(p.phi - prev) > 3.0) s << "\n";
-    s << fmt::format("{} {}\n", p.phi, p.beta);
-    prev = p.phi;
-  }
+  for (const auto& p : tr.samples) s << fmt::format("{} {}\n", p.beta * std::cos(p.phi), p.beta * std::sin(p.phi));
   s << "EOD\n";
   const auto& a = tr.samples.front();
   const auto& b = tr.samples.back();
-  s << fmt::format("$start << EOD\n{} {}\nEOD\n$end << EOD\n{} {}\nEOD\n", a.phi, a.beta, b.phi, b.beta);
+  s << fmt::format("$start << EOD\n{} {}\nEOD\n$end << EOD\n{} {}\nEOD\n", a.beta * std::cos(a.phi), a.beta * std::sin(a.phi),
+                   b.beta * std::cos(b.phi), b.beta * std::sin(b.phi));
   s << fmt::format("set title \"Path of the sail normal in L: {}\" font ',13'\n", plain(title));
-  s << "set xlabel \"clock angle φ [rad]\" font ',12'\nset ylabel \"cone angle β [rad]\" font ',12'\n"
-       "set xrange [-pi:pi]\nset yrange [0:pi]\n"
-       "set xtics ('-π' -pi, '-π/2' -pi/2, '0' 0, 'π/2' pi/2, 'π' pi)\n"
-       "set ytics ('0' 0, 'π/4' pi/4, 'π/2' pi/2, '3π/4' 3*pi/4, 'π' pi)\n";
+  s << "set size square\nset xrange [-3.3:3.3]\nset yrange [-3.3:3.3]\nunset grid\n"
+       "set xlabel \"β cos φ [rad]   (φ = 0: toward +v)\" font ',11'\n"
+       "set ylabel \"β sin φ [rad]   (φ = π/2: toward -r)\" font ',11'\n";
+  for (int i = 1; i <= 4; ++i) {
+    s << fmt::format("set object {} circle at 0,0 size {}*pi/4 fc rgb '#dddddd' lw 1 fs empty border lc rgb '#cccccc'\n", i, i);
+    s << fmt::format("set label {} \"β = {}π/4\" at {}*pi/4*0.71,{}*pi/4*0.71 font ',9' tc rgb '#888888'\n", 10 + i, i, i, i);
+  }
   const std::string cmd =
       "plot $path using 1:2 with lines lw 1.8 lc rgb '#1f5fa8' title 'n(t)', \\\n"
       "     $start using 1:2 with points pt 6 ps 2.5 lw 2 lc rgb '#000000' title 'start', \\\n"

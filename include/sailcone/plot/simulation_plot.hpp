@@ -1,6 +1,6 @@
-// sailcone — plots of a simulated run: the path of the sail normal in L (cone angle beta
-// against clock angle phi, start and end marked; Figs. 5-8 and 10), and the environmental and
-// control torque magnitudes against time (Figs. 9 and 11).
+// sailcone — plots of a simulated run: the path of the sail normal in L (an azimuthal view
+// from the orbit normal: radius beta, angle phi; start and end marked; Figs. 5-8 and 10), and
+// the environmental and control torque magnitudes against time (Figs. 9 and 11).
 #pragma once
 
 #include <filesystem>
