@@ -21,6 +21,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem)
 find_package(NLopt 2.7 REQUIRED)
+find_package(Threads REQUIRED)
 
 add_library(sailcone_warnings INTERFACE)
 target_compile_options(sailcone_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -79,6 +80,7 @@ add_library(sailcone
   src/sim/attitude_dynamics.cpp
   src/sim/simulator.cpp
   src/sim/metrics.cpp
+  src/sim/monte_carlo.cpp
   src/io/config.cpp
   src/io/atomic_file.cpp
   src/io/json_output.cpp
@@ -99,7 +101,7 @@ target_include_directories(sailcone PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_definitions(sailcone PRIVATE SAILCONE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sailcone
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt Threads::Threads
   PRIVATE fmt::fmt CLI11::CLI11 Boost::iostreams Boost::filesystem sailcone_warnings)
 
 add_executable(sailcone_cli app/main.cpp)

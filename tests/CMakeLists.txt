@@ -22,6 +22,7 @@ add_executable(sailcone_tests
   sim/simulator_test.cpp
   sim/attitude_dynamics_test.cpp
   sim/metrics_test.cpp
+  sim/monte_carlo_test.cpp
   model/solar_force_test.cpp
   io/config_test.cpp
   io/atomic_file_test.cpp

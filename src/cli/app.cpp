@@ -1,6 +1,10 @@
 #include "sailcone/cli/app.hpp"
 
 #include <charconv>
+#include <chrono>
+#include <functional>
+
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -425,7 +429,50 @@ int run_min_gain(const MinGainArgs& a, const RunContext& ctx, std::ostream& out)
 struct SimulateArgs {
   std::string file;
   std::string out_dir = "out";
+  bool monte_carlo = false;
+  std::string runs;
+  std::string seed;
+  std::string threads;
 };
+
+/// A one-line progress bar with the time left, redrawn in place (terminals only).
+std::function<void(std::size_t, std::size_t)> progress_bar(std::ostream& err) {
+  if (!::isatty(STDERR_FILENO)) return {};
+  const auto start = std::chrono::steady_clock::now();
+  return [&err, start](std::size_t done, std::size_t total) {
+    const double f = static_cast<double>(done) / static_cast<double>(total);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const int width = 30;
+    const int filled = static_cast<int>(f * width);
+    err << fmt::format("\r[{}{}] {:5.1f} % {}/{}  {:.1f} s left ", std::string(static_cast<std::size_t>(filled), '#'),
+                       std::string(static_cast<std::size_t>(width - filled), ' '), 100.0 * f, done, total,
+                       f > 0.0 ? elapsed * (1.0 - f) / f : 0.0)
+        << (done == total ? "\n" : "") << std::flush;
+  };
+}
+
+int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& out, std::ostream& err) {
+  io::SimulationSpec spec = io::load_simulation_file(a.file);
+  if (!spec.monte_carlo) throw std::invalid_argument("--monte-carlo: the config has no simulation.monte_carlo object");
+  if (!spec.reference_given) {
+    throw std::invalid_argument("simulation.metrics.reference: a Monte Carlo run needs a reference (or a control target)");
+  }
+  sim::MonteCarloSpec mc = *spec.monte_carlo;
+  if (!a.runs.empty()) mc.runs = static_cast<std::size_t>(parse_count("--runs", a.runs, 1, 1'000'000));
+  if (!a.seed.empty()) mc.seed = static_cast<std::uint64_t>(parse_count("--seed", a.seed, 0, std::numeric_limits<long long>::max()));
+  const unsigned threads = a.threads.empty() ? 0u : static_cast<unsigned>(parse_count("--threads", a.threads, 1, 1024));
+  const std::filesystem::path dir(a.out_dir);
+  check_outputs(dir, {"monte_carlo.json"}, ctx.force);
+  if (ctx.validate_only) return io::exit_success;
+  io::prepare_output_directory(dir, "--out");
+  const auto r = sim::run_monte_carlo(spec.plant, spec.initial_beta, spec.initial_phi, spec.initial_omega_BL_L,
+                                      spec.initial_spin_ratio * spec.c.coefficients.orbit_rate, spec.integration,
+                                      spec.metrics, mc, threads, progress_bar(err));
+  io::write_file_atomically(dir / "monte_carlo.json", io::monte_carlo_document(spec, mc, r).dump(2) + "\n");
+  out << io::monte_carlo_text(r, mc);
+  out << fmt::format("wrote {}/monte_carlo.json\n", a.out_dir);
+  return io::exit_success;
+}
 
 int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out) {
   io::SimulationSpec spec = io::load_simulation_file(a.file);
@@ -563,6 +610,10 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   simc->add_option("FILE", simargs.file, "Simulation config (README: Simulation config)")->required();
   simc->add_option("--out", simargs.out_dir, "Output directory")->capture_default_str();
   simc->add_flag("--force", ctx.force, "Replace existing outputs in --out");
+  simc->add_flag("--monte-carlo", simargs.monte_carlo, "Run the config's simulation.monte_carlo instead: DIR/monte_carlo.json");
+  simc->add_option("--runs", simargs.runs, "Monte Carlo: number of runs (overrides the config)");
+  simc->add_option("--seed", simargs.seed, "Monte Carlo: seed (overrides the config)");
+  simc->add_option("--threads", simargs.threads, "Monte Carlo: worker threads (default: all cores)");
 
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());
@@ -592,7 +643,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     if (*bifc) return run_bifurcation(bif, ctx, out);
     if (*verc) return run_verify(ver, ctx, out);
     if (*mgc) return run_min_gain(mg, ctx, out);
-    if (*simc) return run_simulate(simargs, ctx, out);
+    if (*simc) return simargs.monte_carlo ? run_monte_carlo(simargs, ctx, out, err) : run_simulate(simargs, ctx, out);
   } catch (const std::invalid_argument& e) {
     err << "sailcone: error: " << e.what() << '\n';
     return io::exit_bad_input;

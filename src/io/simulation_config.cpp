@@ -70,7 +70,8 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
   spec.c = parse_case(case_json, origin);
   const json& s = *sit;
   only_keys(s, "simulation", {"initial", "controls", "imperfections", "inertia_tensor", "duration_orbits",
-                              "samples_per_orbit", "relative_tolerance", "absolute_tolerance", "metrics"});
+                              "samples_per_orbit", "relative_tolerance", "absolute_tolerance", "metrics",
+                              "monte_carlo"});
   const auto& k = spec.c.coefficients;
   sim::Plant& p = spec.plant;
   p.coefficients = k;
@@ -179,6 +180,52 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
   }
   spec.metrics.last_orbits = number(met, "simulation.metrics", "last_orbits", 1e-3, 1e4, "orbits").value_or(2.0);
   spec.initial = sim::initial_state(p, spec.initial_beta, spec.initial_phi, w_bl, spec.initial_spin_ratio * k.orbit_rate);
+  spec.initial_omega_BL_L = w_bl;
+  if (const auto it = s.find("monte_carlo"); it != s.end()) {
+    const std::string mp = "simulation.monte_carlo";
+    only_keys(*it, mp, {"runs", "seed", "target_tolerance_deg", "distributions"});
+    sim::MonteCarloSpec mc;
+    mc.runs = static_cast<std::size_t>(number(*it, mp, "runs", 1, 1e6, "-").value_or(100));
+    if (static_cast<double>(mc.runs) != number(*it, mp, "runs", 1, 1e6, "-").value_or(100)) fail(mp + ".runs", "must be a whole number");
+    mc.seed = static_cast<std::uint64_t>(number(*it, mp, "seed", 0, 9e15, "-").value_or(1));
+    mc.target_tolerance = number(*it, mp, "target_tolerance_deg", 1e-6, 180.0, "deg").value_or(5.0) * deg;
+    if (const auto dt = it->find("distributions"); dt != it->end()) {
+      const std::string dp = mp + ".distributions";
+      only_keys(*dt, dp, {"initial_beta_deg", "initial_phi_deg", "spin_setpoint_error", "misalign_rotation_deg",
+                          "misalign_tilt_deg", "sun_offset_deg"});
+      for (const auto& [key, v] : dt->items()) {
+        const std::string kp = dp + "." + key;
+        only_keys(v, kp, {"uniform", "normal", "fixed"});
+        if (v.size() != 1) fail(kp, "give exactly one of uniform [a, b], normal [mean, sd], fixed x");
+        sim::Distribution d;
+        const bool angle_key = key.size() > 4 && key.substr(key.size() - 4) == "_deg";
+        const double scale = angle_key ? deg : 1.0;
+        if (v.contains("fixed")) {
+          if (!v["fixed"].is_number() || !std::isfinite(v["fixed"].get<double>())) fail(kp + ".fixed", "must be a finite number");
+          d = {sim::DistributionKind::fixed, v["fixed"].get<double>() * scale, 0.0};
+        } else {
+          const bool uni = v.contains("uniform");
+          const json& arr = uni ? v["uniform"] : v["normal"];
+          const std::string ap = kp + (uni ? ".uniform" : ".normal");
+          if (!arr.is_array() || arr.size() != 2 || !arr[0].is_number() || !arr[1].is_number() ||
+              !std::isfinite(arr[0].get<double>()) || !std::isfinite(arr[1].get<double>())) {
+            fail(ap, "must be an array of two finite numbers");
+          }
+          const double a = arr[0].get<double>(), b = arr[1].get<double>();
+          if (uni && !(a <= b)) fail(ap, fmt::format("must have lower <= upper, got [{}, {}]", a, b));
+          if (!uni && !(b >= 0.0)) fail(ap, fmt::format("standard deviation must be >= 0, got {}", b));
+          d = {uni ? sim::DistributionKind::uniform : sim::DistributionKind::normal, a * scale, b * scale};
+        }
+        if (key == "initial_beta_deg") mc.initial_beta = d;
+        else if (key == "initial_phi_deg") mc.initial_phi = d;
+        else if (key == "spin_setpoint_error") mc.spin_setpoint_error = d;
+        else if (key == "misalign_rotation_deg") mc.misalign_rotation = d;
+        else if (key == "misalign_tilt_deg") mc.misalign_tilt = d;
+        else mc.sun_offset = d;
+      }
+    }
+    spec.monte_carlo = mc;
+  }
   return spec;
 }
 

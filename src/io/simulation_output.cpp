@@ -1,5 +1,9 @@
 #include "sailcone/io/simulation_output.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
 #include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
@@ -88,6 +92,71 @@ std::string metrics_text(const sim::RunMetrics& m) {
                    m.steady_mean_error * d, m.steady_ripple * d, m.peak_control_torque, m.mean_control_torque,
                    m.control_dominant_frequency, m.energy_drift, m.rhs_calls);
   return s;
+}
+
+namespace {
+ojson distribution(std::vector<double> v) {
+  if (v.empty()) return nullptr;
+  std::sort(v.begin(), v.end());
+  double mean = 0.0;
+  for (double x : v) mean += x / static_cast<double>(v.size());
+  double var = 0.0;
+  for (double x : v) var += (x - mean) * (x - mean) / static_cast<double>(v.size());
+  auto q = [&](double f) { return v[static_cast<std::size_t>(std::round(f * static_cast<double>(v.size() - 1)))]; };
+  return {{"mean", mean}, {"sd", std::sqrt(var)}, {"min", v.front()}, {"p05", q(0.05)}, {"p50", q(0.5)},
+          {"p95", q(0.95)}, {"max", v.back()}, {"count", v.size()}};
+}
+}  // namespace
+
+ojson monte_carlo_document(const SimulationSpec& spec, const sim::MonteCarloSpec& mc, const sim::MonteCarloResult& r) {
+  ojson j = document_header("sailcone.monte_carlo");
+  j["case"] = case_json(spec.c);
+  j["gain_convention"] = control::gain_convention;
+  j["runs"] = mc.runs;
+  j["seed"] = mc.seed;
+  j["threads"] = r.threads;
+  j["target_tolerance"] = mc.target_tolerance;
+  j["share_reached_target"] = r.share_reached;
+  j["rhs_calls"] = r.rhs_calls;
+  j["units"] = {{"angles", "rad"}, {"orbit", "orbits"}, {"torque", "N m"}};
+  auto collect = [&](auto f) {
+    std::vector<double> v;
+    for (const auto& run : r.runs) {
+      const auto x = f(run);
+      if (x) v.push_back(*x);
+    }
+    return distribution(v);
+  };
+  ojson d;
+  d["final_error"] = collect([](const auto& x) { return std::optional<double>(x.final_error); });
+  d["final_beta"] = collect([](const auto& x) { return std::optional<double>(x.metrics.final_beta); });
+  d["steady_mean_error"] = collect([](const auto& x) { return std::optional<double>(x.metrics.steady_mean_error); });
+  d["steady_ripple"] = collect([](const auto& x) { return std::optional<double>(x.metrics.steady_ripple); });
+  d["peak_control_torque"] = collect([](const auto& x) { return std::optional<double>(x.metrics.peak_control_torque); });
+  d["mean_control_torque"] = collect([](const auto& x) { return std::optional<double>(x.metrics.mean_control_torque); });
+  for (std::size_t t = 0; t < spec.metrics.tolerances.size(); ++t) {
+    std::size_t never = 0;
+    for (const auto& run : r.runs) never += run.metrics.settle[t].orbit ? 0 : 1;
+    d[fmt::format("settle_orbit_{:.3g}_deg", spec.metrics.tolerances[t] * 180.0 / constants::pi)] = {
+        {"distribution", collect([t](const auto& x) { return x.metrics.settle[t].orbit; })}, {"never", never}};
+  }
+  j["distributions"] = std::move(d);
+  ojson runs = ojson::array();
+  for (const auto& run : r.runs) {
+    runs.push_back({{"initial_beta", run.initial_beta}, {"initial_phi", run.initial_phi},
+                    {"spin_setpoint_error", run.imperfections.spin_setpoint_error},
+                    {"misalign_rotation", run.imperfections.misalign_rotation},
+                    {"misalign_tilt", run.imperfections.misalign_tilt}, {"sun_offset", run.imperfections.sun_offset},
+                    {"final_error", run.final_error}, {"reached_target", run.reached_target},
+                    {"reached", run.metrics.reached}});
+  }
+  j["run_records"] = std::move(runs);
+  return j;
+}
+
+std::string monte_carlo_text(const sim::MonteCarloResult& r, const sim::MonteCarloSpec& mc) {
+  return fmt::format("monte carlo: {} runs on {} threads, {:.1f} % within {:.3f} deg of the reference at the end; {} rhs calls\n",
+                     r.runs.size(), r.threads, 100.0 * r.share_reached, mc.target_tolerance * 180.0 / constants::pi, r.rhs_calls);
 }
 
 }  // namespace sailcone::io

@@ -255,6 +255,24 @@ TEST_F(Cli, SimulateWritesSeriesMetricsAndPlots) {
   EXPECT_FALSE(fs::exists(dir / "never"));
 }
 
+TEST_F(Cli, MonteCarloWritesDistributions) {
+  const auto out = dir / "mc";
+  const auto r = call({"simulate", std::string(SAILCONE_SOURCE_DIR) + "/analysis/monte-carlo-fig8.json", "--monte-carlo",
+                       "--runs", "6", "--threads", "2", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(out / "monte_carlo.json");
+  const auto doc = nlohmann::json::parse(in);
+  EXPECT_EQ(doc["schema"], "sailcone.monte_carlo");
+  EXPECT_EQ(doc["runs"], 6);
+  EXPECT_EQ(doc["run_records"].size(), 6u);
+  EXPECT_TRUE(doc["distributions"]["final_error"].contains("p95"));
+  const auto bad = call({"simulate", std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig5-type-IA-acquisition.json",
+                         "--monte-carlo", "--out", (dir / "never").string()});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err, "sailcone: error: --monte-carlo: the config has no simulation.monte_carlo object\n");
+  EXPECT_FALSE(fs::exists(dir / "never"));
+}
+
 TEST_F(Cli, UnwritableOutIsBadInput) {
   const auto file = dir / "a_file";
   std::ofstream(file) << "x";

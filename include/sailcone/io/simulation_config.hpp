@@ -11,6 +11,7 @@
 
 #include "sailcone/io/config.hpp"
 #include "sailcone/sim/metrics.hpp"
+#include "sailcone/sim/monte_carlo.hpp"
 #include "sailcone/sim/simulator.hpp"
 
 namespace sailcone::io {
@@ -25,6 +26,8 @@ struct SimulationSpec {
   sim::IntegrationOptions integration;
   sim::MetricsOptions metrics;
   bool reference_given;       ///< false: the metrics' reference is the final attitude
+  Eigen::Vector3d initial_omega_BL_L;       ///< [rad/s]
+  std::optional<sim::MonteCarloSpec> monte_carlo;  ///< `simulation.monte_carlo`, when given
 };
 
 [[nodiscard]] SimulationSpec parse_simulation(const nlohmann::json& j, const std::string& origin);

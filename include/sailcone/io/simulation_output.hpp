@@ -15,5 +15,9 @@ void write_trajectory_csv(std::ostream& out, const sim::Trajectory& tr);
 void write_trajectory_json(std::ostream& out, const SimulationSpec& spec, const sim::Trajectory& tr);
 [[nodiscard]] ojson metrics_document(const SimulationSpec& spec, const sim::RunMetrics& m);
 [[nodiscard]] std::string metrics_text(const sim::RunMetrics& m);
+/// `sailcone.monte_carlo`: the distribution of every metric and the share that reached the target.
+[[nodiscard]] ojson monte_carlo_document(const SimulationSpec& spec, const sim::MonteCarloSpec& mc,
+                                         const sim::MonteCarloResult& r);
+[[nodiscard]] std::string monte_carlo_text(const sim::MonteCarloResult& r, const sim::MonteCarloSpec& mc);
 
 }  // namespace sailcone::io

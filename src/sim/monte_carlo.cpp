@@ -1,0 +1,80 @@
+#include "sailcone/sim/monte_carlo.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <random>
+#include <thread>
+
+namespace sailcone::sim {
+
+namespace {
+
+double draw(const std::optional<Distribution>& d, double nominal, std::mt19937_64& rng) {
+  if (!d) return nominal;
+  switch (d->kind) {
+    case DistributionKind::fixed: return d->a;
+    case DistributionKind::uniform: return std::uniform_real_distribution<double>(d->a, d->b)(rng);
+    case DistributionKind::normal: return std::normal_distribution<double>(d->a, d->b)(rng);
+  }
+  return nominal;
+}
+
+}  // namespace
+
+MonteCarloResult run_monte_carlo(const Plant& base, double base_beta, double base_phi, const Eigen::Vector3d& w_bl,
+                                 double omega_n, const IntegrationOptions& integration, const MetricsOptions& metrics,
+                                 const MonteCarloSpec& spec, unsigned threads,
+                                 const std::function<void(std::size_t, std::size_t)>& progress) {
+  MonteCarloResult out;
+  out.runs.resize(spec.runs);
+  // Every draw first, in run order: the result is the same for any thread count.
+  std::mt19937_64 rng(spec.seed);
+  for (MonteCarloRun& r : out.runs) {
+    r.initial_beta = std::clamp(draw(spec.initial_beta, base_beta, rng), 0.0, 3.141592653589793);
+    r.initial_phi = draw(spec.initial_phi, base_phi, rng);
+    r.imperfections = base.imperfections;
+    r.imperfections.spin_setpoint_error = draw(spec.spin_setpoint_error, base.imperfections.spin_setpoint_error, rng);
+    r.imperfections.misalign_rotation = draw(spec.misalign_rotation, base.imperfections.misalign_rotation, rng);
+    r.imperfections.misalign_tilt = draw(spec.misalign_tilt, base.imperfections.misalign_tilt, rng);
+    r.imperfections.sun_offset = std::abs(draw(spec.sun_offset, base.imperfections.sun_offset, rng));
+  }
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, spec.runs)));
+  out.threads = threads;
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> done{0};
+  std::atomic<long> calls{0};
+  std::mutex progress_mutex;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= spec.runs) return;
+      MonteCarloRun& r = out.runs[i];
+      Plant p = base;
+      p.imperfections = r.imperfections;
+      const Trajectory tr = simulate(p, initial_state(p, r.initial_beta, r.initial_phi, w_bl, omega_n), integration);
+      r.metrics = run_metrics(p, tr, metrics);
+      const Eigen::Vector3d& n = tr.samples.back().snapshot.n_L;
+      r.final_error = std::atan2(n.cross(metrics.reference_L).norm(), n.dot(metrics.reference_L));
+      r.reached_target = r.final_error <= spec.target_tolerance;
+      calls += tr.rhs_calls;
+      const std::size_t d = ++done;
+      if (progress) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(d, spec.runs);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  std::size_t reached = 0;
+  for (const auto& r : out.runs) reached += r.reached_target ? 1 : 0;
+  out.share_reached = spec.runs ? static_cast<double>(reached) / static_cast<double>(spec.runs) : 0.0;
+  out.rhs_calls = calls;
+  return out;
+}
+
+}  // namespace sailcone::sim

@@ -1,0 +1,53 @@
+// Monte Carlo runs: the same seed gives the same runs on any thread count, the draws follow
+// their distributions, and the share that reached the target is counted from the end states.
+#include "sailcone/sim/monte_carlo.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "sailcone/constants.hpp"
+#include "sailcone/io/simulation_config.hpp"
+
+namespace sailcone::sim {
+namespace {
+
+io::SimulationSpec shipped() {
+  return io::load_simulation_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/monte-carlo-fig8.json");
+}
+
+TEST(MonteCarlo, SameSeedSameRunsOnAnyThreadCount) {
+  const auto spec = shipped();
+  ASSERT_TRUE(spec.monte_carlo.has_value());
+  MonteCarloSpec mc = *spec.monte_carlo;
+  mc.runs = 12;
+  IntegrationOptions io = spec.integration;
+  io.duration_orbits = 3.0;
+  const double w_n = spec.initial_spin_ratio * spec.c.coefficients.orbit_rate;
+  const auto one = run_monte_carlo(spec.plant, spec.initial_beta, spec.initial_phi, spec.initial_omega_BL_L, w_n, io,
+                                   spec.metrics, mc, 1);
+  std::size_t calls_seen = 0;
+  const auto two = run_monte_carlo(spec.plant, spec.initial_beta, spec.initial_phi, spec.initial_omega_BL_L, w_n, io,
+                                   spec.metrics, mc, 2, [&](std::size_t done, std::size_t total) {
+                                     EXPECT_LE(done, total);
+                                     ++calls_seen;
+                                   });
+  EXPECT_EQ(calls_seen, 12u);
+  ASSERT_EQ(one.runs.size(), two.runs.size());
+  for (std::size_t i = 0; i < one.runs.size(); ++i) {
+    EXPECT_EQ(one.runs[i].initial_beta, two.runs[i].initial_beta);
+    EXPECT_EQ(one.runs[i].final_error, two.runs[i].final_error);  // bit for bit
+    // Draws inside the configured ranges (degrees in the config).
+    EXPECT_GE(one.runs[i].initial_beta, 11.5 * constants::pi / 180.0);
+    EXPECT_LE(one.runs[i].initial_beta, 51.6 * constants::pi / 180.0);
+    EXPECT_GE(one.runs[i].imperfections.spin_setpoint_error, 0.3);
+    EXPECT_LE(one.runs[i].imperfections.sun_offset, 50.0 * constants::pi / 180.0);
+  }
+  EXPECT_EQ(one.rhs_calls, two.rhs_calls);
+  std::size_t reached = 0;
+  for (const auto& r : one.runs) reached += r.final_error <= mc.target_tolerance ? 1 : 0;
+  EXPECT_DOUBLE_EQ(one.share_reached, static_cast<double>(reached) / 12.0);
+}
+
+}  // namespace
+}  // namespace sailcone::sim
