@@ -98,11 +98,35 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
   // Initial attitude and rates.
   const json empty = json::object();
   const json& ini = s.contains("initial") ? s["initial"] : empty;
-  only_keys(ini, "simulation.initial", {"beta", "beta_deg", "phi", "phi_deg", "spin_ratio", "omega_BL_L"});
-  const auto beta0 = angle(ini, "simulation.initial", "beta", 0.0, constants::pi);
-  if (!beta0) fail("simulation.initial.beta", "required key is missing (or beta_deg); must be in [0, pi] [rad]");
-  spec.initial_beta = *beta0;
-  spec.initial_phi = angle(ini, "simulation.initial", "phi", -2 * constants::pi, 2 * constants::pi).value_or(0.0);
+  only_keys(ini, "simulation.initial", {"beta", "beta_deg", "phi", "phi_deg", "spin_ratio", "omega_BL_L",
+                                        "offset_from", "offset_deg", "offset_direction_deg"});
+  if (const auto of = ini.find("offset_from"); of != ini.end()) {
+    // An offset from an orientation (e.g. an equilibrium): `offset_deg` along the direction
+    // `offset_direction_deg` in its tangent plane (0 = increasing beta, 90 = increasing phi).
+    if (ini.contains("beta") || ini.contains("beta_deg")) fail("simulation.initial", "give beta or offset_from, not both");
+    only_keys(*of, "simulation.initial.offset_from", {"beta", "beta_deg", "phi", "phi_deg"});
+    const auto ob = angle(*of, "simulation.initial.offset_from", "beta", 0.0, constants::pi);
+    if (!ob) fail("simulation.initial.offset_from.beta", "required key is missing (or beta_deg)");
+    const double op = angle(*of, "simulation.initial.offset_from", "phi", -2 * constants::pi, 2 * constants::pi).value_or(0.0);
+    const double off = number(ini, "simulation.initial", "offset_deg", 0.0, 180.0, "deg").value_or(0.0) * deg;
+    const double dir = number(ini, "simulation.initial", "offset_direction_deg", -360.0, 360.0, "deg").value_or(0.0) * deg;
+    const Eigen::Vector3d n0 = model::normal_from_angles(*ob, op);
+    Eigen::Vector3d e_beta(std::cos(*ob) * -std::sin(op), std::cos(*ob) * std::cos(op), -std::sin(*ob));
+    Eigen::Vector3d e_phi = n0.cross(e_beta);
+    if (std::sin(*ob) < 1e-12) {  // on the pole the clock angle picks the direction
+      e_beta = Eigen::Vector3d(-std::sin(op), std::cos(op), 0.0) * (std::cos(*ob) > 0 ? 1.0 : -1.0);
+      e_phi = n0.cross(e_beta);
+    }
+    const Eigen::Vector3d d = std::cos(dir) * e_beta + std::sin(dir) * e_phi;
+    const Eigen::Vector3d n = std::cos(off) * n0 + std::sin(off) * d;
+    spec.initial_beta = std::atan2(std::hypot(n.x(), n.y()), n.z());
+    spec.initial_phi = std::atan2(-n.x(), n.y());
+  } else {
+    const auto beta0 = angle(ini, "simulation.initial", "beta", 0.0, constants::pi);
+    if (!beta0) fail("simulation.initial.beta", "required key is missing (or beta_deg, or offset_from); must be in [0, pi] [rad]");
+    spec.initial_beta = *beta0;
+    spec.initial_phi = angle(ini, "simulation.initial", "phi", -2 * constants::pi, 2 * constants::pi).value_or(0.0);
+  }
   const auto spin = number(ini, "simulation.initial", "spin_ratio", -1e6, 1e6, "omega_n/omega_o");
   Eigen::Vector3d w_bl = Eigen::Vector3d::Zero();
   if (const auto it = ini.find("omega_BL_L"); it != ini.end()) {

@@ -53,6 +53,20 @@ TEST(Metrics, Fig7ReachesTheControlledOrbitRaiser) {
   EXPECT_NEAR(std::abs(m.final_phi), constants::pi, 0.01);
 }
 
+TEST(Metrics, InitialAttitudeAsAnOffsetFromAnEquilibrium) {
+  nlohmann::json j = nlohmann::json::parse(io::embedded_default_config());
+  j["simulation"] = nlohmann::json::parse(
+      R"({"initial": {"offset_from": {"beta": 0.524, "phi": 3.141592653589793}, "offset_deg": 0.5729577951308232,
+                      "offset_direction_deg": 0, "spin_ratio": -1.036}})");
+  const auto spec = io::parse_simulation(j, "test");
+  EXPECT_NEAR(spec.initial_beta, 0.534, 1e-12);  // 0.01 rad toward larger beta, as Fig. 6
+  EXPECT_NEAR(std::abs(spec.initial_phi), constants::pi, 1e-12);
+  j["simulation"]["initial"]["offset_direction_deg"] = 90;
+  const auto side = io::parse_simulation(j, "test");
+  EXPECT_NEAR(side.initial_beta, 0.524, 1e-4);
+  EXPECT_GT(std::abs(std::remainder(side.initial_phi - constants::pi, 2 * constants::pi)), 0.015);
+}
+
 TEST(Metrics, BadSimulationConfigsNameTheKey) {
   auto error_of = [](const std::string& sim) {
     nlohmann::json j = nlohmann::json::parse(io::embedded_default_config());
