@@ -306,36 +306,38 @@ Case parse_case(const json& config, std::string origin) {
   return c;
 }
 
-Case load_case_file(const std::string& path) {
+json read_json_file(const std::string& path, std::string_view flag) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (ec || !fs::exists(st)) {
-    throw std::invalid_argument(fmt::format("--config: cannot read '{}': no such file", path));
+    throw std::invalid_argument(fmt::format("{}: cannot read '{}': no such file", flag, path));
   }
   if (!fs::is_regular_file(st)) {
-    throw std::invalid_argument(fmt::format("--config: cannot read '{}': not a regular file", path));
+    throw std::invalid_argument(fmt::format("{}: cannot read '{}': not a regular file", flag, path));
   }
   const auto size = fs::file_size(path, ec);
   if (!ec && size > max_config_bytes) {
-    throw std::invalid_argument(fmt::format(
-        "--config: '{}' is {} bytes; a config must be at most {} bytes", path, size, max_config_bytes));
+    throw std::invalid_argument(fmt::format("{}: '{}' is {} bytes; a config must be at most {} bytes", flag, path, size, max_config_bytes));
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw std::invalid_argument(fmt::format("--config: cannot open '{}' for reading: {}", path, std::strerror(errno)));
+    throw std::invalid_argument(fmt::format("{}: cannot open '{}' for reading: {}", flag, path, std::strerror(errno)));
   }
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw std::invalid_argument(fmt::format("--config: error reading '{}'", path));
+  if (in.bad()) throw std::invalid_argument(fmt::format("{}: error reading '{}'", flag, path));
   json j;
   try {
     j = json::parse(text.str());
   } catch (const json::exception& e) {
-    throw std::invalid_argument(fmt::format("--config: '{}' is not valid JSON: {}", path, e.what()));
+    throw std::invalid_argument(fmt::format("{}: '{}' is not valid JSON: {}", flag, path, e.what()));
   }
-  return parse_case(j, path);
+  return j;
 }
+
+
+Case load_case_file(const std::string& path) { return parse_case(read_json_file(path, "--config"), path); }
 
 Case default_case() {
   return parse_case(json::parse(embedded_default_config()), "embedded default (analysis/paper-example.json)");

@@ -29,7 +29,7 @@ constexpr double deg = constants::pi / 180.0;
 }
 
 void only_keys(const json& obj, const std::string& path, const std::vector<std::string_view>& keys) {
-  if (!obj.is_object()) fail(path, "must be an object");
+  if (!obj.is_object()) fail(path, fmt::format("must be an object, got {}", obj.dump()));
   for (const auto& [key, v] : obj.items()) {
     if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
       fail(path + "." + key, fmt::format("unknown key; did you mean '{}'?", nearest_key(key, keys)));
@@ -43,7 +43,7 @@ std::optional<double> number(const json& obj, const std::string& path, const std
   const auto it = obj.find(key);
   if (it == obj.end()) return std::nullopt;
   const std::string full = path + "." + key;
-  if (!it->is_number()) fail(full, fmt::format("must be a number [{}]", unit));
+  if (!it->is_number()) fail(full, fmt::format("must be a number [{}], got {}", unit, it->dump()));
   const double v = it->get<double>();
   if (!std::isfinite(v) || v < lo || v > hi) fail(full, fmt::format("must be in [{}, {}] [{}], got {}", lo, hi, unit, v));
   return v;
@@ -254,21 +254,7 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
 }
 
 SimulationSpec load_simulation_file(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw std::invalid_argument(fmt::format("simulate: cannot read '{}': no such regular file", path));
-  if (fs::file_size(path, ec) > max_config_bytes) throw std::invalid_argument(fmt::format("simulate: '{}' is larger than {} bytes", path, max_config_bytes));
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(fmt::format("simulate: cannot open '{}' for reading", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  json j;
-  try {
-    j = json::parse(text.str());
-  } catch (const json::exception& e) {
-    throw std::invalid_argument(fmt::format("simulate: '{}' is not valid JSON: {}", path, e.what()));
-  }
-  return parse_simulation(j, path);
+  return parse_simulation(read_json_file(path, "simulate"), path);
 }
 
 }  // namespace sailcone::io

@@ -94,27 +94,7 @@ control::ParameterBox parse_uncertainty(const json& j, const std::array<double, 
 }
 
 control::ParameterBox load_uncertainty_file(const std::string& path, const std::array<double, 6>& nominal) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
-    throw std::invalid_argument(fmt::format("--uncertainty: cannot read '{}': no such regular file", path));
-  }
-  if (fs::file_size(path, ec) > max_config_bytes) {
-    throw std::invalid_argument(fmt::format("--uncertainty: '{}' is larger than {} bytes", path, max_config_bytes));
-  }
-  std::ifstream in(path);
-  if (!in) {
-    throw std::invalid_argument(fmt::format("--uncertainty: cannot open '{}' for reading: {}", path, std::strerror(errno)));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(fmt::format("--uncertainty: '{}' is not valid JSON: {}", path, e.what()));
-  }
-  return parse_uncertainty(j, nominal);
+  return parse_uncertainty(read_json_file(path, "--uncertainty"), nominal);
 }
 
 }  // namespace sailcone::io

@@ -129,7 +129,7 @@ const BadFlags bad_flags[] = {
      "--uncertainty: give both --uncertainty FILE and --pointing-tol DEG"},
     {"mg_missing_unc", {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--pointing-tol", "5",
                         "--uncertainty", "/nonexistent.json", "--out", "@OUT"},
-     "--uncertainty: cannot read '/nonexistent.json': no such regular file"},
+     "--uncertainty: cannot read '/nonexistent.json': no such file"},
     {"mg_tol_range", {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--pointing-tol", "200",
                       "--uncertainty", "/nonexistent.json"},
      "--pointing-tol: must be in (0, 180) deg, got 200"},

@@ -34,6 +34,10 @@ struct Case {
 
 /// Validates a parsed config. `origin` names it in the Case.
 [[nodiscard]] Case parse_case(const nlohmann::json& config, std::string origin);
+/// Reads and parses a JSON file given to `flag`: missing, not a regular file, oversized,
+/// unreadable or non-JSON files throw std::invalid_argument naming the flag and the path.
+/// Shared by every file the tool reads (configs, uncertainty boxes, simulations).
+[[nodiscard]] nlohmann::json read_json_file(const std::string& path, std::string_view flag);
 /// Reads, parses and validates a config file. Missing, unreadable, oversized or
 /// non-JSON files throw std::invalid_argument naming the path.
 [[nodiscard]] Case load_case_file(const std::string& path);
