@@ -63,6 +63,8 @@ add_library(sailcone
   src/model/potential.cpp
   src/model/sun.cpp
   src/model/solar_force.cpp
+  src/model/atmosphere.cpp
+  src/model/orbit_effect.cpp
   src/model/torques.cpp
   src/model/reduced_dynamics.cpp
   src/equilibria/equilibrium.cpp

@@ -24,6 +24,8 @@ add_executable(sailcone_tests
   sim/metrics_test.cpp
   sim/monte_carlo_test.cpp
   model/solar_force_test.cpp
+  model/atmosphere_test.cpp
+  model/orbit_effect_test.cpp
   io/config_test.cpp
   io/atomic_file_test.cpp
   io/uncertainty_test.cpp

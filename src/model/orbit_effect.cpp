@@ -1,0 +1,43 @@
+#include "sailcone/model/orbit_effect.hpp"
+
+#include <cmath>
+
+#include "sailcone/constants.hpp"
+#include "sailcone/model/coefficients.hpp"
+#include "sailcone/model/solar_force.hpp"
+
+namespace sailcone::model {
+
+OrbitEffectInputs orbit_effect_inputs(const Design& d) {
+  const OrbitState o = circular_orbit(d.orbit);
+  OrbitEffectInputs in{};
+  in.solar_pressure = d.environment.solar_pressure;
+  in.sail_area = d.sailcraft.sail_area;
+  in.specular_fraction = d.sailcraft.specular_fraction;
+  in.density = d.environment.density;
+  in.drag_coefficient = d.sailcraft.drag_coefficient;
+  in.speed = o.speed;
+  in.mass = d.sailcraft.sail_mass + d.sailcraft.bus_mass;
+  in.orbit_rate = o.orbit_rate;
+  return in;
+}
+
+OrbitEffect orbit_effect(const OrbitEffectInputs& in, const Eigen::Vector3d& n_L, const Eigen::Vector3d& s_L) {
+  const Eigen::Vector3d v_hat_L(0.0, 1.0, 0.0);
+  OrbitEffect e{};
+  e.solar_force_L = solar_force_L(n_L, s_L, in.solar_pressure, in.sail_area, in.specular_fraction);
+  const double q = 0.5 * in.density * in.drag_coefficient * in.speed * in.speed * in.sail_area;
+  e.drag_force_L = -q * std::abs(v_hat_L.dot(n_L)) * v_hat_L;
+  e.along_track_solar = e.solar_force_L.dot(v_hat_L);
+  e.along_track_total = e.along_track_solar + e.drag_force_L.dot(v_hat_L);
+  const double accel = e.along_track_total / in.mass;
+  const double period = 2.0 * constants::pi / in.orbit_rate;
+  e.semimajor_rate = 2.0 * accel / in.orbit_rate;
+  e.delta_v_per_orbit = accel * period;
+  e.delta_a_per_orbit = e.semimajor_rate * period;
+  e.delta_a_per_day = e.semimajor_rate * seconds_per_day;
+  e.raises = e.along_track_total > 0.0 ? 1 : (e.along_track_total < 0.0 ? -1 : 0);
+  return e;
+}
+
+}  // namespace sailcone::model
