@@ -50,8 +50,9 @@ constexpr std::array<NumberKey, 3> orbit_keys{{
     {"gravitational_parameter", "m^3/s^2", 0.0, false, inf, false, false},
     {"body_radius", "m", 0.0, false, inf, false, false},
 }};
-constexpr std::array<NumberKey, 2> environment_keys{{
-    {"density", "kg/m^3", 0.0, true, inf, false, true},
+constexpr std::array<NumberKey, 3> environment_keys{{
+    {"harris_priester_exponent", "", 2.0, true, 6.0, true, false},
+    {"density", "kg/m^3", 0.0, true, inf, false, false},
     {"solar_pressure", "N/m^2", 0.0, true, inf, false, false},
 }};
 constexpr std::array<NumberKey, 5> coefficient_keys{{
@@ -153,10 +154,53 @@ void check_inertia_pair(std::string_view path, double i_n, double i_t) {
   }
 }
 
+std::string atmosphere_choices() {
+  std::string out;
+  for (const std::string_view l : model::atmosphere_labels()) out += fmt::format("{}\"{}\"", out.empty() ? "" : ", ", l);
+  return out;
+}
+
+/// environment.atmosphere and its options; nullopt when no model is named.
+std::optional<model::AtmosphereSpec> parse_atmosphere(const json& env) {
+  const auto it = env.find("atmosphere");
+  const auto exp_it = env.find("harris_priester_exponent");
+  const auto ext_it = env.find("extrapolate_above_table");
+  if (it == env.end()) {
+    if (exp_it != env.end() || ext_it != env.end()) {
+      fail(exp_it != env.end() ? "environment.harris_priester_exponent" : "environment.extrapolate_above_table",
+           "applies only with environment.atmosphere, which is missing");
+    }
+    return std::nullopt;
+  }
+  if (!it->is_string()) fail("environment.atmosphere", fmt::format("must be one of {}, got {}", atmosphere_choices(), type_name(*it)));
+  const auto m = model::atmosphere_from_label(it->get<std::string>());
+  if (!m) {
+    fail("environment.atmosphere", fmt::format("must be one of {}, got \"{}\"", atmosphere_choices(), it->get<std::string>()));
+  }
+  model::AtmosphereSpec spec;
+  spec.model = *m;
+  if (const auto e = number(env, "environment", environment_keys, "harris_priester_exponent")) {
+    if (*m != model::AtmosphereModel::harris_priester_orbit_average) {
+      fail("environment.harris_priester_exponent", fmt::format("applies only to \"harris_priester_orbit_average\", "
+                                                               "got atmosphere \"{}\"", it->get<std::string>()));
+    }
+    spec.bulge_exponent = *e;
+  }
+  if (ext_it != env.end()) {
+    if (!ext_it->is_boolean()) {
+      fail("environment.extrapolate_above_table", fmt::format("must be true or false, got {}", type_name(*ext_it)));
+    }
+    spec.extrapolate_above = ext_it->get<bool>();
+  }
+  return spec;
+}
+
 model::Design parse_design(const json& craft, const json& orbit, const json& env, bool& from_bus) {
   reject_unknown(craft, "sailcraft", names_of(sailcraft_keys));
   reject_unknown(orbit, "orbit", names_of(orbit_keys));
-  reject_unknown(env, "environment", names_of(environment_keys));
+  std::vector<std::string_view> env_names = names_of(environment_keys);
+  env_names.insert(env_names.end(), {"atmosphere", "extrapolate_above_table"});
+  reject_unknown(env, "environment", env_names);
   model::Design d{};
   auto& c = d.sailcraft;
   auto sc = [&](std::string_view n) { return number(craft, "sailcraft", sailcraft_keys, n); };
@@ -187,8 +231,18 @@ model::Design parse_design(const json& craft, const json& orbit, const json& env
   d.orbit.body_radius = ob("body_radius").value_or(constants::earth_radius);
 
   auto en = [&](std::string_view n) { return number(env, "environment", environment_keys, n); };
-  d.environment.density = *en("density");
   d.environment.solar_pressure = en("solar_pressure").value_or(constants::solar_pressure_1au);
+  d.environment.atmosphere = parse_atmosphere(env);
+  const auto density = en("density");
+  d.environment.density_explicit = density.has_value();
+  if (density) {
+    d.environment.density = *density;
+  } else if (d.environment.atmosphere) {
+    d.environment.density = model::atmosphere_density(*d.environment.atmosphere, d.orbit.altitude);
+  } else {
+    fail("environment.density", fmt::format("required key is missing (must be >= 0 [kg/m^3]; or name a model in "
+                                            "environment.atmosphere: {})", atmosphere_choices()));
+  }
   return d;
 }
 

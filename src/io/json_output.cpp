@@ -85,8 +85,17 @@ ojson case_json(const Case& c) {
     j["orbit"] = {{"altitude", c.design->orbit.altitude},
                   {"gravitational_parameter", c.design->orbit.gravitational_parameter},
                   {"body_radius", c.design->orbit.body_radius}};
-    j["environment"] = {{"density", c.design->environment.density},
-                        {"solar_pressure", c.design->environment.solar_pressure}};
+    const model::Environment& env = c.design->environment;
+    j["environment"] = {{"density", env.density}, {"solar_pressure", env.solar_pressure}};
+    if (env.atmosphere) {
+      j["environment"]["atmosphere"] = model::atmosphere_label(env.atmosphere->model);
+      j["environment"]["density_source"] = env.density_explicit ? "explicit (overrides the atmosphere model)"
+                                                                : "atmosphere model at the orbit altitude";
+      if (env.atmosphere->model == model::AtmosphereModel::harris_priester_orbit_average) {
+        j["environment"]["harris_priester_exponent"] = env.atmosphere->bulge_exponent;
+      }
+      if (env.atmosphere->extrapolate_above) j["environment"]["extrapolate_above_table"] = true;
+    }
   }
   j["units"] = {{"sail_area", "m^2"}, {"sail_mass", "kg"}, {"bus_mass", "kg"},
                 {"cm_offset", "m"}, {"inertia_normal", "kg m^2"},

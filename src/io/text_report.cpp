@@ -35,6 +35,14 @@ std::string params_text(const Case& c) {
     row("a (orbit radius)", d.orbit->radius, "m");
     row("v (orbit speed)", d.orbit->speed, "m/s");
   }
+  if (c.design) {
+    const model::Environment& env = c.design->environment;
+    row("rho (density)", env.density, "kg/m^3");
+    if (env.atmosphere) {
+      s += fmt::format("  {:<28} {:>24}  {}\n", "atmosphere model", model::atmosphere_label(env.atmosphere->model),
+                       env.density_explicit ? "(overridden by the explicit density)" : "(gives rho at the altitude)");
+    }
+  }
   if (d.mass) {
     row("total mass", d.mass->total_mass, "kg");
     row("bus position from sail", d.mass->bus_position, "m");

@@ -184,3 +184,65 @@ TEST(Config, NearestKey) {
 
 }  // namespace
 }  // namespace sailcone::io
+
+namespace {
+
+nlohmann::json atmosphere_case(const nlohmann::json& environment) {
+  nlohmann::json j = nlohmann::json::parse(sailcone::io::embedded_default_config());
+  j["environment"] = environment;
+  return j;
+}
+
+TEST(ConfigAtmosphere, ModelGivesTheDensityAtTheAltitude) {
+  // 700 km: Vallado's 700 km row, 3.614e-14 kg/m^3 exactly.
+  const auto c = sailcone::io::parse_case(atmosphere_case({{"atmosphere", "vallado"}}), "t");
+  EXPECT_DOUBLE_EQ(c.design->environment.density, 3.614e-14);
+  EXPECT_FALSE(c.design->environment.density_explicit);
+  ASSERT_TRUE(c.design->environment.atmosphere);
+}
+
+TEST(ConfigAtmosphere, ExplicitDensityOverrides) {
+  const auto c = sailcone::io::parse_case(atmosphere_case({{"atmosphere", "vallado"}, {"density", 1e-13}}), "t");
+  EXPECT_DOUBLE_EQ(c.design->environment.density, 1e-13);
+  EXPECT_TRUE(c.design->environment.density_explicit);
+}
+
+TEST(ConfigAtmosphere, BadValuesNameTheKey) {
+  const auto message = [](const nlohmann::json& env) {
+    try {
+      (void)sailcone::io::parse_case(atmosphere_case(env), "t");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message({{"atmosphere", "msis"}}),
+            "environment.atmosphere: must be one of \"vallado\", \"harris_priester_min\", \"harris_priester_max\", "
+            "\"harris_priester_orbit_average\", got \"msis\"");
+  EXPECT_EQ(message(nlohmann::json::object()),
+            "environment.density: required key is missing (must be >= 0 [kg/m^3]; or name a model in "
+            "environment.atmosphere: \"vallado\", \"harris_priester_min\", \"harris_priester_max\", "
+            "\"harris_priester_orbit_average\")");
+  EXPECT_EQ(message({{"atmosphere", "harris_priester_orbit_average"}, {"harris_priester_exponent", 7}}),
+            "environment.harris_priester_exponent: must be in [2, 6], got 7");
+  EXPECT_EQ(message({{"atmosphere", "vallado"}, {"harris_priester_exponent", 4}}),
+            "environment.harris_priester_exponent: applies only to \"harris_priester_orbit_average\", got "
+            "atmosphere \"vallado\"");
+  EXPECT_EQ(message({{"atmosphere", "vallado"}, {"extrapolate_above_table", 1}}),
+            "environment.extrapolate_above_table: must be true or false, got a number");
+  EXPECT_EQ(message({{"atmosfere", "vallado"}}), "environment.atmosfere: unknown key; did you mean 'atmosphere'?");
+  nlohmann::json high = atmosphere_case({{"atmosphere", "harris_priester_max"}});
+  high["orbit"]["altitude"] = 1.5e6;
+  try {
+    (void)sailcone::io::parse_case(high, "t");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "orbit.altitude: the harris_priester_max atmosphere is tabulated for altitudes in [100, 1000] km, got "
+              "1500 km (set environment.extrapolate_above_table to continue the top band)");
+  }
+  high["environment"]["extrapolate_above_table"] = true;
+  EXPECT_GT(sailcone::io::parse_case(high, "t").design->environment.density, 0.0);
+}
+
+}  // namespace

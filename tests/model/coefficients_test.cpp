@@ -49,7 +49,7 @@ TEST(Coefficients, MomentCoefficientFormulas) {
   Design d{};
   d.sailcraft = {10.0, 1.0, 1.0, 0.2, 2.0, 0.25, std::nullopt, std::nullopt};
   d.orbit = {500e3, constants::earth_mu, constants::earth_radius};
-  d.environment = {1e-12, 4.5e-6};
+  d.environment = {1e-12, 4.5e-6, std::nullopt, true};
   const auto k = coefficients_from_design(d);
   const double a = constants::earth_radius + 500e3;
   const double v2 = constants::earth_mu / a;

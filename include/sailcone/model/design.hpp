@@ -5,6 +5,8 @@
 
 #include <optional>
 
+#include "sailcone/model/atmosphere.hpp"
+
 namespace sailcone::model {
 
 /// Square flat sail plus a point-mass bus on the sail normal axis.
@@ -29,6 +31,10 @@ struct Orbit {
 struct Environment {
   double density;         ///< [kg/m^3] rho at the orbit altitude
   double solar_pressure;  ///< [N/m^2] P on an absorbing surface
+  /// The atmosphere model named in the config; the density came from it unless
+  /// `density_explicit` (an explicit density overrides the model).
+  std::optional<AtmosphereSpec> atmosphere;
+  bool density_explicit = true;
 };
 
 struct Design {
