@@ -192,16 +192,7 @@ Target resolve_target(const model::Coefficients& k, model::SunDirection sun, con
       throw std::invalid_argument(fmt::format("--beta: {} has cos beta {} 0, but the target asks for the {} sign",
                                               *spec.beta, s > 0 ? ">" : "<", sign > 0 ? "+" : "-"));
     }
-    // Eqs. (28)-(30): the spin that makes this point an equilibrium.
-    const double w = c * equilibria::branch_stiffness(k, *type, s) / (k.inertia_normal * k.orbit_rate);
-    equilibria::Equilibrium e{};
-    e.type = *type;
-    e.cos_beta_sign = s;
-    e.beta = *spec.beta;
-    e.phi = equilibria::type_clock_angle(*type);
-    e.n_L = model::normal_from_angles(e.beta, e.phi);
-    e.omega_n = w;
-    e.margins = equilibria::closed_form_margins(k, e.type, s, w);
+    const equilibria::Equilibrium e = equilibria::type_iii_equilibrium_at(k, *type, *spec.beta);
     return from_closed(e, k.orbit_rate);
   }
   if (!spec.spin_ratio) throw std::invalid_argument("--beta: give --beta or --spin with the target type");

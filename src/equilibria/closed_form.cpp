@@ -5,6 +5,7 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/stability.hpp"
+#include "sailcone/model/torques.hpp"
 
 namespace sailcone::equilibria {
 
@@ -99,6 +100,22 @@ EquilibriumSet closed_form_equilibria(const model::Coefficients& k, double omega
     }
   }
   return set;
+}
+
+Equilibrium type_iii_equilibrium_at(const model::Coefficients& k, EquilibriumType type, double beta) {
+  const double c = std::cos(beta);
+  const int s = c > 0 ? 1 : -1;
+  // Eqs. (28)-(30): omega_no = cos b K / (I_n omega_o) makes this point an equilibrium.
+  const double w = c * branch_stiffness(k, type, s) / (k.inertia_normal * k.orbit_rate);
+  Equilibrium e{};
+  e.type = type;
+  e.cos_beta_sign = s;
+  e.beta = beta;
+  e.phi = type_clock_angle(type);
+  e.n_L = model::normal_from_angles(beta, e.phi);
+  e.omega_n = w;
+  e.margins = closed_form_margins(k, type, s, w);
+  return e;
 }
 
 }  // namespace sailcone::equilibria

@@ -36,6 +36,11 @@ double trampoline(unsigned n, const double* x, double* grad, void* data) {
 
 }  // namespace
 
+struct NloptOptimizer::Constraint {
+  Objective c;
+  Context ctx;
+};
+
 std::string nlopt_result_text(nlopt_result r) {
   const char* s = nlopt_result_to_string(r);
   return s ? std::string(s) : fmt::format("unknown NLopt result {}", static_cast<int>(r));
@@ -61,6 +66,13 @@ void NloptOptimizer::set_max_evaluations(int n) { check(nlopt_set_maxeval(opt_.g
 void NloptOptimizer::set_relative_x_tolerance(double tol) { check(nlopt_set_xtol_rel(opt_.get(), tol), "set_xtol_rel"); }
 void NloptOptimizer::set_max_time(double seconds) { check(nlopt_set_maxtime(opt_.get(), seconds), "set_maxtime"); }
 
+void NloptOptimizer::add_inequality_constraint(Objective c, double tol) {
+  auto k = std::make_shared<Constraint>(Constraint{std::move(c), Context{nullptr, opt_.get(), 0, nullptr}});
+  k->ctx.f = &k->c;
+  check(nlopt_add_inequality_constraint(opt_.get(), &trampoline, &k->ctx, tol), "add_inequality_constraint");
+  constraints_.push_back(std::move(k));
+}
+
 std::string NloptOptimizer::algorithm_name() const {
   return nlopt_algorithm_name(nlopt_get_algorithm(opt_.get()));
 }
@@ -72,6 +84,9 @@ OptimizationResult NloptOptimizer::maximize(const Objective& f, std::vector<doub
   double value = 0.0;
   const nlopt_result r = nlopt_optimize(opt_.get(), x0.data(), &value);
   if (ctx.error) std::rethrow_exception(ctx.error);
+  for (const auto& k : constraints_) {
+    if (k->ctx.error) std::rethrow_exception(k->ctx.error);
+  }
   // Stopping on the evaluation or time budget is a normal end for a global search.
   if (r < 0 && r != NLOPT_ROUNDOFF_LIMITED) {
     throw std::runtime_error(fmt::format("NLopt {} did not finish: {}", algorithm_name(), nlopt_result_text(r)));

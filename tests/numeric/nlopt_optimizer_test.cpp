@@ -50,3 +50,19 @@ TEST(NloptOptimizer, ObjectiveExceptionsPassThrough) {
 
 }  // namespace
 }  // namespace sailcone::numeric
+
+namespace {
+
+TEST(NloptOptimizer, InequalityConstraintBinds) {
+  // max -(x-2)^2 subject to x - 1 <= 0: the answer is x = 1 on the constraint (by hand).
+  sailcone::numeric::NloptOptimizer opt(NLOPT_LN_COBYLA, 1);
+  opt.set_bounds({-5.0}, {5.0});
+  opt.set_relative_x_tolerance(1e-12);
+  opt.set_max_evaluations(500);
+  opt.add_inequality_constraint([](const std::vector<double>& x) { return x[0] - 1.0; }, 1e-12);
+  const auto r = opt.maximize([](const std::vector<double>& x) { return -(x[0] - 2.0) * (x[0] - 2.0); }, {0.0});
+  EXPECT_NEAR(r.x[0], 1.0, 1e-8);
+  EXPECT_NEAR(r.value, -1.0, 1e-7);
+}
+
+}  // namespace

@@ -28,6 +28,10 @@ namespace sailcone::equilibria {
 /// The type II equilibrium a type III branch reaches as omega_no -> 0.
 [[nodiscard]] EquilibriumType type_ii_partner(EquilibriumType type);
 
+/// The type III equilibrium of `type` at cone angle beta [rad] (sin b cos b != 0; the
+/// sign of cos b picks the branch), at the spin Eqs. (28)-(30) give it, with its margins.
+[[nodiscard]] Equilibrium type_iii_equilibrium_at(const model::Coefficients& k, EquilibriumType type, double beta);
+
 /// Every equilibrium at inertial spin omega_n [rad/s], with its closed-form margins.
 /// Type II appear only when omega_n == 0 exactly; a type III branch whose K is zero
 /// (a continuum at zero spin, excluded by the paper as non-generic) is not listed.

@@ -32,6 +32,9 @@ class NloptOptimizer {
   void set_max_evaluations(int n);
   void set_relative_x_tolerance(double tol);
   void set_max_time(double seconds);
+  /// Adds the constraint c(x) <= 0 (to tolerance `tol`), for algorithms that take one
+  /// (e.g. LN_COBYLA); NLopt's refusal throws with its result text.
+  void add_inequality_constraint(Objective c, double tol);
   /// Maximizes f from x0 (inside the bounds). NLopt failures (negative codes other than
   /// reaching a stop criterion) throw std::runtime_error with the code's text.
   [[nodiscard]] OptimizationResult maximize(const Objective& f, std::vector<double> x0);
@@ -42,8 +45,11 @@ class NloptOptimizer {
   struct Deleter {
     void operator()(nlopt_opt o) const { nlopt_destroy(o); }
   };
+  struct Constraint;
   std::unique_ptr<std::remove_pointer_t<nlopt_opt>, Deleter> opt_;
   unsigned dimension_;
+  // Stable addresses: NLopt keeps a pointer to each constraint's context.
+  std::vector<std::shared_ptr<Constraint>> constraints_;
 };
 
 /// "NLOPT_SUCCESS" ... as text; "unknown NLopt result N" for anything else.
