@@ -14,6 +14,7 @@ option(SAILCONE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SAILCONE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SAILCONE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SAILCONE_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
+option(SAILCONE_MPI "Split trade studies across MPI ranks (OpenMPI): mpirun -n K sailcone trade FILE" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
@@ -65,6 +66,12 @@ add_library(sailcone
   src/model/solar_force.cpp
   src/model/atmosphere.cpp
   src/model/orbit_effect.cpp
+  src/trade/design_space.cpp
+  src/trade/design_point.cpp
+  src/trade/design_optimization.cpp
+  src/trade/torque_profile.cpp
+  src/trade/trade_runner.cpp
+  src/trade/mpi_transport.cpp
   src/model/torques.cpp
   src/model/reduced_dynamics.cpp
   src/equilibria/equilibrium.cpp
@@ -91,9 +98,13 @@ add_library(sailcone
   src/io/control_json.cpp
   src/io/simulation_config.cpp
   src/io/simulation_output.cpp
+  src/io/trade_config.cpp
+  src/io/trade_journal.cpp
+  src/io/trade_output.cpp
   src/plot/bifurcation_plot.cpp
   src/plot/min_gain_plot.cpp
   src/plot/simulation_plot.cpp
+  src/plot/trade_maps.cpp
   src/cli/app.cpp
   ${embedded_default}
   ${embedded_style}
@@ -105,6 +116,12 @@ target_compile_definitions(sailcone PRIVATE SAILCONE_VERSION="${PROJECT_VERSION}
 target_link_libraries(sailcone
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt Threads::Threads
   PRIVATE fmt::fmt CLI11::CLI11 Boost::iostreams Boost::filesystem sailcone_warnings)
+
+if(SAILCONE_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_link_libraries(sailcone PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(sailcone PRIVATE SAILCONE_WITH_MPI)
+endif()
 
 add_executable(sailcone_cli app/main.cpp)
 set_target_properties(sailcone_cli PROPERTIES OUTPUT_NAME sailcone)

@@ -9,6 +9,7 @@ packages=(
   libgnuplot-iostream-dev gnuplot-nox
   libboost-dev libboost-iostreams-dev
   libcli11-dev libgtest-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin  # trade studies across MPI ranks (release preset)
   clang libclang-rt-14-dev   # the libFuzzer targets (preset fuzz)
 )
 

@@ -3,6 +3,9 @@
 #include <charconv>
 #include <chrono>
 #include <functional>
+#include <cstdlib>
+#include <memory>
+#include <thread>
 
 #include <unistd.h>
 #include <cmath>
@@ -35,6 +38,13 @@
 #include "sailcone/io/text_report.hpp"
 #include "sailcone/plot/bifurcation_plot.hpp"
 #include "sailcone/version.hpp"
+#include "sailcone/io/trade_config.hpp"
+#include "sailcone/io/trade_journal.hpp"
+#include "sailcone/io/trade_output.hpp"
+#include "sailcone/plot/trade_maps.hpp"
+#include "sailcone/trade/mpi_transport.hpp"
+#include "sailcone/trade/torque_profile.hpp"
+#include "sailcone/trade/trade_runner.hpp"
 
 namespace sailcone::cli {
 
@@ -501,6 +511,113 @@ int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out
   return io::exit_success;
 }
 
+struct TradeArgs {
+  std::string file;
+  std::string out_dir = "out";
+  std::string threads;
+  bool resume = false;
+};
+
+/// The altitudes of the torque profile: the atmosphere's table from 150 km, else 150-1000 km.
+std::pair<double, double> profile_range(const model::Design& d) {
+  double lo = 150e3, hi = 1000e3;
+  if (d.environment.atmosphere) {
+    const model::AltitudeRange r = model::atmosphere_range(d.environment.atmosphere->model);
+    lo = std::max(lo, r.lo);
+    hi = r.hi;
+  }
+  return {lo, hi};
+}
+
+int run_trade_study(const TradeArgs& a, const RunContext& ctx, std::ostream& out, std::ostream& err) {
+  const io::TradeConfig tc = io::load_trade_file(a.file);
+  const unsigned threads = a.threads.empty() ? 0u : static_cast<unsigned>(parse_count("--threads", a.threads, 1, 1024));
+  if (a.resume && ctx.force) throw std::invalid_argument("--resume: cannot be combined with --force (which starts over)");
+  const char* world = std::getenv("OMPI_COMM_WORLD_SIZE");
+  if (!trade::mpi_built() && world && std::string(world) != "1") {
+    throw std::invalid_argument("mpirun: this sailcone was built without MPI (configure with -DSAILCONE_MPI=ON); every "
+                                "rank would run the whole study");
+  }
+  const std::filesystem::path dir(a.out_dir);
+  const std::vector<const char*> products{"summary.json", "stability_map.png", "stability_map.svg", "km_per_day_map.png",
+                                          "km_per_day_map.svg", "k_min_map.png", "k_min_map.svg",
+                                          "target_km_per_day_map.png", "target_km_per_day_map.svg",
+                                          "torque_ratios.png", "torque_ratios.svg"};
+  if (ctx.validate_only) return io::exit_success;
+  std::unique_ptr<trade::MpiSession> mpi = trade::mpi_session_if_launched();
+  const bool root = !mpi || mpi->rank() == 0;
+  const std::size_t total = trade::point_count(tc.spec);
+  // The root prepares the output; every rank learns whether it could, and where to start.
+  std::optional<io::TradeJournal> journal;
+  std::exception_ptr setup_error;
+  if (root) {
+    try {
+      if (!a.resume && !ctx.force) {
+        for (const char* n : products) {
+          std::error_code ec;
+          if (std::filesystem::exists(dir / n, ec)) {
+            throw std::invalid_argument(fmt::format("--out: '{}' exists; pass --force to replace it, or --resume to "
+                                                    "continue the study", (dir / n).string()));
+          }
+        }
+      }
+      io::prepare_output_directory(dir, "--out");
+      journal.emplace(dir, tc.config_hash, total, a.resume, ctx.force);
+    } catch (...) {
+      setup_error = std::current_exception();
+    }
+  }
+  std::size_t first = journal ? journal->done() : 0;
+  if (mpi) {
+    const std::size_t code = mpi->broadcast(setup_error ? total + 1 : first);
+    if (code > total) {
+      if (setup_error) std::rethrow_exception(setup_error);
+      return io::exit_bad_input;
+    }
+    first = code;
+  } else if (setup_error) {
+    std::rethrow_exception(setup_error);
+  }
+  if (root && first > 0) out << fmt::format("resuming: {} of {} points already recorded\n", first, total);
+  const auto start = std::chrono::steady_clock::now();
+  trade::RunOptions options;
+  options.threads = threads;
+  options.first_index = first;
+  std::size_t evaluated = 0;
+  try {
+    evaluated = trade::run_trade(
+        tc.spec, options, [](const trade::DesignPointResult& r) { return io::trade_record(r); },
+        [&](std::size_t, std::size_t, const std::string& text) { journal->append(text); }, mpi.get(),
+        root ? progress_bar(err) : std::function<void(std::size_t, std::size_t)>{});
+  } catch (...) {
+    if (mpi && mpi->ranks() > 1) {
+      try {
+        throw;
+      } catch (const std::exception& e) {
+        err << "sailcone: rank " << mpi->rank() << ": " << e.what() << '\n';
+      }
+      mpi->abort(io::exit_analysis_failure);
+    }
+    throw;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!root) return io::exit_success;
+  const std::filesystem::path records = journal->finish();
+  const auto [lo, hi] = profile_range(tc.spec.base);
+  const trade::TorqueProfile profile = trade::torque_profile(tc.spec.base, lo, hi, 171);
+  const io::TradeSummary summary = io::trade_summary(tc, records, profile, threads);
+  io::write_file_atomically(dir / "summary.json", summary.document.dump(2) + "\n");
+  const std::vector<std::string> plots = plot::write_trade_plots(tc, summary, profile, dir);
+  out << io::trade_summary_text(summary);
+  out << fmt::format("evaluated {} points in {:.3f} s ({} process{}, {} threads each)\n", evaluated, seconds,
+                     mpi ? mpi->ranks() : 1, mpi && mpi->ranks() > 1 ? "es" : "",
+                     threads ? threads : std::max(1u, std::thread::hardware_concurrency()));
+  std::string names;
+  for (const auto& n : plots) names += ", " + n + ".png/.svg";
+  out << fmt::format("wrote {}/points.jsonl, summary.json{}\n", a.out_dir, names);
+  return io::exit_success;
+}
+
 }  // namespace
 
 double parse_finite(std::string_view flag, const std::string& text) {
@@ -615,6 +732,15 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   simc->add_option("--seed", simargs.seed, "Monte Carlo: seed (overrides the config)");
   simc->add_option("--threads", simargs.threads, "Monte Carlo: worker threads (default: all cores)");
 
+  TradeArgs tradeargs;
+  auto* tradec = app.add_subcommand("trade", "Trade study over a design space: DIR/points.jsonl (one record per design "
+                                             "point), summary.json, maps (README: Trade studies)");
+  tradec->add_option("FILE", tradeargs.file, "Trade config (README: Trade studies)")->required();
+  tradec->add_option("--out", tradeargs.out_dir, "Output directory")->capture_default_str();
+  tradec->add_option("--threads", tradeargs.threads, "Worker threads (default: all cores)");
+  tradec->add_flag("--resume", tradeargs.resume, "Continue a killed study in --out (the config must be unchanged)");
+  tradec->add_flag("--force", ctx.force, "Replace existing outputs in --out (start over)");
+
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     app.parse(reversed);
@@ -643,6 +769,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     if (*bifc) return run_bifurcation(bif, ctx, out);
     if (*verc) return run_verify(ver, ctx, out);
     if (*mgc) return run_min_gain(mg, ctx, out);
+    if (*tradec) return run_trade_study(tradeargs, ctx, out, err);
     if (*simc) return simargs.monte_carlo ? run_monte_carlo(simargs, ctx, out, err) : run_simulate(simargs, ctx, out);
   } catch (const std::invalid_argument& e) {
     err << "sailcone: error: " << e.what() << '\n';

@@ -27,7 +27,9 @@ OrbitEffect orbit_effect(const OrbitEffectInputs& in, const Eigen::Vector3d& n_L
   OrbitEffect e{};
   e.solar_force_L = solar_force_L(n_L, s_L, in.solar_pressure, in.sail_area, in.specular_fraction);
   const double q = 0.5 * in.density * in.drag_coefficient * in.speed * in.speed * in.sail_area;
-  e.drag_force_L = -q * std::abs(v_hat_L.dot(n_L)) * v_hat_L;
+  const double projected = std::abs(v_hat_L.dot(n_L));
+  // No -0.0 in the outputs when the sail is edge-on to the flow.
+  e.drag_force_L = projected > 0.0 ? Eigen::Vector3d(-q * projected * v_hat_L) : Eigen::Vector3d::Zero();
   e.along_track_solar = e.solar_force_L.dot(v_hat_L);
   e.along_track_total = e.along_track_solar + e.drag_force_L.dot(v_hat_L);
   const double accel = e.along_track_total / in.mass;

@@ -1,0 +1,40 @@
+// sailcone — the maps of a trade study through gnuplot (PNG and SVG): the stability regions
+// (each cell coloured by its stable equilibrium class), heat maps with contours of k_min
+// and of km/day over the two map axes, and the torque coefficients against altitude with
+// their crossovers (Sec. I). Styling from plots/bifurcation.gp.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sailcone/io/trade_output.hpp"
+#include "sailcone/trade/design_space.hpp"
+#include "sailcone/trade/torque_profile.hpp"
+
+namespace sailcone::plot {
+
+enum class MapField { k_min, km_per_day, target_km_per_day };
+
+/// Axis title with unit, and the factor from SI to the plotted unit (km for altitude, deg
+/// for the cone angle).
+struct AxisStyle {
+  std::string title;
+  double scale;
+};
+[[nodiscard]] AxisStyle axis_style(trade::Axis a);
+
+[[nodiscard]] std::string class_map_script(const std::vector<io::MapCell>& cells, trade::Axis x, trade::Axis y,
+                                           const std::filesystem::path& png, const std::filesystem::path& svg);
+[[nodiscard]] std::string field_map_script(const std::vector<io::MapCell>& cells, trade::Axis x, trade::Axis y,
+                                           MapField field, const std::filesystem::path& png,
+                                           const std::filesystem::path& svg);
+[[nodiscard]] std::string torque_profile_script(const trade::TorqueProfile& p, const std::filesystem::path& png,
+                                                const std::filesystem::path& svg);
+
+/// Writes DIR/stability_map, k_min_map, km_per_day_map (with a target: target_km_per_day_map)
+/// and torque_ratios, each .png and .svg; returns the base names written.
+std::vector<std::string> write_trade_plots(const io::TradeConfig& tc, const io::TradeSummary& s,
+                                           const trade::TorqueProfile& p, const std::filesystem::path& dir);
+
+}  // namespace sailcone::plot

@@ -1,0 +1,81 @@
+// sailcone — the design space of a trade study: a base design (Sec. II.B sailcraft, circular
+// orbit, environment) and the axes swept over it (altitude, c.m. offset, sail area and mass,
+// bus mass, C_D, f_s, atmosphere model, spin, target cone angle). The design space is the
+// product of the axes; point i is decoded in mixed radix with the first axis slowest, so a
+// point's index alone says what it is (the basis of thread-count-independent output, of
+// resume and of the split across MPI ranks).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "sailcone/equilibria/equilibrium.hpp"
+#include "sailcone/model/atmosphere.hpp"
+#include "sailcone/model/design.hpp"
+#include "sailcone/model/sun.hpp"
+
+namespace sailcone::trade {
+
+enum class Axis {
+  altitude,           ///< [m]
+  cm_offset,          ///< [m] r_c
+  sail_area,          ///< [m^2]
+  sail_mass,          ///< [kg]
+  bus_mass,           ///< [kg]
+  drag_coefficient,   ///< [-] C_D
+  specular_fraction,  ///< [-] f_s
+  atmosphere,         ///< model (values index model::AtmosphereModel)
+  spin_ratio,         ///< [-] omega_no / omega_o at which the equilibria are listed
+  target_beta,        ///< [rad] cone angle of the chosen target
+};
+inline constexpr std::size_t axis_count = 10;
+
+/// The config key of an axis ("altitude", ..., "target_beta").
+[[nodiscard]] std::string_view axis_key(Axis a);
+/// Its SI unit ("m", "-", "rad", "" for the atmosphere).
+[[nodiscard]] std::string_view axis_unit(Axis a);
+[[nodiscard]] std::optional<Axis> axis_from_key(std::string_view key);
+
+struct AxisValues {
+  Axis axis;
+  std::vector<double> values;  ///< SI; for the atmosphere, the model's enum value
+};
+
+/// Limits of the design optimization (trade/design_optimization).
+struct OptimizationSpec {
+  double gain_bound;                     ///< [N m/rad] largest control-potential gain k_n allowed
+  std::optional<double> max_spin_ratio;  ///< [-] |omega_no / omega_o| allowed, if bounded
+};
+
+struct TradeSpec {
+  model::Design base;                     ///< every non-swept quantity
+  model::SunDirection sun = model::SunDirection::orbit_normal;
+  std::vector<AxisValues> axes;           ///< swept axes in Axis order, each with >= 1 value
+  std::optional<equilibria::EquilibriumType> target_type;  ///< type III target, beta from target_beta
+  double damping_gain = 3e-3;             ///< [N m s/rad] k_d for numerical eigenvalue verdicts
+  std::optional<OptimizationSpec> optimization;
+};
+
+/// Number of design points (product of the axis lengths).
+[[nodiscard]] std::size_t point_count(const TradeSpec& spec);
+
+/// One point of the design space, fully specified.
+struct DesignPoint {
+  std::size_t index;
+  model::Design design;                 ///< density from the atmosphere when one is set
+  double spin_ratio;                    ///< [-]
+  std::optional<double> target_beta;    ///< [rad]
+  std::array<std::size_t, axis_count> coordinate{};  ///< position along each axis of `axes` (0 if absent)
+};
+
+/// Decodes point `index` (< point_count). Throws std::invalid_argument for a design the
+/// atmosphere cannot serve (the key names the axis).
+[[nodiscard]] DesignPoint design_point(const TradeSpec& spec, std::size_t index);
+
+/// The value of `axis` at the point (its base value when not swept).
+[[nodiscard]] double axis_value(const DesignPoint& p, Axis axis);
+
+}  // namespace sailcone::trade

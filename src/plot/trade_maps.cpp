@@ -1,0 +1,193 @@
+#include "sailcone/plot/trade_maps.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "sailcone/constants.hpp"
+#include "sailcone/plot/bifurcation_plot.hpp"
+
+namespace sailcone::plot {
+
+namespace {
+
+/// Half-widths of the cells around each sorted value (half the gap to the neighbours).
+std::map<double, double> half_widths(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  std::map<double, double> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double l = i > 0 ? v[i] - v[i - 1] : (v.size() > 1 ? v[1] - v[0] : 1.0);
+    const double r = i + 1 < v.size() ? v[i + 1] - v[i] : l;
+    out[v[i]] = 0.5 * std::min(l, r);
+  }
+  return out;
+}
+
+std::string terminals(const std::string& cmd, const std::filesystem::path& png, const std::filesystem::path& svg) {
+  std::string s = "set terminal pngcairo size 1300,900 enhanced font 'Sans,12'\n";
+  s += "set output " + gnuplot_quote(png) + "\n" + cmd + "unset output\n";
+  s += "set terminal svg size 1300,900 enhanced font 'Sans,12' background rgb 'white'\n";
+  s += "set output " + gnuplot_quote(svg) + "\n" + cmd + "unset output\n";
+  return s;
+}
+
+std::string label_text(std::string_view id) {
+  // Enhanced text would make '_' a subscript; the ids have none, but keep '+'/'-' readable.
+  std::string out(id);
+  return out;
+}
+
+}  // namespace
+
+AxisStyle axis_style(trade::Axis a) {
+  switch (a) {
+    case trade::Axis::altitude: return {"altitude [km]", 1e-3};
+    case trade::Axis::cm_offset: return {"c.m. offset r_c [m]", 1.0};
+    case trade::Axis::sail_area: return {"sail area A_s [m^2]", 1.0};
+    case trade::Axis::sail_mass: return {"sail mass [kg]", 1.0};
+    case trade::Axis::bus_mass: return {"bus mass [kg]", 1.0};
+    case trade::Axis::drag_coefficient: return {"C_D", 1.0};
+    case trade::Axis::specular_fraction: return {"f_s", 1.0};
+    case trade::Axis::spin_ratio: return {"ω_{no} / ω_o", 1.0};
+    case trade::Axis::target_beta: return {"target cone angle β [deg]", 180.0 / constants::pi};
+    default: return {"atmosphere", 1.0};
+  }
+}
+
+std::string class_map_script(const std::vector<io::MapCell>& cells, trade::Axis x, trade::Axis y,
+                             const std::filesystem::path& png, const std::filesystem::path& svg) {
+  const AxisStyle xs = axis_style(x), ys = axis_style(y);
+  std::vector<double> xv, yv;
+  for (const auto& c : cells) {
+    xv.push_back(c.x * xs.scale);
+    yv.push_back(c.y * ys.scale);
+  }
+  const auto hx = half_widths(xv), hy = half_widths(yv);
+  std::map<std::string, std::string> blocks;
+  for (const auto& c : cells) {
+    const double px = c.x * xs.scale, py = c.y * ys.scale;
+    blocks[c.stable_class] += fmt::format("{} {} {} {}\n", px, py, hx.at(px), hy.at(py));
+  }
+  const std::array<const char*, 12> colors{"#1f5fa8", "#b22222", "#2e8b57", "#ff7f00", "#6a3d9a", "#17becf",
+                                           "#8b4513", "#bcbd22", "#e377c2", "#7f7f7f", "#000000", "#aec7e8"};
+  std::ostringstream s;
+  s << embedded_plot_style();
+  s << "set key outside right top vertical box font ',10' title 'stable class'\n";
+  s << fmt::format("set xlabel \"{}\" font ',12'\nset ylabel \"{}\" font ',12'\n", xs.title, ys.title);
+  s << "set title \"Stability regions: best stable orbit-raising equilibrium without control, else the first stable "
+       "one (closed form)\" font ',12'\n";
+  std::string cmd = "plot ";
+  std::size_t i = 0;
+  for (const auto& [cls, data] : blocks) {
+    s << fmt::format("$b{} << EOD\n{}EOD\n", i, data);
+    const char* color = cls == "none" ? "#dddddd" : (cls == "error" ? "#ff00ff" : colors[i % colors.size()]);
+    cmd += fmt::format("{}$b{} using 1:2:3:4 with boxxyerror fs solid 1.0 noborder lc rgb '{}' title '{}'",
+                       i ? ", \\\n     " : "", i, color, label_text(cls));
+    ++i;
+  }
+  cmd += "\n";
+  s << terminals(cmd, png, svg);
+  return s.str();
+}
+
+std::string field_map_script(const std::vector<io::MapCell>& cells, trade::Axis x, trade::Axis y, MapField field,
+                             const std::filesystem::path& png, const std::filesystem::path& svg) {
+  const AxisStyle xs = axis_style(x), ys = axis_style(y);
+  auto value = [&](const io::MapCell& c) {
+    switch (field) {
+      case MapField::k_min: return c.k_min;
+      case MapField::km_per_day: return c.km_per_day;
+      default: return c.target_km_per_day;
+    }
+  };
+  // Grid order for splot: x blocks separated by blank lines, y ascending within a block.
+  std::vector<io::MapCell> sorted = cells;
+  std::sort(sorted.begin(), sorted.end(), [](const io::MapCell& a, const io::MapCell& b) {
+    return a.x != b.x ? a.x < b.x : a.y < b.y;
+  });
+  std::ostringstream data;
+  bool any = false;
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    if (i > 0 && sorted[i].x != sorted[i - 1].x) data << "\n";
+    const double v = value(sorted[i]);
+    any = any || std::isfinite(v);
+    data << fmt::format("{} {} {}\n", sorted[i].x * xs.scale, sorted[i].y * ys.scale, std::isfinite(v) ? fmt::format("{}", v) : "NaN");
+  }
+  std::ostringstream s;
+  s << embedded_plot_style();
+  s << "set datafile missing 'NaN'\nset view map\nset pm3d at b\nunset surface\n";
+  s << "set contour base\nset cntrparam levels auto 8\nset cntrlabel onecolor\nunset key\n";
+  s << "set palette rgbformulae 33,13,10\n";
+  s << fmt::format("set xlabel \"{}\" font ',12'\nset ylabel \"{}\" font ',12'\n", xs.title, ys.title);
+  const char* title = field == MapField::k_min ? "Minimum stabilizing gain k_{min} of the target [N m/rad] (closed form)"
+                      : field == MapField::km_per_day
+                          ? "Best stable orbit-raising rate without control [km/day] (blank: none)"
+                          : "Orbit-raising rate of the target [km/day] (negative: lowers)";
+  s << fmt::format("set title \"{}\" font ',12'\n", title);
+  s << "$grid << EOD\n" << data.str() << "EOD\n";
+  const std::string cmd = any ? "splot $grid using 1:2:3 with pm3d notitle, $grid using 1:2:3 with lines lw 1.2 lc rgb "
+                                "'black' notitle\n"
+                              : "set label 'no value anywhere on this slice' at graph 0.3, graph 0.5\n"
+                                "plot $grid using 1:2 with points pt 0 notitle\n";
+  s << terminals(cmd, png, svg);
+  return s.str();
+}
+
+std::string torque_profile_script(const trade::TorqueProfile& p, const std::filesystem::path& png,
+                                  const std::filesystem::path& svg) {
+  std::ostringstream s;
+  s << embedded_plot_style();
+  s << "set logscale y\nset format y '10^{%L}'\nset key outside right top vertical box font ',10'\n";
+  s << "set xlabel \"altitude [km]\" font ',12'\nset ylabel \"moment coefficient [N m]\" font ',12'\n";
+  s << fmt::format("set title \"Environmental moment coefficients ({})\" font ',12'\n",
+                   p.density_from_model ? "density from the atmosphere model" : "explicit density held fixed");
+  s << "$t << EOD\n";
+  for (const auto& x : p.samples) s << fmt::format("{} {} {} {}\n", x.altitude * 1e-3, x.tau_am, x.tau_sm, x.three_tau_gm);
+  s << "EOD\n";
+  for (std::size_t i = 0; i < p.crossovers.size(); ++i) {
+    const auto& c = p.crossovers[i];
+    s << fmt::format("set arrow {} from {}, graph 0 to {}, graph 1 nohead dt 2 lc rgb '#555555'\n", i + 1,
+                     c.altitude * 1e-3, c.altitude * 1e-3);
+    std::string pair = c.pair;
+    std::replace(pair.begin(), pair.end(), '_', ' ');
+    s << fmt::format("set label {} \"{} {:.0f} km\" at {}, graph {} rotate by 90 font ',9' offset 1,0\n", i + 1, pair,
+                     c.altitude * 1e-3, c.altitude * 1e-3, 0.05);
+  }
+  const std::string cmd =
+      "plot $t using 1:2 with lines lw 2.2 lc rgb '#1f5fa8' title 'τ_{am} aerodynamic (Eq. 17)', \\\n"
+      "     $t using 1:3 with lines lw 2.2 lc rgb '#ff7f00' title 'τ_{sm} solar (Eq. 19)', \\\n"
+      "     $t using 1:4 with lines lw 2.2 lc rgb '#2e8b57' title '3|τ_{gm}| gravity gradient (Eq. 24)'\n";
+  s << terminals(cmd, png, svg);
+  return s.str();
+}
+
+std::vector<std::string> write_trade_plots(const io::TradeConfig& tc, const io::TradeSummary& s,
+                                           const trade::TorqueProfile& p, const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  auto write = [&](const std::string& name, const std::function<std::string(const std::filesystem::path&,
+                                                                             const std::filesystem::path&)>& f) {
+    run_gnuplot_two_outputs(f, dir / (name + ".png"), dir / (name + ".svg"));
+    names.push_back(name);
+  };
+  if (tc.map_axes && !s.map.empty()) {
+    const auto [x, y] = *tc.map_axes;
+    write("stability_map", [&](const auto& a, const auto& b) { return class_map_script(s.map, x, y, a, b); });
+    write("km_per_day_map", [&](const auto& a, const auto& b) { return field_map_script(s.map, x, y, MapField::km_per_day, a, b); });
+    if (tc.spec.target_type) {
+      write("k_min_map", [&](const auto& a, const auto& b) { return field_map_script(s.map, x, y, MapField::k_min, a, b); });
+      write("target_km_per_day_map",
+            [&](const auto& a, const auto& b) { return field_map_script(s.map, x, y, MapField::target_km_per_day, a, b); });
+    }
+  }
+  if (p.samples.size() >= 2) {
+    write("torque_ratios", [&](const auto& a, const auto& b) { return torque_profile_script(p, a, b); });
+  }
+  return names;
+}
+
+}  // namespace sailcone::plot

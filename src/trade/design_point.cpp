@@ -1,0 +1,111 @@
+#include "sailcone/trade/design_point.hpp"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "sailcone/control/controlled_margins.hpp"
+#include "sailcone/equilibria/closed_form.hpp"
+#include "sailcone/model/sun.hpp"
+#include "sailcone/numeric/verification.hpp"
+
+namespace sailcone::trade {
+
+namespace {
+
+std::string signed_id(equilibria::EquilibriumType t, int sign) {
+  const std::string_view base = equilibria::type_id(t);
+  if (!equilibria::is_type_iii(t)) return std::string(base);
+  return fmt::format("{}{}", base, sign > 0 ? "+" : "-");
+}
+
+TargetOutcome place_target(const model::Coefficients& k, const model::OrbitEffectInputs& in,
+                           const Eigen::Vector3d& s_L, equilibria::EquilibriumType type, double beta) {
+  TargetOutcome t;
+  const double c = std::cos(beta);
+  if (!(std::abs(c) > 1e-9 && std::abs(std::sin(beta)) > 1e-9)) {
+    t.error = fmt::format("a type III target needs sin b cos b != 0, got beta = {} rad", beta);
+    return t;
+  }
+  const equilibria::Equilibrium e = equilibria::type_iii_equilibrium_at(k, type, beta);
+  const auto g = control::closed_form_min_gain(k, e);
+  t.id = signed_id(type, e.cos_beta_sign);
+  t.beta = e.beta;
+  t.phi = e.phi;
+  t.spin_ratio = e.omega_n / k.orbit_rate;
+  t.k_min = g.k_min;
+  t.binding = std::string(g.binding);
+  t.verdict_without_control = e.margins.verdict;
+  t.effect = model::orbit_effect(in, e.n_L, s_L);
+  return t;
+}
+
+}  // namespace
+
+std::string DesignPointResult::stable_class() const {
+  if (best_raising) return equilibria[*best_raising].id;
+  for (const EquilibriumOutcome& e : equilibria) {
+    if (e.verdict == equilibria::Verdict::stable) return e.id;
+  }
+  return "none";
+}
+
+DesignPointResult evaluate_design_point(const TradeSpec& spec, std::size_t index) {
+  DesignPointResult r;
+  try {
+    r.point = design_point(spec, index);
+  } catch (const std::invalid_argument& e) {
+    r.point.index = index;
+    r.error = e.what();
+    return r;
+  }
+  const model::Coefficients k = model::coefficients_from_design(r.point.design);
+  r.coefficients = k;
+  const model::OrbitEffectInputs in = model::orbit_effect_inputs(r.point.design);
+  const Eigen::Vector3d s_L = model::sun_vector_L(spec.sun);
+  const double omega_n = r.point.spin_ratio * k.orbit_rate;
+  const bool closed = numeric::closed_form_applicability(k, spec.sun).applicable;
+  r.method = closed ? "closed_form" : "numerical";
+  if (closed) {
+    const auto set = equilibria::closed_form_equilibria(k, omega_n);
+    r.equilibria.reserve(set.size());
+    for (const equilibria::Equilibrium& e : set) {
+      r.equilibria.push_back({signed_id(e.type, e.cos_beta_sign), e.beta, e.phi, e.n_L, e.margins.verdict,
+                              model::orbit_effect(in, e.n_L, s_L)});
+    }
+  } else {
+    for (const auto& e : numeric::numerical_equilibria(k, spec.sun, omega_n, spec.damping_gain)) {
+      r.equilibria.push_back({e.type ? signed_id(*e.type, e.cos_beta_sign) : std::string("numerical"), e.beta, e.phi,
+                              e.n_L, e.eigen.verdict, model::orbit_effect(in, e.n_L, s_L)});
+    }
+  }
+  for (std::size_t i = 0; i < r.equilibria.size(); ++i) {
+    const EquilibriumOutcome& e = r.equilibria[i];
+    if (e.verdict != equilibria::Verdict::stable || e.effect.raises <= 0) continue;
+    if (!r.best_raising || e.effect.semimajor_rate > r.equilibria[*r.best_raising].effect.semimajor_rate) {
+      r.best_raising = i;
+    }
+  }
+  if (spec.target_type && r.point.target_beta) {
+    if (closed) {
+      r.target = place_target(k, in, s_L, *spec.target_type, *r.point.target_beta);
+    } else {
+      TargetOutcome t;
+      t.error = "the closed forms of Eqs. (28)-(30) do not apply (sun_direction), so a target by type and beta "
+                "has no spin; use sailcone min-gain with --beta, --phi and --spin";
+      r.target = t;
+    }
+  }
+  if (spec.optimization) {
+    if (closed) {
+      r.optimum = optimize_raising(k, in, *spec.optimization);
+    } else {
+      RaisingOptimum o;
+      o.reason = "the design optimization searches the closed-form branches, which do not apply (sun_direction)";
+      r.optimum = o;
+    }
+  }
+  return r;
+}
+
+}  // namespace sailcone::trade

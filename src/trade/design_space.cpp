@@ -1,0 +1,94 @@
+#include "sailcone/trade/design_space.hpp"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace sailcone::trade {
+
+namespace {
+constexpr std::array<std::string_view, axis_count> keys{"altitude",         "cm_offset",         "sail_area",
+                                                        "sail_mass",        "bus_mass",          "drag_coefficient",
+                                                        "specular_fraction", "atmosphere",       "spin_ratio",
+                                                        "target_beta"};
+constexpr std::array<std::string_view, axis_count> units{"m", "m", "m^2", "kg", "kg", "-", "-", "", "-", "rad"};
+}  // namespace
+
+std::string_view axis_key(Axis a) { return keys[static_cast<std::size_t>(a)]; }
+std::string_view axis_unit(Axis a) { return units[static_cast<std::size_t>(a)]; }
+
+std::optional<Axis> axis_from_key(std::string_view key) {
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (keys[i] == key) return static_cast<Axis>(i);
+  }
+  return std::nullopt;
+}
+
+std::size_t point_count(const TradeSpec& spec) {
+  std::size_t n = 1;
+  for (const AxisValues& a : spec.axes) n *= a.values.size();
+  return n;
+}
+
+DesignPoint design_point(const TradeSpec& spec, std::size_t index) {
+  DesignPoint p{};
+  p.index = index;
+  p.design = spec.base;
+  p.spin_ratio = 0.0;
+  // Mixed radix, last axis fastest.
+  std::size_t rest = index;
+  std::array<double, axis_count> value{};
+  std::array<bool, axis_count> given{};
+  for (std::size_t i = spec.axes.size(); i-- > 0;) {
+    const AxisValues& a = spec.axes[i];
+    const std::size_t j = rest % a.values.size();
+    rest /= a.values.size();
+    const auto slot = static_cast<std::size_t>(a.axis);
+    p.coordinate[slot] = j;
+    value[slot] = a.values[j];
+    given[slot] = true;
+  }
+  auto has = [&](Axis a) { return given[static_cast<std::size_t>(a)]; };
+  auto get = [&](Axis a) { return value[static_cast<std::size_t>(a)]; };
+  model::Sailcraft& c = p.design.sailcraft;
+  if (has(Axis::altitude)) p.design.orbit.altitude = get(Axis::altitude);
+  if (has(Axis::cm_offset)) c.cm_offset = get(Axis::cm_offset);
+  if (has(Axis::sail_area)) c.sail_area = get(Axis::sail_area);
+  if (has(Axis::sail_mass)) c.sail_mass = get(Axis::sail_mass);
+  if (has(Axis::bus_mass)) c.bus_mass = get(Axis::bus_mass);
+  if (has(Axis::drag_coefficient)) c.drag_coefficient = get(Axis::drag_coefficient);
+  if (has(Axis::specular_fraction)) c.specular_fraction = get(Axis::specular_fraction);
+  model::Environment& env = p.design.environment;
+  if (has(Axis::atmosphere)) {
+    model::AtmosphereSpec a = env.atmosphere.value_or(model::AtmosphereSpec{});
+    a.model = static_cast<model::AtmosphereModel>(static_cast<int>(get(Axis::atmosphere)));
+    env.atmosphere = a;
+    env.density_explicit = false;
+  }
+  if (env.atmosphere && !env.density_explicit) {
+    env.density = model::atmosphere_density(*env.atmosphere, p.design.orbit.altitude, "trade.sweep.altitude");
+  }
+  p.spin_ratio = has(Axis::spin_ratio) ? get(Axis::spin_ratio) : 0.0;
+  if (has(Axis::target_beta)) p.target_beta = get(Axis::target_beta);
+  return p;
+}
+
+double axis_value(const DesignPoint& p, Axis axis) {
+  const model::Sailcraft& c = p.design.sailcraft;
+  switch (axis) {
+    case Axis::altitude: return p.design.orbit.altitude;
+    case Axis::cm_offset: return c.cm_offset;
+    case Axis::sail_area: return c.sail_area;
+    case Axis::sail_mass: return c.sail_mass;
+    case Axis::bus_mass: return c.bus_mass;
+    case Axis::drag_coefficient: return c.drag_coefficient;
+    case Axis::specular_fraction: return c.specular_fraction;
+    case Axis::atmosphere:
+      return p.design.environment.atmosphere ? static_cast<double>(p.design.environment.atmosphere->model) : -1.0;
+    case Axis::spin_ratio: return p.spin_ratio;
+    case Axis::target_beta: return p.target_beta.value_or(0.0);
+  }
+  throw std::invalid_argument("axis_value: unknown axis");
+}
+
+}  // namespace sailcone::trade
