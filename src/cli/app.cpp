@@ -583,12 +583,30 @@ int run_trade_study(const TradeArgs& a, const RunContext& ctx, std::ostream& out
   trade::RunOptions options;
   options.threads = threads;
   options.first_index = first;
+  // Points computed here are digested as they are formatted (each index by one worker);
+  // points from another rank arrive as text and are digested from it.
+  std::vector<io::PointDigest> digests(root ? total : 0);
+  std::vector<unsigned char> digested(root ? total : 0, 0);
+  const trade::Formatter format = [&](const trade::DesignPointResult& r) {
+    if (root) {
+      digests[r.point.index] = io::digest_of(r);
+      digested[r.point.index] = 1;
+    }
+    return io::trade_record(r);
+  };
+  const trade::Sink sink = [&](std::size_t lo, std::size_t hi, const std::string& text) {
+    journal->append(text);
+    std::size_t pos = 0;
+    for (std::size_t i = lo; i < hi; ++i) {
+      const std::size_t end = text.find('\n', pos);
+      if (!digested[i]) digests[i] = io::digest_of_line(text.substr(pos, end - pos));
+      pos = end + 1;
+    }
+  };
   std::size_t evaluated = 0;
   try {
-    evaluated = trade::run_trade(
-        tc.spec, options, [](const trade::DesignPointResult& r) { return io::trade_record(r); },
-        [&](std::size_t, std::size_t, const std::string& text) { journal->append(text); }, mpi.get(),
-        root ? progress_bar(err) : std::function<void(std::size_t, std::size_t)>{});
+    evaluated = trade::run_trade(tc.spec, options, format, sink, mpi.get(),
+                                 root ? progress_bar(err) : std::function<void(std::size_t, std::size_t)>{});
   } catch (...) {
     if (mpi && mpi->ranks() > 1) {
       try {
@@ -603,9 +621,13 @@ int run_trade_study(const TradeArgs& a, const RunContext& ctx, std::ostream& out
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!root) return io::exit_success;
   const std::filesystem::path records = journal->finish();
+  if (first > 0) {
+    std::vector<io::PointDigest> earlier = io::digests_from_file(records, first, threads);
+    std::move(earlier.begin(), earlier.end(), digests.begin());
+  }
   const auto [lo, hi] = profile_range(tc.spec.base);
   const trade::TorqueProfile profile = trade::torque_profile(tc.spec.base, lo, hi, 171);
-  const io::TradeSummary summary = io::trade_summary(tc, records, profile, threads);
+  const io::TradeSummary summary = io::trade_summary(tc, digests, profile);
   io::write_file_atomically(dir / "summary.json", summary.document.dump(2) + "\n");
   const std::vector<std::string> plots = plot::write_trade_plots(tc, summary, profile, dir);
   out << io::trade_summary_text(summary);

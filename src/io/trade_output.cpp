@@ -1,6 +1,7 @@
 #include "sailcone/io/trade_output.hpp"
 
 #include <cmath>
+#include <iterator>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -29,66 +30,8 @@ ojson rate_json(const model::OrbitEffect& e) {
   return j;
 }
 
-/// What the summary keeps of one record.
-struct Digest {
-  std::size_t index = 0;
-  std::string error;
-  std::string method;
-  std::string stable_class;
-  double best_km_per_day = nan;
-  std::string best_id;
-  double target_k_min = nan;
-  double target_km_per_day = nan;
-  std::string target_raises;
-  double optimum_km_per_day = nan;
-  nlohmann::json optimum;
-  nlohmann::json inputs;
-};
-
-Digest digest(const std::string& line) {
-  const nlohmann::json j = nlohmann::json::parse(line);
-  Digest d;
-  d.index = j.at("index").get<std::size_t>();
-  if (const auto e = j.find("error"); e != j.end()) {
-    d.error = e->get<std::string>();
-    return d;
-  }
-  d.method = j.at("method").get<std::string>();
-  d.stable_class = j.at("class").get<std::string>();
-  d.inputs = j.at("inputs");
-  if (j.at("best_raising").is_object()) {
-    d.best_km_per_day = j["best_raising"]["km_per_day"].get<double>();
-    d.best_id = j["best_raising"]["id"].get<std::string>();
-  }
-  if (const auto t = j.find("target"); t != j.end() && !t->contains("error")) {
-    d.target_k_min = (*t)["k_min"].get<double>();
-    d.target_km_per_day = (*t)["km_per_day"].get<double>();
-    d.target_raises = (*t)["raises"].get<std::string>();
-  }
-  if (const auto o = j.find("optimum"); o != j.end() && o->at("found").get<bool>()) {
-    d.optimum_km_per_day = (*o)["km_per_day"].get<double>();
-    d.optimum = *o;
-  }
-  return d;
-}
-
-ojson point_ref(const Digest& d) {
-  ojson j;
-  j["index"] = d.index;
-  j["inputs"] = d.inputs;
-  return j;
-}
-
-}  // namespace
-
-std::string trade_record(const trade::DesignPointResult& r) {
-  ojson j;
-  j["index"] = r.point.index;
-  if (!r.error.empty()) {
-    j["error"] = r.error;
-    return j.dump() + "\n";
-  }
-  const model::Design& d = r.point.design;
+ojson inputs_json(const trade::DesignPoint& p) {
+  const model::Design& d = p.design;
   const model::Sailcraft& c = d.sailcraft;
   ojson in;
   in["altitude"] = d.orbit.altitude;
@@ -102,98 +45,274 @@ std::string trade_record(const trade::DesignPointResult& r) {
                          ? ojson(model::atmosphere_label(d.environment.atmosphere->model))
                          : ojson(nullptr);
   in["density"] = d.environment.density;
-  in["spin_ratio"] = r.point.spin_ratio;
-  if (r.point.target_beta) in["target_beta"] = *r.point.target_beta;
-  j["inputs"] = in;
-  const model::Coefficients& k = r.coefficients;
-  j["coefficients"] = {{"tau_am", k.tau_am},
-                       {"tau_sm", k.tau_sm},
-                       {"tau_gm", k.tau_gm()},
-                       {"inertia_normal", k.inertia_normal},
-                       {"inertia_transverse", k.inertia_transverse},
-                       {"orbit_rate", k.orbit_rate}};
-  const double s = k.torque_scale();
-  j["torque_ratios"] = {{"tau_am", k.tau_am / s}, {"tau_sm", k.tau_sm / s}, {"three_tau_gm", 3.0 * k.tau_gm() / s}};
-  j["method"] = r.method;
-  ojson eqs = ojson::array();
-  for (const trade::EquilibriumOutcome& e : r.equilibria) {
-    ojson q;
-    q["id"] = e.id;
-    q["beta"] = e.beta;
-    q["phi"] = e.phi;
-    q["verdict"] = equilibria::verdict_label(e.verdict);
-    q["raises"] = e.effect.raises > 0 ? "raise" : (e.effect.raises < 0 ? "lower" : "neither");
-    q["along_track_force"] = e.effect.along_track_total;
-    q["km_per_day"] = e.effect.delta_a_per_day / 1e3;
-    eqs.push_back(std::move(q));
+  in["spin_ratio"] = p.spin_ratio;
+  if (p.target_beta) in["target_beta"] = *p.target_beta;
+  return in;
+}
+
+ojson optimum_json(const trade::RaisingOptimum& o) {
+  ojson oj{{"found", o.found}};
+  if (o.found) {
+    oj["id"] = fmt::format("{}{}", equilibria::type_id(o.equilibrium.type), o.equilibrium.cos_beta_sign > 0 ? "+" : "-");
+    oj["beta"] = o.equilibrium.beta;
+    oj["phi"] = o.equilibrium.phi;
+    oj["spin_ratio"] = o.spin_ratio;
+    oj["k_min"] = o.k_min;
+    oj["binding"] = o.binding;
+    oj["active_constraint"] = o.active_constraint;
+    oj.update(rate_json(o.effect));
+  } else {
+    oj["reason"] = o.reason;
   }
-  j["equilibria"] = std::move(eqs);
+  return oj;
+}
+
+/// Whether point `index` has every axis other than x and y at its first value.
+bool in_map_slice(const trade::TradeSpec& spec, std::size_t index, trade::Axis x, trade::Axis y) {
+  std::size_t rest = index;
+  for (std::size_t i = spec.axes.size(); i-- > 0;) {
+    const trade::AxisValues& a = spec.axes[i];
+    const std::size_t j = rest % a.values.size();
+    rest /= a.values.size();
+    if (a.axis != x && a.axis != y && j != 0) return false;
+  }
+  return true;
+}
+
+ojson point_ref(const TradeConfig& tc, std::size_t index) {
+  ojson j;
+  j["index"] = index;
+  j["inputs"] = inputs_json(trade::design_point(tc.spec, index));
+  return j;
+}
+
+}  // namespace
+
+namespace {
+
+/// A JSON object written straight into a buffer: the record format is fixed, and building a
+/// DOM per point would cost more than the analysis itself.
+class RecordWriter {
+ public:
+  RecordWriter& open() { return raw('{'); }
+  RecordWriter& close() {
+    out_.push_back('}');
+    first_ = false;
+    return *this;
+  }
+  RecordWriter& key(std::string_view k) {
+    if (!first_) out_.push_back(',');
+    first_ = true;
+    out_.push_back('"');
+    out_.append(k.data(), k.data() + k.size());
+    out_.append(std::string_view("\":"));
+    return *this;
+  }
+  RecordWriter& num(double v) {
+    // Shortest round-trip text; JSON has no inf or NaN.
+    if (std::isfinite(v)) fmt::format_to(std::back_inserter(out_), "{}", v == 0.0 ? 0.0 : v);
+    else out_.append(std::string_view("null"));
+    return done();
+  }
+  RecordWriter& integer(std::size_t v) {
+    fmt::format_to(std::back_inserter(out_), "{}", v);
+    return done();
+  }
+  RecordWriter& boolean(bool v) {
+    out_.append(v ? std::string_view("true") : std::string_view("false"));
+    return done();
+  }
+  RecordWriter& null() {
+    out_.append(std::string_view("null"));
+    return done();
+  }
+  RecordWriter& str(std::string_view v) {
+    out_.push_back('"');
+    for (const char c : v) {
+      if (c == '"' || c == '\\') {
+        out_.push_back('\\');
+        out_.push_back(c);
+      } else if (static_cast<unsigned char>(c) < 0x20) {
+        fmt::format_to(std::back_inserter(out_), "\\u{:04x}", static_cast<unsigned>(c));
+      } else {
+        out_.push_back(c);
+      }
+    }
+    out_.push_back('"');
+    return done();
+  }
+  RecordWriter& array_open() { return raw('['); }
+  RecordWriter& array_close() {
+    out_.push_back(']');
+    return done();
+  }
+  /// A comma before the next element of an array.
+  RecordWriter& next_element(bool first) {
+    if (!first) out_.push_back(',');
+    first_ = true;
+    return *this;
+  }
+  [[nodiscard]] std::string line() { return fmt::to_string(out_) + "\n"; }
+
+ private:
+  RecordWriter& raw(char c) {
+    out_.push_back(c);
+    first_ = true;
+    return *this;
+  }
+  RecordWriter& done() {
+    first_ = false;
+    return *this;
+  }
+  fmt::memory_buffer out_;
+  bool first_ = true;
+};
+
+void write_rate(RecordWriter& w, const model::OrbitEffect& e) {
+  w.key("along_track_force").num(e.along_track_total);
+  w.key("along_track_solar").num(e.along_track_solar);
+  w.key("raises").str(e.raises > 0 ? "raise" : (e.raises < 0 ? "lower" : "neither"));
+  w.key("m_s_per_orbit").num(e.delta_v_per_orbit);
+  w.key("km_per_orbit").num(e.delta_a_per_orbit / 1e3);
+  w.key("km_per_day").num(e.delta_a_per_day / 1e3);
+}
+
+}  // namespace
+
+std::string trade_record(const trade::DesignPointResult& r) {
+  RecordWriter w;
+  w.open().key("index").integer(r.point.index);
+  if (!r.error.empty()) {
+    w.key("error").str(r.error).close();
+    return w.line();
+  }
+  const model::Design& d = r.point.design;
+  const model::Sailcraft& c = d.sailcraft;
+  w.key("inputs").open();
+  w.key("altitude").num(d.orbit.altitude).key("cm_offset").num(c.cm_offset).key("sail_area").num(c.sail_area);
+  w.key("sail_mass").num(c.sail_mass).key("bus_mass").num(c.bus_mass).key("drag_coefficient").num(c.drag_coefficient);
+  w.key("specular_fraction").num(c.specular_fraction).key("atmosphere");
+  if (d.environment.atmosphere && !d.environment.density_explicit) w.str(model::atmosphere_label(d.environment.atmosphere->model));
+  else w.null();
+  w.key("density").num(d.environment.density).key("spin_ratio").num(r.point.spin_ratio);
+  if (r.point.target_beta) w.key("target_beta").num(*r.point.target_beta);
+  w.close();
+  const model::Coefficients& k = r.coefficients;
+  w.key("coefficients").open();
+  w.key("tau_am").num(k.tau_am).key("tau_sm").num(k.tau_sm).key("tau_gm").num(k.tau_gm());
+  w.key("inertia_normal").num(k.inertia_normal).key("inertia_transverse").num(k.inertia_transverse);
+  w.key("orbit_rate").num(k.orbit_rate).close();
+  const double s = k.torque_scale();
+  w.key("torque_ratios").open();
+  w.key("tau_am").num(k.tau_am / s).key("tau_sm").num(k.tau_sm / s).key("three_tau_gm").num(3.0 * k.tau_gm() / s).close();
+  w.key("method").str(r.method);
+  w.key("equilibria").array_open();
+  for (std::size_t i = 0; i < r.equilibria.size(); ++i) {
+    const trade::EquilibriumOutcome& e = r.equilibria[i];
+    w.next_element(i == 0).open();
+    w.key("id").str(e.id).key("beta").num(e.beta).key("phi").num(e.phi);
+    w.key("verdict").str(equilibria::verdict_label(e.verdict));
+    w.key("raises").str(e.effect.raises > 0 ? "raise" : (e.effect.raises < 0 ? "lower" : "neither"));
+    w.key("along_track_force").num(e.effect.along_track_total).key("km_per_day").num(e.effect.delta_a_per_day / 1e3);
+    w.close();
+  }
+  w.array_close();
+  w.key("best_raising");
   if (r.best_raising) {
     const trade::EquilibriumOutcome& b = r.equilibria[*r.best_raising];
-    ojson bj{{"id", b.id}, {"beta", b.beta}, {"phi", b.phi}};
-    bj.update(rate_json(b.effect));
-    j["best_raising"] = std::move(bj);
+    w.open().key("id").str(b.id).key("beta").num(b.beta).key("phi").num(b.phi);
+    write_rate(w, b.effect);
+    w.close();
   } else {
-    j["best_raising"] = nullptr;
+    w.null();
   }
   if (r.target) {
     const trade::TargetOutcome& t = *r.target;
+    w.key("target").open();
     if (!t.error.empty()) {
-      j["target"] = {{"error", t.error}};
+      w.key("error").str(t.error);
     } else {
-      ojson tj{{"id", t.id},
-               {"beta", t.beta},
-               {"phi", t.phi},
-               {"spin_ratio", t.spin_ratio},
-               {"k_min", t.k_min},
-               {"binding", t.binding},
-               {"verdict_without_control", equilibria::verdict_label(t.verdict_without_control)}};
-      tj.update(rate_json(t.effect));
-      j["target"] = std::move(tj);
+      w.key("id").str(t.id).key("beta").num(t.beta).key("phi").num(t.phi).key("spin_ratio").num(t.spin_ratio);
+      w.key("k_min").num(t.k_min).key("binding").str(t.binding);
+      w.key("verdict_without_control").str(equilibria::verdict_label(t.verdict_without_control));
+      write_rate(w, t.effect);
     }
+    w.close();
   }
   if (r.optimum) {
     const trade::RaisingOptimum& o = *r.optimum;
-    ojson oj{{"found", o.found}};
+    w.key("optimum").open().key("found").boolean(o.found);
     if (o.found) {
-      oj["id"] = fmt::format("{}{}", equilibria::type_id(o.equilibrium.type), o.equilibrium.cos_beta_sign > 0 ? "+" : "-");
-      oj["beta"] = o.equilibrium.beta;
-      oj["phi"] = o.equilibrium.phi;
-      oj["spin_ratio"] = o.spin_ratio;
-      oj["k_min"] = o.k_min;
-      oj["binding"] = o.binding;
-      oj["active_constraint"] = o.active_constraint;
-      oj.update(rate_json(o.effect));
+      w.key("id").str(fmt::format("{}{}", equilibria::type_id(o.equilibrium.type), o.equilibrium.cos_beta_sign > 0 ? "+" : "-"));
+      w.key("beta").num(o.equilibrium.beta).key("phi").num(o.equilibrium.phi).key("spin_ratio").num(o.spin_ratio);
+      w.key("k_min").num(o.k_min).key("binding").str(o.binding).key("active_constraint").str(o.active_constraint);
+      write_rate(w, o.effect);
     } else {
-      oj["reason"] = o.reason;
+      w.key("reason").str(o.reason);
     }
-    j["optimum"] = std::move(oj);
+    w.close();
   }
-  j["class"] = r.stable_class();
-  return j.dump() + "\n";
+  w.key("class").str(r.stable_class()).close();
+  return w.line();
 }
 
-TradeSummary trade_summary(const TradeConfig& tc, const std::filesystem::path& records,
-                           const trade::TorqueProfile& profile, unsigned threads) {
+PointDigest digest_of(const trade::DesignPointResult& r) {
+  PointDigest d{r.error, r.error.empty() ? r.stable_class() : std::string(), std::string(), nan, nan, nan, false, nan};
+  if (r.best_raising) {
+    d.best_id = r.equilibria[*r.best_raising].id;
+    d.best_km_per_day = r.equilibria[*r.best_raising].effect.delta_a_per_day / 1e3;
+  }
+  if (r.target && r.target->error.empty()) {
+    d.target_k_min = r.target->k_min;
+    d.target_km_per_day = r.target->effect.delta_a_per_day / 1e3;
+    d.target_raises = r.target->effect.raises > 0;
+  }
+  if (r.optimum && r.optimum->found) d.optimum_km_per_day = r.optimum->effect.delta_a_per_day / 1e3;
+  return d;
+}
+
+PointDigest digest_of_line(const std::string& line) {
+  const nlohmann::json j = nlohmann::json::parse(line);
+  PointDigest d{std::string(), std::string(), std::string(), nan, nan, nan, false, nan};
+  if (const auto e = j.find("error"); e != j.end()) {
+    d.error = e->get<std::string>();
+    return d;
+  }
+  d.stable_class = j.at("class").get<std::string>();
+  if (j.at("best_raising").is_object()) {
+    d.best_km_per_day = j["best_raising"]["km_per_day"].get<double>();
+    d.best_id = j["best_raising"]["id"].get<std::string>();
+  }
+  if (const auto t = j.find("target"); t != j.end() && !t->contains("error")) {
+    d.target_k_min = (*t)["k_min"].get<double>();
+    d.target_km_per_day = (*t)["km_per_day"].get<double>();
+    d.target_raises = (*t)["raises"].get<std::string>() == "raise";
+  }
+  if (const auto o = j.find("optimum"); o != j.end() && o->at("found").get<bool>()) {
+    d.optimum_km_per_day = (*o)["km_per_day"].get<double>();
+  }
+  return d;
+}
+
+std::vector<PointDigest> digests_from_file(const std::filesystem::path& records, std::size_t count, unsigned threads) {
   std::ifstream in(records, std::ios::binary);
   if (!in) throw io_error(fmt::format("cannot read '{}'", records.string()));
   std::vector<std::string> lines;
+  lines.reserve(count);
   std::string line;
   std::getline(in, line);  // header
-  while (std::getline(in, line)) lines.push_back(std::move(line));
-  const std::size_t n = trade::point_count(tc.spec);
-  if (lines.size() != n) {
-    throw io_error(fmt::format("'{}' holds {} records, expected {}", records.string(), lines.size(), n));
+  while (lines.size() < count && std::getline(in, line)) lines.push_back(std::move(line));
+  if (lines.size() != count) {
+    throw io_error(fmt::format("'{}' holds {} records, expected {}", records.string(), lines.size(), count));
   }
-  // Parse in parallel; the reduction below is sequential in index order.
-  std::vector<Digest> digests(n);
+  std::vector<PointDigest> out(count);
   const unsigned t = std::max(1u, std::min<unsigned>(threads ? threads : std::thread::hardware_concurrency(), 64));
   std::vector<std::thread> pool;
   std::vector<std::exception_ptr> errors(t);
   for (unsigned w = 0; w < t; ++w) {
     pool.emplace_back([&, w] {
       try {
-        for (std::size_t i = w; i < n; i += t) digests[i] = digest(lines[i]);
+        for (std::size_t i = w; i < count; i += t) out[i] = digest_of_line(lines[i]);
       } catch (...) {
         errors[w] = std::current_exception();
       }
@@ -203,7 +322,13 @@ TradeSummary trade_summary(const TradeConfig& tc, const std::filesystem::path& r
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
   }
+  return out;
+}
 
+TradeSummary trade_summary(const TradeConfig& tc, const std::vector<PointDigest>& digests,
+                           const trade::TorqueProfile& profile) {
+  const std::size_t n = trade::point_count(tc.spec);
+  if (digests.size() != n) throw std::logic_error("trade_summary: one digest per point is needed");
   TradeSummary s;
   ojson& doc = s.document;
   doc = document_header("sailcone.trade.summary");
@@ -237,31 +362,30 @@ TradeSummary trade_summary(const TradeConfig& tc, const std::filesystem::path& r
 
   std::size_t errors_n = 0, raising = 0, target_raising = 0;
   std::map<std::string, std::size_t> classes;
-  const Digest* best = nullptr;
-  const Digest* least_gain = nullptr;
-  const Digest* best_target = nullptr;
-  const Digest* best_opt = nullptr;
+  std::optional<std::size_t> best, least_gain, best_target, best_opt;
   ojson error_points = ojson::array();
-  for (const Digest& d : digests) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const PointDigest& d = digests[i];
     if (!d.error.empty()) {
       ++errors_n;
-      if (error_points.size() < 20) error_points.push_back({{"index", d.index}, {"error", d.error}});
+      if (error_points.size() < 20) error_points.push_back({{"index", i}, {"error", d.error}});
       continue;
     }
     ++classes[d.stable_class];
     if (!std::isnan(d.best_km_per_day)) {
       ++raising;
-      if (!best || d.best_km_per_day > best->best_km_per_day) best = &d;
+      if (!best || d.best_km_per_day > digests[*best].best_km_per_day) best = i;
     }
     if (!std::isnan(d.target_k_min)) {
-      if (!least_gain || d.target_k_min < least_gain->target_k_min) least_gain = &d;
-      if (d.target_raises == "raise") {
+      if (!least_gain || d.target_k_min < digests[*least_gain].target_k_min) least_gain = i;
+      if (d.target_raises) {
         ++target_raising;
-        if (!best_target || d.target_km_per_day > best_target->target_km_per_day) best_target = &d;
+        if (!best_target || d.target_km_per_day > digests[*best_target].target_km_per_day) best_target = i;
       }
     }
-    if (!std::isnan(d.optimum_km_per_day) && (!best_opt || d.optimum_km_per_day > best_opt->optimum_km_per_day)) {
-      best_opt = &d;
+    if (!std::isnan(d.optimum_km_per_day) &&
+        (!best_opt || d.optimum_km_per_day > digests[*best_opt].optimum_km_per_day)) {
+      best_opt = i;
     }
   }
   doc["errors"] = errors_n;
@@ -271,9 +395,9 @@ TradeSummary trade_summary(const TradeConfig& tc, const std::filesystem::path& r
   doc["stable_class_counts"] = cls;
   doc["points_with_stable_raising_equilibrium"] = raising;
   if (best) {
-    ojson b = point_ref(*best);
-    b["id"] = best->best_id;
-    b["km_per_day"] = best->best_km_per_day;
+    ojson b = point_ref(tc, *best);
+    b["id"] = digests[*best].best_id;
+    b["km_per_day"] = digests[*best].best_km_per_day;
     doc["best_uncontrolled_raising"] = b;
   } else {
     doc["best_uncontrolled_raising"] = nullptr;
@@ -283,15 +407,15 @@ TradeSummary trade_summary(const TradeConfig& tc, const std::filesystem::path& r
     t["type"] = equilibria::type_id(*tc.spec.target_type);
     t["points_where_target_raises"] = target_raising;
     if (least_gain) {
-      ojson g = point_ref(*least_gain);
-      g["k_min"] = least_gain->target_k_min;
-      g["km_per_day"] = least_gain->target_km_per_day;
+      ojson g = point_ref(tc, *least_gain);
+      g["k_min"] = digests[*least_gain].target_k_min;
+      g["km_per_day"] = digests[*least_gain].target_km_per_day;
       t["least_k_min"] = g;
     }
     if (best_target) {
-      ojson g = point_ref(*best_target);
-      g["k_min"] = best_target->target_k_min;
-      g["km_per_day"] = best_target->target_km_per_day;
+      ojson g = point_ref(tc, *best_target);
+      g["k_min"] = digests[*best_target].target_k_min;
+      g["km_per_day"] = digests[*best_target].target_km_per_day;
       t["fastest_raising"] = g;
     }
     doc["target"] = t;
@@ -300,8 +424,9 @@ TradeSummary trade_summary(const TradeConfig& tc, const std::filesystem::path& r
     ojson o{{"gain_bound", tc.spec.optimization->gain_bound}};
     if (tc.spec.optimization->max_spin_ratio) o["max_spin_ratio"] = *tc.spec.optimization->max_spin_ratio;
     if (best_opt) {
-      ojson b = point_ref(*best_opt);
-      b["optimum"] = best_opt->optimum;
+      // Re-evaluated from its index: the optimum is deterministic, so this is the recorded one.
+      ojson b = point_ref(tc, *best_opt);
+      b["optimum"] = optimum_json(*trade::evaluate_design_point(tc.spec, *best_opt).optimum);
       o["best"] = b;
     } else {
       o["best"] = nullptr;
@@ -325,15 +450,13 @@ TradeSummary trade_summary(const TradeConfig& tc, const std::filesystem::path& r
     ojson m{{"x", trade::axis_key(xa)}, {"y", trade::axis_key(ya)},
             {"slice", "every other swept axis at its first value"}};
     doc["maps"] = m;
-    for (const Digest& d : digests) {
-      const trade::DesignPoint p = trade::design_point(tc.spec, d.index);
-      bool in_slice = true;
-      for (const trade::AxisValues& a : tc.spec.axes) {
-        if (a.axis != xa && a.axis != ya && p.coordinate[static_cast<std::size_t>(a.axis)] != 0) in_slice = false;
-      }
-      if (!in_slice) continue;
-      s.map.push_back({trade::axis_value(p, xa), trade::axis_value(p, ya), d.error.empty() ? d.stable_class : "error",
-                       d.target_k_min, d.best_km_per_day, d.target_km_per_day, d.index});
+    for (std::size_t i = 0; i < n; ++i) {
+      const PointDigest& d = digests[i];
+      // Only the slice's points are decoded: every other axis at coordinate 0.
+      if (!d.error.empty() || !in_map_slice(tc.spec, i, xa, ya)) continue;
+      const trade::DesignPoint p = trade::design_point(tc.spec, i);
+      s.map.push_back({trade::axis_value(p, xa), trade::axis_value(p, ya), d.stable_class, d.target_k_min,
+                       d.best_km_per_day, d.target_km_per_day, i});
     }
   }
   doc["units"] = {{"altitude", "m"},      {"cm_offset", "m"},        {"sail_area", "m^2"},   {"sail_mass", "kg"},

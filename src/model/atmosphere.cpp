@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -107,6 +108,10 @@ AltitudeRange atmosphere_range(AtmosphereModel m) {
 }
 
 double harris_priester_orbit_bulge_factor(double exponent) {
+  // A sweep asks for the same exponent at every point: keep the last one per thread.
+  thread_local double last_exponent = std::numeric_limits<double>::quiet_NaN();
+  thread_local double last_value = 0.0;
+  if (exponent == last_exponent) return last_value;
   // Periodic trapezoid rule over u: exact for the polynomial in cos u of n = 2, 4, 6 and
   // spectrally accurate for any other n in [2, 6].
   constexpr int samples = 256;
@@ -115,7 +120,9 @@ double harris_priester_orbit_bulge_factor(double exponent) {
     const double u = 2.0 * constants::pi * j / samples;
     sum += std::pow(0.5 * (1.0 + 0.5 * std::cos(u)), 0.5 * exponent);
   }
-  return sum / samples;
+  last_exponent = exponent;
+  last_value = sum / samples;
+  return last_value;
 }
 
 double atmosphere_density(const AtmosphereSpec& spec, double altitude, std::string_view key) {

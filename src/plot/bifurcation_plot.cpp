@@ -311,11 +311,16 @@ void run_gnuplot_two_outputs(const std::function<std::string(const std::filesyst
   io::AtomicFile png_file(png);
   io::AtomicFile svg_file(svg);
   const io::AtomicFile err_file(png.parent_path() / "gnuplot-stderr.txt");
-  const std::string text = script(png_file.temp_path(), svg_file.temp_path());
+  // gnuplot reads a piped script a line at a time (as if typed), which is slow for large
+  // data blocks; it loads the script from a temporary file instead (removed afterwards).
+  io::AtomicFile script_file(png.parent_path() / "gnuplot-script.gp");
+  script_file.stream() << script(png_file.temp_path(), svg_file.temp_path());
+  script_file.stream().flush();
+  if (!script_file.stream()) throw io::io_error(fmt::format("cannot write '{}'", script_file.temp_path().string()));
   {
     // gnuplot's complaints go to a temporary file so they can be reported, not lost.
     Gnuplot gp("gnuplot 2>" + shell_quote(err_file.temp_path()));
-    gp << text << std::flush;
+    gp << "load " << quote(script_file.temp_path()) << "\n" << std::flush;
   }  // pclose: gnuplot has finished writing here
   std::error_code ec;
   for (const auto* f : {&png_file, &svg_file}) {

@@ -25,7 +25,7 @@ struct TradeConfig {
 };
 
 /// Largest design space accepted [points].
-inline constexpr std::size_t max_trade_points = 100'000'000;
+inline constexpr std::size_t max_trade_points = 10'000'000;
 
 [[nodiscard]] TradeConfig parse_trade(const nlohmann::json& config, const std::string& origin);
 [[nodiscard]] TradeConfig load_trade_file(const std::string& path);
