@@ -35,6 +35,11 @@ add_executable(sailcone_tests
   cli/bad_input_test.cpp
   cli/outputs_test.cpp
   equilibria/edge_cases_test.cpp
+  trade/design_space_test.cpp
+  trade/design_point_test.cpp
+  trade/design_optimization_test.cpp
+  trade/torque_profile_test.cpp
+  trade/trade_runner_test.cpp
 )
 target_include_directories(sailcone_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(fmt REQUIRED)

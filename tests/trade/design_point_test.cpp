@@ -1,0 +1,98 @@
+// One design point (trade/design_point): the invariants of what it reports, checked with
+// tools that do not share its closed forms.
+#include "sailcone/trade/design_point.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "sailcone/control/min_gain.hpp"
+#include "sailcone/model/sun.hpp"
+#include "sailcone/model/torques.hpp"
+#include "trade/trade_fixture.hpp"
+
+namespace sailcone::trade {
+namespace {
+
+TEST(DesignPoint, EveryEquilibriumBalancesTheFullTorque) {
+  // Residual of Eq. (16) with the environment torques of Eqs. (17)-(23), at every point.
+  const io::TradeConfig tc = test::small_trade(6, 5);
+  for (std::size_t i = 0; i < point_count(tc.spec); ++i) {
+    const DesignPointResult r = evaluate_design_point(tc.spec, i);
+    ASSERT_TRUE(r.error.empty()) << r.error;
+    EXPECT_EQ(r.method, "closed_form");
+    ASSERT_GE(r.equilibria.size(), 2u);
+    const double w = r.point.spin_ratio * r.coefficients.orbit_rate;
+    for (const EquilibriumOutcome& e : r.equilibria) {
+      const double res = model::equilibrium_residual_L(r.coefficients, e.n_L, w, Eigen::Vector3d(0, 0, 1)).norm();
+      EXPECT_LT(res, 1e-12 * r.coefficients.torque_scale()) << i << " " << e.id;
+    }
+  }
+}
+
+TEST(DesignPoint, BestRaisingIsStableRaisingAndFastest) {
+  const io::TradeConfig tc = test::small_trade(6, 5);
+  std::size_t with_best = 0;
+  for (std::size_t i = 0; i < point_count(tc.spec); ++i) {
+    const DesignPointResult r = evaluate_design_point(tc.spec, i);
+    double fastest = 0.0;
+    for (const EquilibriumOutcome& e : r.equilibria) {
+      if (e.verdict == equilibria::Verdict::stable && e.effect.along_track_total > 0.0) {
+        fastest = std::max(fastest, e.effect.semimajor_rate);
+      }
+    }
+    if (fastest == 0.0) {
+      EXPECT_FALSE(r.best_raising) << i;
+      continue;
+    }
+    ++with_best;
+    ASSERT_TRUE(r.best_raising);
+    EXPECT_EQ(r.equilibria[*r.best_raising].effect.semimajor_rate, fastest);
+    EXPECT_EQ(r.stable_class(), r.equilibria[*r.best_raising].id);
+  }
+  EXPECT_GT(with_best, 0u);  // the study has raising designs (high altitude, little drag)
+}
+
+TEST(DesignPoint, KnownMapCellAgainstADirectMinGainRun) {
+  // Cell (800 km, r_c = 0.155 m): the numerical engine's k_min (where the Hessian of
+  // V_2 + Psi_c turns positive definite, control/min_gain) matches the cell's closed form
+  // to 1e-6 relative, and the cell's spin is the one the target needs.
+  const io::TradeConfig tc = test::small_trade(6, 5);
+  const std::size_t index = 3 * 5 + 3;
+  const DesignPointResult r = evaluate_design_point(tc.spec, index);
+  ASSERT_DOUBLE_EQ(r.point.design.orbit.altitude, 800e3);
+  ASSERT_NEAR(r.point.design.sailcraft.cm_offset, 0.155, 1e-15);
+  ASSERT_TRUE(r.target);
+  ASSERT_TRUE(r.target->error.empty());
+  control::TargetSpec spec;
+  spec.type = equilibria::EquilibriumType::iii_a_2;
+  spec.beta = 30.0 * 3.141592653589793 / 180.0;
+  const control::Target t = control::resolve_target(r.coefficients, model::SunDirection::orbit_normal, spec);
+  const control::MinGainResult g = control::min_gain(r.coefficients, model::SunDirection::orbit_normal, t, 3e-3);
+  EXPECT_TRUE(g.agree);
+  EXPECT_NEAR(r.target->spin_ratio, t.omega_n / r.coefficients.orbit_rate, 1e-12);
+  const double scale = std::max(r.target->k_min, 1e-9 * r.coefficients.torque_scale());
+  EXPECT_NEAR(r.target->k_min, g.k_min_hessian, 1e-6 * scale);
+  EXPECT_NEAR(r.target->k_min, g.k_min_eigen, 1e-6 * scale);
+  EXPECT_GT(r.target->k_min, 0.0);
+}
+
+TEST(DesignPoint, SunOffTheNormalUsesTheNumericalEngine) {
+  nlohmann::json j = test::small_trade_json(2, 2);
+  j["trade"]["sweep"]["cm_offset"] = 0.095;
+  j["sun_direction"] = "anti_orbit_normal";
+  j["trade"].erase("target");
+  j["trade"]["sweep"].erase("target_beta_deg");
+  const io::TradeConfig tc = io::parse_trade(j, "t");
+  const DesignPointResult r = evaluate_design_point(tc.spec, 0);
+  EXPECT_EQ(r.method, "numerical");
+  ASSERT_FALSE(r.equilibria.empty());
+  const double w = r.point.spin_ratio * r.coefficients.orbit_rate;
+  for (const EquilibriumOutcome& e : r.equilibria) {
+    EXPECT_LT(model::equilibrium_residual_L(r.coefficients, e.n_L, w, Eigen::Vector3d(0, 0, -1)).norm(),
+              1e-8 * r.coefficients.torque_scale());
+  }
+}
+
+}  // namespace
+}  // namespace sailcone::trade
