@@ -40,6 +40,8 @@ add_executable(sailcone_tests
   trade/design_optimization_test.cpp
   trade/torque_profile_test.cpp
   trade/trade_runner_test.cpp
+  io/trade_config_test.cpp
+  io/trade_journal_test.cpp
 )
 target_include_directories(sailcone_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(fmt REQUIRED)
