@@ -42,6 +42,7 @@ add_executable(sailcone_tests
   trade/trade_runner_test.cpp
   io/trade_config_test.cpp
   io/trade_journal_test.cpp
+  cli/trade_cli_test.cpp
 )
 target_include_directories(sailcone_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(fmt REQUIRED)
@@ -51,4 +52,7 @@ target_compile_definitions(sailcone_tests PRIVATE
   SAILCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SAILCONE_CLI_PATH="$<TARGET_FILE:sailcone_cli>")
 add_dependencies(sailcone_tests sailcone_cli)
+if(SAILCONE_MPI)
+  target_compile_definitions(sailcone_tests PRIVATE SAILCONE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 gtest_discover_tests(sailcone_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,184 @@
+// sailcone trade end to end: outputs, refusal to overwrite, resume after a SIGKILL of the
+// real executable, a changed config refused for resume, and MPI with 2 ranks giving the
+// bytes of one process.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/cli_call.hpp"
+#include "trade/trade_fixture.hpp"
+
+namespace sailcone::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using test::call_cli;
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("sailcone_trade_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path write_config(const fs::path& dir, const nlohmann::json& j) {
+  const fs::path p = dir / "trade.json";
+  std::ofstream(p) << j.dump(2);
+  return p;
+}
+
+std::size_t lines_in(const fs::path& p) {
+  std::ifstream in(p);
+  std::size_t n = 0;
+  std::string l;
+  while (std::getline(in, l)) ++n;
+  return n;
+}
+
+TEST(TradeCli, WritesRecordsSummaryAndMaps) {
+  const fs::path d = fresh("basic");
+  nlohmann::json j = test::small_trade_json(6, 5);
+  j["trade"]["optimization"] = {{"gain_bound", 1e-4}};
+  const fs::path cfg = write_config(d, j);
+  const auto r = call_cli({"trade", cfg.string(), "--out", (d / "out").string(), "--threads", "2"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("trade study: 30 design points, 0 errors"), std::string::npos) << r.out;
+  EXPECT_EQ(lines_in(d / "out" / "points.jsonl"), 31u);  // header + 30 records
+  for (const char* f : {"summary.json", "stability_map.png", "stability_map.svg", "k_min_map.png", "km_per_day_map.svg",
+                        "target_km_per_day_map.png", "torque_ratios.png", "torque_ratios.svg"}) {
+    EXPECT_GT(fs::file_size(d / "out" / f), 100u) << f;
+  }
+  EXPECT_FALSE(fs::exists(d / "out" / "points.jsonl.partial"));
+  const auto s = nlohmann::json::parse(slurp(d / "out" / "summary.json"));
+  EXPECT_EQ(s["schema"], "sailcone.trade.summary");
+  EXPECT_EQ(s["points"], 30);
+  EXPECT_EQ(s["maps"]["x"], "altitude");
+  EXPECT_TRUE(s["optimization"]["best"].is_object());
+  EXPECT_EQ(s["methods"]["k_min"], "closed form (margins with the control potential, Sec. V.C)");
+  // Every record is JSON with its index in order.
+  std::ifstream in(d / "out" / "points.jsonl");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(nlohmann::json::parse(line)["schema"], "sailcone.trade.points");
+  for (std::size_t i = 0; std::getline(in, line); ++i) EXPECT_EQ(nlohmann::json::parse(line)["index"], i);
+  // A second run refuses to overwrite; resuming the finished study recomputes nothing.
+  const auto again = call_cli({"trade", cfg.string(), "--out", (d / "out").string()});
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("exists; pass --force to replace it, or --resume to continue the study"), std::string::npos);
+  const std::string before = slurp(d / "out" / "points.jsonl");
+  const auto resumed = call_cli({"trade", cfg.string(), "--out", (d / "out").string(), "--resume"});
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("resuming: 30 of 30 points already recorded"), std::string::npos);
+  EXPECT_EQ(slurp(d / "out" / "points.jsonl"), before);
+  fs::remove_all(d);
+}
+
+TEST(TradeCli, ResumeAfterKillLosesNothing) {
+  const fs::path d = fresh("kill");
+  // Slow enough to kill part-way: the design optimization at every one of 1200 points.
+  nlohmann::json j = test::small_trade_json(40, 30);
+  j["trade"]["optimization"] = {{"gain_bound", 1e-4}};
+  const fs::path cfg = write_config(d, j);
+  const fs::path killed = d / "killed";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl(SAILCONE_CLI_PATH, "sailcone", "trade", cfg.c_str(), "--out", killed.c_str(), "--threads", "1",
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const fs::path partial = killed / "points.jsonl.partial";
+  bool midway = false;
+  for (int i = 0; i < 2000 && !midway; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::error_code ec;
+    midway = fs::exists(partial, ec) && lines_in(partial) > 100;
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(midway) << "the run never got part-way";
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before the kill";
+  const std::size_t recorded = lines_in(partial) - 1;
+  ASSERT_LT(recorded, 1200u);
+  EXPECT_FALSE(fs::exists(killed / "points.jsonl"));  // only a whole study gets the final name
+  // A changed config is refused for resume, and the partial file is left as it was.
+  nlohmann::json changed = j;
+  changed["trade"]["optimization"]["gain_bound"] = 2e-4;
+  const fs::path cfg2 = d / "changed.json";
+  std::ofstream(cfg2) << changed.dump();
+  const std::string partial_before = slurp(partial);
+  const auto refused = call_cli({"trade", cfg2.string(), "--out", killed.string(), "--resume"});
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("was written for another config or version"), std::string::npos) << refused.err;
+  EXPECT_EQ(slurp(partial), partial_before);
+  // Resume, then compare with a clean run: same bytes, every point once.
+  const auto resumed = call_cli({"trade", cfg.string(), "--out", killed.string(), "--resume", "--threads", "2"});
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("resuming: "), std::string::npos);
+  const auto clean = call_cli({"trade", cfg.string(), "--out", (d / "clean").string(), "--threads", "2"});
+  ASSERT_EQ(clean.code, 0) << clean.err;
+  EXPECT_EQ(slurp(killed / "points.jsonl"), slurp(d / "clean" / "points.jsonl"));
+  EXPECT_EQ(slurp(killed / "summary.json"), slurp(d / "clean" / "summary.json"));
+  fs::remove_all(d);
+}
+
+TEST(TradeCli, TwoMpiRanksGiveTheOneProcessOutput) {
+#ifndef SAILCONE_MPIEXEC
+  GTEST_SKIP() << "built without SAILCONE_MPI";
+#else
+  const fs::path d = fresh("mpi");
+  nlohmann::json j = test::small_trade_json(12, 10);
+  j["trade"]["optimization"] = {{"gain_bound", 1e-4}};
+  const fs::path cfg = write_config(d, j);
+  const auto one = call_cli({"trade", cfg.string(), "--out", (d / "one").string(), "--threads", "1"});
+  ASSERT_EQ(one.code, 0) << one.err;
+  // Root may run MPI programs here only with OpenMPI's explicit consent variables.
+  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 '" +
+                          std::string(SAILCONE_MPIEXEC) + "' -n 2 '" + SAILCONE_CLI_PATH + "' trade '" + cfg.string() +
+                          "' --out '" + (d / "two").string() + "' --threads 1 > '" + (d / "mpi.out").string() +
+                          "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_EQ(rc, 0) << slurp(d / "mpi.out");
+  EXPECT_NE(slurp(d / "mpi.out").find("(2 processes, 1 threads each)"), std::string::npos) << slurp(d / "mpi.out");
+  EXPECT_EQ(slurp(d / "two" / "points.jsonl"), slurp(d / "one" / "points.jsonl"));
+  EXPECT_EQ(slurp(d / "two" / "summary.json"), slurp(d / "one" / "summary.json"));
+  fs::remove_all(d);
+#endif
+}
+
+TEST(TradeCli, BadFlagsAndFiles) {
+  const fs::path d = fresh("flags");
+  const fs::path cfg = write_config(d, test::small_trade_json(2, 2));
+  const auto t = call_cli({"trade", cfg.string(), "--threads", "0", "--out", (d / "o").string()});
+  EXPECT_EQ(t.code, 2);
+  EXPECT_NE(t.err.find("--threads"), std::string::npos) << t.err;
+  const auto both = call_cli({"trade", cfg.string(), "--resume", "--force", "--out", (d / "o").string()});
+  EXPECT_EQ(both.code, 2);
+  EXPECT_NE(both.err.find("--resume: cannot be combined with --force"), std::string::npos);
+  const auto missing = call_cli({"trade", (d / "none.json").string()});
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("no such file"), std::string::npos);
+  EXPECT_FALSE(fs::exists(d / "o"));
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace sailcone::cli
