@@ -1,5 +1,6 @@
 find_package(benchmark REQUIRED)
 
-add_executable(sailcone_bench closed_form_bench.cpp numeric_bench.cpp control_bench.cpp sim_bench.cpp)
+add_executable(sailcone_bench closed_form_bench.cpp numeric_bench.cpp control_bench.cpp sim_bench.cpp
+               trade_bench.cpp)
 target_link_libraries(sailcone_bench PRIVATE sailcone::sailcone benchmark::benchmark
                       benchmark::benchmark_main sailcone_warnings)

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -168,24 +169,41 @@ std::string torque_profile_script(const trade::TorqueProfile& p, const std::file
 
 std::vector<std::string> write_trade_plots(const io::TradeConfig& tc, const io::TradeSummary& s,
                                            const trade::TorqueProfile& p, const std::filesystem::path& dir) {
-  std::vector<std::string> names;
-  auto write = [&](const std::string& name, const std::function<std::string(const std::filesystem::path&,
-                                                                             const std::filesystem::path&)>& f) {
-    run_gnuplot_two_outputs(f, dir / (name + ".png"), dir / (name + ".svg"));
-    names.push_back(name);
-  };
+  using Script = std::function<std::string(const std::filesystem::path&, const std::filesystem::path&)>;
+  std::vector<std::pair<std::string, Script>> jobs;
   if (tc.map_axes && !s.map.empty()) {
     const auto [x, y] = *tc.map_axes;
-    write("stability_map", [&](const auto& a, const auto& b) { return class_map_script(s.map, x, y, a, b); });
-    write("km_per_day_map", [&](const auto& a, const auto& b) { return field_map_script(s.map, x, y, MapField::km_per_day, a, b); });
+    jobs.emplace_back("stability_map", [&, x, y](const auto& a, const auto& b) { return class_map_script(s.map, x, y, a, b); });
+    jobs.emplace_back("km_per_day_map",
+                      [&, x, y](const auto& a, const auto& b) { return field_map_script(s.map, x, y, MapField::km_per_day, a, b); });
     if (tc.spec.target_type) {
-      write("k_min_map", [&](const auto& a, const auto& b) { return field_map_script(s.map, x, y, MapField::k_min, a, b); });
-      write("target_km_per_day_map",
-            [&](const auto& a, const auto& b) { return field_map_script(s.map, x, y, MapField::target_km_per_day, a, b); });
+      jobs.emplace_back("k_min_map",
+                        [&, x, y](const auto& a, const auto& b) { return field_map_script(s.map, x, y, MapField::k_min, a, b); });
+      jobs.emplace_back("target_km_per_day_map", [&, x, y](const auto& a, const auto& b) {
+        return field_map_script(s.map, x, y, MapField::target_km_per_day, a, b);
+      });
     }
   }
   if (p.samples.size() >= 2) {
-    write("torque_ratios", [&](const auto& a, const auto& b) { return torque_profile_script(p, a, b); });
+    jobs.emplace_back("torque_ratios", [&](const auto& a, const auto& b) { return torque_profile_script(p, a, b); });
+  }
+  // One gnuplot per figure, side by side: each writes its own temporary files.
+  std::vector<std::exception_ptr> errors(jobs.size());
+  std::vector<std::thread> pool;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    pool.emplace_back([&, i] {
+      try {
+        run_gnuplot_two_outputs(jobs[i].second, dir / (jobs[i].first + ".png"), dir / (jobs[i].first + ".svg"));
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    });
+  }
+  for (auto& t : pool) t.join();
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (errors[i]) std::rethrow_exception(errors[i]);
+    names.push_back(jobs[i].first);
   }
   return names;
 }
