@@ -97,3 +97,27 @@ TEST(TradeConfig, HashFollowsTheConfig) {
 
 }  // namespace
 }  // namespace sailcone::io
+
+namespace sailcone::io {
+namespace {
+
+TEST(AnalysisPresets, MissionPresetsAndTheTradeExampleLoad) {
+  // NanoSail-D2, LightSail 2, ACS3: each names its sources and its choices, and its density
+  // comes from the atmosphere model at its altitude.
+  for (const char* name : {"nanosail-d2", "lightsail-2", "acs3"}) {
+    const Case c = load_case_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/" + name + ".json");
+    ASSERT_TRUE(c.design) << name;
+    EXPECT_TRUE(c.design->environment.atmosphere) << name;
+    EXPECT_FALSE(c.design->environment.density_explicit) << name;
+    EXPECT_NE(c.description.find("Sources:"), std::string::npos) << name;
+    EXPECT_NE(c.description.find("Chosen and not published"), std::string::npos) << name;
+    EXPECT_GT(c.coefficients.tau_am, 0.0) << name;
+    EXPECT_GT(c.coefficients.tau_sm, 0.0) << name;
+  }
+  const TradeConfig t = load_trade_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/trade-paper-design.json");
+  EXPECT_EQ(trade::point_count(t.spec), 26u * 19u);
+  EXPECT_TRUE(t.spec.optimization);
+}
+
+}  // namespace
+}  // namespace sailcone::io
