@@ -76,17 +76,7 @@ std::string range_text(const NumberKey& k) {
                      format_number(k.hi), k.hi_inclusive ? "]" : ")", unit);
 }
 
-std::string type_name(const json& v) {
-  switch (v.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    case json::value_t::binary: return "binary data";
-    default: return "a number";
-  }
-}
+std::string type_name(const json& v) { return json_type_name(v); }
 
 [[noreturn]] void fail(std::string_view path, const std::string& msg) {
   throw std::invalid_argument(fmt::format("{}: {}", path, msg));
@@ -279,6 +269,18 @@ void check_derived(const model::Coefficients& k) {
 }
 
 }  // namespace
+
+std::string json_type_name(const json& v) {
+  switch (v.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::string: return "a string";
+    case json::value_t::array: return "an array";
+    case json::value_t::object: return "an object";
+    case json::value_t::binary: return "binary data";
+    default: return "a number";
+  }
+}
 
 std::string_view source_label(CoefficientSource s) {
   return s == CoefficientSource::physical ? "physical" : "coefficients";

@@ -25,16 +25,7 @@ constexpr double deg = constants::pi / 180.0;
   throw std::invalid_argument(fmt::format("{}: {}", path, msg));
 }
 
-std::string kind(const json& v) {
-  switch (v.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    default: return "a number";
-  }
-}
+std::string kind(const json& v) { return json_type_name(v); }
 
 void only_keys(const json& obj, const std::string& path, const std::vector<std::string_view>& keys) {
   if (!obj.is_object()) fail(path, fmt::format("must be an object, got {}", kind(obj)));

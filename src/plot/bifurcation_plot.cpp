@@ -339,6 +339,15 @@ void run_gnuplot_two_outputs(const std::function<std::string(const std::filesyst
 
 std::string gnuplot_quote(const std::filesystem::path& p) { return quote(p); }
 
+std::string png_and_svg_passes(const std::string& cmd, const std::filesystem::path& png,
+                               const std::filesystem::path& svg, int png_width, int png_height, int svg_width,
+                               int svg_height) {
+  return fmt::format("set terminal pngcairo size {},{} enhanced font 'Sans,12'\nset output {}\n{}unset output\n"
+                     "set terminal svg size {},{} dynamic enhanced font 'Sans,12' background '#ffffff'\n"
+                     "set output {}\n{}unset output\n",
+                     png_width, png_height, quote(png), cmd, svg_width, svg_height, quote(svg), cmd);
+}
+
 void write_bifurcation_plot(const io::Case& c, const std::vector<double>& grid,
                             const BifurcationPlotOptions& options, const std::filesystem::path& png,
                             const std::filesystem::path& svg) {

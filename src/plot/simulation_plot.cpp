@@ -17,9 +17,7 @@ std::string plain(std::string s) {
   return s;
 }
 std::string terminals(const std::string& cmd, const std::filesystem::path& png, const std::filesystem::path& svg) {
-  return "set terminal pngcairo size 1400,900 enhanced font 'Sans,12'\nset output " + gnuplot_quote(png) + "\n" + cmd +
-         "unset output\nset terminal svg size 1100,700 dynamic enhanced font 'Sans,12' background '#ffffff'\nset output " +
-         gnuplot_quote(svg) + "\n" + cmd + "unset output\n";
+  return png_and_svg_passes(cmd, png, svg, 1400, 900, 1100, 700);
 }
 }  // namespace
 

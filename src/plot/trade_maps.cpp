@@ -30,11 +30,7 @@ std::map<double, double> half_widths(std::vector<double> v) {
 }
 
 std::string terminals(const std::string& cmd, const std::filesystem::path& png, const std::filesystem::path& svg) {
-  std::string s = "set terminal pngcairo size 1300,900 enhanced font 'Sans,12'\n";
-  s += "set output " + gnuplot_quote(png) + "\n" + cmd + "unset output\n";
-  s += "set terminal svg size 1300,900 enhanced font 'Sans,12' background rgb 'white'\n";
-  s += "set output " + gnuplot_quote(svg) + "\n" + cmd + "unset output\n";
-  return s;
+  return png_and_svg_passes(cmd, png, svg, 1300, 900, 1300, 900);
 }
 
 std::string label_text(std::string_view id) {

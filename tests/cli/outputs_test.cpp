@@ -11,6 +11,8 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+
+#include "support/temp_dir.hpp"
 #include <nlohmann/json.hpp>
 
 #include "sailcone/cli/app.hpp"
@@ -19,20 +21,10 @@ namespace sailcone::cli {
 namespace {
 
 namespace fs = std::filesystem;
+using test::slurp;
+fs::path fresh(const std::string& name) { return test::fresh_dir("out_" + name); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("sailcone_out_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 TEST(Outputs, KilledRunLeavesTheOldFileWhole) {
   const fs::path dir = fresh("kill");

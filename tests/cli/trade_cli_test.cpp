@@ -13,6 +13,8 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+
+#include "support/temp_dir.hpp"
 #include <nlohmann/json.hpp>
 
 #include "support/cli_call.hpp"
@@ -22,21 +24,11 @@ namespace sailcone::cli {
 namespace {
 
 namespace fs = std::filesystem;
+using test::slurp;
+fs::path fresh(const std::string& name) { return test::fresh_dir("trade_" + name); }
 using test::call_cli;
 
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("sailcone_trade_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 fs::path write_config(const fs::path& dir, const nlohmann::json& j) {
   const fs::path p = dir / "trade.json";

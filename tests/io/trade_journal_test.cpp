@@ -11,24 +11,16 @@
 
 #include <gtest/gtest.h>
 
+#include "support/temp_dir.hpp"
+
 namespace sailcone::io {
 namespace {
 
 namespace fs = std::filesystem;
+using test::slurp;
+fs::path fresh(const std::string& name) { return test::fresh_dir("journal_" + name); }
 
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("sailcone_journal_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(TradeJournal, ResumeDropsATornLineAndContinues) {
   const fs::path d = fresh("torn");

@@ -48,6 +48,9 @@ struct Case {
 /// Largest config file accepted [bytes].
 inline constexpr std::size_t max_config_bytes = 16u << 20;
 
+/// "null", "a boolean", "a string", "an array", "an object" or "a number", for messages.
+[[nodiscard]] std::string json_type_name(const nlohmann::json& v);
+
 /// The valid key nearest to `key` by edit distance (for "did you mean").
 [[nodiscard]] std::string nearest_key(std::string_view key,
                                       const std::vector<std::string_view>& candidates);

@@ -66,6 +66,11 @@ void run_gnuplot_two_outputs(const std::function<std::string(const std::filesyst
                                                              const std::filesystem::path&)>& script,
                              const std::filesystem::path& png, const std::filesystem::path& svg);
 
+/// The plot command `cmd` drawn once to a PNG and once to an SVG (sizes in pixels).
+[[nodiscard]] std::string png_and_svg_passes(const std::string& cmd, const std::filesystem::path& png,
+                                             const std::filesystem::path& svg, int png_width, int png_height,
+                                             int svg_width, int svg_height);
+
 /// ' quoted for gnuplot.
 [[nodiscard]] std::string gnuplot_quote(const std::filesystem::path& p);
 
