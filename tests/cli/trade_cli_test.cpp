@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "support/temp_dir.hpp"
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "support/cli_call.hpp"
@@ -84,8 +85,9 @@ TEST(TradeCli, WritesRecordsSummaryAndMaps) {
 
 TEST(TradeCli, ResumeAfterKillLosesNothing) {
   const fs::path d = fresh("kill");
-  // Slow enough to kill part-way: the design optimization at every one of 1200 points.
-  nlohmann::json j = test::small_trade_json(40, 30);
+  // Slow enough to kill part-way: the design optimization at every one of 4000 points
+  // (about 0.9 s of analysis on one thread in Release).
+  nlohmann::json j = test::small_trade_json(80, 50);
   j["trade"]["optimization"] = {{"gain_bound", 1e-4}};
   const fs::path cfg = write_config(d, j);
   const fs::path killed = d / "killed";
@@ -109,7 +111,7 @@ TEST(TradeCli, ResumeAfterKillLosesNothing) {
   ASSERT_TRUE(midway) << "the run never got part-way";
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before the kill";
   const std::size_t recorded = lines_in(partial) - 1;
-  ASSERT_LT(recorded, 1200u);
+  ASSERT_LT(recorded, 4000u);
   EXPECT_FALSE(fs::exists(killed / "points.jsonl"));  // only a whole study gets the final name
   // A changed config is refused for resume, and the partial file is left as it was.
   nlohmann::json changed = j;
@@ -154,6 +156,35 @@ TEST(TradeCli, TwoMpiRanksGiveTheOneProcessOutput) {
   EXPECT_EQ(slurp(d / "two" / "summary.json"), slurp(d / "one" / "summary.json"));
   fs::remove_all(d);
 #endif
+}
+
+TEST(TradeCli, AMapCellMatchesADirectMinGainRun) {
+  // The k_min map's cell (800 km, r_c = 0.155 m) against `sailcone min-gain` on that design
+  // as a plain case (its density given explicitly), which also checks it numerically.
+  const fs::path d = fresh("cell");
+  const fs::path cfg = write_config(d, test::small_trade_json(6, 5));
+  ASSERT_EQ(call_cli({"trade", cfg.string(), "--out", (d / "out").string()}).code, 0);
+  std::ifstream in(d / "out" / "points.jsonl");
+  std::string line;
+  for (int i = 0; i <= 1 + 3 * 5 + 3; ++i) std::getline(in, line);
+  const auto rec = nlohmann::json::parse(line);
+  ASSERT_EQ(rec["inputs"]["altitude"], 800e3);
+  nlohmann::json c = test::small_trade_json();
+  c.erase("trade");
+  c["orbit"]["altitude"] = 800e3;
+  c["sailcraft"]["cm_offset"] = rec["inputs"]["cm_offset"];
+  c["environment"] = {{"density", rec["inputs"]["density"]}};
+  const fs::path case_file = d / "cell.json";
+  std::ofstream(case_file) << c.dump();
+  const auto mg = call_cli({"min-gain", "--config", case_file.string(), "--target", "III.A.2", "--beta",
+                            fmt::format("{}", rec["inputs"]["target_beta"].get<double>()), "--json"});
+  ASSERT_EQ(mg.code, 0) << mg.err;
+  const auto doc = nlohmann::json::parse(mg.out);
+  const double k_cell = rec["target"]["k_min"].get<double>();
+  ASSERT_GT(k_cell, 0.0);
+  EXPECT_NEAR(doc["k_min"]["value"].get<double>(), k_cell, 1e-9 * k_cell) << doc["k_min"].dump();
+  EXPECT_NEAR(doc["k_min"]["numerical"]["hessian"].get<double>(), k_cell, 1e-6 * k_cell);
+  fs::remove_all(d);
 }
 
 TEST(TradeCli, BadFlagsAndFiles) {
