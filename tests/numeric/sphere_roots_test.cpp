@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/sanitizer_scale.hpp"
+
 #include "sailcone/equilibria/closed_form.hpp"
 #include "sailcone/io/config.hpp"
 #include "sailcone/model/potential.hpp"
@@ -70,7 +72,7 @@ TEST(SphereRoots, DefaultSeedsFindEveryRootOfGenericPotentials) {
   std::normal_distribution<double> g(0.0, 1.0);
   std::uniform_real_distribution<double> uw(-1.0, 1.0);
   std::size_t total = 0, missed = 0;
-  for (int i = 0; i < 80; ++i) {
+  for (int i = 0; i < test::statistical_cases(80); ++i) {
     const auto k = random_coefficients(rng);
     const Eigen::Vector3d s = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
     const Eigen::Vector3d a = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
@@ -84,7 +86,7 @@ TEST(SphereRoots, DefaultSeedsFindEveryRootOfGenericPotentials) {
     for (const auto& r : ref) missed += contains(got, r.n_L) ? 0 : 1;
     for (const auto& r : got) EXPECT_TRUE(contains(ref, r.n_L));  // nothing spurious
   }
-  EXPECT_GT(total, 200u);
+  EXPECT_GT(total, 200u / test::statistical_scale);
   EXPECT_EQ(missed, 0u);
 }
 

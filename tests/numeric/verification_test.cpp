@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/sanitizer_scale.hpp"
+
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
 #include "sailcone/io/config.hpp"
@@ -28,7 +30,7 @@ TEST(Verification, ThreeWayAgreementOn1200RandomParameterSets) {
   std::uniform_real_distribution<double> uw(-1.0, 1.0);
   VerificationTotals t;
   std::size_t max_count = 0;
-  for (int i = 0; i < 1200; ++i) {
+  for (int i = 0; i < test::statistical_cases(1200); ++i) {
     const auto k = random_coefficients(rng);
     for (int j = 0; j < 3; ++j) {
       const double w = j == 0 ? 0.0 : uw(rng) * span_of(k);
@@ -40,7 +42,7 @@ TEST(Verification, ThreeWayAgreementOn1200RandomParameterSets) {
   }
   EXPECT_TRUE(t.all_agree());
   EXPECT_EQ(max_count, 10u);  // the strong-solar sets reach the maximum of Sec. III.B
-  EXPECT_GT(t.verdicts_agree, 10000u);
+  EXPECT_GT(t.verdicts_agree, 10000u / test::statistical_scale);
   EXPECT_LT(t.max_location_error, 1e-8);  // [rad]; set by the residual tolerance over the local stiffness
 }
 
