@@ -168,7 +168,9 @@ std::vector<std::string> write_trade_plots(const io::TradeConfig& tc, const io::
   using Script = std::function<std::string(const std::filesystem::path&, const std::filesystem::path&)>;
   std::vector<std::pair<std::string, Script>> jobs;
   if (tc.map_axes && !s.map.empty()) {
-    const auto [x, y] = *tc.map_axes;
+    // Plain names, not a structured binding: clang 14 cannot capture those.
+    const trade::Axis x = tc.map_axes->first;
+    const trade::Axis y = tc.map_axes->second;
     jobs.emplace_back("stability_map", [&, x, y](const auto& a, const auto& b) { return class_map_script(s.map, x, y, a, b); });
     jobs.emplace_back("km_per_day_map",
                       [&, x, y](const auto& a, const auto& b) { return field_map_script(s.map, x, y, MapField::km_per_day, a, b); });

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <tuple>
 
 #include "sailcone/model/coefficients.hpp"
 
@@ -38,7 +39,11 @@ TorqueProfile torque_profile(const model::Design& design, double lo, double hi, 
       {"solar=gravity_gradient", [](const TorqueSample& s) { return s.tau_sm; },
        [](const TorqueSample& s) { return s.three_tau_gm; }},
   }};
-  for (const auto& [name, a, b] : pairs) {
+  for (const auto& pair : pairs) {
+    // Named copies, not a structured binding: clang 14 cannot capture those in a lambda.
+    const char* name = std::get<0>(pair);
+    const Get a = std::get<1>(pair);
+    const Get b = std::get<2>(pair);
     auto f = [&](double h) {
       const TorqueSample s = sample(design, h);
       return std::log(a(s)) - std::log(b(s));
