@@ -126,6 +126,18 @@ std::string field_map_script(const std::vector<io::MapCell>& cells, trade::Axis 
                           ? "Best stable orbit-raising rate without control [km/day] (blank: none)"
                           : "Orbit-raising rate of the target [km/day] (negative: lowers)";
   s << fmt::format("set title \"{}\" font ',12'\n", title);
+  // The whole swept range, also where the value is missing (autoscale would drop those cells).
+  if (!sorted.empty()) {
+    double ylo = sorted.front().y, yhi = sorted.front().y;
+    for (const auto& c : sorted) {
+      ylo = std::min(ylo, c.y);
+      yhi = std::max(yhi, c.y);
+    }
+    if (sorted.back().x > sorted.front().x) {
+      s << fmt::format("set xrange [{}:{}]\n", sorted.front().x * xs.scale, sorted.back().x * xs.scale);
+    }
+    if (yhi > ylo) s << fmt::format("set yrange [{}:{}]\n", ylo * ys.scale, yhi * ys.scale);
+  }
   s << "$grid << EOD\n" << data.str() << "EOD\n";
   const std::string cmd = any ? "splot $grid using 1:2:3 with pm3d notitle, $grid using 1:2:3 with lines lw 1.2 lc rgb "
                                 "'black' notitle\n"
