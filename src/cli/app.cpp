@@ -88,13 +88,14 @@ struct RunContext {
 };
 
 /// Refuses to overwrite an existing output unless --force (bad input, exit 2).
-void check_outputs(const std::filesystem::path& dir, std::initializer_list<const char*> names, bool force) {
+void check_outputs(const std::filesystem::path& dir, std::initializer_list<const char*> names, bool force,
+                   std::string_view alternative = "choose a new --out directory") {
   if (force) return;
   for (const char* n : names) {
     std::error_code ec;
     if (std::filesystem::exists(dir / n, ec)) {
-      throw std::invalid_argument(fmt::format(
-          "--out: '{}' exists; pass --force to replace it, or choose a new --out directory", (dir / n).string()));
+      throw std::invalid_argument(
+          fmt::format("--out: '{}' exists; pass --force to replace it, or {}", (dir / n).string(), alternative));
     }
   }
 }
@@ -518,16 +519,6 @@ struct TradeArgs {
   bool resume = false;
 };
 
-/// The altitudes of the torque profile: the atmosphere's table from 150 km, else 150-1000 km.
-std::pair<double, double> profile_range(const model::Design& d) {
-  double lo = 150e3, hi = 1000e3;
-  if (d.environment.atmosphere) {
-    const model::AltitudeRange r = model::atmosphere_range(d.environment.atmosphere->model);
-    lo = std::max(lo, r.lo);
-    hi = r.hi;
-  }
-  return {lo, hi};
-}
 
 int run_trade_study(const TradeArgs& a, const RunContext& ctx, std::ostream& out, std::ostream& err) {
   const io::TradeConfig tc = io::load_trade_file(a.file);
@@ -539,10 +530,6 @@ int run_trade_study(const TradeArgs& a, const RunContext& ctx, std::ostream& out
                                 "rank would run the whole study");
   }
   const std::filesystem::path dir(a.out_dir);
-  const std::vector<const char*> products{"summary.json", "stability_map.png", "stability_map.svg", "km_per_day_map.png",
-                                          "km_per_day_map.svg", "k_min_map.png", "k_min_map.svg",
-                                          "target_km_per_day_map.png", "target_km_per_day_map.svg",
-                                          "torque_ratios.png", "torque_ratios.svg"};
   if (ctx.validate_only) return io::exit_success;
   std::unique_ptr<trade::MpiSession> mpi = trade::mpi_session_if_launched();
   const bool root = !mpi || mpi->rank() == 0;
@@ -552,14 +539,11 @@ int run_trade_study(const TradeArgs& a, const RunContext& ctx, std::ostream& out
   std::exception_ptr setup_error;
   if (root) {
     try {
-      if (!a.resume && !ctx.force) {
-        for (const char* n : products) {
-          std::error_code ec;
-          if (std::filesystem::exists(dir / n, ec)) {
-            throw std::invalid_argument(fmt::format("--out: '{}' exists; pass --force to replace it, or --resume to "
-                                                    "continue the study", (dir / n).string()));
-          }
-        }
+      if (!a.resume) {
+        check_outputs(dir, {"summary.json", "stability_map.png", "stability_map.svg", "km_per_day_map.png",
+                            "km_per_day_map.svg", "k_min_map.png", "k_min_map.svg", "target_km_per_day_map.png",
+                            "target_km_per_day_map.svg", "torque_ratios.png", "torque_ratios.svg"},
+                      ctx.force, "--resume to continue the study");
       }
       io::prepare_output_directory(dir, "--out");
       journal.emplace(dir, tc.config_hash, total, a.resume, ctx.force);
@@ -625,7 +609,7 @@ int run_trade_study(const TradeArgs& a, const RunContext& ctx, std::ostream& out
     std::vector<io::PointDigest> earlier = io::digests_from_file(records, first, threads);
     std::move(earlier.begin(), earlier.end(), digests.begin());
   }
-  const auto [lo, hi] = profile_range(tc.spec.base);
+  const auto [lo, hi] = trade::default_profile_range(tc.spec.base);
   const trade::TorqueProfile profile = trade::torque_profile(tc.spec.base, lo, hi, 171);
   const io::TradeSummary summary = io::trade_summary(tc, digests, profile);
   io::write_file_atomically(dir / "summary.json", summary.document.dump(2) + "\n");

@@ -33,6 +33,12 @@ std::string_view type_variant(EquilibriumType t) { return row(t).variant; }
 std::string_view type_id(EquilibriumType t) { return row(t).id; }
 double type_clock_angle(EquilibriumType t) { return row(t).phi; }
 
+std::string signed_type_id(EquilibriumType t, int cos_beta_sign) {
+  std::string id(type_id(t));
+  if (is_type_iii(t)) id += cos_beta_sign > 0 ? "+" : "-";
+  return id;
+}
+
 std::optional<EquilibriumType> type_from_id(std::string_view id) {
   for (const TypeRow& r : type_table) {
     if (r.id == id) return r.type;

@@ -282,6 +282,11 @@ std::string json_type_name(const json& v) {
   }
 }
 
+void check_object_keys(const json& obj, std::string_view path, const std::vector<std::string_view>& valid) {
+  if (!obj.is_object()) fail(path, fmt::format("must be an object, got {}", json_type_name(obj)));
+  reject_unknown(obj, path, valid);
+}
+
 std::string_view source_label(CoefficientSource s) {
   return s == CoefficientSource::physical ? "physical" : "coefficients";
 }

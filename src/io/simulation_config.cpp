@@ -28,15 +28,6 @@ constexpr double deg = constants::pi / 180.0;
   throw std::invalid_argument(fmt::format("{}: {}", path, msg));
 }
 
-void only_keys(const json& obj, const std::string& path, const std::vector<std::string_view>& keys) {
-  if (!obj.is_object()) fail(path, fmt::format("must be an object, got {}", obj.dump()));
-  for (const auto& [key, v] : obj.items()) {
-    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
-      fail(path + "." + key, fmt::format("unknown key; did you mean '{}'?", nearest_key(key, keys)));
-    }
-    (void)v;
-  }
-}
 
 std::optional<double> number(const json& obj, const std::string& path, const std::string& key, double lo, double hi,
                              std::string_view unit) {
@@ -69,7 +60,7 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
   SimulationSpec spec{};
   spec.c = parse_case(case_json, origin);
   const json& s = *sit;
-  only_keys(s, "simulation", {"initial", "controls", "imperfections", "inertia_tensor", "duration_orbits",
+  check_object_keys(s, "simulation", {"initial", "controls", "imperfections", "inertia_tensor", "duration_orbits",
                               "samples_per_orbit", "relative_tolerance", "absolute_tolerance", "metrics",
                               "monte_carlo"});
   const auto& k = spec.c.coefficients;
@@ -98,13 +89,13 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
   // Initial attitude and rates.
   const json empty = json::object();
   const json& ini = s.contains("initial") ? s["initial"] : empty;
-  only_keys(ini, "simulation.initial", {"beta", "beta_deg", "phi", "phi_deg", "spin_ratio", "omega_BL_L",
+  check_object_keys(ini, "simulation.initial", {"beta", "beta_deg", "phi", "phi_deg", "spin_ratio", "omega_BL_L",
                                         "offset_from", "offset_deg", "offset_direction_deg"});
   if (const auto of = ini.find("offset_from"); of != ini.end()) {
     // An offset from an orientation (e.g. an equilibrium): `offset_deg` along the direction
     // `offset_direction_deg` in its tangent plane (0 = increasing beta, 90 = increasing phi).
     if (ini.contains("beta") || ini.contains("beta_deg")) fail("simulation.initial", "give beta or offset_from, not both");
-    only_keys(*of, "simulation.initial.offset_from", {"beta", "beta_deg", "phi", "phi_deg"});
+    check_object_keys(*of, "simulation.initial.offset_from", {"beta", "beta_deg", "phi", "phi_deg"});
     const auto ob = angle(*of, "simulation.initial.offset_from", "beta", 0.0, constants::pi);
     if (!ob) fail("simulation.initial.offset_from.beta", "required key is missing (or beta_deg)");
     const double op = angle(*of, "simulation.initial.offset_from", "phi", -2 * constants::pi, 2 * constants::pi).value_or(0.0);
@@ -140,7 +131,7 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
 
   // Controls.
   const json& ctl = s.contains("controls") ? s["controls"] : empty;
-  only_keys(ctl, "simulation.controls", {"spin_setpoint_ratio", "spin_gain", "damping_gain", "potential_gain",
+  check_object_keys(ctl, "simulation.controls", {"spin_setpoint_ratio", "spin_gain", "damping_gain", "potential_gain",
                                          "potential_gain_kp", "target"});
   const auto setpoint = number(ctl, "simulation.controls", "spin_setpoint_ratio", -1e6, 1e6, "omega_no/omega_o");
   spec.initial_spin_ratio = spin.value_or(setpoint.value_or(0.0));
@@ -153,7 +144,7 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
   p.controls.potential_gain = kn ? *kn : (kp ? control::kn_from_kp(*kp) : 0.0);
   bool target_given = false;
   if (const auto it = ctl.find("target"); it != ctl.end()) {
-    only_keys(*it, "simulation.controls.target", {"beta", "beta_deg", "phi", "phi_deg"});
+    check_object_keys(*it, "simulation.controls.target", {"beta", "beta_deg", "phi", "phi_deg"});
     const auto tb = angle(*it, "simulation.controls.target", "beta", 0.0, constants::pi);
     if (!tb) fail("simulation.controls.target.beta", "required key is missing (or beta_deg); must be in [0, pi] [rad]");
     const double tp = angle(*it, "simulation.controls.target", "phi", -2 * constants::pi, 2 * constants::pi).value_or(0.0);
@@ -164,7 +155,7 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
 
   // Imperfections.
   const json& imp = s.contains("imperfections") ? s["imperfections"] : empty;
-  only_keys(imp, "simulation.imperfections", {"spin_setpoint_error", "misalign_rotation_deg", "misalign_tilt_deg", "sun_offset_deg"});
+  check_object_keys(imp, "simulation.imperfections", {"spin_setpoint_error", "misalign_rotation_deg", "misalign_tilt_deg", "sun_offset_deg"});
   p.imperfections.spin_setpoint_error = number(imp, "simulation.imperfections", "spin_setpoint_error", -1.0, 10.0, "-").value_or(0.0);
   p.imperfections.misalign_rotation = number(imp, "simulation.imperfections", "misalign_rotation_deg", -180.0, 180.0, "deg").value_or(0.0) * deg;
   p.imperfections.misalign_tilt = number(imp, "simulation.imperfections", "misalign_tilt_deg", -90.0, 90.0, "deg").value_or(0.0) * deg;
@@ -182,11 +173,11 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
     fail("simulation.samples_per_orbit", "duration_orbits * samples_per_orbit must be <= 2e7 samples");
   }
   const json& met = s.contains("metrics") ? s["metrics"] : empty;
-  only_keys(met, "simulation.metrics", {"reference", "tolerances_deg", "last_orbits"});
+  check_object_keys(met, "simulation.metrics", {"reference", "tolerances_deg", "last_orbits"});
   spec.reference_given = target_given;
   spec.metrics.reference_L = p.controls.target_L;
   if (const auto it = met.find("reference"); it != met.end()) {
-    only_keys(*it, "simulation.metrics.reference", {"beta", "beta_deg", "phi", "phi_deg"});
+    check_object_keys(*it, "simulation.metrics.reference", {"beta", "beta_deg", "phi", "phi_deg"});
     const auto rb = angle(*it, "simulation.metrics.reference", "beta", 0.0, constants::pi);
     if (!rb) fail("simulation.metrics.reference.beta", "required key is missing (or beta_deg)");
     spec.metrics.reference_L = model::normal_from_angles(*rb, angle(*it, "simulation.metrics.reference", "phi", -2 * constants::pi, 2 * constants::pi).value_or(0.0));
@@ -207,7 +198,7 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
   spec.initial_omega_BL_L = w_bl;
   if (const auto it = s.find("monte_carlo"); it != s.end()) {
     const std::string mp = "simulation.monte_carlo";
-    only_keys(*it, mp, {"runs", "seed", "target_tolerance_deg", "distributions"});
+    check_object_keys(*it, mp, {"runs", "seed", "target_tolerance_deg", "distributions"});
     sim::MonteCarloSpec mc;
     mc.runs = static_cast<std::size_t>(number(*it, mp, "runs", 1, 1e6, "-").value_or(100));
     if (static_cast<double>(mc.runs) != number(*it, mp, "runs", 1, 1e6, "-").value_or(100)) fail(mp + ".runs", "must be a whole number");
@@ -215,11 +206,11 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
     mc.target_tolerance = number(*it, mp, "target_tolerance_deg", 1e-6, 180.0, "deg").value_or(5.0) * deg;
     if (const auto dt = it->find("distributions"); dt != it->end()) {
       const std::string dp = mp + ".distributions";
-      only_keys(*dt, dp, {"initial_beta_deg", "initial_phi_deg", "spin_setpoint_error", "misalign_rotation_deg",
+      check_object_keys(*dt, dp, {"initial_beta_deg", "initial_phi_deg", "spin_setpoint_error", "misalign_rotation_deg",
                           "misalign_tilt_deg", "sun_offset_deg"});
       for (const auto& [key, v] : dt->items()) {
         const std::string kp = dp + "." + key;
-        only_keys(v, kp, {"uniform", "normal", "fixed"});
+        check_object_keys(v, kp, {"uniform", "normal", "fixed"});
         if (v.size() != 1) fail(kp, "give exactly one of uniform [a, b], normal [mean, sd], fixed x");
         sim::Distribution d;
         const bool angle_key = key.size() > 4 && key.substr(key.size() - 4) == "_deg";

@@ -25,17 +25,7 @@ constexpr double deg = constants::pi / 180.0;
   throw std::invalid_argument(fmt::format("{}: {}", path, msg));
 }
 
-std::string kind(const json& v) { return json_type_name(v); }
 
-void only_keys(const json& obj, const std::string& path, const std::vector<std::string_view>& keys) {
-  if (!obj.is_object()) fail(path, fmt::format("must be an object, got {}", kind(obj)));
-  for (const auto& [key, v] : obj.items()) {
-    (void)v;
-    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
-      fail(path + "." + key, fmt::format("unknown key; did you mean '{}'?", nearest_key(key, keys)));
-    }
-  }
-}
 
 /// Allowed range of an axis value (SI), in the words of the config schema.
 struct Range {
@@ -68,7 +58,7 @@ std::string range_text(Range r, std::string_view unit, double scale) {
 
 double checked(const std::string& path, const json& v, Axis a, double scale, std::string_view unit) {
   const Range r = axis_range(a);
-  if (!v.is_number()) fail(path, fmt::format("{}, got {}", range_text(r, unit, scale), kind(v)));
+  if (!v.is_number()) fail(path, fmt::format("{}, got {}", range_text(r, unit, scale), json_type_name(v)));
   const double x = v.get<double>() * scale;
   const bool ok = std::isfinite(x) && (r.lo_open ? x > r.lo : x >= r.lo) && (r.hi_open ? x < r.hi : x <= r.hi);
   if (!ok) fail(path, fmt::format("{}, got {}", range_text(r, unit, scale), v.get<double>()));
@@ -84,7 +74,7 @@ std::vector<double> numeric_axis(const std::string& path, const json& v, Axis a,
     if (v.empty()) fail(path, "must list at least one value, got an empty array");
     for (std::size_t i = 0; i < v.size(); ++i) out.push_back(checked(fmt::format("{}[{}]", path, i), v[i], a, scale, unit));
   } else if (v.is_object()) {
-    only_keys(v, path, {"from", "to", "count", "spacing"});
+    check_object_keys(v, path, {"from", "to", "count", "spacing"});
     for (const char* k : {"from", "to", "count"}) {
       if (!v.contains(k)) fail(path + "." + k, "required key is missing (a range is {\"from\", \"to\", \"count\"})");
     }
@@ -112,7 +102,7 @@ std::vector<double> numeric_axis(const std::string& path, const json& v, Axis a,
     }
     out.back() = n == 1 ? lo : hi;  // the end exactly as given
   } else {
-    fail(path, fmt::format("must be a number, an array of numbers or {{\"from\", \"to\", \"count\"}}, got {}", kind(v)));
+    fail(path, fmt::format("must be a number, an array of numbers or {{\"from\", \"to\", \"count\"}}, got {}", json_type_name(v)));
   }
   return out;
 }
@@ -122,7 +112,7 @@ std::vector<double> atmosphere_axis(const std::string& path, const json& v) {
   for (const std::string_view l : model::atmosphere_labels()) choices += fmt::format("{}\"{}\"", choices.empty() ? "" : ", ", l);
   auto one = [&](const std::string& p, const json& x) {
     const auto m = x.is_string() ? model::atmosphere_from_label(x.get<std::string>()) : std::nullopt;
-    if (!m) fail(p, fmt::format("must be one of {}, got {}", choices, x.is_string() ? x.dump() : kind(x)));
+    if (!m) fail(p, fmt::format("must be one of {}, got {}", choices, x.is_string() ? x.dump() : json_type_name(x)));
     return static_cast<double>(*m);
   };
   std::vector<double> out;
@@ -159,7 +149,7 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
                          "coefficients object");
   }
   const json& t = *tit;
-  only_keys(t, "trade", {"sweep", "target", "damping_gain", "optimization", "maps"});
+  check_object_keys(t, "trade", {"sweep", "target", "damping_gain", "optimization", "maps"});
   trade::TradeSpec& spec = tc.spec;
   spec.base = *tc.base.design;
   spec.sun = tc.base.sun;
@@ -169,7 +159,7 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
   std::vector<std::string_view> sweep_keys;
   for (std::size_t i = 0; i < trade::axis_count; ++i) sweep_keys.push_back(trade::axis_key(static_cast<Axis>(i)));
   sweep_keys.push_back("target_beta_deg");
-  only_keys(*sw, "trade.sweep", sweep_keys);
+  check_object_keys(*sw, "trade.sweep", sweep_keys);
   if (sw->contains("target_beta") && sw->contains("target_beta_deg")) {
     fail("trade.sweep", "give target_beta or target_beta_deg, not both");
   }
@@ -240,7 +230,7 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
     if (!type || !equilibria::is_type_iii(*type)) {
       fail("trade.target", fmt::format("must be a type III id (\"III.A.1\", \"III.A.2\", \"III.B(+pi/2)\", "
                                        "\"III.B(-pi/2)\"; the sign of cos beta follows from the cone angle), got {}",
-                                       it->is_string() ? it->dump() : kind(*it)));
+                                       it->is_string() ? it->dump() : json_type_name(*it)));
     }
     spec.target_type = type;
     if (!axis(Axis::target_beta)) fail("trade.sweep.target_beta", "required with trade.target (the target's cone angle)");
@@ -254,7 +244,7 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
     spec.damping_gain = it->get<double>();
   }
   if (const auto it = t.find("optimization"); it != t.end()) {
-    only_keys(*it, "trade.optimization", {"gain_bound", "max_spin_ratio"});
+    check_object_keys(*it, "trade.optimization", {"gain_bound", "max_spin_ratio"});
     const auto g = it->find("gain_bound");
     if (g == it->end()) fail("trade.optimization.gain_bound", "required key is missing (must be > 0 [N m/rad])");
     if (!g->is_number() || !std::isfinite(g->get<double>()) || g->get<double>() <= 0.0) {
@@ -275,7 +265,7 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
     if (a.axis != Axis::atmosphere && a.values.size() > 1) candidates.push_back(a.axis);
   }
   if (const auto it = t.find("maps"); it != t.end()) {
-    only_keys(*it, "trade.maps", {"x", "y"});
+    check_object_keys(*it, "trade.maps", {"x", "y"});
     std::array<Axis, 2> xy{};
     for (std::size_t i = 0; i < 2; ++i) {
       const std::string k = i == 0 ? "x" : "y";

@@ -53,7 +53,7 @@ ojson inputs_json(const trade::DesignPoint& p) {
 ojson optimum_json(const trade::RaisingOptimum& o) {
   ojson oj{{"found", o.found}};
   if (o.found) {
-    oj["id"] = fmt::format("{}{}", equilibria::type_id(o.equilibrium.type), o.equilibrium.cos_beta_sign > 0 ? "+" : "-");
+    oj["id"] = equilibria::signed_type_id(o.equilibrium.type, o.equilibrium.cos_beta_sign);
     oj["beta"] = o.equilibrium.beta;
     oj["phi"] = o.equilibrium.phi;
     oj["spin_ratio"] = o.spin_ratio;
@@ -69,12 +69,9 @@ ojson optimum_json(const trade::RaisingOptimum& o) {
 
 /// Whether point `index` has every axis other than x and y at its first value.
 bool in_map_slice(const trade::TradeSpec& spec, std::size_t index, trade::Axis x, trade::Axis y) {
-  std::size_t rest = index;
-  for (std::size_t i = spec.axes.size(); i-- > 0;) {
-    const trade::AxisValues& a = spec.axes[i];
-    const std::size_t j = rest % a.values.size();
-    rest /= a.values.size();
-    if (a.axis != x && a.axis != y && j != 0) return false;
+  const auto c = trade::point_coordinates(spec, index);
+  for (const trade::AxisValues& a : spec.axes) {
+    if (a.axis != x && a.axis != y && c[static_cast<std::size_t>(a.axis)] != 0) return false;
   }
   return true;
 }
@@ -243,7 +240,7 @@ std::string trade_record(const trade::DesignPointResult& r) {
     const trade::RaisingOptimum& o = *r.optimum;
     w.key("optimum").open().key("found").boolean(o.found);
     if (o.found) {
-      w.key("id").str(fmt::format("{}{}", equilibria::type_id(o.equilibrium.type), o.equilibrium.cos_beta_sign > 0 ? "+" : "-"));
+      w.key("id").str(equilibria::signed_type_id(o.equilibrium.type, o.equilibrium.cos_beta_sign));
       w.key("beta").num(o.equilibrium.beta).key("phi").num(o.equilibrium.phi).key("spin_ratio").num(o.spin_ratio);
       w.key("k_min").num(o.k_min).key("binding").str(o.binding).key("active_constraint").str(o.active_constraint);
       write_rate(w, o.effect);

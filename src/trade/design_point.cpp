@@ -13,11 +13,6 @@ namespace sailcone::trade {
 
 namespace {
 
-std::string signed_id(equilibria::EquilibriumType t, int sign) {
-  const std::string_view base = equilibria::type_id(t);
-  if (!equilibria::is_type_iii(t)) return std::string(base);
-  return fmt::format("{}{}", base, sign > 0 ? "+" : "-");
-}
 
 TargetOutcome place_target(const model::Coefficients& k, const model::OrbitEffectInputs& in,
                            const Eigen::Vector3d& s_L, equilibria::EquilibriumType type, double beta) {
@@ -29,7 +24,7 @@ TargetOutcome place_target(const model::Coefficients& k, const model::OrbitEffec
   }
   const equilibria::Equilibrium e = equilibria::type_iii_equilibrium_at(k, type, beta);
   const auto g = control::closed_form_min_gain(k, e);
-  t.id = signed_id(type, e.cos_beta_sign);
+  t.id = equilibria::signed_type_id(type, e.cos_beta_sign);
   t.beta = e.beta;
   t.phi = e.phi;
   t.spin_ratio = e.omega_n / k.orbit_rate;
@@ -70,12 +65,12 @@ DesignPointResult evaluate_design_point(const TradeSpec& spec, std::size_t index
     const auto set = equilibria::closed_form_equilibria(k, omega_n);
     r.equilibria.reserve(set.size());
     for (const equilibria::Equilibrium& e : set) {
-      r.equilibria.push_back({signed_id(e.type, e.cos_beta_sign), e.beta, e.phi, e.n_L, e.margins.verdict,
+      r.equilibria.push_back({equilibria::signed_type_id(e.type, e.cos_beta_sign), e.beta, e.phi, e.n_L, e.margins.verdict,
                               model::orbit_effect(in, e.n_L, s_L)});
     }
   } else {
     for (const auto& e : numeric::numerical_equilibria(k, spec.sun, omega_n, spec.damping_gain)) {
-      r.equilibria.push_back({e.type ? signed_id(*e.type, e.cos_beta_sign) : std::string("numerical"), e.beta, e.phi,
+      r.equilibria.push_back({e.type ? equilibria::signed_type_id(*e.type, e.cos_beta_sign) : std::string("numerical"), e.beta, e.phi,
                               e.n_L, e.eigen.verdict, model::orbit_effect(in, e.n_L, s_L)});
     }
   }

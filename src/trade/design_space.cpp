@@ -30,22 +30,28 @@ std::size_t point_count(const TradeSpec& spec) {
   return n;
 }
 
+std::array<std::size_t, axis_count> point_coordinates(const TradeSpec& spec, std::size_t index) {
+  // Mixed radix, last axis fastest.
+  std::array<std::size_t, axis_count> c{};
+  for (std::size_t i = spec.axes.size(); i-- > 0;) {
+    const AxisValues& a = spec.axes[i];
+    c[static_cast<std::size_t>(a.axis)] = index % a.values.size();
+    index /= a.values.size();
+  }
+  return c;
+}
+
 DesignPoint design_point(const TradeSpec& spec, std::size_t index) {
   DesignPoint p{};
   p.index = index;
   p.design = spec.base;
   p.spin_ratio = 0.0;
-  // Mixed radix, last axis fastest.
-  std::size_t rest = index;
+  p.coordinate = point_coordinates(spec, index);
   std::array<double, axis_count> value{};
   std::array<bool, axis_count> given{};
-  for (std::size_t i = spec.axes.size(); i-- > 0;) {
-    const AxisValues& a = spec.axes[i];
-    const std::size_t j = rest % a.values.size();
-    rest /= a.values.size();
+  for (const AxisValues& a : spec.axes) {
     const auto slot = static_cast<std::size_t>(a.axis);
-    p.coordinate[slot] = j;
-    value[slot] = a.values[j];
+    value[slot] = a.values[p.coordinate[slot]];
     given[slot] = true;
   }
   auto has = [&](Axis a) { return given[static_cast<std::size_t>(a)]; };

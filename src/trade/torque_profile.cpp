@@ -24,6 +24,17 @@ TorqueSample sample(const model::Design& base, double altitude) {
 
 }  // namespace
 
+std::pair<double, double> default_profile_range(const model::Design& d) {
+  // Below 150 km the craft would not stay in orbit long enough for a torque balance to matter.
+  double lo = 150e3, hi = 1000e3;
+  if (d.environment.atmosphere) {
+    const model::AltitudeRange r = model::atmosphere_range(d.environment.atmosphere->model);
+    lo = std::max(lo, r.lo);
+    hi = r.hi;
+  }
+  return {lo, hi};
+}
+
 TorqueProfile torque_profile(const model::Design& design, double lo, double hi, std::size_t n) {
   TorqueProfile p;
   p.density_from_model = design.environment.atmosphere && !design.environment.density_explicit;

@@ -16,6 +16,7 @@ namespace {
 
 TEST(DesignPoint, EveryEquilibriumBalancesTheFullTorque) {
   // Residual of Eq. (16) with the environment torques of Eqs. (17)-(23), at every point.
+  // Tolerance 1e-12 of omega_o^2 I_n: rounding of the closed-form beta (Eqs. 28-30).
   const io::TradeConfig tc = test::small_trade(6, 5);
   for (std::size_t i = 0; i < point_count(tc.spec); ++i) {
     const DesignPointResult r = evaluate_design_point(tc.spec, i);

@@ -31,6 +31,8 @@ TEST(TorqueProfile, CrossoversAreWhereTheCoefficientsMeet) {
     const double rho = row->density * std::exp(-(x.altitude - row->base_altitude) / row->scale_height);
     const double tau_am = 0.5 * s.cm_offset * rho * s.drag_coefficient * v2 * s.sail_area;
     const double tau_sm = s.cm_offset * (1.0 - s.specular_fraction) * 4.56e-6 * s.sail_area;
+    // Tolerance 1e-6: the bisection stops at 1e-6 m in altitude, and tau_am changes by
+    // dh / H ~ 1e-11 over it; the margin covers the Vallado band edge.
     if (x.pair == "aero=solar") {
       EXPECT_NEAR(tau_am / tau_sm, 1.0, 1e-6) << x.altitude;
     }

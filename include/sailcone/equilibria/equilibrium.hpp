@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include <Eigen/Core>
@@ -38,6 +39,8 @@ inline constexpr std::array<EquilibriumType, 10> all_equilibrium_types{
 [[nodiscard]] std::string_view type_variant(EquilibriumType t);
 /// A unique identifier: "I.A", "II.B.nadir", "III.B(+pi/2)", ...
 [[nodiscard]] std::string_view type_id(EquilibriumType t);
+/// type_id with the sign of cos beta for type III ("III.A.1-"), the plain id otherwise.
+[[nodiscard]] std::string signed_type_id(EquilibriumType t, int cos_beta_sign);
 /// Inverse of type_id; nullopt for an unknown text.
 [[nodiscard]] std::optional<EquilibriumType> type_from_id(std::string_view id);
 /// [rad] the clock angle phi of the type (0 for type I, where it is undefined).

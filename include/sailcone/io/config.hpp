@@ -51,6 +51,11 @@ inline constexpr std::size_t max_config_bytes = 16u << 20;
 /// "null", "a boolean", "a string", "an array", "an object" or "a number", for messages.
 [[nodiscard]] std::string json_type_name(const nlohmann::json& v);
 
+/// Throws std::invalid_argument unless `obj` is an object whose keys are all in `valid`:
+/// "PATH: must be an object, got an array" or "PATH.KEY: unknown key; did you mean 'X'?".
+/// Shared by every JSON reader (cases, simulations, trade studies).
+void check_object_keys(const nlohmann::json& obj, std::string_view path, const std::vector<std::string_view>& valid);
+
 /// The valid key nearest to `key` by edit distance (for "did you mean").
 [[nodiscard]] std::string nearest_key(std::string_view key,
                                       const std::vector<std::string_view>& candidates);

@@ -71,6 +71,9 @@ struct DesignPoint {
   std::array<std::size_t, axis_count> coordinate{};  ///< position along each axis of `axes` (0 if absent)
 };
 
+/// Position of point `index` along each axis, by Axis slot (0 for an axis not swept).
+[[nodiscard]] std::array<std::size_t, axis_count> point_coordinates(const TradeSpec& spec, std::size_t index);
+
 /// Decodes point `index` (< point_count). Throws std::invalid_argument for a design the
 /// atmosphere cannot serve (the key names the axis).
 [[nodiscard]] DesignPoint design_point(const TradeSpec& spec, std::size_t index);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sailcone/model/design.hpp"
@@ -31,6 +32,10 @@ struct TorqueProfile {
   std::vector<Crossover> crossovers;  ///< every crossing inside [lo, hi], by altitude
   bool density_from_model;            ///< false: the explicit density is held at every altitude
 };
+
+/// [m] the default altitudes of a profile: the design's atmosphere table from 150 km, else
+/// 150-1000 km.
+[[nodiscard]] std::pair<double, double> default_profile_range(const model::Design& design);
 
 /// Profile over [lo, hi] [m] on `n` >= 2 samples (the crossovers are refined between them).
 [[nodiscard]] TorqueProfile torque_profile(const model::Design& design, double lo, double hi, std::size_t n);
