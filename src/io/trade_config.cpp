@@ -137,7 +137,9 @@ std::uint64_t fnv1a(std::string_view s) {
 }  // namespace
 
 TradeConfig parse_trade(const json& config, const std::string& origin) {
-  if (!config.is_object()) throw std::invalid_argument(fmt::format("{}: the config must be a JSON object", origin));
+  if (!config.is_object()) {
+    throw std::invalid_argument(fmt::format("{}: the config must be a JSON object, got {}", origin, json_type_name(config)));
+  }
   const auto tit = config.find("trade");
   if (tit == config.end()) fail("trade", "required object is missing");
   json case_json = config;

@@ -72,6 +72,12 @@ TEST(TradeConfig, BadInputsNameKeyRangeAndValue) {
        "coefficients object"},
   };
   for (const auto& [edit, expected] : cases) EXPECT_EQ(message(edit), expected);
+  try {
+    (void)parse_trade(json::array({1}), "t.json");
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "t.json: the config must be a JSON object, got an array");
+  }
 }
 
 TEST(TradeConfig, RangesListsAndDefaults) {
