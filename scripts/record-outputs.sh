@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Runs every analysis/ config (and the default runs) through the command that reads it and
+# stores what comes out under OUT_DIR: JSON, CSV, text on stdout, and the plots.
+#   bash scripts/record-outputs.sh SAILCONE_BINARY OUT_DIR
+# Used by scripts/compare-outputs.sh, which records two builds and compares them byte for byte.
+# The one line of a run that is not reproducible (the trade study's wall-clock time) is dropped.
+set -euo pipefail
+bin=$(realpath "$1")
+out=$2
+root=$(cd "$(dirname "$0")/.." && pwd)
+a="$root/analysis"
+rm -rf "$out"
+mkdir -p "$out"
+cd "$out"
+
+run() {  # run NAME ARGS...: stdout to NAME.txt, exit status to NAME.status
+  local name=$1; shift
+  set +e
+  "$bin" "$@" > "$name.txt" 2> "$name.stderr"
+  echo $? > "$name.status"
+  set -e
+}
+
+# The default runs (the embedded paper example).
+run params params
+run params_json params --json
+run equilibria equilibria --spin -1.036
+run equilibria_json equilibria --spin -1.036 --json
+run equilibria_verify_json equilibria --spin -1.036 --json --verify
+run equilibria_zero equilibria --spin 0 --verify
+run bifurcation bifurcation --out bifurcation --force
+run bifurcation_verify bifurcation --out bifurcation_verify --points 201 --verify --y beta --force
+run verify_grid verify --points 201 --json
+run verify_text verify --points 101
+run verify_random verify --random 20 --seed 7 --json
+run min_gain min-gain --target III.A.2+ --beta 0.524 --json --out min_gain --points 201 --force
+run min_gain_text min-gain --target III.A.2+ --beta 0.524 --unique-min 1e-6 --unique-max 1e-3
+run min_gain_spin min-gain --target I.A --spin 1.5 --json
+cat > uncertainty.json <<'EOF'
+{"tau_am": {"relative": 0.1}, "tau_sm": {"relative": 0.1}, "spin": {"min_ratio": -1.05, "max_ratio": -1.02}}
+EOF
+run robust_gain min-gain --target III.A.2+ --beta 0.524 --uncertainty uncertainty.json --pointing-tol 5 --json
+
+# Every analysis/ config through what reads it.
+for f in "$a"/*.json; do
+  n=$(basename "$f" .json)
+  if grep -q '"trade"' "$f"; then
+    run "$n" trade "$f" --out "$n" --threads 2 --force
+    sed -i '/^evaluated [0-9]* points in /d' "$n.txt"
+  elif grep -q '"monte_carlo"' "$f"; then
+    run "$n" simulate "$f" --monte-carlo --runs 16 --threads 2 --out "$n" --force
+  elif grep -q '"simulation"' "$f"; then
+    run "$n" simulate "$f" --out "$n" --force
+  else
+    run "${n}_params" params --config "$f" --json
+    run "${n}_equilibria" equilibria --config "$f" --spin -0.5 --json --verify
+    run "${n}_bifurcation" bifurcation --config "$f" --out "${n}_bifurcation" --points 401 --force
+  fi
+done
+# Anti-sun: the numerical engine's diagram and verification.
+python3 - "$a/paper-example.json" > anti_sun.json <<'EOF'
+import json, sys
+d = json.load(open(sys.argv[1])); d["sun_direction"] = "anti_orbit_normal"; print(json.dumps(d))
+EOF
+run anti_sun_bifurcation bifurcation --config anti_sun.json --points 41 --out anti_sun_bifurcation --force
+run anti_sun_equilibria equilibria --config anti_sun.json --spin 0.3 --json
+run anti_sun_verify verify --config anti_sun.json --points 21 --json
+# The outputs name the config files by path; make them relative so two checkouts compare.
+grep -rlF "$root/" . | xargs -r sed -i "s#$root/#ROOT/#g"
