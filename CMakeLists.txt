@@ -53,59 +53,69 @@ function(sailcone_embed out_var source namespace function)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${source}")
   set(${out_var} "${generated}" PARENT_SCOPE)
 endfunction()
-sailcone_embed(embedded_default analysis/paper-example.json sailcone::io embedded_default_config)
+sailcone_embed(embedded_default analysis/paper-example.json sailcone::config embedded_default_config)
 sailcone_embed(embedded_style plots/bifurcation.gp sailcone::plot embedded_plot_style)
 
+# The library: every analysis, reader, writer and plot. No CLI11 here.
 add_library(sailcone
-  src/version.cpp
-  src/model/design.cpp
-  src/model/coefficients.cpp
-  src/model/derived.cpp
-  src/model/potential.cpp
-  src/model/sun.cpp
-  src/model/solar_force.cpp
-  src/model/atmosphere.cpp
-  src/model/orbit_effect.cpp
-  src/trade/design_space.cpp
-  src/trade/design_point.cpp
-  src/trade/design_optimization.cpp
-  src/trade/torque_profile.cpp
-  src/trade/trade_runner.cpp
-  src/trade/mpi_transport.cpp
-  src/model/torques.cpp
-  src/model/reduced_dynamics.cpp
+  src/api/bifurcation_sweep.cpp
+  src/api/cases.cpp
+  src/api/method.cpp
+  src/api/min_gain_analysis.cpp
+  src/api/simulation_run.cpp
+  src/api/spin_analysis.cpp
+  src/api/trade_study.cpp
+  src/api/verification_run.cpp
+  src/config/case_config.cpp
+  src/config/json_reader.cpp
+  src/config/simulation_config.cpp
+  src/config/trade_config.cpp
+  src/config/uncertainty_config.cpp
+  src/control/controlled_margins.cpp
+  src/control/min_gain.cpp
+  src/control/potential_control.cpp
+  src/control/robust_gain.cpp
+  src/equilibria/bifurcation.cpp
+  src/equilibria/closed_form.cpp
   src/equilibria/equilibrium.cpp
   src/equilibria/stability.cpp
-  src/equilibria/closed_form.cpp
-  src/equilibria/bifurcation.cpp
+  src/model/atmosphere.cpp
+  src/model/case.cpp
+  src/model/coefficients.cpp
+  src/model/derived.cpp
+  src/model/design.cpp
+  src/model/orbit_effect.cpp
+  src/model/potential.cpp
+  src/model/reduced_dynamics.cpp
+  src/model/solar_force.cpp
+  src/model/sun.cpp
+  src/model/torques.cpp
+  src/numeric/nlopt_optimizer.cpp
   src/numeric/sphere_roots.cpp
   src/numeric/stability.cpp
   src/numeric/verification.cpp
-  src/numeric/nlopt_optimizer.cpp
-  src/control/potential_control.cpp
-  src/control/controlled_margins.cpp
-  src/control/min_gain.cpp
-  src/control/robust_gain.cpp
-  src/sim/attitude_dynamics.cpp
-  src/sim/simulator.cpp
-  src/sim/metrics.cpp
-  src/sim/monte_carlo.cpp
-  src/io/config.cpp
-  src/io/atomic_file.cpp
-  src/io/json_output.cpp
-  src/io/text_report.cpp
-  src/io/uncertainty.cpp
-  src/io/control_json.cpp
-  src/io/simulation_config.cpp
-  src/io/simulation_output.cpp
-  src/io/trade_config.cpp
-  src/io/trade_journal.cpp
-  src/io/trade_output.cpp
+  src/output/atomic_file.cpp
+  src/output/control_json.cpp
+  src/output/json_output.cpp
+  src/output/simulation_output.cpp
+  src/output/text_report.cpp
+  src/output/trade_journal.cpp
+  src/output/trade_output.cpp
   src/plot/bifurcation_plot.cpp
   src/plot/min_gain_plot.cpp
   src/plot/simulation_plot.cpp
   src/plot/trade_maps.cpp
-  src/cli/app.cpp
+  src/sim/attitude_dynamics.cpp
+  src/sim/metrics.cpp
+  src/sim/monte_carlo.cpp
+  src/sim/simulator.cpp
+  src/trade/design_optimization.cpp
+  src/trade/design_point.cpp
+  src/trade/design_space.cpp
+  src/trade/mpi_transport.cpp
+  src/trade/torque_profile.cpp
+  src/trade/trade_runner.cpp
+  src/version.cpp
   ${embedded_default}
   ${embedded_style}
 )
@@ -115,7 +125,7 @@ target_include_directories(sailcone PUBLIC
 target_compile_definitions(sailcone PRIVATE SAILCONE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sailcone
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt Threads::Threads
-  PRIVATE fmt::fmt CLI11::CLI11 Boost::iostreams Boost::filesystem sailcone_warnings)
+  PRIVATE fmt::fmt Boost::iostreams Boost::filesystem sailcone_warnings)
 
 if(SAILCONE_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
@@ -123,9 +133,25 @@ if(SAILCONE_MPI)
   target_compile_definitions(sailcone PRIVATE SAILCONE_WITH_MPI)
 endif()
 
+# The command line: flags to options, results to files; exit statuses live here only.
+add_library(sailcone_command_line STATIC
+  src/cli/app.cpp
+  src/cli/bifurcation_command.cpp
+  src/cli/equilibria_command.cpp
+  src/cli/min_gain_command.cpp
+  src/cli/params_command.cpp
+  src/cli/parse.cpp
+  src/cli/simulate_command.cpp
+  src/cli/trade_command.cpp
+  src/cli/verify_command.cpp
+)
+target_link_libraries(sailcone_command_line
+  PUBLIC sailcone::sailcone
+  PRIVATE fmt::fmt CLI11::CLI11 sailcone_warnings)
+
 add_executable(sailcone_cli app/main.cpp)
 set_target_properties(sailcone_cli PROPERTIES OUTPUT_NAME sailcone)
-target_link_libraries(sailcone_cli PRIVATE sailcone::sailcone sailcone_warnings)
+target_link_libraries(sailcone_cli PRIVATE sailcone_command_line sailcone_warnings)
 
 if(SAILCONE_BUILD_TESTS)
   enable_testing()

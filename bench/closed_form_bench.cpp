@@ -4,12 +4,12 @@
 
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 
 namespace {
 
 void BM_all_equilibria_and_margins_1e6_spins(benchmark::State& state) {
-  const auto c = sailcone::io::default_case();
+  const auto c = sailcone::config::default_case();
   const auto& k = c.coefficients;
   const auto grid = sailcone::equilibria::spin_ratio_grid(-3.0, 3.0, 1'000'000);
   for (auto _ : state) {
@@ -31,7 +31,7 @@ BENCHMARK(BM_all_equilibria_and_margins_1e6_spins)->Unit(benchmark::kMillisecond
     ->ReportAggregatesOnly(true);
 
 void BM_one_spin(benchmark::State& state) {
-  const auto c = sailcone::io::default_case();
+  const auto c = sailcone::config::default_case();
   const auto& k = c.coefficients;
   double w = -1.036 * k.orbit_rate;
   for (auto _ : state) {

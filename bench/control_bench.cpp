@@ -6,7 +6,7 @@
 #include "sailcone/control/min_gain.hpp"
 #include "sailcone/control/robust_gain.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 
 namespace {
 
@@ -17,18 +17,18 @@ control::Target paper_target() {
   control::TargetSpec s;
   s.type = equilibria::EquilibriumType::iii_a_2;
   s.beta = 0.524;
-  return control::resolve_target(io::default_case().coefficients, sun, s);
+  return control::resolve_target(config::default_case().coefficients, sun, s);
 }
 
 void BM_kmin_one_target_with_checks(benchmark::State& state) {
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const auto t = paper_target();
   for (auto _ : state) benchmark::DoNotOptimize(control::min_gain(k, sun, t, 3e-3));
 }
 BENCHMARK(BM_kmin_one_target_with_checks)->Unit(benchmark::kMicrosecond);
 
 void BM_kmin_along_2001_point_branches(benchmark::State& state) {
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const auto grid = equilibria::spin_ratio_grid(-3.0, 3.0, 2001);
   for (auto _ : state) benchmark::DoNotOptimize(control::min_gain_along_branches(k, grid));
   state.counters["branches"] = 10;
@@ -36,7 +36,7 @@ void BM_kmin_along_2001_point_branches(benchmark::State& state) {
 BENCHMARK(BM_kmin_along_2001_point_branches)->Unit(benchmark::kMillisecond);
 
 void BM_robust_gain_6_parameter_box(benchmark::State& state) {
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const auto t = paper_target();
   const double k_nom = control::min_gain(k, sun, t, 3e-3).k_min;
   control::ParameterBox box{{k.tau_am, k.tau_sm, k.inertia_normal, k.inertia_transverse, k.orbit_rate, t.omega_n}, {}, {}};

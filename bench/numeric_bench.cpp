@@ -3,7 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "sailcone/equilibria/bifurcation.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/model/potential.hpp"
 #include "sailcone/numeric/sphere_roots.hpp"
 #include "sailcone/numeric/verification.hpp"
@@ -13,7 +13,7 @@ namespace {
 using namespace sailcone;
 
 void BM_numerical_roots_one_spin(benchmark::State& state) {
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const auto u = model::effective_potential_terms(k, model::sun_vector_L(model::SunDirection::orbit_normal),
                                                   -1.036 * k.orbit_rate);
   std::size_t n = 0;
@@ -27,7 +27,7 @@ void BM_numerical_roots_one_spin(benchmark::State& state) {
 BENCHMARK(BM_numerical_roots_one_spin)->Unit(benchmark::kMicrosecond);
 
 void BM_verify_paper_grid_2001(benchmark::State& state) {
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const auto grid = equilibria::spin_ratio_grid(-3.0, 3.0, 2001);
   for (auto _ : state) {
     numeric::VerificationTotals t;

@@ -3,7 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "sailcone/constants.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/sim/monte_carlo.hpp"
 #include "sailcone/sim/simulator.hpp"
 
@@ -14,7 +14,7 @@ namespace {
 using namespace sailcone;
 
 void BM_fig5_run_14_orbits(benchmark::State& state) {
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   sim::Plant p{k, sim::axisymmetric_inertia(k.inertia_normal, k.inertia_transverse), {}, {}};
   p.controls.damping_gain = 3e-3;
   const auto x0 = sim::initial_state(p, constants::pi - 0.001, 0.0, Eigen::Vector3d::Zero(), 1.5 * k.orbit_rate);
@@ -39,7 +39,7 @@ namespace {
 // 1000 Monte Carlo runs of 10 orbits (Fig. 7 case, start spread over 0.1 rad around the
 // target, spin error and sun offset drawn) on 1 and on 2 threads: target <= 3 s on 2 cores.
 void BM_monte_carlo_1000_runs_10_orbits(benchmark::State& state) {
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   sim::Plant p{k, sim::axisymmetric_inertia(k.inertia_normal, k.inertia_transverse), {}, {}};
   p.controls.damping_gain = 3e-3;
   p.controls.potential_gain = 1e-4;

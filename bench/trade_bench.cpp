@@ -11,9 +11,9 @@
 #include <unistd.h>
 
 #include "sailcone/cli/app.hpp"
-#include "sailcone/io/config.hpp"
-#include "sailcone/io/trade_config.hpp"
-#include "sailcone/io/trade_output.hpp"
+#include "sailcone/config/case_config.hpp"
+#include "sailcone/config/trade_config.hpp"
+#include "sailcone/output/trade_output.hpp"
 #include "sailcone/trade/design_optimization.hpp"
 #include "sailcone/trade/trade_runner.hpp"
 
@@ -23,7 +23,7 @@ using namespace sailcone;
 
 /// 100 altitudes x 100 c.m. offsets x 10 sail areas, spin -1, target III.A.2 at 30 deg.
 nlohmann::json study_1e5() {
-  nlohmann::json j = nlohmann::json::parse(io::embedded_default_config());
+  nlohmann::json j = nlohmann::json::parse(config::embedded_default_config());
   j["environment"] = {{"atmosphere", "harris_priester_orbit_average"}};
   j["trade"] = {{"sweep",
                  {{"altitude", {{"from", 500e3}, {"to", 1000e3}, {"count", 100}}},
@@ -36,13 +36,13 @@ nlohmann::json study_1e5() {
 }
 
 void BM_trade_runner_1e5_points(benchmark::State& state) {
-  const io::TradeConfig tc = io::parse_trade(study_1e5(), "bench");
+  const config::TradeConfig tc = config::parse_trade(study_1e5(), "bench");
   trade::RunOptions o;
   o.threads = static_cast<unsigned>(state.range(0));
   std::size_t bytes = 0;
   for (auto _ : state) {
     bytes = 0;
-    trade::run_trade(tc.spec, o, [](const trade::DesignPointResult& r) { return io::trade_record(r); },
+    trade::run_trade(tc.spec, o, [](const trade::DesignPointResult& r) { return output::trade_record(r); },
                      [&](std::size_t, std::size_t, const std::string& t) { bytes += t.size(); });
   }
   state.counters["points"] = static_cast<double>(trade::point_count(tc.spec));
@@ -68,10 +68,10 @@ void BM_trade_command_1e5_points(benchmark::State& state) {
 BENCHMARK(BM_trade_command_1e5_points)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 void BM_design_optimization_one_point(benchmark::State& state) {
-  nlohmann::json j = nlohmann::json::parse(io::embedded_default_config());
+  nlohmann::json j = nlohmann::json::parse(config::embedded_default_config());
   j["orbit"]["altitude"] = 1000e3;
   j["environment"] = {{"atmosphere", "harris_priester_orbit_average"}};
-  const io::Case c = io::parse_case(j, "bench");
+  const model::Case c = config::parse_case(j, "bench");
   const auto in = model::orbit_effect_inputs(*c.design);
   for (auto _ : state) benchmark::DoNotOptimize(trade::optimize_raising(c.coefficients, in, {1e-4, std::nullopt}));
 }

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // The same parse as load_case_file, without the file.
@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   try {
-    const sailcone::io::Case c = sailcone::io::parse_case(j, "fuzz");
+    const sailcone::model::Case c = sailcone::config::parse_case(j, "fuzz");
     const auto& k = c.coefficients;
     for (double ratio : {-2.0, 0.0, 0.72, 1.5}) {
       for (const auto& e : sailcone::equilibria::closed_form_equilibria(k, ratio * k.orbit_rate)) {

@@ -26,10 +26,10 @@ add_executable(sailcone_tests
   model/solar_force_test.cpp
   model/atmosphere_test.cpp
   model/orbit_effect_test.cpp
-  io/config_test.cpp
-  io/atomic_file_test.cpp
-  io/uncertainty_test.cpp
-  io/json_output_test.cpp
+  config/case_config_test.cpp
+  output/atomic_file_test.cpp
+  config/uncertainty_config_test.cpp
+  output/json_output_test.cpp
   plot/bifurcation_plot_test.cpp
   cli/app_test.cpp
   cli/bad_input_test.cpp
@@ -40,13 +40,13 @@ add_executable(sailcone_tests
   trade/design_optimization_test.cpp
   trade/torque_profile_test.cpp
   trade/trade_runner_test.cpp
-  io/trade_config_test.cpp
-  io/trade_journal_test.cpp
+  config/trade_config_test.cpp
+  output/trade_journal_test.cpp
   cli/trade_cli_test.cpp
 )
 target_include_directories(sailcone_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(fmt REQUIRED)
-target_link_libraries(sailcone_tests PRIVATE sailcone::sailcone fmt::fmt GTest::gtest GTest::gtest_main
+target_link_libraries(sailcone_tests PRIVATE sailcone_command_line fmt::fmt GTest::gtest GTest::gtest_main
                       sailcone_warnings)
 target_compile_definitions(sailcone_tests PRIVATE
   SAILCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -11,8 +11,8 @@
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
 #include "sailcone/equilibria/stability.hpp"
-#include "sailcone/io/atomic_file.hpp"
-#include "sailcone/io/errors.hpp"
+#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/output/io_error.hpp"
 
 namespace sailcone::plot {
 
@@ -107,7 +107,7 @@ std::string branch_label(EquilibriumType t, int sign) {
 
 }  // namespace
 
-std::vector<PlotPoint> disagreement_points(const io::Case& c,
+std::vector<PlotPoint> disagreement_points(const model::Case& c,
                                            const std::vector<numeric::SpinComparison>& cmp, YAxis axis) {
   std::vector<PlotPoint> out;
   const double w_o = c.coefficients.orbit_rate;
@@ -122,7 +122,7 @@ std::vector<PlotPoint> disagreement_points(const io::Case& c,
   return out;
 }
 
-std::string bifurcation_plot_script(const io::Case& c, const std::vector<double>& grid,
+std::string bifurcation_plot_script(const model::Case& c, const std::vector<double>& grid,
                                     const BifurcationPlotOptions& options,
                                     const std::filesystem::path& png,
                                     const std::filesystem::path& svg) {
@@ -252,7 +252,7 @@ std::string bifurcation_plot_script(const io::Case& c, const std::vector<double>
 }
 
 std::string numerical_bifurcation_plot_script(
-    const io::Case& c, const std::vector<double>& grid,
+    const model::Case& c, const std::vector<double>& grid,
     const std::vector<std::vector<numeric::NumericalEquilibrium>>& per_spin, YAxis axis,
     const std::filesystem::path& png, const std::filesystem::path& svg) {
   std::ostringstream st, un;
@@ -273,7 +273,6 @@ std::string numerical_bifurcation_plot_script(
   s << embedded_plot_style();
   s << "$stable << EOD\n" << (n_st ? st.str() : "NaN NaN\n") << "EOD\n";
   s << "$unstable << EOD\n" << (n_un ? un.str() : "NaN NaN\n") << "EOD\n";
-  const auto app = numeric::closed_form_applicability(c.coefficients, c.sun);
   s << fmt::format("set title \"Equilibria of the sail normal vs inertial spin (numerical engine, damped system)\\n"
                    "{{/*0.8 sun direction: {}; closed forms not applicable}}\" font ',13'\n",
                    [&] {
@@ -281,7 +280,6 @@ std::string numerical_bifurcation_plot_script(
                      std::replace(label.begin(), label.end(), '_', ' ');  // '_' is a subscript in enhanced text
                      return label;
                    }());
-  (void)app;
   s << "set xlabel \"ω_{no} / ω_o\" font ',12'\n";
   if (axis == YAxis::cos_beta) s << "set ylabel \"cos β\" font ',12'\nset yrange [-1.2:1.2]\n";
   else s << "set ylabel \"β [rad]\" font ',12'\nset yrange [-0.25:3.4]\n";
@@ -296,7 +294,7 @@ std::string numerical_bifurcation_plot_script(
   return s.str();
 }
 
-void write_numerical_bifurcation_plot(const io::Case& c, const std::vector<double>& grid,
+void write_numerical_bifurcation_plot(const model::Case& c, const std::vector<double>& grid,
                                       const std::vector<std::vector<numeric::NumericalEquilibrium>>& per_spin,
                                       YAxis axis, const std::filesystem::path& png,
                                       const std::filesystem::path& svg) {
@@ -308,15 +306,15 @@ void write_numerical_bifurcation_plot(const io::Case& c, const std::vector<doubl
 void run_gnuplot_two_outputs(const std::function<std::string(const std::filesystem::path&,
                                                              const std::filesystem::path&)>& script,
                              const std::filesystem::path& png, const std::filesystem::path& svg) {
-  io::AtomicFile png_file(png);
-  io::AtomicFile svg_file(svg);
-  const io::AtomicFile err_file(png.parent_path() / "gnuplot-stderr.txt");
+  output::AtomicFile png_file(png);
+  output::AtomicFile svg_file(svg);
+  const output::AtomicFile err_file(png.parent_path() / "gnuplot-stderr.txt");
   // gnuplot reads a piped script a line at a time (as if typed), which is slow for large
   // data blocks; it loads the script from a temporary file instead (removed afterwards).
-  io::AtomicFile script_file(png.parent_path() / "gnuplot-script.gp");
+  output::AtomicFile script_file(png.parent_path() / "gnuplot-script.gp");
   script_file.stream() << script(png_file.temp_path(), svg_file.temp_path());
   script_file.stream().flush();
-  if (!script_file.stream()) throw io::io_error(fmt::format("cannot write '{}'", script_file.temp_path().string()));
+  if (!script_file.stream()) throw output::io_error(fmt::format("cannot write '{}'", script_file.temp_path().string()));
   {
     // gnuplot's complaints go to a temporary file so they can be reported, not lost.
     Gnuplot gp("gnuplot 2>" + shell_quote(err_file.temp_path()));
@@ -329,7 +327,7 @@ void run_gnuplot_two_outputs(const std::function<std::string(const std::filesyst
       std::ifstream err(err_file.temp_path());
       std::string first;
       std::getline(err, first);
-      throw io::io_error(fmt::format("gnuplot did not write '{}'{}", f->target().string(),
+      throw output::io_error(fmt::format("gnuplot did not write '{}'{}", f->target().string(),
                                      first.empty() ? "" : ": " + first));
     }
   }
@@ -348,7 +346,7 @@ std::string png_and_svg_passes(const std::string& cmd, const std::filesystem::pa
                      png_width, png_height, quote(png), cmd, svg_width, svg_height, quote(svg), cmd);
 }
 
-void write_bifurcation_plot(const io::Case& c, const std::vector<double>& grid,
+void write_bifurcation_plot(const model::Case& c, const std::vector<double>& grid,
                             const BifurcationPlotOptions& options, const std::filesystem::path& png,
                             const std::filesystem::path& svg) {
   run_gnuplot_two_outputs(
@@ -356,6 +354,30 @@ void write_bifurcation_plot(const io::Case& c, const std::vector<double>& grid,
         return bifurcation_plot_script(c, grid, options, png_tmp, svg_tmp);
       },
       png, svg);
+}
+
+void write_bifurcation_plot(const model::Case& c, const BifurcationResult& r, YAxis axis,
+                            const std::filesystem::path& png, const std::filesystem::path& svg) {
+  if (!r.closed_form) {
+    std::vector<std::vector<numeric::NumericalEquilibrium>> per_spin;
+    per_spin.reserve(r.stored.size());
+    for (const SpinAnalysis& s : r.stored) {
+      std::vector<numeric::NumericalEquilibrium> roots;
+      for (const Equilibrium& e : s.equilibria) roots.push_back(*e.numerical);
+      per_spin.push_back(std::move(roots));
+    }
+    write_numerical_bifurcation_plot(c, r.spin_ratios, per_spin, axis, png, svg);
+    return;
+  }
+  BifurcationPlotOptions opt;
+  opt.y_axis = axis;
+  if (r.verified) {
+    std::vector<numeric::SpinComparison> cmp;
+    cmp.reserve(r.stored.size());
+    for (const SpinAnalysis& s : r.stored) cmp.push_back(*s.comparison);
+    opt.disagreements = disagreement_points(c, cmp, axis);
+  }
+  write_bifurcation_plot(c, r.spin_ratios, opt, png, svg);
 }
 
 }  // namespace sailcone::plot

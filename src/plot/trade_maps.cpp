@@ -56,7 +56,7 @@ AxisStyle axis_style(trade::Axis a) {
   }
 }
 
-std::string class_map_script(const std::vector<io::MapCell>& cells, trade::Axis x, trade::Axis y,
+std::string class_map_script(const std::vector<output::MapCell>& cells, trade::Axis x, trade::Axis y,
                              const std::filesystem::path& png, const std::filesystem::path& svg) {
   const AxisStyle xs = axis_style(x), ys = axis_style(y);
   std::vector<double> xv, yv;
@@ -92,10 +92,10 @@ std::string class_map_script(const std::vector<io::MapCell>& cells, trade::Axis 
   return s.str();
 }
 
-std::string field_map_script(const std::vector<io::MapCell>& cells, trade::Axis x, trade::Axis y, MapField field,
+std::string field_map_script(const std::vector<output::MapCell>& cells, trade::Axis x, trade::Axis y, MapField field,
                              const std::filesystem::path& png, const std::filesystem::path& svg) {
   const AxisStyle xs = axis_style(x), ys = axis_style(y);
-  auto value = [&](const io::MapCell& c) {
+  auto value = [&](const output::MapCell& c) {
     switch (field) {
       case MapField::k_min: return c.k_min;
       case MapField::km_per_day: return c.km_per_day;
@@ -103,8 +103,8 @@ std::string field_map_script(const std::vector<io::MapCell>& cells, trade::Axis 
     }
   };
   // Grid order for splot: x blocks separated by blank lines, y ascending within a block.
-  std::vector<io::MapCell> sorted = cells;
-  std::sort(sorted.begin(), sorted.end(), [](const io::MapCell& a, const io::MapCell& b) {
+  std::vector<output::MapCell> sorted = cells;
+  std::sort(sorted.begin(), sorted.end(), [](const output::MapCell& a, const output::MapCell& b) {
     return a.x != b.x ? a.x < b.x : a.y < b.y;
   });
   std::ostringstream data;
@@ -175,7 +175,7 @@ std::string torque_profile_script(const trade::TorqueProfile& p, const std::file
   return s.str();
 }
 
-std::vector<std::string> write_trade_plots(const io::TradeConfig& tc, const io::TradeSummary& s,
+std::vector<std::string> write_trade_plots(const config::TradeConfig& tc, const output::TradeSummary& s,
                                            const trade::TorqueProfile& p, const std::filesystem::path& dir) {
   using Script = std::function<std::string(const std::filesystem::path&, const std::filesystem::path&)>;
   std::vector<std::pair<std::string, Script>> jobs;

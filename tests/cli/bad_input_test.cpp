@@ -15,7 +15,7 @@
 
 #include "sailcone/cli/app.hpp"
 #include "support/cli_call.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 
 namespace sailcone::cli {
 namespace {
@@ -37,7 +37,7 @@ fs::path scratch() {
   return dir;
 }
 
-json paper() { return json::parse(io::embedded_default_config()); }
+json paper() { return json::parse(config::embedded_default_config()); }
 
 struct BadConfig {
   std::string name;

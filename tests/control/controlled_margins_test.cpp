@@ -12,7 +12,7 @@
 #include "sailcone/control/potential_control.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/model/potential.hpp"
 #include "sailcone/model/torques.hpp"
 #include "sailcone/numeric/stability.hpp"
@@ -44,7 +44,7 @@ Target paper_orbit_raising() {
   TargetSpec spec;
   spec.type = EquilibriumType::iii_a_2;
   spec.beta = 0.524;  // Sec. V.B / Fig. 7
-  return resolve_target(io::default_case().coefficients, sun, spec);
+  return resolve_target(config::default_case().coefficients, sun, spec);
 }
 
 TEST(ControlledMargins, GainConventionIsTheTorqueGain) {
@@ -65,7 +65,7 @@ TEST(ControlledMargins, PaperOrbitRaisingKminMatchesHessianAndEigenSignChange) {
   // Sec. V.C / Fig. 7: III.A.2+ at beta = 0.524 (unstable without control). The closed-form
   // k_min equals the gain at which the Hessian and the eigenvalues change sign (rel 1e-6);
   // 20 % below fails, 20 % above holds; the paper's Fig. 7 gain k_n = 1e-4 stabilizes it.
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const Target t = paper_orbit_raising();
   ASSERT_TRUE(t.closed.has_value());
   const auto cf = closed_form_min_gain(k, *t.closed);
@@ -89,7 +89,7 @@ TEST(ControlledMargins, PaperOrbitRaisingKminMatchesHessianAndEigenSignChange) {
 
 TEST(ControlledMargins, FirstTypeIIIConditionShiftsByGainOverSinSquared) {
   // ERRATA 10: "add k to every condition" would make 63a = m + k; the truth is m + k/sin^2 b.
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const Target t = paper_orbit_raising();
   const auto base = equilibria::closed_form_margins(k, t.closed->type, t.closed->cos_beta_sign, t.omega_n);
   const double g = 1e-5;

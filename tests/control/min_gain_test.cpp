@@ -9,7 +9,7 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/model/torques.hpp"
 
 namespace sailcone::control {
@@ -18,7 +18,7 @@ namespace {
 using equilibria::EquilibriumType;
 const auto sun = model::SunDirection::orbit_normal;
 
-model::Coefficients paper() { return io::default_case().coefficients; }
+model::Coefficients paper() { return config::default_case().coefficients; }
 
 std::string error_of(const TargetSpec& spec) {
   try {
@@ -51,27 +51,28 @@ TEST(MinGain, TargetsByTypeAndBetaBySpinAndByPointOfFig3) {
   EXPECT_EQ(resolve_target(k, sun, type_i).n_L, model::o_hat_L);
 }
 
-TEST(MinGain, BadTargetsNameTheFlag) {
+// The library names the fields of TargetSpec; the CLI maps them to its flags (tests/cli).
+TEST(MinGain, BadTargetsNameTheField) {
   TargetSpec off;
   off.beta = 1.0;
   off.phi = 0.3;
-  EXPECT_EQ(error_of(off).rfind("--phi: (beta, phi) = (1, 0.3) is not an equilibrium at any spin", 0), 0u);
+  EXPECT_EQ(error_of(off).rfind("phi: (beta, phi) = (1, 0.3) is not an equilibrium at any spin", 0), 0u);
   TargetSpec absent;
   absent.type = EquilibriumType::iii_a_1;
   absent.cos_beta_sign = +1;
   absent.spin_ratio = 2.0;  // III.A.1+ lives in (0, 0.72)
-  EXPECT_EQ(error_of(absent).rfind("--spin: no III.A.1+ equilibrium at omega_no/omega_o = 2;", 0), 0u);
+  EXPECT_EQ(error_of(absent).rfind("spin_ratio: no III.A.1+ equilibrium at omega_no/omega_o = 2;", 0), 0u);
   TargetSpec no_spin;
   no_spin.type = EquilibriumType::i_b;
-  EXPECT_EQ(error_of(no_spin), "--spin: type I is an equilibrium at every spin; give the spin");
+  EXPECT_EQ(error_of(no_spin), "spin_ratio: type I is an equilibrium at every spin; give the spin");
   TargetSpec beta_range;
   beta_range.type = EquilibriumType::iii_a_1;
   beta_range.beta = 4.0;
-  EXPECT_EQ(error_of(beta_range), "--beta: must be in [0, pi] rad, got 4");
+  EXPECT_EQ(error_of(beta_range), "beta: must be in [0, pi] rad, got 4");
   TargetSpec ii;
   ii.type = EquilibriumType::ii_a_1;
   ii.spin_ratio = 0.1;
-  EXPECT_EQ(error_of(ii), "--spin: type II exists only at omega_no/omega_o = 0, got 0.1");
+  EXPECT_EQ(error_of(ii), "spin_ratio: type II exists only at omega_no/omega_o = 0, got 0.1");
 }
 
 TEST(MinGain, AlreadyStableTargetNeedsNoGain) {

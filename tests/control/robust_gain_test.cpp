@@ -8,13 +8,13 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/control/min_gain.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 
 namespace sailcone::control {
 namespace {
 
 TEST(RobustGain, PaperOrbitRaisingUnderUncertainty) {
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const auto sun = model::SunDirection::orbit_normal;
   TargetSpec s;
   s.type = equilibria::EquilibriumType::iii_a_2;

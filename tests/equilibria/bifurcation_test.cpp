@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 #include "support/paper_reference.hpp"
 
 namespace sailcone::equilibria {
@@ -27,7 +27,7 @@ TEST(Bifurcation, GridContainsZeroExactly) {
 }
 
 TEST(Bifurcation, BranchesOfThePaperExample) {
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const auto branches = type_iii_branches(k);
   ASSERT_EQ(branches.size(), 8u);
   const Branch& a1p = branches[0];

@@ -7,10 +7,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/control/min_gain.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/io/json_output.hpp"
+#include "sailcone/output/json_output.hpp"
 #include "sailcone/numeric/verification.hpp"
 
 namespace sailcone::equilibria {
@@ -19,7 +20,7 @@ namespace {
 using nlohmann::json;
 
 /// Every number in the document is finite; null only where the schema allows it.
-void expect_no_nan(const io::ojson& j, const std::string& path = "") {
+void expect_no_nan(const output::ojson& j, const std::string& path = "") {
   if (j.is_number()) {
     EXPECT_TRUE(std::isfinite(j.get<double>())) << path;
   } else if (j.is_null()) {
@@ -33,11 +34,11 @@ void expect_no_nan(const io::ojson& j, const std::string& path = "") {
   }
 }
 
-io::Case coefficients_case(double tau_am, double tau_sm, double i_n, double i_t, double w_o) {
+model::Case coefficients_case(double tau_am, double tau_sm, double i_n, double i_t, double w_o) {
   json j;
   j["coefficients"] = {{"tau_am", tau_am}, {"tau_sm", tau_sm}, {"inertia_normal", i_n},
                        {"inertia_transverse", i_t}, {"orbit_rate", w_o}};
-  return io::parse_case(j, "edge");
+  return config::parse_case(j, "edge");
 }
 
 struct Edge {
@@ -50,7 +51,7 @@ class EdgeCases : public ::testing::TestWithParam<Edge> {};
 
 TEST_P(EdgeCases, NoCrashNoNaNAndTheEnginesAgree) {
   const Edge& p = GetParam();
-  const io::Case c = coefficients_case(p.tau_am, p.tau_sm, p.i_n, p.i_t, p.w_o);
+  const model::Case c = coefficients_case(p.tau_am, p.tau_sm, p.i_n, p.i_t, p.w_o);
   const auto& k = c.coefficients;
   std::vector<double> spins{0.0, 1e-12, -1e-12, 0.5, -0.5, 3.0, -3.0};
   for (const auto& b : type_iii_branches(k)) spins.push_back(b.end_spin / k.orbit_rate);  // exactly on (31a-f)
@@ -59,7 +60,7 @@ TEST_P(EdgeCases, NoCrashNoNaNAndTheEnginesAgree) {
   spins.push_back(th.i_b_stable_below / k.orbit_rate);
   for (double ratio : spins) {
     if (!std::isfinite(ratio)) continue;
-    expect_no_nan(io::equilibria_document(c, ratio, true), p.name + "@" + std::to_string(ratio));
+    expect_no_nan(output::equilibria_document(c, analyze_spin(c, ratio, SpinOptions{true})), p.name + "@" + std::to_string(ratio));
     const auto cmp = numeric::compare_at_spin(k, ratio * k.orbit_rate, numeric::default_damping_gain);
     EXPECT_TRUE(cmp.agrees()) << p.name << " at " << ratio;
   }
@@ -83,9 +84,9 @@ TEST(EdgeCases, AbsurdAeroTorqueNeverCrashesOrGivesNaN) {
   // form still answers; the numerical engine may miss III.B roots a hair from type I (a
   // near-pitchfork it cannot resolve in doubles), and verify then reports them as
   // closed-form-only rather than agreeing silently.
-  const io::Case c = coefficients_case(1e3, 1e-6, 10.0, 6.0, 1.2e-3);
+  const model::Case c = coefficients_case(1e3, 1e-6, 10.0, 6.0, 1.2e-3);
   for (double ratio : {-3.0, -0.5, 0.0, 0.53, 3.0}) {
-    expect_no_nan(io::equilibria_document(c, ratio, true), "absurd@" + std::to_string(ratio));
+    expect_no_nan(output::equilibria_document(c, analyze_spin(c, ratio, SpinOptions{true})), "absurd@" + std::to_string(ratio));
     const auto cmp = numeric::compare_at_spin(c.coefficients, ratio * c.coefficients.orbit_rate, 3e-3);
     for (const auto& e : cmp.closed_only) EXPECT_LT(std::abs(std::abs(e.n_L.z()) - 1.0), 1e-6);
     EXPECT_TRUE(cmp.numeric_only.empty());
@@ -111,7 +112,7 @@ TEST(EdgeCases, ConditionWithinRoundingOfZeroIsMarginal) {
 }
 
 TEST(EdgeCases, MinGainTargetsAtBetaZeroHalfPiAndPi) {
-  const io::Case c = coefficients_case(1.2e-5, 9.4e-6, 11.3, 5.7, 1.06e-3);
+  const model::Case c = coefficients_case(1.2e-5, 9.4e-6, 11.3, 5.7, 1.06e-3);
   const auto sun = model::SunDirection::orbit_normal;
   for (double beta : {0.0, 1.5707963267948966, 3.141592653589793}) {
     control::TargetSpec s;

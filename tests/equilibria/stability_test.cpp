@@ -14,7 +14,7 @@
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/model/torques.hpp"
 #include "support/paper_reference.hpp"
 #include "support/random_cases.hpp"
@@ -108,7 +108,7 @@ TEST(Stability, CentralDifferenceAcrossTheKinkWouldMisjudgeIA) {
   // ERRATA 11: a central difference across n.v = 0 averages the two sides and, for the
   // paper example, calls I.A stable for about -0.24 < omega_no/omega_o < 0.72. The closed
   // form (worse side) says unstable there.
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   for (double ratio : {-0.2, 0.0, 0.3, 0.7}) {
     const double w = ratio * k.orbit_rate;
     const auto m = closed_form_margins(k, T::i_a, +1, w);
@@ -122,7 +122,7 @@ TEST(Stability, CentralDifferenceAcrossTheKinkWouldMisjudgeIA) {
 TEST(Stability, StableSetOnEachIntervalOfFig4) {
   // The stable equilibria of the paper example between consecutive bifurcation spins, from
   // tools/paper_example_reference.py ("stable sets"), Fig. 4 and Sec. V.B.
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const std::vector<std::pair<double, std::set<std::string>>> expected{
       {-2.702795, {"I.B-"}},
       {-1.965848, {"III.A.1-"}},
@@ -148,7 +148,7 @@ TEST(Stability, StableSetOnEachIntervalOfFig4) {
 
 TEST(Stability, TypeIThresholdsPaperExample) {
   // I.A is stable above 0.72 (57a binds) and I.B below -2.2028 (58a binds).
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const auto th = type_i_thresholds(k);
   EXPECT_NEAR(th.i_a_stable_above / k.orbit_rate, test::paper::i_a_stable_above, 1e-9);
   EXPECT_NEAR(th.i_b_stable_below / k.orbit_rate, test::paper::i_b_stable_below, 1e-9);
@@ -169,7 +169,7 @@ TEST(Stability, TypeIIBAndIIIBNeverStableForOblateCraft) {
 
 TEST(Stability, MarginalMarginIsFlaggedNotGivenAVerdict) {
   // A spin exactly on the I.A threshold puts 57a within rounding of zero.
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const auto th = type_i_thresholds(k);
   const auto m = closed_form_margins(k, T::i_a, +1, th.i_a_stable_above);
   EXPECT_EQ(m.verdict, Verdict::marginal);

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "sailcone/constants.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/model/derived.hpp"
 #include "support/paper_reference.hpp"
 
@@ -18,7 +18,7 @@ namespace ref = test::paper;
 
 TEST(Coefficients, PaperExampleMassPropertiesPlateAndBus) {
   // Sec. II.B: flat square plate (I_n = m a^2/6) plus a point-mass bus on the normal axis.
-  const auto c = io::default_case();
+  const auto c = config::default_case();
   const auto mp = plate_and_bus_mass_properties(c.design->sailcraft);
   EXPECT_NEAR(mp.inertia_normal, ref::inertia_normal, 1e-12 * ref::inertia_normal);
   EXPECT_NEAR(mp.inertia_transverse, ref::inertia_transverse, 1e-12 * ref::inertia_transverse);
@@ -28,7 +28,7 @@ TEST(Coefficients, PaperExampleMassPropertiesPlateAndBus) {
 }
 
 TEST(Coefficients, PaperExampleOrbit700km) {
-  const auto c = io::default_case();
+  const auto c = config::default_case();
   const auto orb = circular_orbit(c.design->orbit);
   EXPECT_NEAR(orb.orbit_rate, ref::orbit_rate, 1e-12 * ref::orbit_rate);
   EXPECT_NEAR(orb.speed, ref::orbit_speed, 1e-9);
@@ -38,7 +38,7 @@ TEST(Coefficients, PaperExampleOrbit700km) {
 TEST(Coefficients, PaperExampleCalibratedMomentCoefficients) {
   // ERRATA 14: tau_am and tau_sm fixed by the paper's three facts; the config's rho and f_s
   // (printed to 17 digits by the script) must reproduce them.
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   EXPECT_NEAR(k.tau_am, ref::tau_am, 1e-12 * ref::tau_am);
   EXPECT_NEAR(k.tau_sm, ref::tau_sm, 1e-12 * ref::tau_sm);
   EXPECT_NEAR(k.tau_gm(), ref::tau_gm, 1e-12 * ref::tau_gm);
@@ -59,7 +59,7 @@ TEST(Coefficients, MomentCoefficientFormulas) {
 }
 
 TEST(Coefficients, ExplicitInertiaOverridesTheModel) {
-  Design d = io::default_case().design.value();
+  Design d = config::default_case().design.value();
   d.sailcraft.inertia_normal = 20.0;
   d.sailcraft.inertia_transverse = 11.0;
   const auto k = coefficients_from_design(d);
@@ -69,7 +69,7 @@ TEST(Coefficients, ExplicitInertiaOverridesTheModel) {
 }
 
 TEST(Coefficients, DerivedRatiosToTorqueScale) {
-  const auto c = io::default_case();
+  const auto c = config::default_case();
   const auto d = derive_quantities(c.design, c.coefficients);
   const double s = ref::orbit_rate * ref::orbit_rate * ref::inertia_normal;
   EXPECT_NEAR(d.torque_scale, s, 1e-12 * s);

@@ -9,7 +9,7 @@
 #include "support/sanitizer_scale.hpp"
 
 #include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/model/potential.hpp"
 #include "sailcone/model/torques.hpp"
 #include "sailcone/numeric/verification.hpp"
@@ -37,7 +37,7 @@ TEST(SphereRoots, FibonacciLatticeIsUnitAndSpread) {
 
 TEST(SphereRoots, PaperExampleAtMinus1036FindsTheSixClosedFormEquilibria) {
   // Sec. V.B: at -1.036 there are I.A, I.B, III.A.1-, III.A.2+ and the two III.B+.
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const double w = -1.036 * k.orbit_rate;
   const auto u = model::effective_potential_terms(k, model::o_hat_L, w);
   const auto roots = find_equilibria(u, {}, k.torque_scale());
@@ -50,7 +50,7 @@ TEST(SphereRoots, PaperExampleAtMinus1036FindsTheSixClosedFormEquilibria) {
 TEST(SphereRoots, ExtraTorqueFunctionEqualsTheSameTermAsAPotential) {
   // The engine takes any torque that depends on n; a potential torque given as a function
   // must give the roots of the potential with that term added.
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const double w = -1.036 * k.orbit_rate;
   const Eigen::Vector3d n_o = model::normal_from_angles(0.524, equilibria::type_clock_angle(equilibria::EquilibriumType::iii_a_2));
   const model::PotentialTerm control{model::TermKind::signed_quadratic, n_o, 2e-4};
@@ -93,7 +93,7 @@ TEST(SphereRoots, DefaultSeedsFindEveryRootOfGenericPotentials) {
 TEST(SphereRoots, DegenerateRootAtABifurcationSpinIsOneRoot) {
   // At omega_no/omega_o = 0.72 (Eq. 31a) III.A.1+ is born out of I.A: the root is
   // degenerate and |G| is flat around it; it must come out as one root, not a cloud.
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const double w = equilibria::branch_end_spin(k, equilibria::EquilibriumType::iii_a_1, +1);
   const auto u = model::effective_potential_terms(k, model::o_hat_L, w);
   const auto roots = find_equilibria(u, {}, k.torque_scale());

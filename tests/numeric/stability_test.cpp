@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "sailcone/equilibria/stability.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/model/potential.hpp"
 #include "sailcone/model/torques.hpp"
 
@@ -45,7 +45,7 @@ std::vector<std::complex<double>> sorted_eigenvalues(const Eigen::Matrix4d& a) {
 }
 
 TEST(NumericStability, EigenvaluesAtIAMatchTheHandDerivation) {
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const double k_d = 3e-3;  // Figs. 5-7
   const model::Potential env = model::environment_potential(k, model::o_hat_L);
   for (double ratio : {1.5, 0.3, -1.036}) {
@@ -63,7 +63,7 @@ TEST(NumericStability, EigenvaluesAtIAMatchTheHandDerivation) {
 }
 
 TEST(NumericStability, KinkBranchesAreAllEvaluated) {
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const auto u = model::effective_potential_terms(k, model::o_hat_L, 0.0);
   EXPECT_EQ(kink_branches(u, model::o_hat_L).size(), 2u);                  // I.A: n.v = 0
   EXPECT_EQ(kink_branches(u, Eigen::Vector3d(1, 0, 0)).size(), 4u);        // II.B: n.v = n.s = 0
@@ -74,7 +74,7 @@ TEST(NumericStability, OneSidedRuleCatchesTheCentralDifferenceError) {
   // ERRATA 11: for the paper example, averaging the two sides of n.v = 0 would call I.A
   // stable for about -0.24 < omega_no/omega_o < 0.72. The engine evaluates each side and
   // must say unstable there (by both methods), and stable above 0.72.
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const model::Potential env = model::environment_potential(k, model::o_hat_L);
   for (double ratio : {-0.2, 0.0, 0.3, 0.7}) {
     const double w = ratio * k.orbit_rate;
@@ -95,7 +95,7 @@ TEST(NumericStability, OneSidedRuleCatchesTheCentralDifferenceError) {
 }
 
 TEST(NumericStability, HessianMinEigenvalueEqualsTheBindingMarginAtIA) {
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   for (double ratio : {1.5, -1.036}) {
     const double w = ratio * k.orbit_rate;
     const auto h = hessian_stability(model::effective_potential_terms(k, model::o_hat_L, w), model::o_hat_L, k.torque_scale());

@@ -11,7 +11,7 @@
 
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 
 namespace sailcone::numeric {
 namespace {
@@ -47,7 +47,7 @@ TEST(Verification, ThreeWayAgreementOn1200RandomParameterSets) {
 }
 
 TEST(Verification, PaperExampleOverTheFig4Range) {
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   VerificationTotals t;
   for (double ratio : equilibria::spin_ratio_grid(-3.0, 3.0, 2001)) t.add(compare_at_spin(k, ratio * k.orbit_rate, 3e-3));
   EXPECT_TRUE(t.all_agree());
@@ -97,7 +97,7 @@ TEST(Verification, SunAgainstTheOrbitNormalIsNumericalOnly) {
   // Flipping the sun is flipping the sign of tau_sm in the torque; check one case against
   // the closed form evaluated with the solar torque of the other sign, which is I.A's
   // margin 57a with +tau_sm -> -tau_sm: -tau_am - tau_sm - omega_o^2 I_T + omega_n omega_o I_n.
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const double w = 3.0 * k.orbit_rate;
   const auto list = numerical_equilibria(k, model::SunDirection::anti_orbit_normal, w, default_damping_gain);
   const auto it = std::find_if(list.begin(), list.end(), [](const auto& e) { return e.type == EquilibriumType::i_a; });
@@ -154,7 +154,7 @@ TEST(Verification, TotalsCountMissingRootsAsFailures) {
   VerificationTotals ok;
   ok.add(c);
   EXPECT_TRUE(ok.all_agree());
-  c.closed_only.push_back(*equilibria::closed_form_equilibria(io::default_case().coefficients, 0.0).begin());
+  c.closed_only.push_back(*equilibria::closed_form_equilibria(config::default_case().coefficients, 0.0).begin());
   EXPECT_FALSE(c.agrees());
   VerificationTotals bad;
   bad.add(c);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
 
 namespace sailcone::plot {
@@ -15,7 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(BifurcationPlot, ScriptLabelsEveryBranchAndMarksTypeII) {
-  const auto c = io::default_case();
+  const auto c = config::default_case();
   const auto grid = equilibria::spin_ratio_grid(-3.0, 3.0, 601);
   const std::string s = bifurcation_plot_script(c, grid, {}, "a.png", "a.svg");
   for (const char* label : {"\"I.A\"", "\"I.B\"", "\"III.A.1+\"", "\"III.A.1−\"", "\"III.A.2+\"",
@@ -39,7 +40,7 @@ TEST(BifurcationPlot, ScriptLabelsEveryBranchAndMarksTypeII) {
 TEST(BifurcationPlot, WritesPngAndSvg) {
   const fs::path dir = fs::temp_directory_path() / ("sailcone_plot_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const auto c = io::default_case();
+  const auto c = config::default_case();
   write_bifurcation_plot(c, equilibria::spin_ratio_grid(-3.0, 3.0, 301), {}, dir / "b.png", dir / "b.svg");
   std::ifstream png(dir / "b.png", std::ios::binary);
   char magic[8] = {};

@@ -8,14 +8,14 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/control/potential_control.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/model/torques.hpp"
 
 namespace sailcone::sim {
 namespace {
 
 Plant paper_plant() {
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   return {k, axisymmetric_inertia(k.inertia_normal, k.inertia_transverse), {}, {}};
 }
 

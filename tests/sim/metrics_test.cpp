@@ -8,15 +8,15 @@
 #include <gtest/gtest.h>
 
 #include "sailcone/constants.hpp"
-#include "sailcone/io/simulation_config.hpp"
+#include "sailcone/config/simulation_config.hpp"
 
 namespace sailcone::sim {
 namespace {
 
 constexpr double deg = constants::pi / 180.0;
 
-io::SimulationSpec shipped(const std::string& name) {
-  return io::load_simulation_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/" + name + ".json");
+config::SimulationSpec shipped(const std::string& name) {
+  return config::load_simulation_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/" + name + ".json");
 }
 
 TEST(Metrics, Fig8SteadyOffsetAndRippleWithinThePapersBounds) {
@@ -54,25 +54,25 @@ TEST(Metrics, Fig7ReachesTheControlledOrbitRaiser) {
 }
 
 TEST(Metrics, InitialAttitudeAsAnOffsetFromAnEquilibrium) {
-  nlohmann::json j = nlohmann::json::parse(io::embedded_default_config());
+  nlohmann::json j = nlohmann::json::parse(config::embedded_default_config());
   j["simulation"] = nlohmann::json::parse(
       R"({"initial": {"offset_from": {"beta": 0.524, "phi": 3.141592653589793}, "offset_deg": 0.5729577951308232,
                       "offset_direction_deg": 0, "spin_ratio": -1.036}})");
-  const auto spec = io::parse_simulation(j, "test");
+  const auto spec = config::parse_simulation(j, "test");
   EXPECT_NEAR(spec.initial_beta, 0.534, 1e-12);  // 0.01 rad toward larger beta, as Fig. 6
   EXPECT_NEAR(std::abs(spec.initial_phi), constants::pi, 1e-12);
   j["simulation"]["initial"]["offset_direction_deg"] = 90;
-  const auto side = io::parse_simulation(j, "test");
+  const auto side = config::parse_simulation(j, "test");
   EXPECT_NEAR(side.initial_beta, 0.524, 1e-4);
   EXPECT_GT(std::abs(std::remainder(side.initial_phi - constants::pi, 2 * constants::pi)), 0.015);
 }
 
 TEST(Metrics, BadSimulationConfigsNameTheKey) {
   auto error_of = [](const std::string& sim) {
-    nlohmann::json j = nlohmann::json::parse(io::embedded_default_config());
+    nlohmann::json j = nlohmann::json::parse(config::embedded_default_config());
     j["simulation"] = nlohmann::json::parse(sim);
     try {
-      (void)io::parse_simulation(j, "test");
+      (void)config::parse_simulation(j, "test");
     } catch (const std::invalid_argument& e) {
       return std::string(e.what());
     }

@@ -7,13 +7,13 @@
 #include <gtest/gtest.h>
 
 #include "sailcone/constants.hpp"
-#include "sailcone/io/simulation_config.hpp"
+#include "sailcone/config/simulation_config.hpp"
 
 namespace sailcone::sim {
 namespace {
 
-io::SimulationSpec shipped() {
-  return io::load_simulation_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/monte-carlo-fig8.json");
+config::SimulationSpec shipped() {
+  return config::load_simulation_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/monte-carlo-fig8.json");
 }
 
 TEST(MonteCarlo, SameSeedSameRunsOnAnyThreadCount) {

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "sailcone/constants.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/model/potential.hpp"
 #include "sailcone/model/torques.hpp"
 #include "sailcone/numeric/stability.hpp"
@@ -21,7 +21,7 @@ namespace {
 constexpr double pi = constants::pi;
 
 Plant paper_plant(double k_d) {
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   Plant p{k, axisymmetric_inertia(k.inertia_normal, k.inertia_transverse), {}, {}};
   p.controls.damping_gain = k_d;
   return p;
@@ -128,7 +128,7 @@ TEST(Simulator, Fig6LeavesTheUnstableOrbitRaiserForIIIA1) {
   EXPECT_NEAR(s.beta, 2.06, 0.01);
   EXPECT_NEAR(s.phi, 0.0, 0.01);
   // The end state is the equilibrium the analysis engine calls the only stable one there.
-  const auto k = io::default_case().coefficients;
+  const auto k = config::default_case().coefficients;
   const auto eqs = numeric::numerical_equilibria(k, model::SunDirection::orbit_normal, -1.036 * k.orbit_rate, 3e-3);
   bool matched = false;
   for (const auto& e : eqs) {

@@ -3,7 +3,7 @@
 // Regenerate with: python3 tools/paper_example_reference.py
 #pragma once
 
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 
 namespace sailcone::test {
 

@@ -8,7 +8,7 @@
 
 #include "sailcone/control/controlled_margins.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 
 namespace sailcone::trade {
 namespace {
@@ -43,10 +43,10 @@ struct Case1000 {
 };
 
 Case1000 paper_craft_at_1000km() {
-  nlohmann::json j = nlohmann::json::parse(io::embedded_default_config());
+  nlohmann::json j = nlohmann::json::parse(config::embedded_default_config());
   j["orbit"]["altitude"] = 1000e3;
   j["environment"] = {{"atmosphere", "harris_priester_orbit_average"}};
-  const io::Case c = io::parse_case(j, "t");
+  const model::Case c = config::parse_case(j, "t");
   return {c.coefficients, model::orbit_effect_inputs(*c.design)};
 }
 

@@ -17,7 +17,7 @@ namespace {
 TEST(DesignPoint, EveryEquilibriumBalancesTheFullTorque) {
   // Residual of Eq. (16) with the environment torques of Eqs. (17)-(23), at every point.
   // Tolerance 1e-12 of omega_o^2 I_n: rounding of the closed-form beta (Eqs. 28-30).
-  const io::TradeConfig tc = test::small_trade(6, 5);
+  const config::TradeConfig tc = test::small_trade(6, 5);
   for (std::size_t i = 0; i < point_count(tc.spec); ++i) {
     const DesignPointResult r = evaluate_design_point(tc.spec, i);
     ASSERT_TRUE(r.error.empty()) << r.error;
@@ -32,7 +32,7 @@ TEST(DesignPoint, EveryEquilibriumBalancesTheFullTorque) {
 }
 
 TEST(DesignPoint, BestRaisingIsStableRaisingAndFastest) {
-  const io::TradeConfig tc = test::small_trade(6, 5);
+  const config::TradeConfig tc = test::small_trade(6, 5);
   std::size_t with_best = 0;
   for (std::size_t i = 0; i < point_count(tc.spec); ++i) {
     const DesignPointResult r = evaluate_design_point(tc.spec, i);
@@ -58,7 +58,7 @@ TEST(DesignPoint, KnownMapCellAgainstADirectMinGainRun) {
   // Cell (800 km, r_c = 0.155 m): the numerical engine's k_min (where the Hessian of
   // V_2 + Psi_c turns positive definite, control/min_gain) matches the cell's closed form
   // to 1e-6 relative, and the cell's spin is the one the target needs.
-  const io::TradeConfig tc = test::small_trade(6, 5);
+  const config::TradeConfig tc = test::small_trade(6, 5);
   const std::size_t index = 3 * 5 + 3;
   const DesignPointResult r = evaluate_design_point(tc.spec, index);
   ASSERT_DOUBLE_EQ(r.point.design.orbit.altitude, 800e3);
@@ -84,7 +84,7 @@ TEST(DesignPoint, SunOffTheNormalUsesTheNumericalEngine) {
   j["sun_direction"] = "anti_orbit_normal";
   j["trade"].erase("target");
   j["trade"]["sweep"].erase("target_beta_deg");
-  const io::TradeConfig tc = io::parse_trade(j, "t");
+  const config::TradeConfig tc = config::parse_trade(j, "t");
   const DesignPointResult r = evaluate_design_point(tc.spec, 0);
   EXPECT_EQ(r.method, "numerical");
   ASSERT_FALSE(r.equilibria.empty());

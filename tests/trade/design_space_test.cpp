@@ -10,7 +10,7 @@ namespace sailcone::trade {
 namespace {
 
 TEST(DesignSpace, MixedRadixLastAxisFastest) {
-  const io::TradeConfig tc = test::small_trade(6, 5);
+  const config::TradeConfig tc = test::small_trade(6, 5);
   ASSERT_EQ(point_count(tc.spec), 30u);
   // Index 7 = altitude #1 (600 km), offset #2 (0.11 m): 7 = 1 * 5 + 2.
   const DesignPoint p = design_point(tc.spec, 7);
@@ -35,7 +35,7 @@ TEST(DesignSpace, AtmosphereAxis) {
   nlohmann::json j = test::small_trade_json(2, 2);
   j["trade"]["sweep"]["atmosphere"] = {"harris_priester_min", "harris_priester_max"};
   j["trade"]["sweep"]["cm_offset"] = 0.095;
-  const io::TradeConfig tc = io::parse_trade(j, "t");
+  const config::TradeConfig tc = config::parse_trade(j, "t");
   ASSERT_EQ(point_count(tc.spec), 4u);
   // Axis order: altitude, then atmosphere (enum order), so index 1 = 500 km, maximum column.
   const DesignPoint p = design_point(tc.spec, 1);

@@ -7,15 +7,15 @@
 #include <gtest/gtest.h>
 
 #include "sailcone/constants.hpp"
-#include "sailcone/io/config.hpp"
+#include "sailcone/config/case_config.hpp"
 
 namespace sailcone::trade {
 namespace {
 
 TEST(TorqueProfile, CrossoversAreWhereTheCoefficientsMeet) {
-  nlohmann::json j = nlohmann::json::parse(io::embedded_default_config());
+  nlohmann::json j = nlohmann::json::parse(config::embedded_default_config());
   j["environment"] = {{"atmosphere", "vallado"}};
-  const io::Case c = io::parse_case(j, "t");
+  const model::Case c = config::parse_case(j, "t");
   const TorqueProfile p = torque_profile(*c.design, 150e3, 1000e3, 171);
   ASSERT_TRUE(p.density_from_model);
   ASSERT_FALSE(p.crossovers.empty());
@@ -43,9 +43,9 @@ TEST(TorqueProfile, PaperDesignTorquesComparableNear700km) {
   // Sec. I: for the paper's design, aerodynamic, solar and gravity-gradient torques are of
   // one size near 700 km. With the Harris-Priester orbit-averaged density the crossovers
   // fall within 600-800 km (measured: 664 and 728 km).
-  nlohmann::json j = nlohmann::json::parse(io::embedded_default_config());
+  nlohmann::json j = nlohmann::json::parse(config::embedded_default_config());
   j["environment"] = {{"atmosphere", "harris_priester_orbit_average"}};
-  const io::Case c = io::parse_case(j, "t");
+  const model::Case c = config::parse_case(j, "t");
   const TorqueProfile p = torque_profile(*c.design, 150e3, 1000e3, 171);
   int near700 = 0;
   for (const Crossover& x : p.crossovers) {

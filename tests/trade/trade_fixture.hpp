@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sailcone/io/trade_config.hpp"
+#include "sailcone/config/trade_config.hpp"
 
 namespace sailcone::test {
 
@@ -27,8 +27,8 @@ inline nlohmann::json small_trade_json(int altitudes = 6, int offsets = 5) {
   return j;
 }
 
-inline io::TradeConfig small_trade(int altitudes = 6, int offsets = 5) {
-  return io::parse_trade(small_trade_json(altitudes, offsets), "test");
+inline config::TradeConfig small_trade(int altitudes = 6, int offsets = 5) {
+  return config::parse_trade(small_trade_json(altitudes, offsets), "test");
 }
 
 }  // namespace sailcone::test

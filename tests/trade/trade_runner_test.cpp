@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sailcone/io/trade_output.hpp"
+#include "sailcone/output/trade_output.hpp"
 #include "trade/trade_fixture.hpp"
 
 namespace sailcone::trade {
@@ -23,7 +23,7 @@ std::string run_all(const TradeSpec& spec, unsigned threads, std::size_t chunk, 
   o.chunk_points = chunk;
   o.first_index = first;
   const std::size_t n = run_trade(
-      spec, o, [](const DesignPointResult& r) { return io::trade_record(r); },
+      spec, o, [](const DesignPointResult& r) { return output::trade_record(r); },
       [&](std::size_t lo, std::size_t hi, const std::string& text) {
         EXPECT_EQ(lo, expect);  // strictly in index order
         expect = hi;
@@ -34,7 +34,7 @@ std::string run_all(const TradeSpec& spec, unsigned threads, std::size_t chunk, 
 }
 
 TEST(TradeRunner, SameOutputWhateverTheThreadsAndChunks) {
-  const io::TradeConfig tc = test::small_trade(9, 7);
+  const config::TradeConfig tc = test::small_trade(9, 7);
   const std::string one = run_all(tc.spec, 1, 32);
   EXPECT_EQ(std::count(one.begin(), one.end(), '\n'), 63);
   EXPECT_EQ(run_all(tc.spec, 2, 32), one);
@@ -43,7 +43,7 @@ TEST(TradeRunner, SameOutputWhateverTheThreadsAndChunks) {
 }
 
 TEST(TradeRunner, StartingPartWayGivesTheRest) {
-  const io::TradeConfig tc = test::small_trade(9, 7);
+  const config::TradeConfig tc = test::small_trade(9, 7);
   const std::string all = run_all(tc.spec, 2, 4);
   std::size_t pos = 0;
   for (int i = 0; i < 20; ++i) pos = all.find('\n', pos) + 1;
@@ -77,14 +77,14 @@ class QueueTransport : public Transport {
 };
 
 TEST(TradeRunner, ThreeRanksGiveTheOneProcessOutput) {
-  const io::TradeConfig tc = test::small_trade(9, 7);
+  const config::TradeConfig tc = test::small_trade(9, 7);
   const std::string one = run_all(tc.spec, 1, 32);
   std::deque<std::pair<std::size_t, std::string>> q;
   std::mutex m;
   RunOptions o;
   o.threads = 1;
   o.chunk_points = 3;
-  const Formatter f = [](const DesignPointResult& r) { return io::trade_record(r); };
+  const Formatter f = [](const DesignPointResult& r) { return output::trade_record(r); };
   std::vector<std::thread> others;
   std::vector<std::size_t> counts(3, 0);
   for (std::size_t r = 1; r < 3; ++r) {
@@ -104,7 +104,7 @@ TEST(TradeRunner, ThreeRanksGiveTheOneProcessOutput) {
 }
 
 TEST(TradeRunner, AFailingPointStopsTheRunWithItsError) {
-  const io::TradeConfig tc = test::small_trade(9, 7);
+  const config::TradeConfig tc = test::small_trade(9, 7);
   RunOptions o;
   o.threads = 2;
   EXPECT_THROW(run_trade(

@@ -1,11 +1,16 @@
 // sailcone — the command-line layer: parses flags (CLI11), validates them, calls the
-// library and translates its results to text, JSON and plots. No analysis lives here.
-// Exit statuses: 0 success, 1 analysis failure, 2 bad input or usage, 3 I/O failure.
+// façade (sailcone/sailcone.hpp) and translates its results to text, JSON and plots; one
+// file per subcommand (src/cli/X_command.cpp). No analysis lives here.
+// Exit statuses (cli/exit_status.hpp): 0 success, 1 analysis failure, 2 bad input or usage,
+// 3 I/O failure.
 #pragma once
 
 #include <ostream>
 #include <string>
 #include <vector>
+
+#include "sailcone/cli/exit_status.hpp"
+#include "sailcone/cli/parse.hpp"
 
 namespace sailcone::cli {
 
@@ -15,12 +20,5 @@ namespace sailcone::cli {
 /// input, nothing computed or written (used by the CLI fuzz target).
 [[nodiscard]] int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
                       bool validate_only = false);
-
-/// Parses a finite number given to `flag`; throws std::invalid_argument naming the flag
-/// and the text received.
-[[nodiscard]] double parse_finite(std::string_view flag, const std::string& text);
-/// The same with the unit named in the message.
-[[nodiscard]] double parse_finite_value(std::string_view flag, const std::string& text,
-                                        std::string_view unit);
 
 }  // namespace sailcone::cli

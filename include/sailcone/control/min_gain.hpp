@@ -38,7 +38,8 @@ struct Target {
   std::string description;   ///< e.g. "III.A.2+ at beta = 0.524 rad"
 };
 
-/// Throws std::invalid_argument naming the flag (--target, --beta, --phi, --spin) when the
+/// Throws std::invalid_argument naming the field of TargetSpec (type as `target`, beta, phi,
+/// spin_ratio) when the
 /// request is not an equilibrium or is ambiguous.
 [[nodiscard]] Target resolve_target(const model::Coefficients& k, model::SunDirection sun,
                                     const TargetSpec& spec);

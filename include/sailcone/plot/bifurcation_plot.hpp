@@ -10,7 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "sailcone/io/config.hpp"
+#include "sailcone/api/bifurcation_sweep.hpp"
+#include "sailcone/model/case.hpp"
 #include "sailcone/numeric/verification.hpp"
 
 namespace sailcone::plot {
@@ -30,13 +31,13 @@ struct BifurcationPlotOptions {
 
 /// Where the closed form and the numerical engine disagree (or a root is missing on either
 /// side), in plot coordinates.
-[[nodiscard]] std::vector<PlotPoint> disagreement_points(const io::Case& c,
+[[nodiscard]] std::vector<PlotPoint> disagreement_points(const model::Case& c,
                                                          const std::vector<numeric::SpinComparison>& cmp,
                                                          YAxis axis);
 
 /// The complete gnuplot script (styling, data blocks, labels, two plot passes) that
 /// writes `png` and `svg`. A pure function, so that the figure's content is testable.
-[[nodiscard]] std::string bifurcation_plot_script(const io::Case& c, const std::vector<double>& grid,
+[[nodiscard]] std::string bifurcation_plot_script(const model::Case& c, const std::vector<double>& grid,
                                                   const BifurcationPlotOptions& options,
                                                   const std::filesystem::path& png,
                                                   const std::filesystem::path& svg);
@@ -44,24 +45,29 @@ struct BifurcationPlotOptions {
 /// The diagram from the numerical engine alone (where the closed forms do not apply): every
 /// equilibrium found at each grid spin as a point, black when stable (damped eigenvalues).
 [[nodiscard]] std::string numerical_bifurcation_plot_script(
-    const io::Case& c, const std::vector<double>& grid,
+    const model::Case& c, const std::vector<double>& grid,
     const std::vector<std::vector<numeric::NumericalEquilibrium>>& per_spin, YAxis axis,
     const std::filesystem::path& png, const std::filesystem::path& svg);
-void write_numerical_bifurcation_plot(const io::Case& c, const std::vector<double>& grid,
+void write_numerical_bifurcation_plot(const model::Case& c, const std::vector<double>& grid,
                                       const std::vector<std::vector<numeric::NumericalEquilibrium>>& per_spin,
                                       YAxis axis, const std::filesystem::path& png,
                                       const std::filesystem::path& svg);
 
-/// Runs gnuplot on that script, writing both files atomically. Throws io::io_error when
+/// Runs gnuplot on that script, writing both files atomically. Throws output::io_error when
 /// gnuplot cannot be run or does not produce the files.
-void write_bifurcation_plot(const io::Case& c, const std::vector<double>& grid,
+void write_bifurcation_plot(const model::Case& c, const std::vector<double>& grid,
                             const BifurcationPlotOptions& options,
+                            const std::filesystem::path& png, const std::filesystem::path& svg);
+
+/// The diagram of a sweep as analysed: closed-form branches (with the disagreements of a
+/// verified sweep marked), or the numerical engine's roots where the closed forms do not apply.
+void write_bifurcation_plot(const model::Case& c, const BifurcationResult& result, YAxis axis,
                             const std::filesystem::path& png, const std::filesystem::path& svg);
 
 [[nodiscard]] std::string_view embedded_plot_style();
 
 /// Runs gnuplot on a script that writes the two temporary paths it is given, then renames
-/// both outputs into place (shared by every plot). Throws io::io_error on failure.
+/// both outputs into place (shared by every plot). Throws output::io_error on failure.
 void run_gnuplot_two_outputs(const std::function<std::string(const std::filesystem::path&,
                                                              const std::filesystem::path&)>& script,
                              const std::filesystem::path& png, const std::filesystem::path& svg);

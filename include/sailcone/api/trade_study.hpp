@@ -1,0 +1,53 @@
+// sailcone façade — a trade study over a design space (config::TradeConfig): every point's
+// equilibria, verdicts, target k_min and orbit-raising rate, written as a resumable journal
+// DIR/points.jsonl in index order (any thread count, any number of MPI ranks), then the
+// summary and the torque profile for the maps.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <ostream>
+#include <vector>
+
+#include "sailcone/config/trade_config.hpp"
+#include "sailcone/output/trade_output.hpp"
+#include "sailcone/trade/torque_profile.hpp"
+
+namespace sailcone {
+
+struct TradeStudyOptions {
+  std::filesystem::path out_dir = "out";  ///< DIR for points.jsonl and summary.json
+  unsigned threads = 0;                   ///< 0: every core; else 1 to 1024
+  bool resume = false;                    ///< continue DIR/points.jsonl.partial (same config)
+  bool force = false;                     ///< replace existing outputs
+  std::function<void(std::size_t, std::size_t)> progress;  ///< root rank only, optional
+  /// Called on the root rank once the journal is open: (points already recorded, total).
+  std::function<void(std::size_t, std::size_t)> on_start;
+  std::ostream* error_stream = nullptr;   ///< where a failing MPI rank says why before the abort
+  int mpi_abort_status = 1;               ///< status MPI_Abort ends every rank with
+  void validate() const;                  ///< throws std::invalid_argument naming the field
+};
+
+struct TradeStudyResult {
+  bool root;                              ///< false on MPI ranks other than 0: nothing else is set
+  bool setup_failed_on_root = false;      ///< a non-root rank stopped because rank 0 could not set up
+  std::size_t total = 0;                  ///< points in the design space
+  std::size_t resumed_from = 0;           ///< points already in the journal
+  std::size_t evaluated = 0;              ///< points computed by this run
+  double seconds = 0.0;                   ///< [s] wall time of the evaluation
+  unsigned ranks = 1;                     ///< MPI processes
+  std::filesystem::path records;          ///< DIR/points.jsonl
+  std::optional<trade::TorqueProfile> profile;
+  std::optional<output::TradeSummary> summary;  ///< also written to DIR/summary.json
+};
+
+/// The output files the study writes besides points.jsonl (summary and maps), for checks.
+[[nodiscard]] const std::vector<const char*>& trade_output_names();
+
+/// Runs the study. Throws std::invalid_argument for a bad output directory or journal (the
+/// field named: out, resume), output::io_error when writing fails.
+[[nodiscard]] TradeStudyResult trade_study(const config::TradeConfig& config, const TradeStudyOptions& options);
+
+}  // namespace sailcone

@@ -1,0 +1,58 @@
+// sailcone — versioned JSON documents (README "Output schema"). Pure translation of the
+// analysis structs; every number in SI units and radians as named in each document's
+// "units" object. Documents: sailcone.params, sailcone.equilibria, sailcone.bifurcation.
+#pragma once
+
+#include <ostream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sailcone/api/bifurcation_sweep.hpp"
+#include "sailcone/api/spin_analysis.hpp"
+#include "sailcone/api/verification_run.hpp"
+#include "sailcone/model/case.hpp"
+
+namespace sailcone::output {
+
+using ojson = nlohmann::ordered_json;
+
+inline constexpr int schema_version = 1;
+
+/// `schema`, `schema_version` and `generator` of every document.
+[[nodiscard]] ojson document_header(std::string_view schema);
+
+/// The case: origin, the validated inputs, which form the coefficients came from.
+[[nodiscard]] ojson case_json(const Case& c);
+/// Every derived quantity with its unit.
+[[nodiscard]] ojson derived_json(const Case& c);
+/// A closed-form equilibrium (method closed_form) as in every document's `equilibria`.
+[[nodiscard]] ojson equilibrium_json(const Equilibrium& e, double orbit_rate);
+[[nodiscard]] ojson equilibrium_json(const equilibria::Equilibrium& e, double orbit_rate);
+[[nodiscard]] ojson branches_json(const model::Coefficients& k, const std::vector<equilibria::Branch>& branches);
+[[nodiscard]] ojson type_i_thresholds_json(const model::Coefficients& k, const equilibria::TypeIThresholds& th);
+
+/// The numerical engine's view of one equilibrium (Hessian and eigenvalue verdicts).
+[[nodiscard]] ojson numerical_json(const numeric::NumericalEquilibrium& e, double damping_gain);
+/// A numerical equilibrium as a stand-alone entry (where no closed form matches or applies).
+[[nodiscard]] ojson numerical_equilibrium_json(const numeric::NumericalEquilibrium& e,
+                                               double omega_n, double orbit_rate, double damping_gain);
+/// One spin's equilibria as analysed (closed form, with the numerical checks when verified,
+/// or numerical).
+[[nodiscard]] ojson spin_json(const Case& c, const SpinAnalysis& a);
+[[nodiscard]] ojson totals_json(const numeric::VerificationTotals& t);
+/// One disagreeing spin, with a coefficients config that reproduces it
+/// (`sailcone equilibria --config F --spin R --verify`).
+[[nodiscard]] ojson verification_failure_json(const VerificationFailure& f);
+/// `sailcone verify --json`.
+[[nodiscard]] ojson verification_document(const Case& c, const VerificationResult& r);
+
+/// `sailcone params --json`.
+[[nodiscard]] ojson params_document(const Case& c);
+/// `sailcone equilibria --json`: every equilibrium at one spin as analysed.
+[[nodiscard]] ojson equilibria_document(const Case& c, const SpinAnalysis& a);
+/// `sailcone bifurcation`: streamed, one spin per line, so that large grids need no
+/// document in memory.
+void write_bifurcation_document(std::ostream& out, const Case& c, const BifurcationResult& r);
+
+}  // namespace sailcone::output

@@ -1,0 +1,20 @@
+// sailcone — human-readable tables for the terminal (params, equilibria, bifurcation
+// summary). Same content as the JSON documents; units on every column.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sailcone/api/bifurcation_sweep.hpp"
+#include "sailcone/api/spin_analysis.hpp"
+#include "sailcone/model/case.hpp"
+
+namespace sailcone::output {
+
+[[nodiscard]] std::string params_text(const Case& c);
+[[nodiscard]] std::string equilibria_text(const Case& c, const SpinAnalysis& a);
+[[nodiscard]] std::string verification_text(const numeric::VerificationTotals& t);
+/// The closed-form branches of a bifurcation sweep (requires result.closed_form).
+[[nodiscard]] std::string bifurcation_summary_text(const Case& c, const BifurcationResult& result);
+
+}  // namespace sailcone::output

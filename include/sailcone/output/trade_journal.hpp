@@ -1,0 +1,44 @@
+// sailcone — the JSON Lines file of a trade study, written so that a run killed at any moment
+// loses nothing it reported and can be resumed. Records stream to DIR/points.jsonl.partial
+// (one write per chunk, appended in index order); its first line is a header carrying the
+// config hash. On completion the file is synced and renamed to DIR/points.jsonl, so that
+// name only ever holds a whole study. Resume checks the header against the config (a
+// changed config is refused), drops a torn last line, and continues after the last whole
+// record.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+
+namespace sailcone::output {
+
+class TradeJournal {
+ public:
+  /// Opens the journal in `dir` for a study of `points` points with `config_hash`.
+  /// Fresh start: refuses (std::invalid_argument) existing files unless `force`. Resume:
+  /// continues DIR/points.jsonl.partial, or finds DIR/points.jsonl already complete.
+  TradeJournal(const std::filesystem::path& dir, const std::string& config_hash, std::size_t points, bool resume,
+               bool force);
+  TradeJournal(const TradeJournal&) = delete;
+  TradeJournal& operator=(const TradeJournal&) = delete;
+  ~TradeJournal();
+
+  /// Points already recorded (0 on a fresh start).
+  [[nodiscard]] std::size_t done() const { return done_; }
+  /// Appends whole records (each ending in '\n'); throws io_error on a failed write.
+  void append(const std::string& text);
+  /// Syncs and renames to points.jsonl; returns its path.
+  std::filesystem::path finish();
+
+  [[nodiscard]] static std::string header_line(const std::string& config_hash, std::size_t points);
+
+ private:
+  std::filesystem::path partial_;
+  std::filesystem::path final_;
+  int fd_ = -1;
+  std::size_t done_ = 0;
+  bool complete_ = false;  ///< resume found the finished file
+};
+
+}  // namespace sailcone::output

@@ -1,0 +1,93 @@
+#include "sailcone/api/bifurcation_sweep.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace sailcone {
+
+double default_half_range(const model::Coefficients& k) {
+  const auto r = equilibria::type_iii_existence_range(k);
+  const auto th = equilibria::type_i_thresholds(k);
+  double m = 1.5;
+  for (double w : {r.max_spin, r.min_spin, th.i_a_stable_above, th.i_b_stable_below}) {
+    if (std::isfinite(w)) m = std::max(m, 1.25 * std::abs(w / k.orbit_rate));
+  }
+  return std::ceil(m * 2.0) / 2.0;
+}
+
+void BifurcationOptions::validate(const Case& c) const {
+  for (const auto& [name, v] : {std::pair{"spin_ratio_min", spin_ratio_min}, std::pair{"spin_ratio_max", spin_ratio_max}}) {
+    if (v && !std::isfinite(*v)) throw std::invalid_argument(fmt::format("{}: must be a finite number (omega_no/omega_o), got {}", name, *v));
+  }
+  const double half = default_half_range(c.coefficients);
+  const double lo = spin_ratio_min.value_or(-half);
+  const double hi = spin_ratio_max.value_or(half);
+  if (!(lo < hi)) {
+    throw std::invalid_argument(fmt::format(
+        "spin_ratio_min: must be < `spin_ratio_max`, got `spin_ratio_min` {} and `spin_ratio_max` {}", lo, hi));
+  }
+  if (points < 2 || points > max_grid_points) {
+    throw std::invalid_argument(fmt::format("points: must be an integer in [2, {}], got '{}'", max_grid_points, points));
+  }
+  if (verify && points > max_numerical_grid_points) {
+    throw std::invalid_argument(fmt::format("points: with `verify` must be an integer in [2, {}], got '{}'",
+                                            max_numerical_grid_points, points));
+  }
+  if (!choose_method(c).closed_form() && points > max_numerical_grid_points) {
+    throw std::invalid_argument(fmt::format(
+        "points: without closed forms (sun_direction) the diagram is numerical: must be an integer in [2, {}], got '{}'",
+        max_numerical_grid_points, points));
+  }
+  SpinOptions{verify, damping_gain}.validate();
+}
+
+bool BifurcationOptions::is_valid(const Case& c, std::string* error) const {
+  try {
+    validate(c);
+    return true;
+  } catch (const std::invalid_argument& e) {
+    if (error) *error = e.what();
+    return false;
+  }
+}
+
+SpinAnalysis BifurcationResult::spin(std::size_t i) const {
+  if (!stored.empty()) return stored.at(i);
+  return analyze_spin(*source, spin_ratios.at(i), SpinOptions{false, damping_gain});
+}
+
+BifurcationResult bifurcation(const Case& c, const BifurcationOptions& options) {
+  options.validate(c);
+  const model::Coefficients& k = c.coefficients;
+  BifurcationResult r;
+  r.source = &c;
+  r.method = choose_method(c);
+  const double half = default_half_range(k);
+  r.spin_ratio_min = options.spin_ratio_min.value_or(-half);
+  r.spin_ratio_max = options.spin_ratio_max.value_or(half);
+  r.points_requested = options.points;
+  r.spin_ratios = equilibria::spin_ratio_grid(r.spin_ratio_min, r.spin_ratio_max, options.points);
+  r.verified = options.verify && r.method.closed_form();
+  r.damping_gain = options.damping_gain;
+  if (r.method.closed_form()) {
+    r.closed_form = ClosedFormBranches{equilibria::type_iii_existence_range(k), equilibria::type_iii_branches(k),
+                                       equilibria::type_i_thresholds(k)};
+  }
+  if (r.verified || !r.method.closed_form()) {
+    // The numerical engine ran: keep every spin (grids are bounded by max_numerical_grid_points).
+    r.stored.reserve(r.spin_ratios.size());
+    const SpinOptions so{options.verify, options.damping_gain};
+    for (double w : r.spin_ratios) r.stored.push_back(analyze_spin(c, w, so));
+  }
+  if (r.verified) {
+    numeric::VerificationTotals t;
+    for (const auto& s : r.stored) t.add(*s.comparison);
+    r.verification = t;
+  }
+  return r;
+}
+
+}  // namespace sailcone

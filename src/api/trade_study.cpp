@@ -1,0 +1,130 @@
+#include "sailcone/api/trade_study.hpp"
+
+#include <chrono>
+#include <exception>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/output/trade_journal.hpp"
+#include "sailcone/trade/mpi_transport.hpp"
+#include "sailcone/trade/trade_runner.hpp"
+
+namespace sailcone {
+
+namespace {
+
+/// Altitude samples of the torque profile drawn beside the maps.
+constexpr std::size_t profile_samples = 171;
+
+}  // namespace
+
+const std::vector<const char*>& trade_output_names() {
+  static const std::vector<const char*> names{
+      "summary.json",         "stability_map.png",         "stability_map.svg", "km_per_day_map.png",
+      "km_per_day_map.svg",   "k_min_map.png",             "k_min_map.svg",     "target_km_per_day_map.png",
+      "target_km_per_day_map.svg", "torque_ratios.png",    "torque_ratios.svg"};
+  return names;
+}
+
+void TradeStudyOptions::validate() const {
+  if (threads > 1024) throw std::invalid_argument(fmt::format("threads: must be an integer in [1, 1024], got '{}'", threads));
+  if (resume && force) throw std::invalid_argument("resume: cannot be combined with `force` (which starts over)");
+}
+
+TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOptions& options) {
+  options.validate();
+  const std::filesystem::path& dir = options.out_dir;
+  std::unique_ptr<trade::MpiSession> mpi = trade::mpi_session_if_launched();
+  TradeStudyResult r;
+  r.root = !mpi || mpi->rank() == 0;
+  r.ranks = mpi ? static_cast<unsigned>(mpi->ranks()) : 1u;
+  r.total = trade::point_count(tc.spec);
+  // The root prepares the output; every rank learns whether it could, and where to start.
+  std::optional<output::TradeJournal> journal;
+  std::exception_ptr setup_error;
+  if (r.root) {
+    try {
+      if (!options.resume) {
+        output::refuse_existing_outputs(dir, trade_output_names(), options.force, "`resume` to continue the study");
+      }
+      output::prepare_output_directory(dir, "out");
+      journal.emplace(dir, tc.config_hash, r.total, options.resume, options.force);
+    } catch (...) {
+      setup_error = std::current_exception();
+    }
+  }
+  std::size_t first = journal ? journal->done() : 0;
+  if (mpi) {
+    const std::size_t code = mpi->broadcast(setup_error ? r.total + 1 : first);
+    if (code > r.total) {
+      if (setup_error) std::rethrow_exception(setup_error);
+      // The root's setup failed and it says why; the other ranks stop with it, silently.
+      r.setup_failed_on_root = true;
+      return r;
+    }
+    first = code;
+  } else if (setup_error) {
+    std::rethrow_exception(setup_error);
+  }
+  r.resumed_from = first;
+  if (r.root && options.on_start) options.on_start(first, r.total);
+  const auto start = std::chrono::steady_clock::now();
+  trade::RunOptions run;
+  run.threads = options.threads;
+  run.first_index = first;
+  // Points computed here are digested as they are formatted (each index by one worker);
+  // points from another rank arrive as text and are digested from it.
+  std::vector<output::PointDigest> digests(r.root ? r.total : 0);
+  std::vector<unsigned char> digested(r.root ? r.total : 0, 0);
+  const bool root = r.root;
+  const trade::Formatter format = [&](const trade::DesignPointResult& p) {
+    if (root) {
+      digests[p.point.index] = output::digest_of(p);
+      digested[p.point.index] = 1;
+    }
+    return output::trade_record(p);
+  };
+  const trade::Sink sink = [&](std::size_t lo, std::size_t hi, const std::string& text) {
+    journal->append(text);
+    std::size_t pos = 0;
+    for (std::size_t i = lo; i < hi; ++i) {
+      const std::size_t end = text.find('\n', pos);
+      if (!digested[i]) digests[i] = output::digest_of_line(text.substr(pos, end - pos));
+      pos = end + 1;
+    }
+  };
+  try {
+    r.evaluated = trade::run_trade(tc.spec, run, format, sink, mpi.get(),
+                                   root ? options.progress : std::function<void(std::size_t, std::size_t)>{});
+  } catch (...) {
+    if (mpi && mpi->ranks() > 1) {
+      // One rank failing must not leave the others waiting for its chunks.
+      try {
+        throw;
+      } catch (const std::exception& e) {
+        if (options.error_stream) *options.error_stream << "sailcone: rank " << mpi->rank() << ": " << e.what() << '\n';
+      }
+      mpi->abort(options.mpi_abort_status);
+    }
+    throw;
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!root) return r;
+  r.records = journal->finish();
+  if (first > 0) {
+    std::vector<output::PointDigest> earlier = output::digests_from_file(r.records, first, options.threads);
+    std::move(earlier.begin(), earlier.end(), digests.begin());
+  }
+  const auto [lo, hi] = trade::default_profile_range(tc.spec.base);
+  r.profile = trade::torque_profile(tc.spec.base, lo, hi, profile_samples);
+  r.summary = output::trade_summary(tc, digests, *r.profile);
+  output::write_file_atomically(dir / "summary.json", r.summary->document.dump(2) + "\n");
+  return r;
+}
+
+}  // namespace sailcone

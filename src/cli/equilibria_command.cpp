@@ -1,0 +1,52 @@
+// sailcone equilibria: every equilibrium at one spin (sailcone::analyze_spin).
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "sailcone/api/spin_analysis.hpp"
+#include "sailcone/cli/command.hpp"
+#include "sailcone/cli/exit_status.hpp"
+#include "sailcone/cli/parse.hpp"
+#include "sailcone/output/json_output.hpp"
+#include "sailcone/output/text_report.hpp"
+
+namespace sailcone::cli {
+
+namespace {
+struct EquilibriaArgs {
+  std::string config;
+  std::string spin;
+  bool json = false;
+  bool verify = false;
+  std::string damping_gain;
+};
+}  // namespace
+
+Command add_equilibria_command(CLI::App& app) {
+  auto a = std::make_shared<EquilibriaArgs>();
+  auto* sub = app.add_subcommand("equilibria", "Every equilibrium at one spin, with margins");
+  sub->add_option("--config", a->config, "JSON config of the case (README: Config schema); default: the embedded paper example");
+  sub->add_option("--spin", a->spin, "Inertial spin omega_no/omega_o")->required();
+  sub->add_flag("--json", a->json, "Print a sailcone.equilibria JSON document");
+  sub->add_flag("--verify", a->verify, "Add the numerical engine's verdicts");
+  sub->add_option("--damping-gain", a->damping_gain, "k_d of Eq. (66) for the eigenvalues [N m s/rad]");
+  Command c;
+  c.app = sub;
+  c.flags = {{"config", "--config"}, {"spin_ratio", "--spin"}, {"damping_gain", "--damping-gain"}, {"verify", "--verify"}};
+  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
+    const Case k = load_config(a->config);
+    const double spin = parse_finite("--spin", a->spin);
+    SpinOptions options;
+    options.verify = a->verify;
+    options.damping_gain = parse_damping_gain(a->damping_gain);
+    options.validate();
+    if (ctx.validate_only) return exit_success;
+    const SpinAnalysis s = analyze_spin(k, spin, options);
+    if (a->json) out << output::equilibria_document(k, s).dump(2) << '\n';
+    else out << output::equilibria_text(k, s);
+    return exit_success;
+  };
+  return c;
+}
+
+}  // namespace sailcone::cli

@@ -1,0 +1,102 @@
+// sailcone simulate: one attitude simulation (sailcone::simulate) or, with --monte-carlo,
+// the config's Monte Carlo study (sailcone::monte_carlo).
+#include <filesystem>
+#include <limits>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "sailcone/api/simulation_run.hpp"
+#include "sailcone/cli/command.hpp"
+#include "sailcone/cli/exit_status.hpp"
+#include "sailcone/cli/parse.hpp"
+#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/output/simulation_output.hpp"
+#include "sailcone/plot/simulation_plot.hpp"
+
+namespace sailcone::cli {
+
+namespace {
+
+struct SimulateArgs {
+  std::string file;
+  std::string out_dir = "out";
+  bool monte_carlo = false;
+  std::string runs;
+  std::string seed;
+  std::string threads;
+};
+
+int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& out, std::ostream& err) {
+  const config::SimulationSpec spec = config::load_simulation_file(a.file);
+  MonteCarloOptions options;
+  if (!spec.monte_carlo) throw std::invalid_argument("--monte-carlo: the config has no simulation.monte_carlo object");
+  if (!a.runs.empty()) options.runs = static_cast<std::size_t>(parse_count("--runs", a.runs, 1, 1'000'000));
+  if (!a.seed.empty()) {
+    options.seed = static_cast<std::uint64_t>(parse_count("--seed", a.seed, 0, std::numeric_limits<long long>::max()));
+  }
+  options.threads = a.threads.empty() ? 0u : static_cast<unsigned>(parse_count("--threads", a.threads, 1, 1024));
+  options.validate(spec);
+  const std::filesystem::path dir(a.out_dir);
+  output::refuse_existing_outputs(dir, {"monte_carlo.json"}, ctx.force);
+  if (ctx.validate_only) return exit_success;
+  output::prepare_output_directory(dir, "out");
+  options.progress = progress_bar(err);
+  const MonteCarloRun r = monte_carlo(spec, options);
+  output::write_file_atomically(dir / "monte_carlo.json", output::monte_carlo_document(spec, r.spec, r.result).dump(2) + "\n");
+  out << output::monte_carlo_text(r.result, r.spec);
+  out << fmt::format("wrote {}/monte_carlo.json\n", a.out_dir);
+  return exit_success;
+}
+
+int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out) {
+  config::SimulationSpec spec = config::load_simulation_file(a.file);
+  const std::filesystem::path dir(a.out_dir);
+  output::refuse_existing_outputs(dir, {"trajectory.csv", "trajectory.json", "metrics.json", "path.png", "path.svg",
+                                        "torques.png", "torques.svg"},
+                                  ctx.force);
+  if (ctx.validate_only) return exit_success;
+  output::prepare_output_directory(dir, "out");
+  const SimulationResult r = simulate(spec);
+  spec.metrics = r.metrics_options;  // the documents state the reference actually used
+  {
+    output::AtomicFile csv(dir / "trajectory.csv");
+    output::write_trajectory_csv(csv.stream(), r.trajectory);
+    csv.commit();
+  }
+  {
+    output::AtomicFile js(dir / "trajectory.json");
+    output::write_trajectory_json(js.stream(), spec, r.trajectory);
+    js.commit();
+  }
+  output::write_file_atomically(dir / "metrics.json", output::metrics_document(spec, r.metrics).dump(2) + "\n");
+  plot::write_simulation_plots(r.trajectory, spec.c.description.empty() ? a.file : spec.c.description.substr(0, 80), dir);
+  out << output::metrics_text(r.metrics);
+  out << fmt::format("wrote {}/trajectory.csv, trajectory.json, metrics.json, path.png/.svg, torques.png/.svg\n", a.out_dir);
+  return exit_success;
+}
+
+}  // namespace
+
+Command add_simulate_command(CLI::App& app, RunContext& ctx) {
+  auto a = std::make_shared<SimulateArgs>();
+  auto* sub = app.add_subcommand("simulate", "Simulate the attitude (Eq. 1) with its controls; time series, metrics and plots");
+  sub->add_option("FILE", a->file, "Simulation config (README: Simulation config)")->required();
+  sub->add_option("--out", a->out_dir, "Output directory")->capture_default_str();
+  sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
+  sub->add_flag("--monte-carlo", a->monte_carlo, "Run the config's simulation.monte_carlo instead: DIR/monte_carlo.json");
+  sub->add_option("--runs", a->runs, "Monte Carlo: number of runs (overrides the config)");
+  sub->add_option("--seed", a->seed, "Monte Carlo: seed (overrides the config)");
+  sub->add_option("--threads", a->threads, "Monte Carlo: worker threads (default: all cores)");
+  Command c;
+  c.app = sub;
+  c.flags = {{"file", "FILE"},   {"out", "--out"},     {"force", "--force"}, {"monte_carlo", "--monte-carlo"},
+             {"runs", "--runs"}, {"seed", "--seed"},   {"threads", "--threads"}};
+  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
+    return a->monte_carlo ? run_monte_carlo(*a, ctx, out, err) : run_simulate(*a, ctx, out);
+  };
+  return c;
+}
+
+}  // namespace sailcone::cli

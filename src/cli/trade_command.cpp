@@ -1,0 +1,78 @@
+// sailcone trade: a trade study (sailcone::trade_study), its summary and maps; under
+// mpirun the points are split across the ranks.
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "sailcone/api/trade_study.hpp"
+#include "sailcone/cli/command.hpp"
+#include "sailcone/cli/exit_status.hpp"
+#include "sailcone/cli/parse.hpp"
+#include "sailcone/output/trade_output.hpp"
+#include "sailcone/plot/trade_maps.hpp"
+#include "sailcone/trade/mpi_transport.hpp"
+
+namespace sailcone::cli {
+
+namespace {
+struct TradeArgs {
+  std::string file;
+  std::string out_dir = "out";
+  std::string threads;
+  bool resume = false;
+};
+}  // namespace
+
+Command add_trade_command(CLI::App& app, RunContext& ctx) {
+  auto a = std::make_shared<TradeArgs>();
+  auto* sub = app.add_subcommand("trade", "Trade study over a design space: DIR/points.jsonl (one record per design "
+                                          "point), summary.json, maps (README: Trade studies)");
+  sub->add_option("FILE", a->file, "Trade config (README: Trade studies)")->required();
+  sub->add_option("--out", a->out_dir, "Output directory")->capture_default_str();
+  sub->add_option("--threads", a->threads, "Worker threads (default: all cores)");
+  sub->add_flag("--resume", a->resume, "Continue a killed study in --out (the config must be unchanged)");
+  sub->add_flag("--force", ctx.force, "Replace existing outputs in --out (start over)");
+  Command c;
+  c.app = sub;
+  c.flags = {{"file", "FILE"}, {"out", "--out"}, {"threads", "--threads"}, {"resume", "--resume"}, {"force", "--force"}};
+  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
+    const config::TradeConfig tc = config::load_trade_file(a->file);
+    TradeStudyOptions options;
+    options.threads = a->threads.empty() ? 0u : static_cast<unsigned>(parse_count("--threads", a->threads, 1, 1024));
+    options.resume = a->resume;
+    options.force = ctx.force;
+    options.out_dir = a->out_dir;
+    options.validate();
+    const char* world = std::getenv("OMPI_COMM_WORLD_SIZE");
+    if (!trade::mpi_built() && world && std::string(world) != "1") {
+      throw std::invalid_argument("mpirun: this sailcone was built without MPI (configure with -DSAILCONE_MPI=ON); every "
+                                  "rank would run the whole study");
+    }
+    if (ctx.validate_only) return exit_success;
+    options.progress = progress_bar(err);
+    options.error_stream = &err;
+    options.on_start = [&out](std::size_t resumed, std::size_t total) {
+      if (resumed > 0) out << fmt::format("resuming: {} of {} points already recorded\n", resumed, total);
+    };
+    options.mpi_abort_status = exit_analysis_failure;
+    const TradeStudyResult r = trade_study(tc, options);
+    if (r.setup_failed_on_root) return exit_bad_input;
+    if (!r.root) return exit_success;
+    const std::vector<std::string> plots = plot::write_trade_plots(tc, *r.summary, *r.profile, options.out_dir);
+    out << output::trade_summary_text(*r.summary);
+    out << fmt::format("evaluated {} points in {:.3f} s ({} process{}, {} threads each)\n", r.evaluated, r.seconds,
+                       r.ranks, r.ranks > 1 ? "es" : "",
+                       options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency()));
+    std::string names;
+    for (const auto& n : plots) names += ", " + n + ".png/.svg";
+    out << fmt::format("wrote {}/points.jsonl, summary.json{}\n", a->out_dir, names);
+    return exit_success;
+  };
+  return c;
+}
+
+}  // namespace sailcone::cli

@@ -1,0 +1,327 @@
+#include "sailcone/config/case_config.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "sailcone/constants.hpp"
+
+namespace sailcone::config {
+
+namespace {
+
+using nlohmann::json;
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+/// One numeric key: its range, unit and whether it must be present.
+struct NumberKey {
+  std::string_view name;
+  std::string_view unit;  // shown in brackets, empty for dimensionless
+  double lo;
+  bool lo_inclusive;
+  double hi;
+  bool hi_inclusive;
+  bool required;
+};
+
+// The schema, in one place (README "Config schema" mirrors it).
+constexpr std::array<NumberKey, 9> sailcraft_keys{{
+    {"sail_area", "m^2", 0.0, false, inf, false, true},
+    {"sail_mass", "kg", 0.0, false, inf, false, true},
+    {"bus_mass", "kg", 0.0, false, inf, false, true},
+    {"cm_offset", "m", 0.0, true, inf, false, false},
+    {"bus_position", "m", 0.0, true, inf, false, false},
+    {"drag_coefficient", "", 0.0, true, 10.0, true, true},
+    {"specular_fraction", "", 0.0, true, 1.0, true, true},
+    {"inertia_normal", "kg m^2", 0.0, false, inf, false, false},
+    {"inertia_transverse", "kg m^2", 0.0, false, inf, false, false},
+}};
+constexpr std::array<NumberKey, 3> orbit_keys{{
+    {"altitude", "m", 0.0, false, inf, false, true},
+    {"gravitational_parameter", "m^3/s^2", 0.0, false, inf, false, false},
+    {"body_radius", "m", 0.0, false, inf, false, false},
+}};
+constexpr std::array<NumberKey, 3> environment_keys{{
+    {"harris_priester_exponent", "", 2.0, true, 6.0, true, false},
+    {"density", "kg/m^3", 0.0, true, inf, false, false},
+    {"solar_pressure", "N/m^2", 0.0, true, inf, false, false},
+}};
+constexpr std::array<NumberKey, 5> coefficient_keys{{
+    {"tau_am", "N m", 0.0, true, inf, false, true},
+    {"tau_sm", "N m", 0.0, true, inf, false, true},
+    {"inertia_normal", "kg m^2", 0.0, false, inf, false, true},
+    {"inertia_transverse", "kg m^2", 0.0, false, inf, false, true},
+    {"orbit_rate", "rad/s", 0.0, false, inf, false, true},
+}};
+constexpr std::array<std::string_view, 6> top_keys{"description", "sun_direction", "sailcraft",
+                                                   "orbit", "environment", "coefficients"};
+
+std::string format_number(double v) { return fmt::format("{}", v); }
+
+std::string range_text(const NumberKey& k) {
+  const std::string unit = k.unit.empty() ? "" : fmt::format(" [{}]", k.unit);
+  if (std::isinf(k.hi)) {
+    return fmt::format("must be {} {}{}", k.lo_inclusive ? ">=" : ">", format_number(k.lo), unit);
+  }
+  return fmt::format("must be in {}{}, {}{}{}", k.lo_inclusive ? "[" : "(", format_number(k.lo),
+                     format_number(k.hi), k.hi_inclusive ? "]" : ")", unit);
+}
+
+std::string type_name(const json& v) { return json_type_name(v); }
+
+
+template <std::size_t N>
+std::vector<std::string_view> names_of(const std::array<NumberKey, N>& keys) {
+  std::vector<std::string_view> out;
+  for (const NumberKey& k : keys) out.push_back(k.name);
+  return out;
+}
+
+void reject_unknown(const json& obj, std::string_view path, const std::vector<std::string_view>& valid) {
+  check_object_keys(obj, path, valid);
+}
+
+const json* require_object(const json& parent, std::string_view key, bool required) {
+  const auto it = parent.find(key);
+  if (it == parent.end()) {
+    if (required) fail(key, "required object is missing");
+    return nullptr;
+  }
+  if (!it->is_object()) fail(key, fmt::format("must be an object, got {}", type_name(*it)));
+  return &*it;
+}
+
+/// The validated value of a numeric key, or nullopt when absent and optional.
+template <std::size_t N>
+std::optional<double> number(const json& obj, std::string_view path,
+                             const std::array<NumberKey, N>& keys, std::string_view name) {
+  const auto spec = std::find_if(keys.begin(), keys.end(),
+                                 [&](const NumberKey& k) { return k.name == name; });
+  const std::string full = fmt::format("{}.{}", path, name);
+  const auto it = obj.find(name);
+  if (it == obj.end()) {
+    if (spec->required) fail(full, fmt::format("required key is missing ({})", range_text(*spec)));
+    return std::nullopt;
+  }
+  if (!it->is_number()) {
+    fail(full, fmt::format("must be a number{}, got {}",
+                           spec->unit.empty() ? "" : fmt::format(" [{}]", spec->unit),
+                           type_name(*it)));
+  }
+  const double v = it->get<double>();
+  if (!std::isfinite(v)) fail(full, fmt::format("must be finite, got {}", format_number(v)));
+  const bool lo_ok = spec->lo_inclusive ? v >= spec->lo : v > spec->lo;
+  const bool hi_ok = spec->hi_inclusive ? v <= spec->hi : v < spec->hi;
+  if (!lo_ok || !hi_ok) fail(full, fmt::format("{}, got {}", range_text(*spec), format_number(v)));
+  return v;
+}
+
+void check_inertia_pair(std::string_view path, double i_n, double i_t) {
+  // An axisymmetric rigid body obeys the triangle inequality I_n <= I_T + I_T.
+  if (i_n > 2.0 * i_t * (1.0 + 1e-12)) {
+    fail(path, fmt::format("inertia_normal must be <= 2 * inertia_transverse (triangle "
+                           "inequality of a rigid body), got I_n = {} kg m^2, I_T = {} kg m^2",
+                           format_number(i_n), format_number(i_t)));
+  }
+}
+
+std::string atmosphere_choices() {
+  std::string out;
+  for (const std::string_view l : model::atmosphere_labels()) out += fmt::format("{}\"{}\"", out.empty() ? "" : ", ", l);
+  return out;
+}
+
+/// environment.atmosphere and its options; nullopt when no model is named.
+std::optional<model::AtmosphereSpec> parse_atmosphere(const json& env) {
+  const auto it = env.find("atmosphere");
+  const auto exp_it = env.find("harris_priester_exponent");
+  const auto ext_it = env.find("extrapolate_above_table");
+  if (it == env.end()) {
+    if (exp_it != env.end() || ext_it != env.end()) {
+      fail(exp_it != env.end() ? "environment.harris_priester_exponent" : "environment.extrapolate_above_table",
+           "applies only with environment.atmosphere, which is missing");
+    }
+    return std::nullopt;
+  }
+  if (!it->is_string()) fail("environment.atmosphere", fmt::format("must be one of {}, got {}", atmosphere_choices(), type_name(*it)));
+  const auto m = model::atmosphere_from_label(it->get<std::string>());
+  if (!m) {
+    fail("environment.atmosphere", fmt::format("must be one of {}, got \"{}\"", atmosphere_choices(), it->get<std::string>()));
+  }
+  model::AtmosphereSpec spec;
+  spec.model = *m;
+  if (const auto e = number(env, "environment", environment_keys, "harris_priester_exponent")) {
+    if (*m != model::AtmosphereModel::harris_priester_orbit_average) {
+      fail("environment.harris_priester_exponent", fmt::format("applies only to \"harris_priester_orbit_average\", "
+                                                               "got atmosphere \"{}\"", it->get<std::string>()));
+    }
+    spec.bulge_exponent = *e;
+  }
+  if (ext_it != env.end()) {
+    if (!ext_it->is_boolean()) {
+      fail("environment.extrapolate_above_table", fmt::format("must be true or false, got {}", type_name(*ext_it)));
+    }
+    spec.extrapolate_above = ext_it->get<bool>();
+  }
+  return spec;
+}
+
+model::Design parse_design(const json& craft, const json& orbit, const json& env, bool& from_bus) {
+  reject_unknown(craft, "sailcraft", names_of(sailcraft_keys));
+  reject_unknown(orbit, "orbit", names_of(orbit_keys));
+  std::vector<std::string_view> env_names = names_of(environment_keys);
+  env_names.insert(env_names.end(), {"atmosphere", "extrapolate_above_table"});
+  reject_unknown(env, "environment", env_names);
+  model::Design d{};
+  auto& c = d.sailcraft;
+  auto sc = [&](std::string_view n) { return number(craft, "sailcraft", sailcraft_keys, n); };
+  c.sail_area = *sc("sail_area");
+  c.sail_mass = *sc("sail_mass");
+  c.bus_mass = *sc("bus_mass");
+  const auto r_c = sc("cm_offset");
+  const auto bus = sc("bus_position");
+  if (r_c && bus) {
+    fail("sailcraft", fmt::format("give either cm_offset or bus_position, not both (got "
+                                  "cm_offset = {} m, bus_position = {} m)",
+                                  format_number(*r_c), format_number(*bus)));
+  }
+  if (!r_c && !bus) {
+    fail("sailcraft.cm_offset", "required key is missing (or give sailcraft.bus_position); "
+                                "must be >= 0 [m]");
+  }
+  from_bus = bus.has_value();
+  c.cm_offset = r_c ? *r_c : *bus * c.bus_mass / (c.sail_mass + c.bus_mass);
+  c.drag_coefficient = *sc("drag_coefficient");
+  c.specular_fraction = *sc("specular_fraction");
+  c.inertia_normal = sc("inertia_normal");
+  c.inertia_transverse = sc("inertia_transverse");
+
+  auto ob = [&](std::string_view n) { return number(orbit, "orbit", orbit_keys, n); };
+  d.orbit.altitude = *ob("altitude");
+  d.orbit.gravitational_parameter = ob("gravitational_parameter").value_or(constants::earth_mu);
+  d.orbit.body_radius = ob("body_radius").value_or(constants::earth_radius);
+
+  auto en = [&](std::string_view n) { return number(env, "environment", environment_keys, n); };
+  d.environment.solar_pressure = en("solar_pressure").value_or(constants::solar_pressure_1au);
+  d.environment.atmosphere = parse_atmosphere(env);
+  const auto density = en("density");
+  d.environment.density_explicit = density.has_value();
+  if (density) {
+    d.environment.density = *density;
+  } else if (d.environment.atmosphere) {
+    d.environment.density = model::atmosphere_density(*d.environment.atmosphere, d.orbit.altitude);
+  } else {
+    fail("environment.density", fmt::format("required key is missing (must be >= 0 [kg/m^3]; or name a model in "
+                                            "environment.atmosphere: {})", atmosphere_choices()));
+  }
+  return d;
+}
+
+model::Coefficients parse_coefficients(const json& obj) {
+  reject_unknown(obj, "coefficients", names_of(coefficient_keys));
+  auto n = [&](std::string_view name) {
+    return *number(obj, "coefficients", coefficient_keys, name);
+  };
+  model::Coefficients k{};
+  k.tau_am = n("tau_am");
+  k.tau_sm = n("tau_sm");
+  k.inertia_normal = n("inertia_normal");
+  k.inertia_transverse = n("inertia_transverse");
+  k.orbit_rate = n("orbit_rate");
+  check_inertia_pair("coefficients", k.inertia_normal, k.inertia_transverse);
+  return k;
+}
+
+void check_derived(const model::Coefficients& k) {
+  const std::array<std::pair<std::string_view, double>, 5> values{{
+      {"tau_am", k.tau_am}, {"tau_sm", k.tau_sm}, {"inertia_normal", k.inertia_normal},
+      {"inertia_transverse", k.inertia_transverse}, {"orbit_rate", k.orbit_rate}}};
+  for (const auto& [name, v] : values) {
+    if (!std::isfinite(v) || v < 0.0 || (v == 0.0 && name != "tau_am" && name != "tau_sm")) {
+      fail("sailcraft", fmt::format("the physical inputs give a derived {} of {}, outside its "
+                                    "valid range (finite, > 0)",
+                                    name, format_number(v)));
+    }
+  }
+  if (!std::isfinite(k.torque_scale()) || k.torque_scale() <= 0.0) {
+    fail("sailcraft", fmt::format("the physical inputs give omega_o^2 I_n = {} N m, which must be "
+                                  "finite and > 0", format_number(k.torque_scale())));
+  }
+}
+
+}  // namespace
+
+
+
+
+
+Case parse_case(const json& config, std::string origin) {
+  if (!config.is_object()) {
+    throw std::invalid_argument(
+        fmt::format("{}: the config must be a JSON object, got {}", origin, type_name(config)));
+  }
+  reject_unknown(config, "", {top_keys.begin(), top_keys.end()});
+  Case c{};
+  c.origin = std::move(origin);
+  c.cm_offset_from_bus_position = false;
+  if (const auto it = config.find("description"); it != config.end()) {
+    if (!it->is_string()) fail("description", fmt::format("must be a string, got {}", type_name(*it)));
+    c.description = it->get<std::string>();
+  }
+  c.sun = model::SunDirection::orbit_normal;
+  if (const auto it = config.find("sun_direction"); it != config.end()) {
+    const auto bad = [&](const std::string& got) {
+      fail("sun_direction", fmt::format("must be one of \"orbit_normal\", \"anti_orbit_normal\", got {}", got));
+    };
+    if (!it->is_string()) bad(type_name(*it));
+    const auto sun = model::sun_direction_from_label(it->get<std::string>());
+    if (!sun) bad("\"" + it->get<std::string>() + "\"");
+    c.sun = *sun;
+  }
+  const json* coeffs = require_object(config, "coefficients", false);
+  const bool need_physical = coeffs == nullptr;
+  const json* craft = require_object(config, "sailcraft", need_physical);
+  const json* orbit = require_object(config, "orbit", need_physical);
+  const json* env = require_object(config, "environment", need_physical);
+  const bool any_physical = craft || orbit || env;
+  if (any_physical) {
+    // A partial physical form next to coefficients is still validated in full.
+    if (!craft) fail("sailcraft", "required object is missing (the physical form needs "
+                                  "sailcraft, orbit and environment)");
+    if (!orbit) fail("orbit", "required object is missing (the physical form needs "
+                              "sailcraft, orbit and environment)");
+    if (!env) fail("environment", "required object is missing (the physical form needs "
+                                  "sailcraft, orbit and environment)");
+    c.design = parse_design(*craft, *orbit, *env, c.cm_offset_from_bus_position);
+  }
+  if (coeffs) {
+    c.coefficients = parse_coefficients(*coeffs);
+    c.source = model::CoefficientSource::coefficients;
+  } else {
+    c.coefficients = model::coefficients_from_design(*c.design);
+    c.source = model::CoefficientSource::physical;
+    check_derived(c.coefficients);
+    check_inertia_pair("sailcraft", c.coefficients.inertia_normal,
+                       c.coefficients.inertia_transverse);
+  }
+  return c;
+}
+
+
+
+Case load_case_file(const std::string& path) { return parse_case(read_json_file(path, "config"), path); }
+
+Case default_case() {
+  return parse_case(json::parse(embedded_default_config()), "embedded default (analysis/paper-example.json)");
+}
+
+}  // namespace sailcone::config

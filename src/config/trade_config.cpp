@@ -1,0 +1,288 @@
+#include "sailcone/config/trade_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "sailcone/constants.hpp"
+#include "sailcone/version.hpp"
+
+namespace sailcone::config {
+
+namespace {
+
+using nlohmann::json;
+using trade::Axis;
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr double deg = constants::pi / 180.0;
+
+
+
+
+/// Allowed range of an axis value (SI), in the words of the config schema.
+struct Range {
+  double lo;
+  bool lo_open;
+  double hi;
+  bool hi_open;
+};
+Range axis_range(Axis a) {
+  switch (a) {
+    case Axis::altitude: return {0.0, true, inf, true};
+    case Axis::cm_offset: return {0.0, false, inf, true};
+    case Axis::sail_area:
+    case Axis::sail_mass:
+    case Axis::bus_mass: return {0.0, true, inf, true};
+    case Axis::drag_coefficient: return {0.0, false, 10.0, false};
+    case Axis::specular_fraction: return {0.0, false, 1.0, false};
+    case Axis::target_beta: return {0.0, true, constants::pi, true};
+    default: return {-inf, true, inf, true};
+  }
+}
+
+std::string range_text(Range r, std::string_view unit, double scale) {
+  const std::string u = unit.empty() || unit == "-" ? "" : fmt::format(" [{}]", unit);
+  if (std::isinf(r.hi) && std::isinf(r.lo)) return fmt::format("must be finite{}", u);
+  if (std::isinf(r.hi)) return fmt::format("must be {} {}{}", r.lo_open ? ">" : ">=", r.lo / scale, u);
+  return fmt::format("must be in {}{}, {}{}{}", r.lo_open ? "(" : "[", r.lo / scale, r.hi / scale,
+                     r.hi_open ? ")" : "]", u);
+}
+
+double checked(const std::string& path, const json& v, Axis a, double scale, std::string_view unit) {
+  const Range r = axis_range(a);
+  if (!v.is_number()) fail(path, fmt::format("{}, got {}", range_text(r, unit, scale), json_type_name(v)));
+  const double x = v.get<double>() * scale;
+  const bool ok = std::isfinite(x) && (r.lo_open ? x > r.lo : x >= r.lo) && (r.hi_open ? x < r.hi : x <= r.hi);
+  if (!ok) fail(path, fmt::format("{}, got {}", range_text(r, unit, scale), v.get<double>()));
+  return x;
+}
+
+/// A number, an array of numbers, or {"from", "to", "count", "spacing"}.
+std::vector<double> numeric_axis(const std::string& path, const json& v, Axis a, double scale, std::string_view unit) {
+  std::vector<double> out;
+  if (v.is_number()) {
+    out.push_back(checked(path, v, a, scale, unit));
+  } else if (v.is_array()) {
+    if (v.empty()) fail(path, "must list at least one value, got an empty array");
+    for (std::size_t i = 0; i < v.size(); ++i) out.push_back(checked(fmt::format("{}[{}]", path, i), v[i], a, scale, unit));
+  } else if (v.is_object()) {
+    check_object_keys(v, path, {"from", "to", "count", "spacing"});
+    for (const char* k : {"from", "to", "count"}) {
+      if (!v.contains(k)) fail(path + "." + k, "required key is missing (a range is {\"from\", \"to\", \"count\"})");
+    }
+    const double lo = checked(path + ".from", v["from"], a, scale, unit);
+    const double hi = checked(path + ".to", v["to"], a, scale, unit);
+    const json& c = v["count"];
+    if (!c.is_number_integer() || c.get<long long>() < 1 || c.get<long long>() > 1'000'000) {
+      fail(path + ".count", fmt::format("must be an integer in [1, 1000000], got {}", c.dump()));
+    }
+    const auto n = static_cast<std::size_t>(c.get<long long>());
+    std::string spacing = "linear";
+    if (const auto s = v.find("spacing"); s != v.end()) {
+      if (!s->is_string() || (s->get<std::string>() != "linear" && s->get<std::string>() != "log")) {
+        fail(path + ".spacing", fmt::format("must be \"linear\" or \"log\", got {}", s->dump()));
+      }
+      spacing = s->get<std::string>();
+    }
+    if (spacing == "log" && !(lo > 0.0 && hi > 0.0)) {
+      fail(path + ".spacing", fmt::format("\"log\" needs from and to > 0, got from = {}, to = {}", lo / scale, hi / scale));
+    }
+    if (n == 1 && lo != hi) fail(path + ".count", fmt::format("is 1, so from and to must be equal, got {} and {}", lo / scale, hi / scale));
+    for (std::size_t i = 0; i < n; ++i) {
+      const double f = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
+      out.push_back(spacing == "log" ? std::exp(std::log(lo) + f * (std::log(hi) - std::log(lo))) : lo + f * (hi - lo));
+    }
+    out.back() = n == 1 ? lo : hi;  // the end exactly as given
+  } else {
+    fail(path, fmt::format("must be a number, an array of numbers or {{\"from\", \"to\", \"count\"}}, got {}", json_type_name(v)));
+  }
+  return out;
+}
+
+std::vector<double> atmosphere_axis(const std::string& path, const json& v) {
+  std::string choices;
+  for (const std::string_view l : model::atmosphere_labels()) choices += fmt::format("{}\"{}\"", choices.empty() ? "" : ", ", l);
+  auto one = [&](const std::string& p, const json& x) {
+    const auto m = x.is_string() ? model::atmosphere_from_label(x.get<std::string>()) : std::nullopt;
+    if (!m) fail(p, fmt::format("must be one of {}, got {}", choices, x.is_string() ? x.dump() : json_type_name(x)));
+    return static_cast<double>(*m);
+  };
+  std::vector<double> out;
+  if (v.is_array()) {
+    if (v.empty()) fail(path, "must list at least one model, got an empty array");
+    for (std::size_t i = 0; i < v.size(); ++i) out.push_back(one(fmt::format("{}[{}]", path, i), v[i]));
+  } else {
+    out.push_back(one(path, v));
+  }
+  return out;
+}
+
+std::uint64_t fnv1a(std::string_view s) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const char c : s) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+}  // namespace
+
+TradeConfig parse_trade(const json& config, const std::string& origin) {
+  const CaseAndSection parts = split_case_and_section(config, "trade", origin);
+  TradeConfig tc{};
+  tc.base = parse_case(parts.case_part, origin);
+  if (!tc.base.design || tc.base.source != model::CoefficientSource::physical) {
+    fail("coefficients", "a trade study sweeps physical quantities: give sailcraft, orbit and environment, not a "
+                         "coefficients object");
+  }
+  const json& t = parts.section;
+  check_object_keys(t, "trade", {"sweep", "target", "damping_gain", "optimization", "maps"});
+  trade::TradeSpec& spec = tc.spec;
+  spec.base = *tc.base.design;
+  spec.sun = tc.base.sun;
+
+  const auto sw = t.find("sweep");
+  if (sw == t.end()) fail("trade.sweep", "required object is missing");
+  std::vector<std::string_view> sweep_keys;
+  for (std::size_t i = 0; i < trade::axis_count; ++i) sweep_keys.push_back(trade::axis_key(static_cast<Axis>(i)));
+  sweep_keys.push_back("target_beta_deg");
+  check_object_keys(*sw, "trade.sweep", sweep_keys);
+  if (sw->contains("target_beta") && sw->contains("target_beta_deg")) {
+    fail("trade.sweep", "give target_beta or target_beta_deg, not both");
+  }
+  for (std::size_t i = 0; i < trade::axis_count; ++i) {
+    const Axis a = static_cast<Axis>(i);
+    std::string key(trade::axis_key(a));
+    double scale = 1.0;
+    std::string_view unit = trade::axis_unit(a);
+    auto it = sw->find(key);
+    if (a == Axis::target_beta && it == sw->end()) {
+      it = sw->find("target_beta_deg");
+      if (it != sw->end()) {
+        key = "target_beta_deg";
+        scale = deg;
+        unit = "deg";
+      }
+    }
+    if (it == sw->end()) continue;
+    const std::string path = "trade.sweep." + key;
+    trade::AxisValues av{a, a == Axis::atmosphere ? atmosphere_axis(path, *it) : numeric_axis(path, *it, a, scale, unit)};
+    if (a == Axis::target_beta) {
+      for (const double b : av.values) {
+        if (std::abs(std::cos(b)) < 1e-9) fail(path, fmt::format("a type III target needs cos beta != 0, got {} rad", b));
+      }
+    }
+    spec.axes.push_back(std::move(av));
+  }
+  const auto axis = [&](Axis a) -> const trade::AxisValues* {
+    for (const auto& v : spec.axes) {
+      if (v.axis == a) return &v;
+    }
+    return nullptr;
+  };
+  if (!axis(Axis::spin_ratio)) {
+    fail("trade.sweep.spin_ratio", "required key is missing (omega_no/omega_o at which the equilibria are listed)");
+  }
+  const model::Environment& env = spec.base.environment;
+  const bool model_density = env.atmosphere && !env.density_explicit;
+  if (axis(Axis::altitude) && axis(Axis::altitude)->values.size() > 1 && !model_density && !axis(Axis::atmosphere)) {
+    fail("trade.sweep.altitude", "environment.density is explicit, so it would be held fixed at every altitude; "
+                                 "remove it and name environment.atmosphere (or list trade.sweep.atmosphere)");
+  }
+  if (axis(Axis::atmosphere) && env.density_explicit) {
+    fail("trade.sweep.atmosphere", "environment.density is explicit and would override every model; remove it");
+  }
+  // Every altitude must be inside every atmosphere it is paired with.
+  {
+    std::vector<double> alts = axis(Axis::altitude) ? axis(Axis::altitude)->values : std::vector<double>{spec.base.orbit.altitude};
+    std::vector<double> models;
+    if (axis(Axis::atmosphere)) models = axis(Axis::atmosphere)->values;
+    else if (model_density) models = {static_cast<double>(env.atmosphere->model)};
+    for (const double m : models) {
+      model::AtmosphereSpec a = env.atmosphere.value_or(model::AtmosphereSpec{});
+      a.model = static_cast<model::AtmosphereModel>(static_cast<int>(m));
+      for (const double h : alts) (void)model::atmosphere_density(a, h, "trade.sweep.altitude");
+    }
+  }
+  std::size_t n = 1;
+  for (const auto& a : spec.axes) {
+    if (n > max_trade_points / a.values.size()) {
+      fail("trade.sweep", fmt::format("the design space has more than {} points", max_trade_points));
+    }
+    n *= a.values.size();
+  }
+
+  if (const auto it = t.find("target"); it != t.end()) {
+    const auto type = it->is_string() ? equilibria::type_from_id(it->get<std::string>()) : std::nullopt;
+    if (!type || !equilibria::is_type_iii(*type)) {
+      fail("trade.target", fmt::format("must be a type III id (\"III.A.1\", \"III.A.2\", \"III.B(+pi/2)\", "
+                                       "\"III.B(-pi/2)\"; the sign of cos beta follows from the cone angle), got {}",
+                                       it->is_string() ? it->dump() : json_type_name(*it)));
+    }
+    spec.target_type = type;
+    if (!axis(Axis::target_beta)) fail("trade.sweep.target_beta", "required with trade.target (the target's cone angle)");
+  } else if (axis(Axis::target_beta)) {
+    fail("trade.target", "required with trade.sweep.target_beta (the type the cone angle is on)");
+  }
+  if (const auto it = t.find("damping_gain"); it != t.end()) {
+    if (!it->is_number() || !std::isfinite(it->get<double>()) || it->get<double>() <= 0.0) {
+      fail("trade.damping_gain", fmt::format("must be > 0 [N m s/rad], got {}", it->dump()));
+    }
+    spec.damping_gain = it->get<double>();
+  }
+  if (const auto it = t.find("optimization"); it != t.end()) {
+    check_object_keys(*it, "trade.optimization", {"gain_bound", "max_spin_ratio"});
+    const auto g = it->find("gain_bound");
+    if (g == it->end()) fail("trade.optimization.gain_bound", "required key is missing (must be > 0 [N m/rad])");
+    if (!g->is_number() || !std::isfinite(g->get<double>()) || g->get<double>() <= 0.0) {
+      fail("trade.optimization.gain_bound", fmt::format("must be > 0 [N m/rad], got {}", g->dump()));
+    }
+    trade::OptimizationSpec o{g->get<double>(), std::nullopt};
+    if (const auto s = it->find("max_spin_ratio"); s != it->end()) {
+      if (!s->is_number() || !std::isfinite(s->get<double>()) || s->get<double>() <= 0.0) {
+        fail("trade.optimization.max_spin_ratio", fmt::format("must be > 0 [-], got {}", s->dump()));
+      }
+      o.max_spin_ratio = s->get<double>();
+    }
+    spec.optimization = o;
+  }
+  // Map axes: given, or the first two swept numeric axes with more than one value.
+  std::vector<Axis> candidates;
+  for (const auto& a : spec.axes) {
+    if (a.axis != Axis::atmosphere && a.values.size() > 1) candidates.push_back(a.axis);
+  }
+  if (const auto it = t.find("maps"); it != t.end()) {
+    check_object_keys(*it, "trade.maps", {"x", "y"});
+    std::array<Axis, 2> xy{};
+    for (std::size_t i = 0; i < 2; ++i) {
+      const std::string k = i == 0 ? "x" : "y";
+      const auto v = it->find(k);
+      if (v == it->end()) fail("trade.maps." + k, "required key is missing (a swept axis key)");
+      const auto a = v->is_string() ? trade::axis_from_key(v->get<std::string>()) : std::nullopt;
+      if (!a || std::find(candidates.begin(), candidates.end(), *a) == candidates.end()) {
+        std::string names;
+        for (const Axis c : candidates) names += fmt::format("{}\"{}\"", names.empty() ? "" : ", ", trade::axis_key(c));
+        fail("trade.maps." + k, fmt::format("must be a swept numeric axis with more than one value ({}), got {}",
+                                            names.empty() ? "none is swept" : names, v->dump()));
+      }
+      xy[i] = *a;
+    }
+    if (xy[0] == xy[1]) fail("trade.maps", fmt::format("x and y must differ, got \"{}\" twice", trade::axis_key(xy[0])));
+    tc.map_axes = std::pair{xy[0], xy[1]};
+  } else if (candidates.size() >= 2) {
+    tc.map_axes = std::pair{candidates[0], candidates[1]};
+  }
+  // Canonical text: nlohmann orders object keys, so equal configs hash equal.
+  tc.config_hash = fmt::format("{:016x}", fnv1a(config.dump() + "|" + std::string(version())));
+  return tc;
+}
+
+TradeConfig load_trade_file(const std::string& path) { return parse_trade(read_json_file(path, "file"), path); }
+
+}  // namespace sailcone::config

@@ -1,0 +1,114 @@
+#include "sailcone/output/atomic_file.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "sailcone/output/io_error.hpp"
+
+namespace sailcone::output {
+
+namespace fs = std::filesystem;
+
+AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
+  const fs::path dir = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+  // Hidden name beside the target, so the rename stays within one file system.
+  std::string name = target_.filename().string();
+  name.insert(name.begin(), '.');
+  name.append(".tmp-XXXXXX");
+  const std::string pattern = (dir / name).string();
+  std::vector<char> buf(pattern.begin(), pattern.end());
+  buf.push_back('\0');
+  const int fd = ::mkstemp(buf.data());
+  if (fd < 0) {
+    throw io_error(fmt::format("cannot create a temporary file for '{}': {}", target_.string(),
+                               std::strerror(errno)));
+  }
+  // mkstemp creates 0600; give the result the mode a plain create would have.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
+  ::close(fd);
+  temp_ = fs::path(buf.data());
+}
+
+AtomicFile::~AtomicFile() {
+  if (out_.is_open()) out_.close();
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove(temp_, ec);
+  }
+}
+
+std::ostream& AtomicFile::stream() {
+  if (!out_.is_open()) {
+    out_.open(temp_, std::ios::binary | std::ios::trunc);
+    if (!out_) throw io_error(fmt::format("cannot open '{}' for writing", temp_.string()));
+  }
+  return out_;
+}
+
+void AtomicFile::commit() {
+  if (out_.is_open()) {
+    out_.flush();
+    const bool ok = static_cast<bool>(out_);
+    out_.close();
+    if (!ok) throw io_error(fmt::format("error writing '{}'", target_.string()));
+  }
+  // Make the data durable before the name points at it.
+  const int fd = ::open(temp_.c_str(), O_RDONLY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+  std::error_code ec;
+  fs::rename(temp_, target_, ec);
+  if (ec) throw io_error(fmt::format("cannot rename to '{}': {}", target_.string(), ec.message()));
+  committed_ = true;
+}
+
+void write_file_atomically(const fs::path& target, std::string_view content) {
+  AtomicFile f(target);
+  f.stream().write(content.data(), static_cast<std::streamsize>(content.size()));
+  f.commit();
+}
+
+void refuse_existing_outputs(const fs::path& dir, const std::vector<const char*>& names, bool force,
+                             std::string_view alternative) {
+  if (force) return;
+  for (const char* n : names) {
+    std::error_code ec;
+    if (fs::exists(dir / n, ec)) {
+      throw std::invalid_argument(
+          fmt::format("out: '{}' exists; pass `force` to replace it, or {}", (dir / n).string(), alternative));
+    }
+  }
+}
+
+void prepare_output_directory(const fs::path& dir, std::string_view flag) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw std::invalid_argument(
+        fmt::format("{}: '{}' exists and is not a directory", flag, dir.string()));
+  }
+  fs::create_directories(dir, ec);
+  if (ec) {
+    throw std::invalid_argument(
+        fmt::format("{}: cannot create directory '{}': {}", flag, dir.string(), ec.message()));
+  }
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+    throw std::invalid_argument(
+        fmt::format("{}: directory '{}' is not writable: {}", flag, dir.string(), std::strerror(errno)));
+  }
+}
+
+}  // namespace sailcone::output

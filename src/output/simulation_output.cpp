@@ -1,0 +1,162 @@
+#include "sailcone/output/simulation_output.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "sailcone/constants.hpp"
+#include "sailcone/control/potential_control.hpp"
+
+namespace sailcone::output {
+
+namespace {
+const char* torque_names[] = {"aero", "solar", "gravity", "spin", "damping", "potential"};
+std::array<Eigen::Vector3d, 6> torques(const sim::Snapshot& s) {
+  return {s.tau_aero_L, s.tau_solar_L, s.tau_gravity_L, s.tau_spin_L, s.tau_damping_L, s.tau_potential_L};
+}
+}  // namespace
+
+void write_trajectory_csv(std::ostream& out, const sim::Trajectory& tr) {
+  out << "t_orbits,beta_rad,phi_rad,n_r,n_v,n_o,omega_n_rad_s";
+  for (const char* n : torque_names) out << fmt::format(",tau_{0}_r_Nm,tau_{0}_v_Nm,tau_{0}_o_Nm", n);
+  out << '\n';
+  for (const auto& s : tr.samples) {
+    const auto& sn = s.snapshot;
+    out << fmt::format("{},{},{},{},{},{},{}", s.t_orbits, s.beta, s.phi, sn.n_L.x(), sn.n_L.y(), sn.n_L.z(), sn.omega_n);
+    for (const auto& t : torques(sn)) out << fmt::format(",{},{},{}", t.x(), t.y(), t.z());
+    out << '\n';
+  }
+}
+
+void write_trajectory_json(std::ostream& out, const config::SimulationSpec& spec, const sim::Trajectory& tr) {
+  ojson j = document_header("sailcone.trajectory");
+  j["case"] = case_json(spec.c);
+  j["gain_convention"] = control::gain_convention;
+  j["units"] = {{"t_orbits", "orbits"}, {"beta", "rad"}, {"phi", "rad"}, {"n_L", "unit vector in L (r, v, o)"},
+                {"omega_n", "rad/s"}, {"torques", "N m in L (r, v, o)"}};
+  j["rhs_calls"] = tr.rhs_calls;
+  std::string head = j.dump(2);
+  head.resize(head.size() - 2);
+  out << head << ",\n  \"samples\": [\n";
+  for (std::size_t i = 0; i < tr.samples.size(); ++i) {
+    const auto& s = tr.samples[i];
+    ojson r;
+    r["t_orbits"] = s.t_orbits;
+    r["beta"] = s.beta;
+    r["phi"] = s.phi;
+    r["n_L"] = {s.snapshot.n_L.x(), s.snapshot.n_L.y(), s.snapshot.n_L.z()};
+    r["omega_n"] = s.snapshot.omega_n;
+    const auto ts = torques(s.snapshot);
+    for (std::size_t t = 0; t < ts.size(); ++t) r[std::string("tau_") + torque_names[t]] = {ts[t].x(), ts[t].y(), ts[t].z()};
+    out << "    " << r.dump() << (i + 1 < tr.samples.size() ? ",\n" : "\n");
+  }
+  out << "  ]\n}\n";
+}
+
+ojson metrics_document(const config::SimulationSpec& spec, const sim::RunMetrics& m) {
+  ojson j = document_header("sailcone.simulation_metrics");
+  j["gain_convention"] = control::gain_convention;
+  j["units"] = {{"angles", "rad"}, {"orbit", "orbits"}, {"torque", "N m"}, {"frequency", "cycles per orbit"}};
+  j["reference_L"] = {spec.metrics.reference_L.x(), spec.metrics.reference_L.y(), spec.metrics.reference_L.z()};
+  j["reference_given"] = spec.reference_given;
+  ojson settle = ojson::array();
+  for (const auto& s : m.settle) settle.push_back({{"tolerance", s.tolerance}, {"orbit", s.orbit ? ojson(*s.orbit) : ojson(nullptr)}});
+  j["settle"] = settle;
+  j["final_beta"] = m.final_beta;
+  j["final_phi"] = m.final_phi;
+  j["reached"] = {{"equilibrium", m.reached}, {"stable", m.reached_is_stable}, {"distance", m.reached_distance},
+                  {"method", "numerical engine at the final spin (with the control potential when on)"}};
+  j["steady"] = {{"window_orbits", spec.metrics.last_orbits}, {"mean_pointing_error", m.steady_mean_error},
+                 {"ripple_peak_to_peak", m.steady_ripple}};
+  j["control_torque"] = {{"peak", m.peak_control_torque}, {"mean", m.mean_control_torque},
+                         {"dominant_frequency", m.control_dominant_frequency}};
+  j["environment_torque_peak"] = m.peak_environment_torque;
+  j["energy_drift"] = {{"value", m.energy_drift}, {"relative_to", "omega_o^2 I_n"},
+                       {"note", "V of Eq. (53) is conserved only without damping, spin or potential control and with the sun on the orbit normal"}};
+  j["rhs_calls"] = m.rhs_calls;
+  return j;
+}
+
+std::string metrics_text(const sim::RunMetrics& m) {
+  constexpr double d = 180.0 / constants::pi;
+  std::string s = fmt::format("final beta = {:.6f} rad, phi = {:.6f} rad; reached: {} ({}, {:.2e} rad away)\n", m.final_beta,
+                              m.final_phi, m.reached, m.reached_is_stable ? "stable" : "not stable", m.reached_distance);
+  for (const auto& st : m.settle) {
+    s += st.orbit ? fmt::format("  within {:.3f} deg from orbit {:.3f} on\n", st.tolerance * d, *st.orbit)
+                  : fmt::format("  never stays within {:.3f} deg\n", st.tolerance * d);
+  }
+  s += fmt::format("steady error {:.4f} deg mean, {:.4f} deg peak-to-peak; control torque peak {:.3e} N m, mean {:.3e} N m, "
+                   "dominant {:.2f} cycles/orbit; V drift {:.2e}; {} rhs calls\n",
+                   m.steady_mean_error * d, m.steady_ripple * d, m.peak_control_torque, m.mean_control_torque,
+                   m.control_dominant_frequency, m.energy_drift, m.rhs_calls);
+  return s;
+}
+
+namespace {
+ojson distribution(std::vector<double> v) {
+  if (v.empty()) return nullptr;
+  std::sort(v.begin(), v.end());
+  double mean = 0.0;
+  for (double x : v) mean += x / static_cast<double>(v.size());
+  double var = 0.0;
+  for (double x : v) var += (x - mean) * (x - mean) / static_cast<double>(v.size());
+  auto q = [&](double f) { return v[static_cast<std::size_t>(std::round(f * static_cast<double>(v.size() - 1)))]; };
+  return {{"mean", mean}, {"sd", std::sqrt(var)}, {"min", v.front()}, {"p05", q(0.05)}, {"p50", q(0.5)},
+          {"p95", q(0.95)}, {"max", v.back()}, {"count", v.size()}};
+}
+}  // namespace
+
+ojson monte_carlo_document(const config::SimulationSpec& spec, const sim::MonteCarloSpec& mc, const sim::MonteCarloResult& r) {
+  ojson j = document_header("sailcone.monte_carlo");
+  j["case"] = case_json(spec.c);
+  j["gain_convention"] = control::gain_convention;
+  j["runs"] = mc.runs;
+  j["seed"] = mc.seed;
+  j["threads"] = r.threads;
+  j["target_tolerance"] = mc.target_tolerance;
+  j["share_reached_target"] = r.share_reached;
+  j["rhs_calls"] = r.rhs_calls;
+  j["units"] = {{"angles", "rad"}, {"orbit", "orbits"}, {"torque", "N m"}};
+  auto collect = [&](auto f) {
+    std::vector<double> v;
+    for (const auto& run : r.runs) {
+      const auto x = f(run);
+      if (x) v.push_back(*x);
+    }
+    return distribution(v);
+  };
+  ojson d;
+  d["final_error"] = collect([](const auto& x) { return std::optional<double>(x.final_error); });
+  d["final_beta"] = collect([](const auto& x) { return std::optional<double>(x.metrics.final_beta); });
+  d["steady_mean_error"] = collect([](const auto& x) { return std::optional<double>(x.metrics.steady_mean_error); });
+  d["steady_ripple"] = collect([](const auto& x) { return std::optional<double>(x.metrics.steady_ripple); });
+  d["peak_control_torque"] = collect([](const auto& x) { return std::optional<double>(x.metrics.peak_control_torque); });
+  d["mean_control_torque"] = collect([](const auto& x) { return std::optional<double>(x.metrics.mean_control_torque); });
+  for (std::size_t t = 0; t < spec.metrics.tolerances.size(); ++t) {
+    std::size_t never = 0;
+    for (const auto& run : r.runs) never += run.metrics.settle[t].orbit ? 0 : 1;
+    d[fmt::format("settle_orbit_{:.3g}_deg", spec.metrics.tolerances[t] * 180.0 / constants::pi)] = {
+        {"distribution", collect([t](const auto& x) { return x.metrics.settle[t].orbit; })}, {"never", never}};
+  }
+  j["distributions"] = std::move(d);
+  ojson runs = ojson::array();
+  for (const auto& run : r.runs) {
+    runs.push_back({{"initial_beta", run.initial_beta}, {"initial_phi", run.initial_phi},
+                    {"spin_setpoint_error", run.imperfections.spin_setpoint_error},
+                    {"misalign_rotation", run.imperfections.misalign_rotation},
+                    {"misalign_tilt", run.imperfections.misalign_tilt}, {"sun_offset", run.imperfections.sun_offset},
+                    {"final_error", run.final_error}, {"reached_target", run.reached_target},
+                    {"reached", run.metrics.reached}});
+  }
+  j["run_records"] = std::move(runs);
+  return j;
+}
+
+std::string monte_carlo_text(const sim::MonteCarloResult& r, const sim::MonteCarloSpec& mc) {
+  return fmt::format("monte carlo: {} runs on {} threads, {:.1f} % within {:.3f} deg of the reference at the end; {} rhs calls\n",
+                     r.runs.size(), r.threads, 100.0 * r.share_reached, mc.target_tolerance * 180.0 / constants::pi, r.rhs_calls);
+}
+
+}  // namespace sailcone::output

@@ -1,0 +1,146 @@
+#include "sailcone/output/trade_journal.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <string_view>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "sailcone/output/io_error.hpp"
+
+namespace sailcone::output {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Scan {
+  std::string header;
+  std::size_t records = 0;
+  std::uintmax_t whole_bytes = 0;  ///< bytes up to the end of the last whole line
+};
+
+/// Reads the header and counts whole record lines; a torn last line is not counted.
+Scan scan(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw io_error(fmt::format("cannot read '{}': {}", p.string(), std::strerror(errno)));
+  Scan s;
+  std::string line;
+  bool first = true;
+  while (std::getline(in, line)) {
+    if (in.eof()) break;  // no newline after it: torn by a kill
+    if (first) {
+      s.header = line;
+      first = false;
+    } else {
+      ++s.records;
+    }
+    s.whole_bytes += line.size() + 1;
+  }
+  return s;
+}
+
+void check_header(const fs::path& p, const Scan& s, const std::string& expected) {
+  if (s.header != expected) {
+    nlohmann::json h = nlohmann::json::parse(s.header, nullptr, false);
+    const std::string got = h.is_object() && h.contains("config_hash") && h["config_hash"].is_string()
+                                ? h["config_hash"].get<std::string>()
+                                : std::string("none (not a sailcone trade file)");
+    const nlohmann::json e = nlohmann::json::parse(expected);
+    throw std::invalid_argument(fmt::format(
+        "resume: '{}' was written for another config or version (config hash {}, this config {}); rerun without "
+        "`resume` and with `force` to start over",
+        p.string(), got, e["config_hash"].get<std::string>()));
+  }
+}
+
+}  // namespace
+
+std::string TradeJournal::header_line(const std::string& config_hash, std::size_t points) {
+  nlohmann::ordered_json h;
+  h["schema"] = "sailcone.trade.points";
+  h["version"] = 1;
+  h["config_hash"] = config_hash;
+  h["points"] = points;
+  return h.dump();
+}
+
+TradeJournal::TradeJournal(const fs::path& dir, const std::string& config_hash, std::size_t points, bool resume,
+                           bool force)
+    : partial_(dir / "points.jsonl.partial"), final_(dir / "points.jsonl") {
+  const std::string header = header_line(config_hash, points);
+  std::error_code ec;
+  if (resume) {
+    if (fs::exists(partial_, ec)) {
+      const Scan s = scan(partial_);
+      if (s.header.empty()) {
+        // Killed before the header was whole: nothing was recorded.
+        fs::remove(partial_, ec);
+      } else {
+        check_header(partial_, s, header);
+        done_ = s.records;
+        if (done_ > points) throw std::invalid_argument(fmt::format("resume: '{}' holds {} records, more than the {} points", partial_.string(), done_, points));
+        // Drop a torn last line before appending.
+        fs::resize_file(partial_, s.whole_bytes, ec);
+        if (ec) throw io_error(fmt::format("cannot truncate '{}': {}", partial_.string(), ec.message()));
+      }
+    } else if (fs::exists(final_, ec)) {
+      const Scan s = scan(final_);
+      check_header(final_, s, header);
+      if (s.records != points) {
+        throw std::invalid_argument(fmt::format("resume: '{}' holds {} of {} points; rerun with `force`", final_.string(), s.records, points));
+      }
+      done_ = points;
+      complete_ = true;
+      return;
+    }
+  } else if (!force) {
+    for (const fs::path& p : {final_, partial_}) {
+      if (fs::exists(p, ec)) {
+        throw std::invalid_argument(fmt::format("out: '{}' exists; pass `force` to replace it{}", p.string(),
+                                                p == partial_ ? " or `resume` to continue it" : ""));
+      }
+    }
+  }
+  const bool fresh = done_ == 0 && !(resume && fs::exists(partial_, ec));
+  fd_ = ::open(partial_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | (fresh ? O_TRUNC : 0), 0644);
+  if (fd_ < 0) throw io_error(fmt::format("cannot open '{}' for writing: {}", partial_.string(), std::strerror(errno)));
+  if (fresh) append(header + "\n");
+}
+
+TradeJournal::~TradeJournal() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void TradeJournal::append(const std::string& text) {
+  if (complete_) return;
+  std::string_view rest = text;
+  while (!rest.empty()) {
+    const ssize_t n = ::write(fd_, rest.data(), rest.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw io_error(fmt::format("cannot write '{}': {}", partial_.string(), std::strerror(errno)));
+    }
+    rest.remove_prefix(static_cast<std::size_t>(n));
+  }
+}
+
+fs::path TradeJournal::finish() {
+  if (complete_) return final_;
+  if (::fsync(fd_) != 0) throw io_error(fmt::format("cannot sync '{}': {}", partial_.string(), std::strerror(errno)));
+  ::close(fd_);
+  fd_ = -1;
+  std::error_code ec;
+  fs::rename(partial_, final_, ec);
+  if (ec) throw io_error(fmt::format("cannot rename '{}' to '{}': {}", partial_.string(), final_.string(), ec.message()));
+  complete_ = true;
+  return final_;
+}
+
+}  // namespace sailcone::output

@@ -1,0 +1,512 @@
+#include "sailcone/output/trade_output.hpp"
+
+#include <cmath>
+#include <iterator>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "sailcone/output/io_error.hpp"
+#include "sailcone/output/json_output.hpp"
+
+namespace sailcone::output {
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+ojson rate_json(const model::OrbitEffect& e) {
+  ojson j;
+  j["along_track_force"] = e.along_track_total;
+  j["along_track_solar"] = e.along_track_solar;
+  j["raises"] = e.raises > 0 ? "raise" : (e.raises < 0 ? "lower" : "neither");
+  j["m_s_per_orbit"] = e.delta_v_per_orbit;
+  j["km_per_orbit"] = e.delta_a_per_orbit / 1e3;
+  j["km_per_day"] = e.delta_a_per_day / 1e3;
+  return j;
+}
+
+ojson inputs_json(const trade::DesignPoint& p) {
+  const model::Design& d = p.design;
+  const model::Sailcraft& c = d.sailcraft;
+  ojson in;
+  in["altitude"] = d.orbit.altitude;
+  in["cm_offset"] = c.cm_offset;
+  in["sail_area"] = c.sail_area;
+  in["sail_mass"] = c.sail_mass;
+  in["bus_mass"] = c.bus_mass;
+  in["drag_coefficient"] = c.drag_coefficient;
+  in["specular_fraction"] = c.specular_fraction;
+  in["atmosphere"] = d.environment.atmosphere && !d.environment.density_explicit
+                         ? ojson(model::atmosphere_label(d.environment.atmosphere->model))
+                         : ojson(nullptr);
+  in["density"] = d.environment.density;
+  in["spin_ratio"] = p.spin_ratio;
+  if (p.target_beta) in["target_beta"] = *p.target_beta;
+  return in;
+}
+
+ojson optimum_json(const trade::RaisingOptimum& o) {
+  ojson oj{{"found", o.found}};
+  if (o.found) {
+    oj["id"] = equilibria::signed_type_id(o.equilibrium.type, o.equilibrium.cos_beta_sign);
+    oj["beta"] = o.equilibrium.beta;
+    oj["phi"] = o.equilibrium.phi;
+    oj["spin_ratio"] = o.spin_ratio;
+    oj["k_min"] = o.k_min;
+    oj["binding"] = o.binding;
+    oj["active_constraint"] = o.active_constraint;
+    oj.update(rate_json(o.effect));
+  } else {
+    oj["reason"] = o.reason;
+  }
+  return oj;
+}
+
+/// Whether point `index` has every axis other than x and y at its first value.
+bool in_map_slice(const trade::TradeSpec& spec, std::size_t index, trade::Axis x, trade::Axis y) {
+  const auto c = trade::point_coordinates(spec, index);
+  for (const trade::AxisValues& a : spec.axes) {
+    if (a.axis != x && a.axis != y && c[static_cast<std::size_t>(a.axis)] != 0) return false;
+  }
+  return true;
+}
+
+ojson point_ref(const config::TradeConfig& tc, std::size_t index) {
+  ojson j;
+  j["index"] = index;
+  j["inputs"] = inputs_json(trade::design_point(tc.spec, index));
+  return j;
+}
+
+}  // namespace
+
+namespace {
+
+/// A JSON object written straight into a buffer: the record format is fixed, and building a
+/// DOM per point would cost more than the analysis itself.
+class RecordWriter {
+ public:
+  RecordWriter& open() { return raw('{'); }
+  RecordWriter& close() {
+    out_.push_back('}');
+    first_ = false;
+    return *this;
+  }
+  RecordWriter& key(std::string_view k) {
+    if (!first_) out_.push_back(',');
+    first_ = true;
+    out_.push_back('"');
+    out_.append(k.data(), k.data() + k.size());
+    out_.append(std::string_view("\":"));
+    return *this;
+  }
+  RecordWriter& num(double v) {
+    // Shortest round-trip text; JSON has no inf or NaN.
+    if (std::isfinite(v)) fmt::format_to(std::back_inserter(out_), "{}", v == 0.0 ? 0.0 : v);
+    else out_.append(std::string_view("null"));
+    return done();
+  }
+  RecordWriter& integer(std::size_t v) {
+    fmt::format_to(std::back_inserter(out_), "{}", v);
+    return done();
+  }
+  RecordWriter& boolean(bool v) {
+    out_.append(v ? std::string_view("true") : std::string_view("false"));
+    return done();
+  }
+  RecordWriter& null() {
+    out_.append(std::string_view("null"));
+    return done();
+  }
+  RecordWriter& str(std::string_view v) {
+    out_.push_back('"');
+    for (const char c : v) {
+      if (c == '"' || c == '\\') {
+        out_.push_back('\\');
+        out_.push_back(c);
+      } else if (static_cast<unsigned char>(c) < 0x20) {
+        fmt::format_to(std::back_inserter(out_), "\\u{:04x}", static_cast<unsigned>(c));
+      } else {
+        out_.push_back(c);
+      }
+    }
+    out_.push_back('"');
+    return done();
+  }
+  RecordWriter& array_open() { return raw('['); }
+  RecordWriter& array_close() {
+    out_.push_back(']');
+    return done();
+  }
+  /// A comma before the next element of an array.
+  RecordWriter& next_element(bool first) {
+    if (!first) out_.push_back(',');
+    first_ = true;
+    return *this;
+  }
+  [[nodiscard]] std::string line() { return fmt::to_string(out_) + "\n"; }
+
+ private:
+  RecordWriter& raw(char c) {
+    out_.push_back(c);
+    first_ = true;
+    return *this;
+  }
+  RecordWriter& done() {
+    first_ = false;
+    return *this;
+  }
+  fmt::memory_buffer out_;
+  bool first_ = true;
+};
+
+void write_rate(RecordWriter& w, const model::OrbitEffect& e) {
+  w.key("along_track_force").num(e.along_track_total);
+  w.key("along_track_solar").num(e.along_track_solar);
+  w.key("raises").str(e.raises > 0 ? "raise" : (e.raises < 0 ? "lower" : "neither"));
+  w.key("m_s_per_orbit").num(e.delta_v_per_orbit);
+  w.key("km_per_orbit").num(e.delta_a_per_orbit / 1e3);
+  w.key("km_per_day").num(e.delta_a_per_day / 1e3);
+}
+
+}  // namespace
+
+std::string trade_record(const trade::DesignPointResult& r) {
+  RecordWriter w;
+  w.open().key("index").integer(r.point.index);
+  if (!r.error.empty()) {
+    w.key("error").str(r.error).close();
+    return w.line();
+  }
+  const model::Design& d = r.point.design;
+  const model::Sailcraft& c = d.sailcraft;
+  w.key("inputs").open();
+  w.key("altitude").num(d.orbit.altitude).key("cm_offset").num(c.cm_offset).key("sail_area").num(c.sail_area);
+  w.key("sail_mass").num(c.sail_mass).key("bus_mass").num(c.bus_mass).key("drag_coefficient").num(c.drag_coefficient);
+  w.key("specular_fraction").num(c.specular_fraction).key("atmosphere");
+  if (d.environment.atmosphere && !d.environment.density_explicit) w.str(model::atmosphere_label(d.environment.atmosphere->model));
+  else w.null();
+  w.key("density").num(d.environment.density).key("spin_ratio").num(r.point.spin_ratio);
+  if (r.point.target_beta) w.key("target_beta").num(*r.point.target_beta);
+  w.close();
+  const model::Coefficients& k = r.coefficients;
+  w.key("coefficients").open();
+  w.key("tau_am").num(k.tau_am).key("tau_sm").num(k.tau_sm).key("tau_gm").num(k.tau_gm());
+  w.key("inertia_normal").num(k.inertia_normal).key("inertia_transverse").num(k.inertia_transverse);
+  w.key("orbit_rate").num(k.orbit_rate).close();
+  const double s = k.torque_scale();
+  w.key("torque_ratios").open();
+  w.key("tau_am").num(k.tau_am / s).key("tau_sm").num(k.tau_sm / s).key("three_tau_gm").num(3.0 * k.tau_gm() / s).close();
+  w.key("method").str(r.method);
+  w.key("equilibria").array_open();
+  for (std::size_t i = 0; i < r.equilibria.size(); ++i) {
+    const trade::EquilibriumOutcome& e = r.equilibria[i];
+    w.next_element(i == 0).open();
+    w.key("id").str(e.id).key("beta").num(e.beta).key("phi").num(e.phi);
+    w.key("verdict").str(equilibria::verdict_label(e.verdict));
+    w.key("raises").str(e.effect.raises > 0 ? "raise" : (e.effect.raises < 0 ? "lower" : "neither"));
+    w.key("along_track_force").num(e.effect.along_track_total).key("km_per_day").num(e.effect.delta_a_per_day / 1e3);
+    w.close();
+  }
+  w.array_close();
+  w.key("best_raising");
+  if (r.best_raising) {
+    const trade::EquilibriumOutcome& b = r.equilibria[*r.best_raising];
+    w.open().key("id").str(b.id).key("beta").num(b.beta).key("phi").num(b.phi);
+    write_rate(w, b.effect);
+    w.close();
+  } else {
+    w.null();
+  }
+  if (r.target) {
+    const trade::TargetOutcome& t = *r.target;
+    w.key("target").open();
+    if (!t.error.empty()) {
+      w.key("error").str(t.error);
+    } else {
+      w.key("id").str(t.id).key("beta").num(t.beta).key("phi").num(t.phi).key("spin_ratio").num(t.spin_ratio);
+      w.key("k_min").num(t.k_min).key("binding").str(t.binding);
+      w.key("verdict_without_control").str(equilibria::verdict_label(t.verdict_without_control));
+      write_rate(w, t.effect);
+    }
+    w.close();
+  }
+  if (r.optimum) {
+    const trade::RaisingOptimum& o = *r.optimum;
+    w.key("optimum").open().key("found").boolean(o.found);
+    if (o.found) {
+      w.key("id").str(equilibria::signed_type_id(o.equilibrium.type, o.equilibrium.cos_beta_sign));
+      w.key("beta").num(o.equilibrium.beta).key("phi").num(o.equilibrium.phi).key("spin_ratio").num(o.spin_ratio);
+      w.key("k_min").num(o.k_min).key("binding").str(o.binding).key("active_constraint").str(o.active_constraint);
+      write_rate(w, o.effect);
+    } else {
+      w.key("reason").str(o.reason);
+    }
+    w.close();
+  }
+  w.key("class").str(r.stable_class()).close();
+  return w.line();
+}
+
+PointDigest digest_of(const trade::DesignPointResult& r) {
+  PointDigest d{r.error, r.error.empty() ? r.stable_class() : std::string(), std::string(), nan, nan, nan, false, nan};
+  if (r.best_raising) {
+    d.best_id = r.equilibria[*r.best_raising].id;
+    d.best_km_per_day = r.equilibria[*r.best_raising].effect.delta_a_per_day / 1e3;
+  }
+  if (r.target && r.target->error.empty()) {
+    d.target_k_min = r.target->k_min;
+    d.target_km_per_day = r.target->effect.delta_a_per_day / 1e3;
+    d.target_raises = r.target->effect.raises > 0;
+  }
+  if (r.optimum && r.optimum->found) d.optimum_km_per_day = r.optimum->effect.delta_a_per_day / 1e3;
+  return d;
+}
+
+PointDigest digest_of_line(const std::string& line) {
+  const nlohmann::json j = nlohmann::json::parse(line);
+  PointDigest d{std::string(), std::string(), std::string(), nan, nan, nan, false, nan};
+  if (const auto e = j.find("error"); e != j.end()) {
+    d.error = e->get<std::string>();
+    return d;
+  }
+  d.stable_class = j.at("class").get<std::string>();
+  if (j.at("best_raising").is_object()) {
+    d.best_km_per_day = j["best_raising"]["km_per_day"].get<double>();
+    d.best_id = j["best_raising"]["id"].get<std::string>();
+  }
+  if (const auto t = j.find("target"); t != j.end() && !t->contains("error")) {
+    d.target_k_min = (*t)["k_min"].get<double>();
+    d.target_km_per_day = (*t)["km_per_day"].get<double>();
+    d.target_raises = (*t)["raises"].get<std::string>() == "raise";
+  }
+  if (const auto o = j.find("optimum"); o != j.end() && o->at("found").get<bool>()) {
+    d.optimum_km_per_day = (*o)["km_per_day"].get<double>();
+  }
+  return d;
+}
+
+std::vector<PointDigest> digests_from_file(const std::filesystem::path& records, std::size_t count, unsigned threads) {
+  std::ifstream in(records, std::ios::binary);
+  if (!in) throw io_error(fmt::format("cannot read '{}'", records.string()));
+  std::vector<std::string> lines;
+  lines.reserve(count);
+  std::string line;
+  std::getline(in, line);  // header
+  while (lines.size() < count && std::getline(in, line)) lines.push_back(std::move(line));
+  if (lines.size() != count) {
+    throw io_error(fmt::format("'{}' holds {} records, expected {}", records.string(), lines.size(), count));
+  }
+  std::vector<PointDigest> out(count);
+  const unsigned t = std::max(1u, std::min<unsigned>(threads ? threads : std::thread::hardware_concurrency(), 64));
+  std::vector<std::thread> pool;
+  std::vector<std::exception_ptr> errors(t);
+  for (unsigned w = 0; w < t; ++w) {
+    pool.emplace_back([&, w] {
+      try {
+        for (std::size_t i = w; i < count; i += t) out[i] = digest_of_line(lines[i]);
+      } catch (...) {
+        errors[w] = std::current_exception();
+      }
+    });
+  }
+  for (auto& th : pool) th.join();
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  return out;
+}
+
+TradeSummary trade_summary(const config::TradeConfig& tc, const std::vector<PointDigest>& digests,
+                           const trade::TorqueProfile& profile) {
+  const std::size_t n = trade::point_count(tc.spec);
+  if (digests.size() != n) throw std::logic_error("trade_summary: one digest per point is needed");
+  TradeSummary s;
+  ojson& doc = s.document;
+  doc = document_header("sailcone.trade.summary");
+  doc["case"] = tc.base.origin;
+  doc["description"] = tc.base.description;
+  doc["config_hash"] = tc.config_hash;
+  doc["points"] = n;
+  ojson axes = ojson::array();
+  for (const trade::AxisValues& a : tc.spec.axes) {
+    ojson aj{{"key", trade::axis_key(a.axis)}, {"unit", trade::axis_unit(a.axis)}, {"count", a.values.size()}};
+    if (a.axis == trade::Axis::atmosphere) {
+      ojson names = ojson::array();
+      for (const double m : a.values) names.push_back(model::atmosphere_label(static_cast<model::AtmosphereModel>(static_cast<int>(m))));
+      aj["values"] = names;
+    } else {
+      aj["min"] = *std::min_element(a.values.begin(), a.values.end());
+      aj["max"] = *std::max_element(a.values.begin(), a.values.end());
+    }
+    axes.push_back(aj);
+  }
+  doc["axes"] = axes;
+  doc["methods"] = {
+      {"equilibria_and_verdicts", tc.spec.sun == model::SunDirection::orbit_normal
+                                      ? "closed form (Eqs. 28-31, margins 57-64)"
+                                      : "numerical (root finding on the sphere, damped-linearization eigenvalues)"},
+      {"k_min", "closed form (margins with the control potential, Sec. V.C)"},
+      {"orbit_rate", "closed form (flat-plate solar force, drag of Eq. 17, Gauss' equation for a circular orbit)"},
+      {"optimum", "numerical (256-point scan per branch, then NLopt LN_COBYLA)"},
+      {"crossovers", "numerical (bisection on the log ratio)"},
+      {"density", "atmosphere model table (closed form per band)"}};
+
+  std::size_t errors_n = 0, raising = 0, target_raising = 0;
+  std::map<std::string, std::size_t> classes;
+  std::optional<std::size_t> best, least_gain, best_target, best_opt;
+  ojson error_points = ojson::array();
+  for (std::size_t i = 0; i < n; ++i) {
+    const PointDigest& d = digests[i];
+    if (!d.error.empty()) {
+      ++errors_n;
+      if (error_points.size() < 20) error_points.push_back({{"index", i}, {"error", d.error}});
+      continue;
+    }
+    ++classes[d.stable_class];
+    if (!std::isnan(d.best_km_per_day)) {
+      ++raising;
+      if (!best || d.best_km_per_day > digests[*best].best_km_per_day) best = i;
+    }
+    if (!std::isnan(d.target_k_min)) {
+      if (!least_gain || d.target_k_min < digests[*least_gain].target_k_min) least_gain = i;
+      if (d.target_raises) {
+        ++target_raising;
+        if (!best_target || d.target_km_per_day > digests[*best_target].target_km_per_day) best_target = i;
+      }
+    }
+    if (!std::isnan(d.optimum_km_per_day) &&
+        (!best_opt || d.optimum_km_per_day > digests[*best_opt].optimum_km_per_day)) {
+      best_opt = i;
+    }
+  }
+  doc["errors"] = errors_n;
+  if (errors_n) doc["error_points"] = error_points;
+  ojson cls;
+  for (const auto& [k, v] : classes) cls[k] = v;
+  doc["stable_class_counts"] = cls;
+  doc["points_with_stable_raising_equilibrium"] = raising;
+  if (best) {
+    ojson b = point_ref(tc, *best);
+    b["id"] = digests[*best].best_id;
+    b["km_per_day"] = digests[*best].best_km_per_day;
+    doc["best_uncontrolled_raising"] = b;
+  } else {
+    doc["best_uncontrolled_raising"] = nullptr;
+  }
+  if (tc.spec.target_type) {
+    ojson t;
+    t["type"] = equilibria::type_id(*tc.spec.target_type);
+    t["points_where_target_raises"] = target_raising;
+    if (least_gain) {
+      ojson g = point_ref(tc, *least_gain);
+      g["k_min"] = digests[*least_gain].target_k_min;
+      g["km_per_day"] = digests[*least_gain].target_km_per_day;
+      t["least_k_min"] = g;
+    }
+    if (best_target) {
+      ojson g = point_ref(tc, *best_target);
+      g["k_min"] = digests[*best_target].target_k_min;
+      g["km_per_day"] = digests[*best_target].target_km_per_day;
+      t["fastest_raising"] = g;
+    }
+    doc["target"] = t;
+  }
+  if (tc.spec.optimization) {
+    ojson o{{"gain_bound", tc.spec.optimization->gain_bound}};
+    if (tc.spec.optimization->max_spin_ratio) o["max_spin_ratio"] = *tc.spec.optimization->max_spin_ratio;
+    if (best_opt) {
+      // Re-evaluated from its index: the optimum is deterministic, so this is the recorded one.
+      ojson b = point_ref(tc, *best_opt);
+      b["optimum"] = optimum_json(*trade::evaluate_design_point(tc.spec, *best_opt).optimum);
+      o["best"] = b;
+    } else {
+      o["best"] = nullptr;
+    }
+    doc["optimization"] = o;
+  }
+  ojson prof;
+  prof["density"] = profile.density_from_model ? "atmosphere model at each altitude"
+                                               : "explicit density held at every altitude";
+  if (!profile.samples.empty()) {
+    prof["altitude_min"] = profile.samples.front().altitude;
+    prof["altitude_max"] = profile.samples.back().altitude;
+  }
+  ojson cross = ojson::array();
+  for (const trade::Crossover& c : profile.crossovers) cross.push_back({{"pair", c.pair}, {"altitude", c.altitude}});
+  prof["crossovers"] = cross;
+  doc["torque_crossovers"] = prof;
+
+  if (tc.map_axes) {
+    const auto [xa, ya] = *tc.map_axes;
+    ojson m{{"x", trade::axis_key(xa)}, {"y", trade::axis_key(ya)},
+            {"slice", "every other swept axis at its first value"}};
+    doc["maps"] = m;
+    for (std::size_t i = 0; i < n; ++i) {
+      const PointDigest& d = digests[i];
+      // Only the slice's points are decoded: every other axis at coordinate 0.
+      if (!d.error.empty() || !in_map_slice(tc.spec, i, xa, ya)) continue;
+      const trade::DesignPoint p = trade::design_point(tc.spec, i);
+      s.map.push_back({trade::axis_value(p, xa), trade::axis_value(p, ya), d.stable_class, d.target_k_min,
+                       d.best_km_per_day, d.target_km_per_day, i});
+    }
+  }
+  doc["units"] = {{"altitude", "m"},      {"cm_offset", "m"},        {"sail_area", "m^2"},   {"sail_mass", "kg"},
+                  {"bus_mass", "kg"},     {"density", "kg/m^3"},     {"k_min", "N m/rad"},   {"km_per_day", "km/day"},
+                  {"target_beta", "rad"}, {"gain_bound", "N m/rad"}, {"spin_ratio", "-"}};
+  return s;
+}
+
+std::string trade_summary_text(const TradeSummary& s) {
+  const ojson& d = s.document;
+  std::string out = fmt::format("trade study: {} design points, {} errors\n", d["points"].get<std::size_t>(),
+                                d["errors"].get<std::size_t>());
+  out += "stable class counts (best stable raising equilibrium, else first stable, at the point's spin):\n";
+  for (const auto& [k, v] : d["stable_class_counts"].items()) out += fmt::format("  {:<16} {}\n", k, v.get<std::size_t>());
+  out += fmt::format("points with a stable orbit-raising equilibrium without control: {}\n",
+                     d["points_with_stable_raising_equilibrium"].get<std::size_t>());
+  if (d["best_uncontrolled_raising"].is_object()) {
+    const ojson& b = d["best_uncontrolled_raising"];
+    out += fmt::format("  best: point {} ({}), {:.6g} km/day\n", b["index"].get<std::size_t>(), b["id"].get<std::string>(),
+                       b["km_per_day"].get<double>());
+  }
+  if (d.contains("target")) {
+    const ojson& t = d["target"];
+    out += fmt::format("target {}: raises the orbit at {} points\n", t["type"].get<std::string>(),
+                       t["points_where_target_raises"].get<std::size_t>());
+    if (t.contains("least_k_min")) {
+      out += fmt::format("  least k_min {:.6g} N m/rad at point {}\n", t["least_k_min"]["k_min"].get<double>(),
+                         t["least_k_min"]["index"].get<std::size_t>());
+    }
+    if (t.contains("fastest_raising")) {
+      out += fmt::format("  fastest raising {:.6g} km/day at point {} (k_min {:.6g} N m/rad)\n",
+                         t["fastest_raising"]["km_per_day"].get<double>(), t["fastest_raising"]["index"].get<std::size_t>(),
+                         t["fastest_raising"]["k_min"].get<double>());
+    }
+  }
+  if (d.contains("optimization")) {
+    const ojson& o = d["optimization"];
+    if (o["best"].is_object()) {
+      const ojson& b = o["best"]["optimum"];
+      out += fmt::format("optimum (k_n <= {:.6g} N m/rad): point {}, {} at beta {:.6g} rad, spin {:.6g}, {:.6g} km/day, "
+                         "k_min {:.6g} N m/rad, active constraint: {}\n",
+                         o["gain_bound"].get<double>(), o["best"]["index"].get<std::size_t>(), b["id"].get<std::string>(),
+                         b["beta"].get<double>(), b["spin_ratio"].get<double>(), b["km_per_day"].get<double>(),
+                         b["k_min"].get<double>(), b["active_constraint"].get<std::string>());
+    } else {
+      out += "optimum: no design point has a raising equilibrium within the gain bound\n";
+    }
+  }
+  out += fmt::format("torque crossovers ({}):\n", d["torque_crossovers"]["density"].get<std::string>());
+  for (const auto& c : d["torque_crossovers"]["crossovers"]) {
+    out += fmt::format("  {:<24} {:.1f} km\n", c["pair"].get<std::string>(), c["altitude"].get<double>() / 1e3);
+  }
+  return out;
+}
+
+}  // namespace sailcone::output

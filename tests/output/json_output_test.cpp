@@ -1,0 +1,73 @@
+// The versioned JSON documents: schema fields, content and determinism.
+#include "sailcone/output/json_output.hpp"
+
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "sailcone/config/case_config.hpp"
+#include "sailcone/equilibria/bifurcation.hpp"
+
+namespace sailcone::output {
+namespace {
+
+using nlohmann::json;
+
+TEST(JsonOutput, EquilibriaDocumentHasTheRequiredFields) {
+  const auto doc = equilibria_document(config::default_case(), analyze_spin(config::default_case(), -1.036));
+  EXPECT_EQ(doc["schema"], "sailcone.equilibria");
+  EXPECT_EQ(doc["schema_version"], schema_version);
+  ASSERT_EQ(doc["equilibria"].size(), 6u);
+  for (const auto& e : doc["equilibria"]) {
+    for (const char* key : {"type", "cos_beta_sign", "beta", "phi", "n_L", "margins", "stable", "verdict", "method"}) {
+      EXPECT_TRUE(e.contains(key)) << key;
+    }
+    EXPECT_EQ(e["n_L"].size(), 3u);
+    EXPECT_EQ(e["margins"].size(), 2u);
+  }
+  // Sec. V.B: III.A.2+ at beta = 0.524 is unstable, with margin 63a negative.
+  const auto& a2 = doc["equilibria"][3];
+  EXPECT_EQ(a2["type"], "III.A.2");
+  EXPECT_NEAR(a2["beta"].get<double>(), 0.524, 1e-9);
+  EXPECT_LT(a2["margins"]["63a"].get<double>(), 0.0);
+  EXPECT_FALSE(a2["stable"].get<bool>());
+}
+
+TEST(JsonOutput, ParamsDocumentCarriesUnitsAndSource) {
+  const auto doc = params_document(config::default_case());
+  EXPECT_EQ(doc["schema"], "sailcone.params");
+  EXPECT_EQ(doc["case"]["coefficient_source"], "physical");
+  EXPECT_EQ(doc["derived"]["tau_am"]["unit"], "N m");
+  EXPECT_EQ(doc["derived"]["orbit_rate"]["unit"], "rad/s");
+}
+
+TEST(JsonOutput, BifurcationDocumentParsesAndIsDeterministic) {
+  const Case c = config::default_case();
+  const auto grid = equilibria::spin_ratio_grid(-3.0, 3.0, 201);
+  BifurcationOptions o;
+  o.spin_ratio_min = -3.0;
+  o.spin_ratio_max = 3.0;
+  o.points = 201;
+  const BifurcationResult r = bifurcation(c, o);
+  ASSERT_EQ(r.spin_ratios, grid);
+  std::ostringstream a, b;
+  write_bifurcation_document(a, c, r);
+  write_bifurcation_document(b, c, r);
+  EXPECT_EQ(a.str(), b.str());
+  const json doc = json::parse(a.str());
+  EXPECT_EQ(doc["schema"], "sailcone.bifurcation");
+  EXPECT_EQ(doc["spins"].size(), grid.size());
+  EXPECT_EQ(doc["branches"].size(), 8u);
+  EXPECT_NEAR(doc["only_type_I_above_spin_ratio"].get<double>(), 0.72, 1e-9);
+  // Round-trip exact numbers: the grid values read back bit for bit.
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    EXPECT_EQ(doc["spins"][i]["spin_ratio"].get<double>(), grid[i]);
+    EXPECT_EQ(doc["spins"][i]["count"].get<std::size_t>(), doc["spins"][i]["equilibria"].size());
+  }
+  EXPECT_EQ(doc["spins"][100]["spin_ratio"].get<double>(), 0.0);
+  EXPECT_EQ(doc["spins"][100]["count"].get<int>(), 6);
+  EXPECT_EQ(doc["branches"][0]["birth_spin_ratio"].get<double>(), doc["branches"][0]["spin_ratio_interval"][1].get<double>());
+}
+
+}  // namespace
+}  // namespace sailcone::output
