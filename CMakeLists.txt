@@ -14,6 +14,9 @@ option(SAILCONE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SAILCONE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SAILCONE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SAILCONE_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
 option(SAILCONE_MPI "Split trade studies across MPI ranks (OpenMPI): mpirun -n K sailcone trade FILE" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -121,11 +124,13 @@ add_library(sailcone
 )
 add_library(sailcone::sailcone ALIAS sailcone)
 target_include_directories(sailcone PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(sailcone PRIVATE SAILCONE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sailcone
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt Threads::Threads
-  PRIVATE fmt::fmt Boost::iostreams Boost::filesystem sailcone_warnings)
+  PRIVATE fmt::fmt Boost::iostreams Boost::filesystem $<BUILD_INTERFACE:sailcone_warnings>)
+set_target_properties(sailcone PROPERTIES EXPORT_NAME sailcone)
 
 if(SAILCONE_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
@@ -152,6 +157,46 @@ target_link_libraries(sailcone_command_line
 add_executable(sailcone_cli app/main.cpp)
 set_target_properties(sailcone_cli PROPERTIES OUTPUT_NAME sailcone)
 target_link_libraries(sailcone_cli PRIVATE sailcone_command_line sailcone_warnings)
+
+# Installed: the library with its headers and an exported package (find_package(sailcone)),
+# the executable with its plot style, and a pkg-config file.
+install(TARGETS sailcone EXPORT sailcone_targets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS sailcone_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/sailcone DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "cli" EXCLUDE)
+install(FILES plots/bifurcation.gp DESTINATION ${CMAKE_INSTALL_DATADIR}/sailcone/plots)
+install(EXPORT sailcone_targets NAMESPACE sailcone:: FILE sailcone-targets.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sailcone)
+configure_package_config_file(cmake/sailcone-config.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sailcone-config.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sailcone)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sailcone-config-version.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sailcone-config.cmake ${CMAKE_CURRENT_BINARY_DIR}/sailcone-config-version.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sailcone)
+set(SAILCONE_PC_REQUIRES "eigen3 nlohmann_json nlopt fmt")
+set(SAILCONE_PC_LIBS_PRIVATE "-lboost_iostreams -lboost_filesystem -pthread")
+if(SAILCONE_MPI)
+  string(APPEND SAILCONE_PC_REQUIRES " ompi-cxx")
+endif()
+configure_file(cmake/sailcone.pc.in ${CMAKE_CURRENT_BINARY_DIR}/sailcone.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sailcone.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# API reference: cmake --build --preset release --target docs (Doxygen, public headers).
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(DOXYGEN_PROJECT_NAME sailcone)
+  set(DOXYGEN_PROJECT_NUMBER ${PROJECT_VERSION})
+  set(DOXYGEN_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/docs/api)
+  set(DOXYGEN_EXTRACT_ALL YES)
+  set(DOXYGEN_WARN_IF_UNDOCUMENTED NO)
+  set(DOXYGEN_WARN_AS_ERROR YES)
+  set(DOXYGEN_GENERATE_LATEX NO)
+  set(DOXYGEN_FULL_PATH_NAMES YES)
+  set(DOXYGEN_STRIP_FROM_PATH ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  set(DOXYGEN_EXCLUDE_PATTERNS */cli/*)
+  doxygen_add_docs(docs ${CMAKE_CURRENT_SOURCE_DIR}/include COMMENT "API reference (Doxygen) in build/*/docs/api")
+endif()
 
 if(SAILCONE_BUILD_TESTS)
   enable_testing()

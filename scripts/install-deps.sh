@@ -11,6 +11,7 @@ packages=(
   libcli11-dev libgtest-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin  # trade studies across MPI ranks (release preset)
   clang libclang-rt-14-dev   # the libFuzzer targets (preset fuzz)
+  doxygen                    # the API reference (target docs)
 )
 
 missing=()

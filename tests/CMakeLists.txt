@@ -2,6 +2,11 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(sailcone_tests
+  api/bifurcation_sweep_test.cpp
+  api/min_gain_analysis_test.cpp
+  api/spin_analysis_test.cpp
+  api/verification_run_test.cpp
+  cli/translate_fields_test.cpp
   support/paper_reference.cpp
   model/coefficients_test.cpp
   model/torques_test.cpp
@@ -59,3 +64,12 @@ if(SAILCONE_SANITIZE)
   target_compile_definitions(sailcone_tests PRIVATE SAILCONE_SANITIZED_TESTS)
 endif()
 gtest_discover_tests(sailcone_tests DISCOVERY_TIMEOUT 60)
+
+# The installed package, used from a downstream CMake project (find_package(sailcone)).
+# Not under the sanitizers: the downstream project links without their runtime.
+if(NOT SAILCONE_SANITIZE)
+add_test(NAME Package.InstallAndUseDownstream
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_test -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.cmake)
+set_tests_properties(Package.InstallAndUseDownstream PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+endif()
