@@ -9,6 +9,9 @@ add_executable(sailcone_tests
   cli/translate_fields_test.cpp
   support/paper_reference.cpp
   model/coefficients_test.cpp
+  model/derived_test.cpp
+  model/design_test.cpp
+  control/potential_control_test.cpp
   model/torques_test.cpp
   model/potential_test.cpp
   model/sun_test.cpp

@@ -199,7 +199,7 @@ model::Design parse_design(const json& craft, const json& orbit, const json& env
                                 "must be >= 0 [m]");
   }
   from_bus = bus.has_value();
-  c.cm_offset = r_c ? *r_c : *bus * c.bus_mass / (c.sail_mass + c.bus_mass);
+  c.cm_offset = r_c ? *r_c : model::cm_offset_for_bus_position(*bus, c.sail_mass, c.bus_mass);
   c.drag_coefficient = *sc("drag_coefficient");
   c.specular_fraction = *sc("specular_fraction");
   c.inertia_normal = sc("inertia_normal");
@@ -218,7 +218,7 @@ model::Design parse_design(const json& craft, const json& orbit, const json& env
   if (density) {
     d.environment.density = *density;
   } else if (d.environment.atmosphere) {
-    d.environment.density = model::atmosphere_density(*d.environment.atmosphere, d.orbit.altitude);
+    model::resolve_density(d.environment, d.orbit.altitude, "orbit.altitude");
   } else {
     fail("environment.density", fmt::format("required key is missing (must be >= 0 [kg/m^3]; or name a model in "
                                             "environment.atmosphere: {})", atmosphere_choices()));

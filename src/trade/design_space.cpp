@@ -71,9 +71,7 @@ DesignPoint design_point(const TradeSpec& spec, std::size_t index) {
     env.atmosphere = a;
     env.density_explicit = false;
   }
-  if (env.atmosphere && !env.density_explicit) {
-    env.density = model::atmosphere_density(*env.atmosphere, p.design.orbit.altitude, "trade.sweep.altitude");
-  }
+  model::resolve_density(env, p.design.orbit.altitude, "trade.sweep.altitude");
   p.spin_ratio = has(Axis::spin_ratio) ? get(Axis::spin_ratio) : 0.0;
   if (has(Axis::target_beta)) p.target_beta = get(Axis::target_beta);
   return p;

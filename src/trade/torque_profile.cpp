@@ -15,9 +15,7 @@ namespace {
 TorqueSample sample(const model::Design& base, double altitude) {
   model::Design d = base;
   d.orbit.altitude = altitude;
-  if (d.environment.atmosphere && !d.environment.density_explicit) {
-    d.environment.density = model::atmosphere_density(*d.environment.atmosphere, altitude);
-  }
+  model::resolve_density(d.environment, altitude, "orbit.altitude");
   const model::Coefficients k = model::coefficients_from_design(d);
   return {altitude, k.tau_am, k.tau_sm, 3.0 * std::abs(k.tau_gm())};
 }

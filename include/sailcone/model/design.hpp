@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <string_view>
 
 #include "sailcone/model/atmosphere.hpp"
 
@@ -45,6 +46,13 @@ struct Design {
 
 /// [m] distance of the bus from the sail plane that gives the c.m. offset r_c:
 /// m_bus d = (m_sail + m_bus) r_c.
-double bus_position_for_cm_offset(double cm_offset, double sail_mass, double bus_mass);
+[[nodiscard]] double bus_position_for_cm_offset(double cm_offset, double sail_mass, double bus_mass);
+/// [m] the c.m. offset r_c of a bus at distance d from the sail plane (the inverse).
+[[nodiscard]] double cm_offset_for_bus_position(double bus_position, double sail_mass, double bus_mass);
+
+/// The one rule for the density: an explicit density stands; otherwise the atmosphere model
+/// gives it at `altitude` [m] (an altitude outside the model's table throws
+/// std::invalid_argument naming `key`). Without either the density is left as it is.
+void resolve_density(Environment& env, double altitude, std::string_view key);
 
 }  // namespace sailcone::model
