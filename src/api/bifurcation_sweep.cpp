@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sailcone/api/validation.hpp"
+
 #include <fmt/format.h>
 
 namespace sailcone {
@@ -45,13 +47,7 @@ void BifurcationOptions::validate(const Case& c) const {
 }
 
 bool BifurcationOptions::is_valid(const Case& c, std::string* error) const {
-  try {
-    validate(c);
-    return true;
-  } catch (const std::invalid_argument& e) {
-    if (error) *error = e.what();
-    return false;
-  }
+  return detail::valid_by([&] { validate(c); }, error);
 }
 
 SpinAnalysis BifurcationResult::spin(std::size_t i) const {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sailcone/api/validation.hpp"
+
 #include <fmt/format.h>
 
 #include "sailcone/api/spin_analysis.hpp"
@@ -14,17 +16,6 @@ namespace {
 
 /// The global picture is drawn at twice k_min unless a gain is chosen (0 when already stable).
 constexpr double default_gain_factor = 2.0;
-
-template <class T>
-bool valid(const T& options, std::string* error) {
-  try {
-    options.validate();
-    return true;
-  } catch (const std::invalid_argument& e) {
-    if (error) *error = e.what();
-    return false;
-  }
-}
 
 }  // namespace
 
@@ -41,7 +32,7 @@ void MinGainOptions::validate() const {
   SpinOptions{false, damping_gain}.validate();
 }
 
-bool MinGainOptions::is_valid(std::string* error) const { return valid(*this, error); }
+bool MinGainOptions::is_valid(std::string* error) const { return detail::valid_by([&] { validate(); }, error); }
 
 void RobustGainOptions::validate() const {
   if (!(std::isfinite(pointing_tolerance) && pointing_tolerance > 0.0 && pointing_tolerance < constants::pi)) {
@@ -49,7 +40,7 @@ void RobustGainOptions::validate() const {
   }
 }
 
-bool RobustGainOptions::is_valid(std::string* error) const { return valid(*this, error); }
+bool RobustGainOptions::is_valid(std::string* error) const { return detail::valid_by([&] { validate(); }, error); }
 
 bool MinGainAnalysis::failed() const {
   if (!result.agree) return true;

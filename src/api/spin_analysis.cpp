@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sailcone/api/validation.hpp"
+
 #include <fmt/format.h>
 
 #include "sailcone/equilibria/closed_form.hpp"
@@ -32,13 +34,7 @@ void SpinOptions::validate() const {
 }
 
 bool SpinOptions::is_valid(std::string* error) const {
-  try {
-    validate();
-    return true;
-  } catch (const std::invalid_argument& e) {
-    if (error) *error = e.what();
-    return false;
-  }
+  return detail::valid_by([&] { validate(); }, error);
 }
 
 std::string Equilibrium::type_id() const {

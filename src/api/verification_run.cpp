@@ -5,6 +5,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "sailcone/api/validation.hpp"
+
 #include <fmt/format.h>
 
 namespace sailcone {
@@ -41,13 +43,7 @@ void VerifyOptions::validate(const Case& c) const {
 }
 
 bool VerifyOptions::is_valid(const Case& c, std::string* error) const {
-  try {
-    validate(c);
-    return true;
-  } catch (const std::invalid_argument& e) {
-    if (error) *error = e.what();
-    return false;
-  }
+  return detail::valid_by([&] { validate(c); }, error);
 }
 
 VerificationResult verify(const Case& c, const VerifyOptions& options) {
