@@ -61,6 +61,7 @@ sailcone_embed(embedded_style plots/bifurcation.gp sailcone::plot embedded_plot_
 
 # The library: every analysis, reader, writer and plot. No CLI11 here.
 add_library(sailcone
+  src/api/bifurcation_curves.cpp
   src/api/bifurcation_sweep.cpp
   src/api/cases.cpp
   src/api/method.cpp

@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(sailcone_tests
+  api/bifurcation_curves_test.cpp
   api/bifurcation_sweep_test.cpp
   api/min_gain_analysis_test.cpp
   api/spin_analysis_test.cpp
@@ -39,6 +40,14 @@ add_executable(sailcone_tests
   config/uncertainty_config_test.cpp
   output/json_output_test.cpp
   plot/bifurcation_plot_test.cpp
+  plot/min_gain_plot_test.cpp
+  plot/simulation_plot_test.cpp
+  plot/trade_maps_test.cpp
+  output/control_json_test.cpp
+  output/simulation_output_test.cpp
+  output/text_report_test.cpp
+  output/trade_output_test.cpp
+  config/simulation_config_test.cpp
   cli/app_test.cpp
   cli/bad_input_test.cpp
   cli/outputs_test.cpp
@@ -67,6 +76,17 @@ if(SAILCONE_SANITIZE)
   target_compile_definitions(sailcone_tests PRIVATE SAILCONE_SANITIZED_TESTS)
 endif()
 gtest_discover_tests(sailcone_tests DISCOVERY_TIMEOUT 60)
+
+# The MPI transport on three ranks (root may run MPI programs only with OpenMPI's consent
+# variables; oversubscription lets three ranks share fewer cores).
+if(SAILCONE_MPI)
+  add_executable(sailcone_mpi_transport_test trade/mpi_transport_test.cpp)
+  target_link_libraries(sailcone_mpi_transport_test PRIVATE sailcone GTest::gtest GTest::gtest_main sailcone_warnings)
+  add_test(NAME MpiTransport.ThreeRanks
+           COMMAND ${MPIEXEC_EXECUTABLE} -n 3 $<TARGET_FILE:sailcone_mpi_transport_test>)
+  set_tests_properties(MpiTransport.ThreeRanks PROPERTIES TIMEOUT 120 ENVIRONMENT
+    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endif()
 
 # The installed package, used from a downstream CMake project (find_package(sailcone)).
 # Not under the sanitizers: the downstream project links without their runtime.

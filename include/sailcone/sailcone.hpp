@@ -16,6 +16,7 @@
 // value) and is_valid(). SI units and radians throughout; spins as omega_no/omega_o.
 #pragma once
 
+#include "sailcone/api/bifurcation_curves.hpp"
 #include "sailcone/api/bifurcation_sweep.hpp"
 #include "sailcone/api/cases.hpp"
 #include "sailcone/api/method.hpp"

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "sailcone/api/spin_analysis.hpp"
+#include "sailcone/control/controlled_margins.hpp"
 #include "sailcone/constants.hpp"
 
 namespace sailcone {
@@ -56,6 +57,7 @@ MinGainAnalysis min_gain(const Case& c, const MinGainOptions& options) {
   a.damping_gain = options.damping_gain;
   a.chosen_gain = options.gain ? *options.gain : default_gain_factor * a.result.k_min;
   a.picture = control::global_picture(k, c.sun, target, a.chosen_gain, options.damping_gain);
+  if (a.result.target.closed) a.chosen_gain_margins = control::controlled_margins(k, *a.result.target.closed, a.chosen_gain);
   if (options.unique_range) {
     a.unique = control::unique_stable_gain(k, c.sun, target, options.damping_gain, options.unique_range->first,
                                            options.unique_range->second);

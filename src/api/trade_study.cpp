@@ -122,7 +122,9 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
   }
   const auto [lo, hi] = trade::default_profile_range(tc.spec.base);
   r.profile = trade::torque_profile(tc.spec.base, lo, hi, profile_samples);
-  r.summary = output::trade_summary(tc, digests, *r.profile);
+  r.summary = output::trade_summary(tc, digests, *r.profile, [&tc](std::size_t index) {
+    return *trade::evaluate_design_point(tc.spec, index).optimum;
+  });
   output::write_file_atomically(dir / "summary.json", r.summary->document.dump(2) + "\n");
   return r;
 }

@@ -80,7 +80,9 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
       output::write_bifurcation_document(json.stream(), k, r);
       json.commit();
     }
-    plot::write_bifurcation_plot(k, r, axis, dir / "bifurcation.png", dir / "bifurcation.svg");
+    plot::BifurcationPlotOptions plot_options;
+    plot_options.y_axis = axis;
+    plot::write_bifurcation_plot(k, r, plot_options, dir / "bifurcation.png", dir / "bifurcation.svg");
     if (!r.closed_form) {
       out << fmt::format("closed forms not applicable ({}); numerical engine: {} spins\n", r.method.reason,
                          r.spin_ratios.size());

@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
-#include "sailcone/control/controlled_margins.hpp"
 #include "sailcone/control/potential_control.hpp"
 
 namespace sailcone::output {
@@ -53,9 +52,9 @@ ojson min_gain_document(const Case& c, const MinGainAnalysis& r) {
   j["k_min"] = km;
   ojson gp;
   gp["gain"] = r.chosen_gain;
-  if (m.target.closed) gp["closed_form_margins"] = ojson::object();
-  if (m.target.closed) {
-    const auto cm = control::controlled_margins(k, *m.target.closed, r.chosen_gain);
+  if (r.chosen_gain_margins) {
+    const equilibria::StabilityMargins& cm = *r.chosen_gain_margins;
+    gp["closed_form_margins"] = ojson::object();
     for (const auto& cond : cm.conditions) gp["closed_form_margins"][std::string(cond.id)] = cond.value;
     gp["closed_form_verdict"] = equilibria::verdict_label(cm.verdict);
   }

@@ -323,7 +323,7 @@ std::vector<PointDigest> digests_from_file(const std::filesystem::path& records,
 }
 
 TradeSummary trade_summary(const config::TradeConfig& tc, const std::vector<PointDigest>& digests,
-                           const trade::TorqueProfile& profile) {
+                           const trade::TorqueProfile& profile, const OptimumAt& optimum_at) {
   const std::size_t n = trade::point_count(tc.spec);
   if (digests.size() != n) throw std::logic_error("trade_summary: one digest per point is needed");
   TradeSummary s;
@@ -421,9 +421,9 @@ TradeSummary trade_summary(const config::TradeConfig& tc, const std::vector<Poin
     ojson o{{"gain_bound", tc.spec.optimization->gain_bound}};
     if (tc.spec.optimization->max_spin_ratio) o["max_spin_ratio"] = *tc.spec.optimization->max_spin_ratio;
     if (best_opt) {
-      // Re-evaluated from its index: the optimum is deterministic, so this is the recorded one.
+      // From the analysis by its index: the optimum is deterministic, so this is the recorded one.
       ojson b = point_ref(tc, *best_opt);
-      b["optimum"] = optimum_json(*trade::evaluate_design_point(tc.spec, *best_opt).optimum);
+      b["optimum"] = optimum_json(optimum_at(*best_opt));
       o["best"] = b;
     } else {
       o["best"] = nullptr;

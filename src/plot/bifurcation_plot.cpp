@@ -8,9 +8,7 @@
 #include <fmt/format.h>
 #include <gnuplot-iostream.h>
 
-#include "sailcone/equilibria/bifurcation.hpp"
-#include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/equilibria/stability.hpp"
+#include "sailcone/equilibria/equilibrium.hpp"
 #include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/io_error.hpp"
 
@@ -56,38 +54,6 @@ std::string shell_quote(const std::filesystem::path& p) {
   return out + "'";
 }
 
-std::vector<double> decimate(const std::vector<double>& grid, std::size_t max_samples) {
-  if (grid.size() <= max_samples || max_samples < 2) return grid;
-  std::vector<double> out;
-  const std::size_t stride = (grid.size() + max_samples - 2) / (max_samples - 1);
-  for (std::size_t i = 0; i < grid.size(); i += stride) out.push_back(grid[i]);
-  if (out.back() != grid.back()) out.push_back(grid.back());
-  if (grid.front() < 0.0 && grid.back() > 0.0) out.push_back(0.0);
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
-/// Adds one branch, coloured piece by piece by the verdict at each piece's midpoint, so a
-/// stability change between two samples falls at the exact threshold sample.
-void add_branch(Series& series, const model::Coefficients& k, EquilibriumType type, int sign,
-                const std::vector<double>& xs, const std::vector<double>& ys) {
-  Polyline current;
-  bool current_stable = false;
-  for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
-    const double mid = 0.5 * (xs[i] + xs[i + 1]) * k.orbit_rate;
-    const bool stable =
-        equilibria::closed_form_margins(k, type, sign, mid).verdict == Verdict::stable;
-    if (current.empty() || stable != current_stable) {
-      if (!current.empty()) (current_stable ? series.stable : series.unstable).push_back(current);
-      current = {{xs[i], ys[i]}};
-      current_stable = stable;
-    }
-    current.push_back({xs[i + 1], ys[i + 1]});
-  }
-  if (current.size() > 1) (current_stable ? series.stable : series.unstable).push_back(current);
-}
-
 void write_block(std::ostringstream& s, std::string_view name, const std::vector<Polyline>& lines) {
   s << '$' << name << " << EOD\n";
   for (const Polyline& l : lines) {
@@ -122,59 +88,40 @@ std::vector<PlotPoint> disagreement_points(const model::Case& c,
   return out;
 }
 
-std::string bifurcation_plot_script(const model::Case& c, const std::vector<double>& grid,
+std::string bifurcation_plot_script(const model::Case& c, const BifurcationCurves& curves,
                                     const BifurcationPlotOptions& options,
                                     const std::filesystem::path& png,
                                     const std::filesystem::path& svg) {
   const model::Coefficients& k = c.coefficients;
   const YAxis axis = options.y_axis;
-  const double x_min = grid.front();
-  const double x_max = grid.back();
-  const std::vector<double> xs = decimate(grid, options.max_samples);
-  const auto th = equilibria::type_i_thresholds(k);
-  const double th_a = th.i_a_stable_above / k.orbit_rate;
-  const double th_b = th.i_b_stable_below / k.orbit_rate;
-  auto inside = [&](double x) { return x >= x_min && x <= x_max; };
+  const double x_min = curves.spin_ratio_min;
+  const double x_max = curves.spin_ratio_max;
 
   Series series;
   std::ostringstream labels;
   std::vector<Point> ends;
   std::vector<Point> changes;
 
-  // Type I exist at every spin; add the exact thresholds so the colour changes there.
-  for (const auto& [type, sign] : {std::pair{EquilibriumType::i_a, +1}, std::pair{EquilibriumType::i_b, -1}}) {
-    std::vector<double> bx = xs;
-    const double t = sign > 0 ? th_a : th_b;
-    if (inside(t)) bx.push_back(t);
-    std::sort(bx.begin(), bx.end());
-    bx.erase(std::unique(bx.begin(), bx.end()), bx.end());
-    const double y = y_of(sign, axis);
-    add_branch(series, k, type, sign, bx, std::vector<double>(bx.size(), y));
-    if (inside(t)) changes.push_back({t, y});
-    const double ly = axis == YAxis::cos_beta ? y + 0.07 * sign : y - 0.12 * sign;
-    labels << fmt::format("set label \"{}\" at {},{} right font ',11' tc rgb '#000000'\n",
-                          sign > 0 ? "I.A" : "I.B", x_max - 0.02 * (x_max - x_min), ly);
-  }
-
-  for (const equilibria::Branch& b : equilibria::type_iii_branches(k)) {
-    if (b.degenerate || !(b.spin_lo < b.spin_hi)) continue;
-    const double lo = b.spin_lo / k.orbit_rate;
-    const double hi = b.spin_hi / k.orbit_rate;
-    const double end = b.end_spin / k.orbit_rate;
-    std::vector<double> bx;
-    for (double x : {lo, hi}) {
-      if (inside(x)) bx.push_back(x);
+  for (const BranchCurve& b : curves.branches) {
+    for (const CurvePiece& piece : b.pieces) {
+      Polyline line;
+      line.reserve(piece.spin_ratio.size());
+      for (std::size_t i = 0; i < piece.spin_ratio.size(); ++i) {
+        line.push_back({piece.spin_ratio[i], y_of(piece.cos_beta[i], axis)});
+      }
+      (piece.stable ? series.stable : series.unstable).push_back(std::move(line));
     }
-    for (double x : xs) {
-      if (x > lo && x < hi) bx.push_back(x);
+    const bool type_i = b.type == EquilibriumType::i_a || b.type == EquilibriumType::i_b;
+    if (type_i) {
+      const double y = y_of(b.cos_beta_sign, axis);
+      if (b.threshold_spin_ratio) changes.push_back({*b.threshold_spin_ratio, y});
+      const double ly = axis == YAxis::cos_beta ? y + 0.07 * b.cos_beta_sign : y - 0.12 * b.cos_beta_sign;
+      labels << fmt::format("set label \"{}\" at {},{} right font ',11' tc rgb '#000000'\n",
+                            b.cos_beta_sign > 0 ? "I.A" : "I.B", x_max - 0.02 * (x_max - x_min), ly);
+      continue;
     }
-    if (bx.size() < 2) continue;
-    std::sort(bx.begin(), bx.end());
-    bx.erase(std::unique(bx.begin(), bx.end()), bx.end());
-    std::vector<double> by;
-    for (double x : bx) by.push_back(y_of(x * k.orbit_rate * k.orbit_rate * k.inertia_normal / b.stiffness, axis));
-    add_branch(series, k, b.type, b.cos_beta_sign, bx, by);
-    if (inside(end)) {
+    const double end = b.end_spin_ratio;
+    if (b.end_inside) {
       ends.push_back({end, y_of(b.cos_beta_sign, axis)});
       const double ly = axis == YAxis::cos_beta ? b.cos_beta_sign * 1.12 : (b.cos_beta_sign > 0 ? -0.14 : 3.28);
       labels << fmt::format("set label \"{:.3f}\" at {},{} center font ',9' tc rgb '#b22222'\n", end, end, ly);
@@ -186,8 +133,8 @@ std::string bifurcation_plot_script(const model::Case& c, const std::vector<doub
                             : b.type == EquilibriumType::iii_a_2 ? 0.42
                                                                  : 0.80;
     double lx = fraction * end;
-    lx = std::clamp(lx, std::max(lo, x_min), std::min(hi, x_max));
-    const double ly = y_of(lx * k.orbit_rate * k.orbit_rate * k.inertia_normal / b.stiffness, axis);
+    lx = std::clamp(lx, std::max(b.spin_ratio_lo, x_min), std::min(b.spin_ratio_hi, x_max));
+    const double ly = y_of(b.cos_beta_at(lx), axis);
     labels << fmt::format("set label \"{}\" at {},{} left offset 0.6,0.7 font ',10' tc rgb '#202020'\n",
                           branch_label(b.type, b.cos_beta_sign), lx, ly);
   }
@@ -203,15 +150,11 @@ std::string bifurcation_plot_script(const model::Case& c, const std::vector<doub
   write_block(s, "disagree", bad.empty() ? std::vector<Polyline>{} : std::vector<Polyline>{bad});
 
   // Type II at zero spin, one marker per kind, filled when stable.
-  const bool zero_in = inside(0.0);
   const double y0 = y_of(0.0, axis);
-  auto ii_verdict = [&](EquilibriumType t) {
-    return equilibria::closed_form_margins(k, t, 0, 0.0).verdict == Verdict::stable;
-  };
-  const bool a1 = ii_verdict(EquilibriumType::ii_a_1);
-  const bool a2 = ii_verdict(EquilibriumType::ii_a_2);
-  const bool bb = ii_verdict(EquilibriumType::ii_b_nadir);
-  s << "$typeii << EOD\n" << (zero_in ? fmt::format("0 {}\n", y0) : "NaN NaN\n") << "EOD\n";
+  const bool a1 = curves.ii_a_1_stable;
+  const bool a2 = curves.ii_a_2_stable;
+  const bool bb = curves.ii_b_stable;
+  s << "$typeii << EOD\n" << (curves.zero_spin_inside ? fmt::format("0 {}\n", y0) : "NaN NaN\n") << "EOD\n";
 
   s << labels.str();
   const double tam = k.tau_am / k.torque_scale();
@@ -346,18 +289,19 @@ std::string png_and_svg_passes(const std::string& cmd, const std::filesystem::pa
                      png_width, png_height, quote(png), cmd, svg_width, svg_height, quote(svg), cmd);
 }
 
-void write_bifurcation_plot(const model::Case& c, const std::vector<double>& grid,
+void write_bifurcation_plot(const model::Case& c, const BifurcationCurves& curves,
                             const BifurcationPlotOptions& options, const std::filesystem::path& png,
                             const std::filesystem::path& svg) {
   run_gnuplot_two_outputs(
       [&](const auto& png_tmp, const auto& svg_tmp) {
-        return bifurcation_plot_script(c, grid, options, png_tmp, svg_tmp);
+        return bifurcation_plot_script(c, curves, options, png_tmp, svg_tmp);
       },
       png, svg);
 }
 
-void write_bifurcation_plot(const model::Case& c, const BifurcationResult& r, YAxis axis,
+void write_bifurcation_plot(const model::Case& c, const BifurcationResult& r, const BifurcationPlotOptions& options,
                             const std::filesystem::path& png, const std::filesystem::path& svg) {
+  const YAxis axis = options.y_axis;
   if (!r.closed_form) {
     std::vector<std::vector<numeric::NumericalEquilibrium>> per_spin;
     per_spin.reserve(r.stored.size());
@@ -369,15 +313,15 @@ void write_bifurcation_plot(const model::Case& c, const BifurcationResult& r, YA
     write_numerical_bifurcation_plot(c, r.spin_ratios, per_spin, axis, png, svg);
     return;
   }
-  BifurcationPlotOptions opt;
-  opt.y_axis = axis;
+  BifurcationPlotOptions opt = options;
   if (r.verified) {
     std::vector<numeric::SpinComparison> cmp;
     cmp.reserve(r.stored.size());
     for (const SpinAnalysis& s : r.stored) cmp.push_back(*s.comparison);
-    opt.disagreements = disagreement_points(c, cmp, axis);
+    const std::vector<PlotPoint> found = disagreement_points(c, cmp, axis);
+    opt.disagreements.insert(opt.disagreements.end(), found.begin(), found.end());
   }
-  write_bifurcation_plot(c, r.spin_ratios, opt, png, svg);
+  write_bifurcation_plot(c, bifurcation_curves(r, opt.max_samples), opt, png, svg);
 }
 
 }  // namespace sailcone::plot

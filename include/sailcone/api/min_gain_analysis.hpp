@@ -32,6 +32,9 @@ struct MinGainAnalysis {
   double damping_gain;                                   ///< [N m s/rad]
   double chosen_gain;                                    ///< [N m/rad] of the global picture
   control::GlobalPicture picture;
+  /// The target's closed-form margins with the control at chosen_gain (Eqs. 62-64 with k_n),
+  /// when the target is a closed-form equilibrium.
+  std::optional<equilibria::StabilityMargins> chosen_gain_margins;
   std::optional<control::UniqueGainSearch> unique;
   std::optional<control::ParameterBox> box;              ///< set by robust_gain()
   std::optional<control::RobustGainResult> robust;       ///< set by robust_gain()

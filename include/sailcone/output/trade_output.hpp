@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -55,9 +56,13 @@ struct TradeSummary {
   std::vector<MapCell> map;  ///< empty without map axes
 };
 
-/// The summary from every point's digest (index order).
+/// The full optimum of the point at an index (the analysis' answer; digests keep only its rate).
+using OptimumAt = std::function<trade::RaisingOptimum(std::size_t index)>;
+
+/// The summary from every point's digest (index order); `optimum_at` is asked once, for the
+/// point that ranks best, when the study optimizes.
 [[nodiscard]] TradeSummary trade_summary(const config::TradeConfig& tc, const std::vector<PointDigest>& digests,
-                                         const trade::TorqueProfile& profile);
+                                         const trade::TorqueProfile& profile, const OptimumAt& optimum_at);
 
 /// The text printed at the end of a study.
 [[nodiscard]] std::string trade_summary_text(const TradeSummary& s);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sailcone/api/bifurcation_curves.hpp"
 #include "sailcone/api/bifurcation_sweep.hpp"
 #include "sailcone/model/case.hpp"
 #include "sailcone/numeric/verification.hpp"
@@ -26,7 +27,8 @@ struct PlotPoint {
 struct BifurcationPlotOptions {
   YAxis y_axis = YAxis::cos_beta;
   std::size_t max_samples = 4001;  ///< grid points drawn at most (exact ends are always added)
-  std::vector<PlotPoint> disagreements;  ///< marked in red (bifurcation --verify)
+  std::vector<PlotPoint> disagreements;  ///< marked in red (bifurcation --verify); filled from the
+                                         ///< result's comparisons by write_bifurcation_plot
 };
 
 /// Where the closed form and the numerical engine disagree (or a root is missing on either
@@ -36,8 +38,9 @@ struct BifurcationPlotOptions {
                                                          YAxis axis);
 
 /// The complete gnuplot script (styling, data blocks, labels, two plot passes) that
-/// writes `png` and `svg`. A pure function, so that the figure's content is testable.
-[[nodiscard]] std::string bifurcation_plot_script(const model::Case& c, const std::vector<double>& grid,
+/// writes `png` and `svg`, drawing the curves of a closed-form sweep (bifurcation_curves).
+/// A pure function, so that the figure's content is testable.
+[[nodiscard]] std::string bifurcation_plot_script(const model::Case& c, const BifurcationCurves& curves,
                                                   const BifurcationPlotOptions& options,
                                                   const std::filesystem::path& png,
                                                   const std::filesystem::path& svg);
@@ -55,13 +58,13 @@ void write_numerical_bifurcation_plot(const model::Case& c, const std::vector<do
 
 /// Runs gnuplot on that script, writing both files atomically. Throws output::io_error when
 /// gnuplot cannot be run or does not produce the files.
-void write_bifurcation_plot(const model::Case& c, const std::vector<double>& grid,
+void write_bifurcation_plot(const model::Case& c, const BifurcationCurves& curves,
                             const BifurcationPlotOptions& options,
                             const std::filesystem::path& png, const std::filesystem::path& svg);
 
 /// The diagram of a sweep as analysed: closed-form branches (with the disagreements of a
 /// verified sweep marked), or the numerical engine's roots where the closed forms do not apply.
-void write_bifurcation_plot(const model::Case& c, const BifurcationResult& result, YAxis axis,
+void write_bifurcation_plot(const model::Case& c, const BifurcationResult& result, const BifurcationPlotOptions& options,
                             const std::filesystem::path& png, const std::filesystem::path& svg);
 
 [[nodiscard]] std::string_view embedded_plot_style();
