@@ -112,6 +112,7 @@ add_library(sailcone
   src/sim/attitude_dynamics.cpp
   src/sim/metrics.cpp
   src/sim/monte_carlo.cpp
+  src/sim/sample_statistics.cpp
   src/sim/simulator.cpp
   src/trade/design_optimization.cpp
   src/trade/design_point.cpp

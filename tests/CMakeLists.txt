@@ -32,6 +32,7 @@ add_executable(sailcone_tests
   sim/attitude_dynamics_test.cpp
   sim/metrics_test.cpp
   sim/monte_carlo_test.cpp
+  sim/sample_statistics_test.cpp
   model/solar_force_test.cpp
   model/atmosphere_test.cpp
   model/orbit_effect_test.cpp

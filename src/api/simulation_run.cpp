@@ -30,12 +30,13 @@ void MonteCarloOptions::validate(const config::SimulationSpec& spec) const {
 
 MonteCarloRun monte_carlo(const config::SimulationSpec& spec, const MonteCarloOptions& options) {
   options.validate(spec);
-  MonteCarloRun r{*spec.monte_carlo, {}};
+  MonteCarloRun r{*spec.monte_carlo, {}, {}};
   if (options.runs) r.spec.runs = *options.runs;
   if (options.seed) r.spec.seed = *options.seed;
   r.result = sim::run_monte_carlo(spec.plant, spec.initial_beta, spec.initial_phi, spec.initial_omega_BL_L,
                                   spec.initial_spin_ratio * spec.c.coefficients.orbit_rate, spec.integration,
                                   spec.metrics, r.spec, options.threads, options.progress);
+  r.statistics = sim::monte_carlo_statistics(r.result, spec.metrics.tolerances);
   return r;
 }
 

@@ -44,7 +44,7 @@ int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& 
   output::prepare_output_directory(dir, "out");
   options.progress = progress_bar(err);
   const MonteCarloRun r = monte_carlo(spec, options);
-  output::write_file_atomically(dir / "monte_carlo.json", output::monte_carlo_document(spec, r.spec, r.result).dump(2) + "\n");
+  output::write_file_atomically(dir / "monte_carlo.json", output::monte_carlo_document(spec, r).dump(2) + "\n");
   out << output::monte_carlo_text(r.result, r.spec);
   out << fmt::format("wrote {}/monte_carlo.json\n", a.out_dir);
   return exit_success;

@@ -95,20 +95,17 @@ std::string metrics_text(const sim::RunMetrics& m) {
 }
 
 namespace {
-ojson distribution(std::vector<double> v) {
-  if (v.empty()) return nullptr;
-  std::sort(v.begin(), v.end());
-  double mean = 0.0;
-  for (double x : v) mean += x / static_cast<double>(v.size());
-  double var = 0.0;
-  for (double x : v) var += (x - mean) * (x - mean) / static_cast<double>(v.size());
-  auto q = [&](double f) { return v[static_cast<std::size_t>(std::round(f * static_cast<double>(v.size() - 1)))]; };
-  return {{"mean", mean}, {"sd", std::sqrt(var)}, {"min", v.front()}, {"p05", q(0.05)}, {"p50", q(0.5)},
-          {"p95", q(0.95)}, {"max", v.back()}, {"count", v.size()}};
+ojson statistics_json(const std::optional<sim::SampleStatistics>& s) {
+  if (!s) return nullptr;
+  return {{"mean", s->mean}, {"sd", s->sd}, {"min", s->min}, {"p05", s->p05}, {"p50", s->p50},
+          {"p95", s->p95}, {"max", s->max}, {"count", s->count}};
 }
 }  // namespace
 
-ojson monte_carlo_document(const config::SimulationSpec& spec, const sim::MonteCarloSpec& mc, const sim::MonteCarloResult& r) {
+ojson monte_carlo_document(const config::SimulationSpec& spec, const MonteCarloRun& run) {
+  const sim::MonteCarloSpec& mc = run.spec;
+  const sim::MonteCarloResult& r = run.result;
+  const sim::MonteCarloStatistics& st = run.statistics;
   ojson j = document_header("sailcone.monte_carlo");
   j["case"] = case_json(spec.c);
   j["gain_convention"] = control::gain_convention;
@@ -119,36 +116,26 @@ ojson monte_carlo_document(const config::SimulationSpec& spec, const sim::MonteC
   j["share_reached_target"] = r.share_reached;
   j["rhs_calls"] = r.rhs_calls;
   j["units"] = {{"angles", "rad"}, {"orbit", "orbits"}, {"torque", "N m"}};
-  auto collect = [&](auto f) {
-    std::vector<double> v;
-    for (const auto& run : r.runs) {
-      const auto x = f(run);
-      if (x) v.push_back(*x);
-    }
-    return distribution(v);
-  };
   ojson d;
-  d["final_error"] = collect([](const auto& x) { return std::optional<double>(x.final_error); });
-  d["final_beta"] = collect([](const auto& x) { return std::optional<double>(x.metrics.final_beta); });
-  d["steady_mean_error"] = collect([](const auto& x) { return std::optional<double>(x.metrics.steady_mean_error); });
-  d["steady_ripple"] = collect([](const auto& x) { return std::optional<double>(x.metrics.steady_ripple); });
-  d["peak_control_torque"] = collect([](const auto& x) { return std::optional<double>(x.metrics.peak_control_torque); });
-  d["mean_control_torque"] = collect([](const auto& x) { return std::optional<double>(x.metrics.mean_control_torque); });
-  for (std::size_t t = 0; t < spec.metrics.tolerances.size(); ++t) {
-    std::size_t never = 0;
-    for (const auto& run : r.runs) never += run.metrics.settle[t].orbit ? 0 : 1;
-    d[fmt::format("settle_orbit_{:.3g}_deg", spec.metrics.tolerances[t] * 180.0 / constants::pi)] = {
-        {"distribution", collect([t](const auto& x) { return x.metrics.settle[t].orbit; })}, {"never", never}};
+  d["final_error"] = statistics_json(st.final_error);
+  d["final_beta"] = statistics_json(st.final_beta);
+  d["steady_mean_error"] = statistics_json(st.steady_mean_error);
+  d["steady_ripple"] = statistics_json(st.steady_ripple);
+  d["peak_control_torque"] = statistics_json(st.peak_control_torque);
+  d["mean_control_torque"] = statistics_json(st.mean_control_torque);
+  for (const auto& s : st.settle) {
+    d[fmt::format("settle_orbit_{:.3g}_deg", s.tolerance * 180.0 / constants::pi)] = {
+        {"distribution", statistics_json(s.orbit)}, {"never", s.never}};
   }
   j["distributions"] = std::move(d);
   ojson runs = ojson::array();
-  for (const auto& run : r.runs) {
-    runs.push_back({{"initial_beta", run.initial_beta}, {"initial_phi", run.initial_phi},
-                    {"spin_setpoint_error", run.imperfections.spin_setpoint_error},
-                    {"misalign_rotation", run.imperfections.misalign_rotation},
-                    {"misalign_tilt", run.imperfections.misalign_tilt}, {"sun_offset", run.imperfections.sun_offset},
-                    {"final_error", run.final_error}, {"reached_target", run.reached_target},
-                    {"reached", run.metrics.reached}});
+  for (const auto& x : r.runs) {
+    runs.push_back({{"initial_beta", x.initial_beta}, {"initial_phi", x.initial_phi},
+                    {"spin_setpoint_error", x.imperfections.spin_setpoint_error},
+                    {"misalign_rotation", x.imperfections.misalign_rotation},
+                    {"misalign_tilt", x.imperfections.misalign_tilt}, {"sun_offset", x.imperfections.sun_offset},
+                    {"final_error", x.final_error}, {"reached_target", x.reached_target},
+                    {"reached", x.metrics.reached}});
   }
   j["run_records"] = std::move(runs);
   return j;

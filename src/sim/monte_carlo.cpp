@@ -77,4 +77,28 @@ MonteCarloResult run_monte_carlo(const Plant& base, double base_beta, double bas
   return out;
 }
 
+MonteCarloStatistics monte_carlo_statistics(const MonteCarloResult& r, const std::vector<double>& tolerances) {
+  auto collect = [&](auto f) {
+    std::vector<double> v;
+    v.reserve(r.runs.size());
+    for (const MonteCarloRun& run : r.runs) {
+      if (const std::optional<double> x = f(run)) v.push_back(*x);
+    }
+    return sample_statistics(std::move(v));
+  };
+  MonteCarloStatistics s;
+  s.final_error = collect([](const MonteCarloRun& x) { return std::optional<double>(x.final_error); });
+  s.final_beta = collect([](const MonteCarloRun& x) { return std::optional<double>(x.metrics.final_beta); });
+  s.steady_mean_error = collect([](const MonteCarloRun& x) { return std::optional<double>(x.metrics.steady_mean_error); });
+  s.steady_ripple = collect([](const MonteCarloRun& x) { return std::optional<double>(x.metrics.steady_ripple); });
+  s.peak_control_torque = collect([](const MonteCarloRun& x) { return std::optional<double>(x.metrics.peak_control_torque); });
+  s.mean_control_torque = collect([](const MonteCarloRun& x) { return std::optional<double>(x.metrics.mean_control_torque); });
+  for (std::size_t t = 0; t < tolerances.size(); ++t) {
+    std::size_t never = 0;
+    for (const MonteCarloRun& run : r.runs) never += run.metrics.settle.at(t).orbit ? 0 : 1;
+    s.settle.push_back({tolerances[t], collect([t](const MonteCarloRun& x) { return x.metrics.settle.at(t).orbit; }), never});
+  }
+  return s;
+}
+
 }  // namespace sailcone::sim

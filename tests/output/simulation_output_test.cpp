@@ -119,7 +119,7 @@ TEST(SimulationOutput, MonteCarloDocumentSummarizesEveryRun) {
   o.runs = 5;
   o.threads = 1;
   const MonteCarloRun mc = monte_carlo(spec, o);
-  const json j = monte_carlo_document(spec, mc.spec, mc.result);
+  const json j = monte_carlo_document(spec, mc);
   EXPECT_EQ(j["schema"], "sailcone.monte_carlo");
   EXPECT_EQ(j["runs"].get<std::size_t>(), 5u);
   ASSERT_EQ(j["run_records"].size(), 5u);

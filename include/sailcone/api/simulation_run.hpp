@@ -37,6 +37,7 @@ struct MonteCarloOptions {
 struct MonteCarloRun {
   sim::MonteCarloSpec spec;             ///< as run (with the overrides)
   sim::MonteCarloResult result;
+  sim::MonteCarloStatistics statistics; ///< every metric's distribution over the runs
 };
 
 [[nodiscard]] MonteCarloRun monte_carlo(const config::SimulationSpec& spec, const MonteCarloOptions& options = {});

@@ -5,9 +5,11 @@
 
 #include <ostream>
 
+#include "sailcone/api/simulation_run.hpp"
 #include "sailcone/output/json_output.hpp"
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/sim/metrics.hpp"
+#include "sailcone/sim/monte_carlo.hpp"
 
 namespace sailcone::output {
 
@@ -16,8 +18,7 @@ void write_trajectory_json(std::ostream& out, const config::SimulationSpec& spec
 [[nodiscard]] ojson metrics_document(const config::SimulationSpec& spec, const sim::RunMetrics& m);
 [[nodiscard]] std::string metrics_text(const sim::RunMetrics& m);
 /// `sailcone.monte_carlo`: the distribution of every metric and the share that reached the target.
-[[nodiscard]] ojson monte_carlo_document(const config::SimulationSpec& spec, const sim::MonteCarloSpec& mc,
-                                         const sim::MonteCarloResult& r);
+[[nodiscard]] ojson monte_carlo_document(const config::SimulationSpec& spec, const MonteCarloRun& run);
 [[nodiscard]] std::string monte_carlo_text(const sim::MonteCarloResult& r, const sim::MonteCarloSpec& mc);
 
 }  // namespace sailcone::output

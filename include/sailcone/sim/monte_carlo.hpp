@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sailcone/sim/metrics.hpp"
+#include "sailcone/sim/sample_statistics.hpp"
 #include "sailcone/sim/simulator.hpp"
 
 namespace sailcone::sim {
@@ -51,6 +52,26 @@ struct MonteCarloResult {
   long rhs_calls;
   unsigned threads;
 };
+
+/// The distribution of every metric over the runs.
+struct MonteCarloStatistics {
+  std::optional<SampleStatistics> final_error;          ///< [rad] from the reference
+  std::optional<SampleStatistics> final_beta;           ///< [rad]
+  std::optional<SampleStatistics> steady_mean_error;    ///< [rad]
+  std::optional<SampleStatistics> steady_ripple;        ///< [rad] peak-to-peak
+  std::optional<SampleStatistics> peak_control_torque;  ///< [N m]
+  std::optional<SampleStatistics> mean_control_torque;  ///< [N m]
+  struct Settle {
+    double tolerance;                                   ///< [rad]
+    std::optional<SampleStatistics> orbit;              ///< [orbits] over the runs that settle
+    std::size_t never;                                  ///< runs that never stay within it
+  };
+  std::vector<Settle> settle;                           ///< one per metrics tolerance
+};
+
+/// `tolerances` [rad]: the metrics' settle tolerances, in the order of RunMetrics::settle.
+[[nodiscard]] MonteCarloStatistics monte_carlo_statistics(const MonteCarloResult& r,
+                                                          const std::vector<double>& tolerances);
 
 /// `base_*`: the nominal plant and start. threads = 0 means all cores.
 [[nodiscard]] MonteCarloResult run_monte_carlo(const Plant& base_plant, double base_beta, double base_phi,
