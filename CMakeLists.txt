@@ -71,6 +71,7 @@ add_library(sailcone
   src/api/trade_study.cpp
   src/api/verification_run.cpp
   src/config/case_config.cpp
+  src/config/equilibrium_id.cpp
   src/config/json_reader.cpp
   src/config/simulation_config.cpp
   src/config/trade_config.cpp

@@ -37,6 +37,7 @@ add_executable(sailcone_tests
   model/atmosphere_test.cpp
   model/orbit_effect_test.cpp
   config/case_config_test.cpp
+  config/equilibrium_id_test.cpp
   output/atomic_file_test.cpp
   config/uncertainty_config_test.cpp
   output/json_output_test.cpp

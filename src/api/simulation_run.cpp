@@ -35,7 +35,7 @@ MonteCarloRun monte_carlo(const config::SimulationSpec& spec, const MonteCarloOp
   if (options.seed) r.spec.seed = *options.seed;
   r.result = sim::run_monte_carlo(spec.plant, spec.initial_beta, spec.initial_phi, spec.initial_omega_BL_L,
                                   spec.initial_spin_ratio * spec.c.coefficients.orbit_rate, spec.integration,
-                                  spec.metrics, r.spec, options.threads, options.progress);
+                                  spec.metrics, r.spec, options.threads, options.progress, options.cancel);
   r.statistics = sim::monte_carlo_statistics(r.result, spec.metrics.tolerances);
   return r;
 }

@@ -12,6 +12,7 @@
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/parse.hpp"
+#include "sailcone/config/equilibrium_id.hpp"
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/config/uncertainty_config.hpp"
 #include "sailcone/constants.hpp"
@@ -47,20 +48,9 @@ struct MinGainArgs {
 control::TargetSpec parse_target(const MinGainArgs& a) {
   control::TargetSpec spec;
   if (!a.target.empty()) {
-    std::string id = a.target;
-    if (!id.empty() && (id.back() == '+' || id.back() == '-')) {
-      spec.cos_beta_sign = id.back() == '+' ? 1 : -1;
-      id.pop_back();
-    }
-    spec.type = equilibria::type_from_id(id);
-    if (!spec.type) {
-      std::vector<std::string_view> ids;
-      for (auto t : equilibria::all_equilibrium_types) ids.push_back(equilibria::type_id(t));
-      throw std::invalid_argument(fmt::format("--target: unknown type '{}'; did you mean '{}'? (types: I.A, I.B, "
-                                              "II.A.1, II.A.2, II.B.nadir, II.B.antinadir, III.A.1, III.A.2, "
-                                              "III.B(+pi/2), III.B(-pi/2), with an optional + or - for the sign of cos beta)",
-                                              a.target, config::nearest_key(id, ids)));
-    }
+    const config::EquilibriumId id = config::parse_equilibrium_id(a.target, "--target");
+    spec.type = id.type;
+    spec.cos_beta_sign = id.cos_beta_sign;
   }
   if (!a.beta.empty()) spec.beta = parse_finite_value("--beta", a.beta, "rad");
   if (!a.phi.empty()) spec.phi = parse_finite_value("--phi", a.phi, "rad");

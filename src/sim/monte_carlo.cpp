@@ -25,7 +25,8 @@ double draw(const std::optional<Distribution>& d, double nominal, std::mt19937_6
 MonteCarloResult run_monte_carlo(const Plant& base, double base_beta, double base_phi, const Eigen::Vector3d& w_bl,
                                  double omega_n, const IntegrationOptions& integration, const MetricsOptions& metrics,
                                  const MonteCarloSpec& spec, unsigned threads,
-                                 const std::function<void(std::size_t, std::size_t)>& progress) {
+                                 const std::function<void(std::size_t, std::size_t)>& progress,
+                                 const std::function<bool()>& cancel) {
   MonteCarloResult out;
   out.runs.resize(spec.runs);
   // Every draw first, in run order: the result is the same for any thread count.
@@ -46,8 +47,11 @@ MonteCarloResult run_monte_carlo(const Plant& base, double base_beta, double bas
   std::atomic<std::size_t> done{0};
   std::atomic<long> calls{0};
   std::mutex progress_mutex;
+  std::atomic<bool> stop{false};
+  const std::thread::id caller = std::this_thread::get_id();
   auto worker = [&] {
     for (;;) {
+      if (stop) return;
       const std::size_t i = next.fetch_add(1);
       if (i >= spec.runs) return;
       MonteCarloRun& r = out.runs[i];
@@ -64,12 +68,15 @@ MonteCarloResult run_monte_carlo(const Plant& base, double base_beta, double bas
         const std::lock_guard<std::mutex> lock(progress_mutex);
         progress(d, spec.runs);
       }
+      // Only the calling thread asks: a hook may need that thread (Python's signal check does).
+      if (cancel && std::this_thread::get_id() == caller && cancel()) stop = true;
     }
   };
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  if (stop) throw monte_carlo_cancelled();
   std::size_t reached = 0;
   for (const auto& r : out.runs) reached += r.reached_target ? 1 : 0;
   out.share_reached = spec.runs ? static_cast<double>(reached) / static_cast<double>(spec.runs) : 0.0;

@@ -16,6 +16,24 @@ config::SimulationSpec shipped() {
   return config::load_simulation_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/monte-carlo-fig8.json");
 }
 
+TEST(MonteCarlo, CancelStopsBeforeEveryRunIsMade) {
+  // The hook is asked on the calling thread after each of its runs; answering true on the
+  // second ask stops the study with far fewer than its 200 runs made.
+  const auto spec = shipped();
+  MonteCarloSpec mc = *spec.monte_carlo;
+  IntegrationOptions io = spec.integration;
+  io.duration_orbits = 1.0;
+  const double w_n = spec.initial_spin_ratio * spec.c.coefficients.orbit_rate;
+  std::size_t asked = 0, done_max = 0;
+  EXPECT_THROW((void)run_monte_carlo(spec.plant, spec.initial_beta, spec.initial_phi, spec.initial_omega_BL_L, w_n, io,
+                                     spec.metrics, mc, 2, [&](std::size_t d, std::size_t) { done_max = std::max(done_max, d); },
+                                     [&] { return ++asked == 2; }),
+               monte_carlo_cancelled);
+  EXPECT_EQ(asked, 2u);
+  EXPECT_LT(done_max, 10u);
+  EXPECT_EQ(mc.runs, 200u);
+}
+
 TEST(MonteCarlo, SameSeedSameRunsOnAnyThreadCount) {
   const auto spec = shipped();
   ASSERT_TRUE(spec.monte_carlo.has_value());

@@ -29,6 +29,9 @@ struct MonteCarloOptions {
   std::optional<std::uint64_t> seed;
   unsigned threads = 0;                 ///< 0: every core
   std::function<void(std::size_t, std::size_t)> progress;  ///< (done, total), optional
+  /// Asked on the calling thread between its runs; true stops the study, which then throws
+  /// sim::monte_carlo_cancelled (no partial result). Optional.
+  std::function<bool()> cancel;
   /// Throws std::invalid_argument naming the field; `spec` must have a Monte Carlo
   /// section and a metrics reference.
   void validate(const config::SimulationSpec& spec) const;

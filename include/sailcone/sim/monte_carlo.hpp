@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -73,11 +74,20 @@ struct MonteCarloStatistics {
 [[nodiscard]] MonteCarloStatistics monte_carlo_statistics(const MonteCarloResult& r,
                                                           const std::vector<double>& tolerances);
 
-/// `base_*`: the nominal plant and start. threads = 0 means all cores.
+/// A Monte Carlo run stopped on request (the `cancel` hook) before every run was made.
+class monte_carlo_cancelled : public std::runtime_error {
+ public:
+  monte_carlo_cancelled() : std::runtime_error("monte carlo: cancelled") {}
+};
+
+/// `base_*`: the nominal plant and start. threads = 0 means all cores. `cancel`, when given,
+/// is asked on the calling thread after each of its runs; when it answers true no new run is
+/// started anywhere, the runs under way finish, and monte_carlo_cancelled is thrown.
 [[nodiscard]] MonteCarloResult run_monte_carlo(const Plant& base_plant, double base_beta, double base_phi,
                                                const Eigen::Vector3d& omega_BL_L, double omega_n,
                                                const IntegrationOptions& integration, const MetricsOptions& metrics,
                                                const MonteCarloSpec& spec, unsigned threads,
-                                               const std::function<void(std::size_t done, std::size_t total)>& progress = {});
+                                               const std::function<void(std::size_t done, std::size_t total)>& progress = {},
+                                               const std::function<bool()>& cancel = {});
 
 }  // namespace sailcone::sim
