@@ -17,6 +17,7 @@ option(SAILCONE_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+option(SAILCONE_PYTHON "Build the Python module when Python 3 and pybind11 are found (not with the sanitizers)" ON)
 option(SAILCONE_MPI "Split trade studies across MPI ranks (OpenMPI): mpirun -n K sailcone trade FILE" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -64,6 +65,7 @@ add_library(sailcone
   src/api/bifurcation_curves.cpp
   src/api/bifurcation_sweep.cpp
   src/api/cases.cpp
+  src/api/equilibrium_table.cpp
   src/api/method.cpp
   src/api/min_gain_analysis.cpp
   src/api/simulation_run.cpp
@@ -161,6 +163,27 @@ add_executable(sailcone_cli app/main.cpp)
 set_target_properties(sailcone_cli PROPERTIES OUTPUT_NAME sailcone)
 target_link_libraries(sailcone_cli PRIVATE sailcone_command_line sailcone_warnings)
 
+# The Python module (python/): Debian's interpreter and pybind11-dev. The system interpreter is
+# preferred over one first on PATH (a pyenv shim, say) because the Debian packages pybind11,
+# numpy and pytest are installed for it.
+if(SAILCONE_PYTHON AND NOT SAILCONE_SANITIZE AND NOT SAILCONE_BUILD_FUZZERS)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    find_package(pybind11 2.6 CONFIG)
+  endif()
+  if(Python_FOUND AND pybind11_FOUND)
+    # The static core goes into a shared module.
+    set_target_properties(sailcone PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    set(SAILCONE_WITH_PYTHON ON)
+    message(STATUS "sailcone: Python module for ${Python_EXECUTABLE} (${Python_VERSION})")
+  else()
+    message(STATUS "sailcone: no Python module (Python 3 development files or pybind11 not found)")
+  endif()
+endif()
+
 # Installed: the library with its headers and an exported package (find_package(sailcone)),
 # the executable with its plot style, and a pkg-config file.
 install(TARGETS sailcone EXPORT sailcone_targets
@@ -204,6 +227,9 @@ endif()
 if(SAILCONE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SAILCONE_WITH_PYTHON)
+  add_subdirectory(python)
 endif()
 if(SAILCONE_BUILD_BENCHMARKS)
   add_subdirectory(bench)

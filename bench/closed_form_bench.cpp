@@ -2,6 +2,7 @@
 // for 10^6 spin values, single-threaded. Target: <= 0.1 s in Release.
 #include <benchmark/benchmark.h>
 
+#include "sailcone/api/equilibrium_table.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
 #include "sailcone/config/case_config.hpp"
@@ -29,6 +30,19 @@ void BM_all_equilibria_and_margins_1e6_spins(benchmark::State& state) {
 }
 BENCHMARK(BM_all_equilibria_and_margins_1e6_spins)->Unit(benchmark::kMillisecond)->Repetitions(5)
     ->ReportAggregatesOnly(true);
+
+// The same 10^6 spins kept as a table of columns (sailcone::equilibrium_table, what the
+// Python module's equilibria_grid returns without copying): the cost of storing every row.
+void BM_equilibrium_table_1e6_spins(benchmark::State& state) {
+  const auto c = sailcone::config::default_case();
+  const auto grid = sailcone::equilibria::spin_ratio_grid(-3.0, 3.0, 1'000'000);
+  for (auto _ : state) {
+    const sailcone::EquilibriumTable t = sailcone::equilibrium_table(c, grid);
+    benchmark::DoNotOptimize(t.stable.data());
+    state.counters["rows"] = static_cast<double>(t.rows());
+  }
+}
+BENCHMARK(BM_equilibrium_table_1e6_spins)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 void BM_one_spin(benchmark::State& state) {
   const auto c = sailcone::config::default_case();

@@ -12,6 +12,8 @@ packages=(
   libopenmpi-dev openmpi-bin  # trade studies across MPI ranks (release preset)
   clang libclang-rt-14-dev   # the libFuzzer targets (preset fuzz)
   doxygen                    # the API reference (target docs)
+  python3-dev pybind11-dev   # the Python module (python/)
+  python3-numpy python3-pytest python3-matplotlib python3-pandas  # its tests and examples
 )
 
 missing=()

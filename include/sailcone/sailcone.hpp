@@ -19,6 +19,7 @@
 #include "sailcone/api/bifurcation_curves.hpp"
 #include "sailcone/api/bifurcation_sweep.hpp"
 #include "sailcone/api/cases.hpp"
+#include "sailcone/api/equilibrium_table.hpp"
 #include "sailcone/api/method.hpp"
 #include "sailcone/api/min_gain_analysis.hpp"
 #include "sailcone/api/simulation_run.hpp"

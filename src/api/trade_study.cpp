@@ -16,13 +16,6 @@
 
 namespace sailcone {
 
-namespace {
-
-/// Altitude samples of the torque profile drawn beside the maps.
-constexpr std::size_t profile_samples = 171;
-
-}  // namespace
-
 const std::vector<const char*>& trade_output_names() {
   static const std::vector<const char*> names{
       "summary.json",         "stability_map.png",         "stability_map.svg", "km_per_day_map.png",
@@ -121,7 +114,7 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
     std::move(earlier.begin(), earlier.end(), digests.begin());
   }
   const auto [lo, hi] = trade::default_profile_range(tc.spec.base);
-  r.profile = trade::torque_profile(tc.spec.base, lo, hi, profile_samples);
+  r.profile = trade::torque_profile(tc.spec.base, lo, hi, trade_profile_samples);
   r.summary = output::trade_summary(tc, digests, *r.profile, [&tc](std::size_t index) {
     return *trade::evaluate_design_point(tc.spec, index).optimum;
   });

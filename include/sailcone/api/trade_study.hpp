@@ -43,6 +43,9 @@ struct TradeStudyResult {
   std::optional<output::TradeSummary> summary;  ///< also written to DIR/summary.json
 };
 
+/// Altitudes of the summary's torque profile (Sec. I's comparison of the three torques).
+inline constexpr std::size_t trade_profile_samples = 171;
+
 /// The output files the study writes besides points.jsonl (summary and maps), for checks.
 [[nodiscard]] const std::vector<const char*>& trade_output_names();
 

@@ -1,0 +1,49 @@
+# The Python module `sailcone` (pybind11): a thin binding of the façade. The package lands in
+# build/<preset>/python/sailcone (PYTHONPATH=build/release/python) and is installed into
+# <prefix>/lib/python3.X/site-packages/sailcone.
+
+set(SAILCONE_PYTHON_SOURCES
+  src/bifurcation_bindings.cpp
+  src/case_bindings.cpp
+  src/control_bindings.cpp
+  src/convert.cpp
+  src/equilibria_bindings.cpp
+  src/module.cpp
+  src/simulation_bindings.cpp
+  src/trade_bindings.cpp
+  src/verify_bindings.cpp
+)
+# NO_EXTRAS: no link-time optimization (its serial-LTRANS warnings) and no stripping.
+pybind11_add_module(sailcone_python MODULE NO_EXTRAS ${SAILCONE_PYTHON_SOURCES})
+set_target_properties(sailcone_python PROPERTIES
+  OUTPUT_NAME _sailcone
+  CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/sailcone)
+target_link_libraries(sailcone_python PRIVATE sailcone::sailcone fmt::fmt nlohmann_json::nlohmann_json sailcone_warnings)
+# pybind11's own headers trip -Wpedantic/-Wshadow nowhere we control; they are system headers.
+target_include_directories(sailcone_python SYSTEM PRIVATE ${pybind11_INCLUDE_DIRS})
+
+set(SAILCONE_PYTHON_PURE sailcone/__init__.py sailcone/_tables.py sailcone/_plot.py)
+set(SAILCONE_PYTHON_COPIES)
+foreach(f IN LISTS SAILCONE_PYTHON_PURE)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${f}
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/${f} ${CMAKE_CURRENT_BINARY_DIR}/${f}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+  list(APPEND SAILCONE_PYTHON_COPIES ${CMAKE_CURRENT_BINARY_DIR}/${f})
+endforeach()
+add_custom_target(sailcone_python_files ALL DEPENDS ${SAILCONE_PYTHON_COPIES})
+add_dependencies(sailcone_python sailcone_python_files)
+
+set(SAILCONE_PYTHON_INSTALL_DIR
+    ${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages/sailcone
+    CACHE STRING "Where cmake --install puts the Python package (relative to the prefix)")
+install(TARGETS sailcone_python LIBRARY DESTINATION ${SAILCONE_PYTHON_INSTALL_DIR})
+install(FILES ${SAILCONE_PYTHON_PURE} DESTINATION ${SAILCONE_PYTHON_INSTALL_DIR})
+
+if(SAILCONE_BUILD_TESTS)
+  # pytest on the built package; the examples run headless (Agg) into a temporary directory.
+  add_test(NAME Python.pytest
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(Python.pytest PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SAILCONE_CLI=$<TARGET_FILE:sailcone_cli>;SAILCONE_SOURCE_DIR=${PROJECT_SOURCE_DIR};SAILCONE_BUILD_DIR=${PROJECT_BINARY_DIR};SAILCONE_PYTHON_INSTALL_DIR=${SAILCONE_PYTHON_INSTALL_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -1,0 +1,248 @@
+"""sailcone: equilibria, stability and bifurcations of spinning solar sails in circular orbits.
+
+A thin binding of the C++ library's façade (``#include <sailcone/sailcone.hpp>``), after
+Lawrence & Whorton, "Solar Sail Dynamics and Coning Control in Circular Orbits" (J. Guidance,
+Control, and Dynamics): torques (Eqs. 17-24), equilibria (25-31), stability (33-64) and
+control (65-70). Units are SI and angles radians everywhere, except arguments whose names end
+in ``_deg``.
+
+Errors: bad input raises ValueError with the same one-line message as the command line (key
+path, allowed range, value received); I/O failures raise OSError; an analysis that cannot
+answer raises sailcone.AnalysisError. Long calls release the GIL and stop on Ctrl-C.
+"""
+
+import functools
+import re
+
+import numpy as np
+
+from . import _sailcone
+from ._sailcone import (AnalysisError, Case, Equilibrium, EQUILIBRIUM_IDS, __version__,  # noqa: F401
+                        equilibria, paper_example)
+from ._tables import EquilibriumTable, Table, records_frame
+
+__all__ = ["AnalysisError", "Bifurcation", "Case", "Equilibrium", "EQUILIBRIUM_IDS", "EquilibriumTable",
+           "Table", "bifurcation", "equilibria", "equilibria_grid", "min_gain", "monte_carlo", "paper_example",
+           "robust_gain", "simulate", "trade", "verify", "__version__"]
+
+
+def _fields(**renames):
+    """Messages name the library's fields; say the argument names of this module instead."""
+    def wrap(f):
+        @functools.wraps(f)
+        def inner(*args, **kwargs):
+            try:
+                return f(*args, **kwargs)
+            except ValueError as e:
+                text = str(e)
+                for old, new in renames.items():
+                    text = re.sub(rf"^{re.escape(old)}:", f"{new}:", text)
+                    text = text.replace(f"`{old}`", f"`{new}`")
+                if text == str(e):
+                    raise
+                raise ValueError(text) from None
+        return inner
+    return wrap
+
+
+def equilibria_grid(case, spin_ratios, damping_gain=3e-3):
+    """Every equilibrium at every spin of a grid, as numpy columns (vectorized in C++).
+
+    Parameters
+    ----------
+    case : Case
+    spin_ratios : array_like of float
+        omega_no/omega_o [-], one-dimensional.
+    damping_gain : float
+        k_d of Eq. (66) [N m s/rad] for the numerical engine's verdicts (where the closed
+        forms do not apply).
+
+    Returns
+    -------
+    EquilibriumTable
+        One row per equilibrium: ``spin_index``, ``spin_ratio``, ``type_code`` (``id`` and
+        ``signed_id`` as string arrays), ``cos_beta_sign``, ``beta`` [rad], ``phi`` [rad],
+        ``n_L`` (n x 3), ``margins`` (n x 2) [N m], ``stable`` (bool); ``method``. The rows
+        at each spin are those of ``equilibria(case, spin)``, in the same order.
+    """
+    d = _sailcone._equilibria_grid(case, np.ascontiguousarray(spin_ratios, dtype=np.float64), damping_gain)
+    method = d.pop("method")
+    t = EquilibriumTable(d)
+    t.method = method
+    return t
+
+
+class Bifurcation:
+    """The bifurcation diagram of a case (Fig. 4).
+
+    Attributes
+    ----------
+    method : str
+        "closed_form" or "numerical" (the sun off the orbit normal).
+    grid : numpy array
+        The spins [-] of the sweep (0 added when inside the range).
+    branches : list of dict
+        Closed form: I.A, I.B and each type III branch that reaches into the range, with
+        ``id``, ``signed_id``, ``cos_beta_sign`` and numpy ``spin_ratio``, ``beta`` [rad],
+        ``cos_beta``, ``stable`` (``stable[i]`` holds from sample i to i + 1). The exact
+        branch ends (Eqs. 31a-f) and type I thresholds (57, 58) are samples of their branches.
+    type_i_thresholds : dict
+        {"I.A": {"stable_above", "binding"}, "I.B": {"stable_below", "binding"}} [-].
+    branch_ends : dict
+        Per signed type III id: the end equation, the spin ratio where |cos beta| = 1, and
+        the existence interval.
+    type_ii_stable : dict
+        Verdicts of II.A.1, II.A.2 and II.B at zero spin.
+    table : EquilibriumTable or None
+        Where the closed forms do not apply: the numerical engine's equilibria per grid spin.
+    """
+
+    def __init__(self, d):
+        self.method = d["method"]
+        self.reason = d["reason"]
+        self.spin_ratio_min = d["spin_ratio_min"]
+        self.spin_ratio_max = d["spin_ratio_max"]
+        self.grid = d["grid"]
+        self.branches = d["branches"]
+        self.type_i_thresholds = d.get("type_i_thresholds")
+        self.branch_ends = d.get("branch_ends")
+        self.type_ii_stable = d.get("type_ii_stable")
+        self.zero_spin_inside = d.get("zero_spin_inside", bool(self.grid[0] <= 0 <= self.grid[-1]))
+        self.table = EquilibriumTable(d["table"]) if "table" in d else None
+
+    def branch(self, signed_id):
+        """The branch with this signed id, e.g. "III.A.2+" or "I.A"."""
+        for b in self.branches:
+            if b["signed_id"] == signed_id:
+                return b
+        raise KeyError(signed_id)
+
+    def plot(self, ax=None, y="cos_beta"):
+        """Draw the diagram with matplotlib (when installed) on ``ax``; returns the axes."""
+        from ._plot import plot_bifurcation
+        return plot_bifurcation(self, ax, y)
+
+    def __repr__(self):
+        return f"<sailcone.Bifurcation {self.method}: {len(self.grid)} spins, {len(self.branches)} branches>"
+
+
+@_fields(spin_ratio_min="spin_min", spin_ratio_max="spin_max")
+def bifurcation(case, spin_min=None, spin_max=None, points=2001, damping_gain=3e-3):
+    """Every equilibrium over a grid of spins: the diagram of Fig. 4.
+
+    Parameters
+    ----------
+    case : Case
+    spin_min, spin_max : float, optional
+        omega_no/omega_o [-]; default +-H, 1.25 times the largest branch end or threshold.
+    points : int
+        Grid points (0 is added when inside the range).
+    damping_gain : float
+        k_d [N m s/rad] for the numerical engine where the closed forms do not apply.
+
+    Returns
+    -------
+    Bifurcation
+        ``branches`` with numpy arrays, the type I thresholds and the branch ends; ``.plot()``.
+    """
+    return Bifurcation(_sailcone._bifurcation(case, spin_min, spin_max, points, damping_gain))
+
+
+@_fields(spin_ratio_min="spin_min", spin_ratio_max="spin_max")
+def verify(case, mode="grid", spin_min=None, spin_max=None, points=2001, random_sets=0, seed=1,
+           random_spins=4, damping_gain=3e-3):
+    """The closed forms against the numerical engine (roots on the sphere, Hessian of V_2,
+    eigenvalues of the damped linearization).
+
+    mode "grid": over a spin grid of the case (``spin_min``, ``spin_max``, ``points``);
+    mode "random": over ``random_sets`` seeded random parameter sets, ``random_spins`` spins each.
+    Returns the sailcone.verification document as a dict (``totals``, ``failures``...).
+    """
+    return _sailcone._verify(case, mode, spin_min, spin_max, points, random_sets, seed, random_spins, damping_gain)
+
+
+def min_gain(case, target=None, beta=None, phi=None, spin_ratio=None, gain=None, unique_range=None,
+             damping_gain=3e-3, branch_spin_ratios=None):
+    """The least potential gain k_n (Eq. 70) that makes a target equilibrium stable.
+
+    Parameters
+    ----------
+    case : Case
+    target : str, optional
+        Type with an optional sign of cos beta, e.g. "III.A.2+", "I.A", "II.A.1".
+    beta, phi : float, optional
+        The target's cone and clock angles [rad] (with a type III target, beta fixes its spin
+        through Eqs. 28-30; beta and phi alone: any direction of Fig. 3).
+    spin_ratio : float, optional
+        omega_no/omega_o [-]: the target type at that spin.
+    gain : float, optional
+        k_n [N m/rad] of the global picture; default 2 k_min.
+    unique_range : (float, float), optional
+        Search this k_n range [N m/rad] for a gain making the target the only stable one.
+    damping_gain : float
+        k_d [N m s/rad] of the eigenvalue check.
+    branch_spin_ratios : array_like, optional
+        Also k_min along every branch at these spins (``branches`` in the result).
+
+    Returns
+    -------
+    dict
+        The sailcone.min_gain document: ``k_min`` {value [N m/rad], closed_form {value,
+        binding_condition}, numerical {hessian, eigenvalues}, agree, in_k_p}, ``target``,
+        ``global_picture`` (the controlled equilibria at the gain), and ``branches``.
+    """
+    if branch_spin_ratios is not None:
+        branch_spin_ratios = [float(x) for x in np.asarray(branch_spin_ratios, dtype=float).ravel()]
+    if unique_range is not None:
+        unique_range = (float(unique_range[0]), float(unique_range[1]))
+    return _sailcone._min_gain(case, target, beta, phi, spin_ratio, gain, unique_range, damping_gain, branch_spin_ratios)
+
+
+def robust_gain(case, uncertainty, pointing_tol_deg, target=None, beta=None, phi=None, spin_ratio=None,
+                damping_gain=3e-3):
+    """The least gain that keeps the target within ``pointing_tol_deg`` [deg] and stable over
+    a box of uncertain parameters (tau_am, tau_sm, inertias, orbit rate, spin).
+
+    ``uncertainty`` is a dict or a path in the schema of ``min-gain --uncertainty`` (each key
+    {"relative": r} or {"min": a, "max": b}). Returns the sailcone.min_gain document with its
+    ``robust`` part (gain, worst case, sampling confirmation, optimizer results).
+    """
+    return _sailcone._robust_gain(case, uncertainty, pointing_tol_deg, target, beta, phi, spin_ratio, damping_gain)
+
+
+def simulate(config):
+    """One attitude simulation (Eq. 1 with the torques of Eqs. 17, 19, 21 and the controls of
+    Eqs. 65, 66, 70) of a ``simulate`` config (a dict or a path).
+
+    Returns a dict of numpy arrays: ``t`` [s], ``t_orbits``, ``beta`` [rad], ``phi`` [rad],
+    ``n_L`` (n x 3), ``omega_n`` [rad/s], ``tau_aero``, ``tau_solar``, ``tau_gravity``,
+    ``tau_spin``, ``tau_damping``, ``tau_potential`` (n x 3, N m in L), ``reference_L``, and
+    ``metrics`` (the sailcone.simulation_metrics document).
+    """
+    d = _sailcone._simulate(config)
+    n = d["n_L"]
+    ref = d["reference_L"]
+    d["pointing_error"] = np.arctan2(np.linalg.norm(np.cross(n, ref), axis=1), n @ ref)  # [rad]
+    return d
+
+
+def monte_carlo(config, runs=None, seed=None, threads=None):
+    """Monte Carlo of a simulation config with a ``simulation.monte_carlo`` section: ``runs``
+    and ``seed`` override the config's; ``threads`` (default every core). The GIL is released
+    and Ctrl-C stops it between runs (KeyboardInterrupt, nothing kept). Returns the
+    sailcone.monte_carlo document (distributions of every metric, one record per run).
+    """
+    return _sailcone._monte_carlo(config, runs, seed, threads)
+
+
+def trade(config, threads=None):
+    """A trade study of a ``trade`` config (dict or path), in memory.
+
+    Returns (records, summary): the records as a pandas DataFrame when pandas is installed,
+    else a numpy structured array, one row per design point (inputs in SI units, the
+    coefficients, stable class, best raising rate [km/day], the target's k_min [N m/rad] and
+    rate, the optimum's rate, error); and the sailcone.trade.summary document as a dict.
+    Ctrl-C stops it between chunks.
+    """
+    d = _sailcone._trade(config, threads)
+    return records_frame(d["columns"]), d["summary"]

@@ -1,0 +1,53 @@
+// sailcone Python module — conversions between the library's types and Python's: JSON
+// documents to dicts (the same documents the CLI prints), dicts to JSON configs (NaN kept, so
+// that the config readers refuse it with their own message), vectors to numpy arrays without
+// a copy, and the one place where C++ exceptions become Python ones.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+namespace sailcone::python {
+
+namespace py = pybind11;
+
+[[nodiscard]] py::object to_python(const nlohmann::ordered_json& j);
+[[nodiscard]] py::object to_python(const nlohmann::json& j);
+
+/// A dict/list/str/number/bool/None tree as JSON; `path` names the place in messages.
+[[nodiscard]] nlohmann::json from_python(py::handle h, const std::string& path = "config");
+
+/// A config given as a dict or as a path (str or os.PathLike): the parsed JSON and its origin.
+struct ConfigSource {
+  nlohmann::json json;
+  std::string origin;
+};
+[[nodiscard]] ConfigSource config_source(py::handle config);
+
+[[nodiscard]] py::array_t<double> vector3(const Eigen::Vector3d& v);
+
+/// A numpy array that owns `v` (moved; no copy). `shape` multiplies to v.size().
+template <class T>
+[[nodiscard]] py::array_t<T> owned_array(std::vector<T>&& v, std::vector<py::ssize_t> shape) {
+  auto* heap = new std::vector<T>(std::move(v));
+  py::capsule owner(heap, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+  return py::array_t<T>(shape, heap->data(), owner);
+}
+
+/// Registers sailcone.AnalysisError and the translation of the library's exceptions:
+/// std::invalid_argument -> ValueError, I/O failures -> OSError, other failures -> AnalysisError.
+void register_errors(py::module_& m);
+
+/// For long calls with the GIL released: asks Python (taking the GIL briefly) whether a signal
+/// such as Ctrl-C is pending; true leaves the KeyboardInterrupt set to be raised.
+[[nodiscard]] bool interrupted();
+
+/// Thrown after interrupted() said true: the pending Python exception is raised.
+struct Interrupted {};
+
+}  // namespace sailcone::python
