@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(sailcone_tests
   api/bifurcation_curves_test.cpp
   api/bifurcation_sweep_test.cpp
+  api/equilibrium_table_test.cpp
   api/min_gain_analysis_test.cpp
   api/spin_analysis_test.cpp
   api/verification_run_test.cpp
