@@ -3,7 +3,6 @@
 // the units are stated, and nothing is printed that the result does not carry.
 #include "sailcone/output/text_report.hpp"
 
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -66,10 +65,20 @@ TEST(TextReport, EquilibriaTableHasOneRowPerEquilibrium) {
   std::size_t rows = 0;
   for (const char* id : {"  I.", "  II.", "  III."}) rows += count_lines(t, id);
   EXPECT_EQ(rows, a.equilibria.size());
-  const std::regex row(R"(  III\.A\.1 +- +([0-9.]+) )");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(t, m, row)) << t;
-  EXPECT_NEAR(std::stod(m[1]), ref::beta_iii_a_1_minus_at_1036, 1e-6);
+  // The III.A.1 row with sign '-': its beta column.
+  std::istringstream rows_in(t);
+  std::string line;
+  bool found = false;
+  while (std::getline(rows_in, line)) {
+    std::istringstream cells(line);
+    std::string id, sign;
+    double beta = 0.0;
+    if (cells >> id >> sign >> beta && id == "III.A.1" && sign == "-") {
+      EXPECT_NEAR(beta, ref::beta_iii_a_1_minus_at_1036, 1e-6);
+      found = true;
+    }
+  }
+  EXPECT_TRUE(found) << t;
   EXPECT_EQ(t.find("numerical:"), std::string::npos);  // not verified: no numerical column
   const std::string v = equilibria_text(c, analyze_spin(c, -1.036, SpinOptions{true}));
   EXPECT_EQ(count_lines(v, "  III."), count_lines(t, "  III."));
