@@ -4,23 +4,17 @@
 
 #include <gtest/gtest.h>
 
+#include "support/paper_reference.hpp"
+
 #include "sailcone/api/cases.hpp"
 
 namespace sailcone {
 namespace {
 
-MinGainOptions paper_target() {
-  MinGainOptions o;
-  o.target.type = equilibria::EquilibriumType::iii_a_2;
-  o.target.cos_beta_sign = +1;
-  o.target.beta = 0.524;
-  return o;
-}
-
 TEST(MinGainAnalysis, PaperOrbitRaiser) {
   // Sec. V.C with ERRATA 10: III.A.2+ at beta = 0.524 needs k_n >= 3.816e-6 N m/rad (63a
   // binds); the Hessian and eigenvalue sign changes agree (1e-6 relative).
-  const MinGainAnalysis a = min_gain(paper_example(), paper_target());
+  const MinGainAnalysis a = min_gain(paper_example(), test::paper_orbit_raiser());
   EXPECT_NEAR(a.result.k_min, 3.81603e-6, 1e-10);
   EXPECT_EQ(a.result.binding, "63a");
   EXPECT_TRUE(a.result.agree);
@@ -32,7 +26,7 @@ TEST(MinGainAnalysis, PaperOrbitRaiser) {
 }
 
 TEST(MinGainAnalysis, ChosenGainAndBranches) {
-  MinGainOptions o = paper_target();
+  MinGainOptions o = test::paper_orbit_raiser();
   o.gain = 1e-4;  // Fig. 7
   o.branch_spin_ratios = std::vector<double>{-1.5, -1.036, -0.5};
   const MinGainAnalysis a = min_gain(paper_example(), o);
@@ -43,7 +37,7 @@ TEST(MinGainAnalysis, ChosenGainAndBranches) {
 }
 
 TEST(MinGainAnalysis, OptionsNameTheField) {
-  MinGainOptions o = paper_target();
+  MinGainOptions o = test::paper_orbit_raiser();
   o.unique_range = std::pair{1e-3, 1e-6};
   std::string why;
   EXPECT_FALSE(o.is_valid(&why));

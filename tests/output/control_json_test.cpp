@@ -7,23 +7,17 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "support/paper_reference.hpp"
+
 #include "sailcone/api/cases.hpp"
 #include "sailcone/control/potential_control.hpp"
 
 namespace sailcone::output {
 namespace {
 
-MinGainOptions paper_target() {
-  MinGainOptions o;
-  o.target.type = equilibria::EquilibriumType::iii_a_2;
-  o.target.cos_beta_sign = +1;
-  o.target.beta = 0.524;
-  return o;
-}
-
 TEST(ControlJson, MinGainDocumentCarriesTheAnalysis) {
   const Case c = paper_example();
-  const MinGainAnalysis a = min_gain(c, paper_target());
+  const MinGainAnalysis a = min_gain(c, test::paper_orbit_raiser());
   const ojson j = min_gain_document(c, a);
   EXPECT_EQ(j["schema"], "sailcone.min_gain");
   EXPECT_EQ(j["gain_convention"], std::string(control::gain_convention));
@@ -56,7 +50,7 @@ TEST(ControlJson, ControlledMarginIsLinearInTheGain) {
   // 63a with the control is m(0) + s k_n (Eq. 70): zero at k_min, so at 2 k_min and 3 k_min
   // the margins are in the ratio 1 : 2.
   const Case c = paper_example();
-  MinGainOptions o = paper_target();
+  MinGainOptions o = test::paper_orbit_raiser();
   const MinGainAnalysis base = min_gain(c, o);
   o.gain = 2.0 * base.result.k_min;
   const double m2 = min_gain_document(c, min_gain(c, o))["global_picture"]["closed_form_margins"]["63a"].get<double>();
@@ -67,7 +61,7 @@ TEST(ControlJson, ControlledMarginIsLinearInTheGain) {
 
 TEST(ControlJson, MinGainTextStatesEachMethod) {
   const Case c = paper_example();
-  const MinGainAnalysis a = min_gain(c, paper_target());
+  const MinGainAnalysis a = min_gain(c, test::paper_orbit_raiser());
   const std::string t = min_gain_text(c, a);
   EXPECT_NE(t.find(fmt::format("k_min = {:.9g} N m/rad", a.result.k_min)), std::string::npos) << t;
   EXPECT_NE(t.find("binding 63a"), std::string::npos);
@@ -78,7 +72,7 @@ TEST(ControlJson, MinGainTextStatesEachMethod) {
 
 TEST(ControlJson, BranchDocumentKeepsEveryCurve) {
   const Case c = paper_example();
-  MinGainOptions o = paper_target();
+  MinGainOptions o = test::paper_orbit_raiser();
   o.branch_spin_ratios = std::vector<double>{-1.5, -1.036, -0.5, 0.5, 1.5};
   const MinGainAnalysis a = min_gain(c, o);
   const ojson j = branch_gain_document(c, a.branches);

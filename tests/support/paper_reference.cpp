@@ -7,4 +7,12 @@ model::Coefficients paper_coefficients() {
           paper::orbit_rate};
 }
 
+MinGainOptions paper_orbit_raiser() {
+  MinGainOptions o;
+  o.target.type = equilibria::EquilibriumType::iii_a_2;
+  o.target.cos_beta_sign = +1;
+  o.target.beta = 0.524;
+  return o;
+}
+
 }  // namespace sailcone::test

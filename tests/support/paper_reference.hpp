@@ -3,6 +3,7 @@
 // Regenerate with: python3 tools/paper_example_reference.py
 #pragma once
 
+#include "sailcone/api/min_gain_analysis.hpp"
 #include "sailcone/config/case_config.hpp"
 
 namespace sailcone::test {
@@ -29,5 +30,8 @@ inline constexpr double i_b_stable_below = -2.202795107537;  // (58a) binds
 
 /// The paper example as a coefficients-only case built from the reference values.
 model::Coefficients paper_coefficients();
+
+/// The paper's orbit raiser as a min-gain target: III.A.2+ at beta = 0.524 rad (Sec. V.C).
+MinGainOptions paper_orbit_raiser();
 
 }  // namespace sailcone::test
