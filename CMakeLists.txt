@@ -104,6 +104,7 @@ add_library(sailcone
   src/output/atomic_file.cpp
   src/output/control_json.cpp
   src/output/json_output.cpp
+  src/output/record_seal.cpp
   src/output/simulation_output.cpp
   src/output/text_report.cpp
   src/output/trade_journal.cpp
@@ -123,6 +124,7 @@ add_library(sailcone
   src/trade/mpi_transport.cpp
   src/trade/torque_profile.cpp
   src/trade/trade_runner.cpp
+  src/hash.cpp
   src/version.cpp
   ${embedded_default}
   ${embedded_style}
@@ -177,6 +179,11 @@ if(SAILCONE_PYTHON AND NOT SAILCONE_SANITIZE AND NOT SAILCONE_BUILD_FUZZERS)
   if(Python_FOUND AND pybind11_FOUND)
     # The static core goes into a shared module.
     set_target_properties(sailcone PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    # PIC alone would let every call inside the library be interposed, which stops GCC from
+    # inlining across functions (the closed forms ran 1.8x slower); nothing interposes them.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+      target_compile_options(sailcone PRIVATE -fno-semantic-interposition)
+    endif()
     set(SAILCONE_WITH_PYTHON ON)
     message(STATUS "sailcone: Python module for ${Python_EXECUTABLE} (${Python_VERSION})")
   else()

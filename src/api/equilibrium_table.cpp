@@ -1,16 +1,34 @@
 #include "sailcone/api/equilibrium_table.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <sys/mman.h>
 
 #include "sailcone/equilibria/closed_form.hpp"
 
 namespace sailcone {
 
 namespace {
+
+/// Reserves room for n elements and asks the kernel to back it with huge pages when it can
+/// (transparent huge pages in `madvise` mode): a 10^6-spin table fills ~240 MB, and on
+/// virtual machines faulting that in 4 kB pages costs several times the analysis itself.
+template <class T>
+void reserve_large(std::vector<T>& v, std::size_t n) {
+  v.reserve(n);
+#ifdef MADV_HUGEPAGE
+  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
+  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t end = begin + n * sizeof(T);
+  const std::uintptr_t lo = (begin + huge - 1) & ~(huge - 1);
+  const std::uintptr_t hi = end & ~(huge - 1);
+  if (hi > lo) (void)::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);  // advice only
+#endif
+}
 
 void add_row(EquilibriumTable& t, std::size_t i, double spin_ratio, int type, int sign, double beta, double phi,
              const Eigen::Vector3d& n, double m0, double m1, bool stable) {
@@ -44,15 +62,15 @@ EquilibriumTable equilibrium_table(const Case& c, std::span<const double> spin_r
   t.spins = spin_ratios.size();
   const model::Coefficients& k = c.coefficients;
   const std::size_t guess = 6 * spin_ratios.size();
-  t.spin_index.reserve(guess);
-  t.spin_ratio.reserve(guess);
-  t.type.reserve(guess);
-  t.cos_beta_sign.reserve(guess);
-  t.beta.reserve(guess);
-  t.phi.reserve(guess);
-  t.n_L.reserve(3 * guess);
-  t.margins.reserve(2 * guess);
-  t.stable.reserve(guess);
+  reserve_large(t.spin_index, guess);
+  reserve_large(t.spin_ratio, guess);
+  reserve_large(t.type, guess);
+  reserve_large(t.cos_beta_sign, guess);
+  reserve_large(t.beta, guess);
+  reserve_large(t.phi, guess);
+  reserve_large(t.n_L, 3 * guess);
+  reserve_large(t.margins, 2 * guess);
+  reserve_large(t.stable, guess);
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t i = 0; i < spin_ratios.size(); ++i) {
     const double w = spin_ratios[i];

@@ -65,6 +65,9 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
     std::rethrow_exception(setup_error);
   }
   r.resumed_from = first;
+  if (r.root && journal && journal->dropped() > 0 && options.on_dropped) {
+    options.on_dropped(journal->dropped(), journal->drop_reason());
+  }
   if (r.root && options.on_start) options.on_start(first, r.total);
   const auto start = std::chrono::steady_clock::now();
   trade::RunOptions run;

@@ -55,6 +55,10 @@ Command add_trade_command(CLI::App& app, RunContext& ctx) {
     if (ctx.validate_only) return exit_success;
     options.progress = progress_bar(err);
     options.error_stream = &err;
+    options.on_dropped = [&out](std::size_t dropped, const std::string& why) {
+      out << fmt::format("resume: dropped {} record line{} that could not be verified ({}); recomputing them\n", dropped,
+                         dropped == 1 ? "" : "s", why);
+    };
     options.on_start = [&out](std::size_t resumed, std::size_t total) {
       if (resumed > 0) out << fmt::format("resuming: {} of {} points already recorded\n", resumed, total);
     };

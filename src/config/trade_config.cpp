@@ -1,5 +1,7 @@
 #include "sailcone/config/trade_config.hpp"
 
+#include "sailcone/hash.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -120,15 +122,6 @@ std::vector<double> atmosphere_axis(const std::string& path, const json& v) {
     out.push_back(one(path, v));
   }
   return out;
-}
-
-std::uint64_t fnv1a(std::string_view s) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const char c : s) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
-  return h;
 }
 
 }  // namespace
@@ -279,7 +272,7 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
     tc.map_axes = std::pair{candidates[0], candidates[1]};
   }
   // Canonical text: nlohmann orders object keys, so equal configs hash equal.
-  tc.config_hash = fmt::format("{:016x}", fnv1a(config.dump() + "|" + std::string(version())));
+  tc.config_hash = fmt::format("{:016x}", fnv1a64(config.dump() + "|" + std::string(version())));
   return tc;
 }
 

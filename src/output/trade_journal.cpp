@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/output/io_error.hpp"
+#include "sailcone/output/record_seal.hpp"
 
 namespace sailcone::output {
 
@@ -22,27 +24,57 @@ namespace fs = std::filesystem;
 
 struct Scan {
   std::string header;
-  std::size_t records = 0;
-  std::uintmax_t whole_bytes = 0;  ///< bytes up to the end of the last whole line
+  std::size_t records = 0;         ///< whole, verified records in sequence
+  std::uintmax_t whole_bytes = 0;  ///< bytes up to the end of the last verified record
+  std::size_t dropped = 0;         ///< lines after it (damaged, out of sequence, or torn)
+  std::string drop_reason;         ///< why the first dropped line was refused
 };
 
-/// Reads the header and counts whole record lines; a torn last line is not counted.
+/// Why a record line (without its newline) cannot be kept as record number `expected`.
+std::optional<std::string> record_error(const std::string& line, std::size_t expected) {
+  if (auto e = seal_error(line)) return e;
+  const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return std::string("not a JSON object");
+  const auto it = j.find("index");
+  if (it == j.end() || !it->is_number_unsigned()) return std::string("no index");
+  if (it->get<std::size_t>() != expected) {
+    return fmt::format("index {} where {} was due", it->get<std::size_t>(), expected);
+  }
+  return std::nullopt;
+}
+
+/// Reads the header and keeps the records that are whole, sealed (their checksum matches)
+/// and in index sequence, up to the first one that is not; a record is read one at a time,
+/// so memory does not grow with the file.
 Scan scan(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   if (!in) throw io_error(fmt::format("cannot read '{}': {}", p.string(), std::strerror(errno)));
   Scan s;
   std::string line;
   bool first = true;
+  bool stopped = false;
   while (std::getline(in, line)) {
-    if (in.eof()) break;  // no newline after it: torn by a kill
+    const bool torn = in.eof();  // no newline after it: cut by a kill
     if (first) {
+      if (torn) break;
       s.header = line;
       first = false;
-    } else {
-      ++s.records;
+      s.whole_bytes += line.size() + 1;
+      continue;
     }
-    s.whole_bytes += line.size() + 1;
+    if (!stopped) {
+      std::optional<std::string> why = torn ? std::optional<std::string>("cut short (no newline)") : record_error(line, s.records);
+      if (!why) {
+        ++s.records;
+        s.whole_bytes += line.size() + 1;
+        continue;
+      }
+      stopped = true;
+      s.drop_reason = fmt::format("record {}: {}", s.records, *why);
+    }
+    ++s.dropped;
   }
+  if (in.bad()) throw io_error(fmt::format("error reading '{}'", p.string()));
   return s;
 }
 
@@ -86,13 +118,19 @@ TradeJournal::TradeJournal(const fs::path& dir, const std::string& config_hash, 
         check_header(partial_, s, header);
         done_ = s.records;
         if (done_ > points) throw std::invalid_argument(fmt::format("resume: '{}' holds {} records, more than the {} points", partial_.string(), done_, points));
-        // Drop a torn last line before appending.
+        dropped_ = s.dropped;
+        drop_reason_ = s.drop_reason;
+        // Keep only the verified records: everything after them is recomputed.
         fs::resize_file(partial_, s.whole_bytes, ec);
         if (ec) throw io_error(fmt::format("cannot truncate '{}': {}", partial_.string(), ec.message()));
       }
     } else if (fs::exists(final_, ec)) {
       const Scan s = scan(final_);
       check_header(final_, s, header);
+      if (s.dropped > 0) {
+        throw std::invalid_argument(fmt::format("resume: '{}' is damaged ({}); rerun with `force`", final_.string(),
+                                                s.drop_reason));
+      }
       if (s.records != points) {
         throw std::invalid_argument(fmt::format("resume: '{}' holds {} of {} points; rerun with `force`", final_.string(), s.records, points));
       }

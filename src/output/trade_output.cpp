@@ -12,6 +12,7 @@
 
 #include "sailcone/output/io_error.hpp"
 #include "sailcone/output/json_output.hpp"
+#include "sailcone/output/record_seal.hpp"
 
 namespace sailcone::output {
 
@@ -181,7 +182,7 @@ std::string trade_record(const trade::DesignPointResult& r) {
   w.open().key("index").integer(r.point.index);
   if (!r.error.empty()) {
     w.key("error").str(r.error).close();
-    return w.line();
+    return seal_record(w.line());
   }
   const model::Design& d = r.point.design;
   const model::Sailcraft& c = d.sailcraft;
@@ -250,7 +251,7 @@ std::string trade_record(const trade::DesignPointResult& r) {
     w.close();
   }
   w.key("class").str(r.stable_class()).close();
-  return w.line();
+  return seal_record(w.line());
 }
 
 PointDigest digest_of(const trade::DesignPointResult& r) {
@@ -294,31 +295,37 @@ PointDigest digest_of_line(const std::string& line) {
 std::vector<PointDigest> digests_from_file(const std::filesystem::path& records, std::size_t count, unsigned threads) {
   std::ifstream in(records, std::ios::binary);
   if (!in) throw io_error(fmt::format("cannot read '{}'", records.string()));
-  std::vector<std::string> lines;
-  lines.reserve(count);
-  std::string line;
-  std::getline(in, line);  // header
-  while (lines.size() < count && std::getline(in, line)) lines.push_back(std::move(line));
-  if (lines.size() != count) {
-    throw io_error(fmt::format("'{}' holds {} records, expected {}", records.string(), lines.size(), count));
-  }
   std::vector<PointDigest> out(count);
   const unsigned t = std::max(1u, std::min<unsigned>(threads ? threads : std::thread::hardware_concurrency(), 64));
-  std::vector<std::thread> pool;
-  std::vector<std::exception_ptr> errors(t);
-  for (unsigned w = 0; w < t; ++w) {
-    pool.emplace_back([&, w] {
-      try {
-        for (std::size_t i = w; i < count; i += t) out[i] = digest_of_line(lines[i]);
-      } catch (...) {
-        errors[w] = std::current_exception();
-      }
-    });
+  // A batch of lines at a time, digested in parallel: memory does not grow with the file.
+  constexpr std::size_t batch = 8192;
+  std::vector<std::string> lines;
+  lines.reserve(batch);
+  std::string line;
+  std::getline(in, line);  // header
+  std::size_t done = 0;
+  while (done < count) {
+    lines.clear();
+    while (lines.size() < batch && done + lines.size() < count && std::getline(in, line)) lines.push_back(std::move(line));
+    if (lines.empty()) break;
+    std::vector<std::thread> pool;
+    std::vector<std::exception_ptr> errors(t);
+    for (unsigned w = 0; w < t; ++w) {
+      pool.emplace_back([&, w] {
+        try {
+          for (std::size_t i = w; i < lines.size(); i += t) out[done + i] = digest_of_line(lines[i]);
+        } catch (...) {
+          errors[w] = std::current_exception();
+        }
+      });
+    }
+    for (auto& th : pool) th.join();
+    for (const auto& e : errors) {
+      if (e) std::rethrow_exception(e);
+    }
+    done += lines.size();
   }
-  for (auto& th : pool) th.join();
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  if (done != count) throw io_error(fmt::format("'{}' holds {} records, expected {}", records.string(), done, count));
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -80,6 +81,44 @@ TEST(TradeCli, WritesRecordsSummaryAndMaps) {
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_NE(resumed.out.find("resuming: 30 of 30 points already recorded"), std::string::npos);
   EXPECT_EQ(slurp(d / "out" / "points.jsonl"), before);
+  fs::remove_all(d);
+}
+
+TEST(TradeCli, ResumeRecomputesDamagedOrMisplacedRecords) {
+  // The reliability scenarios: a partial journal of the first 20 records followed by record 4
+  // again; with an edited digit; with garbage appended. Each resume must end with the bytes of
+  // a clean run, every point once, and say what it dropped.
+  const fs::path d = fresh("damaged");
+  const fs::path cfg = write_config(d, test::small_trade_json(6, 5));
+  ASSERT_EQ(call_cli({"trade", cfg.string(), "--out", (d / "clean").string()}).code, 0);
+  const std::string clean = slurp(d / "clean" / "points.jsonl");
+  std::vector<std::string> lines;
+  {
+    std::istringstream in(clean);
+    for (std::string l; std::getline(in, l);) lines.push_back(l + "\n");
+  }
+  ASSERT_EQ(lines.size(), 31u);
+  auto first = [&](std::size_t n) {
+    std::string s;
+    for (std::size_t i = 0; i < n; ++i) s += lines[i];
+    return s;
+  };
+  std::string edited = lines[8];
+  edited.replace(edited.find("\"index\":7"), 9, "\"index\":9");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"sequence", first(21) + lines[5]},  // header + records 0-19, then record 4 again
+      {"edited", first(8) + edited},
+      {"garbage", first(21) + "garbage\n"}};
+  for (const auto& [name, body] : cases) {
+    const fs::path out = d / name;
+    fs::create_directories(out);
+    std::ofstream(out / "points.jsonl.partial", std::ios::binary) << body;
+    const auto r = call_cli({"trade", cfg.string(), "--out", out.string(), "--resume"});
+    ASSERT_EQ(r.code, 0) << name << ": " << r.err;
+    EXPECT_NE(r.out.find("resume: dropped 1 record line that could not be verified"), std::string::npos) << name << r.out;
+    EXPECT_EQ(slurp(out / "points.jsonl"), clean) << name;
+    EXPECT_EQ(slurp(out / "summary.json"), slurp(d / "clean" / "summary.json")) << name;
+  }
   fs::remove_all(d);
 }
 

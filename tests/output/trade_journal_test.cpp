@@ -1,5 +1,6 @@
-// Trade journal (io/trade_journal): fresh start, refusal to overwrite, resume after a torn
-// line, refusal of a changed config, completion by rename.
+// Trade journal (output/trade_journal): fresh start, refusal to overwrite, resume after a torn
+// line, refusal of a changed config, completion by rename; resume verifies every record (its
+// checksum and its place in the sequence) and recomputes from the first that fails.
 #include "sailcone/output/trade_journal.hpp"
 
 #include <unistd.h>
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sailcone/output/record_seal.hpp"
 #include "support/temp_dir.hpp"
 
 namespace sailcone::output {
@@ -20,6 +22,21 @@ namespace fs = std::filesystem;
 using test::slurp;
 fs::path fresh(const std::string& name) { return test::fresh_dir("journal_" + name); }
 
+/// A sealed record line for point i.
+std::string rec(std::size_t i) { return seal_record("{\"index\":" + std::to_string(i) + "}\n"); }
+std::string recs(std::size_t from, std::size_t to) {
+  std::string s;
+  for (std::size_t i = from; i < to; ++i) s += rec(i);
+  return s;
+}
+
+/// Writes header + `body` as a killed study's partial journal of `points` points.
+fs::path partial_with(const std::string& name, const std::string& body, std::size_t points = 6) {
+  const fs::path d = fresh(name);
+  std::ofstream(d / "points.jsonl.partial", std::ios::binary) << TradeJournal::header_line("abc", points) << "\n" << body;
+  return d;
+}
+
 
 
 TEST(TradeJournal, ResumeDropsATornLineAndContinues) {
@@ -27,7 +44,7 @@ TEST(TradeJournal, ResumeDropsATornLineAndContinues) {
   {
     TradeJournal j(d, "abc", 4, false, false);
     EXPECT_EQ(j.done(), 0u);
-    j.append("{\"index\":0}\n{\"index\":1}\n");
+    j.append(recs(0, 2));
   }  // killed here: no finish
   // A torn third record, as a kill during a write leaves it.
   std::ofstream(d / "points.jsonl.partial", std::ios::app) << "{\"ind";
@@ -35,23 +52,81 @@ TEST(TradeJournal, ResumeDropsATornLineAndContinues) {
   {
     TradeJournal j(d, "abc", 4, true, false);
     EXPECT_EQ(j.done(), 2u);
-    j.append("{\"index\":2}\n{\"index\":3}\n");
+    EXPECT_EQ(j.dropped(), 1u);
+    EXPECT_EQ(j.drop_reason(), "record 2: cut short (no newline)");
+    j.append(recs(2, 4));
     j.finish();
   }
   EXPECT_FALSE(fs::exists(d / "points.jsonl.partial"));
-  EXPECT_EQ(slurp(d / "points.jsonl"), TradeJournal::header_line("abc", 4) +
-                                           "\n{\"index\":0}\n{\"index\":1}\n{\"index\":2}\n{\"index\":3}\n");
+  EXPECT_EQ(slurp(d / "points.jsonl"), TradeJournal::header_line("abc", 4) + "\n" + recs(0, 4));
   // Resuming a finished study has nothing left to do.
   TradeJournal again(d, "abc", 4, true, false);
   EXPECT_EQ(again.done(), 4u);
   fs::remove_all(d);
 }
 
+TEST(TradeJournal, ResumeRecomputesFromAnOutOfSequenceRecord) {
+  // Issue scenario: the first 200 lines, then line 6 again (record 4 twice, 200 never made).
+  const fs::path d = partial_with("sequence", recs(0, 3) + rec(1) + recs(3, 5));
+  TradeJournal j(d, "abc", 6, true, false);
+  EXPECT_EQ(j.done(), 3u);
+  EXPECT_EQ(j.dropped(), 3u);
+  EXPECT_EQ(j.drop_reason(), "record 3: index 1 where 3 was due");
+  j.append(recs(3, 6));
+  j.finish();
+  EXPECT_EQ(slurp(d / "points.jsonl"), TradeJournal::header_line("abc", 6) + "\n" + recs(0, 6));
+  fs::remove_all(d);
+}
+
+TEST(TradeJournal, ResumeRefusesAnEditedOrForeignRecord) {
+  std::string edited = rec(2);
+  edited.replace(edited.find(":2"), 2, ":7");  // an edited digit, checksum kept
+  const fs::path a = partial_with("edited", recs(0, 2) + edited + recs(3, 4));
+  TradeJournal ja(a, "abc", 6, true, false);
+  EXPECT_EQ(ja.done(), 2u);
+  EXPECT_EQ(ja.dropped(), 2u);
+  EXPECT_EQ(ja.drop_reason(), "record 2: checksum does not match its content");
+  fs::remove_all(a);
+  const fs::path b = partial_with("garbage", recs(0, 3) + "garbage\n");
+  TradeJournal jb(b, "abc", 6, true, false);
+  EXPECT_EQ(jb.done(), 3u);
+  EXPECT_EQ(jb.drop_reason(), "record 3: no checksum at its end");
+  fs::remove_all(b);
+  const fs::path c = partial_with("unsealed", "{\"index\":0}\n");
+  TradeJournal jc(c, "abc", 6, true, false);
+  EXPECT_EQ(jc.done(), 0u);
+  EXPECT_EQ(jc.dropped(), 1u);
+  fs::remove_all(c);
+}
+
+TEST(TradeJournal, ADamagedFinishedFileIsRefused) {
+  const fs::path d = fresh("finished");
+  std::string bad = rec(1);
+  bad[bad.size() - 4] = bad[bad.size() - 4] == '0' ? '1' : '0';  // one hex digit of the checksum
+  std::ofstream(d / "points.jsonl", std::ios::binary) << TradeJournal::header_line("abc", 3) << "\n" << rec(0) << bad << rec(2);
+  try {
+    TradeJournal j(d, "abc", 3, true, false);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("is damaged (record 1: checksum does not match its content)"), std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(d);
+}
+
+TEST(TradeJournal, SealedRecordsCheckTheirContent) {
+  const std::string line = seal_record("{\"index\":5,\"x\":\"a\"}\n");
+  EXPECT_EQ(line.substr(0, 24), "{\"index\":5,\"x\":\"a\",\"chec");
+  EXPECT_EQ(line.back(), '\n');
+  EXPECT_FALSE(seal_error(line.substr(0, line.size() - 1)).has_value());
+  EXPECT_EQ(seal_error("{\"index\":5}"), "no checksum at its end");
+}
+
 TEST(TradeJournal, ChangedConfigIsRefusedForResume) {
   const fs::path d = fresh("changed");
   {
     TradeJournal j(d, "abc", 4, false, false);
-    j.append("{\"index\":0}\n");
+    j.append(rec(0));
   }
   try {
     TradeJournal j(d, "def", 4, true, false);

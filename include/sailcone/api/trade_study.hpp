@@ -25,6 +25,9 @@ struct TradeStudyOptions {
   std::function<void(std::size_t, std::size_t)> progress;  ///< root rank only, optional
   /// Called on the root rank once the journal is open: (points already recorded, total).
   std::function<void(std::size_t, std::size_t)> on_start;
+  /// Called on the root rank when a resume dropped records that could not be verified:
+  /// (records dropped, why the first was refused). They are recomputed.
+  std::function<void(std::size_t, const std::string&)> on_dropped;
   std::ostream* error_stream = nullptr;   ///< where a failing MPI rank says why before the abort
   int mpi_abort_status = 1;               ///< status MPI_Abort ends every rank with
   void validate() const;                  ///< throws std::invalid_argument naming the field

@@ -3,8 +3,9 @@
 // (one write per chunk, appended in index order); its first line is a header carrying the
 // config hash. On completion the file is synced and renamed to DIR/points.jsonl, so that
 // name only ever holds a whole study. Resume checks the header against the config (a
-// changed config is refused), drops a torn last line, and continues after the last whole
-// record.
+// changed config is refused) and every record: each must be whole, carry a matching
+// checksum (output/record_seal) and continue the index sequence. It keeps the records up to
+// the first that does not, drops the rest (saying how many and why) and continues there.
 #pragma once
 
 #include <cstddef>
@@ -26,6 +27,10 @@ class TradeJournal {
 
   /// Points already recorded (0 on a fresh start).
   [[nodiscard]] std::size_t done() const { return done_; }
+  /// Resume: lines dropped after the last verified record (damaged, edited, out of sequence
+  /// or torn), and why the first of them was refused; they are recomputed.
+  [[nodiscard]] std::size_t dropped() const { return dropped_; }
+  [[nodiscard]] const std::string& drop_reason() const { return drop_reason_; }
   /// Appends whole records (each ending in '\n'); throws io_error on a failed write.
   void append(const std::string& text);
   /// Syncs and renames to points.jsonl; returns its path.
@@ -38,6 +43,8 @@ class TradeJournal {
   std::filesystem::path final_;
   int fd_ = -1;
   std::size_t done_ = 0;
+  std::size_t dropped_ = 0;
+  std::string drop_reason_;
   bool complete_ = false;  ///< resume found the finished file
 };
 

@@ -19,7 +19,7 @@
 
 namespace sailcone::output {
 
-/// One record line, with its newline.
+/// One record line, with its newline, sealed with its checksum (output/record_seal).
 [[nodiscard]] std::string trade_record(const trade::DesignPointResult& r);
 
 /// What the summary keeps of one point (small: the inputs follow from the index).
