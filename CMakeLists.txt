@@ -103,6 +103,7 @@ add_library(sailcone
   src/numeric/verification.cpp
   src/output/atomic_file.cpp
   src/output/control_json.cpp
+  src/output/directory_lock.cpp
   src/output/json_output.cpp
   src/output/record_seal.cpp
   src/output/simulation_output.cpp

@@ -4,8 +4,10 @@
 #include <vector>
 
 #include "sailcone/cli/app.hpp"
+#include "sailcone/output/atomic_file.hpp"
 
 int main(int argc, char** argv) {
+  sailcone::output::remove_temporaries_on_signals();
   const std::vector<std::string> args(argv + 1, argv + argc);
   return sailcone::cli::run(args, std::cout, std::cerr);
 }

@@ -41,6 +41,7 @@ add_executable(sailcone_tests
   config/case_config_test.cpp
   config/equilibrium_id_test.cpp
   output/atomic_file_test.cpp
+  output/directory_lock_test.cpp
   config/uncertainty_config_test.cpp
   output/json_output_test.cpp
   plot/bifurcation_plot_test.cpp

@@ -38,6 +38,7 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
   r.ranks = mpi ? static_cast<unsigned>(mpi->ranks()) : 1u;
   r.total = trade::point_count(tc.spec);
   // The root prepares the output; every rank learns whether it could, and where to start.
+  std::shared_ptr<output::DirectoryLock> lock;  // the root's; handed to the result for the maps
   std::optional<output::TradeJournal> journal;
   std::exception_ptr setup_error;
   if (r.root) {
@@ -45,7 +46,10 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
       if (!options.resume) {
         output::refuse_existing_outputs(dir, trade_output_names(), options.force, "`resume` to continue the study");
       }
-      output::prepare_output_directory(dir, "out");
+      lock = std::make_shared<output::DirectoryLock>(output::prepare_output_directory(dir, "out"));
+      if (!options.resume) {
+        output::refuse_existing_outputs(dir, trade_output_names(), options.force, "`resume` to continue the study");
+      }
       journal.emplace(dir, tc.config_hash, r.total, options.resume, options.force);
     } catch (...) {
       setup_error = std::current_exception();
@@ -65,6 +69,7 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
     std::rethrow_exception(setup_error);
   }
   r.resumed_from = first;
+  r.directory_lock = lock;
   if (r.root && journal && journal->dropped() > 0 && options.on_dropped) {
     options.on_dropped(journal->dropped(), journal->drop_reason());
   }

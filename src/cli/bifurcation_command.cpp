@@ -71,9 +71,11 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
     else if (a->y_axis != "cos_beta")
       throw std::invalid_argument(fmt::format("--y: must be one of cos_beta, beta, got '{}'", a->y_axis));
     const std::filesystem::path dir(a->out_dir);
-    output::refuse_existing_outputs(dir, {"bifurcation.json", "bifurcation.png", "bifurcation.svg"}, ctx.force);
+    const std::vector<const char*> outputs{"bifurcation.json", "bifurcation.png", "bifurcation.svg"};
+    output::refuse_existing_outputs(dir, outputs, ctx.force);
     if (ctx.validate_only) return exit_success;
-    output::prepare_output_directory(dir, "out");
+    const output::DirectoryLock lock = output::prepare_output_directory(dir, "out");
+    output::refuse_existing_outputs(dir, outputs, ctx.force);  // again, now that no one else writes
     const BifurcationResult r = bifurcation(k, options);
     {
       output::AtomicFile json(dir / "bifurcation.json");

@@ -140,7 +140,11 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
       output::refuse_existing_outputs(a->out_dir, min_gain_outputs, ctx.force);
     }
     if (ctx.validate_only) return exit_success;
-    if (!a->out_dir.empty()) output::prepare_output_directory(a->out_dir, "out");
+    std::optional<output::DirectoryLock> lock;
+    if (!a->out_dir.empty()) {
+      lock.emplace(output::prepare_output_directory(a->out_dir, "out"));
+      output::refuse_existing_outputs(a->out_dir, min_gain_outputs, ctx.force);  // again, under the lock
+    }
 
     MinGainAnalysis r = min_gain(k, options);
     if (robust) robust_gain(k, r, *robust);

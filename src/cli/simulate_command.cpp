@@ -41,7 +41,8 @@ int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& 
   const std::filesystem::path dir(a.out_dir);
   output::refuse_existing_outputs(dir, {"monte_carlo.json"}, ctx.force);
   if (ctx.validate_only) return exit_success;
-  output::prepare_output_directory(dir, "out");
+  const output::DirectoryLock lock = output::prepare_output_directory(dir, "out");
+  output::refuse_existing_outputs(dir, {"monte_carlo.json"}, ctx.force);  // again, now that no one else writes
   options.progress = progress_bar(err);
   const MonteCarloRun r = monte_carlo(spec, options);
   output::write_file_atomically(dir / "monte_carlo.json", output::monte_carlo_document(spec, r).dump(2) + "\n");
@@ -53,11 +54,12 @@ int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& 
 int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out) {
   config::SimulationSpec spec = config::load_simulation_file(a.file);
   const std::filesystem::path dir(a.out_dir);
-  output::refuse_existing_outputs(dir, {"trajectory.csv", "trajectory.json", "metrics.json", "path.png", "path.svg",
-                                        "torques.png", "torques.svg"},
-                                  ctx.force);
+  const std::vector<const char*> outputs{"trajectory.csv", "trajectory.json", "metrics.json", "path.png",
+                                         "path.svg",       "torques.png",     "torques.svg"};
+  output::refuse_existing_outputs(dir, outputs, ctx.force);
   if (ctx.validate_only) return exit_success;
-  output::prepare_output_directory(dir, "out");
+  const output::DirectoryLock lock = output::prepare_output_directory(dir, "out");
+  output::refuse_existing_outputs(dir, outputs, ctx.force);  // again, now that no one else writes
   const SimulationResult r = simulate(spec);
   spec.metrics = r.metrics_options;  // the documents state the reference actually used
   {

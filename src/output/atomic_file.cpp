@@ -1,6 +1,8 @@
 #include "sailcone/output/atomic_file.hpp"
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -18,6 +20,49 @@
 namespace sailcone::output {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+/// The temporaries alive now, for the signal handler: fixed slots of plain bytes, so that the
+/// handler only reads memory and calls unlink(2), both async-signal-safe.
+struct Slot {
+  std::atomic<int> state{0};  ///< 0 free, 1 being filled, 2 holds a path
+  char path[4096];
+};
+constexpr std::size_t slot_count = 256;
+Slot slots[slot_count];
+
+int register_temporary(const std::string& path) {
+  if (path.size() >= sizeof(Slot::path)) return -1;
+  for (std::size_t i = 0; i < slot_count; ++i) {
+    int expected = 0;
+    if (slots[i].state.compare_exchange_strong(expected, 1)) {
+      std::memcpy(slots[i].path, path.c_str(), path.size() + 1);
+      slots[i].state.store(2);
+      return static_cast<int>(i);
+    }
+  }
+  return -1;  // more than slot_count at once: that one is not removed on a signal
+}
+
+void unregister_temporary(int slot) {
+  if (slot >= 0) slots[slot].state.store(0);
+}
+
+extern "C" void remove_temporaries_and_die(int sig) {
+  for (Slot& s : slots) {
+    if (s.state.load() == 2) ::unlink(s.path);
+  }
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+}  // namespace
+
+void remove_temporaries_on_signals() {
+  static_assert(std::atomic<int>::is_always_lock_free);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, remove_temporaries_and_die);
+}
 
 AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
   const fs::path dir = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
@@ -39,6 +84,7 @@ AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
   ::fchmod(fd, 0666 & ~mask);
   ::close(fd);
   temp_ = fs::path(buf.data());
+  slot_ = register_temporary(temp_.string());
 }
 
 AtomicFile::~AtomicFile() {
@@ -47,6 +93,7 @@ AtomicFile::~AtomicFile() {
     std::error_code ec;
     fs::remove(temp_, ec);
   }
+  unregister_temporary(slot_);
 }
 
 std::ostream& AtomicFile::stream() {
@@ -74,6 +121,8 @@ void AtomicFile::commit() {
   fs::rename(temp_, target_, ec);
   if (ec) throw io_error(fmt::format("cannot rename to '{}': {}", target_.string(), ec.message()));
   committed_ = true;
+  unregister_temporary(slot_);
+  slot_ = -1;
 }
 
 void write_file_atomically(const fs::path& target, std::string_view content) {
@@ -94,7 +143,7 @@ void refuse_existing_outputs(const fs::path& dir, const std::vector<const char*>
   }
 }
 
-void prepare_output_directory(const fs::path& dir, std::string_view flag) {
+DirectoryLock prepare_output_directory(const fs::path& dir, std::string_view flag) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
     throw std::invalid_argument(
@@ -109,6 +158,7 @@ void prepare_output_directory(const fs::path& dir, std::string_view flag) {
     throw std::invalid_argument(
         fmt::format("{}: directory '{}' is not writable: {}", flag, dir.string(), std::strerror(errno)));
   }
+  return DirectoryLock(dir, flag);
 }
 
 }  // namespace sailcone::output

@@ -205,8 +205,11 @@ TEST(BadInputCli, WriteFailureIsExitThree) {
   const auto r = call({"bifurcation", "--points", "11", "--out", out.string(), "--force"});
   EXPECT_EQ(r.code, 3);
   EXPECT_EQ(r.err.rfind("sailcone: I/O error: cannot rename to '" + (out / "bifurcation.json").string() + "'", 0), 0u) << r.err;
-  // The temporary is gone: nothing half-written stays beside the outputs.
-  for (const auto& e : fs::directory_iterator(out)) EXPECT_EQ(e.path().filename(), "bifurcation.json");
+  // The temporary is gone: nothing half-written stays beside the outputs (the directory's
+  // lock file is all there is besides them).
+  for (const auto& e : fs::directory_iterator(out)) {
+    EXPECT_TRUE(e.path().filename() == "bifurcation.json" || e.path().filename() == ".sailcone.lock") << e.path();
+  }
 }
 
 }  // namespace

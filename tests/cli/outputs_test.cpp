@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -26,33 +27,66 @@ fs::path fresh(const std::string& name) { return test::fresh_dir("out_" + name);
 
 
 
-TEST(Outputs, KilledRunLeavesTheOldFileWhole) {
-  const fs::path dir = fresh("kill");
-  std::ofstream(dir / "bifurcation.json") << "{\"old\": true}\n";
-  // A grid large enough that writing takes seconds; kill the real executable while it writes.
+/// Starts `sailcone bifurcation` on a grid that takes seconds to write into `dir`, sends
+/// `sig` once its temporary JSON holds data, and returns the wait status.
+int stop_while_writing(const fs::path& dir, int sig, bool& writing) {
   const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
   if (pid == 0) {
     const std::string out = dir.string();
     ::execl(SAILCONE_CLI_PATH, "sailcone", "bifurcation", "--points", "3000000", "--out", out.c_str(), "--force",
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  // Wait until the temporary file has data in it, then kill.
-  bool writing = false;
+  writing = false;
   for (int i = 0; i < 400 && !writing; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
     for (const auto& e : fs::directory_iterator(dir)) {
-      if (e.path().filename().string().rfind(".bifurcation.json.tmp-", 0) == 0 && fs::file_size(e.path()) > 100000) writing = true;
+      std::error_code ec;
+      if (e.path().filename().string().rfind(".bifurcation.json.tmp-", 0) == 0 && fs::file_size(e.path(), ec) > 100000) {
+        writing = true;
+      }
     }
   }
-  ::kill(pid, SIGKILL);
+  ::kill(pid, sig);
   int status = 0;
   ::waitpid(pid, &status, 0);
+  return status;
+}
+
+std::vector<std::string> hidden_temporaries(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().filename().string().find(".tmp-") != std::string::npos) out.push_back(e.path().filename().string());
+  }
+  return out;
+}
+
+TEST(Outputs, KilledRunLeavesTheOldFileWhole) {
+  const fs::path dir = fresh("kill");
+  std::ofstream(dir / "bifurcation.json") << "{\"old\": true}\n";
+  bool writing = false;
+  const int status = stop_while_writing(dir, SIGKILL, writing);
   ASSERT_TRUE(writing) << "the run never reached the writing stage";
   ASSERT_TRUE(WIFSIGNALED(status));
   EXPECT_EQ(slurp(dir / "bifurcation.json"), "{\"old\": true}\n");
   fs::remove_all(dir);
+}
+
+TEST(Outputs, InterruptedRunRemovesItsTemporaries) {
+  // SIGINT and SIGTERM (unlike SIGKILL) are caught: the hidden temporaries go, the old file
+  // stays whole, and the run still ends by that signal.
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const fs::path dir = fresh("interrupt");
+    std::ofstream(dir / "bifurcation.json") << "{\"old\": true}\n";
+    bool writing = false;
+    const int status = stop_while_writing(dir, sig, writing);
+    ASSERT_TRUE(writing) << "the run never reached the writing stage";
+    ASSERT_TRUE(WIFSIGNALED(status)) << sig;
+    EXPECT_EQ(WTERMSIG(status), sig);
+    EXPECT_EQ(hidden_temporaries(dir), std::vector<std::string>{}) << sig;
+    EXPECT_EQ(slurp(dir / "bifurcation.json"), "{\"old\": true}\n");
+    fs::remove_all(dir);
+  }
 }
 
 TEST(Outputs, SameInputsGiveByteIdenticalJson) {

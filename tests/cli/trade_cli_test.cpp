@@ -122,6 +122,40 @@ TEST(TradeCli, ResumeRecomputesDamagedOrMisplacedRecords) {
   fs::remove_all(d);
 }
 
+TEST(TradeCli, ASecondRunOnTheSameDirectoryIsRefused) {
+  // Issue scenario: `trade C --out E & trade C --out E`. The first holds E's lock for as
+  // long as it writes; the second (and a --force one) is refused with exit 2 and writes
+  // nothing; the first ends with the bytes of a clean run.
+  const fs::path d = fresh("concurrent");
+  nlohmann::json j = test::small_trade_json(80, 50);
+  j["trade"]["optimization"] = {{"gain_bound", 1e-4}};
+  const fs::path cfg = write_config(d, j);
+  const fs::path e = d / "E";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl(SAILCONE_CLI_PATH, "sailcone", "trade", cfg.c_str(), "--out", e.c_str(), "--threads", "1",
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  bool writing = false;
+  for (int i = 0; i < 2000 && !writing; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::error_code ec;
+    writing = fs::exists(e / "points.jsonl.partial", ec) && lines_in(e / "points.jsonl.partial") > 10;
+  }
+  const auto second = call_cli({"trade", cfg.string(), "--out", e.string(), "--force"});
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(writing) << "the first run never started writing";
+  EXPECT_EQ(second.code, 2) << second.out << second.err;
+  EXPECT_NE(second.err.find("is being written by another sailcone run"), std::string::npos) << second.err;
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  ASSERT_EQ(call_cli({"trade", cfg.string(), "--out", (d / "clean").string()}).code, 0);
+  EXPECT_EQ(slurp(e / "points.jsonl"), slurp(d / "clean" / "points.jsonl"));
+  fs::remove_all(d);
+}
+
 TEST(TradeCli, ResumeAfterKillLosesNothing) {
   const fs::path d = fresh("kill");
   // Slow enough to kill part-way: the design optimization at every one of 4000 points

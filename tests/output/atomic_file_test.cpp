@@ -70,8 +70,8 @@ TEST_F(AtomicFileTest, MissingDirectoryIsAnIoError) {
 
 TEST_F(AtomicFileTest, OutputDirectoryThatIsAFileIsBadInput) {
   write_file_atomically(dir / "file", "x");
-  EXPECT_THROW(prepare_output_directory(dir / "file", "--out"), std::invalid_argument);
-  EXPECT_NO_THROW(prepare_output_directory(dir / "new" / "sub", "--out"));
+  EXPECT_THROW((void)prepare_output_directory(dir / "file", "--out"), std::invalid_argument);
+  EXPECT_NO_THROW((void)prepare_output_directory(dir / "new" / "sub", "--out"));
   EXPECT_TRUE(fs::is_directory(dir / "new" / "sub"));
 }
 

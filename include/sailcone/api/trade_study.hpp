@@ -7,11 +7,13 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <vector>
 
 #include "sailcone/config/trade_config.hpp"
+#include "sailcone/output/directory_lock.hpp"
 #include "sailcone/output/trade_output.hpp"
 #include "sailcone/trade/torque_profile.hpp"
 
@@ -44,6 +46,9 @@ struct TradeStudyResult {
   std::filesystem::path records;          ///< DIR/points.jsonl
   std::optional<trade::TorqueProfile> profile;
   std::optional<output::TradeSummary> summary;  ///< also written to DIR/summary.json
+  /// The root's lock on DIR (output/directory_lock): whoever writes more there (the maps) does
+  /// so while the result lives.
+  std::shared_ptr<output::DirectoryLock> directory_lock;
 };
 
 /// Altitudes of the summary's torque profile (Sec. I's comparison of the three torques).

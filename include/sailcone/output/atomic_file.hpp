@@ -3,6 +3,8 @@
 // target on commit, so a run killed midway leaves the old file or none, never a part.
 #pragma once
 
+#include "sailcone/output/directory_lock.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <string_view>
@@ -32,7 +34,13 @@ class AtomicFile {
   std::filesystem::path temp_;
   std::ofstream out_;
   bool committed_ = false;
+  int slot_ = -1;  ///< in the table of temporaries removed on a signal
 };
+
+/// Installs handlers for SIGINT, SIGTERM and SIGHUP that remove every temporary file still
+/// alive (a run stopped mid-write leaves no hidden temporary), then end the process with that
+/// signal. For programs (the sailcone executable); SIGKILL cannot be caught.
+void remove_temporaries_on_signals();
 
 /// Writes `content` to `target` atomically.
 void write_file_atomically(const std::filesystem::path& target, std::string_view content);
@@ -41,8 +49,9 @@ void write_file_atomically(const std::filesystem::path& target, std::string_view
 /// output unless `force`; `alternative` says what else the user can do.
 void refuse_existing_outputs(const std::filesystem::path& dir, const std::vector<const char*>& names, bool force,
                              std::string_view alternative = "choose a new `out` directory");
-/// Creates `dir` if needed and checks that files can be created in it; throws
-/// std::invalid_argument naming the field `field` when it cannot (bad input, exit status 2).
-void prepare_output_directory(const std::filesystem::path& dir, std::string_view field);
+/// Creates `dir` if needed, checks that files can be created in it and takes its lock (one
+/// writer per directory, output/directory_lock); throws std::invalid_argument naming the
+/// field `field` when it cannot (bad input, exit status 2). Hold the lock while writing.
+[[nodiscard]] DirectoryLock prepare_output_directory(const std::filesystem::path& dir, std::string_view field);
 
 }  // namespace sailcone::output
