@@ -111,11 +111,14 @@ void AtomicFile::commit() {
     out_.close();
     if (!ok) throw io_error(fmt::format("error writing '{}'", target_.string()));
   }
-  // Make the data durable before the name points at it.
-  const int fd = ::open(temp_.c_str(), O_RDONLY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
+  // Make the data durable before the name points at it; a failed sync (a full or failing
+  // disk) keeps the old file.
+  const int fd = ::open(temp_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw io_error(fmt::format("cannot reopen '{}' to sync it: {}", temp_.string(), std::strerror(errno)));
+  const int synced = ::fsync(fd);
+  const int sync_errno = errno;
+  if (::close(fd) != 0 || synced != 0) {
+    throw io_error(fmt::format("cannot sync '{}': {}", target_.string(), std::strerror(synced != 0 ? sync_errno : errno)));
   }
   std::error_code ec;
   fs::rename(temp_, target_, ec);

@@ -263,15 +263,14 @@ void run_gnuplot_two_outputs(const std::function<std::string(const std::filesyst
     Gnuplot gp("gnuplot 2>" + shell_quote(err_file.temp_path()));
     gp << "load " << quote(script_file.temp_path()) << "\n" << std::flush;
   }  // pclose: gnuplot has finished writing here
-  std::error_code ec;
   for (const auto* f : {&png_file, &svg_file}) {
-    const auto size = std::filesystem::file_size(f->temp_path(), ec);
-    if (ec || size == 0) {
+    // A full disk or a killed gnuplot leaves a file cut short: only a whole one is renamed.
+    if (!plot_file_complete(f->temp_path())) {
       std::ifstream err(err_file.temp_path());
       std::string first;
       std::getline(err, first);
-      throw output::io_error(fmt::format("gnuplot did not write '{}'{}", f->target().string(),
-                                     first.empty() ? "" : ": " + first));
+      throw output::io_error(fmt::format("gnuplot did not write '{}' whole{}", f->target().string(),
+                                         first.empty() ? "" : ": " + first));
     }
   }
   png_file.commit();
@@ -279,6 +278,28 @@ void run_gnuplot_two_outputs(const std::function<std::string(const std::filesyst
 }
 
 std::string gnuplot_quote(const std::filesystem::path& p) { return quote(p); }
+
+bool plot_file_complete(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const std::streamoff size = in.tellg();
+  if (size < 20) return false;
+  std::string head(8, '\0');
+  in.seekg(0);
+  in.read(head.data(), 8);
+  const std::streamoff tail = std::min<std::streamoff>(size, 64);
+  std::string end(static_cast<std::size_t>(tail), '\0');
+  in.seekg(size - tail);
+  in.read(end.data(), tail);
+  if (!in) return false;
+  if (head == std::string("\x89PNG\r\n\x1a\n", 8)) {
+    // The IEND chunk (length 0, type, CRC) is a whole PNG's last 12 bytes.
+    return end.substr(end.size() - 12) == std::string("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  }
+  // Anything else must be an SVG that ends with its closing tag (white space allowed after).
+  const std::size_t last = end.find_last_not_of(" \t\r\n");
+  return last != std::string::npos && last >= 5 && end.compare(last - 5, 6, "</svg>") == 0;
+}
 
 std::string png_and_svg_passes(const std::string& cmd, const std::filesystem::path& png,
                                const std::filesystem::path& svg, int png_width, int png_height, int svg_width,

@@ -85,5 +85,23 @@ TEST(BifurcationPlot, WritesPngAndSvg) {
   fs::remove_all(dir);
 }
 
+TEST(BifurcationPlot, OnlyWholeFilesCountAsWritten) {
+  // What gnuplot writes whole passes; the same files cut short (a full disk) do not.
+  const fs::path dir = fs::temp_directory_path() / ("sailcone_whole_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto c = config::default_case();
+  write_bifurcation_plot(c, curves_of(c, 101), {}, dir / "b.png", dir / "b.svg");
+  EXPECT_TRUE(plot_file_complete(dir / "b.png"));
+  EXPECT_TRUE(plot_file_complete(dir / "b.svg"));
+  for (const char* name : {"b.png", "b.svg"}) {
+    const fs::path cut = dir / (std::string("cut_") + name);
+    fs::copy_file(dir / name, cut);
+    fs::resize_file(cut, fs::file_size(cut) / 2);
+    EXPECT_FALSE(plot_file_complete(cut)) << name;
+  }
+  EXPECT_FALSE(plot_file_complete(dir / "missing.png"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace sailcone::plot

@@ -80,6 +80,10 @@ void run_gnuplot_two_outputs(const std::function<std::string(const std::filesyst
                                              const std::filesystem::path& svg, int png_width, int png_height,
                                              int svg_width, int svg_height);
 
+/// A PNG that ends with its IEND chunk, or an SVG that ends with </svg>: what gnuplot writes
+/// whole (a full disk or a killed gnuplot leaves a file cut short).
+[[nodiscard]] bool plot_file_complete(const std::filesystem::path& file);
+
 /// ' quoted for gnuplot.
 [[nodiscard]] std::string gnuplot_quote(const std::filesystem::path& p);
 
