@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "sailcone/output/atomic_file.hpp"
+#include "sailcone/output/json_output.hpp"
 #include "sailcone/output/trade_journal.hpp"
 #include "sailcone/trade/mpi_transport.hpp"
 #include "sailcone/trade/trade_runner.hpp"
@@ -126,7 +127,7 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
   r.summary = output::trade_summary(tc, digests, *r.profile, [&tc](std::size_t index) {
     return *trade::evaluate_design_point(tc.spec, index).optimum;
   });
-  output::write_file_atomically(dir / "summary.json", r.summary->document.dump(2) + "\n");
+  output::write_file_atomically(dir / "summary.json", output::document_text(r.summary->document, "summary.json"));
   return r;
 }
 

@@ -42,7 +42,7 @@ Command add_equilibria_command(CLI::App& app) {
     options.validate();
     if (ctx.validate_only) return exit_success;
     const SpinAnalysis s = analyze_spin(k, spin, options);
-    if (a->json) out << output::equilibria_document(k, s).dump(2) << '\n';
+    if (a->json) out << output::document_text(output::equilibria_document(k, s), "equilibria");
     else out << output::equilibria_text(k, s);
     return exit_success;
   };

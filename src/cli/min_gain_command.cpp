@@ -151,15 +151,15 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
     const output::ojson doc = output::min_gain_document(k, r);
     if (!a->out_dir.empty()) {
       const std::filesystem::path dir(a->out_dir);
-      output::write_file_atomically(dir / "min_gain.json", doc.dump(2) + "\n");
+      output::write_file_atomically(dir / "min_gain.json", output::document_text(doc, "min_gain.json"));
       output::write_file_atomically(dir / "min_gain_branches.json",
-                                    output::branch_gain_document(k, r.branches).dump(2) + "\n");
+                                    output::document_text(output::branch_gain_document(k, r.branches), "min_gain_branches.json"));
       plot::write_min_gain_plot(r.branches, plot::GainAbscissa::spin_ratio, dir / "min_gain_spin.png",
                                 dir / "min_gain_spin.svg");
       plot::write_min_gain_plot(r.branches, plot::GainAbscissa::cone_angle, dir / "min_gain_cone.png",
                                 dir / "min_gain_cone.svg");
     }
-    if (a->json) out << doc.dump(2) << '\n';
+    if (a->json) out << output::document_text(doc, "min_gain");
     else out << output::min_gain_text(k, r);
     if (!a->out_dir.empty() && !a->json) {
       out << fmt::format("wrote {}/min_gain.json, min_gain_branches.json, min_gain_spin.png/.svg, min_gain_cone.png/.svg\n",

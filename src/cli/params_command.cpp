@@ -29,7 +29,7 @@ Command add_params_command(CLI::App& app) {
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
     const Case k = load_config(a->config);
     if (ctx.validate_only) return exit_success;
-    if (a->json) out << output::params_document(k).dump(2) << '\n';
+    if (a->json) out << output::document_text(output::params_document(k), "params");
     else out << output::params_text(k);
     return exit_success;
   };

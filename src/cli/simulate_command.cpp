@@ -45,7 +45,7 @@ int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& 
   output::refuse_existing_outputs(dir, {"monte_carlo.json"}, ctx.force);  // again, now that no one else writes
   options.progress = progress_bar(err);
   const MonteCarloRun r = monte_carlo(spec, options);
-  output::write_file_atomically(dir / "monte_carlo.json", output::monte_carlo_document(spec, r).dump(2) + "\n");
+  output::write_file_atomically(dir / "monte_carlo.json", output::document_text(output::monte_carlo_document(spec, r), "monte_carlo.json"));
   out << output::monte_carlo_text(r.result, r.spec);
   out << fmt::format("wrote {}/monte_carlo.json\n", a.out_dir);
   return exit_success;
@@ -72,7 +72,7 @@ int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out
     output::write_trajectory_json(js.stream(), spec, r.trajectory);
     js.commit();
   }
-  output::write_file_atomically(dir / "metrics.json", output::metrics_document(spec, r.metrics).dump(2) + "\n");
+  output::write_file_atomically(dir / "metrics.json", output::document_text(output::metrics_document(spec, r.metrics), "metrics.json"));
   plot::write_simulation_plots(r.trajectory, spec.c.description.empty() ? a.file : spec.c.description.substr(0, 80), dir);
   out << output::metrics_text(r.metrics);
   out << fmt::format("wrote {}/trajectory.csv, trajectory.json, metrics.json, path.png/.svg, torques.png/.svg\n", a.out_dir);

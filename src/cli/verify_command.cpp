@@ -66,7 +66,7 @@ Command add_verify_command(CLI::App& app) {
     if (ctx.validate_only) return exit_success;
     const VerificationResult r = verify(k, options);
     if (a->json) {
-      out << output::verification_document(k, r).dump(2) << '\n';
+      out << output::document_text(output::verification_document(k, r), "verification");
     } else {
       out << output::verification_text(r.totals);
       for (const auto& f : r.failures) out << "disagreement: " << output::verification_failure_json(f).dump() << '\n';

@@ -258,6 +258,26 @@ void check_derived(const model::Coefficients& k) {
   }
 }
 
+/// The quantities every analysis divides by or compares with (Eqs. 24, 55-64): omega_o^2 I_n
+/// must be a normal positive number and the torque ratios finite, or the margins come out NaN.
+void check_scaled(std::string_view path, const model::Coefficients& k) {
+  const double scale = k.torque_scale();
+  if (!std::isfinite(scale) || !(scale >= std::numeric_limits<double>::min())) {
+    fail(path, fmt::format("these coefficients give omega_o^2 I_n = {} N m, which must be a finite number of at least "
+                           "{} (orbit_rate {} rad/s, inertia_normal {} kg m^2)",
+                           format_number(scale), std::numeric_limits<double>::min(), format_number(k.orbit_rate),
+                           format_number(k.inertia_normal)));
+  }
+  const std::array<std::pair<std::string_view, double>, 3> ratios{{{"tau_am / (omega_o^2 I_n)", k.tau_am / scale},
+                                                                  {"tau_sm / (omega_o^2 I_n)", k.tau_sm / scale},
+                                                                  {"tau_gm / (omega_o^2 I_n)", k.tau_gm() / scale}}};
+  for (const auto& [name, v] : ratios) {
+    if (!std::isfinite(v) || !std::isfinite(k.tau_gm())) {
+      fail(path, fmt::format("these coefficients give {} = {}, which must be finite", name, format_number(v)));
+    }
+  }
+}
+
 }  // namespace
 
 
@@ -306,10 +326,12 @@ Case parse_case(const json& config, std::string origin) {
   if (coeffs) {
     c.coefficients = parse_coefficients(*coeffs);
     c.source = model::CoefficientSource::coefficients;
+    check_scaled("coefficients", c.coefficients);
   } else {
     c.coefficients = model::coefficients_from_design(*c.design);
     c.source = model::CoefficientSource::physical;
     check_derived(c.coefficients);
+    check_scaled("sailcraft", c.coefficients);
     check_inertia_pair("sailcraft", c.coefficients.inertia_normal,
                        c.coefficients.inertia_transverse);
   }

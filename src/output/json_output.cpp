@@ -3,6 +3,9 @@
 #include <optional>
 #include <string>
 
+#include <cmath>
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
@@ -11,6 +14,43 @@
 #include "sailcone/version.hpp"
 
 namespace sailcone::output {
+
+namespace {
+void check_finite_at(const ojson& j, std::string& path, std::string_view what) {
+  if (j.is_number_float()) {
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) {
+      throw std::runtime_error(fmt::format("{}: {} is {}, not a finite number (the inputs lead outside the model's "
+                                           "range)",
+                                           what, path.empty() ? std::string("the document") : path, v));
+    }
+  } else if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      const std::size_t n = path.size();
+      path += path.empty() ? it.key() : "." + it.key();
+      check_finite_at(it.value(), path, what);
+      path.resize(n);
+    }
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      const std::size_t n = path.size();
+      path += fmt::format("[{}]", i);
+      check_finite_at(j[i], path, what);
+      path.resize(n);
+    }
+  }
+}
+}  // namespace
+
+void check_finite(const ojson& doc, std::string_view what) {
+  std::string path;
+  check_finite_at(doc, path, what);
+}
+
+std::string document_text(const ojson& doc, std::string_view what) {
+  check_finite(doc, what);
+  return doc.dump(2) + "\n";
+}
 
 ojson document_header(std::string_view schema) {
   ojson j;
@@ -382,11 +422,13 @@ void write_bifurcation_document(std::ostream& out, const Case& c, const Bifurcat
     j["type_I_thresholds"] = nullptr;
   }
   if (r.verification) j["verification"] = totals_json(*r.verification);
+  check_finite(j, "bifurcation.json");
   std::string head = j.dump(2);
   head.resize(head.size() - 2);  // drop the closing "\n}" to append the streamed spins
   out << head << ",\n  \"spins\": [\n";
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const ojson s = spin_json(c, r.spin(i));
+    check_finite(s, "bifurcation.json spins");
     out << "    " << s.dump() << (i + 1 < grid.size() ? ",\n" : "\n");
   }
   out << "  ]\n}\n";

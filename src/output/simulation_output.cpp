@@ -37,6 +37,7 @@ void write_trajectory_json(std::ostream& out, const config::SimulationSpec& spec
   j["units"] = {{"t_orbits", "orbits"}, {"beta", "rad"}, {"phi", "rad"}, {"n_L", "unit vector in L (r, v, o)"},
                 {"omega_n", "rad/s"}, {"torques", "N m in L (r, v, o)"}};
   j["rhs_calls"] = tr.rhs_calls;
+  check_finite(j, "trajectory.json");
   std::string head = j.dump(2);
   head.resize(head.size() - 2);
   out << head << ",\n  \"samples\": [\n";
@@ -50,6 +51,7 @@ void write_trajectory_json(std::ostream& out, const config::SimulationSpec& spec
     r["omega_n"] = s.snapshot.omega_n;
     const auto ts = torques(s.snapshot);
     for (std::size_t t = 0; t < ts.size(); ++t) r[std::string("tau_") + torque_names[t]] = {ts[t].x(), ts[t].y(), ts[t].z()};
+    check_finite(r, "trajectory.json samples");
     out << "    " << r.dump() << (i + 1 < tr.samples.size() ? ",\n" : "\n");
   }
   out << "  ]\n}\n";

@@ -182,6 +182,21 @@ TEST(Config, NearestKey) {
   EXPECT_EQ(nearest_key("CD", {"drag_coefficient", "cm_offset"}), "cm_offset");
 }
 
+TEST(Config, CoefficientsWhoseScaleOverflowsAreRefused) {
+  // Reliability catalogue: orbit_rate 1e200 made omega_o^2 I_n infinite (margins -nan and I.B
+  // called stable); 1e-200 made it zero (null ratios). Both are refused where the case is made.
+  json j = {{"coefficients", {{"tau_am", 1.2e-5}, {"tau_sm", 9.4e-6}, {"inertia_normal", 11.3},
+                              {"inertia_transverse", 5.7}, {"orbit_rate", 1e200}}}};
+  EXPECT_EQ(error_of(j).rfind("coefficients: these coefficients give omega_o^2 I_n = inf N m", 0), 0u) << error_of(j);
+  j["coefficients"]["orbit_rate"] = 1e-200;
+  EXPECT_EQ(error_of(j).rfind("coefficients: these coefficients give omega_o^2 I_n = 0 N m", 0), 0u) << error_of(j);
+  j["coefficients"]["orbit_rate"] = 1e-3;
+  j["coefficients"]["tau_am"] = 1e300;
+  j["coefficients"]["inertia_normal"] = 1e-300;
+  j["coefficients"]["inertia_transverse"] = 0.6e-300;
+  EXPECT_NE(error_of(j).find("tau_am / (omega_o^2 I_n) = inf, which must be finite"), std::string::npos) << error_of(j);
+}
+
 }  // namespace
 }  // namespace sailcone::config
 
@@ -244,5 +259,6 @@ TEST(ConfigAtmosphere, BadValuesNameTheKey) {
   high["environment"]["extrapolate_above_table"] = true;
   EXPECT_GT(sailcone::config::parse_case(high, "t").design->environment.density, 0.0);
 }
+
 
 }  // namespace

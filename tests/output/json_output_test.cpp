@@ -1,7 +1,9 @@
 // The versioned JSON documents: schema fields, content and determinism.
 #include "sailcone/output/json_output.hpp"
 
+#include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -67,6 +69,21 @@ TEST(JsonOutput, BifurcationDocumentParsesAndIsDeterministic) {
   EXPECT_EQ(doc["spins"][100]["spin_ratio"].get<double>(), 0.0);
   EXPECT_EQ(doc["spins"][100]["count"].get<int>(), 6);
   EXPECT_EQ(doc["branches"][0]["birth_spin_ratio"].get<double>(), doc["branches"][0]["spin_ratio_interval"][1].get<double>());
+}
+
+TEST(JsonOutput, NonFiniteNumbersFailTheRunNamingTheirPath) {
+  // JSON would write NaN as null where a number belongs; deliberate nulls pass.
+  ojson doc = {{"a", {{"b", ojson::array({1.0, std::numeric_limits<double>::quiet_NaN()})}}}, {"never", nullptr}};
+  try {
+    check_finite(doc, "metrics.json");
+    FAIL() << "no throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("metrics.json: a.b[1] is nan, not a finite number", 0), 0u) << e.what();
+  }
+  doc["a"]["b"][1] = -std::numeric_limits<double>::infinity();
+  EXPECT_THROW(check_finite(doc, "x"), std::runtime_error);
+  doc["a"]["b"][1] = 2.0;
+  EXPECT_EQ(document_text(doc, "x"), doc.dump(2) + "\n");
 }
 
 }  // namespace

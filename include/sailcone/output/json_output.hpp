@@ -22,6 +22,14 @@ inline constexpr int schema_version = 1;
 /// `schema`, `schema_version` and `generator` of every document.
 [[nodiscard]] ojson document_header(std::string_view schema);
 
+/// Throws std::runtime_error (an analysis failure: exit status 1) naming the key path of the
+/// first NaN or infinity in `doc`: JSON would write it as null, where a number belongs.
+/// Deliberate nulls (a settle time never reached, say) are JSON nulls and pass.
+void check_finite(const ojson& doc, std::string_view what);
+
+/// The document as written everywhere (indent 2, newline), after check_finite.
+[[nodiscard]] std::string document_text(const ojson& doc, std::string_view what);
+
 /// The case: origin, the validated inputs, which form the coefficients came from.
 [[nodiscard]] ojson case_json(const Case& c);
 /// Every derived quantity with its unit.
