@@ -31,6 +31,15 @@ void BifurcationOptions::validate(const Case& c) const {
     throw std::invalid_argument(fmt::format(
         "spin_ratio_min: must be < `spin_ratio_max`, got `spin_ratio_min` {} and `spin_ratio_max` {}", lo, hi));
   }
+  // Spins are spin_ratio * omega_o and the grid steps (hi - lo) / (points - 1): both must stay
+  // finite, or the spins written become null.
+  if (!std::isfinite(hi - lo) || !std::isfinite(lo * c.coefficients.orbit_rate) ||
+      !std::isfinite(hi * c.coefficients.orbit_rate)) {
+    throw std::invalid_argument(fmt::format(
+        "spin_ratio_min: the range [{}, {}] is too wide: its width or its spins [rad/s] overflow; give a range of "
+        "finite width",
+        lo, hi));
+  }
   if (points < 2 || points > max_grid_points) {
     throw std::invalid_argument(fmt::format("points: must be an integer in [2, {}], got '{}'", max_grid_points, points));
   }

@@ -46,6 +46,16 @@ std::optional<double> angle(const json& obj, const std::string& path, const std:
   return r;
 }
 
+/// The range each Monte Carlo key's own simulation key accepts (in the key's unit).
+std::pair<double, double> distribution_range(const std::string& key) {
+  if (key == "initial_beta_deg") return {0.0, 180.0};
+  if (key == "initial_phi_deg") return {-360.0, 360.0};
+  if (key == "spin_setpoint_error") return {-1.0, 10.0};
+  if (key == "misalign_rotation_deg") return {-180.0, 180.0};
+  if (key == "misalign_tilt_deg") return {-90.0, 90.0};
+  return {0.0, 180.0};  // sun_offset_deg
+}
+
 }  // namespace
 
 SimulationSpec parse_simulation(const json& j, const std::string& origin) {
@@ -206,11 +216,13 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
         check_object_keys(v, kp, {"uniform", "normal", "fixed"});
         if (v.size() != 1) fail(kp, "give exactly one of uniform [a, b], normal [mean, sd], fixed x");
         sim::Distribution d;
+        double a_in = 0.0, b_in = 0.0;  // as written, in the key's unit
         const bool angle_key = key.size() > 4 && key.substr(key.size() - 4) == "_deg";
         const double scale = angle_key ? deg : 1.0;
         if (v.contains("fixed")) {
           if (!v["fixed"].is_number() || !std::isfinite(v["fixed"].get<double>())) fail(kp + ".fixed", "must be a finite number");
-          d = {sim::DistributionKind::fixed, v["fixed"].get<double>() * scale, 0.0};
+          a_in = v["fixed"].get<double>();
+          d = {sim::DistributionKind::fixed, a_in * scale, 0.0};
         } else {
           const bool uni = v.contains("uniform");
           const json& arr = uni ? v["uniform"] : v["normal"];
@@ -222,7 +234,30 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
           const double a = arr[0].get<double>(), b = arr[1].get<double>();
           if (uni && !(a <= b)) fail(ap, fmt::format("must have lower <= upper, got [{}, {}]", a, b));
           if (!uni && !(b >= 0.0)) fail(ap, fmt::format("standard deviation must be >= 0, got {}", b));
+          a_in = a;
+          b_in = b;
           d = {uni ? sim::DistributionKind::uniform : sim::DistributionKind::normal, a * scale, b * scale};
+        }
+        // Every value drawn must be one the key itself accepts: the support of a uniform or
+        // fixed distribution lies within the key's range, and a normal one has its mean inside
+        // and is truncated to the range (redrawn; the document says so).
+        const auto [lo, hi] = distribution_range(key);
+        if (d.kind == sim::DistributionKind::fixed && !(a_in >= lo && a_in <= hi)) {
+          fail(kp + ".fixed", fmt::format("must be in [{}, {}] like {}, got {}", lo, hi, key, a_in));
+        }
+        if (d.kind == sim::DistributionKind::uniform && !(a_in >= lo && b_in <= hi)) {
+          fail(kp + ".uniform", fmt::format("must lie within [{}, {}] like {}, got [{}, {}]", lo, hi, key, a_in, b_in));
+        }
+        if (d.kind == sim::DistributionKind::normal) {
+          if (!(a_in >= lo && a_in <= hi)) {
+            fail(kp + ".normal", fmt::format("mean must be in [{}, {}] like {}, got {}", lo, hi, key, a_in));
+          }
+          if (!(b_in <= hi - lo)) {
+            fail(kp + ".normal", fmt::format("standard deviation must be at most the width of {}'s range ({}), got {}",
+                                             key, hi - lo, b_in));
+          }
+          d.lower = lo * scale;
+          d.upper = hi * scale;
         }
         if (key == "initial_beta_deg") mc.initial_beta = d;
         else if (key == "initial_phi_deg") mc.initial_phi = d;

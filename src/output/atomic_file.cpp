@@ -147,6 +147,16 @@ void refuse_existing_outputs(const fs::path& dir, const std::vector<const char*>
 }
 
 DirectoryLock prepare_output_directory(const fs::path& dir, std::string_view flag) {
+  // Paths go into gnuplot scripts and JSON documents: a control character (a newline, say)
+  // would break the plot after the JSON is written, so it is refused before anything is.
+  for (const char ch : dir.string()) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u < 0x20 || u == 0x7f) {
+      throw std::invalid_argument(fmt::format("{}: the directory name contains a control character (0x{:02x}); "
+                                              "choose a name without one",
+                                              flag, static_cast<unsigned>(u)));
+    }
+  }
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
     throw std::invalid_argument(

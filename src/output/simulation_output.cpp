@@ -118,6 +118,18 @@ ojson monte_carlo_document(const config::SimulationSpec& spec, const MonteCarloR
   j["share_reached_target"] = r.share_reached;
   j["rhs_calls"] = r.rhs_calls;
   j["units"] = {{"angles", "rad"}, {"orbit", "orbits"}, {"torque", "N m"}};
+  // Normal draws are truncated to the range the simulation key accepts; say where.
+  ojson truncated = ojson::object();
+  const std::pair<const char*, const std::optional<sim::Distribution>*> drawn[] = {
+      {"initial_beta", &mc.initial_beta},   {"initial_phi", &mc.initial_phi},
+      {"spin_setpoint_error", &mc.spin_setpoint_error}, {"misalign_rotation", &mc.misalign_rotation},
+      {"misalign_tilt", &mc.misalign_tilt}, {"sun_offset", &mc.sun_offset}};
+  for (const auto& [name, dist] : drawn) {
+    if (*dist && (*dist)->kind == sim::DistributionKind::normal) {
+      truncated[name] = {{"mean", (*dist)->a}, {"sd", (*dist)->b}, {"truncated_to", {(*dist)->lower, (*dist)->upper}}};
+    }
+  }
+  if (!truncated.empty()) j["normal_draws_truncated"] = truncated;
   ojson d;
   d["final_error"] = statistics_json(st.final_error);
   d["final_beta"] = statistics_json(st.final_beta);

@@ -14,6 +14,10 @@ namespace {
 std::string plain(std::string s) {
   std::replace(s.begin(), s.end(), '_', ' ');  // '_' is a subscript in enhanced text
   std::replace(s.begin(), s.end(), '"', '\'');
+  // A newline or other control character would end the gnuplot command mid-title.
+  for (char& ch : s) {
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
+  }
   return s;
 }
 std::string terminals(const std::string& cmd, const std::filesystem::path& png, const std::filesystem::path& svg) {

@@ -15,7 +15,16 @@ double draw(const std::optional<Distribution>& d, double nominal, std::mt19937_6
   switch (d->kind) {
     case DistributionKind::fixed: return d->a;
     case DistributionKind::uniform: return std::uniform_real_distribution<double>(d->a, d->b)(rng);
-    case DistributionKind::normal: return std::normal_distribution<double>(d->a, d->b)(rng);
+    case DistributionKind::normal: {
+      std::normal_distribution<double> normal(d->a, d->b);
+      // Truncated to [lower, upper] by redrawing (the config keeps the mean inside and the
+      // deviation at most the range's width, so a draw lands inside with probability >= 0.34).
+      for (int tries = 0; tries < 10000; ++tries) {
+        const double x = normal(rng);
+        if (x >= d->lower && x <= d->upper) return x;
+      }
+      return std::clamp(d->a, d->lower, d->upper);
+    }
   }
   return nominal;
 }

@@ -1,5 +1,7 @@
 #include "sailcone/sim/simulator.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -45,6 +47,16 @@ Trajectory simulate(const Plant& plant, const State& initial, const IntegrationO
   Trajectory traj;
   traj.samples.reserve(times.size());
   auto observe = [&](const State& ys, double t) {
+    for (const double v : ys) {
+      if (!std::isfinite(v)) {
+        // Stop at once: a trajectory of NaN is not an answer (a gain or an inertia far out of
+        // scale makes the equations overflow or too stiff for the integrator).
+        throw std::runtime_error(fmt::format(
+            "simulate: the state became non-finite at t = {:.6g} orbits (the gains, inertia or rates are too far out of "
+            "scale for the integrator)",
+            t / period));
+      }
+    }
     State x = ys;
     for (int i = 4; i < 7; ++i) x[static_cast<std::size_t>(i)] *= w_o;
     Sample s;
@@ -60,7 +72,13 @@ Trajectory simulate(const Plant& plant, const State& initial, const IntegrationO
   auto stepper = odeint::make_dense_output(opt.absolute_tolerance, opt.relative_tolerance,
                                            odeint::runge_kutta_dopri5<State>());
   const Scaled rhs{&dyn, w_o};
-  odeint::integrate_times(stepper, rhs, y, times.begin(), times.end(), 1e-3 * period, observe);
+  try {
+    odeint::integrate_times(stepper, rhs, y, times.begin(), times.end(), 1e-3 * period, observe);
+  } catch (const odeint::step_adjustment_error& e) {
+    const double t_last = traj.samples.empty() ? 0.0 : traj.samples.back().t_orbits;
+    throw std::runtime_error(fmt::format("simulate: the integrator cannot meet its tolerance after t = {:.6g} orbits ({})",
+                                         t_last, e.what()));
+  }
   traj.rhs_calls = dyn.calls();
   return traj;
 }

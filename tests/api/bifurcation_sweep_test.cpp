@@ -53,6 +53,11 @@ TEST(BifurcationSweep, OptionsNameTheField) {
   std::string why;
   EXPECT_FALSE(o.is_valid(c, &why));
   EXPECT_EQ(why.rfind("spin_ratio_min: must be < `spin_ratio_max`", 0), 0u) << why;
+  BifurcationOptions wide;
+  wide.spin_ratio_min = -1e308;
+  wide.spin_ratio_max = 1e308;  // width overflows (reliability catalogue, item 9)
+  EXPECT_FALSE(wide.is_valid(c, &why));
+  EXPECT_EQ(why.rfind("spin_ratio_min: the range [-1e+308, 1e+308] is too wide", 0), 0u) << why;
   BifurcationOptions v;
   v.verify = true;
   v.points = max_numerical_grid_points + 1;

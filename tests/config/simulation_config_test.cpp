@@ -105,6 +105,9 @@ TEST(SimulationConfig, MonteCarloDistributionsInRadians) {
   EXPECT_DOUBLE_EQ(s.monte_carlo->sun_offset->b, 50.0 * deg);
   EXPECT_EQ(s.monte_carlo->spin_setpoint_error->kind, sim::DistributionKind::normal);
   EXPECT_EQ(s.monte_carlo->spin_setpoint_error->b, 0.1);
+  // A normal draw is truncated to the key's range: spin_setpoint_error in [-1, 10].
+  EXPECT_EQ(s.monte_carlo->spin_setpoint_error->lower, -1.0);
+  EXPECT_EQ(s.monte_carlo->spin_setpoint_error->upper, 10.0);
 }
 
 TEST(SimulationConfig, BadValuesNameTheKeyRangeAndValue) {
@@ -139,6 +142,16 @@ TEST(SimulationConfig, BadValuesNameTheKeyRangeAndValue) {
   EXPECT_EQ(error_of(j), "simulation.monte_carlo.distributions.sun_offset_deg.uniform: must have lower <= upper, got [50, 30]");
   j["simulation"]["monte_carlo"] = {{"runs", 2.5}};
   EXPECT_EQ(error_of(j), "simulation.monte_carlo.runs: must be a whole number");
+  // Distributions draw only values the key itself accepts (reliability catalogue, item 8).
+  j["simulation"]["monte_carlo"] = {{"distributions", {{"spin_setpoint_error", {{"uniform", {-100, 100}}}}}}};
+  EXPECT_EQ(error_of(j), "simulation.monte_carlo.distributions.spin_setpoint_error.uniform: must lie within [-1, 10] "
+                         "like spin_setpoint_error, got [-100, 100]");
+  j["simulation"]["monte_carlo"] = {{"distributions", {{"sun_offset_deg", {{"normal", {40.0, 1e308}}}}}}};
+  EXPECT_EQ(error_of(j).rfind("simulation.monte_carlo.distributions.sun_offset_deg.normal: standard deviation must be "
+                              "at most the width", 0), 0u) << error_of(j);
+  j["simulation"]["monte_carlo"] = {{"distributions", {{"misalign_tilt_deg", {{"fixed", 1e9}}}}}};
+  EXPECT_EQ(error_of(j), "simulation.monte_carlo.distributions.misalign_tilt_deg.fixed: must be in [-90, 90] like "
+                         "misalign_tilt_deg, got 1000000000");
 }
 
 }  // namespace

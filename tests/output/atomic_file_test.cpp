@@ -72,6 +72,14 @@ TEST_F(AtomicFileTest, OutputDirectoryThatIsAFileIsBadInput) {
   write_file_atomically(dir / "file", "x");
   EXPECT_THROW((void)prepare_output_directory(dir / "file", "--out"), std::invalid_argument);
   EXPECT_NO_THROW((void)prepare_output_directory(dir / "new" / "sub", "--out"));
+  // A newline in the name would break the plots after the JSON was written: refused first.
+  try {
+    (void)prepare_output_directory(dir / "a\nb", "out");
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "out: the directory name contains a control character (0x0a); choose a name without one");
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "a\nb"));
   EXPECT_TRUE(fs::is_directory(dir / "new" / "sub"));
 }
 

@@ -86,6 +86,8 @@ TEST(SimulationPlot, TorqueBlockHoldsTheMagnitudes) {
   EXPECT_DOUBLE_EQ(tq[1][6], 2e-5);               // potential
   // Underscores and double quotes in the title cannot break the enhanced-text title.
   EXPECT_NE(s.find("Torques: a b 'c'"), std::string::npos) << s;
+  const std::string nl = torque_plot_script(two_samples(), "line one\nline two", "t.png", "t.svg");
+  EXPECT_NE(nl.find("Torques: line one line two"), std::string::npos);
 }
 
 TEST(SimulationPlot, WritesTheFourFiles) {

@@ -149,5 +149,24 @@ TEST(Simulator, Fig7PotentialControlHoldsTheOrbitRaiser) {
   EXPECT_NEAR(other.beta, 2.1859, 0.01);
 }
 
+TEST(Simulator, ANonFiniteStateStopsTheRunWithItsTime) {
+  // Reliability catalogue: damping_gain 1e30 or ^L omega_B = [1e300, 0, 0] gave an all-NaN
+  // trajectory; the run must stop and say when.
+  for (const bool huge_rate : {false, true}) {
+    Plant p = paper_plant(huge_rate ? 3e-3 : 1e30);
+    const Eigen::Vector3d w = huge_rate ? Eigen::Vector3d(1e300, 0.0, 0.0) : Eigen::Vector3d::Zero();
+    const State x0 = initial_state(p, 0.5, 0.0, w, 1.5 * p.coefficients.orbit_rate);
+    IntegrationOptions o;
+    o.duration_orbits = 2.0;
+    o.samples_per_orbit = 100.0;
+    try {
+      (void)simulate(p, x0, o);
+      FAIL() << "no throw";
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("simulate: the state became non-finite at t = ", 0), 0u) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sailcone::sim

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -24,6 +25,10 @@ struct Distribution {
   DistributionKind kind = DistributionKind::fixed;
   double a = 0.0;  ///< fixed value, uniform lower bound, or normal mean
   double b = 0.0;  ///< uniform upper bound, or normal standard deviation
+  /// Normal only: draws outside [lower, upper] are redrawn (a truncated normal); infinite
+  /// bounds leave it untruncated.
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
 };
 
 /// Quantities that may vary from run to run (angles in rad).
