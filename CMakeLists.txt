@@ -105,7 +105,9 @@ add_library(sailcone
   src/output/control_json.cpp
   src/output/directory_lock.cpp
   src/output/json_output.cpp
+  src/output/manifest.cpp
   src/output/record_seal.cpp
+  src/output/sha256.cpp
   src/output/simulation_output.cpp
   src/output/text_report.cpp
   src/output/trade_journal.cpp

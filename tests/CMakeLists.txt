@@ -42,6 +42,8 @@ add_executable(sailcone_tests
   config/equilibrium_id_test.cpp
   output/atomic_file_test.cpp
   output/directory_lock_test.cpp
+  output/sha256_test.cpp
+  output/manifest_test.cpp
   config/uncertainty_config_test.cpp
   output/json_output_test.cpp
   plot/bifurcation_plot_test.cpp

@@ -11,6 +11,7 @@
 
 #include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/json_output.hpp"
+#include "sailcone/output/manifest.hpp"
 #include "sailcone/output/trade_journal.hpp"
 #include "sailcone/trade/mpi_transport.hpp"
 #include "sailcone/trade/trade_runner.hpp"
@@ -51,6 +52,7 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
       if (!options.resume) {
         output::refuse_existing_outputs(dir, trade_output_names(), options.force, "`resume` to continue the study");
       }
+      output::begin_output_set(dir);  // no manifest while the set is being written
       journal.emplace(dir, tc.config_hash, r.total, options.resume, options.force);
     } catch (...) {
       setup_error = std::current_exception();

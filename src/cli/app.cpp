@@ -37,6 +37,8 @@ std::string translate_fields(std::string_view message, const FieldFlags& flags) 
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool validate_only) {
   RunContext ctx;
   ctx.validate_only = validate_only;
+  ctx.command.push_back("sailcone");
+  ctx.command.insert(ctx.command.end(), args.begin(), args.end());
   CLI::App app{"sailcone: equilibria, stability and bifurcations of spinning solar sails in "
                "circular orbits (Lawrence & Whorton). Exit status: 0 success, 1 analysis "
                "failure, 2 bad input or usage, 3 I/O failure.",

@@ -10,6 +10,7 @@
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/parse.hpp"
 #include "sailcone/output/atomic_file.hpp"
+#include "sailcone/output/manifest.hpp"
 #include "sailcone/output/json_output.hpp"
 #include "sailcone/output/text_report.hpp"
 #include "sailcone/plot/bifurcation_plot.hpp"
@@ -76,6 +77,7 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
     if (ctx.validate_only) return exit_success;
     const output::DirectoryLock lock = output::prepare_output_directory(dir, "out");
     output::refuse_existing_outputs(dir, outputs, ctx.force);  // again, now that no one else writes
+    output::begin_output_set(dir);
     const BifurcationResult r = bifurcation(k, options);
     {
       output::AtomicFile json(dir / "bifurcation.json");
@@ -85,6 +87,7 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
     plot::BifurcationPlotOptions plot_options;
     plot_options.y_axis = axis;
     plot::write_bifurcation_plot(k, r, plot_options, dir / "bifurcation.png", dir / "bifurcation.svg");
+    output::write_manifest(dir, {outputs.begin(), outputs.end()}, ctx.command);
     if (!r.closed_form) {
       out << fmt::format("closed forms not applicable ({}); numerical engine: {} spins\n", r.method.reason,
                          r.spin_ratios.size());

@@ -19,6 +19,7 @@
 #include "sailcone/control/potential_control.hpp"
 #include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/control_json.hpp"
+#include "sailcone/output/manifest.hpp"
 #include "sailcone/plot/min_gain_plot.hpp"
 
 namespace sailcone::cli {
@@ -144,6 +145,7 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
     if (!a->out_dir.empty()) {
       lock.emplace(output::prepare_output_directory(a->out_dir, "out"));
       output::refuse_existing_outputs(a->out_dir, min_gain_outputs, ctx.force);  // again, under the lock
+      output::begin_output_set(a->out_dir);
     }
 
     MinGainAnalysis r = min_gain(k, options);
@@ -158,6 +160,7 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
                                 dir / "min_gain_spin.svg");
       plot::write_min_gain_plot(r.branches, plot::GainAbscissa::cone_angle, dir / "min_gain_cone.png",
                                 dir / "min_gain_cone.svg");
+      output::write_manifest(dir, {min_gain_outputs.begin(), min_gain_outputs.end()}, ctx.command);
     }
     if (a->json) out << output::document_text(doc, "min_gain");
     else out << output::min_gain_text(k, r);

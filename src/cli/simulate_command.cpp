@@ -12,6 +12,7 @@
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/parse.hpp"
 #include "sailcone/output/atomic_file.hpp"
+#include "sailcone/output/manifest.hpp"
 #include "sailcone/output/simulation_output.hpp"
 #include "sailcone/plot/simulation_plot.hpp"
 
@@ -43,9 +44,11 @@ int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& 
   if (ctx.validate_only) return exit_success;
   const output::DirectoryLock lock = output::prepare_output_directory(dir, "out");
   output::refuse_existing_outputs(dir, {"monte_carlo.json"}, ctx.force);  // again, now that no one else writes
+  output::begin_output_set(dir);
   options.progress = progress_bar(err);
   const MonteCarloRun r = monte_carlo(spec, options);
   output::write_file_atomically(dir / "monte_carlo.json", output::document_text(output::monte_carlo_document(spec, r), "monte_carlo.json"));
+  output::write_manifest(dir, {"monte_carlo.json"}, ctx.command);
   out << output::monte_carlo_text(r.result, r.spec);
   out << fmt::format("wrote {}/monte_carlo.json\n", a.out_dir);
   return exit_success;
@@ -60,6 +63,7 @@ int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out
   if (ctx.validate_only) return exit_success;
   const output::DirectoryLock lock = output::prepare_output_directory(dir, "out");
   output::refuse_existing_outputs(dir, outputs, ctx.force);  // again, now that no one else writes
+  output::begin_output_set(dir);
   const SimulationResult r = simulate(spec);
   spec.metrics = r.metrics_options;  // the documents state the reference actually used
   {
@@ -74,6 +78,7 @@ int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out
   }
   output::write_file_atomically(dir / "metrics.json", output::document_text(output::metrics_document(spec, r.metrics), "metrics.json"));
   plot::write_simulation_plots(r.trajectory, spec.c.description.empty() ? a.file : spec.c.description.substr(0, 80), dir);
+  output::write_manifest(dir, {outputs.begin(), outputs.end()}, ctx.command);
   out << output::metrics_text(r.metrics);
   out << fmt::format("wrote {}/trajectory.csv, trajectory.json, metrics.json, path.png/.svg, torques.png/.svg\n", a.out_dir);
   return exit_success;

@@ -12,6 +12,7 @@
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/parse.hpp"
+#include "sailcone/output/manifest.hpp"
 #include "sailcone/output/trade_output.hpp"
 #include "sailcone/plot/trade_maps.hpp"
 #include "sailcone/trade/mpi_transport.hpp"
@@ -67,6 +68,9 @@ Command add_trade_command(CLI::App& app, RunContext& ctx) {
     if (r.setup_failed_on_root) return exit_bad_input;
     if (!r.root) return exit_success;
     const std::vector<std::string> plots = plot::write_trade_plots(tc, *r.summary, *r.profile, options.out_dir);
+    std::vector<std::string> files{"points.jsonl", "summary.json"};
+    for (const auto& n : plots) files.insert(files.end(), {n + ".png", n + ".svg"});
+    output::write_manifest(options.out_dir, files, ctx.command);
     out << output::trade_summary_text(*r.summary);
     out << fmt::format("evaluated {} points in {:.3f} s ({} process{}, {} threads each)\n", r.evaluated, r.seconds,
                        r.ranks, r.ranks > 1 ? "es" : "",

@@ -61,6 +61,25 @@ std::vector<std::string> hidden_temporaries(const fs::path& dir) {
   return out;
 }
 
+TEST(Outputs, OnlyAFinishedRunLeavesAManifest) {
+  // A finished run lists its three files with their checksums; a --force run stopped while it
+  // writes removes that manifest first, so the mixed set it leaves cannot pass for whole.
+  const fs::path dir = fresh("manifest");
+  std::ostringstream out, err;
+  ASSERT_EQ(cli::run({"bifurcation", "--points", "101", "--out", dir.string()}, out, err), 0) << err.str();
+  const auto m = nlohmann::json::parse(slurp(dir / "manifest.json"));
+  ASSERT_EQ(m["files"].size(), 3u);
+  EXPECT_EQ(m["command"][0], "sailcone");
+  for (const auto& f : m["files"]) {
+    EXPECT_EQ(f["bytes"].get<std::uintmax_t>(), fs::file_size(dir / f["file"].get<std::string>())) << f;
+  }
+  bool writing = false;
+  (void)stop_while_writing(dir, SIGKILL, writing);
+  ASSERT_TRUE(writing);
+  EXPECT_FALSE(fs::exists(dir / "manifest.json"));
+  fs::remove_all(dir);
+}
+
 TEST(Outputs, KilledRunLeavesTheOldFileWhole) {
   const fs::path dir = fresh("kill");
   std::ofstream(dir / "bifurcation.json") << "{\"old\": true}\n";

@@ -9,6 +9,7 @@
 #include <map>
 #include <ostream>
 #include <string>
+#include <vector>
 #include <string_view>
 
 namespace CLI {
@@ -21,6 +22,7 @@ namespace sailcone::cli {
 struct RunContext {
   bool validate_only = false;
   bool force = false;
+  std::vector<std::string> command;  ///< the command as run ("sailcone", then its arguments), for manifests
 };
 
 /// Library field name -> the flag that sets it ("beta" -> "--beta").

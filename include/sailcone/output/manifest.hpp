@@ -1,0 +1,23 @@
+// sailcone — the manifest of an output set: DIR/manifest.json (schema sailcone.manifest) names
+// every file a run wrote with its size and SHA-256, the command and the generator version.
+// A run removes the old manifest before it writes anything and writes the new one last, so a
+// directory with a manifest whose checksums match holds one whole run's files, and one
+// without a manifest holds a run that did not finish.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sailcone::output {
+
+inline constexpr const char* manifest_name = "manifest.json";
+
+/// Removes DIR/manifest.json (before a run writes its first file); throws io_error if it cannot.
+void begin_output_set(const std::filesystem::path& dir);
+
+/// Writes DIR/manifest.json for `files` (names in DIR, each must exist), atomically.
+void write_manifest(const std::filesystem::path& dir, const std::vector<std::string>& files,
+                    const std::vector<std::string>& command);
+
+}  // namespace sailcone::output
