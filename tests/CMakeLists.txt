@@ -40,6 +40,7 @@ add_executable(sailcone_tests
   model/orbit_effect_test.cpp
   config/case_config_test.cpp
   config/equilibrium_id_test.cpp
+  config/json_reader_test.cpp
   output/atomic_file_test.cpp
   output/directory_lock_test.cpp
   output/sha256_test.cpp

@@ -6,7 +6,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <set>
+#include <vector>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,6 +18,161 @@
 namespace sailcone::config {
 
 using nlohmann::json;
+
+namespace {
+
+/// A character iterator that tells how far the parser has read, so that the SAX handler
+/// below can say where a duplicate key is (nlohmann's SAX calls carry no position).
+struct CountingIterator {
+  using iterator_category = std::forward_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+  const char* p = nullptr;
+  const char* begin = nullptr;
+  std::size_t* read = nullptr;
+  reference operator*() const { return *p; }
+  CountingIterator& operator++() {
+    ++p;
+    *read = static_cast<std::size_t>(p - begin);
+    return *this;
+  }
+  CountingIterator operator++(int) {
+    CountingIterator old = *this;
+    ++*this;
+    return old;
+  }
+  bool operator==(const CountingIterator& o) const { return p == o.p; }
+  bool operator!=(const CountingIterator& o) const { return p != o.p; }
+};
+
+/// The DOM parser with the key path of where it is: refuses a key given twice in one object
+/// and says where a number overflows, both with the key path and the line and column.
+class TrackingSax : public nlohmann::detail::json_sax_dom_parser<json> {
+  using base = nlohmann::detail::json_sax_dom_parser<json>;
+
+ public:
+  TrackingSax(json& root, const std::size_t& read) : base(root, true), read_(read) {}
+
+  bool null() { return done(base::null()); }
+  bool boolean(bool v) { return done(base::boolean(v)); }
+  bool number_integer(json::number_integer_t v) { return done(base::number_integer(v)); }
+  bool number_unsigned(json::number_unsigned_t v) { return done(base::number_unsigned(v)); }
+  bool number_float(json::number_float_t v, const json::string_t& s) { return done(base::number_float(v, s)); }
+  bool string(json::string_t& v) { return done(base::string(v)); }
+  bool binary(json::binary_t& v) { return done(base::binary(v)); }
+  bool start_object(std::size_t n) {
+    frames_.push_back({false, 0, {}, {}});
+    return base::start_object(n);
+  }
+  bool end_object() {
+    frames_.pop_back();
+    value();
+    return base::end_object();
+  }
+  bool start_array(std::size_t n) {
+    frames_.push_back({true, 0, {}, {}});
+    return base::start_array(n);
+  }
+  bool end_array() {
+    frames_.pop_back();
+    value();
+    return base::end_array();
+  }
+  bool key(json::string_t& k) {
+    Frame& f = frames_.back();
+    f.key = k;
+    if (!f.keys.insert(k).second) {
+      duplicate_ = path();
+      duplicate_at_ = read_;
+      return false;  // stops the parser: the caller reports it
+    }
+    return base::key(k);
+  }
+  template <class Exception>
+  bool parse_error(std::size_t position, const std::string& token, const Exception& ex) {
+    error_path_ = path();
+    error_at_ = position;
+    error_token_ = token;
+    error_id_ = ex.id;
+    error_text_ = ex.what();
+    return false;
+  }
+
+  [[nodiscard]] std::string path() const {
+    std::string p;
+    for (const Frame& f : frames_) {
+      if (f.array) p += fmt::format("[{}]", f.index);
+      else if (!f.key.empty()) p += (p.empty() ? "" : ".") + f.key;
+    }
+    return p;
+  }
+
+  std::string duplicate_;
+  std::size_t duplicate_at_ = 0;
+  std::string error_path_, error_token_, error_text_;
+  std::size_t error_at_ = 0;
+  int error_id_ = 0;
+
+ private:
+  struct Frame {
+    bool array;
+    std::size_t index;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  /// A finished value in an array moves its index on (so during a value the index is its own).
+  void value() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+  bool done(bool ok) {
+    value();
+    return ok;
+  }
+  std::vector<Frame> frames_;
+  const std::size_t& read_;
+};
+
+std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
+}  // namespace
+
+json parse_json_text(std::string_view text, std::string_view field, std::string_view origin) {
+  json root;
+  std::size_t read = 0;
+  TrackingSax sax(root, read);
+  const CountingIterator first{text.data(), text.data(), &read};
+  const CountingIterator last{text.data() + text.size(), text.data(), &read};
+  if (json::sax_parse(first, last, &sax)) return root;
+  if (!sax.duplicate_.empty()) {
+    const auto [line, column] = line_and_column(text, sax.duplicate_at_);
+    fail(field, fmt::format("{}: the key is given twice; a JSON object takes each key once ('{}' line {}, column {})",
+                            sax.duplicate_, origin, line, column));
+  }
+  // The parser stands just after the offending token: point at its first character.
+  const std::size_t start = sax.error_at_ >= sax.error_token_.size() ? sax.error_at_ - sax.error_token_.size() : 0;
+  const auto [line, column] = line_and_column(text, start);
+  const std::string where = sax.error_path_.empty() ? std::string() : sax.error_path_ + ": ";
+  if (sax.error_id_ == 406) {  // out_of_range: a number no double can hold
+    fail(field, fmt::format("{}the number {} is outside the range of a double (magnitude at most about 1.8e308) ('{}' "
+                            "line {}, column {})",
+                            where, sax.error_token_, origin, line, column));
+  }
+  fail(field, fmt::format("{}'{}' is not valid JSON: {}", where, origin, sax.error_text_));
+}
 
 void fail(std::string_view path, const std::string& msg) {
   throw std::invalid_argument(fmt::format("{}: {}", path, msg));
@@ -134,11 +292,7 @@ json read_json_file(const std::string& path, std::string_view field) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) fail(field, fmt::format("error reading '{}'", path));
-  try {
-    return json::parse(text.str());
-  } catch (const json::exception& e) {
-    fail(field, fmt::format("'{}' is not valid JSON: {}", path, e.what()));
-  }
+  return parse_json_text(text.str(), field, path);
 }
 
 }  // namespace sailcone::config

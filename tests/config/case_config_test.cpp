@@ -161,19 +161,22 @@ TEST(Config, FileErrorsNameThePath) {
   EXPECT_EQ(message(dir.string()), "config: cannot read '" + dir.string() + "': not a regular file");
   const auto bad = dir / "bad.json";
   std::ofstream(bad) << "{ \"sailcraft\": ";
-  EXPECT_EQ(message(bad.string()).rfind("config: '" + bad.string() + "' is not valid JSON: ", 0), 0u);
+  EXPECT_EQ(message(bad.string()).rfind("config: sailcraft: '" + bad.string() + "' is not valid JSON: ", 0), 0u)
+      << message(bad.string());
   const auto empty = dir / "empty.json";
   std::ofstream(empty) << "";
   EXPECT_EQ(message(empty.string()).rfind("config: '" + empty.string() + "' is not valid JSON", 0), 0u);
   const auto nan = dir / "nan.json";
   std::ofstream(nan) << "{\"orbit\": {\"altitude\": NaN}}";
-  EXPECT_EQ(message(nan.string()).rfind("config: '" + nan.string() + "' is not valid JSON", 0), 0u);
+  EXPECT_EQ(message(nan.string()).rfind("config: orbit.altitude: '" + nan.string() + "' is not valid JSON", 0), 0u)
+      << message(nan.string());
   const auto inf = dir / "inf.json";
   std::ofstream(inf) << R"({"coefficients": {"tau_am": 1e400, "tau_sm": 0, "inertia_normal": 1,
                             "inertia_transverse": 1, "orbit_rate": 1e-3}})";
   const std::string inf_msg = message(inf.string());
   EXPECT_FALSE(inf_msg.empty());
-  EXPECT_NE(inf_msg.find(inf.string()), std::string::npos) << inf_msg;
+  EXPECT_EQ(inf_msg, "config: coefficients.tau_am: the number 1e400 is outside the range of a double (magnitude at most "
+                     "about 1.8e308) ('" + inf.string() + "' line 1, column 29)");
   std::filesystem::remove_all(dir);
 }
 

@@ -68,6 +68,11 @@ struct CaseAndSection {
 [[nodiscard]] CaseAndSection split_case_and_section(const nlohmann::json& config, std::string_view section,
                                                     std::string_view origin);
 
+/// Parses JSON text from `origin` (a file name, for messages). Refuses a key given twice in
+/// one object and a number no double holds (1e400), each with its key path, line and column;
+/// other syntax errors with nlohmann's text. Throws std::invalid_argument naming `field`.
+[[nodiscard]] nlohmann::json parse_json_text(std::string_view text, std::string_view field, std::string_view origin);
+
 /// Reads and parses the JSON file given for `field`: missing, not a regular file,
 /// oversized, unreadable or non-JSON files throw std::invalid_argument naming the field
 /// and the path.
