@@ -81,13 +81,13 @@ std::string p(const std::string& name) { return (scratch() / name).string(); }
 const BadConfig catalogue[] = {
     {"empty", [] { return write("empty.json", ""); }, "--config: '" + p("empty.json") + "' is not valid JSON: ", true},
     {"not_json", [] { return write("text.json", "sail_area = 40"); }, "--config: '" + p("text.json") + "' is not valid JSON: ", true},
-    {"truncated", [] { return write("trunc.json", "{\"sailcraft\": {\"sail_area\": 4"); }, "--config: '" + p("trunc.json") + "' is not valid JSON: ", true},
+    {"truncated", [] { return write("trunc.json", "{\"sailcraft\": {\"sail_area\": 4"); }, "--config: sailcraft.sail_area: '" + p("trunc.json") + "' is not valid JSON: ", true},
     {"array", [] { return write("array.json", "[1, 2, 3]"); }, p("array.json") + ": the config must be a JSON object, got an array"},
     {"string_top", [] { return write("string.json", "\"paper\""); }, p("string.json") + ": the config must be a JSON object, got a string"},
     {"deep_nesting", [] { return write("deep.json", "{\"sailcraft\": " + std::string(100000, '[') + std::string(100000, ']') + "}"); },
      "sailcraft: must be an object, got an array"},
-    {"huge_number", [] { return write("huge.json", "{\"orbit\": {\"altitude\": 1e400}}"); }, "--config: '" + p("huge.json") + "' is not valid JSON: ", true},
-    {"nan_literal", [] { return write("nan.json", "{\"orbit\": {\"altitude\": NaN}}"); }, "--config: '" + p("nan.json") + "' is not valid JSON: ", true},
+    {"huge_number", [] { return write("huge.json", "{\"orbit\": {\"altitude\": 1e400}}"); }, "--config: orbit.altitude: the number 1e400 is outside the range of a double", true},
+    {"nan_literal", [] { return write("nan.json", "{\"orbit\": {\"altitude\": NaN}}"); }, "--config: orbit.altitude: '" + p("nan.json") + "' is not valid JSON: ", true},
     {"big_file", [] {
        const fs::path f = scratch() / "big.json";
        std::ofstream(f) << "{}";
