@@ -101,6 +101,15 @@ Command add_simulate_command(CLI::App& app, RunContext& ctx) {
   c.flags = {{"file", "FILE"},   {"out", "--out"},     {"force", "--force"}, {"monte_carlo", "--monte-carlo"},
              {"runs", "--runs"}, {"seed", "--seed"},   {"threads", "--threads"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
+    if (!a->monte_carlo) {
+      // These only steer a Monte Carlo study: ignoring them would let a typo pass unseen.
+      for (const auto& [flag, value] : {std::pair{"--runs", &a->runs}, std::pair{"--seed", &a->seed},
+                                        std::pair{"--threads", &a->threads}}) {
+        if (!value->empty()) {
+          throw std::invalid_argument(fmt::format("{}: applies only with --monte-carlo, got '{}'", flag, *value));
+        }
+      }
+    }
     return a->monte_carlo ? run_monte_carlo(*a, ctx, out, err) : run_simulate(*a, ctx, out);
   };
   return c;

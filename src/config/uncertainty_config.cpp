@@ -1,5 +1,7 @@
 #include "sailcone/config/uncertainty_config.hpp"
 
+#include "sailcone/config/json_reader.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -28,7 +30,9 @@ using nlohmann::json;
 double finite_number(const json& obj, const std::string& key, const std::string& path) {
   const auto it = obj.find(key);
   if (it == obj.end()) fail_at(path + "." + key, "required key is missing");
-  if (!it->is_number()) fail_at(path + "." + key, "must be a number");
+  if (!it->is_number()) {
+    fail_at(path + "." + key, fmt::format("must be a number, got {} {}", json_type_name(*it), it->dump()));
+  }
   const double v = it->get<double>();
   if (!std::isfinite(v)) fail_at(path + "." + key, fmt::format("must be finite, got {}", v));
   return v;

@@ -184,6 +184,15 @@ TEST(BadInputCli, UnreadableFileAsAnUnprivilegedUser) {
   EXPECT_EQ(msg, "sailcone: error: --config: cannot open '" + f.string() + "' for reading: Permission denied\n");
 }
 
+TEST(BadInputCli, MonteCarloFlagsWithoutMonteCarloAreRefused) {
+  const std::string cfg = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig5-type-IA-acquisition.json";
+  const fs::path out = scratch() / "mc_flags";
+  const auto r = call({"simulate", cfg, "--runs", "5", "--out", out.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "sailcone: error: --runs: applies only with --monte-carlo, got '5'\n");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(BadInputCli, ExistingOutputNeedsForce) {
   const fs::path out = scratch() / "existing";
   fs::create_directories(out);

@@ -34,6 +34,10 @@ TEST(Uncertainty, RelativeAndAbsoluteBounds) {
   EXPECT_DOUBLE_EQ(r.lower[5], -1.1e-3);
 }
 
+TEST(Uncertainty, ANonNumberIsShownAsReceived) {
+  EXPECT_EQ(error_of(R"({"tau_am": {"relative": "ten"}})"), "uncertainty.tau_am.relative: must be a number, got a string \"ten\"");
+}
+
 TEST(Uncertainty, BadBoxesAreRefused) {
   EXPECT_EQ(error_of(R"({"tau_gm": {"relative": 0.1}})"), "uncertainty.tau_gm: unknown key; did you mean 'tau_am'?");
   EXPECT_EQ(error_of(R"({"tau_am": {"relative": 1.5}})"), "uncertainty.tau_am.relative: must be in [0, 1), got 1.5");
