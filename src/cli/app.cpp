@@ -1,5 +1,11 @@
 #include "sailcone/cli/app.hpp"
 
+#include <sstream>
+
+#include <iterator>
+
+#include <algorithm>
+
 #include <string>
 #include <vector>
 
@@ -52,6 +58,20 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     app.parse(reversed);
+  } catch (const CLI::ExtrasError& e) {
+    // CLI11 takes the arguments reversed, so it lists the unexpected ones backwards: put them
+    // back in the order they were given.
+    std::string text = e.what();
+    const std::string lead = "not expected: ";
+    if (const auto at = text.find(lead); at != std::string::npos) {
+      std::istringstream words(text.substr(at + lead.size()));
+      std::vector<std::string> extras{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+      std::reverse(extras.begin(), extras.end());
+      text.resize(at + lead.size());
+      for (std::size_t i = 0; i < extras.size(); ++i) text += (i ? " " : "") + extras[i];
+    }
+    err << text << "\nRun with --help for more information.\n";
+    return exit_bad_input;
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e, out, err);
     return code == 0 ? exit_success : exit_bad_input;

@@ -174,8 +174,23 @@ json parse_json_text(std::string_view text, std::string_view field, std::string_
   fail(field, fmt::format("{}'{}' is not valid JSON: {}", where, origin, sax.error_text_));
 }
 
+namespace {
+/// Control bytes (a NUL would cut the message short, an ESC would reach the terminal) shown
+/// as \xNN; everything else as it is.
+std::string printable(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) out += fmt::format("\\x{:02x}", static_cast<unsigned>(u));
+    else out += c;
+  }
+  return out;
+}
+}  // namespace
+
 void fail(std::string_view path, const std::string& msg) {
-  throw std::invalid_argument(fmt::format("{}: {}", path, msg));
+  throw std::invalid_argument(fmt::format("{}: {}", printable(path), printable(msg)));
 }
 
 std::string key_path(std::string_view path, std::string_view key) {
@@ -281,6 +296,9 @@ json read_json_file(const std::string& path, std::string_view field) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) {
+    fail(field, fmt::format("cannot read '{}': {}", path, ec.message()));  // a symlink loop, a name too long, ...
+  }
   if (ec || !fs::exists(st)) fail(field, fmt::format("cannot read '{}': no such file", path));
   if (!fs::is_regular_file(st)) fail(field, fmt::format("cannot read '{}': not a regular file", path));
   const auto size = fs::file_size(path, ec);

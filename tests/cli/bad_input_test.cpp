@@ -193,6 +193,27 @@ TEST(BadInputCli, MonteCarloFlagsWithoutMonteCarloAreRefused) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(BadInputCli, MessagesShowWhatWasGivenAsItWasGiven) {
+  // Unexpected arguments in the order typed; a symlink loop said as such; control bytes in a
+  // key shown as \xNN (an ESC would reach the terminal, a NUL would cut the message).
+  const auto extras = call({"params", "a", "b", "c"});
+  EXPECT_EQ(extras.code, 2);
+  EXPECT_EQ(extras.err.rfind("The following arguments were not expected: a b c\n", 0), 0u) << extras.err;
+  const fs::path d = scratch() / "messages";
+  fs::create_directories(d);
+  fs::remove(d / "loop1");
+  fs::remove(d / "loop2");
+  fs::create_symlink(d / "loop2", d / "loop1");
+  fs::create_symlink(d / "loop1", d / "loop2");
+  const auto loop = call({"params", "--config", (d / "loop1").string()});
+  EXPECT_EQ(loop.code, 2);
+  EXPECT_NE(loop.err.find("Too many levels of symbolic links"), std::string::npos) << loop.err;
+  std::ofstream(d / "esc.json") << "{\"coefficients\": {\"tau\\u001b[31mam\": 1, \"x\\u0000y\": 2}}";
+  const auto esc = call({"params", "--config", (d / "esc.json").string()});
+  EXPECT_EQ(esc.code, 2);
+  EXPECT_EQ(esc.err, "sailcone: error: coefficients.tau\\x1b[31mam: unknown key; did you mean 'tau_am'?\n");
+}
+
 TEST(BadInputCli, ExistingOutputNeedsForce) {
   const fs::path out = scratch() / "existing";
   fs::create_directories(out);
