@@ -79,6 +79,8 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
     output::refuse_existing_outputs(dir, outputs, ctx.force);  // again, now that no one else writes
     output::begin_output_set(dir);
     const BifurcationResult r = bifurcation(k, options);
+    output::require_free_space(dir, output::estimate_bifurcation_document_bytes(k, r) + 2'000'000,
+                               "bifurcation.json with its two figures");
     {
       output::AtomicFile json(dir / "bifurcation.json");
       output::write_bifurcation_document(json.stream(), k, r);

@@ -128,6 +128,18 @@ void AtomicFile::commit() {
   slot_ = -1;
 }
 
+void require_free_space(const fs::path& dir, std::uintmax_t bytes, std::string_view what) {
+  std::error_code ec;
+  const fs::space_info sp = fs::space(dir, ec);
+  if (ec) return;  // no figure to compare with: the writes themselves are still checked
+  if (sp.available < bytes) {
+    throw io_error(fmt::format("{} needs about {:.1f} MB in '{}', which has {:.1f} MB free; free some space or choose "
+                               "another directory",
+                               what, static_cast<double>(bytes) / 1e6, dir.string(),
+                               static_cast<double>(sp.available) / 1e6));
+  }
+}
+
 void write_file_atomically(const fs::path& target, std::string_view content) {
   AtomicFile f(target);
   f.stream().write(content.data(), static_cast<std::streamsize>(content.size()));

@@ -434,4 +434,19 @@ void write_bifurcation_document(std::ostream& out, const Case& c, const Bifurcat
   out << "  ]\n}\n";
 }
 
+std::uintmax_t estimate_bifurcation_document_bytes(const Case& c, const BifurcationResult& r) {
+  // The spins dominate: the mean size of up to 64 spins spread over the grid, times the grid,
+  // with a 10 % margin and 64 kB for the head.
+  const std::size_t n = r.spin_ratios.size();
+  if (n == 0) return 64 * 1024;
+  const std::size_t samples = std::min<std::size_t>(n, 64);
+  std::uintmax_t bytes = 0;
+  for (std::size_t k = 0; k < samples; ++k) {
+    const std::size_t i = samples == 1 ? 0 : k * (n - 1) / (samples - 1);
+    bytes += spin_json(c, r.spin(i)).dump().size() + 6;
+  }
+  const double per_spin = static_cast<double>(bytes) / static_cast<double>(samples);
+  return static_cast<std::uintmax_t>(1.1 * per_spin * static_cast<double>(n)) + 64 * 1024;
+}
+
 }  // namespace sailcone::output

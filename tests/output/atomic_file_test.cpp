@@ -83,5 +83,16 @@ TEST_F(AtomicFileTest, OutputDirectoryThatIsAFileIsBadInput) {
   EXPECT_TRUE(fs::is_directory(dir / "new" / "sub"));
 }
 
+TEST(FreeSpace, NotEnoughIsRefusedBeforeWriting) {
+  const auto dir = std::filesystem::temp_directory_path();
+  EXPECT_NO_THROW(require_free_space(dir, 1, "a byte"));
+  try {
+    require_free_space(dir, std::uintmax_t{1} << 62, "a huge file");
+    FAIL() << "no throw";
+  } catch (const io_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("a huge file needs about 4611686018427.4 MB in", 0), 0u) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace sailcone::output

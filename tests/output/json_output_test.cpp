@@ -86,5 +86,19 @@ TEST(JsonOutput, NonFiniteNumbersFailTheRunNamingTheirPath) {
   EXPECT_EQ(document_text(doc, "x"), doc.dump(2) + "\n");
 }
 
+TEST(JsonOutput, BifurcationSizeEstimateIsCloseToTheDocument) {
+  // The estimate decides whether a run may start writing: within 15 % of the real size.
+  const auto c = config::default_case();
+  BifurcationOptions o;
+  o.points = 5001;
+  const BifurcationResult r = bifurcation(c, o);
+  std::ostringstream out;
+  write_bifurcation_document(out, c, r);
+  const double real = static_cast<double>(out.str().size());
+  const double estimate = static_cast<double>(estimate_bifurcation_document_bytes(c, r));
+  EXPECT_GT(estimate, real);
+  EXPECT_LT(estimate, 1.15 * real + 70000.0);
+}
+
 }  // namespace
 }  // namespace sailcone::output

@@ -37,6 +37,11 @@ class AtomicFile {
   int slot_ = -1;  ///< in the table of temporaries removed on a signal
 };
 
+/// Throws output::io_error, before anything is written, when the file system of `dir` has
+/// less than `bytes` free for this user: the message says how much `what` needs and how
+/// much there is.
+void require_free_space(const std::filesystem::path& dir, std::uintmax_t bytes, std::string_view what);
+
 /// Installs handlers for SIGINT, SIGTERM and SIGHUP that remove every temporary file still
 /// alive (a run stopped mid-write leaves no hidden temporary), then end the process with that
 /// signal. For programs (the sailcone executable); SIGKILL cannot be caught.

@@ -63,4 +63,8 @@ void check_finite(const ojson& doc, std::string_view what);
 /// document in memory.
 void write_bifurcation_document(std::ostream& out, const Case& c, const BifurcationResult& r);
 
+/// [bytes] about what write_bifurcation_document writes (from a sample of its spins, +10 %),
+/// so that a run can refuse before it writes when the disk cannot hold it.
+[[nodiscard]] std::uintmax_t estimate_bifurcation_document_bytes(const Case& c, const BifurcationResult& r);
+
 }  // namespace sailcone::output
