@@ -84,6 +84,14 @@ def test_the_gil_is_released(analysis):
     assert ticks[0] > 0.25 * elapsed / 0.001
 
 
+def test_a_failed_analysis_is_an_analysis_error(analysis):
+    cfg = json.loads((analysis / "fig5-type-IA-acquisition.json").read_text())
+    cfg["simulation"]["controls"]["damping_gain"] = 1e30  # overflows the equations
+    with pytest.raises(sailcone.AnalysisError, match=r"^simulate: the state became non-finite at t = "):
+        sailcone.simulate(cfg)
+    assert issubclass(sailcone.AnalysisError, RuntimeError)
+
+
 def test_bad_config_gives_the_key_path(analysis):
     cfg = small_mc(analysis)
     cfg["simulation"]["controls"]["damping_gain"] = -1
