@@ -1,6 +1,5 @@
-// sailcone — FNV-1a 64, the checksum of a config (trade studies' config_hash) and of each
-// record of a trade journal (output/record_seal). Not cryptographic: it detects damage and
-// edits, not tampering.
+// sailcone — FNV-1a 64, the checksum of a config (trade studies' config_hash). Not
+// cryptographic: it detects damage and edits, not tampering.
 #pragma once
 
 #include <cstdint>

@@ -150,7 +150,14 @@ class RecordWriter {
     first_ = true;
     return *this;
   }
-  [[nodiscard]] std::string line() { return fmt::to_string(out_) + "\n"; }
+  /// With room for the checksum that seal_record appends, so that it does not reallocate.
+  [[nodiscard]] std::string line() {
+    std::string s;
+    s.reserve(out_.size() + 40);
+    s.append(out_.data(), out_.size());
+    s.push_back('\n');
+    return s;
+  }
 
  private:
   RecordWriter& raw(char c) {

@@ -1,5 +1,6 @@
 // sailcone — the checksum of each record of a trade journal: a record line `{...}` is sealed
-// as `{...,"check":"<16 hex digits>"}`, the FNV-1a 64 of the line without its check field,
+// as `{...,"check":"<16 hex digits>"}`, a 64-bit checksum of the line without its check field
+// (FNV-1a's step over 8-byte words, then a mix),
 // so that a resumed study can tell a whole, unedited record from a damaged one.
 #pragma once
 
