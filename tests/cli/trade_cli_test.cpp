@@ -122,28 +122,38 @@ TEST(TradeCli, ResumeRecomputesDamagedOrMisplacedRecords) {
   fs::remove_all(d);
 }
 
+/// A slow study (the design optimization at each of 4000 points, about 0.9 s on one thread in
+/// Release) started in the background into `out`; returns its pid once its journal holds more
+/// than `lines` lines (or -pid when it never got there).
+pid_t start_slow_trade(const fs::path& d, const fs::path& out, std::size_t lines, fs::path& cfg) {
+  nlohmann::json j = test::small_trade_json(80, 50);
+  j["trade"]["optimization"] = {{"gain_bound", 1e-4}};
+  cfg = write_config(d, j);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl(SAILCONE_CLI_PATH, "sailcone", "trade", cfg.c_str(), "--out", out.c_str(), "--threads", "1",
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const fs::path partial = out / "points.jsonl.partial";
+  for (int i = 0; i < 2000; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::error_code ec;
+    if (fs::exists(partial, ec) && lines_in(partial) > lines) return pid;
+  }
+  return -pid;
+}
+
 TEST(TradeCli, ASecondRunOnTheSameDirectoryIsRefused) {
   // Issue scenario: `trade C --out E & trade C --out E`. The first holds E's lock for as
   // long as it writes; the second (and a --force one) is refused with exit 2 and writes
   // nothing; the first ends with the bytes of a clean run.
   const fs::path d = fresh("concurrent");
-  nlohmann::json j = test::small_trade_json(80, 50);
-  j["trade"]["optimization"] = {{"gain_bound", 1e-4}};
-  const fs::path cfg = write_config(d, j);
   const fs::path e = d / "E";
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    ::execl(SAILCONE_CLI_PATH, "sailcone", "trade", cfg.c_str(), "--out", e.c_str(), "--threads", "1",
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  bool writing = false;
-  for (int i = 0; i < 2000 && !writing; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    std::error_code ec;
-    writing = fs::exists(e / "points.jsonl.partial", ec) && lines_in(e / "points.jsonl.partial") > 10;
-  }
+  fs::path cfg;
+  const pid_t started = start_slow_trade(d, e, 10, cfg);
+  const pid_t pid = started > 0 ? started : -started;
+  const bool writing = started > 0;
   const auto second = call_cli({"trade", cfg.string(), "--out", e.string(), "--force"});
   int status = 0;
   ::waitpid(pid, &status, 0);
@@ -158,26 +168,13 @@ TEST(TradeCli, ASecondRunOnTheSameDirectoryIsRefused) {
 
 TEST(TradeCli, ResumeAfterKillLosesNothing) {
   const fs::path d = fresh("kill");
-  // Slow enough to kill part-way: the design optimization at every one of 4000 points
-  // (about 0.9 s of analysis on one thread in Release).
-  nlohmann::json j = test::small_trade_json(80, 50);
-  j["trade"]["optimization"] = {{"gain_bound", 1e-4}};
-  const fs::path cfg = write_config(d, j);
   const fs::path killed = d / "killed";
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    ::execl(SAILCONE_CLI_PATH, "sailcone", "trade", cfg.c_str(), "--out", killed.c_str(), "--threads", "1",
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
   const fs::path partial = killed / "points.jsonl.partial";
-  bool midway = false;
-  for (int i = 0; i < 2000 && !midway; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    std::error_code ec;
-    midway = fs::exists(partial, ec) && lines_in(partial) > 100;
-  }
+  fs::path cfg;
+  const pid_t started = start_slow_trade(d, killed, 100, cfg);
+  const pid_t pid = started > 0 ? started : -started;
+  const bool midway = started > 0;
+  nlohmann::json j = nlohmann::json::parse(slurp(cfg));
   ::kill(pid, SIGKILL);
   int status = 0;
   ::waitpid(pid, &status, 0);
