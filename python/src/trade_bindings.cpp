@@ -43,7 +43,6 @@ void bind_trade(py::module_& m) {
         std::vector<Row> rows(n);
         trade::RunOptions ro;
         ro.threads = threads.value_or(0);
-        std::optional<trade::TorqueProfile> profile;
         std::optional<output::TradeSummary> summary;
         {
           const py::gil_scoped_release release;
@@ -75,11 +74,7 @@ void bind_trade(py::module_& m) {
           std::vector<output::PointDigest> digests;
           digests.reserve(n);
           for (const Row& r : rows) digests.push_back(r.digest);
-          const auto [lo, hi] = trade::default_profile_range(tc.spec.base);
-          profile = trade::torque_profile(tc.spec.base, lo, hi, trade_profile_samples);
-          summary = output::trade_summary(tc, digests, *profile, [&tc](std::size_t index) {
-            return *trade::evaluate_design_point(tc.spec, index).optimum;
-          });
+          summary = summarize_trade(tc, digests).summary;
         }
         const auto count = static_cast<py::ssize_t>(n);
         py::dict cols;

@@ -31,6 +31,16 @@ void TradeStudyOptions::validate() const {
   if (resume && force) throw std::invalid_argument("resume: cannot be combined with `force` (which starts over)");
 }
 
+TradeSummaryParts summarize_trade(const config::TradeConfig& tc, const std::vector<output::PointDigest>& digests) {
+  const auto [lo, hi] = trade::default_profile_range(tc.spec.base);
+  TradeSummaryParts p{trade::torque_profile(tc.spec.base, lo, hi, trade_profile_samples), {}};
+  // The digests keep only the optimum's rate; the best one is evaluated again (deterministic).
+  p.summary = output::trade_summary(tc, digests, p.profile, [&tc](std::size_t index) {
+    return *trade::evaluate_design_point(tc.spec, index).optimum;
+  });
+  return p;
+}
+
 TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOptions& options) {
   options.validate();
   const std::filesystem::path& dir = options.out_dir;
@@ -124,11 +134,9 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
     std::vector<output::PointDigest> earlier = output::digests_from_file(r.records, first, options.threads);
     std::move(earlier.begin(), earlier.end(), digests.begin());
   }
-  const auto [lo, hi] = trade::default_profile_range(tc.spec.base);
-  r.profile = trade::torque_profile(tc.spec.base, lo, hi, trade_profile_samples);
-  r.summary = output::trade_summary(tc, digests, *r.profile, [&tc](std::size_t index) {
-    return *trade::evaluate_design_point(tc.spec, index).optimum;
-  });
+  TradeSummaryParts parts = summarize_trade(tc, digests);
+  r.profile = std::move(parts.profile);
+  r.summary = std::move(parts.summary);
   output::write_file_atomically(dir / "summary.json", output::document_text(r.summary->document, "summary.json"));
   return r;
 }

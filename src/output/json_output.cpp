@@ -177,11 +177,18 @@ ojson equilibrium_json(const Equilibrium& e, double orbit_rate) {
                           orbit_rate);
 }
 
+namespace {
+/// The three names of a paper type, as every document gives them.
+void put_type(ojson& j, equilibria::EquilibriumType t) {
+  j["type"] = equilibria::type_label(t);
+  j["variant"] = equilibria::type_variant(t);
+  j["id"] = equilibria::type_id(t);
+}
+}  // namespace
+
 ojson equilibrium_json(const equilibria::Equilibrium& e, double orbit_rate) {
   ojson j;
-  j["type"] = equilibria::type_label(e.type);
-  j["variant"] = equilibria::type_variant(e.type);
-  j["id"] = equilibria::type_id(e.type);
+  put_type(j, e.type);
   j["cos_beta_sign"] = e.cos_beta_sign;
   j["beta"] = e.beta;
   j["phi"] = e.phi;
@@ -200,9 +207,7 @@ ojson branches_json(const model::Coefficients& k, const std::vector<equilibria::
   const double w_o = k.orbit_rate;
   for (const equilibria::Branch& b : branches) {
     ojson j;
-    j["type"] = equilibria::type_label(b.type);
-    j["variant"] = equilibria::type_variant(b.type);
-    j["id"] = equilibria::type_id(b.type);
+    put_type(j, b.type);
     j["cos_beta_sign"] = b.cos_beta_sign;
     j["end_equation"] = b.end_equation;
     j["stiffness_K"] = b.stiffness;

@@ -54,6 +54,15 @@ struct TradeStudyResult {
 /// Altitudes of the summary's torque profile (Sec. I's comparison of the three torques).
 inline constexpr std::size_t trade_profile_samples = 171;
 
+/// The torque profile and the summary of a study from every point's digest (index order):
+/// what trade_study writes to summary.json, for callers that keep the points in memory.
+struct TradeSummaryParts {
+  trade::TorqueProfile profile;
+  output::TradeSummary summary;
+};
+[[nodiscard]] TradeSummaryParts summarize_trade(const config::TradeConfig& config,
+                                                const std::vector<output::PointDigest>& digests);
+
 /// The output files the study writes besides points.jsonl (summary and maps), for checks.
 [[nodiscard]] const std::vector<const char*>& trade_output_names();
 
