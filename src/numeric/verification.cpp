@@ -76,6 +76,16 @@ std::vector<NumericalEquilibrium> numerical_equilibria(const model::Coefficients
   return out;
 }
 
+double branch_end_resolution(const RootOptions& opt) {
+  return 2.0 * constants::pi / static_cast<double>(std::max<std::size_t>(opt.kink_samples, 1));
+}
+
+bool near_branch_end_unresolved(const equilibria::Equilibrium& e, const RootOptions& opt) {
+  if (!equilibria::is_type_iii(e.type)) return false;
+  const double to_pole = std::min(e.beta, constants::pi - e.beta);  // [rad] to I.A or I.B
+  return to_pole < branch_end_resolution(opt);
+}
+
 bool SpinComparison::agrees() const {
   if (!closed_only.empty() || !numeric_only.empty()) return false;
   return std::all_of(matched.begin(), matched.end(),
@@ -89,6 +99,18 @@ SpinComparison compare_at_spin(const model::Coefficients& k, double omega_n, dou
   std::vector<NumericalEquilibrium> numeric =
       numerical_equilibria(k, model::SunDirection::orbit_normal, omega_n, damping_gain, opt);
   std::vector<bool> used(numeric.size(), false);
+  // A true root polishes far below the acceptance tolerance; a point that does not is a
+  // near-root at the resolution limit (e.g. type II at a spin of 1e-12): marginal.
+  const model::Potential u = model::effective_potential_terms(k, model::sun_vector_L(model::SunDirection::orbit_normal), omega_n);
+  RootOptions tight = opt;
+  tight.tolerance = 1e-3 * opt.tolerance;
+  auto polishes_to = [&](const Eigen::Vector3d& n_L, const RootOptions& o) {
+    const auto r = newton_root(u, {}, n_L, k.torque_scale(), o);
+    return r && (r->n_L - n_L).norm() < 1e-6;
+  };
+  // A closed-form point is confirmed when the independent torque balance holds there to the
+  // engine's own tolerance (near a branch end the root is too flat to polish further).
+  auto confirmed_root = [&](const Eigen::Vector3d& n_L) { return polishes_to(n_L, opt); };
   const auto closed = equilibria::closed_form_equilibria(k, omega_n);
   for (const auto& e : closed) {
     std::size_t best = numeric.size();
@@ -101,9 +123,12 @@ SpinComparison compare_at_spin(const model::Coefficients& k, double omega_n, dou
       }
     }
     if (best == numeric.size()) {
+      // Below resolution either beside another closed-form equilibrium or next to the pole
+      // its branch ends on; the latter only when the numerical field confirms the point is
+      // a root (Newton from it stays there), so a wrong closed-form location still fails.
       const bool crowded = std::any_of(closed.begin(), closed.end(), [&](const auto& o) {
         return &o != &e && (o.n_L - e.n_L).norm() < match_chord;
-      });
+      }) || (near_branch_end_unresolved(e, opt) && confirmed_root(e.n_L));
       (crowded ? c.unresolved : c.closed_only).push_back(e);
       continue;
     }
@@ -143,15 +168,7 @@ SpinComparison compare_at_spin(const model::Coefficients& k, double omega_n, dou
     }
     return false;
   };
-  // A true root polishes far below the acceptance tolerance; a point that does not is a
-  // near-root at the resolution limit (e.g. type II at a spin of 1e-12): marginal.
-  const model::Potential u = model::effective_potential_terms(k, model::sun_vector_L(model::SunDirection::orbit_normal), omega_n);
-  RootOptions tight = opt;
-  tight.tolerance = 1e-3 * opt.tolerance;
-  auto polishes = [&](const NumericalEquilibrium& e) {
-    const auto r = newton_root(u, {}, e.n_L, k.torque_scale(), tight);
-    return r && (r->n_L - e.n_L).norm() < 1e-6;
-  };
+  auto polishes = [&](const NumericalEquilibrium& e) { return polishes_to(e.n_L, tight); };
   for (std::size_t i = 0; i < numeric.size(); ++i) {
     if (used[i]) continue;
     const bool marginal_root = on_degenerate(numeric[i]) || !polishes(numeric[i]);

@@ -148,6 +148,16 @@ const BadFlags bad_flags[] = {
 INSTANTIATE_TEST_SUITE_P(Catalogue, CliBad, ::testing::ValuesIn(bad_flags),
                          [](const auto& info) { return info.param.name; });
 
+TEST_F(Cli, VerifyNearABranchEndCountsMarginalNotDisagreement) {
+  // Issue 13 item 10: two roots 1.5e-3 rad apart next to I.B were reported as missing.
+  const auto r = call({"verify", "--spin-min", "0.246106", "--spin-max", "0.3", "--points", "2", "--json"});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["totals"]["closed_form_only"], 0);
+  EXPECT_EQ(doc["totals"]["marginal"], 1);
+  EXPECT_TRUE(doc["all_agree"].get<bool>());
+}
+
 TEST_F(Cli, VerifyAgreesOnThePaperExampleAndOnRandomSets) {
   const auto grid = call({"verify", "--points", "401"});
   EXPECT_EQ(grid.code, 0) << grid.out << grid.err;

@@ -9,6 +9,7 @@
 
 #include "support/sanitizer_scale.hpp"
 
+#include "sailcone/constants.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
 #include "sailcone/config/case_config.hpp"
@@ -147,6 +148,53 @@ TEST(Verification, ClassifyNormal) {
 }  // namespace sailcone::numeric
 
 namespace sailcone::numeric {
+
+TEST(Verification, RootsAHairFromTheirBranchEndAreMarginalNotMissing) {
+  // Issue 13 item 10: at omega_no/omega_o = 0.246106 the III.B branches with cos b < 0 have
+  // just left I.B (Eq. 31, pitchfork), 1.5e-3 rad from the pole, well inside one sample
+  // spacing of the circle search (2 pi / 256 = 0.0245 rad). The closed-form point is a root
+  // of the independent torque balance, so it counts as marginal (unresolved), not missing.
+  const auto k = config::default_case().coefficients;
+  const RootOptions opt;
+  EXPECT_NEAR(branch_end_resolution(opt), 2.0 * constants::pi / 256.0, 1e-15);
+  for (double ratio : {0.246106, 0.2461061, 0.2461062}) {
+    const SpinComparison c = compare_at_spin(k, ratio * k.orbit_rate, 3e-3);
+    EXPECT_TRUE(c.closed_only.empty()) << ratio;
+    EXPECT_TRUE(c.agrees()) << ratio;
+    VerificationTotals t;
+    t.add(c);
+    EXPECT_TRUE(t.all_agree()) << ratio;
+    EXPECT_EQ(t.matched + c.unresolved.size(), t.closed_equilibria) << ratio;
+    for (const auto& e : c.unresolved) {
+      EXPECT_TRUE(e.type == EquilibriumType::iii_b_plus || e.type == EquilibriumType::iii_b_minus);
+      EXPECT_LT(constants::pi - e.beta, 2e-3);
+    }
+  }
+}
+
+TEST(Verification, OnlyTypeIIIPointsNextToTheirPoleAreBelowResolution) {
+  const auto k = config::default_case().coefficients;
+  const RootOptions opt;
+  // III.A.1 at its Fig. 4 position, and a III.B point 0.1 rad from I.B: resolvable.
+  const auto far = equilibria::type_iii_equilibrium_at(k, EquilibriumType::iii_b_plus, constants::pi - 0.1);
+  EXPECT_FALSE(near_branch_end_unresolved(far, opt));
+  const auto near = equilibria::type_iii_equilibrium_at(k, EquilibriumType::iii_b_plus, constants::pi - 1e-3);
+  EXPECT_TRUE(near_branch_end_unresolved(near, opt));
+  const auto near_a = equilibria::type_iii_equilibrium_at(k, EquilibriumType::iii_a_1, 1e-3);
+  EXPECT_TRUE(near_branch_end_unresolved(near_a, opt));
+  // Type I itself is never "unresolved near its end".
+  const auto poles = equilibria::closed_form_equilibria(k, 0.5 * k.orbit_rate);
+  for (const auto& e : poles) {
+    if (!equilibria::is_type_iii(e.type)) {
+      EXPECT_FALSE(near_branch_end_unresolved(e, opt));
+    }
+  }
+  // A coarser circle search resolves less: the threshold follows the samples.
+  RootOptions coarse;
+  coarse.kink_samples = 16;
+  EXPECT_TRUE(near_branch_end_unresolved(far, coarse));
+}
+
 namespace {
 
 TEST(Verification, TotalsCountMissingRootsAsFailures) {

@@ -66,7 +66,8 @@ struct SpinComparison {
   std::vector<equilibria::Equilibrium> closed_only;      ///< no numerical root near it
   std::vector<NumericalEquilibrium> numeric_only;        ///< no closed-form equilibrium near it
   /// Closed-form equilibria closer to another one than the root finder resolves (e.g. a
-  /// branch a hair from type II at a spin of 1e-12): marginal, not missing.
+  /// branch a hair from type II at a spin of 1e-12, or a type III branch a hair from its
+  /// end on type I, see near_branch_end_unresolved): marginal, not missing.
   std::vector<equilibria::Equilibrium> unresolved;
   /// Numerical roots on a degenerate branch (K of Eqs. 28-30 zero to rounding, at zero spin:
   /// a continuum the paper excludes as non-generic), or roots only to the acceptance
@@ -74,6 +75,18 @@ struct SpinComparison {
   std::vector<NumericalEquilibrium> degenerate;
   [[nodiscard]] bool agrees() const;                     ///< all matched and agreeing (or marginal)
 };
+
+/// [rad] The angle below which the root search cannot tell a type III equilibrium from the
+/// type I pole its branch ends on (Eqs. 31a-f): the spacing of the samples along the
+/// symmetry and kink circles, 2 pi / kink_samples. Near the end the branch leaves the pole
+/// as a pitchfork, so its basin shrinks with the distance to the end and is below one
+/// sample spacing there.
+[[nodiscard]] double branch_end_resolution(const RootOptions& options);
+
+/// Whether a closed-form type III equilibrium that the numerical engine did not find is
+/// within branch_end_resolution of its branch's end (the angle from n to the type I pole,
+/// min(beta, pi - beta)): then it counts as marginal (below resolution), not as missing.
+[[nodiscard]] bool near_branch_end_unresolved(const equilibria::Equilibrium& e, const RootOptions& options);
 
 /// Compare the closed forms and the numerical engine at one spin; requires applicability.
 [[nodiscard]] SpinComparison compare_at_spin(const model::Coefficients& k, double omega_n,
