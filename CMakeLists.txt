@@ -128,6 +128,7 @@ add_library(sailcone
   src/trade/torque_profile.cpp
   src/trade/trade_runner.cpp
   src/hash.cpp
+  src/utf8.cpp
   src/version.cpp
   ${embedded_default}
   ${embedded_style}

@@ -10,6 +10,7 @@ add_executable(sailcone_tests
   api/verification_run_test.cpp
   cli/translate_fields_test.cpp
   hash_test.cpp
+  utf8_test.cpp
   support/paper_reference.cpp
   model/coefficients_test.cpp
   model/derived_test.cpp

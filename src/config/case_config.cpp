@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
+#include "sailcone/utf8.hpp"
 
 namespace sailcone::config {
 
@@ -291,7 +292,7 @@ Case parse_case(const json& config, std::string origin) {
   }
   reject_unknown(config, "", {top_keys.begin(), top_keys.end()});
   Case c{};
-  c.origin = std::move(origin);
+  c.origin = utf8_text(origin);  // a file name is bytes; the documents need UTF-8
   c.cm_offset_from_bus_position = false;
   if (const auto it = config.find("description"); it != config.end()) {
     if (!it->is_string()) fail("description", fmt::format("must be a string, got {}", type_name(*it)));

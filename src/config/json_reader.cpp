@@ -1,5 +1,7 @@
 #include "sailcone/config/json_reader.hpp"
 
+#include "sailcone/utf8.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -175,9 +177,10 @@ json parse_json_text(std::string_view text, std::string_view field, std::string_
 }
 
 namespace {
-/// Control bytes (a NUL would cut the message short, an ESC would reach the terminal) shown
-/// as \xNN; everything else as it is.
-std::string printable(std::string_view text) {
+/// Control bytes (a NUL would cut the message short, an ESC would reach the terminal) and
+/// bytes that are not UTF-8 shown as \xNN; everything else as it is.
+std::string printable(std::string_view raw) {
+  const std::string text = utf8_text(raw);
   std::string out;
   out.reserve(text.size());
   for (const char c : text) {

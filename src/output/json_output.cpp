@@ -11,6 +11,7 @@
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
 #include "sailcone/model/derived.hpp"
+#include "sailcone/utf8.hpp"
 #include "sailcone/version.hpp"
 
 namespace sailcone::output {
@@ -23,6 +24,12 @@ void check_finite_at(const ojson& j, std::string& path, std::string_view what) {
       throw std::runtime_error(fmt::format("{}: {} is {}, not a finite number (the inputs lead outside the model's "
                                            "range)",
                                            what, path.empty() ? std::string("the document") : path, v));
+    }
+  } else if (j.is_string()) {
+    // Text from outside (a file name, an argument) must have passed utf8_text; one that did
+    // not would make the JSON library throw half-way through writing.
+    if (!is_utf8(j.get_ref<const std::string&>())) {
+      throw std::runtime_error(fmt::format("{}: {} is not UTF-8 text", what, path.empty() ? std::string("the document") : path));
     }
   } else if (j.is_object()) {
     for (auto it = j.begin(); it != j.end(); ++it) {

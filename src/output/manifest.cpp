@@ -6,6 +6,7 @@
 #include "sailcone/output/io_error.hpp"
 #include "sailcone/output/json_output.hpp"
 #include "sailcone/output/sha256.hpp"
+#include "sailcone/utf8.hpp"
 
 namespace sailcone::output {
 
@@ -19,7 +20,9 @@ void begin_output_set(const fs::path& dir) {
 
 void write_manifest(const fs::path& dir, const std::vector<std::string>& files, const std::vector<std::string>& command) {
   ojson j = document_header("sailcone.manifest");
-  j["command"] = command;
+  ojson args = ojson::array();
+  for (const std::string& a : command) args.push_back(utf8_text(a));  // arguments are bytes
+  j["command"] = std::move(args);
   ojson list = ojson::array();
   for (const std::string& name : files) {
     const fs::path p = dir / name;

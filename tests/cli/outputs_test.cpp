@@ -108,6 +108,28 @@ TEST(Outputs, InterruptedRunRemovesItsTemporaries) {
   }
 }
 
+TEST(Outputs, FileNamesThatAreNotUtf8AreEscapedInEveryDocument) {
+  // Issue 13 item 13: a config named "t\xff.json" made params --json and bifurcation fail
+  // with the JSON library's message after files were written. The name is bytes on disk and
+  // \xff (four characters) in the documents; the files themselves keep the raw name.
+  const fs::path dir = fresh("utf8");
+  const fs::path cfg = dir / "t\xff.json";
+  fs::copy_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/paper-example.json", cfg);
+  std::ostringstream out, err;
+  ASSERT_EQ(run({"params", "--config", cfg.string(), "--json"}, out, err), 0) << err.str();
+  const auto params = nlohmann::json::parse(out.str());
+  EXPECT_EQ(params["case"]["origin"], (dir / "t\\xff.json").string());
+  const fs::path res = dir / "b\xff";
+  std::ostringstream o2, e2;
+  ASSERT_EQ(run({"bifurcation", "--config", cfg.string(), "--points", "11", "--out", res.string()}, o2, e2), 0)
+      << e2.str();
+  EXPECT_EQ(nlohmann::json::parse(slurp(res / "bifurcation.json"))["case"]["origin"], (dir / "t\\xff.json").string());
+  const auto m = nlohmann::json::parse(slurp(res / "manifest.json"));
+  EXPECT_EQ(m["command"][3], (dir / "t\\xff.json").string());  // sailcone bifurcation --config F
+  EXPECT_EQ(m["files"].size(), 3u);
+  fs::remove_all(dir);
+}
+
 TEST(Outputs, SameInputsGiveByteIdenticalJson) {
   const fs::path a = fresh("det_a"), b = fresh("det_b");
   std::ostringstream o, e;

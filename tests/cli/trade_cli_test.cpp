@@ -84,6 +84,18 @@ TEST(TradeCli, WritesRecordsSummaryAndMaps) {
   fs::remove_all(d);
 }
 
+TEST(TradeCli, AConfigNameThatIsNotUtf8IsEscapedInTheSummary) {
+  // Issue 13 item 13: failed with exit 1 from the JSON library after points.jsonl was written.
+  const fs::path d = fresh("utf8");
+  const fs::path cfg = d / "t\xff.json";
+  std::ofstream(cfg) << test::small_trade_json(3, 2).dump(2);
+  const auto r = call_cli({"trade", cfg.string(), "--out", (d / "o\xff").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(slurp(d / "o\xff" / "summary.json"));
+  EXPECT_EQ(summary["case"], (d / "t\\xff.json").string());
+  EXPECT_TRUE(fs::exists(d / "o\xff" / "manifest.json"));
+}
+
 TEST(TradeCli, ResumeRecomputesDamagedOrMisplacedRecords) {
   // The reliability scenarios: a partial journal of the first 20 records followed by record 4
   // again; with an edited digit; with garbage appended. Each resume must end with the bytes of

@@ -84,6 +84,14 @@ TEST(JsonOutput, NonFiniteNumbersFailTheRunNamingTheirPath) {
   EXPECT_THROW(check_finite(doc, "x"), std::runtime_error);
   doc["a"]["b"][1] = 2.0;
   EXPECT_EQ(document_text(doc, "x"), doc.dump(2) + "\n");
+  // Text that is not UTF-8 fails the same way, before a byte is written.
+  doc["a"]["name"] = "t\xff";
+  try {
+    (void)document_text(doc, "summary.json");
+    FAIL() << "no throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "summary.json: a.name is not UTF-8 text");
+  }
 }
 
 TEST(JsonOutput, BifurcationSizeEstimateIsCloseToTheDocument) {

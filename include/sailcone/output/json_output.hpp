@@ -24,7 +24,8 @@ inline constexpr int schema_version = 1;
 
 /// Throws std::runtime_error (an analysis failure: exit status 1) naming the key path of the
 /// first NaN or infinity in `doc`: JSON would write it as null, where a number belongs.
-/// Deliberate nulls (a settle time never reached, say) are JSON nulls and pass.
+/// Deliberate nulls (a settle time never reached, say) are JSON nulls and pass. A string
+/// that is not UTF-8 (see utf8_text) fails the same way, before anything is written.
 void check_finite(const ojson& doc, std::string_view what);
 
 /// The document as written everywhere (indent 2, newline), after check_finite.
