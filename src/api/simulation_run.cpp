@@ -17,6 +17,10 @@ SimulationResult simulate(const config::SimulationSpec& spec) {
   return r;
 }
 
+sim::CostEstimate check_simulation_cost(const config::SimulationSpec& spec) {
+  return sim::check_cost(spec.plant, spec.initial, spec.integration);
+}
+
 void MonteCarloOptions::validate(const config::SimulationSpec& spec) const {
   if (!spec.monte_carlo) throw std::invalid_argument("monte_carlo: the config has no simulation.monte_carlo object");
   if (!spec.reference_given) {

@@ -61,6 +61,7 @@ int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out
                                          "path.svg",       "torques.png",     "torques.svg"};
   output::refuse_existing_outputs(dir, outputs, ctx.force);
   if (ctx.validate_only) return exit_success;
+  (void)check_simulation_cost(spec);  // a run of hours is refused before anything is written
   const output::DirectoryLock lock = output::prepare_output_directory(dir, "out");
   output::refuse_existing_outputs(dir, outputs, ctx.force);  // again, now that no one else writes
   output::begin_output_set(dir);

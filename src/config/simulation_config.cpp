@@ -64,7 +64,7 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
   spec.c = parse_case(parts.case_part, origin);
   const json& s = parts.section;
   check_object_keys(s, "simulation", {"initial", "controls", "imperfections", "inertia_tensor", "duration_orbits",
-                              "samples_per_orbit", "relative_tolerance", "absolute_tolerance", "metrics",
+                              "samples_per_orbit", "relative_tolerance", "absolute_tolerance", "max_rhs_evaluations", "metrics",
                               "monte_carlo"});
   const auto& k = spec.c.coefficients;
   sim::Plant& p = spec.plant;
@@ -172,6 +172,8 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
   spec.integration.samples_per_orbit = number(s, "simulation", "samples_per_orbit", 1.0, 1e5, "1/orbit").value_or(100.0);
   spec.integration.relative_tolerance = number(s, "simulation", "relative_tolerance", 1e-14, 1e-3, "-").value_or(1e-10);
   spec.integration.absolute_tolerance = number(s, "simulation", "absolute_tolerance", 1e-16, 1e-3, "-").value_or(1e-12);
+  spec.integration.max_rhs_evaluations =
+      number(s, "simulation", "max_rhs_evaluations", 1e3, 1e13, "-").value_or(spec.integration.max_rhs_evaluations);
   if (spec.integration.duration_orbits * spec.integration.samples_per_orbit > 2e7) {
     fail("simulation.samples_per_orbit", "duration_orbits * samples_per_orbit must be <= 2e7 samples");
   }

@@ -2,9 +2,13 @@
 
 #include <atomic>
 #include <cmath>
+#include <exception>
 #include <mutex>
 #include <random>
+#include <stdexcept>
 #include <thread>
+
+#include <fmt/format.h>
 
 namespace sailcone::sim {
 
@@ -58,7 +62,7 @@ MonteCarloResult run_monte_carlo(const Plant& base, double base_beta, double bas
   std::mutex progress_mutex;
   std::atomic<bool> stop{false};
   const std::thread::id caller = std::this_thread::get_id();
-  auto worker = [&] {
+  auto work = [&] {
     for (;;) {
       if (stop) return;
       const std::size_t i = next.fetch_add(1);
@@ -66,7 +70,16 @@ MonteCarloResult run_monte_carlo(const Plant& base, double base_beta, double bas
       MonteCarloRun& r = out.runs[i];
       Plant p = base;
       p.imperfections = r.imperfections;
-      const Trajectory tr = simulate(p, initial_state(p, r.initial_beta, r.initial_phi, w_bl, omega_n), integration);
+      const Trajectory tr = [&] {
+        // Which run failed is half the message: its draws are in the inputs of that index.
+        try {
+          return simulate(p, initial_state(p, r.initial_beta, r.initial_phi, w_bl, omega_n), integration);
+        } catch (const std::invalid_argument& e) {
+          throw std::invalid_argument(fmt::format("monte_carlo run {}: {}", i, e.what()));
+        } catch (const std::runtime_error& e) {
+          throw std::runtime_error(fmt::format("monte_carlo run {}: {}", i, e.what()));
+        }
+      }();
       r.metrics = run_metrics(p, tr, metrics);
       const Eigen::Vector3d& n = tr.samples.back().snapshot.n_L;
       r.final_error = std::atan2(n.cross(metrics.reference_L).norm(), n.dot(metrics.reference_L));
@@ -81,10 +94,22 @@ MonteCarloResult run_monte_carlo(const Plant& base, double base_beta, double bas
       if (cancel && std::this_thread::get_id() == caller && cancel()) stop = true;
     }
   };
+  std::exception_ptr failure;  // the first run that threw; carried to the caller's thread
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    try {
+      work();
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      stop = true;
+    }
+  };
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
   if (stop) throw monte_carlo_cancelled();
   std::size_t reached = 0;
   for (const auto& r : out.runs) reached += r.reached_target ? 1 : 0;

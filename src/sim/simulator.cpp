@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <boost/numeric/odeint.hpp>
@@ -20,7 +22,14 @@ namespace {
 struct Scaled {
   AttitudeDynamics* dyn;
   double w_o;
+  double max_calls = std::numeric_limits<double>::infinity();
   void operator()(const State& y, State& dydt, double t) const {
+    if (static_cast<double>(dyn->calls()) > max_calls) {
+      throw std::runtime_error(fmt::format(
+          "simulate: stopped after {:.3g} right-hand-side evaluations at t = {:.6g} s, 4x the estimate's bound "
+          "(simulation.max_rhs_evaluations); the motion became much faster than it started",
+          static_cast<double>(dyn->calls()), t));
+    }
     State x = y;
     for (int i = 4; i < 7; ++i) x[static_cast<std::size_t>(i)] *= w_o;
     (*dyn)(x, dydt, t);
@@ -28,12 +37,61 @@ struct Scaled {
   }
 };
 
+State scaled_state(State y, double w_o) {
+  for (int i = 4; i < 7; ++i) y[static_cast<std::size_t>(i)] /= w_o;
+  return y;
+}
+
 }  // namespace
+
+CostEstimate estimate_cost(const Plant& plant, const State& initial, const IntegrationOptions& opt) {
+  constexpr double pilot_orbits = 0.01;
+  constexpr long pilot_calls = 20000;
+  AttitudeDynamics dyn(plant);
+  const double w_o = plant.coefficients.orbit_rate;
+  const double period = 2.0 * constants::pi / w_o;
+  const double t_total = opt.duration_orbits * period;
+  const double t_pilot = std::min(t_total, pilot_orbits * period);
+  State y = scaled_state(initial, w_o);
+  auto stepper = odeint::make_dense_output(opt.absolute_tolerance, opt.relative_tolerance,
+                                           odeint::runge_kutta_dopri5<State>());
+  const Scaled rhs{&dyn, w_o};
+  const auto start = std::chrono::steady_clock::now();
+  stepper.initialize(y, 0.0, 1e-3 * period);
+  double t = 0.0;
+  try {
+    while (t < t_pilot && dyn.calls() < pilot_calls) t = stepper.do_step(rhs).second;
+  } catch (const odeint::step_adjustment_error&) {
+    // The run itself reports this, with the time; the estimate is what was reached.
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  CostEstimate c{};
+  const double calls = static_cast<double>(std::max(dyn.calls(), 1L));
+  c.rhs_evaluations = t > 0.0 ? calls * std::max(1.0, t_total / t) : calls;
+  c.seconds = wall / calls * c.rhs_evaluations;
+  c.body_turn_rate = std::sqrt(initial[4] * initial[4] + initial[5] * initial[5] + initial[6] * initial[6]);
+  return c;
+}
+
+CostEstimate check_cost(const Plant& plant, const State& initial, const IntegrationOptions& opt) {
+  if (!(opt.max_rhs_evaluations > 0.0)) throw std::invalid_argument("simulate: max_rhs_evaluations must be > 0");
+  const CostEstimate cost = estimate_cost(plant, initial, opt);
+  if (cost.rhs_evaluations > opt.max_rhs_evaluations) {
+    throw std::invalid_argument(fmt::format(
+        "simulation.max_rhs_evaluations: this run needs about {:.2g} right-hand-side evaluations (about {:.2g} s here; "
+        "the body turns at {:.4g} rad/s = {:.4g} omega_o, and the step follows the turning), over the limit {:.3g}; shorten "
+        "duration_orbits, lower the spin, or raise simulation.max_rhs_evaluations",
+        cost.rhs_evaluations, cost.seconds, cost.body_turn_rate, cost.body_turn_rate / plant.coefficients.orbit_rate,
+        opt.max_rhs_evaluations));
+  }
+  return cost;
+}
 
 Trajectory simulate(const Plant& plant, const State& initial, const IntegrationOptions& opt) {
   if (!(opt.duration_orbits > 0.0) || !(opt.samples_per_orbit > 0.0)) {
     throw std::invalid_argument("simulate: duration and sample density must be > 0");
   }
+  (void)check_cost(plant, initial, opt);
   AttitudeDynamics dyn(plant);
   const double w_o = plant.coefficients.orbit_rate;
   const double period = 2.0 * constants::pi / w_o;
@@ -71,7 +129,7 @@ Trajectory simulate(const Plant& plant, const State& initial, const IntegrationO
   };
   auto stepper = odeint::make_dense_output(opt.absolute_tolerance, opt.relative_tolerance,
                                            odeint::runge_kutta_dopri5<State>());
-  const Scaled rhs{&dyn, w_o};
+  const Scaled rhs{&dyn, w_o, 4.0 * opt.max_rhs_evaluations};
   try {
     odeint::integrate_times(stepper, rhs, y, times.begin(), times.end(), 1e-3 * period, observe);
   } catch (const odeint::step_adjustment_error& e) {

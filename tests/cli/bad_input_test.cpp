@@ -193,6 +193,28 @@ TEST(BadInputCli, MonteCarloFlagsWithoutMonteCarloAreRefused) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(BadInputCli, ASimulationOfHoursIsRefusedBeforeAnythingIsWritten) {
+  // Issue 13 item 15: initial.spin_ratio 1e6 (allowed) ran for hours with no word.
+  const fs::path d = scratch() / "fast_spin";
+  fs::create_directories(d);
+  std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig5-type-IA-acquisition.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["simulation"]["initial"]["spin_ratio"] = 1e6;
+  std::ofstream(d / "fast.json") << j.dump();
+  const fs::path out = d / "out";
+  const auto r = call({"simulate", (d / "fast.json").string(), "--out", out.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.rfind("sailcone: error: simulation.max_rhs_evaluations: this run needs about ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("= 1e+06 omega_o"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // The bound is a config key, validated like any other.
+  j["simulation"]["max_rhs_evaluations"] = 0;
+  std::ofstream(d / "bound.json") << j.dump();
+  const auto b = call({"simulate", (d / "bound.json").string(), "--out", out.string()});
+  EXPECT_EQ(b.code, 2);
+  EXPECT_NE(b.err.find("simulation.max_rhs_evaluations: must be in [1000, 10000000000000] [-], got 0"), std::string::npos) << b.err;
+}
+
 TEST(BadInputCli, MessagesShowWhatWasGivenAsItWasGiven) {
   // Unexpected arguments in the order typed; a symlink loop said as such; control bytes in a
   // key shown as \xNN (an ESC would reach the terminal, a NUL would cut the message).

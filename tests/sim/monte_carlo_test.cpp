@@ -3,6 +3,7 @@
 #include "sailcone/sim/monte_carlo.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -32,6 +33,28 @@ TEST(MonteCarlo, CancelStopsBeforeEveryRunIsMade) {
   EXPECT_EQ(asked, 2u);
   EXPECT_LT(done_max, 10u);
   EXPECT_EQ(mc.runs, 200u);
+}
+
+TEST(MonteCarlo, ARunThatFailsOnAWorkerThreadFailsTheStudyNamingTheRun) {
+  // An exception on a worker thread used to end the process (std::terminate); it now
+  // reaches the caller, with the run's index, whichever thread made the run.
+  const auto spec = shipped();
+  MonteCarloSpec mc = *spec.monte_carlo;
+  mc.runs = 8;
+  IntegrationOptions io = spec.integration;
+  io.duration_orbits = 1.0;
+  io.max_rhs_evaluations = 10.0;  // every run is refused by its cost bound
+  const double w_n = spec.initial_spin_ratio * spec.c.coefficients.orbit_rate;
+  for (const unsigned threads : {1u, 2u}) {
+    try {
+      (void)run_monte_carlo(spec.plant, spec.initial_beta, spec.initial_phi, spec.initial_omega_BL_L, w_n, io,
+                            spec.metrics, mc, threads);
+      FAIL() << "no throw";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("monte_carlo run ", 0), 0u) << e.what();
+      EXPECT_NE(std::string(e.what()).find("simulation.max_rhs_evaluations"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(MonteCarlo, SameSeedSameRunsOnAnyThreadCount) {

@@ -4,6 +4,7 @@
 #include "sailcone/sim/simulator.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -166,6 +167,47 @@ TEST(Simulator, ANonFiniteStateStopsTheRunWithItsTime) {
       EXPECT_EQ(std::string(e.what()).rfind("simulate: the state became non-finite at t = ", 0), 0u) << e.what();
     }
   }
+}
+
+TEST(Simulator, TheCostOfAFastSpinIsEstimatedAndBoundedBeforeItStarts) {
+  // Issue 13 item 15: initial.spin_ratio 1e6 ran for hours. The step follows the body's
+  // turning, so the cost grows with the spin; the pilot extrapolates it to within a factor
+  // of 1.5 (measured: 13.8 evaluations per 0.02 orbit per unit of spin ratio).
+  Plant p = paper_plant(3e-3);
+  const double w_o = p.coefficients.orbit_rate;
+  IntegrationOptions o;
+  o.duration_orbits = 0.5;
+  for (const double ratio : {1000.0, 3000.0}) {
+    const State x0 = initial_state(p, 0.5, 0.0, Eigen::Vector3d::Zero(), ratio * w_o);
+    const CostEstimate c = estimate_cost(p, x0, o);
+    const Trajectory tr = simulate(p, x0, o);
+    EXPECT_GT(c.rhs_evaluations, tr.rhs_calls / 1.5) << ratio;
+    EXPECT_LT(c.rhs_evaluations, tr.rhs_calls * 1.5) << ratio;
+    EXPECT_NEAR(c.body_turn_rate, ratio * w_o, 1e-6 * ratio * w_o);
+    EXPECT_GT(c.seconds, 0.0);
+  }
+  // The paper's spins cost little: far below the default bound.
+  const State slow = initial_state(p, 0.5, 0.0, Eigen::Vector3d::Zero(), 1.5 * w_o);
+  o.duration_orbits = 20.0;
+  EXPECT_LT(estimate_cost(p, slow, o).rhs_evaluations, 1e-3 * o.max_rhs_evaluations);
+  // 1e6 omega_o for 20 orbits: ~1.4e10 evaluations, refused at once with the estimate.
+  const State fast = initial_state(p, 0.5, 0.0, Eigen::Vector3d::Zero(), 1e6 * w_o);
+  const CostEstimate big = estimate_cost(p, fast, o);
+  EXPECT_GT(big.rhs_evaluations, 5e9);
+  EXPECT_LT(big.rhs_evaluations, 4e10);
+  try {
+    (void)simulate(p, fast, o);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("simulation.max_rhs_evaluations: this run needs about ", 0), 0u) << m;
+    EXPECT_NE(m.find("over the limit 1e+09"), std::string::npos) << m;
+  }
+  // The bound is the caller's: a lower one refuses a cheaper run.
+  o.duration_orbits = 0.5;
+  o.max_rhs_evaluations = 1e4;
+  const State mid = initial_state(p, 0.5, 0.0, Eigen::Vector3d::Zero(), 1000.0 * w_o);
+  EXPECT_THROW((void)simulate(p, mid, o), std::invalid_argument);
 }
 
 }  // namespace

@@ -23,6 +23,11 @@ struct SimulationResult {
 /// One run of a simulation config (config::SimulationSpec).
 [[nodiscard]] SimulationResult simulate(const config::SimulationSpec& spec);
 
+/// The cost of simulate(spec), from a pilot of at most 0.01 orbit; throws
+/// std::invalid_argument, as simulate would, when it exceeds
+/// simulation.max_rhs_evaluations. Lets a caller refuse before it writes anything.
+sim::CostEstimate check_simulation_cost(const config::SimulationSpec& spec);
+
 /// Overrides of the config's Monte Carlo settings.
 struct MonteCarloOptions {
   std::optional<std::size_t> runs;      ///< 1 to 1e6

@@ -14,7 +14,23 @@ struct IntegrationOptions {
   double samples_per_orbit = 100.0;  ///< output grid density
   double relative_tolerance = 1e-10;
   double absolute_tolerance = 1e-12; ///< on the quaternion and on w / omega_o (states are scaled)
+  /// A run estimated (estimate_cost) to need more right-hand-side evaluations is refused
+  /// before it starts: the body's spin sets the step (about 110 evaluations per radian it
+  /// turns at the default tolerances), so a spin of 1e6 omega_o costs ~7e8 per orbit.
+  double max_rhs_evaluations = 1e9;
 };
+
+/// What a run will cost, extrapolated from a short pilot integration (at most 0.01 orbit or
+/// 20 000 evaluations, on its own copy of the dynamics).
+struct CostEstimate {
+  double rhs_evaluations;    ///< [-] for the whole duration
+  double seconds;            ///< [s] wall time at the pilot's rate on this machine
+  double body_turn_rate;     ///< [rad/s] |omega_C| at the start, what makes the steps short
+};
+[[nodiscard]] CostEstimate estimate_cost(const Plant& plant, const State& initial, const IntegrationOptions& options);
+/// estimate_cost, throwing std::invalid_argument (naming simulation.max_rhs_evaluations, the
+/// estimate and the spin) when it exceeds options.max_rhs_evaluations.
+CostEstimate check_cost(const Plant& plant, const State& initial, const IntegrationOptions& options);
 
 struct Sample {
   double t;           ///< [s]
@@ -30,6 +46,10 @@ struct Trajectory {
   long rhs_calls;     ///< right-hand-side evaluations
 };
 
+/// Throws std::invalid_argument (naming simulation.max_rhs_evaluations and the estimate) when
+/// estimate_cost exceeds options.max_rhs_evaluations, and std::runtime_error when the run
+/// itself passes 4x that bound (the estimate was wrong), a non-finite state or a step the
+/// integrator cannot make.
 [[nodiscard]] Trajectory simulate(const Plant& plant, const State& initial, const IntegrationOptions& options);
 
 }  // namespace sailcone::sim
