@@ -4,6 +4,7 @@
 #include <memory>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "sailcone/api/verification_run.hpp"
 #include "sailcone/cli/command.hpp"
@@ -37,8 +38,9 @@ Command add_verify_command(CLI::App& app) {
   sub->add_option("--spin-max", a->spin_max, "Highest omega_no/omega_o of the grid");
   sub->add_option("--points", a->points, "Grid points, 2 to 100001")->capture_default_str();
   sub->add_option("--random", a->random, "Instead of the grid: N random parameter sets");
-  sub->add_option("--seed", a->seed, "Seed of the random parameter sets")->capture_default_str();
-  sub->add_option("--random-spins", a->random_spins, "Spins per random set (the first is 0)")->capture_default_str();
+  CLI::Option* seed = sub->add_option("--seed", a->seed, "Seed of the random parameter sets")->capture_default_str();
+  CLI::Option* spins =
+      sub->add_option("--random-spins", a->random_spins, "Spins per random set (the first is 0)")->capture_default_str();
   sub->add_option("--damping-gain", a->damping_gain, "k_d of Eq. (66) [N m s/rad]");
   sub->add_flag("--json", a->json, "Print a sailcone.verification JSON document");
   Command c;
@@ -46,11 +48,23 @@ Command add_verify_command(CLI::App& app) {
   c.flags = {{"config", "--config"}, {"spin_ratio_min", "--spin-min"}, {"spin_ratio_max", "--spin-max"},
              {"points", "--points"}, {"random_sets", "--random"},     {"random_spins", "--random-spins"},
              {"seed", "--seed"},     {"damping_gain", "--damping-gain"}};
-  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
+  c.run = [a, seed, spins](const RunContext& ctx, std::ostream& out, std::ostream&) {
     const Case k = load_config(a->config);
     VerifyOptions options;
     options.damping_gain = parse_damping_gain(a->damping_gain);
-    // Validate every flag before any work.
+    // Validate every flag before any work. A flag of the other mode would be ignored: refused.
+    if (a->random.empty()) {
+      for (const CLI::Option* o : {seed, spins}) {
+        if (o->count() > 0) {
+          throw std::invalid_argument(
+              fmt::format("{}: applies only with --random, got '{}'", o->get_name(), o->as<std::string>()));
+        }
+      }
+    } else {
+      for (const auto& [flag, value] : {std::pair{"--spin-min", &a->spin_min}, std::pair{"--spin-max", &a->spin_max}}) {
+        if (!value->empty()) throw std::invalid_argument(fmt::format("{}: applies only to the grid, not with --random, got '{}'", flag, *value));
+      }
+    }
     if (!a->random.empty()) {
       options.mode = VerifyMode::random;
       options.random_sets = static_cast<std::size_t>(parse_count("--random", a->random, 1, 1'000'000));

@@ -142,6 +142,11 @@ const BadFlags bad_flags[] = {
     {"verify_points", {"bifurcation", "--verify", "--points", "200000", "--out", "@OUT"},
      "--points: with --verify must be an integer in [2, 100001], got '200000'"},
     {"verify_random_zero", {"verify", "--random", "0"}, "--random: must be an integer in [1, 1000000], got '0'"},
+    // Found by the CLI fuzz target: a flag of the other mode was silently ignored.
+    {"verify_seed_without_random", {"verify", "--seed", "3", "--points", "3"}, "--seed: applies only with --random, got '3'"},
+    {"verify_spins_without_random", {"verify", "--random-spins", "2"}, "--random-spins: applies only with --random, got '2'"},
+    {"verify_grid_with_random", {"verify", "--random", "2", "--spin-min", "1"},
+     "--spin-min: applies only to the grid, not with --random, got '1'"},
     {"verify_seed_text", {"verify", "--random", "3", "--seed", "abc"},
      "--seed: must be an integer in [0, 9223372036854775807], got 'abc'"},
 };
