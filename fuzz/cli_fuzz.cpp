@@ -39,6 +39,10 @@ fs::path scratch_root() {
     fs::path p = fs::temp_directory_path() / ("sailcone-cli-fuzz-" + std::to_string(::getpid()));
     fs::remove_all(p);
     fs::create_directories(p);
+    // Mutated arguments name relative paths ("@O)UT" as an --out directory): they must land
+    // in the scratch directory, not where the fuzzer was started. Give libFuzzer absolute
+    // corpus and artifact paths.
+    fs::current_path(p);
     return p;
   }();
   return root;
@@ -101,6 +105,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (!cur.empty()) args.push_back(cur);
   if (args.size() > 64) return 0;
+  (void)scratch_root();
   static unsigned long execution = 0;
   const fs::path out_dir = scratch_root() / std::to_string(execution++);
   bool uses_out = false;
