@@ -69,6 +69,7 @@ add_library(sailcone
   src/api/method.cpp
   src/api/min_gain_analysis.cpp
   src/api/simulation_run.cpp
+  src/api/periodic_analysis.cpp
   src/api/spin_analysis.cpp
   src/api/trade_study.cpp
   src/api/verification_run.cpp
@@ -101,6 +102,8 @@ add_library(sailcone
   src/numeric/sphere_roots.cpp
   src/numeric/stability.cpp
   src/numeric/verification.cpp
+  src/periodic/forced_system.cpp
+  src/periodic/periodic_orbit.cpp
   src/output/atomic_file.cpp
   src/output/control_json.cpp
   src/output/directory_lock.cpp
@@ -112,10 +115,12 @@ add_library(sailcone
   src/output/text_report.cpp
   src/output/trade_journal.cpp
   src/output/trade_output.cpp
+  src/output/periodic_output.cpp
   src/plot/bifurcation_plot.cpp
   src/plot/min_gain_plot.cpp
   src/plot/simulation_plot.cpp
   src/plot/trade_maps.cpp
+  src/plot/periodic_plot.cpp
   src/sim/attitude_dynamics.cpp
   src/sim/metrics.cpp
   src/sim/monte_carlo.cpp
@@ -159,6 +164,7 @@ add_library(sailcone_command_line STATIC
   src/cli/parse.cpp
   src/cli/simulate_command.cpp
   src/cli/trade_command.cpp
+  src/cli/periodic_command.cpp
   src/cli/verify_command.cpp
 )
 target_link_libraries(sailcone_command_line

@@ -1,0 +1,67 @@
+// sailcone façade — every orbit-periodic attitude response of a `simulate` config
+// (periodic/periodic_orbit), where it comes from and whether it is stable. Two kinds of start:
+//  * each equilibrium of the unperturbed case (the config with its imperfections set to
+//    zero: sun on the normal, no misalignment, exact spin set point), found by the numerical
+//    engine with the config's controls (numeric/verification, Eqs. 28-31 and 70), then
+//    continued in the size of the perturbation lambda from 0 to 1 (all imperfections scaled
+//    together); a start whose Newton fails on every step below 1/1024 is reported as lost at
+//    that lambda (a fold, or the loss of convergence at one);
+//  * the end state of the config's own simulation (the response it settles on).
+// Responses that coincide are reported once. Pointing errors are measured from the metrics'
+// reference (or the control target); with neither, from the equilibrium a response continues.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sailcone/config/simulation_config.hpp"
+#include "sailcone/periodic/periodic_orbit.hpp"
+
+namespace sailcone {
+
+struct PeriodicAnalysisOptions {
+  periodic::PeriodicOptions solver;  ///< the shooting and Floquet settings
+  bool from_equilibria = true;       ///< continue each unperturbed equilibrium
+  bool from_simulation = true;       ///< start from the config's simulated end state
+  void validate() const { solver.validate(); }
+};
+
+struct PeriodicResponse {
+  periodic::PeriodicOrbit orbit;
+  std::optional<std::string> continues;   ///< id of the unperturbed equilibrium, if any
+  std::optional<Eigen::Vector3d> continues_n_L;  ///< [-] that equilibrium's normal
+  std::vector<std::string> found_from;    ///< "equilibrium III.A.2", "simulation end state"
+  Eigen::Vector3d reference_L;            ///< [-] what the pointing error is measured from
+  std::string reference_source;           ///< "metrics.reference or control target", ...
+  std::vector<periodic::ResponseSample> samples;  ///< one period, uniform
+  double pointing_error_mean;             ///< [rad]
+  double pointing_error_max;              ///< [rad]
+  double pointing_error_peak_to_peak;     ///< [rad]
+};
+
+struct LostResponse {
+  std::string continues;     ///< id of the unperturbed equilibrium
+  Eigen::Vector3d n_L;       ///< [-] its normal
+  double lost_at;            ///< [-] the last perturbation size lambda reached (0..1)
+  std::string reason;
+};
+
+struct PeriodicAnalysis {
+  std::vector<PeriodicResponse> responses;
+  std::vector<LostResponse> lost;
+  double period;                          ///< [s] the orbit period T
+  bool autonomous;                        ///< the sun on the normal: responses are equilibria
+};
+
+/// Throws std::invalid_argument for a config the engine cannot take (a torque tilt, a
+/// non-axisymmetric inertia), naming the key.
+[[nodiscard]] PeriodicAnalysis periodic_responses(const config::SimulationSpec& spec,
+                                                  const PeriodicAnalysisOptions& options = {});
+
+/// The config's plant with every imperfection scaled by lambda in [0, 1].
+[[nodiscard]] sim::Plant scaled_perturbation(const sim::Plant& plant, double lambda);
+
+}  // namespace sailcone

@@ -1,0 +1,69 @@
+// sailcone — the reduced attitude dynamics as a T-periodic system, for the periodic-response
+// engine (periodic/periodic_orbit). State: the sail normal n_L on S^2, the tip/tilt rate
+// omega_BL_L transverse to n, and the inertial spin omega_n. Equations (1)-(10) reduced as in
+// model/reduced_dynamics, plus I_n d(omega_n)/dt = tau.n (exact for an axisymmetric body).
+// Torques: aerodynamic (17), solar (19) with the sun fixed in inertial space at
+// `sun_offset` from the orbit normal (so that in L it turns once per orbit: the system is
+// T-periodic, T = 2 pi / omega_o), gravity gradient (23), spin control (65), damping (66)
+// and the control potential (70), all from model/ and control/.
+//
+// Control-torque misalignment: the paper states it in the spinning body frame C. A rotation
+// of the control torque by `misalign_rotation` about n commutes with the spin about n, so the
+// spin angle stays cyclic and this state suffices. Sign: the right-hand rule about n (a
+// positive angle turns each control torque counter-clockwise seen from the tip of n), the
+// rotation R_z(rho) in C that sim::AttitudeDynamics applies. Any rho != 0 gives the restoring
+// torque of Eq. (70) a component along the precession direction, so the controlled system is
+// no longer conservative and +rho and -rho are not mirror images (the spin picks a sense).
+// A tilt of the torque away from n (`misalign_tilt`) makes the torque depend on the spin
+// angle, which then turns at the spin rate: the response is quasi-periodic (two
+// frequencies), not T-periodic, and this system refuses it (use `simulate`).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "sailcone/model/coefficients.hpp"
+#include "sailcone/sim/attitude_dynamics.hpp"
+
+namespace sailcone::periodic {
+
+/// One point of the reduced state space.
+struct ReducedState {
+  Eigen::Vector3d n_L;         ///< [-] unit sail normal in L
+  Eigen::Vector3d omega_BL_L;  ///< [rad/s] ^L omega_B, transverse to n
+  double omega_n;              ///< [rad/s] inertial spin about n
+};
+
+/// The integrator's state: (n_L, omega_BL_L / omega_o, omega_n / omega_o), in orbit angle
+/// u = omega_o t [rad] as the independent variable, so every component is O(1).
+using Vector7 = Eigen::Matrix<double, 7, 1>;
+
+class ForcedSystem {
+ public:
+  /// Throws std::invalid_argument for a torque tilt (quasi-periodic, see above) or an
+  /// inertia tensor that is not axisymmetric about n (the spin angle would matter).
+  explicit ForcedSystem(const sim::Plant& plant);
+
+  /// d x / du at orbit angle u [rad].
+  [[nodiscard]] Vector7 rate(double u, const Vector7& x) const;
+  /// [-] the sun direction in L at orbit angle u [rad].
+  [[nodiscard]] Eigen::Vector3d sun_L(double u) const;
+
+  [[nodiscard]] Vector7 to_vector(const ReducedState& z) const;
+  [[nodiscard]] ReducedState from_vector(const Vector7& x) const;  ///< normalized, projected
+
+  /// [s] the orbit period T.
+  [[nodiscard]] double period() const;
+  /// Spin control (65) on: omega_n relaxes to the set point and is part of the state.
+  /// Off: omega_n is conserved (no torque along n) and is a parameter.
+  [[nodiscard]] bool spin_controlled() const { return plant_.controls.spin_gain > 0.0; }
+  /// The sun on (or against) the orbit normal: nothing depends on time.
+  [[nodiscard]] bool autonomous() const;
+  [[nodiscard]] const model::Coefficients& coefficients() const { return k_; }
+  [[nodiscard]] const sim::Plant& plant() const { return plant_; }
+
+ private:
+  sim::Plant plant_;
+  model::Coefficients k_;  ///< with I_n, I_T from the plant's tensor
+};
+
+}  // namespace sailcone::periodic

@@ -1,0 +1,106 @@
+// sailcone — periodic attitude responses of the forced reduced dynamics
+// (periodic/forced_system) and their Floquet stability. The responses the paper shows only
+// as simulations: the orbit normal away from the sun (Sec. V.D, Figs. 8-9) and misaligned
+// control torques (Fig. 10, rotation part).
+//
+// Method (as in AUTO-07p / MatCont / BifurcationKit for forced systems, here on the sphere):
+//  * Multiple shooting over one period k T (T the orbit period, k = 1 or a subharmonic), M
+//    segments per period. Each node is a point of the reduced state space written in a
+//    chart centred on it: n by the gnomonic (tangent-plane) chart, so there is no
+//    singularity at beta = 0 or pi; omega_BL by its coordinates in the tangent plane; the
+//    spin omega_n when the spin control (65) makes it a state. Newton on the block-cyclic
+//    matching conditions, with a backtracking line search.
+//  * The segment Jacobians from the variational equations, integrated with the state by the
+//    same error-controlled Dormand-Prince 5(4) stepper (the right-hand side's derivative in
+//    each direction by central differences); the monodromy matrix is their product.
+//  * Floquet multipliers: its eigenvalues. Stable when every non-trivial multiplier has
+//    |mu| < 1 - marginal_tolerance, unstable when one has |mu| > 1 + marginal_tolerance,
+//    marginal otherwise. Trivial multipliers: with the spin control off, omega_n is
+//    conserved (no torque along n); it is a parameter of the response, not a state, and its
+//    multiplier is exactly 1 (listed in `trivial`). The forced system (sun off the normal) has
+//    no phase invariance and hence no other trivial multiplier; with the sun on the normal the
+//    orbit-periodic responses found are equilibria, whose multipliers are exp(lambda T) of
+//    the damped linearization (numeric/stability).
+// Kinks (ERRATA 11): the aerodynamic torque has a kink where n.v = 0; a response that crosses
+// it is found all the same (the flow is Lipschitz), but its multipliers then come from a
+// piecewise-smooth flow and the central differences straddle the kink (stated per response:
+// `crosses_kink`).
+#pragma once
+
+#include <complex>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sailcone/equilibria/equilibrium.hpp"
+#include "sailcone/periodic/forced_system.hpp"
+
+namespace sailcone::periodic {
+
+struct PeriodicOptions {
+  int subharmonic = 1;              ///< [-] look for a response of period k T, k in [1, 8]
+  int segments = 8;                 ///< [-] shooting segments per orbit period, in [1, 64]
+  int max_iterations = 25;          ///< Newton iterations
+  double tolerance = 1e-11;         ///< [-] matching residual (rad; rates / omega_o)
+  double relative_tolerance = 1e-11;///< integrator
+  double absolute_tolerance = 1e-13;///< integrator, on the scaled state
+  double marginal_tolerance = 1e-6; ///< [-] |mu| within 1 +- this is marginal
+  std::size_t samples = 360;        ///< [-] uniform samples over one period for the statistics
+  /// Called after each Newton evaluation with (iteration, max-norm residual); optional.
+  std::function<void(int, double)> trace;
+  void validate() const;            ///< throws std::invalid_argument naming the field
+};
+
+/// One uniform sample of a response.
+struct ResponseSample {
+  double t;            ///< [s] from the start of the period (orbit angle 0)
+  double beta;         ///< [rad]
+  double phi;          ///< [rad]
+  Eigen::Vector3d n_L; ///< [-]
+  double pointing_error; ///< [rad] from the reference
+};
+
+enum class Termination { converged, no_convergence, diverged };
+
+struct PeriodicOrbit {
+  Termination termination = Termination::no_convergence;
+  int iterations = 0;
+  double newton_residual = 0.0;        ///< [-] max-norm of the matching conditions at the end
+  double period = 0.0;                 ///< [s] k T
+  int subharmonic = 1;
+  std::vector<ReducedState> nodes;     ///< at orbit angles 2 pi k i / (M k)
+  Eigen::MatrixXd monodromy;           ///< [-] in the chart at node 0 (scaled coordinates)
+  std::vector<std::complex<double>> multipliers;  ///< non-trivial, by |mu| descending
+  std::vector<std::string> trivial;    ///< each trivial multiplier (value 1) and why
+  equilibria::Verdict verdict = equilibria::Verdict::marginal;
+  double max_multiplier_modulus = 0.0; ///< [-]
+  bool crosses_kink = false;           ///< n.v changes sign along the response (ERRATA 11)
+  [[nodiscard]] bool converged() const { return termination == Termination::converged; }
+};
+
+/// Newton from `guess` (taken as the state at orbit angle 0; the other nodes are found by
+/// integrating from it). With the spin control off, guess.omega_n is kept.
+[[nodiscard]] PeriodicOrbit find_periodic_orbit(const ForcedSystem& system, const ReducedState& guess,
+                                                const PeriodicOptions& options = {});
+
+/// Newton from every node of a known response (the previous point of a continuation); a
+/// single node (an equilibrium) is used at every node.
+[[nodiscard]] PeriodicOrbit refine_periodic_orbit(const ForcedSystem& system, const std::vector<ReducedState>& nodes,
+                                                  const PeriodicOptions& options = {});
+
+/// Uniform samples over one period of a converged response, with the pointing error from
+/// reference_L [-].
+[[nodiscard]] std::vector<ResponseSample> sample_response(const ForcedSystem& system, const PeriodicOrbit& orbit,
+                                                          const Eigen::Vector3d& reference_L,
+                                                          const PeriodicOptions& options = {});
+
+/// The state after integrating from z at orbit angle u0 [rad] to u1 [rad].
+[[nodiscard]] ReducedState propagate(const ForcedSystem& system, const ReducedState& z, double u0, double u1,
+                                     const PeriodicOptions& options = {});
+
+[[nodiscard]] std::string_view termination_text(Termination t);
+
+}  // namespace sailcone::periodic

@@ -1,0 +1,214 @@
+#include "sailcone/api/periodic_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "sailcone/api/simulation_run.hpp"
+#include "sailcone/constants.hpp"
+#include "sailcone/control/potential_control.hpp"
+#include "sailcone/numeric/verification.hpp"
+
+namespace sailcone {
+
+namespace {
+
+using periodic::ForcedSystem;
+using periodic::PeriodicOrbit;
+using periodic::ReducedState;
+
+constexpr double smallest_step = 1.0 / 1024.0;
+
+std::string equilibrium_label(const numeric::NumericalEquilibrium& e) {
+  if (!e.type) return fmt::format("equilibrium at beta = {:.4f}, phi = {:.4f} rad", e.beta, e.phi);
+  return equilibria::signed_type_id(*e.type, e.cos_beta_sign);
+}
+
+/// The same response: node 0 within 1e-6 rad and its rates within 1e-6 omega_o.
+bool same_response(const PeriodicOrbit& a, const PeriodicOrbit& b, double w_o) {
+  if (a.nodes.empty() || b.nodes.empty() || a.subharmonic != b.subharmonic) return false;
+  const ReducedState& x = a.nodes.front();
+  const ReducedState& y = b.nodes.front();
+  return (x.n_L - y.n_L).norm() < 1e-6 && (x.omega_BL_L - y.omega_BL_L).norm() < 1e-6 * w_o &&
+         std::abs(x.omega_n - y.omega_n) < 1e-6 * w_o;
+}
+
+/// Secant predictor: the nodes extrapolated linearly from the last two points, by `ratio`
+/// of the last step (n renormalized, omega_BL made transverse again).
+std::vector<ReducedState> extrapolate(const std::vector<ReducedState>& prev, const std::vector<ReducedState>& cur,
+                                      double ratio) {
+  if (prev.size() != cur.size()) return cur;
+  std::vector<ReducedState> out(cur.size());
+  for (std::size_t i = 0; i < cur.size(); ++i) {
+    ReducedState z;
+    z.n_L = (cur[i].n_L + ratio * (cur[i].n_L - prev[i].n_L)).normalized();
+    const Eigen::Vector3d w = cur[i].omega_BL_L + ratio * (cur[i].omega_BL_L - prev[i].omega_BL_L);
+    z.omega_BL_L = w - z.n_L.dot(w) * z.n_L;
+    z.omega_n = cur[i].omega_n + ratio * (cur[i].omega_n - prev[i].omega_n);
+    out[i] = z;
+  }
+  return out;
+}
+
+struct Continued {
+  std::optional<PeriodicOrbit> orbit;
+  double reached = 0.0;
+  std::string reason;
+};
+
+/// Natural continuation in lambda with an adaptive step; the intermediate points to a
+/// looser tolerance, the last to the requested one.
+Continued continue_in_perturbation(const sim::Plant& plant, const ReducedState& start,
+                                   const periodic::PeriodicOptions& opt) {
+  Continued c;
+  std::vector<ReducedState> nodes{start};
+  std::vector<ReducedState> previous;  // the point before `nodes`, for the secant
+  double lambda = 0.0, step = 0.25, last_step = 0.0;
+  periodic::PeriodicOptions loose = opt;
+  loose.tolerance = std::max(opt.tolerance, 1e-8);
+  // Newton from the previous point converges in 2-4 iterations when the step is small
+  // enough; more means the step is too long, and a shorter one is cheaper than persisting.
+  loose.max_iterations = std::min(opt.max_iterations, 8);
+  while (lambda < 1.0) {
+    const double next = std::min(1.0, lambda + step);
+    const ForcedSystem sys(scaled_perturbation(plant, next));
+    const std::vector<ReducedState> guess =
+        last_step > 0.0 ? extrapolate(previous, nodes, (next - lambda) / last_step) : nodes;
+    PeriodicOrbit o = periodic::refine_periodic_orbit(sys, guess, next < 1.0 ? loose : opt);
+    // A Newton that lands far from where it started has jumped to another response.
+    const bool jumped = o.converged() && (o.nodes.front().n_L - nodes.front().n_L).norm() > 0.3;
+    if (o.converged() && !jumped) {
+      last_step = next - lambda;
+      lambda = next;
+      previous = nodes.size() == o.nodes.size() ? nodes : std::vector<ReducedState>{};
+      if (previous.empty()) last_step = 0.0;
+      nodes = o.nodes;
+      step = std::min(0.5, step * 1.5);
+      if (lambda >= 1.0) c.orbit = std::move(o);
+      continue;
+    }
+    step *= 0.5;
+    if (step < smallest_step) {
+      c.reached = lambda;
+      c.reason = jumped ? "Newton jumped to another response (the branch folds or turns back)"
+                        : fmt::format("Newton failed for every step below {:.4g} ({}): a fold, or the branch ends",
+                                      smallest_step, periodic::termination_text(o.termination));
+      return c;
+    }
+  }
+  c.reached = 1.0;
+  return c;
+}
+
+}  // namespace
+
+sim::Plant scaled_perturbation(const sim::Plant& plant, double lambda) {
+  if (!(lambda >= 0.0 && lambda <= 1.0)) {
+    throw std::invalid_argument(fmt::format("lambda: must be in [0, 1], got {}", lambda));
+  }
+  sim::Plant p = plant;
+  p.imperfections.spin_setpoint_error *= lambda;
+  p.imperfections.misalign_rotation *= lambda;
+  p.imperfections.misalign_tilt *= lambda;
+  // The sun against the normal (offset pi) is the unperturbed case of its own.
+  const double base = plant.imperfections.sun_offset > 0.5 * constants::pi ? constants::pi : 0.0;
+  p.imperfections.sun_offset = base + lambda * (plant.imperfections.sun_offset - base);
+  return p;
+}
+
+PeriodicAnalysis periodic_responses(const config::SimulationSpec& spec, const PeriodicAnalysisOptions& options) {
+  options.validate();
+  const ForcedSystem full(spec.plant);  // refuses what the engine cannot take, naming the key
+  const model::Coefficients& k = full.coefficients();
+  const double w_o = k.orbit_rate;
+  PeriodicAnalysis out;
+  out.period = full.period();
+  out.autonomous = full.autonomous();
+
+  struct Candidate {
+    PeriodicOrbit orbit;
+    std::optional<std::string> continues;
+    std::optional<Eigen::Vector3d> n_L;
+    std::string found_from;
+  };
+  std::vector<Candidate> found;
+
+  if (options.from_equilibria) {
+    const sim::Plant base = scaled_perturbation(spec.plant, 0.0);
+    const sim::Controls& c = base.controls;
+    // The unperturbed spin: the set point with the spin control on, else the initial spin.
+    const double omega_n = full.spin_controlled() ? c.spin_setpoint : spec.initial_spin_ratio * w_o;
+    std::vector<model::PotentialTerm> control;
+    if (c.potential_gain > 0.0) control.push_back(control::control_term(c.target_L, c.potential_gain));
+    const model::SunDirection sun =
+        base.imperfections.sun_offset == 0.0 ? model::SunDirection::orbit_normal : model::SunDirection::anti_orbit_normal;
+    const double k_d = c.damping_gain > 0.0 ? c.damping_gain : numeric::default_damping_gain;
+    for (const numeric::NumericalEquilibrium& e : numeric::numerical_equilibria(k, sun, omega_n, k_d, {}, control)) {
+      const ReducedState start{e.n_L, Eigen::Vector3d::Zero(), omega_n};
+      const std::string id = equilibrium_label(e);
+      const Continued r = continue_in_perturbation(spec.plant, start, options.solver);
+      if (r.orbit) {
+        found.push_back({*r.orbit, id, e.n_L, "equilibrium " + id + " of the unperturbed case, continued"});
+      } else {
+        out.lost.push_back({id, e.n_L, r.reached, r.reason});
+      }
+    }
+  }
+  if (options.from_simulation) {
+    (void)check_simulation_cost(spec);
+    const SimulationResult sim = simulate(spec);
+    const auto& last = sim.trajectory.samples.back();
+    ReducedState z{last.snapshot.n_L, last.snapshot.omega_BL_L, last.snapshot.omega_n};
+    const double u_end = 2.0 * constants::pi * last.t_orbits;
+    const double u_next = 2.0 * constants::pi * std::ceil(last.t_orbits - 1e-9);
+    if (u_next > u_end) z = periodic::propagate(full, z, u_end, u_next, options.solver);
+    PeriodicOrbit o = periodic::find_periodic_orbit(full, z, options.solver);
+    if (o.converged()) found.push_back({o, std::nullopt, std::nullopt, "simulation end state"});
+  }
+
+  for (Candidate& cand : found) {
+    auto same = std::find_if(out.responses.begin(), out.responses.end(),
+                             [&](const PeriodicResponse& r) { return same_response(r.orbit, cand.orbit, w_o); });
+    if (same != out.responses.end()) {
+      same->found_from.push_back(cand.found_from);
+      if (!same->continues && cand.continues) {
+        same->continues = cand.continues;
+        same->continues_n_L = cand.n_L;
+      }
+      continue;
+    }
+    PeriodicResponse r;
+    r.orbit = std::move(cand.orbit);
+    r.continues = cand.continues;
+    r.continues_n_L = cand.n_L;
+    r.found_from.push_back(cand.found_from);
+    out.responses.push_back(std::move(r));
+  }
+  for (PeriodicResponse& r : out.responses) {
+    if (spec.reference_given) {
+      r.reference_L = spec.metrics.reference_L;
+      r.reference_source = "simulation.metrics.reference (or the control target)";
+    } else if (r.continues_n_L) {
+      r.reference_L = *r.continues_n_L;
+      r.reference_source = "the unperturbed equilibrium it continues";
+    } else {
+      r.reference_L = r.orbit.nodes.front().n_L;
+      r.reference_source = "its own state at orbit angle 0 (no reference given)";
+    }
+    r.samples = periodic::sample_response(full, r.orbit, r.reference_L, options.solver);
+    double lo = r.samples.front().pointing_error, hi = lo, sum = 0.0;
+    for (const auto& s : r.samples) {
+      lo = std::min(lo, s.pointing_error);
+      hi = std::max(hi, s.pointing_error);
+      sum += s.pointing_error;
+    }
+    r.pointing_error_mean = sum / static_cast<double>(r.samples.size());
+    r.pointing_error_max = hi;
+    r.pointing_error_peak_to_peak = hi - lo;
+  }
+  return out;
+}
+
+}  // namespace sailcone

@@ -1,0 +1,90 @@
+// sailcone periodic: every orbit-periodic response of a simulate config, with its Floquet
+// verdict (sailcone::periodic_responses).
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "sailcone/api/periodic_analysis.hpp"
+#include "sailcone/cli/command.hpp"
+#include "sailcone/cli/exit_status.hpp"
+#include "sailcone/api/simulation_run.hpp"
+#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/output/directory_lock.hpp"
+#include "sailcone/output/manifest.hpp"
+#include "sailcone/output/periodic_output.hpp"
+#include "sailcone/plot/periodic_plot.hpp"
+
+namespace sailcone::cli {
+
+namespace {
+
+struct PeriodicArgs {
+  std::string file;
+  std::string out_dir;
+  bool json = false;
+};
+
+const std::vector<const char*> periodic_outputs{"periodic.json", "periodic.csv", "periodic_path.png",
+                                                "periodic_path.svg", "periodic_error.png", "periodic_error.svg"};
+
+}  // namespace
+
+Command add_periodic_command(CLI::App& app, RunContext& ctx) {
+  auto a = std::make_shared<PeriodicArgs>();
+  auto* sub = app.add_subcommand(
+      "periodic", "Orbit-periodic attitude responses of a simulate config (sun off the normal, misaligned controls) "
+                  "and their Floquet stability");
+  sub->add_option("FILE", a->file, "Simulation config (README: Simulation config)")->required();
+  sub->add_flag("--json", a->json, "Print a sailcone.periodic JSON document");
+  sub->add_option("--out", a->out_dir, "Write periodic.json, periodic.csv and plots to DIR");
+  sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
+  Command c;
+  c.app = sub;
+  c.flags = {{"file", "FILE"}, {"json", "--json"}, {"out", "--out"}, {"force", "--force"}};
+  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
+    const config::SimulationSpec spec = config::load_simulation_file(a->file);
+    const PeriodicAnalysisOptions options;
+    options.validate();
+    (void)periodic::ForcedSystem(spec.plant);  // refuses a tilt or an asymmetric body before any work
+    const std::filesystem::path dir(a->out_dir);
+    if (!a->out_dir.empty()) output::refuse_existing_outputs(dir, periodic_outputs, ctx.force);
+    if (ctx.validate_only) return exit_success;
+    (void)check_simulation_cost(spec);
+    std::optional<output::DirectoryLock> lock;
+    if (!a->out_dir.empty()) {
+      lock.emplace(output::prepare_output_directory(dir, "out"));
+      output::refuse_existing_outputs(dir, periodic_outputs, ctx.force);
+      output::begin_output_set(dir);
+    }
+    const PeriodicAnalysis r = periodic_responses(spec, options);
+    const output::ojson doc = output::periodic_document(spec, r, options);
+    const std::string text = output::document_text(doc, "periodic.json");
+    if (!a->out_dir.empty()) {
+      output::write_file_atomically(dir / "periodic.json", text);
+      {
+        output::AtomicFile csv(dir / "periodic.csv");
+        output::write_periodic_csv(csv.stream(), r);
+        csv.commit();
+      }
+      // The description's first clause names the case ("Fig. 8"); the whole would be cut.
+      const std::string& d = spec.c.description;
+      const std::string title = d.empty() ? std::filesystem::path(a->file).filename().string() : d.substr(0, std::min(d.find(':'), std::size_t{40}));
+      plot::write_periodic_plots(r, title, dir);
+      output::write_manifest(dir, {periodic_outputs.begin(), periodic_outputs.end()}, ctx.command);
+    }
+    if (a->json) {
+      out << text;
+    } else {
+      out << output::periodic_text(r);
+      if (!a->out_dir.empty()) out << fmt::format("wrote {}/periodic.json, periodic.csv, periodic_path.png/.svg, periodic_error.png/.svg\n", a->out_dir);
+    }
+    return r.responses.empty() ? exit_analysis_failure : exit_success;
+  };
+  return c;
+}
+
+}  // namespace sailcone::cli

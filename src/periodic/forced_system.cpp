@@ -1,0 +1,92 @@
+#include "sailcone/periodic/forced_system.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "sailcone/constants.hpp"
+#include "sailcone/control/potential_control.hpp"
+#include "sailcone/model/reduced_dynamics.hpp"
+#include "sailcone/model/torques.hpp"
+
+namespace sailcone::periodic {
+
+ForcedSystem::ForcedSystem(const sim::Plant& plant) : plant_(plant), k_(plant.coefficients) {
+  if (plant.imperfections.misalign_tilt != 0.0) {
+    throw std::invalid_argument(fmt::format(
+        "simulation.imperfections.misalign_tilt_deg: a tilt of the control torque away from n ({} deg) makes the torque "
+        "turn with the spin angle, so the response is quasi-periodic (orbit and spin frequencies), not orbit-periodic; "
+        "the periodic engine takes misalign_rotation_deg only (use simulate for a tilt)",
+        plant.imperfections.misalign_tilt * 180.0 / constants::pi));
+  }
+  const Eigen::Matrix3d& i = plant.inertia_C;
+  const double scale = i.cwiseAbs().maxCoeff();
+  const bool axisymmetric = std::abs(i(0, 0) - i(1, 1)) <= 1e-12 * scale && std::abs(i(0, 1)) <= 1e-12 * scale &&
+                            std::abs(i(0, 2)) <= 1e-12 * scale && std::abs(i(1, 2)) <= 1e-12 * scale;
+  if (!axisymmetric) {
+    throw std::invalid_argument(
+        "simulation.inertia_tensor: the periodic engine needs a body axisymmetric about n (I_xx = I_yy, no products of "
+        "inertia); with another tensor the spin angle enters the gravity-gradient torque (use simulate)");
+  }
+  k_.inertia_transverse = i(0, 0);
+  k_.inertia_normal = i(2, 2);
+}
+
+double ForcedSystem::period() const { return 2.0 * constants::pi / k_.orbit_rate; }
+
+bool ForcedSystem::autonomous() const {
+  const double d = plant_.imperfections.sun_offset;
+  return d == 0.0 || d == constants::pi;
+}
+
+Eigen::Vector3d ForcedSystem::sun_L(double u) const {
+  // The sun is fixed in A at sun_offset from o toward x_A (as sim::AttitudeDynamics has it);
+  // L turns about o at omega_o, starting with r = x_A.
+  const double d = plant_.imperfections.sun_offset;
+  return {std::cos(u) * std::sin(d), -std::sin(u) * std::sin(d), std::cos(d)};
+}
+
+Vector7 ForcedSystem::to_vector(const ReducedState& z) const {
+  const double w_o = k_.orbit_rate;
+  Vector7 x;
+  x << z.n_L, z.omega_BL_L / w_o, z.omega_n / w_o;
+  return x;
+}
+
+ReducedState ForcedSystem::from_vector(const Vector7& x) const {
+  const double w_o = k_.orbit_rate;
+  ReducedState z;
+  z.n_L = x.head<3>().normalized();
+  const Eigen::Vector3d w = x.segment<3>(3) * w_o;
+  z.omega_BL_L = w - z.n_L.dot(w) * z.n_L;
+  z.omega_n = x(6) * w_o;
+  return z;
+}
+
+Vector7 ForcedSystem::rate(double u, const Vector7& x) const {
+  const double w_o = k_.orbit_rate;
+  const sim::Controls& c = plant_.controls;
+  const Eigen::Vector3d n = x.head<3>();
+  const Eigen::Vector3d w_raw = x.segment<3>(3) * w_o;
+  const Eigen::Vector3d w = w_raw - n.dot(w_raw) * n;  // ^L omega_B: the transverse part
+  const double omega_n = x(6) * w_o;
+
+  const Eigen::Vector3d t_env = model::environment_torque_L(k_, n, sun_L(u));
+  const double setpoint = c.spin_setpoint * (1.0 + plant_.imperfections.spin_setpoint_error);
+  Eigen::Vector3d t_ctl = c.spin_gain * (setpoint - omega_n) * n - c.damping_gain * w;
+  if (c.potential_gain > 0.0) t_ctl += control::control_torque_L(n, c.target_L, c.potential_gain);
+  const double rho = plant_.imperfections.misalign_rotation;
+  if (rho != 0.0) {
+    // Rodrigues about n: the body-frame rotation about z = n, seen in L.
+    t_ctl = std::cos(rho) * t_ctl + std::sin(rho) * n.cross(t_ctl) + (1.0 - std::cos(rho)) * n.dot(t_ctl) * n;
+  }
+  const Eigen::Vector3d tau = t_env + t_ctl;
+  const double tau_n = tau.dot(n);
+  const model::ReducedRates r = model::reduced_dynamics(k_, omega_n, n, w, tau - tau_n * n);
+  Vector7 dx;
+  dx << r.n_dot_L / w_o, r.omega_BL_dot_L / (w_o * w_o), tau_n / (k_.inertia_normal * w_o * w_o);
+  return dx;
+}
+
+}  // namespace sailcone::periodic

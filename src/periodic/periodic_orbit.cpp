@@ -1,0 +1,383 @@
+#include "sailcone/periodic/periodic_orbit.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+#include <boost/numeric/odeint.hpp>
+#include <fmt/format.h>
+
+#include "sailcone/constants.hpp"
+
+namespace sailcone::periodic {
+
+namespace odeint = boost::numeric::odeint;
+
+namespace {
+
+constexpr int max_dim = 5;
+constexpr double pi = constants::pi;
+using Augmented = std::array<double, 7 * (1 + max_dim)>;
+using Plain = std::array<double, 7>;
+
+/// A chart of the reduced state space centred on `base`: c = (a, b) the gnomonic
+/// coordinates of n in the tangent plane, (c2, c3) the tangent-plane coordinates of
+/// omega_BL / omega_o, and c4 = (omega_n - omega_n0) / omega_o when the spin is a state.
+struct Chart {
+  ReducedState base;
+  Eigen::Vector3d e1, e2;
+  int dim;
+  double w_o;
+
+  Chart(const ReducedState& z, int d, double orbit_rate) : base(z), dim(d), w_o(orbit_rate) {
+    const Eigen::Vector3d& n = z.n_L;
+    // The axis least aligned with n: a well-conditioned basis wherever n is.
+    Eigen::Index least = 0;
+    n.cwiseAbs().minCoeff(&least);
+    const Eigen::Vector3d ref = Eigen::Vector3d::Unit(least);
+    e1 = (ref - n.dot(ref) * n).normalized();
+    e2 = n.cross(e1);
+  }
+
+  [[nodiscard]] ReducedState point(const Eigen::VectorXd& c) const {
+    ReducedState z;
+    z.n_L = (base.n_L + c(0) * e1 + c(1) * e2).normalized();
+    const Eigen::Vector3d w = base.omega_BL_L + w_o * (c(2) * e1 + c(3) * e2);
+    z.omega_BL_L = w - z.n_L.dot(w) * z.n_L;
+    z.omega_n = base.omega_n + (dim == 5 ? w_o * c(4) : 0.0);
+    return z;
+  }
+
+  [[nodiscard]] Eigen::VectorXd coords(const ReducedState& z) const {
+    Eigen::VectorXd c(dim);
+    const double along = z.n_L.dot(base.n_L);
+    c(0) = z.n_L.dot(e1) / along;
+    c(1) = z.n_L.dot(e2) / along;
+    const Eigen::Vector3d& n = z.n_L;
+    Eigen::Matrix<double, 3, 2> a;
+    a.col(0) = e1 - n.dot(e1) * n;
+    a.col(1) = e2 - n.dot(e2) * n;
+    const Eigen::Vector3d rhs = z.omega_BL_L - (base.omega_BL_L - n.dot(base.omega_BL_L) * n);
+    const Eigen::Vector2d w = (a.transpose() * a).ldlt().solve(a.transpose() * rhs) / w_o;
+    c(2) = w(0);
+    c(3) = w(1);
+    if (dim == 5) c(4) = (z.omega_n - base.omega_n) / w_o;
+    return c;
+  }
+};
+
+Vector7 plain_vector(const Plain& a) { return Eigen::Map<const Vector7>(a.data()); }
+
+struct PlainRhs {
+  const ForcedSystem* sys;
+  void operator()(const Plain& x, Plain& dxdt, double u) const {
+    const Vector7 d = sys->rate(u, plain_vector(x));
+    Eigen::Map<Vector7>(dxdt.data()) = d;
+  }
+};
+
+/// The state and `dim` columns of its variational equations; each column's derivative
+/// J v by central differences of the right-hand side along v.
+struct AugmentedRhs {
+  const ForcedSystem* sys;
+  int dim;
+  void operator()(const Augmented& s, Augmented& ds, double u) const {
+    const Vector7 x = Eigen::Map<const Vector7>(s.data());
+    Eigen::Map<Vector7>(ds.data()) = sys->rate(u, x);
+    for (int j = 0; j < dim; ++j) {
+      const Vector7 v = Eigen::Map<const Vector7>(s.data() + 7 * (j + 1));
+      const double nv = v.norm();
+      Eigen::Map<Vector7> out(ds.data() + 7 * (j + 1));
+      if (nv == 0.0) {
+        out.setZero();
+        continue;
+      }
+      constexpr double eps = 2e-6;  // balances truncation (eps^2) and rounding (1e-16 / eps)
+      const Vector7 dir = v / nv;
+      out = (sys->rate(u, x + eps * dir) - sys->rate(u, x - eps * dir)) * (nv / (2.0 * eps));
+    }
+    for (int j = dim; j < max_dim; ++j) Eigen::Map<Vector7>(ds.data() + 7 * (j + 1)).setZero();
+  }
+};
+
+struct Segment {
+  ReducedState end;
+  Eigen::VectorXd residual;  // end in the next chart's coordinates
+  Eigen::MatrixXd jacobian;  // d(residual)/d(this chart's coordinates)
+  bool finite = true;
+};
+
+class Shooter {
+ public:
+  Shooter(const ForcedSystem& s, const PeriodicOptions& o)
+      : sys_(s), opt_(o), dim_(s.spin_controlled() ? 5 : 4), w_o_(s.coefficients().orbit_rate) {}
+
+  [[nodiscard]] int dim() const { return dim_; }
+  [[nodiscard]] int nodes() const { return opt_.segments * opt_.subharmonic; }
+  [[nodiscard]] double angle(int i) const { return 2.0 * pi * opt_.subharmonic * i / nodes(); }
+
+  ReducedState propagate(const ReducedState& z, double u0, double u1) const {
+    Plain x{};
+    Eigen::Map<Vector7>(x.data()) = sys_.to_vector(z);
+    odeint::integrate_adaptive(odeint::make_controlled(opt_.absolute_tolerance, opt_.relative_tolerance,
+                                                       odeint::runge_kutta_dopri5<Plain>()),
+                               PlainRhs{&sys_}, x, u0, u1, (u1 - u0) / 64.0);
+    return sys_.from_vector(plain_vector(x));
+  }
+
+  Segment segment(const Chart& from, const Chart& to, double u0, double u1, bool with_jacobian) const {
+    Segment s;
+    if (!with_jacobian) {
+      s.end = propagate(from.base, u0, u1);
+      s.finite = s.end.n_L.allFinite() && s.end.omega_BL_L.allFinite() && std::isfinite(s.end.omega_n);
+      if (s.finite) s.residual = to.coords(s.end);
+      return s;
+    }
+    Augmented a{};
+    Eigen::Map<Vector7>(a.data()) = sys_.to_vector(from.base);
+    constexpr double h = 1e-7;
+    for (int j = 0; j < dim_; ++j) {
+      Eigen::VectorXd c = Eigen::VectorXd::Zero(dim_);
+      c(j) = h;
+      const Vector7 plus = sys_.to_vector(from.point(c));
+      c(j) = -h;
+      const Vector7 minus = sys_.to_vector(from.point(c));
+      Eigen::Map<Vector7>(a.data() + 7 * (j + 1)) = (plus - minus) / (2.0 * h);
+    }
+    odeint::integrate_adaptive(odeint::make_controlled(opt_.absolute_tolerance, opt_.relative_tolerance,
+                                                       odeint::runge_kutta_dopri5<Augmented>()),
+                               AugmentedRhs{&sys_, dim_}, a, u0, u1, (u1 - u0) / 64.0);
+    const Vector7 x = Eigen::Map<const Vector7>(a.data());
+    s.end = sys_.from_vector(x);
+    s.finite = x.allFinite();
+    if (!s.finite) return s;
+    s.residual = to.coords(s.end);
+    s.jacobian.resize(dim_, dim_);
+    for (int j = 0; j < dim_; ++j) {
+      const Vector7 v = Eigen::Map<const Vector7>(a.data() + 7 * (j + 1));
+      const double nv = v.norm();
+      if (nv == 0.0) {
+        s.jacobian.col(j).setZero();
+        continue;
+      }
+      const double e = 1e-7;
+      s.jacobian.col(j) = (to.coords(sys_.from_vector(x + e * v / nv)) - to.coords(sys_.from_vector(x - e * v / nv))) *
+                          (nv / (2.0 * e));
+    }
+    return s;
+  }
+
+  /// Matching residuals (and Jacobians) of every segment; false when a state is not finite.
+  bool evaluate(const std::vector<Chart>& charts, bool with_jacobian, std::vector<Segment>& out) const {
+    const int m = nodes();
+    out.resize(static_cast<std::size_t>(m));
+    for (int i = 0; i < m; ++i) {
+      const auto next = static_cast<std::size_t>((i + 1) % m);
+      out[static_cast<std::size_t>(i)] =
+          segment(charts[static_cast<std::size_t>(i)], charts[next], angle(i), angle(i + 1), with_jacobian);
+      if (!out[static_cast<std::size_t>(i)].finite) return false;
+    }
+    return true;
+  }
+
+  [[nodiscard]] std::vector<Chart> charts(const std::vector<ReducedState>& z) const {
+    std::vector<Chart> c;
+    c.reserve(z.size());
+    for (const ReducedState& s : z) c.emplace_back(s, dim_, w_o_);
+    return c;
+  }
+
+  PeriodicOrbit solve(std::vector<ReducedState> z) const {
+    const int m = nodes();
+    const int d = dim_;
+    PeriodicOrbit orbit;
+    orbit.subharmonic = opt_.subharmonic;
+    orbit.period = opt_.subharmonic * sys_.period();
+    std::vector<Segment> seg;
+    for (int it = 0;; ++it) {
+      const std::vector<Chart> ch = charts(z);
+      if (!evaluate(ch, true, seg)) {
+        orbit.termination = Termination::diverged;
+        orbit.iterations = it;
+        orbit.nodes = z;
+        return orbit;
+      }
+      Eigen::VectorXd r(m * d);
+      for (int i = 0; i < m; ++i) r.segment(i * d, d) = seg[static_cast<std::size_t>(i)].residual;
+      const double res = r.lpNorm<Eigen::Infinity>();
+      orbit.newton_residual = res;
+      orbit.iterations = it;
+      if (opt_.trace) opt_.trace(it, res);
+      orbit.nodes = z;
+      if (res <= opt_.tolerance) {
+        orbit.termination = Termination::converged;
+        Eigen::MatrixXd mono = Eigen::MatrixXd::Identity(d, d);
+        for (int i = 0; i < m; ++i) mono = seg[static_cast<std::size_t>(i)].jacobian * mono;
+        orbit.monodromy = mono;
+        return orbit;
+      }
+      if (it >= opt_.max_iterations) {
+        orbit.termination = Termination::no_convergence;
+        return orbit;
+      }
+      Eigen::MatrixXd j = Eigen::MatrixXd::Zero(m * d, m * d);
+      for (int i = 0; i < m; ++i) {
+        j.block(i * d, i * d, d, d) += seg[static_cast<std::size_t>(i)].jacobian;
+        j.block(i * d, ((i + 1) % m) * d, d, d) -= Eigen::MatrixXd::Identity(d, d);
+      }
+      const Eigen::VectorXd step = j.fullPivLu().solve(-r);
+      if (!step.allFinite()) {
+        orbit.termination = Termination::no_convergence;
+        return orbit;
+      }
+      // Backtracking: the full step unless it makes the matching worse.
+      double lambda = 1.0;
+      std::vector<ReducedState> trial(z.size());
+      for (int k = 0; k < 10; ++k, lambda *= 0.5) {
+        for (int i = 0; i < m; ++i) {
+          trial[static_cast<std::size_t>(i)] = ch[static_cast<std::size_t>(i)].point(lambda * step.segment(i * d, d));
+        }
+        std::vector<Segment> ts;
+        if (!evaluate(charts(trial), false, ts)) continue;
+        double tr = 0.0;
+        for (const Segment& s : ts) tr = std::max(tr, s.residual.lpNorm<Eigen::Infinity>());
+        if (tr < res) break;
+      }
+      z = trial;
+    }
+  }
+
+ private:
+  const ForcedSystem& sys_;
+  PeriodicOptions opt_;
+  int dim_;
+  double w_o_;
+};
+
+void classify(const ForcedSystem& sys, const PeriodicOptions& opt, PeriodicOrbit& o) {
+  if (!o.converged()) return;
+  Eigen::EigenSolver<Eigen::MatrixXd> es(o.monodromy, false);
+  o.multipliers.clear();
+  for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) o.multipliers.push_back(es.eigenvalues()(i));
+  std::sort(o.multipliers.begin(), o.multipliers.end(), [](const auto& a, const auto& b) {
+    if (std::abs(a) != std::abs(b)) return std::abs(a) > std::abs(b);
+    if (a.real() != b.real()) return a.real() > b.real();
+    return a.imag() > b.imag();
+  });
+  o.trivial.clear();
+  if (!sys.spin_controlled()) {
+    o.trivial.push_back(
+        "1: the spin omega_n is conserved (spin control off, no torque along n), a parameter of the response");
+  }
+  o.max_multiplier_modulus = o.multipliers.empty() ? 0.0 : std::abs(o.multipliers.front());
+  if (o.max_multiplier_modulus < 1.0 - opt.marginal_tolerance) o.verdict = equilibria::Verdict::stable;
+  else if (o.max_multiplier_modulus > 1.0 + opt.marginal_tolerance) o.verdict = equilibria::Verdict::unstable;
+  else o.verdict = equilibria::Verdict::marginal;
+}
+
+PeriodicOrbit solve_and_classify(const ForcedSystem& system, const Shooter& sh, const std::vector<ReducedState>& z,
+                                 const PeriodicOptions& options);
+
+}  // namespace
+
+void PeriodicOptions::validate() const {
+  auto range = [](const char* name, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi)) throw std::invalid_argument(fmt::format("{}: must be in [{}, {}], got {}", name, lo, hi, v));
+  };
+  range("subharmonic", subharmonic, 1, 8);
+  range("segments", segments, 1, 64);
+  range("max_iterations", max_iterations, 1, 1000);
+  range("tolerance", tolerance, 1e-14, 1e-3);
+  range("relative_tolerance", relative_tolerance, 1e-14, 1e-4);
+  range("absolute_tolerance", absolute_tolerance, 1e-16, 1e-4);
+  range("marginal_tolerance", marginal_tolerance, 1e-12, 1e-1);
+  range("samples", static_cast<double>(samples), 8, 1e6);
+}
+
+std::string_view termination_text(Termination t) {
+  switch (t) {
+    case Termination::converged: return "converged";
+    case Termination::no_convergence: return "Newton did not converge";
+    case Termination::diverged: return "the state became non-finite";
+  }
+  return "?";
+}
+
+PeriodicOrbit refine_periodic_orbit(const ForcedSystem& system, const std::vector<ReducedState>& nodes,
+                                    const PeriodicOptions& options) {
+  options.validate();
+  const Shooter sh(system, options);
+  if (nodes.empty()) throw std::invalid_argument("refine_periodic_orbit: no nodes");
+  std::vector<ReducedState> z = nodes;
+  if (static_cast<int>(z.size()) != sh.nodes()) {
+    // A lone node (an equilibrium, constant in L) stands for every node: integrating from it
+    // would carry an unstable one far away before Newton starts.
+    z.assign(static_cast<std::size_t>(sh.nodes()), nodes.front());
+  }
+  return solve_and_classify(system, sh, z, options);
+}
+
+PeriodicOrbit find_periodic_orbit(const ForcedSystem& system, const ReducedState& guess, const PeriodicOptions& options) {
+  options.validate();
+  const Shooter sh(system, options);
+  // A state on or near the response (a simulation's end): the other nodes follow the flow.
+  std::vector<ReducedState> z{guess};
+  for (int i = 1; i < sh.nodes(); ++i) z.push_back(sh.propagate(z.back(), sh.angle(i - 1), sh.angle(i)));
+  return solve_and_classify(system, sh, z, options);
+}
+
+namespace {
+PeriodicOrbit solve_and_classify(const ForcedSystem& system, const Shooter& sh, const std::vector<ReducedState>& z,
+                                 const PeriodicOptions& options) {
+  PeriodicOrbit o = sh.solve(z);
+  classify(system, options, o);
+  if (o.converged()) {
+    o.crosses_kink = false;
+    double last = 0.0;
+    for (const ResponseSample& s : sample_response(system, o, Eigen::Vector3d::UnitY(), options)) {
+      const double nv = s.n_L.y();
+      if (last != 0.0 && nv * last < 0.0) o.crosses_kink = true;
+      if (nv != 0.0) last = nv;
+    }
+  }
+  return o;
+}
+}  // namespace
+
+ReducedState propagate(const ForcedSystem& system, const ReducedState& z, double u0, double u1,
+                       const PeriodicOptions& options) {
+  return Shooter(system, options).propagate(z, u0, u1);
+}
+
+std::vector<ResponseSample> sample_response(const ForcedSystem& system, const PeriodicOrbit& orbit,
+                                            const Eigen::Vector3d& reference_L, const PeriodicOptions& options) {
+  std::vector<ResponseSample> out;
+  if (orbit.nodes.empty()) return out;
+  const double span = 2.0 * pi * orbit.subharmonic;
+  const std::size_t n = options.samples;
+  std::vector<double> u(n);
+  for (std::size_t i = 0; i < n; ++i) u[i] = span * static_cast<double>(i) / static_cast<double>(n);
+  Plain x{};
+  Eigen::Map<Vector7>(x.data()) = system.to_vector(orbit.nodes.front());
+  const double w_o = system.coefficients().orbit_rate;
+  auto observe = [&](const Plain& s, double ui) {
+    const ReducedState z = system.from_vector(plain_vector(s));
+    ResponseSample r;
+    r.t = ui / w_o;
+    r.n_L = z.n_L;
+    r.beta = std::atan2(std::hypot(z.n_L.x(), z.n_L.y()), z.n_L.z());
+    r.phi = std::atan2(-z.n_L.x(), z.n_L.y());
+    r.pointing_error = std::atan2(z.n_L.cross(reference_L).norm(), z.n_L.dot(reference_L));
+    out.push_back(r);
+  };
+  odeint::integrate_times(odeint::make_dense_output(options.absolute_tolerance, options.relative_tolerance,
+                                                    odeint::runge_kutta_dopri5<Plain>()),
+                          PlainRhs{&system}, x, u.begin(), u.end(), span / 256.0, observe);
+  return out;
+}
+
+}  // namespace sailcone::periodic

@@ -1,0 +1,134 @@
+#include "sailcone/plot/periodic_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "sailcone/constants.hpp"
+#include "sailcone/plot/bifurcation_plot.hpp"
+
+namespace sailcone::plot {
+
+namespace {
+
+constexpr double deg = 180.0 / constants::pi;
+// Okabe-Ito: told apart with every common colour-vision deficiency.
+const char* const palette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000"};
+
+std::string plain(std::string s) {
+  for (char& ch : s) {
+    if (ch == '_') ch = ' ';  // a subscript in enhanced text
+    if (ch == '"') ch = '\'';
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
+  }
+  return s;
+}
+
+std::string label(const PeriodicResponse& r, std::size_t i) {
+  return plain(fmt::format("#{} {} ({})", i, r.continues ? *r.continues : std::string("from the simulation"),
+                           equilibria::verdict_label(r.orbit.verdict)));
+}
+
+bool settles(const PeriodicResponse& r) {
+  return std::find(r.found_from.begin(), r.found_from.end(), "simulation end state") != r.found_from.end();
+}
+
+std::string style(const PeriodicResponse& r, std::size_t i) {
+  const bool stable = r.orbit.verdict == equilibria::Verdict::stable;
+  return fmt::format("lw {} lc rgb '{}' dt {}", stable ? 2.2 : 1.4, palette[i % 7], stable ? 1 : 2);
+}
+
+}  // namespace
+
+std::string periodic_path_script(const PeriodicAnalysis& a, const std::string& title, const std::filesystem::path& png,
+                                 const std::filesystem::path& svg) {
+  std::ostringstream s;
+  s << embedded_plot_style();
+  double lo_x = 1e9, hi_x = -1e9, lo_y = 1e9, hi_y = -1e9;
+  auto extend = [&](double x, double y) {
+    lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x), lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
+  };
+  // Zoom on the response the simulation settles on when there is one (the others are far
+  // away and would shrink it to a dot), else on all of them.
+  const bool any_settled = std::any_of(a.responses.begin(), a.responses.end(), settles);
+  for (std::size_t i = 0; i < a.responses.size(); ++i) {
+    s << fmt::format("$r{} << EOD\n", i);
+    for (const auto& p : a.responses[i].samples) {
+      const double x = p.beta * std::cos(p.phi), y = p.beta * std::sin(p.phi);
+      if (!any_settled || settles(a.responses[i])) extend(x, y);
+      s << fmt::format("{} {}\n", x, y);
+    }
+    if (!a.responses[i].samples.empty()) {
+      const auto& p = a.responses[i].samples.front();
+      s << fmt::format("{} {}\n", p.beta * std::cos(p.phi), p.beta * std::sin(p.phi));  // closed curve
+    }
+    s << "EOD\n";
+  }
+  s << "$ref << EOD\n";
+  for (const auto& r : a.responses) {
+    const Eigen::Vector3d& n = r.reference_L;
+    const double beta = std::atan2(std::hypot(n.x(), n.y()), n.z()), phi = std::atan2(-n.x(), n.y());
+    s << fmt::format("{} {}\n", beta * std::cos(phi), beta * std::sin(phi));
+  }
+  s << "EOD\n";
+  // Zoom on the responses: a square window with a 15 % margin (at least 0.05 rad).
+  if (a.responses.empty()) lo_x = lo_y = -3.0, hi_x = hi_y = 3.0;  // the whole sphere
+  const double cx = 0.5 * (lo_x + hi_x), cy = 0.5 * (lo_y + hi_y);
+  const double half = std::max({0.5 * (hi_x - lo_x), 0.5 * (hi_y - lo_y), 0.05}) * 1.15;
+  s << fmt::format("set title \"Periodic responses of n in L over one orbit{}: {}\" noenhanced font ',13'\n",
+                   any_settled ? " (zoomed on the one the simulation settles on)" : "", plain(title));
+  s << fmt::format("set size square\nset xrange [{}:{}]\nset yrange [{}:{}]\n", cx - half, cx + half, cy - half, cy + half);
+  s << "set xlabel \"β cos φ [rad]   (φ = 0: toward +v)\" font ',11'\n"
+       "set ylabel \"β sin φ [rad]   (φ = π/2: toward -r)\" font ',11'\n"
+       "set key outside right top font ',10'\n";
+  std::string cmd = "plot ";
+  for (std::size_t i = 0; i < a.responses.size(); ++i) {
+    cmd += fmt::format("$r{} using 1:2 with lines {} title \"{}\", \\\n     ", i, style(a.responses[i], i),
+                       label(a.responses[i], i));
+  }
+  cmd += a.responses.empty() ? "NaN notitle\n"
+                             : "$ref using 1:2 with points pt 2 ps 2 lw 2 lc rgb '#000000' title 'reference'\n";
+  s << png_and_svg_passes(cmd, png, svg, 1400, 900, 1100, 700);
+  return s.str();
+}
+
+std::string periodic_error_script(const PeriodicAnalysis& a, const std::string& title, const std::filesystem::path& png,
+                                  const std::filesystem::path& svg) {
+  std::ostringstream s;
+  s << embedded_plot_style();
+  for (std::size_t i = 0; i < a.responses.size(); ++i) {
+    s << fmt::format("$e{} << EOD\n", i);
+    for (const auto& p : a.responses[i].samples) s << fmt::format("{} {}\n", p.t / a.period, p.pointing_error * deg);
+    s << "EOD\n";
+  }
+  // The one the simulation settles on, when there is one (the unstable ones are tens of
+  // degrees away and would flatten it); every response is in periodic.json.
+  const bool any_settled = std::any_of(a.responses.begin(), a.responses.end(), settles);
+  s << fmt::format("set title \"Pointing error over one period{}: {}\" noenhanced font ',13'\n",
+                   any_settled ? " of the response the simulation settles on" : "", plain(title));
+  s << "set xlabel \"t / T (orbit angle / 2π)\" font ',12'\nset ylabel \"pointing error [deg]\" font ',12'\n"
+       "set key outside right top font ',10'\n";
+  std::string cmd = "plot ";
+  bool first = true;
+  for (std::size_t i = 0; i < a.responses.size(); ++i) {
+    if (any_settled && !settles(a.responses[i])) continue;
+    cmd += fmt::format("{}$e{} using 1:2 with lines {} title \"{}\"", first ? "" : ", \\\n     ", i,
+                       style(a.responses[i], i), label(a.responses[i], i));
+    first = false;
+  }
+  if (first) cmd += "NaN notitle";
+  cmd += "\n";
+  s << png_and_svg_passes(cmd, png, svg, 1400, 900, 1100, 700);
+  return s.str();
+}
+
+void write_periodic_plots(const PeriodicAnalysis& a, const std::string& title, const std::filesystem::path& dir) {
+  run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return periodic_path_script(a, title, p, v); },
+                          dir / "periodic_path.png", dir / "periodic_path.svg");
+  run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return periodic_error_script(a, title, p, v); },
+                          dir / "periodic_error.png", dir / "periodic_error.svg");
+}
+
+}  // namespace sailcone::plot
