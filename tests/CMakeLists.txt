@@ -36,6 +36,10 @@ add_executable(sailcone_tests
   sim/metrics_test.cpp
   sim/monte_carlo_test.cpp
   sim/sample_statistics_test.cpp
+  periodic/forced_system_test.cpp
+  periodic/periodic_orbit_test.cpp
+  api/periodic_analysis_test.cpp
+  output/periodic_output_test.cpp
   model/solar_force_test.cpp
   model/atmosphere_test.cpp
   model/orbit_effect_test.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -72,6 +73,16 @@ struct Chart {
 
 Vector7 plain_vector(const Plain& a) { return Eigen::Map<const Vector7>(a.data()); }
 
+/// Dormand-Prince 5(4) with error control on every component, the variational columns
+/// included. (Tried and dropped: Runge-Kutta-Fehlberg 7(8) is 4x cheaper on Fig. 8's stable
+/// response, but on the strongly unstable responses Newton then stalls at a residual of 1e-8,
+/// with the error measured on all components or on the state alone.)
+template <class State, class Rhs>
+void integrate_dopri5(const Rhs& rhs, State& x, double u0, double u1, double atol, double rtol) {
+  odeint::integrate_adaptive(odeint::make_controlled(atol, rtol, odeint::runge_kutta_dopri5<State>()), rhs, x, u0, u1,
+                             (u1 - u0) / 64.0);
+}
+
 struct PlainRhs {
   const ForcedSystem* sys;
   void operator()(const Plain& x, Plain& dxdt, double u) const {
@@ -123,9 +134,7 @@ class Shooter {
   ReducedState propagate(const ReducedState& z, double u0, double u1) const {
     Plain x{};
     Eigen::Map<Vector7>(x.data()) = sys_.to_vector(z);
-    odeint::integrate_adaptive(odeint::make_controlled(opt_.absolute_tolerance, opt_.relative_tolerance,
-                                                       odeint::runge_kutta_dopri5<Plain>()),
-                               PlainRhs{&sys_}, x, u0, u1, (u1 - u0) / 64.0);
+    integrate_dopri5(PlainRhs{&sys_}, x, u0, u1, opt_.absolute_tolerance, opt_.relative_tolerance);
     return sys_.from_vector(plain_vector(x));
   }
 
@@ -148,9 +157,7 @@ class Shooter {
       const Vector7 minus = sys_.to_vector(from.point(c));
       Eigen::Map<Vector7>(a.data() + 7 * (j + 1)) = (plus - minus) / (2.0 * h);
     }
-    odeint::integrate_adaptive(odeint::make_controlled(opt_.absolute_tolerance, opt_.relative_tolerance,
-                                                       odeint::runge_kutta_dopri5<Augmented>()),
-                               AugmentedRhs{&sys_, dim_}, a, u0, u1, (u1 - u0) / 64.0);
+    integrate_dopri5(AugmentedRhs{&sys_, dim_}, a, u0, u1, opt_.absolute_tolerance, opt_.relative_tolerance);
     const Vector7 x = Eigen::Map<const Vector7>(a.data());
     s.end = sys_.from_vector(x);
     s.finite = x.allFinite();
@@ -359,10 +366,6 @@ std::vector<ResponseSample> sample_response(const ForcedSystem& system, const Pe
   if (orbit.nodes.empty()) return out;
   const double span = 2.0 * pi * orbit.subharmonic;
   const std::size_t n = options.samples;
-  std::vector<double> u(n);
-  for (std::size_t i = 0; i < n; ++i) u[i] = span * static_cast<double>(i) / static_cast<double>(n);
-  Plain x{};
-  Eigen::Map<Vector7>(x.data()) = system.to_vector(orbit.nodes.front());
   const double w_o = system.coefficients().orbit_rate;
   auto observe = [&](const Plain& s, double ui) {
     const ReducedState z = system.from_vector(plain_vector(s));
@@ -374,9 +377,27 @@ std::vector<ResponseSample> sample_response(const ForcedSystem& system, const Pe
     r.pointing_error = std::atan2(z.n_L.cross(reference_L).norm(), z.n_L.dot(reference_L));
     out.push_back(r);
   };
-  odeint::integrate_times(odeint::make_dense_output(options.absolute_tolerance, options.relative_tolerance,
-                                                    odeint::runge_kutta_dopri5<Plain>()),
-                          PlainRhs{&system}, x, u.begin(), u.end(), span / 256.0, observe);
+  // Each segment from its own node: an unstable response (|mu| up to 1e10) would carry the
+  // rounding of node 0 away over a whole period.
+  const std::size_t m = orbit.nodes.size();
+  for (std::size_t seg = 0; seg < m; ++seg) {
+    const double u0 = span * static_cast<double>(seg) / static_cast<double>(m);
+    const double u1 = span * static_cast<double>(seg + 1) / static_cast<double>(m);
+    std::vector<double> u{u0};
+    for (std::size_t i = 0; i < n; ++i) {
+      const double ui = span * static_cast<double>(i) / static_cast<double>(n);
+      if (ui > u0 + 1e-12 && ui < u1 - 1e-12) u.push_back(ui);
+    }
+    Plain x{};
+    Eigen::Map<Vector7>(x.data()) = system.to_vector(orbit.nodes[seg]);
+    const std::size_t before = out.size();
+    odeint::integrate_times(odeint::make_dense_output(options.absolute_tolerance, options.relative_tolerance,
+                                                      odeint::runge_kutta_dopri5<Plain>()),
+                            PlainRhs{&system}, x, u.begin(), u.end(), (u1 - u0) / 64.0, observe);
+    // u0 itself is a sample only when the grid has a point there.
+    const double index = u0 / span * static_cast<double>(n);
+    if (std::abs(index - std::round(index)) > 1e-9) out.erase(out.begin() + static_cast<std::ptrdiff_t>(before));
+  }
   return out;
 }
 

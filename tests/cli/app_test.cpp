@@ -270,6 +270,48 @@ TEST_F(Cli, SimulateWritesSeriesMetricsAndPlots) {
   EXPECT_FALSE(fs::exists(dir / "never"));
 }
 
+TEST_F(Cli, PeriodicFindsFig8sResponseAndWritesItsSet) {
+  // Issue 12: `sailcone periodic FILE [--json] [--out DIR] [--force]`, schema sailcone.periodic.
+  const std::string cfg = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig8-robust-sun-offset-spin-error.json";
+  const auto out = dir / "periodic";
+  const auto r = call({"periodic", cfg, "--json", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["schema"], "sailcone.periodic");
+  bool settled = false;
+  for (const auto& o : doc["periodic_orbits"]) {
+    for (const char* key : {"period", "continues", "pointing_error_mean_deg", "pointing_error_max_deg",
+                            "pointing_error_peak_to_peak_deg", "floquet_multipliers", "stable", "verdict",
+                            "newton_residual", "samples"}) {
+      EXPECT_TRUE(o.contains(key)) << key;
+    }
+    for (const char* key : {"t", "beta", "phi", "n_L"}) EXPECT_EQ(o["samples"][key].size(), 360u) << key;
+    if (o["continues"] == "III.A.2+") {
+      settled = true;
+      EXPECT_TRUE(o["stable"].get<bool>());
+      EXPECT_NEAR(o["pointing_error_mean_deg"].get<double>(), 4.167, 0.01);
+    }
+  }
+  EXPECT_TRUE(settled);
+  for (const char* f : {"periodic.json", "periodic.csv", "periodic_path.png", "periodic_path.svg", "periodic_error.png",
+                        "periodic_error.svg", "manifest.json"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  // The same directory again needs --force; nothing changes without it.
+  const auto again = call({"periodic", cfg, "--out", out.string()});
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("pass --force"), std::string::npos) << again.err;
+}
+
+TEST_F(Cli, PeriodicRefusesATorqueTiltBeforeWriting) {
+  const auto out = dir / "periodic_tilt";
+  const auto r = call({"periodic", std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json", "--out",
+                       out.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.rfind("sailcone: error: simulation.imperfections.misalign_tilt_deg: ", 0), 0u) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(Cli, MonteCarloWritesDistributions) {
   const auto out = dir / "mc";
   const auto r = call({"simulate", std::string(SAILCONE_SOURCE_DIR) + "/analysis/monte-carlo-fig8.json", "--monte-carlo",

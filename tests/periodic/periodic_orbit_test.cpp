@@ -1,0 +1,279 @@
+// The periodic-response engine (issue 12): Fig. 8's response found directly against the
+// steady state of a long simulation by the full rigid-body simulator; at zero perturbation
+// the response is the equilibrium and its Floquet multipliers are exp(lambda T) of the damped
+// linearization (numeric/stability); Floquet verdicts against simulated kicks on 200 seeded
+// random cases; the pole (beta = 0) and subharmonics.
+#include "sailcone/periodic/periodic_orbit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <map>
+#include <random>
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+
+#include "support/sanitizer_scale.hpp"
+
+#include "sailcone/api/simulation_run.hpp"
+#include "sailcone/config/case_config.hpp"
+#include "sailcone/config/simulation_config.hpp"
+#include "sailcone/constants.hpp"
+#include "sailcone/control/potential_control.hpp"
+#include "sailcone/model/potential.hpp"
+#include "sailcone/model/torques.hpp"
+#include "sailcone/numeric/stability.hpp"
+#include "sailcone/numeric/verification.hpp"
+#include "sailcone/sim/simulator.hpp"
+
+namespace sailcone::periodic {
+namespace {
+
+constexpr double pi = constants::pi;
+constexpr double deg = 180.0 / pi;
+
+double angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+
+sim::State full_state(const sim::Plant& p, const ReducedState& z) {
+  // At t = 0 (orbit angle 0) L = A, where sim::initial_state builds its states.
+  const Eigen::Vector3d& n = z.n_L;
+  return sim::initial_state(p, std::atan2(std::hypot(n.x(), n.y()), n.z()), std::atan2(-n.x(), n.y()), z.omega_BL_L,
+                            z.omega_n);
+}
+
+struct Stats {
+  double mean = 0.0, max = -1.0, min = 1e9;
+};
+
+TEST(PeriodicOrbit, Fig8ResponseIsTheSteadyStateOfALongSimulation) {
+  // Sec. V.D, Fig. 8: "pointing error offset about 4 deg, orbit-periodic ripple below 2 deg".
+  const auto spec = config::load_simulation_file(std::string(SAILCONE_SOURCE_DIR) +
+                                                 "/analysis/fig8-robust-sun-offset-spin-error.json");
+  const ForcedSystem sys(spec.plant);
+  const double spin = spec.plant.controls.spin_setpoint;
+  // Newton from the unperturbed target (III.A.2 at beta = 0.524 rad, Fig. 7), straight at the
+  // full 40 deg offset and 50 % spin error.
+  const PeriodicOrbit o = refine_periodic_orbit(sys, {{spec.plant.controls.target_L, Eigen::Vector3d::Zero(), spin}});
+  ASSERT_TRUE(o.converged()) << termination_text(o.termination);
+  EXPECT_LT(o.newton_residual, 1e-11);
+  EXPECT_EQ(o.verdict, equilibria::Verdict::stable);
+  EXPECT_EQ(o.multipliers.size(), 5u);  // spin controlled: omega_n is a state
+  EXPECT_TRUE(o.trivial.empty());
+  EXPECT_LT(o.max_multiplier_modulus, 0.6);
+  const auto samples = sample_response(sys, o, spec.metrics.reference_L);
+  Stats p;
+  for (const auto& s : samples) {
+    p.mean += s.pointing_error / samples.size();
+    p.max = std::max(p.max, s.pointing_error);
+    p.min = std::min(p.min, s.pointing_error);
+  }
+  // The long simulation (full rigid body, quaternion and body rates): its 60th orbit.
+  auto long_run = spec;
+  long_run.integration.duration_orbits = 60.0;
+  long_run.integration.samples_per_orbit = static_cast<double>(samples.size());
+  const SimulationResult r = simulate(long_run);
+  Stats s;
+  std::size_t count = 0;
+  for (const auto& x : r.trajectory.samples) {
+    if (x.t_orbits < 59.0 - 1e-9 || x.t_orbits > 60.0 - 1e-9) continue;
+    const double e = angle(x.snapshot.n_L, spec.metrics.reference_L);
+    s.mean += e;
+    s.max = std::max(s.max, e);
+    s.min = std::min(s.min, e);
+    ++count;
+  }
+  s.mean /= static_cast<double>(count);
+  EXPECT_EQ(count, samples.size());
+  EXPECT_NEAR(p.mean * deg, s.mean * deg, 0.01);                        // [deg] issue 12: to 0.01 deg
+  EXPECT_NEAR((p.max - p.min) * deg, (s.max - s.min) * deg, 0.01);      // [deg] the ripple
+  EXPECT_NEAR(p.mean * deg, 4.17, 0.3);                                 // Fig. 8: "about 4 deg"
+  EXPECT_LT((p.max - p.min) * deg, 2.0);                                // Fig. 8: ripple below 2 deg
+  // A simulation started on the response stays on it (to integration accuracy).
+  sim::IntegrationOptions io = spec.integration;
+  io.duration_orbits = 3.0;
+  io.samples_per_orbit = static_cast<double>(samples.size());
+  const sim::Trajectory on = sim::simulate(spec.plant, full_state(spec.plant, o.nodes.front()), io);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < on.samples.size(); ++i) {
+    worst = std::max(worst, angle(on.samples[i].snapshot.n_L, samples[i % samples.size()].n_L));
+  }
+  EXPECT_LT(worst, 1e-6);  // [rad]
+}
+
+struct Linearized {
+  sim::Plant plant;
+  numeric::NumericalEquilibrium eq;
+};
+
+/// The paper's case at omega_no/omega_o = -1.036 with damping and the control potential
+/// toward III.A.2 at beta = 0.524 (Fig. 7), unperturbed.
+Linearized fig7_unperturbed(double spin_gain) {
+  const auto k = config::default_case().coefficients;
+  sim::Plant p{k, sim::axisymmetric_inertia(k.inertia_normal, k.inertia_transverse), {}, {}};
+  p.controls.damping_gain = 3e-3;
+  p.controls.potential_gain = 1e-4;
+  p.controls.target_L = model::normal_from_angles(0.524, pi);
+  p.controls.spin_gain = spin_gain;
+  p.controls.spin_setpoint = -1.036 * k.orbit_rate;
+  const auto eqs = numeric::numerical_equilibria(k, model::SunDirection::orbit_normal, p.controls.spin_setpoint, 3e-3, {},
+                                                 {control::control_term(p.controls.target_L, p.controls.potential_gain)});
+  const auto best = std::min_element(eqs.begin(), eqs.end(), [&](const auto& a, const auto& b) {
+    return angle(a.n_L, p.controls.target_L) < angle(b.n_L, p.controls.target_L);
+  });
+  return {p, *best};
+}
+
+TEST(PeriodicOrbit, AtZeroPerturbationTheMultipliersAreExpLambdaT) {
+  // Issue 12: the response is the equilibrium and mu = exp(lambda T), lambda the eigenvalues
+  // of the damped linearization (numeric/stability, an independent derivation), to 1e-8.
+  for (const double k_s : {0.0, 0.01}) {
+    const Linearized c = fig7_unperturbed(k_s);
+    const ForcedSystem sys(c.plant);
+    const double w_n = c.plant.controls.spin_setpoint;
+    const PeriodicOrbit o = refine_periodic_orbit(sys, {{c.eq.n_L, Eigen::Vector3d::Zero(), w_n}});
+    ASSERT_TRUE(o.converged());
+    for (const ReducedState& z : o.nodes) {
+      EXPECT_LT(angle(z.n_L, c.eq.n_L), 1e-10);
+      EXPECT_LT(z.omega_BL_L.norm(), 1e-12);
+    }
+    const auto& k = sys.coefficients();
+    model::Potential source = model::environment_potential(k, model::sun_vector_L(model::SunDirection::orbit_normal));
+    const auto term = control::control_term(c.plant.controls.target_L, c.plant.controls.potential_gain);
+    source.add(term.kind, term.axis_L, term.gain);
+    const auto branches = numeric::kink_branches(source, c.eq.n_L);
+    ASSERT_EQ(branches.size(), 1u);  // III.A.2 at beta = 0.524 is off every kink
+    const Eigen::Matrix4d a = numeric::damped_linearization(k, w_n, source, branches.front(), c.eq.n_L, 3e-3);
+    std::vector<std::complex<double>> expected;
+    for (const auto& l : Eigen::EigenSolver<Eigen::Matrix4d>(a).eigenvalues()) expected.push_back(std::exp(l * sys.period()));
+    if (k_s > 0.0) expected.emplace_back(std::exp(-k_s / k.inertia_normal * sys.period()), 0.0);  // the spin mode
+    ASSERT_EQ(o.multipliers.size(), expected.size());
+    EXPECT_EQ(o.trivial.size(), k_s > 0.0 ? 0u : 1u);  // omega_n conserved: the multiplier 1
+    for (const auto& mu : o.multipliers) {
+      double best = 1e9;
+      for (const auto& e : expected) best = std::min(best, std::abs(mu - e));
+      EXPECT_LT(best, 1e-8 * std::max(1.0, std::abs(mu))) << mu << " k_s " << k_s;
+    }
+  }
+}
+
+TEST(PeriodicOrbit, FloquetVerdictsAgreeWithSimulatedKicksOn200RandomCases) {
+  // Issue 12: a 0.1 deg kick off a stable response decays, off an unstable one it grows;
+  // checked with the full rigid-body simulator over N periods, N chosen so that the slowest
+  // mode has changed by at least 10x (|mu_max|^N <= 0.1 or >= 10).
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int wanted = test::statistical_cases(200);
+  int checked = 0, stable = 0, unstable = 0, tries = 0;
+  while (checked < wanted && tries < 4 * wanted) {
+    ++tries;
+    Linearized c = fig7_unperturbed(u(rng) < 0.5 ? 0.0 : 0.01);
+    sim::Plant& p = c.plant;
+    p.controls.damping_gain = 1e-3 + 9e-3 * u(rng);
+    // Three potential gains, so the unperturbed equilibria are found once per gain and spin mode.
+    static constexpr double gains[] = {3e-5, 1e-4, 3e-4};
+    p.controls.potential_gain = gains[static_cast<int>(3.0 * u(rng)) % 3];
+    p.imperfections.sun_offset = 20.0 / deg * u(rng);
+    p.imperfections.misalign_rotation = (16.0 * u(rng) - 8.0) / deg;
+    if (p.controls.spin_gain > 0.0) p.imperfections.spin_setpoint_error = 0.3 * u(rng);
+    // Start from a random equilibrium of the unperturbed, controlled case: most are unstable.
+    static std::map<double, std::vector<numeric::NumericalEquilibrium>> cache;
+    auto& eqs = cache[p.controls.potential_gain];
+    if (eqs.empty()) {
+      eqs = numeric::numerical_equilibria(p.coefficients, model::SunDirection::orbit_normal, p.controls.spin_setpoint, 3e-3,
+                                          {}, {control::control_term(p.controls.target_L, p.controls.potential_gain)});
+    }
+    const auto& e = eqs[static_cast<std::size_t>(u(rng) * static_cast<double>(eqs.size())) % eqs.size()];
+    const ForcedSystem sys(p);
+    const double w_n = p.controls.spin_setpoint * (1.0 + p.imperfections.spin_setpoint_error);
+    PeriodicOptions fast;
+    fast.max_iterations = 10;  // a start that needs more is skipped, not a failure
+    fast.tolerance = 1e-9;     // enough for a verdict
+    const PeriodicOrbit o = refine_periodic_orbit(sys, {{e.n_L, Eigen::Vector3d::Zero(), w_n}}, fast);
+    if (!o.converged() || o.verdict == equilibria::Verdict::marginal) continue;
+    const double m = o.max_multiplier_modulus;
+    if (std::abs(std::log(m)) < 0.05) continue;  // too close to 1 to tell in a few periods
+    const int periods = std::clamp(static_cast<int>(std::ceil(std::log(10.0) / std::abs(std::log(m)))), 1, 30);
+    // The kick: n turned by 0.1 deg about a random tangent axis.
+    const ReducedState& z0 = o.nodes.front();
+    const Eigen::Vector3d axis = z0.n_L.cross(Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5)).normalized();
+    const double kick = 0.1 / deg;
+    ReducedState z = z0;
+    z.n_L = Eigen::AngleAxisd(kick, axis) * z0.n_L;
+    z.omega_BL_L = z0.omega_BL_L - z.n_L.dot(z0.omega_BL_L) * z.n_L;
+    sim::IntegrationOptions io;
+    io.duration_orbits = periods;
+    io.samples_per_orbit = 1.0;
+    const sim::Trajectory tr = sim::simulate(p, full_state(p, z), io);
+    const double after = angle(tr.samples.back().snapshot.n_L, z0.n_L);
+    ++checked;
+    if (o.verdict == equilibria::Verdict::stable) {
+      ++stable;
+      EXPECT_LT(after, kick) << "case " << tries << " |mu| " << m << " periods " << periods;
+    } else {
+      ++unstable;
+      EXPECT_GT(after, kick) << "case " << tries << " |mu| " << m << " periods " << periods;
+    }
+  }
+  EXPECT_EQ(checked, wanted) << tries << " tries";
+  RecordProperty("tries", tries);
+  EXPECT_GE(stable, wanted / 10);
+  EXPECT_GE(unstable, wanted / 10);
+}
+
+TEST(PeriodicOrbit, NoSingularityAtThePoles) {
+  // Fig. 5's case (I.A stable at omega_no/omega_o = 1.5, k_d = 3e-3), the sun 20 deg off the
+  // normal: a response around beta = 0, and the unstable one around beta = pi (I.B).
+  const auto k = config::default_case().coefficients;
+  sim::Plant p{k, sim::axisymmetric_inertia(k.inertia_normal, k.inertia_transverse), {}, {}};
+  p.controls.damping_gain = 3e-3;
+  p.imperfections.sun_offset = 20.0 / deg;
+  const ForcedSystem sys(p);
+  for (const double z : {1.0, -1.0}) {
+    const PeriodicOrbit o = refine_periodic_orbit(sys, {{Eigen::Vector3d(0.0, 0.0, z), Eigen::Vector3d::Zero(), 1.5 * k.orbit_rate}});
+    ASSERT_TRUE(o.converged()) << z;
+    EXPECT_EQ(o.trivial.size(), 1u);
+    EXPECT_EQ(o.multipliers.size(), 4u);
+    const auto s = sample_response(sys, o, Eigen::Vector3d(0.0, 0.0, z));
+    double worst = 0.0;
+    for (const auto& x : s) worst = std::max(worst, x.pointing_error);
+    EXPECT_LT(worst, 0.6) << z;  // [rad] stays near its pole (I.B swings ~29 deg with the sun 20 deg off)
+    EXPECT_EQ(o.verdict, z > 0 ? equilibria::Verdict::stable : equilibria::Verdict::unstable) << z;
+  }
+}
+
+TEST(PeriodicOrbit, TheSecondSubharmonicOfAResponseIsItselfWithSquaredMultipliers) {
+  const auto spec = config::load_simulation_file(std::string(SAILCONE_SOURCE_DIR) +
+                                                 "/analysis/fig8-robust-sun-offset-spin-error.json");
+  const ForcedSystem sys(spec.plant);
+  const ReducedState start{spec.plant.controls.target_L, Eigen::Vector3d::Zero(), spec.plant.controls.spin_setpoint};
+  const PeriodicOrbit one = refine_periodic_orbit(sys, {start});
+  PeriodicOptions o2;
+  o2.subharmonic = 2;
+  const PeriodicOrbit two = find_periodic_orbit(sys, one.nodes.front(), o2);
+  ASSERT_TRUE(one.converged());
+  ASSERT_TRUE(two.converged());
+  EXPECT_NEAR(two.period, 2.0 * one.period, 1e-9);
+  EXPECT_LT(angle(two.nodes.front().n_L, one.nodes.front().n_L), 1e-9);
+  ASSERT_EQ(two.multipliers.size(), one.multipliers.size());
+  for (std::size_t i = 0; i < one.multipliers.size(); ++i) {
+    EXPECT_NEAR(std::abs(two.multipliers[i]), std::norm(one.multipliers[i]), 1e-8);
+  }
+}
+
+TEST(PeriodicOrbit, OptionsOutsideTheirRangesAreRefusedNamingThem) {
+  PeriodicOptions o;
+  o.segments = 0;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  o = {};
+  o.subharmonic = 9;
+  try {
+    o.validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "subharmonic: must be in [1, 8], got 9");
+  }
+}
+
+}  // namespace
+}  // namespace sailcone::periodic
