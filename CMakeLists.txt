@@ -70,6 +70,7 @@ add_library(sailcone
   src/api/min_gain_analysis.cpp
   src/api/simulation_run.cpp
   src/api/periodic_analysis.cpp
+  src/api/continuation.cpp
   src/api/spin_analysis.cpp
   src/api/trade_study.cpp
   src/api/verification_run.cpp

@@ -124,7 +124,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::ostringstream out2, err2;
   const int real = sailcone::cli::run(args, out2, err2, /*validate_only=*/false);
   if (real < 0 || real > 3) std::abort();
-  if (real != 0 && err2.str().empty()) std::abort();  // a failure must say why
+  if (real != 0 && err2.str().empty() && out2.str().empty()) std::abort();  // a failure must say why
   const bool json_printed = std::find(args.begin(), args.end(), "--json") != args.end();
   const bool writes = std::find(args.begin(), args.end(), "--out") != args.end();
   if (real == 0 && json_printed && !writes) (void)nlohmann::json::parse(out2.str());

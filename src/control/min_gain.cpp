@@ -226,7 +226,12 @@ MinGainResult min_gain(const model::Coefficients& k, model::SunDirection sun, co
   r.target = t;
   r.k_min_hessian = numerical_min_gain_hessian(k, sun, t.n_L, t.omega_n);
   r.k_min_eigen = numerical_min_gain_eigen(k, sun, t.n_L, t.omega_n, k_d);
-  auto close = [&](double a, double b) { return std::abs(a - b) <= 1e-6 * std::max({std::abs(a), std::abs(b), 1e-9 * k.torque_scale()}); };
+  // Relative 1e-6, but never tighter than the marginal tolerance of every margin (1e-9 of
+  // omega_o^2 I_n): a k_min a hair from a branch end (4e-16 N m/rad at beta = 5e-6 rad) is
+  // zero to that resolution, and the three methods' 1 % spread there is not a disagreement.
+  auto close = [&](double a, double b) {
+    return std::abs(a - b) <= std::max(1e-6 * std::max(std::abs(a), std::abs(b)), 1e-9 * k.torque_scale());
+  };
   if (t.closed) {
     const auto c = closed_form_min_gain(k, *t.closed);
     r.k_min_closed = c.k_min;

@@ -288,6 +288,7 @@ void classify(const ForcedSystem& sys, const PeriodicOptions& opt, PeriodicOrbit
 
 PeriodicOrbit solve_and_classify(const ForcedSystem& system, const Shooter& sh, const std::vector<ReducedState>& z,
                                  const PeriodicOptions& options);
+void mark_kink(const ForcedSystem& system, const PeriodicOptions& options, PeriodicOrbit& o);
 
 }  // namespace
 
@@ -303,6 +304,57 @@ void PeriodicOptions::validate() const {
   range("absolute_tolerance", absolute_tolerance, 1e-16, 1e-4);
   range("marginal_tolerance", marginal_tolerance, 1e-12, 1e-1);
   range("samples", static_cast<double>(samples), 8, 1e6);
+}
+
+int shooting_dimension(const ForcedSystem& system) { return system.spin_controlled() ? 5 : 4; }
+
+ShootingEquations shooting_equations(const ForcedSystem& system, const std::vector<ReducedState>& nodes,
+                                     const PeriodicOptions& options, bool with_jacobian) {
+  const Shooter sh(system, options);
+  if (static_cast<int>(nodes.size()) != sh.nodes()) {
+    throw std::invalid_argument(fmt::format("shooting_equations: {} nodes given, {} expected", nodes.size(), sh.nodes()));
+  }
+  ShootingEquations e;
+  std::vector<Segment> seg;
+  e.finite = sh.evaluate(sh.charts(nodes), with_jacobian, seg);
+  if (!e.finite) return e;
+  const int m = sh.nodes(), d = sh.dim();
+  e.residual.resize(m * d);
+  for (int i = 0; i < m; ++i) e.residual.segment(i * d, d) = seg[static_cast<std::size_t>(i)].residual;
+  if (with_jacobian) {
+    e.jacobian = Eigen::MatrixXd::Zero(m * d, m * d);
+    e.monodromy = Eigen::MatrixXd::Identity(d, d);
+    for (int i = 0; i < m; ++i) {
+      e.jacobian.block(i * d, i * d, d, d) += seg[static_cast<std::size_t>(i)].jacobian;
+      e.jacobian.block(i * d, ((i + 1) % m) * d, d, d) -= Eigen::MatrixXd::Identity(d, d);
+      e.monodromy = seg[static_cast<std::size_t>(i)].jacobian * e.monodromy;
+    }
+  }
+  return e;
+}
+
+std::vector<ReducedState> displace_nodes(const ForcedSystem& system, const std::vector<ReducedState>& nodes,
+                                         const Eigen::VectorXd& delta) {
+  const int d = shooting_dimension(system);
+  std::vector<ReducedState> out(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    out[i] = Chart(nodes[i], d, system.coefficients().orbit_rate).point(delta.segment(static_cast<Eigen::Index>(i) * d, d));
+  }
+  return out;
+}
+
+PeriodicOrbit orbit_at(const ForcedSystem& system, const std::vector<ReducedState>& nodes, const ShootingEquations& e,
+                       const PeriodicOptions& options) {
+  PeriodicOrbit o;
+  o.subharmonic = options.subharmonic;
+  o.period = options.subharmonic * system.period();
+  o.nodes = nodes;
+  o.newton_residual = e.residual.size() ? e.residual.lpNorm<Eigen::Infinity>() : 0.0;
+  o.termination = e.finite && o.newton_residual <= options.tolerance ? Termination::converged : Termination::no_convergence;
+  o.monodromy = e.monodromy;
+  classify(system, options, o);
+  mark_kink(system, options, o);
+  return o;
 }
 
 std::string_view termination_text(Termination t) {
@@ -342,6 +394,11 @@ PeriodicOrbit solve_and_classify(const ForcedSystem& system, const Shooter& sh, 
                                  const PeriodicOptions& options) {
   PeriodicOrbit o = sh.solve(z);
   classify(system, options, o);
+  mark_kink(system, options, o);
+  return o;
+}
+
+void mark_kink(const ForcedSystem& system, const PeriodicOptions& options, PeriodicOrbit& o) {
   if (o.converged()) {
     o.crosses_kink = false;
     double last = 0.0;
@@ -351,7 +408,6 @@ PeriodicOrbit solve_and_classify(const ForcedSystem& system, const Shooter& sh, 
       if (nv != 0.0) last = nv;
     }
   }
-  return o;
 }
 }  // namespace
 

@@ -51,6 +51,22 @@ TEST(MinGain, TargetsByTypeAndBetaBySpinAndByPointOfFig3) {
   EXPECT_EQ(resolve_target(k, sun, type_i).n_L, model::o_hat_L);
 }
 
+TEST(MinGain, AGainAHairFromTheBranchEndIsNotADisagreement) {
+  // Found by the CLI fuzz target: III.A.2 at beta = 5.24e-6 rad (a hair from I.A) needs
+  // k_min = 4.2e-16 N m/rad, far below the marginal tolerance 1e-9 omega_o^2 I_n = 1.3e-14;
+  // the methods' 1 % spread there was reported as "agree: NO" with exit 1.
+  const auto k = paper();
+  TargetSpec spec;
+  spec.type = EquilibriumType::iii_a_2;
+  spec.beta = 0.524e-5;
+  const MinGainResult r = min_gain(k, sun, resolve_target(k, sun, spec), 3e-3);
+  EXPECT_LT(r.k_min, 1e-9 * k.torque_scale());
+  EXPECT_TRUE(r.agree);
+  // At Fig. 7's target the relative 1e-6 still decides.
+  spec.beta = 0.524;
+  EXPECT_TRUE(min_gain(k, sun, resolve_target(k, sun, spec), 3e-3).agree);
+}
+
 // The library names the fields of TargetSpec; the CLI maps them to its flags (tests/cli).
 TEST(MinGain, BadTargetsNameTheField) {
   TargetSpec off;

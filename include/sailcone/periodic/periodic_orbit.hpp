@@ -103,4 +103,25 @@ struct PeriodicOrbit {
 
 [[nodiscard]] std::string_view termination_text(Termination t);
 
+// The building blocks, for continuation (api/continuation): the matching conditions at given
+// nodes, in charts centred on them.
+struct ShootingEquations {
+  Eigen::VectorXd residual;   ///< [-] nodes x dim, end of segment i in node i+1's chart
+  Eigen::MatrixXd jacobian;   ///< d residual / d (chart coordinates of every node); empty without
+  Eigen::MatrixXd monodromy;  ///< product of the segment Jacobians (with the Jacobian)
+  bool finite = true;
+};
+/// dim = 5 with the spin control on (omega_n a state), 4 without.
+[[nodiscard]] int shooting_dimension(const ForcedSystem& system);
+/// Nodes expected: options.segments * options.subharmonic, at orbit angles 2 pi k i / count.
+[[nodiscard]] ShootingEquations shooting_equations(const ForcedSystem& system, const std::vector<ReducedState>& nodes,
+                                                   const PeriodicOptions& options, bool with_jacobian);
+/// The nodes displaced by delta (dim per node) in their own charts.
+[[nodiscard]] std::vector<ReducedState> displace_nodes(const ForcedSystem& system, const std::vector<ReducedState>& nodes,
+                                                       const Eigen::VectorXd& delta);
+/// The converged response at `nodes`, from equations evaluated there with the Jacobian:
+/// multipliers, verdict, kink flag.
+[[nodiscard]] PeriodicOrbit orbit_at(const ForcedSystem& system, const std::vector<ReducedState>& nodes,
+                                     const ShootingEquations& equations, const PeriodicOptions& options);
+
 }  // namespace sailcone::periodic

@@ -1,0 +1,300 @@
+#include "sailcone/api/continuation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+#include <fmt/format.h>
+
+#include "sailcone/config/json_reader.hpp"
+#include "sailcone/config/simulation_config.hpp"
+
+namespace sailcone {
+
+namespace {
+
+using periodic::ForcedSystem;
+using periodic::PeriodicOrbit;
+using periodic::ReducedState;
+
+/// One solved point of the branch, with what the next step needs.
+struct State {
+  std::vector<ReducedState> nodes;
+  double q;                  // (p - from) / (to - from)
+  PeriodicOrbit orbit;
+  Eigen::MatrixXd j_y;       // d R / d chart coordinates
+  Eigen::VectorXd j_q;       // d R / d q
+};
+
+class Continuer {
+ public:
+  Continuer(const nlohmann::json& config, std::string origin, const ContinuationOptions& o)
+      : config_(config), origin_(std::move(origin)), opt_(o), span_(o.to - o.from) {}
+
+  [[nodiscard]] double parameter(double q) const { return opt_.from + q * span_; }
+
+  [[nodiscard]] config::SimulationSpec spec(double q) const {
+    return config::parse_simulation(with_parameter(config_, opt_.parameter, parameter(q)), origin_);
+  }
+
+  /// Newton on the shooting equations plus, when `tangent` is given, the arclength
+  /// condition t . (X - X_pred) = 0; else at fixed q. Returns the solved point or nothing.
+  std::optional<State> correct(std::vector<ReducedState> nodes, double q, const Eigen::VectorXd* tangent) const {
+    const double q_pred = q;
+    const int n = static_cast<int>(nodes.size()) * dim_;
+    Eigen::VectorXd moved = Eigen::VectorXd::Zero(n);  // displacement from the prediction
+    for (int it = 0; it < 10; ++it) {
+      const auto s = spec(q);
+      const ForcedSystem sys(s.plant);
+      const auto e = periodic::shooting_equations(sys, nodes, opt_.solver, true);
+      if (!e.finite) return std::nullopt;
+      const Eigen::VectorXd jq = parameter_derivative(nodes, q);
+      const double res = e.residual.lpNorm<Eigen::Infinity>();
+      if (res <= opt_.solver.tolerance) {
+        State st{nodes, q, periodic::orbit_at(sys, nodes, e, opt_.solver), e.jacobian, jq};
+        return st;
+      }
+      Eigen::VectorXd delta;
+      double dq = 0.0;
+      if (tangent) {
+        Eigen::MatrixXd a(n + 1, n + 1);
+        a.topLeftCorner(n, n) = e.jacobian;
+        a.topRightCorner(n, 1) = jq;
+        a.bottomLeftCorner(1, n) = tangent->head(n).transpose();
+        a(n, n) = (*tangent)(n);
+        Eigen::VectorXd rhs(n + 1);
+        rhs.head(n) = -e.residual;
+        rhs(n) = -(tangent->head(n).dot(moved) + (*tangent)(n) * (q - q_pred));
+        const Eigen::VectorXd x = a.fullPivLu().solve(rhs);
+        delta = x.head(n);
+        dq = x(n);
+      } else {
+        delta = e.jacobian.fullPivLu().solve(-e.residual);
+      }
+      if (!delta.allFinite() || !std::isfinite(dq)) return std::nullopt;
+      nodes = periodic::displace_nodes(sys, nodes, delta);
+      moved += delta;
+      q += dq;
+      if (std::abs(parameter(q) - parameter(q_pred)) > 0.5 * std::abs(span_)) return std::nullopt;  // ran away
+    }
+    return std::nullopt;
+  }
+
+  /// d R / d q at fixed nodes, by central differences in the parameter.
+  Eigen::VectorXd parameter_derivative(const std::vector<ReducedState>& nodes, double q) const {
+    const double h = 1e-6;
+    const auto plus = periodic::shooting_equations(ForcedSystem(spec(q + h).plant), nodes, opt_.solver, false);
+    const auto minus = periodic::shooting_equations(ForcedSystem(spec(q - h).plant), nodes, opt_.solver, false);
+    return (plus.residual - minus.residual) / (2.0 * h);
+  }
+
+  /// The unit tangent of the branch at `s`, oriented along `previous` (or toward q > 0).
+  Eigen::VectorXd tangent(const State& s, const Eigen::VectorXd* previous) const {
+    const int n = static_cast<int>(s.j_y.rows());
+    Eigen::MatrixXd a(n + 1, n + 1);
+    a.topLeftCorner(n, n) = s.j_y;
+    a.topRightCorner(n, 1) = s.j_q;
+    if (previous) {
+      a.bottomRows(1) = previous->transpose();
+    } else {
+      a.bottomRows(1).setZero();
+      a(n, n) = 1.0;
+    }
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 1);
+    rhs(n) = 1.0;
+    Eigen::VectorXd t = a.fullPivLu().solve(rhs);
+    t.normalize();
+    if (previous ? t.dot(*previous) < 0.0 : t(n) < 0.0) t = -t;
+    return t;
+  }
+
+  std::optional<State> step(const State& from, const Eigen::VectorXd& t, double ds) const {
+    const int n = static_cast<int>(t.size()) - 1;
+    const ForcedSystem sys(spec(from.q).plant);
+    const auto predicted = periodic::displace_nodes(sys, from.nodes, ds * t.head(n));
+    return correct(predicted, from.q + ds * t(n), &t);
+  }
+
+  int dim_ = 4;
+
+ private:
+  const nlohmann::json& config_;
+  std::string origin_;
+  ContinuationOptions opt_;
+  double span_;
+};
+
+int unstable_count(const PeriodicOrbit& o, double tol) {
+  return static_cast<int>(std::count_if(o.multipliers.begin(), o.multipliers.end(),
+                                        [&](const auto& m) { return std::abs(m) > 1.0 + tol; }));
+}
+
+/// The kind of the multiplier that crossed the unit circle between a and b: the one of b
+/// closest to the circle.
+std::string crossing_type(const PeriodicOrbit& b, bool autonomous) {
+  const auto m = *std::min_element(b.multipliers.begin(), b.multipliers.end(), [](const auto& x, const auto& y) {
+    return std::abs(std::abs(x) - 1.0) < std::abs(std::abs(y) - 1.0);
+  });
+  if (std::abs(m.imag()) > 1e-6 * std::abs(m)) return autonomous ? "hopf" : "neimark_sacker";
+  return m.real() > 0.0 ? "fold" : "period_doubling";
+}
+
+BranchPoint branch_point(const ForcedSystem& sys, double p, const PeriodicOrbit& o, const Eigen::Vector3d& ref,
+                         const periodic::PeriodicOptions& opt) {
+  BranchPoint b{p, o, 0.0, 0.0, 0.0, 0.0};
+  const auto s = periodic::sample_response(sys, o, ref, opt);
+  double lo = 1e9, hi = -1.0;
+  for (const auto& x : s) {
+    b.pointing_error_mean += x.pointing_error / static_cast<double>(s.size());
+    b.beta_mean += x.beta / static_cast<double>(s.size());
+    lo = std::min(lo, x.pointing_error);
+    hi = std::max(hi, x.pointing_error);
+  }
+  b.pointing_error_max = hi;
+  b.pointing_error_peak_to_peak = hi - lo;
+  return b;
+}
+
+}  // namespace
+
+void ContinuationOptions::validate() const {
+  if (parameter.empty()) throw std::invalid_argument("--parameter: give the config key to continue in, e.g. simulation.imperfections.sun_offset_deg");
+  if (!std::isfinite(from) || !std::isfinite(to)) throw std::invalid_argument(fmt::format("--from/--to: must be finite numbers, got {} and {}", from, to));
+  if (from == to) throw std::invalid_argument(fmt::format("--to: must differ from --from, got {} for both", from));
+  if (max_points < 2 || max_points > 10000) {
+    throw std::invalid_argument(fmt::format("--max-points: must be an integer in [2, 10000], got {}", max_points));
+  }
+  solver.validate();
+}
+
+nlohmann::json with_parameter(const nlohmann::json& config, const std::string& path, double value) {
+  nlohmann::json out = config;
+  nlohmann::json* at = &out;
+  std::stringstream ss(path);
+  std::string key, walked;
+  std::vector<std::string> keys;
+  while (std::getline(ss, key, '.')) keys.push_back(key);
+  if (keys.empty() || std::any_of(keys.begin(), keys.end(), [](const std::string& k) { return k.empty(); })) {
+    throw std::invalid_argument(fmt::format("--parameter: '{}' is not a key path (keys joined by '.')", path));
+  }
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    walked = walked.empty() ? keys[i] : walked + "." + keys[i];
+    if (!at->is_object()) throw std::invalid_argument(fmt::format("--parameter: '{}' is not an object in the config", walked));
+    if (i + 1 == keys.size()) {
+      if (at->contains(keys[i]) && !(*at)[keys[i]].is_number()) {
+        throw std::invalid_argument(fmt::format("--parameter: '{}' is not a number in the config (it is {})", path,
+                                                config::json_type_name((*at)[keys[i]])));
+      }
+      (*at)[keys[i]] = value;
+    } else {
+      if (!at->contains(keys[i])) (*at)[keys[i]] = nlohmann::json::object();
+      at = &(*at)[keys[i]];
+    }
+  }
+  return out;
+}
+
+ContinuationResult continue_response(const nlohmann::json& config, const std::string& origin,
+                                     const ContinuationOptions& options) {
+  options.validate();
+  Continuer c(config, origin, options);
+  // Both ends are checked by the config's own validation (range, type, known key).
+  const config::SimulationSpec start_spec = c.spec(0.0);
+  (void)c.spec(1.0);
+  ContinuationResult r;
+  {
+    const ForcedSystem sys(start_spec.plant);  // refuses a tilt or an asymmetric body
+    c.dim_ = periodic::shooting_dimension(sys);
+    r.autonomous = sys.autonomous();
+  }
+  // The response to follow: the one the config's simulation settles on, else the first stable.
+  PeriodicAnalysisOptions po;
+  po.solver = options.solver;
+  const PeriodicAnalysis a = periodic_responses(start_spec, po);
+  if (a.responses.empty()) {
+    throw std::invalid_argument(fmt::format("{}: no periodic response to continue at {} = {}", origin, options.parameter,
+                                            options.from));
+  }
+  auto pick = std::find_if(a.responses.begin(), a.responses.end(), [](const PeriodicResponse& x) {
+    return std::find(x.found_from.begin(), x.found_from.end(), "simulation end state") != x.found_from.end();
+  });
+  if (pick == a.responses.end()) {
+    pick = std::find_if(a.responses.begin(), a.responses.end(),
+                        [](const PeriodicResponse& x) { return x.orbit.verdict == equilibria::Verdict::stable; });
+  }
+  if (pick == a.responses.end()) pick = a.responses.begin();
+  r.start = fmt::format("the response {} ({})", pick->continues ? "continued from " + *pick->continues : "of the simulation",
+                        pick->found_from.front());
+  r.reference_L = pick->reference_L;
+
+  std::optional<State> cur = c.correct(pick->orbit.nodes, 0.0, nullptr);
+  if (!cur) throw std::runtime_error("continue: Newton failed at the start of the branch");
+  auto record = [&](const State& s) {
+    const ForcedSystem sys(c.spec(s.q).plant);
+    r.points.push_back(branch_point(sys, c.parameter(s.q), s.orbit, r.reference_L, options.solver));
+  };
+  record(*cur);
+  Eigen::VectorXd t = c.tangent(*cur, nullptr);
+  double ds = 0.02;
+  const double ds_min = 1e-5, ds_max = 0.1;
+  const double tol = options.solver.marginal_tolerance;
+  r.stop_reason = "max_points";
+  while (r.points.size() < options.max_points) {
+    if (cur->q >= 1.0 - 1e-9) {
+      r.stop_reason = "reached the end";
+      break;
+    }
+    // Land on the end rather than pass it.
+    const int n = static_cast<int>(t.size()) - 1;
+    double h = ds;
+    if (t(n) > 0.0 && cur->q + h * t(n) > 1.0) h = (1.0 - cur->q) / t(n);
+    std::optional<State> next = c.step(*cur, t, h);
+    if (!next) {
+      ds *= 0.5;
+      if (ds < ds_min) {
+        r.stop_reason = fmt::format("the corrector failed for every step down to {} at {} = {}", ds_min, options.parameter,
+                                    c.parameter(cur->q));
+        break;
+      }
+      continue;
+    }
+    if (next->q > 1.0 - 1e-4) {  // the arclength condition lands q near 1, not on it: pin it
+      auto pinned = c.correct(next->nodes, 1.0, nullptr);
+      if (pinned) next = pinned;
+    }
+    const Eigen::VectorXd t_next = c.tangent(*next, &t);
+    // Bifurcations between cur and next.
+    const bool fold = (t(n) > 0.0) != (t_next(n) > 0.0);
+    const bool stability = unstable_count(cur->orbit, tol) != unstable_count(next->orbit, tol);
+    if (fold || stability) {
+      // Bisection in arclength from cur along t.
+      double lo = 0.0, hi = h;
+      std::optional<State> at = next;
+      for (int k = 0; k < 10; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        auto m = c.step(*cur, t, mid);
+        if (!m) break;
+        const bool changed = fold ? (t(n) > 0.0) != (c.tangent(*m, &t)(n) > 0.0)
+                                  : unstable_count(cur->orbit, tol) != unstable_count(m->orbit, tol);
+        if (changed) {
+          hi = mid;
+          at = m;
+        } else {
+          lo = mid;
+        }
+      }
+      r.bifurcations.push_back({fold ? std::string("fold") : crossing_type(at->orbit, r.autonomous), c.parameter(at->q),
+                                r.points.size(), at->orbit.multipliers});
+    }
+    cur = next;
+    t = t_next;
+    record(*cur);
+    ds = std::min(ds_max, ds * 1.3);
+  }
+  return r;
+}
+
+}  // namespace sailcone
