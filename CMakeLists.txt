@@ -117,6 +117,7 @@ add_library(sailcone
   src/output/trade_journal.cpp
   src/output/trade_output.cpp
   src/output/periodic_output.cpp
+  src/output/continuation_output.cpp
   src/plot/bifurcation_plot.cpp
   src/plot/min_gain_plot.cpp
   src/plot/simulation_plot.cpp
@@ -166,6 +167,7 @@ add_library(sailcone_command_line STATIC
   src/cli/simulate_command.cpp
   src/cli/trade_command.cpp
   src/cli/periodic_command.cpp
+  src/cli/continue_command.cpp
   src/cli/verify_command.cpp
 )
 target_link_libraries(sailcone_command_line

@@ -54,7 +54,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   const std::vector<Command> commands{add_params_command(app),          add_equilibria_command(app),
                                       add_bifurcation_command(app, ctx), add_verify_command(app),
                                       add_min_gain_command(app, ctx),    add_simulate_command(app, ctx),
-                                      add_trade_command(app, ctx),       add_periodic_command(app, ctx)};
+                                      add_trade_command(app, ctx),       add_periodic_command(app, ctx),
+                                      add_continue_command(app, ctx)};
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     app.parse(reversed);

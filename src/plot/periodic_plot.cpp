@@ -26,6 +26,15 @@ std::string plain(std::string s) {
   return s;
 }
 
+/// For noenhanced text: only what would end the command (quotes, control characters).
+std::string literal(std::string s) {
+  for (char& ch : s) {
+    if (ch == '"') ch = '\'';
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
+  }
+  return s;
+}
+
 std::string label(const PeriodicResponse& r, std::size_t i) {
   return plain(fmt::format("#{} {} ({})", i, r.continues ? *r.continues : std::string("from the simulation"),
                            equilibria::verdict_label(r.orbit.verdict)));
@@ -122,6 +131,53 @@ std::string periodic_error_script(const PeriodicAnalysis& a, const std::string& 
   cmd += "\n";
   s << png_and_svg_passes(cmd, png, svg, 1400, 900, 1100, 700);
   return s.str();
+}
+
+void write_continuation_plot(const ContinuationResult& r, const std::string& parameter, bool beta,
+                             const std::string& title, const std::filesystem::path& dir) {
+  auto script = [&](const std::filesystem::path& png, const std::filesystem::path& svg) {
+    std::ostringstream s;
+    s << embedded_plot_style();
+    // Two columns per row: stable and unstable values (the other NaN), so each is drawn in its
+    // own style and the line breaks where the verdict changes.
+    // A bifurcation's own row carries both columns, so the two styles meet there.
+    auto y_of = [&](const BranchPoint& p) { return beta ? p.beta_mean : p.pointing_error_mean * deg; };
+    auto y_at = [&](const Bifurcation& b) {  // on the branch, between its bracketing points
+      const BranchPoint& a = r.points[b.point - 1];
+      const BranchPoint& c = r.points[std::min(b.point, r.points.size() - 1)];
+      const double w = c.parameter != a.parameter ? (b.parameter - a.parameter) / (c.parameter - a.parameter) : 0.0;
+      return y_of(a) + w * (y_of(c) - y_of(a));
+    };
+    s << "$b << EOD\n";
+    for (std::size_t i = 0; i < r.points.size(); ++i) {
+      for (const Bifurcation& b : r.bifurcations) {
+        if (b.point == i) s << fmt::format("{} {} {}\n", b.parameter, y_at(b), y_at(b));
+      }
+      const BranchPoint& p = r.points[i];
+      const bool st = p.orbit.verdict == equilibria::Verdict::stable;
+      s << fmt::format("{} {} {}\n", p.parameter, st ? fmt::format("{}", y_of(p)) : "NaN",
+                       st ? "NaN" : fmt::format("{}", y_of(p)));
+    }
+    s << "EOD\n$f << EOD\n";
+    for (const Bifurcation& b : r.bifurcations) s << fmt::format("{} {} \"{}\"\n", b.parameter, y_at(b), plain(b.type));
+    s << "EOD\n";
+    s << fmt::format("set title \"Continuation in {}: {}\" noenhanced font ',13'\n", literal(parameter), literal(title));
+    s << fmt::format("set xlabel \"{}\" noenhanced font ',12'\n", literal(parameter));
+    s << (beta ? "set ylabel \"mean β over one period [rad]\" font ',12'\n"
+               : "set ylabel \"mean pointing error over one period [deg]\" font ',12'\n");
+    s << "set key outside right top font ',10'\n";
+    std::string cmd =
+        "plot $b using 1:2 with lines lw 2.4 lc rgb '#000000' title 'stable', \\\n"
+        "     $b using 1:3 with lines lw 1.6 dt 2 lc rgb '#888888' title 'unstable'";
+    if (!r.bifurcations.empty()) {
+      cmd += ", \\\n     $f using 1:2 with points pt 7 ps 1.8 lc rgb '#D55E00' title 'bifurcation', \\\n"
+             "     $f using 1:2:3 with labels offset 0,1.2 font ',10' notitle";
+    }
+    cmd += "\n";
+    s << png_and_svg_passes(cmd, png, svg, 1400, 900, 1100, 700);
+    return s.str();
+  };
+  run_gnuplot_two_outputs(script, dir / "continuation.png", dir / "continuation.svg");
 }
 
 void write_periodic_plots(const PeriodicAnalysis& a, const std::string& title, const std::filesystem::path& dir) {

@@ -1,0 +1,112 @@
+// sailcone continue: pseudo-arclength continuation of a periodic response in a config key
+// (sailcone::continue_response), with its bifurcations.
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "sailcone/api/continuation.hpp"
+#include "sailcone/cli/command.hpp"
+#include "sailcone/cli/exit_status.hpp"
+#include "sailcone/cli/parse.hpp"
+#include "sailcone/config/json_reader.hpp"
+#include "sailcone/config/simulation_config.hpp"
+#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/output/continuation_output.hpp"
+#include "sailcone/output/directory_lock.hpp"
+#include "sailcone/output/manifest.hpp"
+#include "sailcone/plot/periodic_plot.hpp"
+
+namespace sailcone::cli {
+
+namespace {
+
+struct ContinueArgs {
+  std::string file;
+  std::string parameter;
+  std::string from;
+  std::string to;
+  std::string max_points = "200";
+  std::string out_dir;
+  std::string y = "error";
+  bool json = false;
+};
+
+const std::vector<const char*> continuation_outputs{"continuation.json", "continuation.csv", "continuation.png",
+                                                    "continuation.svg"};
+
+}  // namespace
+
+Command add_continue_command(CLI::App& app, RunContext& ctx) {
+  auto a = std::make_shared<ContinueArgs>();
+  auto* sub = app.add_subcommand("continue",
+                                 "Follow a periodic response of a simulate config as a config key changes; folds, "
+                                 "period doubling, Neimark-Sacker and Hopf points");
+  sub->add_option("FILE", a->file, "Simulation config (README: Simulation config)")->required();
+  sub->add_option("--parameter", a->parameter, "Config key path, e.g. simulation.imperfections.sun_offset_deg")->required();
+  sub->add_option("--from", a->from, "Start value (the key's unit)")->required();
+  sub->add_option("--to", a->to, "End value")->required();
+  sub->add_option("--max-points", a->max_points, "Branch points, 2 to 10000")->capture_default_str();
+  sub->add_option("--y", a->y, "Diagram ordinate: error (mean pointing error) or beta")->capture_default_str();
+  sub->add_flag("--json", a->json, "Print a sailcone.continuation JSON document");
+  sub->add_option("--out", a->out_dir, "Write continuation.json, continuation.csv and the diagram to DIR");
+  sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
+  Command c;
+  c.app = sub;
+  c.flags = {{"file", "FILE"},     {"parameter", "--parameter"}, {"from", "--from"}, {"to", "--to"},
+             {"max_points", "--max-points"}, {"y", "--y"},        {"json", "--json"}, {"out", "--out"},
+             {"force", "--force"}};
+  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
+    ContinuationOptions o;
+    o.parameter = a->parameter;
+    o.from = parse_finite("--from", a->from);
+    o.to = parse_finite("--to", a->to);
+    o.max_points = static_cast<std::size_t>(parse_count("--max-points", a->max_points, 2, 10000));
+    if (a->y != "error" && a->y != "beta") {
+      throw std::invalid_argument(fmt::format("--y: must be error or beta, got '{}'", a->y));
+    }
+    o.validate();
+    const nlohmann::json config = config::read_json_file(a->file, "file");
+    // Both ends through the config's own validation: an unknown key, a non-number or a value
+    // outside the key's range is refused here, before any work.
+    const config::SimulationSpec spec = config::parse_simulation(with_parameter(config, o.parameter, o.from), a->file);
+    (void)config::parse_simulation(with_parameter(config, o.parameter, o.to), a->file);
+    (void)periodic::ForcedSystem(spec.plant);
+    const std::filesystem::path dir(a->out_dir);
+    if (!a->out_dir.empty()) output::refuse_existing_outputs(dir, continuation_outputs, ctx.force);
+    if (ctx.validate_only) return exit_success;
+    std::optional<output::DirectoryLock> lock;
+    if (!a->out_dir.empty()) {
+      lock.emplace(output::prepare_output_directory(dir, "out"));
+      output::refuse_existing_outputs(dir, continuation_outputs, ctx.force);
+      output::begin_output_set(dir);
+    }
+    const ContinuationResult r = continue_response(config, a->file, o);
+    const std::string text = output::document_text(output::continuation_document(spec, o, r), "continuation.json");
+    if (!a->out_dir.empty()) {
+      output::write_file_atomically(dir / "continuation.json", text);
+      {
+        output::AtomicFile csv(dir / "continuation.csv");
+        output::write_continuation_csv(csv.stream(), o, r);
+        csv.commit();
+      }
+      const std::string& d = spec.c.description;
+      const std::string title = d.empty() ? std::filesystem::path(a->file).filename().string()
+                                          : d.substr(0, std::min(d.find(':'), std::size_t{40}));
+      plot::write_continuation_plot(r, o.parameter, a->y == "beta", title, dir);
+      output::write_manifest(dir, {continuation_outputs.begin(), continuation_outputs.end()}, ctx.command);
+    }
+    if (a->json) {
+      out << text;
+    } else {
+      out << output::continuation_text(o, r);
+      if (!a->out_dir.empty()) out << fmt::format("wrote {}/continuation.json, continuation.csv, continuation.png/.svg\n", a->out_dir);
+    }
+    return r.points.size() >= 2 ? exit_success : exit_analysis_failure;
+  };
+  return c;
+}
+
+}  // namespace sailcone::cli
