@@ -303,6 +303,38 @@ TEST_F(Cli, PeriodicFindsFig8sResponseAndWritesItsSet) {
   EXPECT_NE(again.err.find("pass --force"), std::string::npos) << again.err;
 }
 
+TEST_F(Cli, ContinueLocatesAHopfPointAndWritesTheDiagram) {
+  // Issue 12: `sailcone continue FILE --parameter KEY.PATH --from A --to B`, schema
+  // sailcone.continuation. Fig. 7's case with the control torque rotated -6 deg, k_d lowered.
+  std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-potential-control.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["simulation"]["imperfections"] = {{"misalign_rotation_deg", -6.0}};
+  const auto cfg = dir / "misaligned.json";
+  std::ofstream(cfg) << j.dump();
+  const auto out = dir / "continuation";
+  const auto r = call({"continue", cfg.string(), "--parameter", "simulation.controls.damping_gain", "--from", "3e-3", "--to",
+                       "5e-4", "--json", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["schema"], "sailcone.continuation");
+  ASSERT_EQ(doc["bifurcations"].size(), 1u);
+  EXPECT_EQ(doc["bifurcations"][0]["type"], "hopf");
+  EXPECT_NEAR(doc["bifurcations"][0]["parameter"].get<double>(), 1.778e-3, 1e-5);
+  for (const auto& p : doc["points"]) {
+    for (const char* key : {"parameter", "pointing_error_mean_deg", "floquet_multipliers", "verdict"}) {
+      EXPECT_TRUE(p.contains(key)) << key;
+    }
+  }
+  for (const char* f : {"continuation.json", "continuation.csv", "continuation.png", "continuation.svg", "manifest.json"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  const auto bad = call({"continue", cfg.string(), "--parameter", "simulation.controls.dampng_gain", "--from", "1", "--to",
+                         "2", "--out", (dir / "never").string()});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err, "sailcone: error: simulation.controls.dampng_gain: unknown key; did you mean 'damping_gain'?\n");
+  EXPECT_FALSE(fs::exists(dir / "never"));
+}
+
 TEST_F(Cli, PeriodicRefusesATorqueTiltBeforeWriting) {
   const auto out = dir / "periodic_tilt";
   const auto r = call({"periodic", std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json", "--out",

@@ -1,0 +1,151 @@
+// Continuation of periodic responses (issue 12): the branch passes through the responses
+// `periodic` finds at fixed parameter values, a Hopf point of the misaligned autonomous case
+// is where a plain sweep sees the multipliers leave the unit circle, the kick test confirms
+// the change of stability on either side, and bad parameters are refused naming them.
+#include "sailcone/api/continuation.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "sailcone/config/simulation_config.hpp"
+#include "sailcone/constants.hpp"
+#include "sailcone/sim/simulator.hpp"
+
+namespace sailcone {
+namespace {
+
+constexpr double deg = 180.0 / constants::pi;
+
+nlohmann::json shipped(const std::string& name) {
+  std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/" + name);
+  return nlohmann::json::parse(in);
+}
+
+/// Fig. 7's case with the control torque rotated -6 deg about n and the sun on the normal:
+/// autonomous, not conservative.
+nlohmann::json misaligned_fig7() {
+  nlohmann::json j = shipped("fig7-potential-control.json");
+  j["simulation"]["imperfections"] = {{"misalign_rotation_deg", -6.0}};
+  return j;
+}
+
+TEST(Continuation, TheSunOffsetBranchPassesThroughTheFixedParameterResponses) {
+  const nlohmann::json j = shipped("fig8-robust-sun-offset-spin-error.json");
+  ContinuationOptions o;
+  o.parameter = "simulation.imperfections.sun_offset_deg";
+  o.from = 40.0;
+  o.to = 60.0;
+  const ContinuationResult r = continue_response(j, "fig8", o);
+  EXPECT_EQ(r.stop_reason, "reached the end");
+  ASSERT_GE(r.points.size(), 3u);
+  EXPECT_NEAR(r.points.front().parameter, 40.0, 1e-12);
+  EXPECT_NEAR(r.points.back().parameter, 60.0, 1e-9);
+  EXPECT_NEAR(r.points.front().pointing_error_mean * deg, 4.1668, 1e-3);  // the periodic response of Fig. 8
+  EXPECT_TRUE(r.bifurcations.empty());
+  // The last point against `periodic` run at 60 deg directly.
+  const auto spec60 = config::parse_simulation(with_parameter(j, o.parameter, 60.0), "fig8 at 60");
+  PeriodicAnalysisOptions po;
+  po.from_simulation = false;  // the continued equilibria are enough to meet the branch
+  const PeriodicAnalysis a = periodic_responses(spec60, po);
+  bool found = false;
+  for (const PeriodicResponse& p : a.responses) {
+    if ((p.orbit.nodes.front().n_L - r.points.back().orbit.nodes.front().n_L).norm() < 1e-7) {
+      found = true;
+      EXPECT_NEAR(p.pointing_error_mean, r.points.back().pointing_error_mean, 1e-8);
+      EXPECT_EQ(p.orbit.verdict, r.points.back().orbit.verdict);
+    }
+  }
+  EXPECT_TRUE(found);
+  for (std::size_t i = 1; i < r.points.size(); ++i) EXPECT_GT(r.points[i].parameter, r.points[i - 1].parameter);
+}
+
+TEST(Continuation, AHopfPointIsWhereAPlainSweepSeesTheMultipliersLeaveTheCircle) {
+  const nlohmann::json j = misaligned_fig7();
+  ContinuationOptions o;
+  o.parameter = "simulation.controls.damping_gain";
+  o.from = 3e-3;
+  o.to = 5e-4;
+  const ContinuationResult r = continue_response(j, "misaligned fig7", o);
+  ASSERT_TRUE(r.autonomous);
+  ASSERT_EQ(r.bifurcations.size(), 1u);
+  const Bifurcation& h = r.bifurcations.front();
+  EXPECT_EQ(h.type, "hopf");
+  // The plain sweep: the same response at fixed k_d on a fine grid, max |mu| through 1 by
+  // linear interpolation.
+  const auto& seed = r.points.front().orbit.nodes;
+  double k_prev = 0.0, m_prev = 0.0, crossing = 0.0;
+  for (int i = 0; i <= 40; ++i) {
+    const double k_d = 1.70e-3 + 2.0e-6 * i;
+    const auto spec = config::parse_simulation(with_parameter(j, o.parameter, k_d), "sweep");
+    const periodic::ForcedSystem sys(spec.plant);
+    const auto orbit = periodic::refine_periodic_orbit(sys, seed);
+    ASSERT_TRUE(orbit.converged()) << k_d;
+    const double m = orbit.max_multiplier_modulus;
+    if (i > 0 && (m_prev - 1.0) * (m - 1.0) < 0.0) crossing = k_prev + (1.0 - m_prev) / (m - m_prev) * (k_d - k_prev);
+    k_prev = k_d;
+    m_prev = m;
+  }
+  ASSERT_GT(crossing, 0.0);
+  // Located by bisection to 1/1024 of a continuation step (<= 0.1 of the range, 2.5e-4).
+  EXPECT_NEAR(h.parameter, crossing, 2.5e-4 / 1024.0 + 1e-8);
+  // A complex pair: the multipliers at the located point include one of modulus ~1 off the axis.
+  bool pair = false;
+  for (const auto& m : h.multipliers) pair |= std::abs(std::abs(m) - 1.0) < 1e-3 && std::abs(m.imag()) > 1e-3;
+  EXPECT_TRUE(pair);
+  // Either side of it, simulation agrees: a 0.1 deg kick decays above, grows below.
+  for (const double k_d : {h.parameter * 1.1, h.parameter * 0.9}) {
+    const auto spec = config::parse_simulation(with_parameter(j, o.parameter, k_d), "kick");
+    const periodic::ForcedSystem sys(spec.plant);
+    const auto orbit = periodic::refine_periodic_orbit(sys, seed);
+    ASSERT_TRUE(orbit.converged());
+    const auto& z0 = orbit.nodes.front();
+    const Eigen::Vector3d axis = z0.n_L.cross(Eigen::Vector3d(0.3, -0.5, 0.8)).normalized();
+    const Eigen::Vector3d n = Eigen::AngleAxisd(0.1 / deg, axis) * z0.n_L;
+    const sim::State x0 = sim::initial_state(spec.plant, std::atan2(std::hypot(n.x(), n.y()), n.z()),
+                                             std::atan2(-n.x(), n.y()), Eigen::Vector3d::Zero(), z0.omega_n);
+    sim::IntegrationOptions io;
+    io.duration_orbits = 30.0;
+    io.samples_per_orbit = 1.0;
+    const auto tr = sim::simulate(spec.plant, x0, io);
+    const Eigen::Vector3d& end = tr.samples.back().snapshot.n_L;
+    const double after = std::atan2(end.cross(z0.n_L).norm(), end.dot(z0.n_L));
+    if (k_d > h.parameter) EXPECT_LT(after, 0.1 / deg) << k_d;
+    else EXPECT_GT(after, 0.1 / deg) << k_d;
+  }
+}
+
+TEST(Continuation, BadParametersAreRefusedNamingThem) {
+  const nlohmann::json j = misaligned_fig7();
+  ContinuationOptions o;
+  o.parameter = "simulation.controls.dampng_gain";
+  o.from = 3e-3;
+  o.to = 1e-3;
+  auto message = [&](const ContinuationOptions& x) {
+    try {
+      (void)continue_response(j, "t", x);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no throw");
+  };
+  EXPECT_EQ(message(o), "simulation.controls.dampng_gain: unknown key; did you mean 'damping_gain'?");
+  o.parameter = "simulation.controls.target";
+  EXPECT_EQ(message(o), "--parameter: 'simulation.controls.target' is not a number in the config (it is an object)");
+  o.parameter = "simulation.controls.damping_gain";
+  o.to = -1.0;
+  EXPECT_EQ(message(o).rfind("simulation.controls.damping_gain: must be in [0, inf]", 0), 0u) << message(o);
+  o.to = o.from;
+  EXPECT_EQ(message(o).rfind("--to: must differ from --from", 0), 0u);
+  o.to = 1e-3;
+  o.max_points = 1;
+  EXPECT_EQ(message(o), "--max-points: must be an integer in [2, 10000], got 1");
+  o.max_points = 10;
+  o.parameter = "a..b";
+  EXPECT_EQ(message(o), "--parameter: 'a..b' is not a key path (keys joined by '.')");
+}
+
+}  // namespace
+}  // namespace sailcone
