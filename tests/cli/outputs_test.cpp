@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -128,6 +129,39 @@ TEST(Outputs, FileNamesThatAreNotUtf8AreEscapedInEveryDocument) {
   EXPECT_EQ(m["command"][3], (dir / "t\\xff.json").string());  // sailcone bifurcation --config F
   EXPECT_EQ(m["files"].size(), 3u);
   fs::remove_all(dir);
+}
+
+TEST(Outputs, AFullDiskFailsTheRunWithoutAFinishedSetOrTemporaries) {
+  // Issue 13 item 3: on a nearly full 1 MB tmpfs a truncated SVG was left under its final
+  // name with exit 0. Needs root to mount a tmpfs; skipped where that is not allowed.
+  const fs::path mnt = fresh("tmpfs");
+  if (::geteuid() != 0 || std::system(("mount -t tmpfs -o size=1m tmpfs '" + mnt.string() + "' 2>/dev/null").c_str()) != 0) {
+    GTEST_SKIP() << "cannot mount a tmpfs here";
+  }
+  const std::string sim = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig5-type-IA-acquisition.json";
+  for (const int fill_kb : {200, 500, 900}) {
+    {
+      std::ofstream f(mnt / "fill", std::ios::binary);
+      const std::string block(1000, '\0');
+      for (int i = 0; i < fill_kb; ++i) f << block;
+    }
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"simulate", sim, "--out", (mnt / "s").string()},
+          std::vector<std::string>{"bifurcation", "--points", "11", "--out", (mnt / "b").string()}}) {
+      std::ostringstream out, err;
+      const int code = run(args, out, err);
+      EXPECT_EQ(code, 3) << args[0] << " " << fill_kb << ": " << err.str();
+      const fs::path d = args.back();
+      if (fs::exists(d)) {
+        EXPECT_FALSE(fs::exists(d / "manifest.json")) << args[0] << " " << fill_kb;
+        EXPECT_EQ(hidden_temporaries(d), std::vector<std::string>{}) << args[0] << " " << fill_kb;
+      }
+      fs::remove_all(d);
+    }
+    fs::remove(mnt / "fill");
+  }
+  EXPECT_EQ(std::system(("umount '" + mnt.string() + "'").c_str()), 0);
+  fs::remove_all(mnt);
 }
 
 TEST(Outputs, SameInputsGiveByteIdenticalJson) {
