@@ -127,7 +127,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (real != 0 && err2.str().empty() && out2.str().empty()) std::abort();  // a failure must say why
   const bool json_printed = std::find(args.begin(), args.end(), "--json") != args.end();
   const bool writes = std::find(args.begin(), args.end(), "--out") != args.end();
-  if (real == 0 && json_printed && !writes) (void)nlohmann::json::parse(out2.str());
+  // --help and --version print text whatever else is given (a harness finding, not the tool's).
+  const bool text_only = std::any_of(args.begin(), args.end(), [](const std::string& a) {
+    return a == "--help" || a == "-h" || a == "--version";
+  });
+  if (real == 0 && json_printed && !writes && !text_only) (void)nlohmann::json::parse(out2.str());
   if (uses_out) {
     check_directory(out_dir, real == 0);
     std::error_code ec;
