@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/sanitizer_scale.hpp"
+
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/sim/simulator.hpp"
@@ -37,16 +39,16 @@ TEST(Continuation, TheSunOffsetBranchPassesThroughTheFixedParameterResponses) {
   ContinuationOptions o;
   o.parameter = "simulation.imperfections.sun_offset_deg";
   o.from = 40.0;
-  o.to = 60.0;
+  o.to = test::statistical_scale == 1 ? 60.0 : 44.0;  // a shorter branch under the sanitizers
   const ContinuationResult r = continue_response(j, "fig8", o);
   EXPECT_EQ(r.stop_reason, "reached the end");
   ASSERT_GE(r.points.size(), 3u);
   EXPECT_NEAR(r.points.front().parameter, 40.0, 1e-12);
-  EXPECT_NEAR(r.points.back().parameter, 60.0, 1e-9);
+  EXPECT_NEAR(r.points.back().parameter, o.to, 1e-9);
   EXPECT_NEAR(r.points.front().pointing_error_mean * deg, 4.1668, 1e-3);  // the periodic response of Fig. 8
   EXPECT_TRUE(r.bifurcations.empty());
   // The last point against `periodic` run at 60 deg directly.
-  const auto spec60 = config::parse_simulation(with_parameter(j, o.parameter, 60.0), "fig8 at 60");
+  const auto spec60 = config::parse_simulation(with_parameter(j, o.parameter, o.to), "fig8 at the end");
   PeriodicAnalysisOptions po;
   po.from_simulation = false;  // the continued equilibria are enough to meet the branch
   const PeriodicAnalysis a = periodic_responses(spec60, po);

@@ -145,7 +145,8 @@ TEST(PeriodicOrbit, AtZeroPerturbationTheMultipliersAreExpLambdaT) {
     ASSERT_EQ(branches.size(), 1u);  // III.A.2 at beta = 0.524 is off every kink
     const Eigen::Matrix4d a = numeric::damped_linearization(k, w_n, source, branches.front(), c.eq.n_L, 3e-3);
     std::vector<std::complex<double>> expected;
-    for (const auto& l : Eigen::EigenSolver<Eigen::Matrix4d>(a).eigenvalues()) expected.push_back(std::exp(l * sys.period()));
+    const Eigen::EigenSolver<Eigen::Matrix4d> solver(a);  // named: eigenvalues() refers into it
+    for (const auto& l : solver.eigenvalues()) expected.push_back(std::exp(l * sys.period()));
     if (k_s > 0.0) expected.emplace_back(std::exp(-k_s / k.inertia_normal * sys.period()), 0.0);  // the spin mode
     ASSERT_EQ(o.multipliers.size(), expected.size());
     EXPECT_EQ(o.trivial.size(), k_s > 0.0 ? 0u : 1u);  // omega_n conserved: the multiplier 1
@@ -163,7 +164,8 @@ TEST(PeriodicOrbit, FloquetVerdictsAgreeWithSimulatedKicksOn200RandomCases) {
   // mode has changed by at least 10x (|mu_max|^N <= 0.1 or >= 10).
   std::mt19937_64 rng(2026);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const int wanted = test::statistical_cases(200);
+  // 200 in Release; 25 under the sanitizers, where each case costs ~3 s (the CI time limit).
+  const int wanted = test::statistical_scale == 1 ? 200 : 25;
   int checked = 0, stable = 0, unstable = 0, tries = 0;
   while (checked < wanted && tries < 4 * wanted) {
     ++tries;
