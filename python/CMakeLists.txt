@@ -22,6 +22,10 @@ set_target_properties(sailcone_python PROPERTIES
 target_link_libraries(sailcone_python PRIVATE sailcone::sailcone fmt::fmt nlohmann_json::nlohmann_json sailcone_warnings)
 # pybind11's own headers trip -Wpedantic/-Wshadow nowhere we control; they are system headers.
 target_include_directories(sailcone_python SYSTEM PRIVATE ${pybind11_INCLUDE_DIRS})
+if(SAILCONE_PCH)
+  # Python.h (through pybind11) has to come before any standard header.
+  target_precompile_headers(sailcone_python PRIVATE <pybind11/pybind11.h> <pybind11/stl.h> ${SAILCONE_PCH_HEADERS})
+endif()
 
 set(SAILCONE_PYTHON_PURE sailcone/__init__.py sailcone/_tables.py sailcone/_plot.py)
 set(SAILCONE_PYTHON_COPIES)

@@ -79,6 +79,15 @@ target_include_directories(sailcone_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(fmt REQUIRED)
 target_link_libraries(sailcone_tests PRIVATE sailcone_command_line fmt::fmt GTest::gtest GTest::gtest_main
                       sailcone_warnings)
+# GCC 12 at -O3 warns -Warray-bounds / -Wstringop-overflow inside std::string's operator+ on a
+# literal (false positives, GCC bugs 105329 and 105651, fixed in 13); the unity build inlines
+# enough to show them in the tests.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(sailcone_tests PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
+endif()
+if(SAILCONE_PCH)
+  target_precompile_headers(sailcone_tests PRIVATE ${SAILCONE_PCH_HEADERS} <gtest/gtest.h>)
+endif()
 target_compile_definitions(sailcone_tests PRIVATE
   SAILCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SAILCONE_CLI_PATH="$<TARGET_FILE:sailcone_cli>")

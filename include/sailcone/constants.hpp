@@ -7,6 +7,9 @@
 namespace sailcone::constants {
 
 inline constexpr double pi = std::numbers::pi;
+/// [rad/deg] and [deg/rad]: config keys ending in _deg and printed angles.
+inline constexpr double rad_per_deg = pi / 180.0;
+inline constexpr double deg_per_rad = 180.0 / pi;
 
 /// [m^3/s^2] Earth's gravitational parameter (EGM96/WGS-84 value).
 inline constexpr double earth_mu = 3.986004418e14;

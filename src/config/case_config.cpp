@@ -21,7 +21,6 @@ namespace sailcone::config {
 namespace {
 
 using nlohmann::json;
-constexpr double inf = std::numeric_limits<double>::infinity();
 
 /// One numeric key: its range, unit and whether it must be present.
 struct NumberKey {
@@ -36,32 +35,32 @@ struct NumberKey {
 
 // The schema, in one place (README "Config schema" mirrors it).
 constexpr std::array<NumberKey, 9> sailcraft_keys{{
-    {"sail_area", "m^2", 0.0, false, inf, false, true},
-    {"sail_mass", "kg", 0.0, false, inf, false, true},
-    {"bus_mass", "kg", 0.0, false, inf, false, true},
-    {"cm_offset", "m", 0.0, true, inf, false, false},
-    {"bus_position", "m", 0.0, true, inf, false, false},
+    {"sail_area", "m^2", 0.0, false, unbounded, false, true},
+    {"sail_mass", "kg", 0.0, false, unbounded, false, true},
+    {"bus_mass", "kg", 0.0, false, unbounded, false, true},
+    {"cm_offset", "m", 0.0, true, unbounded, false, false},
+    {"bus_position", "m", 0.0, true, unbounded, false, false},
     {"drag_coefficient", "", 0.0, true, 10.0, true, true},
     {"specular_fraction", "", 0.0, true, 1.0, true, true},
-    {"inertia_normal", "kg m^2", 0.0, false, inf, false, false},
-    {"inertia_transverse", "kg m^2", 0.0, false, inf, false, false},
+    {"inertia_normal", "kg m^2", 0.0, false, unbounded, false, false},
+    {"inertia_transverse", "kg m^2", 0.0, false, unbounded, false, false},
 }};
 constexpr std::array<NumberKey, 3> orbit_keys{{
-    {"altitude", "m", 0.0, false, inf, false, true},
-    {"gravitational_parameter", "m^3/s^2", 0.0, false, inf, false, false},
-    {"body_radius", "m", 0.0, false, inf, false, false},
+    {"altitude", "m", 0.0, false, unbounded, false, true},
+    {"gravitational_parameter", "m^3/s^2", 0.0, false, unbounded, false, false},
+    {"body_radius", "m", 0.0, false, unbounded, false, false},
 }};
 constexpr std::array<NumberKey, 3> environment_keys{{
     {"harris_priester_exponent", "", 2.0, true, 6.0, true, false},
-    {"density", "kg/m^3", 0.0, true, inf, false, false},
-    {"solar_pressure", "N/m^2", 0.0, true, inf, false, false},
+    {"density", "kg/m^3", 0.0, true, unbounded, false, false},
+    {"solar_pressure", "N/m^2", 0.0, true, unbounded, false, false},
 }};
 constexpr std::array<NumberKey, 5> coefficient_keys{{
-    {"tau_am", "N m", 0.0, true, inf, false, true},
-    {"tau_sm", "N m", 0.0, true, inf, false, true},
-    {"inertia_normal", "kg m^2", 0.0, false, inf, false, true},
-    {"inertia_transverse", "kg m^2", 0.0, false, inf, false, true},
-    {"orbit_rate", "rad/s", 0.0, false, inf, false, true},
+    {"tau_am", "N m", 0.0, true, unbounded, false, true},
+    {"tau_sm", "N m", 0.0, true, unbounded, false, true},
+    {"inertia_normal", "kg m^2", 0.0, false, unbounded, false, true},
+    {"inertia_transverse", "kg m^2", 0.0, false, unbounded, false, true},
+    {"orbit_rate", "rad/s", 0.0, false, unbounded, false, true},
 }};
 constexpr std::array<std::string_view, 6> top_keys{"description", "sun_direction", "sailcraft",
                                                    "orbit", "environment", "coefficients"};
@@ -78,7 +77,6 @@ std::string range_text(const NumberKey& k) {
 }
 
 std::string type_name(const json& v) { return json_type_name(v); }
-
 
 template <std::size_t N>
 std::vector<std::string_view> names_of(const std::array<NumberKey, N>& keys) {
@@ -281,10 +279,6 @@ void check_scaled(std::string_view path, const model::Coefficients& k) {
 
 }  // namespace
 
-
-
-
-
 Case parse_case(const json& config, std::string origin) {
   if (!config.is_object()) {
     throw std::invalid_argument(
@@ -338,8 +332,6 @@ Case parse_case(const json& config, std::string origin) {
   }
   return c;
 }
-
-
 
 Case load_case_file(const std::string& path) { return parse_case(read_json_file(path, "config"), path); }
 

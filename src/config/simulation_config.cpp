@@ -21,10 +21,6 @@ namespace sailcone::config {
 namespace {
 
 using nlohmann::json;
-constexpr double inf = std::numeric_limits<double>::infinity();
-constexpr double deg = constants::pi / 180.0;
-
-
 
 std::optional<double> number(const json& obj, const std::string& path, const std::string& key, double lo, double hi,
                              std::string_view unit) {
@@ -40,9 +36,9 @@ std::optional<double> number(const json& obj, const std::string& path, const std
 /// An angle given in radians under `key` or in degrees under `key_deg`, not both.
 std::optional<double> angle(const json& obj, const std::string& path, const std::string& key, double lo, double hi) {
   const auto r = number(obj, path, key, lo, hi, "rad");
-  const auto d = number(obj, path, key + "_deg", lo / deg, hi / deg, "deg");
+  const auto d = number(obj, path, key + "_deg", lo / constants::rad_per_deg, hi / constants::rad_per_deg, "deg");
   if (r && d) fail(path, fmt::format("give {} or {}_deg, not both", key, key));
-  if (d) return *d * deg;
+  if (d) return *d * constants::rad_per_deg;
   return r;
 }
 
@@ -102,8 +98,8 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
     const auto ob = angle(*of, "simulation.initial.offset_from", "beta", 0.0, constants::pi);
     if (!ob) fail("simulation.initial.offset_from.beta", "required key is missing (or beta_deg)");
     const double op = angle(*of, "simulation.initial.offset_from", "phi", -2 * constants::pi, 2 * constants::pi).value_or(0.0);
-    const double off = number(ini, "simulation.initial", "offset_deg", 0.0, 180.0, "deg").value_or(0.0) * deg;
-    const double dir = number(ini, "simulation.initial", "offset_direction_deg", -360.0, 360.0, "deg").value_or(0.0) * deg;
+    const double off = number(ini, "simulation.initial", "offset_deg", 0.0, 180.0, "deg").value_or(0.0) * constants::rad_per_deg;
+    const double dir = number(ini, "simulation.initial", "offset_direction_deg", -360.0, 360.0, "deg").value_or(0.0) * constants::rad_per_deg;
     const Eigen::Vector3d n0 = model::normal_from_angles(*ob, op);
     Eigen::Vector3d e_beta(std::cos(*ob) * -std::sin(op), std::cos(*ob) * std::cos(op), -std::sin(*ob));
     Eigen::Vector3d e_phi = n0.cross(e_beta);
@@ -139,10 +135,10 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
   const auto setpoint = number(ctl, "simulation.controls", "spin_setpoint_ratio", -1e6, 1e6, "omega_no/omega_o");
   spec.initial_spin_ratio = spin.value_or(setpoint.value_or(0.0));
   p.controls.spin_setpoint = setpoint.value_or(spec.initial_spin_ratio) * k.orbit_rate;
-  p.controls.spin_gain = number(ctl, "simulation.controls", "spin_gain", 0.0, inf, "N m s").value_or(0.0);
-  p.controls.damping_gain = number(ctl, "simulation.controls", "damping_gain", 0.0, inf, "N m s/rad").value_or(0.0);
-  const auto kn = number(ctl, "simulation.controls", "potential_gain", 0.0, inf, "N m/rad");
-  const auto kp = number(ctl, "simulation.controls", "potential_gain_kp", 0.0, inf, "N m");
+  p.controls.spin_gain = number(ctl, "simulation.controls", "spin_gain", 0.0, unbounded, "N m s").value_or(0.0);
+  p.controls.damping_gain = number(ctl, "simulation.controls", "damping_gain", 0.0, unbounded, "N m s/rad").value_or(0.0);
+  const auto kn = number(ctl, "simulation.controls", "potential_gain", 0.0, unbounded, "N m/rad");
+  const auto kp = number(ctl, "simulation.controls", "potential_gain_kp", 0.0, unbounded, "N m");
   if (kn && kp) fail("simulation.controls", "give potential_gain (k_n [N m/rad]) or potential_gain_kp (k_p [N m]), not both");
   p.controls.potential_gain = kn ? *kn : (kp ? control::kn_from_kp(*kp) : 0.0);
   bool target_given = false;
@@ -160,9 +156,9 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
   const json& imp = s.contains("imperfections") ? s["imperfections"] : empty;
   check_object_keys(imp, "simulation.imperfections", {"spin_setpoint_error", "misalign_rotation_deg", "misalign_tilt_deg", "sun_offset_deg"});
   p.imperfections.spin_setpoint_error = number(imp, "simulation.imperfections", "spin_setpoint_error", -1.0, 10.0, "-").value_or(0.0);
-  p.imperfections.misalign_rotation = number(imp, "simulation.imperfections", "misalign_rotation_deg", -180.0, 180.0, "deg").value_or(0.0) * deg;
-  p.imperfections.misalign_tilt = number(imp, "simulation.imperfections", "misalign_tilt_deg", -90.0, 90.0, "deg").value_or(0.0) * deg;
-  p.imperfections.sun_offset = number(imp, "simulation.imperfections", "sun_offset_deg", 0.0, 180.0, "deg").value_or(0.0) * deg;
+  p.imperfections.misalign_rotation = number(imp, "simulation.imperfections", "misalign_rotation_deg", -180.0, 180.0, "deg").value_or(0.0) * constants::rad_per_deg;
+  p.imperfections.misalign_tilt = number(imp, "simulation.imperfections", "misalign_tilt_deg", -90.0, 90.0, "deg").value_or(0.0) * constants::rad_per_deg;
+  p.imperfections.sun_offset = number(imp, "simulation.imperfections", "sun_offset_deg", 0.0, 180.0, "deg").value_or(0.0) * constants::rad_per_deg;
   if (spec.c.sun != model::SunDirection::orbit_normal && p.imperfections.sun_offset == 0.0) {
     p.imperfections.sun_offset = constants::pi;  // sun_direction anti_orbit_normal
   }
@@ -193,10 +189,10 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
     spec.metrics.tolerances.clear();
     for (const auto& v : *it) {
       if (!v.is_number() || !(v.get<double>() > 0.0) || !(v.get<double>() < 180.0)) fail("simulation.metrics.tolerances_deg", "each must be in (0, 180) [deg]");
-      spec.metrics.tolerances.push_back(v.get<double>() * deg);
+      spec.metrics.tolerances.push_back(v.get<double>() * constants::rad_per_deg);
     }
   } else {
-    spec.metrics.tolerances = {0.5 * deg, 2.0 * deg, 5.0 * deg};
+    spec.metrics.tolerances = {0.5 * constants::rad_per_deg, 2.0 * constants::rad_per_deg, 5.0 * constants::rad_per_deg};
   }
   spec.metrics.last_orbits = number(met, "simulation.metrics", "last_orbits", 1e-3, 1e4, "orbits").value_or(2.0);
   spec.initial = sim::initial_state(p, spec.initial_beta, spec.initial_phi, w_bl, spec.initial_spin_ratio * k.orbit_rate);
@@ -208,7 +204,7 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
     mc.runs = static_cast<std::size_t>(number(*it, mp, "runs", 1, 1e6, "-").value_or(100));
     if (static_cast<double>(mc.runs) != number(*it, mp, "runs", 1, 1e6, "-").value_or(100)) fail(mp + ".runs", "must be a whole number");
     mc.seed = static_cast<std::uint64_t>(number(*it, mp, "seed", 0, 9e15, "-").value_or(1));
-    mc.target_tolerance = number(*it, mp, "target_tolerance_deg", 1e-6, 180.0, "deg").value_or(5.0) * deg;
+    mc.target_tolerance = number(*it, mp, "target_tolerance_deg", 1e-6, 180.0, "deg").value_or(5.0) * constants::rad_per_deg;
     if (const auto dt = it->find("distributions"); dt != it->end()) {
       const std::string dp = mp + ".distributions";
       check_object_keys(*dt, dp, {"initial_beta_deg", "initial_phi_deg", "spin_setpoint_error", "misalign_rotation_deg",
@@ -220,7 +216,7 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
         sim::Distribution d;
         double a_in = 0.0, b_in = 0.0;  // as written, in the key's unit
         const bool angle_key = key.size() > 4 && key.substr(key.size() - 4) == "_deg";
-        const double scale = angle_key ? deg : 1.0;
+        const double scale = angle_key ? constants::rad_per_deg : 1.0;
         if (v.contains("fixed")) {
           if (!v["fixed"].is_number() || !std::isfinite(v["fixed"].get<double>())) fail(kp + ".fixed", "must be a finite number");
           a_in = v["fixed"].get<double>();

@@ -20,11 +20,6 @@ namespace {
 
 using nlohmann::json;
 using trade::Axis;
-constexpr double inf = std::numeric_limits<double>::infinity();
-constexpr double deg = constants::pi / 180.0;
-
-
-
 
 /// Allowed range of an axis value (SI), in the words of the config schema.
 struct Range {
@@ -35,15 +30,15 @@ struct Range {
 };
 Range axis_range(Axis a) {
   switch (a) {
-    case Axis::altitude: return {0.0, true, inf, true};
-    case Axis::cm_offset: return {0.0, false, inf, true};
+    case Axis::altitude: return {0.0, true, unbounded, true};
+    case Axis::cm_offset: return {0.0, false, unbounded, true};
     case Axis::sail_area:
     case Axis::sail_mass:
-    case Axis::bus_mass: return {0.0, true, inf, true};
+    case Axis::bus_mass: return {0.0, true, unbounded, true};
     case Axis::drag_coefficient: return {0.0, false, 10.0, false};
     case Axis::specular_fraction: return {0.0, false, 1.0, false};
     case Axis::target_beta: return {0.0, true, constants::pi, true};
-    default: return {-inf, true, inf, true};
+    default: return {-unbounded, true, unbounded, true};
   }
 }
 
@@ -159,7 +154,7 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
       it = sw->find("target_beta_deg");
       if (it != sw->end()) {
         key = "target_beta_deg";
-        scale = deg;
+        scale = constants::rad_per_deg;
         unit = "deg";
       }
     }

@@ -7,7 +7,9 @@
 
 namespace sailcone::numeric {
 
-namespace {
+// Named, not anonymous: NloptOptimizer::Constraint holds a Context, and a member of an
+// anonymous-namespace type draws -Wsubobject-linkage in a unity build.
+namespace nlopt_detail {
 
 void check(nlopt_result r, const char* what) {
   if (r < 0) throw std::runtime_error(fmt::format("NLopt {} failed: {}", what, nlopt_result_text(r)));
@@ -34,7 +36,11 @@ double trampoline(unsigned n, const double* x, double* grad, void* data) {
   }
 }
 
-}  // namespace
+}  // namespace nlopt_detail
+
+using nlopt_detail::check;
+using nlopt_detail::Context;
+using nlopt_detail::trampoline;
 
 struct NloptOptimizer::Constraint {
   Objective c;

@@ -7,7 +7,6 @@
 namespace sailcone::output {
 
 namespace {
-constexpr double deg = 180.0 / constants::pi;
 
 ojson multipliers_json(const std::vector<std::complex<double>>& m) {
   ojson a = ojson::array();
@@ -35,9 +34,9 @@ ojson continuation_document(const config::SimulationSpec& spec, const Continuati
   ojson pts = ojson::array();
   for (const BranchPoint& p : r.points) {
     pts.push_back({{"parameter", p.parameter},
-                   {"pointing_error_mean_deg", p.pointing_error_mean * deg},
-                   {"pointing_error_max_deg", p.pointing_error_max * deg},
-                   {"pointing_error_peak_to_peak_deg", p.pointing_error_peak_to_peak * deg},
+                   {"pointing_error_mean_deg", p.pointing_error_mean * constants::deg_per_rad},
+                   {"pointing_error_max_deg", p.pointing_error_max * constants::deg_per_rad},
+                   {"pointing_error_peak_to_peak_deg", p.pointing_error_peak_to_peak * constants::deg_per_rad},
                    {"beta_mean", p.beta_mean},
                    {"floquet_multipliers", multipliers_json(p.orbit.multipliers)},
                    {"max_multiplier_modulus", p.orbit.max_multiplier_modulus},
@@ -61,8 +60,8 @@ void write_continuation_csv(std::ostream& out, const ContinuationOptions& o, con
                      "max_multiplier_modulus,verdict\n",
                      o.parameter);
   for (const BranchPoint& p : r.points) {
-    out << fmt::format("{},{},{},{},{},{},{}\n", p.parameter, p.pointing_error_mean * deg, p.pointing_error_max * deg,
-                       p.pointing_error_peak_to_peak * deg, p.beta_mean, p.orbit.max_multiplier_modulus,
+    out << fmt::format("{},{},{},{},{},{},{}\n", p.parameter, p.pointing_error_mean * constants::deg_per_rad, p.pointing_error_max * constants::deg_per_rad,
+                       p.pointing_error_peak_to_peak * constants::deg_per_rad, p.beta_mean, p.orbit.max_multiplier_modulus,
                        equilibria::verdict_label(p.orbit.verdict));
   }
 }
@@ -73,9 +72,9 @@ std::string continuation_text(const ContinuationOptions& o, const ContinuationRe
   if (!r.points.empty()) {
     const BranchPoint& a = r.points.front();
     const BranchPoint& b = r.points.back();
-    s += fmt::format("  at {}: mean error {:.4f} deg, max |mu| {:.4g} ({})\n", a.parameter, a.pointing_error_mean * deg,
+    s += fmt::format("  at {}: mean error {:.4f} deg, max |mu| {:.4g} ({})\n", a.parameter, a.pointing_error_mean * constants::deg_per_rad,
                      a.orbit.max_multiplier_modulus, equilibria::verdict_label(a.orbit.verdict));
-    s += fmt::format("  at {}: mean error {:.4f} deg, max |mu| {:.4g} ({})\n", b.parameter, b.pointing_error_mean * deg,
+    s += fmt::format("  at {}: mean error {:.4f} deg, max |mu| {:.4g} ({})\n", b.parameter, b.pointing_error_mean * constants::deg_per_rad,
                      b.orbit.max_multiplier_modulus, equilibria::verdict_label(b.orbit.verdict));
   }
   for (const Bifurcation& b : r.bifurcations) s += fmt::format("  {} at {} = {:.8g}\n", b.type, o.parameter, b.parameter);

@@ -11,7 +11,7 @@ namespace sailcone::output {
 
 namespace {
 
-ojson header(std::string_view schema) {
+ojson control_header(std::string_view schema) {
   ojson j = document_header(schema);
   j["gain_convention"] = control::gain_convention;
   return j;
@@ -24,7 +24,7 @@ ojson vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 ojson min_gain_document(const Case& c, const MinGainAnalysis& r) {
   const auto& k = c.coefficients;
   const auto& m = r.result;
-  ojson j = header("sailcone.min_gain");
+  ojson j = control_header("sailcone.min_gain");
   j["case"] = case_json(c);
   j["derived"] = derived_json(c);
   j["units"] = {{"gain", "N m/rad (k_n)"}, {"spin_ratio", "omega_no/omega_o"}, {"omega_n", "rad/s"},
@@ -111,7 +111,7 @@ ojson min_gain_document(const Case& c, const MinGainAnalysis& r) {
 }
 
 ojson branch_gain_document(const Case& c, const std::vector<control::BranchGainCurve>& curves) {
-  ojson j = header("sailcone.min_gain_branches");
+  ojson j = control_header("sailcone.min_gain_branches");
   j["case"] = case_json(c);
   j["units"] = {{"k_min", "N m/rad (k_n)"}, {"spin_ratio", "omega_no/omega_o"}, {"beta", "rad"}};
   j["method"] = "closed form k_min (controlled margins), with the Hessian's k_min as a numerical check";

@@ -69,8 +69,6 @@ ojson document_header(std::string_view schema) {
 
 namespace {
 
-ojson header(std::string_view schema) { return document_header(schema); }
-
 ojson method_json(const MethodChoice& app, bool verify, double damping_gain) {
   ojson j;
   if (app.closed_form()) {
@@ -376,7 +374,7 @@ ojson verification_failure_json(const VerificationFailure& f) {
 
 ojson verification_document(const Case& c, const VerificationResult& r) {
   const bool random = r.mode == VerifyMode::random;
-  ojson j = header("sailcone.verification");
+  ojson j = document_header("sailcone.verification");
   if (!random) j["case"] = case_json(c);
   j["mode"] = random ? "random parameter sets" : "spin grid";
   j["method"] = method_json(r.method, true, r.damping_gain);
@@ -389,14 +387,14 @@ ojson verification_document(const Case& c, const VerificationResult& r) {
 }
 
 ojson params_document(const Case& c) {
-  ojson j = header("sailcone.params");
+  ojson j = document_header("sailcone.params");
   j["case"] = case_json(c);
   j["derived"] = derived_json(c);
   return j;
 }
 
 ojson equilibria_document(const Case& c, const SpinAnalysis& a) {
-  ojson j = header("sailcone.equilibria");
+  ojson j = document_header("sailcone.equilibria");
   j["case"] = case_json(c);
   j["derived"] = derived_json(c);
   j["method"] = method_json(a.method, a.verified, a.damping_gain);
@@ -410,7 +408,7 @@ ojson equilibria_document(const Case& c, const SpinAnalysis& a) {
 
 void write_bifurcation_document(std::ostream& out, const Case& c, const BifurcationResult& r) {
   const model::Coefficients& k = c.coefficients;
-  ojson j = header("sailcone.bifurcation");
+  ojson j = document_header("sailcone.bifurcation");
   j["case"] = case_json(c);
   j["derived"] = derived_json(c);
   j["method"] = method_json(r.method, r.verified, r.damping_gain);

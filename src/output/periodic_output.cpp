@@ -11,7 +11,6 @@ namespace sailcone::output {
 
 namespace {
 
-constexpr double deg = 180.0 / constants::pi;
 
 ojson vec(const Eigen::Vector3d& v) { return ojson::array({v.x(), v.y(), v.z()}); }
 
@@ -25,9 +24,9 @@ ojson response_json(const PeriodicResponse& r) {
   j["found_from"] = r.found_from;
   j["reference_n_L"] = vec(r.reference_L);
   j["reference_source"] = r.reference_source;
-  j["pointing_error_mean_deg"] = r.pointing_error_mean * deg;
-  j["pointing_error_max_deg"] = r.pointing_error_max * deg;
-  j["pointing_error_peak_to_peak_deg"] = r.pointing_error_peak_to_peak * deg;
+  j["pointing_error_mean_deg"] = r.pointing_error_mean * constants::deg_per_rad;
+  j["pointing_error_max_deg"] = r.pointing_error_max * constants::deg_per_rad;
+  j["pointing_error_peak_to_peak_deg"] = r.pointing_error_peak_to_peak * constants::deg_per_rad;
   ojson mu = ojson::array();
   for (const auto& m : o.multipliers) mu.push_back(ojson::array({m.real(), m.imag()}));
   j["floquet_multipliers"] = std::move(mu);
@@ -44,7 +43,7 @@ ojson response_json(const PeriodicResponse& r) {
     beta.push_back(s.beta);
     phi.push_back(s.phi);
     n.push_back(vec(s.n_L));
-    err.push_back(s.pointing_error * deg);
+    err.push_back(s.pointing_error * constants::deg_per_rad);
   }
   j["samples"] = {{"t", std::move(t)}, {"beta", std::move(beta)}, {"phi", std::move(phi)}, {"n_L", std::move(n)},
                   {"pointing_error_deg", std::move(err)}};
@@ -93,7 +92,7 @@ void write_periodic_csv(std::ostream& out, const PeriodicAnalysis& a) {
   for (std::size_t i = 0; i < a.responses.size(); ++i) {
     for (const auto& s : a.responses[i].samples) {
       out << fmt::format("{},{},{},{},{},{},{},{}\n", i, s.t, s.beta, s.phi, s.n_L.x(), s.n_L.y(), s.n_L.z(),
-                         s.pointing_error * deg);
+                         s.pointing_error * constants::deg_per_rad);
     }
   }
 }
@@ -106,8 +105,8 @@ std::string periodic_text(const PeriodicAnalysis& a) {
   for (std::size_t i = 0; i < a.responses.size(); ++i) {
     const PeriodicResponse& r = a.responses[i];
     s += fmt::format("  {:<2} {:<18} {:>9.4f} {:>9.4f} {:>10.4f}  {:<11.4g}  {}{}\n", i,
-                     r.continues ? r.continues->substr(0, 18) : std::string("-"), r.pointing_error_mean * deg,
-                     r.pointing_error_max * deg, r.pointing_error_peak_to_peak * deg, r.orbit.max_multiplier_modulus,
+                     r.continues ? r.continues->substr(0, 18) : std::string("-"), r.pointing_error_mean * constants::deg_per_rad,
+                     r.pointing_error_max * constants::deg_per_rad, r.pointing_error_peak_to_peak * constants::deg_per_rad, r.orbit.max_multiplier_modulus,
                      equilibria::verdict_label(r.orbit.verdict),
                      std::find(r.found_from.begin(), r.found_from.end(), "simulation end state") != r.found_from.end()
                          ? "  (the simulation settles here)"

@@ -277,8 +277,10 @@ void classify(const ForcedSystem& sys, const PeriodicOptions& opt, PeriodicOrbit
   });
   o.trivial.clear();
   if (!sys.spin_controlled()) {
-    o.trivial.push_back(
-        "1: the spin omega_n is conserved (spin control off, no torque along n), a parameter of the response");
+    // A named string: GCC 12 at -O3 reports a false -Warray-bounds on a pushed literal this long.
+    static const std::string conserved =
+        "1: the spin omega_n is conserved (spin control off, no torque along n), a parameter of the response";
+    o.trivial.push_back(conserved);
   }
   o.max_multiplier_modulus = o.multipliers.empty() ? 0.0 : std::abs(o.multipliers.front());
   if (o.max_multiplier_modulus < 1.0 - opt.marginal_tolerance) o.verdict = equilibria::Verdict::stable;

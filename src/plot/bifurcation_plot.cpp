@@ -277,6 +277,15 @@ void run_gnuplot_two_outputs(const std::function<std::string(const std::filesyst
   svg_file.commit();
 }
 
+std::string enhanced_safe_text(std::string s) {
+  for (char& ch : s) {
+    if (ch == '_') ch = ' ';
+    if (ch == '"') ch = '\'';
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
+  }
+  return s;
+}
+
 std::string gnuplot_quote(const std::filesystem::path& p) { return quote(p); }
 
 bool plot_file_complete(const std::filesystem::path& file) {

@@ -13,18 +13,8 @@ namespace sailcone::plot {
 
 namespace {
 
-constexpr double deg = 180.0 / constants::pi;
 // Okabe-Ito: told apart with every common colour-vision deficiency.
 const char* const palette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000"};
-
-std::string plain(std::string s) {
-  for (char& ch : s) {
-    if (ch == '_') ch = ' ';  // a subscript in enhanced text
-    if (ch == '"') ch = '\'';
-    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
-  }
-  return s;
-}
 
 /// For noenhanced text: only what would end the command (quotes, control characters).
 std::string literal(std::string s) {
@@ -36,7 +26,7 @@ std::string literal(std::string s) {
 }
 
 std::string label(const PeriodicResponse& r, std::size_t i) {
-  return plain(fmt::format("#{} {} ({})", i, r.continues ? *r.continues : std::string("from the simulation"),
+  return enhanced_safe_text(fmt::format("#{} {} ({})", i, r.continues ? *r.continues : std::string("from the simulation"),
                            equilibria::verdict_label(r.orbit.verdict)));
 }
 
@@ -87,7 +77,7 @@ std::string periodic_path_script(const PeriodicAnalysis& a, const std::string& t
   const double cx = 0.5 * (lo_x + hi_x), cy = 0.5 * (lo_y + hi_y);
   const double half = std::max({0.5 * (hi_x - lo_x), 0.5 * (hi_y - lo_y), 0.05}) * 1.15;
   s << fmt::format("set title \"Periodic responses of n in L over one orbit{}: {}\" noenhanced font ',13'\n",
-                   any_settled ? " (zoomed on the one the simulation settles on)" : "", plain(title));
+                   any_settled ? " (zoomed on the one the simulation settles on)" : "", enhanced_safe_text(title));
   s << fmt::format("set size square\nset xrange [{}:{}]\nset yrange [{}:{}]\n", cx - half, cx + half, cy - half, cy + half);
   s << "set xlabel \"β cos φ [rad]   (φ = 0: toward +v)\" font ',11'\n"
        "set ylabel \"β sin φ [rad]   (φ = π/2: toward -r)\" font ',11'\n"
@@ -109,14 +99,14 @@ std::string periodic_error_script(const PeriodicAnalysis& a, const std::string& 
   s << embedded_plot_style();
   for (std::size_t i = 0; i < a.responses.size(); ++i) {
     s << fmt::format("$e{} << EOD\n", i);
-    for (const auto& p : a.responses[i].samples) s << fmt::format("{} {}\n", p.t / a.period, p.pointing_error * deg);
+    for (const auto& p : a.responses[i].samples) s << fmt::format("{} {}\n", p.t / a.period, p.pointing_error * constants::deg_per_rad);
     s << "EOD\n";
   }
   // The one the simulation settles on, when there is one (the unstable ones are tens of
   // degrees away and would flatten it); every response is in periodic.json.
   const bool any_settled = std::any_of(a.responses.begin(), a.responses.end(), settles);
   s << fmt::format("set title \"Pointing error over one period{}: {}\" noenhanced font ',13'\n",
-                   any_settled ? " of the response the simulation settles on" : "", plain(title));
+                   any_settled ? " of the response the simulation settles on" : "", enhanced_safe_text(title));
   s << "set xlabel \"t / T (orbit angle / 2π)\" font ',12'\nset ylabel \"pointing error [deg]\" font ',12'\n"
        "set key outside right top font ',10'\n";
   std::string cmd = "plot ";
@@ -141,7 +131,7 @@ void write_continuation_plot(const ContinuationResult& r, const std::string& par
     // Two columns per row: stable and unstable values (the other NaN), so each is drawn in its
     // own style and the line breaks where the verdict changes.
     // A bifurcation's own row carries both columns, so the two styles meet there.
-    auto y_of = [&](const BranchPoint& p) { return beta ? p.beta_mean : p.pointing_error_mean * deg; };
+    auto y_of = [&](const BranchPoint& p) { return beta ? p.beta_mean : p.pointing_error_mean * constants::deg_per_rad; };
     auto y_at = [&](const Bifurcation& b) {  // on the branch, between its bracketing points
       const BranchPoint& a = r.points[b.point - 1];
       const BranchPoint& c = r.points[std::min(b.point, r.points.size() - 1)];
@@ -159,7 +149,7 @@ void write_continuation_plot(const ContinuationResult& r, const std::string& par
                        st ? "NaN" : fmt::format("{}", y_of(p)));
     }
     s << "EOD\n$f << EOD\n";
-    for (const Bifurcation& b : r.bifurcations) s << fmt::format("{} {} \"{}\"\n", b.parameter, y_at(b), plain(b.type));
+    for (const Bifurcation& b : r.bifurcations) s << fmt::format("{} {} \"{}\"\n", b.parameter, y_at(b), enhanced_safe_text(b.type));
     s << "EOD\n";
     s << fmt::format("set title \"Continuation in {}: {}\" noenhanced font ',13'\n", literal(parameter), literal(title));
     s << fmt::format("set xlabel \"{}\" noenhanced font ',12'\n", literal(parameter));

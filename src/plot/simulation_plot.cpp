@@ -11,16 +11,7 @@
 namespace sailcone::plot {
 
 namespace {
-std::string plain(std::string s) {
-  std::replace(s.begin(), s.end(), '_', ' ');  // '_' is a subscript in enhanced text
-  std::replace(s.begin(), s.end(), '"', '\'');
-  // A newline or other control character would end the gnuplot command mid-title.
-  for (char& ch : s) {
-    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
-  }
-  return s;
-}
-std::string terminals(const std::string& cmd, const std::filesystem::path& png, const std::filesystem::path& svg) {
+std::string simulation_terminals(const std::string& cmd, const std::filesystem::path& png, const std::filesystem::path& svg) {
   return png_and_svg_passes(cmd, png, svg, 1400, 900, 1100, 700);
 }
 }  // namespace
@@ -38,7 +29,7 @@ std::string path_plot_script(const sim::Trajectory& tr, const std::string& title
   const auto& b = tr.samples.back();
   s << fmt::format("$start << EOD\n{} {}\nEOD\n$end << EOD\n{} {}\nEOD\n", a.beta * std::cos(a.phi), a.beta * std::sin(a.phi),
                    b.beta * std::cos(b.phi), b.beta * std::sin(b.phi));
-  s << fmt::format("set title \"Path of the sail normal in L: {}\" font ',13'\n", plain(title));
+  s << fmt::format("set title \"Path of the sail normal in L: {}\" font ',13'\n", enhanced_safe_text(title));
   s << "set size square\nset xrange [-3.3:3.3]\nset yrange [-3.3:3.3]\nunset grid\n"
        "set xlabel \"β cos φ [rad]   (φ = 0: toward +v)\" font ',11'\n"
        "set ylabel \"β sin φ [rad]   (φ = π/2: toward -r)\" font ',11'\n";
@@ -50,7 +41,7 @@ std::string path_plot_script(const sim::Trajectory& tr, const std::string& title
       "plot $path using 1:2 with lines lw 1.8 lc rgb '#1f5fa8' title 'n(t)', \\\n"
       "     $start using 1:2 with points pt 6 ps 2.5 lw 2 lc rgb '#000000' title 'start', \\\n"
       "     $end using 1:2 with points pt 4 ps 2.5 lw 2 lc rgb '#b22222' title 'end'\n";
-  s << terminals(cmd, png, svg);
+  s << simulation_terminals(cmd, png, svg);
   return s.str();
 }
 
@@ -66,7 +57,7 @@ std::string torque_plot_script(const sim::Trajectory& tr, const std::string& tit
                      (n.tau_spin_L + n.tau_damping_L).norm(), n.tau_potential_L.norm());
   }
   s << "EOD\n";
-  s << fmt::format("set title \"Torques: {}\" font ',13'\n", plain(title));
+  s << fmt::format("set title \"Torques: {}\" font ',13'\n", enhanced_safe_text(title));
   s << "set xlabel \"t [orbits]\" font ',12'\nset ylabel \"|τ| [N m]\" font ',12'\nset format y '%.1e'\n";
   const std::string cmd =
       "plot $tq using 1:2 with lines lw 1.5 lc rgb '#8b4513' title 'aerodynamic (17)', \\\n"
@@ -75,7 +66,7 @@ std::string torque_plot_script(const sim::Trajectory& tr, const std::string& tit
       "     $tq using 1:5 with lines lw 2.2 lc rgb '#000000' title 'environment total', \\\n"
       "     $tq using 1:6 with lines lw 1.8 lc rgb '#1f5fa8' title 'spin + damping (65, 66)', \\\n"
       "     $tq using 1:7 with lines lw 1.8 lc rgb '#b22222' title 'potential (70)'\n";
-  s << terminals(cmd, png, svg);
+  s << simulation_terminals(cmd, png, svg);
   return s.str();
 }
 

@@ -29,7 +29,7 @@ std::map<double, double> half_widths(std::vector<double> v) {
   return out;
 }
 
-std::string terminals(const std::string& cmd, const std::filesystem::path& png, const std::filesystem::path& svg) {
+std::string map_terminals(const std::string& cmd, const std::filesystem::path& png, const std::filesystem::path& svg) {
   return png_and_svg_passes(cmd, png, svg, 1300, 900, 1300, 900);
 }
 
@@ -88,7 +88,7 @@ std::string class_map_script(const std::vector<output::MapCell>& cells, trade::A
     ++i;
   }
   cmd += "\n";
-  s << terminals(cmd, png, svg);
+  s << map_terminals(cmd, png, svg);
   return s.str();
 }
 
@@ -143,7 +143,7 @@ std::string field_map_script(const std::vector<output::MapCell>& cells, trade::A
                                 "'black' notitle\n"
                               : "set label 'no value anywhere on this slice' at graph 0.3, graph 0.5\n"
                                 "plot $grid using 1:2 with points pt 0 notitle\n";
-  s << terminals(cmd, png, svg);
+  s << map_terminals(cmd, png, svg);
   return s.str();
 }
 
@@ -171,7 +171,7 @@ std::string torque_profile_script(const trade::TorqueProfile& p, const std::file
       "plot $t using 1:2 with lines lw 2.2 lc rgb '#1f5fa8' title 'τ_{am} aerodynamic (Eq. 17)', \\\n"
       "     $t using 1:3 with lines lw 2.2 lc rgb '#ff7f00' title 'τ_{sm} solar (Eq. 19)', \\\n"
       "     $t using 1:4 with lines lw 2.2 lc rgb '#2e8b57' title '3|τ_{gm}| gravity gradient (Eq. 24)'\n";
-  s << terminals(cmd, png, svg);
+  s << map_terminals(cmd, png, svg);
   return s.str();
 }
 

@@ -19,9 +19,8 @@
 namespace sailcone {
 namespace {
 
-constexpr double deg = 180.0 / constants::pi;
 
-nlohmann::json shipped(const std::string& name) {
+nlohmann::json shipped_config(const std::string& name) {
   std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/" + name);
   return nlohmann::json::parse(in);
 }
@@ -29,13 +28,13 @@ nlohmann::json shipped(const std::string& name) {
 /// Fig. 7's case with the control torque rotated -6 deg about n and the sun on the normal:
 /// autonomous, not conservative.
 nlohmann::json misaligned_fig7() {
-  nlohmann::json j = shipped("fig7-potential-control.json");
+  nlohmann::json j = shipped_config("fig7-potential-control.json");
   j["simulation"]["imperfections"] = {{"misalign_rotation_deg", -6.0}};
   return j;
 }
 
 TEST(Continuation, TheSunOffsetBranchPassesThroughTheFixedParameterResponses) {
-  const nlohmann::json j = shipped("fig8-robust-sun-offset-spin-error.json");
+  const nlohmann::json j = shipped_config("fig8-robust-sun-offset-spin-error.json");
   ContinuationOptions o;
   o.parameter = "simulation.imperfections.sun_offset_deg";
   o.from = 40.0;
@@ -45,7 +44,7 @@ TEST(Continuation, TheSunOffsetBranchPassesThroughTheFixedParameterResponses) {
   ASSERT_GE(r.points.size(), 3u);
   EXPECT_NEAR(r.points.front().parameter, 40.0, 1e-12);
   EXPECT_NEAR(r.points.back().parameter, o.to, 1e-9);
-  EXPECT_NEAR(r.points.front().pointing_error_mean * deg, 4.1668, 1e-3);  // the periodic response of Fig. 8
+  EXPECT_NEAR(r.points.front().pointing_error_mean * constants::deg_per_rad, 4.1668, 1e-3);  // the periodic response of Fig. 8
   EXPECT_TRUE(r.bifurcations.empty());
   // The last point against `periodic` run at 60 deg directly.
   const auto spec60 = config::parse_simulation(with_parameter(j, o.parameter, o.to), "fig8 at the end");
@@ -105,7 +104,7 @@ TEST(Continuation, AHopfPointIsWhereAPlainSweepSeesTheMultipliersLeaveTheCircle)
     ASSERT_TRUE(orbit.converged());
     const auto& z0 = orbit.nodes.front();
     const Eigen::Vector3d axis = z0.n_L.cross(Eigen::Vector3d(0.3, -0.5, 0.8)).normalized();
-    const Eigen::Vector3d n = Eigen::AngleAxisd(0.1 / deg, axis) * z0.n_L;
+    const Eigen::Vector3d n = Eigen::AngleAxisd(0.1 / constants::deg_per_rad, axis) * z0.n_L;
     const sim::State x0 = sim::initial_state(spec.plant, std::atan2(std::hypot(n.x(), n.y()), n.z()),
                                              std::atan2(-n.x(), n.y()), Eigen::Vector3d::Zero(), z0.omega_n);
     sim::IntegrationOptions io;
@@ -114,8 +113,8 @@ TEST(Continuation, AHopfPointIsWhereAPlainSweepSeesTheMultipliersLeaveTheCircle)
     const auto tr = sim::simulate(spec.plant, x0, io);
     const Eigen::Vector3d& end = tr.samples.back().snapshot.n_L;
     const double after = std::atan2(end.cross(z0.n_L).norm(), end.dot(z0.n_L));
-    if (k_d > h.parameter) EXPECT_LT(after, 0.1 / deg) << k_d;
-    else EXPECT_GT(after, 0.1 / deg) << k_d;
+    if (k_d > h.parameter) EXPECT_LT(after, 0.1 / constants::deg_per_rad) << k_d;
+    else EXPECT_GT(after, 0.1 / constants::deg_per_rad) << k_d;
   }
 }
 

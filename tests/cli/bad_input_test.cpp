@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 using Result = test::CliResult;
-Result call(const std::vector<std::string>& args) { return test::call_cli(args); }
+Result run_cli(const std::vector<std::string>& args) { return test::call_cli(args); }
 
 fs::path scratch() {
   static const fs::path dir = [] {
@@ -64,7 +64,7 @@ class BadConfigCli : public ::testing::TestWithParam<BadConfig> {};
 TEST_P(BadConfigCli, ExitsTwoNamesTheKeyAndWritesNothing) {
   const std::string path = GetParam().make_file();
   const fs::path out = scratch() / ("out_" + GetParam().name);
-  const auto r = call({"bifurcation", "--config", path, "--points", "11", "--out", out.string()});
+  const auto r = run_cli({"bifurcation", "--config", path, "--points", "11", "--out", out.string()});
   EXPECT_EQ(r.code, 2);
   const std::string expected = "sailcone: error: " + GetParam().message;
   if (GetParam().prefix_only) {
@@ -187,7 +187,7 @@ TEST(BadInputCli, UnreadableFileAsAnUnprivilegedUser) {
 TEST(BadInputCli, MonteCarloFlagsWithoutMonteCarloAreRefused) {
   const std::string cfg = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig5-type-IA-acquisition.json";
   const fs::path out = scratch() / "mc_flags";
-  const auto r = call({"simulate", cfg, "--runs", "5", "--out", out.string()});
+  const auto r = run_cli({"simulate", cfg, "--runs", "5", "--out", out.string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, "sailcone: error: --runs: applies only with --monte-carlo, got '5'\n");
   EXPECT_FALSE(fs::exists(out));
@@ -202,7 +202,7 @@ TEST(BadInputCli, ASimulationOfHoursIsRefusedBeforeAnythingIsWritten) {
   j["simulation"]["initial"]["spin_ratio"] = 1e6;
   std::ofstream(d / "fast.json") << j.dump();
   const fs::path out = d / "out";
-  const auto r = call({"simulate", (d / "fast.json").string(), "--out", out.string()});
+  const auto r = run_cli({"simulate", (d / "fast.json").string(), "--out", out.string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.rfind("sailcone: error: simulation.max_rhs_evaluations: this run needs about ", 0), 0u) << r.err;
   EXPECT_NE(r.err.find("= 1e+06 omega_o"), std::string::npos) << r.err;
@@ -210,7 +210,7 @@ TEST(BadInputCli, ASimulationOfHoursIsRefusedBeforeAnythingIsWritten) {
   // The bound is a config key, validated like any other.
   j["simulation"]["max_rhs_evaluations"] = 0;
   std::ofstream(d / "bound.json") << j.dump();
-  const auto b = call({"simulate", (d / "bound.json").string(), "--out", out.string()});
+  const auto b = run_cli({"simulate", (d / "bound.json").string(), "--out", out.string()});
   EXPECT_EQ(b.code, 2);
   EXPECT_NE(b.err.find("simulation.max_rhs_evaluations: must be in [1000, 10000000000000] [-], got 0"), std::string::npos) << b.err;
 }
@@ -218,7 +218,7 @@ TEST(BadInputCli, ASimulationOfHoursIsRefusedBeforeAnythingIsWritten) {
 TEST(BadInputCli, MessagesShowWhatWasGivenAsItWasGiven) {
   // Unexpected arguments in the order typed; a symlink loop said as such; control bytes in a
   // key shown as \xNN (an ESC would reach the terminal, a NUL would cut the message).
-  const auto extras = call({"params", "a", "b", "c"});
+  const auto extras = run_cli({"params", "a", "b", "c"});
   EXPECT_EQ(extras.code, 2);
   EXPECT_EQ(extras.err.rfind("The following arguments were not expected: a b c\n", 0), 0u) << extras.err;
   const fs::path d = scratch() / "messages";
@@ -227,11 +227,11 @@ TEST(BadInputCli, MessagesShowWhatWasGivenAsItWasGiven) {
   fs::remove(d / "loop2");
   fs::create_symlink(d / "loop2", d / "loop1");
   fs::create_symlink(d / "loop1", d / "loop2");
-  const auto loop = call({"params", "--config", (d / "loop1").string()});
+  const auto loop = run_cli({"params", "--config", (d / "loop1").string()});
   EXPECT_EQ(loop.code, 2);
   EXPECT_NE(loop.err.find("Too many levels of symbolic links"), std::string::npos) << loop.err;
   std::ofstream(d / "esc.json") << "{\"coefficients\": {\"tau\\u001b[31mam\": 1, \"x\\u0000y\": 2}}";
-  const auto esc = call({"params", "--config", (d / "esc.json").string()});
+  const auto esc = run_cli({"params", "--config", (d / "esc.json").string()});
   EXPECT_EQ(esc.code, 2);
   EXPECT_EQ(esc.err, "sailcone: error: coefficients.tau\\x1b[31mam: unknown key; did you mean 'tau_am'?\n");
 }
@@ -240,21 +240,21 @@ TEST(BadInputCli, ExistingOutputNeedsForce) {
   const fs::path out = scratch() / "existing";
   fs::create_directories(out);
   std::ofstream(out / "bifurcation.json") << "OLD";
-  const auto r = call({"bifurcation", "--points", "11", "--out", out.string()});
+  const auto r = run_cli({"bifurcation", "--points", "11", "--out", out.string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, "sailcone: error: --out: '" + (out / "bifurcation.json").string() +
                        "' exists; pass --force to replace it, or choose a new --out directory\n");
   std::ifstream in(out / "bifurcation.json");
   std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(old, "OLD");
-  EXPECT_EQ(call({"bifurcation", "--points", "11", "--out", out.string(), "--force"}).code, 0);
+  EXPECT_EQ(run_cli({"bifurcation", "--points", "11", "--out", out.string(), "--force"}).code, 0);
 }
 
 TEST(BadInputCli, WriteFailureIsExitThree) {
   // The target name is taken by a directory: the rename of the finished file fails.
   const fs::path out = scratch() / "blocked";
   fs::create_directories(out / "bifurcation.json" / "x");
-  const auto r = call({"bifurcation", "--points", "11", "--out", out.string(), "--force"});
+  const auto r = run_cli({"bifurcation", "--points", "11", "--out", out.string(), "--force"});
   EXPECT_EQ(r.code, 3);
   EXPECT_EQ(r.err.rfind("sailcone: I/O error: cannot rename to '" + (out / "bifurcation.json").string() + "'", 0), 0u) << r.err;
   // The temporary is gone: nothing half-written stays beside the outputs (the directory's

@@ -11,7 +11,7 @@
 namespace sailcone::config {
 namespace {
 
-std::string error_of(std::string_view text) {
+std::string parse_error_of(std::string_view text) {
   try {
     (void)parse_json_text(text, "config", "c.json");
   } catch (const std::invalid_argument& e) {
@@ -21,23 +21,23 @@ std::string error_of(std::string_view text) {
 }
 
 TEST(JsonReader, DuplicateKeysAreRefusedWithTheirPlace) {
-  EXPECT_EQ(error_of("{\"a\": {\"b\": 1,\n  \"b\": 2}}"),
+  EXPECT_EQ(parse_error_of("{\"a\": {\"b\": 1,\n  \"b\": 2}}"),
             "config: a.b: the key is given twice; a JSON object takes each key once ('c.json' line 2, column 6)");
   // The same key in two different objects is fine.
-  EXPECT_EQ(error_of("{\"a\": {\"b\": 1}, \"c\": {\"b\": 2}}"), "no error");
+  EXPECT_EQ(parse_error_of("{\"a\": {\"b\": 1}, \"c\": {\"b\": 2}}"), "no error");
 }
 
 TEST(JsonReader, OverflowingNumbersNameTheirKeyPath) {
-  EXPECT_EQ(error_of("{\"x\": [1, {\"y\": [0, 1e400]}]}"),
+  EXPECT_EQ(parse_error_of("{\"x\": [1, {\"y\": [0, 1e400]}]}"),
             "config: x[1].y[1]: the number 1e400 is outside the range of a double (magnitude at most about 1.8e308) "
             "('c.json' line 1, column 21)");
-  EXPECT_EQ(error_of("{\"x\": -1e309}").rfind("config: x: the number -1e309 is outside the range of a double", 0), 0u);
+  EXPECT_EQ(parse_error_of("{\"x\": -1e309}").rfind("config: x: the number -1e309 is outside the range of a double", 0), 0u);
 }
 
 TEST(JsonReader, SyntaxErrorsAndGoodText) {
-  EXPECT_NE(error_of("{\"a\": }").find("'c.json' is not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 7"),
+  EXPECT_NE(parse_error_of("{\"a\": }").find("'c.json' is not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 7"),
             std::string::npos)
-      << error_of("{\"a\": }");
+      << parse_error_of("{\"a\": }");
   const std::string good = "{\"a\": [1, 2.5, \"s\", null, true, {\"b\": -3}], \"c\": {}}";
   EXPECT_EQ(parse_json_text(good, "config", "c.json"), nlohmann::json::parse(good));
 }

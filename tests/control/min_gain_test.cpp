@@ -16,13 +16,13 @@ namespace sailcone::control {
 namespace {
 
 using equilibria::EquilibriumType;
-const auto sun = model::SunDirection::orbit_normal;
+const auto normal_sun = model::SunDirection::orbit_normal;
 
 model::Coefficients paper() { return config::default_case().coefficients; }
 
 std::string error_of(const TargetSpec& spec) {
   try {
-    (void)resolve_target(paper(), sun, spec);
+    (void)resolve_target(paper(), normal_sun, spec);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
@@ -34,21 +34,21 @@ TEST(MinGain, TargetsByTypeAndBetaBySpinAndByPointOfFig3) {
   TargetSpec by_beta;
   by_beta.type = EquilibriumType::iii_a_2;
   by_beta.beta = 0.524;
-  const Target a = resolve_target(k, sun, by_beta);
+  const Target a = resolve_target(k, normal_sun, by_beta);
   EXPECT_NEAR(a.omega_n / k.orbit_rate, -1.036, 1e-9);  // Sec. V.B, Eq. (29)
   TargetSpec by_spin;
   by_spin.type = EquilibriumType::iii_a_2;
   by_spin.cos_beta_sign = +1;
   by_spin.spin_ratio = -1.036;
-  EXPECT_NEAR(resolve_target(k, sun, by_spin).closed->beta, 0.524, 1e-9);
+  EXPECT_NEAR(resolve_target(k, normal_sun, by_spin).closed->beta, 0.524, 1e-9);
   TargetSpec by_point;
   by_point.beta = 0.524;
   by_point.phi = constants::pi;
-  EXPECT_EQ(resolve_target(k, sun, by_point).closed->type, EquilibriumType::iii_a_2);
+  EXPECT_EQ(resolve_target(k, normal_sun, by_point).closed->type, EquilibriumType::iii_a_2);
   TargetSpec type_i;
   type_i.type = EquilibriumType::i_a;
   type_i.spin_ratio = 0.5;
-  EXPECT_EQ(resolve_target(k, sun, type_i).n_L, model::o_hat_L);
+  EXPECT_EQ(resolve_target(k, normal_sun, type_i).n_L, model::o_hat_L);
 }
 
 TEST(MinGain, AGainAHairFromTheBranchEndIsNotADisagreement) {
@@ -59,12 +59,12 @@ TEST(MinGain, AGainAHairFromTheBranchEndIsNotADisagreement) {
   TargetSpec spec;
   spec.type = EquilibriumType::iii_a_2;
   spec.beta = 0.524e-5;
-  const MinGainResult r = min_gain(k, sun, resolve_target(k, sun, spec), 3e-3);
+  const MinGainResult r = min_gain(k, normal_sun, resolve_target(k, normal_sun, spec), 3e-3);
   EXPECT_LT(r.k_min, 1e-9 * k.torque_scale());
   EXPECT_TRUE(r.agree);
   // At Fig. 7's target the relative 1e-6 still decides.
   spec.beta = 0.524;
-  EXPECT_TRUE(min_gain(k, sun, resolve_target(k, sun, spec), 3e-3).agree);
+  EXPECT_TRUE(min_gain(k, normal_sun, resolve_target(k, normal_sun, spec), 3e-3).agree);
 }
 
 // The library names the fields of TargetSpec; the CLI maps them to its flags (tests/cli).
@@ -96,7 +96,7 @@ TEST(MinGain, AlreadyStableTargetNeedsNoGain) {
   s.type = EquilibriumType::iii_a_1;
   s.cos_beta_sign = -1;
   s.spin_ratio = -1.036;  // Fig. 6's stable equilibrium
-  const auto r = min_gain(paper(), sun, resolve_target(paper(), sun, s), 3e-3);
+  const auto r = min_gain(paper(), normal_sun, resolve_target(paper(), normal_sun, s), 3e-3);
   EXPECT_EQ(r.k_min, 0.0);
   EXPECT_EQ(r.k_min_hessian, 0.0);
   EXPECT_EQ(r.k_min_eigen, 0.0);
@@ -108,8 +108,8 @@ TEST(MinGain, GlobalPictureFindsOtherStableEquilibria) {
   TargetSpec s;
   s.type = EquilibriumType::iii_a_2;
   s.beta = 0.524;
-  const Target t = resolve_target(paper(), sun, s);
-  const auto g = global_picture(paper(), sun, t, 1e-4, 3e-3);
+  const Target t = resolve_target(paper(), normal_sun, s);
+  const auto g = global_picture(paper(), normal_sun, t, 1e-4, 3e-3);
   ASSERT_TRUE(g.target_index.has_value());
   EXPECT_TRUE(g.target_stable);
   EXPECT_GE(g.stable_count, 2u);
@@ -124,13 +124,13 @@ TEST(MinGain, UniqueStableGainForIAAtHalfOrbitRate) {
   TargetSpec s;
   s.type = EquilibriumType::i_a;
   s.spin_ratio = 0.5;
-  const Target t = resolve_target(paper(), sun, s);
-  const auto r = min_gain(paper(), sun, t, 3e-3);
-  const auto u = unique_stable_gain(paper(), sun, t, 3e-3, 1e-7, 1e-2);
+  const Target t = resolve_target(paper(), normal_sun, s);
+  const auto r = min_gain(paper(), normal_sun, t, 3e-3);
+  const auto u = unique_stable_gain(paper(), normal_sun, t, 3e-3, 1e-7, 1e-2);
   ASSERT_TRUE(u.gain.has_value());
   EXPECT_GE(*u.gain, r.k_min * (1 - 1e-6));
-  EXPECT_TRUE(global_picture(paper(), sun, t, *u.gain * 1.01, 3e-3).target_only_stable());
-  EXPECT_FALSE(global_picture(paper(), sun, t, r.k_min * 0.5, 3e-3).target_only_stable());
+  EXPECT_TRUE(global_picture(paper(), normal_sun, t, *u.gain * 1.01, 3e-3).target_only_stable());
+  EXPECT_FALSE(global_picture(paper(), normal_sun, t, r.k_min * 0.5, 3e-3).target_only_stable());
 }
 
 TEST(MinGain, AlongBranchesClosedFormEqualsHessian) {

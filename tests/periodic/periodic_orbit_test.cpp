@@ -30,9 +30,6 @@
 namespace sailcone::periodic {
 namespace {
 
-constexpr double pi = constants::pi;
-constexpr double deg = 180.0 / pi;
-
 double angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
 sim::State full_state(const sim::Plant& p, const ReducedState& z) {
@@ -85,10 +82,10 @@ TEST(PeriodicOrbit, Fig8ResponseIsTheSteadyStateOfALongSimulation) {
   }
   s.mean /= static_cast<double>(count);
   EXPECT_EQ(count, samples.size());
-  EXPECT_NEAR(p.mean * deg, s.mean * deg, 0.01);                        // [deg] issue 12: to 0.01 deg
-  EXPECT_NEAR((p.max - p.min) * deg, (s.max - s.min) * deg, 0.01);      // [deg] the ripple
-  EXPECT_NEAR(p.mean * deg, 4.17, 0.3);                                 // Fig. 8: "about 4 deg"
-  EXPECT_LT((p.max - p.min) * deg, 2.0);                                // Fig. 8: ripple below 2 deg
+  EXPECT_NEAR(p.mean * constants::deg_per_rad, s.mean * constants::deg_per_rad, 0.01);                        // [deg] issue 12: to 0.01 deg
+  EXPECT_NEAR((p.max - p.min) * constants::deg_per_rad, (s.max - s.min) * constants::deg_per_rad, 0.01);      // [deg] the ripple
+  EXPECT_NEAR(p.mean * constants::deg_per_rad, 4.17, 0.3);                                 // Fig. 8: "about 4 deg"
+  EXPECT_LT((p.max - p.min) * constants::deg_per_rad, 2.0);                                // Fig. 8: ripple below 2 deg
   // A simulation started on the response stays on it (to integration accuracy).
   sim::IntegrationOptions io = spec.integration;
   io.duration_orbits = 3.0;
@@ -113,7 +110,7 @@ Linearized fig7_unperturbed(double spin_gain) {
   sim::Plant p{k, sim::axisymmetric_inertia(k.inertia_normal, k.inertia_transverse), {}, {}};
   p.controls.damping_gain = 3e-3;
   p.controls.potential_gain = 1e-4;
-  p.controls.target_L = model::normal_from_angles(0.524, pi);
+  p.controls.target_L = model::normal_from_angles(0.524, constants::pi);
   p.controls.spin_gain = spin_gain;
   p.controls.spin_setpoint = -1.036 * k.orbit_rate;
   const auto eqs = numeric::numerical_equilibria(k, model::SunDirection::orbit_normal, p.controls.spin_setpoint, 3e-3, {},
@@ -175,8 +172,8 @@ TEST(PeriodicOrbit, FloquetVerdictsAgreeWithSimulatedKicksOn200RandomCases) {
     // Three potential gains, so the unperturbed equilibria are found once per gain and spin mode.
     static constexpr double gains[] = {3e-5, 1e-4, 3e-4};
     p.controls.potential_gain = gains[static_cast<int>(3.0 * u(rng)) % 3];
-    p.imperfections.sun_offset = 20.0 / deg * u(rng);
-    p.imperfections.misalign_rotation = (16.0 * u(rng) - 8.0) / deg;
+    p.imperfections.sun_offset = 20.0 / constants::deg_per_rad * u(rng);
+    p.imperfections.misalign_rotation = (16.0 * u(rng) - 8.0) / constants::deg_per_rad;
     if (p.controls.spin_gain > 0.0) p.imperfections.spin_setpoint_error = 0.3 * u(rng);
     // Start from a random equilibrium of the unperturbed, controlled case: most are unstable.
     static std::map<double, std::vector<numeric::NumericalEquilibrium>> cache;
@@ -199,7 +196,7 @@ TEST(PeriodicOrbit, FloquetVerdictsAgreeWithSimulatedKicksOn200RandomCases) {
     // The kick: n turned by 0.1 deg about a random tangent axis.
     const ReducedState& z0 = o.nodes.front();
     const Eigen::Vector3d axis = z0.n_L.cross(Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5)).normalized();
-    const double kick = 0.1 / deg;
+    const double kick = 0.1 / constants::deg_per_rad;
     ReducedState z = z0;
     z.n_L = Eigen::AngleAxisd(kick, axis) * z0.n_L;
     z.omega_BL_L = z0.omega_BL_L - z.n_L.dot(z0.omega_BL_L) * z.n_L;
@@ -229,7 +226,7 @@ TEST(PeriodicOrbit, NoSingularityAtThePoles) {
   const auto k = config::default_case().coefficients;
   sim::Plant p{k, sim::axisymmetric_inertia(k.inertia_normal, k.inertia_transverse), {}, {}};
   p.controls.damping_gain = 3e-3;
-  p.imperfections.sun_offset = 20.0 / deg;
+  p.imperfections.sun_offset = 20.0 / constants::deg_per_rad;
   const ForcedSystem sys(p);
   for (const double z : {1.0, -1.0}) {
     const PeriodicOrbit o = refine_periodic_orbit(sys, {{Eigen::Vector3d(0.0, 0.0, z), Eigen::Vector3d::Zero(), 1.5 * k.orbit_rate}});

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -18,6 +19,9 @@
 namespace sailcone::config {
 
 /// Largest config file accepted [bytes].
+/// The open end of a range read by ranged_number (a key with no upper or lower bound).
+inline constexpr double unbounded = std::numeric_limits<double>::infinity();
+
 inline constexpr std::size_t max_config_bytes = 16u << 20;
 
 /// Throws std::invalid_argument("PATH: MSG").

@@ -84,6 +84,10 @@ void run_gnuplot_two_outputs(const std::function<std::string(const std::filesyst
 /// whole (a full disk or a killed gnuplot leaves a file cut short).
 [[nodiscard]] bool plot_file_complete(const std::filesystem::path& file);
 
+/// Text safe inside a double-quoted enhanced-text title: '_' (a subscript) becomes a space,
+/// '"' becomes ', and control characters (which would end the command) become spaces.
+[[nodiscard]] std::string enhanced_safe_text(std::string s);
+
 /// ' quoted for gnuplot.
 [[nodiscard]] std::string gnuplot_quote(const std::filesystem::path& p);
 
