@@ -134,7 +134,7 @@ class Shooter {
   ReducedState propagate(const ReducedState& z, double u0, double u1) const {
     Plain x{};
     Eigen::Map<Vector7>(x.data()) = sys_.to_vector(z);
-    integrate_dopri5(PlainRhs{&sys_}, x, u0, u1, opt_.absolute_tolerance, opt_.relative_tolerance);
+    integrate_dopri5(PlainRhs{&sys_}, x, u0, u1, opt_.absolute_tolerance * loosen_, opt_.relative_tolerance * loosen_);
     return sys_.from_vector(plain_vector(x));
   }
 
@@ -157,7 +157,8 @@ class Shooter {
       const Vector7 minus = sys_.to_vector(from.point(c));
       Eigen::Map<Vector7>(a.data() + 7 * (j + 1)) = (plus - minus) / (2.0 * h);
     }
-    integrate_dopri5(AugmentedRhs{&sys_, dim_}, a, u0, u1, opt_.absolute_tolerance, opt_.relative_tolerance);
+    integrate_dopri5(AugmentedRhs{&sys_, dim_}, a, u0, u1, opt_.absolute_tolerance * loosen_,
+                     opt_.relative_tolerance * loosen_);
     const Vector7 x = Eigen::Map<const Vector7>(a.data());
     s.end = sys_.from_vector(x);
     s.finite = x.allFinite();
@@ -198,28 +199,86 @@ class Shooter {
     return c;
   }
 
+  /// Newton with a reused (chord) Jacobian: the segment Jacobians cost 2 dim + 1 right-hand
+  /// sides per stage and the plain residual 1, so after a Jacobian step the next steps reuse
+  /// its factorization for as long as each one still halves the residual. The
+  /// integrator's tolerances follow the residual (follow_residual). The monodromy is always
+  /// evaluated at the converged nodes, to the full tolerances.
   PeriodicOrbit solve(std::vector<ReducedState> z) const {
     const int m = nodes();
     const int d = dim_;
     PeriodicOrbit orbit;
     orbit.subharmonic = opt_.subharmonic;
     orbit.period = opt_.subharmonic * sys_.period();
+    orbit.nodes = z;
     std::vector<Segment> seg;
-    for (int it = 0;; ++it) {
-      const std::vector<Chart> ch = charts(z);
-      if (!evaluate(ch, true, seg)) {
+    bool with_jacobian = true;  // whether seg holds the Jacobians at z
+    Eigen::FullPivLU<Eigen::MatrixXd> lu;
+    auto stack = [&](const std::vector<Segment>& s) {
+      Eigen::VectorXd r(m * d);
+      for (int i = 0; i < m; ++i) r.segment(i * d, d) = s[static_cast<std::size_t>(i)].residual;
+      return r;
+    };
+    auto factor = [&]() {
+      Eigen::MatrixXd j = Eigen::MatrixXd::Zero(m * d, m * d);
+      for (int i = 0; i < m; ++i) {
+        j.block(i * d, i * d, d, d) += seg[static_cast<std::size_t>(i)].jacobian;
+        j.block(i * d, ((i + 1) % m) * d, d, d) -= Eigen::MatrixXd::Identity(d, d);
+      }
+      lu.compute(j);
+    };
+    int jacobians = 0;
+    Eigen::VectorXd r;
+    double res = 0.0;
+    // with_jacobian: seg holds the Jacobians at z; tight: it was integrated to the options'
+    // own tolerances (only such a residual can say "converged").
+    bool tight = true;
+    auto jacobian_at = [&](double expected) {
+      if (expected <= opt_.tolerance) tighten();
+      else follow_residual(expected);
+      if (!evaluate(charts(z), true, seg)) return false;
+      with_jacobian = true;
+      tight = loosen_ <= 1.0;
+      ++jacobians;
+      factor();
+      r = stack(seg);
+      res = r.lpNorm<Eigen::Infinity>();
+      return true;
+    };
+    // The first residual at the loosest tolerance; again, tighter, when it is small.
+    follow_residual(1.0);
+    double used = loosen_;
+    for (;;) {
+      if (!evaluate(charts(z), false, seg)) {
         orbit.termination = Termination::diverged;
-        orbit.iterations = it;
-        orbit.nodes = z;
         return orbit;
       }
-      Eigen::VectorXd r(m * d);
-      for (int i = 0; i < m; ++i) r.segment(i * d, d) = seg[static_cast<std::size_t>(i)].residual;
-      const double res = r.lpNorm<Eigen::Infinity>();
+      r = stack(seg);
+      res = r.lpNorm<Eigen::Infinity>();
+      used = loosen_;
+      follow_residual(res);
+      if (loosen_ >= used) break;
+    }
+    with_jacobian = false;
+    tight = used <= 1.0;
+    if (res > opt_.tolerance && !jacobian_at(res)) {
+      orbit.termination = Termination::diverged;
+      return orbit;
+    }
+    for (int it = 0;; ++it) {
       orbit.newton_residual = res;
       orbit.iterations = it;
-      if (opt_.trace) opt_.trace(it, res);
       orbit.nodes = z;
+      if (opt_.trace) opt_.trace(it, res);
+      if (res <= opt_.tolerance && !(with_jacobian && tight)) {
+        // Converged on a plain (or loose) residual: the Jacobians and the monodromy at these
+        // nodes, to the full tolerances.
+        if (!jacobian_at(0.0)) {
+          orbit.termination = Termination::diverged;
+          return orbit;
+        }
+        orbit.newton_residual = res;
+      }
       if (res <= opt_.tolerance) {
         orbit.termination = Termination::converged;
         Eigen::MatrixXd mono = Eigen::MatrixXd::Identity(d, d);
@@ -227,42 +286,75 @@ class Shooter {
         orbit.monodromy = mono;
         return orbit;
       }
-      if (it >= opt_.max_iterations) {
+      // max_iterations bounds the Jacobian evaluations (Newton steps); the chord steps between
+      // them are cheap, and bounded as well.
+      if (jacobians > opt_.max_iterations || it >= 4 * opt_.max_iterations) {
         orbit.termination = Termination::no_convergence;
         return orbit;
       }
-      Eigen::MatrixXd j = Eigen::MatrixXd::Zero(m * d, m * d);
-      for (int i = 0; i < m; ++i) {
-        j.block(i * d, i * d, d, d) += seg[static_cast<std::size_t>(i)].jacobian;
-        j.block(i * d, ((i + 1) % m) * d, d, d) -= Eigen::MatrixXd::Identity(d, d);
-      }
-      const Eigen::VectorXd step = j.fullPivLu().solve(-r);
+      const Eigen::VectorXd step = lu.solve(-r);
       if (!step.allFinite()) {
         orbit.termination = Termination::no_convergence;
         return orbit;
       }
+      const std::vector<Chart> ch = charts(z);
+      follow_residual(res);
       // Backtracking: the full step unless it makes the matching worse.
       double lambda = 1.0;
       std::vector<ReducedState> trial(z.size());
+      std::vector<Segment> ts;
+      double tr = std::numeric_limits<double>::infinity();
+      bool ok = false;
       for (int k = 0; k < 10; ++k, lambda *= 0.5) {
         for (int i = 0; i < m; ++i) {
           trial[static_cast<std::size_t>(i)] = ch[static_cast<std::size_t>(i)].point(lambda * step.segment(i * d, d));
         }
-        std::vector<Segment> ts;
         if (!evaluate(charts(trial), false, ts)) continue;
-        double tr = 0.0;
+        ok = true;
+        tr = 0.0;
         for (const Segment& s : ts) tr = std::max(tr, s.residual.lpNorm<Eigen::Infinity>());
         if (tr < res) break;
       }
+      const bool contracted = ok && lambda == 1.0 && tr <= 0.5 * res;
       z = trial;
+      if (contracted) {
+        seg = ts;
+        with_jacobian = false;
+        tight = loosen_ <= 1.0;
+        r = stack(seg);
+        res = tr;
+        continue;
+      }
+      // A poor step: a fresh Jacobian at the new nodes.
+      if (!jacobian_at(ok ? tr : res)) {
+        orbit.termination = Termination::diverged;
+        orbit.nodes = z;
+        return orbit;
+      }
     }
   }
 
  private:
+  /// Inexact Newton: far from the solution the matching conditions and their Jacobian need
+  /// only a few digits, so the integrator's tolerances follow the residual (1e-3 of it, at
+  /// most 1e-6 relative) and reach the options' own once it is below 1e-8. The dopri5 step
+  /// count goes as tol^(-1/5): the first iterations cost ~10x less.
+  /// Near convergence the plain residuals go to 1/10 of the options' tolerances: with error
+  /// control on the 7 state components only they are less accurate than the variational
+  /// integration (error control on all 42), and on a strongly unstable response their
+  /// rounding would otherwise stall Newton at ~3e-11.
+  void follow_residual(double res) const {
+    const double lo = 0.1 * opt_.relative_tolerance;
+    const double rtol = std::clamp(1e-3 * res, lo, std::max(lo, 1e-6));
+    loosen_ = rtol / opt_.relative_tolerance;
+  }
+  void tighten() const { loosen_ = 1.0; }
+
   const ForcedSystem& sys_;
   PeriodicOptions opt_;
   int dim_;
   double w_o_;
+  mutable double loosen_ = 1.0;  ///< [-] the tolerance factor of the current evaluation
 };
 
 void classify(const ForcedSystem& sys, const PeriodicOptions& opt, PeriodicOrbit& o) {
