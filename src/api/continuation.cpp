@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -42,7 +43,72 @@ class Continuer {
 
   /// Newton on the shooting equations plus, when `tangent` is given, the arclength
   /// condition t . (X - X_pred) = 0; else at fixed q. Returns the solved point or nothing.
-  std::optional<State> correct(std::vector<ReducedState> nodes, double q, const Eigen::VectorXd* tangent) const {
+  std::optional<State> correct(std::vector<ReducedState> nodes, double q, const Eigen::VectorXd* tangent,
+                               const State* chord = nullptr) const {
+    if (chord) {
+      if (auto s = chord_correct(nodes, q, tangent, *chord)) return s;
+    }
+    return newton_correct(std::move(nodes), q, tangent);
+  }
+
+  /// The corrector with the previous point's Jacobian, factorized once: each iteration costs
+  /// one plain residual instead of the variational equations. Gives up (for Newton) as soon as
+  /// an iteration cuts the residual by less than half; the Jacobian, multipliers and d R/d q
+  /// are evaluated fresh at the converged point.
+  std::optional<State> chord_correct(std::vector<ReducedState> nodes, double q, const Eigen::VectorXd* tangent,
+                                     const State& base) const {
+    const double q_pred = q;
+    const int n = static_cast<int>(nodes.size()) * dim_;
+    if (base.j_y.rows() != n) return std::nullopt;
+    Eigen::MatrixXd a;
+    if (tangent) {
+      a.resize(n + 1, n + 1);
+      a.topLeftCorner(n, n) = base.j_y;
+      a.topRightCorner(n, 1) = base.j_q;
+      a.bottomLeftCorner(1, n) = tangent->head(n).transpose();
+      a(n, n) = (*tangent)(n);
+    } else {
+      a = base.j_y;
+    }
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);
+    Eigen::VectorXd moved = Eigen::VectorXd::Zero(n);
+    double last = std::numeric_limits<double>::infinity();
+    for (int it = 0; it < 12; ++it) {
+      const auto s = spec(q);
+      const ForcedSystem sys(s.plant);
+      const auto e = periodic::shooting_equations(sys, nodes, opt_.solver, false);
+      if (!e.finite) return std::nullopt;
+      const double res = e.residual.lpNorm<Eigen::Infinity>();
+      if (res <= opt_.solver.tolerance) {
+        const auto full = periodic::shooting_equations(sys, nodes, opt_.solver, true);
+        if (!full.finite || full.residual.lpNorm<Eigen::Infinity>() > opt_.solver.tolerance) return std::nullopt;
+        return State{nodes, q, periodic::orbit_at(sys, nodes, full, opt_.solver), full.jacobian,
+                     parameter_derivative(nodes, q)};
+      }
+      if (!(res < 0.5 * last)) return std::nullopt;
+      last = res;
+      Eigen::VectorXd delta;
+      double dq = 0.0;
+      if (tangent) {
+        Eigen::VectorXd rhs(n + 1);
+        rhs.head(n) = -e.residual;
+        rhs(n) = -(tangent->head(n).dot(moved) + (*tangent)(n) * (q - q_pred));
+        const Eigen::VectorXd x = lu.solve(rhs);
+        delta = x.head(n);
+        dq = x(n);
+      } else {
+        delta = lu.solve(-e.residual);
+      }
+      if (!delta.allFinite() || !std::isfinite(dq)) return std::nullopt;
+      nodes = periodic::displace_nodes(sys, nodes, delta);
+      moved += delta;
+      q += dq;
+      if (std::abs(parameter(q) - parameter(q_pred)) > 0.5 * std::abs(span_)) return std::nullopt;
+    }
+    return std::nullopt;
+  }
+
+  std::optional<State> newton_correct(std::vector<ReducedState> nodes, double q, const Eigen::VectorXd* tangent) const {
     const double q_pred = q;
     const int n = static_cast<int>(nodes.size()) * dim_;
     Eigen::VectorXd moved = Eigen::VectorXd::Zero(n);  // displacement from the prediction
@@ -115,7 +181,7 @@ class Continuer {
     const int n = static_cast<int>(t.size()) - 1;
     const ForcedSystem sys(spec(from.q).plant);
     const auto predicted = periodic::displace_nodes(sys, from.nodes, ds * t.head(n));
-    return correct(predicted, from.q + ds * t(n), &t);
+    return correct(predicted, from.q + ds * t(n), &t, &from);
   }
 
   int dim_ = 4;
@@ -210,27 +276,52 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
     c.dim_ = periodic::shooting_dimension(sys);
     r.autonomous = sys.autonomous();
   }
-  // The response to follow: the one the config's simulation settles on, else the first stable.
-  PeriodicAnalysisOptions po;
-  po.solver = options.solver;
-  const PeriodicAnalysis a = periodic_responses(start_spec, po);
-  if (a.responses.empty()) {
-    throw std::invalid_argument(fmt::format("{}: no periodic response to continue at {} = {}", origin, options.parameter,
-                                            options.from));
+  std::optional<State> cur;
+  if (!options.start_nodes.empty()) {
+    cur = c.correct(options.start_nodes, 0.0, nullptr);
+    if (cur) {
+      r.start = "the given response";
+      // As the analysis measures it: the metrics' reference, else the given node 0.
+      r.reference_L = start_spec.reference_given ? start_spec.metrics.reference_L : options.start_nodes.front().n_L;
+    }
   }
-  auto pick = std::find_if(a.responses.begin(), a.responses.end(), [](const PeriodicResponse& x) {
-    return std::find(x.found_from.begin(), x.found_from.end(), "simulation end state") != x.found_from.end();
-  });
-  if (pick == a.responses.end()) {
-    pick = std::find_if(a.responses.begin(), a.responses.end(),
-                        [](const PeriodicResponse& x) { return x.orbit.verdict == equilibria::Verdict::stable; });
+  if (!cur) {
+    // The response to follow: the one the config's simulation settles on (or the target's),
+    // else the first stable.
+    PeriodicAnalysisOptions po;
+    po.solver = options.solver;
+    po.from_simulation = !options.start_at_target;
+    const PeriodicAnalysis a = periodic_responses(start_spec, po);
+    if (a.responses.empty()) {
+      throw std::invalid_argument(fmt::format("{}: no periodic response to continue at {} = {}", origin, options.parameter,
+                                              options.from));
+    }
+    auto pick = a.responses.end();
+    if (options.start_at_target) {
+      const Eigen::Vector3d& target = start_spec.plant.controls.target_L;
+      double best = -2.0;
+      for (auto it = a.responses.begin(); it != a.responses.end(); ++it) {
+        if (it->continues_n_L && it->continues_n_L->dot(target) > best) {
+          best = it->continues_n_L->dot(target);
+          pick = it;
+        }
+      }
+    }
+    if (pick == a.responses.end()) {
+      pick = std::find_if(a.responses.begin(), a.responses.end(), [](const PeriodicResponse& x) {
+        return std::find(x.found_from.begin(), x.found_from.end(), "simulation end state") != x.found_from.end();
+      });
+    }
+    if (pick == a.responses.end()) {
+      pick = std::find_if(a.responses.begin(), a.responses.end(),
+                          [](const PeriodicResponse& x) { return x.orbit.verdict == equilibria::Verdict::stable; });
+    }
+    if (pick == a.responses.end()) pick = a.responses.begin();
+    r.start = fmt::format("the response {} ({})", pick->continues ? "continued from " + *pick->continues : "of the simulation",
+                          pick->found_from.front());
+    r.reference_L = pick->reference_L;
+    cur = c.correct(pick->orbit.nodes, 0.0, nullptr);
   }
-  if (pick == a.responses.end()) pick = a.responses.begin();
-  r.start = fmt::format("the response {} ({})", pick->continues ? "continued from " + *pick->continues : "of the simulation",
-                        pick->found_from.front());
-  r.reference_L = pick->reference_L;
-
-  std::optional<State> cur = c.correct(pick->orbit.nodes, 0.0, nullptr);
   if (!cur) throw std::runtime_error("continue: Newton failed at the start of the branch");
   auto record = [&](const State& s) {
     const ForcedSystem sys(c.spec(s.q).plant);
@@ -262,7 +353,7 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
       continue;
     }
     if (next->q > 1.0 - 1e-4) {  // the arclength condition lands q near 1, not on it: pin it
-      auto pinned = c.correct(next->nodes, 1.0, nullptr);
+      auto pinned = c.correct(next->nodes, 1.0, nullptr, &*next);
       if (pinned) next = pinned;
     }
     const Eigen::VectorXd t_next = c.tangent(*next, &t);
@@ -273,6 +364,16 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
       // Bisection in arclength from cur along t.
       double lo = 0.0, hi = h;
       std::optional<State> at = next;
+      State before = *cur;
+      // The test function: the tangent's parameter component for a fold; for a change of
+      // stability |mu| - 1 of the multiplier that crosses (the k-th largest, k the smaller
+      // unstable count).
+      const int k_cross = std::min(unstable_count(cur->orbit, tol), unstable_count(next->orbit, tol));
+      auto test_function = [&](const State& x) {
+        if (fold) return c.tangent(x, &t)(n);
+        const auto& mu = x.orbit.multipliers;
+        return static_cast<std::size_t>(k_cross) < mu.size() ? std::abs(mu[static_cast<std::size_t>(k_cross)]) - 1.0 : 0.0;
+      };
       for (int k = 0; k < 10; ++k) {
         const double mid = 0.5 * (lo + hi);
         auto m = c.step(*cur, t, mid);
@@ -284,14 +385,26 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
           at = m;
         } else {
           lo = mid;
+          before = *m;
         }
       }
-      r.bifurcations.push_back({fold ? std::string("fold") : crossing_type(at->orbit, r.autonomous), c.parameter(at->q),
+      // Within the last bracket, the parameter where the test function is zero by linear
+      // interpolation: second order in the bracket's width, not first.
+      double located = c.parameter(at->q);
+      const double f0 = test_function(before), f1 = test_function(*at);
+      if (std::isfinite(f0) && std::isfinite(f1) && f0 != f1 && f0 * f1 <= 0.0) {
+        located = c.parameter(before.q + (at->q - before.q) * f0 / (f0 - f1));
+      }
+      r.bifurcations.push_back({fold ? std::string("fold") : crossing_type(at->orbit, r.autonomous), located,
                                 r.points.size(), at->orbit.multipliers});
     }
     cur = next;
     t = t_next;
     record(*cur);
+    if (options.stop_at_first_bifurcation && !r.bifurcations.empty()) {
+      r.stop_reason = "stopped at the first bifurcation";
+      break;
+    }
     ds = std::min(ds_max, ds * 1.3);
   }
   return r;

@@ -8,7 +8,8 @@
 //    responses are equilibria and this is a Hopf point (mu = exp(lambda T): a complex pair of
 //    eigenvalues through the imaginary axis).
 // Each is located by bisection in arclength between the two branch points that bracket it,
-// to 1/1024 of that step.
+// to 1/1024 of that step, then by linear interpolation of the test function (the tangent's
+// parameter component, or |mu| - 1 of the crossing multiplier) within the last bracket.
 #pragma once
 
 #include <cstddef>
@@ -27,6 +28,15 @@ struct ContinuationOptions {
   double to = 0.0;
   std::size_t max_points = 200;   ///< [-] 2 to 10000 branch points
   periodic::PeriodicOptions solver;
+  /// The response to follow. Empty: the one the config's simulation settles on (else the first
+  /// stable one) of a full periodic analysis at `from`; given: Newton from these nodes (a
+  /// response of a neighbouring config) at `from`, with the analysis only if that fails.
+  std::vector<periodic::ReducedState> start_nodes;
+  /// Start on the response that continues the unperturbed equilibrium nearest the control
+  /// target (controls.target_L), not the simulation's.
+  bool start_at_target = false;
+  /// Stop at the first bifurcation found (once it is located).
+  bool stop_at_first_bifurcation = false;
   void validate() const;          ///< throws std::invalid_argument naming the field
 };
 
