@@ -83,6 +83,7 @@ add_library(sailcone
   src/api/simulation_run.cpp
   src/api/periodic_analysis.cpp
   src/api/continuation.cpp
+  src/api/min_damping.cpp
   src/api/spin_analysis.cpp
   src/api/trade_study.cpp
   src/api/verification_run.cpp
@@ -130,11 +131,13 @@ add_library(sailcone
   src/output/trade_output.cpp
   src/output/periodic_output.cpp
   src/output/continuation_output.cpp
+  src/output/min_damping_output.cpp
   src/plot/bifurcation_plot.cpp
   src/plot/min_gain_plot.cpp
   src/plot/simulation_plot.cpp
   src/plot/trade_maps.cpp
   src/plot/periodic_plot.cpp
+  src/plot/min_damping_plot.cpp
   src/sim/attitude_dynamics.cpp
   src/sim/metrics.cpp
   src/sim/monte_carlo.cpp
@@ -183,6 +186,7 @@ add_library(sailcone_command_line STATIC
   src/cli/trade_command.cpp
   src/cli/periodic_command.cpp
   src/cli/continue_command.cpp
+  src/cli/min_damping_command.cpp
   src/cli/verify_command.cpp
 )
 target_link_libraries(sailcone_command_line

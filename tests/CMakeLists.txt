@@ -40,6 +40,7 @@ add_executable(sailcone_tests
   periodic/periodic_orbit_test.cpp
   api/periodic_analysis_test.cpp
   api/continuation_test.cpp
+  api/min_damping_test.cpp
   output/periodic_output_test.cpp
   model/solar_force_test.cpp
   model/atmosphere_test.cpp

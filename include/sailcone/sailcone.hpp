@@ -12,6 +12,9 @@
 //   sailcone::robust_gain(case, analysis, RobustGainOptions)         adds the robust gain
 //   sailcone::simulate(spec), sailcone::monte_carlo(spec, options)   -> SimulationResult, MonteCarloRun
 //   sailcone::trade_study(config, TradeStudyOptions)                 -> TradeStudyResult
+//   sailcone::periodic_responses(spec, PeriodicAnalysisOptions)      -> PeriodicAnalysis
+//   sailcone::continue_response(config, origin, ContinuationOptions) -> ContinuationResult
+//   sailcone::minimum_damping_gain(config, origin, MinDampingOptions)-> MinDampingResult
 // Options have validate() (throws std::invalid_argument naming the field, the range and the
 // value) and is_valid(). SI units and radians throughout; spins as omega_no/omega_o.
 #pragma once
@@ -19,9 +22,12 @@
 #include "sailcone/api/bifurcation_curves.hpp"
 #include "sailcone/api/bifurcation_sweep.hpp"
 #include "sailcone/api/cases.hpp"
+#include "sailcone/api/continuation.hpp"
 #include "sailcone/api/equilibrium_table.hpp"
 #include "sailcone/api/method.hpp"
+#include "sailcone/api/min_damping.hpp"
 #include "sailcone/api/min_gain_analysis.hpp"
+#include "sailcone/api/periodic_analysis.hpp"
 #include "sailcone/api/simulation_run.hpp"
 #include "sailcone/api/spin_analysis.hpp"
 #include "sailcone/api/trade_study.hpp"

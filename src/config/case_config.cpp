@@ -67,7 +67,7 @@ constexpr std::array<std::string_view, 6> top_keys{"description", "sun_direction
 
 std::string format_number(double v) { return fmt::format("{}", v); }
 
-std::string range_text(const NumberKey& k) {
+std::string key_range_text(const NumberKey& k) {
   const std::string unit = k.unit.empty() ? "" : fmt::format(" [{}]", k.unit);
   if (std::isinf(k.hi)) {
     return fmt::format("must be {} {}{}", k.lo_inclusive ? ">=" : ">", format_number(k.lo), unit);
@@ -108,7 +108,7 @@ std::optional<double> number(const json& obj, std::string_view path,
   const std::string full = fmt::format("{}.{}", path, name);
   const auto it = obj.find(name);
   if (it == obj.end()) {
-    if (spec->required) fail(full, fmt::format("required key is missing ({})", range_text(*spec)));
+    if (spec->required) fail(full, fmt::format("required key is missing ({})", key_range_text(*spec)));
     return std::nullopt;
   }
   if (!it->is_number()) {
@@ -120,7 +120,7 @@ std::optional<double> number(const json& obj, std::string_view path,
   if (!std::isfinite(v)) fail(full, fmt::format("must be finite, got {}", format_number(v)));
   const bool lo_ok = spec->lo_inclusive ? v >= spec->lo : v > spec->lo;
   const bool hi_ok = spec->hi_inclusive ? v <= spec->hi : v < spec->hi;
-  if (!lo_ok || !hi_ok) fail(full, fmt::format("{}, got {}", range_text(*spec), format_number(v)));
+  if (!lo_ok || !hi_ok) fail(full, fmt::format("{}, got {}", key_range_text(*spec), format_number(v)));
   return v;
 }
 

@@ -22,7 +22,7 @@ namespace {
 
 using nlohmann::json;
 
-std::optional<double> number(const json& obj, const std::string& path, const std::string& key, double lo, double hi,
+std::optional<double> sim_number(const json& obj, const std::string& path, const std::string& key, double lo, double hi,
                              std::string_view unit) {
   const auto it = obj.find(key);
   if (it == obj.end()) return std::nullopt;
@@ -35,8 +35,8 @@ std::optional<double> number(const json& obj, const std::string& path, const std
 
 /// An angle given in radians under `key` or in degrees under `key_deg`, not both.
 std::optional<double> angle(const json& obj, const std::string& path, const std::string& key, double lo, double hi) {
-  const auto r = number(obj, path, key, lo, hi, "rad");
-  const auto d = number(obj, path, key + "_deg", lo / constants::rad_per_deg, hi / constants::rad_per_deg, "deg");
+  const auto r = sim_number(obj, path, key, lo, hi, "rad");
+  const auto d = sim_number(obj, path, key + "_deg", lo / constants::rad_per_deg, hi / constants::rad_per_deg, "deg");
   if (r && d) fail(path, fmt::format("give {} or {}_deg, not both", key, key));
   if (d) return *d * constants::rad_per_deg;
   return r;
@@ -98,8 +98,8 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
     const auto ob = angle(*of, "simulation.initial.offset_from", "beta", 0.0, constants::pi);
     if (!ob) fail("simulation.initial.offset_from.beta", "required key is missing (or beta_deg)");
     const double op = angle(*of, "simulation.initial.offset_from", "phi", -2 * constants::pi, 2 * constants::pi).value_or(0.0);
-    const double off = number(ini, "simulation.initial", "offset_deg", 0.0, 180.0, "deg").value_or(0.0) * constants::rad_per_deg;
-    const double dir = number(ini, "simulation.initial", "offset_direction_deg", -360.0, 360.0, "deg").value_or(0.0) * constants::rad_per_deg;
+    const double off = sim_number(ini, "simulation.initial", "offset_deg", 0.0, 180.0, "deg").value_or(0.0) * constants::rad_per_deg;
+    const double dir = sim_number(ini, "simulation.initial", "offset_direction_deg", -360.0, 360.0, "deg").value_or(0.0) * constants::rad_per_deg;
     const Eigen::Vector3d n0 = model::normal_from_angles(*ob, op);
     Eigen::Vector3d e_beta(std::cos(*ob) * -std::sin(op), std::cos(*ob) * std::cos(op), -std::sin(*ob));
     Eigen::Vector3d e_phi = n0.cross(e_beta);
@@ -117,7 +117,7 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
     spec.initial_beta = *beta0;
     spec.initial_phi = angle(ini, "simulation.initial", "phi", -2 * constants::pi, 2 * constants::pi).value_or(0.0);
   }
-  const auto spin = number(ini, "simulation.initial", "spin_ratio", -1e6, 1e6, "omega_n/omega_o");
+  const auto spin = sim_number(ini, "simulation.initial", "spin_ratio", -1e6, 1e6, "omega_n/omega_o");
   Eigen::Vector3d w_bl = Eigen::Vector3d::Zero();
   if (const auto it = ini.find("omega_BL_L"); it != ini.end()) {
     if (!it->is_array() || it->size() != 3) fail("simulation.initial.omega_BL_L", "must be an array of 3 numbers [rad/s]");
@@ -132,13 +132,13 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
   const json& ctl = s.contains("controls") ? s["controls"] : empty;
   check_object_keys(ctl, "simulation.controls", {"spin_setpoint_ratio", "spin_gain", "damping_gain", "potential_gain",
                                          "potential_gain_kp", "target"});
-  const auto setpoint = number(ctl, "simulation.controls", "spin_setpoint_ratio", -1e6, 1e6, "omega_no/omega_o");
+  const auto setpoint = sim_number(ctl, "simulation.controls", "spin_setpoint_ratio", -1e6, 1e6, "omega_no/omega_o");
   spec.initial_spin_ratio = spin.value_or(setpoint.value_or(0.0));
   p.controls.spin_setpoint = setpoint.value_or(spec.initial_spin_ratio) * k.orbit_rate;
-  p.controls.spin_gain = number(ctl, "simulation.controls", "spin_gain", 0.0, unbounded, "N m s").value_or(0.0);
-  p.controls.damping_gain = number(ctl, "simulation.controls", "damping_gain", 0.0, unbounded, "N m s/rad").value_or(0.0);
-  const auto kn = number(ctl, "simulation.controls", "potential_gain", 0.0, unbounded, "N m/rad");
-  const auto kp = number(ctl, "simulation.controls", "potential_gain_kp", 0.0, unbounded, "N m");
+  p.controls.spin_gain = sim_number(ctl, "simulation.controls", "spin_gain", 0.0, unbounded, "N m s").value_or(0.0);
+  p.controls.damping_gain = sim_number(ctl, "simulation.controls", "damping_gain", 0.0, unbounded, "N m s/rad").value_or(0.0);
+  const auto kn = sim_number(ctl, "simulation.controls", "potential_gain", 0.0, unbounded, "N m/rad");
+  const auto kp = sim_number(ctl, "simulation.controls", "potential_gain_kp", 0.0, unbounded, "N m");
   if (kn && kp) fail("simulation.controls", "give potential_gain (k_n [N m/rad]) or potential_gain_kp (k_p [N m]), not both");
   p.controls.potential_gain = kn ? *kn : (kp ? control::kn_from_kp(*kp) : 0.0);
   bool target_given = false;
@@ -155,21 +155,21 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
   // Imperfections.
   const json& imp = s.contains("imperfections") ? s["imperfections"] : empty;
   check_object_keys(imp, "simulation.imperfections", {"spin_setpoint_error", "misalign_rotation_deg", "misalign_tilt_deg", "sun_offset_deg"});
-  p.imperfections.spin_setpoint_error = number(imp, "simulation.imperfections", "spin_setpoint_error", -1.0, 10.0, "-").value_or(0.0);
-  p.imperfections.misalign_rotation = number(imp, "simulation.imperfections", "misalign_rotation_deg", -180.0, 180.0, "deg").value_or(0.0) * constants::rad_per_deg;
-  p.imperfections.misalign_tilt = number(imp, "simulation.imperfections", "misalign_tilt_deg", -90.0, 90.0, "deg").value_or(0.0) * constants::rad_per_deg;
-  p.imperfections.sun_offset = number(imp, "simulation.imperfections", "sun_offset_deg", 0.0, 180.0, "deg").value_or(0.0) * constants::rad_per_deg;
+  p.imperfections.spin_setpoint_error = sim_number(imp, "simulation.imperfections", "spin_setpoint_error", -1.0, 10.0, "-").value_or(0.0);
+  p.imperfections.misalign_rotation = sim_number(imp, "simulation.imperfections", "misalign_rotation_deg", -180.0, 180.0, "deg").value_or(0.0) * constants::rad_per_deg;
+  p.imperfections.misalign_tilt = sim_number(imp, "simulation.imperfections", "misalign_tilt_deg", -90.0, 90.0, "deg").value_or(0.0) * constants::rad_per_deg;
+  p.imperfections.sun_offset = sim_number(imp, "simulation.imperfections", "sun_offset_deg", 0.0, 180.0, "deg").value_or(0.0) * constants::rad_per_deg;
   if (spec.c.sun != model::SunDirection::orbit_normal && p.imperfections.sun_offset == 0.0) {
     p.imperfections.sun_offset = constants::pi;  // sun_direction anti_orbit_normal
   }
 
   // Integration and metrics.
-  spec.integration.duration_orbits = number(s, "simulation", "duration_orbits", 1e-6, 1e4, "orbits").value_or(10.0);
-  spec.integration.samples_per_orbit = number(s, "simulation", "samples_per_orbit", 1.0, 1e5, "1/orbit").value_or(100.0);
-  spec.integration.relative_tolerance = number(s, "simulation", "relative_tolerance", 1e-14, 1e-3, "-").value_or(1e-10);
-  spec.integration.absolute_tolerance = number(s, "simulation", "absolute_tolerance", 1e-16, 1e-3, "-").value_or(1e-12);
+  spec.integration.duration_orbits = sim_number(s, "simulation", "duration_orbits", 1e-6, 1e4, "orbits").value_or(10.0);
+  spec.integration.samples_per_orbit = sim_number(s, "simulation", "samples_per_orbit", 1.0, 1e5, "1/orbit").value_or(100.0);
+  spec.integration.relative_tolerance = sim_number(s, "simulation", "relative_tolerance", 1e-14, 1e-3, "-").value_or(1e-10);
+  spec.integration.absolute_tolerance = sim_number(s, "simulation", "absolute_tolerance", 1e-16, 1e-3, "-").value_or(1e-12);
   spec.integration.max_rhs_evaluations =
-      number(s, "simulation", "max_rhs_evaluations", 1e3, 1e13, "-").value_or(spec.integration.max_rhs_evaluations);
+      sim_number(s, "simulation", "max_rhs_evaluations", 1e3, 1e13, "-").value_or(spec.integration.max_rhs_evaluations);
   if (spec.integration.duration_orbits * spec.integration.samples_per_orbit > 2e7) {
     fail("simulation.samples_per_orbit", "duration_orbits * samples_per_orbit must be <= 2e7 samples");
   }
@@ -194,17 +194,17 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
   } else {
     spec.metrics.tolerances = {0.5 * constants::rad_per_deg, 2.0 * constants::rad_per_deg, 5.0 * constants::rad_per_deg};
   }
-  spec.metrics.last_orbits = number(met, "simulation.metrics", "last_orbits", 1e-3, 1e4, "orbits").value_or(2.0);
+  spec.metrics.last_orbits = sim_number(met, "simulation.metrics", "last_orbits", 1e-3, 1e4, "orbits").value_or(2.0);
   spec.initial = sim::initial_state(p, spec.initial_beta, spec.initial_phi, w_bl, spec.initial_spin_ratio * k.orbit_rate);
   spec.initial_omega_BL_L = w_bl;
   if (const auto it = s.find("monte_carlo"); it != s.end()) {
     const std::string mp = "simulation.monte_carlo";
     check_object_keys(*it, mp, {"runs", "seed", "target_tolerance_deg", "distributions"});
     sim::MonteCarloSpec mc;
-    mc.runs = static_cast<std::size_t>(number(*it, mp, "runs", 1, 1e6, "-").value_or(100));
-    if (static_cast<double>(mc.runs) != number(*it, mp, "runs", 1, 1e6, "-").value_or(100)) fail(mp + ".runs", "must be a whole number");
-    mc.seed = static_cast<std::uint64_t>(number(*it, mp, "seed", 0, 9e15, "-").value_or(1));
-    mc.target_tolerance = number(*it, mp, "target_tolerance_deg", 1e-6, 180.0, "deg").value_or(5.0) * constants::rad_per_deg;
+    mc.runs = static_cast<std::size_t>(sim_number(*it, mp, "runs", 1, 1e6, "-").value_or(100));
+    if (static_cast<double>(mc.runs) != sim_number(*it, mp, "runs", 1, 1e6, "-").value_or(100)) fail(mp + ".runs", "must be a whole number");
+    mc.seed = static_cast<std::uint64_t>(sim_number(*it, mp, "seed", 0, 9e15, "-").value_or(1));
+    mc.target_tolerance = sim_number(*it, mp, "target_tolerance_deg", 1e-6, 180.0, "deg").value_or(5.0) * constants::rad_per_deg;
     if (const auto dt = it->find("distributions"); dt != it->end()) {
       const std::string dp = mp + ".distributions";
       check_object_keys(*dt, dp, {"initial_beta_deg", "initial_phi_deg", "spin_setpoint_error", "misalign_rotation_deg",

@@ -42,7 +42,7 @@ Range axis_range(Axis a) {
   }
 }
 
-std::string range_text(Range r, std::string_view unit, double scale) {
+std::string axis_range_text(Range r, std::string_view unit, double scale) {
   const std::string u = unit.empty() || unit == "-" ? "" : fmt::format(" [{}]", unit);
   if (std::isinf(r.hi) && std::isinf(r.lo)) return fmt::format("must be finite{}", u);
   if (std::isinf(r.hi)) return fmt::format("must be {} {}{}", r.lo_open ? ">" : ">=", r.lo / scale, u);
@@ -52,10 +52,10 @@ std::string range_text(Range r, std::string_view unit, double scale) {
 
 double checked(const std::string& path, const json& v, Axis a, double scale, std::string_view unit) {
   const Range r = axis_range(a);
-  if (!v.is_number()) fail(path, fmt::format("{}, got {}", range_text(r, unit, scale), json_type_name(v)));
+  if (!v.is_number()) fail(path, fmt::format("{}, got {}", axis_range_text(r, unit, scale), json_type_name(v)));
   const double x = v.get<double>() * scale;
   const bool ok = std::isfinite(x) && (r.lo_open ? x > r.lo : x >= r.lo) && (r.hi_open ? x < r.hi : x <= r.hi);
-  if (!ok) fail(path, fmt::format("{}, got {}", range_text(r, unit, scale), v.get<double>()));
+  if (!ok) fail(path, fmt::format("{}, got {}", axis_range_text(r, unit, scale), v.get<double>()));
   return x;
 }
 

@@ -12,18 +12,17 @@ struct TypeRow {
   std::string_view id;
   double phi;  // [rad]
 };
-constexpr double pi = constants::pi;
 constexpr std::array<TypeRow, 10> type_table{{
     {EquilibriumType::i_a, "I.A", "", "I.A", 0.0},
     {EquilibriumType::i_b, "I.B", "", "I.B", 0.0},
     {EquilibriumType::ii_a_1, "II.A.1", "", "II.A.1", 0.0},
-    {EquilibriumType::ii_a_2, "II.A.2", "", "II.A.2", pi},
-    {EquilibriumType::ii_b_nadir, "II.B", "nadir", "II.B.nadir", pi / 2},
-    {EquilibriumType::ii_b_antinadir, "II.B", "antinadir", "II.B.antinadir", -pi / 2},
+    {EquilibriumType::ii_a_2, "II.A.2", "", "II.A.2", constants::pi},
+    {EquilibriumType::ii_b_nadir, "II.B", "nadir", "II.B.nadir", constants::pi / 2},
+    {EquilibriumType::ii_b_antinadir, "II.B", "antinadir", "II.B.antinadir", -constants::pi / 2},
     {EquilibriumType::iii_a_1, "III.A.1", "", "III.A.1", 0.0},
-    {EquilibriumType::iii_a_2, "III.A.2", "", "III.A.2", pi},
-    {EquilibriumType::iii_b_plus, "III.B", "phi=+pi/2", "III.B(+pi/2)", pi / 2},
-    {EquilibriumType::iii_b_minus, "III.B", "phi=-pi/2", "III.B(-pi/2)", -pi / 2},
+    {EquilibriumType::iii_a_2, "III.A.2", "", "III.A.2", constants::pi},
+    {EquilibriumType::iii_b_plus, "III.B", "phi=+pi/2", "III.B(+pi/2)", constants::pi / 2},
+    {EquilibriumType::iii_b_minus, "III.B", "phi=-pi/2", "III.B(-pi/2)", -constants::pi / 2},
 }};
 const TypeRow& row(EquilibriumType t) { return type_table[static_cast<std::size_t>(t)]; }
 }  // namespace

@@ -12,7 +12,7 @@ namespace sailcone::output {
 namespace {
 
 
-ojson vec(const Eigen::Vector3d& v) { return ojson::array({v.x(), v.y(), v.z()}); }
+ojson vec3_json(const Eigen::Vector3d& v) { return ojson::array({v.x(), v.y(), v.z()}); }
 
 ojson response_json(const PeriodicResponse& r) {
   ojson j;
@@ -20,9 +20,9 @@ ojson response_json(const PeriodicResponse& r) {
   j["period"] = o.period;
   j["subharmonic"] = o.subharmonic;
   j["continues"] = r.continues ? ojson(*r.continues) : ojson(nullptr);
-  j["continues_n_L"] = r.continues_n_L ? vec(*r.continues_n_L) : ojson(nullptr);
+  j["continues_n_L"] = r.continues_n_L ? vec3_json(*r.continues_n_L) : ojson(nullptr);
   j["found_from"] = r.found_from;
-  j["reference_n_L"] = vec(r.reference_L);
+  j["reference_n_L"] = vec3_json(r.reference_L);
   j["reference_source"] = r.reference_source;
   j["pointing_error_mean_deg"] = r.pointing_error_mean * constants::deg_per_rad;
   j["pointing_error_max_deg"] = r.pointing_error_max * constants::deg_per_rad;
@@ -42,7 +42,7 @@ ojson response_json(const PeriodicResponse& r) {
     t.push_back(s.t);
     beta.push_back(s.beta);
     phi.push_back(s.phi);
-    n.push_back(vec(s.n_L));
+    n.push_back(vec3_json(s.n_L));
     err.push_back(s.pointing_error * constants::deg_per_rad);
   }
   j["samples"] = {{"t", std::move(t)}, {"beta", std::move(beta)}, {"phi", std::move(phi)}, {"n_L", std::move(n)},
@@ -81,7 +81,7 @@ ojson periodic_document(const config::SimulationSpec& spec, const PeriodicAnalys
   j["periodic_orbits"] = std::move(list);
   ojson lost = ojson::array();
   for (const LostResponse& l : a.lost) {
-    lost.push_back({{"continues", l.continues}, {"n_L", vec(l.n_L)}, {"lost_at_perturbation", l.lost_at}, {"reason", l.reason}});
+    lost.push_back({{"continues", l.continues}, {"n_L", vec3_json(l.n_L)}, {"lost_at_perturbation", l.lost_at}, {"reason", l.reason}});
   }
   j["lost"] = std::move(lost);
   return j;

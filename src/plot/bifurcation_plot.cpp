@@ -286,6 +286,14 @@ std::string enhanced_safe_text(std::string s) {
   return s;
 }
 
+std::string noenhanced_safe_text(std::string s) {
+  for (char& ch : s) {
+    if (ch == '"') ch = '\'';
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
+  }
+  return s;
+}
+
 std::string gnuplot_quote(const std::filesystem::path& p) { return quote(p); }
 
 bool plot_file_complete(const std::filesystem::path& file) {

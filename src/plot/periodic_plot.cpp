@@ -16,15 +16,6 @@ namespace {
 // Okabe-Ito: told apart with every common colour-vision deficiency.
 const char* const palette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000"};
 
-/// For noenhanced text: only what would end the command (quotes, control characters).
-std::string literal(std::string s) {
-  for (char& ch : s) {
-    if (ch == '"') ch = '\'';
-    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
-  }
-  return s;
-}
-
 std::string label(const PeriodicResponse& r, std::size_t i) {
   return enhanced_safe_text(fmt::format("#{} {} ({})", i, r.continues ? *r.continues : std::string("from the simulation"),
                            equilibria::verdict_label(r.orbit.verdict)));
@@ -151,8 +142,8 @@ void write_continuation_plot(const ContinuationResult& r, const std::string& par
     s << "EOD\n$f << EOD\n";
     for (const Bifurcation& b : r.bifurcations) s << fmt::format("{} {} \"{}\"\n", b.parameter, y_at(b), enhanced_safe_text(b.type));
     s << "EOD\n";
-    s << fmt::format("set title \"Continuation in {}: {}\" noenhanced font ',13'\n", literal(parameter), literal(title));
-    s << fmt::format("set xlabel \"{}\" noenhanced font ',12'\n", literal(parameter));
+    s << fmt::format("set title \"Continuation in {}: {}\" noenhanced font ',13'\n", noenhanced_safe_text(parameter), noenhanced_safe_text(title));
+    s << fmt::format("set xlabel \"{}\" noenhanced font ',12'\n", noenhanced_safe_text(parameter));
     s << (beta ? "set ylabel \"mean β over one period [rad]\" font ',12'\n"
                : "set ylabel \"mean pointing error over one period [deg]\" font ',12'\n");
     s << "set key outside right top font ',10'\n";

@@ -14,7 +14,7 @@ namespace {
 
 namespace ref = test::paper;
 
-const Equilibrium* find(const SpinAnalysis& s, const std::string& id, int sign) {
+const Equilibrium* find_equilibrium(const SpinAnalysis& s, const std::string& id, int sign) {
   const auto it = std::find_if(s.equilibria.begin(), s.equilibria.end(),
                                [&](const Equilibrium& e) { return e.type_id() == id && e.cos_beta_sign == sign; });
   return it == s.equilibria.end() ? nullptr : &*it;
@@ -27,12 +27,12 @@ TEST(SpinAnalysis, PaperExampleAtTheSpinOfFigSeven) {
   EXPECT_EQ(s.method.method, Method::closed_form);
   EXPECT_TRUE(s.method.reason.empty());
   ASSERT_EQ(s.equilibria.size(), 6u);
-  const Equilibrium* a1 = find(s, "III.A.1", -1);
+  const Equilibrium* a1 = find_equilibrium(s, "III.A.1", -1);
   ASSERT_NE(a1, nullptr);
   EXPECT_NEAR(a1->beta, ref::beta_iii_a_1_minus_at_1036, 1e-9);
   EXPECT_TRUE(a1->stable());
   EXPECT_EQ(std::count_if(s.equilibria.begin(), s.equilibria.end(), [](const Equilibrium& e) { return e.stable(); }), 1);
-  const Equilibrium* a2 = find(s, "III.A.2", +1);
+  const Equilibrium* a2 = find_equilibrium(s, "III.A.2", +1);
   ASSERT_NE(a2, nullptr);
   EXPECT_NEAR(a2->beta, 0.524, 1e-9);  // Eq. (29) with the calibrated coefficients
   EXPECT_FALSE(a2->stable());

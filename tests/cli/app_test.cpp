@@ -335,6 +335,41 @@ TEST_F(Cli, ContinueLocatesAHopfPointAndWritesTheDiagram) {
   EXPECT_FALSE(fs::exists(dir / "never"));
 }
 
+TEST_F(Cli, MinDampingGivesTheBoundaryAndRefusesBadRangesBeforeWriting) {
+  // `sailcone min-damping FILE --rotation-from A --rotation-to B --points N`: schema
+  // sailcone.min_damping, one point per rotation; k_min on the (rotation, k_d) boundary.
+  const std::string cfg = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-potential-control.json";
+  const auto out = dir / "min_damping";
+  const auto r = call({"min-damping", cfg, "--gain-to", "1e-2", "--gain-from", "1e-4", "--rotation-from", "-6",
+                       "--rotation-to", "0", "--points", "2", "--json", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["schema"], "sailcone.min_damping");
+  ASSERT_EQ(doc["points"].size(), 2u);
+  EXPECT_DOUBLE_EQ(doc["points"][0]["misalign_rotation_deg"].get<double>(), -6.0);
+  EXPECT_EQ(doc["points"][0]["status"], "located");
+  EXPECT_EQ(doc["points"][0]["loss"], "hopf");
+  // The Hopf point of the -6 deg target (tests/api/min_damping_test.cpp checks it against the
+  // linearization's eigenvalues to 3e-9).
+  EXPECT_NEAR(doc["points"][0]["damping_gain_min"].get<double>(), 3.9226e-3, 1e-6);
+  EXPECT_EQ(doc["points"][1]["status"], "stable_over_range");
+  EXPECT_TRUE(doc["points"][1]["damping_gain_min"].is_null());
+  for (const char* f : {"min_damping.json", "min_damping.csv", "min_damping.png", "min_damping.svg", "manifest.json"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  std::ifstream csv(out / "min_damping.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "misalign_rotation_deg,damping_gain_min_N_m_s_per_rad,status,loss,max_multiplier_at_top");
+  const auto bad = call({"min-damping", cfg, "--gain-from", "2e-2", "--gain-to", "1e-2", "--out", (dir / "never").string()});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err, "sailcone: error: --gain-from: must be below --gain-to (0.01), got 0.02\n");
+  const auto half = call({"min-damping", cfg, "--rotation-from", "-6", "--out", (dir / "never").string()});
+  EXPECT_EQ(half.code, 2);
+  EXPECT_EQ(half.err, "sailcone: error: --rotation-from/--rotation-to: give both for a boundary, or neither\n");
+  EXPECT_FALSE(fs::exists(dir / "never"));
+}
+
 TEST_F(Cli, PeriodicRefusesATorqueTiltBeforeWriting) {
   const auto out = dir / "periodic_tilt";
   const auto r = call({"periodic", std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json", "--out",

@@ -27,7 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::slurp;
-fs::path fresh(const std::string& name) { return test::fresh_dir("trade_" + name); }
+fs::path fresh_trade_dir(const std::string& name) { return test::fresh_dir("trade_" + name); }
 using test::call_cli;
 
 
@@ -47,7 +47,7 @@ std::size_t lines_in(const fs::path& p) {
 }
 
 TEST(TradeCli, WritesRecordsSummaryAndMaps) {
-  const fs::path d = fresh("basic");
+  const fs::path d = fresh_trade_dir("basic");
   nlohmann::json j = test::small_trade_json(6, 5);
   j["trade"]["optimization"] = {{"gain_bound", 1e-4}};
   const fs::path cfg = write_config(d, j);
@@ -86,7 +86,7 @@ TEST(TradeCli, WritesRecordsSummaryAndMaps) {
 
 TEST(TradeCli, AConfigNameThatIsNotUtf8IsEscapedInTheSummary) {
   // Issue 13 item 13: failed with exit 1 from the JSON library after points.jsonl was written.
-  const fs::path d = fresh("utf8");
+  const fs::path d = fresh_trade_dir("utf8");
   const fs::path cfg = d / "t\xff.json";
   std::ofstream(cfg) << test::small_trade_json(3, 2).dump(2);
   const auto r = call_cli({"trade", cfg.string(), "--out", (d / "o\xff").string()});
@@ -100,7 +100,7 @@ TEST(TradeCli, ResumeRecomputesDamagedOrMisplacedRecords) {
   // The reliability scenarios: a partial journal of the first 20 records followed by record 4
   // again; with an edited digit; with garbage appended. Each resume must end with the bytes of
   // a clean run, every point once, and say what it dropped.
-  const fs::path d = fresh("damaged");
+  const fs::path d = fresh_trade_dir("damaged");
   const fs::path cfg = write_config(d, test::small_trade_json(6, 5));
   ASSERT_EQ(call_cli({"trade", cfg.string(), "--out", (d / "clean").string()}).code, 0);
   const std::string clean = slurp(d / "clean" / "points.jsonl");
@@ -160,7 +160,7 @@ TEST(TradeCli, ASecondRunOnTheSameDirectoryIsRefused) {
   // Issue scenario: `trade C --out E & trade C --out E`. The first holds E's lock for as
   // long as it writes; the second (and a --force one) is refused with exit 2 and writes
   // nothing; the first ends with the bytes of a clean run.
-  const fs::path d = fresh("concurrent");
+  const fs::path d = fresh_trade_dir("concurrent");
   const fs::path e = d / "E";
   fs::path cfg;
   const pid_t started = start_slow_trade(d, e, 10, cfg);
@@ -179,7 +179,7 @@ TEST(TradeCli, ASecondRunOnTheSameDirectoryIsRefused) {
 }
 
 TEST(TradeCli, ResumeAfterKillLosesNothing) {
-  const fs::path d = fresh("kill");
+  const fs::path d = fresh_trade_dir("kill");
   const fs::path killed = d / "killed";
   const fs::path partial = killed / "points.jsonl.partial";
   fs::path cfg;
@@ -220,7 +220,7 @@ TEST(TradeCli, TwoMpiRanksGiveTheOneProcessOutput) {
 #ifndef SAILCONE_MPIEXEC
   GTEST_SKIP() << "built without SAILCONE_MPI";
 #else
-  const fs::path d = fresh("mpi");
+  const fs::path d = fresh_trade_dir("mpi");
   nlohmann::json j = test::small_trade_json(12, 10);
   j["trade"]["optimization"] = {{"gain_bound", 1e-4}};
   const fs::path cfg = write_config(d, j);
@@ -243,7 +243,7 @@ TEST(TradeCli, TwoMpiRanksGiveTheOneProcessOutput) {
 TEST(TradeCli, AMapCellMatchesADirectMinGainRun) {
   // The k_min map's cell (800 km, r_c = 0.155 m) against `sailcone min-gain` on that design
   // as a plain case (its density given explicitly), which also checks it numerically.
-  const fs::path d = fresh("cell");
+  const fs::path d = fresh_trade_dir("cell");
   const fs::path cfg = write_config(d, test::small_trade_json(6, 5));
   ASSERT_EQ(call_cli({"trade", cfg.string(), "--out", (d / "out").string()}).code, 0);
   std::ifstream in(d / "out" / "points.jsonl");
@@ -270,7 +270,7 @@ TEST(TradeCli, AMapCellMatchesADirectMinGainRun) {
 }
 
 TEST(TradeCli, BadFlagsAndFiles) {
-  const fs::path d = fresh("flags");
+  const fs::path d = fresh_trade_dir("flags");
   const fs::path cfg = write_config(d, test::small_trade_json(2, 2));
   const auto t = call_cli({"trade", cfg.string(), "--threads", "0", "--out", (d / "o").string()});
   EXPECT_EQ(t.code, 2);

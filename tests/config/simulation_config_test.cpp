@@ -27,7 +27,7 @@ json fig8() {
   return json::parse(in);
 }
 
-std::string error_of(const json& j) {
+std::string sim_error_of(const json& j) {
   try {
     (void)parse_simulation(j, "test");
   } catch (const std::invalid_argument& e) {
@@ -116,41 +116,41 @@ TEST(SimulationConfig, BadValuesNameTheKeyRangeAndValue) {
     j["simulation"][section][key] = v;
     return j;
   };
-  EXPECT_EQ(error_of(with("controls", "damping_gain", -1.0)),
+  EXPECT_EQ(sim_error_of(with("controls", "damping_gain", -1.0)),
             "simulation.controls.damping_gain: must be in [0, inf] [N m s/rad], got -1");
-  EXPECT_EQ(error_of(with("imperfections", "sun_offset_deg", 200.0)),
+  EXPECT_EQ(sim_error_of(with("imperfections", "sun_offset_deg", 200.0)),
             "simulation.imperfections.sun_offset_deg: must be in [0, 180] [deg], got 200");
-  EXPECT_EQ(error_of(with("initial", "beta_deg", 10.0)), "simulation.initial: give beta or beta_deg, not both");
-  EXPECT_EQ(error_of(with("controls", "damping_gian", 1.0)),
+  EXPECT_EQ(sim_error_of(with("initial", "beta_deg", 10.0)), "simulation.initial: give beta or beta_deg, not both");
+  EXPECT_EQ(sim_error_of(with("controls", "damping_gian", 1.0)),
             "simulation.controls.damping_gian: unknown key; did you mean 'damping_gain'?");
-  EXPECT_EQ(error_of(with("initial", "spin_ratio", "fast")),
+  EXPECT_EQ(sim_error_of(with("initial", "spin_ratio", "fast")),
             "simulation.initial.spin_ratio: must be a number [omega_n/omega_o], got \"fast\"");
   json j = fig8();
   j["simulation"]["controls"].erase("target");
-  EXPECT_EQ(error_of(j), "simulation.controls.target: required with a potential gain");
+  EXPECT_EQ(sim_error_of(j), "simulation.controls.target: required with a potential gain");
   j = fig8();
   j["simulation"]["inertia_tensor"] = {{1.0, 0.1, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.5}};
-  EXPECT_EQ(error_of(j), "simulation.inertia_tensor: must be symmetric");
+  EXPECT_EQ(sim_error_of(j), "simulation.inertia_tensor: must be symmetric");
   j["simulation"]["inertia_tensor"] = {{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 2.5}};
-  EXPECT_EQ(error_of(j), "simulation.inertia_tensor: breaks the triangle inequality of a rigid body");
+  EXPECT_EQ(sim_error_of(j), "simulation.inertia_tensor: breaks the triangle inequality of a rigid body");
   j = fig8();
   j["simulation"]["duration_orbits"] = 1e4;
   j["simulation"]["samples_per_orbit"] = 1e4;
-  EXPECT_EQ(error_of(j), "simulation.samples_per_orbit: duration_orbits * samples_per_orbit must be <= 2e7 samples");
+  EXPECT_EQ(sim_error_of(j), "simulation.samples_per_orbit: duration_orbits * samples_per_orbit must be <= 2e7 samples");
   j = fig8();
   j["simulation"]["monte_carlo"] = {{"distributions", {{"sun_offset_deg", {{"uniform", {50.0, 30.0}}}}}}};
-  EXPECT_EQ(error_of(j), "simulation.monte_carlo.distributions.sun_offset_deg.uniform: must have lower <= upper, got [50, 30]");
+  EXPECT_EQ(sim_error_of(j), "simulation.monte_carlo.distributions.sun_offset_deg.uniform: must have lower <= upper, got [50, 30]");
   j["simulation"]["monte_carlo"] = {{"runs", 2.5}};
-  EXPECT_EQ(error_of(j), "simulation.monte_carlo.runs: must be a whole number");
+  EXPECT_EQ(sim_error_of(j), "simulation.monte_carlo.runs: must be a whole number");
   // Distributions draw only values the key itself accepts (reliability catalogue, item 8).
   j["simulation"]["monte_carlo"] = {{"distributions", {{"spin_setpoint_error", {{"uniform", {-100, 100}}}}}}};
-  EXPECT_EQ(error_of(j), "simulation.monte_carlo.distributions.spin_setpoint_error.uniform: must lie within [-1, 10] "
+  EXPECT_EQ(sim_error_of(j), "simulation.monte_carlo.distributions.spin_setpoint_error.uniform: must lie within [-1, 10] "
                          "like spin_setpoint_error, got [-100, 100]");
   j["simulation"]["monte_carlo"] = {{"distributions", {{"sun_offset_deg", {{"normal", {40.0, 1e308}}}}}}};
-  EXPECT_EQ(error_of(j).rfind("simulation.monte_carlo.distributions.sun_offset_deg.normal: standard deviation must be "
-                              "at most the width", 0), 0u) << error_of(j);
+  EXPECT_EQ(sim_error_of(j).rfind("simulation.monte_carlo.distributions.sun_offset_deg.normal: standard deviation must be "
+                              "at most the width", 0), 0u) << sim_error_of(j);
   j["simulation"]["monte_carlo"] = {{"distributions", {{"misalign_tilt_deg", {{"fixed", 1e9}}}}}};
-  EXPECT_EQ(error_of(j), "simulation.monte_carlo.distributions.misalign_tilt_deg.fixed: must be in [-90, 90] like "
+  EXPECT_EQ(sim_error_of(j), "simulation.monte_carlo.distributions.misalign_tilt_deg.fixed: must be in [-90, 90] like "
                          "misalign_tilt_deg, got 1000000000");
 }
 

@@ -12,7 +12,7 @@ namespace {
 using nlohmann::json;
 const std::array<double, 6> nominal{1e-5, 1e-5, 10.0, 6.0, 1e-3, -1e-3};
 
-std::string error_of(const std::string& text) {
+std::string uncertainty_error_of(const std::string& text) {
   try {
     (void)parse_uncertainty(json::parse(text), nominal);
   } catch (const std::invalid_argument& e) {
@@ -35,21 +35,21 @@ TEST(Uncertainty, RelativeAndAbsoluteBounds) {
 }
 
 TEST(Uncertainty, ANonNumberIsShownAsReceived) {
-  EXPECT_EQ(error_of(R"({"tau_am": {"relative": "ten"}})"), "uncertainty.tau_am.relative: must be a number, got a string \"ten\"");
+  EXPECT_EQ(uncertainty_error_of(R"({"tau_am": {"relative": "ten"}})"), "uncertainty.tau_am.relative: must be a number, got a string \"ten\"");
 }
 
 TEST(Uncertainty, BadBoxesAreRefused) {
-  EXPECT_EQ(error_of(R"({"tau_gm": {"relative": 0.1}})"), "uncertainty.tau_gm: unknown key; did you mean 'tau_am'?");
-  EXPECT_EQ(error_of(R"({"tau_am": {"relative": 1.5}})"), "uncertainty.tau_am.relative: must be in [0, 1), got 1.5");
-  EXPECT_EQ(error_of(R"({"tau_am": {"relativ": 0.1}})"), "uncertainty.tau_am.relativ: unknown key; did you mean 'relative'?");
-  EXPECT_EQ(error_of(R"({"tau_am": {"min": 2e-5, "max": 3e-5}})"),
+  EXPECT_EQ(uncertainty_error_of(R"({"tau_gm": {"relative": 0.1}})"), "uncertainty.tau_gm: unknown key; did you mean 'tau_am'?");
+  EXPECT_EQ(uncertainty_error_of(R"({"tau_am": {"relative": 1.5}})"), "uncertainty.tau_am.relative: must be in [0, 1), got 1.5");
+  EXPECT_EQ(uncertainty_error_of(R"({"tau_am": {"relativ": 0.1}})"), "uncertainty.tau_am.relativ: unknown key; did you mean 'relative'?");
+  EXPECT_EQ(uncertainty_error_of(R"({"tau_am": {"min": 2e-5, "max": 3e-5}})"),
             "uncertainty.tau_am: the box [2e-05, 3e-05] N m must contain the nominal value 1e-05");
-  EXPECT_EQ(error_of(R"({"orbit_rate": {"min": 2e-3, "max": 1e-3}})"),
+  EXPECT_EQ(uncertainty_error_of(R"({"orbit_rate": {"min": 2e-3, "max": 1e-3}})"),
             "uncertainty.orbit_rate: min must be <= max, got [0.002, 0.001] rad/s");
-  EXPECT_EQ(error_of(R"({"inertia_normal": {"relative": 0.5}})"),
+  EXPECT_EQ(uncertainty_error_of(R"({"inertia_normal": {"relative": 0.5}})"),
             "uncertainty: the box allows inertia_normal 15 > 2 * inertia_transverse 6 kg m^2 (no rigid body)");
-  EXPECT_EQ(error_of(R"({"tau_am": 3})"), "uncertainty.tau_am: must be an object with \"relative\", or \"min\" and \"max\"");
-  EXPECT_EQ(error_of("[1]"), "uncertainty: must be a JSON object");
+  EXPECT_EQ(uncertainty_error_of(R"({"tau_am": 3})"), "uncertainty.tau_am: must be an object with \"relative\", or \"min\" and \"max\"");
+  EXPECT_EQ(uncertainty_error_of("[1]"), "uncertainty: must be a JSON object");
 }
 
 }  // namespace

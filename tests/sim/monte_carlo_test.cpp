@@ -13,14 +13,14 @@
 namespace sailcone::sim {
 namespace {
 
-config::SimulationSpec shipped() {
+config::SimulationSpec shipped_fig8() {
   return config::load_simulation_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/monte-carlo-fig8.json");
 }
 
 TEST(MonteCarlo, CancelStopsBeforeEveryRunIsMade) {
   // The hook is asked on the calling thread after each of its runs; answering true on the
   // second ask stops the study with far fewer than its 200 runs made.
-  const auto spec = shipped();
+  const auto spec = shipped_fig8();
   MonteCarloSpec mc = *spec.monte_carlo;
   IntegrationOptions io = spec.integration;
   io.duration_orbits = 1.0;
@@ -38,7 +38,7 @@ TEST(MonteCarlo, CancelStopsBeforeEveryRunIsMade) {
 TEST(MonteCarlo, ARunThatFailsOnAWorkerThreadFailsTheStudyNamingTheRun) {
   // An exception on a worker thread used to end the process (std::terminate); it now
   // reaches the caller, with the run's index, whichever thread made the run.
-  const auto spec = shipped();
+  const auto spec = shipped_fig8();
   MonteCarloSpec mc = *spec.monte_carlo;
   mc.runs = 8;
   IntegrationOptions io = spec.integration;
@@ -58,7 +58,7 @@ TEST(MonteCarlo, ARunThatFailsOnAWorkerThreadFailsTheStudyNamingTheRun) {
 }
 
 TEST(MonteCarlo, SameSeedSameRunsOnAnyThreadCount) {
-  const auto spec = shipped();
+  const auto spec = shipped_fig8();
   ASSERT_TRUE(spec.monte_carlo.has_value());
   MonteCarloSpec mc = *spec.monte_carlo;
   mc.runs = 12;

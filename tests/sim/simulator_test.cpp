@@ -21,7 +21,7 @@ namespace {
 
 constexpr double pi = constants::pi;
 
-Plant paper_plant(double k_d) {
+Plant damped_paper_plant(double k_d) {
   const auto k = config::default_case().coefficients;
   Plant p{k, axisymmetric_inertia(k.inertia_normal, k.inertia_transverse), {}, {}};
   p.controls.damping_gain = k_d;
@@ -31,7 +31,7 @@ Plant paper_plant(double k_d) {
 TEST(Simulator, VIsConservedWithoutDampingAndSpinControl) {
   // Eq. (53): V = 1/2 I_T |^L omega_B|^2 + V_2(n) at fixed omega_n. Relative drift measured
   // against omega_o^2 I_n, the scale of V's variations; <= 1e-8 over 3 orbits.
-  const Plant p = paper_plant(0.0);
+  const Plant p = damped_paper_plant(0.0);
   const auto& k = p.coefficients;
   const double w_n = -1.036 * k.orbit_rate;
   const State x0 = initial_state(p, 1.0, 0.7, Eigen::Vector3d(0.3, -0.2, 0.0) * k.orbit_rate, w_n);
@@ -61,7 +61,7 @@ TEST(Simulator, SmallOffsetDecaysAtTheLinearizationsRate) {
   // III.A.1- at omega_no/omega_o = -1.036 with k_d = 3e-3 (Fig. 6's end state, off every
   // kink): the pointing error decays as exp(sigma t), sigma the largest real part of the
   // damped linearization (numeric/stability), within 5 %.
-  const Plant p = paper_plant(3e-3);
+  const Plant p = damped_paper_plant(3e-3);
   const auto& k = p.coefficients;
   const double w_n = -1.036 * k.orbit_rate;
   const double beta_eq = 2.0604401121835068;  // tools/paper_example_reference.py
@@ -102,7 +102,7 @@ struct FigureRun {
 };
 
 Sample run_figure(const FigureRun& f) {
-  Plant p = paper_plant(3e-3);
+  Plant p = damped_paper_plant(3e-3);
   const auto& k = p.coefficients;
   if (f.k_n > 0.0) {
     p.controls.potential_gain = f.k_n;
@@ -154,7 +154,7 @@ TEST(Simulator, ANonFiniteStateStopsTheRunWithItsTime) {
   // Reliability catalogue: damping_gain 1e30 or ^L omega_B = [1e300, 0, 0] gave an all-NaN
   // trajectory; the run must stop and say when.
   for (const bool huge_rate : {false, true}) {
-    Plant p = paper_plant(huge_rate ? 3e-3 : 1e30);
+    Plant p = damped_paper_plant(huge_rate ? 3e-3 : 1e30);
     const Eigen::Vector3d w = huge_rate ? Eigen::Vector3d(1e300, 0.0, 0.0) : Eigen::Vector3d::Zero();
     const State x0 = initial_state(p, 0.5, 0.0, w, 1.5 * p.coefficients.orbit_rate);
     IntegrationOptions o;
@@ -173,7 +173,7 @@ TEST(Simulator, TheCostOfAFastSpinIsEstimatedAndBoundedBeforeItStarts) {
   // Issue 13 item 15: initial.spin_ratio 1e6 ran for hours. The step follows the body's
   // turning, so the cost grows with the spin; the pilot extrapolates it to within a factor
   // of 1.5 (measured: 13.8 evaluations per 0.02 orbit per unit of spin ratio).
-  Plant p = paper_plant(3e-3);
+  Plant p = damped_paper_plant(3e-3);
   const double w_o = p.coefficients.orbit_rate;
   IntegrationOptions o;
   o.duration_orbits = 0.5;

@@ -43,6 +43,7 @@ Command add_simulate_command(CLI::App& app, RunContext& ctx);
 Command add_trade_command(CLI::App& app, RunContext& ctx);
 Command add_periodic_command(CLI::App& app, RunContext& ctx);
 Command add_continue_command(CLI::App& app, RunContext& ctx);
+Command add_min_damping_command(CLI::App& app, RunContext& ctx);
 
 /// A library message with its fields as flags: a leading "field:" and every "`field`".
 [[nodiscard]] std::string translate_fields(std::string_view message, const FieldFlags& flags);

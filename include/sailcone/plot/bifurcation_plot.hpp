@@ -87,6 +87,9 @@ void run_gnuplot_two_outputs(const std::function<std::string(const std::filesyst
 /// Text safe inside a double-quoted enhanced-text title: '_' (a subscript) becomes a space,
 /// '"' becomes ', and control characters (which would end the command) become spaces.
 [[nodiscard]] std::string enhanced_safe_text(std::string s);
+/// Text safe inside a double-quoted noenhanced title: only what would end the command ('"',
+/// control characters) is replaced.
+[[nodiscard]] std::string noenhanced_safe_text(std::string s);
 
 /// ' quoted for gnuplot.
 [[nodiscard]] std::string gnuplot_quote(const std::filesystem::path& p);

@@ -1,0 +1,70 @@
+// sailcone façade — the minimum damping gain k_d (Eq. 67's damping term) that keeps the
+// target stable under a control-torque misalignment, and the stability boundary in the
+// (misalignment rotation, k_d) plane: the paper's "the system is sensitive to torque
+// misalignments at low damping gains" (Sec. V.E, Fig. 10), made a number.
+//
+// Method: the target response (the periodic response, or with the sun on the orbit normal the
+// equilibrium, that continues the unperturbed equilibrium nearest the control target) is
+// found at the highest gain of the range and continued in simulation.controls.damping_gain
+// down to the lowest (api/continuation, pseudo-arclength). The first bifurcation on the way
+// down is where the target stops being stable: a Hopf point (autonomous case), a
+// Neimark-Sacker point or period doubling (sun off the normal), or a fold, where the target
+// ceases to exist. It is located by bisection to 1/1024 of the continuation step and linear
+// interpolation of |mu| - 1 inside the last bracket. "Minimum"
+// means: stable for every gain from it up to the top of the range.
+// For a boundary, the rotations are taken in order and each one starts from the previous
+// one's target response at the top gain (Newton), so the target is followed continuously.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sailcone/api/continuation.hpp"
+
+namespace sailcone {
+
+struct MinDampingOptions {
+  double gain_from = 0.0;  ///< [N m s/rad] lowest k_d searched; 0: gain_to / 1000
+  double gain_to = 0.0;    ///< [N m s/rad] highest k_d searched; 0: 10 x the config's k_d
+  /// [rad] misalignment rotations about n to sweep (a boundary), in order; empty: the config's own.
+  std::vector<double> rotations;
+  std::size_t max_points = 400;  ///< [-] branch points per continuation, 2 to 10000
+  periodic::PeriodicOptions solver;
+  void validate() const;  ///< throws std::invalid_argument naming the field
+};
+
+enum class MinDampingStatus {
+  located,             ///< the target loses stability inside the range: damping_gain_min is set
+  stable_over_range,   ///< stable at every gain of the range: k_min <= gain_from
+  unstable_at_top,     ///< already unstable (or marginal) at gain_to: k_min > gain_to, if any
+  branch_ended         ///< the continuation stopped before gain_from (see stop_reason)
+};
+[[nodiscard]] std::string_view min_damping_status_text(MinDampingStatus s);
+
+struct MinDampingPoint {
+  double misalign_rotation;                ///< [rad] about n, in the spinning body frame C
+  MinDampingStatus status;
+  std::optional<double> damping_gain_min;  ///< [N m s/rad] when located
+  std::string loss;                        ///< how it is lost: hopf, neimark_sacker, period_doubling, fold
+  double max_multiplier_at_top;            ///< [-] the target's largest non-trivial |mu| at gain_to
+  ContinuationResult branch;               ///< the target continued from gain_to down
+};
+
+struct MinDampingResult {
+  double gain_from;                 ///< [N m s/rad] the range searched
+  double gain_to;                   ///< [N m s/rad]
+  bool autonomous;                  ///< sun on the normal: equilibria, Hopf points
+  std::vector<MinDampingPoint> points;
+};
+
+/// `config` is a simulate config (JSON), `origin` its name for messages. Throws
+/// std::invalid_argument for a bad option or config (naming it) or when no target response
+/// exists at the top gain; std::runtime_error when Newton fails there.
+[[nodiscard]] MinDampingResult minimum_damping_gain(const nlohmann::json& config, const std::string& origin,
+                                                    const MinDampingOptions& options);
+
+}  // namespace sailcone

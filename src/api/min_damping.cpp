@@ -1,0 +1,113 @@
+#include "sailcone/api/min_damping.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "sailcone/config/simulation_config.hpp"
+#include "sailcone/constants.hpp"
+
+namespace sailcone {
+
+namespace {
+
+constexpr const char* damping_key = "simulation.controls.damping_gain";
+constexpr const char* rotation_key = "simulation.imperfections.misalign_rotation_deg";
+
+}  // namespace
+
+void MinDampingOptions::validate() const {
+  auto gain = [](const char* name, double v) {
+    if (!std::isfinite(v) || v < 0.0) {
+      throw std::invalid_argument(fmt::format("{}: must be a finite damping gain >= 0 N m s/rad, got {}", name, v));
+    }
+  };
+  gain("--gain-from", gain_from);
+  gain("--gain-to", gain_to);
+  if (gain_to > 0.0 && gain_from >= gain_to) {
+    throw std::invalid_argument(fmt::format("--gain-from: must be below --gain-to ({}), got {}", gain_to, gain_from));
+  }
+  for (double r : rotations) {
+    if (!std::isfinite(r) || std::abs(r) > constants::pi) {
+      throw std::invalid_argument(
+          fmt::format("--rotation-from/--rotation-to: each rotation must be in [-180, 180] deg, got {} deg",
+                      r * constants::deg_per_rad));
+    }
+  }
+  if (rotations.size() > 1000) {
+    throw std::invalid_argument(fmt::format("--points: at most 1000 rotations, got {}", rotations.size()));
+  }
+  if (max_points < 2 || max_points > 10000) {
+    throw std::invalid_argument(fmt::format("--max-points: must be an integer in [2, 10000], got {}", max_points));
+  }
+  solver.validate();
+}
+
+std::string_view min_damping_status_text(MinDampingStatus s) {
+  switch (s) {
+    case MinDampingStatus::located: return "located";
+    case MinDampingStatus::stable_over_range: return "stable over the whole range";
+    case MinDampingStatus::unstable_at_top: return "not stable at the top of the range";
+    case MinDampingStatus::branch_ended: return "the branch ended before the bottom of the range";
+  }
+  return "?";
+}
+
+MinDampingResult minimum_damping_gain(const nlohmann::json& config, const std::string& origin,
+                                      const MinDampingOptions& options) {
+  options.validate();
+  const config::SimulationSpec spec = config::parse_simulation(config, origin);
+  MinDampingResult out;
+  out.gain_to = options.gain_to > 0.0 ? options.gain_to : 10.0 * spec.plant.controls.damping_gain;
+  if (!(out.gain_to > 0.0)) {
+    throw std::invalid_argument(fmt::format(
+        "--gain-to: the config's {} is 0, so give the top of the range (N m s/rad)", damping_key));
+  }
+  out.gain_from = options.gain_from > 0.0 ? options.gain_from : out.gain_to / 1000.0;
+  if (out.gain_from >= out.gain_to) {
+    throw std::invalid_argument(
+        fmt::format("--gain-from: must be below the top of the range ({} N m s/rad), got {}", out.gain_to, out.gain_from));
+  }
+  std::vector<std::optional<double>> rotations;
+  if (options.rotations.empty()) rotations.emplace_back();
+  for (double r : options.rotations) rotations.emplace_back(r);
+
+  std::vector<periodic::ReducedState> start;  // the previous rotation's target at the top gain
+  for (const auto& rot : rotations) {
+    nlohmann::json c = config;
+    if (rot) c = with_parameter(c, rotation_key, *rot * constants::deg_per_rad);
+    const config::SimulationSpec s = config::parse_simulation(c, origin);
+    ContinuationOptions co;
+    co.parameter = damping_key;
+    co.from = out.gain_to;
+    co.to = out.gain_from;
+    co.max_points = options.max_points;
+    co.solver = options.solver;
+    co.start_nodes = start;
+    co.start_at_target = true;
+    co.stop_at_first_bifurcation = true;
+    MinDampingPoint p;
+    p.misalign_rotation = s.plant.imperfections.misalign_rotation;
+    p.branch = continue_response(c, origin, co);
+    out.autonomous = p.branch.autonomous;
+    const BranchPoint& top = p.branch.points.front();
+    start = top.orbit.nodes;
+    p.max_multiplier_at_top = top.orbit.max_multiplier_modulus;
+    if (top.orbit.verdict != equilibria::Verdict::stable) {
+      p.status = MinDampingStatus::unstable_at_top;
+    } else if (!p.branch.bifurcations.empty()) {
+      p.status = MinDampingStatus::located;
+      p.damping_gain_min = p.branch.bifurcations.front().parameter;
+      p.loss = p.branch.bifurcations.front().type;
+    } else if (p.branch.stop_reason == "reached the end") {
+      p.status = MinDampingStatus::stable_over_range;
+    } else {
+      p.status = MinDampingStatus::branch_ended;
+    }
+    out.points.push_back(std::move(p));
+  }
+  return out;
+}
+
+}  // namespace sailcone

@@ -1,0 +1,132 @@
+// sailcone min-damping: the minimum damping gain that keeps the target stable under a
+// control-torque misalignment, or with --rotation-from/--rotation-to the stability boundary
+// in the (misalignment rotation, k_d) plane (sailcone::minimum_damping_gain).
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "sailcone/api/min_damping.hpp"
+#include "sailcone/cli/command.hpp"
+#include "sailcone/cli/exit_status.hpp"
+#include "sailcone/cli/parse.hpp"
+#include "sailcone/config/json_reader.hpp"
+#include "sailcone/config/simulation_config.hpp"
+#include "sailcone/constants.hpp"
+#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/output/directory_lock.hpp"
+#include "sailcone/output/manifest.hpp"
+#include "sailcone/output/min_damping_output.hpp"
+#include "sailcone/plot/min_damping_plot.hpp"
+
+namespace sailcone::cli {
+
+namespace {
+
+struct MinDampingArgs {
+  std::string file;
+  std::string gain_from;
+  std::string gain_to;
+  std::string rotation_from;
+  std::string rotation_to;
+  std::string points = "13";
+  std::string max_points = "400";
+  std::string out_dir;
+  bool json = false;
+};
+
+const std::vector<const char*> min_damping_outputs{"min_damping.json", "min_damping.csv", "min_damping.png",
+                                                   "min_damping.svg"};
+
+}  // namespace
+
+Command add_min_damping_command(CLI::App& app, RunContext& ctx) {
+  auto a = std::make_shared<MinDampingArgs>();
+  auto* sub = app.add_subcommand(
+      "min-damping",
+      "Minimum damping gain k_d keeping the target stable under a control-torque misalignment; with "
+      "--rotation-from/--rotation-to, the stability boundary in the (misalignment rotation, k_d) plane");
+  sub->add_option("FILE", a->file, "Simulation config (README: Simulation config)")->required();
+  sub->add_option("--gain-from", a->gain_from, "Lowest k_d searched [N m s/rad] (default: --gain-to / 1000)");
+  sub->add_option("--gain-to", a->gain_to, "Highest k_d searched [N m s/rad] (default: 10 x the config's damping_gain)");
+  sub->add_option("--rotation-from", a->rotation_from, "First misalignment rotation about n [deg] of a boundary");
+  sub->add_option("--rotation-to", a->rotation_to, "Last misalignment rotation about n [deg] of a boundary");
+  sub->add_option("--points", a->points, "Rotations of a boundary, 2 to 1000")->capture_default_str();
+  sub->add_option("--max-points", a->max_points, "Branch points per continuation in k_d, 2 to 10000")
+      ->capture_default_str();
+  sub->add_flag("--json", a->json, "Print a sailcone.min_damping JSON document");
+  sub->add_option("--out", a->out_dir, "Write min_damping.json, min_damping.csv and the plot to DIR");
+  sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
+  Command c;
+  c.app = sub;
+  c.flags = {{"file", "FILE"},
+             {"gain_from", "--gain-from"},
+             {"gain_to", "--gain-to"},
+             {"rotations", "--rotation-from/--rotation-to"},
+             {"points", "--points"},
+             {"max_points", "--max-points"},
+             {"json", "--json"},
+             {"out", "--out"},
+             {"force", "--force"}};
+  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
+    MinDampingOptions o;
+    if (!a->gain_from.empty()) o.gain_from = parse_positive("--gain-from", a->gain_from, "N m s/rad", false);
+    if (!a->gain_to.empty()) o.gain_to = parse_positive("--gain-to", a->gain_to, "N m s/rad", false);
+    o.max_points = static_cast<std::size_t>(parse_count("--max-points", a->max_points, 2, 10000));
+    if (a->rotation_from.empty() != a->rotation_to.empty()) {
+      throw std::invalid_argument("--rotation-from/--rotation-to: give both for a boundary, or neither");
+    }
+    if (!a->rotation_from.empty()) {
+      const double r0 = parse_finite("--rotation-from", a->rotation_from);
+      const double r1 = parse_finite("--rotation-to", a->rotation_to);
+      const long long n = parse_count("--points", a->points, 2, 1000);
+      for (long long i = 0; i < n; ++i) {
+        o.rotations.push_back((r0 + (r1 - r0) * static_cast<double>(i) / static_cast<double>(n - 1)) *
+                              constants::rad_per_deg);
+      }
+    }
+    o.validate();
+    const nlohmann::json config = config::read_json_file(a->file, "file");
+    const config::SimulationSpec spec = config::parse_simulation(config, a->file);
+    (void)periodic::ForcedSystem(spec.plant);  // refuses a tilt or an asymmetric body, naming the key
+    if (o.gain_to == 0.0 && spec.plant.controls.damping_gain == 0.0) {
+      throw std::invalid_argument("--gain-to: the config's simulation.controls.damping_gain is 0; give the top of the range");
+    }
+    const std::filesystem::path dir(a->out_dir);
+    if (!a->out_dir.empty()) output::refuse_existing_outputs(dir, min_damping_outputs, ctx.force);
+    if (ctx.validate_only) return exit_success;
+    std::optional<output::DirectoryLock> lock;
+    if (!a->out_dir.empty()) {
+      lock.emplace(output::prepare_output_directory(dir, "out"));
+      output::refuse_existing_outputs(dir, min_damping_outputs, ctx.force);
+      output::begin_output_set(dir);
+    }
+    const MinDampingResult r = minimum_damping_gain(config, a->file, o);
+    const std::string text = output::document_text(output::min_damping_document(spec, r), "min_damping.json");
+    if (!a->out_dir.empty()) {
+      output::write_file_atomically(dir / "min_damping.json", text);
+      {
+        output::AtomicFile csv(dir / "min_damping.csv");
+        output::write_min_damping_csv(csv.stream(), r);
+        csv.commit();
+      }
+      const std::string& d = spec.c.description;
+      const std::string title = d.empty() ? std::filesystem::path(a->file).filename().string()
+                                          : d.substr(0, std::min(d.find(':'), std::size_t{40}));
+      plot::write_min_damping_plot(r, title, dir);
+      output::write_manifest(dir, {min_damping_outputs.begin(), min_damping_outputs.end()}, ctx.command);
+    }
+    if (a->json) {
+      out << text;
+    } else {
+      out << output::min_damping_text(r);
+      if (!a->out_dir.empty()) out << fmt::format("wrote {}/min_damping.json, min_damping.csv, min_damping.png/.svg\n", a->out_dir);
+    }
+    return exit_success;
+  };
+  return c;
+}
+
+}  // namespace sailcone::cli
