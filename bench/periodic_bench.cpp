@@ -1,8 +1,12 @@
 // Issue 12's speed targets: Fig. 8's periodic response with its Floquet multipliers
 // (target <= 20 ms; a steady state by transient simulation takes 20-40 orbits), and the
-// whole `sailcone periodic` analysis of Fig. 8 (10 starts continued, plus the simulation).
+// whole `sailcone periodic` analysis of Fig. 8 (10 starts continued, plus the simulation), and
+// a 100-point continuation in the sun offset (target <= 2 s).
 #include <benchmark/benchmark.h>
 
+#include <fstream>
+
+#include "sailcone/api/continuation.hpp"
 #include "sailcone/api/periodic_analysis.hpp"
 #include "sailcone/config/simulation_config.hpp"
 
@@ -35,5 +39,29 @@ void BM_fig8_periodic_analysis(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_fig8_periodic_analysis)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+/// Fig. 8's response continued in the sun offset from 10 to 60 deg in 100 points (steps of at
+/// most 1/200 of the range). The start, found by the periodic analysis at 10 deg, is outside
+/// the timing: it is the `periodic` analysis above.
+void BM_continuation_100_points_in_sun_offset(benchmark::State& state) {
+  std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig8-robust-sun-offset-spin-error.json");
+  const nlohmann::json config = nlohmann::json::parse(in);
+  ContinuationOptions o;
+  o.parameter = "simulation.imperfections.sun_offset_deg";
+  o.from = 10.0;
+  o.to = 60.0;
+  o.max_points = 100;
+  o.max_step = 0.005;
+  const ContinuationResult first = continue_response(config, "fig8", o);
+  if (first.points.size() != 100) state.SkipWithError("the branch did not reach 100 points");
+  o.start_nodes = first.points.front().orbit.nodes;
+  for (auto _ : state) {
+    const ContinuationResult r = continue_response(config, "fig8", o);
+    benchmark::DoNotOptimize(r.points.data());
+  }
+  state.counters["points"] = static_cast<double>(first.points.size());
+  state.counters["reached"] = first.points.back().parameter;
+}
+BENCHMARK(BM_continuation_100_points_in_sun_offset)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace

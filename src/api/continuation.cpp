@@ -73,18 +73,35 @@ class Continuer {
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);
     Eigen::VectorXd moved = Eigen::VectorXd::Zero(n);
     double last = std::numeric_limits<double>::infinity();
-    for (int it = 0; it < 12; ++it) {
+    // Inexact, as the periodic solver: the residual integrated to 1e-3 of the last one (at
+    // most 1e-6 relative), and to 1/10 of the options' tolerances near convergence.
+    const double rtol = opt_.solver.relative_tolerance;
+    auto factor_for = [&](double hint) { return std::clamp(1e-3 * hint, 0.1 * rtol, std::max(0.1 * rtol, 1e-6)) / rtol; };
+    double hint = 1.0;
+    for (int it = 0; it < 16; ++it) {
       const auto s = spec(q);
       const ForcedSystem sys(s.plant);
-      const auto e = periodic::shooting_equations(sys, nodes, opt_.solver, false);
+      periodic::PeriodicOptions loose = opt_.solver;
+      const double factor = factor_for(hint);
+      loose.relative_tolerance *= factor;
+      loose.absolute_tolerance *= factor;
+      const auto e = periodic::shooting_equations(sys, nodes, loose, false);
       if (!e.finite) return std::nullopt;
       const double res = e.residual.lpNorm<Eigen::Infinity>();
-      if (res <= opt_.solver.tolerance) {
-        const auto full = periodic::shooting_equations(sys, nodes, opt_.solver, true);
-        if (!full.finite || full.residual.lpNorm<Eigen::Infinity>() > opt_.solver.tolerance) return std::nullopt;
-        return State{nodes, q, periodic::orbit_at(sys, nodes, full, opt_.solver), full.jacobian,
-                     parameter_derivative(nodes, q)};
+      if (factor_for(res) < factor) {  // too loose for this residual: again, tighter, in place
+        hint = res;
+        continue;
       }
+      if (res <= opt_.solver.tolerance) {
+        // The Jacobian (and the monodromy) to the options' tolerances; the residual stays the
+        // one integrated to 1/10 of them, the more accurate.
+        auto full = periodic::shooting_equations(sys, nodes, opt_.solver, true);
+        if (!full.finite) return std::nullopt;
+        full.residual = e.residual;
+        return State{nodes, q, periodic::orbit_at(sys, nodes, full, opt_.solver), full.jacobian,
+                     parameter_derivative(nodes, q, full.residual)};
+      }
+      hint = res;
       if (!(res < 0.5 * last)) return std::nullopt;
       last = res;
       Eigen::VectorXd delta;
@@ -117,7 +134,7 @@ class Continuer {
       const ForcedSystem sys(s.plant);
       const auto e = periodic::shooting_equations(sys, nodes, opt_.solver, true);
       if (!e.finite) return std::nullopt;
-      const Eigen::VectorXd jq = parameter_derivative(nodes, q);
+      const Eigen::VectorXd jq = parameter_derivative(nodes, q, e.residual);
       const double res = e.residual.lpNorm<Eigen::Infinity>();
       if (res <= opt_.solver.tolerance) {
         State st{nodes, q, periodic::orbit_at(sys, nodes, e, opt_.solver), e.jacobian, jq};
@@ -149,12 +166,14 @@ class Continuer {
     return std::nullopt;
   }
 
-  /// d R / d q at fixed nodes, by central differences in the parameter.
-  Eigen::VectorXd parameter_derivative(const std::vector<ReducedState>& nodes, double q) const {
-    const double h = 1e-6;
-    const auto plus = periodic::shooting_equations(ForcedSystem(spec(q + h).plant), nodes, opt_.solver, false);
-    const auto minus = periodic::shooting_equations(ForcedSystem(spec(q - h).plant), nodes, opt_.solver, false);
-    return (plus.residual - minus.residual) / (2.0 * h);
+  /// d R / d q at fixed nodes, by a forward difference in the parameter from the residual
+  /// already known there (h = 1e-5 of the range: truncation ~5e-6, the residuals' 1e-11
+  /// noise ~1e-6; enough for the tangent and the fold test).
+  Eigen::VectorXd parameter_derivative(const std::vector<ReducedState>& nodes, double q,
+                                       const Eigen::VectorXd& residual) const {
+    const double h = q + 1e-5 <= 1.0 + 1e-12 ? 1e-5 : -1e-5;  // stay inside the range at its end
+    const auto shifted = periodic::shooting_equations(ForcedSystem(spec(q + h).plant), nodes, opt_.solver, false);
+    return (shifted.residual - residual) / h;
   }
 
   /// The unit tangent of the branch at `s`, oriented along `previous` (or toward q > 0).
@@ -232,6 +251,9 @@ void ContinuationOptions::validate() const {
   if (from == to) throw std::invalid_argument(fmt::format("--to: must differ from --from, got {} for both", from));
   if (max_points < 2 || max_points > 10000) {
     throw std::invalid_argument(fmt::format("--max-points: must be an integer in [2, 10000], got {}", max_points));
+  }
+  if (!(max_step >= 1e-4 && max_step <= 1.0)) {
+    throw std::invalid_argument(fmt::format("--max-step: must be in [0.0001, 1] (a fraction of |to - from|), got {}", max_step));
   }
   solver.validate();
 }
@@ -329,8 +351,9 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
   };
   record(*cur);
   Eigen::VectorXd t = c.tangent(*cur, nullptr);
-  double ds = 0.02;
-  const double ds_min = 1e-5, ds_max = 0.1;
+  const double ds_max = options.max_step;
+  double ds = std::min(0.02, ds_max);
+  const double ds_min = std::min(1e-5, 0.1 * ds_max);
   const double tol = options.solver.marginal_tolerance;
   r.stop_reason = "max_points";
   while (r.points.size() < options.max_points) {

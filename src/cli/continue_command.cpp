@@ -29,6 +29,7 @@ struct ContinueArgs {
   std::string from;
   std::string to;
   std::string max_points = "200";
+  std::string max_step = "0.1";
   std::string out_dir;
   std::string y = "error";
   bool json = false;
@@ -49,6 +50,8 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
   sub->add_option("--from", a->from, "Start value (the key's unit)")->required();
   sub->add_option("--to", a->to, "End value")->required();
   sub->add_option("--max-points", a->max_points, "Branch points, 2 to 10000")->capture_default_str();
+  sub->add_option("--max-step", a->max_step, "Longest step, a fraction of |to - from| in [0.0001, 1]")
+      ->capture_default_str();
   sub->add_option("--y", a->y, "Diagram ordinate: error (mean pointing error) or beta")->capture_default_str();
   sub->add_flag("--json", a->json, "Print a sailcone.continuation JSON document");
   sub->add_option("--out", a->out_dir, "Write continuation.json, continuation.csv and the diagram to DIR");
@@ -56,7 +59,7 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
   Command c;
   c.app = sub;
   c.flags = {{"file", "FILE"},     {"parameter", "--parameter"}, {"from", "--from"}, {"to", "--to"},
-             {"max_points", "--max-points"}, {"y", "--y"},        {"json", "--json"}, {"out", "--out"},
+             {"max_points", "--max-points"}, {"max_step", "--max-step"}, {"y", "--y"},        {"json", "--json"}, {"out", "--out"},
              {"force", "--force"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
     ContinuationOptions o;
@@ -64,6 +67,7 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
     o.from = parse_finite("--from", a->from);
     o.to = parse_finite("--to", a->to);
     o.max_points = static_cast<std::size_t>(parse_count("--max-points", a->max_points, 2, 10000));
+    o.max_step = parse_finite("--max-step", a->max_step);
     if (a->y != "error" && a->y != "beta") {
       throw std::invalid_argument(fmt::format("--y: must be error or beta, got '{}'", a->y));
     }

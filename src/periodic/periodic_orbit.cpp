@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
@@ -73,8 +74,7 @@ struct Chart {
 
 Vector7 plain_vector(const Plain& a) { return Eigen::Map<const Vector7>(a.data()); }
 
-/// Dormand-Prince 5(4) with error control on every component, the variational columns
-/// included. (Tried and dropped: Runge-Kutta-Fehlberg 7(8) is 4x cheaper on Fig. 8's stable
+/// Dormand-Prince 5(4) with error control. (Tried and dropped: Runge-Kutta-Fehlberg 7(8) is 4x cheaper on Fig. 8's stable
 /// response, but on the strongly unstable responses Newton then stalls at a residual of 1e-8,
 /// with the error measured on all components or on the state alone.)
 template <class State, class Rhs>
@@ -82,6 +82,35 @@ void integrate_dopri5(const Rhs& rhs, State& x, double u0, double u1, double ato
   odeint::integrate_adaptive(odeint::make_controlled(atol, rtol, odeint::runge_kutta_dopri5<State>()), rhs, x, u0, u1,
                              (u1 - u0) / 64.0);
 }
+
+/// The variational columns' error tolerance relative to the state's: 3e-9 relative against
+/// the state's 1e-11. At zero perturbation the multipliers then match exp(lambda T) to 1.7e-9
+/// (3.2e-9 at 1000). A Jacobian costs 10 plain residuals at 300, 16 at 100, 35 at 1.
+constexpr double variational_tolerance_weight = 300.0;
+
+/// odeint's error checker with one tolerance for the state (the first 7 components) and a
+/// looser one (x weight) for the variational columns.
+class SplitErrorChecker {
+ public:
+  using value_type = double;
+  using algebra_type = odeint::array_algebra;
+  using operations_type = odeint::default_operations;
+  SplitErrorChecker(double atol = 1e-13, double rtol = 1e-11, double weight = 1.0)
+      : atol_(atol), rtol_(rtol), weight_(weight) {}
+  template <class State, class Deriv, class Err, class Time>
+  double error(algebra_type&, const State& x_old, const Deriv& dxdt_old, Err& x_err, Time dt) const {
+    double worst = 0.0;
+    for (std::size_t i = 0; i < x_err.size(); ++i) {
+      const double w = i < 7 ? 1.0 : weight_;
+      const double scale = w * (atol_ + rtol_ * (std::abs(x_old[i]) + std::abs(dt) * std::abs(dxdt_old[i])));
+      worst = std::max(worst, std::abs(x_err[i]) / scale);
+    }
+    return worst;
+  }
+
+ private:
+  double atol_, rtol_, weight_;
+};
 
 struct PlainRhs {
   const ForcedSystem* sys;
@@ -157,8 +186,14 @@ class Shooter {
       const Vector7 minus = sys_.to_vector(from.point(c));
       Eigen::Map<Vector7>(a.data() + 7 * (j + 1)) = (plus - minus) / (2.0 * h);
     }
-    integrate_dopri5(AugmentedRhs{&sys_, dim_}, a, u0, u1, opt_.absolute_tolerance * loosen_,
-                     opt_.relative_tolerance * loosen_);
+    // The variational columns' error is controlled 300x more loosely than the state's: with
+    // one tolerance on all 42 components dopri5 took 3x the steps of the state alone (the
+    // Jacobian cost 35 plain residuals), and with none the columns drift wherever the state
+    // is steady (an equilibrium: any step is exact for it, not for its linearization).
+    using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<Augmented>, SplitErrorChecker>;
+    Controlled controlled(SplitErrorChecker(opt_.absolute_tolerance * loosen_, opt_.relative_tolerance * loosen_,
+                                            variational_tolerance_weight));
+    odeint::integrate_adaptive(controlled, AugmentedRhs{&sys_, dim_}, a, u0, u1, (u1 - u0) / 64.0);
     const Vector7 x = Eigen::Map<const Vector7>(a.data());
     s.end = sys_.from_vector(x);
     s.finite = x.allFinite();
@@ -270,14 +305,28 @@ class Shooter {
       orbit.iterations = it;
       orbit.nodes = z;
       if (opt_.trace) opt_.trace(it, res);
-      if (res <= opt_.tolerance && !(with_jacobian && tight)) {
-        // Converged on a plain (or loose) residual: the Jacobians and the monodromy at these
-        // nodes, to the full tolerances.
+      if (res <= opt_.tolerance && tight && !with_jacobian) {
+        // Converged on a plain residual (integrated to 1/10 of the tolerances): the Jacobians
+        // and the monodromy at these nodes, to the tolerances themselves. The residual stays
+        // the plain one, the more accurate of the two.
+        const double plain = res;
         if (!jacobian_at(0.0)) {
           orbit.termination = Termination::diverged;
           return orbit;
         }
-        orbit.newton_residual = res;
+        res = plain;
+      } else if (res <= opt_.tolerance && !tight) {
+        // A loose residual cannot say "converged": again, to 1/10 of the tolerances.
+        follow_residual(0.0);
+        if (!evaluate(charts(z), false, seg)) {
+          orbit.termination = Termination::diverged;
+          return orbit;
+        }
+        with_jacobian = false;
+        tight = true;
+        r = stack(seg);
+        res = r.lpNorm<Eigen::Infinity>();
+        continue;
       }
       if (res <= opt_.tolerance) {
         orbit.termination = Termination::converged;

@@ -27,6 +27,9 @@ struct ContinuationOptions {
   double from = 0.0;              ///< in the key's own unit
   double to = 0.0;
   std::size_t max_points = 200;   ///< [-] 2 to 10000 branch points
+  /// [-] the longest arclength step, as a fraction of |to - from| (the parameter and the
+  /// scaled node coordinates together), in [1e-4, 1]; steps grow by 1.3 up to it.
+  double max_step = 0.1;
   periodic::PeriodicOptions solver;
   /// The response to follow. Empty: the one the config's simulation settles on (else the first
   /// stable one) of a full periodic analysis at `from`; given: Newton from these nodes (a

@@ -12,7 +12,11 @@
 //    matching conditions, with a backtracking line search.
 //  * The segment Jacobians from the variational equations, integrated with the state by the
 //    same error-controlled Dormand-Prince 5(4) stepper (the right-hand side's derivative in
-//    each direction by central differences); the monodromy matrix is their product.
+//    each direction by central differences; the columns' error held to 300x the state's
+//    tolerance); the monodromy matrix is their product.
+//  * Newton is inexact and chord: far from the solution the integrator's tolerances follow the
+//    residual, and a factorized Jacobian is reused while each step halves the residual; the
+//    monodromy is always evaluated at the converged nodes to the full tolerances.
 //  * Floquet multipliers: its eigenvalues. Stable when every non-trivial multiplier has
 //    |mu| < 1 - marginal_tolerance, unstable when one has |mu| > 1 + marginal_tolerance,
 //    marginal otherwise. Trivial multipliers: with the spin control off, omega_n is
