@@ -12,6 +12,7 @@
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
+#include <vector>
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
@@ -163,10 +164,13 @@ TEST(MinDamping, ABoundaryAgreesWithTheSingleRotationSearches) {
   o.rotations = {-6.0 * constants::rad_per_deg, 0.0, 6.0 * constants::rad_per_deg};
   const MinDampingResult b = minimum_damping_gain(j, "boundary", o);
   ASSERT_EQ(b.points.size(), 3u);
+  // Under the sanitizers (5-10x slower) one single search is compared, not two.
+  const std::vector<std::size_t> compared =
+      test::statistical_scale == 1 ? std::vector<std::size_t>{0, 2} : std::vector<std::size_t>{0};
   EXPECT_EQ(b.points[1].status, MinDampingStatus::stable_over_range);  // perfect actuators
   EXPECT_FALSE(b.points[1].damping_gain_min);
   const double resolution = 0.1 * (o.gain_to - o.gain_from) / 1024.0;
-  for (const std::size_t i : {std::size_t{0}, std::size_t{2}}) {
+  for (const std::size_t i : compared) {
     MinDampingOptions one = o;
     one.rotations.clear();
     const double deg = b.points[i].misalign_rotation * constants::deg_per_rad;
