@@ -156,6 +156,22 @@ TEST(MinDamping, ANeimarkSackerPointOfTheForcedCaseIsWhereLongSimulationsChangeT
   EXPECT_GT(below, 2.0 * kick) << "|mu| " << mu_below;
 }
 
+TEST(MinDamping, Fig10sGainIsJustAboveTheBoundaryOfItsMinus6DegreeRotation) {
+  // Fig. 10's case (sun 40 deg off, spin set point 50 % high, k_d = 5e-3) with the rotation
+  // alone (the engine refuses the tilt): at -6 deg the target needs k_d >= 4.68e-3, so the
+  // figure's gain is only 7 % above the boundary: why a disturbance decays over tens of orbits.
+  std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["simulation"]["imperfections"]["misalign_tilt_deg"] = 0.0;
+  j["simulation"]["imperfections"]["misalign_rotation_deg"] = -6.0;
+  const MinDampingResult r = minimum_damping_gain(j, "fig10 rotation", {});
+  const MinDampingPoint& p = r.points.front();
+  ASSERT_EQ(p.status, MinDampingStatus::located) << p.branch.stop_reason;
+  EXPECT_EQ(p.loss, "neimark_sacker");
+  EXPECT_GT(*p.damping_gain_min, 4.6e-3);
+  EXPECT_LT(*p.damping_gain_min, 5e-3);
+}
+
 TEST(MinDamping, ABoundaryAgreesWithTheSingleRotationSearches) {
   const nlohmann::json j = fig7_misaligned(0.0);
   MinDampingOptions o;
