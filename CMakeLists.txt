@@ -187,6 +187,7 @@ add_library(sailcone_command_line STATIC
   src/cli/periodic_command.cpp
   src/cli/continue_command.cpp
   src/cli/min_damping_command.cpp
+  src/cli/output_set.cpp
   src/cli/verify_command.cpp
 )
 target_link_libraries(sailcone_command_line

@@ -57,6 +57,15 @@ for f in "$a"/*.json; do
     run "${n}_bifurcation" bifurcation --config "$f" --out "${n}_bifurcation" --points 401 --force
   fi
 done
+# Periodic responses, continuation and the minimum damping gain (the sun off the normal,
+# misaligned controls); the tilt of Fig. 10 is refused (exit 2).
+run periodic_fig8 periodic "$a/fig8-robust-sun-offset-spin-error.json" --json --out periodic_fig8 --force
+run periodic_fig10 periodic "$a/fig10-torque-misalignment.json" --out periodic_fig10 --force
+run continue_fig8 continue "$a/fig8-robust-sun-offset-spin-error.json" --parameter simulation.imperfections.sun_offset_deg \
+    --from 40 --to 50 --json --out continue_fig8 --force
+run min_damping_fig7 min-damping "$a/fig7-potential-control.json" --rotation-from -6 --rotation-to 6 --points 3 --json \
+    --out min_damping_fig7 --force
+run min_damping_fig7_single min-damping "$a/fig7-potential-control.json" --gain-to 1e-2 --out min_damping_fig7_single --force
 # Anti-sun: the numerical engine's diagram and verification.
 python3 - "$a/paper-example.json" > anti_sun.json <<'EOF'
 import json, sys

@@ -2,7 +2,6 @@
 // (sailcone::continue_response), with its bifurcations.
 #include <filesystem>
 #include <memory>
-#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -10,13 +9,12 @@
 #include "sailcone/api/continuation.hpp"
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
+#include "sailcone/cli/output_set.hpp"
 #include "sailcone/cli/parse.hpp"
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/continuation_output.hpp"
-#include "sailcone/output/directory_lock.hpp"
-#include "sailcone/output/manifest.hpp"
 #include "sailcone/plot/periodic_plot.hpp"
 
 namespace sailcone::cli {
@@ -78,29 +76,22 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
     const config::SimulationSpec spec = config::parse_simulation(with_parameter(config, o.parameter, o.from), a->file);
     (void)config::parse_simulation(with_parameter(config, o.parameter, o.to), a->file);
     (void)periodic::ForcedSystem(spec.plant);
-    const std::filesystem::path dir(a->out_dir);
-    if (!a->out_dir.empty()) output::refuse_existing_outputs(dir, continuation_outputs, ctx.force);
+    OutputSet set(a->out_dir, continuation_outputs, ctx);
     if (ctx.validate_only) return exit_success;
-    std::optional<output::DirectoryLock> lock;
-    if (!a->out_dir.empty()) {
-      lock.emplace(output::prepare_output_directory(dir, "out"));
-      output::refuse_existing_outputs(dir, continuation_outputs, ctx.force);
-      output::begin_output_set(dir);
-    }
+    set.open();
+    const std::filesystem::path& dir = set.dir();
     const ContinuationResult r = continue_response(config, a->file, o);
     const std::string text = output::document_text(output::continuation_document(spec, o, r), "continuation.json");
-    if (!a->out_dir.empty()) {
+    if (set.active()) {
       output::write_file_atomically(dir / "continuation.json", text);
       {
         output::AtomicFile csv(dir / "continuation.csv");
         output::write_continuation_csv(csv.stream(), o, r);
         csv.commit();
       }
-      const std::string& d = spec.c.description;
-      const std::string title = d.empty() ? std::filesystem::path(a->file).filename().string()
-                                          : d.substr(0, std::min(d.find(':'), std::size_t{40}));
+      const std::string title = plot_title(spec.c.description, a->file);
       plot::write_continuation_plot(r, o.parameter, a->y == "beta", title, dir);
-      output::write_manifest(dir, {continuation_outputs.begin(), continuation_outputs.end()}, ctx.command);
+      set.close();
     }
     if (a->json) {
       out << text;

@@ -3,7 +3,6 @@
 // in the (misalignment rotation, k_d) plane (sailcone::minimum_damping_gain).
 #include <filesystem>
 #include <memory>
-#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -11,13 +10,12 @@
 #include "sailcone/api/min_damping.hpp"
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
+#include "sailcone/cli/output_set.hpp"
 #include "sailcone/cli/parse.hpp"
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/output/atomic_file.hpp"
-#include "sailcone/output/directory_lock.hpp"
-#include "sailcone/output/manifest.hpp"
 #include "sailcone/output/min_damping_output.hpp"
 #include "sailcone/plot/min_damping_plot.hpp"
 
@@ -94,29 +92,22 @@ Command add_min_damping_command(CLI::App& app, RunContext& ctx) {
     if (o.gain_to == 0.0 && spec.plant.controls.damping_gain == 0.0) {
       throw std::invalid_argument("--gain-to: the config's simulation.controls.damping_gain is 0; give the top of the range");
     }
-    const std::filesystem::path dir(a->out_dir);
-    if (!a->out_dir.empty()) output::refuse_existing_outputs(dir, min_damping_outputs, ctx.force);
+    OutputSet set(a->out_dir, min_damping_outputs, ctx);
     if (ctx.validate_only) return exit_success;
-    std::optional<output::DirectoryLock> lock;
-    if (!a->out_dir.empty()) {
-      lock.emplace(output::prepare_output_directory(dir, "out"));
-      output::refuse_existing_outputs(dir, min_damping_outputs, ctx.force);
-      output::begin_output_set(dir);
-    }
+    set.open();
+    const std::filesystem::path& dir = set.dir();
     const MinDampingResult r = minimum_damping_gain(config, a->file, o);
     const std::string text = output::document_text(output::min_damping_document(spec, r), "min_damping.json");
-    if (!a->out_dir.empty()) {
+    if (set.active()) {
       output::write_file_atomically(dir / "min_damping.json", text);
       {
         output::AtomicFile csv(dir / "min_damping.csv");
         output::write_min_damping_csv(csv.stream(), r);
         csv.commit();
       }
-      const std::string& d = spec.c.description;
-      const std::string title = d.empty() ? std::filesystem::path(a->file).filename().string()
-                                          : d.substr(0, std::min(d.find(':'), std::size_t{40}));
+      const std::string title = plot_title(spec.c.description, a->file);
       plot::write_min_damping_plot(r, title, dir);
-      output::write_manifest(dir, {min_damping_outputs.begin(), min_damping_outputs.end()}, ctx.command);
+      set.close();
     }
     if (a->json) {
       out << text;

@@ -11,6 +11,7 @@
 #include "sailcone/api/min_gain_analysis.hpp"
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
+#include "sailcone/cli/output_set.hpp"
 #include "sailcone/cli/parse.hpp"
 #include "sailcone/config/equilibrium_id.hpp"
 #include "sailcone/config/json_reader.hpp"
@@ -19,7 +20,6 @@
 #include "sailcone/control/potential_control.hpp"
 #include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/control_json.hpp"
-#include "sailcone/output/manifest.hpp"
 #include "sailcone/plot/min_gain_plot.hpp"
 
 namespace sailcone::cli {
@@ -138,15 +138,10 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
       const double half = default_half_range(k.coefficients);
       options.branch_spin_ratios = equilibria::spin_ratio_grid(g.spin_ratio_min.value_or(-half),
                                                                g.spin_ratio_max.value_or(half), g.points);
-      output::refuse_existing_outputs(a->out_dir, min_gain_outputs, ctx.force);
     }
+    OutputSet set(a->out_dir, min_gain_outputs, ctx);
     if (ctx.validate_only) return exit_success;
-    std::optional<output::DirectoryLock> lock;
-    if (!a->out_dir.empty()) {
-      lock.emplace(output::prepare_output_directory(a->out_dir, "out"));
-      output::refuse_existing_outputs(a->out_dir, min_gain_outputs, ctx.force);  // again, under the lock
-      output::begin_output_set(a->out_dir);
-    }
+    set.open();
 
     MinGainAnalysis r = min_gain(k, options);
     if (robust) robust_gain(k, r, *robust);
@@ -160,7 +155,7 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
                                 dir / "min_gain_spin.svg");
       plot::write_min_gain_plot(r.branches, plot::GainAbscissa::cone_angle, dir / "min_gain_cone.png",
                                 dir / "min_gain_cone.svg");
-      output::write_manifest(dir, {min_gain_outputs.begin(), min_gain_outputs.end()}, ctx.command);
+      set.close();
     }
     if (a->json) out << output::document_text(doc, "min_gain");
     else out << output::min_gain_text(k, r);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <memory>
-#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -11,10 +10,9 @@
 #include "sailcone/api/periodic_analysis.hpp"
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
+#include "sailcone/cli/output_set.hpp"
 #include "sailcone/api/simulation_run.hpp"
 #include "sailcone/output/atomic_file.hpp"
-#include "sailcone/output/directory_lock.hpp"
-#include "sailcone/output/manifest.hpp"
 #include "sailcone/output/periodic_output.hpp"
 #include "sailcone/plot/periodic_plot.hpp"
 
@@ -50,31 +48,24 @@ Command add_periodic_command(CLI::App& app, RunContext& ctx) {
     const PeriodicAnalysisOptions options;
     options.validate();
     (void)periodic::ForcedSystem(spec.plant);  // refuses a tilt or an asymmetric body before any work
-    const std::filesystem::path dir(a->out_dir);
-    if (!a->out_dir.empty()) output::refuse_existing_outputs(dir, periodic_outputs, ctx.force);
+    OutputSet set(a->out_dir, periodic_outputs, ctx);
     if (ctx.validate_only) return exit_success;
     (void)check_simulation_cost(spec);
-    std::optional<output::DirectoryLock> lock;
-    if (!a->out_dir.empty()) {
-      lock.emplace(output::prepare_output_directory(dir, "out"));
-      output::refuse_existing_outputs(dir, periodic_outputs, ctx.force);
-      output::begin_output_set(dir);
-    }
+    set.open();
+    const std::filesystem::path& dir = set.dir();
     const PeriodicAnalysis r = periodic_responses(spec, options);
     const output::ojson doc = output::periodic_document(spec, r, options);
     const std::string text = output::document_text(doc, "periodic.json");
-    if (!a->out_dir.empty()) {
+    if (set.active()) {
       output::write_file_atomically(dir / "periodic.json", text);
       {
         output::AtomicFile csv(dir / "periodic.csv");
         output::write_periodic_csv(csv.stream(), r);
         csv.commit();
       }
-      // The description's first clause names the case ("Fig. 8"); the whole would be cut.
-      const std::string& d = spec.c.description;
-      const std::string title = d.empty() ? std::filesystem::path(a->file).filename().string() : d.substr(0, std::min(d.find(':'), std::size_t{40}));
+      const std::string title = plot_title(spec.c.description, a->file);
       plot::write_periodic_plots(r, title, dir);
-      output::write_manifest(dir, {periodic_outputs.begin(), periodic_outputs.end()}, ctx.command);
+      set.close();
     }
     if (a->json) {
       out << text;

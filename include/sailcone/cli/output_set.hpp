@@ -1,0 +1,40 @@
+// sailcone — an --out directory written as one set, as every command writes it: existing
+// outputs refused unless --force (before any work, and again under the directory's lock),
+// stale temporaries swept when the set begins, and the manifest written last, so that a set
+// with a manifest is whole. Inactive (every call a no-op) when --out was not given.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sailcone/cli/command.hpp"
+#include "sailcone/output/directory_lock.hpp"
+
+namespace sailcone::cli {
+
+class OutputSet {
+ public:
+  /// Refuses existing outputs now (exit 2 before any work).
+  OutputSet(const std::string& dir, std::vector<const char*> files, const RunContext& ctx);
+  /// Creates and locks the directory, refuses again under the lock, begins the set.
+  void open();
+  /// The manifest of the files, with the command as run.
+  void close() const;
+  [[nodiscard]] bool active() const { return active_; }
+  [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
+
+ private:
+  std::filesystem::path dir_;
+  std::vector<const char*> files_;
+  const RunContext& ctx_;
+  bool active_;
+  std::optional<output::DirectoryLock> lock_;
+};
+
+/// A plot title from a config: its description's first clause ("Fig. 8"), at most 40
+/// characters (the whole would be cut), else the file's name.
+[[nodiscard]] std::string plot_title(const std::string& description, const std::string& file);
+
+}  // namespace sailcone::cli
