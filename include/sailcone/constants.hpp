@@ -22,4 +22,8 @@ inline constexpr double solar_pressure_1au = 4.56e-6;
 /// margin is called marginal rather than given a verdict.
 inline constexpr double marginal_relative_tolerance = 1e-9;
 
+/// [rad] peak-to-peak pointing error over a simulation's last orbits above which it still
+/// oscillates (0.01 deg): below it the control torque's dominant frequency is not reported.
+inline constexpr double steady_oscillation_threshold = 0.01 * rad_per_deg;
+
 }  // namespace sailcone::constants

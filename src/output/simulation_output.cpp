@@ -68,31 +68,52 @@ ojson metrics_document(const config::SimulationSpec& spec, const sim::RunMetrics
   j["settle"] = settle;
   j["final_beta"] = m.final_beta;
   j["final_phi"] = m.final_phi;
-  j["reached"] = {{"equilibrium", m.reached}, {"stable", m.reached_is_stable}, {"distance", m.reached_distance},
-                  {"method", "numerical engine at the final spin (with the control potential when on)"}};
+  j["final_pointing_error"] = m.final_error;
+  j["reached"] = {{"equilibrium", m.reached},
+                  {"stable", m.reached_is_stable},
+                  {"equilibria_exist", m.equilibria_exist},
+                  {"nearest", m.nearest.empty() ? ojson(nullptr) : ojson(m.nearest)},
+                  {"distance", m.equilibria_exist ? ojson(m.reached_distance) : ojson(nullptr)},
+                  {"method", m.equilibria_exist ? "numerical engine at the final spin (with the control potential when on); "
+                                                  "reached when within 0.05 rad"
+                                                : "none: with the sun off the orbit normal no equilibrium exists (the "
+                                                  "response is orbit-periodic: sailcone periodic)"}};
   j["steady"] = {{"window_orbits", spec.metrics.last_orbits}, {"mean_pointing_error", m.steady_mean_error},
                  {"ripple_peak_to_peak", m.steady_ripple}};
   j["control_torque"] = {{"peak", m.peak_control_torque}, {"mean", m.mean_control_torque},
-                         {"dominant_frequency", m.control_dominant_frequency}};
+                         {"dominant_frequency", m.steady_oscillation ? ojson(m.control_dominant_frequency) : ojson(nullptr)}};
+  j["steady_oscillation"] = m.steady_oscillation;
   j["environment_torque_peak"] = m.peak_environment_torque;
-  j["energy_drift"] = {{"value", m.energy_drift}, {"relative_to", "omega_o^2 I_n"},
+  j["energy_drift"] = {{"value", m.energy_drift}, {"relative_to", "omega_o^2 I_n"}, {"conserved", m.energy_conserved},
                        {"note", "V of Eq. (53) is conserved only without damping, spin or potential control and with the sun on the orbit normal"}};
   j["rhs_calls"] = m.rhs_calls;
   return j;
 }
 
 std::string metrics_text(const sim::RunMetrics& m) {
-  constexpr double d = 180.0 / constants::pi;
-  std::string s = fmt::format("final beta = {:.6f} rad, phi = {:.6f} rad; reached: {} ({}, {:.2e} rad away)\n", m.final_beta,
-                              m.final_phi, m.reached, m.reached_is_stable ? "stable" : "not stable", m.reached_distance);
+  constexpr double d = constants::deg_per_rad;
+  std::string s = fmt::format("final beta = {:.6f} rad, phi = {:.6f} rad; ", m.final_beta, m.final_phi);
+  if (!m.equilibria_exist) {
+    s += fmt::format("no equilibrium exists (the sun is off the orbit normal; the response is orbit-periodic: "
+                     "sailcone periodic); {:.4f} deg from the reference at the end\n",
+                     m.final_error * d);
+  } else if (m.reached != "none") {
+    s += fmt::format("reached {} ({}, {:.2e} rad away)\n", m.reached, m.reached_is_stable ? "stable" : "not stable",
+                     m.reached_distance);
+  } else if (!m.nearest.empty()) {
+    s += fmt::format("reached no equilibrium (the nearest, {}, is {:.4f} deg away)\n", m.nearest, m.reached_distance * d);
+  } else {
+    s += "reached no equilibrium (none found at the final spin)\n";
+  }
   for (const auto& st : m.settle) {
     s += st.orbit ? fmt::format("  within {:.3f} deg from orbit {:.3f} on\n", st.tolerance * d, *st.orbit)
                   : fmt::format("  never stays within {:.3f} deg\n", st.tolerance * d);
   }
-  s += fmt::format("steady error {:.4f} deg mean, {:.4f} deg peak-to-peak; control torque peak {:.3e} N m, mean {:.3e} N m, "
-                   "dominant {:.2f} cycles/orbit; V drift {:.2e}; {} rhs calls\n",
-                   m.steady_mean_error * d, m.steady_ripple * d, m.peak_control_torque, m.mean_control_torque,
-                   m.control_dominant_frequency, m.energy_drift, m.rhs_calls);
+  s += fmt::format("steady error {:.4f} deg mean, {:.4f} deg peak-to-peak; control torque peak {:.3e} N m, mean {:.3e} N m",
+                   m.steady_mean_error * d, m.steady_ripple * d, m.peak_control_torque, m.mean_control_torque);
+  if (m.steady_oscillation) s += fmt::format(", dominant {:.2f} cycles/orbit", m.control_dominant_frequency);
+  if (m.energy_conserved) s += fmt::format("; V (Eq. 53, conserved here) drifts by {:.2e} omega_o^2 I_n", m.energy_drift);
+  s += fmt::format("; {} rhs calls\n", m.rhs_calls);
   return s;
 }
 

@@ -35,6 +35,7 @@ RunMetrics run_metrics(const Plant& plant, const Trajectory& tr, const MetricsOp
   }
   m.final_beta = S.back().beta;
   m.final_phi = S.back().phi;
+  m.final_error = err.back();
 
   const double t_end = S.back().t_orbits;
   std::vector<double> window_err, window_ctrl;
@@ -74,6 +75,7 @@ RunMetrics run_metrics(const Plant& plant, const Trajectory& tr, const MetricsOp
     }
     const double span_orbits = S.back().t_orbits - (t_end - opt.last_orbits);
     m.control_dominant_frequency = span_orbits > 0.0 ? static_cast<double>(best_bin) / span_orbits : 0.0;
+    m.steady_oscillation = m.steady_ripple >= constants::steady_oscillation_threshold;
   }
 
   // V of Eq. (53) at the current spin; conserved only without damping, spin and potential
@@ -85,12 +87,17 @@ RunMetrics run_metrics(const Plant& plant, const Trajectory& tr, const MetricsOp
   };
   const double v0 = energy(S.front());
   for (const Sample& s : S) m.energy_drift = std::max(m.energy_drift, std::abs(energy(s) - v0) / k.torque_scale());
+  const Controls& c = plant.controls;
+  const Imperfections& im = plant.imperfections;
+  m.energy_conserved = c.damping_gain == 0.0 && c.spin_gain == 0.0 && c.potential_gain == 0.0 && im.sun_offset == 0.0 &&
+                       im.misalign_rotation == 0.0 && im.misalign_tilt == 0.0;
 
   // Which equilibrium it reached: the analysis engine at the final spin, with the control
   // potential if it is on. Meaningful when the sun is on the orbit normal.
   m.reached = "none";
   m.reached_distance = constants::pi;
-  if (plant.imperfections.sun_offset == 0.0) {
+  m.equilibria_exist = plant.imperfections.sun_offset == 0.0;
+  if (m.equilibria_exist) {
     std::vector<model::PotentialTerm> control;
     if (plant.controls.potential_gain > 0.0) control.push_back(control::control_term(plant.controls.target_L, plant.controls.potential_gain));
     const double k_d = plant.controls.damping_gain > 0.0 ? plant.controls.damping_gain : numeric::default_damping_gain;
@@ -104,6 +111,7 @@ RunMetrics run_metrics(const Plant& plant, const Trajectory& tr, const MetricsOp
         m.reached_is_stable = e.eigen.verdict == equilibria::Verdict::stable;
       }
     }
+    m.nearest = m.reached;
     if (m.reached_distance > 0.05) {
       m.reached = "none";
       m.reached_is_stable = false;

@@ -9,6 +9,7 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/config/simulation_config.hpp"
+#include "sailcone/output/simulation_output.hpp"
 
 namespace sailcone::sim {
 namespace {
@@ -29,6 +30,39 @@ TEST(Metrics, Fig8SteadyOffsetAndRippleWithinThePapersBounds) {
   EXPECT_LT(m.steady_ripple, 2.0 * deg);
   EXPECT_NEAR(m.control_dominant_frequency, 1.0, 0.01);  // orbit-periodic
   EXPECT_NEAR(tr.samples.back().snapshot.omega_n / spec.plant.coefficients.orbit_rate, -1.5 * 1.036, 0.01);
+  // Issue 14, words that mislead: with the sun off the normal no equilibrium exists, so the
+  // text says so and gives the distance to the reference (not "none, 3.14 rad away").
+  EXPECT_FALSE(m.equilibria_exist);
+  EXPECT_TRUE(m.nearest.empty());
+  EXPECT_NEAR(m.final_error, m.steady_mean_error, 0.5 * deg);
+  EXPECT_TRUE(m.steady_oscillation);  // 0.99 deg p-p: the dominant frequency is meaningful
+  EXPECT_FALSE(m.energy_conserved);   // damped, controlled, forced
+  const std::string text = output::metrics_text(m);
+  EXPECT_NE(text.find("no equilibrium exists (the sun is off the orbit normal"), std::string::npos) << text;
+  EXPECT_NE(text.find("dominant 1.00 cycles/orbit"), std::string::npos) << text;
+  EXPECT_EQ(text.find("3.14e+00"), std::string::npos) << text;
+  EXPECT_EQ(text.find("V ("), std::string::npos) << text;
+}
+
+TEST(Metrics, ASettledRunHasNoDominantFrequencyAndAFreeRunReportsItsEnergy) {
+  // Fig. 5 settles on I.A (ripple ~0): a dominant frequency of its torque would be noise.
+  const auto spec = shipped("fig5-type-IA-acquisition");
+  const auto tr = simulate(spec.plant, spec.initial, spec.integration);
+  const auto m = run_metrics(spec.plant, tr, spec.metrics);
+  EXPECT_TRUE(m.equilibria_exist);
+  EXPECT_FALSE(m.steady_oscillation);
+  EXPECT_EQ(output::metrics_text(m).find("dominant"), std::string::npos);
+  // Without damping, spin or potential control and with the sun on the normal V (Eq. 53) is a
+  // constant of the motion: its drift is reported, with its unit, and is small.
+  Plant free = spec.plant;
+  free.controls = {};
+  IntegrationOptions io = spec.integration;
+  io.duration_orbits = 2.0;
+  const auto tf = simulate(free, spec.initial, io);
+  const auto mf = run_metrics(free, tf, spec.metrics);
+  EXPECT_TRUE(mf.energy_conserved);
+  EXPECT_LT(mf.energy_drift, 1e-6);
+  EXPECT_NE(output::metrics_text(mf).find("V (Eq. 53, conserved here) drifts by"), std::string::npos);
 }
 
 TEST(Metrics, Fig5SettlesAndReachesTheStableIA) {

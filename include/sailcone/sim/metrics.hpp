@@ -30,12 +30,21 @@ struct RunMetrics {
   std::vector<SettleTime> settle;
   double final_beta;                ///< [rad]
   double final_phi;                 ///< [rad]
+  bool equilibria_exist = true;     ///< false with the sun off the orbit normal (the motion is forced)
   std::string reached;              ///< id of the matched equilibrium ("III.A.1", ...), "none"
+  std::string nearest;              ///< id of the nearest equilibrium even when none is reached; "" without equilibria
   bool reached_is_stable;           ///< the analysis engine's verdict of that equilibrium
-  double reached_distance;          ///< [rad] from the final attitude to it
+  double reached_distance;          ///< [rad] from the final attitude to the nearest equilibrium (pi without any)
+  double final_error;               ///< [rad] from the reference at the end
   double steady_mean_error;         ///< [rad] over the last orbits
   double steady_ripple;             ///< [rad] peak-to-peak over the last orbits
   double control_dominant_frequency;///< [cycles/orbit] of |tau_control| over the last orbits
+  /// The pointing error still oscillates over the last orbits (peak-to-peak >= 0.01 deg): only
+  /// then does the dominant frequency mean anything.
+  bool steady_oscillation = false;
+  /// V of Eq. (53) is a constant of the motion: no damping, spin or potential control, no
+  /// misalignment and the sun on the orbit normal. Elsewhere its drift measures nothing.
+  bool energy_conserved = false;
   double peak_control_torque;       ///< [N m]
   double mean_control_torque;       ///< [N m]
   double peak_environment_torque;   ///< [N m]
