@@ -371,9 +371,9 @@ TradeSummary trade_summary(const config::TradeConfig& tc, const std::vector<Poin
       {"crossovers", "numerical (bisection on the log ratio)"},
       {"density", "atmosphere model table (closed form per band)"}};
 
-  std::size_t errors_n = 0, raising = 0, target_raising = 0;
+  std::size_t errors_n = 0, raising = 0, target_raising = 0, target_points = 0;
   std::map<std::string, std::size_t> classes;
-  std::optional<std::size_t> best, least_gain, best_target, best_opt;
+  std::optional<std::size_t> best, least_gain, least_gain_raising, best_target, best_opt;
   ojson error_points = ojson::array();
   for (std::size_t i = 0; i < n; ++i) {
     const PointDigest& d = digests[i];
@@ -388,10 +388,12 @@ TradeSummary trade_summary(const config::TradeConfig& tc, const std::vector<Poin
       if (!best || d.best_km_per_day > digests[*best].best_km_per_day) best = i;
     }
     if (!std::isnan(d.target_k_min)) {
+      ++target_points;
       if (!least_gain || d.target_k_min < digests[*least_gain].target_k_min) least_gain = i;
       if (d.target_raises) {
         ++target_raising;
         if (!best_target || d.target_km_per_day > digests[*best_target].target_km_per_day) best_target = i;
+        if (!least_gain_raising || d.target_k_min < digests[*least_gain_raising].target_k_min) least_gain_raising = i;
       }
     }
     if (!std::isnan(d.optimum_km_per_day) &&
@@ -417,11 +419,16 @@ TradeSummary trade_summary(const config::TradeConfig& tc, const std::vector<Poin
     ojson t;
     t["type"] = equilibria::type_id(*tc.spec.target_type);
     t["points_where_target_raises"] = target_raising;
-    if (least_gain) {
-      ojson g = point_ref(tc, *least_gain);
-      g["k_min"] = digests[*least_gain].target_k_min;
-      g["km_per_day"] = digests[*least_gain].target_km_per_day;
-      t["least_k_min"] = g;
+    t["points_with_target"] = target_points;
+    // least_k_min ranges over every point where the target has a k_min (raising or lowering);
+    // least_k_min_raising over those where it raises the orbit.
+    for (const auto& [key, at] : {std::pair{"least_k_min", least_gain}, std::pair{"least_k_min_raising", least_gain_raising}}) {
+      if (!at) continue;
+      ojson g = point_ref(tc, *at);
+      g["k_min"] = digests[*at].target_k_min;
+      g["km_per_day"] = digests[*at].target_km_per_day;
+      g["raises"] = digests[*at].target_raises;
+      t[key] = g;
     }
     if (best_target) {
       ojson g = point_ref(tc, *best_target);
@@ -491,14 +498,24 @@ std::string trade_summary_text(const TradeSummary& s) {
   }
   if (d.contains("target")) {
     const ojson& t = d["target"];
-    out += fmt::format("target {}: raises the orbit at {} points\n", t["type"].get<std::string>(),
-                       t["points_where_target_raises"].get<std::size_t>());
+    const std::size_t with = t["points_with_target"].get<std::size_t>();
+    const std::size_t raise = t["points_where_target_raises"].get<std::size_t>();
+    out += fmt::format("target {}: has a k_min at {} points and raises the orbit at {} of them\n",
+                       t["type"].get<std::string>(), with, raise);
     if (t.contains("least_k_min")) {
-      out += fmt::format("  least k_min {:.6g} N m/rad at point {}\n", t["least_k_min"]["k_min"].get<double>(),
-                         t["least_k_min"]["index"].get<std::size_t>());
+      const ojson& g = t["least_k_min"];
+      out += fmt::format("  least k_min over those {} points: {:.6g} N m/rad at point {} ({} the orbit, {:.6g} km/day)\n", with,
+                         g["k_min"].get<double>(), g["index"].get<std::size_t>(),
+                         g["raises"].get<bool>() ? "raises" : "lowers", g["km_per_day"].get<double>());
+    }
+    if (t.contains("least_k_min_raising")) {
+      const ojson& g = t["least_k_min_raising"];
+      out += fmt::format("  least k_min among the {} raising points: {:.6g} N m/rad at point {} ({:.6g} km/day)\n", raise,
+                         g["k_min"].get<double>(), g["index"].get<std::size_t>(), g["km_per_day"].get<double>());
     }
     if (t.contains("fastest_raising")) {
-      out += fmt::format("  fastest raising {:.6g} km/day at point {} (k_min {:.6g} N m/rad)\n",
+      out += fmt::format("  fastest raising among the {} raising points: {:.6g} km/day at point {} (k_min {:.6g} N m/rad)\n",
+                         raise,
                          t["fastest_raising"]["km_per_day"].get<double>(), t["fastest_raising"]["index"].get<std::size_t>(),
                          t["fastest_raising"]["k_min"].get<double>());
     }

@@ -139,6 +139,31 @@ TEST(TradeOutput, SummaryRanksByTheDigestsAndAsksForTheBestOptimumOnce) {
   if (tc.map_axes) {
     EXPECT_EQ(s.map.size(), n);
   }
+  // Issue 14: each target line names the set it ranges over, and the least k_min among the
+  // raising points is a raising point (it was the least over all, a lowering one).
+  ASSERT_TRUE(d.contains("target"));
+  {
+    const auto& t = d["target"];
+    std::optional<std::size_t> least_raising;
+    std::size_t with = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (std::isnan(digests[i].target_k_min)) continue;
+      ++with;
+      if (digests[i].target_raises && (!least_raising || digests[i].target_k_min < digests[*least_raising].target_k_min)) {
+        least_raising = i;
+      }
+    }
+    EXPECT_EQ(t["points_with_target"].get<std::size_t>(), with);
+    if (least_raising) {
+      EXPECT_EQ(t["least_k_min_raising"]["index"].get<std::size_t>(), *least_raising);
+      EXPECT_TRUE(t["least_k_min_raising"]["raises"].get<bool>());
+    } else {
+      EXPECT_FALSE(t.contains("least_k_min_raising"));
+    }
+    // The small study has raising and lowering target points both.
+    EXPECT_TRUE(least_raising.has_value());
+    EXPECT_LT(t["points_where_target_raises"].get<std::size_t>(), with);
+  }
   const std::string t = trade_summary_text(s);
   EXPECT_NE(t.find(fmt::format("trade study: {} design points, 0 errors", n)), std::string::npos) << t;
   EXPECT_NE(t.find("optimum (k_n <= 0.0001 N m/rad): point " + std::to_string(*best_opt)), std::string::npos) << t;
