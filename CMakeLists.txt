@@ -130,6 +130,7 @@ add_library(sailcone
   src/output/trade_journal.cpp
   src/output/trade_output.cpp
   src/output/periodic_output.cpp
+  src/output/bifurcation_table.cpp
   src/output/continuation_output.cpp
   src/output/min_damping_output.cpp
   src/plot/bifurcation_plot.cpp

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds Release and runs the main job on the embedded default
-# (the paper's example): out/bifurcation.json, out/bifurcation.png, out/bifurcation.svg.
+# (the paper's example): out/bifurcation.json, out/bifurcation.csv, out/bifurcation.png, out/bifurcation.svg.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh

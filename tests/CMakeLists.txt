@@ -41,6 +41,7 @@ add_executable(sailcone_tests
   api/periodic_analysis_test.cpp
   api/continuation_test.cpp
   api/min_damping_test.cpp
+  output/bifurcation_table_test.cpp
   output/periodic_output_test.cpp
   model/solar_force_test.cpp
   model/atmosphere_test.cpp

@@ -10,6 +10,7 @@
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/parse.hpp"
 #include "sailcone/output/atomic_file.hpp"
+#include "sailcone/output/bifurcation_table.hpp"
 #include "sailcone/output/manifest.hpp"
 #include "sailcone/output/json_output.hpp"
 #include "sailcone/output/text_report.hpp"
@@ -72,7 +73,7 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
     else if (a->y_axis != "cos_beta")
       throw std::invalid_argument(fmt::format("--y: must be one of cos_beta, beta, got '{}'", a->y_axis));
     const std::filesystem::path dir(a->out_dir);
-    const std::vector<const char*> outputs{"bifurcation.json", "bifurcation.png", "bifurcation.svg"};
+    const std::vector<const char*> outputs{"bifurcation.json", "bifurcation.csv", "bifurcation.png", "bifurcation.svg"};
     output::refuse_existing_outputs(dir, outputs, ctx.force);
     if (ctx.validate_only) return exit_success;
     const output::DirectoryLock lock = output::prepare_output_directory(dir, "out");
@@ -85,6 +86,11 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
       output::AtomicFile json(dir / "bifurcation.json");
       output::write_bifurcation_document(json.stream(), k, r);
       json.commit();
+    }
+    {
+      output::AtomicFile csv(dir / "bifurcation.csv");
+      output::write_bifurcation_csv(csv.stream(), r);
+      csv.commit();
     }
     plot::BifurcationPlotOptions plot_options;
     plot_options.y_axis = axis;

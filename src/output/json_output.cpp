@@ -195,6 +195,7 @@ ojson equilibrium_json(const equilibria::Equilibrium& e, double orbit_rate) {
   ojson j;
   put_type(j, e.type);
   j["cos_beta_sign"] = e.cos_beta_sign;
+  j["signed_id"] = equilibria::signed_type_id(e.type, e.cos_beta_sign);
   j["beta"] = e.beta;
   j["phi"] = e.phi;
   j["n_L"] = {e.n_L.x(), e.n_L.y(), e.n_L.z()};
@@ -277,6 +278,7 @@ ojson numerical_equilibrium_json(const numeric::NumericalEquilibrium& e, double 
   j["variant"] = e.type ? equilibria::type_variant(*e.type) : "";
   j["id"] = e.type ? ojson(equilibria::type_id(*e.type)) : ojson("unclassified");
   j["cos_beta_sign"] = e.cos_beta_sign;
+  j["signed_id"] = e.type ? ojson(equilibria::signed_type_id(*e.type, e.cos_beta_sign)) : ojson("unclassified");
   j["beta"] = e.beta;
   j["phi"] = e.phi;
   j["n_L"] = {e.n_L.x(), e.n_L.y(), e.n_L.z()};

@@ -106,8 +106,8 @@ RunMetrics run_metrics(const Plant& plant, const Trajectory& tr, const MetricsOp
       const double d = angle_between(e.n_L, S.back().snapshot.n_L);
       if (d < m.reached_distance) {
         m.reached_distance = d;
-        m.reached = e.type ? std::string(equilibria::type_id(*e.type)) + (e.cos_beta_sign > 0 ? "+" : (e.cos_beta_sign < 0 ? "-" : ""))
-                           : "unclassified";
+        // The signed id of every other document ("III.A.1-"; type I and II carry no sign).
+        m.reached = e.type ? equilibria::signed_type_id(*e.type, e.cos_beta_sign) : "unclassified";
         m.reached_is_stable = e.eigen.verdict == equilibria::Verdict::stable;
       }
     }

@@ -63,13 +63,13 @@ std::vector<std::string> hidden_temporaries(const fs::path& dir) {
 }
 
 TEST(Outputs, OnlyAFinishedRunLeavesAManifest) {
-  // A finished run lists its three files with their checksums; a --force run stopped while it
+  // A finished run lists its four files (JSON, CSV, PNG, SVG) with their checksums; a --force run stopped while it
   // writes removes that manifest first, so the mixed set it leaves cannot pass for whole.
   const fs::path dir = fresh("manifest");
   std::ostringstream out, err;
   ASSERT_EQ(cli::run({"bifurcation", "--points", "101", "--out", dir.string()}, out, err), 0) << err.str();
   const auto m = nlohmann::json::parse(slurp(dir / "manifest.json"));
-  ASSERT_EQ(m["files"].size(), 3u);
+  ASSERT_EQ(m["files"].size(), 4u);
   EXPECT_EQ(m["command"][0], "sailcone");
   for (const auto& f : m["files"]) {
     EXPECT_EQ(f["bytes"].get<std::uintmax_t>(), fs::file_size(dir / f["file"].get<std::string>())) << f;
@@ -127,7 +127,7 @@ TEST(Outputs, FileNamesThatAreNotUtf8AreEscapedInEveryDocument) {
   EXPECT_EQ(nlohmann::json::parse(slurp(res / "bifurcation.json"))["case"]["origin"], (dir / "t\\xff.json").string());
   const auto m = nlohmann::json::parse(slurp(res / "manifest.json"));
   EXPECT_EQ(m["command"][3], (dir / "t\\xff.json").string());  // sailcone bifurcation --config F
-  EXPECT_EQ(m["files"].size(), 3u);
+  EXPECT_EQ(m["files"].size(), 4u);
   fs::remove_all(dir);
 }
 

@@ -69,7 +69,7 @@ TEST(Metrics, Fig5SettlesAndReachesTheStableIA) {
   const auto spec = shipped("fig5-type-IA-acquisition");
   const auto tr = simulate(spec.plant, spec.initial, spec.integration);
   const auto m = run_metrics(spec.plant, tr, spec.metrics);
-  EXPECT_EQ(m.reached, "I.A+");
+  EXPECT_EQ(m.reached, "I.A");  // the signed id: type I carries no sign (A/B is it)
   EXPECT_TRUE(m.reached_is_stable);  // the analysis engine calls it stable
   ASSERT_TRUE(m.settle.front().orbit.has_value());
   EXPECT_LT(*m.settle.front().orbit, 14.0);  // Fig. 5: "in approximately 14 orbits"
