@@ -40,17 +40,23 @@ int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& 
   options.threads = a.threads.empty() ? 0u : static_cast<unsigned>(parse_count("--threads", a.threads, 1, 1024));
   options.validate(spec);
   const std::filesystem::path dir(a.out_dir);
-  output::refuse_existing_outputs(dir, {"monte_carlo.json"}, ctx.force);
+  const std::vector<const char*> outputs{"monte_carlo.json", "monte_carlo.csv"};
+  output::refuse_existing_outputs(dir, outputs, ctx.force);
   if (ctx.validate_only) return exit_success;
   const output::DirectoryLock lock = output::prepare_output_directory(dir, "out");
-  output::refuse_existing_outputs(dir, {"monte_carlo.json"}, ctx.force);  // again, now that no one else writes
+  output::refuse_existing_outputs(dir, outputs, ctx.force);  // again, now that no one else writes
   output::begin_output_set(dir);
   options.progress = progress_bar(err);
   const MonteCarloRun r = monte_carlo(spec, options);
   output::write_file_atomically(dir / "monte_carlo.json", output::document_text(output::monte_carlo_document(spec, r), "monte_carlo.json"));
-  output::write_manifest(dir, {"monte_carlo.json"}, ctx.command);
-  out << output::monte_carlo_text(r.result, r.spec);
-  out << fmt::format("wrote {}/monte_carlo.json\n", a.out_dir);
+  {
+    output::AtomicFile csv(dir / "monte_carlo.csv");
+    output::write_monte_carlo_csv(csv.stream(), r);
+    csv.commit();
+  }
+  output::write_manifest(dir, {outputs.begin(), outputs.end()}, ctx.command);
+  out << output::monte_carlo_text(r);
+  out << fmt::format("wrote {}/monte_carlo.json, monte_carlo.csv\n", a.out_dir);
   return exit_success;
 }
 
@@ -93,7 +99,7 @@ Command add_simulate_command(CLI::App& app, RunContext& ctx) {
   sub->add_option("FILE", a->file, "Simulation config (README: Simulation config)")->required();
   sub->add_option("--out", a->out_dir, "Output directory")->capture_default_str();
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
-  sub->add_flag("--monte-carlo", a->monte_carlo, "Run the config's simulation.monte_carlo instead: DIR/monte_carlo.json");
+  sub->add_flag("--monte-carlo", a->monte_carlo, "Run the config's simulation.monte_carlo instead: DIR/monte_carlo.json and monte_carlo.csv");
   sub->add_option("--runs", a->runs, "Monte Carlo: number of runs (overrides the config)");
   sub->add_option("--seed", a->seed, "Monte Carlo: seed (overrides the config)");
   sub->add_option("--threads", a->threads, "Monte Carlo: worker threads (default: all cores)");

@@ -181,4 +181,50 @@ std::string monte_carlo_text(const sim::MonteCarloResult& r, const sim::MonteCar
                      r.runs.size(), r.threads, 100.0 * r.share_reached, mc.target_tolerance * 180.0 / constants::pi, r.rhs_calls);
 }
 
+std::string monte_carlo_text(const MonteCarloRun& run) {
+  constexpr double d = constants::deg_per_rad;
+  std::string s = monte_carlo_text(run.result, run.spec);
+  const sim::MonteCarloStatistics& st = run.statistics;
+  auto line = [&](const char* name, const std::optional<sim::SampleStatistics>& x, double scale, const char* unit,
+                  const char* format) {
+    if (!x) return;
+    s += fmt::format("  {:<22} p05 {} p50 {} p95 {} max {} {}\n", name, fmt::format(fmt::runtime(format), x->p05 * scale),
+                     fmt::format(fmt::runtime(format), x->p50 * scale), fmt::format(fmt::runtime(format), x->p95 * scale),
+                     fmt::format(fmt::runtime(format), x->max * scale), unit);
+  };
+  line("final pointing error", st.final_error, d, "deg", "{:.4f}");
+  line("steady ripple (p-p)", st.steady_ripple, d, "deg", "{:.4f}");
+  line("peak control torque", st.peak_control_torque, 1.0, "N m", "{:.3e}");
+  for (const auto& x : st.settle) {
+    const std::string name = fmt::format("settle within {:.3g} deg", x.tolerance * d);
+    if (x.orbit) {
+      line(name.c_str(), x.orbit, 1.0, fmt::format("orbits (never: {} of {})", x.never, run.result.runs.size()).c_str(), "{:.2f}");
+    } else {
+      s += fmt::format("  {:<22} no run stays within it\n", name);
+    }
+  }
+  return s;
+}
+
+void write_monte_carlo_csv(std::ostream& out, const MonteCarloRun& run) {
+  out << "run,initial_beta_rad,initial_phi_rad,sun_offset_rad,misalign_rotation_rad,misalign_tilt_rad,spin_setpoint_error,"
+         "final_error_rad,reached_target,steady_mean_error_rad,steady_ripple_rad,peak_control_torque_N_m,"
+         "mean_control_torque_N_m";
+  const auto& runs = run.result.runs;
+  if (!runs.empty()) {
+    for (const auto& st : runs.front().metrics.settle) out << fmt::format(",settle_orbit_{:g}deg", st.tolerance * constants::deg_per_rad);
+  }
+  out << "\n";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const sim::MonteCarloRun& r = runs[i];
+    const sim::Imperfections& im = r.imperfections;
+    out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}", i, r.initial_beta, r.initial_phi, im.sun_offset,
+                       im.misalign_rotation, im.misalign_tilt, im.spin_setpoint_error, r.final_error,
+                       r.reached_target ? 1 : 0, r.metrics.steady_mean_error, r.metrics.steady_ripple,
+                       r.metrics.peak_control_torque, r.metrics.mean_control_torque);
+    for (const auto& st : r.metrics.settle) out << (st.orbit ? fmt::format(",{}", *st.orbit) : std::string(","));
+    out << "\n";
+  }
+}
+
 }  // namespace sailcone::output

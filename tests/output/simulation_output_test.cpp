@@ -15,6 +15,7 @@
 
 #include "sailcone/api/simulation_run.hpp"
 #include "sailcone/config/simulation_config.hpp"
+#include "sailcone/constants.hpp"
 
 namespace sailcone::output {
 namespace {
@@ -138,6 +139,28 @@ TEST(SimulationOutput, MonteCarloDocumentSummarizesEveryRun) {
   EXPECT_LE(d["p50"].get<double>(), d["p95"].get<double>());
   const std::string t = monte_carlo_text(mc.result, mc.spec);
   EXPECT_NE(t.find("monte carlo: 5 runs on 1 threads"), std::string::npos) << t;
+  // Issue 14: the percentiles of the JSON on the terminal too, and a CSV of the runs.
+  const std::string full = monte_carlo_text(mc);
+  const auto& fe = j["distributions"]["final_error"];
+  EXPECT_NE(full.find(fmt::format("final pointing error   p05 {:.4f} p50 {:.4f} p95 {:.4f} max {:.4f} deg",
+                                  fe["p05"].get<double>() * constants::deg_per_rad, fe["p50"].get<double>() * constants::deg_per_rad,
+                                  fe["p95"].get<double>() * constants::deg_per_rad, fe["max"].get<double>() * constants::deg_per_rad)),
+            std::string::npos)
+      << full;
+  std::ostringstream csv;
+  write_monte_carlo_csv(csv, mc);
+  std::istringstream lines(csv.str());
+  std::string header, row;
+  std::getline(lines, header);
+  EXPECT_EQ(header.rfind("run,initial_beta_rad,initial_phi_rad,sun_offset_rad,", 0), 0u) << header;
+  std::size_t rows = 0;
+  while (std::getline(lines, row)) {
+    const auto& r = mc.result.runs.at(rows);
+    EXPECT_EQ(row.rfind(fmt::format("{},{},{},", rows, r.initial_beta, r.initial_phi), 0), 0u) << row;
+    EXPECT_NE(row.find(fmt::format(",{},{},", r.final_error, r.reached_target ? 1 : 0)), std::string::npos) << row;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 5u);
 }
 
 }  // namespace
