@@ -31,6 +31,8 @@ struct MinGainArgs {
   std::string target;
   std::string beta;
   std::string phi;
+  std::string beta_deg;
+  std::string phi_deg;
   std::string spin;
   std::string gain;
   std::string gain_kp;
@@ -53,8 +55,12 @@ control::TargetSpec parse_target(const MinGainArgs& a) {
     spec.type = id.type;
     spec.cos_beta_sign = id.cos_beta_sign;
   }
-  if (!a.beta.empty()) spec.beta = parse_finite_value("--beta", a.beta, "rad");
-  if (!a.phi.empty()) spec.phi = parse_finite_value("--phi", a.phi, "rad");
+  if (!a.beta.empty() && !a.beta_deg.empty()) throw std::invalid_argument("--beta-deg: give --beta or --beta-deg, not both");
+  if (!a.phi.empty() && !a.phi_deg.empty()) throw std::invalid_argument("--phi-deg: give --phi or --phi-deg, not both");
+  if (!a.beta.empty()) spec.beta = parse_angle("--beta", a.beta);
+  if (!a.phi.empty()) spec.phi = parse_angle("--phi", a.phi);
+  if (!a.beta_deg.empty()) spec.beta = parse_angle_deg("--beta-deg", a.beta_deg);
+  if (!a.phi_deg.empty()) spec.phi = parse_angle_deg("--phi-deg", a.phi_deg);
   if (!a.spin.empty()) spec.spin_ratio = parse_finite("--spin", a.spin);
   return spec;
 }
@@ -70,8 +76,10 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
       "min-gain", "Minimum stabilizing potential gain k_n (Eq. 70) for a target; robust gain with --uncertainty");
   sub->add_option("--config", a->config, "JSON config of the case (README: Config schema); default: the embedded paper example");
   sub->add_option("--target", a->target, "Equilibrium type, e.g. III.A.2, III.A.2+ (sign of cos beta), I.A, II.A.1");
-  sub->add_option("--beta", a->beta, "Cone angle of the target [rad] (the spin then follows from Eqs. 28-30)");
-  sub->add_option("--phi", a->phi, "Clock angle [rad] (with --beta: any point of Fig. 3)");
+  sub->add_option("--beta", a->beta, "Cone angle of the target [rad] (the spin then follows from Eqs. 28-30); pi/6, ... exact");
+  sub->add_option("--phi", a->phi, "Clock angle [rad] (with --beta: any point of Fig. 3); pi, pi/2, ... exact");
+  sub->add_option("--beta-deg", a->beta_deg, "Cone angle of the target [deg] (instead of --beta)");
+  sub->add_option("--phi-deg", a->phi_deg, "Clock angle [deg] (instead of --phi)");
   sub->add_option("--spin", a->spin, "Spin omega_no/omega_o (with --target: the type at that spin)");
   sub->add_option("--gain", a->gain, "Gain k_n [N m/rad] for the global picture (default 2 k_min)");
   sub->add_option("--gain-kp", a->gain_kp, "The same gain as k_p of Eq. (68) [N m]; converted, k_n = 2 k_p");
@@ -89,7 +97,7 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
   Command c;
   c.app = sub;
   c.flags = {{"config", "--config"},       {"target", "--target"},         {"beta", "--beta"},
-             {"phi", "--phi"},             {"spin_ratio", "--spin"},       {"gain", "--gain"},
+             {"phi", "--phi"},             {"beta_deg", "--beta-deg"},     {"phi_deg", "--phi-deg"},             {"spin_ratio", "--spin"},       {"gain", "--gain"},
              {"unique_min", "--unique-min"}, {"unique_max", "--unique-max"}, {"damping_gain", "--damping-gain"},
              {"uncertainty", "--uncertainty"}, {"pointing_tolerance", "--pointing-tol"},
              {"spin_ratio_min", "--spin-min"}, {"spin_ratio_max", "--spin-max"}, {"points", "--points"},

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "sailcone/api/cases.hpp"
+#include "sailcone/constants.hpp"
 #include "sailcone/numeric/verification.hpp"
 
 namespace sailcone::cli {
@@ -28,6 +29,43 @@ double parse_finite_value(std::string_view flag, const std::string& text, std::s
     throw std::invalid_argument(fmt::format("{}: must be a finite number ({}), got '{}'", flag, unit, text));
   }
   return v;
+}
+
+double parse_angle(std::string_view flag, const std::string& text) {
+  const std::size_t at = text.find("pi");
+  if (at == std::string::npos) return parse_finite_value(flag, text, "rad, or a multiple of pi such as pi/2");
+  auto bad = [&]() {
+    return std::invalid_argument(
+        fmt::format("{}: must be a finite number (rad) or a multiple of pi such as pi, -pi, pi/2, 3*pi/4, got '{}'", flag, text));
+  };
+  std::string coef = text.substr(0, at);
+  std::string rest = text.substr(at + 2);
+  if (!coef.empty() && coef.back() == '*') coef.pop_back();
+  double c = 1.0;
+  if (coef == "-" || coef == "+") {
+    c = coef == "-" ? -1.0 : 1.0;
+  } else if (!coef.empty()) {
+    try {
+      c = parse_finite_value(flag, coef, "rad");
+    } catch (const std::invalid_argument&) {
+      throw bad();
+    }
+  }
+  double d = 1.0;
+  if (!rest.empty()) {
+    if (rest.front() != '/') throw bad();
+    try {
+      d = parse_finite_value(flag, rest.substr(1), "rad");
+    } catch (const std::invalid_argument&) {
+      throw bad();
+    }
+    if (d == 0.0) throw bad();
+  }
+  return c * constants::pi / d;
+}
+
+double parse_angle_deg(std::string_view flag, const std::string& text) {
+  return parse_finite_value(flag, text, "deg") * constants::rad_per_deg;
 }
 
 long long parse_count(std::string_view flag, const std::string& text, long long lo, long long hi) {

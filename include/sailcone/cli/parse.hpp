@@ -20,6 +20,11 @@ namespace sailcone::cli {
 /// The same with the unit named in the message.
 [[nodiscard]] double parse_finite_value(std::string_view flag, const std::string& text, std::string_view unit);
 /// An integer in [lo, hi].
+/// An angle [rad]: a finite number, or a multiple or fraction of pi written as such ("pi",
+/// "-pi", "pi/2", "2pi", "3*pi/4"), so that pi is exact.
+[[nodiscard]] double parse_angle(std::string_view flag, const std::string& text);
+/// An angle given in degrees [deg], returned in rad.
+[[nodiscard]] double parse_angle_deg(std::string_view flag, const std::string& text);
 [[nodiscard]] long long parse_count(std::string_view flag, const std::string& text, long long lo, long long hi);
 /// A number > 0 (or >= 0 with allow_zero) in `unit`.
 [[nodiscard]] double parse_positive(std::string_view flag, const std::string& text, std::string_view unit,
