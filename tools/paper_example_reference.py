@@ -4,14 +4,14 @@
 Pure Python (math only) so that it shares no code with the C++ library. It
  1. computes the mass properties and orbit of the 3 kg, 40 m^2 sailcraft at 700 km,
  2. calibrates tau_am and tau_sm from the three facts the paper states
-    (ERRATA.md item 14) and prints the density rho and specular fraction f_s they
+    (docs/corrections.md §14) and prints the density rho and specular fraction f_s they
     imply for C_D = 2.2 (only the product rho*C_D is fixed by the facts),
  3. prints the reference values the C++ tests compare against.
 
 Derivation used for the reference values (written out here, not taken from the code):
   With n = (-sin b sin p, sin b cos p, cos b) in L = (r, v, o) and the effective potential
   U(n) = Psi_a + Psi_s + Psi_g + 1/2 w_o^2 I_T (o.n)^2 - w_o w_n I_n (o.n)
-  (V_2 of Eq. 34 with ERRATA items 7-8 at fixed w_n), every type III branch satisfies
+  (V_2 of Eq. 34 with docs/corrections.md §7-8 at fixed w_n), every type III branch satisfies
   w_n/w_o = cos b * K / (w_o^2 I_n) with
      III.A.1: K = w_o^2 I_T + tau_am - tau_sm sgn(cos b)
      III.A.2: K = w_o^2 I_T - tau_am - tau_sm sgn(cos b)

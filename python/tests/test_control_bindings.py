@@ -10,7 +10,7 @@ from conftest import cli, cli_json
 
 
 def test_paper_orbit_raiser_k_min(case):
-    # Sec. V.C with the errata: III.A.2+ at beta = 0.524 needs k_n >= 3.816e-6 N m/rad (63a).
+    # Sec. V.C with docs/corrections.md §10: III.A.2+ at beta = 0.524 needs k_n >= 3.816e-6 N m/rad (63a).
     d = sailcone.min_gain(case, target="III.A.2+", beta=0.524)
     assert d["k_min"]["value"] == pytest.approx(3.81603e-6, abs=1e-10)
     assert d["k_min"]["closed_form"]["binding_condition"] == "63a"

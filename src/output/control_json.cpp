@@ -73,7 +73,7 @@ ojson min_gain_document(const Case& c, const MinGainAnalysis& r) {
   gp["stable_count"] = r.picture.stable_count;
   gp["target_only_stable"] = r.picture.target_only_stable();
   gp["other_stable_equilibria"] = std::move(others);
-  gp["note"] = "the control potential is local: other stable equilibria can exist (ERRATA 13)";
+  gp["note"] = "the control potential is local: other stable equilibria can exist (docs/corrections.md §13)";
   j["global_picture"] = std::move(gp);
   if (r.unique) {
     j["unique_stable_gain"] = {{"search_range", {r.unique->lo, r.unique->hi}},

@@ -74,7 +74,7 @@ ojson method_json(const MethodChoice& app, bool verify, double damping_gain) {
   if (app.closed_form()) {
     j["equilibria"] = "closed form, Eqs. (28)-(31); sun along the orbit normal (s = o)";
     j["stability"] =
-        "closed form, Eqs. (57)-(64) re-derived as curvatures of V_2 (Eq. 34 with ERRATA 7-8); "
+        "closed form, Eqs. (57)-(64) re-derived as curvatures of V_2 (Eq. 34 with docs/corrections.md §7-8); "
         "the verdict is for the damped system (Eq. 66), where the conditions are necessary and "
         "sufficient; on a kink the worse one-sided branch decides";
     j["closed_form_applicable"] = true;

@@ -12,7 +12,7 @@ namespace sailcone {
 namespace {
 
 TEST(MinGainAnalysis, PaperOrbitRaiser) {
-  // Sec. V.C with ERRATA 10: III.A.2+ at beta = 0.524 needs k_n >= 3.816e-6 N m/rad (63a
+  // Sec. V.C with docs/corrections.md §10: III.A.2+ at beta = 0.524 needs k_n >= 3.816e-6 N m/rad (63a
   // binds); the Hessian and eigenvalue sign changes agree (1e-6 relative).
   const MinGainAnalysis a = min_gain(paper_example(), test::paper_orbit_raiser());
   EXPECT_NEAR(a.result.k_min, 3.81603e-6, 1e-10);

@@ -21,7 +21,7 @@ const Equilibrium* find_equilibrium(const SpinAnalysis& s, const std::string& id
 }
 
 TEST(SpinAnalysis, PaperExampleAtTheSpinOfFigSeven) {
-  // Sec. VI, fact (iii) (ERRATA 14): at omega_no/omega_o = -1.036 six equilibria; III.A.1-
+  // Sec. VI, fact (iii) (docs/corrections.md §14): at omega_no/omega_o = -1.036 six equilibria; III.A.1-
   // at beta = 2.06044 (reference script, 1e-9) is the only stable one; III.A.2+ at 0.524.
   const SpinAnalysis s = analyze_spin(paper_example(), -1.036);
   EXPECT_EQ(s.method.method, Method::closed_form);

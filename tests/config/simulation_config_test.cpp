@@ -76,7 +76,7 @@ TEST(SimulationConfig, DefaultsAndDegreeKeys) {
   EXPECT_EQ(s.integration.relative_tolerance, 1e-10);
   EXPECT_EQ(s.metrics.tolerances.size(), 3u);
   EXPECT_FALSE(s.reference_given);
-  // potential_gain_kp is k_p = k_n / 2 (ERRATA 9).
+  // potential_gain_kp is k_p = k_n / 2 (docs/corrections.md §9).
   j["simulation"]["controls"] = {{"potential_gain_kp", 5e-5}, {"target", {{"beta", 0.5}}}};
   EXPECT_DOUBLE_EQ(parse_simulation(j, "t").plant.controls.potential_gain, 1e-4);
 }

@@ -1,4 +1,4 @@
-// Closed-form margins with the control potential (Sec. V.C, ERRATA 9-10) against the
+// Closed-form margins with the control potential (Sec. V.C, docs/corrections.md §9-10) against the
 // numerical engine's Hessian and eigenvalue verdicts with the control torque (Eq. 70).
 #include "sailcone/control/controlled_margins.hpp"
 
@@ -48,7 +48,7 @@ Target paper_orbit_raising() {
 }
 
 TEST(ControlledMargins, GainConventionIsTheTorqueGain) {
-  // ERRATA 9: the torque of Psi_c = k_p (1 - sgn(x) x^2) is 2 k_p (n x n_o)|n.n_o|.
+  // docs/corrections.md §9: the torque of Psi_c = k_p (1 - sgn(x) x^2) is 2 k_p (n x n_o)|n.n_o|.
   const Eigen::Vector3d n_o = model::normal_from_angles(0.524, 3.14159);
   const Eigen::Vector3d n = model::normal_from_angles(0.7, 2.9);
   const double k_p = 2e-5;  // Fig. 9's "potential gain"
@@ -88,7 +88,7 @@ TEST(ControlledMargins, PaperOrbitRaisingKminMatchesHessianAndEigenSignChange) {
 }
 
 TEST(ControlledMargins, FirstTypeIIIConditionShiftsByGainOverSinSquared) {
-  // ERRATA 10: "add k to every condition" would make 63a = m + k; the truth is m + k/sin^2 b.
+  // docs/corrections.md §10: "add k to every condition" would make 63a = m + k; the truth is m + k/sin^2 b.
   const auto k = config::default_case().coefficients;
   const Target t = paper_orbit_raising();
   const auto base = equilibria::closed_form_margins(k, t.closed->type, t.closed->cos_beta_sign, t.omega_n);

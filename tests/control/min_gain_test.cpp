@@ -1,5 +1,5 @@
 // Targets, k_min by each method, k_min along branches and the global picture (Sec. V.C,
-// ERRATA 13).
+// docs/corrections.md §13).
 #include "sailcone/control/min_gain.hpp"
 
 #include <cmath>
@@ -104,7 +104,7 @@ TEST(MinGain, AlreadyStableTargetNeedsNoGain) {
 }
 
 TEST(MinGain, GlobalPictureFindsOtherStableEquilibria) {
-  // ERRATA 13: with the Fig. 7 gain the orbit-raising target is stable but not alone.
+  // docs/corrections.md §13: with the Fig. 7 gain the orbit-raising target is stable but not alone.
   TargetSpec s;
   s.type = EquilibriumType::iii_a_2;
   s.beta = 0.524;
@@ -145,7 +145,7 @@ TEST(MinGain, AlongBranchesClosedFormEqualsHessian) {
     }
   }
   EXPECT_GT(points, 1500u);
-  // ERRATA 12: the raising branches are III.A.2 with cos b > 0 and III.A.1 with cos b < 0.
+  // docs/corrections.md §12: the raising branches are III.A.2 with cos b > 0 and III.A.1 with cos b < 0.
   for (const auto& c : curves) {
     const bool raising = (c.type == EquilibriumType::iii_a_2 && c.cos_beta_sign > 0) ||
                          (c.type == EquilibriumType::iii_a_1 && c.cos_beta_sign < 0);

@@ -1,4 +1,4 @@
-// Eq. (70): tau_c2 = k_n (n x n_o)|n . n_o|, and the k_n = 2 k_p convention (ERRATA 9).
+// Eq. (70): tau_c2 = k_n (n x n_o)|n . n_o|, and the k_n = 2 k_p convention (docs/corrections.md §9).
 #include "sailcone/control/potential_control.hpp"
 
 #include <gtest/gtest.h>

@@ -31,7 +31,7 @@ model::Coefficients ten_equilibria_case() {
 }
 
 TEST(ClosedForm, OnlyTwoEquilibriaAbove072PaperFact1) {
-  // Sec. V.B: "only two equilibria for omega_no/omega_o > 0.72" (ERRATA 14 fact i).
+  // Sec. V.B: "only two equilibria for omega_no/omega_o > 0.72" (docs/corrections.md §14 fact i).
   const auto k = paper();
   for (double w : {0.7200001, 0.75, 1.0, 1.5, 3.0, 100.0}) {
     const auto set = closed_form_equilibria(k, w * k.orbit_rate);
@@ -46,7 +46,7 @@ TEST(ClosedForm, OnlyTwoEquilibriaAbove072PaperFact1) {
 
 TEST(ClosedForm, OrbitRaisingIIIA2AtBeta0524NeedsSpinMinus1036PaperFact2) {
   // Sec. V.B: III.A.2 with n in the sun-pointing hemisphere at beta = 0.524 needs
-  // omega_no/omega_o = -1.036 (ERRATA 5, 14 fact ii). Eq. (29) inverted by the code.
+  // omega_no/omega_o = -1.036 (docs/corrections.md §5, 14 fact ii). Eq. (29) inverted by the code.
   const auto k = paper();
   const auto set = closed_form_equilibria(k, -1.036 * k.orbit_rate);
   const Equilibrium* e = set.find(T::iii_a_2, +1);
@@ -58,7 +58,7 @@ TEST(ClosedForm, OrbitRaisingIIIA2AtBeta0524NeedsSpinMinus1036PaperFact2) {
 
 TEST(ClosedForm, AtMinus1036OnlyStableIsIIIA1Beta206PaperFact3) {
   // Sec. V.B, Fig. 6: the only stable equilibrium at -1.036 is III.A.1 at beta ~ 2.06,
-  // phi = 0 (ERRATA 14 fact iii). The paper states two digits: tolerance 0.005 rad; the
+  // phi = 0 (docs/corrections.md §14 fact iii). The paper states two digits: tolerance 0.005 rad; the
   // reference derivation gives 2.0604401.
   const auto k = paper();
   const auto set = closed_form_equilibria(k, -1.036 * k.orbit_rate);
@@ -88,7 +88,7 @@ TEST(ClosedForm, BranchEndsMatchEq31PaperExample) {
 }
 
 TEST(ClosedForm, BranchEndsEqualPrintedEq31Formulas) {
-  // Eqs. (31a)-(31f) as printed (ERRATA 3 for 31e), written out independently here.
+  // Eqs. (31a)-(31f) as printed (docs/corrections.md §3 for 31e), written out independently here.
   std::mt19937_64 rng(11);
   for (int i = 0; i < 200; ++i) {
     const auto k = test::random_coefficients(rng);

@@ -1,7 +1,7 @@
 // Closed-form margins (57)-(64) against an independent second-order analysis: the
-// curvature of the effective potential U (V_2 of Eq. 34 with ERRATA 7-8, in
+// curvature of the effective potential U (V_2 of Eq. 34 with docs/corrections.md §7-8, in
 // model/torques) on the unit sphere, taken on every one-sided branch of its kinks
-// (ERRATA 11), plus the stable sets of the paper example on each interval of Fig. 4.
+// (docs/corrections.md §11), plus the stable sets of the paper example on each interval of Fig. 4.
 #include "sailcone/equilibria/stability.hpp"
 
 #include <cmath>
@@ -70,7 +70,7 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> condition_directions(const Equilibri
 
 TEST(Stability, MarginsEqualOneSidedCurvaturesOfV2) {
   // Each margin is the worst one-sided curvature along its direction, divided by
-  // sin^2 beta for the beta-direction of type III (ERRATA 10); the two directions are
+  // sin^2 beta for the beta-direction of type III (docs/corrections.md §10); the two directions are
   // principal (no cross term), so positivity of both is positive definiteness.
   std::mt19937_64 rng(21);
   std::uniform_real_distribution<double> uw(-1.0, 1.0);
@@ -105,7 +105,7 @@ TEST(Stability, MarginsEqualOneSidedCurvaturesOfV2) {
 }
 
 TEST(Stability, CentralDifferenceAcrossTheKinkWouldMisjudgeIA) {
-  // ERRATA 11: a central difference across n.v = 0 averages the two sides and, for the
+  // docs/corrections.md §11: a central difference across n.v = 0 averages the two sides and, for the
   // paper example, calls I.A stable for about -0.24 < omega_no/omega_o < 0.72. The closed
   // form (worse side) says unstable there.
   const auto k = config::default_case().coefficients;

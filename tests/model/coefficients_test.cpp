@@ -36,7 +36,7 @@ TEST(Coefficients, PaperExampleOrbit700km) {
 }
 
 TEST(Coefficients, PaperExampleCalibratedMomentCoefficients) {
-  // ERRATA 14: tau_am and tau_sm fixed by the paper's three facts; the config's rho and f_s
+  // docs/corrections.md §14: tau_am and tau_sm fixed by the paper's three facts; the config's rho and f_s
   // (printed to 17 digits by the script) must reproduce them.
   const auto k = config::default_case().coefficients;
   EXPECT_NEAR(k.tau_am, ref::tau_am, 1e-12 * ref::tau_am);

@@ -24,7 +24,7 @@ TEST(Derived, PaperExample) {
   EXPECT_NEAR(d.inertia_transverse, ref::inertia_transverse, 1e-12);
   EXPECT_NEAR(d.tau_gm, ref::tau_gm, 1e-18);  // Eq. (24)
   EXPECT_NEAR(d.torque_scale, ref::orbit_rate * ref::orbit_rate * ref::inertia_normal, 1e-18);
-  // ERRATA 14: tau_am = 0.958274 and tau_sm = 0.741398 of omega_o^2 I_n (6 digits).
+  // docs/corrections.md §14: tau_am = 0.958274 and tau_sm = 0.741398 of omega_o^2 I_n (6 digits).
   EXPECT_NEAR(d.tau_am_ratio, 0.958274, 5e-7);
   EXPECT_NEAR(d.tau_sm_ratio, 0.741398, 5e-7);
   EXPECT_NEAR(d.inertia_ratio, ref::inertia_transverse / ref::inertia_normal, 1e-15);

@@ -72,7 +72,7 @@ TEST(OrbitEffect, DragAlwaysLowersAndMirrorsEquation17) {
 }
 
 TEST(OrbitEffect, RaiseOrLowerFollowsTheForceNotTheLabel) {
-  // ERRATA 12: with s = o, phi = 0 and cos b > 0 the specular part pushes along -v.
+  // docs/corrections.md §12: with s = o, phi = 0 and cos b > 0 the specular part pushes along -v.
   OrbitEffectInputs in = perfect_sail(1000e3);
   in.specular_fraction = 0.5;
   const double b = 0.5;

@@ -1,4 +1,4 @@
-// The flat-plate solar force (consistent with Eq. 19) and the raise/lower rule (ERRATA 12).
+// The flat-plate solar force (consistent with Eq. 19) and the raise/lower rule (docs/corrections.md §12).
 #include "sailcone/model/solar_force.hpp"
 
 #include <gtest/gtest.h>
@@ -17,7 +17,7 @@ TEST(SolarForce, PerfectSailFacingTheSunMatchesSecI) {
 }
 
 TEST(SolarForce, RaisingFollowsTheForceNotTheLabel) {
-  // ERRATA 12: with s = o the in-plane thrust is along +v iff cos b cos phi < 0.
+  // docs/corrections.md §12: with s = o the in-plane thrust is along +v iff cos b cos phi < 0.
   for (double beta : {0.3, 1.2, 2.0, 2.8}) {
     for (double phi : {0.0, 3.14159265358979}) {
       const Eigen::Vector3d n = normal_from_angles(beta, phi);

@@ -1,5 +1,5 @@
 // The vector torques (Eqs. 17, 19, 23) against the paper's component forms (18, 20, 24)
-// and against the gradient of their potentials (Eqs. 41-43 with ERRATA 7).
+// and against the gradient of their potentials (Eqs. 41-43 with docs/corrections.md §7).
 #include "sailcone/model/torques.hpp"
 
 #include <cmath>
@@ -46,7 +46,7 @@ TEST(Torques, ComponentFormsEq18Eq20Eq24) {
 
 TEST(Torques, TorqueIsPotentialGradientCrossNormal) {
   // Eqs. (41)-(43): tau = dPsi/dn x n. With the spin terms of U this is the equilibrium
-  // residual: dU/dn x n = environment - precession torque. Only 3/2 in Psi_g (ERRATA 7)
+  // residual: dU/dn x n = environment - precession torque. Only 3/2 in Psi_g (docs/corrections.md §7)
   // passes. Central differences of U in R^3, away from the kinks n.v = 0, n.s = 0.
   const Coefficients k = test::paper_coefficients();
   std::mt19937_64 rng(2);

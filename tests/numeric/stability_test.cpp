@@ -1,5 +1,5 @@
 // Numerical stability: the damped linearization against an independent hand derivation,
-// the kink rule of ERRATA 11, and the branches examined on kinks.
+// the kink rule of docs/corrections.md §11, and the branches examined on kinks.
 #include "sailcone/numeric/stability.hpp"
 
 #include <algorithm>
@@ -71,7 +71,7 @@ TEST(NumericStability, KinkBranchesAreAllEvaluated) {
 }
 
 TEST(NumericStability, OneSidedRuleCatchesTheCentralDifferenceError) {
-  // ERRATA 11: for the paper example, averaging the two sides of n.v = 0 would call I.A
+  // docs/corrections.md §11: for the paper example, averaging the two sides of n.v = 0 would call I.A
   // stable for about -0.24 < omega_no/omega_o < 0.72. The engine evaluates each side and
   // must say unstable there (by both methods), and stable above 0.72.
   const auto k = config::default_case().coefficients;

@@ -1,6 +1,6 @@
 // The sailcone.min_gain documents and text: each number is the analysis' own (k_min three
 // ways, the chosen gain and the target's controlled margins there), the gain convention is
-// stated (ERRATA 9), and the margins at the chosen gain agree with the definition of k_min:
+// stated (docs/corrections.md §9), and the margins at the chosen gain agree with the definition of k_min:
 // at k_n = 2 k_min the binding margin is positive, and it is linear in k_n (Eq. 70).
 #include "sailcone/output/control_json.hpp"
 
@@ -21,7 +21,7 @@ TEST(ControlJson, MinGainDocumentCarriesTheAnalysis) {
   const ojson j = min_gain_document(c, a);
   EXPECT_EQ(j["schema"], "sailcone.min_gain");
   EXPECT_EQ(j["gain_convention"], std::string(control::gain_convention));
-  // Sec. V.C with ERRATA 10: k_min = 3.816e-6 N m/rad, 63a binding.
+  // Sec. V.C with docs/corrections.md §10: k_min = 3.816e-6 N m/rad, 63a binding.
   EXPECT_EQ(j["k_min"]["value"].get<double>(), a.result.k_min);
   EXPECT_NEAR(j["k_min"]["value"].get<double>(), 3.81603e-6, 1e-10);
   EXPECT_EQ(j["k_min"]["closed_form"]["binding_condition"], "63a");

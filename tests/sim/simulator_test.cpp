@@ -117,7 +117,7 @@ Sample run_figure(const FigureRun& f) {
 
 TEST(Simulator, Fig5ConvergesToIAfromNearIB) {
   // Fig. 5: omega_no/omega_o = 1.5, start 0.001 rad from beta = pi, reaches beta = 0 in
-  // about 14 orbits (k_d = 3e-3). The offset direction is not given (ERRATA 15): beta.
+  // about 14 orbits (k_d = 3e-3). The offset direction is not given (docs/corrections.md §15): beta.
   const Sample s = run_figure({pi - 0.001, 0.0, 1.5, 0.0, 14.0, 0.0, 0.0});
   EXPECT_NEAR(s.beta, 0.0, 0.01);
 }
@@ -140,9 +140,9 @@ TEST(Simulator, Fig6LeavesTheUnstableOrbitRaiserForIIIA1) {
 
 TEST(Simulator, Fig7PotentialControlHoldsTheOrbitRaiser) {
   // Fig. 7: k_n = 1e-4 toward III.A.2+ (0.524, pi), start near III.A.1- (2.06, 0): reaches
-  // beta = 0.524, phi = pi. The start offset is -0.01 rad in beta (ERRATA 15): with +0.01 the
+  // beta = 0.524, phi = pi. The start offset is -0.01 rad in beta (docs/corrections.md §15): with +0.01 the
   // same run ends at the controlled system's other stable equilibrium (beta 2.186, phi pi),
-  // the one min-gain lists (ERRATA 13).
+  // the one min-gain lists (docs/corrections.md §13).
   const Sample s = run_figure({2.0604401 - 0.01, 0.0, -1.036, 1e-4, 10.0, 0.524, pi});
   EXPECT_NEAR(s.beta, 0.524, 0.01);
   EXPECT_NEAR(std::abs(s.phi), pi, 0.01);

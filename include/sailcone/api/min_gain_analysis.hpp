@@ -1,5 +1,5 @@
 // sailcone façade — the control potential (Eqs. 68-70, gain convention k_n of Eq. 70,
-// ERRATA 9-10): the least gain k_min that stabilizes a target equilibrium, by the closed
+// docs/corrections.md §9-10): the least gain k_min that stabilizes a target equilibrium, by the closed
 // form, the Hessian and the eigenvalues; the controlled system's equilibria at a chosen gain;
 // the least gain making the target the only stable one; k_min along every branch; and the
 // robust gain over a box of uncertain parameters.

@@ -4,8 +4,8 @@
 // every tangent direction (its gradient is -k_n n_o, normal to the sphere, and its
 // Euclidean Hessian -k_n n_o n_o^T vanishes on the tangent plane). So each margin of
 // Eqs. (57)-(64) shifts by k_n, except the first condition of (62)-(64), which is the
-// beta-curvature divided by sin^2 beta and shifts by k_n / sin^2 beta (ERRATA 10; the
-// paper's "add k_p to every condition" is wrong twice: the factor 2 of ERRATA 9 and this).
+// beta-curvature divided by sin^2 beta and shifts by k_n / sin^2 beta (docs/corrections.md §10; the
+// paper's "add k_p to every condition" is wrong twice: the factor 2 of docs/corrections.md §9 and this).
 #pragma once
 
 #include <string_view>

@@ -4,7 +4,7 @@
 // at which the Hessian of V_2 + Psi_c and the damped-linearization eigenvalues change sign)
 // and as the answer where the closed forms do not apply. Also the global picture at a
 // chosen gain: every equilibrium of the controlled system, since the control potential is
-// local and can create other stable equilibria (ERRATA 13).
+// local and can create other stable equilibria (docs/corrections.md §13).
 #pragma once
 
 #include <optional>

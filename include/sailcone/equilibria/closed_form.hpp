@@ -1,10 +1,10 @@
 // sailcone — closed-form equilibria of the sail normal in L, Sec. III.B.
 // Type III spin conditions (28)-(30): omega_no = cos b K / (I_n omega_o) with
 //   III.A.1 (phi = 0):       K = omega_o^2 I_T + tau_am - tau_sm sgn(cos b)   (28)
-//   III.A.2 (phi = pi):      K = omega_o^2 I_T - tau_am - tau_sm sgn(cos b)   (29, ERRATA 3)
+//   III.A.2 (phi = pi):      K = omega_o^2 I_T - tau_am - tau_sm sgn(cos b)   (29, docs/corrections.md §3)
 //   III.B (phi = +-pi/2):    K = omega_o^2 I_T - 3 tau_gm - tau_sm sgn(cos b) (30)
 // so each branch (type, sign of cos b) exists for omega_no strictly between 0 and its end
-// sgn(cos b) K / (I_n omega_o), Eqs. (31a)-(31f) (ERRATA 3 for 31e). Type I exist at every
+// sgn(cos b) K / (I_n omega_o), Eqs. (31a)-(31f) (docs/corrections.md §3 for 31e). Type I exist at every
 // spin; type II only at omega_no = 0 (cos phi sin phi = 0).
 // Assumes the sun along the orbit normal (s = o, Eq. 20).
 #pragma once

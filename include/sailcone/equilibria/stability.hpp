@@ -1,9 +1,9 @@
 // sailcone — closed-form Lyapunov stability margins, Eqs. (57)-(64).
-// Each margin is the curvature of V_2 (Eq. 34, ERRATA 7-8) along one tangent direction
+// Each margin is the curvature of V_2 (Eq. 34, docs/corrections.md §7-8) along one tangent direction
 // at the equilibrium, divided by sin^2 beta for the beta-direction of type III (so that it
 // matches the paper's printed condition). Where the equilibrium sits on a kink of V_2
 // (n.v = 0: types I, II.B, III.B; n.s = 0: type II), the printed conditions are already
-// the worse one-sided branch because tau_am, tau_sm >= 0 (ERRATA 11).
+// the worse one-sided branch because tau_am, tau_sm >= 0 (docs/corrections.md §11).
 // Deviations from the printed text, each re-derived:
 //  - 58b = 3 tau_gm - tau_sm - omega_o^2 I_T - omega_no omega_o I_n, the r-direction
 //    curvature of type I.B; the paper omits it because it is implied by 58a when

@@ -6,7 +6,7 @@
 // Gauss' equation for a circular orbit (e = 0, p = r = a): only the along-track part F_v
 // changes the semimajor axis, da/dt = 2 F_v / (m omega_o). Per orbit (T = 2 pi / omega_o):
 // delta v = F_v T / m, delta a = 4 pi F_v / (m omega_o^2). Whether the orbit is raised is the
-// sign of F_v, never the type label (ERRATA 12). Radial and normal parts change e, i and
+// sign of F_v, never the type label (docs/corrections.md §12). Radial and normal parts change e, i and
 // Omega, not a, and are reported but not integrated.
 #pragma once
 

@@ -5,12 +5,12 @@
 //                     (aerodynamic Eq. 35 with a = v, k = tau_am; solar Eq. 36 with a = s,
 //                      k = tau_sm; the control potential Eq. 68 with a = n_o, k = k_n)
 //   quadratic         Psi = 1/2 k (n.a)^2                 -> tau = k (n.a) a x n
-//                     (gravity gradient Eq. 37 with ERRATA 7: a = r, k = 3 tau_gm; the
+//                     (gravity gradient Eq. 37 with docs/corrections.md §7: a = r, k = 3 tau_gm; the
 //                      inertia term 1/2 omega_o^2 I_T (o.n)^2 of V_2)
 //   linear            Psi = k (n.a)                       -> tau = k a x n
 //                     (the spin term -omega_o omega_n I_n (o.n) of V_2)
 // A signed quadratic term has a kink where n.a = 0: there its sign(.) is evaluated on a
-// chosen one-sided branch (ERRATA 11).
+// chosen one-sided branch (docs/corrections.md §11).
 #pragma once
 
 #include <array>
@@ -62,10 +62,10 @@ inline constexpr std::size_t aero_term = 0;
 inline constexpr std::size_t solar_term = 1;
 inline constexpr std::size_t gravity_term = 2;
 
-/// Psi_a + Psi_s + Psi_g (Eqs. 35-37, ERRATA 7), constants dropped.
+/// Psi_a + Psi_s + Psi_g (Eqs. 35-37, docs/corrections.md §7), constants dropped.
 [[nodiscard]] Potential environment_potential(const Coefficients& k, const Eigen::Vector3d& s_L);
 /// U = Psi_a + Psi_s + Psi_g + 1/2 omega_o^2 I_T (o.n)^2 - omega_o omega_n I_n (o.n): V_2 of
-/// Eq. (34) at fixed omega_n [rad/s] (ERRATA 7-8), up to a constant. Its critical points on
+/// Eq. (34) at fixed omega_n [rad/s] (docs/corrections.md §7-8), up to a constant. Its critical points on
 /// the sphere are the equilibria in L; its torque is the residual of Eq. (16).
 [[nodiscard]] Potential effective_potential_terms(const Coefficients& k, const Eigen::Vector3d& s_L,
                                                   double omega_n);

@@ -4,7 +4,7 @@
 // The absorbed part alone gives the torque of Eq. (19) (the specular force acts along n,
 // through the c.m. offset axis); a perfect sail facing the sun feels 2 P A (Sec. I).
 // Whether an attitude raises the orbit follows from this force, not from the type label
-// (ERRATA 12): with s = o the along-track part is -2 P A f_s |cos b| cos b sin b cos phi.
+// (docs/corrections.md §12): with s = o the along-track part is -2 P A f_s |cos b| cos b sin b cos phi.
 #pragma once
 
 #include <Eigen/Core>

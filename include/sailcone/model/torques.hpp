@@ -2,13 +2,13 @@
 // Vector forms in LVLH components (r, v, o) = (x, y, z):
 //   aerodynamic   tau_a = -tau_am |v.n| v x n                       (Eq. 17)
 //   solar         tau_s = -tau_sm |s.n| s x n                       (Eq. 19)
-//   gravity grad. tau_g = 3 omega_o^2 (I_n - I_T)(r.n) r x n        (Eq. 23, ERRATA 2)
+//   gravity grad. tau_g = 3 omega_o^2 (I_n - I_T)(r.n) r x n        (Eq. 23, docs/corrections.md §2)
 //   precession    (omega_n I_n - omega_o I_T o.n) omega_o o x n     (Eqs. 13, 16)
 // An attitude is an equilibrium in L when the transverse balance
 //   tau_a + tau_s + tau_g = precession torque                       (Eq. 16)
 // holds. The same balance is the stationarity of the effective potential at fixed omega_n
 //   U(n) = Psi_a + Psi_s + Psi_g + 1/2 omega_o^2 I_T (o.n)^2 - omega_o omega_n I_n (o.n)
-// which is V_2 of Eq. (34) with ERRATA items 7-8 (Psi_g with 3/2, Eq. 40 with omega_o^2),
+// which is V_2 of Eq. (34) with docs/corrections.md §7-8 (Psi_g with 3/2, Eq. 40 with omega_o^2),
 // up to a constant. The torques are those of the potential terms of model/potential.hpp
 // (one physics); the precession torque is written out here and the tests hold it against
 // the spin terms of U. The closed forms (equilibria/) are a separate derivation.
@@ -52,7 +52,7 @@ inline const Eigen::Vector3d o_hat_L{0.0, 0.0, 1.0};
 
 /// Which side of a kink the sign(.) terms of Eqs. (35)-(36) take. 0 means "the actual
 /// sign of n.v (n.s)"; +1 / -1 force one branch, for one-sided curvature on a kink
-/// (ERRATA item 11).
+/// (docs/corrections.md §11).
 struct KinkBranch {
   int sign_nv = 0;  ///< branch of sign(n.v) in Psi_a
   int sign_ns = 0;  ///< branch of sign(n.s) in Psi_s

@@ -1,12 +1,12 @@
 // sailcone — numerical stability of an equilibrium, by two methods that share nothing with
 // the closed forms (57)-(64):
 //  * Hessian: the Riemannian Hessian of the effective potential U (V_2 of Eq. 34 with
-//    ERRATA 7-8) in the tangent plane; stable iff positive definite.
+//    docs/corrections.md §7-8) in the tangent plane; stable iff positive definite.
 //  * Eigenvalues: the linearization of the reduced rigid-body dynamics (model/
 //    reduced_dynamics) with the damping control tau_c1 = -k_d omega_BL (Eq. 66), state
 //    (n, omega_BL) on the 4-dimensional tangent space, omega_n conserved; stable iff every
 //    eigenvalue has a negative real part. Reported normalized by omega_o.
-// On a kink (n.a = 0 for a signed-quadratic term, ERRATA 11) every one-sided branch is
+// On a kink (n.a = 0 for a signed-quadratic term, docs/corrections.md §11) every one-sided branch is
 // evaluated with that term's sign fixed to +1 and to -1; stable only if every branch is.
 #pragma once
 

@@ -1,7 +1,7 @@
 // sailcone — JSON documents of the control analyses (sailcone.min_gain, schema version 1):
 // the target, k_min by each method, the global picture at the chosen gain, the unique-
 // stability gain search, the robust gain, and k_min along the branches. Every document
-// states the gain convention (control/potential_control.hpp, ERRATA 9).
+// states the gain convention (control/potential_control.hpp, docs/corrections.md §9).
 #pragma once
 
 #include <optional>

@@ -25,7 +25,7 @@
 //    no phase invariance and hence no other trivial multiplier; with the sun on the normal the
 //    orbit-periodic responses found are equilibria, whose multipliers are exp(lambda T) of
 //    the damped linearization (numeric/stability).
-// Kinks (ERRATA 11): the aerodynamic torque has a kink where n.v = 0; a response that crosses
+// Kinks (docs/corrections.md §11): the aerodynamic torque has a kink where n.v = 0; a response that crosses
 // it is found all the same (the flow is Lipschitz), but its multipliers then come from a
 // piecewise-smooth flow and the central differences straddle the kink (stated per response:
 // `crosses_kink`).
@@ -81,7 +81,7 @@ struct PeriodicOrbit {
   std::vector<std::string> trivial;    ///< each trivial multiplier (value 1) and why
   equilibria::Verdict verdict = equilibria::Verdict::marginal;
   double max_multiplier_modulus = 0.0; ///< [-]
-  bool crosses_kink = false;           ///< n.v changes sign along the response (ERRATA 11)
+  bool crosses_kink = false;           ///< n.v changes sign along the response (docs/corrections.md §11)
   [[nodiscard]] bool converged() const { return termination == Termination::converged; }
 };
 
