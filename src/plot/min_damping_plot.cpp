@@ -47,7 +47,7 @@ void single(std::ostringstream& s, const MinDampingResult& r, const std::string&
   s << fmt::format("set title \"Target's largest |μ| against k_d, rotation {:.3g} deg: {}\" noenhanced font ',13'\n",
                    p.misalign_rotation * constants::deg_per_rad, noenhanced_safe_text(title));
   s << "set xlabel \"k_d [N m s/rad]\" font ',12'\nset ylabel \"largest non-trivial |μ|\" font ',12'\n"
-       "set logscale x\nset logscale y\nset key outside right top font ',10'\n";
+       "set logscale x\nset logscale y\nset format x '10^{%L}'\nset key outside right top font ',10'\n";
   if (p.damping_gain_min) {
     s << fmt::format("set arrow 1 from {0}, graph 0 to {0}, graph 1 nohead lw 1.5 dt 3 lc rgb '#D55E00'\n"
                      "set label 2 'k_{{d,min}} = {0:.4g} ({1})' at {0}, graph 0.92 offset 0.5,0 font ',11' tc rgb '#D55E00'\n",
