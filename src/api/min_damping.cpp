@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -54,21 +55,26 @@ std::string_view min_damping_status_text(MinDampingStatus s) {
   return "?";
 }
 
+std::pair<double, double> damping_gain_range(const config::SimulationSpec& spec, const MinDampingOptions& options) {
+  const double to = options.gain_to > 0.0 ? options.gain_to : 10.0 * spec.plant.controls.damping_gain;
+  if (!(to > 0.0)) {
+    throw std::invalid_argument(fmt::format(
+        "--gain-to: the config's {} is 0, so give the top of the range (N m s/rad)", damping_key));
+  }
+  const double from = options.gain_from > 0.0 ? options.gain_from : to / 1000.0;
+  if (from >= to) {
+    throw std::invalid_argument(
+        fmt::format("--gain-from: must be below the top of the range ({} N m s/rad), got {}", to, from));
+  }
+  return {from, to};
+}
+
 MinDampingResult minimum_damping_gain(const nlohmann::json& config, const std::string& origin,
                                       const MinDampingOptions& options) {
   options.validate();
   const config::SimulationSpec spec = config::parse_simulation(config, origin);
   MinDampingResult out;
-  out.gain_to = options.gain_to > 0.0 ? options.gain_to : 10.0 * spec.plant.controls.damping_gain;
-  if (!(out.gain_to > 0.0)) {
-    throw std::invalid_argument(fmt::format(
-        "--gain-to: the config's {} is 0, so give the top of the range (N m s/rad)", damping_key));
-  }
-  out.gain_from = options.gain_from > 0.0 ? options.gain_from : out.gain_to / 1000.0;
-  if (out.gain_from >= out.gain_to) {
-    throw std::invalid_argument(
-        fmt::format("--gain-from: must be below the top of the range ({} N m s/rad), got {}", out.gain_to, out.gain_from));
-  }
+  std::tie(out.gain_from, out.gain_to) = damping_gain_range(spec, options);
   std::vector<std::optional<double>> rotations;
   if (options.rotations.empty()) rotations.emplace_back();
   for (double r : options.rotations) rotations.emplace_back(r);

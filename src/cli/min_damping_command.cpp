@@ -89,9 +89,7 @@ Command add_min_damping_command(CLI::App& app, RunContext& ctx) {
     const nlohmann::json config = config::read_json_file(a->file, "file");
     const config::SimulationSpec spec = config::parse_simulation(config, a->file);
     (void)periodic::ForcedSystem(spec.plant);  // refuses a tilt or an asymmetric body, naming the key
-    if (o.gain_to == 0.0 && spec.plant.controls.damping_gain == 0.0) {
-      throw std::invalid_argument("--gain-to: the config's simulation.controls.damping_gain is 0; give the top of the range");
-    }
+    (void)damping_gain_range(spec, o);  // an empty range is refused before anything is written
     OutputSet set(a->out_dir, min_damping_outputs, ctx);
     if (ctx.validate_only) return exit_success;
     set.open();

@@ -144,6 +144,11 @@ TEST(Continuation, BadParametersAreRefusedNamingThem) {
   o.max_points = 1;
   EXPECT_EQ(message(o), "--max-points: must be an integer in [2, 10000], got 1");
   o.max_points = 10;
+  o.max_step = 0.0;
+  EXPECT_EQ(message(o), "--max-step: must be in [0.0001, 1] (a fraction of |to - from|), got 0");
+  o.max_step = std::nan("");
+  EXPECT_EQ(message(o), "--max-step: must be in [0.0001, 1] (a fraction of |to - from|), got nan");
+  o.max_step = 0.1;
   o.parameter = "a..b";
   EXPECT_EQ(message(o), "--parameter: 'a..b' is not a key path (keys joined by '.')");
 }

@@ -364,10 +364,18 @@ TEST_F(Cli, MinDampingGivesTheBoundaryAndRefusesBadRangesBeforeWriting) {
   const auto bad = call({"min-damping", cfg, "--gain-from", "2e-2", "--gain-to", "1e-2", "--out", (dir / "never").string()});
   EXPECT_EQ(bad.code, 2);
   EXPECT_EQ(bad.err, "sailcone: error: --gain-from: must be below --gain-to (0.01), got 0.02\n");
+  // Only --gain-from, above the default top (10 x the config's 3e-3): refused before writing.
+  const auto above = call({"min-damping", cfg, "--gain-from", "0.05", "--out", (dir / "never").string()});
+  EXPECT_EQ(above.code, 2);
+  EXPECT_EQ(above.err, "sailcone: error: --gain-from: must be below the top of the range (0.03 N m s/rad), got 0.05\n");
   const auto half = call({"min-damping", cfg, "--rotation-from", "-6", "--out", (dir / "never").string()});
   EXPECT_EQ(half.code, 2);
   EXPECT_EQ(half.err, "sailcone: error: --rotation-from/--rotation-to: give both for a boundary, or neither\n");
   EXPECT_FALSE(fs::exists(dir / "never"));
+  // min-gain: an angle in rad and in degrees at once is refused, naming the flag.
+  const auto both = call({"min-gain", "--target", "III.A.2+", "--beta", "pi/6", "--beta-deg", "30"});
+  EXPECT_EQ(both.code, 2);
+  EXPECT_EQ(both.err, "sailcone: error: --beta-deg: give --beta or --beta-deg, not both\n");
 }
 
 TEST_F(Cli, PeriodicRefusesATorqueTiltBeforeWriting) {

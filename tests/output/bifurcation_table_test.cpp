@@ -1,5 +1,7 @@
-// bifurcation.csv (issue 14): one row per equilibrium per spin with the numbers of
-// bifurcation.json, units in the header, and both ids (unsigned + cos_beta_sign, and signed).
+// bifurcation.csv (issue 14): Fig. 4's data as a table, one row per equilibrium per spin
+// (Eqs. 28-31) with its two stability conditions (Eqs. 57-64), the same numbers as
+// bifurcation.json (read back exactly: round-trip formatting), units in the header, and both
+// ids (unsigned + cos_beta_sign, and signed).
 #include "sailcone/output/bifurcation_table.hpp"
 
 #include <sstream>

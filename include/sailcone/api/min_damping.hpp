@@ -19,11 +19,13 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "sailcone/api/continuation.hpp"
+#include "sailcone/config/simulation_config.hpp"
 
 namespace sailcone {
 
@@ -60,6 +62,12 @@ struct MinDampingResult {
   bool autonomous;                  ///< sun on the normal: equilibria, Hopf points
   std::vector<MinDampingPoint> points;
 };
+
+/// The searched range [gain_from, gain_to] [N m s/rad] with the defaults resolved against the
+/// config's damping gain. Throws std::invalid_argument (naming --gain-to or --gain-from) when
+/// the config's gain is 0 and no top is given, or the range is empty.
+[[nodiscard]] std::pair<double, double> damping_gain_range(const config::SimulationSpec& spec,
+                                                           const MinDampingOptions& options);
 
 /// `config` is a simulate config (JSON), `origin` its name for messages. Throws
 /// std::invalid_argument for a bad option or config (naming it) or when no target response
