@@ -103,8 +103,8 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
       out << output::bifurcation_summary_text(k, r);
       if (r.verification) out << output::verification_text(*r.verification);
     }
-    out << fmt::format("wrote {}, {}, {}\n", (dir / "bifurcation.json").string(), (dir / "bifurcation.png").string(),
-                       (dir / "bifurcation.svg").string());
+    out << fmt::format("wrote {}, {}, {}, {}\n", (dir / "bifurcation.json").string(), (dir / "bifurcation.csv").string(),
+                       (dir / "bifurcation.png").string(), (dir / "bifurcation.svg").string());
     return exit_success;
   };
   return c;
