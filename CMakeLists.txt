@@ -70,7 +70,7 @@ function(sailcone_embed out_var source namespace function)
   set(${out_var} "${generated}" PARENT_SCOPE)
 endfunction()
 sailcone_embed(embedded_default analysis/paper-example.json sailcone::config embedded_default_config)
-sailcone_embed(embedded_style plots/bifurcation.gp sailcone::plot embedded_plot_style)
+sailcone_embed(embedded_style plots/style.gp sailcone::plot embedded_plot_style)
 
 # The library: every analysis, reader, writer and plot. No CLI11 here.
 add_library(sailcone
@@ -134,6 +134,7 @@ add_library(sailcone
   src/output/continuation_output.cpp
   src/output/min_damping_output.cpp
   src/plot/bifurcation_plot.cpp
+  src/plot/gnuplot.cpp
   src/plot/min_gain_plot.cpp
   src/plot/simulation_plot.cpp
   src/plot/trade_maps.cpp
@@ -235,7 +236,7 @@ install(TARGETS sailcone EXPORT sailcone_targets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS sailcone_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/sailcone DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "cli" EXCLUDE)
-install(FILES plots/bifurcation.gp DESTINATION ${CMAKE_INSTALL_DATADIR}/sailcone/plots)
+install(FILES plots/style.gp DESTINATION ${CMAKE_INSTALL_DATADIR}/sailcone/plots)
 install(EXPORT sailcone_targets NAMESPACE sailcone:: FILE sailcone-targets.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sailcone)
 configure_package_config_file(cmake/sailcone-config.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sailcone-config.cmake

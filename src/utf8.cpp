@@ -62,4 +62,10 @@ std::string utf8_text(std::string_view bytes) {
   return out;
 }
 
+std::size_t utf8_length(std::string_view text) {
+  std::size_t n = 0;
+  for (char ch : text) n += (static_cast<unsigned char>(ch) & 0xC0u) != 0x80u;
+  return n;
+}
+
 }  // namespace sailcone

@@ -3,6 +3,7 @@
 // "t\xff.json" is legal on disk but cannot be written as JSON text. No paper equations.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -17,5 +18,9 @@ namespace sailcone {
 /// name that was valid reads exactly as before and an invalid one can be told apart from
 /// it and mapped back byte for byte.
 [[nodiscard]] std::string utf8_text(std::string_view bytes);
+
+/// The number of characters (code points) of UTF-8 text: what a title's width is measured in
+/// ("β" is two bytes, one character). Bytes that are not continuation bytes are counted.
+[[nodiscard]] std::size_t utf8_length(std::string_view text);
 
 }  // namespace sailcone

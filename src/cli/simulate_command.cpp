@@ -27,6 +27,8 @@ struct SimulateArgs {
   std::string runs;
   std::string seed;
   std::string threads;
+  std::string path_view = "zoom";
+  bool log_scale = false;
 };
 
 int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& out, std::ostream& err) {
@@ -63,8 +65,12 @@ int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& 
 int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out) {
   config::SimulationSpec spec = config::load_simulation_file(a.file);
   const std::filesystem::path dir(a.out_dir);
-  const std::vector<const char*> outputs{"trajectory.csv", "trajectory.json", "metrics.json", "path.png",
-                                         "path.svg",       "torques.png",     "torques.svg"};
+  const std::vector<const char*> outputs{"trajectory.csv",     "trajectory.json",    "metrics.json",
+                                         "path.png",           "path.svg",           "pointing_error.png",
+                                         "pointing_error.svg", "torques.png",        "torques.svg"};
+  if (a.path_view != "zoom" && a.path_view != "full") {
+    throw std::invalid_argument(fmt::format("--path-view: must be zoom or full, got '{}'", a.path_view));
+  }
   output::refuse_existing_outputs(dir, outputs, ctx.force);
   if (ctx.validate_only) return exit_success;
   (void)check_simulation_cost(spec);  // a run of hours is refused before anything is written
@@ -84,10 +90,14 @@ int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out
     js.commit();
   }
   output::write_file_atomically(dir / "metrics.json", output::document_text(output::metrics_document(spec, r.metrics), "metrics.json"));
-  plot::write_simulation_plots(r.trajectory, spec.c.description.empty() ? a.file : spec.c.description.substr(0, 80), dir);
+  plot::SimulationPlotOptions plot_options = plot::simulation_plot_options(r.metrics_options);
+  plot_options.path_view = a.path_view == "full" ? plot::PathView::full : plot::PathView::zoom;
+  plot_options.log_scale = a.log_scale;
+  plot::write_simulation_plots(r.trajectory, spec.c.description.empty() ? a.file : spec.c.description, plot_options, dir);
   output::write_manifest(dir, {outputs.begin(), outputs.end()}, ctx.command);
   out << output::metrics_text(r.metrics);
-  out << fmt::format("wrote {}/trajectory.csv, trajectory.json, metrics.json, path.png/.svg, torques.png/.svg\n", a.out_dir);
+  out << fmt::format("wrote {}/trajectory.csv, trajectory.json, metrics.json, path.png/.svg, pointing_error.png/.svg, "
+                     "torques.png/.svg\n", a.out_dir);
   return exit_success;
 }
 
@@ -100,13 +110,19 @@ Command add_simulate_command(CLI::App& app, RunContext& ctx) {
   sub->add_option("--out", a->out_dir, "Output directory")->capture_default_str();
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
   sub->add_flag("--monte-carlo", a->monte_carlo, "Run the config's simulation.monte_carlo instead: DIR/monte_carlo.json and monte_carlo.csv");
+  sub->add_option("--path-view", a->path_view,
+                  "path.png: 'zoom' (the motion in degrees, the full sphere in an inset) or 'full' (the whole sphere)")
+      ->type_name("zoom|full")
+      ->capture_default_str();
+  sub->add_flag("--log-scale", a->log_scale, "pointing_error.png and torques.png on a logarithmic axis");
   sub->add_option("--runs", a->runs, "Monte Carlo: number of runs (overrides the config)");
   sub->add_option("--seed", a->seed, "Monte Carlo: seed (overrides the config)");
   sub->add_option("--threads", a->threads, "Monte Carlo: worker threads (default: all cores)");
   Command c;
   c.app = sub;
   c.flags = {{"file", "FILE"},   {"out", "--out"},     {"force", "--force"}, {"monte_carlo", "--monte-carlo"},
-             {"runs", "--runs"}, {"seed", "--seed"},   {"threads", "--threads"}};
+             {"runs", "--runs"}, {"seed", "--seed"},   {"threads", "--threads"},
+             {"path_view", "--path-view"}, {"log_scale", "--log-scale"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     if (!a->monte_carlo) {
       // These only steer a Monte Carlo study: ignoring them would let a typo pass unseen.

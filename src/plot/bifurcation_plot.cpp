@@ -6,11 +6,8 @@
 #include <string>
 
 #include <fmt/format.h>
-#include <gnuplot-iostream.h>
 
 #include "sailcone/equilibria/equilibrium.hpp"
-#include "sailcone/output/atomic_file.hpp"
-#include "sailcone/output/io_error.hpp"
 
 namespace sailcone::plot {
 
@@ -33,25 +30,6 @@ struct Series {
 double y_of(double cos_beta, YAxis axis) {
   const double c = std::clamp(cos_beta, -1.0, 1.0);
   return axis == YAxis::cos_beta ? c : std::acos(c);
-}
-
-std::string quote(const std::filesystem::path& p) {
-  std::string s = p.string();
-  std::string out = "'";
-  for (char ch : s) {
-    if (ch == '\'') out += "''";  // gnuplot escapes a quote in '...' by doubling it
-    else out += ch;
-  }
-  return out + "'";
-}
-
-std::string shell_quote(const std::filesystem::path& p) {
-  std::string out = "'";
-  for (char ch : p.string()) {
-    if (ch == '\'') out += "'\\''";
-    else out += ch;
-  }
-  return out + "'";
 }
 
 void write_block(std::ostringstream& s, std::string_view name, const std::vector<Polyline>& lines) {
@@ -188,9 +166,9 @@ std::string bifurcation_plot_script(const model::Case& c, const BifurcationCurve
           : fmt::format(", \\\n     $disagree using 1:2 with points ls 9 title 'closed form and numerical "
                         "disagree ({})'", options.disagreements.size()));
   s << "set terminal pngcairo size 1500,900 enhanced font 'Sans,12'\n";
-  s << "set output " << quote(png) << "\n" << plot_cmd << "unset output\n";
+  s << "set output " << gnuplot_quote(png) << "\n" << plot_cmd << "unset output\n";
   s << "set terminal svg size 1200,720 dynamic enhanced font 'Sans,12' background '#ffffff'\n";
-  s << "set output " << quote(svg) << "\n" << plot_cmd << "unset output\n";
+  s << "set output " << gnuplot_quote(svg) << "\n" << plot_cmd << "unset output\n";
   return s.str();
 }
 
@@ -231,9 +209,9 @@ std::string numerical_bifurcation_plot_script(
       "plot $unstable using 1:2 with points pt 7 ps 0.35 lc rgb '#9a9a9a' title 'unstable', \\\n"
       "     $stable using 1:2 with points pt 7 ps 0.35 lc rgb '#000000' title 'stable'\n";
   s << "set terminal pngcairo size 1500,900 enhanced font 'Sans,12'\n";
-  s << "set output " << quote(png) << "\n" << cmd << "unset output\n";
+  s << "set output " << gnuplot_quote(png) << "\n" << cmd << "unset output\n";
   s << "set terminal svg size 1200,720 dynamic enhanced font 'Sans,12' background '#ffffff'\n";
-  s << "set output " << quote(svg) << "\n" << cmd << "unset output\n";
+  s << "set output " << gnuplot_quote(svg) << "\n" << cmd << "unset output\n";
   return s.str();
 }
 
@@ -246,86 +224,6 @@ void write_numerical_bifurcation_plot(const model::Case& c, const std::vector<do
       png, svg);
 }
 
-void run_gnuplot_two_outputs(const std::function<std::string(const std::filesystem::path&,
-                                                             const std::filesystem::path&)>& script,
-                             const std::filesystem::path& png, const std::filesystem::path& svg) {
-  output::AtomicFile png_file(png);
-  output::AtomicFile svg_file(svg);
-  const output::AtomicFile err_file(png.parent_path() / "gnuplot-stderr.txt");
-  // gnuplot reads a piped script a line at a time (as if typed), which is slow for large
-  // data blocks; it loads the script from a temporary file instead (removed afterwards).
-  output::AtomicFile script_file(png.parent_path() / "gnuplot-script.gp");
-  script_file.stream() << script(png_file.temp_path(), svg_file.temp_path());
-  script_file.stream().flush();
-  if (!script_file.stream()) throw output::io_error(fmt::format("cannot write '{}'", script_file.temp_path().string()));
-  {
-    // gnuplot's complaints go to a temporary file so they can be reported, not lost.
-    Gnuplot gp("gnuplot 2>" + shell_quote(err_file.temp_path()));
-    gp << "load " << quote(script_file.temp_path()) << "\n" << std::flush;
-  }  // pclose: gnuplot has finished writing here
-  for (const auto* f : {&png_file, &svg_file}) {
-    // A full disk or a killed gnuplot leaves a file cut short: only a whole one is renamed.
-    if (!plot_file_complete(f->temp_path())) {
-      std::ifstream err(err_file.temp_path());
-      std::string first;
-      std::getline(err, first);
-      throw output::io_error(fmt::format("gnuplot did not write '{}' whole{}", f->target().string(),
-                                         first.empty() ? "" : ": " + first));
-    }
-  }
-  png_file.commit();
-  svg_file.commit();
-}
-
-std::string enhanced_safe_text(std::string s) {
-  for (char& ch : s) {
-    if (ch == '_') ch = ' ';
-    if (ch == '"') ch = '\'';
-    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
-  }
-  return s;
-}
-
-std::string noenhanced_safe_text(std::string s) {
-  for (char& ch : s) {
-    if (ch == '"') ch = '\'';
-    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
-  }
-  return s;
-}
-
-std::string gnuplot_quote(const std::filesystem::path& p) { return quote(p); }
-
-bool plot_file_complete(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary | std::ios::ate);
-  if (!in) return false;
-  const std::streamoff size = in.tellg();
-  if (size < 20) return false;
-  std::string head(8, '\0');
-  in.seekg(0);
-  in.read(head.data(), 8);
-  const std::streamoff tail = std::min<std::streamoff>(size, 64);
-  std::string end(static_cast<std::size_t>(tail), '\0');
-  in.seekg(size - tail);
-  in.read(end.data(), tail);
-  if (!in) return false;
-  if (head == std::string("\x89PNG\r\n\x1a\n", 8)) {
-    // The IEND chunk (length 0, type, CRC) is a whole PNG's last 12 bytes.
-    return end.substr(end.size() - 12) == std::string("\0\0\0\0IEND\xae\x42\x60\x82", 12);
-  }
-  // Anything else must be an SVG that ends with its closing tag (white space allowed after).
-  const std::size_t last = end.find_last_not_of(" \t\r\n");
-  return last != std::string::npos && last >= 5 && end.compare(last - 5, 6, "</svg>") == 0;
-}
-
-std::string png_and_svg_passes(const std::string& cmd, const std::filesystem::path& png,
-                               const std::filesystem::path& svg, int png_width, int png_height, int svg_width,
-                               int svg_height) {
-  return fmt::format("set terminal pngcairo size {},{} enhanced font 'Sans,12'\nset output {}\n{}unset output\n"
-                     "set terminal svg size {},{} dynamic enhanced font 'Sans,12' background '#ffffff'\n"
-                     "set output {}\n{}unset output\n",
-                     png_width, png_height, quote(png), cmd, svg_width, svg_height, quote(svg), cmd);
-}
 
 void write_bifurcation_plot(const model::Case& c, const BifurcationCurves& curves,
                             const BifurcationPlotOptions& options, const std::filesystem::path& png,

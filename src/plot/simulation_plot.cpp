@@ -6,74 +6,236 @@
 
 #include <fmt/format.h>
 
-#include "sailcone/plot/bifurcation_plot.hpp"
+#include "sailcone/constants.hpp"
+#include "sailcone/plot/gnuplot.hpp"
 
 namespace sailcone::plot {
 
 namespace {
+
+constexpr double deg = 180.0 / constants::pi;
+
 std::string simulation_terminals(const std::string& cmd, const std::filesystem::path& png, const std::filesystem::path& svg) {
   return png_and_svg_passes(cmd, png, svg, 1400, 900, 1100, 700);
 }
+
+std::string rgb(std::string_view colour) { return fmt::format("rgb '{}'", colour); }
+
+/// The azimuthal view: radius beta, angle phi (phi = 0 along +v), scaled by `unit`.
+std::pair<double, double> planar(double beta, double phi, double unit) {
+  return {unit * beta * std::cos(phi), unit * beta * std::sin(phi)};
+}
+
+/// The full-sphere panel's fixed frame: rings at beta = pi/4 ... pi, labelled as fractions of pi.
+std::string full_sphere_frame(bool small) {
+  std::string s = "unset object\nunset label\nset size ratio -1\nset xrange [-3.3:3.3]\nset yrange [-3.3:3.3]\nunset grid\n";
+  static constexpr const char* ring_label[] = {"π/4", "π/2", "3π/4", "π"};
+  for (int i = 1; i <= 4; ++i) {
+    s += fmt::format("set object {} circle at 0,0 size {}*pi/4 fs empty border lc rgb '#bbbbbb' lw 1\n", i, i);
+    if (!small) {
+      s += fmt::format("set label {} \"β = {}\" at {}*pi/4*0.71,{}*pi/4*0.71 font ',9' tc rgb '#777777'\n", 10 + i,
+                       ring_label[i - 1], i, i);
+    }
+  }
+  if (small) {
+    s += "unset xlabel\nunset ylabel\nset xtics ('' -pi, '' 0, '' pi)\nset ytics ('' -pi, '' 0, '' pi)\n"
+         "set label 20 \"full sphere (β = π at the rim)\" at graph 0.5, graph 1.06 center font ',9'\n";
+  } else {
+    s += "set xlabel \"β cos φ [rad]   (φ = 0: toward +v)\" font ',11'\n"
+         "set ylabel \"β sin φ [rad]   (φ = π/2: toward -r)\" font ',11'\n"
+         "set xtics ('-π' -pi, '-π/2' -pi/2, '0' 0, 'π/2' pi/2, 'π' pi)\n"
+         "set ytics ('-π' -pi, '-π/2' -pi/2, '0' 0, 'π/2' pi/2, 'π' pi)\n";
+  }
+  return s;
+}
+
+std::string path_plot_command(const std::string& data_suffix, bool with_titles, double marker_scale) {
+  const auto t = [&](const char* name) { return with_titles ? fmt::format("title '{}'", name) : std::string("notitle"); };
+  return fmt::format(
+      "plot $path{0} using 1:2 with lines lw 1.8 lc {1} {2}, \\\n"
+      "     $target{0} using 1:2 with points pt 3 ps {7} lw 2.5 lc {3} {4}, \\\n"
+      "     $start{0} using 1:2 with points pt 6 ps {7} lw 2 lc {5} {6}, \\\n"
+      "     $end{0} using 1:2 with points pt 4 ps {7} lw 2 lc {8} {9}\n",
+      data_suffix, rgb(okabe_ito::blue), t("n(t)"), rgb(okabe_ito::vermillion), t("target (metrics reference)"),
+      rgb(okabe_ito::black), t("start"), 2.3 * marker_scale, rgb(okabe_ito::orange), t("end"));
+}
+
 }  // namespace
 
-std::string path_plot_script(const sim::Trajectory& tr, const std::string& title, const std::filesystem::path& png,
-                             const std::filesystem::path& svg) {
+SimulationPlotOptions simulation_plot_options(const sim::MetricsOptions& m) {
+  SimulationPlotOptions o;
+  o.reference_L = m.reference_L;
+  o.tolerances = m.tolerances;
+  o.steady_window_orbits = m.last_orbits;
+  return o;
+}
+
+std::pair<double, double> beta_phi_of(const Eigen::Vector3d& n_L) {
+  // n_L = (-sin b sin phi, sin b cos phi, cos b) in (r, v, o).
+  return {std::atan2(std::hypot(n_L.x(), n_L.y()), n_L.z()), std::atan2(-n_L.x(), n_L.y())};
+}
+
+std::string path_plot_script(const sim::Trajectory& tr, const std::string& title, const SimulationPlotOptions& o,
+                             const std::filesystem::path& png, const std::filesystem::path& svg) {
   // Azimuthal equidistant view from o: radius beta, angle phi. Continuous through phi = +-pi
   // and over both hemispheres (beta = pi is the outer circle); phi = 0 points along +v.
-  std::ostringstream s;
-  s << embedded_plot_style();
-  s << "$path << EOD\n";
-  for (const auto& p : tr.samples) s << fmt::format("{} {}\n", p.beta * std::cos(p.phi), p.beta * std::sin(p.phi));
-  s << "EOD\n";
   const auto& a = tr.samples.front();
   const auto& b = tr.samples.back();
-  s << fmt::format("$start << EOD\n{} {}\nEOD\n$end << EOD\n{} {}\nEOD\n", a.beta * std::cos(a.phi), a.beta * std::sin(a.phi),
-                   b.beta * std::cos(b.phi), b.beta * std::sin(b.phi));
-  s << fmt::format("set title \"Path of the sail normal in L: {}\" font ',13'\n", enhanced_safe_text(title));
-  s << "set size square\nset xrange [-3.3:3.3]\nset yrange [-3.3:3.3]\nunset grid\n"
-       "set xlabel \"β cos φ [rad]   (φ = 0: toward +v)\" font ',11'\n"
-       "set ylabel \"β sin φ [rad]   (φ = π/2: toward -r)\" font ',11'\n";
-  for (int i = 1; i <= 4; ++i) {
-    s << fmt::format("set object {} circle at 0,0 size {}*pi/4 fc rgb '#dddddd' lw 1 fs empty border lc rgb '#cccccc'\n", i, i);
-    s << fmt::format("set label {} \"β = {}π/4\" at {}*pi/4*0.71,{}*pi/4*0.71 font ',9' tc rgb '#888888'\n", 10 + i, i, i, i);
+  const auto [beta_t, phi_t] = beta_phi_of(o.reference_L.normalized());
+  std::ostringstream s;
+  s << embedded_plot_style();
+  double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
+  for (const auto& [unit, suffix] : {std::pair{1.0, ""}, std::pair{deg, "_deg"}}) {
+    s << "$path" << suffix << " << EOD\n";
+    for (const auto& p : tr.samples) {
+      const auto [x, y] = planar(p.beta, p.phi, unit);
+      s << fmt::format("{} {}\n", x, y);
+      if (unit == deg) {
+        lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x), lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
+      }
+    }
+    s << "EOD\n";
+    const auto [sx, sy] = planar(a.beta, a.phi, unit);
+    const auto [ex, ey] = planar(b.beta, b.phi, unit);
+    const auto [tx, ty] = planar(beta_t, phi_t, unit);
+    s << fmt::format("$start{0} << EOD\n{1} {2}\nEOD\n$end{0} << EOD\n{3} {4}\nEOD\n$target{0} << EOD\n{5} {6}\nEOD\n",
+                     suffix, sx, sy, ex, ey, tx, ty);
+    if (unit == deg) {
+      lo_x = std::min(lo_x, tx), hi_x = std::max(hi_x, tx), lo_y = std::min(lo_y, ty), hi_y = std::max(hi_y, ty);
+    }
   }
-  const std::string cmd =
-      "plot $path using 1:2 with lines lw 1.8 lc rgb '#1f5fa8' title 'n(t)', \\\n"
-      "     $start using 1:2 with points pt 6 ps 2.5 lw 2 lc rgb '#000000' title 'start', \\\n"
-      "     $end using 1:2 with points pt 4 ps 2.5 lw 2 lc rgb '#b22222' title 'end'\n";
+  // The zoomed frame: the motion and the target with a margin, square, at least 0.5 deg wide.
+  // Motion over most of the sphere gains nothing from a zoom: the full view is drawn then.
+  const double span = std::max({hi_x - lo_x, hi_y - lo_y, 0.5}) * 1.15;
+  const bool zoom = o.path_view == PathView::zoom && span < 150.0;
+  const double cx = 0.5 * (lo_x + hi_x), cy = 0.5 * (lo_y + hi_y);
+  const std::string head = fmt::format("Path of the sail normal in L: {}", title);
+  std::string cmd;
+  if (!zoom) {
+    cmd = full_sphere_frame(false) + fmt::format("set title \"{}\" font ',13'\n", wrapped_title(head, 95));
+    cmd += path_plot_command("", true, 1.0);
+  } else {
+    cmd = "set multiplot\nset origin 0,0\nset size 0.74,1\nunset object\nunset label\nset size ratio -1\n";
+    cmd += fmt::format("set title \"{}\" font ',13'\n", wrapped_title(head, 70));
+    cmd += fmt::format("set xrange [{}:{}]\nset yrange [{}:{}]\n", cx - span / 2, cx + span / 2, cy - span / 2,
+                       cy + span / 2);
+    cmd += "set grid xtics ytics lc rgb '#e6e6e6'\nset xtics autofreq\nset ytics autofreq\n"
+           "set xlabel \"β cos φ [deg]   (φ = 0: toward +v)\" font ',11'\n"
+           "set ylabel \"β sin φ [deg]   (φ = 90°: toward -r)\" font ',11'\n"
+           "set key outside right top\n";
+    cmd += path_plot_command("_deg", true, 1.0);
+    cmd += "set origin 0.70,0.08\nset size 0.29,0.42\nunset title\nunset key\n" + full_sphere_frame(true);
+    // The zoomed region, outlined on the sphere.
+    cmd += fmt::format("set object 9 rect from {},{} to {},{} fs empty border lc rgb '#555555' lw 1\n",
+                       (cx - span / 2) / deg, (cy - span / 2) / deg, (cx + span / 2) / deg, (cy + span / 2) / deg);
+    cmd += path_plot_command("", false, 0.5);
+    cmd += "unset multiplot\n";
+  }
   s << simulation_terminals(cmd, png, svg);
   return s.str();
 }
 
-std::string torque_plot_script(const sim::Trajectory& tr, const std::string& title, const std::filesystem::path& png,
-                               const std::filesystem::path& svg) {
+std::string pointing_error_plot_script(const sim::Trajectory& tr, const std::string& title,
+                                       const SimulationPlotOptions& o, const std::filesystem::path& png,
+                                       const std::filesystem::path& svg) {
+  const std::vector<double> err = sim::pointing_errors(tr, o.reference_L);
+  // A log axis needs a floor: a thousandth of the smallest tolerance (or 1e-4 deg).
+  const double min_tol = o.tolerances.empty() ? 1e-3 : *std::min_element(o.tolerances.begin(), o.tolerances.end());
+  const double floor_deg = std::max(1e-6, min_tol * deg * 1e-3);
+  std::ostringstream s;
+  s << embedded_plot_style();
+  s << "$err << EOD\n";
+  for (std::size_t i = 0; i < err.size(); ++i) {
+    const double e = err[i] * deg;
+    s << fmt::format("{} {}\n", tr.samples[i].t_orbits, o.log_scale ? std::max(e, floor_deg) : e);
+  }
+  s << "EOD\n";
+  const double t0 = tr.samples.front().t_orbits;
+  const double t1 = tr.samples.back().t_orbits;
+  const double w0 = std::max(t0, t1 - o.steady_window_orbits);
+  std::string cmd = fmt::format("set title \"{}\" font ',13'\n",
+                                wrapped_title("Pointing error from the target: " + title, 95));
+  cmd += "set xlabel \"t [orbits]\" font ',12'\nset ylabel \"angle between n and the target [deg]\" font ',12'\n";
+  cmd += fmt::format("set xrange [{}:{}]\n", t0, t1);
+  cmd += fmt::format("set object 1 rect from {},graph 0 to {},graph 1 fc rgb '#ececec' fs solid 1.0 noborder behind\n",
+                     w0, t1);
+  cmd += fmt::format("set label 1 \"steady window ({:g} orbits)\" at {},graph 0.97 right font ',10' tc rgb '#555555'\n",
+                     o.steady_window_orbits, t1 - 0.01 * (t1 - t0));
+  if (o.log_scale) cmd += fmt::format("set logscale y\nset yrange [{}:*]\nset format y '10^{{%T}}'\n", floor_deg);
+  else cmd += "set yrange [0:*]\nset offsets 0,0,graph 0.05,0\n";
+  // Each tolerance as a dashed line, with the orbit after which the error stays inside it.
+  static constexpr std::string_view tol_colour[] = {okabe_ito::bluish_green, okabe_ito::orange, okabe_ito::vermillion,
+                                                    okabe_ito::reddish_purple, okabe_ito::sky_blue};
+  std::string plot = fmt::format("plot $err using 1:2 with lines lw 1.8 lc {} title 'pointing error'",
+                                 rgb(okabe_ito::blue));
+  for (std::size_t k = 0; k < o.tolerances.size(); ++k) {
+    const double tol = o.tolerances[k] * deg;
+    const std::string colour = rgb(tol_colour[k % std::size(tol_colour)]);
+    std::size_t i = err.size();
+    while (i > 0 && err[i - 1] <= o.tolerances[k]) --i;
+    const std::string settle =
+        i < err.size() ? fmt::format("within from orbit {:.2f}", tr.samples[i].t_orbits) : std::string("never settles");
+    plot += fmt::format(", \\\n     {} with lines dt 2 lw 1.5 lc {} title '{:g}° ({})'", tol, colour, tol, settle);
+    if (i < err.size()) {
+      cmd += fmt::format("set arrow {} from {},graph 0 to {},graph 1 nohead dt 3 lw 1 lc {}\n", 10 + k,
+                         tr.samples[i].t_orbits, tr.samples[i].t_orbits, colour);
+    }
+  }
+  cmd += plot + "\n";
+  s << simulation_terminals(cmd, png, svg);
+  return s.str();
+}
+
+std::string torque_plot_script(const sim::Trajectory& tr, const std::string& title, const SimulationPlotOptions& o,
+                               const std::filesystem::path& png, const std::filesystem::path& svg) {
   std::ostringstream s;
   s << embedded_plot_style();
   s << "$tq << EOD\n";
+  double peak = 0.0;
   for (const auto& p : tr.samples) {
     const auto& n = p.snapshot;
-    s << fmt::format("{} {} {} {} {} {} {}\n", p.t_orbits, n.tau_aero_L.norm(), n.tau_solar_L.norm(), n.tau_gravity_L.norm(),
-                     (n.tau_aero_L + n.tau_solar_L + n.tau_gravity_L).norm(),
-                     (n.tau_spin_L + n.tau_damping_L).norm(), n.tau_potential_L.norm());
+    const double control = (n.tau_spin_L + n.tau_damping_L + n.tau_potential_L).norm();
+    const double env = (n.tau_aero_L + n.tau_solar_L + n.tau_gravity_L).norm();
+    peak = std::max({peak, control, env});
+    s << fmt::format("{} {} {} {} {} {} {} {}\n", p.t_orbits, n.tau_aero_L.norm(), n.tau_solar_L.norm(),
+                     n.tau_gravity_L.norm(), env, (n.tau_spin_L + n.tau_damping_L).norm(), n.tau_potential_L.norm(),
+                     control);
   }
   s << "EOD\n";
-  s << fmt::format("set title \"Torques: {}\" font ',13'\n", enhanced_safe_text(title));
-  s << "set xlabel \"t [orbits]\" font ',12'\nset ylabel \"|τ| [N m]\" font ',12'\nset format y '%.1e'\n";
-  const std::string cmd =
-      "plot $tq using 1:2 with lines lw 1.5 lc rgb '#8b4513' title 'aerodynamic (17)', \\\n"
-      "     $tq using 1:3 with lines lw 1.5 lc rgb '#ff7f00' title 'solar (19)', \\\n"
-      "     $tq using 1:4 with lines lw 1.5 lc rgb '#2e8b57' title 'gravity gradient (21)', \\\n"
-      "     $tq using 1:5 with lines lw 2.2 lc rgb '#000000' title 'environment total', \\\n"
-      "     $tq using 1:6 with lines lw 1.8 lc rgb '#1f5fa8' title 'spin + damping (65, 66)', \\\n"
-      "     $tq using 1:7 with lines lw 1.8 lc rgb '#b22222' title 'potential (70)'\n";
+  std::string cmd = fmt::format("set title \"{}\" font ',13'\n", wrapped_title("Torques: " + title, 95));
+  cmd += "set xlabel \"t [orbits]\" font ',12'\nset ylabel \"|τ| [N m]\" font ',12'\n";
+  if (o.log_scale) {
+    // Four decades below the peak: what is smaller does not act on the attitude.
+    const double top = peak > 0.0 ? peak * 2.0 : 1.0;
+    cmd += fmt::format("set logscale y\nset yrange [{}:{}]\nset format y '10^{{%T}}'\n", top * 1e-4, top);
+  } else {
+    // Autoscaled from zero with headroom, so that the largest torque is drawn whole.
+    cmd += "set yrange [0:*]\nset offsets 0,0,graph 0.05,0\nset format y '%.1e'\n";
+  }
+  // Zeros cannot be drawn on a log axis; they are left out there ("1/0" skips a point).
+  const auto col = [&](int c) { return o.log_scale ? fmt::format("1:(${0} > 0 ? ${0} : 1/0)", c) : fmt::format("1:{}", c); };
+  cmd += fmt::format(
+      "plot $tq using {} with lines lw 1.5 lc {} title 'aerodynamic (17)', \\\n"
+      "     $tq using {} with lines lw 1.5 lc {} title 'solar (19)', \\\n"
+      "     $tq using {} with lines lw 1.5 lc {} title 'gravity gradient (21)', \\\n"
+      "     $tq using {} with lines lw 2.4 lc {} title 'environment total', \\\n"
+      "     $tq using {} with lines lw 1.5 dt 2 lc {} title 'spin + damping (65, 66)', \\\n"
+      "     $tq using {} with lines lw 1.5 dt 4 lc {} title 'potential (70)', \\\n"
+      "     $tq using {} with lines lw 2.4 lc {} title 'control total (metrics)'\n",
+      col(2), rgb(okabe_ito::vermillion), col(3), rgb(okabe_ito::orange), col(4), rgb(okabe_ito::bluish_green), col(5),
+      rgb(okabe_ito::black), col(6), rgb(okabe_ito::sky_blue), col(7), rgb(okabe_ito::reddish_purple), col(8),
+      rgb(okabe_ito::blue));
   s << simulation_terminals(cmd, png, svg);
   return s.str();
 }
 
-void write_simulation_plots(const sim::Trajectory& tr, const std::string& title, const std::filesystem::path& dir) {
-  run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return path_plot_script(tr, title, p, v); },
+void write_simulation_plots(const sim::Trajectory& tr, const std::string& title, const SimulationPlotOptions& o,
+                            const std::filesystem::path& dir) {
+  run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return path_plot_script(tr, title, o, p, v); },
                           dir / "path.png", dir / "path.svg");
-  run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return torque_plot_script(tr, title, p, v); },
+  run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return pointing_error_plot_script(tr, title, o, p, v); },
+                          dir / "pointing_error.png", dir / "pointing_error.svg");
+  run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return torque_plot_script(tr, title, o, p, v); },
                           dir / "torques.png", dir / "torques.svg");
 }
 

@@ -18,14 +18,19 @@ double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 Eigen::Vector3d control_torque(const Snapshot& s) { return s.tau_spin_L + s.tau_damping_L + s.tau_potential_L; }
 }  // namespace
 
+std::vector<double> pointing_errors(const Trajectory& tr, const Eigen::Vector3d& reference_L) {
+  std::vector<double> err(tr.samples.size());
+  for (std::size_t i = 0; i < err.size(); ++i) err[i] = angle_between(tr.samples[i].snapshot.n_L, reference_L);
+  return err;
+}
+
 RunMetrics run_metrics(const Plant& plant, const Trajectory& tr, const MetricsOptions& opt) {
   RunMetrics m{};
   const auto& k = plant.coefficients;
   const auto& S = tr.samples;
   m.rhs_calls = tr.rhs_calls;
   if (S.empty()) return m;
-  std::vector<double> err(S.size());
-  for (std::size_t i = 0; i < S.size(); ++i) err[i] = angle_between(S[i].snapshot.n_L, opt.reference_L);
+  const std::vector<double> err = pointing_errors(tr, opt.reference_L);
   for (double tol : opt.tolerances) {
     SettleTime st{tol, std::nullopt};
     std::size_t i = S.size();

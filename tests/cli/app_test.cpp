@@ -254,7 +254,7 @@ TEST_F(Cli, SimulateWritesSeriesMetricsAndPlots) {
   const auto r = call({"simulate", std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig6-orbit-raiser-unstable.json",
                        "--out", out.string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* f : {"trajectory.csv", "trajectory.json", "metrics.json", "path.png", "path.svg", "torques.png", "torques.svg"}) {
+  for (const char* f : {"trajectory.csv", "trajectory.json", "metrics.json", "path.png", "path.svg", "pointing_error.png", "pointing_error.svg", "torques.png", "torques.svg"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
   std::ifstream in(out / "metrics.json");

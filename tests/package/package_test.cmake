@@ -7,7 +7,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WO
 if(rc)
   message(FATAL_ERROR "cmake --install failed: ${rc}")
 endif()
-foreach(f include/sailcone/sailcone.hpp bin/sailcone share/sailcone/plots/bifurcation.gp)
+foreach(f include/sailcone/sailcone.hpp bin/sailcone share/sailcone/plots/style.gp)
   if(NOT EXISTS "${WORK_DIR}/prefix/${f}")
     message(FATAL_ERROR "not installed: ${f}")
   endif()

@@ -2,11 +2,10 @@
 // x = omega_no/omega_o, y = cos beta (or beta); stable branches black, unstable gray,
 // every branch labelled, type II marked at zero spin, births/deaths at |cos b| = 1
 // (Eqs. 31a-f) and the type I stability changes (57), (58) marked. Styling:
-// plots/bifurcation.gp, embedded at build time.
+// plots/style.gp, embedded at build time.
 #pragma once
 
 #include <filesystem>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,6 +13,7 @@
 #include "sailcone/api/bifurcation_sweep.hpp"
 #include "sailcone/model/case.hpp"
 #include "sailcone/numeric/verification.hpp"
+#include "sailcone/plot/gnuplot.hpp"
 
 namespace sailcone::plot {
 
@@ -66,32 +66,5 @@ void write_bifurcation_plot(const model::Case& c, const BifurcationCurves& curve
 /// verified sweep marked), or the numerical engine's roots where the closed forms do not apply.
 void write_bifurcation_plot(const model::Case& c, const BifurcationResult& result, const BifurcationPlotOptions& options,
                             const std::filesystem::path& png, const std::filesystem::path& svg);
-
-[[nodiscard]] std::string_view embedded_plot_style();
-
-/// Runs gnuplot on a script that writes the two temporary paths it is given, then renames
-/// both outputs into place (shared by every plot). Throws output::io_error on failure.
-void run_gnuplot_two_outputs(const std::function<std::string(const std::filesystem::path&,
-                                                             const std::filesystem::path&)>& script,
-                             const std::filesystem::path& png, const std::filesystem::path& svg);
-
-/// The plot command `cmd` drawn once to a PNG and once to an SVG (sizes in pixels).
-[[nodiscard]] std::string png_and_svg_passes(const std::string& cmd, const std::filesystem::path& png,
-                                             const std::filesystem::path& svg, int png_width, int png_height,
-                                             int svg_width, int svg_height);
-
-/// A PNG that ends with its IEND chunk, or an SVG that ends with </svg>: what gnuplot writes
-/// whole (a full disk or a killed gnuplot leaves a file cut short).
-[[nodiscard]] bool plot_file_complete(const std::filesystem::path& file);
-
-/// Text safe inside a double-quoted enhanced-text title: '_' (a subscript) becomes a space,
-/// '"' becomes ', and control characters (which would end the command) become spaces.
-[[nodiscard]] std::string enhanced_safe_text(std::string s);
-/// Text safe inside a double-quoted noenhanced title: only what would end the command ('"',
-/// control characters) is replaced.
-[[nodiscard]] std::string noenhanced_safe_text(std::string s);
-
-/// ' quoted for gnuplot.
-[[nodiscard]] std::string gnuplot_quote(const std::filesystem::path& p);
 
 }  // namespace sailcone::plot

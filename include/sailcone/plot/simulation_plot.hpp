@@ -1,19 +1,53 @@
-// sailcone — plots of a simulated run: the path of the sail normal in L (an azimuthal view
-// from the orbit normal: radius beta, angle phi; start and end marked; Figs. 5-8 and 10), and
-// the environmental and control torque magnitudes against time (Figs. 9 and 11).
+// sailcone — plots of a simulated run (Figs. 5-11 of the paper): the path of the sail normal in
+// L (an azimuthal view from the orbit normal, radius beta and angle phi, zoomed on the motion
+// with the full sphere in an inset, or the full sphere alone), the pointing error from the
+// metrics' reference against time with the settle tolerances and the steady window (the
+// quantity Figs. 8-10 discuss), and the environmental torques (Eqs. 17, 19, 21) and control
+// torques (Eqs. 65, 66, 70) against time, the control total being the one the metrics report.
 #pragma once
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
+#include <Eigen/Core>
+
+#include "sailcone/sim/metrics.hpp"
 #include "sailcone/sim/simulator.hpp"
 
 namespace sailcone::plot {
 
+enum class PathView {
+  zoom,  ///< the motion filling the frame (degrees), the full sphere in an inset
+  full,  ///< the whole sphere (beta from 0 to pi)
+};
+
+struct SimulationPlotOptions {
+  Eigen::Vector3d reference_L{0.0, 0.0, 1.0};  ///< [-] target orientation the error is measured from
+  std::vector<double> tolerances;              ///< [rad] settle tolerances drawn on the error plot
+  double steady_window_orbits = 2.0;           ///< [orbits] the last orbits the steady figures cover
+  PathView path_view = PathView::zoom;
+  bool log_scale = false;  ///< pointing error and torques on a logarithmic axis
+};
+
+/// The plot options that show what the metrics measured (reference, tolerances, window).
+[[nodiscard]] SimulationPlotOptions simulation_plot_options(const sim::MetricsOptions& metrics);
+
+/// [rad] (beta, phi) of a unit vector in L: beta from the orbit normal o, phi from +v toward -r.
+[[nodiscard]] std::pair<double, double> beta_phi_of(const Eigen::Vector3d& n_L);
+
 [[nodiscard]] std::string path_plot_script(const sim::Trajectory& tr, const std::string& title,
-                                           const std::filesystem::path& png, const std::filesystem::path& svg);
+                                           const SimulationPlotOptions& options, const std::filesystem::path& png,
+                                           const std::filesystem::path& svg);
+[[nodiscard]] std::string pointing_error_plot_script(const sim::Trajectory& tr, const std::string& title,
+                                                     const SimulationPlotOptions& options,
+                                                     const std::filesystem::path& png,
+                                                     const std::filesystem::path& svg);
 [[nodiscard]] std::string torque_plot_script(const sim::Trajectory& tr, const std::string& title,
-                                             const std::filesystem::path& png, const std::filesystem::path& svg);
-void write_simulation_plots(const sim::Trajectory& tr, const std::string& title, const std::filesystem::path& dir);
+                                             const SimulationPlotOptions& options, const std::filesystem::path& png,
+                                             const std::filesystem::path& svg);
+/// path, pointing_error and torques, each as .png and .svg, in `dir`.
+void write_simulation_plots(const sim::Trajectory& tr, const std::string& title, const SimulationPlotOptions& options,
+                            const std::filesystem::path& dir);
 
 }  // namespace sailcone::plot

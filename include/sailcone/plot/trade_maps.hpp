@@ -1,7 +1,7 @@
 // sailcone — the maps of a trade study through gnuplot (PNG and SVG): the stability regions
 // (each cell coloured by its stable equilibrium class), heat maps with contours of k_min
 // and of km/day over the two map axes, and the torque coefficients against altitude with
-// their crossovers (Sec. I). Styling from plots/bifurcation.gp.
+// their crossovers (Sec. I). Styling from plots/style.gp.
 #pragma once
 
 #include <filesystem>

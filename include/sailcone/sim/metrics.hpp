@@ -52,6 +52,10 @@ struct RunMetrics {
   long rhs_calls;
 };
 
+/// [rad] The angle between n and `reference_L` at every sample: the pointing error the
+/// settle times, the steady window and the pointing-error plot are all measured in.
+[[nodiscard]] std::vector<double> pointing_errors(const Trajectory& tr, const Eigen::Vector3d& reference_L);
+
 [[nodiscard]] RunMetrics run_metrics(const Plant& plant, const Trajectory& tr, const MetricsOptions& options);
 
 }  // namespace sailcone::sim

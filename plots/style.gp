@@ -1,4 +1,4 @@
-# sailcone — styling of the bifurcation diagram (Fig. 4 of Lawrence & Whorton).
+# sailcone — the style every plot shares (first written for Fig. 4 of Lawrence & Whorton).
 # Embedded into the binary at build time; the plot code appends the data and the plot
 # commands. Stable branches black, unstable gray, as in the paper.
 set encoding utf8

@@ -1,0 +1,168 @@
+#include "sailcone/plot/gnuplot.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gnuplot-iostream.h>
+
+#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/output/io_error.hpp"
+#include "sailcone/utf8.hpp"
+
+namespace sailcone::plot {
+
+namespace {
+
+std::string shell_quote(const std::filesystem::path& p) {
+  std::string out = "'";
+  for (char ch : p.string()) {
+    if (ch == '\'') out += "'\\''";
+    else out += ch;
+  }
+  return out + "'";
+}
+
+}  // namespace
+
+std::string gnuplot_quote(const std::filesystem::path& p) {
+  std::string out = "'";
+  for (char ch : p.string()) {
+    if (ch == '\'') out += "''";  // gnuplot escapes a quote in '...' by doubling it
+    else out += ch;
+  }
+  return out + "'";
+}
+
+std::string_view viridis_palette() {
+  // matplotlib's viridis at 11 evenly spaced points (its published colour table).
+  return "set palette defined (0 '#440154', 1 '#482475', 2 '#414487', 3 '#355F8D', 4 '#2A788E', 5 '#21918C', "
+         "6 '#22A884', 7 '#44BF70', 8 '#7AD151', 9 '#BDDF26', 10 '#FDE725')\n";
+}
+
+std::string png_and_svg_passes(const std::string& cmd, const std::filesystem::path& png,
+                               const std::filesystem::path& svg, int png_width, int png_height, int svg_width,
+                               int svg_height) {
+  return fmt::format("set terminal pngcairo size {},{} enhanced font 'Sans,12'\nset output {}\n{}unset output\n"
+                     "set terminal svg size {},{} dynamic enhanced font 'Sans,12' background '#ffffff'\n"
+                     "set output {}\n{}unset output\n",
+                     png_width, png_height, gnuplot_quote(png), cmd, svg_width, svg_height, gnuplot_quote(svg), cmd);
+}
+
+void run_gnuplot_two_outputs(const std::function<std::string(const std::filesystem::path&,
+                                                             const std::filesystem::path&)>& script,
+                             const std::filesystem::path& png, const std::filesystem::path& svg) {
+  output::AtomicFile png_file(png);
+  output::AtomicFile svg_file(svg);
+  const output::AtomicFile err_file(png.parent_path() / "gnuplot-stderr.txt");
+  // gnuplot reads a piped script a line at a time (as if typed), which is slow for large
+  // data blocks; it loads the script from a temporary file instead (removed afterwards).
+  output::AtomicFile script_file(png.parent_path() / "gnuplot-script.gp");
+  script_file.stream() << script(png_file.temp_path(), svg_file.temp_path());
+  script_file.stream().flush();
+  if (!script_file.stream()) throw output::io_error(fmt::format("cannot write '{}'", script_file.temp_path().string()));
+  {
+    // gnuplot's complaints go to a temporary file so they can be reported, not lost.
+    Gnuplot gp("gnuplot 2>" + shell_quote(err_file.temp_path()));
+    gp << "load " << gnuplot_quote(script_file.temp_path()) << "\n" << std::flush;
+  }  // pclose: gnuplot has finished writing here
+  for (const auto* f : {&png_file, &svg_file}) {
+    // A full disk or a killed gnuplot leaves a file cut short: only a whole one is renamed.
+    if (!plot_file_complete(f->temp_path())) {
+      std::ifstream err(err_file.temp_path());
+      std::string first;
+      std::getline(err, first);
+      throw output::io_error(fmt::format("gnuplot did not write '{}' whole{}", f->target().string(),
+                                         first.empty() ? "" : ": " + first));
+    }
+  }
+  png_file.commit();
+  svg_file.commit();
+}
+
+std::string enhanced_safe_text(std::string s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char ch : s) {
+    if (ch == '"') ch = '\'';
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f || ch == '\\') ch = ' ';
+    // In a double-quoted string "\\_" reaches the enhanced-text parser as "\_": a literal '_'.
+    if (std::string_view("_^{}@&~").find(ch) != std::string_view::npos) out += "\\\\";
+    out += ch;
+  }
+  return out;
+}
+
+std::string wrapped_title(const std::string& text, std::size_t width, std::size_t max_lines) {
+  std::vector<std::string> words;
+  {
+    std::istringstream in(text);
+    std::string w;
+    while (in >> w) words.push_back(w);
+  }
+  std::vector<std::string> lines(1);
+  std::size_t used = 0;  // words placed
+  for (; used < words.size(); ++used) {
+    const std::string& w = words[used];
+    if (!lines.back().empty() && utf8_length(lines.back()) + 1 + utf8_length(w) > width) {
+      if (lines.size() == max_lines) break;
+      lines.emplace_back();
+    }
+    if (!lines.back().empty()) lines.back() += ' ';
+    lines.back() += w;
+  }
+  if (used < words.size()) {
+    // Cut at a word boundary outside any parenthesis, so that no "(0" is left dangling.
+    std::string& last = lines.back();
+    for (;;) {
+      const auto open = std::count(last.begin(), last.end(), '(');
+      const auto close = std::count(last.begin(), last.end(), ')');
+      const bool fits = utf8_length(last) + 2 <= width;
+      if (open <= close && fits) break;
+      const std::size_t sp = last.rfind(' ');
+      if (sp == std::string::npos) break;
+      last.erase(sp);
+    }
+    while (!last.empty() && std::string_view(",;:-").find(last.back()) != std::string_view::npos) last.pop_back();
+    last += " …";
+  }
+  std::string out;
+  for (std::size_t i = 0; i < lines.size(); ++i) out += (i ? "\\n" : "") + enhanced_safe_text(lines[i]);
+  return out;
+}
+
+std::string noenhanced_safe_text(std::string s) {
+  for (char& ch : s) {
+    if (ch == '"') ch = '\'';
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
+  }
+  return s;
+}
+
+
+bool plot_file_complete(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const std::streamoff size = in.tellg();
+  if (size < 20) return false;
+  std::string head(8, '\0');
+  in.seekg(0);
+  in.read(head.data(), 8);
+  const std::streamoff tail = std::min<std::streamoff>(size, 64);
+  std::string end(static_cast<std::size_t>(tail), '\0');
+  in.seekg(size - tail);
+  in.read(end.data(), tail);
+  if (!in) return false;
+  if (head == std::string("\x89PNG\r\n\x1a\n", 8)) {
+    // The IEND chunk (length 0, type, CRC) is a whole PNG's last 12 bytes.
+    return end.substr(end.size() - 12) == std::string("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  }
+  // Anything else must be an SVG that ends with its closing tag (white space allowed after).
+  const std::size_t last = end.find_last_not_of(" \t\r\n");
+  return last != std::string::npos && last >= 5 && end.compare(last - 5, 6, "</svg>") == 0;
+}
+
+}  // namespace sailcone::plot
