@@ -21,6 +21,17 @@ std::string label(const PeriodicResponse& r, std::size_t i) {
                            equilibria::verdict_label(r.orbit.verdict)));
 }
 
+/// A bifurcation type as a reader names it; data-block labels get no escape processing, so the
+/// '_' of "neimark_sacker" would become a subscript.
+std::string bifurcation_name(const std::string& type) {
+  if (type == "neimark_sacker") return "Neimark-Sacker";
+  if (type == "period_doubling") return "period doubling";
+  if (type == "hopf") return "Hopf";
+  std::string out = type;
+  std::replace(out.begin(), out.end(), '_', ' ');
+  return out;
+}
+
 bool settles(const PeriodicResponse& r) {
   return std::find(r.found_from.begin(), r.found_from.end(), "simulation end state") != r.found_from.end();
 }
@@ -140,7 +151,7 @@ void write_continuation_plot(const ContinuationResult& r, const std::string& par
                        st ? "NaN" : fmt::format("{}", y_of(p)));
     }
     s << "EOD\n$f << EOD\n";
-    for (const Bifurcation& b : r.bifurcations) s << fmt::format("{} {} \"{}\"\n", b.parameter, y_at(b), enhanced_safe_text(b.type));
+    for (const Bifurcation& b : r.bifurcations) s << fmt::format("{} {} \"{}\"\n", b.parameter, y_at(b), bifurcation_name(b.type));
     s << "EOD\n";
     s << fmt::format("set title \"Continuation in {}: {}\" noenhanced font ',13'\n", noenhanced_safe_text(parameter), noenhanced_safe_text(title));
     s << fmt::format("set xlabel \"{}\" noenhanced font ',12'\n", noenhanced_safe_text(parameter));

@@ -1,7 +1,12 @@
 // The Fig. 4 diagram: the script's content (labels, markers, styles) and the files.
 #include "sailcone/plot/bifurcation_plot.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <sstream>
+
+#include <fmt/format.h>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -9,6 +14,7 @@
 
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/api/bifurcation_curves.hpp"
+#include "sailcone/utf8.hpp"
 
 namespace sailcone::plot {
 namespace {
@@ -31,8 +37,10 @@ TEST(BifurcationPlot, ScriptLabelsEveryBranchAndMarksTypeII) {
                             "\"III.A.2−\"", "\"III.B(±π/2)+\"", "\"III.B(±π/2)−\""}) {
     EXPECT_NE(s.find(label), std::string::npos) << label;
   }
-  EXPECT_NE(s.find("II.A.1 velocity (stable)"), std::string::npos);
-  EXPECT_NE(s.find("II.A.2 antivelocity (unstable)"), std::string::npos);
+  EXPECT_NE(s.find("II.A.1 velocity, zero spin (stable)"), std::string::npos);
+  EXPECT_NE(s.find("II.A.2 antivelocity, zero spin (unstable)"), std::string::npos);
+  // The case is named under the title.
+  EXPECT_NE(s.find("Lawrence \\\\& Whorton, Sec. V.B"), std::string::npos);
   EXPECT_NE(s.find("\"0.720\""), std::string::npos);   // birth of III.A.1+ (31a)
   EXPECT_NE(s.find("\"-2.203\""), std::string::npos);  // death of III.A.1- (31b)
   EXPECT_NE(s.find("set output 'a.png'"), std::string::npos);
@@ -60,11 +68,110 @@ TEST(BifurcationPlot, DrawsTheCurvesItIsGivenAndComputesNothing) {
   EXPECT_NE(s.find("$stable << EOD\n-0.5 -0.25\n0 0\n\nEOD\n"), std::string::npos) << s;
   EXPECT_NE(s.find("$unstable << EOD\n0 0\n0.5 0.25\n\nEOD\n"), std::string::npos);
   EXPECT_NE(s.find("$ends << EOD\n0.5 1\n\nEOD\n"), std::string::npos);
-  EXPECT_NE(s.find("$typeii << EOD\nNaN NaN\nEOD\n"), std::string::npos);
-  EXPECT_NE(s.find("II.A.2 antivelocity (stable)"), std::string::npos);
-  EXPECT_NE(s.find("II.A.1 velocity (unstable)"), std::string::npos);
+  EXPECT_NE(s.find("$typeii_a1 << EOD\nNaN NaN\nEOD\n"), std::string::npos);
+  EXPECT_NE(s.find("II.A.2 antivelocity, zero spin (stable)"), std::string::npos);
+  EXPECT_NE(s.find("II.A.1 velocity, zero spin (unstable)"), std::string::npos);
   EXPECT_NE(s.find("\"III.A.1+\""), std::string::npos);
   EXPECT_EQ(s.find("\"I.A\""), std::string::npos);  // no type I branch was given
+}
+
+/// The (x, y) of `set label "NAME" at x,y`, or NaN.
+std::pair<double, double> label_at(const std::string& s, const std::string& name) {
+  const auto at = s.find("set label \"" + name + "\" at ");
+  if (at == std::string::npos) return {NAN, NAN};
+  const std::size_t p = at + name.size() + 16;
+  const double x = std::stod(s.substr(p));
+  return {x, std::stod(s.substr(s.find(',', p) + 1))};
+}
+
+/// The single row of a one-point data block.
+std::pair<double, double> point_of(const std::string& s, const std::string& block) {
+  const auto at = s.find("$" + block + " << EOD\n");
+  std::istringstream in(s.substr(at + block.size() + 9));
+  double x = NAN, y = NAN;
+  in >> x >> y;
+  return {x, y};
+}
+
+TEST(BifurcationPlot, LabelsStayClearOfTheOtherBranchesAndTypeIIAreSetApart) {
+  const auto c = config::default_case();
+  const auto grid = curves_of(c, 601);
+  const std::string s = bifurcation_plot_script(c, grid, {}, "a.png", "a.svg");
+  // In the frame's unit square (x over [-3, 3], cos beta over [-1.2, 1.2]): every type III
+  // label is nearer its own branch than any other ("III.B(±π/2)+" sat between two lines).
+  for (const BranchCurve& b : grid.branches) {
+    if (b.type == equilibria::EquilibriumType::i_a || b.type == equilibria::EquilibriumType::i_b ||
+        b.type == equilibria::EquilibriumType::iii_b_minus) {
+      continue;
+    }
+    const bool iii_b = b.type == equilibria::EquilibriumType::iii_b_plus;
+    const std::string name = std::string(iii_b ? "III.B(±π/2)" : equilibria::type_label(b.type)) +
+                             (b.cos_beta_sign > 0 ? "+" : "−");
+    const auto [lx, ly] = label_at(s, name);
+    ASSERT_FALSE(std::isnan(lx)) << name;
+    ASSERT_NE(s.find(fmt::format("at {},{} center", lx, ly)), std::string::npos) << name;
+    // The text box's ends and centre: about 0.0072 of the plot's width per character.
+    const double half_w = 0.5 * 0.0072 * 6.0 * static_cast<double>(utf8_length(name));
+    const auto dist = [&](const BranchCurve& o) {
+      double d = 1e300;
+      for (double x = std::max(o.spin_ratio_lo, -3.0); x <= std::min(o.spin_ratio_hi, 3.0); x += 0.002) {
+        for (const double ex : {-half_w, 0.0, half_w}) {
+          d = std::min(d, std::hypot((x - lx - ex) / 6.0, (std::clamp(o.cos_beta_at(x), -1.0, 1.0) - ly) / 2.4));
+        }
+      }
+      return d;
+    };
+    const double own = dist(b);
+    for (const BranchCurve& o : grid.branches) {
+      if (&o == &b || o.type == equilibria::EquilibriumType::iii_b_minus) continue;
+      if (o.type == b.type && o.cos_beta_sign == b.cos_beta_sign) continue;
+      EXPECT_GT(dist(o), own) << name << " is nearer " << equilibria::type_label(o.type) << o.cos_beta_sign;
+    }
+  }
+  // The three type II markers are drawn apart (not on one point), each tied to zero spin.
+  const auto a1 = point_of(s, "typeii_a1"), a2 = point_of(s, "typeii_a2"), bb = point_of(s, "typeii_b");
+  EXPECT_GT(std::hypot(a1.first - a2.first, a1.second - a2.second), 0.1);
+  EXPECT_GT(std::hypot(a2.first - bb.first, a2.second - bb.second), 0.1);
+  EXPECT_NE(s.find(fmt::format("set arrow 20 from {},{} to 0,0", a1.first, a1.second)), std::string::npos);
+  EXPECT_EQ(point_of(s, "origin"), std::make_pair(0.0, 0.0));
+}
+
+TEST(BifurcationPlot, NumericalEngineRootsAreJoinedIntoNamedBranches) {
+  // Two made-up branches over five spins: one stable throughout near the orbit normal, one
+  // that turns unstable halfway; a stray root far from both starts a branch of its own.
+  const auto c = config::default_case();
+  const std::vector<double> grid{0.0, 0.1, 0.2, 0.3, 0.4};
+  std::vector<std::vector<numeric::NumericalEquilibrium>> per_spin(grid.size());
+  const auto root = [](double beta, bool stable) {
+    numeric::NumericalEquilibrium e{};
+    e.n_L = {0.0, std::sin(beta), std::cos(beta)};
+    e.type = std::nullopt;
+    e.eigen.verdict = stable ? equilibria::Verdict::stable : equilibria::Verdict::unstable;
+    return e;
+  };
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    per_spin[i].push_back(root(0.1 + 0.01 * static_cast<double>(i), true));
+    per_spin[i].push_back(root(2.0 + 0.02 * static_cast<double>(i), i < 2));
+  }
+  per_spin[2].push_back(root(1.0, false));
+  const std::string s = numerical_bifurcation_plot_script(c, grid, per_spin, YAxis::beta, "a.png", "a.svg");
+  const auto rows = [&](const std::string& block) {
+    const auto at = s.find("$" + block + " << EOD\n");
+    const auto end = s.find("EOD\n", at + block.size() + 9);
+    const std::string body = s.substr(at + block.size() + 9, end - at - block.size() - 9);
+    return static_cast<std::size_t>(std::count(body.begin(), body.end(), '\n'));
+  };
+  // Stable: four segments of the first branch and the half-segments of the second up to its
+  // change (3 segments x 2 halves... each segment is two half-segments of 2 rows + a blank).
+  EXPECT_NE(s.find("with lines ls 1 title 'stable'"), std::string::npos);
+  EXPECT_NE(s.find("with lines ls 2 title 'unstable'"), std::string::npos);
+  // 8 segments in all, each written as two halves of two rows and a blank line: 48 rows.
+  EXPECT_EQ(rows("stable") + rows("unstable"), 48u);
+  EXPECT_EQ(rows("roots"), 11u);  // every root is also a dot
+  // Both five-root branches are named at their middle; the lone root is not named.
+  EXPECT_NE(s.find("\"#1 (φ ≈ 0°)\""), std::string::npos) << s;
+  EXPECT_NE(s.find("\"#2 (φ ≈ 0°)\""), std::string::npos);
+  EXPECT_EQ(s.find("\"#3"), std::string::npos);
 }
 
 TEST(BifurcationPlot, WritesPngAndSvg) {
