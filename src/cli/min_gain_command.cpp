@@ -1,6 +1,8 @@
 // sailcone min-gain: the least stabilizing potential gain for a target (sailcone::min_gain),
 // the global picture, the unique-stability search, the robust gain (sailcone::robust_gain)
 // and, with --out, k_min along every branch with its plots.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -159,9 +161,15 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
       output::write_file_atomically(dir / "min_gain.json", output::document_text(doc, "min_gain.json"));
       output::write_file_atomically(dir / "min_gain_branches.json",
                                     output::document_text(output::branch_gain_document(k, r.branches), "min_gain_branches.json"));
-      plot::write_min_gain_plot(r.branches, plot::GainAbscissa::spin_ratio, dir / "min_gain_spin.png",
+      plot::MinGainPlotOptions po;
+      po.title = k.description;
+      const control::Target& t = r.result.target;
+      po.target = plot::MinGainPlotTarget{
+          t.closed ? equilibria::signed_type_id(t.closed->type, t.closed->cos_beta_sign) : std::string("target"),
+          t.omega_n / k.coefficients.orbit_rate, std::acos(std::clamp(t.n_L.z(), -1.0, 1.0)), r.result.k_min};
+      plot::write_min_gain_plot(r.branches, plot::GainAbscissa::spin_ratio, po, dir / "min_gain_spin.png",
                                 dir / "min_gain_spin.svg");
-      plot::write_min_gain_plot(r.branches, plot::GainAbscissa::cone_angle, dir / "min_gain_cone.png",
+      plot::write_min_gain_plot(r.branches, plot::GainAbscissa::cone_angle, po, dir / "min_gain_cone.png",
                                 dir / "min_gain_cone.svg");
       set.close();
     }

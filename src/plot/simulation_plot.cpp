@@ -13,7 +13,6 @@ namespace sailcone::plot {
 
 namespace {
 
-constexpr double deg = 180.0 / constants::pi;
 
 std::string simulation_terminals(const std::string& cmd, const std::filesystem::path& png, const std::filesystem::path& svg) {
   return png_and_svg_passes(cmd, png, svg, 1400, 900, 1100, 700);
@@ -85,12 +84,12 @@ std::string path_plot_script(const sim::Trajectory& tr, const std::string& title
   std::ostringstream s;
   s << embedded_plot_style();
   double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
-  for (const auto& [unit, suffix] : {std::pair{1.0, ""}, std::pair{deg, "_deg"}}) {
+  for (const auto& [unit, suffix] : {std::pair{1.0, ""}, std::pair{constants::deg_per_rad, "_deg"}}) {
     s << "$path" << suffix << " << EOD\n";
     for (const auto& p : tr.samples) {
       const auto [x, y] = planar(p.beta, p.phi, unit);
       s << fmt::format("{} {}\n", x, y);
-      if (unit == deg) {
+      if (unit == constants::deg_per_rad) {
         lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x), lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
       }
     }
@@ -100,7 +99,7 @@ std::string path_plot_script(const sim::Trajectory& tr, const std::string& title
     const auto [tx, ty] = planar(beta_t, phi_t, unit);
     s << fmt::format("$start{0} << EOD\n{1} {2}\nEOD\n$end{0} << EOD\n{3} {4}\nEOD\n$target{0} << EOD\n{5} {6}\nEOD\n",
                      suffix, sx, sy, ex, ey, tx, ty);
-    if (unit == deg) {
+    if (unit == constants::deg_per_rad) {
       lo_x = std::min(lo_x, tx), hi_x = std::max(hi_x, tx), lo_y = std::min(lo_y, ty), hi_y = std::max(hi_y, ty);
     }
   }
@@ -127,7 +126,7 @@ std::string path_plot_script(const sim::Trajectory& tr, const std::string& title
     cmd += "set origin 0.70,0.08\nset size 0.29,0.42\nunset title\nunset key\n" + full_sphere_frame(true);
     // The zoomed region, outlined on the sphere.
     cmd += fmt::format("set object 9 rect from {},{} to {},{} fs empty border lc rgb '#555555' lw 1\n",
-                       (cx - span / 2) / deg, (cy - span / 2) / deg, (cx + span / 2) / deg, (cy + span / 2) / deg);
+                       (cx - span / 2) / constants::deg_per_rad, (cy - span / 2) / constants::deg_per_rad, (cx + span / 2) / constants::deg_per_rad, (cy + span / 2) / constants::deg_per_rad);
     cmd += path_plot_command("", false, 0.5);
     cmd += "unset multiplot\n";
   }
@@ -141,12 +140,12 @@ std::string pointing_error_plot_script(const sim::Trajectory& tr, const std::str
   const std::vector<double> err = sim::pointing_errors(tr, o.reference_L);
   // A log axis needs a floor: a thousandth of the smallest tolerance (or 1e-4 deg).
   const double min_tol = o.tolerances.empty() ? 1e-3 : *std::min_element(o.tolerances.begin(), o.tolerances.end());
-  const double floor_deg = std::max(1e-6, min_tol * deg * 1e-3);
+  const double floor_deg = std::max(1e-6, min_tol * constants::deg_per_rad * 1e-3);
   std::ostringstream s;
   s << embedded_plot_style();
   s << "$err << EOD\n";
   for (std::size_t i = 0; i < err.size(); ++i) {
-    const double e = err[i] * deg;
+    const double e = err[i] * constants::deg_per_rad;
     s << fmt::format("{} {}\n", tr.samples[i].t_orbits, o.log_scale ? std::max(e, floor_deg) : e);
   }
   s << "EOD\n";
@@ -169,7 +168,7 @@ std::string pointing_error_plot_script(const sim::Trajectory& tr, const std::str
   std::string plot = fmt::format("plot $err using 1:2 with lines lw 1.8 lc {} title 'pointing error'",
                                  rgb(okabe_ito::blue));
   for (std::size_t k = 0; k < o.tolerances.size(); ++k) {
-    const double tol = o.tolerances[k] * deg;
+    const double tol = o.tolerances[k] * constants::deg_per_rad;
     const std::string colour = rgb(tol_colour[k % std::size(tol_colour)]);
     std::size_t i = err.size();
     while (i > 0 && err[i - 1] <= o.tolerances[k]) --i;

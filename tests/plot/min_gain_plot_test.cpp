@@ -1,7 +1,11 @@
 // The min-gain plot: each branch that needs a gain is one curve of its k_min values, points
-// where k_min = 0 leave a gap (a log axis cannot hold them), branches stable without control
-// are named in the note, and the cone-angle view keeps only the orbit raisers.
+// where k_min = 0 leave a gap on the log axis and are drawn in the k_min = 0 strip beneath it
+// instead (the stable branches are in the figure, not only a footnote); the target is marked
+// with its k_min; the cone-angle view keeps only the orbit raisers, in degrees over their range.
 #include "sailcone/plot/min_gain_plot.hpp"
+
+#include <cmath>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -30,24 +34,59 @@ std::vector<control::BranchGainCurve> curves() {
   return {a, b};
 }
 
-TEST(MinGainPlot, CurvesGapsAndTheStableNote) {
-  const std::string s = min_gain_plot_script(curves(), GainAbscissa::spin_ratio, "g.png", "g.svg");
+/// The rows of a data block as text lines (blank lines kept).
+std::vector<std::string> rows(const std::string& s, const std::string& name) {
+  const auto at = s.find("$" + name + " << EOD\n");
+  EXPECT_NE(at, std::string::npos) << name;
+  std::istringstream in(s.substr(at + name.size() + 9));
+  std::vector<std::string> out;
+  std::string line;
+  while (std::getline(in, line) && line != "EOD") out.push_back(line);
+  return out;
+}
+
+TEST(MinGainPlot, CurvesGapsAndTheStableStrip) {
+  const std::string s = min_gain_plot_script(curves(), GainAbscissa::spin_ratio, {}, "g.png", "g.svg");
   EXPECT_NE(s.find("$c0 << EOD\n-1.5 2e-06\n\n-0.5 4e-06\nEOD\n"), std::string::npos) << s;
   EXPECT_NE(s.find("title 'III.A.2+'"), std::string::npos);
-  EXPECT_EQ(s.find("$c1"), std::string::npos);  // III.A.1- needs no gain anywhere
-  EXPECT_NE(s.find("stable without control: III.A.1−"), std::string::npos);
-  // Four decades below the largest k_min, to twice it.
-  EXPECT_NE(s.find("set yrange [4e-10:8e-06]"), std::string::npos);
-  const std::string c = min_gain_plot_script(curves(), GainAbscissa::cone_angle, "g.png", "g.svg");
-  EXPECT_NE(c.find("$c0 << EOD\n0.3 2e-06\n\n0.9 4e-06\nEOD\n"), std::string::npos) << c;
+  // The k_min axis runs to twice the largest k_min; the strip below 5e-5 of that holds k_min = 0.
+  EXPECT_NE(s.find("set yrange [2.666666666666666"), std::string::npos) << s;
+  // III.A.2+ is stable without control at one spin: drawn there in the strip.
+  const auto free0 = rows(s, "c0_free");
+  ASSERT_EQ(free0.size(), 3u);
+  EXPECT_TRUE(free0[0].empty());
+  const double y = std::stod(free0[1].substr(free0[1].find(' ') + 1));
+  EXPECT_GT(y, 8e-6 * 5e-5 / 15.0);
+  EXPECT_LT(y, 8e-6 * 5e-5);
+  // III.A.1- needs no gain anywhere: it is a curve of the strip alone, said to be stable.
+  EXPECT_EQ(s.find("$c1 << EOD"), std::string::npos);
+  EXPECT_EQ(rows(s, "c1_free").size(), 2u);
+  EXPECT_NE(s.find("title 'III.A.1− (stable, k_{min} = 0)'"), std::string::npos);
+  const std::string c = min_gain_plot_script(curves(), GainAbscissa::cone_angle, {}, "g.png", "g.svg");
+  EXPECT_NE(c.find("$c0 << EOD\n17.188733853924695 2e-06\n\n51.56620156177409 4e-06\nEOD\n"), std::string::npos) << c;
   EXPECT_EQ(c.find("III.A.1"), std::string::npos);  // not an orbit raiser
+  // The cone-angle axis spans the data (17-52 deg, padded), not 0-180 deg.
+  EXPECT_NE(c.find("set xrange [16.1"), std::string::npos) << c;
+  EXPECT_NE(c.find(":52.5"), std::string::npos);
+}
+
+TEST(MinGainPlot, TheTargetIsMarkedWithItsGain) {
+  MinGainPlotOptions o;
+  o.target = MinGainPlotTarget{"III.A.2+", -1.036, 0.5236, 3.82e-6};
+  o.title = "case_1";
+  const std::string s = min_gain_plot_script(curves(), GainAbscissa::spin_ratio, o, "g.png", "g.svg");
+  EXPECT_EQ(rows(s, "target"), std::vector<std::string>{"-1.036 3.82e-06"});
+  EXPECT_NE(s.find("III.A.2+: k_{min} = 3.82e-06 N m/rad"), std::string::npos);
+  EXPECT_NE(s.find("case\\\\_1"), std::string::npos);
+  const std::string c = min_gain_plot_script(curves(), GainAbscissa::cone_angle, o, "g.png", "g.svg");
+  EXPECT_NEAR(std::stod(rows(c, "target")[0]), 0.5236 * 180.0 / M_PI, 1e-9);
 }
 
 TEST(MinGainPlot, NothingToDrawSaysSo) {
   std::vector<control::BranchGainCurve> none = curves();
   none.erase(none.begin());
-  const std::string s = min_gain_plot_script(none, GainAbscissa::cone_angle, "g.png", "g.svg");
-  EXPECT_NE(s.find("no branch needs a gain"), std::string::npos);
+  const std::string s = min_gain_plot_script(none, GainAbscissa::cone_angle, {}, "g.png", "g.svg");
+  EXPECT_NE(s.find("no branch in the range"), std::string::npos);
 }
 
 }  // namespace
