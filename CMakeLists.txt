@@ -135,6 +135,7 @@ add_library(sailcone
   src/output/min_damping_output.cpp
   src/plot/bifurcation_plot.cpp
   src/plot/gnuplot.cpp
+  src/plot/contours.cpp
   src/plot/min_gain_plot.cpp
   src/plot/simulation_plot.cpp
   src/plot/trade_maps.cpp

@@ -58,6 +58,7 @@ add_executable(sailcone_tests
   output/json_output_test.cpp
   plot/bifurcation_plot_test.cpp
   plot/gnuplot_test.cpp
+  plot/contours_test.cpp
   plot/min_gain_plot_test.cpp
   plot/simulation_plot_test.cpp
   plot/trade_maps_test.cpp

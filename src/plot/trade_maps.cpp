@@ -1,6 +1,8 @@
 #include "sailcone/plot/trade_maps.hpp"
 
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <cmath>
 #include <map>
 #include <set>
@@ -10,7 +12,8 @@
 #include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
-#include "sailcone/plot/bifurcation_plot.hpp"
+#include "sailcone/plot/contours.hpp"
+#include "sailcone/plot/gnuplot.hpp"
 
 namespace sailcone::plot {
 
@@ -56,37 +59,73 @@ AxisStyle axis_style(trade::Axis a) {
   }
 }
 
+namespace {
+
+/// A map's cells on their rectilinear grid, in plotted units.
+struct MapGrid {
+  std::vector<double> x, y;               ///< ascending, unique
+  std::map<double, double> hx, hy;        ///< half widths of the cells
+  [[nodiscard]] double x_lo() const { return x.front() - hx.at(x.front()); }
+  [[nodiscard]] double x_hi() const { return x.back() + hx.at(x.back()); }
+  [[nodiscard]] double y_lo() const { return y.front() - hy.at(y.front()); }
+  [[nodiscard]] double y_hi() const { return y.back() + hy.at(y.back()); }
+};
+
+MapGrid map_grid(const std::vector<output::MapCell>& cells, const AxisStyle& xs, const AxisStyle& ys) {
+  MapGrid g;
+  for (const auto& c : cells) {
+    g.x.push_back(c.x * xs.scale);
+    g.y.push_back(c.y * ys.scale);
+  }
+  g.hx = half_widths(g.x);
+  g.hy = half_widths(g.y);
+  for (auto* v : {&g.x, &g.y}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+  return g;
+}
+
+/// The axes span exactly the swept cells (autoscale would pad 500-1000 km out to 400-1100).
+std::string trimmed_ranges(const MapGrid& g) {
+  return fmt::format("set xrange [{}:{}]\nset yrange [{}:{}]\nset autoscale noextend\n", g.x_lo(), g.x_hi(), g.y_lo(),
+                     g.y_hi());
+}
+
+}  // namespace
+
 std::string class_map_script(const std::vector<output::MapCell>& cells, trade::Axis x, trade::Axis y,
                              const std::filesystem::path& png, const std::filesystem::path& svg) {
   const AxisStyle xs = axis_style(x), ys = axis_style(y);
-  std::vector<double> xv, yv;
-  for (const auto& c : cells) {
-    xv.push_back(c.x * xs.scale);
-    yv.push_back(c.y * ys.scale);
-  }
-  const auto hx = half_widths(xv), hy = half_widths(yv);
   std::map<std::string, std::string> blocks;
+  const MapGrid g = cells.empty() ? MapGrid{} : map_grid(cells, xs, ys);
   for (const auto& c : cells) {
     const double px = c.x * xs.scale, py = c.y * ys.scale;
-    blocks[c.stable_class] += fmt::format("{} {} {} {}\n", px, py, hx.at(px), hy.at(py));
+    blocks[c.stable_class] += fmt::format("{} {} {} {}\n", px, py, g.hx.at(px), g.hy.at(py));
   }
-  const std::array<const char*, 12> colors{"#1f5fa8", "#b22222", "#2e8b57", "#ff7f00", "#6a3d9a", "#17becf",
-                                           "#8b4513", "#bcbd22", "#e377c2", "#7f7f7f", "#000000", "#aec7e8"};
+  // Okabe-Ito for the classes (categorical); gray for "none", black for an error.
+  const std::array<std::string_view, 7> colors{okabe_ito::blue,   okabe_ito::vermillion,     okabe_ito::bluish_green,
+                                               okabe_ito::orange, okabe_ito::reddish_purple, okabe_ito::sky_blue,
+                                               okabe_ito::yellow};
   std::ostringstream s;
   s << embedded_plot_style();
   s << "set key outside right top vertical box font ',10' title 'stable class'\n";
   s << fmt::format("set xlabel \"{}\" font ',12'\nset ylabel \"{}\" font ',12'\n", xs.title, ys.title);
   s << "set title \"Stability regions: best stable orbit-raising equilibrium without control, else the first stable "
        "one (closed form)\" font ',12'\n";
+  if (!cells.empty()) s << trimmed_ranges(g) << "unset grid\n";
   std::string cmd = "plot ";
-  std::size_t i = 0;
+  std::size_t i = 0, coloured = 0;
   for (const auto& [cls, data] : blocks) {
     s << fmt::format("$b{} << EOD\n{}EOD\n", i, data);
-    const char* color = cls == "none" ? "#dddddd" : (cls == "error" ? "#ff00ff" : colors[i % colors.size()]);
+    const std::string color = cls == "none"    ? std::string("#dddddd")
+                              : cls == "error" ? std::string(okabe_ito::black)
+                                               : std::string(colors[coloured++ % colors.size()]);
     cmd += fmt::format("{}$b{} using 1:2:3:4 with boxxyerror fs solid 1.0 noborder lc rgb '{}' title '{}'",
                        i ? ", \\\n     " : "", i, color, label_text(cls));
     ++i;
   }
+  if (blocks.empty()) cmd += "NaN notitle";
   cmd += "\n";
   s << map_terminals(cmd, png, svg);
   return s.str();
@@ -102,47 +141,97 @@ std::string field_map_script(const std::vector<output::MapCell>& cells, trade::A
       default: return c.target_km_per_day;
     }
   };
-  // Grid order for splot: x blocks separated by blank lines, y ascending within a block.
-  std::vector<output::MapCell> sorted = cells;
-  std::sort(sorted.begin(), sorted.end(), [](const output::MapCell& a, const output::MapCell& b) {
-    return a.x != b.x ? a.x < b.x : a.y < b.y;
-  });
-  std::ostringstream data;
-  bool any = false;
-  for (std::size_t i = 0; i < sorted.size(); ++i) {
-    if (i > 0 && sorted[i].x != sorted[i - 1].x) data << "\n";
-    const double v = value(sorted[i]);
-    any = any || std::isfinite(v);
-    data << fmt::format("{} {} {}\n", sorted[i].x * xs.scale, sorted[i].y * ys.scale, std::isfinite(v) ? fmt::format("{}", v) : "NaN");
-  }
+  // k_min spans decades (and is 0 where the target needs no control): a log colour scale,
+  // with the zero cells drawn apart. The raising rates are linear, with their zero contour.
+  const bool log_scale = field == MapField::k_min;
   std::ostringstream s;
   s << embedded_plot_style();
-  s << "set datafile missing 'NaN'\nset view map\nset pm3d at b\nunset surface\n";
-  s << "set contour base\nset cntrparam levels auto 8\nset cntrlabel onecolor\nunset key\n";
-  s << "set palette rgbformulae 33,13,10\n";
   s << fmt::format("set xlabel \"{}\" font ',12'\nset ylabel \"{}\" font ',12'\n", xs.title, ys.title);
-  const char* title = field == MapField::k_min ? "Minimum stabilizing gain k_{min} of the target [N m/rad] (closed form)"
+  const char* title = field == MapField::k_min ? "Minimum stabilizing gain k_{min} of the target [N m/rad] (closed form, log scale)"
                       : field == MapField::km_per_day
-                          ? "Best stable orbit-raising rate without control [km/day] (blank: none)"
+                          ? "Best stable orbit-raising rate without control [km/day] (hatched: none)"
                           : "Orbit-raising rate of the target [km/day] (negative: lowers)";
   s << fmt::format("set title \"{}\" font ',12'\n", title);
-  // The whole swept range, also where the value is missing (autoscale would drop those cells).
-  if (!sorted.empty()) {
-    double ylo = sorted.front().y, yhi = sorted.front().y;
-    for (const auto& c : sorted) {
-      ylo = std::min(ylo, c.y);
-      yhi = std::max(yhi, c.y);
-    }
-    if (sorted.back().x > sorted.front().x) {
-      s << fmt::format("set xrange [{}:{}]\n", sorted.front().x * xs.scale, sorted.back().x * xs.scale);
-    }
-    if (yhi > ylo) s << fmt::format("set yrange [{}:{}]\n", ylo * ys.scale, yhi * ys.scale);
+  if (cells.empty()) {
+    s << map_terminals("set label 'no value anywhere on this slice' at graph 0.3, graph 0.5\nplot NaN notitle\n", png, svg);
+    return s.str();
   }
-  s << "$grid << EOD\n" << data.str() << "EOD\n";
-  const std::string cmd = any ? "splot $grid using 1:2:3 with pm3d notitle, $grid using 1:2:3 with lines lw 1.2 lc rgb "
-                                "'black' notitle\n"
-                              : "set label 'no value anywhere on this slice' at graph 0.3, graph 0.5\n"
-                                "plot $grid using 1:2 with points pt 0 notitle\n";
+  const MapGrid g = map_grid(cells, xs, ys);
+  std::map<std::pair<double, double>, double> at;
+  for (const auto& c : cells) at[{c.x * xs.scale, c.y * ys.scale}] = value(c);
+  std::ostringstream shown, zeros, missing;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  std::vector<std::vector<double>> z(g.x.size(), std::vector<double>(g.y.size(), std::nan("")));
+  for (std::size_t i = 0; i < g.x.size(); ++i) {
+    for (std::size_t j = 0; j < g.y.size(); ++j) {
+      const auto it = at.find({g.x[i], g.y[j]});
+      const double v = it == at.end() ? std::nan("") : it->second;
+      // A hair wider than half the gap: neighbouring boxes overlap instead of leaving seams.
+      const std::string box = fmt::format("{} {} {} {}", g.x[i], g.y[j], 1.01 * g.hx.at(g.x[i]), 1.01 * g.hy.at(g.y[j]));
+      if (!std::isfinite(v)) {
+        missing << box << "\n";
+      } else if (log_scale && v <= 0.0) {
+        zeros << box << "\n";
+      } else {
+        shown << box << ' ' << v << "\n";
+        lo = std::min(lo, v), hi = std::max(hi, v);
+        z[i][j] = log_scale ? std::log10(v) : v;
+      }
+    }
+  }
+  const auto block = [&](const char* name, const std::ostringstream& rows) {
+    const std::string r = rows.str();
+    s << '$' << name << " << EOD\n" << (r.empty() ? "NaN NaN NaN NaN NaN\n" : r) << "EOD\n";
+    return !r.empty();
+  };
+  const bool any = block("cells", shown);
+  const bool any_zero = block("zero", zeros);
+  const bool any_missing = block("missing", missing);
+  s << viridis_palette();
+  s << trimmed_ranges(g) << "unset grid\nset key outside right bottom vertical box font ',10'\n";
+  s << "set style textbox opaque noborder margins 1,1\n";
+  if (any) {
+    if (log_scale) {
+      s << fmt::format("set logscale cb\nset cbrange [{}:{}]\nset format cb '10^{{%T}}'\n", lo, hi > lo ? hi : lo * 10.0);
+    } else {
+      s << fmt::format("set cbrange [{}:{}]\n", lo, hi > lo ? hi : lo + 1.0);
+    }
+  }
+  // Contours computed here on the cell centres (none through a cell with a missing corner),
+  // one label per level, on a white box so that the line stays readable.
+  std::vector<double> levels = log_scale ? decade_levels(lo, hi, 8) : linear_levels(lo, hi, 8);
+  std::ostringstream lines, zero_line;
+  int label_no = 0;
+  for (const double level : levels) {
+    const auto seg = contour_segments(g.x, g.y, z, log_scale ? std::log10(level) : level);
+    if (seg.empty()) continue;
+    const bool zero = !log_scale && level == 0.0;
+    for (const auto& q : seg) (zero ? zero_line : lines) << fmt::format("{} {}\n{} {}\n\n", q.x0, q.y0, q.x1, q.y1);
+    // Labels staggered along their lines, so that neighbouring levels do not share one row.
+    const auto& mid = seg[std::min(seg.size() - 1, seg.size() * static_cast<std::size_t>(1 + label_no % 3) / 4)];
+    s << fmt::format("set label {} \"{:g}\" at {},{} center front boxed font ',9' tc rgb '#000000'\n", 100 + label_no++,
+                     level, 0.5 * (mid.x0 + mid.x1), 0.5 * (mid.y0 + mid.y1));
+  }
+  const std::string line_rows = lines.str(), zero_rows = zero_line.str();
+  s << "$contours << EOD\n" << (line_rows.empty() ? "NaN NaN\n" : line_rows) << "EOD\n";
+  s << "$zero_contour << EOD\n" << (zero_rows.empty() ? "NaN NaN\n" : zero_rows) << "EOD\n";
+  std::string cmd;
+  if (!any && !any_zero) cmd += "set label 'no value anywhere on this slice' at graph 0.3, graph 0.5\nunset colorbox\n";
+  cmd += "plot $cells using 1:2:3:4:5 with boxxyerror fs solid 1.0 noborder lc palette notitle";
+  if (any_zero) {
+    cmd += fmt::format(", \\\n     $zero using 1:2:3:4 with boxxyerror fs solid 1.0 noborder lc rgb '{}' title "
+                       "'k_{{min}} = 0: stable without control'",
+                       "#f4e9c9");
+  }
+  if (any_missing) {
+    cmd += ", \\\n     $missing using 1:2:3:4 with boxxyerror fs pattern 4 transparent noborder lc rgb '#b0b0b0' "
+           "title 'no value'";
+  }
+  if (!line_rows.empty()) cmd += ", \\\n     $contours using 1:2 with lines lw 1 lc rgb '#000000' notitle";
+  if (!zero_rows.empty()) {
+    cmd += ", \\\n     $zero_contour using 1:2 with lines lw 2.5 dt 2 lc rgb '#000000' title '0 km/day: where raising turns to lowering'";
+  }
+  cmd += "\n";
   s << map_terminals(cmd, png, svg);
   return s.str();
 }
@@ -168,9 +257,9 @@ std::string torque_profile_script(const trade::TorqueProfile& p, const std::file
                      c.altitude * 1e-3, c.altitude * 1e-3, 0.05);
   }
   const std::string cmd =
-      "plot $t using 1:2 with lines lw 2.2 lc rgb '#1f5fa8' title 'τ_{am} aerodynamic (Eq. 17)', \\\n"
-      "     $t using 1:3 with lines lw 2.2 lc rgb '#ff7f00' title 'τ_{sm} solar (Eq. 19)', \\\n"
-      "     $t using 1:4 with lines lw 2.2 lc rgb '#2e8b57' title '3|τ_{gm}| gravity gradient (Eq. 24)'\n";
+      "plot $t using 1:2 with lines lw 2.2 lc rgb '#D55E00' title 'τ_{am} aerodynamic (Eq. 17)', \\\n"
+      "     $t using 1:3 with lines lw 2.2 dt 2 lc rgb '#E69F00' title 'τ_{sm} solar (Eq. 19)', \\\n"
+      "     $t using 1:4 with lines lw 2.2 dt 4 lc rgb '#009E73' title '3|τ_{gm}| gravity gradient (Eq. 24)'\n";
   s << map_terminals(cmd, png, svg);
   return s.str();
 }

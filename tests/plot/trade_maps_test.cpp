@@ -1,6 +1,8 @@
 // The trade maps: each cell of the stability map is a box of half the gap to its neighbours
-// in plotted units (km, deg), one block per stable class; the field maps hold the value or
-// NaN where there is none, in splot grid order; the torque profile marks every crossover.
+// in plotted units (km, deg), one block per stable class, axes trimmed to the swept cells; the
+// field maps colour each cell (viridis, k_min on a log scale with its zero cells apart), draw
+// contours that never cross a cell with a missing value, and the zero contour of the rates;
+// the torque profile marks every crossover.
 #include "sailcone/plot/trade_maps.hpp"
 
 #include <cmath>
@@ -34,19 +36,73 @@ TEST(TradeMaps, ClassMapHasOneBlockPerClassWithHalfGapBoxes) {
   EXPECT_NE(s.find("$b1 << EOD\n600 0.5 100 0.25\n800 0.5 100 0.25\nEOD\n"), std::string::npos);
   EXPECT_NE(s.find("$b2 << EOD\n600 1 100 0.25\nEOD\n"), std::string::npos);
   EXPECT_NE(s.find("lc rgb '#dddddd' title 'none'"), std::string::npos);  // no stable equilibrium: gray
+  EXPECT_NE(s.find("lc rgb '#0072B2' title 'I.A'"), std::string::npos);   // Okabe-Ito
   EXPECT_NE(s.find("set xlabel \"altitude [km]\""), std::string::npos);
+  EXPECT_NE(s.find("set xrange [500:900]\nset yrange [0.25:1.25]"), std::string::npos);
 }
 
-TEST(TradeMaps, FieldMapsInGridOrderWithMissingValues) {
+/// The rows of a data block.
+std::vector<std::string> map_rows(const std::string& s, const std::string& name) {
+  const auto at = s.find("$" + name + " << EOD\n");
+  EXPECT_NE(at, std::string::npos) << name;
+  std::vector<std::string> out;
+  std::size_t p = at + name.size() + 9;
+  for (std::size_t e; (e = s.find('\n', p)) != std::string::npos && s.compare(p, e - p, "EOD") != 0; p = e + 1) {
+    out.push_back(s.substr(p, e - p));
+  }
+  return out;
+}
+
+TEST(TradeMaps, FieldMapsColourTheCellsAndSetMissingOnesApart) {
   const std::string s = field_map_script(cells(), trade::Axis::altitude, trade::Axis::cm_offset, MapField::km_per_day,
                                          "f.png", "f.svg");
-  EXPECT_NE(s.find("$grid << EOD\n600 0.5 0.1\n600 1 NaN\n\n800 0.5 0.3\n800 1 NaN\nEOD\n"), std::string::npos) << s;
-  EXPECT_NE(s.find("set xrange [600:800]"), std::string::npos);
-  EXPECT_NE(s.find("splot $grid"), std::string::npos);
+  EXPECT_EQ(map_rows(s, "cells"), (std::vector<std::string>{"600 0.5 101 0.2525 0.1", "800 0.5 101 0.2525 0.3"})) << s;
+  EXPECT_EQ(map_rows(s, "missing").size(), 2u);
+  // The axes end at the swept cells' edges, not at autoscaled round numbers.
+  EXPECT_NE(s.find("set xrange [500:900]\nset yrange [0.25:1.25]"), std::string::npos) << s;
+  EXPECT_NE(s.find("#FDE725"), std::string::npos);          // viridis
+  EXPECT_EQ(s.find("rgbformulae 33,13,10"), std::string::npos);  // not the rainbow
   std::vector<output::MapCell> empty = cells();
   for (auto& c : empty) c.k_min = nan;
   const std::string e = field_map_script(empty, trade::Axis::altitude, trade::Axis::cm_offset, MapField::k_min, "f.png", "f.svg");
   EXPECT_NE(e.find("no value anywhere on this slice"), std::string::npos);
+}
+
+TEST(TradeMaps, KMinIsOnALogScaleWithTheStableCellsApart) {
+  std::vector<output::MapCell> c = cells();
+  c[0].k_min = 0.0;  // stable without control
+  const std::string s = field_map_script(c, trade::Axis::altitude, trade::Axis::cm_offset, MapField::k_min, "f.png", "f.svg");
+  EXPECT_NE(s.find("set logscale cb\nset cbrange [2e-06:3e-06]"), std::string::npos) << s;
+  EXPECT_EQ(map_rows(s, "zero"), std::vector<std::string>{"600 0.5 101 0.2525"});
+  EXPECT_NE(s.find("k_{min} = 0: stable without control"), std::string::npos);
+}
+
+TEST(TradeMaps, RateMapsDrawLabelledContoursAndTheZeroContour) {
+  // A 3 x 3 grid of rates from -1 to +1 km/day across altitude, one corner missing.
+  std::vector<output::MapCell> c;
+  std::size_t k = 0;
+  for (double h : {600e3, 700e3, 800e3}) {
+    for (double r : {0.05, 0.1, 0.15}) c.push_back({h, r, "I.A", 1e-6, 0.0, (h - 700e3) / 1e5, k++});
+  }
+  c[8].target_km_per_day = nan;  // (800 km, 0.15 m)
+  const std::string s =
+      field_map_script(c, trade::Axis::altitude, trade::Axis::cm_offset, MapField::target_km_per_day, "f.png", "f.svg");
+  // The zero contour is the 700 km line, drawn apart (thick, dashed) and named in the key.
+  const auto zero = map_rows(s, "zero_contour");
+  ASSERT_FALSE(zero.empty());
+  for (const auto& r : zero) {
+    if (!r.empty()) {
+      EXPECT_EQ(r.substr(0, 4), "700 ") << r;
+    }
+  }
+  EXPECT_NE(s.find("where raising turns to lowering"), std::string::npos);
+  EXPECT_NE(s.find("\"0\" at 700,"), std::string::npos) << s;  // labelled
+  // No contour enters the cell with the missing corner (x > 700, y > 0.1).
+  for (const auto& r : map_rows(s, "contours")) {
+    if (r.empty() || r == "NaN NaN") continue;
+    const double x = std::stod(r), y = std::stod(r.substr(r.find(' ') + 1));
+    EXPECT_FALSE(x > 700.0 + 1e-9 && y > 0.1 + 1e-9) << r;
+  }
 }
 
 TEST(TradeMaps, TorqueProfileMarksTheCrossovers) {
