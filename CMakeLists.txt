@@ -129,6 +129,7 @@ add_library(sailcone
   src/output/text_report.cpp
   src/output/trade_journal.cpp
   src/output/trade_output.cpp
+  src/output/trade_points_csv.cpp
   src/output/periodic_output.cpp
   src/output/bifurcation_table.cpp
   src/output/continuation_output.cpp

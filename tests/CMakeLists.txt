@@ -66,6 +66,7 @@ add_executable(sailcone_tests
   output/simulation_output_test.cpp
   output/text_report_test.cpp
   output/trade_output_test.cpp
+  output/trade_points_csv_test.cpp
   config/simulation_config_test.cpp
   cli/app_test.cpp
   cli/bad_input_test.cpp

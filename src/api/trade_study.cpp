@@ -13,6 +13,7 @@
 #include "sailcone/output/json_output.hpp"
 #include "sailcone/output/manifest.hpp"
 #include "sailcone/output/trade_journal.hpp"
+#include "sailcone/output/trade_points_csv.hpp"
 #include "sailcone/trade/mpi_transport.hpp"
 #include "sailcone/trade/trade_runner.hpp"
 
@@ -20,7 +21,7 @@ namespace sailcone {
 
 const std::vector<const char*>& trade_output_names() {
   static const std::vector<const char*> names{
-      "summary.json",         "stability_map.png",         "stability_map.svg", "km_per_day_map.png",
+      "summary.json",         "points.csv",                "stability_map.png",         "stability_map.svg", "km_per_day_map.png",
       "km_per_day_map.svg",   "k_min_map.png",             "k_min_map.svg",     "target_km_per_day_map.png",
       "target_km_per_day_map.svg", "torque_ratios.png",    "torque_ratios.svg"};
   return names;
@@ -130,6 +131,12 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!root) return r;
   r.records = journal->finish();
+  {
+    // The flat table, from the finished record file: the same bytes however the study ran.
+    output::AtomicFile csv(dir / "points.csv");
+    output::write_points_csv(r.records, csv.stream());
+    csv.commit();
+  }
   if (first > 0) {
     std::vector<output::PointDigest> earlier = output::digests_from_file(r.records, first, options.threads);
     std::move(earlier.begin(), earlier.end(), digests.begin());

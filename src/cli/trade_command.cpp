@@ -68,7 +68,7 @@ Command add_trade_command(CLI::App& app, RunContext& ctx) {
     if (r.setup_failed_on_root) return exit_bad_input;
     if (!r.root) return exit_success;
     const std::vector<std::string> plots = plot::write_trade_plots(tc, *r.summary, *r.profile, options.out_dir);
-    std::vector<std::string> files{"points.jsonl", "summary.json"};
+    std::vector<std::string> files{"points.jsonl", "points.csv", "summary.json"};
     for (const auto& n : plots) files.insert(files.end(), {n + ".png", n + ".svg"});
     output::write_manifest(options.out_dir, files, ctx.command);
     out << output::trade_summary_text(*r.summary);
@@ -77,7 +77,7 @@ Command add_trade_command(CLI::App& app, RunContext& ctx) {
                        options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency()));
     std::string names;
     for (const auto& n : plots) names += ", " + n + ".png/.svg";
-    out << fmt::format("wrote {}/points.jsonl, summary.json{}\n", a->out_dir, names);
+    out << fmt::format("wrote {}/points.jsonl, points.csv, summary.json{}\n", a->out_dir, names);
     return exit_success;
   };
   return c;

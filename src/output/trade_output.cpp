@@ -467,6 +467,15 @@ TradeSummary trade_summary(const config::TradeConfig& tc, const std::vector<Poin
     const auto [xa, ya] = *tc.map_axes;
     ojson m{{"x", trade::axis_key(xa)}, {"y", trade::axis_key(ya)},
             {"slice", "every other swept axis at its first value"}};
+    ojson warnings = ojson::array();
+    if (tc.spec.target_type && (xa == trade::Axis::spin_ratio || ya == trade::Axis::spin_ratio)) {
+      // The target is placed by its cone angle; the spin that makes it an equilibrium follows
+      // from that (Eqs. 28-30), so the swept spin never reaches the target's figures.
+      warnings.push_back("spin_ratio is a map axis, but the target's maps (k_min_map, target_km_per_day_map) are "
+                         "constant along it: the target's spin follows from target_beta (Eqs. 28-30); sweep "
+                         "target_beta instead");
+    }
+    m["warnings"] = warnings;
     doc["maps"] = m;
     for (std::size_t i = 0; i < n; ++i) {
       const PointDigest& d = digests[i];
@@ -532,6 +541,9 @@ std::string trade_summary_text(const TradeSummary& s) {
     } else {
       out += "optimum: no design point has a raising equilibrium within the gain bound\n";
     }
+  }
+  if (d.contains("maps")) {
+    for (const auto& w : d["maps"]["warnings"]) out += fmt::format("warning: {}\n", w.get<std::string>());
   }
   out += fmt::format("torque crossovers ({}):\n", d["torque_crossovers"]["density"].get<std::string>());
   for (const auto& c : d["torque_crossovers"]["crossovers"]) {

@@ -171,3 +171,38 @@ TEST(TradeOutput, SummaryRanksByTheDigestsAndAsksForTheBestOptimumOnce) {
 
 }  // namespace
 }  // namespace sailcone::output
+
+namespace sailcone::output {
+namespace {
+
+TEST(TradeOutput, SpinRatioAsAMapAxisIsWarnedAbout) {
+  // The target's spin follows from its cone angle (Eqs. 28-30): its maps cannot vary along a
+  // swept spin ratio, and the summary says so (and says nothing when spin is not an axis).
+  const auto summary_of = [](const nlohmann::json& j) {
+    const config::TradeConfig tc = config::parse_trade(j, "test");
+    std::vector<PointDigest> digests;
+    for (std::size_t i = 0; i < trade::point_count(tc.spec); ++i) digests.push_back(digest_of(trade::evaluate_design_point(tc.spec, i)));
+    return trade_summary(tc, digests, trade::TorqueProfile{}, [](std::size_t) { return trade::RaisingOptimum{}; });
+  };
+  nlohmann::json j = test::small_trade_json(3, 2);
+  j["trade"]["sweep"]["spin_ratio"] = {{"from", -1.5}, {"to", -0.5}, {"count", 3}};
+  j["trade"]["maps"] = {{"x", "altitude"}, {"y", "spin_ratio"}};
+  const TradeSummary s = summary_of(j);
+  ASSERT_EQ(s.document["maps"]["warnings"].size(), 1u);
+  EXPECT_NE(s.document["maps"]["warnings"][0].get<std::string>().find("constant along it"), std::string::npos);
+  EXPECT_NE(trade_summary_text(s).find("warning: spin_ratio is a map axis"), std::string::npos);
+  // Indeed constant: every cell at one altitude has the same target k_min.
+  for (const MapCell& a : s.map) {
+    for (const MapCell& b : s.map) {
+      if (a.x == b.x) {
+        EXPECT_EQ(a.k_min, b.k_min);
+      }
+    }
+  }
+  const TradeSummary plain = summary_of(test::small_trade_json(3, 2));
+  EXPECT_TRUE(plain.document["maps"]["warnings"].empty());
+  EXPECT_EQ(trade_summary_text(plain).find("warning:"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sailcone::output

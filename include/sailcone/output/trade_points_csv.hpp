@@ -1,0 +1,29 @@
+// sailcone — a trade study's points as one flat table (points.csv): one row per design point,
+// the inputs, the coefficients of Eqs. (17)-(24), the equilibrium counts and map class, the
+// best stable orbit raiser, the target's k_min (Sec. V.C) and raising rate, and the optimum.
+// Built from the study's record file (points.jsonl), so that resumed and MPI-run studies give
+// the same bytes as a single run. No equations of its own.
+#pragma once
+
+#include <filesystem>
+#include <ostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace sailcone::output {
+
+/// The header: every column's name with its unit as a suffix (`_m`, `_kg`, `_N_m`, `_rad`,
+/// `_km_per_day`, ...; none for dimensionless columns and text).
+[[nodiscard]] std::string points_csv_header();
+
+/// One row from one point record of points.jsonl (a record with an `error` has only its index
+/// and the error filled). Empty cells where a value does not apply (no target, no optimum).
+[[nodiscard]] std::string points_csv_row(const nlohmann::json& record);
+
+/// Every record of `records` (points.jsonl; its header line skipped) as points.csv on `csv`.
+/// Throws output::io_error when the file cannot be read, std::runtime_error naming the line
+/// when a record does not parse.
+void write_points_csv(const std::filesystem::path& records, std::ostream& csv);
+
+}  // namespace sailcone::output
