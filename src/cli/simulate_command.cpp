@@ -14,6 +14,7 @@
 #include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/manifest.hpp"
 #include "sailcone/output/simulation_output.hpp"
+#include "sailcone/plot/monte_carlo_plot.hpp"
 #include "sailcone/plot/simulation_plot.hpp"
 
 namespace sailcone::cli {
@@ -42,7 +43,7 @@ int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& 
   options.threads = a.threads.empty() ? 0u : static_cast<unsigned>(parse_count("--threads", a.threads, 1, 1024));
   options.validate(spec);
   const std::filesystem::path dir(a.out_dir);
-  const std::vector<const char*> outputs{"monte_carlo.json", "monte_carlo.csv"};
+  const std::vector<const char*> outputs{"monte_carlo.json", "monte_carlo.csv", "monte_carlo.png", "monte_carlo.svg"};
   output::refuse_existing_outputs(dir, outputs, ctx.force);
   if (ctx.validate_only) return exit_success;
   const output::DirectoryLock lock = output::prepare_output_directory(dir, "out");
@@ -56,9 +57,10 @@ int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& 
     output::write_monte_carlo_csv(csv.stream(), r);
     csv.commit();
   }
+  plot::write_monte_carlo_plot(r, spec.c.description, dir / "monte_carlo.png", dir / "monte_carlo.svg");
   output::write_manifest(dir, {outputs.begin(), outputs.end()}, ctx.command);
   out << output::monte_carlo_text(r);
-  out << fmt::format("wrote {}/monte_carlo.json, monte_carlo.csv\n", a.out_dir);
+  out << fmt::format("wrote {}/monte_carlo.json, monte_carlo.csv, monte_carlo.png/.svg\n", a.out_dir);
   return exit_success;
 }
 

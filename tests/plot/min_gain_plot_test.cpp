@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/plot_script.hpp"
+
 namespace sailcone::plot {
 namespace {
 
@@ -34,16 +36,7 @@ std::vector<control::BranchGainCurve> curves() {
   return {a, b};
 }
 
-/// The rows of a data block as text lines (blank lines kept).
-std::vector<std::string> rows(const std::string& s, const std::string& name) {
-  const auto at = s.find("$" + name + " << EOD\n");
-  EXPECT_NE(at, std::string::npos) << name;
-  std::istringstream in(s.substr(at + name.size() + 9));
-  std::vector<std::string> out;
-  std::string line;
-  while (std::getline(in, line) && line != "EOD") out.push_back(line);
-  return out;
-}
+using test::block_lines;
 
 TEST(MinGainPlot, CurvesGapsAndTheStableStrip) {
   const std::string s = min_gain_plot_script(curves(), GainAbscissa::spin_ratio, {}, "g.png", "g.svg");
@@ -52,7 +45,7 @@ TEST(MinGainPlot, CurvesGapsAndTheStableStrip) {
   // The k_min axis runs to twice the largest k_min; the strip below 5e-5 of that holds k_min = 0.
   EXPECT_NE(s.find("set yrange [2.666666666666666"), std::string::npos) << s;
   // III.A.2+ is stable without control at one spin: drawn there in the strip.
-  const auto free0 = rows(s, "c0_free");
+  const auto free0 = block_lines(s, "c0_free");
   ASSERT_EQ(free0.size(), 3u);
   EXPECT_TRUE(free0[0].empty());
   const double y = std::stod(free0[1].substr(free0[1].find(' ') + 1));
@@ -60,7 +53,7 @@ TEST(MinGainPlot, CurvesGapsAndTheStableStrip) {
   EXPECT_LT(y, 8e-6 * 5e-5);
   // III.A.1- needs no gain anywhere: it is a curve of the strip alone, said to be stable.
   EXPECT_EQ(s.find("$c1 << EOD"), std::string::npos);
-  EXPECT_EQ(rows(s, "c1_free").size(), 2u);
+  EXPECT_EQ(block_lines(s, "c1_free").size(), 2u);
   EXPECT_NE(s.find("title 'III.A.1− (stable, k_{min} = 0)'"), std::string::npos);
   const std::string c = min_gain_plot_script(curves(), GainAbscissa::cone_angle, {}, "g.png", "g.svg");
   EXPECT_NE(c.find("$c0 << EOD\n17.188733853924695 2e-06\n\n51.56620156177409 4e-06\nEOD\n"), std::string::npos) << c;
@@ -75,11 +68,11 @@ TEST(MinGainPlot, TheTargetIsMarkedWithItsGain) {
   o.target = MinGainPlotTarget{"III.A.2+", -1.036, 0.5236, 3.82e-6};
   o.title = "case_1";
   const std::string s = min_gain_plot_script(curves(), GainAbscissa::spin_ratio, o, "g.png", "g.svg");
-  EXPECT_EQ(rows(s, "target"), std::vector<std::string>{"-1.036 3.82e-06"});
+  EXPECT_EQ(block_lines(s, "target"), std::vector<std::string>{"-1.036 3.82e-06"});
   EXPECT_NE(s.find("III.A.2+: k_{min} = 3.82e-06 N m/rad"), std::string::npos);
   EXPECT_NE(s.find("case\\\\_1"), std::string::npos);
   const std::string c = min_gain_plot_script(curves(), GainAbscissa::cone_angle, o, "g.png", "g.svg");
-  EXPECT_NEAR(std::stod(rows(c, "target")[0]), 0.5236 * 180.0 / M_PI, 1e-9);
+  EXPECT_NEAR(std::stod(block_lines(c, "target")[0]), 0.5236 * 180.0 / M_PI, 1e-9);
 }
 
 TEST(MinGainPlot, NothingToDrawSaysSo) {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include "support/plot_script.hpp"
 #include <unistd.h>
 
 namespace sailcone::plot {
@@ -44,22 +45,7 @@ sim::Trajectory two_samples() {
   return tr;
 }
 
-/// The rows of a named data block.
-std::vector<std::vector<double>> block(const std::string& s, const std::string& name) {
-  const auto at = s.find("$" + name + " << EOD\n");
-  EXPECT_NE(at, std::string::npos) << name;
-  std::istringstream in(s.substr(at + name.size() + 9));
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  while (std::getline(in, line) && line != "EOD") {
-    std::istringstream l(line);
-    std::vector<double> row;
-    double v;
-    while (l >> v) row.push_back(v);
-    rows.push_back(row);
-  }
-  return rows;
-}
+using test::block_rows;
 
 SimulationPlotOptions full_view() {
   SimulationPlotOptions o;
@@ -69,14 +55,14 @@ SimulationPlotOptions full_view() {
 
 TEST(SimulationPlot, PathIsTheAzimuthalViewOfTheSamples) {
   const std::string s = path_plot_script(two_samples(), "Fig. X", full_view(), "p.png", "p.svg");
-  const auto path = block(s, "path");
+  const auto path = block_rows(s, "path");
   ASSERT_EQ(path.size(), 2u);
   EXPECT_DOUBLE_EQ(path[0][0], 1.0);
   EXPECT_DOUBLE_EQ(path[0][1], 0.0);
   EXPECT_NEAR(path[1][0], 0.0, 1e-15);
   EXPECT_DOUBLE_EQ(path[1][1], 2.0);
-  EXPECT_EQ(block(s, "start")[0][0], 1.0);
-  EXPECT_DOUBLE_EQ(block(s, "end")[0][1], 2.0);
+  EXPECT_EQ(block_rows(s, "start")[0][0], 1.0);
+  EXPECT_DOUBLE_EQ(block_rows(s, "end")[0][1], 2.0);
   EXPECT_NE(s.find("Path of the sail normal in L: Fig. X"), std::string::npos);
   EXPECT_NE(s.find("set output 'p.png'"), std::string::npos);
   EXPECT_NE(s.find("set output 'p.svg'"), std::string::npos);
@@ -102,7 +88,7 @@ TEST(SimulationPlot, ZoomFramesTheMotionAndTheTargetAndKeepsTheSphereInAnInset) 
   o.reference_L = {0.0, std::sin(0.51), std::cos(0.51)};  // target at beta 0.51, phi 0
   const std::string s = path_plot_script(tr, "Fig. Z", o, "p.png", "p.svg");
   EXPECT_NE(s.find("set multiplot"), std::string::npos);
-  const auto target = block(s, "target_deg");
+  const auto target = block_rows(s, "target_deg");
   ASSERT_EQ(target.size(), 1u);
   EXPECT_NEAR(target[0][0], 0.51 * 180 / M_PI, 1e-9);
   // The x range is a few degrees around 29 deg, not +-3.3 rad.
@@ -130,7 +116,7 @@ TEST(SimulationPlot, PointingErrorMarksTolerancesSettleTimesAndTheSteadyWindow) 
   o.tolerances = {0.01, 0.087};
   o.steady_window_orbits = 1.5;
   const std::string s = pointing_error_plot_script(tr, "decay", o, "e.png", "e.svg");
-  const auto err = block(s, "err");
+  const auto err = block_rows(s, "err");
   ASSERT_EQ(err.size(), 101u);
   EXPECT_NEAR(err[0][1], 0.2 * 180 / M_PI, 1e-9);
   EXPECT_NEAR(err[50][1], 0.2 * std::exp(-5.0) * 180 / M_PI, 1e-9);
@@ -146,7 +132,7 @@ TEST(SimulationPlot, PointingErrorMarksTolerancesSettleTimesAndTheSteadyWindow) 
 
 TEST(SimulationPlot, TorqueBlockHoldsTheMagnitudesAndTheControlTotal) {
   const std::string s = torque_plot_script(two_samples(), "a_b \"c\"", {}, "t.png", "t.svg");
-  const auto tq = block(s, "tq");
+  const auto tq = block_rows(s, "tq");
   ASSERT_EQ(tq.size(), 2u);
   ASSERT_EQ(tq[0].size(), 8u);
   EXPECT_DOUBLE_EQ(tq[0][1], 5e-6);               // aerodynamic

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/plot_script.hpp"
+
 namespace sailcone::plot {
 namespace {
 
@@ -41,23 +43,13 @@ TEST(TradeMaps, ClassMapHasOneBlockPerClassWithHalfGapBoxes) {
   EXPECT_NE(s.find("set xrange [500:900]\nset yrange [0.25:1.25]"), std::string::npos);
 }
 
-/// The rows of a data block.
-std::vector<std::string> map_rows(const std::string& s, const std::string& name) {
-  const auto at = s.find("$" + name + " << EOD\n");
-  EXPECT_NE(at, std::string::npos) << name;
-  std::vector<std::string> out;
-  std::size_t p = at + name.size() + 9;
-  for (std::size_t e; (e = s.find('\n', p)) != std::string::npos && s.compare(p, e - p, "EOD") != 0; p = e + 1) {
-    out.push_back(s.substr(p, e - p));
-  }
-  return out;
-}
+using test::block_lines;
 
 TEST(TradeMaps, FieldMapsColourTheCellsAndSetMissingOnesApart) {
   const std::string s = field_map_script(cells(), trade::Axis::altitude, trade::Axis::cm_offset, MapField::km_per_day,
                                          "f.png", "f.svg");
-  EXPECT_EQ(map_rows(s, "cells"), (std::vector<std::string>{"600 0.5 101 0.2525 0.1", "800 0.5 101 0.2525 0.3"})) << s;
-  EXPECT_EQ(map_rows(s, "missing").size(), 2u);
+  EXPECT_EQ(block_lines(s, "cells"), (std::vector<std::string>{"600 0.5 101 0.2525 0.1", "800 0.5 101 0.2525 0.3"})) << s;
+  EXPECT_EQ(block_lines(s, "missing").size(), 2u);
   // The axes end at the swept cells' edges, not at autoscaled round numbers.
   EXPECT_NE(s.find("set xrange [500:900]\nset yrange [0.25:1.25]"), std::string::npos) << s;
   EXPECT_NE(s.find("#FDE725"), std::string::npos);          // viridis
@@ -73,7 +65,7 @@ TEST(TradeMaps, KMinIsOnALogScaleWithTheStableCellsApart) {
   c[0].k_min = 0.0;  // stable without control
   const std::string s = field_map_script(c, trade::Axis::altitude, trade::Axis::cm_offset, MapField::k_min, "f.png", "f.svg");
   EXPECT_NE(s.find("set logscale cb\nset cbrange [2e-06:3e-06]"), std::string::npos) << s;
-  EXPECT_EQ(map_rows(s, "zero"), std::vector<std::string>{"600 0.5 101 0.2525"});
+  EXPECT_EQ(block_lines(s, "zero"), std::vector<std::string>{"600 0.5 101 0.2525"});
   EXPECT_NE(s.find("k_{min} = 0: stable without control"), std::string::npos);
 }
 
@@ -88,7 +80,7 @@ TEST(TradeMaps, RateMapsDrawLabelledContoursAndTheZeroContour) {
   const std::string s =
       field_map_script(c, trade::Axis::altitude, trade::Axis::cm_offset, MapField::target_km_per_day, "f.png", "f.svg");
   // The zero contour is the 700 km line, drawn apart (thick, dashed) and named in the key.
-  const auto zero = map_rows(s, "zero_contour");
+  const auto zero = block_lines(s, "zero_contour");
   ASSERT_FALSE(zero.empty());
   for (const auto& r : zero) {
     if (!r.empty()) {
@@ -98,7 +90,7 @@ TEST(TradeMaps, RateMapsDrawLabelledContoursAndTheZeroContour) {
   EXPECT_NE(s.find("where raising turns to lowering"), std::string::npos);
   EXPECT_NE(s.find("\"0\" at 700,"), std::string::npos) << s;  // labelled
   // No contour enters the cell with the missing corner (x > 700, y > 0.1).
-  for (const auto& r : map_rows(s, "contours")) {
+  for (const auto& r : block_lines(s, "contours")) {
     if (r.empty() || r == "NaN NaN") continue;
     const double x = std::stod(r), y = std::stod(r.substr(r.find(' ') + 1));
     EXPECT_FALSE(x > 700.0 + 1e-9 && y > 0.1 + 1e-9) << r;
