@@ -138,6 +138,7 @@ add_library(sailcone
   src/plot/gnuplot.cpp
   src/plot/contours.cpp
   src/plot/monte_carlo_plot.cpp
+  src/plot/sphere_plot.cpp
   src/plot/min_gain_plot.cpp
   src/plot/simulation_plot.cpp
   src/plot/trade_maps.cpp

@@ -60,6 +60,7 @@ add_executable(sailcone_tests
   plot/gnuplot_test.cpp
   plot/contours_test.cpp
   plot/monte_carlo_plot_test.cpp
+  plot/sphere_plot_test.cpp
   plot/min_gain_plot_test.cpp
   plot/simulation_plot_test.cpp
   plot/trade_maps_test.cpp

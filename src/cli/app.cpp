@@ -51,7 +51,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
                "sailcone"};
   app.set_version_flag("--version", std::string(version()));
   app.require_subcommand(1);
-  const std::vector<Command> commands{add_params_command(app),          add_equilibria_command(app),
+  const std::vector<Command> commands{add_params_command(app),          add_equilibria_command(app, ctx),
                                       add_bifurcation_command(app, ctx), add_verify_command(app),
                                       add_min_gain_command(app, ctx),    add_simulate_command(app, ctx),
                                       add_trade_command(app, ctx),       add_periodic_command(app, ctx),

@@ -1,14 +1,19 @@
 // sailcone equilibria: every equilibrium at one spin (sailcone::analyze_spin).
 #include <memory>
+#include <vector>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "sailcone/api/spin_analysis.hpp"
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
+#include "sailcone/cli/output_set.hpp"
 #include "sailcone/cli/parse.hpp"
+#include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/json_output.hpp"
 #include "sailcone/output/text_report.hpp"
+#include "sailcone/plot/sphere_plot.hpp"
 
 namespace sailcone::cli {
 
@@ -19,10 +24,13 @@ struct EquilibriaArgs {
   bool json = false;
   bool verify = false;
   std::string damping_gain;
+  std::string out_dir;
 };
+
+const std::vector<const char*> equilibria_outputs{"equilibria.json", "sphere.png", "sphere.svg"};
 }  // namespace
 
-Command add_equilibria_command(CLI::App& app) {
+Command add_equilibria_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<EquilibriaArgs>();
   auto* sub = app.add_subcommand("equilibria", "Every equilibrium at one spin, with margins");
   sub->add_option("--config", a->config, "JSON config of the case (README: Config schema); default: the embedded paper example");
@@ -30,9 +38,14 @@ Command add_equilibria_command(CLI::App& app) {
   sub->add_flag("--json", a->json, "Print a sailcone.equilibria JSON document");
   sub->add_flag("--verify", a->verify, "Add the numerical engine's verdicts");
   sub->add_option("--damping-gain", a->damping_gain, "k_d of Eq. (66) for the eigenvalues [N m s/rad]");
+  sub->add_option("--out", a->out_dir,
+                  "Write equilibria.json and the equilibrium sphere (sphere.png/.svg: Fig. 3 with this spin's "
+                  "equilibria marked) here");
+  sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
   Command c;
   c.app = sub;
-  c.flags = {{"config", "--config"}, {"spin_ratio", "--spin"}, {"damping_gain", "--damping-gain"}, {"verify", "--verify"}};
+  c.flags = {{"config", "--config"}, {"spin_ratio", "--spin"}, {"damping_gain", "--damping-gain"}, {"verify", "--verify"},
+             {"out", "--out"},       {"force", "--force"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
     const Case k = load_config(a->config);
     const double spin = parse_finite("--spin", a->spin);
@@ -40,10 +53,19 @@ Command add_equilibria_command(CLI::App& app) {
     options.verify = a->verify;
     options.damping_gain = parse_damping_gain(a->damping_gain);
     options.validate();
+    OutputSet set(a->out_dir, equilibria_outputs, ctx);
     if (ctx.validate_only) return exit_success;
+    set.open();
     const SpinAnalysis s = analyze_spin(k, spin, options);
+    if (set.active()) {
+      output::write_file_atomically(set.dir() / "equilibria.json",
+                                    output::document_text(output::equilibria_document(k, s), "equilibria.json"));
+      plot::write_sphere_plot(k, s, set.dir() / "sphere.png", set.dir() / "sphere.svg");
+      set.close();
+    }
     if (a->json) out << output::document_text(output::equilibria_document(k, s), "equilibria");
     else out << output::equilibria_text(k, s);
+    if (set.active()) out << fmt::format("wrote {}/equilibria.json, sphere.png/.svg\n", a->out_dir);
     return exit_success;
   };
   return c;

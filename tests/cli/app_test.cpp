@@ -431,3 +431,20 @@ TEST_F(Cli, BadConfigKeyIsBadInput) {
 
 }  // namespace
 }  // namespace sailcone::cli
+
+namespace sailcone::cli {
+namespace {
+
+TEST_F(Cli, EquilibriaOutWritesTheSphere) {
+  const auto out = dir / "eq";
+  const auto r = call({"equilibria", "--spin", "-1.036", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"equilibria.json", "sphere.png", "sphere.svg", "manifest.json"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_NE(r.out.find("wrote " + out.string() + "/equilibria.json, sphere.png/.svg"), std::string::npos) << r.out;
+  // A second run refuses to overwrite (exit 2) unless --force.
+  EXPECT_EQ(call({"equilibria", "--spin", "-1.036", "--out", out.string()}).code, 2);
+  EXPECT_EQ(call({"equilibria", "--spin", "-1.036", "--out", out.string(), "--force"}).code, 0);
+}
+
+}  // namespace
+}  // namespace sailcone::cli

@@ -35,7 +35,7 @@ struct Command {
 };
 
 Command add_params_command(CLI::App& app);
-Command add_equilibria_command(CLI::App& app);
+Command add_equilibria_command(CLI::App& app, RunContext& ctx);
 Command add_bifurcation_command(CLI::App& app, RunContext& ctx);
 Command add_verify_command(CLI::App& app);
 Command add_min_gain_command(CLI::App& app, RunContext& ctx);
