@@ -84,6 +84,14 @@ ojson metrics_document(const config::SimulationSpec& spec, const sim::RunMetrics
                          {"dominant_frequency", m.steady_oscillation ? ojson(m.control_dominant_frequency) : ojson(nullptr)}};
   j["steady_oscillation"] = m.steady_oscillation;
   j["environment_torque_peak"] = m.peak_environment_torque;
+  j["environment_torque_mean"] = m.mean_environment_torque;
+  // Like with like: the two means over the same steady window.
+  j["steady_torques"] = {{"window_orbits", spec.metrics.last_orbits},
+                         {"control_mean", m.steady_control_torque},
+                         {"environment_mean", m.steady_environment_torque},
+                         {"control_to_environment", m.steady_environment_torque > 0.0
+                                                        ? ojson(m.steady_control_torque / m.steady_environment_torque)
+                                                        : ojson(nullptr)}};
   j["energy_drift"] = {{"value", m.energy_drift}, {"relative_to", "omega_o^2 I_n"}, {"conserved", m.energy_conserved},
                        {"note", "V of Eq. (53) is conserved only without damping, spin or potential control and with the sun on the orbit normal"}};
   j["rhs_calls"] = m.rhs_calls;
@@ -114,6 +122,9 @@ std::string metrics_text(const sim::RunMetrics& m) {
   if (m.steady_oscillation) s += fmt::format(", dominant {:.2f} cycles/orbit", m.control_dominant_frequency);
   if (m.energy_conserved) s += fmt::format("; V (Eq. 53, conserved here) drifts by {:.2e} omega_o^2 I_n", m.energy_drift);
   s += fmt::format("; {} rhs calls\n", m.rhs_calls);
+  s += fmt::format("steady torques (means over the window): control {:.3e} N m, environment {:.3e} N m (ratio {:.2f})\n",
+                   m.steady_control_torque, m.steady_environment_torque,
+                   m.steady_environment_torque > 0.0 ? m.steady_control_torque / m.steady_environment_torque : 0.0);
   return s;
 }
 

@@ -50,10 +50,18 @@ RunMetrics run_metrics(const Plant& plant, const Trajectory& tr, const MetricsOp
     m.peak_control_torque = std::max(m.peak_control_torque, c);
     m.mean_control_torque += c / static_cast<double>(S.size());
     m.peak_environment_torque = std::max(m.peak_environment_torque, e);
+    m.mean_environment_torque += e / static_cast<double>(S.size());
     if (S[i].t_orbits >= t_end - opt.last_orbits) {
       window_err.push_back(err[i]);
       window_ctrl.push_back(c);
+      m.steady_environment_torque += e;
     }
+  }
+  if (!window_ctrl.empty()) {
+    double sum = 0.0;
+    for (double c : window_ctrl) sum += c;
+    m.steady_control_torque = sum / static_cast<double>(window_ctrl.size());
+    m.steady_environment_torque /= static_cast<double>(window_ctrl.size());
   }
   if (!window_err.empty()) {
     double sum = 0.0;

@@ -42,6 +42,23 @@ TEST(Metrics, Fig8SteadyOffsetAndRippleWithinThePapersBounds) {
   EXPECT_NE(text.find("dominant 1.00 cycles/orbit"), std::string::npos) << text;
   EXPECT_EQ(text.find("3.14e+00"), std::string::npos) << text;
   EXPECT_EQ(text.find("V ("), std::string::npos) << text;
+  // Like with like (issue 14): the steady means of |control| and |environment| over the same
+  // window. The paper says the control torques dominate; an independent simulation of this case
+  // gives 7.2e-6 vs 7.7e-6 N m, i.e. they are comparable: within 3 % of those.
+  EXPECT_NEAR(m.steady_control_torque, 7.2e-6, 0.03 * 7.2e-6);
+  EXPECT_NEAR(m.steady_environment_torque, 7.7e-6, 0.03 * 7.7e-6);
+  double c = 0.0, e = 0.0;
+  std::size_t n = 0;
+  for (const auto& p : tr.samples) {
+    if (p.t_orbits < tr.samples.back().t_orbits - spec.metrics.last_orbits) continue;
+    const auto& q = p.snapshot;
+    c += (q.tau_spin_L + q.tau_damping_L + q.tau_potential_L).norm();
+    e += (q.tau_aero_L + q.tau_solar_L + q.tau_gravity_L).norm();
+    ++n;
+  }
+  EXPECT_NEAR(m.steady_control_torque, c / static_cast<double>(n), 1e-18);
+  EXPECT_NEAR(m.steady_environment_torque, e / static_cast<double>(n), 1e-18);
+  EXPECT_NE(text.find("steady torques (means over the window): control 7.2"), std::string::npos) << text;
 }
 
 TEST(Metrics, ASettledRunHasNoDominantFrequencyAndAFreeRunReportsItsEnergy) {

@@ -48,6 +48,11 @@ struct RunMetrics {
   double peak_control_torque;       ///< [N m]
   double mean_control_torque;       ///< [N m]
   double peak_environment_torque;   ///< [N m]
+  double mean_environment_torque;   ///< [N m] |aero + solar + gravity| over the run
+  /// [N m] Means of |control| and |environment| over the steady window: the like-with-like
+  /// comparison of which torques dominate once the motion has settled (Figs. 8, 9, 11).
+  double steady_control_torque;
+  double steady_environment_torque;
   double energy_drift;              ///< [-] max |V - V0| / (omega_o^2 I_n)
   long rhs_calls;
 };
