@@ -193,6 +193,7 @@ add_library(sailcone_command_line STATIC
   src/cli/periodic_command.cpp
   src/cli/continue_command.cpp
   src/cli/min_damping_command.cpp
+  src/cli/option_types.cpp
   src/cli/output_set.cpp
   src/cli/verify_command.cpp
 )

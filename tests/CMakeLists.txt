@@ -9,6 +9,7 @@ add_executable(sailcone_tests
   api/spin_analysis_test.cpp
   api/verification_run_test.cpp
   cli/parse_test.cpp
+  cli/option_types_test.cpp
   cli/translate_fields_test.cpp
   hash_test.cpp
   utf8_test.cpp

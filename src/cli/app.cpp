@@ -1,17 +1,15 @@
 #include "sailcone/cli/app.hpp"
 
-#include <sstream>
-
-#include <iterator>
-
 #include <algorithm>
-
+#include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "sailcone/cli/command.hpp"
+#include "sailcone/cli/option_types.hpp"
 #include "sailcone/output/io_error.hpp"
 #include "sailcone/version.hpp"
 
@@ -56,6 +54,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
                                       add_min_gain_command(app, ctx),    add_simulate_command(app, ctx),
                                       add_trade_command(app, ctx),       add_periodic_command(app, ctx),
                                       add_continue_command(app, ctx),    add_min_damping_command(app, ctx)};
+  name_option_values(app);
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     app.parse(reversed);

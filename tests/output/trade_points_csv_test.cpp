@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> split(const std::string& line) {
+std::vector<std::string> csv_fields(const std::string& line) {
   std::vector<std::string> out(1);
   bool quoted = false;
   for (std::size_t i = 0; i < line.size(); ++i) {
@@ -37,7 +37,7 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 std::size_t column(const std::string& name) {
-  const auto h = split(points_csv_header());
+  const auto h = csv_fields(points_csv_header());
   const auto it = std::find(h.begin(), h.end(), name);
   EXPECT_NE(it, h.end()) << name;
   return static_cast<std::size_t>(it - h.begin());
@@ -58,8 +58,8 @@ TEST(TradePointsCsv, RowsCarryTheRecordsNumbers) {
     "equilibria":[{"id":"I.A","verdict":"stable"},{"id":"I.B","verdict":"unstable"},{"id":"x","verdict":"stable"}],
     "best_raising":null,"target":{"id":"III.A.2+","k_min":1.5e-06,"binding":"63b","raises":"raise","km_per_day":0.25},
     "optimum":{"found":false,"reason":"none, \"really\""},"class":"I.A"})");
-  const auto row = split(points_csv_row(r));
-  ASSERT_EQ(row.size(), split(points_csv_header()).size());
+  const auto row = csv_fields(points_csv_row(r));
+  ASSERT_EQ(row.size(), csv_fields(points_csv_header()).size());
   EXPECT_EQ(row[column("index")], "7");
   EXPECT_EQ(row[column("altitude_m")], "700000");
   EXPECT_EQ(row[column("atmosphere")], "");  // explicit density: no model
@@ -70,7 +70,7 @@ TEST(TradePointsCsv, RowsCarryTheRecordsNumbers) {
   EXPECT_EQ(row[column("target_km_per_day")], "0.25");
   EXPECT_EQ(row[column("optimum_found")], "false");
   EXPECT_EQ(row[column("optimum_reason")], "none, \"really\"");  // quoted and unquoted back
-  const auto err = split(points_csv_row(nlohmann::json::parse(R"({"index":3,"error":"no equilibrium"})")));
+  const auto err = csv_fields(points_csv_row(nlohmann::json::parse(R"({"index":3,"error":"no equilibrium"})")));
   EXPECT_EQ(err[column("index")], "3");
   EXPECT_EQ(err[column("error")], "no equilibrium");
   EXPECT_EQ(err[column("class")], "");
@@ -92,7 +92,7 @@ TEST(TradePointsCsv, FromARecordFileOneRowPerPoint) {
   std::getline(in, line);
   EXPECT_EQ(line + "\n", points_csv_header());
   std::vector<std::vector<std::string>> rows;
-  while (std::getline(in, line)) rows.push_back(split(line));
+  while (std::getline(in, line)) rows.push_back(csv_fields(line));
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[2][column("index")], "100");
   const trade::DesignPointResult p = trade::evaluate_design_point(tc.spec, 100);
