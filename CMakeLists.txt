@@ -71,6 +71,11 @@ function(sailcone_embed out_var source namespace function)
 endfunction()
 sailcone_embed(embedded_default analysis/paper-example.json sailcone::config embedded_default_config)
 sailcone_embed(embedded_style plots/style.gp sailcone::plot embedded_plot_style)
+sailcone_embed(template_case templates/case.json sailcone::config template_case_text)
+sailcone_embed(template_coefficients templates/coefficients.json sailcone::config template_coefficients_text)
+sailcone_embed(template_simulation templates/simulation.json sailcone::config template_simulation_text)
+sailcone_embed(template_monte_carlo templates/monte-carlo.json sailcone::config template_monte_carlo_text)
+sailcone_embed(template_trade templates/trade.json sailcone::config template_trade_text)
 
 # The library: every analysis, reader, writer and plot. No CLI11 here.
 add_library(sailcone
@@ -93,6 +98,7 @@ add_library(sailcone
   src/config/simulation_config.cpp
   src/config/trade_config.cpp
   src/config/uncertainty_config.cpp
+  src/config/templates.cpp
   src/control/controlled_margins.cpp
   src/control/min_gain.cpp
   src/control/potential_control.cpp
@@ -160,6 +166,11 @@ add_library(sailcone
   src/version.cpp
   ${embedded_default}
   ${embedded_style}
+  ${template_case}
+  ${template_coefficients}
+  ${template_simulation}
+  ${template_monte_carlo}
+  ${template_trade}
 )
 add_library(sailcone::sailcone ALIAS sailcone)
 target_include_directories(sailcone PUBLIC
@@ -194,6 +205,7 @@ add_library(sailcone_command_line STATIC
   src/cli/continue_command.cpp
   src/cli/min_damping_command.cpp
   src/cli/option_types.cpp
+  src/cli/init_command.cpp
   src/cli/output_set.cpp
   src/cli/verify_command.cpp
 )

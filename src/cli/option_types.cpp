@@ -17,7 +17,7 @@ struct Entry {
 
 // The unit is in each option's description (SI, or deg where the name says so); RATIO is
 // omega_no/omega_o; K_D, K_N, K_P the gains of Eqs. (66), (70), (68).
-constexpr std::array<Entry, 37> table{{
+constexpr std::array<Entry, 38> table{{
     {"", "FILE", "FILE"},
     {"", "--config", "FILE"},
     {"", "--out", "DIR"},
@@ -55,6 +55,7 @@ constexpr std::array<Entry, 37> table{{
     {"bifurcation", "--y", "cos_beta|beta"},
     {"continue", "--y", "error|beta"},
     {"", "KIND", "KIND"},
+    {"init", "--out", "FILE"},
 }};
 
 }  // namespace

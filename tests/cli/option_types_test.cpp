@@ -11,7 +11,7 @@ namespace {
 
 TEST(OptionTypes, NoOptionShowsABareText) {
   for (const char* c : {"params", "equilibria", "bifurcation", "verify", "min-gain", "simulate", "trade", "periodic",
-                        "continue", "min-damping"}) {
+                        "continue", "min-damping", "init"}) {
     const auto r = test::call_cli({c, "--help"});
     EXPECT_EQ(r.code, 0) << c;
     EXPECT_EQ(r.out.find(" TEXT"), std::string::npos) << c << ":\n" << r.out;

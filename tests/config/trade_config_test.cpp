@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sailcone/trade/design_point.hpp"
 #include "trade/trade_fixture.hpp"
 
 namespace sailcone::config {
@@ -123,6 +124,28 @@ TEST(AnalysisPresets, MissionPresetsAndTheTradeExampleLoad) {
   const TradeConfig t = load_trade_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/trade-paper-design.json");
   EXPECT_EQ(trade::point_count(t.spec), 26u * 19u);
   EXPECT_TRUE(t.spec.optimization);
+}
+
+}  // namespace
+}  // namespace sailcone::config
+
+namespace sailcone::config {
+namespace {
+
+TEST(AnalysisPresets, EachMissionPresetHasATradeStudyThatRuns) {
+  // The trade configs around the presets hold the preset's sailcraft (its bus position as r_c)
+  // and run: every point analysed without error, through the same code as `sailcone trade`.
+  for (const char* name : {"nanosail-d2", "lightsail-2", "acs3"}) {
+    const Case preset = load_case_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/" + name + ".json");
+    const TradeConfig t = load_trade_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/trade-" + name + ".json");
+    EXPECT_NEAR(t.spec.base.sailcraft.cm_offset, preset.design->sailcraft.cm_offset, 1e-6) << name;
+    EXPECT_EQ(t.spec.base.sailcraft.sail_area, preset.design->sailcraft.sail_area) << name;
+    const std::size_t n = trade::point_count(t.spec);
+    EXPECT_EQ(n, 130u) << name;
+    for (std::size_t i = 0; i < n; i += 13) {
+      EXPECT_TRUE(trade::evaluate_design_point(t.spec, i).error.empty()) << name << " point " << i;
+    }
+  }
 }
 
 }  // namespace

@@ -1,0 +1,48 @@
+#include "sailcone/config/templates.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
+
+namespace sailcone::config {
+
+// Generated from templates/*.json (CMakeLists.txt, sailcone_embed).
+std::string_view template_case_text();
+std::string_view template_coefficients_text();
+std::string_view template_simulation_text();
+std::string_view template_monte_carlo_text();
+std::string_view template_trade_text();
+
+namespace {
+
+struct Template {
+  std::string_view kind;
+  std::string_view (*text)();
+  std::string_view command;
+};
+
+constexpr std::array<Template, 5> templates{{
+    {"case", template_case_text, "sailcone bifurcation --config FILE --out DIR"},
+    {"coefficients", template_coefficients_text, "sailcone bifurcation --config FILE --out DIR"},
+    {"simulation", template_simulation_text, "sailcone simulate FILE --out DIR"},
+    {"monte-carlo", template_monte_carlo_text, "sailcone simulate FILE --monte-carlo --out DIR"},
+    {"trade", template_trade_text, "sailcone trade FILE --out DIR"},
+}};
+
+const Template& find(std::string_view kind) {
+  for (const Template& t : templates) {
+    if (t.kind == kind) return t;
+  }
+  std::string kinds;
+  for (const std::string_view k : template_kinds) kinds += (kinds.empty() ? "" : ", ") + std::string(k);
+  throw std::invalid_argument(fmt::format("KIND: must be one of {}, got '{}'", kinds, kind));
+}
+
+}  // namespace
+
+std::string_view template_config(std::string_view kind) { return find(kind).text(); }
+
+std::string_view template_command(std::string_view kind) { return find(kind).command; }
+
+}  // namespace sailcone::config
