@@ -92,6 +92,7 @@ add_library(sailcone
   src/api/spin_analysis.cpp
   src/api/trade_study.cpp
   src/api/verification_run.cpp
+  src/api/design_report.cpp
   src/config/case_config.cpp
   src/config/equilibrium_id.cpp
   src/config/json_reader.cpp
@@ -136,6 +137,7 @@ add_library(sailcone
   src/output/trade_journal.cpp
   src/output/trade_output.cpp
   src/output/trade_points_csv.cpp
+  src/output/html_report.cpp
   src/output/periodic_output.cpp
   src/output/bifurcation_table.cpp
   src/output/continuation_output.cpp
@@ -206,6 +208,7 @@ add_library(sailcone_command_line STATIC
   src/cli/min_damping_command.cpp
   src/cli/option_types.cpp
   src/cli/init_command.cpp
+  src/cli/report_command.cpp
   src/cli/output_set.cpp
   src/cli/verify_command.cpp
 )

@@ -14,6 +14,7 @@ packages=(
   doxygen                    # the API reference (target docs)
   python3-dev pybind11-dev   # the Python module (python/)
   python3-numpy python3-pytest python3-matplotlib python3-pandas  # its tests and examples
+  chromium                   # the report's browser test (headless)
 )
 
 missing=()

@@ -71,6 +71,8 @@ add_executable(sailcone_tests
   output/text_report_test.cpp
   output/trade_output_test.cpp
   output/trade_points_csv_test.cpp
+  output/html_report_test.cpp
+  api/design_report_test.cpp
   config/simulation_config_test.cpp
   cli/app_test.cpp
   cli/bad_input_test.cpp
@@ -129,3 +131,9 @@ add_test(NAME Package.InstallAndUseDownstream
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_test -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.cmake)
 set_tests_properties(Package.InstallAndUseDownstream PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
+
+# The design report in headless Chromium (skipped, with the reason printed, without Chromium).
+add_test(NAME Report.RendersInChromium
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:sailcone_cli>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
+set_tests_properties(Report.RendersInChromium PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)

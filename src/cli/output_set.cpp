@@ -23,6 +23,10 @@ void OutputSet::close() const {
   if (active_) output::write_manifest(dir_, {files_.begin(), files_.end()}, ctx_.command);
 }
 
+void OutputSet::close(const std::vector<std::string>& written) const {
+  if (active_) output::write_manifest(dir_, written, ctx_.command);
+}
+
 std::string plot_title(const std::string& description, const std::string& file) {
   if (description.empty()) return std::filesystem::path(file).filename().string();
   return description.substr(0, std::min(description.find(':'), std::size_t{40}));

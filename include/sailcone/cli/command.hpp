@@ -40,6 +40,7 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx);
 Command add_verify_command(CLI::App& app);
 Command add_min_gain_command(CLI::App& app, RunContext& ctx);
 Command add_init_command(CLI::App& app, RunContext& ctx);
+Command add_report_command(CLI::App& app, RunContext& ctx);
 Command add_simulate_command(CLI::App& app, RunContext& ctx);
 Command add_trade_command(CLI::App& app, RunContext& ctx);
 Command add_periodic_command(CLI::App& app, RunContext& ctx);

@@ -22,6 +22,8 @@ class OutputSet {
   void open();
   /// The manifest of the files, with the command as run.
   void close() const;
+  /// The manifest of `written` (when what was written depends on the input, as for a report).
+  void close(const std::vector<std::string>& written) const;
   [[nodiscard]] bool active() const { return active_; }
   [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
 

@@ -1,0 +1,57 @@
+// sailcone report FILE [--out DIR] [--force]: the design-review page (write_design_report).
+#include <memory>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "sailcone/api/design_report.hpp"
+#include "sailcone/cli/command.hpp"
+#include "sailcone/cli/exit_status.hpp"
+#include "sailcone/cli/output_set.hpp"
+#include "sailcone/cli/parse.hpp"
+
+namespace sailcone::cli {
+
+namespace {
+struct ReportArgs {
+  std::string file;
+  std::string out_dir = "report";
+  std::string points;
+  std::string threads;
+};
+}  // namespace
+
+Command add_report_command(CLI::App& app, RunContext& ctx) {
+  auto a = std::make_shared<ReportArgs>();
+  auto* sub = app.add_subcommand("report", "One self-contained HTML page for a design review: DIR/report.html with "
+                                           "the case, the equilibria, k_min, the simulation and the trade maps");
+  sub->add_option("FILE", a->file, "Config: a case, optionally with a simulation and a trade section "
+                                   "(docs/reference/config.md)")
+      ->required();
+  sub->add_option("--out", a->out_dir, "Output directory")->capture_default_str();
+  sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
+  sub->add_option("--points", a->points, "Spin grid points of the diagram and the k_min curves, 2 to 100000 (default 801)");
+  sub->add_option("--threads", a->threads, "Trade study worker threads (default: all cores)");
+  Command c;
+  c.app = sub;
+  c.flags = {{"file", "FILE"}, {"out", "--out"}, {"force", "--force"}, {"points", "--points"}, {"threads", "--threads"}};
+  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
+    DesignReportOptions o;
+    if (!a->points.empty()) o.bifurcation_points = static_cast<std::size_t>(parse_count("--points", a->points, 2, 100'000));
+    if (!a->threads.empty()) o.threads = static_cast<unsigned>(parse_count("--threads", a->threads, 1, 1024));
+    o.validate();
+    check_design_report_config(a->file);  // every section refused before anything is written
+    OutputSet set(a->out_dir, design_report_outputs(), ctx);
+    if (ctx.validate_only) return exit_success;
+    set.open();
+    const DesignReportResult r = write_design_report(a->file, set.dir(), o);
+    set.close(r.files);
+    out << fmt::format("wrote {}/report.html ({} figures inlined{}{}) and its {} figure files\n", a->out_dir, r.figures,
+                       r.simulation ? ", with the simulation" : "", r.trade ? ", with the trade study" : "",
+                       r.files.size() - 1);
+    return exit_success;
+  };
+  return c;
+}
+
+}  // namespace sailcone::cli

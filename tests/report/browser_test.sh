@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# The design report in a real browser: `sailcone report` on a config with a case, a simulation
+# and a trade section; headless Chromium loads report.html from disk with the network off,
+# every inlined figure must be drawn (the page's own check, read from the DOM after its script
+# ran), the console must stay silent, nothing may be fetched, and a screenshot is taken.
+#   bash tests/report/browser_test.sh SAILCONE_BINARY SOURCE_DIR WORK_DIR
+# Exit 77 (CTest: skipped) only when Chromium is not installed.
+set -euo pipefail
+bin=$1
+src=$2
+work=$3
+chromium=$(command -v chromium || command -v chromium-browser || true)
+if [ -z "$chromium" ]; then
+  echo "SKIPPED: Chromium is not installed (Debian package 'chromium', installed by scripts/install-deps.sh);"
+  echo "         the report's browser test did not run."
+  exit 77
+fi
+rm -rf "$work"
+mkdir -p "$work"
+# One config with all three parts: the simulation template's case and simulation, the trade
+# template's trade section.
+python3 - "$src/templates/simulation.json" "$src/templates/trade.json" "$work/design.json" <<'PY'
+import json, sys
+sim = json.load(open(sys.argv[1]))
+trade = json.load(open(sys.argv[2]))
+sim["description"] = "Browser test: the paper's design with its Fig. 7 acquisition and a trade study"
+sim["trade"] = trade["trade"]
+sim["environment"] = trade["environment"]  # a trade over altitude needs the atmosphere model
+json.dump(sim, open(sys.argv[3], "w"), indent=1)
+PY
+"$bin" report "$work/design.json" --out "$work/report" --threads 2 > "$work/report.txt"
+cat "$work/report.txt"
+page="$work/report/report.html"
+# Self-contained: no element that loads anything (the SVG namespaces are names, not requests).
+if grep -Eiq '<(link|img|iframe|object|embed)\b|<script[^>]+src=|url\([^#]|@import|(src|href)="(https?:|//)' "$page"; then
+  echo "FAIL: report.html refers to an external resource:"
+  grep -Eion '<(link|img|iframe|object|embed)\b|<script[^>]+src=|url\([^#]|@import|(src|href)="(https?:|//)' "$page" | head
+  exit 1
+fi
+flags=(--headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking
+       --disable-component-update --disable-sync --user-data-dir="$work/profile" --window-size=1300,2400)
+timeout 120 "$chromium" "${flags[@]}" --enable-logging=stderr --v=0 --virtual-time-budget=5000 \
+  --dump-dom "file://$page" > "$work/dom.html" 2> "$work/console.txt"
+figures=$(grep -o 'data-figures="[0-9]*"' "$work/dom.html" | grep -o '[0-9]*' || true)
+drawn=$(grep -o 'data-figures-drawn="[0-9]*"' "$work/dom.html" | grep -o '[0-9]*' || true)
+echo "figures inlined: ${figures:-?}, drawn by the browser: ${drawn:-?}"
+if [ -z "$figures" ] || [ -z "$drawn" ] || [ "$figures" -lt 8 ] || [ "$drawn" != "$figures" ]; then
+  echo "FAIL: not every figure was drawn"
+  exit 1
+fi
+if grep -q 'CONSOLE' "$work/console.txt"; then
+  echo "FAIL: the page wrote to the console:"
+  grep 'CONSOLE' "$work/console.txt" | head
+  exit 1
+fi
+timeout 120 "$chromium" "${flags[@]}" --screenshot="$work/report.png" "file://$page" 2> /dev/null
+size=$(stat -c %s "$work/report.png")
+echo "screenshot: $work/report.png ($size bytes)"
+if [ "$size" -lt 20000 ]; then
+  echo "FAIL: the screenshot is nearly empty"
+  exit 1
+fi
+echo "PASS"
