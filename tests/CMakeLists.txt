@@ -137,3 +137,9 @@ add_test(NAME Report.RendersInChromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:sailcone_cli>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
 set_tests_properties(Report.RendersInChromium PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# Every shell example of the README and the tutorial, run as written.
+add_test(NAME Docs.ExamplesRun
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/examples_test.sh $<TARGET_FILE:sailcone_cli>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/docs_examples)
+set_tests_properties(Docs.ExamplesRun PROPERTIES TIMEOUT 600)

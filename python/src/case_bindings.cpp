@@ -71,7 +71,7 @@ omega_o^2 I_n.)")
         return "<sailcone.Case from " + c.origin + " (" + std::string(model::source_label(c.source)) + ")>";
       });
   m.def("paper_example", &paper_example,
-        "The paper's example: 3 kg, 40 m^2 sail at 700 km (Sec. VI), as calibrated in docs/model.md.");
+        "The paper's example: 3 kg, 40 m^2 sail at 700 km (Sec. VI), as calibrated in docs/explanation/model.md.");
 }
 
 }  // namespace sailcone::python

@@ -45,7 +45,7 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<BifurcationArgs>();
   auto* sub = app.add_subcommand("bifurcation",
                                  "All equilibria over a spin grid: DIR/bifurcation.json, .png, .svg (Fig. 4)");
-  sub->add_option("--config", a->config, "JSON config of the case (README: Config schema); default: the embedded paper example");
+  sub->add_option("--config", a->config, "JSON config of the case (docs/reference/config.md#case-config); default: the embedded paper example");
   sub->add_option("--spin-min", a->spin_min, "Lowest omega_no/omega_o (default: -H, with H covering every branch end)");
   sub->add_option("--spin-max", a->spin_max, "Highest omega_no/omega_o (default: +H)");
   sub->add_option("--points", a->points, "Grid points, 2 to 1e7 (0 is added when inside)")->capture_default_str();

@@ -43,7 +43,7 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
   auto* sub = app.add_subcommand("continue",
                                  "Follow a periodic response of a simulate config as a config key changes; folds, "
                                  "period doubling, Neimark-Sacker and Hopf points");
-  sub->add_option("FILE", a->file, "Simulation config (README: Simulation config)")->required();
+  sub->add_option("FILE", a->file, "Simulation config (docs/reference/config.md#simulation-config)")->required();
   sub->add_option("--parameter", a->parameter, "Config key path, e.g. simulation.imperfections.sun_offset_deg")->required();
   sub->add_option("--from", a->from, "Start value (the key's unit)")->required();
   sub->add_option("--to", a->to, "End value")->required();

@@ -33,7 +33,7 @@ const std::vector<const char*> equilibria_outputs{"equilibria.json", "sphere.png
 Command add_equilibria_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<EquilibriaArgs>();
   auto* sub = app.add_subcommand("equilibria", "Every equilibrium at one spin, with margins");
-  sub->add_option("--config", a->config, "JSON config of the case (README: Config schema); default: the embedded paper example");
+  sub->add_option("--config", a->config, "JSON config of the case (docs/reference/config.md#case-config); default: the embedded paper example");
   sub->add_option("--spin", a->spin, "Inertial spin omega_no/omega_o")->required();
   sub->add_flag("--json", a->json, "Print a sailcone.equilibria JSON document");
   sub->add_flag("--verify", a->verify, "Add the numerical engine's verdicts");

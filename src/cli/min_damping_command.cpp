@@ -46,7 +46,7 @@ Command add_min_damping_command(CLI::App& app, RunContext& ctx) {
       "min-damping",
       "Minimum damping gain k_d keeping the target stable under a control-torque misalignment; with "
       "--rotation-from/--rotation-to, the stability boundary in the (misalignment rotation, k_d) plane");
-  sub->add_option("FILE", a->file, "Simulation config (README: Simulation config)")->required();
+  sub->add_option("FILE", a->file, "Simulation config (docs/reference/config.md#simulation-config)")->required();
   sub->add_option("--gain-from", a->gain_from, "Lowest k_d searched [N m s/rad] (default: --gain-to / 1000)");
   sub->add_option("--gain-to", a->gain_to, "Highest k_d searched [N m s/rad] (default: 10 x the config's damping_gain)");
   sub->add_option("--rotation-from", a->rotation_from, "First misalignment rotation about n [deg] of a boundary");

@@ -76,7 +76,7 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<MinGainArgs>();
   auto* sub = app.add_subcommand(
       "min-gain", "Minimum stabilizing potential gain k_n (Eq. 70) for a target; robust gain with --uncertainty");
-  sub->add_option("--config", a->config, "JSON config of the case (README: Config schema); default: the embedded paper example");
+  sub->add_option("--config", a->config, "JSON config of the case (docs/reference/config.md#case-config); default: the embedded paper example");
   sub->add_option("--target", a->target, "Equilibrium type, e.g. III.A.2, III.A.2+ (sign of cos beta), I.A, II.A.1");
   sub->add_option("--beta", a->beta, "Cone angle of the target [rad] (the spin then follows from Eqs. 28-30); pi/6, ... exact");
   sub->add_option("--phi", a->phi, "Clock angle [rad] (with --beta: any point of Fig. 3); pi, pi/2, ... exact");
@@ -88,7 +88,7 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
   sub->add_option("--unique-min", a->unique_min, "Search [min, max] k_n for a gain making the target the only stable equilibrium");
   sub->add_option("--unique-max", a->unique_max, "Upper end of that search [N m/rad]");
   sub->add_option("--damping-gain", a->damping_gain, "k_d of Eq. (66) [N m s/rad] (default 3e-3)");
-  sub->add_option("--uncertainty", a->uncertainty, "JSON box of parameter uncertainty (README) for the robust gain");
+  sub->add_option("--uncertainty", a->uncertainty, "JSON box of parameter uncertainty (docs/reference/config.md#uncertainty-box) for the robust gain");
   sub->add_option("--pointing-tol", a->pointing_tol, "Pointing tolerance of the robust gain [deg]");
   sub->add_option("--spin-min", a->spin_min, "Branch plots: lowest omega_no/omega_o");
   sub->add_option("--spin-max", a->spin_max, "Branch plots: highest omega_no/omega_o");

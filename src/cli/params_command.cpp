@@ -21,7 +21,7 @@ struct ParamsArgs {
 Command add_params_command(CLI::App& app) {
   auto a = std::make_shared<ParamsArgs>();
   auto* sub = app.add_subcommand("params", "Print every derived quantity with its unit");
-  sub->add_option("--config", a->config, "JSON config of the case (README: Config schema); default: the embedded paper example");
+  sub->add_option("--config", a->config, "JSON config of the case (docs/reference/config.md#case-config); default: the embedded paper example");
   sub->add_flag("--json", a->json, "Print a sailcone.params JSON document");
   Command c;
   c.app = sub;

@@ -36,7 +36,7 @@ Command add_periodic_command(CLI::App& app, RunContext& ctx) {
   auto* sub = app.add_subcommand(
       "periodic", "Orbit-periodic attitude responses of a simulate config (sun off the normal, misaligned controls) "
                   "and their Floquet stability");
-  sub->add_option("FILE", a->file, "Simulation config (README: Simulation config)")->required();
+  sub->add_option("FILE", a->file, "Simulation config (docs/reference/config.md#simulation-config)")->required();
   sub->add_flag("--json", a->json, "Print a sailcone.periodic JSON document");
   sub->add_option("--out", a->out_dir, "Write periodic.json, periodic.csv and plots to DIR");
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");

@@ -108,7 +108,7 @@ int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out
 Command add_simulate_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<SimulateArgs>();
   auto* sub = app.add_subcommand("simulate", "Simulate the attitude (Eq. 1) with its controls; time series, metrics and plots");
-  sub->add_option("FILE", a->file, "Simulation config (README: Simulation config)")->required();
+  sub->add_option("FILE", a->file, "Simulation config (docs/reference/config.md#simulation-config)")->required();
   sub->add_option("--out", a->out_dir, "Output directory")->capture_default_str();
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
   sub->add_flag("--monte-carlo", a->monte_carlo, "Run the config's simulation.monte_carlo instead: DIR/monte_carlo.json and monte_carlo.csv");

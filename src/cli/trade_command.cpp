@@ -31,8 +31,8 @@ struct TradeArgs {
 Command add_trade_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<TradeArgs>();
   auto* sub = app.add_subcommand("trade", "Trade study over a design space: DIR/points.jsonl (one record per design "
-                                          "point), summary.json, maps (README: Trade studies)");
-  sub->add_option("FILE", a->file, "Trade config (README: Trade studies)")->required();
+                                          "point), summary.json, maps (docs/reference/config.md#trade-config)");
+  sub->add_option("FILE", a->file, "Trade config (docs/reference/config.md#trade-config)")->required();
   sub->add_option("--out", a->out_dir, "Output directory")->capture_default_str();
   sub->add_option("--threads", a->threads, "Worker threads (default: all cores)");
   sub->add_flag("--resume", a->resume, "Continue a killed study in --out (the config must be unchanged)");

@@ -33,7 +33,7 @@ Command add_verify_command(CLI::App& app) {
   auto a = std::make_shared<VerifyArgs>();
   auto* sub = app.add_subcommand(
       "verify", "Closed form against the numerical engine (roots, Hessian, eigenvalues); exit 1 on disagreement");
-  sub->add_option("--config", a->config, "JSON config of the case (README: Config schema); default: the embedded paper example");
+  sub->add_option("--config", a->config, "JSON config of the case (docs/reference/config.md#case-config); default: the embedded paper example");
   sub->add_option("--spin-min", a->spin_min, "Lowest omega_no/omega_o of the grid");
   sub->add_option("--spin-max", a->spin_max, "Highest omega_no/omega_o of the grid");
   sub->add_option("--points", a->points, "Grid points, 2 to 100001")->capture_default_str();

@@ -33,7 +33,7 @@ struct NumberKey {
   bool required;
 };
 
-// The schema, in one place (README "Config schema" mirrors it).
+// The schema, in one place (docs/reference/config.md mirrors it).
 constexpr std::array<NumberKey, 9> sailcraft_keys{{
     {"sail_area", "m^2", 0.0, false, unbounded, false, true},
     {"sail_mass", "kg", 0.0, false, unbounded, false, true},

@@ -22,7 +22,7 @@ Applicability closed_form_applicability(const model::Coefficients& /*k*/, model:
                    "(s = o); with s = -o only the numerical engine applies"};
   }
   // Prolate or spherical inertia (tau_gm <= 0) is covered: the margins were re-derived
-  // without I_n > I_T and are checked against the numerical engine (docs/model.md).
+  // without I_n > I_T and are checked against the numerical engine (docs/explanation/model.md).
   return {true, ""};
 }
 

@@ -195,7 +195,7 @@ TEST(MinDamping, ABoundaryAgreesWithTheSingleRotationSearches) {
     ASSERT_EQ(s.points.front().status, MinDampingStatus::located) << deg;
     EXPECT_NEAR(*b.points[i].damping_gain_min, *s.points.front().damping_gain_min, resolution) << deg;
   }
-  // -6 deg needs more damping than +6 deg: the rotation's sign matters (docs/periodic.md).
+  // -6 deg needs more damping than +6 deg: the rotation's sign matters (docs/explanation/periodic.md).
   EXPECT_GT(*b.points[0].damping_gain_min, 2.0 * *b.points[2].damping_gain_min);
 }
 

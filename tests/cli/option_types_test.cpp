@@ -2,6 +2,10 @@
 // no bare TEXT anywhere — and a command's own entry overrides the shared one (--y).
 #include "sailcone/cli/option_types.hpp"
 
+#include <cctype>
+#include <fstream>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "support/cli_call.hpp"
@@ -27,6 +31,49 @@ TEST(OptionTypes, TheTableResolvesPerCommand) {
   EXPECT_EQ(option_value_name("bifurcation", "--y"), "cos_beta|beta");
   EXPECT_EQ(option_value_name("min-gain", "--damping-gain"), "K_D");
   EXPECT_EQ(option_value_name("min-gain", "--no-such-option"), "");
+}
+
+}  // namespace
+}  // namespace sailcone::cli
+
+namespace sailcone::cli {
+namespace {
+
+/// GitHub's anchor of a Markdown heading: lower case, punctuation dropped, spaces as hyphens.
+std::string anchor_of(const std::string& heading) {
+  std::string a;
+  for (const char c : heading) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (std::isalnum(u) || c == '-' || c == '_') a.push_back(static_cast<char>(std::tolower(u)));
+    else if (c == ' ') a.push_back('-');
+  }
+  return a;
+}
+
+TEST(OptionTypes, HelpPointsAtSectionsThatExist) {
+  // `simulate --help` and the others name a page and a section: both must exist.
+  std::size_t links = 0;
+  for (const char* c : {"params", "equilibria", "bifurcation", "verify", "min-gain", "simulate", "trade", "periodic",
+                        "continue", "min-damping", "report"}) {
+    const std::string help = test::call_cli({c, "--help"}).out;
+    for (std::size_t at = help.find("docs/"); at != std::string::npos; at = help.find("docs/", at + 1)) {
+      const std::size_t end = help.find_first_of(") \n", at);
+      const std::string link = help.substr(at, end - at);
+      const std::size_t hash = link.find('#');
+      const std::string file = link.substr(0, hash);
+      std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/" + file);
+      ASSERT_TRUE(in) << c << ": " << file << " does not exist";
+      ++links;
+      if (hash == std::string::npos) continue;
+      bool found = false;
+      for (std::string line; std::getline(in, line);) {
+        if (line.rfind("#", 0) == 0) found = found || anchor_of(line.substr(line.find(' ') + 1)) == link.substr(hash + 1);
+      }
+      EXPECT_TRUE(found) << c << ": no section #" << link.substr(hash + 1) << " in " << file;
+    }
+  }
+  EXPECT_GE(links, 10u);
+  EXPECT_NE(test::call_cli({"simulate", "--help"}).out.find("docs/reference/config.md#simulation-config"), std::string::npos);
 }
 
 }  // namespace

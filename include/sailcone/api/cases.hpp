@@ -1,5 +1,5 @@
 // sailcone façade — where a case comes from: the paper's example (Sec. VI: 3 kg, 40 m²,
-// 700 km; calibrated as in docs/model.md) or a JSON config in either form (physical, or
+// 700 km; calibrated as in docs/explanation/model.md) or a JSON config in either form (physical, or
 // coefficients τ_am, τ_sm, I_n, I_T, ω_o of Eqs. 17, 19, 24).
 #pragma once
 

@@ -1,4 +1,4 @@
-// sailcone — the JSON config of a case and its validation (README "Config schema").
+// sailcone — the JSON config of a case and its validation (docs/reference/config.md, "Case config").
 // Two ways to give a case: the physical form (objects `sailcraft`, `orbit`,
 // `environment`), from which the coefficients of Eqs. (17), (19), (24) follow, or a
 // `coefficients` object given directly, which then wins. Every key is checked where it

@@ -1,4 +1,4 @@
-// sailcone — the JSON config of `sailcone simulate` (README "Simulation config"): the case
+// sailcone — the JSON config of `sailcone simulate` (docs/reference/config.md, "Simulation config"): the case
 // (the same keys as every config) plus a `simulation` object: initial attitude and rates,
 // controls (Eqs. 65, 66, 70), imperfections (spin setpoint error, control misalignment and sun
 // offset in degrees under *_deg keys), optional inertia tensor, duration, tolerances and the

@@ -1,4 +1,4 @@
-// sailcone — the JSON config of a trade study (README "Trade studies"): a physical case
+// sailcone — the JSON config of a trade study (docs/reference/config.md, "Trade config"): a physical case
 // (sailcraft, orbit, environment; io/config) plus a `trade` object naming the swept axes,
 // the target, the optimization and the map axes. Every key is validated where it enters,
 // with its path in the message; a sweep that would hold an explicit density fixed across

@@ -1,4 +1,4 @@
-// sailcone — versioned JSON documents (README "Output schema"). Pure translation of the
+// sailcone — versioned JSON documents (docs/reference/outputs.md). Pure translation of the
 // analysis structs; every number in SI units and radians as named in each document's
 // "units" object. Documents: sailcone.params, sailcone.equilibria, sailcone.bifurcation.
 #pragma once
