@@ -1,6 +1,7 @@
 # sailcone — the style every plot shares (first written for Fig. 4 of Lawrence & Whorton).
 # Embedded into the binary at build time; the plot code appends the data and the plot
-# commands. Stable branches black, unstable gray, as in the paper.
+# commands. Stable branches black, unstable gray, as in the paper; markers in Okabe & Ito's
+# colour-blind-safe colours (vermillion, blue, reddish purple).
 set encoding utf8
 set border 3 lw 1.2
 set tics nomirror out scale 0.6
@@ -13,6 +14,6 @@ set style line 3 lc rgb '#000000' pt 7 ps 1.3       # type II.A, stable (filled 
 set style line 4 lc rgb '#9a9a9a' pt 6 ps 1.9 lw 2  # type II.A, unstable (open circle)
 set style line 5 lc rgb '#9a9a9a' pt 4 ps 2.6 lw 2  # type II.B (open square)
 set style line 6 lc rgb '#000000' pt 5 ps 2.6 lw 2  # type II.B, stable (filled square)
-set style line 7 lc rgb '#b22222' pt 9 ps 1.2       # birth/death at |cos beta| = 1
-set style line 8 lc rgb '#1f5fa8' pt 13 ps 1.2      # type I stability change
-set style line 9 lc rgb '#e00000' pt 2 ps 2.0 lw 2.5     # closed form vs numerical disagreement
+set style line 7 lc rgb '#D55E00' pt 9 ps 1.2       # birth/death at |cos beta| = 1
+set style line 8 lc rgb '#0072B2' pt 13 ps 1.2      # type I stability change
+set style line 9 lc rgb '#CC79A7' pt 2 ps 2.0 lw 2.5     # closed form vs numerical disagreement

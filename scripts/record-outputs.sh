@@ -74,5 +74,10 @@ EOF
 run anti_sun_bifurcation bifurcation --config anti_sun.json --points 41 --out anti_sun_bifurcation --force
 run anti_sun_equilibria equilibria --config anti_sun.json --spin 0.3 --json
 run anti_sun_verify verify --config anti_sun.json --points 21 --json
+# The equilibrium sphere, the templates and the design report.
+run sphere equilibria --spin -1.036 --out sphere --force
+for k in case coefficients simulation monte-carlo trade; do run "init_$k" init "$k"; done
+run report_fig7 report "$a/fig7-potential-control.json" --out report_fig7 --force
+run simulate_fig7_log simulate "$a/fig7-potential-control.json" --out simulate_fig7_log --path-view full --log-scale --force
 # The outputs name the config files by path; make them relative so two checkouts compare.
 grep -rlF "$root/" . | xargs -r sed -i "s#$root/#ROOT/#g"

@@ -164,7 +164,7 @@ std::string bifurcation_plot_script(const model::Case& c, const BifurcationCurve
     if (b.end_inside) {
       ends.push_back({end, y_of(b.cos_beta_sign, axis)});
       const double ly = axis == YAxis::cos_beta ? b.cos_beta_sign * 1.12 : (b.cos_beta_sign > 0 ? -0.14 : 3.28);
-      labels << fmt::format("set label \"{:.3f}\" at {},{} center font ',9' tc rgb '#b22222'\n", end, end, ly);
+      labels << fmt::format("set label \"{:.3f}\" at {},{} center font ',9' tc rgb '#D55E00'\n", end, end, ly);
     }
     if (b.type == EquilibriumType::iii_b_minus) continue;  // drawn under III.B(+pi/2), same curve
     to_label.push_back(&b);
