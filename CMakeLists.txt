@@ -109,6 +109,10 @@ add_library(sailcone
   src/equilibria/equilibrium.cpp
   src/equilibria/stability.cpp
   src/model/atmosphere.cpp
+  src/model/calendar.cpp
+  src/model/eclipse.cpp
+  src/model/orbit_precession.cpp
+  src/model/solar_ephemeris.cpp
   src/model/case.cpp
   src/model/coefficients.cpp
   src/model/derived.cpp

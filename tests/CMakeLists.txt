@@ -47,6 +47,10 @@ add_executable(sailcone_tests
   output/periodic_output_test.cpp
   model/solar_force_test.cpp
   model/atmosphere_test.cpp
+  model/calendar_test.cpp
+  model/eclipse_test.cpp
+  model/orbit_precession_test.cpp
+  model/solar_ephemeris_test.cpp
   model/orbit_effect_test.cpp
   config/case_config_test.cpp
   config/equilibrium_id_test.cpp

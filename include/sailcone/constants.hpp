@@ -15,6 +15,12 @@ inline constexpr double deg_per_rad = 180.0 / pi;
 inline constexpr double earth_mu = 3.986004418e14;
 /// [m] Earth's equatorial radius (WGS-84).
 inline constexpr double earth_radius = 6378137.0;
+/// [-] Earth's second zonal harmonic J2 (EGM96), for the nodal precession of Sec. "mission geometry".
+inline constexpr double earth_j2 = 1.08263e-3;
+/// [s] the tropical year (365.2422 d): a sun-synchronous node turns 360 deg in it.
+inline constexpr double tropical_year = 365.2422 * 86400.0;
+/// [s] a day.
+inline constexpr double day = 86400.0;
 /// [N/m^2] solar radiation pressure at 1 AU on a perfectly absorbing surface.
 inline constexpr double solar_pressure_1au = 4.56e-6;
 

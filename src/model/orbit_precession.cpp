@@ -1,0 +1,34 @@
+#include "sailcone/model/orbit_precession.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "sailcone/constants.hpp"
+
+namespace sailcone::model {
+
+double nodal_precession_rate(const OrbitShape& o, double inclination) {
+  const double a = o.semi_major_axis;
+  const double n = std::sqrt(o.gravitational_parameter / (a * a * a));
+  const double p = a * (1.0 - o.eccentricity * o.eccentricity);
+  return -1.5 * n * o.j2 * (o.body_radius / p) * (o.body_radius / p) * std::cos(inclination);
+}
+
+double sun_synchronous_node_rate() { return 2.0 * constants::pi / constants::tropical_year; }
+
+double sun_synchronous_inclination(const OrbitShape& o) {
+  // The rate at cos i = -1 is the largest a retrograde orbit reaches; beyond it, none.
+  const double at_polar_limit = nodal_precession_rate(o, constants::pi);
+  const double c = -sun_synchronous_node_rate() / at_polar_limit;  // cos i, since rate is linear in cos i
+  if (!(c >= -1.0 && c <= 1.0)) {
+    throw std::invalid_argument(fmt::format(
+        "inclination: \"sun_synchronous\" needs |cos i| <= 1, got cos i = {:.4g} at altitude {:.0f} km, e = {:g} "
+        "(J2 turns the node too slowly this high)",
+        c, (o.semi_major_axis - o.body_radius) / 1e3, o.eccentricity));
+  }
+  return std::acos(c);
+}
+
+}  // namespace sailcone::model

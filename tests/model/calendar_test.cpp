@@ -1,0 +1,38 @@
+// Dates: Julian dates of known instants, and ISO 8601 text refused with the key, the forms and
+// the text.
+#include "sailcone/model/calendar.hpp"
+
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+namespace sailcone::model {
+namespace {
+
+TEST(Calendar, JulianDatesOfKnownInstants) {
+  EXPECT_DOUBLE_EQ(julian_date(2000, 1, 1, 12), 2451545.0);  // J2000.0
+  EXPECT_DOUBLE_EQ(julian_date(1992, 10, 13), 2448908.5);    // Meeus, Example 25.a
+  EXPECT_DOUBLE_EQ(julian_date(1957, 10, 4, 19, 26, 24.0), 2436116.31);  // Meeus, Example 7.a
+  EXPECT_DOUBLE_EQ(parse_iso8601_utc("2000-01-01T12:00:00Z", "epoch"), 2451545.0);
+  EXPECT_DOUBLE_EQ(parse_iso8601_utc("2000-01-01T12:00", "epoch"), 2451545.0);
+  EXPECT_DOUBLE_EQ(parse_iso8601_utc("1992-10-13", "epoch"), 2448908.5);
+  EXPECT_NEAR(parse_iso8601_utc("2024-02-29T06:30:30.5Z", "epoch") - julian_date(2024, 2, 29), (6.5 + 30.5 / 3600) / 24,
+              1e-9);
+}
+
+TEST(Calendar, BadDatesNameTheKeyAndTheText) {
+  for (const char* bad : {"2024-13-01", "2023-02-29", "2024-1-01", "2024-01-01T25:00", "2024-01-01 12:00",
+                          "2024-01-01T12:00+02:00", "yesterday", "", "2024-01-01T12:00:60"}) {
+    try {
+      (void)parse_iso8601_utc(bad, "orbit.epoch");
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const std::invalid_argument& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(m.rfind("orbit.epoch: must be a UTC date YYYY-MM-DD", 0), 0u) << m;
+      EXPECT_NE(m.find(std::string("got \"") + bad + "\""), std::string::npos) << m;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sailcone::model
