@@ -31,7 +31,10 @@ TEST(MonteCarlo, CancelStopsBeforeEveryRunIsMade) {
                                      [&] { return ++asked == 2; }),
                monte_carlo_cancelled);
   EXPECT_EQ(asked, 2u);
-  EXPECT_LT(done_max, 10u);
+  // Far fewer than 200: the other worker keeps running until it next looks at the flag, so how
+  // many it finishes meanwhile depends on the machine's load (more than 10 was seen under
+  // `ctest -j2`); half the study is a bound no scheduling reaches.
+  EXPECT_LT(done_max, 100u);
   EXPECT_EQ(mc.runs, 200u);
 }
 
