@@ -112,6 +112,7 @@ add_library(sailcone
   src/model/calendar.cpp
   src/model/eclipse.cpp
   src/model/orbit_precession.cpp
+  src/model/mission_orbit.cpp
   src/model/solar_ephemeris.cpp
   src/model/case.cpp
   src/model/coefficients.cpp

@@ -50,6 +50,7 @@ add_executable(sailcone_tests
   model/calendar_test.cpp
   model/eclipse_test.cpp
   model/orbit_precession_test.cpp
+  model/mission_orbit_test.cpp
   model/solar_ephemeris_test.cpp
   model/orbit_effect_test.cpp
   config/case_config_test.cpp

@@ -1,0 +1,46 @@
+// sailcone — a mission's circular orbit among the sun and the seasons: the node placed by its
+// right ascension at an epoch or by its local time (LTAN, against the mean sun), drifting with J2
+// (model/orbit_precession); at any date, the sun's angle to the orbit normal, its beta angle
+// (to the orbit plane) and the cylindrical eclipse fraction (model/eclipse) from the
+// low-precision ephemeris (model/solar_ephemeris). The paper's geometry is the special case of
+// a sun along the orbit normal (angle 0). Eccentric orbits are not covered yet.
+#pragma once
+
+#include <string_view>
+
+#include <Eigen/Core>
+
+namespace sailcone::model {
+
+struct MissionOrbit {
+  double altitude;                ///< [m] of the circular orbit
+  double inclination;             ///< [rad]
+  double raan_at_epoch;           ///< [rad] right ascension of the ascending node at the epoch
+  double epoch_jd;                ///< [d] Julian date (UTC) of the epoch
+  double gravitational_parameter; ///< [m^3/s^2]
+  double body_radius;             ///< [m]
+  double j2;                      ///< [-]
+};
+
+/// [rad] The mean sun's right ascension at `jd`: its mean longitude L = 280.460 + 0.9856474 n
+/// [deg] (local mean solar time is measured from it).
+[[nodiscard]] double mean_sun_right_ascension(double jd);
+
+/// [rad] The node's right ascension for a local time of the ascending node `ltan_hours` [h]
+/// at `jd`: the mean sun's plus (LTAN - 12 h) x 15 deg/h (noon: the node toward the sun).
+[[nodiscard]] double raan_from_ltan(double ltan_hours, double jd);
+
+struct SeasonGeometry {
+  double raan;                        ///< [rad] at the date, after the J2 drift since the epoch
+  Eigen::Vector3d h_ECI;              ///< [-] orbit normal
+  Eigen::Vector3d s_ECI;              ///< [-] sun direction
+  double sun_angle_to_orbit_normal;   ///< [rad] in [0, pi]; 0 is the paper's geometry
+  double beta;                        ///< [rad] sun angle from the orbit plane, pi/2 minus the above
+  double eclipse_fraction;            ///< [-] cylindrical shadow, of one orbit
+};
+
+/// The geometry of the orbit at Julian date `jd` (the ephemeris' range applies; `key` names the
+/// date's config key in the message when it is outside).
+[[nodiscard]] SeasonGeometry season_geometry(const MissionOrbit& o, double jd, std::string_view key = "date");
+
+}  // namespace sailcone::model
