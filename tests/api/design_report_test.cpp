@@ -5,11 +5,11 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
+
+#include "support/temp_dir.hpp"
 
 namespace sailcone {
 namespace {
@@ -17,13 +17,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(DesignReport, RefusesABadSectionBeforeWriting) {
-  const fs::path dir = fs::temp_directory_path() / ("sailcone_design_report_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-potential-control.json");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string bad = text.str();
+  const fs::path dir = test::fresh_dir("design_report");
+  std::string bad = test::slurp(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-potential-control.json");
   bad.replace(bad.find("\"duration_orbits\""), 17, "\"duration_orbit\"");
   std::ofstream(dir / "bad.json") << bad;
   try {
@@ -39,9 +34,7 @@ TEST(DesignReport, RefusesABadSectionBeforeWriting) {
 }
 
 TEST(DesignReport, ACaseAloneGivesTheCaseTheEquilibriaAndKMin) {
-  const fs::path dir = fs::temp_directory_path() / ("sailcone_design_report_case_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::fresh_dir("design_report_case");
   DesignReportOptions o;
   o.bifurcation_points = 201;
   const DesignReportResult r = write_design_report(std::string(SAILCONE_SOURCE_DIR) + "/analysis/paper-example.json", dir, o);
@@ -49,10 +42,7 @@ TEST(DesignReport, ACaseAloneGivesTheCaseTheEquilibriaAndKMin) {
   EXPECT_FALSE(r.trade);
   EXPECT_EQ(r.figures, 2u);  // the diagram and k_min along the branches
   EXPECT_EQ(r.files.back(), "report.html");
-  std::ifstream in(dir / "report.html");
-  std::stringstream page;
-  page << in.rdbuf();
-  const std::string html = page.str();
+  const std::string html = test::slurp(dir / "report.html");
   EXPECT_NE(html.find("<td>tau_am</td><td>1.22075e-05</td><td>N m</td><td>Eq. (17)</td>"), std::string::npos);
   EXPECT_NE(html.find("sailcone init simulation"), std::string::npos);
   EXPECT_NE(html.find("III.A.1+"), std::string::npos);  // a stable set of the interval table

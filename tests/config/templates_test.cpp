@@ -10,9 +10,9 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "support/cli_call.hpp"
+#include "support/temp_dir.hpp"
 
 namespace sailcone::config {
 namespace {
@@ -21,13 +21,8 @@ namespace fs = std::filesystem;
 
 class Templates : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() / ("sailcone_templates_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
   void TearDown() override { fs::remove_all(dir); }
-  fs::path dir;
+  fs::path dir = test::fresh_dir("templates");
 };
 
 TEST_F(Templates, EveryKindRunsAsItIs) {

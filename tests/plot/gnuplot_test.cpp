@@ -9,7 +9,8 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
+
+#include "support/temp_dir.hpp"
 
 namespace sailcone::plot {
 namespace {
@@ -48,20 +49,16 @@ TEST(Gnuplot, ViridisRunsFromPurpleToYellow) {
 }
 
 TEST(Gnuplot, UnderscoresReachTheFigureAsWritten) {
-  const fs::path dir = fs::temp_directory_path() / ("sailcone_gnuplot_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = test::fresh_dir("gnuplot");
   run_gnuplot_two_outputs(
       [](const fs::path& png, const fs::path& svg) {
         return std::string(embedded_plot_style()) + "set title \"" + enhanced_safe_text("omega_no / omega_o") +
                "\"\n" + png_and_svg_passes("plot x notitle\n", png, svg, 400, 300, 400, 300);
       },
       dir / "t.png", dir / "t.svg");
-  std::ifstream in(dir / "t.svg");
-  std::stringstream svg;
-  svg << in.rdbuf();
   // gnuplot's SVG writes each text run as it is drawn: "omega_no" must be one run, not
   // "omega" with a subscript "n" followed by "o".
-  EXPECT_NE(svg.str().find("omega_no"), std::string::npos);
+  EXPECT_NE(test::slurp(dir / "t.svg").find("omega_no"), std::string::npos);
   EXPECT_TRUE(plot_file_complete(dir / "t.png"));
   fs::remove_all(dir);
 }
