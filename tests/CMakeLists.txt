@@ -48,6 +48,7 @@ add_executable(sailcone_tests
   model/solar_force_test.cpp
   model/atmosphere_test.cpp
   model/calendar_test.cpp
+  model/cone_clock_test.cpp
   model/eclipse_test.cpp
   model/orbit_precession_test.cpp
   model/mission_orbit_test.cpp

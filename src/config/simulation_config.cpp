@@ -8,12 +8,14 @@
 #include <stdexcept>
 #include <string_view>
 #include <vector>
+#include <tuple>
 
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
 #include "sailcone/control/potential_control.hpp"
+#include "sailcone/model/cone_clock.hpp"
 #include "sailcone/model/torques.hpp"
 
 namespace sailcone::config {
@@ -109,8 +111,7 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
     }
     const Eigen::Vector3d d = std::cos(dir) * e_beta + std::sin(dir) * e_phi;
     const Eigen::Vector3d n = std::cos(off) * n0 + std::sin(off) * d;
-    spec.initial_beta = std::atan2(std::hypot(n.x(), n.y()), n.z());
-    spec.initial_phi = std::atan2(-n.x(), n.y());
+    std::tie(spec.initial_beta, spec.initial_phi) = model::cone_and_clock(n);
   } else {
     const auto beta0 = angle(ini, "simulation.initial", "beta", 0.0, constants::pi);
     if (!beta0) fail("simulation.initial.beta", "required key is missing (or beta_deg, or offset_from); must be in [0, pi] [rad]");

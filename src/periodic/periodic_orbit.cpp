@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 #include <vector>
+#include <tuple>
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
@@ -14,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
+#include "sailcone/model/cone_clock.hpp"
 
 namespace sailcone::periodic {
 
@@ -571,8 +573,7 @@ std::vector<ResponseSample> sample_response(const ForcedSystem& system, const Pe
     ResponseSample r;
     r.t = ui / w_o;
     r.n_L = z.n_L;
-    r.beta = std::atan2(std::hypot(z.n_L.x(), z.n_L.y()), z.n_L.z());
-    r.phi = std::atan2(-z.n_L.x(), z.n_L.y());
+    std::tie(r.beta, r.phi) = model::cone_and_clock(z.n_L);
     r.pointing_error = std::atan2(z.n_L.cross(reference_L).norm(), z.n_L.dot(reference_L));
     out.push_back(r);
   };

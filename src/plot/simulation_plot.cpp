@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
+#include "sailcone/model/cone_clock.hpp"
 #include "sailcone/plot/gnuplot.hpp"
 
 namespace sailcone::plot {
@@ -69,18 +70,13 @@ SimulationPlotOptions simulation_plot_options(const sim::MetricsOptions& m) {
   return o;
 }
 
-std::pair<double, double> beta_phi_of(const Eigen::Vector3d& n_L) {
-  // n_L = (-sin b sin phi, sin b cos phi, cos b) in (r, v, o).
-  return {std::atan2(std::hypot(n_L.x(), n_L.y()), n_L.z()), std::atan2(-n_L.x(), n_L.y())};
-}
-
 std::string path_plot_script(const sim::Trajectory& tr, const std::string& title, const SimulationPlotOptions& o,
                              const std::filesystem::path& png, const std::filesystem::path& svg) {
   // Azimuthal equidistant view from o: radius beta, angle phi. Continuous through phi = +-pi
   // and over both hemispheres (beta = pi is the outer circle); phi = 0 points along +v.
   const auto& a = tr.samples.front();
   const auto& b = tr.samples.back();
-  const auto [beta_t, phi_t] = beta_phi_of(o.reference_L.normalized());
+  const auto [beta_t, phi_t] = model::cone_and_clock(o.reference_L.normalized());
   std::ostringstream s;
   s << embedded_plot_style();
   double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;

@@ -7,10 +7,12 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
 
 #include <boost/numeric/odeint.hpp>
 
 #include "sailcone/constants.hpp"
+#include "sailcone/model/cone_clock.hpp"
 
 namespace sailcone::sim {
 
@@ -122,9 +124,7 @@ Trajectory simulate(const Plant& plant, const State& initial, const IntegrationO
     s.t_orbits = t / period;
     s.state = x;
     s.snapshot = dyn.snapshot(x, t);
-    const Eigen::Vector3d& n = s.snapshot.n_L;
-    s.beta = std::atan2(std::hypot(n.x(), n.y()), n.z());  // accurate near the poles, unlike acos
-    s.phi = std::atan2(-s.snapshot.n_L.x(), s.snapshot.n_L.y());
+    std::tie(s.beta, s.phi) = model::cone_and_clock(s.snapshot.n_L);
     traj.samples.push_back(s);
   };
   auto stepper = odeint::make_dense_output(opt.absolute_tolerance, opt.relative_tolerance,

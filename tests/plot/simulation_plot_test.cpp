@@ -72,14 +72,6 @@ TEST(SimulationPlot, PathIsTheAzimuthalViewOfTheSamples) {
   EXPECT_EQ(s.find("set multiplot"), std::string::npos);
 }
 
-TEST(SimulationPlot, BetaPhiInvertsTheAzimuthalConvention) {
-  // n = (-sin b sin phi, sin b cos phi, cos b) in (r, v, o).
-  const double b = 0.5236, phi = -2.0;
-  const auto [b2, phi2] = beta_phi_of({-std::sin(b) * std::sin(phi), std::sin(b) * std::cos(phi), std::cos(b)});
-  EXPECT_NEAR(b2, b, 1e-15);
-  EXPECT_NEAR(phi2, phi, 1e-15);
-}
-
 TEST(SimulationPlot, ZoomFramesTheMotionAndTheTargetAndKeepsTheSphereInAnInset) {
   sim::Trajectory tr = two_samples();
   tr.samples[0].beta = 0.50, tr.samples[0].phi = 0.0;   // (28.6 deg, 0)

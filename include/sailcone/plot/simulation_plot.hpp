@@ -33,9 +33,6 @@ struct SimulationPlotOptions {
 /// The plot options that show what the metrics measured (reference, tolerances, window).
 [[nodiscard]] SimulationPlotOptions simulation_plot_options(const sim::MetricsOptions& metrics);
 
-/// [rad] (beta, phi) of a unit vector in L: beta from the orbit normal o, phi from +v toward -r.
-[[nodiscard]] std::pair<double, double> beta_phi_of(const Eigen::Vector3d& n_L);
-
 [[nodiscard]] std::string path_plot_script(const sim::Trajectory& tr, const std::string& title,
                                            const SimulationPlotOptions& options, const std::filesystem::path& png,
                                            const std::filesystem::path& svg);
