@@ -21,6 +21,7 @@
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/equilibrium.hpp"
+#include "sailcone/model/cone_clock.hpp"
 #include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/html_report.hpp"
 #include "sailcone/output/io_error.hpp"
@@ -159,7 +160,7 @@ void bifurcation_section(output::HtmlReport& h, const Case& c, const std::filesy
 
 std::optional<control::TargetSpec> report_target(const ReportConfig& rc) {
   if (rc.simulation && rc.simulation->plant.controls.potential_gain > 0.0) {
-    const auto [beta, phi] = plot::beta_phi_of(rc.simulation->plant.controls.target_L);
+    const auto [beta, phi] = model::cone_and_clock(rc.simulation->plant.controls.target_L);
     control::TargetSpec t;
     t.beta = beta;
     t.phi = phi;
@@ -197,10 +198,7 @@ void gain_section(output::HtmlReport& h, const ReportConfig& rc, const std::file
     branches = a.branches;
     const control::MinGainResult& m = a.result;
     const control::Target& t = m.target;
-    const std::string id =
-        t.closed ? equilibria::signed_type_id(t.closed->type, t.closed->cos_beta_sign) : std::string("target");
-    po.target = plot::MinGainPlotTarget{id, t.omega_n / c.coefficients.orbit_rate,
-                                        std::acos(std::clamp(t.n_L.z(), -1.0, 1.0)), m.k_min};
+    po.target = plot::min_gain_plot_target(m, c.coefficients.orbit_rate);
     h.paragraph(fmt::format("The chosen target ({}): {}.", rc.simulation ? "the simulation's potential-control target"
                                                                           : "the trade study's target at its first point",
                             t.description));

@@ -1,8 +1,6 @@
 // sailcone min-gain: the least stabilizing potential gain for a target (sailcone::min_gain),
 // the global picture, the unique-stability search, the robust gain (sailcone::robust_gain)
 // and, with --out, k_min along every branch with its plots.
-#include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -163,10 +161,7 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
                                     output::document_text(output::branch_gain_document(k, r.branches), "min_gain_branches.json"));
       plot::MinGainPlotOptions po;
       po.title = k.description;
-      const control::Target& t = r.result.target;
-      po.target = plot::MinGainPlotTarget{
-          t.closed ? equilibria::signed_type_id(t.closed->type, t.closed->cos_beta_sign) : std::string("target"),
-          t.omega_n / k.coefficients.orbit_rate, std::acos(std::clamp(t.n_L.z(), -1.0, 1.0)), r.result.k_min};
+      po.target = plot::min_gain_plot_target(r.result, k.coefficients.orbit_rate);
       plot::write_min_gain_plot(r.branches, plot::GainAbscissa::spin_ratio, po, dir / "min_gain_spin.png",
                                 dir / "min_gain_spin.svg");
       plot::write_min_gain_plot(r.branches, plot::GainAbscissa::cone_angle, po, dir / "min_gain_cone.png",

@@ -31,6 +31,12 @@ constexpr std::array<int, 4> dashes{1, 2, 4, 5};
 
 }  // namespace
 
+MinGainPlotTarget min_gain_plot_target(const control::MinGainResult& r, double orbit_rate) {
+  const control::Target& t = r.target;
+  return {t.closed ? equilibria::signed_type_id(t.closed->type, t.closed->cos_beta_sign) : std::string("target"),
+          t.omega_n / orbit_rate, std::acos(std::clamp(t.n_L.z(), -1.0, 1.0)), r.k_min};
+}
+
 std::string min_gain_plot_script(const std::vector<control::BranchGainCurve>& curves, GainAbscissa x,
                                  const MinGainPlotOptions& options, const std::filesystem::path& png,
                                  const std::filesystem::path& svg) {

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -31,18 +32,14 @@ std::string ecdf_block(const std::string& name, std::vector<double> v, std::size
   return s + "EOD\n";
 }
 
-/// The nearest-rank percentile of a sample (as sim::sample_statistics takes it).
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(std::lround(p * static_cast<double>(v.size() - 1)))];
-}
-
-std::string percentile_marks(const std::vector<double>& v, int first_arrow) {
-  if (v.empty()) return {};
+/// The median and 95th percentile of the study's statistics (the numbers monte_carlo.json and
+/// the terminal give), in the plotted unit (`scale` per SI unit), as dotted lines.
+std::string percentile_marks(const std::optional<sim::SampleStatistics>& st, double scale, int first_arrow) {
+  if (!st) return {};
   std::string s;
   int k = first_arrow;
-  for (const auto& [p, name] : {std::pair{0.5, "median"}, std::pair{0.95, "95 %"}}) {
-    const double x = percentile(v, p);
+  for (const auto& [value, name] : {std::pair{st->p50, "median"}, std::pair{st->p95, "95 %"}}) {
+    const double x = value * scale;
     s += fmt::format("set arrow {} from {},graph 0 to {},graph 1 nohead dt 3 lw 1 lc rgb '#555555'\n", k, x, x);
     s += fmt::format("set label {} \"{} {:.3g}\" at {},graph 0.04 left offset 0.4,0 font ',9' tc rgb '#555555'\n", k, name,
                      x, x);
@@ -85,7 +82,7 @@ std::string monte_carlo_plot_script(const MonteCarloRun& r, const std::string& t
     cmd += fmt::format("set xlabel \"{}\" font ',11'\n", xlabel) + extra + plot + "\n";
   };
   panel("final pointing error from the target [deg]",
-        percentile_marks(final_err, 1) +
+        percentile_marks(r.statistics.final_error, constants::deg_per_rad, 1) +
             fmt::format("set arrow 5 from {0},graph 0 to {0},graph 1 nohead dt 2 lw 1.5 lc rgb '{1}'\n"
                         "set label 5 \"target tolerance {0:.3g}°: {2:.1f} % within\" at {0},graph 0.45 right offset -0.5,0 "
                         "font ',9' tc rgb '{1}'\n",
@@ -104,9 +101,9 @@ std::string monte_carlo_plot_script(const MonteCarloRun& r, const std::string& t
     panel("orbit after which the error stays within the tolerance [orbits]", "set key inside right bottom\n",
           plot + "\nset key inside left top");
   }
-  panel("peak control torque [N m]", percentile_marks(peak, 1) + "set format x '%.1e'\n",
+  panel("peak control torque [N m]", percentile_marks(r.statistics.peak_control_torque, 1.0, 1) + "set format x '%.1e'\n",
         fmt::format("plot $peak using 1:2 with lines lw 2 lc rgb '{}' title 'peak |τ_c|'", okabe_ito::vermillion));
-  panel("steady pointing error (mean over the last orbits) [deg]", percentile_marks(steady, 1),
+  panel("steady pointing error (mean over the last orbits) [deg]", percentile_marks(r.statistics.steady_mean_error, constants::deg_per_rad, 1),
         fmt::format("plot $steady using 1:2 with lines lw 2 lc rgb '{}' title 'steady mean error'", okabe_ito::bluish_green));
   cmd += "unset multiplot\n";
   s << png_and_svg_passes(cmd, png, svg, 1500, 1000, 1200, 800);

@@ -28,6 +28,7 @@ MonteCarloRun four_runs() {
     r.result.runs.push_back(x);
   }
   r.result.share_reached = 1.0;
+  r.statistics = sim::monte_carlo_statistics(r.result, {0.035});
   return r;
 }
 
@@ -49,7 +50,10 @@ TEST(MonteCarloPlot, EmpiricalDistributionsOverAllRuns) {
   EXPECT_DOUBLE_EQ(block_rows(s, "peak").back()[0], 4e-5);
   // The target tolerance (5.0°) and the share within it; the median of the peak torques.
   EXPECT_NE(s.find("target tolerance 5°: 100.0 % within"), std::string::npos);
+  // The marks are the study's statistics (what monte_carlo.json prints), nearest rank: p50 of
+  // 1e-5 ... 4e-5 is the sorted value at round(0.5 x 3) = 2, i.e. 3e-5.
   EXPECT_NE(s.find("median 3e-05"), std::string::npos);
+  EXPECT_NE(s.find("95 % 4e-05"), std::string::npos);
   EXPECT_NE(s.find("Monte Carlo: 4 runs, seed 7: Fig. 8 spread"), std::string::npos);
   EXPECT_NE(s.find("set multiplot layout 2,2"), std::string::npos);
 }

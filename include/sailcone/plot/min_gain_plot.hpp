@@ -25,6 +25,10 @@ struct MinGainPlotTarget {
   double k_min;       ///< [N m/rad]; 0 when stable without control
 };
 
+/// The target as the plots mark it, from a min-gain result: its signed id ("target" for a
+/// point of no paper type), the spin ratio that makes it an equilibrium, its cone angle, k_min.
+[[nodiscard]] MinGainPlotTarget min_gain_plot_target(const control::MinGainResult& r, double orbit_rate);
+
 struct MinGainPlotOptions {
   std::optional<MinGainPlotTarget> target;
   std::string title;  ///< the case's name under the title; may be empty
