@@ -135,6 +135,13 @@ Command add_simulate_command(CLI::App& app, RunContext& ctx) {
         }
       }
     }
+    if (a->monte_carlo) {
+      // These only steer one run's figures: a Monte Carlo study draws none of them.
+      if (a->path_view != "zoom") {
+        throw std::invalid_argument(fmt::format("--path-view: applies only without --monte-carlo, got '{}'", a->path_view));
+      }
+      if (a->log_scale) throw std::invalid_argument("--log-scale: applies only without --monte-carlo");
+    }
     return a->monte_carlo ? run_monte_carlo(*a, ctx, out, err) : run_simulate(*a, ctx, out);
   };
   return c;

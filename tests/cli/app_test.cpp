@@ -2,6 +2,7 @@
 // a one-line message naming the flag or key, nothing written).
 #include "sailcone/cli/app.hpp"
 #include "support/cli_call.hpp"
+#include "support/temp_dir.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -444,6 +445,46 @@ TEST_F(Cli, EquilibriaOutWritesTheSphere) {
   // A second run refuses to overwrite (exit 2) unless --force.
   EXPECT_EQ(call({"equilibria", "--spin", "-1.036", "--out", out.string()}).code, 2);
   EXPECT_EQ(call({"equilibria", "--spin", "-1.036", "--out", out.string(), "--force"}).code, 0);
+}
+
+}  // namespace
+}  // namespace sailcone::cli
+
+namespace sailcone::cli {
+namespace {
+
+TEST_F(Cli, NewFlagsAndCommandsRefuseBadInputWritingNothing) {
+  const std::string fig7 = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-potential-control.json";
+  const std::string mc = std::string(SAILCONE_SOURCE_DIR) + "/analysis/monte-carlo-fig8.json";
+  struct Bad {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const fs::path out = dir / "bad";
+  const std::vector<Bad> cases{
+      {{"simulate", fig7, "--out", out.string(), "--path-view", "wide"}, "--path-view: must be zoom or full, got 'wide'"},
+      {{"simulate", mc, "--monte-carlo", "--out", out.string(), "--log-scale"}, "--log-scale: applies only without --monte-carlo"},
+      {{"simulate", mc, "--monte-carlo", "--out", out.string(), "--path-view", "full"},
+       "--path-view: applies only without --monte-carlo, got 'full'"},
+      {{"report", fig7, "--out", out.string(), "--points", "1"}, "--points"},
+      {{"report", fig7, "--out", out.string(), "--threads", "0"}, "--threads"},
+      {{"report", (dir / "missing.json").string(), "--out", out.string()}, "no such file"},
+      {{"equilibria", "--spin", "nan", "--out", out.string()}, "--spin"},
+  };
+  for (const Bad& b : cases) {
+    const auto r = call(b.args);
+    EXPECT_EQ(r.code, 2) << b.args[0] << " " << b.message;
+    EXPECT_NE(r.err.find(b.message), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out) && !fs::is_empty(out)) << b.message << ": something was written";
+  }
+  // A report that exists is refused without --force, before any work, and kept as it was.
+  fs::create_directories(out);
+  std::ofstream(out / "report.html") << "earlier";
+  const auto again = call({"report", fig7, "--out", out.string()});
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("report.html"), std::string::npos) << again.err;
+  EXPECT_EQ(test::slurp(out / "report.html"), "earlier");
+  EXPECT_FALSE(fs::exists(out / "bifurcation.svg"));
 }
 
 }  // namespace
