@@ -39,6 +39,9 @@ find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem)
 find_package(NLopt 2.7 REQUIRED)
 find_package(Threads REQUIRED)
+# libmatio (Debian libmatio-dev) writes linear.mat; it ships a pkg-config file, no CMake package.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(matio REQUIRED IMPORTED_TARGET matio)
 
 add_library(sailcone_warnings INTERFACE)
 target_compile_options(sailcone_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -94,6 +97,7 @@ add_library(sailcone
   src/api/spin_analysis.cpp
   src/api/trade_study.cpp
   src/api/verification_run.cpp
+  src/api/linear_analysis.cpp
   src/api/design_report.cpp
   src/config/case_config.cpp
   src/config/equilibrium_id.cpp
@@ -131,6 +135,10 @@ add_library(sailcone
   src/model/solar_force.cpp
   src/model/sun.cpp
   src/model/torques.cpp
+  src/linear/margins.cpp
+  src/linear/modal_table.cpp
+  src/linear/root_locus.cpp
+  src/linear/state_space.cpp
   src/numeric/nlopt_optimizer.cpp
   src/numeric/sphere_roots.cpp
   src/numeric/stability.cpp
@@ -156,6 +164,8 @@ add_library(sailcone
   src/output/bifurcation_table.cpp
   src/output/continuation_output.cpp
   src/output/min_damping_output.cpp
+  src/output/linear_output.cpp
+  src/output/mat_file.cpp
   src/plot/bifurcation_plot.cpp
   src/plot/gnuplot.cpp
   src/plot/contours.cpp
@@ -167,6 +177,7 @@ add_library(sailcone
   src/plot/periodic_plot.cpp
   src/plot/season_plot.cpp
   src/plot/min_damping_plot.cpp
+  src/plot/linear_plot.cpp
   src/sim/attitude_dynamics.cpp
   src/sim/metrics.cpp
   src/sim/monte_carlo.cpp
@@ -198,7 +209,7 @@ target_include_directories(sailcone PUBLIC
 target_compile_definitions(sailcone PRIVATE SAILCONE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sailcone
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt Threads::Threads
-  PRIVATE fmt::fmt Boost::iostreams Boost::filesystem $<BUILD_INTERFACE:sailcone_warnings>)
+  PRIVATE fmt::fmt Boost::iostreams Boost::filesystem PkgConfig::matio $<BUILD_INTERFACE:sailcone_warnings>)
 set_target_properties(sailcone PROPERTIES EXPORT_NAME sailcone)
 if(SAILCONE_PCH)
   target_precompile_headers(sailcone PRIVATE ${SAILCONE_PCH_HEADERS})
@@ -224,6 +235,8 @@ add_library(sailcone_command_line STATIC
   src/cli/season_command.cpp
   src/cli/continue_command.cpp
   src/cli/min_damping_command.cpp
+  src/cli/linearize_command.cpp
+  src/cli/root_locus_command.cpp
   src/cli/option_types.cpp
   src/cli/init_command.cpp
   src/cli/report_command.cpp
@@ -283,7 +296,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sailcone-config-ver
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sailcone-config.cmake ${CMAKE_CURRENT_BINARY_DIR}/sailcone-config-version.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sailcone)
-set(SAILCONE_PC_REQUIRES "eigen3 nlohmann_json nlopt fmt")
+set(SAILCONE_PC_REQUIRES "eigen3 nlohmann_json nlopt fmt matio")
 set(SAILCONE_PC_LIBS_PRIVATE "-lboost_iostreams -lboost_filesystem -pthread")
 if(SAILCONE_MPI)
   string(APPEND SAILCONE_PC_REQUIRES " ompi-cxx")

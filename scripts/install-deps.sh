@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian packages sailcone needs to build, test and plot, only those missing.
-# Debian 12, as root (or with sudo available).
+# Debian 12, as root (or with sudo available). --test-peers adds what only the tests use.
 set -euo pipefail
 
 packages=(
   g++ cmake make
   libeigen3-dev libnlopt-cxx-dev libfmt-dev nlohmann-json3-dev
+  libmatio-dev pkg-config   # linear.mat (sailcone linearize)
   libgnuplot-iostream-dev gnuplot-nox
   libboost-dev libboost-iostreams-dev
   libcli11-dev libgtest-dev libbenchmark-dev
@@ -16,6 +17,12 @@ packages=(
   python3-numpy python3-pytest python3-matplotlib python3-pandas  # its tests and examples
   chromium                   # the report's browser test (headless)
 )
+
+# The test peers, only for the test suite (--test-peers): GNU Octave with its control package
+# checks linear.mat's models (eig, damp, margin) against sailcone's own numbers.
+if [ "${1:-}" = "--test-peers" ]; then
+  packages+=(octave octave-control)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -44,6 +44,12 @@ add_executable(sailcone_tests
   api/periodic_analysis_test.cpp
   api/continuation_test.cpp
   api/min_damping_test.cpp
+  api/linear_analysis_test.cpp
+  linear/margins_test.cpp
+  linear/modal_table_test.cpp
+  linear/root_locus_test.cpp
+  linear/state_space_test.cpp
+  output/mat_file_test.cpp
   output/bifurcation_table_test.cpp
   output/periodic_output_test.cpp
   model/solar_force_test.cpp
@@ -104,7 +110,7 @@ add_executable(sailcone_tests
 target_include_directories(sailcone_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(fmt REQUIRED)
 target_link_libraries(sailcone_tests PRIVATE sailcone_command_line fmt::fmt GTest::gtest GTest::gtest_main
-                      sailcone_warnings)
+                      PkgConfig::matio sailcone_warnings)
 # GCC 12 at -O3 warns -Warray-bounds / -Wstringop-overflow inside std::string's operator+ on a
 # literal (false positives, GCC bugs 105329 and 105651, fixed in 13); the unity build inlines
 # enough to show them in the tests.
@@ -151,6 +157,12 @@ add_test(NAME Report.RendersInChromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:sailcone_cli>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
 set_tests_properties(Report.RendersInChromium PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# linear.mat against GNU Octave's control package (skipped, with the reason, without Octave).
+add_test(NAME Linear.OctavePeer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/linear/octave_peer_test.sh $<TARGET_FILE:sailcone_cli>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/octave_peer)
+set_tests_properties(Linear.OctavePeer PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 # Every shell example of the README and the tutorial, run as written.
 add_test(NAME Docs.ExamplesRun

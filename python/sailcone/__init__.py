@@ -22,7 +22,8 @@ from ._sailcone import (AnalysisError, Case, Equilibrium, EQUILIBRIUM_IDS, __ver
 from ._tables import EquilibriumTable, Table, records_frame
 
 __all__ = ["AnalysisError", "Bifurcation", "Case", "Equilibrium", "EQUILIBRIUM_IDS", "EquilibriumTable",
-           "Table", "bifurcation", "equilibria", "equilibria_grid", "min_gain", "monte_carlo", "paper_example",
+           "Table", "bifurcation", "equilibria", "equilibria_grid", "linearize", "min_gain", "monte_carlo",
+           "paper_example", "root_locus",
            "robust_gain", "simulate", "trade", "verify", "__version__"]
 
 
@@ -246,3 +247,41 @@ def trade(config, threads=None):
     """
     d = _sailcone._trade(config, threads)
     return records_frame(d["columns"]), d["summary"]
+
+
+def linearize(config, spin_ratio=None, target=None):
+    """The linear model of every equilibrium of a ``simulate`` config (dict or path) with its
+    controls (Eqs. 65, 66, 70): the reduced dynamics (Eqs. 1-10) in a cone/clock chart at the
+    equilibrium, loop broken at the control-torque input (``A = A_open - B K``).
+
+    Parameters
+    ----------
+    spin_ratio : float, optional
+        omega_n/omega_o [-] of the equilibria (default: the spin set point, else
+        ``simulation.initial.spin_ratio``), as ``linearize --spin``.
+    target : str, optional
+        Only this equilibrium (``"III.A.2+"``), as ``linearize --target``.
+
+    Returns a dict: ``equilibria`` (each with ``id``, ``A``, ``B``, ``C``, ``D``, ``A_open``,
+    ``K`` as numpy arrays in SI units and seconds, ``state_names``, ``input_names``,
+    ``output_names`` and ``modes``: columns ``eigenvalue`` [1/s, complex],
+    ``natural_frequency`` [rad/s], ``natural_frequency_per_orbit`` [-], ``damping_ratio`` [-],
+    ``time_to_half_orbits``, ``time_to_double_orbits`` [orbits; NaN where not defined],
+    ``name``), ``responses`` (sun off the normal: ``monodromy``, ``period`` [s] and the Floquet
+    ``modes``), ``primary`` (the index linear.mat holds at top level) and ``document`` (the
+    sailcone.linear JSON document as a dict).
+    """
+    return _sailcone._linearize(config, spin_ratio, target)
+
+
+def root_locus(config, gain, from_, to, points=200, target=None, spin_ratio=None):
+    """The eigenvalues of one equilibrium's linear model as ``gain`` (``"damping_gain"``
+    [N m s/rad], ``"potential_gain"`` [N m/rad] or ``"spin_gain"`` [N m s]) runs log-spaced
+    from ``from_`` to ``to``, as ``sailcone root-locus``.
+
+    Returns a dict: ``gain`` (n,), ``eigenvalues`` (n x states, complex, 1/s),
+    ``least_damping_ratio`` (n,), ``spectral_abscissa`` (n,) [1/s], ``crossings`` (each
+    ``gain``, ``frequency`` [rad/s], ``kind`` "hopf" or "real", ``stabilizing``), ``target``
+    and ``document`` (sailcone.root_locus).
+    """
+    return _sailcone._root_locus(config, gain, from_, to, points, target, spin_ratio)

@@ -18,4 +18,5 @@ PYBIND11_MODULE(_sailcone, m) {
   sailcone::python::bind_control(m);
   sailcone::python::bind_simulation(m);
   sailcone::python::bind_trade(m);
+  sailcone::python::bind_linear(m);
 }

@@ -55,7 +55,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
                                       add_trade_command(app, ctx),       add_periodic_command(app, ctx),
                                       add_continue_command(app, ctx),    add_min_damping_command(app, ctx),
                                       add_init_command(app, ctx),        add_report_command(app, ctx),
-                                      add_season_command(app, ctx)};
+                                      add_season_command(app, ctx),
+                                      add_linearize_command(app, ctx),   add_root_locus_command(app, ctx)};
   name_option_values(app);
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());

@@ -443,7 +443,7 @@ Case parse_case(const json& config, std::string origin) {
     };
     if (!it->is_string()) bad(type_name(*it));
     const auto sun = model::sun_direction_from_label(it->get<std::string>());
-    if (!sun) bad("\"" + it->get<std::string>() + "\"");
+    if (!sun) bad(fmt::format("\"{}\"", it->get<std::string>()));
     c.sun = *sun;
   }
   const json* coeffs = require_object(config, "coefficients", false);

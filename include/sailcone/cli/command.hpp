@@ -47,6 +47,8 @@ Command add_periodic_command(CLI::App& app, RunContext& ctx);
 Command add_season_command(CLI::App& app, RunContext& ctx);
 Command add_continue_command(CLI::App& app, RunContext& ctx);
 Command add_min_damping_command(CLI::App& app, RunContext& ctx);
+Command add_linearize_command(CLI::App& app, RunContext& ctx);
+Command add_root_locus_command(CLI::App& app, RunContext& ctx);
 
 /// A library message with its fields as flags: a leading "field:" and every "`field`".
 [[nodiscard]] std::string translate_fields(std::string_view message, const FieldFlags& flags);
