@@ -174,6 +174,11 @@ LoopMargin siso_margins(const StateSpace& s, int input, const std::vector<double
   }
   const auto [p, w] = peak([&](double x) { return std::abs(1.0 / (1.0 + l(x)) - 0.5); }, grid);
   m.disk = disk_of(p, w);
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
+  if (lu.isInvertible()) {
+    m.dc_gain = -(k * lu.solve(b))(0);
+    if (*m.dc_gain < 0.0) m.dc_gain_margin = -1.0 / *m.dc_gain;
+  }
   return m;
 }
 

@@ -62,6 +62,8 @@ ojson margins_json(const linear::Margins& m) {
     j["phase_margin_deg"] = l.phase_margin_deg;
     j["phase_margin_frequency"] = opt(l.phase_margin_frequency);
     j["disk_margin"] = disk_json(l.disk);
+    j["dc_gain"] = opt(l.dc_gain);
+    j["dc_gain_margin"] = opt(l.dc_gain_margin);
     loops.push_back(std::move(j));
   }
   return {{"closed_loop_stable", m.closed_loop_stable}, {"loops", std::move(loops)}, {"mimo_disk_margin", disk_json(m.mimo)}};
@@ -230,10 +232,13 @@ std::string linear_text(const LinearAnalysis& a) {
           s << fmt::format("  loop {}: no control law feeds it\n", l.input);
           continue;
         }
-        s << fmt::format("  loop {}: gain margin {}, phase margin {:.2f} deg{}, disk margin {:.4f}\n", l.input,
+        s << fmt::format("  loop {}: gain margin {}, phase margin {:.2f} deg{}, disk margin {:.4f}{}\n", l.input,
                          l.gain_margin ? fmt::format("{:.4g} ({:+.2f} dB)", *l.gain_margin, 20.0 * std::log10(*l.gain_margin))
                                        : std::string("infinite"),
-                         l.phase_margin_deg, l.phase_margin_frequency ? "" : " (|L| never crosses 1)", l.disk.alpha);
+                         l.phase_margin_deg, l.phase_margin_frequency ? "" : " (|L| never crosses 1)", l.disk.alpha,
+                         l.dc_gain_margin ? fmt::format("; at DC a real eigenvalue crosses 0 at loop gain {:.4g}",
+                                                        *l.dc_gain_margin)
+                                          : std::string());
       }
       const linear::DiskMargin& d = e.margins->mimo;
       s << fmt::format("  MIMO disk margin {:.4f}: gains {:.4g} to {}, phase +-{:.2f} deg at once in every loop\n",

@@ -67,7 +67,11 @@ TEST(LinearAnalysis, FloquetMultipliersOfTheEquilibriaAreTheExponentialsOfTheEig
     std::sort(mine.begin(), mine.end());
     std::sort(theirs.begin(), theirs.end());
     ASSERT_EQ(mine.size(), theirs.size());
-    for (std::size_t i = 0; i < mine.size(); ++i) EXPECT_NEAR(mine[i], theirs[i], 1e-6 * std::max(1.0, theirs[i])) << *r.continues;
+    // A monodromy resolves its small multipliers only to rounding of its largest one.
+    const double largest = theirs.back();
+    for (std::size_t i = 0; i < mine.size(); ++i) {
+      EXPECT_NEAR(mine[i], theirs[i], 1e-6 * std::max(1.0, theirs[i]) + 1e-12 * largest) << *r.continues;
+    }
     ++compared;
   }
   EXPECT_GE(compared, 3);

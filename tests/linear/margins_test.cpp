@@ -66,6 +66,10 @@ TEST(Margins, ThirdOrderLoopMatchesItsClosedForm) {
   EXPECT_NEAR(*l.phase_margin_frequency, wc, 1e-10);
   EXPECT_NEAR(l.phase_margin_deg, 180.0 - 3.0 * std::atan(wc) * 180.0 / std::numbers::pi, 1e-8);
   EXPECT_NEAR(l.disk.alpha, grid_disk(k), 1e-6 * grid_disk(k));
+  // L(0) = k > 0: no real crossing at DC.
+  ASSERT_TRUE(l.dc_gain);
+  EXPECT_NEAR(*l.dc_gain, k, 1e-12);
+  EXPECT_FALSE(l.dc_gain_margin);
   // One loop: the MIMO disk is the loop's.
   EXPECT_NEAR(m.mimo.alpha, l.disk.alpha, 1e-9);
   EXPECT_LT(m.mimo.gain_low, 1.0);
@@ -86,6 +90,14 @@ TEST(Margins, AnUnstableLoopGetsOctavesGainMarginBelowOne) {
   EXPECT_FALSE(m.closed_loop_stable);
   ASSERT_TRUE(m.loops.front().gain_margin);
   EXPECT_NEAR(*m.loops.front().gain_margin, 0.5, 1e-10);
+}
+
+TEST(Margins, ANegativeStaticGainIsARealCrossingAtDc) {
+  // L(s) = -k / (s + 1)^3 (positive feedback at DC): 1 - g k = 0 at g = 1/k.
+  StateSpace s = cubic_loop(-0.25);
+  const Margins m = loop_margins(s);
+  ASSERT_TRUE(m.loops.front().dc_gain_margin);
+  EXPECT_NEAR(*m.loops.front().dc_gain_margin, 4.0, 1e-12);
 }
 
 TEST(Margins, NoLoopHasNoMargins) {

@@ -49,7 +49,7 @@ TEST(ModalTable, FloquetExponentsAreTheLogarithmsOverThePeriod) {
   }
   EXPECT_TRUE(found);
   for (const Mode& x : m) {
-    if (x.multiplier->real() < 0.0) {
+    if (x.multiplier->imag() == 0.0 && x.multiplier->real() < 0.0) {
       EXPECT_EQ(x.name, "period-doubling type (mu < 0)");
     }
   }

@@ -46,6 +46,12 @@ struct LoopMargin {
   double phase_margin_deg = 180.0;             ///< [deg] 180 with no crossover (Octave's convention)
   std::optional<double> phase_margin_frequency;///< [rad/s]
   DiskMargin disk;                             ///< this loop alone
+  /// [-] L_i(0), the loop's static gain (none when A_i is singular).
+  std::optional<double> dc_gain;
+  /// [-] -1 / L_i(0) when L_i(0) < 0: the loop gain at which a real eigenvalue crosses 0.
+  /// Octave's `margin` looks only at w > 0 and misses it; below 1 it is a lower gain margin
+  /// (for the potential loop of a target that needs the control: k_min / k_n of Sec. V.C).
+  std::optional<double> dc_gain_margin;
 };
 
 struct Margins {
