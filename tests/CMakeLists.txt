@@ -97,6 +97,7 @@ add_executable(sailcone_tests
   cli/bad_input_test.cpp
   cli/outputs_test.cpp
   cli/season_cli_test.cpp
+  cli/linear_cli_test.cpp
   equilibria/edge_cases_test.cpp
   trade/design_space_test.cpp
   trade/design_point_test.cpp

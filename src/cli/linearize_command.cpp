@@ -61,9 +61,10 @@ Command add_linearize_command(CLI::App& app, RunContext& ctx) {
     OutputSet set(a->out_dir, linearize_outputs, ctx);
     if (ctx.validate_only) return exit_success;
     if (!linear::autonomous(spec.plant)) (void)check_simulation_cost(spec);
+    // The analysis first: a refused target (exit 2) must leave no directory behind.
+    const LinearAnalysis r = linearize(spec, o);
     set.open();
     const std::filesystem::path& dir = set.dir();
-    const LinearAnalysis r = linearize(spec, o);
     const std::string text = output::document_text(output::linear_document(spec, r), "linear.json");
     if (set.active()) {
       std::vector<std::string> written{"linear.json", "modes.csv", "linear.mat"};

@@ -73,9 +73,10 @@ Command add_root_locus_command(CLI::App& app, RunContext& ctx) {
     if (!linear::autonomous(spec.plant)) (void)linear::linearize_plant(spec.plant, {});  // refuses, naming the key
     OutputSet set(a->out_dir, root_locus_outputs, ctx);
     if (ctx.validate_only) return exit_success;
+    // The analysis first: a refused target (exit 2) must leave no directory behind.
+    const RootLocusAnalysis r = root_locus(spec, q);
     set.open();
     const std::filesystem::path& dir = set.dir();
-    const RootLocusAnalysis r = root_locus(spec, q);
     const std::string text = output::document_text(output::root_locus_document(spec, r), "root_locus.json");
     if (set.active()) {
       write_json_and_csv(dir, "root_locus", text, [&](std::ostream& csv) { output::write_root_locus_csv(csv, r); });
