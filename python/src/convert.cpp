@@ -79,6 +79,11 @@ nlohmann::json from_python(py::handle h, const std::string& path) {
                                           path, std::string(py::str(py::type::of(h).attr("__name__")))));
 }
 
+config::SimulationSpec simulation_spec(py::handle config) {
+  const ConfigSource src = config_source(config);
+  return config::parse_simulation(src.json, src.origin);
+}
+
 ConfigSource config_source(py::handle config) {
   if (py::isinstance<py::dict>(config)) return {from_python(config), "<dict>"};
   const py::module_ os = py::module_::import("os");

@@ -12,6 +12,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include "sailcone/config/simulation_config.hpp"
+
 namespace sailcone::python {
 
 namespace py = pybind11;
@@ -28,6 +30,8 @@ struct ConfigSource {
   std::string origin;
 };
 [[nodiscard]] ConfigSource config_source(py::handle config);
+/// A simulate config (dict or path), read and validated as the command line reads it.
+[[nodiscard]] config::SimulationSpec simulation_spec(py::handle config);
 
 [[nodiscard]] py::array_t<double> vector3(const Eigen::Vector3d& v);
 

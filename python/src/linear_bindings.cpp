@@ -52,8 +52,7 @@ void bind_linear(py::module_& m) {
   m.def(
       "_linearize",
       [](const py::object& config, std::optional<double> spin_ratio, std::optional<std::string> target) {
-        const ConfigSource src = config_source(config);
-        const config::SimulationSpec spec = config::parse_simulation(src.json, src.origin);
+        const config::SimulationSpec spec = simulation_spec(config);
         LinearizeOptions o;
         o.spin_ratio = spin_ratio;
         o.target = target;
@@ -104,8 +103,7 @@ void bind_linear(py::module_& m) {
       "_root_locus",
       [](const py::object& config, const std::string& gain, double from, double to, std::size_t points,
          std::optional<std::string> target, std::optional<double> spin_ratio) {
-        const ConfigSource src = config_source(config);
-        const config::SimulationSpec spec = config::parse_simulation(src.json, src.origin);
+        const config::SimulationSpec spec = simulation_spec(config);
         RootLocusRequest q;
         q.locus.gain = linear::parse_gain(gain, "gain");
         q.locus.from = from;

@@ -13,20 +13,11 @@
 
 namespace sailcone::python {
 
-namespace {
-
-config::SimulationSpec spec_of(const py::object& config) {
-  const ConfigSource src = config_source(config);
-  return config::parse_simulation(src.json, src.origin);
-}
-
-}  // namespace
-
 void bind_simulation(py::module_& m) {
   m.def(
       "_simulate",
       [](const py::object& config) {
-        const config::SimulationSpec spec = spec_of(config);
+        const config::SimulationSpec spec = simulation_spec(config);
         SimulationResult r;
         {
           const py::gil_scoped_release release;
@@ -72,7 +63,7 @@ void bind_simulation(py::module_& m) {
       "_monte_carlo",
       [](const py::object& config, std::optional<std::size_t> runs, std::optional<std::uint64_t> seed,
          std::optional<unsigned> threads) {
-        const config::SimulationSpec spec = spec_of(config);
+        const config::SimulationSpec spec = simulation_spec(config);
         MonteCarloOptions o;
         o.runs = runs;
         o.seed = seed;
