@@ -83,6 +83,7 @@ add_executable(sailcone_tests
   plot/monte_carlo_plot_test.cpp
   plot/sphere_plot_test.cpp
   plot/min_gain_plot_test.cpp
+  plot/linear_plot_test.cpp
   plot/simulation_plot_test.cpp
   plot/trade_maps_test.cpp
   output/control_json_test.cpp

@@ -26,6 +26,17 @@ std::string root_locus_script(const RootLocusAnalysis& a, const std::string& tit
   for (const linear::LocusPoint& p : l.points) {
     for (const auto& z : p.eigenvalues) s << fmt::format("{} {} {}\n", z.real() / w_o, z.imag() / w_o, std::log10(p.gain));
   }
+  s << "EOD\n$config << EOD\n";
+  // The eigenvalues at the grid gain nearest the config's (log distance).
+  const linear::LocusPoint* at_config = nullptr;
+  if (l.config_gain > 0.0) {
+    for (const linear::LocusPoint& p : l.points) {
+      if (!at_config || std::abs(std::log(p.gain / l.config_gain)) < std::abs(std::log(at_config->gain / l.config_gain))) at_config = &p;
+    }
+  }
+  if (at_config) {
+    for (const auto& z : at_config->eigenvalues) s << fmt::format("{} {}\n", z.real() / w_o, z.imag() / w_o);
+  }
   s << "EOD\n$zeta << EOD\n";
   for (const linear::LocusPoint& p : l.points) s << fmt::format("{} {}\n", p.gain, p.least_damping_ratio);
   s << "EOD\n";
@@ -41,7 +52,12 @@ std::string root_locus_script(const RootLocusAnalysis& a, const std::string& tit
   cmd << "set arrow 1 from 0, graph 0 to 0, graph 1 nohead lw 1.5 dt 2 lc rgb '#000000' front\n"
          "set label 1 'stability boundary (Re = 0)' at first 0, graph 0.96 offset 0.5,0 font ',10'\n"
          "set key top left font ',10'\n";
-  cmd << "plot $ev using 1:2:3 with points pt 7 ps 0.5 lc palette title 'eigenvalues'\n";
+  cmd << "plot $ev using 1:2:3 with points pt 7 ps 0.5 lc palette title 'eigenvalues'";
+  if (at_config) {
+    cmd << fmt::format(", $config using 1:2 with points pt 2 ps 2.2 lw 2 lc rgb '#000000' title 'at the config gain {:.4g}' noenhanced",
+                       at_config->gain);
+  }
+  cmd << "\n";
   cmd << "unset arrow 1\nunset label 1\nunset colorbox\n";
   cmd << fmt::format("set title \"Least-damped mode against {}\" noenhanced font ',12'\n", key);
   cmd << fmt::format("set xlabel '{} [{}]' noenhanced font ',12'\nset ylabel 'least damping ratio {{/Symbol z}}' font ',12'\n",

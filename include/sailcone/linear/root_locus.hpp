@@ -42,7 +42,7 @@ struct RootLocusOptions {
 
 struct LocusPoint {
   double gain = 0.0;                              ///< [gain unit]
-  Eigen::Vector3d n_L;                            ///< [-] the equilibrium at this gain
+  Eigen::Vector3d n_L = Eigen::Vector3d::Zero();  ///< [-] the equilibrium at this gain
   std::vector<std::complex<double>> eigenvalues;  ///< [1/s] of A, in `damp` order
   double least_damping_ratio = 0.0;               ///< [-] min over the modes of -cos(arg lambda)
   double spectral_abscissa = 0.0;                 ///< [1/s] largest Re(lambda)

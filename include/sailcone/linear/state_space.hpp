@@ -45,7 +45,7 @@ struct Signal {
 
 /// Where the model is taken.
 struct OperatingPoint {
-  Eigen::Vector3d n_L;     ///< [-] the equilibrium's sail normal in L
+  Eigen::Vector3d n_L = Eigen::Vector3d::UnitZ();  ///< [-] the equilibrium's sail normal in L
   double omega_n = 0.0;    ///< [rad/s] its inertial spin
   model::Branch branch;    ///< the one-sided branch of each signed term (kinks)
 };
@@ -61,9 +61,9 @@ struct StateSpace {
   std::vector<Signal> inputs;
   std::vector<Signal> outputs;
   std::string chart;        ///< "cone_clock" or "radial_along_track"
-  Eigen::Vector3d n_L;      ///< [-] the operating point's normal
-  Eigen::Vector3d e1_L;     ///< [-] the chart's first axis in L
-  Eigen::Vector3d e2_L;     ///< [-] the second, n x e1
+  Eigen::Vector3d n_L = Eigen::Vector3d::UnitZ();   ///< [-] the operating point's normal
+  Eigen::Vector3d e1_L = Eigen::Vector3d::UnitX();  ///< [-] the chart's first axis in L
+  Eigen::Vector3d e2_L = Eigen::Vector3d::UnitY();  ///< [-] the second, n x e1
   double omega_n = 0.0;     ///< [rad/s] the operating point's spin
   double orbit_rate = 0.0;  ///< [rad/s] omega_o, for frequencies per orbit
   bool spin_state = false;  ///< dw_n is a state (spin control on)
