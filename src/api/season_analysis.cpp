@@ -224,10 +224,8 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
     r.eclipse_fraction = g.eclipse_fraction;
     r.eclipse_entry = g.eclipse_entry;
     r.eclipse_exit = g.eclipse_exit;
-    sim::Plant plant = spec.plant;
-    plant.imperfections.sun_offset = model::place_sun(plant.orbit, g);
-    if (plant.orbit.density_profile && spec.c.design) {
-      plant.orbit.density_profile = model::density_profile_at(*spec.c.design, jd);
+    const sim::Plant plant = plant_at_date(spec, jd, i == 0 ? "from" : "to");
+    if (plant.orbit.density_profile) {
       r.activity = plant.orbit.density_profile->activity;
       r.density = plant.orbit.density_profile->mean;
     }
@@ -246,9 +244,9 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
       const double h_min = prev_found ? (jd - last_jd) / 32.0 : jd - last_jd;
       while (reached < jd - 1e-12 && h >= h_min * (1.0 - 1e-9)) {
         const double next = std::min(jd, reached + h);
-        sim::Plant pn = spec.plant;
-        pn.imperfections.sun_offset = model::place_sun(pn.orbit, model::season_geometry(mo, next, "to"));
-        const ForcedSystem sn(pn);
+        // Every intermediate date with its own sun and, with NRLMSISE-00, its own density: the
+        // response reached at `jd` is then the date's, however it was reached.
+        const ForcedSystem sn(plant_at_date(spec, next, "to"));
         PeriodicOrbit o = periodic::refine_periodic_orbit(sn, at, options.solver);
         ++steps;
         if (o.converged()) {

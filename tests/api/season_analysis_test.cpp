@@ -210,3 +210,49 @@ TEST(MissionGeometry, ANrlmsise00ProfileGivesEachDateItsOwnDensity) {
 
 }  // namespace
 }  // namespace sailcone
+
+namespace sailcone {
+namespace {
+
+TEST(MissionGeometry, AContinuedDateEqualsTheSameDateRunAlone) {
+  // Issue 32 item 1: with NRLMSISE-00 and a profile, the date reached by continuation from the
+  // previous one must be computed with its own activity and density (the substeps once kept
+  // the epoch's). The second date's response of a two-date sweep is solved again from scratch
+  // with that date's plant alone: the same response to 1e-8 deg; with the epoch's density
+  // instead, another one (so the check can fail).
+#ifdef SAILCONE_SANITIZED_TESTS
+  GTEST_SKIP() << "14 s in Release (NRLMSISE-00 along the orbit); the season's code paths run under the sanitizers in "
+                  "the other season tests";
+#endif
+  nlohmann::json j = load("season-fig8-dawn-dusk.json");
+  j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"profile", "predicted"}}}};
+  const config::SimulationSpec spec = config::parse_simulation(j, "season-msis");
+  SeasonOptions two;
+  two.from_jd = model::julian_date(2028, 1, 1);
+  two.to_jd = model::julian_date(2028, 3, 1);
+  two.step_days = 60.0;
+  const SeasonAnalysis a = season_sweep(spec, two);
+  ASSERT_EQ(a.records.size(), 2u);
+  const SeasonRecord& x = a.records.back();
+  ASSERT_TRUE(x.found);
+  ASSERT_TRUE(x.activity);
+  EXPECT_NE(a.records.front().density, x.density);  // the two dates' densities differ
+  const sim::Plant own = plant_at_date(spec, *two.to_jd, "to");
+  EXPECT_EQ(own.orbit.density_profile->mean, x.density);
+  auto stats = [&](const sim::Plant& p) {
+    const periodic::ForcedSystem sys(p);
+    const periodic::PeriodicOrbit o = periodic::refine_periodic_orbit(sys, x.orbit.nodes);
+    EXPECT_TRUE(o.converged());
+    return periodic::pointing_statistics(periodic::sample_response(sys, o, a.reference_L));
+  };
+  const periodic::PointingStatistics alone = stats(own);
+  EXPECT_NEAR(x.pointing_error_mean * deg, alone.mean * deg, 1e-8);
+  EXPECT_NEAR(x.pointing_error_peak_to_peak * deg, alone.peak_to_peak * deg, 1e-8);
+  sim::Plant epoch = own;
+  epoch.orbit.density_profile = spec.plant.orbit.density_profile;
+  const periodic::PointingStatistics wrong = stats(epoch);
+  EXPECT_GT(std::abs(wrong.peak_to_peak - alone.peak_to_peak) * deg, 1e-6);
+}
+
+}  // namespace
+}  // namespace sailcone
