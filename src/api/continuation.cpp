@@ -196,11 +196,20 @@ class Continuer {
     return t;
   }
 
-  std::optional<State> step(const State& from, const Eigen::VectorXd& t, double ds) const {
+  /// The arclength step ds along t, or with `pin` the step that lands on q = *pin, corrected
+  /// there at fixed q (the range's end is reached on it, never passed). A corrector iterate
+  /// outside the key's valid values (a gain below 0 just past an end at 0) is a failed step.
+  std::optional<State> step(const State& from, const Eigen::VectorXd& t, double ds,
+                            std::optional<double> pin = std::nullopt) const {
     const int n = static_cast<int>(t.size()) - 1;
-    const ForcedSystem sys(spec(from.q).plant);
-    const auto predicted = periodic::displace_nodes(sys, from.nodes, ds * t.head(n));
-    return correct(predicted, from.q + ds * t(n), &t, &from);
+    try {
+      const ForcedSystem sys(spec(from.q).plant);
+      const auto predicted = periodic::displace_nodes(sys, from.nodes, ds * t.head(n));
+      if (pin) return correct(predicted, *pin, nullptr, &from);
+      return correct(predicted, from.q + ds * t(n), &t, &from);
+    } catch (const std::invalid_argument&) {
+      return std::nullopt;
+    }
   }
 
   int dim_ = 4;
@@ -361,11 +370,15 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
       r.stop_reason = "reached the end";
       break;
     }
-    // Land on the end rather than pass it.
+    // Land on the end rather than pass it: a step that would reach it is corrected at q = 1.
     const int n = static_cast<int>(t.size()) - 1;
     double h = ds;
-    if (t(n) > 0.0 && cur->q + h * t(n) > 1.0) h = (1.0 - cur->q) / t(n);
-    std::optional<State> next = c.step(*cur, t, h);
+    std::optional<double> pin;
+    if (t(n) > 0.0 && cur->q + h * t(n) >= 1.0 - 1e-9) {
+      h = (1.0 - cur->q) / t(n);
+      pin = 1.0;
+    }
+    std::optional<State> next = c.step(*cur, t, h, pin);
     if (!next) {
       ds *= 0.5;
       if (ds < ds_min) {
@@ -375,9 +388,17 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
       }
       continue;
     }
-    if (next->q > 1.0 - 1e-4) {  // the arclength condition lands q near 1, not on it: pin it
+    if (!pin && next->q > 1.0 - 1e-4) {  // the arclength condition lands q near 1, not on it: pin it
       auto pinned = c.correct(next->nodes, 1.0, nullptr, &*next);
       if (pinned) next = pinned;
+    }
+    // A branch stays inside the range asked for: one that a fold turns back past the start,
+    // or that the corrector carries past the end, stops there (nothing outside is reported).
+    if (next->q < -1e-9 || next->q > 1.0 + 1e-9) {
+      r.stop_reason = fmt::format("the branch leaves the range [{}, {}] of {} (at {}): a fold turned it back",
+                                  std::min(options.from, options.to), std::max(options.from, options.to),
+                                  options.parameter, c.parameter(next->q));
+      break;
     }
     const Eigen::VectorXd t_next = c.tangent(*next, &t);
     // Bifurcations between cur and next.

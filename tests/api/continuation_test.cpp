@@ -118,6 +118,44 @@ TEST(Continuation, AHopfPointIsWhereAPlainSweepSeesTheMultipliersLeaveTheCircle)
   }
 }
 
+TEST(Continuation, ABranchEndsOnTheRangesEndAndNeverLeavesTheRange) {
+  // Issue 32 items 2 and 9: continuing to a key's end of range (a gain to 0, the sun offset to
+  // 0) once stepped past it (-6e-8: a bad-input refusal), and a branch in the potential gain
+  // from 1e-4 to 0 reported points and bifurcations up to 9e-4. Every point, and every
+  // bifurcation, is inside [min(from, to), max(from, to)], and a run that reaches the end
+  // finishes on it exactly.
+  struct Run {
+    nlohmann::json config;
+    std::string key;
+    double from, to;
+  };
+  const std::vector<Run> runs{{shipped_config("fig8-robust-sun-offset-spin-error.json"),
+                               "simulation.imperfections.sun_offset_deg", 10.0, 0.0},
+                              {misaligned_fig7(), "simulation.controls.damping_gain", 3e-3, 0.0},
+                              {misaligned_fig7(), "simulation.controls.potential_gain", 1e-4, 0.0}};
+  for (const Run& run : runs) {
+    ContinuationOptions o;
+    o.parameter = run.key;
+    o.from = run.from;
+    o.to = run.to;
+    o.max_points = 400;
+    const ContinuationResult r = continue_response(run.config, run.key, o);
+    ASSERT_FALSE(r.points.empty()) << run.key;
+    const double lo = std::min(run.from, run.to), hi = std::max(run.from, run.to);
+    for (const BranchPoint& p : r.points) {
+      EXPECT_GE(p.parameter, lo) << run.key;
+      EXPECT_LE(p.parameter, hi) << run.key;
+    }
+    for (const auto& b : r.bifurcations) {
+      EXPECT_GE(b.parameter, lo) << run.key << " " << b.type;
+      EXPECT_LE(b.parameter, hi) << run.key << " " << b.type;
+    }
+    if (r.stop_reason == "reached the end") {
+      EXPECT_EQ(r.points.back().parameter, run.to) << run.key;
+    }
+  }
+}
+
 TEST(Continuation, BadParametersAreRefusedNamingThem) {
   const nlohmann::json j = misaligned_fig7();
   ContinuationOptions o;
