@@ -324,8 +324,9 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
     po.from_simulation = !options.start_at_target;
     const PeriodicAnalysis a = periodic_responses(start_spec, po);
     if (a.responses.empty()) {
-      throw std::invalid_argument(fmt::format("{}: no periodic response to continue at {} = {}", origin, options.parameter,
-                                              options.from));
+      // An analysis result, not bad input: the config is valid, the engine finds no response.
+      throw std::runtime_error(fmt::format("{}: no periodic response to continue at {} = {}", origin, options.parameter,
+                                           options.from));
     }
     auto pick = a.responses.end();
     if (options.start_at_target) {

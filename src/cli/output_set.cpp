@@ -14,17 +14,30 @@ OutputSet::OutputSet(const std::string& dir, std::vector<const char*> files, con
 
 void OutputSet::open() {
   if (!active_) return;
+  std::error_code ec;
+  created_dir_ = !std::filesystem::exists(dir_, ec);
+  created_lock_ = !std::filesystem::exists(dir_ / output::DirectoryLock::file_name, ec);
   lock_.emplace(output::prepare_output_directory(dir_, "out"));
   output::refuse_existing_outputs(dir_, files_, ctx_.force);  // again, now that no one else writes
   output::begin_output_set(dir_);
 }
 
+OutputSet::~OutputSet() {
+  if (!lock_ || closed_) return;
+  lock_.reset();
+  std::error_code ec;
+  if (created_lock_) std::filesystem::remove(dir_ / output::DirectoryLock::file_name, ec);
+  if (created_dir_) std::filesystem::remove(dir_, ec);  // only when empty: a partial set stays to be seen
+}
+
 void OutputSet::close() const {
   if (active_) output::write_manifest(dir_, {files_.begin(), files_.end()}, ctx_.command);
+  closed_ = true;
 }
 
 void OutputSet::close(const std::vector<std::string>& written) const {
   if (active_) output::write_manifest(dir_, written, ctx_.command);
+  closed_ = true;
 }
 
 void write_json_and_csv(const std::filesystem::path& dir, std::string_view stem, const std::string& json_text,

@@ -58,15 +58,23 @@ Command add_periodic_command(CLI::App& app, RunContext& ctx) {
     const std::string text = output::document_text(doc, "periodic.json");
     if (set.active()) {
       write_json_and_csv(dir, "periodic", text, [&](std::ostream& csv) { output::write_periodic_csv(csv, r); });
-      const std::string title = plot_title(spec.c.description, a->file);
-      plot::write_periodic_plots(r, title, dir);
-      set.close();
+      if (r.responses.empty()) {
+        // Nothing to draw: the set is the document (which says what was lost) and its table.
+        set.close({"periodic.json", "periodic.csv"});
+      } else {
+        const std::string title = plot_title(spec.c.description, a->file);
+        plot::write_periodic_plots(r, title, dir);
+        set.close();
+      }
     }
     if (a->json) {
       out << text;
     } else {
       out << output::periodic_text(r);
-      if (!a->out_dir.empty()) out << fmt::format("wrote {}/periodic.json, periodic.csv, periodic_path.png/.svg, periodic_error.png/.svg\n", a->out_dir);
+      if (!a->out_dir.empty()) {
+        out << fmt::format("wrote {}/periodic.json, periodic.csv{}\n", a->out_dir,
+                           r.responses.empty() ? " (no response: no figures)" : ", periodic_path.png/.svg, periodic_error.png/.svg");
+      }
     }
     return r.responses.empty() ? exit_analysis_failure : exit_success;
   };

@@ -71,7 +71,8 @@ struct MinDampingResult {
 
 /// `config` is a simulate config (JSON), `origin` its name for messages. Throws
 /// std::invalid_argument for a bad option or config (naming it) or when no target response
-/// exists at the top gain; std::runtime_error when Newton fails there.
+/// exists at the top gain; std::runtime_error (an analysis result) when no periodic response
+/// exists there or Newton fails there.
 [[nodiscard]] MinDampingResult minimum_damping_gain(const nlohmann::json& config, const std::string& origin,
                                                     const MinDampingOptions& options);
 

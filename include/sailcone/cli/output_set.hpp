@@ -23,6 +23,11 @@ class OutputSet {
   OutputSet(const std::string& dir, std::vector<const char*> files, const RunContext& ctx);
   /// Creates and locks the directory, refuses again under the lock, begins the set.
   void open();
+  /// A set opened and never closed (a refusal or failure after open) leaves no trace it made:
+  /// the lock file it created, and the directory it created if that is empty.
+  ~OutputSet();
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
   /// The manifest of the files, with the command as run.
   void close() const;
   /// The manifest of `written` (when what was written depends on the input, as for a report).
@@ -35,6 +40,9 @@ class OutputSet {
   std::vector<const char*> files_;
   const RunContext& ctx_;
   bool active_;
+  bool created_dir_ = false;    ///< open() made the directory
+  bool created_lock_ = false;   ///< open() made the lock file
+  mutable bool closed_ = false; ///< a manifest was written
   std::optional<output::DirectoryLock> lock_;
 };
 
