@@ -274,7 +274,9 @@ nlohmann::json with_parameter(const nlohmann::json& config, const std::string& p
   std::string key, walked;
   std::vector<std::string> keys;
   while (std::getline(ss, key, '.')) keys.push_back(key);
-  if (keys.empty() || std::any_of(keys.begin(), keys.end(), [](const std::string& k) { return k.empty(); })) {
+  // getline drops a trailing empty key ("a.b." reads as a, b): the ends are checked as well.
+  if (keys.empty() || path.front() == '.' || path.back() == '.' ||
+      std::any_of(keys.begin(), keys.end(), [](const std::string& k) { return k.empty(); })) {
     throw std::invalid_argument(fmt::format("--parameter: '{}' is not a key path (keys joined by '.')", path));
   }
   for (std::size_t i = 0; i < keys.size(); ++i) {

@@ -144,8 +144,17 @@ SeasonOptions resolved_season_dates(const config::SimulationSpec& spec, const Se
   if (spec.c.design && spec.c.design->environment.atmosphere && !spec.c.design->environment.density_explicit) {
     const auto& sa = spec.c.design->environment.atmosphere->solar_activity;
     if (spec.c.design->environment.atmosphere->model == model::AtmosphereModel::nrlmsise00 && sa && sa->needs_date()) {
-      (void)sa->at(*r.from_jd, "from (environment.solar_activity.profile)");
-      (void)sa->at(*r.to_jd, "to (environment.solar_activity.profile)");
+      // The message leads with the field (`from`, `to`), which the command line names as its
+      // flag, and says which table it is checked against.
+      const auto covered = [&](double jd, std::string_view field) {
+        try {
+          (void)sa->at(jd, field);
+        } catch (const std::invalid_argument& e) {
+          throw std::invalid_argument(std::string(e.what()) + " (checked against environment.solar_activity.profile)");
+        }
+      };
+      covered(*r.from_jd, "from");
+      covered(*r.to_jd, "to");
     }
   }
   return r;

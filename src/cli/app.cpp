@@ -81,6 +81,18 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   }
   for (const Command& c : commands) {
     if (!*c.app) continue;
+    // A flag given an empty value ('--from ""', '--out ""') is a typo or a shell variable that
+    // was not set, never "not given": refuse it, naming the flag.
+    for (const CLI::Option* o : c.app->get_options()) {
+      if (o->count() == 0 || o->get_expected_min() == 0) continue;
+      for (const std::string& v : o->results()) {
+        if (v.find_first_not_of(" \t") == std::string::npos) {
+          err << "sailcone: error: " << (o->get_name().empty() ? o->get_name(true, true) : o->get_name())
+              << ": must not be empty, got \"" << v << "\"\n";
+          return exit_bad_input;
+        }
+      }
+    }
     try {
       return c.run(ctx, out, err);
     } catch (const std::invalid_argument& e) {

@@ -57,14 +57,21 @@ double parse_iso8601_utc(std::string_view text, std::string_view key) {
     minute = field(14, 2, 0, 59, "minute");
     if (s.size() > 16) {
       if (s[16] != ':' || s.size() < 19) fail("the seconds are not :ss");
-      const std::string rest(s.substr(17));
-      std::size_t used = 0;
-      try {
-        second = std::stod(rest, &used);
-      } catch (const std::exception&) {
-        fail("the seconds are not a number");
+      // ss or ss.fff: digits only (no sign, space, exponent or hexadecimal, which a general
+      // number reader would take).
+      const std::string_view rest = s.substr(17);
+      const std::size_t dot = rest.find('.');
+      const auto digits = [](std::string_view d) {
+        return !d.empty() && d.find_first_not_of("0123456789") == std::string_view::npos;
+      };
+      if (!digits(rest.substr(0, std::min(dot, rest.size()))) || rest.substr(0, std::min(dot, rest.size())).size() != 2 ||
+          (dot != std::string_view::npos && !digits(rest.substr(dot + 1)))) {
+        fail("the seconds are not ss or ss.fff");
       }
-      if (used != rest.size() || !(second >= 0.0 && second < 60.0)) fail("the seconds are not in [0, 60)");
+      const auto [p, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), second, std::chars_format::fixed);
+      if (ec != std::errc() || p != rest.data() + rest.size() || !(second >= 0.0 && second < 60.0)) {
+        fail("the seconds are not in [0, 60)");
+      }
     }
   }
   return julian_date(year, month, day, hour, minute, second);

@@ -29,11 +29,17 @@ void check_in(double v, double lo, double hi, std::string_view key, std::string_
   }
 }
 
+/// Input echoed in a message: at most 200 characters (a 1 MB line is not repeated whole).
+std::string quoted(std::string_view s) {
+  if (s.size() <= 200) return std::string(s);
+  return fmt::format("{}... ({} characters)", s.substr(0, 200), s.size());
+}
+
 double parse_number(std::string_view field, std::string_view key, std::size_t line) {
   double v = 0.0;
   const auto* end = field.data() + field.size();
   const auto r = std::from_chars(field.data(), end, v);
-  if (r.ec != std::errc{} || r.ptr != end) fail(key, fmt::format("line {}: not a number: \"{}\"", line, field));
+  if (r.ec != std::errc{} || r.ptr != end) fail(key, fmt::format("line {}: not a number: \"{}\"", line, quoted(field)));
   return v;
 }
 
@@ -76,6 +82,8 @@ SolarActivityProfile parse_solar_activity_profile(std::string_view text, std::st
   p.name = std::move(name);
   std::size_t line_no = 0;
   bool header = false;
+  // A spreadsheet's UTF-8 export starts with a byte-order mark: not part of the header.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   std::size_t pos = 0;
   while (pos <= text.size()) {
     const std::size_t nl = text.find('\n', pos);
@@ -93,7 +101,7 @@ SolarActivityProfile parse_solar_activity_profile(std::string_view text, std::st
     }
     if (!header) {
       if (line != "month,ap,f107,f107a") {
-        fail(key, fmt::format("line {}: the header must be \"month,ap,f107,f107a\", got \"{}\"", line_no, line));
+        fail(key, fmt::format("line {}: the header must be \"month,ap,f107,f107a\", got \"{}\"", line_no, quoted(line)));
       }
       header = true;
       continue;
@@ -103,7 +111,7 @@ SolarActivityProfile parse_solar_activity_profile(std::string_view text, std::st
     for (std::size_t i = 0; i < 4; ++i) {
       const std::size_t comma = rest.find(',');
       if ((comma == std::string_view::npos) != (i == 3)) {
-        fail(key, fmt::format("line {}: must have 4 fields (month,ap,f107,f107a), got \"{}\"", line_no, line));
+        fail(key, fmt::format("line {}: must have 4 fields (month,ap,f107,f107a), got \"{}\"", line_no, quoted(line)));
       }
       f[i] = trim(rest.substr(0, comma));
       rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
@@ -112,7 +120,7 @@ SolarActivityProfile parse_solar_activity_profile(std::string_view text, std::st
     int year = 0, month = 0;
     if (m.size() != 7 || m[4] != '-' || std::from_chars(m.data(), m.data() + 4, year).ec != std::errc{} ||
         std::from_chars(m.data() + 5, m.data() + 7, month).ec != std::errc{} || month < 1 || month > 12) {
-      fail(key, fmt::format("line {}: the month must be YYYY-MM, got \"{}\"", line_no, m));
+      fail(key, fmt::format("line {}: the month must be YYYY-MM, got \"{}\"", line_no, quoted(m)));
     }
     SolarActivityMonth row;
     row.jd = julian_date(year, month, 1);

@@ -204,7 +204,8 @@ TEST(MissionGeometry, ANrlmsise00ProfileGivesEachDateItsOwnDensity) {
     (void)resolved_season_dates(spec, o);
     ADD_FAILURE() << "a year past the table's end was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("to (environment.solar_activity.profile): the date 2042-06-01", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("to: the date 2042-06-01", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("environment.solar_activity.profile"), std::string::npos) << e.what();
   }
 }
 

@@ -239,6 +239,30 @@ TEST(BadInputCli, NonPhysicalUncertaintyBoxIsRefusedBeforeAnythingIsWritten) {
   }
 }
 
+TEST(BadInputCli, EmptyValuesAndMalformedKeyPathsAreRefused) {
+  // Issue 32 item 13: an empty value is not "not given", and a key path has no empty key.
+  const std::string season = std::string(SAILCONE_SOURCE_DIR) + "/analysis/season-fig8-dawn-dusk.json";
+  const std::string fig7 = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-potential-control.json";
+  const fs::path out = scratch() / "empty_values";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"season", season, "--from", "", "--out", out.string()}, "sailcone: error: --from: must not be empty, got \"\"\n"},
+      {{"season", season, "--to", " ", "--out", out.string()}, "sailcone: error: --to: must not be empty, got \" \"\n"},
+      {{"init", "case", "--out", ""}, "sailcone: error: --out: must not be empty, got \"\"\n"},
+      {{"continue", fig7, "--parameter", "simulation.controls.damping_gain.", "--from", "3e-3", "--to", "1e-3", "--out",
+        out.string()},
+       "sailcone: error: --parameter: 'simulation.controls.damping_gain.' is not a key path (keys joined by '.')\n"},
+      {{"season", season, "--from", "2027-03-20T00:00:0x1p3", "--out", out.string()},
+       "sailcone: error: --from: must be a UTC date YYYY-MM-DD or YYYY-MM-DDThh:mm[:ss][Z] (the seconds are not ss or "
+       "ss.fff), got \"2027-03-20T00:00:0x1p3\"\n"},
+  };
+  for (const auto& [args, says] : cases) {
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.code, 2) << args[0];
+    EXPECT_EQ(r.err, says);
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
 TEST(BadInputCli, MonteCarloFlagsWithoutMonteCarloAreRefused) {
   const std::string cfg = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig5-type-IA-acquisition.json";
   const fs::path out = scratch() / "mc_flags";

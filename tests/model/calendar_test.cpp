@@ -45,5 +45,16 @@ TEST(Calendar, DatesPrintBackAsTheyWereRead) {
   EXPECT_EQ(iso8601_utc(julian_date(2026, 12, 31, 23, 59, 59.7)), "2027-01-01T00:00:00Z");
 }
 
+TEST(Calendar, SecondsAreDigitsOnly) {
+  // Issue 32 item 13: the seconds once went through a general number reader, which takes a
+  // sign, a space, an exponent or hexadecimal.
+  for (const char* bad : {"2027-03-20T00:00:0x1p3", "2027-03-20T00:00: 1", "2027-03-20T00:00:1e1", "2027-03-20T00:00:+1",
+                          "2027-03-20T00:00:5.", "2027-03-20T00:00:05.x", "2027-03-20T00:00:60"}) {
+    EXPECT_THROW((void)parse_iso8601_utc(bad, "from"), std::invalid_argument) << bad;
+  }
+  EXPECT_DOUBLE_EQ(parse_iso8601_utc("2027-03-20T00:00:05.5Z", "from"), julian_date(2027, 3, 20, 0, 0, 5.5));
+  EXPECT_DOUBLE_EQ(parse_iso8601_utc("2027-03-20T00:00:59", "from"), julian_date(2027, 3, 20, 0, 0, 59.0));
+}
+
 }  // namespace
 }  // namespace sailcone::model

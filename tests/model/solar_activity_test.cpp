@@ -76,5 +76,20 @@ TEST(SolarActivity, UserTablesAreCheckedLineByLine) {
             "k: line 2: not a number: \"eighty\"");
 }
 
+TEST(SolarActivity, ASpreadsheetsByteOrderMarkIsAcceptedAndLongInputIsCut) {
+  // Issue 32 item 14.
+  const auto p = parse_solar_activity_profile("\xEF\xBB\xBFmonth,ap,f107,f107a\n2030-01,10,80,81\n2030-02,11,82,83\n",
+                                              "sheet.csv", "k");
+  EXPECT_EQ(p.months.size(), 2u);
+  const std::string huge(1 << 20, 'x');
+  try {
+    (void)parse_solar_activity_profile(huge, "x", "k");
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_LT(std::string(e.what()).size(), 400u);
+    EXPECT_NE(std::string(e.what()).find("(1048576 characters)"), std::string::npos) << std::string(e.what()).substr(0, 300);
+  }
+}
+
 }  // namespace
 }  // namespace sailcone::model
