@@ -1,5 +1,8 @@
 #include "sailcone/cli/app.hpp"
 
+#include <cerrno>
+#include <cstring>
+
 #include <algorithm>
 #include <iterator>
 #include <sstream>
@@ -37,6 +40,52 @@ std::string translate_fields(std::string_view message, const FieldFlags& flags) 
   }
   return s;
 }
+
+namespace {
+
+/// Forwards to a stream buffer and remembers the errno of the first write or flush that fails.
+class CheckedOutput : public std::streambuf {
+ public:
+  explicit CheckedOutput(std::streambuf* to) : to_(to) {}
+  [[nodiscard]] bool failed() const { return failed_; }
+  [[nodiscard]] int cause() const { return cause_; }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
+    errno = 0;
+    if (failed_ || traits_type::eq_int_type(to_->sputc(traits_type::to_char_type(c)), traits_type::eof())) {
+      fail();
+      return traits_type::eof();
+    }
+    return c;
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    errno = 0;
+    const std::streamsize put = failed_ ? 0 : to_->sputn(s, n);
+    if (put < n) fail();
+    return put;
+  }
+  int sync() override {
+    errno = 0;
+    if (failed_ || to_->pubsync() != 0) {
+      fail();
+      return -1;
+    }
+    return 0;
+  }
+
+ private:
+  void fail() {
+    if (!failed_) cause_ = errno;
+    failed_ = true;
+  }
+  std::streambuf* to_;
+  bool failed_ = false;
+  int cause_ = 0;
+};
+
+}  // namespace
 
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool validate_only) {
   RunContext ctx;
@@ -94,7 +143,19 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
       }
     }
     try {
-      return c.run(ctx, out, err);
+      // What goes to standard output must arrive: a full disk or a closed pipe behind it is an
+      // I/O failure (exit 3) with its cause, not a success. The first failed write's errno is
+      // kept (the stream only says that something failed, and later writes are no-ops).
+      CheckedOutput checked(out.rdbuf());
+      std::ostream checked_out(&checked);
+      const int status = c.run(ctx, checked_out, err);
+      checked_out.flush();
+      if (checked.failed()) {
+        err << "sailcone: I/O error: cannot write to standard output: "
+            << (checked.cause() != 0 ? std::strerror(checked.cause()) : "the write failed") << '\n';
+        return exit_io_failure;
+      }
+      return status;
     } catch (const std::invalid_argument& e) {
       err << "sailcone: error: " << translate_fields(e.what(), c.flags) << '\n';
       return exit_bad_input;

@@ -106,10 +106,16 @@ std::ostream& AtomicFile::stream() {
 
 void AtomicFile::commit() {
   if (out_.is_open()) {
+    errno = 0;
     out_.flush();
     const bool ok = static_cast<bool>(out_);
+    const int cause = errno;
     out_.close();
-    if (!ok) throw io_error(fmt::format("error writing '{}'", target_.string()));
+    // The cause (ENOSPC: a full disk, EIO, ...) is what the user can act on.
+    if (!ok) {
+      throw io_error(fmt::format("error writing '{}': {}", target_.string(),
+                                 cause != 0 ? std::strerror(cause) : "the write failed"));
+    }
   }
   // Make the data durable before the name points at it; a failed sync (a full or failing
   // disk) keeps the old file.

@@ -131,6 +131,38 @@ TEST(Outputs, FileNamesThatAreNotUtf8AreEscapedInEveryDocument) {
   fs::remove_all(dir);
 }
 
+TEST(Outputs, AStandardOutputThatCannotBeWrittenIsExitThreeWithItsCause) {
+  // Issue 32 item 8: `--json` (or any text) to /dev/full once exited 0. The real executable,
+  // each command that prints a document: exit 3 and the cause (ENOSPC) on standard error.
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const std::string fig7 = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-potential-control.json";
+  const fs::path err = fresh("devfull") / "stderr.txt";
+  const std::vector<std::string> commands{"params --json", "init case", "linearize '" + fig7 + "' --json",
+                                         "equilibria --spin -1.036 --json"};
+  for (const std::string& args : commands) {
+    const std::string cmd = std::string("'") + SAILCONE_CLI_PATH + "' " + args + " > /dev/full 2> '" + err.string() + "'";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << args;
+    EXPECT_EQ(WEXITSTATUS(status), 3) << args;
+    EXPECT_NE(slurp(err).find("cannot write to standard output: No space left on device"), std::string::npos)
+        << args << ": " << slurp(err);
+  }
+}
+
+TEST(Outputs, AStreamThatCannotBeWrittenSaysWhy) {
+  // A stream that fails the way a full disk does, through run() itself.
+  struct Full : std::streambuf {
+    int overflow(int) override {
+      errno = ENOSPC;
+      return traits_type::eof();
+    }
+  } full;
+  std::ostream out(&full);
+  std::ostringstream err;
+  EXPECT_EQ(run({"params", "--json"}, out, err), 3);
+  EXPECT_NE(err.str().find("No space left on device"), std::string::npos) << err.str();
+}
+
 TEST(Outputs, AFullDiskFailsTheRunWithoutAFinishedSetOrTemporaries) {
   // Issue 13 item 3: on a nearly full 1 MB tmpfs a truncated SVG was left under its final
   // name with exit 0. Needs root to mount a tmpfs; skipped where that is not allowed.
