@@ -116,6 +116,10 @@ SeasonRobust robust_at_date(const config::SimulationSpec& spec, double jd, const
     }
   } catch (const std::invalid_argument& e) {
     o.error = e.what();
+  } catch (const std::runtime_error& e) {
+    // An analysis failure at one point (the optimizer, a root not found) is that point's,
+    // recorded as its robust_error; the study goes on.
+    o.error = e.what();
   }
   return o;
 }

@@ -72,6 +72,11 @@ WorstCase worst_case(const UncertaintyBox& box, model::SunDirection sun, const E
       }
     }
   }
+  // A box with no dimension (`"sailcraft": {}`) is the nominal point itself; NLopt takes none.
+  if (d == 0) {
+    gcode = lcode = "not run: the box has no dimension";
+    return best;
+  }
   const std::vector<double> lo(d, 0.0), hi(d, 1.0);
   numeric::NloptOptimizer global(NLOPT_GN_DIRECT_L, static_cast<unsigned>(d));
   global.set_bounds(lo, hi);
@@ -79,7 +84,12 @@ WorstCase worst_case(const UncertaintyBox& box, model::SunDirection sun, const E
   const auto g = global.maximize(f, std::vector<double>(d, 0.5));
   gcode = g.code_text;
   std::vector<double> start = g.value > best.eval.violation ? g.x : best_u;
-  numeric::NloptOptimizer local(NLOPT_LN_BOBYQA, static_cast<unsigned>(d));
+  // DIRECT can return a point a rounding outside the unit cube (1.0000000000000002), which a
+  // local method refuses as a start (INVALID_ARGS): the cause of issue 32 item 10.
+  for (double& u : start) u = std::clamp(u, 0.0, 1.0);
+  // BOBYQA needs two dimensions at least (NLopt answers INVALID_ARGS for one); a single
+  // uncertain parameter is polished by COBYLA instead (Nelder-Mead fails from a bound in 1-D).
+  numeric::NloptOptimizer local(d >= 2 ? NLOPT_LN_BOBYQA : NLOPT_LN_COBYLA, static_cast<unsigned>(d));
   local.set_bounds(lo, hi);
   local.set_max_evaluations(opt.local_evaluations);
   local.set_relative_x_tolerance(1e-6);
@@ -155,7 +165,7 @@ RobustGainResult robust_min_gain(const UncertaintyBox& box, model::SunDirection 
   RobustGainResult r{};
   r.k_nominal = k_nominal;
   r.global_algorithm = "NLOPT_GN_DIRECT_L";
-  r.local_algorithm = "NLOPT_LN_BOBYQA";
+  r.local_algorithm = box.dimensions() >= 2 ? "NLOPT_LN_BOBYQA" : "NLOPT_LN_COBYLA";
   const std::array<double, 6> nominal = box.nominal_parameters();
   const double scale = model::Coefficients{nominal[0], nominal[1], nominal[2], nominal[3], nominal[4]}.torque_scale();
   const std::size_t d = box.dimensions();

@@ -62,6 +62,10 @@ RobustOutcome robust_at(const TradeSpec& spec, const DesignPoint& point, const m
     o.region_note = box.region_note;
   } catch (const std::invalid_argument& e) {
     o.error = e.what();
+  } catch (const std::runtime_error& e) {
+    // An analysis failure at one point (the optimizer, a root not found) is that point's,
+    // recorded as its robust_error; the study goes on.
+    o.error = e.what();
   }
   return o;
 }

@@ -125,6 +125,30 @@ TEST(PhysicalUncertainty, RobustGainOverTheInertiaBoxIsFound) {
   EXPECT_LE(r.worst[2], 2.0 * r.worst[3]);
 }
 
+TEST(PhysicalUncertainty, PlausibleOneDimensionalAndEmptyBoxesAnswer) {
+  // Issue 32 item 10: these once ended in NLopt's INVALID_ARGS: the global search's best point
+  // lay a rounding outside the unit cube (a start the local method refuses), a box of one
+  // dimension went to BOBYQA (two at least), and an empty group had no dimension at all.
+  const Case c = default_case();
+  control::TargetSpec s;
+  s.type = equilibria::EquilibriumType::iii_a_2;
+  s.beta = 0.524;
+  const auto t = control::resolve_target(c.coefficients, c.sun, s);
+  const double k_nominal = control::min_gain(c.coefficients, c.sun, t, 3e-3).k_min;
+  control::RobustGainOptions opt;
+  opt.pointing_tolerance = 5.0 * std::acos(-1.0) / 180.0;
+  for (const char* text : {R"({"sailcraft": {"sail_mass": {"relative": 0.5}}})",
+                           R"({"sailcraft": {"specular_fraction": {"min": 0, "max": 1}}})",
+                           R"({"environment": {"density": {"min": 1e-14, "max": 1e-12}}})", R"({"sailcraft": {}})",
+                           R"({"sailcraft": {"sail_mass": {"relative": 0.5}, "bus_mass": {"relative": 0.5}}})"}) {
+    const auto box = parse_uncertainty_box(json::parse(text), c, t.omega_n);
+    const auto r = control::robust_min_gain(box, c.sun, t.n_L, k_nominal, opt);
+    EXPECT_TRUE(r.found) << text;
+    EXPECT_LE(r.sampled_max_violation, 0.0) << text;  // 4000 independent samples confirm it
+    EXPECT_GE(r.k_robust, k_nominal) << text;
+  }
+}
+
 TEST(PhysicalUncertainty, SolarActivityMovesTheDensityThroughNrlmsise00) {
   const Case c = msis_case();
   const auto box = parse_uncertainty_box(json::parse(R"({"environment": {"solar_activity": {"min": "minimum", "max": "maximum"}}})"),
