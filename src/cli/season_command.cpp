@@ -81,8 +81,11 @@ Command add_season_command(CLI::App& app, RunContext& ctx) {
         throw std::invalid_argument("--uncertainty: the robust gain is the control target's; the config has no "
                                     "simulation.controls potential control (potential_gain > 0 and a target)");
       }
-      // read around the first date's case now, so that a bad box is refused before anything is written
-      (void)config::parse_uncertainty_box(*options.uncertainty, spec.c, spec.plant.controls.spin_setpoint);
+      // A bad box is refused before anything is written; whether it contains the case's own
+      // values is checked at each date, around that date's activity and density (a date whose
+      // value lies outside gets its robust_error).
+      (void)config::parse_uncertainty_box(*options.uncertainty, spec.c, spec.plant.controls.spin_setpoint,
+                                          config::NominalCheck::skipped);
     }
     options = resolved_season_dates(spec, options);
     (void)periodic::ForcedSystem(plant_at_date(spec, *options.from_jd, "from"));

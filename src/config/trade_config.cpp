@@ -396,11 +396,13 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
       fail("trade.uncertainty.pointing_tolerance_deg", "required key is missing (must be in (0, 180) [deg])");
     }
     rs.pointing_tolerance = tol_deg * constants::rad_per_deg;
-    // The box is read around the base design now, so that a bad one is refused before anything runs.
-    // (The spin's nominal is each point's target spin, unknown here: its key is checked per point.)
+    // The box is read around the base design now, so that a bad one is refused before anything
+    // runs; whether it contains the design's own values is checked at each point, around that
+    // point's design (a swept key's base value is not used anywhere). The spin's nominal is each
+    // point's target spin, unknown here.
     json without_spin = box;
     if (without_spin.is_object()) without_spin.erase("spin");
-    (void)parse_uncertainty_box(without_spin, tc.base, tc.base.coefficients.orbit_rate);
+    (void)parse_uncertainty_box(without_spin, tc.base, tc.base.coefficients.orbit_rate, NominalCheck::skipped);
     rs.box_at = [box](const Case& c, double spin) { return parse_uncertainty_box(box, c, spin); };
     spec.robust = std::move(rs);
   }

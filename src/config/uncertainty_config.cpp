@@ -47,7 +47,8 @@ namespace {
 
 /// The coefficient keys of `j`; with `physical_too` the keys "sailcraft" and "environment" are
 /// left for the physical parser.
-control::ParameterBox parse_coefficient_keys(const json& j, const std::array<double, 6>& nominal, bool physical_too) {
+control::ParameterBox parse_coefficient_keys(const json& j, const std::array<double, 6>& nominal, bool physical_too,
+                                             bool check_nominal = true) {
   if (!j.is_object()) throw std::invalid_argument(fmt::format("uncertainty: must be a JSON object, got {}", json_type_name(j)));
   std::vector<std::string_view> names(control::uncertain_parameter_names.begin(), control::uncertain_parameter_names.end());
   std::vector<std::string_view> valid = names;
@@ -90,7 +91,7 @@ control::ParameterBox parse_coefficient_keys(const json& j, const std::array<dou
     if (!(box.lower[i] <= box.upper[i])) {
       fail_at(key, fmt::format("min must be <= max, got [{}, {}] {}", box.lower[i], box.upper[i], unit));
     }
-    if (!(box.lower[i] <= nominal[i] && nominal[i] <= box.upper[i])) {
+    if (check_nominal && !(box.lower[i] <= nominal[i] && nominal[i] <= box.upper[i])) {
       fail_at(key, fmt::format("the box [{}, {}] {} must contain the nominal value {}", box.lower[i], box.upper[i], unit, nominal[i]));
     }
     const bool positive = i >= 2 && i <= 4;
@@ -148,7 +149,8 @@ std::string physical_range_text(const PhysicalKey& k) {
 }
 
 /// {"relative": r} or {"min": a, "max": b} around `nominal`, checked against the key's range.
-std::pair<double, double> interval(const json& value, const std::string& path, double nominal, const PhysicalKey& k) {
+std::pair<double, double> interval(const json& value, const std::string& path, double nominal, const PhysicalKey& k,
+                                   bool check_nominal) {
   if (!value.is_object()) fail_at(path, fmt::format("must be an object with \"relative\", or \"min\" and \"max\", got {}", json_type_name(value)));
   check_object_keys(value, "uncertainty." + path, {"relative", "min", "max"});
   double a = 0.0, b = 0.0;
@@ -165,7 +167,7 @@ std::pair<double, double> interval(const json& value, const std::string& path, d
   }
   const std::string u = k.unit.empty() ? "" : fmt::format(" {}", k.unit);
   if (!(a <= b)) fail_at(path, fmt::format("min must be <= max, got [{}, {}]{}", a, b, u));
-  if (!(a <= nominal && nominal <= b)) {
+  if (check_nominal && !(a <= nominal && nominal <= b)) {
     fail_at(path, fmt::format("the box [{}, {}]{} must contain the nominal value {}", a, b, u, nominal));
   }
   const bool low_ok = k.lo_inclusive ? a >= k.lo : a > k.lo;
@@ -188,12 +190,13 @@ model::SolarActivity activity_on_path(double x, double lo, const model::SolarAct
 
 }  // namespace
 
-control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, double spin) {
+control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, double spin, NominalCheck check) {
+  const bool check_nominal = check == NominalCheck::required;
   const model::Coefficients& q = c.coefficients;
   const std::array<double, 6> nominal{q.tau_am, q.tau_sm, q.inertia_normal, q.inertia_transverse, q.orbit_rate, spin};
   if (!j.is_object()) throw std::invalid_argument(fmt::format("uncertainty: must be a JSON object, got {}", json_type_name(j)));
   const bool physical = j.contains("sailcraft") || j.contains("environment");
-  const control::ParameterBox coef = parse_coefficient_keys(j, nominal, true);
+  const control::ParameterBox coef = parse_coefficient_keys(j, nominal, true, check_nominal);
   if (!physical) return control::coefficient_box(coef);
   if (!c.design) {
     throw std::invalid_argument(fmt::format(
@@ -225,7 +228,7 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
     const auto sec = j.find(pk.section);
     if (sec == j.end() || !sec->contains(pk.name)) continue;
     const std::string path = fmt::format("{}.{}", pk.section, pk.name);
-    const auto [a, b] = interval(sec->at(pk.name), path, nominal_physical[i], pk);
+    const auto [a, b] = interval(sec->at(pk.name), path, nominal_physical[i], pk, check_nominal);
     box.names.push_back(path);
     box.units.emplace_back(pk.unit);
     box.nominal.push_back(nominal_physical[i]);
@@ -248,7 +251,7 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
     const json& v = env->at("solar_activity");
     if (!v.is_object()) fail_at(path, fmt::format("must be an object {{\"min\", \"max\"}}, got {}", json_type_name(v)));
     check_object_keys(v, "uncertainty." + path, {"min", "max"});
-    const model::SolarActivity nom = be.atmosphere->nrlmsise->activity;
+    model::SolarActivity nom = be.atmosphere->nrlmsise->activity;
     auto end_of = [&](std::string_view which) {
       const auto it = v.find(which);
       if (it == v.end()) fail_at(path + "." + std::string(which), "required key is missing (a level or an F10.7 [sfu])");
@@ -271,6 +274,12 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
       return model::SolarActivity{f, f, nom.ap};
     };
     const model::SolarActivity lo = end_of("min"), hi = end_of("max");
+    if (!(lo.f107 <= hi.f107)) {
+      fail_at(path, fmt::format("min must be <= max, got [{}, {}] sfu (F10.7)", lo.f107, hi.f107));
+    }
+    // Checked once for many cases: the path lo -> nominal -> hi is built through a nominal
+    // inside the box (the result is not used; each case reads the box around its own).
+    if (!check_nominal) nom.f107 = std::clamp(nom.f107, lo.f107, hi.f107);
     if (!(lo.f107 <= nom.f107 && nom.f107 <= hi.f107)) {
       fail_at(path, fmt::format("the box [{}, {}] sfu (F10.7) must contain the nominal activity's {} sfu", lo.f107,
                                 hi.f107, nom.f107));
@@ -366,7 +375,9 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
                         "sampling run over its intersection with I_n <= 2 I_T";
     }
   }
-  if (!box.to_parameters(box.nominal)) fail_at("sailcraft", "the nominal point is not a rigid body (I_n > 2 I_T)");
+  if (check_nominal && !box.to_parameters(box.nominal)) {
+    fail_at("sailcraft", "the nominal point is not a rigid body (I_n > 2 I_T)");
+  }
   return box;
 }
 

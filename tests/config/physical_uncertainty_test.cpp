@@ -149,6 +149,27 @@ TEST(PhysicalUncertainty, PlausibleOneDimensionalAndEmptyBoxesAnswer) {
   }
 }
 
+TEST(PhysicalUncertainty, ABoxReadForManyCasesChecksItsNominalWhereItIsUsed) {
+  // Issue 32 item 3: a season's box was checked against the epoch's activity only, a trade's
+  // against the base design's value of a swept key. Read once with NominalCheck::skipped, an
+  // absolute box that does not hold this case's value passes (each date or point checks its own);
+  // a structural fault is still refused; read for one case, the nominal must be inside.
+  const Case c = msis_case();  // mean activity: F10.7 = 140 sfu
+  const json low = json::parse(R"({"environment": {"solar_activity": {"min": 60, "max": 100}},
+                                   "sailcraft": {"cm_offset": {"min": 0.2, "max": 0.3}}})");
+  EXPECT_NO_THROW((void)parse_uncertainty_box(low, c, paper_spin, NominalCheck::skipped));
+  try {
+    (void)parse_uncertainty_box(low, c, paper_spin);
+    FAIL() << "a box without the case's value was accepted for that case";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("must contain the nominal"), std::string::npos) << e.what();
+  }
+  const json reversed = json::parse(R"({"environment": {"solar_activity": {"min": 150, "max": 100}}})");
+  EXPECT_THROW((void)parse_uncertainty_box(reversed, c, paper_spin, NominalCheck::skipped), std::invalid_argument);
+  const json unphysical = json::parse(R"({"sailcraft": {"sail_mass": {"min": -1, "max": 2}}})");
+  EXPECT_THROW((void)parse_uncertainty_box(unphysical, c, paper_spin, NominalCheck::skipped), std::invalid_argument);
+}
+
 TEST(PhysicalUncertainty, SolarActivityMovesTheDensityThroughNrlmsise00) {
   const Case c = msis_case();
   const auto box = parse_uncertainty_box(json::parse(R"({"environment": {"solar_activity": {"min": "minimum", "max": "maximum"}}})"),

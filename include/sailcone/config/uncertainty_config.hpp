@@ -36,10 +36,16 @@ namespace sailcone::config {
 [[nodiscard]] control::ParameterBox load_uncertainty_file(const std::string& path,
                                                           const std::array<double, 6>& nominal);
 
+/// Whether an absolute box must contain the case's own value. `skipped` checks everything else
+/// (keys, ranges, physical bodies): for a box read once and used around many cases (each season
+/// date, each trade point), each of which checks its own nominal where the box is used.
+enum class NominalCheck { required, skipped };
+
 /// Any mix, around case `c` with the commanded spin `spin` [rad/s]. Physical keys need the
 /// case's physical form; a box that holds a non-physical body (a mass <= 0, f_s outside
 /// [0, 1], C_D outside [0, 10], an activity outside the model's range) is refused.
-[[nodiscard]] control::UncertaintyBox parse_uncertainty_box(const nlohmann::json& j, const Case& c, double spin);
+[[nodiscard]] control::UncertaintyBox parse_uncertainty_box(const nlohmann::json& j, const Case& c, double spin,
+                                                            NominalCheck nominal = NominalCheck::required);
 [[nodiscard]] control::UncertaintyBox load_uncertainty_box(const std::string& path, const Case& c, double spin);
 
 }  // namespace sailcone::config
