@@ -48,7 +48,16 @@ class Continuer {
     if (chord) {
       if (auto s = chord_correct(nodes, q, tangent, *chord)) return s;
     }
-    return newton_correct(std::move(nodes), q, tangent);
+    if (!varying_drag_) return newton_correct(std::move(nodes), q, tangent, opt_.solver);
+    // The NRLMSISE-00 density along the orbit is a tabulated profile: the integration's error
+    // floor sits near the matching tolerance, and a Newton evaluated at the options' own
+    // tolerances can stall just above it. Once that fails, the integrator goes to 1/10 of them,
+    // as the periodic engine does near convergence.
+    if (auto s = newton_correct(nodes, q, tangent, opt_.solver)) return s;
+    periodic::PeriodicOptions tight = opt_.solver;
+    tight.relative_tolerance = std::max(1e-14, 0.1 * tight.relative_tolerance);
+    tight.absolute_tolerance = std::max(1e-16, 0.1 * tight.absolute_tolerance);
+    return newton_correct(std::move(nodes), q, tangent, tight);
   }
 
   /// The corrector with the previous point's Jacobian, factorized once: each iteration costs
@@ -125,19 +134,20 @@ class Continuer {
     return std::nullopt;
   }
 
-  std::optional<State> newton_correct(std::vector<ReducedState> nodes, double q, const Eigen::VectorXd* tangent) const {
+  std::optional<State> newton_correct(std::vector<ReducedState> nodes, double q, const Eigen::VectorXd* tangent,
+                                      const periodic::PeriodicOptions& solver) const {
     const double q_pred = q;
     const int n = static_cast<int>(nodes.size()) * dim_;
     Eigen::VectorXd moved = Eigen::VectorXd::Zero(n);  // displacement from the prediction
     for (int it = 0; it < 10; ++it) {
       const auto s = spec(q);
       const ForcedSystem sys(s.plant);
-      const auto e = periodic::shooting_equations(sys, nodes, opt_.solver, true);
+      const auto e = periodic::shooting_equations(sys, nodes, solver, true);
       if (!e.finite) return std::nullopt;
       const Eigen::VectorXd jq = parameter_derivative(nodes, q, e.residual);
       const double res = e.residual.lpNorm<Eigen::Infinity>();
-      if (res <= opt_.solver.tolerance) {
-        State st{nodes, q, periodic::orbit_at(sys, nodes, e, opt_.solver), e.jacobian, jq};
+      if (res <= solver.tolerance) {
+        State st{nodes, q, periodic::orbit_at(sys, nodes, e, solver), e.jacobian, jq};
         return st;
       }
       Eigen::VectorXd delta;
@@ -213,6 +223,7 @@ class Continuer {
   }
 
   int dim_ = 4;
+  bool varying_drag_ = false;  ///< NRLMSISE-00's density profile along the orbit
 
  private:
   const nlohmann::json& config_;
@@ -307,6 +318,7 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
   {
     const ForcedSystem sys(start_spec.plant);  // refuses a tilt or an asymmetric body
     c.dim_ = periodic::shooting_dimension(sys);
+    c.varying_drag_ = start_spec.plant.orbit.varying_drag();
     r.autonomous = sys.autonomous();
   }
   std::optional<State> cur;

@@ -156,6 +156,37 @@ TEST(Continuation, ABranchEndsOnTheRangesEndAndNeverLeavesTheRange) {
   }
 }
 
+TEST(Continuation, AnNrlmsise00CaseContinuesFromItsResponse) {
+  // Issue 32 item 11: Fig. 7's design at mean activity with NRLMSISE-00's density along the
+  // orbit failed with "Newton failed at the start of the branch" where `periodic` found the
+  // response: a Newton at the options' own integrator tolerances stalls just above the matching
+  // tolerance on the tabulated density profile. Started from that response (found here by the
+  // periodic engine from the target equilibrium), the branch in k_d reaches its end.
+#ifdef SAILCONE_SANITIZED_TESTS
+  GTEST_SKIP() << "8 s in Release (NRLMSISE-00 along the orbit); the corrector's code paths run under the sanitizers in "
+                  "the other continuation tests";
+#endif
+  nlohmann::json j = shipped_config("fig7-potential-control.json");
+  j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"level", "mean"}}}, {"solar_pressure", 4.56e-6}};
+  const config::SimulationSpec spec = config::parse_simulation(j, "fig7-msis");
+  ASSERT_TRUE(spec.plant.orbit.varying_drag());
+  const periodic::ForcedSystem sys(spec.plant);
+  const periodic::PeriodicOrbit start =
+      periodic::refine_periodic_orbit(sys, {{spec.plant.controls.target_L, Eigen::Vector3d::Zero(), -1.036 * sys.coefficients().orbit_rate}});
+  ASSERT_TRUE(start.converged());
+  ContinuationOptions o;
+  o.parameter = "simulation.controls.damping_gain";
+  o.from = 3e-3;
+  o.to = 2e-3;
+  o.start_nodes = start.nodes;
+  const ContinuationResult r = continue_response(j, "fig7-msis", o);
+  EXPECT_EQ(r.start, "the given response");
+  EXPECT_EQ(r.stop_reason, "reached the end");
+  ASSERT_GE(r.points.size(), 2u);
+  EXPECT_EQ(r.points.back().parameter, 2e-3);
+  for (const BranchPoint& p : r.points) EXPECT_FALSE(p.orbit.multipliers.empty());
+}
+
 TEST(Continuation, BadParametersAreRefusedNamingThem) {
   const nlohmann::json j = misaligned_fig7();
   ContinuationOptions o;
