@@ -63,7 +63,7 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
       if (!options.resume) {
         output::refuse_existing_outputs(dir, trade_output_names(), options.force, "`resume` to continue the study");
       }
-      output::begin_output_set(dir);  // no manifest while the set is being written
+      output::begin_output_set(dir, options.force);  // no manifest while the set is being written
       journal.emplace(dir, tc.config_hash, r.total, options.resume, options.force);
     } catch (...) {
       setup_error = std::current_exception();

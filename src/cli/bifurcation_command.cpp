@@ -79,7 +79,7 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
     if (ctx.validate_only) return exit_success;
     const output::DirectoryLock lock = output::prepare_output_directory(dir, "out");
     output::refuse_existing_outputs(dir, outputs, ctx.force);  // again, now that no one else writes
-    output::begin_output_set(dir);
+    output::begin_output_set(dir, ctx.force);
     const BifurcationResult r = bifurcation(k, options);
     output::require_free_space(dir, output::estimate_bifurcation_document_bytes(k, r) + 2'000'000,
                                "bifurcation.json with its two figures");

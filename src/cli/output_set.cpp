@@ -19,7 +19,7 @@ void OutputSet::open() {
   created_lock_ = !std::filesystem::exists(dir_ / output::DirectoryLock::file_name, ec);
   lock_.emplace(output::prepare_output_directory(dir_, "out"));
   output::refuse_existing_outputs(dir_, files_, ctx_.force);  // again, now that no one else writes
-  output::begin_output_set(dir_);
+  output::begin_output_set(dir_, ctx_.force);
 }
 
 OutputSet::~OutputSet() {

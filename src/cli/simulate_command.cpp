@@ -48,7 +48,7 @@ int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& 
   if (ctx.validate_only) return exit_success;
   const output::DirectoryLock lock = output::prepare_output_directory(dir, "out");
   output::refuse_existing_outputs(dir, outputs, ctx.force);  // again, now that no one else writes
-  output::begin_output_set(dir);
+  output::begin_output_set(dir, ctx.force);
   options.progress = progress_bar(err);
   const MonteCarloRun r = monte_carlo(spec, options);
   output::write_file_atomically(dir / "monte_carlo.json", output::document_text(output::monte_carlo_document(spec, r), "monte_carlo.json"));
@@ -78,7 +78,7 @@ int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out
   (void)check_simulation_cost(spec);  // a run of hours is refused before anything is written
   const output::DirectoryLock lock = output::prepare_output_directory(dir, "out");
   output::refuse_existing_outputs(dir, outputs, ctx.force);  // again, now that no one else writes
-  output::begin_output_set(dir);
+  output::begin_output_set(dir, ctx.force);
   const SimulationResult r = simulate(spec);
   spec.metrics = r.metrics_options;  // the documents state the reference actually used
   {

@@ -1,5 +1,10 @@
 #include "sailcone/output/manifest.hpp"
 
+#include <algorithm>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
 #include <fmt/format.h>
 
 #include "sailcone/output/atomic_file.hpp"
@@ -12,13 +17,53 @@ namespace sailcone::output {
 
 namespace fs = std::filesystem;
 
-void begin_output_set(const fs::path& dir) {
+namespace {
+
+constexpr const char* previous_name = ".manifest.previous.json";
+
+/// A name a manifest lists: a relative path inside the directory (a report's trade/...).
+bool inside(const fs::path& rel) {
+  return !rel.empty() && !rel.is_absolute() &&
+         std::none_of(rel.begin(), rel.end(), [](const fs::path& part) { return part == ".." || part == "."; });
+}
+
+}  // namespace
+
+void begin_output_set(const fs::path& dir, bool replacing) {
   std::error_code ec;
+  // A set kept aside by a run that did not finish is never applied to another.
+  fs::remove(dir / previous_name, ec);
+  if (replacing && fs::exists(dir / manifest_name, ec)) {
+    fs::rename(dir / manifest_name, dir / previous_name, ec);
+    if (ec) throw io_error(fmt::format("cannot set the old '{}' aside: {}", (dir / manifest_name).string(), ec.message()));
+    return;
+  }
   fs::remove(dir / manifest_name, ec);
   if (ec) throw io_error(fmt::format("cannot remove the old '{}': {}", (dir / manifest_name).string(), ec.message()));
 }
 
 void write_manifest(const fs::path& dir, const std::vector<std::string>& files, const std::vector<std::string>& command) {
+  std::error_code ec;
+  if (fs::exists(dir / previous_name, ec)) {
+    std::ifstream in(dir / previous_name);
+    const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
+    in.close();
+    if (old.is_object() && old.contains("files") && old["files"].is_array()) {
+      for (const auto& f : old["files"]) {
+        if (!f.is_object() || !f.contains("file") || !f["file"].is_string()) continue;
+        const std::string name = f["file"].get<std::string>();
+        const fs::path rel(name);
+        if (!inside(rel) || std::find(files.begin(), files.end(), name) != files.end()) continue;
+        fs::remove(dir / rel, ec);
+        if (ec) throw io_error(fmt::format("cannot remove the previous run's '{}': {}", (dir / rel).string(), ec.message()));
+        // A folder of the previous set goes when it is left empty.
+        for (fs::path d = rel.parent_path(); !d.empty(); d = d.parent_path()) {
+          if (!fs::remove(dir / d, ec)) break;
+        }
+      }
+    }
+    fs::remove(dir / previous_name, ec);
+  }
   ojson j = document_header("sailcone.manifest");
   ojson args = ojson::array();
   for (const std::string& a : command) args.push_back(utf8_text(a));  // arguments are bytes

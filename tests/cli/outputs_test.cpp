@@ -163,6 +163,27 @@ TEST(Outputs, AStreamThatCannotBeWrittenSaysWhy) {
   EXPECT_NE(err.str().find("No space left on device"), std::string::npos) << err.str();
 }
 
+TEST(Outputs, ForceWithFewerOutputsLeavesNoFileOfThePreviousSet) {
+  // Issue 32 item 5: --force once kept the previous run's files that the new run does not
+  // write (none in the new manifest: a mixed set). linearize writes bode.png/.svg only for a
+  // stable primary equilibrium: Fig. 7's target has them, the unstable III.A.1- not.
+  const fs::path dir = fresh("force_fewer");
+  const std::string cfg = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-potential-control.json";
+  std::ostringstream out, err;
+  ASSERT_EQ(run({"linearize", cfg, "--out", dir.string()}, out, err), 0) << err.str();
+  ASSERT_TRUE(fs::exists(dir / "bode.png"));
+  std::ofstream(dir / "notes.txt") << "not a sailcone output";
+  ASSERT_EQ(run({"linearize", cfg, "--target", "III.A.1-", "--out", dir.string(), "--force"}, out, err), 0) << err.str();
+  EXPECT_FALSE(fs::exists(dir / "bode.png"));
+  EXPECT_FALSE(fs::exists(dir / "bode.svg"));
+  EXPECT_TRUE(fs::exists(dir / "linear.mat"));
+  EXPECT_TRUE(fs::exists(dir / "notes.txt"));  // not the previous set's: untouched
+  EXPECT_FALSE(fs::exists(dir / ".manifest.previous.json"));
+  const auto manifest = nlohmann::json::parse(slurp(dir / "manifest.json"));
+  EXPECT_EQ(manifest["files"].size(), 3u);
+  fs::remove_all(dir);
+}
+
 TEST(Outputs, AFullDiskFailsTheRunWithoutAFinishedSetOrTemporaries) {
   // Issue 13 item 3: on a nearly full 1 MB tmpfs a truncated SVG was left under its final
   // name with exit 0. Needs root to mount a tmpfs; skipped where that is not allowed.

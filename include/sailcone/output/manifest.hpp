@@ -14,9 +14,13 @@ namespace sailcone::output {
 inline constexpr const char* manifest_name = "manifest.json";
 
 /// Removes DIR/manifest.json (before a run writes its first file); throws io_error if it cannot.
-void begin_output_set(const std::filesystem::path& dir);
+/// `replacing` (--force): the old manifest is kept aside as DIR/.manifest.previous.json, so that
+/// write_manifest can remove what the previous set listed and this run did not write again.
+void begin_output_set(const std::filesystem::path& dir, bool replacing = false);
 
-/// Writes DIR/manifest.json for `files` (names in DIR, each must exist), atomically.
+/// Writes DIR/manifest.json for `files` (names in DIR, each must exist), atomically; first, with
+/// a previous set kept aside, removes its files that `files` does not name (a set is never a
+/// mix of two runs).
 void write_manifest(const std::filesystem::path& dir, const std::vector<std::string>& files,
                     const std::vector<std::string>& command);
 
