@@ -112,13 +112,39 @@ double response_raise_rate(const model::Design& d, const sim::Plant& plant,
   const double p_semi = a * (1.0 - e * e);
   const double h = std::sqrt(d.orbit.gravitational_parameter * p_semi);
   const Eigen::Vector3d s_A = model::sun_A(o, plant.imperfections.sun_offset);
+  // Each uniform sample stands for the cell of time around it. The solar force is off in the
+  // shadow: a cell that the shadow's entry or exit cuts counts its sunlit part only, the
+  // boundary located by bisection, so the sunlit time is exact (a plain sample count put
+  // 0.18889 of an orbit in the shadow where the cylinder gives 0.18948).
+  const double dt = samples.size() > 1 ? samples[1].t - samples[0].t : 0.0;
+  auto dark = [&](double t) {
+    const model::OrbitPoint p = model::orbit_point(o, w_o * t, w_o);
+    return model::in_shadow(o, p, model::sun_L(s_A, p.latitude_argument));
+  };
+  auto sunlit_fraction = [&](double t) {
+    const double a0 = t - 0.5 * dt, a1 = t + 0.5 * dt;
+    const bool d0 = dark(a0), dm = dark(t), d1 = dark(a1);
+    if (d0 == dm && dm == d1) return dm ? 0.0 : 1.0;
+    // One boundary in the half cell where the indicator changes (the shadow arc is far longer
+    // than a cell).
+    double lo = d0 != dm ? a0 : t, hi = d0 != dm ? t : a1;
+    const bool d_lo = dark(lo);
+    for (int k = 0; k < 60; ++k) {
+      const double m = 0.5 * (lo + hi);
+      (dark(m) == d_lo ? lo : hi) = m;
+    }
+    const double cut = 0.5 * (lo + hi);
+    // Sunlit: the part of the cell on the lit side of the cut.
+    return d_lo ? (a1 - cut) / dt : (cut - a0) / dt;
+  };
   double sum = 0.0;
   for (const ResponseSample& x : samples) {
     const model::OrbitPoint pt = model::orbit_point(o, w_o * x.t, w_o);
     const Eigen::Vector3d s_L = model::sun_L(s_A, pt.latitude_argument);
     Eigen::Vector3d f = Eigen::Vector3d::Zero();
-    if (!model::in_shadow(o, pt, s_L)) {
-      f += model::solar_force_L(x.n_L, s_L, in.solar_pressure, in.sail_area, in.specular_fraction);
+    const double lit = !o.shadow ? 1.0 : (dt > 0.0 ? sunlit_fraction(x.t) : (model::in_shadow(o, pt, s_L) ? 0.0 : 1.0));
+    if (lit > 0.0) {
+      f += lit * model::solar_force_L(x.n_L, s_L, in.solar_pressure, in.sail_area, in.specular_fraction);
     }
     // Drag: -1/2 rho C_D v^2 A |v.n| v_hat, with rho v^2 scaled along the orbit as tau_am is.
     const double q = 0.5 * in.density * in.drag_coefficient * in.speed * in.speed * in.sail_area * pt.aero_scale;

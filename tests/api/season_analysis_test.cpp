@@ -148,6 +148,33 @@ TEST(MissionGeometry, RaiseRateOfAFixedAttitudeIsGaussAlongTrack) {
   EXPECT_NEAR(periodic::response_raise_rate(*spec.c.design, plant, samples), e.delta_a_per_day / 1e3, 1e-12 * std::abs(e.delta_a_per_day));
 }
 
+TEST(MissionGeometry, TheRaiseRateCountsTheSunlitTimeExactly) {
+  // The audit of issue 32: 360 samples once put 0.18889 of an orbit in the shadow against the
+  // cylinder's 0.18948 (0.08 % on eclipse dates). With the cells cut at the shadow's entry and
+  // exit, 360 samples of a fixed attitude give the rate of 400 000 samples to 1e-5 (the cut cells
+  // and the drag kink leave O(dt^2), 2.5e-6 here; the uncut count was off by 7.4e-4).
+  const config::SimulationSpec spec = config::parse_simulation(load("fig8-robust-sun-offset-spin-error.json"), "fig8");
+  sim::Plant plant = spec.plant;
+  plant.orbit.shadow = true;
+  plant.imperfections.sun_offset = 75.0 * constants::rad_per_deg;  // the sun 15 deg from the orbit plane
+  const Eigen::Vector3d n = model::normal_from_angles(0.524, constants::pi);
+  const double period = 2 * constants::pi / plant.coefficients.orbit_rate;
+  auto rate = [&](int count) {
+    std::vector<periodic::ResponseSample> samples;
+    for (int i = 0; i < count; ++i) samples.push_back({period * i / count, 0.524, constants::pi, n, 0.0});
+    return periodic::response_raise_rate(*spec.c.design, plant, samples);
+  };
+  const double dense = rate(400000);
+  const double r360 = rate(360);
+  EXPECT_NEAR(r360, dense, 1e-5 * std::abs(dense)) << r360 << " vs " << dense;
+  // The sunlit and shadowed rates differ: the shadow matters here.
+  sim::Plant lit = plant;
+  lit.orbit.shadow = false;
+  std::vector<periodic::ResponseSample> samples;
+  for (int i = 0; i < 360; ++i) samples.push_back({period * i / 360, 0.524, constants::pi, n, 0.0});
+  EXPECT_GT(std::abs(periodic::response_raise_rate(*spec.c.design, lit, samples) - dense), 1e-2 * std::abs(dense));
+}
+
 TEST(MissionGeometry, SeasonRefusesUnplacedOrbitsAndBadDates) {
   const config::SimulationSpec circle = config::parse_simulation(load("fig8-robust-sun-offset-spin-error.json"), "fig8");
   auto message = [](auto f) {
