@@ -449,13 +449,20 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
       }
       // Within the last bracket, the parameter where the test function is zero by linear
       // interpolation: second order in the bracket's width, not first.
-      double located = c.parameter(at->q);
+      double q_located = at->q;
       const double f0 = test_function(before), f1 = test_function(*at);
       if (std::isfinite(f0) && std::isfinite(f1) && f0 != f1 && f0 * f1 <= 0.0) {
-        located = c.parameter(before.q + (at->q - before.q) * f0 / (f0 - f1));
+        q_located = before.q + (at->q - before.q) * f0 / (f0 - f1);
       }
-      r.bifurcations.push_back({fold ? std::string("fold") : crossing_type(at->orbit, r.autonomous), located,
-                                r.points.size(), at->orbit.multipliers});
+      // The multipliers reported are those at the located point (|mu| = 1 there to the
+      // location's accuracy), not at the bracket's end; a fold's are the bracket end's (the
+      // fixed-parameter problem is singular at the fold).
+      std::vector<std::complex<double>> mu = at->orbit.multipliers;
+      if (!fold && q_located != at->q) {
+        if (auto exact = c.correct(at->nodes, q_located, nullptr, &*at)) mu = exact->orbit.multipliers;
+      }
+      r.bifurcations.push_back({fold ? std::string("fold") : crossing_type(at->orbit, r.autonomous), c.parameter(q_located),
+                                r.points.size(), mu});
     }
     cur = next;
     t = t_next;

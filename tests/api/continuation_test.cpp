@@ -187,6 +187,21 @@ TEST(Continuation, AnNrlmsise00CaseContinuesFromItsResponse) {
   for (const BranchPoint& p : r.points) EXPECT_FALSE(p.orbit.multipliers.empty());
 }
 
+TEST(Continuation, ALocatedPointReportsItsOwnMultipliers) {
+  // The audit of issue 32: a located Neimark-Sacker point printed |mu| = 1.00002, the
+  // multipliers of the bracket's end. At the located point the critical pair is on the unit
+  // circle to the location's accuracy.
+  ContinuationOptions o;
+  o.parameter = "simulation.controls.damping_gain";
+  o.from = 3e-3;
+  o.to = 5e-4;
+  const ContinuationResult r = continue_response(misaligned_fig7(), "fig7 -6", o);
+  ASSERT_EQ(r.bifurcations.size(), 1u);
+  double closest = 1e9;
+  for (const auto& m : r.bifurcations.front().multipliers) closest = std::min(closest, std::abs(std::abs(m) - 1.0));
+  EXPECT_LT(closest, 1e-6);
+}
+
 TEST(Continuation, BadParametersAreRefusedNamingThem) {
   const nlohmann::json j = misaligned_fig7();
   ContinuationOptions o;
