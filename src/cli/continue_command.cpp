@@ -62,10 +62,10 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
     ContinuationOptions o;
     o.parameter = a->parameter;
-    o.from = parse_finite("--from", a->from);
-    o.to = parse_finite("--to", a->to);
+    o.from = parse_finite_value("--from", a->from, "in the unit of the --parameter key");
+    o.to = parse_finite_value("--to", a->to, "in the unit of the --parameter key");
     o.max_points = static_cast<std::size_t>(parse_count("--max-points", a->max_points, 2, 10000));
-    o.max_step = parse_finite("--max-step", a->max_step);
+    o.max_step = parse_finite_value("--max-step", a->max_step, "a fraction of |to - from|");
     if (a->y != "error" && a->y != "beta") {
       throw std::invalid_argument(fmt::format("--y: must be error or beta, got '{}'", a->y));
     }

@@ -77,8 +77,8 @@ Command add_min_damping_command(CLI::App& app, RunContext& ctx) {
       throw std::invalid_argument("--rotation-from/--rotation-to: give both for a boundary, or neither");
     }
     if (!a->rotation_from.empty()) {
-      const double r0 = parse_finite("--rotation-from", a->rotation_from);
-      const double r1 = parse_finite("--rotation-to", a->rotation_to);
+      const double r0 = parse_finite_value("--rotation-from", a->rotation_from, "deg");
+      const double r1 = parse_finite_value("--rotation-to", a->rotation_to, "deg");
       const long long n = parse_count("--points", a->points, 2, 1000);
       for (long long i = 0; i < n; ++i) {
         o.rotations.push_back((r0 + (r1 - r0) * static_cast<double>(i) / static_cast<double>(n - 1)) *

@@ -62,8 +62,8 @@ Command add_root_locus_command(CLI::App& app, RunContext& ctx) {
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
     RootLocusRequest q;
     q.locus.gain = linear::parse_gain(a->gain, "gain");
-    q.locus.from = parse_finite("--from", a->from);
-    q.locus.to = parse_finite("--to", a->to);
+    q.locus.from = parse_finite_value("--from", a->from, linear::gain_unit(q.locus.gain));
+    q.locus.to = parse_finite_value("--to", a->to, linear::gain_unit(q.locus.gain));
     q.locus.points = static_cast<std::size_t>(parse_count("--points", a->points, 3, 100000));
     if (!a->target.empty()) q.target = a->target;
     if (!a->spin.empty()) q.spin_ratio = parse_finite("--spin", a->spin);

@@ -31,10 +31,16 @@ double sun_synchronous_inclination(const OrbitShape& o) {
   const double at_polar_limit = nodal_precession_rate(o, constants::pi);
   const double c = -sun_synchronous_node_rate() / at_polar_limit;  // cos i, since rate is linear in cos i
   if (!(c >= -1.0 && c <= 1.0)) {
+    // |cos i| grows as a^3.5: the highest sun-synchronous semi-major axis, from a reference
+    // orbit (the one given can be so high that cos i is not finite).
+    OrbitShape ref = o;
+    ref.semi_major_axis = 2.0 * o.body_radius;
+    const double c_ref = -sun_synchronous_node_rate() / nodal_precession_rate(ref, constants::pi);
+    const double a_max = ref.semi_major_axis * std::pow(1.0 / std::abs(c_ref), 1.0 / 3.5);
     throw std::invalid_argument(fmt::format(
-        "inclination: \"sun_synchronous\" needs |cos i| <= 1, got cos i = {:.4g} at altitude {:.0f} km, e = {:g} "
-        "(J2 turns the node too slowly this high)",
-        c, (o.semi_major_axis - o.body_radius) / 1e3, o.eccentricity));
+        "inclination: \"sun_synchronous\" needs an orbit below {:.1f} km (e = {:g}; J2 turns the node too slowly "
+        "above it), got {:.6g} km",
+        std::floor((a_max - o.body_radius) / 100.0) / 10.0, o.eccentricity, (o.semi_major_axis - o.body_radius) / 1e3));
   }
   return std::acos(c);
 }

@@ -92,7 +92,7 @@ TEST(MissionOrbitConfig, BadValuesNameTheKeyRangeAndValue) {
          j["orbit"]["inclination_deg"] = 181.0;
        },
        "orbit.inclination_deg: must be in [0, 180] [deg], got 181"},
-      {[](json& j) { j["orbit"]["altitude"] = 6500e3; }, "orbit.inclination: \"sun_synchronous\" needs |cos i| <= 1"},
+      {[](json& j) { j["orbit"]["altitude"] = 6500e3; }, "orbit.inclination: \"sun_synchronous\" needs an orbit below "},
       {[](json& j) { j["orbit"]["inclinaton_deg"] = 98.0; }, "did you mean 'inclination_deg'"},
       {[](json& j) { j["environment"]["shadow"] = "conical"; }, "environment.shadow: must be \"none\" or \"cylindrical\", got \"conical\""},
   };

@@ -54,9 +54,23 @@ TEST(OrbitPrecession, TooHighForSunSynchronousIsRefused) {
     (void)sun_synchronous_inclination(earth_orbit(7000e3));
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("inclination: \"sun_synchronous\" needs |cos i| <= 1", 0), 0u) << e.what();
-    EXPECT_NE(std::string(e.what()).find("7000 km"), std::string::npos);
+    EXPECT_EQ(std::string(e.what()).rfind("inclination: \"sun_synchronous\" needs an orbit below ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("got 7000 km"), std::string::npos) << e.what();
   }
+  // The limit it states is the altitude where the retrograde polar rate just matches the sun's
+  // (cos i = -1): inclination pi just below it, refused just above.
+  double limit_km = 0.0;
+  try {
+    (void)sun_synchronous_inclination(earth_orbit(1e308));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    const std::string w = e.what();
+    EXPECT_EQ(w.find("inf"), std::string::npos) << w;  // issue 32 item 16: no infinity, no 300 digits
+    EXPECT_LT(w.size(), 200u) << w;
+    limit_km = std::stod(w.substr(w.find("below ") + 6));
+  }
+  EXPECT_NEAR(sun_synchronous_inclination(earth_orbit((limit_km - 1e-3) * 1e3)), M_PI, 1e-3);
+  EXPECT_THROW((void)sun_synchronous_inclination(earth_orbit((limit_km + 1.0) * 1e3)), std::invalid_argument);
 }
 
 }  // namespace
