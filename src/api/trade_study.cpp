@@ -91,6 +91,7 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
   const auto start = std::chrono::steady_clock::now();
   trade::RunOptions run;
   run.threads = options.threads;
+  run.chunk_points = trade::chunk_points_for(tc.spec);
   run.first_index = first;
   // Points computed here are digested as they are formatted (each index by one worker);
   // points from another rank arrive as text and are digested from it.

@@ -42,6 +42,31 @@ TEST(TradeRunner, SameOutputWhateverTheThreadsAndChunks) {
   EXPECT_EQ(run_all(tc.spec, 4, 5), one);
 }
 
+TEST(TradeRunner, SlowPointsAreJournalledOneByOne) {
+  // Issue 32 item 4: a season trade's points were journalled in chunks of 32, so a kill lost
+  // every finished point and 12 points were one chunk (one thread). A study with a season or a
+  // robust gain hands the sink one point at a time, in order; closed-form studies keep 32.
+  config::TradeConfig tc = test::small_trade(3, 2);
+  EXPECT_EQ(chunk_points_for(tc.spec), 32u);
+  tc.spec.robust.emplace();
+  EXPECT_EQ(chunk_points_for(tc.spec), 1u);
+  tc.spec.robust.reset();
+  tc.spec.season.emplace();
+  EXPECT_EQ(chunk_points_for(tc.spec), 1u);
+  // One sink call per point, each as soon as those before it are in.
+  config::TradeConfig plain = test::small_trade(3, 2);
+  RunOptions o;
+  o.threads = 2;
+  o.chunk_points = chunk_points_for(tc.spec);
+  std::size_t calls = 0;
+  (void)run_trade(plain.spec, o, [](const DesignPointResult& r) { return output::trade_record(r); },
+                  [&](std::size_t lo, std::size_t hi, const std::string&) {
+                    EXPECT_EQ(hi, lo + 1);
+                    ++calls;
+                  });
+  EXPECT_EQ(calls, point_count(plain.spec));
+}
+
 TEST(TradeRunner, StartingPartWayGivesTheRest) {
   const config::TradeConfig tc = test::small_trade(9, 7);
   const std::string all = run_all(tc.spec, 2, 4);

@@ -37,6 +37,11 @@ struct RunOptions {
   std::size_t chunk_points = 32;  ///< points per chunk
 };
 
+/// Points per chunk for a study: 1 where a point takes 0.1-10 s (a season, a robust gain), so
+/// that every thread has work and a kill loses only the points in flight (each is journalled as
+/// soon as those before it are); 32 for the closed-form points (10^5 of them in about a second).
+[[nodiscard]] std::size_t chunk_points_for(const TradeSpec& spec);
+
 /// Formats one result as its output text (one JSON Lines record with its newline).
 using Formatter = std::function<std::string(const DesignPointResult&)>;
 /// Root only: consecutive text of points [first, last), in index order.
