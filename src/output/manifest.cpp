@@ -31,6 +31,22 @@ bool inside(const fs::path& rel) {
 
 void begin_output_set(const fs::path& dir, bool replacing) {
   std::error_code ec;
+  // The hidden temporaries of an earlier run that was killed (".NAME.tmp-XXXXXX", output/
+  // atomic_file): under the directory's lock no other writer has any, so they are stale.
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it.depth() > 1) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    const std::string name = it->path().filename().string();
+    const auto at = name.rfind(".tmp-");
+    if (name.size() > 1 && name[0] == '.' && at != std::string::npos && at > 0 && name.size() == at + 11 &&
+        it->is_regular_file(ec)) {
+      std::error_code rm;
+      fs::remove(it->path(), rm);
+    }
+  }
+  ec.clear();
   // A set kept aside by a run that did not finish is never applied to another.
   fs::remove(dir / previous_name, ec);
   if (replacing && fs::exists(dir / manifest_name, ec)) {

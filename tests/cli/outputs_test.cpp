@@ -179,6 +179,10 @@ TEST(Outputs, ForceWithFewerOutputsLeavesNoFileOfThePreviousSet) {
   EXPECT_TRUE(fs::exists(dir / "linear.mat"));
   EXPECT_TRUE(fs::exists(dir / "notes.txt"));  // not the previous set's: untouched
   EXPECT_FALSE(fs::exists(dir / ".manifest.previous.json"));
+  // Issue 32 item 6: an earlier killed run's hidden temporaries go when a set begins.
+  std::ofstream(dir / ".bode.svg.tmp-Ab12Cd") << "<svg";
+  ASSERT_EQ(run({"linearize", cfg, "--target", "III.A.1-", "--out", dir.string(), "--force"}, out, err), 0) << err.str();
+  EXPECT_FALSE(fs::exists(dir / ".bode.svg.tmp-Ab12Cd"));
   const auto manifest = nlohmann::json::parse(slurp(dir / "manifest.json"));
   EXPECT_EQ(manifest["files"].size(), 3u);
   fs::remove_all(dir);
