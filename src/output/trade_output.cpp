@@ -61,7 +61,7 @@ ojson inputs_json(const trade::DesignPoint& p) {
     in["eccentricity"] = o.eccentricity;
     in["inclination"] = o.placement ? ojson(o.placement->inclination) : ojson(nullptr);
     in["ltan_hours"] = o.placement && o.placement->ltan_hours ? ojson(*o.placement->ltan_hours) : ojson(nullptr);
-    in["raan"] = o.placement && o.placement->raan ? ojson(*o.placement->raan) : ojson(nullptr);
+    in["raan"] = p.raan ? ojson(*p.raan) : ojson(nullptr);
     in["epoch"] = o.placement ? ojson(o.placement->epoch) : ojson(nullptr);
   }
   return in;
@@ -231,7 +231,7 @@ std::string trade_record(const trade::DesignPointResult& r) {
     if (o.placement && o.placement->ltan_hours) w.num(*o.placement->ltan_hours);
     else w.null();
     w.key("raan");
-    if (o.placement && o.placement->raan) w.num(*o.placement->raan);
+    if (r.point.raan) w.num(*r.point.raan);
     else w.null();
     w.key("epoch");
     if (o.placement) w.str(o.placement->epoch);

@@ -1,5 +1,7 @@
 #include "sailcone/trade/design_space.hpp"
 
+#include "sailcone/model/mission_orbit.hpp"
+
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -111,6 +113,9 @@ DesignPoint design_point(const TradeSpec& spec, std::size_t index) {
       throw std::invalid_argument(fmt::format("trade.sweep.altitude: orbit.{}", e.what()));
     }
   }
+  // The node's right ascension as the dynamics use it (a local time of the node is resolved at
+  // the epoch): the records name the plane with it either way.
+  if (o.placement) p.raan = o.placement->raan ? *o.placement->raan : model::mission_orbit(o).raan_at_epoch;
   // The density once the point's orbit (plane, date) is set: NRLMSISE-00 needs them, and its
   // activity from the f107 axis.
   if (has(Axis::f107) && env.atmosphere && !env.density_explicit) {

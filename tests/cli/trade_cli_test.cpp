@@ -313,6 +313,8 @@ TEST(TradeCli, ASeasonTradeGivesTheSameBytesOnOneTwoThreadsAndTwoRanks) {
     ASSERT_TRUE(r.contains("season")) << line;
     EXPECT_TRUE(r["season"]["worst_date"].is_string());
     EXPECT_GT(r["season"]["sun_angle_to_orbit_normal_deg"].get<double>(), 20.0);  // never the paper's s = o
+    // Issue 32 item 16: the node swept by its local time is named by its right ascension too.
+    EXPECT_TRUE(r["inputs"]["raan"].is_number()) << r["inputs"].dump();
     ++records;
   }
   EXPECT_EQ(records, 4);

@@ -102,6 +102,9 @@ struct DesignPoint {
   std::optional<double> target_beta;    ///< [rad]
   std::array<std::size_t, axis_count> coordinate{};  ///< position along each axis of `axes` (0 if absent)
   bool mission = false;                 ///< the study has mission geometry (TradeSpec::season)
+  /// [rad] the node's right ascension at the epoch, resolved (from ltan_hours when that was
+  /// given); none for an orbit not placed.
+  std::optional<double> raan;
 };
 
 /// Position of point `index` along each axis, by Axis slot (0 for an axis not swept).
