@@ -266,14 +266,15 @@ BranchPoint branch_point(const ForcedSystem& sys, double p, const PeriodicOrbit&
 }  // namespace
 
 void ContinuationOptions::validate() const {
-  if (parameter.empty()) throw std::invalid_argument("--parameter: give the config key to continue in, e.g. simulation.imperfections.sun_offset_deg");
-  if (!std::isfinite(from) || !std::isfinite(to)) throw std::invalid_argument(fmt::format("--from/--to: must be finite numbers, got {} and {}", from, to));
-  if (from == to) throw std::invalid_argument(fmt::format("--to: must differ from --from, got {} for both", from));
+  if (parameter.empty()) throw std::invalid_argument("parameter: give the config key to continue in, e.g. simulation.imperfections.sun_offset_deg");
+  if (!std::isfinite(from)) throw std::invalid_argument(fmt::format("from: must be a finite number, got {}", from));
+  if (!std::isfinite(to)) throw std::invalid_argument(fmt::format("to: must be a finite number, got {}", to));
+  if (from == to) throw std::invalid_argument(fmt::format("to: must differ from `from`, got {} for both", from));
   if (max_points < 2 || max_points > 10000) {
-    throw std::invalid_argument(fmt::format("--max-points: must be an integer in [2, 10000], got {}", max_points));
+    throw std::invalid_argument(fmt::format("max_points: must be an integer in [2, 10000], got {}", max_points));
   }
   if (!(max_step >= 1e-4 && max_step <= 1.0)) {
-    throw std::invalid_argument(fmt::format("--max-step: must be in [0.0001, 1] (a fraction of |to - from|), got {}", max_step));
+    throw std::invalid_argument(fmt::format("max_step: must be in [0.0001, 1] (a fraction of |to - from|), got {}", max_step));
   }
   solver.validate();
 }
@@ -288,14 +289,14 @@ nlohmann::json with_parameter(const nlohmann::json& config, const std::string& p
   // getline drops a trailing empty key ("a.b." reads as a, b): the ends are checked as well.
   if (keys.empty() || path.front() == '.' || path.back() == '.' ||
       std::any_of(keys.begin(), keys.end(), [](const std::string& k) { return k.empty(); })) {
-    throw std::invalid_argument(fmt::format("--parameter: '{}' is not a key path (keys joined by '.')", path));
+    throw std::invalid_argument(fmt::format("parameter: '{}' is not a key path (keys joined by '.')", path));
   }
   for (std::size_t i = 0; i < keys.size(); ++i) {
     walked = walked.empty() ? keys[i] : walked + "." + keys[i];
-    if (!at->is_object()) throw std::invalid_argument(fmt::format("--parameter: '{}' is not an object in the config", walked));
+    if (!at->is_object()) throw std::invalid_argument(fmt::format("parameter: '{}' is not an object in the config", walked));
     if (i + 1 == keys.size()) {
       if (at->contains(keys[i]) && !(*at)[keys[i]].is_number()) {
-        throw std::invalid_argument(fmt::format("--parameter: '{}' is not a number in the config (it is {})", path,
+        throw std::invalid_argument(fmt::format("parameter: '{}' is not a number in the config (it is {})", path,
                                                 config::json_type_name((*at)[keys[i]])));
       }
       (*at)[keys[i]] = value;

@@ -70,7 +70,6 @@ Command add_root_locus_command(CLI::App& app, RunContext& ctx) {
     q.validate();
     const config::SimulationSpec spec = config::load_simulation_file(a->file);
     (void)periodic::ForcedSystem(spec.plant);  // refuses a tilt or an asymmetric body before any work
-    if (!linear::autonomous(spec.plant)) (void)linear::linearize_plant(spec.plant, {});  // refuses, naming the key
     OutputSet set(a->out_dir, root_locus_outputs, ctx);
     if (ctx.validate_only) return exit_success;
     // The analysis first: a refused target (exit 2) must leave no directory behind.

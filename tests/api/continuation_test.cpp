@@ -218,23 +218,23 @@ TEST(Continuation, BadParametersAreRefusedNamingThem) {
   };
   EXPECT_EQ(message(o), "simulation.controls.dampng_gain: unknown key; did you mean 'damping_gain'?");
   o.parameter = "simulation.controls.target";
-  EXPECT_EQ(message(o), "--parameter: 'simulation.controls.target' is not a number in the config (it is an object)");
+  EXPECT_EQ(message(o), "parameter: 'simulation.controls.target' is not a number in the config (it is an object)");
   o.parameter = "simulation.controls.damping_gain";
   o.to = -1.0;
   EXPECT_EQ(message(o).rfind("simulation.controls.damping_gain: must be in [0, inf]", 0), 0u) << message(o);
   o.to = o.from;
-  EXPECT_EQ(message(o).rfind("--to: must differ from --from", 0), 0u);
+  EXPECT_EQ(message(o).rfind("to: must differ from `from`", 0), 0u);
   o.to = 1e-3;
   o.max_points = 1;
-  EXPECT_EQ(message(o), "--max-points: must be an integer in [2, 10000], got 1");
+  EXPECT_EQ(message(o), "max_points: must be an integer in [2, 10000], got 1");
   o.max_points = 10;
   o.max_step = 0.0;
-  EXPECT_EQ(message(o), "--max-step: must be in [0.0001, 1] (a fraction of |to - from|), got 0");
+  EXPECT_EQ(message(o), "max_step: must be in [0.0001, 1] (a fraction of |to - from|), got 0");
   o.max_step = std::nan("");
-  EXPECT_EQ(message(o), "--max-step: must be in [0.0001, 1] (a fraction of |to - from|), got nan");
+  EXPECT_EQ(message(o), "max_step: must be in [0.0001, 1] (a fraction of |to - from|), got nan");
   o.max_step = 0.1;
   o.parameter = "a..b";
-  EXPECT_EQ(message(o), "--parameter: 'a..b' is not a key path (keys joined by '.')");
+  EXPECT_EQ(message(o), "parameter: 'a..b' is not a key path (keys joined by '.')");
 }
 
 }  // namespace

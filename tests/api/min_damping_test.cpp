@@ -212,21 +212,21 @@ TEST(MinDamping, BadOptionsAreRefusedNamingThem) {
   MinDampingOptions o;
   o.gain_from = 2e-2;
   o.gain_to = 1e-2;
-  EXPECT_EQ(message(o, j), "--gain-from: must be below --gain-to (0.01), got 0.02");
+  EXPECT_EQ(message(o, j), "gain_from: must be below `gain_to` (0.01), got 0.02");
   o = {};
   o.gain_to = -1.0;
-  EXPECT_EQ(message(o, j), "--gain-to: must be a finite damping gain >= 0 N m s/rad, got -1");
+  EXPECT_EQ(message(o, j), "gain_to: must be a finite damping gain >= 0 N m s/rad, got -1");
   o = {};
   o.gain_to = std::nan("");
-  EXPECT_EQ(message(o, j), "--gain-to: must be a finite damping gain >= 0 N m s/rad, got nan");
+  EXPECT_EQ(message(o, j), "gain_to: must be a finite damping gain >= 0 N m s/rad, got nan");
   o = {};
   o.rotations = {4.0};
-  EXPECT_EQ(message(o, j), "--rotation-from/--rotation-to: each rotation must be in [-180, 180] deg, got 229.1831180523293 deg");
+  EXPECT_EQ(message(o, j), "rotations: each rotation must be in [-180, 180] deg, got 229.1831180523293 deg");
   o = {};
   EXPECT_EQ(message(o, with_gain(j, 0.0)),
-            "--gain-to: the config's simulation.controls.damping_gain is 0, so give the top of the range (N m s/rad)");
+            "gain_to: the config's simulation.controls.damping_gain is 0, so give the top of the range (N m s/rad)");
   o.max_points = 1;
-  EXPECT_EQ(message(o, j), "--max-points: must be an integer in [2, 10000], got 1");
+  EXPECT_EQ(message(o, j), "max_points: must be an integer in [2, 10000], got 1");
 }
 
 }  // namespace
