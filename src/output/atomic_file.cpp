@@ -11,6 +11,7 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -49,7 +50,20 @@ void unregister_temporary(int slot) {
   if (slot >= 0) slots[slot].state.store(0);
 }
 
+/// Child processes that write temporaries (gnuplot), for the signal handler: a child sent no
+/// signal of its own (SIGTERM to the parent alone) would go on and write its temporary again
+/// after the handler removed it, so the handler ends and reaps each child first.
+constexpr std::size_t child_slot_count = 64;
+std::atomic<pid_t> children[child_slot_count];
+
 extern "C" void remove_temporaries_and_die(int sig) {
+  for (std::atomic<pid_t>& c : children) {
+    const pid_t pid = c.load();
+    if (pid > 0) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, nullptr, 0);
+    }
+  }
   for (Slot& s : slots) {
     if (s.state.load() == 2) ::unlink(s.path);
   }
@@ -58,6 +72,18 @@ extern "C" void remove_temporaries_and_die(int sig) {
 }
 
 }  // namespace
+
+int register_child_process(pid_t pid) {
+  for (std::size_t i = 0; i < child_slot_count; ++i) {
+    pid_t expected = 0;
+    if (children[i].compare_exchange_strong(expected, pid)) return static_cast<int>(i);
+  }
+  return -1;  // more than child_slot_count at once: that one is not ended on a signal
+}
+
+void unregister_child_process(int slot) {
+  if (slot >= 0) children[slot].store(0);
+}
 
 void remove_temporaries_on_signals() {
   static_assert(std::atomic<int>::is_always_lock_free);

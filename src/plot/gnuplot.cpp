@@ -1,6 +1,10 @@
 #include "sailcone/plot/gnuplot.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <utility>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -8,6 +12,11 @@
 
 #include <fmt/format.h>
 #include <gnuplot-iostream.h>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/io_error.hpp"
@@ -17,14 +26,61 @@ namespace sailcone::plot {
 
 namespace {
 
-std::string shell_quote(const std::filesystem::path& p) {
-  std::string out = "'";
-  for (char ch : p.string()) {
-    if (ch == '\'') out += "'\\''";
-    else out += ch;
+/// gnuplot started by the program itself rather than by popen(3), so that its process id is
+/// known: the signal handlers end it before they remove the temporaries it writes
+/// (output::register_child_process), and its standard error goes to `err` without a shell.
+class GnuplotProcess {
+ public:
+  explicit GnuplotProcess(const std::filesystem::path& err) {
+    int fds[2];
+    // Close-on-exec: gnuplots started at once by other threads must not hold this pipe open.
+    if (::pipe2(fds, O_CLOEXEC) != 0) {
+      throw output::io_error(fmt::format("cannot start gnuplot: pipe: {}", std::strerror(errno)));
+    }
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    char name[] = "gnuplot";
+    char* argv[] = {name, nullptr};
+    const int rc = ::posix_spawnp(&pid_, name, &actions, nullptr, argv, environ);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(fds[0]);
+    if (rc != 0) {
+      ::close(fds[1]);
+      throw output::io_error(fmt::format("cannot start gnuplot: {}", std::strerror(rc)));
+    }
+    slot_ = output::register_child_process(pid_);
+    pipe_ = ::fdopen(fds[1], "w");
+    if (pipe_ == nullptr) {
+      ::close(fds[1]);
+      wait();
+      throw output::io_error("cannot start gnuplot: fdopen failed");
+    }
   }
-  return out + "'";
-}
+  GnuplotProcess(const GnuplotProcess&) = delete;
+  GnuplotProcess& operator=(const GnuplotProcess&) = delete;
+  ~GnuplotProcess() { wait(); }
+
+  /// The write end, for gnuplot-iostream, which closes it.
+  FILE* release_pipe() { return std::exchange(pipe_, nullptr); }
+
+  /// Closes the pipe if still held (gnuplot reads its end and exits) and reaps gnuplot.
+  void wait() {
+    if (pipe_ != nullptr) std::fclose(std::exchange(pipe_, nullptr));
+    if (pid_ > 0) {
+      while (::waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
+      }
+      output::unregister_child_process(slot_);
+      pid_ = -1;
+    }
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int slot_ = -1;
+  FILE* pipe_ = nullptr;
+};
 
 }  // namespace
 
@@ -66,9 +122,13 @@ void run_gnuplot_two_outputs(const std::function<std::string(const std::filesyst
   if (!script_file.stream()) throw output::io_error(fmt::format("cannot write '{}'", script_file.temp_path().string()));
   {
     // gnuplot's complaints go to a temporary file so they can be reported, not lost.
-    Gnuplot gp("gnuplot 2>" + shell_quote(err_file.temp_path()));
-    gp << "load " << gnuplot_quote(script_file.temp_path()) << "\n" << std::flush;
-  }  // pclose: gnuplot has finished writing here
+    GnuplotProcess process(err_file.temp_path());
+    {
+      Gnuplot gp(process.release_pipe());
+      gp << "load " << gnuplot_quote(script_file.temp_path()) << "\n" << std::flush;
+    }  // the pipe is closed: gnuplot finishes the script and exits
+    process.wait();
+  }  // gnuplot has finished writing here
   for (const auto* f : {&png_file, &svg_file}) {
     // A full disk or a killed gnuplot leaves a file cut short: only a whole one is renamed.
     if (!plot_file_complete(f->temp_path())) {

@@ -109,6 +109,54 @@ TEST(Outputs, InterruptedRunRemovesItsTemporaries) {
   }
 }
 
+/// The processes `pid`'s threads started and that are still alive.
+std::vector<pid_t> children_of(pid_t pid) {
+  std::vector<pid_t> out;
+  std::error_code ec;
+  for (const auto& task : fs::directory_iterator(fs::path("/proc") / std::to_string(pid) / "task", ec)) {
+    std::ifstream in(task.path() / "children");
+    for (pid_t c = 0; in >> c;) out.push_back(c);
+  }
+  return out;
+}
+
+TEST(Outputs, SigtermWhilePlottingEndsGnuplotAndLeavesNoTemporary) {
+  // Issue 32 item 6: SIGTERM to sailcone alone (not to its process group) while gnuplot drew
+  // left gnuplot running; it went on to write its SVG temporary after the handler had removed
+  // the temporaries. The handler now ends and reaps gnuplot first.
+  const fs::path dir = fresh("sigterm_plot");
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const std::string out = dir.string();
+    ::execl(SAILCONE_CLI_PATH, "sailcone", "bifurcation", "--points", "400000", "--out", out.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::vector<pid_t> plotters;
+  for (int i = 0; i < 60000 && plotters.empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    for (const pid_t c : children_of(pid)) {
+      std::ifstream comm(fs::path("/proc") / std::to_string(c) / "comm");
+      std::string name;
+      if (std::getline(comm, name) && name == "gnuplot") plotters.push_back(c);
+    }
+  }
+  ASSERT_FALSE(plotters.empty()) << "the run never reached its plots";
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  EXPECT_EQ(WTERMSIG(status), SIGTERM);
+  for (const pid_t c : plotters) {
+    const bool alive = ::kill(c, 0) == 0;
+    EXPECT_FALSE(alive) << "gnuplot (pid " << c << ") outlived sailcone";
+    if (alive) ::kill(c, SIGKILL);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(hidden_temporaries(dir), std::vector<std::string>{});
+  fs::remove_all(dir);
+}
+
 TEST(Outputs, FileNamesThatAreNotUtf8AreEscapedInEveryDocument) {
   // Issue 13 item 13: a config named "t\xff.json" made params --json and bifurcation fail
   // with the JSON library's message after files were written. The name is bytes on disk and

@@ -6,6 +6,7 @@
 #include "sailcone/output/directory_lock.hpp"
 
 #include <filesystem>
+#include <sys/types.h>
 #include <fstream>
 #include <string_view>
 #include <vector>
@@ -46,6 +47,12 @@ void require_free_space(const std::filesystem::path& dir, std::uintmax_t bytes, 
 /// alive (a run stopped mid-write leaves no hidden temporary), then end the process with that
 /// signal. For programs (the sailcone executable); SIGKILL cannot be caught.
 void remove_temporaries_on_signals();
+
+/// A child process that writes temporaries (gnuplot) is ended (SIGKILL) and reaped by those
+/// handlers before the temporaries are removed; unregister it once it has been waited for.
+/// Returns the slot for unregister_child_process (-1: the table is full, the child is not ended).
+[[nodiscard]] int register_child_process(pid_t pid);
+void unregister_child_process(int slot);
 
 /// Writes `content` to `target` atomically.
 void write_file_atomically(const std::filesystem::path& target, std::string_view content);
