@@ -41,6 +41,7 @@ add_executable(sailcone_tests
   sim/sample_statistics_test.cpp
   periodic/forced_system_test.cpp
   periodic/periodic_orbit_test.cpp
+  periodic/rhs_budget_test.cpp
   api/periodic_analysis_test.cpp
   api/continuation_test.cpp
   api/min_damping_test.cpp
@@ -97,6 +98,7 @@ add_executable(sailcone_tests
   cli/app_test.cpp
   cli/bad_input_test.cpp
   cli/outputs_test.cpp
+  cli/report_cli_test.cpp
   cli/season_cli_test.cpp
   cli/linear_cli_test.cpp
   cli/output_set_test.cpp

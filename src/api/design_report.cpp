@@ -257,12 +257,15 @@ void simulation_section(output::HtmlReport& h, config::SimulationSpec spec, cons
 }
 
 void trade_section(output::HtmlReport& h, const config::TradeConfig& tc, const std::filesystem::path& dir,
-                   unsigned threads, std::vector<std::string>& files) {
+                   unsigned threads, bool resume, std::vector<std::string>& files) {
   h.section("Trade study");
   TradeStudyOptions o;
   o.out_dir = dir / "trade";
   o.threads = threads;
-  o.force = true;  // the report's own subdirectory: the report's refusal covered it
+  // The report's own subdirectory: the report's refusal covered it. A resumed report goes on
+  // from the points its killed run journalled (trade/points.jsonl.partial).
+  o.resume = resume;
+  o.force = !resume;
   const TradeStudyResult r = trade_study(tc, o);
   const std::vector<std::string> maps = plot::write_trade_plots(tc, *r.summary, *r.profile, o.out_dir);
   std::vector<std::string> written{"points.jsonl", "points.csv", "summary.json"};
@@ -320,7 +323,7 @@ DesignReportResult write_design_report(const std::string& config_file, const std
   }
   if (rc.trade) {
     out.trade = true;
-    trade_section(h, *rc.trade, dir, options.threads, out.files);
+    trade_section(h, *rc.trade, dir, options.threads, options.resume, out.files);
   }
   out.figures = h.figures();
   output::write_file_atomically(dir / "report.html", h.html());

@@ -1,5 +1,6 @@
 // sailcone report FILE [--out DIR] [--force]: the design-review page (write_design_report).
 #include <memory>
+#include <stdexcept>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -18,6 +19,7 @@ struct ReportArgs {
   std::string out_dir = "report";
   std::string points;
   std::string threads;
+  bool resume = false;
 };
 }  // namespace
 
@@ -30,18 +32,25 @@ Command add_report_command(CLI::App& app, RunContext& ctx) {
       ->required();
   sub->add_option("--out", a->out_dir, "Output directory")->capture_default_str();
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
+  sub->add_flag("--resume", a->resume, "Continue a killed report in --out: its trade study goes on from the points "
+                                       "already journalled (the config must be unchanged)");
   sub->add_option("--points", a->points, "Spin grid points of the diagram and the k_min curves, 2 to 100000 (default 801)");
   sub->add_option("--threads", a->threads, "Trade study worker threads (default: all cores)");
   Command c;
   c.app = sub;
-  c.flags = {{"file", "FILE"}, {"out", "--out"}, {"force", "--force"}, {"points", "--points"}, {"threads", "--threads"}};
+  c.flags = {{"file", "FILE"}, {"out", "--out"}, {"force", "--force"}, {"points", "--points"}, {"threads", "--threads"}, {"resume", "--resume"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
     DesignReportOptions o;
     if (!a->points.empty()) o.bifurcation_points = static_cast<std::size_t>(parse_count("--points", a->points, 2, 100'000));
     if (!a->threads.empty()) o.threads = static_cast<unsigned>(parse_count("--threads", a->threads, 1, 1024));
+    o.resume = a->resume;
+    if (a->resume && ctx.force) throw std::invalid_argument("--resume: cannot be combined with --force (which starts over)");
     o.validate();
     check_design_report_config(a->file);  // every section refused before anything is written
-    OutputSet set(a->out_dir, design_report_outputs(), ctx);
+    // A resumed report replaces the figures and page its killed run may have written.
+    RunContext set_ctx = ctx;
+    set_ctx.force = ctx.force || a->resume;
+    OutputSet set(a->out_dir, design_report_outputs(), set_ctx);
     if (ctx.validate_only) return exit_success;
     set.open();
     const DesignReportResult r = write_design_report(a->file, set.dir(), o);

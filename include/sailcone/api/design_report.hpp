@@ -17,6 +17,9 @@ namespace sailcone {
 struct DesignReportOptions {
   std::size_t bifurcation_points = 801;  ///< spin grid of the diagram and of the k_min curves, 2 to 1e5
   unsigned threads = 0;                  ///< trade study worker threads; 0: every core
+  /// The trade study goes on from the journal a killed report left (DIR/trade/points.jsonl.partial);
+  /// every other section is recomputed (they take seconds).
+  bool resume = false;
   void validate() const;                 ///< throws std::invalid_argument naming the field
 };
 
