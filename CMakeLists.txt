@@ -146,6 +146,7 @@ add_library(sailcone
   src/periodic/forced_system.cpp
   src/periodic/periodic_orbit.cpp
   src/periodic/perturbation_continuation.cpp
+  src/periodic/rhs_budget.cpp
   src/output/atomic_file.cpp
   src/output/control_json.cpp
   src/output/directory_lock.cpp

@@ -12,6 +12,7 @@
 
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/config/simulation_config.hpp"
+#include "sailcone/periodic/rhs_budget.hpp"
 
 namespace sailcone {
 
@@ -322,6 +323,10 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
     c.varying_drag_ = start_spec.plant.orbit.varying_drag();
     r.autonomous = sys.autonomous();
   }
+  // The whole branch is bounded: the estimate after its first steps refuses a branch that would
+  // need more than the limit, and the work itself stops at 4 times it.
+  const double limit = start_spec.integration.max_rhs_evaluations;
+  const periodic::RhsBudget budget(4.0 * limit, "simulation.max_rhs_evaluations", "the continuation");
   std::optional<State> cur;
   if (!options.start_nodes.empty()) {
     cur = c.correct(options.start_nodes, 0.0, nullptr);
@@ -381,7 +386,31 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
   const double ds_min = std::min(1e-5, 0.1 * ds_max);
   const double tol = options.solver.marginal_tolerance;
   r.stop_reason = "max_points";
+  // Points a branch needs at least: every step moves the parameter by at most max_step of the range.
+  const double points_needed =
+      std::min(static_cast<double>(options.max_points), std::ceil(1.0 / options.max_step) + 1.0);
+  std::uint64_t used_at_second = 0;
+  auto report = [&](bool last) {
+    if (!options.progress) return;
+    const double f = std::max(std::clamp(cur->q, 0.0, 1.0),
+                              static_cast<double>(r.points.size()) / static_cast<double>(options.max_points));
+    options.progress(last ? 1000 : std::min<std::size_t>(999, static_cast<std::size_t>(1000.0 * f)), 1000);
+  };
   while (r.points.size() < options.max_points) {
+    if (r.points.size() == 2) used_at_second = budget.used();
+    if (r.points.size() == 4) {
+      // The cost of a point from the two after the start (which holds the analysis).
+      const double per_point = static_cast<double>(budget.used() - used_at_second) / 2.0;
+      const double estimate = static_cast<double>(budget.used()) + per_point * std::max(0.0, points_needed - 4.0);
+      if (estimate > limit) {
+        throw std::invalid_argument(fmt::format(
+            "simulation.max_rhs_evaluations: this branch needs about {:.2g} right-hand-side evaluations (at least {} "
+            "points at about {:.2g} each, from its first points), over the limit {:.3g}; raise max_step, lower "
+            "max_points, narrow the range, or raise simulation.max_rhs_evaluations",
+            estimate, static_cast<std::size_t>(points_needed), per_point, limit));
+      }
+    }
+    report(false);
     if (cur->q >= 1.0 - 1e-9) {
       r.stop_reason = "reached the end";
       break;
@@ -474,6 +503,7 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
     }
     ds = std::min(ds_max, ds * 1.3);
   }
+  report(true);
   return r;
 }
 

@@ -11,6 +11,7 @@
 #include "sailcone/control/potential_control.hpp"
 #include "sailcone/numeric/verification.hpp"
 #include "sailcone/periodic/perturbation_continuation.hpp"
+#include "sailcone/periodic/rhs_budget.hpp"
 
 namespace sailcone {
 
@@ -34,15 +35,73 @@ bool same_response(const PeriodicOrbit& a, const PeriodicOrbit& b, double w_o) {
          std::abs(x.omega_n - y.omega_n) < 1e-6 * w_o;
 }
 
+struct Start {
+  ReducedState state;
+  std::string id;
+  Eigen::Vector3d n_L;
+};
+
+/// Each equilibrium of the unperturbed case, as a start of the continuation in lambda.
+std::vector<Start> unperturbed_starts(const config::SimulationSpec& spec, const ForcedSystem& full) {
+  const model::Coefficients& k = full.coefficients();
+  const sim::Plant base = scaled_perturbation(spec.plant, 0.0);
+  const sim::Controls& c = base.controls;
+  // The unperturbed spin: the set point with the spin control on, else the initial spin.
+  const double omega_n = full.spin_controlled() ? c.spin_setpoint : spec.initial_spin_ratio * k.orbit_rate;
+  std::vector<model::PotentialTerm> control;
+  if (c.potential_gain > 0.0) control.push_back(control::control_term(c.target_L, c.potential_gain));
+  const model::SunDirection sun =
+      base.imperfections.sun_offset == 0.0 ? model::SunDirection::orbit_normal : model::SunDirection::anti_orbit_normal;
+  const double k_d = c.damping_gain > 0.0 ? c.damping_gain : numeric::default_damping_gain;
+  std::vector<Start> out;
+  for (const numeric::NumericalEquilibrium& e : numeric::numerical_equilibria(k, sun, omega_n, k_d, {}, control)) {
+    out.push_back({ReducedState{e.n_L, Eigen::Vector3d::Zero(), omega_n}, equilibrium_label(e), e.n_L});
+  }
+  return out;
+}
+
+/// Orbits of integration a start takes: the right-hand sides a start used over those of one
+/// orbit of the pilot were 44 (Fig. 8), 26 (Fig. 9), 19 (Fig. 7), 10 (Fig. 6) and 14 (Fig. 7 at
+/// a spin of 100 omega_o). The estimate is for a refusal before the work, not a forecast.
+constexpr double orbits_per_start = 40.0;
+
+PeriodicCost cost_of(const config::SimulationSpec& spec, const ForcedSystem& full, const std::vector<Start>& starts,
+                     const PeriodicAnalysisOptions& options) {
+  PeriodicCost c;
+  c.starts = starts.size() + (options.from_simulation ? 1u : 0u);
+  const double w_o = full.coefficients().orbit_rate;
+  const ReducedState pilot = !starts.empty() ? starts.front().state
+                                             : ReducedState{spec.plant.controls.target_L, Eigen::Vector3d::Zero(),
+                                                            spec.initial_spin_ratio * w_o};
+  c.spin_ratio = pilot.omega_n / w_o;
+  // At an equilibrium nothing moves and the step is long; the Newton and variational
+  // integrations excite the nutation, whose frequency grows with the spin: so does the pilot,
+  // with a small transverse rate.
+  ReducedState excited = pilot;
+  const Eigen::Vector3d across = excited.n_L.unitOrthogonal();
+  excited.omega_BL_L += 1e-3 * w_o * across;
+  constexpr double pilot_orbits = 0.01;
+  const std::uint64_t before = periodic::rhs_evaluations();
+  (void)periodic::propagate(full, excited, 0.0, 2.0 * constants::pi * pilot_orbits, options.solver);
+  c.rhs_per_orbit = static_cast<double>(periodic::rhs_evaluations() - before) / pilot_orbits;
+  c.rhs_evaluations = c.rhs_per_orbit * orbits_per_start * static_cast<double>(c.starts);
+  return c;
+}
+
 }  // namespace
+
+PeriodicCost periodic_analysis_cost(const config::SimulationSpec& spec, const PeriodicAnalysisOptions& options) {
+  options.validate();
+  const ForcedSystem full(spec.plant);
+  return cost_of(spec, full, options.from_equilibria ? unperturbed_starts(spec, full) : std::vector<Start>{}, options);
+}
 
 sim::Plant scaled_perturbation(const sim::Plant& plant, double lambda) { return periodic::scaled_perturbation(plant, lambda); }
 
 PeriodicAnalysis periodic_responses(const config::SimulationSpec& spec, const PeriodicAnalysisOptions& options) {
   options.validate();
   const ForcedSystem full(spec.plant);  // refuses what the engine cannot take, naming the key
-  const model::Coefficients& k = full.coefficients();
-  const double w_o = k.orbit_rate;
+  const double w_o = full.coefficients().orbit_rate;
   PeriodicAnalysis out;
   out.period = full.period();
   out.autonomous = full.autonomous();
@@ -55,26 +114,28 @@ PeriodicAnalysis periodic_responses(const config::SimulationSpec& spec, const Pe
   };
   std::vector<Candidate> found;
 
-  if (options.from_equilibria) {
-    const sim::Plant base = scaled_perturbation(spec.plant, 0.0);
-    const sim::Controls& c = base.controls;
-    // The unperturbed spin: the set point with the spin control on, else the initial spin.
-    const double omega_n = full.spin_controlled() ? c.spin_setpoint : spec.initial_spin_ratio * w_o;
-    std::vector<model::PotentialTerm> control;
-    if (c.potential_gain > 0.0) control.push_back(control::control_term(c.target_L, c.potential_gain));
-    const model::SunDirection sun =
-        base.imperfections.sun_offset == 0.0 ? model::SunDirection::orbit_normal : model::SunDirection::anti_orbit_normal;
-    const double k_d = c.damping_gain > 0.0 ? c.damping_gain : numeric::default_damping_gain;
-    for (const numeric::NumericalEquilibrium& e : numeric::numerical_equilibria(k, sun, omega_n, k_d, {}, control)) {
-      const ReducedState start{e.n_L, Eigen::Vector3d::Zero(), omega_n};
-      const std::string id = equilibrium_label(e);
-      const periodic::ContinuedResponse r = periodic::continue_from_unperturbed(spec.plant, start, options.solver);
-      if (r.orbit) {
-        found.push_back({*r.orbit, id, e.n_L, "equilibrium " + id + " of the unperturbed case, continued"});
-      } else {
-        out.lost.push_back({id, e.n_L, r.reached, r.reason});
-      }
+  const std::vector<Start> starts = options.from_equilibria ? unperturbed_starts(spec, full) : std::vector<Start>{};
+  const double limit = spec.integration.max_rhs_evaluations;
+  const PeriodicCost cost = cost_of(spec, full, starts, options);
+  if (cost.rhs_evaluations > limit) {
+    throw std::invalid_argument(fmt::format(
+        "simulation.max_rhs_evaluations: this periodic analysis needs about {:.2g} right-hand-side evaluations ({} "
+        "start{}, about {:.2g} per orbit: the sail spins at {:.4g} omega_o and the step follows the spin), over the "
+        "limit {:.3g}; lower the spin, or raise simulation.max_rhs_evaluations",
+        cost.rhs_evaluations, cost.starts, cost.starts == 1 ? "" : "s", cost.rhs_per_orbit, cost.spin_ratio, limit));
+  }
+  // The estimate can be wrong (a spin that the torques drive away from where it starts): the
+  // work itself is bounded too, at 4 times the limit, as simulate bounds its own.
+  const periodic::RhsBudget budget(4.0 * limit, "simulation.max_rhs_evaluations", "the periodic analysis");
+  std::size_t done = 0;
+  for (const Start& s : starts) {
+    const periodic::ContinuedResponse r = periodic::continue_from_unperturbed(spec.plant, s.state, options.solver);
+    if (r.orbit) {
+      found.push_back({*r.orbit, s.id, s.n_L, "equilibrium " + s.id + " of the unperturbed case, continued"});
+    } else {
+      out.lost.push_back({s.id, s.n_L, r.reached, r.reason});
     }
+    if (options.progress) options.progress(++done, cost.starts);
   }
   if (options.from_simulation) {
     (void)check_simulation_cost(spec);
@@ -86,6 +147,7 @@ PeriodicAnalysis periodic_responses(const config::SimulationSpec& spec, const Pe
     if (u_next > u_end) z = periodic::propagate(full, z, u_end, u_next, options.solver);
     PeriodicOrbit o = periodic::find_periodic_orbit(full, z, options.solver);
     if (o.converged()) found.push_back({o, std::nullopt, std::nullopt, "simulation end state"});
+    if (options.progress) options.progress(++done, cost.starts);
   }
 
   for (Candidate& cand : found) {

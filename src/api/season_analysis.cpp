@@ -12,6 +12,7 @@
 #include "sailcone/control/robust_gain.hpp"
 #include "sailcone/model/coefficients.hpp"
 #include "sailcone/periodic/perturbation_continuation.hpp"
+#include "sailcone/periodic/rhs_budget.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/model/calendar.hpp"
 #include "sailcone/model/mission_orbit.hpp"
@@ -222,9 +223,28 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
     out.reference_source = "simulation.metrics.reference (or the control target)";
   }
 
+  // The whole sweep is bounded: the estimate from its first dates refuses a span that would need
+  // more than the limit, and the work itself stops at 4 times it.
+  const double limit = spec.integration.max_rhs_evaluations;
+  const periodic::RhsBudget budget(4.0 * limit, "simulation.max_rhs_evaluations", "the season");
+  std::uint64_t used_at_second = 0;
   std::vector<ReducedState> last_good = nodes;
   double last_jd = dates.front();
   for (std::size_t i = 0; i < dates.size(); ++i) {
+    if (i == 1) used_at_second = budget.used();
+    if (i == 3) {
+      // The cost of a date from the two after the first (which held the full analysis).
+      const double per_date = static_cast<double>(budget.used() - used_at_second) / 2.0;
+      const double estimate = static_cast<double>(budget.used()) + per_date * static_cast<double>(dates.size() - 3);
+      if (estimate > limit) {
+        throw std::invalid_argument(fmt::format(
+            "simulation.max_rhs_evaluations: this season needs about {:.2g} right-hand-side evaluations ({} dates at "
+            "about {:.2g} each, from its first dates), over the limit {:.3g}; shorten the span (from, to), lengthen "
+            "step_days, or raise simulation.max_rhs_evaluations",
+            estimate, dates.size(), per_date, limit));
+      }
+    }
+    if (options.progress) options.progress(i, dates.size());
     const double jd = dates[i];
     const model::SeasonGeometry g = model::season_geometry(mo, jd, i == 0 ? "from" : "to");
     SeasonRecord r;
@@ -304,6 +324,7 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
     }
     out.records.push_back(std::move(r));
   }
+  if (options.progress) options.progress(dates.size(), dates.size());
 
   // Events and intervals.
   for (std::size_t i = 1; i < out.records.size(); ++i) {

@@ -59,7 +59,7 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
   c.flags = {{"file", "FILE"},     {"parameter", "--parameter"}, {"from", "--from"}, {"to", "--to"},
              {"max_points", "--max-points"}, {"max_step", "--max-step"}, {"y", "--y"},        {"json", "--json"}, {"out", "--out"},
              {"force", "--force"}};
-  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
+  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     ContinuationOptions o;
     o.parameter = a->parameter;
     o.from = parse_finite_value("--from", a->from, "in the unit of the --parameter key");
@@ -80,6 +80,7 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
     if (ctx.validate_only) return exit_success;
     set.open();
     const std::filesystem::path& dir = set.dir();
+    o.progress = progress_bar(err);  // on a terminal only
     const ContinuationResult r = continue_response(config, a->file, o);
     const std::string text = output::document_text(output::continuation_document(spec, o, r), "continuation.json");
     if (set.active()) {

@@ -11,6 +11,7 @@
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/output_set.hpp"
+#include "sailcone/cli/parse.hpp"
 #include "sailcone/api/simulation_run.hpp"
 #include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/periodic_output.hpp"
@@ -43,9 +44,9 @@ Command add_periodic_command(CLI::App& app, RunContext& ctx) {
   Command c;
   c.app = sub;
   c.flags = {{"file", "FILE"}, {"json", "--json"}, {"out", "--out"}, {"force", "--force"}};
-  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
+  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     const config::SimulationSpec spec = config::load_simulation_file(a->file);
-    const PeriodicAnalysisOptions options;
+    PeriodicAnalysisOptions options;
     options.validate();
     (void)periodic::ForcedSystem(spec.plant);  // refuses a tilt or an asymmetric body before any work
     OutputSet set(a->out_dir, periodic_outputs, ctx);
@@ -53,6 +54,7 @@ Command add_periodic_command(CLI::App& app, RunContext& ctx) {
     (void)check_simulation_cost(spec);
     set.open();
     const std::filesystem::path& dir = set.dir();
+    options.progress = progress_bar(err);  // on a terminal only
     const PeriodicAnalysis r = periodic_responses(spec, options);
     const output::ojson doc = output::periodic_document(spec, r, options);
     const std::string text = output::document_text(doc, "periodic.json");

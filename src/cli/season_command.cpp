@@ -61,7 +61,7 @@ Command add_season_command(CLI::App& app, RunContext& ctx) {
   c.app = sub;
   c.flags = {{"file", "FILE"}, {"json", "--json"}, {"out", "--out"},      {"force", "--force"},
              {"from", "--from"}, {"to", "--to"},     {"step_days", "--step-days"}};
-  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
+  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     const config::SimulationSpec spec = config::load_simulation_file(a->file);
     SeasonOptions options;
     options.step_days = a->step_days;
@@ -94,6 +94,7 @@ Command add_season_command(CLI::App& app, RunContext& ctx) {
     (void)check_simulation_cost(spec);
     set.open();
     const std::filesystem::path& dir = set.dir();
+    options.progress = progress_bar(err);  // on a terminal only
     const SeasonAnalysis r = season_sweep(spec, options);
     const output::ojson doc = output::season_document(spec, r, options);
     const std::string text = output::document_text(doc, "season.json");

@@ -1,4 +1,5 @@
 #include "sailcone/periodic/forced_system.hpp"
+#include "sailcone/periodic/rhs_budget.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -66,6 +67,7 @@ ReducedState ForcedSystem::from_vector(const Vector7& x) const {
 }
 
 Vector7 ForcedSystem::rate(double u, const Vector7& x) const {
+  detail::count_rhs();
   const double w_o = k_.orbit_rate;
   const sim::Controls& c = plant_.controls;
   const Eigen::Vector3d n = x.head<3>();

@@ -26,11 +26,11 @@ struct Scaled {
   double w_o;
   double max_calls = std::numeric_limits<double>::infinity();
   void operator()(const State& y, State& dydt, double t) const {
-    if (static_cast<double>(dyn->calls()) > max_calls) {
+    if (const auto calls = static_cast<double>(dyn->calls()); calls > max_calls) {
       throw std::runtime_error(fmt::format(
           "simulate: stopped after {:.3g} right-hand-side evaluations at t = {:.6g} s, 4x the estimate's bound "
           "(simulation.max_rhs_evaluations); the motion became much faster than it started",
-          static_cast<double>(dyn->calls()), t));
+          calls, t));
     }
     State x = y;
     for (int i = 4; i < 7; ++i) x[static_cast<std::size_t>(i)] *= w_o;
@@ -106,7 +106,29 @@ Trajectory simulate(const Plant& plant, const State& initial, const IntegrationO
   for (int i = 4; i < 7; ++i) y[static_cast<std::size_t>(i)] /= w_o;
   Trajectory traj;
   traj.samples.reserve(times.size());
+  const double t_total = period * opt.duration_orbits;
+  const double bound = 4.0 * opt.max_rhs_evaluations;
+  double last_t = 0.0;
+  double last_calls = 0.0;
   auto observe = [&](const State& ys, double t) {
+    // A run whose cost grows (a misalignment that drives the spin away, so the step shrinks as
+    // it goes) is stopped as soon as its present rate, over the last sample interval, projects
+    // past the bound: not after the bound is spent.
+    const auto calls = static_cast<double>(dyn.calls());
+    if (t > last_t) {
+      const double projected = calls + (calls - last_calls) / (t - last_t) * (t_total - t);
+      if (projected > bound) {
+        const double w = std::sqrt(ys[4] * ys[4] + ys[5] * ys[5] + ys[6] * ys[6]);
+        throw std::runtime_error(fmt::format(
+            "simulation.max_rhs_evaluations: stopped at t = {:.4g} orbits of {:.4g}: {:.3g} right-hand-side "
+            "evaluations so far, and at the present rate the run needs about {:.2g}, over 4x the limit (the body now "
+            "turns at {:.4g} omega_o, and the step follows it); shorten duration_orbits, or raise "
+            "simulation.max_rhs_evaluations",
+            t / period, opt.duration_orbits, calls, projected, w));
+      }
+      last_t = t;
+      last_calls = calls;
+    }
     for (const double v : ys) {
       if (!std::isfinite(v)) {
         // Stop at once: a trajectory of NaN is not an answer (a gain or an inertia far out of

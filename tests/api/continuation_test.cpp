@@ -202,6 +202,39 @@ TEST(Continuation, ALocatedPointReportsItsOwnMultipliers) {
   EXPECT_LT(closest, 1e-6);
 }
 
+TEST(Continuation, ABranchTooLongForTheLimitIsRefusedFromItsFirstPoints) {
+  // Issue 32 item 12: 1e4 points of step 1e-4 ran for many minutes with no bound. The first
+  // points give the cost of a point; a branch whose points at least (1 / max_step) would need
+  // more than simulation.max_rhs_evaluations stops after its fourth point with the estimate.
+  nlohmann::json j = misaligned_fig7();
+  j["simulation"]["max_rhs_evaluations"] = 1e7;
+  ContinuationOptions o;
+  o.parameter = "simulation.controls.damping_gain";
+  o.from = 3e-3;
+  o.to = 1e-3;
+  o.max_points = 10000;
+  o.max_step = 1e-4;
+  try {
+    (void)continue_response(j, "t", o);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("simulation.max_rhs_evaluations: this branch needs about ", 0), 0u) << m;
+    EXPECT_NE(m.find("at least 10000 points"), std::string::npos) << m;
+  }
+  // A short branch runs, its progress reported in per mille and ending at 1000.
+  o.max_points = 6;
+  o.max_step = 0.1;
+  std::size_t last = 0;
+  o.progress = [&](std::size_t done, std::size_t total) {
+    EXPECT_EQ(total, 1000u);
+    EXPECT_GE(done, last);
+    last = done;
+  };
+  (void)continue_response(j, "t", o);
+  EXPECT_EQ(last, 1000u);
+}
+
 TEST(Continuation, BadParametersAreRefusedNamingThem) {
   const nlohmann::json j = misaligned_fig7();
   ContinuationOptions o;

@@ -13,6 +13,7 @@
 #include "sailcone/constants.hpp"
 #include "sailcone/control/potential_control.hpp"
 #include "sailcone/numeric/verification.hpp"
+#include "sailcone/periodic/rhs_budget.hpp"
 
 namespace sailcone {
 namespace {
@@ -85,6 +86,46 @@ TEST(PeriodicAnalysis, ATorqueTiltIsRefusedNamingTheKey) {
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()).rfind("simulation.imperfections.misalign_tilt_deg:", 0), 0u) << e.what();
   }
+}
+
+TEST(PeriodicAnalysis, AFastSpinIsRefusedBeforeTheWorkWithItsEstimate) {
+  // Issue 32 item 12: Fig. 7 at initial.spin_ratio 1e4 ran for minutes. The pilot (1/100 orbit
+  // with the nutation excited) puts one orbit at ~1.9e7 right-hand sides (measured), so the
+  // analysis' three starts need ~2e9, over the default limit of 1e9: refused at once, naming
+  // the key and the spin.
+  auto spec = shipped("fig7-potential-control.json");
+  spec.initial_spin_ratio = 1e4;
+  const PeriodicCost c = periodic_analysis_cost(spec);
+  EXPECT_NEAR(c.spin_ratio, 1e4, 1e-6);
+  EXPECT_GT(c.rhs_evaluations, 1e9);
+  try {
+    (void)periodic_responses(spec);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("simulation.max_rhs_evaluations: this periodic analysis needs about ", 0), 0u) << m;
+    EXPECT_NE(m.find("spins at 1e+04 omega_o"), std::string::npos) << m;
+  }
+  // The paper's spin is far inside the limit, and the estimate is within a factor of 4 of
+  // what the analysis uses (Fig. 8: 3.5e6 estimated, 3.8e6 used, measured).
+  const auto fig8 = shipped("fig8-robust-sun-offset-spin-error.json");
+  const PeriodicCost c8 = periodic_analysis_cost(fig8);
+  EXPECT_LT(c8.rhs_evaluations, 1e-2 * fig8.integration.max_rhs_evaluations);
+  PeriodicAnalysisOptions o;
+  o.from_simulation = false;
+  std::size_t calls = 0, last_done = 0, last_total = 0;
+  o.progress = [&](std::size_t done, std::size_t total) {
+    EXPECT_GT(done, last_done);  // progress moves forward
+    ++calls, last_done = done, last_total = total;
+  };
+  const std::uint64_t before = periodic::rhs_evaluations();
+  (void)periodic_responses(fig8, o);
+  const auto used = static_cast<double>(periodic::rhs_evaluations() - before);
+  const double estimate = periodic_analysis_cost(fig8, o).rhs_evaluations;
+  EXPECT_GT(used, estimate / 4.0);
+  EXPECT_LT(used, estimate * 4.0);
+  EXPECT_EQ(last_done, last_total);  // one call a start, the last one says all are done
+  EXPECT_EQ(calls, last_total);
 }
 
 TEST(PeriodicAnalysis, Nrlmsise00DensityAlongTheOrbitMakesTheFig7TargetAPeriodicResponse) {

@@ -207,6 +207,35 @@ TEST(MissionGeometry, SeasonRefusesUnplacedOrbitsAndBadDates) {
 namespace sailcone {
 namespace {
 
+TEST(MissionGeometry, ASeasonTooLongForTheLimitIsRefusedFromItsFirstDates) {
+  // Issue 32 item 12: a century of daily dates ran for hours with no bound. The first dates
+  // give the cost of a date (here ~1e5 right-hand sides, measured); a span that would need more
+  // than simulation.max_rhs_evaluations stops after its third date with the estimate and the
+  // key. The same span within the limit runs, with progress reported date by date.
+  config::SimulationSpec spec = config::parse_simulation(load("season-fig8-dawn-dusk.json"), "season");
+  spec.integration.max_rhs_evaluations = 2e7;
+  SeasonOptions o;
+  o.from_jd = model::julian_date(2027, 3, 20);
+  o.to_jd = *o.from_jd + 3650.0;  // ten years, daily: about 3.6e8
+  try {
+    (void)season_sweep(spec, o);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("simulation.max_rhs_evaluations: this season needs about ", 0), 0u) << m;
+    EXPECT_NE(m.find("3651 dates"), std::string::npos) << m;
+  }
+  o.to_jd = *o.from_jd + 4.0;
+  std::vector<std::size_t> seen;
+  o.progress = [&](std::size_t done, std::size_t total) {
+    EXPECT_EQ(total, 5u);
+    seen.push_back(done);
+  };
+  const SeasonAnalysis a = season_sweep(spec, o);
+  EXPECT_EQ(a.records.size(), 5u);
+  EXPECT_EQ(seen, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5}));
+}
+
 TEST(MissionGeometry, ANrlmsise00ProfileGivesEachDateItsOwnDensity) {
   // The dawn-dusk season with the density from the shipped predicted activity: each date's plant
   // carries the density along the orbit at that date's activity and geometry; the sweep's dates

@@ -210,5 +210,31 @@ TEST(Simulator, TheCostOfAFastSpinIsEstimatedAndBoundedBeforeItStarts) {
   EXPECT_THROW((void)simulate(p, mid, o), std::invalid_argument);
 }
 
+TEST(Simulator, ACostThatGrowsDuringTheRunStopsWhenItsRateProjectsPastTheBound) {
+  // Issue 32 item 12: the control torque turned 180 deg about n (misalign_rotation) makes the
+  // spin control push the spin away from its set point; the pilot sees the slow start and
+  // passes, then the spin runs away and the run stopped only after 4e9 evaluations (482 s).
+  // The projection from the present rate stops it as soon as the rate says the bound will be
+  // passed (with the default bound: 3.8 of 20 orbits, 8e7 evaluations, 9 s, measured).
+  Plant p = damped_paper_plant(3e-3);
+  const double w_o = p.coefficients.orbit_rate;
+  p.controls.spin_gain = 0.01;
+  p.controls.spin_setpoint = -1.036 * 1.5 * w_o;
+  p.imperfections.misalign_rotation = constants::pi;
+  IntegrationOptions o;
+  o.duration_orbits = 20.0;
+  o.max_rhs_evaluations = 1e6;
+  const State x0 = initial_state(p, 0.534, constants::pi, Eigen::Vector3d::Zero(), -1.036 * w_o);
+  ASSERT_LT(estimate_cost(p, x0, o).rhs_evaluations, o.max_rhs_evaluations);  // the pilot passes it
+  try {
+    (void)simulate(p, x0, o);
+    FAIL() << "no throw";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("simulation.max_rhs_evaluations: stopped at t = ", 0), 0u) << m;
+    EXPECT_NE(m.find("at the present rate"), std::string::npos) << m;
+  }
+}
+
 }  // namespace
 }  // namespace sailcone::sim

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,9 @@ struct ContinuationOptions {
   bool start_at_target = false;
   /// Stop at the first bifurcation found (once it is located).
   bool stop_at_first_bifurcation = false;
+  /// Called with (per mille of the range or of max_points covered, 1000) before each step and
+  /// at the end; optional (the CLI's progress bar).
+  std::function<void(std::size_t, std::size_t)> progress;
   void validate() const;          ///< throws std::invalid_argument naming the field
 };
 
@@ -70,7 +74,9 @@ struct ContinuationResult {
 
 /// `config` is a simulate config (JSON), `origin` its name for messages. Throws
 /// std::invalid_argument for a key that does not exist or is not a number, a value outside the
-/// key's range, or a case with no periodic response at `from`.
+/// key's range, or a branch whose first points estimate more right-hand sides than
+/// simulation.max_rhs_evaluations; std::runtime_error when there is no periodic response at
+/// `from`, and periodic::budget_exceeded when the work passes 4 times that limit.
 [[nodiscard]] ContinuationResult continue_response(const nlohmann::json& config, const std::string& origin,
                                                    const ContinuationOptions& options);
 

@@ -12,6 +12,8 @@
 // reference (or the control target); with neither, from the equilibrium a response continues.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +30,8 @@ struct PeriodicAnalysisOptions {
   periodic::PeriodicOptions solver;  ///< the shooting and Floquet settings
   bool from_equilibria = true;       ///< continue each unperturbed equilibrium
   bool from_simulation = true;       ///< start from the config's simulated end state
+  /// Called with (starts done, starts) after each start; optional (the CLI's progress bar).
+  std::function<void(std::size_t, std::size_t)> progress;
   void validate() const { solver.validate(); }
 };
 
@@ -59,8 +63,22 @@ struct PeriodicAnalysis {
 };
 
 /// Throws std::invalid_argument for a config the engine cannot take (a torque tilt, a
-/// non-axisymmetric inertia), naming the key.
+/// non-axisymmetric inertia), naming the key, and, before the work begins, when a pilot
+/// (periodic_analysis_cost) estimates more right-hand sides than simulation.max_rhs_evaluations;
+/// periodic::budget_exceeded (a std::runtime_error) when the work itself passes that limit.
 [[nodiscard]] PeriodicAnalysis periodic_responses(const config::SimulationSpec& spec,
+                                                  const PeriodicAnalysisOptions& options = {});
+
+/// The estimated work of periodic_responses, from a pilot integration of 1/100 orbit at the first
+/// start: the right-hand sides of one orbit there, times the orbits a start takes (calibrated on
+/// Figs. 7-9: the continuation in lambda, Newton's iterations and the variational equations).
+struct PeriodicCost {
+  double rhs_per_orbit = 0.0;     ///< [-] of the plain integration at the pilot's state
+  std::size_t starts = 0;         ///< [-] equilibria (and the simulation's end state)
+  double rhs_evaluations = 0.0;   ///< [-] the estimate for the whole analysis
+  double spin_ratio = 0.0;        ///< [-] omega_n / omega_o at the pilot's state
+};
+[[nodiscard]] PeriodicCost periodic_analysis_cost(const config::SimulationSpec& spec,
                                                   const PeriodicAnalysisOptions& options = {});
 
 // One start continued in the perturbation size: periodic::continue_from_unperturbed

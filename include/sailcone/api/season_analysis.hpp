@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +42,8 @@ struct SeasonOptions {
   double pointing_tolerance = 0.0;
   int settle_orbits = 20;          ///< [-] orbits propagated to re-acquire a lost response
   periodic::PeriodicOptions solver;
+  /// Called with (dates done, dates) before each date and at the end; optional (the CLI's progress bar).
+  std::function<void(std::size_t, std::size_t)> progress;
   void validate() const;           ///< throws std::invalid_argument naming the field (from, to, step_days)
 };
 
@@ -106,8 +109,10 @@ struct SeasonAnalysis {
   double seconds;                        ///< [s] wall time
 };
 
-/// Throws std::invalid_argument when the config's orbit is not placed (naming the keys) or a
-/// date is outside the ephemeris' range (naming the field: from, to).
+/// Throws std::invalid_argument when the config's orbit is not placed (naming the keys), a date
+/// is outside the ephemeris' range (naming the field: from, to), or the first dates estimate
+/// more right-hand sides for the span than simulation.max_rhs_evaluations (naming that key);
+/// periodic::budget_exceeded when the work passes 4 times that limit.
 [[nodiscard]] SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOptions& options = {});
 
 /// The options with --from (default orbit.epoch) and --to (default --from + 365 d) filled in

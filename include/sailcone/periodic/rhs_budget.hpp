@@ -1,0 +1,56 @@
+// sailcone — a bound on the work of the periodic engine. Every right-hand side of the
+// reduced dynamics (periodic::ForcedSystem::rate, Eqs. 1-10 with the torques of Eqs. 17-24
+// and 65-70) is counted on the thread that evaluates it; an RhsBudget in scope caps that count,
+// so that a run whose cost was not foreseen (a spin 1e4 times the orbit rate, a misalignment
+// that drives the spin away, an eccentric orbit) stops with the key to change rather than
+// running for an hour. Counts, not seconds: the bound is the same on every machine.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace sailcone::periodic {
+
+/// Right-hand sides evaluated on this thread since it started.
+[[nodiscard]] std::uint64_t rhs_evaluations();
+
+/// The work passed the limit of the innermost RhsBudget (an analysis result: it stopped).
+class budget_exceeded : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// While alive, this thread evaluates at most `limit` more right-hand sides (and no more than an
+/// enclosing budget leaves); the next one throws budget_exceeded, whose message names `key`
+/// (the setting that raises the limit) and `what` (the job that stopped).
+class RhsBudget {
+ public:
+  /// Throws std::invalid_argument naming `key` unless limit >= 1 and finite.
+  RhsBudget(double limit, std::string key, std::string what);
+  ~RhsBudget();
+  RhsBudget(const RhsBudget&) = delete;
+  RhsBudget& operator=(const RhsBudget&) = delete;
+
+  /// [-] evaluations on this thread since the budget began.
+  [[nodiscard]] std::uint64_t used() const;
+  [[nodiscard]] double limit() const { return limit_; }
+
+  /// Called by the counter when the limit is reached; builds the message and throws.
+  [[noreturn]] void exceeded() const;
+
+ private:
+  double limit_;
+  std::string key_;
+  std::string what_;
+  std::uint64_t start_;
+  std::uint64_t previous_stop_;
+  const RhsBudget* previous_;  ///< the owner of the limit before this one began
+};
+
+namespace detail {
+/// The counter ForcedSystem::rate calls: one more evaluation, and the budget's check.
+void count_rhs();
+}  // namespace detail
+
+}  // namespace sailcone::periodic
