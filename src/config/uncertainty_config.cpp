@@ -368,7 +368,24 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
     for (std::size_t mask = 0; d <= 16 && mask < (std::size_t{1} << d) && !outside; ++mask) {
       std::vector<double> x(d);
       for (std::size_t i = 0; i < d; ++i) x[i] = (mask >> i) & 1u ? box.upper[i] : box.lower[i];
-      outside = !box.to_parameters(x);
+      // A bound so far out that the derived body overflows (cm_offset 1e308: tau_am and I_T
+      // are inf) is the box's fault: name the box's keys at that corner, not a derived quantity.
+      const auto refuse = [&](const std::string& why) {
+        std::string corner;
+        for (std::size_t i = 0; i < d; ++i) corner += fmt::format("{}{} = {}", i ? ", " : "", box.names[i], x[i]);
+        throw std::invalid_argument(fmt::format("uncertainty: the box's corner at {} is not a body ({}); narrow the box",
+                                                corner, why));
+      };
+      std::optional<std::array<double, 6>> p;
+      try {
+        p = box.to_parameters(x);
+      } catch (const std::invalid_argument& e) {
+        refuse(e.what());
+      }
+      outside = !p;
+      for (std::size_t i = 0; p && i < p->size(); ++i) {
+        if (!std::isfinite((*p)[i])) refuse(fmt::format("{} is {}", control::uncertain_parameter_names[i], (*p)[i]));
+      }
     }
     if (outside) {
       box.region_note = "the box reaches inertias with I_n > 2 I_T, where no rigid body exists; the search and the "

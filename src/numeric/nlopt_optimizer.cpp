@@ -11,8 +11,23 @@ namespace sailcone::numeric {
 // anonymous-namespace type draws -Wsubobject-linkage in a unity build.
 namespace nlopt_detail {
 
+/// What an NLopt failure means for the user, in words; NLopt's own code follows in brackets
+/// for a bug report.
+std::string failure_words(nlopt_result r) {
+  const char* words = "it failed without saying why";
+  switch (r) {
+    case NLOPT_INVALID_ARGS: words = "it refused its bounds, start point or settings (a sailcone bug: please report it "
+                                     "with the config)"; break;
+    case NLOPT_OUT_OF_MEMORY: words = "it ran out of memory"; break;
+    case NLOPT_ROUNDOFF_LIMITED: words = "rounding errors stopped its progress"; break;
+    case NLOPT_FORCED_STOP: words = "it was stopped"; break;
+    default: break;
+  }
+  return fmt::format("{} [{}]", words, nlopt_result_text(r));
+}
+
 void check(nlopt_result r, const char* what) {
-  if (r < 0) throw std::runtime_error(fmt::format("NLopt {} failed: {}", what, nlopt_result_text(r)));
+  if (r < 0) throw std::runtime_error(fmt::format("the optimizer could not be set up ({}): {}", what, failure_words(r)));
 }
 
 struct Context {
@@ -95,7 +110,7 @@ OptimizationResult NloptOptimizer::maximize(const Objective& f, std::vector<doub
   }
   // Stopping on the evaluation or time budget is a normal end for a global search.
   if (r < 0 && r != NLOPT_ROUNDOFF_LIMITED) {
-    throw std::runtime_error(fmt::format("NLopt {} did not finish: {}", algorithm_name(), nlopt_result_text(r)));
+    throw std::runtime_error(fmt::format("the optimizer ({}) did not finish: {}", algorithm_name(), nlopt_detail::failure_words(r)));
   }
   return {x0, value, r, nlopt_result_text(r), ctx.evaluations};
 }

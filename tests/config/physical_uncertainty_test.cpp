@@ -226,5 +226,20 @@ TEST(PhysicalUncertainty, NonPhysicalBoxesAreRefused) {
   }
 }
 
+TEST(PhysicalUncertainty, ABoxWhoseCornerOverflowsTheBodyNamesTheBoxKeys) {
+  // Issue 32 item 16: a cm_offset box to 1e308 reported "inertia_transverse is inf", a derived
+  // quantity the user never wrote (and min-gain searched up to k_n = 1.8e13 over a box whose
+  // corner gives tau_am = inf). The corner that breaks is named by the box's own keys.
+  try {
+    (void)parse_uncertainty_box(json::parse(R"({"sailcraft": {"cm_offset": {"min": 0, "max": 1e308}}})"), default_case(),
+                                paper_spin);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("uncertainty: the box's corner at sailcraft.cm_offset = 1e+308 is not a body (", 0), 0u) << m;
+    EXPECT_NE(m.find("narrow the box"), std::string::npos) << m;
+  }
+}
+
 }  // namespace
 }  // namespace sailcone::config
