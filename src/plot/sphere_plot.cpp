@@ -72,7 +72,11 @@ std::string sphere_plot_script(const model::Case& c, const SpinAnalysis& sa, con
   s << embedded_plot_style();
   const std::array<std::pair<SphereView, std::string>, 2> views{
       std::pair{SphereView::from_orbit_normal, std::string("o")}, std::pair{SphereView::from_velocity, std::string("v")}};
-  for (const auto& [view, tag] : views) {
+  // Plain references, not structured bindings: a lambda may not capture a binding before
+  // clang 16 (the fuzz build's compiler is Debian 12's clang 14).
+  for (const auto& view_tag : views) {
+    const SphereView& view = view_tag.first;
+    const std::string& tag = view_tag.second;
     locus_blocks(s, "a1_" + tag, circle(0.0), view);
     locus_blocks(s, "a2_" + tag, circle(constants::pi), view);
     std::vector<Vector3d> b = circle(constants::pi / 2);
@@ -116,7 +120,9 @@ std::string sphere_plot_script(const model::Case& c, const SpinAnalysis& sa, con
   cmd += "set size ratio -1\nunset grid\nunset xtics\nunset ytics\nunset border\nunset xzeroaxis\n"
          "set xrange [-1.35:1.35]\nset yrange [-1.35:1.35]\nset key at screen 0.5, screen 0.08 center horizontal "
          "font ',10' samplen 2 maxrows 3\n";
-  for (const auto& [view, tag] : views) {
+  for (const auto& view_tag : views) {
+    const SphereView& view = view_tag.first;
+    const std::string& tag = view_tag.second;
     const bool from_o = view == SphereView::from_orbit_normal;
     cmd += "unset label\nunset object\n";
     cmd += fmt::format("set title \"seen from {} ({})\" font ',12'\n", from_o ? "the orbit normal ô" : "the velocity v̂",
