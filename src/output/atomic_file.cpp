@@ -3,6 +3,9 @@
 #include <atomic>
 #include <cerrno>
 #include <csignal>
+#include <ctime>
+#include <fstream>
+#include <fstream>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -55,8 +58,15 @@ void unregister_temporary(int slot) {
 /// after the handler removed it, so the handler ends and reaps each child first.
 constexpr std::size_t child_slot_count = 64;
 std::atomic<pid_t> children[child_slot_count];
+/// Children being started and not yet registered: the handler waits for them (a thread that
+/// starts one blocks the signals meanwhile, so the handler never waits on that thread).
+std::atomic<int> spawning{0};
 
 extern "C" void remove_temporaries_and_die(int sig) {
+  for (int i = 0; spawning.load() > 0 && i < 2000; ++i) {
+    timespec pause{0, 500'000};  // 0.5 ms, at most 1 s in all
+    ::nanosleep(&pause, nullptr);
+  }
   for (std::atomic<pid_t>& c : children) {
     const pid_t pid = c.load();
     if (pid > 0) {
@@ -71,7 +81,55 @@ extern "C" void remove_temporaries_and_die(int sig) {
   std::raise(sig);
 }
 
+/// The process' umask, read without setting it: umask(2) can only be read by setting it, and
+/// files created by other threads in that window (the trade maps are written on several) would
+/// get the temporary mask. Linux reports it in /proc/self/status; elsewhere it is read once,
+/// by the first writer.
+mode_t read_umask() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("Umask:", 0) == 0) return static_cast<mode_t>(std::stoul(line.substr(6), nullptr, 8));
+  }
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  return mask;
+}
+
+/// fsync(2) on the directory, so that a rename in it survives a power cut (POSIX makes the
+/// new name durable only once the directory is synced).
+void sync_directory(const fs::path& dir, const fs::path& target) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) {
+    throw io_error(fmt::format("cannot open the directory of '{}' to sync it: {}", target.string(), std::strerror(errno)));
+  }
+  const int synced = ::fsync(fd);
+  const int sync_errno = errno;
+  ::close(fd);
+  // Some file systems do not sync directories (EINVAL): the rename is then as durable as it gets.
+  if (synced != 0 && sync_errno != EINVAL) {
+    throw io_error(fmt::format("cannot sync the directory of '{}': {}", target.string(), std::strerror(sync_errno)));
+  }
+}
+
 }  // namespace
+
+mode_t process_umask() {
+  static const mode_t mask = read_umask();
+  return mask;
+}
+
+ChildSpawnWindow::ChildSpawnWindow() {
+  sigset_t block;
+  sigemptyset(&block);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&block, sig);
+  ::pthread_sigmask(SIG_BLOCK, &block, &previous_);
+  ++spawning;
+}
+
+ChildSpawnWindow::~ChildSpawnWindow() {
+  --spawning;
+  ::pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
+}
 
 int register_child_process(pid_t pid) {
   for (std::size_t i = 0; i < child_slot_count; ++i) {
@@ -105,9 +163,7 @@ AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
                                std::strerror(errno)));
   }
   // mkstemp creates 0600; give the result the mode a plain create would have.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd, 0666 & ~mask);
+  ::fchmod(fd, 0666 & ~process_umask());
   ::close(fd);
   temp_ = fs::path(buf.data());
   slot_ = register_temporary(temp_.string());
@@ -158,6 +214,7 @@ void AtomicFile::commit() {
   committed_ = true;
   unregister_temporary(slot_);
   slot_ = -1;
+  sync_directory(target_.has_parent_path() ? target_.parent_path() : fs::path("."), target_);
 }
 
 void require_free_space(const fs::path& dir, std::uintmax_t bytes, std::string_view what) {

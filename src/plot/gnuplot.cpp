@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <gnuplot-iostream.h>
 
+#include <csignal>
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -41,16 +42,28 @@ class GnuplotProcess {
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
     posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    // gnuplot starts with no signal blocked (the window below blocks them in this thread).
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    sigset_t none;
+    sigemptyset(&none);
+    posix_spawnattr_setsigmask(&attributes, &none);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
     char name[] = "gnuplot";
     char* argv[] = {name, nullptr};
-    const int rc = ::posix_spawnp(&pid_, name, &actions, nullptr, argv, environ);
+    int rc = 0;
+    {
+      const output::ChildSpawnWindow window;  // a signal now waits until gnuplot is registered
+      rc = ::posix_spawnp(&pid_, name, &actions, &attributes, argv, environ);
+      if (rc == 0) slot_ = output::register_child_process(pid_);
+    }
+    posix_spawnattr_destroy(&attributes);
     posix_spawn_file_actions_destroy(&actions);
     ::close(fds[0]);
     if (rc != 0) {
       ::close(fds[1]);
       throw output::io_error(fmt::format("cannot start gnuplot: {}", std::strerror(rc)));
     }
-    slot_ = output::register_child_process(pid_);
     pipe_ = ::fdopen(fds[1], "w");
     if (pipe_ == nullptr) {
       ::close(fds[1]);

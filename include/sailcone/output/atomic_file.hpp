@@ -6,6 +6,7 @@
 #include "sailcone/output/directory_lock.hpp"
 
 #include <filesystem>
+#include <csignal>
 #include <sys/types.h>
 #include <fstream>
 #include <string_view>
@@ -27,7 +28,8 @@ class AtomicFile {
   /// For writers that open the file themselves (e.g. gnuplot's `set output`).
   [[nodiscard]] const std::filesystem::path& temp_path() const { return temp_; }
   [[nodiscard]] const std::filesystem::path& target() const { return target_; }
-  /// Flushes, checks that the data reached the file, and renames it over the target.
+  /// Flushes, checks that the data reached the file (fsync), renames it over the target and
+  /// syncs the directory, so that the new name survives a power cut.
   void commit();
 
  private:
@@ -53,6 +55,23 @@ void remove_temporaries_on_signals();
 /// Returns the slot for unregister_child_process (-1: the table is full, the child is not ended).
 [[nodiscard]] int register_child_process(pid_t pid);
 void unregister_child_process(int slot);
+
+/// Start a child and register it inside one of these: SIGINT, SIGTERM and SIGHUP are blocked on
+/// this thread, and a handler running on another waits for the window to close, so no child is
+/// started and missed by the cleanup. Start the child with an empty signal mask.
+class ChildSpawnWindow {
+ public:
+  ChildSpawnWindow();
+  ~ChildSpawnWindow();
+  ChildSpawnWindow(const ChildSpawnWindow&) = delete;
+  ChildSpawnWindow& operator=(const ChildSpawnWindow&) = delete;
+
+ private:
+  sigset_t previous_;
+};
+
+/// The process' file-creation mask, read once without changing it (the mode temporaries get).
+[[nodiscard]] mode_t process_umask();
 
 /// Writes `content` to `target` atomically.
 void write_file_atomically(const std::filesystem::path& target, std::string_view content);
