@@ -127,9 +127,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (real != 0 && err2.str().empty() && out2.str().empty()) std::abort();  // a failure must say why
   const bool json_printed = std::find(args.begin(), args.end(), "--json") != args.end();
   const bool writes = std::find(args.begin(), args.end(), "--out") != args.end();
-  // --help and --version print text whatever else is given (a harness finding, not the tool's).
+  // --help and --version print text whatever else is given (a harness finding, not the tool's),
+  // and so does a cluster of short flags that begins with -h ("-hx" is -h -x to CLI11).
   const bool text_only = std::any_of(args.begin(), args.end(), [](const std::string& a) {
-    return a == "--help" || a == "-h" || a == "--version";
+    return a == "--help" || a == "--version" || a.rfind("-h", 0) == 0;
   });
   if (real == 0 && json_printed && !writes && !text_only) (void)nlohmann::json::parse(out2.str());
   if (uses_out) {

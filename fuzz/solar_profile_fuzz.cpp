@@ -2,7 +2,8 @@
 // environment.solar_activity.profile reads it. Any input must end in a profile or a
 // std::invalid_argument whose message names the key. A profile must hold consecutive
 // ascending months with finite, in-range values, and the activity interpolated at every
-// month's middle must be finite; a date outside the table must be refused naming the key.
+// month's second day (the last month's first) must be finite; a date outside the table must
+// be refused naming the key.
 // Anything else (another exception, a crash, a sanitizer report, a hang) is a finding.
 #include <cmath>
 #include <cstdint>
@@ -31,7 +32,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const SolarActivity& v = m.activity;
     if (!std::isfinite(v.f107) || !std::isfinite(v.f107a) || !std::isfinite(v.ap)) std::abort();
     if (i > 0 && !(p.months[i].jd > p.months[i - 1].jd)) std::abort();
-    const SolarActivity a = solar_activity_at(p, m.jd + 1.0, "to");
+    // The table holds from its first month's first day to its last month's first day.
+    const SolarActivity a = solar_activity_at(p, i + 1 < p.months.size() ? m.jd + 1.0 : m.jd, "to");
     if (!std::isfinite(a.f107) || !std::isfinite(a.f107a) || !std::isfinite(a.ap)) std::abort();
   }
   try {
