@@ -1,6 +1,7 @@
 #include "sailcone/model/calendar.hpp"
 
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -9,12 +10,20 @@
 
 namespace sailcone::model {
 
+namespace {
+
+namespace chr = std::chrono;
+
+/// [d] The Julian day number of 1970-01-01 (noon), the epoch of std::chrono::sys_days.
+constexpr long unix_epoch_jdn = 2440588;
+
+}  // namespace
+
 double julian_date(int year, int month, int day, int hour, int minute, double second) {
-  // Fliegel & Van Flandern's integer algorithm for the day number, then the fraction of the day.
-  const int a = (14 - month) / 12;
-  const int y = year + 4800 - a;
-  const int m = month + 12 * a - 3;
-  const long jdn = day + (153 * m + 2) / 5 + 365L * y + y / 4 - y / 100 + y / 400 - 32045;
+  // The civil calendar is C++20's <chrono> (Howard Hinnant's date library, standardized):
+  // proleptic Gregorian both ways, as ISO 8601 is.
+  const chr::sys_days d{chr::year{year} / chr::month{static_cast<unsigned>(month)} / chr::day{static_cast<unsigned>(day)}};
+  const long jdn = unix_epoch_jdn + static_cast<long>(d.time_since_epoch().count());
   return static_cast<double>(jdn) - 0.5 + (hour + (minute + second / 60.0) / 60.0) / 24.0;
 }
 
@@ -86,19 +95,12 @@ std::string iso8601_utc(double jd) {
   const double seconds_total = std::round((jd + 0.5) * 86400.0);
   const double day_number = std::floor(seconds_total / 86400.0);
   long sec = static_cast<long>(seconds_total - day_number * 86400.0);
-  const long z = static_cast<long>(day_number);
-  long a = z;
-  if (z >= 2299161) {
-    const long alpha = static_cast<long>(std::floor((static_cast<double>(z) - 1867216.25) / 36524.25));
-    a = z + 1 + alpha - alpha / 4;
-  }
-  const long b = a + 1524;
-  const long c = static_cast<long>(std::floor((static_cast<double>(b) - 122.1) / 365.25));
-  const long d = static_cast<long>(std::floor(365.25 * static_cast<double>(c)));
-  const long e = static_cast<long>(std::floor(static_cast<double>(b - d) / 30.6001));
-  const long day = b - d - static_cast<long>(std::floor(30.6001 * static_cast<double>(e)));
-  const long month = e < 14 ? e - 1 : e - 13;
-  const long year = month > 2 ? c - 4716 : c - 4715;
+  // The same calendar as the reader's (proleptic Gregorian): Meeus' inverse switched to the
+  // Julian calendar before 1582-10-15, so 1000-03-01 was read and then printed as 1000-02-24.
+  const chr::year_month_day ymd{chr::sys_days{chr::days{static_cast<long>(day_number) - unix_epoch_jdn}}};
+  const int year = static_cast<int>(ymd.year());
+  const unsigned month = static_cast<unsigned>(ymd.month());
+  const unsigned day = static_cast<unsigned>(ymd.day());
   const long hh = sec / 3600;
   sec -= hh * 3600;
   const long mm = sec / 60;

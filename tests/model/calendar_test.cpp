@@ -41,6 +41,16 @@ TEST(Calendar, DatesPrintBackAsTheyWereRead) {
   for (const char* text : {"2024-02-29T00:00:00Z", "2027-03-20T06:30:15Z", "1999-12-31T23:59:59Z", "2049-12-31T00:00:00Z"}) {
     EXPECT_EQ(iso8601_utc(parse_iso8601_utc(text, "t")), text);
   }
+  // Issue 29 item 6: before 1582-10-15 the printer used the Julian calendar while the reader is
+  // proleptic Gregorian, so 1000-03-01 came back as 1000-02-24. Both are Gregorian now; the
+  // Julian day number of 1000-03-01 (Gregorian) is 2086362 (Fliegel & Van Flandern's formula by
+  // hand: a = 0, y = 5800, m = 0, 1 + 2/5 + 365*5800 + 1450 - 58 + 14 - 32045 = 2086362; Python's
+  // proleptic Gregorian date(1000, 3, 1).toordinal() + 1721425 agrees).
+  EXPECT_DOUBLE_EQ(parse_iso8601_utc("1000-03-01", "t"), 2086362.0 - 0.5);
+  for (const char* text : {"1000-03-01T00:00:00Z", "0000-01-01T00:00:00Z", "1582-10-04T12:00:00Z", "1582-10-15T00:00:00Z",
+                           "0400-02-29T23:59:59Z", "9999-12-31T00:00:00Z"}) {
+    EXPECT_EQ(iso8601_utc(parse_iso8601_utc(text, "t")), text);
+  }
   // Rounding to the second carries into the next day.
   EXPECT_EQ(iso8601_utc(julian_date(2026, 12, 31, 23, 59, 59.7)), "2027-01-01T00:00:00Z");
 }

@@ -17,7 +17,8 @@ namespace sailcone::model {
 [[nodiscard]] double parse_iso8601_utc(std::string_view text, std::string_view key);
 
 /// The UTC date and time of Julian date `jd` [d], rounded to the second, as
-/// "YYYY-MM-DDThh:mm:ssZ" (Meeus, Astronomical Algorithms, Ch. 7, the inverse).
+/// "YYYY-MM-DDThh:mm:ssZ", in the proleptic Gregorian calendar that parse_iso8601_utc reads
+/// (C++20 <chrono>'s civil calendar), so every date prints back as it was read.
 [[nodiscard]] std::string iso8601_utc(double jd);
 
 /// [d] J2000.0, 2000 January 1 12:00 TT.
