@@ -39,6 +39,8 @@ find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem)
 find_package(NLopt 2.7 REQUIRED)
 find_package(Threads REQUIRED)
+# OpenSSL's libcrypto (Debian libssl-dev): the manifests' SHA-256.
+find_package(OpenSSL 1.1 REQUIRED COMPONENTS Crypto)
 # libmatio (Debian libmatio-dev) writes linear.mat; it ships a pkg-config file, no CMake package.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(matio REQUIRED IMPORTED_TARGET matio)
@@ -210,7 +212,8 @@ target_include_directories(sailcone PUBLIC
 target_compile_definitions(sailcone PRIVATE SAILCONE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sailcone
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt Threads::Threads
-  PRIVATE fmt::fmt Boost::iostreams Boost::filesystem PkgConfig::matio $<BUILD_INTERFACE:sailcone_warnings>)
+  PRIVATE fmt::fmt Boost::iostreams Boost::filesystem PkgConfig::matio OpenSSL::Crypto
+          $<BUILD_INTERFACE:sailcone_warnings>)
 set_target_properties(sailcone PROPERTIES EXPORT_NAME sailcone)
 if(SAILCONE_PCH)
   target_precompile_headers(sailcone PRIVATE ${SAILCONE_PCH_HEADERS})
@@ -297,7 +300,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sailcone-config-ver
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sailcone-config.cmake ${CMAKE_CURRENT_BINARY_DIR}/sailcone-config-version.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sailcone)
-set(SAILCONE_PC_REQUIRES "eigen3 nlohmann_json nlopt fmt matio")
+set(SAILCONE_PC_REQUIRES "eigen3 nlohmann_json nlopt fmt matio libcrypto")
 set(SAILCONE_PC_LIBS_PRIVATE "-lboost_iostreams -lboost_filesystem -pthread")
 if(SAILCONE_MPI)
   string(APPEND SAILCONE_PC_REQUIRES " ompi-cxx")

@@ -7,6 +7,7 @@ packages=(
   g++ cmake make
   libeigen3-dev libnlopt-cxx-dev libfmt-dev nlohmann-json3-dev
   libmatio-dev pkg-config   # linear.mat (sailcone linearize)
+  libssl-dev                # OpenSSL's libcrypto: the manifests' SHA-256
   libgnuplot-iostream-dev gnuplot-nox
   libboost-dev libboost-iostreams-dev
   libcli11-dev libgtest-dev libbenchmark-dev

@@ -1,5 +1,6 @@
 // sailcone — SHA-256 (FIPS 180-4) of a file or of bytes, for the manifest of an output set
-// (output/manifest): a reader can check that each file is the one the run wrote.
+// (output/manifest): a reader can check that each file is the one the run wrote. The digest is
+// OpenSSL's (libcrypto).
 #pragma once
 
 #include <filesystem>
