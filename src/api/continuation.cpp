@@ -282,7 +282,6 @@ void ContinuationOptions::validate() const {
 
 nlohmann::json with_parameter(const nlohmann::json& config, const std::string& path, double value) {
   nlohmann::json out = config;
-  nlohmann::json* at = &out;
   std::stringstream ss(path);
   std::string key, walked;
   std::vector<std::string> keys;
@@ -292,18 +291,21 @@ nlohmann::json with_parameter(const nlohmann::json& config, const std::string& p
       std::any_of(keys.begin(), keys.end(), [](const std::string& k) { return k.empty(); })) {
     throw std::invalid_argument(fmt::format("parameter: '{}' is not a key path (keys joined by '.')", path));
   }
+  // The walk is nlohmann's JSON pointer (/simulation/controls/damping_gain); each prefix is
+  // checked to be an object (or made one) first, so that a key "0" stays an object's key.
+  nlohmann::json::json_pointer ptr;
   for (std::size_t i = 0; i < keys.size(); ++i) {
     walked = walked.empty() ? keys[i] : walked + "." + keys[i];
-    if (!at->is_object()) throw std::invalid_argument(fmt::format("parameter: '{}' is not an object in the config", walked));
+    if (!out[ptr].is_object()) throw std::invalid_argument(fmt::format("parameter: '{}' is not an object in the config", walked));
+    ptr /= keys[i];
     if (i + 1 == keys.size()) {
-      if (at->contains(keys[i]) && !(*at)[keys[i]].is_number()) {
+      if (out.contains(ptr) && !out[ptr].is_number()) {
         throw std::invalid_argument(fmt::format("parameter: '{}' is not a number in the config (it is {})", path,
-                                                config::json_type_name((*at)[keys[i]])));
+                                                config::json_type_name(out[ptr])));
       }
-      (*at)[keys[i]] = value;
-    } else {
-      if (!at->contains(keys[i])) (*at)[keys[i]] = nlohmann::json::object();
-      at = &(*at)[keys[i]];
+      out[ptr] = value;
+    } else if (!out.contains(ptr)) {
+      out[ptr] = nlohmann::json::object();
     }
   }
   return out;

@@ -49,40 +49,43 @@ struct CountingIterator {
   bool operator!=(const CountingIterator& o) const { return p != o.p; }
 };
 
-/// The DOM parser with the key path of where it is: refuses a key given twice in one object
-/// and says where a number overflows, both with the key path and the line and column.
-class TrackingSax : public nlohmann::detail::json_sax_dom_parser<json> {
-  using base = nlohmann::detail::json_sax_dom_parser<json>;
-
+/// A DOM parser on nlohmann's public SAX interface (json_sax), with the key path of where it
+/// is: refuses a key given twice in one object and says where a number overflows, both with the
+/// key path and the line and column.
+class TrackingSax final : public nlohmann::json_sax<json> {
  public:
-  TrackingSax(json& root, const std::size_t& read) : base(root, true), read_(read) {}
+  TrackingSax(json& root, const std::size_t& read) : root_(root), read_(read) {}
 
-  bool null() { return done(base::null()); }
-  bool boolean(bool v) { return done(base::boolean(v)); }
-  bool number_integer(json::number_integer_t v) { return done(base::number_integer(v)); }
-  bool number_unsigned(json::number_unsigned_t v) { return done(base::number_unsigned(v)); }
-  bool number_float(json::number_float_t v, const json::string_t& s) { return done(base::number_float(v, s)); }
-  bool string(json::string_t& v) { return done(base::string(v)); }
-  bool binary(json::binary_t& v) { return done(base::binary(v)); }
-  bool start_object(std::size_t n) {
+  bool null() override { return done(put(nullptr)); }
+  bool boolean(bool v) override { return done(put(v)); }
+  bool number_integer(number_integer_t v) override { return done(put(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return done(put(v)); }
+  bool number_float(number_float_t v, const string_t&) override { return done(put(v)); }
+  bool string(string_t& v) override { return done(put(std::move(v))); }
+  bool binary(binary_t& v) override { return done(put(json::binary(std::move(v)))); }
+  bool start_object(std::size_t) override {
     frames_.push_back({false, 0, {}, {}});
-    return base::start_object(n);
+    open_.push_back(put(json::object()));
+    return true;
   }
-  bool end_object() {
+  bool end_object() override {
     frames_.pop_back();
     value();
-    return base::end_object();
+    open_.pop_back();
+    return true;
   }
-  bool start_array(std::size_t n) {
+  bool start_array(std::size_t) override {
     frames_.push_back({true, 0, {}, {}});
-    return base::start_array(n);
+    open_.push_back(put(json::array()));
+    return true;
   }
-  bool end_array() {
+  bool end_array() override {
     frames_.pop_back();
     value();
-    return base::end_array();
+    open_.pop_back();
+    return true;
   }
-  bool key(json::string_t& k) {
+  bool key(string_t& k) override {
     Frame& f = frames_.back();
     f.key = k;
     if (!f.keys.insert(k).second) {
@@ -90,10 +93,10 @@ class TrackingSax : public nlohmann::detail::json_sax_dom_parser<json> {
       duplicate_at_ = read_;
       return false;  // stops the parser: the caller reports it
     }
-    return base::key(k);
+    slot_ = &(*open_.back())[k];
+    return true;
   }
-  template <class Exception>
-  bool parse_error(std::size_t position, const std::string& token, const Exception& ex) {
+  bool parse_error(std::size_t position, const std::string& token, const nlohmann::json::exception& ex) override {
     error_path_ = path();
     error_at_ = position;
     error_token_ = token;
@@ -128,10 +131,28 @@ class TrackingSax : public nlohmann::detail::json_sax_dom_parser<json> {
   void value() {
     if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
   }
-  bool done(bool ok) {
-    value();
-    return ok;
+  /// The value goes where the parser is: the root, the end of the open array, or the slot the
+  /// last key made in the open object. Returns where it went.
+  json* put(json v) {
+    if (open_.empty()) {
+      root_ = std::move(v);
+      return &root_;
+    }
+    json& top = *open_.back();
+    if (top.is_array()) {
+      top.push_back(std::move(v));
+      return &top.back();
+    }
+    *slot_ = std::move(v);
+    return slot_;
   }
+  bool done(const json*) {
+    value();
+    return true;
+  }
+  json& root_;
+  std::vector<json*> open_;  ///< the objects and arrays being filled, innermost last
+  json* slot_ = nullptr;     ///< in the innermost object, the member the last key names
   std::vector<Frame> frames_;
   const std::size_t& read_;
 };
