@@ -14,6 +14,7 @@ add_executable(sailcone_tests
   cli/translate_fields_test.cpp
   hash_test.cpp
   utf8_test.cpp
+  exceptions_test.cpp
   support/paper_reference.cpp
   model/coefficients_test.cpp
   model/derived_test.cpp
@@ -96,6 +97,7 @@ add_executable(sailcone_tests
   api/design_report_test.cpp
   config/simulation_config_test.cpp
   cli/app_test.cpp
+  cli/exit_status_test.cpp
   cli/bad_input_test.cpp
   cli/outputs_test.cpp
   cli/report_cli_test.cpp

@@ -1,6 +1,7 @@
 // sailcone.min_gain and sailcone.robust_gain: the least potential gain k_n (Eq. 70) that
 // stabilizes a target, the global picture at a chosen gain, and the robust gain over a box,
 // as the sailcone.min_gain document (with k_min along the branches when asked).
+#include <fmt/format.h>
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
@@ -10,6 +11,7 @@
 #include "sailcone/config/uncertainty_config.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/output/control_json.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::python {
 
@@ -72,7 +74,7 @@ void bind_control(py::module_& m) {
         const MinGainOptions o = options_of(target, beta, phi, spin_ratio, std::nullopt, std::nullopt, damping_gain,
                                             std::nullopt);
         if (!(pointing_tol_deg > 0.0 && pointing_tol_deg < 180.0)) {
-          throw std::invalid_argument("pointing_tol_deg: must be in (0, 180) deg, got " + std::to_string(pointing_tol_deg));
+          throw sailcone::input_error(fmt::format("pointing_tol_deg: must be in (0, 180) deg, got {}", pointing_tol_deg));
         }
         const control::Target t = control::resolve_target(c.coefficients, c.sun, o.target);
         const ConfigSource src = config_source(uncertainty);

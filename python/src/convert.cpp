@@ -10,6 +10,7 @@
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/output/io_error.hpp"
 #include "sailcone/sim/monte_carlo.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::python {
 
@@ -60,7 +61,7 @@ nlohmann::json from_python(py::handle h, const std::string& path) {
     nlohmann::json o = nlohmann::json::object();
     for (auto [k, v] : h.cast<py::dict>()) {
       if (!py::isinstance<py::str>(k)) {
-        throw std::invalid_argument(fmt::format("{}: keys must be strings, got {}", path, std::string(py::repr(k))));
+        throw sailcone::input_error(fmt::format("{}: keys must be strings, got {}", path, std::string(py::repr(k))));
       }
       const std::string key = k.cast<std::string>();
       o[key] = from_python(v, config::key_path(path, key));
@@ -75,7 +76,7 @@ nlohmann::json from_python(py::handle h, const std::string& path) {
   }
   // numpy scalars and arrays, by their Python value.
   if (py::hasattr(h, "tolist")) return from_python(h.attr("tolist")(), path);
-  throw std::invalid_argument(fmt::format("{}: must be a JSON value (dict, list, str, number, bool, None), got {}",
+  throw sailcone::input_error(fmt::format("{}: must be a JSON value (dict, list, str, number, bool, None), got {}",
                                           path, std::string(py::str(py::type::of(h).attr("__name__")))));
 }
 
@@ -91,7 +92,7 @@ ConfigSource config_source(py::handle config) {
     const std::string path = py::str(os.attr("fspath")(config));
     return {config::read_json_file(path, "config"), path};
   }
-  throw std::invalid_argument(fmt::format("config: must be a dict or a path, got {}",
+  throw sailcone::input_error(fmt::format("config: must be a dict or a path, got {}",
                                           std::string(py::str(py::type::of(config).attr("__name__")))));
 }
 

@@ -6,6 +6,7 @@
 #include "convert.hpp"
 #include "sailcone/api/equilibrium_table.hpp"
 #include "sailcone/api/spin_analysis.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::python {
 
@@ -135,7 +136,7 @@ list of Equilibrium
       "_equilibria_grid",
       [](const Case& c, const py::array_t<double, py::array::c_style | py::array::forcecast>& spins,
          double damping_gain) {
-        if (spins.ndim() != 1) throw std::invalid_argument("spin_ratios: must be a one-dimensional array");
+        if (spins.ndim() != 1) throw sailcone::input_error("spin_ratios: must be a one-dimensional array");
         EquilibriumTable t;
         {
           const py::gil_scoped_release release;

@@ -10,6 +10,7 @@
 #include "sailcone/api/simulation_run.hpp"
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/output/simulation_output.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::python {
 
@@ -68,7 +69,7 @@ void bind_simulation(py::module_& m) {
         o.runs = runs;
         o.seed = seed;
         o.threads = threads.value_or(0);
-        if (threads && *threads == 0) throw std::invalid_argument("threads: must be an integer in [1, 1024], got '0'");
+        if (threads && *threads == 0) throw sailcone::input_error("threads: must be an integer in [1, 1024], got '0'");
         o.validate(spec);
         // Python's signals are seen only with the GIL: the calling thread asks between its runs.
         o.cancel = [] { return interrupted(); };

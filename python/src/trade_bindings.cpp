@@ -3,6 +3,7 @@
 // document), with the GIL released and Ctrl-C honoured between chunks.
 #include <mutex>
 
+#include <fmt/format.h>
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
@@ -11,6 +12,7 @@
 #include "sailcone/config/trade_config.hpp"
 #include "sailcone/output/trade_output.hpp"
 #include "sailcone/trade/trade_runner.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::python {
 
@@ -37,7 +39,7 @@ void bind_trade(py::module_& m) {
         const ConfigSource src = config_source(config);
         const config::TradeConfig tc = config::parse_trade(src.json, src.origin);
         if (threads && (*threads == 0 || *threads > 1024)) {
-          throw std::invalid_argument("threads: must be an integer in [1, 1024], got '" + std::to_string(*threads) + "'");
+          throw sailcone::input_error(fmt::format("threads: must be an integer in [1, 1024], got '{}'", *threads));
         }
         const std::size_t n = trade::point_count(tc.spec);
         std::vector<Row> rows(n);

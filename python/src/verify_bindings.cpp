@@ -1,11 +1,13 @@
 // sailcone.verify: the closed forms against the numerical engine (grid or random sets), as the
 // sailcone.verification document.
+#include <fmt/format.h>
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "sailcone/api/verification_run.hpp"
 #include "sailcone/output/json_output.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::python {
 
@@ -18,7 +20,7 @@ void bind_verify(py::module_& m) {
         VerifyOptions o;
         if (mode == "grid") o.mode = VerifyMode::grid;
         else if (mode == "random") o.mode = VerifyMode::random;
-        else throw std::invalid_argument("mode: must be one of grid, random, got '" + mode + "'");
+        else throw sailcone::input_error(fmt::format("mode: must be one of grid, random, got '{}'", mode));
         o.spin_ratio_min = spin_min;
         o.spin_ratio_max = spin_max;
         o.points = points;

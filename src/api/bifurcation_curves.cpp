@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "sailcone/equilibria/stability.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone {
 
@@ -63,9 +64,9 @@ double BranchCurve::cos_beta_at(double spin_ratio) const {
 
 BifurcationCurves bifurcation_curves(const BifurcationResult& r, std::size_t max_samples) {
   if (!r.closed_form || r.source == nullptr) {
-    throw std::invalid_argument("closed_form: the sweep has no closed-form branches (numerical engine only)");
+    throw input_error("closed_form: the sweep has no closed-form branches (numerical engine only)");
   }
-  if (max_samples < 2) throw std::invalid_argument(fmt::format("max_samples: must be >= 2, got {}", max_samples));
+  if (max_samples < 2) throw input_error(fmt::format("max_samples: must be >= 2, got {}", max_samples));
   const model::Coefficients& k = r.source->coefficients;
   const std::vector<double>& grid = r.spin_ratios;
   BifurcationCurves out;

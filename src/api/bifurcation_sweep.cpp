@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "sailcone/api/validation.hpp"
+#include "sailcone/exceptions.hpp"
 
 #include <fmt/format.h>
 
@@ -22,33 +23,33 @@ double default_half_range(const model::Coefficients& k) {
 
 void BifurcationOptions::validate(const Case& c) const {
   for (const auto& [name, v] : {std::pair{"spin_ratio_min", spin_ratio_min}, std::pair{"spin_ratio_max", spin_ratio_max}}) {
-    if (v && !std::isfinite(*v)) throw std::invalid_argument(fmt::format("{}: must be a finite number (omega_no/omega_o), got {}", name, *v));
+    if (v && !std::isfinite(*v)) throw input_error(fmt::format("{}: must be a finite number (omega_no/omega_o), got {}", name, *v));
   }
   const double half = default_half_range(c.coefficients);
   const double lo = spin_ratio_min.value_or(-half);
   const double hi = spin_ratio_max.value_or(half);
   if (!(lo < hi)) {
-    throw std::invalid_argument(fmt::format(
+    throw input_error(fmt::format(
         "spin_ratio_min: must be < `spin_ratio_max`, got `spin_ratio_min` {} and `spin_ratio_max` {}", lo, hi));
   }
   // Spins are spin_ratio * omega_o and the grid steps (hi - lo) / (points - 1): both must stay
   // finite, or the spins written become null.
   if (!std::isfinite(hi - lo) || !std::isfinite(lo * c.coefficients.orbit_rate) ||
       !std::isfinite(hi * c.coefficients.orbit_rate)) {
-    throw std::invalid_argument(fmt::format(
+    throw input_error(fmt::format(
         "spin_ratio_min: the range [{}, {}] is too wide: its width or its spins [rad/s] overflow; give a range of "
         "finite width",
         lo, hi));
   }
   if (points < 2 || points > max_grid_points) {
-    throw std::invalid_argument(fmt::format("points: must be an integer in [2, {}], got '{}'", max_grid_points, points));
+    throw input_error(fmt::format("points: must be an integer in [2, {}], got '{}'", max_grid_points, points));
   }
   if (verify && points > max_numerical_grid_points) {
-    throw std::invalid_argument(fmt::format("points: with `verify` must be an integer in [2, {}], got '{}'",
+    throw input_error(fmt::format("points: with `verify` must be an integer in [2, {}], got '{}'",
                                             max_numerical_grid_points, points));
   }
   if (!choose_method(c).closed_form() && points > max_numerical_grid_points) {
-    throw std::invalid_argument(fmt::format(
+    throw input_error(fmt::format(
         "points: without closed forms (sun_direction) the diagram is numerical: must be an integer in [2, {}], got '{}'",
         max_numerical_grid_points, points));
   }

@@ -13,6 +13,7 @@
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/periodic/rhs_budget.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone {
 
@@ -267,15 +268,15 @@ BranchPoint branch_point(const ForcedSystem& sys, double p, const PeriodicOrbit&
 }  // namespace
 
 void ContinuationOptions::validate() const {
-  if (parameter.empty()) throw std::invalid_argument("parameter: give the config key to continue in, e.g. simulation.imperfections.sun_offset_deg");
-  if (!std::isfinite(from)) throw std::invalid_argument(fmt::format("from: must be a finite number, got {}", from));
-  if (!std::isfinite(to)) throw std::invalid_argument(fmt::format("to: must be a finite number, got {}", to));
-  if (from == to) throw std::invalid_argument(fmt::format("to: must differ from `from`, got {} for both", from));
+  if (parameter.empty()) throw input_error("parameter: give the config key to continue in, e.g. simulation.imperfections.sun_offset_deg");
+  if (!std::isfinite(from)) throw input_error(fmt::format("from: must be a finite number, got {}", from));
+  if (!std::isfinite(to)) throw input_error(fmt::format("to: must be a finite number, got {}", to));
+  if (from == to) throw input_error(fmt::format("to: must differ from `from`, got {} for both", from));
   if (max_points < 2 || max_points > 10000) {
-    throw std::invalid_argument(fmt::format("max_points: must be an integer in [2, 10000], got {}", max_points));
+    throw input_error(fmt::format("max_points: must be an integer in [2, 10000], got {}", max_points));
   }
   if (!(max_step >= 1e-4 && max_step <= 1.0)) {
-    throw std::invalid_argument(fmt::format("max_step: must be in [0.0001, 1] (a fraction of |to - from|), got {}", max_step));
+    throw input_error(fmt::format("max_step: must be in [0.0001, 1] (a fraction of |to - from|), got {}", max_step));
   }
   solver.validate();
 }
@@ -289,18 +290,18 @@ nlohmann::json with_parameter(const nlohmann::json& config, const std::string& p
   // getline drops a trailing empty key ("a.b." reads as a, b): the ends are checked as well.
   if (keys.empty() || path.front() == '.' || path.back() == '.' ||
       std::any_of(keys.begin(), keys.end(), [](const std::string& k) { return k.empty(); })) {
-    throw std::invalid_argument(fmt::format("parameter: '{}' is not a key path (keys joined by '.')", path));
+    throw input_error(fmt::format("parameter: '{}' is not a key path (keys joined by '.')", path));
   }
   // The walk is nlohmann's JSON pointer (/simulation/controls/damping_gain); each prefix is
   // checked to be an object (or made one) first, so that a key "0" stays an object's key.
   nlohmann::json::json_pointer ptr;
   for (std::size_t i = 0; i < keys.size(); ++i) {
     walked = walked.empty() ? keys[i] : walked + "." + keys[i];
-    if (!out[ptr].is_object()) throw std::invalid_argument(fmt::format("parameter: '{}' is not an object in the config", walked));
+    if (!out[ptr].is_object()) throw input_error(fmt::format("parameter: '{}' is not an object in the config", walked));
     ptr /= keys[i];
     if (i + 1 == keys.size()) {
       if (out.contains(ptr) && !out[ptr].is_number()) {
-        throw std::invalid_argument(fmt::format("parameter: '{}' is not a number in the config (it is {})", path,
+        throw input_error(fmt::format("parameter: '{}' is not a number in the config (it is {})", path,
                                                 config::json_type_name(out[ptr])));
       }
       out[ptr] = value;
@@ -347,7 +348,7 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
     const PeriodicAnalysis a = periodic_responses(start_spec, po);
     if (a.responses.empty()) {
       // An analysis result, not bad input: the config is valid, the engine finds no response.
-      throw std::runtime_error(fmt::format("{}: no periodic response to continue at {} = {}", origin, options.parameter,
+      throw analysis_error(fmt::format("{}: no periodic response to continue at {} = {}", origin, options.parameter,
                                            options.from));
     }
     auto pick = a.responses.end();
@@ -376,7 +377,7 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
     r.reference_L = pick->reference_L;
     cur = c.correct(pick->orbit.nodes, 0.0, nullptr);
   }
-  if (!cur) throw std::runtime_error("continue: Newton failed at the start of the branch");
+  if (!cur) throw analysis_error("continue: Newton failed at the start of the branch");
   auto record = [&](const State& s) {
     const ForcedSystem sys(c.spec(s.q).plant);
     r.points.push_back(branch_point(sys, c.parameter(s.q), s.orbit, r.reference_L, options.solver));
@@ -405,7 +406,7 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
       const double per_point = static_cast<double>(budget.used() - used_at_second) / 2.0;
       const double estimate = static_cast<double>(budget.used()) + per_point * std::max(0.0, points_needed - 4.0);
       if (estimate > limit) {
-        throw std::invalid_argument(fmt::format(
+        throw input_error(fmt::format(
             "simulation.max_rhs_evaluations: this branch needs about {:.2g} right-hand-side evaluations (at least {} "
             "points at about {:.2g} each, from its first points), over the limit {:.3g}; raise max_step, lower "
             "max_points, narrow the range, or raise simulation.max_rhs_evaluations",

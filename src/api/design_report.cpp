@@ -33,6 +33,7 @@
 #include "sailcone/plot/trade_maps.hpp"
 #include "sailcone/trade/design_point.hpp"
 #include "sailcone/version.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone {
 
@@ -49,7 +50,7 @@ struct ReportConfig {
 
 ReportConfig read_report_config(const std::string& file) {
   const json j = config::read_json_file(file, "FILE");
-  if (!j.is_object()) throw std::invalid_argument(fmt::format("FILE: '{}' must hold a JSON object", file));
+  if (!j.is_object()) throw input_error(fmt::format("FILE: '{}' must hold a JSON object", file));
   json case_part = j;
   case_part.erase("simulation");
   case_part.erase("trade");
@@ -288,9 +289,9 @@ void trade_section(output::HtmlReport& h, const config::TradeConfig& tc, const s
 
 void DesignReportOptions::validate() const {
   if (bifurcation_points < 2 || bifurcation_points > 100'000) {
-    throw std::invalid_argument(fmt::format("points: must be in [2, 100000], got {}", bifurcation_points));
+    throw input_error(fmt::format("points: must be in [2, 100000], got {}", bifurcation_points));
   }
-  if (threads > 1024) throw std::invalid_argument(fmt::format("threads: must be in [1, 1024], got {}", threads));
+  if (threads > 1024) throw input_error(fmt::format("threads: must be in [1, 1024], got {}", threads));
 }
 
 const std::vector<const char*>& design_report_outputs() {

@@ -9,6 +9,7 @@
 #include <sys/mman.h>
 
 #include "sailcone/equilibria/closed_form.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone {
 
@@ -48,12 +49,12 @@ void add_row(EquilibriumTable& t, std::size_t i, double spin_ratio, int type, in
 EquilibriumTable equilibrium_table(const Case& c, std::span<const double> spin_ratios, const SpinOptions& options) {
   options.validate();
   if (spin_ratios.size() > std::numeric_limits<std::uint32_t>::max()) {
-    throw std::invalid_argument(fmt::format("spin_ratios: at most {} spins, got {}",
+    throw input_error(fmt::format("spin_ratios: at most {} spins, got {}",
                                             std::numeric_limits<std::uint32_t>::max(), spin_ratios.size()));
   }
   for (std::size_t i = 0; i < spin_ratios.size(); ++i) {
     if (!std::isfinite(spin_ratios[i])) {
-      throw std::invalid_argument(fmt::format("spin_ratios[{}]: must be a finite number (omega_no/omega_o), got {}", i,
+      throw input_error(fmt::format("spin_ratios[{}]: must be a finite number (omega_no/omega_o), got {}", i,
                                               spin_ratios[i]));
     }
   }

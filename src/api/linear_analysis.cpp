@@ -15,6 +15,7 @@
 #include "sailcone/numeric/stability.hpp"
 #include "sailcone/numeric/verification.hpp"
 #include "sailcone/periodic/forced_system.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone {
 
@@ -46,7 +47,7 @@ std::string branch_label(const model::Branch& b) {
 
 void check_spin_ratio(const std::optional<double>& spin_ratio) {
   if (spin_ratio && !(std::isfinite(*spin_ratio) && std::abs(*spin_ratio) <= 1e6)) {
-    throw std::invalid_argument(fmt::format("spin_ratio: must be a finite omega_n/omega_o in [-1e6, 1e6], got {}",
+    throw input_error(fmt::format("spin_ratio: must be a finite omega_n/omega_o in [-1e6, 1e6], got {}",
                                             *spin_ratio));
   }
 }
@@ -55,7 +56,7 @@ void check_spin_ratio(const std::optional<double>& spin_ratio) {
 Equilibria find_equilibria(const config::SimulationSpec& spec, const std::optional<double>& spin_ratio) {
   const periodic::ForcedSystem system(spec.plant);  // refuses a tilt or an asymmetric body, naming the key
   if (!linear::autonomous(spec.plant)) {
-    throw std::invalid_argument(fmt::format(
+    throw input_error(fmt::format(
         "simulation.imperfections.sun_offset_deg: equilibria and their linear models need the sun on (or against) the "
         "orbit normal on a circular orbit of constant density (got {} deg); the forced case has periodic responses",
         spec.plant.imperfections.sun_offset * constants::deg_per_rad));
@@ -109,13 +110,13 @@ std::vector<std::size_t> select(const std::vector<Candidate>& cands, const std::
   }
   const std::string list = ids.empty() ? "none" : fmt::format("{}", fmt::join(ids, ", "));
   if (hit.empty()) {
-    throw std::invalid_argument(
+    throw input_error(
         fmt::format("target: no equilibrium '{}' at this spin; the equilibria are: {}", text.substr(0, 200), list));
   }
   // Two different normals for one id (a type without its sign): ask for the sign.
   for (std::size_t i : hit) {
     if ((cands[i].op.n_L - cands[hit.front()].op.n_L).norm() > 1e-9) {
-      throw std::invalid_argument(fmt::format("target: '{}' names more than one equilibrium; add the sign of cos beta "
+      throw input_error(fmt::format("target: '{}' names more than one equilibrium; add the sign of cos beta "
                                               "(the equilibria are: {})",
                                               text.substr(0, 200), list));
     }
@@ -146,12 +147,12 @@ LinearAnalysis linearize(const config::SimulationSpec& spec, const LinearizeOpti
   out.autonomous = linear::autonomous(spec.plant);
   if (!out.autonomous) {
     if (options.target) {
-      throw std::invalid_argument(
+      throw input_error(
           "target: the sun is off the orbit normal (or the orbit eccentric), so there are no equilibria to name; the "
           "periodic responses are reported by index");
     }
     if (options.spin_ratio && !system.spin_controlled()) {
-      throw std::invalid_argument("spin_ratio: the forced case's responses start from the config's spin; set "
+      throw input_error("spin_ratio: the forced case's responses start from the config's spin; set "
                                   "simulation.initial.spin_ratio instead");
     }
     const PeriodicAnalysis p = periodic_responses(spec, options.periodic);
@@ -223,7 +224,7 @@ RootLocusAnalysis root_locus(const config::SimulationSpec& spec, const RootLocus
     if (!pick) {
       std::vector<std::string> ids;
       for (const Candidate& cand : eq.candidates) ids.push_back(cand.id);
-      throw std::invalid_argument(fmt::format(
+      throw input_error(fmt::format(
           "target: name the equilibrium to follow (no control potential target is an equilibrium here); the "
           "equilibria are: {}",
           ids.empty() ? std::string("none") : fmt::format("{}", fmt::join(ids, ", "))));

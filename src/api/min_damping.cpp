@@ -8,6 +8,7 @@
 
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/constants.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone {
 
@@ -21,26 +22,26 @@ constexpr const char* rotation_key = "simulation.imperfections.misalign_rotation
 void MinDampingOptions::validate() const {
   auto gain = [](const char* name, double v) {
     if (!std::isfinite(v) || v < 0.0) {
-      throw std::invalid_argument(fmt::format("{}: must be a finite damping gain >= 0 N m s/rad, got {}", name, v));
+      throw input_error(fmt::format("{}: must be a finite damping gain >= 0 N m s/rad, got {}", name, v));
     }
   };
   gain("gain_from", gain_from);
   gain("gain_to", gain_to);
   if (gain_to > 0.0 && gain_from >= gain_to) {
-    throw std::invalid_argument(fmt::format("gain_from: must be below `gain_to` ({}), got {}", gain_to, gain_from));
+    throw input_error(fmt::format("gain_from: must be below `gain_to` ({}), got {}", gain_to, gain_from));
   }
   for (double r : rotations) {
     if (!std::isfinite(r) || std::abs(r) > constants::pi) {
-      throw std::invalid_argument(
+      throw input_error(
           fmt::format("rotations: each rotation must be in [-180, 180] deg, got {} deg",
                       r * constants::deg_per_rad));
     }
   }
   if (rotations.size() > 1000) {
-    throw std::invalid_argument(fmt::format("points: at most 1000 rotations, got {}", rotations.size()));
+    throw input_error(fmt::format("points: at most 1000 rotations, got {}", rotations.size()));
   }
   if (max_points < 2 || max_points > 10000) {
-    throw std::invalid_argument(fmt::format("max_points: must be an integer in [2, 10000], got {}", max_points));
+    throw input_error(fmt::format("max_points: must be an integer in [2, 10000], got {}", max_points));
   }
   solver.validate();
 }
@@ -58,12 +59,12 @@ std::string_view min_damping_status_text(MinDampingStatus s) {
 std::pair<double, double> damping_gain_range(const config::SimulationSpec& spec, const MinDampingOptions& options) {
   const double to = options.gain_to > 0.0 ? options.gain_to : 10.0 * spec.plant.controls.damping_gain;
   if (!(to > 0.0)) {
-    throw std::invalid_argument(fmt::format(
+    throw input_error(fmt::format(
         "gain_to: the config's {} is 0, so give the top of the range (N m s/rad)", damping_key));
   }
   const double from = options.gain_from > 0.0 ? options.gain_from : to / 1000.0;
   if (from >= to) {
-    throw std::invalid_argument(
+    throw input_error(
         fmt::format("gain_from: must be below the top of the range ({} N m s/rad), got {}", to, from));
   }
   return {from, to};

@@ -10,6 +10,7 @@
 #include "sailcone/api/spin_analysis.hpp"
 #include "sailcone/control/controlled_margins.hpp"
 #include "sailcone/constants.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone {
 
@@ -22,13 +23,13 @@ constexpr double default_gain_factor = 2.0;
 
 void MinGainOptions::validate() const {
   if (gain && !(std::isfinite(*gain) && *gain >= 0.0)) {
-    throw std::invalid_argument(fmt::format("gain: must be >= 0 [N m/rad], got {}", *gain));
+    throw input_error(fmt::format("gain: must be >= 0 [N m/rad], got {}", *gain));
   }
   if (unique_range) {
     const auto [lo, hi] = *unique_range;
-    if (!(std::isfinite(lo) && lo > 0.0)) throw std::invalid_argument(fmt::format("unique_min: must be > 0 [N m/rad], got {}", lo));
-    if (!(std::isfinite(hi) && hi > 0.0)) throw std::invalid_argument(fmt::format("unique_max: must be > 0 [N m/rad], got {}", hi));
-    if (!(lo < hi)) throw std::invalid_argument(fmt::format("unique_min: must be < `unique_max`, got {} and {}", lo, hi));
+    if (!(std::isfinite(lo) && lo > 0.0)) throw input_error(fmt::format("unique_min: must be > 0 [N m/rad], got {}", lo));
+    if (!(std::isfinite(hi) && hi > 0.0)) throw input_error(fmt::format("unique_max: must be > 0 [N m/rad], got {}", hi));
+    if (!(lo < hi)) throw input_error(fmt::format("unique_min: must be < `unique_max`, got {} and {}", lo, hi));
   }
   SpinOptions{false, damping_gain}.validate();
 }
@@ -37,7 +38,7 @@ bool MinGainOptions::is_valid(std::string* error) const { return detail::valid_b
 
 void RobustGainOptions::validate() const {
   if (!(std::isfinite(pointing_tolerance) && pointing_tolerance > 0.0 && pointing_tolerance < constants::pi)) {
-    throw std::invalid_argument(fmt::format("pointing_tolerance: must be in (0, pi) rad, got {}", pointing_tolerance));
+    throw input_error(fmt::format("pointing_tolerance: must be in (0, pi) rad, got {}", pointing_tolerance));
   }
 }
 

@@ -12,6 +12,7 @@
 #include "sailcone/numeric/verification.hpp"
 #include "sailcone/periodic/perturbation_continuation.hpp"
 #include "sailcone/periodic/rhs_budget.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone {
 
@@ -118,7 +119,7 @@ PeriodicAnalysis periodic_responses(const config::SimulationSpec& spec, const Pe
   const double limit = spec.integration.max_rhs_evaluations;
   const PeriodicCost cost = cost_of(spec, full, starts, options);
   if (cost.rhs_evaluations > limit) {
-    throw std::invalid_argument(fmt::format(
+    throw input_error(fmt::format(
         "simulation.max_rhs_evaluations: this periodic analysis needs about {:.2g} right-hand-side evaluations ({} "
         "start{}, about {:.2g} per orbit: the sail spins at {:.4g} omega_o and the step follows the spin), over the "
         "limit {:.3g}; lower the spin, or raise simulation.max_rhs_evaluations",

@@ -20,6 +20,7 @@
 #include "sailcone/model/orbit_motion.hpp"
 #include "sailcone/model/solar_force.hpp"
 #include "sailcone/model/solar_ephemeris.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone {
 
@@ -32,7 +33,7 @@ using periodic::ReducedState;
 const model::MissionOrbit& placed(const config::SimulationSpec& spec, std::optional<model::MissionOrbit>& cache) {
   if (!cache) {
     if (!spec.c.design || !spec.c.design->orbit.placement) {
-      throw std::invalid_argument(fmt::format(
+      throw input_error(fmt::format(
           "{}: orbit: a season needs an orbit placed among the seasons (the physical form with orbit.inclination_deg or "
           "inclination: \"sun_synchronous\", orbit.raan_deg or orbit.ltan_hours, and orbit.epoch)",
           spec.c.origin));
@@ -67,19 +68,19 @@ double max_angle(const std::vector<ReducedState>& a, const std::vector<ReducedSt
 
 void SeasonOptions::validate() const {
   if (!(step_days >= 1.0 / 24.0 && step_days <= 366.0)) {
-    throw std::invalid_argument(fmt::format("step_days: must be in [0.0416667, 366] (1 h to a year), got {}", step_days));
+    throw input_error(fmt::format("step_days: must be in [0.0416667, 366] (1 h to a year), got {}", step_days));
   }
   if (from_jd && to_jd && !(*to_jd > *from_jd)) {
-    throw std::invalid_argument(fmt::format("to: must be after `from`, got {} to {}", model::iso8601_utc(*from_jd),
+    throw input_error(fmt::format("to: must be after `from`, got {} to {}", model::iso8601_utc(*from_jd),
                                             model::iso8601_utc(*to_jd)));
   }
   if (from_jd && to_jd && (*to_jd - *from_jd) / step_days > 1e5) {
-    throw std::invalid_argument(fmt::format("step_days: at most 100000 dates, got {:.0f} from {} to {} at {} d",
+    throw input_error(fmt::format("step_days: at most 100000 dates, got {:.0f} from {} to {} at {} d",
                                             (*to_jd - *from_jd) / step_days, model::iso8601_utc(*from_jd),
                                             model::iso8601_utc(*to_jd), step_days));
   }
   if (settle_orbits < 1 || settle_orbits > 1000) {
-    throw std::invalid_argument(fmt::format("settle_orbits: must be in [1, 1000], got {}", settle_orbits));
+    throw input_error(fmt::format("settle_orbits: must be in [1, 1000], got {}", settle_orbits));
   }
   solver.validate();
 }
@@ -138,10 +139,10 @@ SeasonOptions resolved_season_dates(const config::SimulationSpec& spec, const Se
     (void)model::sun_position(*r.to_jd, "to");
   } catch (const std::invalid_argument& e) {
     if (options.to_jd) throw;
-    throw std::invalid_argument(std::string(e.what()) + " (the default: a year after `from`)");
+    throw input_error(std::string(e.what()) + " (the default: a year after `from`)");
   }
   if (!(*r.to_jd > *r.from_jd)) {
-    throw std::invalid_argument(fmt::format("to: must be after the first date {}, got {}", model::iso8601_utc(*r.from_jd),
+    throw input_error(fmt::format("to: must be after the first date {}, got {}", model::iso8601_utc(*r.from_jd),
                                             model::iso8601_utc(*r.to_jd)));
   }
   r.validate();
@@ -155,7 +156,7 @@ SeasonOptions resolved_season_dates(const config::SimulationSpec& spec, const Se
         try {
           (void)sa->at(jd, field);
         } catch (const std::invalid_argument& e) {
-          throw std::invalid_argument(std::string(e.what()) + " (checked against environment.solar_activity.profile)");
+          throw input_error(std::string(e.what()) + " (checked against environment.solar_activity.profile)");
         }
       };
       covered(*r.from_jd, "from");
@@ -237,7 +238,7 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
       const double per_date = static_cast<double>(budget.used() - used_at_second) / 2.0;
       const double estimate = static_cast<double>(budget.used()) + per_date * static_cast<double>(dates.size() - 3);
       if (estimate > limit) {
-        throw std::invalid_argument(fmt::format(
+        throw input_error(fmt::format(
             "simulation.max_rhs_evaluations: this season needs about {:.2g} right-hand-side evaluations ({} dates at "
             "about {:.2g} each, from its first dates), over the limit {:.3g}; shorten the span (from, to), lengthen "
             "step_days, or raise simulation.max_rhs_evaluations",

@@ -1,4 +1,5 @@
 #include "sailcone/api/simulation_run.hpp"
+#include "sailcone/exceptions.hpp"
 
 #include <limits>
 #include <stdexcept>
@@ -22,14 +23,14 @@ sim::CostEstimate check_simulation_cost(const config::SimulationSpec& spec) {
 }
 
 void MonteCarloOptions::validate(const config::SimulationSpec& spec) const {
-  if (!spec.monte_carlo) throw std::invalid_argument("monte_carlo: the config has no simulation.monte_carlo object");
+  if (!spec.monte_carlo) throw input_error("monte_carlo: the config has no simulation.monte_carlo object");
   if (!spec.reference_given) {
-    throw std::invalid_argument("simulation.metrics.reference: a Monte Carlo run needs a reference (or a control target)");
+    throw input_error("simulation.metrics.reference: a Monte Carlo run needs a reference (or a control target)");
   }
   if (runs && (*runs < 1 || *runs > 1'000'000)) {
-    throw std::invalid_argument(fmt::format("runs: must be an integer in [1, 1000000], got '{}'", *runs));
+    throw input_error(fmt::format("runs: must be an integer in [1, 1000000], got '{}'", *runs));
   }
-  if (threads > 1024) throw std::invalid_argument(fmt::format("threads: must be an integer in [1, 1024], got '{}'", threads));
+  if (threads > 1024) throw input_error(fmt::format("threads: must be an integer in [1, 1024], got '{}'", threads));
 }
 
 MonteCarloRun monte_carlo(const config::SimulationSpec& spec, const MonteCarloOptions& options) {

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "sailcone/equilibria/closed_form.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone {
 
@@ -29,7 +30,7 @@ Equilibrium numerical_entry(const numeric::NumericalEquilibrium& e, double omega
 
 void SpinOptions::validate() const {
   if (!(std::isfinite(damping_gain) && damping_gain > 0.0)) {
-    throw std::invalid_argument(fmt::format("damping_gain: must be > 0 [N m s/rad], got {}", damping_gain));
+    throw input_error(fmt::format("damping_gain: must be > 0 [N m s/rad], got {}", damping_gain));
   }
 }
 
@@ -44,7 +45,7 @@ std::string Equilibrium::type_id() const {
 SpinAnalysis analyze_spin(const Case& c, double spin_ratio, const SpinOptions& options) {
   options.validate();
   if (!std::isfinite(spin_ratio)) {
-    throw std::invalid_argument(fmt::format("spin_ratio: must be a finite number (omega_no/omega_o), got {}", spin_ratio));
+    throw input_error(fmt::format("spin_ratio: must be a finite number (omega_no/omega_o), got {}", spin_ratio));
   }
   const model::Coefficients& k = c.coefficients;
   SpinAnalysis s;

@@ -16,6 +16,7 @@
 #include "sailcone/output/trade_points_csv.hpp"
 #include "sailcone/trade/mpi_transport.hpp"
 #include "sailcone/trade/trade_runner.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone {
 
@@ -28,8 +29,8 @@ const std::vector<const char*>& trade_output_names() {
 }
 
 void TradeStudyOptions::validate() const {
-  if (threads > 1024) throw std::invalid_argument(fmt::format("threads: must be an integer in [1, 1024], got '{}'", threads));
-  if (resume && force) throw std::invalid_argument("resume: cannot be combined with `force` (which starts over)");
+  if (threads > 1024) throw input_error(fmt::format("threads: must be an integer in [1, 1024], got '{}'", threads));
+  if (resume && force) throw input_error("resume: cannot be combined with `force` (which starts over)");
 }
 
 TradeSummaryParts summarize_trade(const config::TradeConfig& tc, const std::vector<output::PointDigest>& digests) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sailcone/api/validation.hpp"
+#include "sailcone/exceptions.hpp"
 
 #include <fmt/format.h>
 
@@ -22,10 +23,10 @@ constexpr double random_spin_span_factor = 1.2;
 void VerifyOptions::validate(const Case& c) const {
   if (mode == VerifyMode::random) {
     if (random_sets < 1 || random_sets > 1'000'000) {
-      throw std::invalid_argument(fmt::format("random_sets: must be an integer in [1, 1000000], got '{}'", random_sets));
+      throw input_error(fmt::format("random_sets: must be an integer in [1, 1000000], got '{}'", random_sets));
     }
     if (random_spins < 1 || random_spins > 1000) {
-      throw std::invalid_argument(fmt::format("random_spins: must be an integer in [1, 1000], got '{}'", random_spins));
+      throw input_error(fmt::format("random_spins: must be an integer in [1, 1000], got '{}'", random_spins));
     }
   } else {
     BifurcationOptions b;
@@ -35,7 +36,7 @@ void VerifyOptions::validate(const Case& c) const {
     b.damping_gain = damping_gain;
     b.validate(c);
     if (points > max_numerical_grid_points) {
-      throw std::invalid_argument(
+      throw input_error(
           fmt::format("points: must be an integer in [2, {}], got '{}'", max_numerical_grid_points, points));
     }
   }

@@ -1,5 +1,10 @@
 #include "sailcone/cli/app.hpp"
 
+#include <exception>
+#include <filesystem>
+
+#include "sailcone/exceptions.hpp"
+
 #include <cerrno>
 #include <cstring>
 
@@ -87,6 +92,30 @@ class CheckedOutput : public std::streambuf {
 
 }  // namespace
 
+int exit_status_for(const std::exception_ptr& error, const FieldFlags& flags, std::ostream& err) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const input_error& e) {
+    err << "sailcone: error: " << translate_fields(e.what(), flags) << '\n';
+    return exit_bad_input;
+  } catch (const io_error& e) {
+    err << "sailcone: I/O error: " << e.what() << '\n';
+    return exit_io_failure;
+  } catch (const std::filesystem::filesystem_error& e) {
+    err << "sailcone: I/O error: " << e.what() << '\n';
+    return exit_io_failure;
+  } catch (const analysis_error& e) {
+    err << "sailcone: analysis failure: " << e.what() << '\n';
+    return exit_analysis_failure;
+  } catch (const std::exception& e) {
+    err << "sailcone: internal error (please report it with the command and config): " << e.what() << '\n';
+    return exit_analysis_failure;
+  } catch (...) {
+    err << "sailcone: internal error (please report it with the command and config): unknown exception\n";
+    return exit_analysis_failure;
+  }
+}
+
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool validate_only) {
   RunContext ctx;
   ctx.validate_only = validate_only;
@@ -156,15 +185,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         return exit_io_failure;
       }
       return status;
-    } catch (const std::invalid_argument& e) {
-      err << "sailcone: error: " << translate_fields(e.what(), c.flags) << '\n';
-      return exit_bad_input;
-    } catch (const output::io_error& e) {
-      err << "sailcone: I/O error: " << e.what() << '\n';
-      return exit_io_failure;
-    } catch (const std::exception& e) {
-      err << "sailcone: analysis failure: " << e.what() << '\n';
-      return exit_analysis_failure;
+    } catch (...) {
+      return exit_status_for(std::current_exception(), c.flags, err);
     }
   }
   return exit_bad_input;

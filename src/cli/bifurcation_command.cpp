@@ -15,6 +15,7 @@
 #include "sailcone/output/json_output.hpp"
 #include "sailcone/output/text_report.hpp"
 #include "sailcone/plot/bifurcation_plot.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -72,7 +73,7 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
     plot::YAxis axis = plot::YAxis::cos_beta;
     if (a->y_axis == "beta") axis = plot::YAxis::beta;
     else if (a->y_axis != "cos_beta")
-      throw std::invalid_argument(fmt::format("--y: must be one of cos_beta, beta, got '{}'", a->y_axis));
+      throw input_error(fmt::format("--y: must be one of cos_beta, beta, got '{}'", a->y_axis));
     const std::filesystem::path dir(a->out_dir);
     const std::vector<const char*> outputs{"bifurcation.json", "bifurcation.csv", "bifurcation.png", "bifurcation.svg"};
     output::refuse_existing_outputs(dir, outputs, ctx.force);

@@ -16,6 +16,7 @@
 #include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/continuation_output.hpp"
 #include "sailcone/plot/periodic_plot.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -67,7 +68,7 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
     o.max_points = static_cast<std::size_t>(parse_count("--max-points", a->max_points, 2, 10000));
     o.max_step = parse_finite_value("--max-step", a->max_step, "a fraction of |to - from|");
     if (a->y != "error" && a->y != "beta") {
-      throw std::invalid_argument(fmt::format("--y: must be error or beta, got '{}'", a->y));
+      throw input_error(fmt::format("--y: must be error or beta, got '{}'", a->y));
     }
     o.validate();
     const nlohmann::json config = config::read_json_file(a->file, "file");

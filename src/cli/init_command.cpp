@@ -9,6 +9,7 @@
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/config/templates.hpp"
 #include "sailcone/output/atomic_file.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -38,7 +39,7 @@ Command add_init_command(CLI::App& app, RunContext& ctx) {
     }
     const std::filesystem::path file(a->out_file);
     if (std::filesystem::exists(file) && !ctx.force) {
-      throw std::invalid_argument(fmt::format("--out: '{}' exists (use --force to replace it)", a->out_file));
+      throw input_error(fmt::format("--out: '{}' exists (use --force to replace it)", a->out_file));
     }
     if (ctx.validate_only) return exit_success;
     output::write_file_atomically(file, text);

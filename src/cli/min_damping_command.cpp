@@ -18,6 +18,7 @@
 #include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/min_damping_output.hpp"
 #include "sailcone/plot/min_damping_plot.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -74,7 +75,7 @@ Command add_min_damping_command(CLI::App& app, RunContext& ctx) {
     if (!a->gain_to.empty()) o.gain_to = parse_positive("--gain-to", a->gain_to, "N m s/rad", false);
     o.max_points = static_cast<std::size_t>(parse_count("--max-points", a->max_points, 2, 10000));
     if (a->rotation_from.empty() != a->rotation_to.empty()) {
-      throw std::invalid_argument("--rotation-from/--rotation-to: give both for a boundary, or neither");
+      throw input_error("--rotation-from/--rotation-to: give both for a boundary, or neither");
     }
     if (!a->rotation_from.empty()) {
       const double r0 = parse_finite_value("--rotation-from", a->rotation_from, "deg");

@@ -21,6 +21,7 @@
 #include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/control_json.hpp"
 #include "sailcone/plot/min_gain_plot.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -55,8 +56,8 @@ control::TargetSpec parse_target(const MinGainArgs& a) {
     spec.type = id.type;
     spec.cos_beta_sign = id.cos_beta_sign;
   }
-  if (!a.beta.empty() && !a.beta_deg.empty()) throw std::invalid_argument("--beta-deg: give --beta or --beta-deg, not both");
-  if (!a.phi.empty() && !a.phi_deg.empty()) throw std::invalid_argument("--phi-deg: give --phi or --phi-deg, not both");
+  if (!a.beta.empty() && !a.beta_deg.empty()) throw input_error("--beta-deg: give --beta or --beta-deg, not both");
+  if (!a.phi.empty() && !a.phi_deg.empty()) throw input_error("--phi-deg: give --phi or --phi-deg, not both");
   if (!a.beta.empty()) spec.beta = parse_angle("--beta", a.beta);
   if (!a.phi.empty()) spec.phi = parse_angle("--phi", a.phi);
   if (!a.beta_deg.empty()) spec.beta = parse_angle_deg("--beta-deg", a.beta_deg);
@@ -108,24 +109,24 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
     MinGainOptions options;
     options.damping_gain = parse_damping_gain(a->damping_gain);
     if (!a->gain.empty() && !a->gain_kp.empty()) {
-      throw std::invalid_argument("--gain: give the gain once, as --gain (k_n [N m/rad]) or --gain-kp (k_p [N m]), not both");
+      throw input_error("--gain: give the gain once, as --gain (k_n [N m/rad]) or --gain-kp (k_p [N m]), not both");
     }
     if (!a->gain.empty()) options.gain = parse_positive("--gain", a->gain, "N m/rad", true);
     if (!a->gain_kp.empty()) options.gain = control::kn_from_kp(parse_positive("--gain-kp", a->gain_kp, "N m", true));
     if (a->unique_min.empty() != a->unique_max.empty()) {
-      throw std::invalid_argument("--unique-min: give both --unique-min and --unique-max (k_n [N m/rad])");
+      throw input_error("--unique-min: give both --unique-min and --unique-max (k_n [N m/rad])");
     }
     if (!a->unique_min.empty()) {
       options.unique_range = {parse_positive("--unique-min", a->unique_min, "N m/rad", false),
                               parse_positive("--unique-max", a->unique_max, "N m/rad", false)};
     }
     if (a->uncertainty.empty() != a->pointing_tol.empty()) {
-      throw std::invalid_argument("--uncertainty: give both --uncertainty FILE and --pointing-tol DEG");
+      throw input_error("--uncertainty: give both --uncertainty FILE and --pointing-tol DEG");
     }
     double tol = 0.0;
     if (!a->pointing_tol.empty()) {
       const double deg = parse_positive("--pointing-tol", a->pointing_tol, "deg", false);
-      if (deg >= 180.0) throw std::invalid_argument(fmt::format("--pointing-tol: must be in (0, 180) deg, got {}", deg));
+      if (deg >= 180.0) throw input_error(fmt::format("--pointing-tol: must be in (0, 180) deg, got {}", deg));
       tol = deg * constants::pi / 180.0;
     }
     options.target = parse_target(*a);

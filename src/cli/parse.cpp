@@ -12,6 +12,7 @@
 #include "sailcone/api/cases.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/numeric/verification.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -26,7 +27,7 @@ double parse_finite_value(std::string_view flag, const std::string& text, std::s
   if (first != last && *first == '+') ++first;  // from_chars takes no explicit plus sign
   const auto [ptr, ec] = std::from_chars(first, last, v);
   if (ec != std::errc() || ptr != last || !std::isfinite(v)) {
-    throw std::invalid_argument(fmt::format("{}: must be a finite number ({}), got '{}'", flag, unit, text));
+    throw input_error(fmt::format("{}: must be a finite number ({}), got '{}'", flag, unit, text));
   }
   return v;
 }
@@ -35,7 +36,7 @@ double parse_angle(std::string_view flag, const std::string& text) {
   const std::size_t at = text.find("pi");
   if (at == std::string::npos) return parse_finite_value(flag, text, "rad, or a multiple of pi such as pi/2");
   auto bad = [&]() {
-    return std::invalid_argument(
+    return input_error(
         fmt::format("{}: must be a finite number (rad) or a multiple of pi such as pi, -pi, pi/2, 3*pi/4, got '{}'", flag, text));
   };
   std::string coef = text.substr(0, at);
@@ -73,7 +74,7 @@ long long parse_count(std::string_view flag, const std::string& text, long long 
   const char* last = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), last, v);
   if (ec != std::errc() || ptr != last || v < lo || v > hi) {
-    throw std::invalid_argument(fmt::format("{}: must be an integer in [{}, {}], got '{}'", flag, lo, hi, text));
+    throw input_error(fmt::format("{}: must be an integer in [{}, {}], got '{}'", flag, lo, hi, text));
   }
   return v;
 }
@@ -81,7 +82,7 @@ long long parse_count(std::string_view flag, const std::string& text, long long 
 double parse_positive(std::string_view flag, const std::string& text, std::string_view unit, bool allow_zero) {
   const double v = parse_finite_value(flag, text, unit);
   if (allow_zero ? v < 0.0 : v <= 0.0) {
-    throw std::invalid_argument(fmt::format("{}: must be {} 0 [{}], got {}", flag, allow_zero ? ">=" : ">", unit, v));
+    throw input_error(fmt::format("{}: must be {} 0 [{}], got {}", flag, allow_zero ? ">=" : ">", unit, v));
   }
   return v;
 }
@@ -89,7 +90,7 @@ double parse_positive(std::string_view flag, const std::string& text, std::strin
 double parse_damping_gain(const std::string& text) {
   if (text.empty()) return numeric::default_damping_gain;
   const double v = parse_finite_value("--damping-gain", text, "N m s/rad");
-  if (!(v > 0.0)) throw std::invalid_argument(fmt::format("--damping-gain: must be > 0 [N m s/rad], got {}", v));
+  if (!(v > 0.0)) throw input_error(fmt::format("--damping-gain: must be > 0 [N m s/rad], got {}", v));
   return v;
 }
 

@@ -10,6 +10,7 @@
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/output_set.hpp"
 #include "sailcone/cli/parse.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -44,7 +45,7 @@ Command add_report_command(CLI::App& app, RunContext& ctx) {
     if (!a->points.empty()) o.bifurcation_points = static_cast<std::size_t>(parse_count("--points", a->points, 2, 100'000));
     if (!a->threads.empty()) o.threads = static_cast<unsigned>(parse_count("--threads", a->threads, 1, 1024));
     o.resume = a->resume;
-    if (a->resume && ctx.force) throw std::invalid_argument("--resume: cannot be combined with --force (which starts over)");
+    if (a->resume && ctx.force) throw input_error("--resume: cannot be combined with --force (which starts over)");
     o.validate();
     check_design_report_config(a->file);  // every section refused before anything is written
     // A resumed report replaces the figures and page its killed run may have written.

@@ -21,6 +21,7 @@
 #include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/season_output.hpp"
 #include "sailcone/plot/season_plot.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -70,15 +71,15 @@ Command add_season_command(CLI::App& app, RunContext& ctx) {
     // Everything the sweep refuses (an unplaced orbit, dates outside the ephemeris), refused
     // before any output exists.
     if (a->uncertainty.empty() != a->pointing_tol.empty()) {
-      throw std::invalid_argument("--uncertainty: give both --uncertainty FILE and --pointing-tol DEG");
+      throw input_error("--uncertainty: give both --uncertainty FILE and --pointing-tol DEG");
     }
     if (!a->uncertainty.empty()) {
       const double deg = parse_positive("--pointing-tol", a->pointing_tol, "deg", false);
-      if (deg >= 180.0) throw std::invalid_argument(fmt::format("--pointing-tol: must be in (0, 180) deg, got {}", deg));
+      if (deg >= 180.0) throw input_error(fmt::format("--pointing-tol: must be in (0, 180) deg, got {}", deg));
       options.pointing_tolerance = deg * constants::pi / 180.0;
       options.uncertainty = config::read_json_file(a->uncertainty, "uncertainty");
       if (spec.plant.controls.potential_gain <= 0.0) {
-        throw std::invalid_argument("--uncertainty: the robust gain is the control target's; the config has no "
+        throw input_error("--uncertainty: the robust gain is the control target's; the config has no "
                                     "simulation.controls potential control (potential_gain > 0 and a target)");
       }
       // A bad box is refused before anything is written; whether it contains the case's own

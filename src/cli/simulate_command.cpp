@@ -16,6 +16,7 @@
 #include "sailcone/output/simulation_output.hpp"
 #include "sailcone/plot/monte_carlo_plot.hpp"
 #include "sailcone/plot/simulation_plot.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -35,7 +36,7 @@ struct SimulateArgs {
 int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& out, std::ostream& err) {
   const config::SimulationSpec spec = config::load_simulation_file(a.file);
   MonteCarloOptions options;
-  if (!spec.monte_carlo) throw std::invalid_argument("--monte-carlo: the config has no simulation.monte_carlo object");
+  if (!spec.monte_carlo) throw input_error("--monte-carlo: the config has no simulation.monte_carlo object");
   if (!a.runs.empty()) options.runs = static_cast<std::size_t>(parse_count("--runs", a.runs, 1, 1'000'000));
   if (!a.seed.empty()) {
     options.seed = static_cast<std::uint64_t>(parse_count("--seed", a.seed, 0, std::numeric_limits<long long>::max()));
@@ -71,7 +72,7 @@ int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out
                                          "path.png",           "path.svg",           "pointing_error.png",
                                          "pointing_error.svg", "torques.png",        "torques.svg"};
   if (a.path_view != "zoom" && a.path_view != "full") {
-    throw std::invalid_argument(fmt::format("--path-view: must be zoom or full, got '{}'", a.path_view));
+    throw input_error(fmt::format("--path-view: must be zoom or full, got '{}'", a.path_view));
   }
   output::refuse_existing_outputs(dir, outputs, ctx.force);
   if (ctx.validate_only) return exit_success;
@@ -131,16 +132,16 @@ Command add_simulate_command(CLI::App& app, RunContext& ctx) {
       for (const auto& [flag, value] : {std::pair{"--runs", &a->runs}, std::pair{"--seed", &a->seed},
                                         std::pair{"--threads", &a->threads}}) {
         if (!value->empty()) {
-          throw std::invalid_argument(fmt::format("{}: applies only with --monte-carlo, got '{}'", flag, *value));
+          throw input_error(fmt::format("{}: applies only with --monte-carlo, got '{}'", flag, *value));
         }
       }
     }
     if (a->monte_carlo) {
       // These only steer one run's figures: a Monte Carlo study draws none of them.
       if (a->path_view != "zoom") {
-        throw std::invalid_argument(fmt::format("--path-view: applies only without --monte-carlo, got '{}'", a->path_view));
+        throw input_error(fmt::format("--path-view: applies only without --monte-carlo, got '{}'", a->path_view));
       }
-      if (a->log_scale) throw std::invalid_argument("--log-scale: applies only without --monte-carlo");
+      if (a->log_scale) throw input_error("--log-scale: applies only without --monte-carlo");
     }
     return a->monte_carlo ? run_monte_carlo(*a, ctx, out, err) : run_simulate(*a, ctx, out);
   };

@@ -16,6 +16,7 @@
 #include "sailcone/output/trade_output.hpp"
 #include "sailcone/plot/trade_maps.hpp"
 #include "sailcone/trade/mpi_transport.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -50,7 +51,7 @@ Command add_trade_command(CLI::App& app, RunContext& ctx) {
     options.validate();
     const char* world = std::getenv("OMPI_COMM_WORLD_SIZE");
     if (!trade::mpi_built() && world && std::string(world) != "1") {
-      throw std::invalid_argument("mpirun: this sailcone was built without MPI (configure with -DSAILCONE_MPI=ON); every "
+      throw input_error("mpirun: this sailcone was built without MPI (configure with -DSAILCONE_MPI=ON); every "
                                   "rank would run the whole study");
     }
     if (ctx.validate_only) return exit_success;

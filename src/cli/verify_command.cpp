@@ -12,6 +12,7 @@
 #include "sailcone/cli/parse.hpp"
 #include "sailcone/output/json_output.hpp"
 #include "sailcone/output/text_report.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -57,13 +58,13 @@ Command add_verify_command(CLI::App& app) {
     if (a->random.empty()) {
       for (const CLI::Option* o : {seed, spins}) {
         if (o->count() > 0) {
-          throw std::invalid_argument(
+          throw input_error(
               fmt::format("{}: applies only with --random, got '{}'", o->get_name(), o->as<std::string>()));
         }
       }
     } else {
       for (const auto& [flag, value] : {std::pair{"--spin-min", &a->spin_min}, std::pair{"--spin-max", &a->spin_max}}) {
-        if (!value->empty()) throw std::invalid_argument(fmt::format("{}: applies only to the grid, not with --random, got '{}'", flag, *value));
+        if (!value->empty()) throw input_error(fmt::format("{}: applies only to the grid, not with --random, got '{}'", flag, *value));
       }
     }
     if (!a->random.empty()) {

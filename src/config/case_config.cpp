@@ -19,6 +19,7 @@
 #include "sailcone/model/orbit_precession.hpp"
 #include "sailcone/model/solar_ephemeris.hpp"
 #include "sailcone/utf8.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::config {
 
@@ -283,7 +284,7 @@ std::optional<model::OrbitPlacement> parse_placement(const json& orbit, const mo
     try {
       p.inclination = model::sun_synchronous_inclination(shape);
     } catch (const std::invalid_argument& ex) {
-      throw std::invalid_argument(fmt::format("orbit.{}", ex.what()));
+      throw input_error(fmt::format("orbit.{}", ex.what()));
     }
   } else {
     fail("orbit.inclination_deg", fmt::format("required key is missing: {}", need));
@@ -425,7 +426,7 @@ void check_scaled(std::string_view path, const model::Coefficients& k) {
 
 Case parse_case(const json& config, std::string origin) {
   if (!config.is_object()) {
-    throw std::invalid_argument(
+    throw input_error(
         fmt::format("{}: the config must be a JSON object, got {}", origin, type_name(config)));
   }
   reject_unknown(config, "", {top_keys.begin(), top_keys.end()});

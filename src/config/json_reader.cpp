@@ -1,6 +1,7 @@
 #include "sailcone/config/json_reader.hpp"
 
 #include "sailcone/utf8.hpp"
+#include "sailcone/exceptions.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -214,7 +215,7 @@ std::string printable(std::string_view raw) {
 }  // namespace
 
 void fail(std::string_view path, const std::string& msg) {
-  throw std::invalid_argument(fmt::format("{}: {}", printable(path), printable(msg)));
+  throw input_error(fmt::format("{}: {}", printable(path), printable(msg)));
 }
 
 std::string key_path(std::string_view path, std::string_view key) {
@@ -307,7 +308,7 @@ std::optional<std::string> choice(const json& obj, std::string_view path, std::s
 
 CaseAndSection split_case_and_section(const json& config, std::string_view section, std::string_view origin) {
   if (!config.is_object()) {
-    throw std::invalid_argument(fmt::format("{}: the config must be a JSON object, got {}", origin, json_type_name(config)));
+    throw input_error(fmt::format("{}: the config must be a JSON object, got {}", origin, json_type_name(config)));
   }
   const auto it = config.find(section);
   if (it == config.end()) fail(section, "required object is missing");

@@ -1,4 +1,5 @@
 #include "sailcone/config/templates.hpp"
+#include "sailcone/exceptions.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -36,7 +37,7 @@ const Template& find(std::string_view kind) {
   }
   std::string kinds;
   for (const std::string_view k : template_kinds) kinds += (kinds.empty() ? "" : ", ") + std::string(k);
-  throw std::invalid_argument(fmt::format("KIND: must be one of {}, got '{}'", kinds, kind));
+  throw input_error(fmt::format("KIND: must be one of {}, got '{}'", kinds, kind));
 }
 
 }  // namespace

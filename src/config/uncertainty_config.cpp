@@ -19,6 +19,7 @@
 
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/model/coefficients.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::config {
 
@@ -27,7 +28,7 @@ namespace {
 using nlohmann::json;
 
 [[noreturn]] void fail_at(const std::string& path, const std::string& msg) {
-  throw std::invalid_argument(fmt::format("uncertainty.{}: {}", path, msg));
+  throw input_error(fmt::format("uncertainty.{}: {}", path, msg));
 }
 
 double finite_number(const json& obj, const std::string& key, const std::string& path) {
@@ -49,7 +50,7 @@ namespace {
 /// left for the physical parser.
 control::ParameterBox parse_coefficient_keys(const json& j, const std::array<double, 6>& nominal, bool physical_too,
                                              bool check_nominal = true) {
-  if (!j.is_object()) throw std::invalid_argument(fmt::format("uncertainty: must be a JSON object, got {}", json_type_name(j)));
+  if (!j.is_object()) throw input_error(fmt::format("uncertainty: must be a JSON object, got {}", json_type_name(j)));
   std::vector<std::string_view> names(control::uncertain_parameter_names.begin(), control::uncertain_parameter_names.end());
   std::vector<std::string_view> valid = names;
   valid.insert(valid.end(), {"sailcraft", "environment"});
@@ -58,7 +59,7 @@ control::ParameterBox parse_coefficient_keys(const json& j, const std::array<dou
     if (physical_too && (key == "sailcraft" || key == "environment")) continue;
     const auto pos = std::find(names.begin(), names.end(), key);
     if (pos == names.end()) {
-      throw std::invalid_argument(fmt::format("uncertainty.{}: unknown key; did you mean '{}'?", key, nearest_key(key, valid)));
+      throw input_error(fmt::format("uncertainty.{}: unknown key; did you mean '{}'?", key, nearest_key(key, valid)));
     }
     const auto i = static_cast<std::size_t>(pos - names.begin());
     if (!value.is_object()) fail_at(key, "must be an object with \"relative\", or \"min\" and \"max\"");
@@ -70,7 +71,7 @@ control::ParameterBox parse_coefficient_keys(const json& j, const std::array<dou
       if (!known) {
         std::vector<std::string_view> opts{"relative", "min", "max"};
         if (spin) { opts.push_back("min_ratio"); opts.push_back("max_ratio"); }
-        throw std::invalid_argument(fmt::format("uncertainty.{}.{}: unknown key; did you mean '{}'?", key, k2, nearest_key(k2, opts)));
+        throw input_error(fmt::format("uncertainty.{}.{}: unknown key; did you mean '{}'?", key, k2, nearest_key(k2, opts)));
       }
       (void)v2;
     }
@@ -111,7 +112,7 @@ control::ParameterBox load_uncertainty_file(const std::string& path, const std::
 
 control::ParameterBox parse_uncertainty(const json& j, const std::array<double, 6>& nominal) {
   if (j.is_object() && (j.contains("sailcraft") || j.contains("environment"))) {
-    throw std::invalid_argument(
+    throw input_error(
         fmt::format("uncertainty.{}: a physical key needs the case (use parse_uncertainty_box)",
                     j.contains("sailcraft") ? "sailcraft" : "environment"));
   }
@@ -194,12 +195,12 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
   const bool check_nominal = check == NominalCheck::required;
   const model::Coefficients& q = c.coefficients;
   const std::array<double, 6> nominal{q.tau_am, q.tau_sm, q.inertia_normal, q.inertia_transverse, q.orbit_rate, spin};
-  if (!j.is_object()) throw std::invalid_argument(fmt::format("uncertainty: must be a JSON object, got {}", json_type_name(j)));
+  if (!j.is_object()) throw input_error(fmt::format("uncertainty: must be a JSON object, got {}", json_type_name(j)));
   const bool physical = j.contains("sailcraft") || j.contains("environment");
   const control::ParameterBox coef = parse_coefficient_keys(j, nominal, true, check_nominal);
   if (!physical) return control::coefficient_box(coef);
   if (!c.design) {
-    throw std::invalid_argument(fmt::format(
+    throw input_error(fmt::format(
         "uncertainty.{}: the case is given by its coefficients; physical keys need its physical form "
         "(sailcraft, orbit, environment)", j.contains("sailcraft") ? "sailcraft" : "environment"));
   }
@@ -373,7 +374,7 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
       const auto refuse = [&](const std::string& why) {
         std::string corner;
         for (std::size_t i = 0; i < d; ++i) corner += fmt::format("{}{} = {}", i ? ", " : "", box.names[i], x[i]);
-        throw std::invalid_argument(fmt::format("uncertainty: the box's corner at {} is not a body ({}); narrow the box",
+        throw input_error(fmt::format("uncertainty: the box's corner at {} is not a body ({}); narrow the box",
                                                 corner, why));
       };
       std::optional<std::array<double, 6>> p;

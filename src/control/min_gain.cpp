@@ -18,6 +18,7 @@
 #include "sailcone/model/torques.hpp"
 #include "sailcone/numeric/sphere_roots.hpp"
 #include "sailcone/numeric/stability.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::control {
 
@@ -70,7 +71,7 @@ equilibria::Equilibrium closed_at(const model::Coefficients& k, EquilibriumType 
   }
   if (hits.size() == 1) return *hits.front();
   if (hits.size() > 1) {
-    throw std::invalid_argument(fmt::format(
+    throw input_error(fmt::format(
         "target: {} exists with both signs of cos beta at omega_no/omega_o = {}; write {}+ or {}-",
         equilibria::type_id(type), w / k.orbit_rate, equilibria::type_id(type), equilibria::type_id(type)));
   }
@@ -84,7 +85,7 @@ equilibria::Equilibrium closed_at(const model::Coefficients& k, EquilibriumType 
   } else if (equilibria::is_type_ii(type)) {
     where = " type II exists only at omega_no/omega_o = 0;";
   }
-  throw std::invalid_argument(fmt::format("spin_ratio: no {}{} equilibrium at omega_no/omega_o = {};{}",
+  throw input_error(fmt::format("spin_ratio: no {}{} equilibrium at omega_no/omega_o = {};{}",
                                           equilibria::type_id(type), sign_text(sign), w / k.orbit_rate, where));
 }
 
@@ -104,7 +105,7 @@ double least_gain(Pred pred, double scale) {
   int guard = 0;
   while (!pred(hi)) {
     hi *= 2.0;
-    if (++guard > 200) throw std::runtime_error("no stabilizing gain found below 1e54 N m/rad");
+    if (++guard > 200) throw analysis_error("no stabilizing gain found below 1e54 N m/rad");
   }
   double lo = hi / 2.0;
   if (guard == 0) lo = 0.0;
@@ -120,15 +121,15 @@ double least_gain(Pred pred, double scale) {
 Target resolve_target(const model::Coefficients& k, model::SunDirection sun, const TargetSpec& spec) {
   const bool closed_applies = numeric::closed_form_applicability(k, sun).applicable;
   for (const auto& [name, v] : {std::pair{"beta", spec.beta}, std::pair{"phi", spec.phi}, std::pair{"spin_ratio", spec.spin_ratio}}) {
-    if (v && !std::isfinite(*v)) throw std::invalid_argument(fmt::format("{}: must be finite, got {}", name, *v));
+    if (v && !std::isfinite(*v)) throw input_error(fmt::format("{}: must be finite, got {}", name, *v));
   }
   if (spec.beta && (*spec.beta < 0.0 || *spec.beta > pi)) {
-    throw std::invalid_argument(fmt::format("beta: must be in [0, pi] rad, got {}", *spec.beta));
+    throw input_error(fmt::format("beta: must be in [0, pi] rad, got {}", *spec.beta));
   }
   if (!closed_applies) {
     // Numerical only: the user gives the point and the spin; it must be a root.
     if (!spec.beta || !spec.phi || !spec.spin_ratio) {
-      throw std::invalid_argument("target: the closed forms do not apply here (sun_direction); give `beta`, "
+      throw input_error("target: the closed forms do not apply here (sun_direction); give `beta`, "
                                   "`phi` and `spin_ratio` of an equilibrium");
     }
     Target t;
@@ -137,7 +138,7 @@ Target resolve_target(const model::Coefficients& k, model::SunDirection sun, con
     const auto u = model::effective_potential_terms(k, model::sun_vector_L(sun), t.omega_n);
     const double g = u.sphere_gradient(t.n_L).norm();
     if (g > 1e-9 * k.torque_scale()) {
-      throw std::invalid_argument(fmt::format(
+      throw input_error(fmt::format(
           "`beta`/`phi`: (beta, phi) = ({}, {}) is not an equilibrium at omega_no/omega_o = {} "
           "(torque residual {} N m)", *spec.beta, *spec.phi, *spec.spin_ratio, g));
     }
@@ -150,7 +151,7 @@ Target resolve_target(const model::Coefficients& k, model::SunDirection sun, con
   int sign = spec.cos_beta_sign;
   if (!type) {
     if (!spec.beta || !spec.phi) {
-      throw std::invalid_argument("target: give a type (e.g. III.A.2), or `beta` and `phi` of a point of Fig. 3");
+      throw input_error("target: give a type (e.g. III.A.2), or `beta` and `phi` of a point of Fig. 3");
     }
     const double b = *spec.beta;
     if (b <= angle_tol || b >= pi - angle_tol) {
@@ -158,13 +159,13 @@ Target resolve_target(const model::Coefficients& k, model::SunDirection sun, con
     } else if (std::abs(b - pi / 2) <= angle_tol) {
       type = type_ii_for_phi(*spec.phi);
       if (!type) {
-        throw std::invalid_argument(fmt::format(
+        throw input_error(fmt::format(
             "phi: at beta = pi/2 an equilibrium needs phi in {{0, pi, +-pi/2}} (type II), got {}", *spec.phi));
       }
     } else {
       type = type_iii_for_phi(*spec.phi);
       if (!type) {
-        throw std::invalid_argument(fmt::format(
+        throw input_error(fmt::format(
             "phi: (beta, phi) = ({}, {}) is not an equilibrium at any spin: Fig. 3 needs "
             "cos phi sin phi = 0 (phi in {{0, pi, +-pi/2}})", b, *spec.phi));
       }
@@ -172,13 +173,13 @@ Target resolve_target(const model::Coefficients& k, model::SunDirection sun, con
   }
   if (equilibria::is_type_i(*type)) {
     if (!spec.spin_ratio) {
-      throw std::invalid_argument("spin_ratio: type I is an equilibrium at every spin; give the spin");
+      throw input_error("spin_ratio: type I is an equilibrium at every spin; give the spin");
     }
     return from_closed(closed_at(k, *type, 0, *spec.spin_ratio * k.orbit_rate), k.orbit_rate);
   }
   if (equilibria::is_type_ii(*type)) {
     if (spec.spin_ratio && *spec.spin_ratio != 0.0) {
-      throw std::invalid_argument(fmt::format("spin_ratio: type II exists only at omega_no/omega_o = 0, got {}", *spec.spin_ratio));
+      throw input_error(fmt::format("spin_ratio: type II exists only at omega_no/omega_o = 0, got {}", *spec.spin_ratio));
     }
     return from_closed(closed_at(k, *type, 0, 0.0), k.orbit_rate);
   }
@@ -186,19 +187,19 @@ Target resolve_target(const model::Coefficients& k, model::SunDirection sun, con
     const double c = std::cos(*spec.beta);
     const int s = c > 0 ? 1 : -1;
     if (std::abs(c) <= angle_tol || std::abs(std::sin(*spec.beta)) <= angle_tol) {
-      throw std::invalid_argument(fmt::format("beta: a type III equilibrium needs sin b cos b != 0, got beta = {}", *spec.beta));
+      throw input_error(fmt::format("beta: a type III equilibrium needs sin b cos b != 0, got beta = {}", *spec.beta));
     }
     if (sign != 0 && sign != s) {
-      throw std::invalid_argument(fmt::format("beta: {} has cos beta {} 0, but the target asks for the {} sign",
+      throw input_error(fmt::format("beta: {} has cos beta {} 0, but the target asks for the {} sign",
                                               *spec.beta, s > 0 ? ">" : "<", sign > 0 ? "+" : "-"));
     }
     const equilibria::Equilibrium e = equilibria::type_iii_equilibrium_at(k, *type, *spec.beta);
     return from_closed(e, k.orbit_rate);
   }
-  if (!spec.spin_ratio) throw std::invalid_argument("beta: give `beta` or `spin_ratio` with the target type");
+  if (!spec.spin_ratio) throw input_error("beta: give `beta` or `spin_ratio` with the target type");
   const auto e = closed_at(k, *type, sign, *spec.spin_ratio * k.orbit_rate);
   if (spec.beta && std::abs(e.beta - *spec.beta) > 1e-6) {
-    throw std::invalid_argument(fmt::format("beta: {} at omega_no/omega_o = {} has beta = {}, not {}",
+    throw input_error(fmt::format("beta: {} at omega_no/omega_o = {} has beta = {}, not {}",
                                             equilibria::type_id(*type), *spec.spin_ratio, e.beta, *spec.beta));
   }
   return from_closed(e, k.orbit_rate);

@@ -14,6 +14,7 @@
 #include "sailcone/numeric/nlopt_optimizer.hpp"
 #include "sailcone/numeric/sphere_roots.hpp"
 #include "sailcone/numeric/stability.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::control {
 
@@ -129,7 +130,7 @@ PointEvaluation evaluate_point(const std::array<double, 6>& p, model::SunDirecti
 
 std::array<double, 6> UncertaintyBox::nominal_parameters() const {
   const auto p = to_parameters(nominal);
-  if (!p) throw std::invalid_argument("uncertainty: the nominal point is outside the physical region");
+  if (!p) throw input_error("uncertainty: the nominal point is outside the physical region");
   return *p;
 }
 

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "sailcone/linear/modal_table.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::linear {
 
@@ -75,20 +76,20 @@ Gain parse_gain(std::string_view key, std::string_view field) {
   for (Gain g : {Gain::spin_gain, Gain::damping_gain, Gain::potential_gain}) {
     if (key == gain_key(g)) return g;
   }
-  throw std::invalid_argument(fmt::format("{}: must be one of damping_gain, potential_gain, spin_gain, got '{}'", field,
+  throw input_error(fmt::format("{}: must be one of damping_gain, potential_gain, spin_gain, got '{}'", field,
                                           key.substr(0, 200)));
 }
 
 void RootLocusOptions::validate() const {
   if (!(std::isfinite(from) && from > 0.0)) {
-    throw std::invalid_argument(fmt::format("from: must be a finite gain > 0 [{}] (the grid is logarithmic), got {}",
+    throw input_error(fmt::format("from: must be a finite gain > 0 [{}] (the grid is logarithmic), got {}",
                                             gain_unit(gain), from));
   }
   if (!(std::isfinite(to) && to > from)) {
-    throw std::invalid_argument(fmt::format("to: must be a finite gain > from ({}) [{}], got {}", from, gain_unit(gain), to));
+    throw input_error(fmt::format("to: must be a finite gain > from ({}) [{}], got {}", from, gain_unit(gain), to));
   }
   if (points < 3 || points > 100000) {
-    throw std::invalid_argument(fmt::format("points: must be in [3, 100000], got {}", points));
+    throw input_error(fmt::format("points: must be in [3, 100000], got {}", points));
   }
 }
 

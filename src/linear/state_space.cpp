@@ -10,6 +10,7 @@
 #include "sailcone/control/potential_control.hpp"
 #include "sailcone/model/reduced_dynamics.hpp"
 #include "sailcone/periodic/forced_system.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::linear {
 
@@ -152,7 +153,7 @@ Chart chart_at(const Eigen::Vector3d& n) {
 
 StateSpace linearize_plant(const sim::Plant& plant, const OperatingPoint& op) {
   if (!autonomous(plant)) {
-    throw std::invalid_argument(fmt::format(
+    throw input_error(fmt::format(
         "simulation.imperfections.sun_offset_deg: the linear model about an equilibrium needs the sun on (or against) "
         "the orbit normal on a circular orbit of constant density (got {} deg); elsewhere the responses are periodic "
         "and their monodromy matrices answer instead",

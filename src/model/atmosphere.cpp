@@ -10,6 +10,7 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/model/design.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::model {
 
@@ -72,7 +73,7 @@ constexpr std::array<std::string_view, 5> labels{"vallado", "harris_priester_min
 
 [[noreturn]] void out_of_range(std::string_view key, AtmosphereModel m, double altitude, std::string_view why) {
   const AltitudeRange r = atmosphere_range(m);
-  throw std::invalid_argument(fmt::format(
+  throw input_error(fmt::format(
       "{}: the {} atmosphere is {} for altitudes in [{}, {}] km, got {} km{}", key, atmosphere_label(m),
       m == AtmosphereModel::nrlmsise00 ? "defined" : "tabulated", r.lo / km, r.hi / km, altitude / km, why));
 }
@@ -163,7 +164,7 @@ double harris_priester_orbit_bulge_factor(double exponent) {
 
 double atmosphere_density(const AtmosphereSpec& spec, double altitude, std::string_view key) {
   if (!std::isfinite(altitude)) {
-    throw std::invalid_argument(fmt::format("{}: must be finite [m], got {}", key, altitude));
+    throw input_error(fmt::format("{}: must be finite [m], got {}", key, altitude));
   }
   const AltitudeRange range = atmosphere_range(spec.model);
   if (altitude < range.lo) out_of_range(key, spec.model, altitude, "");

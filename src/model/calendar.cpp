@@ -1,4 +1,5 @@
 #include "sailcone/model/calendar.hpp"
+#include "sailcone/exceptions.hpp"
 
 #include <charconv>
 #include <chrono>
@@ -40,7 +41,7 @@ int days_in_month(int y, int m) {
 
 double parse_iso8601_utc(std::string_view text, std::string_view key) {
   const auto fail = [&](std::string_view why) -> double {
-    throw std::invalid_argument(fmt::format(
+    throw input_error(fmt::format(
         "{}: must be a UTC date YYYY-MM-DD or YYYY-MM-DDThh:mm[:ss][Z] ({}), got \"{}\"", key, why, text));
   };
   std::string_view s = text;

@@ -1,4 +1,5 @@
 #include "sailcone/model/design.hpp"
+#include "sailcone/exceptions.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -37,7 +38,7 @@ void check_orbit_shape(const Design& d, std::string_view key) {
   const double e = d.orbit.eccentricity;
   if (e == 0.0) return;
   const auto fail = [](std::string_view k, const std::string& what) {
-    throw std::invalid_argument(fmt::format("{}: {}", k, what));
+    throw input_error(fmt::format("{}: {}", k, what));
   };
   const auto format_number = [](double v) { return fmt::format("{}", v); };
   const auto atmosphere_choices = [] {

@@ -11,6 +11,7 @@
 #include "sailcone/model/orbit_motion.hpp"
 #include "sailcone/model/orbit_precession.hpp"
 #include "sailcone/model/solar_ephemeris.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::model {
 
@@ -26,7 +27,7 @@ double raan_from_ltan(double ltan_hours, double jd) {
 
 MissionOrbit mission_orbit(const Orbit& o) {
   if (!o.placement) {
-    throw std::invalid_argument("orbit: not placed among the seasons (give orbit.inclination_deg or inclination, "
+    throw input_error("orbit: not placed among the seasons (give orbit.inclination_deg or inclination, "
                                 "raan_deg or ltan_hours, and epoch)");
   }
   const OrbitPlacement& pl = *o.placement;

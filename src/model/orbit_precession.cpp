@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::model {
 
@@ -37,7 +38,7 @@ double sun_synchronous_inclination(const OrbitShape& o) {
     ref.semi_major_axis = 2.0 * o.body_radius;
     const double c_ref = -sun_synchronous_node_rate() / nodal_precession_rate(ref, constants::pi);
     const double a_max = ref.semi_major_axis * std::pow(1.0 / std::abs(c_ref), 1.0 / 3.5);
-    throw std::invalid_argument(fmt::format(
+    throw input_error(fmt::format(
         "inclination: \"sun_synchronous\" needs an orbit below {:.1f} km (e = {:g}; J2 turns the node too slowly "
         "above it), got {:.6g} km",
         std::floor((a_max - o.body_radius) / 100.0) / 10.0, o.eccentricity, (o.semi_major_axis - o.body_radius) / 1e3));

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "sailcone/model/calendar.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::model {
 
@@ -20,7 +21,7 @@ namespace {
 constexpr std::array<std::string_view, 3> level_labels{"minimum", "mean", "maximum"};
 
 [[noreturn]] void fail(std::string_view key, const std::string& what) {
-  throw std::invalid_argument(fmt::format("{}: {}", key, what));
+  throw input_error(fmt::format("{}: {}", key, what));
 }
 
 void check_in(double v, double lo, double hi, std::string_view key, std::string_view unit) {

@@ -8,12 +8,13 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/model/calendar.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::model {
 
 SunPosition sun_position(double jd, std::string_view key) {
   if (!(jd >= ephemeris_first_jd && jd <= ephemeris_last_jd)) {
-    throw std::invalid_argument(fmt::format(
+    throw input_error(fmt::format(
         "{}: the solar ephemeris holds from 1950-01-01 to 2050-01-01 (JD {} to {}), got {}", key,
         ephemeris_first_jd, ephemeris_last_jd,
         std::isfinite(jd) && std::abs(jd) < 1e9 ? fmt::format("{} (JD {})", iso8601_utc(jd), jd) : fmt::format("JD {}", jd)));

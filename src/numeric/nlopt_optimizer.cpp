@@ -1,4 +1,5 @@
 #include "sailcone/numeric/nlopt_optimizer.hpp"
+#include "sailcone/exceptions.hpp"
 
 #include <exception>
 #include <stdexcept>
@@ -27,7 +28,7 @@ std::string failure_words(nlopt_result r) {
 }
 
 void check(nlopt_result r, const char* what) {
-  if (r < 0) throw std::runtime_error(fmt::format("the optimizer could not be set up ({}): {}", what, failure_words(r)));
+  if (r < 0) throw analysis_error(fmt::format("the optimizer could not be set up ({}): {}", what, failure_words(r)));
 }
 
 struct Context {
@@ -70,14 +71,14 @@ std::string nlopt_result_text(nlopt_result r) {
 NloptOptimizer::NloptOptimizer(nlopt_algorithm algorithm, unsigned dimension)
     : opt_(nlopt_create(algorithm, dimension)), dimension_(dimension) {
   if (!opt_) {
-    throw std::runtime_error(fmt::format("NLopt could not create algorithm {} in {} dimensions",
+    throw analysis_error(fmt::format("NLopt could not create algorithm {} in {} dimensions",
                                          nlopt_algorithm_name(algorithm), dimension));
   }
 }
 
 void NloptOptimizer::set_bounds(const std::vector<double>& lower, const std::vector<double>& upper) {
   if (lower.size() != dimension_ || upper.size() != dimension_) {
-    throw std::invalid_argument("NLopt bounds: dimension mismatch");
+    throw input_error("NLopt bounds: dimension mismatch");
   }
   check(nlopt_set_lower_bounds(opt_.get(), lower.data()), "set_lower_bounds");
   check(nlopt_set_upper_bounds(opt_.get(), upper.data()), "set_upper_bounds");
@@ -99,7 +100,7 @@ std::string NloptOptimizer::algorithm_name() const {
 }
 
 OptimizationResult NloptOptimizer::maximize(const Objective& f, std::vector<double> x0) {
-  if (x0.size() != dimension_) throw std::invalid_argument("NLopt start point: dimension mismatch");
+  if (x0.size() != dimension_) throw input_error("NLopt start point: dimension mismatch");
   Context ctx{&f, opt_.get(), 0, nullptr};
   check(nlopt_set_max_objective(opt_.get(), &trampoline, &ctx), "set_max_objective");
   double value = 0.0;
@@ -110,7 +111,7 @@ OptimizationResult NloptOptimizer::maximize(const Objective& f, std::vector<doub
   }
   // Stopping on the evaluation or time budget is a normal end for a global search.
   if (r < 0 && r != NLOPT_ROUNDOFF_LIMITED) {
-    throw std::runtime_error(fmt::format("the optimizer ({}) did not finish: {}", algorithm_name(), nlopt_detail::failure_words(r)));
+    throw analysis_error(fmt::format("the optimizer ({}) did not finish: {}", algorithm_name(), nlopt_detail::failure_words(r)));
   }
   return {x0, value, r, nlopt_result_text(r), ctx.evaluations};
 }

@@ -20,6 +20,7 @@
 #include <fmt/format.h>
 
 #include "sailcone/output/io_error.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::output {
 
@@ -241,7 +242,7 @@ void refuse_existing_outputs(const fs::path& dir, const std::vector<const char*>
   for (const char* n : names) {
     std::error_code ec;
     if (fs::exists(dir / n, ec)) {
-      throw std::invalid_argument(
+      throw input_error(
           fmt::format("out: '{}' exists; pass `force` to replace it, or {}", (dir / n).string(), alternative));
     }
   }
@@ -253,23 +254,23 @@ DirectoryLock prepare_output_directory(const fs::path& dir, std::string_view fla
   for (const char ch : dir.string()) {
     const auto u = static_cast<unsigned char>(ch);
     if (u < 0x20 || u == 0x7f) {
-      throw std::invalid_argument(fmt::format("{}: the directory name contains a control character (0x{:02x}); "
+      throw input_error(fmt::format("{}: the directory name contains a control character (0x{:02x}); "
                                               "choose a name without one",
                                               flag, static_cast<unsigned>(u)));
     }
   }
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
-    throw std::invalid_argument(
+    throw input_error(
         fmt::format("{}: '{}' exists and is not a directory", flag, dir.string()));
   }
   fs::create_directories(dir, ec);
   if (ec) {
-    throw std::invalid_argument(
+    throw input_error(
         fmt::format("{}: cannot create directory '{}': {}", flag, dir.string(), ec.message()));
   }
   if (::access(dir.c_str(), W_OK | X_OK) != 0) {
-    throw std::invalid_argument(
+    throw input_error(
         fmt::format("{}: directory '{}' is not writable: {}", flag, dir.string(), std::strerror(errno)));
   }
   return DirectoryLock(dir, flag);

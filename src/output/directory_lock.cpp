@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "sailcone/output/io_error.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::output {
 
@@ -27,7 +28,7 @@ DirectoryLock::DirectoryLock(const std::filesystem::path& dir, std::string_view 
     ::close(fd_);
     fd_ = -1;
     if (err == EWOULDBLOCK) {
-      throw std::invalid_argument(fmt::format(
+      throw input_error(fmt::format(
           "{}: '{}' is being written by another sailcone run (it holds '{}'); wait for it to end or choose another "
           "directory",
           field, dir.string(), p.string()));

@@ -1,4 +1,5 @@
 #include "sailcone/output/html_report.hpp"
+#include "sailcone/exceptions.hpp"
 
 #include <stdexcept>
 
@@ -64,7 +65,7 @@ void HtmlReport::table(const std::vector<std::string>& header, const std::vector
 
 void HtmlReport::figure(std::string_view svg, std::string_view caption) {
   const std::size_t at = svg.find("<svg");
-  if (at == std::string_view::npos) throw std::invalid_argument("figure: the text holds no <svg element");
+  if (at == std::string_view::npos) throw input_error("figure: the text holds no <svg element");
   // The XML prolog and DOCTYPE before <svg are not allowed inside HTML: the element alone. Its
   // ids (gnuplot's patterns, filters, canvas) are prefixed per figure: one page is one id space.
   body_ += fmt::format("<figure class=\"plot\">\n{}\n<figcaption>{}</figcaption>\n</figure>\n",

@@ -15,6 +15,7 @@
 #include "sailcone/model/orbit_density.hpp"
 #include "sailcone/utf8.hpp"
 #include "sailcone/version.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::output {
 
@@ -23,7 +24,7 @@ void check_finite_at(const ojson& j, std::string& path, std::string_view what) {
   if (j.is_number_float()) {
     const double v = j.get<double>();
     if (!std::isfinite(v)) {
-      throw std::runtime_error(fmt::format("{}: {} is {}, not a finite number (the inputs lead outside the model's "
+      throw analysis_error(fmt::format("{}: {} is {}, not a finite number (the inputs lead outside the model's "
                                            "range)",
                                            what, path.empty() ? std::string("the document") : path, v));
     }
@@ -31,7 +32,7 @@ void check_finite_at(const ojson& j, std::string& path, std::string_view what) {
     // Text from outside (a file name, an argument) must have passed utf8_text; one that did
     // not would make the JSON library throw half-way through writing.
     if (!is_utf8(j.get_ref<const std::string&>())) {
-      throw std::runtime_error(fmt::format("{}: {} is not UTF-8 text", what, path.empty() ? std::string("the document") : path));
+      throw analysis_error(fmt::format("{}: {} is not UTF-8 text", what, path.empty() ? std::string("the document") : path));
     }
   } else if (j.is_object()) {
     for (auto it = j.begin(); it != j.end(); ++it) {

@@ -15,6 +15,7 @@
 
 #include "sailcone/output/io_error.hpp"
 #include "sailcone/output/record_seal.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::output {
 
@@ -85,7 +86,7 @@ void check_header(const fs::path& p, const Scan& s, const std::string& expected)
                                 ? h["config_hash"].get<std::string>()
                                 : std::string("none (not a sailcone trade file)");
     const nlohmann::json e = nlohmann::json::parse(expected);
-    throw std::invalid_argument(fmt::format(
+    throw input_error(fmt::format(
         "resume: '{}' was written for another config or version (config hash {}, this config {}); rerun without "
         "`resume` and with `force` to start over",
         p.string(), got, e["config_hash"].get<std::string>()));
@@ -117,7 +118,7 @@ TradeJournal::TradeJournal(const fs::path& dir, const std::string& config_hash, 
       } else {
         check_header(partial_, s, header);
         done_ = s.records;
-        if (done_ > points) throw std::invalid_argument(fmt::format("resume: '{}' holds {} records, more than the {} points", partial_.string(), done_, points));
+        if (done_ > points) throw input_error(fmt::format("resume: '{}' holds {} records, more than the {} points", partial_.string(), done_, points));
         dropped_ = s.dropped;
         drop_reason_ = s.drop_reason;
         // Keep only the verified records: everything after them is recomputed.
@@ -128,11 +129,11 @@ TradeJournal::TradeJournal(const fs::path& dir, const std::string& config_hash, 
       const Scan s = scan(final_);
       check_header(final_, s, header);
       if (s.dropped > 0) {
-        throw std::invalid_argument(fmt::format("resume: '{}' is damaged ({}); rerun with `force`", final_.string(),
+        throw input_error(fmt::format("resume: '{}' is damaged ({}); rerun with `force`", final_.string(),
                                                 s.drop_reason));
       }
       if (s.records != points) {
-        throw std::invalid_argument(fmt::format("resume: '{}' holds {} of {} points; rerun with `force`", final_.string(), s.records, points));
+        throw input_error(fmt::format("resume: '{}' holds {} of {} points; rerun with `force`", final_.string(), s.records, points));
       }
       done_ = points;
       complete_ = true;
@@ -141,7 +142,7 @@ TradeJournal::TradeJournal(const fs::path& dir, const std::string& config_hash, 
   } else if (!force) {
     for (const fs::path& p : {final_, partial_}) {
       if (fs::exists(p, ec)) {
-        throw std::invalid_argument(fmt::format("out: '{}' exists; pass `force` to replace it{}", p.string(),
+        throw input_error(fmt::format("out: '{}' exists; pass `force` to replace it{}", p.string(),
                                                 p == partial_ ? " or `resume` to continue it" : ""));
       }
     }

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "sailcone/output/io_error.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::output {
 
@@ -175,7 +176,7 @@ void write_points_csv(const std::filesystem::path& records, std::ostream& csv, b
     try {
       r = json::parse(line);
     } catch (const json::exception& e) {
-      throw std::runtime_error(fmt::format("{}: line {} is not a record: {}", records.string(), n, e.what()));
+      throw analysis_error(fmt::format("{}: line {} is not a record: {}", records.string(), n, e.what()));
     }
     csv << points_csv_row(r, with_season, with_robust);
   }

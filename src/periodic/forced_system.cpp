@@ -11,12 +11,13 @@
 #include "sailcone/model/potential.hpp"
 #include "sailcone/model/reduced_dynamics.hpp"
 #include "sailcone/model/torques.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::periodic {
 
 ForcedSystem::ForcedSystem(const sim::Plant& plant) : plant_(plant), k_(plant.coefficients) {
   if (plant.imperfections.misalign_tilt != 0.0) {
-    throw std::invalid_argument(fmt::format(
+    throw input_error(fmt::format(
         "simulation.imperfections.misalign_tilt_deg: a tilt of the control torque away from n ({} deg) makes the torque "
         "turn with the spin angle, so the response is quasi-periodic (orbit and spin frequencies), not orbit-periodic; "
         "the periodic engine takes misalign_rotation_deg only (use simulate for a tilt)",
@@ -27,7 +28,7 @@ ForcedSystem::ForcedSystem(const sim::Plant& plant) : plant_(plant), k_(plant.co
   const bool axisymmetric = std::abs(i(0, 0) - i(1, 1)) <= 1e-12 * scale && std::abs(i(0, 1)) <= 1e-12 * scale &&
                             std::abs(i(0, 2)) <= 1e-12 * scale && std::abs(i(1, 2)) <= 1e-12 * scale;
   if (!axisymmetric) {
-    throw std::invalid_argument(
+    throw input_error(
         "simulation.inertia_tensor: the periodic engine needs a body axisymmetric about n (I_xx = I_yy, no products of "
         "inertia); with another tensor the spin angle enters the gravity-gradient torque (use simulate)");
   }

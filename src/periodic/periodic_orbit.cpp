@@ -16,6 +16,7 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/model/cone_clock.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::periodic {
 
@@ -439,7 +440,7 @@ void mark_kink(const ForcedSystem& system, const PeriodicOptions& options, Perio
 
 void PeriodicOptions::validate() const {
   auto range = [](const char* name, double v, double lo, double hi) {
-    if (!(v >= lo && v <= hi)) throw std::invalid_argument(fmt::format("{}: must be in [{}, {}], got {}", name, lo, hi, v));
+    if (!(v >= lo && v <= hi)) throw input_error(fmt::format("{}: must be in [{}, {}], got {}", name, lo, hi, v));
   };
   range("subharmonic", subharmonic, 1, 8);
   range("segments", segments, 1, 64);
@@ -457,7 +458,7 @@ ShootingEquations shooting_equations(const ForcedSystem& system, const std::vect
                                      const PeriodicOptions& options, bool with_jacobian) {
   const Shooter sh(system, options);
   if (static_cast<int>(nodes.size()) != sh.nodes()) {
-    throw std::invalid_argument(fmt::format("shooting_equations: {} nodes given, {} expected", nodes.size(), sh.nodes()));
+    throw input_error(fmt::format("shooting_equations: {} nodes given, {} expected", nodes.size(), sh.nodes()));
   }
   ShootingEquations e;
   std::vector<Segment> seg;
@@ -515,7 +516,7 @@ PeriodicOrbit refine_periodic_orbit(const ForcedSystem& system, const std::vecto
                                     const PeriodicOptions& options) {
   options.validate();
   const Shooter sh(system, options);
-  if (nodes.empty()) throw std::invalid_argument("refine_periodic_orbit: no nodes");
+  if (nodes.empty()) throw input_error("refine_periodic_orbit: no nodes");
   std::vector<ReducedState> z = nodes;
   if (static_cast<int>(z.size()) != sh.nodes()) {
     // A lone node (an equilibrium, constant in L) stands for every node: integrating from it

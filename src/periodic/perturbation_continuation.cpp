@@ -9,6 +9,7 @@
 #include "sailcone/model/orbit_effect.hpp"
 #include "sailcone/model/orbit_motion.hpp"
 #include "sailcone/model/solar_force.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::periodic {
 
@@ -81,7 +82,7 @@ ContinuedResponse continue_in_perturbation(const sim::Plant& plant, const Reduce
 
 sim::Plant scaled_perturbation(const sim::Plant& plant, double lambda) {
   if (!(lambda >= 0.0 && lambda <= 1.0)) {
-    throw std::invalid_argument(fmt::format("lambda: must be in [0, 1], got {}", lambda));
+    throw input_error(fmt::format("lambda: must be in [0, 1], got {}", lambda));
   }
   sim::Plant p = plant;
   p.imperfections.spin_setpoint_error *= lambda;

@@ -1,4 +1,5 @@
 #include "sailcone/periodic/rhs_budget.hpp"
+#include "sailcone/exceptions.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +21,7 @@ RhsBudget::RhsBudget(double limit, std::string key, std::string what)
     : limit_(limit), key_(std::move(key)), what_(std::move(what)), start_(count), previous_stop_(stop_at),
       previous_(owner) {
   if (!(limit >= 1.0) || !std::isfinite(limit)) {
-    throw std::invalid_argument(fmt::format("{}: must be a finite number >= 1, got {}", key_, limit));
+    throw input_error(fmt::format("{}: must be a finite number >= 1, got {}", key_, limit));
   }
   // 1e19 and more do not fit the counter: they mean no limit of this budget's own.
   const double room = static_cast<double>(std::numeric_limits<std::uint64_t>::max() - count);

@@ -1,4 +1,5 @@
 #include "sailcone/plot/contours.hpp"
+#include "sailcone/exceptions.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -9,9 +10,9 @@ namespace sailcone::plot {
 
 std::vector<ContourSegment> contour_segments(const std::vector<double>& x, const std::vector<double>& y,
                                              const std::vector<std::vector<double>>& z, double level) {
-  if (z.size() != x.size()) throw std::invalid_argument(fmt::format("z: {} columns for {} x values", z.size(), x.size()));
+  if (z.size() != x.size()) throw input_error(fmt::format("z: {} columns for {} x values", z.size(), x.size()));
   for (const auto& col : z) {
-    if (col.size() != y.size()) throw std::invalid_argument(fmt::format("z: {} rows for {} y values", col.size(), y.size()));
+    if (col.size() != y.size()) throw input_error(fmt::format("z: {} rows for {} y values", col.size(), y.size()));
   }
   std::vector<ContourSegment> out;
   for (std::size_t i = 0; i + 1 < x.size(); ++i) {

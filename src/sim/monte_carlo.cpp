@@ -1,4 +1,5 @@
 #include "sailcone/sim/monte_carlo.hpp"
+#include "sailcone/exceptions.hpp"
 
 #include <atomic>
 #include <cmath>
@@ -75,9 +76,9 @@ MonteCarloResult run_monte_carlo(const Plant& base, double base_beta, double bas
         try {
           return simulate(p, initial_state(p, r.initial_beta, r.initial_phi, w_bl, omega_n), integration);
         } catch (const std::invalid_argument& e) {
-          throw std::invalid_argument(fmt::format("monte_carlo run {}: {}", i, e.what()));
+          throw input_error(fmt::format("monte_carlo run {}: {}", i, e.what()));
         } catch (const std::runtime_error& e) {
-          throw std::runtime_error(fmt::format("monte_carlo run {}: {}", i, e.what()));
+          throw analysis_error(fmt::format("monte_carlo run {}: {}", i, e.what()));
         }
       }();
       r.metrics = run_metrics(p, tr, metrics);

@@ -13,6 +13,7 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/model/cone_clock.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::sim {
 
@@ -27,7 +28,7 @@ struct Scaled {
   double max_calls = std::numeric_limits<double>::infinity();
   void operator()(const State& y, State& dydt, double t) const {
     if (const auto calls = static_cast<double>(dyn->calls()); calls > max_calls) {
-      throw std::runtime_error(fmt::format(
+      throw analysis_error(fmt::format(
           "simulate: stopped after {:.3g} right-hand-side evaluations at t = {:.6g} s, 4x the estimate's bound "
           "(simulation.max_rhs_evaluations); the motion became much faster than it started",
           calls, t));
@@ -76,10 +77,10 @@ CostEstimate estimate_cost(const Plant& plant, const State& initial, const Integ
 }
 
 CostEstimate check_cost(const Plant& plant, const State& initial, const IntegrationOptions& opt) {
-  if (!(opt.max_rhs_evaluations > 0.0)) throw std::invalid_argument("simulate: max_rhs_evaluations must be > 0");
+  if (!(opt.max_rhs_evaluations > 0.0)) throw input_error("simulate: max_rhs_evaluations must be > 0");
   const CostEstimate cost = estimate_cost(plant, initial, opt);
   if (cost.rhs_evaluations > opt.max_rhs_evaluations) {
-    throw std::invalid_argument(fmt::format(
+    throw input_error(fmt::format(
         "simulation.max_rhs_evaluations: this run needs about {:.2g} right-hand-side evaluations (about {:.2g} s here; "
         "the body turns at {:.4g} rad/s = {:.4g} omega_o, and the step follows the turning), over the limit {:.3g}; shorten "
         "duration_orbits, lower the spin, or raise simulation.max_rhs_evaluations",
@@ -91,7 +92,7 @@ CostEstimate check_cost(const Plant& plant, const State& initial, const Integrat
 
 Trajectory simulate(const Plant& plant, const State& initial, const IntegrationOptions& opt) {
   if (!(opt.duration_orbits > 0.0) || !(opt.samples_per_orbit > 0.0)) {
-    throw std::invalid_argument("simulate: duration and sample density must be > 0");
+    throw input_error("simulate: duration and sample density must be > 0");
   }
   (void)check_cost(plant, initial, opt);
   AttitudeDynamics dyn(plant);
@@ -119,7 +120,7 @@ Trajectory simulate(const Plant& plant, const State& initial, const IntegrationO
       const double projected = calls + (calls - last_calls) / (t - last_t) * (t_total - t);
       if (projected > bound) {
         const double w = std::sqrt(ys[4] * ys[4] + ys[5] * ys[5] + ys[6] * ys[6]);
-        throw std::runtime_error(fmt::format(
+        throw analysis_error(fmt::format(
             "simulation.max_rhs_evaluations: stopped at t = {:.4g} orbits of {:.4g}: {:.3g} right-hand-side "
             "evaluations so far, and at the present rate the run needs about {:.2g}, over 4x the limit (the body now "
             "turns at {:.4g} omega_o, and the step follows it); shorten duration_orbits, or raise "
@@ -133,7 +134,7 @@ Trajectory simulate(const Plant& plant, const State& initial, const IntegrationO
       if (!std::isfinite(v)) {
         // Stop at once: a trajectory of NaN is not an answer (a gain or an inertia far out of
         // scale makes the equations overflow or too stiff for the integrator).
-        throw std::runtime_error(fmt::format(
+        throw analysis_error(fmt::format(
             "simulate: the state became non-finite at t = {:.6g} orbits (the gains, inertia or rates are too far out of "
             "scale for the integrator)",
             t / period));
@@ -156,7 +157,7 @@ Trajectory simulate(const Plant& plant, const State& initial, const IntegrationO
     odeint::integrate_times(stepper, rhs, y, times.begin(), times.end(), 1e-3 * period, observe);
   } catch (const odeint::step_adjustment_error& e) {
     const double t_last = traj.samples.empty() ? 0.0 : traj.samples.back().t_orbits;
-    throw std::runtime_error(fmt::format("simulate: the integrator cannot meet its tolerance after t = {:.6g} orbits ({})",
+    throw analysis_error(fmt::format("simulate: the integrator cannot meet its tolerance after t = {:.6g} orbits ({})",
                                          t_last, e.what()));
   }
   traj.rhs_calls = dyn.calls();

@@ -9,6 +9,7 @@
 #include "sailcone/constants.hpp"
 #include "sailcone/model/calendar.hpp"
 #include "sailcone/model/orbit_precession.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::trade {
 
@@ -110,7 +111,7 @@ DesignPoint design_point(const TradeSpec& spec, std::size_t index) {
     try {
       o.placement->inclination = model::sun_synchronous_inclination(shape);
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(fmt::format("trade.sweep.altitude: orbit.{}", e.what()));
+      throw input_error(fmt::format("trade.sweep.altitude: orbit.{}", e.what()));
     }
   }
   // The node's right ascension as the dynamics use it (a local time of the node is resolved at
@@ -158,7 +159,7 @@ double axis_value(const DesignPoint& p, Axis axis) {
       return a && a->nrlmsise ? a->nrlmsise->activity.f107 : 0.0;
     }
   }
-  throw std::invalid_argument("axis_value: unknown axis");
+  throw input_error("axis_value: unknown axis");
 }
 
 }  // namespace sailcone::trade

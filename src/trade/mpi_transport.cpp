@@ -1,4 +1,5 @@
 #include "sailcone/trade/mpi_transport.hpp"
+#include "sailcone/exceptions.hpp"
 
 #include <cstdlib>
 #include <cstring>
@@ -22,11 +23,11 @@ bool mpi_built() { return true; }
 MpiSession::MpiSession() {
   int provided = 0;
   if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
-    throw std::runtime_error("MPI_Init_thread failed");
+    throw analysis_error("MPI_Init_thread failed");
   }
   if (provided < MPI_THREAD_FUNNELED) {
     MPI_Finalize();
-    throw std::runtime_error("the MPI library does not provide MPI_THREAD_FUNNELED");
+    throw analysis_error("the MPI library does not provide MPI_THREAD_FUNNELED");
   }
   int r = 0, n = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &r);
@@ -44,7 +45,7 @@ void MpiSession::send(std::size_t chunk, const std::string& text) {
   std::memcpy(buf.data(), &c, sizeof c);
   std::memcpy(buf.data() + sizeof c, text.data(), text.size());
   if (MPI_Send(buf.data(), static_cast<int>(buf.size()), MPI_CHAR, 0, chunk_tag, MPI_COMM_WORLD) != MPI_SUCCESS) {
-    throw std::runtime_error("MPI_Send of a trade chunk failed");
+    throw analysis_error("MPI_Send of a trade chunk failed");
   }
 }
 
@@ -81,7 +82,7 @@ std::unique_ptr<MpiSession> mpi_session_if_launched() {
 #else
 
 bool mpi_built() { return false; }
-MpiSession::MpiSession() { throw std::runtime_error("sailcone was built without MPI (cmake -DSAILCONE_MPI=ON)"); }
+MpiSession::MpiSession() { throw analysis_error("sailcone was built without MPI (cmake -DSAILCONE_MPI=ON)"); }
 MpiSession::~MpiSession() = default;
 void MpiSession::send(std::size_t, const std::string&) {}
 std::optional<std::pair<std::size_t, std::string>> MpiSession::poll() { return std::nullopt; }

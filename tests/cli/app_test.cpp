@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
@@ -90,7 +91,7 @@ TEST_P(CliBad, ExitsTwoWithOneLineAndWritesNothing) {
   const auto r = call(args);
   EXPECT_EQ(r.code, 2);
   if (!GetParam().message.empty()) {
-    EXPECT_EQ(r.err, "sailcone: error: " + GetParam().message + "\n");
+    EXPECT_EQ(r.err, fmt::format("sailcone: error: {}\n", GetParam().message));
   }
   EXPECT_FALSE(fs::exists(out));
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -66,7 +67,7 @@ TEST_P(BadConfigCli, ExitsTwoNamesTheKeyAndWritesNothing) {
   const fs::path out = scratch() / ("out_" + GetParam().name);
   const auto r = run_cli({"bifurcation", "--config", path, "--points", "11", "--out", out.string()});
   EXPECT_EQ(r.code, 2);
-  const std::string expected = "sailcone: error: " + GetParam().message;
+  const std::string expected = fmt::format("sailcone: error: {}", GetParam().message);
   if (GetParam().prefix_only) {
     EXPECT_EQ(r.err.rfind(expected, 0), 0u) << r.err;
   } else {
@@ -233,7 +234,7 @@ TEST(BadInputCli, NonPhysicalUncertaintyBoxIsRefusedBeforeAnythingIsWritten) {
     const auto r = run_cli({"min-gain", "--target", "III.A.2+", "--beta", "0.524", "--uncertainty", box, "--pointing-tol", "5",
                             "--out", out.string()});
     EXPECT_EQ(r.code, 2) << r.err;
-    EXPECT_EQ(r.err.rfind("sailcone: error: " + message, 0), 0u) << r.err;
+    EXPECT_EQ(r.err.rfind(fmt::format("sailcone: error: {}", message), 0), 0u) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
     EXPECT_FALSE(fs::exists(out));
   }

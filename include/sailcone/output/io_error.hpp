@@ -1,17 +1,12 @@
-// sailcone — the error of a failed write: results were computed from accepted inputs but
-// could not be stored (disk full, a failed rename, gnuplot not producing its file). The CLI
-// maps it to its own exit status (cli/exit_status.hpp); bad input is std::invalid_argument.
+// sailcone — output's name for the library's I/O error (sailcone/exceptions.hpp): a failed
+// write after the inputs were accepted (disk full, a failed rename, gnuplot not producing its
+// file). The CLI maps it to its own exit status (cli/exit_status.hpp).
 #pragma once
 
-#include <stdexcept>
-#include <string>
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::output {
 
-/// A failure to write results after the inputs were accepted.
-class io_error : public std::runtime_error {
- public:
-  explicit io_error(const std::string& what) : std::runtime_error(what) {}
-};
+using sailcone::io_error;
 
 }  // namespace sailcone::output

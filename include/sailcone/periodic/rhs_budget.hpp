@@ -10,15 +10,17 @@
 #include <stdexcept>
 #include <string>
 
+#include "sailcone/exceptions.hpp"
+
 namespace sailcone::periodic {
 
 /// Right-hand sides evaluated on this thread since it started.
 [[nodiscard]] std::uint64_t rhs_evaluations();
 
 /// The work passed the limit of the innermost RhsBudget (an analysis result: it stopped).
-class budget_exceeded : public std::runtime_error {
+class budget_exceeded : public analysis_error {
  public:
-  using std::runtime_error::runtime_error;
+  using analysis_error::analysis_error;
 };
 
 /// While alive, this thread evaluates at most `limit` more right-hand sides (and no more than an
