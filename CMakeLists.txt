@@ -236,6 +236,7 @@ add_library(sailcone_command_line STATIC
   src/cli/simulate_command.cpp
   src/cli/trade_command.cpp
   src/cli/periodic_command.cpp
+  src/cli/periodic_set.cpp
   src/cli/season_command.cpp
   src/cli/continue_command.cpp
   src/cli/min_damping_command.cpp

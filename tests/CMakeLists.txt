@@ -104,6 +104,7 @@ add_executable(sailcone_tests
   cli/season_cli_test.cpp
   cli/linear_cli_test.cpp
   cli/output_set_test.cpp
+  cli/periodic_set_test.cpp
   equilibria/edge_cases_test.cpp
   trade/design_space_test.cpp
   trade/design_point_test.cpp

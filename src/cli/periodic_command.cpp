@@ -12,10 +12,10 @@
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/output_set.hpp"
 #include "sailcone/cli/parse.hpp"
+#include "sailcone/cli/periodic_set.hpp"
 #include "sailcone/api/simulation_run.hpp"
 #include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/periodic_output.hpp"
-#include "sailcone/plot/periodic_plot.hpp"
 
 namespace sailcone::cli {
 
@@ -53,22 +53,11 @@ Command add_periodic_command(CLI::App& app, RunContext& ctx) {
     if (ctx.validate_only) return exit_success;
     (void)check_simulation_cost(spec);
     set.open();
-    const std::filesystem::path& dir = set.dir();
     options.progress = progress_bar(err);  // on a terminal only
     const PeriodicAnalysis r = periodic_responses(spec, options);
     const output::ojson doc = output::periodic_document(spec, r, options);
     const std::string text = output::document_text(doc, "periodic.json");
-    if (set.active()) {
-      write_json_and_csv(dir, "periodic", text, [&](std::ostream& csv) { output::write_periodic_csv(csv, r); });
-      if (r.responses.empty()) {
-        // Nothing to draw: the set is the document (which says what was lost) and its table.
-        set.close({"periodic.json", "periodic.csv"});
-      } else {
-        const std::string title = plot_title(spec.c.description, a->file);
-        plot::write_periodic_plots(r, title, dir);
-        set.close();
-      }
-    }
+    write_periodic_set(set, r, text, plot_title(spec.c.description, a->file));
     if (a->json) {
       out << text;
     } else {
