@@ -11,6 +11,7 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 namespace sailcone::linear {
@@ -38,7 +39,7 @@ StateSpace cubic_loop(double k, double k2 = 0.0) {
   s.C = Eigen::MatrixXd::Identity(n, n);
   s.D = Eigen::MatrixXd::Zero(n, m);
   s.orbit_rate = 1.0;
-  for (int i = 0; i < m; ++i) s.inputs.push_back({"u" + std::to_string(i), "N m", ""});
+  for (int i = 0; i < m; ++i) s.inputs.push_back({fmt::format("u{}", i), "N m", ""});
   return s;
 }
 
