@@ -408,8 +408,8 @@ ContinuationResult continue_response(const nlohmann::json& config, const std::st
       if (estimate > limit) {
         throw input_error(fmt::format(
             "simulation.max_rhs_evaluations: this branch needs about {:.2g} right-hand-side evaluations (at least {} "
-            "points at about {:.2g} each, from its first points), over the limit {:.3g}; raise max_step, lower "
-            "max_points, narrow the range, or raise simulation.max_rhs_evaluations",
+            "points at about {:.2g} each, from its first points), over the limit {:.3g}; raise `max_step`, lower "
+            "`max_points`, narrow the range (`from`, `to`), or raise simulation.max_rhs_evaluations",
             estimate, static_cast<std::size_t>(points_needed), per_point, limit));
       }
     }

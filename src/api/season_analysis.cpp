@@ -240,8 +240,8 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
       if (estimate > limit) {
         throw input_error(fmt::format(
             "simulation.max_rhs_evaluations: this season needs about {:.2g} right-hand-side evaluations ({} dates at "
-            "about {:.2g} each, from its first dates), over the limit {:.3g}; shorten the span (from, to), lengthen "
-            "step_days, or raise simulation.max_rhs_evaluations",
+            "about {:.2g} each, from its first dates), over the limit {:.3g}; shorten the span (`from`, `to`), lengthen "
+            "`step_days`, or raise simulation.max_rhs_evaluations",
             estimate, dates.size(), per_date, limit));
       }
     }

@@ -221,6 +221,8 @@ TEST(Continuation, ABranchTooLongForTheLimitIsRefusedFromItsFirstPoints) {
     const std::string m = e.what();
     EXPECT_EQ(m.rfind("simulation.max_rhs_evaluations: this branch needs about ", 0), 0u) << m;
     EXPECT_NE(m.find("at least 10000 points"), std::string::npos) << m;
+    // Fields quoted, so that the CLI names its flags (--max-step, --max-points).
+    EXPECT_NE(m.find("raise `max_step`, lower `max_points`"), std::string::npos) << m;
   }
   // A short branch runs, its progress reported in per mille and ending at 1000.
   o.max_points = 6;

@@ -224,6 +224,7 @@ TEST(MissionGeometry, ASeasonTooLongForTheLimitIsRefusedFromItsFirstDates) {
     const std::string m = e.what();
     EXPECT_EQ(m.rfind("simulation.max_rhs_evaluations: this season needs about ", 0), 0u) << m;
     EXPECT_NE(m.find("3651 dates"), std::string::npos) << m;
+    EXPECT_NE(m.find("shorten the span (`from`, `to`), lengthen `step_days`"), std::string::npos) << m;
   }
   o.to_jd = *o.from_jd + 4.0;
   std::vector<std::size_t> seen;
