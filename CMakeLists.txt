@@ -94,17 +94,19 @@ add_library(sailcone
   src/api/simulation_run.cpp
   src/api/periodic_analysis.cpp
   src/api/season_analysis.cpp
+  src/season/season_sweep.cpp
   src/api/continuation.cpp
   src/api/min_damping.cpp
   src/api/spin_analysis.cpp
-  src/api/trade_study.cpp
+  src/jobs/trade_study.cpp
   src/api/verification_run.cpp
   src/api/linear_analysis.cpp
-  src/api/design_report.cpp
+  src/jobs/design_report.cpp
   src/config/case_config.cpp
   src/config/equilibrium_id.cpp
   src/config/json_reader.cpp
   src/config/simulation_config.cpp
+  src/config/simulation_document.cpp
   src/config/trade_config.cpp
   src/config/uncertainty_config.cpp
   src/config/templates.cpp
@@ -145,6 +147,7 @@ add_library(sailcone
   src/numeric/sphere_roots.cpp
   src/numeric/stability.cpp
   src/numeric/verification.cpp
+  src/periodic/branch_continuation.cpp
   src/periodic/forced_system.cpp
   src/periodic/periodic_orbit.cpp
   src/periodic/perturbation_continuation.cpp
@@ -192,6 +195,7 @@ add_library(sailcone
   src/trade/season_point.cpp
   src/trade/mpi_transport.cpp
   src/trade/torque_profile.cpp
+  src/trade/trade_summary.cpp
   src/trade/trade_runner.cpp
   src/hash.cpp
   src/utf8.cpp

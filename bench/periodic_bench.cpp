@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "sailcone/config/simulation_document.hpp"
 #include "sailcone/api/continuation.hpp"
 #include "sailcone/api/periodic_analysis.hpp"
 #include "sailcone/config/simulation_config.hpp"
@@ -52,11 +53,11 @@ void BM_continuation_100_points_in_sun_offset(benchmark::State& state) {
   o.to = 60.0;
   o.max_points = 100;
   o.max_step = 0.005;
-  const ContinuationResult first = continue_response(config, "fig8", o);
+  const ContinuationResult first = continue_response(config::SimulationDocument(config, "fig8"), o);
   if (first.points.size() != 100) state.SkipWithError("the branch did not reach 100 points");
   o.start_nodes = first.points.front().orbit.nodes;
   for (auto _ : state) {
-    const ContinuationResult r = continue_response(config, "fig8", o);
+    const ContinuationResult r = continue_response(config::SimulationDocument(config, "fig8"), o);
     benchmark::DoNotOptimize(r.points.data());
   }
   state.counters["points"] = static_cast<double>(first.points.size());

@@ -1,5 +1,5 @@
 // libFuzzer target: the trade study's journal and its resume path (output/trade_journal,
-// api/trade_study). The input is the content of DIR/points.jsonl.partial, as a run killed
+// jobs/trade_study). The input is the content of DIR/points.jsonl.partial, as a run killed
 // mid-way, a damaged disk or an editor may leave it, for a 6-point study of the paper's
 // design. `trade_study` with resume must either refuse it (std::invalid_argument, naming the
 // journal) or finish; a finished study's points.jsonl must hold the header and the records
@@ -24,7 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sailcone/api/trade_study.hpp"
+#include "sailcone/jobs/trade_study.hpp"
 #include "sailcone/config/trade_config.hpp"
 #include "sailcone/output/record_seal.hpp"
 
@@ -67,10 +67,10 @@ struct Fixture {
     root = fs::temp_directory_path() / ("sailcone-journal-fuzz-" + std::to_string(::getpid()));
     fs::remove_all(root);
     fs::create_directories(root);
-    sailcone::TradeStudyOptions o;
+    sailcone::jobs::TradeStudyOptions o;
     o.out_dir = root / "reference";
     o.threads = 1;
-    (void)sailcone::trade_study(config, o);
+    (void)sailcone::jobs::trade_study(config, o);
     reference = slurp(root / "reference" / "points.jsonl");
     // Seeds for the corpus, written beside the reference when asked.
     if (const char* seeds = std::getenv("SAILCONE_JOURNAL_SEEDS")) {
@@ -99,12 +99,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fs::create_directories(dir);
   std::ofstream(dir / "points.jsonl.partial", std::ios::binary)
       .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  sailcone::TradeStudyOptions o;
+  sailcone::jobs::TradeStudyOptions o;
   o.out_dir = dir;
   o.threads = 1;
   o.resume = true;
   try {
-    const sailcone::TradeStudyResult r = sailcone::trade_study(fx.config, o);
+    const sailcone::jobs::TradeStudyResult r = sailcone::jobs::trade_study(fx.config, o);
     if (r.total != 6) std::abort();
     const std::vector<std::string> got = lines_of(slurp(dir / "points.jsonl"));
     const std::vector<std::string> want = lines_of(fx.reference);

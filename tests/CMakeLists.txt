@@ -43,6 +43,7 @@ add_executable(sailcone_tests
   periodic/forced_system_test.cpp
   periodic/periodic_orbit_test.cpp
   periodic/rhs_budget_test.cpp
+  periodic/branch_continuation_test.cpp
   api/periodic_analysis_test.cpp
   api/continuation_test.cpp
   api/min_damping_test.cpp
@@ -71,6 +72,7 @@ add_executable(sailcone_tests
   config/mission_orbit_config_test.cpp
   config/equilibrium_id_test.cpp
   config/json_reader_test.cpp
+  config/simulation_document_test.cpp
   output/atomic_file_test.cpp
   output/directory_lock_test.cpp
   output/sha256_test.cpp
@@ -94,7 +96,7 @@ add_executable(sailcone_tests
   output/trade_output_test.cpp
   output/trade_points_csv_test.cpp
   output/html_report_test.cpp
-  api/design_report_test.cpp
+  jobs/design_report_test.cpp
   config/simulation_config_test.cpp
   cli/app_test.cpp
   cli/exit_status_test.cpp

@@ -11,10 +11,11 @@
 //   sailcone::min_gain(case, MinGainOptions)                         -> MinGainAnalysis
 //   sailcone::robust_gain(case, analysis, RobustGainOptions)         adds the robust gain
 //   sailcone::simulate(spec), sailcone::monte_carlo(spec, options)   -> SimulationResult, MonteCarloRun
-//   sailcone::trade_study(config, TradeStudyOptions)                 -> TradeStudyResult
+//   sailcone::jobs::trade_study(config, TradeStudyOptions)           -> TradeStudyResult (writes DIR)
 //   sailcone::periodic_responses(spec, PeriodicAnalysisOptions)      -> PeriodicAnalysis
-//   sailcone::continue_response(config, origin, ContinuationOptions) -> ContinuationResult
-//   sailcone::minimum_damping_gain(config, origin, MinDampingOptions)-> MinDampingResult
+//   sailcone::continue_response(document, ContinuationOptions)       -> ContinuationResult
+//   sailcone::minimum_damping_gain(document, MinDampingOptions)      -> MinDampingResult
+//   sailcone::season_sweep(spec, SeasonOptions)                      -> SeasonAnalysis
 // Options have validate() (throws std::invalid_argument naming the field, the range and the
 // value) and is_valid(). SI units and radians throughout; spins as omega_no/omega_o.
 #pragma once
@@ -28,9 +29,10 @@
 #include "sailcone/api/min_damping.hpp"
 #include "sailcone/api/min_gain_analysis.hpp"
 #include "sailcone/api/periodic_analysis.hpp"
+#include "sailcone/api/season_analysis.hpp"
 #include "sailcone/api/simulation_run.hpp"
 #include "sailcone/api/spin_analysis.hpp"
-#include "sailcone/api/trade_study.hpp"
+#include "sailcone/jobs/trade_study.hpp"
 #include "sailcone/api/verification_run.hpp"
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/config/simulation_config.hpp"

@@ -8,7 +8,7 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
-#include "sailcone/api/trade_study.hpp"
+#include "sailcone/jobs/trade_study.hpp"
 #include "sailcone/config/trade_config.hpp"
 #include "sailcone/output/trade_output.hpp"
 #include "sailcone/trade/trade_runner.hpp"
@@ -22,7 +22,7 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 /// What one point contributes to the columns (filled by the worker that computed it).
 struct Row {
-  output::PointDigest digest;
+  trade::PointDigest digest;
   double inputs[10];
   double coefficients[5];
   std::string method;
@@ -45,7 +45,7 @@ void bind_trade(py::module_& m) {
         std::vector<Row> rows(n);
         trade::RunOptions ro;
         ro.threads = threads.value_or(0);
-        std::optional<output::TradeSummary> summary;
+        std::optional<jobs::TradeSummaryParts> summary;
         {
           const py::gil_scoped_release release;
           // Each point's row is written by the worker that evaluated it (its own slot); the text
@@ -54,7 +54,7 @@ void bind_trade(py::module_& m) {
               tc.spec, ro,
               [&rows](const trade::DesignPointResult& r) {
                 Row& row = rows[r.point.index];
-                row.digest = output::digest_of(r);
+                row.digest = trade::digest_of(r);
                 const model::Design& d = r.point.design;
                 const model::Sailcraft& s = d.sailcraft;
                 const double in[10] = {d.orbit.altitude, s.cm_offset, s.sail_area, s.sail_mass, s.bus_mass,
@@ -73,10 +73,10 @@ void bind_trade(py::module_& m) {
               [](std::size_t, std::size_t) {
                 if (interrupted()) throw Interrupted{};
               });
-          std::vector<output::PointDigest> digests;
+          std::vector<trade::PointDigest> digests;
           digests.reserve(n);
           for (const Row& r : rows) digests.push_back(r.digest);
-          summary = summarize_trade(tc, digests).summary;
+          summary = jobs::summarize_trade(tc, digests);
         }
         const auto count = static_cast<py::ssize_t>(n);
         py::dict cols;
@@ -101,10 +101,10 @@ void bind_trade(py::module_& m) {
           for (std::size_t i = 0; i < n; ++i) v[i] = field(rows[i].digest);
           cols[name] = owned_array(std::move(v), {count});
         };
-        num("best_km_per_day", [](const output::PointDigest& d) { return d.best_km_per_day; });
-        num("target_k_min", [](const output::PointDigest& d) { return d.target_k_min; });
-        num("target_km_per_day", [](const output::PointDigest& d) { return d.target_km_per_day; });
-        num("optimum_km_per_day", [](const output::PointDigest& d) { return d.optimum_km_per_day; });
+        num("best_km_per_day", [](const trade::PointDigest& d) { return d.best_km_per_day; });
+        num("target_k_min", [](const trade::PointDigest& d) { return d.target_k_min; });
+        num("target_km_per_day", [](const trade::PointDigest& d) { return d.target_km_per_day; });
+        num("optimum_km_per_day", [](const trade::PointDigest& d) { return d.optimum_km_per_day; });
         std::vector<std::uint8_t> raises(n);
         std::vector<std::int64_t> eq(n);
         py::list stable_class, best_id, error, method;
@@ -124,7 +124,7 @@ void bind_trade(py::module_& m) {
         cols["error"] = error;
         py::dict d;
         d["columns"] = cols;
-        d["summary"] = to_python(summary->document);
+        d["summary"] = to_python(output::trade_summary_document(tc, summary->summary, summary->profile));
         return d;
       },
       py::arg("config"), py::arg("threads") = py::none());

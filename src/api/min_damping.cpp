@@ -70,10 +70,9 @@ std::pair<double, double> damping_gain_range(const config::SimulationSpec& spec,
   return {from, to};
 }
 
-MinDampingResult minimum_damping_gain(const nlohmann::json& config, const std::string& origin,
-                                      const MinDampingOptions& options) {
+MinDampingResult minimum_damping_gain(const config::SimulationDocument& config, const MinDampingOptions& options) {
   options.validate();
-  const config::SimulationSpec spec = config::parse_simulation(config, origin);
+  const config::SimulationSpec spec = config.spec();
   MinDampingResult out;
   std::tie(out.gain_from, out.gain_to) = damping_gain_range(spec, options);
   std::vector<std::optional<double>> rotations;
@@ -82,9 +81,8 @@ MinDampingResult minimum_damping_gain(const nlohmann::json& config, const std::s
 
   std::vector<periodic::ReducedState> start;  // the previous rotation's target at the top gain
   for (const auto& rot : rotations) {
-    nlohmann::json c = config;
-    if (rot) c = with_parameter(c, rotation_key, *rot * constants::deg_per_rad);
-    const config::SimulationSpec s = config::parse_simulation(c, origin);
+    const config::SimulationDocument c = rot ? config.with(rotation_key, *rot * constants::deg_per_rad) : config;
+    const config::SimulationSpec s = c.spec();
     ContinuationOptions co;
     co.parameter = damping_key;
     co.from = out.gain_to;
@@ -96,7 +94,7 @@ MinDampingResult minimum_damping_gain(const nlohmann::json& config, const std::s
     co.stop_at_first_bifurcation = true;
     MinDampingPoint p;
     p.misalign_rotation = s.plant.imperfections.misalign_rotation;
-    p.branch = continue_response(c, origin, co);
+    p.branch = continue_response(c, co);
     out.autonomous = p.branch.autonomous;
     const BranchPoint& top = p.branch.points.front();
     start = top.orbit.nodes;

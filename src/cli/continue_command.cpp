@@ -13,6 +13,7 @@
 #include "sailcone/cli/parse.hpp"
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/config/simulation_config.hpp"
+#include "sailcone/config/simulation_document.hpp"
 #include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/continuation_output.hpp"
 #include "sailcone/plot/periodic_plot.hpp"
@@ -71,18 +72,19 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
       throw input_error(fmt::format("--y: must be error or beta, got '{}'", a->y));
     }
     o.validate();
-    const nlohmann::json config = config::read_json_file(a->file, "file");
+    const config::SimulationDocument config(config::read_json_file(a->file, "file"), a->file);
     // Both ends through the config's own validation: an unknown key, a non-number or a value
     // outside the key's range is refused here, before any work.
-    const config::SimulationSpec spec = config::parse_simulation(with_parameter(config, o.parameter, o.from), a->file);
-    (void)config::parse_simulation(with_parameter(config, o.parameter, o.to), a->file);
+    const config::SimulationFamily family = config.family(o.parameter);
+    const config::SimulationSpec spec = family(o.from);
+    (void)family(o.to);
     (void)periodic::ForcedSystem(spec.plant);
     OutputSet set(a->out_dir, continuation_outputs, ctx);
     if (ctx.validate_only) return exit_success;
     set.open();
     const std::filesystem::path& dir = set.dir();
     o.progress = progress_bar(err);  // on a terminal only
-    const ContinuationResult r = continue_response(config, a->file, o);
+    const ContinuationResult r = continue_response(config, o);
     const std::string text = output::document_text(output::continuation_document(spec, o, r), "continuation.json");
     if (set.active()) {
       output::write_file_atomically(dir / "continuation.json", text);

@@ -14,6 +14,7 @@
 #include "sailcone/cli/parse.hpp"
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/config/simulation_config.hpp"
+#include "sailcone/config/simulation_document.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/min_damping_output.hpp"
@@ -87,15 +88,15 @@ Command add_min_damping_command(CLI::App& app, RunContext& ctx) {
       }
     }
     o.validate();
-    const nlohmann::json config = config::read_json_file(a->file, "file");
-    const config::SimulationSpec spec = config::parse_simulation(config, a->file);
+    const config::SimulationDocument config(config::read_json_file(a->file, "file"), a->file);
+    const config::SimulationSpec spec = config.spec();
     (void)periodic::ForcedSystem(spec.plant);  // refuses a tilt or an asymmetric body, naming the key
     (void)damping_gain_range(spec, o);  // an empty range is refused before anything is written
     OutputSet set(a->out_dir, min_damping_outputs, ctx);
     if (ctx.validate_only) return exit_success;
     set.open();
     const std::filesystem::path& dir = set.dir();
-    const MinDampingResult r = minimum_damping_gain(config, a->file, o);
+    const MinDampingResult r = minimum_damping_gain(config, o);
     const std::string text = output::document_text(output::min_damping_document(spec, r), "min_damping.json");
     if (set.active()) {
       output::write_file_atomically(dir / "min_damping.json", text);

@@ -1,11 +1,11 @@
-// sailcone report FILE [--out DIR] [--force]: the design-review page (write_design_report).
+// sailcone report FILE [--out DIR] [--force]: the design-review page (jobs::write_design_report).
 #include <memory>
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "sailcone/api/design_report.hpp"
+#include "sailcone/jobs/design_report.hpp"
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/output_set.hpp"
@@ -41,20 +41,20 @@ Command add_report_command(CLI::App& app, RunContext& ctx) {
   c.app = sub;
   c.flags = {{"file", "FILE"}, {"out", "--out"}, {"force", "--force"}, {"points", "--points"}, {"threads", "--threads"}, {"resume", "--resume"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
-    DesignReportOptions o;
+    jobs::DesignReportOptions o;
     if (!a->points.empty()) o.bifurcation_points = static_cast<std::size_t>(parse_count("--points", a->points, 2, 100'000));
     if (!a->threads.empty()) o.threads = static_cast<unsigned>(parse_count("--threads", a->threads, 1, 1024));
     o.resume = a->resume;
     if (a->resume && ctx.force) throw input_error("--resume: cannot be combined with --force (which starts over)");
     o.validate();
-    check_design_report_config(a->file);  // every section refused before anything is written
+    jobs::check_design_report_config(a->file);  // every section refused before anything is written
     // A resumed report replaces the figures and page its killed run may have written.
     RunContext set_ctx = ctx;
     set_ctx.force = ctx.force || a->resume;
-    OutputSet set(a->out_dir, design_report_outputs(), set_ctx);
+    OutputSet set(a->out_dir, jobs::design_report_outputs(), set_ctx);
     if (ctx.validate_only) return exit_success;
     set.open();
-    const DesignReportResult r = write_design_report(a->file, set.dir(), o);
+    const jobs::DesignReportResult r = jobs::write_design_report(a->file, set.dir(), o);
     set.close(r.files);
     out << fmt::format("wrote {}/report.html ({} figures inlined{}{}) and its {} figure files\n", a->out_dir, r.figures,
                        r.simulation ? ", with the simulation" : "", r.trade ? ", with the trade study" : "",

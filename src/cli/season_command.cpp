@@ -77,7 +77,8 @@ Command add_season_command(CLI::App& app, RunContext& ctx) {
       const double deg = parse_positive("--pointing-tol", a->pointing_tol, "deg", false);
       if (deg >= 180.0) throw input_error(fmt::format("--pointing-tol: must be in (0, 180) deg, got {}", deg));
       options.pointing_tolerance = deg * constants::pi / 180.0;
-      options.uncertainty = config::read_json_file(a->uncertainty, "uncertainty");
+      const nlohmann::json box = config::read_json_file(a->uncertainty, "uncertainty");
+      options.uncertainty = config::uncertainty_box_at(box);
       if (spec.plant.controls.potential_gain <= 0.0) {
         throw input_error("--uncertainty: the robust gain is the control target's; the config has no "
                                     "simulation.controls potential control (potential_gain > 0 and a target)");
@@ -85,7 +86,7 @@ Command add_season_command(CLI::App& app, RunContext& ctx) {
       // A bad box is refused before anything is written; whether it contains the case's own
       // values is checked at each date, around that date's activity and density (a date whose
       // value lies outside gets its robust_error).
-      (void)config::parse_uncertainty_box(*options.uncertainty, spec.c, spec.plant.controls.spin_setpoint,
+      (void)config::parse_uncertainty_box(box, spec.c, spec.plant.controls.spin_setpoint,
                                           config::NominalCheck::skipped);
     }
     options = resolved_season_dates(spec, options);

@@ -1,4 +1,4 @@
-// sailcone trade: a trade study (sailcone::trade_study), its summary and maps; under
+// sailcone trade: a trade study (sailcone::jobs::trade_study), its summary and maps; under
 // mpirun the points are split across the ranks.
 #include <cstdlib>
 #include <filesystem>
@@ -8,7 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "sailcone/api/trade_study.hpp"
+#include "sailcone/jobs/trade_study.hpp"
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/parse.hpp"
@@ -43,7 +43,7 @@ Command add_trade_command(CLI::App& app, RunContext& ctx) {
   c.flags = {{"file", "FILE"}, {"out", "--out"}, {"threads", "--threads"}, {"resume", "--resume"}, {"force", "--force"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     const config::TradeConfig tc = config::load_trade_file(a->file);
-    TradeStudyOptions options;
+    jobs::TradeStudyOptions options;
     options.threads = a->threads.empty() ? 0u : static_cast<unsigned>(parse_count("--threads", a->threads, 1, 1024));
     options.resume = a->resume;
     options.force = ctx.force;
@@ -65,14 +65,14 @@ Command add_trade_command(CLI::App& app, RunContext& ctx) {
       if (resumed > 0) out << fmt::format("resuming: {} of {} points already recorded\n", resumed, total);
     };
     options.mpi_abort_status = exit_analysis_failure;
-    const TradeStudyResult r = trade_study(tc, options);
+    const jobs::TradeStudyResult r = jobs::trade_study(tc, options);
     if (r.setup_failed_on_root) return exit_bad_input;
     if (!r.root) return exit_success;
     const std::vector<std::string> plots = plot::write_trade_plots(tc, *r.summary, *r.profile, options.out_dir);
     std::vector<std::string> files{"points.jsonl", "points.csv", "summary.json"};
     for (const auto& n : plots) files.insert(files.end(), {n + ".png", n + ".svg"});
     output::write_manifest(options.out_dir, files, ctx.command);
-    out << output::trade_summary_text(*r.summary);
+    out << output::trade_summary_text(tc, *r.summary, *r.profile);
     out << fmt::format("evaluated {} points in {:.3f} s ({} process{}, {} threads each)\n", r.evaluated, r.seconds,
                        r.ranks, r.ranks > 1 ? "es" : "",
                        options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency()));

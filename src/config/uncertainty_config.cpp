@@ -403,4 +403,8 @@ control::UncertaintyBox load_uncertainty_box(const std::string& path, const Case
   return parse_uncertainty_box(read_json_file(path, "uncertainty"), c, spin);
 }
 
+std::function<control::UncertaintyBox(const Case&, double)> uncertainty_box_at(const nlohmann::json& j) {
+  return [j](const Case& c, double spin) { return parse_uncertainty_box(j, c, spin); };
+}
+
 }  // namespace sailcone::config

@@ -16,7 +16,7 @@ constexpr double deg = constants::deg_per_rad;
 
 ojson or_null(bool have, double v) { return have ? ojson(v) : ojson(nullptr); }
 
-ojson record_json(const SeasonRecord& r) {
+ojson record_json(const season::SeasonRecord& r) {
   ojson j;
   j["date"] = r.date;
   j["julian_date"] = r.jd;
@@ -44,7 +44,7 @@ ojson record_json(const SeasonRecord& r) {
     j["density"] = r.density;
   }
   if (r.robust) {
-    const SeasonRobust& ro = *r.robust;
+    const season::SeasonRobust& ro = *r.robust;
     if (!ro.error.empty()) {
       j["robust"] = {{"error", ro.error}};
     } else {
@@ -57,9 +57,9 @@ ojson record_json(const SeasonRecord& r) {
   return j;
 }
 
-ojson intervals_json(const SeasonAnalysis& a, const std::vector<SeasonInterval>& v) {
+ojson intervals_json(const season::SeasonAnalysis& a, const std::vector<season::SeasonInterval>& v) {
   ojson out = ojson::array();
-  for (const SeasonInterval& i : v) {
+  for (const season::SeasonInterval& i : v) {
     out.push_back({{"from", a.records[i.first].date}, {"to", a.records[i.last].date},
                    {"dates", i.last - i.first + 1}});
   }
@@ -68,7 +68,7 @@ ojson intervals_json(const SeasonAnalysis& a, const std::vector<SeasonInterval>&
 
 }  // namespace
 
-ojson season_document(const config::SimulationSpec& spec, const SeasonAnalysis& a, const SeasonOptions& options) {
+ojson season_document(const config::SimulationSpec& spec, const season::SeasonAnalysis& a, const season::SeasonOptions& options) {
   ojson j = document_header("sailcone.season");
   j["case"] = case_json(spec.c);
   j["method"] = {
@@ -92,10 +92,10 @@ ojson season_document(const config::SimulationSpec& spec, const SeasonAnalysis& 
   j["units"] = {{"*_deg", "deg"}, {"raise_rate_km_per_day", "km/day"}, {"orbit_period", "s"},
                 {"julian_date", "d (UTC)"}, {"eclipse_fraction", "of the anomalistic period"}};
   ojson recs = ojson::array();
-  for (const SeasonRecord& r : a.records) recs.push_back(record_json(r));
+  for (const season::SeasonRecord& r : a.records) recs.push_back(record_json(r));
   j["records"] = std::move(recs);
   ojson ev = ojson::array();
-  for (const SeasonEvent& e : a.events) {
+  for (const season::SeasonEvent& e : a.events) {
     ev.push_back({{"type", e.type}, {"from", e.from_date}, {"to", e.to_date}, {"detail", e.detail}});
   }
   j["events"] = std::move(ev);
@@ -104,7 +104,7 @@ ojson season_document(const config::SimulationSpec& spec, const SeasonAnalysis& 
   // The worst of the season, as a trade ranks it.
   double worst_mean = -1.0, worst_p2p = -1.0, worst_rate = INFINITY;
   std::size_t found = 0, stable = 0;
-  for (const SeasonRecord& r : a.records) {
+  for (const season::SeasonRecord& r : a.records) {
     if (!r.found) continue;
     ++found;
     if (r.stable) ++stable;
@@ -122,7 +122,7 @@ ojson season_document(const config::SimulationSpec& spec, const SeasonAnalysis& 
   return j;
 }
 
-void write_season_csv(std::ostream& out, const SeasonAnalysis& a) {
+void write_season_csv(std::ostream& out, const season::SeasonAnalysis& a) {
   out << "date,julian_date,sun_angle_to_orbit_normal_deg,beta_angle_deg,sun_azimuth_from_node_deg,raan_deg,"
          "eclipse_fraction,eclipse_entry_latitude_argument_deg,eclipse_exit_latitude_argument_deg,found,pointing_error_mean_deg,pointing_error_max_deg,pointing_error_peak_to_peak_deg,"
          "cone_angle_mean_deg,stable,max_multiplier_modulus,raise_rate_km_per_day,jumped";
@@ -132,7 +132,7 @@ void write_season_csv(std::ostream& out, const SeasonAnalysis& a) {
   if (activity) out << ",f107,f107a,ap,density_kg_per_m3";
   if (robust) out << ",robust_found,robust_k_min_N_m_per_rad,robust_held,robust_worst_pointing_error_deg,robust_error";
   out << "\n";
-  for (const SeasonRecord& r : a.records) {
+  for (const season::SeasonRecord& r : a.records) {
     auto cell = [](double v) { return std::isfinite(v) ? fmt::format("{}", v * deg) : std::string(); };
     out << fmt::format("{},{},{},{},{},{},{},{},{},{}", r.date, r.jd, r.sun_angle_to_orbit_normal * deg, r.beta * deg,
                        r.sun_azimuth * deg, r.raan * deg, r.eclipse_fraction, cell(r.eclipse_entry), cell(r.eclipse_exit),
@@ -151,7 +151,7 @@ void write_season_csv(std::ostream& out, const SeasonAnalysis& a) {
                          r.activity ? r.activity->ap : 0.0, r.density);
     }
     if (robust && r.robust) {
-      const SeasonRobust& ro = *r.robust;
+      const season::SeasonRobust& ro = *r.robust;
       std::string err = ro.error;
       for (char& ch : err) ch = ch == ',' || ch == '"' ? ';' : ch;
       out << (ro.error.empty() ? fmt::format(",{},{},{},{},", ro.found ? "true" : "false", ro.gain,
@@ -162,9 +162,9 @@ void write_season_csv(std::ostream& out, const SeasonAnalysis& a) {
   }
 }
 
-std::string season_text(const SeasonAnalysis& a) {
+std::string season_text(const season::SeasonAnalysis& a) {
   std::size_t found = 0, stable = 0;
-  for (const SeasonRecord& r : a.records) {
+  for (const season::SeasonRecord& r : a.records) {
     found += r.found ? 1 : 0;
     stable += r.found && r.stable ? 1 : 0;
   }
@@ -178,9 +178,9 @@ std::string season_text(const SeasonAnalysis& a) {
   const std::size_t stride = std::max<std::size_t>(1, n / 12);
   for (std::size_t i = 0; i < n; ++i) {
     const bool event = std::any_of(a.events.begin(), a.events.end(),
-                                   [&](const SeasonEvent& e) { return e.index == i || e.index == i + 1; });
+                                   [&](const season::SeasonEvent& e) { return e.index == i || e.index == i + 1; });
     if (!(i == 0 || i + 1 == n || i % stride == 0 || event)) continue;
-    const SeasonRecord& r = a.records[i];
+    const season::SeasonRecord& r = a.records[i];
     if (r.found) {
       s += fmt::format("  {}  {:>15.3f}  {:>7.4f}  {:>9.4f}  {:>8.4f}  {:<9}  {:>12.5f}\n", r.date.substr(0, 10),
                        r.sun_angle_to_orbit_normal * deg, r.eclipse_fraction, r.pointing_error_mean * deg,
@@ -191,7 +191,7 @@ std::string season_text(const SeasonAnalysis& a) {
                        r.sun_angle_to_orbit_normal * deg, r.eclipse_fraction, "-", "-", "lost", "-");
     }
   }
-  for (const SeasonEvent& e : a.events) {
+  for (const season::SeasonEvent& e : a.events) {
     s += fmt::format("  event {} between {} and {}: {}\n", e.type, e.from_date.substr(0, 10), e.to_date.substr(0, 10),
                      e.detail);
   }

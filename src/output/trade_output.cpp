@@ -20,8 +20,6 @@ namespace sailcone::output {
 
 namespace {
 
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
 ojson rate_json(const model::OrbitEffect& e) {
   ojson j;
   j["along_track_force"] = e.along_track_total;
@@ -82,15 +80,6 @@ ojson optimum_json(const trade::RaisingOptimum& o) {
     oj["reason"] = o.reason;
   }
   return oj;
-}
-
-/// Whether point `index` has every axis other than x and y at its first value.
-bool in_map_slice(const trade::TradeSpec& spec, std::size_t index, trade::Axis x, trade::Axis y) {
-  const auto c = trade::point_coordinates(spec, index);
-  for (const trade::AxisValues& a : spec.axes) {
-    if (a.axis != x && a.axis != y && c[static_cast<std::size_t>(a.axis)] != 0) return false;
-  }
-  return true;
 }
 
 ojson point_ref(const config::TradeConfig& tc, std::size_t index) {
@@ -337,33 +326,9 @@ std::string trade_record(const trade::DesignPointResult& r) {
   return seal_record(w.line());
 }
 
-PointDigest digest_of(const trade::DesignPointResult& r) {
-  PointDigest d{r.error, r.error.empty() ? r.stable_class() : std::string(), std::string(), nan, nan, nan, false, nan,
-                false, false, nan, nan};
-  if (r.best_raising) {
-    d.best_id = r.equilibria[*r.best_raising].id;
-    d.best_km_per_day = r.equilibria[*r.best_raising].effect.delta_a_per_day / 1e3;
-  }
-  if (r.target && r.target->error.empty()) {
-    d.target_k_min = r.target->k_min;
-    d.target_km_per_day = r.target->effect.delta_a_per_day / 1e3;
-    d.target_raises = r.target->effect.raises > 0;
-  }
-  if (r.optimum && r.optimum->found) d.optimum_km_per_day = r.optimum->effect.delta_a_per_day / 1e3;
-  if (r.season) {
-    d.has_season = true;
-    if (r.season->error.empty() && r.season->found) {
-      d.season_stable = r.season->stable;
-      d.season_km_per_day = r.season->raise_rate_km_per_day;
-      d.season_error_mean_deg = r.season->pointing_error_mean * constants::deg_per_rad;
-    }
-  }
-  return d;
-}
-
-PointDigest digest_of_line(const std::string& line) {
+trade::PointDigest digest_of_line(const std::string& line) {
   const nlohmann::json j = nlohmann::json::parse(line);
-  PointDigest d{std::string(), std::string(), std::string(), nan, nan, nan, false, nan, false, false, nan, nan};
+  trade::PointDigest d = trade::empty_digest();
   if (const auto e = j.find("error"); e != j.end()) {
     d.error = e->get<std::string>();
     return d;
@@ -392,10 +357,10 @@ PointDigest digest_of_line(const std::string& line) {
   return d;
 }
 
-std::vector<PointDigest> digests_from_file(const std::filesystem::path& records, std::size_t count, unsigned threads) {
+std::vector<trade::PointDigest> digests_from_file(const std::filesystem::path& records, std::size_t count, unsigned threads) {
   std::ifstream in(records, std::ios::binary);
   if (!in) throw io_error(fmt::format("cannot read '{}'", records.string()));
-  std::vector<PointDigest> out(count);
+  std::vector<trade::PointDigest> out(count);
   const unsigned t = std::max(1u, std::min<unsigned>(threads ? threads : std::thread::hardware_concurrency(), 64));
   // A batch of lines at a time, digested in parallel: memory does not grow with the file.
   constexpr std::size_t batch = 8192;
@@ -429,17 +394,13 @@ std::vector<PointDigest> digests_from_file(const std::filesystem::path& records,
   return out;
 }
 
-TradeSummary trade_summary(const config::TradeConfig& tc, const std::vector<PointDigest>& digests,
-                           const trade::TorqueProfile& profile, const OptimumAt& optimum_at) {
-  const std::size_t n = trade::point_count(tc.spec);
-  if (digests.size() != n) throw std::logic_error("trade_summary: one digest per point is needed");
-  TradeSummary s;
-  ojson& doc = s.document;
-  doc = document_header("sailcone.trade.summary");
+ojson trade_summary_document(const config::TradeConfig& tc, const trade::TradeSummary& s,
+                             const trade::TorqueProfile& profile) {
+  ojson doc = document_header("sailcone.trade.summary");
   doc["case"] = tc.base.origin;
   doc["description"] = tc.base.description;
   doc["config_hash"] = tc.config_hash;
-  doc["points"] = n;
+  doc["points"] = s.points;
   ojson axes = ojson::array();
   for (const trade::AxisValues& a : tc.spec.axes) {
     ojson aj{{"key", trade::axis_key(a.axis)}, {"unit", trade::axis_unit(a.axis)}, {"count", a.values.size()}};
@@ -463,106 +424,71 @@ TradeSummary trade_summary(const config::TradeConfig& tc, const std::vector<Poin
       {"optimum", "numerical (256-point scan per branch, then NLopt LN_COBYLA)"},
       {"crossovers", "numerical (bisection on the log ratio)"},
       {"density", "atmosphere model table (closed form per band)"}};
-
-  std::size_t errors_n = 0, raising = 0, target_raising = 0, target_points = 0;
-  std::map<std::string, std::size_t> classes;
-  std::optional<std::size_t> best, least_gain, least_gain_raising, best_target, best_opt, best_season;
-  std::size_t season_points = 0, season_stable = 0;
-  ojson error_points = ojson::array();
-  for (std::size_t i = 0; i < n; ++i) {
-    const PointDigest& d = digests[i];
-    if (!d.error.empty()) {
-      ++errors_n;
-      if (error_points.size() < 20) error_points.push_back({{"index", i}, {"error", d.error}});
-      continue;
-    }
-    ++classes[d.stable_class];
-    if (!std::isnan(d.best_km_per_day)) {
-      ++raising;
-      if (!best || d.best_km_per_day > digests[*best].best_km_per_day) best = i;
-    }
-    if (!std::isnan(d.target_k_min)) {
-      ++target_points;
-      if (!least_gain || d.target_k_min < digests[*least_gain].target_k_min) least_gain = i;
-      if (d.target_raises) {
-        ++target_raising;
-        if (!best_target || d.target_km_per_day > digests[*best_target].target_km_per_day) best_target = i;
-        if (!least_gain_raising || d.target_k_min < digests[*least_gain_raising].target_k_min) least_gain_raising = i;
-      }
-    }
-    if (!std::isnan(d.optimum_km_per_day) &&
-        (!best_opt || d.optimum_km_per_day > digests[*best_opt].optimum_km_per_day)) {
-      best_opt = i;
-    }
-    if (d.has_season) {
-      ++season_points;
-      if (d.season_stable) {
-        ++season_stable;
-        if (!best_season || d.season_km_per_day > digests[*best_season].season_km_per_day) best_season = i;
-      }
-    }
+  doc["errors"] = s.errors;
+  if (s.errors) {
+    ojson error_points = ojson::array();
+    for (const auto& [i, e] : s.error_points) error_points.push_back({{"index", i}, {"error", e}});
+    doc["error_points"] = error_points;
   }
-  doc["errors"] = errors_n;
-  if (errors_n) doc["error_points"] = error_points;
   ojson cls;
-  for (const auto& [k, v] : classes) cls[k] = v;
+  for (const auto& [k, v] : s.stable_class_counts) cls[k] = v;
   doc["stable_class_counts"] = cls;
-  doc["points_with_stable_raising_equilibrium"] = raising;
-  if (tc.spec.season) {
-    // Off the paper's geometry the best design is the one that does best at its worst date.
+  doc["points_with_stable_raising_equilibrium"] = s.points_with_stable_raising_equilibrium;
+  if (s.worst_season) {
+    const trade::SeasonRanking& w = *s.worst_season;
     ojson se;
     se["ranking"] = "the raising rate of the target's response at the worst date of the season (largest sun angle "
                     "to the orbit normal), among points where that response is stable";
-    se["points_analysed"] = season_points;
-    se["points_stable_at_worst_date"] = season_stable;
-    if (best_season) {
-      ojson b = point_ref(tc, *best_season);
-      b["raise_rate_km_per_day"] = digests[*best_season].season_km_per_day;
-      b["pointing_error_mean_deg"] = digests[*best_season].season_error_mean_deg;
+    se["points_analysed"] = w.points_analysed;
+    se["points_stable_at_worst_date"] = w.points_stable_at_worst_date;
+    if (w.best_design) {
+      ojson b = point_ref(tc, w.best_design->index);
+      b["raise_rate_km_per_day"] = w.best_design->digest.season_km_per_day;
+      b["pointing_error_mean_deg"] = w.best_design->digest.season_error_mean_deg;
       se["best_design"] = b;
     } else {
       se["best_design"] = nullptr;
     }
     doc["worst_season"] = se;
   }
-  if (best) {
-    ojson b = point_ref(tc, *best);
-    b["id"] = digests[*best].best_id;
-    b["km_per_day"] = digests[*best].best_km_per_day;
+  if (s.best_uncontrolled_raising) {
+    ojson b = point_ref(tc, s.best_uncontrolled_raising->index);
+    b["id"] = s.best_uncontrolled_raising->digest.best_id;
+    b["km_per_day"] = s.best_uncontrolled_raising->digest.best_km_per_day;
     doc["best_uncontrolled_raising"] = b;
   } else {
     doc["best_uncontrolled_raising"] = nullptr;
   }
-  if (tc.spec.target_type) {
+  if (s.target && tc.spec.target_type) {
+    const trade::TargetRanking& tr = *s.target;
     ojson t;
     t["type"] = equilibria::type_id(*tc.spec.target_type);
-    t["points_where_target_raises"] = target_raising;
-    t["points_with_target"] = target_points;
+    t["points_where_target_raises"] = tr.points_where_target_raises;
+    t["points_with_target"] = tr.points_with_target;
     // least_k_min ranges over every point where the target has a k_min (raising or lowering);
     // least_k_min_raising over those where it raises the orbit.
-    for (const auto& [key, at] : {std::pair{"least_k_min", least_gain}, std::pair{"least_k_min_raising", least_gain_raising}}) {
-      if (!at) continue;
-      ojson g = point_ref(tc, *at);
-      g["k_min"] = digests[*at].target_k_min;
-      g["km_per_day"] = digests[*at].target_km_per_day;
-      g["raises"] = digests[*at].target_raises;
+    for (const auto& [key, at] : {std::pair{"least_k_min", &tr.least_k_min}, std::pair{"least_k_min_raising", &tr.least_k_min_raising}}) {
+      if (!*at) continue;
+      ojson g = point_ref(tc, (*at)->index);
+      g["k_min"] = (*at)->digest.target_k_min;
+      g["km_per_day"] = (*at)->digest.target_km_per_day;
+      g["raises"] = (*at)->digest.target_raises;
       t[key] = g;
     }
-    if (best_target) {
-      ojson g = point_ref(tc, *best_target);
-      g["k_min"] = digests[*best_target].target_k_min;
-      g["km_per_day"] = digests[*best_target].target_km_per_day;
+    if (tr.fastest_raising) {
+      ojson g = point_ref(tc, tr.fastest_raising->index);
+      g["k_min"] = tr.fastest_raising->digest.target_k_min;
+      g["km_per_day"] = tr.fastest_raising->digest.target_km_per_day;
       t["fastest_raising"] = g;
     }
     doc["target"] = t;
   }
-  if (tc.spec.optimization) {
+  if (s.optimization && tc.spec.optimization) {
     ojson o{{"gain_bound", tc.spec.optimization->gain_bound}};
     if (tc.spec.optimization->max_spin_ratio) o["max_spin_ratio"] = *tc.spec.optimization->max_spin_ratio;
-    if (best_opt) {
-      // From the analysis by its index: the optimum is deterministic, so this is the recorded one.
-      ojson b = point_ref(tc, *best_opt);
-      b["optimum"] = optimum_json(optimum_at(*best_opt));
+    if (s.optimization->best) {
+      ojson b = point_ref(tc, s.optimization->best->first);
+      b["optimum"] = optimum_json(s.optimization->best->second);
       o["best"] = b;
     } else {
       o["best"] = nullptr;
@@ -580,103 +506,82 @@ TradeSummary trade_summary(const config::TradeConfig& tc, const std::vector<Poin
   for (const trade::Crossover& c : profile.crossovers) cross.push_back({{"pair", c.pair}, {"altitude", c.altitude}});
   prof["crossovers"] = cross;
   doc["torque_crossovers"] = prof;
-
-  if (tc.map_axes) {
-    const auto [xa, ya] = *tc.map_axes;
-    ojson m{{"x", trade::axis_key(xa)}, {"y", trade::axis_key(ya)},
+  if (s.map) {
+    ojson m{{"x", trade::axis_key(s.map->x)}, {"y", trade::axis_key(s.map->y)},
             {"slice", "every other swept axis at its first value"}};
     ojson warnings = ojson::array();
-    if (tc.spec.target_type && (xa == trade::Axis::spin_ratio || ya == trade::Axis::spin_ratio)) {
-      // The target is placed by its cone angle; the spin that makes it an equilibrium follows
-      // from that (Eqs. 28-30), so the swept spin never reaches the target's figures.
-      warnings.push_back("spin_ratio is a map axis, but the target's maps (k_min_map, target_km_per_day_map) are "
-                         "constant along it: the target's spin follows from target_beta (Eqs. 28-30); sweep "
-                         "target_beta instead");
-    }
+    for (const std::string& w : s.map->warnings) warnings.push_back(w);
     m["warnings"] = warnings;
     doc["maps"] = m;
-    for (std::size_t i = 0; i < n; ++i) {
-      const PointDigest& d = digests[i];
-      // Only the slice's points are decoded: every other axis at coordinate 0.
-      if (!d.error.empty() || !in_map_slice(tc.spec, i, xa, ya)) continue;
-      const trade::DesignPoint p = trade::design_point(tc.spec, i);
-      s.map.push_back({trade::axis_value(p, xa), trade::axis_value(p, ya), d.stable_class, d.target_k_min,
-                       d.best_km_per_day, d.target_km_per_day, i});
-    }
   }
   doc["units"] = {{"altitude", "m"},      {"cm_offset", "m"},        {"sail_area", "m^2"},   {"sail_mass", "kg"},
                   {"bus_mass", "kg"},     {"density", "kg/m^3"},     {"k_min", "N m/rad"},   {"km_per_day", "km/day"},
                   {"target_beta", "rad"}, {"gain_bound", "N m/rad"}, {"spin_ratio", "-"}};
-  return s;
+  return doc;
 }
 
-std::string trade_summary_text(const TradeSummary& s) {
-  const ojson& d = s.document;
-  std::string out = fmt::format("trade study: {} design points, {} errors\n", d["points"].get<std::size_t>(),
-                                d["errors"].get<std::size_t>());
+std::string trade_summary_text(const config::TradeConfig& tc, const trade::TradeSummary& s,
+                               const trade::TorqueProfile& profile) {
+  std::string out = fmt::format("trade study: {} design points, {} errors\n", s.points, s.errors);
   out += "stable class counts (best stable raising equilibrium, else first stable, at the point's spin):\n";
-  for (const auto& [k, v] : d["stable_class_counts"].items()) out += fmt::format("  {:<16} {}\n", k, v.get<std::size_t>());
+  for (const auto& [k, v] : s.stable_class_counts) out += fmt::format("  {:<16} {}\n", k, v);
   out += fmt::format("points with a stable orbit-raising equilibrium without control: {}\n",
-                     d["points_with_stable_raising_equilibrium"].get<std::size_t>());
-  if (d.contains("worst_season")) {
-    const ojson& w = d["worst_season"];
+                     s.points_with_stable_raising_equilibrium);
+  if (s.worst_season) {
+    const trade::SeasonRanking& w = *s.worst_season;
     out += fmt::format("worst season: the target stays stable at its worst date at {} of {} points\n",
-                       w["points_stable_at_worst_date"].get<std::size_t>(), w["points_analysed"].get<std::size_t>());
-    if (w["best_design"].is_object()) {
+                       w.points_stable_at_worst_date, w.points_analysed);
+    if (w.best_design) {
       out += fmt::format("  best design (ranked by the worst date): point {}, {:.6g} km/day, mean error {:.4g} deg\n",
-                         w["best_design"]["index"].get<std::size_t>(), w["best_design"]["raise_rate_km_per_day"].get<double>(),
-                         w["best_design"]["pointing_error_mean_deg"].get<double>());
+                         w.best_design->index, w.best_design->digest.season_km_per_day,
+                         w.best_design->digest.season_error_mean_deg);
     }
   }
-  if (d["best_uncontrolled_raising"].is_object()) {
-    const ojson& b = d["best_uncontrolled_raising"];
-    out += fmt::format("  best: point {} ({}), {:.6g} km/day\n", b["index"].get<std::size_t>(), b["id"].get<std::string>(),
-                       b["km_per_day"].get<double>());
+  if (s.best_uncontrolled_raising) {
+    const trade::RankedPoint& b = *s.best_uncontrolled_raising;
+    out += fmt::format("  best: point {} ({}), {:.6g} km/day\n", b.index, b.digest.best_id, b.digest.best_km_per_day);
   }
-  if (d.contains("target")) {
-    const ojson& t = d["target"];
-    const std::size_t with = t["points_with_target"].get<std::size_t>();
-    const std::size_t raise = t["points_where_target_raises"].get<std::size_t>();
+  if (s.target && tc.spec.target_type) {
+    const trade::TargetRanking& t = *s.target;
+    const std::size_t with = t.points_with_target;
+    const std::size_t raise = t.points_where_target_raises;
     out += fmt::format("target {}: has a k_min at {} points and raises the orbit at {} of them\n",
-                       t["type"].get<std::string>(), with, raise);
-    if (t.contains("least_k_min")) {
-      const ojson& g = t["least_k_min"];
+                       equilibria::type_id(*tc.spec.target_type), with, raise);
+    if (t.least_k_min) {
+      const trade::RankedPoint& g = *t.least_k_min;
       out += fmt::format("  least k_min over those {} points: {:.6g} N m/rad at point {} ({} the orbit, {:.6g} km/day)\n", with,
-                         g["k_min"].get<double>(), g["index"].get<std::size_t>(),
-                         g["raises"].get<bool>() ? "raises" : "lowers", g["km_per_day"].get<double>());
+                         g.digest.target_k_min, g.index, g.digest.target_raises ? "raises" : "lowers",
+                         g.digest.target_km_per_day);
     }
-    if (t.contains("least_k_min_raising")) {
-      const ojson& g = t["least_k_min_raising"];
+    if (t.least_k_min_raising) {
+      const trade::RankedPoint& g = *t.least_k_min_raising;
       out += fmt::format("  least k_min among the {} raising points: {:.6g} N m/rad at point {} ({:.6g} km/day)\n", raise,
-                         g["k_min"].get<double>(), g["index"].get<std::size_t>(), g["km_per_day"].get<double>());
+                         g.digest.target_k_min, g.index, g.digest.target_km_per_day);
     }
-    if (t.contains("fastest_raising")) {
+    if (t.fastest_raising) {
+      const trade::RankedPoint& g = *t.fastest_raising;
       out += fmt::format("  fastest raising among the {} raising points: {:.6g} km/day at point {} (k_min {:.6g} N m/rad)\n",
-                         raise,
-                         t["fastest_raising"]["km_per_day"].get<double>(), t["fastest_raising"]["index"].get<std::size_t>(),
-                         t["fastest_raising"]["k_min"].get<double>());
+                         raise, g.digest.target_km_per_day, g.index, g.digest.target_k_min);
     }
   }
-  if (d.contains("optimization")) {
-    const ojson& o = d["optimization"];
-    if (o["best"].is_object()) {
-      const ojson& b = o["best"]["optimum"];
+  if (s.optimization && tc.spec.optimization) {
+    if (s.optimization->best) {
+      const trade::RaisingOptimum& b = s.optimization->best->second;
       out += fmt::format("optimum (k_n <= {:.6g} N m/rad): point {}, {} at beta {:.6g} rad, spin {:.6g}, {:.6g} km/day, "
                          "k_min {:.6g} N m/rad, active constraint: {}\n",
-                         o["gain_bound"].get<double>(), o["best"]["index"].get<std::size_t>(), b["id"].get<std::string>(),
-                         b["beta"].get<double>(), b["spin_ratio"].get<double>(), b["km_per_day"].get<double>(),
-                         b["k_min"].get<double>(), b["active_constraint"].get<std::string>());
+                         tc.spec.optimization->gain_bound, s.optimization->best->first,
+                         equilibria::signed_type_id(b.equilibrium.type, b.equilibrium.cos_beta_sign), b.equilibrium.beta,
+                         b.spin_ratio, b.effect.delta_a_per_day / 1e3, b.k_min, b.active_constraint);
     } else {
       out += "optimum: no design point has a raising equilibrium within the gain bound\n";
     }
   }
-  if (d.contains("maps")) {
-    for (const auto& w : d["maps"]["warnings"]) out += fmt::format("warning: {}\n", w.get<std::string>());
+  if (s.map) {
+    for (const std::string& w : s.map->warnings) out += fmt::format("warning: {}\n", w);
   }
-  out += fmt::format("torque crossovers ({}):\n", d["torque_crossovers"]["density"].get<std::string>());
-  for (const auto& c : d["torque_crossovers"]["crossovers"]) {
-    out += fmt::format("  {:<24} {:.1f} km\n", c["pair"].get<std::string>(), c["altitude"].get<double>() / 1e3);
-  }
+  out += fmt::format("torque crossovers ({}):\n", profile.density_from_model ? "atmosphere model at each altitude"
+                                                                             : "explicit density held at every altitude");
+  for (const trade::Crossover& c : profile.crossovers) out += fmt::format("  {:<24} {:.1f} km\n", c.pair, c.altitude / 1e3);
   return out;
 }
 

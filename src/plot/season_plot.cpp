@@ -16,7 +16,7 @@ namespace {
 constexpr double deg = constants::deg_per_rad;
 
 /// The shading of one run of dates, half a step either side so a single date shows.
-std::string shade(const SeasonAnalysis& a, const SeasonInterval& i, std::string_view colour, int id, double origin) {
+std::string shade(const season::SeasonAnalysis& a, const season::SeasonInterval& i, std::string_view colour, int id, double origin) {
   const auto& r = a.records;
   const double half_lo = i.first > 0 ? 0.5 * (r[i.first].jd - r[i.first - 1].jd) : 0.0;
   const double half_hi = i.last + 1 < r.size() ? 0.5 * (r[i.last + 1].jd - r[i.last].jd) : 0.0;
@@ -29,12 +29,12 @@ std::string shade(const SeasonAnalysis& a, const SeasonInterval& i, std::string_
 
 }  // namespace
 
-std::string season_script(const SeasonAnalysis& a, const std::string& title, const std::filesystem::path& png,
+std::string season_script(const season::SeasonAnalysis& a, const std::string& title, const std::filesystem::path& png,
                           const std::filesystem::path& svg) {
   std::ostringstream s;
   s << embedded_plot_style();
   s << "$d << EOD\n";
-  for (const SeasonRecord& r : a.records) {
+  for (const season::SeasonRecord& r : a.records) {
     const double x = (r.jd - a.records.front().jd) * constants::day;
     auto v = [&](bool have, double value) { return have && std::isfinite(value) ? fmt::format("{}", value) : std::string("NaN"); };
     s << fmt::format("{} {} {} {} {} {} {}\n", x, r.sun_angle_to_orbit_normal * deg, r.eclipse_fraction * 100.0,
@@ -47,8 +47,8 @@ std::string season_script(const SeasonAnalysis& a, const std::string& title, con
   const double first_unix = (a.records.front().jd - 2440587.5) * constants::day;
   std::string objects;
   int id = 1;
-  for (const SeasonInterval& i : a.lost) objects += shade(a, i, "#999999", id++, first_unix);
-  for (const SeasonInterval& i : a.unstable) objects += shade(a, i, okabe_ito::vermillion, id++, first_unix);
+  for (const season::SeasonInterval& i : a.lost) objects += shade(a, i, "#999999", id++, first_unix);
+  for (const season::SeasonInterval& i : a.unstable) objects += shade(a, i, okabe_ito::vermillion, id++, first_unix);
   std::string cmd;
   cmd += "set multiplot layout 3,1 margins 0.08,0.90,0.08,0.88 spacing 0,0.04\n";
   cmd += fmt::format("set xdata time\nset format x '{}'\n", span_days > 60 ? "%b %Y" : "%d %b");
@@ -58,7 +58,7 @@ std::string season_script(const SeasonAnalysis& a, const std::string& title, con
   cmd += objects;
   // Panel 1: the geometry.
   double eclipse_max = 0.0;
-  for (const SeasonRecord& r : a.records) eclipse_max = std::max(eclipse_max, r.eclipse_fraction * 100.0);
+  for (const season::SeasonRecord& r : a.records) eclipse_max = std::max(eclipse_max, r.eclipse_fraction * 100.0);
   cmd += fmt::format("set title \"{}\" font ',13'\n", wrapped_title("Season: " + title, 110));
   cmd += "set ylabel 'sun to orbit normal [deg]' font ',11'\nset y2label 'eclipse [% of orbit]' font ',11'\n";
   cmd += fmt::format("set y2range [0:{}]\n", std::max(1.0, 1.35 * eclipse_max));
@@ -85,7 +85,7 @@ std::string season_script(const SeasonAnalysis& a, const std::string& title, con
   return s.str();
 }
 
-void write_season_plot(const SeasonAnalysis& a, const std::string& title, const std::filesystem::path& dir) {
+void write_season_plot(const season::SeasonAnalysis& a, const std::string& title, const std::filesystem::path& dir) {
   run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return season_script(a, title, p, v); },
                           dir / "season.png", dir / "season.svg");
 }

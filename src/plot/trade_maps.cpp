@@ -76,7 +76,7 @@ struct MapGrid {
   [[nodiscard]] double y_hi() const { return y.back() + hy.at(y.back()); }
 };
 
-MapGrid map_grid(const std::vector<output::MapCell>& cells, const AxisStyle& xs, const AxisStyle& ys) {
+MapGrid map_grid(const std::vector<trade::MapCell>& cells, const AxisStyle& xs, const AxisStyle& ys) {
   MapGrid g;
   for (const auto& c : cells) {
     g.x.push_back(c.x * xs.scale);
@@ -99,7 +99,7 @@ std::string trimmed_ranges(const MapGrid& g) {
 
 }  // namespace
 
-std::string class_map_script(const std::vector<output::MapCell>& cells, trade::Axis x, trade::Axis y,
+std::string class_map_script(const std::vector<trade::MapCell>& cells, trade::Axis x, trade::Axis y,
                              const std::filesystem::path& png, const std::filesystem::path& svg) {
   const AxisStyle xs = axis_style(x), ys = axis_style(y);
   std::map<std::string, std::string> blocks;
@@ -136,10 +136,10 @@ std::string class_map_script(const std::vector<output::MapCell>& cells, trade::A
   return s.str();
 }
 
-std::string field_map_script(const std::vector<output::MapCell>& cells, trade::Axis x, trade::Axis y, MapField field,
+std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Axis x, trade::Axis y, MapField field,
                              const std::filesystem::path& png, const std::filesystem::path& svg) {
   const AxisStyle xs = axis_style(x), ys = axis_style(y);
-  auto value = [&](const output::MapCell& c) {
+  auto value = [&](const trade::MapCell& c) {
     switch (field) {
       case MapField::k_min: return c.k_min;
       case MapField::km_per_day: return c.km_per_day;
@@ -269,22 +269,22 @@ std::string torque_profile_script(const trade::TorqueProfile& p, const std::file
   return s.str();
 }
 
-std::vector<std::string> write_trade_plots(const config::TradeConfig& tc, const output::TradeSummary& s,
+std::vector<std::string> write_trade_plots(const config::TradeConfig& tc, const trade::TradeSummary& s,
                                            const trade::TorqueProfile& p, const std::filesystem::path& dir) {
   using Script = std::function<std::string(const std::filesystem::path&, const std::filesystem::path&)>;
   std::vector<std::pair<std::string, Script>> jobs;
-  if (tc.map_axes && !s.map.empty()) {
+  if (tc.map_axes && s.map && !s.map->cells.empty()) {
     // Plain names, not a structured binding: clang 14 cannot capture those.
     const trade::Axis x = tc.map_axes->first;
     const trade::Axis y = tc.map_axes->second;
-    jobs.emplace_back("stability_map", [&, x, y](const auto& a, const auto& b) { return class_map_script(s.map, x, y, a, b); });
+    jobs.emplace_back("stability_map", [&, x, y](const auto& a, const auto& b) { return class_map_script(s.map->cells, x, y, a, b); });
     jobs.emplace_back("km_per_day_map",
-                      [&, x, y](const auto& a, const auto& b) { return field_map_script(s.map, x, y, MapField::km_per_day, a, b); });
+                      [&, x, y](const auto& a, const auto& b) { return field_map_script(s.map->cells, x, y, MapField::km_per_day, a, b); });
     if (tc.spec.target_type) {
       jobs.emplace_back("k_min_map",
-                        [&, x, y](const auto& a, const auto& b) { return field_map_script(s.map, x, y, MapField::k_min, a, b); });
+                        [&, x, y](const auto& a, const auto& b) { return field_map_script(s.map->cells, x, y, MapField::k_min, a, b); });
       jobs.emplace_back("target_km_per_day_map", [&, x, y](const auto& a, const auto& b) {
-        return field_map_script(s.map, x, y, MapField::target_km_per_day, a, b);
+        return field_map_script(s.map->cells, x, y, MapField::target_km_per_day, a, b);
       });
     }
   }

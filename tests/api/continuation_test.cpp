@@ -2,6 +2,7 @@
 // `periodic` finds at fixed parameter values, a Hopf point of the misaligned autonomous case
 // is where a plain sweep sees the multipliers leave the unit circle, the kick test confirms
 // the change of stability on either side, and bad parameters are refused naming them.
+#include "sailcone/config/simulation_document.hpp"
 #include "sailcone/api/continuation.hpp"
 
 #include <cmath>
@@ -39,7 +40,7 @@ TEST(Continuation, TheSunOffsetBranchPassesThroughTheFixedParameterResponses) {
   o.parameter = "simulation.imperfections.sun_offset_deg";
   o.from = 40.0;
   o.to = test::statistical_scale == 1 ? 60.0 : 44.0;  // a shorter branch under the sanitizers
-  const ContinuationResult r = continue_response(j, "fig8", o);
+  const ContinuationResult r = continue_response(config::SimulationDocument(j, "fig8"), o);
   EXPECT_EQ(r.stop_reason, "reached the end");
   ASSERT_GE(r.points.size(), 3u);
   EXPECT_NEAR(r.points.front().parameter, 40.0, 1e-12);
@@ -47,7 +48,7 @@ TEST(Continuation, TheSunOffsetBranchPassesThroughTheFixedParameterResponses) {
   EXPECT_NEAR(r.points.front().pointing_error_mean * constants::deg_per_rad, 4.1668, 1e-3);  // the periodic response of Fig. 8
   EXPECT_TRUE(r.bifurcations.empty());
   // The last point against `periodic` run at 60 deg directly.
-  const auto spec60 = config::parse_simulation(with_parameter(j, o.parameter, o.to), "fig8 at the end");
+  const auto spec60 = config::parse_simulation(config::with_parameter(j, o.parameter, o.to), "fig8 at the end");
   PeriodicAnalysisOptions po;
   po.from_simulation = false;  // the continued equilibria are enough to meet the branch
   const PeriodicAnalysis a = periodic_responses(spec60, po);
@@ -69,7 +70,7 @@ TEST(Continuation, AHopfPointIsWhereAPlainSweepSeesTheMultipliersLeaveTheCircle)
   o.parameter = "simulation.controls.damping_gain";
   o.from = 3e-3;
   o.to = 5e-4;
-  const ContinuationResult r = continue_response(j, "misaligned fig7", o);
+  const ContinuationResult r = continue_response(config::SimulationDocument(j, "misaligned fig7"), o);
   ASSERT_TRUE(r.autonomous);
   ASSERT_EQ(r.bifurcations.size(), 1u);
   const Bifurcation& h = r.bifurcations.front();
@@ -80,7 +81,7 @@ TEST(Continuation, AHopfPointIsWhereAPlainSweepSeesTheMultipliersLeaveTheCircle)
   double k_prev = 0.0, m_prev = 0.0, crossing = 0.0;
   for (int i = 0; i <= 40; ++i) {
     const double k_d = 1.70e-3 + 2.0e-6 * i;
-    const auto spec = config::parse_simulation(with_parameter(j, o.parameter, k_d), "sweep");
+    const auto spec = config::parse_simulation(config::with_parameter(j, o.parameter, k_d), "sweep");
     const periodic::ForcedSystem sys(spec.plant);
     const auto orbit = periodic::refine_periodic_orbit(sys, seed);
     ASSERT_TRUE(orbit.converged()) << k_d;
@@ -98,7 +99,7 @@ TEST(Continuation, AHopfPointIsWhereAPlainSweepSeesTheMultipliersLeaveTheCircle)
   EXPECT_TRUE(pair);
   // Either side of it, simulation agrees: a 0.1 deg kick decays above, grows below.
   for (const double k_d : {h.parameter * 1.1, h.parameter * 0.9}) {
-    const auto spec = config::parse_simulation(with_parameter(j, o.parameter, k_d), "kick");
+    const auto spec = config::parse_simulation(config::with_parameter(j, o.parameter, k_d), "kick");
     const periodic::ForcedSystem sys(spec.plant);
     const auto orbit = periodic::refine_periodic_orbit(sys, seed);
     ASSERT_TRUE(orbit.converged());
@@ -139,7 +140,7 @@ TEST(Continuation, ABranchEndsOnTheRangesEndAndNeverLeavesTheRange) {
     o.from = run.from;
     o.to = run.to;
     o.max_points = 400;
-    const ContinuationResult r = continue_response(run.config, run.key, o);
+    const ContinuationResult r = continue_response(config::SimulationDocument(run.config, run.key), o);
     ASSERT_FALSE(r.points.empty()) << run.key;
     const double lo = std::min(run.from, run.to), hi = std::max(run.from, run.to);
     for (const BranchPoint& p : r.points) {
@@ -179,7 +180,7 @@ TEST(Continuation, AnNrlmsise00CaseContinuesFromItsResponse) {
   o.from = 3e-3;
   o.to = 2e-3;
   o.start_nodes = start.nodes;
-  const ContinuationResult r = continue_response(j, "fig7-msis", o);
+  const ContinuationResult r = continue_response(config::SimulationDocument(j, "fig7-msis"), o);
   EXPECT_EQ(r.start, "the given response");
   EXPECT_EQ(r.stop_reason, "reached the end");
   ASSERT_GE(r.points.size(), 2u);
@@ -195,7 +196,7 @@ TEST(Continuation, ALocatedPointReportsItsOwnMultipliers) {
   o.parameter = "simulation.controls.damping_gain";
   o.from = 3e-3;
   o.to = 5e-4;
-  const ContinuationResult r = continue_response(misaligned_fig7(), "fig7 -6", o);
+  const ContinuationResult r = continue_response(config::SimulationDocument(misaligned_fig7(), "fig7 -6"), o);
   ASSERT_EQ(r.bifurcations.size(), 1u);
   double closest = 1e9;
   for (const auto& m : r.bifurcations.front().multipliers) closest = std::min(closest, std::abs(std::abs(m) - 1.0));
@@ -215,7 +216,7 @@ TEST(Continuation, ABranchTooLongForTheLimitIsRefusedFromItsFirstPoints) {
   o.max_points = 10000;
   o.max_step = 1e-4;
   try {
-    (void)continue_response(j, "t", o);
+    (void)continue_response(config::SimulationDocument(j, "t"), o);
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
     const std::string m = e.what();
@@ -233,7 +234,7 @@ TEST(Continuation, ABranchTooLongForTheLimitIsRefusedFromItsFirstPoints) {
     EXPECT_GE(done, last);
     last = done;
   };
-  (void)continue_response(j, "t", o);
+  (void)continue_response(config::SimulationDocument(j, "t"), o);
   EXPECT_EQ(last, 1000u);
 }
 
@@ -245,7 +246,7 @@ TEST(Continuation, BadParametersAreRefusedNamingThem) {
   o.to = 1e-3;
   auto message = [&](const ContinuationOptions& x) {
     try {
-      (void)continue_response(j, "t", x);
+      (void)continue_response(config::SimulationDocument(j, "t"), x);
     } catch (const std::invalid_argument& e) {
       return std::string(e.what());
     }

@@ -7,6 +7,7 @@
 //    just above the located Neimark-Sacker point and grows just below it;
 //  * a boundary over rotations agrees with the single-rotation searches, and bad options are
 //    refused naming them.
+#include "sailcone/config/simulation_document.hpp"
 #include "sailcone/api/min_damping.hpp"
 
 #include <cmath>
@@ -79,7 +80,7 @@ TEST(MinDamping, TheHopfPointIsWhereTheLinearizationsEigenvaluesCrossTheImaginar
   // about n and the sun on the normal: the target is an equilibrium; below k_min it is lost
   // through a Hopf point (the paper: "sensitive to torque misalignments at low damping gains").
   const nlohmann::json j = fig7_misaligned(-6.0);
-  const MinDampingResult r = minimum_damping_gain(j, "fig7 -6", {});
+  const MinDampingResult r = minimum_damping_gain(config::SimulationDocument(j, "fig7 -6"), {});
   ASSERT_TRUE(r.autonomous);
   ASSERT_EQ(r.points.size(), 1u);
   const MinDampingPoint& p = r.points.front();
@@ -138,7 +139,7 @@ TEST(MinDamping, ANeimarkSackerPointOfTheForcedCaseIsWhereLongSimulationsChangeT
   MinDampingOptions o;
   o.gain_to = 1e-2;
   o.gain_from = 1e-3;
-  const MinDampingResult r = minimum_damping_gain(j, "fig7 -6, sun 5", o);
+  const MinDampingResult r = minimum_damping_gain(config::SimulationDocument(j, "fig7 -6, sun 5"), o);
   ASSERT_FALSE(r.autonomous);
   const MinDampingPoint& p = r.points.front();
   ASSERT_EQ(p.status, MinDampingStatus::located) << p.branch.stop_reason;
@@ -164,7 +165,7 @@ TEST(MinDamping, Fig10sGainIsJustAboveTheBoundaryOfItsMinus6DegreeRotation) {
   nlohmann::json j = nlohmann::json::parse(in);
   j["simulation"]["imperfections"]["misalign_tilt_deg"] = 0.0;
   j["simulation"]["imperfections"]["misalign_rotation_deg"] = -6.0;
-  const MinDampingResult r = minimum_damping_gain(j, "fig10 rotation", {});
+  const MinDampingResult r = minimum_damping_gain(config::SimulationDocument(j, "fig10 rotation"), {});
   const MinDampingPoint& p = r.points.front();
   ASSERT_EQ(p.status, MinDampingStatus::located) << p.branch.stop_reason;
   EXPECT_EQ(p.loss, "neimark_sacker");
@@ -178,7 +179,7 @@ TEST(MinDamping, ABoundaryAgreesWithTheSingleRotationSearches) {
   o.gain_to = 1e-2;
   o.gain_from = 1e-4;
   o.rotations = {-6.0 * constants::rad_per_deg, 0.0, 6.0 * constants::rad_per_deg};
-  const MinDampingResult b = minimum_damping_gain(j, "boundary", o);
+  const MinDampingResult b = minimum_damping_gain(config::SimulationDocument(j, "boundary"), o);
   ASSERT_EQ(b.points.size(), 3u);
   // Under the sanitizers (5-10x slower) one single search is compared, not two.
   const std::vector<std::size_t> compared =
@@ -190,7 +191,7 @@ TEST(MinDamping, ABoundaryAgreesWithTheSingleRotationSearches) {
     MinDampingOptions one = o;
     one.rotations.clear();
     const double deg = b.points[i].misalign_rotation * constants::deg_per_rad;
-    const MinDampingResult s = minimum_damping_gain(fig7_misaligned(deg), "single", one);
+    const MinDampingResult s = minimum_damping_gain(config::SimulationDocument(fig7_misaligned(deg), "single"), one);
     ASSERT_EQ(b.points[i].status, MinDampingStatus::located) << deg;
     ASSERT_EQ(s.points.front().status, MinDampingStatus::located) << deg;
     EXPECT_NEAR(*b.points[i].damping_gain_min, *s.points.front().damping_gain_min, resolution) << deg;
@@ -203,7 +204,7 @@ TEST(MinDamping, BadOptionsAreRefusedNamingThem) {
   const nlohmann::json j = fig7_misaligned(-6.0);
   auto message = [&](const MinDampingOptions& o, const nlohmann::json& c) {
     try {
-      (void)minimum_damping_gain(c, "t", o);
+      (void)minimum_damping_gain(config::SimulationDocument(c, "t"), o);
     } catch (const std::invalid_argument& e) {
       return std::string(e.what());
     }

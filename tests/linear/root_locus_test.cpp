@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sailcone/config/simulation_document.hpp"
 #include "sailcone/api/linear_analysis.hpp"
 #include "sailcone/api/min_damping.hpp"
 #include "sailcone/config/simulation_config.hpp"
@@ -58,7 +59,7 @@ TEST(RootLocus, TheDampingGainHopfCrossingIsMinDampingsPoint) {
   std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-potential-control.json");
   nlohmann::json j = nlohmann::json::parse(in);
   j["simulation"]["imperfections"] = {{"misalign_rotation_deg", -6.0}};
-  const MinDampingResult md = minimum_damping_gain(j, "fig7 -6", {});
+  const MinDampingResult md = minimum_damping_gain(config::SimulationDocument(j, "fig7 -6"), {});
   ASSERT_EQ(md.points.size(), 1u);
   ASSERT_TRUE(md.points.front().damping_gain_min);
   const double ref = *md.points.front().damping_gain_min;

@@ -1,12 +1,14 @@
 // The outputs of a trade study: a record line says everything the point's analysis found
 // (it parses, its numbers read back bit for bit), a digest made from the line equals the
 // digest made from the analysis (what resume and MPI rely on), and the summary ranks the
-// points by their digests and asks the analysis once for the best optimum.
+// points by their digests (trade/trade_summary) with the best optimum evaluated again, and the
+// document and text translate exactly that.
 #include "sailcone/output/trade_output.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -14,11 +16,15 @@
 #include <unistd.h>
 
 #include "sailcone/output/io_error.hpp"
+#include "sailcone/trade/trade_summary.hpp"
 #include "trade/trade_fixture.hpp"
 
 namespace sailcone::output {
 namespace {
 
+using trade::digest_of;
+using trade::MapCell;
+using trade::PointDigest;
 namespace fs = std::filesystem;
 
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
@@ -93,7 +99,7 @@ TEST(TradeOutput, DigestsFromAFileAreTheDigestsOfItsLines) {
   fs::remove(f);
 }
 
-TEST(TradeOutput, SummaryRanksByTheDigestsAndAsksForTheBestOptimumOnce) {
+TEST(TradeOutput, SummaryRanksByTheDigestsAndEvaluatesTheBestOptimumAgain) {
   const config::TradeConfig tc = optimizing_trade();
   const std::size_t n = trade::point_count(tc.spec);
   std::vector<PointDigest> digests;
@@ -104,12 +110,8 @@ TEST(TradeOutput, SummaryRanksByTheDigestsAndAsksForTheBestOptimumOnce) {
   }
   const auto [lo, hi] = trade::default_profile_range(tc.spec.base);
   const trade::TorqueProfile profile = trade::torque_profile(tc.spec.base, lo, hi, 50);
-  std::vector<std::size_t> asked;
-  const TradeSummary s = trade_summary(tc, digests, profile, [&](std::size_t i) {
-    asked.push_back(i);
-    return *results.at(i).optimum;
-  });
-  const auto& d = s.document;
+  const trade::TradeSummary s = trade::summarize(tc.spec, digests, tc.map_axes);
+  const ojson d = trade_summary_document(tc, s, profile);
   EXPECT_EQ(d["schema"], "sailcone.trade.summary");
   EXPECT_EQ(d["points"].get<std::size_t>(), n);
   std::size_t counted = 0;
@@ -131,13 +133,16 @@ TEST(TradeOutput, SummaryRanksByTheDigestsAndAsksForTheBestOptimumOnce) {
         (!best_opt || digests[i].optimum_km_per_day > digests[*best_opt].optimum_km_per_day)) best_opt = i;
   }
   ASSERT_TRUE(best_opt.has_value());
-  ASSERT_EQ(asked.size(), 1u);
-  EXPECT_EQ(asked[0], *best_opt);
+  ASSERT_TRUE(s.optimization && s.optimization->best);
+  EXPECT_EQ(s.optimization->best->first, *best_opt);
+  // The optimum evaluated again is the one the analysis recorded (deterministic).
+  EXPECT_EQ(s.optimization->best->second.effect.delta_a_per_day, results[*best_opt].optimum->effect.delta_a_per_day);
   EXPECT_EQ(d["optimization"]["best"]["index"].get<std::size_t>(), *best_opt);
   EXPECT_EQ(d["optimization"]["best"]["optimum"]["km_per_day"].get<double>(), digests[*best_opt].optimum_km_per_day);
   // The map slice: altitude x cm_offset, every point of this 2-axis study.
   if (tc.map_axes) {
-    EXPECT_EQ(s.map.size(), n);
+    ASSERT_TRUE(s.map.has_value());
+    EXPECT_EQ(s.map->cells.size(), n);
   }
   // Issue 14: each target line names the set it ranges over, and the least k_min among the
   // raising points is a raising point (it was the least over all, a lowering one).
@@ -164,7 +169,7 @@ TEST(TradeOutput, SummaryRanksByTheDigestsAndAsksForTheBestOptimumOnce) {
     EXPECT_TRUE(least_raising.has_value());
     EXPECT_LT(t["points_where_target_raises"].get<std::size_t>(), with);
   }
-  const std::string t = trade_summary_text(s);
+  const std::string t = trade_summary_text(tc, s, profile);
   EXPECT_NE(t.find(fmt::format("trade study: {} design points, 0 errors", n)), std::string::npos) << t;
   EXPECT_NE(t.find("optimum (k_n <= 0.0001 N m/rad): point " + std::to_string(*best_opt)), std::string::npos) << t;
 }
@@ -176,32 +181,39 @@ namespace sailcone::output {
 namespace {
 
 TEST(TradeOutput, SpinRatioAsAMapAxisIsWarnedAbout) {
+  using trade::MapCell;
+  using trade::PointDigest;
   // The target's spin follows from its cone angle (Eqs. 28-30): its maps cannot vary along a
   // swept spin ratio, and the summary says so (and says nothing when spin is not an axis).
   const auto summary_of = [](const nlohmann::json& j) {
     const config::TradeConfig tc = config::parse_trade(j, "test");
     std::vector<PointDigest> digests;
-    for (std::size_t i = 0; i < trade::point_count(tc.spec); ++i) digests.push_back(digest_of(trade::evaluate_design_point(tc.spec, i)));
-    return trade_summary(tc, digests, trade::TorqueProfile{}, [](std::size_t) { return trade::RaisingOptimum{}; });
+    for (std::size_t i = 0; i < trade::point_count(tc.spec); ++i) {
+      digests.push_back(trade::digest_of(trade::evaluate_design_point(tc.spec, i)));
+    }
+    const trade::TradeSummary s = trade::summarize(tc.spec, digests, tc.map_axes);
+    return std::tuple{s, trade_summary_document(tc, s, trade::TorqueProfile{}),
+                      trade_summary_text(tc, s, trade::TorqueProfile{})};
   };
   nlohmann::json j = test::small_trade_json(3, 2);
   j["trade"]["sweep"]["spin_ratio"] = {{"from", -1.5}, {"to", -0.5}, {"count", 3}};
   j["trade"]["maps"] = {{"x", "altitude"}, {"y", "spin_ratio"}};
-  const TradeSummary s = summary_of(j);
-  ASSERT_EQ(s.document["maps"]["warnings"].size(), 1u);
-  EXPECT_NE(s.document["maps"]["warnings"][0].get<std::string>().find("constant along it"), std::string::npos);
-  EXPECT_NE(trade_summary_text(s).find("warning: spin_ratio is a map axis"), std::string::npos);
+  const auto [s, doc, text] = summary_of(j);
+  ASSERT_EQ(doc["maps"]["warnings"].size(), 1u);
+  EXPECT_NE(doc["maps"]["warnings"][0].get<std::string>().find("constant along it"), std::string::npos);
+  EXPECT_NE(text.find("warning: spin_ratio is a map axis"), std::string::npos);
   // Indeed constant: every cell at one altitude has the same target k_min.
-  for (const MapCell& a : s.map) {
-    for (const MapCell& b : s.map) {
+  ASSERT_TRUE(s.map.has_value());
+  for (const MapCell& a : s.map->cells) {
+    for (const MapCell& b : s.map->cells) {
       if (a.x == b.x) {
         EXPECT_EQ(a.k_min, b.k_min);
       }
     }
   }
-  const TradeSummary plain = summary_of(test::small_trade_json(3, 2));
-  EXPECT_TRUE(plain.document["maps"]["warnings"].empty());
-  EXPECT_EQ(trade_summary_text(plain).find("warning:"), std::string::npos);
+  const auto [plain, plain_doc, plain_text] = summary_of(test::small_trade_json(3, 2));
+  EXPECT_TRUE(plain_doc["maps"]["warnings"].empty());
+  EXPECT_EQ(plain_text.find("warning:"), std::string::npos);
 }
 
 }  // namespace

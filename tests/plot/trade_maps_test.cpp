@@ -17,7 +17,7 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-std::vector<output::MapCell> cells() {
+std::vector<trade::MapCell> cells() {
   // altitude x target beta, 2 x 2; one cell with no value.
   return {{600e3, 0.5, "III.A.2+", 1e-6, 0.1, 0.2, 0},
           {800e3, 0.5, "III.A.2+", 2e-6, 0.3, 0.4, 1},
@@ -54,14 +54,14 @@ TEST(TradeMaps, FieldMapsColourTheCellsAndSetMissingOnesApart) {
   EXPECT_NE(s.find("set xrange [500:900]\nset yrange [0.25:1.25]"), std::string::npos) << s;
   EXPECT_NE(s.find("#FDE725"), std::string::npos);          // viridis
   EXPECT_EQ(s.find("rgbformulae 33,13,10"), std::string::npos);  // not the rainbow
-  std::vector<output::MapCell> empty = cells();
+  std::vector<trade::MapCell> empty = cells();
   for (auto& c : empty) c.k_min = nan;
   const std::string e = field_map_script(empty, trade::Axis::altitude, trade::Axis::cm_offset, MapField::k_min, "f.png", "f.svg");
   EXPECT_NE(e.find("no value anywhere on this slice"), std::string::npos);
 }
 
 TEST(TradeMaps, KMinIsOnALogScaleWithTheStableCellsApart) {
-  std::vector<output::MapCell> c = cells();
+  std::vector<trade::MapCell> c = cells();
   c[0].k_min = 0.0;  // stable without control
   const std::string s = field_map_script(c, trade::Axis::altitude, trade::Axis::cm_offset, MapField::k_min, "f.png", "f.svg");
   EXPECT_NE(s.find("set logscale cb\nset cbrange [2e-06:3e-06]"), std::string::npos) << s;
@@ -71,7 +71,7 @@ TEST(TradeMaps, KMinIsOnALogScaleWithTheStableCellsApart) {
 
 TEST(TradeMaps, RateMapsDrawLabelledContoursAndTheZeroContour) {
   // A 3 x 3 grid of rates from -1 to +1 km/day across altitude, one corner missing.
-  std::vector<output::MapCell> c;
+  std::vector<trade::MapCell> c;
   std::size_t k = 0;
   for (double h : {600e3, 700e3, 800e3}) {
     for (double r : {0.05, 0.1, 0.15}) c.push_back({h, r, "I.A", 1e-6, 0.0, (h - 700e3) / 1e5, k++});

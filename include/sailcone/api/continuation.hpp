@@ -1,15 +1,9 @@
-// sailcone façade — pseudo-arclength continuation of a periodic response
-// (periodic/periodic_orbit) in any scalar config key, with the detection and location of its
-// bifurcations (as AUTO-07p and BifurcationKit do for periodic orbits, here on the sphere):
-//  * fold: the parameter's component of the branch tangent changes sign (a multiplier
-//    through +1); the branch is followed through it;
-//  * period doubling: a real multiplier through -1;
-//  * Neimark-Sacker: a complex pair through the unit circle; with the sun on the normal the
-//    responses are equilibria and this is a Hopf point (mu = exp(lambda T): a complex pair of
-//    eigenvalues through the imaginary axis).
-// Each is located by bisection in arclength between the two branch points that bracket it,
-// to 1/1024 of that step, then by linear interpolation of the test function (the tangent's
-// parameter component, or |mu| - 1 of the crossing multiplier) within the last bracket.
+// sailcone façade — continuing one periodic response of a `simulate` config in any scalar
+// config key: the start (the response the simulation settles on, the one nearest the control
+// target, or given nodes) chosen by a periodic analysis (api/periodic_analysis), then the
+// pseudo-arclength continuation and the location of its folds, period doublings,
+// Neimark-Sacker and Hopf points (periodic/branch_continuation), the key varied through the
+// config layer's setter (config/simulation_document).
 #pragma once
 
 #include <cstddef>
@@ -17,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "sailcone/api/periodic_analysis.hpp"
+#include "sailcone/config/simulation_document.hpp"
+#include "sailcone/periodic/branch_continuation.hpp"
 
 namespace sailcone {
 
@@ -47,21 +41,8 @@ struct ContinuationOptions {
   void validate() const;          ///< throws std::invalid_argument naming the field
 };
 
-struct BranchPoint {
-  double parameter;                     ///< the key's value there
-  periodic::PeriodicOrbit orbit;
-  double pointing_error_mean;           ///< [rad]
-  double pointing_error_max;            ///< [rad]
-  double pointing_error_peak_to_peak;   ///< [rad]
-  double beta_mean;                     ///< [rad]
-};
-
-struct Bifurcation {
-  std::string type;        ///< fold, period_doubling, neimark_sacker, hopf
-  double parameter;        ///< where it was located
-  std::size_t point;       ///< it lies between branch points point - 1 and point
-  std::vector<std::complex<double>> multipliers;  ///< at the located point
-};
+using BranchPoint = periodic::BranchPoint;
+using Bifurcation = periodic::Bifurcation;
 
 struct ContinuationResult {
   std::vector<BranchPoint> points;
@@ -72,15 +53,12 @@ struct ContinuationResult {
   Eigen::Vector3d reference_L;   ///< [-] the pointing errors' reference
 };
 
-/// `config` is a simulate config (JSON), `origin` its name for messages. Throws
+/// Continues a response of the simulate config `config` in options.parameter. Throws
 /// std::invalid_argument for a key that does not exist or is not a number, a value outside the
 /// key's range, or a branch whose first points estimate more right-hand sides than
 /// simulation.max_rhs_evaluations; std::runtime_error when there is no periodic response at
 /// `from`, and periodic::budget_exceeded when the work passes 4 times that limit.
-[[nodiscard]] ContinuationResult continue_response(const nlohmann::json& config, const std::string& origin,
+[[nodiscard]] ContinuationResult continue_response(const config::SimulationDocument& config,
                                                    const ContinuationOptions& options);
-
-/// The config with the key at `path` set to `value` (intermediate objects created).
-[[nodiscard]] nlohmann::json with_parameter(const nlohmann::json& config, const std::string& path, double value);
 
 }  // namespace sailcone

@@ -22,8 +22,6 @@
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "sailcone/api/continuation.hpp"
 #include "sailcone/config/simulation_config.hpp"
 
@@ -64,16 +62,16 @@ struct MinDampingResult {
 };
 
 /// The searched range [gain_from, gain_to] [N m s/rad] with the defaults resolved against the
-/// config's damping gain. Throws std::invalid_argument (naming --gain-to or --gain-from) when
+/// config's damping gain. Throws std::invalid_argument (naming gain_to or gain_from) when
 /// the config's gain is 0 and no top is given, or the range is empty.
 [[nodiscard]] std::pair<double, double> damping_gain_range(const config::SimulationSpec& spec,
                                                            const MinDampingOptions& options);
 
-/// `config` is a simulate config (JSON), `origin` its name for messages. Throws
+/// `config` is a simulate config. Throws
 /// std::invalid_argument for a bad option or config (naming it) or when no target response
 /// exists at the top gain; std::runtime_error (an analysis result) when no periodic response
 /// exists there or Newton fails there.
-[[nodiscard]] MinDampingResult minimum_damping_gain(const nlohmann::json& config, const std::string& origin,
+[[nodiscard]] MinDampingResult minimum_damping_gain(const config::SimulationDocument& config,
                                                     const MinDampingOptions& options);
 
 }  // namespace sailcone

@@ -1,127 +1,25 @@
-// sailcone façade — a mission's season: over a span of dates, the orbit-periodic attitude
-// response of a `simulate` config whose orbit is placed among the seasons (orbit.inclination_deg
-// or "sun_synchronous", raan_deg or ltan_hours, epoch), continued from date to date.
-// Per date (model/mission_orbit): the sun's angle to the orbit normal and its azimuth from the
-// node, after J2 has turned the node (and the perigee) since the epoch; the eclipse fraction.
-// The response (periodic/periodic_orbit, shadow included): at the first date, the one the
-// config's simulation settles on (else the first stable); after that, Newton from the previous
-// date's nodes, halving the date step (to 1/32 of it) when Newton fails. A response that is
-// still not found is lost; the attitude is then propagated 20 orbits from the last response
-// under the new date's torques and shot from there: what it settles on (if anything) is the
-// response followed from then on ("jump"). Changes between dates are events: a loss, a jump,
-// and stability changes named by the multiplier that crossed the unit circle (real +1: fold,
-// real -1: period doubling, complex: Neimark-Sacker).
-// The raising rate: Gauss' equation da/dt = (2 a^2 / h)(e sin nu F_r + (p / r) F_t) / m for the
-// flat-plate solar force (model/solar_force, off in shadow) plus drag at rho(r) (model/
-// orbit_effect's drag), averaged over the response's period (uniform samples in time).
-// The sun and the node are frozen within each date's period (they move < 1.1 deg per orbit).
-// Solar pressure is the 1 AU value on every date (the +-3.4 % annual variation is left out).
+// sailcone façade — a mission's season (season/season_sweep): over a span of dates, the
+// orbit-periodic attitude response of a `simulate` config whose orbit is placed among the
+// seasons, continued from date to date. At the first date the response followed is the one the
+// config's simulation settles on, else the first stable, found by a periodic analysis there
+// (api/periodic_analysis).
 #pragma once
 
-#include <cmath>
-#include <functional>
-#include <optional>
-#include <string>
-#include <vector>
-
-#include <nlohmann/json.hpp>
-
 #include "sailcone/config/simulation_config.hpp"
-#include "sailcone/periodic/periodic_orbit.hpp"
-#include "sailcone/periodic/perturbation_continuation.hpp"
+#include "sailcone/season/season_sweep.hpp"
 
 namespace sailcone {
 
-struct SeasonOptions {
-  std::optional<double> from_jd;   ///< [d] Julian date; default orbit.epoch
-  std::optional<double> to_jd;     ///< [d]; default from + 365 d
-  double step_days = 1.0;          ///< [d] in [1/24, 366]
-  /// The robust gain per date (`season --uncertainty FILE --pointing-tol DEG`): the box's JSON
-  /// (config::parse_uncertainty_box, read around each date's case) and the tolerance [rad].
-  std::optional<nlohmann::json> uncertainty;
-  double pointing_tolerance = 0.0;
-  int settle_orbits = 20;          ///< [-] orbits propagated to re-acquire a lost response
-  periodic::PeriodicOptions solver;
-  /// Called with (dates done, dates) before each date and at the end; optional (the CLI's progress bar).
-  std::function<void(std::size_t, std::size_t)> progress;
-  void validate() const;           ///< throws std::invalid_argument naming the field (from, to, step_days)
-};
+using season::SeasonAnalysis;
+using season::SeasonEvent;
+using season::SeasonInterval;
+using season::SeasonOptions;
+using season::SeasonRecord;
+using season::SeasonRobust;
+using season::plant_at_date;
+using season::resolved_season_dates;
 
-/// The robust gain of the config's control target at one date: the closed-form model (sun on
-/// the orbit normal) with that date's density (its solar activity and orbit geometry), over
-/// the uncertainty box read around it.
-struct SeasonRobust {
-  std::string error;               ///< why the box or the search failed at this date
-  bool found = false;
-  bool confirmed = false;
-  double gain = 0.0;               ///< [N m/rad] the least robust k_n
-  bool held = false;               ///< the config's potential gain is at least that
-  double worst_pointing_error = 0.0;  ///< [rad]
-  std::vector<std::pair<std::string, double>> worst_point;
-};
-
-struct SeasonRecord {
-  double jd;                         ///< [d]
-  std::string date;                  ///< ISO 8601 UTC
-  double sun_angle_to_orbit_normal;  ///< [rad]
-  double beta;                       ///< [rad] sun angle to the orbit plane
-  double sun_azimuth;                ///< [rad] the sun's projection on the orbit plane, from the node
-  double raan;                       ///< [rad] at the date
-  double eclipse_fraction;           ///< [-]
-  double eclipse_entry;              ///< [rad] argument of latitude where the shadow begins (NaN: none)
-  double eclipse_exit;               ///< [rad] and ends
-  bool found = false;                ///< a response was followed to this date
-  periodic::PeriodicOrbit orbit;     ///< when found
-  double pointing_error_mean = 0.0;  ///< [rad]
-  double pointing_error_max = 0.0;   ///< [rad]
-  double pointing_error_peak_to_peak = 0.0;  ///< [rad]
-  double cone_mean = 0.0;            ///< [rad] mean cone angle beta of n in L
-  bool stable = false;
-  double raise_rate_km_per_day = 0.0;  ///< [km/day] orbit average along the response
-  int substeps = 1;                  ///< [-] date steps Newton needed to reach it
-  bool jumped = false;               ///< re-acquired on another response after a loss
-  /// nrlmsise00: the activity and the orbit-average density at the date.
-  std::optional<model::SolarActivity> activity;
-  double density = std::nan("");     ///< [kg/m^3]
-  std::optional<SeasonRobust> robust;  ///< with SeasonOptions::uncertainty
-};
-
-struct SeasonEvent {
-  std::string type;   ///< lost, jump, fold, period_doubling, neimark_sacker, stabilized
-  std::size_t index;  ///< between records index - 1 and index
-  std::string from_date, to_date;
-  std::string detail;
-};
-
-struct SeasonInterval {
-  std::size_t first, last;  ///< record indices, inclusive
-};
-
-struct SeasonAnalysis {
-  std::vector<SeasonRecord> records;
-  std::vector<SeasonEvent> events;
-  std::vector<SeasonInterval> lost;      ///< runs of dates without a response
-  std::vector<SeasonInterval> unstable;  ///< runs of dates with an unstable (or marginal) one
-  Eigen::Vector3d reference_L;           ///< [-] what the pointing error is measured from
-  std::string reference_source;
-  std::string start;                     ///< how the first date's response was chosen
-  double period;                         ///< [s] anomalistic period
-  double seconds;                        ///< [s] wall time
-};
-
-/// Throws std::invalid_argument when the config's orbit is not placed (naming the keys), a date
-/// is outside the ephemeris' range (naming the field: from, to), or the first dates estimate
-/// more right-hand sides for the span than simulation.max_rhs_evaluations (naming that key);
-/// periodic::budget_exceeded when the work passes 4 times that limit.
+/// See season::season_sweep for what is refused and why.
 [[nodiscard]] SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOptions& options = {});
-
-/// The options with --from (default orbit.epoch) and --to (default --from + 365 d) filled in
-/// and checked: the orbit placed, both dates inside the ephemeris' range, --to after --from.
-[[nodiscard]] SeasonOptions resolved_season_dates(const config::SimulationSpec& spec, const SeasonOptions& options);
-
-/// The plant of the config at Julian date `jd` (the sun and perigee placed there).
-[[nodiscard]] sim::Plant plant_at_date(const config::SimulationSpec& spec, double jd, std::string_view key);
-
-// The raising rate of a response: periodic::response_raise_rate (periodic/perturbation_continuation).
 
 }  // namespace sailcone

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -47,5 +48,9 @@ enum class NominalCheck { required, skipped };
 [[nodiscard]] control::UncertaintyBox parse_uncertainty_box(const nlohmann::json& j, const Case& c, double spin,
                                                             NominalCheck nominal = NominalCheck::required);
 [[nodiscard]] control::UncertaintyBox load_uncertainty_box(const std::string& path, const Case& c, double spin);
+
+/// The box of `j` around any case and spin [rad/s] (parse_uncertainty_box with the nominal
+/// required): what a season reads around each date's case. The JSON is copied.
+[[nodiscard]] std::function<control::UncertaintyBox(const Case&, double)> uncertainty_box_at(const nlohmann::json& j);
 
 }  // namespace sailcone::config

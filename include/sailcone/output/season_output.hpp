@@ -7,14 +7,14 @@
 #include <ostream>
 #include <string>
 
-#include "sailcone/api/season_analysis.hpp"
+#include "sailcone/season/season_sweep.hpp"
 #include "sailcone/output/json_output.hpp"
 
 namespace sailcone::output {
 
-[[nodiscard]] ojson season_document(const config::SimulationSpec& spec, const SeasonAnalysis& a,
-                                    const SeasonOptions& options);
-void write_season_csv(std::ostream& out, const SeasonAnalysis& a);
-[[nodiscard]] std::string season_text(const SeasonAnalysis& a);
+[[nodiscard]] ojson season_document(const config::SimulationSpec& spec, const season::SeasonAnalysis& a,
+                                    const season::SeasonOptions& options);
+void write_season_csv(std::ostream& out, const season::SeasonAnalysis& a);
+[[nodiscard]] std::string season_text(const season::SeasonAnalysis& a);
 
 }  // namespace sailcone::output

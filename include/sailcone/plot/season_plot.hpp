@@ -7,15 +7,15 @@
 #include <filesystem>
 #include <string>
 
-#include "sailcone/api/season_analysis.hpp"
+#include "sailcone/season/season_sweep.hpp"
 
 namespace sailcone::plot {
 
 /// The gnuplot script that writes the figure to `png` and `svg`.
-[[nodiscard]] std::string season_script(const SeasonAnalysis& a, const std::string& title,
+[[nodiscard]] std::string season_script(const season::SeasonAnalysis& a, const std::string& title,
                                         const std::filesystem::path& png, const std::filesystem::path& svg);
 
 /// Writes DIR/season.png and DIR/season.svg.
-void write_season_plot(const SeasonAnalysis& a, const std::string& title, const std::filesystem::path& dir);
+void write_season_plot(const season::SeasonAnalysis& a, const std::string& title, const std::filesystem::path& dir);
 
 }  // namespace sailcone::plot

@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "sailcone/output/trade_output.hpp"
+#include "sailcone/config/trade_config.hpp"
+#include "sailcone/trade/trade_summary.hpp"
 #include "sailcone/trade/design_space.hpp"
 #include "sailcone/trade/torque_profile.hpp"
 
@@ -24,9 +25,9 @@ struct AxisStyle {
 };
 [[nodiscard]] AxisStyle axis_style(trade::Axis a);
 
-[[nodiscard]] std::string class_map_script(const std::vector<output::MapCell>& cells, trade::Axis x, trade::Axis y,
+[[nodiscard]] std::string class_map_script(const std::vector<trade::MapCell>& cells, trade::Axis x, trade::Axis y,
                                            const std::filesystem::path& png, const std::filesystem::path& svg);
-[[nodiscard]] std::string field_map_script(const std::vector<output::MapCell>& cells, trade::Axis x, trade::Axis y,
+[[nodiscard]] std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Axis x, trade::Axis y,
                                            MapField field, const std::filesystem::path& png,
                                            const std::filesystem::path& svg);
 [[nodiscard]] std::string torque_profile_script(const trade::TorqueProfile& p, const std::filesystem::path& png,
@@ -34,7 +35,7 @@ struct AxisStyle {
 
 /// Writes DIR/stability_map, k_min_map, km_per_day_map (with a target: target_km_per_day_map)
 /// and torque_ratios, each .png and .svg; returns the base names written.
-std::vector<std::string> write_trade_plots(const config::TradeConfig& tc, const output::TradeSummary& s,
+std::vector<std::string> write_trade_plots(const config::TradeConfig& tc, const trade::TradeSummary& s,
                                            const trade::TorqueProfile& p, const std::filesystem::path& dir);
 
 }  // namespace sailcone::plot

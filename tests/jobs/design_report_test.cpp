@@ -1,7 +1,7 @@
 // The design report: a bad section is refused before anything is written (the report checks
 // every section first), and a case-only config gives the case, the equilibria and k_min, with
 // the simulation section saying how to add one; the numbers are the analyses' own.
-#include "sailcone/api/design_report.hpp"
+#include "sailcone/jobs/design_report.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -11,7 +11,7 @@
 
 #include "support/temp_dir.hpp"
 
-namespace sailcone {
+namespace sailcone::jobs {
 namespace {
 
 namespace fs = std::filesystem;
@@ -52,4 +52,4 @@ TEST(DesignReport, ACaseAloneGivesTheCaseTheEquilibriaAndKMin) {
 }
 
 }  // namespace
-}  // namespace sailcone
+}  // namespace sailcone::jobs

@@ -1,4 +1,4 @@
-#include "sailcone/api/design_report.hpp"
+#include "sailcone/jobs/design_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include "sailcone/api/bifurcation_sweep.hpp"
 #include "sailcone/api/min_gain_analysis.hpp"
 #include "sailcone/api/simulation_run.hpp"
-#include "sailcone/api/trade_study.hpp"
+#include "sailcone/jobs/trade_study.hpp"
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/config/simulation_config.hpp"
@@ -35,7 +35,7 @@
 #include "sailcone/version.hpp"
 #include "sailcone/exceptions.hpp"
 
-namespace sailcone {
+namespace sailcone::jobs {
 
 namespace {
 
@@ -274,7 +274,7 @@ void trade_section(output::HtmlReport& h, const config::TradeConfig& tc, const s
   for (const std::string& f : written) files.push_back("trade/" + f);
   h.paragraph(fmt::format("{} design points (closed forms where they apply); the maps are the slice where every "
                           "other swept axis is at its first value. Every point is in trade/points.csv.", r.total));
-  const std::string text = output::trade_summary_text(*r.summary);
+  const std::string text = output::trade_summary_text(tc, *r.summary, *r.profile);
   std::istringstream lines(text);
   std::vector<std::vector<std::string>> rows;
   for (std::string line; std::getline(lines, line);) rows.push_back({line});
@@ -332,4 +332,4 @@ DesignReportResult write_design_report(const std::string& config_file, const std
   return out;
 }
 
-}  // namespace sailcone
+}  // namespace sailcone::jobs

@@ -1,4 +1,4 @@
-// sailcone façade — the design-review report (`sailcone report`): for a config holding a case
+// sailcone jobs — the design-review report (`sailcone report`): for a config holding a case
 // and, optionally, a `simulation` and a `trade` section, it runs the analyses every other
 // command runs — the derived coefficients (Eqs. 17-24), the equilibria against spin and the
 // stable set per spin interval (Eqs. 28-31, 57-64, or the numerical engine), k_min along every
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace sailcone {
+namespace sailcone::jobs {
 
 struct DesignReportOptions {
   std::size_t bifurcation_points = 801;  ///< spin grid of the diagram and of the k_min curves, 2 to 1e5
@@ -42,4 +42,4 @@ DesignReportResult write_design_report(const std::string& config_file, const std
 /// Validation only: parses every section of `config_file` as write_design_report would.
 void check_design_report_config(const std::string& config_file);
 
-}  // namespace sailcone
+}  // namespace sailcone::jobs

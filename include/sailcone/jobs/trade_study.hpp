@@ -1,7 +1,8 @@
-// sailcone façade — a trade study over a design space (config::TradeConfig): every point's
+// sailcone jobs — a trade study over a design space (config::TradeConfig): every point's
 // equilibria, verdicts, target k_min and orbit-raising rate, written as a resumable journal
 // DIR/points.jsonl in index order (any thread count, any number of MPI ranks), then the
-// summary and the torque profile for the maps.
+// summary (trade/trade_summary) and the torque profile for the maps. A job, above output/:
+// it owns the output directory, its journal, points.csv and summary.json.
 #pragma once
 
 #include <cstddef>
@@ -14,10 +15,10 @@
 
 #include "sailcone/config/trade_config.hpp"
 #include "sailcone/output/directory_lock.hpp"
-#include "sailcone/output/trade_output.hpp"
 #include "sailcone/trade/torque_profile.hpp"
+#include "sailcone/trade/trade_summary.hpp"
 
-namespace sailcone {
+namespace sailcone::jobs {
 
 struct TradeStudyOptions {
   std::filesystem::path out_dir = "out";  ///< DIR for points.jsonl and summary.json
@@ -45,7 +46,7 @@ struct TradeStudyResult {
   unsigned ranks = 1;                     ///< MPI processes
   std::filesystem::path records;          ///< DIR/points.jsonl
   std::optional<trade::TorqueProfile> profile;
-  std::optional<output::TradeSummary> summary;  ///< also written to DIR/summary.json
+  std::optional<trade::TradeSummary> summary;  ///< also written to DIR/summary.json
   /// The root's lock on DIR (output/directory_lock): whoever writes more there (the maps) does
   /// so while the result lives.
   std::shared_ptr<output::DirectoryLock> directory_lock;
@@ -58,10 +59,10 @@ inline constexpr std::size_t trade_profile_samples = 171;
 /// what trade_study writes to summary.json, for callers that keep the points in memory.
 struct TradeSummaryParts {
   trade::TorqueProfile profile;
-  output::TradeSummary summary;
+  trade::TradeSummary summary;
 };
 [[nodiscard]] TradeSummaryParts summarize_trade(const config::TradeConfig& config,
-                                                const std::vector<output::PointDigest>& digests);
+                                                const std::vector<trade::PointDigest>& digests);
 
 /// The output files the study writes besides points.jsonl (summary and maps), for checks.
 [[nodiscard]] const std::vector<const char*>& trade_output_names();
@@ -70,4 +71,4 @@ struct TradeSummaryParts {
 /// field named: out, resume), output::io_error when writing fails.
 [[nodiscard]] TradeStudyResult trade_study(const config::TradeConfig& config, const TradeStudyOptions& options);
 
-}  // namespace sailcone
+}  // namespace sailcone::jobs

@@ -1,4 +1,4 @@
-#include "sailcone/api/trade_study.hpp"
+#include "sailcone/jobs/trade_study.hpp"
 
 #include <chrono>
 #include <exception>
@@ -13,12 +13,13 @@
 #include "sailcone/output/json_output.hpp"
 #include "sailcone/output/manifest.hpp"
 #include "sailcone/output/trade_journal.hpp"
+#include "sailcone/output/trade_output.hpp"
 #include "sailcone/output/trade_points_csv.hpp"
 #include "sailcone/trade/mpi_transport.hpp"
 #include "sailcone/trade/trade_runner.hpp"
 #include "sailcone/exceptions.hpp"
 
-namespace sailcone {
+namespace sailcone::jobs {
 
 const std::vector<const char*>& trade_output_names() {
   static const std::vector<const char*> names{
@@ -33,13 +34,10 @@ void TradeStudyOptions::validate() const {
   if (resume && force) throw input_error("resume: cannot be combined with `force` (which starts over)");
 }
 
-TradeSummaryParts summarize_trade(const config::TradeConfig& tc, const std::vector<output::PointDigest>& digests) {
+TradeSummaryParts summarize_trade(const config::TradeConfig& tc, const std::vector<trade::PointDigest>& digests) {
   const auto [lo, hi] = trade::default_profile_range(tc.spec.base);
   TradeSummaryParts p{trade::torque_profile(tc.spec.base, lo, hi, trade_profile_samples), {}};
-  // The digests keep only the optimum's rate; the best one is evaluated again (deterministic).
-  p.summary = output::trade_summary(tc, digests, p.profile, [&tc](std::size_t index) {
-    return *trade::evaluate_design_point(tc.spec, index).optimum;
-  });
+  p.summary = trade::summarize(tc.spec, digests, tc.map_axes);
   return p;
 }
 
@@ -96,12 +94,12 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
   run.first_index = first;
   // Points computed here are digested as they are formatted (each index by one worker);
   // points from another rank arrive as text and are digested from it.
-  std::vector<output::PointDigest> digests(r.root ? r.total : 0);
+  std::vector<trade::PointDigest> digests(r.root ? r.total : 0);
   std::vector<unsigned char> digested(r.root ? r.total : 0, 0);
   const bool root = r.root;
   const trade::Formatter format = [&](const trade::DesignPointResult& p) {
     if (root) {
-      digests[p.point.index] = output::digest_of(p);
+      digests[p.point.index] = trade::digest_of(p);
       digested[p.point.index] = 1;
     }
     return output::trade_record(p);
@@ -140,14 +138,15 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
     csv.commit();
   }
   if (first > 0) {
-    std::vector<output::PointDigest> earlier = output::digests_from_file(r.records, first, options.threads);
+    std::vector<trade::PointDigest> earlier = output::digests_from_file(r.records, first, options.threads);
     std::move(earlier.begin(), earlier.end(), digests.begin());
   }
   TradeSummaryParts parts = summarize_trade(tc, digests);
   r.profile = std::move(parts.profile);
   r.summary = std::move(parts.summary);
-  output::write_file_atomically(dir / "summary.json", output::document_text(r.summary->document, "summary.json"));
+  output::write_file_atomically(dir / "summary.json",
+                                output::document_text(output::trade_summary_document(tc, *r.summary, *r.profile), "summary.json"));
   return r;
 }
 
-}  // namespace sailcone
+}  // namespace sailcone::jobs

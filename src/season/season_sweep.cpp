@@ -1,0 +1,349 @@
+#include "sailcone/season/season_sweep.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "sailcone/control/robust_gain.hpp"
+#include "sailcone/model/coefficients.hpp"
+#include "sailcone/periodic/perturbation_continuation.hpp"
+#include "sailcone/periodic/rhs_budget.hpp"
+#include "sailcone/constants.hpp"
+#include "sailcone/model/calendar.hpp"
+#include "sailcone/model/mission_orbit.hpp"
+#include "sailcone/model/orbit_effect.hpp"
+#include "sailcone/model/orbit_motion.hpp"
+#include "sailcone/model/solar_force.hpp"
+#include "sailcone/model/solar_ephemeris.hpp"
+#include "sailcone/exceptions.hpp"
+
+namespace sailcone::season {
+
+namespace {
+
+using periodic::ForcedSystem;
+using periodic::PeriodicOrbit;
+using periodic::ReducedState;
+
+const model::MissionOrbit& placed(const config::SimulationSpec& spec, std::optional<model::MissionOrbit>& cache) {
+  if (!cache) {
+    if (!spec.c.design || !spec.c.design->orbit.placement) {
+      throw input_error(fmt::format(
+          "{}: orbit: a season needs an orbit placed among the seasons (the physical form with orbit.inclination_deg or "
+          "inclination: \"sun_synchronous\", orbit.raan_deg or orbit.ltan_hours, and orbit.epoch)",
+          spec.c.origin));
+    }
+    cache = model::mission_orbit(spec.c.design->orbit);
+  }
+  return *cache;
+}
+
+/// The multiplier of largest modulus, for naming a stability change.
+std::complex<double> leading(const PeriodicOrbit& o) {
+  return o.multipliers.empty() ? std::complex<double>(0.0, 0.0) : o.multipliers.front();
+}
+
+std::string crossing_type(const PeriodicOrbit& before, const PeriodicOrbit& after) {
+  // The multiplier outside the unit circle on the unstable side names the crossing.
+  const std::complex<double> mu =
+      after.verdict == equilibria::Verdict::stable ? leading(before) : leading(after);
+  if (std::abs(mu.imag()) > 1e-9 * std::max(1.0, std::abs(mu))) return "neimark_sacker";
+  return mu.real() < 0.0 ? "period_doubling" : "fold";
+}
+
+double max_angle(const std::vector<ReducedState>& a, const std::vector<ReducedState>& b) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    m = std::max(m, std::atan2(a[i].n_L.cross(b[i].n_L).norm(), a[i].n_L.dot(b[i].n_L)));
+  }
+  return m;
+}
+
+}  // namespace
+
+void SeasonOptions::validate() const {
+  if (!(step_days >= 1.0 / 24.0 && step_days <= 366.0)) {
+    throw input_error(fmt::format("step_days: must be in [0.0416667, 366] (1 h to a year), got {}", step_days));
+  }
+  if (from_jd && to_jd && !(*to_jd > *from_jd)) {
+    throw input_error(fmt::format("to: must be after `from`, got {} to {}", model::iso8601_utc(*from_jd),
+                                            model::iso8601_utc(*to_jd)));
+  }
+  if (from_jd && to_jd && (*to_jd - *from_jd) / step_days > 1e5) {
+    throw input_error(fmt::format("step_days: at most 100000 dates, got {:.0f} from {} to {} at {} d",
+                                            (*to_jd - *from_jd) / step_days, model::iso8601_utc(*from_jd),
+                                            model::iso8601_utc(*to_jd), step_days));
+  }
+  if (settle_orbits < 1 || settle_orbits > 1000) {
+    throw input_error(fmt::format("settle_orbits: must be in [1, 1000], got {}", settle_orbits));
+  }
+  solver.validate();
+}
+
+namespace {
+
+/// The config's case at date `jd`: nrlmsise00's activity and orbit geometry there.
+Case case_at_date(const config::SimulationSpec& spec, double jd) {
+  Case c = spec.c;
+  if (c.design && c.design->environment.atmosphere &&
+      c.design->environment.atmosphere->model == model::AtmosphereModel::nrlmsise00 && !c.design->environment.density_explicit) {
+    model::resolve_density(*c.design, "to", jd);
+    c.coefficients = model::coefficients_from_design(*c.design);
+  }
+  return c;
+}
+
+SeasonRobust robust_at_date(const config::SimulationSpec& spec, double jd, const SeasonOptions& options) {
+  SeasonRobust o;
+  try {
+    const Case c = case_at_date(spec, jd);
+    const sim::Controls& ctl = spec.plant.controls;
+    const control::UncertaintyBox box = options.uncertainty(c, ctl.spin_setpoint);
+    control::RobustGainOptions opt;
+    opt.pointing_tolerance = options.pointing_tolerance;
+    // The lower end of the bisection is no control at all.
+    const control::RobustGainResult r = control::robust_min_gain(box, c.sun, ctl.target_L, 0.0, opt);
+    o.found = r.found;
+    o.confirmed = r.found && r.sampled_max_violation <= 0.0;
+    o.gain = r.k_robust;
+    o.held = r.found && ctl.potential_gain >= r.k_robust;
+    o.worst_pointing_error = r.worst_pointing_error;
+    for (std::size_t i = 0; i < r.worst_point.size() && i < box.dimensions(); ++i) {
+      o.worst_point.emplace_back(box.names[i], r.worst_point[i]);
+    }
+  } catch (const std::invalid_argument& e) {
+    o.error = e.what();
+  } catch (const std::runtime_error& e) {
+    // An analysis failure at one point (the optimizer, a root not found) is that point's,
+    // recorded as its robust_error; the study goes on.
+    o.error = e.what();
+  }
+  return o;
+}
+
+}  // namespace
+
+SeasonOptions resolved_season_dates(const config::SimulationSpec& spec, const SeasonOptions& options) {
+  std::optional<model::MissionOrbit> cache;
+  const model::MissionOrbit& mo = placed(spec, cache);
+  SeasonOptions r = options;
+  r.from_jd = options.from_jd.value_or(mo.epoch_jd);
+  (void)model::sun_position(*r.from_jd, "from");
+  r.to_jd = options.to_jd.value_or(*r.from_jd + 365.0);
+  try {
+    (void)model::sun_position(*r.to_jd, "to");
+  } catch (const std::invalid_argument& e) {
+    if (options.to_jd) throw;
+    throw input_error(std::string(e.what()) + " (the default: a year after `from`)");
+  }
+  if (!(*r.to_jd > *r.from_jd)) {
+    throw input_error(fmt::format("to: must be after the first date {}, got {}", model::iso8601_utc(*r.from_jd),
+                                            model::iso8601_utc(*r.to_jd)));
+  }
+  r.validate();
+  // A profile of solar activity must cover every date (it is one table: its ends suffice).
+  if (spec.c.design && spec.c.design->environment.atmosphere && !spec.c.design->environment.density_explicit) {
+    const auto& sa = spec.c.design->environment.atmosphere->solar_activity;
+    if (spec.c.design->environment.atmosphere->model == model::AtmosphereModel::nrlmsise00 && sa && sa->needs_date()) {
+      // The message leads with the field (`from`, `to`), which the command line names as its
+      // flag, and says which table it is checked against.
+      const auto covered = [&](double jd, std::string_view field) {
+        try {
+          (void)sa->at(jd, field);
+        } catch (const std::invalid_argument& e) {
+          throw input_error(std::string(e.what()) + " (checked against environment.solar_activity.profile)");
+        }
+      };
+      covered(*r.from_jd, "from");
+      covered(*r.to_jd, "to");
+    }
+  }
+  return r;
+}
+
+sim::Plant plant_at_date(const config::SimulationSpec& spec, double jd, std::string_view key) {
+  std::optional<model::MissionOrbit> cache;
+  const model::MissionOrbit& mo = placed(spec, cache);
+  sim::Plant p = spec.plant;
+  p.imperfections.sun_offset = model::place_sun(p.orbit, model::season_geometry(mo, jd, key));
+  // nrlmsise00: the density along the orbit at the date, with the activity of the date (a
+  // profile is read there); the torque coefficients stay those of the case's reference density.
+  if (p.orbit.density_profile && spec.c.design) p.orbit.density_profile = model::density_profile_at(*spec.c.design, jd);
+  return p;
+}
+
+SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOptions& options, const StartFinder& start) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const SeasonOptions resolved = resolved_season_dates(spec, options);
+  std::optional<model::MissionOrbit> cache;
+  const model::MissionOrbit& mo = placed(spec, cache);
+  const double from = *resolved.from_jd;
+  const double to = *resolved.to_jd;
+
+  SeasonAnalysis out;
+  std::vector<double> dates;
+  const auto count = static_cast<std::size_t>(std::floor((to - from) / options.step_days + 1e-9));
+  for (std::size_t i = 0; i <= count; ++i) dates.push_back(from + static_cast<double>(i) * options.step_days);
+  if (to - dates.back() > 1e-9) dates.push_back(to);
+
+  // The first date's response: a full periodic analysis there.
+  config::SimulationSpec first = spec;
+  first.plant = plant_at_date(spec, dates.front(), "from");
+  first.initial = sim::initial_state(first.plant, spec.initial_beta, spec.initial_phi, spec.initial_omega_BL_L,
+                                     spec.initial_spin_ratio * spec.c.coefficients.orbit_rate);
+  const SeasonStart s0 = start(first);
+  out.period = s0.period;
+  std::vector<ReducedState> nodes = s0.nodes;
+  out.reference_L = s0.reference_L;
+  out.reference_source = s0.reference_source;
+  out.start = s0.start;
+
+  // The whole sweep is bounded: the estimate from its first dates refuses a span that would need
+  // more than the limit, and the work itself stops at 4 times it.
+  const double limit = spec.integration.max_rhs_evaluations;
+  const periodic::RhsBudget budget(4.0 * limit, "simulation.max_rhs_evaluations", "the season");
+  std::uint64_t used_at_second = 0;
+  std::vector<ReducedState> last_good = nodes;
+  double last_jd = dates.front();
+  for (std::size_t i = 0; i < dates.size(); ++i) {
+    if (i == 1) used_at_second = budget.used();
+    if (i == 3) {
+      // The cost of a date from the two after the first (which held the full analysis).
+      const double per_date = static_cast<double>(budget.used() - used_at_second) / 2.0;
+      const double estimate = static_cast<double>(budget.used()) + per_date * static_cast<double>(dates.size() - 3);
+      if (estimate > limit) {
+        throw input_error(fmt::format(
+            "simulation.max_rhs_evaluations: this season needs about {:.2g} right-hand-side evaluations ({} dates at "
+            "about {:.2g} each, from its first dates), over the limit {:.3g}; shorten the span (`from`, `to`), lengthen "
+            "`step_days`, or raise simulation.max_rhs_evaluations",
+            estimate, dates.size(), per_date, limit));
+      }
+    }
+    if (options.progress) options.progress(i, dates.size());
+    const double jd = dates[i];
+    const model::SeasonGeometry g = model::season_geometry(mo, jd, i == 0 ? "from" : "to");
+    SeasonRecord r;
+    r.jd = jd;
+    r.date = model::iso8601_utc(jd);
+    r.sun_angle_to_orbit_normal = g.sun_angle_to_orbit_normal;
+    r.beta = g.beta;
+    r.sun_azimuth = g.sun_azimuth;
+    r.raan = g.raan;
+    r.eclipse_fraction = g.eclipse_fraction;
+    r.eclipse_entry = g.eclipse_entry;
+    r.eclipse_exit = g.eclipse_exit;
+    const sim::Plant plant = plant_at_date(spec, jd, i == 0 ? "from" : "to");
+    if (plant.orbit.density_profile) {
+      r.activity = plant.orbit.density_profile->activity;
+      r.density = plant.orbit.density_profile->mean;
+    }
+    if (options.uncertainty) r.robust = robust_at_date(spec, jd, options);
+    const ForcedSystem sys(plant);
+
+    std::optional<PeriodicOrbit> orbit;
+    if (!last_good.empty()) {
+      // Newton from the previous date's nodes, with the step halved while it fails.
+      std::vector<ReducedState> at = last_good;
+      double reached = last_jd;
+      double h = jd - last_jd;
+      int steps = 0;
+      // After a loss, one attempt a date (the settling below is the better search).
+      const bool prev_found = out.records.empty() || out.records.back().found;
+      const double h_min = prev_found ? (jd - last_jd) / 32.0 : jd - last_jd;
+      while (reached < jd - 1e-12 && h >= h_min * (1.0 - 1e-9)) {
+        const double next = std::min(jd, reached + h);
+        // Every intermediate date with its own sun and, with NRLMSISE-00, its own density: the
+        // response reached at `jd` is then the date's, however it was reached.
+        const ForcedSystem sn(plant_at_date(spec, next, "to"));
+        PeriodicOrbit o = periodic::refine_periodic_orbit(sn, at, options.solver);
+        ++steps;
+        if (o.converged()) {
+          at = o.nodes;
+          reached = next;
+          if (reached >= jd - 1e-12) orbit = std::move(o);
+        } else {
+          h *= 0.5;
+        }
+      }
+      if (i == 0 || jd == last_jd) {
+        PeriodicOrbit o = periodic::refine_periodic_orbit(sys, at, options.solver);
+        if (o.converged()) orbit = std::move(o);
+      }
+      r.substeps = std::max(steps, 1);
+      if (!orbit && !out.records.empty()) {
+        // Lost: where does the attitude go? Propagate from the last response under today's torques.
+        ReducedState z = last_good.front();
+        z = periodic::propagate(sys, z, 0.0, 2.0 * constants::pi * options.settle_orbits, options.solver);
+        PeriodicOrbit o = periodic::find_periodic_orbit(sys, z, options.solver);
+        if (o.converged()) {
+          r.jumped = true;
+          orbit = std::move(o);
+        }
+      }
+    }
+    if (orbit) {
+      r.found = true;
+      r.orbit = *orbit;
+      const auto samples = periodic::sample_response(sys, r.orbit, out.reference_L, options.solver);
+      const periodic::PointingStatistics st = periodic::pointing_statistics(samples);
+      r.pointing_error_mean = st.mean;
+      r.pointing_error_max = st.max;
+      r.pointing_error_peak_to_peak = st.peak_to_peak;
+      r.cone_mean = st.cone_mean;
+      r.stable = r.orbit.verdict == equilibria::Verdict::stable;
+      r.raise_rate_km_per_day = periodic::response_raise_rate(*spec.c.design, plant, samples);
+      last_good = r.orbit.nodes;
+      last_jd = jd;
+    } else {
+      r.raise_rate_km_per_day = std::nan("");
+    }
+    out.records.push_back(std::move(r));
+  }
+  if (options.progress) options.progress(dates.size(), dates.size());
+
+  // Events and intervals.
+  for (std::size_t i = 1; i < out.records.size(); ++i) {
+    const SeasonRecord& a = out.records[i - 1];
+    const SeasonRecord& b = out.records[i];
+    auto add = [&](std::string type, std::string detail) {
+      out.events.push_back({std::move(type), i, a.date, b.date, std::move(detail)});
+    };
+    if (a.found && !b.found) add("lost", "Newton fails from the previous date's response and the attitude settles on none");
+    if (b.found && b.jumped) {
+      add("jump", fmt::format("the response was lost; the attitude settles on another (mean error {:.3f} deg)",
+                              b.pointing_error_mean * constants::deg_per_rad));
+    }
+    if (!a.found && b.found && !b.jumped) add("found", "a response is found again");
+    if (a.found && b.found && !b.jumped && a.stable != b.stable) {
+      const std::string t = crossing_type(a.orbit, b.orbit);
+      add(b.stable ? "stabilized" : t,
+          fmt::format("{} -> {}: max |mu| {:.4g} -> {:.4g}{}", a.stable ? "stable" : "not stable",
+                      b.stable ? "stable" : "not stable", a.orbit.max_multiplier_modulus, b.orbit.max_multiplier_modulus,
+                      b.stable ? fmt::format(" ({} crossing)", t) : ""));
+    }
+    if (a.found && b.found && !b.jumped && max_angle(a.orbit.nodes, b.orbit.nodes) > 10.0 * constants::rad_per_deg) {
+      add("jump", "the continued response moved by more than 10 deg between dates");
+    }
+  }
+  auto runs = [&](auto pred) {
+    std::vector<SeasonInterval> v;
+    for (std::size_t i = 0; i < out.records.size(); ++i) {
+      if (!pred(out.records[i])) continue;
+      if (!v.empty() && v.back().last + 1 == i) {
+        v.back().last = i;
+      } else {
+        v.push_back({i, i});
+      }
+    }
+    return v;
+  };
+  out.lost = runs([](const SeasonRecord& r) { return !r.found; });
+  out.unstable = runs([](const SeasonRecord& r) { return r.found && !r.stable; });
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace sailcone::season
