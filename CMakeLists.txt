@@ -41,9 +41,13 @@ find_package(NLopt 2.7 REQUIRED)
 find_package(Threads REQUIRED)
 # OpenSSL's libcrypto (Debian libssl-dev): the manifests' SHA-256.
 find_package(OpenSSL 1.1 REQUIRED COMPONENTS Crypto)
+# oneTBB (Debian libtbb-dev): the one parallel loop (internal/parallel_for, trade/trade_runner).
+find_package(TBB REQUIRED)
 # libmatio (Debian libmatio-dev) writes linear.mat; it ships a pkg-config file, no CMake package.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(matio REQUIRED IMPORTED_TARGET matio)
+# xxHash (Debian libxxhash-dev): the config hash and the record seals; a pkg-config file too.
+pkg_check_modules(xxhash REQUIRED IMPORTED_TARGET libxxhash)
 
 add_library(sailcone_warnings INTERFACE)
 target_compile_options(sailcone_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -198,6 +202,7 @@ add_library(sailcone
   src/trade/trade_summary.cpp
   src/trade/trade_runner.cpp
   src/hash.cpp
+  src/internal/parallel_for.cpp
   src/utf8.cpp
   src/version.cpp
   ${embedded_default}
@@ -216,7 +221,7 @@ target_include_directories(sailcone PUBLIC
 target_compile_definitions(sailcone PRIVATE SAILCONE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sailcone
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt Threads::Threads
-  PRIVATE fmt::fmt Boost::iostreams Boost::filesystem PkgConfig::matio OpenSSL::Crypto
+  PRIVATE fmt::fmt Boost::iostreams Boost::filesystem PkgConfig::matio OpenSSL::Crypto TBB::tbb PkgConfig::xxhash
           $<BUILD_INTERFACE:sailcone_warnings>)
 set_target_properties(sailcone PROPERTIES EXPORT_NAME sailcone)
 if(SAILCONE_PCH)
@@ -305,7 +310,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sailcone-config-ver
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sailcone-config.cmake ${CMAKE_CURRENT_BINARY_DIR}/sailcone-config-version.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sailcone)
-set(SAILCONE_PC_REQUIRES "eigen3 nlohmann_json nlopt fmt matio libcrypto")
+set(SAILCONE_PC_REQUIRES "eigen3 nlohmann_json nlopt fmt matio libcrypto tbb libxxhash")
 set(SAILCONE_PC_LIBS_PRIVATE "-lboost_iostreams -lboost_filesystem -pthread")
 if(SAILCONE_MPI)
   string(APPEND SAILCONE_PC_REQUIRES " ompi-cxx")

@@ -8,11 +8,14 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev libfmt-dev nlohmann-json3-dev
   libmatio-dev pkg-config   # linear.mat (sailcone linearize)
   libssl-dev                # OpenSSL's libcrypto: the manifests' SHA-256
+  libxxhash-dev             # xxHash: the config hash and the trade records' seals
+  libtbb-dev                # oneTBB: the one parallel loop (Monte Carlo, trade, its outputs)
   libgnuplot-iostream-dev gnuplot-nox
   libboost-dev libboost-iostreams-dev
   libcli11-dev libgtest-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin  # trade studies across MPI ranks (release preset)
   clang libclang-rt-14-dev   # the libFuzzer targets (preset fuzz)
+  clang-format clang-tidy    # the house style (.clang-format) and the lint in CI (.clang-tidy)
   doxygen                    # the API reference (target docs)
   python3-dev pybind11-dev   # the Python module (python/)
   python3-numpy python3-pytest python3-matplotlib python3-pandas  # its tests and examples

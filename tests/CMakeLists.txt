@@ -13,6 +13,7 @@ add_executable(sailcone_tests
   cli/option_types_test.cpp
   cli/translate_fields_test.cpp
   hash_test.cpp
+  internal/parallel_for_test.cpp
   utf8_test.cpp
   exceptions_test.cpp
   support/paper_reference.cpp

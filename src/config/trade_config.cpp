@@ -456,7 +456,9 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
     tc.map_axes = std::pair{candidates[0], candidates[1]};
   }
   // Canonical text: nlohmann orders object keys, so equal configs hash equal.
-  tc.config_hash = fmt::format("{:016x}", fnv1a64(config.dump() + "|" + std::string(version())));
+  const std::string canonical = config.dump() + "|" + std::string(version());
+  tc.config_hash = fmt::format("{:016x}", xxh3_64(canonical));
+  tc.config_hash_v1 = fmt::format("{:016x}", fnv1a64(canonical));
   return tc;
 }
 

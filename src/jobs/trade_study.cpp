@@ -63,7 +63,7 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
         output::refuse_existing_outputs(dir, trade_output_names(), options.force, "`resume` to continue the study");
       }
       output::begin_output_set(dir, options.force);  // no manifest while the set is being written
-      journal.emplace(dir, tc.config_hash, r.total, options.resume, options.force);
+      journal.emplace(dir, tc.config_hash, r.total, options.resume, options.force, tc.config_hash_v1);
     } catch (...) {
       setup_error = std::current_exception();
     }

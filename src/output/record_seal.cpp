@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "sailcone/hash.hpp"
 
 namespace sailcone::output {
 
@@ -14,11 +15,11 @@ namespace {
 constexpr std::string_view check_key = ",\"check\":\"";
 constexpr std::size_t hex_digits = 16;
 
-/// The checksum of a record: FNV-1a's step over 8-byte words (little-endian, the tail
+/// Version 1's checksum of a record (journals written before XXH3): FNV-1a's step over 8-byte words (little-endian, the tail
 /// zero-padded, then the length), finished with a xor-shift-multiply mix. Byte-wise FNV-1a
 /// cost as much as the analysis of a point; this is eight times fewer multiplications and
 /// still changes with any edited byte.
-std::uint64_t record_hash(std::string_view bytes) {
+std::uint64_t record_hash_v1(std::string_view bytes) {
   std::uint64_t h = 14695981039346656037ull;
   std::size_t i = 0;
   for (; i + 8 <= bytes.size(); i += 8) {
@@ -36,12 +37,17 @@ std::uint64_t record_hash(std::string_view bytes) {
   h ^= h >> 33;
   return h;
 }
+
+std::uint64_t record_hash(std::string_view bytes, int version) {
+  return version == 1 ? record_hash_v1(bytes) : xxh3_64(bytes);
+}
+
 }  // namespace
 
-std::string seal_record(std::string line) {
+std::string seal_record(std::string line, int version) {
   const bool newline = !line.empty() && line.back() == '\n';
   if (newline) line.pop_back();
-  const std::uint64_t h = record_hash(line);
+  const std::uint64_t h = record_hash(line, version);
   line.pop_back();  // the closing '}'
   line += check_key;
   fmt::format_to(std::back_inserter(line), "{:016x}\"}}", h);
@@ -49,7 +55,7 @@ std::string seal_record(std::string line) {
   return line;
 }
 
-std::optional<std::string> seal_error(std::string_view line) {
+std::optional<std::string> seal_error(std::string_view line, int version) {
   const std::size_t tail = check_key.size() + hex_digits + 2;  // ,"check":"<hex>"}
   if (line.size() < tail + 2 || line.front() != '{' || line.substr(line.size() - 2) != "\"}") {
     return std::string("no checksum at its end");
@@ -59,8 +65,15 @@ std::optional<std::string> seal_error(std::string_view line) {
   const std::string_view hex = line.substr(line.size() - hex_digits - 2, hex_digits);
   std::string body(line.substr(0, line.size() - tail));
   body.push_back('}');
-  if (fmt::format("{:016x}", record_hash(body)) != hex) return std::string("checksum does not match its content");
+  if (fmt::format("{:016x}", record_hash(body, version)) != hex) return std::string("checksum does not match its content");
   return std::nullopt;
+}
+
+std::string unsealed(std::string_view line) {
+  const std::size_t tail = check_key.size() + hex_digits + 2;
+  std::string body(line.substr(0, line.size() - tail));
+  body.push_back('}');
+  return body;
 }
 
 }  // namespace sailcone::output

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "sailcone/output/atomic_file.hpp"
 #include "sailcone/output/io_error.hpp"
 #include "sailcone/output/record_seal.hpp"
 #include "sailcone/exceptions.hpp"
@@ -25,6 +26,7 @@ namespace fs = std::filesystem;
 
 struct Scan {
   std::string header;
+  int version = record_seal_version;  ///< the header's format version (its records' seals)
   std::size_t records = 0;         ///< whole, verified records in sequence
   std::uintmax_t whole_bytes = 0;  ///< bytes up to the end of the last verified record
   std::size_t dropped = 0;         ///< lines after it (damaged, out of sequence, or torn)
@@ -32,8 +34,8 @@ struct Scan {
 };
 
 /// Why a record line (without its newline) cannot be kept as record number `expected`.
-std::optional<std::string> record_error(const std::string& line, std::size_t expected) {
-  if (auto e = seal_error(line)) return e;
+std::optional<std::string> record_error(const std::string& line, std::size_t expected, int version) {
+  if (auto e = seal_error(line, version)) return e;
   const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return std::string("not a JSON object");
   const auto it = j.find("index");
@@ -59,12 +61,18 @@ Scan scan(const fs::path& p) {
     if (first) {
       if (torn) break;
       s.header = line;
+      {
+        const nlohmann::json h = nlohmann::json::parse(line, nullptr, false);
+        if (h.is_object() && h.contains("version") && h["version"].is_number_integer() && h["version"].get<int>() == 1) {
+          s.version = 1;
+        }
+      }
       first = false;
       s.whole_bytes += line.size() + 1;
       continue;
     }
     if (!stopped) {
-      std::optional<std::string> why = torn ? std::optional<std::string>("cut short (no newline)") : record_error(line, s.records);
+      std::optional<std::string> why = torn ? std::optional<std::string>("cut short (no newline)") : record_error(line, s.records, s.version);
       if (!why) {
         ++s.records;
         s.whole_bytes += line.size() + 1;
@@ -93,21 +101,42 @@ void check_header(const fs::path& p, const Scan& s, const std::string& expected)
   }
 }
 
+/// Rewrites a version 1 journal as version 2: the header, and its first `records` records (all
+/// verified) sealed again; atomically, so a kill leaves the old file or the new one.
+void upgrade(const fs::path& p, const std::string& header, std::size_t records) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw io_error(fmt::format("cannot read '{}': {}", p.string(), std::strerror(errno)));
+  AtomicFile out(p);
+  out.stream() << header << '\n';
+  std::string line;
+  std::getline(in, line);  // the old header
+  for (std::size_t i = 0; i < records && std::getline(in, line); ++i) out.stream() << seal_record(unsealed(line)) << '\n';
+  out.commit();
+}
+
 }  // namespace
 
-std::string TradeJournal::header_line(const std::string& config_hash, std::size_t points) {
+std::string TradeJournal::header_line(const std::string& config_hash, std::size_t points, int version) {
   nlohmann::ordered_json h;
   h["schema"] = "sailcone.trade.points";
-  h["version"] = 1;
+  h["version"] = version;
   h["config_hash"] = config_hash;
   h["points"] = points;
   return h.dump();
 }
 
 TradeJournal::TradeJournal(const fs::path& dir, const std::string& config_hash, std::size_t points, bool resume,
-                           bool force)
+                           bool force, const std::string& config_hash_v1)
     : partial_(dir / "points.jsonl.partial"), final_(dir / "points.jsonl") {
   const std::string header = header_line(config_hash, points);
+  // A journal of version 1 of this same config is read (its own seals) and rewritten as 2.
+  const auto same_config = [&](const fs::path& p, const Scan& s) {
+    if (s.version == 1 && !config_hash_v1.empty() && s.header == header_line(config_hash_v1, points, 1)) {
+      upgrade(p, header, s.records);
+      return;
+    }
+    check_header(p, s, header);
+  };
   std::error_code ec;
   if (resume) {
     if (fs::exists(partial_, ec)) {
@@ -116,7 +145,7 @@ TradeJournal::TradeJournal(const fs::path& dir, const std::string& config_hash, 
         // Killed before the header was whole: nothing was recorded.
         fs::remove(partial_, ec);
       } else {
-        check_header(partial_, s, header);
+        same_config(partial_, s);
         done_ = s.records;
         if (done_ > points) throw input_error(fmt::format("resume: '{}' holds {} records, more than the {} points", partial_.string(), done_, points));
         dropped_ = s.dropped;
@@ -127,7 +156,7 @@ TradeJournal::TradeJournal(const fs::path& dir, const std::string& config_hash, 
       }
     } else if (fs::exists(final_, ec)) {
       const Scan s = scan(final_);
-      check_header(final_, s, header);
+      if (s.dropped > 0 || s.records != points) check_header(final_, s, header);
       if (s.dropped > 0) {
         throw input_error(fmt::format("resume: '{}' is damaged ({}); rerun with `force`", final_.string(),
                                                 s.drop_reason));
@@ -135,6 +164,7 @@ TradeJournal::TradeJournal(const fs::path& dir, const std::string& config_hash, 
       if (s.records != points) {
         throw input_error(fmt::format("resume: '{}' holds {} of {} points; rerun with `force`", final_.string(), s.records, points));
       }
+      same_config(final_, s);
       done_ = points;
       complete_ = true;
       return;

@@ -6,12 +6,12 @@
 #include <limits>
 #include <map>
 #include <stdexcept>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
 
+#include "sailcone/internal/parallel_for.hpp"
 #include "sailcone/output/io_error.hpp"
 #include "sailcone/output/json_output.hpp"
 #include "sailcone/output/record_seal.hpp"
@@ -361,7 +361,7 @@ std::vector<trade::PointDigest> digests_from_file(const std::filesystem::path& r
   std::ifstream in(records, std::ios::binary);
   if (!in) throw io_error(fmt::format("cannot read '{}'", records.string()));
   std::vector<trade::PointDigest> out(count);
-  const unsigned t = std::max(1u, std::min<unsigned>(threads ? threads : std::thread::hardware_concurrency(), 64));
+  const unsigned t = std::min(internal::resolve_threads(threads, count), 64u);
   // A batch of lines at a time, digested in parallel: memory does not grow with the file.
   constexpr std::size_t batch = 8192;
   std::vector<std::string> lines;
@@ -373,21 +373,7 @@ std::vector<trade::PointDigest> digests_from_file(const std::filesystem::path& r
     lines.clear();
     while (lines.size() < batch && done + lines.size() < count && std::getline(in, line)) lines.push_back(std::move(line));
     if (lines.empty()) break;
-    std::vector<std::thread> pool;
-    std::vector<std::exception_ptr> errors(t);
-    for (unsigned w = 0; w < t; ++w) {
-      pool.emplace_back([&, w] {
-        try {
-          for (std::size_t i = w; i < lines.size(); i += t) out[done + i] = digest_of_line(lines[i]);
-        } catch (...) {
-          errors[w] = std::current_exception();
-        }
-      });
-    }
-    for (auto& th : pool) th.join();
-    for (const auto& e : errors) {
-      if (e) std::rethrow_exception(e);
-    }
+    internal::parallel_for(lines.size(), t, [&](std::size_t i) { out[done + i] = digest_of_line(lines[i]); });
     done += lines.size();
   }
   if (done != count) throw io_error(fmt::format("'{}' holds {} records, expected {}", records.string(), done, count));

@@ -1,5 +1,6 @@
 #include "sailcone/sim/monte_carlo.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/internal/parallel_for.hpp"
 
 #include <atomic>
 #include <cmath>
@@ -54,64 +55,40 @@ MonteCarloResult run_monte_carlo(const Plant& base, double base_beta, double bas
     r.imperfections.misalign_tilt = draw(spec.misalign_tilt, base.imperfections.misalign_tilt, rng);
     r.imperfections.sun_offset = std::abs(draw(spec.sun_offset, base.imperfections.sun_offset, rng));
   }
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, spec.runs)));
+  threads = internal::resolve_threads(threads, spec.runs);
   out.threads = threads;
-  std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
   std::atomic<long> calls{0};
   std::mutex progress_mutex;
-  std::atomic<bool> stop{false};
   const std::thread::id caller = std::this_thread::get_id();
-  auto work = [&] {
-    for (;;) {
-      if (stop) return;
-      const std::size_t i = next.fetch_add(1);
-      if (i >= spec.runs) return;
-      MonteCarloRun& r = out.runs[i];
-      Plant p = base;
-      p.imperfections = r.imperfections;
-      const Trajectory tr = [&] {
-        // Which run failed is half the message: its draws are in the inputs of that index.
-        try {
-          return simulate(p, initial_state(p, r.initial_beta, r.initial_phi, w_bl, omega_n), integration);
-        } catch (const std::invalid_argument& e) {
-          throw input_error(fmt::format("monte_carlo run {}: {}", i, e.what()));
-        } catch (const std::runtime_error& e) {
-          throw analysis_error(fmt::format("monte_carlo run {}: {}", i, e.what()));
-        }
-      }();
-      r.metrics = run_metrics(p, tr, metrics);
-      const Eigen::Vector3d& n = tr.samples.back().snapshot.n_L;
-      r.final_error = std::atan2(n.cross(metrics.reference_L).norm(), n.dot(metrics.reference_L));
-      r.reached_target = r.final_error <= spec.target_tolerance;
-      calls += tr.rhs_calls;
-      const std::size_t d = ++done;
-      if (progress) {
-        const std::lock_guard<std::mutex> lock(progress_mutex);
-        progress(d, spec.runs);
+  internal::parallel_for(spec.runs, threads, [&](std::size_t i) {
+    MonteCarloRun& r = out.runs[i];
+    Plant p = base;
+    p.imperfections = r.imperfections;
+    const Trajectory tr = [&] {
+      // Which run failed is half the message: its draws are in the inputs of that index.
+      try {
+        return simulate(p, initial_state(p, r.initial_beta, r.initial_phi, w_bl, omega_n), integration);
+      } catch (const std::invalid_argument& e) {
+        throw input_error(fmt::format("monte_carlo run {}: {}", i, e.what()));
+      } catch (const std::runtime_error& e) {
+        throw analysis_error(fmt::format("monte_carlo run {}: {}", i, e.what()));
       }
-      // Only the calling thread asks: a hook may need that thread (Python's signal check does).
-      if (cancel && std::this_thread::get_id() == caller && cancel()) stop = true;
+    }();
+    r.metrics = run_metrics(p, tr, metrics);
+    const Eigen::Vector3d& n = tr.samples.back().snapshot.n_L;
+    r.final_error = std::atan2(n.cross(metrics.reference_L).norm(), n.dot(metrics.reference_L));
+    r.reached_target = r.final_error <= spec.target_tolerance;
+    calls += tr.rhs_calls;
+    const std::size_t d = ++done;
+    if (progress) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      progress(d, spec.runs);
     }
-  };
-  std::exception_ptr failure;  // the first run that threw; carried to the caller's thread
-  std::mutex failure_mutex;
-  auto worker = [&] {
-    try {
-      work();
-    } catch (...) {
-      const std::lock_guard<std::mutex> lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
-      stop = true;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-  if (stop) throw monte_carlo_cancelled();
+    // Only the calling thread asks: a hook may need that thread (Python's signal check does).
+    // The throw cancels the runs not yet started; the loop rethrows it here.
+    if (cancel && std::this_thread::get_id() == caller && cancel()) throw monte_carlo_cancelled();
+  });
   std::size_t reached = 0;
   for (const auto& r : out.runs) reached += r.reached_target ? 1 : 0;
   out.share_reached = spec.runs ? static_cast<double>(reached) / static_cast<double>(spec.runs) : 0.0;

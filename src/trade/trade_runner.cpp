@@ -1,79 +1,19 @@
 #include "sailcone/trade/trade_runner.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <exception>
 #include <map>
-#include <mutex>
+#include <string>
 #include <thread>
-#include <vector>
+#include <utility>
+
+#include <oneapi/tbb/info.h>
+#include <oneapi/tbb/parallel_pipeline.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include "sailcone/internal/parallel_for.hpp"
 
 namespace sailcone::trade {
-
-namespace {
-
-/// Finished chunks waiting to be emitted, keyed by chunk number.
-class ChunkBoard {
- public:
-  void post(std::size_t chunk, std::string text) {
-    {
-      const std::lock_guard lock(m_);
-      done_.emplace(chunk, std::move(text));
-    }
-    cv_.notify_all();
-  }
-  /// Waits up to `timeout` for `chunk`.
-  std::optional<std::string> take(std::size_t chunk, std::chrono::milliseconds timeout) {
-    std::unique_lock lock(m_);
-    cv_.wait_for(lock, timeout, [&] { return done_.count(chunk) > 0 || failed_; });
-    const auto it = done_.find(chunk);
-    if (it == done_.end()) return std::nullopt;
-    std::string t = std::move(it->second);
-    done_.erase(it);
-    cv_.notify_all();
-    return t;
-  }
-  /// Workers stay at most `window` chunks ahead of the emitted frontier (bounded memory).
-  void wait_room(std::size_t chunk, std::size_t window) {
-    std::unique_lock lock(m_);
-    cv_.wait(lock, [&] { return chunk < frontier_ + window || failed_; });
-  }
-  void advance(std::size_t frontier) {
-    {
-      const std::lock_guard lock(m_);
-      frontier_ = frontier;
-    }
-    cv_.notify_all();
-  }
-  void fail(std::exception_ptr e) {
-    {
-      const std::lock_guard lock(m_);
-      if (!error_) error_ = e;
-      failed_ = true;
-    }
-    cv_.notify_all();
-  }
-  void rethrow() {
-    const std::lock_guard lock(m_);
-    if (error_) std::rethrow_exception(error_);
-  }
-  [[nodiscard]] bool failed() {
-    const std::lock_guard lock(m_);
-    return failed_;
-  }
-
- private:
-  std::mutex m_;
-  std::condition_variable cv_;
-  std::map<std::size_t, std::string> done_;
-  std::size_t frontier_ = 0;
-  bool failed_ = false;
-  std::exception_ptr error_;
-};
-
-}  // namespace
 
 std::size_t run_trade(const TradeSpec& spec, const RunOptions& options, const Formatter& format, const Sink& sink,
                       Transport* transport, const Progress& progress) {
@@ -86,74 +26,73 @@ std::size_t run_trade(const TradeSpec& spec, const RunOptions& options, const Fo
   const bool root = rank == 0;
   // This rank's chunks: rank, rank + K, rank + 2K, ...
   const std::size_t mine = chunks > rank ? (chunks - rank + ranks - 1) / ranks : 0;
-  unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, mine)));
-  const std::size_t window = 8 * static_cast<std::size_t>(threads) * ranks;
-
-  ChunkBoard board;
-  std::atomic<std::size_t> next_local{0};
+  const unsigned threads = std::min(internal::resolve_threads(options.threads, mine),
+                                    static_cast<unsigned>(std::max(1, tbb::info::default_concurrency())));
   auto chunk_range = [&](std::size_t c) {
     const std::size_t lo = first + c * per;
     return std::pair{lo, std::min(total, lo + per)};
   };
-  auto worker = [&] {
-    try {
-      for (;;) {
-        const std::size_t j = next_local.fetch_add(1);
-        if (j >= mine || board.failed()) return;
-        const std::size_t c = rank + j * ranks;
-        board.wait_room(root ? c : j, root ? window : 8 * static_cast<std::size_t>(threads));
-        const auto [lo, hi] = chunk_range(c);
-        std::string text;
-        for (std::size_t i = lo; i < hi; ++i) text += format(evaluate_design_point(spec, i));
-        board.post(c, std::move(text));
+
+  // The root emits every chunk in order: its own as the pipeline finishes them, the other
+  // ranks' as they arrive (held here until their turn).
+  std::map<std::size_t, std::string> arrived;
+  std::size_t emitted = 0;
+  auto emit = [&](std::size_t c, const std::string& text) {
+    const auto [lo, hi] = chunk_range(c);
+    sink(lo, hi, text);
+    emitted = c + 1;
+    if (progress) progress(hi - first, total - first);
+  };
+  auto emit_others_before = [&](std::size_t end) {
+    while (emitted < end) {
+      while (auto m = transport->poll()) arrived.emplace(m->first, std::move(m->second));
+      const auto it = arrived.find(emitted);
+      if (it == arrived.end()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        continue;
       }
-    } catch (...) {
-      board.fail(std::current_exception());
+      const std::string text = std::move(it->second);
+      arrived.erase(it);
+      emit(emitted, text);
     }
   };
-  std::vector<std::thread> pool;
-  pool.reserve(threads);
-  for (unsigned t = 0; t < threads && mine > 0; ++t) pool.emplace_back(worker);
 
-  try {
-    if (root) {
-      for (std::size_t c = 0; c < chunks; ++c) {
-        std::optional<std::string> text;
-        while (!text) {
-          board.rethrow();
-          if (transport && c % ranks != 0) {
-            // Another rank's chunk: drain the transport into the board until it is there.
-            while (auto m = transport->poll()) board.post(m->first, std::move(m->second));
-            text = board.take(c, std::chrono::milliseconds(1));
-          } else {
-            text = board.take(c, std::chrono::milliseconds(50));
-          }
-        }
-        const auto [lo, hi] = chunk_range(c);
-        sink(lo, hi, *text);
-        board.advance(c + 1);
-        if (progress) progress(hi - first, total - first);
-      }
-    } else {
-      for (std::size_t j = 0; j < mine; ++j) {
-        const std::size_t c = rank + j * ranks;
-        std::optional<std::string> text;
-        while (!text) {
-          board.rethrow();
-          text = board.take(c, std::chrono::milliseconds(50));
-        }
-        transport->send(c, *text);
-        board.advance(j + 1);
-      }
-    }
-  } catch (...) {
-    board.fail(std::current_exception());
-    for (std::thread& t : pool) t.join();
-    throw;
+  // Read chunk numbers in order, evaluate them in parallel, write them in order: at most
+  // 8 chunks per thread are in flight, so memory does not grow with the study.
+  std::size_t next = 0;
+  if (mine > 0) {
+    tbb::task_arena arena(static_cast<int>(threads));
+    arena.execute([&] {
+      tbb::parallel_pipeline(
+          8 * static_cast<std::size_t>(threads),
+          tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
+                                              [&](tbb::flow_control& fc) -> std::size_t {
+                                                if (next >= mine) {
+                                                  fc.stop();
+                                                  return 0;
+                                                }
+                                                return rank + (next++) * ranks;
+                                              }) &
+              tbb::make_filter<std::size_t, std::pair<std::size_t, std::string>>(
+                  tbb::filter_mode::parallel,
+                  [&](std::size_t c) {
+                    const auto [lo, hi] = chunk_range(c);
+                    std::string text;
+                    for (std::size_t i = lo; i < hi; ++i) text += format(evaluate_design_point(spec, i));
+                    return std::pair{c, std::move(text)};
+                  }) &
+              tbb::make_filter<std::pair<std::size_t, std::string>, void>(
+                  tbb::filter_mode::serial_in_order, [&](const std::pair<std::size_t, std::string>& chunk) {
+                    if (!root) {
+                      transport->send(chunk.first, chunk.second);
+                      return;
+                    }
+                    if (transport) emit_others_before(chunk.first);
+                    emit(chunk.first, chunk.second);
+                  }));
+    });
   }
-  for (std::thread& t : pool) t.join();
-  board.rethrow();
+  if (root && transport) emit_others_before(chunks);
   std::size_t evaluated = 0;
   for (std::size_t j = 0; j < mine; ++j) {
     const auto [lo, hi] = chunk_range(rank + j * ranks);

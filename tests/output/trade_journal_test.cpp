@@ -1,6 +1,7 @@
 // Trade journal (output/trade_journal): fresh start, refusal to overwrite, resume after a torn
 // line, refusal of a changed config, completion by rename; resume verifies every record (its
-// checksum and its place in the sequence) and recomputes from the first that fails.
+// checksum and its place in the sequence) and recomputes from the first that fails; a journal
+// of format version 1 (FNV seals) of the same config is read with its own seals and upgraded.
 #include "sailcone/output/trade_journal.hpp"
 
 #include <unistd.h>
@@ -38,6 +39,56 @@ fs::path partial_with(const std::string& name, const std::string& body, std::siz
 }
 
 
+
+/// A journal of format version 1 (FNV seals, the FNV config hash "old") as a killed study left it.
+fs::path version1_partial(const std::string& name, std::size_t records, std::size_t points) {
+  const fs::path d = fresh(name);
+  std::ofstream out(d / "points.jsonl.partial", std::ios::binary);
+  out << TradeJournal::header_line("old", points, 1) << "\n";
+  for (std::size_t i = 0; i < records; ++i) out << seal_record("{\"index\":" + std::to_string(i) + "}\n", 1);
+  return d;
+}
+
+TEST(TradeJournal, AVersion1JournalOfTheSameConfigIsReadAndRewrittenAsVersion2) {
+  const fs::path d = version1_partial("v1", 3, 5);
+  {
+    TradeJournal j(d, "abc", 5, true, false, "old");
+    EXPECT_EQ(j.done(), 3u);
+    EXPECT_EQ(j.dropped(), 0u);
+    j.append(recs(3, 5));
+    j.finish();
+  }
+  // The whole file is version 2 now: its header and every seal, the old records included.
+  EXPECT_EQ(slurp(d / "points.jsonl"), TradeJournal::header_line("abc", 5) + "\n" + recs(0, 5));
+  fs::remove_all(d);
+}
+
+TEST(TradeJournal, AVersion1JournalIsVerifiedWithItsOwnSeals) {
+  // An edited version 1 record is dropped as an edited version 2 record is.
+  const fs::path d = version1_partial("v1edit", 4, 6);
+  std::string text = slurp(d / "points.jsonl.partial");
+  text.replace(text.find("{\"index\":2"), 10, "{\"index\":7");
+  std::ofstream(d / "points.jsonl.partial", std::ios::binary) << text;
+  TradeJournal j(d, "abc", 6, true, false, "old");
+  EXPECT_EQ(j.done(), 2u);
+  EXPECT_EQ(j.drop_reason(), "record 2: checksum does not match its content");
+  fs::remove_all(d);
+}
+
+TEST(TradeJournal, AVersion1JournalOfAnotherConfigIsRefused) {
+  const fs::path d = version1_partial("v1other", 2, 6);
+  EXPECT_THROW(TradeJournal(d, "abc", 6, true, false, "different"), std::invalid_argument);
+  EXPECT_THROW(TradeJournal(d, "abc", 6, true, false), std::invalid_argument);  // no version 1 hash given
+  fs::remove_all(d);
+}
+
+TEST(TradeJournal, TheTwoSealVersionsDiffer) {
+  const std::string line = "{\"index\":0,\"x\":1.5}";
+  EXPECT_NE(seal_record(line, 1), seal_record(line, 2));
+  EXPECT_FALSE(seal_error(seal_record(line, 1), 1).has_value());
+  EXPECT_TRUE(seal_error(seal_record(line, 1), 2).has_value());
+  EXPECT_EQ(unsealed(seal_record(line)), line);
+}
 
 TEST(TradeJournal, ResumeDropsATornLineAndContinues) {
   const fs::path d = fresh("torn");

@@ -1,7 +1,7 @@
 // sailcone — the JSON Lines file of a trade study, written so that a run killed at any moment
 // loses nothing it reported and can be resumed. Records stream to DIR/points.jsonl.partial
 // (one write per chunk, appended in index order); its first line is a header carrying the
-// config hash. On completion the file is synced and renamed to DIR/points.jsonl, so that
+// config hash and the format version (2: XXH3 seals; 1, read and upgraded: FNV). On completion the file is synced and renamed to DIR/points.jsonl, so that
 // name only ever holds a whole study. Resume checks the header against the config (a
 // changed config is refused) and every record: each must be whole, carry a matching
 // checksum (output/record_seal) and continue the index sequence. It keeps the records up to
@@ -18,9 +18,11 @@ class TradeJournal {
  public:
   /// Opens the journal in `dir` for a study of `points` points with `config_hash`.
   /// Fresh start: refuses (std::invalid_argument) existing files unless `force`. Resume:
-  /// continues DIR/points.jsonl.partial, or finds DIR/points.jsonl already complete.
+  /// continues DIR/points.jsonl.partial, or finds DIR/points.jsonl already complete. A journal
+  /// of format version 1 whose header carries `config_hash_v1` (this config's FNV-1a hash) is
+  /// read with version 1's seals and rewritten as version 2 before the study goes on.
   TradeJournal(const std::filesystem::path& dir, const std::string& config_hash, std::size_t points, bool resume,
-               bool force);
+               bool force, const std::string& config_hash_v1 = {});
   TradeJournal(const TradeJournal&) = delete;
   TradeJournal& operator=(const TradeJournal&) = delete;
   ~TradeJournal();
@@ -36,7 +38,7 @@ class TradeJournal {
   /// Syncs and renames to points.jsonl; returns its path.
   std::filesystem::path finish();
 
-  [[nodiscard]] static std::string header_line(const std::string& config_hash, std::size_t points);
+  [[nodiscard]] static std::string header_line(const std::string& config_hash, std::size_t points, int version = 2);
 
  private:
   std::filesystem::path partial_;

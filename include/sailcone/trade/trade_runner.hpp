@@ -1,10 +1,10 @@
 // sailcone — running a trade study's design points on all cores, and across processes.
 // The points are cut into chunks of consecutive indices; chunk c belongs to process
-// (rank) c mod K. Within a process, worker threads take the next chunk from an atomic
-// counter: the points are independent and similar in cost, so a shared counter balances
-// the load as well as work stealing would, with no dependency beyond std::thread. Each
-// chunk is formatted by the worker that computed it; the root emits chunks strictly in
-// index order, so the output is the same bytes whatever the thread or process count.
+// (rank) c mod K. Within a process the chunks go through a oneTBB pipeline: read in order,
+// evaluated and formatted in parallel (by the thread that computed them), written in order
+// (serial_in_order), at most 8 chunks per thread in flight; the root emits every chunk,
+// its own and the other ranks', strictly in index order, so the output is the same bytes
+// whatever the thread or process count.
 // A Transport carries chunks from the other ranks to the root (trade/mpi_transport).
 #pragma once
 
