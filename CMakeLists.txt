@@ -156,16 +156,16 @@ add_library(sailcone
   src/periodic/periodic_orbit.cpp
   src/periodic/perturbation_continuation.cpp
   src/periodic/rhs_budget.cpp
-  src/output/atomic_file.cpp
+  src/internal/atomic_file.cpp
   src/output/control_json.cpp
-  src/output/directory_lock.cpp
+  src/internal/directory_lock.cpp
   src/output/json_output.cpp
   src/output/manifest.cpp
-  src/output/record_seal.cpp
-  src/output/sha256.cpp
+  src/internal/record_seal.cpp
+  src/internal/sha256.cpp
   src/output/simulation_output.cpp
   src/output/text_report.cpp
-  src/output/trade_journal.cpp
+  src/internal/trade_journal.cpp
   src/output/trade_output.cpp
   src/output/trade_points_csv.cpp
   src/output/html_report.cpp
@@ -201,9 +201,9 @@ add_library(sailcone
   src/trade/torque_profile.cpp
   src/trade/trade_summary.cpp
   src/trade/trade_runner.cpp
-  src/hash.cpp
+  src/internal/hash.cpp
   src/internal/parallel_for.cpp
-  src/utf8.cpp
+  src/internal/utf8.cpp
   src/version.cpp
   ${embedded_default}
   ${embedded_style}
@@ -300,7 +300,10 @@ install(TARGETS sailcone EXPORT sailcone_targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS sailcone_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/sailcone DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "cli" EXCLUDE)
+# The façade and the types it returns; the plumbing (internal/), the MPI transport of the trade
+# runner and the command line (cli/) are the library's own and are not installed.
+install(DIRECTORY include/sailcone DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "cli" EXCLUDE PATTERN "internal" EXCLUDE
+        PATTERN "mpi_transport.hpp" EXCLUDE)
 install(FILES plots/style.gp DESTINATION ${CMAKE_INSTALL_DATADIR}/sailcone/plots)
 install(EXPORT sailcone_targets NAMESPACE sailcone:: FILE sailcone-targets.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sailcone)

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "sailcone/cli/app.hpp"
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 
 int main(int argc, char** argv) {
   sailcone::output::remove_temporaries_on_signals();

@@ -4,6 +4,7 @@
 // robust gain over a 7-key physical box (c.p.-c.m. offset, f_s, C_D, both masses, area, solar
 // activity through NRLMSISE-00) <= 1 s, the box's parsing (its density table) included.
 #include <benchmark/benchmark.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/control/min_gain.hpp"
 #include "sailcone/control/robust_gain.hpp"

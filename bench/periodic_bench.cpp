@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/config/simulation_document.hpp"
 #include "sailcone/api/continuation.hpp"

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/cli/app.hpp"
 #include "sailcone/config/case_config.hpp"

@@ -28,7 +28,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/cli/app.hpp"
-#include "sailcone/output/sha256.hpp"
+#include "sailcone/internal/sha256.hpp"
 
 namespace {
 

@@ -26,7 +26,7 @@
 
 #include "sailcone/jobs/trade_study.hpp"
 #include "sailcone/config/trade_config.hpp"
-#include "sailcone/output/record_seal.hpp"
+#include "sailcone/internal/record_seal.hpp"
 
 namespace {
 

@@ -12,10 +12,11 @@ add_executable(sailcone_tests
   cli/parse_test.cpp
   cli/option_types_test.cpp
   cli/translate_fields_test.cpp
-  hash_test.cpp
+  internal/hash_test.cpp
   internal/parallel_for_test.cpp
-  utf8_test.cpp
+  internal/utf8_test.cpp
   exceptions_test.cpp
+  architecture_test.cpp
   support/paper_reference.cpp
   model/coefficients_test.cpp
   model/derived_test.cpp
@@ -74,9 +75,9 @@ add_executable(sailcone_tests
   config/equilibrium_id_test.cpp
   config/json_reader_test.cpp
   config/simulation_document_test.cpp
-  output/atomic_file_test.cpp
-  output/directory_lock_test.cpp
-  output/sha256_test.cpp
+  internal/atomic_file_test.cpp
+  internal/directory_lock_test.cpp
+  internal/sha256_test.cpp
   output/manifest_test.cpp
   config/uncertainty_config_test.cpp
   config/physical_uncertainty_test.cpp
@@ -115,7 +116,7 @@ add_executable(sailcone_tests
   trade/torque_profile_test.cpp
   trade/trade_runner_test.cpp
   config/trade_config_test.cpp
-  output/trade_journal_test.cpp
+  internal/trade_journal_test.cpp
   cli/trade_cli_test.cpp
 )
 target_include_directories(sailcone_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/config/case_config.hpp"
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/periodic/rhs_budget.hpp"
 
 namespace sailcone {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/output/io_error.hpp"

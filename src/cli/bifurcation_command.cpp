@@ -9,7 +9,7 @@
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/parse.hpp"
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/bifurcation_table.hpp"
 #include "sailcone/output/manifest.hpp"
 #include "sailcone/output/json_output.hpp"

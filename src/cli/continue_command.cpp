@@ -14,7 +14,7 @@
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/config/simulation_document.hpp"
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/continuation_output.hpp"
 #include "sailcone/plot/periodic_plot.hpp"
 #include "sailcone/exceptions.hpp"

@@ -10,7 +10,7 @@
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/output_set.hpp"
 #include "sailcone/cli/parse.hpp"
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/json_output.hpp"
 #include "sailcone/output/text_report.hpp"
 #include "sailcone/plot/sphere_plot.hpp"

@@ -8,7 +8,7 @@
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/config/templates.hpp"
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {

@@ -13,7 +13,7 @@
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/output_set.hpp"
 #include "sailcone/cli/parse.hpp"
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/linear_output.hpp"
 #include "sailcone/output/mat_file.hpp"
 #include "sailcone/periodic/forced_system.hpp"

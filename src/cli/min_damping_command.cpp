@@ -16,7 +16,7 @@
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/config/simulation_document.hpp"
 #include "sailcone/constants.hpp"
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/min_damping_output.hpp"
 #include "sailcone/plot/min_damping_plot.hpp"
 #include "sailcone/exceptions.hpp"

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/api/min_gain_analysis.hpp"
 #include "sailcone/cli/command.hpp"
@@ -18,7 +19,7 @@
 #include "sailcone/config/uncertainty_config.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/control/potential_control.hpp"
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/control_json.hpp"
 #include "sailcone/plot/min_gain_plot.hpp"
 #include "sailcone/exceptions.hpp"

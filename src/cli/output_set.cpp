@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/manifest.hpp"
 
 namespace sailcone::cli {

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/api/periodic_analysis.hpp"
 #include "sailcone/cli/command.hpp"
@@ -14,7 +15,7 @@
 #include "sailcone/cli/parse.hpp"
 #include "sailcone/cli/periodic_set.hpp"
 #include "sailcone/api/simulation_run.hpp"
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/periodic_output.hpp"
 
 namespace sailcone::cli {

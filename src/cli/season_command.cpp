@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/api/season_analysis.hpp"
 #include "sailcone/api/simulation_run.hpp"
@@ -18,7 +19,7 @@
 #include "sailcone/constants.hpp"
 #include "sailcone/model/calendar.hpp"
 #include "sailcone/model/solar_ephemeris.hpp"
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/season_output.hpp"
 #include "sailcone/plot/season_plot.hpp"
 #include "sailcone/exceptions.hpp"

@@ -11,7 +11,7 @@
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/parse.hpp"
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/manifest.hpp"
 #include "sailcone/output/simulation_output.hpp"
 #include "sailcone/plot/monte_carlo_plot.hpp"

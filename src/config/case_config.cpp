@@ -12,13 +12,14 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/constants.hpp"
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/model/calendar.hpp"
 #include "sailcone/model/orbit_precession.hpp"
 #include "sailcone/model/solar_ephemeris.hpp"
-#include "sailcone/utf8.hpp"
+#include "sailcone/internal/utf8.hpp"
 #include "sailcone/exceptions.hpp"
 
 namespace sailcone::config {

@@ -1,6 +1,6 @@
 #include "sailcone/config/json_reader.hpp"
 
-#include "sailcone/utf8.hpp"
+#include "sailcone/internal/utf8.hpp"
 #include "sailcone/exceptions.hpp"
 
 #include <algorithm>
@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 namespace sailcone::config {
 

@@ -12,6 +12,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/constants.hpp"
 #include "sailcone/model/mission_orbit.hpp"

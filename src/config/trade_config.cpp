@@ -1,6 +1,6 @@
 #include "sailcone/config/trade_config.hpp"
 
-#include "sailcone/hash.hpp"
+#include "sailcone/internal/hash.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/config/uncertainty_config.hpp"
 #include "sailcone/constants.hpp"

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/model/coefficients.hpp"

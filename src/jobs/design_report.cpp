@@ -22,7 +22,7 @@
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/equilibrium.hpp"
 #include "sailcone/model/cone_clock.hpp"
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/html_report.hpp"
 #include "sailcone/output/io_error.hpp"
 #include "sailcone/output/simulation_output.hpp"
@@ -212,7 +212,7 @@ void gain_section(output::HtmlReport& h, const ReportConfig& rc, const std::file
     rows.push_back({"k_min, damped eigenvalues", num(m.k_min_eigen), "N m/rad", fmt::format("numerical: every Re < 0, k_d = {} N m s/rad", num(a.damping_gain, 3))});
     rows.push_back({"target spin omega_no/omega_o", num(t.omega_n / c.coefficients.orbit_rate), "-", "Eqs. (28)-(30)"});
     h.table({"quantity", "value", "unit", "method"}, rows);
-    h.paragraph(m.agree ? "The three determinations agree to 1e-6 relative." : "The determinations disagree: see min-gain --json.");
+    h.paragraph(m.agree ? "The three determinations agree to 1e-6 relative." : "The determinations disagree: see sailcone min-gain --json.");
   } else {
     branches = control::min_gain_along_branches(c.coefficients, grid);
     h.paragraph("The config chooses no target (a simulation with potential control, or a trade target): k_min is "

@@ -9,10 +9,10 @@
 
 #include <fmt/format.h>
 
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/json_output.hpp"
 #include "sailcone/output/manifest.hpp"
-#include "sailcone/output/trade_journal.hpp"
+#include "sailcone/internal/trade_journal.hpp"
 #include "sailcone/output/trade_output.hpp"
 #include "sailcone/output/trade_points_csv.hpp"
 #include "sailcone/trade/mpi_transport.hpp"

@@ -1,6 +1,7 @@
 #include "sailcone/output/continuation_output.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/constants.hpp"
 

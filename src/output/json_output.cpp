@@ -7,13 +7,14 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
 #include "sailcone/model/calendar.hpp"
 #include "sailcone/model/derived.hpp"
 #include "sailcone/model/orbit_density.hpp"
-#include "sailcone/utf8.hpp"
+#include "sailcone/internal/utf8.hpp"
 #include "sailcone/version.hpp"
 #include "sailcone/exceptions.hpp"
 

@@ -7,11 +7,11 @@
 
 #include <fmt/format.h>
 
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/io_error.hpp"
 #include "sailcone/output/json_output.hpp"
-#include "sailcone/output/sha256.hpp"
-#include "sailcone/utf8.hpp"
+#include "sailcone/internal/sha256.hpp"
+#include "sailcone/internal/utf8.hpp"
 
 namespace sailcone::output {
 

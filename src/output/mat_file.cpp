@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 #include <matio.h>
 
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/io_error.hpp"
 
 namespace sailcone::output {

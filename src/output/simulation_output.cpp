@@ -5,6 +5,7 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/constants.hpp"
 #include "sailcone/control/potential_control.hpp"

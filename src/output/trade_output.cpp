@@ -8,13 +8,14 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/constants.hpp"
 
 #include "sailcone/internal/parallel_for.hpp"
 #include "sailcone/output/io_error.hpp"
 #include "sailcone/output/json_output.hpp"
-#include "sailcone/output/record_seal.hpp"
+#include "sailcone/internal/record_seal.hpp"
 
 namespace sailcone::output {
 

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/output/io_error.hpp"
 #include "sailcone/exceptions.hpp"

@@ -11,7 +11,7 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/equilibrium.hpp"
-#include "sailcone/utf8.hpp"
+#include "sailcone/internal/utf8.hpp"
 
 namespace sailcone::plot {
 

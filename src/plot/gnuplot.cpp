@@ -19,9 +19,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/io_error.hpp"
-#include "sailcone/utf8.hpp"
+#include "sailcone/internal/utf8.hpp"
 
 namespace sailcone::plot {
 

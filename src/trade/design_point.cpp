@@ -122,7 +122,7 @@ DesignPointResult evaluate_design_point(const TradeSpec& spec, std::size_t index
     } else {
       TargetOutcome t;
       t.error = "the closed forms of Eqs. (28)-(30) do not apply (sun_direction), so a target by type and beta "
-                "has no spin; use sailcone min-gain with --beta, --phi and --spin";
+                "has no spin; give the target's beta, phi and spin to min-gain instead";
       r.target = t;
     }
   }

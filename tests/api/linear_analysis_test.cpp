@@ -13,6 +13,7 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/config/simulation_config.hpp"
 

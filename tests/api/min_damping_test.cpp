@@ -18,6 +18,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "support/sanitizer_scale.hpp"
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/constants.hpp"

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/api/periodic_analysis.hpp"
 #include "sailcone/api/simulation_run.hpp"

@@ -7,6 +7,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/config/simulation_config.hpp"

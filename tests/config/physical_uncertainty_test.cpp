@@ -9,6 +9,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/config/uncertainty_config.hpp"

@@ -7,6 +7,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/trade/design_point.hpp"
 #include "trade/trade_fixture.hpp"

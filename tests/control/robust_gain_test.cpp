@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/constants.hpp"
 #include "sailcone/control/min_gain.hpp"

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/config/simulation_document.hpp"
 #include "sailcone/api/linear_analysis.hpp"

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"

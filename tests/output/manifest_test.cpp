@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/output/io_error.hpp"
-#include "sailcone/output/sha256.hpp"
+#include "sailcone/internal/sha256.hpp"
 #include "support/temp_dir.hpp"
 
 namespace sailcone::output {

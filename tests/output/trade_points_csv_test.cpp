@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/output/trade_output.hpp"
 #include "sailcone/trade/design_point.hpp"

@@ -14,7 +14,7 @@
 
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/api/bifurcation_curves.hpp"
-#include "sailcone/utf8.hpp"
+#include "sailcone/internal/utf8.hpp"
 
 namespace sailcone::plot {
 namespace {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/control/controlled_margins.hpp"
 #include "sailcone/equilibria/closed_form.hpp"

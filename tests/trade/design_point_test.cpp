@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/control/min_gain.hpp"
 #include "sailcone/model/solar_activity.hpp"

@@ -2,6 +2,7 @@
 #include "sailcone/trade/design_space.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/model/atmosphere.hpp"
 #include "trade/trade_fixture.hpp"

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/constants.hpp"
 #include "sailcone/config/case_config.hpp"

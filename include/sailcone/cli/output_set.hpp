@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "sailcone/cli/command.hpp"
-#include "sailcone/output/directory_lock.hpp"
+#include "sailcone/internal/directory_lock.hpp"
 
 namespace sailcone::cli {
 

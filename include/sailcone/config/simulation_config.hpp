@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/sim/metrics.hpp"

@@ -10,7 +10,7 @@
 #include <string>
 #include <utility>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/trade/design_space.hpp"

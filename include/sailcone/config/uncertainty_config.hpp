@@ -22,7 +22,7 @@
 #include <functional>
 #include <string>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "sailcone/control/robust_gain.hpp"
 #include "sailcone/model/case.hpp"

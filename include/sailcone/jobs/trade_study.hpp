@@ -14,9 +14,12 @@
 #include <vector>
 
 #include "sailcone/config/trade_config.hpp"
-#include "sailcone/output/directory_lock.hpp"
 #include "sailcone/trade/torque_profile.hpp"
 #include "sailcone/trade/trade_summary.hpp"
+
+namespace sailcone::output {
+class DirectoryLock;  // internal/directory_lock: held, never used, by the caller
+}  // namespace sailcone::output
 
 namespace sailcone::jobs {
 
@@ -47,7 +50,7 @@ struct TradeStudyResult {
   std::filesystem::path records;          ///< DIR/points.jsonl
   std::optional<trade::TorqueProfile> profile;
   std::optional<trade::TradeSummary> summary;  ///< also written to DIR/summary.json
-  /// The root's lock on DIR (output/directory_lock): whoever writes more there (the maps) does
+  /// The root's lock on DIR (internal/directory_lock): whoever writes more there (the maps) does
   /// so while the result lives.
   std::shared_ptr<output::DirectoryLock> directory_lock;
 };

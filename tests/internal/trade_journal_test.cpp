@@ -2,7 +2,7 @@
 // line, refusal of a changed config, completion by rename; resume verifies every record (its
 // checksum and its place in the sequence) and recomputes from the first that fails; a journal
 // of format version 1 (FNV seals) of the same config is read with its own seals and upgraded.
-#include "sailcone/output/trade_journal.hpp"
+#include "sailcone/internal/trade_journal.hpp"
 
 #include <unistd.h>
 
@@ -13,7 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sailcone/output/record_seal.hpp"
+#include "sailcone/internal/record_seal.hpp"
 #include "support/temp_dir.hpp"
 
 namespace sailcone::output {

@@ -1,4 +1,4 @@
-#include "sailcone/output/directory_lock.hpp"
+#include "sailcone/internal/directory_lock.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -10,7 +10,7 @@
 
 #include <fmt/format.h>
 
-#include "sailcone/output/io_error.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/exceptions.hpp"
 
 namespace sailcone::output {

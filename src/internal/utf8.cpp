@@ -1,4 +1,4 @@
-#include "sailcone/utf8.hpp"
+#include "sailcone/internal/utf8.hpp"
 
 #include <cstddef>
 #include <cstdint>

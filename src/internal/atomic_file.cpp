@@ -1,4 +1,4 @@
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 
 #include <atomic>
 #include <cerrno>
@@ -19,7 +19,7 @@
 
 #include <fmt/format.h>
 
-#include "sailcone/output/io_error.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/exceptions.hpp"
 
 namespace sailcone::output {

@@ -3,7 +3,7 @@
 // target on commit, so a run killed midway leaves the old file or none, never a part.
 #pragma once
 
-#include "sailcone/output/directory_lock.hpp"
+#include "sailcone/internal/directory_lock.hpp"
 
 #include <filesystem>
 #include <csignal>

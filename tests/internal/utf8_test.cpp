@@ -1,6 +1,6 @@
 // Text from the operating system made fit for JSON (issue 13 item 13: a file name with a
 // 0xFF byte made three commands fail after writing).
-#include "sailcone/utf8.hpp"
+#include "sailcone/internal/utf8.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sailcone/output/sha256.hpp"
+#include "sailcone/internal/sha256.hpp"
 
 #include <array>
 #include <fstream>
@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <openssl/evp.h>
 
-#include "sailcone/output/io_error.hpp"
+#include "sailcone/exceptions.hpp"
 
 namespace sailcone::output {
 

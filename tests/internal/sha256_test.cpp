@@ -1,5 +1,5 @@
 // SHA-256 against the FIPS 180-4 examples (NIST CSRC "SHA256.pdf" and the long-message test).
-#include "sailcone/output/sha256.hpp"
+#include "sailcone/internal/sha256.hpp"
 
 #include <fstream>
 #include <string>

@@ -1,4 +1,4 @@
-#include "sailcone/output/record_seal.hpp"
+#include "sailcone/internal/record_seal.hpp"
 
 #include <bit>
 #include <cstdint>
@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "sailcone/hash.hpp"
+#include "sailcone/internal/hash.hpp"
 
 namespace sailcone::output {
 

@@ -1,6 +1,6 @@
 // One writer per output directory: a second lock on the same directory is refused with a
 // message naming the field and the directory, and is granted again once the first is gone.
-#include "sailcone/output/directory_lock.hpp"
+#include "sailcone/internal/directory_lock.hpp"
 
 #include <stdexcept>
 #include <string>

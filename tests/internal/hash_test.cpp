@@ -1,6 +1,6 @@
 // FNV-1a 64 against the published test vectors (Fowler, Noll, Vo: fnv_test.c); XXH3-64 against
 // the empty-input value of xxHash's own sanity check, and its sensitivity to every byte.
-#include "sailcone/hash.hpp"
+#include "sailcone/internal/hash.hpp"
 
 #include <string>
 

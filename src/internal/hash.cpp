@@ -1,4 +1,4 @@
-#include "sailcone/hash.hpp"
+#include "sailcone/internal/hash.hpp"
 
 #include <xxhash.h>
 

@@ -1,5 +1,5 @@
 // Outputs appear whole or not at all (written to a temporary name, then renamed).
-#include "sailcone/output/atomic_file.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 
 #include <filesystem>
 #include <fstream>

@@ -1,4 +1,4 @@
-#include "sailcone/output/trade_journal.hpp"
+#include "sailcone/internal/trade_journal.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -13,9 +13,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "sailcone/output/atomic_file.hpp"
-#include "sailcone/output/io_error.hpp"
-#include "sailcone/output/record_seal.hpp"
+#include "sailcone/internal/atomic_file.hpp"
+#include "sailcone/exceptions.hpp"
+#include "sailcone/internal/record_seal.hpp"
 #include "sailcone/exceptions.hpp"
 
 namespace sailcone::output {
