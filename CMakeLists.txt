@@ -111,6 +111,7 @@ add_library(sailcone
   src/config/json_reader.cpp
   src/config/simulation_config.cpp
   src/config/simulation_document.cpp
+  src/config/solar_activity_file.cpp
   src/config/trade_config.cpp
   src/config/uncertainty_config.cpp
   src/config/templates.cpp
@@ -123,6 +124,7 @@ add_library(sailcone
   src/equilibria/equilibrium.cpp
   src/equilibria/stability.cpp
   src/model/atmosphere.cpp
+  src/model/cone_clock.cpp
   src/model/nrlmsise00.cpp
   src/model/nrlmsise00_coefficients.cpp
   src/model/solar_activity.cpp

@@ -75,6 +75,7 @@ add_executable(sailcone_tests
   config/equilibrium_id_test.cpp
   config/json_reader_test.cpp
   config/simulation_document_test.cpp
+  config/solar_activity_file_test.cpp
   internal/atomic_file_test.cpp
   internal/directory_lock_test.cpp
   internal/sha256_test.cpp

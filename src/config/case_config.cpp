@@ -16,6 +16,7 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/config/json_reader.hpp"
+#include "sailcone/config/solar_activity_file.hpp"
 #include "sailcone/model/calendar.hpp"
 #include "sailcone/model/orbit_precession.hpp"
 #include "sailcone/model/solar_ephemeris.hpp"
@@ -192,7 +193,7 @@ std::shared_ptr<const model::SolarActivitySpec> parse_solar_activity(const json&
       std::filesystem::path file(name);
       const std::filesystem::path base = std::filesystem::path(origin).parent_path();
       if (file.is_relative() && !base.empty() && std::filesystem::is_regular_file(origin)) file = base / file;
-      s.profile = model::load_solar_activity_profile(file.string(), key_path(path, "profile"));
+      s.profile = load_solar_activity_profile(file.string(), key_path(path, "profile"));
     }
   }
   return std::make_shared<const model::SolarActivitySpec>(std::move(s));

@@ -83,10 +83,7 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
         m(r, c) = v.get<double>();
       }
     }
-    if ((m - m.transpose()).norm() > 1e-12 * m.norm()) fail("simulation.inertia_tensor", "must be symmetric");
-    const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m).eigenvalues();
-    if (!(ev.minCoeff() > 0.0)) fail("simulation.inertia_tensor", fmt::format("must be positive definite, got eigenvalues {}, {}, {}", ev[0], ev[1], ev[2]));
-    if (ev[2] > ev[0] + ev[1] + 1e-12 * ev[2]) fail("simulation.inertia_tensor", "breaks the triangle inequality of a rigid body");
+    sim::check_inertia(m, "simulation.inertia_tensor");
     p.inertia_C = m;
   }
 
@@ -105,15 +102,7 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
     const double op = angle(*of, "simulation.initial.offset_from", "phi", -2 * constants::pi, 2 * constants::pi).value_or(0.0);
     const double off = sim_number(ini, "simulation.initial", "offset_deg", 0.0, 180.0, "deg").value_or(0.0) * constants::rad_per_deg;
     const double dir = sim_number(ini, "simulation.initial", "offset_direction_deg", -360.0, 360.0, "deg").value_or(0.0) * constants::rad_per_deg;
-    const Eigen::Vector3d n0 = model::normal_from_angles(*ob, op);
-    Eigen::Vector3d e_beta(std::cos(*ob) * -std::sin(op), std::cos(*ob) * std::cos(op), -std::sin(*ob));
-    Eigen::Vector3d e_phi = n0.cross(e_beta);
-    if (std::sin(*ob) < 1e-12) {  // on the pole the clock angle picks the direction
-      e_beta = Eigen::Vector3d(-std::sin(op), std::cos(op), 0.0) * (std::cos(*ob) > 0 ? 1.0 : -1.0);
-      e_phi = n0.cross(e_beta);
-    }
-    const Eigen::Vector3d d = std::cos(dir) * e_beta + std::sin(dir) * e_phi;
-    const Eigen::Vector3d n = std::cos(off) * n0 + std::sin(off) * d;
+    const Eigen::Vector3d n = model::offset_normal(*ob, op, off, dir);
     std::tie(spec.initial_beta, spec.initial_phi) = model::cone_and_clock(n);
   } else {
     const auto beta0 = angle(ini, "simulation.initial", "beta", 0.0, constants::pi);

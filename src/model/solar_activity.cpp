@@ -3,8 +3,6 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -144,14 +142,6 @@ std::shared_ptr<const SolarActivityProfile> predicted_solar_activity_profile() {
   static const auto shipped = std::make_shared<const SolarActivityProfile>(
       parse_solar_activity_profile(embedded_predicted_solar_activity(), "predicted", "predicted solar-activity table"));
   return shipped;
-}
-
-std::shared_ptr<const SolarActivityProfile> load_solar_activity_profile(const std::string& path, std::string_view key) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(key, fmt::format("cannot read the profile table \"{}\"", path));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return std::make_shared<const SolarActivityProfile>(parse_solar_activity_profile(s.str(), path, key));
 }
 
 SolarActivity solar_activity_at(const SolarActivityProfile& p, double jd, std::string_view key) {

@@ -2,7 +2,11 @@
 
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+#include <fmt/format.h>
+
 #include "sailcone/control/potential_control.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/model/potential.hpp"
 #include "sailcone/model/torques.hpp"
 
@@ -18,6 +22,18 @@ Eigen::Matrix3d lvlh_at(double u) {
   return r_la;
 }
 }  // namespace
+
+void check_inertia(const Eigen::Matrix3d& m, std::string_view key) {
+  if ((m - m.transpose()).norm() > 1e-12 * m.norm()) throw input_error(fmt::format("{}: must be symmetric", key));
+  const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m).eigenvalues();
+  if (!(ev.minCoeff() > 0.0)) {
+    throw input_error(fmt::format("{}: must be positive definite, got eigenvalues {}, {}, {}", key, ev[0], ev[1], ev[2]));
+  }
+  // The largest principal moment of a rigid body is at most the sum of the other two.
+  if (ev[2] > ev[0] + ev[1] + 1e-12 * ev[2]) {
+    throw input_error(fmt::format("{}: breaks the triangle inequality of a rigid body", key));
+  }
+}
 
 Eigen::Matrix3d axisymmetric_inertia(double i_n, double i_t) {
   return Eigen::Vector3d(i_t, i_t, i_n).asDiagonal();

@@ -4,6 +4,9 @@
 
 #include <cmath>
 
+#include <stdexcept>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "sailcone/constants.hpp"
@@ -103,6 +106,25 @@ TEST(AttitudeDynamics, InTheEarthsShadowTheSolarTorqueIsOff) {
   const periodic::ReducedState zt{n, z.omega_BL_L - n.dot(z.omega_BL_L) * n, z.omega_n};
   EXPECT_EQ(with.rate(constants::pi, with.to_vector(zt)), without.rate(constants::pi, without.to_vector(zt)));
   EXPECT_NE(with.rate(0.0, with.to_vector(zt)), without.rate(0.0, without.to_vector(zt)));
+}
+
+TEST(AttitudeDynamics, OnlyARigidBodysInertiaIsAccepted) {
+  const auto refusal = [](const Eigen::Matrix3d& m) {
+    try {
+      check_inertia(m, "simulation.inertia_tensor");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refusal(axisymmetric_inertia(11.3, 5.67)), "accepted");
+  Eigen::Matrix3d skew = axisymmetric_inertia(11.3, 5.67);
+  skew(0, 1) = 0.5;
+  EXPECT_EQ(refusal(skew), "simulation.inertia_tensor: must be symmetric");
+  EXPECT_EQ(refusal(Eigen::Vector3d(1.0, -1.0, 1.0).asDiagonal()).rfind("simulation.inertia_tensor: must be positive definite", 0), 0u);
+  // I_n = 3 > I_T + I_T = 2: no body has it (a thin plate reaches I_n = 2 I_T).
+  EXPECT_EQ(refusal(axisymmetric_inertia(3.0, 1.0)), "simulation.inertia_tensor: breaks the triangle inequality of a rigid body");
+  EXPECT_EQ(refusal(axisymmetric_inertia(2.0, 1.0)), "accepted");
 }
 
 }  // namespace

@@ -62,8 +62,7 @@ struct SolarActivityProfile {
 /// consecutive months, values in range). Errors name `key`, the line and the value.
 [[nodiscard]] SolarActivityProfile parse_solar_activity_profile(std::string_view text, std::string name,
                                                                 std::string_view key);
-[[nodiscard]] std::shared_ptr<const SolarActivityProfile> load_solar_activity_profile(const std::string& path,
-                                                                                      std::string_view key);
+// A table in a file is read by the config layer (config/solar_activity_file).
 /// The activity at Julian date `jd`, interpolated between months; outside the table throws
 /// std::invalid_argument naming `key`, the table's first and last month and the date.
 [[nodiscard]] SolarActivity solar_activity_at(const SolarActivityProfile& p, double jd, std::string_view key);

@@ -16,6 +16,8 @@
 // orbit plane, and the Earth's shadow (no solar torque in it).
 #pragma once
 
+#include <string_view>
+
 #include <array>
 
 #include <Eigen/Core>
@@ -93,6 +95,10 @@ class AttitudeDynamics {
 /// inertial spin omega_n [rad/s].
 [[nodiscard]] State initial_state(const Plant& plant, double beta, double phi,
                                   const Eigen::Vector3d& omega_BL_L, double omega_n);
+
+/// Throws input_error naming `key` unless `inertia_C` [kg m^2] is a rigid body's: symmetric,
+/// positive definite, and its principal moments obey the triangle inequality.
+void check_inertia(const Eigen::Matrix3d& inertia_C, std::string_view key);
 
 /// Inertia diag(I_T, I_T, I_n).
 [[nodiscard]] Eigen::Matrix3d axisymmetric_inertia(double inertia_normal, double inertia_transverse);
