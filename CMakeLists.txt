@@ -85,7 +85,7 @@ sailcone_embed(template_coefficients templates/coefficients.json sailcone::confi
 sailcone_embed(template_simulation templates/simulation.json sailcone::config template_simulation_text)
 sailcone_embed(template_monte_carlo templates/monte-carlo.json sailcone::config template_monte_carlo_text)
 sailcone_embed(template_trade templates/trade.json sailcone::config template_trade_text)
-sailcone_embed(embedded_solar_profile data/solar_activity/predicted_monthly.csv sailcone::model embedded_predicted_solar_activity)
+sailcone_embed(embedded_solar_profile data/solar_activity/predicted_monthly.csv sailcone::atmosphere embedded_predicted_solar_activity)
 
 # The library: every analysis, reader, writer and plot. No CLI11 here.
 add_library(sailcone
@@ -123,18 +123,20 @@ add_library(sailcone
   src/equilibria/closed_form.cpp
   src/equilibria/equilibrium.cpp
   src/equilibria/stability.cpp
-  src/model/atmosphere.cpp
+  src/atmosphere/atmosphere.cpp
+  src/astro/orbit.cpp
+  src/astro/sidereal_time.cpp
   src/model/cone_clock.cpp
-  src/model/nrlmsise00.cpp
-  src/model/nrlmsise00_coefficients.cpp
-  src/model/solar_activity.cpp
-  src/model/orbit_density.cpp
-  src/model/calendar.cpp
-  src/model/eclipse.cpp
-  src/model/orbit_precession.cpp
-  src/model/mission_orbit.cpp
+  src/atmosphere/nrlmsise00.cpp
+  src/atmosphere/nrlmsise00_coefficients.cpp
+  src/atmosphere/solar_activity.cpp
+  src/atmosphere/orbit_density.cpp
+  src/astro/calendar.cpp
+  src/astro/eclipse.cpp
+  src/astro/orbit_precession.cpp
+  src/astro/mission_orbit.cpp
   src/model/orbit_motion.cpp
-  src/model/solar_ephemeris.cpp
+  src/astro/solar_ephemeris.cpp
   src/model/case.cpp
   src/model/coefficients.cpp
   src/model/derived.cpp

@@ -4,16 +4,16 @@
 
 #include <numbers>
 
-#include "sailcone/model/nrlmsise00.hpp"
+#include "sailcone/atmosphere/nrlmsise00.hpp"
 
 namespace {
 
 void nrlmsise00_at(benchmark::State& state, double altitude) {
-  sailcone::model::Nrlmsise00Input in{172, 29000.0, altitude, 60.0 * std::numbers::pi / 180.0,
+  sailcone::atmosphere::Nrlmsise00Input in{172, 29000.0, altitude, 60.0 * std::numbers::pi / 180.0,
                                       -70.0 * std::numbers::pi / 180.0, 16.0, 150.0, 150.0, 4.0, std::nullopt};
   for (auto _ : state) {
     in.local_solar_time = in.local_solar_time < 23.0 ? in.local_solar_time + 0.01 : 0.0;
-    benchmark::DoNotOptimize(sailcone::model::nrlmsise00(in).drag_density);
+    benchmark::DoNotOptimize(sailcone::atmosphere::nrlmsise00(in).drag_density);
   }
 }
 

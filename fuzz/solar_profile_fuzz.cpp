@@ -1,4 +1,4 @@
-// libFuzzer target: a solar-activity profile CSV (model/solar_activity), as
+// libFuzzer target: a solar-activity profile CSV (atmosphere/solar_activity), as
 // environment.solar_activity.profile reads it. Any input must end in a profile or a
 // std::invalid_argument whose message names the key. A profile must hold consecutive
 // ascending months with finite, in-range values, and the activity interpolated at every
@@ -12,7 +12,7 @@
 #include <string>
 #include <string_view>
 
-#include "sailcone/model/solar_activity.hpp"
+#include "sailcone/atmosphere/solar_activity.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace sailcone::model;

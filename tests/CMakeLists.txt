@@ -58,17 +58,17 @@ add_executable(sailcone_tests
   output/bifurcation_table_test.cpp
   output/periodic_output_test.cpp
   model/solar_force_test.cpp
-  model/atmosphere_test.cpp
-  model/nrlmsise00_test.cpp
-  model/solar_activity_test.cpp
-  model/orbit_density_test.cpp
-  model/calendar_test.cpp
+  atmosphere/atmosphere_test.cpp
+  atmosphere/nrlmsise00_test.cpp
+  atmosphere/solar_activity_test.cpp
+  atmosphere/orbit_density_test.cpp
+  astro/calendar_test.cpp
   model/cone_clock_test.cpp
-  model/eclipse_test.cpp
-  model/orbit_precession_test.cpp
-  model/mission_orbit_test.cpp
+  astro/eclipse_test.cpp
+  astro/orbit_precession_test.cpp
+  astro/mission_orbit_test.cpp
   model/orbit_motion_test.cpp
-  model/solar_ephemeris_test.cpp
+  astro/solar_ephemeris_test.cpp
   model/orbit_effect_test.cpp
   config/case_config_test.cpp
   config/mission_orbit_config_test.cpp

@@ -115,8 +115,8 @@ TEST(Architecture, InstalledHeadersIncludeNeitherThePlumbingNorTheCommandLine) {
 }
 
 TEST(Architecture, TheFacadeAndTheAnalysesNeitherReadJsonNorWrite) {
-  const std::set<std::string> analysis{"api",  "periodic", "season", "sim",   "control", "equilibria",
-                                       "numeric", "linear", "trade", "model"};
+  const std::set<std::string> analysis{"api",    "periodic", "season", "sim",   "control", "equilibria",
+                                       "numeric", "linear", "trade", "model", "astro",   "atmosphere"};
   const std::set<std::string> writers{"output", "plot", "jobs", "cli"};
   for (const File& f : library_files()) {
     if (analysis.count(f.room) == 0) continue;

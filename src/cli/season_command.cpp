@@ -17,8 +17,8 @@
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/config/uncertainty_config.hpp"
 #include "sailcone/constants.hpp"
-#include "sailcone/model/calendar.hpp"
-#include "sailcone/model/solar_ephemeris.hpp"
+#include "sailcone/astro/calendar.hpp"
+#include "sailcone/astro/solar_ephemeris.hpp"
 #include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/season_output.hpp"
 #include "sailcone/plot/season_plot.hpp"
@@ -67,8 +67,8 @@ Command add_season_command(CLI::App& app, RunContext& ctx) {
     const config::SimulationSpec spec = config::load_simulation_file(a->file);
     SeasonOptions options;
     options.step_days = a->step_days;
-    if (!a->from.empty()) options.from_jd = model::parse_iso8601_utc(a->from, "from");
-    if (!a->to.empty()) options.to_jd = model::parse_iso8601_utc(a->to, "to");
+    if (!a->from.empty()) options.from_jd = astro::parse_iso8601_utc(a->from, "from");
+    if (!a->to.empty()) options.to_jd = astro::parse_iso8601_utc(a->to, "to");
     // Everything the sweep refuses (an unplaced orbit, dates outside the ephemeris), refused
     // before any output exists.
     if (a->uncertainty.empty() != a->pointing_tol.empty()) {

@@ -17,9 +17,9 @@
 #include "sailcone/constants.hpp"
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/config/solar_activity_file.hpp"
-#include "sailcone/model/calendar.hpp"
-#include "sailcone/model/orbit_precession.hpp"
-#include "sailcone/model/solar_ephemeris.hpp"
+#include "sailcone/astro/calendar.hpp"
+#include "sailcone/astro/orbit_precession.hpp"
+#include "sailcone/astro/solar_ephemeris.hpp"
 #include "sailcone/internal/utf8.hpp"
 #include "sailcone/exceptions.hpp"
 
@@ -149,13 +149,13 @@ void check_inertia_pair(std::string_view path, double i_n, double i_t) {
 
 std::string atmosphere_choices() {
   std::string out;
-  for (const std::string_view l : model::atmosphere_labels()) out += fmt::format("{}\"{}\"", out.empty() ? "" : ", ", l);
+  for (const std::string_view l : atmosphere::atmosphere_labels()) out += fmt::format("{}\"{}\"", out.empty() ? "" : ", ", l);
   return out;
 }
 
 /// environment.solar_activity (nrlmsise00 only): exactly one of {f107, f107a, ap}, {level},
 /// {profile}; a profile path is relative to the config file's directory.
-std::shared_ptr<const model::SolarActivitySpec> parse_solar_activity(const json& sa, const std::string& origin) {
+std::shared_ptr<const atmosphere::SolarActivitySpec> parse_solar_activity(const json& sa, const std::string& origin) {
   constexpr std::string_view path = "environment.solar_activity";
   const std::string forms = "give {\"level\": \"minimum\" | \"mean\" | \"maximum\"}, {\"f107\", \"f107a\", \"ap\"} "
                             "or {\"profile\": \"predicted\" or a CSV table's path}";
@@ -165,30 +165,30 @@ std::shared_ptr<const model::SolarActivitySpec> parse_solar_activity(const json&
   const bool level = sa.contains("level");
   const bool profile = sa.contains("profile");
   if (int(values) + int(level) + int(profile) != 1) fail(path, fmt::format("exactly one form: {}", forms));
-  model::SolarActivitySpec s;
+  atmosphere::SolarActivitySpec s;
   if (values) {
-    s.kind = model::SolarActivitySpec::Kind::values;
+    s.kind = atmosphere::SolarActivitySpec::Kind::values;
     auto req = [&](std::string_view k, double lo, double hi) {
       const auto v = ranged_number(sa, path, k, {lo, hi}, k == "ap" ? "" : "sfu");
       if (!v) fail(key_path(path, k), "required key is missing (the values form needs f107, f107a and ap)");
       return *v;
     };
-    s.values = {req("f107", model::f107_min, model::f107_max), req("f107a", model::f107_min, model::f107_max),
-                req("ap", model::ap_min, model::ap_max)};
+    s.values = {req("f107", atmosphere::f107_min, atmosphere::f107_max), req("f107a", atmosphere::f107_min, atmosphere::f107_max),
+                req("ap", atmosphere::ap_min, atmosphere::ap_max)};
   } else if (level) {
-    s.kind = model::SolarActivitySpec::Kind::level;
-    const std::vector<std::string_view> labels(model::solar_activity_level_labels().begin(),
-                                               model::solar_activity_level_labels().end());
-    s.level = *model::solar_activity_level_from_label(*choice(sa, path, "level", labels));
+    s.kind = atmosphere::SolarActivitySpec::Kind::level;
+    const std::vector<std::string_view> labels(atmosphere::solar_activity_level_labels().begin(),
+                                               atmosphere::solar_activity_level_labels().end());
+    s.level = *atmosphere::solar_activity_level_from_label(*choice(sa, path, "level", labels));
   } else {
-    s.kind = model::SolarActivitySpec::Kind::profile;
+    s.kind = atmosphere::SolarActivitySpec::Kind::profile;
     const json& p = sa.at("profile");
     if (!p.is_string() || p.get<std::string>().empty()) {
       fail(key_path(path, "profile"), fmt::format("must be \"predicted\" or a CSV table's path, got {}", type_name(p)));
     }
     const std::string name = p.get<std::string>();
     if (name == "predicted") {
-      s.profile = model::predicted_solar_activity_profile();
+      s.profile = atmosphere::predicted_solar_activity_profile();
     } else {
       std::filesystem::path file(name);
       const std::filesystem::path base = std::filesystem::path(origin).parent_path();
@@ -196,11 +196,11 @@ std::shared_ptr<const model::SolarActivitySpec> parse_solar_activity(const json&
       s.profile = load_solar_activity_profile(file.string(), key_path(path, "profile"));
     }
   }
-  return std::make_shared<const model::SolarActivitySpec>(std::move(s));
+  return std::make_shared<const atmosphere::SolarActivitySpec>(std::move(s));
 }
 
 /// environment.atmosphere and its options; nullopt when no model is named.
-std::optional<model::AtmosphereSpec> parse_atmosphere(const json& env, const std::string& origin) {
+std::optional<atmosphere::AtmosphereSpec> parse_atmosphere(const json& env, const std::string& origin) {
   const auto it = env.find("atmosphere");
   const auto exp_it = env.find("harris_priester_exponent");
   const auto ext_it = env.find("extrapolate_above_table");
@@ -216,14 +216,14 @@ std::optional<model::AtmosphereSpec> parse_atmosphere(const json& env, const std
     return std::nullopt;
   }
   if (!it->is_string()) fail("environment.atmosphere", fmt::format("must be one of {}, got {}", atmosphere_choices(), type_name(*it)));
-  const auto m = model::atmosphere_from_label(it->get<std::string>());
+  const auto m = atmosphere::atmosphere_from_label(it->get<std::string>());
   if (!m) {
     fail("environment.atmosphere", fmt::format("must be one of {}, got \"{}\"", atmosphere_choices(), it->get<std::string>()));
   }
-  model::AtmosphereSpec spec;
+  atmosphere::AtmosphereSpec spec;
   spec.model = *m;
   if (const auto e = number(env, "environment", environment_keys, "harris_priester_exponent")) {
-    if (*m != model::AtmosphereModel::harris_priester_orbit_average) {
+    if (*m != atmosphere::AtmosphereModel::harris_priester_orbit_average) {
       fail("environment.harris_priester_exponent", fmt::format("applies only to \"harris_priester_orbit_average\", "
                                                                "got atmosphere \"{}\"", it->get<std::string>()));
     }
@@ -235,7 +235,7 @@ std::optional<model::AtmosphereSpec> parse_atmosphere(const json& env, const std
     }
     spec.extrapolate_above = ext_it->get<bool>();
   }
-  if (*m == model::AtmosphereModel::nrlmsise00) {
+  if (*m == atmosphere::AtmosphereModel::nrlmsise00) {
     if (sa_it == env.end()) {
       fail("environment.solar_activity", "required key is missing: the \"nrlmsise00\" atmosphere needs the solar and "
                                          "geomagnetic activity ({\"level\": \"minimum\" | \"mean\" | \"maximum\"}, "
@@ -261,14 +261,14 @@ void parse_orbit_shape(const json& orbit, model::Design& d) {
 
 /// The orbit's plane among the seasons: inclination (or "sun_synchronous"), the node (raan_deg
 /// or ltan_hours) and the epoch, all three or none.
-std::optional<model::OrbitPlacement> parse_placement(const json& orbit, const model::Orbit& o) {
+std::optional<astro::OrbitPlacement> parse_placement(const json& orbit, const astro::Orbit& o) {
   auto ob = [&](std::string_view n) { return number(orbit, "orbit", orbit_keys, n); };
   const bool any = orbit.contains("inclination_deg") || orbit.contains("inclination") || orbit.contains("raan_deg") ||
                    orbit.contains("ltan_hours") || orbit.contains("epoch");
   if (!any) return std::nullopt;
   const std::string_view need = "a placed orbit needs orbit.inclination_deg (or inclination: \"sun_synchronous\"), "
                                 "orbit.raan_deg or orbit.ltan_hours, and orbit.epoch";
-  model::OrbitPlacement p{};
+  astro::OrbitPlacement p{};
   const auto inc = ob("inclination_deg");
   const auto inc_text = orbit.find("inclination");
   if (inc && inc_text != orbit.end()) fail("orbit", "give either inclination_deg or inclination, not both");
@@ -281,10 +281,10 @@ std::optional<model::OrbitPlacement> parse_placement(const json& orbit, const mo
                                                                   : type_name(*inc_text)));
     }
     p.sun_synchronous = true;
-    const model::OrbitShape shape{o.body_radius + o.altitude, o.eccentricity, o.gravitational_parameter, o.body_radius,
+    const astro::OrbitShape shape{o.body_radius + o.altitude, o.eccentricity, o.gravitational_parameter, o.body_radius,
                                   constants::earth_j2};
     try {
-      p.inclination = model::sun_synchronous_inclination(shape);
+      p.inclination = astro::sun_synchronous_inclination(shape);
     } catch (const std::invalid_argument& ex) {
       throw input_error(fmt::format("orbit.{}", ex.what()));
     }
@@ -300,8 +300,8 @@ std::optional<model::OrbitPlacement> parse_placement(const json& orbit, const mo
   if (ep == orbit.end()) fail("orbit.epoch", fmt::format("required key is missing: {}", need));
   if (!ep->is_string()) fail("orbit.epoch", fmt::format("must be an ISO 8601 UTC date string, got {}", type_name(*ep)));
   p.epoch = ep->get<std::string>();
-  p.epoch_jd = model::parse_iso8601_utc(p.epoch, "orbit.epoch");
-  (void)model::sun_position(p.epoch_jd, "orbit.epoch");  // inside the ephemeris' range
+  p.epoch_jd = astro::parse_iso8601_utc(p.epoch, "orbit.epoch");
+  (void)astro::sun_position(p.epoch_jd, "orbit.epoch");  // inside the ephemeris' range
   return p;
 }
 
@@ -353,7 +353,7 @@ model::Design parse_design(const json& craft, const json& orbit, const json& env
   } else if (d.environment.atmosphere) {
     // The altitude inside the model's range is checked here, where the key enters; the density
     // itself is resolved below, once the orbit's plane and date are read (NRLMSISE-00 needs them).
-    (void)model::atmosphere_density(*d.environment.atmosphere, d.orbit.altitude, "orbit.altitude");
+    (void)atmosphere::atmosphere_density(*d.environment.atmosphere, d.orbit.altitude, "orbit.altitude");
   } else {
     fail("environment.density", fmt::format("required key is missing (must be >= 0 [kg/m^3]; or name a model in "
                                             "environment.atmosphere: {})", atmosphere_choices()));

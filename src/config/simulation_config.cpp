@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/constants.hpp"
-#include "sailcone/model/mission_orbit.hpp"
+#include "sailcone/astro/mission_orbit.hpp"
 #include "sailcone/model/orbit_motion.hpp"
 #include "sailcone/control/potential_control.hpp"
 #include "sailcone/model/cone_clock.hpp"
@@ -168,8 +168,8 @@ SimulationSpec parse_simulation(const json& j, const std::string& origin) {
       if (spec.c.sun != model::SunDirection::orbit_normal) {
         fail("sun_direction", "the orbit is placed among the seasons (orbit.epoch), so the sun follows from the date");
       }
-      const model::MissionOrbit mo = model::mission_orbit(spec.c.design->orbit);
-      p.imperfections.sun_offset = model::place_sun(p.orbit, model::season_geometry(mo, mo.epoch_jd, "orbit.epoch"));
+      const astro::MissionOrbit mo = astro::mission_orbit(spec.c.design->orbit);
+      p.imperfections.sun_offset = model::place_sun(p.orbit, astro::season_geometry(mo, mo.epoch_jd, "orbit.epoch"));
     }
   }
 

@@ -15,8 +15,8 @@
 
 #include "sailcone/config/uncertainty_config.hpp"
 #include "sailcone/constants.hpp"
-#include "sailcone/model/calendar.hpp"
-#include "sailcone/model/solar_ephemeris.hpp"
+#include "sailcone/astro/calendar.hpp"
+#include "sailcone/astro/solar_ephemeris.hpp"
 #include "sailcone/version.hpp"
 
 namespace sailcone::config {
@@ -46,7 +46,7 @@ Range axis_range(Axis a) {
     case Axis::eccentricity: return {0.0, false, 0.5, true};
     case Axis::inclination: return {0.0, false, constants::pi, false};
     case Axis::ltan_hours: return {0.0, false, 24.0, true};
-    case Axis::f107: return {model::f107_min, false, model::f107_max, false};
+    case Axis::f107: return {atmosphere::f107_min, false, atmosphere::f107_max, false};
     default: return {-unbounded, true, unbounded, true};
   }
 }
@@ -112,9 +112,9 @@ std::vector<double> numeric_axis(const std::string& path, const json& v, Axis a,
 
 std::vector<double> atmosphere_axis(const std::string& path, const json& v) {
   std::string choices;
-  for (const std::string_view l : model::atmosphere_labels()) choices += fmt::format("{}\"{}\"", choices.empty() ? "" : ", ", l);
+  for (const std::string_view l : atmosphere::atmosphere_labels()) choices += fmt::format("{}\"{}\"", choices.empty() ? "" : ", ", l);
   auto one = [&](const std::string& p, const json& x) {
-    const auto m = x.is_string() ? model::atmosphere_from_label(x.get<std::string>()) : std::nullopt;
+    const auto m = x.is_string() ? atmosphere::atmosphere_from_label(x.get<std::string>()) : std::nullopt;
     if (!m) fail(p, fmt::format("must be one of {}, got {}", choices, x.is_string() ? x.dump() : json_type_name(x)));
     return static_cast<double>(*m);
   };
@@ -132,8 +132,8 @@ std::vector<double> atmosphere_axis(const std::string& path, const json& v) {
 std::vector<double> epoch_axis(const std::string& path, const json& v) {
   auto one = [](const std::string& p, const json& x) {
     if (!x.is_string()) fail(p, fmt::format("must be an ISO 8601 UTC date string, got {}", json_type_name(x)));
-    const double jd = model::parse_iso8601_utc(x.get<std::string>(), p);
-    (void)model::sun_position(jd, p);  // inside the ephemeris' range
+    const double jd = astro::parse_iso8601_utc(x.get<std::string>(), p);
+    (void)astro::sun_position(jd, p);  // inside the ephemeris' range
     return jd;
   };
   std::vector<double> out;
@@ -251,10 +251,10 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
                                  "remove it and name environment.atmosphere (or list trade.sweep.atmosphere)");
   }
   if (axis(Axis::f107)) {
-    const bool msis_base = model_density && env.atmosphere->model == model::AtmosphereModel::nrlmsise00;
+    const bool msis_base = model_density && env.atmosphere->model == atmosphere::AtmosphereModel::nrlmsise00;
     const bool msis_axis = axis(Axis::atmosphere) &&
                            std::all_of(axis(Axis::atmosphere)->values.begin(), axis(Axis::atmosphere)->values.end(),
-                                       [](double m) { return m == static_cast<double>(model::AtmosphereModel::nrlmsise00); });
+                                       [](double m) { return m == static_cast<double>(atmosphere::AtmosphereModel::nrlmsise00); });
     if (!(msis_base && !axis(Axis::atmosphere)) && !msis_axis) {
       fail("trade.sweep.f107", "applies to the \"nrlmsise00\" atmosphere (environment.atmosphere, no explicit "
                                "environment.density, and no other model on trade.sweep.atmosphere)");
@@ -262,7 +262,7 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
   }
   // A profile of solar activity is read at each point's epoch: every epoch on the axis must lie
   // inside the table (refused here, before anything runs).
-  if (model_density && env.atmosphere->model == model::AtmosphereModel::nrlmsise00 && env.atmosphere->solar_activity &&
+  if (model_density && env.atmosphere->model == atmosphere::AtmosphereModel::nrlmsise00 && env.atmosphere->solar_activity &&
       env.atmosphere->solar_activity->needs_date() && axis(Axis::epoch)) {
     for (const double jd : axis(Axis::epoch)->values) (void)env.atmosphere->solar_activity->at(jd, "trade.sweep.epoch");
   }
@@ -276,14 +276,14 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
     if (axis(Axis::atmosphere)) models = axis(Axis::atmosphere)->values;
     else if (model_density) models = {static_cast<double>(env.atmosphere->model)};
     for (const double m : models) {
-      model::AtmosphereSpec a = env.atmosphere.value_or(model::AtmosphereSpec{});
-      a.model = static_cast<model::AtmosphereModel>(static_cast<int>(m));
-      for (const double h : alts) (void)model::atmosphere_density(a, h, "trade.sweep.altitude");
+      atmosphere::AtmosphereSpec a = env.atmosphere.value_or(atmosphere::AtmosphereSpec{});
+      a.model = static_cast<atmosphere::AtmosphereModel>(static_cast<int>(m));
+      for (const double h : alts) (void)atmosphere::atmosphere_density(a, h, "trade.sweep.altitude");
     }
   }
   // Mission geometry: a placed orbit needs its inclination, node and epoch from the base orbit
   // or from axes; an eccentric orbit needs an atmosphere model at every point.
-  const model::Orbit& bo = spec.base.orbit;
+  const astro::Orbit& bo = spec.base.orbit;
   const bool placing = axis(Axis::inclination) || axis(Axis::ltan_hours) || axis(Axis::epoch);
   if (placing && !bo.placement) {
     if (!axis(Axis::inclination)) {
@@ -308,8 +308,8 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
           d.orbit.eccentricity = e;
           d.orbit.altitude = h;
           if (m) {
-            model::AtmosphereSpec a = d.environment.atmosphere.value_or(model::AtmosphereSpec{});
-            a.model = static_cast<model::AtmosphereModel>(static_cast<int>(*m));
+            atmosphere::AtmosphereSpec a = d.environment.atmosphere.value_or(atmosphere::AtmosphereSpec{});
+            a.model = static_cast<atmosphere::AtmosphereModel>(static_cast<int>(*m));
             d.environment.atmosphere = a;
             d.environment.density_explicit = false;
           }
@@ -414,8 +414,8 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
       if (const auto d = se.find(k); d != se.end()) {
         const std::string p = std::string("trade.season.") + k;
         if (!d->is_string()) fail(p, fmt::format("must be an ISO 8601 UTC date string, got {}", json_type_name(*d)));
-        const double jd = model::parse_iso8601_utc(d->get<std::string>(), p);
-        (void)model::sun_position(jd, p);
+        const double jd = astro::parse_iso8601_utc(d->get<std::string>(), p);
+        (void)astro::sun_position(jd, p);
         (std::string_view(k) == "from" ? ss.from_jd : ss.to_jd) = jd;
       }
     }

@@ -181,10 +181,10 @@ std::pair<double, double> interval(const json& value, const std::string& path, d
 }
 
 /// The activity at F10.7 = x on the piecewise-linear path lo -> nominal -> hi.
-model::SolarActivity activity_on_path(double x, double lo, const model::SolarActivity& a_lo, double nom,
-                                      const model::SolarActivity& a_nom, double hi, const model::SolarActivity& a_hi) {
-  const auto mix = [](const model::SolarActivity& a, const model::SolarActivity& b, double w) {
-    return model::SolarActivity{a.f107 + w * (b.f107 - a.f107), a.f107a + w * (b.f107a - a.f107a), a.ap + w * (b.ap - a.ap)};
+atmosphere::SolarActivity activity_on_path(double x, double lo, const atmosphere::SolarActivity& a_lo, double nom,
+                                      const atmosphere::SolarActivity& a_nom, double hi, const atmosphere::SolarActivity& a_hi) {
+  const auto mix = [](const atmosphere::SolarActivity& a, const atmosphere::SolarActivity& b, double w) {
+    return atmosphere::SolarActivity{a.f107 + w * (b.f107 - a.f107), a.f107a + w * (b.f107a - a.f107a), a.ap + w * (b.ap - a.ap)};
   };
   if (x <= nom) return nom > lo ? mix(a_lo, a_nom, (x - lo) / (nom - lo)) : a_nom;
   return hi > nom ? mix(a_nom, a_hi, (x - nom) / (hi - nom)) : a_nom;
@@ -245,7 +245,7 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
     const std::string path = "environment.solar_activity";
     if (env->contains("density")) fail_at(path, "give either environment.density or environment.solar_activity, not both");
     const model::Environment& be = base.environment;
-    if (!be.atmosphere || be.atmosphere->model != model::AtmosphereModel::nrlmsise00 || be.density_explicit ||
+    if (!be.atmosphere || be.atmosphere->model != atmosphere::AtmosphereModel::nrlmsise00 || be.density_explicit ||
         !be.atmosphere->nrlmsise) {
       fail_at(path, "needs the case's density from the \"nrlmsise00\" atmosphere (environment.atmosphere and "
                     "environment.solar_activity, no explicit environment.density)");
@@ -253,29 +253,29 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
     const json& v = env->at("solar_activity");
     if (!v.is_object()) fail_at(path, fmt::format("must be an object {{\"min\", \"max\"}}, got {}", json_type_name(v)));
     check_object_keys(v, "uncertainty." + path, {"min", "max"});
-    model::SolarActivity nom = be.atmosphere->nrlmsise->activity;
+    atmosphere::SolarActivity nom = be.atmosphere->nrlmsise->activity;
     auto end_of = [&](std::string_view which) {
       const auto it = v.find(which);
       if (it == v.end()) fail_at(path + "." + std::string(which), "required key is missing (a level or an F10.7 [sfu])");
       if (it->is_string()) {
-        const auto l = model::solar_activity_level_from_label(it->get<std::string>());
+        const auto l = atmosphere::solar_activity_level_from_label(it->get<std::string>());
         if (!l) {
           fail_at(path + "." + std::string(which),
                   fmt::format("must be \"minimum\", \"mean\", \"maximum\" or an F10.7 [sfu], got \"{}\"", it->get<std::string>()));
         }
-        return model::solar_activity_of(*l);
+        return atmosphere::solar_activity_of(*l);
       }
       if (!it->is_number()) {
         fail_at(path + "." + std::string(which), fmt::format("must be a level or an F10.7 [sfu], got {}", json_type_name(*it)));
       }
       const double f = it->get<double>();
-      if (!std::isfinite(f) || f < model::f107_min || f > model::f107_max) {
+      if (!std::isfinite(f) || f < atmosphere::f107_min || f > atmosphere::f107_max) {
         fail_at(path + "." + std::string(which),
-                fmt::format("must be in [{}, {}] sfu (the model's range here), got {}", model::f107_min, model::f107_max, f));
+                fmt::format("must be in [{}, {}] sfu (the model's range here), got {}", atmosphere::f107_min, atmosphere::f107_max, f));
       }
-      return model::SolarActivity{f, f, nom.ap};
+      return atmosphere::SolarActivity{f, f, nom.ap};
     };
-    const model::SolarActivity lo = end_of("min"), hi = end_of("max");
+    const atmosphere::SolarActivity lo = end_of("min"), hi = end_of("max");
     if (!(lo.f107 <= hi.f107)) {
       fail_at(path, fmt::format("min must be <= max, got [{}, {}] sfu (F10.7)", lo.f107, hi.f107));
     }
@@ -296,18 +296,18 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
     table_x = std::make_shared<std::vector<double>>();
     table_log_rho = std::make_shared<std::vector<double>>();
     constexpr int nodes = 65;
-    model::AtmosphereSpec spec = *be.atmosphere;
+    atmosphere::AtmosphereSpec spec = *be.atmosphere;
     for (int n = 0; n < nodes; ++n) {
       const double x = lo.f107 + (hi.f107 - lo.f107) * n / (nodes - 1);
       spec.nrlmsise->activity = activity_on_path(x, lo.f107, lo, nom.f107, nom, hi.f107, hi);
       table_x->push_back(x);
-      table_log_rho->push_back(std::log(model::atmosphere_density(spec, base.orbit.altitude, "uncertainty." + path)));
+      table_log_rho->push_back(std::log(atmosphere::atmosphere_density(spec, base.orbit.altitude, "uncertainty." + path)));
     }
     const double nominal_density = be.density;
     box.derived = [table_x, table_log_rho, act_nominal, nominal_density, lo, nom, hi,
                    at = box.names.size() - 1](const std::vector<double>& x) {
       const double f = x[at];
-      const model::SolarActivity a = activity_on_path(f, lo.f107, lo, nom.f107, nom, hi.f107, hi);
+      const atmosphere::SolarActivity a = activity_on_path(f, lo.f107, lo, nom.f107, nom, hi.f107, hi);
       double rho = nominal_density;
       if (f != act_nominal) {
         const auto& tx = *table_x;

@@ -10,7 +10,7 @@ std::string_view source_label(CoefficientSource s) {
 
 std::optional<std::string> closed_form_scope_note(const Case& c) {
   if (!c.design) return std::nullopt;
-  const Orbit& o = c.design->orbit;
+  const astro::Orbit& o = c.design->orbit;
   std::string what;
   if (o.eccentricity != 0.0) what = fmt::format("eccentric (e = {})", o.eccentricity);
   if (o.placement) {

@@ -22,7 +22,7 @@ MassProperties plate_and_bus_mass_properties(const Sailcraft& craft) {
   return mp;
 }
 
-OrbitState circular_orbit(const Orbit& orbit) {
+OrbitState circular_orbit(const astro::Orbit& orbit) {
   OrbitState s{};
   s.radius = orbit.body_radius + orbit.altitude;
   s.orbit_rate = std::sqrt(orbit.gravitational_parameter / (s.radius * s.radius * s.radius));

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "sailcone/model/mission_orbit.hpp"
+#include "sailcone/astro/mission_orbit.hpp"
 #include "sailcone/model/torques.hpp"
 
 namespace sailcone::model {
@@ -20,33 +20,20 @@ OrbitMotion orbit_motion(const Design& d) {
   return o;
 }
 
-std::shared_ptr<const OrbitDensityProfile> density_profile_at(const Design& d, std::optional<double> jd) {
+std::shared_ptr<const atmosphere::OrbitDensityProfile> density_profile_at(const Design& d, std::optional<double> jd) {
   const Environment& env = d.environment;
-  if (!env.atmosphere || env.density_explicit || env.atmosphere->model != AtmosphereModel::nrlmsise00) return nullptr;
-  const DensityOrbitGeometry g = density_orbit_geometry(d.orbit, jd);
+  if (!env.atmosphere || env.density_explicit || env.atmosphere->model != atmosphere::AtmosphereModel::nrlmsise00) return nullptr;
+  const atmosphere::DensityOrbitGeometry g = atmosphere::density_orbit_geometry(d.orbit, jd);
   const std::optional<double> date = d.orbit.placement ? std::optional<double>(g.jd) : std::nullopt;
-  const SolarActivitySpec given = env.atmosphere->solar_activity ? *env.atmosphere->solar_activity : SolarActivitySpec{};
-  return std::make_shared<const OrbitDensityProfile>(
-      nrlmsise00_orbit_profile(g, given.at(date, "environment.solar_activity.profile")));
+  const atmosphere::SolarActivitySpec given = env.atmosphere->solar_activity ? *env.atmosphere->solar_activity : atmosphere::SolarActivitySpec{};
+  return std::make_shared<const atmosphere::OrbitDensityProfile>(
+      atmosphere::nrlmsise00_orbit_profile(g, given.at(date, "environment.solar_activity.profile")));
 }
 
-double place_sun(OrbitMotion& o, const SeasonGeometry& g) {
+double place_sun(OrbitMotion& o, const astro::SeasonGeometry& g) {
   o.sun_azimuth = g.sun_azimuth;
   o.argument_of_perigee = g.argument_of_perigee;
   return g.sun_angle_to_orbit_normal;
-}
-
-double eccentric_anomaly(double m, double e) {
-  if (e == 0.0) return m;
-  // Start at M + e sin M (good for e < 0.5) and polish; Newton converges quadratically here.
-  double big_e = m + e * std::sin(m);
-  for (int i = 0; i < 30; ++i) {
-    const double f = big_e - e * std::sin(big_e) - m;
-    const double step = f / (1.0 - e * std::cos(big_e));
-    big_e -= step;
-    if (std::abs(step) <= 1e-15 * (1.0 + std::abs(big_e))) break;
-  }
-  return big_e;
 }
 
 OrbitPoint orbit_point(const OrbitMotion& o, double m, double n) {
@@ -66,7 +53,7 @@ OrbitPoint orbit_point(const OrbitMotion& o, double m, double n) {
     p.gravity_scale = 1.0;
     return p;
   }
-  const double big_e = eccentric_anomaly(m, e);
+  const double big_e = astro::eccentric_anomaly(m, e);
   const double q = std::sqrt(1.0 - e * e);
   const double nu = std::atan2(q * std::sin(big_e), std::cos(big_e) - e);
   const double c = std::cos(nu), s = std::sin(nu);
@@ -84,7 +71,7 @@ OrbitPoint orbit_point(const OrbitMotion& o, double m, double n) {
     rho_ratio = std::pow(o.density_profile->at(m) / o.reference_density, o.density_variation);
   } else if (o.atmosphere && o.reference_density > 0.0) {
     const double r = p.radius_ratio * o.semi_major_axis;
-    rho_ratio = atmosphere_density(*o.atmosphere, r - o.body_radius, "orbit.eccentricity") / o.reference_density;
+    rho_ratio = atmosphere::atmosphere_density(*o.atmosphere, r - o.body_radius, "orbit.eccentricity") / o.reference_density;
   }
   p.aero_scale = rho_ratio * v2;
   p.gravity_scale = 1.0 / (p.radius_ratio * p.radius_ratio * p.radius_ratio);

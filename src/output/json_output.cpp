@@ -11,9 +11,9 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/model/calendar.hpp"
+#include "sailcone/astro/calendar.hpp"
 #include "sailcone/model/derived.hpp"
-#include "sailcone/model/orbit_density.hpp"
+#include "sailcone/atmosphere/orbit_density.hpp"
 #include "sailcone/internal/utf8.hpp"
 #include "sailcone/version.hpp"
 #include "sailcone/exceptions.hpp"
@@ -134,14 +134,14 @@ ojson case_json(const Case& c) {
                   {"gravitational_parameter", c.design->orbit.gravitational_parameter},
                   {"body_radius", c.design->orbit.body_radius}};
     // The mission-geometry keys only when given: the paper's circle keeps its documents.
-    const model::Orbit& ob = c.design->orbit;
+    const astro::Orbit& ob = c.design->orbit;
     if (ob.eccentricity != 0.0 || ob.argument_of_perigee != 0.0) {
       j["orbit"]["eccentricity"] = ob.eccentricity;
       j["orbit"]["argument_of_perigee_deg"] = ob.argument_of_perigee * constants::deg_per_rad;
       j["orbit"]["altitude_meaning"] = "semi-major axis minus the body radius";
     }
     if (ob.placement) {
-      const model::OrbitPlacement& pl = *ob.placement;
+      const astro::OrbitPlacement& pl = *ob.placement;
       j["orbit"]["inclination_deg"] = pl.inclination * constants::deg_per_rad;
       j["orbit"]["inclination_source"] = pl.sun_synchronous ? "sun_synchronous (computed, J2)" : "given";
       if (pl.raan) j["orbit"]["raan_deg"] = *pl.raan * constants::deg_per_rad;
@@ -151,19 +151,19 @@ ojson case_json(const Case& c) {
     const model::Environment& env = c.design->environment;
     j["environment"] = {{"density", env.density}, {"solar_pressure", env.solar_pressure}};
     if (env.atmosphere) {
-      j["environment"]["atmosphere"] = model::atmosphere_label(env.atmosphere->model);
+      j["environment"]["atmosphere"] = atmosphere::atmosphere_label(env.atmosphere->model);
       j["environment"]["density_source"] = env.density_explicit ? "explicit (overrides the atmosphere model)"
                                                                 : "atmosphere model at the orbit altitude";
-      if (env.atmosphere->model == model::AtmosphereModel::harris_priester_orbit_average) {
+      if (env.atmosphere->model == atmosphere::AtmosphereModel::harris_priester_orbit_average) {
         j["environment"]["harris_priester_exponent"] = env.atmosphere->bulge_exponent;
       }
       if (env.atmosphere->extrapolate_above) j["environment"]["extrapolate_above_table"] = true;
-      if (env.atmosphere->model == model::AtmosphereModel::nrlmsise00 && env.atmosphere->nrlmsise && !env.density_explicit) {
+      if (env.atmosphere->model == atmosphere::AtmosphereModel::nrlmsise00 && env.atmosphere->nrlmsise && !env.density_explicit) {
         const auto& r = *env.atmosphere->nrlmsise;
-        model::DensityOrbitGeometry g = r.geometry;
+        atmosphere::DensityOrbitGeometry g = r.geometry;
         g.semi_major_axis = g.body_radius + ob.altitude;
         g.eccentricity = 0.0;
-        const model::OrbitDensityProfile p = model::nrlmsise00_orbit_profile(g, r.activity);
+        const atmosphere::OrbitDensityProfile p = atmosphere::nrlmsise00_orbit_profile(g, r.activity);
         j["environment"]["density_source"] = "NRLMSISE-00, the time average over the circular orbit at the altitude";
         j["environment"]["solar_activity"] = {
             {"given", env.atmosphere->solar_activity ? env.atmosphere->solar_activity->describe() : "level mean"},
@@ -173,7 +173,7 @@ ojson case_json(const Case& c) {
         j["environment"]["density_along_orbit"] = {
             {"min", p.min},
             {"max", p.max},
-            {"date", model::iso8601_utc(g.jd)},
+            {"date", astro::iso8601_utc(g.jd)},
             {"geometry", g.paper_geometry ? "the paper's: a polar dawn-dusk orbit (normal on the sun) at the March equinox"
                                           : "the placed orbit at its epoch"},
             {"samples", p.log_density.size()}};

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/constants.hpp"
-#include "sailcone/model/calendar.hpp"
+#include "sailcone/astro/calendar.hpp"
 
 namespace sailcone::output {
 

@@ -39,7 +39,7 @@ std::string params_text(const Case& c) {
     const model::Environment& env = c.design->environment;
     row("rho (density)", env.density, "kg/m^3");
     if (env.atmosphere) {
-      s += fmt::format("  {:<28} {:>24}  {}\n", "atmosphere model", model::atmosphere_label(env.atmosphere->model),
+      s += fmt::format("  {:<28} {:>24}  {}\n", "atmosphere model", atmosphere::atmosphere_label(env.atmosphere->model),
                        env.density_explicit ? "(overridden by the explicit density)" : "(gives rho at the altitude)");
       if (env.atmosphere->nrlmsise && !env.density_explicit) {
         const auto& r = *env.atmosphere->nrlmsise;

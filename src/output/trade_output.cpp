@@ -44,11 +44,11 @@ ojson inputs_json(const trade::DesignPoint& p) {
   in["drag_coefficient"] = c.drag_coefficient;
   in["specular_fraction"] = c.specular_fraction;
   in["atmosphere"] = d.environment.atmosphere && !d.environment.density_explicit
-                         ? ojson(model::atmosphere_label(d.environment.atmosphere->model))
+                         ? ojson(atmosphere::atmosphere_label(d.environment.atmosphere->model))
                          : ojson(nullptr);
   in["density"] = d.environment.density;
   if (d.environment.atmosphere && d.environment.atmosphere->nrlmsise && !d.environment.density_explicit) {
-    const model::SolarActivity& a = d.environment.atmosphere->nrlmsise->activity;
+    const atmosphere::SolarActivity& a = d.environment.atmosphere->nrlmsise->activity;
     in["f107"] = a.f107;
     in["f107a"] = a.f107a;
     in["ap"] = a.ap;
@@ -56,7 +56,7 @@ ojson inputs_json(const trade::DesignPoint& p) {
   in["spin_ratio"] = p.spin_ratio;
   if (p.target_beta) in["target_beta"] = *p.target_beta;
   if (p.mission) {
-    const model::Orbit& o = d.orbit;
+    const astro::Orbit& o = d.orbit;
     in["eccentricity"] = o.eccentricity;
     in["inclination"] = o.placement ? ojson(o.placement->inclination) : ojson(nullptr);
     in["ltan_hours"] = o.placement && o.placement->ltan_hours ? ojson(*o.placement->ltan_hours) : ojson(nullptr);
@@ -203,17 +203,17 @@ std::string trade_record(const trade::DesignPointResult& r) {
   w.key("altitude").num(d.orbit.altitude).key("cm_offset").num(c.cm_offset).key("sail_area").num(c.sail_area);
   w.key("sail_mass").num(c.sail_mass).key("bus_mass").num(c.bus_mass).key("drag_coefficient").num(c.drag_coefficient);
   w.key("specular_fraction").num(c.specular_fraction).key("atmosphere");
-  if (d.environment.atmosphere && !d.environment.density_explicit) w.str(model::atmosphere_label(d.environment.atmosphere->model));
+  if (d.environment.atmosphere && !d.environment.density_explicit) w.str(atmosphere::atmosphere_label(d.environment.atmosphere->model));
   else w.null();
   w.key("density").num(d.environment.density);
   if (d.environment.atmosphere && d.environment.atmosphere->nrlmsise && !d.environment.density_explicit) {
-    const model::SolarActivity& a = d.environment.atmosphere->nrlmsise->activity;
+    const atmosphere::SolarActivity& a = d.environment.atmosphere->nrlmsise->activity;
     w.key("f107").num(a.f107).key("f107a").num(a.f107a).key("ap").num(a.ap);
   }
   w.key("spin_ratio").num(r.point.spin_ratio);
   if (r.point.target_beta) w.key("target_beta").num(*r.point.target_beta);
   if (r.point.mission) {
-    const model::Orbit& o = d.orbit;
+    const astro::Orbit& o = d.orbit;
     w.key("eccentricity").num(o.eccentricity).key("inclination");
     if (o.placement) w.num(o.placement->inclination);
     else w.null();
@@ -393,7 +393,7 @@ ojson trade_summary_document(const config::TradeConfig& tc, const trade::TradeSu
     ojson aj{{"key", trade::axis_key(a.axis)}, {"unit", trade::axis_unit(a.axis)}, {"count", a.values.size()}};
     if (a.axis == trade::Axis::atmosphere) {
       ojson names = ojson::array();
-      for (const double m : a.values) names.push_back(model::atmosphere_label(static_cast<model::AtmosphereModel>(static_cast<int>(m))));
+      for (const double m : a.values) names.push_back(atmosphere::atmosphere_label(static_cast<atmosphere::AtmosphereModel>(static_cast<int>(m))));
       aj["values"] = names;
     } else {
       aj["min"] = *std::min_element(a.values.begin(), a.values.end());

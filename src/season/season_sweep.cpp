@@ -12,12 +12,12 @@
 #include "sailcone/periodic/perturbation_continuation.hpp"
 #include "sailcone/periodic/rhs_budget.hpp"
 #include "sailcone/constants.hpp"
-#include "sailcone/model/calendar.hpp"
-#include "sailcone/model/mission_orbit.hpp"
+#include "sailcone/astro/calendar.hpp"
+#include "sailcone/astro/mission_orbit.hpp"
 #include "sailcone/model/orbit_effect.hpp"
 #include "sailcone/model/orbit_motion.hpp"
 #include "sailcone/model/solar_force.hpp"
-#include "sailcone/model/solar_ephemeris.hpp"
+#include "sailcone/astro/solar_ephemeris.hpp"
 #include "sailcone/exceptions.hpp"
 
 namespace sailcone::season {
@@ -28,7 +28,7 @@ using periodic::ForcedSystem;
 using periodic::PeriodicOrbit;
 using periodic::ReducedState;
 
-const model::MissionOrbit& placed(const config::SimulationSpec& spec, std::optional<model::MissionOrbit>& cache) {
+const astro::MissionOrbit& placed(const config::SimulationSpec& spec, std::optional<astro::MissionOrbit>& cache) {
   if (!cache) {
     if (!spec.c.design || !spec.c.design->orbit.placement) {
       throw input_error(fmt::format(
@@ -36,7 +36,7 @@ const model::MissionOrbit& placed(const config::SimulationSpec& spec, std::optio
           "inclination: \"sun_synchronous\", orbit.raan_deg or orbit.ltan_hours, and orbit.epoch)",
           spec.c.origin));
     }
-    cache = model::mission_orbit(spec.c.design->orbit);
+    cache = astro::mission_orbit(spec.c.design->orbit);
   }
   return *cache;
 }
@@ -69,13 +69,13 @@ void SeasonOptions::validate() const {
     throw input_error(fmt::format("step_days: must be in [0.0416667, 366] (1 h to a year), got {}", step_days));
   }
   if (from_jd && to_jd && !(*to_jd > *from_jd)) {
-    throw input_error(fmt::format("to: must be after `from`, got {} to {}", model::iso8601_utc(*from_jd),
-                                            model::iso8601_utc(*to_jd)));
+    throw input_error(fmt::format("to: must be after `from`, got {} to {}", astro::iso8601_utc(*from_jd),
+                                            astro::iso8601_utc(*to_jd)));
   }
   if (from_jd && to_jd && (*to_jd - *from_jd) / step_days > 1e5) {
     throw input_error(fmt::format("step_days: at most 100000 dates, got {:.0f} from {} to {} at {} d",
-                                            (*to_jd - *from_jd) / step_days, model::iso8601_utc(*from_jd),
-                                            model::iso8601_utc(*to_jd), step_days));
+                                            (*to_jd - *from_jd) / step_days, astro::iso8601_utc(*from_jd),
+                                            astro::iso8601_utc(*to_jd), step_days));
   }
   if (settle_orbits < 1 || settle_orbits > 1000) {
     throw input_error(fmt::format("settle_orbits: must be in [1, 1000], got {}", settle_orbits));
@@ -89,7 +89,7 @@ namespace {
 Case case_at_date(const config::SimulationSpec& spec, double jd) {
   Case c = spec.c;
   if (c.design && c.design->environment.atmosphere &&
-      c.design->environment.atmosphere->model == model::AtmosphereModel::nrlmsise00 && !c.design->environment.density_explicit) {
+      c.design->environment.atmosphere->model == atmosphere::AtmosphereModel::nrlmsise00 && !c.design->environment.density_explicit) {
     model::resolve_density(*c.design, "to", jd);
     c.coefficients = model::coefficients_from_design(*c.design);
   }
@@ -127,27 +127,27 @@ SeasonRobust robust_at_date(const config::SimulationSpec& spec, double jd, const
 }  // namespace
 
 SeasonOptions resolved_season_dates(const config::SimulationSpec& spec, const SeasonOptions& options) {
-  std::optional<model::MissionOrbit> cache;
-  const model::MissionOrbit& mo = placed(spec, cache);
+  std::optional<astro::MissionOrbit> cache;
+  const astro::MissionOrbit& mo = placed(spec, cache);
   SeasonOptions r = options;
   r.from_jd = options.from_jd.value_or(mo.epoch_jd);
-  (void)model::sun_position(*r.from_jd, "from");
+  (void)astro::sun_position(*r.from_jd, "from");
   r.to_jd = options.to_jd.value_or(*r.from_jd + 365.0);
   try {
-    (void)model::sun_position(*r.to_jd, "to");
+    (void)astro::sun_position(*r.to_jd, "to");
   } catch (const std::invalid_argument& e) {
     if (options.to_jd) throw;
     throw input_error(std::string(e.what()) + " (the default: a year after `from`)");
   }
   if (!(*r.to_jd > *r.from_jd)) {
-    throw input_error(fmt::format("to: must be after the first date {}, got {}", model::iso8601_utc(*r.from_jd),
-                                            model::iso8601_utc(*r.to_jd)));
+    throw input_error(fmt::format("to: must be after the first date {}, got {}", astro::iso8601_utc(*r.from_jd),
+                                            astro::iso8601_utc(*r.to_jd)));
   }
   r.validate();
   // A profile of solar activity must cover every date (it is one table: its ends suffice).
   if (spec.c.design && spec.c.design->environment.atmosphere && !spec.c.design->environment.density_explicit) {
     const auto& sa = spec.c.design->environment.atmosphere->solar_activity;
-    if (spec.c.design->environment.atmosphere->model == model::AtmosphereModel::nrlmsise00 && sa && sa->needs_date()) {
+    if (spec.c.design->environment.atmosphere->model == atmosphere::AtmosphereModel::nrlmsise00 && sa && sa->needs_date()) {
       // The message leads with the field (`from`, `to`), which the command line names as its
       // flag, and says which table it is checked against.
       const auto covered = [&](double jd, std::string_view field) {
@@ -165,10 +165,10 @@ SeasonOptions resolved_season_dates(const config::SimulationSpec& spec, const Se
 }
 
 sim::Plant plant_at_date(const config::SimulationSpec& spec, double jd, std::string_view key) {
-  std::optional<model::MissionOrbit> cache;
-  const model::MissionOrbit& mo = placed(spec, cache);
+  std::optional<astro::MissionOrbit> cache;
+  const astro::MissionOrbit& mo = placed(spec, cache);
   sim::Plant p = spec.plant;
-  p.imperfections.sun_offset = model::place_sun(p.orbit, model::season_geometry(mo, jd, key));
+  p.imperfections.sun_offset = model::place_sun(p.orbit, astro::season_geometry(mo, jd, key));
   // nrlmsise00: the density along the orbit at the date, with the activity of the date (a
   // profile is read there); the torque coefficients stay those of the case's reference density.
   if (p.orbit.density_profile && spec.c.design) p.orbit.density_profile = model::density_profile_at(*spec.c.design, jd);
@@ -178,8 +178,8 @@ sim::Plant plant_at_date(const config::SimulationSpec& spec, double jd, std::str
 SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOptions& options, const StartFinder& start) {
   const auto t0 = std::chrono::steady_clock::now();
   const SeasonOptions resolved = resolved_season_dates(spec, options);
-  std::optional<model::MissionOrbit> cache;
-  const model::MissionOrbit& mo = placed(spec, cache);
+  std::optional<astro::MissionOrbit> cache;
+  const astro::MissionOrbit& mo = placed(spec, cache);
   const double from = *resolved.from_jd;
   const double to = *resolved.to_jd;
 
@@ -224,10 +224,10 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
     }
     if (options.progress) options.progress(i, dates.size());
     const double jd = dates[i];
-    const model::SeasonGeometry g = model::season_geometry(mo, jd, i == 0 ? "from" : "to");
+    const astro::SeasonGeometry g = astro::season_geometry(mo, jd, i == 0 ? "from" : "to");
     SeasonRecord r;
     r.jd = jd;
-    r.date = model::iso8601_utc(jd);
+    r.date = astro::iso8601_utc(jd);
     r.sun_angle_to_orbit_normal = g.sun_angle_to_orbit_normal;
     r.beta = g.beta;
     r.sun_azimuth = g.sun_azimuth;

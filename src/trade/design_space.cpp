@@ -1,14 +1,14 @@
 #include "sailcone/trade/design_space.hpp"
 
-#include "sailcone/model/mission_orbit.hpp"
+#include "sailcone/astro/mission_orbit.hpp"
 
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
-#include "sailcone/model/calendar.hpp"
-#include "sailcone/model/orbit_precession.hpp"
+#include "sailcone/astro/calendar.hpp"
+#include "sailcone/astro/orbit_precession.hpp"
 #include "sailcone/exceptions.hpp"
 
 namespace sailcone::trade {
@@ -75,22 +75,22 @@ DesignPoint design_point(const TradeSpec& spec, std::size_t index) {
   if (has(Axis::specular_fraction)) c.specular_fraction = get(Axis::specular_fraction);
   model::Environment& env = p.design.environment;
   if (has(Axis::atmosphere)) {
-    model::AtmosphereSpec a = env.atmosphere.value_or(model::AtmosphereSpec{});
-    a.model = static_cast<model::AtmosphereModel>(static_cast<int>(get(Axis::atmosphere)));
+    atmosphere::AtmosphereSpec a = env.atmosphere.value_or(atmosphere::AtmosphereSpec{});
+    a.model = static_cast<atmosphere::AtmosphereModel>(static_cast<int>(get(Axis::atmosphere)));
     env.atmosphere = a;
     env.density_explicit = false;
   }
   p.mission = spec.season.has_value();
-  model::Orbit& o = p.design.orbit;
+  astro::Orbit& o = p.design.orbit;
   if (has(Axis::eccentricity)) o.eccentricity = get(Axis::eccentricity);
   model::check_orbit_shape(p.design, "trade.sweep.eccentricity");
   if (has(Axis::inclination) || has(Axis::ltan_hours) || has(Axis::epoch)) {
     // The config checked that base and axes together place the orbit.
     if (!o.placement) {
-      o.placement = model::OrbitPlacement{};
+      o.placement = astro::OrbitPlacement{};
       env.shadow = true;
     }
-    model::OrbitPlacement& pl = *o.placement;
+    astro::OrbitPlacement& pl = *o.placement;
     if (has(Axis::inclination)) {
       pl.inclination = get(Axis::inclination);
       pl.sun_synchronous = false;
@@ -101,33 +101,33 @@ DesignPoint design_point(const TradeSpec& spec, std::size_t index) {
     }
     if (has(Axis::epoch)) {
       pl.epoch_jd = get(Axis::epoch);
-      pl.epoch = model::iso8601_utc(pl.epoch_jd);
+      pl.epoch = astro::iso8601_utc(pl.epoch_jd);
     }
   }
   if (o.placement && o.placement->sun_synchronous) {
     // A sun-synchronous orbit's inclination follows its altitude and eccentricity.
-    const model::OrbitShape shape{o.body_radius + o.altitude, o.eccentricity, o.gravitational_parameter, o.body_radius,
+    const astro::OrbitShape shape{o.body_radius + o.altitude, o.eccentricity, o.gravitational_parameter, o.body_radius,
                                   constants::earth_j2};
     try {
-      o.placement->inclination = model::sun_synchronous_inclination(shape);
+      o.placement->inclination = astro::sun_synchronous_inclination(shape);
     } catch (const std::invalid_argument& e) {
       throw input_error(fmt::format("trade.sweep.altitude: orbit.{}", e.what()));
     }
   }
   // The node's right ascension as the dynamics use it (a local time of the node is resolved at
   // the epoch): the records name the plane with it either way.
-  if (o.placement) p.raan = o.placement->raan ? *o.placement->raan : model::mission_orbit(o).raan_at_epoch;
+  if (o.placement) p.raan = o.placement->raan ? *o.placement->raan : astro::mission_orbit(o).raan_at_epoch;
   // The density once the point's orbit (plane, date) is set: NRLMSISE-00 needs them, and its
   // activity from the f107 axis.
   if (has(Axis::f107) && env.atmosphere && !env.density_explicit) {
-    model::SolarActivitySpec a;
-    a.kind = model::SolarActivitySpec::Kind::values;
-    const model::SolarActivitySpec base =
-        env.atmosphere->solar_activity ? *env.atmosphere->solar_activity : model::SolarActivitySpec{};
-    const double ap = base.needs_date() ? model::solar_activity_of(model::SolarActivityLevel::mean).ap
+    atmosphere::SolarActivitySpec a;
+    a.kind = atmosphere::SolarActivitySpec::Kind::values;
+    const atmosphere::SolarActivitySpec base =
+        env.atmosphere->solar_activity ? *env.atmosphere->solar_activity : atmosphere::SolarActivitySpec{};
+    const double ap = base.needs_date() ? atmosphere::solar_activity_of(atmosphere::SolarActivityLevel::mean).ap
                                         : base.at(std::nullopt, "environment.solar_activity").ap;
     a.values = {get(Axis::f107), get(Axis::f107), ap};
-    env.atmosphere->solar_activity = std::make_shared<const model::SolarActivitySpec>(a);
+    env.atmosphere->solar_activity = std::make_shared<const atmosphere::SolarActivitySpec>(a);
   }
   model::resolve_density(p.design, "trade.sweep.altitude");
   p.spin_ratio = has(Axis::spin_ratio) ? get(Axis::spin_ratio) : 0.0;

@@ -6,8 +6,8 @@
 
 #include "sailcone/periodic/perturbation_continuation.hpp"
 #include "sailcone/constants.hpp"
-#include "sailcone/model/calendar.hpp"
-#include "sailcone/model/mission_orbit.hpp"
+#include "sailcone/astro/calendar.hpp"
+#include "sailcone/astro/mission_orbit.hpp"
 #include "sailcone/model/orbit_motion.hpp"
 #include "sailcone/model/torques.hpp"
 #include "sailcone/sim/attitude_dynamics.hpp"
@@ -32,25 +32,25 @@ SeasonOutcome worst_season(const TradeSpec& spec, const DesignPoint& point, cons
   plant.orbit = model::orbit_motion(point.design);
   plant.imperfections.sun_offset = spec.sun == model::SunDirection::orbit_normal ? 0.0 : constants::pi;
   out.potential_gain = plant.controls.potential_gain;
-  const model::Orbit& orbit = point.design.orbit;
+  const astro::Orbit& orbit = point.design.orbit;
   if (orbit.placement) {
-    const model::MissionOrbit mo = model::mission_orbit(orbit);
+    const astro::MissionOrbit mo = astro::mission_orbit(orbit);
     const double from = ss.from_jd.value_or(mo.epoch_jd);
     const double to = ss.to_jd.value_or(from + 365.0);
     if (!(to > from)) {
-      out.error = fmt::format("trade.season.to: must be after the first date {}", model::iso8601_utc(from));
+      out.error = fmt::format("trade.season.to: must be after the first date {}", astro::iso8601_utc(from));
       return out;
     }
-    model::SeasonGeometry worst{};
+    astro::SeasonGeometry worst{};
     double worst_jd = from;
     bool first = true;
     const auto steps = static_cast<long>(std::floor((to - from) / ss.step_days + 1e-9));
     for (long i = 0; i <= steps + 1; ++i) {
       const double jd = i <= steps ? from + static_cast<double>(i) * ss.step_days : to;
       if (i == steps + 1 && to - (from + static_cast<double>(steps) * ss.step_days) <= 1e-9) break;
-      model::SeasonGeometry g;
+      astro::SeasonGeometry g;
       try {
-        g = model::season_geometry(mo, jd, "trade.season");
+        g = astro::season_geometry(mo, jd, "trade.season");
       } catch (const std::invalid_argument& e) {
         out.error = e.what();
         return out;
@@ -64,7 +64,7 @@ SeasonOutcome worst_season(const TradeSpec& spec, const DesignPoint& point, cons
         first = false;
       }
     }
-    out.worst_date = model::iso8601_utc(worst_jd);
+    out.worst_date = astro::iso8601_utc(worst_jd);
     out.sun_angle_to_orbit_normal = worst.sun_angle_to_orbit_normal;
     out.eclipse_fraction = worst.eclipse_fraction;
     plant.imperfections.sun_offset = model::place_sun(plant.orbit, worst);

@@ -26,7 +26,7 @@ std::pair<double, double> default_profile_range(const model::Design& d) {
   // Below 150 km the craft would not stay in orbit long enough for a torque balance to matter.
   double lo = 150e3, hi = 1000e3;
   if (d.environment.atmosphere) {
-    const model::AltitudeRange r = model::atmosphere_range(d.environment.atmosphere->model);
+    const atmosphere::AltitudeRange r = atmosphere::atmosphere_range(d.environment.atmosphere->model);
     lo = std::max(lo, r.lo);
     hi = r.hi;
   }

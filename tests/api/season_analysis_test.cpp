@@ -20,7 +20,7 @@
 #include "sailcone/api/periodic_analysis.hpp"
 #include "sailcone/api/simulation_run.hpp"
 #include "sailcone/constants.hpp"
-#include "sailcone/model/calendar.hpp"
+#include "sailcone/astro/calendar.hpp"
 #include "sailcone/model/orbit_effect.hpp"
 #include "sailcone/model/torques.hpp"
 
@@ -114,8 +114,8 @@ TEST(MissionGeometry, SmallEccentricityResponseMatchesTheFullSimulator) {
 TEST(MissionGeometry, SeasonResponsesMatchLongSimulationsOnThreeDates) {
   const config::SimulationSpec spec = config::parse_simulation(load("season-fig8-dawn-dusk.json"), "season");
   SeasonOptions o;
-  o.from_jd = model::julian_date(2027, 3, 20);
-  o.to_jd = model::julian_date(2027, 10, 16);
+  o.from_jd = astro::julian_date(2027, 3, 20);
+  o.to_jd = astro::julian_date(2027, 10, 16);
   o.step_days = 10.0;
   const SeasonAnalysis s = season_sweep(spec, o);
   ASSERT_GE(s.records.size(), 3u);
@@ -189,13 +189,13 @@ TEST(MissionGeometry, SeasonRefusesUnplacedOrbitsAndBadDates) {
   EXPECT_NE(message([&] { (void)season_sweep(circle); }).find("orbit.inclination_deg"), std::string::npos);
   const config::SimulationSpec spec = config::parse_simulation(load("season-fig8-dawn-dusk.json"), "season");
   SeasonOptions o;
-  o.from_jd = model::julian_date(2049, 6, 1);  // a year on passes the ephemeris' 2050 end
+  o.from_jd = astro::julian_date(2049, 6, 1);  // a year on passes the ephemeris' 2050 end
   EXPECT_NE(message([&] { (void)resolved_season_dates(spec, o); }).find("(the default: a year after `from`)"),
             std::string::npos);
-  o.from_jd = model::julian_date(1949, 1, 1);
+  o.from_jd = astro::julian_date(1949, 1, 1);
   EXPECT_NE(message([&] { (void)resolved_season_dates(spec, o); }).find("from: the solar ephemeris holds"), std::string::npos);
-  o.from_jd = model::julian_date(2027, 5, 1);
-  o.to_jd = model::julian_date(2027, 4, 1);
+  o.from_jd = astro::julian_date(2027, 5, 1);
+  o.to_jd = astro::julian_date(2027, 4, 1);
   EXPECT_NE(message([&] { (void)resolved_season_dates(spec, o); }).find("to: must be after"), std::string::npos);
   o.to_jd.reset();
   o.step_days = 0.0;
@@ -216,7 +216,7 @@ TEST(MissionGeometry, ASeasonTooLongForTheLimitIsRefusedFromItsFirstDates) {
   config::SimulationSpec spec = config::parse_simulation(load("season-fig8-dawn-dusk.json"), "season");
   spec.integration.max_rhs_evaluations = 2e7;
   SeasonOptions o;
-  o.from_jd = model::julian_date(2027, 3, 20);
+  o.from_jd = astro::julian_date(2027, 3, 20);
   o.to_jd = *o.from_jd + 3650.0;  // ten years, daily: about 3.6e8
   try {
     (void)season_sweep(spec, o);
@@ -245,19 +245,19 @@ TEST(MissionGeometry, ANrlmsise00ProfileGivesEachDateItsOwnDensity) {
   json j = load("season-fig8-dawn-dusk.json");
   j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"profile", "predicted"}}}};
   const config::SimulationSpec spec = config::parse_simulation(j, "season-msis");
-  const double jan = model::julian_date(2028, 1, 1), jul = model::julian_date(2033, 7, 1);
+  const double jan = astro::julian_date(2028, 1, 1), jul = astro::julian_date(2033, 7, 1);
   const sim::Plant a = plant_at_date(spec, jan, "from");
   const sim::Plant b = plant_at_date(spec, jul, "to");
   ASSERT_TRUE(a.orbit.density_profile && b.orbit.density_profile);
-  const auto profile = model::predicted_solar_activity_profile();
-  EXPECT_EQ(a.orbit.density_profile->activity.f107, model::solar_activity_at(*profile, jan, "k").f107);
-  EXPECT_EQ(b.orbit.density_profile->activity.f107, model::solar_activity_at(*profile, jul, "k").f107);
+  const auto profile = atmosphere::predicted_solar_activity_profile();
+  EXPECT_EQ(a.orbit.density_profile->activity.f107, atmosphere::solar_activity_at(*profile, jan, "k").f107);
+  EXPECT_EQ(b.orbit.density_profile->activity.f107, atmosphere::solar_activity_at(*profile, jul, "k").f107);
   // 2033-07 is near the next predicted maximum, 2028-01 in the decline: more drag later
   EXPECT_GT(b.orbit.density_profile->mean, a.orbit.density_profile->mean);
   // the torque coefficients stay the case's: the drag scales by rho(M) / rho_case at each date
   EXPECT_EQ(a.coefficients.tau_am, spec.plant.coefficients.tau_am);
   SeasonOptions o;
-  o.from_jd = model::julian_date(2041, 6, 1);
+  o.from_jd = astro::julian_date(2041, 6, 1);
   try {
     (void)resolved_season_dates(spec, o);
     ADD_FAILURE() << "a year past the table's end was accepted";
@@ -287,8 +287,8 @@ TEST(MissionGeometry, AContinuedDateEqualsTheSameDateRunAlone) {
   j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"profile", "predicted"}}}};
   const config::SimulationSpec spec = config::parse_simulation(j, "season-msis");
   SeasonOptions two;
-  two.from_jd = model::julian_date(2028, 1, 1);
-  two.to_jd = model::julian_date(2028, 3, 1);
+  two.from_jd = astro::julian_date(2028, 1, 1);
+  two.to_jd = astro::julian_date(2028, 3, 1);
   two.step_days = 60.0;
   const SeasonAnalysis a = season_sweep(spec, two);
   ASSERT_EQ(a.records.size(), 2u);

@@ -12,7 +12,7 @@
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/constants.hpp"
-#include "sailcone/model/calendar.hpp"
+#include "sailcone/astro/calendar.hpp"
 
 namespace sailcone::config {
 namespace {
@@ -43,7 +43,7 @@ TEST(MissionOrbitConfig, SunSynchronousInclinationIsComputed) {
   EXPECT_NEAR(p.inclination * constants::deg_per_rad, 98.188, 5e-4);
   EXPECT_EQ(p.ltan_hours, 18.0);
   EXPECT_FALSE(p.raan);
-  EXPECT_EQ(p.epoch_jd, model::julian_date(2027, 3, 20));
+  EXPECT_EQ(p.epoch_jd, astro::julian_date(2027, 3, 20));
   EXPECT_TRUE(c.design->environment.shadow);  // a placed orbit's sun can set
 }
 

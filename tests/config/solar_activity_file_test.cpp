@@ -20,7 +20,7 @@ TEST(SolarActivityFile, TheFileReadsAsTheModelParsesItsText) {
   const std::string path = (dir / "table.csv").string();
   std::ofstream(path, std::ios::binary) << text;
   const auto read = load_solar_activity_profile(path, "environment.solar_activity.profile");
-  const model::SolarActivityProfile parsed = model::parse_solar_activity_profile(text, path, "k");
+  const atmosphere::SolarActivityProfile parsed = atmosphere::parse_solar_activity_profile(text, path, "k");
   ASSERT_EQ(read->months.size(), parsed.months.size());
   for (std::size_t i = 0; i < parsed.months.size(); ++i) {
     EXPECT_EQ(read->months[i].jd, parsed.months[i].jd);

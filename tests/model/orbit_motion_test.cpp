@@ -3,7 +3,7 @@
 // against finite differences of the argument of latitude, the velocity direction against the
 // finite-difference derivative of the position, rho v^2 (the scale of Eq. 17's tau_am) against
 // the vis-viva speed and the atmosphere at the instantaneous altitude, (a/r)^3 (the scale of
-// Eq. 23's gravity gradient) against the position, and the shadow against model/eclipse's test in
+// Eq. 23's gravity gradient) against the position, and the shadow against astro/eclipse's test in
 // inertial coordinates. With e = 0 every quantity is the circle's exactly.
 #include "sailcone/model/orbit_motion.hpp"
 
@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "sailcone/constants.hpp"
-#include "sailcone/model/eclipse.hpp"
+#include "sailcone/astro/eclipse.hpp"
 #include "sailcone/model/torques.hpp"
 
 namespace sailcone::model {
@@ -37,7 +37,7 @@ double mean_motion(const OrbitMotion& o) {
 /// code's true-anomaly route).
 Eigen::Vector3d position_A(const OrbitMotion& o, double m) {
   const double e = o.eccentricity, a = o.semi_major_axis;
-  const double big_e = eccentric_anomaly(m, e);
+  const double big_e = astro::eccentric_anomaly(m, e);
   const Eigen::Vector3d perifocal(a * (std::cos(big_e) - e), a * std::sqrt(1 - e * e) * std::sin(big_e), 0.0);
   const double w = o.argument_of_perigee;
   return {std::cos(w) * perifocal.x() - std::sin(w) * perifocal.y(),
@@ -66,7 +66,7 @@ TEST(OrbitMotion, CircleIsExactlyThePapers) {
 TEST(OrbitMotion, KeplersEquationIsSolved) {
   for (double e : {0.001, 0.1, 0.3, 0.49}) {
     for (double m = -3.0; m < 9.5; m += 0.37) {
-      const double big_e = eccentric_anomaly(m, e);
+      const double big_e = astro::eccentric_anomaly(m, e);
       EXPECT_NEAR(big_e - e * std::sin(big_e), m, 1e-14 * (1 + std::abs(m))) << "e " << e << " M " << m;
     }
   }
@@ -95,8 +95,8 @@ TEST(OrbitMotion, FrameRateAndAccelerationAreTheDerivativesOfTheArgumentOfLatitu
 
 TEST(OrbitMotion, VelocityDirectionAndScalesFollowThePosition) {
   OrbitMotion o = ellipse(0.02, 1.1);  // 559 to 841 km, inside the table
-  o.atmosphere = AtmosphereSpec{};
-  o.reference_density = atmosphere_density(*o.atmosphere, o.semi_major_axis - o.body_radius);
+  o.atmosphere = atmosphere::AtmosphereSpec{};
+  o.reference_density = atmosphere::atmosphere_density(*o.atmosphere, o.semi_major_axis - o.body_radius);
   const double n = mean_motion(o);
   const double dt = 0.01;
   for (double m : {0.0, 0.8, pi, 4.4}) {
@@ -112,7 +112,7 @@ TEST(OrbitMotion, VelocityDirectionAndScalesFollowThePosition) {
     EXPECT_NEAR(p.gravity_scale, std::pow(o.semi_major_axis / r.norm(), 3), 1e-12) << m;
     // Vis-viva for the speed, the table for the density.
     const double v2 = constants::earth_mu * (2 / r.norm() - 1 / o.semi_major_axis);
-    const double rho = atmosphere_density(*o.atmosphere, r.norm() - o.body_radius);
+    const double rho = atmosphere::atmosphere_density(*o.atmosphere, r.norm() - o.body_radius);
     EXPECT_NEAR(p.aero_scale, rho * v2 / (o.reference_density * constants::earth_mu / o.semi_major_axis),
                 1e-10 * p.aero_scale)
         << m;
@@ -131,7 +131,7 @@ TEST(OrbitMotion, ShadowAgreesWithTheInertialCylinderTest) {
   for (int i = 0; i < 2000; ++i) {
     const double m = 2 * pi * i / 2000.0;
     const OrbitPoint p = orbit_point(o, m, n);
-    const bool expected = in_cylindrical_shadow(position_A(o, m), s, o.body_radius);
+    const bool expected = astro::in_cylindrical_shadow(position_A(o, m), s, o.body_radius);
     EXPECT_EQ(in_shadow(o, p, sun_L(s, p.latitude_argument)), expected) << m;
     dark += expected ? 1 : 0;
   }

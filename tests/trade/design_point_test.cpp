@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/control/min_gain.hpp"
-#include "sailcone/model/solar_activity.hpp"
+#include "sailcone/atmosphere/solar_activity.hpp"
 #include "sailcone/model/sun.hpp"
 #include "sailcone/model/torques.hpp"
 #include "trade/trade_fixture.hpp"
@@ -145,12 +145,12 @@ TEST(DesignPoint, AProfileOfActivityIsReadAtEachPointsEpoch) {
   j["trade"]["sweep"]["epoch"] = {"2030-01-01", "2034-06-01"};
   j["trade"]["season"] = {{"step_days", 120}};
   const config::TradeConfig tc = config::parse_trade(j, "t");
-  const auto profile = model::predicted_solar_activity_profile();
+  const auto profile = atmosphere::predicted_solar_activity_profile();
   for (std::size_t i = 0; i < 2; ++i) {
     const DesignPoint p = design_point(tc.spec, i);
     ASSERT_TRUE(p.design.environment.atmosphere->nrlmsise);
     EXPECT_EQ(p.design.environment.atmosphere->nrlmsise->activity.f107,
-              model::solar_activity_at(*profile, p.design.orbit.placement->epoch_jd, "k").f107);
+              atmosphere::solar_activity_at(*profile, p.design.orbit.placement->epoch_jd, "k").f107);
   }
   j["trade"]["sweep"]["epoch"] = {"2030-01-01", "2045-06-01"};
   try {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "sailcone/model/atmosphere.hpp"
+#include "sailcone/atmosphere/atmosphere.hpp"
 #include "trade/trade_fixture.hpp"
 
 namespace sailcone::trade {
@@ -23,9 +23,9 @@ TEST(DesignSpace, MixedRadixLastAxisFastest) {
   ASSERT_TRUE(p.target_beta);
   EXPECT_NEAR(*p.target_beta, 30.0 * 3.141592653589793 / 180.0, 1e-15);
   // The density comes from the model at the point's altitude, not the base's.
-  model::AtmosphereSpec a;
-  a.model = model::AtmosphereModel::harris_priester_orbit_average;
-  EXPECT_DOUBLE_EQ(p.design.environment.density, model::atmosphere_density(a, 600e3));
+  atmosphere::AtmosphereSpec a;
+  a.model = atmosphere::AtmosphereModel::harris_priester_orbit_average;
+  EXPECT_DOUBLE_EQ(p.design.environment.density, atmosphere::atmosphere_density(a, 600e3));
   // The last point is the far corner.
   const DesignPoint last = design_point(tc.spec, 29);
   EXPECT_DOUBLE_EQ(last.design.orbit.altitude, 1000e3);

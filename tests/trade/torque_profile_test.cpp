@@ -25,8 +25,8 @@ TEST(TorqueProfile, CrossoversAreWhereTheCoefficientsMeet) {
     // Recomputed here from Eqs. (17), (19) and the Vallado band, not through the library.
     const double a = constants::earth_radius + x.altitude;
     const double v2 = constants::earth_mu / a;
-    const auto* row = &model::vallado_table()[0];
-    for (const auto& r : model::vallado_table()) {
+    const auto* row = &atmosphere::vallado_table()[0];
+    for (const auto& r : atmosphere::vallado_table()) {
       if (r.base_altitude <= x.altitude) row = &r;
     }
     const double rho = row->density * std::exp(-(x.altitude - row->base_altitude) / row->scale_height);

@@ -44,7 +44,7 @@ struct OrbitState {
 };
 
 [[nodiscard]] MassProperties plate_and_bus_mass_properties(const Sailcraft& craft);
-[[nodiscard]] OrbitState circular_orbit(const Orbit& orbit);
+[[nodiscard]] OrbitState circular_orbit(const astro::Orbit& orbit);
 [[nodiscard]] Coefficients coefficients_from_design(const Design& design);
 
 }  // namespace sailcone::model

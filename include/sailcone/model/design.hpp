@@ -7,7 +7,8 @@
 #include <string>
 #include <string_view>
 
-#include "sailcone/model/atmosphere.hpp"
+#include "sailcone/astro/orbit.hpp"
+#include "sailcone/atmosphere/atmosphere.hpp"
 
 namespace sailcone::model {
 
@@ -23,33 +24,12 @@ struct Sailcraft {
   std::optional<double> inertia_transverse;  ///< [kg m^2] I_T override (else plate + bus)
 };
 
-/// Where the orbit lies among the seasons (model/mission_orbit): its plane at the epoch.
-struct OrbitPlacement {
-  double inclination;             ///< [rad] (computed when sun_synchronous)
-  bool sun_synchronous = false;   ///< the config asked for it (`inclination: "sun_synchronous"`)
-  std::optional<double> raan;     ///< [rad] right ascension of the node at the epoch, or
-  std::optional<double> ltan_hours;  ///< [h] its local time against the mean sun
-  double epoch_jd;                ///< [d] Julian date (UTC)
-  std::string epoch;              ///< the config's ISO 8601 text
-};
-
-/// The orbit about a spherical body: the paper's circle, or an ellipse of the same
-/// semi-major axis (the coefficients are those of the circle at `altitude`).
-struct Orbit {
-  double altitude;                ///< [m] above the body's reference radius; for e > 0, a - R
-  double gravitational_parameter; ///< [m^3/s^2] mu
-  double body_radius;             ///< [m] R
-  double eccentricity = 0.0;      ///< [-] e in [0, 0.5)
-  double argument_of_perigee = 0.0;  ///< [rad] from the node
-  std::optional<OrbitPlacement> placement;  ///< when the config places the orbit (mission geometry)
-};
-
 struct Environment {
   double density;         ///< [kg/m^3] rho at the orbit altitude
   double solar_pressure;  ///< [N/m^2] P on an absorbing surface
   /// The atmosphere model named in the config; the density came from it unless
   /// `density_explicit` (an explicit density overrides the model).
-  std::optional<AtmosphereSpec> atmosphere;
+  std::optional<atmosphere::AtmosphereSpec> atmosphere;
   bool density_explicit = true;
   /// The Earth's cylinder shadow switches the solar torque off (`environment.shadow`):
   /// by default on when the orbit is placed among the seasons (its sun can set), off otherwise.
@@ -58,7 +38,7 @@ struct Environment {
 
 struct Design {
   Sailcraft sailcraft;
-  Orbit orbit;
+  astro::Orbit orbit;
   Environment environment;
 };
 

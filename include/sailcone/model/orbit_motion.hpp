@@ -10,7 +10,7 @@
 // case carries (tau_am at rho(a) and v^2 = mu / a, Eq. 17; tau_gm with omega_o^2 = mu / a^3,
 // Eq. 24): the aerodynamic moment scales by rho(r) v^2 / (rho(a) mu / a), the gravity gradient
 // by (a / r)^3. The sun is fixed in A at `sun_offset` from o, its projection on the orbit plane
-// at `sun_azimuth` from x_A. Shadow: the Earth's cylinder (model/eclipse), in L: s.r < 0 and
+// at `sun_azimuth` from x_A. Shadow: the Earth's cylinder (astro/eclipse), in L: s.r < 0 and
 // r |s x r_hat| < R. With e = 0 every quantity is the circular one exactly (nu = M, no
 // Kepler iteration, scales of exactly 1).
 #pragma once
@@ -20,8 +20,9 @@
 
 #include <Eigen/Core>
 
-#include "sailcone/model/atmosphere.hpp"
+#include "sailcone/atmosphere/atmosphere.hpp"
 #include "sailcone/model/design.hpp"
+#include "sailcone/astro/mission_orbit.hpp"
 
 namespace sailcone::model {
 
@@ -36,11 +37,11 @@ struct OrbitMotion {
   /// The density along an eccentric orbit: the model at the instantaneous altitude, against
   /// `reference_density` (the rho the case's tau_am was computed with). Without a model an
   /// eccentric orbit has no drag variation to apply and is refused where it enters (config).
-  std::optional<AtmosphereSpec> atmosphere;
+  std::optional<atmosphere::AtmosphereSpec> atmosphere;
   double reference_density = 0.0;    ///< [kg/m^3]
-  /// nrlmsise00: the density along the orbit (model/orbit_density), which replaces the
+  /// nrlmsise00: the density along the orbit (atmosphere/orbit_density), which replaces the
   /// altitude-only model above and applies to a circle too (rho(M) / reference_density).
-  std::shared_ptr<const OrbitDensityProfile> density_profile;
+  std::shared_ptr<const atmosphere::OrbitDensityProfile> density_profile;
   /// [-] the exponent on that ratio: 1 is the model, 0 a constant density (the periodic
   /// engine's continuation from the unperturbed orbit scales it with the other imperfections).
   double density_variation = 1.0;
@@ -54,14 +55,13 @@ struct OrbitMotion {
 /// sun's azimuth is left at 0: see place_sun).
 [[nodiscard]] OrbitMotion orbit_motion(const Design& d);
 
-struct SeasonGeometry;
 /// The sun and perigee of a placed orbit at one date: sets o's sun azimuth and perigee, and
 /// returns the sun's angle to the orbit normal [rad] (the plant's sun_offset).
-[[nodiscard]] double place_sun(OrbitMotion& o, const SeasonGeometry& g);
+[[nodiscard]] double place_sun(OrbitMotion& o, const astro::SeasonGeometry& g);
 
 /// nrlmsise00: the density profile of design `d`'s orbit at `jd` (its atmosphere resolved),
 /// with the activity at that date; null for the other models.
-[[nodiscard]] std::shared_ptr<const OrbitDensityProfile> density_profile_at(const Design& d, std::optional<double> jd);
+[[nodiscard]] std::shared_ptr<const atmosphere::OrbitDensityProfile> density_profile_at(const Design& d, std::optional<double> jd);
 
 /// The orbit at one instant.
 struct OrbitPoint {
@@ -75,8 +75,6 @@ struct OrbitPoint {
   double gravity_scale;        ///< [-] (a / r)^3
 };
 
-/// [rad] E from M [rad] and e in [0, 1) (Newton, to round-off).
-[[nodiscard]] double eccentric_anomaly(double mean_anomaly, double eccentricity);
 
 /// The orbit at mean anomaly `mean_anomaly` [rad] for mean motion `mean_motion` [rad/s].
 [[nodiscard]] OrbitPoint orbit_point(const OrbitMotion& o, double mean_anomaly, double mean_motion);

@@ -1,7 +1,7 @@
 // sailcone — a mission's season: over a span of dates, the orbit-periodic attitude
 // response of a `simulate` config whose orbit is placed among the seasons (orbit.inclination_deg
 // or "sun_synchronous", raan_deg or ltan_hours, epoch), continued from date to date.
-// Per date (model/mission_orbit): the sun's angle to the orbit normal and its azimuth from the
+// Per date (astro/mission_orbit): the sun's angle to the orbit normal and its azimuth from the
 // node, after J2 has turned the node (and the perigee) since the epoch; the eclipse fraction.
 // The response (periodic/periodic_orbit, shadow included): at the first date, the one the
 // caller's StartFinder picks (the façade: the one the config's simulation settles on, else the
@@ -87,7 +87,7 @@ struct SeasonRecord {
   int substeps = 1;                  ///< [-] date steps Newton needed to reach it
   bool jumped = false;               ///< re-acquired on another response after a loss
   /// nrlmsise00: the activity and the orbit-average density at the date.
-  std::optional<model::SolarActivity> activity;
+  std::optional<atmosphere::SolarActivity> activity;
   double density = std::nan("");     ///< [kg/m^3]
   std::optional<SeasonRobust> robust;  ///< with SeasonOptions::uncertainty
 };

@@ -17,7 +17,7 @@
 #include "sailcone/control/robust_gain.hpp"
 #include "sailcone/equilibria/equilibrium.hpp"
 #include "sailcone/model/case.hpp"
-#include "sailcone/model/atmosphere.hpp"
+#include "sailcone/atmosphere/atmosphere.hpp"
 #include "sailcone/model/design.hpp"
 #include "sailcone/model/sun.hpp"
 
@@ -31,7 +31,7 @@ enum class Axis {
   bus_mass,           ///< [kg]
   drag_coefficient,   ///< [-] C_D
   specular_fraction,  ///< [-] f_s
-  atmosphere,         ///< model (values index model::AtmosphereModel)
+  atmosphere,         ///< model (values index atmosphere::AtmosphereModel)
   spin_ratio,         ///< [-] omega_no / omega_o at which the equilibria are listed
   target_beta,        ///< [rad] cone angle of the chosen target
   eccentricity,       ///< [-] e (mission geometry)

@@ -2,7 +2,7 @@
 // placed among the seasons): the worst date of the season, the orbit-periodic response of the
 // target there and its figures, for the summary's worst-season ranking (issue "mission geometry").
 //  * The worst date: over trade.season's dates (default the point's epoch and a year on, daily),
-//    the largest sun angle to the orbit normal (model/mission_orbit), ties to the larger eclipse
+//    the largest sun angle to the orbit normal (astro/mission_orbit), ties to the larger eclipse
 //    fraction: the largest departure from the paper's s = o, about which the target is an
 //    equilibrium. An eccentric orbit that is not placed has its sun on the normal: one "date".
 //  * The controls: the target's closed-form spin (Eqs. 28-30, on the circle of the same a) with
