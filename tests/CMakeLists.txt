@@ -178,6 +178,17 @@ add_test(NAME Linear.OctavePeer
 set_tests_properties(Linear.OctavePeer PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 # Every shell example of the README and the tutorial, run as written.
+# The house style and the lint, once (in the plain build, not again under the sanitizers).
+find_program(SAILCONE_CLANG_FORMAT clang-format)
+find_program(SAILCONE_CLANG_TIDY clang-tidy)
+if(SAILCONE_CLANG_FORMAT AND NOT SAILCONE_SANITIZE)
+  add_test(NAME Lint.ClangFormat COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/clang_format.sh ${PROJECT_SOURCE_DIR})
+endif()
+if(SAILCONE_CLANG_TIDY AND NOT SAILCONE_SANITIZE)
+  add_test(NAME Lint.ClangTidy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/clang_tidy.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Lint.ClangTidy PROPERTIES TIMEOUT 600)
+endif()
+
 add_test(NAME Docs.ExamplesRun
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/examples_test.sh $<TARGET_FILE:sailcone_cli>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/docs_examples)
