@@ -3,9 +3,9 @@
 #include <benchmark/benchmark.h>
 
 #include "sailcone/api/equilibrium_table.hpp"
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/config/case_config.hpp"
 
 namespace {
 
@@ -25,10 +25,11 @@ void BM_all_equilibria_and_margins_1e6_spins(benchmark::State& state) {
   }
   state.counters["spins"] = static_cast<double>(grid.size());
   state.counters["ns_per_spin"] = benchmark::Counter(
-      static_cast<double>(grid.size()), benchmark::Counter::kIsIterationInvariantRate |
-                                            benchmark::Counter::kInvert);
+      static_cast<double>(grid.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_all_equilibria_and_margins_1e6_spins)->Unit(benchmark::kMillisecond)->Repetitions(5)
+BENCHMARK(BM_all_equilibria_and_margins_1e6_spins)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 // The same 10^6 spins kept as a table of columns (sailcone::equilibrium_table, what the

@@ -6,11 +6,11 @@
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
+#include "sailcone/config/case_config.hpp"
+#include "sailcone/config/uncertainty_config.hpp"
 #include "sailcone/control/min_gain.hpp"
 #include "sailcone/control/robust_gain.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
-#include "sailcone/config/case_config.hpp"
-#include "sailcone/config/uncertainty_config.hpp"
 
 namespace {
 
@@ -43,7 +43,8 @@ void BM_robust_gain_6_parameter_box(benchmark::State& state) {
   const auto k = config::default_case().coefficients;
   const auto t = paper_target();
   const double k_nom = control::min_gain(k, sun, t, 3e-3).k_min;
-  control::ParameterBox box{{k.tau_am, k.tau_sm, k.inertia_normal, k.inertia_transverse, k.orbit_rate, t.omega_n}, {}, {}};
+  control::ParameterBox box{
+      {k.tau_am, k.tau_sm, k.inertia_normal, k.inertia_transverse, k.orbit_rate, t.omega_n}, {}, {}};
   const std::array<double, 6> rel{0.3, 0.2, 0.003, 0.003, 0.005, 0.05};
   for (std::size_t i = 0; i < 6; ++i) {
     const double a = box.nominal[i] * (1 - rel[i]), b = box.nominal[i] * (1 + rel[i]);

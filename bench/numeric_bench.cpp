@@ -2,8 +2,8 @@
 // the full three-way comparison over a 2001-point grid of the paper example <= 2 s.
 #include <benchmark/benchmark.h>
 
-#include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/config/case_config.hpp"
+#include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/model/potential.hpp"
 #include "sailcone/numeric/sphere_roots.hpp"
 #include "sailcone/numeric/verification.hpp"

@@ -7,25 +7,26 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "sailcone/config/simulation_document.hpp"
 #include "sailcone/api/continuation.hpp"
 #include "sailcone/api/periodic_analysis.hpp"
 #include "sailcone/config/simulation_config.hpp"
+#include "sailcone/config/simulation_document.hpp"
 
 namespace {
 
 using namespace sailcone;
 
 const config::SimulationSpec& fig8() {
-  static const config::SimulationSpec spec =
-      config::load_simulation_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig8-robust-sun-offset-spin-error.json");
+  static const config::SimulationSpec spec = config::load_simulation_file(
+      std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig8-robust-sun-offset-spin-error.json");
   return spec;
 }
 
 void BM_fig8_periodic_response(benchmark::State& state) {
   const auto& spec = fig8();
   const periodic::ForcedSystem sys(spec.plant);
-  const periodic::ReducedState start{spec.plant.controls.target_L, Eigen::Vector3d::Zero(), spec.plant.controls.spin_setpoint};
+  const periodic::ReducedState start{spec.plant.controls.target_L, Eigen::Vector3d::Zero(),
+                                     spec.plant.controls.spin_setpoint};
   for (auto _ : state) {
     const periodic::PeriodicOrbit o = periodic::refine_periodic_orbit(sys, {start});
     if (!o.converged()) state.SkipWithError("no convergence");

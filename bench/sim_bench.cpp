@@ -2,8 +2,8 @@
 // relative tolerance 1e-10, target <= 5 ms; reports the right-hand-side calls.
 #include <benchmark/benchmark.h>
 
-#include "sailcone/constants.hpp"
 #include "sailcone/config/case_config.hpp"
+#include "sailcone/constants.hpp"
 #include "sailcone/sim/monte_carlo.hpp"
 #include "sailcone/sim/simulator.hpp"
 
@@ -57,12 +57,18 @@ void BM_monte_carlo_1000_runs_10_orbits(benchmark::State& state) {
   const auto threads = static_cast<unsigned>(state.range(0));
   long calls = 0;
   for (auto _ : state) {
-    const auto r = sim::run_monte_carlo(p, 0.524, 3.14159, Eigen::Vector3d::Zero(), -1.036 * k.orbit_rate, o, m, mc, threads);
+    const auto r =
+        sim::run_monte_carlo(p, 0.524, 3.14159, Eigen::Vector3d::Zero(), -1.036 * k.orbit_rate, o, m, mc, threads);
     calls = r.rhs_calls;
     benchmark::DoNotOptimize(r.share_reached);
   }
   state.counters["rhs_calls"] = static_cast<double>(calls);
 }
-BENCHMARK(BM_monte_carlo_1000_runs_10_orbits)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_monte_carlo_1000_runs_10_orbits)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace

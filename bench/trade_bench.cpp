@@ -43,8 +43,9 @@ void BM_trade_runner_1e5_points(benchmark::State& state) {
   std::size_t bytes = 0;
   for (auto _ : state) {
     bytes = 0;
-    trade::run_trade(tc.spec, o, [](const trade::DesignPointResult& r) { return output::trade_record(r); },
-                     [&](std::size_t, std::size_t, const std::string& t) { bytes += t.size(); });
+    trade::run_trade(
+        tc.spec, o, [](const trade::DesignPointResult& r) { return output::trade_record(r); },
+        [&](std::size_t, std::size_t, const std::string& t) { bytes += t.size(); });
   }
   state.counters["points"] = static_cast<double>(trade::point_count(tc.spec));
   state.counters["MB"] = static_cast<double>(bytes) / 1e6;
@@ -59,7 +60,8 @@ void BM_trade_command_1e5_points(benchmark::State& state) {
   const std::string threads = std::to_string(state.range(0));
   for (auto _ : state) {
     std::ostringstream out, err;
-    if (cli::run({"trade", cfg.string(), "--out", (dir / "out").string(), "--force", "--threads", threads}, out, err) != 0) {
+    if (cli::run({"trade", cfg.string(), "--out", (dir / "out").string(), "--force", "--threads", threads}, out, err) !=
+        0) {
       state.SkipWithError(err.str().c_str());
       break;
     }

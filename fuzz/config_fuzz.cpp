@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sailcone/equilibria/closed_form.hpp"
 #include "sailcone/config/case_config.hpp"
+#include "sailcone/equilibria/closed_form.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // The same parse as load_case_file, without the file.

@@ -32,7 +32,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t i = 0; i < d; ++i) {
       if (!std::isfinite(box.lower[i]) || !std::isfinite(box.upper[i])) std::abort();
       if (!(box.lower[i] <= box.upper[i])) std::abort();
-      if (check == config::NominalCheck::required && !(box.lower[i] <= box.nominal[i] && box.nominal[i] <= box.upper[i])) {
+      if (check == config::NominalCheck::required &&
+          !(box.lower[i] <= box.nominal[i] && box.nominal[i] <= box.upper[i])) {
         std::abort();
       }
     }

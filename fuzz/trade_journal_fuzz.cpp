@@ -16,17 +16,17 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
-#include <set>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "sailcone/jobs/trade_study.hpp"
 #include "sailcone/config/trade_config.hpp"
 #include "sailcone/internal/record_seal.hpp"
+#include "sailcone/jobs/trade_study.hpp"
 
 namespace {
 

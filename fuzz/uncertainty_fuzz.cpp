@@ -18,8 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace sailcone;
   static const model::Coefficients k = config::default_case().coefficients;
   // The CLI's nominal at the paper's spin of Fig. 7 (omega_no/omega_o = -1.036).
-  static const std::array<double, 6> nominal{k.tau_am, k.tau_sm, k.inertia_normal, k.inertia_transverse, k.orbit_rate,
-                                             -1.036 * k.orbit_rate};
+  static const std::array<double, 6> nominal{
+      k.tau_am, k.tau_sm, k.inertia_normal, k.inertia_transverse, k.orbit_rate, -1.036 * k.orbit_rate};
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
     const control::ParameterBox box =

@@ -1,5 +1,7 @@
 #include "sailcone/version.hpp"
 
 namespace sailcone {
-std::string_view version() { return SAILCONE_VERSION; }
+std::string_view version() {
+  return SAILCONE_VERSION;
+}
 }  // namespace sailcone

@@ -5,8 +5,8 @@
 // writer in their sources; and the library's messages name fields, never command-line flags.
 #include <algorithm>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <regex>
 #include <set>
@@ -24,8 +24,8 @@ namespace fs = std::filesystem;
 const fs::path root = SAILCONE_SOURCE_DIR;
 
 struct File {
-  fs::path path;      ///< relative to the source tree
-  std::string room;   ///< first folder under include/sailcone or src ("core" for files at the top)
+  fs::path path;     ///< relative to the source tree
+  std::string room;  ///< first folder under include/sailcone or src ("core" for files at the top)
   bool header;
   std::string text;
 };
@@ -55,7 +55,8 @@ std::vector<File> library_files() {
 std::vector<std::string> includes(const std::string& text) {
   static const std::regex inc(R"re(#include\s+["<]([^">]+)[">])re");
   std::vector<std::string> v;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), inc); it != std::sregex_iterator(); ++it) v.push_back((*it)[1]);
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), inc); it != std::sregex_iterator(); ++it)
+    v.push_back((*it)[1]);
   return v;
 }
 
@@ -115,8 +116,8 @@ TEST(Architecture, InstalledHeadersIncludeNeitherThePlumbingNorTheCommandLine) {
 }
 
 TEST(Architecture, TheFacadeAndTheAnalysesNeitherReadJsonNorWrite) {
-  const std::set<std::string> analysis{"api",    "periodic", "season", "sim",   "control", "equilibria",
-                                       "numeric", "linear", "trade", "model", "astro",   "atmosphere"};
+  const std::set<std::string> analysis{"api",     "periodic", "season", "sim",   "control", "equilibria",
+                                       "numeric", "linear",   "trade",  "model", "astro",   "atmosphere"};
   const std::set<std::string> writers{"output", "plot", "jobs", "cli"};
   for (const File& f : library_files()) {
     if (analysis.count(f.room) == 0) continue;
@@ -143,7 +144,7 @@ TEST(Architecture, TheLibrarysMessagesNameFieldsNotFlags) {
       ++n;
       const auto first = line.find_first_not_of(' ');
       if (first != std::string::npos && line.compare(first, 2, "//") == 0) continue;  // comments may say how
-      if (line.find("sailcone ") != std::string::npos) continue;  // a whole command line
+      if (line.find("sailcone ") != std::string::npos) continue;                      // a whole command line
       EXPECT_FALSE(std::regex_search(line, flag)) << f.path << ":" << n << ": " << line;
     }
   }

@@ -25,7 +25,8 @@ static_assert(std::is_base_of_v<analysis_error, periodic::budget_exceeded>);
 TEST(Exceptions, TheLibraryThrowsTheTypedKinds) {
   EXPECT_THROW((void)config::parse_case(nlohmann::json::parse(R"({"sailcraft": {"sail_mas": 1}})"), "t"), input_error);
   EXPECT_THROW((void)config::parse_case(nlohmann::json::parse(R"({"orbit": {"altitude": -5}})"), "t"), input_error);
-  EXPECT_THROW(output::write_file_atomically(std::filesystem::path("/nonexistent-sailcone-dir/x.json"), "{}"), io_error);
+  EXPECT_THROW(output::write_file_atomically(std::filesystem::path("/nonexistent-sailcone-dir/x.json"), "{}"),
+               io_error);
   EXPECT_THROW(periodic::RhsBudget(0.0, "simulation.max_rhs_evaluations", "x"), input_error);
 }
 

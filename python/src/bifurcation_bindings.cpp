@@ -69,15 +69,19 @@ void bind_bifurcation(py::module_& m) {
             bd["cos_beta"] = owned_array(std::move(cb), {n});
             bd["beta"] = owned_array(std::move(beta), {n});
             bd["stable"] = owned_array(std::move(st), {n}).attr("view")("bool");
-            bd["end_spin_ratio"] = std::isnan(b.end_spin_ratio) ? py::object(py::none()) : py::object(py::float_(b.end_spin_ratio));
+            bd["end_spin_ratio"] =
+                std::isnan(b.end_spin_ratio) ? py::object(py::none()) : py::object(py::float_(b.end_spin_ratio));
             bd["end_inside"] = b.end_inside;
-            bd["threshold_spin_ratio"] = b.threshold_spin_ratio ? py::object(py::float_(*b.threshold_spin_ratio)) : py::object(py::none());
+            bd["threshold_spin_ratio"] =
+                b.threshold_spin_ratio ? py::object(py::float_(*b.threshold_spin_ratio)) : py::object(py::none());
             branches.append(bd);
           }
           const auto& th = r.closed_form->type_i_thresholds;
           py::dict t;
-          t["I.A"] = py::dict(py::arg("stable_above") = th.i_a_stable_above / w_o, py::arg("binding") = std::string(th.i_a_binding));
-          t["I.B"] = py::dict(py::arg("stable_below") = th.i_b_stable_below / w_o, py::arg("binding") = std::string(th.i_b_binding));
+          t["I.A"] = py::dict(py::arg("stable_above") = th.i_a_stable_above / w_o,
+                              py::arg("binding") = std::string(th.i_a_binding));
+          t["I.B"] = py::dict(py::arg("stable_below") = th.i_b_stable_below / w_o,
+                              py::arg("binding") = std::string(th.i_b_binding));
           d["type_i_thresholds"] = t;
           py::dict ends;
           for (const equilibria::Branch& b : r.closed_form->branches) {

@@ -17,7 +17,8 @@ namespace {
 void require_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
-    const py::object err = py::module_::import("builtins").attr("FileNotFoundError")(2, "No such file or directory", path);
+    const py::object err =
+        py::module_::import("builtins").attr("FileNotFoundError")(2, "No such file or directory", path);
     PyErr_SetObject(PyExc_FileNotFoundError, err.ptr());
     throw py::error_already_set();
   }
@@ -42,14 +43,17 @@ raises ValueError naming the key path, the allowed range and the value received.
       .def_static(
           "from_dict", [](const py::dict& d) { return config::parse_case(from_python(d), "<dict>"); }, py::arg("d"),
           "The case of a config given as a dict (the file's JSON schema).")
-      .def("params", [](const Case& c) { return to_python(output::derived_json(c)); },
-           R"(Every derived quantity, each as {"value": ..., "unit": ...} (SI units): the orbit rate and
+      .def(
+          "params", [](const Case& c) { return to_python(output::derived_json(c)); },
+          R"(Every derived quantity, each as {"value": ..., "unit": ...} (SI units): the orbit rate and
 period, I_n, I_T, tau_am (Eq. 17), tau_sm (Eq. 19), tau_gm (Eq. 24) and their ratios to
 omega_o^2 I_n.)")
-      .def_property_readonly("origin", [](const Case& c) { return c.origin; }, "Where the case came from.")
+      .def_property_readonly(
+          "origin", [](const Case& c) { return c.origin; }, "Where the case came from.")
       .def_property_readonly("description", [](const Case& c) { return c.description; })
-      .def_property_readonly("source", [](const Case& c) { return std::string(model::source_label(c.source)); },
-                             "Which form the coefficients came from: 'physical' or 'coefficients'.")
+      .def_property_readonly(
+          "source", [](const Case& c) { return std::string(model::source_label(c.source)); },
+          "Which form the coefficients came from: 'physical' or 'coefficients'.")
       .def_property_readonly(
           "coefficients",
           [](const Case& c) {
@@ -64,9 +68,11 @@ omega_o^2 I_n.)")
             return d;
           },
           "tau_am, tau_sm, tau_gm [N m], inertia_normal, inertia_transverse [kg m^2], orbit_rate [rad/s].")
-      .def_property_readonly("sun_direction", [](const Case& c) { return std::string(model::sun_direction_label(c.sun)); })
-      .def("to_dict", [](const Case& c) { return to_python(output::case_json(c)); },
-           "The case as the JSON documents show it (origin, source, coefficients).")
+      .def_property_readonly("sun_direction",
+                             [](const Case& c) { return std::string(model::sun_direction_label(c.sun)); })
+      .def(
+          "to_dict", [](const Case& c) { return to_python(output::case_json(c)); },
+          "The case as the JSON documents show it (origin, source, coefficients).")
       .def("__repr__", [](const Case& c) {
         return "<sailcone.Case from " + c.origin + " (" + std::string(model::source_label(c.source)) + ")>";
       });

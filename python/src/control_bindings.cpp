@@ -10,8 +10,8 @@
 #include "sailcone/config/equilibrium_id.hpp"
 #include "sailcone/config/uncertainty_config.hpp"
 #include "sailcone/constants.hpp"
-#include "sailcone/output/control_json.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/output/control_json.hpp"
 
 namespace sailcone::python {
 
@@ -53,8 +53,8 @@ void bind_control(py::module_& m) {
          std::optional<double> spin_ratio, std::optional<double> gain,
          std::optional<std::pair<double, double>> unique_range, double damping_gain,
          std::optional<std::vector<double>> branch_spin_ratios) {
-        const MinGainOptions o = options_of(target, beta, phi, spin_ratio, gain, unique_range, damping_gain,
-                                            branch_spin_ratios);
+        const MinGainOptions o =
+            options_of(target, beta, phi, spin_ratio, gain, unique_range, damping_gain, branch_spin_ratios);
         MinGainAnalysis a;
         {
           const py::gil_scoped_release release;
@@ -69,12 +69,12 @@ void bind_control(py::module_& m) {
   m.def(
       "_robust_gain",
       [](const Case& c, const py::object& uncertainty, double pointing_tol_deg, std::optional<std::string> target,
-         std::optional<double> beta, std::optional<double> phi, std::optional<double> spin_ratio,
-         double damping_gain) {
-        const MinGainOptions o = options_of(target, beta, phi, spin_ratio, std::nullopt, std::nullopt, damping_gain,
-                                            std::nullopt);
+         std::optional<double> beta, std::optional<double> phi, std::optional<double> spin_ratio, double damping_gain) {
+        const MinGainOptions o =
+            options_of(target, beta, phi, spin_ratio, std::nullopt, std::nullopt, damping_gain, std::nullopt);
         if (!(pointing_tol_deg > 0.0 && pointing_tol_deg < 180.0)) {
-          throw sailcone::input_error(fmt::format("pointing_tol_deg: must be in (0, 180) deg, got {}", pointing_tol_deg));
+          throw sailcone::input_error(
+              fmt::format("pointing_tol_deg: must be in (0, 180) deg, got {}", pointing_tol_deg));
         }
         const control::Target t = control::resolve_target(c.coefficients, c.sun, o.target);
         const ConfigSource src = config_source(uncertainty);

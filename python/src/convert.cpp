@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/config/json_reader.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/output/io_error.hpp"
 #include "sailcone/sim/monte_carlo.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::python {
 
@@ -20,12 +20,18 @@ namespace {
 template <class Json>
 py::object json_to_python(const Json& j) {
   switch (j.type()) {
-    case nlohmann::json::value_t::null: return py::none();
-    case nlohmann::json::value_t::boolean: return py::bool_(j.template get<bool>());
-    case nlohmann::json::value_t::number_integer: return py::int_(j.template get<std::int64_t>());
-    case nlohmann::json::value_t::number_unsigned: return py::int_(j.template get<std::uint64_t>());
-    case nlohmann::json::value_t::number_float: return py::float_(j.template get<double>());
-    case nlohmann::json::value_t::string: return py::str(j.template get<std::string>());
+    case nlohmann::json::value_t::null:
+      return py::none();
+    case nlohmann::json::value_t::boolean:
+      return py::bool_(j.template get<bool>());
+    case nlohmann::json::value_t::number_integer:
+      return py::int_(j.template get<std::int64_t>());
+    case nlohmann::json::value_t::number_unsigned:
+      return py::int_(j.template get<std::uint64_t>());
+    case nlohmann::json::value_t::number_float:
+      return py::float_(j.template get<double>());
+    case nlohmann::json::value_t::string:
+      return py::str(j.template get<std::string>());
     case nlohmann::json::value_t::array: {
       py::list l;
       for (const auto& x : j) l.append(json_to_python(x));
@@ -36,14 +42,19 @@ py::object json_to_python(const Json& j) {
       for (auto it = j.begin(); it != j.end(); ++it) d[py::str(it.key())] = json_to_python(it.value());
       return d;
     }
-    default: return py::none();
+    default:
+      return py::none();
   }
 }
 
 }  // namespace
 
-py::object to_python(const nlohmann::ordered_json& j) { return json_to_python(j); }
-py::object to_python(const nlohmann::json& j) { return json_to_python(j); }
+py::object to_python(const nlohmann::ordered_json& j) {
+  return json_to_python(j);
+}
+py::object to_python(const nlohmann::json& j) {
+  return json_to_python(j);
+}
 
 nlohmann::json from_python(py::handle h, const std::string& path) {
   if (h.is_none()) return nullptr;

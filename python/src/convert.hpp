@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/config/simulation_config.hpp"
 

@@ -14,18 +14,18 @@ namespace {
 
 /// One equilibrium with Python types (what the JSON documents call each field).
 struct PyEquilibrium {
-  std::string type;        ///< "III.A.2", "II.B", ... (the JSON `type`)
-  std::string variant;     ///< "nadir", "phi=+pi/2", ... or ""
-  std::string id;          ///< unsigned id, as the JSON `id`
-  std::string signed_id;   ///< with the sign of cos beta for type III: "III.A.2+"
+  std::string type;       ///< "III.A.2", "II.B", ... (the JSON `type`)
+  std::string variant;    ///< "nadir", "phi=+pi/2", ... or ""
+  std::string id;         ///< unsigned id, as the JSON `id`
+  std::string signed_id;  ///< with the sign of cos beta for type III: "III.A.2+"
   int cos_beta_sign;
   double beta, phi, omega_n, spin_ratio;
   py::array_t<double> n_L;
-  py::object margins;      ///< dict {condition: N m} or None (numerical)
+  py::object margins;  ///< dict {condition: N m} or None (numerical)
   std::string verdict;
   bool stable;
   std::string method;
-  py::object numerical;    ///< dict (numerical engine or verify check) or None
+  py::object numerical;  ///< dict (numerical engine or verify check) or None
 };
 
 py::dict numerical_dict(const numeric::NumericalEquilibrium& e) {
@@ -79,27 +79,32 @@ PyEquilibrium convert(const Equilibrium& e, double orbit_rate) {
 
 void bind_equilibria(py::module_& m) {
   py::class_<PyEquilibrium>(m, "Equilibrium", "One equilibrium of the sail normal (Eqs. 28-31) with its stability.")
-      .def_readonly("type", &PyEquilibrium::type, "The paper's type: I.A, I.B, II.A.1, II.A.2, II.B, III.A.1, III.A.2, III.B.")
-      .def_readonly("variant", &PyEquilibrium::variant, "nadir/antinadir (II.B), phi=+pi/2 / phi=-pi/2 (III.B), else ''.")
+      .def_readonly("type", &PyEquilibrium::type,
+                    "The paper's type: I.A, I.B, II.A.1, II.A.2, II.B, III.A.1, III.A.2, III.B.")
+      .def_readonly("variant", &PyEquilibrium::variant,
+                    "nadir/antinadir (II.B), phi=+pi/2 / phi=-pi/2 (III.B), else ''.")
       .def_readonly("id", &PyEquilibrium::id, "Unsigned id, e.g. 'III.A.2', 'II.B.nadir', 'III.B(+pi/2)' (JSON `id`).")
       .def_readonly("signed_id", &PyEquilibrium::signed_id, "With the sign of cos beta for type III, e.g. 'III.A.2+'.")
-      .def_readonly("cos_beta_sign", &PyEquilibrium::cos_beta_sign, "+1, -1, or 0 (type II): the paper's +/- designation.")
+      .def_readonly("cos_beta_sign", &PyEquilibrium::cos_beta_sign,
+                    "+1, -1, or 0 (type II): the paper's +/- designation.")
       .def_readonly("beta", &PyEquilibrium::beta, "Cone angle [rad] (Eq. 14).")
       .def_readonly("phi", &PyEquilibrium::phi, "Clock angle [rad] (Eq. 14).")
       .def_readonly("n_L", &PyEquilibrium::n_L, "Sail normal in LVLH components (r, v, o), numpy array of 3.")
       .def_readonly("omega_n", &PyEquilibrium::omega_n, "Inertial spin [rad/s].")
       .def_readonly("spin_ratio", &PyEquilibrium::spin_ratio, "omega_no/omega_o [-].")
-      .def_readonly("margins", &PyEquilibrium::margins,
-                    "Closed-form stability margins {condition: value [N m]} (Eqs. 57-64; > 0 satisfied), None when numerical.")
-      .def_readonly("verdict", &PyEquilibrium::verdict, "'stable', 'unstable' or 'marginal' for the damped system (Eq. 66).")
+      .def_readonly(
+          "margins", &PyEquilibrium::margins,
+          "Closed-form stability margins {condition: value [N m]} (Eqs. 57-64; > 0 satisfied), None when numerical.")
+      .def_readonly("verdict", &PyEquilibrium::verdict,
+                    "'stable', 'unstable' or 'marginal' for the damped system (Eq. 66).")
       .def_readonly("stable", &PyEquilibrium::stable)
       .def_readonly("method", &PyEquilibrium::method, "'closed_form' or 'numerical'.")
       .def_readonly("numerical", &PyEquilibrium::numerical,
                     "The numerical engine's root (Hessian of V_2, eigenvalues of the damped linearization), "
                     "with verify=True the check of the closed form; else None.")
       .def("__repr__", [](const PyEquilibrium& e) {
-        return "<Equilibrium " + e.signed_id + " beta=" + std::to_string(e.beta) + " phi=" + std::to_string(e.phi) + " " +
-               e.verdict + ">";
+        return "<Equilibrium " + e.signed_id + " beta=" + std::to_string(e.beta) + " phi=" + std::to_string(e.phi) +
+               " " + e.verdict + ">";
       });
 
   m.def(

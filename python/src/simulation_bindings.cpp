@@ -9,8 +9,8 @@
 #include "convert.hpp"
 #include "sailcone/api/simulation_run.hpp"
 #include "sailcone/config/simulation_config.hpp"
-#include "sailcone/output/simulation_output.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/output/simulation_output.hpp"
 
 namespace sailcone::python {
 
@@ -36,8 +36,9 @@ void bind_simulation(py::module_& m) {
           beta[i] = s[i].beta;
           phi[i] = s[i].phi;
           wn[i] = x.omega_n;
-          const std::array<const Eigen::Vector3d*, 7> vs{&x.n_L, &x.tau_aero_L, &x.tau_solar_L, &x.tau_gravity_L,
-                                                         &x.tau_spin_L, &x.tau_damping_L, &x.tau_potential_L};
+          const std::array<const Eigen::Vector3d*, 7> vs{
+              &x.n_L,        &x.tau_aero_L,    &x.tau_solar_L,    &x.tau_gravity_L,
+              &x.tau_spin_L, &x.tau_damping_L, &x.tau_potential_L};
           for (int a = 0; a < 3; ++a) {
             nl[3 * i + a] = (*vs[0])[a];
             for (std::size_t k = 0; k < 6; ++k) tau[k][3 * i + a] = (*vs[k + 1])[a];

@@ -8,11 +8,11 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
-#include "sailcone/jobs/trade_study.hpp"
 #include "sailcone/config/trade_config.hpp"
+#include "sailcone/exceptions.hpp"
+#include "sailcone/jobs/trade_study.hpp"
 #include "sailcone/output/trade_output.hpp"
 #include "sailcone/trade/trade_runner.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::python {
 
@@ -57,9 +57,11 @@ void bind_trade(py::module_& m) {
                 row.digest = trade::digest_of(r);
                 const model::Design& d = r.point.design;
                 const model::Sailcraft& s = d.sailcraft;
-                const double in[10] = {d.orbit.altitude, s.cm_offset, s.sail_area, s.sail_mass, s.bus_mass,
-                                       s.drag_coefficient, s.specular_fraction, d.environment.density,
-                                       r.point.spin_ratio, r.point.target_beta.value_or(nan)};
+                const double in[10] = {d.orbit.altitude,    s.cm_offset,
+                                       s.sail_area,         s.sail_mass,
+                                       s.bus_mass,          s.drag_coefficient,
+                                       s.specular_fraction, d.environment.density,
+                                       r.point.spin_ratio,  r.point.target_beta.value_or(nan)};
                 std::copy(std::begin(in), std::end(in), row.inputs);
                 const model::Coefficients& k = r.coefficients;
                 const double co[5] = {k.tau_am, k.tau_sm, k.tau_gm(), k.inertia_normal, k.inertia_transverse};
@@ -83,8 +85,9 @@ void bind_trade(py::module_& m) {
         std::vector<std::int64_t> index(n);
         for (std::size_t i = 0; i < n; ++i) index[i] = static_cast<std::int64_t>(i);
         cols["index"] = owned_array(std::move(index), {count});
-        const char* input_names[10] = {"altitude", "cm_offset", "sail_area", "sail_mass", "bus_mass",
-                                       "drag_coefficient", "specular_fraction", "density", "spin_ratio", "target_beta"};
+        const char* input_names[10] = {"altitude",   "cm_offset",        "sail_area",         "sail_mass",
+                                       "bus_mass",   "drag_coefficient", "specular_fraction", "density",
+                                       "spin_ratio", "target_beta"};
         for (int c = 0; c < 10; ++c) {
           std::vector<double> v(n);
           for (std::size_t i = 0; i < n; ++i) v[i] = rows[i].inputs[c];

@@ -6,8 +6,8 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "sailcone/api/verification_run.hpp"
-#include "sailcone/output/json_output.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/output/json_output.hpp"
 
 namespace sailcone::python {
 
@@ -18,9 +18,12 @@ void bind_verify(py::module_& m) {
          std::size_t points, std::size_t random_sets, std::uint64_t seed, std::size_t random_spins,
          double damping_gain) {
         VerifyOptions o;
-        if (mode == "grid") o.mode = VerifyMode::grid;
-        else if (mode == "random") o.mode = VerifyMode::random;
-        else throw sailcone::input_error(fmt::format("mode: must be one of grid, random, got '{}'", mode));
+        if (mode == "grid")
+          o.mode = VerifyMode::grid;
+        else if (mode == "random")
+          o.mode = VerifyMode::random;
+        else
+          throw sailcone::input_error(fmt::format("mode: must be one of grid, random, got '{}'", mode));
         o.spin_ratio_min = spin_min;
         o.spin_ratio_max = spin_max;
         o.points = points;

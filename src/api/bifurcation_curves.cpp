@@ -77,8 +77,9 @@ BifurcationCurves bifurcation_curves(const BifurcationResult& r, std::size_t max
 
   const auto& th = r.closed_form->type_i_thresholds;
   for (const auto& [type, sign] : {std::pair{EquilibriumType::i_a, +1}, std::pair{EquilibriumType::i_b, -1}}) {
-    BranchCurve b{type, sign, {}, out.spin_ratio_min, out.spin_ratio_max,
-                 std::numeric_limits<double>::quiet_NaN(), false, std::nullopt};
+    BranchCurve b{
+        type,  sign,        {}, out.spin_ratio_min, out.spin_ratio_max, std::numeric_limits<double>::quiet_NaN(),
+        false, std::nullopt};
     b.orbit_rate = k.orbit_rate;
     b.inertia_normal = k.inertia_normal;
     const double t = (sign > 0 ? th.i_a_stable_above : th.i_b_stable_below) / k.orbit_rate;
@@ -94,8 +95,9 @@ BifurcationCurves bifurcation_curves(const BifurcationResult& r, std::size_t max
 
   for (const equilibria::Branch& br : r.closed_form->branches) {
     if (br.degenerate || !(br.spin_lo < br.spin_hi)) continue;
-    BranchCurve b{br.type, br.cos_beta_sign, {}, br.spin_lo / k.orbit_rate, br.spin_hi / k.orbit_rate,
-                  br.end_spin / k.orbit_rate, false, std::nullopt};
+    BranchCurve b{
+        br.type, br.cos_beta_sign, {}, br.spin_lo / k.orbit_rate, br.spin_hi / k.orbit_rate, br.end_spin / k.orbit_rate,
+        false,   std::nullopt};
     b.orbit_rate = k.orbit_rate;
     b.inertia_normal = k.inertia_normal;
     b.stiffness = br.stiffness;

@@ -22,8 +22,10 @@ double default_half_range(const model::Coefficients& k) {
 }
 
 void BifurcationOptions::validate(const Case& c) const {
-  for (const auto& [name, v] : {std::pair{"spin_ratio_min", spin_ratio_min}, std::pair{"spin_ratio_max", spin_ratio_max}}) {
-    if (v && !std::isfinite(*v)) throw input_error(fmt::format("{}: must be a finite number (omega_no/omega_o), got {}", name, *v));
+  for (const auto& [name, v] :
+       {std::pair{"spin_ratio_min", spin_ratio_min}, std::pair{"spin_ratio_max", spin_ratio_max}}) {
+    if (v && !std::isfinite(*v))
+      throw input_error(fmt::format("{}: must be a finite number (omega_no/omega_o), got {}", name, *v));
   }
   const double half = default_half_range(c.coefficients);
   const double lo = spin_ratio_min.value_or(-half);
@@ -46,7 +48,7 @@ void BifurcationOptions::validate(const Case& c) const {
   }
   if (verify && points > max_numerical_grid_points) {
     throw input_error(fmt::format("points: with `verify` must be an integer in [2, {}], got '{}'",
-                                            max_numerical_grid_points, points));
+                                  max_numerical_grid_points, points));
   }
   if (!choose_method(c).closed_form() && points > max_numerical_grid_points) {
     throw input_error(fmt::format(

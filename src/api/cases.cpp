@@ -4,8 +4,12 @@
 
 namespace sailcone {
 
-Case paper_example() { return config::default_case(); }
+Case paper_example() {
+  return config::default_case();
+}
 
-Case load_case(const std::filesystem::path& path) { return config::load_case_file(path.string()); }
+Case load_case(const std::filesystem::path& path) {
+  return config::load_case_file(path.string());
+}
 
 }  // namespace sailcone

@@ -11,7 +11,8 @@
 namespace sailcone {
 
 void ContinuationOptions::validate() const {
-  if (parameter.empty()) throw input_error("parameter: give the config key to continue in, e.g. simulation.imperfections.sun_offset_deg");
+  if (parameter.empty())
+    throw input_error("parameter: give the config key to continue in, e.g. simulation.imperfections.sun_offset_deg");
   if (!std::isfinite(from)) throw input_error(fmt::format("from: must be a finite number, got {}", from));
   if (!std::isfinite(to)) throw input_error(fmt::format("to: must be a finite number, got {}", to));
   if (from == to) throw input_error(fmt::format("to: must differ from `from`, got {} for both", from));
@@ -66,8 +67,8 @@ ContinuationResult continue_response(const config::SimulationDocument& config, c
     const PeriodicAnalysis a = periodic_responses(start_spec, po);
     if (a.responses.empty()) {
       // An analysis result, not bad input: the config is valid, the engine finds no response.
-      throw analysis_error(fmt::format("{}: no periodic response to continue at {} = {}", origin, options.parameter,
-                                           options.from));
+      throw analysis_error(
+          fmt::format("{}: no periodic response to continue at {} = {}", origin, options.parameter, options.from));
     }
     auto pick = a.responses.end();
     if (options.start_at_target) {
@@ -90,7 +91,8 @@ ContinuationResult continue_response(const config::SimulationDocument& config, c
                           [](const PeriodicResponse& x) { return x.orbit.verdict == equilibria::Verdict::stable; });
     }
     if (pick == a.responses.end()) pick = a.responses.begin();
-    r.start = fmt::format("the response {} ({})", pick->continues ? "continued from " + *pick->continues : "of the simulation",
+    r.start = fmt::format("the response {} ({})",
+                          pick->continues ? "continued from " + *pick->continues : "of the simulation",
                           pick->found_from.front());
     r.reference_L = pick->reference_L;
     started = c.start(pick->orbit.nodes);

@@ -49,13 +49,13 @@ void add_row(EquilibriumTable& t, std::size_t i, double spin_ratio, int type, in
 EquilibriumTable equilibrium_table(const Case& c, std::span<const double> spin_ratios, const SpinOptions& options) {
   options.validate();
   if (spin_ratios.size() > std::numeric_limits<std::uint32_t>::max()) {
-    throw input_error(fmt::format("spin_ratios: at most {} spins, got {}",
-                                            std::numeric_limits<std::uint32_t>::max(), spin_ratios.size()));
+    throw input_error(fmt::format("spin_ratios: at most {} spins, got {}", std::numeric_limits<std::uint32_t>::max(),
+                                  spin_ratios.size()));
   }
   for (std::size_t i = 0; i < spin_ratios.size(); ++i) {
     if (!std::isfinite(spin_ratios[i])) {
-      throw input_error(fmt::format("spin_ratios[{}]: must be a finite number (omega_no/omega_o), got {}", i,
-                                              spin_ratios[i]));
+      throw input_error(
+          fmt::format("spin_ratios[{}]: must be a finite number (omega_no/omega_o), got {}", i, spin_ratios[i]));
     }
   }
   EquilibriumTable t;
@@ -78,9 +78,8 @@ EquilibriumTable equilibrium_table(const Case& c, std::span<const double> spin_r
     if (t.method.closed_form()) {
       // The rows analyze_spin() would give, without its per-equilibrium objects.
       for (const auto& e : equilibria::closed_form_equilibria(k, w * k.orbit_rate)) {
-        add_row(t, i, w, static_cast<int>(e.type), e.cos_beta_sign, e.beta, e.phi, e.n_L,
-                e.margins.conditions[0].value, e.margins.conditions[1].value,
-                e.margins.verdict == equilibria::Verdict::stable);
+        add_row(t, i, w, static_cast<int>(e.type), e.cos_beta_sign, e.beta, e.phi, e.n_L, e.margins.conditions[0].value,
+                e.margins.conditions[1].value, e.margins.verdict == equilibria::Verdict::stable);
       }
     } else {
       for (const Equilibrium& e : analyze_spin(c, w, options).equilibria) {

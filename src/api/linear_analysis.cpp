@@ -11,11 +11,11 @@
 #include "sailcone/config/equilibrium_id.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/control/potential_control.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/model/cone_clock.hpp"
 #include "sailcone/numeric/stability.hpp"
 #include "sailcone/numeric/verification.hpp"
 #include "sailcone/periodic/forced_system.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone {
 
@@ -47,8 +47,7 @@ std::string branch_label(const model::Branch& b) {
 
 void check_spin_ratio(const std::optional<double>& spin_ratio) {
   if (spin_ratio && !(std::isfinite(*spin_ratio) && std::abs(*spin_ratio) <= 1e6)) {
-    throw input_error(fmt::format("spin_ratio: must be a finite omega_n/omega_o in [-1e6, 1e6], got {}",
-                                            *spin_ratio));
+    throw input_error(fmt::format("spin_ratio: must be a finite omega_n/omega_o in [-1e6, 1e6], got {}", *spin_ratio));
   }
 }
 
@@ -76,7 +75,7 @@ Equilibria find_equilibria(const config::SimulationSpec& spec, const std::option
   std::vector<model::PotentialTerm> control;
   if (c.potential_gain > 0.0) control.push_back(control::control_term(c.target_L, c.potential_gain));
   const model::SunDirection sun = out.plant.imperfections.sun_offset == 0.0 ? model::SunDirection::orbit_normal
-                                                                           : model::SunDirection::anti_orbit_normal;
+                                                                            : model::SunDirection::anti_orbit_normal;
   const double k_d = c.damping_gain > 0.0 ? c.damping_gain : numeric::default_damping_gain;
   const model::Potential env = model::environment_potential(k, system.sun_L(0.0));
   for (const numeric::NumericalEquilibrium& e : numeric::numerical_equilibria(k, sun, out.omega_n, k_d, {}, control)) {
@@ -116,9 +115,10 @@ std::vector<std::size_t> select(const std::vector<Candidate>& cands, const std::
   // Two different normals for one id (a type without its sign): ask for the sign.
   for (std::size_t i : hit) {
     if ((cands[i].op.n_L - cands[hit.front()].op.n_L).norm() > 1e-9) {
-      throw input_error(fmt::format("target: '{}' names more than one equilibrium; add the sign of cos beta "
-                                              "(the equilibria are: {})",
-                                              text.substr(0, 200), list));
+      throw input_error(
+          fmt::format("target: '{}' names more than one equilibrium; add the sign of cos beta "
+                      "(the equilibria are: {})",
+                      text.substr(0, 200), list));
     }
   }
   return hit;
@@ -128,7 +128,8 @@ equilibria::Verdict verdict_of(const linear::StateSpace& s) {
   const double a = linear::spectral_abscissa(s.A);
   const double tol = std::max(numeric::eigen_marginal_tolerance * s.orbit_rate,
                               256.0 * std::numeric_limits<double>::epsilon() * s.A.norm());
-  return a < -tol ? equilibria::Verdict::stable : (a > tol ? equilibria::Verdict::unstable : equilibria::Verdict::marginal);
+  return a < -tol ? equilibria::Verdict::stable
+                  : (a > tol ? equilibria::Verdict::unstable : equilibria::Verdict::marginal);
 }
 
 }  // namespace
@@ -152,8 +153,9 @@ LinearAnalysis linearize(const config::SimulationSpec& spec, const LinearizeOpti
           "periodic responses are reported by index");
     }
     if (options.spin_ratio && !system.spin_controlled()) {
-      throw input_error("spin_ratio: the forced case's responses start from the config's spin; set "
-                                  "simulation.initial.spin_ratio instead");
+      throw input_error(
+          "spin_ratio: the forced case's responses start from the config's spin; set "
+          "simulation.initial.spin_ratio instead");
     }
     const PeriodicAnalysis p = periodic_responses(spec, options.periodic);
     for (std::size_t i = 0; i < p.responses.size(); ++i) {

@@ -4,7 +4,9 @@
 
 namespace sailcone {
 
-std::string_view method_label(Method m) { return m == Method::closed_form ? "closed_form" : "numerical"; }
+std::string_view method_label(Method m) {
+  return m == Method::closed_form ? "closed_form" : "numerical";
+}
 
 MethodChoice choose_method(const Case& c) {
   const numeric::Applicability a = numeric::closed_form_applicability(c.coefficients, c.sun);

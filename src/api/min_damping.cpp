@@ -33,8 +33,7 @@ void MinDampingOptions::validate() const {
   for (double r : rotations) {
     if (!std::isfinite(r) || std::abs(r) > constants::pi) {
       throw input_error(
-          fmt::format("rotations: each rotation must be in [-180, 180] deg, got {} deg",
-                      r * constants::deg_per_rad));
+          fmt::format("rotations: each rotation must be in [-180, 180] deg, got {} deg", r * constants::deg_per_rad));
     }
   }
   if (rotations.size() > 1000) {
@@ -48,10 +47,14 @@ void MinDampingOptions::validate() const {
 
 std::string_view min_damping_status_text(MinDampingStatus s) {
   switch (s) {
-    case MinDampingStatus::located: return "located";
-    case MinDampingStatus::stable_over_range: return "stable over the whole range";
-    case MinDampingStatus::unstable_at_top: return "not stable at the top of the range";
-    case MinDampingStatus::branch_ended: return "the branch ended before the bottom of the range";
+    case MinDampingStatus::located:
+      return "located";
+    case MinDampingStatus::stable_over_range:
+      return "stable over the whole range";
+    case MinDampingStatus::unstable_at_top:
+      return "not stable at the top of the range";
+    case MinDampingStatus::branch_ended:
+      return "the branch ended before the bottom of the range";
   }
   return "?";
 }
@@ -59,13 +62,12 @@ std::string_view min_damping_status_text(MinDampingStatus s) {
 std::pair<double, double> damping_gain_range(const config::SimulationSpec& spec, const MinDampingOptions& options) {
   const double to = options.gain_to > 0.0 ? options.gain_to : 10.0 * spec.plant.controls.damping_gain;
   if (!(to > 0.0)) {
-    throw input_error(fmt::format(
-        "gain_to: the config's {} is 0, so give the top of the range (N m s/rad)", damping_key));
+    throw input_error(
+        fmt::format("gain_to: the config's {} is 0, so give the top of the range (N m s/rad)", damping_key));
   }
   const double from = options.gain_from > 0.0 ? options.gain_from : to / 1000.0;
   if (from >= to) {
-    throw input_error(
-        fmt::format("gain_from: must be below the top of the range ({} N m s/rad), got {}", to, from));
+    throw input_error(fmt::format("gain_from: must be below the top of the range ({} N m s/rad), got {}", to, from));
   }
   return {from, to};
 }

@@ -8,8 +8,8 @@
 #include <fmt/format.h>
 
 #include "sailcone/api/spin_analysis.hpp"
-#include "sailcone/control/controlled_margins.hpp"
 #include "sailcone/constants.hpp"
+#include "sailcone/control/controlled_margins.hpp"
 #include "sailcone/exceptions.hpp"
 
 namespace sailcone {
@@ -27,14 +27,18 @@ void MinGainOptions::validate() const {
   }
   if (unique_range) {
     const auto [lo, hi] = *unique_range;
-    if (!(std::isfinite(lo) && lo > 0.0)) throw input_error(fmt::format("unique_min: must be > 0 [N m/rad], got {}", lo));
-    if (!(std::isfinite(hi) && hi > 0.0)) throw input_error(fmt::format("unique_max: must be > 0 [N m/rad], got {}", hi));
+    if (!(std::isfinite(lo) && lo > 0.0))
+      throw input_error(fmt::format("unique_min: must be > 0 [N m/rad], got {}", lo));
+    if (!(std::isfinite(hi) && hi > 0.0))
+      throw input_error(fmt::format("unique_max: must be > 0 [N m/rad], got {}", hi));
     if (!(lo < hi)) throw input_error(fmt::format("unique_min: must be < `unique_max`, got {} and {}", lo, hi));
   }
   SpinOptions{false, damping_gain}.validate();
 }
 
-bool MinGainOptions::is_valid(std::string* error) const { return detail::valid_by([&] { validate(); }, error); }
+bool MinGainOptions::is_valid(std::string* error) const {
+  return detail::valid_by([&] { validate(); }, error);
+}
 
 void RobustGainOptions::validate() const {
   if (!(std::isfinite(pointing_tolerance) && pointing_tolerance > 0.0 && pointing_tolerance < constants::pi)) {
@@ -42,7 +46,9 @@ void RobustGainOptions::validate() const {
   }
 }
 
-bool RobustGainOptions::is_valid(std::string* error) const { return detail::valid_by([&] { validate(); }, error); }
+bool RobustGainOptions::is_valid(std::string* error) const {
+  return detail::valid_by([&] { validate(); }, error);
+}
 
 bool MinGainAnalysis::failed() const {
   if (!result.agree) return true;
@@ -58,7 +64,8 @@ MinGainAnalysis min_gain(const Case& c, const MinGainOptions& options) {
   a.damping_gain = options.damping_gain;
   a.chosen_gain = options.gain ? *options.gain : default_gain_factor * a.result.k_min;
   a.picture = control::global_picture(k, c.sun, target, a.chosen_gain, options.damping_gain);
-  if (a.result.target.closed) a.chosen_gain_margins = control::controlled_margins(k, *a.result.target.closed, a.chosen_gain);
+  if (a.result.target.closed)
+    a.chosen_gain_margins = control::controlled_margins(k, *a.result.target.closed, a.chosen_gain);
   if (options.unique_range) {
     a.unique = control::unique_stable_gain(k, c.sun, target, options.damping_gain, options.unique_range->first,
                                            options.unique_range->second);

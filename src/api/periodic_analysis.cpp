@@ -9,10 +9,10 @@
 #include "sailcone/api/simulation_run.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/control/potential_control.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/numeric/verification.hpp"
 #include "sailcone/periodic/perturbation_continuation.hpp"
 #include "sailcone/periodic/rhs_budget.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone {
 
@@ -97,7 +97,9 @@ PeriodicCost periodic_analysis_cost(const config::SimulationSpec& spec, const Pe
   return cost_of(spec, full, options.from_equilibria ? unperturbed_starts(spec, full) : std::vector<Start>{}, options);
 }
 
-sim::Plant scaled_perturbation(const sim::Plant& plant, double lambda) { return periodic::scaled_perturbation(plant, lambda); }
+sim::Plant scaled_perturbation(const sim::Plant& plant, double lambda) {
+  return periodic::scaled_perturbation(plant, lambda);
+}
 
 PeriodicAnalysis periodic_responses(const config::SimulationSpec& spec, const PeriodicAnalysisOptions& options) {
   options.validate();

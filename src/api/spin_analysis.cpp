@@ -15,15 +15,16 @@ namespace sailcone {
 namespace {
 
 Equilibrium from_closed(const equilibria::Equilibrium& e) {
-  Equilibrium out{e.type, e.cos_beta_sign, e.beta, e.phi, e.n_L, e.omega_n, e.margins, e.margins.verdict,
-                  Method::closed_form, std::nullopt, std::nullopt};
+  Equilibrium out{
+      e.type,       e.cos_beta_sign, e.beta, e.phi, e.n_L, e.omega_n, e.margins, e.margins.verdict, Method::closed_form,
+      std::nullopt, std::nullopt};
   return out;
 }
 
 Equilibrium numerical_entry(const numeric::NumericalEquilibrium& e, double omega_n) {
   // The eigenvalue verdict is the damped system's; the Hessian one is its energy check.
-  return Equilibrium{e.type, e.cos_beta_sign, e.beta,   e.phi, e.n_L, omega_n, std::nullopt, e.eigen.verdict,
-                     Method::numerical, e, std::nullopt};
+  return Equilibrium{e.type,          e.cos_beta_sign,   e.beta, e.phi,       e.n_L, omega_n, std::nullopt,
+                     e.eigen.verdict, Method::numerical, e,      std::nullopt};
 }
 
 }  // namespace

@@ -65,8 +65,8 @@ VerificationResult verify(const Case& c, const VerifyOptions& options) {
     for (std::size_t i = 0; i < options.random_sets; ++i) {
       const model::Coefficients k = numeric::random_coefficients(rng);
       const auto range = equilibria::type_iii_existence_range(k);
-      const double span = random_spin_span_factor *
-                          std::max({std::abs(range.max_spin), std::abs(range.min_spin), 1e-3 * k.orbit_rate});
+      const double span =
+          random_spin_span_factor * std::max({std::abs(range.max_spin), std::abs(range.min_spin), 1e-3 * k.orbit_rate});
       for (std::size_t j = 0; j < options.random_spins; ++j) {
         const double w = j == 0 ? 0.0 : uw(rng) * span;
         record(k, w, numeric::compare_at_spin(k, w, k_d));
@@ -87,15 +87,17 @@ VerificationResult verify(const Case& c, const VerifyOptions& options) {
     ++r.totals.spins;
     for (const auto& e : numeric::numerical_equilibria(c.coefficients, c.sun, w, k_d)) {
       ++r.totals.numeric_equilibria;
-      const bool marginal = e.hessian.verdict == equilibria::Verdict::marginal ||
-                            e.eigen.verdict == equilibria::Verdict::marginal;
+      const bool marginal =
+          e.hessian.verdict == equilibria::Verdict::marginal || e.eigen.verdict == equilibria::Verdict::marginal;
       if (marginal) {
         ++r.totals.marginal;
         continue;
       }
       ++r.totals.verdicts_compared;
-      if (e.hessian.verdict == e.eigen.verdict) ++r.totals.verdicts_agree;
-      else ++r.totals.disagreements;
+      if (e.hessian.verdict == e.eigen.verdict)
+        ++r.totals.verdicts_agree;
+      else
+        ++r.totals.disagreements;
     }
   }
   return r;

@@ -23,14 +23,17 @@ constexpr long unix_epoch_jdn = 2440588;
 double julian_date(int year, int month, int day, int hour, int minute, double second) {
   // The civil calendar is C++20's <chrono> (Howard Hinnant's date library, standardized):
   // proleptic Gregorian both ways, as ISO 8601 is.
-  const chr::sys_days d{chr::year{year} / chr::month{static_cast<unsigned>(month)} / chr::day{static_cast<unsigned>(day)}};
+  const chr::sys_days d{chr::year{year} / chr::month{static_cast<unsigned>(month)} /
+                        chr::day{static_cast<unsigned>(day)}};
   const long jdn = unix_epoch_jdn + static_cast<long>(d.time_since_epoch().count());
   return static_cast<double>(jdn) - 0.5 + (hour + (minute + second / 60.0) / 60.0) / 24.0;
 }
 
 namespace {
 
-bool leap(int y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
+bool leap(int y) {
+  return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+}
 
 int days_in_month(int y, int m) {
   static constexpr int d[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
@@ -41,8 +44,8 @@ int days_in_month(int y, int m) {
 
 double parse_iso8601_utc(std::string_view text, std::string_view key) {
   const auto fail = [&](std::string_view why) -> double {
-    throw input_error(fmt::format(
-        "{}: must be a UTC date YYYY-MM-DD or YYYY-MM-DDThh:mm[:ss][Z] ({}), got \"{}\"", key, why, text));
+    throw input_error(
+        fmt::format("{}: must be a UTC date YYYY-MM-DD or YYYY-MM-DDThh:mm[:ss][Z] ({}), got \"{}\"", key, why, text));
   };
   std::string_view s = text;
   if (!s.empty() && s.back() == 'Z') s.remove_suffix(1);
@@ -74,7 +77,8 @@ double parse_iso8601_utc(std::string_view text, std::string_view key) {
       const auto digits = [](std::string_view d) {
         return !d.empty() && d.find_first_not_of("0123456789") == std::string_view::npos;
       };
-      if (!digits(rest.substr(0, std::min(dot, rest.size()))) || rest.substr(0, std::min(dot, rest.size())).size() != 2 ||
+      if (!digits(rest.substr(0, std::min(dot, rest.size()))) ||
+          rest.substr(0, std::min(dot, rest.size())).size() != 2 ||
           (dot != std::string_view::npos && !digits(rest.substr(dot + 1)))) {
         fail("the seconds are not ss or ss.fff");
       }

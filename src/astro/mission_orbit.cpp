@@ -4,12 +4,12 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "sailcone/constants.hpp"
 #include "sailcone/astro/calendar.hpp"
-#include "sailcone/astro/orbit.hpp"
 #include "sailcone/astro/eclipse.hpp"
+#include "sailcone/astro/orbit.hpp"
 #include "sailcone/astro/orbit_precession.hpp"
 #include "sailcone/astro/solar_ephemeris.hpp"
+#include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
 
 namespace sailcone::astro {
@@ -26,8 +26,9 @@ double raan_from_ltan(double ltan_hours, double jd) {
 
 MissionOrbit mission_orbit(const Orbit& o) {
   if (!o.placement) {
-    throw input_error("orbit: not placed among the seasons (give orbit.inclination_deg or inclination, "
-                                "raan_deg or ltan_hours, and epoch)");
+    throw input_error(
+        "orbit: not placed among the seasons (give orbit.inclination_deg or inclination, "
+        "raan_deg or ltan_hours, and epoch)");
   }
   const OrbitPlacement& pl = *o.placement;
   MissionOrbit m;
@@ -59,11 +60,11 @@ SeasonGeometry season_geometry(const MissionOrbit& o, double jd, std::string_vie
   const Eigen::Vector3d x(std::cos(g.raan), std::sin(g.raan), 0.0);
   const Eigen::Vector3d y = g.h_ECI.cross(x);
   g.sun_azimuth = std::atan2(g.s_ECI.dot(y), g.s_ECI.dot(x));
-  g.argument_of_perigee =
-      std::fmod(o.argument_of_perigee_at_epoch +
-                    (o.eccentricity > 0.0 ? apsidal_precession_rate(shape, o.inclination) * (jd - o.epoch_jd) * constants::day
-                                          : 0.0),
-                2.0 * constants::pi);
+  g.argument_of_perigee = std::fmod(
+      o.argument_of_perigee_at_epoch +
+          (o.eccentricity > 0.0 ? apsidal_precession_rate(shape, o.inclination) * (jd - o.epoch_jd) * constants::day
+                                : 0.0),
+      2.0 * constants::pi);
   if (g.argument_of_perigee < 0.0) g.argument_of_perigee += 2.0 * constants::pi;
   const double two_pi = 2.0 * constants::pi;
   auto wrap = [&](double u) {

@@ -25,7 +25,9 @@ double apsidal_precession_rate(const OrbitShape& o, double inclination) {
   return 0.75 * n * o.j2 * (o.body_radius / p) * (o.body_radius / p) * (5.0 * c * c - 1.0);
 }
 
-double sun_synchronous_node_rate() { return 2.0 * constants::pi / constants::tropical_year; }
+double sun_synchronous_node_rate() {
+  return 2.0 * constants::pi / constants::tropical_year;
+}
 
 double sun_synchronous_inclination(const OrbitShape& o) {
   // The rate at cos i = -1 is the largest a retrograde orbit reaches; beyond it, none.

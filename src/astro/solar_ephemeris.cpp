@@ -6,20 +6,23 @@
 
 #include <fmt/format.h>
 
-#include "sailcone/constants.hpp"
 #include "sailcone/astro/calendar.hpp"
+#include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
 
 namespace sailcone::astro {
 
-double mean_sun_longitude_deg(double jd) { return std::fmod(280.460 + 0.9856474 * (jd - j2000), 360.0); }
+double mean_sun_longitude_deg(double jd) {
+  return std::fmod(280.460 + 0.9856474 * (jd - j2000), 360.0);
+}
 
 SunPosition sun_position(double jd, std::string_view key) {
   if (!(jd >= ephemeris_first_jd && jd <= ephemeris_last_jd)) {
-    throw input_error(fmt::format(
-        "{}: the solar ephemeris holds from 1950-01-01 to 2050-01-01 (JD {} to {}), got {}", key,
-        ephemeris_first_jd, ephemeris_last_jd,
-        std::isfinite(jd) && std::abs(jd) < 1e9 ? fmt::format("{} (JD {})", iso8601_utc(jd), jd) : fmt::format("JD {}", jd)));
+    throw input_error(fmt::format("{}: the solar ephemeris holds from 1950-01-01 to 2050-01-01 (JD {} to {}), got {}",
+                                  key, ephemeris_first_jd, ephemeris_last_jd,
+                                  std::isfinite(jd) && std::abs(jd) < 1e9
+                                      ? fmt::format("{} (JD {})", iso8601_utc(jd), jd)
+                                      : fmt::format("JD {}", jd)));
   }
   constexpr double d = constants::rad_per_deg;
   const double n = jd - j2000;

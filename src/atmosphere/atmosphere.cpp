@@ -20,20 +20,16 @@ constexpr double km = 1000.0;
 // Vallado, Fundamentals of Astrodynamics and Applications, exponential atmosphere table:
 // h_0 [km], rho_0 [kg/m^3], H [km]. Values as printed, in SI below.
 constexpr std::array<ValladoRow, 28> vallado_rows{{
-    {0 * km, 1.225, 7.249 * km},          {25 * km, 3.899e-2, 6.349 * km},
-    {30 * km, 1.774e-2, 6.682 * km},      {40 * km, 3.972e-3, 7.554 * km},
-    {50 * km, 1.057e-3, 8.382 * km},      {60 * km, 3.206e-4, 7.714 * km},
-    {70 * km, 8.770e-5, 6.549 * km},      {80 * km, 1.905e-5, 5.799 * km},
-    {90 * km, 3.396e-6, 5.382 * km},      {100 * km, 5.297e-7, 5.877 * km},
-    {110 * km, 9.661e-8, 7.263 * km},     {120 * km, 2.438e-8, 9.473 * km},
-    {130 * km, 8.484e-9, 12.636 * km},    {140 * km, 3.845e-9, 16.149 * km},
-    {150 * km, 2.070e-9, 22.523 * km},    {180 * km, 5.464e-10, 29.740 * km},
-    {200 * km, 2.789e-10, 37.105 * km},   {250 * km, 7.248e-11, 45.546 * km},
-    {300 * km, 2.418e-11, 53.628 * km},   {350 * km, 9.518e-12, 53.298 * km},
-    {400 * km, 3.725e-12, 58.515 * km},   {450 * km, 1.585e-12, 60.828 * km},
-    {500 * km, 6.967e-13, 63.822 * km},   {600 * km, 1.454e-13, 71.835 * km},
-    {700 * km, 3.614e-14, 88.667 * km},   {800 * km, 1.170e-14, 124.64 * km},
-    {900 * km, 5.245e-15, 181.05 * km},   {1000 * km, 3.019e-15, 268.00 * km},
+    {0 * km, 1.225, 7.249 * km},         {25 * km, 3.899e-2, 6.349 * km},    {30 * km, 1.774e-2, 6.682 * km},
+    {40 * km, 3.972e-3, 7.554 * km},     {50 * km, 1.057e-3, 8.382 * km},    {60 * km, 3.206e-4, 7.714 * km},
+    {70 * km, 8.770e-5, 6.549 * km},     {80 * km, 1.905e-5, 5.799 * km},    {90 * km, 3.396e-6, 5.382 * km},
+    {100 * km, 5.297e-7, 5.877 * km},    {110 * km, 9.661e-8, 7.263 * km},   {120 * km, 2.438e-8, 9.473 * km},
+    {130 * km, 8.484e-9, 12.636 * km},   {140 * km, 3.845e-9, 16.149 * km},  {150 * km, 2.070e-9, 22.523 * km},
+    {180 * km, 5.464e-10, 29.740 * km},  {200 * km, 2.789e-10, 37.105 * km}, {250 * km, 7.248e-11, 45.546 * km},
+    {300 * km, 2.418e-11, 53.628 * km},  {350 * km, 9.518e-12, 53.298 * km}, {400 * km, 3.725e-12, 58.515 * km},
+    {450 * km, 1.585e-12, 60.828 * km},  {500 * km, 6.967e-13, 63.822 * km}, {600 * km, 1.454e-13, 71.835 * km},
+    {700 * km, 3.614e-14, 88.667 * km},  {800 * km, 1.170e-14, 124.64 * km}, {900 * km, 5.245e-15, 181.05 * km},
+    {1000 * km, 3.019e-15, 268.00 * km},
 }};
 
 // Montenbruck & Gill, Satellite Orbits, Table 3.8 (Harris-Priester, mean solar activity):
@@ -72,9 +68,9 @@ constexpr std::array<std::string_view, 5> labels{"vallado", "harris_priester_min
 
 [[noreturn]] void out_of_range(std::string_view key, AtmosphereModel m, double altitude, std::string_view why) {
   const AltitudeRange r = atmosphere_range(m);
-  throw input_error(fmt::format(
-      "{}: the {} atmosphere is {} for altitudes in [{}, {}] km, got {} km{}", key, atmosphere_label(m),
-      m == AtmosphereModel::nrlmsise00 ? "defined" : "tabulated", r.lo / km, r.hi / km, altitude / km, why));
+  throw input_error(fmt::format("{}: the {} atmosphere is {} for altitudes in [{}, {}] km, got {} km{}", key,
+                                atmosphere_label(m), m == AtmosphereModel::nrlmsise00 ? "defined" : "tabulated",
+                                r.lo / km, r.hi / km, altitude / km, why));
 }
 
 /// Exponential interpolation of one Harris-Priester column between its rows.
@@ -102,7 +98,7 @@ double nrlmsise00_orbit_average(const AtmosphereSpec& spec, double altitude) {
     astro::Orbit o{altitude, constants::earth_mu, constants::earth_radius, 0.0, 0.0, std::nullopt};
     g = density_orbit_geometry(o);
     a = spec.solar_activity && !spec.solar_activity->needs_date() ? spec.solar_activity->at(std::nullopt, "")
-                                                                 : solar_activity_of(SolarActivityLevel::mean);
+                                                                  : solar_activity_of(SolarActivityLevel::mean);
   }
   g.semi_major_axis = g.body_radius + altitude;
   g.eccentricity = 0.0;
@@ -112,8 +108,8 @@ double nrlmsise00_orbit_average(const AtmosphereSpec& spec, double altitude) {
   };
   thread_local std::array<Entry, 8> cache{};
   thread_local std::size_t next = 0;
-  const double key[10] = {g.semi_major_axis, g.argument_of_perigee, g.inclination, g.raan, g.jd,
-                          g.gravitational_parameter, g.body_radius, a.f107, a.f107a, a.ap};
+  const double key[10] = {g.semi_major_axis,         g.argument_of_perigee, g.inclination, g.raan,  g.jd,
+                          g.gravitational_parameter, g.body_radius,         a.f107,        a.f107a, a.ap};
   for (const Entry& e : cache) {
     if (std::equal(std::begin(key), std::end(key), std::begin(e.key)) && e.value > 0.0) return e.value;
   }
@@ -126,7 +122,9 @@ double nrlmsise00_orbit_average(const AtmosphereSpec& spec, double altitude) {
 
 }  // namespace
 
-std::string_view atmosphere_label(AtmosphereModel m) { return labels[static_cast<std::size_t>(m)]; }
+std::string_view atmosphere_label(AtmosphereModel m) {
+  return labels[static_cast<std::size_t>(m)];
+}
 
 std::optional<AtmosphereModel> atmosphere_from_label(std::string_view label) {
   for (std::size_t i = 0; i < labels.size(); ++i) {
@@ -135,7 +133,9 @@ std::optional<AtmosphereModel> atmosphere_from_label(std::string_view label) {
   return std::nullopt;
 }
 
-std::span<const std::string_view> atmosphere_labels() { return labels; }
+std::span<const std::string_view> atmosphere_labels() {
+  return labels;
+}
 
 AltitudeRange atmosphere_range(AtmosphereModel m) {
   if (m == AtmosphereModel::nrlmsise00) return {0.0, 1000.0 * km};
@@ -180,13 +180,20 @@ double atmosphere_density(const AtmosphereSpec& spec, double altitude, std::stri
   const double lo = hp_column(altitude, false);
   const double hi = hp_column(altitude, true);
   switch (spec.model) {
-    case AtmosphereModel::harris_priester_min: return lo;
-    case AtmosphereModel::harris_priester_max: return hi;
-    default: return lo + (hi - lo) * harris_priester_orbit_bulge_factor(spec.bulge_exponent);
+    case AtmosphereModel::harris_priester_min:
+      return lo;
+    case AtmosphereModel::harris_priester_max:
+      return hi;
+    default:
+      return lo + (hi - lo) * harris_priester_orbit_bulge_factor(spec.bulge_exponent);
   }
 }
 
-std::span<const ValladoRow> vallado_table() { return vallado_rows; }
-std::span<const HarrisPriesterRow> harris_priester_table() { return hp_rows; }
+std::span<const ValladoRow> vallado_table() {
+  return vallado_rows;
+}
+std::span<const HarrisPriesterRow> harris_priester_table() {
+  return hp_rows;
+}
 
 }  // namespace sailcone::atmosphere

@@ -16,12 +16,12 @@ namespace {
 
 namespace c = nrlmsise00_data;
 
-constexpr double deg_to_rad = 1.74533e-2;   // the model's value
-constexpr double day_to_rad = 1.72142e-2;   // 2 pi / 365.
-constexpr double hour_to_rad = 0.2618;      // 2 pi / 24
-constexpr double sec_to_rad = 7.2722e-5;    // 2 pi / 86400
-constexpr double gas_constant = 831.4;      // [erg / (g K)] / 1e4 scaled as in the model
-constexpr double amu_grams = 1.66e-24;      // the model's atomic mass unit [g]
+constexpr double deg_to_rad = 1.74533e-2;  // the model's value
+constexpr double day_to_rad = 1.72142e-2;  // 2 pi / 365.
+constexpr double hour_to_rad = 0.2618;     // 2 pi / 24
+constexpr double sec_to_rad = 7.2722e-5;   // 2 pi / 86400
+constexpr double gas_constant = 831.4;     // [erg / (g K)] / 1e4 scaled as in the model
+constexpr double amu_grams = 1.66e-24;     // the model's atomic mass unit [g]
 
 /// One evaluation's state: the inputs in model units, the harmonics shared by every G(L)
 /// expansion, and the temperature nodes the thermosphere hands to the middle atmosphere.
@@ -36,7 +36,7 @@ struct Evaluation {
   double plg[4][9]{};
   double ctloc = 0, stloc = 0, c2tloc = 0, s2tloc = 0, c3tloc = 0, s3tloc = 0;
   double cos_lon = 0, sin_lon = 0;
-  double dfa = 0.0;   // F10.7A - 150
+  double dfa = 0.0;  // F10.7A - 150
   // The geomagnetic activity function of the latest G(L) evaluation (the model's apdf and
   // apt[0]): each expansion recomputes it with its own coefficients and the lower-atmosphere
   // expansions use the latest one, so the order of evaluation is part of the model.
@@ -102,9 +102,12 @@ void harmonics(Evaluation& e) {
 
 // ---- the storm-time (3-hour Ap history) activity function, Picone et al. Eq. A24 ----
 double g0(double a, const double* p, double p24) {
-  return a - 4.0 + (p[25] - 1.0) * (a - 4.0 + (std::exp(-std::sqrt(p24 * p24) * (a - 4.0)) - 1.0) / std::sqrt(p24 * p24));
+  return a - 4.0 +
+         (p[25] - 1.0) * (a - 4.0 + (std::exp(-std::sqrt(p24 * p24) * (a - 4.0)) - 1.0) / std::sqrt(p24 * p24));
 }
-double sumex(double ex) { return 1.0 + (1.0 - std::pow(ex, 19.0)) / (1.0 - ex) * std::pow(ex, 0.5); }
+double sumex(double ex) {
+  return 1.0 + (1.0 - std::pow(ex, 19.0)) / (1.0 - ex) * std::pow(ex, 0.5);
+}
 double sg0(double ex, const double* p, double p24, const std::array<double, 7>& ap) {
   return (g0(ap[1], p, p24) +
           (g0(ap[2], p, p24) * ex + g0(ap[3], p, p24) * ex * ex + g0(ap[4], p, p24) * std::pow(ex, 3.0) +
@@ -171,10 +174,10 @@ double variation_upper(Evaluation& e, const double* p) {
     const double p44 = p[43] < 0.0 ? 1.0e-5 : p[43];
     const double p45 = p[44];
     e.apdf = apd + (p45 - 1.0) * (apd + (std::exp(-p44 * apd) - 1.0) / p44);
-    t[8] = e.apdf * (p[32] + p[45] * plg[0][2] + p[34] * plg[0][4] +
-                     (p[100] * plg[0][1] + p[101] * plg[0][3] + p[102] * plg[0][5]) * cd14 +
-                     (p[121] * plg[1][1] + p[122] * plg[1][3] + p[123] * plg[1][5]) *
-                         std::cos(hour_to_rad * (e.lst - p[124])));
+    t[8] = e.apdf *
+           (p[32] + p[45] * plg[0][2] + p[34] * plg[0][4] +
+            (p[100] * plg[0][1] + p[101] * plg[0][3] + p[102] * plg[0][5]) * cd14 +
+            (p[121] * plg[1][1] + p[122] * plg[1][3] + p[123] * plg[1][5]) * std::cos(hour_to_rad * (e.lst - p[124])));
   }
   // longitude, universal time, and their mixed terms with activity
   t[10] = (1.0 + p[80] * dfa) *
@@ -190,18 +193,20 @@ double variation_upper(Evaluation& e, const double* p) {
            std::cos(sec_to_rad * (e.sec - p[79]) + 2.0 * deg_to_rad * e.lon) * (1.0 + p[137] * dfa);
   if (e.storm_form) {
     if (p[51] != 0.0) {
-      t[12] = e.apt0 * (1.0 + p[132] * plg[0][1]) *
-                  ((p[52] * plg[1][2] + p[98] * plg[1][4] + p[67] * plg[1][6]) * std::cos(deg_to_rad * (e.lon - p[97]))) +
-              e.apt0 * (p[133] * plg[1][1] + p[134] * plg[1][3] + p[135] * plg[1][5]) * cd14 *
-                  std::cos(deg_to_rad * (e.lon - p[136])) +
-              e.apt0 * (p[55] * plg[0][1] + p[56] * plg[0][3] + p[57] * plg[0][5]) * std::cos(sec_to_rad * (e.sec - p[58]));
+      t[12] =
+          e.apt0 * (1.0 + p[132] * plg[0][1]) *
+              ((p[52] * plg[1][2] + p[98] * plg[1][4] + p[67] * plg[1][6]) * std::cos(deg_to_rad * (e.lon - p[97]))) +
+          e.apt0 * (p[133] * plg[1][1] + p[134] * plg[1][3] + p[135] * plg[1][5]) * cd14 *
+              std::cos(deg_to_rad * (e.lon - p[136])) +
+          e.apt0 * (p[55] * plg[0][1] + p[56] * plg[0][3] + p[57] * plg[0][5]) * std::cos(sec_to_rad * (e.sec - p[58]));
     }
   } else {
-    t[12] = e.apdf * (1.0 + p[120] * plg[0][1]) *
-                ((p[60] * plg[1][2] + p[61] * plg[1][4] + p[62] * plg[1][6]) * std::cos(deg_to_rad * (e.lon - p[63]))) +
-            e.apdf * (p[115] * plg[1][1] + p[116] * plg[1][3] + p[117] * plg[1][5]) * cd14 *
-                std::cos(deg_to_rad * (e.lon - p[118])) +
-            e.apdf * (p[83] * plg[0][1] + p[84] * plg[0][3] + p[85] * plg[0][5]) * std::cos(sec_to_rad * (e.sec - p[75]));
+    t[12] =
+        e.apdf * (1.0 + p[120] * plg[0][1]) *
+            ((p[60] * plg[1][2] + p[61] * plg[1][4] + p[62] * plg[1][6]) * std::cos(deg_to_rad * (e.lon - p[63]))) +
+        e.apdf * (p[115] * plg[1][1] + p[116] * plg[1][3] + p[117] * plg[1][5]) * cd14 *
+            std::cos(deg_to_rad * (e.lon - p[118])) +
+        e.apdf * (p[83] * plg[0][1] + p[84] * plg[0][3] + p[85] * plg[0][5]) * std::cos(sec_to_rad * (e.sec - p[75]));
   }
   double g = p[30];
   for (const double ti : t) g += ti;
@@ -214,7 +219,8 @@ double variation_lower(const Evaluation& e, const double* p) {
   double t[14]{};
   const auto [cd32, cd18, cd14, cd39] = seasonal_phases(e, p);
   t[0] = p[21] * e.dfa;
-  t[1] = p[1] * plg[0][2] + p[2] * plg[0][4] + p[22] * plg[0][6] + p[26] * plg[0][1] + p[14] * plg[0][3] + p[59] * plg[0][5];
+  t[1] = p[1] * plg[0][2] + p[2] * plg[0][4] + p[22] * plg[0][6] + p[26] * plg[0][1] + p[14] * plg[0][3] +
+         p[59] * plg[0][5];
   t[2] = (p[18] + p[47] * plg[0][2] + p[29] * plg[0][4]) * cd32;
   t[3] = (p[15] + p[16] * plg[0][2] + p[30] * plg[0][4]) * cd18;
   t[4] = (p[9] * plg[0][1] + p[10] * plg[0][3] + p[20] * plg[0][5]) * cd14;
@@ -222,20 +228,26 @@ double variation_lower(const Evaluation& e, const double* p) {
   {
     const double t71 = p[11] * plg[1][2] * cd14;
     const double t72 = p[12] * plg[1][2] * cd14;
-    t[6] = ((p[3] * plg[1][1] + p[4] * plg[1][3] + t71) * e.ctloc + (p[6] * plg[1][1] + p[7] * plg[1][3] + t72) * e.stloc);
+    t[6] =
+        ((p[3] * plg[1][1] + p[4] * plg[1][3] + t71) * e.ctloc + (p[6] * plg[1][1] + p[7] * plg[1][3] + t72) * e.stloc);
   }
   {
     const double t81 = (p[23] * plg[2][3] + p[35] * plg[2][5]) * cd14;
     const double t82 = (p[33] * plg[2][3] + p[36] * plg[2][5]) * cd14;
-    t[7] = ((p[5] * plg[2][2] + p[41] * plg[2][4] + t81) * e.c2tloc + (p[8] * plg[2][2] + p[42] * plg[2][4] + t82) * e.s2tloc);
+    t[7] = ((p[5] * plg[2][2] + p[41] * plg[2][4] + t81) * e.c2tloc +
+            (p[8] * plg[2][2] + p[42] * plg[2][4] + t82) * e.s2tloc);
   }
   t[13] = p[39] * plg[3][3] * e.s3tloc + p[40] * plg[3][3] * e.c3tloc;
   t[8] = e.storm_form ? (p[50] * e.apt0 + p[96] * plg[0][2] * e.apt0) : e.apdf * (p[32] + p[45] * plg[0][2]);
-  t[10] = (1.0 + plg[0][1] * (p[80] * std::cos(day_to_rad * (e.doy - p[81])) + p[85] * std::cos(2.0 * day_to_rad * (e.doy - p[86]))) +
+  t[10] = (1.0 +
+           plg[0][1] *
+               (p[80] * std::cos(day_to_rad * (e.doy - p[81])) + p[85] * std::cos(2.0 * day_to_rad * (e.doy - p[86]))) +
            p[83] * std::cos(day_to_rad * (e.doy - p[84])) + p[87] * std::cos(2.0 * day_to_rad * (e.doy - p[88]))) *
-          ((p[64] * plg[1][2] + p[65] * plg[1][4] + p[66] * plg[1][6] + p[74] * plg[1][1] + p[75] * plg[1][3] + p[76] * plg[1][5]) *
+          ((p[64] * plg[1][2] + p[65] * plg[1][4] + p[66] * plg[1][6] + p[74] * plg[1][1] + p[75] * plg[1][3] +
+            p[76] * plg[1][5]) *
                e.cos_lon +
-           (p[90] * plg[1][2] + p[91] * plg[1][4] + p[92] * plg[1][6] + p[77] * plg[1][1] + p[78] * plg[1][3] + p[79] * plg[1][5]) *
+           (p[90] * plg[1][2] + p[91] * plg[1][4] + p[92] * plg[1][6] + p[77] * plg[1][1] + p[78] * plg[1][3] +
+            p[79] * plg[1][5]) *
                e.sin_lon);
   double g = 0.0;
   for (const double ti : t) g += ti;
@@ -245,7 +257,9 @@ double variation_lower(const Evaluation& e, const double* p) {
 // ---- profiles ----
 
 /// Geopotential height difference between altitudes zz and zl [km].
-double zeta(const Evaluation& e, double zz, double zl) { return (zz - zl) * (e.re + zl) / (e.re + zz); }
+double zeta(const Evaluation& e, double zz, double zl) {
+  return (zz - zl) * (e.re + zl) / (e.re + zz);
+}
 
 /// Second derivatives of the natural-or-clamped cubic spline through (x, y), n <= 10.
 void spline(const double* x, const double* y, int n, double yp1, double ypn, double* y2) {
@@ -261,8 +275,10 @@ void spline(const double* x, const double* y, int n, double yp1, double ypn, dou
     const double sig = (x[i] - x[i - 1]) / (x[i + 1] - x[i - 1]);
     const double p = sig * y2[i - 1] + 2.0;
     y2[i] = (sig - 1.0) / p;
-    u[i] = (6.0 * ((y[i + 1] - y[i]) / (x[i + 1] - x[i]) - (y[i] - y[i - 1]) / (x[i] - x[i - 1])) / (x[i + 1] - x[i - 1]) -
-            sig * u[i - 1]) / p;
+    u[i] =
+        (6.0 * ((y[i + 1] - y[i]) / (x[i + 1] - x[i]) - (y[i] - y[i - 1]) / (x[i] - x[i - 1])) / (x[i + 1] - x[i - 1]) -
+         sig * u[i - 1]) /
+        p;
   }
   double qn = 0.0, un = 0.0;
   if (!(ypn > 0.99e30)) {
@@ -277,8 +293,10 @@ double spline_value(const double* xa, const double* ya, const double* y2a, int n
   int klo = 0, khi = n - 1;
   while (khi - klo > 1) {
     const int k = (khi + klo) / 2;
-    if (xa[k] > x) khi = k;
-    else klo = k;
+    if (xa[k] > x)
+      khi = k;
+    else
+      klo = k;
   }
   const double h = xa[khi] - xa[klo];
   const double a = (xa[khi] - x) / h;
@@ -298,7 +316,8 @@ double spline_integral(const double* xa, const double* ya, const double* y2a, in
     const double b = (xx - xa[klo]) / h;
     const double a2 = a * a, b2 = b * b;
     yi += ((1.0 - a2) * ya[klo] / 2.0 + b2 * ya[khi] / 2.0 +
-           ((-(1.0 + a2 * a2) / 4.0 + a2 / 2.0) * y2a[klo] + (b2 * b2 / 4.0 - b2 / 2.0) * y2a[khi]) * h * h / 6.0) * h;
+           ((-(1.0 + a2 * a2) / 4.0 + a2 / 2.0) * y2a[klo] + (b2 * b2 / 4.0 - b2 / 2.0) * y2a[khi]) * h * h / 6.0) *
+          h;
     ++klo;
     ++khi;
   }
@@ -501,7 +520,8 @@ Thermosphere thermosphere(Evaluation& e, double alt) {
   }
 
   const double g28 = variation_upper(e, c::pd[2]);
-  const double zhf = c::pdl[1][24] * (1.0 + c::pdl[0][24] * std::sin(deg_to_rad * e.lat) * std::cos(day_to_rad * (e.doy - c::pt[13])));
+  const double zhf =
+      c::pdl[1][24] * (1.0 + c::pdl[0][24] * std::sin(deg_to_rad * e.lat) * std::cos(day_to_rad * (e.doy - c::pt[13])));
   const double xmm = c::pdm[2][4];
   const double zlb = c::ptm[5];
   double& tz_out = out.t;
@@ -565,7 +585,8 @@ Thermosphere thermosphere(Evaluation& e, double alt) {
   {
     // general departure from diffusive equilibrium above the lower boundary
     const double rc32 = c::pdm[3][3] * c::pdl[1][23] * (1.0 + c::pdl[0][23] * (e.f107a - 150.0));
-    out.d.o2 *= chemistry2(z, rc32, c::pdm[3][7] * c::pdl[1][22], c::pdm[3][6] * c::pdl[1][21], c::pdm[3][7] * c::pdl[0][22]);
+    out.d.o2 *=
+        chemistry2(z, rc32, c::pdm[3][7] * c::pdl[1][22], c::pdm[3][6] * c::pdl[1][21], c::pdm[3][7] * c::pdl[0][22]);
   }
 
   // Ar

@@ -4,13 +4,13 @@
 #include <cmath>
 #include <string>
 
-#include "sailcone/constants.hpp"
 #include "sailcone/astro/calendar.hpp"
+#include "sailcone/astro/mission_orbit.hpp"
 #include "sailcone/astro/orbit.hpp"
 #include "sailcone/astro/sidereal_time.hpp"
-#include "sailcone/astro/mission_orbit.hpp"
-#include "sailcone/atmosphere/nrlmsise00.hpp"
 #include "sailcone/astro/solar_ephemeris.hpp"
+#include "sailcone/atmosphere/nrlmsise00.hpp"
+#include "sailcone/constants.hpp"
 
 namespace sailcone::atmosphere {
 
@@ -67,7 +67,8 @@ double OrbitDensityProfile::at(double m) const {
   return std::exp(a + w * (b - a));
 }
 
-OrbitDensityProfile nrlmsise00_orbit_profile(const DensityOrbitGeometry& g, const SolarActivity& act, std::size_t samples) {
+OrbitDensityProfile nrlmsise00_orbit_profile(const DensityOrbitGeometry& g, const SolarActivity& act,
+                                             std::size_t samples) {
   OrbitDensityProfile p;
   p.activity = act;
   p.log_density.resize(samples);

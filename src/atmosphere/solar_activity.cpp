@@ -56,7 +56,9 @@ void check_solar_activity(const SolarActivity& a, std::string_view key) {
   check_in(a.ap, ap_min, ap_max, fmt::format("{}.ap", key), "");
 }
 
-std::string_view solar_activity_level_label(SolarActivityLevel l) { return level_labels[static_cast<std::size_t>(l)]; }
+std::string_view solar_activity_level_label(SolarActivityLevel l) {
+  return level_labels[static_cast<std::size_t>(l)];
+}
 
 std::optional<SolarActivityLevel> solar_activity_level_from_label(std::string_view s) {
   for (std::size_t i = 0; i < level_labels.size(); ++i) {
@@ -65,13 +67,18 @@ std::optional<SolarActivityLevel> solar_activity_level_from_label(std::string_vi
   return std::nullopt;
 }
 
-std::span<const std::string_view> solar_activity_level_labels() { return level_labels; }
+std::span<const std::string_view> solar_activity_level_labels() {
+  return level_labels;
+}
 
 SolarActivity solar_activity_of(SolarActivityLevel l) {
   switch (l) {
-    case SolarActivityLevel::minimum: return {65.0, 65.0, 0.0};
-    case SolarActivityLevel::mean: return {140.0, 140.0, 15.0};
-    case SolarActivityLevel::maximum: return {250.0, 250.0, 45.0};
+    case SolarActivityLevel::minimum:
+      return {65.0, 65.0, 0.0};
+    case SolarActivityLevel::mean:
+      return {140.0, 140.0, 15.0};
+    case SolarActivityLevel::maximum:
+      return {250.0, 250.0, 45.0};
   }
   return {140.0, 140.0, 15.0};
 }
@@ -100,7 +107,8 @@ SolarActivityProfile parse_solar_activity_profile(std::string_view text, std::st
     }
     if (!header) {
       if (line != "month,ap,f107,f107a") {
-        fail(key, fmt::format("line {}: the header must be \"month,ap,f107,f107a\", got \"{}\"", line_no, quoted(line)));
+        fail(key,
+             fmt::format("line {}: the header must be \"month,ap,f107,f107a\", got \"{}\"", line_no, quoted(line)));
       }
       header = true;
       continue;
@@ -124,7 +132,8 @@ SolarActivityProfile parse_solar_activity_profile(std::string_view text, std::st
     SolarActivityMonth row;
     row.jd = astro::julian_date(year, month, 1);
     row.month = std::string(m);
-    row.activity = {parse_number(f[2], key, line_no), parse_number(f[3], key, line_no), parse_number(f[1], key, line_no)};
+    row.activity = {parse_number(f[2], key, line_no), parse_number(f[3], key, line_no),
+                    parse_number(f[1], key, line_no)};
     check_solar_activity(row.activity, fmt::format("{} (line {}, {})", key, line_no, m));
     if (!p.months.empty()) {
       const auto& prev = p.months.back();
@@ -161,12 +170,15 @@ SolarActivity solar_activity_at(const SolarActivityProfile& p, double jd, std::s
 
 SolarActivity SolarActivitySpec::at(std::optional<double> jd, std::string_view key) const {
   switch (kind) {
-    case Kind::values: return values;
-    case Kind::level: return solar_activity_of(level);
+    case Kind::values:
+      return values;
+    case Kind::level:
+      return solar_activity_of(level);
     case Kind::profile:
       if (!jd) {
-        fail(key, "a profile needs a date: place the orbit with orbit.epoch (and its inclination and node), "
-                  "or give the activity as {\"level\": ...} or {\"f107\", \"f107a\", \"ap\"}");
+        fail(key,
+             "a profile needs a date: place the orbit with orbit.epoch (and its inclination and node), "
+             "or give the activity as {\"level\": ...} or {\"f107\", \"f107a\", \"ap\"}");
       }
       return solar_activity_at(*profile, *jd, key);
   }
@@ -175,9 +187,12 @@ SolarActivity SolarActivitySpec::at(std::optional<double> jd, std::string_view k
 
 std::string SolarActivitySpec::describe() const {
   switch (kind) {
-    case Kind::values: return fmt::format("f107 {} sfu, f107a {} sfu, ap {}", values.f107, values.f107a, values.ap);
-    case Kind::level: return fmt::format("level {}", solar_activity_level_label(level));
-    case Kind::profile: return fmt::format("profile {}", profile ? profile->name : "?");
+    case Kind::values:
+      return fmt::format("f107 {} sfu, f107a {} sfu, ap {}", values.f107, values.f107a, values.ap);
+    case Kind::level:
+      return fmt::format("level {}", solar_activity_level_label(level));
+    case Kind::profile:
+      return fmt::format("profile {}", profile ? profile->name : "?");
   }
   return {};
 }

@@ -121,20 +121,19 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   ctx.validate_only = validate_only;
   ctx.command.push_back("sailcone");
   ctx.command.insert(ctx.command.end(), args.begin(), args.end());
-  CLI::App app{"sailcone: equilibria, stability and bifurcations of spinning solar sails in "
-               "circular orbits (Lawrence & Whorton). Exit status: 0 success, 1 analysis "
-               "failure, 2 bad input or usage, 3 I/O failure.",
-               "sailcone"};
+  CLI::App app{
+      "sailcone: equilibria, stability and bifurcations of spinning solar sails in "
+      "circular orbits (Lawrence & Whorton). Exit status: 0 success, 1 analysis "
+      "failure, 2 bad input or usage, 3 I/O failure.",
+      "sailcone"};
   app.set_version_flag("--version", std::string(version()));
   app.require_subcommand(1);
-  const std::vector<Command> commands{add_params_command(app),          add_equilibria_command(app, ctx),
-                                      add_bifurcation_command(app, ctx), add_verify_command(app),
-                                      add_min_gain_command(app, ctx),    add_simulate_command(app, ctx),
-                                      add_trade_command(app, ctx),       add_periodic_command(app, ctx),
-                                      add_continue_command(app, ctx),    add_min_damping_command(app, ctx),
-                                      add_init_command(app, ctx),        add_report_command(app, ctx),
-                                      add_season_command(app, ctx),
-                                      add_linearize_command(app, ctx),   add_root_locus_command(app, ctx)};
+  const std::vector<Command> commands{
+      add_params_command(app),           add_equilibria_command(app, ctx), add_bifurcation_command(app, ctx),
+      add_verify_command(app),           add_min_gain_command(app, ctx),   add_simulate_command(app, ctx),
+      add_trade_command(app, ctx),       add_periodic_command(app, ctx),   add_continue_command(app, ctx),
+      add_min_damping_command(app, ctx), add_init_command(app, ctx),       add_report_command(app, ctx),
+      add_season_command(app, ctx),      add_linearize_command(app, ctx),  add_root_locus_command(app, ctx)};
   name_option_values(app);
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());

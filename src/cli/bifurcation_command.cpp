@@ -2,20 +2,20 @@
 #include <filesystem>
 #include <memory>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "sailcone/api/bifurcation_sweep.hpp"
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/parse.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/bifurcation_table.hpp"
-#include "sailcone/output/manifest.hpp"
 #include "sailcone/output/json_output.hpp"
+#include "sailcone/output/manifest.hpp"
 #include "sailcone/output/text_report.hpp"
 #include "sailcone/plot/bifurcation_plot.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -44,9 +44,11 @@ BifurcationOptions grid_options(const std::string& spin_min, const std::string& 
 
 Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<BifurcationArgs>();
-  auto* sub = app.add_subcommand("bifurcation",
-                                 "All equilibria over a spin grid: DIR/bifurcation.json, .png, .svg (Fig. 4)");
-  sub->add_option("--config", a->config, "JSON config of the case (docs/reference/config.md#case-config); default: the embedded paper example");
+  auto* sub =
+      app.add_subcommand("bifurcation", "All equilibria over a spin grid: DIR/bifurcation.json, .png, .svg (Fig. 4)");
+  sub->add_option(
+      "--config", a->config,
+      "JSON config of the case (docs/reference/config.md#case-config); default: the embedded paper example");
   sub->add_option("--spin-min", a->spin_min, "Lowest omega_no/omega_o (default: -H, with H covering every branch end)");
   sub->add_option("--spin-max", a->spin_max, "Highest omega_no/omega_o (default: +H)");
   sub->add_option("--points", a->points, "Grid points, 2 to 1e7 (0 is added when inside)")->capture_default_str();
@@ -59,9 +61,14 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
                   "k_d of Eq. (66) for the eigenvalues [N m s/rad] (default 3e-3, Figs. 5-7)");
   Command c;
   c.app = sub;
-  c.flags = {{"config", "--config"},     {"spin_ratio_min", "--spin-min"}, {"spin_ratio_max", "--spin-max"},
-             {"points", "--points"},     {"out", "--out"},                 {"force", "--force"},
-             {"verify", "--verify"},     {"damping_gain", "--damping-gain"}};
+  c.flags = {{"config", "--config"},
+             {"spin_ratio_min", "--spin-min"},
+             {"spin_ratio_max", "--spin-max"},
+             {"points", "--points"},
+             {"out", "--out"},
+             {"force", "--force"},
+             {"verify", "--verify"},
+             {"damping_gain", "--damping-gain"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     // Every input is validated before anything is created or written.
     const Case k = load_config(a->config);
@@ -71,7 +78,8 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
     options.damping_gain = parse_damping_gain(a->damping_gain);
     options.validate(k);
     plot::YAxis axis = plot::YAxis::cos_beta;
-    if (a->y_axis == "beta") axis = plot::YAxis::beta;
+    if (a->y_axis == "beta")
+      axis = plot::YAxis::beta;
     else if (a->y_axis != "cos_beta")
       throw input_error(fmt::format("--y: must be one of cos_beta, beta, got '{}'", a->y_axis));
     const std::filesystem::path dir(a->out_dir);
@@ -105,8 +113,9 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
       out << output::bifurcation_summary_text(k, r);
       if (r.verification) out << output::verification_text(*r.verification);
     }
-    out << fmt::format("wrote {}, {}, {}, {}\n", (dir / "bifurcation.json").string(), (dir / "bifurcation.csv").string(),
-                       (dir / "bifurcation.png").string(), (dir / "bifurcation.svg").string());
+    out << fmt::format("wrote {}, {}, {}, {}\n", (dir / "bifurcation.json").string(),
+                       (dir / "bifurcation.csv").string(), (dir / "bifurcation.png").string(),
+                       (dir / "bifurcation.svg").string());
     return exit_success;
   };
   return c;

@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <memory>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "sailcone/api/continuation.hpp"
 #include "sailcone/cli/command.hpp"
@@ -14,10 +14,10 @@
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/config/simulation_document.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/continuation_output.hpp"
 #include "sailcone/plot/periodic_plot.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -46,7 +46,8 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
                                  "Follow a periodic response of a simulate config as a config key changes; folds, "
                                  "period doubling, Neimark-Sacker and Hopf points");
   sub->add_option("FILE", a->file, "Simulation config (docs/reference/config.md#simulation-config)")->required();
-  sub->add_option("--parameter", a->parameter, "Config key path, e.g. simulation.imperfections.sun_offset_deg")->required();
+  sub->add_option("--parameter", a->parameter, "Config key path, e.g. simulation.imperfections.sun_offset_deg")
+      ->required();
   sub->add_option("--from", a->from, "Start value (the key's unit)")->required();
   sub->add_option("--to", a->to, "End value")->required();
   sub->add_option("--max-points", a->max_points, "Branch points, 2 to 10000")->capture_default_str();
@@ -58,8 +59,15 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
   Command c;
   c.app = sub;
-  c.flags = {{"file", "FILE"},     {"parameter", "--parameter"}, {"from", "--from"}, {"to", "--to"},
-             {"max_points", "--max-points"}, {"max_step", "--max-step"}, {"y", "--y"},        {"json", "--json"}, {"out", "--out"},
+  c.flags = {{"file", "FILE"},
+             {"parameter", "--parameter"},
+             {"from", "--from"},
+             {"to", "--to"},
+             {"max_points", "--max-points"},
+             {"max_step", "--max-step"},
+             {"y", "--y"},
+             {"json", "--json"},
+             {"out", "--out"},
              {"force", "--force"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     ContinuationOptions o;
@@ -101,7 +109,8 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
       out << text;
     } else {
       out << output::continuation_text(o, r);
-      if (!a->out_dir.empty()) out << fmt::format("wrote {}/continuation.json, continuation.csv, continuation.png/.svg\n", a->out_dir);
+      if (!a->out_dir.empty())
+        out << fmt::format("wrote {}/continuation.json, continuation.csv, continuation.png/.svg\n", a->out_dir);
     }
     return r.points.size() >= 2 ? exit_success : exit_analysis_failure;
   };

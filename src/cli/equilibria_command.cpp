@@ -2,8 +2,8 @@
 #include <memory>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "sailcone/api/spin_analysis.hpp"
 #include "sailcone/cli/command.hpp"
@@ -33,7 +33,9 @@ const std::vector<const char*> equilibria_outputs{"equilibria.json", "sphere.png
 Command add_equilibria_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<EquilibriaArgs>();
   auto* sub = app.add_subcommand("equilibria", "Every equilibrium at one spin, with margins");
-  sub->add_option("--config", a->config, "JSON config of the case (docs/reference/config.md#case-config); default: the embedded paper example");
+  sub->add_option(
+      "--config", a->config,
+      "JSON config of the case (docs/reference/config.md#case-config); default: the embedded paper example");
   sub->add_option("--spin", a->spin, "Inertial spin omega_no/omega_o")->required();
   sub->add_flag("--json", a->json, "Print a sailcone.equilibria JSON document");
   sub->add_flag("--verify", a->verify, "Add the numerical engine's verdicts");
@@ -44,8 +46,8 @@ Command add_equilibria_command(CLI::App& app, RunContext& ctx) {
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
   Command c;
   c.app = sub;
-  c.flags = {{"config", "--config"}, {"spin_ratio", "--spin"}, {"damping_gain", "--damping-gain"}, {"verify", "--verify"},
-             {"out", "--out"},       {"force", "--force"}};
+  c.flags = {{"config", "--config"}, {"spin_ratio", "--spin"}, {"damping_gain", "--damping-gain"},
+             {"verify", "--verify"}, {"out", "--out"},         {"force", "--force"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     const Case k = load_config(a->config);
     warn_outside_closed_form_scope(k, err);
@@ -64,8 +66,10 @@ Command add_equilibria_command(CLI::App& app, RunContext& ctx) {
       plot::write_sphere_plot(k, s, set.dir() / "sphere.png", set.dir() / "sphere.svg");
       set.close();
     }
-    if (a->json) out << output::document_text(output::equilibria_document(k, s), "equilibria");
-    else out << output::equilibria_text(k, s);
+    if (a->json)
+      out << output::document_text(output::equilibria_document(k, s), "equilibria");
+    else
+      out << output::equilibria_text(k, s);
     if (set.active()) out << fmt::format("wrote {}/equilibria.json, sphere.png/.svg\n", a->out_dir);
     return exit_success;
   };

@@ -2,14 +2,14 @@
 #include <filesystem>
 #include <memory>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/config/templates.hpp"
-#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 
 namespace sailcone::cli {
 
@@ -24,7 +24,8 @@ Command add_init_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<InitArgs>();
   std::string kinds;
   for (const std::string_view k : config::template_kinds) kinds += (kinds.empty() ? "" : ", ") + std::string(k);
-  auto* sub = app.add_subcommand("init", "Write a template config that runs as it is (its description explains the keys)");
+  auto* sub =
+      app.add_subcommand("init", "Write a template config that runs as it is (its description explains the keys)");
   sub->add_option("KIND", a->kind, "One of " + kinds)->required();
   sub->add_option("--out", a->out_file, "Write the template to FILE (default: print it)");
   sub->add_flag("--force", ctx.force, "Replace an existing --out FILE");

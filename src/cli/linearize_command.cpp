@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <memory>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "sailcone/api/linear_analysis.hpp"
 #include "sailcone/api/simulation_run.hpp"
@@ -37,12 +37,14 @@ const std::vector<const char*> linearize_outputs{"linear.json", "modes.csv", "li
 
 Command add_linearize_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<LinearizeArgs>();
-  auto* sub = app.add_subcommand(
-      "linearize", "State-space model (A, B, C, D), modal table and loop margins of every equilibrium with the "
-                   "config's controls; Floquet tables of the periodic responses when the sun is off the normal");
+  auto* sub =
+      app.add_subcommand("linearize",
+                         "State-space model (A, B, C, D), modal table and loop margins of every equilibrium with the "
+                         "config's controls; Floquet tables of the periodic responses when the sun is off the normal");
   sub->add_option("FILE", a->file, "Simulation config (docs/reference/config.md#simulation-config)")->required();
-  sub->add_option("--spin", a->spin, "omega_n/omega_o of the equilibria (default: the spin set point, else "
-                                     "simulation.initial.spin_ratio)");
+  sub->add_option("--spin", a->spin,
+                  "omega_n/omega_o of the equilibria (default: the spin set point, else "
+                  "simulation.initial.spin_ratio)");
   sub->add_option("--target", a->target, "Only this equilibrium (e.g. III.A.2+)");
   sub->add_flag("--json", a->json, "Print a sailcone.linear JSON document");
   sub->add_option("--out", a->out_dir, "Write linear.json, modes.csv, linear.mat and bode.png/.svg to DIR");
@@ -86,8 +88,9 @@ Command add_linearize_command(CLI::App& app, RunContext& ctx) {
       out << text;
     } else {
       out << output::linear_text(r);
-      if (!a->out_dir.empty()) out << fmt::format("wrote {}/linear.json, modes.csv, linear.mat{}\n", a->out_dir,
-                                                  r.primary && r.equilibria[*r.primary].margins ? ", bode.png/.svg" : "");
+      if (!a->out_dir.empty())
+        out << fmt::format("wrote {}/linear.json, modes.csv, linear.mat{}\n", a->out_dir,
+                           r.primary && r.equilibria[*r.primary].margins ? ", bode.png/.svg" : "");
     }
     return r.equilibria.empty() && r.responses.empty() ? exit_analysis_failure : exit_success;
   };

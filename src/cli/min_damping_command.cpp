@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <memory>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "sailcone/api/min_damping.hpp"
 #include "sailcone/cli/command.hpp"
@@ -16,10 +16,10 @@
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/config/simulation_document.hpp"
 #include "sailcone/constants.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/min_damping_output.hpp"
 #include "sailcone/plot/min_damping_plot.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -50,7 +50,8 @@ Command add_min_damping_command(CLI::App& app, RunContext& ctx) {
       "--rotation-from/--rotation-to, the stability boundary in the (misalignment rotation, k_d) plane");
   sub->add_option("FILE", a->file, "Simulation config (docs/reference/config.md#simulation-config)")->required();
   sub->add_option("--gain-from", a->gain_from, "Lowest k_d searched [N m s/rad] (default: --gain-to / 1000)");
-  sub->add_option("--gain-to", a->gain_to, "Highest k_d searched [N m s/rad] (default: 10 x the config's damping_gain)");
+  sub->add_option("--gain-to", a->gain_to,
+                  "Highest k_d searched [N m s/rad] (default: 10 x the config's damping_gain)");
   sub->add_option("--rotation-from", a->rotation_from, "First misalignment rotation about n [deg] of a boundary");
   sub->add_option("--rotation-to", a->rotation_to, "Last misalignment rotation about n [deg] of a boundary");
   sub->add_option("--points", a->points, "Rotations of a boundary, 2 to 1000")->capture_default_str();
@@ -61,14 +62,10 @@ Command add_min_damping_command(CLI::App& app, RunContext& ctx) {
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
   Command c;
   c.app = sub;
-  c.flags = {{"file", "FILE"},
-             {"gain_from", "--gain-from"},
-             {"gain_to", "--gain-to"},
-             {"rotations", "--rotation-from/--rotation-to"},
-             {"points", "--points"},
-             {"max_points", "--max-points"},
-             {"json", "--json"},
-             {"out", "--out"},
+  c.flags = {{"file", "FILE"},         {"gain_from", "--gain-from"},
+             {"gain_to", "--gain-to"}, {"rotations", "--rotation-from/--rotation-to"},
+             {"points", "--points"},   {"max_points", "--max-points"},
+             {"json", "--json"},       {"out", "--out"},
              {"force", "--force"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
     MinDampingOptions o;
@@ -91,7 +88,7 @@ Command add_min_damping_command(CLI::App& app, RunContext& ctx) {
     const config::SimulationDocument config(config::read_json_file(a->file, "file"), a->file);
     const config::SimulationSpec spec = config.spec();
     (void)periodic::ForcedSystem(spec.plant);  // refuses a tilt or an asymmetric body, naming the key
-    (void)damping_gain_range(spec, o);  // an empty range is refused before anything is written
+    (void)damping_gain_range(spec, o);         // an empty range is refused before anything is written
     OutputSet set(a->out_dir, min_damping_outputs, ctx);
     if (ctx.validate_only) return exit_success;
     set.open();
@@ -113,7 +110,8 @@ Command add_min_damping_command(CLI::App& app, RunContext& ctx) {
       out << text;
     } else {
       out << output::min_damping_text(r);
-      if (!a->out_dir.empty()) out << fmt::format("wrote {}/min_damping.json, min_damping.csv, min_damping.png/.svg\n", a->out_dir);
+      if (!a->out_dir.empty())
+        out << fmt::format("wrote {}/min_damping.json, min_damping.csv, min_damping.png/.svg\n", a->out_dir);
     }
     return exit_success;
   };

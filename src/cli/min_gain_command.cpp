@@ -5,8 +5,8 @@
 #include <memory>
 #include <optional>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "sailcone/api/min_gain_analysis.hpp"
@@ -19,10 +19,10 @@
 #include "sailcone/config/uncertainty_config.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/control/potential_control.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/control_json.hpp"
 #include "sailcone/plot/min_gain_plot.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -76,19 +76,24 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<MinGainArgs>();
   auto* sub = app.add_subcommand(
       "min-gain", "Minimum stabilizing potential gain k_n (Eq. 70) for a target; robust gain with --uncertainty");
-  sub->add_option("--config", a->config, "JSON config of the case (docs/reference/config.md#case-config); default: the embedded paper example");
+  sub->add_option(
+      "--config", a->config,
+      "JSON config of the case (docs/reference/config.md#case-config); default: the embedded paper example");
   sub->add_option("--target", a->target, "Equilibrium type, e.g. III.A.2, III.A.2+ (sign of cos beta), I.A, II.A.1");
-  sub->add_option("--beta", a->beta, "Cone angle of the target [rad] (the spin then follows from Eqs. 28-30); pi/6, ... exact");
+  sub->add_option("--beta", a->beta,
+                  "Cone angle of the target [rad] (the spin then follows from Eqs. 28-30); pi/6, ... exact");
   sub->add_option("--phi", a->phi, "Clock angle [rad] (with --beta: any point of Fig. 3); pi, pi/2, ... exact");
   sub->add_option("--beta-deg", a->beta_deg, "Cone angle of the target [deg] (instead of --beta)");
   sub->add_option("--phi-deg", a->phi_deg, "Clock angle [deg] (instead of --phi)");
   sub->add_option("--spin", a->spin, "Spin omega_no/omega_o (with --target: the type at that spin)");
   sub->add_option("--gain", a->gain, "Gain k_n [N m/rad] for the global picture (default 2 k_min)");
   sub->add_option("--gain-kp", a->gain_kp, "The same gain as k_p of Eq. (68) [N m]; converted, k_n = 2 k_p");
-  sub->add_option("--unique-min", a->unique_min, "Search [min, max] k_n for a gain making the target the only stable equilibrium");
+  sub->add_option("--unique-min", a->unique_min,
+                  "Search [min, max] k_n for a gain making the target the only stable equilibrium");
   sub->add_option("--unique-max", a->unique_max, "Upper end of that search [N m/rad]");
   sub->add_option("--damping-gain", a->damping_gain, "k_d of Eq. (66) [N m s/rad] (default 3e-3)");
-  sub->add_option("--uncertainty", a->uncertainty, "JSON box of parameter uncertainty (docs/reference/config.md#uncertainty-box) for the robust gain");
+  sub->add_option("--uncertainty", a->uncertainty,
+                  "JSON box of parameter uncertainty (docs/reference/config.md#uncertainty-box) for the robust gain");
   sub->add_option("--pointing-tol", a->pointing_tol, "Pointing tolerance of the robust gain [deg]");
   sub->add_option("--spin-min", a->spin_min, "Branch plots: lowest omega_no/omega_o");
   sub->add_option("--spin-max", a->spin_max, "Branch plots: highest omega_no/omega_o");
@@ -98,12 +103,24 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
   Command c;
   c.app = sub;
-  c.flags = {{"config", "--config"},       {"target", "--target"},         {"beta", "--beta"},
-             {"phi", "--phi"},             {"beta_deg", "--beta-deg"},     {"phi_deg", "--phi-deg"},             {"spin_ratio", "--spin"},       {"gain", "--gain"},
-             {"unique_min", "--unique-min"}, {"unique_max", "--unique-max"}, {"damping_gain", "--damping-gain"},
-             {"uncertainty", "--uncertainty"}, {"pointing_tolerance", "--pointing-tol"},
-             {"spin_ratio_min", "--spin-min"}, {"spin_ratio_max", "--spin-max"}, {"points", "--points"},
-             {"out", "--out"},             {"force", "--force"}};
+  c.flags = {{"config", "--config"},
+             {"target", "--target"},
+             {"beta", "--beta"},
+             {"phi", "--phi"},
+             {"beta_deg", "--beta-deg"},
+             {"phi_deg", "--phi-deg"},
+             {"spin_ratio", "--spin"},
+             {"gain", "--gain"},
+             {"unique_min", "--unique-min"},
+             {"unique_max", "--unique-max"},
+             {"damping_gain", "--damping-gain"},
+             {"uncertainty", "--uncertainty"},
+             {"pointing_tolerance", "--pointing-tol"},
+             {"spin_ratio_min", "--spin-min"},
+             {"spin_ratio_max", "--spin-max"},
+             {"points", "--points"},
+             {"out", "--out"},
+             {"force", "--force"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     const Case k = load_config(a->config);
     warn_outside_closed_form_scope(k, err);
@@ -143,8 +160,8 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
       const BifurcationOptions g = grid_options(a->spin_min, a->spin_max, a->points);
       g.validate(k);
       const double half = default_half_range(k.coefficients);
-      options.branch_spin_ratios = equilibria::spin_ratio_grid(g.spin_ratio_min.value_or(-half),
-                                                               g.spin_ratio_max.value_or(half), g.points);
+      options.branch_spin_ratios =
+          equilibria::spin_ratio_grid(g.spin_ratio_min.value_or(-half), g.spin_ratio_max.value_or(half), g.points);
     }
     OutputSet set(a->out_dir, min_gain_outputs, ctx);
     if (ctx.validate_only) return exit_success;
@@ -156,8 +173,9 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
     if (!a->out_dir.empty()) {
       const std::filesystem::path dir(a->out_dir);
       output::write_file_atomically(dir / "min_gain.json", output::document_text(doc, "min_gain.json"));
-      output::write_file_atomically(dir / "min_gain_branches.json",
-                                    output::document_text(output::branch_gain_document(k, r.branches), "min_gain_branches.json"));
+      output::write_file_atomically(
+          dir / "min_gain_branches.json",
+          output::document_text(output::branch_gain_document(k, r.branches), "min_gain_branches.json"));
       plot::MinGainPlotOptions po;
       po.title = k.description;
       po.target = plot::min_gain_plot_target(r.result, k.coefficients.orbit_rate);
@@ -167,11 +185,14 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
                                 dir / "min_gain_cone.svg");
       set.close();
     }
-    if (a->json) out << output::document_text(doc, "min_gain");
-    else out << output::min_gain_text(k, r);
+    if (a->json)
+      out << output::document_text(doc, "min_gain");
+    else
+      out << output::min_gain_text(k, r);
     if (!a->out_dir.empty() && !a->json) {
-      out << fmt::format("wrote {}/min_gain.json, min_gain_branches.json, min_gain_spin.png/.svg, min_gain_cone.png/.svg\n",
-                         a->out_dir);
+      out << fmt::format(
+          "wrote {}/min_gain.json, min_gain_branches.json, min_gain_spin.png/.svg, min_gain_cone.png/.svg\n",
+          a->out_dir);
     }
     // Numerical and closed form disagreeing on k_min is an analysis failure, said in words.
     return r.failed() ? exit_analysis_failure : exit_success;

@@ -11,8 +11,8 @@
 
 #include "sailcone/api/cases.hpp"
 #include "sailcone/constants.hpp"
-#include "sailcone/numeric/verification.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/numeric/verification.hpp"
 
 namespace sailcone::cli {
 
@@ -36,8 +36,8 @@ double parse_angle(std::string_view flag, const std::string& text) {
   const std::size_t at = text.find("pi");
   if (at == std::string::npos) return parse_finite_value(flag, text, "rad, or a multiple of pi such as pi/2");
   auto bad = [&]() {
-    return input_error(
-        fmt::format("{}: must be a finite number (rad) or a multiple of pi such as pi, -pi, pi/2, 3*pi/4, got '{}'", flag, text));
+    return input_error(fmt::format(
+        "{}: must be a finite number (rad) or a multiple of pi such as pi, -pi, pi/2, 3*pi/4, got '{}'", flag, text));
   };
   std::string coef = text.substr(0, at);
   std::string rest = text.substr(at + 2);
@@ -98,7 +98,9 @@ void warn_outside_closed_form_scope(const Case& c, std::ostream& err) {
   if (const auto note = model::closed_form_scope_note(c)) err << "warning: orbit: " << *note << "\n";
 }
 
-Case load_config(const std::string& path) { return path.empty() ? paper_example() : load_case(path); }
+Case load_config(const std::string& path) {
+  return path.empty() ? paper_example() : load_case(path);
+}
 
 std::function<void(std::size_t, std::size_t)> progress_bar(std::ostream& err) {
   if (!::isatty(STDERR_FILENO)) return {};

@@ -4,17 +4,17 @@
 #include <filesystem>
 #include <memory>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "sailcone/api/periodic_analysis.hpp"
+#include "sailcone/api/simulation_run.hpp"
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/output_set.hpp"
 #include "sailcone/cli/parse.hpp"
 #include "sailcone/cli/periodic_set.hpp"
-#include "sailcone/api/simulation_run.hpp"
 #include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/periodic_output.hpp"
 
@@ -28,7 +28,7 @@ struct PeriodicArgs {
   bool json = false;
 };
 
-const std::vector<const char*> periodic_outputs{"periodic.json", "periodic.csv", "periodic_path.png",
+const std::vector<const char*> periodic_outputs{"periodic.json",     "periodic.csv",       "periodic_path.png",
                                                 "periodic_path.svg", "periodic_error.png", "periodic_error.svg"};
 
 }  // namespace
@@ -36,8 +36,9 @@ const std::vector<const char*> periodic_outputs{"periodic.json", "periodic.csv",
 Command add_periodic_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<PeriodicArgs>();
   auto* sub = app.add_subcommand(
-      "periodic", "Orbit-periodic attitude responses of a simulate config (sun off the normal, misaligned controls) "
-                  "and their Floquet stability");
+      "periodic",
+      "Orbit-periodic attitude responses of a simulate config (sun off the normal, misaligned controls) "
+      "and their Floquet stability");
   sub->add_option("FILE", a->file, "Simulation config (docs/reference/config.md#simulation-config)")->required();
   sub->add_flag("--json", a->json, "Print a sailcone.periodic JSON document");
   sub->add_option("--out", a->out_dir, "Write periodic.json, periodic.csv and plots to DIR");
@@ -64,8 +65,9 @@ Command add_periodic_command(CLI::App& app, RunContext& ctx) {
     } else {
       out << output::periodic_text(r);
       if (!a->out_dir.empty()) {
-        out << fmt::format("wrote {}/periodic.json, periodic.csv{}\n", a->out_dir,
-                           r.responses.empty() ? " (no response: no figures)" : ", periodic_path.png/.svg, periodic_error.png/.svg");
+        out << fmt::format(
+            "wrote {}/periodic.json, periodic.csv{}\n", a->out_dir,
+            r.responses.empty() ? " (no response: no figures)" : ", periodic_path.png/.svg, periodic_error.png/.svg");
       }
     }
     return r.responses.empty() ? exit_analysis_failure : exit_success;

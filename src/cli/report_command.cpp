@@ -2,15 +2,15 @@
 #include <memory>
 #include <stdexcept>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
-#include "sailcone/jobs/design_report.hpp"
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/output_set.hpp"
 #include "sailcone/cli/parse.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/jobs/design_report.hpp"
 
 namespace sailcone::cli {
 
@@ -26,23 +26,29 @@ struct ReportArgs {
 
 Command add_report_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<ReportArgs>();
-  auto* sub = app.add_subcommand("report", "One self-contained HTML page for a design review: DIR/report.html with "
-                                           "the case, the equilibria, k_min, the simulation and the trade maps");
-  sub->add_option("FILE", a->file, "Config: a case, optionally with a simulation and a trade section "
-                                   "(docs/reference/config.md)")
+  auto* sub = app.add_subcommand("report",
+                                 "One self-contained HTML page for a design review: DIR/report.html with "
+                                 "the case, the equilibria, k_min, the simulation and the trade maps");
+  sub->add_option("FILE", a->file,
+                  "Config: a case, optionally with a simulation and a trade section "
+                  "(docs/reference/config.md)")
       ->required();
   sub->add_option("--out", a->out_dir, "Output directory")->capture_default_str();
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
-  sub->add_flag("--resume", a->resume, "Continue a killed report in --out: its trade study goes on from the points "
-                                       "already journalled (the config must be unchanged)");
-  sub->add_option("--points", a->points, "Spin grid points of the diagram and the k_min curves, 2 to 100000 (default 801)");
+  sub->add_flag("--resume", a->resume,
+                "Continue a killed report in --out: its trade study goes on from the points "
+                "already journalled (the config must be unchanged)");
+  sub->add_option("--points", a->points,
+                  "Spin grid points of the diagram and the k_min curves, 2 to 100000 (default 801)");
   sub->add_option("--threads", a->threads, "Trade study worker threads (default: all cores)");
   Command c;
   c.app = sub;
-  c.flags = {{"file", "FILE"}, {"out", "--out"}, {"force", "--force"}, {"points", "--points"}, {"threads", "--threads"}, {"resume", "--resume"}};
+  c.flags = {{"file", "FILE"},       {"out", "--out"},         {"force", "--force"},
+             {"points", "--points"}, {"threads", "--threads"}, {"resume", "--resume"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
     jobs::DesignReportOptions o;
-    if (!a->points.empty()) o.bifurcation_points = static_cast<std::size_t>(parse_count("--points", a->points, 2, 100'000));
+    if (!a->points.empty())
+      o.bifurcation_points = static_cast<std::size_t>(parse_count("--points", a->points, 2, 100'000));
     if (!a->threads.empty()) o.threads = static_cast<unsigned>(parse_count("--threads", a->threads, 1, 1024));
     o.resume = a->resume;
     if (a->resume && ctx.force) throw input_error("--resume: cannot be combined with --force (which starts over)");

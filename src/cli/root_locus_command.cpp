@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <memory>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "sailcone/api/linear_analysis.hpp"
 #include "sailcone/cli/command.hpp"
@@ -40,8 +40,9 @@ const std::vector<const char*> root_locus_outputs{"root_locus.json", "root_locus
 Command add_root_locus_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<RootLocusArgs>();
   auto* sub = app.add_subcommand(
-      "root-locus", "Eigenvalue paths of an equilibrium's linear model as a control gain changes, with each crossing "
-                    "of the imaginary axis located");
+      "root-locus",
+      "Eigenvalue paths of an equilibrium's linear model as a control gain changes, with each crossing "
+      "of the imaginary axis located");
   sub->add_option("FILE", a->file, "Simulation config (docs/reference/config.md#simulation-config)")->required();
   sub->add_option("--gain", a->gain, "damping_gain [N m s/rad], potential_gain [N m/rad] or spin_gain [N m s]")
       ->required();
@@ -49,16 +50,17 @@ Command add_root_locus_command(CLI::App& app, RunContext& ctx) {
   sub->add_option("--to", a->to, "Highest gain")->required();
   sub->add_option("--points", a->points, "Gains, 3 to 100000")->capture_default_str();
   sub->add_option("--target", a->target, "The equilibrium (e.g. III.A.2+; default: the control potential's target)");
-  sub->add_option("--spin", a->spin, "omega_n/omega_o of the equilibrium (default: the spin set point, else "
-                                     "simulation.initial.spin_ratio)");
+  sub->add_option("--spin", a->spin,
+                  "omega_n/omega_o of the equilibrium (default: the spin set point, else "
+                  "simulation.initial.spin_ratio)");
   sub->add_flag("--json", a->json, "Print a sailcone.root_locus JSON document");
   sub->add_option("--out", a->out_dir, "Write root_locus.json, root_locus.csv and root_locus.png/.svg to DIR");
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
   Command c;
   c.app = sub;
-  c.flags = {{"file", "FILE"},     {"gain", "--gain"},     {"from", "--from"},     {"to", "--to"},
+  c.flags = {{"file", "FILE"},       {"gain", "--gain"},     {"from", "--from"},       {"to", "--to"},
              {"points", "--points"}, {"target", "--target"}, {"spin_ratio", "--spin"}, {"json", "--json"},
-             {"out", "--out"},     {"force", "--force"}};
+             {"out", "--out"},       {"force", "--force"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
     RootLocusRequest q;
     q.locus.gain = linear::parse_gain(a->gain, "gain");
@@ -86,7 +88,8 @@ Command add_root_locus_command(CLI::App& app, RunContext& ctx) {
       out << text;
     } else {
       out << output::root_locus_text(r);
-      if (!a->out_dir.empty()) out << fmt::format("wrote {}/root_locus.json, root_locus.csv, root_locus.png/.svg\n", a->out_dir);
+      if (!a->out_dir.empty())
+        out << fmt::format("wrote {}/root_locus.json, root_locus.csv, root_locus.png/.svg\n", a->out_dir);
     }
     return r.locus.points.empty() ? exit_analysis_failure : exit_success;
   };

@@ -4,12 +4,14 @@
 #include <filesystem>
 #include <memory>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "sailcone/api/season_analysis.hpp"
 #include "sailcone/api/simulation_run.hpp"
+#include "sailcone/astro/calendar.hpp"
+#include "sailcone/astro/solar_ephemeris.hpp"
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/output_set.hpp"
@@ -17,12 +19,10 @@
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/config/uncertainty_config.hpp"
 #include "sailcone/constants.hpp"
-#include "sailcone/astro/calendar.hpp"
-#include "sailcone/astro/solar_ephemeris.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/season_output.hpp"
 #include "sailcone/plot/season_plot.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -46,8 +46,9 @@ const std::vector<const char*> season_outputs{"season.json", "season.csv", "seas
 Command add_season_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<SeasonArgs>();
   auto* sub = app.add_subcommand(
-      "season", "Over a mission's dates: the sun angle to the orbit normal, eclipses, the periodic attitude response "
-                "continued date to date (pointing error, Floquet verdict) and its raising rate");
+      "season",
+      "Over a mission's dates: the sun angle to the orbit normal, eclipses, the periodic attitude response "
+      "continued date to date (pointing error, Floquet verdict) and its raising rate");
   sub->add_option("FILE", a->file, "Simulation config with a placed orbit (docs/reference/config.md#mission-orbit)")
       ->required();
   sub->add_option("--from", a->from, "First date, ISO 8601 UTC (YYYY-MM-DD[Thh:mm[:ss]][Z]); default orbit.epoch");
@@ -56,13 +57,14 @@ Command add_season_command(CLI::App& app, RunContext& ctx) {
   sub->add_flag("--json", a->json, "Print a sailcone.season JSON document");
   sub->add_option("--out", a->out_dir, "Write season.json, season.csv and season.png/.svg to DIR");
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
-  sub->add_option("--uncertainty", a->uncertainty,
-                  "JSON uncertainty box (docs/reference/config.md#uncertainty-box): the control target's robust gain at each date");
+  sub->add_option(
+      "--uncertainty", a->uncertainty,
+      "JSON uncertainty box (docs/reference/config.md#uncertainty-box): the control target's robust gain at each date");
   sub->add_option("--pointing-tol", a->pointing_tol, "Pointing tolerance of that robust gain [deg]");
   Command c;
   c.app = sub;
-  c.flags = {{"file", "FILE"}, {"json", "--json"}, {"out", "--out"},      {"force", "--force"},
-             {"from", "--from"}, {"to", "--to"},     {"step_days", "--step-days"}};
+  c.flags = {{"file", "FILE"}, {"json", "--json"},          {"out", "--out"}, {"force", "--force"}, {"from", "--from"},
+             {"to", "--to"},   {"step_days", "--step-days"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     const config::SimulationSpec spec = config::load_simulation_file(a->file);
     SeasonOptions options;
@@ -81,8 +83,9 @@ Command add_season_command(CLI::App& app, RunContext& ctx) {
       const nlohmann::json box = config::read_json_file(a->uncertainty, "uncertainty");
       options.uncertainty = config::uncertainty_box_at(box);
       if (spec.plant.controls.potential_gain <= 0.0) {
-        throw input_error("--uncertainty: the robust gain is the control target's; the config has no "
-                                    "simulation.controls potential control (potential_gain > 0 and a target)");
+        throw input_error(
+            "--uncertainty: the robust gain is the control target's; the config has no "
+            "simulation.controls potential control (potential_gain > 0 and a target)");
       }
       // A bad box is refused before anything is written; whether it contains the case's own
       // values is checked at each date, around that date's activity and density (a date whose

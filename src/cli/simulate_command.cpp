@@ -4,19 +4,19 @@
 #include <limits>
 #include <memory>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "sailcone/api/simulation_run.hpp"
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/parse.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/manifest.hpp"
 #include "sailcone/output/simulation_output.hpp"
 #include "sailcone/plot/monte_carlo_plot.hpp"
 #include "sailcone/plot/simulation_plot.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -52,7 +52,8 @@ int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& 
   output::begin_output_set(dir, ctx.force);
   options.progress = progress_bar(err);
   const MonteCarloRun r = monte_carlo(spec, options);
-  output::write_file_atomically(dir / "monte_carlo.json", output::document_text(output::monte_carlo_document(spec, r), "monte_carlo.json"));
+  output::write_file_atomically(dir / "monte_carlo.json",
+                                output::document_text(output::monte_carlo_document(spec, r), "monte_carlo.json"));
   {
     output::AtomicFile csv(dir / "monte_carlo.csv");
     output::write_monte_carlo_csv(csv.stream(), r);
@@ -68,9 +69,9 @@ int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& 
 int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out) {
   config::SimulationSpec spec = config::load_simulation_file(a.file);
   const std::filesystem::path dir(a.out_dir);
-  const std::vector<const char*> outputs{"trajectory.csv",     "trajectory.json",    "metrics.json",
-                                         "path.png",           "path.svg",           "pointing_error.png",
-                                         "pointing_error.svg", "torques.png",        "torques.svg"};
+  const std::vector<const char*> outputs{"trajectory.csv",     "trajectory.json", "metrics.json",
+                                         "path.png",           "path.svg",        "pointing_error.png",
+                                         "pointing_error.svg", "torques.png",     "torques.svg"};
   if (a.path_view != "zoom" && a.path_view != "full") {
     throw input_error(fmt::format("--path-view: must be zoom or full, got '{}'", a.path_view));
   }
@@ -92,15 +93,19 @@ int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out
     output::write_trajectory_json(js.stream(), spec, r.trajectory);
     js.commit();
   }
-  output::write_file_atomically(dir / "metrics.json", output::document_text(output::metrics_document(spec, r.metrics), "metrics.json"));
+  output::write_file_atomically(dir / "metrics.json",
+                                output::document_text(output::metrics_document(spec, r.metrics), "metrics.json"));
   plot::SimulationPlotOptions plot_options = plot::simulation_plot_options(r.metrics_options);
   plot_options.path_view = a.path_view == "full" ? plot::PathView::full : plot::PathView::zoom;
   plot_options.log_scale = a.log_scale;
-  plot::write_simulation_plots(r.trajectory, spec.c.description.empty() ? a.file : spec.c.description, plot_options, dir);
+  plot::write_simulation_plots(r.trajectory, spec.c.description.empty() ? a.file : spec.c.description, plot_options,
+                               dir);
   output::write_manifest(dir, {outputs.begin(), outputs.end()}, ctx.command);
   out << output::metrics_text(r.metrics);
-  out << fmt::format("wrote {}/trajectory.csv, trajectory.json, metrics.json, path.png/.svg, pointing_error.png/.svg, "
-                     "torques.png/.svg\n", a.out_dir);
+  out << fmt::format(
+      "wrote {}/trajectory.csv, trajectory.json, metrics.json, path.png/.svg, pointing_error.png/.svg, "
+      "torques.png/.svg\n",
+      a.out_dir);
   return exit_success;
 }
 
@@ -108,11 +113,13 @@ int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out
 
 Command add_simulate_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<SimulateArgs>();
-  auto* sub = app.add_subcommand("simulate", "Simulate the attitude (Eq. 1) with its controls; time series, metrics and plots");
+  auto* sub =
+      app.add_subcommand("simulate", "Simulate the attitude (Eq. 1) with its controls; time series, metrics and plots");
   sub->add_option("FILE", a->file, "Simulation config (docs/reference/config.md#simulation-config)")->required();
   sub->add_option("--out", a->out_dir, "Output directory")->capture_default_str();
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
-  sub->add_flag("--monte-carlo", a->monte_carlo, "Run the config's simulation.monte_carlo instead: DIR/monte_carlo.json and monte_carlo.csv");
+  sub->add_flag("--monte-carlo", a->monte_carlo,
+                "Run the config's simulation.monte_carlo instead: DIR/monte_carlo.json and monte_carlo.csv");
   sub->add_option("--path-view", a->path_view,
                   "path.png: 'zoom' (the motion in degrees, the full sphere in an inset) or 'full' (the whole sphere)")
       ->type_name("zoom|full")
@@ -123,14 +130,20 @@ Command add_simulate_command(CLI::App& app, RunContext& ctx) {
   sub->add_option("--threads", a->threads, "Monte Carlo: worker threads (default: all cores)");
   Command c;
   c.app = sub;
-  c.flags = {{"file", "FILE"},   {"out", "--out"},     {"force", "--force"}, {"monte_carlo", "--monte-carlo"},
-             {"runs", "--runs"}, {"seed", "--seed"},   {"threads", "--threads"},
-             {"path_view", "--path-view"}, {"log_scale", "--log-scale"}};
+  c.flags = {{"file", "FILE"},
+             {"out", "--out"},
+             {"force", "--force"},
+             {"monte_carlo", "--monte-carlo"},
+             {"runs", "--runs"},
+             {"seed", "--seed"},
+             {"threads", "--threads"},
+             {"path_view", "--path-view"},
+             {"log_scale", "--log-scale"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     if (!a->monte_carlo) {
       // These only steer a Monte Carlo study: ignoring them would let a typo pass unseen.
-      for (const auto& [flag, value] : {std::pair{"--runs", &a->runs}, std::pair{"--seed", &a->seed},
-                                        std::pair{"--threads", &a->threads}}) {
+      for (const auto& [flag, value] :
+           {std::pair{"--runs", &a->runs}, std::pair{"--seed", &a->seed}, std::pair{"--threads", &a->threads}}) {
         if (!value->empty()) {
           throw input_error(fmt::format("{}: applies only with --monte-carlo, got '{}'", flag, *value));
         }

@@ -5,18 +5,18 @@
 #include <memory>
 #include <thread>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
-#include "sailcone/jobs/trade_study.hpp"
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/parse.hpp"
+#include "sailcone/exceptions.hpp"
+#include "sailcone/jobs/trade_study.hpp"
 #include "sailcone/output/manifest.hpp"
 #include "sailcone/output/trade_output.hpp"
 #include "sailcone/plot/trade_maps.hpp"
 #include "sailcone/trade/mpi_transport.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::cli {
 
@@ -31,8 +31,9 @@ struct TradeArgs {
 
 Command add_trade_command(CLI::App& app, RunContext& ctx) {
   auto a = std::make_shared<TradeArgs>();
-  auto* sub = app.add_subcommand("trade", "Trade study over a design space: DIR/points.jsonl (one record per design "
-                                          "point), summary.json, maps (docs/reference/config.md#trade-config)");
+  auto* sub = app.add_subcommand("trade",
+                                 "Trade study over a design space: DIR/points.jsonl (one record per design "
+                                 "point), summary.json, maps (docs/reference/config.md#trade-config)");
   sub->add_option("FILE", a->file, "Trade config (docs/reference/config.md#trade-config)")->required();
   sub->add_option("--out", a->out_dir, "Output directory")->capture_default_str();
   sub->add_option("--threads", a->threads, "Worker threads (default: all cores)");
@@ -40,7 +41,8 @@ Command add_trade_command(CLI::App& app, RunContext& ctx) {
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out (start over)");
   Command c;
   c.app = sub;
-  c.flags = {{"file", "FILE"}, {"out", "--out"}, {"threads", "--threads"}, {"resume", "--resume"}, {"force", "--force"}};
+  c.flags = {
+      {"file", "FILE"}, {"out", "--out"}, {"threads", "--threads"}, {"resume", "--resume"}, {"force", "--force"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     const config::TradeConfig tc = config::load_trade_file(a->file);
     jobs::TradeStudyOptions options;
@@ -51,15 +53,16 @@ Command add_trade_command(CLI::App& app, RunContext& ctx) {
     options.validate();
     const char* world = std::getenv("OMPI_COMM_WORLD_SIZE");
     if (!trade::mpi_built() && world && std::string(world) != "1") {
-      throw input_error("mpirun: this sailcone was built without MPI (configure with -DSAILCONE_MPI=ON); every "
-                                  "rank would run the whole study");
+      throw input_error(
+          "mpirun: this sailcone was built without MPI (configure with -DSAILCONE_MPI=ON); every "
+          "rank would run the whole study");
     }
     if (ctx.validate_only) return exit_success;
     options.progress = progress_bar(err);
     options.error_stream = &err;
     options.on_dropped = [&out](std::size_t dropped, const std::string& why) {
-      out << fmt::format("resume: dropped {} record line{} that could not be verified ({}); recomputing them\n", dropped,
-                         dropped == 1 ? "" : "s", why);
+      out << fmt::format("resume: dropped {} record line{} that could not be verified ({}); recomputing them\n",
+                         dropped, dropped == 1 ? "" : "s", why);
     };
     options.on_start = [&out](std::size_t resumed, std::size_t total) {
       if (resumed > 0) out << fmt::format("resuming: {} of {} points already recorded\n", resumed, total);

@@ -1,10 +1,10 @@
 #include "sailcone/config/case_config.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -14,14 +14,14 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "sailcone/constants.hpp"
-#include "sailcone/config/json_reader.hpp"
-#include "sailcone/config/solar_activity_file.hpp"
 #include "sailcone/astro/calendar.hpp"
 #include "sailcone/astro/orbit_precession.hpp"
 #include "sailcone/astro/solar_ephemeris.hpp"
-#include "sailcone/internal/utf8.hpp"
+#include "sailcone/config/json_reader.hpp"
+#include "sailcone/config/solar_activity_file.hpp"
+#include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/internal/utf8.hpp"
 
 namespace sailcone::config {
 
@@ -77,20 +77,24 @@ constexpr std::array<NumberKey, 5> coefficient_keys{{
     {"orbit_rate", "rad/s", 0.0, false, unbounded, false, true},
 }};
 constexpr std::array<std::string_view, 6> top_keys{"description", "sun_direction", "sailcraft",
-                                                   "orbit", "environment", "coefficients"};
+                                                   "orbit",       "environment",   "coefficients"};
 
-std::string format_number(double v) { return fmt::format("{}", v); }
+std::string format_number(double v) {
+  return fmt::format("{}", v);
+}
 
 std::string key_range_text(const NumberKey& k) {
   const std::string unit = k.unit.empty() ? "" : fmt::format(" [{}]", k.unit);
   if (std::isinf(k.hi)) {
     return fmt::format("must be {} {}{}", k.lo_inclusive ? ">=" : ">", format_number(k.lo), unit);
   }
-  return fmt::format("must be in {}{}, {}{}{}", k.lo_inclusive ? "[" : "(", format_number(k.lo),
-                     format_number(k.hi), k.hi_inclusive ? "]" : ")", unit);
+  return fmt::format("must be in {}{}, {}{}{}", k.lo_inclusive ? "[" : "(", format_number(k.lo), format_number(k.hi),
+                     k.hi_inclusive ? "]" : ")", unit);
 }
 
-std::string type_name(const json& v) { return json_type_name(v); }
+std::string type_name(const json& v) {
+  return json_type_name(v);
+}
 
 template <std::size_t N>
 std::vector<std::string_view> names_of(const std::array<NumberKey, N>& keys) {
@@ -115,10 +119,9 @@ const json* require_object(const json& parent, std::string_view key, bool requir
 
 /// The validated value of a numeric key, or nullopt when absent and optional.
 template <std::size_t N>
-std::optional<double> number(const json& obj, std::string_view path,
-                             const std::array<NumberKey, N>& keys, std::string_view name) {
-  const auto spec = std::find_if(keys.begin(), keys.end(),
-                                 [&](const NumberKey& k) { return k.name == name; });
+std::optional<double> number(const json& obj, std::string_view path, const std::array<NumberKey, N>& keys,
+                             std::string_view name) {
+  const auto spec = std::find_if(keys.begin(), keys.end(), [&](const NumberKey& k) { return k.name == name; });
   const std::string full = fmt::format("{}.{}", path, name);
   const auto it = obj.find(name);
   if (it == obj.end()) {
@@ -126,8 +129,7 @@ std::optional<double> number(const json& obj, std::string_view path,
     return std::nullopt;
   }
   if (!it->is_number()) {
-    fail(full, fmt::format("must be a number{}, got {}",
-                           spec->unit.empty() ? "" : fmt::format(" [{}]", spec->unit),
+    fail(full, fmt::format("must be a number{}, got {}", spec->unit.empty() ? "" : fmt::format(" [{}]", spec->unit),
                            type_name(*it)));
   }
   const double v = it->get<double>();
@@ -149,7 +151,8 @@ void check_inertia_pair(std::string_view path, double i_n, double i_t) {
 
 std::string atmosphere_choices() {
   std::string out;
-  for (const std::string_view l : atmosphere::atmosphere_labels()) out += fmt::format("{}\"{}\"", out.empty() ? "" : ", ", l);
+  for (const std::string_view l : atmosphere::atmosphere_labels())
+    out += fmt::format("{}\"{}\"", out.empty() ? "" : ", ", l);
   return out;
 }
 
@@ -157,8 +160,9 @@ std::string atmosphere_choices() {
 /// {profile}; a profile path is relative to the config file's directory.
 std::shared_ptr<const atmosphere::SolarActivitySpec> parse_solar_activity(const json& sa, const std::string& origin) {
   constexpr std::string_view path = "environment.solar_activity";
-  const std::string forms = "give {\"level\": \"minimum\" | \"mean\" | \"maximum\"}, {\"f107\", \"f107a\", \"ap\"} "
-                            "or {\"profile\": \"predicted\" or a CSV table's path}";
+  const std::string forms =
+      "give {\"level\": \"minimum\" | \"mean\" | \"maximum\"}, {\"f107\", \"f107a\", \"ap\"} "
+      "or {\"profile\": \"predicted\" or a CSV table's path}";
   if (!sa.is_object()) fail(path, fmt::format("must be an object ({}), got {}", forms, type_name(sa)));
   check_object_keys(sa, path, {"f107", "f107a", "ap", "level", "profile"});
   const bool values = sa.contains("f107") || sa.contains("f107a") || sa.contains("ap");
@@ -173,7 +177,8 @@ std::shared_ptr<const atmosphere::SolarActivitySpec> parse_solar_activity(const 
       if (!v) fail(key_path(path, k), "required key is missing (the values form needs f107, f107a and ap)");
       return *v;
     };
-    s.values = {req("f107", atmosphere::f107_min, atmosphere::f107_max), req("f107a", atmosphere::f107_min, atmosphere::f107_max),
+    s.values = {req("f107", atmosphere::f107_min, atmosphere::f107_max),
+                req("f107a", atmosphere::f107_min, atmosphere::f107_max),
                 req("ap", atmosphere::ap_min, atmosphere::ap_max)};
   } else if (level) {
     s.kind = atmosphere::SolarActivitySpec::Kind::level;
@@ -215,17 +220,20 @@ std::optional<atmosphere::AtmosphereSpec> parse_atmosphere(const json& env, cons
     }
     return std::nullopt;
   }
-  if (!it->is_string()) fail("environment.atmosphere", fmt::format("must be one of {}, got {}", atmosphere_choices(), type_name(*it)));
+  if (!it->is_string())
+    fail("environment.atmosphere", fmt::format("must be one of {}, got {}", atmosphere_choices(), type_name(*it)));
   const auto m = atmosphere::atmosphere_from_label(it->get<std::string>());
   if (!m) {
-    fail("environment.atmosphere", fmt::format("must be one of {}, got \"{}\"", atmosphere_choices(), it->get<std::string>()));
+    fail("environment.atmosphere",
+         fmt::format("must be one of {}, got \"{}\"", atmosphere_choices(), it->get<std::string>()));
   }
   atmosphere::AtmosphereSpec spec;
   spec.model = *m;
   if (const auto e = number(env, "environment", environment_keys, "harris_priester_exponent")) {
     if (*m != atmosphere::AtmosphereModel::harris_priester_orbit_average) {
       fail("environment.harris_priester_exponent", fmt::format("applies only to \"harris_priester_orbit_average\", "
-                                                               "got atmosphere \"{}\"", it->get<std::string>()));
+                                                               "got atmosphere \"{}\"",
+                                                               it->get<std::string>()));
     }
     spec.bulge_exponent = *e;
   }
@@ -237,14 +245,15 @@ std::optional<atmosphere::AtmosphereSpec> parse_atmosphere(const json& env, cons
   }
   if (*m == atmosphere::AtmosphereModel::nrlmsise00) {
     if (sa_it == env.end()) {
-      fail("environment.solar_activity", "required key is missing: the \"nrlmsise00\" atmosphere needs the solar and "
-                                         "geomagnetic activity ({\"level\": \"minimum\" | \"mean\" | \"maximum\"}, "
-                                         "{\"f107\", \"f107a\", \"ap\"} or {\"profile\": ...})");
+      fail("environment.solar_activity",
+           "required key is missing: the \"nrlmsise00\" atmosphere needs the solar and "
+           "geomagnetic activity ({\"level\": \"minimum\" | \"mean\" | \"maximum\"}, "
+           "{\"f107\", \"f107a\", \"ap\"} or {\"profile\": ...})");
     }
     spec.solar_activity = parse_solar_activity(*sa_it, origin);
   } else if (sa_it != env.end()) {
-    fail("environment.solar_activity", fmt::format("applies only to the \"nrlmsise00\" atmosphere, got \"{}\"",
-                                                   it->get<std::string>()));
+    fail("environment.solar_activity",
+         fmt::format("applies only to the \"nrlmsise00\" atmosphere, got \"{}\"", it->get<std::string>()));
   }
   return spec;
 }
@@ -266,8 +275,9 @@ std::optional<astro::OrbitPlacement> parse_placement(const json& orbit, const as
   const bool any = orbit.contains("inclination_deg") || orbit.contains("inclination") || orbit.contains("raan_deg") ||
                    orbit.contains("ltan_hours") || orbit.contains("epoch");
   if (!any) return std::nullopt;
-  const std::string_view need = "a placed orbit needs orbit.inclination_deg (or inclination: \"sun_synchronous\"), "
-                                "orbit.raan_deg or orbit.ltan_hours, and orbit.epoch";
+  const std::string_view need =
+      "a placed orbit needs orbit.inclination_deg (or inclination: \"sun_synchronous\"), "
+      "orbit.raan_deg or orbit.ltan_hours, and orbit.epoch";
   astro::OrbitPlacement p{};
   const auto inc = ob("inclination_deg");
   const auto inc_text = orbit.find("inclination");
@@ -276,9 +286,9 @@ std::optional<astro::OrbitPlacement> parse_placement(const json& orbit, const as
     p.inclination = *inc * constants::rad_per_deg;
   } else if (inc_text != orbit.end()) {
     if (!inc_text->is_string() || inc_text->get<std::string>() != "sun_synchronous") {
-      fail("orbit.inclination", fmt::format("must be \"sun_synchronous\" (or give orbit.inclination_deg in [0, 180]), got {}",
-                                            inc_text->is_string() ? "\"" + inc_text->get<std::string>() + "\""
-                                                                  : type_name(*inc_text)));
+      fail("orbit.inclination",
+           fmt::format("must be \"sun_synchronous\" (or give orbit.inclination_deg in [0, 180]), got {}",
+                       inc_text->is_string() ? "\"" + inc_text->get<std::string>() + "\"" : type_name(*inc_text)));
     }
     p.sun_synchronous = true;
     const astro::OrbitShape shape{o.body_radius + o.altitude, o.eccentricity, o.gravitational_parameter, o.body_radius,
@@ -328,8 +338,9 @@ model::Design parse_design(const json& craft, const json& orbit, const json& env
                                   format_number(*r_c), format_number(*bus)));
   }
   if (!r_c && !bus) {
-    fail("sailcraft.cm_offset", "required key is missing (or give sailcraft.bus_position); "
-                                "must be >= 0 [m]");
+    fail("sailcraft.cm_offset",
+         "required key is missing (or give sailcraft.bus_position); "
+         "must be >= 0 [m]");
   }
   from_bus = bus.has_value();
   c.cm_offset = r_c ? *r_c : model::cm_offset_for_bus_position(*bus, c.sail_mass, c.bus_mass);
@@ -356,7 +367,8 @@ model::Design parse_design(const json& craft, const json& orbit, const json& env
     (void)atmosphere::atmosphere_density(*d.environment.atmosphere, d.orbit.altitude, "orbit.altitude");
   } else {
     fail("environment.density", fmt::format("required key is missing (must be >= 0 [kg/m^3]; or name a model in "
-                                            "environment.atmosphere: {})", atmosphere_choices()));
+                                            "environment.atmosphere: {})",
+                                            atmosphere_choices()));
   }
   parse_orbit_shape(orbit, d);
   d.orbit.placement = parse_placement(orbit, d.orbit);
@@ -374,9 +386,7 @@ model::Design parse_design(const json& craft, const json& orbit, const json& env
 
 model::Coefficients parse_coefficients(const json& obj) {
   reject_unknown(obj, "coefficients", names_of(coefficient_keys));
-  auto n = [&](std::string_view name) {
-    return *number(obj, "coefficients", coefficient_keys, name);
-  };
+  auto n = [&](std::string_view name) { return *number(obj, "coefficients", coefficient_keys, name); };
   model::Coefficients k{};
   k.tau_am = n("tau_am");
   k.tau_sm = n("tau_sm");
@@ -388,9 +398,11 @@ model::Coefficients parse_coefficients(const json& obj) {
 }
 
 void check_derived(const model::Coefficients& k) {
-  const std::array<std::pair<std::string_view, double>, 5> values{{
-      {"tau_am", k.tau_am}, {"tau_sm", k.tau_sm}, {"inertia_normal", k.inertia_normal},
-      {"inertia_transverse", k.inertia_transverse}, {"orbit_rate", k.orbit_rate}}};
+  const std::array<std::pair<std::string_view, double>, 5> values{{{"tau_am", k.tau_am},
+                                                                   {"tau_sm", k.tau_sm},
+                                                                   {"inertia_normal", k.inertia_normal},
+                                                                   {"inertia_transverse", k.inertia_transverse},
+                                                                   {"orbit_rate", k.orbit_rate}}};
   for (const auto& [name, v] : values) {
     if (!std::isfinite(v) || v < 0.0 || (v == 0.0 && name != "tau_am" && name != "tau_sm")) {
       fail("sailcraft", fmt::format("the physical inputs give a derived {} of {}, outside its "
@@ -400,7 +412,8 @@ void check_derived(const model::Coefficients& k) {
   }
   if (!std::isfinite(k.torque_scale()) || k.torque_scale() <= 0.0) {
     fail("sailcraft", fmt::format("the physical inputs give omega_o^2 I_n = {} N m, which must be "
-                                  "finite and > 0", format_number(k.torque_scale())));
+                                  "finite and > 0",
+                                  format_number(k.torque_scale())));
   }
 }
 
@@ -415,8 +428,8 @@ void check_scaled(std::string_view path, const model::Coefficients& k) {
                            format_number(k.inertia_normal)));
   }
   const std::array<std::pair<std::string_view, double>, 3> ratios{{{"tau_am / (omega_o^2 I_n)", k.tau_am / scale},
-                                                                  {"tau_sm / (omega_o^2 I_n)", k.tau_sm / scale},
-                                                                  {"tau_gm / (omega_o^2 I_n)", k.tau_gm() / scale}}};
+                                                                   {"tau_sm / (omega_o^2 I_n)", k.tau_sm / scale},
+                                                                   {"tau_gm / (omega_o^2 I_n)", k.tau_gm() / scale}}};
   for (const auto& [name, v] : ratios) {
     if (!std::isfinite(v) || !std::isfinite(k.tau_gm())) {
       fail(path, fmt::format("these coefficients give {} = {}, which must be finite", name, format_number(v)));
@@ -428,8 +441,7 @@ void check_scaled(std::string_view path, const model::Coefficients& k) {
 
 Case parse_case(const json& config, std::string origin) {
   if (!config.is_object()) {
-    throw input_error(
-        fmt::format("{}: the config must be a JSON object, got {}", origin, type_name(config)));
+    throw input_error(fmt::format("{}: the config must be a JSON object, got {}", origin, type_name(config)));
   }
   reject_unknown(config, "", {top_keys.begin(), top_keys.end()});
   Case c{};
@@ -457,12 +469,18 @@ Case parse_case(const json& config, std::string origin) {
   const bool any_physical = craft || orbit || env;
   if (any_physical) {
     // A partial physical form next to coefficients is still validated in full.
-    if (!craft) fail("sailcraft", "required object is missing (the physical form needs "
-                                  "sailcraft, orbit and environment)");
-    if (!orbit) fail("orbit", "required object is missing (the physical form needs "
-                              "sailcraft, orbit and environment)");
-    if (!env) fail("environment", "required object is missing (the physical form needs "
-                                  "sailcraft, orbit and environment)");
+    if (!craft)
+      fail("sailcraft",
+           "required object is missing (the physical form needs "
+           "sailcraft, orbit and environment)");
+    if (!orbit)
+      fail("orbit",
+           "required object is missing (the physical form needs "
+           "sailcraft, orbit and environment)");
+    if (!env)
+      fail("environment",
+           "required object is missing (the physical form needs "
+           "sailcraft, orbit and environment)");
     c.design = parse_design(*craft, *orbit, *env, c.cm_offset_from_bus_position, c.origin);
   }
   if (coeffs) {
@@ -474,13 +492,14 @@ Case parse_case(const json& config, std::string origin) {
     c.source = model::CoefficientSource::physical;
     check_derived(c.coefficients);
     check_scaled("sailcraft", c.coefficients);
-    check_inertia_pair("sailcraft", c.coefficients.inertia_normal,
-                       c.coefficients.inertia_transverse);
+    check_inertia_pair("sailcraft", c.coefficients.inertia_normal, c.coefficients.inertia_transverse);
   }
   return c;
 }
 
-Case load_case_file(const std::string& path) { return parse_case(read_json_file(path, "config"), path); }
+Case load_case_file(const std::string& path) {
+  return parse_case(read_json_file(path, "config"), path);
+}
 
 Case default_case() {
   return parse_case(json::parse(embedded_default_config()), "embedded default (analysis/paper-example.json)");

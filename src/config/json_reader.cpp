@@ -1,7 +1,7 @@
 #include "sailcone/config/json_reader.hpp"
 
-#include "sailcone/internal/utf8.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/internal/utf8.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -12,9 +12,9 @@
 #include <iterator>
 #include <limits>
 #include <set>
-#include <vector>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -110,8 +110,10 @@ class TrackingSax final : public nlohmann::json_sax<json> {
   [[nodiscard]] std::string path() const {
     std::string p;
     for (const Frame& f : frames_) {
-      if (f.array) p += fmt::format("[{}]", f.index);
-      else if (!f.key.empty()) p += (p.empty() ? "" : ".") + f.key;
+      if (f.array)
+        p += fmt::format("[{}]", f.index);
+      else if (!f.key.empty())
+        p += (p.empty() ? "" : ".") + f.key;
     }
     return p;
   }
@@ -208,8 +210,10 @@ std::string printable(std::string_view raw) {
   out.reserve(text.size());
   for (const char c : text) {
     const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f) out += fmt::format("\\x{:02x}", static_cast<unsigned>(u));
-    else out += c;
+    if (u < 0x20 || u == 0x7f)
+      out += fmt::format("\\x{:02x}", static_cast<unsigned>(u));
+    else
+      out += c;
   }
   return out;
 }
@@ -225,13 +229,20 @@ std::string key_path(std::string_view path, std::string_view key) {
 
 std::string json_type_name(const json& v) {
   switch (v.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    case json::value_t::binary: return "binary data";
-    default: return "a number";
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return "a boolean";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::object:
+      return "an object";
+    case json::value_t::binary:
+      return "binary data";
+    default:
+      return "a number";
   }
 }
 
@@ -299,7 +310,8 @@ std::optional<std::string> choice(const json& obj, std::string_view path, std::s
   if (it == obj.end()) return std::nullopt;
   std::string listed;
   for (const std::string_view c : choices) listed += fmt::format("{}\"{}\"", listed.empty() ? "" : ", ", c);
-  if (!it->is_string()) fail(key_path(path, key), fmt::format("must be one of {}, got {}", listed, json_type_name(*it)));
+  if (!it->is_string())
+    fail(key_path(path, key), fmt::format("must be one of {}, got {}", listed, json_type_name(*it)));
   const std::string v = it->get<std::string>();
   if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
     fail(key_path(path, key), fmt::format("must be one of {}, got \"{}\"", listed, v));

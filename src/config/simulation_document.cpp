@@ -36,8 +36,8 @@ nlohmann::json::json_pointer resolve(nlohmann::json& out, const std::string& pat
     ptr /= keys[i];
     if (i + 1 == keys.size()) {
       if (out.contains(ptr) && !out[ptr].is_number()) {
-        throw input_error(fmt::format("parameter: '{}' is not a number in the config (it is {})", path,
-                                      json_type_name(out[ptr])));
+        throw input_error(
+            fmt::format("parameter: '{}' is not a number in the config (it is {})", path, json_type_name(out[ptr])));
       }
     } else if (!out.contains(ptr)) {
       out[ptr] = nlohmann::json::object();
@@ -58,7 +58,9 @@ nlohmann::json with_parameter(const nlohmann::json& config, const std::string& p
 SimulationDocument::SimulationDocument(const nlohmann::json& config, std::string origin)
     : json_(std::make_shared<const nlohmann::json>(config)), origin_(std::move(origin)) {}
 
-SimulationSpec SimulationDocument::spec() const { return parse_simulation(*json_, origin_); }
+SimulationSpec SimulationDocument::spec() const {
+  return parse_simulation(*json_, origin_);
+}
 
 SimulationDocument SimulationDocument::with(const std::string& key_path, double value) const {
   return SimulationDocument(with_parameter(*json_, key_path, value), origin_);

@@ -42,8 +42,12 @@ const Template& find(std::string_view kind) {
 
 }  // namespace
 
-std::string_view template_config(std::string_view kind) { return find(kind).text(); }
+std::string_view template_config(std::string_view kind) {
+  return find(kind).text();
+}
 
-std::string_view template_command(std::string_view kind) { return find(kind).command; }
+std::string_view template_command(std::string_view kind) {
+  return find(kind).command;
+}
 
 }  // namespace sailcone::config

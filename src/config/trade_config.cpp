@@ -13,10 +13,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "sailcone/config/uncertainty_config.hpp"
-#include "sailcone/constants.hpp"
 #include "sailcone/astro/calendar.hpp"
 #include "sailcone/astro/solar_ephemeris.hpp"
+#include "sailcone/config/uncertainty_config.hpp"
+#include "sailcone/constants.hpp"
 #include "sailcone/version.hpp"
 
 namespace sailcone::config {
@@ -35,19 +35,30 @@ struct Range {
 };
 Range axis_range(Axis a) {
   switch (a) {
-    case Axis::altitude: return {0.0, true, unbounded, true};
-    case Axis::cm_offset: return {0.0, false, unbounded, true};
+    case Axis::altitude:
+      return {0.0, true, unbounded, true};
+    case Axis::cm_offset:
+      return {0.0, false, unbounded, true};
     case Axis::sail_area:
     case Axis::sail_mass:
-    case Axis::bus_mass: return {0.0, true, unbounded, true};
-    case Axis::drag_coefficient: return {0.0, false, 10.0, false};
-    case Axis::specular_fraction: return {0.0, false, 1.0, false};
-    case Axis::target_beta: return {0.0, true, constants::pi, true};
-    case Axis::eccentricity: return {0.0, false, 0.5, true};
-    case Axis::inclination: return {0.0, false, constants::pi, false};
-    case Axis::ltan_hours: return {0.0, false, 24.0, true};
-    case Axis::f107: return {atmosphere::f107_min, false, atmosphere::f107_max, false};
-    default: return {-unbounded, true, unbounded, true};
+    case Axis::bus_mass:
+      return {0.0, true, unbounded, true};
+    case Axis::drag_coefficient:
+      return {0.0, false, 10.0, false};
+    case Axis::specular_fraction:
+      return {0.0, false, 1.0, false};
+    case Axis::target_beta:
+      return {0.0, true, constants::pi, true};
+    case Axis::eccentricity:
+      return {0.0, false, 0.5, true};
+    case Axis::inclination:
+      return {0.0, false, constants::pi, false};
+    case Axis::ltan_hours:
+      return {0.0, false, 24.0, true};
+    case Axis::f107:
+      return {atmosphere::f107_min, false, atmosphere::f107_max, false};
+    default:
+      return {-unbounded, true, unbounded, true};
   }
 }
 
@@ -75,7 +86,8 @@ std::vector<double> numeric_axis(const std::string& path, const json& v, Axis a,
     out.push_back(checked(path, v, a, scale, unit));
   } else if (v.is_array()) {
     if (v.empty()) fail(path, "must list at least one value, got an empty array");
-    for (std::size_t i = 0; i < v.size(); ++i) out.push_back(checked(fmt::format("{}[{}]", path, i), v[i], a, scale, unit));
+    for (std::size_t i = 0; i < v.size(); ++i)
+      out.push_back(checked(fmt::format("{}[{}]", path, i), v[i], a, scale, unit));
   } else if (v.is_object()) {
     check_object_keys(v, path, {"from", "to", "count", "spacing"});
     for (const char* k : {"from", "to", "count"}) {
@@ -96,23 +108,27 @@ std::vector<double> numeric_axis(const std::string& path, const json& v, Axis a,
       spacing = s->get<std::string>();
     }
     if (spacing == "log" && !(lo > 0.0 && hi > 0.0)) {
-      fail(path + ".spacing", fmt::format("\"log\" needs from and to > 0, got from = {}, to = {}", lo / scale, hi / scale));
+      fail(path + ".spacing",
+           fmt::format("\"log\" needs from and to > 0, got from = {}, to = {}", lo / scale, hi / scale));
     }
-    if (n == 1 && lo != hi) fail(path + ".count", fmt::format("is 1, so from and to must be equal, got {} and {}", lo / scale, hi / scale));
+    if (n == 1 && lo != hi)
+      fail(path + ".count", fmt::format("is 1, so from and to must be equal, got {} and {}", lo / scale, hi / scale));
     for (std::size_t i = 0; i < n; ++i) {
       const double f = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
       out.push_back(spacing == "log" ? std::exp(std::log(lo) + f * (std::log(hi) - std::log(lo))) : lo + f * (hi - lo));
     }
     out.back() = n == 1 ? lo : hi;  // the end exactly as given
   } else {
-    fail(path, fmt::format("must be a number, an array of numbers or {{\"from\", \"to\", \"count\"}}, got {}", json_type_name(v)));
+    fail(path, fmt::format("must be a number, an array of numbers or {{\"from\", \"to\", \"count\"}}, got {}",
+                           json_type_name(v)));
   }
   return out;
 }
 
 std::vector<double> atmosphere_axis(const std::string& path, const json& v) {
   std::string choices;
-  for (const std::string_view l : atmosphere::atmosphere_labels()) choices += fmt::format("{}\"{}\"", choices.empty() ? "" : ", ", l);
+  for (const std::string_view l : atmosphere::atmosphere_labels())
+    choices += fmt::format("{}\"{}\"", choices.empty() ? "" : ", ", l);
   auto one = [&](const std::string& p, const json& x) {
     const auto m = x.is_string() ? atmosphere::atmosphere_from_label(x.get<std::string>()) : std::nullopt;
     if (!m) fail(p, fmt::format("must be one of {}, got {}", choices, x.is_string() ? x.dump() : json_type_name(x)));
@@ -159,7 +175,8 @@ std::vector<double> epoch_axis(const std::string& path, const json& v) {
       out.push_back(n == 1 ? lo : lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1));
     }
   } else {
-    fail(path, fmt::format("must be a date, an array of dates or {{\"from\", \"to\", \"count\"}}, got {}", json_type_name(v)));
+    fail(path, fmt::format("must be a date, an array of dates or {{\"from\", \"to\", \"count\"}}, got {}",
+                           json_type_name(v)));
   }
   return out;
 }
@@ -182,8 +199,9 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
   TradeConfig tc{};
   tc.base = parse_case(parts.case_part, origin);
   if (!tc.base.design || tc.base.source != model::CoefficientSource::physical) {
-    fail("coefficients", "a trade study sweeps physical quantities: give sailcraft, orbit and environment, not a "
-                         "coefficients object");
+    fail("coefficients",
+         "a trade study sweeps physical quantities: give sailcraft, orbit and environment, not a "
+         "coefficients object");
   }
   const json& t = parts.section;
   check_object_keys(t, "trade", {"sweep", "target", "damping_gain", "optimization", "maps", "season", "uncertainty"});
@@ -230,7 +248,8 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
                                                   : numeric_axis(path, *it, a, scale, unit)};
     if (a == Axis::target_beta) {
       for (const double b : av.values) {
-        if (std::abs(std::cos(b)) < 1e-9) fail(path, fmt::format("a type III target needs cos beta != 0, got {} rad", b));
+        if (std::abs(std::cos(b)) < 1e-9)
+          fail(path, fmt::format("a type III target needs cos beta != 0, got {} rad", b));
       }
     }
     spec.axes.push_back(std::move(av));
@@ -247,23 +266,26 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
   const model::Environment& env = spec.base.environment;
   const bool model_density = env.atmosphere && !env.density_explicit;
   if (axis(Axis::altitude) && axis(Axis::altitude)->values.size() > 1 && !model_density && !axis(Axis::atmosphere)) {
-    fail("trade.sweep.altitude", "environment.density is explicit, so it would be held fixed at every altitude; "
-                                 "remove it and name environment.atmosphere (or list trade.sweep.atmosphere)");
+    fail("trade.sweep.altitude",
+         "environment.density is explicit, so it would be held fixed at every altitude; "
+         "remove it and name environment.atmosphere (or list trade.sweep.atmosphere)");
   }
   if (axis(Axis::f107)) {
     const bool msis_base = model_density && env.atmosphere->model == atmosphere::AtmosphereModel::nrlmsise00;
-    const bool msis_axis = axis(Axis::atmosphere) &&
-                           std::all_of(axis(Axis::atmosphere)->values.begin(), axis(Axis::atmosphere)->values.end(),
-                                       [](double m) { return m == static_cast<double>(atmosphere::AtmosphereModel::nrlmsise00); });
+    const bool msis_axis =
+        axis(Axis::atmosphere) &&
+        std::all_of(axis(Axis::atmosphere)->values.begin(), axis(Axis::atmosphere)->values.end(),
+                    [](double m) { return m == static_cast<double>(atmosphere::AtmosphereModel::nrlmsise00); });
     if (!(msis_base && !axis(Axis::atmosphere)) && !msis_axis) {
-      fail("trade.sweep.f107", "applies to the \"nrlmsise00\" atmosphere (environment.atmosphere, no explicit "
-                               "environment.density, and no other model on trade.sweep.atmosphere)");
+      fail("trade.sweep.f107",
+           "applies to the \"nrlmsise00\" atmosphere (environment.atmosphere, no explicit "
+           "environment.density, and no other model on trade.sweep.atmosphere)");
     }
   }
   // A profile of solar activity is read at each point's epoch: every epoch on the axis must lie
   // inside the table (refused here, before anything runs).
-  if (model_density && env.atmosphere->model == atmosphere::AtmosphereModel::nrlmsise00 && env.atmosphere->solar_activity &&
-      env.atmosphere->solar_activity->needs_date() && axis(Axis::epoch)) {
+  if (model_density && env.atmosphere->model == atmosphere::AtmosphereModel::nrlmsise00 &&
+      env.atmosphere->solar_activity && env.atmosphere->solar_activity->needs_date() && axis(Axis::epoch)) {
     for (const double jd : axis(Axis::epoch)->values) (void)env.atmosphere->solar_activity->at(jd, "trade.sweep.epoch");
   }
   if (axis(Axis::atmosphere) && env.density_explicit) {
@@ -271,10 +293,13 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
   }
   // Every altitude must be inside every atmosphere it is paired with.
   {
-    std::vector<double> alts = axis(Axis::altitude) ? axis(Axis::altitude)->values : std::vector<double>{spec.base.orbit.altitude};
+    std::vector<double> alts =
+        axis(Axis::altitude) ? axis(Axis::altitude)->values : std::vector<double>{spec.base.orbit.altitude};
     std::vector<double> models;
-    if (axis(Axis::atmosphere)) models = axis(Axis::atmosphere)->values;
-    else if (model_density) models = {static_cast<double>(env.atmosphere->model)};
+    if (axis(Axis::atmosphere))
+      models = axis(Axis::atmosphere)->values;
+    else if (model_density)
+      models = {static_cast<double>(env.atmosphere->model)};
     for (const double m : models) {
       atmosphere::AtmosphereSpec a = env.atmosphere.value_or(atmosphere::AtmosphereSpec{});
       a.model = static_cast<atmosphere::AtmosphereModel>(static_cast<int>(m));
@@ -289,15 +314,18 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
     if (!axis(Axis::inclination)) {
       fail("trade.sweep.inclination_deg", "required to place the orbit (the base orbit has no orbit.inclination_deg)");
     }
-    if (!axis(Axis::ltan_hours)) fail("trade.sweep.ltan_hours", "required to place the orbit (the base orbit has no node)");
-    if (!axis(Axis::epoch)) fail("trade.sweep.epoch", "required to place the orbit (the base orbit has no orbit.epoch)");
+    if (!axis(Axis::ltan_hours))
+      fail("trade.sweep.ltan_hours", "required to place the orbit (the base orbit has no node)");
+    if (!axis(Axis::epoch))
+      fail("trade.sweep.epoch", "required to place the orbit (the base orbit has no orbit.epoch)");
   }
   {
     // Every eccentricity with every altitude and atmosphere it is paired with: the perigee above
     // the table's floor, the apogee below its top.
     const std::vector<double> es =
         axis(Axis::eccentricity) ? axis(Axis::eccentricity)->values : std::vector<double>{bo.eccentricity};
-    const std::vector<double> hs = axis(Axis::altitude) ? axis(Axis::altitude)->values : std::vector<double>{bo.altitude};
+    const std::vector<double> hs =
+        axis(Axis::altitude) ? axis(Axis::altitude)->values : std::vector<double>{bo.altitude};
     std::vector<std::optional<double>> ms{std::nullopt};
     if (axis(Axis::atmosphere)) ms.assign(axis(Axis::atmosphere)->values.begin(), axis(Axis::atmosphere)->values.end());
     for (const double e : es) {
@@ -324,8 +352,9 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
                                     [](double v) { return v != 0.0; }));
   if (const auto it = t.find("season"); it != t.end()) {
     if (!mission) {
-      fail("trade.season", "applies to an eccentric or placed orbit (orbit keys or trade.sweep axes eccentricity, "
-                           "inclination_deg, ltan_hours, epoch); this study has the paper's geometry");
+      fail("trade.season",
+           "applies to an eccentric or placed orbit (orbit keys or trade.sweep axes eccentricity, "
+           "inclination_deg, ltan_hours, epoch); this study has the paper's geometry");
     }
     if (!it->is_object()) fail("trade.season", fmt::format("must be an object, got {}", json_type_name(*it)));
     check_object_keys(*it, "trade.season", {"from", "to", "step_days", "gain_factor", "spin_gain"});
@@ -346,7 +375,8 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
                                        it->is_string() ? it->dump() : json_type_name(*it)));
     }
     spec.target_type = type;
-    if (!axis(Axis::target_beta)) fail("trade.sweep.target_beta", "required with trade.target (the target's cone angle)");
+    if (!axis(Axis::target_beta))
+      fail("trade.sweep.target_beta", "required with trade.target (the target's cone angle)");
   } else if (axis(Axis::target_beta)) {
     fail("trade.target", "required with trade.sweep.target_beta (the type the cone angle is on)");
   }
@@ -392,7 +422,8 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
       if (file.is_relative() && !base.empty()) file = base / file;
       box = read_json_file(file.string(), "trade.uncertainty.file");
     }
-    const double tol_deg = positive_number(*it, "trade.uncertainty", "pointing_tolerance_deg", 1e-6, 179.999, "deg", 0.0);
+    const double tol_deg =
+        positive_number(*it, "trade.uncertainty", "pointing_tolerance_deg", 1e-6, 179.999, "deg", 0.0);
     if (!it->contains("pointing_tolerance_deg")) {
       fail("trade.uncertainty.pointing_tolerance_deg", "required key is missing (must be in (0, 180) [deg])");
     }
@@ -419,13 +450,15 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
         (std::string_view(k) == "from" ? ss.from_jd : ss.to_jd) = jd;
       }
     }
-    if (ss.from_jd && ss.to_jd && !(*ss.to_jd > *ss.from_jd)) fail("trade.season.to", "must be after trade.season.from");
+    if (ss.from_jd && ss.to_jd && !(*ss.to_jd > *ss.from_jd))
+      fail("trade.season.to", "must be after trade.season.from");
     ss.step_days = positive_number(se, "trade.season", "step_days", 1.0 / 24.0, 366.0, "d", 1.0);
     ss.gain_factor = positive_number(se, "trade.season", "gain_factor", 1.0, 1e3, "-", 2.0);
     ss.spin_gain = positive_number(se, "trade.season", "spin_gain", 1e-9, 1e3, "N m s", 0.01);
     if (!spec.target_type) {
-      fail("trade.target", "required for an eccentric or placed orbit: the season analysis holds the target with "
-                           "gain_factor x k_min");
+      fail("trade.target",
+           "required for an eccentric or placed orbit: the season analysis holds the target with "
+           "gain_factor x k_min");
     }
     spec.season = ss;
   }
@@ -451,7 +484,8 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
       }
       xy[i] = *a;
     }
-    if (xy[0] == xy[1]) fail("trade.maps", fmt::format("x and y must differ, got \"{}\" twice", trade::axis_key(xy[0])));
+    if (xy[0] == xy[1])
+      fail("trade.maps", fmt::format("x and y must differ, got \"{}\" twice", trade::axis_key(xy[0])));
     tc.map_axes = std::pair{xy[0], xy[1]};
   } else if (candidates.size() >= 2) {
     tc.map_axes = std::pair{candidates[0], candidates[1]};
@@ -463,6 +497,8 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
   return tc;
 }
 
-TradeConfig load_trade_file(const std::string& path) { return parse_trade(read_json_file(path, "file"), path); }
+TradeConfig load_trade_file(const std::string& path) {
+  return parse_trade(read_json_file(path, "file"), path);
+}
 
 }  // namespace sailcone::config

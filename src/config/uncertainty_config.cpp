@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <memory>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -19,8 +19,8 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/config/case_config.hpp"
-#include "sailcone/model/coefficients.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/model/coefficients.hpp"
 
 namespace sailcone::config {
 
@@ -52,7 +52,8 @@ namespace {
 control::ParameterBox parse_coefficient_keys(const json& j, const std::array<double, 6>& nominal, bool physical_too,
                                              bool check_nominal = true) {
   if (!j.is_object()) throw input_error(fmt::format("uncertainty: must be a JSON object, got {}", json_type_name(j)));
-  std::vector<std::string_view> names(control::uncertain_parameter_names.begin(), control::uncertain_parameter_names.end());
+  std::vector<std::string_view> names(control::uncertain_parameter_names.begin(),
+                                      control::uncertain_parameter_names.end());
   std::vector<std::string_view> valid = names;
   valid.insert(valid.end(), {"sailcraft", "environment"});
   control::ParameterBox box{nominal, nominal, nominal};
@@ -68,11 +69,16 @@ control::ParameterBox parse_coefficient_keys(const json& j, const std::array<dou
     const bool spin = key == "spin";
     const double orbit_rate = nominal[4];
     for (const auto& [k2, v2] : value.items()) {
-      const bool known = k2 == "relative" || k2 == "min" || k2 == "max" || (spin && (k2 == "min_ratio" || k2 == "max_ratio"));
+      const bool known =
+          k2 == "relative" || k2 == "min" || k2 == "max" || (spin && (k2 == "min_ratio" || k2 == "max_ratio"));
       if (!known) {
         std::vector<std::string_view> opts{"relative", "min", "max"};
-        if (spin) { opts.push_back("min_ratio"); opts.push_back("max_ratio"); }
-        throw input_error(fmt::format("uncertainty.{}.{}: unknown key; did you mean '{}'?", key, k2, nearest_key(k2, opts)));
+        if (spin) {
+          opts.push_back("min_ratio");
+          opts.push_back("max_ratio");
+        }
+        throw input_error(
+            fmt::format("uncertainty.{}.{}: unknown key; did you mean '{}'?", key, k2, nearest_key(k2, opts)));
       }
       (void)v2;
     }
@@ -94,11 +100,13 @@ control::ParameterBox parse_coefficient_keys(const json& j, const std::array<dou
       fail_at(key, fmt::format("min must be <= max, got [{}, {}] {}", box.lower[i], box.upper[i], unit));
     }
     if (check_nominal && !(box.lower[i] <= nominal[i] && nominal[i] <= box.upper[i])) {
-      fail_at(key, fmt::format("the box [{}, {}] {} must contain the nominal value {}", box.lower[i], box.upper[i], unit, nominal[i]));
+      fail_at(key, fmt::format("the box [{}, {}] {} must contain the nominal value {}", box.lower[i], box.upper[i],
+                               unit, nominal[i]));
     }
     const bool positive = i >= 2 && i <= 4;
     if ((i <= 1 && box.lower[i] < 0.0) || (positive && box.lower[i] <= 0.0)) {
-      fail_at(key, fmt::format("the box must stay {} 0 {}, got lower bound {}", positive ? ">" : ">=", unit, box.lower[i]));
+      fail_at(key,
+              fmt::format("the box must stay {} 0 {}, got lower bound {}", positive ? ">" : ">=", unit, box.lower[i]));
     }
   }
   // A box reaching I_n > 2 I_T is intersected with the physical region (control::coefficient_box).
@@ -113,9 +121,8 @@ control::ParameterBox load_uncertainty_file(const std::string& path, const std::
 
 control::ParameterBox parse_uncertainty(const json& j, const std::array<double, 6>& nominal) {
   if (j.is_object() && (j.contains("sailcraft") || j.contains("environment"))) {
-    throw input_error(
-        fmt::format("uncertainty.{}: a physical key needs the case (use parse_uncertainty_box)",
-                    j.contains("sailcraft") ? "sailcraft" : "environment"));
+    throw input_error(fmt::format("uncertainty.{}: a physical key needs the case (use parse_uncertainty_box)",
+                                  j.contains("sailcraft") ? "sailcraft" : "environment"));
   }
   return parse_coefficient_keys(j, nominal, false);
 }
@@ -127,7 +134,7 @@ struct PhysicalKey {
   std::string_view section;  // "sailcraft" or "environment"
   std::string_view name;
   std::string_view unit;
-  double lo;                 // the physical range
+  double lo;  // the physical range
   bool lo_inclusive;
   double hi;
 };
@@ -153,7 +160,9 @@ std::string physical_range_text(const PhysicalKey& k) {
 /// {"relative": r} or {"min": a, "max": b} around `nominal`, checked against the key's range.
 std::pair<double, double> interval(const json& value, const std::string& path, double nominal, const PhysicalKey& k,
                                    bool check_nominal) {
-  if (!value.is_object()) fail_at(path, fmt::format("must be an object with \"relative\", or \"min\" and \"max\", got {}", json_type_name(value)));
+  if (!value.is_object())
+    fail_at(path,
+            fmt::format("must be an object with \"relative\", or \"min\" and \"max\", got {}", json_type_name(value)));
   check_object_keys(value, "uncertainty." + path, {"relative", "min", "max"});
   double a = 0.0, b = 0.0;
   if (value.contains("relative")) {
@@ -182,9 +191,11 @@ std::pair<double, double> interval(const json& value, const std::string& path, d
 
 /// The activity at F10.7 = x on the piecewise-linear path lo -> nominal -> hi.
 atmosphere::SolarActivity activity_on_path(double x, double lo, const atmosphere::SolarActivity& a_lo, double nom,
-                                      const atmosphere::SolarActivity& a_nom, double hi, const atmosphere::SolarActivity& a_hi) {
+                                           const atmosphere::SolarActivity& a_nom, double hi,
+                                           const atmosphere::SolarActivity& a_hi) {
   const auto mix = [](const atmosphere::SolarActivity& a, const atmosphere::SolarActivity& b, double w) {
-    return atmosphere::SolarActivity{a.f107 + w * (b.f107 - a.f107), a.f107a + w * (b.f107a - a.f107a), a.ap + w * (b.ap - a.ap)};
+    return atmosphere::SolarActivity{a.f107 + w * (b.f107 - a.f107), a.f107a + w * (b.f107a - a.f107a),
+                                     a.ap + w * (b.ap - a.ap)};
   };
   if (x <= nom) return nom > lo ? mix(a_lo, a_nom, (x - lo) / (nom - lo)) : a_nom;
   return hi > nom ? mix(a_nom, a_hi, (x - nom) / (hi - nom)) : a_nom;
@@ -201,9 +212,10 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
   const control::ParameterBox coef = parse_coefficient_keys(j, nominal, true, check_nominal);
   if (!physical) return control::coefficient_box(coef);
   if (!c.design) {
-    throw input_error(fmt::format(
-        "uncertainty.{}: the case is given by its coefficients; physical keys need its physical form "
-        "(sailcraft, orbit, environment)", j.contains("sailcraft") ? "sailcraft" : "environment"));
+    throw input_error(
+        fmt::format("uncertainty.{}: the case is given by its coefficients; physical keys need its physical form "
+                    "(sailcraft, orbit, environment)",
+                    j.contains("sailcraft") ? "sailcraft" : "environment"));
   }
   const model::Design base = *c.design;
   control::UncertaintyBox box;
@@ -222,8 +234,8 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
   }
   const model::Sailcraft& sc = base.sailcraft;
   const model::Coefficients& k0 = c.coefficients;
-  const std::array<double, 9> nominal_physical{sc.cm_offset,      sc.specular_fraction, sc.drag_coefficient,
-                                               sc.sail_mass,      sc.bus_mass,          sc.sail_area,
+  const std::array<double, 9> nominal_physical{sc.cm_offset,      sc.specular_fraction,  sc.drag_coefficient,
+                                               sc.sail_mass,      sc.bus_mass,           sc.sail_area,
                                                k0.inertia_normal, k0.inertia_transverse, base.environment.density};
   for (std::size_t i = 0; i < physical_keys.size(); ++i) {
     const PhysicalKey& pk = physical_keys[i];
@@ -243,12 +255,14 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
   double act_nominal = 0.0;
   if (const auto env = j.find("environment"); env != j.end() && env->contains("solar_activity")) {
     const std::string path = "environment.solar_activity";
-    if (env->contains("density")) fail_at(path, "give either environment.density or environment.solar_activity, not both");
+    if (env->contains("density"))
+      fail_at(path, "give either environment.density or environment.solar_activity, not both");
     const model::Environment& be = base.environment;
     if (!be.atmosphere || be.atmosphere->model != atmosphere::AtmosphereModel::nrlmsise00 || be.density_explicit ||
         !be.atmosphere->nrlmsise) {
-      fail_at(path, "needs the case's density from the \"nrlmsise00\" atmosphere (environment.atmosphere and "
-                    "environment.solar_activity, no explicit environment.density)");
+      fail_at(path,
+              "needs the case's density from the \"nrlmsise00\" atmosphere (environment.atmosphere and "
+              "environment.solar_activity, no explicit environment.density)");
     }
     const json& v = env->at("solar_activity");
     if (!v.is_object()) fail_at(path, fmt::format("must be an object {{\"min\", \"max\"}}, got {}", json_type_name(v)));
@@ -256,22 +270,25 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
     atmosphere::SolarActivity nom = be.atmosphere->nrlmsise->activity;
     auto end_of = [&](std::string_view which) {
       const auto it = v.find(which);
-      if (it == v.end()) fail_at(path + "." + std::string(which), "required key is missing (a level or an F10.7 [sfu])");
+      if (it == v.end())
+        fail_at(path + "." + std::string(which), "required key is missing (a level or an F10.7 [sfu])");
       if (it->is_string()) {
         const auto l = atmosphere::solar_activity_level_from_label(it->get<std::string>());
         if (!l) {
           fail_at(path + "." + std::string(which),
-                  fmt::format("must be \"minimum\", \"mean\", \"maximum\" or an F10.7 [sfu], got \"{}\"", it->get<std::string>()));
+                  fmt::format("must be \"minimum\", \"mean\", \"maximum\" or an F10.7 [sfu], got \"{}\"",
+                              it->get<std::string>()));
         }
         return atmosphere::solar_activity_of(*l);
       }
       if (!it->is_number()) {
-        fail_at(path + "." + std::string(which), fmt::format("must be a level or an F10.7 [sfu], got {}", json_type_name(*it)));
+        fail_at(path + "." + std::string(which),
+                fmt::format("must be a level or an F10.7 [sfu], got {}", json_type_name(*it)));
       }
       const double f = it->get<double>();
       if (!std::isfinite(f) || f < atmosphere::f107_min || f > atmosphere::f107_max) {
-        fail_at(path + "." + std::string(which),
-                fmt::format("must be in [{}, {}] sfu (the model's range here), got {}", atmosphere::f107_min, atmosphere::f107_max, f));
+        fail_at(path + "." + std::string(which), fmt::format("must be in [{}, {}] sfu (the model's range here), got {}",
+                                                             atmosphere::f107_min, atmosphere::f107_max, f));
       }
       return atmosphere::SolarActivity{f, f, nom.ap};
     };
@@ -301,7 +318,8 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
       const double x = lo.f107 + (hi.f107 - lo.f107) * n / (nodes - 1);
       spec.nrlmsise->activity = activity_on_path(x, lo.f107, lo, nom.f107, nom, hi.f107, hi);
       table_x->push_back(x);
-      table_log_rho->push_back(std::log(atmosphere::atmosphere_density(spec, base.orbit.altitude, "uncertainty." + path)));
+      table_log_rho->push_back(
+          std::log(atmosphere::atmosphere_density(spec, base.orbit.altitude, "uncertainty." + path)));
     }
     const double nominal_density = be.density;
     box.derived = [table_x, table_log_rho, act_nominal, nominal_density, lo, nom, hi,
@@ -316,7 +334,8 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
         const double w = (f - tx[i]) / (tx[i + 1] - tx[i]);
         rho = std::exp((*table_log_rho)[i] + w * ((*table_log_rho)[i + 1] - (*table_log_rho)[i]));
       }
-      return std::vector<std::pair<std::string, double>>{{"f107", a.f107}, {"f107a", a.f107a}, {"ap", a.ap}, {"density", rho}};
+      return std::vector<std::pair<std::string, double>>{
+          {"f107", a.f107}, {"f107a", a.f107a}, {"ap", a.ap}, {"density", rho}};
     };
   }
   // The coefficient keys of a mixed box: factors on the mapped values (spin: the true spin).
@@ -333,23 +352,43 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
   }
   const std::size_t physical_dims = slot.size();
   const auto derived = box.derived;
-  box.to_parameters = [base, slot, coef_index, physical_dims, nominal, derived, spin](
-                          const std::vector<double>& x) -> std::optional<std::array<double, 6>> {
+  box.to_parameters = [base, slot, coef_index, physical_dims, nominal, derived,
+                       spin](const std::vector<double>& x) -> std::optional<std::array<double, 6>> {
     model::Design d = base;
     model::Sailcraft& s = d.sailcraft;
     for (std::size_t n = 0; n < physical_dims; ++n) {
       const double v = x[n];
       switch (slot[n]) {
-        case 0: s.cm_offset = v; break;
-        case 1: s.specular_fraction = v; break;
-        case 2: s.drag_coefficient = v; break;
-        case 3: s.sail_mass = v; break;
-        case 4: s.bus_mass = v; break;
-        case 5: s.sail_area = v; break;
-        case 6: s.inertia_normal = v; break;
-        case 7: s.inertia_transverse = v; break;
-        case 8: d.environment.density = v; break;
-        default: d.environment.density = derived(x).back().second; break;
+        case 0:
+          s.cm_offset = v;
+          break;
+        case 1:
+          s.specular_fraction = v;
+          break;
+        case 2:
+          s.drag_coefficient = v;
+          break;
+        case 3:
+          s.sail_mass = v;
+          break;
+        case 4:
+          s.bus_mass = v;
+          break;
+        case 5:
+          s.sail_area = v;
+          break;
+        case 6:
+          s.inertia_normal = v;
+          break;
+        case 7:
+          s.inertia_transverse = v;
+          break;
+        case 8:
+          d.environment.density = v;
+          break;
+        default:
+          d.environment.density = derived(x).back().second;
+          break;
       }
     }
     const model::Coefficients k = model::coefficients_from_design(d);
@@ -375,8 +414,8 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
       const auto refuse = [&](const std::string& why) {
         std::string corner;
         for (std::size_t i = 0; i < d; ++i) corner += fmt::format("{}{} = {}", i ? ", " : "", box.names[i], x[i]);
-        throw input_error(fmt::format("uncertainty: the box's corner at {} is not a body ({}); narrow the box",
-                                                corner, why));
+        throw input_error(
+            fmt::format("uncertainty: the box's corner at {} is not a body ({}); narrow the box", corner, why));
       };
       std::optional<std::array<double, 6>> p;
       try {
@@ -390,8 +429,9 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
       }
     }
     if (outside) {
-      box.region_note = "the box reaches inertias with I_n > 2 I_T, where no rigid body exists; the search and the "
-                        "sampling run over its intersection with I_n <= 2 I_T";
+      box.region_note =
+          "the box reaches inertias with I_n > 2 I_T, where no rigid body exists; the search and the "
+          "sampling run over its intersection with I_n <= 2 I_T";
     }
   }
   if (check_nominal && !box.to_parameters(box.nominal)) {

@@ -12,8 +12,8 @@ std::array<double, 2> gain_sensitivity(const equilibria::Equilibrium& e) {
   return {1.0 / (sb * sb), 1.0};
 }
 
-equilibria::StabilityMargins controlled_margins(const model::Coefficients& k,
-                                                const equilibria::Equilibrium& e, double k_n) {
+equilibria::StabilityMargins controlled_margins(const model::Coefficients& k, const equilibria::Equilibrium& e,
+                                                double k_n) {
   const auto base = equilibria::closed_form_margins(k, e.type, e.cos_beta_sign, e.omega_n);
   const auto s = gain_sensitivity(e);
   std::array<equilibria::Margin, 2> m = base.conditions;

@@ -13,12 +13,12 @@
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
 #include "sailcone/equilibria/stability.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/model/potential.hpp"
 #include "sailcone/model/solar_force.hpp"
 #include "sailcone/model/torques.hpp"
 #include "sailcone/numeric/sphere_roots.hpp"
 #include "sailcone/numeric/stability.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::control {
 
@@ -30,7 +30,9 @@ namespace {
 constexpr double pi = constants::pi;
 constexpr double angle_tol = 1e-9;  // [rad] how close (beta, phi) must be to a Fig. 3 line
 
-std::string sign_text(int s) { return s > 0 ? "+" : (s < 0 ? "-" : ""); }
+std::string sign_text(int s) {
+  return s > 0 ? "+" : (s < 0 ? "-" : "");
+}
 
 std::optional<EquilibriumType> type_iii_for_phi(double phi) {
   const double p = std::remainder(phi, 2.0 * pi);  // in [-pi, pi]
@@ -43,11 +45,16 @@ std::optional<EquilibriumType> type_iii_for_phi(double phi) {
 
 std::optional<EquilibriumType> type_ii_for_phi(double phi) {
   switch (type_iii_for_phi(phi).value_or(EquilibriumType::i_a)) {
-    case EquilibriumType::iii_a_1: return EquilibriumType::ii_a_1;
-    case EquilibriumType::iii_a_2: return EquilibriumType::ii_a_2;
-    case EquilibriumType::iii_b_plus: return EquilibriumType::ii_b_nadir;
-    case EquilibriumType::iii_b_minus: return EquilibriumType::ii_b_antinadir;
-    default: return std::nullopt;
+    case EquilibriumType::iii_a_1:
+      return EquilibriumType::ii_a_1;
+    case EquilibriumType::iii_a_2:
+      return EquilibriumType::ii_a_2;
+    case EquilibriumType::iii_b_plus:
+      return EquilibriumType::ii_b_nadir;
+    case EquilibriumType::iii_b_minus:
+      return EquilibriumType::ii_b_antinadir;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -56,9 +63,8 @@ Target from_closed(const equilibria::Equilibrium& e, double orbit_rate) {
   t.closed = e;
   t.n_L = e.n_L;
   t.omega_n = e.omega_n;
-  t.description = fmt::format("{}{} at beta = {} rad, phi = {} rad, omega_no/omega_o = {}",
-                              equilibria::type_id(e.type), sign_text(e.cos_beta_sign), e.beta, e.phi,
-                              e.omega_n / orbit_rate);
+  t.description = fmt::format("{}{} at beta = {} rad, phi = {} rad, omega_no/omega_o = {}", equilibria::type_id(e.type),
+                              sign_text(e.cos_beta_sign), e.beta, e.phi, e.omega_n / orbit_rate);
   return t;
 }
 
@@ -71,9 +77,9 @@ equilibria::Equilibrium closed_at(const model::Coefficients& k, EquilibriumType 
   }
   if (hits.size() == 1) return *hits.front();
   if (hits.size() > 1) {
-    throw input_error(fmt::format(
-        "target: {} exists with both signs of cos beta at omega_no/omega_o = {}; write {}+ or {}-",
-        equilibria::type_id(type), w / k.orbit_rate, equilibria::type_id(type), equilibria::type_id(type)));
+    throw input_error(
+        fmt::format("target: {} exists with both signs of cos beta at omega_no/omega_o = {}; write {}+ or {}-",
+                    equilibria::type_id(type), w / k.orbit_rate, equilibria::type_id(type), equilibria::type_id(type)));
   }
   std::string where;
   if (equilibria::is_type_iii(type)) {
@@ -86,11 +92,11 @@ equilibria::Equilibrium closed_at(const model::Coefficients& k, EquilibriumType 
     where = " type II exists only at omega_no/omega_o = 0;";
   }
   throw input_error(fmt::format("spin_ratio: no {}{} equilibrium at omega_no/omega_o = {};{}",
-                                          equilibria::type_id(type), sign_text(sign), w / k.orbit_rate, where));
+                                equilibria::type_id(type), sign_text(sign), w / k.orbit_rate, where));
 }
 
-model::Potential controlled_potential(const model::Coefficients& k, model::SunDirection sun,
-                                      const Eigen::Vector3d& n_o, double omega_n, double k_n) {
+model::Potential controlled_potential(const model::Coefficients& k, model::SunDirection sun, const Eigen::Vector3d& n_o,
+                                      double omega_n, double k_n) {
   model::Potential u = model::effective_potential_terms(k, model::sun_vector_L(sun), omega_n);
   const model::PotentialTerm c = control_term(n_o, k_n);
   u.add(c.kind, c.axis_L, c.gain);
@@ -120,7 +126,8 @@ double least_gain(Pred pred, double scale) {
 
 Target resolve_target(const model::Coefficients& k, model::SunDirection sun, const TargetSpec& spec) {
   const bool closed_applies = numeric::closed_form_applicability(k, sun).applicable;
-  for (const auto& [name, v] : {std::pair{"beta", spec.beta}, std::pair{"phi", spec.phi}, std::pair{"spin_ratio", spec.spin_ratio}}) {
+  for (const auto& [name, v] :
+       {std::pair{"beta", spec.beta}, std::pair{"phi", spec.phi}, std::pair{"spin_ratio", spec.spin_ratio}}) {
     if (v && !std::isfinite(*v)) throw input_error(fmt::format("{}: must be finite, got {}", name, *v));
   }
   if (spec.beta && (*spec.beta < 0.0 || *spec.beta > pi)) {
@@ -129,8 +136,9 @@ Target resolve_target(const model::Coefficients& k, model::SunDirection sun, con
   if (!closed_applies) {
     // Numerical only: the user gives the point and the spin; it must be a root.
     if (!spec.beta || !spec.phi || !spec.spin_ratio) {
-      throw input_error("target: the closed forms do not apply here (sun_direction); give `beta`, "
-                                  "`phi` and `spin_ratio` of an equilibrium");
+      throw input_error(
+          "target: the closed forms do not apply here (sun_direction); give `beta`, "
+          "`phi` and `spin_ratio` of an equilibrium");
     }
     Target t;
     t.n_L = model::normal_from_angles(*spec.beta, *spec.phi);
@@ -138,12 +146,13 @@ Target resolve_target(const model::Coefficients& k, model::SunDirection sun, con
     const auto u = model::effective_potential_terms(k, model::sun_vector_L(sun), t.omega_n);
     const double g = u.sphere_gradient(t.n_L).norm();
     if (g > 1e-9 * k.torque_scale()) {
-      throw input_error(fmt::format(
-          "`beta`/`phi`: (beta, phi) = ({}, {}) is not an equilibrium at omega_no/omega_o = {} "
-          "(torque residual {} N m)", *spec.beta, *spec.phi, *spec.spin_ratio, g));
+      throw input_error(
+          fmt::format("`beta`/`phi`: (beta, phi) = ({}, {}) is not an equilibrium at omega_no/omega_o = {} "
+                      "(torque residual {} N m)",
+                      *spec.beta, *spec.phi, *spec.spin_ratio, g));
     }
-    t.description = fmt::format("beta = {} rad, phi = {} rad at omega_no/omega_o = {} (numerical)",
-                                *spec.beta, *spec.phi, *spec.spin_ratio);
+    t.description = fmt::format("beta = {} rad, phi = {} rad at omega_no/omega_o = {} (numerical)", *spec.beta,
+                                *spec.phi, *spec.spin_ratio);
     return t;
   }
 
@@ -165,9 +174,10 @@ Target resolve_target(const model::Coefficients& k, model::SunDirection sun, con
     } else {
       type = type_iii_for_phi(*spec.phi);
       if (!type) {
-        throw input_error(fmt::format(
-            "phi: (beta, phi) = ({}, {}) is not an equilibrium at any spin: Fig. 3 needs "
-            "cos phi sin phi = 0 (phi in {{0, pi, +-pi/2}})", b, *spec.phi));
+        throw input_error(
+            fmt::format("phi: (beta, phi) = ({}, {}) is not an equilibrium at any spin: Fig. 3 needs "
+                        "cos phi sin phi = 0 (phi in {{0, pi, +-pi/2}})",
+                        b, *spec.phi));
       }
     }
   }
@@ -179,7 +189,8 @@ Target resolve_target(const model::Coefficients& k, model::SunDirection sun, con
   }
   if (equilibria::is_type_ii(*type)) {
     if (spec.spin_ratio && *spec.spin_ratio != 0.0) {
-      throw input_error(fmt::format("spin_ratio: type II exists only at omega_no/omega_o = 0, got {}", *spec.spin_ratio));
+      throw input_error(
+          fmt::format("spin_ratio: type II exists only at omega_no/omega_o = 0, got {}", *spec.spin_ratio));
     }
     return from_closed(closed_at(k, *type, 0, 0.0), k.orbit_rate);
   }
@@ -190,8 +201,8 @@ Target resolve_target(const model::Coefficients& k, model::SunDirection sun, con
       throw input_error(fmt::format("beta: a type III equilibrium needs sin b cos b != 0, got beta = {}", *spec.beta));
     }
     if (sign != 0 && sign != s) {
-      throw input_error(fmt::format("beta: {} has cos beta {} 0, but the target asks for the {} sign",
-                                              *spec.beta, s > 0 ? ">" : "<", sign > 0 ? "+" : "-"));
+      throw input_error(fmt::format("beta: {} has cos beta {} 0, but the target asks for the {} sign", *spec.beta,
+                                    s > 0 ? ">" : "<", sign > 0 ? "+" : "-"));
     }
     const equilibria::Equilibrium e = equilibria::type_iii_equilibrium_at(k, *type, *spec.beta);
     return from_closed(e, k.orbit_rate);
@@ -199,27 +210,32 @@ Target resolve_target(const model::Coefficients& k, model::SunDirection sun, con
   if (!spec.spin_ratio) throw input_error("beta: give `beta` or `spin_ratio` with the target type");
   const auto e = closed_at(k, *type, sign, *spec.spin_ratio * k.orbit_rate);
   if (spec.beta && std::abs(e.beta - *spec.beta) > 1e-6) {
-    throw input_error(fmt::format("beta: {} at omega_no/omega_o = {} has beta = {}, not {}",
-                                            equilibria::type_id(*type), *spec.spin_ratio, e.beta, *spec.beta));
+    throw input_error(fmt::format("beta: {} at omega_no/omega_o = {} has beta = {}, not {}", equilibria::type_id(*type),
+                                  *spec.spin_ratio, e.beta, *spec.beta));
   }
   return from_closed(e, k.orbit_rate);
 }
 
-double numerical_min_gain_hessian(const model::Coefficients& k, model::SunDirection sun,
-                                  const Eigen::Vector3d& n_o, double omega_n) {
-  return least_gain([&](double g) {
-    return numeric::hessian_stability(controlled_potential(k, sun, n_o, omega_n, g), n_o, k.torque_scale()).min_eigenvalue > 0.0;
-  }, k.torque_scale());
+double numerical_min_gain_hessian(const model::Coefficients& k, model::SunDirection sun, const Eigen::Vector3d& n_o,
+                                  double omega_n) {
+  return least_gain(
+      [&](double g) {
+        return numeric::hessian_stability(controlled_potential(k, sun, n_o, omega_n, g), n_o, k.torque_scale())
+                   .min_eigenvalue > 0.0;
+      },
+      k.torque_scale());
 }
 
-double numerical_min_gain_eigen(const model::Coefficients& k, model::SunDirection sun,
-                                const Eigen::Vector3d& n_o, double omega_n, double k_d) {
-  return least_gain([&](double g) {
-    model::Potential src = model::environment_potential(k, model::sun_vector_L(sun));
-    const model::PotentialTerm c = control_term(n_o, g);
-    src.add(c.kind, c.axis_L, c.gain);
-    return numeric::eigen_stability(k, omega_n, src, n_o, k_d).max_real_part < 0.0;
-  }, k.torque_scale());
+double numerical_min_gain_eigen(const model::Coefficients& k, model::SunDirection sun, const Eigen::Vector3d& n_o,
+                                double omega_n, double k_d) {
+  return least_gain(
+      [&](double g) {
+        model::Potential src = model::environment_potential(k, model::sun_vector_L(sun));
+        const model::PotentialTerm c = control_term(n_o, g);
+        src.add(c.kind, c.axis_L, c.gain);
+        return numeric::eigen_stability(k, omega_n, src, n_o, k_d).max_real_part < 0.0;
+      },
+      k.torque_scale());
 }
 
 MinGainResult min_gain(const model::Coefficients& k, model::SunDirection sun, const Target& t, double k_d) {
@@ -276,8 +292,8 @@ std::vector<BranchGainCurve> min_gain_along_branches(const model::Coefficients& 
   return out;
 }
 
-GlobalPicture global_picture(const model::Coefficients& k, model::SunDirection sun, const Target& t,
-                             double k_n, double k_d) {
+GlobalPicture global_picture(const model::Coefficients& k, model::SunDirection sun, const Target& t, double k_n,
+                             double k_d) {
   GlobalPicture g{k_n, {}, std::nullopt, false, 0};
   g.equilibria = numeric::numerical_equilibria(k, sun, t.omega_n, k_d, {}, {control_term(t.n_L, k_n)});
   for (std::size_t i = 0; i < g.equilibria.size(); ++i) {
@@ -292,15 +308,17 @@ GlobalPicture global_picture(const model::Coefficients& k, model::SunDirection s
   return g;
 }
 
-UniqueGainSearch unique_stable_gain(const model::Coefficients& k, model::SunDirection sun, const Target& t,
-                                    double k_d, double lo, double hi, std::size_t scan_points) {
+UniqueGainSearch unique_stable_gain(const model::Coefficients& k, model::SunDirection sun, const Target& t, double k_d,
+                                    double lo, double hi, std::size_t scan_points) {
   UniqueGainSearch r{lo, hi, std::nullopt};
   auto ok = [&](double g) { return global_picture(k, sun, t, g, k_d).target_only_stable(); };
   const double l0 = std::log(std::max(lo, 1e-300));
   const double l1 = std::log(hi);
   double prev = lo;
   for (std::size_t i = 0; i < scan_points; ++i) {
-    const double g = scan_points == 1 ? hi : std::exp(l0 + (l1 - l0) * static_cast<double>(i) / static_cast<double>(scan_points - 1));
+    const double g = scan_points == 1
+                         ? hi
+                         : std::exp(l0 + (l1 - l0) * static_cast<double>(i) / static_cast<double>(scan_points - 1));
     if (ok(g)) {
       // Refine between the last failing scan point and this one.
       double a = prev, b = g;

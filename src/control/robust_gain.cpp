@@ -10,11 +10,11 @@
 #include <fmt/format.h>
 
 #include "sailcone/control/potential_control.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/model/potential.hpp"
 #include "sailcone/numeric/nlopt_optimizer.hpp"
 #include "sailcone/numeric/sphere_roots.hpp"
 #include "sailcone/numeric/stability.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::control {
 
@@ -115,8 +115,8 @@ void record_worst(RobustGainResult& r, double k, const WorstCase& w) {
 
 }  // namespace
 
-PointEvaluation evaluate_point(const std::array<double, 6>& p, model::SunDirection sun,
-                               const Eigen::Vector3d& n_o, double k_n, double tol, double scale) {
+PointEvaluation evaluate_point(const std::array<double, 6>& p, model::SunDirection sun, const Eigen::Vector3d& n_o,
+                               double k_n, double tol, double scale) {
   const model::Coefficients k = coefficients_of(p);
   model::Potential u = model::effective_potential_terms(k, model::sun_vector_L(sun), p[5]);
   const model::PotentialTerm c = control_term(n_o, k_n);

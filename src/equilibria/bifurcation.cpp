@@ -18,8 +18,7 @@ std::vector<double> spin_ratio_grid(double lo, double hi, std::size_t points) {
   }
   if (lo < 0.0 && hi > 0.0) {
     const double step = span / static_cast<double>(points - 1);
-    auto it = std::min_element(grid.begin(), grid.end(),
-                               [](double a, double b) { return std::abs(a) < std::abs(b); });
+    auto it = std::min_element(grid.begin(), grid.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
     if (std::abs(*it) <= 1e-9 * step) {
       *it = 0.0;
     } else {
@@ -31,8 +30,8 @@ std::vector<double> spin_ratio_grid(double lo, double hi, std::size_t points) {
 
 std::vector<Branch> type_iii_branches(const model::Coefficients& k) {
   std::vector<Branch> out;
-  for (EquilibriumType t : {EquilibriumType::iii_a_1, EquilibriumType::iii_a_2,
-                            EquilibriumType::iii_b_plus, EquilibriumType::iii_b_minus}) {
+  for (EquilibriumType t : {EquilibriumType::iii_a_1, EquilibriumType::iii_a_2, EquilibriumType::iii_b_plus,
+                            EquilibriumType::iii_b_minus}) {
     for (int sign : {+1, -1}) {
       Branch b{};
       b.type = t;

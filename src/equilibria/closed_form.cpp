@@ -12,8 +12,8 @@ namespace sailcone::equilibria {
 namespace {
 constexpr double pi = constants::pi;
 
-void push(EquilibriumSet& set, const model::Coefficients& k, EquilibriumType type, int sign,
-          double beta, const Eigen::Vector3d& n_L, double omega_n) {
+void push(EquilibriumSet& set, const model::Coefficients& k, EquilibriumType type, int sign, double beta,
+          const Eigen::Vector3d& n_L, double omega_n) {
   Equilibrium& e = set.items[set.count++];
   e.type = type;
   e.cos_beta_sign = sign;
@@ -24,21 +24,23 @@ void push(EquilibriumSet& set, const model::Coefficients& k, EquilibriumType typ
   e.margins = closed_form_margins(k, type, sign, omega_n);
 }
 
-constexpr std::array<EquilibriumType, 4> type_iii{EquilibriumType::iii_a_1,
-                                                  EquilibriumType::iii_a_2,
-                                                  EquilibriumType::iii_b_plus,
-                                                  EquilibriumType::iii_b_minus};
+constexpr std::array<EquilibriumType, 4> type_iii{EquilibriumType::iii_a_1, EquilibriumType::iii_a_2,
+                                                  EquilibriumType::iii_b_plus, EquilibriumType::iii_b_minus};
 }  // namespace
 
 double branch_stiffness(const model::Coefficients& k, EquilibriumType type, int cos_beta_sign) {
   const double st = k.orbit_rate * k.orbit_rate * k.inertia_transverse;
   const double solar = k.tau_sm * (cos_beta_sign >= 0 ? 1.0 : -1.0);
   switch (type) {
-    case EquilibriumType::iii_a_1: return st + k.tau_am - solar;
-    case EquilibriumType::iii_a_2: return st - k.tau_am - solar;
+    case EquilibriumType::iii_a_1:
+      return st + k.tau_am - solar;
+    case EquilibriumType::iii_a_2:
+      return st - k.tau_am - solar;
     case EquilibriumType::iii_b_plus:
-    case EquilibriumType::iii_b_minus: return st - 3.0 * k.tau_gm() - solar;
-    default: return 0.0;
+    case EquilibriumType::iii_b_minus:
+      return st - 3.0 * k.tau_gm() - solar;
+    default:
+      return 0.0;
   }
 }
 
@@ -50,21 +52,30 @@ double branch_end_spin(const model::Coefficients& k, EquilibriumType type, int c
 std::string_view branch_end_equation(EquilibriumType type, int cos_beta_sign) {
   const bool plus = cos_beta_sign >= 0;
   switch (type) {
-    case EquilibriumType::iii_a_1: return plus ? "31a" : "31b";
-    case EquilibriumType::iii_a_2: return plus ? "31c" : "31d";
+    case EquilibriumType::iii_a_1:
+      return plus ? "31a" : "31b";
+    case EquilibriumType::iii_a_2:
+      return plus ? "31c" : "31d";
     case EquilibriumType::iii_b_plus:
-    case EquilibriumType::iii_b_minus: return plus ? "31e" : "31f";
-    default: return "";
+    case EquilibriumType::iii_b_minus:
+      return plus ? "31e" : "31f";
+    default:
+      return "";
   }
 }
 
 EquilibriumType type_ii_partner(EquilibriumType type) {
   switch (type) {
-    case EquilibriumType::iii_a_1: return EquilibriumType::ii_a_1;
-    case EquilibriumType::iii_a_2: return EquilibriumType::ii_a_2;
-    case EquilibriumType::iii_b_plus: return EquilibriumType::ii_b_nadir;
-    case EquilibriumType::iii_b_minus: return EquilibriumType::ii_b_antinadir;
-    default: return type;
+    case EquilibriumType::iii_a_1:
+      return EquilibriumType::ii_a_1;
+    case EquilibriumType::iii_a_2:
+      return EquilibriumType::ii_a_2;
+    case EquilibriumType::iii_b_plus:
+      return EquilibriumType::ii_b_nadir;
+    case EquilibriumType::iii_b_minus:
+      return EquilibriumType::ii_b_antinadir;
+    default:
+      return type;
   }
 }
 
@@ -91,10 +102,18 @@ EquilibriumSet closed_form_equilibria(const model::Coefficients& k, double omega
       const double sb = std::sqrt((1.0 - c) * (1.0 + c));
       Eigen::Vector3d n_L;
       switch (t) {
-        case EquilibriumType::iii_a_1: n_L = {0.0, sb, c}; break;
-        case EquilibriumType::iii_a_2: n_L = {0.0, -sb, c}; break;
-        case EquilibriumType::iii_b_plus: n_L = {-sb, 0.0, c}; break;
-        default: n_L = {sb, 0.0, c}; break;
+        case EquilibriumType::iii_a_1:
+          n_L = {0.0, sb, c};
+          break;
+        case EquilibriumType::iii_a_2:
+          n_L = {0.0, -sb, c};
+          break;
+        case EquilibriumType::iii_b_plus:
+          n_L = {-sb, 0.0, c};
+          break;
+        default:
+          n_L = {sb, 0.0, c};
+          break;
       }
       push(set, k, t, sign, std::atan2(sb, c), n_L, omega_n);
     }

@@ -24,13 +24,23 @@ constexpr std::array<TypeRow, 10> type_table{{
     {EquilibriumType::iii_b_plus, "III.B", "phi=+pi/2", "III.B(+pi/2)", constants::pi / 2},
     {EquilibriumType::iii_b_minus, "III.B", "phi=-pi/2", "III.B(-pi/2)", -constants::pi / 2},
 }};
-const TypeRow& row(EquilibriumType t) { return type_table[static_cast<std::size_t>(t)]; }
+const TypeRow& row(EquilibriumType t) {
+  return type_table[static_cast<std::size_t>(t)];
+}
 }  // namespace
 
-std::string_view type_label(EquilibriumType t) { return row(t).label; }
-std::string_view type_variant(EquilibriumType t) { return row(t).variant; }
-std::string_view type_id(EquilibriumType t) { return row(t).id; }
-double type_clock_angle(EquilibriumType t) { return row(t).phi; }
+std::string_view type_label(EquilibriumType t) {
+  return row(t).label;
+}
+std::string_view type_variant(EquilibriumType t) {
+  return row(t).variant;
+}
+std::string_view type_id(EquilibriumType t) {
+  return row(t).id;
+}
+double type_clock_angle(EquilibriumType t) {
+  return row(t).phi;
+}
 
 std::string signed_type_id(EquilibriumType t, int cos_beta_sign) {
   std::string id(type_id(t));
@@ -49,16 +59,21 @@ bool is_type_i(EquilibriumType t) {
   return t == EquilibriumType::i_a || t == EquilibriumType::i_b;
 }
 bool is_type_ii(EquilibriumType t) {
-  return t == EquilibriumType::ii_a_1 || t == EquilibriumType::ii_a_2 ||
-         t == EquilibriumType::ii_b_nadir || t == EquilibriumType::ii_b_antinadir;
+  return t == EquilibriumType::ii_a_1 || t == EquilibriumType::ii_a_2 || t == EquilibriumType::ii_b_nadir ||
+         t == EquilibriumType::ii_b_antinadir;
 }
-bool is_type_iii(EquilibriumType t) { return !is_type_i(t) && !is_type_ii(t); }
+bool is_type_iii(EquilibriumType t) {
+  return !is_type_i(t) && !is_type_ii(t);
+}
 
 std::string_view verdict_label(Verdict v) {
   switch (v) {
-    case Verdict::stable: return "stable";
-    case Verdict::unstable: return "unstable";
-    case Verdict::marginal: return "marginal";
+    case Verdict::stable:
+      return "stable";
+    case Verdict::unstable:
+      return "unstable";
+    case Verdict::marginal:
+      return "marginal";
   }
   return "unknown";
 }

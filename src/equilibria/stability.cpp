@@ -16,8 +16,8 @@ Verdict verdict_from_margins(const std::array<Margin, 2>& m, double torque_scale
   return marginal ? Verdict::marginal : Verdict::stable;
 }
 
-StabilityMargins closed_form_margins(const model::Coefficients& k, EquilibriumType type,
-                                     int cos_beta_sign, double omega_n) {
+StabilityMargins closed_form_margins(const model::Coefficients& k, EquilibriumType type, int cos_beta_sign,
+                                     double omega_n) {
   const double am = k.tau_am;
   const double sm = k.tau_sm;
   const double gm3 = 3.0 * k.tau_gm();

@@ -3,11 +3,10 @@
 #include <atomic>
 #include <cerrno>
 #include <csignal>
-#include <ctime>
-#include <fstream>
-#include <fstream>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -19,7 +18,6 @@
 
 #include <fmt/format.h>
 
-#include "sailcone/exceptions.hpp"
 #include "sailcone/exceptions.hpp"
 
 namespace sailcone::output {
@@ -101,7 +99,8 @@ mode_t read_umask() {
 void sync_directory(const fs::path& dir, const fs::path& target) {
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) {
-    throw io_error(fmt::format("cannot open the directory of '{}' to sync it: {}", target.string(), std::strerror(errno)));
+    throw io_error(
+        fmt::format("cannot open the directory of '{}' to sync it: {}", target.string(), std::strerror(errno)));
   }
   const int synced = ::fsync(fd);
   const int sync_errno = errno;
@@ -160,8 +159,7 @@ AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
   buf.push_back('\0');
   const int fd = ::mkstemp(buf.data());
   if (fd < 0) {
-    throw io_error(fmt::format("cannot create a temporary file for '{}': {}", target_.string(),
-                               std::strerror(errno)));
+    throw io_error(fmt::format("cannot create a temporary file for '{}': {}", target_.string(), std::strerror(errno)));
   }
   // mkstemp creates 0600; give the result the mode a plain create would have.
   ::fchmod(fd, 0666 & ~process_umask());
@@ -207,7 +205,8 @@ void AtomicFile::commit() {
   const int synced = ::fsync(fd);
   const int sync_errno = errno;
   if (::close(fd) != 0 || synced != 0) {
-    throw io_error(fmt::format("cannot sync '{}': {}", target_.string(), std::strerror(synced != 0 ? sync_errno : errno)));
+    throw io_error(
+        fmt::format("cannot sync '{}': {}", target_.string(), std::strerror(synced != 0 ? sync_errno : errno)));
   }
   std::error_code ec;
   fs::rename(temp_, target_, ec);
@@ -223,10 +222,10 @@ void require_free_space(const fs::path& dir, std::uintmax_t bytes, std::string_v
   const fs::space_info sp = fs::space(dir, ec);
   if (ec) return;  // no figure to compare with: the writes themselves are still checked
   if (sp.available < bytes) {
-    throw io_error(fmt::format("{} needs about {:.1f} MB in '{}', which has {:.1f} MB free; free some space or choose "
-                               "another directory",
-                               what, static_cast<double>(bytes) / 1e6, dir.string(),
-                               static_cast<double>(sp.available) / 1e6));
+    throw io_error(
+        fmt::format("{} needs about {:.1f} MB in '{}', which has {:.1f} MB free; free some space or choose "
+                    "another directory",
+                    what, static_cast<double>(bytes) / 1e6, dir.string(), static_cast<double>(sp.available) / 1e6));
   }
 }
 
@@ -254,24 +253,22 @@ DirectoryLock prepare_output_directory(const fs::path& dir, std::string_view fla
   for (const char ch : dir.string()) {
     const auto u = static_cast<unsigned char>(ch);
     if (u < 0x20 || u == 0x7f) {
-      throw input_error(fmt::format("{}: the directory name contains a control character (0x{:02x}); "
-                                              "choose a name without one",
-                                              flag, static_cast<unsigned>(u)));
+      throw input_error(
+          fmt::format("{}: the directory name contains a control character (0x{:02x}); "
+                      "choose a name without one",
+                      flag, static_cast<unsigned>(u)));
     }
   }
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
-    throw input_error(
-        fmt::format("{}: '{}' exists and is not a directory", flag, dir.string()));
+    throw input_error(fmt::format("{}: '{}' exists and is not a directory", flag, dir.string()));
   }
   fs::create_directories(dir, ec);
   if (ec) {
-    throw input_error(
-        fmt::format("{}: cannot create directory '{}': {}", flag, dir.string(), ec.message()));
+    throw input_error(fmt::format("{}: cannot create directory '{}': {}", flag, dir.string(), ec.message()));
   }
   if (::access(dir.c_str(), W_OK | X_OK) != 0) {
-    throw input_error(
-        fmt::format("{}: directory '{}' is not writable: {}", flag, dir.string(), std::strerror(errno)));
+    throw input_error(fmt::format("{}: directory '{}' is not writable: {}", flag, dir.string(), std::strerror(errno)));
   }
   return DirectoryLock(dir, flag);
 }

@@ -11,7 +11,6 @@
 #include <fmt/format.h>
 
 #include "sailcone/exceptions.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::output {
 
@@ -37,7 +36,9 @@ DirectoryLock::DirectoryLock(const std::filesystem::path& dir, std::string_view 
   }
 }
 
-DirectoryLock::DirectoryLock(DirectoryLock&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+DirectoryLock::DirectoryLock(DirectoryLock&& other) noexcept : fd_(other.fd_) {
+  other.fd_ = -1;
+}
 
 DirectoryLock::~DirectoryLock() {
   if (fd_ >= 0) ::close(fd_);  // releases the lock

@@ -15,10 +15,9 @@ namespace {
 constexpr std::string_view check_key = ",\"check\":\"";
 constexpr std::size_t hex_digits = 16;
 
-/// Version 1's checksum of a record (journals written before XXH3): FNV-1a's step over 8-byte words (little-endian, the tail
-/// zero-padded, then the length), finished with a xor-shift-multiply mix. Byte-wise FNV-1a
-/// cost as much as the analysis of a point; this is eight times fewer multiplications and
-/// still changes with any edited byte.
+/// Version 1's checksum of a record (journals written before XXH3): FNV-1a's step over 8-byte words (little-endian, the
+/// tail zero-padded, then the length), finished with a xor-shift-multiply mix. Byte-wise FNV-1a cost as much as the
+/// analysis of a point; this is eight times fewer multiplications and still changes with any edited byte.
 std::uint64_t record_hash_v1(std::string_view bytes) {
   std::uint64_t h = 14695981039346656037ull;
   std::size_t i = 0;
@@ -65,7 +64,8 @@ std::optional<std::string> seal_error(std::string_view line, int version) {
   const std::string_view hex = line.substr(line.size() - hex_digits - 2, hex_digits);
   std::string body(line.substr(0, line.size() - tail));
   body.push_back('}');
-  if (fmt::format("{:016x}", record_hash(body, version)) != hex) return std::string("checksum does not match its content");
+  if (fmt::format("{:016x}", record_hash(body, version)) != hex)
+    return std::string("checksum does not match its content");
   return std::nullopt;
 }
 

@@ -13,10 +13,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "sailcone/exceptions.hpp"
 #include "sailcone/internal/atomic_file.hpp"
-#include "sailcone/exceptions.hpp"
 #include "sailcone/internal/record_seal.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::output {
 
@@ -27,10 +26,10 @@ namespace fs = std::filesystem;
 struct Scan {
   std::string header;
   int version = record_seal_version;  ///< the header's format version (its records' seals)
-  std::size_t records = 0;         ///< whole, verified records in sequence
-  std::uintmax_t whole_bytes = 0;  ///< bytes up to the end of the last verified record
-  std::size_t dropped = 0;         ///< lines after it (damaged, out of sequence, or torn)
-  std::string drop_reason;         ///< why the first dropped line was refused
+  std::size_t records = 0;            ///< whole, verified records in sequence
+  std::uintmax_t whole_bytes = 0;     ///< bytes up to the end of the last verified record
+  std::size_t dropped = 0;            ///< lines after it (damaged, out of sequence, or torn)
+  std::string drop_reason;            ///< why the first dropped line was refused
 };
 
 /// Why a record line (without its newline) cannot be kept as record number `expected`.
@@ -63,7 +62,8 @@ Scan scan(const fs::path& p) {
       s.header = line;
       {
         const nlohmann::json h = nlohmann::json::parse(line, nullptr, false);
-        if (h.is_object() && h.contains("version") && h["version"].is_number_integer() && h["version"].get<int>() == 1) {
+        if (h.is_object() && h.contains("version") && h["version"].is_number_integer() &&
+            h["version"].get<int>() == 1) {
           s.version = 1;
         }
       }
@@ -72,7 +72,8 @@ Scan scan(const fs::path& p) {
       continue;
     }
     if (!stopped) {
-      std::optional<std::string> why = torn ? std::optional<std::string>("cut short (no newline)") : record_error(line, s.records, s.version);
+      std::optional<std::string> why =
+          torn ? std::optional<std::string>("cut short (no newline)") : record_error(line, s.records, s.version);
       if (!why) {
         ++s.records;
         s.whole_bytes += line.size() + 1;
@@ -110,7 +111,8 @@ void upgrade(const fs::path& p, const std::string& header, std::size_t records) 
   out.stream() << header << '\n';
   std::string line;
   std::getline(in, line);  // the old header
-  for (std::size_t i = 0; i < records && std::getline(in, line); ++i) out.stream() << seal_record(unsealed(line)) << '\n';
+  for (std::size_t i = 0; i < records && std::getline(in, line); ++i)
+    out.stream() << seal_record(unsealed(line)) << '\n';
   out.commit();
 }
 
@@ -147,7 +149,9 @@ TradeJournal::TradeJournal(const fs::path& dir, const std::string& config_hash, 
       } else {
         same_config(partial_, s);
         done_ = s.records;
-        if (done_ > points) throw input_error(fmt::format("resume: '{}' holds {} records, more than the {} points", partial_.string(), done_, points));
+        if (done_ > points)
+          throw input_error(
+              fmt::format("resume: '{}' holds {} records, more than the {} points", partial_.string(), done_, points));
         dropped_ = s.dropped;
         drop_reason_ = s.drop_reason;
         // Keep only the verified records: everything after them is recomputed.
@@ -158,11 +162,12 @@ TradeJournal::TradeJournal(const fs::path& dir, const std::string& config_hash, 
       const Scan s = scan(final_);
       if (s.dropped > 0 || s.records != points) check_header(final_, s, header);
       if (s.dropped > 0) {
-        throw input_error(fmt::format("resume: '{}' is damaged ({}); rerun with `force`", final_.string(),
-                                                s.drop_reason));
+        throw input_error(
+            fmt::format("resume: '{}' is damaged ({}); rerun with `force`", final_.string(), s.drop_reason));
       }
       if (s.records != points) {
-        throw input_error(fmt::format("resume: '{}' holds {} of {} points; rerun with `force`", final_.string(), s.records, points));
+        throw input_error(
+            fmt::format("resume: '{}' holds {} of {} points; rerun with `force`", final_.string(), s.records, points));
       }
       same_config(final_, s);
       done_ = points;
@@ -173,7 +178,7 @@ TradeJournal::TradeJournal(const fs::path& dir, const std::string& config_hash, 
     for (const fs::path& p : {final_, partial_}) {
       if (fs::exists(p, ec)) {
         throw input_error(fmt::format("out: '{}' exists; pass `force` to replace it{}", p.string(),
-                                                p == partial_ ? " or `resume` to continue it" : ""));
+                                      p == partial_ ? " or `resume` to continue it" : ""));
       }
     }
   }
@@ -207,7 +212,8 @@ fs::path TradeJournal::finish() {
   fd_ = -1;
   std::error_code ec;
   fs::rename(partial_, final_, ec);
-  if (ec) throw io_error(fmt::format("cannot rename '{}' to '{}': {}", partial_.string(), final_.string(), ec.message()));
+  if (ec)
+    throw io_error(fmt::format("cannot rename '{}' to '{}': {}", partial_.string(), final_.string(), ec.message()));
   complete_ = true;
   return final_;
 }

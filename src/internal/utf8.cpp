@@ -14,15 +14,30 @@ std::size_t sequence_length(std::string_view bytes, std::size_t i) {
   if (b0 < 0x80) return 1;
   std::size_t n = 0;
   std::uint8_t lo = 0x80, hi = 0xbf;  // allowed range of the second byte (Table 3-7, Unicode)
-  if (b0 >= 0xc2 && b0 <= 0xdf) n = 2;
-  else if (b0 == 0xe0) { n = 3; lo = 0xa0; }
-  else if (b0 >= 0xe1 && b0 <= 0xec) n = 3;
-  else if (b0 == 0xed) { n = 3; hi = 0x9f; }  // no surrogates
-  else if (b0 >= 0xee && b0 <= 0xef) n = 3;
-  else if (b0 == 0xf0) { n = 4; lo = 0x90; }
-  else if (b0 >= 0xf1 && b0 <= 0xf3) n = 4;
-  else if (b0 == 0xf4) { n = 4; hi = 0x8f; }  // at most U+10FFFF
-  else return 0;
+  if (b0 >= 0xc2 && b0 <= 0xdf)
+    n = 2;
+  else if (b0 == 0xe0) {
+    n = 3;
+    lo = 0xa0;
+  } else if (b0 >= 0xe1 && b0 <= 0xec)
+    n = 3;
+  else if (b0 == 0xed) {
+    n = 3;
+    hi = 0x9f;
+  }  // no surrogates
+  else if (b0 >= 0xee && b0 <= 0xef)
+    n = 3;
+  else if (b0 == 0xf0) {
+    n = 4;
+    lo = 0x90;
+  } else if (b0 >= 0xf1 && b0 <= 0xf3)
+    n = 4;
+  else if (b0 == 0xf4) {
+    n = 4;
+    hi = 0x8f;
+  }  // at most U+10FFFF
+  else
+    return 0;
   if (i + n > bytes.size()) return 0;
   if (at(i + 1) < lo || at(i + 1) > hi) return 0;
   for (std::size_t j = 2; j < n; ++j) {

@@ -13,7 +13,6 @@
 #include "sailcone/api/bifurcation_sweep.hpp"
 #include "sailcone/api/min_gain_analysis.hpp"
 #include "sailcone/api/simulation_run.hpp"
-#include "sailcone/jobs/trade_study.hpp"
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/config/simulation_config.hpp"
@@ -21,8 +20,10 @@
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/equilibrium.hpp"
-#include "sailcone/model/cone_clock.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/internal/atomic_file.hpp"
+#include "sailcone/jobs/trade_study.hpp"
+#include "sailcone/model/cone_clock.hpp"
 #include "sailcone/output/html_report.hpp"
 #include "sailcone/output/io_error.hpp"
 #include "sailcone/output/simulation_output.hpp"
@@ -33,7 +34,6 @@
 #include "sailcone/plot/trade_maps.hpp"
 #include "sailcone/trade/design_point.hpp"
 #include "sailcone/version.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::jobs {
 
@@ -76,7 +76,9 @@ std::string read_text(const std::filesystem::path& p) {
   return s.str();
 }
 
-std::string num(double v, int digits = 6) { return fmt::format("{:.{}g}", v, digits); }
+std::string num(double v, int digits = 6) {
+  return fmt::format("{:.{}g}", v, digits);
+}
 
 std::string signed_id(const Equilibrium& e) {
   return e.type ? equilibria::signed_type_id(*e.type, e.cos_beta_sign) : std::string("unclassified");
@@ -107,7 +109,8 @@ void case_section(output::HtmlReport& h, const Case& c) {
   rows.push_back({"solar moment coefficient", "tau_sm", num(k.tau_sm), "N m", "Eq. (19)"});
   rows.push_back({"gravity-gradient coefficient", "tau_gm", num(k.tau_gm()), "N m", "Eq. (24)"});
   rows.push_back({"moment of inertia, normal", "I_n", num(k.inertia_normal), "kg m^2", "plate + bus, or input"});
-  rows.push_back({"moment of inertia, transverse", "I_T", num(k.inertia_transverse), "kg m^2", "plate + bus, or input"});
+  rows.push_back(
+      {"moment of inertia, transverse", "I_T", num(k.inertia_transverse), "kg m^2", "plate + bus, or input"});
   rows.push_back({"orbit rate", "omega_o", num(k.orbit_rate), "rad/s", "sqrt(mu / a^3)"});
   rows.push_back({"tau_am / (omega_o^2 I_n)", "", num(k.tau_am / k.torque_scale(), 4), "-", "ratio"});
   rows.push_back({"tau_sm / (omega_o^2 I_n)", "", num(k.tau_sm / k.torque_scale(), 4), "-", "ratio"});
@@ -124,20 +127,20 @@ void bifurcation_section(output::HtmlReport& h, const Case& c, const std::filesy
   files.insert(files.end(), {"bifurcation.png", "bifurcation.svg"});
   h.section("Equilibria against spin");
   const bool closed = r.closed_form.has_value();
-  h.paragraph(fmt::format("Every equilibrium of the sail normal for inertial spins omega_no/omega_o from {} to {} "
-                          "({} grid points), {}; the verdicts are for the damped system (k_d = {} N m s/rad).",
-                          num(r.spin_ratio_min, 4), num(r.spin_ratio_max, 4), r.spin_ratios.size(),
-                          closed ? "from the closed forms (Eqs. 28-31; stability Eqs. 57-64)"
-                                 : "from the numerical engine (roots on the sphere, eigenvalues of the damped linearization)",
-                          num(r.damping_gain, 3)));
-  h.figure(read_text(dir / "bifurcation.svg"), "Fig. 4 of the paper for this case: stable branches black, unstable gray.");
+  h.paragraph(
+      fmt::format("Every equilibrium of the sail normal for inertial spins omega_no/omega_o from {} to {} "
+                  "({} grid points), {}; the verdicts are for the damped system (k_d = {} N m s/rad).",
+                  num(r.spin_ratio_min, 4), num(r.spin_ratio_max, 4), r.spin_ratios.size(),
+                  closed ? "from the closed forms (Eqs. 28-31; stability Eqs. 57-64)"
+                         : "from the numerical engine (roots on the sphere, eigenvalues of the damped linearization)",
+                  num(r.damping_gain, 3)));
+  h.figure(read_text(dir / "bifurcation.svg"),
+           "Fig. 4 of the paper for this case: stable branches black, unstable gray.");
   // The stable set per spin interval: consecutive grid spins with the same stable equilibria.
   std::vector<std::vector<std::string>> rows;
   std::string current;
   double from = r.spin_ratios.front(), last = from;
-  const auto flush = [&](double to) {
-    rows.push_back({num(from, 4), num(to, 4), current.empty() ? "none" : current});
-  };
+  const auto flush = [&](double to) { rows.push_back({num(from, 4), num(to, 4), current.empty() ? "none" : current}); };
   for (std::size_t i = 0; i < r.spin_ratios.size(); ++i) {
     const SpinAnalysis s = r.spin(i);
     std::set<std::string> ids;
@@ -155,9 +158,10 @@ void bifurcation_section(output::HtmlReport& h, const Case& c, const std::filesy
     last = r.spin_ratios[i];
   }
   flush(last);
-  h.paragraph(fmt::format("Stable equilibria per spin interval (the ends are grid spins, {} apart; the exact "
-                          "births, deaths and stability changes are in bifurcation.json):",
-                          num((r.spin_ratio_max - r.spin_ratio_min) / static_cast<double>(points - 1), 3)));
+  h.paragraph(
+      fmt::format("Stable equilibria per spin interval (the ends are grid spins, {} apart; the exact "
+                  "births, deaths and stability changes are in bifurcation.json):",
+                  num((r.spin_ratio_max - r.spin_ratio_min) / static_cast<double>(points - 1), 3)));
   h.table({"omega_no/omega_o from [-]", "to [-]", "stable (damped)"}, rows);
 }
 
@@ -202,23 +206,31 @@ void gain_section(output::HtmlReport& h, const ReportConfig& rc, const std::file
     const control::MinGainResult& m = a.result;
     const control::Target& t = m.target;
     po.target = plot::min_gain_plot_target(m, c.coefficients.orbit_rate);
-    h.paragraph(fmt::format("The chosen target ({}): {}.", rc.simulation ? "the simulation's potential-control target"
-                                                                          : "the trade study's target at its first point",
-                            t.description));
+    h.paragraph(fmt::format(
+        "The chosen target ({}): {}.",
+        rc.simulation ? "the simulation's potential-control target" : "the trade study's target at its first point",
+        t.description));
     std::vector<std::vector<std::string>> rows;
-    rows.push_back({"k_min (the answer)", num(m.k_min), "N m/rad", m.method == "closed_form" ? "closed form, Eqs. (57)-(64) with Eq. (70)" : "numerical"});
-    if (m.k_min_closed) rows.push_back({"k_min, closed form", num(*m.k_min_closed), "N m/rad", "binding condition " + (m.binding.empty() ? std::string("none") : m.binding)});
+    rows.push_back({"k_min (the answer)", num(m.k_min), "N m/rad",
+                    m.method == "closed_form" ? "closed form, Eqs. (57)-(64) with Eq. (70)" : "numerical"});
+    if (m.k_min_closed)
+      rows.push_back({"k_min, closed form", num(*m.k_min_closed), "N m/rad",
+                      "binding condition " + (m.binding.empty() ? std::string("none") : m.binding)});
     rows.push_back({"k_min, Hessian of V", num(m.k_min_hessian), "N m/rad", "numerical: Hessian positive definite"});
-    rows.push_back({"k_min, damped eigenvalues", num(m.k_min_eigen), "N m/rad", fmt::format("numerical: every Re < 0, k_d = {} N m s/rad", num(a.damping_gain, 3))});
+    rows.push_back({"k_min, damped eigenvalues", num(m.k_min_eigen), "N m/rad",
+                    fmt::format("numerical: every Re < 0, k_d = {} N m s/rad", num(a.damping_gain, 3))});
     rows.push_back({"target spin omega_no/omega_o", num(t.omega_n / c.coefficients.orbit_rate), "-", "Eqs. (28)-(30)"});
     h.table({"quantity", "value", "unit", "method"}, rows);
-    h.paragraph(m.agree ? "The three determinations agree to 1e-6 relative." : "The determinations disagree: see sailcone min-gain --json.");
+    h.paragraph(m.agree ? "The three determinations agree to 1e-6 relative."
+                        : "The determinations disagree: see sailcone min-gain --json.");
   } else {
     branches = control::min_gain_along_branches(c.coefficients, grid);
-    h.paragraph("The config chooses no target (a simulation with potential control, or a trade target): k_min is "
-                "shown along every branch only.");
+    h.paragraph(
+        "The config chooses no target (a simulation with potential control, or a trade target): k_min is "
+        "shown along every branch only.");
   }
-  plot::write_min_gain_plot(branches, plot::GainAbscissa::spin_ratio, po, dir / "min_gain_spin.png", dir / "min_gain_spin.svg");
+  plot::write_min_gain_plot(branches, plot::GainAbscissa::spin_ratio, po, dir / "min_gain_spin.png",
+                            dir / "min_gain_spin.svg");
   files.insert(files.end(), {"min_gain_spin.png", "min_gain_spin.svg"});
   h.figure(read_text(dir / "min_gain_spin.svg"),
            "k_min (Eq. 70's k_n) along every branch, closed form; branches stable without control in the strip below.");
@@ -231,28 +243,35 @@ void simulation_section(output::HtmlReport& h, config::SimulationSpec spec, cons
   const SimulationResult r = simulate(spec);
   spec.metrics = r.metrics_options;
   plot::write_simulation_plots(r.trajectory, spec.c.description, plot::simulation_plot_options(r.metrics_options), dir);
-  files.insert(files.end(), {"path.png", "path.svg", "pointing_error.png", "pointing_error.svg", "torques.png", "torques.svg"});
+  files.insert(files.end(),
+               {"path.png", "path.svg", "pointing_error.png", "pointing_error.svg", "torques.png", "torques.svg"});
   const sim::RunMetrics& m = r.metrics;
-  h.paragraph(fmt::format("The full nonlinear attitude (Eq. 1) with the torques of Eqs. (17), (19), (21) and the "
-                          "controls of Eqs. (65), (66), (70), integrated over {} orbits (relative tolerance {}). "
-                          "Pointing error: the angle between the sail normal and the metrics' reference.",
-                          num(spec.integration.duration_orbits, 4), num(spec.integration.relative_tolerance, 2)));
+  h.paragraph(
+      fmt::format("The full nonlinear attitude (Eq. 1) with the torques of Eqs. (17), (19), (21) and the "
+                  "controls of Eqs. (65), (66), (70), integrated over {} orbits (relative tolerance {}). "
+                  "Pointing error: the angle between the sail normal and the metrics' reference.",
+                  num(spec.integration.duration_orbits, 4), num(spec.integration.relative_tolerance, 2)));
   std::vector<std::vector<std::string>> rows;
   for (const sim::SettleTime& st : m.settle) {
     rows.push_back({fmt::format("settles within {} deg", num(st.tolerance * constants::deg_per_rad, 3)),
-                    st.orbit ? num(*st.orbit, 4) : std::string("never"), "orbits", "from then on the error stays within"});
+                    st.orbit ? num(*st.orbit, 4) : std::string("never"), "orbits",
+                    "from then on the error stays within"});
   }
   rows.push_back({"final pointing error", num(m.final_error * constants::deg_per_rad, 5), "deg", "at the end"});
   rows.push_back({"steady mean error", num(m.steady_mean_error * constants::deg_per_rad, 5), "deg",
                   fmt::format("over the last {} orbits", num(spec.metrics.last_orbits, 3))});
-  rows.push_back({"steady ripple", num(m.steady_ripple * constants::deg_per_rad, 5), "deg", "peak to peak, same window"});
+  rows.push_back(
+      {"steady ripple", num(m.steady_ripple * constants::deg_per_rad, 5), "deg", "peak to peak, same window"});
   rows.push_back({"peak control torque", num(m.peak_control_torque, 4), "N m", "|Eqs. 65 + 66 + 70|"});
   rows.push_back({"steady control torque", num(m.steady_control_torque, 4), "N m", "mean over the window"});
-  rows.push_back({"steady environmental torque", num(m.steady_environment_torque, 4), "N m", "mean |Eqs. 17 + 19 + 21|, same window"});
-  rows.push_back({"equilibrium reached", m.equilibria_exist ? m.reached : std::string("none exists (sun off the normal)"),
-                  "", m.equilibria_exist ? "numerical engine at the final spin" : "the response is orbit-periodic"});
+  rows.push_back({"steady environmental torque", num(m.steady_environment_torque, 4), "N m",
+                  "mean |Eqs. 17 + 19 + 21|, same window"});
+  rows.push_back({"equilibrium reached",
+                  m.equilibria_exist ? m.reached : std::string("none exists (sun off the normal)"), "",
+                  m.equilibria_exist ? "numerical engine at the final spin" : "the response is orbit-periodic"});
   h.table({"quantity", "value", "unit", "method"}, rows);
-  h.figure(read_text(dir / "pointing_error.svg"), "Pointing error against time, with the settle tolerances and the steady window.");
+  h.figure(read_text(dir / "pointing_error.svg"),
+           "Pointing error against time, with the settle tolerances and the steady window.");
   h.figure(read_text(dir / "path.svg"), "Path of the sail normal in L (azimuthal view from the orbit normal).");
   h.figure(read_text(dir / "torques.svg"), "Environmental and control torques against time.");
 }
@@ -272,8 +291,10 @@ void trade_section(output::HtmlReport& h, const config::TradeConfig& tc, const s
   std::vector<std::string> written{"points.jsonl", "points.csv", "summary.json"};
   for (const std::string& m : maps) written.insert(written.end(), {m + ".png", m + ".svg"});
   for (const std::string& f : written) files.push_back("trade/" + f);
-  h.paragraph(fmt::format("{} design points (closed forms where they apply); the maps are the slice where every "
-                          "other swept axis is at its first value. Every point is in trade/points.csv.", r.total));
+  h.paragraph(
+      fmt::format("{} design points (closed forms where they apply); the maps are the slice where every "
+                  "other swept axis is at its first value. Every point is in trade/points.csv.",
+                  r.total));
   const std::string text = output::trade_summary_text(tc, *r.summary, *r.profile);
   std::istringstream lines(text);
   std::vector<std::vector<std::string>> rows;
@@ -300,18 +321,22 @@ const std::vector<const char*>& design_report_outputs() {
   return names;
 }
 
-void check_design_report_config(const std::string& config_file) { (void)read_report_config(config_file); }
+void check_design_report_config(const std::string& config_file) {
+  (void)read_report_config(config_file);
+}
 
 DesignReportResult write_design_report(const std::string& config_file, const std::filesystem::path& dir,
                                        const DesignReportOptions& options) {
   options.validate();
   const ReportConfig rc = read_report_config(config_file);
   DesignReportResult out;
-  output::HtmlReport h(rc.c.description.empty() ? "sailcone design report" : "sailcone design report: " +
-                                                                                   rc.c.description.substr(0, rc.c.description.find(':')));
-  h.paragraph(fmt::format("Config: {}. Generated by sailcone {}; every figure is inlined, nothing is fetched. The "
-                          "model and its corrections to the paper: docs/explanation/model.md and docs/corrections.md.",
-                          config_file, version()));
+  output::HtmlReport h(rc.c.description.empty()
+                           ? "sailcone design report"
+                           : "sailcone design report: " + rc.c.description.substr(0, rc.c.description.find(':')));
+  h.paragraph(
+      fmt::format("Config: {}. Generated by sailcone {}; every figure is inlined, nothing is fetched. The "
+                  "model and its corrections to the paper: docs/explanation/model.md and docs/corrections.md.",
+                  config_file, version()));
   case_section(h, rc.c);
   bifurcation_section(h, rc.c, dir, options.bifurcation_points, out.files);
   gain_section(h, rc, dir, options.bifurcation_points, out.files);

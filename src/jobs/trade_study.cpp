@@ -9,23 +9,31 @@
 
 #include <fmt/format.h>
 
+#include "sailcone/exceptions.hpp"
 #include "sailcone/internal/atomic_file.hpp"
+#include "sailcone/internal/trade_journal.hpp"
 #include "sailcone/output/json_output.hpp"
 #include "sailcone/output/manifest.hpp"
-#include "sailcone/internal/trade_journal.hpp"
 #include "sailcone/output/trade_output.hpp"
 #include "sailcone/output/trade_points_csv.hpp"
 #include "sailcone/trade/mpi_transport.hpp"
 #include "sailcone/trade/trade_runner.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::jobs {
 
 const std::vector<const char*>& trade_output_names() {
-  static const std::vector<const char*> names{
-      "summary.json",         "points.csv",                "stability_map.png",         "stability_map.svg", "km_per_day_map.png",
-      "km_per_day_map.svg",   "k_min_map.png",             "k_min_map.svg",     "target_km_per_day_map.png",
-      "target_km_per_day_map.svg", "torque_ratios.png",    "torque_ratios.svg"};
+  static const std::vector<const char*> names{"summary.json",
+                                              "points.csv",
+                                              "stability_map.png",
+                                              "stability_map.svg",
+                                              "km_per_day_map.png",
+                                              "km_per_day_map.svg",
+                                              "k_min_map.png",
+                                              "k_min_map.svg",
+                                              "target_km_per_day_map.png",
+                                              "target_km_per_day_map.svg",
+                                              "torque_ratios.png",
+                                              "torque_ratios.svg"};
   return names;
 }
 
@@ -144,8 +152,9 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
   TradeSummaryParts parts = summarize_trade(tc, digests);
   r.profile = std::move(parts.profile);
   r.summary = std::move(parts.summary);
-  output::write_file_atomically(dir / "summary.json",
-                                output::document_text(output::trade_summary_document(tc, *r.summary, *r.profile), "summary.json"));
+  output::write_file_atomically(
+      dir / "summary.json",
+      output::document_text(output::trade_summary_document(tc, *r.summary, *r.profile), "summary.json"));
   return r;
 }
 

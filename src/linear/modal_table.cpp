@@ -47,8 +47,10 @@ std::vector<Mode> modal_table(const StateSpace& s) {
   // Name the spin mode first (it lives in dw_n), then the transverse pairs.
   std::vector<std::size_t> transverse;
   for (std::size_t i = 0; i < modes.size(); ++i) {
-    if (spin_share[i] > 0.9) modes[i].name = "spin";
-    else transverse.push_back(i);
+    if (spin_share[i] > 0.9)
+      modes[i].name = "spin";
+    else
+      transverse.push_back(i);
   }
   std::vector<std::size_t> upper;  // one of each oscillatory pair
   for (std::size_t i : transverse) {
@@ -78,8 +80,8 @@ std::vector<Mode> floquet_table(const std::vector<std::complex<double>>& multipl
   for (const std::complex<double>& mu : multipliers) {
     Mode m = mode_of(std::log(mu) / period, orbit_rate);
     m.multiplier = mu;
-    m.name = std::abs(mu.imag()) <= 1e-12 * std::abs(mu) && mu.real() < 0.0 ? "period-doubling type (mu < 0)"
-                                                                              : "Floquet";
+    m.name =
+        std::abs(mu.imag()) <= 1e-12 * std::abs(mu) && mu.real() < 0.0 ? "period-doubling type (mu < 0)" : "Floquet";
     modes.push_back(m);
   }
   std::stable_sort(modes.begin(), modes.end(), damp_order);

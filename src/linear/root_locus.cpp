@@ -4,11 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <Eigen/Eigenvalues>
 
-#include "sailcone/linear/modal_table.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/linear/modal_table.hpp"
 
 namespace sailcone::linear {
 
@@ -56,18 +56,24 @@ LocusPoint point_of(double gain, const Evaluation& e) {
 
 std::string_view gain_key(Gain g) {
   switch (g) {
-    case Gain::spin_gain: return "spin_gain";
-    case Gain::damping_gain: return "damping_gain";
-    case Gain::potential_gain: return "potential_gain";
+    case Gain::spin_gain:
+      return "spin_gain";
+    case Gain::damping_gain:
+      return "damping_gain";
+    case Gain::potential_gain:
+      return "potential_gain";
   }
   return "";
 }
 
 std::string_view gain_unit(Gain g) {
   switch (g) {
-    case Gain::spin_gain: return "N m s";
-    case Gain::damping_gain: return "N m s/rad";
-    case Gain::potential_gain: return "N m/rad";
+    case Gain::spin_gain:
+      return "N m s";
+    case Gain::damping_gain:
+      return "N m s/rad";
+    case Gain::potential_gain:
+      return "N m/rad";
   }
   return "";
 }
@@ -76,14 +82,14 @@ Gain parse_gain(std::string_view key, std::string_view field) {
   for (Gain g : {Gain::spin_gain, Gain::damping_gain, Gain::potential_gain}) {
     if (key == gain_key(g)) return g;
   }
-  throw input_error(fmt::format("{}: must be one of damping_gain, potential_gain, spin_gain, got '{}'", field,
-                                          key.substr(0, 200)));
+  throw input_error(
+      fmt::format("{}: must be one of damping_gain, potential_gain, spin_gain, got '{}'", field, key.substr(0, 200)));
 }
 
 void RootLocusOptions::validate() const {
   if (!(std::isfinite(from) && from > 0.0)) {
-    throw input_error(fmt::format("from: must be a finite gain > 0 [{}] (the grid is logarithmic), got {}",
-                                            gain_unit(gain), from));
+    throw input_error(
+        fmt::format("from: must be a finite gain > 0 [{}] (the grid is logarithmic), got {}", gain_unit(gain), from));
   }
   if (!(std::isfinite(to) && to > from)) {
     throw input_error(fmt::format("to: must be a finite gain > from ({}) [{}], got {}", from, gain_unit(gain), to));
@@ -102,8 +108,12 @@ sim::Plant with_gain(const sim::Plant& plant, Gain g, double value, double omega
       }
       p.controls.spin_gain = value;
       break;
-    case Gain::damping_gain: p.controls.damping_gain = value; break;
-    case Gain::potential_gain: p.controls.potential_gain = value; break;
+    case Gain::damping_gain:
+      p.controls.damping_gain = value;
+      break;
+    case Gain::potential_gain:
+      p.controls.potential_gain = value;
+      break;
   }
   return p;
 }
@@ -113,9 +123,15 @@ RootLocus root_locus(const sim::Plant& plant, const OperatingPoint& start, const
   RootLocus out;
   out.gain = o.gain;
   switch (o.gain) {
-    case Gain::spin_gain: out.config_gain = plant.controls.spin_gain; break;
-    case Gain::damping_gain: out.config_gain = plant.controls.damping_gain; break;
-    case Gain::potential_gain: out.config_gain = plant.controls.potential_gain; break;
+    case Gain::spin_gain:
+      out.config_gain = plant.controls.spin_gain;
+      break;
+    case Gain::damping_gain:
+      out.config_gain = plant.controls.damping_gain;
+      break;
+    case Gain::potential_gain:
+      out.config_gain = plant.controls.potential_gain;
+      break;
   }
   std::vector<double> grid(o.points);
   for (std::size_t i = 0; i < o.points; ++i) {
@@ -136,12 +152,13 @@ RootLocus root_locus(const sim::Plant& plant, const OperatingPoint& start, const
   std::vector<std::optional<Evaluation>> evals(grid.size());
   auto march = [&](std::size_t i0, int dir) {
     OperatingPoint guess = start;
-    for (std::size_t i = i0; i < grid.size(); i = dir > 0 ? i + 1 : i - 1) {
+    for (std::size_t i = i0; i<grid.size(); i = dir> 0 ? i + 1 : i - 1) {
       Evaluation e = evaluate(plant, o, grid[i], guess);
       if (!e.found) {
-        out.end_reason = fmt::format("the equilibrium was lost at {} = {:.6g} {} (Newton did not converge: a fold, or "
-                                     "the equilibrium left the chart)",
-                                     gain_key(o.gain), grid[i], gain_unit(o.gain));
+        out.end_reason = fmt::format(
+            "the equilibrium was lost at {} = {:.6g} {} (Newton did not converge: a fold, or "
+            "the equilibrium left the chart)",
+            gain_key(o.gain), grid[i], gain_unit(o.gain));
         return;
       }
       guess = e.op;

@@ -3,14 +3,14 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/LU>
 #include <fmt/format.h>
+#include <Eigen/LU>
 
 #include "sailcone/constants.hpp"
 #include "sailcone/control/potential_control.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/model/reduced_dynamics.hpp"
 #include "sailcone/periodic/forced_system.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::linear {
 

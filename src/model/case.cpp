@@ -18,10 +18,11 @@ std::optional<std::string> closed_form_scope_note(const Case& c) {
     what += fmt::format("placed among the seasons (epoch {}), so its sun leaves the normal", o.placement->epoch);
   }
   if (what.empty()) return std::nullopt;
-  return fmt::format("this case's orbit is {}; the closed forms and the equilibrium engine answer the circle of the same "
-                     "semi-major axis with the sun on its normal (the paper's Sec. III); simulate, periodic and season take "
-                     "the orbit as it is",
-                     what);
+  return fmt::format(
+      "this case's orbit is {}; the closed forms and the equilibrium engine answer the circle of the same "
+      "semi-major axis with the sun on its normal (the paper's Sec. III); simulate, periodic and season take "
+      "the orbit as it is",
+      what);
 }
 
 }  // namespace sailcone::model

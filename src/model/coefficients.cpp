@@ -36,10 +36,8 @@ Coefficients coefficients_from_design(const Design& design) {
   const MassProperties mp = plate_and_bus_mass_properties(c);
   const OrbitState orb = circular_orbit(design.orbit);
   Coefficients k{};
-  k.tau_am = 0.5 * c.cm_offset * design.environment.density * c.drag_coefficient *
-             orb.speed * orb.speed * c.sail_area;
-  k.tau_sm = c.cm_offset * (1.0 - c.specular_fraction) * design.environment.solar_pressure *
-             c.sail_area;
+  k.tau_am = 0.5 * c.cm_offset * design.environment.density * c.drag_coefficient * orb.speed * orb.speed * c.sail_area;
+  k.tau_sm = c.cm_offset * (1.0 - c.specular_fraction) * design.environment.solar_pressure * c.sail_area;
   k.inertia_normal = c.inertia_normal.value_or(mp.inertia_normal);
   k.inertia_transverse = c.inertia_transverse.value_or(mp.inertia_transverse);
   k.orbit_rate = orb.orbit_rate;

@@ -17,7 +17,8 @@ double cm_offset_for_bus_position(double bus_position, double sail_mass, double 
 }
 
 void resolve_density(Environment& env, double altitude, std::string_view key) {
-  if (env.atmosphere && !env.density_explicit) env.density = atmosphere::atmosphere_density(*env.atmosphere, altitude, key);
+  if (env.atmosphere && !env.density_explicit)
+    env.density = atmosphere::atmosphere_density(*env.atmosphere, altitude, key);
 }
 
 void resolve_density(Design& d, std::string_view key, std::optional<double> jd) {
@@ -27,7 +28,8 @@ void resolve_density(Design& d, std::string_view key, std::optional<double> jd) 
     atmosphere::AtmosphereSpec::Resolved r{};
     r.geometry = atmosphere::density_orbit_geometry(d.orbit, jd);
     const std::optional<double> date = d.orbit.placement ? std::optional<double>(r.geometry.jd) : std::nullopt;
-    const atmosphere::SolarActivitySpec given = env.atmosphere->solar_activity ? *env.atmosphere->solar_activity : atmosphere::SolarActivitySpec{};
+    const atmosphere::SolarActivitySpec given =
+        env.atmosphere->solar_activity ? *env.atmosphere->solar_activity : atmosphere::SolarActivitySpec{};
     r.activity = given.at(date, "environment.solar_activity.profile");
     env.atmosphere->nrlmsise = r;
   }
@@ -43,7 +45,8 @@ void check_orbit_shape(const Design& d, std::string_view key) {
   const auto format_number = [](double v) { return fmt::format("{}", v); };
   const auto atmosphere_choices = [] {
     std::string out;
-    for (const std::string_view l : atmosphere::atmosphere_labels()) out += fmt::format("{}\"{}\"", out.empty() ? "" : ", ", l);
+    for (const std::string_view l : atmosphere::atmosphere_labels())
+      out += fmt::format("{}\"{}\"", out.empty() ? "" : ", ", l);
     return out;
   };
   const double a = d.orbit.body_radius + d.orbit.altitude;
@@ -59,16 +62,16 @@ void check_orbit_shape(const Design& d, std::string_view key) {
     const atmosphere::AltitudeRange r = atmosphere::atmosphere_range(env.atmosphere->model);
     if (perigee < r.lo) {
       fail(key, fmt::format("puts the perigee at {:.1f} km, below the floor of the \"{}\" atmosphere table "
-                          "({:.0f} km); must be <= {:.6g} here, got {}",
-                          perigee / 1e3, atmosphere::atmosphere_label(env.atmosphere->model), r.lo / 1e3,
-                          (a - d.orbit.body_radius - r.lo) / a, format_number(e)));
+                            "({:.0f} km); must be <= {:.6g} here, got {}",
+                            perigee / 1e3, atmosphere::atmosphere_label(env.atmosphere->model), r.lo / 1e3,
+                            (a - d.orbit.body_radius - r.lo) / a, format_number(e)));
     }
     if (apogee > r.hi && !env.atmosphere->extrapolate_above) {
       fail(key, fmt::format("puts the apogee at {:.1f} km, above the top of the \"{}\" atmosphere table "
-                          "({:.0f} km; set environment.extrapolate_above_table to continue it); must be "
-                          "<= {:.6g} here, got {}",
-                          apogee / 1e3, atmosphere::atmosphere_label(env.atmosphere->model), r.hi / 1e3,
-                          (r.hi + d.orbit.body_radius - a) / a, format_number(e)));
+                            "({:.0f} km; set environment.extrapolate_above_table to continue it); must be "
+                            "<= {:.6g} here, got {}",
+                            apogee / 1e3, atmosphere::atmosphere_label(env.atmosphere->model), r.hi / 1e3,
+                            (r.hi + d.orbit.body_radius - a) / a, format_number(e)));
     }
   } else if (env.density != 0.0) {
     fail(key, fmt::format("an eccentric orbit (got {}) needs the density at every altitude along it: "

@@ -22,10 +22,12 @@ OrbitMotion orbit_motion(const Design& d) {
 
 std::shared_ptr<const atmosphere::OrbitDensityProfile> density_profile_at(const Design& d, std::optional<double> jd) {
   const Environment& env = d.environment;
-  if (!env.atmosphere || env.density_explicit || env.atmosphere->model != atmosphere::AtmosphereModel::nrlmsise00) return nullptr;
+  if (!env.atmosphere || env.density_explicit || env.atmosphere->model != atmosphere::AtmosphereModel::nrlmsise00)
+    return nullptr;
   const atmosphere::DensityOrbitGeometry g = atmosphere::density_orbit_geometry(d.orbit, jd);
   const std::optional<double> date = d.orbit.placement ? std::optional<double>(g.jd) : std::nullopt;
-  const atmosphere::SolarActivitySpec given = env.atmosphere->solar_activity ? *env.atmosphere->solar_activity : atmosphere::SolarActivitySpec{};
+  const atmosphere::SolarActivitySpec given =
+      env.atmosphere->solar_activity ? *env.atmosphere->solar_activity : atmosphere::SolarActivitySpec{};
   return std::make_shared<const atmosphere::OrbitDensityProfile>(
       atmosphere::nrlmsise00_orbit_profile(g, given.at(date, "environment.solar_activity.profile")));
 }
@@ -71,7 +73,8 @@ OrbitPoint orbit_point(const OrbitMotion& o, double m, double n) {
     rho_ratio = std::pow(o.density_profile->at(m) / o.reference_density, o.density_variation);
   } else if (o.atmosphere && o.reference_density > 0.0) {
     const double r = p.radius_ratio * o.semi_major_axis;
-    rho_ratio = atmosphere::atmosphere_density(*o.atmosphere, r - o.body_radius, "orbit.eccentricity") / o.reference_density;
+    rho_ratio =
+        atmosphere::atmosphere_density(*o.atmosphere, r - o.body_radius, "orbit.eccentricity") / o.reference_density;
   }
   p.aero_scale = rho_ratio * v2;
   p.gravity_scale = 1.0 / (p.radius_ratio * p.radius_ratio * p.radius_ratio);

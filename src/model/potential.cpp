@@ -25,9 +25,15 @@ double Potential::value(const Eigen::Vector3d& n, const Branch& b) const {
     const PotentialTerm& t = terms[i];
     const double x = t.axis_L.dot(n);
     switch (t.kind) {
-      case TermKind::signed_quadratic: u += 0.5 * t.gain * (1.0 - sign_of(x, b.sign[i]) * x * x); break;
-      case TermKind::quadratic: u += 0.5 * t.gain * x * x; break;
-      case TermKind::linear: u += t.gain * x; break;
+      case TermKind::signed_quadratic:
+        u += 0.5 * t.gain * (1.0 - sign_of(x, b.sign[i]) * x * x);
+        break;
+      case TermKind::quadratic:
+        u += 0.5 * t.gain * x * x;
+        break;
+      case TermKind::linear:
+        u += t.gain * x;
+        break;
     }
   }
   return u;
@@ -37,9 +43,12 @@ Eigen::Vector3d term_torque(const PotentialTerm& t, const Eigen::Vector3d& n, in
   return t.axis_L.cross(n) * [&] {
     const double x = t.axis_L.dot(n);
     switch (t.kind) {
-      case TermKind::signed_quadratic: return -t.gain * sign_of(x, forced_sign) * x;  // -k|x| on the actual branch
-      case TermKind::quadratic: return t.gain * x;
-      case TermKind::linear: return t.gain;
+      case TermKind::signed_quadratic:
+        return -t.gain * sign_of(x, forced_sign) * x;  // -k|x| on the actual branch
+      case TermKind::quadratic:
+        return t.gain * x;
+      case TermKind::linear:
+        return t.gain;
     }
     return 0.0;
   }();
@@ -57,9 +66,15 @@ Eigen::Vector3d Potential::gradient(const Eigen::Vector3d& n, const Branch& b) c
     const PotentialTerm& t = terms[i];
     const double x = t.axis_L.dot(n);
     switch (t.kind) {
-      case TermKind::signed_quadratic: g -= t.gain * sign_of(x, b.sign[i]) * x * t.axis_L; break;
-      case TermKind::quadratic: g += t.gain * x * t.axis_L; break;
-      case TermKind::linear: g += t.gain * t.axis_L; break;
+      case TermKind::signed_quadratic:
+        g -= t.gain * sign_of(x, b.sign[i]) * x * t.axis_L;
+        break;
+      case TermKind::quadratic:
+        g += t.gain * x * t.axis_L;
+        break;
+      case TermKind::linear:
+        g += t.gain * t.axis_L;
+        break;
     }
   }
   return g;
@@ -71,9 +86,14 @@ Eigen::Matrix3d Potential::hessian(const Eigen::Vector3d& n, const Branch& b) co
     const PotentialTerm& t = terms[i];
     const Eigen::Matrix3d aa = t.axis_L * t.axis_L.transpose();
     switch (t.kind) {
-      case TermKind::signed_quadratic: h -= t.gain * sign_of(t.axis_L.dot(n), b.sign[i]) * aa; break;
-      case TermKind::quadratic: h += t.gain * aa; break;
-      case TermKind::linear: break;
+      case TermKind::signed_quadratic:
+        h -= t.gain * sign_of(t.axis_L.dot(n), b.sign[i]) * aa;
+        break;
+      case TermKind::quadratic:
+        h += t.gain * aa;
+        break;
+      case TermKind::linear:
+        break;
     }
   }
   return h;

@@ -4,8 +4,8 @@
 
 namespace sailcone::model {
 
-Eigen::Vector3d solar_force_L(const Eigen::Vector3d& n, const Eigen::Vector3d& s, double pressure,
-                              double area, double f_s) {
+Eigen::Vector3d solar_force_L(const Eigen::Vector3d& n, const Eigen::Vector3d& s, double pressure, double area,
+                              double f_s) {
   const double c = s.dot(n);
   return -pressure * area * std::abs(c) * ((1.0 - f_s) * s + 2.0 * f_s * c * n);
 }

@@ -18,8 +18,7 @@ Eigen::Vector3d aero_torque_L(const Coefficients& k, const Eigen::Vector3d& n_L)
   return term_torque({TermKind::signed_quadratic, v_hat_L, k.tau_am}, n_L);
 }
 
-Eigen::Vector3d solar_torque_L(const Coefficients& k, const Eigen::Vector3d& n_L,
-                               const Eigen::Vector3d& s_L) {
+Eigen::Vector3d solar_torque_L(const Coefficients& k, const Eigen::Vector3d& n_L, const Eigen::Vector3d& s_L) {
   return term_torque({TermKind::signed_quadratic, s_L, k.tau_sm}, n_L);
 }
 
@@ -27,19 +26,17 @@ Eigen::Vector3d gravity_torque_L(const Coefficients& k, const Eigen::Vector3d& n
   return term_torque({TermKind::quadratic, r_hat_L, 3.0 * k.tau_gm()}, n_L);
 }
 
-Eigen::Vector3d environment_torque_L(const Coefficients& k, const Eigen::Vector3d& n_L,
-                                     const Eigen::Vector3d& s_L) {
+Eigen::Vector3d environment_torque_L(const Coefficients& k, const Eigen::Vector3d& n_L, const Eigen::Vector3d& s_L) {
   return environment_potential(k, s_L).torque(n_L);
 }
 
-Eigen::Vector3d precession_torque_L(const Coefficients& k, const Eigen::Vector3d& n_L,
-                                    double omega_n) {
+Eigen::Vector3d precession_torque_L(const Coefficients& k, const Eigen::Vector3d& n_L, double omega_n) {
   const double h = omega_n * k.inertia_normal - k.orbit_rate * k.inertia_transverse * o_hat_L.dot(n_L);
   return h * k.orbit_rate * o_hat_L.cross(n_L);
 }
 
-Eigen::Vector3d equilibrium_residual_L(const Coefficients& k, const Eigen::Vector3d& n_L,
-                                       double omega_n, const Eigen::Vector3d& s_L) {
+Eigen::Vector3d equilibrium_residual_L(const Coefficients& k, const Eigen::Vector3d& n_L, double omega_n,
+                                       const Eigen::Vector3d& s_L) {
   return environment_torque_L(k, n_L, s_L) - precession_torque_L(k, n_L, omega_n);
 }
 

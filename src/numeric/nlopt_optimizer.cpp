@@ -17,12 +17,22 @@ namespace nlopt_detail {
 std::string failure_words(nlopt_result r) {
   const char* words = "it failed without saying why";
   switch (r) {
-    case NLOPT_INVALID_ARGS: words = "it refused its bounds, start point or settings (a sailcone bug: please report it "
-                                     "with the config)"; break;
-    case NLOPT_OUT_OF_MEMORY: words = "it ran out of memory"; break;
-    case NLOPT_ROUNDOFF_LIMITED: words = "rounding errors stopped its progress"; break;
-    case NLOPT_FORCED_STOP: words = "it was stopped"; break;
-    default: break;
+    case NLOPT_INVALID_ARGS:
+      words =
+          "it refused its bounds, start point or settings (a sailcone bug: please report it "
+          "with the config)";
+      break;
+    case NLOPT_OUT_OF_MEMORY:
+      words = "it ran out of memory";
+      break;
+    case NLOPT_ROUNDOFF_LIMITED:
+      words = "rounding errors stopped its progress";
+      break;
+    case NLOPT_FORCED_STOP:
+      words = "it was stopped";
+      break;
+    default:
+      break;
   }
   return fmt::format("{} [{}]", words, nlopt_result_text(r));
 }
@@ -72,7 +82,7 @@ NloptOptimizer::NloptOptimizer(nlopt_algorithm algorithm, unsigned dimension)
     : opt_(nlopt_create(algorithm, dimension)), dimension_(dimension) {
   if (!opt_) {
     throw analysis_error(fmt::format("NLopt could not create algorithm {} in {} dimensions",
-                                         nlopt_algorithm_name(algorithm), dimension));
+                                     nlopt_algorithm_name(algorithm), dimension));
   }
 }
 
@@ -84,9 +94,15 @@ void NloptOptimizer::set_bounds(const std::vector<double>& lower, const std::vec
   check(nlopt_set_upper_bounds(opt_.get(), upper.data()), "set_upper_bounds");
 }
 
-void NloptOptimizer::set_max_evaluations(int n) { check(nlopt_set_maxeval(opt_.get(), n), "set_maxeval"); }
-void NloptOptimizer::set_relative_x_tolerance(double tol) { check(nlopt_set_xtol_rel(opt_.get(), tol), "set_xtol_rel"); }
-void NloptOptimizer::set_max_time(double seconds) { check(nlopt_set_maxtime(opt_.get(), seconds), "set_maxtime"); }
+void NloptOptimizer::set_max_evaluations(int n) {
+  check(nlopt_set_maxeval(opt_.get(), n), "set_maxeval");
+}
+void NloptOptimizer::set_relative_x_tolerance(double tol) {
+  check(nlopt_set_xtol_rel(opt_.get(), tol), "set_xtol_rel");
+}
+void NloptOptimizer::set_max_time(double seconds) {
+  check(nlopt_set_maxtime(opt_.get(), seconds), "set_maxtime");
+}
 
 void NloptOptimizer::add_inequality_constraint(Objective c, double tol) {
   auto k = std::make_shared<Constraint>(Constraint{std::move(c), Context{nullptr, opt_.get(), 0, nullptr}});
@@ -111,7 +127,8 @@ OptimizationResult NloptOptimizer::maximize(const Objective& f, std::vector<doub
   }
   // Stopping on the evaluation or time budget is a normal end for a global search.
   if (r < 0 && r != NLOPT_ROUNDOFF_LIMITED) {
-    throw analysis_error(fmt::format("the optimizer ({}) did not finish: {}", algorithm_name(), nlopt_detail::failure_words(r)));
+    throw analysis_error(
+        fmt::format("the optimizer ({}) did not finish: {}", algorithm_name(), nlopt_detail::failure_words(r)));
   }
   return {x0, value, r, nlopt_result_text(r), ctx.evaluations};
 }

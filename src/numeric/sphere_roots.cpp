@@ -45,8 +45,9 @@ struct Field {
   void set_upper_tolerance() {
     double gains = 0.0;
     for (std::size_t i = 0; i < u.count; ++i) gains += std::abs(u.terms[i].gain);
-    upper_tolerance = extra ? std::numeric_limits<double>::infinity()
-                            : relative_tolerance * (base_scale + gains) + 16.0 * std::numeric_limits<double>::epsilon() * gains;
+    upper_tolerance =
+        extra ? std::numeric_limits<double>::infinity()
+              : relative_tolerance * (base_scale + gains) + 16.0 * std::numeric_limits<double>::epsilon() * gains;
   }
 
   Eigen::Vector3d value(const Eigen::Vector3d& n) const {
@@ -55,8 +56,7 @@ struct Field {
     return g;
   }
   /// 2x2 Jacobian of G in the tangent basis (e1, e2) at n.
-  Eigen::Matrix2d jacobian(const Eigen::Vector3d& n, const Eigen::Vector3d& e1,
-                           const Eigen::Vector3d& e2) const {
+  Eigen::Matrix2d jacobian(const Eigen::Vector3d& n, const Eigen::Vector3d& e1, const Eigen::Vector3d& e2) const {
     const Eigen::Matrix3d h = u.sphere_hessian(n);
     Eigen::Matrix2d j;
     j << e1.dot(h * e1), e1.dot(h * e2), e2.dot(h * e1), e2.dot(h * e2);
@@ -80,8 +80,7 @@ struct Field {
 void add_root(std::vector<SphereRoot>& roots, const SphereRoot& r, double merge_angle, const Field& f) {
   for (SphereRoot& o : roots) {
     const double chord = (o.n_L - r.n_L).norm();  // ~ the angle for small angles
-    const bool same = chord < merge_angle ||
-                      (chord < 1e-2 && [&] {
+    const bool same = chord < merge_angle || (chord < 1e-2 && [&] {
                         const Eigen::Vector3d mid = (o.n_L + r.n_L).normalized();
                         return f.is_root(mid, f.value(mid).norm());
                       }());
@@ -95,8 +94,8 @@ void add_root(std::vector<SphereRoot>& roots, const SphereRoot& r, double merge_
 
 /// Damped Newton in the tangent plane. With `known`, a run that enters a known root's
 /// capture neighbourhood stops (it would only find that root again).
-std::optional<SphereRoot> newton_from(const Field& f, const Eigen::Vector3d& start,
-                                      const RootOptions& opt, const std::vector<SphereRoot>* known) {
+std::optional<SphereRoot> newton_from(const Field& f, const Eigen::Vector3d& start, const RootOptions& opt,
+                                      const std::vector<SphereRoot>* known) {
   Eigen::Vector3d n = start.normalized();
   Eigen::Vector3d g = f.value(n);
   double gn = g.norm();
@@ -133,9 +132,8 @@ std::optional<SphereRoot> newton_from(const Field& f, const Eigen::Vector3d& sta
 
 }  // namespace
 
-std::optional<SphereRoot> newton_root(const model::Potential& u, const ExtraTorque& extra,
-                                      const Eigen::Vector3d& start, double torque_scale,
-                                      const RootOptions& opt) {
+std::optional<SphereRoot> newton_root(const model::Potential& u, const ExtraTorque& extra, const Eigen::Vector3d& start,
+                                      double torque_scale, const RootOptions& opt) {
   Field f{u, extra, opt.tolerance, torque_scale};
   f.set_upper_tolerance();
   return newton_from(f, start, opt, nullptr);
@@ -157,14 +155,16 @@ std::vector<Eigen::Vector3d> fibonacci_sphere(std::size_t n) {
 std::pair<Eigen::Vector3d, Eigen::Vector3d> tangent_basis(const Eigen::Vector3d& n) {
   // Pick the coordinate axis least aligned with n to build e1.
   Eigen::Vector3d a = Eigen::Vector3d::UnitX();
-  if (std::abs(n.x()) > std::abs(n.y()) && std::abs(n.z()) < std::abs(n.x())) a = Eigen::Vector3d::UnitZ();
-  else if (std::abs(n.x()) > std::abs(n.y())) a = Eigen::Vector3d::UnitY();
+  if (std::abs(n.x()) > std::abs(n.y()) && std::abs(n.z()) < std::abs(n.x()))
+    a = Eigen::Vector3d::UnitZ();
+  else if (std::abs(n.x()) > std::abs(n.y()))
+    a = Eigen::Vector3d::UnitY();
   const Eigen::Vector3d e1 = (a - n.dot(a) * n).normalized();
   return {e1, n.cross(e1)};
 }
 
-std::vector<SphereRoot> find_equilibria(const model::Potential& u, const ExtraTorque& extra,
-                                        double torque_scale, const RootOptions& opt) {
+std::vector<SphereRoot> find_equilibria(const model::Potential& u, const ExtraTorque& extra, double torque_scale,
+                                        const RootOptions& opt) {
   Field f{u, extra, opt.tolerance, torque_scale};
   f.set_upper_tolerance();
   std::vector<SphereRoot> roots;
@@ -281,7 +281,8 @@ std::vector<SphereRoot> find_equilibria(const model::Potential& u, const ExtraTo
       return found;
     };
     std::vector<double> grid;
-    for (std::size_t s = 0; s <= opt.kink_samples; ++s) grid.push_back(two_pi * static_cast<double>(s) / static_cast<double>(opt.kink_samples));
+    for (std::size_t s = 0; s <= opt.kink_samples; ++s)
+      grid.push_back(two_pi * static_cast<double>(s) / static_cast<double>(opt.kink_samples));
     const std::vector<double> found = scan(grid);
     // A root found in an interval may hide an even number of others there: rescan those
     // intervals cut at the new roots.

@@ -12,8 +12,7 @@ namespace sailcone::numeric {
 
 using equilibria::Verdict;
 
-std::vector<model::Branch> kink_branches(const model::Potential& u, const Eigen::Vector3d& n,
-                                         double kink_tolerance) {
+std::vector<model::Branch> kink_branches(const model::Potential& u, const Eigen::Vector3d& n, double kink_tolerance) {
   std::vector<model::Branch> out{model::Branch{}};
   for (std::size_t i = 0; i < u.count; ++i) {
     const model::PotentialTerm& t = u.terms[i];
@@ -32,8 +31,7 @@ std::vector<model::Branch> kink_branches(const model::Potential& u, const Eigen:
   return out;
 }
 
-HessianResult hessian_stability(const model::Potential& u, const Eigen::Vector3d& n,
-                                double torque_scale) {
+HessianResult hessian_stability(const model::Potential& u, const Eigen::Vector3d& n, double torque_scale) {
   const auto [e1, e2] = tangent_basis(n);
   const auto branches = kink_branches(u, n);
   double worst = std::numeric_limits<double>::infinity();
@@ -49,9 +47,8 @@ HessianResult hessian_stability(const model::Potential& u, const Eigen::Vector3d
   return {v, worst, branches.size()};
 }
 
-Eigen::Matrix4d damped_linearization(const model::Coefficients& k, double omega_n,
-                                     const model::Potential& src, const model::Branch& branch,
-                                     const Eigen::Vector3d& n0, double k_d) {
+Eigen::Matrix4d damped_linearization(const model::Coefficients& k, double omega_n, const model::Potential& src,
+                                     const model::Branch& branch, const Eigen::Vector3d& n0, double k_d) {
   // Plain variables, not a structured binding: the lambda below captures them.
   const auto basis = tangent_basis(n0);
   const Eigen::Vector3d e1 = basis.first;
@@ -104,8 +101,8 @@ EigenResult eigen_stability(const model::Coefficients& k, double omega_n, const 
       for (int i = 0; i < 4; ++i) res.eigenvalues[static_cast<std::size_t>(i)] = ev[i];
     }
   }
-  res.verdict = res.max_real_part < -tol ? Verdict::stable
-                                         : (res.max_real_part > tol ? Verdict::unstable : Verdict::marginal);
+  res.verdict =
+      res.max_real_part < -tol ? Verdict::stable : (res.max_real_part > tol ? Verdict::unstable : Verdict::marginal);
   return res;
 }
 

@@ -18,8 +18,9 @@ constexpr double match_chord = 1e-6;  // [rad] a numerical root this close is th
 
 Applicability closed_form_applicability(const model::Coefficients& /*k*/, model::SunDirection sun) {
   if (sun != model::SunDirection::orbit_normal) {
-    return {false, "the closed forms (Eqs. 20, 28-31, 57-64) assume the sun along the orbit normal "
-                   "(s = o); with s = -o only the numerical engine applies"};
+    return {false,
+            "the closed forms (Eqs. 20, 28-31, 57-64) assume the sun along the orbit normal "
+            "(s = o); with s = -o only the numerical engine applies"};
   }
   // Prolate or spherical inertia (tau_gm <= 0) is covered: the margins were re-derived
   // without I_n > I_T and are checked against the numerical engine (docs/explanation/model.md).
@@ -39,9 +40,8 @@ std::optional<EquilibriumType> classify_normal(const Eigen::Vector3d& n, double 
   return std::nullopt;
 }
 
-std::vector<NumericalEquilibrium> numerical_equilibria(const model::Coefficients& k,
-                                                       model::SunDirection sun, double omega_n,
-                                                       double damping_gain, const RootOptions& opt,
+std::vector<NumericalEquilibrium> numerical_equilibria(const model::Coefficients& k, model::SunDirection sun,
+                                                       double omega_n, double damping_gain, const RootOptions& opt,
                                                        const std::vector<model::PotentialTerm>& control) {
   const Eigen::Vector3d s_L = model::sun_vector_L(sun);
   model::Potential u = model::effective_potential_terms(k, s_L, omega_n);
@@ -56,7 +56,7 @@ std::vector<NumericalEquilibrium> numerical_equilibria(const model::Coefficients
     NumericalEquilibrium e{};
     e.n_L = r.n_L;
     e.beta = std::acos(std::clamp(r.n_L.z(), -1.0, 1.0));
-    e.phi = std::atan2(-r.n_L.x(), r.n_L.y()) + 0.0;  // + 0.0 turns -0 into 0
+    e.phi = std::atan2(-r.n_L.x(), r.n_L.y()) + 0.0;             // + 0.0 turns -0 into 0
     if (e.phi <= -constants::pi + 1e-12) e.phi = constants::pi;  // report phi in (-pi, pi]
     e.type = classify_normal(r.n_L);
     if (e.type && equilibria::is_type_i(*e.type)) e.phi = 0.0;  // undefined on the axis
@@ -101,7 +101,8 @@ SpinComparison compare_at_spin(const model::Coefficients& k, double omega_n, dou
   std::vector<bool> used(numeric.size(), false);
   // A true root polishes far below the acceptance tolerance; a point that does not is a
   // near-root at the resolution limit (e.g. type II at a spin of 1e-12): marginal.
-  const model::Potential u = model::effective_potential_terms(k, model::sun_vector_L(model::SunDirection::orbit_normal), omega_n);
+  const model::Potential u =
+      model::effective_potential_terms(k, model::sun_vector_L(model::SunDirection::orbit_normal), omega_n);
   RootOptions tight = opt;
   tight.tolerance = 1e-3 * opt.tolerance;
   auto polishes_to = [&](const Eigen::Vector3d& n_L, const RootOptions& o) {
@@ -126,9 +127,10 @@ SpinComparison compare_at_spin(const model::Coefficients& k, double omega_n, dou
       // Below resolution either beside another closed-form equilibrium or next to the pole
       // its branch ends on; the latter only when the numerical field confirms the point is
       // a root (Newton from it stays there), so a wrong closed-form location still fails.
-      const bool crowded = std::any_of(closed.begin(), closed.end(), [&](const auto& o) {
-        return &o != &e && (o.n_L - e.n_L).norm() < match_chord;
-      }) || (near_branch_end_unresolved(e, opt) && confirmed_root(e.n_L));
+      const bool crowded =
+          std::any_of(closed.begin(), closed.end(),
+                      [&](const auto& o) { return &o != &e && (o.n_L - e.n_L).norm() < match_chord; }) ||
+          (near_branch_end_unresolved(e, opt) && confirmed_root(e.n_L));
       (crowded ? c.unresolved : c.closed_only).push_back(e);
       continue;
     }
@@ -161,8 +163,8 @@ SpinComparison compare_at_spin(const model::Coefficients& k, double omega_n, dou
     for (const auto& [t, sg] : degenerate) {
       if (n.z() * sg < -1e-7) continue;
       const bool a = t == EquilibriumType::iii_a_1 || t == EquilibriumType::iii_a_2;
-      const double across = a ? n.x() : n.y();   // zero on the branch's plane
-      const double side = a ? n.y() : -n.x();    // +v for III.A.1, -r for III.B(+pi/2)
+      const double across = a ? n.x() : n.y();  // zero on the branch's plane
+      const double side = a ? n.y() : -n.x();   // +v for III.A.1, -r for III.B(+pi/2)
       const bool first = t == EquilibriumType::iii_a_1 || t == EquilibriumType::iii_b_plus;
       if (std::abs(across) <= 1e-7 && (first ? side > -1e-7 : side < 1e-7)) return true;
     }
@@ -194,8 +196,10 @@ void VerificationTotals::add(const SpinComparison& c) {
       continue;
     }
     ++verdicts_compared;
-    if (m.verdicts_agree) ++verdicts_agree;
-    else ++disagreements;
+    if (m.verdicts_agree)
+      ++verdicts_agree;
+    else
+      ++disagreements;
   }
 }
 
@@ -209,10 +213,22 @@ model::Coefficients random_coefficients(std::mt19937_64& rng) {
   k.inertia_transverse = k.inertia_normal * (f < 0.2 ? 0.99 + 0.009 * u(rng) : 0.5 + 0.5 * u(rng));
   const double scale = k.orbit_rate * k.orbit_rate * k.inertia_normal;
   switch (static_cast<int>(u(rng) * 4.0)) {
-    case 0: k.tau_am = 0.0; k.tau_sm = scale * 2.0 * u(rng); break;                       // high orbit
-    case 1: k.tau_am = scale * 10.0 * u(rng); k.tau_sm = scale * 0.5 * u(rng); break;     // strong aero
-    case 2: k.tau_am = scale * 0.3 * u(rng); k.tau_sm = scale * (2.5 + 3.0 * u(rng)); break;  // strong solar
-    default: k.tau_am = scale * 2.0 * u(rng); k.tau_sm = scale * 2.0 * u(rng); break;     // weak/mixed
+    case 0:
+      k.tau_am = 0.0;
+      k.tau_sm = scale * 2.0 * u(rng);
+      break;  // high orbit
+    case 1:
+      k.tau_am = scale * 10.0 * u(rng);
+      k.tau_sm = scale * 0.5 * u(rng);
+      break;  // strong aero
+    case 2:
+      k.tau_am = scale * 0.3 * u(rng);
+      k.tau_sm = scale * (2.5 + 3.0 * u(rng));
+      break;  // strong solar
+    default:
+      k.tau_am = scale * 2.0 * u(rng);
+      k.tau_sm = scale * 2.0 * u(rng);
+      break;  // weak/mixed
   }
   return k;
 }

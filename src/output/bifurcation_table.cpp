@@ -21,7 +21,8 @@ void write_bifurcation_csv(std::ostream& out, const BifurcationResult& r) {
       }
       out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", a.spin_ratio, a.omega_n, e.type_id(), signed_id,
                          label, e.cos_beta_sign, e.beta, e.phi, e.n_L.x(), e.n_L.y(), e.n_L.z(), margins,
-                         equilibria::verdict_label(e.verdict), e.method == Method::numerical ? "numerical" : "closed_form");
+                         equilibria::verdict_label(e.verdict),
+                         e.method == Method::numerical ? "numerical" : "closed_form");
     }
   }
 }

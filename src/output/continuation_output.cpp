@@ -16,7 +16,8 @@ ojson multipliers_json(const std::vector<std::complex<double>>& m) {
 }
 }  // namespace
 
-ojson continuation_document(const config::SimulationSpec& spec, const ContinuationOptions& o, const ContinuationResult& r) {
+ojson continuation_document(const config::SimulationSpec& spec, const ContinuationOptions& o,
+                            const ContinuationResult& r) {
   ojson j = document_header("sailcone.continuation");
   j["case"] = case_json(spec.c);
   j["parameter"] = o.parameter;
@@ -26,11 +27,13 @@ ojson continuation_document(const config::SimulationSpec& spec, const Continuati
   j["stop_reason"] = r.stop_reason;
   j["autonomous"] = r.autonomous;
   j["reference_n_L"] = ojson::array({r.reference_L.x(), r.reference_L.y(), r.reference_L.z()});
-  j["method"] = {{"continuation", "pseudo-arclength in the parameter scaled by |to - from|, secant-free: tangent from the "
-                                  "bordered Jacobian; corrector Newton on the multiple-shooting equations"},
-                 {"bifurcations", "fold: dp/ds changes sign; period doubling: a real multiplier through -1; "
-                                  "Neimark-Sacker (Hopf when autonomous): a complex pair through |mu| = 1; located by "
-                                  "bisection in arclength to 1/1024 of the step, then by linear interpolation of the test function"},
+  j["method"] = {{"continuation",
+                  "pseudo-arclength in the parameter scaled by |to - from|, secant-free: tangent from the "
+                  "bordered Jacobian; corrector Newton on the multiple-shooting equations"},
+                 {"bifurcations",
+                  "fold: dp/ds changes sign; period doubling: a real multiplier through -1; "
+                  "Neimark-Sacker (Hopf when autonomous): a complex pair through |mu| = 1; located by "
+                  "bisection in arclength to 1/1024 of the step, then by linear interpolation of the test function"},
                  {"marginal_tolerance", o.solver.marginal_tolerance}};
   ojson pts = ojson::array();
   for (const BranchPoint& p : r.points) {
@@ -48,7 +51,9 @@ ojson continuation_document(const config::SimulationSpec& spec, const Continuati
   j["points"] = std::move(pts);
   ojson bif = ojson::array();
   for (const Bifurcation& b : r.bifurcations) {
-    bif.push_back({{"type", b.type}, {"parameter", b.parameter}, {"point", b.point},
+    bif.push_back({{"type", b.type},
+                   {"parameter", b.parameter},
+                   {"point", b.point},
                    {"floquet_multipliers", multipliers_json(b.multipliers)}});
   }
   j["bifurcations"] = std::move(bif);
@@ -57,28 +62,33 @@ ojson continuation_document(const config::SimulationSpec& spec, const Continuati
 }
 
 void write_continuation_csv(std::ostream& out, const ContinuationOptions& o, const ContinuationResult& r) {
-  out << fmt::format("{},pointing_error_mean_deg,pointing_error_max_deg,pointing_error_peak_to_peak_deg,beta_mean_rad,"
-                     "max_multiplier_modulus,verdict\n",
-                     o.parameter);
+  out << fmt::format(
+      "{},pointing_error_mean_deg,pointing_error_max_deg,pointing_error_peak_to_peak_deg,beta_mean_rad,"
+      "max_multiplier_modulus,verdict\n",
+      o.parameter);
   for (const BranchPoint& p : r.points) {
-    out << fmt::format("{},{},{},{},{},{},{}\n", p.parameter, p.pointing_error_mean * constants::deg_per_rad, p.pointing_error_max * constants::deg_per_rad,
-                       p.pointing_error_peak_to_peak * constants::deg_per_rad, p.beta_mean, p.orbit.max_multiplier_modulus,
-                       equilibria::verdict_label(p.orbit.verdict));
+    out << fmt::format("{},{},{},{},{},{},{}\n", p.parameter, p.pointing_error_mean * constants::deg_per_rad,
+                       p.pointing_error_max * constants::deg_per_rad,
+                       p.pointing_error_peak_to_peak * constants::deg_per_rad, p.beta_mean,
+                       p.orbit.max_multiplier_modulus, equilibria::verdict_label(p.orbit.verdict));
   }
 }
 
 std::string continuation_text(const ContinuationOptions& o, const ContinuationResult& r) {
-  std::string s = fmt::format("continuation of {} in {} from {} to {}: {} points, {}\n", r.start, o.parameter, o.from, o.to,
-                              r.points.size(), r.stop_reason);
+  std::string s = fmt::format("continuation of {} in {} from {} to {}: {} points, {}\n", r.start, o.parameter, o.from,
+                              o.to, r.points.size(), r.stop_reason);
   if (!r.points.empty()) {
     const BranchPoint& a = r.points.front();
     const BranchPoint& b = r.points.back();
-    s += fmt::format("  at {}: mean error {:.4f} deg, max |mu| {:.4g} ({})\n", a.parameter, a.pointing_error_mean * constants::deg_per_rad,
-                     a.orbit.max_multiplier_modulus, equilibria::verdict_label(a.orbit.verdict));
-    s += fmt::format("  at {}: mean error {:.4f} deg, max |mu| {:.4g} ({})\n", b.parameter, b.pointing_error_mean * constants::deg_per_rad,
-                     b.orbit.max_multiplier_modulus, equilibria::verdict_label(b.orbit.verdict));
+    s += fmt::format("  at {}: mean error {:.4f} deg, max |mu| {:.4g} ({})\n", a.parameter,
+                     a.pointing_error_mean * constants::deg_per_rad, a.orbit.max_multiplier_modulus,
+                     equilibria::verdict_label(a.orbit.verdict));
+    s += fmt::format("  at {}: mean error {:.4f} deg, max |mu| {:.4g} ({})\n", b.parameter,
+                     b.pointing_error_mean * constants::deg_per_rad, b.orbit.max_multiplier_modulus,
+                     equilibria::verdict_label(b.orbit.verdict));
   }
-  for (const Bifurcation& b : r.bifurcations) s += fmt::format("  {} at {} = {:.8g}\n", b.type, o.parameter, b.parameter);
+  for (const Bifurcation& b : r.bifurcations)
+    s += fmt::format("  {} at {} = {:.8g}\n", b.type, o.parameter, b.parameter);
   if (r.bifurcations.empty()) s += "  no bifurcation on the way\n";
   return s;
 }

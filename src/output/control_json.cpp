@@ -18,7 +18,9 @@ ojson control_header(std::string_view schema) {
   return j;
 }
 
-ojson vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+ojson vec(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 }  // namespace
 
@@ -28,8 +30,13 @@ ojson min_gain_document(const Case& c, const MinGainAnalysis& r) {
   ojson j = control_header("sailcone.min_gain");
   j["case"] = case_json(c);
   j["derived"] = derived_json(c);
-  j["units"] = {{"gain", "N m/rad (k_n)"}, {"spin_ratio", "omega_no/omega_o"}, {"omega_n", "rad/s"},
-                {"beta", "rad"}, {"phi", "rad"}, {"margins", "N m"}, {"pointing", "rad"},
+  j["units"] = {{"gain", "N m/rad (k_n)"},
+                {"spin_ratio", "omega_no/omega_o"},
+                {"omega_n", "rad/s"},
+                {"beta", "rad"},
+                {"phi", "rad"},
+                {"margins", "N m"},
+                {"pointing", "rad"},
                 {"damping_gain", "N m s/rad"}};
   ojson t;
   t["description"] = m.target.description;
@@ -90,7 +97,8 @@ ojson min_gain_document(const Case& c, const MinGainAnalysis& r) {
     for (std::size_t i = 0; i < 6; ++i) worst[control::uncertain_parameter_names[i]] = rb.worst[i];
     ojson worst_physical = ojson::object();
     for (std::size_t i = 0; i < ub.dimensions(); ++i) {
-      box[ub.names[i]] = {{"nominal", ub.nominal[i]}, {"min", ub.lower[i]}, {"max", ub.upper[i]}, {"unit", ub.units[i]}};
+      box[ub.names[i]] = {
+          {"nominal", ub.nominal[i]}, {"min", ub.lower[i]}, {"max", ub.upper[i]}, {"unit", ub.units[i]}};
       if (i < rb.worst_point.size()) worst_physical[ub.names[i]] = rb.worst_point[i];
     }
     if (ub.derived && rb.worst_point.size() == ub.dimensions()) {
@@ -102,17 +110,22 @@ ojson min_gain_document(const Case& c, const MinGainAnalysis& r) {
                    {"pointing_tolerance", r.pointing_tolerance},
                    {"box", box},
                    {"commanded_spin_ratio", m.target.omega_n / k.orbit_rate},
-                   {"worst_case", {{"parameters", worst},
-                                   {"pointing_error", rb.worst_pointing_error},
-                                   {"hessian_min_eigenvalue", rb.worst_hessian_min},
-                                   {"violation", rb.worst_violation}}},
-                   {"confirmation", {{"samples", rb.samples_checked},
-                                     {"max_violation", rb.sampled_max_violation},
-                                     {"max_pointing_error", rb.sampled_max_pointing_error},
-                                     {"confirmed", rb.sampled_max_violation <= 0.0}}},
-                   {"optimizer", {{"global", rb.global_algorithm}, {"local", rb.local_algorithm},
-                                  {"global_result", rb.last_global_code}, {"local_result", rb.last_local_code},
-                                  {"evaluations", rb.evaluations}}}};
+                   {"worst_case",
+                    {{"parameters", worst},
+                     {"pointing_error", rb.worst_pointing_error},
+                     {"hessian_min_eigenvalue", rb.worst_hessian_min},
+                     {"violation", rb.worst_violation}}},
+                   {"confirmation",
+                    {{"samples", rb.samples_checked},
+                     {"max_violation", rb.sampled_max_violation},
+                     {"max_pointing_error", rb.sampled_max_pointing_error},
+                     {"confirmed", rb.sampled_max_violation <= 0.0}}},
+                   {"optimizer",
+                    {{"global", rb.global_algorithm},
+                     {"local", rb.local_algorithm},
+                     {"global_result", rb.last_global_code},
+                     {"local_result", rb.last_local_code},
+                     {"evaluations", rb.evaluations}}}};
     // The physical form, and a box cut by the rigid-body region, say so (the coefficient form
     // inside the region reads as it always has).
     if (!coefficient_form) {
@@ -138,9 +151,14 @@ ojson branch_gain_document(const Case& c, const std::vector<control::BranchGainC
     for (std::size_t i = 0; i < cv.k_min.size(); ++i) {
       max_dev = std::max(max_dev, std::abs(cv.k_min[i] - cv.k_min_hessian[i]));
     }
-    arr.push_back({{"id", equilibria::type_id(cv.type)}, {"cos_beta_sign", cv.cos_beta_sign},
-                   {"raises_orbit", cv.raises_orbit}, {"spin_ratio", cv.spin_ratio}, {"beta", cv.beta},
-                   {"k_min", cv.k_min}, {"k_min_hessian", cv.k_min_hessian}, {"binding", cv.binding},
+    arr.push_back({{"id", equilibria::type_id(cv.type)},
+                   {"cos_beta_sign", cv.cos_beta_sign},
+                   {"raises_orbit", cv.raises_orbit},
+                   {"spin_ratio", cv.spin_ratio},
+                   {"beta", cv.beta},
+                   {"k_min", cv.k_min},
+                   {"k_min_hessian", cv.k_min_hessian},
+                   {"binding", cv.binding},
                    {"max_abs_difference_closed_vs_hessian", max_dev}});
   }
   j["branches"] = std::move(arr);
@@ -154,42 +172,48 @@ std::string min_gain_text(const Case& c, const MinGainAnalysis& r) {
   s += fmt::format("k_min = {:.9g} N m/rad ({}{})\n", m.k_min, m.method,
                    m.binding.empty() ? "" : ", binding " + m.binding);
   if (m.k_min_closed) s += fmt::format("  closed form  {:.9g}\n", *m.k_min_closed);
-  s += fmt::format("  Hessian      {:.9g}\n  eigenvalues  {:.9g} (k_d = {} N m s/rad)\n  agree: {}\n",
-                   m.k_min_hessian, m.k_min_eigen, r.damping_gain, m.agree ? "yes" : "NO");
-  s += fmt::format("global picture at k_n = {:.6g} N m/rad: {} equilibria, {} stable; target {}{}\n",
-                   r.chosen_gain, r.picture.equilibria.size(), r.picture.stable_count,
+  s += fmt::format("  Hessian      {:.9g}\n  eigenvalues  {:.9g} (k_d = {} N m s/rad)\n  agree: {}\n", m.k_min_hessian,
+                   m.k_min_eigen, r.damping_gain, m.agree ? "yes" : "NO");
+  s += fmt::format("global picture at k_n = {:.6g} N m/rad: {} equilibria, {} stable; target {}{}\n", r.chosen_gain,
+                   r.picture.equilibria.size(), r.picture.stable_count,
                    r.picture.target_stable ? "stable" : "NOT stable",
                    r.picture.target_only_stable() ? " and the only stable one" : "");
   for (std::size_t i = 0; i < r.picture.equilibria.size(); ++i) {
     const auto& e = r.picture.equilibria[i];
-    if (e.eigen.verdict != equilibria::Verdict::stable || (r.picture.target_index && *r.picture.target_index == i)) continue;
+    if (e.eigen.verdict != equilibria::Verdict::stable || (r.picture.target_index && *r.picture.target_index == i))
+      continue;
     s += fmt::format("  also stable: beta = {:.6f} rad, phi = {:.6f} rad\n", e.beta, e.phi);
   }
   if (r.unique) {
-    s += r.unique->gain ? fmt::format("target is the only stable equilibrium from k_n = {:.6g} N m/rad (searched [{}, {}])\n",
-                                      *r.unique->gain, r.unique->lo, r.unique->hi)
-                        : fmt::format("no gain in [{}, {}] N m/rad makes the target the only stable equilibrium\n",
-                                      r.unique->lo, r.unique->hi);
+    s += r.unique->gain
+             ? fmt::format("target is the only stable equilibrium from k_n = {:.6g} N m/rad (searched [{}, {}])\n",
+                           *r.unique->gain, r.unique->lo, r.unique->hi)
+             : fmt::format("no gain in [{}, {}] N m/rad makes the target the only stable equilibrium\n", r.unique->lo,
+                           r.unique->hi);
   }
   if (r.robust) {
     const auto& rb = *r.robust;
-    s += rb.found ? fmt::format("robust gain = {:.6g} N m/rad (nominal {:.6g}); worst pointing error {:.4f} deg at tolerance {:.4f} deg; "
-                                "sampling {} points: max error {:.4f} deg, {}\n",
-                                rb.k_robust, rb.k_nominal, rb.worst_pointing_error * 180.0 / constants::pi,
-                                r.pointing_tolerance * 180.0 / constants::pi, rb.samples_checked,
-                                rb.sampled_max_pointing_error * 180.0 / constants::pi,
-                                rb.sampled_max_violation <= 0.0 ? "confirmed" : "NOT confirmed")
-                  : fmt::format("no robust gain found up to {:.6g} N m/rad\n", rb.k_robust);
+    s +=
+        rb.found
+            ? fmt::format(
+                  "robust gain = {:.6g} N m/rad (nominal {:.6g}); worst pointing error {:.4f} deg at tolerance {:.4f} deg; "
+                  "sampling {} points: max error {:.4f} deg, {}\n",
+                  rb.k_robust, rb.k_nominal, rb.worst_pointing_error * 180.0 / constants::pi,
+                  r.pointing_tolerance * 180.0 / constants::pi, rb.samples_checked,
+                  rb.sampled_max_pointing_error * 180.0 / constants::pi,
+                  rb.sampled_max_violation <= 0.0 ? "confirmed" : "NOT confirmed")
+            : fmt::format("no robust gain found up to {:.6g} N m/rad\n", rb.k_robust);
     if (r.box && !r.box->region_note.empty()) {
-      s += fmt::format("  physical region: {} ({} of {} samples outside)\n", r.box->region_note, rb.samples_outside_region,
-                       rb.samples_checked);
+      s += fmt::format("  physical region: {} ({} of {} samples outside)\n", r.box->region_note,
+                       rb.samples_outside_region, rb.samples_checked);
     }
     const control::UncertaintyBox* ub = r.box ? &*r.box : nullptr;
     const bool physical = ub && !(ub->dimensions() == 6 && ub->names[0] == control::uncertain_parameter_names[0]);
     if (physical && rb.worst_point.size() == ub->dimensions()) {
       s += "  worst case:";
       for (std::size_t i = 0; i < ub->dimensions(); ++i) {
-        s += fmt::format(" {} = {:.6g}{}{}", ub->names[i], rb.worst_point[i], ub->units[i].empty() ? "" : " ", ub->units[i]);
+        s += fmt::format(" {} = {:.6g}{}{}", ub->names[i], rb.worst_point[i], ub->units[i].empty() ? "" : " ",
+                         ub->units[i]);
         s += i + 1 < ub->dimensions() ? "," : "";
       }
       if (ub->derived) {

@@ -12,11 +12,20 @@ std::string html_escape(std::string_view text) {
   out.reserve(text.size());
   for (const char c : text) {
     switch (c) {
-      case '&': out.append("&amp;"); break;
-      case '<': out.append("&lt;"); break;
-      case '>': out.append("&gt;"); break;
-      case '"': out.append("&quot;"); break;
-      default: out.push_back(c);
+      case '&':
+        out.append("&amp;");
+        break;
+      case '<':
+        out.append("&lt;");
+        break;
+      case '>':
+        out.append("&gt;");
+        break;
+      case '"':
+        out.append("&quot;");
+        break;
+      default:
+        out.push_back(c);
     }
   }
   return out;
@@ -47,9 +56,13 @@ std::string prefixed_ids(std::string_view svg, std::string_view prefix) {
 
 HtmlReport::HtmlReport(std::string title) : title_(std::move(title)) {}
 
-void HtmlReport::section(std::string_view heading) { body_ += fmt::format("<h2>{}</h2>\n", html_escape(heading)); }
+void HtmlReport::section(std::string_view heading) {
+  body_ += fmt::format("<h2>{}</h2>\n", html_escape(heading));
+}
 
-void HtmlReport::paragraph(std::string_view text) { body_ += fmt::format("<p>{}</p>\n", html_escape(text)); }
+void HtmlReport::paragraph(std::string_view text) {
+  body_ += fmt::format("<p>{}</p>\n", html_escape(text));
+}
 
 void HtmlReport::table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
   body_ += "<table>\n<thead><tr>";

@@ -9,14 +9,14 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "sailcone/astro/calendar.hpp"
+#include "sailcone/atmosphere/orbit_density.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/astro/calendar.hpp"
-#include "sailcone/model/derived.hpp"
-#include "sailcone/atmosphere/orbit_density.hpp"
-#include "sailcone/internal/utf8.hpp"
-#include "sailcone/version.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/internal/utf8.hpp"
+#include "sailcone/model/derived.hpp"
+#include "sailcone/version.hpp"
 
 namespace sailcone::output {
 
@@ -25,15 +25,17 @@ void check_finite_at(const ojson& j, std::string& path, std::string_view what) {
   if (j.is_number_float()) {
     const double v = j.get<double>();
     if (!std::isfinite(v)) {
-      throw analysis_error(fmt::format("{}: {} is {}, not a finite number (the inputs lead outside the model's "
-                                           "range)",
-                                           what, path.empty() ? std::string("the document") : path, v));
+      throw analysis_error(
+          fmt::format("{}: {} is {}, not a finite number (the inputs lead outside the model's "
+                      "range)",
+                      what, path.empty() ? std::string("the document") : path, v));
     }
   } else if (j.is_string()) {
     // Text from outside (a file name, an argument) must have passed utf8_text; one that did
     // not would make the JSON library throw half-way through writing.
     if (!is_utf8(j.get_ref<const std::string&>())) {
-      throw analysis_error(fmt::format("{}: {} is not UTF-8 text", what, path.empty() ? std::string("the document") : path));
+      throw analysis_error(
+          fmt::format("{}: {} is not UTF-8 text", what, path.empty() ? std::string("the document") : path));
     }
   } else if (j.is_object()) {
     for (auto it = j.begin(); it != j.end(); ++it) {
@@ -89,15 +91,16 @@ ojson method_json(const MethodChoice& app, bool verify, double damping_gain) {
     j["closed_form_not_applicable_because"] = app.reason;
   }
   if (verify || !app.closed_form()) {
-    j["numerical"] = {{"roots", "Newton on the sphere from a Fibonacci lattice, plus searches along kink "
-                                "and symmetry circles"},
+    j["numerical"] = {{"roots",
+                       "Newton on the sphere from a Fibonacci lattice, plus searches along kink "
+                       "and symmetry circles"},
                       {"hessian", "Riemannian Hessian of V_2 in the tangent plane, every one-sided branch"},
-                      {"eigenvalues", "linearized rigid-body dynamics with damping (66), reduced state "
-                                      "(n, omega_BL), every one-sided branch"},
+                      {"eigenvalues",
+                       "linearized rigid-body dynamics with damping (66), reduced state "
+                       "(n, omega_BL), every one-sided branch"},
                       {"damping_gain", damping_gain}};
   }
-  j["marginal_tolerance"] = {{"relative_to", "omega_o^2 I_n"},
-                             {"value", constants::marginal_relative_tolerance}};
+  j["marginal_tolerance"] = {{"relative_to", "omega_o^2 I_n"}, {"value", constants::marginal_relative_tolerance}};
   return j;
 }
 
@@ -152,13 +155,14 @@ ojson case_json(const Case& c) {
     j["environment"] = {{"density", env.density}, {"solar_pressure", env.solar_pressure}};
     if (env.atmosphere) {
       j["environment"]["atmosphere"] = atmosphere::atmosphere_label(env.atmosphere->model);
-      j["environment"]["density_source"] = env.density_explicit ? "explicit (overrides the atmosphere model)"
-                                                                : "atmosphere model at the orbit altitude";
+      j["environment"]["density_source"] =
+          env.density_explicit ? "explicit (overrides the atmosphere model)" : "atmosphere model at the orbit altitude";
       if (env.atmosphere->model == atmosphere::AtmosphereModel::harris_priester_orbit_average) {
         j["environment"]["harris_priester_exponent"] = env.atmosphere->bulge_exponent;
       }
       if (env.atmosphere->extrapolate_above) j["environment"]["extrapolate_above_table"] = true;
-      if (env.atmosphere->model == atmosphere::AtmosphereModel::nrlmsise00 && env.atmosphere->nrlmsise && !env.density_explicit) {
+      if (env.atmosphere->model == atmosphere::AtmosphereModel::nrlmsise00 && env.atmosphere->nrlmsise &&
+          !env.density_explicit) {
         const auto& r = *env.atmosphere->nrlmsise;
         atmosphere::DensityOrbitGeometry g = r.geometry;
         g.semi_major_axis = g.body_radius + ob.altitude;
@@ -174,19 +178,26 @@ ojson case_json(const Case& c) {
             {"min", p.min},
             {"max", p.max},
             {"date", astro::iso8601_utc(g.jd)},
-            {"geometry", g.paper_geometry ? "the paper's: a polar dawn-dusk orbit (normal on the sun) at the March equinox"
-                                          : "the placed orbit at its epoch"},
+            {"geometry", g.paper_geometry
+                             ? "the paper's: a polar dawn-dusk orbit (normal on the sun) at the March equinox"
+                             : "the placed orbit at its epoch"},
             {"samples", p.log_density.size()}};
       }
     }
     if (env.shadow || ob.placement) j["environment"]["shadow"] = env.shadow ? "cylindrical" : "none";
     if (const auto note = model::closed_form_scope_note(c)) j["closed_form_scope"] = *note;
   }
-  j["units"] = {{"sail_area", "m^2"}, {"sail_mass", "kg"}, {"bus_mass", "kg"},
-                {"cm_offset", "m"}, {"inertia_normal", "kg m^2"},
-                {"inertia_transverse", "kg m^2"}, {"altitude", "m"},
-                {"gravitational_parameter", "m^3/s^2"}, {"body_radius", "m"},
-                {"density", "kg/m^3"}, {"solar_pressure", "N/m^2"}};
+  j["units"] = {{"sail_area", "m^2"},
+                {"sail_mass", "kg"},
+                {"bus_mass", "kg"},
+                {"cm_offset", "m"},
+                {"inertia_normal", "kg m^2"},
+                {"inertia_transverse", "kg m^2"},
+                {"altitude", "m"},
+                {"gravitational_parameter", "m^3/s^2"},
+                {"body_radius", "m"},
+                {"density", "kg/m^3"},
+                {"solar_pressure", "N/m^2"}};
   return j;
 }
 
@@ -201,8 +212,8 @@ ojson derived_json(const Case& c) {
   }
   if (d.mass) {
     j["total_mass"] = {{"value", d.mass->total_mass}, {"unit", "kg"}};
-    j["bus_position"] = {{"value", d.mass->bus_position}, {"unit", "m"},
-                         {"note", "bus distance from the sail plane along n"}};
+    j["bus_position"] = {
+        {"value", d.mass->bus_position}, {"unit", "m"}, {"note", "bus distance from the sail plane along n"}};
   }
   j["inertia_normal"] = {{"value", d.inertia_normal}, {"unit", "kg m^2"}, {"symbol", "I_n"}};
   j["inertia_transverse"] = {{"value", d.inertia_transverse}, {"unit", "kg m^2"}, {"symbol", "I_T"}};
@@ -219,8 +230,8 @@ ojson derived_json(const Case& c) {
 }
 
 ojson equilibrium_json(const Equilibrium& e, double orbit_rate) {
-  return equilibrium_json(equilibria::Equilibrium{*e.type, e.cos_beta_sign, e.beta, e.phi, e.n_L, e.omega_n, *e.margins},
-                          orbit_rate);
+  return equilibrium_json(
+      equilibria::Equilibrium{*e.type, e.cos_beta_sign, e.beta, e.phi, e.n_L, e.omega_n, *e.margins}, orbit_rate);
 }
 
 namespace {
@@ -288,12 +299,14 @@ ojson branches_json(const model::Coefficients& k, const std::vector<equilibria::
 
 ojson type_i_thresholds_json(const model::Coefficients& k, const equilibria::TypeIThresholds& th) {
   const double w_o = k.orbit_rate;
-  return {{"I.A", {{"stable_above_spin_ratio", th.i_a_stable_above / w_o},
-                   {"stable_above_omega_n", th.i_a_stable_above},
-                   {"binding_condition", th.i_a_binding}}},
-          {"I.B", {{"stable_below_spin_ratio", th.i_b_stable_below / w_o},
-                   {"stable_below_omega_n", th.i_b_stable_below},
-                   {"binding_condition", th.i_b_binding}}}};
+  return {{"I.A",
+           {{"stable_above_spin_ratio", th.i_a_stable_above / w_o},
+            {"stable_above_omega_n", th.i_a_stable_above},
+            {"binding_condition", th.i_a_binding}}},
+          {"I.B",
+           {{"stable_below_spin_ratio", th.i_b_stable_below / w_o},
+            {"stable_below_omega_n", th.i_b_stable_below},
+            {"binding_condition", th.i_b_binding}}}};
 }
 
 ojson numerical_json(const numeric::NumericalEquilibrium& e, double damping_gain) {
@@ -301,19 +314,21 @@ ojson numerical_json(const numeric::NumericalEquilibrium& e, double damping_gain
   for (const auto& l : e.eigen.eigenvalues) ev.push_back({l.real(), l.imag()});
   return {
       {"residual", e.residual},
-      {"hessian", {{"verdict", equilibria::verdict_label(e.hessian.verdict)},
-                   {"min_eigenvalue", e.hessian.min_eigenvalue},
-                   {"branches", e.hessian.branches}}},
-      {"eigenvalues", {{"verdict", equilibria::verdict_label(e.eigen.verdict)},
-                       {"max_real_part_over_omega_o", e.eigen.max_real_part},
-                       {"worst_branch_over_omega_o", ev},
-                       {"branches", e.eigen.branches},
-                       {"damping_gain", damping_gain}}},
+      {"hessian",
+       {{"verdict", equilibria::verdict_label(e.hessian.verdict)},
+        {"min_eigenvalue", e.hessian.min_eigenvalue},
+        {"branches", e.hessian.branches}}},
+      {"eigenvalues",
+       {{"verdict", equilibria::verdict_label(e.eigen.verdict)},
+        {"max_real_part_over_omega_o", e.eigen.max_real_part},
+        {"worst_branch_over_omega_o", ev},
+        {"branches", e.eigen.branches},
+        {"damping_gain", damping_gain}}},
   };
 }
 
-ojson numerical_equilibrium_json(const numeric::NumericalEquilibrium& e, double omega_n,
-                                 double orbit_rate, double damping_gain) {
+ojson numerical_equilibrium_json(const numeric::NumericalEquilibrium& e, double omega_n, double orbit_rate,
+                                 double damping_gain) {
   ojson j;
   j["type"] = e.type ? ojson(equilibria::type_label(*e.type)) : ojson("none");
   j["variant"] = e.type ? equilibria::type_variant(*e.type) : "";
@@ -359,7 +374,8 @@ ojson spin_json(const Case& c, const SpinAnalysis& a) {
   }
   if (a.verified) {
     ojson extra = ojson::array();
-    for (const auto& e : a.numerical_only) extra.push_back(numerical_equilibrium_json(e, w, k.orbit_rate, a.damping_gain));
+    for (const auto& e : a.numerical_only)
+      extra.push_back(numerical_equilibrium_json(e, w, k.orbit_rate, a.damping_gain));
     s["numerical_only"] = std::move(extra);
     s["agree"] = a.agrees();
   }
@@ -388,21 +404,25 @@ ojson verification_failure_json(const VerificationFailure& f) {
   const double omega_n = f.omega_n;
   const numeric::SpinComparison& cmp = f.comparison;
   ojson j;
-  j["config"] = {{"coefficients", {{"tau_am", k.tau_am}, {"tau_sm", k.tau_sm},
-                                   {"inertia_normal", k.inertia_normal},
-                                   {"inertia_transverse", k.inertia_transverse},
-                                   {"orbit_rate", k.orbit_rate}}}};
+  j["config"] = {{"coefficients",
+                  {{"tau_am", k.tau_am},
+                   {"tau_sm", k.tau_sm},
+                   {"inertia_normal", k.inertia_normal},
+                   {"inertia_transverse", k.inertia_transverse},
+                   {"orbit_rate", k.orbit_rate}}}};
   j["spin_ratio"] = omega_n / k.orbit_rate;
   ojson closed_only = ojson::array();
   for (const auto& e : cmp.closed_only) {
-    closed_only.push_back(fmt::format("{}{}", equilibria::type_id(e.type), e.cos_beta_sign > 0 ? "+" : (e.cos_beta_sign < 0 ? "-" : "")));
+    closed_only.push_back(
+        fmt::format("{}{}", equilibria::type_id(e.type), e.cos_beta_sign > 0 ? "+" : (e.cos_beta_sign < 0 ? "-" : "")));
   }
   ojson numeric_only = ojson::array();
   for (const auto& e : cmp.numeric_only) numeric_only.push_back({e.n_L.x(), e.n_L.y(), e.n_L.z()});
   ojson verdicts = ojson::array();
   for (const auto& m : cmp.matched) {
     if (m.verdicts_agree || m.marginal) continue;
-    verdicts.push_back({{"id", equilibria::type_id(m.closed.type)}, {"cos_beta_sign", m.closed.cos_beta_sign},
+    verdicts.push_back({{"id", equilibria::type_id(m.closed.type)},
+                        {"cos_beta_sign", m.closed.cos_beta_sign},
                         {"closed_form", equilibria::verdict_label(m.closed.margins.verdict)},
                         {"hessian", equilibria::verdict_label(m.numeric.hessian.verdict)},
                         {"eigenvalues", equilibria::verdict_label(m.numeric.eigen.verdict)},
@@ -441,9 +461,14 @@ ojson equilibria_document(const Case& c, const SpinAnalysis& a) {
   j["case"] = case_json(c);
   j["derived"] = derived_json(c);
   j["method"] = method_json(a.method, a.verified, a.damping_gain);
-  j["units"] = {{"spin_ratio", "omega_no/omega_o"}, {"omega_n", "rad/s"}, {"beta", "rad"},
-                {"phi", "rad"}, {"n_L", "unit vector in LVLH (r, v, o)"}, {"margins", "N m"},
-                {"min_eigenvalue", "N m"}, {"damping_gain", "N m s/rad"}};
+  j["units"] = {{"spin_ratio", "omega_no/omega_o"},
+                {"omega_n", "rad/s"},
+                {"beta", "rad"},
+                {"phi", "rad"},
+                {"n_L", "unit vector in LVLH (r, v, o)"},
+                {"margins", "N m"},
+                {"min_eigenvalue", "N m"},
+                {"damping_gain", "N m s/rad"}};
   ojson s = spin_json(c, a);
   for (auto& [key, value] : s.items()) j[key] = value;
   return j;
@@ -455,13 +480,21 @@ void write_bifurcation_document(std::ostream& out, const Case& c, const Bifurcat
   j["case"] = case_json(c);
   j["derived"] = derived_json(c);
   j["method"] = method_json(r.method, r.verified, r.damping_gain);
-  j["units"] = {{"spin_ratio", "omega_no/omega_o"}, {"omega_n", "rad/s"}, {"beta", "rad"},
-                {"phi", "rad"}, {"n_L", "unit vector in LVLH (r, v, o)"}, {"margins", "N m"},
-                {"stiffness_K", "N m"}, {"min_eigenvalue", "N m"}, {"damping_gain", "N m s/rad"}};
+  j["units"] = {{"spin_ratio", "omega_no/omega_o"},
+                {"omega_n", "rad/s"},
+                {"beta", "rad"},
+                {"phi", "rad"},
+                {"n_L", "unit vector in LVLH (r, v, o)"},
+                {"margins", "N m"},
+                {"stiffness_K", "N m"},
+                {"min_eigenvalue", "N m"},
+                {"damping_gain", "N m s/rad"}};
   const std::vector<double>& grid = r.spin_ratios;
   const bool has_zero = std::find(grid.begin(), grid.end(), 0.0) != grid.end();
-  j["grid"] = {{"spin_ratio_min", r.spin_ratio_min}, {"spin_ratio_max", r.spin_ratio_max},
-               {"points_requested", r.points_requested}, {"points", grid.size()},
+  j["grid"] = {{"spin_ratio_min", r.spin_ratio_min},
+               {"spin_ratio_max", r.spin_ratio_max},
+               {"points_requested", r.points_requested},
+               {"points", grid.size()},
                {"contains_zero", has_zero}};
   if (r.closed_form) {
     const auto& range = r.closed_form->type_iii_range;

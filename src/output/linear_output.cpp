@@ -13,8 +13,12 @@ namespace sailcone::output {
 
 namespace {
 
-ojson vec3(const Eigen::Vector3d& v) { return ojson::array({v.x(), v.y(), v.z()}); }
-ojson cplx(std::complex<double> z) { return ojson::array({z.real(), z.imag()}); }
+ojson vec3(const Eigen::Vector3d& v) {
+  return ojson::array({v.x(), v.y(), v.z()});
+}
+ojson cplx(std::complex<double> z) {
+  return ojson::array({z.real(), z.imag()});
+}
 template <class T>
 ojson opt(const std::optional<T>& v) {
   return v ? ojson(*v) : ojson(nullptr);
@@ -67,7 +71,9 @@ ojson margins_json(const linear::Margins& m) {
     j["dc_gain_margin"] = opt(l.dc_gain_margin);
     loops.push_back(std::move(j));
   }
-  return {{"closed_loop_stable", m.closed_loop_stable}, {"loops", std::move(loops)}, {"mimo_disk_margin", disk_json(m.mimo)}};
+  return {{"closed_loop_stable", m.closed_loop_stable},
+          {"loops", std::move(loops)},
+          {"mimo_disk_margin", disk_json(m.mimo)}};
 }
 
 ojson model_json(const linear::StateSpace& s) {
@@ -87,7 +93,9 @@ ojson model_json(const linear::StateSpace& s) {
   return j;
 }
 
-std::string optional_number(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : std::string(); }
+std::string optional_number(const std::optional<double>& v) {
+  return v ? fmt::format("{}", *v) : std::string();
+}
 
 std::string csv_text(std::string s) {
   for (char& c : s) {
@@ -113,14 +121,17 @@ ojson linear_document(const config::SimulationSpec& spec, const LinearAnalysis& 
   j["case"] = case_json(spec.c);
   j["gain_convention"] = control::gain_convention;
   j["method"] = {
-      {"model", "reduced attitude dynamics (n on S^2, omega_BL, and omega_n with the spin control; Eqs. 1-10, 17, 19, "
-                "23, 65, 66, 70) linearized about each equilibrium by central differences in a gnomonic chart"},
+      {"model",
+       "reduced attitude dynamics (n on S^2, omega_BL, and omega_n with the spin control; Eqs. 1-10, 17, 19, "
+       "23, 65, 66, 70) linearized about each equilibrium by central differences in a gnomonic chart"},
       {"loop", "broken at the control-torque input: A = A_open - B K, commanded torque = -K x (negative feedback)"},
-      {"margins", "per input with the other loops closed (gain margin as a ratio, phase margin in deg, as Octave's "
-                  "margin); balanced disk margins per loop and for the MIMO loop (unstructured: a lower bound on the "
-                  "multiloop margin)"},
-      {"periodic", "sun off the normal: each periodic response's monodromy matrix (chart at orbit angle 0, rates in "
-                   "omega_o) and its Floquet exponents log(mu)/T (imaginary part modulo 2 pi / T)"}};
+      {"margins",
+       "per input with the other loops closed (gain margin as a ratio, phase margin in deg, as Octave's "
+       "margin); balanced disk margins per loop and for the MIMO loop (unstructured: a lower bound on the "
+       "multiloop margin)"},
+      {"periodic",
+       "sun off the normal: each periodic response's monodromy matrix (chart at orbit angle 0, rates in "
+       "omega_o) and its Floquet exponents log(mu)/T (imaginary part modulo 2 pi / T)"}};
   j["autonomous"] = a.autonomous;
   j["orbit_rate"] = a.orbit_rate;
   j["omega_n"] = a.omega_n;
@@ -139,8 +150,8 @@ ojson linear_document(const config::SimulationSpec& spec, const LinearAnalysis& 
                 {"period", "s"},
                 {"beta, phi", "rad"}};
   j["primary"] = a.primary ? ojson(a.equilibria[*a.primary].id + (a.equilibria[*a.primary].branch.empty()
-                                                                       ? std::string()
-                                                                       : " (" + a.equilibria[*a.primary].branch + ")"))
+                                                                      ? std::string()
+                                                                      : " (" + a.equilibria[*a.primary].branch + ")"))
                            : ojson(nullptr);
   ojson eqs = ojson::array();
   for (const LinearEquilibrium& e : a.equilibria) {
@@ -169,8 +180,9 @@ ojson linear_document(const config::SimulationSpec& spec, const LinearAnalysis& 
     x["verdict"] = equilibria::verdict_label(r.orbit.verdict);
     x["stable"] = r.orbit.verdict == equilibria::Verdict::stable;
     x["monodromy"] = matrix_json(r.orbit.monodromy);
-    x["monodromy_chart"] = "gnomonic chart of n at orbit angle 0 (2 coordinates), omega_BL's tangent coordinates / "
-                           "omega_o, and omega_n / omega_o with the spin control";
+    x["monodromy_chart"] =
+        "gnomonic chart of n at orbit angle 0 (2 coordinates), omega_BL's tangent coordinates / "
+        "omega_o, and omega_n / omega_o with the spin control";
     x["trivial"] = r.orbit.trivial;
     x["modes"] = modes_json(r.modes);
     rs.push_back(std::move(x));
@@ -178,8 +190,8 @@ ojson linear_document(const config::SimulationSpec& spec, const LinearAnalysis& 
   j["periodic_responses"] = std::move(rs);
   ojson lost = ojson::array();
   for (const LostResponse& l : a.lost) {
-    lost.push_back({{"continues", l.continues}, {"n_L", vec3(l.n_L)}, {"lost_at_perturbation", l.lost_at},
-                    {"reason", l.reason}});
+    lost.push_back(
+        {{"continues", l.continues}, {"n_L", vec3(l.n_L)}, {"lost_at_perturbation", l.lost_at}, {"reason", l.reason}});
   }
   j["lost"] = std::move(lost);
   return j;
@@ -233,13 +245,13 @@ std::string linear_text(const LinearAnalysis& a) {
           s << fmt::format("  loop {}: no control law feeds it\n", l.input);
           continue;
         }
-        s << fmt::format("  loop {}: gain margin {}, phase margin {:.2f} deg{}, disk margin {:.4f}{}\n", l.input,
-                         l.gain_margin ? fmt::format("{:.4g} ({:+.2f} dB)", *l.gain_margin, 20.0 * std::log10(*l.gain_margin))
-                                       : std::string("infinite"),
-                         l.phase_margin_deg, l.phase_margin_frequency ? "" : " (|L| never crosses 1)", l.disk.alpha,
-                         l.dc_gain_margin ? fmt::format("; at DC a real eigenvalue crosses 0 at loop gain {:.4g}",
-                                                        *l.dc_gain_margin)
-                                          : std::string());
+        s << fmt::format(
+            "  loop {}: gain margin {}, phase margin {:.2f} deg{}, disk margin {:.4f}{}\n", l.input,
+            l.gain_margin ? fmt::format("{:.4g} ({:+.2f} dB)", *l.gain_margin, 20.0 * std::log10(*l.gain_margin))
+                          : std::string("infinite"),
+            l.phase_margin_deg, l.phase_margin_frequency ? "" : " (|L| never crosses 1)", l.disk.alpha,
+            l.dc_gain_margin ? fmt::format("; at DC a real eigenvalue crosses 0 at loop gain {:.4g}", *l.dc_gain_margin)
+                             : std::string());
       }
       const linear::DiskMargin& d = e.margins->mimo;
       s << fmt::format("  MIMO disk margin {:.4f}: gains {:.4g} to {}, phase +-{:.2f} deg at once in every loop\n",
@@ -247,8 +259,9 @@ std::string linear_text(const LinearAnalysis& a) {
     }
   }
   for (const LinearResponse& r : a.responses) {
-    s << fmt::format("\nresponse {}{}: {}, period {:.6g} s\n", r.index, r.continues ? " (continues " + *r.continues + ")" : "",
-                     equilibria::verdict_label(r.orbit.verdict), r.orbit.period);
+    s << fmt::format("\nresponse {}{}: {}, period {:.6g} s\n", r.index,
+                     r.continues ? " (continues " + *r.continues + ")" : "", equilibria::verdict_label(r.orbit.verdict),
+                     r.orbit.period);
     for (const linear::Mode& m : r.modes) {
       s << fmt::format("  mu = {:.6f} {:+.6f}i  |mu| = {:.6f}  exponent {:.5e} {:+.5e}i 1/s  zeta {:.4f}\n",
                        m.multiplier->real(), m.multiplier->imag(), std::abs(*m.multiplier), m.eigenvalue.real(),
@@ -269,16 +282,19 @@ ojson root_locus_document(const config::SimulationSpec& spec, const RootLocusAna
   j["target"] = a.target;
   j["omega_n"] = a.omega_n;
   j["orbit_rate"] = a.orbit_rate;
-  j["units"] = {{"gain", std::string(linear::gain_unit(l.gain))}, {"eigenvalues", "1/s"}, {"frequency", "rad/s"},
+  j["units"] = {{"gain", std::string(linear::gain_unit(l.gain))},
+                {"eigenvalues", "1/s"},
+                {"frequency", "rad/s"},
                 {"spectral_abscissa", "1/s"}};
   ojson cross = ojson::array();
   for (const linear::Crossing& c : l.crossings) {
-    cross.push_back({{"gain", c.gain},
-                     {"frequency", c.frequency},
-                     {"kind", c.kind},
-                     {"unstable_below", c.unstable_below},
-                     {"unstable_above", c.unstable_above},
-                     {"direction", c.stabilizing() ? "stabilizing as the gain grows" : "destabilizing as the gain grows"}});
+    cross.push_back(
+        {{"gain", c.gain},
+         {"frequency", c.frequency},
+         {"kind", c.kind},
+         {"unstable_below", c.unstable_below},
+         {"unstable_above", c.unstable_above},
+         {"direction", c.stabilizing() ? "stabilizing as the gain grows" : "destabilizing as the gain grows"}});
   }
   j["crossings"] = std::move(cross);
   j["end_reason"] = l.end_reason.empty() ? ojson(nullptr) : ojson(l.end_reason);
@@ -309,13 +325,14 @@ void write_root_locus_csv(std::ostream& out, const RootLocusAnalysis& a) {
 std::string root_locus_text(const RootLocusAnalysis& a) {
   std::ostringstream s;
   const linear::RootLocus& l = a.locus;
-  s << fmt::format("root locus of {} in {} [{}]: {} gains", a.target, linear::gain_key(l.gain), linear::gain_unit(l.gain),
-                   l.points.size());
+  s << fmt::format("root locus of {} in {} [{}]: {} gains", a.target, linear::gain_key(l.gain),
+                   linear::gain_unit(l.gain), l.points.size());
   if (!l.points.empty()) s << fmt::format(" from {:.6g} to {:.6g}", l.points.front().gain, l.points.back().gain);
   s << "\n";
   if (l.crossings.empty()) s << "no crossing of the imaginary axis in the range\n";
   for (const linear::Crossing& c : l.crossings) {
-    s << fmt::format("crossing at {} = {:.10g} {}: {}{}, {}\n", linear::gain_key(l.gain), c.gain, linear::gain_unit(l.gain),
+    s << fmt::format("crossing at {} = {:.10g} {}: {}{}, {}\n", linear::gain_key(l.gain), c.gain,
+                     linear::gain_unit(l.gain),
                      c.kind == "hopf" ? "a complex pair (Hopf)" : "a real eigenvalue through 0",
                      c.kind == "hopf" ? fmt::format(" at {:.6g} rad/s", c.frequency) : std::string(),
                      c.stabilizing() ? "stabilizing as the gain grows" : "destabilizing as the gain grows");

@@ -8,10 +8,10 @@
 #include <fmt/format.h>
 
 #include "sailcone/internal/atomic_file.hpp"
-#include "sailcone/output/io_error.hpp"
-#include "sailcone/output/json_output.hpp"
 #include "sailcone/internal/sha256.hpp"
 #include "sailcone/internal/utf8.hpp"
+#include "sailcone/output/io_error.hpp"
+#include "sailcone/output/json_output.hpp"
 
 namespace sailcone::output {
 
@@ -51,14 +51,16 @@ void begin_output_set(const fs::path& dir, bool replacing) {
   fs::remove(dir / previous_name, ec);
   if (replacing && fs::exists(dir / manifest_name, ec)) {
     fs::rename(dir / manifest_name, dir / previous_name, ec);
-    if (ec) throw io_error(fmt::format("cannot set the old '{}' aside: {}", (dir / manifest_name).string(), ec.message()));
+    if (ec)
+      throw io_error(fmt::format("cannot set the old '{}' aside: {}", (dir / manifest_name).string(), ec.message()));
     return;
   }
   fs::remove(dir / manifest_name, ec);
   if (ec) throw io_error(fmt::format("cannot remove the old '{}': {}", (dir / manifest_name).string(), ec.message()));
 }
 
-void write_manifest(const fs::path& dir, const std::vector<std::string>& files, const std::vector<std::string>& command) {
+void write_manifest(const fs::path& dir, const std::vector<std::string>& files,
+                    const std::vector<std::string>& command) {
   std::error_code ec;
   if (fs::exists(dir / previous_name, ec)) {
     std::ifstream in(dir / previous_name);
@@ -71,7 +73,8 @@ void write_manifest(const fs::path& dir, const std::vector<std::string>& files, 
         const fs::path rel(name);
         if (!inside(rel) || std::find(files.begin(), files.end(), name) != files.end()) continue;
         fs::remove(dir / rel, ec);
-        if (ec) throw io_error(fmt::format("cannot remove the previous run's '{}': {}", (dir / rel).string(), ec.message()));
+        if (ec)
+          throw io_error(fmt::format("cannot remove the previous run's '{}': {}", (dir / rel).string(), ec.message()));
         // A folder of the previous set goes when it is left empty.
         for (fs::path d = rel.parent_path(); !d.empty(); d = d.parent_path()) {
           if (!fs::remove(dir / d, ec)) break;

@@ -66,8 +66,8 @@ matvar_t* names(const char* name, const std::vector<linear::Signal>& s, bool uni
 }
 
 /// The fields of one model, each made by `make(field name)`.
-const std::vector<const char*> model_fields{"id", "A", "B", "C", "D", "A_open", "K", "state_names", "state_units",
-                                            "input_names", "output_names"};
+const std::vector<const char*> model_fields{"id", "A",           "B",           "C",           "D",           "A_open",
+                                            "K",  "state_names", "state_units", "input_names", "output_names"};
 
 matvar_t* model_field(const char* field, const std::string& id, const linear::StateSpace& s, const char* name) {
   const std::string f = field;
@@ -84,7 +84,9 @@ matvar_t* model_field(const char* field, const std::string& id, const linear::St
   return names(name, s.outputs, false);
 }
 
-std::string full_id(const LinearEquilibrium& e) { return e.branch.empty() ? e.id : e.id + " (" + e.branch + ")"; }
+std::string full_id(const LinearEquilibrium& e) {
+  return e.branch.empty() ? e.id : e.id + " (" + e.branch + ")";
+}
 
 void write(mat_t* mat, matvar_t* v, const std::filesystem::path& target) {
   const Var owner(v);
@@ -115,8 +117,10 @@ void write_linear_mat(const std::filesystem::path& target, const LinearAnalysis&
     matvar_t* s = checked(Mat_VarCreateStruct2("models", 2, dims, fields.data()), "models");
     for (std::size_t i = 0; i < a.equilibria.size(); ++i) {
       const LinearEquilibrium& e = a.equilibria[i];
-      for (const char* f : model_fields) Mat_VarSetStructFieldByName(s, f, i, model_field(f, full_id(e), e.model, nullptr));
-      Mat_VarSetStructFieldByName(s, "stable", i, scalar(nullptr, e.verdict == equilibria::Verdict::stable ? 1.0 : 0.0));
+      for (const char* f : model_fields)
+        Mat_VarSetStructFieldByName(s, f, i, model_field(f, full_id(e), e.model, nullptr));
+      Mat_VarSetStructFieldByName(s, "stable", i,
+                                  scalar(nullptr, e.verdict == equilibria::Verdict::stable ? 1.0 : 0.0));
     }
     write(mat.get(), s, target);
   }
@@ -129,7 +133,8 @@ void write_linear_mat(const std::filesystem::path& target, const LinearAnalysis&
       Mat_VarSetStructFieldByName(s, "monodromy", i, matrix(nullptr, r.orbit.monodromy));
       Mat_VarSetStructFieldByName(s, "multipliers", i, complex_column(nullptr, r.orbit.multipliers));
       Mat_VarSetStructFieldByName(s, "period", i, scalar(nullptr, r.orbit.period));
-      Mat_VarSetStructFieldByName(s, "stable", i, scalar(nullptr, r.orbit.verdict == equilibria::Verdict::stable ? 1.0 : 0.0));
+      Mat_VarSetStructFieldByName(s, "stable", i,
+                                  scalar(nullptr, r.orbit.verdict == equilibria::Verdict::stable ? 1.0 : 0.0));
     }
     write(mat.get(), s, target);
   }

@@ -9,10 +9,14 @@ namespace sailcone::output {
 
 std::string_view min_damping_status_token(MinDampingStatus s) {
   switch (s) {
-    case MinDampingStatus::located: return "located";
-    case MinDampingStatus::stable_over_range: return "stable_over_range";
-    case MinDampingStatus::unstable_at_top: return "unstable_at_top";
-    case MinDampingStatus::branch_ended: return "branch_ended";
+    case MinDampingStatus::located:
+      return "located";
+    case MinDampingStatus::stable_over_range:
+      return "stable_over_range";
+    case MinDampingStatus::unstable_at_top:
+      return "unstable_at_top";
+    case MinDampingStatus::branch_ended:
+      return "branch_ended";
   }
   return "?";
 }
@@ -25,8 +29,9 @@ ojson min_damping_document(const config::SimulationSpec& spec, const MinDampingR
   j["autonomous"] = r.autonomous;
   j["method"] = {
       {"target", "the response continuing the unperturbed equilibrium nearest simulation.controls.target"},
-      {"search", "pseudo-arclength continuation in simulation.controls.damping_gain from damping_gain_to down; the "
-                 "first bifurcation is where the target stops being stable, located by bisection to 1/1024 of the step, then by linear interpolation of |mu| - 1"},
+      {"search",
+       "pseudo-arclength continuation in simulation.controls.damping_gain from damping_gain_to down; the "
+       "first bifurcation is where the target stops being stable, located by bisection to 1/1024 of the step, then by linear interpolation of |mu| - 1"},
       {"boundary", "rotations in order, each started from the previous one's target at damping_gain_to"}};
   ojson pts = ojson::array();
   for (const MinDampingPoint& p : r.points) {
@@ -57,15 +62,20 @@ void write_min_damping_csv(std::ostream& out, const MinDampingResult& r) {
 }
 
 std::string min_damping_text(const MinDampingResult& r) {
-  std::string s = fmt::format("minimum damping gain keeping the target stable, k_d searched in [{:.4g}, {:.4g}] N m s/rad{}\n",
-                              r.gain_from, r.gain_to, r.autonomous ? " (sun on the normal: equilibria)" : "");
+  std::string s =
+      fmt::format("minimum damping gain keeping the target stable, k_d searched in [{:.4g}, {:.4g}] N m s/rad{}\n",
+                  r.gain_from, r.gain_to, r.autonomous ? " (sun on the normal: equilibria)" : "");
   s += "  rotation[deg]  k_d,min[N m s/rad]  lost by          status\n";
   for (const MinDampingPoint& p : r.points) {
     std::string k;
-    if (p.damping_gain_min) k = fmt::format("{:.6g}", *p.damping_gain_min);
-    else if (p.status == MinDampingStatus::stable_over_range) k = fmt::format("<= {:.4g}", r.gain_from);
-    else if (p.status == MinDampingStatus::unstable_at_top) k = fmt::format("> {:.4g}", r.gain_to);
-    else k = "-";
+    if (p.damping_gain_min)
+      k = fmt::format("{:.6g}", *p.damping_gain_min);
+    else if (p.status == MinDampingStatus::stable_over_range)
+      k = fmt::format("<= {:.4g}", r.gain_from);
+    else if (p.status == MinDampingStatus::unstable_at_top)
+      k = fmt::format("> {:.4g}", r.gain_to);
+    else
+      k = "-";
     s += fmt::format("  {:>13.4g}  {:<18}  {:<15}  {}\n", p.misalign_rotation * constants::deg_per_rad, k,
                      p.loss.empty() ? "-" : p.loss, min_damping_status_text(p.status));
   }

@@ -12,8 +12,9 @@ namespace sailcone::output {
 
 namespace {
 
-
-ojson vec3_json(const Eigen::Vector3d& v) { return ojson::array({v.x(), v.y(), v.z()}); }
+ojson vec3_json(const Eigen::Vector3d& v) {
+  return ojson::array({v.x(), v.y(), v.z()});
+}
 
 ojson response_json(const PeriodicResponse& r) {
   ojson j;
@@ -46,7 +47,10 @@ ojson response_json(const PeriodicResponse& r) {
     n.push_back(vec3_json(s.n_L));
     err.push_back(s.pointing_error * constants::deg_per_rad);
   }
-  j["samples"] = {{"t", std::move(t)}, {"beta", std::move(beta)}, {"phi", std::move(phi)}, {"n_L", std::move(n)},
+  j["samples"] = {{"t", std::move(t)},
+                  {"beta", std::move(beta)},
+                  {"phi", std::move(phi)},
+                  {"n_L", std::move(n)},
                   {"pointing_error_deg", std::move(err)}};
   return j;
 }
@@ -60,13 +64,15 @@ ojson periodic_document(const config::SimulationSpec& spec, const PeriodicAnalys
   j["gain_convention"] = control::gain_convention;
   const periodic::PeriodicOptions& o = options.solver;
   j["method"] = {
-      {"model", "reduced attitude dynamics (n on S^2, omega_BL, omega_n; Eqs. 1-10, 17, 19, 23, 65, 66, 70) with the "
-                "sun fixed in inertial space: T-periodic in L"},
+      {"model",
+       "reduced attitude dynamics (n on S^2, omega_BL, omega_n; Eqs. 1-10, 17, 19, 23, 65, 66, 70) with the "
+       "sun fixed in inertial space: T-periodic in L"},
       {"solver", fmt::format("multiple shooting, {} segments per period, Newton on gnomonic charts of the sphere; "
                              "monodromy from the variational equations",
                              o.segments)},
-      {"starts", "each equilibrium of the unperturbed case continued in the perturbation size lambda 0 -> 1, and "
-                 "the end state of the config's simulation"},
+      {"starts",
+       "each equilibrium of the unperturbed case continued in the perturbation size lambda 0 -> 1, and "
+       "the end state of the config's simulation"},
       {"newton_tolerance", o.tolerance},
       {"integrator_relative_tolerance", o.relative_tolerance},
       {"integrator_absolute_tolerance", o.absolute_tolerance},
@@ -81,22 +87,29 @@ ojson periodic_document(const config::SimulationSpec& spec, const PeriodicAnalys
               "repeated); "
             : "",
         spec.plant.orbit.eccentric()
-                    ? fmt::format("eccentric (e = {}): L turns at the true anomaly's rate, drag along the actual velocity "
-                                  "scaled by rho(r) v^2, gravity gradient by (a/r)^3; the period is the anomalistic one; ",
-                                  spec.plant.orbit.eccentricity)
-                    : std::string(),
+            ? fmt::format("eccentric (e = {}): L turns at the true anomaly's rate, drag along the actual velocity "
+                          "scaled by rho(r) v^2, gravity gradient by (a/r)^3; the period is the anomalistic one; ",
+                          spec.plant.orbit.eccentricity)
+            : std::string(),
         spec.plant.orbit.shadow ? "the solar torque off in the Earth's cylindrical shadow" : "no shadow");
   }
   j["orbit_period"] = a.period;
   j["autonomous"] = a.autonomous;
-  j["units"] = {{"period", "s"}, {"samples.t", "s"}, {"samples.beta", "rad"}, {"samples.phi", "rad"},
-                {"samples.n_L", "unit vector in L (r, v, o)"}, {"pointing_error_*_deg", "deg"}};
+  j["units"] = {{"period", "s"},
+                {"samples.t", "s"},
+                {"samples.beta", "rad"},
+                {"samples.phi", "rad"},
+                {"samples.n_L", "unit vector in L (r, v, o)"},
+                {"pointing_error_*_deg", "deg"}};
   ojson list = ojson::array();
   for (const PeriodicResponse& r : a.responses) list.push_back(response_json(r));
   j["periodic_orbits"] = std::move(list);
   ojson lost = ojson::array();
   for (const LostResponse& l : a.lost) {
-    lost.push_back({{"continues", l.continues}, {"n_L", vec3_json(l.n_L)}, {"lost_at_perturbation", l.lost_at}, {"reason", l.reason}});
+    lost.push_back({{"continues", l.continues},
+                    {"n_L", vec3_json(l.n_L)},
+                    {"lost_at_perturbation", l.lost_at},
+                    {"reason", l.reason}});
   }
   j["lost"] = std::move(lost);
   return j;
@@ -113,15 +126,16 @@ void write_periodic_csv(std::ostream& out, const PeriodicAnalysis& a) {
 }
 
 std::string periodic_text(const PeriodicAnalysis& a) {
-  std::string s = fmt::format("periodic responses (period T = {:.1f} s{}): {} found, {} lost\n", a.period,
-                              a.autonomous ? "; sun on the normal: they are equilibria" : "", a.responses.size(),
-                              a.lost.size());
+  std::string s =
+      fmt::format("periodic responses (period T = {:.1f} s{}): {} found, {} lost\n", a.period,
+                  a.autonomous ? "; sun on the normal: they are equilibria" : "", a.responses.size(), a.lost.size());
   s += "  #  continues          mean[deg]  max[deg]   p-p[deg]  max|mu|      verdict\n";
   for (std::size_t i = 0; i < a.responses.size(); ++i) {
     const PeriodicResponse& r = a.responses[i];
     s += fmt::format("  {:<2} {:<18} {:>9.4f} {:>9.4f} {:>10.4f}  {:<11.4g}  {}{}\n", i,
-                     r.continues ? r.continues->substr(0, 18) : std::string("-"), r.pointing_error_mean * constants::deg_per_rad,
-                     r.pointing_error_max * constants::deg_per_rad, r.pointing_error_peak_to_peak * constants::deg_per_rad, r.orbit.max_multiplier_modulus,
+                     r.continues ? r.continues->substr(0, 18) : std::string("-"),
+                     r.pointing_error_mean * constants::deg_per_rad, r.pointing_error_max * constants::deg_per_rad,
+                     r.pointing_error_peak_to_peak * constants::deg_per_rad, r.orbit.max_multiplier_modulus,
                      equilibria::verdict_label(r.orbit.verdict),
                      std::find(r.found_from.begin(), r.found_from.end(), "simulation end state") != r.found_from.end()
                          ? "  (the simulation settles here)"

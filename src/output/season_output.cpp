@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "sailcone/constants.hpp"
 #include "sailcone/astro/calendar.hpp"
+#include "sailcone/constants.hpp"
 
 namespace sailcone::output {
 
@@ -15,7 +15,9 @@ namespace {
 
 constexpr double deg = constants::deg_per_rad;
 
-ojson or_null(bool have, double v) { return have ? ojson(v) : ojson(nullptr); }
+ojson or_null(bool have, double v) {
+  return have ? ojson(v) : ojson(nullptr);
+}
 
 ojson record_json(const season::SeasonRecord& r) {
   ojson j;
@@ -51,8 +53,12 @@ ojson record_json(const season::SeasonRecord& r) {
     } else {
       ojson w = ojson::object();
       for (const auto& [name, v] : ro.worst_point) w[name] = v;
-      j["robust"] = {{"found", ro.found}, {"confirmed", ro.confirmed}, {"gain", ro.gain}, {"held", ro.held},
-                     {"worst_pointing_error_deg", ro.worst_pointing_error * deg}, {"worst_case", w}};
+      j["robust"] = {{"found", ro.found},
+                     {"confirmed", ro.confirmed},
+                     {"gain", ro.gain},
+                     {"held", ro.held},
+                     {"worst_pointing_error_deg", ro.worst_pointing_error * deg},
+                     {"worst_case", w}};
     }
   }
   return j;
@@ -61,37 +67,42 @@ ojson record_json(const season::SeasonRecord& r) {
 ojson intervals_json(const season::SeasonAnalysis& a, const std::vector<season::SeasonInterval>& v) {
   ojson out = ojson::array();
   for (const season::SeasonInterval& i : v) {
-    out.push_back({{"from", a.records[i.first].date}, {"to", a.records[i.last].date},
-                   {"dates", i.last - i.first + 1}});
+    out.push_back({{"from", a.records[i.first].date}, {"to", a.records[i.last].date}, {"dates", i.last - i.first + 1}});
   }
   return out;
 }
 
 }  // namespace
 
-ojson season_document(const config::SimulationSpec& spec, const season::SeasonAnalysis& a, const season::SeasonOptions& options) {
+ojson season_document(const config::SimulationSpec& spec, const season::SeasonAnalysis& a,
+                      const season::SeasonOptions& options) {
   ojson j = document_header("sailcone.season");
   j["case"] = case_json(spec.c);
-  j["method"] = {
-      {"geometry", "low-precision solar ephemeris (Astronomical Almanac); J2 drift of the node and perigee from "
-                   "orbit.epoch; cylindrical Earth shadow"},
-      {"response", "the orbit-periodic response (multiple shooting on the reduced dynamics, Floquet multipliers) "
-                   "continued from date to date by Newton from the previous date's nodes (date step halved to 1/32 "
-                   "when it fails); a lost response is re-acquired by propagating the attitude " +
-                       std::to_string(options.settle_orbits) + " orbits and shooting from there"},
-      {"raise_rate", "Gauss' equation for da/dt with the flat-plate solar force (off in shadow) and drag, averaged "
-                     "over the response's period"},
-      {"frozen_within_a_date", "the sun and the node over one period"},
-      {"solar_pressure", "the 1 AU value on every date"},
-      {"step_days", options.step_days},
-      {"newton_tolerance", options.solver.tolerance},
-      {"marginal_tolerance", options.solver.marginal_tolerance}};
+  j["method"] = {{"geometry",
+                  "low-precision solar ephemeris (Astronomical Almanac); J2 drift of the node and perigee from "
+                  "orbit.epoch; cylindrical Earth shadow"},
+                 {"response",
+                  "the orbit-periodic response (multiple shooting on the reduced dynamics, Floquet multipliers) "
+                  "continued from date to date by Newton from the previous date's nodes (date step halved to 1/32 "
+                  "when it fails); a lost response is re-acquired by propagating the attitude " +
+                      std::to_string(options.settle_orbits) + " orbits and shooting from there"},
+                 {"raise_rate",
+                  "Gauss' equation for da/dt with the flat-plate solar force (off in shadow) and drag, averaged "
+                  "over the response's period"},
+                 {"frozen_within_a_date", "the sun and the node over one period"},
+                 {"solar_pressure", "the 1 AU value on every date"},
+                 {"step_days", options.step_days},
+                 {"newton_tolerance", options.solver.tolerance},
+                 {"marginal_tolerance", options.solver.marginal_tolerance}};
   j["start"] = a.start;
   j["reference_n_L"] = ojson::array({a.reference_L.x(), a.reference_L.y(), a.reference_L.z()});
   j["reference_source"] = a.reference_source;
   j["orbit_period"] = a.period;
-  j["units"] = {{"*_deg", "deg"}, {"raise_rate_km_per_day", "km/day"}, {"orbit_period", "s"},
-                {"julian_date", "d (UTC)"}, {"eclipse_fraction", "of the anomalistic period"}};
+  j["units"] = {{"*_deg", "deg"},
+                {"raise_rate_km_per_day", "km/day"},
+                {"orbit_period", "s"},
+                {"julian_date", "d (UTC)"},
+                {"eclipse_fraction", "of the anomalistic period"}};
   ojson recs = ojson::array();
   for (const season::SeasonRecord& r : a.records) recs.push_back(record_json(r));
   j["records"] = std::move(recs);
@@ -136,8 +147,8 @@ void write_season_csv(std::ostream& out, const season::SeasonAnalysis& a) {
   for (const season::SeasonRecord& r : a.records) {
     auto cell = [](double v) { return std::isfinite(v) ? fmt::format("{}", v * deg) : std::string(); };
     out << fmt::format("{},{},{},{},{},{},{},{},{},{}", r.date, r.jd, r.sun_angle_to_orbit_normal * deg, r.beta * deg,
-                       r.sun_azimuth * deg, r.raan * deg, r.eclipse_fraction, cell(r.eclipse_entry), cell(r.eclipse_exit),
-                       r.found ? "true" : "false");
+                       r.sun_azimuth * deg, r.raan * deg, r.eclipse_fraction, cell(r.eclipse_entry),
+                       cell(r.eclipse_exit), r.found ? "true" : "false");
     if (r.found) {
       out << fmt::format(",{},{},{},{},{},{},{}", r.pointing_error_mean * deg, r.pointing_error_max * deg,
                          r.pointing_error_peak_to_peak * deg, r.cone_mean * deg, r.stable ? "true" : "false",
@@ -169,9 +180,8 @@ std::string season_text(const season::SeasonAnalysis& a) {
     found += r.found ? 1 : 0;
     stable += r.found && r.stable ? 1 : 0;
   }
-  std::string s = fmt::format("season: {} dates from {} to {}; response found on {}, stable on {}\n",
-                              a.records.size(), a.records.front().date.substr(0, 10), a.records.back().date.substr(0, 10),
-                              found, stable);
+  std::string s = fmt::format("season: {} dates from {} to {}; response found on {}, stable on {}\n", a.records.size(),
+                              a.records.front().date.substr(0, 10), a.records.back().date.substr(0, 10), found, stable);
   s += fmt::format("  start: {}\n", a.start);
   s += "  date        sun-normal[deg]  eclipse  mean[deg]  p-p[deg]  verdict    raise[km/day]\n";
   // Every date would drown the terminal: the first, the last, every event's and about 12 between.

@@ -1,8 +1,8 @@
 #include "sailcone/output/trade_output.hpp"
 
 #include <cmath>
-#include <iterator>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -13,9 +13,9 @@
 #include "sailcone/constants.hpp"
 
 #include "sailcone/internal/parallel_for.hpp"
+#include "sailcone/internal/record_seal.hpp"
 #include "sailcone/output/io_error.hpp"
 #include "sailcone/output/json_output.hpp"
-#include "sailcone/internal/record_seal.hpp"
 
 namespace sailcone::output {
 
@@ -114,8 +114,10 @@ class RecordWriter {
   }
   RecordWriter& num(double v) {
     // Shortest round-trip text; JSON has no inf or NaN.
-    if (std::isfinite(v)) fmt::format_to(std::back_inserter(out_), "{}", v == 0.0 ? 0.0 : v);
-    else out_.append(std::string_view("null"));
+    if (std::isfinite(v))
+      fmt::format_to(std::back_inserter(out_), "{}", v == 0.0 ? 0.0 : v);
+    else
+      out_.append(std::string_view("null"));
     return done();
   }
   RecordWriter& integer(std::size_t v) {
@@ -203,8 +205,10 @@ std::string trade_record(const trade::DesignPointResult& r) {
   w.key("altitude").num(d.orbit.altitude).key("cm_offset").num(c.cm_offset).key("sail_area").num(c.sail_area);
   w.key("sail_mass").num(c.sail_mass).key("bus_mass").num(c.bus_mass).key("drag_coefficient").num(c.drag_coefficient);
   w.key("specular_fraction").num(c.specular_fraction).key("atmosphere");
-  if (d.environment.atmosphere && !d.environment.density_explicit) w.str(atmosphere::atmosphere_label(d.environment.atmosphere->model));
-  else w.null();
+  if (d.environment.atmosphere && !d.environment.density_explicit)
+    w.str(atmosphere::atmosphere_label(d.environment.atmosphere->model));
+  else
+    w.null();
   w.key("density").num(d.environment.density);
   if (d.environment.atmosphere && d.environment.atmosphere->nrlmsise && !d.environment.density_explicit) {
     const atmosphere::SolarActivity& a = d.environment.atmosphere->nrlmsise->activity;
@@ -215,17 +219,25 @@ std::string trade_record(const trade::DesignPointResult& r) {
   if (r.point.mission) {
     const astro::Orbit& o = d.orbit;
     w.key("eccentricity").num(o.eccentricity).key("inclination");
-    if (o.placement) w.num(o.placement->inclination);
-    else w.null();
+    if (o.placement)
+      w.num(o.placement->inclination);
+    else
+      w.null();
     w.key("ltan_hours");
-    if (o.placement && o.placement->ltan_hours) w.num(*o.placement->ltan_hours);
-    else w.null();
+    if (o.placement && o.placement->ltan_hours)
+      w.num(*o.placement->ltan_hours);
+    else
+      w.null();
     w.key("raan");
-    if (r.point.raan) w.num(*r.point.raan);
-    else w.null();
+    if (r.point.raan)
+      w.num(*r.point.raan);
+    else
+      w.null();
     w.key("epoch");
-    if (o.placement) w.str(o.placement->epoch);
-    else w.null();
+    if (o.placement)
+      w.str(o.placement->epoch);
+    else
+      w.null();
   }
   w.close();
   const model::Coefficients& k = r.coefficients;
@@ -235,7 +247,13 @@ std::string trade_record(const trade::DesignPointResult& r) {
   w.key("orbit_rate").num(k.orbit_rate).close();
   const double s = k.torque_scale();
   w.key("torque_ratios").open();
-  w.key("tau_am").num(k.tau_am / s).key("tau_sm").num(k.tau_sm / s).key("three_tau_gm").num(3.0 * k.tau_gm() / s).close();
+  w.key("tau_am")
+      .num(k.tau_am / s)
+      .key("tau_sm")
+      .num(k.tau_sm / s)
+      .key("three_tau_gm")
+      .num(3.0 * k.tau_gm() / s)
+      .close();
   w.key("method").str(r.method);
   w.key("equilibria").array_open();
   for (std::size_t i = 0; i < r.equilibria.size(); ++i) {
@@ -306,8 +324,10 @@ std::string trade_record(const trade::DesignPointResult& r) {
       w.key("error").str(so.error);
     } else {
       w.key("worst_date");
-      if (so.worst_date.empty()) w.null();
-      else w.str(so.worst_date);
+      if (so.worst_date.empty())
+        w.null();
+      else
+        w.str(so.worst_date);
       w.key("sun_angle_to_orbit_normal_deg").num(so.sun_angle_to_orbit_normal * deg);
       w.key("eclipse_fraction").num(so.eclipse_fraction).key("potential_gain").num(so.potential_gain);
       w.key("found").boolean(so.found);
@@ -358,7 +378,8 @@ trade::PointDigest digest_of_line(const std::string& line) {
   return d;
 }
 
-std::vector<trade::PointDigest> digests_from_file(const std::filesystem::path& records, std::size_t count, unsigned threads) {
+std::vector<trade::PointDigest> digests_from_file(const std::filesystem::path& records, std::size_t count,
+                                                  unsigned threads) {
   std::ifstream in(records, std::ios::binary);
   if (!in) throw io_error(fmt::format("cannot read '{}'", records.string()));
   std::vector<trade::PointDigest> out(count);
@@ -372,7 +393,8 @@ std::vector<trade::PointDigest> digests_from_file(const std::filesystem::path& r
   std::size_t done = 0;
   while (done < count) {
     lines.clear();
-    while (lines.size() < batch && done + lines.size() < count && std::getline(in, line)) lines.push_back(std::move(line));
+    while (lines.size() < batch && done + lines.size() < count && std::getline(in, line))
+      lines.push_back(std::move(line));
     if (lines.empty()) break;
     internal::parallel_for(lines.size(), t, [&](std::size_t i) { out[done + i] = digest_of_line(lines[i]); });
     done += lines.size();
@@ -393,7 +415,8 @@ ojson trade_summary_document(const config::TradeConfig& tc, const trade::TradeSu
     ojson aj{{"key", trade::axis_key(a.axis)}, {"unit", trade::axis_unit(a.axis)}, {"count", a.values.size()}};
     if (a.axis == trade::Axis::atmosphere) {
       ojson names = ojson::array();
-      for (const double m : a.values) names.push_back(atmosphere::atmosphere_label(static_cast<atmosphere::AtmosphereModel>(static_cast<int>(m))));
+      for (const double m : a.values)
+        names.push_back(atmosphere::atmosphere_label(static_cast<atmosphere::AtmosphereModel>(static_cast<int>(m))));
       aj["values"] = names;
     } else {
       aj["min"] = *std::min_element(a.values.begin(), a.values.end());
@@ -424,8 +447,9 @@ ojson trade_summary_document(const config::TradeConfig& tc, const trade::TradeSu
   if (s.worst_season) {
     const trade::SeasonRanking& w = *s.worst_season;
     ojson se;
-    se["ranking"] = "the raising rate of the target's response at the worst date of the season (largest sun angle "
-                    "to the orbit normal), among points where that response is stable";
+    se["ranking"] =
+        "the raising rate of the target's response at the worst date of the season (largest sun angle "
+        "to the orbit normal), among points where that response is stable";
     se["points_analysed"] = w.points_analysed;
     se["points_stable_at_worst_date"] = w.points_stable_at_worst_date;
     if (w.best_design) {
@@ -454,7 +478,8 @@ ojson trade_summary_document(const config::TradeConfig& tc, const trade::TradeSu
     t["points_with_target"] = tr.points_with_target;
     // least_k_min ranges over every point where the target has a k_min (raising or lowering);
     // least_k_min_raising over those where it raises the orbit.
-    for (const auto& [key, at] : {std::pair{"least_k_min", &tr.least_k_min}, std::pair{"least_k_min_raising", &tr.least_k_min_raising}}) {
+    for (const auto& [key, at] :
+         {std::pair{"least_k_min", &tr.least_k_min}, std::pair{"least_k_min_raising", &tr.least_k_min_raising}}) {
       if (!*at) continue;
       ojson g = point_ref(tc, (*at)->index);
       g["k_min"] = (*at)->digest.target_k_min;
@@ -483,8 +508,8 @@ ojson trade_summary_document(const config::TradeConfig& tc, const trade::TradeSu
     doc["optimization"] = o;
   }
   ojson prof;
-  prof["density"] = profile.density_from_model ? "atmosphere model at each altitude"
-                                               : "explicit density held at every altitude";
+  prof["density"] =
+      profile.density_from_model ? "atmosphere model at each altitude" : "explicit density held at every altitude";
   if (!profile.samples.empty()) {
     prof["altitude_min"] = profile.samples.front().altitude;
     prof["altitude_max"] = profile.samples.back().altitude;
@@ -494,15 +519,16 @@ ojson trade_summary_document(const config::TradeConfig& tc, const trade::TradeSu
   prof["crossovers"] = cross;
   doc["torque_crossovers"] = prof;
   if (s.map) {
-    ojson m{{"x", trade::axis_key(s.map->x)}, {"y", trade::axis_key(s.map->y)},
+    ojson m{{"x", trade::axis_key(s.map->x)},
+            {"y", trade::axis_key(s.map->y)},
             {"slice", "every other swept axis at its first value"}};
     ojson warnings = ojson::array();
     for (const std::string& w : s.map->warnings) warnings.push_back(w);
     m["warnings"] = warnings;
     doc["maps"] = m;
   }
-  doc["units"] = {{"altitude", "m"},      {"cm_offset", "m"},        {"sail_area", "m^2"},   {"sail_mass", "kg"},
-                  {"bus_mass", "kg"},     {"density", "kg/m^3"},     {"k_min", "N m/rad"},   {"km_per_day", "km/day"},
+  doc["units"] = {{"altitude", "m"},      {"cm_offset", "m"},        {"sail_area", "m^2"}, {"sail_mass", "kg"},
+                  {"bus_mass", "kg"},     {"density", "kg/m^3"},     {"k_min", "N m/rad"}, {"km_per_day", "km/day"},
                   {"target_beta", "rad"}, {"gain_bound", "N m/rad"}, {"spin_ratio", "-"}};
   return doc;
 }
@@ -536,29 +562,31 @@ std::string trade_summary_text(const config::TradeConfig& tc, const trade::Trade
                        equilibria::type_id(*tc.spec.target_type), with, raise);
     if (t.least_k_min) {
       const trade::RankedPoint& g = *t.least_k_min;
-      out += fmt::format("  least k_min over those {} points: {:.6g} N m/rad at point {} ({} the orbit, {:.6g} km/day)\n", with,
-                         g.digest.target_k_min, g.index, g.digest.target_raises ? "raises" : "lowers",
-                         g.digest.target_km_per_day);
+      out += fmt::format(
+          "  least k_min over those {} points: {:.6g} N m/rad at point {} ({} the orbit, {:.6g} km/day)\n", with,
+          g.digest.target_k_min, g.index, g.digest.target_raises ? "raises" : "lowers", g.digest.target_km_per_day);
     }
     if (t.least_k_min_raising) {
       const trade::RankedPoint& g = *t.least_k_min_raising;
-      out += fmt::format("  least k_min among the {} raising points: {:.6g} N m/rad at point {} ({:.6g} km/day)\n", raise,
-                         g.digest.target_k_min, g.index, g.digest.target_km_per_day);
+      out += fmt::format("  least k_min among the {} raising points: {:.6g} N m/rad at point {} ({:.6g} km/day)\n",
+                         raise, g.digest.target_k_min, g.index, g.digest.target_km_per_day);
     }
     if (t.fastest_raising) {
       const trade::RankedPoint& g = *t.fastest_raising;
-      out += fmt::format("  fastest raising among the {} raising points: {:.6g} km/day at point {} (k_min {:.6g} N m/rad)\n",
-                         raise, g.digest.target_km_per_day, g.index, g.digest.target_k_min);
+      out += fmt::format(
+          "  fastest raising among the {} raising points: {:.6g} km/day at point {} (k_min {:.6g} N m/rad)\n", raise,
+          g.digest.target_km_per_day, g.index, g.digest.target_k_min);
     }
   }
   if (s.optimization && tc.spec.optimization) {
     if (s.optimization->best) {
       const trade::RaisingOptimum& b = s.optimization->best->second;
-      out += fmt::format("optimum (k_n <= {:.6g} N m/rad): point {}, {} at beta {:.6g} rad, spin {:.6g}, {:.6g} km/day, "
-                         "k_min {:.6g} N m/rad, active constraint: {}\n",
-                         tc.spec.optimization->gain_bound, s.optimization->best->first,
-                         equilibria::signed_type_id(b.equilibrium.type, b.equilibrium.cos_beta_sign), b.equilibrium.beta,
-                         b.spin_ratio, b.effect.delta_a_per_day / 1e3, b.k_min, b.active_constraint);
+      out += fmt::format(
+          "optimum (k_n <= {:.6g} N m/rad): point {}, {} at beta {:.6g} rad, spin {:.6g}, {:.6g} km/day, "
+          "k_min {:.6g} N m/rad, active constraint: {}\n",
+          tc.spec.optimization->gain_bound, s.optimization->best->first,
+          equilibria::signed_type_id(b.equilibrium.type, b.equilibrium.cos_beta_sign), b.equilibrium.beta, b.spin_ratio,
+          b.effect.delta_a_per_day / 1e3, b.k_min, b.active_constraint);
     } else {
       out += "optimum: no design point has a raising equilibrium within the gain bound\n";
     }
@@ -566,9 +594,11 @@ std::string trade_summary_text(const config::TradeConfig& tc, const trade::Trade
   if (s.map) {
     for (const std::string& w : s.map->warnings) out += fmt::format("warning: {}\n", w);
   }
-  out += fmt::format("torque crossovers ({}):\n", profile.density_from_model ? "atmosphere model at each altitude"
-                                                                             : "explicit density held at every altitude");
-  for (const trade::Crossover& c : profile.crossovers) out += fmt::format("  {:<24} {:.1f} km\n", c.pair, c.altitude / 1e3);
+  out +=
+      fmt::format("torque crossovers ({}):\n", profile.density_from_model ? "atmosphere model at each altitude"
+                                                                          : "explicit density held at every altitude");
+  for (const trade::Crossover& c : profile.crossovers)
+    out += fmt::format("  {:<24} {:.1f} km\n", c.pair, c.altitude / 1e3);
   return out;
 }
 

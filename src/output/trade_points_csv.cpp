@@ -2,15 +2,15 @@
 
 #include <array>
 #include <fstream>
-#include <vector>
 #include <stdexcept>
 #include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "sailcone/output/io_error.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/output/io_error.hpp"
 
 namespace sailcone::output {
 
@@ -143,8 +143,10 @@ std::string points_csv_row(const json& r, bool with_season, bool with_robust) {
   std::string row;
   std::vector<const Column*> cols;
   for (const Column& c : columns) cols.push_back(&c);
-  if (with_season) for (const Column& c : season_columns) cols.push_back(&c);
-  if (with_robust) for (const Column& c : robust_columns) cols.push_back(&c);
+  if (with_season)
+    for (const Column& c : season_columns) cols.push_back(&c);
+  if (with_robust)
+    for (const Column& c : robust_columns) cols.push_back(&c);
   for (std::size_t i = 0; i < cols.size(); ++i) {
     const Column& c = *cols[i];
     std::string cell;

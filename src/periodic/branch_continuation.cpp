@@ -6,8 +6,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include <Eigen/Dense>
 #include <fmt/format.h>
+#include <Eigen/Dense>
 
 #include "sailcone/exceptions.hpp"
 #include "sailcone/periodic/forced_system.hpp"
@@ -20,15 +20,16 @@ namespace branch_internal {
 /// One solved point of the branch, with what the next step needs.
 struct State {
   std::vector<ReducedState> nodes;
-  double q;                  // (p - from) / (to - from)
+  double q;  // (p - from) / (to - from)
   PeriodicOrbit orbit;
-  Eigen::MatrixXd j_y;       // d R / d chart coordinates
-  Eigen::VectorXd j_q;       // d R / d q
+  Eigen::MatrixXd j_y;  // d R / d chart coordinates
+  Eigen::VectorXd j_q;  // d R / d q
 };
 
 class Continuer {
  public:
-  Continuer(PlantAt plant_at, BranchOptions o) : plant_at_(std::move(plant_at)), opt_(std::move(o)), span_(opt_.to - opt_.from) {}
+  Continuer(PlantAt plant_at, BranchOptions o)
+      : plant_at_(std::move(plant_at)), opt_(std::move(o)), span_(opt_.to - opt_.from) {}
 
   [[nodiscard]] double parameter(double q) const { return opt_.from + q * span_; }
   [[nodiscard]] const BranchOptions& options() const { return opt_; }
@@ -79,7 +80,9 @@ class Continuer {
     // Inexact, as the periodic solver: the residual integrated to 1e-3 of the last one (at
     // most 1e-6 relative), and to 1/10 of the options' tolerances near convergence.
     const double rtol = opt_.solver.relative_tolerance;
-    auto factor_for = [&](double hint) { return std::clamp(1e-3 * hint, 0.1 * rtol, std::max(0.1 * rtol, 1e-6)) / rtol; };
+    auto factor_for = [&](double hint) {
+      return std::clamp(1e-3 * hint, 0.1 * rtol, std::max(0.1 * rtol, 1e-6)) / rtol;
+    };
     double hint = 1.0;
     for (int it = 0; it < 16; ++it) {
       const ForcedSystem sys(plant(q));
@@ -275,7 +278,9 @@ BranchContinuation::BranchContinuation(PlantAt plant_at, BranchOptions options)
 
 BranchContinuation::~BranchContinuation() = default;
 
-bool BranchContinuation::autonomous() const { return impl_->autonomous; }
+bool BranchContinuation::autonomous() const {
+  return impl_->autonomous;
+}
 
 bool BranchContinuation::start(const std::vector<ReducedState>& nodes) {
   impl_->cur = impl_->c.correct(nodes, 0.0, nullptr);
@@ -342,8 +347,8 @@ Branch BranchContinuation::follow(const Eigen::Vector3d& reference_L, const RhsB
     if (!next) {
       ds *= 0.5;
       if (ds < ds_min) {
-        r.stop_reason = fmt::format("the corrector failed for every step down to {} at {} = {}", ds_min, options.parameter,
-                                    c.parameter(cur->q));
+        r.stop_reason = fmt::format("the corrector failed for every step down to {} at {} = {}", ds_min,
+                                    options.parameter, c.parameter(cur->q));
         break;
       }
       continue;
@@ -376,7 +381,8 @@ Branch BranchContinuation::follow(const Eigen::Vector3d& reference_L, const RhsB
       auto test_function = [&](const State& x) {
         if (fold) return c.tangent(x, &t)(n);
         const auto& mu = x.orbit.multipliers;
-        return static_cast<std::size_t>(k_cross) < mu.size() ? std::abs(mu[static_cast<std::size_t>(k_cross)]) - 1.0 : 0.0;
+        return static_cast<std::size_t>(k_cross) < mu.size() ? std::abs(mu[static_cast<std::size_t>(k_cross)]) - 1.0
+                                                             : 0.0;
       };
       for (int k = 0; k < 10; ++k) {
         const double mid = 0.5 * (lo + hi);
@@ -406,8 +412,8 @@ Branch BranchContinuation::follow(const Eigen::Vector3d& reference_L, const RhsB
       if (!fold && q_located != at->q) {
         if (auto exact = c.correct(at->nodes, q_located, nullptr, &*at)) mu = exact->orbit.multipliers;
       }
-      r.bifurcations.push_back({fold ? std::string("fold") : crossing_type(at->orbit, impl_->autonomous), c.parameter(q_located),
-                                r.points.size(), mu});
+      r.bifurcations.push_back({fold ? std::string("fold") : crossing_type(at->orbit, impl_->autonomous),
+                                c.parameter(q_located), r.points.size(), mu});
     }
     cur = next;
     t = t_next;

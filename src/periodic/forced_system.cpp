@@ -8,10 +8,10 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/control/potential_control.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/model/potential.hpp"
 #include "sailcone/model/reduced_dynamics.hpp"
 #include "sailcone/model/torques.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::periodic {
 
@@ -37,7 +37,9 @@ ForcedSystem::ForcedSystem(const sim::Plant& plant) : plant_(plant), k_(plant.co
   sun_A_ = model::sun_A(plant.orbit, plant.imperfections.sun_offset);
 }
 
-double ForcedSystem::period() const { return 2.0 * constants::pi / k_.orbit_rate; }
+double ForcedSystem::period() const {
+  return 2.0 * constants::pi / k_.orbit_rate;
+}
 
 bool ForcedSystem::autonomous() const {
   const double d = plant_.imperfections.sun_offset;
@@ -98,10 +100,9 @@ Vector7 ForcedSystem::rate(double u, const Vector7& x) const {
   }
   const Eigen::Vector3d tau = t_env + t_ctl;
   const double tau_n = tau.dot(n);
-  const model::ReducedRates r =
-      plant_.orbit.eccentric()
-          ? model::reduced_dynamics(k_, omega_n, n, w, tau - tau_n * n, p.frame_rate, p.frame_acceleration)
-          : model::reduced_dynamics(k_, omega_n, n, w, tau - tau_n * n);
+  const model::ReducedRates r = plant_.orbit.eccentric() ? model::reduced_dynamics(k_, omega_n, n, w, tau - tau_n * n,
+                                                                                   p.frame_rate, p.frame_acceleration)
+                                                         : model::reduced_dynamics(k_, omega_n, n, w, tau - tau_n * n);
   Vector7 dx;
   dx << r.n_dot_L / w_o, r.omega_BL_dot_L / (w_o * w_o), tau_n / (k_.inertia_normal * w_o * w_o);
   return dx;

@@ -6,17 +6,17 @@
 #include <functional>
 #include <limits>
 #include <stdexcept>
-#include <vector>
 #include <tuple>
+#include <vector>
 
+#include <fmt/format.h>
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <boost/numeric/odeint.hpp>
-#include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
-#include "sailcone/model/cone_clock.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/model/cone_clock.hpp"
 
 namespace sailcone::periodic {
 
@@ -75,11 +75,13 @@ struct Chart {
   }
 };
 
-Vector7 plain_vector(const Plain& a) { return Eigen::Map<const Vector7>(a.data()); }
+Vector7 plain_vector(const Plain& a) {
+  return Eigen::Map<const Vector7>(a.data());
+}
 
-/// Dormand-Prince 5(4) with error control. (Tried and dropped: Runge-Kutta-Fehlberg 7(8) is 4x cheaper on Fig. 8's stable
-/// response, but on the strongly unstable responses Newton then stalls at a residual of 1e-8,
-/// with the error measured on all components or on the state alone.)
+/// Dormand-Prince 5(4) with error control. (Tried and dropped: Runge-Kutta-Fehlberg 7(8) is 4x cheaper on Fig. 8's
+/// stable response, but on the strongly unstable responses Newton then stalls at a residual of 1e-8, with the error
+/// measured on all components or on the state alone.)
 template <class State, class Rhs>
 void integrate_dopri5(const Rhs& rhs, State& x, double u0, double u1, double atol, double rtol) {
   odeint::integrate_adaptive(odeint::make_controlled(atol, rtol, odeint::runge_kutta_dopri5<State>()), rhs, x, u0, u1,
@@ -272,8 +274,10 @@ class Shooter {
     // own tolerances (only such a residual can say "converged").
     bool tight = true;
     auto jacobian_at = [&](double expected) {
-      if (expected <= opt_.tolerance) tighten();
-      else follow_residual(expected);
+      if (expected <= opt_.tolerance)
+        tighten();
+      else
+        follow_residual(expected);
       if (!evaluate(charts(z), true, seg)) return false;
       with_jacobian = true;
       tight = loosen_ <= 1.0;
@@ -427,9 +431,12 @@ void classify(const ForcedSystem& sys, const PeriodicOptions& opt, PeriodicOrbit
     o.trivial.push_back(conserved);
   }
   o.max_multiplier_modulus = o.multipliers.empty() ? 0.0 : std::abs(o.multipliers.front());
-  if (o.max_multiplier_modulus < 1.0 - opt.marginal_tolerance) o.verdict = equilibria::Verdict::stable;
-  else if (o.max_multiplier_modulus > 1.0 + opt.marginal_tolerance) o.verdict = equilibria::Verdict::unstable;
-  else o.verdict = equilibria::Verdict::marginal;
+  if (o.max_multiplier_modulus < 1.0 - opt.marginal_tolerance)
+    o.verdict = equilibria::Verdict::stable;
+  else if (o.max_multiplier_modulus > 1.0 + opt.marginal_tolerance)
+    o.verdict = equilibria::Verdict::unstable;
+  else
+    o.verdict = equilibria::Verdict::marginal;
 }
 
 PeriodicOrbit solve_and_classify(const ForcedSystem& system, const Shooter& sh, const std::vector<ReducedState>& z,
@@ -452,7 +459,9 @@ void PeriodicOptions::validate() const {
   range("samples", static_cast<double>(samples), 8, 1e6);
 }
 
-int shooting_dimension(const ForcedSystem& system) { return system.spin_controlled() ? 5 : 4; }
+int shooting_dimension(const ForcedSystem& system) {
+  return system.spin_controlled() ? 5 : 4;
+}
 
 ShootingEquations shooting_equations(const ForcedSystem& system, const std::vector<ReducedState>& nodes,
                                      const PeriodicOptions& options, bool with_jacobian) {
@@ -484,7 +493,8 @@ std::vector<ReducedState> displace_nodes(const ForcedSystem& system, const std::
   const int d = shooting_dimension(system);
   std::vector<ReducedState> out(nodes.size());
   for (std::size_t i = 0; i < nodes.size(); ++i) {
-    out[i] = Chart(nodes[i], d, system.coefficients().orbit_rate).point(delta.segment(static_cast<Eigen::Index>(i) * d, d));
+    out[i] =
+        Chart(nodes[i], d, system.coefficients().orbit_rate).point(delta.segment(static_cast<Eigen::Index>(i) * d, d));
   }
   return out;
 }
@@ -496,7 +506,8 @@ PeriodicOrbit orbit_at(const ForcedSystem& system, const std::vector<ReducedStat
   o.period = options.subharmonic * system.period();
   o.nodes = nodes;
   o.newton_residual = e.residual.size() ? e.residual.lpNorm<Eigen::Infinity>() : 0.0;
-  o.termination = e.finite && o.newton_residual <= options.tolerance ? Termination::converged : Termination::no_convergence;
+  o.termination =
+      e.finite && o.newton_residual <= options.tolerance ? Termination::converged : Termination::no_convergence;
   o.monodromy = e.monodromy;
   classify(system, options, o);
   mark_kink(system, options, o);
@@ -505,9 +516,12 @@ PeriodicOrbit orbit_at(const ForcedSystem& system, const std::vector<ReducedStat
 
 std::string_view termination_text(Termination t) {
   switch (t) {
-    case Termination::converged: return "converged";
-    case Termination::no_convergence: return "Newton did not converge";
-    case Termination::diverged: return "the state became non-finite";
+    case Termination::converged:
+      return "converged";
+    case Termination::no_convergence:
+      return "Newton did not converge";
+    case Termination::diverged:
+      return "the state became non-finite";
   }
   return "?";
 }
@@ -526,7 +540,8 @@ PeriodicOrbit refine_periodic_orbit(const ForcedSystem& system, const std::vecto
   return solve_and_classify(system, sh, z, options);
 }
 
-PeriodicOrbit find_periodic_orbit(const ForcedSystem& system, const ReducedState& guess, const PeriodicOptions& options) {
+PeriodicOrbit find_periodic_orbit(const ForcedSystem& system, const ReducedState& guess,
+                                  const PeriodicOptions& options) {
   options.validate();
   const Shooter sh(system, options);
   // A state on or near the response (a simulation's end): the other nodes follow the flow.

@@ -6,10 +6,10 @@
 #include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
+#include "sailcone/exceptions.hpp"
 #include "sailcone/model/orbit_effect.hpp"
 #include "sailcone/model/orbit_motion.hpp"
 #include "sailcone/model/solar_force.hpp"
-#include "sailcone/exceptions.hpp"
 
 namespace sailcone::periodic {
 
@@ -37,7 +37,7 @@ std::vector<ReducedState> extrapolate(const std::vector<ReducedState>& prev, con
 /// Natural continuation in lambda with an adaptive step; the intermediate points to a
 /// looser tolerance, the last to the requested one.
 ContinuedResponse continue_in_perturbation(const sim::Plant& plant, const ReducedState& start,
-                                   const PeriodicOptions& opt) {
+                                           const PeriodicOptions& opt) {
   ContinuedResponse c;
   std::vector<ReducedState> nodes{start};
   std::vector<ReducedState> previous;  // the point before `nodes`, for the secant
@@ -88,7 +88,7 @@ sim::Plant scaled_perturbation(const sim::Plant& plant, double lambda) {
   p.imperfections.spin_setpoint_error *= lambda;
   p.imperfections.misalign_rotation *= lambda;
   p.imperfections.misalign_tilt *= lambda;
-  p.orbit.eccentricity *= lambda;  // the paper's circle is the unperturbed orbit
+  p.orbit.eccentricity *= lambda;       // the paper's circle is the unperturbed orbit
   p.orbit.density_variation *= lambda;  // and its density constant
   // The sun against the normal (offset pi) is the unperturbed case of its own.
   const double base = plant.imperfections.sun_offset > 0.5 * constants::pi ? constants::pi : 0.0;

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <array>
-#include <tuple>
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -60,7 +60,7 @@ struct Frame {
 
 /// A point a label must keep clear of, with the curve it belongs to (-1: a label or a marker).
 struct Obstacle {
-  Point u;    ///< unit frame
+  Point u;  ///< unit frame
   int curve;
 };
 
@@ -112,8 +112,8 @@ std::string branch_label(EquilibriumType t, int sign) {
 
 }  // namespace
 
-std::vector<PlotPoint> disagreement_points(const model::Case& c,
-                                           const std::vector<numeric::SpinComparison>& cmp, YAxis axis) {
+std::vector<PlotPoint> disagreement_points(const model::Case& c, const std::vector<numeric::SpinComparison>& cmp,
+                                           YAxis axis) {
   std::vector<PlotPoint> out;
   const double w_o = c.coefficients.orbit_rate;
   for (const auto& s : cmp) {
@@ -128,8 +128,7 @@ std::vector<PlotPoint> disagreement_points(const model::Case& c,
 }
 
 std::string bifurcation_plot_script(const model::Case& c, const BifurcationCurves& curves,
-                                    const BifurcationPlotOptions& options,
-                                    const std::filesystem::path& png,
+                                    const BifurcationPlotOptions& options, const std::filesystem::path& png,
                                     const std::filesystem::path& svg) {
   const model::Coefficients& k = c.coefficients;
   const YAxis axis = options.y_axis;
@@ -178,7 +177,8 @@ std::string bifurcation_plot_script(const model::Case& c, const BifurcationCurve
     std::vector<Polyline> lines;
     for (const CurvePiece& piece : b.pieces) {
       Polyline line;
-      for (std::size_t i = 0; i < piece.spin_ratio.size(); ++i) line.push_back({piece.spin_ratio[i], y_of(piece.cos_beta[i], axis)});
+      for (std::size_t i = 0; i < piece.spin_ratio.size(); ++i)
+        line.push_back({piece.spin_ratio[i], y_of(piece.cos_beta[i], axis)});
       lines.push_back(std::move(line));
     }
     add_obstacles(obstacles, lines, frame, curve_of(b));
@@ -270,7 +270,8 @@ std::string bifurcation_plot_script(const model::Case& c, const BifurcationCurve
         }
         if (score > best) {
           best = score;
-          for (int i = 0; i < 3; ++i) callout[static_cast<std::size_t>(i)] = frame.from_unit(at[static_cast<std::size_t>(i)]);
+          for (int i = 0; i < 3; ++i)
+            callout[static_cast<std::size_t>(i)] = frame.from_unit(at[static_cast<std::size_t>(i)]);
         }
       }
     }
@@ -285,8 +286,8 @@ std::string bifurcation_plot_script(const model::Case& c, const BifurcationCurve
     }
   }
   const auto point_block = [&](const char* name, const Point& p) {
-    s << '$' << name << " << EOD\n" << (curves.zero_spin_inside ? fmt::format("{} {}\n", p.x, p.y) : "NaN NaN\n")
-      << "EOD\n";
+    s << '$' << name << " << EOD\n"
+      << (curves.zero_spin_inside ? fmt::format("{} {}\n", p.x, p.y) : "NaN NaN\n") << "EOD\n";
   };
   point_block("typeii_a1", callout[0]);
   point_block("typeii_a2", callout[1]);
@@ -324,7 +325,8 @@ std::string bifurcation_plot_script(const model::Case& c, const BifurcationCurve
       options.disagreements.empty()
           ? ""
           : fmt::format(", \\\n     $disagree using 1:2 with points ls 9 title 'closed form and numerical "
-                        "disagree ({})'", options.disagreements.size()));
+                        "disagree ({})'",
+                        options.disagreements.size()));
   s << "set terminal pngcairo size 1500,900 enhanced font 'Sans,12'\n";
   s << "set output " << gnuplot_quote(png) << "\n" << plot_cmd << "unset output\n";
   s << "set terminal svg size 1200,720 dynamic enhanced font 'Sans,12' background '#ffffff'\n";
@@ -332,10 +334,10 @@ std::string bifurcation_plot_script(const model::Case& c, const BifurcationCurve
   return s.str();
 }
 
-std::string numerical_bifurcation_plot_script(
-    const model::Case& c, const std::vector<double>& grid,
-    const std::vector<std::vector<numeric::NumericalEquilibrium>>& per_spin, YAxis axis,
-    const std::filesystem::path& png, const std::filesystem::path& svg) {
+std::string numerical_bifurcation_plot_script(const model::Case& c, const std::vector<double>& grid,
+                                              const std::vector<std::vector<numeric::NumericalEquilibrium>>& per_spin,
+                                              YAxis axis, const std::filesystem::path& png,
+                                              const std::filesystem::path& svg) {
   // Roots are joined into branches between neighbouring grid spins: each root continues the
   // branch whose last root (at the previous spin) is nearest on the sphere, within a limit;
   // what finds no branch starts one. Stable and unstable parts are drawn as in the closed-form
@@ -374,7 +376,8 @@ std::string numerical_bifurcation_plot_script(
       std::string id;
       if (e.type) {
         const bool type_i = *e.type == EquilibriumType::i_a || *e.type == EquilibriumType::i_b;
-        id = type_i ? std::string(equilibria::type_label(*e.type)) : branch_label(*e.type, e.cos_beta_sign >= 0 ? 1 : -1);
+        id = type_i ? std::string(equilibria::type_label(*e.type))
+                    : branch_label(*e.type, e.cos_beta_sign >= 0 ? 1 : -1);
       }
       return Node{grid[i], e.n_L, e.eigen.verdict == Verdict::stable, id};
     };
@@ -436,12 +439,15 @@ std::string numerical_bifurcation_plot_script(
   const std::string dot_rows = dots.str();
   s << "$roots << EOD\n" << (dot_rows.empty() ? "NaN NaN\n" : dot_rows) << "EOD\n";
   s << labels.str();
-  s << fmt::format("set title \"Equilibria of the sail normal vs inertial spin (numerical engine, damped system){}\\n"
-                   "{{/*0.8 sun direction: {}; closed forms not applicable}}\" font ',13'\n",
-                   case_title_line(c), enhanced_safe_text(std::string(model::sun_direction_label(c.sun))));
+  s << fmt::format(
+      "set title \"Equilibria of the sail normal vs inertial spin (numerical engine, damped system){}\\n"
+      "{{/*0.8 sun direction: {}; closed forms not applicable}}\" font ',13'\n",
+      case_title_line(c), enhanced_safe_text(std::string(model::sun_direction_label(c.sun))));
   s << "set xlabel \"ω_{no} / ω_o\" font ',12'\n";
-  if (axis == YAxis::cos_beta) s << "set ylabel \"cos β\" font ',12'\nset yrange [-1.2:1.2]\n";
-  else s << "set ylabel \"β [rad]\" font ',12'\nset yrange [-0.25:3.4]\n";
+  if (axis == YAxis::cos_beta)
+    s << "set ylabel \"cos β\" font ',12'\nset yrange [-1.2:1.2]\n";
+  else
+    s << "set ylabel \"β [rad]\" font ',12'\nset yrange [-0.25:3.4]\n";
   s << fmt::format("set xrange [{}:{}]\n", grid.front(), grid.back());
   const std::string cmd =
       "plot $unstable using 1:2 with lines ls 2 title 'unstable', \\\n"
@@ -456,13 +462,11 @@ std::string numerical_bifurcation_plot_script(
 
 void write_numerical_bifurcation_plot(const model::Case& c, const std::vector<double>& grid,
                                       const std::vector<std::vector<numeric::NumericalEquilibrium>>& per_spin,
-                                      YAxis axis, const std::filesystem::path& png,
-                                      const std::filesystem::path& svg) {
+                                      YAxis axis, const std::filesystem::path& png, const std::filesystem::path& svg) {
   run_gnuplot_two_outputs(
       [&](const auto& p, const auto& v) { return numerical_bifurcation_plot_script(c, grid, per_spin, axis, p, v); },
       png, svg);
 }
-
 
 void write_bifurcation_plot(const model::Case& c, const BifurcationCurves& curves,
                             const BifurcationPlotOptions& options, const std::filesystem::path& png,

@@ -4,24 +4,24 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <utility>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 #include <gnuplot-iostream.h>
 
-#include <csignal>
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <csignal>
 
 #include "sailcone/internal/atomic_file.hpp"
-#include "sailcone/output/io_error.hpp"
 #include "sailcone/internal/utf8.hpp"
+#include "sailcone/output/io_error.hpp"
 
 namespace sailcone::plot {
 
@@ -100,8 +100,10 @@ class GnuplotProcess {
 std::string gnuplot_quote(const std::filesystem::path& p) {
   std::string out = "'";
   for (char ch : p.string()) {
-    if (ch == '\'') out += "''";  // gnuplot escapes a quote in '...' by doubling it
-    else out += ch;
+    if (ch == '\'')
+      out += "''";  // gnuplot escapes a quote in '...' by doubling it
+    else
+      out += ch;
   }
   return out + "'";
 }
@@ -115,15 +117,16 @@ std::string_view viridis_palette() {
 std::string png_and_svg_passes(const std::string& cmd, const std::filesystem::path& png,
                                const std::filesystem::path& svg, int png_width, int png_height, int svg_width,
                                int svg_height) {
-  return fmt::format("set terminal pngcairo size {},{} enhanced font 'Sans,12'\nset output {}\n{}unset output\n"
-                     "set terminal svg size {},{} dynamic enhanced font 'Sans,12' background '#ffffff'\n"
-                     "set output {}\n{}unset output\n",
-                     png_width, png_height, gnuplot_quote(png), cmd, svg_width, svg_height, gnuplot_quote(svg), cmd);
+  return fmt::format(
+      "set terminal pngcairo size {},{} enhanced font 'Sans,12'\nset output {}\n{}unset output\n"
+      "set terminal svg size {},{} dynamic enhanced font 'Sans,12' background '#ffffff'\n"
+      "set output {}\n{}unset output\n",
+      png_width, png_height, gnuplot_quote(png), cmd, svg_width, svg_height, gnuplot_quote(svg), cmd);
 }
 
-void run_gnuplot_two_outputs(const std::function<std::string(const std::filesystem::path&,
-                                                             const std::filesystem::path&)>& script,
-                             const std::filesystem::path& png, const std::filesystem::path& svg) {
+void run_gnuplot_two_outputs(
+    const std::function<std::string(const std::filesystem::path&, const std::filesystem::path&)>& script,
+    const std::filesystem::path& png, const std::filesystem::path& svg) {
   output::AtomicFile png_file(png);
   output::AtomicFile svg_file(svg);
   const output::AtomicFile err_file(png.parent_path() / "gnuplot-stderr.txt");
@@ -148,8 +151,8 @@ void run_gnuplot_two_outputs(const std::function<std::string(const std::filesyst
       std::ifstream err(err_file.temp_path());
       std::string first;
       std::getline(err, first);
-      throw output::io_error(fmt::format("gnuplot did not write '{}' whole{}", f->target().string(),
-                                         first.empty() ? "" : ": " + first));
+      throw output::io_error(
+          fmt::format("gnuplot did not write '{}' whole{}", f->target().string(), first.empty() ? "" : ": " + first));
     }
   }
   png_file.commit();
@@ -214,7 +217,6 @@ std::string noenhanced_safe_text(std::string s) {
   }
   return s;
 }
-
 
 bool plot_file_complete(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary | std::ios::ate);

@@ -24,14 +24,17 @@ std::string root_locus_script(const RootLocusAnalysis& a, const std::string& tit
   s << embedded_plot_style() << viridis_palette() << "\n";
   s << "$ev << EOD\n";
   for (const linear::LocusPoint& p : l.points) {
-    for (const auto& z : p.eigenvalues) s << fmt::format("{} {} {}\n", z.real() / w_o, z.imag() / w_o, std::log10(p.gain));
+    for (const auto& z : p.eigenvalues)
+      s << fmt::format("{} {} {}\n", z.real() / w_o, z.imag() / w_o, std::log10(p.gain));
   }
   s << "EOD\n$config << EOD\n";
   // The eigenvalues at the grid gain nearest the config's (log distance).
   const linear::LocusPoint* at_config = nullptr;
   if (l.config_gain > 0.0) {
     for (const linear::LocusPoint& p : l.points) {
-      if (!at_config || std::abs(std::log(p.gain / l.config_gain)) < std::abs(std::log(at_config->gain / l.config_gain))) at_config = &p;
+      if (!at_config ||
+          std::abs(std::log(p.gain / l.config_gain)) < std::abs(std::log(at_config->gain / l.config_gain)))
+        at_config = &p;
     }
   }
   if (at_config) {
@@ -54,27 +57,31 @@ std::string root_locus_script(const RootLocusAnalysis& a, const std::string& tit
          "set key top left font ',10'\n";
   cmd << "plot $ev using 1:2:3 with points pt 7 ps 0.5 lc palette title 'eigenvalues'";
   if (at_config) {
-    cmd << fmt::format(", $config using 1:2 with points pt 2 ps 2.2 lw 2 lc rgb '#000000' title 'at the config gain {:.4g}' noenhanced",
-                       at_config->gain);
+    cmd << fmt::format(
+        ", $config using 1:2 with points pt 2 ps 2.2 lw 2 lc rgb '#000000' title 'at the config gain {:.4g}' noenhanced",
+        at_config->gain);
   }
   cmd << "\n";
   cmd << "unset arrow 1\nunset label 1\nunset colorbox\n";
   cmd << fmt::format("set title \"Least-damped mode against {}\" noenhanced font ',12'\n", key);
-  cmd << fmt::format("set xlabel '{} [{}]' noenhanced font ',12'\nset ylabel 'least damping ratio {{/Symbol z}}' font ',12'\n",
-                     key, unit);
+  cmd << fmt::format(
+      "set xlabel '{} [{}]' noenhanced font ',12'\nset ylabel 'least damping ratio {{/Symbol z}}' font ',12'\n", key,
+      unit);
   cmd << "set logscale x\nset format x '10^{%L}'\n";
   if (!l.points.empty()) cmd << fmt::format("set xrange [{}:{}]\n", l.points.front().gain, l.points.back().gain);
   int arrow = 2;
   for (const linear::Crossing& c : l.crossings) {
-    cmd << fmt::format("set arrow {0} from {1}, graph 0 to {1}, graph 1 nohead lw 1.5 dt 3 lc rgb '#D55E00'\n"
-                       "set label {0} '{2} {1:.4g}' noenhanced at {1}, graph 0.9 offset 0.5,0 font ',10' tc rgb '#D55E00'\n",
-                       arrow, c.gain, c.kind == "hopf" ? "Hopf" : "real crossing");
+    cmd << fmt::format(
+        "set arrow {0} from {1}, graph 0 to {1}, graph 1 nohead lw 1.5 dt 3 lc rgb '#D55E00'\n"
+        "set label {0} '{2} {1:.4g}' noenhanced at {1}, graph 0.9 offset 0.5,0 font ',10' tc rgb '#D55E00'\n",
+        arrow, c.gain, c.kind == "hopf" ? "Hopf" : "real crossing");
     ++arrow;
   }
   if (l.config_gain > 0.0) {
-    cmd << fmt::format("set arrow {0} from {1}, graph 0 to {1}, graph 1 nohead lw 1.5 lc rgb '#0072B2'\n"
-                       "set label {0} 'config {1:.4g}' noenhanced at {1}, graph 0.1 offset 0.5,0 font ',10' tc rgb '#0072B2'\n",
-                       arrow, l.config_gain);
+    cmd << fmt::format(
+        "set arrow {0} from {1}, graph 0 to {1}, graph 1 nohead lw 1.5 lc rgb '#0072B2'\n"
+        "set label {0} 'config {1:.4g}' noenhanced at {1}, graph 0.1 offset 0.5,0 font ',10' tc rgb '#0072B2'\n",
+        arrow, l.config_gain);
   }
   cmd << "plot $zeta using 1:2 with lines lw 2.2 lc rgb '#000000' title 'least {/Symbol z}', 0 with lines dt 2 lc rgb '#888888' notitle\n";
   cmd << "unset multiplot\n";

@@ -14,8 +14,10 @@ namespace {
 void boundary(std::ostringstream& s, const MinDampingResult& r, const std::string& title) {
   s << "$k << EOD\n";
   for (const MinDampingPoint& p : r.points) {
-    if (p.damping_gain_min) s << fmt::format("{} {}\n", p.misalign_rotation * constants::deg_per_rad, *p.damping_gain_min);
-    else s << "\n";  // a gap in the curve
+    if (p.damping_gain_min)
+      s << fmt::format("{} {}\n", p.misalign_rotation * constants::deg_per_rad, *p.damping_gain_min);
+    else
+      s << "\n";  // a gap in the curve
   }
   s << "EOD\n$lo << EOD\n";
   for (const MinDampingPoint& p : r.points) {
@@ -30,7 +32,8 @@ void boundary(std::ostringstream& s, const MinDampingResult& r, const std::strin
     }
   }
   s << "EOD\n";
-  s << fmt::format("set title \"Minimum damping gain against misalignment: {}\" noenhanced font ',13'\n", noenhanced_safe_text(title));
+  s << fmt::format("set title \"Minimum damping gain against misalignment: {}\" noenhanced font ',13'\n",
+                   noenhanced_safe_text(title));
   s << "set xlabel \"control-torque rotation about n [deg]\" font ',12'\n"
        "set ylabel \"k_d, min [N m s/rad]\" font ',12'\nset logscale y\n"
        "set format y '10^{%L}'\n";
@@ -49,9 +52,10 @@ void single(std::ostringstream& s, const MinDampingResult& r, const std::string&
   s << "set xlabel \"k_d [N m s/rad]\" font ',12'\nset ylabel \"largest non-trivial |μ|\" font ',12'\n"
        "set logscale x\nset logscale y\nset format x '10^{%L}'\nset key outside right top font ',10'\n";
   if (p.damping_gain_min) {
-    s << fmt::format("set arrow 1 from {0}, graph 0 to {0}, graph 1 nohead lw 1.5 dt 3 lc rgb '#D55E00'\n"
-                     "set label 2 'k_{{d,min}} = {0:.4g} ({1})' at {0}, graph 0.92 offset 0.5,0 font ',11' tc rgb '#D55E00'\n",
-                     *p.damping_gain_min, p.loss);
+    s << fmt::format(
+        "set arrow 1 from {0}, graph 0 to {0}, graph 1 nohead lw 1.5 dt 3 lc rgb '#D55E00'\n"
+        "set label 2 'k_{{d,min}} = {0:.4g} ({1})' at {0}, graph 0.92 offset 0.5,0 font ',11' tc rgb '#D55E00'\n",
+        *p.damping_gain_min, p.loss);
   }
 }
 
@@ -64,13 +68,15 @@ std::string min_damping_script(const MinDampingResult& r, const std::string& tit
   std::string cmd;
   if (r.points.size() > 1) {
     boundary(s, r, title);
-    cmd = "plot $k using 1:2 with linespoints lw 2.4 pt 7 ps 1.2 lc rgb '#0072B2' title 'k_{d,min}', \\\n"
-          "     $lo using 1:2 with points pt 11 ps 1.8 lc rgb '#009E73' title 'stable over the whole range', \\\n"
-          "     $hi using 1:2 with points pt 9 ps 1.8 lc rgb '#D55E00' title 'not stable at the top of the range'\n";
+    cmd =
+        "plot $k using 1:2 with linespoints lw 2.4 pt 7 ps 1.2 lc rgb '#0072B2' title 'k_{d,min}', \\\n"
+        "     $lo using 1:2 with points pt 11 ps 1.8 lc rgb '#009E73' title 'stable over the whole range', \\\n"
+        "     $hi using 1:2 with points pt 9 ps 1.8 lc rgb '#D55E00' title 'not stable at the top of the range'\n";
   } else {
     single(s, r, title);
-    cmd = "plot $m using 1:2 with linespoints lw 2.4 pt 7 ps 0.8 lc rgb '#0072B2' title 'largest |μ|', \\\n"
-          "     1 with lines lw 1.2 dt 2 lc rgb '#000000' title '|μ| = 1'\n";
+    cmd =
+        "plot $m using 1:2 with linespoints lw 2.4 pt 7 ps 0.8 lc rgb '#0072B2' title 'largest |μ|', \\\n"
+        "     1 with lines lw 1.2 dt 2 lc rgb '#000000' title '|μ| = 1'\n";
   }
   s << png_and_svg_passes(cmd, png, svg, 1400, 900, 1100, 700);
   return s.str();

@@ -15,7 +15,6 @@ namespace sailcone::plot {
 
 namespace {
 
-
 std::string curve_label(const control::BranchGainCurve& c) {
   if (c.type == equilibria::EquilibriumType::iii_b_plus) {
     return fmt::format("III.B(±π/2){}", c.cos_beta_sign > 0 ? "+" : "−");
@@ -91,10 +90,12 @@ std::string min_gain_plot_script(const std::vector<control::BranchGainCurve>& cu
     s << fmt::format("set ytics add ('10^{{{:.0f}}}' {})\n", std::log10(d), d);
   }
   s << fmt::format("set ytics add ('k_{{min}} = 0' {})\n", std::sqrt(strip_lo * bottom));
-  s << fmt::format("set object 1 rect from graph 0, first {} to graph 1, first {} fc rgb '#f2f2f2' fs solid 1.0 noborder behind\n",
-                   strip_lo, bottom);
-  s << fmt::format("set label 1 \"stable without control (k_{{min}} = 0)\" at graph 0.995, first {} right font ',9' tc rgb '#555555'\n",
-                   bottom / 1.6);
+  s << fmt::format(
+      "set object 1 rect from graph 0, first {} to graph 1, first {} fc rgb '#f2f2f2' fs solid 1.0 noborder behind\n",
+      strip_lo, bottom);
+  s << fmt::format(
+      "set label 1 \"stable without control (k_{{min}} = 0)\" at graph 0.995, first {} right font ',9' tc rgb '#555555'\n",
+      bottom / 1.6);
 
   std::vector<std::string> plots;
   std::size_t idx = 0;
@@ -112,7 +113,8 @@ std::string min_gain_plot_script(const std::vector<control::BranchGainCurve>& cu
         any_need = true;
       } else {
         need << "\n";  // a gap where no gain is needed
-        free << fmt::format("{} {}\n", abscissa(c, i), std::sqrt(strip_lo * bottom) * std::pow(1.5, static_cast<double>(idx % 5) - 2.0));
+        free << fmt::format("{} {}\n", abscissa(c, i),
+                            std::sqrt(strip_lo * bottom) * std::pow(1.5, static_cast<double>(idx % 5) - 2.0));
         any_free = true;
       }
     }
@@ -122,7 +124,8 @@ std::string min_gain_plot_script(const std::vector<control::BranchGainCurve>& cu
     const std::string label = curve_label(c);
     if (any_need) {
       s << '$' << name << " << EOD\n" << need.str() << "EOD\n";
-      plots.push_back(fmt::format("${} using 1:2 with lines lw 2.2 dt {} lc rgb '{}' title '{}'", name, dash, colour, label));
+      plots.push_back(
+          fmt::format("${} using 1:2 with lines lw 2.2 dt {} lc rgb '{}' title '{}'", name, dash, colour, label));
     }
     if (any_free) {
       s << '$' << name << "_free << EOD\n" << free.str() << "EOD\n";
@@ -136,7 +139,8 @@ std::string min_gain_plot_script(const std::vector<control::BranchGainCurve>& cu
     const double tx = by_spin ? t.spin_ratio : t.beta * constants::deg_per_rad;
     const double ty = t.k_min > 0.0 ? t.k_min : std::sqrt(strip_lo * bottom);
     s << fmt::format("$target << EOD\n{} {}\nEOD\n", tx, ty);
-    const std::string value = t.k_min > 0.0 ? fmt::format("k_{{min}} = {:.3g} N m/rad", t.k_min) : std::string("k_{min} = 0");
+    const std::string value =
+        t.k_min > 0.0 ? fmt::format("k_{{min}} = {:.3g} N m/rad", t.k_min) : std::string("k_{min} = 0");
     s << fmt::format("set label 2 \"{}: {}\" at {},{} left offset 1.2,1.0 font ',10' tc rgb '{}'\n",
                      enhanced_safe_text(t.label), value, tx, ty, okabe_ito::vermillion);
     plots.push_back(fmt::format("$target using 1:2 with points pt 3 ps 2.5 lw 2.5 lc rgb '{}' title 'target ({})'",

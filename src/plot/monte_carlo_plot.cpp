@@ -41,8 +41,8 @@ std::string percentile_marks(const std::optional<sim::SampleStatistics>& st, dou
   for (const auto& [value, name] : {std::pair{st->p50, "median"}, std::pair{st->p95, "95 %"}}) {
     const double x = value * scale;
     s += fmt::format("set arrow {} from {},graph 0 to {},graph 1 nohead dt 3 lw 1 lc rgb '#555555'\n", k, x, x);
-    s += fmt::format("set label {} \"{} {:.3g}\" at {},graph 0.04 left offset 0.4,0 font ',9' tc rgb '#555555'\n", k, name,
-                     x, x);
+    s += fmt::format("set label {} \"{} {:.3g}\" at {},graph 0.04 left offset 0.4,0 font ',9' tc rgb '#555555'\n", k,
+                     name, x, x);
     ++k;
   }
   return s;
@@ -71,40 +71,49 @@ std::string monte_carlo_plot_script(const MonteCarloRun& r, const std::string& t
     }
     s << ecdf_block(fmt::format("settle{}", k), orbit, n);
   }
-  static constexpr std::array<std::string_view, 5> colours{okabe_ito::bluish_green, okabe_ito::orange, okabe_ito::vermillion,
-                                                           okabe_ito::reddish_purple, okabe_ito::sky_blue};
-  const std::string head = fmt::format("Monte Carlo: {} runs, seed {}{}", n, r.spec.seed, title.empty() ? "" : ": " + title);
+  static constexpr std::array<std::string_view, 5> colours{okabe_ito::bluish_green, okabe_ito::orange,
+                                                           okabe_ito::vermillion, okabe_ito::reddish_purple,
+                                                           okabe_ito::sky_blue};
+  const std::string head =
+      fmt::format("Monte Carlo: {} runs, seed {}{}", n, r.spec.seed, title.empty() ? "" : ": " + title);
   std::string cmd = fmt::format("set multiplot layout 2,2 title \"{}\" font ',13'\n", wrapped_title(head, 110, 2));
-  cmd += "set key inside left top font ',9' box opaque\nset yrange [0:1.02]\nset ytics 0,0.25,1\n"
-         "set ylabel \"fraction of runs ≤ x\" font ',11'\n";
+  cmd +=
+      "set key inside left top font ',9' box opaque\nset yrange [0:1.02]\nset ytics 0,0.25,1\n"
+      "set ylabel \"fraction of runs ≤ x\" font ',11'\n";
   const auto panel = [&](const std::string& xlabel, const std::string& extra, const std::string& plot) {
     cmd += "unset arrow\nunset label\nunset logscale x\nset format x '% h'\n";
     cmd += fmt::format("set xlabel \"{}\" font ',11'\n", xlabel) + extra + plot + "\n";
   };
-  panel("final pointing error from the target [deg]",
-        percentile_marks(r.statistics.final_error, constants::deg_per_rad, 1) +
-            fmt::format("set arrow 5 from {0},graph 0 to {0},graph 1 nohead dt 2 lw 1.5 lc rgb '{1}'\n"
-                        "set label 5 \"target tolerance {0:.3g}°: {2:.1f} % within\" at {0},graph 0.45 right offset -0.5,0 "
-                        "font ',9' tc rgb '{1}'\n",
-                        r.spec.target_tolerance * constants::deg_per_rad, okabe_ito::vermillion, 100.0 * r.result.share_reached),
-        fmt::format("plot $final using 1:2 with lines lw 2 lc rgb '{}' title 'final error'", okabe_ito::blue));
+  panel(
+      "final pointing error from the target [deg]",
+      percentile_marks(r.statistics.final_error, constants::deg_per_rad, 1) +
+          fmt::format(
+              "set arrow 5 from {0},graph 0 to {0},graph 1 nohead dt 2 lw 1.5 lc rgb '{1}'\n"
+              "set label 5 \"target tolerance {0:.3g}°: {2:.1f} % within\" at {0},graph 0.45 right offset -0.5,0 "
+              "font ',9' tc rgb '{1}'\n",
+              r.spec.target_tolerance * constants::deg_per_rad, okabe_ito::vermillion, 100.0 * r.result.share_reached),
+      fmt::format("plot $final using 1:2 with lines lw 2 lc rgb '{}' title 'final error'", okabe_ito::blue));
   {
     std::string plot = "plot ";
     for (std::size_t k = 0; k < tolerances; ++k) {
       const double tol = runs.front().metrics.settle[k].tolerance * constants::deg_per_rad;
       std::size_t never = 0;
       for (const auto& x : runs) never += !(k < x.metrics.settle.size() && x.metrics.settle[k].orbit);
-      plot += fmt::format("{}$settle{} using 1:2 with lines lw 2 dt {} lc rgb '{}' title 'within {:g}° ({} never)'",
-                          k ? ", \\\n     " : "", k, 1 + static_cast<int>(k % 4), colours[k % colours.size()], tol, never);
+      plot +=
+          fmt::format("{}$settle{} using 1:2 with lines lw 2 dt {} lc rgb '{}' title 'within {:g}° ({} never)'",
+                      k ? ", \\\n     " : "", k, 1 + static_cast<int>(k % 4), colours[k % colours.size()], tol, never);
     }
     if (tolerances == 0) plot += "NaN notitle";
     panel("orbit after which the error stays within the tolerance [orbits]", "set key inside right bottom\n",
           plot + "\nset key inside left top");
   }
-  panel("peak control torque [N m]", percentile_marks(r.statistics.peak_control_torque, 1.0, 1) + "set format x '%.1e'\n",
+  panel("peak control torque [N m]",
+        percentile_marks(r.statistics.peak_control_torque, 1.0, 1) + "set format x '%.1e'\n",
         fmt::format("plot $peak using 1:2 with lines lw 2 lc rgb '{}' title 'peak |τ_c|'", okabe_ito::vermillion));
-  panel("steady pointing error (mean over the last orbits) [deg]", percentile_marks(r.statistics.steady_mean_error, constants::deg_per_rad, 1),
-        fmt::format("plot $steady using 1:2 with lines lw 2 lc rgb '{}' title 'steady mean error'", okabe_ito::bluish_green));
+  panel("steady pointing error (mean over the last orbits) [deg]",
+        percentile_marks(r.statistics.steady_mean_error, constants::deg_per_rad, 1),
+        fmt::format("plot $steady using 1:2 with lines lw 2 lc rgb '{}' title 'steady mean error'",
+                    okabe_ito::bluish_green));
   cmd += "unset multiplot\n";
   s << png_and_svg_passes(cmd, png, svg, 1500, 1000, 1200, 800);
   return s.str();
@@ -112,7 +121,8 @@ std::string monte_carlo_plot_script(const MonteCarloRun& r, const std::string& t
 
 void write_monte_carlo_plot(const MonteCarloRun& r, const std::string& title, const std::filesystem::path& png,
                             const std::filesystem::path& svg) {
-  run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return monte_carlo_plot_script(r, title, p, v); }, png, svg);
+  run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return monte_carlo_plot_script(r, title, p, v); }, png,
+                          svg);
 }
 
 }  // namespace sailcone::plot

@@ -17,8 +17,9 @@ namespace {
 const char* const palette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000"};
 
 std::string label(const PeriodicResponse& r, std::size_t i) {
-  return enhanced_safe_text(fmt::format("#{} {} ({})", i, r.continues ? *r.continues : std::string("from the simulation"),
-                           equilibria::verdict_label(r.orbit.verdict)));
+  return enhanced_safe_text(fmt::format("#{} {} ({})", i,
+                                        r.continues ? *r.continues : std::string("from the simulation"),
+                                        equilibria::verdict_label(r.orbit.verdict)));
 }
 
 /// A bifurcation type as a reader names it; data-block labels get no escape processing, so the
@@ -80,7 +81,8 @@ std::string periodic_path_script(const PeriodicAnalysis& a, const std::string& t
   const double half = std::max({0.5 * (hi_x - lo_x), 0.5 * (hi_y - lo_y), 0.05}) * 1.15;
   s << fmt::format("set title \"Periodic responses of n in L over one orbit{}: {}\" noenhanced font ',13'\n",
                    any_settled ? " (zoomed on the one the simulation settles on)" : "", enhanced_safe_text(title));
-  s << fmt::format("set size square\nset xrange [{}:{}]\nset yrange [{}:{}]\n", cx - half, cx + half, cy - half, cy + half);
+  s << fmt::format("set size square\nset xrange [{}:{}]\nset yrange [{}:{}]\n", cx - half, cx + half, cy - half,
+                   cy + half);
   s << "set xlabel \"β cos φ [rad]   (φ = 0: toward +v)\" font ',11'\n"
        "set ylabel \"β sin φ [rad]   (φ = π/2: toward -r)\" font ',11'\n"
        "set key outside right top font ',10'\n";
@@ -101,7 +103,8 @@ std::string periodic_error_script(const PeriodicAnalysis& a, const std::string& 
   s << embedded_plot_style();
   for (std::size_t i = 0; i < a.responses.size(); ++i) {
     s << fmt::format("$e{} << EOD\n", i);
-    for (const auto& p : a.responses[i].samples) s << fmt::format("{} {}\n", p.t / a.period, p.pointing_error * constants::deg_per_rad);
+    for (const auto& p : a.responses[i].samples)
+      s << fmt::format("{} {}\n", p.t / a.period, p.pointing_error * constants::deg_per_rad);
     s << "EOD\n";
   }
   // The one the simulation settles on, when there is one (the unstable ones are tens of
@@ -133,7 +136,9 @@ void write_continuation_plot(const ContinuationResult& r, const std::string& par
     // Two columns per row: stable and unstable values (the other NaN), so each is drawn in its
     // own style and the line breaks where the verdict changes.
     // A bifurcation's own row carries both columns, so the two styles meet there.
-    auto y_of = [&](const BranchPoint& p) { return beta ? p.beta_mean : p.pointing_error_mean * constants::deg_per_rad; };
+    auto y_of = [&](const BranchPoint& p) {
+      return beta ? p.beta_mean : p.pointing_error_mean * constants::deg_per_rad;
+    };
     auto y_at = [&](const Bifurcation& b) {  // on the branch, between its bracketing points
       const BranchPoint& a = r.points[b.point - 1];
       const BranchPoint& c = r.points[std::min(b.point, r.points.size() - 1)];
@@ -151,9 +156,11 @@ void write_continuation_plot(const ContinuationResult& r, const std::string& par
                        st ? "NaN" : fmt::format("{}", y_of(p)));
     }
     s << "EOD\n$f << EOD\n";
-    for (const Bifurcation& b : r.bifurcations) s << fmt::format("{} {} \"{}\"\n", b.parameter, y_at(b), bifurcation_name(b.type));
+    for (const Bifurcation& b : r.bifurcations)
+      s << fmt::format("{} {} \"{}\"\n", b.parameter, y_at(b), bifurcation_name(b.type));
     s << "EOD\n";
-    s << fmt::format("set title \"Continuation in {}: {}\" noenhanced font ',13'\n", noenhanced_safe_text(parameter), noenhanced_safe_text(title));
+    s << fmt::format("set title \"Continuation in {}: {}\" noenhanced font ',13'\n", noenhanced_safe_text(parameter),
+                     noenhanced_safe_text(title));
     s << fmt::format("set xlabel \"{}\" noenhanced font ',12'\n", noenhanced_safe_text(parameter));
     s << (beta ? "set ylabel \"mean β over one period [rad]\" font ',12'\n"
                : "set ylabel \"mean pointing error over one period [deg]\" font ',12'\n");
@@ -162,8 +169,9 @@ void write_continuation_plot(const ContinuationResult& r, const std::string& par
         "plot $b using 1:2 with lines lw 2.4 lc rgb '#000000' title 'stable', \\\n"
         "     $b using 1:3 with lines lw 1.6 dt 2 lc rgb '#888888' title 'unstable'";
     if (!r.bifurcations.empty()) {
-      cmd += ", \\\n     $f using 1:2 with points pt 7 ps 1.8 lc rgb '#D55E00' title 'bifurcation', \\\n"
-             "     $f using 1:2:3 with labels offset 0,1.2 font ',10' notitle";
+      cmd +=
+          ", \\\n     $f using 1:2 with points pt 7 ps 1.8 lc rgb '#D55E00' title 'bifurcation', \\\n"
+          "     $f using 1:2:3 with labels offset 0,1.2 font ',10' notitle";
     }
     cmd += "\n";
     s << png_and_svg_passes(cmd, png, svg, 1400, 900, 1100, 700);

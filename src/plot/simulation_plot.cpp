@@ -14,12 +14,14 @@ namespace sailcone::plot {
 
 namespace {
 
-
-std::string simulation_terminals(const std::string& cmd, const std::filesystem::path& png, const std::filesystem::path& svg) {
+std::string simulation_terminals(const std::string& cmd, const std::filesystem::path& png,
+                                 const std::filesystem::path& svg) {
   return png_and_svg_passes(cmd, png, svg, 1400, 900, 1100, 700);
 }
 
-std::string rgb(std::string_view colour) { return fmt::format("rgb '{}'", colour); }
+std::string rgb(std::string_view colour) {
+  return fmt::format("rgb '{}'", colour);
+}
 
 /// The azimuthal view: radius beta, angle phi (phi = 0 along +v), scaled by `unit`.
 std::pair<double, double> planar(double beta, double phi, double unit) {
@@ -28,7 +30,8 @@ std::pair<double, double> planar(double beta, double phi, double unit) {
 
 /// The full-sphere panel's fixed frame: rings at beta = pi/4 ... pi, labelled as fractions of pi.
 std::string full_sphere_frame(bool small) {
-  std::string s = "unset object\nunset label\nset size ratio -1\nset xrange [-3.3:3.3]\nset yrange [-3.3:3.3]\nunset grid\n";
+  std::string s =
+      "unset object\nunset label\nset size ratio -1\nset xrange [-3.3:3.3]\nset yrange [-3.3:3.3]\nunset grid\n";
   static constexpr const char* ring_label[] = {"π/4", "π/2", "3π/4", "π"};
   for (int i = 1; i <= 4; ++i) {
     s += fmt::format("set object {} circle at 0,0 size {}*pi/4 fs empty border lc rgb '#bbbbbb' lw 1\n", i, i);
@@ -50,7 +53,9 @@ std::string full_sphere_frame(bool small) {
 }
 
 std::string path_plot_command(const std::string& data_suffix, bool with_titles, double marker_scale) {
-  const auto t = [&](const char* name) { return with_titles ? fmt::format("title '{}'", name) : std::string("notitle"); };
+  const auto t = [&](const char* name) {
+    return with_titles ? fmt::format("title '{}'", name) : std::string("notitle");
+  };
   return fmt::format(
       "plot $path{0} using 1:2 with lines lw 1.8 lc {1} {2}, \\\n"
       "     $target{0} using 1:2 with points pt 3 ps {7} lw 2.5 lc {3} {4}, \\\n"
@@ -114,15 +119,17 @@ std::string path_plot_script(const sim::Trajectory& tr, const std::string& title
     cmd += fmt::format("set title \"{}\" font ',13'\n", wrapped_title(head, 70));
     cmd += fmt::format("set xrange [{}:{}]\nset yrange [{}:{}]\n", cx - span / 2, cx + span / 2, cy - span / 2,
                        cy + span / 2);
-    cmd += "set grid xtics ytics lc rgb '#e6e6e6'\nset xtics autofreq\nset ytics autofreq\n"
-           "set xlabel \"β cos φ [deg]   (φ = 0: toward +v)\" font ',11'\n"
-           "set ylabel \"β sin φ [deg]   (φ = 90°: toward -r)\" font ',11'\n"
-           "set key outside right top\n";
+    cmd +=
+        "set grid xtics ytics lc rgb '#e6e6e6'\nset xtics autofreq\nset ytics autofreq\n"
+        "set xlabel \"β cos φ [deg]   (φ = 0: toward +v)\" font ',11'\n"
+        "set ylabel \"β sin φ [deg]   (φ = 90°: toward -r)\" font ',11'\n"
+        "set key outside right top\n";
     cmd += path_plot_command("_deg", true, 1.0);
     cmd += "set origin 0.70,0.08\nset size 0.29,0.42\nunset title\nunset key\n" + full_sphere_frame(true);
     // The zoomed region, outlined on the sphere.
     cmd += fmt::format("set object 9 rect from {},{} to {},{} fs empty border lc rgb '#555555' lw 1\n",
-                       (cx - span / 2) / constants::deg_per_rad, (cy - span / 2) / constants::deg_per_rad, (cx + span / 2) / constants::deg_per_rad, (cy + span / 2) / constants::deg_per_rad);
+                       (cx - span / 2) / constants::deg_per_rad, (cy - span / 2) / constants::deg_per_rad,
+                       (cx + span / 2) / constants::deg_per_rad, (cy + span / 2) / constants::deg_per_rad);
     cmd += path_plot_command("", false, 0.5);
     cmd += "unset multiplot\n";
   }
@@ -148,21 +155,23 @@ std::string pointing_error_plot_script(const sim::Trajectory& tr, const std::str
   const double t0 = tr.samples.front().t_orbits;
   const double t1 = tr.samples.back().t_orbits;
   const double w0 = std::max(t0, t1 - o.steady_window_orbits);
-  std::string cmd = fmt::format("set title \"{}\" font ',13'\n",
-                                wrapped_title("Pointing error from the target: " + title, 95));
+  std::string cmd =
+      fmt::format("set title \"{}\" font ',13'\n", wrapped_title("Pointing error from the target: " + title, 95));
   cmd += "set xlabel \"t [orbits]\" font ',12'\nset ylabel \"angle between n and the target [deg]\" font ',12'\n";
   cmd += fmt::format("set xrange [{}:{}]\n", t0, t1);
   cmd += fmt::format("set object 1 rect from {},graph 0 to {},graph 1 fc rgb '#ececec' fs solid 1.0 noborder behind\n",
                      w0, t1);
   cmd += fmt::format("set label 1 \"steady window ({:g} orbits)\" at {},graph 0.97 right font ',10' tc rgb '#555555'\n",
                      o.steady_window_orbits, t1 - 0.01 * (t1 - t0));
-  if (o.log_scale) cmd += fmt::format("set logscale y\nset yrange [{}:*]\nset format y '10^{{%T}}'\n", floor_deg);
-  else cmd += "set yrange [0:*]\nset offsets 0,0,graph 0.05,0\n";
+  if (o.log_scale)
+    cmd += fmt::format("set logscale y\nset yrange [{}:*]\nset format y '10^{{%T}}'\n", floor_deg);
+  else
+    cmd += "set yrange [0:*]\nset offsets 0,0,graph 0.05,0\n";
   // Each tolerance as a dashed line, with the orbit after which the error stays inside it.
   static constexpr std::string_view tol_colour[] = {okabe_ito::bluish_green, okabe_ito::orange, okabe_ito::vermillion,
                                                     okabe_ito::reddish_purple, okabe_ito::sky_blue};
-  std::string plot = fmt::format("plot $err using 1:2 with lines lw 1.8 lc {} title 'pointing error'",
-                                 rgb(okabe_ito::blue));
+  std::string plot =
+      fmt::format("plot $err using 1:2 with lines lw 1.8 lc {} title 'pointing error'", rgb(okabe_ito::blue));
   for (std::size_t k = 0; k < o.tolerances.size(); ++k) {
     const double tol = o.tolerances[k] * constants::deg_per_rad;
     const std::string colour = rgb(tol_colour[k % std::size(tol_colour)]);
@@ -208,7 +217,9 @@ std::string torque_plot_script(const sim::Trajectory& tr, const std::string& tit
     cmd += "set yrange [0:*]\nset offsets 0,0,graph 0.05,0\nset format y '%.1e'\n";
   }
   // Zeros cannot be drawn on a log axis; they are left out there ("1/0" skips a point).
-  const auto col = [&](int c) { return o.log_scale ? fmt::format("1:(${0} > 0 ? ${0} : 1/0)", c) : fmt::format("1:{}", c); };
+  const auto col = [&](int c) {
+    return o.log_scale ? fmt::format("1:(${0} > 0 ? ${0} : 1/0)", c) : fmt::format("1:{}", c);
+  };
   cmd += fmt::format(
       "plot $tq using {} with lines lw 1.5 lc {} title 'aerodynamic (17)', \\\n"
       "     $tq using {} with lines lw 1.5 lc {} title 'solar (19)', \\\n"

@@ -19,7 +19,8 @@ using Eigen::Vector3d;
 
 /// A locus as a polyline on the sphere, written as two blocks: the part facing the viewer
 /// (drawn solid) and the part behind the sphere (dashed). Broken where it crosses the rim.
-void locus_blocks(std::ostringstream& s, const std::string& name, const std::vector<Vector3d>& points, SphereView view) {
+void locus_blocks(std::ostringstream& s, const std::string& name, const std::vector<Vector3d>& points,
+                  SphereView view) {
   std::string front, back;
   bool was_front = false;
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -71,7 +72,8 @@ std::string sphere_plot_script(const model::Case& c, const SpinAnalysis& sa, con
   std::ostringstream s;
   s << embedded_plot_style();
   const std::array<std::pair<SphereView, std::string>, 2> views{
-      std::pair{SphereView::from_orbit_normal, std::string("o")}, std::pair{SphereView::from_velocity, std::string("v")}};
+      std::pair{SphereView::from_orbit_normal, std::string("o")},
+      std::pair{SphereView::from_velocity, std::string("v")}};
   // Plain references, not structured bindings: a lambda may not capture a binding before
   // clang 16 (the fuzz build's compiler is Debian 12's clang 14).
   for (const auto& view_tag : views) {
@@ -105,21 +107,24 @@ std::string sphere_plot_script(const model::Case& c, const SpinAnalysis& sa, con
       auto same = std::find_if(named.begin(), named.end(), [&](const auto& p) {
         return std::hypot(p.first.x() - q.x(), p.first.y() - q.y()) < 0.03;
       });
-      if (same == named.end()) named.emplace_back(q, text);
-      else same->second += ", " + text;
+      if (same == named.end())
+        named.emplace_back(q, text);
+      else
+        same->second += ", " + text;
     }
     for (const auto& [q, text] : named) lab += fmt::format("{} {} \"{}\"\n", q.x(), q.y(), text);
     s << "$stable_" << tag << " << EOD\n" << (st.empty() ? "NaN NaN\n" : st) << "EOD\n";
     s << "$unstable_" << tag << " << EOD\n" << (un.empty() ? "NaN NaN\n" : un) << "EOD\n";
     s << "$labels_" << tag << " << EOD\n" << (lab.empty() ? "NaN NaN \"\"\n" : lab) << "EOD\n";
   }
-  const std::string head = fmt::format("Equilibria of the sail normal in L at ω_{{no}}/ω_o = {:g} ({} exist){}",
-                                       sa.spin_ratio, sa.equilibria.size(),
-                                       c.description.empty() ? "" : "\\n{/*0.8 " + wrapped_title(c.description, 120, 1) + "}");
+  const std::string head = fmt::format(
+      "Equilibria of the sail normal in L at ω_{{no}}/ω_o = {:g} ({} exist){}", sa.spin_ratio, sa.equilibria.size(),
+      c.description.empty() ? "" : "\\n{/*0.8 " + wrapped_title(c.description, 120, 1) + "}");
   std::string cmd = fmt::format("set multiplot layout 1,2 title \"{}\" font ',13'\n", head);
-  cmd += "set size ratio -1\nunset grid\nunset xtics\nunset ytics\nunset border\nunset xzeroaxis\n"
-         "set xrange [-1.35:1.35]\nset yrange [-1.35:1.35]\nset key at screen 0.5, screen 0.08 center horizontal "
-         "font ',10' samplen 2 maxrows 3\n";
+  cmd +=
+      "set size ratio -1\nunset grid\nunset xtics\nunset ytics\nunset border\nunset xzeroaxis\n"
+      "set xrange [-1.35:1.35]\nset yrange [-1.35:1.35]\nset key at screen 0.5, screen 0.08 center horizontal "
+      "font ',10' samplen 2 maxrows 3\n";
   for (const auto& view_tag : views) {
     const SphereView& view = view_tag.first;
     const std::string& tag = view_tag.second;
@@ -137,7 +142,8 @@ std::string sphere_plot_script(const model::Case& c, const SpinAnalysis& sa, con
     };
     name({1, 0, 0}, "+r", 1), name({-1, 0, 0}, "-r", 2), name({0, 1, 0}, "+v", 3), name({0, -1, 0}, "-v", 4);
     name({0, 0, 1}, "+o", 5), name({0, 0, -1}, "-o", 6);
-    cmd += fmt::format("set label 7 \"centre: +{0} (front), -{0} behind\" at 0,-1.3 center font ',9' tc rgb '#444444'\n", tag);
+    cmd += fmt::format(
+        "set label 7 \"centre: +{0} (front), -{0} behind\" at 0,-1.3 center font ',9' tc rgb '#444444'\n", tag);
     const bool first = from_o;
     const auto t = [&](const char* title) { return first ? fmt::format("title '{}'", title) : std::string("notitle"); };
     cmd += fmt::format(
@@ -153,8 +159,8 @@ std::string sphere_plot_script(const model::Case& c, const SpinAnalysis& sa, con
         "     $unstable_{0} using 1:2 with points pt 6 ps 2.6 lw 2.5 lc rgb '{7}' {8}, \\\n"
         "     $stable_{0} using 1:2 with points pt 7 ps 2.4 lc rgb '{9}' {10}, \\\n"
         "     $labels_{0} using 1:2:3 with labels left offset 1.6,0.9 font ',9' notitle\n",
-        tag, t("III.A.1 locus (φ = 0)"), t("III.A.2 locus (φ = π)"), t("III.B locus (φ = ±π/2)"),
-        t("type I (±o)"), t("type II.A (±v, zero spin)"), t("type II.B (±r, zero spin)"), okabe_ito::vermillion,
+        tag, t("III.A.1 locus (φ = 0)"), t("III.A.2 locus (φ = π)"), t("III.B locus (φ = ±π/2)"), t("type I (±o)"),
+        t("type II.A (±v, zero spin)"), t("type II.B (±r, zero spin)"), okabe_ito::vermillion,
         t("unstable at this spin"), okabe_ito::blue, t("stable at this spin (damped)"));
   }
   cmd += "unset multiplot\n";

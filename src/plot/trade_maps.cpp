@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -47,21 +47,36 @@ std::string label_text(std::string_view id) {
 
 AxisStyle axis_style(trade::Axis a) {
   switch (a) {
-    case trade::Axis::altitude: return {"altitude [km]", 1e-3};
-    case trade::Axis::cm_offset: return {"c.m. offset r_c [m]", 1.0};
-    case trade::Axis::sail_area: return {"sail area A_s [m^2]", 1.0};
-    case trade::Axis::sail_mass: return {"sail mass [kg]", 1.0};
-    case trade::Axis::bus_mass: return {"bus mass [kg]", 1.0};
-    case trade::Axis::drag_coefficient: return {"C_D", 1.0};
-    case trade::Axis::specular_fraction: return {"f_s", 1.0};
-    case trade::Axis::spin_ratio: return {"ω_{no} / ω_o", 1.0};
-    case trade::Axis::target_beta: return {"target cone angle β [deg]", 180.0 / constants::pi};
-    case trade::Axis::eccentricity: return {"eccentricity e", 1.0};
-    case trade::Axis::inclination: return {"inclination [deg]", 180.0 / constants::pi};
-    case trade::Axis::ltan_hours: return {"local time of the ascending node [h]", 1.0};
-    case trade::Axis::epoch: return {"epoch [Julian date, UTC]", 1.0};
-    case trade::Axis::f107: return {"solar activity F10.7 = F10.7A [sfu]", 1.0};
-    default: return {"atmosphere", 1.0};
+    case trade::Axis::altitude:
+      return {"altitude [km]", 1e-3};
+    case trade::Axis::cm_offset:
+      return {"c.m. offset r_c [m]", 1.0};
+    case trade::Axis::sail_area:
+      return {"sail area A_s [m^2]", 1.0};
+    case trade::Axis::sail_mass:
+      return {"sail mass [kg]", 1.0};
+    case trade::Axis::bus_mass:
+      return {"bus mass [kg]", 1.0};
+    case trade::Axis::drag_coefficient:
+      return {"C_D", 1.0};
+    case trade::Axis::specular_fraction:
+      return {"f_s", 1.0};
+    case trade::Axis::spin_ratio:
+      return {"ω_{no} / ω_o", 1.0};
+    case trade::Axis::target_beta:
+      return {"target cone angle β [deg]", 180.0 / constants::pi};
+    case trade::Axis::eccentricity:
+      return {"eccentricity e", 1.0};
+    case trade::Axis::inclination:
+      return {"inclination [deg]", 180.0 / constants::pi};
+    case trade::Axis::ltan_hours:
+      return {"local time of the ascending node [h]", 1.0};
+    case trade::Axis::epoch:
+      return {"epoch [Julian date, UTC]", 1.0};
+    case trade::Axis::f107:
+      return {"solar activity F10.7 = F10.7A [sfu]", 1.0};
+    default:
+      return {"atmosphere", 1.0};
   }
 }
 
@@ -69,8 +84,8 @@ namespace {
 
 /// A map's cells on their rectilinear grid, in plotted units.
 struct MapGrid {
-  std::vector<double> x, y;               ///< ascending, unique
-  std::map<double, double> hx, hy;        ///< half widths of the cells
+  std::vector<double> x, y;         ///< ascending, unique
+  std::map<double, double> hx, hy;  ///< half widths of the cells
   [[nodiscard]] double x_lo() const { return x.front() - hx.at(x.front()); }
   [[nodiscard]] double x_hi() const { return x.back() + hx.at(x.back()); }
   [[nodiscard]] double y_lo() const { return y.front() - hy.at(y.front()); }
@@ -142,9 +157,12 @@ std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Ax
   const AxisStyle xs = axis_style(x), ys = axis_style(y);
   auto value = [&](const trade::MapCell& c) {
     switch (field) {
-      case MapField::k_min: return c.k_min;
-      case MapField::km_per_day: return c.km_per_day;
-      default: return c.target_km_per_day;
+      case MapField::k_min:
+        return c.k_min;
+      case MapField::km_per_day:
+        return c.km_per_day;
+      default:
+        return c.target_km_per_day;
     }
   };
   // k_min spans decades (and is 0 where the target needs no control): a log colour scale,
@@ -153,13 +171,14 @@ std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Ax
   std::ostringstream s;
   s << embedded_plot_style();
   s << fmt::format("set xlabel \"{}\" font ',12'\nset ylabel \"{}\" font ',12'\n", xs.title, ys.title);
-  const char* title = field == MapField::k_min ? "Minimum stabilizing gain k_{min} of the target [N m/rad] (closed form, log scale)"
-                      : field == MapField::km_per_day
-                          ? "Best stable orbit-raising rate without control [km/day] (hatched: none)"
-                          : "Orbit-raising rate of the target [km/day] (negative: lowers)";
+  const char* title =
+      field == MapField::k_min ? "Minimum stabilizing gain k_{min} of the target [N m/rad] (closed form, log scale)"
+      : field == MapField::km_per_day ? "Best stable orbit-raising rate without control [km/day] (hatched: none)"
+                                      : "Orbit-raising rate of the target [km/day] (negative: lowers)";
   s << fmt::format("set title \"{}\" font ',12'\n", title);
   if (cells.empty()) {
-    s << map_terminals("set label 'no value anywhere on this slice' at graph 0.3, graph 0.5\nplot NaN notitle\n", png, svg);
+    s << map_terminals("set label 'no value anywhere on this slice' at graph 0.3, graph 0.5\nplot NaN notitle\n", png,
+                       svg);
     return s.str();
   }
   const MapGrid g = map_grid(cells, xs, ys);
@@ -173,7 +192,8 @@ std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Ax
       const auto it = at.find({g.x[i], g.y[j]});
       const double v = it == at.end() ? std::nan("") : it->second;
       // A hair wider than half the gap: neighbouring boxes overlap instead of leaving seams.
-      const std::string box = fmt::format("{} {} {} {}", g.x[i], g.y[j], 1.01 * g.hx.at(g.x[i]), 1.01 * g.hy.at(g.y[j]));
+      const std::string box =
+          fmt::format("{} {} {} {}", g.x[i], g.y[j], 1.01 * g.hx.at(g.x[i]), 1.01 * g.hy.at(g.y[j]));
       if (!std::isfinite(v)) {
         missing << box << "\n";
       } else if (log_scale && v <= 0.0) {
@@ -198,7 +218,8 @@ std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Ax
   s << "set style textbox opaque noborder margins 1,1\n";
   if (any) {
     if (log_scale) {
-      s << fmt::format("set logscale cb\nset cbrange [{}:{}]\nset format cb '10^{{%T}}'\n", lo, hi > lo ? hi : lo * 10.0);
+      s << fmt::format("set logscale cb\nset cbrange [{}:{}]\nset format cb '10^{{%T}}'\n", lo,
+                       hi > lo ? hi : lo * 10.0);
     } else {
       s << fmt::format("set cbrange [{}:{}]\n", lo, hi > lo ? hi : lo + 1.0);
     }
@@ -225,17 +246,20 @@ std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Ax
   if (!any && !any_zero) cmd += "set label 'no value anywhere on this slice' at graph 0.3, graph 0.5\nunset colorbox\n";
   cmd += "plot $cells using 1:2:3:4:5 with boxxyerror fs solid 1.0 noborder lc palette notitle";
   if (any_zero) {
-    cmd += fmt::format(", \\\n     $zero using 1:2:3:4 with boxxyerror fs solid 1.0 noborder lc rgb '{}' title "
-                       "'k_{{min}} = 0: stable without control'",
-                       "#f4e9c9");
+    cmd += fmt::format(
+        ", \\\n     $zero using 1:2:3:4 with boxxyerror fs solid 1.0 noborder lc rgb '{}' title "
+        "'k_{{min}} = 0: stable without control'",
+        "#f4e9c9");
   }
   if (any_missing) {
-    cmd += ", \\\n     $missing using 1:2:3:4 with boxxyerror fs pattern 4 transparent noborder lc rgb '#b0b0b0' "
-           "title 'no value'";
+    cmd +=
+        ", \\\n     $missing using 1:2:3:4 with boxxyerror fs pattern 4 transparent noborder lc rgb '#b0b0b0' "
+        "title 'no value'";
   }
   if (!line_rows.empty()) cmd += ", \\\n     $contours using 1:2 with lines lw 1 lc rgb '#000000' notitle";
   if (!zero_rows.empty()) {
-    cmd += ", \\\n     $zero_contour using 1:2 with lines lw 2.5 dt 2 lc rgb '#000000' title '0 km/day: where raising turns to lowering'";
+    cmd +=
+        ", \\\n     $zero_contour using 1:2 with lines lw 2.5 dt 2 lc rgb '#000000' title '0 km/day: where raising turns to lowering'";
   }
   cmd += "\n";
   s << map_terminals(cmd, png, svg);
@@ -251,7 +275,8 @@ std::string torque_profile_script(const trade::TorqueProfile& p, const std::file
   s << fmt::format("set title \"Environmental moment coefficients ({})\" font ',12'\n",
                    p.density_from_model ? "density from the atmosphere model" : "explicit density held fixed");
   s << "$t << EOD\n";
-  for (const auto& x : p.samples) s << fmt::format("{} {} {} {}\n", x.altitude * 1e-3, x.tau_am, x.tau_sm, x.three_tau_gm);
+  for (const auto& x : p.samples)
+    s << fmt::format("{} {} {} {}\n", x.altitude * 1e-3, x.tau_am, x.tau_sm, x.three_tau_gm);
   s << "EOD\n";
   for (std::size_t i = 0; i < p.crossovers.size(); ++i) {
     const auto& c = p.crossovers[i];
@@ -278,12 +303,15 @@ std::vector<std::string> write_trade_plots(const config::TradeConfig& tc, const 
     // Plain names, not a structured binding: clang 14 cannot capture those.
     const trade::Axis x = tc.map_axes->first;
     const trade::Axis y = tc.map_axes->second;
-    jobs.emplace_back("stability_map", [&, x, y](const auto& a, const auto& b) { return class_map_script(s.map->cells, x, y, a, b); });
-    jobs.emplace_back("km_per_day_map",
-                      [&, x, y](const auto& a, const auto& b) { return field_map_script(s.map->cells, x, y, MapField::km_per_day, a, b); });
+    jobs.emplace_back("stability_map",
+                      [&, x, y](const auto& a, const auto& b) { return class_map_script(s.map->cells, x, y, a, b); });
+    jobs.emplace_back("km_per_day_map", [&, x, y](const auto& a, const auto& b) {
+      return field_map_script(s.map->cells, x, y, MapField::km_per_day, a, b);
+    });
     if (tc.spec.target_type) {
-      jobs.emplace_back("k_min_map",
-                        [&, x, y](const auto& a, const auto& b) { return field_map_script(s.map->cells, x, y, MapField::k_min, a, b); });
+      jobs.emplace_back("k_min_map", [&, x, y](const auto& a, const auto& b) {
+        return field_map_script(s.map->cells, x, y, MapField::k_min, a, b);
+      });
       jobs.emplace_back("target_km_per_day_map", [&, x, y](const auto& a, const auto& b) {
         return field_map_script(s.map->cells, x, y, MapField::target_km_per_day, a, b);
       });

@@ -7,18 +7,18 @@
 
 #include <fmt/format.h>
 
-#include "sailcone/control/robust_gain.hpp"
-#include "sailcone/model/coefficients.hpp"
-#include "sailcone/periodic/perturbation_continuation.hpp"
-#include "sailcone/periodic/rhs_budget.hpp"
-#include "sailcone/constants.hpp"
 #include "sailcone/astro/calendar.hpp"
 #include "sailcone/astro/mission_orbit.hpp"
+#include "sailcone/astro/solar_ephemeris.hpp"
+#include "sailcone/constants.hpp"
+#include "sailcone/control/robust_gain.hpp"
+#include "sailcone/exceptions.hpp"
+#include "sailcone/model/coefficients.hpp"
 #include "sailcone/model/orbit_effect.hpp"
 #include "sailcone/model/orbit_motion.hpp"
 #include "sailcone/model/solar_force.hpp"
-#include "sailcone/astro/solar_ephemeris.hpp"
-#include "sailcone/exceptions.hpp"
+#include "sailcone/periodic/perturbation_continuation.hpp"
+#include "sailcone/periodic/rhs_budget.hpp"
 
 namespace sailcone::season {
 
@@ -48,8 +48,7 @@ std::complex<double> leading(const PeriodicOrbit& o) {
 
 std::string crossing_type(const PeriodicOrbit& before, const PeriodicOrbit& after) {
   // The multiplier outside the unit circle on the unstable side names the crossing.
-  const std::complex<double> mu =
-      after.verdict == equilibria::Verdict::stable ? leading(before) : leading(after);
+  const std::complex<double> mu = after.verdict == equilibria::Verdict::stable ? leading(before) : leading(after);
   if (std::abs(mu.imag()) > 1e-9 * std::max(1.0, std::abs(mu))) return "neimark_sacker";
   return mu.real() < 0.0 ? "period_doubling" : "fold";
 }
@@ -70,12 +69,12 @@ void SeasonOptions::validate() const {
   }
   if (from_jd && to_jd && !(*to_jd > *from_jd)) {
     throw input_error(fmt::format("to: must be after `from`, got {} to {}", astro::iso8601_utc(*from_jd),
-                                            astro::iso8601_utc(*to_jd)));
+                                  astro::iso8601_utc(*to_jd)));
   }
   if (from_jd && to_jd && (*to_jd - *from_jd) / step_days > 1e5) {
     throw input_error(fmt::format("step_days: at most 100000 dates, got {:.0f} from {} to {} at {} d",
-                                            (*to_jd - *from_jd) / step_days, astro::iso8601_utc(*from_jd),
-                                            astro::iso8601_utc(*to_jd), step_days));
+                                  (*to_jd - *from_jd) / step_days, astro::iso8601_utc(*from_jd),
+                                  astro::iso8601_utc(*to_jd), step_days));
   }
   if (settle_orbits < 1 || settle_orbits > 1000) {
     throw input_error(fmt::format("settle_orbits: must be in [1, 1000], got {}", settle_orbits));
@@ -89,7 +88,8 @@ namespace {
 Case case_at_date(const config::SimulationSpec& spec, double jd) {
   Case c = spec.c;
   if (c.design && c.design->environment.atmosphere &&
-      c.design->environment.atmosphere->model == atmosphere::AtmosphereModel::nrlmsise00 && !c.design->environment.density_explicit) {
+      c.design->environment.atmosphere->model == atmosphere::AtmosphereModel::nrlmsise00 &&
+      !c.design->environment.density_explicit) {
     model::resolve_density(*c.design, "to", jd);
     c.coefficients = model::coefficients_from_design(*c.design);
   }
@@ -141,13 +141,14 @@ SeasonOptions resolved_season_dates(const config::SimulationSpec& spec, const Se
   }
   if (!(*r.to_jd > *r.from_jd)) {
     throw input_error(fmt::format("to: must be after the first date {}, got {}", astro::iso8601_utc(*r.from_jd),
-                                            astro::iso8601_utc(*r.to_jd)));
+                                  astro::iso8601_utc(*r.to_jd)));
   }
   r.validate();
   // A profile of solar activity must cover every date (it is one table: its ends suffice).
   if (spec.c.design && spec.c.design->environment.atmosphere && !spec.c.design->environment.density_explicit) {
     const auto& sa = spec.c.design->environment.atmosphere->solar_activity;
-    if (spec.c.design->environment.atmosphere->model == atmosphere::AtmosphereModel::nrlmsise00 && sa && sa->needs_date()) {
+    if (spec.c.design->environment.atmosphere->model == atmosphere::AtmosphereModel::nrlmsise00 && sa &&
+        sa->needs_date()) {
       // The message leads with the field (`from`, `to`), which the command line names as its
       // flag, and says which table it is checked against.
       const auto covered = [&](double jd, std::string_view field) {
@@ -175,7 +176,8 @@ sim::Plant plant_at_date(const config::SimulationSpec& spec, double jd, std::str
   return p;
 }
 
-SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOptions& options, const StartFinder& start) {
+SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOptions& options,
+                            const StartFinder& start) {
   const auto t0 = std::chrono::steady_clock::now();
   const SeasonOptions resolved = resolved_season_dates(spec, options);
   std::optional<astro::MissionOrbit> cache;
@@ -311,7 +313,8 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
     auto add = [&](std::string type, std::string detail) {
       out.events.push_back({std::move(type), i, a.date, b.date, std::move(detail)});
     };
-    if (a.found && !b.found) add("lost", "Newton fails from the previous date's response and the attitude settles on none");
+    if (a.found && !b.found)
+      add("lost", "Newton fails from the previous date's response and the attitude settles on none");
     if (b.found && b.jumped) {
       add("jump", fmt::format("the response was lost; the attitude settles on another (mean error {:.3f} deg)",
                               b.pointing_error_mean * constants::deg_per_rad));
@@ -321,8 +324,8 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
       const std::string t = crossing_type(a.orbit, b.orbit);
       add(b.stable ? "stabilized" : t,
           fmt::format("{} -> {}: max |mu| {:.4g} -> {:.4g}{}", a.stable ? "stable" : "not stable",
-                      b.stable ? "stable" : "not stable", a.orbit.max_multiplier_modulus, b.orbit.max_multiplier_modulus,
-                      b.stable ? fmt::format(" ({} crossing)", t) : ""));
+                      b.stable ? "stable" : "not stable", a.orbit.max_multiplier_modulus,
+                      b.orbit.max_multiplier_modulus, b.stable ? fmt::format(" ({} crossing)", t) : ""));
     }
     if (a.found && b.found && !b.jumped && max_angle(a.orbit.nodes, b.orbit.nodes) > 10.0 * constants::rad_per_deg) {
       add("jump", "the continued response moved by more than 10 deg between dates");

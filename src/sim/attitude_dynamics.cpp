@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <Eigen/Eigenvalues>
 
 #include "sailcone/control/potential_control.hpp"
 #include "sailcone/exceptions.hpp"
@@ -13,7 +13,9 @@
 namespace sailcone::sim {
 
 namespace {
-Eigen::Quaterniond quat(const State& x) { return Eigen::Quaterniond(x[0], x[1], x[2], x[3]).normalized(); }
+Eigen::Quaterniond quat(const State& x) {
+  return Eigen::Quaterniond(x[0], x[1], x[2], x[3]).normalized();
+}
 
 /// R_LA at argument of latitude u [rad]: the rows are r, o x r and o in A.
 Eigen::Matrix3d lvlh_at(double u) {
@@ -27,7 +29,8 @@ void check_inertia(const Eigen::Matrix3d& m, std::string_view key) {
   if ((m - m.transpose()).norm() > 1e-12 * m.norm()) throw input_error(fmt::format("{}: must be symmetric", key));
   const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m).eigenvalues();
   if (!(ev.minCoeff() > 0.0)) {
-    throw input_error(fmt::format("{}: must be positive definite, got eigenvalues {}, {}, {}", key, ev[0], ev[1], ev[2]));
+    throw input_error(
+        fmt::format("{}: must be positive definite, got eigenvalues {}, {}, {}", key, ev[0], ev[1], ev[2]));
   }
   // The largest principal moment of a rigid body is at most the sum of the other two.
   if (ev[2] > ev[0] + ev[1] + 1e-12 * ev[2]) {
@@ -52,8 +55,8 @@ Eigen::Matrix3d AttitudeDynamics::lvlh_from_inertial(double t) const {
   return lvlh_at(model::orbit_point(plant_.orbit, w_o * t, w_o).latitude_argument);
 }
 
-Eigen::Vector3d AttitudeDynamics::body_torque(const Eigen::Matrix3d& r_ac, const Eigen::Vector3d& w_c,
-                                              double t, Snapshot* out) const {
+Eigen::Vector3d AttitudeDynamics::body_torque(const Eigen::Matrix3d& r_ac, const Eigen::Vector3d& w_c, double t,
+                                              Snapshot* out) const {
   const model::Coefficients& k = plant_.coefficients;
   const Controls& c = plant_.controls;
   const model::OrbitMotion& orbit = plant_.orbit;
@@ -70,20 +73,21 @@ Eigen::Vector3d AttitudeDynamics::body_torque(const Eigen::Matrix3d& r_ac, const
 
   const bool dark = model::in_shadow(orbit, p, s_L);
   const Eigen::Vector3d t_aero =
-      orbit.varying_drag() ? model::term_torque({model::TermKind::signed_quadratic, p.v_hat_L, k.tau_am * p.aero_scale}, n_L)
-                        : model::aero_torque_L(k, n_L);
+      orbit.varying_drag()
+          ? model::term_torque({model::TermKind::signed_quadratic, p.v_hat_L, k.tau_am * p.aero_scale}, n_L)
+          : model::aero_torque_L(k, n_L);
   const Eigen::Vector3d t_solar = dark ? Eigen::Vector3d::Zero() : model::solar_torque_L(k, n_L, s_L);
   // Eq. (21) with the full tensor: 3 mu / r^3 r x (I r), evaluated in C.
   const Eigen::Vector3d r_C = r_lc.transpose().col(0);
-  const double gg = orbit.eccentric() ? 3.0 * k.orbit_rate * k.orbit_rate * p.gravity_scale
-                                      : 3.0 * k.orbit_rate * k.orbit_rate;
+  const double gg =
+      orbit.eccentric() ? 3.0 * k.orbit_rate * k.orbit_rate * p.gravity_scale : 3.0 * k.orbit_rate * k.orbit_rate;
   const Eigen::Vector3d t_grav_C = gg * r_C.cross(plant_.inertia_C * r_C);
 
   const double setpoint = c.spin_setpoint * (1.0 + plant_.imperfections.spin_setpoint_error);
   const Eigen::Vector3d t_spin_L = c.spin_gain * (setpoint - omega_n) * n_L;
   const Eigen::Vector3d t_damp_L = -c.damping_gain * w_bl_L;
-  const Eigen::Vector3d t_pot_L = c.potential_gain > 0.0 ? control::control_torque_L(n_L, c.target_L, c.potential_gain)
-                                                         : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d t_pot_L =
+      c.potential_gain > 0.0 ? control::control_torque_L(n_L, c.target_L, c.potential_gain) : Eigen::Vector3d::Zero();
   // The actuators' error acts in the body frame.
   const Eigen::Matrix3d r_cl = r_lc.transpose();
   const Eigen::Vector3d spin_C = misalign_ * (r_cl * t_spin_L);

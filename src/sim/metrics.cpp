@@ -15,7 +15,9 @@ namespace {
 double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
-Eigen::Vector3d control_torque(const Snapshot& s) { return s.tau_spin_L + s.tau_damping_L + s.tau_potential_L; }
+Eigen::Vector3d control_torque(const Snapshot& s) {
+  return s.tau_spin_L + s.tau_damping_L + s.tau_potential_L;
+}
 }  // namespace
 
 std::vector<double> pointing_errors(const Trajectory& tr, const Eigen::Vector3d& reference_L) {
@@ -79,7 +81,8 @@ RunMetrics run_metrics(const Plant& plant, const Trajectory& tr, const MetricsOp
     for (std::size_t f = 1; f < n / 2; ++f) {
       std::complex<double> acc = 0.0;
       for (std::size_t j = 0; j < n; ++j) {
-        acc += (window_ctrl[j] - mean) * std::polar(1.0, -2.0 * constants::pi * static_cast<double>(f * j) / static_cast<double>(n));
+        acc += (window_ctrl[j] - mean) *
+               std::polar(1.0, -2.0 * constants::pi * static_cast<double>(f * j) / static_cast<double>(n));
       }
       if (std::abs(acc) > best) {
         best = std::abs(acc);
@@ -112,7 +115,8 @@ RunMetrics run_metrics(const Plant& plant, const Trajectory& tr, const MetricsOp
   m.equilibria_exist = plant.imperfections.sun_offset == 0.0 && !plant.orbit.varying_drag();
   if (m.equilibria_exist) {
     std::vector<model::PotentialTerm> control;
-    if (plant.controls.potential_gain > 0.0) control.push_back(control::control_term(plant.controls.target_L, plant.controls.potential_gain));
+    if (plant.controls.potential_gain > 0.0)
+      control.push_back(control::control_term(plant.controls.target_L, plant.controls.potential_gain));
     const double k_d = plant.controls.damping_gain > 0.0 ? plant.controls.damping_gain : numeric::default_damping_gain;
     for (const auto& e : numeric::numerical_equilibria(k, model::SunDirection::orbit_normal, S.back().snapshot.omega_n,
                                                        k_d, {}, control)) {

@@ -19,8 +19,10 @@ namespace {
 double draw(const std::optional<Distribution>& d, double nominal, std::mt19937_64& rng) {
   if (!d) return nominal;
   switch (d->kind) {
-    case DistributionKind::fixed: return d->a;
-    case DistributionKind::uniform: return std::uniform_real_distribution<double>(d->a, d->b)(rng);
+    case DistributionKind::fixed:
+      return d->a;
+    case DistributionKind::uniform:
+      return std::uniform_real_distribution<double>(d->a, d->b)(rng);
     case DistributionKind::normal: {
       std::normal_distribution<double> normal(d->a, d->b);
       // Truncated to [lower, upper] by redrawing (the config keeps the mean inside and the
@@ -108,14 +110,18 @@ MonteCarloStatistics monte_carlo_statistics(const MonteCarloResult& r, const std
   MonteCarloStatistics s;
   s.final_error = collect([](const MonteCarloRun& x) { return std::optional<double>(x.final_error); });
   s.final_beta = collect([](const MonteCarloRun& x) { return std::optional<double>(x.metrics.final_beta); });
-  s.steady_mean_error = collect([](const MonteCarloRun& x) { return std::optional<double>(x.metrics.steady_mean_error); });
+  s.steady_mean_error =
+      collect([](const MonteCarloRun& x) { return std::optional<double>(x.metrics.steady_mean_error); });
   s.steady_ripple = collect([](const MonteCarloRun& x) { return std::optional<double>(x.metrics.steady_ripple); });
-  s.peak_control_torque = collect([](const MonteCarloRun& x) { return std::optional<double>(x.metrics.peak_control_torque); });
-  s.mean_control_torque = collect([](const MonteCarloRun& x) { return std::optional<double>(x.metrics.mean_control_torque); });
+  s.peak_control_torque =
+      collect([](const MonteCarloRun& x) { return std::optional<double>(x.metrics.peak_control_torque); });
+  s.mean_control_torque =
+      collect([](const MonteCarloRun& x) { return std::optional<double>(x.metrics.mean_control_torque); });
   for (std::size_t t = 0; t < tolerances.size(); ++t) {
     std::size_t never = 0;
     for (const MonteCarloRun& run : r.runs) never += run.metrics.settle.at(t).orbit ? 0 : 1;
-    s.settle.push_back({tolerances[t], collect([t](const MonteCarloRun& x) { return x.metrics.settle.at(t).orbit; }), never});
+    s.settle.push_back(
+        {tolerances[t], collect([t](const MonteCarloRun& x) { return x.metrics.settle.at(t).orbit; }), never});
   }
   return s;
 }

@@ -12,8 +12,8 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "sailcone/constants.hpp"
-#include "sailcone/model/cone_clock.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/model/cone_clock.hpp"
 
 namespace sailcone::sim {
 
@@ -56,8 +56,8 @@ CostEstimate estimate_cost(const Plant& plant, const State& initial, const Integ
   const double t_total = opt.duration_orbits * period;
   const double t_pilot = std::min(t_total, pilot_orbits * period);
   State y = scaled_state(initial, w_o);
-  auto stepper = odeint::make_dense_output(opt.absolute_tolerance, opt.relative_tolerance,
-                                           odeint::runge_kutta_dopri5<State>());
+  auto stepper =
+      odeint::make_dense_output(opt.absolute_tolerance, opt.relative_tolerance, odeint::runge_kutta_dopri5<State>());
   const Scaled rhs{&dyn, w_o};
   const auto start = std::chrono::steady_clock::now();
   stepper.initialize(y, 0.0, 1e-3 * period);
@@ -150,15 +150,15 @@ Trajectory simulate(const Plant& plant, const State& initial, const IntegrationO
     std::tie(s.beta, s.phi) = model::cone_and_clock(s.snapshot.n_L);
     traj.samples.push_back(s);
   };
-  auto stepper = odeint::make_dense_output(opt.absolute_tolerance, opt.relative_tolerance,
-                                           odeint::runge_kutta_dopri5<State>());
+  auto stepper =
+      odeint::make_dense_output(opt.absolute_tolerance, opt.relative_tolerance, odeint::runge_kutta_dopri5<State>());
   const Scaled rhs{&dyn, w_o, 4.0 * opt.max_rhs_evaluations};
   try {
     odeint::integrate_times(stepper, rhs, y, times.begin(), times.end(), 1e-3 * period, observe);
   } catch (const odeint::step_adjustment_error& e) {
     const double t_last = traj.samples.empty() ? 0.0 : traj.samples.back().t_orbits;
     throw analysis_error(fmt::format("simulate: the integrator cannot meet its tolerance after t = {:.6g} orbits ({})",
-                                         t_last, e.what()));
+                                     t_last, e.what()));
   }
   traj.rhs_calls = dyn.calls();
   return traj;

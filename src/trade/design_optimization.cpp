@@ -72,7 +72,9 @@ RaisingOptimum optimize_raising(const model::Coefficients& k, const model::Orbit
       opt.set_max_evaluations(400);
       const double rate_scale = std::abs(scan_best_rate);
       opt.add_inequality_constraint(
-          [&](const std::vector<double>& x) { return (evaluate(k, in, t, x[0]).k_min - lim.gain_bound) / lim.gain_bound; },
+          [&](const std::vector<double>& x) {
+            return (evaluate(k, in, t, x[0]).k_min - lim.gain_bound) / lim.gain_bound;
+          },
           1e-12);
       if (lim.max_spin_ratio) {
         opt.add_inequality_constraint(
@@ -104,8 +106,9 @@ RaisingOptimum optimize_raising(const model::Coefficients& k, const model::Orbit
     }
   }
   if (!best.found) {
-    best.reason = "no type III equilibrium raises the orbit (solar plus drag along-track force > 0) with k_min "
-                  "within the gain bound";
+    best.reason =
+        "no type III equilibrium raises the orbit (solar plus drag along-track force > 0) with k_min "
+        "within the gain bound";
   }
   return best;
 }

@@ -14,9 +14,8 @@ namespace sailcone::trade {
 
 namespace {
 
-
-TargetOutcome place_target(const model::Coefficients& k, const model::OrbitEffectInputs& in,
-                           const Eigen::Vector3d& s_L, equilibria::EquilibriumType type, double beta) {
+TargetOutcome place_target(const model::Coefficients& k, const model::OrbitEffectInputs& in, const Eigen::Vector3d& s_L,
+                           equilibria::EquilibriumType type, double beta) {
   TargetOutcome t;
   const double c = std::cos(beta);
   if (!(std::abs(c) > 1e-9 && std::abs(std::sin(beta)) > 1e-9)) {
@@ -100,13 +99,13 @@ DesignPointResult evaluate_design_point(const TradeSpec& spec, std::size_t index
     const auto set = equilibria::closed_form_equilibria(k, omega_n);
     r.equilibria.reserve(set.size());
     for (const equilibria::Equilibrium& e : set) {
-      r.equilibria.push_back({equilibria::signed_type_id(e.type, e.cos_beta_sign), e.beta, e.phi, e.n_L, e.margins.verdict,
-                              model::orbit_effect(in, e.n_L, s_L)});
+      r.equilibria.push_back({equilibria::signed_type_id(e.type, e.cos_beta_sign), e.beta, e.phi, e.n_L,
+                              e.margins.verdict, model::orbit_effect(in, e.n_L, s_L)});
     }
   } else {
     for (const auto& e : numeric::numerical_equilibria(k, spec.sun, omega_n, spec.damping_gain)) {
-      r.equilibria.push_back({e.type ? equilibria::signed_type_id(*e.type, e.cos_beta_sign) : std::string("numerical"), e.beta, e.phi,
-                              e.n_L, e.eigen.verdict, model::orbit_effect(in, e.n_L, s_L)});
+      r.equilibria.push_back({e.type ? equilibria::signed_type_id(*e.type, e.cos_beta_sign) : std::string("numerical"),
+                              e.beta, e.phi, e.n_L, e.eigen.verdict, model::orbit_effect(in, e.n_L, s_L)});
     }
   }
   for (std::size_t i = 0; i < r.equilibria.size(); ++i) {
@@ -121,8 +120,9 @@ DesignPointResult evaluate_design_point(const TradeSpec& spec, std::size_t index
       r.target = place_target(k, in, s_L, *spec.target_type, *r.point.target_beta);
     } else {
       TargetOutcome t;
-      t.error = "the closed forms of Eqs. (28)-(30) do not apply (sun_direction), so a target by type and beta "
-                "has no spin; give the target's beta, phi and spin to min-gain instead";
+      t.error =
+          "the closed forms of Eqs. (28)-(30) do not apply (sun_direction), so a target by type and beta "
+          "has no spin; give the target's beta, phi and spin to min-gain instead";
       r.target = t;
     }
   }

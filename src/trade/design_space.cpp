@@ -6,25 +6,28 @@
 
 #include <fmt/format.h>
 
-#include "sailcone/constants.hpp"
 #include "sailcone/astro/calendar.hpp"
 #include "sailcone/astro/orbit_precession.hpp"
+#include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
 
 namespace sailcone::trade {
 
 namespace {
-constexpr std::array<std::string_view, axis_count> keys{"altitude",         "cm_offset",         "sail_area",
-                                                        "sail_mass",        "bus_mass",          "drag_coefficient",
-                                                        "specular_fraction", "atmosphere",       "spin_ratio",
-                                                        "target_beta",      "eccentricity",      "inclination",
-                                                        "ltan_hours",       "epoch",             "f107"};
-constexpr std::array<std::string_view, axis_count> units{"m", "m", "m^2", "kg", "kg", "-", "-",
-                                                         "",  "-", "rad", "-", "rad", "h", "d", "sfu"};
+constexpr std::array<std::string_view, axis_count> keys{
+    "altitude",         "cm_offset",         "sail_area",  "sail_mass",  "bus_mass",
+    "drag_coefficient", "specular_fraction", "atmosphere", "spin_ratio", "target_beta",
+    "eccentricity",     "inclination",       "ltan_hours", "epoch",      "f107"};
+constexpr std::array<std::string_view, axis_count> units{"m", "m",   "m^2", "kg",  "kg", "-", "-",  "",
+                                                         "-", "rad", "-",   "rad", "h",  "d", "sfu"};
 }  // namespace
 
-std::string_view axis_key(Axis a) { return keys[static_cast<std::size_t>(a)]; }
-std::string_view axis_unit(Axis a) { return units[static_cast<std::size_t>(a)]; }
+std::string_view axis_key(Axis a) {
+  return keys[static_cast<std::size_t>(a)];
+}
+std::string_view axis_unit(Axis a) {
+  return units[static_cast<std::size_t>(a)];
+}
 
 std::optional<Axis> axis_from_key(std::string_view key) {
   for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -138,22 +141,35 @@ DesignPoint design_point(const TradeSpec& spec, std::size_t index) {
 double axis_value(const DesignPoint& p, Axis axis) {
   const model::Sailcraft& c = p.design.sailcraft;
   switch (axis) {
-    case Axis::altitude: return p.design.orbit.altitude;
-    case Axis::cm_offset: return c.cm_offset;
-    case Axis::sail_area: return c.sail_area;
-    case Axis::sail_mass: return c.sail_mass;
-    case Axis::bus_mass: return c.bus_mass;
-    case Axis::drag_coefficient: return c.drag_coefficient;
-    case Axis::specular_fraction: return c.specular_fraction;
+    case Axis::altitude:
+      return p.design.orbit.altitude;
+    case Axis::cm_offset:
+      return c.cm_offset;
+    case Axis::sail_area:
+      return c.sail_area;
+    case Axis::sail_mass:
+      return c.sail_mass;
+    case Axis::bus_mass:
+      return c.bus_mass;
+    case Axis::drag_coefficient:
+      return c.drag_coefficient;
+    case Axis::specular_fraction:
+      return c.specular_fraction;
     case Axis::atmosphere:
       return p.design.environment.atmosphere ? static_cast<double>(p.design.environment.atmosphere->model) : -1.0;
-    case Axis::spin_ratio: return p.spin_ratio;
-    case Axis::target_beta: return p.target_beta.value_or(0.0);
-    case Axis::eccentricity: return p.design.orbit.eccentricity;
-    case Axis::inclination: return p.design.orbit.placement ? p.design.orbit.placement->inclination : 0.0;
+    case Axis::spin_ratio:
+      return p.spin_ratio;
+    case Axis::target_beta:
+      return p.target_beta.value_or(0.0);
+    case Axis::eccentricity:
+      return p.design.orbit.eccentricity;
+    case Axis::inclination:
+      return p.design.orbit.placement ? p.design.orbit.placement->inclination : 0.0;
     case Axis::ltan_hours:
-      return p.design.orbit.placement && p.design.orbit.placement->ltan_hours ? *p.design.orbit.placement->ltan_hours : 0.0;
-    case Axis::epoch: return p.design.orbit.placement ? p.design.orbit.placement->epoch_jd : 0.0;
+      return p.design.orbit.placement && p.design.orbit.placement->ltan_hours ? *p.design.orbit.placement->ltan_hours
+                                                                              : 0.0;
+    case Axis::epoch:
+      return p.design.orbit.placement ? p.design.orbit.placement->epoch_jd : 0.0;
     case Axis::f107: {
       const auto& a = p.design.environment.atmosphere;
       return a && a->nrlmsise ? a->nrlmsise->activity.f107 : 0.0;

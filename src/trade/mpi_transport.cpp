@@ -18,7 +18,9 @@ namespace {
 
 #ifdef SAILCONE_WITH_MPI
 
-bool mpi_built() { return true; }
+bool mpi_built() {
+  return true;
+}
 
 MpiSession::MpiSession() {
   int provided = 0;
@@ -36,7 +38,9 @@ MpiSession::MpiSession() {
   ranks_ = static_cast<std::size_t>(n);
 }
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiSession::~MpiSession() {
+  MPI_Finalize();
+}
 
 void MpiSession::send(std::size_t chunk, const std::string& text) {
   // The chunk number travels in the first 8 bytes (tags are too small for big studies).
@@ -81,14 +85,26 @@ std::unique_ptr<MpiSession> mpi_session_if_launched() {
 
 #else
 
-bool mpi_built() { return false; }
-MpiSession::MpiSession() { throw analysis_error("sailcone was built without MPI (cmake -DSAILCONE_MPI=ON)"); }
+bool mpi_built() {
+  return false;
+}
+MpiSession::MpiSession() {
+  throw analysis_error("sailcone was built without MPI (cmake -DSAILCONE_MPI=ON)");
+}
 MpiSession::~MpiSession() = default;
 void MpiSession::send(std::size_t, const std::string&) {}
-std::optional<std::pair<std::size_t, std::string>> MpiSession::poll() { return std::nullopt; }
-std::size_t MpiSession::broadcast(std::size_t value) const { return value; }
-void MpiSession::abort(int code) const { std::exit(code); }
-std::unique_ptr<MpiSession> mpi_session_if_launched() { return nullptr; }
+std::optional<std::pair<std::size_t, std::string>> MpiSession::poll() {
+  return std::nullopt;
+}
+std::size_t MpiSession::broadcast(std::size_t value) const {
+  return value;
+}
+void MpiSession::abort(int code) const {
+  std::exit(code);
+}
+std::unique_ptr<MpiSession> mpi_session_if_launched() {
+  return nullptr;
+}
 
 #endif
 

@@ -4,12 +4,12 @@
 
 #include <fmt/format.h>
 
-#include "sailcone/periodic/perturbation_continuation.hpp"
-#include "sailcone/constants.hpp"
 #include "sailcone/astro/calendar.hpp"
 #include "sailcone/astro/mission_orbit.hpp"
+#include "sailcone/constants.hpp"
 #include "sailcone/model/orbit_motion.hpp"
 #include "sailcone/model/torques.hpp"
+#include "sailcone/periodic/perturbation_continuation.hpp"
 #include "sailcone/sim/attitude_dynamics.hpp"
 #include "sailcone/trade/design_point.hpp"
 
@@ -74,7 +74,8 @@ SeasonOutcome worst_season(const TradeSpec& spec, const DesignPoint& point, cons
   const periodic::ReducedState start{plant.controls.target_L, Eigen::Vector3d::Zero(), plant.controls.spin_setpoint};
   const periodic::ContinuedResponse c = periodic::continue_from_unperturbed(plant, start);
   if (!c.orbit) {
-    out.reason = fmt::format("the target's response is lost at {:.4f} of the way to the worst date: {}", c.reached, c.reason);
+    out.reason =
+        fmt::format("the target's response is lost at {:.4f} of the way to the worst date: {}", c.reached, c.reason);
     return out;
   }
   const periodic::ForcedSystem sys(plant);

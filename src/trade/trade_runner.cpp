@@ -101,6 +101,8 @@ std::size_t run_trade(const TradeSpec& spec, const RunOptions& options, const Fo
   return evaluated;
 }
 
-std::size_t chunk_points_for(const TradeSpec& spec) { return spec.season || spec.robust ? 1 : 32; }
+std::size_t chunk_points_for(const TradeSpec& spec) {
+  return spec.season || spec.robust ? 1 : 32;
+}
 
 }  // namespace sailcone::trade

@@ -2,8 +2,8 @@
 // `periodic` finds at fixed parameter values, a Hopf point of the misaligned autonomous case
 // is where a plain sweep sees the multipliers leave the unit circle, the kick test confirms
 // the change of stability on either side, and bad parameters are refused naming them.
-#include "sailcone/config/simulation_document.hpp"
 #include "sailcone/api/continuation.hpp"
+#include "sailcone/config/simulation_document.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -20,7 +20,6 @@
 
 namespace sailcone {
 namespace {
-
 
 nlohmann::json shipped_config(const std::string& name) {
   std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/" + name);
@@ -46,7 +45,8 @@ TEST(Continuation, TheSunOffsetBranchPassesThroughTheFixedParameterResponses) {
   ASSERT_GE(r.points.size(), 3u);
   EXPECT_NEAR(r.points.front().parameter, 40.0, 1e-12);
   EXPECT_NEAR(r.points.back().parameter, o.to, 1e-9);
-  EXPECT_NEAR(r.points.front().pointing_error_mean * constants::deg_per_rad, 4.1668, 1e-3);  // the periodic response of Fig. 8
+  EXPECT_NEAR(r.points.front().pointing_error_mean * constants::deg_per_rad, 4.1668,
+              1e-3);  // the periodic response of Fig. 8
   EXPECT_TRUE(r.bifurcations.empty());
   // The last point against `periodic` run at 60 deg directly.
   const auto spec60 = config::parse_simulation(config::with_parameter(j, o.parameter, o.to), "fig8 at the end");
@@ -115,8 +115,10 @@ TEST(Continuation, AHopfPointIsWhereAPlainSweepSeesTheMultipliersLeaveTheCircle)
     const auto tr = sim::simulate(spec.plant, x0, io);
     const Eigen::Vector3d& end = tr.samples.back().snapshot.n_L;
     const double after = std::atan2(end.cross(z0.n_L).norm(), end.dot(z0.n_L));
-    if (k_d > h.parameter) EXPECT_LT(after, 0.1 / constants::deg_per_rad) << k_d;
-    else EXPECT_GT(after, 0.1 / constants::deg_per_rad) << k_d;
+    if (k_d > h.parameter)
+      EXPECT_LT(after, 0.1 / constants::deg_per_rad) << k_d;
+    else
+      EXPECT_GT(after, 0.1 / constants::deg_per_rad) << k_d;
   }
 }
 
@@ -131,10 +133,10 @@ TEST(Continuation, ABranchEndsOnTheRangesEndAndNeverLeavesTheRange) {
     std::string key;
     double from, to;
   };
-  const std::vector<Run> runs{{shipped_config("fig8-robust-sun-offset-spin-error.json"),
-                               "simulation.imperfections.sun_offset_deg", 10.0, 0.0},
-                              {misaligned_fig7(), "simulation.controls.damping_gain", 3e-3, 0.0},
-                              {misaligned_fig7(), "simulation.controls.potential_gain", 1e-4, 0.0}};
+  const std::vector<Run> runs{
+      {shipped_config("fig8-robust-sun-offset-spin-error.json"), "simulation.imperfections.sun_offset_deg", 10.0, 0.0},
+      {misaligned_fig7(), "simulation.controls.damping_gain", 3e-3, 0.0},
+      {misaligned_fig7(), "simulation.controls.potential_gain", 1e-4, 0.0}};
   for (const Run& run : runs) {
     ContinuationOptions o;
     o.parameter = run.key;
@@ -165,16 +167,18 @@ TEST(Continuation, AnNrlmsise00CaseContinuesFromItsResponse) {
   // tolerance on the tabulated density profile. Started from that response (found here by the
   // periodic engine from the target equilibrium), the branch in k_d reaches its end.
 #ifdef SAILCONE_SANITIZED_TESTS
-  GTEST_SKIP() << "8 s in Release (NRLMSISE-00 along the orbit); the corrector's code paths run under the sanitizers in "
-                  "the other continuation tests";
+  GTEST_SKIP()
+      << "8 s in Release (NRLMSISE-00 along the orbit); the corrector's code paths run under the sanitizers in "
+         "the other continuation tests";
 #endif
   nlohmann::json j = shipped_config("fig7-potential-control.json");
-  j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"level", "mean"}}}, {"solar_pressure", 4.56e-6}};
+  j["environment"] = {
+      {"atmosphere", "nrlmsise00"}, {"solar_activity", {{"level", "mean"}}}, {"solar_pressure", 4.56e-6}};
   const config::SimulationSpec spec = config::parse_simulation(j, "fig7-msis");
   ASSERT_TRUE(spec.plant.orbit.varying_drag());
   const periodic::ForcedSystem sys(spec.plant);
-  const periodic::PeriodicOrbit start =
-      periodic::refine_periodic_orbit(sys, {{spec.plant.controls.target_L, Eigen::Vector3d::Zero(), -1.036 * sys.coefficients().orbit_rate}});
+  const periodic::PeriodicOrbit start = periodic::refine_periodic_orbit(
+      sys, {{spec.plant.controls.target_L, Eigen::Vector3d::Zero(), -1.036 * sys.coefficients().orbit_rate}});
   ASSERT_TRUE(start.converged());
   ContinuationOptions o;
   o.parameter = "simulation.controls.damping_gain";

@@ -88,7 +88,8 @@ TEST(LinearAnalysis, TheForcedCaseGivesEachResponsesMonodromyAndFloquetTable) {
     ASSERT_EQ(r.modes.size(), r.orbit.multipliers.size());
     EXPECT_GT(r.orbit.monodromy.rows(), 0);
     for (const linear::Mode& m : r.modes) {
-      EXPECT_LT(std::abs(std::exp(m.eigenvalue * r.orbit.period) - *m.multiplier), 1e-12 * std::abs(*m.multiplier) + 1e-15);
+      EXPECT_LT(std::abs(std::exp(m.eigenvalue * r.orbit.period) - *m.multiplier),
+                1e-12 * std::abs(*m.multiplier) + 1e-15);
     }
   }
 }

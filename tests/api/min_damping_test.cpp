@@ -7,17 +7,17 @@
 //    just above the located Neimark-Sacker point and grows just below it;
 //  * a boundary over rotations agrees with the single-rotation searches, and bad options are
 //    refused naming them.
-#include "sailcone/config/simulation_document.hpp"
 #include "sailcone/api/min_damping.hpp"
+#include "sailcone/config/simulation_document.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "support/sanitizer_scale.hpp"
@@ -64,7 +64,8 @@ double largest_real_part(const periodic::ForcedSystem& sys, periodic::ReducedSta
     const periodic::Vector7 f = sys.rate(0.0, x);
     Eigen::MatrixXd jb(7, d);
     const double h = 1e-7;
-    for (int k = 0; k < d; ++k) jb.col(k) = (sys.rate(0.0, x + h * b.col(k)) - sys.rate(0.0, x - h * b.col(k))) / (2.0 * h);
+    for (int k = 0; k < d; ++k)
+      jb.col(k) = (sys.rate(0.0, x + h * b.col(k)) - sys.rate(0.0, x - h * b.col(k))) / (2.0 * h);
     reduced = b.transpose() * jb;
     if (f.norm() < 1e-14) break;
     const Eigen::VectorXd step = jb.colPivHouseholderQr().solve(-f);

@@ -3,8 +3,8 @@
 #include "sailcone/api/periodic_analysis.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -63,8 +63,9 @@ TEST(PeriodicAnalysis, WithTheSunOnTheNormalTheResponsesAreTheEquilibria) {
   const PeriodicAnalysis a = periodic_responses(spec, o);
   EXPECT_TRUE(a.autonomous);
   const auto& c = spec.plant.controls;
-  const auto eqs = numeric::numerical_equilibria(spec.c.coefficients, model::SunDirection::orbit_normal, c.spin_setpoint,
-                                                 c.damping_gain, {}, {control::control_term(c.target_L, c.potential_gain)});
+  const auto eqs =
+      numeric::numerical_equilibria(spec.c.coefficients, model::SunDirection::orbit_normal, c.spin_setpoint,
+                                    c.damping_gain, {}, {control::control_term(c.target_L, c.potential_gain)});
   ASSERT_EQ(a.responses.size(), eqs.size());
   EXPECT_TRUE(a.lost.empty());
   for (const PeriodicResponse& r : a.responses) {
@@ -133,22 +134,25 @@ TEST(PeriodicAnalysis, Nrlmsise00DensityAlongTheOrbitMakesTheFig7TargetAPeriodic
   // Fig. 7 with the density from NRLMSISE-00 at mean activity: the drag varies around the polar
   // orbit (a factor of about 3.5 between its least and greatest), so the held target is no longer
   // an equilibrium but an orbit-periodic response, continued from the constant-density one.
-  auto j = nlohmann::json::parse(std::ifstream(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-potential-control.json"));
+  auto j =
+      nlohmann::json::parse(std::ifstream(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-potential-control.json"));
   j["environment"].erase("density");
   j["environment"]["atmosphere"] = "nrlmsise00";
   j["environment"]["solar_activity"] = {{"level", "mean"}};
   const auto spec = config::parse_simulation(j, "fig7-msis");
   ASSERT_TRUE(spec.plant.orbit.density_profile);
   EXPECT_TRUE(spec.plant.orbit.varying_drag());
-  EXPECT_NEAR(spec.plant.orbit.density_profile->mean, spec.c.design->environment.density, 1e-12 * spec.c.design->environment.density);
+  EXPECT_NEAR(spec.plant.orbit.density_profile->mean, spec.c.design->environment.density,
+              1e-12 * spec.c.design->environment.density);
   // the perturbation continuation starts from a constant density
   EXPECT_FALSE(scaled_perturbation(spec.plant, 0.0).orbit.varying_drag());
   EXPECT_EQ(scaled_perturbation(spec.plant, 0.5).orbit.density_variation, 0.5);
   EXPECT_FALSE(periodic::ForcedSystem(spec.plant).autonomous());
   // the controlled equilibrium near the target (constant density), continued to the model's density
   const auto& c = spec.plant.controls;
-  const auto eqs = numeric::numerical_equilibria(spec.c.coefficients, model::SunDirection::orbit_normal, c.spin_setpoint,
-                                                 c.damping_gain, {}, {control::control_term(c.target_L, c.potential_gain)});
+  const auto eqs =
+      numeric::numerical_equilibria(spec.c.coefficients, model::SunDirection::orbit_normal, c.spin_setpoint,
+                                    c.damping_gain, {}, {control::control_term(c.target_L, c.potential_gain)});
   const auto near = std::min_element(eqs.begin(), eqs.end(), [&](const auto& x, const auto& y) {
     return (x.n_L - c.target_L).norm() < (y.n_L - c.target_L).norm();
   });

@@ -19,8 +19,8 @@
 
 #include "sailcone/api/periodic_analysis.hpp"
 #include "sailcone/api/simulation_run.hpp"
-#include "sailcone/constants.hpp"
 #include "sailcone/astro/calendar.hpp"
+#include "sailcone/constants.hpp"
 #include "sailcone/model/orbit_effect.hpp"
 #include "sailcone/model/torques.hpp"
 
@@ -146,7 +146,8 @@ TEST(MissionGeometry, RaiseRateOfAFixedAttitudeIsGaussAlongTrack) {
   const double period = 2 * constants::pi / plant.coefficients.orbit_rate;
   for (int i = 0; i < 360; ++i) samples.push_back({period * i / 360.0, 0.524, constants::pi, n, 0.0});
   const model::OrbitEffect e = model::orbit_effect(model::orbit_effect_inputs(*spec.c.design), n, model::o_hat_L);
-  EXPECT_NEAR(periodic::response_raise_rate(*spec.c.design, plant, samples), e.delta_a_per_day / 1e3, 1e-12 * std::abs(e.delta_a_per_day));
+  EXPECT_NEAR(periodic::response_raise_rate(*spec.c.design, plant, samples), e.delta_a_per_day / 1e3,
+              1e-12 * std::abs(e.delta_a_per_day));
 }
 
 TEST(MissionGeometry, TheRaiseRateCountsTheSunlitTimeExactly) {
@@ -177,7 +178,8 @@ TEST(MissionGeometry, TheRaiseRateCountsTheSunlitTimeExactly) {
 }
 
 TEST(MissionGeometry, SeasonRefusesUnplacedOrbitsAndBadDates) {
-  const config::SimulationSpec circle = config::parse_simulation(load("fig8-robust-sun-offset-spin-error.json"), "fig8");
+  const config::SimulationSpec circle =
+      config::parse_simulation(load("fig8-robust-sun-offset-spin-error.json"), "fig8");
   auto message = [](auto f) {
     try {
       f();
@@ -193,7 +195,8 @@ TEST(MissionGeometry, SeasonRefusesUnplacedOrbitsAndBadDates) {
   EXPECT_NE(message([&] { (void)resolved_season_dates(spec, o); }).find("(the default: a year after `from`)"),
             std::string::npos);
   o.from_jd = astro::julian_date(1949, 1, 1);
-  EXPECT_NE(message([&] { (void)resolved_season_dates(spec, o); }).find("from: the solar ephemeris holds"), std::string::npos);
+  EXPECT_NE(message([&] { (void)resolved_season_dates(spec, o); }).find("from: the solar ephemeris holds"),
+            std::string::npos);
   o.from_jd = astro::julian_date(2027, 5, 1);
   o.to_jd = astro::julian_date(2027, 4, 1);
   EXPECT_NE(message([&] { (void)resolved_season_dates(spec, o); }).find("to: must be after"), std::string::npos);

@@ -31,7 +31,8 @@ TEST(SpinAnalysis, PaperExampleAtTheSpinOfFigSeven) {
   ASSERT_NE(a1, nullptr);
   EXPECT_NEAR(a1->beta, ref::beta_iii_a_1_minus_at_1036, 1e-9);
   EXPECT_TRUE(a1->stable());
-  EXPECT_EQ(std::count_if(s.equilibria.begin(), s.equilibria.end(), [](const Equilibrium& e) { return e.stable(); }), 1);
+  EXPECT_EQ(std::count_if(s.equilibria.begin(), s.equilibria.end(), [](const Equilibrium& e) { return e.stable(); }),
+            1);
   const Equilibrium* a2 = find_equilibrium(s, "III.A.2", +1);
   ASSERT_NE(a2, nullptr);
   EXPECT_NEAR(a2->beta, 0.524, 1e-9);  // Eq. (29) with the calibrated coefficients

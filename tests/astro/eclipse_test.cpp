@@ -8,10 +8,10 @@
 
 #include <gtest/gtest.h>
 
-#include "sailcone/constants.hpp"
 #include "sailcone/astro/calendar.hpp"
 #include "sailcone/astro/orbit_precession.hpp"
 #include "sailcone/astro/solar_ephemeris.hpp"
+#include "sailcone/constants.hpp"
 
 namespace sailcone::astro {
 namespace {
@@ -64,8 +64,8 @@ TEST(Eclipse, Limits) {
   // Sun in the orbit plane: the shadow spans 2 asin(R/a) of the circle.
   EXPECT_NEAR(cylindrical_eclipse_fraction(a, 0.0, R), std::asin(R / a) / constants::pi, 1e-15);
   EXPECT_NEAR(cylindrical_eclipse_fraction(1e12 * R, 0.0, R), 0.0, 1e-9);
-  EXPECT_FALSE(in_cylindrical_shadow({a, 0.0, 0.0}, {1.0, 0.0, 0.0}, R));   // sunlit side
-  EXPECT_TRUE(in_cylindrical_shadow({-a, 0.0, 0.0}, {1.0, 0.0, 0.0}, R));   // behind the Earth
+  EXPECT_FALSE(in_cylindrical_shadow({a, 0.0, 0.0}, {1.0, 0.0, 0.0}, R));  // sunlit side
+  EXPECT_TRUE(in_cylindrical_shadow({-a, 0.0, 0.0}, {1.0, 0.0, 0.0}, R));  // behind the Earth
   EXPECT_FALSE(in_cylindrical_shadow({-a, 1.01 * R, 0.0}, {1.0, 0.0, 0.0}, R));
 }
 

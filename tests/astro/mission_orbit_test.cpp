@@ -9,10 +9,10 @@
 
 #include <gtest/gtest.h>
 
-#include "sailcone/constants.hpp"
 #include "sailcone/astro/calendar.hpp"
 #include "sailcone/astro/eclipse.hpp"
 #include "sailcone/astro/orbit_precession.hpp"
+#include "sailcone/constants.hpp"
 
 namespace sailcone::astro {
 namespace {
@@ -26,8 +26,8 @@ MissionOrbit orbit(double altitude, double inclination, double raan, double epoc
 TEST(MissionOrbit, SunSynchronousNodeKeepsItsLocalTime) {
   const double epoch = julian_date(2025, 1, 1);
   const double h = 700e3;
-  const double i = sun_synchronous_inclination({constants::earth_radius + h, 0.0, constants::earth_mu,
-                                                constants::earth_radius, constants::earth_j2});
+  const double i = sun_synchronous_inclination(
+      {constants::earth_radius + h, 0.0, constants::earth_mu, constants::earth_radius, constants::earth_j2});
   const MissionOrbit o = orbit(h, i, raan_from_ltan(18.0, epoch), epoch);
   double lo = 1e9, hi = -1e9;
   for (int day = 0; day <= 365; day += 5) {
@@ -39,8 +39,8 @@ TEST(MissionOrbit, SunSynchronousNodeKeepsItsLocalTime) {
     hi = std::max(hi, g.sun_angle_to_orbit_normal);
     // The angle is the one between the vectors; the eclipse fraction the closed form's.
     EXPECT_NEAR(g.sun_angle_to_orbit_normal, std::acos(g.h_ECI.dot(g.s_ECI)), 1e-12);
-    EXPECT_DOUBLE_EQ(g.eclipse_fraction, cylindrical_eclipse_fraction(constants::earth_radius + h, g.beta,
-                                                                      constants::earth_radius));
+    EXPECT_DOUBLE_EQ(g.eclipse_fraction,
+                     cylindrical_eclipse_fraction(constants::earth_radius + h, g.beta, constants::earth_radius));
   }
   // A dawn-dusk orbit keeps the sun near its normal: within obliquity plus (i - 90 deg), about 32 deg.
   EXPECT_LT(hi, 33.0 * mdeg);
@@ -59,7 +59,8 @@ TEST(MissionOrbit, ALowInclinationOrbitSweepsWideAngles) {
     const SeasonGeometry g = season_geometry(o, epoch + day);
     lo = std::min(lo, g.sun_angle_to_orbit_normal);
     hi = std::max(hi, g.sun_angle_to_orbit_normal);
-    if (day <= 80) lo80 = std::min(lo80, g.sun_angle_to_orbit_normal), hi80 = std::max(hi80, g.sun_angle_to_orbit_normal);
+    if (day <= 80)
+      lo80 = std::min(lo80, g.sun_angle_to_orbit_normal), hi80 = std::max(hi80, g.sun_angle_to_orbit_normal);
   }
   EXPECT_GT(hi80 - lo80, 40.0 * mdeg);
   EXPECT_LT(lo, 50.0 * mdeg);

@@ -45,8 +45,9 @@ TEST(OrbitPrecession, PrecessionIsWestwardForProgradeOrbitsAndZeroForPolar) {
   EXPECT_LT(nodal_precession_rate(earth_orbit(700e3), 51.6 * constants::rad_per_deg), 0.0);
   EXPECT_NEAR(nodal_precession_rate(earth_orbit(700e3), M_PI / 2), 0.0, 1e-20);
   // ISS-like 400 km, 51.6 deg: about -5 deg/day.
-  EXPECT_NEAR(nodal_precession_rate(earth_orbit(400e3), 51.6 * constants::rad_per_deg) * 86400.0 * constants::deg_per_rad,
-              -5.0, 0.1);
+  EXPECT_NEAR(
+      nodal_precession_rate(earth_orbit(400e3), 51.6 * constants::rad_per_deg) * 86400.0 * constants::deg_per_rad, -5.0,
+      0.1);
 }
 
 TEST(OrbitPrecession, TooHighForSunSynchronousIsRefused) {

@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sailcone/constants.hpp"
 #include "sailcone/astro/calendar.hpp"
+#include "sailcone/constants.hpp"
 
 namespace sailcone::astro {
 namespace {
@@ -18,7 +18,9 @@ namespace {
 constexpr double deg = constants::rad_per_deg;
 constexpr double tol = 0.01 * deg;
 
-double ra_diff(double a, double b) { return std::remainder(a - b, 2.0 * constants::pi); }
+double ra_diff(double a, double b) {
+  return std::remainder(a - b, 2.0 * constants::pi);
+}
 
 TEST(SolarEphemeris, MeeusExample25b) {
   // 1992 October 13.0 TD: alpha = 13h13m30.749s = 198.37812 deg, delta = -7 deg 47' 01.74" = -7.78382 deg.

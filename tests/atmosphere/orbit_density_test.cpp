@@ -7,21 +7,24 @@
 
 #include <gtest/gtest.h>
 
-#include "sailcone/constants.hpp"
 #include "sailcone/atmosphere/atmosphere.hpp"
-#include "sailcone/model/design.hpp"
 #include "sailcone/atmosphere/nrlmsise00.hpp"
+#include "sailcone/constants.hpp"
+#include "sailcone/model/design.hpp"
 
 namespace sailcone::atmosphere {
 namespace {
 
-astro::Orbit circle(double altitude) { return {altitude, constants::earth_mu, constants::earth_radius, 0.0, 0.0, std::nullopt}; }
+astro::Orbit circle(double altitude) {
+  return {altitude, constants::earth_mu, constants::earth_radius, 0.0, 0.0, std::nullopt};
+}
 
 TEST(OrbitDensity, MeanActivityAverageAt700kmIsInsideHarrisPriesterBounds) {
   // A sanity check, not a calibration: Harris-Priester (mean activity) brackets the density
   // between its antapex and apex columns; NRLMSISE-00's dawn-dusk average at F10.7 = 140, Ap = 15
   // must fall between them.
-  const auto p = nrlmsise00_orbit_profile(density_orbit_geometry(circle(700e3)), solar_activity_of(SolarActivityLevel::mean));
+  const auto p =
+      nrlmsise00_orbit_profile(density_orbit_geometry(circle(700e3)), solar_activity_of(SolarActivityLevel::mean));
   AtmosphereSpec lo{AtmosphereModel::harris_priester_min, 6.0, false, nullptr, std::nullopt};
   AtmosphereSpec hi{AtmosphereModel::harris_priester_max, 6.0, false, nullptr, std::nullopt};
   EXPECT_GT(p.mean, atmosphere_density(lo, 700e3));
@@ -31,7 +34,8 @@ TEST(OrbitDensity, MeanActivityAverageAt700kmIsInsideHarrisPriesterBounds) {
 }
 
 TEST(OrbitDensity, ProfileInterpolatesItsSamplesAndIsPeriodic) {
-  const auto p = nrlmsise00_orbit_profile(density_orbit_geometry(circle(700e3)), solar_activity_of(SolarActivityLevel::mean));
+  const auto p =
+      nrlmsise00_orbit_profile(density_orbit_geometry(circle(700e3)), solar_activity_of(SolarActivityLevel::mean));
   ASSERT_EQ(p.log_density.size(), orbit_density_samples);
   const double step = 2.0 * constants::pi / static_cast<double>(orbit_density_samples);
   for (std::size_t k = 0; k < orbit_density_samples; k += 7) {
@@ -47,7 +51,8 @@ TEST(OrbitDensity, ProfileInterpolatesItsSamplesAndIsPeriodic) {
 
 TEST(OrbitDensity, TheAverageIsTheAtmosphereDensityOfTheSpec) {
   AtmosphereSpec spec{AtmosphereModel::nrlmsise00, 6.0, false, nullptr, std::nullopt};
-  spec.nrlmsise = AtmosphereSpec::Resolved{solar_activity_of(SolarActivityLevel::maximum), density_orbit_geometry(circle(600e3))};
+  spec.nrlmsise =
+      AtmosphereSpec::Resolved{solar_activity_of(SolarActivityLevel::maximum), density_orbit_geometry(circle(600e3))};
   const auto p = nrlmsise00_orbit_profile(spec.nrlmsise->geometry, spec.nrlmsise->activity);
   EXPECT_EQ(atmosphere_density(spec, 600e3), p.mean);
   // and it follows the altitude it is asked at (the circle there)

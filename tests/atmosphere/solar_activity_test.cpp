@@ -34,8 +34,14 @@ TEST(SolarActivity, LevelsAreTheEcssLongTermValues) {
 }
 
 TEST(SolarActivity, OutOfRangeIsRefusedWithKeyRangeAndValue) {
-  EXPECT_EQ(error_of([] { check_solar_activity({40.0, 150.0, 4.0}, "k"); }), "k.f107: must be in [50, 400] sfu, got 40");
-  EXPECT_EQ(error_of([] { check_solar_activity({150.0, 401.0, 4.0}, "k"); }), "k.f107a: must be in [50, 400] sfu, got 401");
+  EXPECT_EQ(error_of([] {
+              check_solar_activity({40.0, 150.0, 4.0}, "k");
+            }),
+            "k.f107: must be in [50, 400] sfu, got 40");
+  EXPECT_EQ(error_of([] {
+              check_solar_activity({150.0, 401.0, 4.0}, "k");
+            }),
+            "k.f107a: must be in [50, 400] sfu, got 401");
   EXPECT_EQ(error_of([] { check_solar_activity({150.0, 150.0, -1.0}, "k"); }), "k.ap: must be in [0, 400], got -1");
   EXPECT_EQ(error_of([] { check_solar_activity({150.0, 150.0, 4.0}, "k"); }), "");
 }
@@ -53,9 +59,10 @@ TEST(SolarActivity, ShippedProfileNamesItsSourceAndCoversItsMonths) {
   EXPECT_EQ(solar_activity_at(*p, jd, "k").f107, 125.8);
   const double mid = 0.5 * (astro::julian_date(2027, 2, 1) + astro::julian_date(2027, 3, 1));
   EXPECT_NEAR(solar_activity_at(*p, mid, "k").f107, 0.5 * (125.8 + 123.1), 1e-12);
-  EXPECT_EQ(error_of([&] { (void)solar_activity_at(*p, astro::julian_date(2045, 1, 1), "orbit.epoch"); }),
-            "orbit.epoch: the date 2045-01-01T00:00:00Z is outside the solar-activity profile \"predicted\" (must be in "
-            "[2027-02-01, 2041-12-01])");
+  EXPECT_EQ(
+      error_of([&] { (void)solar_activity_at(*p, astro::julian_date(2045, 1, 1), "orbit.epoch"); }),
+      "orbit.epoch: the date 2045-01-01T00:00:00Z is outside the solar-activity profile \"predicted\" (must be in "
+      "[2027-02-01, 2041-12-01])");
 }
 
 TEST(SolarActivity, UserTablesAreCheckedLineByLine) {
@@ -66,14 +73,19 @@ TEST(SolarActivity, UserTablesAreCheckedLineByLine) {
   EXPECT_EQ(p.months[1].activity.ap, 12.0);
   EXPECT_EQ(error_of([] { (void)parse_solar_activity_profile("month,f107,ap,f107a\n", "x", "k"); }),
             "k: line 1: the header must be \"month,ap,f107,f107a\", got \"month,f107,ap,f107a\"");
-  EXPECT_EQ(error_of([] { (void)parse_solar_activity_profile("month,ap,f107,f107a\n2030-01,10,80,81\n2030-03,10,80,81\n", "x", "k"); }),
+  EXPECT_EQ(error_of([] {
+              (void)parse_solar_activity_profile("month,ap,f107,f107a\n2030-01,10,80,81\n2030-03,10,80,81\n", "x", "k");
+            }),
             "k: line 3: months must be consecutive, got 2030-03 after 2030-01");
-  EXPECT_EQ(error_of([] { (void)parse_solar_activity_profile("month,ap,f107,f107a\n2030-01,10,30,81\n2030-02,10,80,81\n", "x", "k"); }),
+  EXPECT_EQ(error_of([] {
+              (void)parse_solar_activity_profile("month,ap,f107,f107a\n2030-01,10,30,81\n2030-02,10,80,81\n", "x", "k");
+            }),
             "k (line 2, 2030-01).f107: must be in [50, 400] sfu, got 30");
   EXPECT_EQ(error_of([] { (void)parse_solar_activity_profile("month,ap,f107,f107a\n2030-13,10,80,81\n", "x", "k"); }),
             "k: line 2: the month must be YYYY-MM, got \"2030-13\"");
-  EXPECT_EQ(error_of([] { (void)parse_solar_activity_profile("month,ap,f107,f107a\n2030-01,10,eighty,81\n", "x", "k"); }),
-            "k: line 2: not a number: \"eighty\"");
+  EXPECT_EQ(
+      error_of([] { (void)parse_solar_activity_profile("month,ap,f107,f107a\n2030-01,10,eighty,81\n", "x", "k"); }),
+      "k: line 2: not a number: \"eighty\"");
 }
 
 TEST(SolarActivity, ASpreadsheetsByteOrderMarkIsAcceptedAndLongInputIsCut) {
@@ -87,7 +99,8 @@ TEST(SolarActivity, ASpreadsheetsByteOrderMarkIsAcceptedAndLongInputIsCut) {
     FAIL() << "accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_LT(std::string(e.what()).size(), 400u);
-    EXPECT_NE(std::string(e.what()).find("(1048576 characters)"), std::string::npos) << std::string(e.what()).substr(0, 300);
+    EXPECT_NE(std::string(e.what()).find("(1048576 characters)"), std::string::npos)
+        << std::string(e.what()).substr(0, 300);
   }
 }
 

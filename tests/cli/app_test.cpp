@@ -10,8 +10,8 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 namespace sailcone::cli {
 namespace {
@@ -19,7 +19,9 @@ namespace {
 namespace fs = std::filesystem;
 
 using Result = test::CliResult;
-Result call(const std::vector<std::string>& args) { return test::call_cli(args); }
+Result call(const std::vector<std::string>& args) {
+  return test::call_cli(args);
+}
 
 class Cli : public ::testing::Test {
  protected:
@@ -41,8 +43,8 @@ TEST_F(Cli, HelpAndVersion) {
     EXPECT_EQ(r.code, 0) << sub;
     EXPECT_NE(r.out.find("--config"), std::string::npos) << sub;
   }
-  EXPECT_EQ(call({}).code, 2);               // a subcommand is required
-  EXPECT_EQ(call({"frobnicate"}).code, 2);   // unknown subcommand
+  EXPECT_EQ(call({}).code, 2);              // a subcommand is required
+  EXPECT_EQ(call({"frobnicate"}).code, 2);  // unknown subcommand
 }
 
 TEST_F(Cli, ParamsAndEquilibriaJson) {
@@ -77,7 +79,9 @@ struct BadFlags {
   std::string message;  // the whole error line, without "sailcone: error: "
 };
 
-void PrintTo(const BadFlags& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const BadFlags& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class CliBad : public Cli, public ::testing::WithParamInterface<BadFlags> {};
 
@@ -97,59 +101,85 @@ TEST_P(CliBad, ExitsTwoWithOneLineAndWritesNothing) {
 }
 
 const BadFlags bad_flags[] = {
-    {"min_ge_max", {"bifurcation", "--spin-min", "1", "--spin-max", "1", "--out", "@OUT"},
+    {"min_ge_max",
+     {"bifurcation", "--spin-min", "1", "--spin-max", "1", "--out", "@OUT"},
      "--spin-min: must be < --spin-max, got --spin-min 1 and --spin-max 1"},
-    {"points_one", {"bifurcation", "--points", "1", "--out", "@OUT"},
+    {"points_one",
+     {"bifurcation", "--points", "1", "--out", "@OUT"},
      "--points: must be an integer in [2, 10000000], got '1'"},
-    {"points_huge", {"bifurcation", "--points", "10000001", "--out", "@OUT"},
+    {"points_huge",
+     {"bifurcation", "--points", "10000001", "--out", "@OUT"},
      "--points: must be an integer in [2, 10000000], got '10000001'"},
-    {"points_text", {"bifurcation", "--points", "many", "--out", "@OUT"},
+    {"points_text",
+     {"bifurcation", "--points", "many", "--out", "@OUT"},
      "--points: must be an integer in [2, 10000000], got 'many'"},
-    {"points_negative", {"bifurcation", "--points", "-5", "--out", "@OUT"},
+    {"points_negative",
+     {"bifurcation", "--points", "-5", "--out", "@OUT"},
      "--points: must be an integer in [2, 10000000], got '-5'"},
-    {"spin_nan", {"bifurcation", "--spin-min", "nan", "--out", "@OUT"},
+    {"spin_nan",
+     {"bifurcation", "--spin-min", "nan", "--out", "@OUT"},
      "--spin-min: must be a finite number (omega_no/omega_o), got 'nan'"},
-    {"spin_inf", {"bifurcation", "--spin-max", "inf", "--out", "@OUT"},
+    {"spin_inf",
+     {"bifurcation", "--spin-max", "inf", "--out", "@OUT"},
      "--spin-max: must be a finite number (omega_no/omega_o), got 'inf'"},
-    {"y_axis", {"bifurcation", "--y", "sin_beta", "--out", "@OUT"},
+    {"y_axis",
+     {"bifurcation", "--y", "sin_beta", "--out", "@OUT"},
      "--y: must be one of cos_beta, beta, got 'sin_beta'"},
-    {"missing_config", {"bifurcation", "--config", "/nonexistent/c.json", "--out", "@OUT"},
+    {"missing_config",
+     {"bifurcation", "--config", "/nonexistent/c.json", "--out", "@OUT"},
      "--config: cannot read '/nonexistent/c.json': no such file"},
     {"config_is_dir", {"bifurcation", "--config", "@DIR", "--out", "@OUT"}, ""},
-    {"eq_spin_text", {"equilibria", "--spin", "fast"},
+    {"eq_spin_text",
+     {"equilibria", "--spin", "fast"},
      "--spin: must be a finite number (omega_no/omega_o), got 'fast'"},
     {"eq_no_spin", {"equilibria"}, ""},
     {"unknown_flag", {"bifurcation", "--pionts", "5"}, ""},
-    {"mg_both_gains", {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--gain", "1", "--gain-kp", "1"},
+    {"mg_both_gains",
+     {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--gain", "1", "--gain-kp", "1"},
      "--gain: give the gain once, as --gain (k_n [N m/rad]) or --gain-kp (k_p [N m]), not both"},
-    {"mg_negative_gain", {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--gain", "-1"},
+    {"mg_negative_gain",
+     {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--gain", "-1"},
      "--gain: must be >= 0 [N m/rad], got -1"},
     {"mg_bad_type", {"min-gain", "--target", "III.A.3", "--beta", "0.524"}, ""},
-    {"mg_not_equilibrium", {"min-gain", "--beta", "1.0", "--phi", "0.3"},
+    {"mg_not_equilibrium",
+     {"min-gain", "--beta", "1.0", "--phi", "0.3"},
      "--phi: (beta, phi) = (1, 0.3) is not an equilibrium at any spin: Fig. 3 needs cos phi sin phi = 0 (phi in {0, pi, +-pi/2})"},
-    {"mg_tol_without_file", {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--pointing-tol", "5"},
+    {"mg_tol_without_file",
+     {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--pointing-tol", "5"},
      "--uncertainty: give both --uncertainty FILE and --pointing-tol DEG"},
-    {"mg_missing_unc", {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--pointing-tol", "5",
-                        "--uncertainty", "/nonexistent.json", "--out", "@OUT"},
+    {"mg_missing_unc",
+     {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--pointing-tol", "5", "--uncertainty", "/nonexistent.json",
+      "--out", "@OUT"},
      "--uncertainty: cannot read '/nonexistent.json': no such file"},
-    {"mg_tol_range", {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--pointing-tol", "200",
-                      "--uncertainty", "/nonexistent.json"},
+    {"mg_tol_range",
+     {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--pointing-tol", "200", "--uncertainty",
+      "/nonexistent.json"},
      "--pointing-tol: must be in (0, 180) deg, got 200"},
-    {"mg_unique_half", {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--unique-min", "1e-6"},
+    {"mg_unique_half",
+     {"min-gain", "--target", "III.A.2", "--beta", "0.524", "--unique-min", "1e-6"},
      "--unique-min: give both --unique-min and --unique-max (k_n [N m/rad])"},
-    {"damping_zero", {"bifurcation", "--damping-gain", "0", "--out", "@OUT"},
+    {"damping_zero",
+     {"bifurcation", "--damping-gain", "0", "--out", "@OUT"},
      "--damping-gain: must be > 0 [N m s/rad], got 0"},
-    {"damping_text", {"equilibria", "--spin", "1", "--damping-gain", "x"},
+    {"damping_text",
+     {"equilibria", "--spin", "1", "--damping-gain", "x"},
      "--damping-gain: must be a finite number (N m s/rad), got 'x'"},
-    {"verify_points", {"bifurcation", "--verify", "--points", "200000", "--out", "@OUT"},
+    {"verify_points",
+     {"bifurcation", "--verify", "--points", "200000", "--out", "@OUT"},
      "--points: with --verify must be an integer in [2, 100001], got '200000'"},
     {"verify_random_zero", {"verify", "--random", "0"}, "--random: must be an integer in [1, 1000000], got '0'"},
     // Found by the CLI fuzz target: a flag of the other mode was silently ignored.
-    {"verify_seed_without_random", {"verify", "--seed", "3", "--points", "3"}, "--seed: applies only with --random, got '3'"},
-    {"verify_spins_without_random", {"verify", "--random-spins", "2"}, "--random-spins: applies only with --random, got '2'"},
-    {"verify_grid_with_random", {"verify", "--random", "2", "--spin-min", "1"},
+    {"verify_seed_without_random",
+     {"verify", "--seed", "3", "--points", "3"},
+     "--seed: applies only with --random, got '3'"},
+    {"verify_spins_without_random",
+     {"verify", "--random-spins", "2"},
+     "--random-spins: applies only with --random, got '2'"},
+    {"verify_grid_with_random",
+     {"verify", "--random", "2", "--spin-min", "1"},
      "--spin-min: applies only to the grid, not with --random, got '1'"},
-    {"verify_seed_text", {"verify", "--random", "3", "--seed", "abc"},
+    {"verify_seed_text",
+     {"verify", "--random", "3", "--seed", "abc"},
      "--seed: must be an integer in [0, 9223372036854775807], got 'abc'"},
 };
 INSTANTIATE_TEST_SUITE_P(Catalogue, CliBad, ::testing::ValuesIn(bad_flags),
@@ -256,7 +286,8 @@ TEST_F(Cli, SimulateWritesSeriesMetricsAndPlots) {
   const auto r = call({"simulate", std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig6-orbit-raiser-unstable.json",
                        "--out", out.string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* f : {"trajectory.csv", "trajectory.json", "metrics.json", "path.png", "path.svg", "pointing_error.png", "pointing_error.svg", "torques.png", "torques.svg"}) {
+  for (const char* f : {"trajectory.csv", "trajectory.json", "metrics.json", "path.png", "path.svg",
+                        "pointing_error.png", "pointing_error.svg", "torques.png", "torques.svg"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
   std::ifstream in(out / "metrics.json");
@@ -282,9 +313,9 @@ TEST_F(Cli, PeriodicFindsFig8sResponseAndWritesItsSet) {
   EXPECT_EQ(doc["schema"], "sailcone.periodic");
   bool settled = false;
   for (const auto& o : doc["periodic_orbits"]) {
-    for (const char* key : {"period", "continues", "pointing_error_mean_deg", "pointing_error_max_deg",
-                            "pointing_error_peak_to_peak_deg", "floquet_multipliers", "stable", "verdict",
-                            "newton_residual", "samples"}) {
+    for (const char* key :
+         {"period", "continues", "pointing_error_mean_deg", "pointing_error_max_deg", "pointing_error_peak_to_peak_deg",
+          "floquet_multipliers", "stable", "verdict", "newton_residual", "samples"}) {
       EXPECT_TRUE(o.contains(key)) << key;
     }
     for (const char* key : {"t", "beta", "phi", "n_L"}) EXPECT_EQ(o["samples"][key].size(), 360u) << key;
@@ -314,8 +345,8 @@ TEST_F(Cli, ContinueLocatesAHopfPointAndWritesTheDiagram) {
   const auto cfg = dir / "misaligned.json";
   std::ofstream(cfg) << j.dump();
   const auto out = dir / "continuation";
-  const auto r = call({"continue", cfg.string(), "--parameter", "simulation.controls.damping_gain", "--from", "3e-3", "--to",
-                       "5e-4", "--json", "--out", out.string()});
+  const auto r = call({"continue", cfg.string(), "--parameter", "simulation.controls.damping_gain", "--from", "3e-3",
+                       "--to", "5e-4", "--json", "--out", out.string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto doc = nlohmann::json::parse(r.out);
   EXPECT_EQ(doc["schema"], "sailcone.continuation");
@@ -327,11 +358,12 @@ TEST_F(Cli, ContinueLocatesAHopfPointAndWritesTheDiagram) {
       EXPECT_TRUE(p.contains(key)) << key;
     }
   }
-  for (const char* f : {"continuation.json", "continuation.csv", "continuation.png", "continuation.svg", "manifest.json"}) {
+  for (const char* f :
+       {"continuation.json", "continuation.csv", "continuation.png", "continuation.svg", "manifest.json"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
-  const auto bad = call({"continue", cfg.string(), "--parameter", "simulation.controls.dampng_gain", "--from", "1", "--to",
-                         "2", "--out", (dir / "never").string()});
+  const auto bad = call({"continue", cfg.string(), "--parameter", "simulation.controls.dampng_gain", "--from", "1",
+                         "--to", "2", "--out", (dir / "never").string()});
   EXPECT_EQ(bad.code, 2);
   EXPECT_EQ(bad.err, "sailcone: error: simulation.controls.dampng_gain: unknown key; did you mean 'damping_gain'?\n");
   EXPECT_FALSE(fs::exists(dir / "never"));
@@ -363,7 +395,8 @@ TEST_F(Cli, MinDampingGivesTheBoundaryAndRefusesBadRangesBeforeWriting) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header, "misalign_rotation_deg,damping_gain_min_N_m_s_per_rad,status,loss,max_multiplier_at_top");
-  const auto bad = call({"min-damping", cfg, "--gain-from", "2e-2", "--gain-to", "1e-2", "--out", (dir / "never").string()});
+  const auto bad =
+      call({"min-damping", cfg, "--gain-from", "2e-2", "--gain-to", "1e-2", "--out", (dir / "never").string()});
   EXPECT_EQ(bad.code, 2);
   EXPECT_EQ(bad.err, "sailcone: error: --gain-from: must be below --gain-to (0.01), got 0.02\n");
   // Only --gain-from, above the default top (10 x the config's 3e-3): refused before writing.
@@ -382,8 +415,8 @@ TEST_F(Cli, MinDampingGivesTheBoundaryAndRefusesBadRangesBeforeWriting) {
 
 TEST_F(Cli, PeriodicRefusesATorqueTiltBeforeWriting) {
   const auto out = dir / "periodic_tilt";
-  const auto r = call({"periodic", std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json", "--out",
-                       out.string()});
+  const auto r = call({"periodic", std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json",
+                       "--out", out.string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.rfind("sailcone: error: simulation.imperfections.misalign_tilt_deg: ", 0), 0u) << r.err;
   EXPECT_FALSE(fs::exists(out));
@@ -391,8 +424,8 @@ TEST_F(Cli, PeriodicRefusesATorqueTiltBeforeWriting) {
 
 TEST_F(Cli, MonteCarloWritesDistributions) {
   const auto out = dir / "mc";
-  const auto r = call({"simulate", std::string(SAILCONE_SOURCE_DIR) + "/analysis/monte-carlo-fig8.json", "--monte-carlo",
-                       "--runs", "6", "--threads", "2", "--out", out.string()});
+  const auto r = call({"simulate", std::string(SAILCONE_SOURCE_DIR) + "/analysis/monte-carlo-fig8.json",
+                       "--monte-carlo", "--runs", "6", "--threads", "2", "--out", out.string()});
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream in(out / "monte_carlo.json");
   const auto doc = nlohmann::json::parse(in);
@@ -441,7 +474,8 @@ TEST_F(Cli, EquilibriaOutWritesTheSphere) {
   const auto out = dir / "eq";
   const auto r = call({"equilibria", "--spin", "-1.036", "--out", out.string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* f : {"equilibria.json", "sphere.png", "sphere.svg", "manifest.json"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  for (const char* f : {"equilibria.json", "sphere.png", "sphere.svg", "manifest.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
   EXPECT_NE(r.out.find("wrote " + out.string() + "/equilibria.json, sphere.png/.svg"), std::string::npos) << r.out;
   // A second run refuses to overwrite (exit 2) unless --force.
   EXPECT_EQ(call({"equilibria", "--spin", "-1.036", "--out", out.string()}).code, 2);
@@ -463,8 +497,10 @@ TEST_F(Cli, NewFlagsAndCommandsRefuseBadInputWritingNothing) {
   };
   const fs::path out = dir / "bad";
   const std::vector<Bad> cases{
-      {{"simulate", fig7, "--out", out.string(), "--path-view", "wide"}, "--path-view: must be zoom or full, got 'wide'"},
-      {{"simulate", mc, "--monte-carlo", "--out", out.string(), "--log-scale"}, "--log-scale: applies only without --monte-carlo"},
+      {{"simulate", fig7, "--out", out.string(), "--path-view", "wide"},
+       "--path-view: must be zoom or full, got 'wide'"},
+      {{"simulate", mc, "--monte-carlo", "--out", out.string(), "--log-scale"},
+       "--log-scale: applies only without --monte-carlo"},
       {{"simulate", mc, "--monte-carlo", "--out", out.string(), "--path-view", "full"},
        "--path-view: applies only without --monte-carlo, got 'full'"},
       {{"report", fig7, "--out", out.string(), "--points", "1"}, "--points"},

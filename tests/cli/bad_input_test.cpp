@@ -15,8 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/cli/app.hpp"
-#include "support/cli_call.hpp"
 #include "sailcone/config/case_config.hpp"
+#include "support/cli_call.hpp"
 
 namespace sailcone::cli {
 namespace {
@@ -25,7 +25,9 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 using Result = test::CliResult;
-Result run_cli(const std::vector<std::string>& args) { return test::call_cli(args); }
+Result run_cli(const std::vector<std::string>& args) {
+  return test::call_cli(args);
+}
 
 fs::path scratch() {
   static const fs::path dir = [] {
@@ -38,7 +40,9 @@ fs::path scratch() {
   return dir;
 }
 
-json paper() { return json::parse(config::embedded_default_config()); }
+json paper() {
+  return json::parse(config::embedded_default_config());
+}
 
 struct BadConfig {
   std::string name;
@@ -46,7 +50,9 @@ struct BadConfig {
   std::string message;                     // the error line after "sailcone: error: "
   bool prefix_only = false;                // parser messages: compare the stable prefix
 };
-void PrintTo(const BadConfig& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const BadConfig& c, std::ostream* os) {
+  *os << c.name;
+}
 
 std::string write(const std::string& name, const std::string& text) {
   const fs::path p = scratch() / name;
@@ -77,29 +83,42 @@ TEST_P(BadConfigCli, ExitsTwoNamesTheKeyAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-std::string p(const std::string& name) { return (scratch() / name).string(); }
+std::string p(const std::string& name) {
+  return (scratch() / name).string();
+}
 
 const BadConfig catalogue[] = {
     {"empty", [] { return write("empty.json", ""); }, "--config: '" + p("empty.json") + "' is not valid JSON: ", true},
-    {"not_json", [] { return write("text.json", "sail_area = 40"); }, "--config: '" + p("text.json") + "' is not valid JSON: ", true},
-    {"truncated", [] { return write("trunc.json", "{\"sailcraft\": {\"sail_area\": 4"); }, "--config: sailcraft.sail_area: '" + p("trunc.json") + "' is not valid JSON: ", true},
-    {"array", [] { return write("array.json", "[1, 2, 3]"); }, p("array.json") + ": the config must be a JSON object, got an array"},
-    {"string_top", [] { return write("string.json", "\"paper\""); }, p("string.json") + ": the config must be a JSON object, got a string"},
-    {"deep_nesting", [] { return write("deep.json", "{\"sailcraft\": " + std::string(100000, '[') + std::string(100000, ']') + "}"); },
+    {"not_json", [] { return write("text.json", "sail_area = 40"); },
+     "--config: '" + p("text.json") + "' is not valid JSON: ", true},
+    {"truncated", [] { return write("trunc.json", "{\"sailcraft\": {\"sail_area\": 4"); },
+     "--config: sailcraft.sail_area: '" + p("trunc.json") + "' is not valid JSON: ", true},
+    {"array", [] { return write("array.json", "[1, 2, 3]"); },
+     p("array.json") + ": the config must be a JSON object, got an array"},
+    {"string_top", [] { return write("string.json", "\"paper\""); },
+     p("string.json") + ": the config must be a JSON object, got a string"},
+    {"deep_nesting",
+     [] { return write("deep.json", "{\"sailcraft\": " + std::string(100000, '[') + std::string(100000, ']') + "}"); },
      "sailcraft: must be an object, got an array"},
-    {"huge_number", [] { return write("huge.json", "{\"orbit\": {\"altitude\": 1e400}}"); }, "--config: orbit.altitude: the number 1e400 is outside the range of a double", true},
-    {"nan_literal", [] { return write("nan.json", "{\"orbit\": {\"altitude\": NaN}}"); }, "--config: orbit.altitude: '" + p("nan.json") + "' is not valid JSON: ", true},
-    {"big_file", [] {
+    {"huge_number", [] { return write("huge.json", "{\"orbit\": {\"altitude\": 1e400}}"); },
+     "--config: orbit.altitude: the number 1e400 is outside the range of a double", true},
+    {"nan_literal", [] { return write("nan.json", "{\"orbit\": {\"altitude\": NaN}}"); },
+     "--config: orbit.altitude: '" + p("nan.json") + "' is not valid JSON: ", true},
+    {"big_file",
+     [] {
        const fs::path f = scratch() / "big.json";
        std::ofstream(f) << "{}";
        fs::resize_file(f, 100u << 20);  // 100 MB, sparse
        return f.string();
-     }, "--config: '" + p("big.json") + "' is 104857600 bytes; a config must be at most 16777216 bytes"},
-    {"directory", [] { return scratch().string(); }, "--config: cannot read '" + scratch().string() + "': not a regular file"},
+     },
+     "--config: '" + p("big.json") + "' is 104857600 bytes; a config must be at most 16777216 bytes"},
+    {"directory", [] { return scratch().string(); },
+     "--config: cannot read '" + scratch().string() + "': not a regular file"},
     {"missing", [] { return p("nope.json"); }, "--config: cannot read '" + p("nope.json") + "': no such file"},
     {"unknown_key", [] { return edited("k1.json", [](json& j) { j["sailcraft"]["sail_are"] = 1; }); },
      "sailcraft.sail_are: unknown key; did you mean 'sail_area'?"},
-    {"unknown_top", [] { return edited("k2.json", [](json& j) { j["orbitt"] = json::object(); }); }, "orbitt: unknown key; did you mean 'orbit'?"},
+    {"unknown_top", [] { return edited("k2.json", [](json& j) { j["orbitt"] = json::object(); }); },
+     "orbitt: unknown key; did you mean 'orbit'?"},
     {"wrong_type", [] { return edited("k3.json", [](json& j) { j["sailcraft"]["bus_mass"] = "1.3"; }); },
      "sailcraft.bus_mass: must be a number [kg], got a string"},
     {"null_value", [] { return edited("k4.json", [](json& j) { j["orbit"]["altitude"] = nullptr; }); },
@@ -114,7 +133,8 @@ const BadConfig catalogue[] = {
      "sailcraft.specular_fraction: must be in [0, 1], got 1.3"},
     {"cd_huge", [] { return edited("k9.json", [](json& j) { j["sailcraft"]["drag_coefficient"] = 1e300; }); },
      "sailcraft.drag_coefficient: must be in [0, 10], got 1e+300"},
-    {"alt_zero", [] { return edited("k10.json", [](json& j) { j["orbit"]["altitude"] = 0; }); }, "orbit.altitude: must be > 0 [m], got 0"},
+    {"alt_zero", [] { return edited("k10.json", [](json& j) { j["orbit"]["altitude"] = 0; }); },
+     "orbit.altitude: must be > 0 [m], got 0"},
     {"alt_below_surface", [] { return edited("k11.json", [](json& j) { j["orbit"]["altitude"] = -100e3; }); },
      "orbit.altitude: must be > 0 [m], got -100000"},
     {"neg_mu", [] { return edited("k12.json", [](json& j) { j["orbit"]["gravitational_parameter"] = -1; }); },
@@ -125,7 +145,13 @@ const BadConfig catalogue[] = {
      "environment.solar_pressure: must be >= 0 [N/m^2], got -1"},
     {"zero_inertia", [] { return edited("k15.json", [](json& j) { j["sailcraft"]["inertia_transverse"] = 0; }); },
      "sailcraft.inertia_transverse: must be > 0 [kg m^2], got 0"},
-    {"triangle", [] { return edited("k16.json", [](json& j) { j["sailcraft"]["inertia_normal"] = 30; j["sailcraft"]["inertia_transverse"] = 10; }); },
+    {"triangle",
+     [] {
+       return edited("k16.json", [](json& j) {
+         j["sailcraft"]["inertia_normal"] = 30;
+         j["sailcraft"]["inertia_transverse"] = 10;
+       });
+     },
      "sailcraft: inertia_normal must be <= 2 * inertia_transverse (triangle inequality of a rigid body), got I_n = 30 kg m^2, I_T = 10 kg m^2"},
     {"both_offsets", [] { return edited("k17.json", [](json& j) { j["sailcraft"]["bus_position"] = 0.2; }); },
      "sailcraft: give either cm_offset or bus_position, not both (got cm_offset = 0.095 m, bus_position = 0.2 m)"},
@@ -133,56 +159,116 @@ const BadConfig catalogue[] = {
      "sailcraft.cm_offset: required key is missing (or give sailcraft.bus_position); must be >= 0 [m]"},
     {"missing_key", [] { return edited("k19.json", [](json& j) { j["sailcraft"].erase("specular_fraction"); }); },
      "sailcraft.specular_fraction: required key is missing (must be in [0, 1])"},
-    {"missing_object", [] { return edited("k20.json", [](json& j) { j.erase("environment"); }); }, "environment: required object is missing"},
-    {"object_type", [] { return edited("k21.json", [](json& j) { j["orbit"] = json::array(); }); }, "orbit: must be an object, got an array"},
+    {"missing_object", [] { return edited("k20.json", [](json& j) { j.erase("environment"); }); },
+     "environment: required object is missing"},
+    {"object_type", [] { return edited("k21.json", [](json& j) { j["orbit"] = json::array(); }); },
+     "orbit: must be an object, got an array"},
     {"sun_value", [] { return edited("k22.json", [](json& j) { j["sun_direction"] = "up"; }); },
      "sun_direction: must be one of \"orbit_normal\", \"anti_orbit_normal\", got \"up\""},
     {"description_type", [] { return edited("k23.json", [](json& j) { j["description"] = json::object(); }); },
      "description: must be a string, got an object"},
     {"coeff_partial", [] { return write("c1.json", R"({"coefficients": {"tau_am": 1e-6}})"); },
      "coefficients.tau_sm: required key is missing (must be >= 0 [N m])"},
-    {"coeff_neg", [] { return write("c2.json", R"({"coefficients": {"tau_am": -1e-6, "tau_sm": 0, "inertia_normal": 10, "inertia_transverse": 6, "orbit_rate": 1e-3}})"); },
+    {"coeff_neg",
+     [] {
+       return write(
+           "c2.json",
+           R"({"coefficients": {"tau_am": -1e-6, "tau_sm": 0, "inertia_normal": 10, "inertia_transverse": 6, "orbit_rate": 1e-3}})");
+     },
      "coefficients.tau_am: must be >= 0 [N m], got -1e-06"},
-    {"coeff_rate_zero", [] { return write("c3.json", R"({"coefficients": {"tau_am": 0, "tau_sm": 0, "inertia_normal": 10, "inertia_transverse": 6, "orbit_rate": 0}})"); },
+    {"coeff_rate_zero",
+     [] {
+       return write(
+           "c3.json",
+           R"({"coefficients": {"tau_am": 0, "tau_sm": 0, "inertia_normal": 10, "inertia_transverse": 6, "orbit_rate": 0}})");
+     },
      "coefficients.orbit_rate: must be > 0 [rad/s], got 0"},
-    {"coeff_triangle", [] { return write("c4.json", R"({"coefficients": {"tau_am": 0, "tau_sm": 0, "inertia_normal": 20, "inertia_transverse": 6, "orbit_rate": 1e-3}})"); },
+    {"coeff_triangle",
+     [] {
+       return write(
+           "c4.json",
+           R"({"coefficients": {"tau_am": 0, "tau_sm": 0, "inertia_normal": 20, "inertia_transverse": 6, "orbit_rate": 1e-3}})");
+     },
      "coefficients: inertia_normal must be <= 2 * inertia_transverse (triangle inequality of a rigid body), got I_n = 20 kg m^2, I_T = 6 kg m^2"},
-    {"coeff_unknown", [] { return write("c5.json", R"({"coefficients": {"tau_gm": 1}})"); }, "coefficients.tau_gm: unknown key; did you mean 'tau_am'?"},
-    {"overflow", [] { return edited("k24.json", [](json& j) { j["sailcraft"]["sail_area"] = 1e300; j["sailcraft"]["sail_mass"] = 1e300; }); },
+    {"coeff_unknown", [] { return write("c5.json", R"({"coefficients": {"tau_gm": 1}})"); },
+     "coefficients.tau_gm: unknown key; did you mean 'tau_am'?"},
+    {"overflow",
+     [] {
+       return edited("k24.json", [](json& j) {
+         j["sailcraft"]["sail_area"] = 1e300;
+         j["sailcraft"]["sail_mass"] = 1e300;
+       });
+     },
      "sailcraft: the physical inputs give a derived inertia_normal of inf, outside its valid range (finite, > 0)"},
     // NRLMSISE-00 and its solar activity (issue: robust design in physical terms)
-    {"msis_no_activity", [] { return edited("m1.json", [](json& j) { j["environment"] = {{"atmosphere", "nrlmsise00"}}; }); },
+    {"msis_no_activity",
+     [] { return edited("m1.json", [](json& j) {
+            j["environment"] = {{"atmosphere", "nrlmsise00"}};
+          }); },
      "environment.solar_activity: required key is missing: the \"nrlmsise00\" atmosphere needs the solar and geomagnetic "
      "activity ({\"level\": \"minimum\" | \"mean\" | \"maximum\"}, {\"f107\", \"f107a\", \"ap\"} or {\"profile\": ...})"},
-    {"msis_f107_high", [] { return edited("m2.json", [](json& j) {
-       j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"f107", 500}, {"f107a", 150}, {"ap", 4}}}}; }); },
+    {"msis_f107_high",
+     [] {
+       return edited("m2.json", [](json& j) {
+         j["environment"] = {{"atmosphere", "nrlmsise00"},
+                             {"solar_activity", {{"f107", 500}, {"f107a", 150}, {"ap", 4}}}};
+       });
+     },
      "environment.solar_activity.f107: must be in [50, 400] [sfu], got 500"},
-    {"msis_ap_high", [] { return edited("m3.json", [](json& j) {
-       j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"f107", 150}, {"f107a", 150}, {"ap", 401}}}}; }); },
+    {"msis_ap_high",
+     [] {
+       return edited("m3.json", [](json& j) {
+         j["environment"] = {{"atmosphere", "nrlmsise00"},
+                             {"solar_activity", {{"f107", 150}, {"f107a", 150}, {"ap", 401}}}};
+       });
+     },
      "environment.solar_activity.ap: must be in [0, 400], got 401"},
-    {"msis_level", [] { return edited("m4.json", [](json& j) {
-       j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"level", "max"}}}}; }); },
+    {"msis_level",
+     [] {
+       return edited("m4.json", [](json& j) {
+         j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"level", "max"}}}};
+       });
+     },
      "environment.solar_activity.level: must be one of \"minimum\", \"mean\", \"maximum\", got \"max\"", true},
-    {"msis_two_forms", [] { return edited("m5.json", [](json& j) {
-       j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"level", "mean"}, {"f107", 150}}}}; }); },
+    {"msis_two_forms",
+     [] {
+       return edited("m5.json", [](json& j) {
+         j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"level", "mean"}, {"f107", 150}}}};
+       });
+     },
      "environment.solar_activity: exactly one form: give {\"level\": \"minimum\" | \"mean\" | \"maximum\"}, "
      "{\"f107\", \"f107a\", \"ap\"} or {\"profile\": \"predicted\" or a CSV table's path}"},
-    {"msis_profile_no_date", [] { return edited("m6.json", [](json& j) {
-       j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"profile", "predicted"}}}}; }); },
+    {"msis_profile_no_date",
+     [] {
+       return edited("m6.json", [](json& j) {
+         j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"profile", "predicted"}}}};
+       });
+     },
      "environment.solar_activity.profile: a profile needs a date: place the orbit with orbit.epoch (and its inclination "
      "and node), or give the activity as {\"level\": ...} or {\"f107\", \"f107a\", \"ap\"}"},
-    {"msis_date_outside_profile", [] { return edited("m7.json", [](json& j) {
-       j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"profile", "predicted"}}}};
-       j["orbit"]["inclination_deg"] = 98.0;
-       j["orbit"]["ltan_hours"] = 18.0;
-       j["orbit"]["epoch"] = "2045-06-01"; }); },
+    {"msis_date_outside_profile",
+     [] {
+       return edited("m7.json", [](json& j) {
+         j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"profile", "predicted"}}}};
+         j["orbit"]["inclination_deg"] = 98.0;
+         j["orbit"]["ltan_hours"] = 18.0;
+         j["orbit"]["epoch"] = "2045-06-01";
+       });
+     },
      "environment.solar_activity.profile: the date 2045-06-01T00:00:00Z is outside the solar-activity profile "
      "\"predicted\" (must be in [2027-02-01, 2041-12-01])"},
-    {"activity_without_msis", [] { return edited("m8.json", [](json& j) { j["environment"]["solar_activity"] = {{"level", "mean"}}; }); },
+    {"activity_without_msis",
+     [] { return edited("m8.json", [](json& j) {
+            j["environment"]["solar_activity"] = {{"level", "mean"}};
+          }); },
      "environment.solar_activity: applies only with environment.atmosphere \"nrlmsise00\", which is missing"},
-    {"msis_above_model", [] { return edited("m9.json", [](json& j) {
-       j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"level", "mean"}}}};
-       j["orbit"]["altitude"] = 1200e3; }); },
+    {"msis_above_model",
+     [] {
+       return edited("m9.json", [](json& j) {
+         j["environment"] = {{"atmosphere", "nrlmsise00"}, {"solar_activity", {{"level", "mean"}}}};
+         j["orbit"]["altitude"] = 1200e3;
+       });
+     },
      "orbit.altitude: the nrlmsise00 atmosphere is defined for altitudes in [0, 1000] km, got 1200 km (set "
      "environment.extrapolate_above_table to continue the top band)"},
 };
@@ -231,8 +317,8 @@ TEST(BadInputCli, NonPhysicalUncertaintyBoxIsRefusedBeforeAnythingIsWritten) {
   for (const auto& [text, message] : boxes) {
     const std::string box = write("box_" + std::to_string(&text - &boxes[0].first) + ".json", text);
     const fs::path out = scratch() / "out_box";
-    const auto r = run_cli({"min-gain", "--target", "III.A.2+", "--beta", "0.524", "--uncertainty", box, "--pointing-tol", "5",
-                            "--out", out.string()});
+    const auto r = run_cli({"min-gain", "--target", "III.A.2+", "--beta", "0.524", "--uncertainty", box,
+                            "--pointing-tol", "5", "--out", out.string()});
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_EQ(r.err.rfind(fmt::format("sailcone: error: {}", message), 0), 0u) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
@@ -246,7 +332,8 @@ TEST(BadInputCli, EmptyValuesAndMalformedKeyPathsAreRefused) {
   const std::string fig7 = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-potential-control.json";
   const fs::path out = scratch() / "empty_values";
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
-      {{"season", season, "--from", "", "--out", out.string()}, "sailcone: error: --from: must not be empty, got \"\"\n"},
+      {{"season", season, "--from", "", "--out", out.string()},
+       "sailcone: error: --from: must not be empty, got \"\"\n"},
       {{"season", season, "--to", " ", "--out", out.string()}, "sailcone: error: --to: must not be empty, got \" \"\n"},
       {{"init", "case", "--out", ""}, "sailcone: error: --out: must not be empty, got \"\"\n"},
       {{"continue", fig7, "--parameter", "simulation.controls.damping_gain.", "--from", "3e-3", "--to", "1e-3", "--out",
@@ -292,7 +379,9 @@ TEST(BadInputCli, ASimulationOfHoursIsRefusedBeforeAnythingIsWritten) {
   std::ofstream(d / "bound.json") << j.dump();
   const auto b = run_cli({"simulate", (d / "bound.json").string(), "--out", out.string()});
   EXPECT_EQ(b.code, 2);
-  EXPECT_NE(b.err.find("simulation.max_rhs_evaluations: must be in [1000, 10000000000000] [-], got 0"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("simulation.max_rhs_evaluations: must be in [1000, 10000000000000] [-], got 0"),
+            std::string::npos)
+      << b.err;
 }
 
 TEST(BadInputCli, MessagesShowWhatWasGivenAsItWasGiven) {
@@ -336,7 +425,8 @@ TEST(BadInputCli, WriteFailureIsExitThree) {
   fs::create_directories(out / "bifurcation.json" / "x");
   const auto r = run_cli({"bifurcation", "--points", "11", "--out", out.string(), "--force"});
   EXPECT_EQ(r.code, 3);
-  EXPECT_EQ(r.err.rfind("sailcone: I/O error: cannot rename to '" + (out / "bifurcation.json").string() + "'", 0), 0u) << r.err;
+  EXPECT_EQ(r.err.rfind("sailcone: I/O error: cannot rename to '" + (out / "bifurcation.json").string() + "'", 0), 0u)
+      << r.err;
   // The temporary is gone: nothing half-written stays beside the outputs (the directory's
   // lock file is all there is besides them).
   for (const auto& e : fs::directory_iterator(out)) {

@@ -6,8 +6,8 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include "support/cli_call.hpp"
 
@@ -62,12 +62,12 @@ TEST_F(LinearCli, TheRootLocusCrossingIsMinGainsKmin) {
   c.erase("simulation");
   const auto case_file = dir / "case.json";
   std::ofstream(case_file) << c.dump();
-  const auto mg =
-      test::call_cli({"min-gain", "--config", case_file.string(), "--target", "III.A.2+", "--spin", "-1.036", "--json"});
+  const auto mg = test::call_cli(
+      {"min-gain", "--config", case_file.string(), "--target", "III.A.2+", "--spin", "-1.036", "--json"});
   ASSERT_EQ(mg.code, 0) << mg.err;
   const double k_min = nlohmann::json::parse(mg.out)["k_min"]["value"].get<double>();
-  const auto r = test::call_cli({"root-locus", fig7, "--gain", "potential_gain", "--from", "1e-7", "--to", "1e-3",
-                                 "--points", "60", "--json"});
+  const auto r = test::call_cli(
+      {"root-locus", fig7, "--gain", "potential_gain", "--from", "1e-7", "--to", "1e-3", "--points", "60", "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto doc = nlohmann::json::parse(r.out);
   EXPECT_EQ(doc["schema"], "sailcone.root_locus");
@@ -89,7 +89,8 @@ TEST_F(LinearCli, BadInputIsRefusedNamingTheFlagAndNothingIsWritten) {
       {{"root-locus", fig7, "--gain", "damping_gain", "--from", "0", "--to", "1e-2", "--out", never}, "--from:"},
       {{"root-locus", fig7, "--gain", "damping_gain", "--from", "1e-2", "--to", "1e-3", "--out", never}, "--to:"},
       {{"root-locus", fig7, "--gain", "damping_gain", "--from", "nan", "--to", "1e-3", "--out", never}, "--from"},
-      {{"root-locus", fig7, "--gain", "damping_gain", "--from", "1e-4", "--to", "1e-2", "--points", "2", "--out", never},
+      {{"root-locus", fig7, "--gain", "damping_gain", "--from", "1e-4", "--to", "1e-2", "--points", "2", "--out",
+        never},
        "--points"},
       {{"root-locus", fig7, "--gain", "damping_gain", "--from", "1e-4", "--to", "1e-2", "--target", "II.A.1", "--out",
         never},

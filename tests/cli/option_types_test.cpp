@@ -44,8 +44,10 @@ std::string anchor_of(const std::string& heading) {
   std::string a;
   for (const char c : heading) {
     const unsigned char u = static_cast<unsigned char>(c);
-    if (std::isalnum(u) || c == '-' || c == '_') a.push_back(static_cast<char>(std::tolower(u)));
-    else if (c == ' ') a.push_back('-');
+    if (std::isalnum(u) || c == '-' || c == '_')
+      a.push_back(static_cast<char>(std::tolower(u)));
+    else if (c == ' ')
+      a.push_back('-');
   }
   return a;
 }
@@ -67,13 +69,15 @@ TEST(OptionTypes, HelpPointsAtSectionsThatExist) {
       if (hash == std::string::npos) continue;
       bool found = false;
       for (std::string line; std::getline(in, line);) {
-        if (line.rfind("#", 0) == 0) found = found || anchor_of(line.substr(line.find(' ') + 1)) == link.substr(hash + 1);
+        if (line.rfind("#", 0) == 0)
+          found = found || anchor_of(line.substr(line.find(' ') + 1)) == link.substr(hash + 1);
       }
       EXPECT_TRUE(found) << c << ": no section #" << link.substr(hash + 1) << " in " << file;
     }
   }
   EXPECT_GE(links, 10u);
-  EXPECT_NE(test::call_cli({"simulate", "--help"}).out.find("docs/reference/config.md#simulation-config"), std::string::npos);
+  EXPECT_NE(test::call_cli({"simulate", "--help"}).out.find("docs/reference/config.md#simulation-config"),
+            std::string::npos);
 }
 
 }  // namespace

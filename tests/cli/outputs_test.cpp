@@ -14,8 +14,8 @@
 
 #include <gtest/gtest.h>
 
-#include "support/temp_dir.hpp"
 #include <nlohmann/json.hpp>
+#include "support/temp_dir.hpp"
 
 #include "sailcone/cli/app.hpp"
 
@@ -24,9 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::slurp;
-fs::path fresh(const std::string& name) { return test::fresh_dir("out_" + name); }
-
-
+fs::path fresh(const std::string& name) {
+  return test::fresh_dir("out_" + name);
+}
 
 /// Starts `sailcone bifurcation` on a grid that takes seconds to write into `dir`, sends
 /// `sig` once its temporary JSON holds data, and returns the wait status.
@@ -43,7 +43,8 @@ int stop_while_writing(const fs::path& dir, int sig, bool& writing) {
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
     for (const auto& e : fs::directory_iterator(dir)) {
       std::error_code ec;
-      if (e.path().filename().string().rfind(".bifurcation.json.tmp-", 0) == 0 && fs::file_size(e.path(), ec) > 100000) {
+      if (e.path().filename().string().rfind(".bifurcation.json.tmp-", 0) == 0 &&
+          fs::file_size(e.path(), ec) > 100000) {
         writing = true;
       }
     }
@@ -186,9 +187,10 @@ TEST(Outputs, AStandardOutputThatCannotBeWrittenIsExitThreeWithItsCause) {
   const std::string fig7 = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-potential-control.json";
   const fs::path err = fresh("devfull") / "stderr.txt";
   const std::vector<std::string> commands{"params --json", "init case", "linearize '" + fig7 + "' --json",
-                                         "equilibria --spin -1.036 --json"};
+                                          "equilibria --spin -1.036 --json"};
   for (const std::string& args : commands) {
-    const std::string cmd = std::string("'") + SAILCONE_CLI_PATH + "' " + args + " > /dev/full 2> '" + err.string() + "'";
+    const std::string cmd =
+        std::string("'") + SAILCONE_CLI_PATH + "' " + args + " > /dev/full 2> '" + err.string() + "'";
     const int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status)) << args;
     EXPECT_EQ(WEXITSTATUS(status), 3) << args;
@@ -221,7 +223,8 @@ TEST(Outputs, ForceWithFewerOutputsLeavesNoFileOfThePreviousSet) {
   ASSERT_EQ(run({"linearize", cfg, "--out", dir.string()}, out, err), 0) << err.str();
   ASSERT_TRUE(fs::exists(dir / "bode.png"));
   std::ofstream(dir / "notes.txt") << "not a sailcone output";
-  ASSERT_EQ(run({"linearize", cfg, "--target", "III.A.1-", "--out", dir.string(), "--force"}, out, err), 0) << err.str();
+  ASSERT_EQ(run({"linearize", cfg, "--target", "III.A.1-", "--out", dir.string(), "--force"}, out, err), 0)
+      << err.str();
   EXPECT_FALSE(fs::exists(dir / "bode.png"));
   EXPECT_FALSE(fs::exists(dir / "bode.svg"));
   EXPECT_TRUE(fs::exists(dir / "linear.mat"));
@@ -229,7 +232,8 @@ TEST(Outputs, ForceWithFewerOutputsLeavesNoFileOfThePreviousSet) {
   EXPECT_FALSE(fs::exists(dir / ".manifest.previous.json"));
   // Issue 32 item 6: an earlier killed run's hidden temporaries go when a set begins.
   std::ofstream(dir / ".bode.svg.tmp-Ab12Cd") << "<svg";
-  ASSERT_EQ(run({"linearize", cfg, "--target", "III.A.1-", "--out", dir.string(), "--force"}, out, err), 0) << err.str();
+  ASSERT_EQ(run({"linearize", cfg, "--target", "III.A.1-", "--out", dir.string(), "--force"}, out, err), 0)
+      << err.str();
   EXPECT_FALSE(fs::exists(dir / ".bode.svg.tmp-Ab12Cd"));
   const auto manifest = nlohmann::json::parse(slurp(dir / "manifest.json"));
   EXPECT_EQ(manifest["files"].size(), 3u);
@@ -240,7 +244,8 @@ TEST(Outputs, AFullDiskFailsTheRunWithoutAFinishedSetOrTemporaries) {
   // Issue 13 item 3: on a nearly full 1 MB tmpfs a truncated SVG was left under its final
   // name with exit 0. Needs root to mount a tmpfs; skipped where that is not allowed.
   const fs::path mnt = fresh("tmpfs");
-  if (::geteuid() != 0 || std::system(("mount -t tmpfs -o size=1m tmpfs '" + mnt.string() + "' 2>/dev/null").c_str()) != 0) {
+  if (::geteuid() != 0 ||
+      std::system(("mount -t tmpfs -o size=1m tmpfs '" + mnt.string() + "' 2>/dev/null").c_str()) != 0) {
     GTEST_SKIP() << "cannot mount a tmpfs here";
   }
   const std::string sim = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig5-type-IA-acquisition.json";

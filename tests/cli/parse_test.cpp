@@ -37,12 +37,14 @@ TEST(Parse, AnglesTakePiExactlyAndItsMultiples) {
 }
 
 TEST(Parse, BadAnglesNameTheFlagAndTheValue) {
-  const std::string pi_form = "--phi: must be a finite number (rad) or a multiple of pi such as pi, -pi, pi/2, 3*pi/4, got ";
+  const std::string pi_form =
+      "--phi: must be a finite number (rad) or a multiple of pi such as pi, -pi, pi/2, 3*pi/4, got ";
   EXPECT_EQ(angle_error("pie"), pi_form + "'pie'");
   EXPECT_EQ(angle_error("pi/0"), pi_form + "'pi/0'");
   EXPECT_EQ(angle_error("xpi"), pi_form + "'xpi'");
   EXPECT_EQ(angle_error("nan"), "--phi: must be a finite number (rad, or a multiple of pi such as pi/2), got 'nan'");
-  EXPECT_EQ(angle_error("1e999"), "--phi: must be a finite number (rad, or a multiple of pi such as pi/2), got '1e999'");
+  EXPECT_EQ(angle_error("1e999"),
+            "--phi: must be a finite number (rad, or a multiple of pi such as pi/2), got '1e999'");
   EXPECT_THROW((void)parse_angle_deg("--phi-deg", "inf"), std::invalid_argument);
 }
 

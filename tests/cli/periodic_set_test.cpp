@@ -31,7 +31,8 @@ TEST(PeriodicSet, NoResponseWritesTheDocumentAndTableWithTheirManifestAndNoFigur
   r.period = 5926.4;
   r.autonomous = false;
   for (int i = 0; i < 10; ++i) {
-    r.lost.push_back({"III.A.2+", Eigen::Vector3d(0.0, 0.5, std::sqrt(0.75)), 0.125, "Newton failed below a step of 1/1024"});
+    r.lost.push_back(
+        {"III.A.2+", Eigen::Vector3d(0.0, 0.5, std::sqrt(0.75)), 0.125, "Newton failed below a step of 1/1024"});
   }
   const std::string text = output::document_text(output::periodic_document(spec, r, {}), "periodic.json");
 

@@ -45,8 +45,8 @@ TEST(ReportCli, ResumeGoesOnFromTheTradeJournalOfAKilledReport) {
   EXPECT_EQ(both.code, 2);
   EXPECT_NE(both.err.find("--resume: cannot be combined with --force"), std::string::npos) << both.err;
 
-  const auto resumed = call_cli({"report", cfg.string(), "--out", out.string(), "--points", "41", "--threads", "2",
-                                 "--resume"});
+  const auto resumed =
+      call_cli({"report", cfg.string(), "--out", out.string(), "--points", "41", "--threads", "2", "--resume"});
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_EQ(slurp(out / "trade" / "points.jsonl"), records);
   EXPECT_FALSE(fs::exists(out / "trade" / "points.jsonl.partial"));

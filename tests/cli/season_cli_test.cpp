@@ -61,7 +61,8 @@ TEST(SeasonCli, BadInputIsOneLineExitTwoAndWritesNothing) {
       {{"season", season_config, "--from", "2027-02-30"}, "--from: "},
       {{"season", season_config, "--from", "1900-01-01"}, "--from: "},
       {{"season", season_config, "--from", "2027-05-01", "--to", "2027-04-01"}, "--to: must be after"},
-      {{"season", season_config, "--step-days", "0"}, "--step-days: must be in [0.0416667, 366] (1 h to a year), got 0"},
+      {{"season", season_config, "--step-days", "0"},
+       "--step-days: must be in [0.0416667, 366] (1 h to a year), got 0"},
       {{"season", season_config, "--from", "2049-12-01"}, "(the default: a year after --from)"},
       {{"season", circle}, "orbit: a season needs an orbit placed among the seasons"},
       {{"season", ecc_file}, "orbit.eccentricity: must be in [0, 0.5), got 0.5"},
@@ -93,15 +94,18 @@ TEST(SeasonCli, ClosedFormCommandsSayWhenTheOrbitIsOutsideTheirQuestion) {
   const std::string file = (dir / "ecc.json").string();
   std::ofstream(file) << ecc.dump();
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"params", "--config", file}, {"equilibria", "--config", file, "--spin", "-1.036"},
+       {std::vector<std::string>{"params", "--config", file},
+        {"equilibria", "--config", file, "--spin", "-1.036"},
         {"bifurcation", "--config", file, "--points", "11", "--out", (dir / "b").string()}}) {
     const auto r = test::call_cli(args);
     EXPECT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.err.find("warning: orbit: this case's orbit is eccentric (e = 0.01); the closed forms"), std::string::npos)
+    EXPECT_NE(r.err.find("warning: orbit: this case's orbit is eccentric (e = 0.01); the closed forms"),
+              std::string::npos)
         << args[0] << ": " << r.err;
   }
   const json doc = json::parse(test::slurp(dir / "b" / "bifurcation.json"));
-  EXPECT_NE(doc["case"]["closed_form_scope"].get<std::string>().find("circle of the same semi-major axis"), std::string::npos);
+  EXPECT_NE(doc["case"]["closed_form_scope"].get<std::string>().find("circle of the same semi-major axis"),
+            std::string::npos);
   // The paper's own case: no note.
   const auto r = test::call_cli({"equilibria", "--spin", "-1.036"});
   EXPECT_EQ(r.err, "");

@@ -15,9 +15,9 @@
 
 #include <gtest/gtest.h>
 
-#include "support/temp_dir.hpp"
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include "support/temp_dir.hpp"
 
 #include "support/cli_call.hpp"
 #include "trade/trade_fixture.hpp"
@@ -27,10 +27,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::slurp;
-fs::path fresh_trade_dir(const std::string& name) { return test::fresh_dir("trade_" + name); }
+fs::path fresh_trade_dir(const std::string& name) {
+  return test::fresh_dir("trade_" + name);
+}
 using test::call_cli;
-
-
 
 fs::path write_config(const fs::path& dir, const nlohmann::json& j) {
   const fs::path p = dir / "trade.json";
@@ -127,7 +127,8 @@ TEST(TradeCli, ResumeRecomputesDamagedOrMisplacedRecords) {
     std::ofstream(out / "points.jsonl.partial", std::ios::binary) << body;
     const auto r = call_cli({"trade", cfg.string(), "--out", out.string(), "--resume"});
     ASSERT_EQ(r.code, 0) << name << ": " << r.err;
-    EXPECT_NE(r.out.find("resume: dropped 1 record line that could not be verified"), std::string::npos) << name << r.out;
+    EXPECT_NE(r.out.find("resume: dropped 1 record line that could not be verified"), std::string::npos)
+        << name << r.out;
     EXPECT_EQ(slurp(out / "points.jsonl"), clean) << name;
     EXPECT_EQ(slurp(out / "summary.json"), slurp(d / "clean" / "summary.json")) << name;
   }
@@ -227,10 +228,10 @@ TEST(TradeCli, TwoMpiRanksGiveTheOneProcessOutput) {
   const auto one = call_cli({"trade", cfg.string(), "--out", (d / "one").string(), "--threads", "1"});
   ASSERT_EQ(one.code, 0) << one.err;
   // Root may run MPI programs here only with OpenMPI's explicit consent variables.
-  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 '" +
-                          std::string(SAILCONE_MPIEXEC) + "' -n 2 '" + SAILCONE_CLI_PATH + "' trade '" + cfg.string() +
-                          "' --out '" + (d / "two").string() + "' --threads 1 > '" + (d / "mpi.out").string() +
-                          "' 2>&1";
+  const std::string cmd =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 '" +
+      std::string(SAILCONE_MPIEXEC) + "' -n 2 '" + SAILCONE_CLI_PATH + "' trade '" + cfg.string() + "' --out '" +
+      (d / "two").string() + "' --threads 1 > '" + (d / "mpi.out").string() + "' 2>&1";
   const int rc = std::system(cmd.c_str());
   ASSERT_EQ(rc, 0) << slurp(d / "mpi.out");
   EXPECT_NE(slurp(d / "mpi.out").find("(2 processes, 1 threads each)"), std::string::npos) << slurp(d / "mpi.out");
@@ -290,7 +291,8 @@ TEST(TradeCli, ASeasonTradeGivesTheSameBytesOnOneTwoThreadsAndTwoRanks) {
   // point, through the same runner: 1 thread, 2 threads and 2 MPI ranks write the same records,
   // table and summary; the summary ranks the designs by their worst date.
   const fs::path d = fresh_trade_dir("season");
-  nlohmann::json j = nlohmann::json::parse(slurp(fs::path(SAILCONE_SOURCE_DIR) / "analysis/trade-season-sun-synchronous.json"));
+  nlohmann::json j =
+      nlohmann::json::parse(slurp(fs::path(SAILCONE_SOURCE_DIR) / "analysis/trade-season-sun-synchronous.json"));
   j["trade"]["sweep"]["altitude"]["count"] = 2;
   j["trade"]["sweep"]["ltan_hours"]["count"] = 2;  // 15 h and 18 h
   j["trade"]["season"]["step_days"] = 30;
@@ -299,7 +301,8 @@ TEST(TradeCli, ASeasonTradeGivesTheSameBytesOnOneTwoThreadsAndTwoRanks) {
   ASSERT_EQ(one.code, 0) << one.err;
   const auto two = call_cli({"trade", cfg.string(), "--out", (d / "two").string(), "--threads", "2"});
   ASSERT_EQ(two.code, 0) << two.err;
-  for (const char* f : {"points.jsonl", "points.csv", "summary.json"}) EXPECT_EQ(slurp(d / "two" / f), slurp(d / "one" / f)) << f;
+  for (const char* f : {"points.jsonl", "points.csv", "summary.json"})
+    EXPECT_EQ(slurp(d / "two" / f), slurp(d / "one" / f)) << f;
   const auto summary = nlohmann::json::parse(slurp(d / "one" / "summary.json"));
   ASSERT_TRUE(summary.contains("worst_season"));
   EXPECT_EQ(summary["worst_season"]["points_analysed"], 4);
@@ -320,11 +323,13 @@ TEST(TradeCli, ASeasonTradeGivesTheSameBytesOnOneTwoThreadsAndTwoRanks) {
   EXPECT_EQ(records, 4);
   EXPECT_NE(slurp(d / "one" / "points.csv").find(",season_worst_date,"), std::string::npos);
 #ifdef SAILCONE_MPIEXEC
-  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 '" +
-                          std::string(SAILCONE_MPIEXEC) + "' -n 2 '" + SAILCONE_CLI_PATH + "' trade '" + cfg.string() +
-                          "' --out '" + (d / "ranks").string() + "' --threads 1 > '" + (d / "mpi.out").string() + "' 2>&1";
+  const std::string cmd =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 '" +
+      std::string(SAILCONE_MPIEXEC) + "' -n 2 '" + SAILCONE_CLI_PATH + "' trade '" + cfg.string() + "' --out '" +
+      (d / "ranks").string() + "' --threads 1 > '" + (d / "mpi.out").string() + "' 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(d / "mpi.out");
-  for (const char* f : {"points.jsonl", "points.csv", "summary.json"}) EXPECT_EQ(slurp(d / "ranks" / f), slurp(d / "one" / f)) << f;
+  for (const char* f : {"points.jsonl", "points.csv", "summary.json"})
+    EXPECT_EQ(slurp(d / "ranks" / f), slurp(d / "one" / f)) << f;
 #endif
   fs::remove_all(d);
 }

@@ -3,8 +3,8 @@
 #include "sailcone/config/case_config.hpp"
 
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -16,7 +16,9 @@ namespace {
 
 using nlohmann::json;
 
-json paper_json() { return json::parse(embedded_default_config()); }
+json paper_json() {
+  return json::parse(embedded_default_config());
+}
 
 std::string error_of(const json& j) {
   try {
@@ -40,8 +42,8 @@ TEST(Config, EmbeddedDefaultIsTheShippedPaperExample) {
 
 TEST(Config, CoefficientsWinOverPhysicalKeys) {
   json j = paper_json();
-  j["coefficients"] = {{"tau_am", 1e-6}, {"tau_sm", 2e-6}, {"inertia_normal", 10.0},
-                       {"inertia_transverse", 6.0}, {"orbit_rate", 1e-3}};
+  j["coefficients"] = {
+      {"tau_am", 1e-6}, {"tau_sm", 2e-6}, {"inertia_normal", 10.0}, {"inertia_transverse", 6.0}, {"orbit_rate", 1e-3}};
   const Case c = parse_case(j, "test");
   EXPECT_EQ(c.source, model::CoefficientSource::coefficients);
   EXPECT_EQ(c.coefficients.tau_am, 1e-6);
@@ -68,7 +70,9 @@ struct BadCase {
   std::string expected;
 };
 
-void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const BadCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class ConfigBad : public ::testing::TestWithParam<BadCase> {};
 
@@ -87,20 +91,15 @@ const BadCase bad_cases[] = {
      "sailcraft.sail_mass: must be a number [kg], got a string"},
     {"bool_type", [](json& j) { j["orbit"]["altitude"] = true; },
      "orbit.altitude: must be a number [m], got a boolean"},
-    {"neg_mass", [](json& j) { j["sailcraft"]["sail_mass"] = -1; },
-     "sailcraft.sail_mass: must be > 0 [kg], got -1"},
-    {"zero_bus", [](json& j) { j["sailcraft"]["bus_mass"] = 0; },
-     "sailcraft.bus_mass: must be > 0 [kg], got 0"},
-    {"zero_area", [](json& j) { j["sailcraft"]["sail_area"] = 0.0; },
-     "sailcraft.sail_area: must be > 0 [m^2], got 0"},
+    {"neg_mass", [](json& j) { j["sailcraft"]["sail_mass"] = -1; }, "sailcraft.sail_mass: must be > 0 [kg], got -1"},
+    {"zero_bus", [](json& j) { j["sailcraft"]["bus_mass"] = 0; }, "sailcraft.bus_mass: must be > 0 [kg], got 0"},
+    {"zero_area", [](json& j) { j["sailcraft"]["sail_area"] = 0.0; }, "sailcraft.sail_area: must be > 0 [m^2], got 0"},
     {"fs_high", [](json& j) { j["sailcraft"]["specular_fraction"] = 1.3; },
      "sailcraft.specular_fraction: must be in [0, 1], got 1.3"},
     {"fs_low", [](json& j) { j["sailcraft"]["specular_fraction"] = -0.1; },
      "sailcraft.specular_fraction: must be in [0, 1], got -0.1"},
-    {"alt_zero", [](json& j) { j["orbit"]["altitude"] = 0; },
-     "orbit.altitude: must be > 0 [m], got 0"},
-    {"alt_neg", [](json& j) { j["orbit"]["altitude"] = -5e3; },
-     "orbit.altitude: must be > 0 [m], got -5000"},
+    {"alt_zero", [](json& j) { j["orbit"]["altitude"] = 0; }, "orbit.altitude: must be > 0 [m], got 0"},
+    {"alt_neg", [](json& j) { j["orbit"]["altitude"] = -5e3; }, "orbit.altitude: must be > 0 [m], got -5000"},
     {"neg_inertia", [](json& j) { j["sailcraft"]["inertia_normal"] = -2.0; },
      "sailcraft.inertia_normal: must be > 0 [kg m^2], got -2"},
     {"neg_density", [](json& j) { j["environment"]["density"] = -1e-12; },
@@ -112,26 +111,40 @@ const BadCase bad_cases[] = {
     {"both_offsets", [](json& j) { j["sailcraft"]["bus_position"] = 0.2; },
      "sailcraft: give either cm_offset or bus_position, not both (got cm_offset = 0.095 m, "
      "bus_position = 0.2 m)"},
-    {"triangle", [](json& j) {
+    {"triangle",
+     [](json& j) {
        j["sailcraft"]["inertia_normal"] = 30.0;
        j["sailcraft"]["inertia_transverse"] = 10.0;
      },
      "sailcraft: inertia_normal must be <= 2 * inertia_transverse (triangle inequality of a "
      "rigid body), got I_n = 30 kg m^2, I_T = 10 kg m^2"},
-    {"description_type", [](json& j) { j["description"] = 3; },
-     "description: must be a string, got a number"},
-    {"coeff_missing", [](json& j) { j["coefficients"] = {{"tau_am", 1e-6}}; },
+    {"description_type", [](json& j) { j["description"] = 3; }, "description: must be a string, got a number"},
+    {"coeff_missing",
+     [](json& j) {
+       j["coefficients"] = {{"tau_am", 1e-6}};
+     },
      "coefficients.tau_sm: required key is missing (must be >= 0 [N m])"},
-    {"coeff_neg_rate", [](json& j) {
-       j["coefficients"] = {{"tau_am", 1e-6}, {"tau_sm", 1e-6}, {"inertia_normal", 10.0},
-                            {"inertia_transverse", 6.0}, {"orbit_rate", -1e-3}};
+    {"coeff_neg_rate",
+     [](json& j) {
+       j["coefficients"] = {{"tau_am", 1e-6},
+                            {"tau_sm", 1e-6},
+                            {"inertia_normal", 10.0},
+                            {"inertia_transverse", 6.0},
+                            {"orbit_rate", -1e-3}};
      },
      "coefficients.orbit_rate: must be > 0 [rad/s], got -0.001"},
-    {"coeff_unknown", [](json& j) { j["coefficients"] = {{"tau_gm", 1e-6}}; },
+    {"coeff_unknown",
+     [](json& j) {
+       j["coefficients"] = {{"tau_gm", 1e-6}};
+     },
      "coefficients.tau_gm: unknown key; did you mean 'tau_am'?"},
     {"huge_cd", [](json& j) { j["sailcraft"]["drag_coefficient"] = 1e300; },
      "sailcraft.drag_coefficient: must be in [0, 10], got 1e+300"},
-    {"derived_overflow", [](json& j) { j["sailcraft"]["sail_area"] = 1e300; j["sailcraft"]["sail_mass"] = 1e300; },
+    {"derived_overflow",
+     [](json& j) {
+       j["sailcraft"]["sail_area"] = 1e300;
+       j["sailcraft"]["sail_mass"] = 1e300;
+     },
      "sailcraft: the physical inputs give a derived inertia_normal of inf, outside its valid range (finite, > 0)"},
     {"sun_value", [](json& j) { j["sun_direction"] = "sideways"; },
      "sun_direction: must be one of \"orbit_normal\", \"anti_orbit_normal\", got \"sideways\""},
@@ -176,8 +189,10 @@ TEST(Config, FileErrorsNameThePath) {
                             "inertia_transverse": 1, "orbit_rate": 1e-3}})";
   const std::string inf_msg = message(inf.string());
   EXPECT_FALSE(inf_msg.empty());
-  EXPECT_EQ(inf_msg, "config: coefficients.tau_am: the number 1e400 is outside the range of a double (magnitude at most "
-                     "about 1.8e308) ('" + inf.string() + "' line 1, column 29)");
+  EXPECT_EQ(inf_msg,
+            "config: coefficients.tau_am: the number 1e400 is outside the range of a double (magnitude at most "
+            "about 1.8e308) ('" +
+                inf.string() + "' line 1, column 29)");
   std::filesystem::remove_all(dir);
 }
 
@@ -189,8 +204,12 @@ TEST(Config, NearestKey) {
 TEST(Config, CoefficientsWhoseScaleOverflowsAreRefused) {
   // Reliability catalogue: orbit_rate 1e200 made omega_o^2 I_n infinite (margins -nan and I.B
   // called stable); 1e-200 made it zero (null ratios). Both are refused where the case is made.
-  json j = {{"coefficients", {{"tau_am", 1.2e-5}, {"tau_sm", 9.4e-6}, {"inertia_normal", 11.3},
-                              {"inertia_transverse", 5.7}, {"orbit_rate", 1e200}}}};
+  json j = {{"coefficients",
+             {{"tau_am", 1.2e-5},
+              {"tau_sm", 9.4e-6},
+              {"inertia_normal", 11.3},
+              {"inertia_transverse", 5.7},
+              {"orbit_rate", 1e200}}}};
   EXPECT_EQ(error_of(j).rfind("coefficients: these coefficients give omega_o^2 I_n = inf N m", 0), 0u) << error_of(j);
   j["coefficients"]["orbit_rate"] = 1e-200;
   EXPECT_EQ(error_of(j).rfind("coefficients: these coefficients give omega_o^2 I_n = 0 N m", 0), 0u) << error_of(j);
@@ -263,6 +282,5 @@ TEST(ConfigAtmosphere, BadValuesNameTheKey) {
   high["environment"]["extrapolate_above_table"] = true;
   EXPECT_GT(sailcone::config::parse_case(high, "t").design->environment.density, 0.0);
 }
-
 
 }  // namespace

@@ -27,7 +27,8 @@ TEST(EquilibriumId, UnknownNamesTheFieldAndTheNearest) {
     (void)parse_equilibrium_id("III.A.3+", "target");
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("target: unknown type 'III.A.3+'; did you mean 'III.A.1'?", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("target: unknown type 'III.A.3+'; did you mean 'III.A.1'?", 0), 0u)
+        << e.what();
   }
   EXPECT_THROW((void)parse_equilibrium_id("", "target"), std::invalid_argument);
 }

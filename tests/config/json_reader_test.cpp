@@ -32,11 +32,13 @@ TEST(JsonReader, OverflowingNumbersNameTheirKeyPath) {
   EXPECT_EQ(parse_error_of("{\"x\": [1, {\"y\": [0, 1e400]}]}"),
             "config: x[1].y[1]: the number 1e400 is outside the range of a double (magnitude at most about 1.8e308) "
             "('c.json' line 1, column 21)");
-  EXPECT_EQ(parse_error_of("{\"x\": -1e309}").rfind("config: x: the number -1e309 is outside the range of a double", 0), 0u);
+  EXPECT_EQ(parse_error_of("{\"x\": -1e309}").rfind("config: x: the number -1e309 is outside the range of a double", 0),
+            0u);
 }
 
 TEST(JsonReader, SyntaxErrorsAndGoodText) {
-  EXPECT_NE(parse_error_of("{\"a\": }").find("'c.json' is not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 7"),
+  EXPECT_NE(parse_error_of("{\"a\": }")
+                .find("'c.json' is not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 7"),
             std::string::npos)
       << parse_error_of("{\"a\": }");
   const std::string good = "{\"a\": [1, 2.5, \"s\", null, true, {\"b\": -3}], \"c\": {}}";

@@ -9,10 +9,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "sailcone/astro/calendar.hpp"
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/constants.hpp"
-#include "sailcone/astro/calendar.hpp"
 
 namespace sailcone::config {
 namespace {
@@ -78,7 +78,8 @@ TEST(MissionOrbitConfig, BadValuesNameTheKeyRangeAndValue) {
          j["orbit"]["eccentricity"] = 0.05;
        },
        "orbit.eccentricity: puts the apogee at 1053.9 km, above the top of the \"vallado\" atmosphere table"},
-      {[](json& j) { j["orbit"]["eccentricity"] = 0.01; }, "orbit.eccentricity: an eccentric orbit (got 0.01) needs the density"},
+      {[](json& j) { j["orbit"]["eccentricity"] = 0.01; },
+       "orbit.eccentricity: an eccentric orbit (got 0.01) needs the density"},
       {[](json& j) { j["orbit"]["epoch"] = "2027-02-30"; }, "orbit.epoch"},
       {[](json& j) { j["orbit"]["epoch"] = "2051-01-01"; }, "orbit.epoch"},
       {[](json& j) { j["orbit"]["epoch"] = 2027; }, "orbit.epoch: must be an ISO 8601 UTC date string, got a number"},
@@ -93,9 +94,11 @@ TEST(MissionOrbitConfig, BadValuesNameTheKeyRangeAndValue) {
          j["orbit"]["inclination_deg"] = 181.0;
        },
        "orbit.inclination_deg: must be in [0, 180] [deg], got 181"},
-      {[](json& j) { j["orbit"]["altitude"] = 6500e3; }, "orbit.inclination: \"sun_synchronous\" needs an orbit below "},
+      {[](json& j) { j["orbit"]["altitude"] = 6500e3; },
+       "orbit.inclination: \"sun_synchronous\" needs an orbit below "},
       {[](json& j) { j["orbit"]["inclinaton_deg"] = 98.0; }, "did you mean 'inclination_deg'"},
-      {[](json& j) { j["environment"]["shadow"] = "conical"; }, "environment.shadow: must be \"none\" or \"cylindrical\", got \"conical\""},
+      {[](json& j) { j["environment"]["shadow"] = "conical"; },
+       "environment.shadow: must be \"none\" or \"cylindrical\", got \"conical\""},
   };
   for (const auto& c : cases) {
     json j = placed_config();
@@ -117,7 +120,8 @@ TEST(MissionOrbitConfig, PlacedSimulationTakesItsSunFromTheEpoch) {
     (void)parse_simulation(j, "t");
     FAIL() << "a placed orbit with sun_offset_deg was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("simulation.imperfections.sun_offset_deg: the orbit is placed"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("simulation.imperfections.sun_offset_deg: the orbit is placed"),
+              std::string::npos)
         << e.what();
   }
 }

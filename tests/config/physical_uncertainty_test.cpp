@@ -59,7 +59,8 @@ TEST(PhysicalUncertainty, ZeroWidthBoxIsTheNominalCaseBitForBit) {
   const auto box = parse_uncertainty_box(json::parse(R"({"sailcraft": {"cm_offset": {"relative": 0},
       "specular_fraction": {"relative": 0}, "drag_coefficient": {"relative": 0}, "sail_mass": {"relative": 0},
       "bus_mass": {"relative": 0}, "sail_area": {"relative": 0}},
-      "environment": {"solar_activity": {"min": "mean", "max": "mean"}}})"), c, paper_spin);
+      "environment": {"solar_activity": {"min": "mean", "max": "mean"}}})"),
+                                         c, paper_spin);
   ASSERT_EQ(box.dimensions(), 7u);
   const model::Coefficients& k = c.coefficients;
   for (const auto& x : {box.nominal, box.lower, box.upper}) expect_parameters_are(box.to_parameters(x), k, paper_spin);
@@ -70,7 +71,8 @@ TEST(PhysicalUncertainty, APointIsTheDesignModelAtThatPoint) {
   // A physical point's coefficients are coefficients_from_design of the design moved there.
   const Case c = default_case();
   const auto box = parse_uncertainty_box(json::parse(R"({"sailcraft": {"cm_offset": {"min": 0.08, "max": 0.11},
-      "sail_mass": {"relative": 0.1}}, "environment": {"density": {"relative": 0.5}}})"), c, paper_spin);
+      "sail_mass": {"relative": 0.1}}, "environment": {"density": {"relative": 0.5}}})"),
+                                         c, paper_spin);
   const std::vector<double> x{0.1, 1.6, 3e-14};
   model::Design d = *c.design;
   d.sailcraft.cm_offset = 0.1;
@@ -83,8 +85,9 @@ TEST(PhysicalUncertainty, APointIsTheDesignModelAtThatPoint) {
 TEST(PhysicalUncertainty, FivePercentInertiaBoxIsAcceptedAndItsPointsArePhysical) {
   // The paper example has I_n / I_T = 1.988: a +-5 % box on both inertias crosses I_n = 2 I_T.
   // Once refused, now the search runs over the rigid bodies inside it, and says so.
-  for (const std::string text : {R"({"inertia_normal": {"relative": 0.05}, "inertia_transverse": {"relative": 0.05}})",
-                                 R"({"sailcraft": {"inertia_normal": {"relative": 0.05}, "inertia_transverse": {"relative": 0.05}}})"}) {
+  for (const std::string text :
+       {R"({"inertia_normal": {"relative": 0.05}, "inertia_transverse": {"relative": 0.05}})",
+        R"({"sailcraft": {"inertia_normal": {"relative": 0.05}, "inertia_transverse": {"relative": 0.05}}})"}) {
     const auto box = parse_uncertainty_box(json::parse(text), default_case(), paper_spin);
     EXPECT_NE(box.region_note.find("I_n <= 2 I_T"), std::string::npos) << text;
     // which dimensions hold I_n and I_T (the coefficient form has all six)
@@ -119,7 +122,8 @@ TEST(PhysicalUncertainty, RobustGainOverTheInertiaBoxIsFound) {
       json::parse(R"({"inertia_normal": {"relative": 0.05}, "inertia_transverse": {"relative": 0.05}})"), c, t.omega_n);
   control::RobustGainOptions opt;
   opt.pointing_tolerance = 5.0 * std::acos(-1.0) / 180.0;
-  const auto r = control::robust_min_gain(box, c.sun, t.n_L, control::min_gain(c.coefficients, c.sun, t, 3e-3).k_min, opt);
+  const auto r =
+      control::robust_min_gain(box, c.sun, t.n_L, control::min_gain(c.coefficients, c.sun, t, 3e-3).k_min, opt);
   ASSERT_TRUE(r.found);
   EXPECT_LE(r.sampled_max_violation, 0.0);
   EXPECT_GT(r.samples_outside_region, 0u);
@@ -173,8 +177,8 @@ TEST(PhysicalUncertainty, ABoxReadForManyCasesChecksItsNominalWhereItIsUsed) {
 
 TEST(PhysicalUncertainty, SolarActivityMovesTheDensityThroughNrlmsise00) {
   const Case c = msis_case();
-  const auto box = parse_uncertainty_box(json::parse(R"({"environment": {"solar_activity": {"min": "minimum", "max": "maximum"}}})"),
-                                         c, paper_spin);
+  const auto box = parse_uncertainty_box(
+      json::parse(R"({"environment": {"solar_activity": {"min": "minimum", "max": "maximum"}}})"), c, paper_spin);
   ASSERT_EQ(box.dimensions(), 1u);
   EXPECT_EQ(box.lower[0], 65.0);
   EXPECT_EQ(box.upper[0], 250.0);
@@ -196,10 +200,12 @@ TEST(PhysicalUncertainty, SolarActivityMovesTheDensityThroughNrlmsise00) {
 }
 
 TEST(PhysicalUncertainty, NonPhysicalBoxesAreRefused) {
-  EXPECT_EQ(box_error(R"({"sailcraft": {"sail_mass": {"min": -0.1, "max": 2.0}}})"),
-            "uncertainty.sailcraft.sail_mass: the box [-0.1, 2] kg holds a non-physical body: must stay > 0 kg, got min -0.1");
-  EXPECT_EQ(box_error(R"({"sailcraft": {"specular_fraction": {"min": 0.4, "max": 1.2}}})"),
-            "uncertainty.sailcraft.specular_fraction: the box [0.4, 1.2] holds a non-physical body: must stay in [0, 1], got max 1.2");
+  EXPECT_EQ(
+      box_error(R"({"sailcraft": {"sail_mass": {"min": -0.1, "max": 2.0}}})"),
+      "uncertainty.sailcraft.sail_mass: the box [-0.1, 2] kg holds a non-physical body: must stay > 0 kg, got min -0.1");
+  EXPECT_EQ(
+      box_error(R"({"sailcraft": {"specular_fraction": {"min": 0.4, "max": 1.2}}})"),
+      "uncertainty.sailcraft.specular_fraction: the box [0.4, 1.2] holds a non-physical body: must stay in [0, 1], got max 1.2");
   EXPECT_EQ(box_error(R"({"sailcraft": {"cm_offset": {"min": 0.1, "max": 0.2}}})"),
             "uncertainty.sailcraft.cm_offset: the box [0.1, 0.2] m must contain the nominal value 0.095");
   EXPECT_EQ(box_error(R"({"sailcraft": {"cm_ofset": {"relative": 0.1}}})"),
@@ -210,17 +216,21 @@ TEST(PhysicalUncertainty, NonPhysicalBoxesAreRefused) {
   EXPECT_EQ(box_error(R"({"environment": {"density": {"relative": 1.5}}})"),
             "uncertainty.environment.density.relative: must be in [0, 1), got 1.5");
   try {
-    (void)parse_uncertainty_box(json::parse(R"({"environment": {"solar_activity": {"min": 20, "max": 250}}})"), msis_case(),
-                                paper_spin);
+    (void)parse_uncertainty_box(json::parse(R"({"environment": {"solar_activity": {"min": 20, "max": 250}}})"),
+                                msis_case(), paper_spin);
     ADD_FAILURE() << "an F10.7 of 20 sfu was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "uncertainty.environment.solar_activity.min: must be in [50, 400] sfu (the model's range here), got 20");
+    EXPECT_STREQ(
+        e.what(),
+        "uncertainty.environment.solar_activity.min: must be in [50, 400] sfu (the model's range here), got 20");
   }
   // physical keys on a case given by its coefficients
-  json coef = json::parse(R"({"coefficients": {"tau_am": 1e-5, "tau_sm": 1e-5, "inertia_normal": 10, "inertia_transverse": 6,
+  json coef =
+      json::parse(R"({"coefficients": {"tau_am": 1e-5, "tau_sm": 1e-5, "inertia_normal": 10, "inertia_transverse": 6,
                              "orbit_rate": 1e-3}})");
   try {
-    (void)parse_uncertainty_box(json::parse(R"({"sailcraft": {"cm_offset": {"relative": 0.1}}})"), parse_case(coef, "c"), 1e-3);
+    (void)parse_uncertainty_box(json::parse(R"({"sailcraft": {"cm_offset": {"relative": 0.1}}})"),
+                                parse_case(coef, "c"), 1e-3);
     ADD_FAILURE();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("physical keys need its physical form"), std::string::npos);
@@ -232,8 +242,8 @@ TEST(PhysicalUncertainty, ABoxWhoseCornerOverflowsTheBodyNamesTheBoxKeys) {
   // quantity the user never wrote (and min-gain searched up to k_n = 1.8e13 over a box whose
   // corner gives tau_am = inf). The corner that breaks is named by the box's own keys.
   try {
-    (void)parse_uncertainty_box(json::parse(R"({"sailcraft": {"cm_offset": {"min": 0, "max": 1e308}}})"), default_case(),
-                                paper_spin);
+    (void)parse_uncertainty_box(json::parse(R"({"sailcraft": {"cm_offset": {"min": 0, "max": 1e308}}})"),
+                                default_case(), paper_spin);
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
     const std::string m = e.what();

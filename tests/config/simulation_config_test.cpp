@@ -92,9 +92,11 @@ TEST(SimulationConfig, OffsetFromATargetMovesAlongBeta) {
 
 TEST(SimulationConfig, MonteCarloDistributionsInRadians) {
   json j = fig8();
-  j["simulation"]["monte_carlo"] = {{"runs", 7}, {"seed", 3},
-                                    {"distributions", {{"sun_offset_deg", {{"uniform", {30.0, 50.0}}}},
-                                                       {"spin_setpoint_error", {{"normal", {0.5, 0.1}}}}}}};
+  j["simulation"]["monte_carlo"] = {
+      {"runs", 7},
+      {"seed", 3},
+      {"distributions",
+       {{"sun_offset_deg", {{"uniform", {30.0, 50.0}}}}, {"spin_setpoint_error", {{"normal", {0.5, 0.1}}}}}}};
   const SimulationSpec s = parse_simulation(j, "t");
   ASSERT_TRUE(s.monte_carlo.has_value());
   ASSERT_TRUE(s.monte_carlo->sun_offset && s.monte_carlo->spin_setpoint_error);
@@ -136,22 +138,30 @@ TEST(SimulationConfig, BadValuesNameTheKeyRangeAndValue) {
   j = fig8();
   j["simulation"]["duration_orbits"] = 1e4;
   j["simulation"]["samples_per_orbit"] = 1e4;
-  EXPECT_EQ(sim_error_of(j), "simulation.samples_per_orbit: duration_orbits * samples_per_orbit must be <= 2e7 samples");
+  EXPECT_EQ(sim_error_of(j),
+            "simulation.samples_per_orbit: duration_orbits * samples_per_orbit must be <= 2e7 samples");
   j = fig8();
   j["simulation"]["monte_carlo"] = {{"distributions", {{"sun_offset_deg", {{"uniform", {50.0, 30.0}}}}}}};
-  EXPECT_EQ(sim_error_of(j), "simulation.monte_carlo.distributions.sun_offset_deg.uniform: must have lower <= upper, got [50, 30]");
+  EXPECT_EQ(sim_error_of(j),
+            "simulation.monte_carlo.distributions.sun_offset_deg.uniform: must have lower <= upper, got [50, 30]");
   j["simulation"]["monte_carlo"] = {{"runs", 2.5}};
   EXPECT_EQ(sim_error_of(j), "simulation.monte_carlo.runs: must be a whole number");
   // Distributions draw only values the key itself accepts (reliability catalogue, item 8).
   j["simulation"]["monte_carlo"] = {{"distributions", {{"spin_setpoint_error", {{"uniform", {-100, 100}}}}}}};
-  EXPECT_EQ(sim_error_of(j), "simulation.monte_carlo.distributions.spin_setpoint_error.uniform: must lie within [-1, 10] "
-                         "like spin_setpoint_error, got [-100, 100]");
+  EXPECT_EQ(sim_error_of(j),
+            "simulation.monte_carlo.distributions.spin_setpoint_error.uniform: must lie within [-1, 10] "
+            "like spin_setpoint_error, got [-100, 100]");
   j["simulation"]["monte_carlo"] = {{"distributions", {{"sun_offset_deg", {{"normal", {40.0, 1e308}}}}}}};
-  EXPECT_EQ(sim_error_of(j).rfind("simulation.monte_carlo.distributions.sun_offset_deg.normal: standard deviation must be "
-                              "at most the width", 0), 0u) << sim_error_of(j);
+  EXPECT_EQ(
+      sim_error_of(j).rfind("simulation.monte_carlo.distributions.sun_offset_deg.normal: standard deviation must be "
+                            "at most the width",
+                            0),
+      0u)
+      << sim_error_of(j);
   j["simulation"]["monte_carlo"] = {{"distributions", {{"misalign_tilt_deg", {{"fixed", 1e9}}}}}};
-  EXPECT_EQ(sim_error_of(j), "simulation.monte_carlo.distributions.misalign_tilt_deg.fixed: must be in [-90, 90] like "
-                         "misalign_tilt_deg, got 1000000000");
+  EXPECT_EQ(sim_error_of(j),
+            "simulation.monte_carlo.distributions.misalign_tilt_deg.fixed: must be in [-90, 90] like "
+            "misalign_tilt_deg, got 1000000000");
 }
 
 }  // namespace

@@ -40,7 +40,9 @@ TEST_F(Templates, EveryKindRunsAsItIs) {
     std::vector<std::string> args;
     for (std::string word; words >> word;) {
       if (word == "sailcone") continue;
-      args.push_back(word == "FILE" ? file.string() : word == "DIR" ? (dir / ("out_" + std::string(kind))).string() : word);
+      args.push_back(word == "FILE"  ? file.string()
+                     : word == "DIR" ? (dir / ("out_" + std::string(kind))).string()
+                                     : word);
     }
     const auto r = test::call_cli(args);
     EXPECT_EQ(r.code, 0) << kind << ": " << r.err;

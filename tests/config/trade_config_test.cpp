@@ -32,8 +32,11 @@ TEST(TradeConfig, BadInputsNameKeyRangeAndValue) {
   const std::vector<std::pair<std::function<void(json&)>, std::string>> cases{
       {[](json& j) { j.erase("trade"); }, "trade: required object is missing"},
       {[](json& j) { j["trade"]["sweeps"] = 1; }, "trade.sweeps: unknown key; did you mean 'sweep'?"},
-      {[](json& j) { j["trade"]["sweep"]["altitud"] = 1; }, "trade.sweep.altitud: unknown key; did you mean 'altitude'?"},
-      {[](json& j) { j["trade"]["sweep"]["cm_offset"] = json::array({0.1, -0.2}); },
+      {[](json& j) { j["trade"]["sweep"]["altitud"] = 1; },
+       "trade.sweep.altitud: unknown key; did you mean 'altitude'?"},
+      {[](json& j) {
+         j["trade"]["sweep"]["cm_offset"] = json::array({0.1, -0.2});
+       },
        "trade.sweep.cm_offset[1]: must be >= 0 [m], got -0.2"},
       {[](json& j) { j["trade"]["sweep"]["specular_fraction"] = 1.3; },
        "trade.sweep.specular_fraction: must be in [0, 1], got 1.3"},
@@ -49,27 +52,43 @@ TEST(TradeConfig, BadInputsNameKeyRangeAndValue) {
        "\"harris_priester_orbit_average\", \"nrlmsise00\", got \"msis\""},
       {[](json& j) { j["trade"]["sweep"].erase("spin_ratio"); },
        "trade.sweep.spin_ratio: required key is missing (omega_no/omega_o at which the equilibria are listed)"},
-      {[](json& j) { j["trade"]["sweep"]["spin_ratio"] = "fast"; }, "trade.sweep.spin_ratio: must be a number, an array of numbers or {\"from\", \"to\", \"count\"}, got a string"},
+      {[](json& j) { j["trade"]["sweep"]["spin_ratio"] = "fast"; },
+       "trade.sweep.spin_ratio: must be a number, an array of numbers or {\"from\", \"to\", \"count\"}, got a string"},
       {[](json& j) { j["trade"]["sweep"]["target_beta_deg"] = 90; },
        "trade.sweep.target_beta_deg: a type III target needs cos beta != 0, got 1.5707963267948966 rad"},
-      {[](json& j) { j["trade"]["sweep"]["target_beta"] = 0.5; }, "trade.sweep: give target_beta or target_beta_deg, not both"},
+      {[](json& j) { j["trade"]["sweep"]["target_beta"] = 0.5; },
+       "trade.sweep: give target_beta or target_beta_deg, not both"},
       {[](json& j) { j["trade"]["target"] = "I.A"; },
        "trade.target: must be a type III id (\"III.A.1\", \"III.A.2\", \"III.B(+pi/2)\", \"III.B(-pi/2)\"; the sign of "
        "cos beta follows from the cone angle), got \"I.A\""},
-      {[](json& j) { j["trade"].erase("target"); }, "trade.target: required with trade.sweep.target_beta (the type the cone angle is on)"},
-      {[](json& j) { j["environment"] = {{"density", 1e-13}}; },
+      {[](json& j) { j["trade"].erase("target"); },
+       "trade.target: required with trade.sweep.target_beta (the type the cone angle is on)"},
+      {[](json& j) {
+         j["environment"] = {{"density", 1e-13}};
+       },
        "trade.sweep.altitude: environment.density is explicit, so it would be held fixed at every altitude; remove "
        "it and name environment.atmosphere (or list trade.sweep.atmosphere)"},
-      {[](json& j) { j["trade"]["optimization"] = {{"gain_bound", -1}}; },
+      {[](json& j) {
+         j["trade"]["optimization"] = {{"gain_bound", -1}};
+       },
        "trade.optimization.gain_bound: must be > 0 [N m/rad], got -1"},
-      {[](json& j) { j["trade"]["maps"] = {{"x", "altitude"}, {"y", "sail_area"}}; },
+      {[](json& j) {
+         j["trade"]["maps"] = {{"x", "altitude"}, {"y", "sail_area"}};
+       },
        "trade.maps.y: must be a swept numeric axis with more than one value (\"altitude\", \"cm_offset\"), got "
        "\"sail_area\""},
-      {[](json& j) { j["trade"]["sweep"]["sail_area"] = {{"from", 1}, {"to", 1e9}, {"count", 1000000}}; },
+      {[](json& j) {
+         j["trade"]["sweep"]["sail_area"] = {{"from", 1}, {"to", 1e9}, {"count", 1000000}};
+       },
        "trade.sweep: the design space has more than 10000000 points"},
-      {[](json& j) { j["trade"]["sweep"]["sail_mass"] = {{"from", 0.0}, {"to", 2}, {"count", 3}, {"spacing", "log"}}; },
+      {[](json& j) {
+         j["trade"]["sweep"]["sail_mass"] = {{"from", 0.0}, {"to", 2}, {"count", 3}, {"spacing", "log"}};
+       },
        "trade.sweep.sail_mass.from: must be > 0 [kg], got 0"},
-      {[](json& j) { j["coefficients"] = {{"tau_am", 1}, {"tau_sm", 1}, {"inertia_normal", 1}, {"inertia_transverse", 1}, {"orbit_rate", 1}}; },
+      {[](json& j) {
+         j["coefficients"] = {
+             {"tau_am", 1}, {"tau_sm", 1}, {"inertia_normal", 1}, {"inertia_transverse", 1}, {"orbit_rate", 1}};
+       },
        "coefficients: a trade study sweeps physical quantities: give sailcraft, orbit and environment, not a "
        "coefficients object"},
   };
@@ -85,7 +104,9 @@ TEST(TradeConfig, BadInputsNameKeyRangeAndValue) {
 TEST(TradeConfig, MissionGeometryAxesAreCheckedWhereTheyEnter) {
   // small_trade_json: the paper's sailcraft, Harris-Priester density, altitude x c.m. offset.
   const std::vector<std::pair<std::function<void(json&)>, std::string>> cases{
-      {[](json& j) { j["trade"]["sweep"]["ltan_hours"] = json::array({6.0, 24.0}); },
+      {[](json& j) {
+         j["trade"]["sweep"]["ltan_hours"] = json::array({6.0, 24.0});
+       },
        "trade.sweep.ltan_hours[1]: must be in [0, 24) [h], got 24"},
       {[](json& j) { j["trade"]["sweep"]["inclination_deg"] = 190.0; },
        "trade.sweep.inclination_deg: must be in [0, 180] [deg], got 190"},
@@ -98,13 +119,20 @@ TEST(TradeConfig, MissionGeometryAxesAreCheckedWhereTheyEnter) {
          j["trade"]["sweep"]["inclination_deg"] = 98.0;
        },
        "trade.sweep.epoch: required to place the orbit"},
-      {[](json& j) { j["trade"]["sweep"]["epoch"] = json::array({"2027-01-01", "2027-13-01"}); }, "trade.sweep.epoch[1]: "},
+      {[](json& j) {
+         j["trade"]["sweep"]["epoch"] = json::array({"2027-01-01", "2027-13-01"});
+       },
+       "trade.sweep.epoch[1]: "},
       {[](json& j) { j["trade"]["sweep"]["epoch"] = "2051-01-01"; }, "trade.sweep.epoch: the solar ephemeris holds"},
-      {[](json& j) { j["trade"]["sweep"]["eccentricity"] = json::array({0.0, 0.5}); },
+      {[](json& j) {
+         j["trade"]["sweep"]["eccentricity"] = json::array({0.0, 0.5});
+       },
        "trade.sweep.eccentricity[1]: must be in [0, 0.5), got 0.5"},
       {[](json& j) { j["trade"]["sweep"]["eccentricity"] = 0.1; },
        "trade.sweep.eccentricity: puts the perigee inside the body (altitude -187.8 km at a - R = 500.0 km)"},
-      {[](json& j) { j["trade"]["season"] = {{"step_days", 5}}; },
+      {[](json& j) {
+         j["trade"]["season"] = {{"step_days", 5}};
+       },
        "trade.season: applies to an eccentric or placed orbit"},
       {[](json& j) {
          j["trade"]["sweep"]["altitude"] = 700e3;  // apogee 771 km, inside the table

@@ -24,7 +24,8 @@ std::string uncertainty_error_of(const std::string& text) {
 
 TEST(Uncertainty, RelativeAndAbsoluteBounds) {
   const auto b = parse_uncertainty(json::parse(R"({"tau_am": {"relative": 0.2}, "spin": {"relative": 0.1},
-      "orbit_rate": {"min": 0.99e-3, "max": 1.01e-3}})"), nominal);
+      "orbit_rate": {"min": 0.99e-3, "max": 1.01e-3}})"),
+                                   nominal);
   EXPECT_DOUBLE_EQ(b.lower[0], 0.8e-5);
   EXPECT_DOUBLE_EQ(b.upper[0], 1.2e-5);
   EXPECT_DOUBLE_EQ(b.lower[5], -1.1e-3);  // negative spin: bounds ordered
@@ -36,20 +37,25 @@ TEST(Uncertainty, RelativeAndAbsoluteBounds) {
 }
 
 TEST(Uncertainty, ANonNumberIsShownAsReceived) {
-  EXPECT_EQ(uncertainty_error_of(R"({"tau_am": {"relative": "ten"}})"), "uncertainty.tau_am.relative: must be a number, got a string \"ten\"");
+  EXPECT_EQ(uncertainty_error_of(R"({"tau_am": {"relative": "ten"}})"),
+            "uncertainty.tau_am.relative: must be a number, got a string \"ten\"");
 }
 
 TEST(Uncertainty, BadBoxesAreRefused) {
-  EXPECT_EQ(uncertainty_error_of(R"({"tau_gm": {"relative": 0.1}})"), "uncertainty.tau_gm: unknown key; did you mean 'tau_am'?");
-  EXPECT_EQ(uncertainty_error_of(R"({"tau_am": {"relative": 1.5}})"), "uncertainty.tau_am.relative: must be in [0, 1), got 1.5");
-  EXPECT_EQ(uncertainty_error_of(R"({"tau_am": {"relativ": 0.1}})"), "uncertainty.tau_am.relativ: unknown key; did you mean 'relative'?");
+  EXPECT_EQ(uncertainty_error_of(R"({"tau_gm": {"relative": 0.1}})"),
+            "uncertainty.tau_gm: unknown key; did you mean 'tau_am'?");
+  EXPECT_EQ(uncertainty_error_of(R"({"tau_am": {"relative": 1.5}})"),
+            "uncertainty.tau_am.relative: must be in [0, 1), got 1.5");
+  EXPECT_EQ(uncertainty_error_of(R"({"tau_am": {"relativ": 0.1}})"),
+            "uncertainty.tau_am.relativ: unknown key; did you mean 'relative'?");
   EXPECT_EQ(uncertainty_error_of(R"({"tau_am": {"min": 2e-5, "max": 3e-5}})"),
             "uncertainty.tau_am: the box [2e-05, 3e-05] N m must contain the nominal value 1e-05");
   EXPECT_EQ(uncertainty_error_of(R"({"orbit_rate": {"min": 2e-3, "max": 1e-3}})"),
             "uncertainty.orbit_rate: min must be <= max, got [0.002, 0.001] rad/s");
   // a box reaching I_n > 2 I_T is no longer refused: it is intersected (control::coefficient_box)
   EXPECT_EQ(uncertainty_error_of(R"({"inertia_normal": {"relative": 0.5}})"), "");
-  EXPECT_EQ(uncertainty_error_of(R"({"tau_am": 3})"), "uncertainty.tau_am: must be an object with \"relative\", or \"min\" and \"max\"");
+  EXPECT_EQ(uncertainty_error_of(R"({"tau_am": 3})"),
+            "uncertainty.tau_am: must be an object with \"relative\", or \"min\" and \"max\"");
   EXPECT_EQ(uncertainty_error_of("[1]"), "uncertainty: must be a JSON object, got an array");
 }
 

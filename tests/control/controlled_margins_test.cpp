@@ -7,12 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/control/min_gain.hpp"
-#include "sailcone/equilibria/stability.hpp"
 #include "sailcone/control/potential_control.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/config/case_config.hpp"
+#include "sailcone/equilibria/stability.hpp"
 #include "sailcone/model/potential.hpp"
 #include "sailcone/model/torques.hpp"
 #include "sailcone/numeric/stability.hpp"

@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
-#include "sailcone/config/case_config.hpp"
 #include "sailcone/model/torques.hpp"
 
 namespace sailcone::control {
@@ -18,7 +18,9 @@ namespace {
 using equilibria::EquilibriumType;
 const auto normal_sun = model::SunDirection::orbit_normal;
 
-model::Coefficients paper() { return config::default_case().coefficients; }
+model::Coefficients paper() {
+  return config::default_case().coefficients;
+}
 
 std::string error_of(const TargetSpec& spec) {
   try {

@@ -9,10 +9,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "sailcone/constants.hpp"
-#include "sailcone/control/min_gain.hpp"
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/config/uncertainty_config.hpp"
+#include "sailcone/constants.hpp"
+#include "sailcone/control/min_gain.hpp"
 
 namespace sailcone::control {
 namespace {
@@ -64,7 +64,8 @@ TEST(RobustGain, PaperOrbitRaisingUnderUncertainty) {
   for (int n = 0; n < 64; ++n) {
     std::array<double, 6> p{};
     for (std::size_t i = 0; i < 6; ++i) p[i] = (n >> i) & 1 ? box.upper[i] : box.lower[i];
-    worst = std::max(worst, evaluate_point(p, sun, t.n_L, 0.8 * r.k_robust, opt.pointing_tolerance, k.torque_scale()).violation);
+    worst = std::max(
+        worst, evaluate_point(p, sun, t.n_L, 0.8 * r.k_robust, opt.pointing_tolerance, k.torque_scale()).violation);
   }
   EXPECT_GT(worst, 0.0);
 }
@@ -87,7 +88,8 @@ PhysicalProblem physical_problem() {
       "sailcraft": {"cm_offset": {"relative": 0.1}, "specular_fraction": {"min": 0.40, "max": 0.50},
                     "drag_coefficient": {"min": 2.0, "max": 2.4}, "sail_mass": {"relative": 0.05},
                     "bus_mass": {"relative": 0.05}, "sail_area": {"relative": 0.02}},
-      "environment": {"solar_activity": {"min": 120, "max": 160}}})"), p.c, p.t.omega_n);
+      "environment": {"solar_activity": {"min": 120, "max": 160}}})"),
+                                        p.c, p.t.omega_n);
   return p;
 }
 

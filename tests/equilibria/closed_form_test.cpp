@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
-#include "sailcone/config/case_config.hpp"
 #include "sailcone/model/torques.hpp"
 #include "support/paper_reference.hpp"
 #include "support/random_cases.hpp"
@@ -20,7 +20,9 @@ namespace {
 namespace ref = test::paper;
 using T = EquilibriumType;
 
-model::Coefficients paper() { return config::default_case().coefficients; }
+model::Coefficients paper() {
+  return config::default_case().coefficients;
+}
 
 /// Ten-equilibrium case: strong solar torque, tau_sm > omega_o^2 I_T + tau_am and
 /// tau_sm > 3 tau_gm - omega_o^2 I_T, so both signs of every type III family coexist at

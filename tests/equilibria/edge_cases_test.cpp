@@ -11,8 +11,8 @@
 #include "sailcone/control/min_gain.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/output/json_output.hpp"
 #include "sailcone/numeric/verification.hpp"
+#include "sailcone/output/json_output.hpp"
 
 namespace sailcone::equilibria {
 namespace {
@@ -24,8 +24,8 @@ void expect_no_nan(const output::ojson& j, const std::string& path = "") {
   if (j.is_number()) {
     EXPECT_TRUE(std::isfinite(j.get<double>())) << path;
   } else if (j.is_null()) {
-    const bool allowed = path.find("birth_spin_ratio") != std::string::npos ||
-                         path.find("death_spin_ratio") != std::string::npos;
+    const bool allowed =
+        path.find("birth_spin_ratio") != std::string::npos || path.find("death_spin_ratio") != std::string::npos;
     EXPECT_TRUE(allowed) << "null at " << path;
   } else if (j.is_object()) {
     for (const auto& [k, v] : j.items()) expect_no_nan(v, path + "." + k);
@@ -36,8 +36,11 @@ void expect_no_nan(const output::ojson& j, const std::string& path = "") {
 
 model::Case coefficients_case(double tau_am, double tau_sm, double i_n, double i_t, double w_o) {
   json j;
-  j["coefficients"] = {{"tau_am", tau_am}, {"tau_sm", tau_sm}, {"inertia_normal", i_n},
-                       {"inertia_transverse", i_t}, {"orbit_rate", w_o}};
+  j["coefficients"] = {{"tau_am", tau_am},
+                       {"tau_sm", tau_sm},
+                       {"inertia_normal", i_n},
+                       {"inertia_transverse", i_t},
+                       {"orbit_rate", w_o}};
   return config::parse_case(j, "edge");
 }
 
@@ -45,7 +48,9 @@ struct Edge {
   std::string name;
   double tau_am, tau_sm, i_n, i_t, w_o;
 };
-void PrintTo(const Edge& e, std::ostream* os) { *os << e.name; }
+void PrintTo(const Edge& e, std::ostream* os) {
+  *os << e.name;
+}
 
 class EdgeCases : public ::testing::TestWithParam<Edge> {};
 
@@ -60,21 +65,21 @@ TEST_P(EdgeCases, NoCrashNoNaNAndTheEnginesAgree) {
   spins.push_back(th.i_b_stable_below / k.orbit_rate);
   for (double ratio : spins) {
     if (!std::isfinite(ratio)) continue;
-    expect_no_nan(output::equilibria_document(c, analyze_spin(c, ratio, SpinOptions{true})), p.name + "@" + std::to_string(ratio));
+    expect_no_nan(output::equilibria_document(c, analyze_spin(c, ratio, SpinOptions{true})),
+                  p.name + "@" + std::to_string(ratio));
     const auto cmp = numeric::compare_at_spin(k, ratio * k.orbit_rate, numeric::default_damping_gain);
     EXPECT_TRUE(cmp.agrees()) << p.name << " at " << ratio;
   }
 }
 
 const Edge edges[] = {
-    {"zero_offset", 0.0, 0.0, 10.0, 6.0, 1e-3},           // Thompson / Likins-Pringle
-    {"no_aero", 0.0, 5e-6, 10.0, 6.0, 1e-3},              // high orbit
-    {"sphere_inertia", 1e-6, 2e-6, 10.0, 10.0, 1e-3},     // I_n = I_T, tau_gm = 0
-    {"flat_plate_limit", 1e-6, 2e-6, 10.0, 5.0, 1e-3},    // I_n = 2 I_T
-    {"very_high_orbit", 0.0, 1e-15, 10.0, 6.0, 1e-9},     // omega_o tiny
-    {"very_low_orbit", 0.2, 1e-6, 10.0, 6.0, 1.2e-3},     // tau_am ~ 1.4e4 omega_o^2 I_n (~200 km)
-    {"tiny_craft", 1e-20, 1e-20, 1e-9, 6e-10, 1e-3},
-    {"prolate", 1e-6, 2e-6, 10.0, 25.0, 1e-3},
+    {"zero_offset", 0.0, 0.0, 10.0, 6.0, 1e-3},         // Thompson / Likins-Pringle
+    {"no_aero", 0.0, 5e-6, 10.0, 6.0, 1e-3},            // high orbit
+    {"sphere_inertia", 1e-6, 2e-6, 10.0, 10.0, 1e-3},   // I_n = I_T, tau_gm = 0
+    {"flat_plate_limit", 1e-6, 2e-6, 10.0, 5.0, 1e-3},  // I_n = 2 I_T
+    {"very_high_orbit", 0.0, 1e-15, 10.0, 6.0, 1e-9},   // omega_o tiny
+    {"very_low_orbit", 0.2, 1e-6, 10.0, 6.0, 1.2e-3},   // tau_am ~ 1.4e4 omega_o^2 I_n (~200 km)
+    {"tiny_craft", 1e-20, 1e-20, 1e-9, 6e-10, 1e-3},   {"prolate", 1e-6, 2e-6, 10.0, 25.0, 1e-3},
 };
 INSTANTIATE_TEST_SUITE_P(Catalogue, EdgeCases, ::testing::ValuesIn(edges),
                          [](const auto& info) { return info.param.name; });
@@ -86,7 +91,8 @@ TEST(EdgeCases, AbsurdAeroTorqueNeverCrashesOrGivesNaN) {
   // closed-form-only rather than agreeing silently.
   const model::Case c = coefficients_case(1e3, 1e-6, 10.0, 6.0, 1.2e-3);
   for (double ratio : {-3.0, -0.5, 0.0, 0.53, 3.0}) {
-    expect_no_nan(output::equilibria_document(c, analyze_spin(c, ratio, SpinOptions{true})), "absurd@" + std::to_string(ratio));
+    expect_no_nan(output::equilibria_document(c, analyze_spin(c, ratio, SpinOptions{true})),
+                  "absurd@" + std::to_string(ratio));
     const auto cmp = numeric::compare_at_spin(c.coefficients, ratio * c.coefficients.orbit_rate, 3e-3);
     for (const auto& e : cmp.closed_only) EXPECT_LT(std::abs(std::abs(e.n_L.z()) - 1.0), 1e-6);
     EXPECT_TRUE(cmp.numeric_only.empty());

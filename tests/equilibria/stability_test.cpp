@@ -11,10 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/config/case_config.hpp"
 #include "sailcone/model/torques.hpp"
 #include "support/paper_reference.hpp"
 #include "support/random_cases.hpp"
@@ -30,8 +30,8 @@ using model::v_hat_L;
 /// Second derivative of U along the great circle through n in direction d (unit, d.n = 0)
 /// with the kink signs forced to `branch`; central differences are exact enough because
 /// a forced branch is smooth.
-double curvature(const model::Coefficients& k, const Eigen::Vector3d& n, const Eigen::Vector3d& d,
-                 double omega_n, model::KinkBranch branch) {
+double curvature(const model::Coefficients& k, const Eigen::Vector3d& n, const Eigen::Vector3d& d, double omega_n,
+                 model::KinkBranch branch) {
   const double h = 1e-4;
   auto at = [&](double t) {
     const Eigen::Vector3d p = std::cos(t) * n + std::sin(t) * d;
@@ -57,14 +57,19 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> condition_directions(const Equilibri
                                -std::sin(e.beta)};
   switch (e.type) {
     case T::i_a:
-    case T::i_b: return {v_hat_L, r_hat_L};
+    case T::i_b:
+      return {v_hat_L, r_hat_L};
     case T::ii_a_1:
-    case T::ii_a_2: return {o_hat_L, r_hat_L};
+    case T::ii_a_2:
+      return {o_hat_L, r_hat_L};
     case T::ii_b_nadir:
-    case T::ii_b_antinadir: return {o_hat_L, v_hat_L};
+    case T::ii_b_antinadir:
+      return {o_hat_L, v_hat_L};
     case T::iii_a_1:
-    case T::iii_a_2: return {e_beta, r_hat_L};
-    default: return {e_beta, v_hat_L};
+    case T::iii_a_2:
+      return {e_beta, r_hat_L};
+    default:
+      return {e_beta, v_hat_L};
   }
 }
 
@@ -89,8 +94,7 @@ TEST(Stability, MarginsEqualOneSidedCurvaturesOfV2) {
           cb = std::min(cb, curvature(k, e.n_L, db, w, br));
           const Eigen::Vector3d diag = (da + db).normalized();
           cross = std::max(cross, std::abs(curvature(k, e.n_L, diag, w, br) -
-                                           0.5 * (curvature(k, e.n_L, da, w, br) +
-                                                  curvature(k, e.n_L, db, w, br))));
+                                           0.5 * (curvature(k, e.n_L, da, w, br) + curvature(k, e.n_L, db, w, br))));
         }
         const double sb2 = is_type_iii(e.type) ? std::pow(std::sin(e.beta), 2) : 1.0;
         const double tol = 2e-6 * (k.torque_scale() + k.tau_am + k.tau_sm);

@@ -103,7 +103,8 @@ TEST_F(AtomicFileTest, OutputDirectoryThatIsAFileIsBadInput) {
     (void)prepare_output_directory(dir / "a\nb", "out");
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "out: the directory name contains a control character (0x0a); choose a name without one");
+    EXPECT_EQ(std::string(e.what()),
+              "out: the directory name contains a control character (0x0a); choose a name without one");
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "a\nb"));
   EXPECT_TRUE(fs::is_directory(dir / "new" / "sub"));

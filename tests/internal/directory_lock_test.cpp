@@ -20,7 +20,8 @@ TEST(DirectoryLock, SecondWriterIsRefusedUntilTheFirstEnds) {
       const DirectoryLock second(dir, "out");
       FAIL() << "a second lock was granted";
     } catch (const std::invalid_argument& e) {
-      EXPECT_EQ(std::string(e.what()).rfind("out: '" + dir.string() + "' is being written by another sailcone run", 0), 0u)
+      EXPECT_EQ(std::string(e.what()).rfind("out: '" + dir.string() + "' is being written by another sailcone run", 0),
+                0u)
           << e.what();
     }
     DirectoryLock moved(DirectoryLock(test::fresh_dir("lock_other"), "out"));  // other directories are free

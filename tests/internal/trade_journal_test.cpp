@@ -21,10 +21,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::slurp;
-fs::path fresh(const std::string& name) { return test::fresh_dir("journal_" + name); }
+fs::path fresh(const std::string& name) {
+  return test::fresh_dir("journal_" + name);
+}
 
 /// A sealed record line for point i.
-std::string rec(std::size_t i) { return seal_record("{\"index\":" + std::to_string(i) + "}\n"); }
+std::string rec(std::size_t i) {
+  return seal_record("{\"index\":" + std::to_string(i) + "}\n");
+}
 std::string recs(std::size_t from, std::size_t to) {
   std::string s;
   for (std::size_t i = from; i < to; ++i) s += rec(i);
@@ -34,11 +38,10 @@ std::string recs(std::size_t from, std::size_t to) {
 /// Writes header + `body` as a killed study's partial journal of `points` points.
 fs::path partial_with(const std::string& name, const std::string& body, std::size_t points = 6) {
   const fs::path d = fresh(name);
-  std::ofstream(d / "points.jsonl.partial", std::ios::binary) << TradeJournal::header_line("abc", points) << "\n" << body;
+  std::ofstream(d / "points.jsonl.partial", std::ios::binary) << TradeJournal::header_line("abc", points) << "\n"
+                                                              << body;
   return d;
 }
-
-
 
 /// A journal of format version 1 (FNV seals, the FNV config hash "old") as a killed study left it.
 fs::path version1_partial(const std::string& name, std::size_t records, std::size_t points) {
@@ -154,12 +157,14 @@ TEST(TradeJournal, ADamagedFinishedFileIsRefused) {
   const fs::path d = fresh("finished");
   std::string bad = rec(1);
   bad[bad.size() - 4] = bad[bad.size() - 4] == '0' ? '1' : '0';  // one hex digit of the checksum
-  std::ofstream(d / "points.jsonl", std::ios::binary) << TradeJournal::header_line("abc", 3) << "\n" << rec(0) << bad << rec(2);
+  std::ofstream(d / "points.jsonl", std::ios::binary) << TradeJournal::header_line("abc", 3) << "\n"
+                                                      << rec(0) << bad << rec(2);
   try {
     TradeJournal j(d, "abc", 3, true, false);
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("is damaged (record 1: checksum does not match its content)"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("is damaged (record 1: checksum does not match its content)"),
+              std::string::npos)
         << e.what();
   }
   fs::remove_all(d);

@@ -21,7 +21,9 @@ TEST(Utf8, IllFormedBytesAreEscapedOneByOne) {
   // Overlong '/', a lone continuation byte, a truncated 3-byte sequence, a surrogate and a
   // code point above U+10FFFF: each byte of the bad sequence escaped, the rest kept.
   EXPECT_EQ(utf8_text("\xc0\xaf"), "\\xc0\\xaf");
-  EXPECT_EQ(utf8_text("a\x80" "b"), "a\\x80b");
+  EXPECT_EQ(utf8_text("a\x80"
+                      "b"),
+            "a\\x80b");
   EXPECT_EQ(utf8_text("\xe2\x82"), "\\xe2\\x82");
   EXPECT_EQ(utf8_text("\xed\xa0\x80"), "\\xed\\xa0\\x80");
   EXPECT_EQ(utf8_text("\xf4\x90\x80\x80"), "\\xf4\\x90\\x80\\x80");

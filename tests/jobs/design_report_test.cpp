@@ -37,7 +37,8 @@ TEST(DesignReport, ACaseAloneGivesTheCaseTheEquilibriaAndKMin) {
   const fs::path dir = test::fresh_dir("design_report_case");
   DesignReportOptions o;
   o.bifurcation_points = 201;
-  const DesignReportResult r = write_design_report(std::string(SAILCONE_SOURCE_DIR) + "/analysis/paper-example.json", dir, o);
+  const DesignReportResult r =
+      write_design_report(std::string(SAILCONE_SOURCE_DIR) + "/analysis/paper-example.json", dir, o);
   EXPECT_FALSE(r.simulation);
   EXPECT_FALSE(r.trade);
   EXPECT_EQ(r.figures, 2u);  // the diagram and k_min along the branches

@@ -18,7 +18,9 @@ TEST(ModalTable, ADampedOscillatorHasItsFrequencyAndDampingRatio) {
   const double w = 0.7 * w_o;
   const double zeta = 0.2;
   StateSpace s;
-  s.A = Eigen::MatrixXd{{0.0, 1.0, 0.0, 0.0}, {-w * w, -2.0 * zeta * w, 0.0, 0.0}, {0.0, 0.0, 3.0 * w_o, 0.0},
+  s.A = Eigen::MatrixXd{{0.0, 1.0, 0.0, 0.0},
+                        {-w * w, -2.0 * zeta * w, 0.0, 0.0},
+                        {0.0, 0.0, 3.0 * w_o, 0.0},
                         {0.0, 0.0, 0.0, -0.1 * w_o}};
   s.orbit_rate = w_o;
   const std::vector<Mode> modes = modal_table(s);

@@ -13,10 +13,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "sailcone/config/simulation_document.hpp"
 #include "sailcone/api/linear_analysis.hpp"
 #include "sailcone/api/min_damping.hpp"
 #include "sailcone/config/simulation_config.hpp"
+#include "sailcone/config/simulation_document.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/control/controlled_margins.hpp"
 #include "sailcone/control/min_gain.hpp"

@@ -13,9 +13,9 @@
 #include <cmath>
 #include <random>
 
+#include <gtest/gtest.h>
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
 
 #include "sailcone/constants.hpp"
 #include "sailcone/control/potential_control.hpp"
@@ -42,9 +42,8 @@ Eigen::Vector3d unit(double beta, double phi) {
 }
 
 Eigen::VectorXcd sorted(Eigen::VectorXcd v) {
-  std::sort(v.data(), v.data() + v.size(), [](auto a, auto b) {
-    return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
-  });
+  std::sort(v.data(), v.data() + v.size(),
+            [](auto a, auto b) { return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag(); });
   return v;
 }
 
@@ -73,7 +72,8 @@ TEST(StateSpace, DeterminantIsTheHessiansOverTheTransverseInertiaSquared) {
     const sim::Plant p = plant_of(k, 3e-3, k_n, target);
     std::vector<model::PotentialTerm> control;
     if (k_n > 0.0) control.push_back(control::control_term(target, k_n));
-    for (const auto& e : numeric::numerical_equilibria(k, model::SunDirection::orbit_normal, omega_n, 3e-3, {}, control)) {
+    for (const auto& e :
+         numeric::numerical_equilibria(k, model::SunDirection::orbit_normal, omega_n, 3e-3, {}, control)) {
       model::Potential u = model::effective_potential_terms(k, Eigen::Vector3d::UnitZ(), omega_n);
       for (const auto& t : control) u.add(t.kind, t.axis_L, t.gain);
       if (numeric::kink_branches(u, e.n_L).size() > 1) continue;  // one-sided: checked elsewhere
@@ -110,7 +110,8 @@ TEST(StateSpace, EigenvaluesAgreeWithTheDampedLinearizationAndVerdictsWithTheHes
     if (k_n > 0.0) control.push_back(control::control_term(target, k_n));
     model::Potential src = model::environment_potential(k, Eigen::Vector3d::UnitZ());
     for (const auto& t : control) src.add(t.kind, t.axis_L, t.gain);
-    for (const auto& e : numeric::numerical_equilibria(k, model::SunDirection::orbit_normal, omega_n, k_d, {}, control)) {
+    for (const auto& e :
+         numeric::numerical_equilibria(k, model::SunDirection::orbit_normal, omega_n, k_d, {}, control)) {
       const auto branches = numeric::kink_branches(src, e.n_L);
       if (branches.size() > 1) continue;
       const StateSpace s = linearize_plant(p, OperatingPoint{e.n_L, omega_n, {}});

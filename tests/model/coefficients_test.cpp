@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sailcone/constants.hpp"
 #include "sailcone/config/case_config.hpp"
+#include "sailcone/constants.hpp"
 #include "sailcone/model/derived.hpp"
 #include "support/paper_reference.hpp"
 

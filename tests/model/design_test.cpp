@@ -16,18 +16,24 @@ TEST(Design, BusPositionAndCmOffsetAreInverse) {
 }
 
 TEST(Design, DensityFromTheModelUnlessGiven) {
-  Environment env{1.0, 4.56e-6, atmosphere::AtmosphereSpec{atmosphere::AtmosphereModel::vallado, 6.0, false, nullptr, std::nullopt}, false};
+  Environment env{1.0, 4.56e-6,
+                  atmosphere::AtmosphereSpec{atmosphere::AtmosphereModel::vallado, 6.0, false, nullptr, std::nullopt},
+                  false};
   resolve_density(env, 700e3, "orbit.altitude");
   EXPECT_EQ(env.density, atmosphere::atmosphere_density(*env.atmosphere, 700e3));
   EXPECT_NE(env.density, 1.0);
-  Environment given{5.19e-14, 4.56e-6, atmosphere::AtmosphereSpec{atmosphere::AtmosphereModel::vallado, 6.0, false, nullptr, std::nullopt}, true};
+  Environment given{5.19e-14, 4.56e-6,
+                    atmosphere::AtmosphereSpec{atmosphere::AtmosphereModel::vallado, 6.0, false, nullptr, std::nullopt},
+                    true};
   resolve_density(given, 700e3, "orbit.altitude");
   EXPECT_EQ(given.density, 5.19e-14);  // an explicit density overrides the model
   Environment none{2e-14, 4.56e-6, std::nullopt, true};
   resolve_density(none, 700e3, "orbit.altitude");
   EXPECT_EQ(none.density, 2e-14);
   try {
-    Environment high{0.0, 4.56e-6, atmosphere::AtmosphereSpec{atmosphere::AtmosphereModel::vallado, 6.0, false, nullptr, std::nullopt}, false};
+    Environment high{
+        0.0, 4.56e-6,
+        atmosphere::AtmosphereSpec{atmosphere::AtmosphereModel::vallado, 6.0, false, nullptr, std::nullopt}, false};
     resolve_density(high, 5000e3, "trade.sweep.altitude");
     FAIL() << "no error above the table";
   } catch (const std::invalid_argument& e) {

@@ -15,7 +15,8 @@ using sailcone::constants::pi;
 
 // Sec. I: a perfect (f_s = 1) 40 m^2, 3 kg sail at 1 AU.
 OrbitEffectInputs perfect_sail(double altitude) {
-  sailcone::astro::Orbit o{altitude, sailcone::constants::earth_mu, sailcone::constants::earth_radius, 0.0, 0.0, std::nullopt};
+  sailcone::astro::Orbit o{altitude,    sailcone::constants::earth_mu, sailcone::constants::earth_radius, 0.0, 0.0,
+                           std::nullopt};
   const OrbitState s = circular_orbit(o);
   return {4.56e-6, 40.0, 1.0, 0.0, 2.2, s.speed, 3.0, s.orbit_rate};
 }

@@ -11,8 +11,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sailcone/constants.hpp"
 #include "sailcone/astro/eclipse.hpp"
+#include "sailcone/constants.hpp"
 #include "sailcone/model/torques.hpp"
 
 namespace sailcone::model {

@@ -19,8 +19,7 @@ TEST(ReducedDynamics, ClosedFormEquilibriaAreRestPoints) {
   for (double ratio : {-2.0, -1.036, -0.1, 0.0, 0.5, 1.5}) {
     const double w = ratio * k.orbit_rate;
     for (const auto& e : equilibria::closed_form_equilibria(k, w)) {
-      const auto r = reduced_dynamics(k, w, e.n_L, Eigen::Vector3d::Zero(),
-                                      environment_torque_L(k, e.n_L, o_hat_L));
+      const auto r = reduced_dynamics(k, w, e.n_L, Eigen::Vector3d::Zero(), environment_torque_L(k, e.n_L, o_hat_L));
       EXPECT_NEAR(r.n_dot_L.norm(), 0.0, 1e-20);
       EXPECT_LE(r.omega_BL_dot_L.norm(), 1e-12 * k.orbit_rate * k.orbit_rate);
     }

@@ -15,7 +15,9 @@ namespace {
 
 const Eigen::Vector3d s_L = o_hat_L;  // sun along the orbit normal (Eq. 20)
 
-Eigen::Vector3d rvo(double r, double v, double o) { return {r, v, o}; }
+Eigen::Vector3d rvo(double r, double v, double o) {
+  return {r, v, o};
+}
 
 TEST(Torques, ComponentFormsEq18Eq20Eq24) {
   const Coefficients k = test::paper_coefficients();
@@ -38,8 +40,8 @@ TEST(Torques, ComponentFormsEq18Eq20Eq24) {
     EXPECT_NEAR((gravity_torque_L(k, n) - tg).norm(), 0.0, 1e-14 * k.tau_gm());
     // Right-hand side of Eq. (16).
     const double w_n = 0.3 * k.orbit_rate;
-    const Eigen::Vector3d tp = -(w_n * k.inertia_normal - k.orbit_rate * k.inertia_transverse * cb) *
-                               k.orbit_rate * sb * rvo(cp, sp, 0.0);
+    const Eigen::Vector3d tp =
+        -(w_n * k.inertia_normal - k.orbit_rate * k.inertia_transverse * cb) * k.orbit_rate * sb * rvo(cp, sp, 0.0);
     EXPECT_NEAR((precession_torque_L(k, n, w_n) - tp).norm(), 0.0, 1e-14 * k.torque_scale());
   }
 }

@@ -8,8 +8,8 @@
 
 #include "support/sanitizer_scale.hpp"
 
-#include "sailcone/equilibria/closed_form.hpp"
 #include "sailcone/config/case_config.hpp"
+#include "sailcone/equilibria/closed_form.hpp"
 #include "sailcone/model/potential.hpp"
 #include "sailcone/model/torques.hpp"
 #include "sailcone/numeric/verification.hpp"
@@ -52,11 +52,12 @@ TEST(SphereRoots, ExtraTorqueFunctionEqualsTheSameTermAsAPotential) {
   // must give the roots of the potential with that term added.
   const auto k = config::default_case().coefficients;
   const double w = -1.036 * k.orbit_rate;
-  const Eigen::Vector3d n_o = model::normal_from_angles(0.524, equilibria::type_clock_angle(equilibria::EquilibriumType::iii_a_2));
+  const Eigen::Vector3d n_o =
+      model::normal_from_angles(0.524, equilibria::type_clock_angle(equilibria::EquilibriumType::iii_a_2));
   const model::PotentialTerm control{model::TermKind::signed_quadratic, n_o, 2e-4};
   auto u = model::effective_potential_terms(k, model::o_hat_L, w);
-  const auto with_function = find_equilibria(u, [&](const Eigen::Vector3d& n) { return model::term_torque(control, n); },
-                                             k.torque_scale());
+  const auto with_function = find_equilibria(
+      u, [&](const Eigen::Vector3d& n) { return model::term_torque(control, n); }, k.torque_scale());
   u.add(control.kind, control.axis_L, control.gain);
   const auto with_term = find_equilibria(u, {}, k.torque_scale());
   ASSERT_EQ(with_function.size(), with_term.size());

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <complex>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
-#include "sailcone/equilibria/stability.hpp"
 #include "sailcone/config/case_config.hpp"
+#include "sailcone/equilibria/stability.hpp"
 #include "sailcone/model/potential.hpp"
 #include "sailcone/model/torques.hpp"
 
@@ -30,17 +30,15 @@ Eigen::Matrix4d hand_linearization_i_a(const model::Coefficients& k, double omeg
   const double kr = k.tau_sm + 3 * k.tau_gm() - w_o * w_o * i_t + omega_n * w_o * i_n;
   const double g = 2 * i_t * w_o - i_n * omega_n;
   Eigen::Matrix4d a;  // state (a, b, p, q)
-  a << 0, 0, 0, 1,
-       0, 0, -1, 0,
-       0, kv / i_t, -k_d / i_t, g / i_t,
-       -kr / i_t, 0, -g / i_t, -k_d / i_t;
+  a << 0, 0, 0, 1, 0, 0, -1, 0, 0, kv / i_t, -k_d / i_t, g / i_t, -kr / i_t, 0, -g / i_t, -k_d / i_t;
   return a;
 }
 
 std::vector<std::complex<double>> sorted_eigenvalues(const Eigen::Matrix4d& a) {
   const Eigen::Vector4cd ev = Eigen::EigenSolver<Eigen::Matrix4d>(a, false).eigenvalues();
   std::vector<std::complex<double>> v(ev.data(), ev.data() + 4);
-  std::sort(v.begin(), v.end(), [](auto x, auto y) { return x.real() != y.real() ? x.real() < y.real() : x.imag() < y.imag(); });
+  std::sort(v.begin(), v.end(),
+            [](auto x, auto y) { return x.real() != y.real() ? x.real() < y.real() : x.imag() < y.imag(); });
   return v;
 }
 
@@ -65,8 +63,8 @@ TEST(NumericStability, EigenvaluesAtIAMatchTheHandDerivation) {
 TEST(NumericStability, KinkBranchesAreAllEvaluated) {
   const auto k = config::default_case().coefficients;
   const auto u = model::effective_potential_terms(k, model::o_hat_L, 0.0);
-  EXPECT_EQ(kink_branches(u, model::o_hat_L).size(), 2u);                  // I.A: n.v = 0
-  EXPECT_EQ(kink_branches(u, Eigen::Vector3d(1, 0, 0)).size(), 4u);        // II.B: n.v = n.s = 0
+  EXPECT_EQ(kink_branches(u, model::o_hat_L).size(), 2u);                       // I.A: n.v = 0
+  EXPECT_EQ(kink_branches(u, Eigen::Vector3d(1, 0, 0)).size(), 4u);             // II.B: n.v = n.s = 0
   EXPECT_EQ(kink_branches(u, model::normal_from_angles(1.0, 0.0)).size(), 1u);  // III.A: no kink
 }
 
@@ -85,11 +83,13 @@ TEST(NumericStability, OneSidedRuleCatchesTheCentralDifferenceError) {
     model::Branch lucky;
     lucky.sign[model::aero_term] = -1;
     const Eigen::Vector4cd ev =
-        Eigen::EigenSolver<Eigen::Matrix4d>(damped_linearization(k, w, env, lucky, model::o_hat_L, 3e-3), false).eigenvalues();
+        Eigen::EigenSolver<Eigen::Matrix4d>(damped_linearization(k, w, env, lucky, model::o_hat_L, 3e-3), false)
+            .eigenvalues();
     EXPECT_LT(ev.real().maxCoeff(), 0.0) << ratio;
   }
   const double w = 0.75 * k.orbit_rate;
-  EXPECT_EQ(hessian_stability(model::effective_potential_terms(k, model::o_hat_L, w), model::o_hat_L, k.torque_scale()).verdict,
+  EXPECT_EQ(hessian_stability(model::effective_potential_terms(k, model::o_hat_L, w), model::o_hat_L, k.torque_scale())
+                .verdict,
             Verdict::stable);
   EXPECT_EQ(eigen_stability(k, w, env, model::o_hat_L, 3e-3).verdict, Verdict::stable);
 }
@@ -98,7 +98,8 @@ TEST(NumericStability, HessianMinEigenvalueEqualsTheBindingMarginAtIA) {
   const auto k = config::default_case().coefficients;
   for (double ratio : {1.5, -1.036}) {
     const double w = ratio * k.orbit_rate;
-    const auto h = hessian_stability(model::effective_potential_terms(k, model::o_hat_L, w), model::o_hat_L, k.torque_scale());
+    const auto h =
+        hessian_stability(model::effective_potential_terms(k, model::o_hat_L, w), model::o_hat_L, k.torque_scale());
     const auto m = equilibria::closed_form_margins(k, equilibria::EquilibriumType::i_a, +1, w);
     EXPECT_NEAR(h.min_eigenvalue, std::min(m.conditions[0].value, m.conditions[1].value), 1e-12 * k.torque_scale());
   }

@@ -9,10 +9,10 @@
 
 #include "support/sanitizer_scale.hpp"
 
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/config/case_config.hpp"
 
 namespace sailcone::numeric {
 namespace {
@@ -50,7 +50,8 @@ TEST(Verification, ThreeWayAgreementOn1200RandomParameterSets) {
 TEST(Verification, PaperExampleOverTheFig4Range) {
   const auto k = config::default_case().coefficients;
   VerificationTotals t;
-  for (double ratio : equilibria::spin_ratio_grid(-3.0, 3.0, 2001)) t.add(compare_at_spin(k, ratio * k.orbit_rate, 3e-3));
+  for (double ratio : equilibria::spin_ratio_grid(-3.0, 3.0, 2001))
+    t.add(compare_at_spin(k, ratio * k.orbit_rate, 3e-3));
   EXPECT_TRUE(t.all_agree());
   EXPECT_EQ(t.matched, t.closed_equilibria);
   EXPECT_LE(t.marginal, 2u);  // the grid hits 0.72 exactly (31a, 57a = 0)

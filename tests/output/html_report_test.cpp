@@ -14,8 +14,9 @@ TEST(HtmlReport, EscapesTextAndInlinesFiguresWithTheirOwnIds) {
   h.section("A & B");
   h.paragraph("1 < 2");
   h.table({"x [m]"}, {{"<b>"}});
-  const std::string svg = "<?xml version=\"1.0\"?>\n<!DOCTYPE svg>\n<svg><defs><pattern id='gpPat1'/></defs>"
-                          "<rect fill='url(#gpPat1)'/><use href=\"#gpPat1\"/></svg>";
+  const std::string svg =
+      "<?xml version=\"1.0\"?>\n<!DOCTYPE svg>\n<svg><defs><pattern id='gpPat1'/></defs>"
+      "<rect fill='url(#gpPat1)'/><use href=\"#gpPat1\"/></svg>";
   h.figure(svg, "first");
   h.figure(svg, "second");
   const std::string page = h.html();

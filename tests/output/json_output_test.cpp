@@ -69,7 +69,8 @@ TEST(JsonOutput, BifurcationDocumentParsesAndIsDeterministic) {
   }
   EXPECT_EQ(doc["spins"][100]["spin_ratio"].get<double>(), 0.0);
   EXPECT_EQ(doc["spins"][100]["count"].get<int>(), 6);
-  EXPECT_EQ(doc["branches"][0]["birth_spin_ratio"].get<double>(), doc["branches"][0]["spin_ratio_interval"][1].get<double>());
+  EXPECT_EQ(doc["branches"][0]["birth_spin_ratio"].get<double>(),
+            doc["branches"][0]["spin_ratio_interval"][1].get<double>());
 }
 
 TEST(JsonOutput, NonFiniteNumbersFailTheRunNamingTheirPath) {

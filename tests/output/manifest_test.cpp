@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "sailcone/output/io_error.hpp"
 #include "sailcone/internal/sha256.hpp"
+#include "sailcone/output/io_error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace sailcone::output {

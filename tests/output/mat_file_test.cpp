@@ -26,8 +26,12 @@ TEST(MatFile, TheModelsReadBackBitForBit) {
   mat_t* mat = Mat_Open(f.c_str(), MAT_ACC_RDONLY);
   ASSERT_NE(mat, nullptr);
   const linear::StateSpace& s = a.equilibria[*a.primary].model;
-  for (const auto& [name, m] : {std::pair<const char*, const Eigen::MatrixXd*>{"A", &s.A}, {"B", &s.B}, {"C", &s.C},
-                                {"D", &s.D}, {"K", &s.K}, {"A_open", &s.A_open}}) {
+  for (const auto& [name, m] : {std::pair<const char*, const Eigen::MatrixXd*>{"A", &s.A},
+                                {"B", &s.B},
+                                {"C", &s.C},
+                                {"D", &s.D},
+                                {"K", &s.K},
+                                {"A_open", &s.A_open}}) {
     matvar_t* v = Mat_VarRead(mat, name);
     ASSERT_NE(v, nullptr) << name;
     ASSERT_EQ(v->rank, 2);

@@ -30,7 +30,8 @@ PeriodicAnalysis one_response() {
   r.found_from = {"equilibrium III.A.2+ of the unperturbed case, continued", "simulation end state"};
   r.reference_L = Eigen::Vector3d::UnitZ();
   r.reference_source = "test";
-  for (int i = 0; i < 4; ++i) r.samples.push_back({i * 10.0, 0.1 * i, 0.0, Eigen::Vector3d(0.0, 0.1 * i, 1.0).normalized(), 0.1 * i});
+  for (int i = 0; i < 4; ++i)
+    r.samples.push_back({i * 10.0, 0.1 * i, 0.0, Eigen::Vector3d(0.0, 0.1 * i, 1.0).normalized(), 0.1 * i});
   r.pointing_error_mean = 0.15;
   r.pointing_error_max = 0.3;
   r.pointing_error_peak_to_peak = 0.3;
@@ -45,9 +46,9 @@ TEST(PeriodicOutput, DocumentHasTheFieldsTheIssueNames) {
   const auto doc = nlohmann::json::parse(document_text(periodic_document(spec, one_response(), {}), "periodic.json"));
   EXPECT_EQ(doc["schema"], "sailcone.periodic");
   const auto& r = doc["periodic_orbits"][0];
-  for (const char* key : {"period", "continues", "pointing_error_mean_deg", "pointing_error_max_deg",
-                          "pointing_error_peak_to_peak_deg", "floquet_multipliers", "stable", "verdict", "newton_residual",
-                          "samples"}) {
+  for (const char* key :
+       {"period", "continues", "pointing_error_mean_deg", "pointing_error_max_deg", "pointing_error_peak_to_peak_deg",
+        "floquet_multipliers", "stable", "verdict", "newton_residual", "samples"}) {
     EXPECT_TRUE(r.contains(key)) << key;
   }
   EXPECT_EQ(r["continues"], "III.A.2+");

@@ -142,9 +142,10 @@ TEST(SimulationOutput, MonteCarloDocumentSummarizesEveryRun) {
   // Issue 14: the percentiles of the JSON on the terminal too, and a CSV of the runs.
   const std::string full = monte_carlo_text(mc);
   const auto& fe = j["distributions"]["final_error"];
-  EXPECT_NE(full.find(fmt::format("final pointing error   p05 {:.4f} p50 {:.4f} p95 {:.4f} max {:.4f} deg",
-                                  fe["p05"].get<double>() * constants::deg_per_rad, fe["p50"].get<double>() * constants::deg_per_rad,
-                                  fe["p95"].get<double>() * constants::deg_per_rad, fe["max"].get<double>() * constants::deg_per_rad)),
+  EXPECT_NE(full.find(fmt::format(
+                "final pointing error   p05 {:.4f} p50 {:.4f} p95 {:.4f} max {:.4f} deg",
+                fe["p05"].get<double>() * constants::deg_per_rad, fe["p50"].get<double>() * constants::deg_per_rad,
+                fe["p95"].get<double>() * constants::deg_per_rad, fe["max"].get<double>() * constants::deg_per_rad)),
             std::string::npos)
       << full;
   std::ostringstream csv;

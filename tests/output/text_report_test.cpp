@@ -128,7 +128,8 @@ TEST(TextReport, BifurcationSummaryListsTheBranchEnds) {
   for (double end : {ref::end_31a, ref::end_31b, ref::end_31c, ref::end_31d, ref::end_31e, ref::end_31f}) {
     EXPECT_NE(t.find(fmt::format("{:.6f}", end)), std::string::npos) << end;
   }
-  EXPECT_NE(t.find(fmt::format("I.A stable for omega_no/omega_o > {:.6f} (57a)", ref::i_a_stable_above)), std::string::npos);
+  EXPECT_NE(t.find(fmt::format("I.A stable for omega_no/omega_o > {:.6f} (57a)", ref::i_a_stable_above)),
+            std::string::npos);
   EXPECT_NE(t.find(fmt::format("I.B stable for < {:.6f} (58a)", ref::i_b_stable_below)), std::string::npos);
   EXPECT_EQ(count_lines(t, "  III."), 8u);
 }

@@ -12,8 +12,8 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/output/io_error.hpp"
 #include "sailcone/trade/trade_summary.hpp"
@@ -27,7 +27,9 @@ using trade::MapCell;
 using trade::PointDigest;
 namespace fs = std::filesystem;
 
-bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+bool same(double a, double b) {
+  return (std::isnan(a) && std::isnan(b)) || a == b;
+}
 
 void expect_same(const PointDigest& a, const PointDigest& b, std::size_t i) {
   EXPECT_EQ(a.error, b.error) << i;
@@ -120,7 +122,9 @@ TEST(TradeOutput, SummaryRanksByTheDigestsAndEvaluatesTheBestOptimumAgain) {
   // The best uncontrolled raiser is the digest with the largest rate.
   std::optional<std::size_t> best;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isnan(digests[i].best_km_per_day) && (!best || digests[i].best_km_per_day > digests[*best].best_km_per_day)) best = i;
+    if (!std::isnan(digests[i].best_km_per_day) &&
+        (!best || digests[i].best_km_per_day > digests[*best].best_km_per_day))
+      best = i;
   }
   if (best) {
     EXPECT_EQ(d["best_uncontrolled_raising"]["index"].get<std::size_t>(), *best);
@@ -130,7 +134,8 @@ TEST(TradeOutput, SummaryRanksByTheDigestsAndEvaluatesTheBestOptimumAgain) {
   std::optional<std::size_t> best_opt;
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isnan(digests[i].optimum_km_per_day) &&
-        (!best_opt || digests[i].optimum_km_per_day > digests[*best_opt].optimum_km_per_day)) best_opt = i;
+        (!best_opt || digests[i].optimum_km_per_day > digests[*best_opt].optimum_km_per_day))
+      best_opt = i;
   }
   ASSERT_TRUE(best_opt.has_value());
   ASSERT_TRUE(s.optimization && s.optimization->best);
@@ -154,7 +159,8 @@ TEST(TradeOutput, SummaryRanksByTheDigestsAndEvaluatesTheBestOptimumAgain) {
     for (std::size_t i = 0; i < n; ++i) {
       if (std::isnan(digests[i].target_k_min)) continue;
       ++with;
-      if (digests[i].target_raises && (!least_raising || digests[i].target_k_min < digests[*least_raising].target_k_min)) {
+      if (digests[i].target_raises &&
+          (!least_raising || digests[i].target_k_min < digests[*least_raising].target_k_min)) {
         least_raising = i;
       }
     }

@@ -11,9 +11,9 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
+#include "sailcone/config/trade_config.hpp"
 #include "sailcone/output/trade_output.hpp"
 #include "sailcone/trade/design_point.hpp"
-#include "sailcone/config/trade_config.hpp"
 
 namespace sailcone::output {
 namespace {
@@ -26,8 +26,10 @@ std::vector<std::string> csv_fields(const std::string& line) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (c == '"') {
-      if (quoted && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
-      else quoted = !quoted;
+      if (quoted && i + 1 < line.size() && line[i + 1] == '"')
+        out.back() += '"', ++i;
+      else
+        quoted = !quoted;
     } else if (c == ',' && !quoted) {
       out.emplace_back();
     } else if (c != '\n') {
@@ -80,7 +82,8 @@ TEST(TradePointsCsv, RowsCarryTheRecordsNumbers) {
 TEST(TradePointsCsv, FromARecordFileOneRowPerPoint) {
   const fs::path dir = fs::temp_directory_path() / ("sailcone_points_csv_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const config::TradeConfig tc = config::load_trade_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/trade-paper-design.json");
+  const config::TradeConfig tc =
+      config::load_trade_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/trade-paper-design.json");
   {
     std::ofstream f(dir / "points.jsonl");
     f << "{\"schema\":\"sailcone.trade.points\"}\n";

@@ -42,8 +42,8 @@ TEST(BranchContinuation, APlantSetterInRadiansFollowsTheBranchTheConfigFollowsIn
   BranchContinuation engine(plant_at, o);
   EXPECT_FALSE(engine.autonomous());  // the sun 40 deg off the normal
   PeriodicAnalysisOptions po;
-  const PeriodicAnalysis a = periodic_responses(config::parse_simulation(config::with_parameter(
-                                                    j, "simulation.imperfections.sun_offset_deg", 40.0), "fig8"), po);
+  const PeriodicAnalysis a = periodic_responses(
+      config::parse_simulation(config::with_parameter(j, "simulation.imperfections.sun_offset_deg", 40.0), "fig8"), po);
   ASSERT_FALSE(a.responses.empty());
   ASSERT_TRUE(engine.start(a.responses.front().orbit.nodes));
   const RhsBudget budget(1e10, "simulation.max_rhs_evaluations", "the test");

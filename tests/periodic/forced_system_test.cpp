@@ -70,7 +70,8 @@ TEST(ForcedSystem, RatesAreTheFullSimulatorsFlowReduced) {
     const Eigen::Vector3d n_dot = (b.n_L - a.n_L) / (2.0 * h);
     const Eigen::Vector3d w_dot = (b.omega_BL_L - a.omega_BL_L) / (2.0 * h);
     const double spin_dot = (b.omega_n - a.omega_n) / (2.0 * h);
-    EXPECT_LT((rate.head<3>() - n_dot).norm(), 1e-7 * w_o) << trial;  // ~2e-8 of the rate: truncation of the differences
+    EXPECT_LT((rate.head<3>() - n_dot).norm(), 1e-7 * w_o)
+        << trial;  // ~2e-8 of the rate: truncation of the differences
     // Compare the transverse part: the state keeps omega_BL transverse, and d/dt of the
     // simulator's projected rate has a component along n that the projection supplies.
     const Eigen::Vector3d n = now.n_L;

@@ -11,8 +11,8 @@
 #include <map>
 #include <random>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "support/sanitizer_scale.hpp"
 
@@ -30,7 +30,9 @@
 namespace sailcone::periodic {
 namespace {
 
-double angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+double angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
 
 sim::State full_state(const sim::Plant& p, const ReducedState& z) {
   // At t = 0 (orbit angle 0) L = A, where sim::initial_state builds its states.
@@ -82,10 +84,11 @@ TEST(PeriodicOrbit, Fig8ResponseIsTheSteadyStateOfALongSimulation) {
   }
   s.mean /= static_cast<double>(count);
   EXPECT_EQ(count, samples.size());
-  EXPECT_NEAR(p.mean * constants::deg_per_rad, s.mean * constants::deg_per_rad, 0.01);                        // [deg] issue 12: to 0.01 deg
-  EXPECT_NEAR((p.max - p.min) * constants::deg_per_rad, (s.max - s.min) * constants::deg_per_rad, 0.01);      // [deg] the ripple
-  EXPECT_NEAR(p.mean * constants::deg_per_rad, 4.17, 0.3);                                 // Fig. 8: "about 4 deg"
-  EXPECT_LT((p.max - p.min) * constants::deg_per_rad, 2.0);                                // Fig. 8: ripple below 2 deg
+  EXPECT_NEAR(p.mean * constants::deg_per_rad, s.mean * constants::deg_per_rad, 0.01);  // [deg] issue 12: to 0.01 deg
+  EXPECT_NEAR((p.max - p.min) * constants::deg_per_rad, (s.max - s.min) * constants::deg_per_rad,
+              0.01);                                         // [deg] the ripple
+  EXPECT_NEAR(p.mean * constants::deg_per_rad, 4.17, 0.3);   // Fig. 8: "about 4 deg"
+  EXPECT_LT((p.max - p.min) * constants::deg_per_rad, 2.0);  // Fig. 8: ripple below 2 deg
   // A simulation started on the response stays on it (to integration accuracy).
   sim::IntegrationOptions io = spec.integration;
   io.duration_orbits = 3.0;
@@ -113,8 +116,9 @@ Linearized fig7_unperturbed(double spin_gain) {
   p.controls.target_L = model::normal_from_angles(0.524, constants::pi);
   p.controls.spin_gain = spin_gain;
   p.controls.spin_setpoint = -1.036 * k.orbit_rate;
-  const auto eqs = numeric::numerical_equilibria(k, model::SunDirection::orbit_normal, p.controls.spin_setpoint, 3e-3, {},
-                                                 {control::control_term(p.controls.target_L, p.controls.potential_gain)});
+  const auto eqs =
+      numeric::numerical_equilibria(k, model::SunDirection::orbit_normal, p.controls.spin_setpoint, 3e-3, {},
+                                    {control::control_term(p.controls.target_L, p.controls.potential_gain)});
   const auto best = std::min_element(eqs.begin(), eqs.end(), [&](const auto& a, const auto& b) {
     return angle(a.n_L, p.controls.target_L) < angle(b.n_L, p.controls.target_L);
   });
@@ -179,8 +183,9 @@ TEST(PeriodicOrbit, FloquetVerdictsAgreeWithSimulatedKicksOn200RandomCases) {
     static std::map<double, std::vector<numeric::NumericalEquilibrium>> cache;
     auto& eqs = cache[p.controls.potential_gain];
     if (eqs.empty()) {
-      eqs = numeric::numerical_equilibria(p.coefficients, model::SunDirection::orbit_normal, p.controls.spin_setpoint, 3e-3,
-                                          {}, {control::control_term(p.controls.target_L, p.controls.potential_gain)});
+      eqs = numeric::numerical_equilibria(p.coefficients, model::SunDirection::orbit_normal, p.controls.spin_setpoint,
+                                          3e-3, {},
+                                          {control::control_term(p.controls.target_L, p.controls.potential_gain)});
     }
     const auto& e = eqs[static_cast<std::size_t>(u(rng) * static_cast<double>(eqs.size())) % eqs.size()];
     const ForcedSystem sys(p);
@@ -229,7 +234,8 @@ TEST(PeriodicOrbit, NoSingularityAtThePoles) {
   p.imperfections.sun_offset = 20.0 / constants::deg_per_rad;
   const ForcedSystem sys(p);
   for (const double z : {1.0, -1.0}) {
-    const PeriodicOrbit o = refine_periodic_orbit(sys, {{Eigen::Vector3d(0.0, 0.0, z), Eigen::Vector3d::Zero(), 1.5 * k.orbit_rate}});
+    const PeriodicOrbit o =
+        refine_periodic_orbit(sys, {{Eigen::Vector3d(0.0, 0.0, z), Eigen::Vector3d::Zero(), 1.5 * k.orbit_rate}});
     ASSERT_TRUE(o.converged()) << z;
     EXPECT_EQ(o.trivial.size(), 1u);
     EXPECT_EQ(o.multipliers.size(), 4u);

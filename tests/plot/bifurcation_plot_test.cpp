@@ -12,8 +12,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "sailcone/config/case_config.hpp"
 #include "sailcone/api/bifurcation_curves.hpp"
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/internal/utf8.hpp"
 
 namespace sailcone::plot {
@@ -33,8 +33,8 @@ TEST(BifurcationPlot, ScriptLabelsEveryBranchAndMarksTypeII) {
   const auto c = config::default_case();
   const auto grid = curves_of(c, 601);
   const std::string s = bifurcation_plot_script(c, grid, {}, "a.png", "a.svg");
-  for (const char* label : {"\"I.A\"", "\"I.B\"", "\"III.A.1+\"", "\"III.A.1−\"", "\"III.A.2+\"",
-                            "\"III.A.2−\"", "\"III.B(±π/2)+\"", "\"III.B(±π/2)−\""}) {
+  for (const char* label : {"\"I.A\"", "\"I.B\"", "\"III.A.1+\"", "\"III.A.1−\"", "\"III.A.2+\"", "\"III.A.2−\"",
+                            "\"III.B(±π/2)+\"", "\"III.B(±π/2)−\""}) {
     EXPECT_NE(s.find(label), std::string::npos) << label;
   }
   EXPECT_NE(s.find("II.A.1 velocity, zero spin (stable)"), std::string::npos);
@@ -105,8 +105,8 @@ TEST(BifurcationPlot, LabelsStayClearOfTheOtherBranchesAndTypeIIAreSetApart) {
       continue;
     }
     const bool iii_b = b.type == equilibria::EquilibriumType::iii_b_plus;
-    const std::string name = std::string(iii_b ? "III.B(±π/2)" : equilibria::type_label(b.type)) +
-                             (b.cos_beta_sign > 0 ? "+" : "−");
+    const std::string name =
+        std::string(iii_b ? "III.B(±π/2)" : equilibria::type_label(b.type)) + (b.cos_beta_sign > 0 ? "+" : "−");
     const auto [lx, ly] = label_at(s, name);
     ASSERT_FALSE(std::isnan(lx)) << name;
     ASSERT_NE(s.find(fmt::format("at {},{} center", lx, ly)), std::string::npos) << name;

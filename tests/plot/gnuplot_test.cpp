@@ -52,8 +52,8 @@ TEST(Gnuplot, UnderscoresReachTheFigureAsWritten) {
   const fs::path dir = test::fresh_dir("gnuplot");
   run_gnuplot_two_outputs(
       [](const fs::path& png, const fs::path& svg) {
-        return std::string(embedded_plot_style()) + "set title \"" + enhanced_safe_text("omega_no / omega_o") +
-               "\"\n" + png_and_svg_passes("plot x notitle\n", png, svg, 400, 300, 400, 300);
+        return std::string(embedded_plot_style()) + "set title \"" + enhanced_safe_text("omega_no / omega_o") + "\"\n" +
+               png_and_svg_passes("plot x notitle\n", png, svg, 400, 300, 400, 300);
       },
       dir / "t.png", dir / "t.svg");
   // gnuplot's SVG writes each text run as it is drawn: "omega_no" must be one run, not

@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
-#include "support/plot_script.hpp"
 #include <unistd.h>
+#include "support/plot_script.hpp"
 
 namespace sailcone::plot {
 namespace {
@@ -33,7 +33,7 @@ sim::Trajectory two_samples() {
   sim::Sample a = zero_sample(), b = zero_sample();
   a.t_orbits = 0.0;
   a.beta = 1.0;
-  a.phi = 0.0;  // -> (1, 0)
+  a.phi = 0.0;                                // -> (1, 0)
   a.snapshot.tau_aero_L = {3e-6, 4e-6, 0.0};  // |.| = 5e-6
   b.t_orbits = 0.5;
   b.beta = 2.0;
@@ -67,7 +67,8 @@ TEST(SimulationPlot, PathIsTheAzimuthalViewOfTheSamples) {
   EXPECT_NE(s.find("set output 'p.png'"), std::string::npos);
   EXPECT_NE(s.find("set output 'p.svg'"), std::string::npos);
   // Rings at pi/4 ... pi, named as fractions of pi ("1π/4" and "4π/4" were printed before).
-  for (const char* ring : {"β = π/4", "β = π/2", "β = 3π/4", "β = π\""}) EXPECT_NE(s.find(ring), std::string::npos) << ring;
+  for (const char* ring : {"β = π/4", "β = π/2", "β = 3π/4", "β = π\""})
+    EXPECT_NE(s.find(ring), std::string::npos) << ring;
   EXPECT_EQ(s.find("1π/4"), std::string::npos);
   EXPECT_EQ(s.find("set multiplot"), std::string::npos);
 }
@@ -127,10 +128,10 @@ TEST(SimulationPlot, TorqueBlockHoldsTheMagnitudesAndTheControlTotal) {
   const auto tq = block_rows(s, "tq");
   ASSERT_EQ(tq.size(), 2u);
   ASSERT_EQ(tq[0].size(), 8u);
-  EXPECT_DOUBLE_EQ(tq[0][1], 5e-6);               // aerodynamic
-  EXPECT_DOUBLE_EQ(tq[0][4], 5e-6);               // environment total
-  EXPECT_DOUBLE_EQ(tq[1][5], std::sqrt(2.0) * 1e-6);  // spin + damping
-  EXPECT_DOUBLE_EQ(tq[1][6], 2e-5);               // potential
+  EXPECT_DOUBLE_EQ(tq[0][1], 5e-6);                      // aerodynamic
+  EXPECT_DOUBLE_EQ(tq[0][4], 5e-6);                      // environment total
+  EXPECT_DOUBLE_EQ(tq[1][5], std::sqrt(2.0) * 1e-6);     // spin + damping
+  EXPECT_DOUBLE_EQ(tq[1][6], 2e-5);                      // potential
   EXPECT_DOUBLE_EQ(tq[1][7], std::sqrt(2e-12 + 4e-10));  // the control total the metrics report
   // Underscores are shown as written and double quotes cannot end the title.
   EXPECT_NE(s.find("Torques: a\\\\_b 'c'"), std::string::npos) << s;
@@ -149,7 +150,8 @@ TEST(SimulationPlot, WritesTheSixFiles) {
   const fs::path dir = fs::temp_directory_path() / ("sailcone_simplot_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   write_simulation_plots(two_samples(), "test", {}, dir);
-  for (const char* f : {"path.png", "path.svg", "pointing_error.png", "pointing_error.svg", "torques.png", "torques.svg"}) {
+  for (const char* f :
+       {"path.png", "path.svg", "pointing_error.png", "pointing_error.svg", "torques.png", "torques.svg"}) {
     EXPECT_GT(fs::file_size(dir / f), 100u) << f;
   }
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 6);

@@ -25,7 +25,8 @@ TEST(SpherePlot, ProjectionsAreTheNamedViews) {
   EXPECT_EQ(sphere_projection({0, 0, 1}, SphereView::from_velocity), Vector3d(0, 1, 0));
   EXPECT_EQ(sphere_projection({0, 1, 0}, SphereView::from_velocity), Vector3d(0, 0, 1));
   for (const auto v : {SphereView::from_orbit_normal, SphereView::from_velocity}) {
-    const Vector3d x = sphere_projection({1, 0, 0}, v), y = sphere_projection({0, 1, 0}, v), z = sphere_projection({0, 0, 1}, v);
+    const Vector3d x = sphere_projection({1, 0, 0}, v), y = sphere_projection({0, 1, 0}, v),
+                   z = sphere_projection({0, 0, 1}, v);
     EXPECT_NEAR(x.cross(y).dot(z), 1.0, 1e-15);  // a rotation, not a reflection
   }
 }

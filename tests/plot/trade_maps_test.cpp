@@ -46,24 +46,27 @@ TEST(TradeMaps, ClassMapHasOneBlockPerClassWithHalfGapBoxes) {
 using test::block_lines;
 
 TEST(TradeMaps, FieldMapsColourTheCellsAndSetMissingOnesApart) {
-  const std::string s = field_map_script(cells(), trade::Axis::altitude, trade::Axis::cm_offset, MapField::km_per_day,
-                                         "f.png", "f.svg");
-  EXPECT_EQ(block_lines(s, "cells"), (std::vector<std::string>{"600 0.5 101 0.2525 0.1", "800 0.5 101 0.2525 0.3"})) << s;
+  const std::string s =
+      field_map_script(cells(), trade::Axis::altitude, trade::Axis::cm_offset, MapField::km_per_day, "f.png", "f.svg");
+  EXPECT_EQ(block_lines(s, "cells"), (std::vector<std::string>{"600 0.5 101 0.2525 0.1", "800 0.5 101 0.2525 0.3"}))
+      << s;
   EXPECT_EQ(block_lines(s, "missing").size(), 2u);
   // The axes end at the swept cells' edges, not at autoscaled round numbers.
   EXPECT_NE(s.find("set xrange [500:900]\nset yrange [0.25:1.25]"), std::string::npos) << s;
-  EXPECT_NE(s.find("#FDE725"), std::string::npos);          // viridis
+  EXPECT_NE(s.find("#FDE725"), std::string::npos);               // viridis
   EXPECT_EQ(s.find("rgbformulae 33,13,10"), std::string::npos);  // not the rainbow
   std::vector<trade::MapCell> empty = cells();
   for (auto& c : empty) c.k_min = nan;
-  const std::string e = field_map_script(empty, trade::Axis::altitude, trade::Axis::cm_offset, MapField::k_min, "f.png", "f.svg");
+  const std::string e =
+      field_map_script(empty, trade::Axis::altitude, trade::Axis::cm_offset, MapField::k_min, "f.png", "f.svg");
   EXPECT_NE(e.find("no value anywhere on this slice"), std::string::npos);
 }
 
 TEST(TradeMaps, KMinIsOnALogScaleWithTheStableCellsApart) {
   std::vector<trade::MapCell> c = cells();
   c[0].k_min = 0.0;  // stable without control
-  const std::string s = field_map_script(c, trade::Axis::altitude, trade::Axis::cm_offset, MapField::k_min, "f.png", "f.svg");
+  const std::string s =
+      field_map_script(c, trade::Axis::altitude, trade::Axis::cm_offset, MapField::k_min, "f.png", "f.svg");
   EXPECT_NE(s.find("set logscale cb\nset cbrange [2e-06:3e-06]"), std::string::npos) << s;
   EXPECT_EQ(block_lines(s, "zero"), std::vector<std::string>{"600 0.5 101 0.2525"});
   EXPECT_NE(s.find("k_{min} = 0: stable without control"), std::string::npos);

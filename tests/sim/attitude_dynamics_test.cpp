@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/control/potential_control.hpp"
-#include "sailcone/config/case_config.hpp"
 #include "sailcone/model/torques.hpp"
 #include "sailcone/periodic/forced_system.hpp"
 
@@ -56,7 +56,7 @@ TEST(AttitudeDynamics, MisalignmentRotatesTheControlTorqueInTheBody) {
   const Snapshot bent = AttitudeDynamics(p).snapshot(x, 0.0);
   EXPECT_NEAR(bent.tau_damping_L.norm(), ideal.tau_damping_L.norm(), 1e-18);
   const double angle = std::acos(bent.tau_damping_L.normalized().dot(ideal.tau_damping_L.normalized()));
-  EXPECT_GT(angle, 0.05);  // turned by several degrees
+  EXPECT_GT(angle, 0.05);                                                                   // turned by several degrees
   EXPECT_GT(std::abs(bent.tau_damping_L.dot(bent.n_L)), 1e-3 * bent.tau_damping_L.norm());  // tilted off n
 }
 
@@ -121,9 +121,12 @@ TEST(AttitudeDynamics, OnlyARigidBodysInertiaIsAccepted) {
   Eigen::Matrix3d skew = axisymmetric_inertia(11.3, 5.67);
   skew(0, 1) = 0.5;
   EXPECT_EQ(refusal(skew), "simulation.inertia_tensor: must be symmetric");
-  EXPECT_EQ(refusal(Eigen::Vector3d(1.0, -1.0, 1.0).asDiagonal()).rfind("simulation.inertia_tensor: must be positive definite", 0), 0u);
+  EXPECT_EQ(refusal(Eigen::Vector3d(1.0, -1.0, 1.0).asDiagonal())
+                .rfind("simulation.inertia_tensor: must be positive definite", 0),
+            0u);
   // I_n = 3 > I_T + I_T = 2: no body has it (a thin plate reaches I_n = 2 I_T).
-  EXPECT_EQ(refusal(axisymmetric_inertia(3.0, 1.0)), "simulation.inertia_tensor: breaks the triangle inequality of a rigid body");
+  EXPECT_EQ(refusal(axisymmetric_inertia(3.0, 1.0)),
+            "simulation.inertia_tensor: breaks the triangle inequality of a rigid body");
   EXPECT_EQ(refusal(axisymmetric_inertia(2.0, 1.0)), "accepted");
 }
 

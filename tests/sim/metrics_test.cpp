@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "sailcone/constants.hpp"
 #include "sailcone/config/simulation_config.hpp"
+#include "sailcone/constants.hpp"
 #include "sailcone/output/simulation_output.hpp"
 
 namespace sailcone::sim {
@@ -87,7 +87,7 @@ TEST(Metrics, Fig5SettlesAndReachesTheStableIA) {
   const auto spec = shipped("fig5-type-IA-acquisition");
   const auto tr = simulate(spec.plant, spec.initial, spec.integration);
   const auto m = run_metrics(spec.plant, tr, spec.metrics);
-  EXPECT_EQ(m.reached, "I.A");  // the signed id: type I carries no sign (A/B is it)
+  EXPECT_EQ(m.reached, "I.A");       // the signed id: type I carries no sign (A/B is it)
   EXPECT_TRUE(m.reached_is_stable);  // the analysis engine calls it stable
   ASSERT_TRUE(m.settle.front().orbit.has_value());
   EXPECT_LT(*m.settle.front().orbit, 14.0);  // Fig. 5: "in approximately 14 orbits"
@@ -130,8 +130,10 @@ TEST(Metrics, BadSimulationConfigsNameTheKey) {
     }
     return std::string();
   };
-  EXPECT_EQ(error_of(R"({"initial": {"beta": 4}})"), "simulation.initial.beta: must be in [0, 3.141592653589793] [rad], got 4");
-  EXPECT_EQ(error_of(R"({"initial": {"beta": 1, "beta_deg": 50}})"), "simulation.initial: give beta or beta_deg, not both");
+  EXPECT_EQ(error_of(R"({"initial": {"beta": 4}})"),
+            "simulation.initial.beta: must be in [0, 3.141592653589793] [rad], got 4");
+  EXPECT_EQ(error_of(R"({"initial": {"beta": 1, "beta_deg": 50}})"),
+            "simulation.initial: give beta or beta_deg, not both");
   EXPECT_EQ(error_of(R"({"initial": {"beta": 1}, "controls": {"dampin_gain": 1}})"),
             "simulation.controls.dampin_gain: unknown key; did you mean 'damping_gain'?");
   EXPECT_EQ(error_of(R"({"initial": {"beta": 1}, "controls": {"potential_gain": 1e-4}})"),
@@ -140,7 +142,8 @@ TEST(Metrics, BadSimulationConfigsNameTheKey) {
             "simulation.imperfections.sun_offset: unknown key; did you mean 'sun_offset_deg'?");
   EXPECT_EQ(error_of(R"({"initial": {"beta": 1}, "inertia_tensor": [[1, 0, 0], [0, 1, 0], [0, 0, 3]]})"),
             "simulation.inertia_tensor: breaks the triangle inequality of a rigid body");
-  EXPECT_EQ(error_of(R"({"initial": {"beta": "wide"}})"), "simulation.initial.beta: must be a number [rad], got \"wide\"");
+  EXPECT_EQ(error_of(R"({"initial": {"beta": "wide"}})"),
+            "simulation.initial.beta: must be a number [rad], got \"wide\"");
   EXPECT_EQ(error_of(R"({"initial": {"beta": 1}, "duration_orbits": -1})"),
             "simulation.duration_orbits: must be in [1e-06, 10000] [orbits], got -1");
 }

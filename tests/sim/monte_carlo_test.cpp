@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sailcone/constants.hpp"
 #include "sailcone/config/simulation_config.hpp"
+#include "sailcone/constants.hpp"
 
 namespace sailcone::sim {
 namespace {
@@ -26,10 +26,11 @@ TEST(MonteCarlo, CancelStopsBeforeEveryRunIsMade) {
   io.duration_orbits = 1.0;
   const double w_n = spec.initial_spin_ratio * spec.c.coefficients.orbit_rate;
   std::size_t asked = 0, done_max = 0;
-  EXPECT_THROW((void)run_monte_carlo(spec.plant, spec.initial_beta, spec.initial_phi, spec.initial_omega_BL_L, w_n, io,
-                                     spec.metrics, mc, 2, [&](std::size_t d, std::size_t) { done_max = std::max(done_max, d); },
-                                     [&] { return ++asked == 2; }),
-               monte_carlo_cancelled);
+  EXPECT_THROW(
+      (void)run_monte_carlo(
+          spec.plant, spec.initial_beta, spec.initial_phi, spec.initial_omega_BL_L, w_n, io, spec.metrics, mc, 2,
+          [&](std::size_t d, std::size_t) { done_max = std::max(done_max, d); }, [&] { return ++asked == 2; }),
+      monte_carlo_cancelled);
   EXPECT_EQ(asked, 2u);
   // Far fewer than 200: the other worker keeps running until it next looks at the flag, so how
   // many it finishes meanwhile depends on the machine's load (more than 10 was seen under

@@ -9,8 +9,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "sailcone/constants.hpp"
 #include "sailcone/config/case_config.hpp"
+#include "sailcone/constants.hpp"
 #include "sailcone/model/potential.hpp"
 #include "sailcone/model/torques.hpp"
 #include "sailcone/numeric/stability.hpp"

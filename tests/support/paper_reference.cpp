@@ -3,8 +3,7 @@
 namespace sailcone::test {
 
 model::Coefficients paper_coefficients() {
-  return {paper::tau_am, paper::tau_sm, paper::inertia_normal, paper::inertia_transverse,
-          paper::orbit_rate};
+  return {paper::tau_am, paper::tau_sm, paper::inertia_normal, paper::inertia_transverse, paper::orbit_rate};
 }
 
 MinGainOptions paper_orbit_raiser() {

@@ -18,10 +18,22 @@ inline model::Coefficients random_coefficients(std::mt19937_64& rng) {
   const double scale = k.orbit_rate * k.orbit_rate * k.inertia_normal;
   const int regime = static_cast<int>(u(rng) * 4.0);
   switch (regime) {
-    case 0: k.tau_am = 0.0; k.tau_sm = scale * 2.0 * u(rng); break;          // high orbit
-    case 1: k.tau_am = scale * 10.0 * u(rng); k.tau_sm = scale * 0.5 * u(rng); break;  // strong aero
-    case 2: k.tau_am = scale * 0.3 * u(rng); k.tau_sm = scale * (2.5 + 3.0 * u(rng)); break;  // strong solar
-    default: k.tau_am = scale * 2.0 * u(rng); k.tau_sm = scale * 2.0 * u(rng); break;
+    case 0:
+      k.tau_am = 0.0;
+      k.tau_sm = scale * 2.0 * u(rng);
+      break;  // high orbit
+    case 1:
+      k.tau_am = scale * 10.0 * u(rng);
+      k.tau_sm = scale * 0.5 * u(rng);
+      break;  // strong aero
+    case 2:
+      k.tau_am = scale * 0.3 * u(rng);
+      k.tau_sm = scale * (2.5 + 3.0 * u(rng));
+      break;  // strong solar
+    default:
+      k.tau_am = scale * 2.0 * u(rng);
+      k.tau_sm = scale * 2.0 * u(rng);
+      break;
   }
   return k;
 }

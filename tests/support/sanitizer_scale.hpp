@@ -12,6 +12,8 @@ inline constexpr int statistical_scale = 1;
 #endif
 
 /// The number of random cases to run: n in Release, n / 4 under the sanitizers.
-constexpr int statistical_cases(int n) { return n / statistical_scale; }
+constexpr int statistical_cases(int n) {
+  return n / statistical_scale;
+}
 
 }  // namespace sailcone::test

@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "sailcone/config/case_config.hpp"
 #include "sailcone/control/controlled_margins.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
-#include "sailcone/config/case_config.hpp"
 
 namespace sailcone::trade {
 namespace {

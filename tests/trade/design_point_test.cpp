@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "sailcone/control/min_gain.hpp"
 #include "sailcone/atmosphere/solar_activity.hpp"
+#include "sailcone/control/min_gain.hpp"
 #include "sailcone/model/sun.hpp"
 #include "sailcone/model/torques.hpp"
 #include "trade/trade_fixture.hpp"
@@ -112,7 +112,8 @@ TEST(DesignPoint, SolarActivityAxisAndRobustGainPerPoint) {
   j["trade"]["sweep"].erase("altitude");
   j["trade"]["sweep"].erase("cm_offset");
   j["trade"]["sweep"]["f107"] = {80.0, 200.0};
-  j["trade"]["uncertainty"] = {{"box", {{"sailcraft", {{"cm_offset", {{"relative", 0.1}}}}}}}, {"pointing_tolerance_deg", 5.0}};
+  j["trade"]["uncertainty"] = {{"box", {{"sailcraft", {{"cm_offset", {{"relative", 0.1}}}}}}},
+                               {"pointing_tolerance_deg", 5.0}};
   const config::TradeConfig tc = config::parse_trade(j, "t");
   ASSERT_TRUE(tc.spec.robust);
   const DesignPointResult lo = evaluate_design_point(tc.spec, 0);
@@ -157,7 +158,8 @@ TEST(DesignPoint, AProfileOfActivityIsReadAtEachPointsEpoch) {
     (void)config::parse_trade(j, "t");
     ADD_FAILURE() << "an epoch past the profile was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("trade.sweep.epoch: the date 2045-06-01T00:00:00Z is outside", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("trade.sweep.epoch: the date 2045-06-01T00:00:00Z is outside", 0), 0u)
+        << e.what();
   }
 }
 

@@ -16,10 +16,14 @@ namespace {
 
 std::string text_of(std::size_t chunk) {
   switch (chunk % 4) {
-    case 0: return {};
-    case 1: return std::string("a\0b\nc", 5);
-    case 2: return std::string(1u << 20, static_cast<char>('A' + chunk % 26));
-    default: return "chunk " + std::to_string(chunk) + "\n";
+    case 0:
+      return {};
+    case 1:
+      return std::string("a\0b\nc", 5);
+    case 2:
+      return std::string(1u << 20, static_cast<char>('A' + chunk % 26));
+    default:
+      return "chunk " + std::to_string(chunk) + "\n";
   }
 }
 

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "sailcone/constants.hpp"
 #include "sailcone/config/case_config.hpp"
+#include "sailcone/constants.hpp"
 
 namespace sailcone::trade {
 namespace {

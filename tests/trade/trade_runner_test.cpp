@@ -59,11 +59,12 @@ TEST(TradeRunner, SlowPointsAreJournalledOneByOne) {
   o.threads = 2;
   o.chunk_points = chunk_points_for(tc.spec);
   std::size_t calls = 0;
-  (void)run_trade(plain.spec, o, [](const DesignPointResult& r) { return output::trade_record(r); },
-                  [&](std::size_t lo, std::size_t hi, const std::string&) {
-                    EXPECT_EQ(hi, lo + 1);
-                    ++calls;
-                  });
+  (void)run_trade(
+      plain.spec, o, [](const DesignPointResult& r) { return output::trade_record(r); },
+      [&](std::size_t lo, std::size_t hi, const std::string&) {
+        EXPECT_EQ(hi, lo + 1);
+        ++calls;
+      });
   EXPECT_EQ(calls, point_count(plain.spec));
 }
 
@@ -78,8 +79,7 @@ TEST(TradeRunner, StartingPartWayGivesTheRest) {
 /// Ranks in one process, for the test: chunks go through a locked queue.
 class QueueTransport : public Transport {
  public:
-  QueueTransport(std::size_t rank, std::size_t ranks, std::deque<std::pair<std::size_t, std::string>>& q,
-                 std::mutex& m)
+  QueueTransport(std::size_t rank, std::size_t ranks, std::deque<std::pair<std::size_t, std::string>>& q, std::mutex& m)
       : rank_(rank), ranks_(ranks), q_(q), m_(m) {}
   [[nodiscard]] std::size_t rank() const override { return rank_; }
   [[nodiscard]] std::size_t ranks() const override { return ranks_; }
@@ -120,7 +120,8 @@ TEST(TradeRunner, ThreeRanksGiveTheOneProcessOutput) {
   }
   QueueTransport root(0, 3, q, m);
   std::string out;
-  counts[0] = run_trade(tc.spec, o, f, [&](std::size_t, std::size_t, const std::string& t) { out += t; }, &root);
+  counts[0] = run_trade(
+      tc.spec, o, f, [&](std::size_t, std::size_t, const std::string& t) { out += t; }, &root);
   for (auto& t : others) t.join();
   EXPECT_EQ(out, one);
   EXPECT_EQ(counts[0] + counts[1] + counts[2], 63u);

@@ -16,21 +16,21 @@ namespace sailcone {
 
 /// A run of samples with one verdict.
 struct CurvePiece {
-  bool stable;                      ///< damped closed-form verdict over the piece
-  std::vector<double> spin_ratio;   ///< [-] omega_no/omega_o, increasing
-  std::vector<double> cos_beta;     ///< [-] same length
+  bool stable;                     ///< damped closed-form verdict over the piece
+  std::vector<double> spin_ratio;  ///< [-] omega_no/omega_o, increasing
+  std::vector<double> cos_beta;    ///< [-] same length
 };
 
 /// One branch of equilibria over the sweep's range: I.A (cos b = +1), I.B (-1) or a type III
 /// branch (cos b = omega_no omega_o I_n / K, Eqs. 28-30).
 struct BranchCurve {
   equilibria::EquilibriumType type;
-  int cos_beta_sign;                     ///< +1 or -1, the paper's +/- designation
-  std::vector<CurvePiece> pieces;        ///< in increasing spin
-  double spin_ratio_lo;                  ///< [-] where the branch exists within the range (lo)
-  double spin_ratio_hi;                  ///< [-] (hi)
-  double end_spin_ratio;                 ///< [-] type III: where |cos b| = 1, meets type I (31a-f); NaN for type I
-  bool end_inside;                       ///< end_spin_ratio lies within the sweep's range
+  int cos_beta_sign;               ///< +1 or -1, the paper's +/- designation
+  std::vector<CurvePiece> pieces;  ///< in increasing spin
+  double spin_ratio_lo;            ///< [-] where the branch exists within the range (lo)
+  double spin_ratio_hi;            ///< [-] (hi)
+  double end_spin_ratio;           ///< [-] type III: where |cos b| = 1, meets type I (31a-f); NaN for type I
+  bool end_inside;                 ///< end_spin_ratio lies within the sweep's range
   std::optional<double> threshold_spin_ratio;  ///< [-] type I: stability change (57)/(58), when inside
   /// cos b on the branch at a spin ratio (clamped to [-1, 1] by whoever draws it).
   [[nodiscard]] double cos_beta_at(double spin_ratio) const;
@@ -41,13 +41,13 @@ struct BranchCurve {
 };
 
 struct BifurcationCurves {
-  double spin_ratio_min;             ///< [-] the sweep's range
-  double spin_ratio_max;             ///< [-]
-  std::vector<BranchCurve> branches; ///< I.A, I.B, then the non-degenerate type III branches
-  bool zero_spin_inside;             ///< type II exist at zero spin only
-  bool ii_a_1_stable;                ///< II.A.1 (velocity) at zero spin, damped verdict
-  bool ii_a_2_stable;                ///< II.A.2 (antivelocity)
-  bool ii_b_stable;                  ///< II.B (nadir/antinadir)
+  double spin_ratio_min;              ///< [-] the sweep's range
+  double spin_ratio_max;              ///< [-]
+  std::vector<BranchCurve> branches;  ///< I.A, I.B, then the non-degenerate type III branches
+  bool zero_spin_inside;              ///< type II exist at zero spin only
+  bool ii_a_1_stable;                 ///< II.A.1 (velocity) at zero spin, damped verdict
+  bool ii_a_2_stable;                 ///< II.A.2 (antivelocity)
+  bool ii_b_stable;                   ///< II.B (nadir/antinadir)
 };
 
 /// The curves of a closed-form sweep, sampled on at most `max_samples` of its grid points

@@ -18,10 +18,10 @@
 namespace sailcone {
 
 struct ContinuationOptions {
-  std::string parameter;          ///< config key path, e.g. simulation.imperfections.sun_offset_deg
-  double from = 0.0;              ///< in the key's own unit
+  std::string parameter;  ///< config key path, e.g. simulation.imperfections.sun_offset_deg
+  double from = 0.0;      ///< in the key's own unit
   double to = 0.0;
-  std::size_t max_points = 200;   ///< [-] 2 to 10000 branch points
+  std::size_t max_points = 200;  ///< [-] 2 to 10000 branch points
   /// [-] the longest arclength step, as a fraction of |to - from| (the parameter and the
   /// scaled node coordinates together), in [1e-4, 1]; steps grow by 1.3 up to it.
   double max_step = 0.1;
@@ -38,7 +38,7 @@ struct ContinuationOptions {
   /// Called with (per mille of the range or of max_points covered, 1000) before each step and
   /// at the end; optional (the CLI's progress bar).
   std::function<void(std::size_t, std::size_t)> progress;
-  void validate() const;          ///< throws std::invalid_argument naming the field
+  void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
 using BranchPoint = periodic::BranchPoint;
@@ -50,7 +50,7 @@ struct ContinuationResult {
   std::string start;        ///< which response was continued
   std::string stop_reason;  ///< "reached the end", "max_points", or why it stopped
   bool autonomous;
-  Eigen::Vector3d reference_L;   ///< [-] the pointing errors' reference
+  Eigen::Vector3d reference_L;  ///< [-] the pointing errors' reference
 };
 
 /// Continues a response of the simulate config `config` in options.parameter. Throws

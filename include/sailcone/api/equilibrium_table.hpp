@@ -14,17 +14,17 @@
 namespace sailcone {
 
 struct EquilibriumTable {
-  MethodChoice method;                    ///< of the case: closed form or numerical engine
-  std::size_t spins = 0;                  ///< grid points analysed
-  std::vector<std::uint32_t> spin_index;  ///< row -> index into the grid
-  std::vector<double> spin_ratio;         ///< [-] omega_no/omega_o of the row
-  std::vector<std::int8_t> type;          ///< static_cast<int>(equilibria::EquilibriumType), -1 unclassified
-  std::vector<std::int8_t> cos_beta_sign; ///< +1, -1, 0 (type II)
-  std::vector<double> beta;               ///< [rad]
-  std::vector<double> phi;                ///< [rad]
-  std::vector<double> n_L;                ///< [-] three per row (r, v, o), row-major
-  std::vector<double> margins;            ///< [N m] two per row, in the order of the type's conditions; NaN when numerical
-  std::vector<std::uint8_t> stable;       ///< 1: stable (damped system), 0: unstable or marginal
+  MethodChoice method;                     ///< of the case: closed form or numerical engine
+  std::size_t spins = 0;                   ///< grid points analysed
+  std::vector<std::uint32_t> spin_index;   ///< row -> index into the grid
+  std::vector<double> spin_ratio;          ///< [-] omega_no/omega_o of the row
+  std::vector<std::int8_t> type;           ///< static_cast<int>(equilibria::EquilibriumType), -1 unclassified
+  std::vector<std::int8_t> cos_beta_sign;  ///< +1, -1, 0 (type II)
+  std::vector<double> beta;                ///< [rad]
+  std::vector<double> phi;                 ///< [rad]
+  std::vector<double> n_L;                 ///< [-] three per row (r, v, o), row-major
+  std::vector<double> margins;       ///< [N m] two per row, in the order of the type's conditions; NaN when numerical
+  std::vector<std::uint8_t> stable;  ///< 1: stable (damped system), 0: unstable or marginal
   [[nodiscard]] std::size_t rows() const { return spin_ratio.size(); }
 };
 

@@ -32,21 +32,21 @@ struct LinearizeOptions {
   std::optional<double> spin_ratio;
   /// An equilibrium id ("III.A.2+"): only that one; none: every equilibrium.
   std::optional<std::string> target;
-  bool margins = true;                    ///< loop margins at each stable equilibrium
-  PeriodicAnalysisOptions periodic;       ///< the forced case's responses
-  void validate() const;                  ///< throws std::invalid_argument naming the field
+  bool margins = true;               ///< loop margins at each stable equilibrium
+  PeriodicAnalysisOptions periodic;  ///< the forced case's responses
+  void validate() const;             ///< throws std::invalid_argument naming the field
 };
 
 struct LinearEquilibrium {
-  std::string id;                    ///< "III.A.2+", or "equilibrium at beta = ..., phi = ..."
-  std::string branch;                ///< on a kink: which one-sided branch ("n.v > 0 side"); else ""
-  double beta = 0.0;                 ///< [rad]
-  double phi = 0.0;                  ///< [rad]
+  std::string id;      ///< "III.A.2+", or "equilibrium at beta = ..., phi = ..."
+  std::string branch;  ///< on a kink: which one-sided branch ("n.v > 0 side"); else ""
+  double beta = 0.0;   ///< [rad]
+  double phi = 0.0;    ///< [rad]
   linear::StateSpace model;
   std::vector<linear::Mode> modes;
   equilibria::Verdict verdict = equilibria::Verdict::marginal;  ///< from the eigenvalues of A
-  std::optional<linear::Margins> margins;                      ///< at a stable equilibrium
-  bool control_target = false;       ///< at the control potential's target (within 1e-3 rad: the potential moves it)
+  std::optional<linear::Margins> margins;                       ///< at a stable equilibrium
+  bool control_target = false;  ///< at the control potential's target (within 1e-3 rad: the potential moves it)
 };
 
 struct LinearResponse {
@@ -58,12 +58,12 @@ struct LinearResponse {
 
 struct LinearAnalysis {
   bool autonomous = true;
-  double omega_n = 0.0;                        ///< [rad/s] the spin of the equilibria
-  double orbit_rate = 0.0;                     ///< [rad/s]
-  std::vector<LinearEquilibrium> equilibria;   ///< autonomous case
-  std::vector<LinearResponse> responses;       ///< forced case
-  std::vector<LostResponse> lost;              ///< forced case: starts the continuation lost
-  std::optional<std::size_t> primary;          ///< the MAT-file's top level: the one nearest the control target, else the first
+  double omega_n = 0.0;                       ///< [rad/s] the spin of the equilibria
+  double orbit_rate = 0.0;                    ///< [rad/s]
+  std::vector<LinearEquilibrium> equilibria;  ///< autonomous case
+  std::vector<LinearResponse> responses;      ///< forced case
+  std::vector<LostResponse> lost;             ///< forced case: starts the continuation lost
+  std::optional<std::size_t> primary;  ///< the MAT-file's top level: the one nearest the control target, else the first
 };
 
 /// Throws std::invalid_argument naming the field (`target` with the ids that exist when it
@@ -79,9 +79,9 @@ struct RootLocusRequest {
 };
 
 struct RootLocusAnalysis {
-  std::string target;              ///< the equilibrium's id
-  double omega_n = 0.0;            ///< [rad/s]
-  double orbit_rate = 0.0;         ///< [rad/s]
+  std::string target;       ///< the equilibrium's id
+  double omega_n = 0.0;     ///< [rad/s]
+  double orbit_rate = 0.0;  ///< [rad/s]
   linear::RootLocus locus;
 };
 

@@ -38,15 +38,15 @@ struct MinDampingOptions {
 };
 
 enum class MinDampingStatus {
-  located,             ///< the target loses stability inside the range: damping_gain_min is set
-  stable_over_range,   ///< stable at every gain of the range: k_min <= gain_from
-  unstable_at_top,     ///< already unstable (or marginal) at gain_to: k_min > gain_to, if any
-  branch_ended         ///< the continuation stopped before gain_from (see stop_reason)
+  located,            ///< the target loses stability inside the range: damping_gain_min is set
+  stable_over_range,  ///< stable at every gain of the range: k_min <= gain_from
+  unstable_at_top,    ///< already unstable (or marginal) at gain_to: k_min > gain_to, if any
+  branch_ended        ///< the continuation stopped before gain_from (see stop_reason)
 };
 [[nodiscard]] std::string_view min_damping_status_text(MinDampingStatus s);
 
 struct MinDampingPoint {
-  double misalign_rotation;                ///< [rad] about n, in the spinning body frame C
+  double misalign_rotation;  ///< [rad] about n, in the spinning body frame C
   MinDampingStatus status;
   std::optional<double> damping_gain_min;  ///< [N m s/rad] when located
   std::string loss;                        ///< how it is lost: hopf, neimark_sacker, period_doubling, fold
@@ -55,9 +55,9 @@ struct MinDampingPoint {
 };
 
 struct MinDampingResult {
-  double gain_from;                 ///< [N m s/rad] the range searched
-  double gain_to;                   ///< [N m s/rad]
-  bool autonomous;                  ///< sun on the normal: equilibria, Hopf points
+  double gain_from;  ///< [N m s/rad] the range searched
+  double gain_to;    ///< [N m s/rad]
+  bool autonomous;   ///< sun on the normal: equilibria, Hopf points
   std::vector<MinDampingPoint> points;
 };
 

@@ -37,29 +37,29 @@ struct PeriodicAnalysisOptions {
 
 struct PeriodicResponse {
   periodic::PeriodicOrbit orbit;
-  std::optional<std::string> continues;   ///< id of the unperturbed equilibrium, if any
-  std::optional<Eigen::Vector3d> continues_n_L;  ///< [-] that equilibrium's normal
-  std::vector<std::string> found_from;    ///< "equilibrium III.A.2", "simulation end state"
-  Eigen::Vector3d reference_L;            ///< [-] what the pointing error is measured from
-  std::string reference_source;           ///< "metrics.reference or control target", ...
+  std::optional<std::string> continues;           ///< id of the unperturbed equilibrium, if any
+  std::optional<Eigen::Vector3d> continues_n_L;   ///< [-] that equilibrium's normal
+  std::vector<std::string> found_from;            ///< "equilibrium III.A.2", "simulation end state"
+  Eigen::Vector3d reference_L;                    ///< [-] what the pointing error is measured from
+  std::string reference_source;                   ///< "metrics.reference or control target", ...
   std::vector<periodic::ResponseSample> samples;  ///< one period, uniform
-  double pointing_error_mean;             ///< [rad]
-  double pointing_error_max;              ///< [rad]
-  double pointing_error_peak_to_peak;     ///< [rad]
+  double pointing_error_mean;                     ///< [rad]
+  double pointing_error_max;                      ///< [rad]
+  double pointing_error_peak_to_peak;             ///< [rad]
 };
 
 struct LostResponse {
-  std::string continues;     ///< id of the unperturbed equilibrium
-  Eigen::Vector3d n_L;       ///< [-] its normal
-  double lost_at;            ///< [-] the last perturbation size lambda reached (0..1)
+  std::string continues;  ///< id of the unperturbed equilibrium
+  Eigen::Vector3d n_L;    ///< [-] its normal
+  double lost_at;         ///< [-] the last perturbation size lambda reached (0..1)
   std::string reason;
 };
 
 struct PeriodicAnalysis {
   std::vector<PeriodicResponse> responses;
   std::vector<LostResponse> lost;
-  double period;                          ///< [s] the orbit period T
-  bool autonomous;                        ///< the sun on the normal: responses are equilibria
+  double period;    ///< [s] the orbit period T
+  bool autonomous;  ///< the sun on the normal: responses are equilibria
 };
 
 /// Throws std::invalid_argument for a config the engine cannot take (a torque tilt, a
@@ -73,10 +73,10 @@ struct PeriodicAnalysis {
 /// start: the right-hand sides of one orbit there, times the orbits a start takes (calibrated on
 /// Figs. 7-9: the continuation in lambda, Newton's iterations and the variational equations).
 struct PeriodicCost {
-  double rhs_per_orbit = 0.0;     ///< [-] of the plain integration at the pilot's state
-  std::size_t starts = 0;         ///< [-] equilibria (and the simulation's end state)
-  double rhs_evaluations = 0.0;   ///< [-] the estimate for the whole analysis
-  double spin_ratio = 0.0;        ///< [-] omega_n / omega_o at the pilot's state
+  double rhs_per_orbit = 0.0;    ///< [-] of the plain integration at the pilot's state
+  std::size_t starts = 0;        ///< [-] equilibria (and the simulation's end state)
+  double rhs_evaluations = 0.0;  ///< [-] the estimate for the whole analysis
+  double spin_ratio = 0.0;       ///< [-] omega_n / omega_o at the pilot's state
 };
 [[nodiscard]] PeriodicCost periodic_analysis_cost(const config::SimulationSpec& spec,
                                                   const PeriodicAnalysisOptions& options = {});

@@ -10,14 +10,14 @@
 
 namespace sailcone {
 
+using season::plant_at_date;
+using season::resolved_season_dates;
 using season::SeasonAnalysis;
 using season::SeasonEvent;
 using season::SeasonInterval;
 using season::SeasonOptions;
 using season::SeasonRecord;
 using season::SeasonRobust;
-using season::plant_at_date;
-using season::resolved_season_dates;
 
 /// See season::season_sweep for what is refused and why.
 [[nodiscard]] SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOptions& options = {});

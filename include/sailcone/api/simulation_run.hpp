@@ -30,9 +30,9 @@ sim::CostEstimate check_simulation_cost(const config::SimulationSpec& spec);
 
 /// Overrides of the config's Monte Carlo settings.
 struct MonteCarloOptions {
-  std::optional<std::size_t> runs;      ///< 1 to 1e6
+  std::optional<std::size_t> runs;  ///< 1 to 1e6
   std::optional<std::uint64_t> seed;
-  unsigned threads = 0;                 ///< 0: every core
+  unsigned threads = 0;                                    ///< 0: every core
   std::function<void(std::size_t, std::size_t)> progress;  ///< (done, total), optional
   /// Asked on the calling thread between its runs; true stops the study, which then throws
   /// sim::monte_carlo_cancelled (no partial result). Optional.
@@ -43,9 +43,9 @@ struct MonteCarloOptions {
 };
 
 struct MonteCarloRun {
-  sim::MonteCarloSpec spec;             ///< as run (with the overrides)
+  sim::MonteCarloSpec spec;  ///< as run (with the overrides)
   sim::MonteCarloResult result;
-  sim::MonteCarloStatistics statistics; ///< every metric's distribution over the runs
+  sim::MonteCarloStatistics statistics;  ///< every metric's distribution over the runs
 };
 
 [[nodiscard]] MonteCarloRun monte_carlo(const config::SimulationSpec& spec, const MonteCarloOptions& options = {});

@@ -16,14 +16,14 @@
 namespace sailcone::astro {
 
 struct MissionOrbit {
-  double altitude;                ///< [m] of the circular orbit
-  double inclination;             ///< [rad]
-  double raan_at_epoch;           ///< [rad] right ascension of the ascending node at the epoch
-  double epoch_jd;                ///< [d] Julian date (UTC) of the epoch
-  double gravitational_parameter; ///< [m^3/s^2]
-  double body_radius;             ///< [m]
-  double j2;                      ///< [-]
-  double eccentricity = 0.0;      ///< [-]
+  double altitude;                            ///< [m] of the circular orbit
+  double inclination;                         ///< [rad]
+  double raan_at_epoch;                       ///< [rad] right ascension of the ascending node at the epoch
+  double epoch_jd;                            ///< [d] Julian date (UTC) of the epoch
+  double gravitational_parameter;             ///< [m^3/s^2]
+  double body_radius;                         ///< [m]
+  double j2;                                  ///< [-]
+  double eccentricity = 0.0;                  ///< [-]
   double argument_of_perigee_at_epoch = 0.0;  ///< [rad]
 };
 
@@ -40,18 +40,18 @@ struct MissionOrbit {
 [[nodiscard]] double raan_from_ltan(double ltan_hours, double jd);
 
 struct SeasonGeometry {
-  double raan;                        ///< [rad] at the date, after the J2 drift since the epoch
-  Eigen::Vector3d h_ECI;              ///< [-] orbit normal
-  Eigen::Vector3d s_ECI;              ///< [-] sun direction
-  double sun_angle_to_orbit_normal;   ///< [rad] in [0, pi]; 0 is the paper's geometry
-  double beta;                        ///< [rad] sun angle from the orbit plane, pi/2 minus the above
-  double eclipse_fraction;            ///< [-] cylindrical shadow, of one orbit
-  double sun_azimuth;                 ///< [rad] the sun's projection on the orbit plane, from the node
+  double raan;                       ///< [rad] at the date, after the J2 drift since the epoch
+  Eigen::Vector3d h_ECI;             ///< [-] orbit normal
+  Eigen::Vector3d s_ECI;             ///< [-] sun direction
+  double sun_angle_to_orbit_normal;  ///< [rad] in [0, pi]; 0 is the paper's geometry
+  double beta;                       ///< [rad] sun angle from the orbit plane, pi/2 minus the above
+  double eclipse_fraction;           ///< [-] cylindrical shadow, of one orbit
+  double sun_azimuth;                ///< [rad] the sun's projection on the orbit plane, from the node
   /// [rad] Where each orbit enters and leaves the shadow, as arguments of latitude from the node
   /// in [0, 2 pi); NaN when it has no eclipse.
   double eclipse_entry;
   double eclipse_exit;
-  double argument_of_perigee;         ///< [rad] at the date, after the J2 drift
+  double argument_of_perigee;  ///< [rad] at the date, after the J2 drift
 };
 
 /// The geometry of the orbit at Julian date `jd` (the ephemeris' range applies; `key` names the

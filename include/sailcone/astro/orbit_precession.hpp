@@ -9,11 +9,11 @@
 namespace sailcone::astro {
 
 struct OrbitShape {
-  double semi_major_axis;           ///< [m] a
-  double eccentricity = 0.0;        ///< [-] e in [0, 1)
-  double gravitational_parameter;   ///< [m^3/s^2] mu
-  double body_radius;               ///< [m] R (the J2 reference radius)
-  double j2;                        ///< [-]
+  double semi_major_axis;          ///< [m] a
+  double eccentricity = 0.0;       ///< [-] e in [0, 1)
+  double gravitational_parameter;  ///< [m^3/s^2] mu
+  double body_radius;              ///< [m] R (the J2 reference radius)
+  double j2;                       ///< [-]
 };
 
 /// [rad/s] secular rate of the right ascension of the ascending node at inclination i [rad].

@@ -30,7 +30,13 @@
 
 namespace sailcone::atmosphere {
 
-enum class AtmosphereModel { vallado, harris_priester_min, harris_priester_max, harris_priester_orbit_average, nrlmsise00 };
+enum class AtmosphereModel {
+  vallado,
+  harris_priester_min,
+  harris_priester_max,
+  harris_priester_orbit_average,
+  nrlmsise00
+};
 
 [[nodiscard]] std::string_view atmosphere_label(AtmosphereModel m);
 [[nodiscard]] std::optional<AtmosphereModel> atmosphere_from_label(std::string_view label);

@@ -33,16 +33,16 @@ struct Nrlmsise00Input {
 };
 
 struct Nrlmsise00Output {
-  double he;           ///< [1/m^3] number densities
-  double o;            ///< [1/m^3]
-  double n2;           ///< [1/m^3]
-  double o2;           ///< [1/m^3]
-  double ar;           ///< [1/m^3]
-  double h;            ///< [1/m^3]
-  double n;            ///< [1/m^3]
-  double anomalous_o;  ///< [1/m^3] hot oxygen, significant for drag above ~500 km
-  double mass_density; ///< [kg/m^3] He, O, N2, O2, Ar, H, N: the model's total without anomalous O
-  double drag_density; ///< [kg/m^3] the model's "effective mass density for drag" (with anomalous O)
+  double he;                      ///< [1/m^3] number densities
+  double o;                       ///< [1/m^3]
+  double n2;                      ///< [1/m^3]
+  double o2;                      ///< [1/m^3]
+  double ar;                      ///< [1/m^3]
+  double h;                       ///< [1/m^3]
+  double n;                       ///< [1/m^3]
+  double anomalous_o;             ///< [1/m^3] hot oxygen, significant for drag above ~500 km
+  double mass_density;            ///< [kg/m^3] He, O, N2, O2, Ar, H, N: the model's total without anomalous O
+  double drag_density;            ///< [kg/m^3] the model's "effective mass density for drag" (with anomalous O)
   double exospheric_temperature;  ///< [K]
   double temperature;             ///< [K] at the altitude
 };

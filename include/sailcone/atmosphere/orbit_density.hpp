@@ -20,8 +20,8 @@
 #include <optional>
 #include <vector>
 
-#include "sailcone/atmosphere/solar_activity.hpp"
 #include "sailcone/astro/orbit.hpp"
+#include "sailcone/atmosphere/solar_activity.hpp"
 
 namespace sailcone::atmosphere {
 
@@ -42,7 +42,8 @@ struct DensityOrbitGeometry {
 
 /// The sampling geometry of an orbit at `jd` (a placed orbit: its node and perigee drifted
 /// with J2 to the date; default: its epoch). An orbit that is not placed takes the paper's.
-[[nodiscard]] DensityOrbitGeometry density_orbit_geometry(const astro::Orbit& o, std::optional<double> jd = std::nullopt);
+[[nodiscard]] DensityOrbitGeometry density_orbit_geometry(const astro::Orbit& o,
+                                                          std::optional<double> jd = std::nullopt);
 
 struct OrbitDensityProfile {
   std::vector<double> log_density;  ///< ln(rho [kg/m^3]) at M_k = 2 pi k / N, k = 0..N-1

@@ -45,14 +45,14 @@ enum class SolarActivityLevel { minimum, mean, maximum };
 [[nodiscard]] SolarActivity solar_activity_of(SolarActivityLevel l);
 
 struct SolarActivityMonth {
-  double jd;        ///< [d] the month's first day, 0 h UTC
+  double jd;          ///< [d] the month's first day, 0 h UTC
   std::string month;  ///< "YYYY-MM"
   SolarActivity activity;
 };
 
 struct SolarActivityProfile {
-  std::string name;    ///< "predicted" for the shipped table, else the file's path as given
-  std::string source;  ///< the file's leading comment lines (where the numbers come from)
+  std::string name;                        ///< "predicted" for the shipped table, else the file's path as given
+  std::string source;                      ///< the file's leading comment lines (where the numbers come from)
   std::vector<SolarActivityMonth> months;  ///< ascending, consecutive
 };
 

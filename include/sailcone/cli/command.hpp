@@ -9,8 +9,8 @@
 #include <map>
 #include <ostream>
 #include <string>
-#include <vector>
 #include <string_view>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -29,8 +29,8 @@ struct RunContext {
 using FieldFlags = std::map<std::string, std::string, std::less<>>;
 
 struct Command {
-  CLI::App* app = nullptr;     ///< the CLI11 subcommand (parsed flags are bound to the args)
-  FieldFlags flags;            ///< for the messages of this command
+  CLI::App* app = nullptr;  ///< the CLI11 subcommand (parsed flags are bound to the args)
+  FieldFlags flags;         ///< for the messages of this command
   std::function<int(const RunContext&, std::ostream& out, std::ostream& err)> run;
 };
 

@@ -6,8 +6,8 @@
 
 #include <filesystem>
 #include <functional>
-#include <ostream>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,9 +40,9 @@ class OutputSet {
   std::vector<const char*> files_;
   const RunContext& ctx_;
   bool active_;
-  bool created_dir_ = false;    ///< open() made the directory
-  bool created_lock_ = false;   ///< open() made the lock file
-  mutable bool closed_ = false; ///< a manifest was written
+  bool created_dir_ = false;     ///< open() made the directory
+  bool created_lock_ = false;    ///< open() made the lock file
+  mutable bool closed_ = false;  ///< a manifest was written
   std::optional<output::DirectoryLock> lock_;
 };
 

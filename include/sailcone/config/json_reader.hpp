@@ -38,15 +38,14 @@ inline constexpr std::size_t max_config_bytes = 16u << 20;
 void check_object_keys(const nlohmann::json& obj, std::string_view path, const std::vector<std::string_view>& valid);
 
 /// The valid key nearest to `key` by edit distance (for "did you mean").
-[[nodiscard]] std::string nearest_key(std::string_view key,
-                                      const std::vector<std::string_view>& candidates);
+[[nodiscard]] std::string nearest_key(std::string_view key, const std::vector<std::string_view>& candidates);
 
 /// An interval of accepted values, for a number's check and its message.
 struct Range {
-  double lo;                  ///< lower end (may be -inf)
-  double hi;                  ///< upper end (may be +inf)
-  bool lo_inclusive = true;   ///< lo itself accepted
-  bool hi_inclusive = true;   ///< hi itself accepted
+  double lo;                 ///< lower end (may be -inf)
+  double hi;                 ///< upper end (may be +inf)
+  bool lo_inclusive = true;  ///< lo itself accepted
+  bool hi_inclusive = true;  ///< hi itself accepted
 };
 
 /// "must be > 0 [kg]", "must be in [0, 1]" (unit empty: dimensionless).
@@ -55,12 +54,10 @@ struct Range {
 /// The number under `key` of `obj`, checked to be finite and in `range`; nullopt when the
 /// key is absent. A wrong type names the type received.
 [[nodiscard]] std::optional<double> ranged_number(const nlohmann::json& obj, std::string_view path,
-                                                  std::string_view key, const Range& range,
-                                                  std::string_view unit);
+                                                  std::string_view key, const Range& range, std::string_view unit);
 
 /// The string under `key`, which must be one of `choices`; nullopt when absent.
-[[nodiscard]] std::optional<std::string> choice(const nlohmann::json& obj, std::string_view path,
-                                                std::string_view key,
+[[nodiscard]] std::optional<std::string> choice(const nlohmann::json& obj, std::string_view path, std::string_view key,
                                                 const std::vector<std::string_view>& choices);
 
 /// A config made of a case and one more top-level object `section` (e.g. "simulation"):

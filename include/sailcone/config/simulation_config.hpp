@@ -25,8 +25,8 @@ struct SimulationSpec {
   double initial_spin_ratio;  ///< [-]
   sim::IntegrationOptions integration;
   sim::MetricsOptions metrics;
-  bool reference_given;       ///< false: the metrics' reference is the final attitude
-  Eigen::Vector3d initial_omega_BL_L;       ///< [rad/s]
+  bool reference_given;                            ///< false: the metrics' reference is the final attitude
+  Eigen::Vector3d initial_omega_BL_L;              ///< [rad/s]
   std::optional<sim::MonteCarloSpec> monte_carlo;  ///< `simulation.monte_carlo`, when given
 };
 

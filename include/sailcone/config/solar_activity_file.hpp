@@ -12,7 +12,7 @@
 namespace sailcone::config {
 
 /// Reads and parses the table at `path`; errors (unreadable, malformed) name `key`.
-[[nodiscard]] std::shared_ptr<const atmosphere::SolarActivityProfile> load_solar_activity_profile(const std::string& path,
-                                                                                             std::string_view key);
+[[nodiscard]] std::shared_ptr<const atmosphere::SolarActivityProfile> load_solar_activity_profile(
+    const std::string& path, std::string_view key);
 
 }  // namespace sailcone::config

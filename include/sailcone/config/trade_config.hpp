@@ -18,11 +18,11 @@
 namespace sailcone::config {
 
 struct TradeConfig {
-  Case base;                       ///< the case every point starts from
+  Case base;  ///< the case every point starts from
   trade::TradeSpec spec;
   std::optional<std::pair<trade::Axis, trade::Axis>> map_axes;  ///< x, y of the 2-D maps
-  std::string config_hash;         ///< XXH3-64 of the canonical config and the tool version (hex)
-  std::string config_hash_v1;      ///< FNV-1a 64 of the same: journals of version 1 carry it
+  std::string config_hash;     ///< XXH3-64 of the canonical config and the tool version (hex)
+  std::string config_hash_v1;  ///< FNV-1a 64 of the same: journals of version 1 carry it
 };
 
 /// Largest design space accepted [points].

@@ -32,8 +32,7 @@ namespace sailcone::config {
 /// The coefficient form alone (coefficient keys only), around `nominal` (SI, the order of
 /// control::uncertain_parameter_names). Throws std::invalid_argument with the key path
 /// ("uncertainty.tau_am.relative: ...").
-[[nodiscard]] control::ParameterBox parse_uncertainty(const nlohmann::json& j,
-                                                      const std::array<double, 6>& nominal);
+[[nodiscard]] control::ParameterBox parse_uncertainty(const nlohmann::json& j, const std::array<double, 6>& nominal);
 [[nodiscard]] control::ParameterBox load_uncertainty_file(const std::string& path,
                                                           const std::array<double, 6>& nominal);
 

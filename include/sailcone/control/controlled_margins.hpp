@@ -18,19 +18,17 @@ namespace sailcone::control {
 /// Margins [N m] of an equilibrium with the control potential of gain k_n [N m/rad]
 /// centred on it.
 [[nodiscard]] equilibria::StabilityMargins controlled_margins(const model::Coefficients& k,
-                                                              const equilibria::Equilibrium& e,
-                                                              double k_n);
+                                                              const equilibria::Equilibrium& e, double k_n);
 
 /// [-] the factor by which k_n enters each margin: 1, or 1/sin^2 beta for 62a-64a.
 [[nodiscard]] std::array<double, 2> gain_sensitivity(const equilibria::Equilibrium& e);
 
 struct ClosedFormMinGain {
-  double k_min;                 ///< [N m/rad] 0 when already stable
-  std::string_view binding;     ///< the condition that sets k_min ("63a", ...), "" when 0
+  double k_min;              ///< [N m/rad] 0 when already stable
+  std::string_view binding;  ///< the condition that sets k_min ("63a", ...), "" when 0
 };
 
 /// The least k_n above which every margin is positive.
-[[nodiscard]] ClosedFormMinGain closed_form_min_gain(const model::Coefficients& k,
-                                                     const equilibria::Equilibrium& e);
+[[nodiscard]] ClosedFormMinGain closed_form_min_gain(const model::Coefficients& k, const equilibria::Equilibrium& e);
 
 }  // namespace sailcone::control

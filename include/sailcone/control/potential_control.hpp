@@ -21,15 +21,18 @@ inline constexpr std::string_view gain_convention =
     "the potential of Eq. (68) then has k_p = k_n / 2 (docs/corrections.md §9)";
 
 /// [N m/rad] k_n from the potential coefficient k_p [N m] of Eq. (68).
-[[nodiscard]] constexpr double kn_from_kp(double k_p) { return 2.0 * k_p; }
+[[nodiscard]] constexpr double kn_from_kp(double k_p) {
+  return 2.0 * k_p;
+}
 /// [N m] k_p from k_n.
-[[nodiscard]] constexpr double kp_from_kn(double k_n) { return 0.5 * k_n; }
+[[nodiscard]] constexpr double kp_from_kn(double k_n) {
+  return 0.5 * k_n;
+}
 
 /// tau_c2 toward the target n_o (unit, L components) as a potential term.
 [[nodiscard]] model::PotentialTerm control_term(const Eigen::Vector3d& n_o_L, double k_n);
 
 /// [N m] Eq. (70).
-[[nodiscard]] Eigen::Vector3d control_torque_L(const Eigen::Vector3d& n_L, const Eigen::Vector3d& n_o_L,
-                                               double k_n);
+[[nodiscard]] Eigen::Vector3d control_torque_L(const Eigen::Vector3d& n_L, const Eigen::Vector3d& n_o_L, double k_n);
 
 }  // namespace sailcone::control

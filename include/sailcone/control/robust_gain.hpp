@@ -26,8 +26,8 @@ namespace sailcone::control {
 /// Order of the uncertain parameters.
 inline constexpr std::array<const char*, 6> uncertain_parameter_names{
     "tau_am", "tau_sm", "inertia_normal", "inertia_transverse", "orbit_rate", "spin"};
-inline constexpr std::array<const char*, 6> uncertain_parameter_units{
-    "N m", "N m", "kg m^2", "kg m^2", "rad/s", "rad/s"};
+inline constexpr std::array<const char*, 6> uncertain_parameter_units{"N m",    "N m",   "kg m^2",
+                                                                      "kg m^2", "rad/s", "rad/s"};
 
 struct ParameterBox {
   std::array<double, 6> nominal;  ///< SI, order as above (spin = omega_n [rad/s])
@@ -61,32 +61,32 @@ struct UncertaintyBox {
 [[nodiscard]] UncertaintyBox coefficient_box(const ParameterBox& box);
 
 struct RobustGainOptions {
-  double pointing_tolerance;        ///< [rad]
-  int global_evaluations = 1200;    ///< NLopt GN_DIRECT_L budget per gain
-  int local_evaluations = 200;      ///< NLopt LN_BOBYQA polish budget per gain
+  double pointing_tolerance;      ///< [rad]
+  int global_evaluations = 1200;  ///< NLopt GN_DIRECT_L budget per gain
+  int local_evaluations = 200;    ///< NLopt LN_BOBYQA polish budget per gain
   std::size_t confirm_samples = 4000;
   std::uint64_t seed = 1;
-  double relative_tolerance = 1e-3; ///< on the gain
+  double relative_tolerance = 1e-3;  ///< on the gain
 };
 
 struct RobustGainResult {
-  bool found;                          ///< a robust gain exists below the search limit
-  double k_robust;                     ///< [N m/rad]
-  double k_nominal;                    ///< [N m/rad] k_min at the nominal parameters
-  std::array<double, 6> worst;         ///< worst-case parameters at k_robust
-  std::vector<double> worst_point;     ///< the worst case as a point of the box (its dimensions)
-  double worst_pointing_error;         ///< [rad] there
-  double worst_hessian_min;            ///< [N m] smallest Hessian eigenvalue there
-  double worst_violation;              ///< <= 0 when robust
-  std::size_t samples_checked;         ///< confirmation sampling
-  double sampled_max_violation;        ///< <= 0 confirms
-  double sampled_max_pointing_error;   ///< [rad]
+  bool found;                              ///< a robust gain exists below the search limit
+  double k_robust;                         ///< [N m/rad]
+  double k_nominal;                        ///< [N m/rad] k_min at the nominal parameters
+  std::array<double, 6> worst;             ///< worst-case parameters at k_robust
+  std::vector<double> worst_point;         ///< the worst case as a point of the box (its dimensions)
+  double worst_pointing_error;             ///< [rad] there
+  double worst_hessian_min;                ///< [N m] smallest Hessian eigenvalue there
+  double worst_violation;                  ///< <= 0 when robust
+  std::size_t samples_checked;             ///< confirmation sampling
+  double sampled_max_violation;            ///< <= 0 confirms
+  double sampled_max_pointing_error;       ///< [rad]
   std::size_t samples_outside_region = 0;  ///< of the last sampling round, outside the physical region
   std::string global_algorithm;
   std::string local_algorithm;
-  std::string last_global_code;        ///< NLopt result texts of the final run
+  std::string last_global_code;  ///< NLopt result texts of the final run
   std::string last_local_code;
-  long evaluations;                    ///< objective calls in all
+  long evaluations;  ///< objective calls in all
 };
 
 /// The violation at parameters p and gain k_n: max(e/tol - 1, -lambda_min/(1e-3 omega_o^2 I_n));
@@ -97,8 +97,8 @@ struct PointEvaluation {
   double hessian_min;     ///< [N m]
 };
 [[nodiscard]] PointEvaluation evaluate_point(const std::array<double, 6>& p, model::SunDirection sun,
-                                             const Eigen::Vector3d& n_o, double k_n,
-                                             double pointing_tolerance, double torque_scale);
+                                             const Eigen::Vector3d& n_o, double k_n, double pointing_tolerance,
+                                             double torque_scale);
 
 [[nodiscard]] RobustGainResult robust_min_gain(const UncertaintyBox& box, model::SunDirection sun,
                                                const Eigen::Vector3d& n_o, double k_nominal,

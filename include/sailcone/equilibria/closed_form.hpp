@@ -17,12 +17,10 @@
 namespace sailcone::equilibria {
 
 /// [N m] K of Eqs. (28)-(30) for a type III type and sign of cos beta (+1 or -1).
-[[nodiscard]] double branch_stiffness(const model::Coefficients& k, EquilibriumType type,
-                                      int cos_beta_sign);
+[[nodiscard]] double branch_stiffness(const model::Coefficients& k, EquilibriumType type, int cos_beta_sign);
 /// [rad/s] end of the branch's existence interval, Eqs. (31a)-(31f): |cos beta| -> 1 there,
 /// where the branch meets type I.A (cos b > 0) or I.B (cos b < 0).
-[[nodiscard]] double branch_end_spin(const model::Coefficients& k, EquilibriumType type,
-                                     int cos_beta_sign);
+[[nodiscard]] double branch_end_spin(const model::Coefficients& k, EquilibriumType type, int cos_beta_sign);
 /// "31a" ... "31f" for the branch.
 [[nodiscard]] std::string_view branch_end_equation(EquilibriumType type, int cos_beta_sign);
 /// The type II equilibrium a type III branch reaches as omega_no -> 0.

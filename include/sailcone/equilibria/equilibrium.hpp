@@ -27,9 +27,9 @@ enum class EquilibriumType {
 };
 
 inline constexpr std::array<EquilibriumType, 10> all_equilibrium_types{
-    EquilibriumType::i_a,        EquilibriumType::i_b,           EquilibriumType::ii_a_1,
-    EquilibriumType::ii_a_2,     EquilibriumType::ii_b_nadir,    EquilibriumType::ii_b_antinadir,
-    EquilibriumType::iii_a_1,    EquilibriumType::iii_a_2,       EquilibriumType::iii_b_plus,
+    EquilibriumType::i_a,        EquilibriumType::i_b,        EquilibriumType::ii_a_1,
+    EquilibriumType::ii_a_2,     EquilibriumType::ii_b_nadir, EquilibriumType::ii_b_antinadir,
+    EquilibriumType::iii_a_1,    EquilibriumType::iii_a_2,    EquilibriumType::iii_b_plus,
     EquilibriumType::iii_b_minus};
 
 /// The paper's label: "I.A", "II.B", "III.B", ...
@@ -66,12 +66,12 @@ struct StabilityMargins {
 
 struct Equilibrium {
   EquilibriumType type;
-  int cos_beta_sign;        ///< sign of cos beta: +1, -1, or 0 (type II)
-  double beta;              ///< [rad] cone angle in [0, pi] (Eq. 14)
-  double phi;               ///< [rad] clock angle (Eq. 14)
-  Eigen::Vector3d n_L;      ///< [-] sail normal in LVLH components (r, v, o)
-  double omega_n;           ///< [rad/s] inertial spin omega_no
-  StabilityMargins margins; ///< closed form, for the damped system (Sec. V.B)
+  int cos_beta_sign;         ///< sign of cos beta: +1, -1, or 0 (type II)
+  double beta;               ///< [rad] cone angle in [0, pi] (Eq. 14)
+  double phi;                ///< [rad] clock angle (Eq. 14)
+  Eigen::Vector3d n_L;       ///< [-] sail normal in LVLH components (r, v, o)
+  double omega_n;            ///< [rad/s] inertial spin omega_no
+  StabilityMargins margins;  ///< closed form, for the damped system (Sec. V.B)
 };
 
 /// At most ten equilibria exist at any spin (Sec. III.B); a fixed-capacity set keeps the

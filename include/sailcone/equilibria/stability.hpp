@@ -20,9 +20,8 @@ namespace sailcone::equilibria {
 /// Margins and verdict of an equilibrium of the given type, cos-beta sign and spin
 /// omega_n [rad/s]. A margin within constants::marginal_relative_tolerance * omega_o^2 I_n
 /// of zero makes the verdict marginal unless another margin is clearly negative.
-[[nodiscard]] StabilityMargins closed_form_margins(const model::Coefficients& k,
-                                                   EquilibriumType type, int cos_beta_sign,
-                                                   double omega_n);
+[[nodiscard]] StabilityMargins closed_form_margins(const model::Coefficients& k, EquilibriumType type,
+                                                   int cos_beta_sign, double omega_n);
 
 /// The verdict for a pair of margins with the tolerance above.
 [[nodiscard]] Verdict verdict_from_margins(const std::array<Margin, 2>& m, double torque_scale);

@@ -5,9 +5,9 @@
 
 #include "sailcone/internal/directory_lock.hpp"
 
-#include <filesystem>
-#include <csignal>
 #include <sys/types.h>
+#include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <string_view>
 #include <vector>

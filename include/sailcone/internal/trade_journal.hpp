@@ -1,11 +1,11 @@
 // sailcone — the JSON Lines file of a trade study, written so that a run killed at any moment
 // loses nothing it reported and can be resumed. Records stream to DIR/points.jsonl.partial
 // (one write per chunk, appended in index order); its first line is a header carrying the
-// config hash and the format version (2: XXH3 seals; 1, read and upgraded: FNV). On completion the file is synced and renamed to DIR/points.jsonl, so that
-// name only ever holds a whole study. Resume checks the header against the config (a
-// changed config is refused) and every record: each must be whole, carry a matching
-// checksum (output/record_seal) and continue the index sequence. It keeps the records up to
-// the first that does not, drops the rest (saying how many and why) and continues there.
+// config hash and the format version (2: XXH3 seals; 1, read and upgraded: FNV). On completion the file is synced and
+// renamed to DIR/points.jsonl, so that name only ever holds a whole study. Resume checks the header against the config
+// (a changed config is refused) and every record: each must be whole, carry a matching checksum (output/record_seal)
+// and continue the index sequence. It keeps the records up to the first that does not, drops the rest (saying how many
+// and why) and continues there.
 #pragma once
 
 #include <cstddef>

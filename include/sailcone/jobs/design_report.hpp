@@ -20,7 +20,7 @@ struct DesignReportOptions {
   /// The trade study goes on from the journal a killed report left (DIR/trade/points.jsonl.partial);
   /// every other section is recomputed (they take seconds).
   bool resume = false;
-  void validate() const;                 ///< throws std::invalid_argument naming the field
+  void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
 struct DesignReportResult {

@@ -24,30 +24,30 @@ class DirectoryLock;  // internal/directory_lock: held, never used, by the calle
 namespace sailcone::jobs {
 
 struct TradeStudyOptions {
-  std::filesystem::path out_dir = "out";  ///< DIR for points.jsonl and summary.json
-  unsigned threads = 0;                   ///< 0: every core; else 1 to 1024
-  bool resume = false;                    ///< continue DIR/points.jsonl.partial (same config)
-  bool force = false;                     ///< replace existing outputs
+  std::filesystem::path out_dir = "out";                   ///< DIR for points.jsonl and summary.json
+  unsigned threads = 0;                                    ///< 0: every core; else 1 to 1024
+  bool resume = false;                                     ///< continue DIR/points.jsonl.partial (same config)
+  bool force = false;                                      ///< replace existing outputs
   std::function<void(std::size_t, std::size_t)> progress;  ///< root rank only, optional
   /// Called on the root rank once the journal is open: (points already recorded, total).
   std::function<void(std::size_t, std::size_t)> on_start;
   /// Called on the root rank when a resume dropped records that could not be verified:
   /// (records dropped, why the first was refused). They are recomputed.
   std::function<void(std::size_t, const std::string&)> on_dropped;
-  std::ostream* error_stream = nullptr;   ///< where a failing MPI rank says why before the abort
-  int mpi_abort_status = 1;               ///< status MPI_Abort ends every rank with
-  void validate() const;                  ///< throws std::invalid_argument naming the field
+  std::ostream* error_stream = nullptr;  ///< where a failing MPI rank says why before the abort
+  int mpi_abort_status = 1;              ///< status MPI_Abort ends every rank with
+  void validate() const;                 ///< throws std::invalid_argument naming the field
 };
 
 struct TradeStudyResult {
-  bool root;                              ///< false on MPI ranks other than 0: nothing else is set
-  bool setup_failed_on_root = false;      ///< a non-root rank stopped because rank 0 could not set up
-  std::size_t total = 0;                  ///< points in the design space
-  std::size_t resumed_from = 0;           ///< points already in the journal
-  std::size_t evaluated = 0;              ///< points computed by this run
-  double seconds = 0.0;                   ///< [s] wall time of the evaluation
-  unsigned ranks = 1;                     ///< MPI processes
-  std::filesystem::path records;          ///< DIR/points.jsonl
+  bool root;                          ///< false on MPI ranks other than 0: nothing else is set
+  bool setup_failed_on_root = false;  ///< a non-root rank stopped because rank 0 could not set up
+  std::size_t total = 0;              ///< points in the design space
+  std::size_t resumed_from = 0;       ///< points already in the journal
+  std::size_t evaluated = 0;          ///< points computed by this run
+  double seconds = 0.0;               ///< [s] wall time of the evaluation
+  unsigned ranks = 1;                 ///< MPI processes
+  std::filesystem::path records;      ///< DIR/points.jsonl
   std::optional<trade::TorqueProfile> profile;
   std::optional<trade::TradeSummary> summary;  ///< also written to DIR/summary.json
   /// The root's lock on DIR (internal/directory_lock): whoever writes more there (the maps) does

@@ -31,21 +31,21 @@
 namespace sailcone::linear {
 
 struct DiskMargin {
-  double alpha = 0.0;                  ///< [-] disk size; >= 2: no finite bound
-  double gain_low = 0.0;               ///< [-] guaranteed gain reduction factor
-  std::optional<double> gain_high;     ///< [-] guaranteed gain increase factor (none: unbounded)
-  double phase_deg = 0.0;              ///< [deg] guaranteed phase variation, +-
-  double frequency = 0.0;              ///< [rad/s] where the disk is smallest
+  double alpha = 0.0;               ///< [-] disk size; >= 2: no finite bound
+  double gain_low = 0.0;            ///< [-] guaranteed gain reduction factor
+  std::optional<double> gain_high;  ///< [-] guaranteed gain increase factor (none: unbounded)
+  double phase_deg = 0.0;           ///< [deg] guaranteed phase variation, +-
+  double frequency = 0.0;           ///< [rad/s] where the disk is smallest
 };
 
 struct LoopMargin {
-  std::string input;                           ///< the broken loop's input ("tau_1", ...)
-  bool loop = false;                           ///< the control law feeds this input (K_i != 0)
-  std::optional<double> gain_margin;           ///< [-] ratio; none: infinite
-  std::optional<double> gain_margin_frequency; ///< [rad/s]
-  double phase_margin_deg = 180.0;             ///< [deg] 180 with no crossover (Octave's convention)
-  std::optional<double> phase_margin_frequency;///< [rad/s]
-  DiskMargin disk;                             ///< this loop alone
+  std::string input;                             ///< the broken loop's input ("tau_1", ...)
+  bool loop = false;                             ///< the control law feeds this input (K_i != 0)
+  std::optional<double> gain_margin;             ///< [-] ratio; none: infinite
+  std::optional<double> gain_margin_frequency;   ///< [rad/s]
+  double phase_margin_deg = 180.0;               ///< [deg] 180 with no crossover (Octave's convention)
+  std::optional<double> phase_margin_frequency;  ///< [rad/s]
+  DiskMargin disk;                               ///< this loop alone
   /// [-] L_i(0), the loop's static gain (none when A_i is singular).
   std::optional<double> dc_gain;
   /// [-] -1 / L_i(0) when L_i(0) < 0: the loop gain at which a real eigenvalue crosses 0.
@@ -72,8 +72,8 @@ struct Margins {
 
 /// The loops' responses on `points` log-spaced frequencies of frequency_range (for a Bode plot).
 struct FrequencyResponse {
-  std::vector<double> omega;                               ///< [rad/s]
-  std::vector<std::vector<std::complex<double>>> loops;    ///< [input][frequency] L_i(j omega)
+  std::vector<double> omega;                             ///< [rad/s]
+  std::vector<std::vector<std::complex<double>>> loops;  ///< [input][frequency] L_i(j omega)
 };
 [[nodiscard]] FrequencyResponse loop_frequency_response(const StateSpace& s, std::size_t points = 400);
 

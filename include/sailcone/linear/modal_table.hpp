@@ -26,13 +26,13 @@
 namespace sailcone::linear {
 
 struct Mode {
-  std::complex<double> eigenvalue;          ///< [1/s] (a Floquet exponent for a response)
-  double natural_frequency = 0.0;           ///< [rad/s] |lambda|
-  double natural_frequency_per_orbit = 0.0; ///< [-] |lambda| / omega_o (rad per rad of orbit angle)
-  double damping_ratio = 0.0;               ///< [-] -cos(arg lambda)
-  std::optional<double> time_to_half_orbits;    ///< [orbits] ln 2 / -Re(lambda), when Re < 0
-  std::optional<double> time_to_double_orbits;  ///< [orbits] ln 2 / Re(lambda), when Re > 0
-  std::string name;                         ///< "nutation", "coning (precession)", "spin", "transverse"
+  std::complex<double> eigenvalue;                 ///< [1/s] (a Floquet exponent for a response)
+  double natural_frequency = 0.0;                  ///< [rad/s] |lambda|
+  double natural_frequency_per_orbit = 0.0;        ///< [-] |lambda| / omega_o (rad per rad of orbit angle)
+  double damping_ratio = 0.0;                      ///< [-] -cos(arg lambda)
+  std::optional<double> time_to_half_orbits;       ///< [orbits] ln 2 / -Re(lambda), when Re < 0
+  std::optional<double> time_to_double_orbits;     ///< [orbits] ln 2 / Re(lambda), when Re > 0
+  std::string name;                                ///< "nutation", "coning (precession)", "spin", "transverse"
   std::optional<std::complex<double>> multiplier;  ///< [-] mu, for a periodic response
 };
 

@@ -34,10 +34,10 @@ enum class Gain { spin_gain, damping_gain, potential_gain };
 
 struct RootLocusOptions {
   Gain gain = Gain::damping_gain;
-  double from = 0.0;           ///< [gain unit] lowest gain, > 0
-  double to = 0.0;             ///< [gain unit] highest gain, > from
-  std::size_t points = 200;    ///< [-] log-spaced gains, 3 to 100000
-  void validate() const;       ///< throws std::invalid_argument naming the field
+  double from = 0.0;         ///< [gain unit] lowest gain, > 0
+  double to = 0.0;           ///< [gain unit] highest gain, > from
+  std::size_t points = 200;  ///< [-] log-spaced gains, 3 to 100000
+  void validate() const;     ///< throws std::invalid_argument naming the field
 };
 
 struct LocusPoint {
@@ -49,20 +49,20 @@ struct LocusPoint {
 };
 
 struct Crossing {
-  double gain = 0.0;          ///< [gain unit] located to 1e-10 relative
-  double frequency = 0.0;     ///< [rad/s] |Im lambda| of the eigenvalue on the axis
-  std::string kind;           ///< "hopf" (a complex pair) or "real" (through 0)
-  int unstable_below = 0;     ///< [-] eigenvalues with Re > 0 just below the gain
-  int unstable_above = 0;     ///< [-] just above
+  double gain = 0.0;       ///< [gain unit] located to 1e-10 relative
+  double frequency = 0.0;  ///< [rad/s] |Im lambda| of the eigenvalue on the axis
+  std::string kind;        ///< "hopf" (a complex pair) or "real" (through 0)
+  int unstable_below = 0;  ///< [-] eigenvalues with Re > 0 just below the gain
+  int unstable_above = 0;  ///< [-] just above
   [[nodiscard]] bool stabilizing() const { return unstable_above < unstable_below; }
 };
 
 struct RootLocus {
   Gain gain = Gain::damping_gain;
-  double config_gain = 0.0;               ///< [gain unit] the config's value
-  std::vector<LocusPoint> points;         ///< ascending gain
-  std::vector<Crossing> crossings;        ///< ascending gain
-  std::string end_reason;                 ///< empty when the whole range was covered
+  double config_gain = 0.0;         ///< [gain unit] the config's value
+  std::vector<LocusPoint> points;   ///< ascending gain
+  std::vector<Crossing> crossings;  ///< ascending gain
+  std::string end_reason;           ///< empty when the whole range was covered
 };
 
 /// The locus of the equilibrium at `start` (an equilibrium of `plant` at the config's gain).

@@ -46,8 +46,8 @@ struct Signal {
 /// Where the model is taken.
 struct OperatingPoint {
   Eigen::Vector3d n_L = Eigen::Vector3d::UnitZ();  ///< [-] the equilibrium's sail normal in L
-  double omega_n = 0.0;    ///< [rad/s] its inertial spin
-  model::Branch branch;    ///< the one-sided branch of each signed term (kinks)
+  double omega_n = 0.0;                            ///< [rad/s] its inertial spin
+  model::Branch branch;                            ///< the one-sided branch of each signed term (kinks)
 };
 
 struct StateSpace {
@@ -60,13 +60,13 @@ struct StateSpace {
   std::vector<Signal> states;
   std::vector<Signal> inputs;
   std::vector<Signal> outputs;
-  std::string chart;        ///< "cone_clock" or "radial_along_track"
+  std::string chart;                                ///< "cone_clock" or "radial_along_track"
   Eigen::Vector3d n_L = Eigen::Vector3d::UnitZ();   ///< [-] the operating point's normal
   Eigen::Vector3d e1_L = Eigen::Vector3d::UnitX();  ///< [-] the chart's first axis in L
   Eigen::Vector3d e2_L = Eigen::Vector3d::UnitY();  ///< [-] the second, n x e1
-  double omega_n = 0.0;     ///< [rad/s] the operating point's spin
-  double orbit_rate = 0.0;  ///< [rad/s] omega_o, for frequencies per orbit
-  bool spin_state = false;  ///< dw_n is a state (spin control on)
+  double omega_n = 0.0;                             ///< [rad/s] the operating point's spin
+  double orbit_rate = 0.0;                          ///< [rad/s] omega_o, for frequencies per orbit
+  bool spin_state = false;                          ///< dw_n is a state (spin control on)
   /// What is not a state and why (the conserved spin without spin control).
   std::vector<std::string> trivial;
   /// [N m] largest transverse torque residual at the operating point (0 at an equilibrium).

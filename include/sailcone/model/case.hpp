@@ -20,13 +20,13 @@ enum class CoefficientSource { physical, coefficients };
 [[nodiscard]] std::string_view source_label(CoefficientSource s);
 
 struct Case {
-  std::string description;              ///< free text from the config, may be empty
-  std::string origin;                   ///< the file it came from, or "embedded default"
-  std::optional<Design> design;         ///< the physical form, when given
-  bool cm_offset_from_bus_position;     ///< r_c was derived from sailcraft.bus_position
-  Coefficients coefficients;            ///< what every analysis uses
-  CoefficientSource source;             ///< which form the coefficients came from
-  SunDirection sun;                     ///< top-level `sun_direction`, default orbit_normal
+  std::string description;           ///< free text from the config, may be empty
+  std::string origin;                ///< the file it came from, or "embedded default"
+  std::optional<Design> design;      ///< the physical form, when given
+  bool cm_offset_from_bus_position;  ///< r_c was derived from sailcraft.bus_position
+  Coefficients coefficients;         ///< what every analysis uses
+  CoefficientSource source;          ///< which form the coefficients came from
+  SunDirection sun;                  ///< top-level `sun_direction`, default orbit_normal
 };
 
 /// When the case's orbit is outside the closed forms' question (an eccentric orbit, or one placed

@@ -18,13 +18,9 @@ struct Coefficients {
   double orbit_rate;          ///< [rad/s] omega_o
 
   /// [N m] tau_gm = omega_o^2 (I_n - I_T); negative for a prolate craft.
-  [[nodiscard]] double tau_gm() const {
-    return orbit_rate * orbit_rate * (inertia_normal - inertia_transverse);
-  }
+  [[nodiscard]] double tau_gm() const { return orbit_rate * orbit_rate * (inertia_normal - inertia_transverse); }
   /// [N m] omega_o^2 I_n, the scale all torques are compared with.
-  [[nodiscard]] double torque_scale() const {
-    return orbit_rate * orbit_rate * inertia_normal;
-  }
+  [[nodiscard]] double torque_scale() const { return orbit_rate * orbit_rate * inertia_normal; }
 };
 
 /// Mass properties of the plate-plus-bus model (before any explicit override).

@@ -11,23 +11,22 @@
 namespace sailcone::model {
 
 struct DerivedQuantities {
-  std::optional<OrbitState> orbit;        ///< only from the physical form
-  std::optional<MassProperties> mass;     ///< only from the physical form
-  double orbit_rate;                      ///< [rad/s]
-  double orbit_period;                    ///< [s]
-  double inertia_normal;                  ///< [kg m^2]
-  double inertia_transverse;              ///< [kg m^2]
-  double tau_am;                          ///< [N m]
-  double tau_sm;                          ///< [N m]
-  double tau_gm;                          ///< [N m]
-  double torque_scale;                    ///< [N m] omega_o^2 I_n
-  double tau_am_ratio;                    ///< [-] tau_am / (omega_o^2 I_n)
-  double tau_sm_ratio;                    ///< [-] tau_sm / (omega_o^2 I_n)
-  double tau_gm_ratio;                    ///< [-] tau_gm / (omega_o^2 I_n)
-  double inertia_ratio;                   ///< [-] I_T / I_n
+  std::optional<OrbitState> orbit;     ///< only from the physical form
+  std::optional<MassProperties> mass;  ///< only from the physical form
+  double orbit_rate;                   ///< [rad/s]
+  double orbit_period;                 ///< [s]
+  double inertia_normal;               ///< [kg m^2]
+  double inertia_transverse;           ///< [kg m^2]
+  double tau_am;                       ///< [N m]
+  double tau_sm;                       ///< [N m]
+  double tau_gm;                       ///< [N m]
+  double torque_scale;                 ///< [N m] omega_o^2 I_n
+  double tau_am_ratio;                 ///< [-] tau_am / (omega_o^2 I_n)
+  double tau_sm_ratio;                 ///< [-] tau_sm / (omega_o^2 I_n)
+  double tau_gm_ratio;                 ///< [-] tau_gm / (omega_o^2 I_n)
+  double inertia_ratio;                ///< [-] I_T / I_n
 };
 
-[[nodiscard]] DerivedQuantities derive_quantities(const std::optional<Design>& design,
-                                                  const Coefficients& k);
+[[nodiscard]] DerivedQuantities derive_quantities(const std::optional<Design>& design, const Coefficients& k);
 
 }  // namespace sailcone::model

@@ -14,12 +14,12 @@ namespace sailcone::model {
 
 /// Square flat sail plus a point-mass bus on the sail normal axis.
 struct Sailcraft {
-  double sail_area;          ///< [m^2] A_s, area of the square sail
-  double sail_mass;          ///< [kg] mass of the sail membrane and booms (uniform plate)
-  double bus_mass;           ///< [kg] point mass on the normal axis
-  double cm_offset;          ///< [m] r_c, c.p.-c.m. offset along n (c.p. at the sail centroid)
-  double drag_coefficient;   ///< [-] C_D
-  double specular_fraction;  ///< [-] f_s in [0, 1]
+  double sail_area;                          ///< [m^2] A_s, area of the square sail
+  double sail_mass;                          ///< [kg] mass of the sail membrane and booms (uniform plate)
+  double bus_mass;                           ///< [kg] point mass on the normal axis
+  double cm_offset;                          ///< [m] r_c, c.p.-c.m. offset along n (c.p. at the sail centroid)
+  double drag_coefficient;                   ///< [-] C_D
+  double specular_fraction;                  ///< [-] f_s in [0, 1]
   std::optional<double> inertia_normal;      ///< [kg m^2] I_n override (else plate + bus)
   std::optional<double> inertia_transverse;  ///< [kg m^2] I_T override (else plate + bus)
 };

@@ -18,14 +18,14 @@ namespace sailcone::model {
 
 /// The inputs the forces depend on (from a Design, or given).
 struct OrbitEffectInputs {
-  double solar_pressure;      ///< [N/m^2] P
-  double sail_area;           ///< [m^2] A
-  double specular_fraction;   ///< [-] f_s
-  double density;             ///< [kg/m^3] rho
-  double drag_coefficient;    ///< [-] C_D
-  double speed;               ///< [m/s] v relative to the atmosphere
-  double mass;                ///< [kg] total
-  double orbit_rate;          ///< [rad/s] omega_o
+  double solar_pressure;     ///< [N/m^2] P
+  double sail_area;          ///< [m^2] A
+  double specular_fraction;  ///< [-] f_s
+  double density;            ///< [kg/m^3] rho
+  double drag_coefficient;   ///< [-] C_D
+  double speed;              ///< [m/s] v relative to the atmosphere
+  double mass;               ///< [kg] total
+  double orbit_rate;         ///< [rad/s] omega_o
 };
 [[nodiscard]] OrbitEffectInputs orbit_effect_inputs(const Design& design);
 

@@ -20,9 +20,9 @@
 
 #include <Eigen/Core>
 
+#include "sailcone/astro/mission_orbit.hpp"
 #include "sailcone/atmosphere/atmosphere.hpp"
 #include "sailcone/model/design.hpp"
-#include "sailcone/astro/mission_orbit.hpp"
 
 namespace sailcone::model {
 
@@ -38,7 +38,7 @@ struct OrbitMotion {
   /// `reference_density` (the rho the case's tau_am was computed with). Without a model an
   /// eccentric orbit has no drag variation to apply and is refused where it enters (config).
   std::optional<atmosphere::AtmosphereSpec> atmosphere;
-  double reference_density = 0.0;    ///< [kg/m^3]
+  double reference_density = 0.0;  ///< [kg/m^3]
   /// nrlmsise00: the density along the orbit (atmosphere/orbit_density), which replaces the
   /// altitude-only model above and applies to a circle too (rho(M) / reference_density).
   std::shared_ptr<const atmosphere::OrbitDensityProfile> density_profile;
@@ -61,20 +61,20 @@ struct OrbitMotion {
 
 /// nrlmsise00: the density profile of design `d`'s orbit at `jd` (its atmosphere resolved),
 /// with the activity at that date; null for the other models.
-[[nodiscard]] std::shared_ptr<const atmosphere::OrbitDensityProfile> density_profile_at(const Design& d, std::optional<double> jd);
+[[nodiscard]] std::shared_ptr<const atmosphere::OrbitDensityProfile> density_profile_at(const Design& d,
+                                                                                        std::optional<double> jd);
 
 /// The orbit at one instant.
 struct OrbitPoint {
-  double true_anomaly;         ///< [rad] nu
-  double latitude_argument;    ///< [rad] theta = omega + nu, the angle of r from x_A
-  double frame_rate;           ///< [rad/s] theta', the rate of L about o
-  double frame_acceleration;   ///< [rad/s^2] theta''
-  double radius_ratio;         ///< [-] r / a
-  Eigen::Vector3d v_hat_L;     ///< [-] velocity direction in L
-  double aero_scale;           ///< [-] rho(r) v^2 / (rho(a) mu / a)
-  double gravity_scale;        ///< [-] (a / r)^3
+  double true_anomaly;        ///< [rad] nu
+  double latitude_argument;   ///< [rad] theta = omega + nu, the angle of r from x_A
+  double frame_rate;          ///< [rad/s] theta', the rate of L about o
+  double frame_acceleration;  ///< [rad/s^2] theta''
+  double radius_ratio;        ///< [-] r / a
+  Eigen::Vector3d v_hat_L;    ///< [-] velocity direction in L
+  double aero_scale;          ///< [-] rho(r) v^2 / (rho(a) mu / a)
+  double gravity_scale;       ///< [-] (a / r)^3
 };
-
 
 /// The orbit at mean anomaly `mean_anomaly` [rad] for mean motion `mean_motion` [rad/s].
 [[nodiscard]] OrbitPoint orbit_point(const OrbitMotion& o, double mean_anomaly, double mean_motion);

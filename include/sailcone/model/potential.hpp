@@ -44,7 +44,7 @@ struct Potential {
   std::size_t count = 0;
 
   void add(TermKind kind, const Eigen::Vector3d& axis_L, double gain);
-  [[nodiscard]] double value(const Eigen::Vector3d& n_L, const Branch& b = {}) const;   ///< [N m]
+  [[nodiscard]] double value(const Eigen::Vector3d& n_L, const Branch& b = {}) const;            ///< [N m]
   [[nodiscard]] Eigen::Vector3d torque(const Eigen::Vector3d& n_L, const Branch& b = {}) const;  ///< [N m]
   /// Euclidean gradient and Hessian in R^3 (the sphere formulas use their projections).
   [[nodiscard]] Eigen::Vector3d gradient(const Eigen::Vector3d& n_L, const Branch& b = {}) const;
@@ -67,7 +67,6 @@ inline constexpr std::size_t gravity_term = 2;
 /// U = Psi_a + Psi_s + Psi_g + 1/2 omega_o^2 I_T (o.n)^2 - omega_o omega_n I_n (o.n): V_2 of
 /// Eq. (34) at fixed omega_n [rad/s] (docs/corrections.md §7-8), up to a constant. Its critical points on
 /// the sphere are the equilibria in L; its torque is the residual of Eq. (16).
-[[nodiscard]] Potential effective_potential_terms(const Coefficients& k, const Eigen::Vector3d& s_L,
-                                                  double omega_n);
+[[nodiscard]] Potential effective_potential_terms(const Coefficients& k, const Eigen::Vector3d& s_L, double omega_n);
 
 }  // namespace sailcone::model

@@ -17,23 +17,19 @@
 namespace sailcone::model {
 
 struct ReducedRates {
-  Eigen::Vector3d n_dot_L;          ///< [1/s] dn/dt in L
-  Eigen::Vector3d omega_BL_dot_L;   ///< [rad/s^2] d(omega_BL)/dt in L
+  Eigen::Vector3d n_dot_L;         ///< [1/s] dn/dt in L
+  Eigen::Vector3d omega_BL_dot_L;  ///< [rad/s^2] d(omega_BL)/dt in L
 };
 
 /// Time derivatives for the state (n_L, omega_BL_L) under the transverse torque tau_L [N m]
 /// at inertial spin omega_n [rad/s].
-[[nodiscard]] ReducedRates reduced_dynamics(const Coefficients& k, double omega_n,
-                                            const Eigen::Vector3d& n_L,
-                                            const Eigen::Vector3d& omega_BL_L,
-                                            const Eigen::Vector3d& tau_L);
+[[nodiscard]] ReducedRates reduced_dynamics(const Coefficients& k, double omega_n, const Eigen::Vector3d& n_L,
+                                            const Eigen::Vector3d& omega_BL_L, const Eigen::Vector3d& tau_L);
 
 /// The same with L turning at frame_rate [rad/s] with frame_acceleration [rad/s^2] (k's orbit
 /// rate is not used).
-[[nodiscard]] ReducedRates reduced_dynamics(const Coefficients& k, double omega_n,
-                                            const Eigen::Vector3d& n_L,
-                                            const Eigen::Vector3d& omega_BL_L,
-                                            const Eigen::Vector3d& tau_L, double frame_rate,
-                                            double frame_acceleration);
+[[nodiscard]] ReducedRates reduced_dynamics(const Coefficients& k, double omega_n, const Eigen::Vector3d& n_L,
+                                            const Eigen::Vector3d& omega_BL_L, const Eigen::Vector3d& tau_L,
+                                            double frame_rate, double frame_acceleration);
 
 }  // namespace sailcone::model

@@ -12,8 +12,8 @@
 namespace sailcone::model {
 
 /// [N] force in L for pressure P [N/m^2], area A [m^2], specular fraction f_s.
-[[nodiscard]] Eigen::Vector3d solar_force_L(const Eigen::Vector3d& n_L, const Eigen::Vector3d& s_L,
-                                            double pressure, double area, double specular_fraction);
+[[nodiscard]] Eigen::Vector3d solar_force_L(const Eigen::Vector3d& n_L, const Eigen::Vector3d& s_L, double pressure,
+                                            double area, double specular_fraction);
 
 /// Sign of the along-track (v) solar thrust: +1 raises the orbit, -1 lowers it, 0 none (to
 /// rounding). With s = o it is the sign of -cos b cos phi for any f_s > 0.

@@ -37,17 +37,13 @@ inline const Eigen::Vector3d o_hat_L{0.0, 0.0, 1.0};
 /// [N m] Eq. (23).
 [[nodiscard]] Eigen::Vector3d gravity_torque_L(const Coefficients& k, const Eigen::Vector3d& n_L);
 /// [N m] sum of Eqs. (17), (19), (23).
-[[nodiscard]] Eigen::Vector3d environment_torque_L(const Coefficients& k,
-                                                   const Eigen::Vector3d& n_L,
+[[nodiscard]] Eigen::Vector3d environment_torque_L(const Coefficients& k, const Eigen::Vector3d& n_L,
                                                    const Eigen::Vector3d& s_L);
 /// [N m] the transverse torque needed to hold n fixed in L at inertial spin omega_n
 /// [rad/s], right-hand side of Eq. (16) in vector form.
-[[nodiscard]] Eigen::Vector3d precession_torque_L(const Coefficients& k,
-                                                  const Eigen::Vector3d& n_L, double omega_n);
+[[nodiscard]] Eigen::Vector3d precession_torque_L(const Coefficients& k, const Eigen::Vector3d& n_L, double omega_n);
 /// [N m] environment minus precession torque: zero at an equilibrium in L.
-[[nodiscard]] Eigen::Vector3d equilibrium_residual_L(const Coefficients& k,
-                                                     const Eigen::Vector3d& n_L,
-                                                     double omega_n,
+[[nodiscard]] Eigen::Vector3d equilibrium_residual_L(const Coefficients& k, const Eigen::Vector3d& n_L, double omega_n,
                                                      const Eigen::Vector3d& s_L);
 
 /// Which side of a kink the sign(.) terms of Eqs. (35)-(36) take. 0 means "the actual
@@ -59,8 +55,7 @@ struct KinkBranch {
 };
 
 /// [N m] the effective potential U(n) above, at spin omega_n [rad/s].
-[[nodiscard]] double effective_potential(const Coefficients& k, const Eigen::Vector3d& n_L,
-                                         double omega_n, const Eigen::Vector3d& s_L,
-                                         KinkBranch branch = {});
+[[nodiscard]] double effective_potential(const Coefficients& k, const Eigen::Vector3d& n_L, double omega_n,
+                                         const Eigen::Vector3d& s_L, KinkBranch branch = {});
 
 }  // namespace sailcone::model

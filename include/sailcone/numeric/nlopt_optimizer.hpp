@@ -16,11 +16,11 @@ namespace sailcone::numeric {
 using Objective = std::function<double(const std::vector<double>& x)>;
 
 struct OptimizationResult {
-  std::vector<double> x;     ///< best point
-  double value;              ///< objective there
-  nlopt_result code;         ///< NLopt's result code
-  std::string code_text;     ///< the code as text (nlopt_result_to_string)
-  int evaluations;           ///< objective calls
+  std::vector<double> x;  ///< best point
+  double value;           ///< objective there
+  nlopt_result code;      ///< NLopt's result code
+  std::string code_text;  ///< the code as text (nlopt_result_to_string)
+  int evaluations;        ///< objective calls
 };
 
 class NloptOptimizer {

@@ -32,24 +32,23 @@ namespace sailcone::numeric {
 using ExtraTorque = std::function<Eigen::Vector3d(const Eigen::Vector3d& n_L)>;
 
 struct RootOptions {
-  std::size_t seeds = 192;           ///< Fibonacci lattice size (see the calibration above)
-  std::size_t kink_samples = 256;    ///< samples along each kink circle
-  int max_iterations = 40;           ///< Newton iterations per seed
-  double tolerance = 1e-12;          ///< |G| at a root, relative to the torque scale
-  double merge_angle = 1e-7;         ///< [rad] roots closer than this are one root
-  double capture_chord = 1e-4;       ///< a Newton iterate this close to a known root stops
+  std::size_t seeds = 192;         ///< Fibonacci lattice size (see the calibration above)
+  std::size_t kink_samples = 256;  ///< samples along each kink circle
+  int max_iterations = 40;         ///< Newton iterations per seed
+  double tolerance = 1e-12;        ///< |G| at a root, relative to the torque scale
+  double merge_angle = 1e-7;       ///< [rad] roots closer than this are one root
+  double capture_chord = 1e-4;     ///< a Newton iterate this close to a known root stops
 };
 
 struct SphereRoot {
-  Eigen::Vector3d n_L;   ///< [-] unit normal in L
-  double residual;       ///< [N m] |G(n)|
-  bool from_kink_search; ///< found by the kink-circle search
+  Eigen::Vector3d n_L;    ///< [-] unit normal in L
+  double residual;        ///< [N m] |G(n)|
+  bool from_kink_search;  ///< found by the kink-circle search
 };
 
 /// All zeros of G on the sphere. `torque_scale` [N m] (omega_o^2 I_n) sets the tolerance.
-[[nodiscard]] std::vector<SphereRoot> find_equilibria(const model::Potential& u,
-                                                     const ExtraTorque& extra, double torque_scale,
-                                                     const RootOptions& options = {});
+[[nodiscard]] std::vector<SphereRoot> find_equilibria(const model::Potential& u, const ExtraTorque& extra,
+                                                      double torque_scale, const RootOptions& options = {});
 
 /// Newton in the tangent plane from `start` (the continuation of a known equilibrium under
 /// perturbed parameters); nullopt when it does not converge.

@@ -23,25 +23,24 @@
 namespace sailcone::numeric {
 
 /// Relative thresholds below which a numerical verdict is marginal.
-inline constexpr double hessian_marginal_tolerance = 1e-9;   ///< of omega_o^2 I_n
-inline constexpr double eigen_marginal_tolerance = 1e-9;     ///< of omega_o
+inline constexpr double hessian_marginal_tolerance = 1e-9;  ///< of omega_o^2 I_n
+inline constexpr double eigen_marginal_tolerance = 1e-9;    ///< of omega_o
 
 struct HessianResult {
   equilibria::Verdict verdict;
-  double min_eigenvalue;     ///< [N m] smallest tangent-Hessian eigenvalue over all branches
-  std::size_t branches;      ///< one-sided branches examined
+  double min_eigenvalue;  ///< [N m] smallest tangent-Hessian eigenvalue over all branches
+  std::size_t branches;   ///< one-sided branches examined
 };
 
 struct EigenResult {
   equilibria::Verdict verdict;
-  double max_real_part;      ///< [-] largest Re(lambda)/omega_o over all branches
+  double max_real_part;  ///< [-] largest Re(lambda)/omega_o over all branches
   std::size_t branches;
   std::array<std::complex<double>, 4> eigenvalues;  ///< [-] of the worst branch, / omega_o
 };
 
 /// Every one-sided branch at n: signed terms with |n.a| <= kink_tolerance take +-1.
-[[nodiscard]] std::vector<model::Branch> kink_branches(const model::Potential& u,
-                                                       const Eigen::Vector3d& n_L,
+[[nodiscard]] std::vector<model::Branch> kink_branches(const model::Potential& u, const Eigen::Vector3d& n_L,
                                                        double kink_tolerance = 1e-9);
 
 /// Hessian verdict of the potential u (the effective potential, possibly plus control).
@@ -52,13 +51,12 @@ struct EigenResult {
 /// torque acts on the body (environment, possibly plus control); the spin terms of U come
 /// from the dynamics. State order: (tangent n in e1, e2; omega_BL in e1, e2).
 [[nodiscard]] Eigen::Matrix4d damped_linearization(const model::Coefficients& k, double omega_n,
-                                                   const model::Potential& torque_source,
-                                                   const model::Branch& branch,
+                                                   const model::Potential& torque_source, const model::Branch& branch,
                                                    const Eigen::Vector3d& n_L, double damping_gain);
 
 /// Eigenvalue verdict over every branch; damping_gain k_d [N m s/rad] > 0.
 [[nodiscard]] EigenResult eigen_stability(const model::Coefficients& k, double omega_n,
-                                          const model::Potential& torque_source,
-                                          const Eigen::Vector3d& n_L, double damping_gain);
+                                          const model::Potential& torque_source, const Eigen::Vector3d& n_L,
+                                          double damping_gain);
 
 }  // namespace sailcone::numeric

@@ -31,12 +31,12 @@ struct Applicability {
 [[nodiscard]] Applicability closed_form_applicability(const model::Coefficients& k, model::SunDirection sun);
 
 struct NumericalEquilibrium {
-  Eigen::Vector3d n_L;                          ///< [-]
-  double beta;                                  ///< [rad] cone angle (Eq. 14)
-  double phi;                                   ///< [rad] clock angle
+  Eigen::Vector3d n_L;                              ///< [-]
+  double beta;                                      ///< [rad] cone angle (Eq. 14)
+  double phi;                                       ///< [rad] clock angle
   std::optional<equilibria::EquilibriumType> type;  ///< by geometry; none for a non-paper shape
-  int cos_beta_sign;                            ///< sign of n.o (0 when |n.o| ~ 0)
-  double residual;                              ///< [N m]
+  int cos_beta_sign;                                ///< sign of n.o (0 when |n.o| ~ 0)
+  double residual;                                  ///< [N m]
   HessianResult hessian;
   EigenResult eigen;
 };
@@ -49,8 +49,7 @@ struct NumericalEquilibrium {
     const RootOptions& options = {}, const std::vector<model::PotentialTerm>& control_terms = {});
 
 /// Geometric type of a unit normal, to within `tol` in its components.
-[[nodiscard]] std::optional<equilibria::EquilibriumType> classify_normal(const Eigen::Vector3d& n_L,
-                                                                          double tol = 1e-7);
+[[nodiscard]] std::optional<equilibria::EquilibriumType> classify_normal(const Eigen::Vector3d& n_L, double tol = 1e-7);
 
 struct MatchedEquilibrium {
   equilibria::Equilibrium closed;
@@ -61,10 +60,10 @@ struct MatchedEquilibrium {
 };
 
 struct SpinComparison {
-  double omega_n;                                        ///< [rad/s]
+  double omega_n;  ///< [rad/s]
   std::vector<MatchedEquilibrium> matched;
-  std::vector<equilibria::Equilibrium> closed_only;      ///< no numerical root near it
-  std::vector<NumericalEquilibrium> numeric_only;        ///< no closed-form equilibrium near it
+  std::vector<equilibria::Equilibrium> closed_only;  ///< no numerical root near it
+  std::vector<NumericalEquilibrium> numeric_only;    ///< no closed-form equilibrium near it
   /// Closed-form equilibria closer to another one than the root finder resolves (e.g. a
   /// branch a hair from type II at a spin of 1e-12, or a type III branch a hair from its
   /// end on type I, see near_branch_end_unresolved): marginal, not missing.
@@ -73,7 +72,7 @@ struct SpinComparison {
   /// a continuum the paper excludes as non-generic), or roots only to the acceptance
   /// tolerance (at the resolution limit): marginal, not extra.
   std::vector<NumericalEquilibrium> degenerate;
-  [[nodiscard]] bool agrees() const;                     ///< all matched and agreeing (or marginal)
+  [[nodiscard]] bool agrees() const;  ///< all matched and agreeing (or marginal)
 };
 
 /// [rad] The angle below which the root search cannot tell a type III equilibrium from the
@@ -89,8 +88,8 @@ struct SpinComparison {
 [[nodiscard]] bool near_branch_end_unresolved(const equilibria::Equilibrium& e, const RootOptions& options);
 
 /// Compare the closed forms and the numerical engine at one spin; requires applicability.
-[[nodiscard]] SpinComparison compare_at_spin(const model::Coefficients& k, double omega_n,
-                                             double damping_gain, const RootOptions& options = {});
+[[nodiscard]] SpinComparison compare_at_spin(const model::Coefficients& k, double omega_n, double damping_gain,
+                                             const RootOptions& options = {});
 
 struct VerificationTotals {
   std::size_t spins = 0;
@@ -99,10 +98,10 @@ struct VerificationTotals {
   std::size_t matched = 0;
   std::size_t closed_only = 0;
   std::size_t numeric_only = 0;
-  double max_location_error = 0.0;       ///< [rad]
+  double max_location_error = 0.0;  ///< [rad]
   std::size_t verdicts_compared = 0;
-  std::size_t verdicts_agree = 0;        ///< all three agree
-  std::size_t marginal = 0;              ///< excluded from agreement
+  std::size_t verdicts_agree = 0;  ///< all three agree
+  std::size_t marginal = 0;        ///< excluded from agreement
   std::size_t disagreements = 0;
   void add(const SpinComparison& c);
   [[nodiscard]] bool all_agree() const { return closed_only == 0 && numeric_only == 0 && disagreements == 0; }

@@ -12,7 +12,6 @@
 
 namespace sailcone::output {
 
-
 [[nodiscard]] ojson min_gain_document(const Case& c, const MinGainAnalysis& r);
 [[nodiscard]] ojson branch_gain_document(const Case& c, const std::vector<control::BranchGainCurve>& curves);
 [[nodiscard]] std::string min_gain_text(const Case& c, const MinGainAnalysis& r);

@@ -44,8 +44,8 @@ void check_finite(const ojson& doc, std::string_view what);
 /// The numerical engine's view of one equilibrium (Hessian and eigenvalue verdicts).
 [[nodiscard]] ojson numerical_json(const numeric::NumericalEquilibrium& e, double damping_gain);
 /// A numerical equilibrium as a stand-alone entry (where no closed form matches or applies).
-[[nodiscard]] ojson numerical_equilibrium_json(const numeric::NumericalEquilibrium& e,
-                                               double omega_n, double orbit_rate, double damping_gain);
+[[nodiscard]] ojson numerical_equilibrium_json(const numeric::NumericalEquilibrium& e, double omega_n,
+                                               double orbit_rate, double damping_gain);
 /// One spin's equilibria as analysed (closed form, with the numerical checks when verified,
 /// or numerical).
 [[nodiscard]] ojson spin_json(const Case& c, const SpinAnalysis& a);

@@ -7,8 +7,8 @@
 #include <ostream>
 #include <string>
 
-#include "sailcone/season/season_sweep.hpp"
 #include "sailcone/output/json_output.hpp"
+#include "sailcone/season/season_sweep.hpp"
 
 namespace sailcone::output {
 

@@ -6,8 +6,8 @@
 #include <ostream>
 
 #include "sailcone/api/simulation_run.hpp"
-#include "sailcone/output/json_output.hpp"
 #include "sailcone/config/simulation_config.hpp"
+#include "sailcone/output/json_output.hpp"
 #include "sailcone/sim/metrics.hpp"
 #include "sailcone/sim/monte_carlo.hpp"
 

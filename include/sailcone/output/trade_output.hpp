@@ -1,9 +1,9 @@
 // sailcone — the outputs of a trade study: one JSON Lines record per design point
 // (schema sailcone.trade.point), and the summary (sailcone.trade.summary) with the counts,
 // the best designs and the torque crossovers, translated from trade/trade_summary. The summary is the
-// same whether the study ran at once, was resumed, or was split across processes: points are digested as they are computed, and
-// points recorded by an earlier run or another rank are digested from their record lines. Each quantity says whether it is closed-form or
-// numerical (the "methods" table).
+// same whether the study ran at once, was resumed, or was split across processes: points are digested as they are
+// computed, and points recorded by an earlier run or another rank are digested from their record lines. Each quantity
+// says whether it is closed-form or numerical (the "methods" table).
 #pragma once
 
 #include <filesystem>
@@ -32,7 +32,7 @@ namespace sailcone::output {
 /// summary.json (schema sailcone.trade.summary): the summary with the config's names, the axes,
 /// the methods and the torque crossovers of `profile`.
 [[nodiscard]] nlohmann::ordered_json trade_summary_document(const config::TradeConfig& tc, const trade::TradeSummary& s,
-                                                           const trade::TorqueProfile& profile);
+                                                            const trade::TorqueProfile& profile);
 
 /// The text printed at the end of a study.
 [[nodiscard]] std::string trade_summary_text(const config::TradeConfig& tc, const trade::TradeSummary& s,

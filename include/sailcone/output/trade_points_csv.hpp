@@ -23,7 +23,8 @@ namespace sailcone::output {
 
 /// One row from one point record of points.jsonl (a record with an `error` has only its index
 /// and the error filled). Empty cells where a value does not apply (no target, no optimum).
-[[nodiscard]] std::string points_csv_row(const nlohmann::json& record, bool with_season = false, bool with_robust = false);
+[[nodiscard]] std::string points_csv_row(const nlohmann::json& record, bool with_season = false,
+                                         bool with_robust = false);
 
 /// Every record of `records` (points.jsonl; its header line skipped) as points.csv on `csv`.
 /// Throws output::io_error when the file cannot be read, std::runtime_error naming the line

@@ -36,10 +36,10 @@ namespace sailcone::periodic {
 using PlantAt = std::function<sim::Plant(double)>;
 
 struct BranchOptions {
-  std::string parameter;          ///< the parameter's name, for messages (a config key path)
-  double from = 0.0;              ///< in the parameter's own unit
+  std::string parameter;  ///< the parameter's name, for messages (a config key path)
+  double from = 0.0;      ///< in the parameter's own unit
   double to = 0.0;
-  std::size_t max_points = 200;   ///< [-] 2 to 10000 branch points
+  std::size_t max_points = 200;  ///< [-] 2 to 10000 branch points
   /// [-] the longest arclength step, as a fraction of |to - from|; steps grow by 1.3 up to it.
   double max_step = 0.1;
   PeriodicOptions solver;
@@ -53,18 +53,18 @@ struct BranchOptions {
 };
 
 struct BranchPoint {
-  double parameter;                     ///< the parameter's value there
+  double parameter;  ///< the parameter's value there
   PeriodicOrbit orbit;
-  double pointing_error_mean;           ///< [rad]
-  double pointing_error_max;            ///< [rad]
-  double pointing_error_peak_to_peak;   ///< [rad]
-  double beta_mean;                     ///< [rad]
+  double pointing_error_mean;          ///< [rad]
+  double pointing_error_max;           ///< [rad]
+  double pointing_error_peak_to_peak;  ///< [rad]
+  double beta_mean;                    ///< [rad]
 };
 
 struct Bifurcation {
-  std::string type;        ///< fold, period_doubling, neimark_sacker, hopf
-  double parameter;        ///< where it was located
-  std::size_t point;       ///< it lies between branch points point - 1 and point
+  std::string type;                               ///< fold, period_doubling, neimark_sacker, hopf
+  double parameter;                               ///< where it was located
+  std::size_t point;                              ///< it lies between branch points point - 1 and point
   std::vector<std::complex<double>> multipliers;  ///< at the located point
 };
 

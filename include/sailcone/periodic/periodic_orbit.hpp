@@ -45,26 +45,26 @@
 namespace sailcone::periodic {
 
 struct PeriodicOptions {
-  int subharmonic = 1;              ///< [-] look for a response of period k T, k in [1, 8]
-  int segments = 8;                 ///< [-] shooting segments per orbit period, in [1, 64]
-  int max_iterations = 25;          ///< Newton iterations
-  double tolerance = 1e-11;         ///< [-] matching residual (rad; rates / omega_o)
-  double relative_tolerance = 1e-11;///< integrator
-  double absolute_tolerance = 1e-13;///< integrator, on the scaled state
-  double marginal_tolerance = 1e-6; ///< [-] |mu| within 1 +- this is marginal
-  std::size_t samples = 360;        ///< [-] uniform samples over one period for the statistics
+  int subharmonic = 1;                ///< [-] look for a response of period k T, k in [1, 8]
+  int segments = 8;                   ///< [-] shooting segments per orbit period, in [1, 64]
+  int max_iterations = 25;            ///< Newton iterations
+  double tolerance = 1e-11;           ///< [-] matching residual (rad; rates / omega_o)
+  double relative_tolerance = 1e-11;  ///< integrator
+  double absolute_tolerance = 1e-13;  ///< integrator, on the scaled state
+  double marginal_tolerance = 1e-6;   ///< [-] |mu| within 1 +- this is marginal
+  std::size_t samples = 360;          ///< [-] uniform samples over one period for the statistics
   /// Called after each Newton evaluation with (iteration, max-norm residual); optional.
   std::function<void(int, double)> trace;
-  void validate() const;            ///< throws std::invalid_argument naming the field
+  void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
 /// One uniform sample of a response.
 struct ResponseSample {
-  double t;            ///< [s] from the start of the period (orbit angle 0)
-  double beta;         ///< [rad]
-  double phi;          ///< [rad]
-  Eigen::Vector3d n_L; ///< [-]
-  double pointing_error; ///< [rad] from the reference
+  double t;               ///< [s] from the start of the period (orbit angle 0)
+  double beta;            ///< [rad]
+  double phi;             ///< [rad]
+  Eigen::Vector3d n_L;    ///< [-]
+  double pointing_error;  ///< [rad] from the reference
 };
 
 enum class Termination { converged, no_convergence, diverged };
@@ -72,16 +72,16 @@ enum class Termination { converged, no_convergence, diverged };
 struct PeriodicOrbit {
   Termination termination = Termination::no_convergence;
   int iterations = 0;
-  double newton_residual = 0.0;        ///< [-] max-norm of the matching conditions at the end
-  double period = 0.0;                 ///< [s] k T
+  double newton_residual = 0.0;  ///< [-] max-norm of the matching conditions at the end
+  double period = 0.0;           ///< [s] k T
   int subharmonic = 1;
-  std::vector<ReducedState> nodes;     ///< at orbit angles 2 pi k i / (M k)
-  Eigen::MatrixXd monodromy;           ///< [-] in the chart at node 0 (scaled coordinates)
+  std::vector<ReducedState> nodes;                ///< at orbit angles 2 pi k i / (M k)
+  Eigen::MatrixXd monodromy;                      ///< [-] in the chart at node 0 (scaled coordinates)
   std::vector<std::complex<double>> multipliers;  ///< non-trivial, by |mu| descending
-  std::vector<std::string> trivial;    ///< each trivial multiplier (value 1) and why
+  std::vector<std::string> trivial;               ///< each trivial multiplier (value 1) and why
   equilibria::Verdict verdict = equilibria::Verdict::marginal;
-  double max_multiplier_modulus = 0.0; ///< [-]
-  bool crosses_kink = false;           ///< n.v changes sign along the response (docs/corrections.md §11)
+  double max_multiplier_modulus = 0.0;  ///< [-]
+  bool crosses_kink = false;            ///< n.v changes sign along the response (docs/corrections.md §11)
   [[nodiscard]] bool converged() const { return termination == Termination::converged; }
 };
 
@@ -130,7 +130,8 @@ struct ShootingEquations {
 [[nodiscard]] ShootingEquations shooting_equations(const ForcedSystem& system, const std::vector<ReducedState>& nodes,
                                                    const PeriodicOptions& options, bool with_jacobian);
 /// The nodes displaced by delta (dim per node) in their own charts.
-[[nodiscard]] std::vector<ReducedState> displace_nodes(const ForcedSystem& system, const std::vector<ReducedState>& nodes,
+[[nodiscard]] std::vector<ReducedState> displace_nodes(const ForcedSystem& system,
+                                                       const std::vector<ReducedState>& nodes,
                                                        const Eigen::VectorXd& delta);
 /// The converged response at `nodes`, from equations evaluated there with the Jacobian:
 /// multipliers, verdict, kink flag.

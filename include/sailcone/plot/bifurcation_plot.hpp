@@ -26,7 +26,7 @@ struct PlotPoint {
 
 struct BifurcationPlotOptions {
   YAxis y_axis = YAxis::cos_beta;
-  std::size_t max_samples = 4001;  ///< grid points drawn at most (exact ends are always added)
+  std::size_t max_samples = 4001;        ///< grid points drawn at most (exact ends are always added)
   std::vector<PlotPoint> disagreements;  ///< marked in red (bifurcation --verify); filled from the
                                          ///< result's comparisons by write_bifurcation_plot
 };
@@ -34,16 +34,14 @@ struct BifurcationPlotOptions {
 /// Where the closed form and the numerical engine disagree (or a root is missing on either
 /// side), in plot coordinates.
 [[nodiscard]] std::vector<PlotPoint> disagreement_points(const model::Case& c,
-                                                         const std::vector<numeric::SpinComparison>& cmp,
-                                                         YAxis axis);
+                                                         const std::vector<numeric::SpinComparison>& cmp, YAxis axis);
 
 /// The complete gnuplot script (styling, data blocks, labels, two plot passes) that
 /// writes `png` and `svg`, drawing the curves of a closed-form sweep (bifurcation_curves).
 /// A pure function, so that the figure's content is testable.
 [[nodiscard]] std::string bifurcation_plot_script(const model::Case& c, const BifurcationCurves& curves,
                                                   const BifurcationPlotOptions& options,
-                                                  const std::filesystem::path& png,
-                                                  const std::filesystem::path& svg);
+                                                  const std::filesystem::path& png, const std::filesystem::path& svg);
 
 /// The diagram from the numerical engine alone (where the closed forms do not apply): every
 /// equilibrium found at each grid spin as a point, black when stable (damped eigenvalues).
@@ -53,18 +51,18 @@ struct BifurcationPlotOptions {
     const std::filesystem::path& png, const std::filesystem::path& svg);
 void write_numerical_bifurcation_plot(const model::Case& c, const std::vector<double>& grid,
                                       const std::vector<std::vector<numeric::NumericalEquilibrium>>& per_spin,
-                                      YAxis axis, const std::filesystem::path& png,
-                                      const std::filesystem::path& svg);
+                                      YAxis axis, const std::filesystem::path& png, const std::filesystem::path& svg);
 
 /// Runs gnuplot on that script, writing both files atomically. Throws output::io_error when
 /// gnuplot cannot be run or does not produce the files.
 void write_bifurcation_plot(const model::Case& c, const BifurcationCurves& curves,
-                            const BifurcationPlotOptions& options,
-                            const std::filesystem::path& png, const std::filesystem::path& svg);
+                            const BifurcationPlotOptions& options, const std::filesystem::path& png,
+                            const std::filesystem::path& svg);
 
 /// The diagram of a sweep as analysed: closed-form branches (with the disagreements of a
 /// verified sweep marked), or the numerical engine's roots where the closed forms do not apply.
-void write_bifurcation_plot(const model::Case& c, const BifurcationResult& result, const BifurcationPlotOptions& options,
-                            const std::filesystem::path& png, const std::filesystem::path& svg);
+void write_bifurcation_plot(const model::Case& c, const BifurcationResult& result,
+                            const BifurcationPlotOptions& options, const std::filesystem::path& png,
+                            const std::filesystem::path& svg);
 
 }  // namespace sailcone::plot

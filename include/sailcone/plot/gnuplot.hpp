@@ -33,9 +33,9 @@ inline constexpr std::string_view reddish_purple = "#CC79A7";
 
 /// Runs gnuplot on a script that writes the two temporary paths it is given, then renames
 /// both outputs into place (shared by every plot). Throws output::io_error on failure.
-void run_gnuplot_two_outputs(const std::function<std::string(const std::filesystem::path&,
-                                                             const std::filesystem::path&)>& script,
-                             const std::filesystem::path& png, const std::filesystem::path& svg);
+void run_gnuplot_two_outputs(
+    const std::function<std::string(const std::filesystem::path&, const std::filesystem::path&)>& script,
+    const std::filesystem::path& png, const std::filesystem::path& svg);
 
 /// The plot command `cmd` drawn once to a PNG and once to an SVG (sizes in pixels).
 [[nodiscard]] std::string png_and_svg_passes(const std::string& cmd, const std::filesystem::path& png,

@@ -34,9 +34,8 @@ struct MinGainPlotOptions {
   std::string title;  ///< the case's name under the title; may be empty
 };
 
-[[nodiscard]] std::string min_gain_plot_script(const std::vector<control::BranchGainCurve>& curves,
-                                               GainAbscissa x, const MinGainPlotOptions& options,
-                                               const std::filesystem::path& png,
+[[nodiscard]] std::string min_gain_plot_script(const std::vector<control::BranchGainCurve>& curves, GainAbscissa x,
+                                               const MinGainPlotOptions& options, const std::filesystem::path& png,
                                                const std::filesystem::path& svg);
 
 void write_min_gain_plot(const std::vector<control::BranchGainCurve>& curves, GainAbscissa x,

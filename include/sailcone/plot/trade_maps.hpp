@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "sailcone/config/trade_config.hpp"
-#include "sailcone/trade/trade_summary.hpp"
 #include "sailcone/trade/design_space.hpp"
 #include "sailcone/trade/torque_profile.hpp"
+#include "sailcone/trade/trade_summary.hpp"
 
 namespace sailcone::plot {
 

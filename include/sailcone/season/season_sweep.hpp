@@ -39,56 +39,56 @@ namespace sailcone::season {
 using UncertaintyBoxAt = std::function<control::UncertaintyBox(const Case&, double)>;
 
 struct SeasonOptions {
-  std::optional<double> from_jd;   ///< [d] Julian date; default orbit.epoch
-  std::optional<double> to_jd;     ///< [d]; default from + 365 d
-  double step_days = 1.0;          ///< [d] in [1/24, 366]
+  std::optional<double> from_jd;  ///< [d] Julian date; default orbit.epoch
+  std::optional<double> to_jd;    ///< [d]; default from + 365 d
+  double step_days = 1.0;         ///< [d] in [1/24, 366]
   /// The robust gain per date (`season --uncertainty FILE --pointing-tol DEG`): the box read
   /// around each date's case (empty: none) and the tolerance [rad].
   UncertaintyBoxAt uncertainty;
   double pointing_tolerance = 0.0;
-  int settle_orbits = 20;          ///< [-] orbits propagated to re-acquire a lost response
+  int settle_orbits = 20;  ///< [-] orbits propagated to re-acquire a lost response
   periodic::PeriodicOptions solver;
   /// Called with (dates done, dates) before each date and at the end; optional (the CLI's progress bar).
   std::function<void(std::size_t, std::size_t)> progress;
-  void validate() const;           ///< throws std::invalid_argument naming the field (from, to, step_days)
+  void validate() const;  ///< throws std::invalid_argument naming the field (from, to, step_days)
 };
 
 /// The robust gain of the config's control target at one date: the closed-form model (sun on
 /// the orbit normal) with that date's density (its solar activity and orbit geometry), over
 /// the uncertainty box read around it.
 struct SeasonRobust {
-  std::string error;               ///< why the box or the search failed at this date
+  std::string error;  ///< why the box or the search failed at this date
   bool found = false;
   bool confirmed = false;
-  double gain = 0.0;               ///< [N m/rad] the least robust k_n
-  bool held = false;               ///< the config's potential gain is at least that
+  double gain = 0.0;                  ///< [N m/rad] the least robust k_n
+  bool held = false;                  ///< the config's potential gain is at least that
   double worst_pointing_error = 0.0;  ///< [rad]
   std::vector<std::pair<std::string, double>> worst_point;
 };
 
 struct SeasonRecord {
-  double jd;                         ///< [d]
-  std::string date;                  ///< ISO 8601 UTC
-  double sun_angle_to_orbit_normal;  ///< [rad]
-  double beta;                       ///< [rad] sun angle to the orbit plane
-  double sun_azimuth;                ///< [rad] the sun's projection on the orbit plane, from the node
-  double raan;                       ///< [rad] at the date
-  double eclipse_fraction;           ///< [-]
-  double eclipse_entry;              ///< [rad] argument of latitude where the shadow begins (NaN: none)
-  double eclipse_exit;               ///< [rad] and ends
-  bool found = false;                ///< a response was followed to this date
-  periodic::PeriodicOrbit orbit;     ///< when found
-  double pointing_error_mean = 0.0;  ///< [rad]
-  double pointing_error_max = 0.0;   ///< [rad]
+  double jd;                                 ///< [d]
+  std::string date;                          ///< ISO 8601 UTC
+  double sun_angle_to_orbit_normal;          ///< [rad]
+  double beta;                               ///< [rad] sun angle to the orbit plane
+  double sun_azimuth;                        ///< [rad] the sun's projection on the orbit plane, from the node
+  double raan;                               ///< [rad] at the date
+  double eclipse_fraction;                   ///< [-]
+  double eclipse_entry;                      ///< [rad] argument of latitude where the shadow begins (NaN: none)
+  double eclipse_exit;                       ///< [rad] and ends
+  bool found = false;                        ///< a response was followed to this date
+  periodic::PeriodicOrbit orbit;             ///< when found
+  double pointing_error_mean = 0.0;          ///< [rad]
+  double pointing_error_max = 0.0;           ///< [rad]
   double pointing_error_peak_to_peak = 0.0;  ///< [rad]
-  double cone_mean = 0.0;            ///< [rad] mean cone angle beta of n in L
+  double cone_mean = 0.0;                    ///< [rad] mean cone angle beta of n in L
   bool stable = false;
   double raise_rate_km_per_day = 0.0;  ///< [km/day] orbit average along the response
-  int substeps = 1;                  ///< [-] date steps Newton needed to reach it
-  bool jumped = false;               ///< re-acquired on another response after a loss
+  int substeps = 1;                    ///< [-] date steps Newton needed to reach it
+  bool jumped = false;                 ///< re-acquired on another response after a loss
   /// nrlmsise00: the activity and the orbit-average density at the date.
   std::optional<atmosphere::SolarActivity> activity;
-  double density = std::nan("");     ///< [kg/m^3]
+  double density = std::nan("");       ///< [kg/m^3]
   std::optional<SeasonRobust> robust;  ///< with SeasonOptions::uncertainty
 };
 
@@ -110,18 +110,18 @@ struct SeasonAnalysis {
   std::vector<SeasonInterval> unstable;  ///< runs of dates with an unstable (or marginal) one
   Eigen::Vector3d reference_L;           ///< [-] what the pointing error is measured from
   std::string reference_source;
-  std::string start;                     ///< how the first date's response was chosen
-  double period;                         ///< [s] anomalistic period
-  double seconds;                        ///< [s] wall time
+  std::string start;  ///< how the first date's response was chosen
+  double period;      ///< [s] anomalistic period
+  double seconds;     ///< [s] wall time
 };
 
 /// The first date's response, as the caller chose it.
 struct SeasonStart {
-  double period = 0.0;                          ///< [s] anomalistic period
-  std::vector<periodic::ReducedState> nodes;    ///< empty: no response at the first date
+  double period = 0.0;                                    ///< [s] anomalistic period
+  std::vector<periodic::ReducedState> nodes;              ///< empty: no response at the first date
   Eigen::Vector3d reference_L = Eigen::Vector3d::Zero();  ///< [-] what the pointing error is measured from
   std::string reference_source;
-  std::string start;                            ///< how it was chosen, in words
+  std::string start;  ///< how it was chosen, in words
 };
 /// Given the spec at the first date (sun placed, initial state set), its response.
 using StartFinder = std::function<SeasonStart(const config::SimulationSpec& first_date)>;

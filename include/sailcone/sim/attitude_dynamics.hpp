@@ -29,10 +29,10 @@
 namespace sailcone::sim {
 
 struct Controls {
-  double spin_gain = 0.0;          ///< [N m s] k_s of Eq. (65); 0 = off
-  double spin_setpoint = 0.0;      ///< [rad/s] omega_no commanded
-  double damping_gain = 0.0;       ///< [N m s/rad] k_d of Eq. (66); 0 = off
-  double potential_gain = 0.0;     ///< [N m/rad] k_n of Eq. (70); 0 = off
+  double spin_gain = 0.0;                   ///< [N m s] k_s of Eq. (65); 0 = off
+  double spin_setpoint = 0.0;               ///< [rad/s] omega_no commanded
+  double damping_gain = 0.0;                ///< [N m s/rad] k_d of Eq. (66); 0 = off
+  double potential_gain = 0.0;              ///< [N m/rad] k_n of Eq. (70); 0 = off
   Eigen::Vector3d target_L{0.0, 0.0, 1.0};  ///< [-] n_o in L
 };
 
@@ -48,7 +48,7 @@ struct Plant {
   Eigen::Matrix3d inertia_C;         ///< [kg m^2] about the c.m., body axes (z = n)
   Controls controls;
   Imperfections imperfections;
-  model::OrbitMotion orbit;          ///< the paper's circle by default
+  model::OrbitMotion orbit;  ///< the paper's circle by default
 };
 
 /// [q_w, q_x, q_y, q_z, w_x, w_y, w_z]: q_AC and ^A omega_C [rad/s] in C.
@@ -56,17 +56,17 @@ using State = std::array<double, 7>;
 
 /// Everything the right-hand side computes at one instant, in L components.
 struct Snapshot {
-  Eigen::Vector3d n_L;            ///< [-]
-  Eigen::Vector3d omega_BL_L;     ///< [rad/s] ^L omega_B
-  double omega_n;                 ///< [rad/s] spin about n
-  Eigen::Vector3d tau_aero_L;     ///< [N m]
+  Eigen::Vector3d n_L;         ///< [-]
+  Eigen::Vector3d omega_BL_L;  ///< [rad/s] ^L omega_B
+  double omega_n;              ///< [rad/s] spin about n
+  Eigen::Vector3d tau_aero_L;  ///< [N m]
   Eigen::Vector3d tau_solar_L;
   Eigen::Vector3d tau_gravity_L;
-  Eigen::Vector3d tau_spin_L;     ///< Eq. (65), after misalignment
-  Eigen::Vector3d tau_damping_L;  ///< Eq. (66), after misalignment
-  Eigen::Vector3d tau_potential_L;///< Eq. (70), after misalignment
-  Eigen::Vector3d s_L;            ///< [-] sun direction
-  bool in_shadow = false;         ///< the solar torque is off
+  Eigen::Vector3d tau_spin_L;       ///< Eq. (65), after misalignment
+  Eigen::Vector3d tau_damping_L;    ///< Eq. (66), after misalignment
+  Eigen::Vector3d tau_potential_L;  ///< Eq. (70), after misalignment
+  Eigen::Vector3d s_L;              ///< [-] sun direction
+  bool in_shadow = false;           ///< the solar torque is off
 };
 
 /// The rigid-body equations; counts its calls.
@@ -82,8 +82,7 @@ class AttitudeDynamics {
   [[nodiscard]] Eigen::Matrix3d lvlh_from_inertial(double t) const;
 
  private:
-  Eigen::Vector3d body_torque(const Eigen::Matrix3d& r_ac, const Eigen::Vector3d& w_c, double t,
-                              Snapshot* out) const;
+  Eigen::Vector3d body_torque(const Eigen::Matrix3d& r_ac, const Eigen::Vector3d& w_c, double t, Snapshot* out) const;
   Plant plant_;
   Eigen::Matrix3d inertia_inv_;
   Eigen::Matrix3d misalign_;
@@ -93,8 +92,8 @@ class AttitudeDynamics {
 
 /// A state with n at (beta, phi) in L at t = 0 [rad], ^L omega_B given in L [rad/s], and
 /// inertial spin omega_n [rad/s].
-[[nodiscard]] State initial_state(const Plant& plant, double beta, double phi,
-                                  const Eigen::Vector3d& omega_BL_L, double omega_n);
+[[nodiscard]] State initial_state(const Plant& plant, double beta, double phi, const Eigen::Vector3d& omega_BL_L,
+                                  double omega_n);
 
 /// Throws input_error naming `key` unless `inertia_C` [kg m^2] is a rigid body's: symmetric,
 /// positive definite, and its principal moments obey the triangle inequality.

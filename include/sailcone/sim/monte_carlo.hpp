@@ -48,13 +48,13 @@ struct MonteCarloRun {
   double initial_beta, initial_phi;  ///< [rad]
   Imperfections imperfections;
   RunMetrics metrics;
-  double final_error;                ///< [rad] from the metrics' reference
+  double final_error;  ///< [rad] from the metrics' reference
   bool reached_target;
 };
 
 struct MonteCarloResult {
   std::vector<MonteCarloRun> runs;
-  double share_reached;              ///< [-]
+  double share_reached;  ///< [-]
   long rhs_calls;
   unsigned threads;
 };
@@ -68,11 +68,11 @@ struct MonteCarloStatistics {
   std::optional<SampleStatistics> peak_control_torque;  ///< [N m]
   std::optional<SampleStatistics> mean_control_torque;  ///< [N m]
   struct Settle {
-    double tolerance;                                   ///< [rad]
-    std::optional<SampleStatistics> orbit;              ///< [orbits] over the runs that settle
-    std::size_t never;                                  ///< runs that never stay within it
+    double tolerance;                       ///< [rad]
+    std::optional<SampleStatistics> orbit;  ///< [orbits] over the runs that settle
+    std::size_t never;                      ///< runs that never stay within it
   };
-  std::vector<Settle> settle;                           ///< one per metrics tolerance
+  std::vector<Settle> settle;  ///< one per metrics tolerance
 };
 
 /// `tolerances` [rad]: the metrics' settle tolerances, in the order of RunMetrics::settle.
@@ -88,11 +88,10 @@ class monte_carlo_cancelled : public std::runtime_error {
 /// `base_*`: the nominal plant and start. threads = 0 means all cores. `cancel`, when given,
 /// is asked on the calling thread after each of its runs; when it answers true no new run is
 /// started anywhere, the runs under way finish, and monte_carlo_cancelled is thrown.
-[[nodiscard]] MonteCarloResult run_monte_carlo(const Plant& base_plant, double base_beta, double base_phi,
-                                               const Eigen::Vector3d& omega_BL_L, double omega_n,
-                                               const IntegrationOptions& integration, const MetricsOptions& metrics,
-                                               const MonteCarloSpec& spec, unsigned threads,
-                                               const std::function<void(std::size_t done, std::size_t total)>& progress = {},
-                                               const std::function<bool()>& cancel = {});
+[[nodiscard]] MonteCarloResult run_monte_carlo(
+    const Plant& base_plant, double base_beta, double base_phi, const Eigen::Vector3d& omega_BL_L, double omega_n,
+    const IntegrationOptions& integration, const MetricsOptions& metrics, const MonteCarloSpec& spec, unsigned threads,
+    const std::function<void(std::size_t done, std::size_t total)>& progress = {},
+    const std::function<bool()>& cancel = {});
 
 }  // namespace sailcone::sim

@@ -9,14 +9,14 @@
 namespace sailcone::sim {
 
 struct SampleStatistics {
-  double mean;         ///< in the metric's unit
-  double sd;           ///< population standard deviation (divides by the count)
+  double mean;  ///< in the metric's unit
+  double sd;    ///< population standard deviation (divides by the count)
   double min;
-  double p05;          ///< nearest rank: the sorted value at round(0.05 (count - 1))
+  double p05;  ///< nearest rank: the sorted value at round(0.05 (count - 1))
   double p50;
   double p95;
   double max;
-  std::size_t count;   ///< values in the sample
+  std::size_t count;  ///< values in the sample
 };
 
 /// nullopt for an empty sample (e.g. a settle orbit no run reached).

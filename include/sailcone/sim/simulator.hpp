@@ -13,7 +13,7 @@ struct IntegrationOptions {
   double duration_orbits = 10.0;     ///< [orbits]
   double samples_per_orbit = 100.0;  ///< output grid density
   double relative_tolerance = 1e-10;
-  double absolute_tolerance = 1e-12; ///< on the quaternion and on w / omega_o (states are scaled)
+  double absolute_tolerance = 1e-12;  ///< on the quaternion and on w / omega_o (states are scaled)
   /// A run estimated (estimate_cost) to need more right-hand-side evaluations is refused
   /// before it starts: the body's spin sets the step (about 110 evaluations per radian it
   /// turns at the default tolerances), so a spin of 1e6 omega_o costs ~7e8 per orbit.
@@ -23,9 +23,9 @@ struct IntegrationOptions {
 /// What a run will cost, extrapolated from a short pilot integration (at most 0.01 orbit or
 /// 20 000 evaluations, on its own copy of the dynamics).
 struct CostEstimate {
-  double rhs_evaluations;    ///< [-] for the whole duration
-  double seconds;            ///< [s] wall time at the pilot's rate on this machine
-  double body_turn_rate;     ///< [rad/s] |omega_C| at the start, what makes the steps short
+  double rhs_evaluations;  ///< [-] for the whole duration
+  double seconds;          ///< [s] wall time at the pilot's rate on this machine
+  double body_turn_rate;   ///< [rad/s] |omega_C| at the start, what makes the steps short
 };
 [[nodiscard]] CostEstimate estimate_cost(const Plant& plant, const State& initial, const IntegrationOptions& options);
 /// estimate_cost, throwing std::invalid_argument (naming simulation.max_rhs_evaluations, the
@@ -33,17 +33,17 @@ struct CostEstimate {
 CostEstimate check_cost(const Plant& plant, const State& initial, const IntegrationOptions& options);
 
 struct Sample {
-  double t;           ///< [s]
-  double t_orbits;    ///< [orbits]
-  double beta;        ///< [rad]
-  double phi;         ///< [rad]
+  double t;         ///< [s]
+  double t_orbits;  ///< [orbits]
+  double beta;      ///< [rad]
+  double phi;       ///< [rad]
   State state;
   Snapshot snapshot;
 };
 
 struct Trajectory {
   std::vector<Sample> samples;
-  long rhs_calls;     ///< right-hand-side evaluations
+  long rhs_calls;  ///< right-hand-side evaluations
 };
 
 /// Throws std::invalid_argument (naming simulation.max_rhs_evaluations and the estimate) when

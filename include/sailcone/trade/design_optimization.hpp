@@ -21,14 +21,14 @@ namespace sailcone::trade {
 
 struct RaisingOptimum {
   bool found = false;
-  std::string reason;                ///< why none, when !found
+  std::string reason;                     ///< why none, when !found
   equilibria::Equilibrium equilibrium{};  ///< the optimum (type, beta, phi, n_L, spin)
-  double spin_ratio = 0.0;           ///< [-] omega_no / omega_o
-  double k_min = 0.0;                ///< [N m/rad] least stabilizing gain there (0: stable without)
-  std::string binding;               ///< the margin that sets k_min
+  double spin_ratio = 0.0;                ///< [-] omega_no / omega_o
+  double k_min = 0.0;                     ///< [N m/rad] least stabilizing gain there (0: stable without)
+  std::string binding;                    ///< the margin that sets k_min
   model::OrbitEffect effect{};
-  std::string active_constraint;     ///< "gain_bound", "max_spin_ratio", "none (interior maximum)"
-  int evaluations = 0;               ///< objective and constraint calls, scan included
+  std::string active_constraint;  ///< "gain_bound", "max_spin_ratio", "none (interior maximum)"
+  int evaluations = 0;            ///< objective and constraint calls, scan included
 };
 
 /// Requires the closed forms (sun along the orbit normal).

@@ -27,32 +27,32 @@
 namespace sailcone::trade {
 
 struct EquilibriumOutcome {
-  std::string id;              ///< type id with the sign of cos beta, e.g. "III.A.1-"; "numerical" for a non-paper shape
-  double beta;                 ///< [rad]
-  double phi;                  ///< [rad]
-  Eigen::Vector3d n_L;         ///< [-]
+  std::string id;       ///< type id with the sign of cos beta, e.g. "III.A.1-"; "numerical" for a non-paper shape
+  double beta;          ///< [rad]
+  double phi;           ///< [rad]
+  Eigen::Vector3d n_L;  ///< [-]
   equilibria::Verdict verdict;
   model::OrbitEffect effect;
 };
 
 /// The target's robust gain over the study's uncertainty box at this point.
 struct RobustOutcome {
-  std::string error;                ///< why the box or the search failed here (empty otherwise)
+  std::string error;  ///< why the box or the search failed here (empty otherwise)
   bool found = false;
-  bool confirmed = false;           ///< the sampling found no violation
-  double gain = 0.0;                ///< [N m/rad] k_robust
-  double worst_pointing_error = 0.0;  ///< [rad]
+  bool confirmed = false;                                   ///< the sampling found no violation
+  double gain = 0.0;                                        ///< [N m/rad] k_robust
+  double worst_pointing_error = 0.0;                        ///< [rad]
   std::vector<std::pair<std::string, double>> worst_point;  ///< the worst case, by the box's dimensions
-  std::string region_note;          ///< set when the box was cut to the rigid bodies
+  std::string region_note;                                  ///< set when the box was cut to the rigid bodies
 };
 
 struct TargetOutcome {
-  std::string error;           ///< why the target could not be placed (empty when it was)
+  std::string error;  ///< why the target could not be placed (empty when it was)
   std::string id;
-  double beta = 0.0;           ///< [rad]
-  double phi = 0.0;            ///< [rad]
-  double spin_ratio = 0.0;     ///< [-] the spin that makes it an equilibrium
-  double k_min = 0.0;          ///< [N m/rad]
+  double beta = 0.0;        ///< [rad]
+  double phi = 0.0;         ///< [rad]
+  double spin_ratio = 0.0;  ///< [-] the spin that makes it an equilibrium
+  double k_min = 0.0;       ///< [N m/rad]
   std::string binding;
   equilibria::Verdict verdict_without_control = equilibria::Verdict::unstable;
   model::OrbitEffect effect{};
@@ -63,13 +63,13 @@ struct TargetOutcome {
 struct DesignPointResult {
   DesignPoint point;
   model::Coefficients coefficients{};
-  std::string method;          ///< "closed_form" or "numerical"
-  std::string error;           ///< non-empty when the point could not be analysed
+  std::string method;  ///< "closed_form" or "numerical"
+  std::string error;   ///< non-empty when the point could not be analysed
   std::vector<EquilibriumOutcome> equilibria;
   std::optional<std::size_t> best_raising;  ///< index into equilibria
   std::optional<TargetOutcome> target;
   std::optional<RaisingOptimum> optimum;
-  std::optional<SeasonOutcome> season;     ///< off the paper's geometry (TradeSpec::season)
+  std::optional<SeasonOutcome> season;  ///< off the paper's geometry (TradeSpec::season)
   /// The id of the stable equilibrium a map colours the point by: the best raising one, else
   /// the first stable one, else "none".
   [[nodiscard]] std::string stable_class() const;

@@ -14,10 +14,10 @@
 
 #include <functional>
 
+#include "sailcone/atmosphere/atmosphere.hpp"
 #include "sailcone/control/robust_gain.hpp"
 #include "sailcone/equilibria/equilibrium.hpp"
 #include "sailcone/model/case.hpp"
-#include "sailcone/atmosphere/atmosphere.hpp"
 #include "sailcone/model/design.hpp"
 #include "sailcone/model/sun.hpp"
 
@@ -80,11 +80,11 @@ struct RobustSweepSpec {
 };
 
 struct TradeSpec {
-  model::Design base;                     ///< every non-swept quantity
+  model::Design base;  ///< every non-swept quantity
   model::SunDirection sun = model::SunDirection::orbit_normal;
-  std::vector<AxisValues> axes;           ///< swept axes in Axis order, each with >= 1 value
+  std::vector<AxisValues> axes;                            ///< swept axes in Axis order, each with >= 1 value
   std::optional<equilibria::EquilibriumType> target_type;  ///< type III target, beta from target_beta
-  double damping_gain = 3e-3;             ///< [N m s/rad] k_d for numerical eigenvalue verdicts
+  double damping_gain = 3e-3;                              ///< [N m s/rad] k_d for numerical eigenvalue verdicts
   std::optional<OptimizationSpec> optimization;
   /// Set when the base orbit or an axis leaves the paper's geometry (eccentric or placed).
   std::optional<SeasonSweepSpec> season;
@@ -97,11 +97,11 @@ struct TradeSpec {
 /// One point of the design space, fully specified.
 struct DesignPoint {
   std::size_t index;
-  model::Design design;                 ///< density from the atmosphere when one is set
-  double spin_ratio;                    ///< [-]
-  std::optional<double> target_beta;    ///< [rad]
+  model::Design design;                              ///< density from the atmosphere when one is set
+  double spin_ratio;                                 ///< [-]
+  std::optional<double> target_beta;                 ///< [rad]
   std::array<std::size_t, axis_count> coordinate{};  ///< position along each axis of `axes` (0 if absent)
-  bool mission = false;                 ///< the study has mission geometry (TradeSpec::season)
+  bool mission = false;                              ///< the study has mission geometry (TradeSpec::season)
   /// [rad] the node's right ascension at the epoch, resolved (from ltan_hours when that was
   /// given); none for an orbit not placed.
   std::optional<double> raan;

@@ -23,19 +23,19 @@ namespace sailcone::trade {
 struct TargetOutcome;
 
 struct SeasonOutcome {
-  std::string error;                      ///< why there is no analysis (no target, ...); empty otherwise
-  std::string worst_date;                 ///< ISO 8601 UTC; empty for an unplaced orbit
-  double sun_angle_to_orbit_normal = 0.0; ///< [rad] there
-  double eclipse_fraction = 0.0;          ///< [-] there
-  double potential_gain = 0.0;            ///< [N m/rad] k_n used
-  bool found = false;                     ///< the target's response was continued to the worst date
-  std::string reason;                     ///< when not found
-  double pointing_error_mean = 0.0;       ///< [rad]
+  std::string error;                         ///< why there is no analysis (no target, ...); empty otherwise
+  std::string worst_date;                    ///< ISO 8601 UTC; empty for an unplaced orbit
+  double sun_angle_to_orbit_normal = 0.0;    ///< [rad] there
+  double eclipse_fraction = 0.0;             ///< [-] there
+  double potential_gain = 0.0;               ///< [N m/rad] k_n used
+  bool found = false;                        ///< the target's response was continued to the worst date
+  std::string reason;                        ///< when not found
+  double pointing_error_mean = 0.0;          ///< [rad]
   double pointing_error_peak_to_peak = 0.0;  ///< [rad]
   bool stable = false;
   std::string verdict;
-  double max_multiplier_modulus = 0.0;    ///< [-]
-  double raise_rate_km_per_day = 0.0;     ///< [km/day]
+  double max_multiplier_modulus = 0.0;  ///< [-]
+  double raise_rate_km_per_day = 0.0;   ///< [km/day]
 };
 
 [[nodiscard]] SeasonOutcome worst_season(const TradeSpec& spec, const DesignPoint& point, const model::Coefficients& k,

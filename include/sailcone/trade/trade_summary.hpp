@@ -20,17 +20,17 @@ namespace sailcone::trade {
 
 /// What the summary keeps of one point (small: the inputs follow from the index).
 struct PointDigest {
-  std::string error;          ///< non-empty: the point could not be analysed
+  std::string error;  ///< non-empty: the point could not be analysed
   std::string stable_class;
-  std::string best_id;        ///< best stable raising equilibrium without control
-  double best_km_per_day;     ///< [km/day] NaN if none
-  double target_k_min;        ///< [N m/rad] NaN without a target
-  double target_km_per_day;   ///< [km/day] NaN without a target
+  std::string best_id;       ///< best stable raising equilibrium without control
+  double best_km_per_day;    ///< [km/day] NaN if none
+  double target_k_min;       ///< [N m/rad] NaN without a target
+  double target_km_per_day;  ///< [km/day] NaN without a target
   bool target_raises;
-  double optimum_km_per_day;  ///< [km/day] NaN when no optimum
-  bool has_season;            ///< the point had a season analysis (mission geometry)
-  bool season_stable;         ///< its target's response at the worst date is stable
-  double season_km_per_day;   ///< [km/day] its raising rate there (NaN when not found)
+  double optimum_km_per_day;     ///< [km/day] NaN when no optimum
+  bool has_season;               ///< the point had a season analysis (mission geometry)
+  bool season_stable;            ///< its target's response at the worst date is stable
+  double season_km_per_day;      ///< [km/day] its raising rate there (NaN when not found)
   double season_error_mean_deg;  ///< [deg] its mean pointing error there (NaN when not found)
 };
 [[nodiscard]] PointDigest digest_of(const DesignPointResult& r);
@@ -39,12 +39,12 @@ struct PointDigest {
 
 /// One cell of a 2-D map (the slice where every other axis is at its first value).
 struct MapCell {
-  double x;                 ///< SI value of the x axis
-  double y;                 ///< SI value of the y axis
-  std::string stable_class; ///< see DesignPointResult::stable_class
-  double k_min;             ///< [N m/rad] target's k_min (NaN without a target)
-  double km_per_day;        ///< [km/day] best stable raising without control (NaN if none)
-  double target_km_per_day; ///< [km/day] target's rate (NaN without a target)
+  double x;                  ///< SI value of the x axis
+  double y;                  ///< SI value of the y axis
+  std::string stable_class;  ///< see DesignPointResult::stable_class
+  double k_min;              ///< [N m/rad] target's k_min (NaN without a target)
+  double km_per_day;         ///< [km/day] best stable raising without control (NaN if none)
+  double target_km_per_day;  ///< [km/day] target's rate (NaN without a target)
   std::size_t index;
 };
 
@@ -55,7 +55,7 @@ struct RankedPoint {
 };
 
 struct TargetRanking {
-  std::size_t points_with_target = 0;       ///< points where the target has a k_min
+  std::size_t points_with_target = 0;  ///< points where the target has a k_min
   std::size_t points_where_target_raises = 0;
   std::optional<RankedPoint> least_k_min;          ///< over every point with a k_min
   std::optional<RankedPoint> least_k_min_raising;  ///< over those where the target raises
@@ -87,10 +87,10 @@ struct TradeSummary {
   std::map<std::string, std::size_t> stable_class_counts;
   std::size_t points_with_stable_raising_equilibrium = 0;
   std::optional<RankedPoint> best_uncontrolled_raising;
-  std::optional<TargetRanking> target;          ///< with TradeSpec::target_type
-  std::optional<OptimumRanking> optimization;   ///< with TradeSpec::optimization
-  std::optional<SeasonRanking> worst_season;    ///< with TradeSpec::season
-  std::optional<MapSlice> map;                  ///< with map axes
+  std::optional<TargetRanking> target;         ///< with TradeSpec::target_type
+  std::optional<OptimumRanking> optimization;  ///< with TradeSpec::optimization
+  std::optional<SeasonRanking> worst_season;   ///< with TradeSpec::season
+  std::optional<MapSlice> map;                 ///< with map axes
 };
 
 /// The summary from every point's digest (index order, one per point). With an optimization the
