@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -19,11 +21,45 @@ void ContinuationOptions::validate() const {
   if (max_points < 2 || max_points > 10000) {
     throw input_error(fmt::format("max_points: must be an integer in [2, 10000], got {}", max_points));
   }
+  if (!start.empty() && (start_at_target || !start_nodes.empty())) {
+    throw input_error(
+        "start: give one way to choose the start (a response id or index), not with start_nodes or start_at_target");
+  }
   if (!(max_step >= 1e-4 && max_step <= 1.0)) {
     throw input_error(fmt::format("max_step: must be in [0.0001, 1] (a fraction of |to - from|), got {}", max_step));
   }
   solver.validate();
 }
+
+namespace {
+
+/// The response `start` names: an index into the list, or the id of the equilibrium it
+/// continues. Not found: input_error naming `start` with the list there is.
+std::size_t pick_start(const PeriodicAnalysis& a, const std::string& start, const std::string& parameter, double from) {
+  const bool is_index = std::all_of(start.begin(), start.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+  std::vector<std::size_t> named;
+  for (std::size_t i = 0; i < a.responses.size(); ++i) {
+    const PeriodicResponse& x = a.responses[i];
+    if (is_index ? start == std::to_string(i) : (x.continues && *x.continues == start)) named.push_back(i);
+  }
+  if (named.size() == 1) return named.front();
+  if (named.size() > 1) {
+    // The perturbation can split one equilibrium into several responses: the index decides.
+    std::string which;
+    for (const std::size_t i : named) which += fmt::format("{}{}", which.empty() ? "" : ", ", i);
+    throw input_error(fmt::format("start: '{}' names {} responses at {} = {} (indices {}); give the index", start,
+                                  named.size(), parameter, from, which));
+  }
+  std::string list;
+  for (std::size_t i = 0; i < a.responses.size(); ++i) {
+    const PeriodicResponse& x = a.responses[i];
+    list += fmt::format("{}{} ({})", i ? ", " : "", i, x.continues ? *x.continues : x.found_from.front());
+  }
+  throw input_error(fmt::format("start: no response '{}' at {} = {}; the responses there (index and id): {}", start,
+                                parameter, from, list.empty() ? "none" : list));
+}
+
+}  // namespace
 
 ContinuationResult continue_response(const config::SimulationDocument& config, const ContinuationOptions& options) {
   options.validate();
@@ -57,6 +93,19 @@ ContinuationResult continue_response(const config::SimulationDocument& config, c
       // As the analysis measures it: the metrics' reference, else the given node 0.
       r.reference_L = start_spec.reference_given ? start_spec.metrics.reference_L : options.start_nodes.front().n_L;
     }
+  }
+  if (!started && !options.start.empty()) {
+    // The user's choice, among the responses `sailcone periodic` lists for this config.
+    PeriodicAnalysisOptions po;
+    po.solver = options.solver;
+    const PeriodicAnalysis a = periodic_responses(start_spec, po);
+    const std::size_t pick = pick_start(a, options.start, options.parameter, options.from);
+    const PeriodicResponse& chosen = a.responses[pick];
+    r.start = fmt::format("response {} of the periodic analysis ({}{})", pick,
+                          chosen.continues ? "continued from " + *chosen.continues + ", " : std::string(),
+                          chosen.found_from.front());
+    r.reference_L = chosen.reference_L;
+    started = c.start(chosen.orbit.nodes);
   }
   if (!started) {
     // The response to follow: the one the config's simulation settles on (or the target's),

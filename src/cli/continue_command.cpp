@@ -32,6 +32,7 @@ struct ContinueArgs {
   std::string max_step = "0.1";
   std::string out_dir;
   std::string y = "error";
+  std::string start;
   bool json = false;
 };
 
@@ -53,6 +54,9 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
   sub->add_option("--max-points", a->max_points, "Branch points, 2 to 10000")->capture_default_str();
   sub->add_option("--max-step", a->max_step, "Longest step, a fraction of |to - from| in [0.0001, 1]")
       ->capture_default_str();
+  sub->add_option("--start", a->start,
+                  "The response to continue: an equilibrium id (III.A.2+) or an index in `sailcone periodic`'s "
+                  "list at --from (default: the one the simulation settles on)");
   sub->add_option("--y", a->y, "Diagram ordinate: error (mean pointing error) or beta")->capture_default_str();
   sub->add_flag("--json", a->json, "Print a sailcone.continuation JSON document");
   sub->add_option("--out", a->out_dir, "Write continuation.json, continuation.csv and the diagram to DIR");
@@ -65,6 +69,7 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
              {"to", "--to"},
              {"max_points", "--max-points"},
              {"max_step", "--max-step"},
+             {"start", "--start"},
              {"y", "--y"},
              {"json", "--json"},
              {"out", "--out"},
@@ -72,6 +77,7 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     ContinuationOptions o;
     o.parameter = a->parameter;
+    o.start = a->start;
     o.from = parse_finite_value("--from", a->from, "in the unit of the --parameter key");
     o.to = parse_finite_value("--to", a->to, "in the unit of the --parameter key");
     o.max_points = static_cast<std::size_t>(parse_count("--max-points", a->max_points, 2, 10000));

@@ -3,6 +3,7 @@
 // is where a plain sweep sees the multipliers leave the unit circle, the kick test confirms
 // the change of stability on either side, and bad parameters are refused naming them.
 #include "sailcone/api/continuation.hpp"
+#include "sailcone/api/min_damping.hpp"
 #include "sailcone/config/simulation_document.hpp"
 
 #include <cmath>
@@ -241,6 +242,69 @@ TEST(Continuation, ABranchTooLongForTheLimitIsRefusedFromItsFirstPoints) {
   };
   (void)continue_response(config::SimulationDocument(j, "t"), o);
   EXPECT_EQ(last, 1000u);
+}
+
+TEST(Continuation, StartChoosesTheTargetInsteadOfTheSimulationsResponse) {
+  // Issue 27 item 1: continuing Fig. 7 with the torque rotated -6 deg in damping_gain followed
+  // the III.A.1+ response the simulation settles on, 99 deg from the target, and nothing let the
+  // user pick the target. `start` names it by the id of the equilibrium it continues.
+  const config::SimulationDocument doc(misaligned_fig7(), "fig7 -6");
+  ContinuationOptions o;
+  o.parameter = "simulation.controls.damping_gain";
+  o.from = 3e-3;
+  o.to = 1e-2;
+  o.max_points = 8;
+  const ContinuationResult plain = continue_response(doc, o);
+  EXPECT_NEAR(plain.points.front().pointing_error_mean * constants::deg_per_rad, 99.0208, 1e-3);
+  o.start = "III.A.2+";
+  const ContinuationResult target = continue_response(doc, o);
+  EXPECT_NE(target.start.find("continued from III.A.2+"), std::string::npos) << target.start;
+  EXPECT_LT(target.points.front().pointing_error_mean, 1e-8);  // on the target itself
+  // Unstable at 3e-3, stabilized by more damping: the Hopf point is min-damping's k_d,min for
+  // the same target (an independent search, from the top of its range downward), to 1e-6.
+  ASSERT_EQ(target.bifurcations.size(), 1u);
+  EXPECT_EQ(target.bifurcations.front().type, "hopf");
+  MinDampingOptions md;
+  md.gain_to = 1e-2;
+  const MinDampingResult m = minimum_damping_gain(doc, md);
+  ASSERT_TRUE(m.points.front().damping_gain_min.has_value());
+  EXPECT_NEAR(target.bifurcations.front().parameter / *m.points.front().damping_gain_min, 1.0, 1e-6);
+  // The same response by its index in `sailcone periodic`'s list.
+  o.start = "3";
+  o.max_points = 2;
+  const ContinuationResult by_index = continue_response(doc, o);
+  EXPECT_EQ(by_index.points.front().orbit.nodes.front().n_L, target.points.front().orbit.nodes.front().n_L);
+}
+
+TEST(Continuation, AStartThatIsNotThereIsRefusedWithTheList) {
+  const config::SimulationDocument doc(misaligned_fig7(), "fig7 -6");
+  ContinuationOptions o;
+  o.parameter = "simulation.controls.damping_gain";
+  o.from = 3e-3;
+  o.to = 1e-2;
+  auto message = [&](const std::string& start) {
+    ContinuationOptions x = o;
+    x.start = start;
+    try {
+      (void)continue_response(doc, x);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no throw");
+  };
+  const std::string missing = message("II.A");
+  EXPECT_EQ(
+      missing.rfind("start: no response 'II.A' at simulation.controls.damping_gain = 0.003; the responses there", 0),
+      0u)
+      << missing;
+  EXPECT_NE(missing.find("3 (III.A.2+)"), std::string::npos) << missing;
+  EXPECT_NE(message("42").find("no response '42'"), std::string::npos);
+  // The perturbation splits III.A.1+ in two: the id is ambiguous, the index decides.
+  EXPECT_EQ(message("III.A.1+"),
+            "start: 'III.A.1+' names 2 responses at simulation.controls.damping_gain = 0.003 (indices 0, 1); give the "
+            "index");
+  o.start_at_target = true;
+  EXPECT_EQ(message("III.A.2+").rfind("start: give one way to choose the start", 0), 0u);
 }
 
 TEST(Continuation, BadParametersAreRefusedNamingThem) {

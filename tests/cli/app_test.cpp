@@ -367,6 +367,19 @@ TEST_F(Cli, ContinueLocatesAHopfPointAndWritesTheDiagram) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_EQ(bad.err, "sailcone: error: simulation.controls.dampng_gain: unknown key; did you mean 'damping_gain'?\n");
   EXPECT_FALSE(fs::exists(dir / "never"));
+  // Issue 27 item 1: --start picks the response; one that is not there is refused (exit 2)
+  // naming the flag, with the list, and nothing is written.
+  const auto start = call({"continue", cfg.string(), "--parameter", "simulation.controls.damping_gain", "--from",
+                           "3e-3", "--to", "1e-2", "--max-points", "2", "--start", "III.A.2+", "--json"});
+  ASSERT_EQ(start.code, 0) << start.err;
+  EXPECT_LT(nlohmann::json::parse(start.out)["points"][0]["pointing_error_mean_deg"].get<double>(), 1e-6);
+  const auto wrong = call({"continue", cfg.string(), "--parameter", "simulation.controls.damping_gain", "--from",
+                           "3e-3", "--to", "1e-2", "--start", "IV", "--out", (dir / "never").string()});
+  EXPECT_EQ(wrong.code, 2);
+  EXPECT_EQ(
+      wrong.err.rfind("sailcone: error: --start: no response 'IV' at simulation.controls.damping_gain = 0.003", 0), 0u)
+      << wrong.err;
+  EXPECT_FALSE(fs::exists(dir / "never"));
 }
 
 TEST_F(Cli, MinDampingGivesTheBoundaryAndRefusesBadRangesBeforeWriting) {

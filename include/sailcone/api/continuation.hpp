@@ -33,6 +33,10 @@ struct ContinuationOptions {
   /// Start on the response that continues the unperturbed equilibrium nearest the control
   /// target (controls.target_L), not the simulation's.
   bool start_at_target = false;
+  /// The response to start on, chosen by the user (`continue --start`): the id of the
+  /// equilibrium it continues ("III.A.2+", as the rest of the tool names them) or its index in
+  /// `sailcone periodic`'s list (periodic_orbits) for the config at `from`. Empty: as above.
+  std::string start;
   /// Stop at the first bifurcation found (once it is located).
   bool stop_at_first_bifurcation = false;
   /// Called with (per mille of the range or of max_points covered, 1000) before each step and
