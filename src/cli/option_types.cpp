@@ -17,7 +17,7 @@ struct Entry {
 
 // The unit is in each option's description (SI, or deg where the name says so); RATIO is
 // omega_no/omega_o; K_D, K_N, K_P the gains of Eqs. (66), (70), (68).
-constexpr std::array<Entry, 41> table{{
+constexpr std::array<Entry, 42> table{{
     {"", "FILE", "FILE"},
     {"", "--config", "FILE"},
     {"", "--out", "DIR"},
@@ -54,6 +54,7 @@ constexpr std::array<Entry, 41> table{{
     {"", "--path-view", "zoom|full"},
     {"bifurcation", "--y", "cos_beta|beta"},
     {"continue", "--y", "error|beta"},
+    {"continue", "--start", "ID|INDEX"},
     {"", "KIND", "KIND"},
     {"init", "--out", "FILE"},
     {"season", "--from", "DATE"},

@@ -24,6 +24,7 @@ TEST(OptionTypes, NoOptionShowsABareText) {
   EXPECT_NE(test::call_cli({"min-gain", "--help"}).out.find("--beta-deg DEG"), std::string::npos);
   EXPECT_NE(test::call_cli({"bifurcation", "--help"}).out.find("--y cos_beta|beta"), std::string::npos);
   EXPECT_NE(test::call_cli({"continue", "--help"}).out.find("--y error|beta"), std::string::npos);
+  EXPECT_NE(test::call_cli({"continue", "--help"}).out.find("--start ID|INDEX"), std::string::npos);
 }
 
 TEST(OptionTypes, TheTableResolvesPerCommand) {
