@@ -1,9 +1,11 @@
 #include "sailcone/internal/parallel_for.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <thread>
 
 #include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/info.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/partitioner.h>
@@ -16,16 +18,18 @@ unsigned resolve_threads(unsigned threads, std::size_t work) {
   return static_cast<unsigned>(std::min<std::size_t>(t, std::max<std::size_t>(1, work)));
 }
 
-void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& body) {
+void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& body, Work work) {
   if (n == 0) return;
-  // Never more slots than the cores TBB may use: more would only oversubscribe them (and TBB
-  // says so on stderr).
-  const unsigned t =
-      std::min(resolve_threads(threads, n), static_cast<unsigned>(std::max(1, tbb::info::default_concurrency())));
+  // Computing: never more slots than the cores (more would only oversubscribe them). Waiting on
+  // processes: as many as asked, TBB's limit raised for the loop (else it refuses on stderr).
+  const unsigned cores = static_cast<unsigned>(std::max(1, tbb::info::default_concurrency()));
+  const unsigned t = work == Work::compute ? std::min(resolve_threads(threads, n), cores) : resolve_threads(threads, n);
   if (t == 1) {
     for (std::size_t i = 0; i < n; ++i) body(i);
     return;
   }
+  std::optional<tbb::global_control> wider;
+  if (t > cores) wider.emplace(tbb::global_control::max_allowed_parallelism, t);
   // An arena of t slots: `--threads 1` means one, whatever TBB's global pool holds.
   tbb::task_arena arena(static_cast<int>(t));
   arena.execute([&] {

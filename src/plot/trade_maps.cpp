@@ -323,13 +323,16 @@ std::vector<std::string> write_trade_plots(const config::TradeConfig& tc, const 
   // One gnuplot per figure, side by side: each writes its own temporary files.
   std::vector<std::exception_ptr> errors(jobs.size());
   // Every figure is attempted; the first failure in figure order is the one reported.
-  internal::parallel_for(jobs.size(), static_cast<unsigned>(jobs.size()), [&](std::size_t i) {
-    try {
-      run_gnuplot_two_outputs(jobs[i].second, dir / (jobs[i].first + ".png"), dir / (jobs[i].first + ".svg"));
-    } catch (...) {
-      errors[i] = std::current_exception();
-    }
-  });
+  internal::parallel_for(
+      jobs.size(), static_cast<unsigned>(jobs.size()),
+      [&](std::size_t i) {
+        try {
+          run_gnuplot_two_outputs(jobs[i].second, dir / (jobs[i].first + ".png"), dir / (jobs[i].first + ".svg"));
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
+      },
+      internal::Work::waits_on_processes);
   std::vector<std::string> names;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (errors[i]) std::rethrow_exception(errors[i]);

@@ -47,6 +47,24 @@ TEST(ParallelFor, TheFirstExceptionKeepsItsTypeAndStopsTheRest) {
   EXPECT_LT(ran.load(), 10000u);  // the indices not yet started were cancelled
 }
 
+TEST(ParallelFor, WaitingOnProcessesRunsAsManyAsAskedWhateverTheCores) {
+  // The trade maps: five gnuplot processes at once, also on a 2-core machine (the loop's bodies
+  // wait; the cores are the children's).
+  std::atomic<int> running{0}, peak{0};
+  parallel_for(
+      5, 5,
+      [&](std::size_t) {
+        const int now = ++running;
+        int p = peak.load();
+        while (now > p && !peak.compare_exchange_weak(p, now)) {
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        --running;
+      },
+      Work::waits_on_processes);
+  EXPECT_EQ(peak.load(), 5);
+}
+
 TEST(ParallelFor, ThreadsResolveAgainstTheWork) {
   EXPECT_EQ(resolve_threads(4, 2), 2u);
   EXPECT_EQ(resolve_threads(4, 0), 1u);

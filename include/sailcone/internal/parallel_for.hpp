@@ -12,11 +12,16 @@ namespace sailcone::internal {
 /// (at least 1).
 [[nodiscard]] unsigned resolve_threads(unsigned threads, std::size_t work);
 
-/// body(i) for every i in [0, n), on at most `threads` threads (and no more than the cores; the
-/// caller's thread among them), one
+/// What the bodies spend their time on: computing (at most one thread per core), or waiting on
+/// child processes (gnuplot), where as many as asked may wait at once.
+enum class Work { compute, waits_on_processes };
+
+/// body(i) for every i in [0, n), on at most `threads` threads (and, for Work::compute, no more
+/// than the cores; the caller's thread among them), one
 /// index per task (the items are coarse: a simulation, a design point, a figure). The first
 /// exception a body throws cancels the indices not yet started and is rethrown here, on the
 /// caller's thread, after every running body has returned.
-void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& body);
+void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& body,
+                  Work work = Work::compute);
 
 }  // namespace sailcone::internal
