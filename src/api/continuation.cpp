@@ -130,16 +130,7 @@ ContinuationResult continue_response(const config::SimulationDocument& config, c
         }
       }
     }
-    if (pick == a.responses.end()) {
-      pick = std::find_if(a.responses.begin(), a.responses.end(), [](const PeriodicResponse& x) {
-        return std::find(x.found_from.begin(), x.found_from.end(), "simulation end state") != x.found_from.end();
-      });
-    }
-    if (pick == a.responses.end()) {
-      pick = std::find_if(a.responses.begin(), a.responses.end(),
-                          [](const PeriodicResponse& x) { return x.orbit.verdict == equilibria::Verdict::stable; });
-    }
-    if (pick == a.responses.end()) pick = a.responses.begin();
+    if (pick == a.responses.end()) pick = a.responses.begin() + static_cast<std::ptrdiff_t>(settled_response(a)->first);
     r.start = fmt::format("the response {} ({})",
                           pick->continues ? "continued from " + *pick->continues : "of the simulation",
                           pick->found_from.front());

@@ -191,4 +191,18 @@ PeriodicAnalysis periodic_responses(const config::SimulationSpec& spec, const Pe
   return out;
 }
 
+std::optional<std::pair<std::size_t, SettledBy>> settled_response(const PeriodicAnalysis& a) {
+  const auto& v = a.responses;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (std::find(v[i].found_from.begin(), v[i].found_from.end(), "simulation end state") != v[i].found_from.end()) {
+      return std::pair{i, SettledBy::simulation};
+    }
+  }
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (v[i].orbit.verdict == equilibria::Verdict::stable) return std::pair{i, SettledBy::first_stable};
+  }
+  if (!v.empty()) return std::pair{std::size_t{0}, SettledBy::first};
+  return std::nullopt;
+}
+
 }  // namespace sailcone

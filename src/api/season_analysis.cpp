@@ -20,19 +20,12 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
       s.reference_source = "simulation.metrics.reference (or the control target)";
       return s;
     }
-    auto pick = std::find_if(a0.responses.begin(), a0.responses.end(), [](const PeriodicResponse& r) {
-      return std::find(r.found_from.begin(), r.found_from.end(), "simulation end state") != r.found_from.end();
-    });
-    s.start = "the response the config's simulation settles on at the first date";
-    if (pick == a0.responses.end()) {
-      pick = std::find_if(a0.responses.begin(), a0.responses.end(),
-                          [](const PeriodicResponse& r) { return r.orbit.verdict == equilibria::Verdict::stable; });
-      s.start = "the first stable response at the first date (the simulation settles on none)";
-    }
-    if (pick == a0.responses.end()) {
-      pick = a0.responses.begin();
-      s.start = "the first response at the first date (none is stable)";
-    }
+    const auto [index, by] = *settled_response(a0);
+    const PeriodicResponse* pick = &a0.responses[index];
+    s.start = by == SettledBy::simulation ? "the response the config's simulation settles on at the first date"
+              : by == SettledBy::first_stable
+                  ? "the first stable response at the first date (the simulation settles on none)"
+                  : "the first response at the first date (none is stable)";
     s.nodes = pick->orbit.nodes;
     s.reference_L = pick->reference_L;
     s.reference_source = pick->reference_source;

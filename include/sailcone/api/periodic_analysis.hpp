@@ -16,6 +16,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -86,5 +87,11 @@ struct PeriodicCost {
 
 /// The config's plant with every imperfection scaled by lambda in [0, 1].
 [[nodiscard]] sim::Plant scaled_perturbation(const sim::Plant& plant, double lambda);
+
+/// How settled_response chose.
+enum class SettledBy { simulation, first_stable, first };
+/// The response a config "settles on", as continue and season start from it: the one its
+/// simulation ends on, else the first stable one, else the first. Nothing when there is none.
+[[nodiscard]] std::optional<std::pair<std::size_t, SettledBy>> settled_response(const PeriodicAnalysis& a);
 
 }  // namespace sailcone
