@@ -8,7 +8,6 @@
 #include <fstream>
 #include <functional>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -52,12 +51,37 @@ std::vector<File> library_files() {
   return out;
 }
 
+// Plain string scanning, not <regex>: GCC 12's std::regex draws -Wmaybe-uninitialized at -O1.
 std::vector<std::string> includes(const std::string& text) {
-  static const std::regex inc(R"re(#include\s+["<]([^">]+)[">])re");
   std::vector<std::string> v;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), inc); it != std::sregex_iterator(); ++it)
-    v.push_back((*it)[1]);
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    const auto at = line.find_first_not_of(" \t");
+    if (at == std::string::npos || line.compare(at, 8, "#include") != 0) continue;
+    const auto open = line.find_first_of("\"<", at + 8);
+    if (open == std::string::npos) continue;
+    const auto close = line.find_first_of("\">", open + 1);
+    if (close != std::string::npos) v.push_back(line.substr(open + 1, close - open - 1));
+  }
   return v;
+}
+
+/// Whether `line` holds a string literal with a "--word" flag in it (a space or the quote, two
+/// dashes, a lowercase letter).
+bool names_a_flag(const std::string& line) {
+  bool in_string = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (line[i] == '"' && (i == 0 || line[i - 1] != '\\')) {
+      in_string = !in_string;
+      if (!in_string) continue;
+    }
+    if (in_string && i + 3 < line.size() && (line[i] == ' ' || line[i] == '"') && line[i + 1] == '-' &&
+        line[i + 2] == '-' && line[i + 3] >= 'a' && line[i + 3] <= 'z') {
+      return true;
+    }
+  }
+  return false;
 }
 
 std::string room_of_include(const std::string& inc) {
@@ -134,7 +158,6 @@ TEST(Architecture, TheLibrarysMessagesNameFieldsNotFlags) {
   // A string literal holding "--word" outside cli/ (the only layer that knows the flags). Whole
   // command lines ("sailcone equilibria --config F.json ...", the report's and the init
   // templates' hints) are printed on purpose and are not messages about a field.
-  static const std::regex flag(R"re("[^"\n]*\s--[a-z][a-z-]+[^"\n]*")re");
   for (const File& f : library_files()) {
     if (f.room == "cli") continue;
     std::istringstream lines(f.text);
@@ -145,7 +168,7 @@ TEST(Architecture, TheLibrarysMessagesNameFieldsNotFlags) {
       const auto first = line.find_first_not_of(' ');
       if (first != std::string::npos && line.compare(first, 2, "//") == 0) continue;  // comments may say how
       if (line.find("sailcone ") != std::string::npos) continue;                      // a whole command line
-      EXPECT_FALSE(std::regex_search(line, flag)) << f.path << ":" << n << ": " << line;
+      EXPECT_FALSE(names_a_flag(line)) << f.path << ":" << n << ": " << line;
     }
   }
 }
