@@ -42,6 +42,7 @@ TEST(BranchContinuation, APlantSetterInRadiansFollowsTheBranchTheConfigFollowsIn
   BranchContinuation engine(plant_at, o);
   EXPECT_FALSE(engine.autonomous());  // the sun 40 deg off the normal
   PeriodicAnalysisOptions po;
+  po.from_simulation = false;  // the continued equilibria suffice for a start (and are cheap)
   const PeriodicAnalysis a = periodic_responses(
       config::parse_simulation(config::with_parameter(j, "simulation.imperfections.sun_offset_deg", 40.0), "fig8"), po);
   ASSERT_FALSE(a.responses.empty());
@@ -93,7 +94,9 @@ TEST(BranchContinuation, ASetterThatRefusesTheValuesPastTheStartEndsTheBranchThe
         return p;
       },
       o);
-  const PeriodicAnalysis a = periodic_responses(spec, PeriodicAnalysisOptions{});
+  PeriodicAnalysisOptions po;
+  po.from_simulation = false;
+  const PeriodicAnalysis a = periodic_responses(spec, po);
   ASSERT_FALSE(a.responses.empty());
   ASSERT_TRUE(engine.start(a.responses.front().orbit.nodes));
   const RhsBudget budget(1e10, "simulation.max_rhs_evaluations", "the test");
