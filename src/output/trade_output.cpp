@@ -533,6 +533,34 @@ ojson trade_summary_document(const config::TradeConfig& tc, const trade::TradeSu
   return doc;
 }
 
+namespace {
+
+/// "point 475 (altitude 833333 m, cm_offset 0.16 m)": a design named by its swept values.
+std::string design_label(const config::TradeConfig& tc, std::size_t index) {
+  const trade::DesignPoint p = trade::design_point(tc.spec, index);
+  std::string values;
+  for (const trade::AxisValues& a : tc.spec.axes) {
+    if (a.values.size() < 2) continue;  // not swept: the same at every point
+    if (!values.empty()) values += ", ";
+    const double v = trade::axis_value(p, a.axis);
+    if (a.axis == trade::Axis::atmosphere) {
+      values +=
+          fmt::format("{} {}", trade::axis_key(a.axis),
+                      atmosphere::atmosphere_label(static_cast<atmosphere::AtmosphereModel>(static_cast<int>(v))));
+      continue;
+    }
+    // Whole numbers (altitudes in m) in full, the rest to 6 digits.
+    const std::string number =
+        v == std::floor(v) && std::abs(v) < 1e15 ? fmt::format("{:.0f}", v) : fmt::format("{:.6g}", v);
+    const std::string_view unit = trade::axis_unit(a.axis);
+    values += unit.empty() || unit == "-" ? fmt::format("{} {}", trade::axis_key(a.axis), number)
+                                          : fmt::format("{} {} {}", trade::axis_key(a.axis), number, unit);
+  }
+  return values.empty() ? fmt::format("point {}", index) : fmt::format("point {} ({})", index, values);
+}
+
+}  // namespace
+
 std::string trade_summary_text(const config::TradeConfig& tc, const trade::TradeSummary& s,
                                const trade::TorqueProfile& profile) {
   std::string out = fmt::format("trade study: {} design points, {} errors\n", s.points, s.errors);
@@ -545,14 +573,18 @@ std::string trade_summary_text(const config::TradeConfig& tc, const trade::Trade
     out += fmt::format("worst season: the target stays stable at its worst date at {} of {} points\n",
                        w.points_stable_at_worst_date, w.points_analysed);
     if (w.best_design) {
-      out += fmt::format("  best design (ranked by the worst date): point {}, {:.6g} km/day, mean error {:.4g} deg\n",
-                         w.best_design->index, w.best_design->digest.season_km_per_day,
-                         w.best_design->digest.season_error_mean_deg);
+      out += fmt::format(
+          "  best design (the largest raising rate at the worst date, target stable there): {}, {:.6g} km/day, mean "
+          "error {:.4g} deg\n",
+          design_label(tc, w.best_design->index), w.best_design->digest.season_km_per_day,
+          w.best_design->digest.season_error_mean_deg);
     }
   }
   if (s.best_uncontrolled_raising) {
     const trade::RankedPoint& b = *s.best_uncontrolled_raising;
-    out += fmt::format("  best: point {} ({}), {:.6g} km/day\n", b.index, b.digest.best_id, b.digest.best_km_per_day);
+    out += fmt::format(
+        "  best (the largest raising rate of a stable equilibrium without control): {}, {}, {:.6g} km/day\n",
+        design_label(tc, b.index), b.digest.best_id, b.digest.best_km_per_day);
   }
   if (s.target && tc.spec.target_type) {
     const trade::TargetRanking& t = *s.target;
@@ -562,29 +594,30 @@ std::string trade_summary_text(const config::TradeConfig& tc, const trade::Trade
                        equilibria::type_id(*tc.spec.target_type), with, raise);
     if (t.least_k_min) {
       const trade::RankedPoint& g = *t.least_k_min;
-      out += fmt::format(
-          "  least k_min over those {} points: {:.6g} N m/rad at point {} ({} the orbit, {:.6g} km/day)\n", with,
-          g.digest.target_k_min, g.index, g.digest.target_raises ? "raises" : "lowers", g.digest.target_km_per_day);
+      out += fmt::format("  least k_min over those {} points: {:.6g} N m/rad at {} ({} the orbit, {:.6g} km/day)\n",
+                         with, g.digest.target_k_min, design_label(tc, g.index),
+                         g.digest.target_raises ? "raises" : "lowers", g.digest.target_km_per_day);
     }
     if (t.least_k_min_raising) {
       const trade::RankedPoint& g = *t.least_k_min_raising;
-      out += fmt::format("  least k_min among the {} raising points: {:.6g} N m/rad at point {} ({:.6g} km/day)\n",
-                         raise, g.digest.target_k_min, g.index, g.digest.target_km_per_day);
+      out += fmt::format("  least k_min among the {} raising points: {:.6g} N m/rad at {} ({:.6g} km/day)\n", raise,
+                         g.digest.target_k_min, design_label(tc, g.index), g.digest.target_km_per_day);
     }
     if (t.fastest_raising) {
       const trade::RankedPoint& g = *t.fastest_raising;
       out += fmt::format(
-          "  fastest raising among the {} raising points: {:.6g} km/day at point {} (k_min {:.6g} N m/rad)\n", raise,
-          g.digest.target_km_per_day, g.index, g.digest.target_k_min);
+          "  fastest raising among the {} raising points (the target at its target_beta): {:.6g} km/day at {} (k_min "
+          "{:.6g} N m/rad)\n",
+          raise, g.digest.target_km_per_day, design_label(tc, g.index), g.digest.target_k_min);
     }
   }
   if (s.optimization && tc.spec.optimization) {
     if (s.optimization->best) {
       const trade::RaisingOptimum& b = s.optimization->best->second;
       out += fmt::format(
-          "optimum (k_n <= {:.6g} N m/rad): point {}, {} at beta {:.6g} rad, spin {:.6g}, {:.6g} km/day, "
-          "k_min {:.6g} N m/rad, active constraint: {}\n",
-          tc.spec.optimization->gain_bound, s.optimization->best->first,
+          "optimum (k_n <= {:.6g} N m/rad; the largest raising rate over every equilibrium's beta and spin): {}, {} at "
+          "beta {:.6g} rad, spin {:.6g}, {:.6g} km/day, k_min {:.6g} N m/rad, active constraint: {}\n",
+          tc.spec.optimization->gain_bound, design_label(tc, s.optimization->best->first),
           equilibria::signed_type_id(b.equilibrium.type, b.equilibrium.cos_beta_sign), b.equilibrium.beta, b.spin_ratio,
           b.effect.delta_a_per_day / 1e3, b.k_min, b.active_constraint);
     } else {

@@ -177,7 +177,18 @@ TEST(TradeOutput, SummaryRanksByTheDigestsAndEvaluatesTheBestOptimumAgain) {
   }
   const std::string t = trade_summary_text(tc, s, profile);
   EXPECT_NE(t.find(fmt::format("trade study: {} design points, 0 errors", n)), std::string::npos) << t;
-  EXPECT_NE(t.find("optimum (k_n <= 0.0001 N m/rad): point " + std::to_string(*best_opt)), std::string::npos) << t;
+  EXPECT_NE(t.find("optimum (k_n <= 0.0001 N m/rad; the largest raising rate over every equilibrium's beta and spin): "
+                   "point " +
+                   std::to_string(*best_opt) + " ("),
+            std::string::npos)
+      << t;
+  // Issue 31 item 7: every ranked design is named by its swept values, with their units.
+  const trade::DesignPoint bp = trade::design_point(tc.spec, *best_opt);
+  EXPECT_NE(
+      t.find(fmt::format("point {} (altitude {:.0f} m, cm_offset {:.6g} m)", *best_opt,
+                         trade::axis_value(bp, trade::Axis::altitude), trade::axis_value(bp, trade::Axis::cm_offset))),
+      std::string::npos)
+      << t;
 }
 
 }  // namespace
