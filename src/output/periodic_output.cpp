@@ -129,11 +129,15 @@ std::string periodic_text(const PeriodicAnalysis& a) {
   std::string s =
       fmt::format("periodic responses (period T = {:.1f} s{}): {} found, {} lost\n", a.period,
                   a.autonomous ? "; sun on the normal: they are equilibria" : "", a.responses.size(), a.lost.size());
-  s += "  #  continues          mean[deg]  max[deg]   p-p[deg]  max|mu|      verdict\n";
+  // The column as wide as its longest entry: "equilibrium at beta = 1.3618, phi = -1.4067 rad"
+  // was cut to "equilibrium at bet" (issue 31 item 9).
+  std::size_t width = 18;
+  for (const PeriodicResponse& r : a.responses) width = std::max(width, r.continues ? r.continues->size() : 1);
+  s += fmt::format("  #  {:<{}} mean[deg]  max[deg]   p-p[deg]  max|mu|      verdict\n", "continues", width);
   for (std::size_t i = 0; i < a.responses.size(); ++i) {
     const PeriodicResponse& r = a.responses[i];
-    s += fmt::format("  {:<2} {:<18} {:>9.4f} {:>9.4f} {:>10.4f}  {:<11.4g}  {}{}\n", i,
-                     r.continues ? r.continues->substr(0, 18) : std::string("-"),
+    s += fmt::format("  {:<2} {:<{}} {:>9.4f} {:>9.4f} {:>10.4f}  {:<11.4g}  {}{}\n", i,
+                     r.continues ? *r.continues : std::string("-"), width,
                      r.pointing_error_mean * constants::deg_per_rad, r.pointing_error_max * constants::deg_per_rad,
                      r.pointing_error_peak_to_peak * constants::deg_per_rad, r.orbit.max_multiplier_modulus,
                      equilibria::verdict_label(r.orbit.verdict),

@@ -73,5 +73,20 @@ TEST(PeriodicOutput, CsvHasOneRowPerSampleAndTheTextNamesTheSettledResponse) {
   EXPECT_NE(text.find("lost: I.B at perturbation 0.2500"), std::string::npos) << text;
 }
 
+TEST(PeriodicOutput, TheTextGivesALongIdWhole) {
+  // Issue 31 item 9: "equilibrium at beta = 1.3618, phi = -1.4067 rad" was cut to "equilibrium at
+  // bet"; the column is now as wide as its longest entry, and the numbers stay aligned.
+  PeriodicAnalysis a = one_response();
+  PeriodicResponse r = a.responses.front();
+  r.continues = "equilibrium at beta = 1.3618, phi = -1.4067 rad";
+  a.responses.push_back(r);
+  const std::string text = periodic_text(a);
+  EXPECT_NE(text.find("1  equilibrium at beta = 1.3618, phi = -1.4067 rad   "), std::string::npos) << text;
+  const auto col = [&](const std::string& id) {
+    return text.find("8.5944", text.find(id)) - text.rfind('\n', text.find(id));
+  };
+  EXPECT_EQ(col("0  III.A.2+"), col("1  equilibrium at beta"));
+}
+
 }  // namespace
 }  // namespace sailcone::output
