@@ -107,6 +107,7 @@ add_library(sailcone
   src/api/linear_analysis.cpp
   src/jobs/design_report.cpp
   src/config/case_config.cpp
+  src/config/config_fields.cpp
   src/config/equilibrium_id.cpp
   src/config/json_reader.cpp
   src/config/simulation_config.cpp

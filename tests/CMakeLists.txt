@@ -73,6 +73,7 @@ add_executable(sailcone_tests
   config/case_config_test.cpp
   config/mission_orbit_config_test.cpp
   config/equilibrium_id_test.cpp
+  config/config_fields_test.cpp
   config/json_reader_test.cpp
   config/simulation_document_test.cpp
   config/solar_activity_file_test.cpp

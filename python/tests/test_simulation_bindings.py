@@ -95,7 +95,7 @@ def test_a_failed_analysis_is_an_analysis_error(analysis):
 def test_bad_config_gives_the_key_path(analysis):
     cfg = small_mc(analysis)
     cfg["simulation"]["controls"]["damping_gain"] = -1
-    with pytest.raises(ValueError, match=r"^simulation\.controls\.damping_gain: must be in \[0, inf\]"):
+    with pytest.raises(ValueError, match=r"^simulation\.controls\.damping_gain: must be >= 0"):
         sailcone.simulate(cfg)
     with pytest.raises(ValueError, match=r"^monte_carlo: the config has no simulation.monte_carlo object"):
         sailcone.monte_carlo(analysis / "fig8-robust-sun-offset-spin-error.json")

@@ -129,8 +129,8 @@ std::optional<double> number(const json& obj, std::string_view path, const std::
     return std::nullopt;
   }
   if (!it->is_number()) {
-    fail(full, fmt::format("must be a number{}, got {}", spec->unit.empty() ? "" : fmt::format(" [{}]", spec->unit),
-                           type_name(*it)));
+    fail(full, fmt::format("must be a number{}, got {}{}", spec->unit.empty() ? "" : fmt::format(" [{}]", spec->unit),
+                           type_name(*it), it->is_string() || it->is_boolean() ? " " + it->dump() : ""));
   }
   const double v = it->get<double>();
   if (!std::isfinite(v)) fail(full, fmt::format("must be finite, got {}", format_number(v)));

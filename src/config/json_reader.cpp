@@ -279,22 +279,15 @@ std::string nearest_key(std::string_view key, const std::vector<std::string_view
   return std::string(best);
 }
 
-std::string range_text(const Range& r, std::string_view unit) {
-  const std::string u = unit.empty() ? "" : fmt::format(" [{}]", unit);
-  if (std::isinf(r.hi) && std::isinf(r.lo)) return fmt::format("must be finite{}", u);
-  if (std::isinf(r.hi)) return fmt::format("must be {} {}{}", r.lo_inclusive ? ">=" : ">", r.lo, u);
-  if (std::isinf(r.lo)) return fmt::format("must be {} {}{}", r.hi_inclusive ? "<=" : "<", r.hi, u);
-  return fmt::format("must be in {}{}, {}{}{}", r.lo_inclusive ? "[" : "(", r.lo, r.hi, r.hi_inclusive ? "]" : ")", u);
-}
-
 std::optional<double> ranged_number(const json& obj, std::string_view path, std::string_view key, const Range& range,
                                     std::string_view unit) {
   const auto it = obj.find(key);
   if (it == obj.end()) return std::nullopt;
   const std::string full = key_path(path, key);
   if (!it->is_number()) {
-    fail(full, fmt::format("must be a number{}, got {}", unit.empty() ? "" : fmt::format(" [{}]", unit),
-                           json_type_name(*it)));
+    // A string or a boolean is quoted too (an array or an object could be long; null says itself).
+    fail(full, fmt::format("must be a number{}, got {}{}", unit.empty() ? "" : fmt::format(" [{}]", unit),
+                           json_type_name(*it), it->is_string() || it->is_boolean() ? " " + it->dump() : ""));
   }
   const double v = it->get<double>();
   if (!std::isfinite(v)) fail(full, fmt::format("must be finite, got {}", v));

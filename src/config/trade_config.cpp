@@ -13,8 +13,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "field_table.hpp"
 #include "sailcone/astro/calendar.hpp"
 #include "sailcone/astro/solar_ephemeris.hpp"
+#include "sailcone/config/config_fields.hpp"
 #include "sailcone/config/uncertainty_config.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/version.hpp"
@@ -26,61 +28,19 @@ namespace {
 using nlohmann::json;
 using trade::Axis;
 
-/// Allowed range of an axis value (SI), in the words of the config schema.
-struct Range {
-  double lo;
-  bool lo_open;
-  double hi;
-  bool hi_open;
-};
-Range axis_range(Axis a) {
-  switch (a) {
-    case Axis::altitude:
-      return {0.0, true, unbounded, true};
-    case Axis::cm_offset:
-      return {0.0, false, unbounded, true};
-    case Axis::sail_area:
-    case Axis::sail_mass:
-    case Axis::bus_mass:
-      return {0.0, true, unbounded, true};
-    case Axis::drag_coefficient:
-      return {0.0, false, 10.0, false};
-    case Axis::specular_fraction:
-      return {0.0, false, 1.0, false};
-    case Axis::target_beta:
-      return {0.0, true, constants::pi, true};
-    case Axis::eccentricity:
-      return {0.0, false, 0.5, true};
-    case Axis::inclination:
-      return {0.0, false, constants::pi, false};
-    case Axis::ltan_hours:
-      return {0.0, false, 24.0, true};
-    case Axis::f107:
-      return {atmosphere::f107_min, false, atmosphere::f107_max, false};
-    default:
-      return {-unbounded, true, unbounded, true};
-  }
-}
-
-std::string axis_range_text(Range r, std::string_view unit, double scale) {
-  const std::string u = unit.empty() || unit == "-" ? "" : fmt::format(" [{}]", unit);
-  if (std::isinf(r.hi) && std::isinf(r.lo)) return fmt::format("must be finite{}", u);
-  if (std::isinf(r.hi)) return fmt::format("must be {} {}{}", r.lo_open ? ">" : ">=", r.lo / scale, u);
-  return fmt::format("must be in {}{}, {}{}{}", r.lo_open ? "(" : "[", r.lo / scale, r.hi / scale,
-                     r.hi_open ? ")" : "]", u);
-}
-
-double checked(const std::string& path, const json& v, Axis a, double scale, std::string_view unit) {
-  const Range r = axis_range(a);
-  if (!v.is_number()) fail(path, fmt::format("{}, got {}", axis_range_text(r, unit, scale), json_type_name(v)));
-  const double x = v.get<double>() * scale;
-  const bool ok = std::isfinite(x) && (r.lo_open ? x > r.lo : x >= r.lo) && (r.hi_open ? x < r.hi : x <= r.hi);
-  if (!ok) fail(path, fmt::format("{}, got {}", axis_range_text(r, unit, scale), v.get<double>()));
-  return x;
+/// A value as written under a key of range `r` [unit], in SI (times `scale`).
+double checked(const std::string& path, const json& v, const Range& r, double scale, std::string_view unit) {
+  if (!v.is_number()) fail(path, fmt::format("{}, got {}", range_text(r, unit), json_type_name(v)));
+  const double x = v.get<double>();
+  const bool ok =
+      std::isfinite(x) && (r.lo_inclusive ? x >= r.lo : x > r.lo) && (r.hi_inclusive ? x <= r.hi : x < r.hi);
+  if (!ok) fail(path, fmt::format("{}, got {}", range_text(r, unit), x));
+  return x * scale;
 }
 
 /// A number, an array of numbers, or {"from", "to", "count", "spacing"}.
-std::vector<double> numeric_axis(const std::string& path, const json& v, Axis a, double scale, std::string_view unit) {
+std::vector<double> numeric_axis(const std::string& path, const json& v, const Range& a, double scale,
+                                 std::string_view unit) {
   std::vector<double> out;
   if (v.is_number()) {
     out.push_back(checked(path, v, a, scale, unit));
@@ -181,15 +141,249 @@ std::vector<double> epoch_axis(const std::string& path, const json& v) {
   return out;
 }
 
-double positive_number(const json& obj, const std::string& path, std::string_view key, double lo, double hi,
-                       std::string_view unit, double fallback) {
-  const auto it = obj.find(key);
-  if (it == obj.end()) return fallback;
-  const std::string full = path + "." + std::string(key);
-  if (!it->is_number() || !std::isfinite(it->get<double>()) || !(it->get<double>() >= lo && it->get<double>() <= hi)) {
-    fail(full, fmt::format("must be in [{}, {}] [{}], got {}", lo, hi, unit, it->dump()));
-  }
-  return it->get<double>();
+using internal::Field;
+using internal::Section;
+
+/// The swept axes, in the order of trade::Axis (the order of the points).
+const Section<std::vector<trade::AxisValues>>& sweep_section() {
+  static const Section<std::vector<trade::AxisValues>> s = [] {
+    Section<std::vector<trade::AxisValues>> t{"trade.sweep", {}, {{"target_beta", "target_beta_deg"}}};
+    const auto row = [&](std::string_view key, FieldKind kind, std::string_view unit, Range r, std::string_view meaning,
+                         std::string_view note = {}) {
+      t.fields.push_back(
+          {{key, kind, unit == "-" ? std::string_view() : unit, r, {}, "the base case's", meaning, note},
+           nullptr,
+           +[](std::vector<trade::AxisValues>& axes, const json& v, const std::string& p) {
+             std::string_view key = std::string_view(p).substr(p.rfind('.') + 1);
+             const FieldDoc& doc = sweep_section().row(key);
+             const bool degrees = key == "target_beta_deg" || key == "inclination_deg";
+             const Axis a = key == "target_beta_deg"   ? Axis::target_beta
+                            : key == "inclination_deg" ? Axis::inclination
+                                                       : *trade::axis_from_key(key);
+             axes.push_back({a, a == Axis::atmosphere ? atmosphere_axis(p, v)
+                                : a == Axis::epoch
+                                    ? epoch_axis(p, v)
+                                    : numeric_axis(p, v, doc.range, degrees ? constants::rad_per_deg : 1.0, doc.unit)});
+           }});
+    };
+    const Range positive{0.0, unbounded, false};
+    const Range non_negative{0.0, unbounded};
+    row("altitude", FieldKind::value, "m", positive, "the orbit's altitude (a − R when eccentric)");
+    row("cm_offset", FieldKind::value, "m", non_negative, "r_c, the c.p.–c.m. offset");
+    row("sail_area", FieldKind::value, "m^2", positive, "the sail's area");
+    row("sail_mass", FieldKind::value, "kg", positive, "the sail's mass");
+    row("bus_mass", FieldKind::value, "kg", positive, "the bus's mass");
+    row("drag_coefficient", FieldKind::value, "-", {0.0, 10.0}, "C_D");
+    row("specular_fraction", FieldKind::value, "-", {0.0, 1.0}, "f_s");
+    row("atmosphere", FieldKind::value, "", {}, "a model name or a list of them (the case's environment.atmosphere)");
+    row("spin_ratio", FieldKind::value, "-", {}, "ω_no/ω_o at which the equilibria are listed (required)");
+    row("target_beta", FieldKind::value, "rad", {0.0, constants::pi, false, false}, "the target's cone angle",
+        "(0, π)");
+    row("target_beta_deg", FieldKind::value, "deg", {0.0, 180.0, false, false}, "or in degrees");
+    row("eccentricity", FieldKind::value, "-", {0.0, 0.5, true, false},
+        "e (every eccentricity is checked with every altitude and atmosphere it meets)");
+    row("inclination_deg", FieldKind::value, "deg", {0.0, 180.0}, "i (places the orbit)");
+    row("ltan_hours", FieldKind::value, "h", {0.0, 24.0, true, false}, "the node's local time (places the orbit)");
+    row("epoch", FieldKind::value, "", {},
+        "a date, a list of dates, or {\"from\": date, \"to\": date, \"count\": n} (ISO 8601 UTC, 1950–2050)");
+    row("f107", FieldKind::value, "sfu", {atmosphere::f107_min, atmosphere::f107_max},
+        "F10.7 = F10.7A of the nrlmsise00 atmosphere, Ap the base's");
+    return t;
+  }();
+  return s;
+}
+
+struct OptimizationDraft {
+  std::optional<double> gain_bound;      ///< [N m/rad]
+  std::optional<double> max_spin_ratio;  ///< [-]
+};
+
+const Section<OptimizationDraft>& optimization_section() {
+  static const Section<OptimizationDraft> s{"trade.optimization",
+                                            {
+                                                {{"gain_bound",
+                                                  FieldKind::number,
+                                                  "N m/rad",
+                                                  {0.0, unbounded, false},
+                                                  {},
+                                                  "required",
+                                                  "the largest control-potential gain k_n allowed"},
+                                                 +[](OptimizationDraft& d, double v) { d.gain_bound = v; }},
+                                                {{"max_spin_ratio",
+                                                  FieldKind::number,
+                                                  "",
+                                                  {0.0, unbounded, false},
+                                                  {},
+                                                  "unbounded",
+                                                  "the largest |ω_no/ω_o| allowed"},
+                                                 +[](OptimizationDraft& d, double v) { d.max_spin_ratio = v; }},
+                                            }};
+  return s;
+}
+
+/// A date under `path`, inside the ephemeris' range [Julian date].
+double date_at(const json& v, const std::string& path) {
+  if (!v.is_string()) fail(path, fmt::format("must be an ISO 8601 UTC date string, got {}", json_type_name(v)));
+  const double jd = astro::parse_iso8601_utc(v.get<std::string>(), path);
+  (void)astro::sun_position(jd, path);
+  return jd;
+}
+
+const Section<trade::SeasonSweepSpec>& season_section() {
+  static const Section<trade::SeasonSweepSpec> s{
+      "trade.season",
+      {
+          {{"from", FieldKind::string, "", {}, {}, "each point's epoch", "the first date (ISO 8601 UTC)"},
+           nullptr,
+           +[](trade::SeasonSweepSpec& d, const json& v, const std::string& p) { d.from_jd = date_at(v, p); }},
+          {{"to", FieldKind::string, "", {}, {}, "a year after from", "the last date (ISO 8601 UTC)"},
+           nullptr,
+           +[](trade::SeasonSweepSpec& d, const json& v, const std::string& p) { d.to_jd = date_at(v, p); }},
+          {{"step_days", FieldKind::number, "d", {1.0 / 24.0, 366.0}, 1.0, "", "the step between dates", "[1/24, 366]"},
+           +[](trade::SeasonSweepSpec& d, double v) { d.step_days = v; }},
+          {{"gain_factor",
+            FieldKind::number,
+            "",
+            {1.0, 1e3},
+            2.0,
+            "",
+            "k_n = gain_factor × the target's k_min at each date"},
+           +[](trade::SeasonSweepSpec& d, double v) { d.gain_factor = v; }},
+          {{"spin_gain", FieldKind::number, "N m s", {1e-9, 1e3}, 0.01, "", "k_s of the spin control"},
+           +[](trade::SeasonSweepSpec& d, double v) { d.spin_gain = v; }},
+      }};
+  return s;
+}
+
+struct UncertaintyDraft {
+  const json* box = nullptr;
+  const json* file = nullptr;
+  std::optional<double> pointing_tolerance_deg;  ///< [deg]
+};
+
+const Section<UncertaintyDraft>& trade_uncertainty_section() {
+  static const Section<UncertaintyDraft> s{
+      "trade.uncertainty",
+      {
+          {{"box", FieldKind::object, "", {}, {}, "", "an uncertainty box (the uncertainty-box schema), or"},
+           nullptr,
+           +[](UncertaintyDraft& d, const json& v, const std::string&) { d.box = &v; }},
+          {{"file", FieldKind::string, "", {}, {}, "", "its file, relative to this config"},
+           nullptr,
+           +[](UncertaintyDraft& d, const json& v, const std::string&) { d.file = &v; }},
+          {{"pointing_tolerance_deg",
+            FieldKind::number,
+            "deg",
+            {0.0, 180.0, false, false},
+            {},
+            "required",
+            "the pointing error the robust gain must hold over the box"},
+           +[](UncertaintyDraft& d, double v) { d.pointing_tolerance_deg = v; }},
+      }};
+  return s;
+}
+
+struct MapsDraft {
+  const json* x = nullptr;
+  const json* y = nullptr;
+};
+
+const Section<MapsDraft>& maps_section() {
+  static const Section<MapsDraft> s{
+      "trade.maps",
+      {
+          {{"x", FieldKind::string, "", {}, {}, "the first swept numeric axis with > 1 value", "the maps' x axis"},
+           nullptr,
+           +[](MapsDraft& d, const json& v, const std::string&) { d.x = &v; }},
+          {{"y", FieldKind::string, "", {}, {}, "the second", "the maps' y axis"},
+           nullptr,
+           +[](MapsDraft& d, const json& v, const std::string&) { d.y = &v; }},
+      }};
+  return s;
+}
+
+struct TradeDraft {
+  const json* sweep = nullptr;
+  std::vector<trade::AxisValues> axes;
+  const json* target = nullptr;
+  double damping_gain = 0.0;  ///< [N m s/rad]
+  std::optional<OptimizationDraft> optimization;
+  std::optional<MapsDraft> maps;
+  const json* season = nullptr;
+  std::optional<UncertaintyDraft> uncertainty;
+};
+
+const Section<TradeDraft>& trade_section() {
+  static const Section<TradeDraft> s{
+      "trade",
+      {
+          {{"sweep", FieldKind::object, "", {}, {}, "required", "the swept axes (trade.sweep)"},
+           nullptr,
+           +[](TradeDraft& d, const json& v, const std::string& p) {
+             d.sweep = &v;
+             sweep_section().read(v, p, d.axes);
+           }},
+          {{"target",
+            FieldKind::string,
+            "",
+            {},
+            {},
+            "none",
+            "a type III id (III.A.1, III.A.2, III.B(+pi/2), III.B(-pi/2)); the sign of cos β follows from β"},
+           nullptr,
+           +[](TradeDraft& d, const json& v, const std::string&) { d.target = &v; }},
+          {{"damping_gain",
+            FieldKind::number,
+            "N m s/rad",
+            {0.0, unbounded, false},
+            trade::TradeSpec{}.damping_gain,
+            "",
+            "k_d for the numerical eigenvalue verdicts"},
+           +[](TradeDraft& d, double v) { d.damping_gain = v; }},
+          {{"optimization", FieldKind::object, "", {}, {}, "none", "the design optimization (trade.optimization)"},
+           nullptr,
+           +[](TradeDraft& d, const json& v, const std::string& p) {
+             OptimizationDraft o;
+             optimization_section().read(v, p, o);
+             d.optimization = o;
+           }},
+          {{"maps",
+            FieldKind::object,
+            "",
+            {},
+            {},
+            "the first two swept axes with > 1 value",
+            "the maps' axes (trade.maps)"},
+           nullptr,
+           +[](TradeDraft& d, const json& v, const std::string& p) {
+             MapsDraft m;
+             maps_section().read(v, p, m);
+             d.maps = m;
+           }},
+          {{"season",
+            FieldKind::object,
+            "",
+            {},
+            {},
+            "on with defaults when the study leaves the paper's geometry",
+            "the season analysis of each point (trade.season)"},
+           nullptr,
+           +[](TradeDraft& d, const json& v, const std::string&) { d.season = &v; }},
+          {{"uncertainty",
+            FieldKind::object,
+            "",
+            {},
+            {},
+            "none",
+            "each point's robust k_min over a box read around it (trade.uncertainty); needs target"},
+           nullptr,
+           +[](TradeDraft& d, const json& v, const std::string& p) {
+             UncertaintyDraft u;
+             trade_uncertainty_section().read(v, p, u);
+             d.uncertainty = u;
+           }},
+      }};
+  return s;
 }
 
 }  // namespace
@@ -203,56 +397,21 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
          "a trade study sweeps physical quantities: give sailcraft, orbit and environment, not a "
          "coefficients object");
   }
-  const json& t = parts.section;
-  check_object_keys(t, "trade", {"sweep", "target", "damping_gain", "optimization", "maps", "season", "uncertainty"});
+  TradeDraft d;
+  trade_section().read(parts.section, "trade", d);
   trade::TradeSpec& spec = tc.spec;
   spec.base = *tc.base.design;
   spec.sun = tc.base.sun;
-
-  const auto sw = t.find("sweep");
-  if (sw == t.end()) fail("trade.sweep", "required object is missing");
-  std::vector<std::string_view> sweep_keys;
-  for (std::size_t i = 0; i < trade::axis_count; ++i) {
-    if (static_cast<Axis>(i) != Axis::inclination) sweep_keys.push_back(trade::axis_key(static_cast<Axis>(i)));
-  }
-  sweep_keys.push_back("target_beta_deg");
-  sweep_keys.push_back("inclination_deg");
-  check_object_keys(*sw, "trade.sweep", sweep_keys);
-  if (sw->contains("target_beta") && sw->contains("target_beta_deg")) {
-    fail("trade.sweep", "give target_beta or target_beta_deg, not both");
-  }
-  for (std::size_t i = 0; i < trade::axis_count; ++i) {
-    const Axis a = static_cast<Axis>(i);
-    std::string key(trade::axis_key(a));
-    double scale = 1.0;
-    std::string_view unit = trade::axis_unit(a);
-    auto it = sw->find(key);
-    if (a == Axis::target_beta && it == sw->end()) {
-      it = sw->find("target_beta_deg");
-      if (it != sw->end()) {
-        key = "target_beta_deg";
-        scale = constants::rad_per_deg;
-        unit = "deg";
+  if (!d.sweep) fail("trade.sweep", "required object is missing");
+  spec.axes = std::move(d.axes);
+  for (const trade::AxisValues& av : spec.axes) {
+    if (av.axis != Axis::target_beta) continue;
+    for (const double b : av.values) {
+      if (std::abs(std::cos(b)) < 1e-9) {
+        fail(fmt::format("trade.sweep.{}", d.sweep->contains("target_beta") ? "target_beta" : "target_beta_deg"),
+             fmt::format("a type III target needs cos beta != 0, got {} rad", b));
       }
     }
-    if (a == Axis::inclination) {
-      key = "inclination_deg";
-      scale = constants::rad_per_deg;
-      unit = "deg";
-      it = sw->find(key);
-    }
-    if (it == sw->end()) continue;
-    const std::string path = "trade.sweep." + key;
-    trade::AxisValues av{a, a == Axis::atmosphere ? atmosphere_axis(path, *it)
-                            : a == Axis::epoch    ? epoch_axis(path, *it)
-                                                  : numeric_axis(path, *it, a, scale, unit)};
-    if (a == Axis::target_beta) {
-      for (const double b : av.values) {
-        if (std::abs(std::cos(b)) < 1e-9)
-          fail(path, fmt::format("a type III target needs cos beta != 0, got {} rad", b));
-      }
-    }
-    spec.axes.push_back(std::move(av));
   }
   const auto axis = [&](Axis a) -> const trade::AxisValues* {
     for (const auto& v : spec.axes) {
@@ -350,14 +509,10 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
                        (axis(Axis::eccentricity) &&
                         std::any_of(axis(Axis::eccentricity)->values.begin(), axis(Axis::eccentricity)->values.end(),
                                     [](double v) { return v != 0.0; }));
-  if (const auto it = t.find("season"); it != t.end()) {
-    if (!mission) {
-      fail("trade.season",
-           "applies to an eccentric or placed orbit (orbit keys or trade.sweep axes eccentricity, "
-           "inclination_deg, ltan_hours, epoch); this study has the paper's geometry");
-    }
-    if (!it->is_object()) fail("trade.season", fmt::format("must be an object, got {}", json_type_name(*it)));
-    check_object_keys(*it, "trade.season", {"from", "to", "step_days", "gain_factor", "spin_gain"});
+  if (d.season && !mission) {
+    fail("trade.season",
+         "applies to an eccentric or placed orbit (orbit keys or trade.sweep axes eccentricity, "
+         "inclination_deg, ltan_hours, epoch); this study has the paper's geometry");
   }
   std::size_t n = 1;
   for (const auto& a : spec.axes) {
@@ -367,12 +522,13 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
     n *= a.values.size();
   }
 
-  if (const auto it = t.find("target"); it != t.end()) {
-    const auto type = it->is_string() ? equilibria::type_from_id(it->get<std::string>()) : std::nullopt;
+  if (d.target) {
+    const json& v = *d.target;
+    const auto type = v.is_string() ? equilibria::type_from_id(v.get<std::string>()) : std::nullopt;
     if (!type || !equilibria::is_type_iii(*type)) {
       fail("trade.target", fmt::format("must be a type III id (\"III.A.1\", \"III.A.2\", \"III.B(+pi/2)\", "
                                        "\"III.B(-pi/2)\"; the sign of cos beta follows from the cone angle), got {}",
-                                       it->is_string() ? it->dump() : json_type_name(*it)));
+                                       v.is_string() ? v.dump() : json_type_name(v)));
     }
     spec.target_type = type;
     if (!axis(Axis::target_beta))
@@ -380,54 +536,35 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
   } else if (axis(Axis::target_beta)) {
     fail("trade.target", "required with trade.sweep.target_beta (the type the cone angle is on)");
   }
-  if (const auto it = t.find("damping_gain"); it != t.end()) {
-    if (!it->is_number() || !std::isfinite(it->get<double>()) || it->get<double>() <= 0.0) {
-      fail("trade.damping_gain", fmt::format("must be > 0 [N m s/rad], got {}", it->dump()));
-    }
-    spec.damping_gain = it->get<double>();
+  spec.damping_gain = d.damping_gain;
+  if (d.optimization) {
+    if (!d.optimization->gain_bound)
+      fail("trade.optimization.gain_bound", "required key is missing (must be > 0 [N m/rad])");
+    spec.optimization = trade::OptimizationSpec{*d.optimization->gain_bound, d.optimization->max_spin_ratio};
   }
-  if (const auto it = t.find("optimization"); it != t.end()) {
-    check_object_keys(*it, "trade.optimization", {"gain_bound", "max_spin_ratio"});
-    const auto g = it->find("gain_bound");
-    if (g == it->end()) fail("trade.optimization.gain_bound", "required key is missing (must be > 0 [N m/rad])");
-    if (!g->is_number() || !std::isfinite(g->get<double>()) || g->get<double>() <= 0.0) {
-      fail("trade.optimization.gain_bound", fmt::format("must be > 0 [N m/rad], got {}", g->dump()));
-    }
-    trade::OptimizationSpec o{g->get<double>(), std::nullopt};
-    if (const auto s = it->find("max_spin_ratio"); s != it->end()) {
-      if (!s->is_number() || !std::isfinite(s->get<double>()) || s->get<double>() <= 0.0) {
-        fail("trade.optimization.max_spin_ratio", fmt::format("must be > 0 [-], got {}", s->dump()));
-      }
-      o.max_spin_ratio = s->get<double>();
-    }
-    spec.optimization = o;
-  }
-  if (const auto it = t.find("uncertainty"); it != t.end()) {
+  if (d.uncertainty) {
     // trade.uncertainty: {"box": {...} or "file": PATH (relative to this config), "pointing_tolerance_deg"}
-    if (!it->is_object()) fail("trade.uncertainty", fmt::format("must be an object, got {}", json_type_name(*it)));
-    check_object_keys(*it, "trade.uncertainty", {"box", "file", "pointing_tolerance_deg"});
+    const UncertaintyDraft& u = *d.uncertainty;
     if (!spec.target_type) fail("trade.target", "required with trade.uncertainty (the robust gain is the target's)");
-    if (it->contains("box") == it->contains("file")) {
+    if ((u.box != nullptr) == (u.file != nullptr)) {
       fail("trade.uncertainty", "give the box once: \"box\" (the uncertainty object) or \"file\" (its path)");
     }
     trade::RobustSweepSpec rs;
     json box;
-    if (it->contains("box")) {
-      box = it->at("box");
+    if (u.box) {
+      box = *u.box;
     } else {
-      const json& f = it->at("file");
-      if (!f.is_string()) fail("trade.uncertainty.file", fmt::format("must be a path, got {}", json_type_name(f)));
-      std::filesystem::path file(f.get<std::string>());
+      if (!u.file->is_string())
+        fail("trade.uncertainty.file", fmt::format("must be a path, got {}", json_type_name(*u.file)));
+      std::filesystem::path file(u.file->get<std::string>());
       const std::filesystem::path base = std::filesystem::path(origin).parent_path();
       if (file.is_relative() && !base.empty()) file = base / file;
       box = read_json_file(file.string(), "trade.uncertainty.file");
     }
-    const double tol_deg =
-        positive_number(*it, "trade.uncertainty", "pointing_tolerance_deg", 1e-6, 179.999, "deg", 0.0);
-    if (!it->contains("pointing_tolerance_deg")) {
+    if (!u.pointing_tolerance_deg) {
       fail("trade.uncertainty.pointing_tolerance_deg", "required key is missing (must be in (0, 180) [deg])");
     }
-    rs.pointing_tolerance = tol_deg * constants::rad_per_deg;
+    rs.pointing_tolerance = *u.pointing_tolerance_deg * constants::rad_per_deg;
     // The box is read around the base design now, so that a bad one is refused before anything
     // runs; whether it contains the design's own values is checked at each point, around that
     // point's design (a swept key's base value is not used anywhere). The spin's nominal is each
@@ -439,22 +576,10 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
     spec.robust = std::move(rs);
   }
   if (mission) {
-    const json& se = t.contains("season") ? t["season"] : json::object();
     trade::SeasonSweepSpec ss;
-    for (const char* k : {"from", "to"}) {
-      if (const auto d = se.find(k); d != se.end()) {
-        const std::string p = std::string("trade.season.") + k;
-        if (!d->is_string()) fail(p, fmt::format("must be an ISO 8601 UTC date string, got {}", json_type_name(*d)));
-        const double jd = astro::parse_iso8601_utc(d->get<std::string>(), p);
-        (void)astro::sun_position(jd, p);
-        (std::string_view(k) == "from" ? ss.from_jd : ss.to_jd) = jd;
-      }
-    }
+    season_section().read(d.season ? *d.season : json::object(), "trade.season", ss);
     if (ss.from_jd && ss.to_jd && !(*ss.to_jd > *ss.from_jd))
       fail("trade.season.to", "must be after trade.season.from");
-    ss.step_days = positive_number(se, "trade.season", "step_days", 1.0 / 24.0, 366.0, "d", 1.0);
-    ss.gain_factor = positive_number(se, "trade.season", "gain_factor", 1.0, 1e3, "-", 2.0);
-    ss.spin_gain = positive_number(se, "trade.season", "spin_gain", 1e-9, 1e3, "N m s", 0.01);
     if (!spec.target_type) {
       fail("trade.target",
            "required for an eccentric or placed orbit: the season analysis holds the target with "
@@ -468,13 +593,12 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
   for (const auto& a : spec.axes) {
     if (a.axis != Axis::atmosphere && a.values.size() > 1) candidates.push_back(a.axis);
   }
-  if (const auto it = t.find("maps"); it != t.end()) {
-    check_object_keys(*it, "trade.maps", {"x", "y"});
+  if (d.maps) {
     std::array<Axis, 2> xy{};
     for (std::size_t i = 0; i < 2; ++i) {
       const std::string k = i == 0 ? "x" : "y";
-      const auto v = it->find(k);
-      if (v == it->end()) fail("trade.maps." + k, "required key is missing (a swept axis key)");
+      const json* v = i == 0 ? d.maps->x : d.maps->y;
+      if (!v) fail("trade.maps." + k, "required key is missing (a swept axis key)");
       const auto a = v->is_string() ? trade::axis_from_key(v->get<std::string>()) : std::nullopt;
       if (!a || std::find(candidates.begin(), candidates.end(), *a) == candidates.end()) {
         std::string names;
@@ -495,6 +619,12 @@ TradeConfig parse_trade(const json& config, const std::string& origin) {
   tc.config_hash = fmt::format("{:016x}", xxh3_64(canonical));
   tc.config_hash_v1 = fmt::format("{:016x}", fnv1a64(canonical));
   return tc;
+}
+
+std::vector<SectionDoc> trade_sections() {
+  return {trade_section().doc(),        sweep_section().doc(),
+          optimization_section().doc(), trade_uncertainty_section().doc(),
+          season_section().doc(),       maps_section().doc()};
 }
 
 TradeConfig load_trade_file(const std::string& path) {

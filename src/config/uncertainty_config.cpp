@@ -18,7 +18,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "field_table.hpp"
 #include "sailcone/config/case_config.hpp"
+#include "sailcone/config/config_fields.hpp"
 #include "sailcone/exceptions.hpp"
 #include "sailcone/model/coefficients.hpp"
 
@@ -47,41 +49,84 @@ double finite_number(const json& obj, const std::string& key, const std::string&
 
 namespace {
 
+using internal::Section;
+
+/// No draft: these rows are read by position (the slot of each uncertain quantity).
+struct NoDraft {};
+
+/// An interval of one uncertain quantity, as a section of its own (the reference table).
+const Section<NoDraft>& interval_section() {
+  static const Section<NoDraft> s{
+      "uncertainty.interval",
+      {
+          {{"relative", FieldKind::number, "", {0.0, 1.0, true, false}, {}, "", "nominal × (1 ± relative); alone"}},
+          {{"min", FieldKind::number, "the key's", {}, {}, "", "the lower bound (with max)"}},
+          {{"max", FieldKind::number, "the key's", {}, {}, "", "the upper bound (with min)"}},
+          {{"min_ratio", FieldKind::number, "omega_no/omega_o", {}, {}, "", "spin only: the lower bound in ω_no/ω_o"}},
+          {{"max_ratio", FieldKind::number, "omega_no/omega_o", {}, {}, "", "spin only: the upper bound"}},
+      }};
+  return s;
+}
+
+/// The coefficient keys (the order of control::uncertain_parameter_names), then the physical
+/// sections.
+const Section<NoDraft>& box_section() {
+  static const Section<NoDraft> s{
+      "uncertainty",
+      {
+          {{"tau_am", FieldKind::object, "N m", {0.0, unbounded}, {}, "exact", "τ_am, Eq. (21)"}},
+          {{"tau_sm", FieldKind::object, "N m", {0.0, unbounded}, {}, "exact", "τ_sm, Eq. (22)"}},
+          {{"inertia_normal", FieldKind::object, "kg m^2", {0.0, unbounded, false}, {}, "exact", "I_n"}},
+          {{"inertia_transverse", FieldKind::object, "kg m^2", {0.0, unbounded, false}, {}, "exact", "I_T"}},
+          {{"orbit_rate", FieldKind::object, "rad/s", {0.0, unbounded, false}, {}, "exact", "ω_o"}},
+          {{"spin",
+            FieldKind::object,
+            "rad/s",
+            {},
+            {},
+            "exact",
+            "the true spin (the commanded one stays nominal); or min_ratio/max_ratio in ω_no/ω_o"}},
+          {{"sailcraft",
+            FieldKind::object,
+            "",
+            {},
+            {},
+            "exact",
+            "physical keys of the sail (uncertainty.sailcraft); needs the case's physical form"}},
+          {{"environment",
+            FieldKind::object,
+            "",
+            {},
+            {},
+            "exact",
+            "physical keys of the environment (uncertainty.environment)"}},
+      }};
+  return s;
+}
+
 /// The coefficient keys of `j`; with `physical_too` the keys "sailcraft" and "environment" are
 /// left for the physical parser.
 control::ParameterBox parse_coefficient_keys(const json& j, const std::array<double, 6>& nominal, bool physical_too,
                                              bool check_nominal = true) {
   if (!j.is_object()) throw input_error(fmt::format("uncertainty: must be a JSON object, got {}", json_type_name(j)));
-  std::vector<std::string_view> names(control::uncertain_parameter_names.begin(),
-                                      control::uncertain_parameter_names.end());
-  std::vector<std::string_view> valid = names;
-  valid.insert(valid.end(), {"sailcraft", "environment"});
+  check_object_keys(j, "uncertainty", box_section().keys());
+  const std::vector<std::string_view> names(control::uncertain_parameter_names.begin(),
+                                            control::uncertain_parameter_names.end());
   control::ParameterBox box{nominal, nominal, nominal};
   for (const auto& [key, value] : j.items()) {
-    if (physical_too && (key == "sailcraft" || key == "environment")) continue;
-    const auto pos = std::find(names.begin(), names.end(), key);
-    if (pos == names.end()) {
-      throw input_error(fmt::format("uncertainty.{}: unknown key; did you mean '{}'?", key, nearest_key(key, valid)));
+    if (key == "sailcraft" || key == "environment") {
+      if (physical_too) continue;
+      throw input_error(fmt::format("uncertainty.{}: a physical key needs the case (use parse_uncertainty_box)", key));
     }
+    const auto pos = std::find(names.begin(), names.end(), key);
     const auto i = static_cast<std::size_t>(pos - names.begin());
     if (!value.is_object()) fail_at(key, "must be an object with \"relative\", or \"min\" and \"max\"");
     const std::string unit = control::uncertain_parameter_units[i];
     const bool spin = key == "spin";
     const double orbit_rate = nominal[4];
-    for (const auto& [k2, v2] : value.items()) {
-      const bool known =
-          k2 == "relative" || k2 == "min" || k2 == "max" || (spin && (k2 == "min_ratio" || k2 == "max_ratio"));
-      if (!known) {
-        std::vector<std::string_view> opts{"relative", "min", "max"};
-        if (spin) {
-          opts.push_back("min_ratio");
-          opts.push_back("max_ratio");
-        }
-        throw input_error(
-            fmt::format("uncertainty.{}.{}: unknown key; did you mean '{}'?", key, k2, nearest_key(k2, opts)));
-      }
-      (void)v2;
-    }
+    std::vector<std::string_view> sub = interval_section().keys();
+    if (!spin) sub.resize(3);  // relative, min, max
+    check_object_keys(value, "uncertainty." + key, sub);
     if (value.contains("relative")) {
       if (value.size() != 1) fail_at(key, "give either \"relative\" or absolute bounds, not both");
       const double r = finite_number(value, "relative", key);
@@ -103,10 +148,10 @@ control::ParameterBox parse_coefficient_keys(const json& j, const std::array<dou
       fail_at(key, fmt::format("the box [{}, {}] {} must contain the nominal value {}", box.lower[i], box.upper[i],
                                unit, nominal[i]));
     }
-    const bool positive = i >= 2 && i <= 4;
-    if ((i <= 1 && box.lower[i] < 0.0) || (positive && box.lower[i] <= 0.0)) {
-      fail_at(key,
-              fmt::format("the box must stay {} 0 {}, got lower bound {}", positive ? ">" : ">=", unit, box.lower[i]));
+    const Range& r = box_section().fields[i].doc.range;
+    if (r.lo_inclusive ? box.lower[i] < r.lo : box.lower[i] <= r.lo) {
+      fail_at(key, fmt::format("the box must stay {} {} {}, got lower bound {}", r.lo_inclusive ? ">=" : ">", r.lo,
+                               unit, box.lower[i]));
     }
   }
   // A box reaching I_n > 2 I_T is intersected with the physical region (control::coefficient_box).
@@ -129,36 +174,73 @@ control::ParameterBox parse_uncertainty(const json& j, const std::array<double, 
 
 namespace {
 
-/// One physical key: where it sits in the design and what bounds make a real body.
-struct PhysicalKey {
-  std::string_view section;  // "sailcraft" or "environment"
-  std::string_view name;
-  std::string_view unit;
-  double lo;  // the physical range
-  bool lo_inclusive;
-  double hi;
-};
-constexpr double unbounded = std::numeric_limits<double>::infinity();
-constexpr std::array<PhysicalKey, 9> physical_keys{{
-    {"sailcraft", "cm_offset", "m", 0.0, true, unbounded},
-    {"sailcraft", "specular_fraction", "", 0.0, true, 1.0},
-    {"sailcraft", "drag_coefficient", "", 0.0, true, 10.0},
-    {"sailcraft", "sail_mass", "kg", 0.0, false, unbounded},
-    {"sailcraft", "bus_mass", "kg", 0.0, false, unbounded},
-    {"sailcraft", "sail_area", "m^2", 0.0, false, unbounded},
-    {"sailcraft", "inertia_normal", "kg m^2", 0.0, false, unbounded},
-    {"sailcraft", "inertia_transverse", "kg m^2", 0.0, false, unbounded},
-    {"environment", "density", "kg/m^3", 0.0, true, unbounded},
-}};
+/// The physical keys, each in its section; the order is the slot each sets in the design
+/// (parse_uncertainty_box's to_parameters).
+const Section<NoDraft>& sailcraft_section() {
+  static const Section<NoDraft> s{
+      "uncertainty.sailcraft",
+      {
+          {{"cm_offset", FieldKind::object, "m", {0.0, unbounded}, {}, "exact", "r_c, the c.p.–c.m. offset"}},
+          {{"specular_fraction", FieldKind::object, "", {0.0, 1.0}, {}, "exact", "f_s"}},
+          {{"drag_coefficient", FieldKind::object, "", {0.0, 10.0}, {}, "exact", "C_D"}},
+          {{"sail_mass", FieldKind::object, "kg", {0.0, unbounded, false}, {}, "exact", "the sail's mass"}},
+          {{"bus_mass", FieldKind::object, "kg", {0.0, unbounded, false}, {}, "exact", "the bus's mass"}},
+          {{"sail_area", FieldKind::object, "m^2", {0.0, unbounded, false}, {}, "exact", "the sail's area"}},
+          {{"inertia_normal",
+            FieldKind::object,
+            "kg m^2",
+            {0.0, unbounded, false},
+            {},
+            "exact",
+            "the I_n override of the plate + bus inertia"}},
+          {{"inertia_transverse",
+            FieldKind::object,
+            "kg m^2",
+            {0.0, unbounded, false},
+            {},
+            "exact",
+            "the I_T override"}},
+      }};
+  return s;
+}
 
-std::string physical_range_text(const PhysicalKey& k) {
+const Section<NoDraft>& environment_section() {
+  static const Section<NoDraft> s{
+      "uncertainty.environment",
+      {
+          {{"density", FieldKind::object, "kg/m^3", {0.0, unbounded}, {}, "exact", "the air density"}},
+          {{"solar_activity",
+            FieldKind::object,
+            "",
+            {},
+            {},
+            "exact",
+            "{\"min\", \"max\"}: levels (\"minimum\", \"mean\", \"maximum\") or F10.7 [sfu] in [50, 400]; "
+            "nrlmsise00 cases only; not with density"}},
+      }};
+  return s;
+}
+
+/// The physical quantities, in slot order: (section, row).
+struct PhysicalKey {
+  std::string_view section;
+  const FieldDoc* doc;
+};
+std::vector<PhysicalKey> physical_keys() {
+  std::vector<PhysicalKey> k;
+  for (const auto& f : sailcraft_section().fields) k.push_back({"sailcraft", &f.doc});
+  k.push_back({"environment", &environment_section().fields[0].doc});  // density; the activity is its own slot
+  return k;
+}
+
+std::string physical_range_text(const FieldDoc& k) {
   const std::string u = k.unit.empty() ? "" : fmt::format(" {}", k.unit);
-  if (std::isinf(k.hi)) return fmt::format("{} 0{}", k.lo_inclusive ? ">=" : ">", u);
-  return fmt::format("in [{}, {}]{}", k.lo, k.hi, u);
+  if (std::isinf(k.range.hi)) return fmt::format("{} 0{}", k.range.lo_inclusive ? ">=" : ">", u);
+  return fmt::format("in [{}, {}]{}", k.range.lo, k.range.hi, u);
 }
 
 /// {"relative": r} or {"min": a, "max": b} around `nominal`, checked against the key's range.
-std::pair<double, double> interval(const json& value, const std::string& path, double nominal, const PhysicalKey& k,
+std::pair<double, double> interval(const json& value, const std::string& path, double nominal, const FieldDoc& k,
                                    bool check_nominal) {
   if (!value.is_object())
     fail_at(path,
@@ -181,8 +263,8 @@ std::pair<double, double> interval(const json& value, const std::string& path, d
   if (check_nominal && !(a <= nominal && nominal <= b)) {
     fail_at(path, fmt::format("the box [{}, {}]{} must contain the nominal value {}", a, b, u, nominal));
   }
-  const bool low_ok = k.lo_inclusive ? a >= k.lo : a > k.lo;
-  if (!low_ok || b > k.hi) {
+  const bool low_ok = k.range.lo_inclusive ? a >= k.range.lo : a > k.range.lo;
+  if (!low_ok || b > k.range.hi) {
     fail_at(path, fmt::format("the box [{}, {}]{} holds a non-physical body: must stay {}, got {} {}", a, b, u,
                               physical_range_text(k), !low_ok ? "min" : "max", !low_ok ? a : b));
   }
@@ -225,26 +307,23 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
     const auto it = j.find(section);
     if (it == j.end()) continue;
     if (!it->is_object()) fail_at(std::string(section), fmt::format("must be an object, got {}", json_type_name(*it)));
-    std::vector<std::string_view> valid;
-    for (const auto& k : physical_keys) {
-      if (k.section == section) valid.push_back(k.name);
-    }
-    if (section == "environment") valid.push_back("solar_activity");
-    check_object_keys(*it, fmt::format("uncertainty.{}", section), valid);
+    check_object_keys(*it, fmt::format("uncertainty.{}", section),
+                      (section == "sailcraft" ? sailcraft_section() : environment_section()).keys());
   }
   const model::Sailcraft& sc = base.sailcraft;
   const model::Coefficients& k0 = c.coefficients;
   const std::array<double, 9> nominal_physical{sc.cm_offset,      sc.specular_fraction,  sc.drag_coefficient,
                                                sc.sail_mass,      sc.bus_mass,           sc.sail_area,
                                                k0.inertia_normal, k0.inertia_transverse, base.environment.density};
-  for (std::size_t i = 0; i < physical_keys.size(); ++i) {
-    const PhysicalKey& pk = physical_keys[i];
+  const std::vector<PhysicalKey> keys = physical_keys();
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const PhysicalKey& pk = keys[i];
     const auto sec = j.find(pk.section);
-    if (sec == j.end() || !sec->contains(pk.name)) continue;
-    const std::string path = fmt::format("{}.{}", pk.section, pk.name);
-    const auto [a, b] = interval(sec->at(pk.name), path, nominal_physical[i], pk, check_nominal);
+    if (sec == j.end() || !sec->contains(pk.doc->key)) continue;
+    const std::string path = fmt::format("{}.{}", pk.section, pk.doc->key);
+    const auto [a, b] = interval(sec->at(pk.doc->key), path, nominal_physical[i], *pk.doc, check_nominal);
     box.names.push_back(path);
-    box.units.emplace_back(pk.unit);
+    box.units.emplace_back(pk.doc->unit);
     box.nominal.push_back(nominal_physical[i]);
     box.lower.push_back(a);
     box.upper.push_back(b);
@@ -308,7 +387,7 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
     box.nominal.push_back(nom.f107);
     box.lower.push_back(lo.f107);
     box.upper.push_back(hi.f107);
-    slot.push_back(physical_keys.size());
+    slot.push_back(keys.size());
     act_nominal = nom.f107;
     table_x = std::make_shared<std::vector<double>>();
     table_log_rho = std::make_shared<std::vector<double>>();
@@ -438,6 +517,10 @@ control::UncertaintyBox parse_uncertainty_box(const json& j, const Case& c, doub
     fail_at("sailcraft", "the nominal point is not a rigid body (I_n > 2 I_T)");
   }
   return box;
+}
+
+std::vector<SectionDoc> uncertainty_sections() {
+  return {box_section().doc(), interval_section().doc(), sailcraft_section().doc(), environment_section().doc()};
 }
 
 control::UncertaintyBox load_uncertainty_box(const std::string& path, const Case& c, double spin) {

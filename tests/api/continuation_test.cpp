@@ -326,7 +326,7 @@ TEST(Continuation, BadParametersAreRefusedNamingThem) {
   EXPECT_EQ(message(o), "parameter: 'simulation.controls.target' is not a number in the config (it is an object)");
   o.parameter = "simulation.controls.damping_gain";
   o.to = -1.0;
-  EXPECT_EQ(message(o).rfind("simulation.controls.damping_gain: must be in [0, inf]", 0), 0u) << message(o);
+  EXPECT_EQ(message(o).rfind("simulation.controls.damping_gain: must be >= 0", 0), 0u) << message(o);
   o.to = o.from;
   EXPECT_EQ(message(o).rfind("to: must differ from `from`", 0), 0u);
   o.to = 1e-3;

@@ -120,7 +120,7 @@ const BadConfig catalogue[] = {
     {"unknown_top", [] { return edited("k2.json", [](json& j) { j["orbitt"] = json::object(); }); },
      "orbitt: unknown key; did you mean 'orbit'?"},
     {"wrong_type", [] { return edited("k3.json", [](json& j) { j["sailcraft"]["bus_mass"] = "1.3"; }); },
-     "sailcraft.bus_mass: must be a number [kg], got a string"},
+     "sailcraft.bus_mass: must be a number [kg], got a string \"1.3\""},
     {"null_value", [] { return edited("k4.json", [](json& j) { j["orbit"]["altitude"] = nullptr; }); },
      "orbit.altitude: must be a number [m], got null"},
     {"neg_sail_mass", [] { return edited("k5.json", [](json& j) { j["sailcraft"]["sail_mass"] = -1; }); },
@@ -379,8 +379,7 @@ TEST(BadInputCli, ASimulationOfHoursIsRefusedBeforeAnythingIsWritten) {
   std::ofstream(d / "bound.json") << j.dump();
   const auto b = run_cli({"simulate", (d / "bound.json").string(), "--out", out.string()});
   EXPECT_EQ(b.code, 2);
-  EXPECT_NE(b.err.find("simulation.max_rhs_evaluations: must be in [1000, 10000000000000] [-], got 0"),
-            std::string::npos)
+  EXPECT_NE(b.err.find("simulation.max_rhs_evaluations: must be in [1000, 10000000000000], got 0"), std::string::npos)
       << b.err;
 }
 

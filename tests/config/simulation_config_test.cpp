@@ -119,14 +119,14 @@ TEST(SimulationConfig, BadValuesNameTheKeyRangeAndValue) {
     return j;
   };
   EXPECT_EQ(sim_error_of(with("controls", "damping_gain", -1.0)),
-            "simulation.controls.damping_gain: must be in [0, inf] [N m s/rad], got -1");
+            "simulation.controls.damping_gain: must be >= 0 [N m s/rad], got -1");
   EXPECT_EQ(sim_error_of(with("imperfections", "sun_offset_deg", 200.0)),
             "simulation.imperfections.sun_offset_deg: must be in [0, 180] [deg], got 200");
   EXPECT_EQ(sim_error_of(with("initial", "beta_deg", 10.0)), "simulation.initial: give beta or beta_deg, not both");
   EXPECT_EQ(sim_error_of(with("controls", "damping_gian", 1.0)),
             "simulation.controls.damping_gian: unknown key; did you mean 'damping_gain'?");
   EXPECT_EQ(sim_error_of(with("initial", "spin_ratio", "fast")),
-            "simulation.initial.spin_ratio: must be a number [omega_n/omega_o], got \"fast\"");
+            "simulation.initial.spin_ratio: must be a number [omega_n/omega_o], got a string \"fast\"");
   json j = fig8();
   j["simulation"]["controls"].erase("target");
   EXPECT_EQ(sim_error_of(j), "simulation.controls.target: required with a potential gain");
@@ -145,7 +145,7 @@ TEST(SimulationConfig, BadValuesNameTheKeyRangeAndValue) {
   EXPECT_EQ(sim_error_of(j),
             "simulation.monte_carlo.distributions.sun_offset_deg.uniform: must have lower <= upper, got [50, 30]");
   j["simulation"]["monte_carlo"] = {{"runs", 2.5}};
-  EXPECT_EQ(sim_error_of(j), "simulation.monte_carlo.runs: must be a whole number");
+  EXPECT_EQ(sim_error_of(j), "simulation.monte_carlo.runs: must be a whole number, got 2.5");
   // Distributions draw only values the key itself accepts (reliability catalogue, item 8).
   j["simulation"]["monte_carlo"] = {{"distributions", {{"spin_setpoint_error", {{"uniform", {-100, 100}}}}}}};
   EXPECT_EQ(sim_error_of(j),

@@ -139,7 +139,7 @@ TEST(TradeConfig, MissionGeometryAxesAreCheckedWhereTheyEnter) {
          j["trade"]["sweep"]["eccentricity"] = 0.01;
          j["trade"]["season"] = {{"gain_factor", 0.5}};
        },
-       "trade.season.gain_factor: must be in [1, 1000] [-], got 0.5"},
+       "trade.season.gain_factor: must be in [1, 1000], got 0.5"},
       {[](json& j) {
          j["trade"]["sweep"]["altitude"] = 700e3;
          j["trade"]["sweep"]["eccentricity"] = 0.01;

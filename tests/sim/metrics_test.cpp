@@ -143,7 +143,7 @@ TEST(Metrics, BadSimulationConfigsNameTheKey) {
   EXPECT_EQ(error_of(R"({"initial": {"beta": 1}, "inertia_tensor": [[1, 0, 0], [0, 1, 0], [0, 0, 3]]})"),
             "simulation.inertia_tensor: breaks the triangle inequality of a rigid body");
   EXPECT_EQ(error_of(R"({"initial": {"beta": "wide"}})"),
-            "simulation.initial.beta: must be a number [rad], got \"wide\"");
+            "simulation.initial.beta: must be a number [rad], got a string \"wide\"");
   EXPECT_EQ(error_of(R"({"initial": {"beta": 1}, "duration_orbits": -1})"),
             "simulation.duration_orbits: must be in [1e-06, 10000] [orbits], got -1");
 }

@@ -16,12 +16,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sailcone/config/config_fields.hpp"
+
 namespace sailcone::config {
 
 /// Largest config file accepted [bytes].
-/// The open end of a range read by ranged_number (a key with no upper or lower bound).
-inline constexpr double unbounded = std::numeric_limits<double>::infinity();
-
 inline constexpr std::size_t max_config_bytes = 16u << 20;
 
 /// Throws std::invalid_argument("PATH: MSG").
@@ -39,17 +38,6 @@ void check_object_keys(const nlohmann::json& obj, std::string_view path, const s
 
 /// The valid key nearest to `key` by edit distance (for "did you mean").
 [[nodiscard]] std::string nearest_key(std::string_view key, const std::vector<std::string_view>& candidates);
-
-/// An interval of accepted values, for a number's check and its message.
-struct Range {
-  double lo;                 ///< lower end (may be -inf)
-  double hi;                 ///< upper end (may be +inf)
-  bool lo_inclusive = true;  ///< lo itself accepted
-  bool hi_inclusive = true;  ///< hi itself accepted
-};
-
-/// "must be > 0 [kg]", "must be in [0, 1]" (unit empty: dimensionless).
-[[nodiscard]] std::string range_text(const Range& r, std::string_view unit);
 
 /// The number under `key` of `obj`, checked to be finite and in `range`; nullopt when the
 /// key is absent. A wrong type names the type received.
