@@ -27,7 +27,7 @@ option(SAILCONE_PCH "Precompile the heavy third-party headers (build time only)"
 option(SAILCONE_UNITY "Build in unity batches (build time only)" ON)
 if(SAILCONE_UNITY AND NOT DEFINED CMAKE_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
-  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
 endif()
 set(SAILCONE_PCH_HEADERS <string> <vector> <optional> <functional> <filesystem>
     <Eigen/Core> <Eigen/Geometry> <fmt/format.h> <nlohmann/json.hpp>)

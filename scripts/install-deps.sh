@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  g++ cmake make
+  g++ cmake make ninja-build  # ninja: the presets' generator (compiles a target while its dependencies link)
   libeigen3-dev libnlopt-cxx-dev libfmt-dev nlohmann-json3-dev
   libmatio-dev pkg-config   # linear.mat (sailcone linearize)
   libssl-dev                # OpenSSL's libcrypto: the manifests' SHA-256

@@ -8,6 +8,7 @@ add_executable(sailcone_tests
   api/min_gain_analysis_test.cpp
   api/spin_analysis_test.cpp
   api/season_analysis_test.cpp
+  season/season_sweep_test.cpp
   api/verification_run_test.cpp
   cli/parse_test.cpp
   cli/option_types_test.cpp
@@ -56,6 +57,7 @@ add_executable(sailcone_tests
   linear/state_space_test.cpp
   output/mat_file_test.cpp
   output/bifurcation_table_test.cpp
+  output/min_damping_output_test.cpp
   output/periodic_output_test.cpp
   model/solar_force_test.cpp
   atmosphere/atmosphere_test.cpp
@@ -166,6 +168,10 @@ add_test(NAME Package.InstallAndUseDownstream
 set_tests_properties(Package.InstallAndUseDownstream PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
 
+# The integration tests that drive other programs (Chromium, Octave, the docs' shell examples)
+# run once, in the plain build: under the sanitizers they would check those programs' inputs
+# again, not sailcone's memory (each command they run has its own sanitized tests).
+if(NOT SAILCONE_SANITIZE)
 # The design report in headless Chromium (skipped, with the reason printed, without Chromium).
 add_test(NAME Report.RendersInChromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:sailcone_cli>
@@ -177,6 +183,7 @@ add_test(NAME Linear.OctavePeer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/linear/octave_peer_test.sh $<TARGET_FILE:sailcone_cli>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/octave_peer)
 set_tests_properties(Linear.OctavePeer PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
 
 # Every shell example of the README and the tutorial, run as written.
 # The house style and the lint, once (in the plain build, not again under the sanitizers).
@@ -190,7 +197,9 @@ if(SAILCONE_CLANG_TIDY AND NOT SAILCONE_SANITIZE)
   set_tests_properties(Lint.ClangTidy PROPERTIES TIMEOUT 600)
 endif()
 
+if(NOT SAILCONE_SANITIZE)
 add_test(NAME Docs.ExamplesRun
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/examples_test.sh $<TARGET_FILE:sailcone_cli>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/docs_examples)
 set_tests_properties(Docs.ExamplesRun PROPERTIES TIMEOUT 600)
+endif()

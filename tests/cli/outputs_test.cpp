@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include "support/sanitizer_scale.hpp"
 #include "support/temp_dir.hpp"
 
 #include "sailcone/cli/app.hpp"
@@ -129,7 +130,10 @@ TEST(Outputs, SigtermWhilePlottingEndsGnuplotAndLeavesNoTemporary) {
   const pid_t pid = ::fork();
   if (pid == 0) {
     const std::string out = dir.string();
-    ::execl(SAILCONE_CLI_PATH, "sailcone", "bifurcation", "--points", "400000", "--out", out.c_str(),
+    // Enough points that the plots take a while; a quarter under the sanitizers, where the
+    // sweep before them is 5-10 times slower.
+    const std::string points = std::to_string(400000 / test::statistical_scale);
+    ::execl(SAILCONE_CLI_PATH, "sailcone", "bifurcation", "--points", points.c_str(), "--out", out.c_str(),
             static_cast<char*>(nullptr));
     ::_exit(127);
   }

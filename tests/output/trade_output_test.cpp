@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/output/io_error.hpp"
+#include "sailcone/output/json_output.hpp"
 #include "sailcone/trade/trade_summary.hpp"
 #include "trade/trade_fixture.hpp"
 
