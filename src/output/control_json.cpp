@@ -182,7 +182,10 @@ std::string min_gain_text(const Case& c, const MinGainAnalysis& r) {
     const auto& e = r.picture.equilibria[i];
     if (e.eigen.verdict != equilibria::Verdict::stable || (r.picture.target_index && *r.picture.target_index == i))
       continue;
-    s += fmt::format("  also stable: beta = {:.6f} rad, phi = {:.6f} rad\n", e.beta, e.phi);
+    // The id by geometry (the uncontrolled type whose shape it has), as the JSON's equilibria say.
+    s += fmt::format("  also stable: {} at beta = {:.6f} rad, phi = {:.6f} rad\n",
+                     e.type ? equilibria::signed_type_id(*e.type, e.cos_beta_sign) : std::string("unclassified"),
+                     e.beta, e.phi);
   }
   if (r.unique) {
     s += r.unique->gain
@@ -207,9 +210,9 @@ std::string min_gain_text(const Case& c, const MinGainAnalysis& r) {
       s += fmt::format("  physical region: {} ({} of {} samples outside)\n", r.box->region_note,
                        rb.samples_outside_region, rb.samples_checked);
     }
+    // The worst case as a point of the box, in the box's own keys (coefficients or physical).
     const control::UncertaintyBox* ub = r.box ? &*r.box : nullptr;
-    const bool physical = ub && !(ub->dimensions() == 6 && ub->names[0] == control::uncertain_parameter_names[0]);
-    if (physical && rb.worst_point.size() == ub->dimensions()) {
+    if (ub && rb.worst_point.size() == ub->dimensions() && ub->dimensions() > 0) {
       s += "  worst case:";
       for (std::size_t i = 0; i < ub->dimensions(); ++i) {
         s += fmt::format(" {} = {:.6g}{}{}", ub->names[i], rb.worst_point[i], ub->units[i].empty() ? "" : " ",

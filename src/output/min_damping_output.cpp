@@ -1,11 +1,21 @@
 #include "sailcone/output/min_damping_output.hpp"
 
+#include <string>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "sailcone/constants.hpp"
 
 namespace sailcone::output {
+
+namespace {
+/// A rotation in degrees as the user gave it: the round trip through radians leaves
+/// -6.000000000000001 for -6, so 12 significant digits (far below any misalignment's meaning).
+double rotation_deg(double rad) {
+  return std::stod(fmt::format("{:.12g}", rad * constants::deg_per_rad));
+}
+}  // namespace
 
 std::string_view min_damping_status_token(MinDampingStatus s) {
   switch (s) {
@@ -36,7 +46,7 @@ ojson min_damping_document(const config::SimulationSpec& spec, const MinDampingR
   ojson pts = ojson::array();
   for (const MinDampingPoint& p : r.points) {
     ojson x;
-    x["misalign_rotation_deg"] = p.misalign_rotation * constants::deg_per_rad;
+    x["misalign_rotation_deg"] = rotation_deg(p.misalign_rotation);
     x["status"] = min_damping_status_token(p.status);
     x["status_text"] = min_damping_status_text(p.status);
     x["damping_gain_min"] = p.damping_gain_min ? ojson(*p.damping_gain_min) : ojson(nullptr);
@@ -55,7 +65,7 @@ ojson min_damping_document(const config::SimulationSpec& spec, const MinDampingR
 void write_min_damping_csv(std::ostream& out, const MinDampingResult& r) {
   out << "misalign_rotation_deg,damping_gain_min_N_m_s_per_rad,status,loss,max_multiplier_at_top\n";
   for (const MinDampingPoint& p : r.points) {
-    out << fmt::format("{},{},{},{},{}\n", p.misalign_rotation * constants::deg_per_rad,
+    out << fmt::format("{},{},{},{},{}\n", rotation_deg(p.misalign_rotation),
                        p.damping_gain_min ? fmt::format("{}", *p.damping_gain_min) : std::string(),
                        min_damping_status_token(p.status), p.loss, p.max_multiplier_at_top);
   }

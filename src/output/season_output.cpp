@@ -24,7 +24,8 @@ ojson record_json(const season::SeasonRecord& r) {
   j["date"] = r.date;
   j["julian_date"] = r.jd;
   j["sun_angle_to_orbit_normal_deg"] = r.sun_angle_to_orbit_normal * deg;
-  j["beta_angle_deg"] = r.beta * deg;
+  j["solar_beta_angle_deg"] = r.beta * deg;
+  j["beta_angle_deg"] = r.beta * deg;  // deprecated: the old name of solar_beta_angle_deg, for one release
   j["sun_azimuth_from_node_deg"] = r.sun_azimuth * deg;
   j["raan_deg"] = r.raan * deg;
   j["eclipse_fraction"] = r.eclipse_fraction;
@@ -98,6 +99,9 @@ ojson season_document(const config::SimulationSpec& spec, const season::SeasonAn
   j["reference_n_L"] = ojson::array({a.reference_L.x(), a.reference_L.y(), a.reference_L.z()});
   j["reference_source"] = a.reference_source;
   j["orbit_period"] = a.period;
+  j["deprecated"] = {{"beta_angle_deg",
+                      "the records' and season.csv's old name of solar_beta_angle_deg (the orbit's solar beta "
+                      "angle, not the sail's cone angle beta); removed in the next release"}};
   j["units"] = {{"*_deg", "deg"},
                 {"raise_rate_km_per_day", "km/day"},
                 {"orbit_period", "s"},
@@ -113,31 +117,42 @@ ojson season_document(const config::SimulationSpec& spec, const season::SeasonAn
   j["events"] = std::move(ev);
   j["lost_intervals"] = intervals_json(a, a.lost);
   j["unstable_intervals"] = intervals_json(a, a.unstable);
-  // The worst of the season, as a trade ranks it.
-  double worst_mean = -1.0, worst_p2p = -1.0, worst_rate = INFINITY;
-  std::size_t found = 0, stable = 0;
-  for (const season::SeasonRecord& r : a.records) {
-    if (!r.found) continue;
-    ++found;
-    if (r.stable) ++stable;
-    worst_mean = std::max(worst_mean, r.pointing_error_mean * deg);
-    worst_p2p = std::max(worst_p2p, r.pointing_error_peak_to_peak * deg);
-    if (std::isfinite(r.raise_rate_km_per_day)) worst_rate = std::min(worst_rate, r.raise_rate_km_per_day);
-  }
-  j["summary"] = {{"dates", a.records.size()},
-                  {"dates_found", found},
-                  {"dates_stable", stable},
-                  {"stable_all_season", stable == a.records.size()},
-                  {"worst_pointing_error_mean_deg", or_null(found > 0, worst_mean)},
-                  {"worst_pointing_error_peak_to_peak_deg", or_null(found > 0, worst_p2p)},
-                  {"worst_raise_rate_km_per_day", or_null(std::isfinite(worst_rate), worst_rate)}};
+  // The worst of the season, as a trade ranks it, each with its date.
+  const season::SeasonWorst w = season::season_worst(a);
+  const auto at = [&](const std::optional<std::size_t>& i, auto value) {
+    return i ? ojson(value(a.records[*i])) : ojson(nullptr);
+  };
+  const auto date = [&](const std::optional<std::size_t>& i) { return i ? ojson(a.records[*i].date) : ojson(nullptr); };
+  j["summary"] = {
+      {"dates", a.records.size()},
+      {"dates_found", w.dates_found},
+      {"dates_stable", w.dates_stable},
+      {"stable_all_season", w.dates_stable == a.records.size()},
+      {"worst_pointing_error_mean_deg",
+       at(w.pointing_error_mean, [](const season::SeasonRecord& r) { return r.pointing_error_mean * deg; })},
+      {"worst_pointing_error_mean_date", date(w.pointing_error_mean)},
+      {"worst_pointing_error_peak_to_peak_deg",
+       at(w.pointing_error_peak_to_peak,
+          [](const season::SeasonRecord& r) { return r.pointing_error_peak_to_peak * deg; })},
+      {"worst_pointing_error_peak_to_peak_date", date(w.pointing_error_peak_to_peak)},
+      {"worst_raise_rate_km_per_day",
+       at(w.raise_rate, [](const season::SeasonRecord& r) { return r.raise_rate_km_per_day; })},
+      {"worst_raise_rate_date", date(w.raise_rate)},
+      {"worst_max_multiplier_modulus",
+       at(w.max_multiplier, [](const season::SeasonRecord& r) { return r.orbit.max_multiplier_modulus; })},
+      {"worst_max_multiplier_date", date(w.max_multiplier)},
+      {"largest_sun_angle_to_orbit_normal_deg",
+       at(w.sun_angle, [](const season::SeasonRecord& r) { return r.sun_angle_to_orbit_normal * deg; })},
+      {"largest_sun_angle_date", date(w.sun_angle)}};
   return j;
 }
 
 void write_season_csv(std::ostream& out, const season::SeasonAnalysis& a) {
+  // beta_angle_deg is the deprecated name of solar_beta_angle_deg (the orbit's, not the sail's
+  // cone angle), kept one release at its old place; the new column is last of the fixed ones.
   out << "date,julian_date,sun_angle_to_orbit_normal_deg,beta_angle_deg,sun_azimuth_from_node_deg,raan_deg,"
          "eclipse_fraction,eclipse_entry_latitude_argument_deg,eclipse_exit_latitude_argument_deg,found,pointing_error_mean_deg,pointing_error_max_deg,pointing_error_peak_to_peak_deg,"
-         "cone_angle_mean_deg,stable,max_multiplier_modulus,raise_rate_km_per_day,jumped";
+         "cone_angle_mean_deg,stable,max_multiplier_modulus,raise_rate_km_per_day,jumped,solar_beta_angle_deg";
   // Columns that only some configs have (nrlmsise00's activity; a robust gain per date).
   const bool activity = !a.records.empty() && a.records.front().activity;
   const bool robust = !a.records.empty() && a.records.front().robust;
@@ -157,7 +172,7 @@ void write_season_csv(std::ostream& out, const season::SeasonAnalysis& a) {
     } else {
       out << ",,,,,,,";
     }
-    out << "," << (r.jumped ? "true" : "false");
+    out << "," << (r.jumped ? "true" : "false") << fmt::format(",{}", r.beta * deg);
     if (activity) {
       out << fmt::format(",{},{},{},{}", r.activity ? r.activity->f107 : 0.0, r.activity ? r.activity->f107a : 0.0,
                          r.activity ? r.activity->ap : 0.0, r.density);
@@ -205,6 +220,29 @@ std::string season_text(const season::SeasonAnalysis& a) {
   for (const season::SeasonEvent& e : a.events) {
     s += fmt::format("  event {} between {} and {}: {}\n", e.type, e.from_date.substr(0, 10), e.to_date.substr(0, 10),
                      e.detail);
+  }
+  const season::SeasonWorst w = season::season_worst(a);
+  if (w.sun_angle) {
+    const season::SeasonRecord& r = a.records[*w.sun_angle];
+    s += fmt::format("  worst date (largest sun angle to the orbit normal): {}, {:.3f} deg, eclipse {:.4f}{}\n",
+                     r.date.substr(0, 10), r.sun_angle_to_orbit_normal * deg, r.eclipse_fraction,
+                     r.found ? fmt::format("; there {}, mean error {:.4f} deg, raise {:.5f} km/day",
+                                           equilibria::verdict_label(r.orbit.verdict), r.pointing_error_mean * deg,
+                                           r.raise_rate_km_per_day)
+                             : std::string("; no response there"));
+  }
+  if (w.pointing_error_mean) {
+    const season::SeasonRecord& r = a.records[*w.pointing_error_mean];
+    s +=
+        fmt::format("  worst pointing: {}, mean error {:.4f} deg\n", r.date.substr(0, 10), r.pointing_error_mean * deg);
+  }
+  if (w.raise_rate) {
+    const season::SeasonRecord& r = a.records[*w.raise_rate];
+    s += fmt::format("  slowest raising: {}, {:.5f} km/day\n", r.date.substr(0, 10), r.raise_rate_km_per_day);
+  }
+  if (w.max_multiplier) {
+    const season::SeasonRecord& r = a.records[*w.max_multiplier];
+    s += fmt::format("  least stable: {}, max|mu| = {:.6f}\n", r.date.substr(0, 10), r.orbit.max_multiplier_modulus);
   }
   // The one line that is not reproducible, last and on its own (scripts drop it).
   s += fmt::format("season computed in {:.2f} s\n", a.seconds);

@@ -349,4 +349,32 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
   return out;
 }
 
+SeasonWorst season_worst(const SeasonAnalysis& a) {
+  SeasonWorst w;
+  const auto more = [&](std::optional<std::size_t>& at, std::size_t i, double v, auto value_of) {
+    if (!at || v > value_of(a.records[*at])) at = i;
+  };
+  for (std::size_t i = 0; i < a.records.size(); ++i) {
+    const SeasonRecord& r = a.records[i];
+    const bool longer_eclipse = w.sun_angle &&
+                                r.sun_angle_to_orbit_normal == a.records[*w.sun_angle].sun_angle_to_orbit_normal &&
+                                r.eclipse_fraction > a.records[*w.sun_angle].eclipse_fraction;
+    if (!w.sun_angle || r.sun_angle_to_orbit_normal > a.records[*w.sun_angle].sun_angle_to_orbit_normal ||
+        longer_eclipse)
+      w.sun_angle = i;
+    if (!r.found) continue;
+    ++w.dates_found;
+    if (r.stable) ++w.dates_stable;
+    more(w.pointing_error_mean, i, r.pointing_error_mean, [](const SeasonRecord& x) { return x.pointing_error_mean; });
+    more(w.pointing_error_peak_to_peak, i, r.pointing_error_peak_to_peak,
+         [](const SeasonRecord& x) { return x.pointing_error_peak_to_peak; });
+    more(w.max_multiplier, i, r.orbit.max_multiplier_modulus,
+         [](const SeasonRecord& x) { return x.orbit.max_multiplier_modulus; });
+    if (std::isfinite(r.raise_rate_km_per_day) &&
+        (!w.raise_rate || r.raise_rate_km_per_day < a.records[*w.raise_rate].raise_rate_km_per_day))
+      w.raise_rate = i;
+  }
+  return w;
+}
+
 }  // namespace sailcone::season

@@ -11,7 +11,10 @@
 #include "support/paper_reference.hpp"
 
 #include "sailcone/api/cases.hpp"
+#include "sailcone/config/uncertainty_config.hpp"
+#include "sailcone/constants.hpp"
 #include "sailcone/control/potential_control.hpp"
+#include "sailcone/equilibria/equilibrium.hpp"
 
 namespace sailcone::output {
 namespace {
@@ -69,6 +72,44 @@ TEST(ControlJson, MinGainTextStatesEachMethod) {
   EXPECT_NE(t.find(fmt::format("  Hessian      {:.9g}", a.result.k_min_hessian)), std::string::npos);
   EXPECT_NE(t.find("agree: yes"), std::string::npos);
   EXPECT_NE(t.find("target stable"), std::string::npos);
+}
+
+TEST(ControlJson, MinGainTextNamesEachOtherStableEquilibriumByItsId) {
+  // Issue 31 item 9: the "also stable" lines gave only angles. Below k_min the target is not
+  // stable and the uncontrolled stable equilibria still are.
+  const Case c = paper_example();
+  MinGainOptions o = test::paper_orbit_raiser();
+  o.gain = 0.5 * min_gain(c, o).result.k_min;
+  const MinGainAnalysis a = min_gain(c, o);
+  const std::string t = min_gain_text(c, a);
+  std::size_t others = 0;
+  for (std::size_t i = 0; i < a.picture.equilibria.size(); ++i) {
+    const auto& e = a.picture.equilibria[i];
+    if (e.eigen.verdict != equilibria::Verdict::stable || (a.picture.target_index && *a.picture.target_index == i))
+      continue;
+    ++others;
+    const std::string id = e.type ? equilibria::signed_type_id(*e.type, e.cos_beta_sign) : "unclassified";
+    EXPECT_NE(t.find(fmt::format("  also stable: {} at beta = {:.6f} rad", id, e.beta)), std::string::npos) << t;
+  }
+  EXPECT_GT(others, 0u) << t;
+  std::size_t lines = 0;
+  for (std::size_t at = t.find("also stable:"); at != std::string::npos; at = t.find("also stable:", at + 1)) ++lines;
+  EXPECT_EQ(lines, others);
+}
+
+TEST(ControlJson, ARobustGainOverACoefficientBoxPrintsItsWorstCase) {
+  // Issue 31 item 9: only a physical box printed its worst case.
+  const Case c = paper_example();
+  MinGainAnalysis a = min_gain(c, test::paper_orbit_raiser());
+  const model::Coefficients& k = c.coefficients;
+  const std::array<double, 6> nominal{
+      k.tau_am, k.tau_sm, k.inertia_normal, k.inertia_transverse, k.orbit_rate, a.result.target.omega_n};
+  const control::ParameterBox pb = config::parse_uncertainty(nlohmann::json{{"tau_am", {{"relative", 0.05}}}}, nominal);
+  robust_gain(c, a, RobustGainOptions{control::coefficient_box(pb), 5.0 * constants::pi / 180.0});
+  ASSERT_TRUE(a.robust && a.robust->found);
+  const std::string t = min_gain_text(c, a);
+  EXPECT_NE(t.find(fmt::format("  worst case: tau_am = {:.6g} N m,", a.robust->worst_point[0])), std::string::npos)
+      << t;
 }
 
 TEST(ControlJson, BranchDocumentKeepsEveryCurve) {

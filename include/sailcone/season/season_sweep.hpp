@@ -115,6 +115,22 @@ struct SeasonAnalysis {
   double seconds;     ///< [s] wall time
 };
 
+/// The worst of a season, each with the record where it happens (an index into `records`):
+/// the largest mean and peak-to-peak pointing errors, the slowest raising rate and the
+/// largest Floquet multiplier modulus over the dates with a response, and the largest sun
+/// angle to the orbit normal over every date (ties to the longer eclipse, as a trade ranks
+/// its worst date). Empty where no date has a response.
+struct SeasonWorst {
+  std::size_t dates_found = 0;
+  std::size_t dates_stable = 0;
+  std::optional<std::size_t> pointing_error_mean;          ///< its largest [rad]
+  std::optional<std::size_t> pointing_error_peak_to_peak;  ///< its largest [rad]
+  std::optional<std::size_t> raise_rate;                   ///< the slowest [km/day] (finite rates only)
+  std::optional<std::size_t> max_multiplier;               ///< the least stable
+  std::optional<std::size_t> sun_angle;                    ///< the largest sun angle to the orbit normal
+};
+[[nodiscard]] SeasonWorst season_worst(const SeasonAnalysis& a);
+
 /// The first date's response, as the caller chose it.
 struct SeasonStart {
   double period = 0.0;                                    ///< [s] anomalistic period
