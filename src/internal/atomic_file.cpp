@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/exceptions.hpp"
 
@@ -235,6 +236,22 @@ void write_file_atomically(const fs::path& target, std::string_view content) {
   f.commit();
 }
 
+namespace {
+/// The command a manifest says wrote its set ("sailcone bifurcation --out out"), or "" when the
+/// file does not say (damaged, or not a manifest).
+std::string manifest_command(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("command") || !j["command"].is_array()) return "";
+  std::string text;
+  for (const auto& a : j["command"]) {
+    if (!a.is_string()) return "";
+    text += fmt::format("{}{}", text.empty() ? "" : " ", a.get<std::string>());
+  }
+  return text;
+}
+}  // namespace
+
 void refuse_existing_outputs(const fs::path& dir, const std::vector<const char*>& names, bool force,
                              std::string_view alternative) {
   if (force) return;
@@ -244,6 +261,16 @@ void refuse_existing_outputs(const fs::path& dir, const std::vector<const char*>
       throw input_error(
           fmt::format("out: '{}' exists; pass `force` to replace it, or {}", (dir / n).string(), alternative));
     }
+  }
+  // One directory, one set: another command's set (its manifest) is not mixed with this one's,
+  // which would leave the first set's files without their manifest.
+  std::error_code mec;
+  if (fs::exists(dir / "manifest.json", mec)) {
+    const std::string by = manifest_command(dir / "manifest.json");
+    throw input_error(
+        fmt::format("out: '{}' holds the output set of {} (its manifest.json); pass `force` to replace "
+                    "that set, or {}",
+                    dir.string(), by.empty() ? std::string("another run") : "`" + by + "`", alternative));
   }
 }
 

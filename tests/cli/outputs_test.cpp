@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -160,6 +162,55 @@ TEST(Outputs, SigtermWhilePlottingEndsGnuplotAndLeavesNoTemporary) {
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   EXPECT_EQ(hidden_temporaries(dir), std::vector<std::string>{});
   fs::remove_all(dir);
+}
+
+/// The files a manifest lists.
+std::vector<std::string> manifest_files(const fs::path& dir) {
+  std::vector<std::string> names;
+  const nlohmann::json m = nlohmann::json::parse(slurp(dir / "manifest.json"));  // alive through the loop
+  for (const auto& f : m["files"]) {
+    names.push_back(f["file"].get<std::string>());
+  }
+  return names;
+}
+
+TEST(Outputs, AnotherCommandsSetIsRefusedInEitherOrderAndReplacedWhole) {
+  // Issue 31 item 12: bifurcation then another command into the same --out both exited 0, and
+  // the second replaced manifest.json, so the first set's files lost their manifest.
+  const std::vector<std::vector<std::string>> commands{{"bifurcation", "--points", "11"},
+                                                       {"equilibria", "--spin", "-1.036"}};
+  for (int first = 0; first < 2; ++first) {
+    const fs::path dir = fresh(fmt::format("one_set_{}", first));
+    auto with_out = [&](std::vector<std::string> a, bool force) {
+      a.push_back("--out");
+      a.push_back(dir.string());
+      if (force) a.push_back("--force");
+      return a;
+    };
+    std::ostringstream o1, e1;
+    ASSERT_EQ(run(with_out(commands[first], false), o1, e1), 0) << e1.str();
+    const std::vector<std::string> first_set = manifest_files(dir);
+    const std::string manifest_before = slurp(dir / "manifest.json");
+    std::ostringstream o2, e2;
+    EXPECT_EQ(run(with_out(commands[1 - first], false), o2, e2), 2);
+    EXPECT_NE(e2.str().find(fmt::format("holds the output set of `sailcone {}", commands[first][0])), std::string::npos)
+        << e2.str();
+    EXPECT_NE(e2.str().find("pass --force to replace that set"), std::string::npos) << e2.str();
+    EXPECT_EQ(slurp(dir / "manifest.json"), manifest_before) << "the refused command touched the first set";
+    for (const std::string& f : first_set) EXPECT_TRUE(fs::exists(dir / f)) << f;
+    // With --force the second set replaces the first whole: no file of the first is left beside it.
+    std::ostringstream o3, e3;
+    ASSERT_EQ(run(with_out(commands[1 - first], true), o3, e3), 0) << e3.str();
+    const std::vector<std::string> second_set = manifest_files(dir);
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      const std::string name = entry.path().filename().string();
+      if (name == "manifest.json" || name.front() == '.') continue;
+      EXPECT_NE(std::find(second_set.begin(), second_set.end(), name), second_set.end())
+          << name << " is in the directory but not in its manifest:\n"
+          << slurp(dir / "manifest.json");
+    }
+    fs::remove_all(dir);
+  }
 }
 
 TEST(Outputs, FileNamesThatAreNotUtf8AreEscapedInEveryDocument) {
