@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Every shell example of the README and the tutorial runs as written: each ```sh block is run
+# Every shell example of the README, the tutorial and the simulation and periodic-response
+# how-tos runs as written: each ```sh block is run
 # with bash (-e: every command must succeed) in a scratch directory that sees the repository's
 # analysis/ and templates/, with `sailcone` the binary under test. The set-up blocks (the two
 # commands, which install and build) are the only ones skipped.
@@ -18,7 +19,7 @@ import os, re, sys
 src, out = sys.argv[1], sys.argv[2]
 os.makedirs(out)
 n = 0
-for page in ("README.md", "docs/tutorial.md"):
+for page in ("README.md", "docs/tutorial.md", "docs/how-to/simulate.md", "docs/how-to/periodic-responses.md"):
     text = open(os.path.join(src, page)).read()
     for m in re.finditer(r"^```sh\n(.*?)^```", text, re.S | re.M):
         block = m.group(1)
