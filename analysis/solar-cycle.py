@@ -67,7 +67,8 @@ def study_point(sailcone, tmp, name, f107):
         bif = json.load(f)
     row = {"design": name, "f107": f107, "f107a": f107, "ap": ap_at(f107),
            "density_kg_per_m3": bif["case"]["environment"]["density"],
-           "tau_am_ratio": bif["derived"]["ratios"].get("tau_am")}
+           # The ratio's own key in the document (a KeyError here, not an empty column, if it moves).
+           "tau_am_ratio": bif["derived"]["ratios"]["tau_am/(omega_o^2 I_n)"]}
     for b in bif["branches"]:
         end = b["end_equation"]
         if end not in ENDS:
@@ -143,20 +144,37 @@ def main():
                     continue
                 vals = [r["f107"], r.get("k_min_N_m_per_rad")] + [r.get(f"end_{e}") for e in ENDS]
                 f.write(" ".join("NaN" if v is None else repr(float(v)) for v in vals) + "\n")
-    for term, ext in (("pngcairo size 1000,640", "png"), ("svg size 1000,640", "svg")):
-        plots = ", ".join(f"'{a.out}/.{n}.dat' using 1:2 with linespoints title '{n}'" for n in DESIGNS)
-        gnuplot(f"set terminal {term}\nset output '{a.out}/solar_cycle_k_min.{ext}'\nset logscale y\n"
-                f"set title 'k_min of III.A.2+ at beta = 30 deg against solar activity (NRLMSISE-00)'\n"
-                f"set xlabel 'F10.7 = F10.7A [sfu]'\nset ylabel 'k_min [N m/rad]'\nset grid\nset key outside\n"
-                f"plot {plots}\n")
+    # The house style (plots/style.gp, the one every sailcone figure loads), one Okabe & Ito colour
+    # per design and per branch end, the keys beside the plots instead of on their curves.
+    style = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "plots", "style.gp")
+    palette = ["#000000", "#E69F00", "#56B4E9", "#009E73", "#F0E442", "#0072B2", "#D55E00", "#CC79A7"]
+    # A design whose k_min is 0 at every activity (stable without control) has no point on the
+    # log axis: its key says so instead of leaving it out silently.
+    zero = {n for n in DESIGNS
+            if all((r.get("k_min_N_m_per_rad") or 0.0) == 0.0 for r in rows if r["design"] == n)}
+    for term, ext in (("pngcairo size 1000,640 font ',11'", "png"), ("svg size 1000,640 font ',11'", "svg")):
+        plots = ", ".join(
+            (f"NaN with lines lc rgb '{palette[i]}' title '{n} (k_{{min}} = 0: stable without control)'" if n in zero
+             else f"'{a.out}/.{n}.dat' using 1:($2 > 0 ? $2 : NaN) with linespoints lc rgb '{palette[i]}' pt {5 + i} "
+                  f"title '{n}'")
+            for i, n in enumerate(DESIGNS))
+        gnuplot(f"set terminal {term}\nset output '{a.out}/solar_cycle_k_min.{ext}'\nload '{style}'\n"
+                f"set logscale y\nset format y '10^{{%L}}'\n"
+                f"set title 'k_{{min}} of III.A.2+ at {{/Symbol b}} = 30° against solar activity (NRLMSISE-00)'\n"
+                f"set xlabel 'F10.7 = F10.7A [sfu]'\nset ylabel 'k_{{min}} [N m/rad]'\n"
+                f"set key outside below center horizontal maxcols 2\nplot {plots}\n")
         panels = []
         for n in DESIGNS:
-            lines = ", ".join(f"'{a.out}/.{n}.dat' using 1:{3 + i} with lines title '{e}'" for i, e in enumerate(ENDS))
+            lines = ", ".join(f"'{a.out}/.{n}.dat' using 1:{3 + i} with lines lw 2 lc rgb '{palette[i + 1]}' "
+                              f"title '({e})'" for i, e in enumerate(ENDS))
             panels.append(f"set title '{n}'\nplot {lines}\n")
-        gnuplot(f"set terminal {term}\nset output '{a.out}/solar_cycle_branch_ends.{ext}'\n"
+        gnuplot(f"set terminal {term}\nset output '{a.out}/solar_cycle_branch_ends.{ext}'\nload '{style}'\n"
                 f"set multiplot layout 2,2 title 'type III branch ends (Eqs. 31a-f) against F10.7'\n"
-                f"set xlabel 'F10.7 [sfu]'\nset ylabel 'omega_no / omega_o'\nset grid\nset key left\n"
+                f"set xlabel 'F10.7 [sfu]'\nset ylabel '{{/Symbol w}}_{{no}} / {{/Symbol w}}_o'\n"
+                f"set key outside right top vertical font ',9'\n"
                 + "".join(panels) + "unset multiplot\n")
+    for n in sorted(zero):
+        print(f"{n}: k_min = 0 at every activity (stable without control): no curve on the log axis, said in its key")
     for name in DESIGNS:
         os.remove(os.path.join(a.out, f".{name}.dat"))
     print(f"wrote {a.out}/solar_cycle.csv, levels.json, solar_cycle_k_min.png/.svg, solar_cycle_branch_ends.png/.svg")
