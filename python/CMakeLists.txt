@@ -9,6 +9,7 @@ set(SAILCONE_PYTHON_SOURCES
   src/convert.cpp
   src/equilibria_bindings.cpp
   src/linear_bindings.cpp
+  src/periodic_bindings.cpp
   src/module.cpp
   src/simulation_bindings.cpp
   src/trade_bindings.cpp

@@ -22,9 +22,9 @@ from ._sailcone import (AnalysisError, Case, Equilibrium, EQUILIBRIUM_IDS, __ver
 from ._tables import EquilibriumTable, Table, records_frame
 
 __all__ = ["AnalysisError", "Bifurcation", "Case", "Equilibrium", "EQUILIBRIUM_IDS", "EquilibriumTable",
-           "Table", "bifurcation", "equilibria", "equilibria_grid", "linearize", "min_gain", "monte_carlo",
-           "paper_example", "root_locus",
-           "robust_gain", "simulate", "trade", "verify", "__version__"]
+           "Table", "bifurcation", "continue_response", "equilibria", "equilibria_grid", "init", "linearize",
+           "min_damping", "min_gain", "monte_carlo", "paper_example", "params", "periodic", "root_locus",
+           "robust_gain", "season", "simulate", "trade", "verify", "__version__"]
 
 
 def _fields(**renames):
@@ -285,3 +285,109 @@ def root_locus(config, gain, from_, to, points=200, target=None, spin_ratio=None
     and ``document`` (sailcone.root_locus).
     """
     return _sailcone._root_locus(config, gain, from_, to, points, target, spin_ratio)
+
+
+def periodic(config):
+    """The orbit-periodic responses of a ``simulate`` config (dict or path) with the sun off the
+    orbit normal or a misaligned control torque, as ``sailcone periodic FILE --json``: each
+    unperturbed equilibrium continued into a response, its Floquet multipliers and verdict, the
+    pointing error along it [deg] and the response the simulation settles on.
+
+    Returns the ``sailcone.periodic`` document as a dict (the same keys and numbers the command
+    prints). Refuses (ValueError) a tilted misalignment or an asymmetric body.
+    """
+    return _sailcone._periodic(config)
+
+
+@_fields(**{"from": "from_"})
+def continue_response(config, parameter, from_, to, start=None, max_points=200, max_step=0.1):
+    """One periodic response (or, with the sun on the normal, one equilibrium) followed in one
+    config key, as ``sailcone continue FILE --parameter KEY --from A --to B --json``:
+    pseudo-arclength continuation with folds, period doublings, Neimark-Sacker and Hopf points
+    located on the way.
+
+    Parameters
+    ----------
+    parameter : str
+        The config key path (``"simulation.controls.damping_gain"``); ``from_`` and ``to`` are
+        in that key's own unit (degrees under ``*_deg`` keys).
+    start : str, optional
+        An equilibrium id (``"III.A.2+"``) or the index of a response of :func:`periodic`, as
+        ``--start``; default the response the simulation settles on.
+    max_points, max_step : as ``--max-points``, ``--max-step``.
+
+    Returns the ``sailcone.continuation`` document as a dict.
+    """
+    return _sailcone._continue_response(config, parameter, from_, to, "" if start is None else str(start),
+                                        max_points, max_step)
+
+
+def min_damping(config, gain_from=None, gain_to=None, rotation_from=None, rotation_to=None, points=13,
+                max_points=400, rotation_from_deg=None, rotation_to_deg=None):
+    """The least damping gain k_d [N m s/rad] that keeps the control target stable, for the
+    config's misalignment or over a sweep of control-torque rotations about n (the stability
+    boundary), as ``sailcone min-damping FILE --json``.
+
+    Parameters
+    ----------
+    gain_from, gain_to : float, optional
+        The k_d range searched [N m s/rad] (``--gain-from``, ``--gain-to``; defaults as there).
+    rotation_from, rotation_to : float, optional
+        The rotations swept [rad], ``points`` of them; or ``rotation_from_deg`` and
+        ``rotation_to_deg`` [deg] as ``--rotation-from``, ``--rotation-to``.
+
+    Returns the ``sailcone.min_damping`` document as a dict.
+    """
+    if (rotation_from is not None and rotation_from_deg is not None) or (
+            rotation_to is not None and rotation_to_deg is not None):
+        raise ValueError("rotation_from/rotation_to: give the radians or the _deg form, not both")
+    lo = rotation_from_deg if rotation_from is None else float(np.degrees(rotation_from))
+    hi = rotation_to_deg if rotation_to is None else float(np.degrees(rotation_to))
+    if (lo is None) != (hi is None):
+        raise ValueError("rotation_from/rotation_to: give both for a boundary, or neither")
+    rotations = [] if lo is None else _sailcone._rotation_sweep(float(lo), float(hi), int(points))
+    return _sailcone._min_damping(config, 0.0 if gain_from is None else gain_from,
+                                  0.0 if gain_to is None else gain_to, rotations, max_points)
+
+
+@_fields(**{"from": "from_"})
+def season(config, step_days=1.0, from_=None, to=None, uncertainty=None, pointing_tol=None,
+           pointing_tol_deg=None):
+    """A mission's season, as ``sailcone season FILE --json``: the config's placed orbit over
+    a span of dates (the real sun, J2 node drift, eclipses), the response followed from date to
+    date with its stability, pointing error [deg] and raising rate [km/day].
+
+    Parameters
+    ----------
+    step_days : float
+        Days between dates, in [1/24, 366] (``--step-days``).
+    from_, to : str, optional
+        ISO 8601 UTC dates (default ``orbit.epoch`` and a year after).
+    uncertainty : dict or path, optional
+        An uncertainty box: the robust gain of the control target at each date, with
+        ``pointing_tol`` [rad] or ``pointing_tol_deg`` [deg] (``--uncertainty``, ``--pointing-tol``).
+
+    Returns the ``sailcone.season`` document as a dict.
+    """
+    if pointing_tol is not None and pointing_tol_deg is not None:
+        raise ValueError("pointing_tol: give pointing_tol or pointing_tol_deg, not both")
+    tol = float(np.radians(pointing_tol_deg)) if pointing_tol_deg is not None else pointing_tol
+    return _sailcone._season(config, step_days, from_ or "", to or "", uncertainty, tol)
+
+
+def params(case):
+    """The derived quantities of a Case with their units (``sailcone params --json``): the
+    coefficients of Eqs. (17)-(24), the ratios, the environment; a dict."""
+    return _sailcone._params(case)
+
+
+def init(kind, path=None):
+    """A template config that runs as it is (``sailcone init KIND``): ``kind`` one of
+    ``TEMPLATE_KINDS``. Returns the JSON text; with ``path`` also writes it there (refusing an
+    existing file) and returns the command that runs it."""
+    text, command = _sailcone._init(kind)
+    if path is None:
+        return text
+    with open(path, "x", encoding="utf-8") as f:  # "x": an existing file is refused (FileExistsError)
+        f.write(text)
+    return command.replace("FILE", str(path))

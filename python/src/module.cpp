@@ -19,4 +19,5 @@ PYBIND11_MODULE(_sailcone, m) {
   sailcone::python::bind_simulation(m);
   sailcone::python::bind_trade(m);
   sailcone::python::bind_linear(m);
+  sailcone::python::bind_periodic(m);
 }

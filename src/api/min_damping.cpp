@@ -117,4 +117,14 @@ MinDampingResult minimum_damping_gain(const config::SimulationDocument& config, 
   return out;
 }
 
+std::vector<double> rotation_sweep(double from_deg, double to_deg, std::size_t points) {
+  if (points < 2 || points > 1000) throw input_error(fmt::format("points: must be in [2, 1000], got {}", points));
+  std::vector<double> r;
+  for (std::size_t i = 0; i < points; ++i) {
+    r.push_back((from_deg + (to_deg - from_deg) * static_cast<double>(i) / static_cast<double>(points - 1)) *
+                constants::rad_per_deg);
+  }
+  return r;
+}
+
 }  // namespace sailcone

@@ -78,11 +78,7 @@ Command add_min_damping_command(CLI::App& app, RunContext& ctx) {
     if (!a->rotation_from.empty()) {
       const double r0 = parse_finite_value("--rotation-from", a->rotation_from, "deg");
       const double r1 = parse_finite_value("--rotation-to", a->rotation_to, "deg");
-      const long long n = parse_count("--points", a->points, 2, 1000);
-      for (long long i = 0; i < n; ++i) {
-        o.rotations.push_back((r0 + (r1 - r0) * static_cast<double>(i) / static_cast<double>(n - 1)) *
-                              constants::rad_per_deg);
-      }
+      o.rotations = rotation_sweep(r0, r1, static_cast<std::size_t>(parse_count("--points", a->points, 2, 1000)));
     }
     o.validate();
     const config::SimulationDocument config(config::read_json_file(a->file, "file"), a->file);

@@ -64,6 +64,11 @@ struct MinDampingResult {
 /// The searched range [gain_from, gain_to] [N m s/rad] with the defaults resolved against the
 /// config's damping gain. Throws std::invalid_argument (naming gain_to or gain_from) when
 /// the config's gain is 0 and no top is given, or the range is empty.
+/// The rotations [rad] of a boundary from `from_deg` to `to_deg` [deg] in `points` (2 to 1000)
+/// evenly spaced values, both ends included: what `min-damping --rotation-from --rotation-to
+/// --points` and sailcone.min_damping sweep. Throws std::invalid_argument naming `points`.
+[[nodiscard]] std::vector<double> rotation_sweep(double from_deg, double to_deg, std::size_t points);
+
 [[nodiscard]] std::pair<double, double> damping_gain_range(const config::SimulationSpec& spec,
                                                            const MinDampingOptions& options);
 

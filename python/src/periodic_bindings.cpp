@@ -1,0 +1,170 @@
+// sailcone.periodic, continue_response, min_damping, season, params and init: the jobs of the
+// periodic engine (the orbit-periodic responses with their Floquet multipliers, their
+// continuation in any config key with its bifurcations, the damping boundary under
+// misalignment, a mission's season) and the two helpers of the command line. Each returns the
+// document the command prints with --json, as a dict, from the same façade call.
+#include <fmt/format.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "convert.hpp"
+#include "sailcone/api/continuation.hpp"
+#include "sailcone/api/min_damping.hpp"
+#include "sailcone/api/periodic_analysis.hpp"
+#include "sailcone/api/season_analysis.hpp"
+#include "sailcone/astro/calendar.hpp"
+#include "sailcone/config/simulation_document.hpp"
+#include "sailcone/config/templates.hpp"
+#include "sailcone/config/uncertainty_config.hpp"
+#include "sailcone/constants.hpp"
+#include "sailcone/exceptions.hpp"
+#include "sailcone/output/continuation_output.hpp"
+#include "sailcone/output/json_output.hpp"
+#include "sailcone/output/min_damping_output.hpp"
+#include "sailcone/output/periodic_output.hpp"
+#include "sailcone/output/season_output.hpp"
+#include "sailcone/periodic/forced_system.hpp"
+
+namespace sailcone::python {
+
+namespace {
+
+/// Ctrl-C between the steps of a long call: the progress hook asks Python, with the GIL.
+void stop_if_interrupted(std::size_t, std::size_t) {
+  if (interrupted()) throw Interrupted{};
+}
+
+}  // namespace
+
+void bind_periodic(py::module_& m) {
+  m.def(
+      "_periodic",
+      [](const py::object& config) {
+        const config::SimulationSpec spec = simulation_spec(config);
+        PeriodicAnalysisOptions o;
+        o.validate();
+        (void)periodic::ForcedSystem(spec.plant);  // refuses a tilt or an asymmetric body, naming the key
+        o.progress = stop_if_interrupted;
+        PeriodicAnalysis r;
+        {
+          const py::gil_scoped_release release;
+          r = periodic_responses(spec, o);
+        }
+        return to_python(output::periodic_document(spec, r, o));
+      },
+      py::arg("config"));
+
+  m.def(
+      "_continue_response",
+      [](const py::object& config, const std::string& parameter, double from, double to, const std::string& start,
+         std::size_t max_points, double max_step) {
+        ContinuationOptions o;
+        o.parameter = parameter;
+        o.from = from;
+        o.to = to;
+        o.start = start;
+        o.max_points = max_points;
+        o.max_step = max_step;
+        o.validate();
+        const ConfigSource src = config_source(config);
+        const config::SimulationDocument doc(src.json, src.origin);
+        const config::SimulationFamily family = doc.family(o.parameter);
+        const config::SimulationSpec spec = family(o.from);
+        (void)family(o.to);
+        (void)periodic::ForcedSystem(spec.plant);
+        o.progress = stop_if_interrupted;
+        ContinuationResult r;
+        {
+          const py::gil_scoped_release release;
+          r = continue_response(doc, o);
+        }
+        return to_python(output::continuation_document(spec, o, r));
+      },
+      py::arg("config"), py::arg("parameter"), py::arg("from_"), py::arg("to"), py::arg("start") = "",
+      py::arg("max_points") = 200, py::arg("max_step") = 0.1);
+
+  m.def(
+      "_min_damping",
+      [](const py::object& config, double gain_from, double gain_to, const std::vector<double>& rotations,
+         std::size_t max_points) {
+        MinDampingOptions o;
+        o.gain_from = gain_from;
+        o.gain_to = gain_to;
+        o.rotations = rotations;
+        o.max_points = max_points;
+        o.validate();
+        const ConfigSource src = config_source(config);
+        const config::SimulationDocument doc(src.json, src.origin);
+        const config::SimulationSpec spec = doc.spec();
+        (void)periodic::ForcedSystem(spec.plant);
+        (void)damping_gain_range(spec, o);
+        MinDampingResult r;
+        {
+          const py::gil_scoped_release release;
+          r = minimum_damping_gain(doc, o);
+        }
+        return to_python(output::min_damping_document(spec, r));
+      },
+      py::arg("config"), py::arg("gain_from") = 0.0, py::arg("gain_to") = 0.0,
+      py::arg("rotations") = std::vector<double>{}, py::arg("max_points") = 400);
+
+  m.def(
+      "_rotation_sweep", [](double from_deg, double to_deg, std::size_t points) {
+        return rotation_sweep(from_deg, to_deg, points);
+      },
+      py::arg("from_deg"), py::arg("to_deg"), py::arg("points"));
+
+  m.def(
+      "_season",
+      [](const py::object& config, double step_days, const std::string& from, const std::string& to,
+         const py::object& uncertainty, std::optional<double> pointing_tolerance) {
+        const config::SimulationSpec spec = simulation_spec(config);
+        SeasonOptions o;
+        o.step_days = step_days;
+        if (!from.empty()) o.from_jd = astro::parse_iso8601_utc(from, "from");
+        if (!to.empty()) o.to_jd = astro::parse_iso8601_utc(to, "to");
+        if (uncertainty.is_none() != !pointing_tolerance) {
+          throw input_error("uncertainty: give both the box and pointing_tolerance (or pointing_tolerance_deg)");
+        }
+        if (!uncertainty.is_none()) {
+          if (!(*pointing_tolerance > 0.0 && *pointing_tolerance < constants::pi)) {
+            throw input_error(fmt::format("pointing_tolerance: must be in (0, pi) rad, got {}", *pointing_tolerance));
+          }
+          o.pointing_tolerance = *pointing_tolerance;
+          const nlohmann::json box = config_source(uncertainty).json;
+          if (spec.plant.controls.potential_gain <= 0.0) {
+            throw input_error(
+                "uncertainty: the robust gain is the control target's; the config has no "
+                "simulation.controls potential control (potential_gain > 0 and a target)");
+          }
+          (void)config::parse_uncertainty_box(box, spec.c, spec.plant.controls.spin_setpoint,
+                                              config::NominalCheck::skipped);
+          o.uncertainty = config::uncertainty_box_at(box);
+        }
+        o = resolved_season_dates(spec, o);
+        (void)periodic::ForcedSystem(plant_at_date(spec, *o.from_jd, "from"));
+        o.progress = stop_if_interrupted;
+        SeasonAnalysis r;
+        {
+          const py::gil_scoped_release release;
+          r = season_sweep(spec, o);
+        }
+        return to_python(output::season_document(spec, r, o));
+      },
+      py::arg("config"), py::arg("step_days") = 1.0, py::arg("from_") = "", py::arg("to") = "",
+      py::arg("uncertainty") = py::none(), py::arg("pointing_tolerance") = py::none());
+
+  m.def(
+      "_params", [](const Case& c) { return to_python(output::params_document(c)); }, py::arg("case"));
+
+  m.def(
+      "_init",
+      [](const std::string& kind) {
+        return py::make_tuple(std::string(config::template_config(kind)), std::string(config::template_command(kind)));
+      },
+      py::arg("kind"));
+  m.attr("TEMPLATE_KINDS") =
+      std::vector<std::string>(config::template_kinds.begin(), config::template_kinds.end());
+}
+
+}  // namespace sailcone::python
