@@ -85,6 +85,8 @@ sailcone_embed(template_coefficients templates/coefficients.json sailcone::confi
 sailcone_embed(template_simulation templates/simulation.json sailcone::config template_simulation_text)
 sailcone_embed(template_monte_carlo templates/monte-carlo.json sailcone::config template_monte_carlo_text)
 sailcone_embed(template_trade templates/trade.json sailcone::config template_trade_text)
+sailcone_embed(template_periodic templates/periodic.json sailcone::config template_periodic_text)
+sailcone_embed(template_season templates/season.json sailcone::config template_season_text)
 sailcone_embed(embedded_solar_profile data/solar_activity/predicted_monthly.csv sailcone::atmosphere embedded_predicted_solar_activity)
 
 # The library: every analysis, reader, writer and plot. No CLI11 here.
@@ -217,6 +219,8 @@ add_library(sailcone
   ${template_simulation}
   ${template_monte_carlo}
   ${template_trade}
+  ${template_periodic}
+  ${template_season}
   ${embedded_solar_profile}
 )
 add_library(sailcone::sailcone ALIAS sailcone)

@@ -109,9 +109,8 @@ void bind_periodic(py::module_& m) {
       py::arg("rotations") = std::vector<double>{}, py::arg("max_points") = 400);
 
   m.def(
-      "_rotation_sweep", [](double from_deg, double to_deg, std::size_t points) {
-        return rotation_sweep(from_deg, to_deg, points);
-      },
+      "_rotation_sweep",
+      [](double from_deg, double to_deg, std::size_t points) { return rotation_sweep(from_deg, to_deg, points); },
       py::arg("from_deg"), py::arg("to_deg"), py::arg("points"));
 
   m.def(
@@ -163,8 +162,7 @@ void bind_periodic(py::module_& m) {
         return py::make_tuple(std::string(config::template_config(kind)), std::string(config::template_command(kind)));
       },
       py::arg("kind"));
-  m.attr("TEMPLATE_KINDS") =
-      std::vector<std::string>(config::template_kinds.begin(), config::template_kinds.end());
+  m.attr("TEMPLATE_KINDS") = std::vector<std::string>(config::template_kinds.begin(), config::template_kinds.end());
 }
 
 }  // namespace sailcone::python

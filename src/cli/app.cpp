@@ -150,11 +150,14 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
       text.resize(at + lead.size());
       for (std::size_t i = 0; i < extras.size(); ++i) text += (i ? " " : "") + extras[i];
     }
-    err << text << "\nRun with --help for more information.\n";
+    err << "sailcone: error: " << text << "\nRun with --help for more information.\n";
     return exit_bad_input;
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e, out, err);
-    return code == 0 ? exit_success : exit_bad_input;
+    // --help and --version are "errors" that succeed: CLI11 prints them. Every other one in the
+    // form of every other error of the tool.
+    if (e.get_exit_code() == 0) return app.exit(e, out, err) == 0 ? exit_success : exit_bad_input;
+    err << "sailcone: error: " << e.what() << "\nRun with --help for more information.\n";
+    return exit_bad_input;
   }
   for (const Command& c : commands) {
     if (!*c.app) continue;

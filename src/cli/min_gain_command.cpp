@@ -70,6 +70,83 @@ control::TargetSpec parse_target(const MinGainArgs& a) {
 const std::vector<const char*> min_gain_outputs{"min_gain.json",     "min_gain_branches.json", "min_gain_spin.png",
                                                 "min_gain_spin.svg", "min_gain_cone.png",      "min_gain_cone.svg"};
 
+/// The command itself; add_min_gain_command's run renames the field of a --beta-deg message.
+int run_min_gain(const MinGainArgs& a, const RunContext& ctx, std::ostream& out, std::ostream& err) {
+  const Case k = load_config(a.config);
+  warn_outside_closed_form_scope(k, err);
+  MinGainOptions options;
+  options.damping_gain = parse_damping_gain(a.damping_gain);
+  if (!a.gain.empty() && !a.gain_kp.empty()) {
+    throw input_error("--gain: give the gain once, as --gain (k_n [N m/rad]) or --gain-kp (k_p [N m]), not both");
+  }
+  if (!a.gain.empty()) options.gain = parse_positive("--gain", a.gain, "N m/rad", true);
+  if (!a.gain_kp.empty()) options.gain = control::kn_from_kp(parse_positive("--gain-kp", a.gain_kp, "N m", true));
+  if (a.unique_min.empty() != a.unique_max.empty()) {
+    throw input_error("--unique-min: give both --unique-min and --unique-max (k_n [N m/rad])");
+  }
+  if (!a.unique_min.empty()) {
+    options.unique_range = {parse_positive("--unique-min", a.unique_min, "N m/rad", false),
+                            parse_positive("--unique-max", a.unique_max, "N m/rad", false)};
+  }
+  if (a.uncertainty.empty() != a.pointing_tol.empty()) {
+    throw input_error("--uncertainty: give both --uncertainty FILE and --pointing-tol DEG");
+  }
+  double tol = 0.0;
+  if (!a.pointing_tol.empty()) {
+    const double deg = parse_positive("--pointing-tol", a.pointing_tol, "deg", false);
+    if (deg >= 180.0) throw input_error(fmt::format("--pointing-tol: must be in (0, 180) deg, got {}", deg));
+    tol = deg * constants::pi / 180.0;
+  }
+  options.target = parse_target(a);
+  options.validate();
+  // The target is resolved here too, so that a bad one is refused before anything is written.
+  const control::Target target = control::resolve_target(k.coefficients, k.sun, options.target);
+  std::optional<RobustGainOptions> robust;
+  if (!a.uncertainty.empty()) {
+    robust = RobustGainOptions{config::load_uncertainty_box(a.uncertainty, k, target.omega_n), tol};
+    robust->validate();
+  }
+  if (!a.out_dir.empty()) {
+    const BifurcationOptions g = grid_options(a.spin_min, a.spin_max, a.points);
+    g.validate(k);
+    const double half = default_half_range(k.coefficients);
+    options.branch_spin_ratios =
+        equilibria::spin_ratio_grid(g.spin_ratio_min.value_or(-half), g.spin_ratio_max.value_or(half), g.points);
+  }
+  OutputSet set(a.out_dir, min_gain_outputs, ctx);
+  if (ctx.validate_only) return exit_success;
+  set.open();
+
+  MinGainAnalysis r = min_gain(k, options);
+  if (robust) robust_gain(k, r, *robust);
+  const output::ojson doc = output::min_gain_document(k, r);
+  if (!a.out_dir.empty()) {
+    const std::filesystem::path dir(a.out_dir);
+    output::write_file_atomically(dir / "min_gain.json", output::document_text(doc, "min_gain.json"));
+    output::write_file_atomically(
+        dir / "min_gain_branches.json",
+        output::document_text(output::branch_gain_document(k, r.branches), "min_gain_branches.json"));
+    plot::MinGainPlotOptions po;
+    po.title = k.description;
+    po.target = plot::min_gain_plot_target(r.result, k.coefficients.orbit_rate);
+    plot::write_min_gain_plot(r.branches, plot::GainAbscissa::spin_ratio, po, dir / "min_gain_spin.png",
+                              dir / "min_gain_spin.svg");
+    plot::write_min_gain_plot(r.branches, plot::GainAbscissa::cone_angle, po, dir / "min_gain_cone.png",
+                              dir / "min_gain_cone.svg");
+    set.close();
+  }
+  if (a.json)
+    out << output::document_text(doc, "min_gain");
+  else
+    out << output::min_gain_text(k, r);
+  if (!a.out_dir.empty() && !a.json) {
+    out << fmt::format(
+        "wrote {}/min_gain.json, min_gain_branches.json, min_gain_spin.png/.svg, min_gain_cone.png/.svg\n", a.out_dir);
+  }
+  // Numerical and closed form disagreeing on k_min is an analysis failure, said in words.
+  return r.failed() ? exit_analysis_failure : exit_success;
+}
+
 }  // namespace
 
 Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
@@ -122,80 +199,16 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
              {"out", "--out"},
              {"force", "--force"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
-    const Case k = load_config(a->config);
-    warn_outside_closed_form_scope(k, err);
-    MinGainOptions options;
-    options.damping_gain = parse_damping_gain(a->damping_gain);
-    if (!a->gain.empty() && !a->gain_kp.empty()) {
-      throw input_error("--gain: give the gain once, as --gain (k_n [N m/rad]) or --gain-kp (k_p [N m]), not both");
+    // The library names its field `beta` (radians); given as --beta-deg, the message names that
+    // flag instead (its text gives the degrees too).
+    try {
+      return run_min_gain(*a, ctx, out, err);
+    } catch (const input_error& e) {
+      const std::string_view what = e.what();
+      if (!a->beta_deg.empty() && what.rfind("beta: ", 0) == 0)
+        throw input_error(fmt::format("beta_deg: {}", what.substr(6)));
+      throw;
     }
-    if (!a->gain.empty()) options.gain = parse_positive("--gain", a->gain, "N m/rad", true);
-    if (!a->gain_kp.empty()) options.gain = control::kn_from_kp(parse_positive("--gain-kp", a->gain_kp, "N m", true));
-    if (a->unique_min.empty() != a->unique_max.empty()) {
-      throw input_error("--unique-min: give both --unique-min and --unique-max (k_n [N m/rad])");
-    }
-    if (!a->unique_min.empty()) {
-      options.unique_range = {parse_positive("--unique-min", a->unique_min, "N m/rad", false),
-                              parse_positive("--unique-max", a->unique_max, "N m/rad", false)};
-    }
-    if (a->uncertainty.empty() != a->pointing_tol.empty()) {
-      throw input_error("--uncertainty: give both --uncertainty FILE and --pointing-tol DEG");
-    }
-    double tol = 0.0;
-    if (!a->pointing_tol.empty()) {
-      const double deg = parse_positive("--pointing-tol", a->pointing_tol, "deg", false);
-      if (deg >= 180.0) throw input_error(fmt::format("--pointing-tol: must be in (0, 180) deg, got {}", deg));
-      tol = deg * constants::pi / 180.0;
-    }
-    options.target = parse_target(*a);
-    options.validate();
-    // The target is resolved here too, so that a bad one is refused before anything is written.
-    const control::Target target = control::resolve_target(k.coefficients, k.sun, options.target);
-    std::optional<RobustGainOptions> robust;
-    if (!a->uncertainty.empty()) {
-      robust = RobustGainOptions{config::load_uncertainty_box(a->uncertainty, k, target.omega_n), tol};
-      robust->validate();
-    }
-    if (!a->out_dir.empty()) {
-      const BifurcationOptions g = grid_options(a->spin_min, a->spin_max, a->points);
-      g.validate(k);
-      const double half = default_half_range(k.coefficients);
-      options.branch_spin_ratios =
-          equilibria::spin_ratio_grid(g.spin_ratio_min.value_or(-half), g.spin_ratio_max.value_or(half), g.points);
-    }
-    OutputSet set(a->out_dir, min_gain_outputs, ctx);
-    if (ctx.validate_only) return exit_success;
-    set.open();
-
-    MinGainAnalysis r = min_gain(k, options);
-    if (robust) robust_gain(k, r, *robust);
-    const output::ojson doc = output::min_gain_document(k, r);
-    if (!a->out_dir.empty()) {
-      const std::filesystem::path dir(a->out_dir);
-      output::write_file_atomically(dir / "min_gain.json", output::document_text(doc, "min_gain.json"));
-      output::write_file_atomically(
-          dir / "min_gain_branches.json",
-          output::document_text(output::branch_gain_document(k, r.branches), "min_gain_branches.json"));
-      plot::MinGainPlotOptions po;
-      po.title = k.description;
-      po.target = plot::min_gain_plot_target(r.result, k.coefficients.orbit_rate);
-      plot::write_min_gain_plot(r.branches, plot::GainAbscissa::spin_ratio, po, dir / "min_gain_spin.png",
-                                dir / "min_gain_spin.svg");
-      plot::write_min_gain_plot(r.branches, plot::GainAbscissa::cone_angle, po, dir / "min_gain_cone.png",
-                                dir / "min_gain_cone.svg");
-      set.close();
-    }
-    if (a->json)
-      out << output::document_text(doc, "min_gain");
-    else
-      out << output::min_gain_text(k, r);
-    if (!a->out_dir.empty() && !a->json) {
-      out << fmt::format(
-          "wrote {}/min_gain.json, min_gain_branches.json, min_gain_spin.png/.svg, min_gain_cone.png/.svg\n",
-          a->out_dir);
-    }
-    // Numerical and closed form disagreeing on k_min is an analysis failure, said in words.
-    return r.failed() ? exit_analysis_failure : exit_success;
   };
   return c;
 }

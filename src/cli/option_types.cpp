@@ -78,6 +78,10 @@ void name_option_values(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands({})) {
     for (CLI::Option* o : sub->get_options()) {
       if (o->get_type_size() == 0) continue;  // a flag takes no value
+      if (!o->nonpositional()) {              // FILE, KIND: the name is the value's name; help showed "FILE FILE"
+        o->type_name("");
+        continue;
+      }
       const std::string name = o->get_name(false, false).empty() ? o->get_name(true, false) : o->get_name(false, false);
       const std::string_view value = option_value_name(sub->get_name(), name);
       if (!value.empty()) o->type_name(std::string(value));

@@ -14,6 +14,8 @@ std::string_view template_coefficients_text();
 std::string_view template_simulation_text();
 std::string_view template_monte_carlo_text();
 std::string_view template_trade_text();
+std::string_view template_periodic_text();
+std::string_view template_season_text();
 
 namespace {
 
@@ -23,12 +25,14 @@ struct Template {
   std::string_view command;
 };
 
-constexpr std::array<Template, 5> templates{{
+constexpr std::array<Template, 7> templates{{
     {"case", template_case_text, "sailcone bifurcation --config FILE --out DIR"},
     {"coefficients", template_coefficients_text, "sailcone bifurcation --config FILE --out DIR"},
     {"simulation", template_simulation_text, "sailcone simulate FILE --out DIR"},
     {"monte-carlo", template_monte_carlo_text, "sailcone simulate FILE --monte-carlo --out DIR"},
     {"trade", template_trade_text, "sailcone trade FILE --out DIR"},
+    {"periodic", template_periodic_text, "sailcone periodic FILE --out DIR"},
+    {"season", template_season_text, "sailcone season FILE --step-days 30 --out DIR"},
 }};
 
 const Template& find(std::string_view kind) {

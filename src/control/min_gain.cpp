@@ -198,11 +198,14 @@ Target resolve_target(const model::Coefficients& k, model::SunDirection sun, con
     const double c = std::cos(*spec.beta);
     const int s = c > 0 ? 1 : -1;
     if (std::abs(c) <= angle_tol || std::abs(std::sin(*spec.beta)) <= angle_tol) {
-      throw input_error(fmt::format("beta: a type III equilibrium needs sin b cos b != 0, got beta = {}", *spec.beta));
+      throw input_error(
+          fmt::format("beta: a type III equilibrium needs sin b cos b != 0, got beta = {} rad ({:.10g} deg)",
+                      *spec.beta, *spec.beta * constants::deg_per_rad));
     }
     if (sign != 0 && sign != s) {
-      throw input_error(fmt::format("beta: {} has cos beta {} 0, but the target asks for the {} sign", *spec.beta,
-                                    s > 0 ? ">" : "<", sign > 0 ? "+" : "-"));
+      throw input_error(fmt::format("beta: {} rad ({:.10g} deg) has cos beta {} 0, but the target asks for the {} sign",
+                                    *spec.beta, *spec.beta * constants::deg_per_rad, s > 0 ? ">" : "<",
+                                    sign > 0 ? "+" : "-"));
     }
     const equilibria::Equilibrium e = equilibria::type_iii_equilibrium_at(k, *type, *spec.beta);
     return from_closed(e, k.orbit_rate);

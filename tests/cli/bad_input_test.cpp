@@ -388,7 +388,8 @@ TEST(BadInputCli, MessagesShowWhatWasGivenAsItWasGiven) {
   // key shown as \xNN (an ESC would reach the terminal, a NUL would cut the message).
   const auto extras = run_cli({"params", "a", "b", "c"});
   EXPECT_EQ(extras.code, 2);
-  EXPECT_EQ(extras.err.rfind("The following arguments were not expected: a b c\n", 0), 0u) << extras.err;
+  EXPECT_EQ(extras.err.rfind("sailcone: error: The following arguments were not expected: a b c\n", 0), 0u)
+      << extras.err;
   const fs::path d = scratch() / "messages";
   fs::create_directories(d);
   fs::remove(d / "loop1");

@@ -62,8 +62,10 @@ TEST_F(Templates, InitPrintsRefusesAndNamesTheKinds) {
   EXPECT_EQ(test::call_cli({"init", "trade", "--out", file.string(), "--force"}).code, 0);
   const auto bad = test::call_cli({"init", "orbit"});
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.err.find("KIND: must be one of case, coefficients, simulation, monte-carlo, trade, got 'orbit'"),
-            std::string::npos)
+  EXPECT_NE(
+      bad.err.find(
+          "KIND: must be one of case, coefficients, simulation, monte-carlo, trade, periodic, season, got 'orbit'"),
+      std::string::npos)
       << bad.err;
   EXPECT_THROW((void)template_config("x"), std::invalid_argument);
 }

@@ -1,6 +1,7 @@
 // sailcone — template configs, one per kind of job (`sailcone init KIND`): a physical case, a
 // coefficients case (Eqs. 17-24 given directly), a simulation (Fig. 7), a Monte Carlo study
-// (Fig. 8's spread) and a trade study. Each runs as it is and explains its keys in its
+// (Fig. 8's spread), a trade study, a periodic-response analysis (Fig. 8) and a season (Fig. 8's
+// design on a dawn-dusk orbit). Each runs as it is and explains its keys in its
 // `description` (JSON has no comments); the files are templates/*.json, embedded at build time.
 #pragma once
 
@@ -10,8 +11,8 @@
 namespace sailcone::config {
 
 /// The kinds, in the order `init --help` lists them.
-inline constexpr std::array<std::string_view, 5> template_kinds{"case", "coefficients", "simulation", "monte-carlo",
-                                                                "trade"};
+inline constexpr std::array<std::string_view, 7> template_kinds{"case",  "coefficients", "simulation", "monte-carlo",
+                                                                "trade", "periodic",     "season"};
 
 /// The template's text. Throws std::invalid_argument naming the kinds for any other.
 [[nodiscard]] std::string_view template_config(std::string_view kind);
