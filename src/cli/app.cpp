@@ -14,10 +14,12 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/option_types.hpp"
+#include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/io_error.hpp"
 #include "sailcone/version.hpp"
 
@@ -179,6 +181,17 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
       // kept (the stream only says that something failed, and later writes are no-ops).
       CheckedOutput checked(out.rdbuf());
       std::ostream checked_out(&checked);
+      // What a signal leaves (said by the handler, internal/atomic_file): whole files only, no
+      // manifest; a trade's journal, from which --resume goes on.
+      const std::string name = c.app->get_name();
+      output::set_interrupt_note(
+          name == "trade" || name == "report"
+              ? fmt::format("the temporaries are removed and no manifest is written; the journal "
+                            "(points.jsonl.partial{}) is kept: rerun the same command with --resume to go on",
+                            name == "report" ? ", under trade/" : "")
+              : fmt::format("`sailcone {}` stopped; the temporaries are removed, the files already whole are kept, "
+                            "and no manifest is written (the set is not whole)",
+                            name));
       const int status = c.run(ctx, checked_out, err);
       checked_out.flush();
       if (checked.failed()) {

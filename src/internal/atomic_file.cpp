@@ -1,5 +1,6 @@
 #include "sailcone/internal/atomic_file.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -62,6 +63,22 @@ std::atomic<pid_t> children[child_slot_count];
 /// starts one blocks the signals meanwhile, so the handler never waits on that thread).
 std::atomic<int> spawning{0};
 
+/// What an interrupted run says it kept (set_interrupt_note), NUL-terminated; the handler may
+/// only write(2) it.
+char interrupt_note[768] = "";
+
+/// write(2) all of a NUL-terminated text to stderr (async-signal-safe).
+void write_stderr(const char* text) {
+  std::size_t n = 0;
+  while (text[n] != '\0') ++n;
+  while (n > 0) {
+    const ssize_t w = ::write(2, text, n);
+    if (w <= 0) return;
+    text += w;
+    n -= static_cast<std::size_t>(w);
+  }
+}
+
 extern "C" void remove_temporaries_and_die(int sig) {
   for (int i = 0; spawning.load() > 0 && i < 2000; ++i) {
     timespec pause{0, 500'000};  // 0.5 ms, at most 1 s in all
@@ -76,6 +93,13 @@ extern "C" void remove_temporaries_and_die(int sig) {
   }
   for (Slot& s : slots) {
     if (s.state.load() == 2) ::unlink(s.path);
+  }
+  if (interrupt_note[0] != '\0') {
+    write_stderr(sig == SIGINT    ? "\nsailcone: interrupted (SIGINT, Ctrl-C): "
+                 : sig == SIGTERM ? "\nsailcone: interrupted (SIGTERM): "
+                                  : "\nsailcone: interrupted (SIGHUP): ");
+    write_stderr(interrupt_note);
+    write_stderr("\n");
   }
   std::signal(sig, SIG_DFL);
   std::raise(sig);
@@ -142,6 +166,16 @@ int register_child_process(pid_t pid) {
 
 void unregister_child_process(int slot) {
   if (slot >= 0) children[slot].store(0);
+}
+
+void set_interrupt_note(std::string_view note) {
+  // The first byte last: a signal during the copy sees an empty note, never a half-written one.
+  const std::size_t n = std::min(note.size(), sizeof(interrupt_note) - 1);
+  interrupt_note[0] = '\0';
+  if (n == 0) return;
+  std::copy_n(note.data() + 1, n - 1, interrupt_note + 1);
+  interrupt_note[n] = '\0';
+  interrupt_note[0] = note[0];
 }
 
 void remove_temporaries_on_signals() {

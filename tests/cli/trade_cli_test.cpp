@@ -1,6 +1,7 @@
 // sailcone trade end to end: outputs, refusal to overwrite, resume after a SIGKILL of the
 // real executable, a changed config refused for resume, and MPI with 2 ranks giving the
 // bytes of one process.
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -177,6 +178,43 @@ TEST(TradeCli, ASecondRunOnTheSameDirectoryIsRefused) {
   ASSERT_EQ(call_cli({"trade", cfg.string(), "--out", (d / "clean").string()}).code, 0);
   EXPECT_EQ(slurp(e / "points.jsonl"), slurp(d / "clean" / "points.jsonl"));
   fs::remove_all(d);
+}
+
+TEST(TradeCli, CtrlCSaysWhatWasKeptAndSuggestsResume) {
+  // Issue 31 item 11: an interrupted trade printed nothing; now the handler says what it kept
+  // and how to go on, and the process still ends with SIGINT (128 + 2 in a shell).
+  const fs::path d = fresh_trade_dir("sigint");
+  const fs::path out = d / "out";
+  nlohmann::json j = test::small_trade_json(80, 50);
+  j["trade"]["optimization"] = {{"gain_bound", 1e-4}};
+  const fs::path cfg = write_config(d, j);
+  const fs::path errfile = d / "stderr.txt";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(errfile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 2);
+    ::execl(SAILCONE_CLI_PATH, "sailcone", "trade", cfg.c_str(), "--out", out.c_str(), "--threads", "1",
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const fs::path partial = out / "points.jsonl.partial";
+  bool midway = false;
+  for (int i = 0; i < 2000 && !midway; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::error_code ec;
+    midway = fs::exists(partial, ec) && lines_in(partial) > 10;
+  }
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(midway) << "the run never got part-way";
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before the interrupt";
+  EXPECT_EQ(WTERMSIG(status), SIGINT);
+  const std::string err = slurp(errfile);
+  EXPECT_NE(err.find("sailcone: interrupted (SIGINT, Ctrl-C): "), std::string::npos) << err;
+  EXPECT_NE(err.find("rerun the same command with --resume to go on"), std::string::npos) << err;
+  EXPECT_TRUE(fs::exists(partial));
+  EXPECT_FALSE(fs::exists(out / "manifest.json"));
 }
 
 TEST(TradeCli, ResumeAfterKillLosesNothing) {

@@ -70,6 +70,10 @@ class ChildSpawnWindow {
   sigset_t previous_;
 };
 
+/// What the signal handler prints after its clean-up, on a line of its own ("sailcone:
+/// interrupted (SIGINT, Ctrl-C): NOTE"): what the interrupted command kept. Empty: nothing.
+void set_interrupt_note(std::string_view note);
+
 /// The process' file-creation mask, read once without changing it (the mode temporaries get).
 [[nodiscard]] mode_t process_umask();
 
