@@ -98,6 +98,7 @@ void bind_periodic(py::module_& m) {
         const config::SimulationSpec spec = doc.spec();
         (void)periodic::ForcedSystem(spec.plant);
         (void)damping_gain_range(spec, o);
+        o.progress = stop_if_interrupted;
         MinDampingResult r;
         {
           const py::gil_scoped_release release;

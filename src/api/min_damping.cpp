@@ -82,7 +82,9 @@ MinDampingResult minimum_damping_gain(const config::SimulationDocument& config, 
   for (double r : options.rotations) rotations.emplace_back(r);
 
   std::vector<periodic::ReducedState> start;  // the previous rotation's target at the top gain
+  std::size_t done = 0;
   for (const auto& rot : rotations) {
+    if (options.progress) options.progress(done++, rotations.size());
     const config::SimulationDocument c = rot ? config.with(rotation_key, *rot * constants::deg_per_rad) : config;
     const config::SimulationSpec s = c.spec();
     ContinuationOptions co;
@@ -114,6 +116,7 @@ MinDampingResult minimum_damping_gain(const config::SimulationDocument& config, 
     }
     out.points.push_back(std::move(p));
   }
+  if (options.progress) options.progress(rotations.size(), rotations.size());
   return out;
 }
 

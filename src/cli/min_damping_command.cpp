@@ -67,7 +67,7 @@ Command add_min_damping_command(CLI::App& app, RunContext& ctx) {
              {"points", "--points"},   {"max_points", "--max-points"},
              {"json", "--json"},       {"out", "--out"},
              {"force", "--force"}};
-  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
+  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     MinDampingOptions o;
     if (!a->gain_from.empty()) o.gain_from = parse_positive("--gain-from", a->gain_from, "N m s/rad", false);
     if (!a->gain_to.empty()) o.gain_to = parse_positive("--gain-to", a->gain_to, "N m s/rad", false);
@@ -89,6 +89,7 @@ Command add_min_damping_command(CLI::App& app, RunContext& ctx) {
     if (ctx.validate_only) return exit_success;
     set.open();
     const std::filesystem::path& dir = set.dir();
+    o.progress = progress_bar(err);  // on a terminal only
     const MinDampingResult r = minimum_damping_gain(config, o);
     const std::string text = output::document_text(output::min_damping_document(spec, r), "min_damping.json");
     if (set.active()) {

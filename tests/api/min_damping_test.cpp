@@ -202,6 +202,24 @@ TEST(MinDamping, ABoundaryAgreesWithTheSingleRotationSearches) {
   EXPECT_GT(*b.points[0].damping_gain_min, 2.0 * *b.points[2].damping_gain_min);
 }
 
+TEST(MinDamping, ProgressCountsTheRotationsAndTheSweepIsTheCommandsFormula) {
+  // Issue 31 item 11: min-damping printed nothing until it finished; the progress hook is
+  // called before each rotation and at the end (the CLI draws its bar from it).
+  MinDampingOptions o;
+  o.rotations = rotation_sweep(-6.0, 6.0, 3);
+  ASSERT_EQ(o.rotations.size(), 3u);
+  EXPECT_EQ(o.rotations[0], -6.0 * constants::rad_per_deg);
+  EXPECT_EQ(o.rotations[1], 0.0);
+  EXPECT_EQ(o.rotations[2], 6.0 * constants::rad_per_deg);
+  EXPECT_THROW((void)rotation_sweep(0.0, 1.0, 1), std::invalid_argument);
+  o.rotations.resize(2);
+  std::vector<std::pair<std::size_t, std::size_t>> calls;
+  o.progress = [&](std::size_t done, std::size_t total) { calls.emplace_back(done, total); };
+  (void)minimum_damping_gain(config::SimulationDocument(fig7_misaligned(0.0), "progress"), o);
+  const std::vector<std::pair<std::size_t, std::size_t>> expected{{0, 2}, {1, 2}, {2, 2}};
+  EXPECT_EQ(calls, expected);
+}
+
 TEST(MinDamping, BadOptionsAreRefusedNamingThem) {
   const nlohmann::json j = fig7_misaligned(-6.0);
   auto message = [&](const MinDampingOptions& o, const nlohmann::json& c) {

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -34,6 +35,9 @@ struct MinDampingOptions {
   std::vector<double> rotations;
   std::size_t max_points = 400;  ///< [-] branch points per continuation, 2 to 10000
   periodic::PeriodicOptions solver;
+  /// Called with (rotations done, rotations) before each rotation and at the end; optional (the
+  /// CLI's progress bar; Python's Ctrl-C check).
+  std::function<void(std::size_t, std::size_t)> progress;
   void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
