@@ -37,6 +37,8 @@ foreach(f IN LISTS SAILCONE_PYTHON_PURE)
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
   list(APPEND SAILCONE_PYTHON_COPIES ${CMAKE_CURRENT_BINARY_DIR}/${f})
 endforeach()
+# The interpreter the module is built for, so that importing it from another one says which.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/sailcone/_build.py.in ${CMAKE_CURRENT_BINARY_DIR}/sailcone/_build.py @ONLY)
 add_custom_target(sailcone_python_files ALL DEPENDS ${SAILCONE_PYTHON_COPIES})
 add_dependencies(sailcone_python sailcone_python_files)
 
@@ -44,7 +46,8 @@ set(SAILCONE_PYTHON_INSTALL_DIR
     ${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages/sailcone
     CACHE STRING "Where cmake --install puts the Python package (relative to the prefix)")
 install(TARGETS sailcone_python LIBRARY DESTINATION ${SAILCONE_PYTHON_INSTALL_DIR})
-install(FILES ${SAILCONE_PYTHON_PURE} DESTINATION ${SAILCONE_PYTHON_INSTALL_DIR})
+install(FILES ${SAILCONE_PYTHON_PURE} ${CMAKE_CURRENT_BINARY_DIR}/sailcone/_build.py
+        DESTINATION ${SAILCONE_PYTHON_INSTALL_DIR})
 
 if(SAILCONE_BUILD_TESTS)
   # pytest on the built package; the examples run headless (Agg) into a temporary directory.

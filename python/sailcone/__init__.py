@@ -11,33 +11,43 @@ path, allowed range, value received); I/O failures raise OSError; an analysis th
 answer raises sailcone.AnalysisError. Long calls release the GIL and stop on Ctrl-C.
 """
 
-import functools
-import re
+import functools as _functools
+import re as _re
+import sys as _sys
 
-import numpy as np
+from ._build import PYTHON as _BUILT_FOR, PYTHON_VERSION as _BUILT_VERSION
 
-from . import _sailcone
+try:
+    import numpy as _np
+
+    from . import _sailcone
+except ImportError as _e:  # another interpreter first on PATH (a pyenv shim), or numpy missing
+    raise ImportError(
+        f"sailcone was built for {_BUILT_FOR} (Python {_BUILT_VERSION}); this is {_sys.executable} "
+        f"(Python {_sys.version.split()[0]}), and importing failed: {_e}. Run it with {_BUILT_FOR}, or install "
+        f"what is missing for this interpreter (Debian: python3-numpy)") from None
+
 from ._sailcone import (AnalysisError, Case, Equilibrium, EQUILIBRIUM_IDS, __version__,  # noqa: F401
                         equilibria, paper_example)
-from ._tables import EquilibriumTable, Table, records_frame
+from ._tables import EquilibriumTable, Table, records_frame  # noqa: F401
 
 __all__ = ["AnalysisError", "Bifurcation", "Case", "Equilibrium", "EQUILIBRIUM_IDS", "EquilibriumTable",
            "Table", "bifurcation", "continue_response", "equilibria", "equilibria_grid", "init", "linearize",
-           "min_damping", "min_gain", "monte_carlo", "paper_example", "params", "periodic", "root_locus",
+           "min_damping", "min_gain", "monte_carlo", "paper_example", "params", "periodic", "records_frame", "root_locus",
            "robust_gain", "season", "simulate", "trade", "verify", "__version__"]
 
 
 def _fields(**renames):
     """Messages name the library's fields; say the argument names of this module instead."""
     def wrap(f):
-        @functools.wraps(f)
+        @_functools.wraps(f)
         def inner(*args, **kwargs):
             try:
                 return f(*args, **kwargs)
             except ValueError as e:
                 text = str(e)
                 for old, new in renames.items():
-                    text = re.sub(rf"^{re.escape(old)}:", f"{new}:", text)
+                    text = _re.sub(rf"^{_re.escape(old)}:", f"{new}:", text)
                     text = text.replace(f"`{old}`", f"`{new}`")
                 if text == str(e):
                     raise
@@ -66,7 +76,7 @@ def equilibria_grid(case, spin_ratios, damping_gain=3e-3):
         ``n_L`` (n x 3), ``margins`` (n x 2) [N m], ``stable`` (bool); ``method``. The rows
         at each spin are those of ``equilibria(case, spin)``, in the same order.
     """
-    d = _sailcone._equilibria_grid(case, np.ascontiguousarray(spin_ratios, dtype=np.float64), damping_gain)
+    d = _sailcone._equilibria_grid(case, _np.ascontiguousarray(spin_ratios, dtype=_np.float64), damping_gain)
     method = d.pop("method")
     t = EquilibriumTable(d)
     t.method = method
@@ -193,7 +203,7 @@ def min_gain(case, target=None, beta=None, phi=None, spin_ratio=None, gain=None,
         ``global_picture`` (the controlled equilibria at the gain), and ``branches``.
     """
     if branch_spin_ratios is not None:
-        branch_spin_ratios = [float(x) for x in np.asarray(branch_spin_ratios, dtype=float).ravel()]
+        branch_spin_ratios = [float(x) for x in _np.asarray(branch_spin_ratios, dtype=float).ravel()]
     if unique_range is not None:
         unique_range = (float(unique_range[0]), float(unique_range[1]))
     return _sailcone._min_gain(case, target, beta, phi, spin_ratio, gain, unique_range, damping_gain, branch_spin_ratios)
@@ -223,7 +233,7 @@ def simulate(config):
     d = _sailcone._simulate(config)
     n = d["n_L"]
     ref = d["reference_L"]
-    d["pointing_error"] = np.arctan2(np.linalg.norm(np.cross(n, ref), axis=1), n @ ref)  # [rad]
+    d["pointing_error"] = _np.arctan2(_np.linalg.norm(_np.cross(n, ref), axis=1), n @ ref)  # [rad]
     return d
 
 
@@ -341,8 +351,8 @@ def min_damping(config, gain_from=None, gain_to=None, rotation_from=None, rotati
     if (rotation_from is not None and rotation_from_deg is not None) or (
             rotation_to is not None and rotation_to_deg is not None):
         raise ValueError("rotation_from/rotation_to: give the radians or the _deg form, not both")
-    lo = rotation_from_deg if rotation_from is None else float(np.degrees(rotation_from))
-    hi = rotation_to_deg if rotation_to is None else float(np.degrees(rotation_to))
+    lo = rotation_from_deg if rotation_from is None else float(_np.degrees(rotation_from))
+    hi = rotation_to_deg if rotation_to is None else float(_np.degrees(rotation_to))
     if (lo is None) != (hi is None):
         raise ValueError("rotation_from/rotation_to: give both for a boundary, or neither")
     rotations = [] if lo is None else _sailcone._rotation_sweep(float(lo), float(hi), int(points))
@@ -371,7 +381,7 @@ def season(config, step_days=1.0, from_=None, to=None, uncertainty=None, pointin
     """
     if pointing_tol is not None and pointing_tol_deg is not None:
         raise ValueError("pointing_tol: give pointing_tol or pointing_tol_deg, not both")
-    tol = float(np.radians(pointing_tol_deg)) if pointing_tol_deg is not None else pointing_tol
+    tol = float(_np.radians(pointing_tol_deg)) if pointing_tol_deg is not None else pointing_tol
     return _sailcone._season(config, step_days, from_ or "", to or "", uncertainty, tol)
 
 
