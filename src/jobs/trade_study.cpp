@@ -3,11 +3,13 @@
 #include <chrono>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/exceptions.hpp"
 #include "sailcone/internal/atomic_file.hpp"
@@ -105,12 +107,28 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
   std::vector<trade::PointDigest> digests(r.root ? r.total : 0);
   std::vector<unsigned char> digested(r.root ? r.total : 0, 0);
   const bool root = r.root;
+  const bool with_season = tc.spec.season.has_value(), with_robust = tc.spec.robust.has_value();
+  // A study from its first point writes points.csv as it goes: each row is made from its record
+  // by the worker that formatted it (the parse of the record, the costly part, in parallel) and
+  // written in order by the sink, the same bytes as rows made from the finished file. A resumed
+  // study makes the whole table from the file at the end.
+  std::optional<output::AtomicFile> streamed_csv;
+  std::vector<std::string> rows;
+  if (root && first == 0) {
+    streamed_csv.emplace(dir / "points.csv");
+    streamed_csv->stream() << output::points_csv_header(with_season, with_robust);
+    rows.resize(r.total);
+  }
+  const bool stream_rows = streamed_csv.has_value();
   const trade::Formatter format = [&](const trade::DesignPointResult& p) {
+    std::string record = output::trade_record(p);
     if (root) {
       digests[p.point.index] = trade::digest_of(p);
       digested[p.point.index] = 1;
+      if (stream_rows)
+        rows[p.point.index] = output::points_csv_row(nlohmann::json::parse(record), with_season, with_robust);
     }
-    return output::trade_record(p);
+    return record;
   };
   const trade::Sink sink = [&](std::size_t lo, std::size_t hi, const std::string& text) {
     journal->append(text);
@@ -118,6 +136,14 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
     for (std::size_t i = lo; i < hi; ++i) {
       const std::size_t end = text.find('\n', pos);
       if (!digested[i]) digests[i] = output::digest_of_line(text.substr(pos, end - pos));
+      if (stream_rows) {
+        // Another rank's point arrives as text: its row is made here.
+        if (rows[i].empty())
+          rows[i] =
+              output::points_csv_row(nlohmann::json::parse(text.substr(pos, end - pos)), with_season, with_robust);
+        streamed_csv->stream() << rows[i];
+        std::string().swap(rows[i]);  // written: its memory goes back
+      }
       pos = end + 1;
     }
   };
@@ -139,10 +165,12 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!root) return r;
   r.records = journal->finish();
-  {
+  if (streamed_csv) {
+    streamed_csv->commit();
+  } else {
     // The flat table, from the finished record file: the same bytes however the study ran.
     output::AtomicFile csv(dir / "points.csv");
-    output::write_points_csv(r.records, csv.stream(), tc.spec.season.has_value(), tc.spec.robust.has_value());
+    output::write_points_csv(r.records, csv.stream(), with_season, with_robust);
     csv.commit();
   }
   if (first > 0) {
