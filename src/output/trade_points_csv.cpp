@@ -1,5 +1,6 @@
 #include "sailcone/output/trade_points_csv.hpp"
 
+#include <algorithm>
 #include <array>
 #include <fstream>
 #include <stdexcept>
@@ -139,6 +140,37 @@ std::string points_csv_header(bool with_season, bool with_robust) {
   return h;
 }
 
+namespace {
+/// The value a JSON pointer ("/target/k_min") names in `r`, or nullptr: one lookup per token,
+/// without building a json_pointer per cell (the rows are made 10^5 times). The columns'
+/// pointers name object keys and array indices and need no ~ escapes.
+const json* at_pointer(const json& r, std::string_view pointer) {
+  const json* v = &r;
+  std::size_t pos = 1;
+  while (pos <= pointer.size()) {
+    const std::size_t end = std::min(pointer.find('/', pos), pointer.size());
+    const std::string_view token = pointer.substr(pos, end - pos);
+    if (v->is_object()) {
+      const auto it = v->find(token);
+      if (it == v->end()) return nullptr;
+      v = &*it;
+    } else if (v->is_array()) {
+      std::size_t i = 0;
+      for (const char ch : token) {
+        if (ch < '0' || ch > '9') return nullptr;
+        i = 10 * i + static_cast<std::size_t>(ch - '0');
+      }
+      if (token.empty() || i >= v->size()) return nullptr;
+      v = &(*v)[i];
+    } else {
+      return nullptr;
+    }
+    pos = end + 1;
+  }
+  return v;
+}
+}  // namespace
+
 std::string points_csv_row(const json& r, bool with_season, bool with_robust) {
   std::string row;
   std::vector<const Column*> cols;
@@ -156,9 +188,8 @@ std::string points_csv_row(const json& r, bool with_season, bool with_robust) {
         for (const json& q : *e) n += c.name == "equilibria" || q.value("verdict", "") == "stable";
         cell = fmt::format("{}", n);
       }
-    } else {
-      const json::json_pointer p{std::string(c.pointer)};
-      if (r.contains(p)) cell = field(r.at(p));
+    } else if (const json* v = at_pointer(r, c.pointer)) {
+      cell = field(*v);
     }
     if (i) row.push_back(',');
     row.append(cell);
