@@ -52,7 +52,7 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
   sub->add_option("--spin-min", a->spin_min, "Lowest omega_no/omega_o (default: -H, with H covering every branch end)");
   sub->add_option("--spin-max", a->spin_max, "Highest omega_no/omega_o (default: +H)");
   sub->add_option("--points", a->points, "Grid points, 2 to 1e7 (0 is added when inside)")->capture_default_str();
-  sub->add_option("--out", a->out_dir, "Output directory")->capture_default_str();
+  sub->add_option("--out", a->out_dir, "Output directory (default out)");
   sub->add_option("--y", a->y_axis, "Diagram y axis: cos_beta or beta")->capture_default_str();
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
   sub->add_flag("--verify", a->verify,

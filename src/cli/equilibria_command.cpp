@@ -39,7 +39,8 @@ Command add_equilibria_command(CLI::App& app, RunContext& ctx) {
   sub->add_option("--spin", a->spin, "Inertial spin omega_no/omega_o")->required();
   sub->add_flag("--json", a->json, "Print a sailcone.equilibria JSON document");
   sub->add_flag("--verify", a->verify, "Add the numerical engine's verdicts");
-  sub->add_option("--damping-gain", a->damping_gain, "k_d of Eq. (66) for the eigenvalues [N m s/rad]");
+  sub->add_option("--damping-gain", a->damping_gain,
+                  "k_d of Eq. (66) for the eigenvalues [N m s/rad] (default 3e-3, Figs. 5-7)");
   sub->add_option("--out", a->out_dir,
                   "Write equilibria.json and the equilibrium sphere (sphere.png/.svg: Fig. 3 with this spin's "
                   "equilibria marked) here");

@@ -168,7 +168,8 @@ Command add_min_gain_command(CLI::App& app, RunContext& ctx) {
   sub->add_option("--unique-min", a->unique_min,
                   "Search [min, max] k_n for a gain making the target the only stable equilibrium");
   sub->add_option("--unique-max", a->unique_max, "Upper end of that search [N m/rad]");
-  sub->add_option("--damping-gain", a->damping_gain, "k_d of Eq. (66) [N m s/rad] (default 3e-3)");
+  sub->add_option("--damping-gain", a->damping_gain,
+                  "k_d of Eq. (66) for the eigenvalues [N m s/rad] (default 3e-3, Figs. 5-7)");
   sub->add_option("--uncertainty", a->uncertainty,
                   "JSON box of parameter uncertainty (docs/reference/config.md#uncertainty-box) for the robust gain");
   sub->add_option("--pointing-tol", a->pointing_tol, "Pointing tolerance of the robust gain [deg]");

@@ -33,7 +33,7 @@ Command add_report_command(CLI::App& app, RunContext& ctx) {
                   "Config: a case, optionally with a simulation and a trade section "
                   "(docs/reference/config.md)")
       ->required();
-  sub->add_option("--out", a->out_dir, "Output directory")->capture_default_str();
+  sub->add_option("--out", a->out_dir, "Output directory (default report)");
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
   sub->add_flag("--resume", a->resume,
                 "Continue a killed report in --out: its trade study goes on from the points "

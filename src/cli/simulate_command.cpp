@@ -116,7 +116,7 @@ Command add_simulate_command(CLI::App& app, RunContext& ctx) {
   auto* sub =
       app.add_subcommand("simulate", "Simulate the attitude (Eq. 1) with its controls; time series, metrics and plots");
   sub->add_option("FILE", a->file, "Simulation config (docs/reference/config.md#simulation-config)")->required();
-  sub->add_option("--out", a->out_dir, "Output directory")->capture_default_str();
+  sub->add_option("--out", a->out_dir, "Output directory (default out)");
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
   sub->add_flag("--monte-carlo", a->monte_carlo,
                 "Run the config's simulation.monte_carlo instead: DIR/monte_carlo.json and monte_carlo.csv");

@@ -35,7 +35,7 @@ Command add_trade_command(CLI::App& app, RunContext& ctx) {
                                  "Trade study over a design space: DIR/points.jsonl (one record per design "
                                  "point), summary.json, maps (docs/reference/config.md#trade-config)");
   sub->add_option("FILE", a->file, "Trade config (docs/reference/config.md#trade-config)")->required();
-  sub->add_option("--out", a->out_dir, "Output directory")->capture_default_str();
+  sub->add_option("--out", a->out_dir, "Output directory (default out)");
   sub->add_option("--threads", a->threads, "Worker threads (default: all cores)");
   sub->add_flag("--resume", a->resume, "Continue a killed study in --out (the config must be unchanged)");
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out (start over)");

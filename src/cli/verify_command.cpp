@@ -37,14 +37,16 @@ Command add_verify_command(CLI::App& app) {
   sub->add_option(
       "--config", a->config,
       "JSON config of the case (docs/reference/config.md#case-config); default: the embedded paper example");
-  sub->add_option("--spin-min", a->spin_min, "Lowest omega_no/omega_o of the grid");
-  sub->add_option("--spin-max", a->spin_max, "Highest omega_no/omega_o of the grid");
+  sub->add_option("--spin-min", a->spin_min,
+                  "Lowest omega_no/omega_o of the grid (default: -H, with H covering every branch end)");
+  sub->add_option("--spin-max", a->spin_max, "Highest omega_no/omega_o of the grid (default: +H)");
   sub->add_option("--points", a->points, "Grid points, 2 to 100001")->capture_default_str();
   sub->add_option("--random", a->random, "Instead of the grid: N random parameter sets");
   CLI::Option* seed = sub->add_option("--seed", a->seed, "Seed of the random parameter sets")->capture_default_str();
   CLI::Option* spins = sub->add_option("--random-spins", a->random_spins, "Spins per random set (the first is 0)")
                            ->capture_default_str();
-  sub->add_option("--damping-gain", a->damping_gain, "k_d of Eq. (66) [N m s/rad]");
+  sub->add_option("--damping-gain", a->damping_gain,
+                  "k_d of Eq. (66) for the eigenvalues [N m s/rad] (default 3e-3, Figs. 5-7)");
   sub->add_flag("--json", a->json, "Print a sailcone.verification JSON document");
   Command c;
   c.app = sub;

@@ -11,7 +11,9 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 
 namespace sailcone::cli {
 namespace {
@@ -45,6 +47,28 @@ TEST_F(Cli, HelpAndVersion) {
   }
   EXPECT_EQ(call({}).code, 2);              // a subcommand is required
   EXPECT_EQ(call({"frobnicate"}).code, 2);  // unknown subcommand
+}
+
+TEST_F(Cli, OneFlagReadsTheSameInEveryHelp) {
+  // Issue 31 item 10: --damping-gain's default was shown in two commands of four, --out's in
+  // two styles ("DIR=out" and words), positionals as "FILE FILE REQUIRED", and verify's spin
+  // range without the default bifurcation states.
+  std::map<std::string, std::set<std::string>> lines;  // flag -> the help lines it has
+  for (const char* sub : {"params", "equilibria", "bifurcation", "verify", "min-gain", "simulate", "trade", "periodic",
+                          "continue", "min-damping", "init", "report", "season", "linearize", "root-locus"}) {
+    const auto r = call({sub, "--help"});
+    ASSERT_EQ(r.code, 0) << sub;
+    EXPECT_EQ(r.out.find("FILE FILE"), std::string::npos) << sub << ":\n" << r.out;
+    EXPECT_EQ(r.out.find("DIR="), std::string::npos) << sub << ":\n" << r.out;
+    std::istringstream in(r.out);
+    for (std::string line; std::getline(in, line);) {
+      const auto at = line.find("--damping-gain ");
+      if (at != std::string::npos) lines["--damping-gain"].insert(line.substr(at));
+    }
+  }
+  ASSERT_EQ(lines["--damping-gain"].size(), 1u) << "different --damping-gain lines";
+  EXPECT_NE(lines["--damping-gain"].begin()->find("(default 3e-3"), std::string::npos);
+  EXPECT_NE(call({"verify", "--help"}).out.find("(default: -H"), std::string::npos);
 }
 
 TEST_F(Cli, ParamsAndEquilibriaJson) {
