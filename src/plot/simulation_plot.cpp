@@ -33,8 +33,11 @@ std::string full_sphere_frame(bool small) {
   std::string s =
       "unset object\nunset label\nset size ratio -1\nset xrange [-3.3:3.3]\nset yrange [-3.3:3.3]\nunset grid\n";
   static constexpr const char* ring_label[] = {"π/4", "π/2", "3π/4", "π"};
+  // An object's fill colour is given too: gnuplot's SVG terminal strokes an "fs empty" object
+  // with its fill colour (white by default), so without it the rings vanished from the SVG.
   for (int i = 1; i <= 4; ++i) {
-    s += fmt::format("set object {} circle at 0,0 size {}*pi/4 fs empty border lc rgb '#bbbbbb' lw 1\n", i, i);
+    s += fmt::format(
+        "set object {} circle at 0,0 size {}*pi/4 fc rgb '#bbbbbb' fs empty border lc rgb '#bbbbbb' lw 1\n", i, i);
     if (!small) {
       s += fmt::format("set label {} \"β = {}\" at {}*pi/4*0.71,{}*pi/4*0.71 font ',9' tc rgb '#777777'\n", 10 + i,
                        ring_label[i - 1], i, i);
@@ -127,7 +130,7 @@ std::string path_plot_script(const sim::Trajectory& tr, const std::string& title
     cmd += path_plot_command("_deg", true, 1.0);
     cmd += "set origin 0.70,0.08\nset size 0.29,0.42\nunset title\nunset key\n" + full_sphere_frame(true);
     // The zoomed region, outlined on the sphere.
-    cmd += fmt::format("set object 9 rect from {},{} to {},{} fs empty border lc rgb '#555555' lw 1\n",
+    cmd += fmt::format("set object 9 rect from {},{} to {},{} fc rgb '#555555' fs empty border lc rgb '#555555' lw 1\n",
                        (cx - span / 2) / constants::deg_per_rad, (cy - span / 2) / constants::deg_per_rad,
                        (cx + span / 2) / constants::deg_per_rad, (cy + span / 2) / constants::deg_per_rad);
     cmd += path_plot_command("", false, 0.5);

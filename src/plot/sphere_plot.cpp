@@ -132,7 +132,7 @@ std::string sphere_plot_script(const model::Case& c, const SpinAnalysis& sa, con
     cmd += "unset label\nunset object\n";
     cmd += fmt::format("set title \"seen from {} ({})\" font ',12'\n", from_o ? "the orbit normal ô" : "the velocity v̂",
                        from_o ? "right: +v, up: -r" : "right: -r, up: +o");
-    cmd += "set object 1 circle at 0,0 size 1 fs empty border lc rgb '#444444' lw 1.2\n";
+    cmd += "set object 1 circle at 0,0 size 1 fc rgb '#444444' fs empty border lc rgb '#444444' lw 1.2\n";
     // The axis points named at the rim.
     const auto name = [&](const Vector3d& d, const char* text, int no) {
       const Vector3d q = sphere_projection(d, view);

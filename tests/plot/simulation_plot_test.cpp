@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -155,6 +156,27 @@ TEST(SimulationPlot, WritesTheSixFiles) {
     EXPECT_GT(fs::file_size(dir / f), 100u) << f;
   }
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 6);
+  fs::remove_all(dir);
+}
+
+TEST(SimulationPlot, TheSvgDrawsEveryRingOfThePathPlotInItsGray) {
+  // Issue 31 item 1: the SVG stroked the "fs empty" ring objects with their fill colour, white,
+  // so the beta = 3pi/4 and pi rings (and their labels' context) vanished from path.svg and the
+  // report. Every stroke in the SVG must be visible: none white, and the rings' gray there.
+  const fs::path dir = fs::temp_directory_path() / ("sailcone_simplot_rings_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  write_simulation_plots(two_samples(), "test", full_view(), dir);
+  std::ifstream in(dir / "path.svg");
+  std::ostringstream svg;
+  svg << in.rdbuf();
+  const std::string t = svg.str();
+  for (const char* white : {"stroke='#FFFFFF'", "stroke='white'", "stroke='#ffffff'"})
+    EXPECT_EQ(t.find(white), std::string::npos) << white;
+  std::size_t gray = 0;
+  for (std::size_t at = t.find("stroke='rgb(187, 187, 187)'"); at != std::string::npos;
+       at = t.find("stroke='rgb(187, 187, 187)'", at + 1))
+    ++gray;
+  EXPECT_GE(gray, 4u) << "the four rings beta = pi/4 ... pi";
   fs::remove_all(dir);
 }
 
