@@ -50,7 +50,19 @@ void write_json_and_csv(const std::filesystem::path& dir, std::string_view stem,
 
 std::string plot_title(const std::string& description, const std::string& file) {
   if (description.empty()) return std::filesystem::path(file).filename().string();
-  return description.substr(0, std::min(description.find(':'), std::size_t{40}));
+  // The description's head: up to its first colon, or its first 40 bytes cut at a word and
+  // marked "…" (a cut title must say it is cut).
+  constexpr std::size_t most = 40;
+  const std::size_t colon = description.find(':');
+  if (colon != std::string::npos && colon <= most) return description.substr(0, colon);
+  if (description.size() <= most) return description;
+  std::size_t cut = description.rfind(' ', most);
+  if (cut == std::string::npos || cut < most / 2) {
+    cut = most;
+    while (cut > 0 && (static_cast<unsigned char>(description[cut]) & 0xC0) == 0x80)
+      --cut;  // not inside a UTF-8 character
+  }
+  return description.substr(0, cut) + "…";
 }
 
 }  // namespace sailcone::cli

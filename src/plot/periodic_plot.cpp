@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "sailcone/config/config_fields.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/plot/bifurcation_plot.hpp"
 
@@ -128,6 +129,27 @@ std::string periodic_error_script(const PeriodicAnalysis& a, const std::string& 
   return s.str();
 }
 
+namespace {
+
+/// "damping_gain [N m s/rad]  (simulation.controls.damping_gain)": a key path as an axis label,
+/// its unit from the config's field tables (degrees under *_deg keys; none when no row says).
+std::string parameter_label(const std::string& path) {
+  const std::size_t dot = path.rfind('.');
+  const std::string section = dot == std::string::npos ? std::string() : path.substr(0, dot);
+  const std::string key = dot == std::string::npos ? path : path.substr(dot + 1);
+  std::string unit;
+  for (const config::SectionDoc& s : config::config_sections()) {
+    if (s.path != section) continue;
+    for (const config::FieldDoc& f : s.fields) {
+      if (f.key == key) unit = std::string(f.unit);
+    }
+  }
+  if (unit.empty() && key.size() > 4 && key.compare(key.size() - 4, 4, "_deg") == 0) unit = "deg";
+  return unit.empty() ? fmt::format("{}  ({})", key, path) : fmt::format("{} [{}]  ({})", key, unit, path);
+}
+
+}  // namespace
+
 void write_continuation_plot(const ContinuationResult& r, const std::string& parameter, bool beta,
                              const std::string& title, const std::filesystem::path& dir) {
   auto script = [&](const std::filesystem::path& png, const std::filesystem::path& svg) {
@@ -161,13 +183,25 @@ void write_continuation_plot(const ContinuationResult& r, const std::string& par
     s << "EOD\n";
     s << fmt::format("set title \"Continuation in {}: {}\" noenhanced font ',13'\n", noenhanced_safe_text(parameter),
                      noenhanced_safe_text(title));
-    s << fmt::format("set xlabel \"{}\" noenhanced font ',12'\n", noenhanced_safe_text(parameter));
+    s << fmt::format("set xlabel \"{}\" noenhanced font ',12'\n", noenhanced_safe_text(parameter_label(parameter)));
+    // A branch along which the value is constant to round-off (a response that does not move
+    // with the parameter) would autoscale onto the noise: the y axis spans at least 10 % of the
+    // value (or 1e-3 near zero) around it.
+    double lo = INFINITY, hi = -INFINITY;
+    for (const BranchPoint& p : r.points) {
+      lo = std::min(lo, y_of(p));
+      hi = std::max(hi, y_of(p));
+    }
+    if (std::isfinite(lo) && std::isfinite(hi)) {
+      const double mid = 0.5 * (lo + hi), least = std::max(1e-3, 0.1 * std::abs(mid));
+      if (hi - lo < least) s << fmt::format("set yrange [{}:{}]\n", mid - 0.5 * least, mid + 0.5 * least);
+    }
     s << (beta ? "set ylabel \"mean β over one period [rad]\" font ',12'\n"
                : "set ylabel \"mean pointing error over one period [deg]\" font ',12'\n");
     s << "set key outside right top font ',10'\n";
     std::string cmd =
-        "plot $b using 1:2 with lines lw 2.4 lc rgb '#000000' title 'stable', \\\n"
-        "     $b using 1:3 with lines lw 1.6 dt 2 lc rgb '#888888' title 'unstable'";
+        "plot $b using 1:2 with linespoints lw 2.4 pt 7 ps 0.5 lc rgb '#000000' title 'stable', \\\n"
+        "     $b using 1:3 with linespoints lw 1.6 dt 2 pt 6 ps 0.5 lc rgb '#888888' title 'unstable'";
     if (!r.bifurcations.empty()) {
       cmd +=
           ", \\\n     $f using 1:2 with points pt 7 ps 1.8 lc rgb '#D55E00' title 'bifurcation', \\\n"

@@ -1,6 +1,7 @@
 // The command line: help and version, the three commands, and bad input (exit status 2,
 // a one-line message naming the flag or key, nothing written).
 #include "sailcone/cli/app.hpp"
+#include "sailcone/cli/output_set.hpp"
 #include "support/cli_call.hpp"
 #include "support/temp_dir.hpp"
 
@@ -358,6 +359,21 @@ TEST_F(Cli, PeriodicFindsFig8sResponseAndWritesItsSet) {
   const auto again = call({"periodic", cfg, "--out", out.string()});
   EXPECT_EQ(again.code, 2);
   EXPECT_NE(again.err.find("pass --force"), std::string::npos) << again.err;
+}
+
+TEST_F(Cli, AContinuationAlongWhichNothingMovesIsNotPlottedOnItsRoundOff) {
+  // Issue 31 item 2: Fig. 7 rotated -6 deg has a mean error constant to 1e-10 along k_d; the
+  // axis autoscaled onto the noise and every tick read "99.0208". The x label was the raw key.
+  const std::string out = (dir / "flat").string();
+  const auto r =
+      call({"continue", std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-misaligned-minus-6deg.json", "--parameter",
+            "simulation.controls.damping_gain", "--from", "3e-3", "--to", "5e-4", "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(std::filesystem::path(out) / "continuation.svg");
+  std::ostringstream svg;
+  svg << in.rdbuf();
+  EXPECT_EQ(svg.str().find("99.0208"), std::string::npos) << "the ticks are on the round-off";
+  EXPECT_NE(svg.str().find("damping_gain [N m s/rad]"), std::string::npos) << "the x label has no unit";
 }
 
 TEST_F(Cli, ContinueLocatesAHopfPointAndWritesTheDiagram) {

@@ -38,5 +38,17 @@ TEST(OutputSet, ARunThatEndsBeforeItsManifestLeavesNothingItMade) {
   fs::remove_all(base);
 }
 
+TEST(OutputSet, APlotTitleCutFromTheDescriptionSaysItIsCut) {
+  // Issue 31 item 2: titles were cut at 40 bytes with no ellipsis ("...rotated -").
+  EXPECT_EQ(cli::plot_title("Fig. 7: the rest", "f.json"), "Fig. 7");
+  EXPECT_EQ(cli::plot_title("short one", "f.json"), "short one");
+  EXPECT_EQ(cli::plot_title("", "dir/f.json"), "f.json");
+  const std::string cut = cli::plot_title("Fig. 7 with the control torque rotated -6 deg about n and more", "f.json");
+  EXPECT_EQ(cut, "Fig. 7 with the control torque rotated…");
+  // No word to cut at: 40 bytes, never inside a UTF-8 character.
+  const std::string greek = cli::plot_title(std::string(39, 'x') + "ββββ", "f.json");
+  EXPECT_EQ(greek, std::string(39, 'x') + "…");
+}
+
 }  // namespace
 }  // namespace sailcone
