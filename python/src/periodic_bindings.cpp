@@ -130,16 +130,7 @@ void bind_periodic(py::module_& m) {
           if (!(*pointing_tolerance > 0.0 && *pointing_tolerance < constants::pi)) {
             throw input_error(fmt::format("pointing_tolerance: must be in (0, pi) rad, got {}", *pointing_tolerance));
           }
-          o.pointing_tolerance = *pointing_tolerance;
-          const nlohmann::json box = config_source(uncertainty).json;
-          if (spec.plant.controls.potential_gain <= 0.0) {
-            throw input_error(
-                "uncertainty: the robust gain is the control target's; the config has no "
-                "simulation.controls potential control (potential_gain > 0 and a target)");
-          }
-          (void)config::parse_uncertainty_box(box, spec.c, spec.plant.controls.spin_setpoint,
-                                              config::NominalCheck::skipped);
-          o.uncertainty = config::uncertainty_box_at(box);
+          set_season_uncertainty(spec, config_source(uncertainty).json, *pointing_tolerance, o);
         }
         o = resolved_season_dates(spec, o);
         (void)periodic::ForcedSystem(plant_at_date(spec, *o.from_jd, "from"));

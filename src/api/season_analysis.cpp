@@ -1,5 +1,11 @@
 #include "sailcone/api/season_analysis.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include "sailcone/exceptions.hpp"
+
+#include "sailcone/config/uncertainty_config.hpp"
+
 #include <algorithm>
 
 #include "sailcone/api/periodic_analysis.hpp"
@@ -32,6 +38,18 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
     return s;
   };
   return season::season_sweep(spec, options, start);
+}
+
+void set_season_uncertainty(const config::SimulationSpec& spec, const nlohmann::json& box, double pointing_tolerance,
+                            SeasonOptions& options) {
+  if (spec.plant.controls.potential_gain <= 0.0) {
+    throw input_error(
+        "uncertainty: the robust gain is the control target's; the config has no "
+        "simulation.controls potential control (potential_gain > 0 and a target)");
+  }
+  (void)config::parse_uncertainty_box(box, spec.c, spec.plant.controls.spin_setpoint, config::NominalCheck::skipped);
+  options.uncertainty = config::uncertainty_box_at(box);
+  options.pointing_tolerance = pointing_tolerance;
 }
 
 }  // namespace sailcone

@@ -63,8 +63,14 @@ Command add_season_command(CLI::App& app, RunContext& ctx) {
   sub->add_option("--pointing-tol", a->pointing_tol, "Pointing tolerance of that robust gain [deg]");
   Command c;
   c.app = sub;
-  c.flags = {{"file", "FILE"}, {"json", "--json"},          {"out", "--out"}, {"force", "--force"}, {"from", "--from"},
-             {"to", "--to"},   {"step_days", "--step-days"}};
+  c.flags = {{"file", "FILE"},
+             {"json", "--json"},
+             {"out", "--out"},
+             {"force", "--force"},
+             {"from", "--from"},
+             {"to", "--to"},
+             {"step_days", "--step-days"},
+             {"uncertainty", "--uncertainty"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     const config::SimulationSpec spec = config::load_simulation_file(a->file);
     SeasonOptions options;
@@ -79,19 +85,11 @@ Command add_season_command(CLI::App& app, RunContext& ctx) {
     if (!a->uncertainty.empty()) {
       const double deg = parse_positive("--pointing-tol", a->pointing_tol, "deg", false);
       if (deg >= 180.0) throw input_error(fmt::format("--pointing-tol: must be in (0, 180) deg, got {}", deg));
-      options.pointing_tolerance = deg * constants::pi / 180.0;
-      const nlohmann::json box = config::read_json_file(a->uncertainty, "uncertainty");
-      options.uncertainty = config::uncertainty_box_at(box);
-      if (spec.plant.controls.potential_gain <= 0.0) {
-        throw input_error(
-            "--uncertainty: the robust gain is the control target's; the config has no "
-            "simulation.controls potential control (potential_gain > 0 and a target)");
-      }
       // A bad box is refused before anything is written; whether it contains the case's own
       // values is checked at each date, around that date's activity and density (a date whose
       // value lies outside gets its robust_error).
-      (void)config::parse_uncertainty_box(box, spec.c, spec.plant.controls.spin_setpoint,
-                                          config::NominalCheck::skipped);
+      set_season_uncertainty(spec, config::read_json_file(a->uncertainty, "uncertainty"), deg * constants::pi / 180.0,
+                             options);
     }
     options = resolved_season_dates(spec, options);
     (void)periodic::ForcedSystem(plant_at_date(spec, *options.from_jd, "from"));
