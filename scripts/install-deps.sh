@@ -19,6 +19,7 @@ packages=(
   doxygen                    # the API reference (target docs)
   python3-dev pybind11-dev   # the Python module (python/)
   python3-numpy python3-pytest python3-matplotlib python3-pandas  # its tests and examples
+  python3-pil                # the PNG-versus-SVG figure test (Pillow)
   chromium                   # the report's browser test (headless)
 )
 

@@ -31,6 +31,7 @@ struct SimulateArgs {
   std::string threads;
   std::string path_view = "zoom";
   bool log_scale = false;
+  bool linear_error = false;
 };
 
 int run_monte_carlo(const SimulateArgs& a, const RunContext& ctx, std::ostream& out, std::ostream& err) {
@@ -98,6 +99,7 @@ int run_simulate(const SimulateArgs& a, const RunContext& ctx, std::ostream& out
   plot::SimulationPlotOptions plot_options = plot::simulation_plot_options(r.metrics_options);
   plot_options.path_view = a.path_view == "full" ? plot::PathView::full : plot::PathView::zoom;
   plot_options.log_scale = a.log_scale;
+  plot_options.linear_error = a.linear_error;
   plot::write_simulation_plots(r.trajectory, spec.c.description.empty() ? a.file : spec.c.description, plot_options,
                                dir);
   output::write_manifest(dir, {outputs.begin(), outputs.end()}, ctx.command);
@@ -124,7 +126,9 @@ Command add_simulate_command(CLI::App& app, RunContext& ctx) {
                   "path.png: 'zoom' (the motion in degrees, the full sphere in an inset) or 'full' (the whole sphere)")
       ->type_name("zoom|full")
       ->capture_default_str();
-  sub->add_flag("--log-scale", a->log_scale, "pointing_error.png and torques.png on a logarithmic axis");
+  sub->add_flag("--log-scale", a->log_scale,
+                "torques.png on a logarithmic axis (pointing_error.png always is, unless --linear-error)");
+  sub->add_flag("--linear-error", a->linear_error, "pointing_error.png on a linear axis (default: logarithmic)");
   sub->add_option("--runs", a->runs, "Monte Carlo: number of runs (overrides the config)");
   sub->add_option("--seed", a->seed, "Monte Carlo: seed (overrides the config)");
   sub->add_option("--threads", a->threads, "Monte Carlo: worker threads (default: all cores)");
@@ -138,7 +142,8 @@ Command add_simulate_command(CLI::App& app, RunContext& ctx) {
              {"seed", "--seed"},
              {"threads", "--threads"},
              {"path_view", "--path-view"},
-             {"log_scale", "--log-scale"}};
+             {"log_scale", "--log-scale"},
+             {"linear_error", "--linear-error"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     if (!a->monte_carlo) {
       // These only steer a Monte Carlo study: ignoring them would let a typo pass unseen.
@@ -155,6 +160,7 @@ Command add_simulate_command(CLI::App& app, RunContext& ctx) {
         throw input_error(fmt::format("--path-view: applies only without --monte-carlo, got '{}'", a->path_view));
       }
       if (a->log_scale) throw input_error("--log-scale: applies only without --monte-carlo");
+      if (a->linear_error) throw input_error("--linear-error: applies only without --monte-carlo");
     }
     return a->monte_carlo ? run_monte_carlo(*a, ctx, out, err) : run_simulate(*a, ctx, out);
   };

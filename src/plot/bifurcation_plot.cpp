@@ -91,6 +91,14 @@ void add_obstacles(std::vector<Obstacle>& out, const std::vector<Polyline>& line
   }
 }
 
+// The key under the plot, in columns: beside it, its long entries took a quarter of the width.
+// The margins are fixed fractions of the figure: left to each terminal, they follow its font
+// metrics, and the PNG and SVG would place the plot differently.
+constexpr const char* bifurcation_key =
+    "set key at screen 0.52,screen 0.015 center bottom horizontal maxrows 3 width 1 spacing 1.4 box lw 0.5 samplen 2.5 font ',10'\n"
+    "set lmargin at screen 0.065\nset rmargin at screen 0.975\nset tmargin at screen 0.89\n"
+    "set bmargin at screen 0.2\n";
+
 /// One number per drawn curve: III.B at +pi/2 and -pi/2 are one curve in this view.
 int curve_of(const BranchCurve& b) {
   const auto t = b.type == EquilibriumType::iii_b_minus ? EquilibriumType::iii_b_plus : b.type;
@@ -160,7 +168,11 @@ std::string bifurcation_plot_script(const model::Case& c, const BifurcationCurve
       continue;
     }
     const double end = b.end_spin_ratio;
-    if (b.end_inside) {
+    // Two branches that end at one point (III.B at phi = +-pi/2) get one marker and one label.
+    const bool seen = std::any_of(ends.begin(), ends.end(), [&](const Point& e) {
+      return std::abs(e.x - end) < 5e-4 * (x_max - x_min) && e.y == y_of(b.cos_beta_sign, axis);
+    });
+    if (b.end_inside && !seen) {
       ends.push_back({end, y_of(b.cos_beta_sign, axis)});
       const double ly = axis == YAxis::cos_beta ? b.cos_beta_sign * 1.12 : (b.cos_beta_sign > 0 ? -0.14 : 3.28);
       labels << fmt::format("set label \"{:.3f}\" at {},{} center font ',9' tc rgb '#D55E00'\n", end, end, ly);
@@ -257,16 +269,25 @@ std::string bifurcation_plot_script(const model::Case& c, const BifurcationCurve
     const Point o = frame.to_unit({0.0, y0});
     // The nearest spot that is clear enough wins; failing that, the clearest.
     double best = -1.0;
-    for (const double dy : {-0.16, 0.16, -0.26, 0.26}) {
+    for (const double dy : {-0.16, 0.16, -0.26, 0.26, -0.36, 0.36}) {
       if (best >= 0.05) break;
-      for (const double dx : {0.06, -0.20, 0.16, -0.30}) {
+      for (const double dx : {0.06, -0.20, 0.16, -0.30, 0.26}) {
         if (best >= 0.05) break;
         std::array<Point, 3> at{};
         double score = 1e300;
         for (int i = 0; i < 3; ++i) {
-          at[static_cast<std::size_t>(i)] = {o.x + dx + 0.045 * i, o.y + dy};
-          score = std::min(score, clearance(at[static_cast<std::size_t>(i)], obstacles));
-          if (at[static_cast<std::size_t>(i)].x < 0.02 || at[static_cast<std::size_t>(i)].x > 0.98) score = -1.0;
+          const Point m{o.x + dx + 0.045 * i, o.y + dy};
+          at[static_cast<std::size_t>(i)] = m;
+          score = std::min(score, clearance(m, obstacles));
+          if (m.x < 0.02 || m.x > 0.98) score = -1.0;
+          // A leader that crosses a branch reads as one: each must keep clear of every line
+          // except near the zero-spin point, where all branches meet and it ends.
+          for (int j = 1; j < 20; ++j) {
+            const double t = j / 20.0;
+            const Point q{o.x + t * (m.x - o.x), o.y + t * (m.y - o.y)};
+            if (std::hypot(q.x - o.x, q.y - o.y) < 0.04) continue;
+            if (clearance(q, obstacles) < 0.008) score = std::min(score, 0.0);
+          }
         }
         if (score > best) {
           best = score;
@@ -279,8 +300,8 @@ std::string bifurcation_plot_script(const model::Case& c, const BifurcationCurve
     static constexpr const char* name[] = {"II.A.1", "II.A.2", "II.B"};
     for (int i = 0; i < 3; ++i) {
       const Point& m = callout[static_cast<std::size_t>(i)];
-      labels << fmt::format("set arrow {} from {},{} to {},{} nohead lw 0.8 lc rgb '#777777' back\n", 20 + i, m.x, m.y,
-                            origin.x, origin.y);
+      labels << fmt::format("set arrow {} from {},{} to {},{} nohead lw 0.8 dt 3 lc rgb '#8c8c8c' back\n", 20 + i, m.x,
+                            m.y, origin.x, origin.y);
       labels << fmt::format("set label {} \"{}\" at {},{} center offset 0,{} font ',9' tc rgb '#202020'\n", 30 + i,
                             name[i], m.x, m.y, m.y < y0 ? -1.6 : 1.6);
     }
@@ -327,10 +348,8 @@ std::string bifurcation_plot_script(const model::Case& c, const BifurcationCurve
           : fmt::format(", \\\n     $disagree using 1:2 with points ls 9 title 'closed form and numerical "
                         "disagree ({})'",
                         options.disagreements.size()));
-  s << "set terminal pngcairo size 1500,900 enhanced font 'Sans,12'\n";
-  s << "set output " << gnuplot_quote(png) << "\n" << plot_cmd << "unset output\n";
-  s << "set terminal svg size 1200,720 dynamic enhanced font 'Sans,12' background '#ffffff'\n";
-  s << "set output " << gnuplot_quote(svg) << "\n" << plot_cmd << "unset output\n";
+  s << bifurcation_key;
+  s << png_and_svg_passes(plot_cmd, png, svg, 1500, 900, 1200, 720);
   return s.str();
 }
 
@@ -453,10 +472,8 @@ std::string numerical_bifurcation_plot_script(const model::Case& c, const std::v
       "plot $unstable using 1:2 with lines ls 2 title 'unstable', \\\n"
       "     $stable using 1:2 with lines ls 1 title 'stable', \\\n"
       "     $roots using 1:2 with points pt 7 ps 0.3 lc rgb '#555555' title 'root found (grid spin)'\n";
-  s << "set terminal pngcairo size 1500,900 enhanced font 'Sans,12'\n";
-  s << "set output " << gnuplot_quote(png) << "\n" << cmd << "unset output\n";
-  s << "set terminal svg size 1200,720 dynamic enhanced font 'Sans,12' background '#ffffff'\n";
-  s << "set output " << gnuplot_quote(svg) << "\n" << cmd << "unset output\n";
+  s << bifurcation_key;
+  s << png_and_svg_passes(cmd, png, svg, 1500, 900, 1200, 720);
   return s.str();
 }
 

@@ -117,11 +117,16 @@ std::string_view viridis_palette() {
 std::string png_and_svg_passes(const std::string& cmd, const std::filesystem::path& png,
                                const std::filesystem::path& svg, int png_width, int png_height, int svg_width,
                                int svg_height) {
+  // pngcairo draws a point of a given size at about 0.4 of what the SVG terminal draws (measured:
+  // a ps 1.2 diamond is 9 px in a 1500 px PNG, 17 px in a 1200 px SVG). Scaled up so that a
+  // marker takes the same fraction of the figure in both, as the lines and text already do; its
+  // dashes, drawn about a third as long, are lengthened likewise.
+  const double pointscale = 2.0 * static_cast<double>(png_width) / static_cast<double>(svg_width);
   return fmt::format(
-      "set terminal pngcairo size {},{} enhanced font 'Sans,12'\nset output {}\n{}unset output\n"
+      "set terminal pngcairo size {},{} enhanced font 'Sans,12' pointscale {:.3g} dashlength 2.5\nset output {}\n{}unset output\n"
       "set terminal svg size {},{} dynamic enhanced font 'Sans,12' background '#ffffff'\n"
       "set output {}\n{}unset output\n",
-      png_width, png_height, gnuplot_quote(png), cmd, svg_width, svg_height, gnuplot_quote(svg), cmd);
+      png_width, png_height, pointscale, gnuplot_quote(png), cmd, svg_width, svg_height, gnuplot_quote(svg), cmd);
 }
 
 void run_gnuplot_two_outputs(
@@ -149,8 +154,10 @@ void run_gnuplot_two_outputs(
     // A full disk or a killed gnuplot leaves a file cut short: only a whole one is renamed.
     if (!plot_file_complete(f->temp_path())) {
       std::ifstream err(err_file.temp_path());
+      // gnuplot echoes the offending line after a blank one: the first line with text is it.
       std::string first;
-      std::getline(err, first);
+      while (first.empty() && std::getline(err, first)) {
+      }
       throw output::io_error(
           fmt::format("gnuplot did not write '{}' whole{}", f->target().string(), first.empty() ? "" : ": " + first));
     }

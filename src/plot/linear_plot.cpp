@@ -46,6 +46,10 @@ std::string root_locus_script(const RootLocusAnalysis& a, const std::string& tit
   const std::string key(linear::gain_key(l.gain));
   const std::string unit(linear::gain_unit(l.gain));
   std::ostringstream cmd;
+  // The commands run once per terminal: what the second panel sets (the gains' log axis and
+  // range, the crossings' arrows) must not reach the first panel of the SVG pass, which was
+  // drawn empty.
+  cmd << "unset arrow\nunset label\nunset logscale\nset autoscale\n";
   cmd << "set multiplot layout 2,1 margins 0.1,0.86,0.08,0.9 spacing 0,0.1\n";
   cmd << fmt::format("set title \"Root locus of {} in {}: {}\" noenhanced font ',13'\n", noenhanced_safe_text(a.target),
                      key, noenhanced_safe_text(title));
@@ -58,7 +62,7 @@ std::string root_locus_script(const RootLocusAnalysis& a, const std::string& tit
   cmd << "plot $ev using 1:2:3 with points pt 7 ps 0.5 lc palette title 'eigenvalues'";
   if (at_config) {
     cmd << fmt::format(
-        ", $config using 1:2 with points pt 2 ps 2.2 lw 2 lc rgb '#000000' title 'at the config gain {:.4g}' noenhanced",
+        ", $config using 1:2 with points pt 2 ps 1.5 lw 2 lc rgb '#000000' title 'at the config gain {:.4g}' noenhanced",
         at_config->gain);
   }
   cmd << "\n";

@@ -69,9 +69,9 @@ std::string min_damping_script(const MinDampingResult& r, const std::string& tit
   if (r.points.size() > 1) {
     boundary(s, r, title);
     cmd =
-        "plot $k using 1:2 with linespoints lw 2.4 pt 7 ps 1.2 lc rgb '#0072B2' title 'k_{d,min}', \\\n"
-        "     $lo using 1:2 with points pt 11 ps 1.8 lc rgb '#009E73' title 'stable over the whole range', \\\n"
-        "     $hi using 1:2 with points pt 9 ps 1.8 lc rgb '#D55E00' title 'not stable at the top of the range'\n";
+        "plot $k using 1:2 with linespoints lw 2.4 pt 7 ps 0.8 lc rgb '#0072B2' title 'k_{d,min}', \\\n"
+        "     $lo using 1:2 with points pt 11 ps 1.2 lc rgb '#009E73' title 'stable over the whole range', \\\n"
+        "     $hi using 1:2 with points pt 9 ps 1.2 lc rgb '#D55E00' title 'not stable at the top of the range'\n";
   } else {
     single(s, r, title);
     cmd =

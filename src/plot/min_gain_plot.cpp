@@ -143,7 +143,7 @@ std::string min_gain_plot_script(const std::vector<control::BranchGainCurve>& cu
         t.k_min > 0.0 ? fmt::format("k_{{min}} = {:.3g} N m/rad", t.k_min) : std::string("k_{min} = 0");
     s << fmt::format("set label 2 \"{}: {}\" at {},{} left offset 1.2,1.0 font ',10' tc rgb '{}'\n",
                      enhanced_safe_text(t.label), value, tx, ty, okabe_ito::vermillion);
-    plots.push_back(fmt::format("$target using 1:2 with points pt 3 ps 2.5 lw 2.5 lc rgb '{}' title 'target ({})'",
+    plots.push_back(fmt::format("$target using 1:2 with points pt 3 ps 1.6 lw 2.5 lc rgb '{}' title 'target ({})'",
                                 okabe_ito::vermillion, enhanced_safe_text(t.label)));
   }
   if (plots.empty()) {

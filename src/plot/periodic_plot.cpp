@@ -73,27 +73,41 @@ std::string periodic_path_script(const PeriodicAnalysis& a, const std::string& t
   for (const auto& r : a.responses) {
     const Eigen::Vector3d& n = r.reference_L;
     const double beta = std::atan2(std::hypot(n.x(), n.y()), n.z()), phi = std::atan2(-n.x(), n.y());
-    s << fmt::format("{} {}\n", beta * std::cos(phi), beta * std::sin(phi));
+    const double x = beta * std::cos(phi), y = beta * std::sin(phi);
+    // The error is measured from the reference: the zoom shows it beside the response.
+    if (!any_settled || settles(r)) extend(x, y);
+    s << fmt::format("{} {}\n", x, y);
   }
   s << "EOD\n";
   // Zoom on the responses: a square window with a 15 % margin (at least 0.05 rad).
   if (a.responses.empty()) lo_x = lo_y = -3.0, hi_x = hi_y = 3.0;  // the whole sphere
   const double cx = 0.5 * (lo_x + hi_x), cy = 0.5 * (lo_y + hi_y);
   const double half = std::max({0.5 * (hi_x - lo_x), 0.5 * (hi_y - lo_y), 0.05}) * 1.15;
+  // Only what the window shows has a key entry (every response is in periodic.json).
+  const auto visible = [&](const PeriodicResponse& r) {
+    return std::any_of(r.samples.begin(), r.samples.end(), [&](const auto& p) {
+      const double x = p.beta * std::cos(p.phi), y = p.beta * std::sin(p.phi);
+      return std::abs(x - cx) <= half && std::abs(y - cy) <= half;
+    });
+  };
   s << fmt::format("set title \"Periodic responses of n in L over one orbit{}: {}\" noenhanced font ',13'\n",
                    any_settled ? " (zoomed on the one the simulation settles on)" : "", enhanced_safe_text(title));
   s << fmt::format("set size square\nset xrange [{}:{}]\nset yrange [{}:{}]\n", cx - half, cx + half, cy - half,
                    cy + half);
   s << "set xlabel \"β cos φ [rad]   (φ = 0: toward +v)\" font ',11'\n"
        "set ylabel \"β sin φ [rad]   (φ = π/2: toward -r)\" font ',11'\n"
-       "set key outside right top font ',10'\n";
+       "set key at screen 0.66,screen 0.86 left top Left reverse box lw 0.5 font ',10'\n"
+       // Fixed margins: the square plot and its key stand where they stand in both terminals.
+       "set lmargin at screen 0.1\nset rmargin at screen 0.64\nset tmargin at screen 0.88\n"
+       "set bmargin at screen 0.1\n";
   std::string cmd = "plot ";
   for (std::size_t i = 0; i < a.responses.size(); ++i) {
-    cmd += fmt::format("$r{} using 1:2 with lines {} title \"{}\", \\\n     ", i, style(a.responses[i], i),
-                       label(a.responses[i], i));
+    const PeriodicResponse& r = a.responses[i];
+    cmd += fmt::format("$r{} using 1:2 with lines {} {}, \\\n     ", i, style(r, i),
+                       visible(r) ? fmt::format("title \"{}\"", label(r, i)) : std::string("notitle"));
   }
   cmd += a.responses.empty() ? "NaN notitle\n"
-                             : "$ref using 1:2 with points pt 2 ps 2 lw 2 lc rgb '#000000' title 'reference'\n";
+                             : "$ref using 1:2 with points pt 2 ps 1.4 lw 2 lc rgb '#000000' title 'reference'\n";
   s << png_and_svg_passes(cmd, png, svg, 1400, 900, 1100, 700);
   return s.str();
 }
@@ -204,7 +218,7 @@ void write_continuation_plot(const ContinuationResult& r, const std::string& par
         "     $b using 1:3 with linespoints lw 1.6 dt 2 pt 6 ps 0.5 lc rgb '#888888' title 'unstable'";
     if (!r.bifurcations.empty()) {
       cmd +=
-          ", \\\n     $f using 1:2 with points pt 7 ps 1.8 lc rgb '#D55E00' title 'bifurcation', \\\n"
+          ", \\\n     $f using 1:2 with points pt 7 ps 1.2 lc rgb '#D55E00' title 'bifurcation', \\\n"
           "     $f using 1:2:3 with labels offset 0,1.2 font ',10' notitle";
     }
     cmd += "\n";

@@ -65,7 +65,7 @@ std::string path_plot_command(const std::string& data_suffix, bool with_titles, 
       "     $start{0} using 1:2 with points pt 6 ps {7} lw 2 lc {5} {6}, \\\n"
       "     $end{0} using 1:2 with points pt 4 ps {7} lw 2 lc {8} {9}\n",
       data_suffix, rgb(okabe_ito::blue), t("n(t)"), rgb(okabe_ito::vermillion), t("target (metrics reference)"),
-      rgb(okabe_ito::black), t("start"), 2.3 * marker_scale, rgb(okabe_ito::orange), t("end"));
+      rgb(okabe_ito::black), t("start"), 1.5 * marker_scale, rgb(okabe_ito::orange), t("end"));
 }
 
 }  // namespace
@@ -150,9 +150,10 @@ std::string pointing_error_plot_script(const sim::Trajectory& tr, const std::str
   std::ostringstream s;
   s << embedded_plot_style();
   s << "$err << EOD\n";
+  const bool log_error = o.log_scale || !o.linear_error;
   for (std::size_t i = 0; i < err.size(); ++i) {
     const double e = err[i] * constants::deg_per_rad;
-    s << fmt::format("{} {}\n", tr.samples[i].t_orbits, o.log_scale ? std::max(e, floor_deg) : e);
+    s << fmt::format("{} {}\n", tr.samples[i].t_orbits, log_error ? std::max(e, floor_deg) : e);
   }
   s << "EOD\n";
   const double t0 = tr.samples.front().t_orbits;
@@ -166,10 +167,22 @@ std::string pointing_error_plot_script(const sim::Trajectory& tr, const std::str
                      w0, t1);
   cmd += fmt::format("set label 1 \"steady window ({:g} orbits)\" at {},graph 0.97 right font ',10' tc rgb '#555555'\n",
                      o.steady_window_orbits, t1 - 0.01 * (t1 - t0));
-  if (o.log_scale)
-    cmd += fmt::format("set logscale y\nset yrange [{}:*]\nset format y '10^{{%T}}'\n", floor_deg);
+  // The top is set, not autoscaled: an error that stays at the floor would leave no range.
+  double peak_deg = 0.0;  // of the finite errors (an undefined one is not drawn)
+  for (const double e : err) {
+    if (std::isfinite(e)) peak_deg = std::max(peak_deg, e * constants::deg_per_rad);
+  }
+  if (log_error)
+    cmd += fmt::format("set logscale y\nset yrange [{}:{}]\nset format y '10^{{%T}}'\n", floor_deg,
+                       std::max(2.0 * peak_deg, 10.0 * floor_deg));
   else
     cmd += "set yrange [0:*]\nset offsets 0,0,graph 0.05,0\n";
+  // The key inside, under the window's label, and fixed margins: placed by each terminal's font
+  // metrics, the key outside moved the plot between the PNG and the SVG.
+  cmd +=
+      "set key at graph 0.99,graph 0.92 right top box lw 0.5 font ',10'\n"
+      "set lmargin at screen 0.08\nset rmargin at screen 0.97\nset tmargin at screen 0.88\n"
+      "set bmargin at screen 0.1\n";
   // Each tolerance as a dashed line, with the orbit after which the error stays inside it.
   static constexpr std::string_view tol_colour[] = {okabe_ito::bluish_green, okabe_ito::orange, okabe_ito::vermillion,
                                                     okabe_ito::reddish_purple, okabe_ito::sky_blue};
@@ -181,8 +194,8 @@ std::string pointing_error_plot_script(const sim::Trajectory& tr, const std::str
     std::size_t i = err.size();
     while (i > 0 && err[i - 1] <= o.tolerances[k]) --i;
     const std::string settle =
-        i < err.size() ? fmt::format("within from orbit {:.2f}", tr.samples[i].t_orbits) : std::string("never settles");
-    plot += fmt::format(", \\\n     {} with lines dt 2 lw 1.5 lc {} title '{:g}° ({})'", tol, colour, tol, settle);
+        i < err.size() ? fmt::format("held from orbit {:.2f} on", tr.samples[i].t_orbits) : std::string("never held");
+    plot += fmt::format(", \\\n     {} with lines dt 2 lw 1.5 lc {} title '{:.3g}° ({})'", tol, colour, tol, settle);
     if (i < err.size()) {
       cmd += fmt::format("set arrow {} from {},graph 0 to {},graph 1 nohead dt 3 lw 1 lc {}\n", 10 + k,
                          tr.samples[i].t_orbits, tr.samples[i].t_orbits, colour);

@@ -153,11 +153,11 @@ std::string sphere_plot_script(const model::Case& c, const SpinAnalysis& sa, con
         "$a2_{0}_back using 1:2 with lines lw 1.5 dt 2 lc rgb '#000000' notitle, \\\n"
         "     $b_{0}_front using 1:2 with lines lw 2.5 lc rgb '#c8c8c8' {3}, "
         "$b_{0}_back using 1:2 with lines lw 1.5 dt 2 lc rgb '#c8c8c8' notitle, \\\n"
-        "     $type_i_{0} using 1:2 with points pt 8 ps 1.8 lw 1.5 lc rgb '#444444' {4}, \\\n"
-        "     $type_iia_{0} using 1:2 with points pt 6 ps 1.4 lw 1.5 lc rgb '#444444' {5}, \\\n"
-        "     $type_iib_{0} using 1:2 with points pt 4 ps 1.6 lw 1.5 lc rgb '#444444' {6}, \\\n"
-        "     $unstable_{0} using 1:2 with points pt 6 ps 2.6 lw 2.5 lc rgb '{7}' {8}, \\\n"
-        "     $stable_{0} using 1:2 with points pt 7 ps 2.4 lc rgb '{9}' {10}, \\\n"
+        "     $type_i_{0} using 1:2 with points pt 8 ps 1.2 lw 1.5 lc rgb '#444444' {4}, \\\n"
+        "     $type_iia_{0} using 1:2 with points pt 6 ps 1.0 lw 1.5 lc rgb '#444444' {5}, \\\n"
+        "     $type_iib_{0} using 1:2 with points pt 4 ps 1.1 lw 1.5 lc rgb '#444444' {6}, \\\n"
+        "     $unstable_{0} using 1:2 with points pt 6 ps 1.7 lw 2.5 lc rgb '{7}' {8}, \\\n"
+        "     $stable_{0} using 1:2 with points pt 7 ps 1.6 lc rgb '{9}' {10}, \\\n"
         "     $labels_{0} using 1:2:3 with labels left offset 1.6,0.9 font ',9' notitle\n",
         tag, t("III.A.1 locus (φ = 0)"), t("III.A.2 locus (φ = π)"), t("III.B locus (φ = ±π/2)"), t("type I (±o)"),
         t("type II.A (±v, zero spin)"), t("type II.B (±r, zero spin)"), okabe_ito::vermillion,

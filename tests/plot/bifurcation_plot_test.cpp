@@ -136,6 +136,82 @@ TEST(BifurcationPlot, LabelsStayClearOfTheOtherBranchesAndTypeIIAreSetApart) {
   EXPECT_EQ(point_of(s, "origin"), std::make_pair(0.0, 0.0));
 }
 
+/// Every polyline of a data block.
+std::vector<std::vector<std::pair<double, double>>> lines_of(const std::string& s, const std::string& block) {
+  const auto at = s.find("$" + block + " << EOD\n");
+  const auto end = s.find("EOD\n", at + block.size() + 9);
+  std::istringstream in(s.substr(at + block.size() + 9, end - at - block.size() - 9));
+  std::vector<std::vector<std::pair<double, double>>> out(1);
+  std::string row;
+  while (std::getline(in, row)) {
+    if (row.empty()) {
+      out.emplace_back();
+      continue;
+    }
+    std::istringstream r(row);
+    double x = NAN, y = NAN;
+    r >> x >> y;
+    out.back().emplace_back(x, y);
+  }
+  return out;
+}
+
+TEST(BifurcationPlot, UnstableBranchesAreDashedAndTheTypeIILeadersCrossNoBranch) {
+  // The paper's convention, readable in greyscale: the unstable branches' style is dashed.
+  const std::string style(embedded_plot_style());
+  const auto ls2 = style.find("set style line 2 ");
+  ASSERT_NE(ls2, std::string::npos);
+  EXPECT_NE(style.substr(ls2, style.find('\n', ls2) - ls2).find(" dt "), std::string::npos);
+  const auto c = config::default_case();
+  const auto grid = curves_of(c, 601);
+  for (const YAxis axis : {YAxis::cos_beta, YAxis::beta}) {
+    const std::string s = bifurcation_plot_script(c, grid, {axis, 4001, {}}, "a.png", "a.svg");
+    // In the plot's unit square, every point of each leader farther than 0.04 from the zero-spin
+    // point (where all branches meet) keeps clear of every branch: with --y beta they crossed
+    // III.A.1+. The leaders are dotted, unlike any branch.
+    const double y0 = axis == YAxis::beta ? -0.25 : -1.2, y1 = axis == YAxis::beta ? 3.4 : 1.2;
+    const auto unit = [&](double x, double y) { return std::make_pair((x + 3.0) / 6.0, (y - y0) / (y1 - y0)); };
+    auto lines = lines_of(s, "stable");
+    const auto unstable = lines_of(s, "unstable");
+    lines.insert(lines.end(), unstable.begin(), unstable.end());
+    const auto origin = point_of(s, "origin");
+    for (const char* block : {"typeii_a1", "typeii_a2", "typeii_b"}) {
+      const auto m = point_of(s, block);
+      const auto arrow =
+          s.find(fmt::format(" from {},{} to {},{} nohead", m.first, m.second, origin.first, origin.second));
+      ASSERT_NE(arrow, std::string::npos) << block;
+      EXPECT_NE(s.substr(arrow, s.find('\n', arrow) - arrow).find(" dt 3 "), std::string::npos);
+      const auto [ox, oy] = unit(origin.first, origin.second);
+      const auto [mx, my] = unit(m.first, m.second);
+      double nearest = 1e300;
+      for (int j = 0; j <= 200; ++j) {
+        const double t = j / 200.0;
+        const double qx = ox + t * (mx - ox), qy = oy + t * (my - oy);
+        if (std::hypot(qx - ox, qy - oy) < 0.04) continue;
+        for (const auto& l : lines) {
+          for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+            // The distance from q to the segment.
+            const auto [ax, ay] = unit(l[i].first, l[i].second);
+            const auto [bx, by] = unit(l[i + 1].first, l[i + 1].second);
+            const double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
+            const double u = len2 > 0 ? std::clamp(((qx - ax) * dx + (qy - ay) * dy) / len2, 0.0, 1.0) : 0.0;
+            nearest = std::min(nearest, std::hypot(qx - ax - u * dx, qy - ay - u * dy));
+          }
+        }
+      }
+      EXPECT_GT(nearest, 0.005) << block << (axis == YAxis::beta ? " (beta axis)" : " (cos beta axis)");
+    }
+    // Two branches end at -1.729 and at 0.246 (III.B at phi = +-pi/2): each end is labelled once.
+    for (const char* end : {"\"-1.729\"", "\"0.246\"", "\"0.720\""}) {
+      const auto first = s.find(std::string("set label ") + end);
+      ASSERT_NE(first, std::string::npos) << end;
+      EXPECT_EQ(s.find(std::string("set label ") + end, first + 1), std::string::npos) << end << " twice";
+    }
+    // The key sits under the plot in columns, not beside it.
+    EXPECT_NE(s.find("set key at screen 0.52,screen 0.015 center bottom horizontal"), std::string::npos);
+  }
+}
+
 TEST(BifurcationPlot, NumericalEngineRootsAreJoinedIntoNamedBranches) {
   // Two made-up branches over five spins: one stable throughout near the orbit normal, one
   // that turns unstable halfway; a stray root far from both starts a branch of its own.

@@ -115,10 +115,16 @@ TEST(SimulationPlot, PointingErrorMarksTolerancesSettleTimesAndTheSteadyWindow) 
   EXPECT_NEAR(err[0][1], 0.2 * 180 / M_PI, 1e-9);
   EXPECT_NEAR(err[50][1], 0.2 * std::exp(-5.0) * 180 / M_PI, 1e-9);
   // 0.2 e^{-2t} <= 0.087 from t = ln(0.2/0.087)/2 = 0.416: the first sample inside is t = 0.45.
-  EXPECT_NE(s.find("within from orbit 0.45"), std::string::npos) << s;
+  EXPECT_NE(s.find("0.573° (held from orbit 1.50 on)"), std::string::npos) << s;
+  EXPECT_NE(s.find("4.98° (held from orbit 0.45 on)"), std::string::npos) << s;
   EXPECT_NE(s.find("set object 1 rect from 3.5,graph 0 to 5,graph 1"), std::string::npos);
   EXPECT_NE(s.find("steady window (1.5 orbits)"), std::string::npos);
-  EXPECT_EQ(s.find("logscale"), std::string::npos);
+  // Logarithmic by default (issue: linear from 160 deg squashed the sub-degree tolerances onto
+  // the axis); linear only when asked, and --log-scale cannot undo the default.
+  EXPECT_NE(s.find("set logscale y"), std::string::npos);
+  o.linear_error = true;
+  const std::string lin = pointing_error_plot_script(tr, "decay", o, "e.png", "e.svg");
+  EXPECT_EQ(lin.find("logscale"), std::string::npos);
   o.log_scale = true;
   const std::string lg = pointing_error_plot_script(tr, "decay", o, "e.png", "e.svg");
   EXPECT_NE(lg.find("set logscale y"), std::string::npos);

@@ -27,7 +27,10 @@ struct SimulationPlotOptions {
   std::vector<double> tolerances;              ///< [rad] settle tolerances drawn on the error plot
   double steady_window_orbits = 2.0;           ///< [orbits] the last orbits the steady figures cover
   PathView path_view = PathView::zoom;
-  bool log_scale = false;  ///< pointing error and torques on a logarithmic axis
+  bool log_scale = false;  ///< torques on a logarithmic axis (and the pointing error, whatever linear_error says)
+  /// The pointing error on a linear axis. Off by default: linear from the start's 160 deg, the
+  /// fraction-of-a-degree tolerances are squashed onto the axis.
+  bool linear_error = false;
 };
 
 /// The plot options that show what the metrics measured (reference, tolerances, window).
