@@ -300,7 +300,8 @@ void trade_section(output::HtmlReport& h, const config::TradeConfig& tc, const s
   std::vector<std::vector<std::string>> rows;
   for (std::string line; std::getline(lines, line);) rows.push_back({line});
   h.table({"summary (as printed by sailcone trade)"}, rows);
-  for (const char* m : {"stability_map", "k_min_map", "km_per_day_map", "target_km_per_day_map", "torque_ratios"}) {
+  for (const char* m : {"stability_map", "k_min_map", "km_per_day_map", "target_km_per_day_map", "season_stable_map",
+                        "season_raise_rate_map", "torque_ratios"}) {
     if (std::find(maps.begin(), maps.end(), m) == maps.end()) continue;
     h.figure(read_text(o.out_dir / (std::string(m) + ".svg")), std::string(m) + " (trade/" + m + ".svg)");
   }

@@ -34,6 +34,10 @@ const std::vector<const char*>& trade_output_names() {
                                               "k_min_map.svg",
                                               "target_km_per_day_map.png",
                                               "target_km_per_day_map.svg",
+                                              "season_stable_map.png",
+                                              "season_stable_map.svg",
+                                              "season_raise_rate_map.png",
+                                              "season_raise_rate_map.svg",
                                               "torque_ratios.png",
                                               "torque_ratios.svg"};
   return names;

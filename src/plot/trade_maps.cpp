@@ -34,7 +34,9 @@ std::map<double, double> half_widths(std::vector<double> v) {
 }
 
 std::string map_terminals(const std::string& cmd, const std::filesystem::path& png, const std::filesystem::path& svg) {
-  return png_and_svg_passes(cmd, png, svg, 1300, 900, 1300, 900);
+  // The SVG at 0.8 of the PNG's size, as every other figure: drawn at the PNG's size, its text
+  // (in points, like the PNG's) came out a quarter smaller than the PNG's.
+  return png_and_svg_passes(cmd, png, svg, 1300, 900, 1040, 720);
 }
 
 std::string label_text(std::string_view id) {
@@ -115,41 +117,110 @@ std::string trimmed_ranges(const MapGrid& g) {
 
 }  // namespace
 
-std::string class_map_script(const std::vector<trade::MapCell>& cells, trade::Axis x, trade::Axis y,
-                             const std::filesystem::path& png, const std::filesystem::path& svg) {
-  const AxisStyle xs = axis_style(x), ys = axis_style(y);
-  std::map<std::string, std::string> blocks;
-  const MapGrid g = cells.empty() ? MapGrid{} : map_grid(cells, xs, ys);
-  for (const auto& c : cells) {
-    const double px = c.x * xs.scale, py = c.y * ys.scale;
-    blocks[c.stable_class] += fmt::format("{} {} {} {}\n", px, py, g.hx.at(px), g.hy.at(py));
-  }
-  // Okabe-Ito for the classes (categorical); gray for "none", black for an error.
-  const std::array<std::string_view, 7> colors{okabe_ito::blue,   okabe_ito::vermillion,     okabe_ito::bluish_green,
-                                               okabe_ito::orange, okabe_ito::reddish_purple, okabe_ito::sky_blue,
-                                               okabe_ito::yellow};
+namespace {
+
+/// A colour blended toward white: the lowering cells of a class, lighter than its raising ones.
+std::string lighter(std::string_view hex, double toward_white) {
+  const auto channel = [&](int i) {
+    const int v = std::stoi(std::string(hex.substr(1 + 2 * i, 2)), nullptr, 16);
+    return static_cast<int>(std::lround(v + toward_white * (255 - v)));
+  };
+  return fmt::format("#{:02X}{:02X}{:02X}", channel(0), channel(1), channel(2));
+}
+
+/// One category of a categorical map: its key entry and colour, and its cells.
+struct Category {
+  std::string title;
+  std::string colour;
+  std::string rows;
+};
+
+/// Cells coloured by category, one key entry each, in the given order; the key in a fixed place
+/// (right of the plot) and fixed margins, so that the PNG and the SVG lay it out alike.
+std::string categorical_map(const std::vector<Category>& categories, const MapGrid& g, bool any_cell,
+                            const AxisStyle& xs, const AxisStyle& ys, const std::string& title,
+                            const std::string& key_title, const std::filesystem::path& png,
+                            const std::filesystem::path& svg) {
   std::ostringstream s;
   s << embedded_plot_style();
-  s << "set key outside right top vertical box font ',10' title 'stable class'\n";
+  s << fmt::format("set key at screen 0.76,screen 0.88 left top vertical Left reverse box font ',10' title '{}'\n",
+                   key_title);
+  s << "set lmargin at screen 0.09\nset rmargin at screen 0.74\nset tmargin at screen 0.88\nset bmargin at screen 0.1\n";
   s << fmt::format("set xlabel \"{}\" font ',12'\nset ylabel \"{}\" font ',12'\n", xs.title, ys.title);
-  s << "set title \"Stability regions: best stable orbit-raising equilibrium without control, else the first stable "
-       "one (closed form)\" font ',12'\n";
-  if (!cells.empty()) s << trimmed_ranges(g) << "unset grid\n";
+  s << fmt::format("set title \"{}\" font ',12'\n", title);
+  if (any_cell) s << trimmed_ranges(g) << "unset grid\n";
   std::string cmd = "plot ";
-  std::size_t i = 0, coloured = 0;
-  for (const auto& [cls, data] : blocks) {
-    s << fmt::format("$b{} << EOD\n{}EOD\n", i, data);
-    const std::string color = cls == "none"    ? std::string("#dddddd")
-                              : cls == "error" ? std::string(okabe_ito::black)
-                                               : std::string(colors[coloured++ % colors.size()]);
+  std::size_t i = 0;
+  for (const Category& c : categories) {
+    if (c.rows.empty()) continue;
+    s << fmt::format("$b{} << EOD\n{}EOD\n", i, c.rows);
     cmd += fmt::format("{}$b{} using 1:2:3:4 with boxxyerror fs solid 1.0 noborder lc rgb '{}' title '{}'",
-                       i ? ", \\\n     " : "", i, color, label_text(cls));
+                       i ? ", \\\n     " : "", i, c.colour, label_text(c.title));
     ++i;
   }
-  if (blocks.empty()) cmd += "NaN notitle";
+  if (i == 0) cmd += "NaN notitle";
   cmd += "\n";
   s << map_terminals(cmd, png, svg);
   return s.str();
+}
+
+}  // namespace
+
+std::string class_map_script(const std::vector<trade::MapCell>& cells, trade::Axis x, trade::Axis y,
+                             const std::filesystem::path& png, const std::filesystem::path& svg) {
+  const AxisStyle xs = axis_style(x), ys = axis_style(y);
+  const MapGrid g = cells.empty() ? MapGrid{} : map_grid(cells, xs, ys);
+  // Each stable class twice: where its best equilibrium raises the orbit (the class's colour)
+  // and where it lowers it (the same colour, lighter); gray for none, black for an error.
+  std::map<std::string, std::pair<std::string, std::string>> by_class;  // class -> rows raising, lowering
+  for (const auto& c : cells) {
+    const double px = c.x * xs.scale, py = c.y * ys.scale;
+    const bool raises = std::isfinite(c.km_per_day) && c.km_per_day > 0.0;
+    // A hair wider than half the gap: neighbouring boxes overlap instead of leaving light seams.
+    auto& rows = by_class[c.stable_class];
+    (raises ? rows.first : rows.second) += fmt::format("{} {} {} {}\n", px, py, 1.01 * g.hx.at(px), 1.01 * g.hy.at(py));
+  }
+  // Okabe-Ito for the classes (categorical).
+  const std::array<std::string_view, 7> colors{okabe_ito::blue,   okabe_ito::vermillion,     okabe_ito::bluish_green,
+                                               okabe_ito::orange, okabe_ito::reddish_purple, okabe_ito::sky_blue,
+                                               okabe_ito::yellow};
+  std::vector<Category> cats;
+  std::size_t coloured = 0;
+  for (const auto& [cls, rows] : by_class) {
+    if (cls == "none" || cls == "error") {
+      const std::string what = cls == "none" ? "none: no stable equilibrium" : "error: not evaluated";
+      cats.push_back(
+          {what, cls == "none" ? std::string("#dddddd") : std::string(okabe_ito::black), rows.first + rows.second});
+      continue;
+    }
+    const std::string_view colour = colors[coloured++ % colors.size()];
+    cats.push_back({cls + " raises", std::string(colour), rows.first});
+    cats.push_back({cls + " lowers", lighter(colour, 0.6), rows.second});
+  }
+  return categorical_map(cats, g, !cells.empty(), xs, ys,
+                         "Stability regions: best stable orbit-raising equilibrium without control, else the first "
+                         "stable one (closed form)",
+                         "stable class", png, svg);
+}
+
+std::string season_stable_map_script(const std::vector<trade::MapCell>& cells, trade::Axis x, trade::Axis y,
+                                     const std::filesystem::path& png, const std::filesystem::path& svg) {
+  const AxisStyle xs = axis_style(x), ys = axis_style(y);
+  const MapGrid g = cells.empty() ? MapGrid{} : map_grid(cells, xs, ys);
+  std::vector<Category> cats{{"stable at its worst date", std::string(okabe_ito::blue), {}},
+                             {"unstable at its worst date", std::string(okabe_ito::vermillion), {}},
+                             {"not found at its worst date", "#dddddd", {}}};
+  for (const auto& c : cells) {
+    if (!c.has_season) continue;
+    const double px = c.x * xs.scale, py = c.y * ys.scale;
+    cats[!c.season_found   ? 2
+         : c.season_stable ? 0
+                           : 1]
+        .rows += fmt::format("{} {} {} {}\n", px, py, 1.01 * g.hx.at(px), 1.01 * g.hy.at(py));
+  }
+  return categorical_map(cats, g, !cells.empty(), xs, ys,
+                         "The target's periodic response at each design's worst date of the season (Floquet)",
+                         "worst date", png, svg);
 }
 
 std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Axis x, trade::Axis y, MapField field,
@@ -161,6 +232,8 @@ std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Ax
         return c.k_min;
       case MapField::km_per_day:
         return c.km_per_day;
+      case MapField::season_km_per_day:
+        return c.has_season && c.season_found ? c.season_km_per_day : std::nan("");
       default:
         return c.target_km_per_day;
     }
@@ -171,14 +244,27 @@ std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Ax
   std::ostringstream s;
   s << embedded_plot_style();
   s << fmt::format("set xlabel \"{}\" font ',12'\nset ylabel \"{}\" font ',12'\n", xs.title, ys.title);
-  const char* title =
-      field == MapField::k_min ? "Minimum stabilizing gain k_{min} of the target [N m/rad] (closed form, log scale)"
-      : field == MapField::km_per_day ? "Best stable orbit-raising rate without control [km/day] (hatched: none)"
-                                      : "Orbit-raising rate of the target [km/day] (negative: lowers)";
+  const char* title = field == MapField::k_min
+                          ? "Minimum stabilizing gain k_{min} of the target (closed form, log scale)"
+                      : field == MapField::km_per_day ? "Best stable orbit-raising rate without control (closed form)"
+                      : field == MapField::season_km_per_day
+                          ? "Orbit-raising rate of the target at each design's worst date of the season"
+                          : "Orbit-raising rate of the target (negative: lowers)";
+  // What a cell without a value means, for the key.
+  const char* missing_title = field == MapField::k_min        ? "no value: the target is no equilibrium here"
+                              : field == MapField::km_per_day ? "no value: no stable equilibrium raises the orbit"
+                              : field == MapField::season_km_per_day ? "no value: no response found at the worst date"
+                                                                     : "no value: the target is no equilibrium here";
   s << fmt::format("set title \"{}\" font ',12'\n", title);
+  s << fmt::format("set cblabel \"{}\" font ',11'\n", log_scale ? "k_{min} [N m/rad]" : "rate [km/day]");
+  // Fixed margins and the key under the plot: placed by each terminal's font metrics they
+  // moved the plot between the PNG and the SVG.
+  s << "set lmargin at screen 0.09\nset rmargin at screen 0.84\nset tmargin at screen 0.9\n"
+       "set bmargin at screen 0.2\n";
   if (cells.empty()) {
-    s << map_terminals("set label 'no value anywhere on this slice' at graph 0.3, graph 0.5\nplot NaN notitle\n", png,
-                       svg);
+    s << map_terminals(
+        "set label 'no value anywhere on this slice' at graph 0.5, graph 0.5 center\nunset colorbox\nplot NaN notitle\n",
+        png, svg);
     return s.str();
   }
   const MapGrid g = map_grid(cells, xs, ys);
@@ -213,20 +299,53 @@ std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Ax
   const bool any = block("cells", shown);
   const bool any_zero = block("zero", zeros);
   const bool any_missing = block("missing", missing);
-  s << viridis_palette();
-  s << trimmed_ranges(g) << "unset grid\nset key outside right bottom vertical box font ',10'\n";
+  const bool single = any && !(hi > lo);
+  if (log_scale || !any) {
+    s << viridis_palette();
+  } else {
+    // A rate is read by its sign first: a diverging map, white at 0, vermillion where the orbit
+    // is lowered and blue where it is raised, each side scaled to its own extreme (viridis from
+    // -40 to +3 gave every raising value the same yellow).
+    const double neg = std::min(lo, 0.0), pos = std::max(hi, 0.0);
+    std::string stops;
+    if (neg < 0.0) stops += fmt::format("{} '#B2182B', {} '#EF8A62', ", neg, 0.5 * neg);
+    stops += "0 '#F7F7F7'";
+    if (pos > 0.0) stops += fmt::format(", {} '#67A9CF', {} '#2166AC'", 0.5 * pos, pos);
+    s << fmt::format("set palette defined ({})\n", stops);
+  }
+  s << trimmed_ranges(g) << "unset grid\n"
+    << "set key at screen 0.5,screen 0.015 center bottom horizontal maxrows 2 box lw 0.5 font ',10'\n";
   s << "set style textbox opaque noborder margins 1,1\n";
   if (any) {
+    // One value only (say a single design): the bar spans a little around it and says so,
+    // instead of running from the value to the value plus one.
     if (log_scale) {
-      s << fmt::format("set logscale cb\nset cbrange [{}:{}]\nset format cb '10^{{%T}}'\n", lo,
-                       hi > lo ? hi : lo * 10.0);
+      s << fmt::format("set logscale cb\nset cbrange [{}:{}]\nset format cb '10^{{%T}}'\n", single ? lo / 2.0 : lo,
+                       single ? lo * 2.0 : hi);
+    } else if (single) {
+      const double d = std::max(0.05 * std::abs(lo), 1e-3);
+      s << fmt::format("set cbrange [{}:{}]\n", std::min(lo - d, lo < 0.0 ? lo - d : -d),
+                       std::max(lo + d, lo > 0.0 ? lo + d : d));
     } else {
-      s << fmt::format("set cbrange [{}:{}]\n", lo, hi > lo ? hi : lo + 1.0);
+      s << fmt::format("set cbrange [{}:{}]\n", std::min(lo, 0.0), std::max(hi, 0.0));
     }
+    if (single)
+      s << fmt::format("set label 99 \"every cell: {:.4g}\" at graph 0.98, graph 0.04 right front boxed font ',10'\n",
+                       lo);
   }
   // Contours computed here on the cell centres (none through a cell with a missing corner),
   // one label per level, on a white box so that the line stays readable.
   std::vector<double> levels = log_scale ? decade_levels(lo, hi, 8) : linear_levels(lo, hi, 8);
+  // One number format for every contour label: the decimals of the finest level step.
+  int decimals = 0;
+  for (const double level : levels) {
+    while (decimals < 6 && std::abs(level * std::pow(10.0, decimals) - std::round(level * std::pow(10.0, decimals))) >
+                               1e-9 * std::max(1.0, std::abs(level * std::pow(10.0, decimals))))
+      ++decimals;
+  }
+  const auto level_text = [&](double level) {
+    return log_scale ? fmt::format("{:.0e}", level) : fmt::format("{:.{}f}", level == 0.0 ? 0.0 : level, decimals);
+  };
   std::ostringstream lines, zero_line;
   int label_no = 0;
   for (const double level : levels) {
@@ -236,14 +355,15 @@ std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Ax
     for (const auto& q : seg) (zero ? zero_line : lines) << fmt::format("{} {}\n{} {}\n\n", q.x0, q.y0, q.x1, q.y1);
     // Labels staggered along their lines, so that neighbouring levels do not share one row.
     const auto& mid = seg[std::min(seg.size() - 1, seg.size() * static_cast<std::size_t>(1 + label_no % 3) / 4)];
-    s << fmt::format("set label {} \"{:g}\" at {},{} center front boxed font ',9' tc rgb '#000000'\n", 100 + label_no++,
-                     level, 0.5 * (mid.x0 + mid.x1), 0.5 * (mid.y0 + mid.y1));
+    s << fmt::format("set label {} \"{}\" at {},{} center front boxed font ',9' tc rgb '#000000'\n", 100 + label_no++,
+                     level_text(level), 0.5 * (mid.x0 + mid.x1), 0.5 * (mid.y0 + mid.y1));
   }
   const std::string line_rows = lines.str(), zero_rows = zero_line.str();
   s << "$contours << EOD\n" << (line_rows.empty() ? "NaN NaN\n" : line_rows) << "EOD\n";
   s << "$zero_contour << EOD\n" << (zero_rows.empty() ? "NaN NaN\n" : zero_rows) << "EOD\n";
   std::string cmd;
-  if (!any && !any_zero) cmd += "set label 'no value anywhere on this slice' at graph 0.3, graph 0.5\nunset colorbox\n";
+  if (!any && !any_zero)
+    cmd += "set label 'no value anywhere on this slice' at graph 0.5, graph 0.5 center\nunset colorbox\n";
   cmd += "plot $cells using 1:2:3:4:5 with boxxyerror fs solid 1.0 noborder lc palette notitle";
   if (any_zero) {
     cmd += fmt::format(
@@ -252,9 +372,10 @@ std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Ax
         "#f4e9c9");
   }
   if (any_missing) {
-    cmd +=
+    cmd += fmt::format(
         ", \\\n     $missing using 1:2:3:4 with boxxyerror fs pattern 4 transparent noborder lc rgb '#b0b0b0' "
-        "title 'no value'";
+        "title '{}'",
+        missing_title);
   }
   if (!line_rows.empty()) cmd += ", \\\n     $contours using 1:2 with lines lw 1 lc rgb '#000000' notitle";
   if (!zero_rows.empty()) {
@@ -314,6 +435,16 @@ std::vector<std::string> write_trade_plots(const config::TradeConfig& tc, const 
       });
       jobs.emplace_back("target_km_per_day_map", [&, x, y](const auto& a, const auto& b) {
         return field_map_script(s.map->cells, x, y, MapField::target_km_per_day, a, b);
+      });
+    }
+    if (tc.spec.season) {
+      // Off the paper's geometry the maps above are the sun-on-normal figures; these are the
+      // season's, at each design's worst date.
+      jobs.emplace_back("season_stable_map", [&, x, y](const auto& a, const auto& b) {
+        return season_stable_map_script(s.map->cells, x, y, a, b);
+      });
+      jobs.emplace_back("season_raise_rate_map", [&, x, y](const auto& a, const auto& b) {
+        return field_map_script(s.map->cells, x, y, MapField::season_km_per_day, a, b);
       });
     }
   }

@@ -1,12 +1,67 @@
 #include "sailcone/trade/trade_summary.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <set>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
 
 namespace sailcone::trade {
+
+namespace {
+
+/// The maps whose every row is constant along x (or every column along y) although that axis
+/// takes two values or more: a map that cannot show what its axis sweeps says so.
+std::vector<std::string> constant_map_warnings(const MapSlice& m, bool season, bool target) {
+  using Get = std::function<std::string(const MapCell&)>;
+  const auto num = [](double v) { return std::isnan(v) ? std::string("nan") : fmt::format("{:.17g}", v); };
+  std::vector<std::pair<std::string, Get>> fields{
+      {"stability_map", [](const MapCell& c) { return c.stable_class; }},
+      {"km_per_day_map", [&](const MapCell& c) { return num(c.km_per_day); }}};
+  if (target) {
+    fields.emplace_back("k_min_map", [&](const MapCell& c) { return num(c.k_min); });
+    fields.emplace_back("target_km_per_day_map", [&](const MapCell& c) { return num(c.target_km_per_day); });
+  }
+  if (season) {
+    fields.emplace_back("season_stable_map", [](const MapCell& c) {
+      return !c.season_found ? std::string("not found") : c.season_stable ? "stable" : "unstable";
+    });
+    fields.emplace_back("season_raise_rate_map", [&](const MapCell& c) { return num(c.season_km_per_day); });
+  }
+  std::vector<std::string> out;
+  for (const bool along_x : {true, false}) {
+    // Cells grouped by the other axis's value: constant along this one when each group is.
+    std::map<double, std::vector<const MapCell*>> groups;
+    std::set<double> values;
+    for (const MapCell& c : m.cells) {
+      groups[along_x ? c.y : c.x].push_back(&c);
+      values.insert(along_x ? c.x : c.y);
+    }
+    if (values.size() < 2) continue;
+    std::vector<std::string> flat;
+    for (const auto& [name, get] : fields) {
+      const bool constant = std::all_of(groups.begin(), groups.end(), [&](const auto& g) {
+        return std::all_of(g.second.begin(), g.second.end(),
+                           [&](const MapCell* c) { return get(*c) == get(*g.second.front()); });
+      });
+      if (constant) flat.push_back(name);
+    }
+    if (flat.empty()) continue;
+    std::string names;
+    for (std::size_t i = 0; i < flat.size(); ++i) names += (i ? ", " : "") + flat[i];
+    out.push_back(fmt::format("{} {} constant along {}, the map's {} axis: {} not depend on it here", names,
+                              flat.size() == 1 ? "is" : "are", axis_key(along_x ? m.x : m.y), along_x ? "x" : "y",
+                              flat.size() == 1 ? "it does" : "they do"));
+  }
+  return out;
+}
+
+}  // namespace
 
 namespace {
 
@@ -129,9 +184,21 @@ TradeSummary summarize(const TradeSpec& spec, const std::vector<PointDigest>& di
       // Only the slice's points are decoded: every other axis at coordinate 0.
       if (!d.error.empty() || !in_map_slice(spec, i, xa, ya)) continue;
       const DesignPoint p = design_point(spec, i);
-      m.cells.push_back({axis_value(p, xa), axis_value(p, ya), d.stable_class, d.target_k_min, d.best_km_per_day,
-                         d.target_km_per_day, i});
+      MapCell c{axis_value(p, xa),
+                axis_value(p, ya),
+                d.stable_class,
+                d.target_k_min,
+                d.best_km_per_day,
+                d.target_km_per_day,
+                i};
+      c.has_season = d.has_season;
+      c.season_found = d.has_season && std::isfinite(d.season_error_mean_deg);
+      c.season_stable = d.season_stable;
+      c.season_km_per_day = d.season_km_per_day;
+      m.cells.push_back(std::move(c));
     }
+    for (std::string& w : constant_map_warnings(m, spec.season.has_value(), spec.target_type.has_value()))
+      m.warnings.push_back(std::move(w));
     s.map = std::move(m);
   }
   return s;

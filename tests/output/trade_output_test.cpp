@@ -217,8 +217,13 @@ TEST(TradeOutput, SpinRatioAsAMapAxisIsWarnedAbout) {
   j["trade"]["sweep"]["spin_ratio"] = {{"from", -1.5}, {"to", -0.5}, {"count", 3}};
   j["trade"]["maps"] = {{"x", "altitude"}, {"y", "spin_ratio"}};
   const auto [s, doc, text] = summary_of(j);
-  ASSERT_EQ(doc["maps"]["warnings"].size(), 1u);
+  ASSERT_EQ(doc["maps"]["warnings"].size(), 2u);
   EXPECT_NE(doc["maps"]["warnings"][0].get<std::string>().find("constant along it"), std::string::npos);
+  // And the maps found constant along the spin axis from their cells, by name.
+  const std::string flat = doc["maps"]["warnings"][1].get<std::string>();
+  EXPECT_NE(flat.find("k_min_map, target_km_per_day_map are constant along spin_ratio, the map's y axis"),
+            std::string::npos)
+      << flat;
   EXPECT_NE(text.find("warning: spin_ratio is a map axis"), std::string::npos);
   // Indeed constant: every cell at one altitude has the same target k_min.
   ASSERT_TRUE(s.map.has_value());
@@ -230,8 +235,9 @@ TEST(TradeOutput, SpinRatioAsAMapAxisIsWarnedAbout) {
     }
   }
   const auto [plain, plain_doc, plain_text] = summary_of(test::small_trade_json(3, 2));
-  EXPECT_TRUE(plain_doc["maps"]["warnings"].empty());
-  EXPECT_EQ(plain_text.find("warning:"), std::string::npos);
+  for (const auto& w : plain_doc["maps"]["warnings"])
+    EXPECT_EQ(w.get<std::string>().find("spin_ratio"), std::string::npos);
+  EXPECT_EQ(plain_text.find("warning: spin_ratio"), std::string::npos);
 }
 
 }  // namespace

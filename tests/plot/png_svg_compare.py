@@ -8,8 +8,12 @@ it: headless Chromium renders the SVGs (all on one page, each scaled to its PNG'
 and the two pictures are compared ink for ink. A mark is "missing" from one picture when the
 other has ink there and it has none within a few pixels: that tolerance absorbs the two
 renderers' different fonts and anti-aliasing, and still catches a ring drawn white, a curve
-or label not drawn, a marker of another size, or a legend in another place. Fails when more
-than MAX_MISSING of either picture's ink is missing from the other, and says which figure.
+or label not drawn, a marker of another size, or a legend in another place. The ink is compared
+colour class by colour class (dark, grey, coloured), so that a grey ring drawn white stands out
+from the text the two renderers set a few pixels apart: with the path plot's rings stroked white
+(the defect this test was written for) 29 % of its grey ink is missing, against at most 12 % for
+any figure as drawn today. Fails when more than MAX_MISSING of one class's ink of either picture
+is missing from the other, and says which figure; also fails on any element stroked white.
 Exit 77 (CTest: skipped) when Chromium or Pillow is not installed.
 """
 import html
@@ -28,7 +32,7 @@ except ImportError:
 INK = 225          # a pixel darker than this (grey level, 0-255) is ink: the grid's #e6e6e6 is not
 CELL = 4           # [px] the ink is compared on cells of CELL x CELL pixels (a cell is ink if any pixel is)
 REACH = 8          # [cells] how far a mark may move between the two renderings (their margins differ)
-MAX_MISSING = 0.12  # the largest fraction of one picture's ink of one colour the other may lack
+MAX_MISSING = 0.15  # the largest fraction of one picture's ink of one colour the other may lack
 MIN_CELLS = 150    # a colour with fewer ink cells is not judged
 PAGE_LIMIT = 12000  # [px] the height of one browser page (Chromium's screenshot limit is 16384)
 
@@ -57,7 +61,7 @@ def inks(img):
     spread = ImageChops.subtract(hi, lo)
     grey = rgb.convert("L")
     is_ink = grey.point(lambda v: 255 if v < INK else 0)
-    coloured = ImageChops.multiply(is_ink, spread.point(lambda v: 255 if v > 60 else 0))
+    coloured = ImageChops.multiply(is_ink, spread.point(lambda v: 255 if v > 25 else 0))
     neutral = ImageChops.subtract(is_ink, coloured)
     dark = ImageChops.multiply(neutral, grey.point(lambda v: 255 if v < 110 else 0))
     light = ImageChops.subtract(neutral, dark)

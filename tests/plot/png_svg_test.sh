@@ -27,6 +27,10 @@ run continue "$a/fig8-robust-sun-offset-spin-error.json" --parameter simulation.
 run min-damping "$a/fig7-potential-control.json" --rotation-from -6 --rotation-to 6 --points 3 --out min_damping
 run season "$a/season-fig8-dawn-dusk.json" --step-days 30 --out season
 run trade "$a/trade-paper-design.json" --threads 2 --out trade
+run trade "$a/trade-season-sun-synchronous.json" --threads 2 --out trade_season
+for m in season_stable_map season_raise_rate_map; do  # a season study maps its worst dates
+  [ -s "trade_season/$m.png" ] && [ -s "trade_season/$m.svg" ] || { echo "FAIL: no trade_season/$m"; exit 1; }
+done
 run linearize "$a/fig7-potential-control.json" --out linearize
 run root-locus "$a/fig7-potential-control.json" --gain damping_gain --from 1e-4 --to 1e-1 --points 60 --out root_locus
 "$python" "$src/tests/plot/png_svg_compare.py" "$work/compare" "$work/figures"

@@ -34,11 +34,15 @@ TEST(TradeMaps, AxisStylesConvertToThePlottedUnits) {
 TEST(TradeMaps, ClassMapHasOneBlockPerClassWithHalfGapBoxes) {
   const std::string s = class_map_script(cells(), trade::Axis::altitude, trade::Axis::cm_offset, "m.png", "m.svg");
   // Classes in sorted order: I.A, III.A.2+, none.
-  EXPECT_NE(s.find("$b0 << EOD\n800 1 100 0.25\nEOD\n"), std::string::npos) << s;
-  EXPECT_NE(s.find("$b1 << EOD\n600 0.5 100 0.25\n800 0.5 100 0.25\nEOD\n"), std::string::npos);
-  EXPECT_NE(s.find("$b2 << EOD\n600 1 100 0.25\nEOD\n"), std::string::npos);
-  EXPECT_NE(s.find("lc rgb '#dddddd' title 'none'"), std::string::npos);  // no stable equilibrium: gray
-  EXPECT_NE(s.find("lc rgb '#0072B2' title 'I.A'"), std::string::npos);   // Okabe-Ito
+  EXPECT_NE(s.find("$b0 << EOD\n800 1 101 0.2525\nEOD\n"), std::string::npos) << s;
+  EXPECT_NE(s.find("$b1 << EOD\n600 0.5 101 0.2525\n800 0.5 101 0.2525\nEOD\n"), std::string::npos);
+  EXPECT_NE(s.find("$b2 << EOD\n600 1 101 0.2525\nEOD\n"), std::string::npos);
+  EXPECT_NE(s.find("lc rgb '#dddddd' title 'none: no stable equilibrium'"), std::string::npos);  // gray
+  // Raising and lowering apart (issue 31 item 4): a class in its Okabe-Ito colour where its
+  // best equilibrium raises the orbit, lighter where it lowers it (I.A has no raising rate).
+  EXPECT_NE(s.find("lc rgb '#99C7E0' title 'I.A lowers'"), std::string::npos) << s;
+  EXPECT_NE(s.find("lc rgb '#D55E00' title 'III.A.2+ raises'"), std::string::npos);
+  EXPECT_EQ(s.find("'I.A raises'"), std::string::npos);  // no cell: no key entry
   EXPECT_NE(s.find("set xlabel \"altitude [km]\""), std::string::npos);
   EXPECT_NE(s.find("set xrange [500:900]\nset yrange [0.25:1.25]"), std::string::npos);
 }
@@ -53,8 +57,23 @@ TEST(TradeMaps, FieldMapsColourTheCellsAndSetMissingOnesApart) {
   EXPECT_EQ(block_lines(s, "missing").size(), 2u);
   // The axes end at the swept cells' edges, not at autoscaled round numbers.
   EXPECT_NE(s.find("set xrange [500:900]\nset yrange [0.25:1.25]"), std::string::npos) << s;
-  EXPECT_NE(s.find("#FDE725"), std::string::npos);               // viridis
   EXPECT_EQ(s.find("rgbformulae 33,13,10"), std::string::npos);  // not the rainbow
+  // A rate is diverging, white at 0 and each side scaled to its own extreme; every colour bar
+  // says what it shows with its unit; the key names what a hatched cell means.
+  EXPECT_NE(s.find("set palette defined (0 '#F7F7F7', 0.15 '#67A9CF', 0.3 '#2166AC')"), std::string::npos) << s;
+  EXPECT_NE(s.find("set cbrange [0:0.3]"), std::string::npos);
+  EXPECT_NE(s.find("set cblabel \"rate [km/day]\""), std::string::npos);
+  EXPECT_NE(s.find("title 'no value: no stable equilibrium raises the orbit'"), std::string::npos);
+  EXPECT_EQ(s.find("hatched: none"), std::string::npos);
+  const std::string t = field_map_script(cells(), trade::Axis::altitude, trade::Axis::cm_offset,
+                                         MapField::target_km_per_day, "f.png", "f.svg");
+  EXPECT_NE(t.find("set palette defined (-0.1 '#B2182B', -0.05 '#EF8A62', 0 '#F7F7F7', 0.25 '#67A9CF', 0.5 '#2166AC')"),
+            std::string::npos)
+      << t;
+  const std::string k =
+      field_map_script(cells(), trade::Axis::altitude, trade::Axis::cm_offset, MapField::k_min, "f.png", "f.svg");
+  EXPECT_NE(k.find("#FDE725"), std::string::npos);  // k_min: viridis on a log scale
+  EXPECT_NE(k.find("set cblabel \"k_{min} [N m/rad]\""), std::string::npos);
   std::vector<trade::MapCell> empty = cells();
   for (auto& c : empty) c.k_min = nan;
   const std::string e =
@@ -91,13 +110,67 @@ TEST(TradeMaps, RateMapsDrawLabelledContoursAndTheZeroContour) {
     }
   }
   EXPECT_NE(s.find("where raising turns to lowering"), std::string::npos);
-  EXPECT_NE(s.find("\"0\" at 700,"), std::string::npos) << s;  // labelled
+  EXPECT_NE(s.find("\"0.0\" at 700,"), std::string::npos) << s;  // labelled, in the levels' format
   // No contour enters the cell with the missing corner (x > 700, y > 0.1).
   for (const auto& r : block_lines(s, "contours")) {
     if (r.empty() || r == "NaN NaN") continue;
     const double x = std::stod(r), y = std::stod(r.substr(r.find(' ') + 1));
     EXPECT_FALSE(x > 700.0 + 1e-9 && y > 0.1 + 1e-9) << r;
   }
+}
+
+TEST(TradeMaps, ASingleValueGetsABarAroundItAndSaysSo) {
+  // Issue 31 item 3: one value 0.56 had a colour bar from 0.56 to 1.56.
+  std::vector<trade::MapCell> c = cells();
+  for (auto& x : c) x.km_per_day = 0.56;
+  const std::string s =
+      field_map_script(c, trade::Axis::altitude, trade::Axis::cm_offset, MapField::km_per_day, "f.png", "f.svg");
+  EXPECT_NE(s.find("set cbrange [-0.028"), std::string::npos) << s;  // 0.56 -+ 5 %, and 0 on the bar
+  EXPECT_NE(s.find(":0.588"), std::string::npos) << s;
+  EXPECT_NE(s.find("every cell: 0.56"), std::string::npos);
+  EXPECT_EQ(s.find("set cbrange [0.56:1.56]"), std::string::npos);
+}
+
+TEST(TradeMaps, ContourLabelsShareOneNumberFormat) {
+  // Levels -0.5, 0, 0.5, 1 were labelled "-0.5", "0", "0.5", "1": now all with one decimal.
+  std::vector<trade::MapCell> c;
+  std::size_t k = 0;
+  for (double h : {600e3, 700e3, 800e3}) {
+    for (double r : {0.05, 0.1, 0.15}) c.push_back({h, r, "I.A", 1e-6, 0.0, (h - 700e3) / 1e5, k++});
+  }
+  const std::string s =
+      field_map_script(c, trade::Axis::altitude, trade::Axis::cm_offset, MapField::target_km_per_day, "f.png", "f.svg");
+  std::vector<std::string> labels;
+  for (std::size_t at = s.find("set label 1"); at != std::string::npos; at = s.find("set label 1", at + 1)) {
+    const auto q = s.find('"', at);
+    labels.push_back(s.substr(q + 1, s.find('"', q + 1) - q - 1));
+  }
+  ASSERT_GE(labels.size(), 3u) << s;
+  for (const std::string& l : labels) {
+    const auto dot = l.find('.');
+    ASSERT_NE(dot, std::string::npos) << l;
+    EXPECT_EQ(l.size() - dot - 1, labels.front().size() - labels.front().find('.') - 1) << l;
+  }
+}
+
+TEST(TradeMaps, TheSeasonMapsShowTheWorstDate) {
+  std::vector<trade::MapCell> c = cells();
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    c[i].has_season = true;
+    c[i].season_found = i != 2;
+    c[i].season_stable = i == 0;
+    c[i].season_km_per_day = i == 2 ? nan : -0.5 + 0.4 * static_cast<double>(i);
+  }
+  const std::string st = season_stable_map_script(c, trade::Axis::altitude, trade::Axis::ltan_hours, "s.png", "s.svg");
+  EXPECT_NE(st.find("$b0 << EOD\n600 0.5 101 0.2525\nEOD\n"), std::string::npos) << st;              // stable
+  EXPECT_NE(st.find("$b1 << EOD\n800 0.5 101 0.2525\n800 1 101 0.2525\nEOD\n"), std::string::npos);  // unstable
+  EXPECT_NE(st.find("$b2 << EOD\n600 1 101 0.2525\nEOD\n"), std::string::npos);                      // not found
+  EXPECT_NE(st.find("title 'unstable at its worst date'"), std::string::npos);
+  const std::string r = field_map_script(c, trade::Axis::altitude, trade::Axis::ltan_hours, MapField::season_km_per_day,
+                                         "r.png", "r.svg");
+  EXPECT_NE(r.find("worst date of the season"), std::string::npos);
+  EXPECT_EQ(block_lines(r, "missing"), std::vector<std::string>{"600 1 101 0.2525"});
+  EXPECT_NE(r.find("title 'no value: no response found at the worst date'"), std::string::npos);
 }
 
 TEST(TradeMaps, TorqueProfileMarksTheCrossovers) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -46,6 +47,10 @@ struct MapCell {
   double km_per_day;         ///< [km/day] best stable raising without control (NaN if none)
   double target_km_per_day;  ///< [km/day] target's rate (NaN without a target)
   std::size_t index;
+  bool has_season = false;     ///< the point had a season analysis (mission geometry)
+  bool season_found = false;   ///< its target's response at the worst date was found
+  bool season_stable = false;  ///< that response is stable
+  double season_km_per_day = std::numeric_limits<double>::quiet_NaN();  ///< [km/day] its raising rate there
 };
 
 /// A point the ranking chose, with its digest.
