@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <numeric>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -193,35 +195,82 @@ void write_continuation_plot(const ContinuationResult& r, const std::string& par
     }
     s << "EOD\n$f << EOD\n";
     for (const Bifurcation& b : r.bifurcations)
-      s << fmt::format("{} {} \"{}\"\n", b.parameter, y_at(b), bifurcation_name(b.type));
+      s << fmt::format(
+          "{} {} \"{}\" {}\n", b.parameter, y_at(b), bifurcation_name(b.type),
+          std::accumulate(b.multipliers.begin(), b.multipliers.end(), 0.0,
+                          [](double m, const std::complex<double>& z) { return std::max(m, std::abs(z)); }));
+    s << "EOD\n";
+    // Each point's pointing error range over its period (min = max - peak-to-peak), and its
+    // largest Floquet multiplier modulus: the lower panel, where stability is read off |mu| = 1.
+    s << "$band << EOD\n";
+    double x_lo = INFINITY, x_hi = -INFINITY;
+    for (const BranchPoint& p : r.points) {
+      const double mx = p.pointing_error_max * constants::deg_per_rad;
+      s << fmt::format("{} {} {} {}\n", p.parameter, mx - p.pointing_error_peak_to_peak * constants::deg_per_rad, mx,
+                       p.orbit.max_multiplier_modulus);
+      x_lo = std::min(x_lo, p.parameter);
+      x_hi = std::max(x_hi, p.parameter);
+    }
+    if (r.points.empty()) s << "NaN NaN NaN NaN\n";
     s << "EOD\n";
     s << fmt::format("set title \"Continuation in {}: {}\" noenhanced font ',13'\n", noenhanced_safe_text(parameter),
                      noenhanced_safe_text(title));
-    s << fmt::format("set xlabel \"{}\" noenhanced font ',12'\n", noenhanced_safe_text(parameter_label(parameter)));
     // A branch along which the value is constant to round-off (a response that does not move
     // with the parameter) would autoscale onto the noise: the y axis spans at least 10 % of the
-    // value (or 1e-3 near zero) around it.
+    // value (or 1e-3 near zero) around it. The pointing error's band counts.
     double lo = INFINITY, hi = -INFINITY;
     for (const BranchPoint& p : r.points) {
       lo = std::min(lo, y_of(p));
       hi = std::max(hi, y_of(p));
+      if (!beta) {
+        lo = std::min(lo, (p.pointing_error_max - p.pointing_error_peak_to_peak) * constants::deg_per_rad);
+        hi = std::max(hi, p.pointing_error_max * constants::deg_per_rad);
+      }
     }
+    std::string top_range;
     if (std::isfinite(lo) && std::isfinite(hi)) {
       const double mid = 0.5 * (lo + hi), least = std::max(1e-3, 0.1 * std::abs(mid));
-      if (hi - lo < least) s << fmt::format("set yrange [{}:{}]\n", mid - 0.5 * least, mid + 0.5 * least);
+      if (hi - lo < least) top_range = fmt::format("set yrange [{}:{}]\n", mid - 0.5 * least, mid + 0.5 * least);
     }
-    s << (beta ? "set ylabel \"mean β over one period [rad]\" font ',12'\n"
-               : "set ylabel \"mean pointing error over one period [deg]\" font ',12'\n");
-    s << "set key outside right top font ',10'\n";
-    std::string cmd =
-        "plot $b using 1:2 with linespoints lw 2.4 pt 7 ps 0.5 lc rgb '#000000' title 'stable', \\\n"
-        "     $b using 1:3 with linespoints lw 1.6 dt 2 pt 6 ps 0.5 lc rgb '#888888' title 'unstable'";
+    const std::string x_range =
+        std::isfinite(x_lo) && x_hi > x_lo ? fmt::format("set xrange [{}:{}]\n", x_lo, x_hi) : std::string();
+    // Two panels on one parameter axis, margins fixed so that they line up (and so that the PNG
+    // and the SVG place them alike). The commands run once per terminal: each pass starts clean.
+    std::string cmd = "unset arrow\nunset label\nunset logscale\nset autoscale\nset multiplot\n";
+    cmd +=
+        "set lmargin at screen 0.09\nset rmargin at screen 0.78\nset tmargin at screen 0.89\n"
+        "set bmargin at screen 0.43\n";
+    cmd += x_range + top_range + "set format x ''\nunset xlabel\n";
+    cmd += beta ? "set ylabel \"mean β over one period [rad]\" font ',12'\n"
+                : "set ylabel \"pointing error over one period [deg]\" font ',12'\n";
+    cmd += "set key at screen 0.79,screen 0.89 left top Left reverse box lw 0.5 font ',10'\n";
+    cmd += "plot ";
+    if (!beta)
+      cmd +=
+          "$band using 1:2:3 with filledcurves fc rgb '#d9d9d9' fs solid 1.0 noborder title 'min–max over one "
+          "period', \\\n     ";
+    cmd += fmt::format(
+        "$b using 1:2 with linespoints lw 2.4 pt 7 ps 0.5 lc rgb '#000000' title 'stable{}', \\\n"
+        "     $b using 1:3 with linespoints lw 1.6 dt 2 pt 6 ps 0.5 lc rgb '#888888' title 'unstable{}'",
+        beta ? "" : " (mean)", beta ? "" : " (mean)");
     if (!r.bifurcations.empty()) {
       cmd +=
           ", \\\n     $f using 1:2 with points pt 7 ps 1.2 lc rgb '#D55E00' title 'bifurcation', \\\n"
           "     $f using 1:2:3 with labels offset 0,1.2 font ',10' notitle";
     }
     cmd += "\n";
+    // The lower panel: max |mu| against the parameter, with the stability boundary.
+    cmd +=
+        "unset title\nset format x '%g'\nset yrange [0:*]\nset offsets 0,0,graph 0.1,0\nset tmargin at screen 0.39\nset bmargin at screen 0.1\n";
+    cmd += fmt::format("set xlabel \"{}\" noenhanced font ',12'\n", noenhanced_safe_text(parameter_label(parameter)));
+    cmd +=
+        "set ylabel \"largest |μ|\" font ',12'\nset key at screen 0.79,screen 0.39 left top Left reverse box "
+        "lw 0.5 font ',10'\n";
+    cmd +=
+        "plot $band using 1:4 with linespoints lw 2 pt 7 ps 0.5 lc rgb '#0072B2' title 'largest |μ| (Floquet)', "
+        "\\\n     1 with lines dt 2 lw 1.5 lc rgb '#000000' title '|μ| = 1: stable below'";
+    if (!r.bifurcations.empty()) cmd += ", \\\n     $f using 1:4 with points pt 7 ps 1.2 lc rgb '#D55E00' notitle";
+    cmd += "\nunset multiplot\n";
     s << png_and_svg_passes(cmd, png, svg, 1400, 900, 1100, 700);
     return s.str();
   };

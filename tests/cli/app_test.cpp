@@ -402,6 +402,13 @@ TEST_F(Cli, ContinueLocatesAHopfPointAndWritesTheDiagram) {
        {"continuation.json", "continuation.csv", "continuation.png", "continuation.svg", "manifest.json"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
+  // Issue 31 item 2: the diagram has the pointing error's min-max band over each period and a
+  // second panel with the largest |mu| against the parameter, the boundary |mu| = 1 drawn.
+  std::ifstream svg_in(out / "continuation.svg");
+  std::ostringstream svg;
+  svg << svg_in.rdbuf();
+  for (const char* text : {"min–max over one period", "largest |μ| (Floquet)", "|μ| = 1: stable below", "largest |μ|"})
+    EXPECT_NE(svg.str().find(text), std::string::npos) << text;
   const auto bad = call({"continue", cfg.string(), "--parameter", "simulation.controls.dampng_gain", "--from", "1",
                          "--to", "2", "--out", (dir / "never").string()});
   EXPECT_EQ(bad.code, 2);
