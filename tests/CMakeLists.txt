@@ -92,7 +92,9 @@ add_executable(sailcone_tests
   plot/contours_test.cpp
   plot/monte_carlo_plot_test.cpp
   plot/sphere_plot_test.cpp
+  plot/min_damping_plot_test.cpp
   plot/min_gain_plot_test.cpp
+  plot/season_plot_test.cpp
   plot/linear_plot_test.cpp
   plot/simulation_plot_test.cpp
   plot/trade_maps_test.cpp

@@ -77,6 +77,7 @@ MinDampingResult minimum_damping_gain(const config::SimulationDocument& config, 
   const config::SimulationSpec spec = config.spec();
   MinDampingResult out;
   std::tie(out.gain_from, out.gain_to) = damping_gain_range(spec, options);
+  out.design_damping_gain = spec.plant.controls.damping_gain;
   std::vector<std::optional<double>> rotations;
   if (options.rotations.empty()) rotations.emplace_back();
   for (double r : options.rotations) rotations.emplace_back(r);

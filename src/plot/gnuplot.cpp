@@ -179,6 +179,20 @@ std::string enhanced_safe_text(std::string s) {
   return out;
 }
 
+std::string titled(const std::string& head, const std::string& description, std::size_t width) {
+  if (description.empty()) return enhanced_safe_text(head);
+  // Each line in its own size group: enhanced text does not carry a group across "\n".
+  std::string sub = wrapped_title(description, width, 2);
+  std::string out;
+  for (std::size_t at = 0;;) {
+    const std::size_t nl = sub.find("\\n", at);
+    out += "\\n{/*0.8 " + sub.substr(at, nl == std::string::npos ? std::string::npos : nl - at) + "}";
+    if (nl == std::string::npos) break;
+    at = nl + 2;
+  }
+  return enhanced_safe_text(head) + out;
+}
+
 std::string wrapped_title(const std::string& text, std::size_t width, std::size_t max_lines) {
   std::vector<std::string> words;
   {

@@ -35,11 +35,18 @@ void boundary(std::ostringstream& s, const MinDampingResult& r, const std::strin
   s << fmt::format("set title \"Minimum damping gain against misalignment: {}\" noenhanced font ',13'\n",
                    noenhanced_safe_text(title));
   s << "set xlabel \"control-torque rotation about n [deg]\" font ',12'\n"
-       "set ylabel \"k_d, min [N m s/rad]\" font ',12'\nset logscale y\n"
+       "set ylabel \"k_{d,min} [N m s/rad]\" font ',12'\nset logscale y\n"
        "set format y '10^{%L}'\n";
   s << fmt::format("set yrange [{}:{}]\n", r.gain_from / 1.5, r.gain_to * 1.5);
   s << "set label 1 'target stable above the curve' at graph 0.03, graph 0.94 font ',11'\n"
        "set key outside right top font ',10'\n";
+  // The design's own k_d, against which each rotation's k_d,min is read.
+  if (r.design_damping_gain > 0.0) {
+    s << fmt::format(
+        "set arrow 2 from graph 0, first {0} to graph 1, first {0} nohead lw 1.5 dt 2 lc rgb '#000000' back\n"
+        "set label 3 'design k_d = {0:.4g}' at graph 0.99, first {0} right offset 0,0.7 font ',10'\n",
+        r.design_damping_gain);
+  }
 }
 
 void single(std::ostringstream& s, const MinDampingResult& r, const std::string& title) {
@@ -51,6 +58,12 @@ void single(std::ostringstream& s, const MinDampingResult& r, const std::string&
                    p.misalign_rotation * constants::deg_per_rad, noenhanced_safe_text(title));
   s << "set xlabel \"k_d [N m s/rad]\" font ',12'\nset ylabel \"largest non-trivial |μ|\" font ',12'\n"
        "set logscale x\nset logscale y\nset format x '10^{%L}'\nset key outside right top font ',10'\n";
+  if (r.design_damping_gain > 0.0) {
+    s << fmt::format(
+        "set arrow 3 from {0}, graph 0 to {0}, graph 1 nohead lw 1.5 dt 2 lc rgb '#000000'\n"
+        "set label 4 'design k_d = {0:.4g}' at {0}, graph 0.08 offset 0.5,0 font ',11'\n",
+        r.design_damping_gain);
+  }
   if (p.damping_gain_min) {
     s << fmt::format(
         "set arrow 1 from {0}, graph 0 to {0}, graph 1 nohead lw 1.5 dt 3 lc rgb '#D55E00'\n"

@@ -74,9 +74,8 @@ std::string monte_carlo_plot_script(const MonteCarloRun& r, const std::string& t
   static constexpr std::array<std::string_view, 5> colours{okabe_ito::bluish_green, okabe_ito::orange,
                                                            okabe_ito::vermillion, okabe_ito::reddish_purple,
                                                            okabe_ito::sky_blue};
-  const std::string head =
-      fmt::format("Monte Carlo: {} runs, seed {}{}", n, r.spec.seed, title.empty() ? "" : ": " + title);
-  std::string cmd = fmt::format("set multiplot layout 2,2 title \"{}\" font ',13'\n", wrapped_title(head, 110, 2));
+  const std::string head = fmt::format("Monte Carlo: {} runs, seed {}", n, r.spec.seed);
+  std::string cmd = fmt::format("set multiplot layout 2,2 title \"{}\" font ',13'\n", titled(head, title, 130));
   cmd +=
       "set key inside left top font ',9' box opaque\nset yrange [0:1.02]\nset ytics 0,0.25,1\n"
       "set ylabel \"fraction of runs ≤ x\" font ',11'\n";

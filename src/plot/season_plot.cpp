@@ -54,7 +54,11 @@ std::string season_script(const season::SeasonAnalysis& a, const std::string& ti
   for (const season::SeasonInterval& i : a.lost) objects += shade(a, i, "#999999", id++, first_unix);
   for (const season::SeasonInterval& i : a.unstable) objects += shade(a, i, okabe_ito::vermillion, id++, first_unix);
   std::string cmd;
-  cmd += "set multiplot layout 3,1 margins 0.08,0.90,0.08,0.88 spacing 0,0.04\n";
+  // The title is the whole figure's, above the first panel: set on that panel it left a blank
+  // band over the figure. The commands run once per terminal: each pass starts clean.
+  cmd += "unset title\nunset xlabel\nunset y2label\nunset y2tics\n";
+  cmd += fmt::format("set multiplot layout 3,1 title \"{}\" font ',13' margins 0.08,0.90,0.08,0.93 spacing 0,0.04\n",
+                     titled("Season along the year", title, 130));
   cmd += fmt::format("set xdata time\nset format x '{}'\n", span_days > 60 ? "%b %Y" : "%d %b");
   cmd += fmt::format("set xrange [{}:{}]\n", first_unix, first_unix + span_days * constants::day);
   // Keys in a row above the curves: 30 % headroom on every panel.
@@ -63,7 +67,6 @@ std::string season_script(const season::SeasonAnalysis& a, const std::string& ti
   // Panel 1: the geometry.
   double eclipse_max = 0.0;
   for (const season::SeasonRecord& r : a.records) eclipse_max = std::max(eclipse_max, r.eclipse_fraction * 100.0);
-  cmd += fmt::format("set title \"{}\" font ',13'\n", wrapped_title("Season: " + title, 110));
   cmd += "set ylabel 'sun to orbit normal [deg]' font ',11'\nset y2label 'eclipse [% of orbit]' font ',11'\n";
   cmd += fmt::format("set y2range [0:{}]\n", std::max(1.0, 1.35 * eclipse_max));
   cmd += "set ytics nomirror\nset y2tics\nset format x ''\n";
@@ -71,7 +74,8 @@ std::string season_script(const season::SeasonAnalysis& a, const std::string& ti
       "plot $d using ($1+{0}):2 with lines lw 2 lc rgb '{1}' title 'sun angle to orbit normal', "
       "$d using ($1+{0}):3 axes x1y2 with lines lw 1.6 dt 2 lc rgb '{2}' title 'eclipse fraction'\n",
       first_unix, okabe_ito::blue, okabe_ito::black);
-  cmd += "unset title\nunset y2label\nunset y2tics\nset ytics mirror\n";
+  // The other panels have no right axis: no ticks there either (they read as an unlabelled one).
+  cmd += "unset y2label\nunset y2tics\nset ytics nomirror\n";
   // Panel 2: the pointing error.
   cmd += "set ylabel 'pointing error [deg]' font ',11'\n";
   cmd += fmt::format(

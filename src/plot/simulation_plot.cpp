@@ -112,14 +112,14 @@ std::string path_plot_script(const sim::Trajectory& tr, const std::string& title
   const double span = std::max({hi_x - lo_x, hi_y - lo_y, 0.5}) * 1.15;
   const bool zoom = o.path_view == PathView::zoom && span < 150.0;
   const double cx = 0.5 * (lo_x + hi_x), cy = 0.5 * (lo_y + hi_y);
-  const std::string head = fmt::format("Path of the sail normal in L: {}", title);
+  const std::string head = "Path of the sail normal in L";
   std::string cmd;
   if (!zoom) {
-    cmd = full_sphere_frame(false) + fmt::format("set title \"{}\" font ',13'\n", wrapped_title(head, 95));
+    cmd = full_sphere_frame(false) + fmt::format("set title \"{}\" font ',13'\n", titled(head, title, 120));
     cmd += path_plot_command("", true, 1.0);
   } else {
     cmd = "set multiplot\nset origin 0,0\nset size 0.74,1\nunset object\nunset label\nset size ratio -1\n";
-    cmd += fmt::format("set title \"{}\" font ',13'\n", wrapped_title(head, 70));
+    cmd += fmt::format("set title \"{}\" font ',13'\n", titled(head, title, 90));
     cmd += fmt::format("set xrange [{}:{}]\nset yrange [{}:{}]\n", cx - span / 2, cx + span / 2, cy - span / 2,
                        cy + span / 2);
     cmd +=
@@ -159,8 +159,7 @@ std::string pointing_error_plot_script(const sim::Trajectory& tr, const std::str
   const double t0 = tr.samples.front().t_orbits;
   const double t1 = tr.samples.back().t_orbits;
   const double w0 = std::max(t0, t1 - o.steady_window_orbits);
-  std::string cmd =
-      fmt::format("set title \"{}\" font ',13'\n", wrapped_title("Pointing error from the target: " + title, 95));
+  std::string cmd = fmt::format("set title \"{}\" font ',13'\n", titled("Pointing error from the target", title, 130));
   cmd += "set xlabel \"t [orbits]\" font ',12'\nset ylabel \"angle between n and the target [deg]\" font ',12'\n";
   cmd += fmt::format("set xrange [{}:{}]\n", t0, t1);
   cmd += fmt::format("set object 1 rect from {},graph 0 to {},graph 1 fc rgb '#ececec' fs solid 1.0 noborder behind\n",
@@ -222,7 +221,7 @@ std::string torque_plot_script(const sim::Trajectory& tr, const std::string& tit
                      control);
   }
   s << "EOD\n";
-  std::string cmd = fmt::format("set title \"{}\" font ',13'\n", wrapped_title("Torques: " + title, 95));
+  std::string cmd = fmt::format("set title \"{}\" font ',13'\n", titled("Torques", title, 130));
   cmd += "set xlabel \"t [orbits]\" font ',12'\nset ylabel \"|τ| [N m]\" font ',12'\n";
   if (o.log_scale) {
     // Four decades below the peak: what is smaller does not act on the attitude.

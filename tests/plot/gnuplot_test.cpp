@@ -65,3 +65,23 @@ TEST(Gnuplot, UnderscoresReachTheFigureAsWritten) {
 
 }  // namespace
 }  // namespace sailcone::plot
+
+namespace sailcone::plot {
+namespace {
+
+TEST(Gnuplot, ATitleKeepsItsHeadWholeAndPutsTheDescriptionUnderIt) {
+  // Issue 31 item 6: titles were "head: description" cut with an ellipsis; the head is now never
+  // cut and the description goes under it, smaller, each line in its own size group.
+  const std::string d(300, 'x');
+  const std::string words = "one two three four five six seven eight nine ten";
+  EXPECT_EQ(titled("Torques", ""), "Torques");
+  EXPECT_EQ(titled("Torques", "Fig. 5"), "Torques\\n{/*0.8 Fig. 5}");
+  const std::string t = titled("Torques", words, 20);
+  EXPECT_EQ(t.substr(0, 7), "Torques");
+  EXPECT_EQ(std::count(t.begin(), t.end(), '{'), 2);  // two lines, two groups
+  EXPECT_NE(t.find("…}"), std::string::npos);         // cut: says so
+  EXPECT_EQ(t.find("eight"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sailcone::plot

@@ -54,7 +54,7 @@ TEST(MonteCarloPlot, EmpiricalDistributionsOverAllRuns) {
   // 1e-5 ... 4e-5 is the sorted value at round(0.5 x 3) = 2, i.e. 3e-5.
   EXPECT_NE(s.find("median 3e-05"), std::string::npos);
   EXPECT_NE(s.find("95 % 4e-05"), std::string::npos);
-  EXPECT_NE(s.find("Monte Carlo: 4 runs, seed 7: Fig. 8 spread"), std::string::npos);
+  EXPECT_NE(s.find("Monte Carlo: 4 runs, seed 7\\n{/*0.8 Fig. 8 spread}"), std::string::npos);
   EXPECT_NE(s.find("set multiplot layout 2,2"), std::string::npos);
 }
 

@@ -64,7 +64,7 @@ TEST(SimulationPlot, PathIsTheAzimuthalViewOfTheSamples) {
   EXPECT_DOUBLE_EQ(path[1][1], 2.0);
   EXPECT_EQ(block_rows(s, "start")[0][0], 1.0);
   EXPECT_DOUBLE_EQ(block_rows(s, "end")[0][1], 2.0);
-  EXPECT_NE(s.find("Path of the sail normal in L: Fig. X"), std::string::npos);
+  EXPECT_NE(s.find("Path of the sail normal in L\\n{/*0.8 Fig. X}"), std::string::npos);
   EXPECT_NE(s.find("set output 'p.png'"), std::string::npos);
   EXPECT_NE(s.find("set output 'p.svg'"), std::string::npos);
   // Rings at pi/4 ... pi, named as fractions of pi ("1π/4" and "4π/4" were printed before).
@@ -141,9 +141,9 @@ TEST(SimulationPlot, TorqueBlockHoldsTheMagnitudesAndTheControlTotal) {
   EXPECT_DOUBLE_EQ(tq[1][6], 2e-5);                      // potential
   EXPECT_DOUBLE_EQ(tq[1][7], std::sqrt(2e-12 + 4e-10));  // the control total the metrics report
   // Underscores are shown as written and double quotes cannot end the title.
-  EXPECT_NE(s.find("Torques: a\\\\_b 'c'"), std::string::npos) << s;
+  EXPECT_NE(s.find("Torques\\n{/*0.8 a\\\\_b 'c'}"), std::string::npos) << s;
   const std::string nl = torque_plot_script(two_samples(), "line one\nline two", {}, "t.png", "t.svg");
-  EXPECT_NE(nl.find("Torques: line one line two"), std::string::npos);
+  EXPECT_NE(nl.find("Torques\\n{/*0.8 line one line two}"), std::string::npos);
   // Okabe-Ito colours: aerodynamic and potential no longer near-identical reds.
   const std::string cmd = s.substr(s.find("plot $tq"));
   EXPECT_NE(cmd.find("#D55E00"), std::string::npos);

@@ -63,6 +63,7 @@ struct MinDampingResult {
   double gain_to;    ///< [N m s/rad]
   bool autonomous;   ///< sun on the normal: equilibria, Hopf points
   std::vector<MinDampingPoint> points;
+  double design_damping_gain = 0.0;  ///< [N m s/rad] the config's k_d, which the figure marks
 };
 
 /// The searched range [gain_from, gain_to] [N m s/rad] with the defaults resolved against the

@@ -59,6 +59,11 @@ void run_gnuplot_two_outputs(
 /// a parenthesis left open. Made enhanced-safe.
 [[nodiscard]] std::string wrapped_title(const std::string& text, std::size_t width = 95, std::size_t max_lines = 2);
 
+/// A figure's title for enhanced text: `head` on its own line, then `description` (a config's,
+/// free text) under it in smaller type over at most two lines of about `width` characters. The
+/// head is never cut: only a description longer than two lines ends in "…".
+[[nodiscard]] std::string titled(const std::string& head, const std::string& description, std::size_t width = 120);
+
 /// ' quoted for gnuplot.
 [[nodiscard]] std::string gnuplot_quote(const std::filesystem::path& p);
 
