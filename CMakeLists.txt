@@ -228,6 +228,8 @@ target_include_directories(sailcone PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(sailcone PRIVATE SAILCONE_VERSION="${PROJECT_VERSION}")
+# The design report links the installed documentation.
+target_compile_definitions(sailcone PRIVATE SAILCONE_DOC_DIR="${CMAKE_INSTALL_FULL_DOCDIR}")
 target_link_libraries(sailcone
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt Threads::Threads
   PRIVATE fmt::fmt Boost::iostreams Boost::filesystem PkgConfig::matio OpenSSL::Crypto TBB::tbb PkgConfig::xxhash
@@ -314,6 +316,7 @@ install(TARGETS sailcone_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/sailcone DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "cli" EXCLUDE PATTERN "internal" EXCLUDE
         PATTERN "mpi_transport.hpp" EXCLUDE)
 install(FILES plots/style.gp DESTINATION ${CMAKE_INSTALL_DATADIR}/sailcone/plots)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(EXPORT sailcone_targets NAMESPACE sailcone:: FILE sailcone-targets.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sailcone)
 configure_package_config_file(cmake/sailcone-config.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sailcone-config.cmake

@@ -6,6 +6,8 @@
 # The lines of a run that are not reproducible (the trade study's and the season's wall-clock
 # times) are dropped.
 set -euo pipefail
+# The design report states the date it was made: fixed here, so that two records compare.
+export SOURCE_DATE_EPOCH=${SOURCE_DATE_EPOCH:-1700000000}
 bin=$(realpath "$1")
 out=$2
 root=$(cd "$(dirname "$0")/.." && pwd)

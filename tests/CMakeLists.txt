@@ -175,19 +175,19 @@ endif()
 # again, not sailcone's memory (each command they run has its own sanitized tests).
 if(NOT SAILCONE_SANITIZE)
 # The design report in headless Chromium (skipped, with the reason printed, without Chromium).
-add_test(NAME Report.RendersInChromium
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:sailcone_cli>
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
-set_tests_properties(Report.RendersInChromium PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
-
-# Every kind of figure looks the same in PNG and in SVG as Chromium draws it (skipped, with the
-# reason printed, without Chromium or Pillow).
-# Run by the interpreter the Debian packages (Pillow) are installed for.
 if(Python_EXECUTABLE)
   set(sailcone_test_python ${Python_EXECUTABLE})
 else()
   set(sailcone_test_python python3)
 endif()
+add_test(NAME Report.RendersInChromium
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:sailcone_cli>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_browser ${sailcone_test_python})
+set_tests_properties(Report.RendersInChromium PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# Every kind of figure looks the same in PNG and in SVG as Chromium draws it (skipped, with the
+# reason printed, without Chromium or Pillow). Both run by the interpreter the Debian packages
+# (Pillow) are installed for.
 add_test(NAME Plot.PngAndSvgLookTheSame
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot/png_svg_test.sh $<TARGET_FILE:sailcone_cli>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/png_svg ${sailcone_test_python})

@@ -45,7 +45,7 @@ Command add_report_command(CLI::App& app, RunContext& ctx) {
   c.app = sub;
   c.flags = {{"file", "FILE"},       {"out", "--out"},         {"force", "--force"},
              {"points", "--points"}, {"threads", "--threads"}, {"resume", "--resume"}};
-  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream&) {
+  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     jobs::DesignReportOptions o;
     if (!a->points.empty())
       o.bifurcation_points = static_cast<std::size_t>(parse_count("--points", a->points, 2, 100'000));
@@ -60,6 +60,7 @@ Command add_report_command(CLI::App& app, RunContext& ctx) {
     OutputSet set(a->out_dir, jobs::design_report_outputs(), set_ctx);
     if (ctx.validate_only) return exit_success;
     set.open();
+    o.progress = progress_bar(err);  // on a terminal only
     const jobs::DesignReportResult r = jobs::write_design_report(a->file, set.dir(), o);
     set.close(r.files);
     out << fmt::format("wrote {}/report.html ({} figures inlined{}{}) and its {} figure files\n", a->out_dir, r.figures,

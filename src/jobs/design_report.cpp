@@ -1,7 +1,9 @@
 #include "sailcone/jobs/design_report.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -11,27 +13,40 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/api/bifurcation_sweep.hpp"
+#include "sailcone/api/min_damping.hpp"
 #include "sailcone/api/min_gain_analysis.hpp"
+#include "sailcone/api/periodic_analysis.hpp"
+#include "sailcone/api/season_analysis.hpp"
 #include "sailcone/api/simulation_run.hpp"
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/config/json_reader.hpp"
 #include "sailcone/config/simulation_config.hpp"
+#include "sailcone/config/simulation_document.hpp"
 #include "sailcone/config/trade_config.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
 #include "sailcone/equilibria/equilibrium.hpp"
 #include "sailcone/exceptions.hpp"
 #include "sailcone/internal/atomic_file.hpp"
+#include "sailcone/internal/sha256.hpp"
 #include "sailcone/jobs/trade_study.hpp"
 #include "sailcone/model/cone_clock.hpp"
 #include "sailcone/output/html_report.hpp"
 #include "sailcone/output/io_error.hpp"
+#include "sailcone/output/min_damping_output.hpp"
+#include "sailcone/output/periodic_output.hpp"
+#include "sailcone/output/season_output.hpp"
 #include "sailcone/output/simulation_output.hpp"
 #include "sailcone/output/trade_output.hpp"
 #include "sailcone/plot/bifurcation_plot.hpp"
+#include "sailcone/plot/min_damping_plot.hpp"
 #include "sailcone/plot/min_gain_plot.hpp"
+#include "sailcone/plot/monte_carlo_plot.hpp"
+#include "sailcone/plot/periodic_plot.hpp"
+#include "sailcone/plot/season_plot.hpp"
 #include "sailcone/plot/simulation_plot.hpp"
 #include "sailcone/plot/trade_maps.hpp"
+#include "sailcone/sim/metrics.hpp"
 #include "sailcone/trade/design_point.hpp"
 #include "sailcone/version.hpp"
 
@@ -46,6 +61,7 @@ struct ReportConfig {
   Case c;
   std::optional<config::SimulationSpec> simulation;
   std::optional<config::TradeConfig> trade;
+  json simulation_json;  ///< the config without its trade section (the minimum damping reads it)
 };
 
 ReportConfig read_report_config(const std::string& file) {
@@ -54,11 +70,12 @@ ReportConfig read_report_config(const std::string& file) {
   json case_part = j;
   case_part.erase("simulation");
   case_part.erase("trade");
-  ReportConfig r{config::parse_case(case_part, file), std::nullopt, std::nullopt};
+  ReportConfig r{config::parse_case(case_part, file), std::nullopt, std::nullopt, json()};
   if (j.contains("simulation")) {
     json s = j;
     s.erase("trade");
     r.simulation = config::parse_simulation(s, file);
+    r.simulation_json = std::move(s);
   }
   if (j.contains("trade")) {
     json t = j;
@@ -82,6 +99,60 @@ std::string num(double v, int digits = 6) {
 
 std::string signed_id(const Equilibrium& e) {
   return e.type ? equilibria::signed_type_id(*e.type, e.cos_beta_sign) : std::string("unclassified");
+}
+
+/// What the verdict line says, gathered from the sections as they run: each later engine that
+/// answers for the design (the simulation, then the periodic responses, then the season)
+/// refines the one before.
+struct Verdict {
+  std::string target;                 ///< the target in words, empty without one
+  std::optional<double> k_n;          ///< [N m/rad] the design's potential gain
+  std::optional<double> k_min;        ///< [N m/rad] the target's minimum stabilizing gain
+  std::optional<bool> stable;         ///< the design at its target
+  std::string stable_source;          ///< which engine said so
+  std::optional<double> worst_error;  ///< [rad] the worst pointing error found
+  std::string worst_source;
+};
+
+std::string verdict_text(const Verdict& v) {
+  std::string out = "Verdict: ";
+  if (v.target.empty()) {
+    out +=
+        "the config sets no control target (a simulation with potential control, or a trade target), so no "
+        "stabilizing margin is judged";
+  } else {
+    out += fmt::format("target {}: {}", v.target,
+                       !v.stable ? std::string("not judged")
+                                 : (*v.stable ? "STABLE" : "NOT STABLE") + std::string(" (") + v.stable_source + ")");
+    if (v.k_min) {
+      if (v.k_n && *v.k_n > 0.0) {
+        out += fmt::format("; k_n = {} N m/rad against k_min = {} N m/rad", num(*v.k_n, 4), num(*v.k_min, 4));
+        out += *v.k_min > 0.0 ? fmt::format(" (margin k_n / k_min = {})", num(*v.k_n / *v.k_min, 3))
+                              : std::string(" (stable without control: k_min = 0)");
+      } else {
+        out += fmt::format("; k_min = {} N m/rad (the config sets no potential gain)", num(*v.k_min, 4));
+      }
+    }
+  }
+  if (v.worst_error)
+    out += fmt::format("; worst pointing error {} deg ({})", num(*v.worst_error * constants::deg_per_rad, 4),
+                       v.worst_source);
+  return out + ".";
+}
+
+/// The date the report is made, "YYYY-MM-DD HH:MM UTC": now, or SOURCE_DATE_EPOCH's when that
+/// is set (the reproducible-builds convention: a report made twice is then the same bytes).
+std::string report_date() {
+  std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  if (const char* e = std::getenv("SOURCE_DATE_EPOCH"); e && *e) {
+    char* stop = nullptr;
+    const long long v = std::strtoll(e, &stop, 10);
+    if (stop && *stop == '\0' && v >= 0) t = static_cast<std::time_t>(v);
+  }
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  return fmt::format("{:04}-{:02}-{:02} {:02}:{:02} UTC", utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday, utc.tm_hour,
+                     utc.tm_min);
 }
 
 void case_section(output::HtmlReport& h, const Case& c) {
@@ -184,11 +255,17 @@ std::optional<control::TargetSpec> report_target(const ReportConfig& rc) {
 }
 
 void gain_section(output::HtmlReport& h, const ReportConfig& rc, const std::filesystem::path& dir, std::size_t points,
-                  std::vector<std::string>& files) {
+                  std::vector<std::string>& files, Verdict& verdict) {
   const Case& c = rc.c;
   h.section("Minimum stabilizing potential gain");
   if (c.sun != model::SunDirection::orbit_normal) {
     h.paragraph("The closed-form k_min (Sec. V.C) assumes the sun along the orbit normal; this case is outside it.");
+    if (const auto t = report_target(rc)) {
+      if (t->beta && t->phi)
+        verdict.target = fmt::format("beta = {} deg, phi = {} deg", num(*t->beta * constants::deg_per_rad, 4),
+                                     num(*t->phi * constants::deg_per_rad, 4));
+      if (rc.simulation) verdict.k_n = rc.simulation->plant.controls.potential_gain;
+    }
     return;
   }
   const double half = default_half_range(c.coefficients);
@@ -205,6 +282,13 @@ void gain_section(output::HtmlReport& h, const ReportConfig& rc, const std::file
     branches = a.branches;
     const control::MinGainResult& m = a.result;
     const control::Target& t = m.target;
+    verdict.target = t.description;
+    verdict.k_min = m.k_min;
+    if (rc.simulation) {
+      verdict.k_n = rc.simulation->plant.controls.potential_gain;
+      verdict.stable = *verdict.k_n > m.k_min;
+      verdict.stable_source = "closed form: k_n above k_min";
+    }
     po.target = plot::min_gain_plot_target(m, c.coefficients.orbit_rate);
     h.paragraph(fmt::format(
         "The chosen target ({}): {}.",
@@ -236,13 +320,16 @@ void gain_section(output::HtmlReport& h, const ReportConfig& rc, const std::file
            "k_min (Eq. 70's k_n) along every branch, closed form; branches stable without control in the strip below.");
 }
 
-void simulation_section(output::HtmlReport& h, config::SimulationSpec spec, const std::filesystem::path& dir,
-                        std::vector<std::string>& files) {
+/// Runs the acquisition simulation; returns whether its equilibria exist (false: the motion is
+/// forced, its responses orbit-periodic).
+bool simulation_section(output::HtmlReport& h, config::SimulationSpec spec, const std::filesystem::path& dir,
+                        std::vector<std::string>& files, Verdict& verdict) {
   h.section("Acquisition simulation");
   (void)check_simulation_cost(spec);
   const SimulationResult r = simulate(spec);
   spec.metrics = r.metrics_options;
-  plot::write_simulation_plots(r.trajectory, spec.c.description, plot::simulation_plot_options(r.metrics_options), dir);
+  const plot::SimulationPlotOptions plot_options = plot::simulation_plot_options(r.metrics_options);
+  plot::write_simulation_plots(r.trajectory, spec.c.description, plot_options, dir);
   files.insert(files.end(),
                {"path.png", "path.svg", "pointing_error.png", "pointing_error.svg", "torques.png", "torques.svg"});
   const sim::RunMetrics& m = r.metrics;
@@ -274,6 +361,181 @@ void simulation_section(output::HtmlReport& h, config::SimulationSpec spec, cons
            "Pointing error against time, with the settle tolerances and the steady window.");
   h.figure(read_text(dir / "path.svg"), "Path of the sail normal in L (azimuthal view from the orbit normal).");
   h.figure(read_text(dir / "torques.svg"), "Environmental and control torques against time.");
+  // The worst error once settled: the largest over the steady window.
+  const std::vector<double> err = sim::pointing_errors(r.trajectory, plot_options.reference_L);
+  const double t_end = r.trajectory.samples.back().t_orbits;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < err.size(); ++i) {
+    if (r.trajectory.samples[i].t_orbits >= t_end - spec.metrics.last_orbits && std::isfinite(err[i]))
+      worst = std::max(worst, err[i]);
+  }
+  verdict.worst_error = worst;
+  verdict.worst_source =
+      fmt::format("simulation, the largest over its last {} orbits", num(spec.metrics.last_orbits, 3));
+  if (m.equilibria_exist && verdict.stable.has_value() && !verdict.target.empty()) {
+    // The closed form judged the target; the simulation confirms or not that it settles there.
+    verdict.stable_source += m.reached_is_stable ? ", and the simulation settles on a stable equilibrium"
+                                                 : ", but the simulation does not settle on a stable equilibrium";
+  }
+  return m.equilibria_exist;
+}
+
+void periodic_section(output::HtmlReport& h, const config::SimulationSpec& spec, const std::filesystem::path& dir,
+                      std::vector<std::string>& files, Verdict& verdict) {
+  h.section("Periodic responses (the sun off the normal)");
+  h.paragraph(
+      "With the sun off the orbit normal no equilibrium exists: the attitude settles on orbit-periodic responses. "
+      "Each is found by multiple shooting from the unperturbed equilibria continued in the perturbation (and from "
+      "the simulation's end state), and judged by its Floquet multipliers (stable: every |mu| < 1).");
+  try {
+    (void)periodic::ForcedSystem(spec.plant);
+  } catch (const std::invalid_argument& e) {
+    h.paragraph(std::string("Not computed: ") + e.what());
+    return;
+  }
+  const PeriodicAnalysis a = periodic_responses(spec, {});
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(output::periodic_text(a));
+  for (std::string line; std::getline(lines, line);) rows.push_back({line});
+  h.table({"periodic responses (as printed by sailcone periodic)"}, rows);
+  if (a.responses.empty()) return;
+  plot::write_periodic_plots(a, spec.c.description, dir);
+  files.insert(files.end(), {"periodic_path.png", "periodic_path.svg", "periodic_error.png", "periodic_error.svg"});
+  h.figure(read_text(dir / "periodic_path.svg"),
+           "The periodic responses' paths of the sail normal over one orbit, zoomed on the one the simulation "
+           "settles on, with the reference the pointing error is measured from.");
+  h.figure(read_text(dir / "periodic_error.svg"), "Pointing error over one period of that response.");
+  for (const PeriodicResponse& r : a.responses) {
+    if (std::find(r.found_from.begin(), r.found_from.end(), "simulation end state") == r.found_from.end()) continue;
+    verdict.stable = r.orbit.verdict == equilibria::Verdict::stable;
+    verdict.stable_source = fmt::format("Floquet: the response the simulation settles on, largest |mu| = {}",
+                                        num(r.orbit.max_multiplier_modulus, 4));
+    verdict.worst_error = r.pointing_error_max;
+    verdict.worst_source = "its largest over one period";
+  }
+}
+
+void season_section(output::HtmlReport& h, const config::SimulationSpec& spec, const std::filesystem::path& dir,
+                    std::vector<std::string>& files, Verdict& verdict) {
+  h.section("The season");
+  SeasonOptions o;
+  o.step_days = 30.0;  // a review's overview; `sailcone season` gives every day
+  o = resolved_season_dates(spec, o);
+  const SeasonAnalysis a = season_sweep(spec, o);
+  h.paragraph(
+      "The orbit is placed among the seasons: the response the simulation settles on, continued from date to date "
+      "over a year (a date every 30 days; `sailcone season --step-days 1` for every day), with the sun, the node "
+      "(J2) and the eclipse of each date.");
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(output::season_text(a));
+  for (std::string line; std::getline(lines, line);) rows.push_back({line});
+  h.table({"season (as printed by sailcone season)"}, rows);
+  plot::write_season_plot(a, spec.c.description, dir);
+  files.insert(files.end(), {"season.png", "season.svg"});
+  h.figure(read_text(dir / "season.svg"),
+           "Over the year: the sun's angle to the orbit normal and the eclipse, the pointing error of the response, "
+           "and the orbit-averaged raising rate.");
+  const season::SeasonWorst w = season::season_worst(a);
+  if (w.dates_found > 0) {
+    double worst = 0.0;
+    for (const season::SeasonRecord& r : a.records) {
+      if (r.found) worst = std::max(worst, r.pointing_error_max);
+    }
+    verdict.worst_error = worst;
+    verdict.worst_source = fmt::format("the season's worst date, {} dates", a.records.size());
+    if (verdict.stable.has_value() || !verdict.target.empty()) {
+      verdict.stable = w.dates_stable == w.dates_found && w.dates_found == a.records.size();
+      verdict.stable_source = fmt::format("Floquet, stable at {} of {} dates", w.dates_stable, a.records.size());
+    }
+  }
+}
+
+void monte_carlo_section(output::HtmlReport& h, const config::SimulationSpec& spec, const std::filesystem::path& dir,
+                         unsigned threads, std::vector<std::string>& files) {
+  h.section("Monte Carlo");
+  MonteCarloOptions o;
+  o.threads = threads;
+  const MonteCarloRun r = monte_carlo(spec, o);
+  h.paragraph(
+      "The simulation run again from the config's distributions of the initial state and the "
+      "imperfections (simulation.monte_carlo): the spread of the settle times and of the steady error.");
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(output::monte_carlo_text(r));
+  for (std::string line; std::getline(lines, line);) rows.push_back({line});
+  h.table({"Monte Carlo (as printed by sailcone simulate --monte-carlo)"}, rows);
+  plot::write_monte_carlo_plot(r, spec.c.description, dir / "monte_carlo.png", dir / "monte_carlo.svg");
+  files.insert(files.end(), {"monte_carlo.png", "monte_carlo.svg"});
+  h.figure(read_text(dir / "monte_carlo.svg"),
+           "The runs' empirical distributions: the share settled against time, the steady error, the peak control "
+           "torque.");
+}
+
+void min_damping_section(output::HtmlReport& h, const ReportConfig& rc, const std::string& file,
+                         const std::filesystem::path& dir, std::vector<std::string>& files) {
+  h.section("Minimum damping gain");
+  h.paragraph(
+      "The least damping gain k_d at which the target's response stays stable with the config's misalignment: the "
+      "response continued in k_d from ten times the design's value down, to where it loses stability (a Hopf, "
+      "Neimark-Sacker, period-doubling or fold point).");
+  const config::SimulationDocument doc(rc.simulation_json, file);
+  MinDampingResult r;
+  try {
+    (void)periodic::ForcedSystem(rc.simulation->plant);
+    r = minimum_damping_gain(doc, {});
+  } catch (const std::invalid_argument& e) {
+    h.paragraph(std::string("Not computed: ") + e.what());
+    return;
+  }
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(output::min_damping_text(r));
+  for (std::string line; std::getline(lines, line);) rows.push_back({line});
+  h.table({"minimum damping (as printed by sailcone min-damping)"}, rows);
+  plot::write_min_damping_plot(r, rc.simulation->c.description, dir);
+  files.insert(files.end(), {"min_damping.png", "min_damping.svg"});
+  h.figure(read_text(dir / "min_damping.svg"),
+           "The target's largest Floquet multiplier modulus against k_d, with k_d,min and the design's k_d.");
+}
+
+void assumptions_section(output::HtmlReport& h, const ReportConfig& rc) {
+  const Case& c = rc.c;
+  h.section("Assumptions");
+  h.paragraph(fmt::format(
+      "The closed forms (the equilibria, Eqs. 28-31; their stability, Eqs. 57-64; k_min, Eq. 70) take a flat, "
+      "axisymmetric sail spinning about its normal at a constant inertial spin, in a circular orbit, with the "
+      "sun along the orbit normal, the aerodynamic (Eq. 17), solar (Eq. 19) and gravity-gradient (Eq. 24) "
+      "moments with the coefficients of the table above, and the damped system's linearization. {}",
+      c.sun == model::SunDirection::orbit_normal
+          ? "This case's sun is along the orbit normal: they apply."
+          : "This case's sun is not along the orbit normal: they answer only the idealization, and the numerical "
+            "engine's answers stand."));
+  h.paragraph(
+      "The numerical engine solves the same torque balance without the closed forms' algebra: equilibria as roots on "
+      "the sphere, stability from the eigenvalues of the damped linearization, with one-sided Jacobians where the "
+      "torques have kinks (n.v = 0 and n.s = 0, where a face of the plate turns away from the flow or the sun).");
+  if (rc.simulation) {
+    const config::SimulationSpec& s = *rc.simulation;
+    h.paragraph(fmt::format(
+        "The simulation integrates the full rigid-body attitude (Eq. 1) with the same torques and the controls "
+        "of Eqs. (65), (66) and (70), relative tolerance {}; {}. Periodic responses, the season and the minimum "
+        "damping use the same model, judged by Floquet multipliers.",
+        num(s.integration.relative_tolerance, 2),
+        c.design && !c.design->environment.density_explicit ? "the density comes from the atmosphere model"
+                                                            : "the density is held at its given value"));
+  }
+}
+
+/// What each trade figure shows, for its caption.
+std::string map_caption(std::string_view m) {
+  if (m == "stability_map")
+    return "Stability regions over the map's two axes: each design's best stable orbit-raising equilibrium "
+           "without control, lighter where it lowers the orbit.";
+  if (m == "k_min_map") return "The target's minimum stabilizing gain k_min over the map (log scale), with contours.";
+  if (m == "km_per_day_map") return "The best uncontrolled raising rate over the map, white at 0 km/day.";
+  if (m == "target_km_per_day_map")
+    return "The target's raising rate over the map, blue where it raises the orbit, vermillion where it lowers it.";
+  if (m == "season_stable_map") return "The target's verdict at each design's worst date of the season.";
+  if (m == "season_raise_rate_map") return "The target's raising rate at each design's worst date of the season.";
+  return "The three environmental moment coefficients against altitude, with their crossovers.";
 }
 
 void trade_section(output::HtmlReport& h, const config::TradeConfig& tc, const std::filesystem::path& dir,
@@ -303,7 +565,7 @@ void trade_section(output::HtmlReport& h, const config::TradeConfig& tc, const s
   for (const char* m : {"stability_map", "k_min_map", "km_per_day_map", "target_km_per_day_map", "season_stable_map",
                         "season_raise_rate_map", "torque_ratios"}) {
     if (std::find(maps.begin(), maps.end(), m) == maps.end()) continue;
-    h.figure(read_text(o.out_dir / (std::string(m) + ".svg")), std::string(m) + " (trade/" + m + ".svg)");
+    h.figure(read_text(o.out_dir / (std::string(m) + ".svg")), map_caption(m));
   }
 }
 
@@ -334,16 +596,48 @@ DesignReportResult write_design_report(const std::string& config_file, const std
   output::HtmlReport h(rc.c.description.empty()
                            ? "sailcone design report"
                            : "sailcone design report: " + rc.c.description.substr(0, rc.c.description.find(':')));
-  h.paragraph(
-      fmt::format("Config: {}. Generated by sailcone {}; every figure is inlined, nothing is fetched. The "
-                  "model and its corrections to the paper: docs/explanation/model.md and docs/corrections.md.",
-                  config_file, version()));
+  h.paragraph(fmt::format(
+      "Config: {} (SHA-256 {}). Made {} by sailcone {}; every figure is inlined, nothing is fetched. Lawrence and "
+      "Whorton, Solar Sail Dynamics and Coning Control in Circular Orbits (J. Guidance, Control, and Dynamics): the "
+      "equation numbers below are the paper's.",
+      config_file, output::sha256_file_hex(config_file), report_date(), version()));
+  // The sections that run, for the progress callback.
+  const config::SimulationSpec* sim = rc.simulation ? &*rc.simulation : nullptr;
+  const bool placed = sim && sim->c.design && sim->c.design->orbit.placement;
+  const bool damping = sim && sim->plant.controls.damping_gain > 0.0 && sim->plant.controls.potential_gain > 0.0;
+  const std::size_t total =
+      3 + (sim ? 2 : 0) + (placed ? 1 : 0) + (sim && sim->monte_carlo ? 1 : 0) + (damping ? 1 : 0) + (rc.trade ? 1 : 0);
+  std::size_t done = 0;
+  const auto step = [&] {
+    if (options.progress) options.progress(done, total);
+    ++done;
+  };
+  Verdict verdict;
+  step();
   case_section(h, rc.c);
+  assumptions_section(h, rc);
   bifurcation_section(h, rc.c, dir, options.bifurcation_points, out.files);
-  gain_section(h, rc, dir, options.bifurcation_points, out.files);
-  if (rc.simulation) {
+  step();
+  gain_section(h, rc, dir, options.bifurcation_points, out.files, verdict);
+  step();
+  if (sim) {
     out.simulation = true;
-    simulation_section(h, *rc.simulation, dir, out.files);
+    const bool equilibria = simulation_section(h, *sim, dir, out.files, verdict);
+    step();
+    if (!equilibria) periodic_section(h, *sim, dir, out.files, verdict);
+    step();
+    if (placed) {
+      season_section(h, *sim, dir, out.files, verdict);
+      step();
+    }
+    if (sim->monte_carlo) {
+      monte_carlo_section(h, *sim, dir, options.threads, out.files);
+      step();
+    }
+    if (damping) {
+      min_damping_section(h, rc, config_file, dir, out.files);
+      step();
+    }
   } else {
     h.section("Acquisition simulation");
     h.paragraph("The config has no simulation section: add one (sailcone init simulation shows the keys).");
@@ -351,7 +645,20 @@ DesignReportResult write_design_report(const std::string& config_file, const std
   if (rc.trade) {
     out.trade = true;
     trade_section(h, *rc.trade, dir, options.threads, options.resume, out.files);
+    step();
   }
+  if (options.progress) options.progress(total, total);
+  h.verdict(verdict_text(verdict));
+  h.section("Documentation");
+  h.paragraph("The pages behind this report, installed with sailcone (" SAILCONE_DOC_DIR "):");
+  const std::string docs = "file://" SAILCONE_DOC_DIR "/";
+  h.links({{"The model and its torques", docs + "explanation/model.md"},
+           {"The corrections to the paper's text", docs + "corrections.md"},
+           {"Closed form and numerical engine", docs + "explanation/closed-form-and-numerical.md"},
+           {"Periodic responses and Floquet stability", docs + "explanation/periodic.md"},
+           {"The mission geometry and the seasons", docs + "explanation/mission-geometry.md"},
+           {"Validation against the paper", docs + "explanation/validation.md"},
+           {"Every output file and field", docs + "reference/outputs.md"}});
   out.figures = h.figures();
   output::write_file_atomically(dir / "report.html", h.html());
   out.files.push_back("report.html");

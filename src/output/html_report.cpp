@@ -1,6 +1,8 @@
 #include "sailcone/output/html_report.hpp"
 #include "sailcone/exceptions.hpp"
 
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -60,6 +62,49 @@ void HtmlReport::section(std::string_view heading) {
   body_ += fmt::format("<h2>{}</h2>\n", html_escape(heading));
 }
 
+void HtmlReport::verdict(std::string_view text) {
+  verdict_ = std::string(text);
+}
+
+void HtmlReport::links(const std::vector<std::pair<std::string, std::string>>& items) {
+  body_ += "<ul>\n";
+  for (const auto& [text, href] : items)
+    body_ += fmt::format("<li><a href=\"{}\">{}</a></li>\n", html_escape(href), html_escape(text));
+  body_ += "</ul>\n";
+}
+
+std::string with_legible_text(std::string_view svg, double page_width_px, double min_px) {
+  // The page draws an SVG at its column's width: text of size s in a viewBox w wide shows at
+  // s * page / w pixels. Each font size below the floor is raised to it.
+  double width = page_width_px;
+  if (const std::size_t vb = svg.find("viewBox=\""); vb != std::string_view::npos) {
+    double x0 = 0, y0 = 0, w = 0;
+    if (std::sscanf(std::string(svg.substr(vb + 9, 64)).c_str(), "%lf %lf %lf", &x0, &y0, &w) == 3 && w > 0) width = w;
+  }
+  const double floor_size = min_px * width / page_width_px;
+  std::string out;
+  out.reserve(svg.size());
+  static constexpr std::string_view key = "font-size=\"";
+  std::size_t i = 0;
+  for (;;) {
+    const std::size_t at = svg.find(key, i);
+    if (at == std::string_view::npos) break;
+    const std::size_t v = at + key.size(), end = svg.find('"', v);
+    if (end == std::string_view::npos) break;
+    out.append(svg.substr(i, v - i));
+    const std::string value(svg.substr(v, end - v));
+    char* stop = nullptr;
+    const double size = std::strtod(value.c_str(), &stop);
+    if (stop != value.c_str() && *stop == '\0' && size < floor_size)
+      out += fmt::format("{:.2f}", floor_size);
+    else
+      out += value;
+    i = end;
+  }
+  out.append(svg.substr(i));
+  return out;
+}
+
 void HtmlReport::paragraph(std::string_view text) {
   body_ += fmt::format("<p>{}</p>\n", html_escape(text));
 }
@@ -81,8 +126,10 @@ void HtmlReport::figure(std::string_view svg, std::string_view caption) {
   if (at == std::string_view::npos) throw input_error("figure: the text holds no <svg element");
   // The XML prolog and DOCTYPE before <svg are not allowed inside HTML: the element alone. Its
   // ids (gnuplot's patterns, filters, canvas) are prefixed per figure: one page is one id space.
-  body_ += fmt::format("<figure class=\"plot\">\n{}\n<figcaption>{}</figcaption>\n</figure>\n",
-                       prefixed_ids(svg.substr(at), fmt::format("f{}-", figures_ + 1)), html_escape(caption));
+  body_ += fmt::format(
+      "<figure class=\"plot\">\n{}\n<figcaption>{}</figcaption>\n</figure>\n",
+      with_legible_text(prefixed_ids(svg.substr(at), fmt::format("f{}-", figures_ + 1)), page_width_px, min_text_px),
+      html_escape(caption));
   ++figures_;
 }
 
@@ -97,7 +144,8 @@ std::string HtmlReport::html() const {
       "th {{ background: #f2f2f2; }}\n"
       "figure.plot {{ margin: 1em 0; }} figure.plot svg {{ max-width: 100%; height: auto; }}\n"
       "figcaption {{ font-size: 0.9em; color: #444; }}\n"
-      "</style>\n</head>\n<body data-figures=\"{1}\">\n<h1>{0}</h1>\n{2}"
+      "p.verdict {{ font-size: 1.1em; padding: 0.6em 0.8em; border-left: 5px solid #0072B2; background: #f2f7fb; }}\n"
+      "</style>\n</head>\n<body data-figures=\"{1}\">\n<h1>{0}</h1>\n{3}{2}"
       "<script>\n"
       "// Marks how many figures the browser drew with a non-empty size (read by the browser test).\n"
       "(function () {{\n"
@@ -105,9 +153,16 @@ std::string HtmlReport::html() const {
       "  for (var i = 0; i < svgs.length; i++) {{ var b = svgs[i].getBoundingClientRect();\n"
       "    if (b.width > 0 && b.height > 0 && svgs[i].getBBox().width > 0) drawn++; }}\n"
       "  document.body.setAttribute('data-figures-drawn', String(drawn));\n"
+      "  // Each figure's box on the page (x,y,w,h; CSS pixels): the test checks each is drawn, not blank.\n"
+      "  var rects = [];\n"
+      "  for (var j = 0; j < svgs.length; j++) {{ var r = svgs[j].getBoundingClientRect();\n"
+      "    rects.push([r.left + window.scrollX, r.top + window.scrollY, r.width, r.height].map(Math.round).join(',')); }}\n"
+      "  document.body.setAttribute('data-figure-rects', rects.join(';'));\n"
+      "  document.body.setAttribute('data-page-height', String(document.documentElement.scrollHeight));\n"
       "}})();\n"
       "</script>\n</body>\n</html>\n",
-      html_escape(title_), figures_, body_);
+      html_escape(title_), figures_, body_,
+      verdict_.empty() ? std::string() : fmt::format("<p class=\"verdict\">{}</p>\n", html_escape(verdict_)));
 }
 
 }  // namespace sailcone::output

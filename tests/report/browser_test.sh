@@ -3,12 +3,13 @@
 # and a trade section; headless Chromium loads report.html from disk with the network off,
 # every inlined figure must be drawn (the page's own check, read from the DOM after its script
 # ran), the console must stay silent, nothing may be fetched, and a screenshot is taken.
-#   bash tests/report/browser_test.sh SAILCONE_BINARY SOURCE_DIR WORK_DIR
+#   bash tests/report/browser_test.sh SAILCONE_BINARY SOURCE_DIR WORK_DIR [PYTHON]
 # Exit 77 (CTest: skipped) only when Chromium is not installed.
 set -euo pipefail
 bin=$1
 src=$2
 work=$3
+python=${4:-python3}  # with Pillow, for the figures' ink
 chromium=$(command -v chromium || command -v chromium-browser || true)
 if [ -z "$chromium" ]; then
   echo "SKIPPED: Chromium is not installed (Debian package 'chromium', installed by scripts/install-deps.sh);"
@@ -53,11 +54,41 @@ if grep -q 'CONSOLE' "$work/console.txt"; then
   grep 'CONSOLE' "$work/console.txt" | head
   exit 1
 fi
-timeout 120 "$chromium" "${flags[@]}" --screenshot="$work/report.png" "file://$page" 2> /dev/null
+# The whole page in one screenshot (as tall as the page, within Chromium's limit), then every
+# figure's box in it must hold ink: a figure drawn blank (an SVG that parses but shows nothing)
+# has a size, so the page's own count does not see it.
+height=$(grep -o 'data-page-height="[0-9]*"' "$work/dom.html" | grep -o '[0-9]*' || echo 2400)
+[ "$height" -gt 16000 ] && height=16000
+shot_flags=("${flags[@]/--window-size=1300,2400/--window-size=1300,$height}")
+timeout 120 "$chromium" "${shot_flags[@]}" --hide-scrollbars --screenshot="$work/report.png" "file://$page" 2> /dev/null
 size=$(stat -c %s "$work/report.png")
-echo "screenshot: $work/report.png ($size bytes)"
+echo "screenshot: $work/report.png ($size bytes, 1300 x $height)"
 if [ "$size" -lt 20000 ]; then
   echo "FAIL: the screenshot is nearly empty"
   exit 1
 fi
+rects=$(grep -o 'data-figure-rects="[0-9,;.-]*"' "$work/dom.html" | sed 's/.*="//; s/"$//')
+"$python" - "$work/report.png" "$rects" <<'PY' || exit 1
+import sys
+try:
+    from PIL import Image
+except ImportError:
+    print("note: Pillow (python3-pil) missing: the figures' ink was not checked")
+    sys.exit(0)
+shot = Image.open(sys.argv[1]).convert("L")
+blank = 0
+checked = 0
+for k, r in enumerate(filter(None, sys.argv[2].split(";"))):
+    x, y, w, h = (int(float(v)) for v in r.split(","))
+    if y + h > shot.height:
+        continue  # below the screenshot's limit
+    box = shot.crop((x, y, x + w, y + h))
+    ink = sum(1 for v in box.getdata() if v < 200) / max(1, w * h)
+    checked += 1
+    if ink < 0.005:
+        blank += 1
+        print(f"FAIL: figure {k + 1} ({w} x {h} at {x},{y}) is blank: {100 * ink:.2f} % ink")
+print(f"figures checked for ink in the screenshot: {checked}, blank: {blank}")
+sys.exit(1 if blank or checked == 0 else 0)
+PY
 echo "PASS"

@@ -3,12 +3,15 @@
 // command runs — the derived coefficients (Eqs. 17-24), the equilibria against spin and the
 // stable set per spin interval (Eqs. 28-31, 57-64, or the numerical engine), k_min along every
 // branch and for the chosen target (Eq. 70, Sec. V.C), the simulation with its pointing error
-// (Eq. 1 with Eqs. 65, 66, 70), the trade study and its maps — writes their figures and one
-// self-contained HTML page with every number's unit and method.
+// (Eq. 1 with Eqs. 65, 66, 70), and when the config has them the periodic responses (sun off
+// the normal), the season (a placed orbit), the Monte Carlo study and the minimum damping gain,
+// the trade study and its maps — writes their figures and one self-contained HTML page that
+// opens with the verdict, with every number's unit and method.
 #pragma once
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,6 +23,9 @@ struct DesignReportOptions {
   /// The trade study goes on from the journal a killed report left (DIR/trade/points.jsonl.partial);
   /// every other section is recomputed (they take seconds).
   bool resume = false;
+  /// Called with (sections done, sections) before each section and at the end; optional (the
+  /// CLI's progress bar).
+  std::function<void(std::size_t, std::size_t)> progress;
   void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
