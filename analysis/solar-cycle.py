@@ -23,6 +23,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DESIGNS = ["paper-example", "nanosail-d2", "lightsail-2", "acs3"]
@@ -104,6 +105,28 @@ def level_trade(sailcone, tmp, name):
     return levels
 
 
+class Progress:
+    """A progress line with the time left, on standard error when it is a terminal (as the
+    sailcone commands draw theirs); silent otherwise, so that logs and CI stay clean."""
+
+    def __init__(self, total):
+        self.total, self.done, self.start = total, 0, time.monotonic()
+        self.on = sys.stderr.isatty()
+
+    def step(self, what):
+        self.done += 1
+        if not self.on:
+            return
+        spent = time.monotonic() - self.start
+        left = spent / self.done * (self.total - self.done)
+        width = 30
+        bar = "#" * (width * self.done // self.total)
+        sys.stderr.write(f"\r[{bar:<{width}}] {self.done}/{self.total} {what:<28.28} {left:5.0f} s left")
+        if self.done == self.total:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+
 def gnuplot(script):
     subprocess.run(["gnuplot"], input=script, text=True, check=True)
 
@@ -117,11 +140,14 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     grid = [65.0 + (250.0 - 65.0) * i / (a.points - 1) for i in range(a.points)]
     rows, levels = [], {}
+    progress = Progress(len(DESIGNS) * (len(grid) + 1))
     with tempfile.TemporaryDirectory() as tmp:
         for name in DESIGNS:
             for f107 in grid:
                 rows.append(study_point(a.sailcone, tmp, name, f107))
+                progress.step(f"{name}, F10.7 {f107:.0f}")
             levels[name] = level_trade(a.sailcone, tmp, name)
+            progress.step(f"{name}, the three levels")
     fields = ["design", "f107", "f107a", "ap", "density_kg_per_m3", "tau_am_ratio", "k_min_N_m_per_rad"]
     fields += [f"end_{e}" for e in ENDS] + [f"verdict_{e}" for e in ENDS]
     tmp_csv = os.path.join(a.out, "solar_cycle.csv.tmp")
