@@ -21,7 +21,7 @@ config["trade"]["sweep"]["altitude"]["count"] = 11
 config["trade"]["sweep"]["cm_offset"]["count"] = 10
 
 records, summary = sailcone.trade(config)
-grid = records.pivot(index="cm_offset", columns="altitude", values="target_k_min")
+grid = records.pivot(index="cm_offset_m", columns="altitude_m", values="target_k_min_N_m_per_rad")
 fig, ax = plt.subplots(figsize=(9, 6))
 mesh = ax.pcolormesh(grid.columns / 1e3, grid.index, grid.values, shading="nearest")
 fig.colorbar(mesh, label=r"$k_{min}$ of III.A.2 at 30 deg [N m/rad]")
@@ -29,5 +29,5 @@ ax.set_xlabel("altitude [km]")
 ax.set_ylabel("c.m. offset r_c [m]")
 ax.set_title(f"{summary['points']} design points; stable classes: {summary['stable_class_counts']}", fontsize=9)
 fig.savefig(out / "trade_k_min_map.png", dpi=120)
-print(records[["altitude", "cm_offset", "stable_class", "target_k_min"]].head())
+print(records[["altitude_m", "cm_offset_m", "class", "target_k_min_N_m_per_rad"]].head())
 print("least k_min:", summary["target"]["least_k_min"]["k_min"], "N m/rad at point", summary["target"]["least_k_min"]["index"])

@@ -29,7 +29,7 @@ except ImportError as _e:  # another interpreter first on PATH (a pyenv shim), o
 
 from ._sailcone import (AnalysisError, Case, Equilibrium, EQUILIBRIUM_IDS, __version__,  # noqa: F401
                         equilibria, paper_example)
-from ._tables import EquilibriumTable, Table, records_frame  # noqa: F401
+from ._tables import EquilibriumTable, Table, csv_columns as _csv_columns, records_frame  # noqa: F401
 
 __all__ = ["AnalysisError", "Bifurcation", "Case", "Equilibrium", "EQUILIBRIUM_IDS", "EquilibriumTable",
            "Table", "bifurcation", "continue_response", "equilibria", "equilibria_grid", "init", "linearize",
@@ -250,13 +250,13 @@ def trade(config, threads=None):
     """A trade study of a ``trade`` config (dict or path), in memory.
 
     Returns (records, summary): the records as a pandas DataFrame when pandas is installed,
-    else a numpy structured array, one row per design point (inputs in SI units, the
-    coefficients, stable class, best raising rate [km/day], the target's k_min [N m/rad] and
-    rate, the optimum's rate, error); and the sailcone.trade.summary document as a dict.
-    Ctrl-C stops it between chunks.
+    else a numpy structured array, one row per design point with exactly the columns of the
+    command's ``points.csv``, under its names and units (``altitude_m``, ``tau_am_N_m``,
+    ``target_k_min_N_m_per_rad``, ...; docs/reference/outputs.md), from the same text; and the
+    sailcone.trade.summary document as a dict. Ctrl-C stops it between chunks.
     """
     d = _sailcone._trade(config, threads)
-    return records_frame(d["columns"]), d["summary"]
+    return records_frame(_csv_columns(d["csv_header"], d["csv_rows"])), d["summary"]
 
 
 def linearize(config, spin_ratio=None, target=None):

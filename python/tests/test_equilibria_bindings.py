@@ -66,3 +66,27 @@ def test_help_reads_like_the_readme():
     for word in ("spin_ratio", "omega_no/omega_o", "[rad]", "Eqs. 28-31", "damping_gain"):
         assert word in doc
     assert "numpy" in sailcone.equilibria_grid.__doc__
+
+
+def test_a_grid_goes_into_pandas_with_its_vectors_split(monkeypatch):
+    # Issue 30: pd.DataFrame(equilibria_grid(...)) failed on the 2-D n_L and margins; to_frame()
+    # splits them under bifurcation.csv's names.
+    pd = pytest.importorskip("pandas")
+    t = sailcone.equilibria_grid(sailcone.paper_example(), np.linspace(-2.0, 2.0, 9))
+    f = t.to_frame()
+    assert isinstance(f, pd.DataFrame) and len(f) == len(t)
+    for name in ("n_L_r", "n_L_v", "n_L_o", "margin_1_N_m", "margin_2_N_m", "id", "signed_id", "beta", "stable"):
+        assert name in f.columns, name
+    assert np.array_equal(f["n_L_o"].to_numpy(), t.n_L[:, 2])
+    assert list(f["signed_id"]) == list(t.signed_id)
+    import builtins
+    real = builtins.__import__
+
+    def no_pandas(name, *a, **k):
+        if name == "pandas":
+            raise ImportError("no pandas here")
+        return real(name, *a, **k)
+
+    monkeypatch.setattr(builtins, "__import__", no_pandas)
+    with pytest.raises(ImportError, match="python3-pandas"):
+        t.to_frame()

@@ -28,19 +28,32 @@ def test_records_and_summary_match_the_cli(analysis, tmp_path):
     assert summary == doc
     lines = (tmp_path / "out" / "points.jsonl").read_text().splitlines()[1:]
     assert len(records) == len(lines) == 30
+    # Issue 30: the columns are exactly points.csv's, under its names (with their units), and
+    # every cell is the file's: the same text, read the same way.
+    import pandas as pd
+    # round_trip: the exact double of each text (pandas' default parser may differ in the last bit).
+    csv = pd.read_csv(tmp_path / "out" / "points.csv", keep_default_na=False, na_values=[""], float_precision="round_trip")
+    assert list(records.columns) == list(csv.columns)
+    assert len(records.columns) == len(csv.columns) > 40
+    for name in csv.columns:
+        a, b = records[name].to_numpy(), csv[name].to_numpy()
+        if a.dtype.kind == "f":
+            assert np.array_equal(a, b.astype(float), equal_nan=True), name
+        elif a.dtype.kind == "b":
+            assert [bool(x) for x in a] == [str(x).lower() == "true" for x in b], name
+        elif a.dtype.kind in "iu":
+            assert list(a) == list(b), name
+        else:
+            assert [str(x) for x in a] == ["" if isinstance(x, float) and np.isnan(x) else str(x) for x in b], name
     for i, line in enumerate(lines):
         rec = json.loads(line)
         row = records.iloc[i]
         assert row["index"] == rec["index"] == i
-        assert row["altitude"] == rec["inputs"]["altitude"]
-        assert row["cm_offset"] == rec["inputs"]["cm_offset"]
-        assert row["tau_am"] == rec["coefficients"]["tau_am"]
-        assert row["stable_class"] == rec["class"]
-        assert row["target_k_min"] == rec["target"]["k_min"]
-        if rec["best_raising"] is None:
-            assert np.isnan(row["best_km_per_day"])
-        else:
-            assert row["best_km_per_day"] == rec["best_raising"]["km_per_day"]
+        assert row["altitude_m"] == rec["inputs"]["altitude"]
+        assert row["cm_offset_m"] == rec["inputs"]["cm_offset"]
+        assert row["tau_am_N_m"] == rec["coefficients"]["tau_am"]
+        assert row["class"] == rec["class"]
+        assert row["target_k_min_N_m_per_rad"] == rec["target"]["k_min"]
 
 
 def test_structured_array_without_pandas(analysis, monkeypatch):
@@ -55,8 +68,8 @@ def test_structured_array_without_pandas(analysis, monkeypatch):
     monkeypatch.setattr(builtins, "__import__", no_pandas)
     records, _ = sailcone.trade(small(analysis, 3, 2))
     assert isinstance(records, np.recarray)
-    assert records.dtype.names[:2] == ("index", "altitude")
-    assert records["altitude"].dtype == np.float64 and len(records) == 6
+    assert records.dtype.names[:2] == ("index", "altitude_m")
+    assert records["altitude_m"].dtype == np.float64 and len(records) == 6
 
 
 def test_ctrl_c_and_bad_input(analysis):
