@@ -32,3 +32,17 @@ def analysis():
 def case():
     import sailcone
     return sailcone.paper_example()
+
+
+@pytest.fixture
+def no_pandas(monkeypatch):
+    """An interpreter without pandas: importing it raises ImportError (pandas is optional)."""
+    import builtins
+    real = builtins.__import__
+
+    def refuse(name, *a, **k):
+        if name == "pandas":
+            raise ImportError("no pandas here")
+        return real(name, *a, **k)
+
+    monkeypatch.setattr(builtins, "__import__", refuse)

@@ -68,7 +68,7 @@ def test_help_reads_like_the_readme():
     assert "numpy" in sailcone.equilibria_grid.__doc__
 
 
-def test_a_grid_goes_into_pandas_with_its_vectors_split(monkeypatch):
+def test_a_grid_goes_into_pandas_with_its_vectors_split(request):
     # Issue 30: pd.DataFrame(equilibria_grid(...)) failed on the 2-D n_L and margins; to_frame()
     # splits them under bifurcation.csv's names.
     pd = pytest.importorskip("pandas")
@@ -79,14 +79,6 @@ def test_a_grid_goes_into_pandas_with_its_vectors_split(monkeypatch):
         assert name in f.columns, name
     assert np.array_equal(f["n_L_o"].to_numpy(), t.n_L[:, 2])
     assert list(f["signed_id"]) == list(t.signed_id)
-    import builtins
-    real = builtins.__import__
-
-    def no_pandas(name, *a, **k):
-        if name == "pandas":
-            raise ImportError("no pandas here")
-        return real(name, *a, **k)
-
-    monkeypatch.setattr(builtins, "__import__", no_pandas)
+    request.getfixturevalue("no_pandas")  # from here on, pandas cannot be imported
     with pytest.raises(ImportError, match="python3-pandas"):
         t.to_frame()

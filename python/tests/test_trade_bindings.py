@@ -56,16 +56,7 @@ def test_records_and_summary_match_the_cli(analysis, tmp_path):
         assert row["target_k_min_N_m_per_rad"] == rec["target"]["k_min"]
 
 
-def test_structured_array_without_pandas(analysis, monkeypatch):
-    import builtins
-    real = builtins.__import__
-
-    def no_pandas(name, *a, **k):
-        if name == "pandas":
-            raise ImportError("no pandas here")
-        return real(name, *a, **k)
-
-    monkeypatch.setattr(builtins, "__import__", no_pandas)
+def test_structured_array_without_pandas(analysis, no_pandas):
     records, _ = sailcone.trade(small(analysis, 3, 2))
     assert isinstance(records, np.recarray)
     assert records.dtype.names[:2] == ("index", "altitude_m")

@@ -155,6 +155,15 @@ std::string report_date() {
                      utc.tm_min);
 }
 
+/// A command's printed summary as a one-column table, a line a row: the report shows what the
+/// command would print, in the same words.
+void printed_table(output::HtmlReport& h, const std::string& heading, const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) rows.push_back({line});
+  h.table({heading}, rows);
+}
+
 void case_section(output::HtmlReport& h, const Case& c) {
   const model::Coefficients& k = c.coefficients;
   h.section("The case and its coefficients");
@@ -394,10 +403,7 @@ void periodic_section(output::HtmlReport& h, const config::SimulationSpec& spec,
     return;
   }
   const PeriodicAnalysis a = periodic_responses(spec, {});
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream lines(output::periodic_text(a));
-  for (std::string line; std::getline(lines, line);) rows.push_back({line});
-  h.table({"periodic responses (as printed by sailcone periodic)"}, rows);
+  printed_table(h, "periodic responses (as printed by sailcone periodic)", output::periodic_text(a));
   if (a.responses.empty()) return;
   plot::write_periodic_plots(a, spec.c.description, dir);
   files.insert(files.end(), {"periodic_path.png", "periodic_path.svg", "periodic_error.png", "periodic_error.svg"});
@@ -426,10 +432,7 @@ void season_section(output::HtmlReport& h, const config::SimulationSpec& spec, c
       "The orbit is placed among the seasons: the response the simulation settles on, continued from date to date "
       "over a year (a date every 30 days; `sailcone season --step-days 1` for every day), with the sun, the node "
       "(J2) and the eclipse of each date.");
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream lines(output::season_text(a));
-  for (std::string line; std::getline(lines, line);) rows.push_back({line});
-  h.table({"season (as printed by sailcone season)"}, rows);
+  printed_table(h, "season (as printed by sailcone season)", output::season_text(a));
   plot::write_season_plot(a, spec.c.description, dir);
   files.insert(files.end(), {"season.png", "season.svg"});
   h.figure(read_text(dir / "season.svg"),
@@ -459,10 +462,7 @@ void monte_carlo_section(output::HtmlReport& h, const config::SimulationSpec& sp
   h.paragraph(
       "The simulation run again from the config's distributions of the initial state and the "
       "imperfections (simulation.monte_carlo): the spread of the settle times and of the steady error.");
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream lines(output::monte_carlo_text(r));
-  for (std::string line; std::getline(lines, line);) rows.push_back({line});
-  h.table({"Monte Carlo (as printed by sailcone simulate --monte-carlo)"}, rows);
+  printed_table(h, "Monte Carlo (as printed by sailcone simulate --monte-carlo)", output::monte_carlo_text(r));
   plot::write_monte_carlo_plot(r, spec.c.description, dir / "monte_carlo.png", dir / "monte_carlo.svg");
   files.insert(files.end(), {"monte_carlo.png", "monte_carlo.svg"});
   h.figure(read_text(dir / "monte_carlo.svg"),
@@ -486,10 +486,7 @@ void min_damping_section(output::HtmlReport& h, const ReportConfig& rc, const st
     h.paragraph(std::string("Not computed: ") + e.what());
     return;
   }
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream lines(output::min_damping_text(r));
-  for (std::string line; std::getline(lines, line);) rows.push_back({line});
-  h.table({"minimum damping (as printed by sailcone min-damping)"}, rows);
+  printed_table(h, "minimum damping (as printed by sailcone min-damping)", output::min_damping_text(r));
   plot::write_min_damping_plot(r, rc.simulation->c.description, dir);
   files.insert(files.end(), {"min_damping.png", "min_damping.svg"});
   h.figure(read_text(dir / "min_damping.svg"),
@@ -557,11 +554,7 @@ void trade_section(output::HtmlReport& h, const config::TradeConfig& tc, const s
       fmt::format("{} design points (closed forms where they apply); the maps are the slice where every "
                   "other swept axis is at its first value. Every point is in trade/points.csv.",
                   r.total));
-  const std::string text = output::trade_summary_text(tc, *r.summary, *r.profile);
-  std::istringstream lines(text);
-  std::vector<std::vector<std::string>> rows;
-  for (std::string line; std::getline(lines, line);) rows.push_back({line});
-  h.table({"summary (as printed by sailcone trade)"}, rows);
+  printed_table(h, "summary (as printed by sailcone trade)", output::trade_summary_text(tc, *r.summary, *r.profile));
   for (const char* m : {"stability_map", "k_min_map", "km_per_day_map", "target_km_per_day_map", "season_stable_map",
                         "season_raise_rate_map", "torque_ratios"}) {
     if (std::find(maps.begin(), maps.end(), m) == maps.end()) continue;

@@ -25,6 +25,16 @@ std::vector<trade::MapCell> cells() {
           {800e3, 1.0, "I.A", 3e-6, nan, 0.5, 3}};
 }
 
+/// Altitude x c.m. offset, 3 x 3: the target's rate from -1 to +1 km/day across altitude.
+std::vector<trade::MapCell> rate_grid() {
+  std::vector<trade::MapCell> c;
+  std::size_t k = 0;
+  for (double h : {600e3, 700e3, 800e3}) {
+    for (double r : {0.05, 0.1, 0.15}) c.push_back({h, r, "I.A", 1e-6, 0.0, (h - 700e3) / 1e5, k++});
+  }
+  return c;
+}
+
 TEST(TradeMaps, AxisStylesConvertToThePlottedUnits) {
   EXPECT_EQ(axis_style(trade::Axis::altitude).scale, 1e-3);
   EXPECT_EQ(axis_style(trade::Axis::altitude).title, "altitude [km]");
@@ -93,11 +103,7 @@ TEST(TradeMaps, KMinIsOnALogScaleWithTheStableCellsApart) {
 
 TEST(TradeMaps, RateMapsDrawLabelledContoursAndTheZeroContour) {
   // A 3 x 3 grid of rates from -1 to +1 km/day across altitude, one corner missing.
-  std::vector<trade::MapCell> c;
-  std::size_t k = 0;
-  for (double h : {600e3, 700e3, 800e3}) {
-    for (double r : {0.05, 0.1, 0.15}) c.push_back({h, r, "I.A", 1e-6, 0.0, (h - 700e3) / 1e5, k++});
-  }
+  std::vector<trade::MapCell> c = rate_grid();
   c[8].target_km_per_day = nan;  // (800 km, 0.15 m)
   const std::string s =
       field_map_script(c, trade::Axis::altitude, trade::Axis::cm_offset, MapField::target_km_per_day, "f.png", "f.svg");
@@ -133,11 +139,7 @@ TEST(TradeMaps, ASingleValueGetsABarAroundItAndSaysSo) {
 
 TEST(TradeMaps, ContourLabelsShareOneNumberFormat) {
   // Levels -0.5, 0, 0.5, 1 were labelled "-0.5", "0", "0.5", "1": now all with one decimal.
-  std::vector<trade::MapCell> c;
-  std::size_t k = 0;
-  for (double h : {600e3, 700e3, 800e3}) {
-    for (double r : {0.05, 0.1, 0.15}) c.push_back({h, r, "I.A", 1e-6, 0.0, (h - 700e3) / 1e5, k++});
-  }
+  std::vector<trade::MapCell> c = rate_grid();
   const std::string s =
       field_map_script(c, trade::Axis::altitude, trade::Axis::cm_offset, MapField::target_km_per_day, "f.png", "f.svg");
   std::vector<std::string> labels;
