@@ -237,25 +237,27 @@ def simulate(config):
     return d
 
 
-def monte_carlo(config, runs=None, seed=None, threads=None):
+def monte_carlo(config, runs=None, seed=None, threads=None, progress=None):
     """Monte Carlo of a simulation config with a ``simulation.monte_carlo`` section: ``runs``
     and ``seed`` override the config's; ``threads`` (default every core). The GIL is released
     and Ctrl-C stops it between runs (KeyboardInterrupt, nothing kept). Returns the
     sailcone.monte_carlo document (distributions of every metric, one record per run).
+    ``progress(done, total)``, when given, is called as runs finish (on the calling thread).
     """
-    return _sailcone._monte_carlo(config, runs, seed, threads)
+    return _sailcone._monte_carlo(config, runs, seed, threads, progress)
 
 
-def trade(config, threads=None):
+def trade(config, threads=None, progress=None):
     """A trade study of a ``trade`` config (dict or path), in memory.
 
     Returns (records, summary): the records as a pandas DataFrame when pandas is installed,
     else a numpy structured array, one row per design point with exactly the columns of the
     command's ``points.csv``, under its names and units (``altitude_m``, ``tau_am_N_m``,
     ``target_k_min_N_m_per_rad``, ...; docs/reference/outputs.md), from the same text; and the
-    sailcone.trade.summary document as a dict. Ctrl-C stops it between chunks.
+    sailcone.trade.summary document as a dict. Ctrl-C stops it between chunks;
+    ``progress(done, total)``, when given, is called with the points done between chunks.
     """
-    d = _sailcone._trade(config, threads)
+    d = _sailcone._trade(config, threads, progress)
     return records_frame(_csv_columns(d["csv_header"], d["csv_rows"])), d["summary"]
 
 
@@ -297,7 +299,7 @@ def root_locus(config, gain, from_, to, points=200, target=None, spin_ratio=None
     return _sailcone._root_locus(config, gain, from_, to, points, target, spin_ratio)
 
 
-def periodic(config):
+def periodic(config, progress=None):
     """The orbit-periodic responses of a ``simulate`` config (dict or path) with the sun off the
     orbit normal or a misaligned control torque, as ``sailcone periodic FILE --json``: each
     unperturbed equilibrium continued into a response, its Floquet multipliers and verdict, the
@@ -305,12 +307,13 @@ def periodic(config):
 
     Returns the ``sailcone.periodic`` document as a dict (the same keys and numbers the command
     prints). Refuses (ValueError) a tilted misalignment or an asymmetric body.
+    ``progress(done, total)``, when given, is called between the starts.
     """
-    return _sailcone._periodic(config)
+    return _sailcone._periodic(config, progress)
 
 
 @_fields(**{"from": "from_"})
-def continue_response(config, parameter, from_, to, start=None, max_points=200, max_step=0.1):
+def continue_response(config, parameter, from_, to, start=None, max_points=200, max_step=0.1, progress=None):
     """One periodic response (or, with the sun on the normal, one equilibrium) followed in one
     config key, as ``sailcone continue FILE --parameter KEY --from A --to B --json``:
     pseudo-arclength continuation with folds, period doublings, Neimark-Sacker and Hopf points
@@ -325,15 +328,18 @@ def continue_response(config, parameter, from_, to, start=None, max_points=200, 
         An equilibrium id (``"III.A.2+"``) or the index of a response of :func:`periodic`, as
         ``--start``; default the response the simulation settles on.
     max_points, max_step : as ``--max-points``, ``--max-step``.
+    progress : callable, optional
+        Called as ``progress(done, total)`` between the steps (on the calling thread, with the
+        GIL); an exception it raises stops the call and is raised.
 
     Returns the ``sailcone.continuation`` document as a dict.
     """
     return _sailcone._continue_response(config, parameter, from_, to, "" if start is None else str(start),
-                                        max_points, max_step)
+                                        max_points, max_step, progress)
 
 
 def min_damping(config, gain_from=None, gain_to=None, rotation_from=None, rotation_to=None, points=13,
-                max_points=400, rotation_from_deg=None, rotation_to_deg=None):
+                max_points=400, rotation_from_deg=None, rotation_to_deg=None, progress=None):
     """The least damping gain k_d [N m s/rad] that keeps the control target stable, for the
     config's misalignment or over a sweep of control-torque rotations about n (the stability
     boundary), as ``sailcone min-damping FILE --json``.
@@ -345,6 +351,9 @@ def min_damping(config, gain_from=None, gain_to=None, rotation_from=None, rotati
     rotation_from, rotation_to : float, optional
         The rotations swept [rad], ``points`` of them; or ``rotation_from_deg`` and
         ``rotation_to_deg`` [deg] as ``--rotation-from``, ``--rotation-to``.
+    progress : callable, optional
+        Called as ``progress(done, total)`` between the steps (on the calling thread, with the
+        GIL); an exception it raises stops the call and is raised.
 
     Returns the ``sailcone.min_damping`` document as a dict.
     """
@@ -357,12 +366,12 @@ def min_damping(config, gain_from=None, gain_to=None, rotation_from=None, rotati
         raise ValueError("rotation_from/rotation_to: give both for a boundary, or neither")
     rotations = [] if lo is None else _sailcone._rotation_sweep(float(lo), float(hi), int(points))
     return _sailcone._min_damping(config, 0.0 if gain_from is None else gain_from,
-                                  0.0 if gain_to is None else gain_to, rotations, max_points)
+                                  0.0 if gain_to is None else gain_to, rotations, max_points, progress)
 
 
 @_fields(**{"from": "from_"})
 def season(config, step_days=1.0, from_=None, to=None, uncertainty=None, pointing_tol=None,
-           pointing_tol_deg=None):
+           pointing_tol_deg=None, progress=None):
     """A mission's season, as ``sailcone season FILE --json``: the config's placed orbit over
     a span of dates (the real sun, J2 node drift, eclipses), the response followed from date to
     date with its stability, pointing error [deg] and raising rate [km/day].
@@ -376,13 +385,16 @@ def season(config, step_days=1.0, from_=None, to=None, uncertainty=None, pointin
     uncertainty : dict or path, optional
         An uncertainty box: the robust gain of the control target at each date, with
         ``pointing_tol`` [rad] or ``pointing_tol_deg`` [deg] (``--uncertainty``, ``--pointing-tol``).
+    progress : callable, optional
+        Called as ``progress(done, total)`` between the steps (on the calling thread, with the
+        GIL); an exception it raises stops the call and is raised.
 
     Returns the ``sailcone.season`` document as a dict.
     """
     if pointing_tol is not None and pointing_tol_deg is not None:
         raise ValueError("pointing_tol: give pointing_tol or pointing_tol_deg, not both")
     tol = float(_np.radians(pointing_tol_deg)) if pointing_tol_deg is not None else pointing_tol
-    return _sailcone._season(config, step_days, from_ or "", to or "", uncertainty, tol)
+    return _sailcone._season(config, step_days, from_ or "", to or "", uncertainty, tol, progress)
 
 
 def params(case):

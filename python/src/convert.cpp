@@ -120,6 +120,25 @@ bool interrupted() {
   return PyErr_CheckSignals() != 0;
 }
 
+std::function<void(std::size_t, std::size_t)> progress_hook(py::object callback) {
+  // Shared by the hook's copies; the last one may be destroyed on a worker without the GIL.
+  const std::shared_ptr<py::object> cb(new py::object(std::move(callback)), [](py::object* o) {
+    const py::gil_scoped_acquire gil;
+    delete o;
+  });
+  return [cb](std::size_t done, std::size_t total) {
+    const py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw Interrupted{};
+    if (cb->is_none()) return;
+    try {
+      (*cb)(done, total);
+    } catch (py::error_already_set& e) {
+      e.restore();  // pending again: raised as it is when the call unwinds
+      throw Interrupted{};
+    }
+  };
+}
+
 void register_errors(py::module_& m) {
   static py::exception<std::runtime_error> analysis_error(m, "AnalysisError", PyExc_RuntimeError);
   analysis_error.doc() = "An analysis that could not give an answer (a solver failed, the methods disagree).";

@@ -10,6 +10,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <Eigen/Core>
+#include <functional>
+#include <memory>
+
 #include <nlohmann/json.hpp>
 
 #include "sailcone/config/simulation_config.hpp"
@@ -53,5 +56,12 @@ void register_errors(py::module_& m);
 
 /// Thrown after interrupted() said true: the pending Python exception is raised.
 struct Interrupted {};
+
+/// The `progress=` hook of a long call made with the GIL released: it takes the GIL, stops the
+/// call on a pending signal such as Ctrl-C, and calls `callback(done, total)` unless it is
+/// None. An exception the callback raises stops the call and is raised as it is (both through
+/// Interrupted, which the library's own handlers do not catch). Safe to copy and to destroy
+/// without the GIL.
+[[nodiscard]] std::function<void(std::size_t, std::size_t)> progress_hook(py::object callback);
 
 }  // namespace sailcone::python

@@ -27,24 +27,15 @@
 
 namespace sailcone::python {
 
-namespace {
-
-/// Ctrl-C between the steps of a long call: the progress hook asks Python, with the GIL.
-void stop_if_interrupted(std::size_t, std::size_t) {
-  if (interrupted()) throw Interrupted{};
-}
-
-}  // namespace
-
 void bind_periodic(py::module_& m) {
   m.def(
       "_periodic",
-      [](const py::object& config) {
+      [](const py::object& config, const py::object& progress) {
         const config::SimulationSpec spec = simulation_spec(config);
         PeriodicAnalysisOptions o;
         o.validate();
         (void)periodic::ForcedSystem(spec.plant);  // refuses a tilt or an asymmetric body, naming the key
-        o.progress = stop_if_interrupted;
+        o.progress = progress_hook(progress);
         PeriodicAnalysis r;
         {
           const py::gil_scoped_release release;
@@ -52,12 +43,12 @@ void bind_periodic(py::module_& m) {
         }
         return to_python(output::periodic_document(spec, r, o));
       },
-      py::arg("config"));
+      py::arg("config"), py::arg("progress") = py::none());
 
   m.def(
       "_continue_response",
       [](const py::object& config, const std::string& parameter, double from, double to, const std::string& start,
-         std::size_t max_points, double max_step) {
+         std::size_t max_points, double max_step, const py::object& progress) {
         ContinuationOptions o;
         o.parameter = parameter;
         o.from = from;
@@ -72,7 +63,7 @@ void bind_periodic(py::module_& m) {
         const config::SimulationSpec spec = family(o.from);
         (void)family(o.to);
         (void)periodic::ForcedSystem(spec.plant);
-        o.progress = stop_if_interrupted;
+        o.progress = progress_hook(progress);
         ContinuationResult r;
         {
           const py::gil_scoped_release release;
@@ -81,12 +72,12 @@ void bind_periodic(py::module_& m) {
         return to_python(output::continuation_document(spec, o, r));
       },
       py::arg("config"), py::arg("parameter"), py::arg("from_"), py::arg("to"), py::arg("start") = "",
-      py::arg("max_points") = 200, py::arg("max_step") = 0.1);
+      py::arg("max_points") = 200, py::arg("max_step") = 0.1, py::arg("progress") = py::none());
 
   m.def(
       "_min_damping",
       [](const py::object& config, double gain_from, double gain_to, const std::vector<double>& rotations,
-         std::size_t max_points) {
+         std::size_t max_points, const py::object& progress) {
         MinDampingOptions o;
         o.gain_from = gain_from;
         o.gain_to = gain_to;
@@ -98,7 +89,7 @@ void bind_periodic(py::module_& m) {
         const config::SimulationSpec spec = doc.spec();
         (void)periodic::ForcedSystem(spec.plant);
         (void)damping_gain_range(spec, o);
-        o.progress = stop_if_interrupted;
+        o.progress = progress_hook(progress);
         MinDampingResult r;
         {
           const py::gil_scoped_release release;
@@ -107,7 +98,7 @@ void bind_periodic(py::module_& m) {
         return to_python(output::min_damping_document(spec, r));
       },
       py::arg("config"), py::arg("gain_from") = 0.0, py::arg("gain_to") = 0.0,
-      py::arg("rotations") = std::vector<double>{}, py::arg("max_points") = 400);
+      py::arg("rotations") = std::vector<double>{}, py::arg("max_points") = 400, py::arg("progress") = py::none());
 
   m.def(
       "_rotation_sweep",
@@ -117,7 +108,7 @@ void bind_periodic(py::module_& m) {
   m.def(
       "_season",
       [](const py::object& config, double step_days, const std::string& from, const std::string& to,
-         const py::object& uncertainty, std::optional<double> pointing_tolerance) {
+         const py::object& uncertainty, std::optional<double> pointing_tolerance, const py::object& progress) {
         const config::SimulationSpec spec = simulation_spec(config);
         SeasonOptions o;
         o.step_days = step_days;
@@ -134,7 +125,7 @@ void bind_periodic(py::module_& m) {
         }
         o = resolved_season_dates(spec, o);
         (void)periodic::ForcedSystem(plant_at_date(spec, *o.from_jd, "from"));
-        o.progress = stop_if_interrupted;
+        o.progress = progress_hook(progress);
         SeasonAnalysis r;
         {
           const py::gil_scoped_release release;
@@ -143,7 +134,8 @@ void bind_periodic(py::module_& m) {
         return to_python(output::season_document(spec, r, o));
       },
       py::arg("config"), py::arg("step_days") = 1.0, py::arg("from_") = "", py::arg("to") = "",
-      py::arg("uncertainty") = py::none(), py::arg("pointing_tolerance") = py::none());
+      py::arg("uncertainty") = py::none(), py::arg("pointing_tolerance") = py::none(),
+      py::arg("progress") = py::none());
 
   m.def(
       "_params", [](const Case& c) { return to_python(output::params_document(c)); }, py::arg("case"));

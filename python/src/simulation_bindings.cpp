@@ -64,7 +64,7 @@ void bind_simulation(py::module_& m) {
   m.def(
       "_monte_carlo",
       [](const py::object& config, std::optional<std::size_t> runs, std::optional<std::uint64_t> seed,
-         std::optional<unsigned> threads) {
+         std::optional<unsigned> threads, const py::object& progress) {
         const config::SimulationSpec spec = simulation_spec(config);
         MonteCarloOptions o;
         o.runs = runs;
@@ -74,6 +74,7 @@ void bind_simulation(py::module_& m) {
         o.validate(spec);
         // Python's signals are seen only with the GIL: the calling thread asks between its runs.
         o.cancel = [] { return interrupted(); };
+        if (!progress.is_none()) o.progress = progress_hook(progress);
         MonteCarloRun r;
         {
           const py::gil_scoped_release release;
@@ -81,7 +82,8 @@ void bind_simulation(py::module_& m) {
         }
         return to_python(output::monte_carlo_document(spec, r));
       },
-      py::arg("config"), py::arg("runs") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = py::none());
+      py::arg("config"), py::arg("runs") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = py::none(),
+      py::arg("progress") = py::none());
 }
 
 }  // namespace sailcone::python

@@ -34,7 +34,7 @@ struct Row {
 void bind_trade(py::module_& m) {
   m.def(
       "_trade",
-      [](const py::object& config, std::optional<unsigned> threads) {
+      [](const py::object& config, std::optional<unsigned> threads, const py::object& progress) {
         const ConfigSource src = config_source(config);
         const config::TradeConfig tc = config::parse_trade(src.json, src.origin);
         if (threads && (*threads == 0 || *threads > 1024)) {
@@ -62,10 +62,7 @@ void bind_trade(py::module_& m) {
                 row.filled = true;
                 return std::string();
               },
-              [](std::size_t, std::size_t, const std::string&) {}, nullptr,
-              [](std::size_t, std::size_t) {
-                if (interrupted()) throw Interrupted{};
-              });
+              [](std::size_t, std::size_t, const std::string&) {}, nullptr, progress_hook(progress));
           std::vector<trade::PointDigest> digests;
           digests.reserve(n);
           for (const Row& r : rows) digests.push_back(r.digest);
@@ -79,7 +76,7 @@ void bind_trade(py::module_& m) {
         d["summary"] = to_python(output::trade_summary_document(tc, summary->summary, summary->profile));
         return d;
       },
-      py::arg("config"), py::arg("threads") = py::none());
+      py::arg("config"), py::arg("threads") = py::none(), py::arg("progress") = py::none());
 }
 
 }  // namespace sailcone::python

@@ -99,3 +99,28 @@ def test_bad_input_is_the_commands_message(analysis):
     assert str(e.value) in err
     with pytest.raises(ValueError, match="did you mean 'damping_gain'"):
         sailcone.continue_response(str(cfg), "simulation.controls.dampng_gain", 1e-3, 2e-3)
+
+
+def test_long_calls_report_progress_and_stop_when_it_raises(analysis):
+    # Issue 30 item 3: progress(done, total) on every long call; an exception it raises stops
+    # the call and comes out as it is.
+    calls = []
+    sailcone.periodic(analysis / "fig8-robust-sun-offset-spin-error.json", progress=lambda d, t: calls.append((d, t)))
+    assert calls and calls[-1][0] == calls[-1][1] and all(t == calls[0][1] for _, t in calls)
+    assert [d for d, _ in calls] == sorted(d for d, _ in calls)
+
+    class Stop(Exception):
+        pass
+
+    def stop(done, total):
+        raise Stop(f"{done}/{total}")
+
+    with pytest.raises(Stop):
+        sailcone.continue_response(analysis / "fig8-robust-sun-offset-spin-error.json",
+                                   "simulation.imperfections.sun_offset_deg", 40, 50, progress=stop)
+    seen = []
+    cfg = json.loads((analysis / "trade-paper-design.json").read_text())
+    cfg["trade"]["sweep"]["altitude"]["count"] = 4
+    cfg["trade"]["sweep"]["cm_offset"]["count"] = 3
+    records, _ = sailcone.trade(cfg, threads=2, progress=lambda d, t: seen.append((d, t)))
+    assert len(records) == 12 and seen and seen[-1] == (12, 12)
