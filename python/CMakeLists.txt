@@ -10,6 +10,7 @@ set(SAILCONE_PYTHON_SOURCES
   src/equilibria_bindings.cpp
   src/linear_bindings.cpp
   src/periodic_bindings.cpp
+  src/report_bindings.cpp
   src/module.cpp
   src/simulation_bindings.cpp
   src/trade_bindings.cpp

@@ -12,6 +12,7 @@ answer raises sailcone.AnalysisError. Long calls release the GIL and stop on Ctr
 """
 
 import functools as _functools
+import os as _os
 import re as _re
 import sys as _sys
 
@@ -33,8 +34,8 @@ from ._tables import EquilibriumTable, Table, csv_columns as _csv_columns, recor
 
 __all__ = ["AnalysisError", "Bifurcation", "Case", "Equilibrium", "EQUILIBRIUM_IDS", "EquilibriumTable",
            "Table", "bifurcation", "continue_response", "equilibria", "equilibria_grid", "init", "linearize",
-           "min_damping", "min_gain", "monte_carlo", "paper_example", "params", "periodic", "records_frame", "root_locus",
-           "robust_gain", "season", "simulate", "trade", "verify", "__version__"]
+           "min_damping", "min_gain", "monte_carlo", "paper_example", "params", "periodic", "records_frame", "report",
+           "root_locus", "robust_gain", "season", "simulate", "trade", "verify", "__version__"]
 
 
 def _fields(**renames):
@@ -395,6 +396,35 @@ def season(config, step_days=1.0, from_=None, to=None, uncertainty=None, pointin
         raise ValueError("pointing_tol: give pointing_tol or pointing_tol_deg, not both")
     tol = float(_np.radians(pointing_tol_deg)) if pointing_tol_deg is not None else pointing_tol
     return _sailcone._season(config, step_days, from_ or "", to or "", uncertainty, tol, progress)
+
+
+def report(config, out="report", points=801, threads=None, progress=None):
+    """The design-review page of a config file, as ``sailcone report FILE --out DIR``: the
+    verdict, the case and its coefficients, the assumptions, the equilibria against spin
+    (Eqs. 28-31, 57-64), k_min (Eq. 70), and as the config has them the simulation, periodic
+    responses, season, Monte Carlo, minimum damping and trade study, in one self-contained
+    ``report.html`` with its figures beside it.
+
+    Parameters
+    ----------
+    config : str or path
+        The config file (the page names it and its SHA-256).
+    out : str or path
+        The directory, made if missing; its files are replaced (the command line refuses an
+        existing set without ``--force`` and writes a manifest; this call does neither).
+    points : int
+        Spin grid of the diagram and the k_min curves, 2 to 100000 (``--points``).
+    threads : int, optional
+        The trade study's threads (``--threads``; default every core).
+    progress : callable, optional
+        ``progress(done, total)`` between the sections.
+
+    Returns a dict: ``path`` (report.html), ``files`` written, ``figures`` inlined, and whether
+    the config had a ``simulation`` and a ``trade`` section.
+    """
+    if not isinstance(config, (str, _os.PathLike)):
+        raise ValueError("config: the report reads a config file; give its path")
+    return _sailcone._report(_os.fspath(config), _os.fspath(out), int(points), threads, progress)
 
 
 def params(case):

@@ -14,5 +14,6 @@ void bind_simulation(pybind11::module_& m);
 void bind_trade(pybind11::module_& m);
 void bind_linear(pybind11::module_& m);
 void bind_periodic(pybind11::module_& m);
+void bind_report(pybind11::module_& m);
 
 }  // namespace sailcone::python

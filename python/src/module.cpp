@@ -20,4 +20,5 @@ PYBIND11_MODULE(_sailcone, m) {
   sailcone::python::bind_trade(m);
   sailcone::python::bind_linear(m);
   sailcone::python::bind_periodic(m);
+  sailcone::python::bind_report(m);
 }
