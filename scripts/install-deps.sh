@@ -20,6 +20,8 @@ packages=(
   python3-dev pybind11-dev   # the Python module (python/)
   python3-numpy python3-pytest python3-matplotlib python3-pandas  # its tests and examples
   python3-pil                # the PNG-versus-SVG figure test (Pillow)
+  python3-nbclient python3-ipykernel  # the notebooks of examples/notebooks, run headless in CI
+  python3-mypy               # the type stubs, checked on the examples (mypy --strict)
   chromium                   # the report's browser test (headless)
 )
 
