@@ -30,7 +30,8 @@ if(SAILCONE_PCH)
   target_precompile_headers(sailcone_python PRIVATE <pybind11/pybind11.h> <pybind11/stl.h> ${SAILCONE_PCH_HEADERS})
 endif()
 
-set(SAILCONE_PYTHON_PURE sailcone/__init__.py sailcone/_tables.py sailcone/_plot.py)
+# The stubs (__init__.pyi) and the PEP 561 marker travel with the code.
+set(SAILCONE_PYTHON_PURE sailcone/__init__.py sailcone/__init__.pyi sailcone/py.typed sailcone/_tables.py sailcone/_plot.py)
 set(SAILCONE_PYTHON_COPIES)
 foreach(f IN LISTS SAILCONE_PYTHON_PURE)
   add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${f}
@@ -56,6 +57,12 @@ if(SAILCONE_BUILD_TESTS)
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(Python.pytest PROPERTIES TIMEOUT 600 ENVIRONMENT
     "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SAILCONE_CLI=$<TARGET_FILE:sailcone_cli>;SAILCONE_SOURCE_DIR=${PROJECT_SOURCE_DIR};SAILCONE_BUILD_DIR=${PROJECT_BINARY_DIR};SAILCONE_PYTHON_INSTALL_DIR=${SAILCONE_PYTHON_INSTALL_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+  # The stubs: mypy --strict on examples/python against sailcone/__init__.pyi (skipped, with
+  # the reason, without mypy: Debian python3-mypy).
+  add_test(NAME Python.Mypy
+           COMMAND ${CMAKE_COMMAND} -E env MYPYPATH=${CMAKE_CURRENT_BINARY_DIR}
+                   sh -c "${Python_EXECUTABLE} -c 'import mypy' 2>/dev/null || { echo 'SKIPPED: mypy (python3-mypy) is not installed'; exit 77; }; exec ${Python_EXECUTABLE} -m mypy --config-file ${CMAKE_CURRENT_SOURCE_DIR}/mypy.ini --cache-dir ${CMAKE_CURRENT_BINARY_DIR}/mypy_cache ${PROJECT_SOURCE_DIR}/examples/python/fig4_and_min_gain.py ${PROJECT_SOURCE_DIR}/examples/python/simulation_pointing.py ${PROJECT_SOURCE_DIR}/examples/python/trade_map.py")
+  set_tests_properties(Python.Mypy PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
   # The notebooks of examples/notebooks/, run headless by nbclient in the python3 kernel; any
   # error fails the test (skipped, with the reason, without nbclient or ipykernel).
   add_test(NAME Python.Notebooks

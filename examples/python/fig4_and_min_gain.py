@@ -19,7 +19,9 @@ case = sailcone.paper_example()
 diagram = sailcone.bifurcation(case, points=2001)
 ax = diagram.plot()
 ax.figure.savefig(out / "fig4.png", dpi=120)
-print("Fig. 4:", diagram, "- I.A stable above", round(diagram.type_i_thresholds["I.A"]["stable_above"], 4))
+thresholds = diagram.type_i_thresholds
+assert thresholds is not None  # the closed forms' diagram (None from the numerical engine)
+print("Fig. 4:", diagram, "- I.A stable above", round(thresholds["I.A"]["stable_above"], 4))
 
 spins = np.linspace(-3.0, 3.0, 601)
 gains = sailcone.min_gain(case, target="III.A.2+", beta=0.524, branch_spin_ratios=spins)

@@ -23,3 +23,25 @@ def test_a_missing_numpy_names_the_interpreter_it_was_built_for():
     assert p.returncode != 0
     assert "ImportError: sailcone was built for " in p.stderr, p.stderr
     assert sys.executable in p.stderr and "python3-numpy" in p.stderr, p.stderr
+
+
+def test_the_stubs_match_the_functions():
+    # Issue 30 item 4: the .pyi stubs beside the module give every public function with the
+    # parameters it really takes (names and order), so that mypy --strict checks real calls.
+    import ast
+    import inspect
+    import pathlib
+    stub = ast.parse((pathlib.Path(sailcone.__file__).with_name("__init__.pyi")).read_text())
+    stubbed = {n.name: [a.arg for a in n.args.args] for n in stub.body if isinstance(n, ast.FunctionDef)}
+    classes = {n.name for n in stub.body if isinstance(n, ast.ClassDef)}
+    for name in sailcone.__all__:
+        obj = getattr(sailcone, name)
+        if inspect.isclass(obj):
+            assert name in classes, f"{name} has no stub"
+            continue
+        if not callable(obj):
+            continue
+        assert name in stubbed, f"{name} has no stub"
+        if inspect.isfunction(obj):
+            assert stubbed[name] == list(inspect.signature(obj).parameters), name
+    assert (pathlib.Path(sailcone.__file__).with_name("py.typed")).exists()
