@@ -173,8 +173,15 @@ def verify(case, mode="grid", spin_min=None, spin_max=None, points=2001, random_
     return _sailcone._verify(case, mode, spin_min, spin_max, points, random_sets, seed, random_spins, damping_gain)
 
 
+def _angle(name, rad, deg):
+    """One angle given in radians or under its _deg name [deg], as the CLI's --X and --X-deg."""
+    if rad is not None and deg is not None:
+        raise ValueError(f"{name}: give {name} or {name}_deg, not both")
+    return float(_np.radians(deg)) if deg is not None else rad
+
+
 def min_gain(case, target=None, beta=None, phi=None, spin_ratio=None, gain=None, unique_range=None,
-             damping_gain=3e-3, branch_spin_ratios=None):
+             damping_gain=3e-3, branch_spin_ratios=None, beta_deg=None, phi_deg=None):
     """The least potential gain k_n (Eq. 70) that makes a target equilibrium stable.
 
     Parameters
@@ -184,7 +191,8 @@ def min_gain(case, target=None, beta=None, phi=None, spin_ratio=None, gain=None,
         Type with an optional sign of cos beta, e.g. "III.A.2+", "I.A", "II.A.1".
     beta, phi : float, optional
         The target's cone and clock angles [rad] (with a type III target, beta fixes its spin
-        through Eqs. 28-30; beta and phi alone: any direction of Fig. 3).
+        through Eqs. 28-30; beta and phi alone: any direction of Fig. 3); or ``beta_deg`` and
+        ``phi_deg`` [deg], as ``--beta-deg``, ``--phi-deg``.
     spin_ratio : float, optional
         omega_no/omega_o [-]: the target type at that spin.
     gain : float, optional
@@ -203,6 +211,7 @@ def min_gain(case, target=None, beta=None, phi=None, spin_ratio=None, gain=None,
         binding_condition}, numerical {hessian, eigenvalues}, agree, in_k_p}, ``target``,
         ``global_picture`` (the controlled equilibria at the gain), and ``branches``.
     """
+    beta, phi = _angle("beta", beta, beta_deg), _angle("phi", phi, phi_deg)
     if branch_spin_ratios is not None:
         branch_spin_ratios = [float(x) for x in _np.asarray(branch_spin_ratios, dtype=float).ravel()]
     if unique_range is not None:
@@ -211,14 +220,16 @@ def min_gain(case, target=None, beta=None, phi=None, spin_ratio=None, gain=None,
 
 
 def robust_gain(case, uncertainty, pointing_tol_deg, target=None, beta=None, phi=None, spin_ratio=None,
-                damping_gain=3e-3):
+                damping_gain=3e-3, beta_deg=None, phi_deg=None):
     """The least gain that keeps the target within ``pointing_tol_deg`` [deg] and stable over
     a box of uncertain parameters (tau_am, tau_sm, inertias, orbit rate, spin).
 
     ``uncertainty`` is a dict or a path in the schema of ``min-gain --uncertainty`` (each key
     {"relative": r} or {"min": a, "max": b}). Returns the sailcone.min_gain document with its
-    ``robust`` part (gain, worst case, sampling confirmation, optimizer results).
+    ``robust`` part (gain, worst case, sampling confirmation, optimizer results). The target's
+    angles in radians, or as ``beta_deg``, ``phi_deg`` [deg].
     """
+    beta, phi = _angle("beta", beta, beta_deg), _angle("phi", phi, phi_deg)
     return _sailcone._robust_gain(case, uncertainty, pointing_tol_deg, target, beta, phi, spin_ratio, damping_gain)
 
 

@@ -53,3 +53,17 @@ def test_errors_name_the_argument(case):
         sailcone.robust_gain(case, {"tau_am": {"relative": 2.0}}, 5.0, target="III.A.2+", beta=0.524)
     with pytest.raises(ValueError, match=r"^pointing_tol_deg"):
         sailcone.robust_gain(case, {}, 200.0, target="III.A.2+", beta=0.524)
+
+
+def test_angles_in_degrees_as_the_cli_takes_them(case, tmp_path):
+    # Issue 30: min_gain took no beta_deg, although the CLI has --beta-deg (30 deg: 3.8107e-6 N m/rad).
+    d = sailcone.min_gain(case, target="III.A.2+", beta_deg=30)
+    assert d == cli_json("min-gain", "--target", "III.A.2+", "--beta-deg", "30", "--json")
+    assert d["k_min"]["value"] == pytest.approx(3.8107e-6, rel=1e-4)
+    assert sailcone.min_gain(case, beta_deg=30, phi_deg=180) == cli_json("min-gain", "--beta-deg", "30", "--phi-deg",
+                                                                          "180", "--json")
+    with pytest.raises(ValueError, match=r"^beta: give beta or beta_deg, not both"):
+        sailcone.min_gain(case, target="III.A.2+", beta=0.5, beta_deg=30)
+    box = {"tau_am": {"relative": 0.2}}
+    assert (sailcone.robust_gain(case, box, 5.0, target="III.A.2+", beta_deg=30)["robust"]
+            == sailcone.robust_gain(case, box, 5.0, target="III.A.2+", beta=float(np.radians(30)))["robust"])
