@@ -31,7 +31,8 @@ if(SAILCONE_PCH)
 endif()
 
 # The stubs (__init__.pyi) and the PEP 561 marker travel with the code.
-set(SAILCONE_PYTHON_PURE sailcone/__init__.py sailcone/__init__.pyi sailcone/py.typed sailcone/_tables.py sailcone/_plot.py)
+set(SAILCONE_PYTHON_PURE sailcone/__init__.py sailcone/__init__.pyi sailcone/py.typed sailcone/_tables.py sailcone/_results.py
+    sailcone/_plot.py)
 set(SAILCONE_PYTHON_COPIES)
 foreach(f IN LISTS SAILCONE_PYTHON_PURE)
   add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${f}

@@ -31,8 +31,11 @@ except ImportError as _e:  # another interpreter first on PATH (a pyenv shim), o
 from ._sailcone import (AnalysisError, Case, Equilibrium, EQUILIBRIUM_IDS, __version__,  # noqa: F401
                         equilibria, paper_example)
 from ._tables import EquilibriumTable, Table, csv_columns as _csv_columns, records_frame  # noqa: F401
+from ._results import (ContinuationResult, MinDampingResult, MonteCarloResult, PeriodicResult,  # noqa: F401
+                       Result, SeasonResult)
 
-__all__ = ["AnalysisError", "Bifurcation", "Case", "Equilibrium", "EQUILIBRIUM_IDS", "EquilibriumTable",
+__all__ = ["AnalysisError", "Bifurcation", "Case", "ContinuationResult", "Equilibrium", "EQUILIBRIUM_IDS",
+           "EquilibriumTable", "MinDampingResult", "MonteCarloResult", "PeriodicResult", "Result", "SeasonResult",
            "Table", "bifurcation", "continue_response", "equilibria", "equilibria_grid", "init", "linearize",
            "min_damping", "min_gain", "monte_carlo", "paper_example", "params", "periodic", "records_frame", "report",
            "root_locus", "robust_gain", "season", "simulate", "trade", "verify", "__version__"]
@@ -256,7 +259,7 @@ def monte_carlo(config, runs=None, seed=None, threads=None, progress=None):
     sailcone.monte_carlo document (distributions of every metric, one record per run).
     ``progress(done, total)``, when given, is called as runs finish (on the calling thread).
     """
-    return _sailcone._monte_carlo(config, runs, seed, threads, progress)
+    return MonteCarloResult(_sailcone._monte_carlo(config, runs, seed, threads, progress))
 
 
 def trade(config, threads=None, progress=None):
@@ -317,11 +320,12 @@ def periodic(config, progress=None):
     unperturbed equilibrium continued into a response, its Floquet multipliers and verdict, the
     pointing error along it [deg] and the response the simulation settles on.
 
-    Returns the ``sailcone.periodic`` document as a dict (the same keys and numbers the command
-    prints). Refuses (ValueError) a tilted misalignment or an asymmetric body.
+    Returns a PeriodicResult: the ``sailcone.periodic`` document (a dict: the same keys and
+    numbers the command prints with --json), printed as the command prints it, ``to_frame()``
+    its periodic.csv. Refuses (ValueError) a tilted misalignment or an asymmetric body.
     ``progress(done, total)``, when given, is called between the starts.
     """
-    return _sailcone._periodic(config, progress)
+    return PeriodicResult(_sailcone._periodic(config, progress))
 
 
 @_fields(**{"from": "from_"})
@@ -344,10 +348,12 @@ def continue_response(config, parameter, from_, to, start=None, max_points=200, 
         Called as ``progress(done, total)`` between the steps (on the calling thread, with the
         GIL); an exception it raises stops the call and is raised.
 
-    Returns the ``sailcone.continuation`` document as a dict.
+    Returns a ContinuationResult: the ``sailcone.continuation`` document (a dict), printed as
+    the command prints it, ``to_frame()`` its continuation.csv.
     """
-    return _sailcone._continue_response(config, parameter, from_, to, "" if start is None else str(start),
-                                        max_points, max_step, progress)
+    return ContinuationResult(_sailcone._continue_response(config, parameter, from_, to,
+                                                           "" if start is None else str(start), max_points, max_step,
+                                                           progress))
 
 
 def min_damping(config, gain_from=None, gain_to=None, rotation_from=None, rotation_to=None, points=13,
@@ -367,7 +373,8 @@ def min_damping(config, gain_from=None, gain_to=None, rotation_from=None, rotati
         Called as ``progress(done, total)`` between the steps (on the calling thread, with the
         GIL); an exception it raises stops the call and is raised.
 
-    Returns the ``sailcone.min_damping`` document as a dict.
+    Returns a MinDampingResult: the ``sailcone.min_damping`` document (a dict), printed as the
+    command prints it, ``to_frame()`` its min_damping.csv.
     """
     if (rotation_from is not None and rotation_from_deg is not None) or (
             rotation_to is not None and rotation_to_deg is not None):
@@ -377,8 +384,9 @@ def min_damping(config, gain_from=None, gain_to=None, rotation_from=None, rotati
     if (lo is None) != (hi is None):
         raise ValueError("rotation_from/rotation_to: give both for a boundary, or neither")
     rotations = [] if lo is None else _sailcone._rotation_sweep(float(lo), float(hi), int(points))
-    return _sailcone._min_damping(config, 0.0 if gain_from is None else gain_from,
-                                  0.0 if gain_to is None else gain_to, rotations, max_points, progress)
+    return MinDampingResult(_sailcone._min_damping(config, 0.0 if gain_from is None else gain_from,
+                                                   0.0 if gain_to is None else gain_to, rotations, max_points,
+                                                   progress))
 
 
 @_fields(**{"from": "from_"})
@@ -401,12 +409,13 @@ def season(config, step_days=1.0, from_=None, to=None, uncertainty=None, pointin
         Called as ``progress(done, total)`` between the steps (on the calling thread, with the
         GIL); an exception it raises stops the call and is raised.
 
-    Returns the ``sailcone.season`` document as a dict.
+    Returns a SeasonResult: the ``sailcone.season`` document (a dict), printed as the command
+    prints it, ``to_frame()`` its season.csv.
     """
     if pointing_tol is not None and pointing_tol_deg is not None:
         raise ValueError("pointing_tol: give pointing_tol or pointing_tol_deg, not both")
     tol = float(_np.radians(pointing_tol_deg)) if pointing_tol_deg is not None else pointing_tol
-    return _sailcone._season(config, step_days, from_ or "", to or "", uncertainty, tol, progress)
+    return SeasonResult(_sailcone._season(config, step_days, from_ or "", to or "", uncertainty, tol, progress))
 
 
 def report(config, out="report", points=801, threads=None, progress=None):

@@ -120,6 +120,14 @@ bool interrupted() {
   return PyErr_CheckSignals() != 0;
 }
 
+py::dict job_parts(py::object document, const std::string& text, const std::string& csv) {
+  py::dict d;
+  d["document"] = std::move(document);
+  d["text"] = text;
+  d["csv"] = csv;
+  return d;
+}
+
 std::function<void(std::size_t, std::size_t)> progress_hook(py::object callback) {
   // Shared by the hook's copies; the last one may be destroyed on a worker without the GIL.
   const std::shared_ptr<py::object> cb(new py::object(std::move(callback)), [](py::object* o) {

@@ -12,6 +12,8 @@
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
+#include <sstream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -56,6 +58,18 @@ void register_errors(py::module_& m);
 
 /// Thrown after interrupted() said true: the pending Python exception is raised.
 struct Interrupted {};
+
+/// A job's three faces for the Python Result classes: the command's JSON document (as a
+/// dict), the summary the command prints, and the text of the CSV file it writes.
+[[nodiscard]] py::dict job_parts(py::object document, const std::string& text, const std::string& csv);
+
+/// What `write(stream)` writes, as a string (a CSV writer's output).
+template <class Write>
+[[nodiscard]] std::string written(Write&& write) {
+  std::ostringstream s;
+  write(s);
+  return s.str();
+}
 
 /// The `progress=` hook of a long call made with the GIL released: it takes the GIL, stops the
 /// call on a pending signal such as Ctrl-C, and calls `callback(done, total)` unless it is

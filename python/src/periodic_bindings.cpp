@@ -41,7 +41,8 @@ void bind_periodic(py::module_& m) {
           const py::gil_scoped_release release;
           r = periodic_responses(spec, o);
         }
-        return to_python(output::periodic_document(spec, r, o));
+        return job_parts(to_python(output::periodic_document(spec, r, o)), output::periodic_text(r),
+                         written([&](std::ostream& out) { output::write_periodic_csv(out, r); }));
       },
       py::arg("config"), py::arg("progress") = py::none());
 
@@ -69,7 +70,8 @@ void bind_periodic(py::module_& m) {
           const py::gil_scoped_release release;
           r = continue_response(doc, o);
         }
-        return to_python(output::continuation_document(spec, o, r));
+        return job_parts(to_python(output::continuation_document(spec, o, r)), output::continuation_text(o, r),
+                         written([&](std::ostream& out) { output::write_continuation_csv(out, o, r); }));
       },
       py::arg("config"), py::arg("parameter"), py::arg("from_"), py::arg("to"), py::arg("start") = "",
       py::arg("max_points") = 200, py::arg("max_step") = 0.1, py::arg("progress") = py::none());
@@ -95,7 +97,8 @@ void bind_periodic(py::module_& m) {
           const py::gil_scoped_release release;
           r = minimum_damping_gain(doc, o);
         }
-        return to_python(output::min_damping_document(spec, r));
+        return job_parts(to_python(output::min_damping_document(spec, r)), output::min_damping_text(r),
+                         written([&](std::ostream& out) { output::write_min_damping_csv(out, r); }));
       },
       py::arg("config"), py::arg("gain_from") = 0.0, py::arg("gain_to") = 0.0,
       py::arg("rotations") = std::vector<double>{}, py::arg("max_points") = 400, py::arg("progress") = py::none());
@@ -131,7 +134,8 @@ void bind_periodic(py::module_& m) {
           const py::gil_scoped_release release;
           r = season_sweep(spec, o);
         }
-        return to_python(output::season_document(spec, r, o));
+        return job_parts(to_python(output::season_document(spec, r, o)), output::season_text(r),
+                         written([&](std::ostream& out) { output::write_season_csv(out, r); }));
       },
       py::arg("config"), py::arg("step_days") = 1.0, py::arg("from_") = "", py::arg("to") = "",
       py::arg("uncertainty") = py::none(), py::arg("pointing_tolerance") = py::none(),

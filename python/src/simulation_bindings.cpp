@@ -80,7 +80,8 @@ void bind_simulation(py::module_& m) {
           const py::gil_scoped_release release;
           r = monte_carlo(spec, o);
         }
-        return to_python(output::monte_carlo_document(spec, r));
+        return job_parts(to_python(output::monte_carlo_document(spec, r)), output::monte_carlo_text(r),
+                         written([&](std::ostream& out) { output::write_monte_carlo_csv(out, r); }));
       },
       py::arg("config"), py::arg("runs") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = py::none(),
       py::arg("progress") = py::none());

@@ -1,0 +1,93 @@
+"""The results of sailcone's jobs: each the command's JSON document (a dict: ``r["k"]``, also
+``r.k``, and ``r.to_dict()``), with its printed summary as ``repr`` and its CSV file as a
+pandas DataFrame (``r.to_frame()``, the file's own columns)."""
+
+from ._tables import _pandas, csv_columns
+
+
+class Result(dict):
+    """A job's result: the command's JSON document (the same keys and numbers as its
+    ``--json``), readable as attributes; ``repr`` is what the command prints; ``to_frame()``
+    the rows of the CSV file the command writes, under the file's column names."""
+
+    _csv_name = "the CSV"
+
+    def __init__(self, parts):
+        super().__init__(parts["document"])
+        self._text = parts["text"]
+        self._csv = parts["csv"]
+
+    def __getattr__(self, name):
+        try:
+            return self[name]
+        except KeyError:
+            raise AttributeError(f"{type(self).__name__} has no field {name!r}; it has {', '.join(self)}") from None
+
+    def __dir__(self):
+        return sorted(set(super().__dir__()) | {k for k in self if k.isidentifier()})
+
+    def __repr__(self):
+        return self._text.rstrip("\n")
+
+    __str__ = __repr__
+
+    def to_dict(self):
+        """The JSON document as a plain dict, equal to the command's ``--json`` output."""
+        return dict(self)
+
+    def columns(self):
+        """The CSV file's columns as numpy arrays, under its names (numbers float64, an empty
+        cell NaN; true/false bool; the rest str)."""
+        lines = self._csv.splitlines(keepends=True)
+        if not lines:
+            return {}
+        return csv_columns(lines[0], lines[1:])
+
+    def to_frame(self):
+        """The CSV file's rows as a pandas DataFrame, its columns exactly the file's (pandas is
+        optional: an ImportError says how to install it)."""
+        return _pandas("to_frame()").DataFrame(self.columns())
+
+
+class PeriodicResult(Result):
+    """``sailcone periodic``: the orbit-periodic responses and their Floquet stability.
+
+    Fields: ``periodic_orbits`` (each with ``period`` [s], ``continues``, ``floquet_multipliers``,
+    ``max_multiplier_modulus`` [-], ``stable``, ``verdict``, ``pointing_error_mean_deg``,
+    ``pointing_error_max_deg``, ``pointing_error_peak_to_peak_deg`` [deg], ``samples``),
+    ``lost``, ``orbit_period`` [s], ``units``. ``to_frame()``: periodic.csv.
+    """
+
+
+class ContinuationResult(Result):
+    """``sailcone continue``: a response (or an equilibrium) followed in one config key.
+
+    Fields: ``parameter``, ``points`` (each ``parameter`` in the key's unit,
+    ``pointing_error_mean_deg`` [deg], ``floquet_multipliers``, ``verdict``), ``bifurcations``
+    (``type``: fold, period_doubling, neimark_sacker, hopf; ``parameter``). ``to_frame()``:
+    continuation.csv.
+    """
+
+
+class MinDampingResult(Result):
+    """``sailcone min-damping``: the least damping gain k_d [N m s/rad] that keeps the target
+    stable, per misalignment rotation. Fields: ``points`` (``misalign_rotation_deg`` [deg],
+    ``damping_gain_min`` [N m s/rad], ``status``, ``loss``), ``gain_range``. ``to_frame()``:
+    min_damping.csv.
+    """
+
+
+class SeasonResult(Result):
+    """``sailcone season``: a placed orbit over a span of dates. Fields: ``records`` (each
+    ``date``, ``sun_angle_to_orbit_normal_deg``, ``solar_beta_angle_deg``, ``eclipse_fraction``,
+    ``found``, ``pointing_error_*_deg`` [deg], ``stable``, ``raise_rate_km_per_day``
+    [km/day]), ``events``, ``lost_intervals``, ``unstable_intervals``, ``summary`` (with the
+    worst dates). ``to_frame()``: season.csv.
+    """
+
+
+class MonteCarloResult(Result):
+    """``sailcone simulate --monte-carlo``: the runs of a Monte Carlo study. Fields: the
+    distributions of every metric and ``runs`` (one record each). ``to_frame()``:
+    monte_carlo.csv.
+    """

@@ -1,0 +1,66 @@
+"""The typed results (issue 30 item 2): each job's Result is its command's JSON document
+(to_dict() equal to --json), prints what the command prints, and to_frame() has exactly the
+columns and cells of the CSV file the command writes."""
+
+import json
+
+import numpy as np
+import pytest
+
+import sailcone
+from conftest import cli
+
+pd = pytest.importorskip("pandas")
+
+
+def check(result, kind, args, out, csv_name, json_name=None):
+    """The Result against `sailcone ARGS --out OUT` (its text and CSV) and `ARGS --json` (or,
+    without it, the JSON file `json_name` that `--out` writes)."""
+    assert isinstance(result, kind)
+    if json_name is None:
+        assert result.to_dict() == json.loads(cli(*args, "--json")[1])
+    def steady(t):  # the lines a rerun reproduces (not the wall-clock "computed in 0.36 s")
+        return "\n".join(line for line in t.splitlines() if " computed in " not in line)
+
+    text = steady(cli(*args, "--out", out)[1])
+    assert text.startswith(steady(repr(result)))  # the summary, then what it wrote
+    if json_name is not None:
+        assert result.to_dict() == json.loads((out / json_name).read_text())
+    csv = pd.read_csv(out / csv_name, keep_default_na=False, na_values=[""], float_precision="round_trip")
+    frame = result.to_frame()
+    assert list(frame.columns) == list(csv.columns) and len(frame) == len(csv)
+    for name in csv.columns:
+        a, b = frame[name].to_numpy(), csv[name].to_numpy()
+        if a.dtype.kind == "f":
+            assert np.array_equal(a, b.astype(float), equal_nan=True), name
+        elif a.dtype.kind == "b":
+            assert [bool(x) for x in a] == [str(x).lower() == "true" for x in b], name
+        else:
+            assert [str(x) for x in a] == ["" if isinstance(x, float) and np.isnan(x) else str(x) for x in b], name
+
+
+def test_periodic(analysis, tmp_path):
+    f = analysis / "fig8-robust-sun-offset-spin-error.json"
+    r = sailcone.periodic(f)
+    check(r, sailcone.PeriodicResult, ("periodic", f), tmp_path / "p", "periodic.csv")
+    assert r.periodic_orbits is r["periodic_orbits"]  # attributes are the document's fields
+    with pytest.raises(AttributeError, match="has no field 'orbits'"):
+        r.orbits
+
+
+def test_continuation_min_damping_season_monte_carlo(analysis, tmp_path):
+    f8 = analysis / "fig8-robust-sun-offset-spin-error.json"
+    c = sailcone.continue_response(f8, "simulation.imperfections.sun_offset_deg", 40, 50)
+    check(c, sailcone.ContinuationResult,
+          ("continue", f8, "--parameter", "simulation.imperfections.sun_offset_deg", "--from", "40", "--to", "50"),
+          tmp_path / "c", "continuation.csv")
+    f7 = analysis / "fig7-potential-control.json"
+    m = sailcone.min_damping(f7, gain_to=1e-2)
+    check(m, sailcone.MinDampingResult, ("min-damping", f7, "--gain-to", "1e-2"), tmp_path / "m", "min_damping.csv")
+    fs = analysis / "season-fig8-dawn-dusk.json"
+    s = sailcone.season(fs, step_days=60)
+    check(s, sailcone.SeasonResult, ("season", fs, "--step-days", "60"), tmp_path / "s", "season.csv")
+    fm = analysis / "monte-carlo-fig8.json"
+    mc = sailcone.monte_carlo(fm, runs=4, threads=2)
+    check(mc, sailcone.MonteCarloResult, ("simulate", fm, "--monte-carlo", "--runs", "4", "--threads", "2"),
+          tmp_path / "mc", "monte_carlo.csv", json_name="monte_carlo.json")
