@@ -31,11 +31,11 @@ except ImportError as _e:  # another interpreter first on PATH (a pyenv shim), o
 from ._sailcone import (AnalysisError, Case, Equilibrium, EQUILIBRIUM_IDS, __version__,  # noqa: F401
                         equilibria, paper_example)
 from ._tables import EquilibriumTable, Table, csv_columns as _csv_columns, records_frame  # noqa: F401
-from ._results import (ContinuationResult, MinDampingResult, MonteCarloResult, PeriodicResult,  # noqa: F401
-                       Result, SeasonResult)
+from ._results import (ContinuationResult, MinDampingResult, MinGainResult, MonteCarloResult,  # noqa: F401
+                       PeriodicResult, Result, SeasonResult)
 
 __all__ = ["AnalysisError", "Bifurcation", "Case", "ContinuationResult", "Equilibrium", "EQUILIBRIUM_IDS",
-           "EquilibriumTable", "MinDampingResult", "MonteCarloResult", "PeriodicResult", "Result", "SeasonResult",
+           "EquilibriumTable", "MinDampingResult", "MinGainResult", "MonteCarloResult", "PeriodicResult", "Result", "SeasonResult",
            "Table", "bifurcation", "continue_response", "equilibria", "equilibria_grid", "init", "linearize",
            "min_damping", "min_gain", "monte_carlo", "paper_example", "params", "periodic", "records_frame", "report",
            "root_locus", "robust_gain", "season", "simulate", "trade", "verify", "__version__"]
@@ -124,6 +124,19 @@ class Bifurcation:
         self.type_ii_stable = d.get("type_ii_stable")
         self.zero_spin_inside = d.get("zero_spin_inside", bool(self.grid[0] <= 0 <= self.grid[-1]))
         self.table = EquilibriumTable(d["table"]) if "table" in d else None
+        self._text = d["text"]
+        self._csv = d["csv"]
+
+    def columns(self):
+        """bifurcation.csv's columns as numpy arrays, under its names."""
+        lines = self._csv.splitlines(keepends=True)
+        return _csv_columns(lines[0], lines[1:])
+
+    def to_frame(self):
+        """bifurcation.csv (every equilibrium at every grid spin) as a pandas DataFrame, its
+        columns exactly the file's."""
+        from ._tables import _pandas
+        return _pandas("to_frame()").DataFrame(self.columns())
 
     def branch(self, signed_id):
         """The branch with this signed id, e.g. "III.A.2+" or "I.A"."""
@@ -138,7 +151,8 @@ class Bifurcation:
         return plot_bifurcation(self, ax, y)
 
     def __repr__(self):
-        return f"<sailcone.Bifurcation {self.method}: {len(self.grid)} spins, {len(self.branches)} branches>"
+        """What ``sailcone bifurcation`` prints (the branches, their ends and the thresholds)."""
+        return self._text.rstrip("\n")
 
 
 @_fields(spin_ratio_min="spin_min", spin_ratio_max="spin_max")
@@ -219,7 +233,8 @@ def min_gain(case, target=None, beta=None, phi=None, spin_ratio=None, gain=None,
         branch_spin_ratios = [float(x) for x in _np.asarray(branch_spin_ratios, dtype=float).ravel()]
     if unique_range is not None:
         unique_range = (float(unique_range[0]), float(unique_range[1]))
-    return _sailcone._min_gain(case, target, beta, phi, spin_ratio, gain, unique_range, damping_gain, branch_spin_ratios)
+    return MinGainResult(_sailcone._min_gain(case, target, beta, phi, spin_ratio, gain, unique_range, damping_gain,
+                                             branch_spin_ratios))
 
 
 def robust_gain(case, uncertainty, pointing_tol_deg, target=None, beta=None, phi=None, spin_ratio=None,
@@ -233,7 +248,8 @@ def robust_gain(case, uncertainty, pointing_tol_deg, target=None, beta=None, phi
     angles in radians, or as ``beta_deg``, ``phi_deg`` [deg].
     """
     beta, phi = _angle("beta", beta, beta_deg), _angle("phi", phi, phi_deg)
-    return _sailcone._robust_gain(case, uncertainty, pointing_tol_deg, target, beta, phi, spin_ratio, damping_gain)
+    return MinGainResult(_sailcone._robust_gain(case, uncertainty, pointing_tol_deg, target, beta, phi, spin_ratio,
+                                                damping_gain))
 
 
 def simulate(config):

@@ -46,6 +46,8 @@ class Result(dict):
     def to_frame(self):
         """The CSV file's rows as a pandas DataFrame, its columns exactly the file's (pandas is
         optional: an ImportError says how to install it)."""
+        if not self._csv:
+            raise TypeError(f"{type(self).__name__}: its command writes no CSV file; the document is to_dict()")
         return _pandas("to_frame()").DataFrame(self.columns())
 
 
@@ -90,4 +92,14 @@ class MonteCarloResult(Result):
     """``sailcone simulate --monte-carlo``: the runs of a Monte Carlo study. Fields: the
     distributions of every metric and ``runs`` (one record each). ``to_frame()``:
     monte_carlo.csv.
+    """
+
+
+class MinGainResult(Result):
+    """``sailcone min-gain``: the least potential gain k_n [N m/rad] (Eq. 70) that makes the
+    target stable. Fields: ``k_min`` (``value`` [N m/rad], ``method``, ``closed_form``
+    {``value``, ``binding_condition``}, ``numerical`` {``hessian``, ``eigenvalues``}, ``agree``,
+    ``in_k_p``), ``target``, ``global_picture``, with branch_spin_ratios ``branches``, with an
+    uncertainty box ``robust`` (``gain``, ``worst_case``, ``confirmation``). The command writes
+    no CSV: to_frame() raises TypeError.
     """

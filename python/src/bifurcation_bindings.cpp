@@ -7,6 +7,8 @@
 #include "sailcone/api/bifurcation_curves.hpp"
 #include "sailcone/api/bifurcation_sweep.hpp"
 #include "sailcone/api/equilibrium_table.hpp"
+#include "sailcone/output/bifurcation_table.hpp"
+#include "sailcone/output/text_report.hpp"
 
 namespace sailcone::python {
 
@@ -112,6 +114,9 @@ void bind_bifurcation(py::module_& m) {
           td["stable"] = owned_array(std::move(table->stable), {n}).attr("view")("bool");
           d["table"] = td;
         }
+        // What the command prints, and its bifurcation.csv (Bifurcation's repr and to_frame()).
+        d["text"] = output::bifurcation_summary_text(c, r);
+        d["csv"] = written([&](std::ostream& out) { output::write_bifurcation_csv(out, r); });
         return d;
       },
       py::arg("case"), py::arg("spin_min") = py::none(), py::arg("spin_max") = py::none(), py::arg("points") = 2001,

@@ -38,10 +38,12 @@ MinGainOptions options_of(const std::optional<std::string>& target, std::optiona
   return o;
 }
 
+/// The parts of a MinGainResult: the document (with the branches when asked for), the text
+/// `sailcone min-gain` prints; min-gain writes no CSV.
 py::dict document_of(const Case& c, const MinGainAnalysis& a) {
   py::dict d = to_python(output::min_gain_document(c, a));
   if (!a.branches.empty()) d["branches"] = to_python(output::branch_gain_document(c, a.branches))["branches"];
-  return d;
+  return job_parts(d, output::min_gain_text(c, a), "");
 }
 
 }  // namespace

@@ -64,3 +64,20 @@ def test_continuation_min_damping_season_monte_carlo(analysis, tmp_path):
     mc = sailcone.monte_carlo(fm, runs=4, threads=2)
     check(mc, sailcone.MonteCarloResult, ("simulate", fm, "--monte-carlo", "--runs", "4", "--threads", "2"),
           tmp_path / "mc", "monte_carlo.csv", json_name="monte_carlo.json")
+
+
+def test_min_gain_and_the_bifurcation_diagram(case, tmp_path):
+    m = sailcone.min_gain(case, target="III.A.2+", beta=0.524)
+    assert isinstance(m, sailcone.MinGainResult) and m.k_min["value"] == m["k_min"]["value"]
+    assert m.to_dict() == json.loads(cli("min-gain", "--target", "III.A.2+", "--beta", "0.524", "--json")[1])
+    assert cli("min-gain", "--target", "III.A.2+", "--beta", "0.524")[1].startswith(repr(m))
+    with pytest.raises(TypeError, match="writes no CSV"):
+        m.to_frame()
+    d = sailcone.bifurcation(case, points=401)
+    text = cli("bifurcation", "--points", "401", "--out", tmp_path / "b")[1]
+    assert text.startswith(repr(d))
+    csv = pd.read_csv(tmp_path / "b" / "bifurcation.csv", keep_default_na=False, na_values=[""],
+                      float_precision="round_trip")
+    frame = d.to_frame()
+    assert list(frame.columns) == list(csv.columns) and len(frame) == len(csv) > 0
+    assert np.array_equal(frame["beta_rad"].to_numpy(), csv["beta_rad"].to_numpy(), equal_nan=True)

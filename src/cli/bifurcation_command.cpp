@@ -106,13 +106,8 @@ Command add_bifurcation_command(CLI::App& app, RunContext& ctx) {
     plot_options.y_axis = axis;
     plot::write_bifurcation_plot(k, r, plot_options, dir / "bifurcation.png", dir / "bifurcation.svg");
     output::write_manifest(dir, {outputs.begin(), outputs.end()}, ctx.command);
-    if (!r.closed_form) {
-      out << fmt::format("closed forms not applicable ({}); numerical engine: {} spins\n", r.method.reason,
-                         r.spin_ratios.size());
-    } else {
-      out << output::bifurcation_summary_text(k, r);
-      if (r.verification) out << output::verification_text(*r.verification);
-    }
+    out << output::bifurcation_summary_text(k, r);
+    if (r.closed_form && r.verification) out << output::verification_text(*r.verification);
     out << fmt::format("wrote {}, {}, {}, {}\n", (dir / "bifurcation.json").string(),
                        (dir / "bifurcation.csv").string(), (dir / "bifurcation.png").string(),
                        (dir / "bifurcation.svg").string());

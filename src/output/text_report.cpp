@@ -149,6 +149,10 @@ std::string verification_text(const numeric::VerificationTotals& t) {
 }
 
 std::string bifurcation_summary_text(const Case& c, const BifurcationResult& result) {
+  if (!result.closed_form) {
+    return fmt::format("closed forms not applicable ({}); numerical engine: {} spins\n", result.method.reason,
+                       result.spin_ratios.size());
+  }
   const auto& k = c.coefficients;
   const std::vector<double>& grid = result.spin_ratios;
   const ClosedFormBranches& cf = *result.closed_form;

@@ -15,6 +15,8 @@ namespace sailcone::output {
 [[nodiscard]] std::string equilibria_text(const Case& c, const SpinAnalysis& a);
 [[nodiscard]] std::string verification_text(const numeric::VerificationTotals& t);
 /// The closed-form branches of a bifurcation sweep (requires result.closed_form).
+/// What `sailcone bifurcation` prints: the closed forms' branches, ends and thresholds, or (where
+/// they do not apply) one line naming why and the numerical engine's grid.
 [[nodiscard]] std::string bifurcation_summary_text(const Case& c, const BifurcationResult& result);
 
 }  // namespace sailcone::output
