@@ -32,11 +32,11 @@ from ._sailcone import (AnalysisError, Case, Equilibrium, EQUILIBRIUM_IDS, __ver
                         equilibria, paper_example)
 from ._tables import EquilibriumTable, Table, csv_columns as _csv_columns, records_frame  # noqa: F401
 from ._results import (ContinuationResult, MinDampingResult, MinGainResult, MonteCarloResult,  # noqa: F401
-                       PeriodicResult, Result, SeasonResult)
+                       PeriodicResult, Result, SeasonResult, Simulation)
 
 __all__ = ["AnalysisError", "Bifurcation", "Case", "ContinuationResult", "Equilibrium", "EQUILIBRIUM_IDS",
-           "EquilibriumTable", "MinDampingResult", "MinGainResult", "MonteCarloResult", "PeriodicResult", "Result", "SeasonResult",
-           "Table", "bifurcation", "continue_response", "equilibria", "equilibria_grid", "init", "linearize",
+           "EquilibriumTable", "MinDampingResult", "MinGainResult", "MonteCarloResult", "PeriodicResult", "Result",
+           "SeasonResult", "Simulation", "Table", "bifurcation", "continue_response", "equilibria", "equilibria_grid", "init", "linearize",
            "min_damping", "min_gain", "monte_carlo", "paper_example", "params", "periodic", "records_frame", "report",
            "root_locus", "robust_gain", "season", "simulate", "trade", "verify", "__version__"]
 
@@ -256,16 +256,13 @@ def simulate(config):
     """One attitude simulation (Eq. 1 with the torques of Eqs. 17, 19, 21 and the controls of
     Eqs. 65, 66, 70) of a ``simulate`` config (a dict or a path).
 
-    Returns a dict of numpy arrays: ``t`` [s], ``t_orbits``, ``beta`` [rad], ``phi`` [rad],
-    ``n_L`` (n x 3), ``omega_n`` [rad/s], ``tau_aero``, ``tau_solar``, ``tau_gravity``,
-    ``tau_spin``, ``tau_damping``, ``tau_potential`` (n x 3, N m in L), ``reference_L``, and
-    ``metrics`` (the sailcone.simulation_metrics document).
+    Returns a Simulation, a dict of numpy arrays: ``t`` [s], ``t_orbits``, ``beta`` [rad],
+    ``phi`` [rad], ``n_L`` (n x 3), ``omega_n`` [rad/s], ``tau_aero``, ``tau_solar``,
+    ``tau_gravity``, ``tau_spin``, ``tau_damping``, ``tau_potential`` (n x 3, N m in L),
+    ``reference_L``, ``pointing_error`` [rad], and ``metrics`` (the sailcone.simulation_metrics
+    document); printed as the command prints it, ``to_frame()`` its trajectory.csv.
     """
-    d = _sailcone._simulate(config)
-    n = d["n_L"]
-    ref = d["reference_L"]
-    d["pointing_error"] = _np.arctan2(_np.linalg.norm(_np.cross(n, ref), axis=1), n @ ref)  # [rad]
-    return d
+    return Simulation(_sailcone._simulate(config))
 
 
 def monte_carlo(config, runs=None, seed=None, threads=None, progress=None):

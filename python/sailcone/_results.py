@@ -2,7 +2,7 @@
 ``r.k``, and ``r.to_dict()``), with its printed summary as ``repr`` and its CSV file as a
 pandas DataFrame (``r.to_frame()``, the file's own columns)."""
 
-from ._tables import _pandas, csv_columns
+from ._tables import Table, _pandas, csv_columns
 
 
 class Result(dict):
@@ -103,3 +103,25 @@ class MinGainResult(Result):
     uncertainty box ``robust`` (``gain``, ``worst_case``, ``confirmation``). The command writes
     no CSV: to_frame() raises TypeError.
     """
+
+
+class Simulation(Table):
+    """``sailcone simulate``: one attitude run, as numpy columns over its samples: ``t`` [s],
+    ``t_orbits`` [-], ``beta``, ``phi`` [rad], ``n_L`` (n x 3, LVLH), ``omega_n`` [rad/s], the
+    torques ``tau_aero``, ``tau_solar``, ``tau_gravity``, ``tau_spin``, ``tau_damping``,
+    ``tau_potential`` (n x 3, N m in L), ``pointing_error`` [rad] from ``reference_L``, and
+    ``metrics`` (the sailcone.simulation_metrics document). ``repr`` is what the command prints;
+    ``to_frame()`` its trajectory.csv, under the file's column names.
+    """
+
+    def __init__(self, d):
+        self._text = d.pop("text")
+        self._csv = d.pop("csv")
+        super().__init__(d)
+
+    def __repr__(self):
+        return self._text.rstrip("\n")
+
+    def columns_1d(self):
+        lines = self._csv.splitlines(keepends=True)
+        return csv_columns(lines[0], lines[1:])

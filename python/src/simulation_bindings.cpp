@@ -11,6 +11,7 @@
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/exceptions.hpp"
 #include "sailcone/output/simulation_output.hpp"
+#include "sailcone/sim/metrics.hpp"
 
 namespace sailcone::python {
 
@@ -57,6 +58,11 @@ void bind_simulation(py::module_& m) {
         d["reference_L"] = vector3(ref);
         d["metrics"] = to_python(output::metrics_document(spec, r.metrics));
         d["rhs_calls"] = r.trajectory.rhs_calls;
+        // The angle from the reference [rad], as the metrics and pointing_error.png measure it.
+        d["pointing_error"] = owned_array(sim::pointing_errors(r.trajectory, ref), {n});
+        // What `sailcone simulate` prints and its trajectory.csv (Simulation's repr, to_frame()).
+        d["text"] = output::metrics_text(r.metrics);
+        d["csv"] = written([&](std::ostream& out) { output::write_trajectory_csv(out, r.trajectory); });
         return d;
       },
       py::arg("config"));

@@ -29,6 +29,14 @@ def test_fig8_metrics_match_the_cli(analysis, tmp_path):
     assert steady.mean() == pytest.approx(np.degrees(metrics["steady"]["mean_pointing_error"]), abs=0.05)
     csv = np.loadtxt(tmp_path / "s" / "trajectory.csv", delimiter=",", skiprows=1)
     np.testing.assert_array_equal(csv[:, 1], r["beta"])
+    # A Simulation prints what the command prints, and to_frame() is its trajectory.csv.
+    assert isinstance(r, sailcone.Simulation)
+    assert cli("simulate", cfg, "--out", tmp_path / "s2")[1].startswith(repr(r))
+    pd = pytest.importorskip("pandas")
+    header = (tmp_path / "s" / "trajectory.csv").read_text().splitlines()[0].split(",")
+    frame = r.to_frame()
+    assert isinstance(frame, pd.DataFrame) and list(frame.columns) == header and len(frame) == n
+    np.testing.assert_array_equal(frame.iloc[:, 1].to_numpy(), csv[:, 1])
 
 
 def small_mc(analysis, **changes):
