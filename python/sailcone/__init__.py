@@ -32,13 +32,14 @@ from ._sailcone import (AnalysisError, Case, Equilibrium, EQUILIBRIUM_IDS, __ver
                         equilibria, paper_example)
 from ._tables import EquilibriumTable, Table, csv_columns as _csv_columns, records_frame  # noqa: F401
 from ._results import (ContinuationResult, MinDampingResult, MinGainResult, MonteCarloResult,  # noqa: F401
-                       PeriodicResult, Result, SeasonResult, Simulation)
+                       Linearization, PeriodicResult, Result, RootLocus, SeasonResult, Simulation)
 
 __all__ = ["AnalysisError", "Bifurcation", "Case", "ContinuationResult", "Equilibrium", "EQUILIBRIUM_IDS",
-           "EquilibriumTable", "MinDampingResult", "MinGainResult", "MonteCarloResult", "PeriodicResult", "Result",
-           "SeasonResult", "Simulation", "Table", "bifurcation", "continue_response", "equilibria", "equilibria_grid", "init", "linearize",
-           "min_damping", "min_gain", "monte_carlo", "paper_example", "params", "periodic", "records_frame", "report",
-           "root_locus", "robust_gain", "season", "simulate", "trade", "verify", "__version__"]
+           "EquilibriumTable", "Linearization", "MinDampingResult", "MinGainResult", "MonteCarloResult",
+           "PeriodicResult", "Result", "RootLocus", "SeasonResult", "Simulation", "Table", "bifurcation",
+           "continue_response", "equilibria", "equilibria_grid", "init", "linearize", "min_damping", "min_gain",
+           "monte_carlo", "paper_example", "params", "periodic", "records_frame", "report", "root_locus",
+           "robust_gain", "season", "simulate", "trade", "verify", "__version__"]
 
 
 def _fields(**renames):
@@ -309,9 +310,10 @@ def linearize(config, spin_ratio=None, target=None):
     ``time_to_half_orbits``, ``time_to_double_orbits`` [orbits; NaN where not defined],
     ``name``), ``responses`` (sun off the normal: ``monodromy``, ``period`` [s] and the Floquet
     ``modes``), ``primary`` (the index linear.mat holds at top level) and ``document`` (the
-    sailcone.linear JSON document as a dict).
+    sailcone.linear JSON document as a dict). A Linearization: printed as the command prints
+    it, ``to_frame()`` its modes.csv.
     """
-    return _sailcone._linearize(config, spin_ratio, target)
+    return Linearization(_sailcone._linearize(config, spin_ratio, target))
 
 
 def root_locus(config, gain, from_, to, points=200, target=None, spin_ratio=None):
@@ -322,9 +324,10 @@ def root_locus(config, gain, from_, to, points=200, target=None, spin_ratio=None
     Returns a dict: ``gain`` (n,), ``eigenvalues`` (n x states, complex, 1/s),
     ``least_damping_ratio`` (n,), ``spectral_abscissa`` (n,) [1/s], ``crossings`` (each
     ``gain``, ``frequency`` [rad/s], ``kind`` "hopf" or "real", ``stabilizing``), ``target``
-    and ``document`` (sailcone.root_locus).
+    and ``document`` (sailcone.root_locus). A RootLocus: printed as the command prints it,
+    ``to_frame()`` its root_locus.csv.
     """
-    return _sailcone._root_locus(config, gain, from_, to, points, target, spin_ratio)
+    return RootLocus(_sailcone._root_locus(config, gain, from_, to, points, target, spin_ratio))
 
 
 def periodic(config, progress=None):

@@ -125,3 +125,34 @@ class Simulation(Table):
     def columns_1d(self):
         lines = self._csv.splitlines(keepends=True)
         return csv_columns(lines[0], lines[1:])
+
+
+class _Arrays(dict):
+    """A job's numpy results (a dict, fields also as attributes) with the command's printed
+    text (repr) and CSV file (to_frame())."""
+
+    def __init__(self, d):
+        self._text = d.pop("text")
+        self._csv = d.pop("csv")
+        super().__init__(d)
+
+    __getattr__ = Result.__getattr__
+    __dir__ = Result.__dir__
+    __repr__ = Result.__repr__
+    __str__ = Result.__repr__
+    columns = Result.columns
+    to_frame = Result.to_frame
+
+
+class Linearization(_Arrays):
+    """``sailcone linearize``: the linear model of each equilibrium (``equilibria``: ``A``, ``B``,
+    ``C``, ``D``, ``A_open``, ``K`` in SI units, ``modes``), the periodic responses' Floquet
+    ``responses``, ``primary`` and the sailcone.linear ``document``. ``to_frame()``: modes.csv.
+    """
+
+
+class RootLocus(_Arrays):
+    """``sailcone root-locus``: ``gain``, ``eigenvalues`` [1/s], ``least_damping_ratio``,
+    ``spectral_abscissa`` [1/s], ``crossings``, ``target`` and the sailcone.root_locus
+    ``document``. ``to_frame()``: root_locus.csv.
+    """

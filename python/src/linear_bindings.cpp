@@ -95,6 +95,9 @@ void bind_linear(py::module_& m) {
         out["responses"] = rs;
         out["primary"] = a.primary ? py::cast(*a.primary) : py::none();
         out["document"] = to_python(output::linear_document(spec, a));
+        // What `sailcone linearize` prints and its modes.csv (Linearization's repr, to_frame()).
+        out["text"] = output::linear_text(a);
+        out["csv"] = written([&](std::ostream& o) { output::write_modes_csv(o, a); });
         return out;
       },
       py::arg("config"), py::arg("spin_ratio") = py::none(), py::arg("target") = py::none());
@@ -146,6 +149,9 @@ void bind_linear(py::module_& m) {
         out["crossings"] = cr;
         out["target"] = r.target;
         out["document"] = to_python(output::root_locus_document(spec, r));
+        // What `sailcone root-locus` prints and its root_locus.csv (RootLocus's repr, to_frame()).
+        out["text"] = output::root_locus_text(r);
+        out["csv"] = written([&](std::ostream& o) { output::write_root_locus_csv(o, r); });
         return out;
       },
       py::arg("config"), py::arg("gain"), py::arg("from_"), py::arg("to"), py::arg("points") = 200,

@@ -50,3 +50,20 @@ def test_bad_arguments_raise_value_error_naming_them(analysis):
         sailcone.root_locus(cfg, "damping", 1e-4, 1e-2)
     with pytest.raises(ValueError, match="^target: no equilibrium"):
         sailcone.linearize(cfg, target="II.A.1")
+
+
+def test_the_results_print_and_tabulate_as_the_commands(analysis, tmp_path):
+    from conftest import cli
+    pd = pytest.importorskip("pandas")
+    cfg = analysis / "fig7-potential-control.json"
+    lin = sailcone.linearize(cfg)
+    assert isinstance(lin, sailcone.Linearization) and lin.equilibria is lin["equilibria"]
+    assert cli("linearize", cfg, "--out", tmp_path / "l")[1].startswith(repr(lin))
+    modes = pd.read_csv(tmp_path / "l" / "modes.csv", keep_default_na=False, na_values=[""])
+    assert list(lin.to_frame().columns) == list(modes.columns) and len(lin.to_frame()) == len(modes)
+    rl = sailcone.root_locus(cfg, "damping_gain", 1e-4, 1e-1, points=30)
+    assert isinstance(rl, sailcone.RootLocus)
+    args = ("root-locus", cfg, "--gain", "damping_gain", "--from", "1e-4", "--to", "1e-1", "--points", "30")
+    assert cli(*args, "--out", tmp_path / "r")[1].startswith(repr(rl))
+    table = pd.read_csv(tmp_path / "r" / "root_locus.csv", keep_default_na=False, na_values=[""])
+    assert list(rl.to_frame().columns) == list(table.columns) and len(rl.to_frame()) == len(table)
