@@ -32,14 +32,15 @@ from ._sailcone import (AnalysisError, Case, Equilibrium, EQUILIBRIUM_IDS, __ver
                         equilibria, paper_example)
 from ._tables import EquilibriumTable, Table, csv_columns as _csv_columns, records_frame  # noqa: F401
 from ._results import (ContinuationResult, MinDampingResult, MinGainResult, MonteCarloResult,  # noqa: F401
-                       Linearization, PeriodicResult, Result, RootLocus, SeasonResult, Simulation)
+                       Linearization, Params, PeriodicResult, Result, RootLocus, SeasonResult, Simulation,
+                       TradeSummary)
 
 __all__ = ["AnalysisError", "Bifurcation", "Case", "ContinuationResult", "Equilibrium", "EQUILIBRIUM_IDS",
-           "EquilibriumTable", "Linearization", "MinDampingResult", "MinGainResult", "MonteCarloResult",
-           "PeriodicResult", "Result", "RootLocus", "SeasonResult", "Simulation", "Table", "bifurcation",
-           "continue_response", "equilibria", "equilibria_grid", "init", "linearize", "min_damping", "min_gain",
-           "monte_carlo", "paper_example", "params", "periodic", "records_frame", "report", "root_locus",
-           "robust_gain", "season", "simulate", "trade", "verify", "__version__"]
+           "EquilibriumTable", "Linearization", "MinDampingResult", "MinGainResult", "MonteCarloResult", "Params",
+           "PeriodicResult", "Result", "RootLocus", "SeasonResult", "Simulation", "Table", "TradeSummary",
+           "bifurcation", "continue_response", "equilibria", "equilibria_grid", "init", "linearize", "min_damping",
+           "min_gain", "monte_carlo", "paper_example", "params", "periodic", "records_frame", "report",
+           "root_locus", "robust_gain", "season", "simulate", "trade", "verify", "__version__"]
 
 
 def _fields(**renames):
@@ -287,7 +288,7 @@ def trade(config, threads=None, progress=None):
     ``progress(done, total)``, when given, is called with the points done between chunks.
     """
     d = _sailcone._trade(config, threads, progress)
-    return records_frame(_csv_columns(d["csv_header"], d["csv_rows"])), d["summary"]
+    return records_frame(_csv_columns(d["csv_header"], d["csv_rows"])), TradeSummary(d["summary"])
 
 
 def linearize(config, spin_ratio=None, target=None):
@@ -465,8 +466,9 @@ def report(config, out="report", points=801, threads=None, progress=None):
 
 def params(case):
     """The derived quantities of a Case with their units (``sailcone params --json``): the
-    coefficients of Eqs. (17)-(24), the ratios, the environment; a dict."""
-    return _sailcone._params(case)
+    coefficients of Eqs. (17)-(24), the ratios, the environment; a Params (a dict, printed as
+    the command prints it)."""
+    return Params(_sailcone._params(case))
 
 
 def init(kind, path=None):

@@ -156,3 +156,13 @@ class RootLocus(_Arrays):
     ``spectral_abscissa`` [1/s], ``crossings``, ``target`` and the sailcone.root_locus
     ``document``. ``to_frame()``: root_locus.csv.
     """
+
+
+class Params(Result):
+    """``sailcone params``: the derived quantities of a case with their units (the coefficients
+    of Eqs. 17-24, the ratios, the environment). The command writes no CSV."""
+
+
+class TradeSummary(Result):
+    """``sailcone trade``'s summary.json (the rankings, the stable classes, the map slice and its
+    warnings), printed as the command prints it. The points themselves are trade()'s records."""

@@ -23,6 +23,7 @@
 #include "sailcone/output/min_damping_output.hpp"
 #include "sailcone/output/periodic_output.hpp"
 #include "sailcone/output/season_output.hpp"
+#include "sailcone/output/text_report.hpp"
 #include "sailcone/periodic/forced_system.hpp"
 
 namespace sailcone::python {
@@ -142,7 +143,9 @@ void bind_periodic(py::module_& m) {
       py::arg("progress") = py::none());
 
   m.def(
-      "_params", [](const Case& c) { return to_python(output::params_document(c)); }, py::arg("case"));
+      "_params",
+      [](const Case& c) { return job_parts(to_python(output::params_document(c)), output::params_text(c), ""); },
+      py::arg("case"));
 
   m.def(
       "_init",

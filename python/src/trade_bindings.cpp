@@ -73,7 +73,8 @@ void bind_trade(py::module_& m) {
         py::list csv_rows;
         for (const Row& r : rows) csv_rows.append(r.csv);
         d["csv_rows"] = csv_rows;
-        d["summary"] = to_python(output::trade_summary_document(tc, summary->summary, summary->profile));
+        d["summary"] = job_parts(to_python(output::trade_summary_document(tc, summary->summary, summary->profile)),
+                                 output::trade_summary_text(tc, summary->summary, summary->profile), "");
         return d;
       },
       py::arg("config"), py::arg("threads") = py::none(), py::arg("progress") = py::none());

@@ -81,3 +81,19 @@ def test_min_gain_and_the_bifurcation_diagram(case, tmp_path):
     frame = d.to_frame()
     assert list(frame.columns) == list(csv.columns) and len(frame) == len(csv) > 0
     assert np.array_equal(frame["beta_rad"].to_numpy(), csv["beta_rad"].to_numpy(), equal_nan=True)
+
+
+def test_params_and_the_trade_summary(case, analysis, tmp_path):
+    p = sailcone.params(case)
+    assert isinstance(p, sailcone.Params) and p.to_dict() == json.loads(cli("params", "--json")[1])
+    assert repr(p) == cli("params")[1].rstrip("\n")
+    cfg = json.loads((analysis / "trade-paper-design.json").read_text())
+    cfg["trade"]["sweep"]["altitude"]["count"] = 3
+    cfg["trade"]["sweep"]["cm_offset"]["count"] = 2
+    f = tmp_path / "t.json"
+    f.write_text(json.dumps(cfg))
+    _, summary = sailcone.trade(f, threads=2)
+    assert isinstance(summary, sailcone.TradeSummary)
+    text = cli("trade", f, "--threads", "2", "--out", tmp_path / "t")[1]
+    assert text.startswith(repr(summary))
+    assert summary.to_dict() == json.loads((tmp_path / "t" / "summary.json").read_text())
