@@ -63,6 +63,14 @@ struct Interrupted {};
 /// dict), the summary the command prints, and the text of the CSV file it writes.
 [[nodiscard]] py::dict job_parts(py::object document, const std::string& text, const std::string& csv);
 
+/// `job()`'s result, computed with the GIL released (a long call; Ctrl-C and progress= take it
+/// back briefly through progress_hook).
+template <class Job>
+[[nodiscard]] auto released(Job&& job) {
+  const py::gil_scoped_release release;
+  return job();
+}
+
 /// What `write(stream)` writes, as a string (a CSV writer's output).
 template <class Write>
 [[nodiscard]] std::string written(Write&& write) {

@@ -37,11 +37,7 @@ void bind_periodic(py::module_& m) {
         o.validate();
         (void)periodic::ForcedSystem(spec.plant);  // refuses a tilt or an asymmetric body, naming the key
         o.progress = progress_hook(progress);
-        PeriodicAnalysis r;
-        {
-          const py::gil_scoped_release release;
-          r = periodic_responses(spec, o);
-        }
+        const PeriodicAnalysis r = released([&] { return periodic_responses(spec, o); });
         return job_parts(to_python(output::periodic_document(spec, r, o)), output::periodic_text(r),
                          written([&](std::ostream& out) { output::write_periodic_csv(out, r); }));
       },
@@ -66,11 +62,7 @@ void bind_periodic(py::module_& m) {
         (void)family(o.to);
         (void)periodic::ForcedSystem(spec.plant);
         o.progress = progress_hook(progress);
-        ContinuationResult r;
-        {
-          const py::gil_scoped_release release;
-          r = continue_response(doc, o);
-        }
+        const ContinuationResult r = released([&] { return continue_response(doc, o); });
         return job_parts(to_python(output::continuation_document(spec, o, r)), output::continuation_text(o, r),
                          written([&](std::ostream& out) { output::write_continuation_csv(out, o, r); }));
       },
@@ -93,11 +85,7 @@ void bind_periodic(py::module_& m) {
         (void)periodic::ForcedSystem(spec.plant);
         (void)damping_gain_range(spec, o);
         o.progress = progress_hook(progress);
-        MinDampingResult r;
-        {
-          const py::gil_scoped_release release;
-          r = minimum_damping_gain(doc, o);
-        }
+        const MinDampingResult r = released([&] { return minimum_damping_gain(doc, o); });
         return job_parts(to_python(output::min_damping_document(spec, r)), output::min_damping_text(r),
                          written([&](std::ostream& out) { output::write_min_damping_csv(out, r); }));
       },
@@ -130,11 +118,7 @@ void bind_periodic(py::module_& m) {
         o = resolved_season_dates(spec, o);
         (void)periodic::ForcedSystem(plant_at_date(spec, *o.from_jd, "from"));
         o.progress = progress_hook(progress);
-        SeasonAnalysis r;
-        {
-          const py::gil_scoped_release release;
-          r = season_sweep(spec, o);
-        }
+        const SeasonAnalysis r = released([&] { return season_sweep(spec, o); });
         return job_parts(to_python(output::season_document(spec, r, o)), output::season_text(r),
                          written([&](std::ostream& out) { output::write_season_csv(out, r); }));
       },

@@ -46,3 +46,23 @@ def no_pandas(monkeypatch):
         return real(name, *a, **k)
 
     monkeypatch.setattr(builtins, "__import__", refuse)
+
+
+def assert_frame_is_csv(frame, path):
+    """A DataFrame against the CSV file the command wrote: the same columns in the same order,
+    the same rows, and every cell the file's (read back exactly: round_trip, empty cells NaN)."""
+    import numpy as np
+    import pandas as pd
+    csv = pd.read_csv(path, keep_default_na=False, na_values=[""], float_precision="round_trip")
+    assert list(frame.columns) == list(csv.columns) and len(frame) == len(csv)
+    for name in csv.columns:
+        a, b = frame[name].to_numpy(), csv[name].to_numpy()
+        if a.dtype.kind == "f":
+            assert np.array_equal(a, b.astype(float), equal_nan=True), name
+        elif a.dtype.kind == "b":
+            assert [bool(x) for x in a] == [str(x).lower() == "true" for x in b], name
+        elif a.dtype.kind in "iu":
+            assert list(a) == list(b), name
+        else:
+            assert [str(x) for x in a] == ["" if isinstance(x, float) and np.isnan(x) else str(x) for x in b], name
+    return csv

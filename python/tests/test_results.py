@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import sailcone
-from conftest import cli
+from conftest import assert_frame_is_csv, cli
 
 pd = pytest.importorskip("pandas")
 
@@ -26,17 +26,7 @@ def check(result, kind, args, out, csv_name, json_name=None):
     assert text.startswith(steady(repr(result)))  # the summary, then what it wrote
     if json_name is not None:
         assert result.to_dict() == json.loads((out / json_name).read_text())
-    csv = pd.read_csv(out / csv_name, keep_default_na=False, na_values=[""], float_precision="round_trip")
-    frame = result.to_frame()
-    assert list(frame.columns) == list(csv.columns) and len(frame) == len(csv)
-    for name in csv.columns:
-        a, b = frame[name].to_numpy(), csv[name].to_numpy()
-        if a.dtype.kind == "f":
-            assert np.array_equal(a, b.astype(float), equal_nan=True), name
-        elif a.dtype.kind == "b":
-            assert [bool(x) for x in a] == [str(x).lower() == "true" for x in b], name
-        else:
-            assert [str(x) for x in a] == ["" if isinstance(x, float) and np.isnan(x) else str(x) for x in b], name
+    assert_frame_is_csv(result.to_frame(), out / csv_name)
 
 
 def test_periodic(analysis, tmp_path):

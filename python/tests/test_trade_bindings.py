@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import sailcone
-from conftest import cli
+from conftest import assert_frame_is_csv, cli
 
 
 def small(analysis, altitudes=6, offsets=5):
@@ -30,21 +30,8 @@ def test_records_and_summary_match_the_cli(analysis, tmp_path):
     assert len(records) == len(lines) == 30
     # Issue 30: the columns are exactly points.csv's, under its names (with their units), and
     # every cell is the file's: the same text, read the same way.
-    import pandas as pd
-    # round_trip: the exact double of each text (pandas' default parser may differ in the last bit).
-    csv = pd.read_csv(tmp_path / "out" / "points.csv", keep_default_na=False, na_values=[""], float_precision="round_trip")
-    assert list(records.columns) == list(csv.columns)
-    assert len(records.columns) == len(csv.columns) > 40
-    for name in csv.columns:
-        a, b = records[name].to_numpy(), csv[name].to_numpy()
-        if a.dtype.kind == "f":
-            assert np.array_equal(a, b.astype(float), equal_nan=True), name
-        elif a.dtype.kind == "b":
-            assert [bool(x) for x in a] == [str(x).lower() == "true" for x in b], name
-        elif a.dtype.kind in "iu":
-            assert list(a) == list(b), name
-        else:
-            assert [str(x) for x in a] == ["" if isinstance(x, float) and np.isnan(x) else str(x) for x in b], name
+    csv = assert_frame_is_csv(records, tmp_path / "out" / "points.csv")
+    assert len(csv.columns) > 40
     for i, line in enumerate(lines):
         rec = json.loads(line)
         row = records.iloc[i]
