@@ -561,6 +561,8 @@ TEST_F(Cli, NewFlagsAndCommandsRefuseBadInputWritingNothing) {
        "--path-view: must be zoom or full, got 'wide'"},
       {{"simulate", mc, "--monte-carlo", "--out", out.string(), "--log-scale"},
        "--log-scale: applies only without --monte-carlo"},
+      {{"simulate", mc, "--monte-carlo", "--out", out.string(), "--linear-error"},
+       "--linear-error: applies only without --monte-carlo"},
       {{"simulate", mc, "--monte-carlo", "--out", out.string(), "--path-view", "full"},
        "--path-view: applies only without --monte-carlo, got 'full'"},
       {{"report", fig7, "--out", out.string(), "--points", "1"}, "--points"},
