@@ -102,6 +102,7 @@ add_library(sailcone
   src/api/season_analysis.cpp
   src/season/season_sweep.cpp
   src/api/continuation.cpp
+  src/api/equilibrium_diagram.cpp
   src/api/min_damping.cpp
   src/api/spin_analysis.cpp
   src/jobs/trade_study.cpp
@@ -154,6 +155,7 @@ add_library(sailcone
   src/linear/modal_table.cpp
   src/linear/root_locus.cpp
   src/linear/state_space.cpp
+  src/numeric/equilibrium_branches.cpp
   src/numeric/nlopt_optimizer.cpp
   src/numeric/sphere_roots.cpp
   src/numeric/stability.cpp

@@ -49,6 +49,7 @@ add_executable(sailcone_tests
   periodic/branch_continuation_test.cpp
   api/periodic_analysis_test.cpp
   api/continuation_test.cpp
+  api/equilibrium_diagram_test.cpp
   api/min_damping_test.cpp
   api/linear_analysis_test.cpp
   linear/margins_test.cpp

@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/shipped_config.hpp"
+
 #include "support/sanitizer_scale.hpp"
 
 #include "sailcone/config/simulation_config.hpp"
@@ -22,10 +24,7 @@
 namespace sailcone {
 namespace {
 
-nlohmann::json shipped_config(const std::string& name) {
-  std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/" + name);
-  return nlohmann::json::parse(in);
-}
+using test::shipped_config;
 
 /// Fig. 7's case with the control torque rotated -6 deg about n and the sun on the normal:
 /// autonomous, not conservative.

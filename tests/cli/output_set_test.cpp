@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "sailcone/cli/output_set.hpp"
 #include "support/cli_call.hpp"
 
 namespace sailcone {
