@@ -28,15 +28,15 @@ numeric::EquilibriumProblem equilibrium_problem(const config::SimulationSpec& sp
   const sim::Plant& plant = spec.plant;
   if (!linear::autonomous(plant)) {
     throw input_error(fmt::format(
-        "simulation.imperfections.sun_offset_deg: --all-branches traces equilibria, which need the sun on (or against) "
+        "simulation.imperfections.sun_offset_deg: all_branches traces equilibria, which need the sun on (or against) "
         "the orbit normal on a circular orbit of constant density (got {} deg); the forced case has periodic responses "
-        "(continue without --all-branches)",
+        "(continue_response follows one of them)",
         plant.imperfections.sun_offset * constants::deg_per_rad));
   }
   if (plant.imperfections.misalign_rotation != 0.0 || plant.imperfections.misalign_tilt != 0.0) {
     throw input_error(fmt::format(
-        "simulation.imperfections.misalign_rotation_deg: --all-branches needs torques from a potential, so no "
-        "misalignment (must be 0, got rotation {} deg, tilt {} deg); continue without --all-branches follows one "
+        "simulation.imperfections.misalign_rotation_deg: all_branches needs torques from a potential, so no "
+        "misalignment (must be 0, got rotation {} deg, tilt {} deg); continue_response follows one "
         "response of the misaligned case",
         plant.imperfections.misalign_rotation * constants::deg_per_rad,
         plant.imperfections.misalign_tilt * constants::deg_per_rad));
