@@ -182,6 +182,7 @@ add_library(sailcone
   src/output/season_output.cpp
   src/output/bifurcation_table.cpp
   src/output/continuation_output.cpp
+  src/output/equilibrium_diagram_output.cpp
   src/output/min_damping_output.cpp
   src/output/linear_output.cpp
   src/output/mat_file.cpp
@@ -195,6 +196,7 @@ add_library(sailcone
   src/plot/trade_maps.cpp
   src/plot/periodic_plot.cpp
   src/plot/season_plot.cpp
+  src/plot/equilibrium_diagram_plot.cpp
   src/plot/min_damping_plot.cpp
   src/plot/linear_plot.cpp
   src/sim/attitude_dynamics.cpp

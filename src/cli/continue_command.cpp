@@ -1,5 +1,7 @@
 // sailcone continue: pseudo-arclength continuation of a periodic response in a config key
-// (sailcone::continue_response), with its bifurcations.
+// (sailcone::continue_response), with its bifurcations; or, with --all-branches, every branch of
+// equilibria reachable from the start (sailcone::continue_all_branches).
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 
@@ -7,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "sailcone/api/continuation.hpp"
+#include "sailcone/api/equilibrium_diagram.hpp"
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/output_set.hpp"
@@ -17,6 +20,8 @@
 #include "sailcone/exceptions.hpp"
 #include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/continuation_output.hpp"
+#include "sailcone/output/equilibrium_diagram_output.hpp"
+#include "sailcone/plot/equilibrium_diagram_plot.hpp"
 #include "sailcone/plot/periodic_plot.hpp"
 
 namespace sailcone::cli {
@@ -34,10 +39,13 @@ struct ContinueArgs {
   std::string y = "error";
   std::string start;
   bool json = false;
+  bool all_branches = false;
 };
 
 const std::vector<const char*> continuation_outputs{"continuation.json", "continuation.csv", "continuation.png",
                                                     "continuation.svg"};
+const std::vector<const char*> all_branches_outputs{"all_branches.json", "all_branches.csv", "all_branches.png",
+                                                    "all_branches.svg"};
 
 }  // namespace
 
@@ -57,7 +65,14 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
   sub->add_option("--start", a->start,
                   "The response to continue: an equilibrium id (III.A.2+) or an index in `sailcone periodic`'s "
                   "list at --from (default: the one the simulation settles on)");
-  sub->add_option("--y", a->y, "Diagram ordinate: error (mean pointing error) or beta")->capture_default_str();
+  sub->add_option("--y", a->y,
+                  "Diagram ordinate: error (mean pointing error) or beta; with --all-branches cos_beta (the "
+                  "default there) or beta")
+      ->capture_default_str();
+  sub->add_flag("--all-branches", a->all_branches,
+                "Trace every branch of equilibria reachable from the start (every equilibrium at --from, or "
+                "--start's), switching at every branch point and border collision (the sun on the normal, no "
+                "misalignment); writes all_branches.json/.csv/.png/.svg");
   sub->add_flag("--json", a->json, "Print a sailcone.continuation JSON document");
   sub->add_option("--out", a->out_dir, "Write continuation.json, continuation.csv and the diagram to DIR");
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
@@ -72,9 +87,10 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
              {"start", "--start"},
              {"y", "--y"},
              {"json", "--json"},
+             {"all_branches", "--all-branches"},
              {"out", "--out"},
              {"force", "--force"}};
-  c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
+  c.run = [a, sub](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     ContinuationOptions o;
     o.parameter = a->parameter;
     o.start = a->start;
@@ -82,7 +98,16 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
     o.to = parse_finite_value("--to", a->to, "in the unit of the --parameter key");
     o.max_points = static_cast<std::size_t>(parse_count("--max-points", a->max_points, 2, 10000));
     o.max_step = parse_finite_value("--max-step", a->max_step, "a fraction of |to - from|");
-    if (a->y != "error" && a->y != "beta") {
+    const bool y_given = sub->get_option("--y")->count() > 0;
+    if (a->all_branches) {
+      if (!y_given) a->y = "cos_beta";
+      if (a->y != "cos_beta" && a->y != "beta") {
+        throw input_error(fmt::format("--y: with --all-branches must be cos_beta or beta, got '{}'", a->y));
+      }
+      // A diagram's branches are long (a closed loop through four branches of Fig. 4 takes
+      // about 330 points at the diagram's step): the default is per branch and larger.
+      if (sub->get_option("--max-points")->count() == 0) o.max_points = 5000;
+    } else if (a->y != "error" && a->y != "beta") {
       throw input_error(fmt::format("--y: must be error or beta, got '{}'", a->y));
     }
     o.validate();
@@ -93,11 +118,40 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
     const config::SimulationSpec spec = family(o.from);
     (void)family(o.to);
     (void)periodic::ForcedSystem(spec.plant);
-    OutputSet set(a->out_dir, continuation_outputs, ctx);
+    if (a->all_branches) {
+      (void)equilibrium_problem(spec);  // refuses the forced and the misaligned case, naming the key
+      (void)equilibrium_problem(family(o.to));
+    }
+    OutputSet set(a->out_dir, a->all_branches ? all_branches_outputs : continuation_outputs, ctx);
     if (ctx.validate_only) return exit_success;
     set.open();
     const std::filesystem::path& dir = set.dir();
     o.progress = progress_bar(err);  // on a terminal only
+    if (a->all_branches) {
+      const EquilibriumDiagramResult d = continue_all_branches(config, o);
+      const std::string text =
+          output::document_text(output::equilibrium_diagram_document(spec, d), "all_branches.json");
+      if (set.active()) {
+        output::write_file_atomically(dir / "all_branches.json", text);
+        {
+          output::AtomicFile csv(dir / "all_branches.csv");
+          output::write_equilibrium_diagram_csv(csv.stream(), d);
+          csv.commit();
+        }
+        plot::write_equilibrium_diagram_plot(d, a->y == "beta", plot_title(spec.c.description, a->file), dir);
+        set.close();
+      }
+      if (a->json) {
+        out << text;
+      } else {
+        out << output::equilibrium_diagram_text(d);
+        if (!a->out_dir.empty())
+          out << fmt::format("wrote {}/all_branches.json, all_branches.csv, all_branches.png/.svg\n", a->out_dir);
+      }
+      const bool any = std::any_of(d.diagram.branches.begin(), d.diagram.branches.end(),
+                                   [](const numeric::EquilibriumBranch& b) { return b.points.size() >= 2; });
+      return any ? exit_success : exit_analysis_failure;
+    }
     const ContinuationResult r = continue_response(config, o);
     const std::string text = output::document_text(output::continuation_document(spec, o, r), "continuation.json");
     if (set.active()) {

@@ -53,7 +53,7 @@ constexpr std::array<Entry, 42> table{{
     {"", "--rotation-to", "DEG"},
     {"", "--path-view", "zoom|full"},
     {"bifurcation", "--y", "cos_beta|beta"},
-    {"continue", "--y", "error|beta"},
+    {"continue", "--y", "error|beta|cos_beta"},
     {"continue", "--start", "ID|INDEX"},
     {"", "KIND", "KIND"},
     {"init", "--out", "FILE"},

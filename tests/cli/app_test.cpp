@@ -429,6 +429,57 @@ TEST_F(Cli, ContinueLocatesAHopfPointAndWritesTheDiagram) {
   EXPECT_FALSE(fs::exists(dir / "never"));
 }
 
+TEST_F(Cli, ContinueAllBranchesTracesFig4AndRefusesTheForcedCase) {
+  // Issue 27 item 2: `continue --all-branches`, schema sailcone.equilibrium_branches, files
+  // all_branches.{json,csv,png,svg}. Fig. 5's plant in the spin from -3 to 1.5: from I.A and
+  // I.B it reaches I.A, I.B, III.A.1, III.A.2 and the closed loop of III.B (Fig. 4).
+  const std::string cfg = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig5-type-IA-acquisition.json";
+  const auto out = dir / "all";
+  const auto r = call({"continue", cfg, "--parameter", "simulation.initial.spin_ratio", "--from", "-3", "--to", "1.5",
+                       "--all-branches", "--json", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["schema"], "sailcone.equilibrium_branches");
+  EXPECT_EQ(doc["branches"].size(), 5u);
+  std::map<std::string, int> kinds;
+  for (const auto& e : doc["events"]) ++kinds[e["type"].get<std::string>()];
+  EXPECT_EQ(kinds["border_collision"], 4);  // (31a-d): III.A leaves the kink n.v = 0
+  EXPECT_EQ(kinds["branch_point"], 2);      // (31e, f): III.B, on the kink
+  EXPECT_EQ(kinds["border_crossing"], 3);
+  EXPECT_EQ(kinds["nonsmooth_fold"], 1);
+  for (const auto& b : doc["branches"]) {
+    for (const char* key : {"label", "sliding_on", "stop_reason", "points"}) EXPECT_TRUE(b.contains(key)) << key;
+    for (const char* key : {"parameter", "n_L", "beta", "phi", "id", "verdict", "max_real_part", "min_hessian_N_m"})
+      EXPECT_TRUE(b["points"][0].contains(key)) << key;
+  }
+  for (const char* f :
+       {"all_branches.json", "all_branches.csv", "all_branches.png", "all_branches.svg", "manifest.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  std::ifstream svg_in(out / "all_branches.svg");
+  std::ostringstream svg;
+  svg << svg_in.rdbuf();
+  for (const char* text : {"cos β", "BC", "BP", "X, NF", "unstable"})
+    EXPECT_NE(svg.str().find(text), std::string::npos) << text;
+  // The forced case has no equilibria: refused naming the key, nothing written.
+  const std::string fig8 = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig8-robust-sun-offset-spin-error.json";
+  const auto forced = call({"continue", fig8, "--parameter", "simulation.initial.spin_ratio", "--from", "-1.1", "--to",
+                            "-1", "--all-branches", "--out", (dir / "never").string()});
+  EXPECT_EQ(forced.code, 2);
+  EXPECT_NE(forced.err.find("simulation.imperfections.sun_offset_deg"), std::string::npos) << forced.err;
+  const auto y = call({"continue", cfg, "--parameter", "simulation.initial.spin_ratio", "--from", "-3", "--to", "1.5",
+                       "--all-branches", "--y", "error", "--out", (dir / "never").string()});
+  EXPECT_EQ(y.code, 2);
+  EXPECT_NE(y.err.find("--y: with --all-branches must be cos_beta or beta, got 'error'"), std::string::npos) << y.err;
+  const auto start = call({"continue", cfg, "--parameter", "simulation.initial.spin_ratio", "--from", "-3", "--to",
+                           "1.5", "--all-branches", "--start", "III.A.1+", "--out", (dir / "never").string()});
+  EXPECT_EQ(start.code, 2);
+  EXPECT_NE(start.err.find("--start: no equilibrium 'III.A.1+' at simulation.initial.spin_ratio = -3; the equilibria "
+                           "there: "),
+            std::string::npos)
+      << start.err;
+  EXPECT_FALSE(fs::exists(dir / "never"));
+}
+
 TEST_F(Cli, MinDampingGivesTheBoundaryAndRefusesBadRangesBeforeWriting) {
   // `sailcone min-damping FILE --rotation-from A --rotation-to B --points N`: schema
   // sailcone.min_damping, one point per rotation; k_min on the (rotation, k_d) boundary.
