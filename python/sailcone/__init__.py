@@ -31,11 +31,12 @@ except ImportError as _e:  # another interpreter first on PATH (a pyenv shim), o
 from ._sailcone import (AnalysisError, Case, Equilibrium, EQUILIBRIUM_IDS, __version__,  # noqa: F401
                         equilibria, paper_example)
 from ._tables import EquilibriumTable, Table, csv_columns as _csv_columns, records_frame  # noqa: F401
-from ._results import (ContinuationResult, MinDampingResult, MinGainResult, MonteCarloResult,  # noqa: F401
+from ._results import (ContinuationResult, EquilibriumBranchesResult, MinDampingResult, MinGainResult, MonteCarloResult,  # noqa: F401
                        Linearization, Params, PeriodicResult, Result, RootLocus, SeasonResult, Simulation,
                        TradeSummary)
 
-__all__ = ["AnalysisError", "Bifurcation", "Case", "ContinuationResult", "Equilibrium", "EQUILIBRIUM_IDS",
+__all__ = ["AnalysisError", "Bifurcation", "Case", "ContinuationResult", "Equilibrium", "EquilibriumBranchesResult",
+           "EQUILIBRIUM_IDS",
            "EquilibriumTable", "Linearization", "MinDampingResult", "MinGainResult", "MonteCarloResult", "Params",
            "PeriodicResult", "Result", "RootLocus", "SeasonResult", "Simulation", "Table", "TradeSummary",
            "bifurcation", "continue_response", "equilibria", "equilibria_grid", "init", "linearize", "min_damping",
@@ -346,7 +347,8 @@ def periodic(config, progress=None):
 
 
 @_fields(**{"from": "from_"})
-def continue_response(config, parameter, from_, to, start=None, max_points=200, max_step=0.1, progress=None):
+def continue_response(config, parameter, from_, to, start=None, max_points=None, max_step=0.1, progress=None,
+                      all_branches=False):
     """One periodic response (or, with the sun on the normal, one equilibrium) followed in one
     config key, as ``sailcone continue FILE --parameter KEY --from A --to B --json``:
     pseudo-arclength continuation with folds, period doublings, Neimark-Sacker and Hopf points
@@ -360,16 +362,28 @@ def continue_response(config, parameter, from_, to, start=None, max_points=200, 
     start : str, optional
         An equilibrium id (``"III.A.2+"``) or the index of a response of :func:`periodic`, as
         ``--start``; default the response the simulation settles on.
-    max_points, max_step : as ``--max-points``, ``--max-step``.
+    max_points, max_step : as ``--max-points``, ``--max-step`` (default 200 points; with
+        ``all_branches`` 5000 per branch, and the step at most 0.02).
     progress : callable, optional
         Called as ``progress(done, total)`` between the steps (on the calling thread, with the
         GIL); an exception it raises stops the call and is raised.
+    all_branches : bool
+        As ``--all-branches``: every branch of equilibria reachable from the start (every
+        equilibrium at ``from_``, or the one ``start`` names), switching at every branch point
+        and border collision at the kinks of the torques (sun on the normal, no misalignment).
 
     Returns a ContinuationResult: the ``sailcone.continuation`` document (a dict), printed as
-    the command prints it, ``to_frame()`` its continuation.csv.
+    the command prints it, ``to_frame()`` its continuation.csv; with ``all_branches`` an
+    EquilibriumBranchesResult (``sailcone.equilibrium_branches``, ``to_frame()``
+    all_branches.csv).
     """
-    return ContinuationResult(_sailcone._continue_response(config, parameter, from_, to,
-                                                           "" if start is None else str(start), max_points, max_step,
+    start_text = "" if start is None else str(start)
+    if all_branches:
+        return EquilibriumBranchesResult(_sailcone._continue_all_branches(
+            config, parameter, from_, to, start_text, 5000 if max_points is None else max_points, max_step,
+            progress))
+    return ContinuationResult(_sailcone._continue_response(config, parameter, from_, to, start_text,
+                                                           200 if max_points is None else max_points, max_step,
                                                            progress))
 
 

@@ -71,6 +71,18 @@ class ContinuationResult(Result):
     """
 
 
+class EquilibriumBranchesResult(Result):
+    """``sailcone continue --all-branches``: every branch of equilibria reachable from the start.
+
+    Fields: ``branches`` (each ``label``, ``sliding_on`` (the kinks it lies on), ``from_event``,
+    ``stop_reason``, ``points``: ``parameter`` in the key's unit, ``n_L`` [-] (r, v, o),
+    ``beta``, ``phi`` [rad], ``id``, ``verdict``, ``max_real_part`` [Re(lambda)/omega_o],
+    ``min_hessian_N_m`` [N m], ``event``), ``events`` (``type``: fold, branch_point, hopf,
+    border_collision, border_crossing, nonsmooth_fold; ``kink``; ``parameter``; ``branches``).
+    ``to_frame()``: all_branches.csv.
+    """
+
+
 class MinDampingResult(Result):
     """``sailcone min-damping``: the least damping gain k_d [N m s/rad] that keeps the target
     stable, per misalignment rotation. Fields: ``points`` (``misalign_rotation_deg`` [deg],

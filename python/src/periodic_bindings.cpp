@@ -9,6 +9,7 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "sailcone/api/continuation.hpp"
+#include "sailcone/api/equilibrium_diagram.hpp"
 #include "sailcone/api/min_damping.hpp"
 #include "sailcone/api/periodic_analysis.hpp"
 #include "sailcone/api/season_analysis.hpp"
@@ -19,6 +20,7 @@
 #include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
 #include "sailcone/output/continuation_output.hpp"
+#include "sailcone/output/equilibrium_diagram_output.hpp"
 #include "sailcone/output/json_output.hpp"
 #include "sailcone/output/min_damping_output.hpp"
 #include "sailcone/output/periodic_output.hpp"
@@ -68,6 +70,32 @@ void bind_periodic(py::module_& m) {
       },
       py::arg("config"), py::arg("parameter"), py::arg("from_"), py::arg("to"), py::arg("start") = "",
       py::arg("max_points") = 200, py::arg("max_step") = 0.1, py::arg("progress") = py::none());
+
+  m.def(
+      "_continue_all_branches",
+      [](const py::object& config, const std::string& parameter, double from, double to, const std::string& start,
+         std::size_t max_points, double max_step, const py::object& progress) {
+        ContinuationOptions o;
+        o.parameter = parameter;
+        o.from = from;
+        o.to = to;
+        o.start = start;
+        o.max_points = max_points;
+        o.max_step = max_step;
+        o.validate();
+        const ConfigSource src = config_source(config);
+        const config::SimulationDocument doc(src.json, src.origin);
+        const config::SimulationFamily family = doc.family(o.parameter);
+        const config::SimulationSpec spec = family(o.from);
+        (void)equilibrium_problem(spec);  // refuses the forced and the misaligned case, naming the key
+        (void)equilibrium_problem(family(o.to));
+        o.progress = progress_hook(progress);
+        const EquilibriumDiagramResult r = released([&] { return continue_all_branches(doc, o); });
+        return job_parts(to_python(output::equilibrium_diagram_document(spec, r)), output::equilibrium_diagram_text(r),
+                         written([&](std::ostream& out) { output::write_equilibrium_diagram_csv(out, r); }));
+      },
+      py::arg("config"), py::arg("parameter"), py::arg("from_"), py::arg("to"), py::arg("start") = "",
+      py::arg("max_points") = 5000, py::arg("max_step") = 0.1, py::arg("progress") = py::none());
 
   m.def(
       "_min_damping",

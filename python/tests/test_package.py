@@ -32,7 +32,8 @@ def test_the_stubs_match_the_functions():
     import inspect
     import pathlib
     stub = ast.parse((pathlib.Path(sailcone.__file__).with_name("__init__.pyi")).read_text())
-    stubbed = {n.name: [a.arg for a in n.args.args] for n in stub.body if isinstance(n, ast.FunctionDef)}
+    stubbed = {n.name: [a.arg for a in n.args.args + n.args.kwonlyargs] for n in stub.body
+               if isinstance(n, ast.FunctionDef)}
     classes = {n.name for n in stub.body if isinstance(n, ast.ClassDef)}
     for name in sailcone.__all__:
         obj = getattr(sailcone, name)

@@ -56,6 +56,22 @@ def test_continuation_min_damping_season_monte_carlo(analysis, tmp_path):
           tmp_path / "mc", "monte_carlo.csv", json_name="monte_carlo.json")
 
 
+def test_all_branches(analysis, tmp_path):
+    # Issue 27 item 2 through Python (issue 30 item 1): continue_response(all_branches=True) is
+    # `continue --all-branches`: its document, its text and all_branches.csv.
+    f5 = analysis / "fig5-type-IA-acquisition.json"
+    d = sailcone.continue_response(f5, "simulation.initial.spin_ratio", -3, 1.5, all_branches=True)
+    check(d, sailcone.EquilibriumBranchesResult,
+          ("continue", f5, "--parameter", "simulation.initial.spin_ratio", "--from", "-3", "--to", "1.5",
+           "--all-branches"), tmp_path / "ab", "all_branches.csv")
+    assert len(d.branches) == 5
+    assert {e["type"] for e in d.events} == {"border_collision", "branch_point", "border_crossing", "nonsmooth_fold"}
+    one = sailcone.continue_response(f5, "simulation.initial.spin_ratio", -3, 1.5, start="I.A", all_branches=True)
+    assert one.starts == ["I.A"]
+    with pytest.raises(ValueError, match="no equilibrium 'III.A.1\\+' at"):
+        sailcone.continue_response(f5, "simulation.initial.spin_ratio", -3, 1.5, start="III.A.1+", all_branches=True)
+
+
 def test_min_gain_and_the_bifurcation_diagram(case, tmp_path):
     m = sailcone.min_gain(case, target="III.A.2+", beta=0.524)
     assert isinstance(m, sailcone.MinGainResult) and m.k_min["value"] == m["k_min"]["value"]
