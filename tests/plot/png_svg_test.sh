@@ -24,6 +24,8 @@ run simulate "$a/monte-carlo-fig8.json" --monte-carlo --runs 8 --threads 2 --out
 run periodic "$a/fig8-robust-sun-offset-spin-error.json" --out periodic_fig8
 run continue "$a/fig8-robust-sun-offset-spin-error.json" --parameter simulation.imperfections.sun_offset_deg \
     --from 40 --to 50 --out continue_fig8
+run continue "$a/fig5-type-IA-acquisition.json" --parameter simulation.initial.spin_ratio --from -3 --to 1.5 \
+    --all-branches --out all_branches
 run min-damping "$a/fig7-potential-control.json" --rotation-from -6 --rotation-to 6 --points 3 --out min_damping
 run season "$a/season-fig8-dawn-dusk.json" --step-days 30 --out season
 run trade "$a/trade-paper-design.json" --threads 2 --out trade
