@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/api/continuation.hpp"
+#include "sailcone/api/equilibrium_diagram.hpp"
 #include "sailcone/api/periodic_analysis.hpp"
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/config/simulation_document.hpp"
@@ -66,5 +67,31 @@ void BM_continuation_100_points_in_sun_offset(benchmark::State& state) {
   state.counters["reached"] = first.points.back().parameter;
 }
 BENCHMARK(BM_continuation_100_points_in_sun_offset)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+/// Fig. 4 by continuation (`continue --all-branches`): every branch of equilibria of Fig. 5's
+/// plant in the spin from -3 to 1.5, from I.A and I.B, with every event located and switched
+/// at: five branches, about 780 points. The config is re-read at every parameter value, as the
+/// command does.
+void BM_all_branches_fig4_in_spin(benchmark::State& state) {
+  std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig5-type-IA-acquisition.json");
+  const nlohmann::json config = nlohmann::json::parse(in);
+  ContinuationOptions o;
+  o.parameter = "simulation.initial.spin_ratio";
+  o.from = -3.0;
+  o.to = 1.5;
+  o.max_points = 5000;
+  std::size_t points = 0;
+  std::size_t events = 0;
+  for (auto _ : state) {
+    const EquilibriumDiagramResult r = continue_all_branches(config::SimulationDocument(config, "fig5"), o);
+    points = 0;
+    for (const auto& b : r.diagram.branches) points += b.points.size();
+    events = r.diagram.events.size();
+    benchmark::DoNotOptimize(r.diagram.branches.data());
+  }
+  state.counters["points"] = static_cast<double>(points);
+  state.counters["events"] = static_cast<double>(events);
+}
+BENCHMARK(BM_all_branches_fig4_in_spin)->Unit(benchmark::kMillisecond);
 
 }  // namespace
