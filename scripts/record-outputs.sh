@@ -70,6 +70,10 @@ run periodic_fig8 periodic "$a/fig8-robust-sun-offset-spin-error.json" --json --
 run periodic_fig10 periodic "$a/fig10-torque-misalignment.json" --out periodic_fig10 --force
 run continue_fig8 continue "$a/fig8-robust-sun-offset-spin-error.json" --parameter simulation.imperfections.sun_offset_deg \
     --from 40 --to 50 --json --out continue_fig8 --force
+run all_branches_fig5 continue "$a/fig5-type-IA-acquisition.json" --parameter simulation.initial.spin_ratio --from -3 \
+    --to 1.5 --all-branches --json --out all_branches_fig5 --force
+run all_branches_fold continue "$a/fold-target-off-plane.json" --parameter sailcraft.cm_offset --from 0.3 --to 0.1 \
+    --all-branches --out all_branches_fold --force
 run min_damping_fig7 min-damping "$a/fig7-potential-control.json" --rotation-from -6 --rotation-to 6 --points 3 --json \
     --out min_damping_fig7 --force
 run min_damping_fig7_single min-damping "$a/fig7-potential-control.json" --gain-to 1e-2 --out min_damping_fig7_single --force

@@ -17,10 +17,13 @@
 #include "support/shipped_config.hpp"
 
 #include "sailcone/api/cases.hpp"
+#include "sailcone/api/simulation_run.hpp"
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/equilibria/closed_form.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/model/cone_clock.hpp"
 #include "sailcone/numeric/sphere_roots.hpp"
+#include "sailcone/numeric/stability.hpp"
 #include "support/paper_reference.hpp"
 
 namespace sailcone {
@@ -166,6 +169,78 @@ TEST(EquilibriumDiagram, InTheCmOffsetEveryPointIsARootOfTheSphereSearchThere) {
     }
   }
   EXPECT_GT(checked, 20u);
+}
+
+TEST(EquilibriumDiagram, TheShippedFoldIsWhereTwoEquilibriaMeetAndTheSimulationStopsStaying) {
+  // Issue 27 item 6: a smooth fold on a shipped case (analysis/fold-target-off-plane.json, whose
+  // description says why it has one), checked by what shares no code with the continuation:
+  // the sphere root finder on both sides (two equilibria near the fold above it, none below)
+  // and the full simulator (started at the stable one, it stays above the fold and leaves
+  // below it, where that equilibrium no longer exists).
+  const config::SimulationDocument doc(shipped_config("fold-target-off-plane.json"), "fold");
+  ContinuationOptions o;
+  o.parameter = "sailcraft.cm_offset";
+  o.from = 0.3;
+  o.to = 0.1;
+  const EquilibriumDiagramResult r = continue_all_branches(doc, o);
+  // The fold with a stable side: its branch is stable on one side of it and not on the other.
+  const numeric::BranchEvent* fold = nullptr;
+  for (const numeric::BranchEvent& e : r.diagram.events) {
+    if (e.type != "fold") continue;
+    const auto& pts = r.diagram.branches[e.branch].points;
+    const bool any_stable = std::any_of(pts.begin(), pts.end(), [](const numeric::EquilibriumBranchPoint& p) {
+      return p.verdict == equilibria::Verdict::stable;
+    });
+    if (any_stable) fold = &e;
+  }
+  ASSERT_NE(fold, nullptr) << "no fold with a stable side";
+  const double p_f = fold->parameter;
+  EXPECT_GT(p_f, 0.2);
+  EXPECT_LT(p_f, 0.23);
+  const config::SimulationFamily family = doc.family(o.parameter);
+  auto roots = [&](double p) {
+    const numeric::EquilibriumProblem pr = equilibrium_problem(family(p));
+    std::vector<Eigen::Vector3d> all;
+    for (const numeric::SphereRoot& root : numeric::find_equilibria(pr.potential, {}, pr.coefficients.torque_scale())) {
+      all.push_back(root.n_L);
+    }
+    return all;
+  };
+  auto near_fold = [&](const std::vector<Eigen::Vector3d>& all) {
+    return std::count_if(all.begin(), all.end(),
+                         [&](const Eigen::Vector3d& n) { return (n - fold->n_L).norm() < 0.3; });
+  };
+  // Above the fold: the branch's stable point nearest p_f + dp, a root of the sphere search
+  // there; the fold's pair (and the other fold's, 0.003 m up) lie near the fold point. Below
+  // it: no equilibrium near it at all.
+  const double dp = 0.01;  // [m]
+  const auto& pts = r.diagram.branches[fold->branch].points;
+  const numeric::EquilibriumBranchPoint* above = nullptr;
+  for (const numeric::EquilibriumBranchPoint& p : pts) {
+    if (p.verdict == equilibria::Verdict::stable &&
+        (!above || std::abs(p.parameter - (p_f + dp)) < std::abs(above->parameter - (p_f + dp)))) {
+      above = &p;
+    }
+  }
+  ASSERT_NE(above, nullptr);
+  const std::vector<Eigen::Vector3d> at_above = roots(above->parameter);
+  EXPECT_GE(near_fold(at_above), 2) << "the fold's pair above it";
+  EXPECT_TRUE(std::any_of(at_above.begin(), at_above.end(),
+                          [&](const Eigen::Vector3d& n) { return (n - above->n_L).norm() < 1e-6; }));
+  EXPECT_EQ(near_fold(roots(p_f - dp)), 0) << "none below it";
+  const Eigen::Vector3d stable = above->n_L;
+  const double p_above = above->parameter;
+  const auto [beta, phi] = model::cone_and_clock(stable);
+  auto final_normal = [&](double p) {
+    const config::SimulationSpec spec = doc.with(o.parameter, p)
+                                            .with("simulation.initial.beta", beta + 1e-3)
+                                            .with("simulation.initial.phi", phi)
+                                            .with("simulation.duration_orbits", 30.0)
+                                            .spec();
+    return sailcone::simulate(spec).trajectory.samples.back().snapshot.n_L;
+  };
+  EXPECT_LT((final_normal(p_above) - stable).norm(), 0.01) << "the simulation stays above the fold";
+  EXPECT_GT((final_normal(p_f - dp) - stable).norm(), 0.3) << "and leaves below it";
 }
 
 TEST(EquilibriumDiagram, RefusesTheForcedCaseAStartThatIsNotThereAndABadKey) {
