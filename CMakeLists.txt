@@ -156,6 +156,7 @@ add_library(sailcone
   src/linear/root_locus.cpp
   src/linear/state_space.cpp
   src/numeric/equilibrium_branches.cpp
+  src/numeric/lyapunov_coefficient.cpp
   src/numeric/nlopt_optimizer.cpp
   src/numeric/sphere_roots.cpp
   src/numeric/stability.cpp

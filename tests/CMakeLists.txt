@@ -35,6 +35,7 @@ add_executable(sailcone_tests
   numeric/stability_test.cpp
   numeric/verification_test.cpp
   numeric/nlopt_optimizer_test.cpp
+  numeric/lyapunov_coefficient_test.cpp
   control/controlled_margins_test.cpp
   control/min_gain_test.cpp
   control/robust_gain_test.cpp
