@@ -163,6 +163,7 @@ add_library(sailcone
   src/numeric/verification.cpp
   src/periodic/branch_continuation.cpp
   src/periodic/forced_system.cpp
+  src/periodic/hopf_criticality.cpp
   src/periodic/periodic_orbit.cpp
   src/periodic/perturbation_continuation.cpp
   src/periodic/rhs_budget.cpp

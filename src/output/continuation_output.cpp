@@ -51,10 +51,15 @@ ojson continuation_document(const config::SimulationSpec& spec, const Continuati
   j["points"] = std::move(pts);
   ojson bif = ojson::array();
   for (const Bifurcation& b : r.bifurcations) {
-    bif.push_back({{"type", b.type},
-                   {"parameter", b.parameter},
-                   {"point", b.point},
-                   {"floquet_multipliers", multipliers_json(b.multipliers)}});
+    ojson bj = {{"type", b.type},
+                {"parameter", b.parameter},
+                {"point", b.point},
+                {"floquet_multipliers", multipliers_json(b.multipliers)}};
+    if (b.lyapunov_coefficient) {
+      bj["lyapunov_coefficient"] = *b.lyapunov_coefficient;
+      bj["criticality"] = b.criticality;
+    }
+    bif.push_back(std::move(bj));
   }
   j["bifurcations"] = std::move(bif);
   j["units"] = {{"parameter", "the key's own unit"}, {"beta_mean", "rad"}, {"pointing_error_*_deg", "deg"}};
@@ -87,8 +92,13 @@ std::string continuation_text(const ContinuationOptions& o, const ContinuationRe
                      b.pointing_error_mean * constants::deg_per_rad, b.orbit.max_multiplier_modulus,
                      equilibria::verdict_label(b.orbit.verdict));
   }
-  for (const Bifurcation& b : r.bifurcations)
-    s += fmt::format("  {} at {} = {:.8g}\n", b.type, o.parameter, b.parameter);
+  for (const Bifurcation& b : r.bifurcations) {
+    s += fmt::format("  {} at {} = {:.8g}", b.type, o.parameter, b.parameter);
+    if (b.lyapunov_coefficient) {
+      s += fmt::format(" ({}: first Lyapunov coefficient {:.4g})", b.criticality, *b.lyapunov_coefficient);
+    }
+    s += "\n";
+  }
   if (r.bifurcations.empty()) s += "  no bifurcation on the way\n";
   return s;
 }

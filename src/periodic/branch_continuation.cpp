@@ -1,4 +1,5 @@
 #include "sailcone/periodic/branch_continuation.hpp"
+#include "sailcone/periodic/hopf_criticality.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -409,11 +410,27 @@ Branch BranchContinuation::follow(const Eigen::Vector3d& reference_L, const RhsB
       // location's accuracy), not at the bracket's end; a fold's are the bracket end's (the
       // fixed-parameter problem is singular at the fold).
       std::vector<std::complex<double>> mu = at->orbit.multipliers;
+      std::vector<ReducedState> located_nodes = at->nodes;
       if (!fold && q_located != at->q) {
-        if (auto exact = c.correct(at->nodes, q_located, nullptr, &*at)) mu = exact->orbit.multipliers;
+        if (auto exact = c.correct(at->nodes, q_located, nullptr, &*at)) {
+          mu = exact->orbit.multipliers;
+          located_nodes = exact->nodes;
+        }
       }
-      r.bifurcations.push_back({fold ? std::string("fold") : crossing_type(at->orbit, impl_->autonomous),
-                                c.parameter(q_located), r.points.size(), mu});
+      Bifurcation found;
+      found.type = fold ? std::string("fold") : crossing_type(at->orbit, impl_->autonomous);
+      found.parameter = c.parameter(q_located);
+      found.point = r.points.size();
+      found.multipliers = mu;
+      r.bifurcations.push_back(std::move(found));
+      // A Hopf point of the autonomous case: soft or hard, from the first Lyapunov coefficient
+      // of the equilibrium there (the response is the equilibrium: any node is it).
+      if (r.bifurcations.back().type == "hopf" && !located_nodes.empty()) {
+        if (const auto h = hopf_criticality(c.plant(q_located), located_nodes.front())) {
+          r.bifurcations.back().lyapunov_coefficient = h->lyapunov_coefficient;
+          r.bifurcations.back().criticality = h->criticality;
+        }
+      }
     }
     cur = next;
     t = t_next;

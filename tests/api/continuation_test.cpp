@@ -341,5 +341,54 @@ TEST(Continuation, BadParametersAreRefusedNamingThem) {
   EXPECT_EQ(message(o), "parameter: 'a..b' is not a key path (keys joined by '.')");
 }
 
+TEST(Continuation, TheHopfPointsCriticalityIsWhatTheSimulationShows) {
+  // Issue 27 item 5: at the Hopf point of Fig. 7 rotated -6 deg (III.A.1+ continued, k_d
+  // falling) the first Lyapunov coefficient says supercritical (l1 < 0): below the point the
+  // full simulator settles on a small oscillation whose amplitude grows like the square root of
+  // the distance to it (a 4 x larger distance, 1 % against 0.25 % below, gives a 2 x larger
+  // amplitude), where a
+  // subcritical point would let the state leave the neighbourhood.
+  const config::SimulationDocument doc(shipped_config("fig7-misaligned-minus-6deg.json"), "fig7-6");
+  ContinuationOptions o;
+  o.parameter = "simulation.controls.damping_gain";
+  o.from = 3e-3;
+  o.to = 5e-4;
+  const ContinuationResult r = continue_response(doc, o);
+  ASSERT_EQ(r.bifurcations.size(), 1u);
+  const Bifurcation& h = r.bifurcations.front();
+  ASSERT_EQ(h.type, "hopf");
+  ASSERT_TRUE(h.lyapunov_coefficient.has_value());
+  EXPECT_EQ(h.criticality, "supercritical");
+  EXPECT_LT(*h.lyapunov_coefficient, 0.0);
+  const Eigen::Vector3d n_eq = r.points[h.point].orbit.nodes.front().n_L;
+  const auto [beta, phi] =
+      std::pair{std::atan2(std::hypot(n_eq.x(), n_eq.y()), n_eq.z()), std::atan2(-n_eq.x(), n_eq.y())};
+  // Started 0.1 rad off (about the cycle's size, so that it is reached in a few hundred orbits
+  // although the growth rate vanishes at the point), beta's peak-to-peak over the last 20 of
+  // 600 orbits.
+  auto amplitude = [&](double eps) {
+    const config::SimulationSpec spec = doc.with(o.parameter, h.parameter * (1.0 - eps))
+                                            .with("simulation.initial.beta", beta + 0.1)
+                                            .with("simulation.initial.phi", phi)
+                                            .with("simulation.duration_orbits", 600.0)
+                                            .with("simulation.samples_per_orbit", 40.0)
+                                            .spec();
+    const sim::Trajectory t = sim::simulate(spec.plant, spec.initial, spec.integration);
+    double lo = 10.0, hi = -10.0;
+    for (const sim::Sample& s : t.samples) {
+      if (s.t_orbits < 580.0) continue;
+      lo = std::min(lo, s.beta);
+      hi = std::max(hi, s.beta);
+    }
+    return hi - lo;
+  };
+  const double a1 = amplitude(0.0025), a4 = amplitude(0.01);
+  EXPECT_GT(a1, 1e-4) << "an oscillation below the point";
+  EXPECT_LT(a4, 0.5) << "bounded: the state stays near the equilibrium";
+  // 0.0916 and 0.187 rad when written: the ratio 2.05 (at 1 % and 4 % below the point the
+  // cycle is already 0.19 and 0.33 rad, and the ratio 1.74: the cubic normal form holds near it).
+  EXPECT_NEAR(a4 / a1, 2.0, 0.2) << "amplitudes " << a1 << " and " << a4 << " rad";
+}
+
 }  // namespace
 }  // namespace sailcone

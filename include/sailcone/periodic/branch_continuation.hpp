@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,10 @@ struct Bifurcation {
   double parameter;                               ///< where it was located
   std::size_t point;                              ///< it lies between branch points point - 1 and point
   std::vector<std::complex<double>> multipliers;  ///< at the located point
+  /// A Hopf point of the autonomous case: the first Lyapunov coefficient there
+  /// (periodic/hopf_criticality) and its verdict (supercritical, subcritical, degenerate).
+  std::optional<double> lyapunov_coefficient;
+  std::string criticality;
 };
 
 struct Branch {
