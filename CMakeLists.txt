@@ -162,6 +162,7 @@ add_library(sailcone
   src/numeric/stability.cpp
   src/numeric/verification.cpp
   src/periodic/branch_continuation.cpp
+  src/periodic/equilibrium_chart.cpp
   src/periodic/forced_system.cpp
   src/periodic/hopf_criticality.cpp
   src/periodic/periodic_orbit.cpp
