@@ -101,6 +101,7 @@ add_library(sailcone
   src/api/periodic_analysis.cpp
   src/api/season_analysis.cpp
   src/season/season_sweep.cpp
+  src/api/bifurcation_curve.cpp
   src/api/continuation.cpp
   src/api/equilibrium_diagram.cpp
   src/api/min_damping.cpp
@@ -165,6 +166,7 @@ add_library(sailcone
   src/periodic/equilibrium_chart.cpp
   src/periodic/forced_system.cpp
   src/periodic/hopf_criticality.cpp
+  src/periodic/hopf_curve.cpp
   src/periodic/periodic_orbit.cpp
   src/periodic/perturbation_continuation.cpp
   src/periodic/rhs_budget.cpp

@@ -49,6 +49,7 @@ add_executable(sailcone_tests
   periodic/rhs_budget_test.cpp
   periodic/branch_continuation_test.cpp
   api/periodic_analysis_test.cpp
+  api/bifurcation_curve_test.cpp
   api/continuation_test.cpp
   api/equilibrium_diagram_test.cpp
   api/min_damping_test.cpp

@@ -25,6 +25,8 @@ class EquilibriumChart {
   /// Dfield(0) by central differences.
   [[nodiscard]] Eigen::Matrix4d jacobian(double step = 1e-7) const;
   [[nodiscard]] const Eigen::Vector3d& center_L() const { return n0_; }
+  [[nodiscard]] const Eigen::Vector3d& e1_L() const { return e1_; }  ///< [-] the tangent basis at the centre
+  [[nodiscard]] const Eigen::Vector3d& e2_L() const { return e2_; }
 
  private:
   const ForcedSystem& sys_;

@@ -1,0 +1,74 @@
+// sailcone — a curve of Hopf points of the autonomous reduced attitude dynamics in two
+// parameters (the sun on the normal, the control torque misaligned about n: equilibria that
+// lose stability through a complex pair), traced by pseudo-arclength continuation of the
+// augmented system (as MatCont's and AUTO-07p's Hopf continuation; here the augmenting function
+// is the real part of the critical pair, smooth where the pair is simple):
+//   f(y; p1, p2) = 0   the equilibrium, y the chart coordinates of periodic/equilibrium_chart
+//   Re lambda_c(Df(y); p1, p2) = 0
+// five equations in (y, p1, p2), Jacobian by central differences, the chart re-centred on every
+// point. Along the curve it monitors, and reports as codimension-two points:
+//  * generalized_hopf (Bautin): the first Lyapunov coefficient changes sign;
+//  * bogdanov_takens: the pair's frequency goes to zero (the curve stops where the pair is real);
+//  * zero_hopf (fold-Hopf): the product of the other two eigenvalues changes sign (a real one
+//    through zero);
+//  * double_hopf: the other pair's real part changes sign.
+// Each is located by linear interpolation of its test function between the two points.
+#pragma once
+
+#include <complex>
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sailcone/periodic/forced_system.hpp"
+
+namespace sailcone::periodic {
+
+/// The plant and its inertial spin [rad/s] at (p1, p2), each in its own unit. Throws
+/// std::invalid_argument for a value outside a parameter's range (a failed step).
+struct PlantWithSpin {
+  sim::Plant plant;
+  double omega_n;
+};
+using PlantAt2 = std::function<PlantWithSpin(double, double)>;
+
+struct HopfCurveOptions {
+  double p1_min = 0.0, p1_max = 1.0;  ///< the box the curve stays in (each in its unit)
+  double p2_min = 0.0, p2_max = 1.0;
+  std::size_t max_points = 100;  ///< [-] in each direction from the start
+  /// [-] the longest step in arclength: chart coordinates (rad, omega/omega_o) and each parameter
+  /// as a fraction of its side of the box.
+  double max_step = 0.05;
+  bool lyapunov = true;  ///< the first Lyapunov coefficient at every point
+  void validate() const;
+};
+
+struct HopfCurvePoint {
+  double p1, p2;
+  Eigen::Vector3d n_L;                            ///< [-] the equilibrium
+  double frequency;                               ///< [rad/s] of the critical pair
+  std::vector<std::complex<double>> eigenvalues;  ///< [-] / omega_o
+  std::optional<double> lyapunov_coefficient;     ///< [-] (periodic/hopf_criticality)
+};
+
+struct Codim2Point {
+  std::string type;  ///< generalized_hopf, bogdanov_takens, zero_hopf, double_hopf
+  double p1, p2;
+  std::size_t point;  ///< between curve points point - 1 and point
+};
+
+struct HopfCurve {
+  std::vector<HopfCurvePoint> points;  ///< in order along the curve
+  std::vector<Codim2Point> codim2;
+  std::string stop_reason;  ///< how each end stopped
+};
+
+/// The Hopf curve through the Hopf point at (p1, p2) near the equilibrium `near`, in both
+/// directions. Throws std::invalid_argument when the start is not a Hopf point (no complex pair
+/// on the axis after Newton).
+[[nodiscard]] HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& near_L, double p1,
+                                            double p2, const HopfCurveOptions& options);
+
+}  // namespace sailcone::periodic

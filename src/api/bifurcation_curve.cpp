@@ -1,0 +1,128 @@
+#include "sailcone/api/bifurcation_curve.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+
+#include "sailcone/api/continuation.hpp"
+#include "sailcone/exceptions.hpp"
+
+namespace sailcone {
+
+namespace {
+
+/// The number at a key path of the config, if it is set there.
+std::optional<double> config_value(const nlohmann::json& j, const std::string& path) {
+  const nlohmann::json* at = &j;
+  std::size_t begin = 0;
+  while (begin <= path.size()) {
+    const std::size_t end = std::min(path.find('.', begin), path.size());
+    const std::string key = path.substr(begin, end - begin);
+    if (!at->is_object() || !at->contains(key)) return std::nullopt;
+    at = &(*at)[key];
+    begin = end + 1;
+  }
+  return at->is_number() ? std::optional<double>(at->get<double>()) : std::nullopt;
+}
+
+double spin_of(const config::SimulationSpec& spec) {
+  const sim::Plant& p = spec.plant;
+  return p.controls.spin_gain > 0.0 ? p.controls.spin_setpoint * (1.0 + p.imperfections.spin_setpoint_error)
+                                    : spec.initial_spin_ratio * spec.plant.coefficients.orbit_rate;
+}
+
+}  // namespace
+
+void BifurcationCurveOptions::validate() const {
+  static const std::vector<std::string> kinds{"fold", "hopf", "neimark_sacker", "period_doubling", "branch_point"};
+  if (std::find(kinds.begin(), kinds.end(), follow) == kinds.end()) {
+    throw input_error(
+        fmt::format("follow: must be one of {}, got '{}'", fmt::join(kinds, ", "), follow.substr(0, 100)));
+  }
+  if (parameter2.empty()) throw input_error("parameter2: give the second config key");
+  if (parameter2 == parameter)
+    throw input_error(fmt::format("parameter2: must differ from parameter, got '{}'", parameter2));
+  if (from2.has_value() != to2.has_value()) throw input_error("from2, to2: give both or neither");
+  if (from2 && !(std::isfinite(*from2) && std::isfinite(*to2) && *from2 != *to2)) {
+    throw input_error(fmt::format("from2, to2: must be finite and different, got {} and {}", *from2, *to2));
+  }
+  if (max_points < 2 || max_points > 10000) {
+    throw input_error(fmt::format("max_points: must be in [2, 10000], got {}", max_points));
+  }
+  if (!(std::isfinite(max_step) && max_step >= 1e-4 && max_step <= 1.0)) {
+    throw input_error(fmt::format("max_step: must be in [0.0001, 1], got {}", max_step));
+  }
+}
+
+BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocument& config,
+                                                  const BifurcationCurveOptions& options) {
+  options.validate();
+  if (options.follow != "hopf") {
+    throw input_error(fmt::format(
+        "follow: only hopf curves are traced in two parameters (the autonomous case: equilibria losing stability "
+        "through a complex pair); {} curves are not built, got '{}'",
+        options.follow == "fold" || options.follow == "branch_point" ? "fold and branch-point"
+                                                                     : "period-doubling and Neimark-Sacker",
+        options.follow));
+  }
+  const std::optional<double> v2 = config_value(config.json(), options.parameter2);
+  if (!v2 && !options.from2) {
+    throw input_error(fmt::format("parameter2: {} is not set in the config; set it or give from2 and to2",
+                                  options.parameter2.substr(0, 200)));
+  }
+  // The one-parameter run: the first Hopf point on the chosen branch.
+  ContinuationOptions co;
+  co.parameter = options.parameter;
+  co.from = options.from;
+  co.to = options.to;
+  co.start = options.start;
+  co.max_points = 400;
+  const ContinuationResult run = continue_response(config, co);
+  if (!run.autonomous) {
+    throw input_error(
+        "simulation.imperfections.sun_offset_deg: hopf curves need the autonomous case (the sun on the "
+        "normal); the forced case loses stability in Neimark-Sacker points");
+  }
+  const auto hopf = std::find_if(run.bifurcations.begin(), run.bifurcations.end(),
+                                 [](const Bifurcation& b) { return b.type == "hopf"; });
+  if (hopf == run.bifurcations.end()) {
+    std::vector<std::string> found;
+    for (const Bifurcation& b : run.bifurcations) found.push_back(fmt::format("{} at {}", b.type, b.parameter));
+    throw input_error(fmt::format("follow: no hopf point on {} in {} from {} to {} (found: {})", run.start,
+                                  options.parameter, options.from, options.to,
+                                  found.empty() ? std::string("none") : fmt::format("{}", fmt::join(found, ", "))));
+  }
+  BifurcationCurveResult r;
+  r.parameter = options.parameter;
+  r.parameter2 = options.parameter2;
+  r.follow = options.follow;
+  r.start = run.start;
+  r.start_p1 = hopf->parameter;
+  r.start_p2 = v2 ? *v2 : 0.5 * (*options.from2 + *options.to2);
+  periodic::HopfCurveOptions ho;
+  ho.p1_min = std::min(options.from, options.to);
+  ho.p1_max = std::max(options.from, options.to);
+  if (options.from2) {
+    ho.p2_min = std::min(*options.from2, *options.to2);
+    ho.p2_max = std::max(*options.from2, *options.to2);
+  } else {
+    const double w = std::max(std::abs(*v2), 1.0);
+    ho.p2_min = *v2 - w;
+    ho.p2_max = *v2 + w;
+  }
+  ho.max_points = options.max_points;
+  ho.max_step = options.max_step;
+  const periodic::PlantAt2 plant_at = [&](double a, double b) {
+    const config::SimulationSpec spec = config.with(options.parameter, a).with(options.parameter2, b).spec();
+    return periodic::PlantWithSpin{spec.plant, spin_of(spec)};
+  };
+  const Eigen::Vector3d near = run.points[std::min(hopf->point, run.points.size() - 1)].orbit.nodes.front().n_L;
+  r.curve = periodic::continue_hopf_curve(plant_at, near, r.start_p1, r.start_p2, ho);
+  if (options.progress) options.progress(1000, 1000);
+  return r;
+}
+
+}  // namespace sailcone

@@ -1,0 +1,328 @@
+#include "sailcone/periodic/hopf_curve.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+#include <Eigen/Dense>
+
+#include "sailcone/exceptions.hpp"
+#include "sailcone/periodic/equilibrium_chart.hpp"
+#include "sailcone/periodic/hopf_criticality.hpp"
+
+namespace sailcone::periodic {
+
+namespace {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Vec5 = Eigen::Matrix<double, 5, 1>;
+using Mat56 = Eigen::Matrix<double, 5, 6>;
+
+/// The eigenvalues of a chart Jacobian, with the critical pair (Im > 0) nearest `guess`.
+struct Spectrum {
+  Eigen::Vector4cd values;
+  int critical = -1;  ///< index of the critical eigenvalue (Im > 0), -1: no complex pair
+};
+
+Spectrum spectrum(const Eigen::Matrix4d& a, std::complex<double> guess) {
+  Spectrum s;
+  s.values = Eigen::EigenSolver<Eigen::Matrix4d>(a, false).eigenvalues();
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i) {
+    if (s.values(i).imag() <= 1e-9) continue;
+    const double d = std::abs(s.values(i) - guess);
+    if (d < best) {
+      best = d;
+      s.critical = i;
+    }
+  }
+  return s;
+}
+
+class Tracer {
+ public:
+  Tracer(const PlantAt2& plant_at, const HopfCurveOptions& o) : plant_at_(plant_at), o_(o) {}
+
+  [[nodiscard]] double p1(double s1) const { return o_.p1_min + s1 * (o_.p1_max - o_.p1_min); }
+  [[nodiscard]] double p2(double s2) const { return o_.p2_min + s2 * (o_.p2_max - o_.p2_min); }
+
+  /// The augmented residual at z = (y, s1, s2) in the chart at `center`.
+  std::optional<Vec5> residual(const Vec6& z, const Eigen::Vector3d& center, std::complex<double> guess,
+                               Spectrum* spec = nullptr) const {
+    PlantWithSpin ps;
+    try {
+      ps = plant_at_(p1(z(4)), p2(z(5)));
+    } catch (const std::invalid_argument&) {
+      return std::nullopt;
+    }
+    const ForcedSystem sys(ps.plant);
+    const EquilibriumChart chart(sys, center, ps.omega_n);
+    const Eigen::Vector4d y = z.head<4>();
+    const Eigen::Vector4d f = chart.field(y);
+    Eigen::Matrix4d a;
+    for (int k = 0; k < 4; ++k) {
+      Eigen::Vector4d e = Eigen::Vector4d::Zero();
+      e(k) = 1e-6;
+      a.col(k) = (chart.field(y + e) - chart.field(y - e)) / 2e-6;
+    }
+    const Spectrum s = spectrum(a, guess);
+    if (s.critical < 0) return std::nullopt;
+    if (spec) *spec = s;
+    Vec5 r;
+    r << f, s.values(s.critical).real();
+    return r;
+  }
+
+  std::optional<Mat56> jacobian(const Vec6& z, const Eigen::Vector3d& center, std::complex<double> guess) const {
+    Mat56 j;
+    for (int k = 0; k < 6; ++k) {
+      Vec6 e = Vec6::Zero();
+      e(k) = 1e-6;
+      const auto rp = residual(z + e, center, guess);
+      const auto rm = residual(z - e, center, guess);
+      if (rp && rm) {
+        j.col(k) = (*rp - *rm) / 2e-6;
+      } else if (rp || rm) {
+        const auto r0 = residual(z, center, guess);
+        if (!r0) return std::nullopt;
+        j.col(k) = rp ? Vec5((*rp - *r0) / 1e-6) : Vec5((*r0 - *rm) / 1e-6);
+      } else {
+        return std::nullopt;
+      }
+    }
+    return j;
+  }
+
+  /// Newton on (residual, t.(z - base) - h) from z.
+  bool correct(Vec6& z, const Vec6& base, const Vec6& t, double h, const Eigen::Vector3d& center,
+               std::complex<double> guess) const {
+    for (int it = 0; it < 20; ++it) {
+      const auto r = residual(z, center, guess);
+      const auto j = jacobian(z, center, guess);
+      if (!r || !j) return false;
+      Eigen::Matrix<double, 6, 6> m;
+      m.topRows<5>() = *j;
+      m.row(5) = t.transpose();
+      Vec6 rhs;
+      rhs << -*r, -(t.dot(z - base) - h);
+      const Vec6 step = m.fullPivLu().solve(rhs);
+      if (!step.allFinite() || step.norm() > 0.5) return false;
+      z += step;
+      // The critical real part comes from differences of differences: its noise floor is about
+      // 1e-11, where Newton stops gaining.
+      if (step.norm() < 1e-8 && r->norm() < 1e-9) return true;
+    }
+    return false;
+  }
+
+  [[nodiscard]] static Vec6 null_vector(const Mat56& j) {
+    const Eigen::JacobiSVD<Mat56> svd(j, Eigen::ComputeFullV);
+    return svd.matrixV().col(5);
+  }
+
+  /// A converged point: its curve record, with the chart's state.
+  HopfCurvePoint record(const Vec6& z, const Eigen::Vector3d& center, std::complex<double> guess,
+                        Eigen::Vector3d& n_out, std::complex<double>& lambda_out) const {
+    Spectrum s;
+    (void)residual(z, center, guess, &s);
+    const PlantWithSpin ps = plant_at_(p1(z(4)), p2(z(5)));
+    const ForcedSystem sys(ps.plant);
+    const EquilibriumChart chart(sys, center, ps.omega_n);
+    n_out = chart.state(z.head<4>()).n_L;
+    lambda_out = s.values(s.critical);
+    HopfCurvePoint p;
+    p.p1 = p1(z(4));
+    p.p2 = p2(z(5));
+    p.n_L = n_out;
+    p.frequency = lambda_out.imag() * sys.coefficients().orbit_rate;
+    for (int i = 0; i < 4; ++i) p.eigenvalues.push_back(s.values(i));
+    if (o_.lyapunov) {
+      if (const auto h = hopf_criticality(ps.plant, chart.state(z.head<4>())))
+        p.lyapunov_coefficient = h->lyapunov_coefficient;
+    }
+    return p;
+  }
+
+  /// The tangent's chart part carried to the chart at a new centre (through L components).
+  static Vec6 rechart(const Vec6& t, const EquilibriumChart& from, const EquilibriumChart& to) {
+    const Eigen::Vector3d dn = t(0) * from.e1_L() + t(1) * from.e2_L();
+    const Eigen::Vector3d dw = t(2) * from.e1_L() + t(3) * from.e2_L();
+    Vec6 out;
+    out << dn.dot(to.e1_L()), dn.dot(to.e2_L()), dw.dot(to.e1_L()), dw.dot(to.e2_L()), t(4), t(5);
+    return out / out.norm();
+  }
+
+  /// One direction from the start; the points after the start, in order, and why it stopped.
+  std::string trace(Eigen::Vector3d center, std::complex<double> lambda, Vec6 t, std::vector<HopfCurvePoint>& pts,
+                    Vec6 z0) const {
+    double h = std::min(0.02, o_.max_step);
+    Vec6 z = z0;  // in the chart at `center`: y = 0 there
+    while (pts.size() < o_.max_points) {
+      Vec6 pred = z + h * t;
+      if (!correct(pred, z, t, h, center, lambda)) {
+        h *= 0.5;
+        if (h < 1e-6) return "the corrector failed at the smallest step";
+        continue;
+      }
+      const bool out_of_box = pred(4) < -1e-12 || pred(4) > 1.0 + 1e-12 || pred(5) < -1e-12 || pred(5) > 1.0 + 1e-12;
+      if (out_of_box) {
+        // Land on the box: the arclength to the first side crossed, by linear interpolation.
+        double f = 1.0;
+        for (int k = 4; k < 6; ++k) {
+          if (pred(k) > 1.0) f = std::min(f, (1.0 - z(k)) / (pred(k) - z(k)));
+          if (pred(k) < 0.0) f = std::min(f, (0.0 - z(k)) / (pred(k) - z(k)));
+        }
+        Vec6 edge = z + f * h * t;
+        if (f > 1e-9 && correct(edge, z, t, f * h, center, lambda)) {
+          Eigen::Vector3d n;
+          std::complex<double> l;
+          pts.push_back(record(edge, center, lambda, n, l));
+        }
+        return "reached the parameters' box";
+      }
+      const auto j = jacobian(pred, center, lambda);
+      if (!j) return "no complex pair: the frequency went to zero (a Bogdanov-Takens point near)";
+      Vec6 tn = null_vector(*j);
+      if (tn.dot(t) < 0.0) tn = -tn;
+      if (tn.dot(t) < 0.9) {  // turned too far in one step: it may have jumped
+        h *= 0.5;
+        if (h < 1e-6) return "the curve turns too sharply to follow";
+        continue;
+      }
+      Eigen::Vector3d n;
+      std::complex<double> l;
+      pts.push_back(record(pred, center, lambda, n, l));
+      // Re-centre the chart on the new equilibrium.
+      const PlantWithSpin ps = plant_at_(p1(pred(4)), p2(pred(5)));
+      const ForcedSystem sys(ps.plant);
+      const EquilibriumChart old_chart(sys, center, ps.omega_n);
+      const EquilibriumChart new_chart(sys, n, ps.omega_n);
+      t = rechart(tn, old_chart, new_chart);
+      center = n;
+      lambda = l;
+      z = pred;
+      z.head<4>().setZero();
+      h = std::min(1.3 * h, o_.max_step);
+    }
+    return "max_points";
+  }
+
+ private:
+  const PlantAt2& plant_at_;
+  const HopfCurveOptions& o_;
+};
+
+double bialternate_other(const HopfCurvePoint& p, bool pair) {
+  // The eigenvalues other than the critical pair: their product (zero-Hopf) or, if they are a
+  // complex pair, their real part (double Hopf).
+  std::size_t crit = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.eigenvalues.size(); ++i) {
+    if (p.eigenvalues[i].imag() > 0.0 && std::abs(p.eigenvalues[i].real()) < best) {
+      best = std::abs(p.eigenvalues[i].real());
+      crit = i;
+    }
+  }
+  std::vector<std::complex<double>> rest;
+  for (std::size_t i = 0; i < p.eigenvalues.size(); ++i) {
+    if (i == crit || std::abs(p.eigenvalues[i] - std::conj(p.eigenvalues[crit])) < 1e-12) continue;
+    rest.push_back(p.eigenvalues[i]);
+  }
+  if (rest.size() != 2) return std::numeric_limits<double>::quiet_NaN();
+  const bool complex_pair = std::abs(rest[0].imag()) > 1e-9;
+  if (pair) return complex_pair ? rest[0].real() : std::numeric_limits<double>::quiet_NaN();
+  return complex_pair ? std::numeric_limits<double>::quiet_NaN() : (rest[0] * rest[1]).real();
+}
+
+}  // namespace
+
+void HopfCurveOptions::validate() const {
+  for (const double v : {p1_min, p1_max, p2_min, p2_max}) {
+    if (!std::isfinite(v)) throw input_error(fmt::format("p1_min, p1_max, p2_min, p2_max: must be finite, got {}", v));
+  }
+  if (!(p1_max > p1_min) || !(p2_max > p2_min)) {
+    throw input_error(
+        fmt::format("p1_min < p1_max and p2_min < p2_max: got [{}, {}] and [{}, {}]", p1_min, p1_max, p2_min, p2_max));
+  }
+  if (max_points < 2 || max_points > 10000) {
+    throw input_error(fmt::format("max_points: must be in [2, 10000], got {}", max_points));
+  }
+  if (!(std::isfinite(max_step) && max_step >= 1e-4 && max_step <= 1.0)) {
+    throw input_error(fmt::format("max_step: must be in [1e-4, 1], got {}", max_step));
+  }
+}
+
+HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& near_L, double p1, double p2,
+                              const HopfCurveOptions& options) {
+  options.validate();
+  const Tracer tr(plant_at, options);
+  const PlantWithSpin ps = plant_at(p1, p2);
+  const ForcedSystem sys(ps.plant);
+  const auto n0 = equilibrium_near(sys, near_L, ps.omega_n);
+  if (!n0) throw input_error("start: no equilibrium near the given normal at the Hopf point's parameters");
+  const Eigen::Matrix4d a0 = EquilibriumChart(sys, *n0, ps.omega_n).jacobian(1e-6);
+  const Spectrum s0 = spectrum(a0, {0.0, 1.0});
+  if (s0.critical < 0) throw input_error("start: the equilibrium has no complex pair (not a Hopf point)");
+  // The complex pair nearest the axis.
+  std::complex<double> lambda = s0.values(s0.critical);
+  for (int i = 0; i < 4; ++i) {
+    if (s0.values(i).imag() > 1e-9 && std::abs(s0.values(i).real()) < std::abs(lambda.real())) lambda = s0.values(i);
+  }
+  Vec6 z = Vec6::Zero();
+  z(4) = (p1 - options.p1_min) / (options.p1_max - options.p1_min);
+  z(5) = (p2 - options.p2_min) / (options.p2_max - options.p2_min);
+  // Refine onto the curve at fixed p2 (the start was located to the one-parameter run's accuracy).
+  Vec6 pin = Vec6::Zero();
+  pin(5) = 1.0;
+  Vec6 z_start = z;
+  if (!tr.correct(z_start, z, pin, 0.0, *n0, lambda)) {
+    throw input_error("start: Newton on the Hopf system does not converge from the located Hopf point");
+  }
+  const auto j0 = tr.jacobian(z_start, *n0, lambda);
+  if (!j0) throw input_error("start: the Hopf system is undefined at the start");
+  const Vec6 t0 = Tracer::null_vector(*j0);
+  HopfCurve out;
+  Eigen::Vector3d n_start;
+  std::complex<double> l_start;
+  const HopfCurvePoint first = tr.record(z_start, *n0, lambda, n_start, l_start);
+  Vec6 zc = z_start;
+  zc.head<4>().setZero();
+  const EquilibriumChart c0(sys, *n0, ps.omega_n);
+  const PlantWithSpin ps1 = plant_at(first.p1, first.p2);
+  const ForcedSystem sys1(ps1.plant);
+  const EquilibriumChart c1(sys1, n_start, ps1.omega_n);
+  std::vector<HopfCurvePoint> back, fwd;
+  const std::string why_back = tr.trace(n_start, l_start, -Tracer::rechart(t0, c0, c1), back, zc);
+  const std::string why_fwd = tr.trace(n_start, l_start, Tracer::rechart(t0, c0, c1), fwd, zc);
+  out.points.assign(back.rbegin(), back.rend());
+  out.points.push_back(first);
+  out.points.insert(out.points.end(), fwd.begin(), fwd.end());
+  out.stop_reason = fmt::format("one end: {}; the other: {}", why_back, why_fwd);
+  // Codimension-two points between consecutive points, by linear interpolation.
+  auto between = [&](std::size_t i, double f0, double f1, const char* type) {
+    if (!std::isfinite(f0) || !std::isfinite(f1) || (f0 > 0.0) == (f1 > 0.0)) return;
+    const double w = f0 / (f0 - f1);
+    const HopfCurvePoint& a = out.points[i - 1];
+    const HopfCurvePoint& b = out.points[i];
+    out.codim2.push_back({type, a.p1 + w * (b.p1 - a.p1), a.p2 + w * (b.p2 - a.p2), i});
+  };
+  for (std::size_t i = 1; i < out.points.size(); ++i) {
+    const HopfCurvePoint& a = out.points[i - 1];
+    const HopfCurvePoint& b = out.points[i];
+    if (a.lyapunov_coefficient && b.lyapunov_coefficient) {
+      between(i, *a.lyapunov_coefficient, *b.lyapunov_coefficient, "generalized_hopf");
+    }
+    between(i, bialternate_other(a, false), bialternate_other(b, false), "zero_hopf");
+    between(i, bialternate_other(a, true), bialternate_other(b, true), "double_hopf");
+  }
+  for (const std::string& why : {why_back, why_fwd}) {
+    if (why.rfind("no complex pair", 0) == 0) {
+      const HopfCurvePoint& end = why == why_back ? out.points.front() : out.points.back();
+      out.codim2.push_back({"bogdanov_takens", end.p1, end.p2, why == why_back ? 0 : out.points.size() - 1});
+    }
+  }
+  return out;
+}
+
+}  // namespace sailcone::periodic
