@@ -186,6 +186,7 @@ add_library(sailcone
   src/output/periodic_output.cpp
   src/output/season_output.cpp
   src/output/bifurcation_table.cpp
+  src/output/bifurcation_curve_output.cpp
   src/output/continuation_output.cpp
   src/output/equilibrium_diagram_output.cpp
   src/output/min_damping_output.cpp
@@ -201,6 +202,7 @@ add_library(sailcone
   src/plot/trade_maps.cpp
   src/plot/periodic_plot.cpp
   src/plot/season_plot.cpp
+  src/plot/bifurcation_curve_plot.cpp
   src/plot/equilibrium_diagram_plot.cpp
   src/plot/min_damping_plot.cpp
   src/plot/linear_plot.cpp

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "sailcone/api/bifurcation_curve.hpp"
 #include "sailcone/api/continuation.hpp"
 #include "sailcone/api/equilibrium_diagram.hpp"
 #include "sailcone/cli/command.hpp"
@@ -19,8 +20,10 @@
 #include "sailcone/config/simulation_document.hpp"
 #include "sailcone/exceptions.hpp"
 #include "sailcone/internal/atomic_file.hpp"
+#include "sailcone/output/bifurcation_curve_output.hpp"
 #include "sailcone/output/continuation_output.hpp"
 #include "sailcone/output/equilibrium_diagram_output.hpp"
+#include "sailcone/plot/bifurcation_curve_plot.hpp"
 #include "sailcone/plot/equilibrium_diagram_plot.hpp"
 #include "sailcone/plot/periodic_plot.hpp"
 
@@ -40,10 +43,16 @@ struct ContinueArgs {
   std::string start;
   bool json = false;
   bool all_branches = false;
+  std::string parameter2;
+  std::string from2;
+  std::string to2;
+  std::string follow;
 };
 
 const std::vector<const char*> continuation_outputs{"continuation.json", "continuation.csv", "continuation.png",
                                                     "continuation.svg"};
+const std::vector<const char*> curve_outputs{"bifurcation_curve.json", "bifurcation_curve.csv", "bifurcation_curve.png",
+                                             "bifurcation_curve.svg"};
 const std::vector<const char*> all_branches_outputs{"all_branches.json", "all_branches.csv", "all_branches.png",
                                                     "all_branches.svg"};
 
@@ -69,6 +78,12 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
                   "Diagram ordinate: error (mean pointing error) or beta; with --all-branches cos_beta (the "
                   "default there) or beta")
       ->capture_default_str();
+  sub->add_option("--parameter2", a->parameter2,
+                  "A second config key: follow the bifurcation --follow names, found on the branch in --parameter, "
+                  "in both keys (writes bifurcation_curve.json/.csv/.png/.svg)");
+  sub->add_option("--follow", a->follow, "With --parameter2: the bifurcation to follow (hopf)");
+  sub->add_option("--from2", a->from2, "With --parameter2: its range (default: its config value v +- max(|v|, 1))");
+  sub->add_option("--to2", a->to2, "With --parameter2: the other end of its range");
   sub->add_flag("--all-branches", a->all_branches,
                 "Trace every branch of equilibria reachable from the start (every equilibrium at --from, or "
                 "--start's), switching at every branch point and border collision (the sun on the normal, no "
@@ -88,6 +103,10 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
              {"y", "--y"},
              {"json", "--json"},
              {"all_branches", "--all-branches"},
+             {"parameter2", "--parameter2"},
+             {"from2", "--from2"},
+             {"to2", "--to2"},
+             {"follow", "--follow"},
              {"out", "--out"},
              {"force", "--force"}};
   c.run = [a, sub](const RunContext& ctx, std::ostream& out, std::ostream& err) {
@@ -98,6 +117,56 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
     o.to = parse_finite_value("--to", a->to, "in the unit of the --parameter key");
     o.max_points = static_cast<std::size_t>(parse_count("--max-points", a->max_points, 2, 10000));
     o.max_step = parse_finite_value("--max-step", a->max_step, "a fraction of |to - from|");
+    if (!a->parameter2.empty() || !a->follow.empty() || !a->from2.empty() || !a->to2.empty()) {
+      if (a->parameter2.empty()) throw input_error("--parameter2: --follow, --from2 and --to2 need it");
+      if (a->all_branches) throw input_error("--all-branches: not with --parameter2");
+      BifurcationCurveOptions bo;
+      bo.parameter = a->parameter;
+      bo.parameter2 = a->parameter2;
+      bo.follow = a->follow.empty() ? std::string("hopf") : a->follow;
+      bo.start = a->start;
+      bo.from = parse_finite_value("--from", a->from, "in the unit of the --parameter key");
+      bo.to = parse_finite_value("--to", a->to, "in the unit of the --parameter key");
+      if (!a->from2.empty()) bo.from2 = parse_finite_value("--from2", a->from2, "in the unit of the --parameter2 key");
+      if (!a->to2.empty()) bo.to2 = parse_finite_value("--to2", a->to2, "in the unit of the --parameter2 key");
+      if (sub->get_option("--max-points")->count() > 0) {
+        bo.max_points = static_cast<std::size_t>(parse_count("--max-points", a->max_points, 2, 10000));
+      }
+      if (sub->get_option("--max-step")->count() > 0) {
+        bo.max_step = parse_finite_value("--max-step", a->max_step, "a fraction of each range");
+      }
+      bo.validate();
+      const config::SimulationDocument config(config::read_json_file(a->file, "file"), a->file);
+      const config::SimulationSpec spec = config.family(bo.parameter)(bo.from);
+      (void)config.family(bo.parameter)(bo.to);
+      (void)config.family(bo.parameter2);  // an unknown key is refused before any work
+      OutputSet set(a->out_dir, curve_outputs, ctx);
+      if (ctx.validate_only) return exit_success;
+      set.open();
+      const std::filesystem::path& dir = set.dir();
+      const BifurcationCurveResult cr = continue_bifurcation_curve(config, bo);
+      const std::string text =
+          output::document_text(output::bifurcation_curve_document(spec, cr), "bifurcation_curve.json");
+      if (set.active()) {
+        output::write_file_atomically(dir / "bifurcation_curve.json", text);
+        {
+          output::AtomicFile csv(dir / "bifurcation_curve.csv");
+          output::write_bifurcation_curve_csv(csv.stream(), cr);
+          csv.commit();
+        }
+        plot::write_bifurcation_curve_plot(cr, plot_title(spec.c.description, a->file), dir);
+        set.close();
+      }
+      if (a->json) {
+        out << text;
+      } else {
+        out << output::bifurcation_curve_text(cr);
+        if (!a->out_dir.empty())
+          out << fmt::format("wrote {}/bifurcation_curve.json, bifurcation_curve.csv, bifurcation_curve.png/.svg\n",
+                             a->out_dir);
+      }
+      return cr.curve.points.size() >= 2 ? exit_success : exit_analysis_failure;
+    }
     const bool y_given = sub->get_option("--y")->count() > 0;
     if (a->all_branches) {
       if (!y_given) a->y = "cos_beta";

@@ -17,7 +17,7 @@ struct Entry {
 
 // The unit is in each option's description (SI, or deg where the name says so); RATIO is
 // omega_no/omega_o; K_D, K_N, K_P the gains of Eqs. (66), (70), (68).
-constexpr std::array<Entry, 42> table{{
+constexpr std::array<Entry, 46> table{{
     {"", "FILE", "FILE"},
     {"", "--config", "FILE"},
     {"", "--out", "DIR"},
@@ -55,6 +55,10 @@ constexpr std::array<Entry, 42> table{{
     {"bifurcation", "--y", "cos_beta|beta"},
     {"continue", "--y", "error|beta|cos_beta"},
     {"continue", "--start", "ID|INDEX"},
+    {"continue", "--parameter2", "KEY.PATH"},
+    {"continue", "--from2", "VALUE"},
+    {"continue", "--to2", "VALUE"},
+    {"continue", "--follow", "hopf|fold|neimark_sacker|period_doubling|branch_point"},
     {"", "KIND", "KIND"},
     {"init", "--out", "FILE"},
     {"season", "--from", "DATE"},

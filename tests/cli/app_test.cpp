@@ -480,6 +480,45 @@ TEST_F(Cli, ContinueAllBranchesTracesFig4AndRefusesTheForcedCase) {
   EXPECT_FALSE(fs::exists(dir / "never"));
 }
 
+TEST_F(Cli, ContinueInTwoParametersFollowsTheHopfPoint) {
+  // Issue 27 item 4: `continue --parameter K1 --from A --to B --parameter2 K2 --follow hopf`,
+  // schema sailcone.bifurcation_curve with points [{p1, p2, type, eigenvalues,
+  // lyapunov_coefficient}] and codim2 [{type, p1, p2}].
+  const std::string cfg = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-misaligned-minus-6deg.json";
+  const auto out = dir / "curve";
+  const std::vector<std::string> base{
+      "continue", cfg,        "--parameter",  "simulation.controls.damping_gain",
+      "--from",   "6e-3",     "--to",         "1e-3",
+      "--start",  "III.A.2+", "--parameter2", "simulation.imperfections.misalign_rotation_deg",
+      "--from2",  "-7",       "--to2",        "-5"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> v = base;
+    v.insert(v.end(), extra.begin(), extra.end());
+    return call(v);
+  };
+  const auto r = with({"--follow", "hopf", "--json", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["schema"], "sailcone.bifurcation_curve");
+  ASSERT_GE(doc["points"].size(), 5u);
+  for (const char* key : {"p1", "p2", "type", "eigenvalues", "lyapunov_coefficient"})
+    EXPECT_TRUE(doc["points"][0].contains(key)) << key;
+  EXPECT_TRUE(doc["codim2"].is_array());
+  EXPECT_NEAR(doc["start"]["p1"].get<double>(), 3.9226e-3, 1e-6);
+  for (const char* f : {"bifurcation_curve.json", "bifurcation_curve.csv", "bifurcation_curve.png",
+                        "bifurcation_curve.svg", "manifest.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const auto fold = with({"--follow", "fold", "--out", (dir / "never").string()});
+  EXPECT_EQ(fold.code, 2);
+  EXPECT_EQ(fold.err.rfind("sailcone: error: --follow: only hopf curves are traced in two parameters", 0), 0u)
+      << fold.err;
+  const auto alone = call({"continue", cfg, "--parameter", "simulation.controls.damping_gain", "--from", "6e-3", "--to",
+                           "1e-3", "--follow", "hopf"});
+  EXPECT_EQ(alone.code, 2);
+  EXPECT_NE(alone.err.find("--parameter2: --follow, --from2 and --to2 need it"), std::string::npos) << alone.err;
+  EXPECT_FALSE(fs::exists(dir / "never"));
+}
+
 TEST_F(Cli, MinDampingGivesTheBoundaryAndRefusesBadRangesBeforeWriting) {
   // `sailcone min-damping FILE --rotation-from A --rotation-to B --points N`: schema
   // sailcone.min_damping, one point per rotation; k_min on the (rotation, k_d) boundary.

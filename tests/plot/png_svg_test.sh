@@ -26,6 +26,9 @@ run continue "$a/fig8-robust-sun-offset-spin-error.json" --parameter simulation.
     --from 40 --to 50 --out continue_fig8
 run continue "$a/fig5-type-IA-acquisition.json" --parameter simulation.initial.spin_ratio --from -3 --to 1.5 \
     --all-branches --out all_branches
+run continue "$a/fig7-misaligned-minus-6deg.json" --parameter simulation.controls.damping_gain --from 6e-3 --to 1e-3 \
+    --start III.A.2+ --parameter2 simulation.imperfections.misalign_rotation_deg --follow hopf --from2 -8 --to2 -2 \
+    --out hopf_curve
 run min-damping "$a/fig7-potential-control.json" --rotation-from -6 --rotation-to 6 --points 3 --out min_damping
 run season "$a/season-fig8-dawn-dusk.json" --step-days 30 --out season
 run trade "$a/trade-paper-design.json" --threads 2 --out trade

@@ -1,0 +1,81 @@
+#include "sailcone/output/bifurcation_curve_output.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace sailcone::output {
+
+ojson bifurcation_curve_document(const config::SimulationSpec& spec, const BifurcationCurveResult& r) {
+  ojson j = document_header("sailcone.bifurcation_curve");
+  j["case"] = case_json(spec.c);
+  j["parameter"] = r.parameter;
+  j["parameter2"] = r.parameter2;
+  j["follow"] = r.follow;
+  j["start"] = {{"response", r.start}, {"p1", r.start_p1}, {"p2", r.start_p2}};
+  j["stop_reason"] = r.curve.stop_reason;
+  j["method"] = {
+      {"curve",
+       "pseudo-arclength on the equilibrium and the real part of the critical pair (a minimally augmented Hopf "
+       "system), Jacobian by central differences, the chart re-centred on every point"},
+      {"codim2",
+       "generalized_hopf: the first Lyapunov coefficient changes sign; bogdanov_takens: the pair's frequency goes to "
+       "zero; zero_hopf: the product of the other eigenvalues changes sign; double_hopf: the other pair's real part "
+       "changes sign; located by linear interpolation"}};
+  ojson pts = ojson::array();
+  for (const periodic::HopfCurvePoint& p : r.curve.points) {
+    ojson ev = ojson::array();
+    for (const auto& x : p.eigenvalues) ev.push_back(ojson::array({x.real(), x.imag()}));
+    pts.push_back({{"p1", p.p1},
+                   {"p2", p.p2},
+                   {"type", r.follow},
+                   {"eigenvalues", std::move(ev)},
+                   {"frequency", p.frequency},
+                   {"lyapunov_coefficient", p.lyapunov_coefficient ? ojson(*p.lyapunov_coefficient) : ojson(nullptr)},
+                   {"n_L", ojson::array({p.n_L.x(), p.n_L.y(), p.n_L.z()})}});
+  }
+  j["points"] = std::move(pts);
+  ojson c2 = ojson::array();
+  for (const periodic::Codim2Point& c : r.curve.codim2) {
+    c2.push_back({{"type", c.type}, {"p1", c.p1}, {"p2", c.p2}, {"point", c.point}});
+  }
+  j["codim2"] = std::move(c2);
+  j["units"] = {{"p1", "the parameter's own unit"},
+                {"p2", "the parameter2's own unit"},
+                {"eigenvalues", "lambda / omega_o"},
+                {"frequency", "rad/s"},
+                {"lyapunov_coefficient", "the chart's (periodic/hopf_criticality): only its sign is physical"}};
+  return j;
+}
+
+void write_bifurcation_curve_csv(std::ostream& out, const BifurcationCurveResult& r) {
+  out << fmt::format("{},{},frequency_rad_s,lyapunov_coefficient,n_L_r,n_L_v,n_L_o\n", r.parameter, r.parameter2);
+  for (const periodic::HopfCurvePoint& p : r.curve.points) {
+    out << fmt::format("{},{},{},{},{},{},{}\n", p.p1, p.p2, p.frequency,
+                       p.lyapunov_coefficient ? fmt::format("{}", *p.lyapunov_coefficient) : std::string(), p.n_L.x(),
+                       p.n_L.y(), p.n_L.z());
+  }
+}
+
+std::string bifurcation_curve_text(const BifurcationCurveResult& r) {
+  std::string s = fmt::format("{} curve in ({}, {}) through {} = {:.8g}, {} = {} ({}): {} points; {}\n", r.follow,
+                              r.parameter, r.parameter2, r.parameter, r.start_p1, r.parameter2, r.start_p2, r.start,
+                              r.curve.points.size(), r.curve.stop_reason);
+  if (!r.curve.points.empty()) {
+    for (const auto* p : {&r.curve.points.front(), &r.curve.points.back()}) {
+      s += fmt::format(
+          "  end: {} = {:.8g}, {} = {:.8g}, frequency {:.4g} rad/s{}\n", r.parameter, p->p1, r.parameter2, p->p2,
+          p->frequency,
+          p->lyapunov_coefficient
+              ? fmt::format(", {} (l1 = {:.4g})", *p->lyapunov_coefficient < 0.0 ? "supercritical" : "subcritical",
+                            *p->lyapunov_coefficient)
+              : std::string());
+    }
+  }
+  for (const periodic::Codim2Point& c : r.curve.codim2) {
+    s += fmt::format("  {} at {} = {:.8g}, {} = {:.8g}\n", c.type, r.parameter, c.p1, r.parameter2, c.p2);
+  }
+  if (r.curve.codim2.empty()) s += "  no codimension-two point on the way\n";
+  return s;
+}
+
+}  // namespace sailcone::output
