@@ -31,11 +31,11 @@ except ImportError as _e:  # another interpreter first on PATH (a pyenv shim), o
 from ._sailcone import (AnalysisError, Case, Equilibrium, EQUILIBRIUM_IDS, __version__,  # noqa: F401
                         equilibria, paper_example)
 from ._tables import EquilibriumTable, Table, csv_columns as _csv_columns, records_frame  # noqa: F401
-from ._results import (ContinuationResult, EquilibriumBranchesResult, MinDampingResult, MinGainResult, MonteCarloResult,  # noqa: F401
+from ._results import (BifurcationCurveResult, ContinuationResult, EquilibriumBranchesResult, MinDampingResult, MinGainResult, MonteCarloResult,  # noqa: F401
                        Linearization, Params, PeriodicResult, Result, RootLocus, SeasonResult, Simulation,
                        TradeSummary)
 
-__all__ = ["AnalysisError", "Bifurcation", "Case", "ContinuationResult", "Equilibrium", "EquilibriumBranchesResult",
+__all__ = ["AnalysisError", "Bifurcation", "BifurcationCurveResult", "Case", "ContinuationResult", "Equilibrium", "EquilibriumBranchesResult",
            "EQUILIBRIUM_IDS",
            "EquilibriumTable", "Linearization", "MinDampingResult", "MinGainResult", "MonteCarloResult", "Params",
            "PeriodicResult", "Result", "RootLocus", "SeasonResult", "Simulation", "Table", "TradeSummary",
@@ -347,8 +347,8 @@ def periodic(config, progress=None):
 
 
 @_fields(**{"from": "from_"})
-def continue_response(config, parameter, from_, to, start=None, max_points=None, max_step=0.1, progress=None,
-                      all_branches=False):
+def continue_response(config, parameter, from_, to, start=None, max_points=None, max_step=None, progress=None,
+                      all_branches=False, parameter2=None, follow=None, from2=None, to2=None):
     """One periodic response (or, with the sun on the normal, one equilibrium) followed in one
     config key, as ``sailcone continue FILE --parameter KEY --from A --to B --json``:
     pseudo-arclength continuation with folds, period doublings, Neimark-Sacker and Hopf points
@@ -372,12 +372,28 @@ def continue_response(config, parameter, from_, to, start=None, max_points=None,
         equilibrium at ``from_``, or the one ``start`` names), switching at every branch point
         and border collision at the kinks of the torques (sun on the normal, no misalignment).
 
+    parameter2, follow, from2, to2 : as ``--parameter2``, ``--follow``, ``--from2``, ``--to2``:
+        the first ``follow`` point (``"hopf"``, the default) on the branch in ``parameter``,
+        followed in both keys (``from2``, ``to2``: the second key's range; default its config
+        value v +- max(|v|, 1)). Default 100 points each way, steps of at most 0.05.
+
     Returns a ContinuationResult: the ``sailcone.continuation`` document (a dict), printed as
     the command prints it, ``to_frame()`` its continuation.csv; with ``all_branches`` an
     EquilibriumBranchesResult (``sailcone.equilibrium_branches``, ``to_frame()``
-    all_branches.csv).
+    all_branches.csv); with ``parameter2`` a BifurcationCurveResult
+    (``sailcone.bifurcation_curve``, ``to_frame()`` bifurcation_curve.csv).
     """
     start_text = "" if start is None else str(start)
+    if parameter2 is not None or follow is not None or from2 is not None or to2 is not None:
+        if parameter2 is None:
+            raise ValueError("parameter2: follow, from2 and to2 need it")
+        if all_branches:
+            raise ValueError("all_branches: not with parameter2")
+        return BifurcationCurveResult(_sailcone._continue_bifurcation_curve(
+            config, parameter, from_, to, parameter2, "hopf" if follow is None else follow, from2, to2, start_text,
+            100 if max_points is None else max_points, 0.05 if max_step is None else max_step, progress))
+    if max_step is None:
+        max_step = 0.1
     if all_branches:
         return EquilibriumBranchesResult(_sailcone._continue_all_branches(
             config, parameter, from_, to, start_text, 5000 if max_points is None else max_points, max_step,

@@ -71,6 +71,16 @@ class ContinuationResult(Result):
     """
 
 
+class BifurcationCurveResult(Result):
+    """``sailcone continue --parameter2 K2 --follow hopf``: a bifurcation point followed in two
+    config keys. Fields: ``parameter``, ``parameter2``, ``follow``, ``start`` (``p1``, ``p2``),
+    ``points`` (each ``p1``, ``p2`` in the keys' units, ``type``, ``eigenvalues``
+    [lambda/omega_o], ``frequency`` [rad/s], ``lyapunov_coefficient`` (its sign: < 0
+    supercritical), ``n_L``), ``codim2`` (``type``: generalized_hopf, bogdanov_takens, zero_hopf,
+    double_hopf; ``p1``, ``p2``). ``to_frame()``: bifurcation_curve.csv.
+    """
+
+
 class EquilibriumBranchesResult(Result):
     """``sailcone continue --all-branches``: every branch of equilibria reachable from the start.
 

@@ -8,6 +8,7 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
+#include "sailcone/api/bifurcation_curve.hpp"
 #include "sailcone/api/continuation.hpp"
 #include "sailcone/api/equilibrium_diagram.hpp"
 #include "sailcone/api/min_damping.hpp"
@@ -19,6 +20,7 @@
 #include "sailcone/config/uncertainty_config.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/output/bifurcation_curve_output.hpp"
 #include "sailcone/output/continuation_output.hpp"
 #include "sailcone/output/equilibrium_diagram_output.hpp"
 #include "sailcone/output/json_output.hpp"
@@ -96,6 +98,37 @@ void bind_periodic(py::module_& m) {
       },
       py::arg("config"), py::arg("parameter"), py::arg("from_"), py::arg("to"), py::arg("start") = "",
       py::arg("max_points") = 5000, py::arg("max_step") = 0.1, py::arg("progress") = py::none());
+
+  m.def(
+      "_continue_bifurcation_curve",
+      [](const py::object& config, const std::string& parameter, double from, double to, const std::string& parameter2,
+         const std::string& follow, const std::optional<double>& from2, const std::optional<double>& to2,
+         const std::string& start, std::size_t max_points, double max_step, const py::object& progress) {
+        BifurcationCurveOptions o;
+        o.parameter = parameter;
+        o.from = from;
+        o.to = to;
+        o.parameter2 = parameter2;
+        o.follow = follow;
+        o.from2 = from2;
+        o.to2 = to2;
+        o.start = start;
+        o.max_points = max_points;
+        o.max_step = max_step;
+        o.validate();
+        const ConfigSource src = config_source(config);
+        const config::SimulationDocument doc(src.json, src.origin);
+        const config::SimulationSpec spec = doc.family(o.parameter)(o.from);
+        (void)doc.family(o.parameter)(o.to);
+        (void)doc.family(o.parameter2);
+        o.progress = progress_hook(progress);
+        const BifurcationCurveResult r = released([&] { return continue_bifurcation_curve(doc, o); });
+        return job_parts(to_python(output::bifurcation_curve_document(spec, r)), output::bifurcation_curve_text(r),
+                         written([&](std::ostream& out) { output::write_bifurcation_curve_csv(out, r); }));
+      },
+      py::arg("config"), py::arg("parameter"), py::arg("from_"), py::arg("to"), py::arg("parameter2"),
+      py::arg("follow") = "hopf", py::arg("from2") = py::none(), py::arg("to2") = py::none(), py::arg("start") = "",
+      py::arg("max_points") = 100, py::arg("max_step") = 0.05, py::arg("progress") = py::none());
 
   m.def(
       "_min_damping",

@@ -72,6 +72,22 @@ def test_all_branches(analysis, tmp_path):
         sailcone.continue_response(f5, "simulation.initial.spin_ratio", -3, 1.5, start="III.A.1+", all_branches=True)
 
 
+def test_hopf_curve(analysis, tmp_path):
+    # Issue 27 item 4 through Python: continue_response(parameter2=..., follow="hopf") is
+    # `continue --parameter2 K2 --follow hopf`: its document, its text and bifurcation_curve.csv.
+    f = analysis / "fig7-misaligned-minus-6deg.json"
+    c = sailcone.continue_response(f, "simulation.controls.damping_gain", 6e-3, 1e-3, start="III.A.2+",
+                                   parameter2="simulation.imperfections.misalign_rotation_deg", follow="hopf",
+                                   from2=-7, to2=-5)
+    check(c, sailcone.BifurcationCurveResult,
+          ("continue", f, "--parameter", "simulation.controls.damping_gain", "--from", "6e-3", "--to", "1e-3",
+           "--start", "III.A.2+", "--parameter2", "simulation.imperfections.misalign_rotation_deg",
+           "--follow", "hopf", "--from2", "-7", "--to2", "-5"), tmp_path / "hc", "bifurcation_curve.csv")
+    assert all(p["lyapunov_coefficient"] < 0 for p in c.points)
+    with pytest.raises(ValueError, match="parameter2: follow, from2 and to2 need it"):
+        sailcone.continue_response(f, "simulation.controls.damping_gain", 6e-3, 1e-3, follow="hopf")
+
+
 def test_min_gain_and_the_bifurcation_diagram(case, tmp_path):
     m = sailcone.min_gain(case, target="III.A.2+", beta=0.524)
     assert isinstance(m, sailcone.MinGainResult) and m.k_min["value"] == m["k_min"]["value"]
