@@ -28,7 +28,8 @@ TEST(OptionTypes, NoOptionShowsABareText) {
 }
 
 TEST(OptionTypes, TheTableResolvesPerCommand) {
-  EXPECT_EQ(option_value_name("continue", "--y"), "error|beta");
+  EXPECT_EQ(option_value_name("continue", "--y"), "error|beta|cos_beta");
+  EXPECT_EQ(option_value_name("continue", "--follow"), "hopf|fold|neimark_sacker|period_doubling|branch_point");
   EXPECT_EQ(option_value_name("bifurcation", "--y"), "cos_beta|beta");
   EXPECT_EQ(option_value_name("min-gain", "--damping-gain"), "K_D");
   EXPECT_EQ(option_value_name("min-gain", "--no-such-option"), "");
