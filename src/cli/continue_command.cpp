@@ -3,7 +3,9 @@
 // equilibria reachable from the start (sailcone::continue_all_branches).
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <string>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -55,6 +57,39 @@ const std::vector<const char*> curve_outputs{"bifurcation_curve.json", "bifurcat
                                              "bifurcation_curve.svg"};
 const std::vector<const char*> all_branches_outputs{"all_branches.json", "all_branches.csv", "all_branches.png",
                                                     "all_branches.svg"};
+
+/// What every form of the command does with its result: STEM.json (the document), STEM.csv and
+/// the figure into the output set, then the document (--json) or the summary on stdout, with
+/// what was written.
+struct Written {
+  std::string stem;     ///< continuation, all_branches, bifurcation_curve
+  std::string json;     ///< the document's text
+  std::string summary;  ///< the terminal summary
+  std::function<void(std::ostream&)> csv;
+  std::function<void(const std::filesystem::path&)> plot;
+};
+
+void finish(OutputSet& set, const Written& w, const ContinueArgs& a, std::ostream& out) {
+  if (set.active()) {
+    const std::filesystem::path& dir = set.dir();
+    output::write_file_atomically(dir / (w.stem + ".json"), w.json);
+    {
+      output::AtomicFile csv(dir / (w.stem + ".csv"));
+      w.csv(csv.stream());
+      csv.commit();
+    }
+    w.plot(dir);
+    set.close();
+  }
+  if (a.json) {
+    out << w.json;
+    return;
+  }
+  out << w.summary;
+  if (!a.out_dir.empty()) {
+    out << fmt::format("wrote {}/{}.json, {}.csv, {}.png/.svg\n", a.out_dir, w.stem, w.stem, w.stem);
+  }
+}
 
 }  // namespace
 
@@ -143,28 +178,16 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
       OutputSet set(a->out_dir, curve_outputs, ctx);
       if (ctx.validate_only) return exit_success;
       set.open();
-      const std::filesystem::path& dir = set.dir();
       const BifurcationCurveResult cr = continue_bifurcation_curve(config, bo);
-      const std::string text =
-          output::document_text(output::bifurcation_curve_document(spec, cr), "bifurcation_curve.json");
-      if (set.active()) {
-        output::write_file_atomically(dir / "bifurcation_curve.json", text);
-        {
-          output::AtomicFile csv(dir / "bifurcation_curve.csv");
-          output::write_bifurcation_curve_csv(csv.stream(), cr);
-          csv.commit();
-        }
-        plot::write_bifurcation_curve_plot(cr, plot_title(spec.c.description, a->file), dir);
-        set.close();
-      }
-      if (a->json) {
-        out << text;
-      } else {
-        out << output::bifurcation_curve_text(cr);
-        if (!a->out_dir.empty())
-          out << fmt::format("wrote {}/bifurcation_curve.json, bifurcation_curve.csv, bifurcation_curve.png/.svg\n",
-                             a->out_dir);
-      }
+      finish(
+          set,
+          {"bifurcation_curve",
+           output::document_text(output::bifurcation_curve_document(spec, cr), "bifurcation_curve.json"),
+           output::bifurcation_curve_text(cr), [&](std::ostream& os) { output::write_bifurcation_curve_csv(os, cr); },
+           [&](const std::filesystem::path& dir) {
+             plot::write_bifurcation_curve_plot(cr, plot_title(spec.c.description, a->file), dir);
+           }},
+          *a, out);
       return cr.curve.points.size() >= 2 ? exit_success : exit_analysis_failure;
     }
     const bool y_given = sub->get_option("--y")->count() > 0;
@@ -194,53 +217,30 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
     OutputSet set(a->out_dir, a->all_branches ? all_branches_outputs : continuation_outputs, ctx);
     if (ctx.validate_only) return exit_success;
     set.open();
-    const std::filesystem::path& dir = set.dir();
     o.progress = progress_bar(err);  // on a terminal only
     if (a->all_branches) {
       const EquilibriumDiagramResult d = continue_all_branches(config, o);
-      const std::string text =
-          output::document_text(output::equilibrium_diagram_document(spec, d), "all_branches.json");
-      if (set.active()) {
-        output::write_file_atomically(dir / "all_branches.json", text);
-        {
-          output::AtomicFile csv(dir / "all_branches.csv");
-          output::write_equilibrium_diagram_csv(csv.stream(), d);
-          csv.commit();
-        }
-        plot::write_equilibrium_diagram_plot(d, a->y == "beta", plot_title(spec.c.description, a->file), dir);
-        set.close();
-      }
-      if (a->json) {
-        out << text;
-      } else {
-        out << output::equilibrium_diagram_text(d);
-        if (!a->out_dir.empty())
-          out << fmt::format("wrote {}/all_branches.json, all_branches.csv, all_branches.png/.svg\n", a->out_dir);
-      }
+      finish(
+          set,
+          {"all_branches", output::document_text(output::equilibrium_diagram_document(spec, d), "all_branches.json"),
+           output::equilibrium_diagram_text(d), [&](std::ostream& os) { output::write_equilibrium_diagram_csv(os, d); },
+           [&](const std::filesystem::path& dir) {
+             plot::write_equilibrium_diagram_plot(d, a->y == "beta", plot_title(spec.c.description, a->file), dir);
+           }},
+          *a, out);
       const bool any = std::any_of(d.diagram.branches.begin(), d.diagram.branches.end(),
                                    [](const numeric::EquilibriumBranch& b) { return b.points.size() >= 2; });
       return any ? exit_success : exit_analysis_failure;
     }
     const ContinuationResult r = continue_response(config, o);
-    const std::string text = output::document_text(output::continuation_document(spec, o, r), "continuation.json");
-    if (set.active()) {
-      output::write_file_atomically(dir / "continuation.json", text);
-      {
-        output::AtomicFile csv(dir / "continuation.csv");
-        output::write_continuation_csv(csv.stream(), o, r);
-        csv.commit();
-      }
-      const std::string title = plot_title(spec.c.description, a->file);
-      plot::write_continuation_plot(r, o.parameter, a->y == "beta", title, dir);
-      set.close();
-    }
-    if (a->json) {
-      out << text;
-    } else {
-      out << output::continuation_text(o, r);
-      if (!a->out_dir.empty())
-        out << fmt::format("wrote {}/continuation.json, continuation.csv, continuation.png/.svg\n", a->out_dir);
-    }
+    finish(set,
+           {"continuation", output::document_text(output::continuation_document(spec, o, r), "continuation.json"),
+            output::continuation_text(o, r), [&](std::ostream& os) { output::write_continuation_csv(os, o, r); },
+            [&](const std::filesystem::path& dir) {
+              plot::write_continuation_plot(r, o.parameter, a->y == "beta", plot_title(spec.c.description, a->file),
+                                            dir);
+            }},
+           *a, out);
     return r.points.size() >= 2 ? exit_success : exit_analysis_failure;
   };
   return c;
