@@ -32,6 +32,42 @@
 
 namespace sailcone::python {
 
+namespace {
+
+/// What the one-parameter continuations take: the options (validated), the config as a
+/// document, and the spec at `from` with both ends through the config's validation.
+struct ContinuationCall {
+  ContinuationOptions options;
+  config::SimulationDocument doc;
+  config::SimulationSpec spec;
+  ContinuationCall(const py::object& config, const std::string& parameter, double from, double to,
+                   const std::string& start, std::size_t max_points, double max_step, const py::object& progress)
+      : options(make_options(parameter, from, to, start, max_points, max_step)),
+        doc(document_of(config)),
+        spec(doc.family(parameter)(from)) {
+    (void)doc.family(parameter)(to);
+    options.progress = progress_hook(progress);
+  }
+  static ContinuationOptions make_options(const std::string& parameter, double from, double to,
+                                          const std::string& start, std::size_t max_points, double max_step) {
+    ContinuationOptions o;
+    o.parameter = parameter;
+    o.from = from;
+    o.to = to;
+    o.start = start;
+    o.max_points = max_points;
+    o.max_step = max_step;
+    o.validate();
+    return o;
+  }
+  static config::SimulationDocument document_of(const py::object& config) {
+    const ConfigSource src = config_source(config);
+    return {src.json, src.origin};
+  }
+};
+
+}  // namespace
+
 void bind_periodic(py::module_& m) {
   m.def(
       "_periodic",
@@ -51,23 +87,11 @@ void bind_periodic(py::module_& m) {
       "_continue_response",
       [](const py::object& config, const std::string& parameter, double from, double to, const std::string& start,
          std::size_t max_points, double max_step, const py::object& progress) {
-        ContinuationOptions o;
-        o.parameter = parameter;
-        o.from = from;
-        o.to = to;
-        o.start = start;
-        o.max_points = max_points;
-        o.max_step = max_step;
-        o.validate();
-        const ConfigSource src = config_source(config);
-        const config::SimulationDocument doc(src.json, src.origin);
-        const config::SimulationFamily family = doc.family(o.parameter);
-        const config::SimulationSpec spec = family(o.from);
-        (void)family(o.to);
-        (void)periodic::ForcedSystem(spec.plant);
-        o.progress = progress_hook(progress);
-        const ContinuationResult r = released([&] { return continue_response(doc, o); });
-        return job_parts(to_python(output::continuation_document(spec, o, r)), output::continuation_text(o, r),
+        const ContinuationCall call(config, parameter, from, to, start, max_points, max_step, progress);
+        (void)periodic::ForcedSystem(call.spec.plant);
+        const ContinuationOptions& o = call.options;
+        const ContinuationResult r = released([&] { return continue_response(call.doc, o); });
+        return job_parts(to_python(output::continuation_document(call.spec, o, r)), output::continuation_text(o, r),
                          written([&](std::ostream& out) { output::write_continuation_csv(out, o, r); }));
       },
       py::arg("config"), py::arg("parameter"), py::arg("from_"), py::arg("to"), py::arg("start") = "",
@@ -77,23 +101,12 @@ void bind_periodic(py::module_& m) {
       "_continue_all_branches",
       [](const py::object& config, const std::string& parameter, double from, double to, const std::string& start,
          std::size_t max_points, double max_step, const py::object& progress) {
-        ContinuationOptions o;
-        o.parameter = parameter;
-        o.from = from;
-        o.to = to;
-        o.start = start;
-        o.max_points = max_points;
-        o.max_step = max_step;
-        o.validate();
-        const ConfigSource src = config_source(config);
-        const config::SimulationDocument doc(src.json, src.origin);
-        const config::SimulationFamily family = doc.family(o.parameter);
-        const config::SimulationSpec spec = family(o.from);
-        (void)equilibrium_problem(spec);  // refuses the forced and the misaligned case, naming the key
-        (void)equilibrium_problem(family(o.to));
-        o.progress = progress_hook(progress);
-        const EquilibriumDiagramResult r = released([&] { return continue_all_branches(doc, o); });
-        return job_parts(to_python(output::equilibrium_diagram_document(spec, r)), output::equilibrium_diagram_text(r),
+        const ContinuationCall call(config, parameter, from, to, start, max_points, max_step, progress);
+        (void)equilibrium_problem(call.spec);  // refuses the forced and the misaligned case, naming the key
+        (void)equilibrium_problem(call.doc.family(parameter)(to));
+        const EquilibriumDiagramResult r = released([&] { return continue_all_branches(call.doc, call.options); });
+        return job_parts(to_python(output::equilibrium_diagram_document(call.spec, r)),
+                         output::equilibrium_diagram_text(r),
                          written([&](std::ostream& out) { output::write_equilibrium_diagram_csv(out, r); }));
       },
       py::arg("config"), py::arg("parameter"), py::arg("from_"), py::arg("to"), py::arg("start") = "",
