@@ -47,6 +47,17 @@ ContinuationOptions in_spin(double from, double to) {
   return o;
 }
 
+/// Every root of the sphere search (numeric/sphere_roots, no continuation) for the config at a
+/// value of its key.
+std::vector<Eigen::Vector3d> roots_at(const config::SimulationFamily& family, double value) {
+  const numeric::EquilibriumProblem pr = equilibrium_problem(family(value));
+  std::vector<Eigen::Vector3d> all;
+  for (const numeric::SphereRoot& root : numeric::find_equilibria(pr.potential, {}, pr.coefficients.torque_scale())) {
+    all.push_back(root.n_L);
+  }
+  return all;
+}
+
 const EquilibriumDiagramResult& spin_diagram() {
   static const EquilibriumDiagramResult r = continue_all_branches(fig5(), in_spin(-3.0, 1.5));
   return r;
@@ -158,12 +169,8 @@ TEST(EquilibriumDiagram, InTheCmOffsetEveryPointIsARootOfTheSphereSearchThere) {
   for (const numeric::EquilibriumBranch& b : r.diagram.branches) {
     for (std::size_t i = 0; i < b.points.size(); i += 7) {
       const numeric::EquilibriumBranchPoint& p = b.points[i];
-      const numeric::EquilibriumProblem pr = equilibrium_problem(family(p.parameter));
       double nearest = 10.0;
-      for (const numeric::SphereRoot& root :
-           numeric::find_equilibria(pr.potential, {}, pr.coefficients.torque_scale())) {
-        nearest = std::min(nearest, (root.n_L - p.n_L).norm());
-      }
+      for (const Eigen::Vector3d& n : roots_at(family, p.parameter)) nearest = std::min(nearest, (n - p.n_L).norm());
       EXPECT_LT(nearest, 1e-6) << "no root at cm_offset " << p.parameter;
       ++checked;
     }
@@ -198,14 +205,7 @@ TEST(EquilibriumDiagram, TheShippedFoldIsWhereTwoEquilibriaMeetAndTheSimulationS
   EXPECT_GT(p_f, 0.2);
   EXPECT_LT(p_f, 0.23);
   const config::SimulationFamily family = doc.family(o.parameter);
-  auto roots = [&](double p) {
-    const numeric::EquilibriumProblem pr = equilibrium_problem(family(p));
-    std::vector<Eigen::Vector3d> all;
-    for (const numeric::SphereRoot& root : numeric::find_equilibria(pr.potential, {}, pr.coefficients.torque_scale())) {
-      all.push_back(root.n_L);
-    }
-    return all;
-  };
+  auto roots = [&](double p) { return roots_at(family, p); };
   auto near_fold = [&](const std::vector<Eigen::Vector3d>& all) {
     return std::count_if(all.begin(), all.end(),
                          [&](const Eigen::Vector3d& n) { return (n - fold->n_L).norm() < 0.3; });
