@@ -33,12 +33,12 @@ from ._sailcone import (AnalysisError, Case, Equilibrium, EQUILIBRIUM_IDS, __ver
 from ._tables import EquilibriumTable, Table, csv_columns as _csv_columns, records_frame  # noqa: F401
 from ._results import (BifurcationCurveResult, ContinuationResult, EquilibriumBranchesResult, MinDampingResult, MinGainResult, MonteCarloResult,  # noqa: F401
                        Linearization, Params, PeriodicResult, Result, RootLocus, SeasonResult, Simulation,
-                       TradeSummary)
+                       TradeSummary, VerificationResult)
 
 __all__ = ["AnalysisError", "Bifurcation", "BifurcationCurveResult", "Case", "ContinuationResult", "Equilibrium", "EquilibriumBranchesResult",
            "EQUILIBRIUM_IDS",
            "EquilibriumTable", "Linearization", "MinDampingResult", "MinGainResult", "MonteCarloResult", "Params",
-           "PeriodicResult", "Result", "RootLocus", "SeasonResult", "Simulation", "Table", "TradeSummary",
+           "PeriodicResult", "Result", "RootLocus", "SeasonResult", "Simulation", "Table", "TradeSummary", "VerificationResult",
            "bifurcation", "continue_response", "equilibria", "equilibria_grid", "init", "linearize", "min_damping",
            "min_gain", "monte_carlo", "paper_example", "params", "periodic", "records_frame", "report",
            "root_locus", "robust_gain", "season", "simulate", "trade", "verify", "__version__"]
@@ -188,9 +188,11 @@ def verify(case, mode="grid", spin_min=None, spin_max=None, points=2001, random_
 
     mode "grid": over a spin grid of the case (``spin_min``, ``spin_max``, ``points``);
     mode "random": over ``random_sets`` seeded random parameter sets, ``random_spins`` spins each.
-    Returns the sailcone.verification document as a dict (``totals``, ``failures``...).
+    Returns a VerificationResult: the sailcone.verification document (a dict: ``totals``,
+    ``failures``...), printed as ``sailcone verify`` prints it.
     """
-    return _sailcone._verify(case, mode, spin_min, spin_max, points, random_sets, seed, random_spins, damping_gain)
+    return VerificationResult(_sailcone._verify(case, mode, spin_min, spin_max, points, random_sets, seed,
+                                                random_spins, damping_gain))
 
 
 def _angle(name, rad, deg):

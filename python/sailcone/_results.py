@@ -81,6 +81,14 @@ class BifurcationCurveResult(Result):
     """
 
 
+class VerificationResult(Result):
+    """``sailcone verify``: the closed forms against the numerical engine. Fields: ``mode``,
+    ``method``, ``totals`` (spins, equilibria matched, verdicts compared and agreeing, marginal
+    cases, ``all_agree``), ``failures`` (each with a reproducing ``config`` and
+    ``spin_ratio``), ``all_agree``. The command writes no CSV: to_frame() raises TypeError.
+    """
+
+
 class EquilibriumBranchesResult(Result):
     """``sailcone continue --all-branches``: every branch of equilibria reachable from the start.
 

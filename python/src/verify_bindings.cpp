@@ -8,6 +8,7 @@
 #include "sailcone/api/verification_run.hpp"
 #include "sailcone/exceptions.hpp"
 #include "sailcone/output/json_output.hpp"
+#include "sailcone/output/text_report.hpp"
 
 namespace sailcone::python {
 
@@ -37,7 +38,7 @@ void bind_verify(py::module_& m) {
           const py::gil_scoped_release release;
           r = verify(c, o);
         }
-        return to_python(output::verification_document(c, r));
+        return job_parts(to_python(output::verification_document(c, r)), output::verification_summary_text(r), "");
       },
       py::arg("case"), py::arg("mode") = "grid", py::arg("spin_min") = py::none(), py::arg("spin_max") = py::none(),
       py::arg("points") = 2001, py::arg("random_sets") = 0, py::arg("seed") = 1, py::arg("random_spins") = 4,

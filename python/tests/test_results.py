@@ -88,6 +88,18 @@ def test_hopf_curve(analysis, tmp_path):
         sailcone.continue_response(f, "simulation.controls.damping_gain", 6e-3, 1e-3, follow="hopf")
 
 
+def test_verify(case):
+    # Issue 30 item 2: verify returns a VerificationResult: --json's document, printed as the
+    # command prints it (the totals, any disagreement, the verdict line).
+    v = sailcone.verify(case, points=41)
+    assert isinstance(v, sailcone.VerificationResult)
+    assert v.to_dict() == json.loads(cli("verify", "--points", "41", "--json")[1])
+    assert repr(v) == cli("verify", "--points", "41")[1].rstrip("\n")
+    assert v.totals["all_agree"] and repr(v).endswith("verification: all agree")
+    with pytest.raises(TypeError, match="writes no CSV"):
+        v.to_frame()
+
+
 def test_min_gain_and_the_bifurcation_diagram(case, tmp_path):
     m = sailcone.min_gain(case, target="III.A.2+", beta=0.524)
     assert isinstance(m, sailcone.MinGainResult) and m.k_min["value"] == m["k_min"]["value"]

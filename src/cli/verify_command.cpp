@@ -90,9 +90,7 @@ Command add_verify_command(CLI::App& app) {
     if (a->json) {
       out << output::document_text(output::verification_document(k, r), "verification");
     } else {
-      out << output::verification_text(r.totals);
-      for (const auto& f : r.failures) out << "disagreement: " << output::verification_failure_json(f).dump() << '\n';
-      out << (r.all_agree() ? "verification: all agree\n" : "verification: DISAGREEMENT (exit status 1)\n");
+      out << output::verification_summary_text(r);
     }
     return r.all_agree() ? exit_success : exit_analysis_failure;
   };

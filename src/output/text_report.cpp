@@ -1,5 +1,7 @@
 #include "sailcone/output/text_report.hpp"
 
+#include "sailcone/output/json_output.hpp"
+
 #include <algorithm>
 #include <optional>
 
@@ -145,6 +147,13 @@ std::string verification_text(const numeric::VerificationTotals& t) {
                    t.numeric_only, t.max_location_error);
   s += fmt::format("  verdicts compared {}, all three agree {}, marginal (excluded) {}, disagreements {}\n",
                    t.verdicts_compared, t.verdicts_agree, t.marginal, t.disagreements);
+  return s;
+}
+
+std::string verification_summary_text(const VerificationResult& r) {
+  std::string s = verification_text(r.totals);
+  for (const auto& f : r.failures) s += "disagreement: " + verification_failure_json(f).dump() + '\n';
+  s += r.all_agree() ? "verification: all agree\n" : "verification: DISAGREEMENT (exit status 1)\n";
   return s;
 }
 
