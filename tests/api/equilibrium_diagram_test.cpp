@@ -243,6 +243,58 @@ TEST(EquilibriumDiagram, TheShippedFoldIsWhereTwoEquilibriaMeetAndTheSimulationS
   EXPECT_GT((final_normal(p_f - dp) - stable).norm(), 0.3) << "and leaves below it";
 }
 
+TEST(EquilibriumDiagram, ABranchPointOfAShippedCaseIsWhereTheSimulationLeavesThePlane) {
+  // Issue 27 item 6 for branch points: Fig. 7's potential-controlled case in sailcraft.cm_offset.
+  // The stable in-plane branch (n.r = 0) meets a pitchfork near 0.1945 m; past it, started
+  // next to the in-plane equilibrium, the full simulator settles on one of the two off-plane
+  // equilibria born there (mirror images in r), and before it it comes back.
+  const config::SimulationDocument doc(shipped_config("fig7-potential-control.json"), "fig7");
+  ContinuationOptions o;
+  o.parameter = "sailcraft.cm_offset";
+  o.from = 0.05;
+  o.to = 0.2;
+  o.max_points = 3000;
+  const EquilibriumDiagramResult r = continue_all_branches(doc, o);
+  const numeric::BranchEvent* bp = nullptr;
+  for (const numeric::BranchEvent& e : r.diagram.events) {
+    if (e.type != "branch_point") continue;
+    const auto& pts = r.diagram.branches[e.branch].points;
+    if (pts.front().verdict == equilibria::Verdict::stable) bp = &e;
+  }
+  ASSERT_NE(bp, nullptr) << "no branch point on a stable branch";
+  ASSERT_EQ(bp->branches.size(), 3u);  // the branch and the two that leave it
+  const double dp = 0.004;             // [m]
+  // The equilibrium of a branch nearest a parameter value.
+  auto on_branch = [&](std::size_t b, double p) {
+    const auto& pts = r.diagram.branches[b].points;
+    return std::min_element(
+               pts.begin(), pts.end(),
+               [&](const auto& x, const auto& y) { return std::abs(x.parameter - p) < std::abs(y.parameter - p); })
+        ->n_L;
+  };
+  const Eigen::Vector3d in_plane = on_branch(bp->branch, bp->parameter);
+  EXPECT_LT(std::abs(in_plane.x()), 1e-9) << "n.r = 0";
+  const auto [beta, phi] = model::cone_and_clock(in_plane);
+  auto final_normal = [&](double p) {
+    const config::SimulationSpec spec = doc.with(o.parameter, p)
+                                            .with("simulation.initial.beta", beta)
+                                            .with("simulation.initial.phi", phi + 0.01)
+                                            .with("simulation.duration_orbits", 80.0)
+                                            .spec();
+    return sailcone::simulate(spec).trajectory.samples.back().snapshot.n_L;
+  };
+  const Eigen::Vector3d before = final_normal(bp->parameter - dp);
+  EXPECT_LT((before - on_branch(bp->branch, bp->parameter - dp)).norm(), 0.01) << "back to the plane before it";
+  const Eigen::Vector3d after = final_normal(bp->parameter + dp);
+  double nearest_new = 10.0;
+  for (const std::size_t b : bp->branches) {
+    if (b == bp->branch) continue;
+    nearest_new = std::min(nearest_new, (after - on_branch(b, bp->parameter + dp)).norm());
+  }
+  EXPECT_LT(nearest_new, 0.01) << "onto a branch born there, after it";
+  EXPECT_GT(std::abs(after.x()), 1e-3) << "off the plane";
+}
+
 TEST(EquilibriumDiagram, RefusesTheForcedCaseAStartThatIsNotThereAndABadKey) {
   nlohmann::json j = shipped_config("fig5-type-IA-acquisition.json");
   j["simulation"]["imperfections"] = {{"sun_offset_deg", 10.0}};
