@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "sailcone/api/bifurcation_curve.hpp"
 #include "sailcone/api/continuation.hpp"
 #include "sailcone/api/equilibrium_diagram.hpp"
 #include "sailcone/api/periodic_analysis.hpp"
@@ -93,5 +94,31 @@ void BM_all_branches_fig4_in_spin(benchmark::State& state) {
   state.counters["events"] = static_cast<double>(events);
 }
 BENCHMARK(BM_all_branches_fig4_in_spin)->Unit(benchmark::kMillisecond);
+
+/// A 100-point Hopf curve (`continue --parameter2 ... --follow hopf`): the target's Hopf point of
+/// Fig. 7 rotated -6 deg followed in (k_d, misalignment rotation) in [1e-4, 3e-2] x [-40, 0] deg in steps of
+/// at most 0.012, with l1 at every point; the one-parameter run that finds the start included.
+void BM_hopf_curve_100_points(benchmark::State& state) {
+  std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-misaligned-minus-6deg.json");
+  const nlohmann::json config = nlohmann::json::parse(in);
+  BifurcationCurveOptions o;
+  o.parameter = "simulation.controls.damping_gain";
+  o.from = 3e-2;
+  o.to = 1e-4;
+  o.start = "III.A.2+";
+  o.parameter2 = "simulation.imperfections.misalign_rotation_deg";
+  o.from2 = -40.0;
+  o.to2 = 0.0;
+  o.max_points = 100;
+  o.max_step = 0.012;
+  std::size_t points = 0;
+  for (auto _ : state) {
+    const BifurcationCurveResult r = continue_bifurcation_curve(config::SimulationDocument(config, "fig7-6"), o);
+    points = r.curve.points.size();
+    benchmark::DoNotOptimize(r.curve.points.data());
+  }
+  state.counters["points"] = static_cast<double>(points);
+}
+BENCHMARK(BM_hopf_curve_100_points)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
