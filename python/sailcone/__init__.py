@@ -29,13 +29,14 @@ except ImportError as _e:  # another interpreter first on PATH (a pyenv shim), o
         f"what is missing for this interpreter (Debian: python3-numpy)") from None
 
 from ._sailcone import (AnalysisError, Case, Equilibrium, EQUILIBRIUM_IDS, __version__,  # noqa: F401
-                        equilibria, paper_example)
+                        paper_example)
 from ._tables import EquilibriumTable, Table, csv_columns as _csv_columns, records_frame  # noqa: F401
 from ._results import (BifurcationCurveResult, ContinuationResult, EquilibriumBranchesResult, MinDampingResult, MinGainResult, MonteCarloResult,  # noqa: F401
                        Linearization, Params, PeriodicResult, Result, RootLocus, SeasonResult, Simulation,
                        TradeSummary, VerificationResult)
 
-__all__ = ["AnalysisError", "Bifurcation", "BifurcationCurveResult", "Case", "ContinuationResult", "Equilibrium", "EquilibriumBranchesResult",
+__all__ = ["AnalysisError", "Bifurcation", "BifurcationCurveResult", "Case", "ContinuationResult", "Equilibrium",
+           "EquilibriaResult", "EquilibriumBranchesResult",
            "EQUILIBRIUM_IDS",
            "EquilibriumTable", "Linearization", "MinDampingResult", "MinGainResult", "MonteCarloResult", "Params",
            "PeriodicResult", "Result", "RootLocus", "SeasonResult", "Simulation", "Table", "TradeSummary", "VerificationResult",
@@ -141,6 +142,12 @@ class Bifurcation:
         from ._tables import _pandas
         return _pandas("to_frame()").DataFrame(self.columns())
 
+    def to_dict(self):
+        """The sailcone.bifurcation document, equal to the bifurcation.json the command writes
+        (computed again from the same arguments: the sweep is cheap, the document large)."""
+        import json as _json
+        return _json.loads(_sailcone._bifurcation_json(*self._document_args))
+
     def branch(self, signed_id):
         """The branch with this signed id, e.g. "III.A.2+" or "I.A"."""
         for b in self.branches:
@@ -177,7 +184,56 @@ def bifurcation(case, spin_min=None, spin_max=None, points=2001, damping_gain=3e
     Bifurcation
         ``branches`` with numpy arrays, the type I thresholds and the branch ends; ``.plot()``.
     """
-    return Bifurcation(_sailcone._bifurcation(case, spin_min, spin_max, points, damping_gain))
+    b = Bifurcation(_sailcone._bifurcation(case, spin_min, spin_max, points, damping_gain))
+    b._document_args = (case, spin_min, spin_max, points, damping_gain)
+    return b
+
+
+def equilibria(case, spin_ratio, verify=False, damping_gain=3e-3):
+    """Every equilibrium of the sail normal at one spin, with its stability, as ``sailcone
+    equilibria --spin R``.
+
+    Parameters
+    ----------
+    case : Case
+    spin_ratio : float
+        omega_no/omega_o [-], the inertial spin over the orbit rate.
+    verify : bool
+        Also run the numerical engine (roots on the sphere, Hessian of V_2, eigenvalues) and
+        compare, as ``--verify``; each equilibrium's ``numerical`` then holds the check.
+    damping_gain : float
+        k_d of Eq. (66) [N m s/rad] for the eigenvalue verdicts (default 3e-3, Figs. 5-7).
+
+    Returns an EquilibriaResult: a list of Equilibrium (type, id, signed_id, cos_beta_sign,
+    beta and phi [rad], n_L, omega_n [rad/s], margins [N m] of Eqs. 57-64, verdict, stable,
+    method: closed forms, Eqs. 28-31 and margins 57-64, when the sun is on the orbit normal, else
+    the numerical engine), whose ``to_dict()`` is the command's ``--json`` document and which
+    prints as the command prints. The command writes no CSV: ``to_frame()`` raises TypeError.
+    """
+    return EquilibriaResult(_sailcone.equilibria(case, spin_ratio, verify, damping_gain),
+                            _sailcone._equilibria_parts(case, spin_ratio, verify, damping_gain))
+
+
+class EquilibriaResult(list):
+    """``sailcone equilibria``: the equilibria at one spin, a list of Equilibrium; ``to_dict()``
+    is the sailcone.equilibria document, ``repr`` the command's text."""
+
+    def __init__(self, items, parts):
+        super().__init__(items)
+        self._document = parts["document"]
+        self._text = parts["text"]
+
+    def to_dict(self):
+        """The JSON document, equal to ``sailcone equilibria --spin R --json``."""
+        return dict(self._document)
+
+    def __repr__(self):
+        return self._text.rstrip("\n")
+
+    __str__ = __repr__
+
+    def to_frame(self):
+        raise TypeError("sailcone equilibria writes no CSV: use to_dict(), or equilibria_grid(...).to_frame()")
 
 
 @_fields(spin_ratio_min="spin_min", spin_ratio_max="spin_max")

@@ -2,17 +2,39 @@
 // the numerical engine's table where the closed forms do not apply.
 #include <pybind11/stl.h>
 
+#include <sstream>
+
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "sailcone/api/bifurcation_curves.hpp"
 #include "sailcone/api/bifurcation_sweep.hpp"
 #include "sailcone/api/equilibrium_table.hpp"
 #include "sailcone/output/bifurcation_table.hpp"
+#include "sailcone/output/json_output.hpp"
 #include "sailcone/output/text_report.hpp"
 
 namespace sailcone::python {
 
 void bind_bifurcation(py::module_& m) {
+  m.def(
+      "_bifurcation_json",
+      [](const Case& c, std::optional<double> spin_min, std::optional<double> spin_max, std::size_t points,
+         double damping_gain) {
+        BifurcationOptions o;
+        o.spin_ratio_min = spin_min;
+        o.spin_ratio_max = spin_max;
+        o.points = points;
+        o.damping_gain = damping_gain;
+        std::ostringstream out;
+        {
+          const py::gil_scoped_release release;
+          output::write_bifurcation_document(out, c, bifurcation(c, o));
+        }
+        return out.str();
+      },
+      py::arg("case"), py::arg("spin_min") = py::none(), py::arg("spin_max") = py::none(), py::arg("points") = 2001,
+      py::arg("damping_gain") = numeric::default_damping_gain);
+
   m.def(
       "_bifurcation",
       [](const Case& c, std::optional<double> spin_min, std::optional<double> spin_max, std::size_t points,

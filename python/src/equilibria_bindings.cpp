@@ -7,6 +7,8 @@
 #include "sailcone/api/equilibrium_table.hpp"
 #include "sailcone/api/spin_analysis.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/output/json_output.hpp"
+#include "sailcone/output/text_report.hpp"
 
 namespace sailcone::python {
 
@@ -106,6 +108,15 @@ void bind_equilibria(py::module_& m) {
         return "<Equilibrium " + e.signed_id + " beta=" + std::to_string(e.beta) + " phi=" + std::to_string(e.phi) +
                " " + e.verdict + ">";
       });
+
+  m.def(
+      "_equilibria_parts",
+      [](const Case& c, double spin_ratio, bool verify, double damping_gain) {
+        const SpinAnalysis a = analyze_spin(c, spin_ratio, SpinOptions{verify, damping_gain});
+        return job_parts(to_python(output::equilibria_document(c, a)), output::equilibria_text(c, a), "");
+      },
+      py::arg("case"), py::arg("spin_ratio"), py::arg("verify") = false,
+      py::arg("damping_gain") = numeric::default_damping_gain);
 
   m.def(
       "equilibria",

@@ -100,6 +100,21 @@ def test_verify(case):
         v.to_frame()
 
 
+def test_equilibria_and_the_bifurcation_document(case, tmp_path):
+    # Issue 30 item 2 for the paper's jobs: equilibria is a list of Equilibrium whose to_dict()
+    # is `equilibria --spin R --json` and which prints as the command; a Bifurcation's to_dict()
+    # is the bifurcation.json the command writes.
+    e = sailcone.equilibria(case, -1.036)
+    assert isinstance(e, sailcone.EquilibriaResult) and isinstance(e, list) and e[0].signed_id
+    assert e.to_dict() == json.loads(cli("equilibria", "--spin", "-1.036", "--json")[1])
+    assert repr(e) == cli("equilibria", "--spin", "-1.036")[1].rstrip("\n")
+    with pytest.raises(TypeError, match="writes no CSV"):
+        e.to_frame()
+    b = sailcone.bifurcation(case, points=201)
+    cli("bifurcation", "--points", "201", "--out", tmp_path / "b")
+    assert b.to_dict() == json.loads((tmp_path / "b" / "bifurcation.json").read_text())
+
+
 def test_min_gain_and_the_bifurcation_diagram(case, tmp_path):
     m = sailcone.min_gain(case, target="III.A.2+", beta=0.524)
     assert isinstance(m, sailcone.MinGainResult) and m.k_min["value"] == m["k_min"]["value"]
