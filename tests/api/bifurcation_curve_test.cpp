@@ -57,6 +57,9 @@ TEST(BifurcationCurve, TheHopfCurveIsTheMinimumDampingBoundary) {
   MinDampingOptions mo;
   mo.gain_to = 1e-2;
   mo.rotations = {-6.0 * constants::rad_per_deg, -4.0 * constants::rad_per_deg, -3.0 * constants::rad_per_deg};
+#ifdef SAILCONE_SANITIZED_TESTS
+  mo.rotations = {-4.0 * constants::rad_per_deg};  // each search is a continuation: one is enough there
+#endif
   const MinDampingResult m = minimum_damping_gain(doc, mo);
   for (const MinDampingPoint& p : m.points) {
     ASSERT_TRUE(p.damping_gain_min.has_value());

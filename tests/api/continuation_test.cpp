@@ -382,6 +382,12 @@ TEST(Continuation, TheHopfPointsCriticalityIsWhatTheSimulationShows) {
     }
     return hi - lo;
   };
+#ifdef SAILCONE_SANITIZED_TESTS
+  // Two 600-orbit simulations take 20 s under the sanitizers; the coefficient's code paths ran
+  // above, and the simulator's run in its own tests. Release checks the law.
+  (void)amplitude;
+  GTEST_SKIP() << "the square-root law is checked in Release";
+#endif
   const double a1 = amplitude(0.0025), a4 = amplitude(0.01);
   EXPECT_GT(a1, 1e-4) << "an oscillation below the point";
   EXPECT_LT(a4, 0.5) << "bounded: the state stays near the equilibrium";
