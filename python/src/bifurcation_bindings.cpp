@@ -15,16 +15,26 @@
 
 namespace sailcone::python {
 
+namespace {
+
+BifurcationOptions sweep_options(std::optional<double> spin_min, std::optional<double> spin_max, std::size_t points,
+                                 double damping_gain) {
+  BifurcationOptions o;
+  o.spin_ratio_min = spin_min;
+  o.spin_ratio_max = spin_max;
+  o.points = points;
+  o.damping_gain = damping_gain;
+  return o;
+}
+
+}  // namespace
+
 void bind_bifurcation(py::module_& m) {
   m.def(
       "_bifurcation_json",
       [](const Case& c, std::optional<double> spin_min, std::optional<double> spin_max, std::size_t points,
          double damping_gain) {
-        BifurcationOptions o;
-        o.spin_ratio_min = spin_min;
-        o.spin_ratio_max = spin_max;
-        o.points = points;
-        o.damping_gain = damping_gain;
+        const BifurcationOptions o = sweep_options(spin_min, spin_max, points, damping_gain);
         std::ostringstream out;
         {
           const py::gil_scoped_release release;
@@ -39,11 +49,7 @@ void bind_bifurcation(py::module_& m) {
       "_bifurcation",
       [](const Case& c, std::optional<double> spin_min, std::optional<double> spin_max, std::size_t points,
          double damping_gain) {
-        BifurcationOptions o;
-        o.spin_ratio_min = spin_min;
-        o.spin_ratio_max = spin_max;
-        o.points = points;
-        o.damping_gain = damping_gain;
+        const BifurcationOptions o = sweep_options(spin_min, spin_max, points, damping_gain);
         BifurcationResult r;
         std::optional<BifurcationCurves> curves;
         std::optional<EquilibriumTable> table;

@@ -58,6 +58,18 @@ std::vector<Eigen::Vector3d> roots_at(const config::SimulationFamily& family, do
   return all;
 }
 
+/// Where the full simulator (api/simulation_run) takes the normal from (beta, phi) [rad] in
+/// `orbits` orbits, with the key at `value`.
+Eigen::Vector3d simulated_normal(const config::SimulationDocument& doc, const std::string& key, double value,
+                                 double beta, double phi, double orbits) {
+  const config::SimulationSpec spec = doc.with(key, value)
+                                          .with("simulation.initial.beta", beta)
+                                          .with("simulation.initial.phi", phi)
+                                          .with("simulation.duration_orbits", orbits)
+                                          .spec();
+  return sailcone::simulate(spec).trajectory.samples.back().snapshot.n_L;
+}
+
 const EquilibriumDiagramResult& spin_diagram() {
   static const EquilibriumDiagramResult r = continue_all_branches(fig5(), in_spin(-3.0, 1.5));
   return r;
@@ -231,14 +243,7 @@ TEST(EquilibriumDiagram, TheShippedFoldIsWhereTwoEquilibriaMeetAndTheSimulationS
   const Eigen::Vector3d stable = above->n_L;
   const double p_above = above->parameter;
   const auto [beta, phi] = model::cone_and_clock(stable);
-  auto final_normal = [&](double p) {
-    const config::SimulationSpec spec = doc.with(o.parameter, p)
-                                            .with("simulation.initial.beta", beta + 1e-3)
-                                            .with("simulation.initial.phi", phi)
-                                            .with("simulation.duration_orbits", 30.0)
-                                            .spec();
-    return sailcone::simulate(spec).trajectory.samples.back().snapshot.n_L;
-  };
+  auto final_normal = [&](double p) { return simulated_normal(doc, o.parameter, p, beta + 1e-3, phi, 30.0); };
   EXPECT_LT((final_normal(p_above) - stable).norm(), 0.01) << "the simulation stays above the fold";
   EXPECT_GT((final_normal(p_f - dp) - stable).norm(), 0.3) << "and leaves below it";
 }
@@ -275,14 +280,7 @@ TEST(EquilibriumDiagram, ABranchPointOfAShippedCaseIsWhereTheSimulationLeavesThe
   const Eigen::Vector3d in_plane = on_branch(bp->branch, bp->parameter);
   EXPECT_LT(std::abs(in_plane.x()), 1e-9) << "n.r = 0";
   const auto [beta, phi] = model::cone_and_clock(in_plane);
-  auto final_normal = [&](double p) {
-    const config::SimulationSpec spec = doc.with(o.parameter, p)
-                                            .with("simulation.initial.beta", beta)
-                                            .with("simulation.initial.phi", phi + 0.01)
-                                            .with("simulation.duration_orbits", 80.0)
-                                            .spec();
-    return sailcone::simulate(spec).trajectory.samples.back().snapshot.n_L;
-  };
+  auto final_normal = [&](double p) { return simulated_normal(doc, o.parameter, p, beta, phi + 0.01, 80.0); };
   const Eigen::Vector3d before = final_normal(bp->parameter - dp);
   EXPECT_LT((before - on_branch(bp->branch, bp->parameter - dp)).norm(), 0.01) << "back to the plane before it";
   const Eigen::Vector3d after = final_normal(bp->parameter + dp);
