@@ -45,7 +45,10 @@ void BifurcationCurveOptions::validate() const {
   if (parameter2.empty()) throw input_error("parameter2: give the second config key");
   if (parameter2 == parameter)
     throw input_error(fmt::format("parameter2: must differ from parameter, got '{}'", parameter2));
-  if (from2.has_value() != to2.has_value()) throw input_error("from2, to2: give both or neither");
+  if (from2.has_value() != to2.has_value()) {
+    throw input_error(fmt::format("{}: give from2 and to2 together (or neither), got only {} = {}",
+                                  from2 ? "to2" : "from2", from2 ? "from2" : "to2", from2 ? *from2 : *to2));
+  }
   if (from2 && !(std::isfinite(*from2) && std::isfinite(*to2) && *from2 != *to2)) {
     throw input_error(fmt::format("from2, to2: must be finite and different, got {} and {}", *from2, *to2));
   }

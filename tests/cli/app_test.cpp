@@ -516,6 +516,11 @@ TEST_F(Cli, ContinueInTwoParametersFollowsTheHopfPoint) {
                            "1e-3", "--follow", "hopf"});
   EXPECT_EQ(alone.code, 2);
   EXPECT_NE(alone.err.find("--parameter2: --follow, --from2 and --to2 need it"), std::string::npos) << alone.err;
+  const auto half = call({"continue", cfg, "--parameter", "simulation.controls.damping_gain", "--from", "6e-3", "--to",
+                          "1e-3", "--parameter2", "simulation.imperfections.misalign_rotation_deg", "--from2", "-8",
+                          "--out", (dir / "never").string()});
+  EXPECT_EQ(half.code, 2);
+  EXPECT_EQ(half.err, "sailcone: error: --to2: give from2 and to2 together (or neither), got only from2 = -8\n");
   EXPECT_FALSE(fs::exists(dir / "never"));
 }
 
