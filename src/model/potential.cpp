@@ -54,6 +54,34 @@ Eigen::Vector3d term_torque(const PotentialTerm& t, const Eigen::Vector3d& n, in
   }();
 }
 
+Eigen::Matrix3d term_torque_jacobian(const PotentialTerm& t, const Eigen::Vector3d& n, int forced_sign) {
+  const double x = t.axis_L.dot(n);
+  double f = 0.0;      // tau = f(x) a x n
+  double slope = 0.0;  // f'(x)
+  switch (t.kind) {
+    case TermKind::signed_quadratic:
+      slope = -t.gain * sign_of(x, forced_sign);
+      f = slope * x;
+      break;
+    case TermKind::quadratic:
+      slope = t.gain;
+      f = t.gain * x;
+      break;
+    case TermKind::linear:
+      f = t.gain;
+      break;
+  }
+  Eigen::Matrix3d across;  // [a]x: a x v = across v
+  across << 0.0, -t.axis_L.z(), t.axis_L.y(), t.axis_L.z(), 0.0, -t.axis_L.x(), -t.axis_L.y(), t.axis_L.x(), 0.0;
+  return f * across + slope * t.axis_L.cross(n) * t.axis_L.transpose();
+}
+
+Eigen::Matrix3d Potential::torque_jacobian(const Eigen::Vector3d& n, const Branch& b) const {
+  Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < count; ++i) j += term_torque_jacobian(terms[i], n, b.sign[i]);
+  return j;
+}
+
 Eigen::Vector3d Potential::torque(const Eigen::Vector3d& n, const Branch& b) const {
   Eigen::Vector3d tau = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < count; ++i) tau += term_torque(terms[i], n, b.sign[i]);

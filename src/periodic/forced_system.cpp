@@ -70,6 +70,25 @@ ReducedState ForcedSystem::from_vector(const Vector7& x) const {
 }
 
 Vector7 ForcedSystem::rate(double u, const Vector7& x) const {
+  return evaluate(u, x, nullptr);
+}
+
+Vector7 ForcedSystem::rate(double u, const Vector7& x, Matrix7& jacobian) const {
+  return evaluate(u, x, &jacobian);
+}
+
+namespace {
+using Block = Eigen::Matrix<double, 3, 7>;  // d(3-vector)/dx
+using Row = Eigen::Matrix<double, 1, 7>;    // d(scalar)/dx
+
+Block cross_columns(const Block& a, const Eigen::Vector3d& b) {  // column j: a_j x b
+  Block r;
+  for (int j = 0; j < 7; ++j) r.col(j) = a.col(j).cross(b);
+  return r;
+}
+}  // namespace
+
+Vector7 ForcedSystem::evaluate(double u, const Vector7& x, Matrix7* jacobian) const {
   detail::count_rhs();
   const double w_o = k_.orbit_rate;
   const sim::Controls& c = plant_.controls;
@@ -80,19 +99,37 @@ Vector7 ForcedSystem::rate(double u, const Vector7& x) const {
 
   const model::OrbitPoint p = model::orbit_point(plant_.orbit, u, w_o);
   const Eigen::Vector3d s_L = model::sun_L(sun_A_, p.latitude_argument);
+  // The environment's terms: the torque is theirs, and so is its Jacobian.
+  model::Potential env;
   Eigen::Vector3d t_env;
   if (plant_.orbit.varying_drag()) {
-    t_env = model::term_torque({model::TermKind::signed_quadratic, p.v_hat_L, k_.tau_am * p.aero_scale}, n) +
-            model::term_torque({model::TermKind::quadratic, model::r_hat_L, 3.0 * k_.tau_gm() * p.gravity_scale}, n);
-    if (!model::in_shadow(plant_.orbit, p, s_L)) t_env += model::solar_torque_L(k_, n, s_L);
+    const model::PotentialTerm aero{model::TermKind::signed_quadratic, p.v_hat_L, k_.tau_am * p.aero_scale};
+    const model::PotentialTerm gravity{model::TermKind::quadratic, model::r_hat_L, 3.0 * k_.tau_gm() * p.gravity_scale};
+    t_env = model::term_torque(aero, n) + model::term_torque(gravity, n);
+    const bool lit = !model::in_shadow(plant_.orbit, p, s_L);
+    if (lit) t_env += model::solar_torque_L(k_, n, s_L);
+    if (jacobian != nullptr) {
+      env.add(aero.kind, aero.axis_L, aero.gain);
+      env.add(gravity.kind, gravity.axis_L, gravity.gain);
+      if (lit) env.add(model::TermKind::signed_quadratic, s_L, k_.tau_sm);
+    }
   } else if (model::in_shadow(plant_.orbit, p, s_L)) {
     t_env = model::aero_torque_L(k_, n) + model::gravity_torque_L(k_, n);
+    if (jacobian != nullptr) {
+      env.add(model::TermKind::signed_quadratic, model::v_hat_L, k_.tau_am);
+      env.add(model::TermKind::quadratic, model::r_hat_L, 3.0 * k_.tau_gm());
+    }
   } else {
     t_env = model::environment_torque_L(k_, n, s_L);
+    if (jacobian != nullptr) env = model::environment_potential(k_, s_L);
   }
   const double setpoint = c.spin_setpoint * (1.0 + plant_.imperfections.spin_setpoint_error);
-  Eigen::Vector3d t_ctl = c.spin_gain * (setpoint - omega_n) * n - c.damping_gain * w;
-  if (c.potential_gain > 0.0) t_ctl += control::control_torque_L(n, c.target_L, c.potential_gain);
+  const Eigen::Vector3d t_ctl0 = [&] {
+    Eigen::Vector3d t = c.spin_gain * (setpoint - omega_n) * n - c.damping_gain * w;
+    if (c.potential_gain > 0.0) t += control::control_torque_L(n, c.target_L, c.potential_gain);
+    return t;
+  }();
+  Eigen::Vector3d t_ctl = t_ctl0;
   const double rho = plant_.imperfections.misalign_rotation;
   if (rho != 0.0) {
     // Rodrigues about n: the body-frame rotation about z = n, seen in L.
@@ -100,11 +137,42 @@ Vector7 ForcedSystem::rate(double u, const Vector7& x) const {
   }
   const Eigen::Vector3d tau = t_env + t_ctl;
   const double tau_n = tau.dot(n);
+  const double frame_rate = plant_.orbit.eccentric() ? p.frame_rate : w_o;
+  const double frame_acceleration = plant_.orbit.eccentric() ? p.frame_acceleration : 0.0;
   const model::ReducedRates r = plant_.orbit.eccentric() ? model::reduced_dynamics(k_, omega_n, n, w, tau - tau_n * n,
                                                                                    p.frame_rate, p.frame_acceleration)
                                                          : model::reduced_dynamics(k_, omega_n, n, w, tau - tau_n * n);
   Vector7 dx;
   dx << r.n_dot_L / w_o, r.omega_BL_dot_L / (w_o * w_o), tau_n / (k_.inertia_normal * w_o * w_o);
+  if (jacobian == nullptr) return dx;
+
+  // Forward-mode derivatives along the 7 components of x, term by term as above.
+  Block d_n = Block::Zero();
+  d_n.leftCols<3>().setIdentity();
+  Block d_w_raw = Block::Zero();
+  d_w_raw.middleCols<3>(3) = w_o * Eigen::Matrix3d::Identity();
+  const Block d_w = d_w_raw - n * (w_raw.transpose() * d_n + n.transpose() * d_w_raw) - n.dot(w_raw) * d_n;
+  Row d_omega_n = Row::Zero();
+  d_omega_n(6) = w_o;
+  Block d_ctl0 = c.spin_gain * ((setpoint - omega_n) * d_n - n * d_omega_n) - c.damping_gain * d_w;
+  if (c.potential_gain > 0.0) d_ctl0 += control::control_torque_jacobian_L(n, c.target_L, c.potential_gain) * d_n;
+  Block d_ctl = d_ctl0;
+  if (rho != 0.0) {
+    const double cr = std::cos(rho);
+    const double sr = std::sin(rho);
+    Block n_cross_d = Block::Zero();
+    for (int j = 0; j < 7; ++j) n_cross_d.col(j) = n.cross(d_ctl0.col(j));
+    d_ctl = cr * d_ctl0 + sr * (cross_columns(d_n, t_ctl0) + n_cross_d) +
+            (1.0 - cr) * (n * (t_ctl0.transpose() * d_n + n.transpose() * d_ctl0) + n.dot(t_ctl0) * d_n);
+  }
+  const Block d_tau = env.torque_jacobian(n) * d_n + d_ctl;
+  const Row d_tau_n = tau.transpose() * d_n + n.transpose() * d_tau;
+  const Block d_tau_perp = d_tau - n * d_tau_n - tau_n * d_n;
+  const model::ReducedRateTangents<7> t = model::reduced_dynamics_tangents<7>(
+      k_, omega_n, n, w, frame_rate, frame_acceleration, d_omega_n, d_n, d_w, d_tau_perp);
+  jacobian->topRows<3>() = t.n_dot_L / w_o;
+  jacobian->middleRows<3>(3) = t.omega_BL_dot_L / (w_o * w_o);
+  jacobian->row(6) = d_tau_n / (k_.inertia_normal * w_o * w_o);
   return dx;
 }
 

@@ -125,27 +125,18 @@ struct PlainRhs {
   }
 };
 
-/// The state and `dim` columns of its variational equations; each column's derivative
-/// J v by central differences of the right-hand side along v.
+/// The state and `dim` columns of its variational equations, d v / du = J v with J the
+/// exact Jacobian of the right-hand side (ForcedSystem::rate).
 struct AugmentedRhs {
   const ForcedSystem* sys;
   int dim;
   void operator()(const Augmented& s, Augmented& ds, double u) const {
     const Vector7 x = Eigen::Map<const Vector7>(s.data());
-    Eigen::Map<Vector7>(ds.data()) = sys->rate(u, x);
-    for (int j = 0; j < dim; ++j) {
-      const Vector7 v = Eigen::Map<const Vector7>(s.data() + 7 * (j + 1));
-      const double nv = v.norm();
-      Eigen::Map<Vector7> out(ds.data() + 7 * (j + 1));
-      if (nv == 0.0) {
-        out.setZero();
-        continue;
-      }
-      constexpr double eps = 2e-6;  // balances truncation (eps^2) and rounding (1e-16 / eps)
-      const Vector7 dir = v / nv;
-      out = (sys->rate(u, x + eps * dir) - sys->rate(u, x - eps * dir)) * (nv / (2.0 * eps));
-    }
-    for (int j = dim; j < max_dim; ++j) Eigen::Map<Vector7>(ds.data() + 7 * (j + 1)).setZero();
+    Matrix7 j;
+    Eigen::Map<Vector7>(ds.data()) = sys->rate(u, x, j);
+    const Eigen::Map<const Eigen::Matrix<double, 7, Eigen::Dynamic>> v(s.data() + 7, 7, dim);
+    Eigen::Map<Eigen::Matrix<double, 7, Eigen::Dynamic>>(ds.data() + 7, 7, dim).noalias() = j * v;
+    for (int c = dim; c < max_dim; ++c) Eigen::Map<Vector7>(ds.data() + 7 * (c + 1)).setZero();
   }
 };
 

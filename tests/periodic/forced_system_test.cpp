@@ -5,6 +5,7 @@
 // differences of its flow.
 #include "sailcone/periodic/forced_system.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -13,6 +14,7 @@
 
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/constants.hpp"
+#include "sailcone/model/orbit_motion.hpp"
 #include "sailcone/model/torques.hpp"
 #include "sailcone/sim/attitude_dynamics.hpp"
 
@@ -80,6 +82,48 @@ TEST(ForcedSystem, RatesAreTheFullSimulatorsFlowReduced) {
     EXPECT_LT((r_t - s_t).norm(), 1e-7 * w_o * w_o + 1e-6 * s_t.norm()) << trial;
     EXPECT_NEAR(rate(6) * w_o, spin_dot, 1e-8 * w_o * w_o) << trial;
   }
+}
+
+// The variational equations use the exact Jacobian of the rates. Reference: central
+// differences of the rates themselves (h = 1e-6 on O(1) components: truncation ~1e-12,
+// rounding ~1e-10), at random states of random plants on the circle and on an eccentric,
+// shadowed orbit (the frame's varying rate and the eclipse switch), away from the kinks.
+TEST(ForcedSystem, TheRateJacobianIsTheRatesDerivative) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int compared = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    sim::Plant p = random_plant(rng);
+    if (trial % 3 == 1) {
+      p.orbit.eccentricity = 0.05 * u(rng);
+      p.orbit.argument_of_perigee = 2.0 * pi * u(rng);
+      p.orbit.semi_major_axis = 7078.137e3;
+      p.orbit.body_radius = 6378.137e3;
+      p.orbit.shadow = true;
+    }
+    const ForcedSystem sys(p);
+    Vector7 x;
+    x << model::normal_from_angles(pi * u(rng), 2.0 * pi * u(rng)) * (0.9 + 0.2 * u(rng)),
+        Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5), 4.0 * u(rng) - 2.0;
+    const double orbit_angle = 2.0 * pi * u(rng);
+    // A kink (|n.a| for a = v, s, n_o) within the difference step: the derivative jumps there.
+    const Eigen::Vector3d n = x.head<3>();
+    const double near_kink = std::min({std::abs(n.dot(model::orbit_point(p.orbit, orbit_angle, 1.0).v_hat_L)),
+                                       std::abs(n.dot(sys.sun_L(orbit_angle))), std::abs(n.dot(p.controls.target_L))});
+    if (near_kink < 1e-3) continue;
+    Matrix7 j;
+    const Vector7 f = sys.rate(orbit_angle, x, j);
+    EXPECT_EQ(f, sys.rate(orbit_angle, x)) << trial;  // the same rate either way, to the bit
+    constexpr double h = 1e-6;
+    for (int c = 0; c < 7; ++c) {
+      Vector7 e = Vector7::Zero();
+      e(c) = h;
+      const Vector7 fd = (sys.rate(orbit_angle, x + e) - sys.rate(orbit_angle, x - e)) / (2.0 * h);
+      EXPECT_LT((j.col(c) - fd).norm(), 1e-7 * (1.0 + fd.norm())) << "trial " << trial << " column " << c;
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 250);
 }
 
 TEST(ForcedSystem, TheSunTurnsOncePerOrbitInL) {

@@ -34,5 +34,8 @@ inline constexpr std::string_view gain_convention =
 
 /// [N m] Eq. (70).
 [[nodiscard]] Eigen::Vector3d control_torque_L(const Eigen::Vector3d& n_L, const Eigen::Vector3d& n_o_L, double k_n);
+/// [N m] d(control_torque_L)/d(n_L) in R^3 (the variational equations of the periodic engine).
+[[nodiscard]] Eigen::Matrix3d control_torque_jacobian_L(const Eigen::Vector3d& n_L, const Eigen::Vector3d& n_o_L,
+                                                        double k_n);
 
 }  // namespace sailcone::control

@@ -46,6 +46,8 @@ struct Potential {
   void add(TermKind kind, const Eigen::Vector3d& axis_L, double gain);
   [[nodiscard]] double value(const Eigen::Vector3d& n_L, const Branch& b = {}) const;            ///< [N m]
   [[nodiscard]] Eigen::Vector3d torque(const Eigen::Vector3d& n_L, const Branch& b = {}) const;  ///< [N m]
+  /// [N m] d(torque)/d(n_L) in R^3 (n not constrained to the sphere), on the branch b.
+  [[nodiscard]] Eigen::Matrix3d torque_jacobian(const Eigen::Vector3d& n_L, const Branch& b = {}) const;
   /// Euclidean gradient and Hessian in R^3 (the sphere formulas use their projections).
   [[nodiscard]] Eigen::Vector3d gradient(const Eigen::Vector3d& n_L, const Branch& b = {}) const;
   [[nodiscard]] Eigen::Matrix3d hessian(const Eigen::Vector3d& n_L, const Branch& b = {}) const;
@@ -56,6 +58,10 @@ struct Potential {
 
 /// The torque of a single term.
 [[nodiscard]] Eigen::Vector3d term_torque(const PotentialTerm& t, const Eigen::Vector3d& n_L, int forced_sign = 0);
+/// [N m] d(term_torque)/d(n_L) in R^3: with tau = f(a.n) a x n, it is f [a]x + f'(a.n) (a x n) a^T.
+/// A signed-quadratic term uses the one-sided slope of the branch sign(a.n) (or forced_sign).
+[[nodiscard]] Eigen::Matrix3d term_torque_jacobian(const PotentialTerm& t, const Eigen::Vector3d& n_L,
+                                                   int forced_sign = 0);
 
 /// Index of the terms in environment_potential(): aerodynamic, solar, gravity gradient.
 inline constexpr std::size_t aero_term = 0;

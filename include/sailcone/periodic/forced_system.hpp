@@ -36,6 +36,7 @@ struct ReducedState {
 /// The integrator's state: (n_L, omega_BL_L / omega_o, omega_n / omega_o), in orbit angle
 /// u = omega_o t [rad] as the independent variable, so every component is O(1).
 using Vector7 = Eigen::Matrix<double, 7, 1>;
+using Matrix7 = Eigen::Matrix<double, 7, 7>;
 
 class ForcedSystem {
  public:
@@ -45,6 +46,10 @@ class ForcedSystem {
 
   /// d x / du at orbit angle u [rad].
   [[nodiscard]] Vector7 rate(double u, const Vector7& x) const;
+  /// d x / du and, in `jacobian`, its exact derivative d(rate)/dx [-]: the matrix of the
+  /// variational equations (one evaluation instead of a difference quotient per direction).
+  /// On a kink of |n.v|, |n.s| or |n.n_o| it is the one-sided derivative of the sign rate uses.
+  [[nodiscard]] Vector7 rate(double u, const Vector7& x, Matrix7& jacobian) const;
   /// [-] the sun direction in L at orbit angle u [rad].
   [[nodiscard]] Eigen::Vector3d sun_L(double u) const;
 
@@ -62,6 +67,8 @@ class ForcedSystem {
   [[nodiscard]] const sim::Plant& plant() const { return plant_; }
 
  private:
+  [[nodiscard]] Vector7 evaluate(double u, const Vector7& x, Matrix7* jacobian) const;
+
   sim::Plant plant_;
   model::Coefficients k_;  ///< with I_n, I_T from the plant's tensor
   Eigen::Vector3d sun_A_;  ///< [-] the sun in the inertial frame A
