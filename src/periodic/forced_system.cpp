@@ -35,6 +35,8 @@ ForcedSystem::ForcedSystem(const sim::Plant& plant) : plant_(plant), k_(plant.co
   k_.inertia_transverse = i(0, 0);
   k_.inertia_normal = i(2, 2);
   sun_A_ = model::sun_A(plant.orbit, plant.imperfections.sun_offset);
+  cos_rho_ = std::cos(plant.imperfections.misalign_rotation);
+  sin_rho_ = std::sin(plant.imperfections.misalign_rotation);
 }
 
 double ForcedSystem::period() const {
@@ -70,25 +72,24 @@ ReducedState ForcedSystem::from_vector(const Vector7& x) const {
 }
 
 Vector7 ForcedSystem::rate(double u, const Vector7& x) const {
-  return evaluate(u, x, nullptr);
+  return evaluate<1>(u, x, nullptr, nullptr);
 }
 
 Vector7 ForcedSystem::rate(double u, const Vector7& x, Matrix7& jacobian) const {
-  return evaluate(u, x, &jacobian);
+  const Matrix7 identity = Matrix7::Identity();
+  return evaluate<7>(u, x, &identity, &jacobian);
 }
 
-namespace {
-using Block = Eigen::Matrix<double, 3, 7>;  // d(3-vector)/dx
-using Row = Eigen::Matrix<double, 1, 7>;    // d(scalar)/dx
-
-Block cross_columns(const Block& a, const Eigen::Vector3d& b) {  // column j: a_j x b
-  Block r;
-  for (int j = 0; j < 7; ++j) r.col(j) = a.col(j).cross(b);
-  return r;
+Vector7 ForcedSystem::rate(double u, const Vector7& x, const Tangents& v, Tangents& jv) const {
+  return evaluate<max_tangents>(u, x, &v, &jv);
 }
-}  // namespace
 
-Vector7 ForcedSystem::evaluate(double u, const Vector7& x, Matrix7* jacobian) const {
+template <int N>
+Vector7 ForcedSystem::evaluate(double u, const Vector7& x, const Eigen::Matrix<double, 7, N>* v,
+                               Eigen::Matrix<double, 7, N>* jv) const {
+  using Block = Eigen::Matrix<double, 3, N>;  // d(3-vector) along the N directions
+  using Row = Eigen::Matrix<double, 1, N>;    // d(scalar) along them
+  const bool tangents = jv != nullptr;
   detail::count_rhs();
   const double w_o = k_.orbit_rate;
   const sim::Controls& c = plant_.controls;
@@ -108,20 +109,20 @@ Vector7 ForcedSystem::evaluate(double u, const Vector7& x, Matrix7* jacobian) co
     t_env = model::term_torque(aero, n) + model::term_torque(gravity, n);
     const bool lit = !model::in_shadow(plant_.orbit, p, s_L);
     if (lit) t_env += model::solar_torque_L(k_, n, s_L);
-    if (jacobian != nullptr) {
+    if (tangents) {
       env.add(aero.kind, aero.axis_L, aero.gain);
       env.add(gravity.kind, gravity.axis_L, gravity.gain);
       if (lit) env.add(model::TermKind::signed_quadratic, s_L, k_.tau_sm);
     }
   } else if (model::in_shadow(plant_.orbit, p, s_L)) {
     t_env = model::aero_torque_L(k_, n) + model::gravity_torque_L(k_, n);
-    if (jacobian != nullptr) {
+    if (tangents) {
       env.add(model::TermKind::signed_quadratic, model::v_hat_L, k_.tau_am);
       env.add(model::TermKind::quadratic, model::r_hat_L, 3.0 * k_.tau_gm());
     }
   } else {
-    t_env = model::environment_torque_L(k_, n, s_L);
-    if (jacobian != nullptr) env = model::environment_potential(k_, s_L);
+    env = model::environment_potential(k_, s_L);  // environment_torque_L's terms, built once
+    t_env = env.torque(n);
   }
   const double setpoint = c.spin_setpoint * (1.0 + plant_.imperfections.spin_setpoint_error);
   const Eigen::Vector3d t_ctl0 = [&] {
@@ -133,7 +134,7 @@ Vector7 ForcedSystem::evaluate(double u, const Vector7& x, Matrix7* jacobian) co
   const double rho = plant_.imperfections.misalign_rotation;
   if (rho != 0.0) {
     // Rodrigues about n: the body-frame rotation about z = n, seen in L.
-    t_ctl = std::cos(rho) * t_ctl + std::sin(rho) * n.cross(t_ctl) + (1.0 - std::cos(rho)) * n.dot(t_ctl) * n;
+    t_ctl = cos_rho_ * t_ctl + sin_rho_ * n.cross(t_ctl) + (1.0 - cos_rho_) * n.dot(t_ctl) * n;
   }
   const Eigen::Vector3d tau = t_env + t_ctl;
   const double tau_n = tau.dot(n);
@@ -144,35 +145,32 @@ Vector7 ForcedSystem::evaluate(double u, const Vector7& x, Matrix7* jacobian) co
                                                          : model::reduced_dynamics(k_, omega_n, n, w, tau - tau_n * n);
   Vector7 dx;
   dx << r.n_dot_L / w_o, r.omega_BL_dot_L / (w_o * w_o), tau_n / (k_.inertia_normal * w_o * w_o);
-  if (jacobian == nullptr) return dx;
+  if (!tangents) return dx;
 
-  // Forward-mode derivatives along the 7 components of x, term by term as above.
-  Block d_n = Block::Zero();
-  d_n.leftCols<3>().setIdentity();
-  Block d_w_raw = Block::Zero();
-  d_w_raw.middleCols<3>(3) = w_o * Eigen::Matrix3d::Identity();
+  // Forward-mode derivatives along the N directions v, term by term as above.
+  const Block d_n = v->template topRows<3>();
+  const Block d_w_raw = w_o * v->template middleRows<3>(3);
   const Block d_w = d_w_raw - n * (w_raw.transpose() * d_n + n.transpose() * d_w_raw) - n.dot(w_raw) * d_n;
-  Row d_omega_n = Row::Zero();
-  d_omega_n(6) = w_o;
+  const Row d_omega_n = w_o * v->row(6);
   Block d_ctl0 = c.spin_gain * ((setpoint - omega_n) * d_n - n * d_omega_n) - c.damping_gain * d_w;
   if (c.potential_gain > 0.0) d_ctl0 += control::control_torque_jacobian_L(n, c.target_L, c.potential_gain) * d_n;
   Block d_ctl = d_ctl0;
   if (rho != 0.0) {
-    const double cr = std::cos(rho);
-    const double sr = std::sin(rho);
-    Block n_cross_d = Block::Zero();
-    for (int j = 0; j < 7; ++j) n_cross_d.col(j) = n.cross(d_ctl0.col(j));
-    d_ctl = cr * d_ctl0 + sr * (cross_columns(d_n, t_ctl0) + n_cross_d) +
+    const double cr = cos_rho_;
+    const double sr = sin_rho_;
+    Block cross_terms;  // d(n x t) = dn x t + n x dt
+    for (int j = 0; j < N; ++j) cross_terms.col(j) = d_n.col(j).cross(t_ctl0) + n.cross(d_ctl0.col(j));
+    d_ctl = cr * d_ctl0 + sr * cross_terms +
             (1.0 - cr) * (n * (t_ctl0.transpose() * d_n + n.transpose() * d_ctl0) + n.dot(t_ctl0) * d_n);
   }
   const Block d_tau = env.torque_jacobian(n) * d_n + d_ctl;
   const Row d_tau_n = tau.transpose() * d_n + n.transpose() * d_tau;
   const Block d_tau_perp = d_tau - n * d_tau_n - tau_n * d_n;
-  const model::ReducedRateTangents<7> t = model::reduced_dynamics_tangents<7>(
+  const model::ReducedRateTangents<N> t = model::reduced_dynamics_tangents<N>(
       k_, omega_n, n, w, frame_rate, frame_acceleration, d_omega_n, d_n, d_w, d_tau_perp);
-  jacobian->topRows<3>() = t.n_dot_L / w_o;
-  jacobian->middleRows<3>(3) = t.omega_BL_dot_L / (w_o * w_o);
-  jacobian->row(6) = d_tau_n / (k_.inertia_normal * w_o * w_o);
+  jv->template topRows<3>() = t.n_dot_L / w_o;
+  jv->template middleRows<3>(3) = t.omega_BL_dot_L / (w_o * w_o);
+  jv->row(6) = d_tau_n / (k_.inertia_normal * w_o * w_o);
   return dx;
 }
 

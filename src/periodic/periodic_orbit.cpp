@@ -131,11 +131,12 @@ struct AugmentedRhs {
   const ForcedSystem* sys;
   int dim;
   void operator()(const Augmented& s, Augmented& ds, double u) const {
+    static_assert(max_dim == max_tangents);
     const Vector7 x = Eigen::Map<const Vector7>(s.data());
-    Matrix7 j;
-    Eigen::Map<Vector7>(ds.data()) = sys->rate(u, x, j);
-    const Eigen::Map<const Eigen::Matrix<double, 7, Eigen::Dynamic>> v(s.data() + 7, 7, dim);
-    Eigen::Map<Eigen::Matrix<double, 7, Eigen::Dynamic>>(ds.data() + 7, 7, dim).noalias() = j * v;
+    const Tangents v = Eigen::Map<const Tangents>(s.data() + 7);  // columns past dim are zero
+    Tangents jv;
+    Eigen::Map<Vector7>(ds.data()) = sys->rate(u, x, v, jv);
+    Eigen::Map<Tangents>(ds.data() + 7) = jv;
     for (int c = dim; c < max_dim; ++c) Eigen::Map<Vector7>(ds.data() + 7 * (c + 1)).setZero();
   }
 };

@@ -114,6 +114,11 @@ TEST(ForcedSystem, TheRateJacobianIsTheRatesDerivative) {
     Matrix7 j;
     const Vector7 f = sys.rate(orbit_angle, x, j);
     EXPECT_EQ(f, sys.rate(orbit_angle, x)) << trial;  // the same rate either way, to the bit
+    // The directional form (what the variational equations integrate) is J v.
+    const Tangents v = Tangents::Random();
+    Tangents jv;
+    EXPECT_EQ(f, sys.rate(orbit_angle, x, v, jv)) << trial;
+    EXPECT_LT((jv - j * v).norm(), 1e-12 * (1.0 + (j * v).norm())) << trial;
     constexpr double h = 1e-6;
     for (int c = 0; c < 7; ++c) {
       Vector7 e = Vector7::Zero();

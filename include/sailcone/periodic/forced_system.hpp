@@ -37,6 +37,10 @@ struct ReducedState {
 /// u = omega_o t [rad] as the independent variable, so every component is O(1).
 using Vector7 = Eigen::Matrix<double, 7, 1>;
 using Matrix7 = Eigen::Matrix<double, 7, 7>;
+/// Directions in the state space: the variational equations' columns (at most 5: the chart's
+/// dimension with spin control).
+inline constexpr int max_tangents = 5;
+using Tangents = Eigen::Matrix<double, 7, max_tangents>;
 
 class ForcedSystem {
  public:
@@ -50,6 +54,9 @@ class ForcedSystem {
   /// variational equations (one evaluation instead of a difference quotient per direction).
   /// On a kink of |n.v|, |n.s| or |n.n_o| it is the one-sided derivative of the sign rate uses.
   [[nodiscard]] Vector7 rate(double u, const Vector7& x, Matrix7& jacobian) const;
+  /// d x / du and, in `jv`, J v for the columns of v: the variational equations' rates
+  /// without forming J (the directional derivatives, exactly).
+  [[nodiscard]] Vector7 rate(double u, const Vector7& x, const Tangents& v, Tangents& jv) const;
   /// [-] the sun direction in L at orbit angle u [rad].
   [[nodiscard]] Eigen::Vector3d sun_L(double u) const;
 
@@ -67,11 +74,15 @@ class ForcedSystem {
   [[nodiscard]] const sim::Plant& plant() const { return plant_; }
 
  private:
-  [[nodiscard]] Vector7 evaluate(double u, const Vector7& x, Matrix7* jacobian) const;
+  template <int N>
+  [[nodiscard]] Vector7 evaluate(double u, const Vector7& x, const Eigen::Matrix<double, 7, N>* v,
+                                 Eigen::Matrix<double, 7, N>* jv) const;
 
   sim::Plant plant_;
   model::Coefficients k_;  ///< with I_n, I_T from the plant's tensor
   Eigen::Vector3d sun_A_;  ///< [-] the sun in the inertial frame A
+  double cos_rho_ = 1.0;   ///< [-] cos of the misalignment rotation (evaluated once: it is per call otherwise)
+  double sin_rho_ = 0.0;   ///< [-] its sine
 };
 
 }  // namespace sailcone::periodic
