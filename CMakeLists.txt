@@ -99,6 +99,7 @@ add_library(sailcone
   src/api/min_gain_analysis.cpp
   src/api/simulation_run.cpp
   src/api/periodic_analysis.cpp
+  src/api/quasi_periodic_response.cpp
   src/api/season_analysis.cpp
   src/season/season_sweep.cpp
   src/api/bifurcation_curve.cpp
@@ -158,6 +159,7 @@ add_library(sailcone
   src/linear/state_space.cpp
   src/numeric/equilibrium_branches.cpp
   src/numeric/lyapunov_coefficient.cpp
+  src/numeric/lyapunov_exponent.cpp
   src/numeric/nlopt_optimizer.cpp
   src/numeric/sphere_roots.cpp
   src/numeric/stability.cpp
@@ -184,6 +186,7 @@ add_library(sailcone
   src/output/trade_points_csv.cpp
   src/output/html_report.cpp
   src/output/periodic_output.cpp
+  src/output/quasi_periodic_output.cpp
   src/output/season_output.cpp
   src/output/bifurcation_table.cpp
   src/output/bifurcation_curve_output.cpp

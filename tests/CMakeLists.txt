@@ -36,6 +36,7 @@ add_executable(sailcone_tests
   numeric/verification_test.cpp
   numeric/nlopt_optimizer_test.cpp
   numeric/lyapunov_coefficient_test.cpp
+  numeric/lyapunov_exponent_test.cpp
   control/controlled_margins_test.cpp
   control/min_gain_test.cpp
   control/robust_gain_test.cpp
@@ -49,6 +50,7 @@ add_executable(sailcone_tests
   periodic/rhs_budget_test.cpp
   periodic/branch_continuation_test.cpp
   api/periodic_analysis_test.cpp
+  api/quasi_periodic_response_test.cpp
   api/bifurcation_curve_test.cpp
   api/continuation_test.cpp
   api/equilibrium_diagram_test.cpp

@@ -32,14 +32,14 @@ from ._sailcone import (AnalysisError, Case, Equilibrium, EQUILIBRIUM_IDS, __ver
                         paper_example)
 from ._tables import EquilibriumTable, Table, csv_columns as _csv_columns, records_frame  # noqa: F401
 from ._results import (BifurcationCurveResult, ContinuationResult, EquilibriumBranchesResult, MinDampingResult, MinGainResult, MonteCarloResult,  # noqa: F401
-                       Linearization, Params, PeriodicResult, Result, RootLocus, SeasonResult, Simulation,
+                       Linearization, Params, PeriodicResult, QuasiPeriodicResult, Result, RootLocus, SeasonResult, Simulation,
                        TradeSummary, VerificationResult)
 
 __all__ = ["AnalysisError", "Bifurcation", "BifurcationCurveResult", "Case", "ContinuationResult", "Equilibrium",
            "EquilibriaResult", "EquilibriumBranchesResult",
            "EQUILIBRIUM_IDS",
            "EquilibriumTable", "Linearization", "MinDampingResult", "MinGainResult", "MonteCarloResult", "Params",
-           "PeriodicResult", "Result", "RootLocus", "SeasonResult", "Simulation", "Table", "TradeSummary", "VerificationResult",
+           "PeriodicResult", "QuasiPeriodicResult", "Result", "RootLocus", "SeasonResult", "Simulation", "Table", "TradeSummary", "VerificationResult",
            "bifurcation", "continue_response", "equilibria", "equilibria_grid", "init", "linearize", "min_damping",
            "min_gain", "monte_carlo", "paper_example", "params", "periodic", "records_frame", "report",
            "root_locus", "robust_gain", "season", "simulate", "trade", "verify", "__version__"]
@@ -398,10 +398,15 @@ def periodic(config, progress=None):
 
     Returns a PeriodicResult: the ``sailcone.periodic`` document (a dict: the same keys and
     numbers the command prints with --json), printed as the command prints it, ``to_frame()``
-    its periodic.csv. Refuses (ValueError) a tilted misalignment or an asymmetric body.
+    its periodic.csv. A tilted misalignment or an asymmetric body has no orbit-periodic
+    response: then a QuasiPeriodicResult (``sailcone.quasi_periodic``: a long simulation's
+    statistics and the largest Lyapunov exponent), as the command gives.
     ``progress(done, total)``, when given, is called between the starts.
     """
-    return PeriodicResult(_sailcone._periodic(config, progress))
+    parts = _sailcone._periodic(config, progress)
+    if parts["document"].get("schema") == "sailcone.quasi_periodic":
+        return QuasiPeriodicResult(parts)
+    return PeriodicResult(parts)
 
 
 @_fields(**{"from": "from_"})

@@ -61,6 +61,16 @@ class PeriodicResult(Result):
     """
 
 
+class QuasiPeriodicResult(Result):
+    """``sailcone periodic`` on a config whose response is not orbit-periodic (a tilted control
+    torque, a body that is not axisymmetric): a long simulation, not an invariant torus, and it
+    says so in ``method``. Fields: ``converged``, ``verdict`` (stable, chaotic, not_converged),
+    ``pointing_error_mean_deg``, ``pointing_error_max_deg``, ``pointing_error_peak_to_peak_deg``
+    [deg], ``lyapunov_exponent_per_orbit`` [1/orbit], ``windows``. ``to_frame()``: periodic.csv
+    (the last window's samples).
+    """
+
+
 class ContinuationResult(Result):
     """``sailcone continue``: a response (or an equilibrium) followed in one config key.
 

@@ -13,6 +13,7 @@
 #include "sailcone/api/equilibrium_diagram.hpp"
 #include "sailcone/api/min_damping.hpp"
 #include "sailcone/api/periodic_analysis.hpp"
+#include "sailcone/api/quasi_periodic_response.hpp"
 #include "sailcone/api/season_analysis.hpp"
 #include "sailcone/astro/calendar.hpp"
 #include "sailcone/config/simulation_document.hpp"
@@ -26,6 +27,7 @@
 #include "sailcone/output/json_output.hpp"
 #include "sailcone/output/min_damping_output.hpp"
 #include "sailcone/output/periodic_output.hpp"
+#include "sailcone/output/quasi_periodic_output.hpp"
 #include "sailcone/output/season_output.hpp"
 #include "sailcone/output/text_report.hpp"
 #include "sailcone/periodic/forced_system.hpp"
@@ -75,7 +77,13 @@ void bind_periodic(py::module_& m) {
         const config::SimulationSpec spec = simulation_spec(config);
         PeriodicAnalysisOptions o;
         o.validate();
-        (void)periodic::ForcedSystem(spec.plant);  // refuses a tilt or an asymmetric body, naming the key
+        if (!quasi_periodic_reason(spec.plant).empty()) {
+          // A tilt or an asymmetric body: the long simulation, as the command runs it.
+          const QuasiPeriodicOptions qo;
+          const QuasiPeriodicResponse q = released([&] { return quasi_periodic_response(spec, qo); });
+          return job_parts(to_python(output::quasi_periodic_document(spec, q, qo)), output::quasi_periodic_text(q),
+                           written([&](std::ostream& out) { output::write_quasi_periodic_csv(out, q); }));
+        }
         o.progress = progress_hook(progress);
         const PeriodicAnalysis r = released([&] { return periodic_responses(spec, o); });
         return job_parts(to_python(output::periodic_document(spec, r, o)), output::periodic_text(r),

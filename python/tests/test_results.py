@@ -38,6 +38,16 @@ def test_periodic(analysis, tmp_path):
         r.orbits
 
 
+def test_periodic_of_a_tilt_is_the_quasi_periodic_long_simulation(analysis, tmp_path):
+    f = analysis / "fig10-torque-misalignment.json"
+    r = sailcone.periodic(f)
+    check(r, sailcone.QuasiPeriodicResult, ("periodic", f), tmp_path / "q", "periodic.csv")
+    assert r.schema == "sailcone.quasi_periodic"
+    assert r.converged and r.verdict == "stable"
+    assert "not an invariant torus" in r.method["summary"]
+    assert "not an invariant torus" in repr(r)
+
+
 def test_continuation_min_damping_season_monte_carlo(analysis, tmp_path):
     f8 = analysis / "fig8-robust-sun-offset-spin-error.json"
     c = sailcone.continue_response(f8, "simulation.imperfections.sun_offset_deg", 40, 50)

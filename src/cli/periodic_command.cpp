@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/api/periodic_analysis.hpp"
+#include "sailcone/api/quasi_periodic_response.hpp"
 #include "sailcone/api/simulation_run.hpp"
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
@@ -17,6 +18,7 @@
 #include "sailcone/cli/periodic_set.hpp"
 #include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/periodic_output.hpp"
+#include "sailcone/output/quasi_periodic_output.hpp"
 
 namespace sailcone::cli {
 
@@ -50,9 +52,30 @@ Command add_periodic_command(CLI::App& app, RunContext& ctx) {
     const config::SimulationSpec spec = config::load_simulation_file(a->file);
     PeriodicAnalysisOptions options;
     options.validate();
-    (void)periodic::ForcedSystem(spec.plant);  // refuses a tilt or an asymmetric body before any work
     OutputSet set(a->out_dir, periodic_outputs, ctx);
     if (ctx.validate_only) return exit_success;
+    if (!quasi_periodic_reason(spec.plant).empty()) {
+      // A tilt or an asymmetric body: no orbit-periodic response exists; the long simulation.
+      const QuasiPeriodicOptions qo;
+      qo.validate();
+      (void)check_simulation_cost(spec);
+      set.open();
+      const QuasiPeriodicResponse q = quasi_periodic_response(spec, qo);
+      const std::string text = output::document_text(output::quasi_periodic_document(spec, q, qo), "periodic.json");
+      if (set.active()) {
+        write_json_and_csv(set.dir(), "periodic", text,
+                           [&](std::ostream& csv) { output::write_quasi_periodic_csv(csv, q); });
+        set.close({"periodic.json", "periodic.csv"});
+      }
+      if (a->json) {
+        out << text;
+      } else {
+        out << output::quasi_periodic_text(q);
+        if (!a->out_dir.empty())
+          out << fmt::format("wrote {}/periodic.json, periodic.csv (no figures yet)\n", a->out_dir);
+      }
+      return q.verdict == QuasiPeriodicVerdict::stable ? exit_success : exit_analysis_failure;
+    }
     (void)check_simulation_cost(spec);
     set.open();
     options.progress = progress_bar(err);  // on a terminal only

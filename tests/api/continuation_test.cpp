@@ -35,6 +35,8 @@ nlohmann::json misaligned_fig7() {
 }
 
 TEST(Continuation, TheSunOffsetBranchPassesThroughTheFixedParameterResponses) {
+  SAILCONE_RELEASE_ONLY(
+      "the forced case's continuation in Continuation.AHopfPointIsWhereAPlainSweepSeesTheMultipliersLeaveTheCircle and BranchContinuation.*");
   const nlohmann::json j = shipped_config("fig8-robust-sun-offset-spin-error.json");
   ContinuationOptions o;
   o.parameter = "simulation.imperfections.sun_offset_deg";
@@ -123,6 +125,8 @@ TEST(Continuation, AHopfPointIsWhereAPlainSweepSeesTheMultipliersLeaveTheCircle)
 }
 
 TEST(Continuation, ABranchEndsOnTheRangesEndAndNeverLeavesTheRange) {
+  SAILCONE_RELEASE_ONLY(
+      "the corrector and the range's end in Continuation.StartChoosesTheTargetInsteadOfTheSimulationsResponse");
   // Issue 32 items 2 and 9: continuing to a key's end of range (a gain to 0, the sun offset to
   // 0) once stepped past it (-6e-8: a bad-input refusal), and a branch in the potential gain
   // from 1e-4 to 0 reported points and bifurcations up to 9e-4. Every point, and every

@@ -160,6 +160,7 @@ TEST(MinDamping, ANeimarkSackerPointOfTheForcedCaseIsWhereLongSimulationsChangeT
 }
 
 TEST(MinDamping, Fig10sGainIsJustAboveTheBoundaryOfItsMinus6DegreeRotation) {
+  SAILCONE_RELEASE_ONLY("the boundary search in the other MinDamping tests");
   // Fig. 10's case (sun 40 deg off, spin set point 50 % high, k_d = 5e-3) with the rotation
   // alone (the engine refuses the tilt): at -6 deg the target needs k_d >= 4.68e-3, so the
   // figure's gain is only 7 % above the boundary: why a disturbance decays over tens of orbits.
@@ -176,6 +177,7 @@ TEST(MinDamping, Fig10sGainIsJustAboveTheBoundaryOfItsMinus6DegreeRotation) {
 }
 
 TEST(MinDamping, ABoundaryAgreesWithTheSingleRotationSearches) {
+  SAILCONE_RELEASE_ONLY("the rotation sweep in MinDamping.ProgressCountsTheRotationsAndTheSweepIsTheCommandsFormula");
   const nlohmann::json j = fig7_misaligned(0.0);
   MinDampingOptions o;
   o.gain_to = 1e-2;

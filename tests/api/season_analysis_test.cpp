@@ -23,6 +23,7 @@
 #include "sailcone/constants.hpp"
 #include "sailcone/model/orbit_effect.hpp"
 #include "sailcone/model/torques.hpp"
+#include "support/sanitizer_scale.hpp"
 
 namespace sailcone {
 namespace {
@@ -62,6 +63,8 @@ Steady response_stats(const PeriodicResponse& r) {
 }
 
 TEST(MissionGeometry, ZeroEccentricityIsThePapersCircleToTheBit) {
+  SAILCONE_RELEASE_ONLY(
+      "the eccentric orbit's rates in ForcedSystem.TheRateJacobianIsTheRatesDerivative and MissionGeometry.SmallEccentricityResponseMatchesTheFullSimulator");
   json base = load("fig8-robust-sun-offset-spin-error.json");
   base["simulation"]["duration_orbits"] = 3;
   json with = base;
@@ -112,6 +115,7 @@ TEST(MissionGeometry, SmallEccentricityResponseMatchesTheFullSimulator) {
 }
 
 TEST(MissionGeometry, SeasonResponsesMatchLongSimulationsOnThreeDates) {
+  SAILCONE_RELEASE_ONLY("the season's dates in the other MissionGeometry tests");
   const config::SimulationSpec spec = config::parse_simulation(load("season-fig8-dawn-dusk.json"), "season");
   SeasonOptions o;
   o.from_jd = astro::julian_date(2027, 3, 20);

@@ -3,6 +3,7 @@
 #include "sailcone/cli/app.hpp"
 #include "sailcone/cli/output_set.hpp"
 #include "support/cli_call.hpp"
+#include "support/sanitizer_scale.hpp"
 #include "support/temp_dir.hpp"
 
 #include <filesystem>
@@ -377,6 +378,8 @@ TEST_F(Cli, AContinuationAlongWhichNothingMovesIsNotPlottedOnItsRoundOff) {
 }
 
 TEST_F(Cli, ContinueLocatesAHopfPointAndWritesTheDiagram) {
+  SAILCONE_RELEASE_ONLY(
+      "the Hopf location in Continuation.* and the command's outputs in Cli.ContinueInTwoParametersFollowsTheHopfPoint");
   // Issue 12: `sailcone continue FILE --parameter KEY.PATH --from A --to B`, schema
   // sailcone.continuation. Fig. 7's case with the control torque rotated -6 deg, k_d lowered.
   std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-potential-control.json");
@@ -568,13 +571,28 @@ TEST_F(Cli, MinDampingGivesTheBoundaryAndRefusesBadRangesBeforeWriting) {
   EXPECT_EQ(both.err, "sailcone: error: --beta-deg: give --beta or --beta-deg, not both\n");
 }
 
-TEST_F(Cli, PeriodicRefusesATorqueTiltBeforeWriting) {
+TEST_F(Cli, PeriodicTakesATorqueTiltByALongSimulation) {
+  // Fig. 10's tilt was refused: the response is quasi-periodic. Now the long simulation's
+  // statistics and the largest Lyapunov exponent, saying what they are (issue 27 item 7).
   const auto out = dir / "periodic_tilt";
   const auto r = call({"periodic", std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json",
                        "--out", out.string()});
-  EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err.rfind("sailcone: error: simulation.imperfections.misalign_tilt_deg: ", 0), 0u) << r.err;
-  EXPECT_FALSE(fs::exists(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("by a long simulation, not an invariant torus"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("largest Lyapunov exponent"), std::string::npos) << r.out;
+  std::ifstream in(out / "periodic.json");
+  const auto doc = nlohmann::json::parse(in);
+  EXPECT_EQ(doc["schema"], "sailcone.quasi_periodic");
+  EXPECT_TRUE(doc["converged"].get<bool>());
+  EXPECT_EQ(doc["verdict"], "stable");
+  for (const char* k : {"pointing_error_mean_deg", "pointing_error_max_deg", "pointing_error_peak_to_peak_deg",
+                        "lyapunov_exponent_per_orbit"}) {
+    EXPECT_TRUE(doc[k].is_number()) << k;
+  }
+  EXPECT_NE(doc["method"]["why_not_periodic"].get<std::string>().find("misalign_tilt_deg"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "periodic.csv"));
+  EXPECT_TRUE(fs::exists(out / "manifest.json"));
+  EXPECT_FALSE(fs::exists(out / "periodic_path.png"));
 }
 
 TEST_F(Cli, MonteCarloWritesDistributions) {

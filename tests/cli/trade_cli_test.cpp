@@ -21,6 +21,7 @@
 #include "support/temp_dir.hpp"
 
 #include "support/cli_call.hpp"
+#include "support/sanitizer_scale.hpp"
 #include "trade/trade_fixture.hpp"
 
 namespace sailcone::cli {
@@ -159,6 +160,7 @@ pid_t start_slow_trade(const fs::path& d, const fs::path& out, std::size_t lines
 }
 
 TEST(TradeCli, ASecondRunOnTheSameDirectoryIsRefused) {
+  SAILCONE_RELEASE_ONLY("the directory lock in DirectoryLock.*, the trade command in the shorter TradeCli tests");
   // Issue scenario: `trade C --out E & trade C --out E`. The first holds E's lock for as
   // long as it writes; the second (and a --force one) is refused with exit 2 and writes
   // nothing; the first ends with the bytes of a clean run.
@@ -218,6 +220,7 @@ TEST(TradeCli, CtrlCSaysWhatWasKeptAndSuggestsResume) {
 }
 
 TEST(TradeCli, ResumeAfterKillLosesNothing) {
+  SAILCONE_RELEASE_ONLY("the journal's resume in TradeJournal.*");
   const fs::path d = fresh_trade_dir("kill");
   const fs::path killed = d / "killed";
   const fs::path partial = killed / "points.jsonl.partial";
@@ -325,6 +328,7 @@ TEST(TradeCli, BadFlagsAndFiles) {
 }
 
 TEST(TradeCli, ASeasonTradeGivesTheSameBytesOnOneTwoThreadsAndTwoRanks) {
+  SAILCONE_RELEASE_ONLY("the threads and ranks in TradeRunner.*, the season per point in SeasonCli.*");
   // Issue 16: the mission-geometry axes (sun-synchronous altitudes x LTAN) with a season per
   // point, through the same runner: 1 thread, 2 threads and 2 MPI ranks write the same records,
   // table and summary; the summary ranks the designs by their worst date.

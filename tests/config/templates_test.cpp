@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_call.hpp"
+#include "support/sanitizer_scale.hpp"
 #include "support/temp_dir.hpp"
 
 namespace sailcone::config {
@@ -26,6 +27,7 @@ class Templates : public ::testing::Test {
 };
 
 TEST_F(Templates, EveryKindRunsAsItIs) {
+  SAILCONE_RELEASE_ONLY("each kind's parse and a short run are in Templates.* and the command tests");
   for (const std::string_view kind : template_kinds) {
     const fs::path file = dir / (std::string(kind) + ".json");
     const auto w = test::call_cli({"init", std::string(kind), "--out", file.string()});

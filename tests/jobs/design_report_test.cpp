@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/sanitizer_scale.hpp"
 #include "support/temp_dir.hpp"
 
 namespace sailcone::jobs {
@@ -57,6 +58,7 @@ TEST(DesignReport, ACaseAloneGivesTheCaseTheEquilibriaAndKMin) {
 }
 
 TEST(DesignReport, OpensWithTheVerdictAndHasASectionForEachAnalysisTheConfigHas) {
+  SAILCONE_RELEASE_ONLY("the report's sections on a short config in the other DesignReport tests");
   // Issue 31 item 13, on Fig. 8's config (sun 40 deg off the normal, damping and potential
   // control): the verdict first, from the Floquet multipliers of the response the simulation
   // settles on, with k_n against k_min (Sec. V.C: 3.816e-6 N m/rad at beta = 0.524) and its margin;

@@ -48,6 +48,7 @@ TEST(Verification, ThreeWayAgreementOn1200RandomParameterSets) {
 }
 
 TEST(Verification, PaperExampleOverTheFig4Range) {
+  SAILCONE_RELEASE_ONLY("the three-way check in Verification.ThreeWayAgreementOn1200RandomParameterSets (scaled)");
   const auto k = config::default_case().coefficients;
   VerificationTotals t;
   for (double ratio : equilibria::spin_ratio_grid(-3.0, 3.0, 2001))

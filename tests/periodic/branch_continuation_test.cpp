@@ -16,6 +16,7 @@
 #include "sailcone/config/simulation_document.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
+#include "support/sanitizer_scale.hpp"
 
 namespace sailcone::periodic {
 namespace {
@@ -26,6 +27,7 @@ nlohmann::json fig8() {
 }
 
 TEST(BranchContinuation, APlantSetterInRadiansFollowsTheBranchTheConfigFollowsInDegrees) {
+  SAILCONE_RELEASE_ONLY("the plant setters in the other BranchContinuation tests");
   const nlohmann::json j = fig8();
   const config::SimulationSpec spec = config::parse_simulation(j, "fig8");
   // The engine's own parameter: the sun offset in radians, set on the plant directly.

@@ -17,3 +17,12 @@ constexpr int statistical_cases(int n) {
 }
 
 }  // namespace sailcone::test
+
+/// The long end-to-end tests (whole commands, shipped configs, long simulations) run once, in
+/// Release: under the sanitizers each repeats, 5-10 times slower, code paths that shorter tests
+/// run there too (the CI time limit; issue 26). `why` names where those paths are exercised.
+#ifdef SAILCONE_SANITIZED_TESTS
+#define SAILCONE_RELEASE_ONLY(why) GTEST_SKIP() << "Release only (end-to-end; under the sanitizers: " << why << ")"
+#else
+#define SAILCONE_RELEASE_ONLY(why) static_cast<void>(0)
+#endif
