@@ -77,6 +77,8 @@ run all_branches_fold continue "$a/fold-target-off-plane.json" --parameter sailc
 run hopf_curve_fig7 continue "$a/fig7-misaligned-minus-6deg.json" --parameter simulation.controls.damping_gain \
     --from 6e-3 --to 1e-3 --start III.A.2+ --parameter2 simulation.imperfections.misalign_rotation_deg --follow hopf \
     --from2 -8 --to2 -2 --json --out hopf_curve_fig7 --force
+run fold_curve continue "$a/fold-target-off-plane.json" --parameter sailcraft.cm_offset --from 0.22 --to 0.18 \
+    --parameter2 simulation.controls.target.phi --follow fold --from2 2.9 --to2 3.4 --json --out fold_curve --force
 run min_damping_fig7 min-damping "$a/fig7-potential-control.json" --rotation-from -6 --rotation-to 6 --points 3 --json \
     --out min_damping_fig7 --force
 run min_damping_fig7_single min-damping "$a/fig7-potential-control.json" --gain-to 1e-2 --out min_damping_fig7_single --force

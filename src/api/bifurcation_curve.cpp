@@ -63,20 +63,18 @@ void BifurcationCurveOptions::validate() const {
 BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocument& config,
                                                   const BifurcationCurveOptions& options) {
   options.validate();
-  if (options.follow != "hopf") {
+  if (options.follow != "hopf" && options.follow != "fold") {
     throw input_error(fmt::format(
-        "follow: only hopf curves are traced in two parameters (the autonomous case: equilibria losing stability "
-        "through a complex pair); {} curves are not built, got '{}'",
-        options.follow == "fold" || options.follow == "branch_point" ? "fold and branch-point"
-                                                                     : "period-doubling and Neimark-Sacker",
-        options.follow));
+        "follow: only hopf and fold curves are traced in two parameters (the autonomous case: equilibria losing "
+        "stability through a complex pair, or meeting in a limit point); {} curves are not built, got '{}'",
+        options.follow == "branch_point" ? "branch-point" : "period-doubling and Neimark-Sacker", options.follow));
   }
   const std::optional<double> v2 = config_value(config.json(), options.parameter2);
   if (!v2 && !options.from2) {
     throw input_error(fmt::format("parameter2: {} is not set in the config; set it or give from2 and to2",
                                   options.parameter2.substr(0, 200)));
   }
-  // The one-parameter run: the first Hopf point on the chosen branch.
+  // The one-parameter run: the first point of the followed type on the chosen branch.
   ContinuationOptions co;
   co.parameter = options.parameter;
   co.from = options.from;
@@ -86,16 +84,17 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
   const ContinuationResult run = continue_response(config, co);
   if (!run.autonomous) {
     throw input_error(
-        "simulation.imperfections.sun_offset_deg: hopf curves need the autonomous case (the sun on the "
-        "normal); the forced case loses stability in Neimark-Sacker points");
+        fmt::format("simulation.imperfections.sun_offset_deg: {} curves need the autonomous case (the sun on the "
+                    "normal); the forced case loses stability in Neimark-Sacker points",
+                    options.follow));
   }
   const auto hopf = std::find_if(run.bifurcations.begin(), run.bifurcations.end(),
-                                 [](const Bifurcation& b) { return b.type == "hopf"; });
+                                 [&](const Bifurcation& b) { return b.type == options.follow; });
   if (hopf == run.bifurcations.end()) {
     std::vector<std::string> found;
     for (const Bifurcation& b : run.bifurcations) found.push_back(fmt::format("{} at {}", b.type, b.parameter));
-    throw input_error(fmt::format("follow: no hopf point on {} in {} from {} to {} (found: {})", run.start,
-                                  options.parameter, options.from, options.to,
+    throw input_error(fmt::format("follow: no {} point on {} in {} from {} to {} (found: {})", options.follow,
+                                  run.start, options.parameter, options.from, options.to,
                                   found.empty() ? std::string("none") : fmt::format("{}", fmt::join(found, ", "))));
   }
   BifurcationCurveResult r;
@@ -116,6 +115,7 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
     ho.p2_min = *v2 - w;
     ho.p2_max = *v2 + w;
   }
+  ho.type = options.follow == "fold" ? periodic::CurveType::fold : periodic::CurveType::hopf;
   ho.max_points = options.max_points;
   ho.max_step = options.max_step;
   const periodic::PlantAt2 plant_at = [&](double a, double b) {

@@ -13,25 +13,39 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
   j["follow"] = r.follow;
   j["start"] = {{"response", r.start}, {"p1", r.start_p1}, {"p2", r.start_p2}};
   j["stop_reason"] = r.curve.stop_reason;
-  j["method"] = {
-      {"curve",
-       "pseudo-arclength on the equilibrium and the real part of the critical pair (a minimally augmented Hopf "
-       "system), Jacobian by central differences, the chart re-centred on every point"},
-      {"codim2",
-       "generalized_hopf: the first Lyapunov coefficient changes sign; bogdanov_takens: the pair's frequency goes to "
-       "zero; zero_hopf: the product of the other eigenvalues changes sign; double_hopf: the other pair's real part "
-       "changes sign; located by linear interpolation"}};
+  const bool fold = r.follow == "fold";
+  if (fold) {
+    j["method"] = {
+        {"curve",
+         "pseudo-arclength on the equilibrium and the real eigenvalue nearest zero (a minimally augmented "
+         "limit-point system), Jacobian by central differences, the chart re-centred on every point"},
+        {"codim2",
+         "cusp: the fold's quadratic coefficient a = 1/2 w^T D^2 f(v, v) changes sign; bogdanov_takens: the product "
+         "of the other eigenvalues changes sign, or the zero eigenvalue stops being simple and real; zero_hopf: the "
+         "other pair's real part changes sign; located by linear interpolation"}};
+  } else {
+    j["method"] = {
+        {"curve",
+         "pseudo-arclength on the equilibrium and the real part of the critical pair (a minimally augmented Hopf "
+         "system), Jacobian by central differences, the chart re-centred on every point"},
+        {"codim2",
+         "generalized_hopf: the first Lyapunov coefficient changes sign; bogdanov_takens: the pair's frequency goes "
+         "to zero; zero_hopf: the product of the other eigenvalues changes sign; double_hopf: the other pair's real "
+         "part changes sign; located by linear interpolation"}};
+  }
   ojson pts = ojson::array();
   for (const periodic::HopfCurvePoint& p : r.curve.points) {
     ojson ev = ojson::array();
     for (const auto& x : p.eigenvalues) ev.push_back(ojson::array({x.real(), x.imag()}));
-    pts.push_back({{"p1", p.p1},
-                   {"p2", p.p2},
-                   {"type", r.follow},
-                   {"eigenvalues", std::move(ev)},
-                   {"frequency", p.frequency},
-                   {"lyapunov_coefficient", p.lyapunov_coefficient ? ojson(*p.lyapunov_coefficient) : ojson(nullptr)},
-                   {"n_L", ojson::array({p.n_L.x(), p.n_L.y(), p.n_L.z()})}});
+    ojson pt = {{"p1", p.p1},
+                {"p2", p.p2},
+                {"type", r.follow},
+                {"eigenvalues", std::move(ev)},
+                {"frequency", p.frequency},
+                {"lyapunov_coefficient", p.lyapunov_coefficient ? ojson(*p.lyapunov_coefficient) : ojson(nullptr)},
+                {"n_L", ojson::array({p.n_L.x(), p.n_L.y(), p.n_L.z()})}};
+    if (fold) pt["fold_coefficient"] = p.fold_coefficient ? ojson(*p.fold_coefficient) : ojson(nullptr);
+    pts.push_back(std::move(pt));
   }
   j["points"] = std::move(pts);
   ojson c2 = ojson::array();
@@ -44,15 +58,18 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
                 {"eigenvalues", "lambda / omega_o"},
                 {"frequency", "rad/s"},
                 {"lyapunov_coefficient", "the chart's (periodic/hopf_criticality): only its sign is physical"}};
+  if (fold) j["units"]["fold_coefficient"] = "the chart's: only its sign is physical (it changes at a cusp)";
   return j;
 }
 
 void write_bifurcation_curve_csv(std::ostream& out, const BifurcationCurveResult& r) {
-  out << fmt::format("{},{},frequency_rad_s,lyapunov_coefficient,n_L_r,n_L_v,n_L_o\n", r.parameter, r.parameter2);
+  const bool fold = r.follow == "fold";
+  out << fmt::format("{},{},frequency_rad_s,{},n_L_r,n_L_v,n_L_o\n", r.parameter, r.parameter2,
+                     fold ? "fold_coefficient" : "lyapunov_coefficient");
   for (const periodic::HopfCurvePoint& p : r.curve.points) {
-    out << fmt::format("{},{},{},{},{},{},{}\n", p.p1, p.p2, p.frequency,
-                       p.lyapunov_coefficient ? fmt::format("{}", *p.lyapunov_coefficient) : std::string(), p.n_L.x(),
-                       p.n_L.y(), p.n_L.z());
+    const std::optional<double>& c = fold ? p.fold_coefficient : p.lyapunov_coefficient;
+    out << fmt::format("{},{},{},{},{},{},{}\n", p.p1, p.p2, p.frequency, c ? fmt::format("{}", *c) : std::string(),
+                       p.n_L.x(), p.n_L.y(), p.n_L.z());
   }
 }
 

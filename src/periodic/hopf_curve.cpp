@@ -19,18 +19,19 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Vec5 = Eigen::Matrix<double, 5, 1>;
 using Mat56 = Eigen::Matrix<double, 5, 6>;
 
-/// The eigenvalues of a chart Jacobian, with the critical pair (Im > 0) nearest `guess`.
+/// The eigenvalues of a chart Jacobian, with the critical one nearest `guess`: of a Hopf curve
+/// the pair member with Im > 0, of a fold curve a real eigenvalue.
 struct Spectrum {
   Eigen::Vector4cd values;
-  int critical = -1;  ///< index of the critical eigenvalue (Im > 0), -1: no complex pair
+  int critical = -1;  ///< index of the critical eigenvalue, -1: none of the kind
 };
 
-Spectrum spectrum(const Eigen::Matrix4d& a, std::complex<double> guess) {
+Spectrum spectrum(const Eigen::Matrix4d& a, std::complex<double> guess, CurveType type) {
   Spectrum s;
   s.values = Eigen::EigenSolver<Eigen::Matrix4d>(a, false).eigenvalues();
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 4; ++i) {
-    if (s.values(i).imag() <= 1e-9) continue;
+    if (type == CurveType::hopf ? s.values(i).imag() <= 1e-9 : std::abs(s.values(i).imag()) > 1e-9) continue;
     const double d = std::abs(s.values(i) - guess);
     if (d < best) {
       best = d;
@@ -66,7 +67,7 @@ class Tracer {
       e(k) = 1e-6;
       a.col(k) = (chart.field(y + e) - chart.field(y - e)) / 2e-6;
     }
-    const Spectrum s = spectrum(a, guess);
+    const Spectrum s = spectrum(a, guess, o_.type);
     if (s.critical < 0) return std::nullopt;
     if (spec) *spec = s;
     Vec5 r;
@@ -135,13 +136,36 @@ class Tracer {
     p.p1 = p1(z(4));
     p.p2 = p2(z(5));
     p.n_L = n_out;
-    p.frequency = lambda_out.imag() * sys.coefficients().orbit_rate;
+    p.frequency = o_.type == CurveType::fold ? 0.0 : lambda_out.imag() * sys.coefficients().orbit_rate;
     for (int i = 0; i < 4; ++i) p.eigenvalues.push_back(s.values(i));
-    if (o_.lyapunov) {
+    if (o_.type == CurveType::fold) {
+      Eigen::Vector4d v;
+      p.fold_coefficient = fold_coefficient(chart, z.head<4>(), v);
+      p.fold_null_vector_L << v(0) * chart.e1_L() + v(1) * chart.e2_L(), v(2) * chart.e1_L() + v(3) * chart.e2_L();
+    } else if (o_.lyapunov) {
       if (const auto h = hopf_criticality(ps.plant, chart.state(z.head<4>())))
         p.lyapunov_coefficient = h->lyapunov_coefficient;
     }
     return p;
+  }
+
+  /// 1/2 w^T D^2 f(v, v) at y: v, w the unit right and the left null vectors of the chart
+  /// Jacobian (w^T v = 1), D^2 f by a second central difference along v.
+  static double fold_coefficient(const EquilibriumChart& chart, const Eigen::Vector4d& y, Eigen::Vector4d& v_out) {
+    Eigen::Matrix4d a;
+    for (int k = 0; k < 4; ++k) {
+      Eigen::Vector4d e = Eigen::Vector4d::Zero();
+      e(k) = 1e-6;
+      a.col(k) = (chart.field(y + e) - chart.field(y - e)) / 2e-6;
+    }
+    const Eigen::JacobiSVD<Eigen::Matrix4d> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::Vector4d v = svd.matrixV().col(3);
+    v_out = v;
+    Eigen::Vector4d w = svd.matrixU().col(3);
+    w /= w.dot(v);
+    constexpr double e = 1e-4;
+    const Eigen::Vector4d b = (chart.field(y + e * v) + chart.field(y - e * v) - 2.0 * chart.field(y)) / (e * e);
+    return 0.5 * w.dot(b);
   }
 
   /// The tangent's chart part carried to the chart at a new centre (through L components).
@@ -182,7 +206,11 @@ class Tracer {
         return "reached the parameters' box";
       }
       const auto j = jacobian(pred, center, lambda);
-      if (!j) return "no complex pair: the frequency went to zero (a Bogdanov-Takens point near)";
+      if (!j) {
+        return o_.type == CurveType::hopf
+                   ? "no complex pair: the frequency went to zero (a Bogdanov-Takens point near)"
+                   : "no simple real eigenvalue near zero: it met another (a Bogdanov-Takens point near)";
+      }
       Vec6 tn = null_vector(*j);
       if (tn.dot(t) < 0.0) tn = -tn;
       if (tn.dot(t) < 0.9) {  // turned too far in one step: it may have jumped
@@ -212,6 +240,28 @@ class Tracer {
   const PlantAt2& plant_at_;
   const HopfCurveOptions& o_;
 };
+
+/// On a fold curve: the eigenvalues other than the real one nearest zero, as their product
+/// (pair = false: a second one through zero, Bogdanov-Takens) or their complex pair's real part
+/// (pair = true: zero-Hopf).
+double fold_other(const HopfCurvePoint& p, bool pair) {
+  std::size_t crit = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.eigenvalues.size(); ++i) {
+    if (std::abs(p.eigenvalues[i].imag()) <= 1e-9 && std::abs(p.eigenvalues[i].real()) < best) {
+      best = std::abs(p.eigenvalues[i].real());
+      crit = i;
+    }
+  }
+  std::complex<double> product = 1.0;
+  double pair_real = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t i = 0; i < p.eigenvalues.size(); ++i) {
+    if (i == crit) continue;
+    product *= p.eigenvalues[i];
+    if (p.eigenvalues[i].imag() > 1e-9) pair_real = p.eigenvalues[i].real();
+  }
+  return pair ? pair_real : product.real();
+}
 
 double bialternate_other(const HopfCurvePoint& p, bool pair) {
   // The eigenvalues other than the critical pair: their product (zero-Hopf) or, if they are a
@@ -262,12 +312,18 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
   const auto n0 = equilibrium_near(sys, near_L, ps.omega_n);
   if (!n0) throw input_error("start: no equilibrium near the given normal at the Hopf point's parameters");
   const Eigen::Matrix4d a0 = EquilibriumChart(sys, *n0, ps.omega_n).jacobian(1e-6);
-  const Spectrum s0 = spectrum(a0, {0.0, 1.0});
-  if (s0.critical < 0) throw input_error("start: the equilibrium has no complex pair (not a Hopf point)");
-  // The complex pair nearest the axis.
+  const bool fold = options.type == CurveType::fold;
+  const Spectrum s0 =
+      spectrum(a0, fold ? std::complex<double>(0.0, 0.0) : std::complex<double>(0.0, 1.0), options.type);
+  if (s0.critical < 0) {
+    throw input_error(fold ? "start: the equilibrium has no real eigenvalue (not a fold point)"
+                           : "start: the equilibrium has no complex pair (not a Hopf point)");
+  }
+  // The critical eigenvalue nearest the axis.
   std::complex<double> lambda = s0.values(s0.critical);
   for (int i = 0; i < 4; ++i) {
-    if (s0.values(i).imag() > 1e-9 && std::abs(s0.values(i).real()) < std::abs(lambda.real())) lambda = s0.values(i);
+    const bool kind = fold ? std::abs(s0.values(i).imag()) <= 1e-9 : s0.values(i).imag() > 1e-9;
+    if (kind && std::abs(s0.values(i).real()) < std::abs(lambda.real())) lambda = s0.values(i);
   }
   Vec6 z = Vec6::Zero();
   z(4) = (p1 - options.p1_min) / (options.p1_max - options.p1_min);
@@ -277,10 +333,11 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
   pin(5) = 1.0;
   Vec6 z_start = z;
   if (!tr.correct(z_start, z, pin, 0.0, *n0, lambda)) {
-    throw input_error("start: Newton on the Hopf system does not converge from the located Hopf point");
+    throw input_error(fold ? "start: Newton on the fold system does not converge from the located fold point"
+                           : "start: Newton on the Hopf system does not converge from the located Hopf point");
   }
   const auto j0 = tr.jacobian(z_start, *n0, lambda);
-  if (!j0) throw input_error("start: the Hopf system is undefined at the start");
+  if (!j0) throw input_error("start: the augmented system is undefined at the start");
   const Vec6 t0 = Tracer::null_vector(*j0);
   HopfCurve out;
   Eigen::Vector3d n_start;
@@ -307,9 +364,28 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
     const HopfCurvePoint& b = out.points[i];
     out.codim2.push_back({type, a.p1 + w * (b.p1 - a.p1), a.p2 + w * (b.p2 - a.p2), i});
   };
+  if (fold) {
+    // Orient v continuously along the curve (outward from the start), and a with it.
+    const std::size_t s0 = back.size();
+    auto orient = [&](std::size_t from, std::size_t to) {
+      HopfCurvePoint& q = out.points[to];
+      if (q.fold_null_vector_L.dot(out.points[from].fold_null_vector_L) < 0.0) {
+        q.fold_null_vector_L = -q.fold_null_vector_L;
+        if (q.fold_coefficient) q.fold_coefficient = -*q.fold_coefficient;
+      }
+    };
+    for (std::size_t i = s0 + 1; i < out.points.size(); ++i) orient(i - 1, i);
+    for (std::size_t i = s0; i-- > 0;) orient(i + 1, i);
+  }
   for (std::size_t i = 1; i < out.points.size(); ++i) {
     const HopfCurvePoint& a = out.points[i - 1];
     const HopfCurvePoint& b = out.points[i];
+    if (fold) {
+      if (a.fold_coefficient && b.fold_coefficient) between(i, *a.fold_coefficient, *b.fold_coefficient, "cusp");
+      between(i, fold_other(a, false), fold_other(b, false), "bogdanov_takens");
+      between(i, fold_other(a, true), fold_other(b, true), "zero_hopf");
+      continue;
+    }
     if (a.lyapunov_coefficient && b.lyapunov_coefficient) {
       between(i, *a.lyapunov_coefficient, *b.lyapunov_coefficient, "generalized_hopf");
     }
@@ -317,7 +393,7 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
     between(i, bialternate_other(a, true), bialternate_other(b, true), "double_hopf");
   }
   for (const std::string& why : {why_back, why_fwd}) {
-    if (why.rfind("no complex pair", 0) == 0) {
+    if (why.rfind("no complex pair", 0) == 0 || why.rfind("no simple real eigenvalue", 0) == 0) {
       const HopfCurvePoint& end = why == why_back ? out.points.front() : out.points.back();
       out.codim2.push_back({"bogdanov_takens", end.p1, end.p2, why == why_back ? 0 : out.points.size() - 1});
     }

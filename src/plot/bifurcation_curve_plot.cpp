@@ -15,6 +15,7 @@ std::string codim2_label(const std::string& type) {
   if (type == "bogdanov_takens") return "BT";
   if (type == "zero_hopf") return "ZH";
   if (type == "double_hopf") return "HH";
+  if (type == "cusp") return "CP";
   return type;
 }
 
@@ -52,11 +53,20 @@ void write_bifurcation_curve_plot(const BifurcationCurveResult& r, const std::st
     cmd += fmt::format("set xlabel \"{}\" noenhanced font ',12'\n", noenhanced_safe_text(r.parameter));
     cmd += fmt::format("set ylabel \"{}\" noenhanced font ',12'\n", noenhanced_safe_text(r.parameter2));
     cmd += "set key at screen 0.5,screen 0.07 center center horizontal Left reverse box lw 0.5 font ',10'\n";
-    cmd +=
-        "plot $c using 1:2 with lines lw 2.4 lc rgb '#000000' title 'supercritical (l1 < 0)', \\\n"
-        "     $c using 1:3 with lines lw 1.6 dt 2 lc rgb '#888888' title 'subcritical (l1 > 0)', \\\n"
-        "     $z using 1:2 with points pt 7 ps 1.0 lc rgb '#D55E00' title 'start; GH, BT, ZH, HH: codimension two', \\\n"
-        "     $z using 1:2:3 with labels offset 0,0.9 font ',10' tc rgb '#D55E00' notitle\n";
+    if (r.follow == "fold") {
+      // A fold has no criticality: one style; its codimension-two points are others.
+      cmd +=
+          "plot $c using 1:2 with lines lw 2.4 lc rgb '#000000' title 'fold (limit point) curve', \\\n"
+          "     $z using 1:2 with points pt 7 ps 1.0 lc rgb '#D55E00' title 'start; CP, BT, ZH: codimension two', \\\n"
+          "     $z using 1:2:3 with labels offset 0,0.9 font ',10' tc rgb '#D55E00' notitle\n";
+    } else {
+      cmd +=
+          "plot $c using 1:2 with lines lw 2.4 lc rgb '#000000' title 'supercritical (l1 < 0)', \\\n"
+          "     $c using 1:3 with lines lw 1.6 dt 2 lc rgb '#888888' title 'subcritical (l1 > 0)', \\\n"
+          "     $z using 1:2 with points pt 7 ps 1.0 lc rgb '#D55E00' title 'start; GH, BT, ZH, HH: codimension two', "
+          "\\\n"
+          "     $z using 1:2:3 with labels offset 0,0.9 font ',10' tc rgb '#D55E00' notitle\n";
+    }
     s << png_and_svg_passes(cmd, png, svg, 1400, 900, 1100, 700);
     return s.str();
   };

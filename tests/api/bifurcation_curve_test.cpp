@@ -4,10 +4,12 @@
 // and the refusals.
 #include "sailcone/api/bifurcation_curve.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "sailcone/api/continuation.hpp"
 #include "sailcone/api/min_damping.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
@@ -81,8 +83,8 @@ TEST(BifurcationCurve, RefusesWhatItCannotFollowNamingTheField) {
     return std::string("no error");
   };
   BifurcationCurveOptions o = fig7_hopf_curve();
-  o.follow = "fold";
-  EXPECT_EQ(message(o).rfind("follow: only hopf curves are traced in two parameters", 0), 0u) << message(o);
+  o.follow = "branch_point";
+  EXPECT_EQ(message(o).rfind("follow: only hopf and fold curves are traced in two parameters", 0), 0u) << message(o);
   o.follow = "cusp";
   EXPECT_EQ(message(o).rfind("follow: must be one of fold, hopf, neimark_sacker, period_doubling, branch_point", 0),
             0u);
@@ -99,6 +101,61 @@ TEST(BifurcationCurve, RefusesWhatItCannotFollowNamingTheField) {
   o.from = 6e-3;
   o.to = 5e-3;  // the target is stable over this range: no Hopf point on the way
   EXPECT_EQ(message(o).rfind("follow: no hopf point on", 0), 0u) << message(o);
+}
+
+}  // namespace
+}  // namespace sailcone
+
+namespace sailcone {
+namespace {
+
+TEST(BifurcationCurve, TheFoldCurveEndsItsFoldsInACuspAtTheSymmetricTarget) {
+  // Issue 27 item 4, fold curves: the shipped fold (analysis/fold-target-off-plane.json, target
+  // at phi = 3.0) followed in (cm_offset, target phi). At phi = pi the reflection r -> -r is a
+  // symmetry and the fold is a pitchfork, where the fold's quadratic coefficient vanishes: the
+  // cusp, at phi = pi by symmetry and at the branch point of Fig. 7's case (phi = pi), which the
+  // equilibrium-branch engine finds (EquilibriumDiagram tests: 0.19445 m). The curve is the
+  // mirror image of itself about phi = pi.
+  const config::SimulationDocument doc(test::shipped_config("fold-target-off-plane.json"), "fold");
+  BifurcationCurveOptions o;
+  o.parameter = "sailcraft.cm_offset";
+  o.from = 0.22;
+  o.to = 0.18;
+  o.parameter2 = "simulation.controls.target.phi";
+  o.follow = "fold";
+  o.from2 = 2.9;
+  o.to2 = 3.4;
+  const BifurcationCurveResult r = continue_bifurcation_curve(doc, o);
+  EXPECT_NEAR(r.start_p1, 0.21367, 1e-5);  // the one-parameter run's fold (EquilibriumDiagram: 0.21367)
+  ASSERT_EQ(r.curve.codim2.size(), 1u);
+  const periodic::Codim2Point& cusp = r.curve.codim2.front();
+  EXPECT_EQ(cusp.type, "cusp");
+  EXPECT_NEAR(cusp.p2, constants::pi, 1e-4);  // linear interpolation between points ~0.01 apart
+  EXPECT_NEAR(cusp.p1, 0.19445, 2e-4);
+  for (const auto& p : r.curve.points) {
+    EXPECT_EQ(p.frequency, 0.0);
+    ASSERT_TRUE(p.fold_coefficient.has_value());
+    // A real eigenvalue on the axis: the fold.
+    const double nearest = std::min_element(p.eigenvalues.begin(), p.eigenvalues.end(), [](auto a, auto b) {
+                             return std::abs(a) < std::abs(b);
+                           })->real();
+    EXPECT_LT(std::abs(nearest), 1e-8) << p.p1 << " " << p.p2;
+  }
+  // Mirror symmetry: the two ends on the box's cm = 0.22 side are at phi and 2 pi - phi.
+  EXPECT_NEAR(r.curve.points.front().p2 + r.curve.points.back().p2, 2.0 * constants::pi, 1e-4);
+  // A point of the curve is a fold of the one-parameter run at its own phi.
+  const auto mid = std::find_if(r.curve.points.begin(), r.curve.points.end(),
+                                [](const auto& p) { return p.p2 > 3.03 && p.p2 < 3.1; });
+  ASSERT_NE(mid, r.curve.points.end());
+  ContinuationOptions co;
+  co.parameter = "sailcraft.cm_offset";
+  co.from = 0.22;
+  co.to = 0.18;
+  const ContinuationResult one = continue_response(doc.with("simulation.controls.target.phi", mid->p2), co);
+  const auto fold = std::find_if(one.bifurcations.begin(), one.bifurcations.end(),
+                                 [](const Bifurcation& b) { return b.type == "fold"; });
+  ASSERT_NE(fold, one.bifurcations.end());
+  EXPECT_NEAR(fold->parameter, mid->p1, 1e-6);
 }
 
 }  // namespace

@@ -511,9 +511,9 @@ TEST_F(Cli, ContinueInTwoParametersFollowsTheHopfPoint) {
   for (const char* f : {"bifurcation_curve.json", "bifurcation_curve.csv", "bifurcation_curve.png",
                         "bifurcation_curve.svg", "manifest.json"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
-  const auto fold = with({"--follow", "fold", "--out", (dir / "never").string()});
+  const auto fold = with({"--follow", "period_doubling", "--out", (dir / "never").string()});
   EXPECT_EQ(fold.code, 2);
-  EXPECT_EQ(fold.err.rfind("sailcone: error: --follow: only hopf curves are traced in two parameters", 0), 0u)
+  EXPECT_EQ(fold.err.rfind("sailcone: error: --follow: only hopf and fold curves are traced in two parameters", 0), 0u)
       << fold.err;
   const auto alone = call({"continue", cfg, "--parameter", "simulation.controls.damping_gain", "--from", "6e-3", "--to",
                            "1e-3", "--follow", "hopf"});

@@ -13,6 +13,15 @@
 //    through zero);
 //  * double_hopf: the other pair's real part changes sign.
 // Each is located by linear interpolation of its test function between the two points.
+//
+// The same tracer follows a fold curve (`CurveType::fold`): the augmenting function is then the
+// real eigenvalue nearest zero (a limit point of equilibria, MatCont's LP curve, Kuznetsov
+// Sec. 8.2), and it monitors
+//  * cusp: the fold's quadratic coefficient a = 1/2 w^T D^2 f(v, v) changes sign (v, w the right
+//    and left null vectors, w^T v = 1; Kuznetsov Sec. 8.2.1);
+//  * bogdanov_takens: the product of the other eigenvalues changes sign (a second one through
+//    zero), or the zero eigenvalue stops being simple and real (the curve ends);
+//  * zero_hopf: the other complex pair's real part changes sign.
 #pragma once
 
 #include <complex>
@@ -34,7 +43,10 @@ struct PlantWithSpin {
 };
 using PlantAt2 = std::function<PlantWithSpin(double, double)>;
 
+enum class CurveType { hopf, fold };
+
 struct HopfCurveOptions {
+  CurveType type = CurveType::hopf;   ///< which bifurcation point the curve is made of
   double p1_min = 0.0, p1_max = 1.0;  ///< the box the curve stays in (each in its unit)
   double p2_min = 0.0, p2_max = 1.0;
   std::size_t max_points = 100;  ///< [-] in each direction from the start
@@ -48,13 +60,17 @@ struct HopfCurveOptions {
 struct HopfCurvePoint {
   double p1, p2;
   Eigen::Vector3d n_L;                            ///< [-] the equilibrium
-  double frequency;                               ///< [rad/s] of the critical pair
+  double frequency;                               ///< [rad/s] of the critical pair (0 on a fold curve)
   std::vector<std::complex<double>> eigenvalues;  ///< [-] / omega_o
-  std::optional<double> lyapunov_coefficient;     ///< [-] (periodic/hopf_criticality)
+  std::optional<double> lyapunov_coefficient;     ///< [-] (periodic/hopf_criticality), Hopf curves
+  std::optional<double> fold_coefficient;         ///< [-] a = 1/2 w^T D^2 f(v, v) in the chart, fold curves
+  /// [-] fold curves: v in L components (dn_L, d omega_L / omega_o), oriented continuously along
+  /// the curve: a's sign depends on v's, so only an oriented v makes a sign change a cusp.
+  Eigen::Matrix<double, 6, 1> fold_null_vector_L = Eigen::Matrix<double, 6, 1>::Zero();
 };
 
 struct Codim2Point {
-  std::string type;  ///< generalized_hopf, bogdanov_takens, zero_hopf, double_hopf
+  std::string type;  ///< generalized_hopf, bogdanov_takens, zero_hopf, double_hopf, cusp
   double p1, p2;
   std::size_t point;  ///< between curve points point - 1 and point
 };
@@ -65,9 +81,9 @@ struct HopfCurve {
   std::string stop_reason;  ///< how each end stopped
 };
 
-/// The Hopf curve through the Hopf point at (p1, p2) near the equilibrium `near`, in both
-/// directions. Throws std::invalid_argument when the start is not a Hopf point (no complex pair
-/// on the axis after Newton).
+/// The Hopf (or fold, options.type) curve through the point of that type at (p1, p2) near the
+/// equilibrium `near`, in both directions. Throws std::invalid_argument when the start is not
+/// such a point (no complex pair, or no real eigenvalue, on the axis after Newton).
 [[nodiscard]] HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& near_L, double p1,
                                             double p2, const HopfCurveOptions& options);
 
