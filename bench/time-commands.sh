@@ -24,6 +24,14 @@ d["trade"] = {"sweep": {"altitude": {"from": 500e3, "to": 1000e3, "count": 100},
 json.dump(d, open(sys.argv[2], "w"))
 PY
 
+# Fig. 7 with the NRLMSISE-00 density along the orbit (the issue's 37 s case).
+python3 - "$a/fig7-potential-control.json" "$work/fig7-nrlmsise00.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["environment"] = {"atmosphere": "nrlmsise00", "solar_activity": {"level": "mean"}, "solar_pressure": 4.56e-6}
+json.dump(d, open(sys.argv[2], "w"))
+PY
+
 median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 
 time_command() {
@@ -44,5 +52,7 @@ time_command() {
 
 time_command "bifurcation (the README's main job)" bifurcation
 time_command "periodic, Fig. 8" periodic "$a/fig8-robust-sun-offset-spin-error.json"
+time_command "periodic, Fig. 10 (quasi-periodic: long simulation)" periodic "$a/fig10-torque-misalignment.json"
+time_command "periodic, Fig. 7 with nrlmsise00" periodic "$work/fig7-nrlmsise00.json"
 time_command "season, Fig. 8 dawn-dusk, a year daily" season "$a/season-fig8-dawn-dusk.json" --step-days 1
 time_command "trade, 10^5 points, 2 threads" trade "$work/trade-1e5.json" --threads 2

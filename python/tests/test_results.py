@@ -3,6 +3,7 @@
 columns and cells of the CSV file the command writes."""
 
 import json
+import math
 
 import numpy as np
 import pytest
@@ -96,6 +97,20 @@ def test_hopf_curve(analysis, tmp_path):
     assert all(p["lyapunov_coefficient"] < 0 for p in c.points)
     with pytest.raises(ValueError, match="parameter2: follow, from2 and to2 need it"):
         sailcone.continue_response(f, "simulation.controls.damping_gain", 6e-3, 1e-3, follow="hopf")
+
+
+def test_fold_curve(analysis, tmp_path):
+    # `continue --follow fold` through Python: the shipped fold followed to its cusp at phi = pi.
+    f = analysis / "fold-target-off-plane.json"
+    c = sailcone.continue_response(f, "sailcraft.cm_offset", 0.22, 0.18, parameter2="simulation.controls.target.phi",
+                                   follow="fold", from2=2.9, to2=3.4)
+    check(c, sailcone.BifurcationCurveResult,
+          ("continue", f, "--parameter", "sailcraft.cm_offset", "--from", "0.22", "--to", "0.18", "--parameter2",
+           "simulation.controls.target.phi", "--follow", "fold", "--from2", "2.9", "--to2", "3.4"),
+          tmp_path / "fc", "bifurcation_curve.csv")
+    assert [x["type"] for x in c.codim2] == ["cusp"]
+    assert c.codim2[0]["p2"] == pytest.approx(math.pi, abs=1e-4)
+    assert all(p["fold_coefficient"] is not None and p["lyapunov_coefficient"] is None for p in c.points)
 
 
 def test_verify(case):
