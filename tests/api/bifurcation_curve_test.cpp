@@ -109,6 +109,34 @@ TEST(BifurcationCurve, RefusesWhatItCannotFollowNamingTheField) {
 namespace sailcone {
 namespace {
 
+TEST(BifurcationCurve, LowPotentialGainMakesTheTargetsHopfPointSubcriticalThroughABautinPoint) {
+  // The target's Hopf point of Fig. 7 rotated -6 deg followed in (k_d, k_n): at the config's
+  // k_n = 1e-4 it is supercritical (l1 < 0); the curve meets one generalized Hopf point, below
+  // which l1 > 0 (Continuation.ASubcriticalHopfPointLetsTheSimulationLeave verifies the
+  // subcritical side by simulation at k_n = 1.5e-5).
+  BifurcationCurveOptions o = fig7_hopf_curve();
+  o.parameter2 = "simulation.controls.potential_gain";
+  o.from = 3e-2;
+  o.to = 1e-5;
+  o.from2 = 1e-5;
+  o.to2 = 1e-3;
+  o.max_points = 300;
+  const config::SimulationDocument doc(test::shipped_config("fig7-misaligned-minus-6deg.json"), "fig7-6");
+  const BifurcationCurveResult r = continue_bifurcation_curve(doc, o);
+  ASSERT_EQ(r.curve.codim2.size(), 1u);
+  const periodic::Codim2Point& gh = r.curve.codim2.front();
+  EXPECT_EQ(gh.type, "generalized_hopf");
+  EXPECT_GT(gh.p2, 1.5e-5);
+  EXPECT_LT(gh.p2, 1e-4);
+  for (const auto& p : r.curve.points) {
+    ASSERT_TRUE(p.lyapunov_coefficient.has_value());
+    // The sign of l1 is the side of the Bautin point (away from its immediate neighbourhood).
+    if (std::abs(p.p2 - gh.p2) > 0.2 * gh.p2) {
+      EXPECT_EQ(*p.lyapunov_coefficient > 0.0, p.p2 < gh.p2) << p.p2;
+    }
+  }
+}
+
 TEST(BifurcationCurve, TheFoldCurveEndsItsFoldsInACuspAtTheSymmetricTarget) {
   // Issue 27 item 4, fold curves: the shipped fold (analysis/fold-target-off-plane.json, target
   // at phi = 3.0) followed in (cm_offset, target phi). At phi = pi the reflection r -> -r is a

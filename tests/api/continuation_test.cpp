@@ -4,6 +4,7 @@
 // the change of stability on either side, and bad parameters are refused naming them.
 #include "sailcone/api/continuation.hpp"
 #include "sailcone/api/min_damping.hpp"
+#include "sailcone/api/periodic_analysis.hpp"
 #include "sailcone/config/simulation_document.hpp"
 
 #include <cmath>
@@ -398,6 +399,71 @@ TEST(Continuation, TheHopfPointsCriticalityIsWhatTheSimulationShows) {
   // 0.0916 and 0.187 rad when written: the ratio 2.05 (at 1 % and 4 % below the point the
   // cycle is already 0.19 and 0.33 rad, and the ratio 1.74: the cubic normal form holds near it).
   EXPECT_NEAR(a4 / a1, 2.0, 0.2) << "amplitudes " << a1 << " and " << a4 << " rad";
+}
+
+TEST(Continuation, ASubcriticalHopfPointLetsTheSimulationLeave) {
+  // Issue 27 item 5, the hard loss of stability: the Hopf curve of Fig. 7 rotated -6 deg in
+  // (k_d, potential gain) has a generalized Hopf point near k_n = 2.4e-5 N m/rad
+  // (`continue --parameter2 simulation.controls.potential_gain`); below it the Hopf point of the
+  // target is subcritical. At k_n = 1.5e-5: l1 > 0; then no small stable oscillation is born.
+  // Past the point (1 % below it in k_d) the full simulator, started 0.1 rad off as in the
+  // supercritical test above, leaves the neighbourhood; before it (0.5 % above) a start 0.1 rad
+  // off comes back, and one 0.4 rad off does not: the unstable cycle between them (bistability).
+  nlohmann::json j = shipped_config("fig7-misaligned-minus-6deg.json");
+  j["simulation"]["controls"]["potential_gain"] = 1.5e-5;
+  j["simulation"]["controls"]["damping_gain"] = 6e-3;
+  const config::SimulationDocument doc(j, "subcritical");
+  // The target's response (III.A.2+ at zero pointing error: the other III.A.2+ is a saddle).
+  PeriodicAnalysisOptions po;
+  po.from_simulation = false;
+  const PeriodicAnalysis pa = periodic_responses(doc.spec(), po);
+  std::size_t target = pa.responses.size();
+  for (std::size_t i = 0; i < pa.responses.size(); ++i) {
+    if (pa.responses[i].continues == "III.A.2+" && pa.responses[i].pointing_error_mean < 1e-3) target = i;
+  }
+  ASSERT_LT(target, pa.responses.size());
+  ContinuationOptions o;
+  o.parameter = "simulation.controls.damping_gain";
+  o.from = 6e-3;
+  o.to = 1e-4;
+  o.start = std::to_string(target);
+  const ContinuationResult r = continue_response(doc, o);
+  ASSERT_EQ(r.bifurcations.size(), 1u);
+  const Bifurcation& h = r.bifurcations.front();
+  ASSERT_EQ(h.type, "hopf");
+  EXPECT_EQ(h.criticality, "subcritical");
+  ASSERT_TRUE(h.lyapunov_coefficient.has_value());
+  EXPECT_GT(*h.lyapunov_coefficient, 0.0);
+  const Eigen::Vector3d n_eq = r.points[h.point].orbit.nodes.front().n_L;
+  const double beta = std::atan2(std::hypot(n_eq.x(), n_eq.y()), n_eq.z());
+  const double phi = std::atan2(-n_eq.x(), n_eq.y());
+  // The largest angle from the equilibrium over the last 20 of 600 orbits.
+  auto deviation = [&](double factor, double offset) {
+    const config::SimulationSpec spec = doc.with(o.parameter, h.parameter * factor)
+                                            .with("simulation.initial.beta", beta + offset)
+                                            .with("simulation.initial.phi", phi)
+                                            .with("simulation.duration_orbits", 600.0)
+                                            .with("simulation.samples_per_orbit", 40.0)
+                                            .spec();
+    const sim::Trajectory t = sim::simulate(spec.plant, spec.initial, spec.integration);
+    double worst = 0.0;
+    for (const sim::Sample& s : t.samples) {
+      if (s.t_orbits < 580.0) continue;
+      worst = std::max(worst, std::atan2(s.snapshot.n_L.cross(n_eq).norm(), s.snapshot.n_L.dot(n_eq)));
+    }
+    return worst;
+  };
+  SAILCONE_RELEASE_ONLY("the coefficient's code paths ran above; the simulator's run in its own tests");
+  // Measured when written: 2.015 rad (the state went to another equilibrium); 0.039 rad (from
+  // 0.1: dying out, slowly so near the point); 2.015 rad. A start 0.2 rad off at 0.2 % above the
+  // point stays at 0.22 rad after 600 orbits: the unstable cycle is there, and it grows with the
+  // distance to the point.
+  const double past = deviation(0.99, 0.1);
+  const double back_small = deviation(1.005, 0.1);
+  const double back_large = deviation(1.005, 0.4);
+  EXPECT_GT(past, 0.5) << "past a subcritical point the state leaves (supercritical: a 0.19 rad cycle)";
+  EXPECT_LT(back_small, 0.07) << "before it a disturbance inside the unstable cycle dies out";
+  EXPECT_GT(back_large, 0.5) << "and a large one does not: the unstable cycle between";
 }
 
 }  // namespace
