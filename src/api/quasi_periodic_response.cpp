@@ -10,6 +10,7 @@
 #include "sailcone/exceptions.hpp"
 #include "sailcone/periodic/forced_system.hpp"
 #include "sailcone/sim/metrics.hpp"
+#include "sailcone/sim/sample_statistics.hpp"
 #include "sailcone/sim/simulator.hpp"
 
 namespace sailcone {
@@ -125,21 +126,14 @@ QuasiPeriodicResponse quasi_periodic_response(const config::SimulationSpec& spec
       r.reference_source = "its own attitude at the end of the transient (no reference given)";
     }
     std::vector<double> err = sim::pointing_errors(t, r.reference_L);
-    err.erase(err.begin());  // the window's first sample is the previous window's last
+    err.erase(err.begin());                          // the window's first sample is the previous window's last
+    const auto stats = sim::sample_statistics(err);  // the Monte Carlo summary's statistics
     PointingWindow pw{};
     pw.from_orbit = at;
     pw.to_orbit = at + options.window_orbits;
-    double sum = 0.0;
-    double lo = err.front();
-    double hi = err.front();
-    for (double e : err) {
-      sum += e;
-      lo = std::min(lo, e);
-      hi = std::max(hi, e);
-    }
-    pw.mean = sum / static_cast<double>(err.size());
-    pw.max = hi;
-    pw.peak_to_peak = hi - lo;
+    pw.mean = stats->mean;
+    pw.max = stats->max;
+    pw.peak_to_peak = stats->max - stats->min;
     r.windows.push_back(pw);
     at = pw.to_orbit;
     x = t.samples.back().state;

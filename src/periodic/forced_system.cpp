@@ -100,30 +100,20 @@ Vector7 ForcedSystem::evaluate(double u, const Vector7& x, const Eigen::Matrix<d
 
   const model::OrbitPoint p = model::orbit_point(plant_.orbit, u, w_o);
   const Eigen::Vector3d s_L = model::sun_L(sun_A_, p.latitude_argument);
-  // The environment's terms: the torque is theirs, and so is its Jacobian.
+  // The environment as its potential terms: the torque is theirs (the sum in the order
+  // environment_torque_L adds them, so the same bits), and so is its Jacobian.
   model::Potential env;
-  Eigen::Vector3d t_env;
   if (plant_.orbit.varying_drag()) {
-    const model::PotentialTerm aero{model::TermKind::signed_quadratic, p.v_hat_L, k_.tau_am * p.aero_scale};
-    const model::PotentialTerm gravity{model::TermKind::quadratic, model::r_hat_L, 3.0 * k_.tau_gm() * p.gravity_scale};
-    t_env = model::term_torque(aero, n) + model::term_torque(gravity, n);
-    const bool lit = !model::in_shadow(plant_.orbit, p, s_L);
-    if (lit) t_env += model::solar_torque_L(k_, n, s_L);
-    if (tangents) {
-      env.add(aero.kind, aero.axis_L, aero.gain);
-      env.add(gravity.kind, gravity.axis_L, gravity.gain);
-      if (lit) env.add(model::TermKind::signed_quadratic, s_L, k_.tau_sm);
-    }
+    env.add(model::TermKind::signed_quadratic, p.v_hat_L, k_.tau_am * p.aero_scale);
+    env.add(model::TermKind::quadratic, model::r_hat_L, 3.0 * k_.tau_gm() * p.gravity_scale);
+    if (!model::in_shadow(plant_.orbit, p, s_L)) env.add(model::TermKind::signed_quadratic, s_L, k_.tau_sm);
   } else if (model::in_shadow(plant_.orbit, p, s_L)) {
-    t_env = model::aero_torque_L(k_, n) + model::gravity_torque_L(k_, n);
-    if (tangents) {
-      env.add(model::TermKind::signed_quadratic, model::v_hat_L, k_.tau_am);
-      env.add(model::TermKind::quadratic, model::r_hat_L, 3.0 * k_.tau_gm());
-    }
+    env.add(model::TermKind::signed_quadratic, model::v_hat_L, k_.tau_am);
+    env.add(model::TermKind::quadratic, model::r_hat_L, 3.0 * k_.tau_gm());
   } else {
-    env = model::environment_potential(k_, s_L);  // environment_torque_L's terms, built once
-    t_env = env.torque(n);
+    env = model::environment_potential(k_, s_L);
   }
+  const Eigen::Vector3d t_env = env.torque(n);
   const double setpoint = c.spin_setpoint * (1.0 + plant_.imperfections.spin_setpoint_error);
   const Eigen::Vector3d t_ctl0 = [&] {
     Eigen::Vector3d t = c.spin_gain * (setpoint - omega_n) * n - c.damping_gain * w;
