@@ -390,7 +390,7 @@ def root_locus(config, gain, from_, to, points=200, target=None, spin_ratio=None
     return RootLocus(_sailcone._root_locus(config, gain, from_, to, points, target, spin_ratio))
 
 
-def periodic(config, progress=None):
+def periodic(config, progress=None, threads=None):
     """The orbit-periodic responses of a ``simulate`` config (dict or path) with the sun off the
     orbit normal or a misaligned control torque, as ``sailcone periodic FILE --json``: each
     unperturbed equilibrium continued into a response, its Floquet multipliers and verdict, the
@@ -401,9 +401,11 @@ def periodic(config, progress=None):
     its periodic.csv. A tilted misalignment or an asymmetric body has no orbit-periodic
     response: then a QuasiPeriodicResult (``sailcone.quasi_periodic``: a long simulation's
     statistics and the largest Lyapunov exponent), as the command gives.
-    ``progress(done, total)``, when given, is called between the starts.
+    ``progress(done, total)``, when given, is called between the starts (from the thread that
+    finished one). ``threads``: how many threads the starts run on (default: every core; the
+    result is the same for any count), as ``--threads``.
     """
-    parts = _sailcone._periodic(config, progress)
+    parts = _sailcone._periodic(config, progress, threads)
     if parts["document"].get("schema") == "sailcone.quasi_periodic":
         return QuasiPeriodicResult(parts)
     return PeriodicResult(parts)

@@ -73,9 +73,11 @@ struct ContinuationCall {
 void bind_periodic(py::module_& m) {
   m.def(
       "_periodic",
-      [](const py::object& config, const py::object& progress) {
+      [](const py::object& config, const py::object& progress, std::optional<unsigned> threads) {
         const config::SimulationSpec spec = simulation_spec(config);
         PeriodicAnalysisOptions o;
+        if (threads && *threads == 0) throw sailcone::input_error("threads: must be an integer in [1, 1024], got '0'");
+        o.threads = threads.value_or(0);
         o.validate();
         if (!quasi_periodic_reason(spec.plant).empty()) {
           // A tilt or an asymmetric body: the long simulation, as the command runs it.
@@ -89,7 +91,7 @@ void bind_periodic(py::module_& m) {
         return job_parts(to_python(output::periodic_document(spec, r, o)), output::periodic_text(r),
                          written([&](std::ostream& out) { output::write_periodic_csv(out, r); }));
       },
-      py::arg("config"), py::arg("progress") = py::none());
+      py::arg("config"), py::arg("progress") = py::none(), py::arg("threads") = py::none());
 
   m.def(
       "_continue_response",

@@ -42,7 +42,14 @@ def strip_origin(doc):
 
 def test_periodic_is_the_commands_document(analysis):
     cfg = analysis / "fig8-robust-sun-offset-spin-error.json"
-    same(sailcone.periodic(str(cfg)), cli_json("periodic", cfg, "--json"))
+    doc = cli_json("periodic", cfg, "--json")
+    same(sailcone.periodic(str(cfg)), doc)
+    # The starts on one thread or two: the same document, and the command's with --threads 1.
+    one = sailcone.periodic(str(cfg), threads=1)
+    same(one, doc)
+    same(one, cli_json("periodic", cfg, "--threads", "1", "--json"))
+    with pytest.raises(ValueError, match=r"threads: must be an integer in \[1, 1024\], got '0'"):
+        sailcone.periodic(str(cfg), threads=0)
 
 
 def test_continue_response_is_the_commands_document(analysis):

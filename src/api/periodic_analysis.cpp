@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -10,6 +12,7 @@
 #include "sailcone/constants.hpp"
 #include "sailcone/control/potential_control.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/internal/parallel_for.hpp"
 #include "sailcone/numeric/verification.hpp"
 #include "sailcone/periodic/perturbation_continuation.hpp"
 #include "sailcone/periodic/rhs_budget.hpp"
@@ -91,6 +94,11 @@ PeriodicCost cost_of(const config::SimulationSpec& spec, const ForcedSystem& ful
 
 }  // namespace
 
+void PeriodicAnalysisOptions::validate() const {
+  solver.validate();
+  if (threads > 1024) throw input_error(fmt::format("threads: must be an integer in [0, 1024], got {}", threads));
+}
+
 PeriodicCost periodic_analysis_cost(const config::SimulationSpec& spec, const PeriodicAnalysisOptions& options) {
   options.validate();
   const ForcedSystem full(spec.plant);
@@ -130,27 +138,46 @@ PeriodicAnalysis periodic_responses(const config::SimulationSpec& spec, const Pe
   // The estimate can be wrong (a spin that the torques drive away from where it starts): the
   // work itself is bounded too, at 4 times the limit, as simulate bounds its own.
   const periodic::RhsBudget budget(4.0 * limit, "simulation.max_rhs_evaluations", "the periodic analysis");
+  // The starts are independent: each is a task (the simulation's end state the last), run on
+  // the threads asked for, and gathered in the order of the starts, so the result is the same
+  // bits however many threads ran it.
+  const bool with_simulation = options.from_simulation;
+  if (with_simulation) (void)check_simulation_cost(spec);
+  std::vector<std::optional<Candidate>> candidates(starts.size() + (with_simulation ? 1u : 0u));
+  std::vector<std::optional<LostResponse>> lost(starts.size());
+  std::mutex progress_mutex;
   std::size_t done = 0;
-  for (const Start& s : starts) {
-    const periodic::ContinuedResponse r = periodic::continue_from_unperturbed(spec.plant, s.state, options.solver);
-    if (r.orbit) {
-      found.push_back({*r.orbit, s.id, s.n_L, "equilibrium " + s.id + " of the unperturbed case, continued"});
+  const periodic::RhsBudget::Shared shared(budget);
+  internal::parallel_for(candidates.size(), options.threads, [&](std::size_t i) {
+    const periodic::RhsBudget::Shared::Task task(shared);
+    if (i < starts.size()) {
+      const Start& s = starts[i];
+      const periodic::ContinuedResponse r = periodic::continue_from_unperturbed(spec.plant, s.state, options.solver);
+      if (r.orbit) {
+        candidates[i] = Candidate{*r.orbit, s.id, s.n_L, "equilibrium " + s.id + " of the unperturbed case, continued"};
+      } else {
+        lost[i] = LostResponse{s.id, s.n_L, r.reached, r.reason};
+      }
     } else {
-      out.lost.push_back({s.id, s.n_L, r.reached, r.reason});
+      const SimulationResult sim = simulate(spec);
+      const auto& last = sim.trajectory.samples.back();
+      ReducedState z{last.snapshot.n_L, last.snapshot.omega_BL_L, last.snapshot.omega_n};
+      const double u_end = 2.0 * constants::pi * last.t_orbits;
+      const double u_next = 2.0 * constants::pi * std::ceil(last.t_orbits - 1e-9);
+      if (u_next > u_end) z = periodic::propagate(full, z, u_end, u_next, options.solver);
+      PeriodicOrbit o = periodic::find_periodic_orbit(full, z, options.solver);
+      if (o.converged()) candidates[i] = Candidate{o, std::nullopt, std::nullopt, "simulation end state"};
     }
-    if (options.progress) options.progress(++done, cost.starts);
+    if (options.progress) {
+      const std::lock_guard<std::mutex> hold(progress_mutex);
+      options.progress(++done, cost.starts);
+    }
+  });
+  for (std::optional<LostResponse>& l : lost) {
+    if (l) out.lost.push_back(std::move(*l));
   }
-  if (options.from_simulation) {
-    (void)check_simulation_cost(spec);
-    const SimulationResult sim = simulate(spec);
-    const auto& last = sim.trajectory.samples.back();
-    ReducedState z{last.snapshot.n_L, last.snapshot.omega_BL_L, last.snapshot.omega_n};
-    const double u_end = 2.0 * constants::pi * last.t_orbits;
-    const double u_next = 2.0 * constants::pi * std::ceil(last.t_orbits - 1e-9);
-    if (u_next > u_end) z = periodic::propagate(full, z, u_end, u_next, options.solver);
-    PeriodicOrbit o = periodic::find_periodic_orbit(full, z, options.solver);
-    if (o.converged()) found.push_back({o, std::nullopt, std::nullopt, "simulation end state"});
-    if (options.progress) options.progress(++done, cost.starts);
+  for (std::optional<Candidate>& c : candidates) {
+    if (c) found.push_back(std::move(*c));
   }
 
   for (Candidate& cand : found) {

@@ -27,6 +27,7 @@ namespace {
 struct PeriodicArgs {
   std::string file;
   std::string out_dir;
+  std::string threads;
   bool json = false;
 };
 
@@ -45,12 +46,15 @@ Command add_periodic_command(CLI::App& app, RunContext& ctx) {
   sub->add_flag("--json", a->json, "Print a sailcone.periodic JSON document");
   sub->add_option("--out", a->out_dir, "Write periodic.json, periodic.csv and plots to DIR");
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
+  sub->add_option("--threads", a->threads,
+                  "Worker threads for the starts (default: all cores; the result is the same)");
   Command c;
   c.app = sub;
-  c.flags = {{"file", "FILE"}, {"json", "--json"}, {"out", "--out"}, {"force", "--force"}};
+  c.flags = {{"file", "FILE"}, {"json", "--json"}, {"out", "--out"}, {"force", "--force"}, {"threads", "--threads"}};
   c.run = [a](const RunContext& ctx, std::ostream& out, std::ostream& err) {
     const config::SimulationSpec spec = config::load_simulation_file(a->file);
     PeriodicAnalysisOptions options;
+    if (!a->threads.empty()) options.threads = static_cast<unsigned>(parse_count("--threads", a->threads, 1, 1024));
     options.validate();
     OutputSet set(a->out_dir, periodic_outputs, ctx);
     if (ctx.validate_only) return exit_success;

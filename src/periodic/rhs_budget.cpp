@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -12,7 +13,12 @@ namespace sailcone::periodic {
 namespace {
 thread_local std::uint64_t count = 0;
 thread_local std::uint64_t stop_at = std::numeric_limits<std::uint64_t>::max();
-thread_local const RhsBudget* owner = nullptr;  ///< the budget whose limit stop_at is
+thread_local const RhsBudget* owner = nullptr;           ///< the budget whose limit stop_at is
+thread_local const RhsBudget::Shared* shared = nullptr;  ///< the shared budget this thread's task charges
+thread_local std::uint64_t shared_pending = 0;           ///< evaluations not yet charged to it
+// Charged in batches: one atomic add per evaluation would cost the two threads of a periodic
+// analysis a tenth of their time on the contended line; the overshoot is a batch per thread.
+constexpr std::uint64_t shared_batch = 64;
 }  // namespace
 
 std::uint64_t rhs_evaluations() {
@@ -49,10 +55,47 @@ std::uint64_t RhsBudget::used() const {
 }
 
 void RhsBudget::exceeded() const {
+  exceeded(used());
+}
+
+void RhsBudget::exceeded(std::uint64_t used) const {
   throw budget_exceeded(
       fmt::format("{}: {} stopped after {:.3g} right-hand-side evaluations, the limit; raise {} "
                   "to let it go on",
-                  key_, what_, static_cast<double>(used()), key_));
+                  key_, what_, static_cast<double>(used), key_));
+}
+
+RhsBudget::Shared::Shared(const RhsBudget& budget)
+    : budget_(owner != nullptr ? *owner : budget),
+      budget_used_(budget_.used()),
+      left_(stop_at == std::numeric_limits<std::uint64_t>::max() ? stop_at : stop_at - count) {}
+
+RhsBudget::Shared::~Shared() {
+  // Back on the budget's thread: its count includes what its tasks did, wherever they ran.
+  count += used();
+}
+
+void RhsBudget::Shared::charge(std::uint64_t n) const {
+  const std::uint64_t total = used_.fetch_add(n, std::memory_order_relaxed) + n;
+  if (total > left_) budget_.exceeded(budget_used_ + total);
+}
+
+RhsBudget::Shared::Task::Task(const Shared& s)
+    : saved_stop_(stop_at), saved_owner_(owner), saved_shared_(shared), start_(count) {
+  if (shared != nullptr && shared_pending > 0) shared->used_.fetch_add(std::exchange(shared_pending, 0));
+  stop_at = std::numeric_limits<std::uint64_t>::max();
+  owner = nullptr;
+  shared = &s;
+}
+
+RhsBudget::Shared::Task::~Task() {
+  // What is pending is charged without the check: a destructor does not throw, and the
+  // overshoot is less than a batch.
+  if (shared_pending > 0) shared->used_.fetch_add(std::exchange(shared_pending, 0), std::memory_order_relaxed);
+  count = start_;  // the task's work is the shared count's, added to the budget's thread
+  stop_at = saved_stop_;
+  owner = saved_owner_;
+  shared = saved_shared_;
 }
 
 namespace detail {
@@ -63,6 +106,10 @@ void count_rhs() {
     // than the innermost).
     if (owner != nullptr) owner->exceeded();
     throw budget_exceeded("the right-hand-side budget is spent");
+  }
+  if (shared != nullptr && ++shared_pending == shared_batch) {
+    shared_pending = 0;
+    shared->charge(shared_batch);
   }
 }
 }  // namespace detail

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -20,6 +21,7 @@
 #include <csignal>
 
 #include "sailcone/internal/atomic_file.hpp"
+#include "sailcone/internal/parallel_for.hpp"
 #include "sailcone/internal/utf8.hpp"
 #include "sailcone/output/io_error.hpp"
 
@@ -164,6 +166,24 @@ void run_gnuplot_two_outputs(
   }
   png_file.commit();
   svg_file.commit();
+}
+
+void run_gnuplot_figures(const std::vector<Figure>& figures, const std::filesystem::path& dir) {
+  std::vector<std::exception_ptr> errors(figures.size());
+  internal::parallel_for(
+      figures.size(), static_cast<unsigned>(figures.size()),
+      [&](std::size_t i) {
+        try {
+          run_gnuplot_two_outputs(figures[i].script, dir / (figures[i].name + ".png"),
+                                  dir / (figures[i].name + ".svg"));
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
+      },
+      internal::Work::waits_on_processes);
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
 }
 
 std::string enhanced_safe_text(std::string s) {

@@ -278,10 +278,10 @@ void write_continuation_plot(const ContinuationResult& r, const std::string& par
 }
 
 void write_periodic_plots(const PeriodicAnalysis& a, const std::string& title, const std::filesystem::path& dir) {
-  run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return periodic_path_script(a, title, p, v); },
-                          dir / "periodic_path.png", dir / "periodic_path.svg");
-  run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return periodic_error_script(a, title, p, v); },
-                          dir / "periodic_error.png", dir / "periodic_error.svg");
+  run_gnuplot_figures(
+      {{"periodic_path", [&](const auto& p, const auto& v) { return periodic_path_script(a, title, p, v); }},
+       {"periodic_error", [&](const auto& p, const auto& v) { return periodic_error_script(a, title, p, v); }}},
+      dir);
 }
 
 }  // namespace sailcone::plot

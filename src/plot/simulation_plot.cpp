@@ -252,12 +252,11 @@ std::string torque_plot_script(const sim::Trajectory& tr, const std::string& tit
 
 void write_simulation_plots(const sim::Trajectory& tr, const std::string& title, const SimulationPlotOptions& o,
                             const std::filesystem::path& dir) {
-  run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return path_plot_script(tr, title, o, p, v); },
-                          dir / "path.png", dir / "path.svg");
-  run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return pointing_error_plot_script(tr, title, o, p, v); },
-                          dir / "pointing_error.png", dir / "pointing_error.svg");
-  run_gnuplot_two_outputs([&](const auto& p, const auto& v) { return torque_plot_script(tr, title, o, p, v); },
-                          dir / "torques.png", dir / "torques.svg");
+  run_gnuplot_figures(
+      {{"path", [&](const auto& p, const auto& v) { return path_plot_script(tr, title, o, p, v); }},
+       {"pointing_error", [&](const auto& p, const auto& v) { return pointing_error_plot_script(tr, title, o, p, v); }},
+       {"torques", [&](const auto& p, const auto& v) { return torque_plot_script(tr, title, o, p, v); }}},
+      dir);
 }
 
 }  // namespace sailcone::plot

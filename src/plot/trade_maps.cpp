@@ -12,7 +12,6 @@
 #include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
-#include "sailcone/internal/parallel_for.hpp"
 #include "sailcone/plot/contours.hpp"
 #include "sailcone/plot/gnuplot.hpp"
 
@@ -418,57 +417,43 @@ std::string torque_profile_script(const trade::TorqueProfile& p, const std::file
 
 std::vector<std::string> write_trade_plots(const config::TradeConfig& tc, const trade::TradeSummary& s,
                                            const trade::TorqueProfile& p, const std::filesystem::path& dir) {
-  using Script = std::function<std::string(const std::filesystem::path&, const std::filesystem::path&)>;
-  std::vector<std::pair<std::string, Script>> jobs;
+  std::vector<Figure> jobs;
   if (tc.map_axes && s.map && !s.map->cells.empty()) {
     // Plain names, not a structured binding: clang 14 cannot capture those.
     const trade::Axis x = tc.map_axes->first;
     const trade::Axis y = tc.map_axes->second;
-    jobs.emplace_back("stability_map",
-                      [&, x, y](const auto& a, const auto& b) { return class_map_script(s.map->cells, x, y, a, b); });
-    jobs.emplace_back("km_per_day_map", [&, x, y](const auto& a, const auto& b) {
-      return field_map_script(s.map->cells, x, y, MapField::km_per_day, a, b);
-    });
+    jobs.push_back(Figure{"stability_map", [&, x, y](const auto& a, const auto& b) {
+                            return class_map_script(s.map->cells, x, y, a, b);
+                          }});
+    jobs.push_back(Figure{"km_per_day_map", [&, x, y](const auto& a, const auto& b) {
+                            return field_map_script(s.map->cells, x, y, MapField::km_per_day, a, b);
+                          }});
     if (tc.spec.target_type) {
-      jobs.emplace_back("k_min_map", [&, x, y](const auto& a, const auto& b) {
-        return field_map_script(s.map->cells, x, y, MapField::k_min, a, b);
-      });
-      jobs.emplace_back("target_km_per_day_map", [&, x, y](const auto& a, const auto& b) {
-        return field_map_script(s.map->cells, x, y, MapField::target_km_per_day, a, b);
-      });
+      jobs.push_back(Figure{"k_min_map", [&, x, y](const auto& a, const auto& b) {
+                              return field_map_script(s.map->cells, x, y, MapField::k_min, a, b);
+                            }});
+      jobs.push_back(Figure{"target_km_per_day_map", [&, x, y](const auto& a, const auto& b) {
+                              return field_map_script(s.map->cells, x, y, MapField::target_km_per_day, a, b);
+                            }});
     }
     if (tc.spec.season) {
       // Off the paper's geometry the maps above are the sun-on-normal figures; these are the
       // season's, at each design's worst date.
-      jobs.emplace_back("season_stable_map", [&, x, y](const auto& a, const auto& b) {
-        return season_stable_map_script(s.map->cells, x, y, a, b);
-      });
-      jobs.emplace_back("season_raise_rate_map", [&, x, y](const auto& a, const auto& b) {
-        return field_map_script(s.map->cells, x, y, MapField::season_km_per_day, a, b);
-      });
+      jobs.push_back(Figure{"season_stable_map", [&, x, y](const auto& a, const auto& b) {
+                              return season_stable_map_script(s.map->cells, x, y, a, b);
+                            }});
+      jobs.push_back(Figure{"season_raise_rate_map", [&, x, y](const auto& a, const auto& b) {
+                              return field_map_script(s.map->cells, x, y, MapField::season_km_per_day, a, b);
+                            }});
     }
   }
   if (p.samples.size() >= 2) {
-    jobs.emplace_back("torque_ratios", [&](const auto& a, const auto& b) { return torque_profile_script(p, a, b); });
+    jobs.push_back(
+        Figure{"torque_ratios", [&](const auto& a, const auto& b) { return torque_profile_script(p, a, b); }});
   }
-  // One gnuplot per figure, side by side: each writes its own temporary files.
-  std::vector<std::exception_ptr> errors(jobs.size());
-  // Every figure is attempted; the first failure in figure order is the one reported.
-  internal::parallel_for(
-      jobs.size(), static_cast<unsigned>(jobs.size()),
-      [&](std::size_t i) {
-        try {
-          run_gnuplot_two_outputs(jobs[i].second, dir / (jobs[i].first + ".png"), dir / (jobs[i].first + ".svg"));
-        } catch (...) {
-          errors[i] = std::current_exception();
-        }
-      },
-      internal::Work::waits_on_processes);
+  run_gnuplot_figures(jobs, dir);
   std::vector<std::string> names;
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    if (errors[i]) std::rethrow_exception(errors[i]);
-    names.push_back(jobs[i].first);
-  }
+  for (const Figure& f : jobs) names.push_back(f.name);
   return names;
 }
 

@@ -56,6 +56,41 @@ TEST(PeriodicAnalysis, Fig8TheSimulationSettlesOnTheContinuedTarget) {
   EXPECT_EQ(a.responses.size() + a.lost.size(), 10u);  // the unperturbed controlled case has 10 equilibria
 }
 
+TEST(PeriodicAnalysis, TheStartsOnTwoThreadsGiveTheSameBitsAsOnOne) {
+  const auto spec = shipped("fig8-robust-sun-offset-spin-error.json");
+  PeriodicAnalysisOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  std::size_t calls = 0, last = 0;
+  two.progress = [&](std::size_t done, std::size_t total) {
+    ++calls;
+    EXPECT_EQ(done, last + 1);  // in order, however the threads finish
+    last = done;
+    EXPECT_EQ(total, 11u);
+  };
+  const PeriodicAnalysis a = periodic_responses(spec, one);
+  const PeriodicAnalysis b = periodic_responses(spec, two);
+  EXPECT_EQ(calls, 11u);  // ten equilibria and the simulation
+  ASSERT_EQ(a.responses.size(), b.responses.size());
+  ASSERT_EQ(a.lost.size(), b.lost.size());
+  for (std::size_t i = 0; i < a.responses.size(); ++i) {
+    const PeriodicResponse& x = a.responses[i];
+    const PeriodicResponse& y = b.responses[i];
+    EXPECT_EQ(x.continues, y.continues);
+    EXPECT_EQ(x.found_from, y.found_from);
+    ASSERT_EQ(x.orbit.nodes.size(), y.orbit.nodes.size());
+    for (std::size_t k = 0; k < x.orbit.nodes.size(); ++k) {
+      EXPECT_EQ(x.orbit.nodes[k].n_L, y.orbit.nodes[k].n_L) << i << " node " << k;
+      EXPECT_EQ(x.orbit.nodes[k].omega_BL_L, y.orbit.nodes[k].omega_BL_L) << i << " node " << k;
+    }
+    EXPECT_EQ(x.orbit.multipliers, y.orbit.multipliers) << i;
+    EXPECT_EQ(x.pointing_error_mean, y.pointing_error_mean) << i;
+  }
+  PeriodicAnalysisOptions bad;
+  bad.threads = 1025;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+}
+
 TEST(PeriodicAnalysis, WithTheSunOnTheNormalTheResponsesAreTheEquilibria) {
   const auto spec = shipped("fig7-potential-control.json");
   PeriodicAnalysisOptions o;

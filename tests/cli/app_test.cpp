@@ -680,6 +680,8 @@ TEST_F(Cli, NewFlagsAndCommandsRefuseBadInputWritingNothing) {
        "--path-view: applies only without --monte-carlo, got 'full'"},
       {{"report", fig7, "--out", out.string(), "--points", "1"}, "--points"},
       {{"report", fig7, "--out", out.string(), "--threads", "0"}, "--threads"},
+      {{"periodic", fig7, "--out", out.string(), "--threads", "0"}, "--threads"},
+      {{"periodic", fig7, "--out", out.string(), "--threads", "two"}, "--threads"},
       {{"report", (dir / "missing.json").string(), "--out", out.string()}, "no such file"},
       {{"equilibria", "--spin", "nan", "--out", out.string()}, "--spin"},
   };

@@ -91,6 +91,50 @@ TEST(RhsBudget, AnInnerBudgetEndsAndTheWorkGoesOn) {
   EXPECT_NO_THROW((void)sys.rate(0.0, some_state()));
 }
 
+TEST(RhsBudget, TasksOnOtherThreadsShareTheBudgetAndTheirWorkCountsOnItsThread) {
+  const ForcedSystem sys = paper_system();
+  const RhsBudget b(1e6, "simulation.max_rhs_evaluations", "the shared job");
+  (void)sys.rate(0.0, some_state());
+  {
+    const RhsBudget::Shared shared(b);
+    auto work = [&](int n) {
+      const RhsBudget::Shared::Task task(shared);
+      for (int i = 0; i < n; ++i) (void)sys.rate(0.0, some_state());
+    };
+    std::thread t1(work, 1000), t2(work, 500);
+    work(250);  // the budget's own thread is one of the workers
+    t1.join();
+    t2.join();
+    EXPECT_EQ(shared.used(), 1750u);
+    EXPECT_EQ(b.used(), 1u);  // the tasks' work is added when the shared budget ends
+  }
+  EXPECT_EQ(b.used(), 1751u);
+}
+
+TEST(RhsBudget, TasksOnSeveralThreadsStopTogetherAtTheSharedLimit) {
+  const ForcedSystem sys = paper_system();
+  const RhsBudget b(1000.0, "simulation.max_rhs_evaluations", "the shared job");
+  const RhsBudget::Shared shared(b);
+  // Each thread alone stays below the limit; together they pass it, and the one that does is
+  // stopped with the budget's key and the count of every thread (give or take a batch each).
+  std::string messages[2];
+  auto work = [&](int k) {
+    const RhsBudget::Shared::Task task(shared);
+    try {
+      for (int i = 0; i < 900; ++i) (void)sys.rate(0.0, some_state());
+    } catch (const budget_exceeded& e) {
+      messages[k] = e.what();
+    }
+  };
+  std::thread t(work, 1);
+  work(0);
+  t.join();
+  const std::string m = messages[0].empty() ? messages[1] : messages[0];
+  ASSERT_FALSE(m.empty()) << "1800 evaluations against a limit of 1000: nobody stopped";
+  EXPECT_NE(m.find("simulation.max_rhs_evaluations: the shared job stopped after"), std::string::npos) << m;
+  EXPECT_LE(shared.used(), 1000u + 2u * 64u);
+}
+
 TEST(RhsBudget, ALimitThatIsNotANumberOfEvaluationsIsRefused) {
   for (const double bad : {0.0, 0.5, -1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
     EXPECT_THROW(RhsBudget(bad, "simulation.max_rhs_evaluations", "x"), std::invalid_argument) << bad;

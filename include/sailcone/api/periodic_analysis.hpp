@@ -31,9 +31,11 @@ struct PeriodicAnalysisOptions {
   periodic::PeriodicOptions solver;  ///< the shooting and Floquet settings
   bool from_equilibria = true;       ///< continue each unperturbed equilibrium
   bool from_simulation = true;       ///< start from the config's simulated end state
+  /// [-] threads the starts run on (0: every core); the result is the same for any count.
+  unsigned threads = 0;
   /// Called with (starts done, starts) after each start; optional (the CLI's progress bar).
   std::function<void(std::size_t, std::size_t)> progress;
-  void validate() const { solver.validate(); }
+  void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
 struct PeriodicResponse {

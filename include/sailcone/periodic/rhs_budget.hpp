@@ -6,6 +6,7 @@
 // running for an hour. Counts, not seconds: the bound is the same on every machine.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -40,6 +41,10 @@ class RhsBudget {
 
   /// Called by the counter when the limit is reached; builds the message and throws.
   [[noreturn]] void exceeded() const;
+  /// The same, for `used` evaluations counted on several threads (a Shared budget).
+  [[noreturn]] void exceeded(std::uint64_t used) const;
+
+  class Shared;
 
  private:
   double limit_;
@@ -48,6 +53,45 @@ class RhsBudget {
   std::uint64_t start_;
   std::uint64_t previous_stop_;
   const RhsBudget* previous_;  ///< the owner of the limit before this one began
+};
+
+/// What an RhsBudget has left, shared by the threads of a parallel job (the starts of a periodic
+/// analysis): made on the budget's thread, joined by each task on whichever thread runs it, and
+/// charged by all of them to one atomic count, so that the job as a whole keeps to the budget.
+/// When it ends, on the budget's thread, what the tasks used is added to that thread's count.
+class RhsBudget::Shared {
+ public:
+  explicit Shared(const RhsBudget& budget);  ///< on the budget's thread
+  ~Shared();
+  Shared(const Shared&) = delete;
+  Shared& operator=(const Shared&) = delete;
+
+  /// While alive, the right-hand sides of this thread are charged to the shared count (and to
+  /// no budget of the thread's own).
+  class Task {
+   public:
+    explicit Task(const Shared& shared);
+    ~Task();
+    Task(const Task&) = delete;
+    Task& operator=(const Task&) = delete;
+
+   private:
+    std::uint64_t saved_stop_;
+    const RhsBudget* saved_owner_;
+    const Shared* saved_shared_;
+    std::uint64_t start_;
+  };
+
+  /// [-] evaluations the tasks have charged so far.
+  [[nodiscard]] std::uint64_t used() const { return used_.load(std::memory_order_relaxed); }
+  /// One more evaluation of a task; throws budget_exceeded past the budget's remainder.
+  void charge(std::uint64_t n) const;
+
+ private:
+  const RhsBudget& budget_;
+  std::uint64_t budget_used_;  ///< by the budget's thread before the tasks
+  std::uint64_t left_;         ///< what the budget had left
+  mutable std::atomic<std::uint64_t> used_{0};
 };
 
 namespace detail {

@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace sailcone::plot {
 
@@ -36,6 +37,17 @@ inline constexpr std::string_view reddish_purple = "#CC79A7";
 void run_gnuplot_two_outputs(
     const std::function<std::string(const std::filesystem::path&, const std::filesystem::path&)>& script,
     const std::filesystem::path& png, const std::filesystem::path& svg);
+
+/// A figure: its file name without extension, and the script of run_gnuplot_two_outputs.
+struct Figure {
+  std::string name;  ///< "periodic_path": periodic_path.png and periodic_path.svg
+  std::function<std::string(const std::filesystem::path&, const std::filesystem::path&)> script;
+};
+
+/// Each figure into dir/<name>.png and .svg, one gnuplot per figure, side by side (gnuplot is
+/// a process of its own: the figures of a command take the time of the slowest). Every figure
+/// is attempted; the first failure in figure order is rethrown.
+void run_gnuplot_figures(const std::vector<Figure>& figures, const std::filesystem::path& dir);
 
 /// The plot command `cmd` drawn once to a PNG and once to an SVG (sizes in pixels).
 [[nodiscard]] std::string png_and_svg_passes(const std::string& cmd, const std::filesystem::path& png,
