@@ -25,7 +25,12 @@ void parallel_for(std::size_t n, unsigned threads, const std::function<void(std:
   const unsigned cores = static_cast<unsigned>(std::max(1, tbb::info::default_concurrency()));
   const unsigned t = work == Work::compute ? std::min(resolve_threads(threads, n), cores) : resolve_threads(threads, n);
   if (t == 1) {
-    for (std::size_t i = 0; i < n; ++i) body(i);
+    // In an arena of one slot all the same: the fine-grained loops inside (parallel_for_nested)
+    // then run in order too, as `--threads 1` asks.
+    tbb::task_arena one(1);
+    one.execute([&] {
+      for (std::size_t i = 0; i < n; ++i) body(i);
+    });
     return;
   }
   std::optional<tbb::global_control> wider;
@@ -40,6 +45,21 @@ void parallel_for(std::size_t n, unsigned threads, const std::function<void(std:
         },
         tbb::simple_partitioner());
   });
+}
+
+void parallel_for_nested(std::size_t n, const std::function<void(std::size_t)>& body) {
+  if (n == 0) return;
+  // The current arena: one slot (a `--threads 1` job, or a single-core machine) runs in order.
+  if (n == 1 || tbb::this_task_arena::max_concurrency() == 1) {
+    for (std::size_t i = 0; i < n; ++i) body(i);
+    return;
+  }
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, n, 1),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
+      },
+      tbb::simple_partitioner());
 }
 
 }  // namespace sailcone::internal

@@ -16,7 +16,9 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/internal/parallel_for.hpp"
 #include "sailcone/model/cone_clock.hpp"
+#include "sailcone/periodic/rhs_budget.hpp"
 
 namespace sailcone::periodic {
 
@@ -215,13 +217,15 @@ class Shooter {
   bool evaluate(const std::vector<Chart>& charts, bool with_jacobian, std::vector<Segment>& out) const {
     const int m = nodes();
     out.resize(static_cast<std::size_t>(m));
-    for (int i = 0; i < m; ++i) {
-      const auto next = static_cast<std::size_t>((i + 1) % m);
-      out[static_cast<std::size_t>(i)] =
-          segment(charts[static_cast<std::size_t>(i)], charts[next], angle(i), angle(i + 1), with_jacobian);
-      if (!out[static_cast<std::size_t>(i)].finite) return false;
-    }
-    return true;
+    // The segments are independent integrations: side by side, on the threads of the job (each
+    // one's numbers do not depend on where it runs), within the job's right-hand-side bound.
+    const RhsBudget::Shared shared;
+    internal::parallel_for_nested(static_cast<std::size_t>(m), [&](std::size_t i) {
+      const RhsBudget::Shared::Task task(shared);
+      const int k = static_cast<int>(i);
+      out[i] = segment(charts[i], charts[static_cast<std::size_t>((k + 1) % m)], angle(k), angle(k + 1), with_jacobian);
+    });
+    return std::all_of(out.begin(), out.end(), [](const Segment& s) { return s.finite; });
   }
 
   [[nodiscard]] std::vector<Chart> charts(const std::vector<ReducedState>& z) const {
@@ -576,19 +580,23 @@ std::vector<ResponseSample> sample_response(const ForcedSystem& system, const Pe
   const double span = 2.0 * pi * orbit.subharmonic;
   const std::size_t n = options.samples;
   const double w_o = system.coefficients().orbit_rate;
-  auto observe = [&](const Plain& s, double ui) {
-    const ReducedState z = system.from_vector(plain_vector(s));
-    ResponseSample r;
-    r.t = ui / w_o;
-    r.n_L = z.n_L;
-    std::tie(r.beta, r.phi) = model::cone_and_clock(z.n_L);
-    r.pointing_error = std::atan2(z.n_L.cross(reference_L).norm(), z.n_L.dot(reference_L));
-    out.push_back(r);
-  };
   // Each segment from its own node: an unstable response (|mu| up to 1e10) would carry the
-  // rounding of node 0 away over a whole period.
+  // rounding of node 0 away over a whole period. The segments side by side, as in the shooting.
   const std::size_t m = orbit.nodes.size();
-  for (std::size_t seg = 0; seg < m; ++seg) {
+  std::vector<std::vector<ResponseSample>> parts(m);
+  const RhsBudget::Shared shared;
+  internal::parallel_for_nested(m, [&](std::size_t seg) {
+    const RhsBudget::Shared::Task task(shared);
+    std::vector<ResponseSample>& part = parts[seg];
+    auto observe = [&](const Plain& s, double ui) {
+      const ReducedState z = system.from_vector(plain_vector(s));
+      ResponseSample r;
+      r.t = ui / w_o;
+      r.n_L = z.n_L;
+      std::tie(r.beta, r.phi) = model::cone_and_clock(z.n_L);
+      r.pointing_error = std::atan2(z.n_L.cross(reference_L).norm(), z.n_L.dot(reference_L));
+      part.push_back(r);
+    };
     const double u0 = span * static_cast<double>(seg) / static_cast<double>(m);
     const double u1 = span * static_cast<double>(seg + 1) / static_cast<double>(m);
     std::vector<double> u{u0};
@@ -598,14 +606,14 @@ std::vector<ResponseSample> sample_response(const ForcedSystem& system, const Pe
     }
     Plain x{};
     Eigen::Map<Vector7>(x.data()) = system.to_vector(orbit.nodes[seg]);
-    const std::size_t before = out.size();
     odeint::integrate_times(odeint::make_dense_output(options.absolute_tolerance, options.relative_tolerance,
                                                       odeint::runge_kutta_dopri5<Plain>()),
                             PlainRhs{&system}, x, u.begin(), u.end(), (u1 - u0) / 64.0, observe);
     // u0 itself is a sample only when the grid has a point there.
     const double index = u0 / span * static_cast<double>(n);
-    if (std::abs(index - std::round(index)) > 1e-9) out.erase(out.begin() + static_cast<std::ptrdiff_t>(before));
-  }
+    if (std::abs(index - std::round(index)) > 1e-9) part.erase(part.begin());
+  });
+  for (std::vector<ResponseSample>& part : parts) out.insert(out.end(), part.begin(), part.end());
   return out;
 }
 

@@ -65,37 +65,51 @@ void RhsBudget::exceeded(std::uint64_t used) const {
                   key_, what_, static_cast<double>(used), key_));
 }
 
-RhsBudget::Shared::Shared(const RhsBudget& budget)
-    : budget_(owner != nullptr ? *owner : budget),
-      budget_used_(budget_.used()),
-      left_(stop_at == std::numeric_limits<std::uint64_t>::max() ? stop_at : stop_at - count) {}
+RhsBudget::Shared::Shared()
+    : parent_(shared),
+      budget_(parent_ == nullptr ? owner : nullptr),
+      budget_used_(budget_ != nullptr ? budget_->used() : 0),
+      left_(parent_ != nullptr || stop_at == std::numeric_limits<std::uint64_t>::max()
+                ? std::numeric_limits<std::uint64_t>::max()
+                : stop_at - count) {}
+
+RhsBudget::Shared::Shared(const RhsBudget& /*budget: the thread's innermost limit applies, as for its own work*/)
+    : Shared() {}
 
 RhsBudget::Shared::~Shared() {
-  // Back on the budget's thread: its count includes what its tasks did, wherever they ran.
-  count += used();
+  // Back on its thread: the thread's count includes what the tasks did, wherever they ran (a
+  // nested one's tasks were charged to the enclosing task's count already).
+  if (parent_ == nullptr) count += used();
 }
 
 void RhsBudget::Shared::charge(std::uint64_t n) const {
   const std::uint64_t total = used_.fetch_add(n, std::memory_order_relaxed) + n;
-  if (total > left_) budget_.exceeded(budget_used_ + total);
+  if (parent_ != nullptr) {
+    parent_->charge(n);
+  } else if (total > left_ && budget_ != nullptr) {
+    budget_->exceeded(budget_used_ + total);
+  }
 }
 
 RhsBudget::Shared::Task::Task(const Shared& s)
-    : saved_stop_(stop_at), saved_owner_(owner), saved_shared_(shared), start_(count) {
-  if (shared != nullptr && shared_pending > 0) shared->used_.fetch_add(std::exchange(shared_pending, 0));
+    : saved_stop_(stop_at), saved_owner_(owner), saved_shared_(shared), saved_pending_(shared_pending), start_(count) {
   stop_at = std::numeric_limits<std::uint64_t>::max();
   owner = nullptr;
   shared = &s;
+  shared_pending = 0;
 }
 
 RhsBudget::Shared::Task::~Task() {
   // What is pending is charged without the check: a destructor does not throw, and the
   // overshoot is less than a batch.
-  if (shared_pending > 0) shared->used_.fetch_add(std::exchange(shared_pending, 0), std::memory_order_relaxed);
-  count = start_;  // the task's work is the shared count's, added to the budget's thread
+  for (const Shared* s = shared; s != nullptr && shared_pending > 0; s = s->parent_) {
+    s->used_.fetch_add(shared_pending, std::memory_order_relaxed);
+  }
+  count = start_;  // the task's work is the shared count's, added to its thread at its end
   stop_at = saved_stop_;
   owner = saved_owner_;
   shared = saved_shared_;
+  shared_pending = saved_pending_;
 }
 
 namespace detail {

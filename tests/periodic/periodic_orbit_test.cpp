@@ -21,10 +21,12 @@
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/control/potential_control.hpp"
+#include "sailcone/internal/parallel_for.hpp"
 #include "sailcone/model/potential.hpp"
 #include "sailcone/model/torques.hpp"
 #include "sailcone/numeric/stability.hpp"
 #include "sailcone/numeric/verification.hpp"
+#include "sailcone/periodic/rhs_budget.hpp"
 #include "sailcone/sim/simulator.hpp"
 
 namespace sailcone::periodic {
@@ -123,6 +125,42 @@ Linearized fig7_unperturbed(double spin_gain) {
     return angle(a.n_L, p.controls.target_L) < angle(b.n_L, p.controls.target_L);
   });
   return {p, *best};
+}
+
+TEST(PeriodicOrbit, TheSegmentsSideBySideGiveTheSameBitsAndCountEveryRightHandSide) {
+  // The shooting integrates its segments on the job's threads: on one thread (an arena of one
+  // slot, as `--threads 1`) and on every core the response, its samples and the number of
+  // right-hand sides counted on the calling thread are the same.
+  const auto spec = config::load_simulation_file(std::string(SAILCONE_SOURCE_DIR) +
+                                                 "/analysis/fig8-robust-sun-offset-spin-error.json");
+  const ForcedSystem sys(spec.plant);
+  const std::vector<ReducedState> start{
+      {spec.plant.controls.target_L, Eigen::Vector3d::Zero(), spec.plant.controls.spin_setpoint}};
+  auto run = [&](unsigned threads, std::uint64_t& rhs) {
+    PeriodicOrbit o;
+    std::vector<ResponseSample> samples;
+    internal::parallel_for(1, threads, [&](std::size_t) {
+      const std::uint64_t before = rhs_evaluations();
+      o = refine_periodic_orbit(sys, start);
+      samples = sample_response(sys, o, spec.metrics.reference_L);
+      rhs = rhs_evaluations() - before;
+    });
+    return std::pair{o, samples};
+  };
+  std::uint64_t rhs1 = 0, rhs_all = 0;
+  const auto [a, sa] = run(1, rhs1);
+  const auto [b, sb] = run(0, rhs_all);
+  ASSERT_TRUE(a.converged());
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.multipliers, b.multipliers);
+  EXPECT_EQ(a.monodromy, b.monodromy);
+  ASSERT_EQ(sa.size(), sb.size());
+  for (std::size_t i = 0; i < sa.size(); ++i) EXPECT_EQ(sa[i].n_L, sb[i].n_L) << i;
+  EXPECT_GT(rhs1, 1000u);
+  EXPECT_EQ(rhs1, rhs_all);
+  // And the bound holds across the threads: a budget of a tenth of that stops the work.
+  const RhsBudget tight(static_cast<double>(rhs1) / 10.0, "simulation.max_rhs_evaluations", "the test");
+  EXPECT_THROW((void)refine_periodic_orbit(sys, start), budget_exceeded);
 }
 
 TEST(PeriodicOrbit, AtZeroPerturbationTheMultipliersAreExpLambdaT) {

@@ -135,6 +135,35 @@ TEST(RhsBudget, TasksOnSeveralThreadsStopTogetherAtTheSharedLimit) {
   EXPECT_LE(shared.used(), 1000u + 2u * 64u);
 }
 
+TEST(RhsBudget, AJobNestedInATaskChargesThatTasksSharedCount) {
+  const ForcedSystem sys = paper_system();
+  const RhsBudget b(100.0, "simulation.max_rhs_evaluations", "the outer job");
+  const std::uint64_t before = rhs_evaluations();
+  {
+    const RhsBudget::Shared outer(b);
+    std::thread t([&] {
+      const RhsBudget::Shared::Task task(outer);
+      const RhsBudget::Shared inner;  // a job inside the task (the segments of one start)
+      std::thread u([&] {
+        const RhsBudget::Shared::Task leaf(inner);
+        for (int i = 0; i < 30; ++i) (void)sys.rate(0.0, some_state());
+      });
+      u.join();
+      EXPECT_EQ(inner.used(), 30u);
+    });
+    t.join();
+    EXPECT_EQ(outer.used(), 30u);  // the nested work reached the outer count
+    // The outer budget has 70 left: the next 70 go, and the one after stops.
+    const RhsBudget::Shared::Task task(outer);
+    EXPECT_THROW(
+        {
+          for (int i = 0; i < 200; ++i) (void)sys.rate(0.0, some_state());
+        },
+        budget_exceeded);
+  }
+  EXPECT_GE(rhs_evaluations() - before, 100u);
+}
+
 TEST(RhsBudget, ALimitThatIsNotANumberOfEvaluationsIsRefused) {
   for (const double bad : {0.0, 0.5, -1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
     EXPECT_THROW(RhsBudget(bad, "simulation.max_rhs_evaluations", "x"), std::invalid_argument) << bad;

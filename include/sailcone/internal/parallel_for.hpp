@@ -24,4 +24,9 @@ enum class Work { compute, waits_on_processes };
 void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& body,
                   Work work = Work::compute);
 
+/// body(i) for every i in [0, n), for items too small for an arena of their own (the segments
+/// of one shooting evaluation, ~0.1-1 ms each): on the threads of the enclosing parallel_for
+/// (its `threads` bound holds inside), or of every core outside one. Exceptions as above.
+void parallel_for_nested(std::size_t n, const std::function<void(std::size_t)>& body);
+
 }  // namespace sailcone::internal

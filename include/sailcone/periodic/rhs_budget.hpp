@@ -55,13 +55,16 @@ class RhsBudget {
   const RhsBudget* previous_;  ///< the owner of the limit before this one began
 };
 
-/// What an RhsBudget has left, shared by the threads of a parallel job (the starts of a periodic
-/// analysis): made on the budget's thread, joined by each task on whichever thread runs it, and
-/// charged by all of them to one atomic count, so that the job as a whole keeps to the budget.
-/// When it ends, on the budget's thread, what the tasks used is added to that thread's count.
+/// What this thread may still evaluate, shared by the threads of a parallel job (the starts of a
+/// periodic analysis, the segments of a shooting evaluation): made on the job's thread, joined
+/// by each task on whichever thread runs it, and charged by all of them to one atomic count, so
+/// that the job as a whole keeps to the thread's budget. Made inside a task, it charges that
+/// task's shared count (nested jobs). When it ends, on its thread, what the tasks used is added
+/// to that thread's count (rhs_evaluations() and the budgets see the whole job's work).
 class RhsBudget::Shared {
  public:
-  explicit Shared(const RhsBudget& budget);  ///< on the budget's thread
+  Shared();                                  ///< of this thread's limit (none: counted only)
+  explicit Shared(const RhsBudget& budget);  ///< the same, on the thread where `budget` lives
   ~Shared();
   Shared(const Shared&) = delete;
   Shared& operator=(const Shared&) = delete;
@@ -79,16 +82,18 @@ class RhsBudget::Shared {
     std::uint64_t saved_stop_;
     const RhsBudget* saved_owner_;
     const Shared* saved_shared_;
+    std::uint64_t saved_pending_;
     std::uint64_t start_;
   };
 
   /// [-] evaluations the tasks have charged so far.
   [[nodiscard]] std::uint64_t used() const { return used_.load(std::memory_order_relaxed); }
-  /// One more evaluation of a task; throws budget_exceeded past the budget's remainder.
+  /// `n` more evaluations of a task; throws budget_exceeded past what was left.
   void charge(std::uint64_t n) const;
 
  private:
-  const RhsBudget& budget_;
+  const Shared* parent_;       ///< the shared count of the task this one was made in, if any
+  const RhsBudget* budget_;    ///< else the budget whose limit applies (null: none)
   std::uint64_t budget_used_;  ///< by the budget's thread before the tasks
   std::uint64_t left_;         ///< what the budget had left
   mutable std::atomic<std::uint64_t> used_{0};
