@@ -2,6 +2,7 @@
 // (target <= 20 ms; a steady state by transient simulation takes 20-40 orbits), and the
 // whole `sailcone periodic` analysis of Fig. 8 (10 starts continued, plus the simulation), and
 // a 100-point continuation in the sun offset (target <= 2 s).
+// Wall time (UseRealTime): the engine integrates its starts and segments on every core.
 #include <benchmark/benchmark.h>
 
 #include <fstream>
@@ -35,7 +36,7 @@ void BM_fig8_periodic_response(benchmark::State& state) {
     benchmark::DoNotOptimize(o.multipliers.data());
   }
 }
-BENCHMARK(BM_fig8_periodic_response)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_fig8_periodic_response)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_fig8_periodic_analysis(benchmark::State& state) {
   for (auto _ : state) {
@@ -43,7 +44,7 @@ void BM_fig8_periodic_analysis(benchmark::State& state) {
     benchmark::DoNotOptimize(a.responses.data());
   }
 }
-BENCHMARK(BM_fig8_periodic_analysis)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_fig8_periodic_analysis)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
 /// Fig. 8's response continued in the sun offset from 10 to 60 deg in 100 points (steps of at
 /// most 1/200 of the range). The start, found by the periodic analysis at 10 deg, is outside
@@ -67,7 +68,7 @@ void BM_continuation_100_points_in_sun_offset(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(first.points.size());
   state.counters["reached"] = first.points.back().parameter;
 }
-BENCHMARK(BM_continuation_100_points_in_sun_offset)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_continuation_100_points_in_sun_offset)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
 /// Fig. 4 by continuation (`continue --all-branches`): every branch of equilibria of Fig. 5's
 /// plant in the spin from -3 to 1.5, from I.A and I.B, with every event located and switched
@@ -93,7 +94,7 @@ void BM_all_branches_fig4_in_spin(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(points);
   state.counters["events"] = static_cast<double>(events);
 }
-BENCHMARK(BM_all_branches_fig4_in_spin)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_all_branches_fig4_in_spin)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// A 100-point Hopf curve (`continue --parameter2 ... --follow hopf`): the target's Hopf point of
 /// Fig. 7 rotated -6 deg followed in (k_d, misalignment rotation) in [1e-4, 3e-2] x [-40, 0] deg in steps of
@@ -119,6 +120,6 @@ void BM_hopf_curve_100_points(benchmark::State& state) {
   }
   state.counters["points"] = static_cast<double>(points);
 }
-BENCHMARK(BM_hopf_curve_100_points)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_hopf_curve_100_points)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 }  // namespace

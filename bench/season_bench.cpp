@@ -2,6 +2,7 @@
 // design in its dawn-dusk orbit (analysis/season-fig8-dawn-dusk.json), shadow included:
 // <= 10 s on one core. The sweep is serial; this measures it whole, the first date's full
 // periodic analysis (with its simulation) included.
+// Wall time (UseRealTime): the engine integrates its starts and segments on every core.
 #include <benchmark/benchmark.h>
 
 #include "sailcone/api/season_analysis.hpp"
@@ -22,7 +23,7 @@ void BM_season_year_daily_fig8(benchmark::State& state) {
     benchmark::DoNotOptimize(s.records.data());
   }
 }
-BENCHMARK(BM_season_year_daily_fig8)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_season_year_daily_fig8)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 
@@ -40,6 +41,6 @@ void BM_trade_season_point(benchmark::State& state) {
     benchmark::DoNotOptimize(r.season->raise_rate_km_per_day);
   }
 }
-BENCHMARK(BM_trade_season_point)->Arg(0)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_trade_season_point)->Arg(0)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

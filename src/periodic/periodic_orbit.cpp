@@ -119,6 +119,11 @@ class SplitErrorChecker {
   double atol_, rtol_, weight_;
 };
 
+/// [rad] the angle from reference_L to n_L, accurate near 0 and pi.
+double pointing_error_of(const Eigen::Vector3d& n_L, const Eigen::Vector3d& reference_L) {
+  return std::atan2(n_L.cross(reference_L).norm(), n_L.dot(reference_L));
+}
+
 struct PlainRhs {
   const ForcedSystem* sys;
   void operator()(const Plain& x, Plain& dxdt, double u) const {
@@ -559,7 +564,8 @@ void mark_kink(const ForcedSystem& system, const PeriodicOptions& options, Perio
   if (o.converged()) {
     o.crosses_kink = false;
     double last = 0.0;
-    for (const ResponseSample& s : sample_response(system, o, Eigen::Vector3d::UnitY(), options)) {
+    o.samples = sample_response(system, o, Eigen::Vector3d::UnitY(), options);
+    for (const ResponseSample& s : o.samples) {
       const double nv = s.n_L.y();
       if (last != 0.0 && nv * last < 0.0) o.crosses_kink = true;
       if (nv != 0.0) last = nv;
@@ -594,7 +600,7 @@ std::vector<ResponseSample> sample_response(const ForcedSystem& system, const Pe
       r.t = ui / w_o;
       r.n_L = z.n_L;
       std::tie(r.beta, r.phi) = model::cone_and_clock(z.n_L);
-      r.pointing_error = std::atan2(z.n_L.cross(reference_L).norm(), z.n_L.dot(reference_L));
+      r.pointing_error = pointing_error_of(z.n_L, reference_L);
       part.push_back(r);
     };
     const double u0 = span * static_cast<double>(seg) / static_cast<double>(m);
@@ -614,6 +620,12 @@ std::vector<ResponseSample> sample_response(const ForcedSystem& system, const Pe
     if (std::abs(index - std::round(index)) > 1e-9) part.erase(part.begin());
   });
   for (std::vector<ResponseSample>& part : parts) out.insert(out.end(), part.begin(), part.end());
+  return out;
+}
+
+std::vector<ResponseSample> referenced_samples(const PeriodicOrbit& orbit, const Eigen::Vector3d& reference_L) {
+  std::vector<ResponseSample> out = orbit.samples;
+  for (ResponseSample& r : out) r.pointing_error = pointing_error_of(r.n_L, reference_L);
   return out;
 }
 

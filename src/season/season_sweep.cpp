@@ -289,7 +289,9 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
     if (orbit) {
       r.found = true;
       r.orbit = *orbit;
-      const auto samples = periodic::sample_response(sys, r.orbit, out.reference_L, options.solver);
+      // The samples the response was solved with (by `sn` or `sys`: the same plant of the date,
+      // the same options), measured from the reference: no second integration of the period.
+      const auto samples = periodic::referenced_samples(r.orbit, out.reference_L);
       const periodic::PointingStatistics st = periodic::pointing_statistics(samples);
       r.pointing_error_mean = st.mean;
       r.pointing_error_max = st.max;

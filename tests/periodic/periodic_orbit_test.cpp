@@ -156,6 +156,16 @@ TEST(PeriodicOrbit, TheSegmentsSideBySideGiveTheSameBitsAndCountEveryRightHandSi
   EXPECT_EQ(a.monodromy, b.monodromy);
   ASSERT_EQ(sa.size(), sb.size());
   for (std::size_t i = 0; i < sa.size(); ++i) EXPECT_EQ(sa[i].n_L, sb[i].n_L) << i;
+  // The response keeps the samples it was solved with: measured from another reference they
+  // are sample_response's, to the bit, without a second integration.
+  const std::vector<ResponseSample> kept = referenced_samples(a, spec.metrics.reference_L);
+  ASSERT_EQ(kept.size(), sa.size());
+  for (std::size_t i = 0; i < sa.size(); ++i) {
+    EXPECT_EQ(kept[i].t, sa[i].t) << i;
+    EXPECT_EQ(kept[i].n_L, sa[i].n_L) << i;
+    EXPECT_EQ(kept[i].pointing_error, sa[i].pointing_error) << i;
+    EXPECT_EQ(kept[i].beta, sa[i].beta) << i;
+  }
   EXPECT_GT(rhs1, 1000u);
   EXPECT_EQ(rhs1, rhs_all);
   // And the bound holds across the threads: a budget of a tenth of that stops the work.

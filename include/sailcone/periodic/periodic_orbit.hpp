@@ -82,6 +82,9 @@ struct PeriodicOrbit {
   equilibria::Verdict verdict = equilibria::Verdict::marginal;
   double max_multiplier_modulus = 0.0;  ///< [-]
   bool crosses_kink = false;            ///< n.v changes sign along the response (docs/corrections.md §11)
+  /// One period, options.samples uniform, from the system and options the response was solved
+  /// with (the kink check's); pointing errors from +y_L. referenced_samples re-measures them.
+  std::vector<ResponseSample> samples;
   [[nodiscard]] bool converged() const { return termination == Termination::converged; }
 };
 
@@ -100,6 +103,12 @@ struct PeriodicOrbit {
 [[nodiscard]] std::vector<ResponseSample> sample_response(const ForcedSystem& system, const PeriodicOrbit& orbit,
                                                           const Eigen::Vector3d& reference_L,
                                                           const PeriodicOptions& options = {});
+
+/// The response's own samples (PeriodicOrbit::samples) with the pointing error from
+/// reference_L: the same numbers as sample_response with the system and options it was solved
+/// with, without integrating the period again.
+[[nodiscard]] std::vector<ResponseSample> referenced_samples(const PeriodicOrbit& orbit,
+                                                             const Eigen::Vector3d& reference_L);
 
 /// The pointing error over a response's samples (uniform in time), and its mean cone angle.
 struct PointingStatistics {
