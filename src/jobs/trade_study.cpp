@@ -129,8 +129,7 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
     if (root) {
       digests[p.point.index] = trade::digest_of(p);
       digested[p.point.index] = 1;
-      if (stream_rows)
-        rows[p.point.index] = output::points_csv_row(nlohmann::json::parse(record), with_season, with_robust);
+      if (stream_rows) rows[p.point.index] = output::points_csv_row_of_line(record, with_season, with_robust);
     }
     return record;
   };
@@ -144,7 +143,7 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
         // Another rank's point arrives as text: its row is made here.
         if (rows[i].empty())
           rows[i] =
-              output::points_csv_row(nlohmann::json::parse(text.substr(pos, end - pos)), with_season, with_robust);
+              output::points_csv_row_of_line(std::string_view(text).substr(pos, end - pos), with_season, with_robust);
         streamed_csv->stream() << rows[i];
         std::string().swap(rows[i]);  // written: its memory goes back
       }

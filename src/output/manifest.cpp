@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "sailcone/internal/atomic_file.hpp"
+#include "sailcone/internal/parallel_for.hpp"
 #include "sailcone/internal/sha256.hpp"
 #include "sailcone/internal/utf8.hpp"
 #include "sailcone/output/io_error.hpp"
@@ -59,8 +60,8 @@ void begin_output_set(const fs::path& dir, bool replacing) {
   if (ec) throw io_error(fmt::format("cannot remove the old '{}': {}", (dir / manifest_name).string(), ec.message()));
 }
 
-void write_manifest(const fs::path& dir, const std::vector<std::string>& files,
-                    const std::vector<std::string>& command) {
+void write_manifest(const fs::path& dir, const std::vector<std::string>& files, const std::vector<std::string>& command,
+                    const std::map<std::string, std::string>& hashed) {
   std::error_code ec;
   if (fs::exists(dir / previous_name, ec)) {
     std::ifstream in(dir / previous_name);
@@ -87,13 +88,21 @@ void write_manifest(const fs::path& dir, const std::vector<std::string>& files,
   ojson args = ojson::array();
   for (const std::string& a : command) args.push_back(utf8_text(a));  // arguments are bytes
   j["command"] = std::move(args);
-  ojson list = ojson::array();
-  for (const std::string& name : files) {
-    const fs::path p = dir / name;
+  std::vector<std::uintmax_t> sizes(files.size());
+  std::vector<std::string> digests(files.size());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const fs::path p = dir / files[i];
     std::error_code ec;
-    const auto size = fs::file_size(p, ec);
+    sizes[i] = fs::file_size(p, ec);
     if (ec) throw io_error(fmt::format("cannot list '{}' in the manifest: {}", p.string(), ec.message()));
-    list.push_back({{"file", name}, {"bytes", size}, {"sha256", sha256_file_hex(p)}});
+    if (const auto h = hashed.find(files[i]); h != hashed.end()) digests[i] = h->second;
+  }
+  internal::parallel_for(files.size(), 0, [&](std::size_t i) {
+    if (digests[i].empty()) digests[i] = sha256_file_hex(dir / files[i]);
+  });
+  ojson list = ojson::array();
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    list.push_back({{"file", files[i]}, {"bytes", sizes[i]}, {"sha256", digests[i]}});
   }
   j["files"] = std::move(list);
   write_file_atomically(dir / manifest_name, document_text(j, manifest_name));

@@ -14,6 +14,7 @@
 #include "sailcone/config/trade_config.hpp"
 #include "sailcone/output/trade_output.hpp"
 #include "sailcone/trade/design_point.hpp"
+#include "sailcone/trade/design_space.hpp"
 
 namespace sailcone::output {
 namespace {
@@ -107,6 +108,66 @@ TEST(TradePointsCsv, FromARecordFileOneRowPerPoint) {
   std::ostringstream sink;
   EXPECT_THROW(write_points_csv(dir / "bad.jsonl", sink), std::runtime_error);
   fs::remove_all(dir);
+}
+
+TEST(TradePointsCsv, TheOnePassRowIsTheParsedRowByteForByte) {
+  // points_csv_row_of_line reads the record's text without the JSON tree; the tree's row is
+  // the reference, on real records (the paper's design study, a season study, a robust study)
+  // and on lines written to catch the text cases: escapes, quoting, numbers in every form fmt
+  // writes, nulls, nesting, and lines the pass must hand back to the parse.
+  std::vector<std::string> lines;
+  for (const char* name : {"trade-paper-design.json", "trade-season-sun-synchronous.json"}) {
+    const config::TradeConfig tc = config::load_trade_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/" + name);
+    const std::size_t n = std::string(name).find("season") != std::string::npos ? 2u : 150u;
+    const std::size_t total = trade::point_count(tc.spec);
+    for (std::size_t i = 0; i < n && i < total; ++i)
+      lines.push_back(trade_record(trade::evaluate_design_point(tc.spec, i)));
+  }
+  const std::vector<std::string> crafted{
+      R"({"index":1,"error":"a \"quoted\", comma\nline \u0001 back\\slash \/"})",
+      R"({"index":2,"inputs":{"altitude":1e+16,"cm_offset":-3,"sail_area":0.5,"density":1e-07,"atmosphere":null,)"
+      R"("spin_ratio":-1.25e-300,"target_beta":123456789012345680000},"method":"closed_form",)"
+      R"("equilibria":[{"verdict":"stable","id":"I.A"},{"id":"x"},{"verdict":"unstable"}],"best_raising":null,)"
+      R"("target":{"id":"III.A.2+","robust":{"found":true,"confirmed":false,"gain":2e-06,"worst_case":{"a":1}}},)"
+      R"("season":{"worst_date":null,"found":false,"reason":"none"},"class":"I.A","check":"0123456789abcdef"})",
+      R"(  { "index" : 3 , "class" : "caf\u00e9" , "method" : "é" }  )",
+      R"({"index":4,"equilibria":[]})",
+      R"({"index":5,"class":"a","class":"b"})",
+      R"({"index":6,"equilibria":[1,2]})",
+      R"({"index":7,"target":{"id":{"nested":true}}})",
+      R"({"index":8,"inputs":{"altitude":012}})",
+      R"({"index":11,"inputs":{"altitude":1e-400,"cm_offset":-1e-400,"sail_area":5e-324,"density":1E5,"spin_ratio":0.10}})",
+      R"({"index":12,"inputs":{"altitude":18446744073709551615,"cm_offset":18446744073709551616,"sail_area":-0}})",
+      R"({"index":13,"inputs":{"altitude":1e999}})",
+      R"({"index":14,"inputs":{"altitude":1.},"class":"x"})",
+      R"({"index":9})",
+      R"(not a record)",
+      R"({"index":10,"optimum":{"found":true,"reason":""}} trailing)",
+  };
+  lines.insert(lines.end(), crafted.begin(), crafted.end());
+  std::size_t compared = 0;
+  for (const std::string& line : lines) {
+    for (const bool season : {false, true}) {
+      for (const bool robust : {false, true}) {
+        std::string expected, got;
+        bool expected_throws = false, got_throws = false;
+        try {
+          expected = points_csv_row(nlohmann::json::parse(line), season, robust);
+        } catch (const nlohmann::json::exception&) {
+          expected_throws = true;
+        }
+        try {
+          got = points_csv_row_of_line(line, season, robust);
+        } catch (const nlohmann::json::exception&) {
+          got_throws = true;
+        }
+        EXPECT_EQ(got_throws, expected_throws) << line;
+        EXPECT_EQ(got, expected) << line;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GE(compared, 4u * (152u + crafted.size()));
 }
 
 }  // namespace

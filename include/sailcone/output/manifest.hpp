@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,9 @@ void begin_output_set(const std::filesystem::path& dir, bool replacing = false);
 /// Writes DIR/manifest.json for `files` (names in DIR, each must exist), atomically; first, with
 /// a previous set kept aside, removes its files that `files` does not name (a set is never a
 /// mix of two runs).
+/// `hashed`: digests already taken of some of the files (name -> lower-case hex SHA-256; a
+/// large file hashed while the figures were drawn); the others are hashed here, side by side.
 void write_manifest(const std::filesystem::path& dir, const std::vector<std::string>& files,
-                    const std::vector<std::string>& command);
+                    const std::vector<std::string>& command, const std::map<std::string, std::string>& hashed = {});
 
 }  // namespace sailcone::output

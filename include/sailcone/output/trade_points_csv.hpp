@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <ostream>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +26,15 @@ namespace sailcone::output {
 /// and the error filled). Empty cells where a value does not apply (no target, no optimum).
 [[nodiscard]] std::string points_csv_row(const nlohmann::json& record, bool with_season = false,
                                          bool with_robust = false);
+
+/// The same row read straight from the record's text, in one pass without building the JSON
+/// tree (the tree cost more than the point's analysis): the same bytes as points_csv_row of
+/// the parsed line (a number's cell is the record's own shortest round-trip text, a string's
+/// its unescaped value). For a line the pass does not take (a column naming an object or
+/// array, or a line that is not one JSON object) it falls back to the parse, so what it
+/// refuses is what the parse refuses.
+[[nodiscard]] std::string points_csv_row_of_line(std::string_view line, bool with_season = false,
+                                                 bool with_robust = false);
 
 /// Every record of `records` (points.jsonl; its header line skipped) as points.csv on `csv`.
 /// Throws output::io_error when the file cannot be read, std::runtime_error naming the line
