@@ -204,6 +204,7 @@ add_library(sailcone
   src/plot/simulation_plot.cpp
   src/plot/trade_maps.cpp
   src/plot/periodic_plot.cpp
+  src/plot/quasi_periodic_plot.cpp
   src/plot/season_plot.cpp
   src/plot/bifurcation_curve_plot.cpp
   src/plot/equilibrium_diagram_plot.cpp

@@ -102,6 +102,7 @@ add_executable(sailcone_tests
   plot/season_plot_test.cpp
   plot/linear_plot_test.cpp
   plot/simulation_plot_test.cpp
+  plot/quasi_periodic_plot_test.cpp
   plot/trade_maps_test.cpp
   output/control_json_test.cpp
   output/simulation_output_test.cpp

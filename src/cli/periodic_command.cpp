@@ -19,6 +19,7 @@
 #include "sailcone/internal/atomic_file.hpp"
 #include "sailcone/output/periodic_output.hpp"
 #include "sailcone/output/quasi_periodic_output.hpp"
+#include "sailcone/plot/quasi_periodic_plot.hpp"
 
 namespace sailcone::cli {
 
@@ -69,14 +70,22 @@ Command add_periodic_command(CLI::App& app, RunContext& ctx) {
       if (set.active()) {
         write_json_and_csv(set.dir(), "periodic", text,
                            [&](std::ostream& csv) { output::write_quasi_periodic_csv(csv, q); });
-        set.close({"periodic.json", "periodic.csv"});
+        if (q.last_window.empty()) {
+          set.close({"periodic.json", "periodic.csv"});
+        } else {
+          plot::write_quasi_periodic_plots(q, plot_title(spec.c.description, a->file), set.dir());
+          set.close();
+        }
       }
       if (a->json) {
         out << text;
       } else {
         out << output::quasi_periodic_text(q);
-        if (!a->out_dir.empty())
-          out << fmt::format("wrote {}/periodic.json, periodic.csv (no figures yet)\n", a->out_dir);
+        if (!a->out_dir.empty()) {
+          out << fmt::format("wrote {}/periodic.json, periodic.csv{}\n", a->out_dir,
+                             q.last_window.empty() ? " (no samples: no figures)"
+                                                   : ", periodic_path.png/.svg, periodic_error.png/.svg");
+        }
       }
       return q.verdict == QuasiPeriodicVerdict::stable ? exit_success : exit_analysis_failure;
     }

@@ -2,6 +2,7 @@
 // a one-line message naming the flag or key, nothing written).
 #include "sailcone/cli/app.hpp"
 #include "sailcone/cli/output_set.hpp"
+#include "sailcone/plot/gnuplot.hpp"
 #include "support/cli_call.hpp"
 #include "support/sanitizer_scale.hpp"
 #include "support/temp_dir.hpp"
@@ -592,7 +593,16 @@ TEST_F(Cli, PeriodicTakesATorqueTiltByALongSimulation) {
   EXPECT_NE(doc["method"]["why_not_periodic"].get<std::string>().find("misalign_tilt_deg"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "periodic.csv"));
   EXPECT_TRUE(fs::exists(out / "manifest.json"));
-  EXPECT_FALSE(fs::exists(out / "periodic_path.png"));
+  // The figures of the periodic set, from the last window, whole and listed in the manifest.
+  std::ifstream m(out / "manifest.json");
+  const auto manifest = nlohmann::json::parse(m);
+  std::vector<std::string> listed;
+  for (const auto& f : manifest["files"]) listed.push_back(f["file"].get<std::string>());
+  for (const char* f : {"periodic_path.png", "periodic_path.svg", "periodic_error.png", "periodic_error.svg"}) {
+    EXPECT_TRUE(plot::plot_file_complete(out / f)) << f;
+    EXPECT_NE(std::find(listed.begin(), listed.end(), f), listed.end()) << f;
+  }
+  EXPECT_NE(r.out.find("periodic_path.png/.svg, periodic_error.png/.svg"), std::string::npos) << r.out;
 }
 
 TEST_F(Cli, MonteCarloWritesDistributions) {
