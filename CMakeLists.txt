@@ -159,6 +159,7 @@ add_library(sailcone
   src/linear/state_space.cpp
   src/numeric/equilibrium_branches.cpp
   src/numeric/lyapunov_coefficient.cpp
+  src/numeric/neimark_sacker_coefficient.cpp
   src/numeric/lyapunov_exponent.cpp
   src/numeric/nlopt_optimizer.cpp
   src/numeric/sphere_roots.cpp
@@ -224,6 +225,7 @@ add_library(sailcone
   src/trade/trade_summary.cpp
   src/trade/trade_runner.cpp
   src/internal/hash.cpp
+  src/internal/multilinear_forms.cpp
   src/internal/parallel_for.cpp
   src/internal/utf8.cpp
   src/version.cpp

@@ -14,6 +14,7 @@ add_executable(sailcone_tests
   cli/option_types_test.cpp
   cli/translate_fields_test.cpp
   internal/hash_test.cpp
+  internal/multilinear_forms_test.cpp
   internal/parallel_for_test.cpp
   internal/utf8_test.cpp
   exceptions_test.cpp
@@ -36,6 +37,7 @@ add_executable(sailcone_tests
   numeric/verification_test.cpp
   numeric/nlopt_optimizer_test.cpp
   numeric/lyapunov_coefficient_test.cpp
+  numeric/neimark_sacker_coefficient_test.cpp
   numeric/lyapunov_exponent_test.cpp
   control/controlled_margins_test.cpp
   control/min_gain_test.cpp

@@ -76,7 +76,9 @@ class ContinuationResult(Result):
 
     Fields: ``parameter``, ``points`` (each ``parameter`` in the key's unit,
     ``pointing_error_mean_deg`` [deg], ``floquet_multipliers``, ``verdict``), ``bifurcations``
-    (``type``: fold, period_doubling, neimark_sacker, hopf; ``parameter``). ``to_frame()``:
+    (``type``: fold, period_doubling, neimark_sacker, hopf; ``parameter``; at a Hopf point
+    ``lyapunov_coefficient`` and ``criticality``, at a Neimark-Sacker point
+    ``neimark_sacker_coefficient``, ``criticality`` and ``resonance``). ``to_frame()``:
     continuation.csv.
     """
 

@@ -6,50 +6,14 @@
 
 #include <Eigen/Dense>
 
+#include "sailcone/internal/multilinear_forms.hpp"
+
 namespace sailcone::numeric {
 
 namespace {
 
 using Vec = Eigen::VectorXd;
 using CVec = Eigen::VectorXcd;
-
-/// The symmetric multilinear forms of g at 0 from its values along lines.
-class Derivatives {
- public:
-  Derivatives(const VectorField& g, double h) : g_(g), h_(h) {}
-  /// B(x, x) = d^2/ds^2 g(s x) at 0, by the 3-point stencil (g(0) = 0 need not hold exactly).
-  [[nodiscard]] Vec b(const Vec& x) const {
-    const Vec g0 = g_(Vec::Zero(x.size()));
-    return (g_(h_ * x) + g_(-h_ * x) - 2.0 * g0) / (h_ * h_);
-  }
-  /// C(x, x, x) = d^3/ds^3 g(s x) at 0, by the 5-point stencil.
-  [[nodiscard]] Vec c(const Vec& x) const {
-    return (g_(2.0 * h_ * x) - 2.0 * g_(h_ * x) + 2.0 * g_(-h_ * x) - g_(-2.0 * h_ * x)) / (2.0 * h_ * h_ * h_);
-  }
-  /// B(u, v) by polarization.
-  [[nodiscard]] Vec b(const Vec& u, const Vec& v) const { return 0.25 * (b(u + v) - b(u - v)); }
-  /// B for complex arguments, bilinear (no conjugation).
-  [[nodiscard]] CVec b(const CVec& u, const CVec& v) const {
-    const Vec ur = u.real(), ui = u.imag(), vr = v.real(), vi = v.imag();
-    const Vec re = b(ur, vr) - b(ui, vi);
-    const Vec im = b(ur, vi) + b(ui, vr);
-    return re.cast<std::complex<double>>() + std::complex<double>(0.0, 1.0) * im.cast<std::complex<double>>();
-  }
-  /// C(q, q, conj q) = C(a,a,a) + C(a,b,b) + i (C(a,a,b) + C(b,b,b)), q = a + i b, with the mixed
-  /// terms by polarization of the cubic form.
-  [[nodiscard]] CVec c_qqqbar(const CVec& q) const {
-    const Vec a = q.real(), bb = q.imag();
-    const Vec caaa = c(a), cbbb = c(bb), cp = c(a + bb), cm = c(a - bb);
-    const Vec caab = (cp - cm - 2.0 * cbbb) / 6.0;
-    const Vec cabb = (cp + cm - 2.0 * caaa) / 6.0;
-    return (caaa + cabb).cast<std::complex<double>>() +
-           std::complex<double>(0.0, 1.0) * (caab + cbbb).cast<std::complex<double>>();
-  }
-
- private:
-  const VectorField& g_;
-  double h_;
-};
 
 }  // namespace
 
@@ -84,7 +48,7 @@ std::optional<HopfCoefficient> first_lyapunov_coefficient(const VectorField& g, 
   }
   CVec p = et.eigenvectors().col(kp);
   p /= std::conj(p.dot(q));  // Eigen's dot is conjugate-linear in the first argument: p.dot(q) = p^H q
-  const Derivatives d(g, h);
+  const internal::MultilinearForms d(g, h);
   const CVec qb = q.conjugate();
   const Vec bqqb = d.b(q, qb).real();  // real: B(q, conj q)
   const CVec bqq = d.b(q, q);

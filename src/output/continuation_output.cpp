@@ -59,6 +59,11 @@ ojson continuation_document(const config::SimulationSpec& spec, const Continuati
       bj["lyapunov_coefficient"] = *b.lyapunov_coefficient;
       bj["criticality"] = b.criticality;
     }
+    if (b.neimark_sacker_coefficient) {
+      bj["neimark_sacker_coefficient"] = *b.neimark_sacker_coefficient;
+      bj["criticality"] = b.criticality;
+      bj["resonance"] = b.resonance.empty() ? ojson(nullptr) : ojson(b.resonance);
+    }
     bif.push_back(std::move(bj));
   }
   j["bifurcations"] = std::move(bif);
@@ -96,6 +101,9 @@ std::string continuation_text(const ContinuationOptions& o, const ContinuationRe
     s += fmt::format("  {} at {} = {:.8g}", b.type, o.parameter, b.parameter);
     if (b.lyapunov_coefficient) {
       s += fmt::format(" ({}: first Lyapunov coefficient {:.4g})", b.criticality, *b.lyapunov_coefficient);
+    }
+    if (b.neimark_sacker_coefficient) {
+      s += fmt::format(" ({}: Neimark-Sacker coefficient d = {:.4g})", b.criticality, *b.neimark_sacker_coefficient);
     }
     s += "\n";
   }

@@ -1,4 +1,6 @@
 #include "sailcone/periodic/branch_continuation.hpp"
+
+#include "sailcone/numeric/neimark_sacker_coefficient.hpp"
 #include "sailcone/periodic/hopf_criticality.hpp"
 
 #include <algorithm>
@@ -411,10 +413,12 @@ Branch BranchContinuation::follow(const Eigen::Vector3d& reference_L, const RhsB
       // fixed-parameter problem is singular at the fold).
       std::vector<std::complex<double>> mu = at->orbit.multipliers;
       std::vector<ReducedState> located_nodes = at->nodes;
+      PeriodicOrbit located_orbit = at->orbit;
       if (!fold && q_located != at->q) {
         if (auto exact = c.correct(at->nodes, q_located, nullptr, &*at)) {
           mu = exact->orbit.multipliers;
           located_nodes = exact->nodes;
+          located_orbit = exact->orbit;
         }
       }
       Bifurcation found;
@@ -429,6 +433,21 @@ Branch BranchContinuation::follow(const Eigen::Vector3d& reference_L, const RhsB
         if (const auto h = hopf_criticality(c.plant(q_located), located_nodes.front())) {
           r.bifurcations.back().lyapunov_coefficient = h->lyapunov_coefficient;
           r.bifurcations.back().criticality = h->criticality;
+        }
+      }
+      // A Neimark-Sacker point of the forced case: the torus born there is stable or not, from
+      // the period map's normal form at the located response.
+      if (r.bifurcations.back().type == "neimark_sacker" && located_orbit.monodromy.size() > 0 &&
+          !located_orbit.nodes.empty()) {
+        const ForcedSystem sys(c.plant(q_located));
+        const periodic::PeriodicOptions& solver = c.options().solver;
+        const numeric::PointMap map = [&](const Eigen::VectorXd& y) {
+          return periodic::period_map(sys, located_orbit, y, solver);
+        };
+        if (const auto ns = numeric::neimark_sacker_coefficient(map, located_orbit.monodromy)) {
+          r.bifurcations.back().neimark_sacker_coefficient = ns->coefficient;
+          r.bifurcations.back().criticality = ns->criticality;
+          r.bifurcations.back().resonance = ns->resonance;
         }
       }
     }

@@ -574,6 +574,24 @@ void mark_kink(const ForcedSystem& system, const PeriodicOptions& options, Perio
 }
 }  // namespace
 
+Eigen::VectorXd period_map(const ForcedSystem& system, const PeriodicOrbit& orbit, const Eigen::VectorXd& y,
+                           const PeriodicOptions& options) {
+  if (orbit.nodes.empty()) throw input_error("period_map: the response has no nodes");
+  PeriodicOptions o = options;
+  o.subharmonic = orbit.subharmonic;
+  const Shooter sh(system, o);
+  const Chart c0(orbit.nodes.front(), sh.dim(), system.coefficients().orbit_rate);
+  if (y.size() != sh.dim()) {
+    throw input_error(fmt::format("period_map: y must have {} components, got {}", sh.dim(), y.size()));
+  }
+  // Segment by segment, as the shooting integrates it (the same steps, the same charts' span).
+  ReducedState z = c0.point(y);
+  const int m = static_cast<int>(orbit.nodes.size());
+  const double span = 2.0 * pi * orbit.subharmonic;
+  for (int i = 0; i < m; ++i) z = sh.propagate(z, span * i / m, span * (i + 1) / m);
+  return c0.coords(z);
+}
+
 ReducedState propagate(const ForcedSystem& system, const ReducedState& z, double u0, double u1,
                        const PeriodicOptions& options) {
   return Shooter(system, options).propagate(z, u0, u1);

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
 #include "support/shipped_config.hpp"
@@ -123,6 +124,68 @@ TEST(Continuation, AHopfPointIsWhereAPlainSweepSeesTheMultipliersLeaveTheCircle)
     else
       EXPECT_GT(after, 0.1 / constants::deg_per_rad) << k_d;
   }
+}
+
+TEST(Continuation, ANeimarkSackerPointsCoefficientPredictsTheTorusTheMapSettlesOn) {
+  // Fig. 7's -6 deg misalignment with the sun 5 deg off the normal: the target's response is
+  // lost through a Neimark-Sacker point as k_d falls. Its coefficient d < 0 says a small stable
+  // invariant circle of the period map (a torus of the flow) is born: past the point the
+  // iterates of the period map, started near the now unstable response, settle on a circle
+  // whose radius grows like the square root of the distance, r = sqrt((|mu| - 1) / -d) in the
+  // normal form's coordinate (y = z q + conj(z q), <q, q> = 1).
+  nlohmann::json j = misaligned_fig7();
+  j["simulation"]["imperfections"]["sun_offset_deg"] = 5.0;
+  ContinuationOptions o;
+  o.parameter = "simulation.controls.damping_gain";
+  o.from = 6e-3;
+  o.to = 1e-3;
+  o.start = "III.A.2+";
+  const ContinuationResult r = continue_response(config::SimulationDocument(j, "fig7 -6, sun 5"), o);
+  ASSERT_FALSE(r.autonomous);
+  ASSERT_EQ(r.bifurcations.size(), 1u);
+  const Bifurcation& ns = r.bifurcations.front();
+  ASSERT_EQ(ns.type, "neimark_sacker");
+  ASSERT_TRUE(ns.neimark_sacker_coefficient);
+  const double d = *ns.neimark_sacker_coefficient;
+  EXPECT_LT(d, 0.0);
+  EXPECT_EQ(ns.criticality, "supercritical");
+  EXPECT_TRUE(ns.resonance.empty());
+  const auto& seed = r.points.back().orbit.nodes;
+  auto circle = [&](double k_d, double& predicted) {
+    const auto spec = config::parse_simulation(config::with_parameter(j, o.parameter, k_d), "past");
+    const periodic::ForcedSystem sys(spec.plant);
+    const periodic::PeriodicOrbit orbit = periodic::refine_periodic_orbit(sys, seed);
+    EXPECT_TRUE(orbit.converged()) << k_d;
+    EXPECT_GT(orbit.max_multiplier_modulus, 1.0) << k_d;
+    // The normal form's radius at this distance, as a largest |y| on the circle.
+    const Eigen::EigenSolver<Eigen::MatrixXd> es(orbit.monodromy);
+    Eigen::Index k = 0;
+    for (Eigen::Index i = 1; i < es.eigenvalues().size(); ++i) {
+      if (std::abs(es.eigenvalues()(i)) > std::abs(es.eigenvalues()(k))) k = i;
+    }
+    Eigen::VectorXcd q = es.eigenvectors().col(k);
+    q /= q.norm();
+    const double rz = std::sqrt((std::abs(es.eigenvalues()(k)) - 1.0) / -d);
+    predicted = rz * std::sqrt(2.0 * (1.0 + std::abs(q.transpose().dot(q.conjugate()))));
+    // The period map iterated from a small displacement along the growing direction.
+    Eigen::VectorXd y = 1e-4 * q.real() / q.real().norm();
+    double largest = 0.0, smallest = 1e9;
+    for (int i = 0; i < 600; ++i) {
+      y = periodic::period_map(sys, orbit, y);
+      if (i >= 450) {
+        largest = std::max(largest, y.norm());
+        smallest = std::min(smallest, y.norm());
+      }
+    }
+    EXPECT_GT(smallest, 0.2 * largest) << "not a circle around the response at k_d " << k_d;
+    return largest;
+  };
+  double p1 = 0.0, p2 = 0.0;
+  const double near = circle(ns.parameter * (1.0 - 0.02), p1);
+  const double far = circle(ns.parameter * (1.0 - 0.08), p2);
+  EXPECT_NEAR(far / near, 2.0, 0.4);  // four times the distance, twice the radius
+  EXPECT_NEAR(near / p1, 1.0, 0.3);
+  EXPECT_NEAR(far / p2, 1.0, 0.3);
 }
 
 TEST(Continuation, ABranchEndsOnTheRangesEndAndNeverLeavesTheRange) {

@@ -71,6 +71,12 @@ struct Bifurcation {
   /// (periodic/hopf_criticality) and its verdict (supercritical, subcritical, degenerate).
   std::optional<double> lyapunov_coefficient;
   std::string criticality;
+  /// A Neimark-Sacker point of the forced case: the coefficient d of the period map's normal
+  /// form (numeric/neimark_sacker_coefficient; < 0 supercritical: a small stable torus; > 0
+  /// subcritical), in the chart at node 0, and the strong resonance (1:1 ... 1:4) it is near,
+  /// if any (criticality then says "resonance 1:k" and d is not meaningful).
+  std::optional<double> neimark_sacker_coefficient;
+  std::string resonance;
 };
 
 struct Branch {

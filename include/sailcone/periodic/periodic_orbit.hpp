@@ -119,6 +119,13 @@ struct PointingStatistics {
 };
 [[nodiscard]] PointingStatistics pointing_statistics(const std::vector<ResponseSample>& samples);
 
+/// The period map of a response in the chart at its node 0 (the coordinates its monodromy is
+/// in): y -> the chart coordinates, one period (k T) later, of node 0 displaced by y. Its fixed
+/// point is y = 0 and its Jacobian there the monodromy (what the Neimark-Sacker coefficient
+/// differentiates further).
+[[nodiscard]] Eigen::VectorXd period_map(const ForcedSystem& system, const PeriodicOrbit& orbit,
+                                         const Eigen::VectorXd& y, const PeriodicOptions& options = {});
+
 /// The state after integrating from z at orbit angle u0 [rad] to u1 [rad].
 [[nodiscard]] ReducedState propagate(const ForcedSystem& system, const ReducedState& z, double u0, double u1,
                                      const PeriodicOptions& options = {});

@@ -1,0 +1,39 @@
+#include "sailcone/internal/multilinear_forms.hpp"
+
+#include <complex>
+
+namespace sailcone::internal {
+
+using Vec = Eigen::VectorXd;
+using CVec = Eigen::VectorXcd;
+
+Vec MultilinearForms::b(const Vec& x) const {
+  const Vec g0 = g_(Vec::Zero(x.size()));
+  return (g_(h_ * x) + g_(-h_ * x) - 2.0 * g0) / (h_ * h_);
+}
+
+Vec MultilinearForms::c(const Vec& x) const {
+  return (g_(2.0 * h_ * x) - 2.0 * g_(h_ * x) + 2.0 * g_(-h_ * x) - g_(-2.0 * h_ * x)) / (2.0 * h_ * h_ * h_);
+}
+
+Vec MultilinearForms::b(const Vec& u, const Vec& v) const {
+  return 0.25 * (b(u + v) - b(u - v));
+}
+
+CVec MultilinearForms::b(const CVec& u, const CVec& v) const {
+  const Vec ur = u.real(), ui = u.imag(), vr = v.real(), vi = v.imag();
+  const Vec re = b(ur, vr) - b(ui, vi);
+  const Vec im = b(ur, vi) + b(ui, vr);
+  return re.cast<std::complex<double>>() + std::complex<double>(0.0, 1.0) * im.cast<std::complex<double>>();
+}
+
+CVec MultilinearForms::c_qqqbar(const CVec& q) const {
+  const Vec a = q.real(), bb = q.imag();
+  const Vec caaa = c(a), cbbb = c(bb), cp = c(a + bb), cm = c(a - bb);
+  const Vec caab = (cp - cm - 2.0 * cbbb) / 6.0;
+  const Vec cabb = (cp + cm - 2.0 * caaa) / 6.0;
+  return (caaa + cabb).cast<std::complex<double>>() +
+         std::complex<double>(0.0, 1.0) * (caab + cbbb).cast<std::complex<double>>();
+}
+
+}  // namespace sailcone::internal
