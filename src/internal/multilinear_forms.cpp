@@ -2,10 +2,26 @@
 
 #include <complex>
 
+#include <Eigen/Eigenvalues>
+
 namespace sailcone::internal {
 
 using Vec = Eigen::VectorXd;
 using CVec = Eigen::VectorXcd;
+
+CriticalPair critical_pair(const Eigen::MatrixXd& a, const CVec& eigenvector, std::complex<double> lambda) {
+  CriticalPair r;
+  r.q = eigenvector;
+  r.q /= r.q.norm();
+  const Eigen::EigenSolver<Eigen::MatrixXd> et(a.transpose());
+  Eigen::Index kp = 0;
+  for (Eigen::Index i = 1; i < a.rows(); ++i) {
+    if (std::abs(et.eigenvalues()(i) - std::conj(lambda)) < std::abs(et.eigenvalues()(kp) - std::conj(lambda))) kp = i;
+  }
+  r.p = et.eigenvectors().col(kp);
+  r.p /= std::conj(r.p.dot(r.q));  // Eigen's dot is conjugate-linear in its first argument: p.dot(q) = p^H q
+  return r;
+}
 
 Vec MultilinearForms::b(const Vec& x) const {
   const Vec g0 = g_(Vec::Zero(x.size()));

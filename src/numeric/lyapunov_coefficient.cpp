@@ -38,16 +38,8 @@ std::optional<HopfCoefficient> first_lyapunov_coefficient(const VectorField& g, 
   const std::complex<double> lambda = es.eigenvalues()(k);
   const double w = lambda.imag();
   const std::complex<double> iw(0.0, w);
-  CVec q = es.eigenvectors().col(k);
-  q /= q.norm();
-  // p: A^T p = -i w p (the eigenvector of A^T for conj(lambda)), then <p, q> = p^H q = 1.
-  const Eigen::EigenSolver<Eigen::MatrixXd> et(a.transpose());
-  Eigen::Index kp = 0;
-  for (Eigen::Index i = 1; i < n; ++i) {
-    if (std::abs(et.eigenvalues()(i) - std::conj(lambda)) < std::abs(et.eigenvalues()(kp) - std::conj(lambda))) kp = i;
-  }
-  CVec p = et.eigenvectors().col(kp);
-  p /= std::conj(p.dot(q));  // Eigen's dot is conjugate-linear in the first argument: p.dot(q) = p^H q
+  // q: A q = i w q; p: A^T p = -i w p; <q, q> = <p, q> = 1.
+  const auto [q, p] = internal::critical_pair(a, es.eigenvectors().col(k), lambda);
   const internal::MultilinearForms d(g, h);
   const CVec qb = q.conjugate();
   const Vec bqqb = d.b(q, qb).real();  // real: B(q, conj q)

@@ -31,16 +31,8 @@ std::optional<NeimarkSackerCoefficient> neimark_sacker_coefficient(const PointMa
   for (int j = 1; j <= 4; ++j) {
     if (std::abs(std::pow(e1, j) - 1.0) < 1e-3) r.resonance = fmt::format("1:{}", j);
   }
-  CVec q = es.eigenvectors().col(k);
-  q /= q.norm();
-  // p: A^T p = conj(mu) p, then <p, q> = p^H q = 1.
-  const Eigen::EigenSolver<Eigen::MatrixXd> et(a.transpose());
-  Eigen::Index kp = 0;
-  for (Eigen::Index i = 1; i < n; ++i) {
-    if (std::abs(et.eigenvalues()(i) - std::conj(mu)) < std::abs(et.eigenvalues()(kp) - std::conj(mu))) kp = i;
-  }
-  CVec p = et.eigenvectors().col(kp);
-  p /= std::conj(p.dot(q));  // Eigen's dot is conjugate-linear in its first argument: p.dot(q) = p^H q
+  // q: A q = mu q; p: A^T p = conj(mu) p; <q, q> = <p, q> = 1.
+  const auto [q, p] = internal::critical_pair(a, es.eigenvectors().col(k), mu);
   const internal::MultilinearForms d(map, h);
   const CVec qb = q.conjugate();
   const Vec bqqb = d.b(q, qb).real();  // real: B(q, conj q)

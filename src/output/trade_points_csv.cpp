@@ -300,53 +300,29 @@ class RecordScan {
       if (in_[run] == '"') return true;
       if (pos_ >= in_.size()) return false;
       const char e = in_[pos_++];
-      switch (e) {
-        case '"':
-          out.push_back('"');
-          break;
-        case '\\':
-          out.push_back('\\');
-          break;
-        case '/':
-          out.push_back('/');
-          break;
-        case 'b':
-          out.push_back('\b');
-          break;
-        case 'f':
-          out.push_back('\f');
-          break;
-        case 'n':
-          out.push_back('\n');
-          break;
-        case 'r':
-          out.push_back('\r');
-          break;
-        case 't':
-          out.push_back('\t');
-          break;
-        case 'u': {
-          if (pos_ + 4 > in_.size()) return false;
-          unsigned v = 0;
-          for (int k = 0; k < 4; ++k) {
-            const char h = in_[pos_++];
-            v <<= 4;
-            if (h >= '0' && h <= '9')
-              v |= static_cast<unsigned>(h - '0');
-            else if (h >= 'a' && h <= 'f')
-              v |= static_cast<unsigned>(h - 'a' + 10);
-            else if (h >= 'A' && h <= 'F')
-              v |= static_cast<unsigned>(h - 'A' + 10);
-            else
-              return false;
-          }
-          if (v >= 0x80) return false;  // past ASCII: the parse's UTF-8 encoding decides
-          out.push_back(static_cast<char>(v));
-          break;
-        }
-        default:
+      // JSON's short escapes, each for the character it stands for.
+      constexpr std::string_view escaped = "\"\\/bfnrt", meant = "\"\\/\b\f\n\r\t";
+      if (const std::size_t at = escaped.find(e); at != std::string_view::npos) {
+        out.push_back(meant[at]);
+        continue;
+      }
+      if (e != 'u') return false;
+      if (pos_ + 4 > in_.size()) return false;
+      unsigned v = 0;
+      for (int k = 0; k < 4; ++k) {
+        const char h = in_[pos_++];
+        v <<= 4;
+        if (h >= '0' && h <= '9')
+          v |= static_cast<unsigned>(h - '0');
+        else if (h >= 'a' && h <= 'f')
+          v |= static_cast<unsigned>(h - 'a' + 10);
+        else if (h >= 'A' && h <= 'F')
+          v |= static_cast<unsigned>(h - 'A' + 10);
+        else
           return false;
       }
+      if (v >= 0x80) return false;  // past ASCII: the parse's UTF-8 encoding decides
+      out.push_back(static_cast<char>(v));
     }
     return false;
   }

@@ -110,6 +110,14 @@ std::string gnuplot_quote(const std::filesystem::path& p) {
   return out + "'";
 }
 
+std::string_view azimuthal_view_with_side_key() {
+  return "set xlabel \"β cos φ [rad]   (φ = 0: toward +v)\" font ',11'\n"
+         "set ylabel \"β sin φ [rad]   (φ = π/2: toward -r)\" font ',11'\n"
+         "set key at screen 0.66,screen 0.86 left top Left reverse box lw 0.5 font ',10'\n"
+         "set lmargin at screen 0.1\nset rmargin at screen 0.64\nset tmargin at screen 0.88\n"
+         "set bmargin at screen 0.1\n";
+}
+
 std::string_view viridis_palette() {
   // matplotlib's viridis at 11 evenly spaced points (its published colour table).
   return "set palette defined (0 '#440154', 1 '#482475', 2 '#414487', 3 '#355F8D', 4 '#2A788E', 5 '#21918C', "

@@ -96,12 +96,7 @@ std::string periodic_path_script(const PeriodicAnalysis& a, const std::string& t
                    any_settled ? " (zoomed on the one the simulation settles on)" : "", enhanced_safe_text(title));
   s << fmt::format("set size square\nset xrange [{}:{}]\nset yrange [{}:{}]\n", cx - half, cx + half, cy - half,
                    cy + half);
-  s << "set xlabel \"β cos φ [rad]   (φ = 0: toward +v)\" font ',11'\n"
-       "set ylabel \"β sin φ [rad]   (φ = π/2: toward -r)\" font ',11'\n"
-       "set key at screen 0.66,screen 0.86 left top Left reverse box lw 0.5 font ',10'\n"
-       // Fixed margins: the square plot and its key stand where they stand in both terminals.
-       "set lmargin at screen 0.1\nset rmargin at screen 0.64\nset tmargin at screen 0.88\n"
-       "set bmargin at screen 0.1\n";
+  s << azimuthal_view_with_side_key();
   std::string cmd = "plot ";
   for (std::size_t i = 0; i < a.responses.size(); ++i) {
     const PeriodicResponse& r = a.responses[i];

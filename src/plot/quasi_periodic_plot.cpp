@@ -57,11 +57,7 @@ std::string quasi_periodic_path_script(const QuasiPeriodicResponse& q, const std
       window_text(q), enhanced_safe_text(title));
   s << fmt::format("set size square\nset xrange [{}:{}]\nset yrange [{}:{}]\n", cx - half, cx + half, cy - half,
                    cy + half);
-  s << "set xlabel \"β cos φ [rad]   (φ = 0: toward +v)\" font ',11'\n"
-       "set ylabel \"β sin φ [rad]   (φ = π/2: toward -r)\" font ',11'\n"
-       "set key at screen 0.66,screen 0.86 left top Left reverse box lw 0.5 font ',10'\n"
-       "set lmargin at screen 0.1\nset rmargin at screen 0.64\nset tmargin at screen 0.88\n"
-       "set bmargin at screen 0.1\n";
+  s << azimuthal_view_with_side_key();
   const std::string cmd = fmt::format(
       "plot $path using 1:2 with lines lw 1.2 lc rgb '{}' title \"n over {} ({})\", \\\n"
       "     $ref using 1:2 with points pt 2 ps 1.4 lw 2 lc rgb '{}' title '{}'\n",

@@ -5,11 +5,21 @@
 // neimark_sacker_coefficient for a Neimark-Sacker point of a map). Not installed.
 #pragma once
 
+#include <complex>
 #include <functional>
 
 #include <Eigen/Core>
 
 namespace sailcone::internal {
+
+/// The eigenvector q of A for its eigenvalue `lambda` (the solver's column k, <q, q> = 1) and
+/// the adjoint p (A^T p = conj(lambda) p) with <p, q> = p^H q = 1: the pair both normal forms use.
+struct CriticalPair {
+  Eigen::VectorXcd q;
+  Eigen::VectorXcd p;
+};
+[[nodiscard]] CriticalPair critical_pair(const Eigen::MatrixXd& a, const Eigen::VectorXcd& eigenvector,
+                                         std::complex<double> lambda);
 
 class MultilinearForms {
  public:

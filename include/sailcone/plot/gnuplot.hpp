@@ -38,6 +38,11 @@ void run_gnuplot_two_outputs(
     const std::function<std::string(const std::filesystem::path&, const std::filesystem::path&)>& script,
     const std::filesystem::path& png, const std::filesystem::path& svg);
 
+/// The axes of the azimuthal view of n in L (x = beta cos phi, y = beta sin phi, seen from the
+/// orbit normal) with the key beside a square plot, at fixed margins so that plot and key stand
+/// where they stand in both terminals: the periodic and quasi-periodic path plots.
+[[nodiscard]] std::string_view azimuthal_view_with_side_key();
+
 /// A figure: its file name without extension, and the script of run_gnuplot_two_outputs.
 struct Figure {
   std::string name;  ///< "periodic_path": periodic_path.png and periodic_path.svg
