@@ -110,6 +110,7 @@ MinDampingResult minimum_damping_gain(const config::SimulationDocument& config, 
       p.status = MinDampingStatus::located;
       p.damping_gain_min = p.branch.bifurcations.front().parameter;
       p.loss = p.branch.bifurcations.front().type;
+      p.criticality = p.branch.bifurcations.front().criticality;
     } else if (p.branch.stop_reason == "reached the end") {
       p.status = MinDampingStatus::stable_over_range;
     } else {

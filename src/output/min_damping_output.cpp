@@ -51,6 +51,7 @@ ojson min_damping_document(const config::SimulationSpec& spec, const MinDampingR
     x["status_text"] = min_damping_status_text(p.status);
     x["damping_gain_min"] = p.damping_gain_min ? ojson(*p.damping_gain_min) : ojson(nullptr);
     x["loss"] = p.loss.empty() ? ojson(nullptr) : ojson(p.loss);
+    x["criticality"] = p.criticality.empty() ? ojson(nullptr) : ojson(p.criticality);
     x["max_multiplier_at_top"] = p.max_multiplier_at_top;
     x["target"] = p.branch.start;
     x["branch_points"] = p.branch.points.size();

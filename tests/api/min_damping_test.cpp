@@ -146,6 +146,7 @@ TEST(MinDamping, ANeimarkSackerPointOfTheForcedCaseIsWhereLongSimulationsChangeT
   const MinDampingPoint& p = r.points.front();
   ASSERT_EQ(p.status, MinDampingStatus::located) << p.branch.stop_reason;
   EXPECT_EQ(p.loss, "neimark_sacker");
+  EXPECT_EQ(p.criticality, "supercritical");  // d < 0 (Continuation.ANeimarkSacker...)
   const double k = *p.damping_gain_min;
   const auto& seed = p.branch.points.back().orbit.nodes;
   const double kick = 0.1 * constants::rad_per_deg;

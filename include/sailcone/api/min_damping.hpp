@@ -56,6 +56,9 @@ struct MinDampingPoint {
   std::string loss;                        ///< how it is lost: hopf, neimark_sacker, period_doubling, fold
   double max_multiplier_at_top;            ///< [-] the target's largest non-trivial |mu| at gain_to
   ContinuationResult branch;               ///< the target continued from gain_to down
+  /// Soft or hard, at a Hopf or Neimark-Sacker loss: supercritical (a small stable cycle or torus
+  /// appears below the boundary), subcritical, degenerate, or resonance 1:k; empty otherwise.
+  std::string criticality;
 };
 
 struct MinDampingResult {
