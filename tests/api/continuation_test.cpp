@@ -127,6 +127,10 @@ TEST(Continuation, AHopfPointIsWhereAPlainSweepSeesTheMultipliersLeaveTheCircle)
 }
 
 TEST(Continuation, ANeimarkSackerPointsCoefficientPredictsTheTorusTheMapSettlesOn) {
+  SAILCONE_RELEASE_ONLY(
+      "the coefficient at this point is computed and checked supercritical in "
+      "MinDamping.ANeimarkSackerPointOfTheForcedCaseIsWhereLongSimulationsChangeTheAttractor, its formula in "
+      "NeimarkSackerCoefficient.*; here 1200 iterations of the period map");
   // Fig. 7's -6 deg misalignment with the sun 5 deg off the normal: the target's response is
   // lost through a Neimark-Sacker point as k_d falls. Its coefficient d < 0 says a small stable
   // invariant circle of the period map (a torus of the flow) is born: past the point the
