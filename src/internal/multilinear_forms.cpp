@@ -24,8 +24,8 @@ CriticalPair critical_pair(const Eigen::MatrixXd& a, const CVec& eigenvector, st
 }
 
 Vec MultilinearForms::b(const Vec& x) const {
-  const Vec g0 = g_(Vec::Zero(x.size()));
-  return (g_(h_ * x) + g_(-h_ * x) - 2.0 * g0) / (h_ * h_);
+  if (!g0_) g0_ = g_(Vec::Zero(x.size()));
+  return (g_(h_ * x) + g_(-h_ * x) - 2.0 * *g0_) / (h_ * h_);
 }
 
 Vec MultilinearForms::c(const Vec& x) const {

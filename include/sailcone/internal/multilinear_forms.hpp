@@ -7,6 +7,7 @@
 
 #include <complex>
 #include <functional>
+#include <optional>
 
 #include <Eigen/Core>
 
@@ -24,7 +25,8 @@ struct CriticalPair {
 class MultilinearForms {
  public:
   using Function = std::function<Eigen::VectorXd(const Eigen::VectorXd&)>;
-  /// `g` is kept by reference; `h` the step along each line (g's argument should be O(1)).
+  /// `g` is kept by reference; `h` the step along each line (g's argument should be O(1)). One
+  /// object is used on one thread: it keeps g(0), which every second-derivative stencil needs.
   MultilinearForms(const Function& g, double h) : g_(g), h_(h) {}
   /// B(x, x) = d^2/ds^2 g(s x) at 0, by the 3-point stencil (g(0) = 0 need not hold).
   [[nodiscard]] Eigen::VectorXd b(const Eigen::VectorXd& x) const;
@@ -41,6 +43,7 @@ class MultilinearForms {
  private:
   const Function& g_;
   double h_;
+  mutable std::optional<Eigen::VectorXd> g0_;  ///< g(0), evaluated once (each b(x) needs it)
 };
 
 }  // namespace sailcone::internal
