@@ -170,6 +170,7 @@ add_library(sailcone
   src/periodic/forced_system.cpp
   src/periodic/hopf_criticality.cpp
   src/periodic/hopf_curve.cpp
+  src/periodic/neimark_sacker_curve.cpp
   src/periodic/periodic_orbit.cpp
   src/periodic/perturbation_continuation.cpp
   src/periodic/rhs_budget.cpp

@@ -122,4 +122,33 @@ void BM_hopf_curve_100_points(benchmark::State& state) {
 }
 BENCHMARK(BM_hopf_curve_100_points)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
+/// A 100-point Neimark-Sacker curve (`continue --parameter2 ... --follow neimark_sacker`): Fig. 10's
+/// forced case with the rotation alone, its target's Neimark-Sacker point followed in (k_d, rotation) in
+/// [1e-4, 3e-2] x [-30, 0] deg in steps of at most 0.01, with d at every point (every point's response is
+/// a shooting solve, and d needs the period map's third derivatives); the one-parameter run included.
+void BM_neimark_sacker_curve_100_points(benchmark::State& state) {
+  std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json");
+  nlohmann::json config = nlohmann::json::parse(in);
+  config["simulation"]["imperfections"]["misalign_tilt_deg"] = 0.0;
+  config["simulation"]["imperfections"]["misalign_rotation_deg"] = -6.0;
+  BifurcationCurveOptions o;
+  o.parameter = "simulation.controls.damping_gain";
+  o.from = 3e-2;
+  o.to = 1e-4;
+  o.parameter2 = "simulation.imperfections.misalign_rotation_deg";
+  o.from2 = -30.0;
+  o.to2 = 0.0;
+  o.follow = "neimark_sacker";
+  o.max_points = 100;
+  o.max_step = 0.01;
+  std::size_t points = 0;
+  for (auto _ : state) {
+    const BifurcationCurveResult r = continue_bifurcation_curve(config::SimulationDocument(config, "fig10"), o);
+    points = r.neimark_sacker_curve.points.size();
+    benchmark::DoNotOptimize(r.neimark_sacker_curve.points.data());
+  }
+  state.counters["points"] = static_cast<double>(points);
+}
+BENCHMARK(BM_neimark_sacker_curve_100_points)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+
 }  // namespace

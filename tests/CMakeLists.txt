@@ -51,6 +51,7 @@ add_executable(sailcone_tests
   periodic/periodic_orbit_test.cpp
   periodic/rhs_budget_test.cpp
   periodic/branch_continuation_test.cpp
+  periodic/neimark_sacker_curve_test.cpp
   api/periodic_analysis_test.cpp
   api/quasi_periodic_response_test.cpp
   api/bifurcation_curve_test.cpp

@@ -89,7 +89,11 @@ class BifurcationCurveResult(Result):
     ``points`` (each ``p1``, ``p2`` in the keys' units, ``type``, ``eigenvalues``
     [lambda/omega_o], ``frequency`` [rad/s], ``lyapunov_coefficient`` (its sign: < 0
     supercritical), ``n_L``), ``codim2`` (``type``: generalized_hopf, bogdanov_takens, zero_hopf,
-    double_hopf; ``p1``, ``p2``). ``to_frame()``: bifurcation_curve.csv.
+    double_hopf, cusp; ``p1``, ``p2``). A Neimark-Sacker curve's points have ``multipliers``
+    ([re, im]), ``theta`` [rad], ``lyapunov_coefficient`` (d of the period map's normal form)
+    and ``criticality``; its ``codim2`` types are resonance_1_1 ... resonance_1_4, chenciner,
+    fold_neimark_sacker, flip_neimark_sacker, double_neimark_sacker. ``to_frame()``:
+    bifurcation_curve.csv.
     """
 
 

@@ -113,6 +113,25 @@ def test_fold_curve(analysis, tmp_path):
     assert all(p["fold_coefficient"] is not None and p["lyapunov_coefficient"] is None for p in c.points)
 
 
+def test_neimark_sacker_curve(analysis, tmp_path):
+    # `continue --follow neimark_sacker` through Python: Fig. 10's forced case with the rotation
+    # alone, its target's Neimark-Sacker point followed in (k_d, rotation).
+    f = analysis / "fig10-rotation-only.json"
+    c = sailcone.continue_response(f, "simulation.controls.damping_gain", 1e-2, 1e-3,
+                                   parameter2="simulation.imperfections.misalign_rotation_deg",
+                                   follow="neimark_sacker", from2=-7, to2=-5)
+    check(c, sailcone.BifurcationCurveResult,
+          ("continue", f, "--parameter", "simulation.controls.damping_gain", "--from", "1e-2", "--to", "1e-3",
+           "--parameter2", "simulation.imperfections.misalign_rotation_deg", "--follow", "neimark_sacker",
+           "--from2", "-7", "--to2", "-5"), tmp_path / "nc", "bifurcation_curve.csv")
+    assert len(c.points) >= 3
+    for p in c.points:
+        assert p["type"] == "neimark_sacker"
+        assert min(abs(math.hypot(*m) - 1) for m in p["multipliers"]) < 1e-8
+        assert p["lyapunov_coefficient"] < 0 and p["criticality"] == "supercritical"
+    assert c.to_frame().columns[2] == "theta_rad"
+
+
 def test_verify(case):
     # Issue 30 item 2: verify returns a VerificationResult: --json's document, printed as the
     # command prints it (the totals, any disagreement, the verdict line).

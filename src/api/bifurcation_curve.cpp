@@ -63,12 +63,13 @@ void BifurcationCurveOptions::validate() const {
 BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocument& config,
                                                   const BifurcationCurveOptions& options) {
   options.validate();
-  if (options.follow != "hopf" && options.follow != "fold") {
-    throw input_error(fmt::format(
-        "follow: only hopf and fold curves are traced in two parameters (the autonomous case: equilibria losing "
-        "stability through a complex pair, or meeting in a limit point); {} curves are not built, got '{}'",
-        options.follow == "branch_point" ? "branch-point" : "period-doubling and Neimark-Sacker", options.follow));
+  if (options.follow == "period_doubling" || options.follow == "branch_point") {
+    throw input_error(
+        fmt::format("follow: {} curves are not traced in two parameters (hopf and fold curves of the autonomous case, "
+                    "neimark_sacker curves of the forced case are), got '{}'",
+                    options.follow == "branch_point" ? "branch-point" : "period-doubling", options.follow));
   }
+  const bool forced_type = options.follow == "neimark_sacker";
   const std::optional<double> v2 = config_value(config.json(), options.parameter2);
   if (!v2 && !options.from2) {
     throw input_error(fmt::format("parameter2: {} is not set in the config; set it or give from2 and to2",
@@ -82,11 +83,17 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
   co.start = options.start;
   co.max_points = 400;
   const ContinuationResult run = continue_response(config, co);
-  if (!run.autonomous) {
+  if (!run.autonomous && !forced_type) {
     throw input_error(
         fmt::format("simulation.imperfections.sun_offset_deg: {} curves need the autonomous case (the sun on the "
-                    "normal); the forced case loses stability in Neimark-Sacker points",
+                    "normal); the forced case loses stability in Neimark-Sacker points (follow neimark_sacker)",
                     options.follow));
+  }
+  if (run.autonomous && forced_type) {
+    throw input_error(
+        "simulation.imperfections.sun_offset_deg: neimark_sacker curves need the forced case (the sun off the "
+        "normal); with the sun on the normal the responses are equilibria and lose stability in Hopf points "
+        "(follow hopf)");
   }
   const auto hopf = std::find_if(run.bifurcations.begin(), run.bifurcations.end(),
                                  [&](const Bifurcation& b) { return b.type == options.follow; });
@@ -104,26 +111,47 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
   r.start = run.start;
   r.start_p1 = hopf->parameter;
   r.start_p2 = v2 ? *v2 : 0.5 * (*options.from2 + *options.to2);
-  periodic::HopfCurveOptions ho;
-  ho.p1_min = std::min(options.from, options.to);
-  ho.p1_max = std::max(options.from, options.to);
+  const double p1_min = std::min(options.from, options.to), p1_max = std::max(options.from, options.to);
+  double p2_min = 0.0, p2_max = 0.0;
   if (options.from2) {
-    ho.p2_min = std::min(*options.from2, *options.to2);
-    ho.p2_max = std::max(*options.from2, *options.to2);
+    p2_min = std::min(*options.from2, *options.to2);
+    p2_max = std::max(*options.from2, *options.to2);
   } else {
     const double w = std::max(std::abs(*v2), 1.0);
-    ho.p2_min = *v2 - w;
-    ho.p2_max = *v2 + w;
+    p2_min = *v2 - w;
+    p2_max = *v2 + w;
   }
-  ho.type = options.follow == "fold" ? periodic::CurveType::fold : periodic::CurveType::hopf;
-  ho.max_points = options.max_points;
-  ho.max_step = options.max_step;
-  const periodic::PlantAt2 plant_at = [&](double a, double b) {
-    const config::SimulationSpec spec = config.with(options.parameter, a).with(options.parameter2, b).spec();
-    return periodic::PlantWithSpin{spec.plant, spin_of(spec)};
-  };
-  const Eigen::Vector3d near = run.points[std::min(hopf->point, run.points.size() - 1)].orbit.nodes.front().n_L;
-  r.curve = periodic::continue_hopf_curve(plant_at, near, r.start_p1, r.start_p2, ho);
+  if (forced_type) {
+    periodic::NeimarkSackerCurveOptions no;
+    no.p1_min = p1_min;
+    no.p1_max = p1_max;
+    no.p2_min = p2_min;
+    no.p2_max = p2_max;
+    no.max_points = options.max_points;
+    no.max_step = options.max_step;
+    const periodic::ForcedPlantAt2 plant_at = [&](double a, double b) {
+      return config.with(options.parameter, a).with(options.parameter2, b).spec().plant;
+    };
+    // The branch point just before the located one: the nodes the corrector starts from.
+    const std::size_t k = hopf->point == 0 ? 0 : std::min(hopf->point - 1, run.points.size() - 1);
+    r.neimark_sacker_curve =
+        periodic::continue_neimark_sacker_curve(plant_at, run.points[k].orbit.nodes, r.start_p1, r.start_p2, no);
+  } else {
+    periodic::HopfCurveOptions ho;
+    ho.p1_min = p1_min;
+    ho.p1_max = p1_max;
+    ho.p2_min = p2_min;
+    ho.p2_max = p2_max;
+    ho.type = options.follow == "fold" ? periodic::CurveType::fold : periodic::CurveType::hopf;
+    ho.max_points = options.max_points;
+    ho.max_step = options.max_step;
+    const periodic::PlantAt2 plant_at = [&](double a, double b) {
+      const config::SimulationSpec spec = config.with(options.parameter, a).with(options.parameter2, b).spec();
+      return periodic::PlantWithSpin{spec.plant, spin_of(spec)};
+    };
+    const Eigen::Vector3d near = run.points[std::min(hopf->point, run.points.size() - 1)].orbit.nodes.front().n_L;
+    r.curve = periodic::continue_hopf_curve(plant_at, near, r.start_p1, r.start_p2, ho);
+  }
   if (options.progress) options.progress(1000, 1000);
   return r;
 }

@@ -12,9 +12,21 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
   j["parameter2"] = r.parameter2;
   j["follow"] = r.follow;
   j["start"] = {{"response", r.start}, {"p1", r.start_p1}, {"p2", r.start_p2}};
-  j["stop_reason"] = r.curve.stop_reason;
   const bool fold = r.follow == "fold";
-  if (fold) {
+  const bool ns = r.follow == "neimark_sacker";
+  j["stop_reason"] = ns ? r.neimark_sacker_curve.stop_reason : r.curve.stop_reason;
+  if (ns) {
+    j["method"] = {
+        {"curve",
+         "pseudo-arclength on the zero set of the test function |mu| - 1 of the critical pair of Floquet multipliers "
+         "(each point's response solved by the shooting Newton), in the box's scaled coordinates; gradient by "
+         "forward differences, secant corrector orthogonal to the tangent"},
+        {"codim2",
+         "resonance_1_3, resonance_1_4: the pair's argument passes 2 pi/3, pi/2; resonance_1_1, resonance_1_2: "
+         "the pair meets the real axis at +1, -1 (the curve ends); chenciner: the normal-form coefficient d changes "
+         "sign; fold_neimark_sacker, flip_neimark_sacker, double_neimark_sacker: another multiplier crosses the "
+         "unit circle at +1, at -1, or as a second pair; located by linear interpolation"}};
+  } else if (fold) {
     j["method"] = {
         {"curve",
          "pseudo-arclength on the equilibrium and the real eigenvalue nearest zero (a minimally augmented "
@@ -34,6 +46,19 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
          "part changes sign; located by linear interpolation"}};
   }
   ojson pts = ojson::array();
+  for (const periodic::NeimarkSackerCurvePoint& p : r.neimark_sacker_curve.points) {
+    ojson mu = ojson::array();
+    for (const auto& x : p.multipliers) mu.push_back(ojson::array({x.real(), x.imag()}));
+    const Eigen::Vector3d& n = p.nodes.front().n_L;
+    pts.push_back({{"p1", p.p1},
+                   {"p2", p.p2},
+                   {"type", r.follow},
+                   {"multipliers", std::move(mu)},
+                   {"theta", p.theta},
+                   {"lyapunov_coefficient", p.coefficient ? ojson(*p.coefficient) : ojson(nullptr)},
+                   {"criticality", p.criticality},
+                   {"n_L", ojson::array({n.x(), n.y(), n.z()})}});
+  }
   for (const periodic::HopfCurvePoint& p : r.curve.points) {
     ojson ev = ojson::array();
     for (const auto& x : p.eigenvalues) ev.push_back(ojson::array({x.real(), x.imag()}));
@@ -49,7 +74,7 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
   }
   j["points"] = std::move(pts);
   ojson c2 = ojson::array();
-  for (const periodic::Codim2Point& c : r.curve.codim2) {
+  for (const periodic::Codim2Point& c : ns ? r.neimark_sacker_curve.codim2 : r.curve.codim2) {
     c2.push_back({{"type", c.type}, {"p1", c.p1}, {"p2", c.p2}, {"point", c.point}});
   }
   j["codim2"] = std::move(c2);
@@ -59,10 +84,29 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
                 {"frequency", "rad/s"},
                 {"lyapunov_coefficient", "the chart's (periodic/hopf_criticality): only its sign is physical"}};
   if (fold) j["units"]["fold_coefficient"] = "the chart's: only its sign is physical (it changes at a cusp)";
+  if (ns) {
+    j["units"] = {{"p1", "the parameter's own unit"},
+                  {"p2", "the parameter2's own unit"},
+                  {"multipliers", "[re, im], |mu| descending"},
+                  {"theta", "rad: the argument of the critical pair's member with Im > 0"},
+                  {"lyapunov_coefficient",
+                   "d of the period map's normal form (numeric/neimark_sacker_coefficient), in the chart at node 0: "
+                   "d < 0 supercritical, d > 0 subcritical; only its sign is physical"}};
+  }
   return j;
 }
 
 void write_bifurcation_curve_csv(std::ostream& out, const BifurcationCurveResult& r) {
+  if (r.follow == "neimark_sacker") {
+    out << fmt::format("{},{},theta_rad,mu_modulus,lyapunov_coefficient,n_L_r,n_L_v,n_L_o\n", r.parameter,
+                       r.parameter2);
+    for (const periodic::NeimarkSackerCurvePoint& p : r.neimark_sacker_curve.points) {
+      const Eigen::Vector3d& n = p.nodes.front().n_L;
+      out << fmt::format("{},{},{},{},{},{},{},{}\n", p.p1, p.p2, p.theta, std::abs(p.critical),
+                         p.coefficient ? fmt::format("{}", *p.coefficient) : std::string(), n.x(), n.y(), n.z());
+    }
+    return;
+  }
   const bool fold = r.follow == "fold";
   out << fmt::format("{},{},frequency_rad_s,{},n_L_r,n_L_v,n_L_o\n", r.parameter, r.parameter2,
                      fold ? "fold_coefficient" : "lyapunov_coefficient");
@@ -74,10 +118,18 @@ void write_bifurcation_curve_csv(std::ostream& out, const BifurcationCurveResult
 }
 
 std::string bifurcation_curve_text(const BifurcationCurveResult& r) {
+  const bool ns = r.follow == "neimark_sacker";
+  const std::size_t n = ns ? r.neimark_sacker_curve.points.size() : r.curve.points.size();
   std::string s = fmt::format("{} curve in ({}, {}) through {} = {:.8g}, {} = {} ({}): {} points; {}\n", r.follow,
-                              r.parameter, r.parameter2, r.parameter, r.start_p1, r.parameter2, r.start_p2, r.start,
-                              r.curve.points.size(), r.curve.stop_reason);
-  if (!r.curve.points.empty()) {
+                              r.parameter, r.parameter2, r.parameter, r.start_p1, r.parameter2, r.start_p2, r.start, n,
+                              ns ? r.neimark_sacker_curve.stop_reason : r.curve.stop_reason);
+  if (ns && n > 0) {
+    for (const auto* p : {&r.neimark_sacker_curve.points.front(), &r.neimark_sacker_curve.points.back()}) {
+      s += fmt::format(
+          "  end: {} = {:.8g}, {} = {:.8g}, multipliers at {:.4g} rad{}\n", r.parameter, p->p1, r.parameter2, p->p2,
+          p->theta, p->coefficient ? fmt::format(", {} (d = {:.4g})", p->criticality, *p->coefficient) : std::string());
+    }
+  } else if (n > 0) {
     for (const auto* p : {&r.curve.points.front(), &r.curve.points.back()}) {
       s += fmt::format(
           "  end: {} = {:.8g}, {} = {:.8g}, frequency {:.4g} rad/s{}\n", r.parameter, p->p1, r.parameter2, p->p2,
@@ -88,10 +140,11 @@ std::string bifurcation_curve_text(const BifurcationCurveResult& r) {
               : std::string());
     }
   }
-  for (const periodic::Codim2Point& c : r.curve.codim2) {
+  const auto& codim2 = ns ? r.neimark_sacker_curve.codim2 : r.curve.codim2;
+  for (const periodic::Codim2Point& c : codim2) {
     s += fmt::format("  {} at {} = {:.8g}, {} = {:.8g}\n", c.type, r.parameter, c.p1, r.parameter2, c.p2);
   }
-  if (r.curve.codim2.empty()) s += "  no codimension-two point on the way\n";
+  if (codim2.empty()) s += "  no codimension-two point on the way\n";
   return s;
 }
 

@@ -1,6 +1,8 @@
 #include "sailcone/plot/bifurcation_curve_plot.hpp"
 
+#include <optional>
 #include <sstream>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -16,6 +18,14 @@ std::string codim2_label(const std::string& type) {
   if (type == "zero_hopf") return "ZH";
   if (type == "double_hopf") return "HH";
   if (type == "cusp") return "CP";
+  if (type == "chenciner") return "CH";
+  if (type == "resonance_1_1") return "R1";
+  if (type == "resonance_1_2") return "R2";
+  if (type == "resonance_1_3") return "R3";
+  if (type == "resonance_1_4") return "R4";
+  if (type == "fold_neimark_sacker") return "LPNS";
+  if (type == "flip_neimark_sacker") return "PDNS";
+  if (type == "double_neimark_sacker") return "NSNS";
   return type;
 }
 
@@ -29,17 +39,24 @@ void write_bifurcation_curve_plot(const BifurcationCurveResult& r, const std::st
     // Columns: p1, p2 where supercritical, p2 where subcritical (the other NaN); a change of
     // criticality carries both so that the styles meet.
     s << "$c << EOD\n";
-    const auto& pts = r.curve.points;
+    // (p1, p2, criticality coefficient) of either kind of curve.
+    struct Row {
+      double p1, p2;
+      std::optional<double> c;
+    };
+    std::vector<Row> pts;
+    for (const auto& p : r.curve.points) pts.push_back({p.p1, p.p2, p.lyapunov_coefficient});
+    for (const auto& p : r.neimark_sacker_curve.points) pts.push_back({p.p1, p.p2, p.coefficient});
     for (std::size_t i = 0; i < pts.size(); ++i) {
-      const bool sub = pts[i].lyapunov_coefficient && *pts[i].lyapunov_coefficient > 0.0;
-      const bool change =
-          i + 1 < pts.size() && pts[i + 1].lyapunov_coefficient && (*pts[i + 1].lyapunov_coefficient > 0.0) != sub;
+      const bool sub = pts[i].c && *pts[i].c > 0.0;
+      const bool change = i + 1 < pts.size() && pts[i + 1].c && (*pts[i + 1].c > 0.0) != sub;
       s << fmt::format("{} {} {}\n", pts[i].p1, !sub || change ? fmt::format("{}", pts[i].p2) : "NaN",
                        sub || change ? fmt::format("{}", pts[i].p2) : "NaN");
     }
     if (pts.empty()) s << "NaN NaN NaN\n";
     s << "EOD\n$z << EOD\n";
-    for (const periodic::Codim2Point& c : r.curve.codim2) {
+    for (const periodic::Codim2Point& c :
+         r.follow == "neimark_sacker" ? r.neimark_sacker_curve.codim2 : r.curve.codim2) {
       s << fmt::format("{} {} \"{}\"\n", c.p1, c.p2, codim2_label(c.type));
     }
     s << fmt::format("{} {} \"start\"\n", r.start_p1, r.start_p2);
@@ -58,6 +75,13 @@ void write_bifurcation_curve_plot(const BifurcationCurveResult& r, const std::st
       cmd +=
           "plot $c using 1:2 with lines lw 2.4 lc rgb '#000000' title 'fold (limit point) curve', \\\n"
           "     $z using 1:2 with points pt 7 ps 1.0 lc rgb '#D55E00' title 'start; CP, BT, ZH: codimension two', \\\n"
+          "     $z using 1:2:3 with labels offset 0,0.9 font ',10' tc rgb '#D55E00' notitle\n";
+    } else if (r.follow == "neimark_sacker") {
+      cmd +=
+          "plot $c using 1:2 with lines lw 2.4 lc rgb '#000000' title 'supercritical (d < 0)', \\\n"
+          "     $c using 1:3 with lines lw 1.6 dt 2 lc rgb '#888888' title 'subcritical (d > 0)', \\\n"
+          "     $z using 1:2 with points pt 7 ps 1.0 lc rgb '#D55E00' title 'start; R1-R4, CH, LPNS, PDNS, NSNS: "
+          "codimension two', \\\n"
           "     $z using 1:2:3 with labels offset 0,0.9 font ',10' tc rgb '#D55E00' notitle\n";
     } else {
       cmd +=

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sailcone/api/continuation.hpp"
 #include "sailcone/api/min_damping.hpp"
@@ -84,7 +85,14 @@ TEST(BifurcationCurve, RefusesWhatItCannotFollowNamingTheField) {
   };
   BifurcationCurveOptions o = fig7_hopf_curve();
   o.follow = "branch_point";
-  EXPECT_EQ(message(o).rfind("follow: only hopf and fold curves are traced in two parameters", 0), 0u) << message(o);
+  EXPECT_EQ(message(o).rfind("follow: branch-point curves are not traced in two parameters", 0), 0u) << message(o);
+  o.follow = "period_doubling";
+  EXPECT_EQ(message(o).rfind("follow: period-doubling curves are not traced in two parameters", 0), 0u) << message(o);
+  // The autonomous case has no Neimark-Sacker point to follow: its responses are equilibria.
+  o.follow = "neimark_sacker";
+  EXPECT_EQ(message(o).rfind("simulation.imperfections.sun_offset_deg: neimark_sacker curves need the forced case", 0),
+            0u)
+      << message(o);
   o.follow = "cusp";
   EXPECT_EQ(message(o).rfind("follow: must be one of fold, hopf, neimark_sacker, period_doubling, branch_point", 0),
             0u);
@@ -184,6 +192,59 @@ TEST(BifurcationCurve, TheFoldCurveEndsItsFoldsInACuspAtTheSymmetricTarget) {
                                  [](const Bifurcation& b) { return b.type == "fold"; });
   ASSERT_NE(fold, one.bifurcations.end());
   EXPECT_NEAR(fold->parameter, mid->p1, 1e-6);
+}
+
+}  // namespace
+}  // namespace sailcone
+
+namespace sailcone {
+namespace {
+
+TEST(BifurcationCurve, TheNeimarkSackerCurveIsTheForcedCasesMinimumDampingBoundary) {
+  // Fig. 10's case with the rotation alone (analysis/fig10-rotation-only.json; the sun 40 deg
+  // off the normal: a forced case): the
+  // target's response is lost through a Neimark-Sacker point as k_d falls (4.68e-3 at -6 deg,
+  // MinDamping.Fig10sGainIs...). Followed in (k_d, rotation), the curve is the boundary
+  // min-damping finds by separate one-parameter searches at fixed rotations: the cross-check.
+  const config::SimulationDocument doc(test::shipped_config("fig10-rotation-only.json"), "fig10 rotation");
+  BifurcationCurveOptions o;
+  o.parameter = "simulation.controls.damping_gain";
+  o.from = 1e-2;
+  o.to = 1e-3;
+  o.parameter2 = "simulation.imperfections.misalign_rotation_deg";
+  o.from2 = -9.0;
+  o.to2 = -3.0;
+  o.follow = "neimark_sacker";
+  o.max_points = 60;
+  const BifurcationCurveResult r = continue_bifurcation_curve(doc, o);
+  EXPECT_TRUE(r.curve.points.empty());
+  const periodic::NeimarkSackerCurve& c = r.neimark_sacker_curve;
+  ASSERT_GE(c.points.size(), 10u) << c.stop_reason;
+  for (const auto& p : c.points) {
+    EXPECT_NEAR(std::abs(p.critical), 1.0, 1e-9);
+    ASSERT_TRUE(p.coefficient.has_value());
+  }
+  MinDampingOptions mo;
+  mo.gain_to = 1e-2;
+  mo.gain_from = 1e-3;
+  mo.rotations = {-8.0 * constants::rad_per_deg, -6.0 * constants::rad_per_deg, -4.0 * constants::rad_per_deg};
+#ifdef SAILCONE_SANITIZED_TESTS
+  mo.rotations = {-8.0 * constants::rad_per_deg};  // each search is a continuation: one is enough there
+#endif
+  const MinDampingResult m = minimum_damping_gain(doc, mo);
+  for (const MinDampingPoint& p : m.points) {
+    ASSERT_TRUE(p.damping_gain_min.has_value());
+    EXPECT_EQ(p.loss, "neimark_sacker");
+    std::optional<double> k;
+    for (std::size_t i = 1; i < c.points.size() && !k; ++i) {
+      const auto& a = c.points[i - 1];
+      const auto& b = c.points[i];
+      const double rot = p.misalign_rotation * constants::deg_per_rad;
+      if ((a.p2 - rot) * (b.p2 - rot) <= 0.0 && a.p2 != b.p2) k = a.p1 + (rot - a.p2) / (b.p2 - a.p2) * (b.p1 - a.p1);
+    }
+    ASSERT_TRUE(k.has_value()) << p.misalign_rotation;
+    EXPECT_NEAR(*k, *p.damping_gain_min, 1e-4 * *p.damping_gain_min) << p.misalign_rotation;
+  }
 }
 
 }  // namespace

@@ -514,7 +514,7 @@ TEST_F(Cli, ContinueInTwoParametersFollowsTheHopfPoint) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto fold = with({"--follow", "period_doubling", "--out", (dir / "never").string()});
   EXPECT_EQ(fold.code, 2);
-  EXPECT_EQ(fold.err.rfind("sailcone: error: --follow: only hopf and fold curves are traced in two parameters", 0), 0u)
+  EXPECT_EQ(fold.err.rfind("sailcone: error: --follow: period-doubling curves are not traced in two parameters", 0), 0u)
       << fold.err;
   const auto alone = call({"continue", cfg, "--parameter", "simulation.controls.damping_gain", "--from", "6e-3", "--to",
                            "1e-3", "--follow", "hopf"});
@@ -525,6 +525,46 @@ TEST_F(Cli, ContinueInTwoParametersFollowsTheHopfPoint) {
                           "--out", (dir / "never").string()});
   EXPECT_EQ(half.code, 2);
   EXPECT_EQ(half.err, "sailcone: error: --to2: give from2 and to2 together (or neither), got only from2 = -8\n");
+  EXPECT_FALSE(fs::exists(dir / "never"));
+}
+
+TEST_F(Cli, ContinueInTwoParametersFollowsTheNeimarkSackerPointOfTheForcedCase) {
+  // `--follow neimark_sacker` with the sun off the normal: the same schema, points with the
+  // Floquet multipliers instead of eigenvalues, d as lyapunov_coefficient, and the CSV's columns.
+  const std::string cfg = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-rotation-only.json";
+  const auto out = dir / "ns";
+  const auto r = call({"continue", cfg, "--parameter", "simulation.controls.damping_gain", "--from", "1e-2", "--to",
+                       "1e-3", "--parameter2", "simulation.imperfections.misalign_rotation_deg", "--from2", "-6.5",
+                       "--to2", "-5.5", "--follow", "neimark_sacker", "--json", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["schema"], "sailcone.bifurcation_curve");
+  EXPECT_EQ(doc["follow"], "neimark_sacker");
+  ASSERT_GE(doc["points"].size(), 2u);
+  for (const char* key : {"p1", "p2", "type", "multipliers", "theta", "lyapunov_coefficient", "criticality"})
+    EXPECT_TRUE(doc["points"][0].contains(key)) << key;
+  EXPECT_EQ(doc["points"][0]["criticality"], "supercritical");
+  EXPECT_NEAR(doc["start"]["p1"].get<double>(), 4.684e-3, 1e-6);
+  std::ifstream csv(out / "bifurcation_curve.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header,
+            "simulation.controls.damping_gain,simulation.imperfections.misalign_rotation_deg,theta_rad,mu_modulus,"
+            "lyapunov_coefficient,n_L_r,n_L_v,n_L_o");
+  // The autonomous case has none to follow.
+  const auto autonomous =
+      call({"continue",     std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig7-misaligned-minus-6deg.json",
+            "--parameter",  "simulation.controls.damping_gain",
+            "--from",       "6e-3",
+            "--to",         "1e-3",
+            "--start",      "III.A.2+",
+            "--parameter2", "simulation.imperfections.misalign_rotation_deg",
+            "--from2",      "-7",
+            "--to2",        "-5",
+            "--follow",     "neimark_sacker",
+            "--out",        (dir / "never").string()});
+  EXPECT_EQ(autonomous.code, 2);
+  EXPECT_NE(autonomous.err.find("neimark_sacker curves need the forced case"), std::string::npos) << autonomous.err;
   EXPECT_FALSE(fs::exists(dir / "never"));
 }
 

@@ -1,8 +1,9 @@
 // sailcone façade — a bifurcation point followed in two config keys (`continue --parameter K1
 // --from A --to B --parameter2 K2 --follow hopf`): the first point of that type on the branch a
 // one-parameter run finds in K1 (api/continuation, with its `start`), then the curve through it
-// in (K1, K2) (periodic/hopf_curve) with its codimension-two points. Hopf curves of the
-// autonomous case only; the other types are refused, naming `follow`.
+// in (K1, K2) with its codimension-two points: Hopf and fold curves of the autonomous case
+// (periodic/hopf_curve), Neimark-Sacker curves of the forced case (periodic/neimark_sacker_curve).
+// Period-doubling and branch-point curves are refused, naming `follow`.
 #pragma once
 
 #include <cstddef>
@@ -12,6 +13,7 @@
 
 #include "sailcone/config/simulation_document.hpp"
 #include "sailcone/periodic/hopf_curve.hpp"
+#include "sailcone/periodic/neimark_sacker_curve.hpp"
 
 namespace sailcone {
 
@@ -35,12 +37,15 @@ struct BifurcationCurveResult {
   std::string parameter, parameter2, follow;
   double start_p1 = 0.0;  ///< where the one-parameter run located the point
   double start_p2 = 0.0;
-  std::string start;  ///< the response the one-parameter run followed
-  periodic::HopfCurve curve;
+  std::string start;          ///< the response the one-parameter run followed
+  periodic::HopfCurve curve;  ///< follow = hopf or fold (the autonomous case)
+  /// follow = neimark_sacker (the forced case: the sun off the normal); `curve` is then empty.
+  periodic::NeimarkSackerCurve neimark_sacker_curve;
 };
 
 /// Throws input_error for a bad option, an unknown key, a K2 the config does not set (without
-/// from2/to2), a type other than hopf, a forced case, or when the one-parameter run finds no
+/// from2/to2), a period_doubling or branch_point type, a type the case does not have (hopf or
+/// fold in a forced case, neimark_sacker in the autonomous one), or when the one-parameter run finds no
 /// point of that type in [from, to] (naming what it found).
 [[nodiscard]] BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocument& config,
                                                                 const BifurcationCurveOptions& options);
