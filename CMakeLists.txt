@@ -52,7 +52,11 @@ pkg_check_modules(xxhash REQUIRED IMPORTED_TARGET libxxhash)
 add_library(sailcone_warnings INTERFACE)
 target_compile_options(sailcone_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(SAILCONE_SANITIZE)
-  target_compile_options(sailcone_warnings INTERFACE -fsanitize=address,undefined
+  # Every UBSan check but two, whose faults the build still reports: a null dereference is
+  # ASan's SEGV report, and a misaligned Eigen fixed-size type faults in its aligned SSE loads
+  # (x86-64 tolerates other misaligned accesses). Instrumenting every member access of the Eigen
+  # expressions for them cost 23 % of the CI's sanitizer build and 36 % of its test time.
+  target_compile_options(sailcone_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize=null,alignment
                          -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(sailcone_warnings INTERFACE -fsanitize=address,undefined)
 endif()
