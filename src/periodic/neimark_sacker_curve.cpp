@@ -22,8 +22,10 @@ using Vec2 = Eigen::Vector2d;
 struct NsState {
   Vec2 s;
   PeriodicOrbit orbit;
-  std::complex<double> mu;  ///< the followed pair's member with Im > 0
-  double g = 0.0;           ///< |mu| - 1
+  /// The followed member of the pair, by continuity: it may be the one with Im < 0, past a point
+  /// where the pair went through -1 or +1 together (a 1:2 or 1:1 resonance on the curve).
+  std::complex<double> mu;
+  double g = 0.0;  ///< |mu| - 1
 };
 
 class NsTracer {
@@ -33,7 +35,7 @@ class NsTracer {
   [[nodiscard]] double p1(double s1) const { return o_.p1_min + s1 * (o_.p1_max - o_.p1_min); }
   [[nodiscard]] double p2(double s2) const { return o_.p2_min + s2 * (o_.p2_max - o_.p2_min); }
 
-  /// The response at s from `nodes`, and the complex multiplier nearest `near` (Im > 0).
+  /// The response at s from `nodes`, and the complex multiplier nearest `near` (either member).
   /// nullopt: the plant refuses s, Newton fails, or there is no complex pair (`real` is then
   /// set: the pair met on the axis).
   std::optional<NsState> at(const Vec2& s, const std::vector<ReducedState>& nodes, std::complex<double> near,
@@ -49,7 +51,7 @@ class NsTracer {
     if (!st.orbit.converged()) return std::nullopt;
     double best = std::numeric_limits<double>::infinity();
     for (const auto& m : st.orbit.multipliers) {
-      if (m.imag() <= 1e-7 * std::abs(m)) continue;
+      if (std::abs(m.imag()) <= 1e-7 * std::abs(m)) continue;
       if (std::abs(m - near) < best) {
         best = std::abs(m - near);
         st.mu = m;
@@ -80,10 +82,12 @@ class NsTracer {
 
   /// g = 0 on the line s = base + alpha * dir, from alpha = 0, by secant steps; `slope` is
   /// dg/dalpha at the start (grad g . dir).
-  std::optional<NsState> correct(const Vec2& base, const Vec2& dir, double slope, const NsState& from) const {
+  /// `near`: where the followed multiplier is expected at `base` (default: where it is at `from`).
+  std::optional<NsState> correct(const Vec2& base, const Vec2& dir, double slope, const NsState& from,
+                                 std::optional<std::complex<double>> near = std::nullopt) const {
     if (!(std::abs(slope) > 0.0)) return std::nullopt;
     double alpha = 0.0;
-    std::optional<NsState> x = at(base, from.orbit.nodes, from.mu);
+    std::optional<NsState> x = at(base, from.orbit.nodes, near ? *near : from.mu);
     if (!x) return std::nullopt;
     for (int it = 0; it < 10; ++it) {
       if (std::abs(x->g) <= o_.tolerance) return x;
@@ -108,10 +112,16 @@ class NsTracer {
   /// One direction from `x` along `t`: the points after it, and why it stopped.
   std::string trace(NsState x, Vec2 grad, Vec2 t, std::vector<NsState>& out) const {
     double h = std::min(0.02, o_.max_step);
+    // The followed multiplier's turn per unit of arclength over the last step: its position at
+    // the next point is predicted from it, so that it is told from its conjugate where the pair
+    // passes -1 or +1 on the circle (there the two are closer than a step moves them).
+    double turn = 0.0;
     while (out.size() < o_.max_points) {
       const Vec2 pred = x.s + h * t;
       const Vec2 normal = grad.normalized();
-      auto y = correct(pred, normal, grad.dot(normal), x);
+      auto y = correct(pred, normal, grad.dot(normal), x, x.mu * std::polar(1.0, turn * h));
+      // A step that turns the pair by more than 0.3 rad could confuse its members: shorter.
+      if (y && std::abs(std::arg(y->mu / x.mu)) > 0.3) y.reset();
       if (y && !inside(y->s)) {
         // Land on the side crossed first: the corrector on that side of the box.
         int side = 0;
@@ -150,6 +160,7 @@ class NsTracer {
         if (h < 1e-5) return "the corrector failed at the smallest step";
         continue;
       }
+      turn = std::arg(y->mu / x.mu) / (y->s - x.s).norm();
       x = std::move(*y);
       grad = *grad_next;
       t = t_next;
@@ -165,8 +176,8 @@ class NsTracer {
     p.p2 = p2(x.s(1));
     p.nodes = x.orbit.nodes;
     p.multipliers = x.orbit.multipliers;
-    p.critical = x.mu;
-    p.theta = std::arg(x.mu);
+    p.critical = x.mu.imag() > 0.0 ? x.mu : std::conj(x.mu);
+    p.theta = std::arg(p.critical);
     if (o_.coefficient && x.orbit.monodromy.size() > 0) {
       const ForcedSystem sys(plant_at_(p.p1, p.p2));
       const numeric::PointMap map = [&](const Eigen::VectorXd& y) { return period_map(sys, x.orbit, y, o_.solver); };
@@ -302,6 +313,17 @@ NeimarkSackerCurve continue_neimark_sacker_curve(const ForcedPlantAt2& plant_at,
       out.codim2.push_back({other_crossing(b), 0.5 * (a.p1 + b.p1), 0.5 * (a.p2 + b.p2), i});
     }
   }
+  // The followed member changes half-plane: the pair went through -1 (1:2) or +1 (1:1) together,
+  // on the circle. Located where Im mu = 0 by linear interpolation.
+  for (std::size_t i = 1; i < along.size(); ++i) {
+    const std::complex<double> a = along[i - 1]->mu, b = along[i]->mu;
+    if ((a.imag() > 0.0) == (b.imag() > 0.0)) continue;
+    const double w = a.imag() / (a.imag() - b.imag());
+    const NeimarkSackerCurvePoint& pa = out.points[i - 1];
+    const NeimarkSackerCurvePoint& pb = out.points[i];
+    out.codim2.push_back({a.real() + b.real() < 0.0 ? "resonance_1_2" : "resonance_1_1", pa.p1 + w * (pb.p1 - pa.p1),
+                          pa.p2 + w * (pb.p2 - pa.p2), i});
+  }
   // A pair that met the axis: the end where it did, 1:1 at +1, 1:2 at -1.
   for (const bool front : {true, false}) {
     const std::string& why = front ? why_back : why_fwd;
@@ -310,6 +332,8 @@ NeimarkSackerCurve continue_neimark_sacker_curve(const ForcedPlantAt2& plant_at,
     out.codim2.push_back(
         {e.theta < pi / 2.0 ? "resonance_1_1" : "resonance_1_2", e.p1, e.p2, front ? 0 : out.points.size() - 1});
   }
+  std::stable_sort(out.codim2.begin(), out.codim2.end(),
+                   [](const Codim2Point& a, const Codim2Point& b) { return a.point < b.point; });
   return out;
 }
 

@@ -118,43 +118,50 @@ TEST(NeimarkSackerCurve, EveryPointSolvedAgainHasItsPairOnTheCircleAndTheVerdict
   }
 }
 
-TEST(NeimarkSackerCurve, TheStrongResonancesAreWhereThePairsArgumentIsAQuarterAndAThirdOfATurn) {
-  // Farther along (larger rotations need larger k_d), the critical pair's argument grows: the
-  // curve passes the strong resonances 1:4 (multipliers +-i) and 1:3 (e^{+-2 pi i / 3}), where
-  // the Neimark-Sacker normal form no longer holds. Each is located between two curve points;
-  // solved again there, the response's pair is on the circle at that argument.
+TEST(NeimarkSackerCurve, TheStrongResonancesAreWhereThePairIsAQuarterAThirdAndAHalfOfATurnRound) {
+  // Farther along (larger rotations need larger k_d), the critical pair turns round the circle:
+  // the curve passes the strong resonances 1:4 (multipliers +-i), 1:3 (e^{+-2 pi i / 3}) and 1:2
+  // (both at -1; the pair goes through -1 on the circle, so only the follower's continuity tells
+  // it from a turn back), where the Neimark-Sacker normal form no longer holds. Each is located
+  // between two curve points; solved again there, the response's pair is on the circle at that
+  // argument. A one-parameter run in k_d at fixed rotations finds the pair's argument nearest pi
+  // (3.1408 rad) at -37.15 deg.
   const Fig10Start& s = fig10_start();
   const ForcedPlantAt2 plant_at = setter(s.plant);
   NeimarkSackerCurveOptions o = box();
   o.p1_max = 3e-2;
-  o.p2_min = -31.0 * constants::rad_per_deg;
+  o.p2_min = -38.0 * constants::rad_per_deg;
   o.p2_max = -6.0 * constants::rad_per_deg;
-  o.max_step = 0.02;
   o.max_points = 200;
   const NeimarkSackerCurve c =
       continue_neimark_sacker_curve(plant_at, s.nodes, s.k_d, -6.0 * constants::rad_per_deg, o);
-  ASSERT_EQ(c.codim2.size(), 2u);
+  ASSERT_EQ(c.codim2.size(), 3u);
   const std::vector<std::pair<std::string, double>> expected{{"resonance_1_4", constants::pi / 2.0},
-                                                             {"resonance_1_3", 2.0 * constants::pi / 3.0}};
-  for (const auto& [type, theta] : expected) {
-    const auto it =
-        std::find_if(c.codim2.begin(), c.codim2.end(), [&](const Codim2Point& x) { return x.type == type; });
-    ASSERT_NE(it, c.codim2.end()) << type;
-    const NeimarkSackerCurvePoint& a = c.points[it->point - 1];
-    const NeimarkSackerCurvePoint& b = c.points[it->point];
-    EXPECT_LT((a.theta - theta) * (b.theta - theta), 0.0) << type;
-    const PeriodicOrbit at = refine_periodic_orbit(ForcedSystem(plant_at(it->p1, it->p2)), a.nodes);
+                                                             {"resonance_1_3", 2.0 * constants::pi / 3.0},
+                                                             {"resonance_1_2", constants::pi}};
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    const auto& [type, theta] = expected[k];
+    const Codim2Point& x = c.codim2[k];
+    ASSERT_EQ(x.type, type);
+    const NeimarkSackerCurvePoint& a = c.points[x.point - 1];
+    const NeimarkSackerCurvePoint& b = c.points[x.point];
+    // 1:3 and 1:4: theta passes; 1:2: theta reaches pi from below on both sides (the pair's
+    // member with Im > 0 is the other one past it).
+    if (k < 2) {
+      EXPECT_LT((a.theta - theta) * (b.theta - theta), 0.0) << type;
+    }
+    const PeriodicOrbit at = refine_periodic_orbit(ForcedSystem(plant_at(x.p1, x.p2)), a.nodes);
     ASSERT_TRUE(at.converged()) << type;
     std::complex<double> pair = 0.0;
     for (const auto& m : at.multipliers) {
-      if (m.imag() > 0.0 && std::abs(std::abs(m) - 1.0) < std::abs(std::abs(pair) - 1.0)) pair = m;
+      if (std::abs(m.imag()) > 1e-9 && std::abs(std::abs(m) - 1.0) < std::abs(std::abs(pair) - 1.0)) pair = m;
     }
-    // Linear interpolation between points 0.02 of the box apart: to about 1e-3.
+    // Linear interpolation between points up to 0.3 rad of the pair's turn apart.
     EXPECT_NEAR(std::abs(pair), 1.0, 1e-3) << type;
-    EXPECT_NEAR(std::arg(pair), theta, 2e-3) << type;
+    EXPECT_NEAR(std::abs(std::arg(pair)), theta, 5e-3) << type;
   }
-  // 1:4 comes first along the growing argument, at a rotation near -25 deg.
   EXPECT_NEAR(c.codim2[0].p2 * constants::deg_per_rad, -24.6, 0.5);
+  EXPECT_NEAR(c.codim2[2].p2 * constants::deg_per_rad, -37.15, 0.05);
 }
 
 TEST(NeimarkSackerCurve, RefusesAStartThatIsNotAPointAndBadOptions) {

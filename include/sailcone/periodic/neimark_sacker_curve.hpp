@@ -16,8 +16,10 @@
 // response be solved at fixed parameters; a fold of responses (mu = +1) ends the curve.
 // Codimension-two points, each located by linear interpolation between two curve points:
 //  * resonance_1_3 / resonance_1_4: the pair's argument theta passes 2 pi / 3 or pi / 2;
-//  * resonance_1_1 / resonance_1_2: theta reaches 0 or pi (the pair becomes real; the curve
-//    ends there);
+//  * resonance_1_1 / resonance_1_2: the pair reaches +1 or -1 together. Either it passes there on
+//    the circle (the followed member, kept by continuity, changes half-plane: the real interval
+//    between the two resonance points that bound a thin 1:k tongue is stepped over), or it
+//    becomes real and the curve ends;
 //  * chenciner (generalized Neimark-Sacker): the normal-form coefficient d
 //    (numeric/neimark_sacker_coefficient) changes sign;
 //  * fold_neimark_sacker / flip_neimark_sacker / double_neimark_sacker: another multiplier
