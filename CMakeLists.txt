@@ -175,6 +175,7 @@ add_library(sailcone
   src/periodic/hopf_criticality.cpp
   src/periodic/hopf_curve.cpp
   src/periodic/neimark_sacker_curve.cpp
+  src/periodic/cycle_fold_curve.cpp
   src/periodic/periodic_orbit.cpp
   src/periodic/perturbation_continuation.cpp
   src/periodic/rhs_budget.cpp

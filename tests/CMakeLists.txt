@@ -52,6 +52,7 @@ add_executable(sailcone_tests
   periodic/rhs_budget_test.cpp
   periodic/branch_continuation_test.cpp
   periodic/neimark_sacker_curve_test.cpp
+  periodic/cycle_fold_curve_test.cpp
   api/periodic_analysis_test.cpp
   api/quasi_periodic_response_test.cpp
   api/bifurcation_curve_test.cpp

@@ -438,8 +438,8 @@ def continue_response(config, parameter, from_, to, start=None, max_points=None,
         and border collision at the kinks of the torques (sun on the normal, no misalignment).
 
     parameter2, follow, from2, to2 : as ``--parameter2``, ``--follow``, ``--from2``, ``--to2``:
-        the first ``follow`` point (``"hopf"``, the default, or ``"fold"`` with the sun on the normal;
-        ``"neimark_sacker"`` with it off) on the branch in ``parameter``,
+        the first ``follow`` point (``"hopf"``, the default, with the sun on the normal;
+        ``"neimark_sacker"`` with it off; ``"fold"`` in either case) on the branch in ``parameter``,
         followed in both keys (``from2``, ``to2``: the second key's range; default its config
         value v +- max(|v|, 1)). Default 100 points each way, steps of at most 0.05.
 

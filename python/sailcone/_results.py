@@ -92,7 +92,9 @@ class BifurcationCurveResult(Result):
     double_hopf, cusp; ``p1``, ``p2``). A Neimark-Sacker curve's points have ``multipliers``
     ([re, im]), ``theta`` [rad], ``lyapunov_coefficient`` (d of the period map's normal form)
     and ``criticality``; its ``codim2`` types are resonance_1_1 ... resonance_1_4, chenciner,
-    fold_neimark_sacker, flip_neimark_sacker, double_neimark_sacker. ``to_frame()``:
+    fold_neimark_sacker, flip_neimark_sacker, double_neimark_sacker. A fold curve of the forced
+    case's points have ``multipliers`` (one at +1) and ``fold_coefficient``; its ``codim2``
+    types are cusp, resonance_1_1, fold_flip, fold_neimark_sacker. ``to_frame()``:
     bifurcation_curve.csv.
     """
 

@@ -132,6 +132,22 @@ def test_neimark_sacker_curve(analysis, tmp_path):
     assert c.to_frame().columns[2] == "theta_rad"
 
 
+def test_cycle_fold_curve(analysis, tmp_path):
+    # `continue --follow fold` in the forced case through Python: Fig. 8's fold of its
+    # response in the spin set point error, followed in the sun offset.
+    f = analysis / "fig8-robust-sun-offset-spin-error.json"
+    c = sailcone.continue_response(f, "simulation.imperfections.spin_setpoint_error", 2.0, 2.4,
+                                   parameter2="simulation.imperfections.sun_offset_deg", follow="fold",
+                                   from2=39.5, to2=40.5)
+    check(c, sailcone.BifurcationCurveResult,
+          ("continue", f, "--parameter", "simulation.imperfections.spin_setpoint_error", "--from", "2.0", "--to",
+           "2.4", "--parameter2", "simulation.imperfections.sun_offset_deg", "--follow", "fold", "--from2", "39.5",
+           "--to2", "40.5"), tmp_path / "lpc", "bifurcation_curve.csv")
+    for p in c.points:
+        assert min(math.hypot(m[0] - 1, m[1]) for m in p["multipliers"]) < 1e-6
+    assert list(c.to_frame().columns[2:3]) == ["fold_coefficient"]
+
+
 def test_verify(case):
     # Issue 30 item 2: verify returns a VerificationResult: --json's document, printed as the
     # command prints it (the totals, any disagreement, the verdict line).

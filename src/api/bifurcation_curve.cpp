@@ -83,11 +83,11 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
   co.start = options.start;
   co.max_points = 400;
   const ContinuationResult run = continue_response(config, co);
-  if (!run.autonomous && !forced_type) {
-    throw input_error(
-        fmt::format("simulation.imperfections.sun_offset_deg: {} curves need the autonomous case (the sun on the "
-                    "normal); the forced case loses stability in Neimark-Sacker points (follow neimark_sacker)",
-                    options.follow));
+  if (!run.autonomous && options.follow == "hopf") {
+    throw input_error(fmt::format(
+        "simulation.imperfections.sun_offset_deg: {} curves need the autonomous case (the sun on the "
+        "normal); the forced case loses stability in Neimark-Sacker points (follow neimark_sacker) or folds",
+        options.follow));
   }
   if (run.autonomous && forced_type) {
     throw input_error(
@@ -121,7 +121,23 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
     p2_min = *v2 - w;
     p2_max = *v2 + w;
   }
-  if (forced_type) {
+  r.forced = !run.autonomous;
+  // The branch point just before the located one: the nodes the corrector starts from.
+  const std::size_t before = hopf->point == 0 ? 0 : std::min(hopf->point - 1, run.points.size() - 1);
+  const periodic::ForcedPlantAt2 forced_plant_at = [&](double a, double b) {
+    return config.with(options.parameter, a).with(options.parameter2, b).spec().plant;
+  };
+  if (r.forced && options.follow == "fold") {
+    periodic::CycleFoldCurveOptions fo;
+    fo.p1_min = p1_min;
+    fo.p1_max = p1_max;
+    fo.p2_min = p2_min;
+    fo.p2_max = p2_max;
+    fo.max_points = options.max_points;
+    fo.max_step = options.max_step;
+    r.cycle_fold_curve = periodic::continue_cycle_fold_curve(forced_plant_at, run.points[before].orbit.nodes,
+                                                             r.start_p1, r.start_p2, fo);
+  } else if (forced_type) {
     periodic::NeimarkSackerCurveOptions no;
     no.p1_min = p1_min;
     no.p1_max = p1_max;
@@ -129,13 +145,8 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
     no.p2_max = p2_max;
     no.max_points = options.max_points;
     no.max_step = options.max_step;
-    const periodic::ForcedPlantAt2 plant_at = [&](double a, double b) {
-      return config.with(options.parameter, a).with(options.parameter2, b).spec().plant;
-    };
-    // The branch point just before the located one: the nodes the corrector starts from.
-    const std::size_t k = hopf->point == 0 ? 0 : std::min(hopf->point - 1, run.points.size() - 1);
-    r.neimark_sacker_curve =
-        periodic::continue_neimark_sacker_curve(plant_at, run.points[k].orbit.nodes, r.start_p1, r.start_p2, no);
+    r.neimark_sacker_curve = periodic::continue_neimark_sacker_curve(forced_plant_at, run.points[before].orbit.nodes,
+                                                                     r.start_p1, r.start_p2, no);
   } else {
     periodic::HopfCurveOptions ho;
     ho.p1_min = p1_min;

@@ -118,8 +118,8 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
                   "in both keys (writes bifurcation_curve.json/.csv/.png/.svg)");
   sub->add_option(
       "--follow", a->follow,
-      "With --parameter2: the bifurcation to follow (hopf or fold with the sun on the normal, neimark_sacker "
-      "with it off)");
+      "With --parameter2: the bifurcation to follow (hopf with the sun on the normal, neimark_sacker with it "
+      "off, fold in either case)");
   sub->add_option("--from2", a->from2, "With --parameter2: its range (default: its config value v +- max(|v|, 1))");
   sub->add_option("--to2", a->to2, "With --parameter2: the other end of its range");
   sub->add_flag("--all-branches", a->all_branches,
@@ -191,8 +191,10 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
              plot::write_bifurcation_curve_plot(cr, plot_title(spec.c.description, a->file), dir);
            }},
           *a, out);
-      return cr.curve.points.size() >= 2 || cr.neimark_sacker_curve.points.size() >= 2 ? exit_success
-                                                                                       : exit_analysis_failure;
+      return cr.curve.points.size() >= 2 || cr.neimark_sacker_curve.points.size() >= 2 ||
+                     cr.cycle_fold_curve.points.size() >= 2
+                 ? exit_success
+                 : exit_analysis_failure;
     }
     const bool y_given = sub->get_option("--y")->count() > 0;
     if (a->all_branches) {

@@ -14,8 +14,20 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
   j["start"] = {{"response", r.start}, {"p1", r.start_p1}, {"p2", r.start_p2}};
   const bool fold = r.follow == "fold";
   const bool ns = r.follow == "neimark_sacker";
-  j["stop_reason"] = ns ? r.neimark_sacker_curve.stop_reason : r.curve.stop_reason;
-  if (ns) {
+  const bool cycle_fold = fold && r.forced;
+  j["stop_reason"] =
+      ns ? r.neimark_sacker_curve.stop_reason : (cycle_fold ? r.cycle_fold_curve.stop_reason : r.curve.stop_reason);
+  if (cycle_fold) {
+    j["method"] = {
+        {"curve",
+         "pseudo-arclength on the multiple-shooting equations of the periodic response bordered by the fold condition "
+         "g = 0 of a minimally augmented system (Govaerts): [J b; c^T 0] [v; g] = [0; 1], b and c the previous point's "
+         "null vectors; dg/dz = -w^T (dJ/dz) v by mixed second differences"},
+        {"codim2",
+         "cusp: the fold's quadratic coefficient a = 1/2 w^T D^2F(v, v) of the shooting equations changes sign (v, w "
+         "oriented continuously by the bordering); resonance_1_1, fold_flip, fold_neimark_sacker: another multiplier "
+         "crosses the unit circle at +1, at -1, or as a complex pair; located by linear interpolation"}};
+  } else if (ns) {
     j["method"] = {
         {"curve",
          "pseudo-arclength on the zero set of the test function |mu| - 1 of the critical pair of Floquet multipliers "
@@ -46,6 +58,18 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
          "part changes sign; located by linear interpolation"}};
   }
   ojson pts = ojson::array();
+  for (const periodic::CycleFoldCurvePoint& p : r.cycle_fold_curve.points) {
+    ojson mu = ojson::array();
+    for (const auto& x : p.multipliers) mu.push_back(ojson::array({x.real(), x.imag()}));
+    const Eigen::Vector3d& n = p.nodes.front().n_L;
+    pts.push_back({{"p1", p.p1},
+                   {"p2", p.p2},
+                   {"type", r.follow},
+                   {"multipliers", std::move(mu)},
+                   {"lyapunov_coefficient", nullptr},
+                   {"fold_coefficient", p.fold_coefficient},
+                   {"n_L", ojson::array({n.x(), n.y(), n.z()})}});
+  }
   for (const periodic::NeimarkSackerCurvePoint& p : r.neimark_sacker_curve.points) {
     ojson mu = ojson::array();
     for (const auto& x : p.multipliers) mu.push_back(ojson::array({x.real(), x.imag()}));
@@ -74,7 +98,8 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
   }
   j["points"] = std::move(pts);
   ojson c2 = ojson::array();
-  for (const periodic::Codim2Point& c : ns ? r.neimark_sacker_curve.codim2 : r.curve.codim2) {
+  for (const periodic::Codim2Point& c :
+       ns ? r.neimark_sacker_curve.codim2 : (cycle_fold ? r.cycle_fold_curve.codim2 : r.curve.codim2)) {
     c2.push_back({{"type", c.type}, {"p1", c.p1}, {"p2", c.p2}, {"point", c.point}});
   }
   j["codim2"] = std::move(c2);
@@ -84,6 +109,14 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
                 {"frequency", "rad/s"},
                 {"lyapunov_coefficient", "the chart's (periodic/hopf_criticality): only its sign is physical"}};
   if (fold) j["units"]["fold_coefficient"] = "the chart's: only its sign is physical (it changes at a cusp)";
+  if (cycle_fold) {
+    j["units"] = {
+        {"p1", "the parameter's own unit"},
+        {"p2", "the parameter2's own unit"},
+        {"multipliers", "[re, im], |mu| descending (one is +1: the fold's)"},
+        {"fold_coefficient",
+         "a of the shooting equations (chart coordinates): only its sign is physical (it changes at a cusp)"}};
+  }
   if (ns) {
     j["units"] = {{"p1", "the parameter's own unit"},
                   {"p2", "the parameter2's own unit"},
@@ -108,6 +141,14 @@ void write_bifurcation_curve_csv(std::ostream& out, const BifurcationCurveResult
     return;
   }
   const bool fold = r.follow == "fold";
+  if (fold && r.forced) {
+    out << fmt::format("{},{},fold_coefficient,n_L_r,n_L_v,n_L_o\n", r.parameter, r.parameter2);
+    for (const periodic::CycleFoldCurvePoint& p : r.cycle_fold_curve.points) {
+      const Eigen::Vector3d& n = p.nodes.front().n_L;
+      out << fmt::format("{},{},{},{},{},{}\n", p.p1, p.p2, p.fold_coefficient, n.x(), n.y(), n.z());
+    }
+    return;
+  }
   out << fmt::format("{},{},frequency_rad_s,{},n_L_r,n_L_v,n_L_o\n", r.parameter, r.parameter2,
                      fold ? "fold_coefficient" : "lyapunov_coefficient");
   for (const periodic::HopfCurvePoint& p : r.curve.points) {
@@ -119,11 +160,21 @@ void write_bifurcation_curve_csv(std::ostream& out, const BifurcationCurveResult
 
 std::string bifurcation_curve_text(const BifurcationCurveResult& r) {
   const bool ns = r.follow == "neimark_sacker";
-  const std::size_t n = ns ? r.neimark_sacker_curve.points.size() : r.curve.points.size();
+  const bool cycle_fold = r.follow == "fold" && r.forced;
+  const std::size_t n = ns           ? r.neimark_sacker_curve.points.size()
+                        : cycle_fold ? r.cycle_fold_curve.points.size()
+                                     : r.curve.points.size();
   std::string s = fmt::format("{} curve in ({}, {}) through {} = {:.8g}, {} = {} ({}): {} points; {}\n", r.follow,
                               r.parameter, r.parameter2, r.parameter, r.start_p1, r.parameter2, r.start_p2, r.start, n,
-                              ns ? r.neimark_sacker_curve.stop_reason : r.curve.stop_reason);
-  if (ns && n > 0) {
+                              ns           ? r.neimark_sacker_curve.stop_reason
+                              : cycle_fold ? r.cycle_fold_curve.stop_reason
+                                           : r.curve.stop_reason);
+  if (cycle_fold && n > 0) {
+    for (const auto* p : {&r.cycle_fold_curve.points.front(), &r.cycle_fold_curve.points.back()}) {
+      s += fmt::format("  end: {} = {:.8g}, {} = {:.8g}, fold coefficient {:.4g}\n", r.parameter, p->p1, r.parameter2,
+                       p->p2, p->fold_coefficient);
+    }
+  } else if (ns && n > 0) {
     for (const auto* p : {&r.neimark_sacker_curve.points.front(), &r.neimark_sacker_curve.points.back()}) {
       s += fmt::format(
           "  end: {} = {:.8g}, {} = {:.8g}, multipliers at {:.4g} rad{}\n", r.parameter, p->p1, r.parameter2, p->p2,
@@ -140,7 +191,7 @@ std::string bifurcation_curve_text(const BifurcationCurveResult& r) {
               : std::string());
     }
   }
-  const auto& codim2 = ns ? r.neimark_sacker_curve.codim2 : r.curve.codim2;
+  const auto& codim2 = ns ? r.neimark_sacker_curve.codim2 : (cycle_fold ? r.cycle_fold_curve.codim2 : r.curve.codim2);
   for (const periodic::Codim2Point& c : codim2) {
     s += fmt::format("  {} at {} = {:.8g}, {} = {:.8g}\n", c.type, r.parameter, c.p1, r.parameter2, c.p2);
   }

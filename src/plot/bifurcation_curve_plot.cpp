@@ -26,6 +26,7 @@ std::string codim2_label(const std::string& type) {
   if (type == "fold_neimark_sacker") return "LPNS";
   if (type == "flip_neimark_sacker") return "PDNS";
   if (type == "double_neimark_sacker") return "NSNS";
+  if (type == "fold_flip") return "LPPD";
   return type;
 }
 
@@ -47,6 +48,7 @@ void write_bifurcation_curve_plot(const BifurcationCurveResult& r, const std::st
     std::vector<Row> pts;
     for (const auto& p : r.curve.points) pts.push_back({p.p1, p.p2, p.lyapunov_coefficient});
     for (const auto& p : r.neimark_sacker_curve.points) pts.push_back({p.p1, p.p2, p.coefficient});
+    for (const auto& p : r.cycle_fold_curve.points) pts.push_back({p.p1, p.p2, std::nullopt});
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const bool sub = pts[i].c && *pts[i].c > 0.0;
       const bool change = i + 1 < pts.size() && pts[i + 1].c && (*pts[i + 1].c > 0.0) != sub;
@@ -55,8 +57,9 @@ void write_bifurcation_curve_plot(const BifurcationCurveResult& r, const std::st
     }
     if (pts.empty()) s << "NaN NaN NaN\n";
     s << "EOD\n$z << EOD\n";
-    for (const periodic::Codim2Point& c :
-         r.follow == "neimark_sacker" ? r.neimark_sacker_curve.codim2 : r.curve.codim2) {
+    for (const periodic::Codim2Point& c : r.follow == "neimark_sacker"
+                                              ? r.neimark_sacker_curve.codim2
+                                              : (r.forced ? r.cycle_fold_curve.codim2 : r.curve.codim2)) {
       s << fmt::format("{} {} \"{}\"\n", c.p1, c.p2, codim2_label(c.type));
     }
     s << fmt::format("{} {} \"start\"\n", r.start_p1, r.start_p2);
@@ -72,10 +75,14 @@ void write_bifurcation_curve_plot(const BifurcationCurveResult& r, const std::st
     cmd += "set key at screen 0.5,screen 0.07 center center horizontal Left reverse box lw 0.5 font ',10'\n";
     if (r.follow == "fold") {
       // A fold has no criticality: one style; its codimension-two points are others.
-      cmd +=
-          "plot $c using 1:2 with lines lw 2.4 lc rgb '#000000' title 'fold (limit point) curve', \\\n"
-          "     $z using 1:2 with points pt 7 ps 1.0 lc rgb '#D55E00' title 'start; CP, BT, ZH: codimension two', \\\n"
-          "     $z using 1:2:3 with labels offset 0,0.9 font ',10' tc rgb '#D55E00' notitle\n";
+      cmd += r.forced
+                 ? "plot $c using 1:2 with lines lw 2.4 lc rgb '#000000' title 'fold of periodic responses', \\\n"
+                   "     $z using 1:2 with points pt 7 ps 1.0 lc rgb '#D55E00' title 'start; CP, R1, LPPD, LPNS: "
+                   "codimension two', \\\n"
+                 : "plot $c using 1:2 with lines lw 2.4 lc rgb '#000000' title 'fold (limit point) curve', \\\n"
+                   "     $z using 1:2 with points pt 7 ps 1.0 lc rgb '#D55E00' title 'start; CP, BT, ZH: codimension "
+                   "two', \\\n";
+      cmd += "     $z using 1:2:3 with labels offset 0,0.9 font ',10' tc rgb '#D55E00' notitle\n";
     } else if (r.follow == "neimark_sacker") {
       cmd +=
           "plot $c using 1:2 with lines lw 2.4 lc rgb '#000000' title 'supercritical (d < 0)', \\\n"

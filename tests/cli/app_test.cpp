@@ -568,6 +568,36 @@ TEST_F(Cli, ContinueInTwoParametersFollowsTheNeimarkSackerPointOfTheForcedCase) 
   EXPECT_FALSE(fs::exists(dir / "never"));
 }
 
+TEST_F(Cli, ContinueInTwoParametersFollowsAFoldOfPeriodicResponses) {
+  // `--follow fold` with the sun off the normal: the fold of Fig. 8's response at a spin set
+  // point error of 2.2042 followed in (error, sun offset); the points' multipliers (one at +1)
+  // and fold coefficients, and the CSV's columns.
+  const std::string cfg = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig8-robust-sun-offset-spin-error.json";
+  const auto out = dir / "lpc";
+  const auto r = call({"continue", cfg, "--parameter", "simulation.imperfections.spin_setpoint_error", "--from", "2.0",
+                       "--to", "2.4", "--parameter2", "simulation.imperfections.sun_offset_deg", "--from2", "39.5",
+                       "--to2", "40.5", "--follow", "fold", "--json", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["follow"], "fold");
+  EXPECT_EQ(doc["stop_reason"], "one end: reached the parameters' box; the other: reached the parameters' box");
+  ASSERT_GE(doc["points"].size(), 3u);
+  for (const auto& p : doc["points"]) {
+    double nearest = 1e9;
+    for (const auto& m : p["multipliers"])
+      nearest = std::min(nearest, std::hypot(m[0].get<double>() - 1.0, m[1].get<double>()));
+    EXPECT_LT(nearest, 1e-6);
+    EXPECT_TRUE(p["fold_coefficient"].is_number());
+  }
+  EXPECT_NEAR(doc["start"]["p1"].get<double>(), 2.2042, 1e-4);
+  std::ifstream csv(out / "bifurcation_curve.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header,
+            "simulation.imperfections.spin_setpoint_error,simulation.imperfections.sun_offset_deg,fold_coefficient,"
+            "n_L_r,n_L_v,n_L_o");
+}
+
 TEST_F(Cli, MinDampingGivesTheBoundaryAndRefusesBadRangesBeforeWriting) {
   // `sailcone min-damping FILE --rotation-from A --rotation-to B --points N`: schema
   // sailcone.min_damping, one point per rotation; k_min on the (rotation, k_d) boundary.

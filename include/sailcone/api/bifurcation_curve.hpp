@@ -2,7 +2,8 @@
 // --from A --to B --parameter2 K2 --follow hopf`): the first point of that type on the branch a
 // one-parameter run finds in K1 (api/continuation, with its `start`), then the curve through it
 // in (K1, K2) with its codimension-two points: Hopf and fold curves of the autonomous case
-// (periodic/hopf_curve), Neimark-Sacker curves of the forced case (periodic/neimark_sacker_curve).
+// (periodic/hopf_curve), Neimark-Sacker curves and folds of periodic responses of the forced case
+// (periodic/neimark_sacker_curve, periodic/cycle_fold_curve).
 // Period-doubling and branch-point curves are refused, naming `follow`.
 #pragma once
 
@@ -12,6 +13,7 @@
 #include <string>
 
 #include "sailcone/config/simulation_document.hpp"
+#include "sailcone/periodic/cycle_fold_curve.hpp"
 #include "sailcone/periodic/hopf_curve.hpp"
 #include "sailcone/periodic/neimark_sacker_curve.hpp"
 
@@ -41,11 +43,16 @@ struct BifurcationCurveResult {
   periodic::HopfCurve curve;  ///< follow = hopf or fold (the autonomous case)
   /// follow = neimark_sacker (the forced case: the sun off the normal); `curve` is then empty.
   periodic::NeimarkSackerCurve neimark_sacker_curve;
+  /// follow = fold in the forced case: folds of periodic responses; `curve` is then empty.
+  periodic::CycleFoldCurve cycle_fold_curve;
+  /// The forced case (the sun off the normal): the curve is neimark_sacker_curve or
+  /// cycle_fold_curve.
+  bool forced = false;
 };
 
 /// Throws input_error for a bad option, an unknown key, a K2 the config does not set (without
-/// from2/to2), a period_doubling or branch_point type, a type the case does not have (hopf or
-/// fold in a forced case, neimark_sacker in the autonomous one), or when the one-parameter run finds no
+/// from2/to2), a period_doubling or branch_point type, a type the case does not have (hopf in a
+/// forced case, neimark_sacker in the autonomous one), or when the one-parameter run finds no
 /// point of that type in [from, to] (naming what it found).
 [[nodiscard]] BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocument& config,
                                                                 const BifurcationCurveOptions& options);

@@ -1,0 +1,337 @@
+#include "sailcone/periodic/cycle_fold_curve.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include <fmt/format.h>
+#include <Eigen/Dense>
+
+#include "sailcone/constants.hpp"
+#include "sailcone/exceptions.hpp"
+
+namespace sailcone::periodic {
+
+namespace {
+
+using VecX = Eigen::VectorXd;
+using MatX = Eigen::MatrixXd;
+using Vec2 = Eigen::Vector2d;
+
+/// A converged point of the fold curve.
+struct FoldState {
+  std::vector<ReducedState> nodes;
+  Vec2 s;        ///< the box's scaled coordinates
+  VecX v, w;     ///< right and left null vectors of J (c^T v = b^T w = 1)
+  VecX tangent;  ///< (dX, ds1, ds2), unit, in the charts of `nodes`
+  PeriodicOrbit orbit;
+  double a = 0.0;  ///< the fold's quadratic coefficient
+};
+
+class FoldTracer {
+ public:
+  FoldTracer(const ForcedPlantAt2& plant_at, const CycleFoldCurveOptions& o, int n)
+      : plant_at_(plant_at), o_(o), n_(n) {}
+
+  [[nodiscard]] double p1(double s1) const { return o_.p1_min + s1 * (o_.p1_max - o_.p1_min); }
+  [[nodiscard]] double p2(double s2) const { return o_.p2_min + s2 * (o_.p2_max - o_.p2_min); }
+  [[nodiscard]] ForcedSystem system(const Vec2& s) const { return ForcedSystem(plant_at_(p1(s(0)), p2(s(1)))); }
+
+  /// F at the nodes displaced by `delta` in their charts, at s.
+  [[nodiscard]] VecX residual(const std::vector<ReducedState>& nodes, const Vec2& s, const VecX& delta) const {
+    const ForcedSystem sys = system(s);
+    const auto e = shooting_equations(sys, delta.size() ? displace_nodes(sys, nodes, delta) : nodes, o_.solver, false);
+    if (!e.finite) throw std::invalid_argument("the shooting equations are not finite there");
+    return e.residual;
+  }
+
+  /// (v, w, g) of the bordered system.
+  struct Bordered {
+    VecX v, w;
+    double g;
+  };
+  [[nodiscard]] Bordered bordered(const MatX& j, const VecX& b, const VecX& c) const {
+    MatX m(n_ + 1, n_ + 1);
+    m.topLeftCorner(n_, n_) = j;
+    m.topRightCorner(n_, 1) = b;
+    m.bottomLeftCorner(1, n_) = c.transpose();
+    m(n_, n_) = 0.0;
+    VecX e = VecX::Zero(n_ + 1);
+    e(n_) = 1.0;
+    const VecX x = m.fullPivLu().solve(e);
+    const VecX y = m.transpose().fullPivLu().solve(e);
+    return {x.head(n_), y.head(n_), x(n_)};
+  }
+
+  /// dF/ds (n x 2), by central differences.
+  [[nodiscard]] MatX parameter_jacobian(const std::vector<ReducedState>& nodes, const Vec2& s) const {
+    MatX fs(n_, 2);
+    for (int k = 0; k < 2; ++k) {
+      Vec2 a = s, b = s;
+      a(k) += kEpsS;
+      b(k) -= kEpsS;
+      fs.col(k) = (residual(nodes, a, VecX()) - residual(nodes, b, VecX())) / (2.0 * kEpsS);
+    }
+    return fs;
+  }
+
+  /// dg/dz = -w^T (dJ/dz) v, z = (X, s), from mixed second differences of F along v.
+  [[nodiscard]] VecX g_row(const std::vector<ReducedState>& nodes, const Vec2& s, const VecX& f0, const VecX& v,
+                           const VecX& w) const {
+    VecX row(n_ + 2);
+    const VecX dv = kDelta * v;
+    const VecX f_v = residual(nodes, s, dv);
+    for (int j = 0; j < n_; ++j) {
+      VecX e = VecX::Zero(n_);
+      e(j) = kEpsX;
+      const VecX mixed = residual(nodes, s, e + dv) - residual(nodes, s, e) - f_v + f0;
+      row(j) = -w.dot(mixed) / (kEpsX * kDelta);
+    }
+    for (int k = 0; k < 2; ++k) {
+      Vec2 t = s;
+      t(k) += kEpsS;
+      const VecX mixed = residual(nodes, t, dv) - residual(nodes, t, VecX()) - f_v + f0;
+      row(n_ + k) = -w.dot(mixed) / (kEpsS * kDelta);
+    }
+    return row;
+  }
+
+  /// Newton on [F; g; constraint] from (nodes, s). The constraint: t^T (dz) = 0 along the
+  /// predicted step's hyperplane, or, with `pin`, s(pin->first) = pin->second.
+  std::optional<FoldState> correct(std::vector<ReducedState> nodes, Vec2 s, const VecX* t,
+                                   std::optional<std::pair<int, double>> pin, const VecX& b, const VecX& c) const {
+    const Vec2 s_pred = s;
+    VecX moved = VecX::Zero(n_);
+    VecX row;
+    try {
+      for (int it = 0; it < 12; ++it) {
+        const ForcedSystem sys = system(s);
+        const auto e = shooting_equations(sys, nodes, o_.solver, true);
+        if (!e.finite) return std::nullopt;
+        const Bordered bd = bordered(e.jacobian, b, c);
+        const double res = e.residual.lpNorm<Eigen::Infinity>();
+        if (row.size() == 0) row = g_row(nodes, s, e.residual, bd.v, bd.w);
+        if (res <= o_.solver.tolerance && std::abs(bd.g) <= kTolG) {
+          FoldState st;
+          st.nodes = nodes;
+          st.s = s;
+          st.v = bd.v;
+          st.w = bd.w;
+          st.orbit = orbit_at(sys, nodes, e, o_.solver);
+          const MatX fs = parameter_jacobian(nodes, s);
+          const VecX full_row = g_row(nodes, s, e.residual, bd.v, bd.w);
+          // The tangent: the null vector of [[J, F_s], [dg/dz]], fixed by t^T tangent = 1 on the
+          // way (oriented along the step), from the kernel at the start.
+          MatX k(n_ + 1, n_ + 2);
+          k.topLeftCorner(n_, n_) = e.jacobian;
+          k.topRightCorner(n_, 2) = fs;
+          k.row(n_) = full_row.transpose();
+          if (t) {
+            MatX a(n_ + 2, n_ + 2);
+            a.topRows(n_ + 1) = k;
+            a.row(n_ + 1) = t->transpose();
+            VecX rhs = VecX::Zero(n_ + 2);
+            rhs(n_ + 1) = 1.0;
+            st.tangent = a.fullPivLu().solve(rhs);
+          } else {
+            const Eigen::JacobiSVD<MatX> svd(k, Eigen::ComputeFullV);
+            st.tangent = svd.matrixV().col(n_ + 1);
+          }
+          if (!st.tangent.allFinite() || st.tangent.norm() == 0.0) return std::nullopt;
+          st.tangent.normalize();
+          if (t && st.tangent.dot(*t) < 0.0) st.tangent = -st.tangent;
+          const VecX dv = kDelta * bd.v;
+          const VecX d2 = (residual(nodes, s, dv) + residual(nodes, s, -dv) - 2.0 * e.residual) / (kDelta * kDelta);
+          st.a = 0.5 * bd.w.dot(d2);
+          return st;
+        }
+        const MatX fs = parameter_jacobian(nodes, s);
+        MatX a(n_ + 2, n_ + 2);
+        a.topLeftCorner(n_, n_) = e.jacobian;
+        a.topRightCorner(n_, 2) = fs;
+        a.row(n_) = row.transpose();
+        VecX rhs(n_ + 2);
+        rhs.head(n_) = -e.residual;
+        rhs(n_) = -bd.g;
+        a.row(n_ + 1).setZero();
+        if (pin) {
+          a(n_ + 1, n_ + pin->first) = 1.0;
+          rhs(n_ + 1) = -(s(pin->first) - pin->second);
+        } else {
+          a.row(n_ + 1) = t->transpose();
+          rhs(n_ + 1) = -(t->head(n_).dot(moved) + t->tail(2).dot(s - s_pred));
+        }
+        const VecX x = a.fullPivLu().solve(rhs);
+        if (!x.allFinite()) return std::nullopt;
+        nodes = displace_nodes(sys, nodes, x.head(n_));
+        moved += x.head(n_);
+        s += x.tail(2);
+        if ((s - s_pred).norm() > 0.5) return std::nullopt;  // ran away
+      }
+    } catch (const std::invalid_argument&) {
+      return std::nullopt;  // the plant refuses a parameter value on the way: a failed step
+    }
+    return std::nullopt;
+  }
+
+  [[nodiscard]] static bool inside(const Vec2& s) { return s.minCoeff() >= -1e-12 && s.maxCoeff() <= 1.0 + 1e-12; }
+
+  /// One direction from `x` along `t`: the points after it, and why it stopped.
+  std::string trace(FoldState x, VecX t, std::vector<FoldState>& out) const {
+    double h = std::min(0.02, o_.max_step);
+    while (out.size() < o_.max_points) {
+      std::optional<FoldState> y;
+      Vec2 s_pred = x.s + h * t.tail(2);
+      try {
+        const ForcedSystem sys = system(x.s);
+        y = correct(displace_nodes(sys, x.nodes, h * t.head(n_)), s_pred, &t, std::nullopt, x.w, x.v);
+      } catch (const std::invalid_argument&) {
+        y.reset();
+      }
+      if (y && !inside(y->s)) {
+        // Land on the side crossed first, the corrector pinned to it.
+        int side = 0;
+        double bound = 0.0, f = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < 2; ++k) {
+          for (const double bnd : {0.0, 1.0}) {
+            const double d = y->s(k) - x.s(k);
+            if ((bnd == 0.0 ? y->s(k) < 0.0 : y->s(k) > 1.0) && d != 0.0 && (bnd - x.s(k)) / d < f) {
+              f = (bnd - x.s(k)) / d;
+              side = k;
+              bound = bnd;
+            }
+          }
+        }
+        std::optional<FoldState> e;
+        try {
+          const ForcedSystem sys = system(x.s);
+          e = correct(displace_nodes(sys, x.nodes, f * h * t.head(n_)), x.s + f * h * t.tail(2), &t,
+                      std::make_pair(side, bound), x.w, x.v);
+        } catch (const std::invalid_argument&) {
+          e.reset();
+        }
+        if (e && inside(e->s)) out.push_back(std::move(*e));
+        return "reached the parameters' box";
+      }
+      if (!y || y->tangent.dot(t) < 0.9) {
+        h *= 0.5;
+        if (h < 1e-6) return "the corrector failed at the smallest step";
+        continue;
+      }
+      t = y->tangent;
+      x = *y;
+      out.push_back(std::move(*y));
+      h = std::min(1.3 * h, o_.max_step);
+    }
+    return "max_points";
+  }
+
+  static constexpr double kEpsX = 1e-3;   // [-] chart coordinates, for the mixed differences
+  static constexpr double kEpsS = 1e-5;   // [-] of the box's sides
+  static constexpr double kDelta = 1e-3;  // [-] along v
+  static constexpr double kTolG = 1e-7;   // [-] the fold condition
+
+ private:
+  const ForcedPlantAt2& plant_at_;
+  const CycleFoldCurveOptions& o_;
+  int n_;
+};
+
+/// The multipliers other than the fold's (the real one nearest +1): how many lie outside the
+/// unit circle, and which kind is nearest it.
+std::vector<std::complex<double>> others(const CycleFoldCurvePoint& p) {
+  std::vector<std::complex<double>> r = p.multipliers;
+  auto fold = std::min_element(r.begin(), r.end(),
+                               [](const auto& x, const auto& y) { return std::abs(x - 1.0) < std::abs(y - 1.0); });
+  if (fold != r.end()) r.erase(fold);
+  return r;
+}
+
+}  // namespace
+
+void CycleFoldCurveOptions::validate() const {
+  for (const double v : {p1_min, p1_max, p2_min, p2_max}) {
+    if (!std::isfinite(v)) throw input_error(fmt::format("p1_min, p1_max, p2_min, p2_max: must be finite, got {}", v));
+  }
+  if (!(p1_max > p1_min) || !(p2_max > p2_min)) {
+    throw input_error(
+        fmt::format("p1_min < p1_max and p2_min < p2_max: got [{}, {}] and [{}, {}]", p1_min, p1_max, p2_min, p2_max));
+  }
+  if (max_points < 2 || max_points > 10000) {
+    throw input_error(fmt::format("max_points: must be in [2, 10000], got {}", max_points));
+  }
+  if (!(std::isfinite(max_step) && max_step >= 1e-4 && max_step <= 1.0)) {
+    throw input_error(fmt::format("max_step: must be in [1e-4, 1], got {}", max_step));
+  }
+  solver.validate();
+}
+
+CycleFoldCurve continue_cycle_fold_curve(const ForcedPlantAt2& plant_at, const std::vector<ReducedState>& nodes,
+                                         double p1, double p2, const CycleFoldCurveOptions& options) {
+  options.validate();
+  if (nodes.empty()) throw input_error("start: no response nodes given");
+  const Vec2 s0((p1 - options.p1_min) / (options.p1_max - options.p1_min),
+                (p2 - options.p2_min) / (options.p2_max - options.p2_min));
+  ForcedSystem sys0 = [&] {
+    try {
+      return ForcedSystem(plant_at(p1, p2));
+    } catch (const std::invalid_argument&) {
+      throw input_error(fmt::format("start: the plant refuses ({}, {})", p1, p2));
+    }
+  }();
+  const int n = static_cast<int>(nodes.size()) * shooting_dimension(sys0);
+  const FoldTracer tr(plant_at, options, n);
+  // The bordering vectors at the start: the singular vectors of J's smallest singular value.
+  const auto e0 = shooting_equations(sys0, nodes, options.solver, true);
+  if (!e0.finite || e0.jacobian.rows() != n)
+    throw input_error("start: the shooting equations fail on the given response");
+  const Eigen::JacobiSVD<MatX> svd(e0.jacobian, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const VecX c0 = svd.matrixV().col(n - 1);
+  const VecX b0 = svd.matrixU().col(n - 1);
+  // Onto the fold at fixed p2 (the start was located to the one-parameter run's accuracy).
+  const auto start = tr.correct(nodes, s0, nullptr, std::make_pair(1, s0(1)), b0, c0);
+  if (!start) throw input_error("start: Newton on the fold system does not converge from the located fold");
+  std::vector<FoldState> back, fwd;
+  const std::string why_back = tr.trace(*start, -start->tangent, back);
+  const std::string why_fwd = tr.trace(*start, start->tangent, fwd);
+  CycleFoldCurve out;
+  auto record = [&](const FoldState& x) {
+    CycleFoldCurvePoint p;
+    p.p1 = tr.p1(x.s(0));
+    p.p2 = tr.p2(x.s(1));
+    p.nodes = x.nodes;
+    p.multipliers = x.orbit.multipliers;
+    p.fold_coefficient = x.a;
+    out.points.push_back(std::move(p));
+  };
+  // The back direction's a and v are oriented from the start's bordering as well: continuous.
+  for (auto it = back.rbegin(); it != back.rend(); ++it) record(*it);
+  record(*start);
+  for (const FoldState& x : fwd) record(x);
+  out.stop_reason = fmt::format("one end: {}; the other: {}", why_back, why_fwd);
+  for (std::size_t i = 1; i < out.points.size(); ++i) {
+    const CycleFoldCurvePoint& a = out.points[i - 1];
+    const CycleFoldCurvePoint& b = out.points[i];
+    if ((a.fold_coefficient > 0.0) != (b.fold_coefficient > 0.0)) {
+      const double w = a.fold_coefficient / (a.fold_coefficient - b.fold_coefficient);
+      out.codim2.push_back({"cusp", a.p1 + w * (b.p1 - a.p1), a.p2 + w * (b.p2 - a.p2), i});
+    }
+    auto outside = [](const std::vector<std::complex<double>>& m) {
+      return std::count_if(m.begin(), m.end(), [](const auto& x) { return std::abs(x) > 1.0; });
+    };
+    const auto oa = others(a), ob = others(b);
+    if (outside(oa) != outside(ob) && !ob.empty()) {
+      const auto m = *std::min_element(ob.begin(), ob.end(), [](const auto& x, const auto& y) {
+        return std::abs(std::abs(x) - 1.0) < std::abs(std::abs(y) - 1.0);
+      });
+      const char* type = std::abs(m.imag()) > 1e-7 * std::abs(m) ? "fold_neimark_sacker"
+                         : m.real() > 0.0                        ? "resonance_1_1"
+                                                                 : "fold_flip";
+      out.codim2.push_back({type, 0.5 * (a.p1 + b.p1), 0.5 * (a.p2 + b.p2), i});
+    }
+  }
+  return out;
+}
+
+}  // namespace sailcone::periodic
