@@ -216,10 +216,19 @@ TEST(BifurcationCurve, TheNeimarkSackerCurveIsTheForcedCasesMinimumDampingBounda
   o.to2 = -3.0;
   o.follow = "neimark_sacker";
   o.max_points = 60;
+#ifdef SAILCONE_SANITIZED_TESTS
+  o.from = 6e-3;
+  o.from2 = -6.3;  // a short piece, and no cross-check (each min-damping search is a continuation)
+  o.to2 = -5.7;
+#endif
   const BifurcationCurveResult r = continue_bifurcation_curve(doc, o);
   EXPECT_TRUE(r.curve.points.empty());
   const periodic::NeimarkSackerCurve& c = r.neimark_sacker_curve;
+#ifdef SAILCONE_SANITIZED_TESTS
+  ASSERT_GE(c.points.size(), 2u) << c.stop_reason;
+#else
   ASSERT_GE(c.points.size(), 10u) << c.stop_reason;
+#endif
   for (const auto& p : c.points) {
     EXPECT_NEAR(std::abs(p.critical), 1.0, 1e-9);
     ASSERT_TRUE(p.coefficient.has_value());
@@ -229,7 +238,7 @@ TEST(BifurcationCurve, TheNeimarkSackerCurveIsTheForcedCasesMinimumDampingBounda
   mo.gain_from = 1e-3;
   mo.rotations = {-8.0 * constants::rad_per_deg, -6.0 * constants::rad_per_deg, -4.0 * constants::rad_per_deg};
 #ifdef SAILCONE_SANITIZED_TESTS
-  mo.rotations = {-8.0 * constants::rad_per_deg};  // each search is a continuation: one is enough there
+  return;
 #endif
   const MinDampingResult m = minimum_damping_gain(doc, mo);
   for (const MinDampingPoint& p : m.points) {

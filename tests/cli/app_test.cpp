@@ -529,6 +529,9 @@ TEST_F(Cli, ContinueInTwoParametersFollowsTheHopfPoint) {
 }
 
 TEST_F(Cli, ContinueInTwoParametersFollowsTheNeimarkSackerPointOfTheForcedCase) {
+  SAILCONE_RELEASE_ONLY(
+      "the façade's curves in BifurcationCurve.TheNeimarkSackerCurveIsTheForcedCasesMinimumDampingBoundary, the "
+      "engines in NeimarkSackerCurve.* and CycleFoldCurve.*");
   // `--follow neimark_sacker` with the sun off the normal: the same schema, points with the
   // Floquet multipliers instead of eigenvalues, d as lyapunov_coefficient, and the CSV's columns.
   const std::string cfg = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-rotation-only.json";
@@ -569,6 +572,9 @@ TEST_F(Cli, ContinueInTwoParametersFollowsTheNeimarkSackerPointOfTheForcedCase) 
 }
 
 TEST_F(Cli, ContinueInTwoParametersFollowsAFoldOfPeriodicResponses) {
+  SAILCONE_RELEASE_ONLY(
+      "the façade's curves in BifurcationCurve.TheNeimarkSackerCurveIsTheForcedCasesMinimumDampingBoundary, the "
+      "engines in NeimarkSackerCurve.* and CycleFoldCurve.*");
   // `--follow fold` with the sun off the normal: the fold of Fig. 8's response at a spin set
   // point error of 2.2042 followed in (error, sun offset); the points' multipliers (one at +1)
   // and fold coefficients, and the CSV's columns.

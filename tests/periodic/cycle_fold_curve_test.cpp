@@ -29,13 +29,14 @@ namespace {
 constexpr const char* kKey = "simulation.imperfections.spin_setpoint_error";
 
 /// The folds a one-parameter run in the set point error finds at a sun offset [deg].
-std::vector<double> folds_at(double sun_offset_deg, std::vector<ReducedState>* nodes = nullptr) {
+std::vector<double> folds_at(double sun_offset_deg, std::vector<ReducedState>* nodes = nullptr, double from = 2.0,
+                             double to = 2.4) {
   nlohmann::json j = test::shipped_config("fig8-robust-sun-offset-spin-error.json");
   j["simulation"]["imperfections"]["sun_offset_deg"] = sun_offset_deg;
   ContinuationOptions o;
   o.parameter = kKey;
-  o.from = 2.0;
-  o.to = 2.4;
+  o.from = from;
+  o.to = to;
   o.start_at_target = true;
   o.max_points = 400;
   o.max_step = 0.05;
@@ -63,14 +64,16 @@ ForcedPlantAt2 setter() {
 
 TEST(CycleFoldCurve, TheTwoFoldsOfFig8sLoopAreOneCurveThroughACusp) {
   std::vector<ReducedState> nodes;
-  const std::vector<double> f40 = folds_at(40.0, &nodes);
-  ASSERT_EQ(f40.size(), 2u);
+  // Under the sanitizers: the first fold only, from just below it, and two points each way.
+  const bool full = test::statistical_scale == 1;
+  const std::vector<double> f40 = full ? folds_at(40.0, &nodes) : folds_at(40.0, &nodes, 2.19, 2.215);
+  ASSERT_EQ(f40.size(), full ? 2u : 1u);
   CycleFoldCurveOptions o;
   o.p1_min = 2.0;
   o.p1_max = 2.4;
   o.p2_min = 35.0 * constants::rad_per_deg;
   o.p2_max = 70.0 * constants::rad_per_deg;
-  o.max_points = test::statistical_scale == 1 ? 200 : 6;
+  o.max_points = full ? 200 : 2;
   const ForcedPlantAt2 plant_at = setter();
   const CycleFoldCurve c = continue_cycle_fold_curve(plant_at, nodes, f40[0], 40.0 * constants::rad_per_deg, o);
   // Every point is a fold: a Floquet multiplier at +1.
@@ -84,7 +87,7 @@ TEST(CycleFoldCurve, TheTwoFoldsOfFig8sLoopAreOneCurveThroughACusp) {
                                   [](const CycleFoldCurvePoint& p) { return p.p2 == 40.0 * constants::rad_per_deg; });
   ASSERT_NE(start, c.points.end());
   EXPECT_NEAR(start->p1, f40[0], 1e-7);
-  if (test::statistical_scale != 1) return;  // the whole curve: in Release
+  if (!full) return;  // the whole curve: in Release
   EXPECT_EQ(c.stop_reason, "one end: reached the parameters' box; the other: reached the parameters' box");
   ASSERT_EQ(c.codim2.size(), 1u);
   const Codim2Point& cusp = c.codim2.front();

@@ -41,7 +41,7 @@ const Fig10Start& fig10_start() {
     const nlohmann::json j = test::shipped_config("fig10-rotation-only.json");
     ContinuationOptions o;
     o.parameter = "simulation.controls.damping_gain";
-    o.from = 1e-2;
+    o.from = 6e-3;
     o.to = 1e-3;
     o.start_at_target = true;
     o.stop_at_first_bifurcation = true;
@@ -81,15 +81,21 @@ NeimarkSackerCurveOptions box() {
 TEST(NeimarkSackerCurve, EveryPointSolvedAgainHasItsPairOnTheCircleAndTheVerdictChangesAcrossIt) {
   const Fig10Start& s = fig10_start();
   const ForcedPlantAt2 plant_at = setter(s.plant);
+  NeimarkSackerCurveOptions o = box();
+  // Under the sanitizers a short piece of it (each point is several shooting solves).
+  if (test::statistical_scale != 1) {
+    o.p2_min = -6.4 * constants::rad_per_deg;
+    o.p2_max = -5.6 * constants::rad_per_deg;
+  }
   const NeimarkSackerCurve c =
-      continue_neimark_sacker_curve(plant_at, s.nodes, s.k_d, -6.0 * constants::rad_per_deg, box());
+      continue_neimark_sacker_curve(plant_at, s.nodes, s.k_d, -6.0 * constants::rad_per_deg, o);
   EXPECT_EQ(c.stop_reason, "one end: reached the parameters' box; the other: reached the parameters' box");
-  ASSERT_GE(c.points.size(), 5u);
+  ASSERT_GE(c.points.size(), test::statistical_scale == 1 ? 5u : 2u);
   // Both ends on the box's rotation sides (the boundary is a graph k_d(rotation) here).
   const double lo = std::min(c.points.front().p2, c.points.back().p2);
   const double hi = std::max(c.points.front().p2, c.points.back().p2);
-  EXPECT_NEAR(lo, -8.0 * constants::rad_per_deg, 1e-12);
-  EXPECT_NEAR(hi, -4.0 * constants::rad_per_deg, 1e-12);
+  EXPECT_NEAR(lo, o.p2_min, 1e-12);
+  EXPECT_NEAR(hi, o.p2_max, 1e-12);
   const std::size_t stride = test::statistical_scale == 1 ? 1 : 4;
   for (std::size_t i = 0; i < c.points.size(); i += stride) {
     const NeimarkSackerCurvePoint& p = c.points[i];
@@ -113,7 +119,7 @@ TEST(NeimarkSackerCurve, EveryPointSolvedAgainHasItsPairOnTheCircleAndTheVerdict
   // Consecutive points no farther apart than the longest step (0.05 of each side, scaled).
   for (std::size_t i = 1; i < c.points.size(); ++i) {
     const double d1 = (c.points[i].p1 - c.points[i - 1].p1) / (1e-2 - 1e-3);
-    const double d2 = (c.points[i].p2 - c.points[i - 1].p2) / (4.0 * constants::rad_per_deg);
+    const double d2 = (c.points[i].p2 - c.points[i - 1].p2) / (o.p2_max - o.p2_min);
     EXPECT_LE(std::hypot(d1, d2), 0.05 * 1.05) << i;
   }
 }
@@ -126,6 +132,9 @@ TEST(NeimarkSackerCurve, TheStrongResonancesAreWhereThePairIsAQuarterAThirdAndAH
   // between two curve points; solved again there, the response's pair is on the circle at that
   // argument. A one-parameter run in k_d at fixed rotations finds the pair's argument nearest pi
   // (3.1408 rad) at -37.15 deg.
+  SAILCONE_RELEASE_ONLY(
+      "the tracer and its codimension-two tests along the curve in "
+      "NeimarkSackerCurve.EveryPointSolvedAgainHasItsPairOnTheCircleAndTheVerdictChangesAcrossIt");
   const Fig10Start& s = fig10_start();
   const ForcedPlantAt2 plant_at = setter(s.plant);
   NeimarkSackerCurveOptions o = box();
@@ -165,11 +174,15 @@ TEST(NeimarkSackerCurve, TheStrongResonancesAreWhereThePairIsAQuarterAThirdAndAH
 }
 
 TEST(NeimarkSackerCurve, RefusesAStartThatIsNotAPointAndBadOptions) {
-  const Fig10Start& s = fig10_start();
-  const ForcedPlantAt2 plant_at = setter(s.plant);
+  // The options and the start's parameters are checked before any response is solved.
+  const sim::Plant plant =
+      config::parse_simulation(test::shipped_config("fig10-rotation-only.json"), "fig10 rotation").plant;
+  const ForcedPlantAt2 plant_at = setter(plant);
+  const std::vector<ReducedState> nodes{ReducedState{Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero(), 0.0}};
+  const double k_d = 4.684e-3;
   auto message = [&](const NeimarkSackerCurveOptions& o, double p1) {
     try {
-      (void)continue_neimark_sacker_curve(plant_at, s.nodes, p1, -6.0 * constants::rad_per_deg, o);
+      (void)continue_neimark_sacker_curve(plant_at, nodes, p1, -6.0 * constants::rad_per_deg, o);
     } catch (const input_error& e) {
       return std::string(e.what());
     }
@@ -177,13 +190,13 @@ TEST(NeimarkSackerCurve, RefusesAStartThatIsNotAPointAndBadOptions) {
   };
   NeimarkSackerCurveOptions o = box();
   o.max_step = 2.0;
-  EXPECT_EQ(message(o, s.k_d), "max_step: must be in [1e-4, 1], got 2");
+  EXPECT_EQ(message(o, k_d), "max_step: must be in [1e-4, 1], got 2");
   o = box();
   o.p2_max = o.p2_min;
-  EXPECT_NE(message(o, s.k_d).find("p1_min < p1_max and p2_min < p2_max"), std::string::npos);
+  EXPECT_NE(message(o, k_d).find("p1_min < p1_max and p2_min < p2_max"), std::string::npos);
   o = box();
   o.tolerance = std::nan("");
-  EXPECT_EQ(message(o, s.k_d), "tolerance: must be in [1e-13, 1e-3], got nan");
+  EXPECT_EQ(message(o, k_d), "tolerance: must be in [1e-13, 1e-3], got nan");
   // A k_d the setter refuses: named as the start's parameters.
   EXPECT_EQ(message(box(), -1.0),
             fmt::format("start: the plant refuses ({}, {})", -1.0, -6.0 * constants::rad_per_deg));
