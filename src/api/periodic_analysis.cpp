@@ -147,7 +147,7 @@ PeriodicAnalysis periodic_responses(const config::SimulationSpec& spec, const Pe
   std::vector<std::optional<LostResponse>> lost(starts.size());
   std::mutex progress_mutex;
   std::size_t done = 0;
-  const periodic::RhsBudget::Shared shared(budget);
+  const periodic::RhsBudget::Shared shared;  // charges `budget`, this thread's innermost limit
   internal::parallel_for(candidates.size(), options.threads, [&](std::size_t i) {
     const periodic::RhsBudget::Shared::Task task(shared);
     if (i < starts.size()) {

@@ -73,9 +73,6 @@ RhsBudget::Shared::Shared()
                 ? std::numeric_limits<std::uint64_t>::max()
                 : stop_at - count) {}
 
-RhsBudget::Shared::Shared(const RhsBudget& /*budget: the thread's innermost limit applies, as for its own work*/)
-    : Shared() {}
-
 RhsBudget::Shared::~Shared() {
   // Back on its thread: the thread's count includes what the tasks did, wherever they ran (a
   // nested one's tasks were charged to the enclosing task's count already).

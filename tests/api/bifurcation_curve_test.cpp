@@ -14,6 +14,7 @@
 #include "sailcone/api/min_damping.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
+#include "support/sanitizer_scale.hpp"
 #include "support/shipped_config.hpp"
 
 namespace sailcone {
@@ -201,6 +202,9 @@ namespace sailcone {
 namespace {
 
 TEST(BifurcationCurve, TheNeimarkSackerCurveIsTheForcedCasesMinimumDampingBoundary) {
+  SAILCONE_RELEASE_ONLY(
+      "the Neimark-Sacker tracer in NeimarkSackerCurve.EveryPointSolvedAgainHasItsPairOnTheCircleAndTheVerdictChangesAcross"
+      "It");
   // Fig. 10's case with the rotation alone (analysis/fig10-rotation-only.json; the sun 40 deg
   // off the normal: a forced case): the
   // target's response is lost through a Neimark-Sacker point as k_d falls (4.68e-3 at -6 deg,
@@ -216,19 +220,10 @@ TEST(BifurcationCurve, TheNeimarkSackerCurveIsTheForcedCasesMinimumDampingBounda
   o.to2 = -3.0;
   o.follow = "neimark_sacker";
   o.max_points = 60;
-#ifdef SAILCONE_SANITIZED_TESTS
-  o.from = 6e-3;
-  o.from2 = -6.3;  // a short piece, and no cross-check (each min-damping search is a continuation)
-  o.to2 = -5.7;
-#endif
   const BifurcationCurveResult r = continue_bifurcation_curve(doc, o);
   EXPECT_TRUE(r.curve.points.empty());
   const periodic::NeimarkSackerCurve& c = r.neimark_sacker_curve;
-#ifdef SAILCONE_SANITIZED_TESTS
-  ASSERT_GE(c.points.size(), 2u) << c.stop_reason;
-#else
   ASSERT_GE(c.points.size(), 10u) << c.stop_reason;
-#endif
   for (const auto& p : c.points) {
     EXPECT_NEAR(std::abs(p.critical), 1.0, 1e-9);
     ASSERT_TRUE(p.coefficient.has_value());
@@ -237,9 +232,6 @@ TEST(BifurcationCurve, TheNeimarkSackerCurveIsTheForcedCasesMinimumDampingBounda
   mo.gain_to = 1e-2;
   mo.gain_from = 1e-3;
   mo.rotations = {-8.0 * constants::rad_per_deg, -6.0 * constants::rad_per_deg, -4.0 * constants::rad_per_deg};
-#ifdef SAILCONE_SANITIZED_TESTS
-  return;
-#endif
   const MinDampingResult m = minimum_damping_gain(doc, mo);
   for (const MinDampingPoint& p : m.points) {
     ASSERT_TRUE(p.damping_gain_min.has_value());

@@ -96,7 +96,7 @@ TEST(RhsBudget, TasksOnOtherThreadsShareTheBudgetAndTheirWorkCountsOnItsThread) 
   const RhsBudget b(1e6, "simulation.max_rhs_evaluations", "the shared job");
   (void)sys.rate(0.0, some_state());
   {
-    const RhsBudget::Shared shared(b);
+    const RhsBudget::Shared shared;
     auto work = [&](int n) {
       const RhsBudget::Shared::Task task(shared);
       for (int i = 0; i < n; ++i) (void)sys.rate(0.0, some_state());
@@ -114,7 +114,7 @@ TEST(RhsBudget, TasksOnOtherThreadsShareTheBudgetAndTheirWorkCountsOnItsThread) 
 TEST(RhsBudget, TasksOnSeveralThreadsStopTogetherAtTheSharedLimit) {
   const ForcedSystem sys = paper_system();
   const RhsBudget b(1000.0, "simulation.max_rhs_evaluations", "the shared job");
-  const RhsBudget::Shared shared(b);
+  const RhsBudget::Shared shared;
   // Each thread alone stays below the limit; together they pass it, and the one that does is
   // stopped with the budget's key and the count of every thread (give or take a batch each).
   std::string messages[2];
@@ -140,7 +140,7 @@ TEST(RhsBudget, AJobNestedInATaskChargesThatTasksSharedCount) {
   const RhsBudget b(100.0, "simulation.max_rhs_evaluations", "the outer job");
   const std::uint64_t before = rhs_evaluations();
   {
-    const RhsBudget::Shared outer(b);
+    const RhsBudget::Shared outer;
     std::thread t([&] {
       const RhsBudget::Shared::Task task(outer);
       const RhsBudget::Shared inner;  // a job inside the task (the segments of one start)

@@ -63,8 +63,7 @@ class RhsBudget {
 /// to that thread's count (rhs_evaluations() and the budgets see the whole job's work).
 class RhsBudget::Shared {
  public:
-  Shared();                                  ///< of this thread's limit (none: counted only)
-  explicit Shared(const RhsBudget& budget);  ///< the same, on the thread where `budget` lives
+  Shared();  ///< of this thread's innermost limit (none: counted only)
   ~Shared();
   Shared(const Shared&) = delete;
   Shared& operator=(const Shared&) = delete;
