@@ -34,6 +34,20 @@ double spin_of(const config::SimulationSpec& spec) {
                                     : spec.initial_spin_ratio * spec.plant.coefficients.orbit_rate;
 }
 
+/// A curve's options with the box and the step bounds of the façade's.
+template <class CurveOptions>
+CurveOptions curve_options(double p1_min, double p1_max, double p2_min, double p2_max,
+                           const BifurcationCurveOptions& o) {
+  CurveOptions c;
+  c.p1_min = p1_min;
+  c.p1_max = p1_max;
+  c.p2_min = p2_min;
+  c.p2_max = p2_max;
+  c.max_points = o.max_points;
+  c.max_step = o.max_step;
+  return c;
+}
+
 }  // namespace
 
 void BifurcationCurveOptions::validate() const {
@@ -128,34 +142,18 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
     return config.with(options.parameter, a).with(options.parameter2, b).spec().plant;
   };
   if (r.forced && options.follow == "fold") {
-    periodic::CycleFoldCurveOptions fo;
-    fo.p1_min = p1_min;
-    fo.p1_max = p1_max;
-    fo.p2_min = p2_min;
-    fo.p2_max = p2_max;
-    fo.max_points = options.max_points;
-    fo.max_step = options.max_step;
+    periodic::CycleFoldCurveOptions fo =
+        curve_options<periodic::CycleFoldCurveOptions>(p1_min, p1_max, p2_min, p2_max, options);
     r.cycle_fold_curve = periodic::continue_cycle_fold_curve(forced_plant_at, run.points[before].orbit.nodes,
                                                              r.start_p1, r.start_p2, fo);
   } else if (forced_type) {
-    periodic::NeimarkSackerCurveOptions no;
-    no.p1_min = p1_min;
-    no.p1_max = p1_max;
-    no.p2_min = p2_min;
-    no.p2_max = p2_max;
-    no.max_points = options.max_points;
-    no.max_step = options.max_step;
+    periodic::NeimarkSackerCurveOptions no =
+        curve_options<periodic::NeimarkSackerCurveOptions>(p1_min, p1_max, p2_min, p2_max, options);
     r.neimark_sacker_curve = periodic::continue_neimark_sacker_curve(forced_plant_at, run.points[before].orbit.nodes,
                                                                      r.start_p1, r.start_p2, no);
   } else {
-    periodic::HopfCurveOptions ho;
-    ho.p1_min = p1_min;
-    ho.p1_max = p1_max;
-    ho.p2_min = p2_min;
-    ho.p2_max = p2_max;
+    periodic::HopfCurveOptions ho = curve_options<periodic::HopfCurveOptions>(p1_min, p1_max, p2_min, p2_max, options);
     ho.type = options.follow == "fold" ? periodic::CurveType::fold : periodic::CurveType::hopf;
-    ho.max_points = options.max_points;
-    ho.max_step = options.max_step;
     const periodic::PlantAt2 plant_at = [&](double a, double b) {
       const config::SimulationSpec spec = config.with(options.parameter, a).with(options.parameter2, b).spec();
       return periodic::PlantWithSpin{spec.plant, spin_of(spec)};

@@ -59,37 +59,31 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
   }
   ojson pts = ojson::array();
   for (const periodic::CycleFoldCurvePoint& p : r.cycle_fold_curve.points) {
-    ojson mu = ojson::array();
-    for (const auto& x : p.multipliers) mu.push_back(ojson::array({x.real(), x.imag()}));
     const Eigen::Vector3d& n = p.nodes.front().n_L;
     pts.push_back({{"p1", p.p1},
                    {"p2", p.p2},
                    {"type", r.follow},
-                   {"multipliers", std::move(mu)},
+                   {"multipliers", complex_list_json(p.multipliers)},
                    {"lyapunov_coefficient", nullptr},
                    {"fold_coefficient", p.fold_coefficient},
                    {"n_L", ojson::array({n.x(), n.y(), n.z()})}});
   }
   for (const periodic::NeimarkSackerCurvePoint& p : r.neimark_sacker_curve.points) {
-    ojson mu = ojson::array();
-    for (const auto& x : p.multipliers) mu.push_back(ojson::array({x.real(), x.imag()}));
     const Eigen::Vector3d& n = p.nodes.front().n_L;
     pts.push_back({{"p1", p.p1},
                    {"p2", p.p2},
                    {"type", r.follow},
-                   {"multipliers", std::move(mu)},
+                   {"multipliers", complex_list_json(p.multipliers)},
                    {"theta", p.theta},
                    {"lyapunov_coefficient", p.coefficient ? ojson(*p.coefficient) : ojson(nullptr)},
                    {"criticality", p.criticality},
                    {"n_L", ojson::array({n.x(), n.y(), n.z()})}});
   }
   for (const periodic::HopfCurvePoint& p : r.curve.points) {
-    ojson ev = ojson::array();
-    for (const auto& x : p.eigenvalues) ev.push_back(ojson::array({x.real(), x.imag()}));
     ojson pt = {{"p1", p.p1},
                 {"p2", p.p2},
                 {"type", r.follow},
-                {"eigenvalues", std::move(ev)},
+                {"eigenvalues", complex_list_json(p.eigenvalues)},
                 {"frequency", p.frequency},
                 {"lyapunov_coefficient", p.lyapunov_coefficient ? ojson(*p.lyapunov_coefficient) : ojson(nullptr)},
                 {"n_L", ojson::array({p.n_L.x(), p.n_L.y(), p.n_L.z()})}};

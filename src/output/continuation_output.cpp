@@ -7,15 +7,6 @@
 
 namespace sailcone::output {
 
-namespace {
-
-ojson multipliers_json(const std::vector<std::complex<double>>& m) {
-  ojson a = ojson::array();
-  for (const auto& x : m) a.push_back(ojson::array({x.real(), x.imag()}));
-  return a;
-}
-}  // namespace
-
 ojson continuation_document(const config::SimulationSpec& spec, const ContinuationOptions& o,
                             const ContinuationResult& r) {
   ojson j = document_header("sailcone.continuation");
@@ -42,7 +33,7 @@ ojson continuation_document(const config::SimulationSpec& spec, const Continuati
                    {"pointing_error_max_deg", p.pointing_error_max * constants::deg_per_rad},
                    {"pointing_error_peak_to_peak_deg", p.pointing_error_peak_to_peak * constants::deg_per_rad},
                    {"beta_mean", p.beta_mean},
-                   {"floquet_multipliers", multipliers_json(p.orbit.multipliers)},
+                   {"floquet_multipliers", complex_list_json(p.orbit.multipliers)},
                    {"max_multiplier_modulus", p.orbit.max_multiplier_modulus},
                    {"stable", p.orbit.verdict == equilibria::Verdict::stable},
                    {"verdict", equilibria::verdict_label(p.orbit.verdict)},
@@ -54,7 +45,7 @@ ojson continuation_document(const config::SimulationSpec& spec, const Continuati
     ojson bj = {{"type", b.type},
                 {"parameter", b.parameter},
                 {"point", b.point},
-                {"floquet_multipliers", multipliers_json(b.multipliers)}};
+                {"floquet_multipliers", complex_list_json(b.multipliers)}};
     if (b.lyapunov_coefficient) {
       bj["lyapunov_coefficient"] = *b.lyapunov_coefficient;
       bj["criticality"] = b.criticality;

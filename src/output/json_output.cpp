@@ -65,6 +65,12 @@ std::string document_text(const ojson& doc, std::string_view what) {
   return doc.dump(2) + "\n";
 }
 
+ojson complex_list_json(const std::vector<std::complex<double>>& values) {
+  ojson a = ojson::array();
+  for (const auto& x : values) a.push_back(ojson::array({x.real(), x.imag()}));
+  return a;
+}
+
 ojson document_header(std::string_view schema) {
   ojson j;
   j["schema"] = schema;

@@ -287,7 +287,8 @@ double bialternate_other(const HopfCurvePoint& p, bool pair) {
 
 }  // namespace
 
-void HopfCurveOptions::validate() const {
+void validate_curve_box(double p1_min, double p1_max, double p2_min, double p2_max, std::size_t max_points,
+                        double max_step) {
   for (const double v : {p1_min, p1_max, p2_min, p2_max}) {
     if (!std::isfinite(v)) throw input_error(fmt::format("p1_min, p1_max, p2_min, p2_max: must be finite, got {}", v));
   }
@@ -301,6 +302,10 @@ void HopfCurveOptions::validate() const {
   if (!(std::isfinite(max_step) && max_step >= 1e-4 && max_step <= 1.0)) {
     throw input_error(fmt::format("max_step: must be in [1e-4, 1], got {}", max_step));
   }
+}
+
+void HopfCurveOptions::validate() const {
+  validate_curve_box(p1_min, p1_max, p2_min, p2_max, max_points, max_step);
 }
 
 HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& near_L, double p1, double p2,

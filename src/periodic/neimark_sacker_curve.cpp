@@ -219,19 +219,7 @@ std::string other_crossing(const NeimarkSackerCurvePoint& p) {
 }  // namespace
 
 void NeimarkSackerCurveOptions::validate() const {
-  for (const double v : {p1_min, p1_max, p2_min, p2_max}) {
-    if (!std::isfinite(v)) throw input_error(fmt::format("p1_min, p1_max, p2_min, p2_max: must be finite, got {}", v));
-  }
-  if (!(p1_max > p1_min) || !(p2_max > p2_min)) {
-    throw input_error(
-        fmt::format("p1_min < p1_max and p2_min < p2_max: got [{}, {}] and [{}, {}]", p1_min, p1_max, p2_min, p2_max));
-  }
-  if (max_points < 2 || max_points > 10000) {
-    throw input_error(fmt::format("max_points: must be in [2, 10000], got {}", max_points));
-  }
-  if (!(std::isfinite(max_step) && max_step >= 1e-4 && max_step <= 1.0)) {
-    throw input_error(fmt::format("max_step: must be in [1e-4, 1], got {}", max_step));
-  }
+  validate_curve_box(p1_min, p1_max, p2_min, p2_max, max_points, max_step);
   if (!(std::isfinite(tolerance) && tolerance >= 1e-13 && tolerance <= 1e-3)) {
     throw input_error(fmt::format("tolerance: must be in [1e-13, 1e-3], got {}", tolerance));
   }

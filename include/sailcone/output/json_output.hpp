@@ -3,6 +3,7 @@
 // "units" object. Documents: sailcone.params, sailcone.equilibria, sailcone.bifurcation.
 #pragma once
 
+#include <complex>
 #include <ostream>
 #include <vector>
 
@@ -21,6 +22,8 @@ inline constexpr int schema_version = 1;
 
 /// `schema`, `schema_version` and `generator` of every document.
 [[nodiscard]] ojson document_header(std::string_view schema);
+/// [[re, im], ...]: multipliers and eigenvalues as the documents write them.
+[[nodiscard]] ojson complex_list_json(const std::vector<std::complex<double>>& values);
 
 /// Throws std::runtime_error (an analysis failure: exit status 1) naming the key path of the
 /// first NaN or infinity in `doc`: JSON would write it as null, where a number belongs.

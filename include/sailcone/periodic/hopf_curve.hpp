@@ -45,6 +45,12 @@ using PlantAt2 = std::function<PlantWithSpin(double, double)>;
 
 enum class CurveType { hopf, fold };
 
+/// The checks every two-parameter curve's options share (Hopf, fold, Neimark-Sacker, folds of
+/// responses): a finite box with p1_min < p1_max and p2_min < p2_max, max_points in [2, 10000],
+/// max_step in [1e-4, 1]. Throws std::invalid_argument naming the field.
+void validate_curve_box(double p1_min, double p1_max, double p2_min, double p2_max, std::size_t max_points,
+                        double max_step);
+
 struct HopfCurveOptions {
   CurveType type = CurveType::hopf;   ///< which bifurcation point the curve is made of
   double p1_min = 0.0, p1_max = 1.0;  ///< the box the curve stays in (each in its unit)
