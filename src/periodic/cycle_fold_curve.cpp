@@ -175,8 +175,6 @@ class FoldTracer {
     return std::nullopt;
   }
 
-  [[nodiscard]] static bool inside(const Vec2& s) { return s.minCoeff() >= -1e-12 && s.maxCoeff() <= 1.0 + 1e-12; }
-
   /// One direction from `x` along `t`: the points after it, and why it stopped.
   std::string trace(FoldState x, VecX t, std::vector<FoldState>& out) const {
     double h = std::min(0.02, o_.max_step);
@@ -189,20 +187,9 @@ class FoldTracer {
       } catch (const std::invalid_argument&) {
         y.reset();
       }
-      if (y && !inside(y->s)) {
+      if (y && !inside_box(y->s)) {
         // Land on the side crossed first, the corrector pinned to it.
-        int side = 0;
-        double bound = 0.0, f = std::numeric_limits<double>::infinity();
-        for (int k = 0; k < 2; ++k) {
-          for (const double bnd : {0.0, 1.0}) {
-            const double d = y->s(k) - x.s(k);
-            if ((bnd == 0.0 ? y->s(k) < 0.0 : y->s(k) > 1.0) && d != 0.0 && (bnd - x.s(k)) / d < f) {
-              f = (bnd - x.s(k)) / d;
-              side = k;
-              bound = bnd;
-            }
-          }
-        }
+        const auto [side, bound, f] = box_exit(x.s, y->s);
         std::optional<FoldState> e;
         try {
           const ForcedSystem sys = system(x.s);
@@ -211,7 +198,7 @@ class FoldTracer {
         } catch (const std::invalid_argument&) {
           e.reset();
         }
-        if (e && inside(e->s)) out.push_back(std::move(*e));
+        if (e && inside_box(e->s)) out.push_back(std::move(*e));
         return "reached the parameters' box";
       }
       if (!y || y->tangent.dot(t) < 0.9) {
@@ -301,9 +288,8 @@ CycleFoldCurve continue_cycle_fold_curve(const ForcedPlantAt2& plant_at, const s
   for (std::size_t i = 1; i < out.points.size(); ++i) {
     const CycleFoldCurvePoint& a = out.points[i - 1];
     const CycleFoldCurvePoint& b = out.points[i];
-    if ((a.fold_coefficient > 0.0) != (b.fold_coefficient > 0.0)) {
-      const double w = a.fold_coefficient / (a.fold_coefficient - b.fold_coefficient);
-      out.codim2.push_back({"cusp", a.p1 + w * (b.p1 - a.p1), a.p2 + w * (b.p2 - a.p2), i});
+    if (auto c = sign_change("cusp", i, a.fold_coefficient, b.fold_coefficient, a.p1, a.p2, b.p1, b.p2)) {
+      out.codim2.push_back(*c);
     }
     auto outside = [](const std::vector<std::complex<double>>& m) {
       return std::count_if(m.begin(), m.end(), [](const auto& x) { return std::abs(x) > 1.0; });

@@ -304,6 +304,31 @@ void validate_curve_box(double p1_min, double p1_max, double p2_min, double p2_m
   }
 }
 
+bool inside_box(const Eigen::Vector2d& s) {
+  return s.minCoeff() >= -1e-12 && s.maxCoeff() <= 1.0 + 1e-12;
+}
+
+BoxExit box_exit(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+  BoxExit e;
+  e.fraction = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 2; ++k) {
+    for (const double bound : {0.0, 1.0}) {
+      const double d = to(k) - from(k);
+      if ((bound == 0.0 ? to(k) < 0.0 : to(k) > 1.0) && d != 0.0 && (bound - from(k)) / d < e.fraction) {
+        e = {k, bound, (bound - from(k)) / d};
+      }
+    }
+  }
+  return e;
+}
+
+std::optional<Codim2Point> sign_change(const char* type, std::size_t i, double f0, double f1, double a1, double a2,
+                                       double b1, double b2) {
+  if (!std::isfinite(f0) || !std::isfinite(f1) || (f0 > 0.0) == (f1 > 0.0)) return std::nullopt;
+  const double w = f0 / (f0 - f1);
+  return Codim2Point{type, a1 + w * (b1 - a1), a2 + w * (b2 - a2), i};
+}
+
 void HopfCurveOptions::validate() const {
   validate_curve_box(p1_min, p1_max, p2_min, p2_max, max_points, max_step);
 }

@@ -107,8 +107,6 @@ class NsTracer {
 
   static Vec2 tangent_of(const Vec2& grad) { return Vec2(-grad(1), grad(0)).normalized(); }
 
-  [[nodiscard]] static bool inside(const Vec2& s) { return s.minCoeff() >= -1e-12 && s.maxCoeff() <= 1.0 + 1e-12; }
-
   /// One direction from `x` along `t`: the points after it, and why it stopped.
   std::string trace(NsState x, Vec2 grad, Vec2 t, std::vector<NsState>& out) const {
     double h = std::min(0.02, o_.max_step);
@@ -122,25 +120,14 @@ class NsTracer {
       auto y = correct(pred, normal, grad.dot(normal), x, x.mu * std::polar(1.0, turn * h));
       // A step that turns the pair by more than 0.3 rad could confuse its members: shorter.
       if (y && std::abs(std::arg(y->mu / x.mu)) > 0.3) y.reset();
-      if (y && !inside(y->s)) {
+      if (y && !inside_box(y->s)) {
         // Land on the side crossed first: the corrector on that side of the box.
-        int side = 0;
-        double bound = 0.0, f = std::numeric_limits<double>::infinity();
-        for (int k = 0; k < 2; ++k) {
-          for (const double b : {0.0, 1.0}) {
-            const double d = y->s(k) - x.s(k);
-            if ((b == 0.0 ? y->s(k) < 0.0 : y->s(k) > 1.0) && d != 0.0 && (b - x.s(k)) / d < f) {
-              f = (b - x.s(k)) / d;
-              side = k;
-              bound = b;
-            }
-          }
-        }
+        const auto [side, bound, f] = box_exit(x.s, y->s);
         Vec2 base = x.s + f * (y->s - x.s);
         base(side) = bound;
         Vec2 along = Vec2::Zero();
         along(1 - side) = 1.0;
-        if (auto e = correct(base, along, grad(1 - side), x); e && inside(e->s)) out.push_back(std::move(*e));
+        if (auto e = correct(base, along, grad(1 - side), x); e && inside_box(e->s)) out.push_back(std::move(*e));
         return "reached the parameters' box";
       }
       std::optional<Vec2> grad_next;
@@ -281,11 +268,9 @@ NeimarkSackerCurve continue_neimark_sacker_curve(const ForcedPlantAt2& plant_at,
   out.stop_reason = fmt::format("one end: {}; the other: {}", why_back, why_fwd);
 
   auto between = [&](std::size_t i, double f0, double f1, const char* type) {
-    if (!std::isfinite(f0) || !std::isfinite(f1) || (f0 > 0.0) == (f1 > 0.0)) return;
-    const double w = f0 / (f0 - f1);
     const NeimarkSackerCurvePoint& a = out.points[i - 1];
     const NeimarkSackerCurvePoint& b = out.points[i];
-    out.codim2.push_back({type, a.p1 + w * (b.p1 - a.p1), a.p2 + w * (b.p2 - a.p2), i});
+    if (auto c = sign_change(type, i, f0, f1, a.p1, a.p2, b.p1, b.p2)) out.codim2.push_back(*c);
   };
   constexpr double pi = std::numbers::pi;
   for (std::size_t i = 1; i < out.points.size(); ++i) {

@@ -81,6 +81,22 @@ struct Codim2Point {
   std::size_t point;  ///< between curve points point - 1 and point
 };
 
+/// A two-parameter curve's box in its scaled coordinates, [0, 1]^2 (to 1e-12).
+[[nodiscard]] bool inside_box(const Eigen::Vector2d& s);
+/// Where a step from `from` (inside) to `to` (outside) first leaves the box: the side (0 for
+/// p1, 1 for p2), its bound (0 or 1) and the fraction of the step there.
+struct BoxExit {
+  int side = 0;
+  double bound = 0.0;
+  double fraction = 1.0;
+};
+[[nodiscard]] BoxExit box_exit(const Eigen::Vector2d& from, const Eigen::Vector2d& to);
+/// The point between curve points (a1, a2) and (b1, b2), before point `i`, where a test function
+/// going from f0 to f1 changes sign, by linear interpolation; nullopt when it does not (or is
+/// not finite).
+[[nodiscard]] std::optional<Codim2Point> sign_change(const char* type, std::size_t i, double f0, double f1, double a1,
+                                                     double a2, double b1, double b2);
+
 struct HopfCurve {
   std::vector<HopfCurvePoint> points;  ///< in order along the curve
   std::vector<Codim2Point> codim2;
