@@ -89,6 +89,17 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
     throw input_error(fmt::format("parameter2: {} is not set in the config; set it or give from2 and to2",
                                   options.parameter2.substr(0, 200)));
   }
+  // K2 as the config layer checks it (an unknown key with the nearest one, a value out of its
+  // range), before any work: inside the tracers a refused value is only a failed step.
+  {
+    const config::SimulationFamily family2 = config.family(options.parameter2);
+    if (options.from2) {
+      (void)family2(*options.from2);
+      (void)family2(*options.to2);
+    } else {
+      (void)family2(*v2);
+    }
+  }
   // The one-parameter run: the first point of the followed type on the chosen branch.
   ContinuationOptions co;
   co.parameter = options.parameter;

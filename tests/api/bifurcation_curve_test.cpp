@@ -106,6 +106,18 @@ TEST(BifurcationCurve, RefusesWhatItCannotFollowNamingTheField) {
   o.to2.reset();
   o.parameter2 = "simulation.imperfections.spin_setpoint_error";  // not set in this config
   EXPECT_EQ(message(o).rfind("parameter2: simulation.imperfections.spin_setpoint_error is not set", 0), 0u);
+  // K2 is checked as the config layer checks it, before any work (inside the tracers a refused
+  // value would only be a failed step).
+  o = fig7_hopf_curve();
+  o.parameter2 = "simulation.imperfections.misalign_rotaton_deg";
+  EXPECT_EQ(message(o),
+            "simulation.imperfections.misalign_rotaton_deg: unknown key; did you mean "
+            "'misalign_rotation_deg'?");
+  o = fig7_hopf_curve();
+  o.parameter2 = "simulation.imperfections.sun_offset_deg";
+  o.from2 = 0.0;
+  o.to2 = 200.0;
+  EXPECT_EQ(message(o), "simulation.imperfections.sun_offset_deg: must be in [0, 180] [deg], got 200");
   o = fig7_hopf_curve();
   o.from = 6e-3;
   o.to = 5e-3;  // the target is stable over this range: no Hopf point on the way
