@@ -164,6 +164,7 @@ add_library(sailcone
   src/numeric/equilibrium_branches.cpp
   src/numeric/lyapunov_coefficient.cpp
   src/numeric/neimark_sacker_coefficient.cpp
+  src/numeric/period_doubling_coefficient.cpp
   src/numeric/lyapunov_exponent.cpp
   src/numeric/nlopt_optimizer.cpp
   src/numeric/sphere_roots.cpp
@@ -177,6 +178,7 @@ add_library(sailcone
   src/periodic/neimark_sacker_curve.cpp
   src/periodic/cycle_fold_curve.cpp
   src/periodic/periodic_orbit.cpp
+  src/periodic/period_doubling_branch.cpp
   src/periodic/perturbation_continuation.cpp
   src/periodic/rhs_budget.cpp
   src/internal/atomic_file.cpp

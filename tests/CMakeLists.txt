@@ -38,6 +38,7 @@ add_executable(sailcone_tests
   numeric/nlopt_optimizer_test.cpp
   numeric/lyapunov_coefficient_test.cpp
   numeric/neimark_sacker_coefficient_test.cpp
+  numeric/period_doubling_coefficient_test.cpp
   numeric/lyapunov_exponent_test.cpp
   control/controlled_margins_test.cpp
   control/min_gain_test.cpp
@@ -53,6 +54,7 @@ add_executable(sailcone_tests
   periodic/branch_continuation_test.cpp
   periodic/neimark_sacker_curve_test.cpp
   periodic/cycle_fold_curve_test.cpp
+  periodic/period_doubling_branch_test.cpp
   api/periodic_analysis_test.cpp
   api/quasi_periodic_response_test.cpp
   api/bifurcation_curve_test.cpp

@@ -78,7 +78,8 @@ ContinuationResult continue_response(const config::SimulationDocument& config, c
   bo.stop_at_first_bifurcation = options.stop_at_first_bifurcation;
   bo.max_rhs_evaluations = start_spec.integration.max_rhs_evaluations;
   bo.progress = options.progress;
-  periodic::BranchContinuation c([family](double v) { return family(v).plant; }, bo);
+  const periodic::PlantAt plant_at = [family](double v) { return family(v).plant; };
+  periodic::BranchContinuation c(plant_at, bo);
   ContinuationResult r;
   r.autonomous = c.autonomous();
   // The whole branch is bounded: the estimate after its first steps refuses a branch that would
@@ -142,6 +143,15 @@ ContinuationResult continue_response(const config::SimulationDocument& config, c
   r.points = std::move(b.points);
   r.bifurcations = std::move(b.bifurcations);
   r.stop_reason = std::move(b.stop_reason);
+  if (options.switch_at_period_doubling) {
+    for (std::size_t i = 0; i < r.bifurcations.size(); ++i) {
+      if (r.bifurcations[i].type != "period_doubling") continue;
+      DoubledBranchResult d;
+      d.bifurcation = i;
+      d.branch = periodic::follow_doubled_branch(plant_at, bo, r.bifurcations[i], r.reference_L, budget, d.failure);
+      r.doubled_branches.push_back(std::move(d));
+    }
+  }
   return r;
 }
 

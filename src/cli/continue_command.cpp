@@ -45,6 +45,7 @@ struct ContinueArgs {
   std::string start;
   bool json = false;
   bool all_branches = false;
+  bool switch_at_period_doubling = false;
   std::string parameter2;
   std::string from2;
   std::string to2;
@@ -126,6 +127,9 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
                 "Trace every branch of equilibria reachable from the start (every equilibrium at --from, or "
                 "--start's), switching at every branch point and border collision (the sun on the normal, no "
                 "misalignment); writes all_branches.json/.csv/.png/.svg");
+  sub->add_flag("--switch-at-period-doubling", a->switch_at_period_doubling,
+                "At every period doubling found, switch onto the branch of responses of twice the period born "
+                "there and follow it over the range, with its own Floquet multipliers (doubled_branches)");
   sub->add_flag("--json", a->json, "Print a sailcone.continuation JSON document");
   sub->add_option("--out", a->out_dir, "Write continuation.json, continuation.csv and the diagram to DIR");
   sub->add_flag("--force", ctx.force, "Replace existing outputs in --out");
@@ -141,6 +145,7 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
              {"y", "--y"},
              {"json", "--json"},
              {"all_branches", "--all-branches"},
+             {"switch_at_period_doubling", "--switch-at-period-doubling"},
              {"parameter2", "--parameter2"},
              {"from2", "--from2"},
              {"to2", "--to2"},
@@ -155,6 +160,12 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
     o.to = parse_finite_value("--to", a->to, "in the unit of the --parameter key");
     o.max_points = static_cast<std::size_t>(parse_count("--max-points", a->max_points, 2, 10000));
     o.max_step = parse_finite_value("--max-step", a->max_step, "a fraction of |to - from|");
+    o.switch_at_period_doubling = a->switch_at_period_doubling;
+    if (a->switch_at_period_doubling && (a->all_branches || !a->parameter2.empty())) {
+      throw input_error(
+          "--switch-at-period-doubling: on one branch of periodic responses only, not with "
+          "--all-branches or --parameter2");
+    }
     if (!a->parameter2.empty() || !a->follow.empty() || !a->from2.empty() || !a->to2.empty()) {
       if (a->parameter2.empty()) throw input_error("--parameter2: --follow, --from2 and --to2 need it");
       if (a->all_branches) throw input_error("--all-branches: not with --parameter2");

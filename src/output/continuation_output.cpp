@@ -1,11 +1,78 @@
 #include "sailcone/output/continuation_output.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "sailcone/constants.hpp"
 
 namespace sailcone::output {
+
+namespace {
+
+ojson points_json(const std::vector<BranchPoint>& points) {
+  ojson pts = ojson::array();
+  for (const BranchPoint& p : points) {
+    pts.push_back({{"parameter", p.parameter},
+                   {"pointing_error_mean_deg", p.pointing_error_mean * constants::deg_per_rad},
+                   {"pointing_error_max_deg", p.pointing_error_max * constants::deg_per_rad},
+                   {"pointing_error_peak_to_peak_deg", p.pointing_error_peak_to_peak * constants::deg_per_rad},
+                   {"beta_mean", p.beta_mean},
+                   {"floquet_multipliers", complex_list_json(p.orbit.multipliers)},
+                   {"max_multiplier_modulus", p.orbit.max_multiplier_modulus},
+                   {"stable", p.orbit.verdict == equilibria::Verdict::stable},
+                   {"verdict", equilibria::verdict_label(p.orbit.verdict)},
+                   {"newton_residual", p.orbit.newton_residual}});
+  }
+  return pts;
+}
+
+ojson bifurcations_json(const std::vector<Bifurcation>& bifurcations) {
+  ojson bif = ojson::array();
+  for (const Bifurcation& b : bifurcations) {
+    ojson bj = {{"type", b.type},
+                {"parameter", b.parameter},
+                {"point", b.point},
+                {"floquet_multipliers", complex_list_json(b.multipliers)}};
+    if (b.lyapunov_coefficient) {
+      bj["lyapunov_coefficient"] = *b.lyapunov_coefficient;
+      bj["criticality"] = b.criticality;
+    }
+    if (b.neimark_sacker_coefficient) {
+      bj["neimark_sacker_coefficient"] = *b.neimark_sacker_coefficient;
+      bj["criticality"] = b.criticality;
+      bj["resonance"] = b.resonance.empty() ? ojson(nullptr) : ojson(b.resonance);
+    }
+    if (b.period_doubling_coefficient) {
+      bj["period_doubling_coefficient"] = *b.period_doubling_coefficient;
+      bj["criticality"] = b.criticality;
+    }
+    bif.push_back(std::move(bj));
+  }
+  return bif;
+}
+
+std::string bifurcation_lines(const std::string& parameter, const std::vector<Bifurcation>& bifurcations,
+                              const std::string& indent) {
+  std::string s;
+  for (const Bifurcation& b : bifurcations) {
+    s += fmt::format("{}{} at {} = {:.8g}", indent, b.type, parameter, b.parameter);
+    if (b.lyapunov_coefficient) {
+      s += fmt::format(" ({}: first Lyapunov coefficient {:.4g})", b.criticality, *b.lyapunov_coefficient);
+    }
+    if (b.neimark_sacker_coefficient) {
+      s += fmt::format(" ({}: Neimark-Sacker coefficient d = {:.4g})", b.criticality, *b.neimark_sacker_coefficient);
+    }
+    if (b.period_doubling_coefficient) {
+      s += fmt::format(" ({}: period-doubling coefficient c = {:.4g})", b.criticality, *b.period_doubling_coefficient);
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+}  // namespace
 
 ojson continuation_document(const config::SimulationSpec& spec, const ContinuationOptions& o,
                             const ContinuationResult& r) {
@@ -26,38 +93,27 @@ ojson continuation_document(const config::SimulationSpec& spec, const Continuati
                   "Neimark-Sacker (Hopf when autonomous): a complex pair through |mu| = 1; located by "
                   "bisection in arclength to 1/1024 of the step, then by linear interpolation of the test function"},
                  {"marginal_tolerance", o.solver.marginal_tolerance}};
-  ojson pts = ojson::array();
-  for (const BranchPoint& p : r.points) {
-    pts.push_back({{"parameter", p.parameter},
-                   {"pointing_error_mean_deg", p.pointing_error_mean * constants::deg_per_rad},
-                   {"pointing_error_max_deg", p.pointing_error_max * constants::deg_per_rad},
-                   {"pointing_error_peak_to_peak_deg", p.pointing_error_peak_to_peak * constants::deg_per_rad},
-                   {"beta_mean", p.beta_mean},
-                   {"floquet_multipliers", complex_list_json(p.orbit.multipliers)},
-                   {"max_multiplier_modulus", p.orbit.max_multiplier_modulus},
-                   {"stable", p.orbit.verdict == equilibria::Verdict::stable},
-                   {"verdict", equilibria::verdict_label(p.orbit.verdict)},
-                   {"newton_residual", p.orbit.newton_residual}});
-  }
-  j["points"] = std::move(pts);
-  ojson bif = ojson::array();
-  for (const Bifurcation& b : r.bifurcations) {
-    ojson bj = {{"type", b.type},
-                {"parameter", b.parameter},
-                {"point", b.point},
-                {"floquet_multipliers", complex_list_json(b.multipliers)}};
-    if (b.lyapunov_coefficient) {
-      bj["lyapunov_coefficient"] = *b.lyapunov_coefficient;
-      bj["criticality"] = b.criticality;
+  j["points"] = points_json(r.points);
+  j["bifurcations"] = bifurcations_json(r.bifurcations);
+  if (o.switch_at_period_doubling) {
+    // The branches of period 2 T switched onto at the period doublings, each with its own
+    // points, multipliers and bifurcations.
+    ojson doubled = ojson::array();
+    for (const DoubledBranchResult& d : r.doubled_branches) {
+      ojson dj = {{"bifurcation", d.bifurcation}, {"subharmonic", 2}};
+      if (d.branch) {
+        dj["start_parameter"] = d.branch->start_parameter;
+        dj["amplitude_guess"] = d.branch->amplitude_guess;
+        dj["stop_reason"] = d.branch->branch.stop_reason;
+        dj["points"] = points_json(d.branch->branch.points);
+        dj["bifurcations"] = bifurcations_json(d.branch->branch.bifurcations);
+      } else {
+        dj["failure"] = d.failure;
+      }
+      doubled.push_back(std::move(dj));
     }
-    if (b.neimark_sacker_coefficient) {
-      bj["neimark_sacker_coefficient"] = *b.neimark_sacker_coefficient;
-      bj["criticality"] = b.criticality;
-      bj["resonance"] = b.resonance.empty() ? ojson(nullptr) : ojson(b.resonance);
-    }
-    bif.push_back(std::move(bj));
+    j["doubled_branches"] = std::move(doubled);
   }
-  j["bifurcations"] = std::move(bif);
   j["units"] = {{"parameter", "the key's own unit"}, {"beta_mean", "rad"}, {"pointing_error_*_deg", "deg"}};
   return j;
 }
@@ -65,13 +121,22 @@ ojson continuation_document(const config::SimulationSpec& spec, const Continuati
 void write_continuation_csv(std::ostream& out, const ContinuationOptions& o, const ContinuationResult& r) {
   out << fmt::format(
       "{},pointing_error_mean_deg,pointing_error_max_deg,pointing_error_peak_to_peak_deg,beta_mean_rad,"
-      "max_multiplier_modulus,verdict\n",
-      o.parameter);
-  for (const BranchPoint& p : r.points) {
-    out << fmt::format("{},{},{},{},{},{},{}\n", p.parameter, p.pointing_error_mean * constants::deg_per_rad,
-                       p.pointing_error_max * constants::deg_per_rad,
-                       p.pointing_error_peak_to_peak * constants::deg_per_rad, p.beta_mean,
-                       p.orbit.max_multiplier_modulus, equilibria::verdict_label(p.orbit.verdict));
+      "max_multiplier_modulus,verdict{}\n",
+      o.parameter, o.switch_at_period_doubling ? ",period_orbits" : "");
+  // With the branches of period 2 T, a last column says each row's period (1: T, 2: 2 T).
+  const bool doubled = o.switch_at_period_doubling;
+  auto rows = [&](const std::vector<BranchPoint>& points, int period) {
+    for (const BranchPoint& p : points) {
+      out << fmt::format("{},{},{},{},{},{},{}", p.parameter, p.pointing_error_mean * constants::deg_per_rad,
+                         p.pointing_error_max * constants::deg_per_rad,
+                         p.pointing_error_peak_to_peak * constants::deg_per_rad, p.beta_mean,
+                         p.orbit.max_multiplier_modulus, equilibria::verdict_label(p.orbit.verdict));
+      out << (doubled ? fmt::format(",{}\n", period) : std::string("\n"));
+    }
+  };
+  rows(r.points, 1);
+  for (const DoubledBranchResult& d : r.doubled_branches) {
+    if (d.branch) rows(d.branch->branch.points, 2);
   }
 }
 
@@ -88,17 +153,25 @@ std::string continuation_text(const ContinuationOptions& o, const ContinuationRe
                      b.pointing_error_mean * constants::deg_per_rad, b.orbit.max_multiplier_modulus,
                      equilibria::verdict_label(b.orbit.verdict));
   }
-  for (const Bifurcation& b : r.bifurcations) {
-    s += fmt::format("  {} at {} = {:.8g}", b.type, o.parameter, b.parameter);
-    if (b.lyapunov_coefficient) {
-      s += fmt::format(" ({}: first Lyapunov coefficient {:.4g})", b.criticality, *b.lyapunov_coefficient);
-    }
-    if (b.neimark_sacker_coefficient) {
-      s += fmt::format(" ({}: Neimark-Sacker coefficient d = {:.4g})", b.criticality, *b.neimark_sacker_coefficient);
-    }
-    s += "\n";
-  }
+  s += bifurcation_lines(o.parameter, r.bifurcations, "  ");
   if (r.bifurcations.empty()) s += "  no bifurcation on the way\n";
+  for (const DoubledBranchResult& d : r.doubled_branches) {
+    const Bifurcation& at = r.bifurcations[d.bifurcation];
+    if (!d.branch) {
+      s += fmt::format("  no branch of period 2 T from the period doubling at {:.8g}: {}\n", at.parameter, d.failure);
+      continue;
+    }
+    const periodic::Branch& b = d.branch->branch;
+    s += fmt::format("  branch of period 2 T from the period doubling at {:.8g}: {} points, {}\n", at.parameter,
+                     b.points.size(), b.stop_reason);
+    for (std::size_t i = 0; i < b.points.size(); i += std::max<std::size_t>(1, b.points.size() - 1)) {
+      const BranchPoint* p = &b.points[i];
+      s += fmt::format("    at {}: mean error {:.4f} deg, max |mu| {:.4g} ({})\n", p->parameter,
+                       p->pointing_error_mean * constants::deg_per_rad, p->orbit.max_multiplier_modulus,
+                       equilibria::verdict_label(p->orbit.verdict));
+    }
+    s += bifurcation_lines(o.parameter, b.bifurcations, "    ");
+  }
   return s;
 }
 

@@ -1,6 +1,7 @@
 #include "sailcone/periodic/branch_continuation.hpp"
 
 #include "sailcone/numeric/neimark_sacker_coefficient.hpp"
+#include "sailcone/numeric/period_doubling_coefficient.hpp"
 #include "sailcone/periodic/hopf_criticality.hpp"
 
 #include <algorithm>
@@ -449,6 +450,22 @@ Branch BranchContinuation::follow(const Eigen::Vector3d& reference_L, const RhsB
           r.bifurcations.back().criticality = ns->criticality;
           r.bifurcations.back().resonance = ns->resonance;
         }
+      }
+      // A period doubling: the response of twice the period born there is stable or not, from
+      // the period map's flip normal form; its direction is where a branch switch starts.
+      if (r.bifurcations.back().type == "period_doubling" && located_orbit.monodromy.size() > 0 &&
+          !located_orbit.nodes.empty()) {
+        const ForcedSystem sys(c.plant(q_located));
+        const periodic::PeriodicOptions& solver = c.options().solver;
+        const numeric::PointMap map = [&](const Eigen::VectorXd& y) {
+          return periodic::period_map(sys, located_orbit, y, solver);
+        };
+        if (const auto pd = numeric::period_doubling_coefficient(map, located_orbit.monodromy)) {
+          r.bifurcations.back().period_doubling_coefficient = pd->coefficient;
+          r.bifurcations.back().criticality = pd->criticality;
+          r.bifurcations.back().critical_direction = pd->eigenvector;
+        }
+        r.bifurcations.back().nodes = located_nodes;
       }
     }
     cur = next;

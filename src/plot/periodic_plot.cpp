@@ -208,6 +208,24 @@ void write_continuation_plot(const ContinuationResult& r, const std::string& par
     }
     if (r.points.empty()) s << "NaN NaN NaN NaN\n";
     s << "EOD\n";
+    // The branches of period 2 T switched onto at period doublings: parameter, the stable and
+    // unstable value (as $b), largest |mu|; a blank line between branches.
+    bool any_doubled = false;
+    for (const DoubledBranchResult& d : r.doubled_branches)
+      any_doubled = any_doubled || (d.branch && !d.branch->branch.points.empty());
+    if (any_doubled) {
+      s << "$d << EOD\n";
+      for (const DoubledBranchResult& d : r.doubled_branches) {
+        if (!d.branch) continue;
+        for (const BranchPoint& p : d.branch->branch.points) {
+          const bool st = p.orbit.verdict == equilibria::Verdict::stable;
+          s << fmt::format("{} {} {} {}\n", p.parameter, st ? fmt::format("{}", y_of(p)) : "NaN",
+                           st ? "NaN" : fmt::format("{}", y_of(p)), p.orbit.max_multiplier_modulus);
+        }
+        s << "\n";
+      }
+      s << "EOD\n";
+    }
     s << fmt::format("set title \"Continuation in {}: {}\" noenhanced font ',13'\n", noenhanced_safe_text(parameter),
                      noenhanced_safe_text(title));
     // A branch along which the value is constant to round-off (a response that does not move
@@ -220,6 +238,13 @@ void write_continuation_plot(const ContinuationResult& r, const std::string& par
       if (!beta) {
         lo = std::min(lo, (p.pointing_error_max - p.pointing_error_peak_to_peak) * constants::deg_per_rad);
         hi = std::max(hi, p.pointing_error_max * constants::deg_per_rad);
+      }
+    }
+    for (const DoubledBranchResult& d : r.doubled_branches) {
+      if (!d.branch) continue;
+      for (const BranchPoint& p : d.branch->branch.points) {
+        lo = std::min(lo, y_of(p));
+        hi = std::max(hi, y_of(p));
       }
     }
     std::string top_range;
@@ -248,6 +273,11 @@ void write_continuation_plot(const ContinuationResult& r, const std::string& par
         "$b using 1:2 with linespoints lw 2.4 pt 7 ps 0.5 lc rgb '#000000' title 'stable{}', \\\n"
         "     $b using 1:3 with linespoints lw 1.6 dt 2 pt 6 ps 0.5 lc rgb '#888888' title 'unstable{}'",
         beta ? "" : " (mean)", beta ? "" : " (mean)");
+    if (any_doubled) {
+      cmd +=
+          ", \\\n     $d using 1:2 with linespoints lw 2.4 pt 5 ps 0.5 lc rgb '#0072B2' title 'period 2T, stable', \\\n"
+          "     $d using 1:3 with linespoints lw 1.6 dt 2 pt 4 ps 0.5 lc rgb '#56B4E9' title 'period 2T, unstable'";
+    }
     if (!r.bifurcations.empty()) {
       cmd +=
           ", \\\n     $f using 1:2 with points pt 7 ps 1.2 lc rgb '#D55E00' title 'bifurcation', \\\n"
@@ -264,6 +294,8 @@ void write_continuation_plot(const ContinuationResult& r, const std::string& par
     cmd +=
         "plot $band using 1:4 with linespoints lw 2 pt 7 ps 0.5 lc rgb '#0072B2' title 'largest |μ| (Floquet)', "
         "\\\n     1 with lines dt 2 lw 1.5 lc rgb '#000000' title '|μ| = 1: stable below'";
+    if (any_doubled)
+      cmd += ", \\\n     $d using 1:4 with linespoints lw 1.5 pt 5 ps 0.4 lc rgb '#56B4E9' title 'period 2T'";
     if (!r.bifurcations.empty()) cmd += ", \\\n     $f using 1:4 with points pt 7 ps 1.2 lc rgb '#D55E00' notitle";
     cmd += "\nunset multiplot\n";
     s << png_and_svg_passes(cmd, png, svg, 1400, 900, 1100, 700);

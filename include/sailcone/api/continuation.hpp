@@ -8,12 +8,14 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sailcone/api/periodic_analysis.hpp"
 #include "sailcone/config/simulation_document.hpp"
 #include "sailcone/periodic/branch_continuation.hpp"
+#include "sailcone/periodic/period_doubling_branch.hpp"
 
 namespace sailcone {
 
@@ -39,6 +41,9 @@ struct ContinuationOptions {
   std::string start;
   /// Stop at the first bifurcation found (once it is located).
   bool stop_at_first_bifurcation = false;
+  /// At every period doubling found, switch onto the branch of responses of twice the period
+  /// born there and follow it over the range (`continue --switch-at-period-doubling`).
+  bool switch_at_period_doubling = false;
   /// Called with (per mille of the range or of max_points covered, 1000) before each step and
   /// at the end; optional (the CLI's progress bar).
   std::function<void(std::size_t, std::size_t)> progress;
@@ -48,9 +53,18 @@ struct ContinuationOptions {
 using BranchPoint = periodic::BranchPoint;
 using Bifurcation = periodic::Bifurcation;
 
+/// The branch of period 2 T switched onto at one period doubling of the continued branch.
+struct DoubledBranchResult {
+  std::size_t bifurcation = 0;  ///< the period doubling's index in ContinuationResult::bifurcations
+  std::optional<periodic::DoubledBranch> branch;
+  std::string failure;  ///< why there is none, when branch is empty
+};
+
 struct ContinuationResult {
   std::vector<BranchPoint> points;
   std::vector<Bifurcation> bifurcations;
+  /// With switch_at_period_doubling: one per period doubling, in order.
+  std::vector<DoubledBranchResult> doubled_branches;
   std::string start;        ///< which response was continued
   std::string stop_reason;  ///< "reached the end", "max_points", or why it stopped
   bool autonomous;

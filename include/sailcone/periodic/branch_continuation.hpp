@@ -77,6 +77,14 @@ struct Bifurcation {
   /// if any (criticality then says "resonance 1:k" and d is not meaningful).
   std::optional<double> neimark_sacker_coefficient;
   std::string resonance;
+  /// A period doubling: the coefficient c of the period map's flip normal form
+  /// (numeric/period_doubling_coefficient; > 0 supercritical: a stable response of twice the
+  /// period past the point; < 0 subcritical: the state leaves), in the chart at node 0.
+  std::optional<double> period_doubling_coefficient;
+  /// A period doubling: the located response's nodes, and the direction in the chart at node 0
+  /// of the multiplier at -1 (|v| = 1): where the response of twice the period branches off.
+  std::vector<ReducedState> nodes;
+  Eigen::VectorXd critical_direction;
 };
 
 struct Branch {

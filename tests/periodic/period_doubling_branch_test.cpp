@@ -1,0 +1,156 @@
+// Branch switching at a period doubling (issue 27, items 3, 5 and 6 for period doubling), on the
+// shipped case that has one (analysis/period-doubling-slow-spin.json). Independent checks: the
+// period-T response's real multiplier on either side of the located point, solved at fixed
+// gains; the full simulator (sim::simulate, the body-frame attitude equations, not the reduced
+// forced system) kicked off the period-T response on either side; and the simulator's attractor
+// against the doubled branch's response at the same gain.
+#include "sailcone/periodic/period_doubling_branch.hpp"
+
+#include <cmath>
+#include <complex>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "sailcone/api/continuation.hpp"
+#include "sailcone/config/simulation_config.hpp"
+#include "sailcone/config/simulation_document.hpp"
+#include "sailcone/constants.hpp"
+#include "sailcone/sim/simulator.hpp"
+#include "support/sanitizer_scale.hpp"
+#include "support/shipped_config.hpp"
+
+namespace sailcone {
+namespace {
+
+constexpr const char* gain = "simulation.controls.damping_gain";
+
+nlohmann::json slow_spin() {
+  return test::shipped_config("period-doubling-slow-spin.json");
+}
+
+periodic::ForcedSystem system_at(double k_d) {
+  return periodic::ForcedSystem(config::parse_simulation(config::with_parameter(slow_spin(), gain, k_d), "pd").plant);
+}
+
+/// The real negative multiplier nearest -1.
+double flip_multiplier(const periodic::PeriodicOrbit& o) {
+  double best = 0.0;
+  for (const auto& m : o.multipliers) {
+    if (m.real() < 0.0 && std::abs(m.imag()) < 1e-9 && (best == 0.0 || std::abs(m.real() + 1.0) < std::abs(best + 1.0)))
+      best = m.real();
+  }
+  return best;
+}
+
+double angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+/// The simulator from `z0` kicked by 0.1 deg, for `orbits` whole orbits: n_L at the last three.
+std::array<Eigen::Vector3d, 3> simulate_from(double k_d, const periodic::ReducedState& z0, double orbits) {
+  const auto spec = config::parse_simulation(config::with_parameter(slow_spin(), gain, k_d), "kick");
+  const Eigen::Vector3d axis = z0.n_L.cross(Eigen::Vector3d(0.3, -0.5, 0.8)).normalized();
+  const Eigen::Vector3d n = Eigen::AngleAxisd(0.1 * constants::rad_per_deg, axis) * z0.n_L;
+  const sim::State x0 = sim::initial_state(spec.plant, std::atan2(std::hypot(n.x(), n.y()), n.z()),
+                                           std::atan2(-n.x(), n.y()), z0.omega_BL_L, z0.omega_n);
+  sim::IntegrationOptions io;
+  io.duration_orbits = orbits;
+  io.samples_per_orbit = 1.0;
+  const auto tr = sim::simulate(spec.plant, x0, io);
+  const std::size_t k = tr.samples.size();
+  return {tr.samples[k - 3].snapshot.n_L, tr.samples[k - 2].snapshot.n_L, tr.samples[k - 1].snapshot.n_L};
+}
+
+TEST(PeriodDoublingBranch, TheSlowSpinCasesDoublingIsSubcriticalAndItsBranchIsWhereTheSimulationGoes) {
+  ContinuationOptions o;
+  o.parameter = gain;
+  o.from = 1e-3;
+  o.to = 2e-4;
+  o.switch_at_period_doubling = true;
+  const ContinuationResult r = continue_response(config::SimulationDocument(slow_spin(), "pd"), o);
+  ASSERT_EQ(r.bifurcations.size(), 1u) << r.stop_reason;
+  const Bifurcation& pd = r.bifurcations.front();
+  ASSERT_EQ(pd.type, "period_doubling");
+  const double p = pd.parameter;
+  // The number the shipped config's description states.
+  EXPECT_NEAR(p, 7.142e-4, 1e-7);
+  // Independent: the period-T response solved at fixed gains 0.1 % either side has its real
+  // multiplier above -1 on the stable side and below it past the point.
+  const auto above = periodic::refine_periodic_orbit(system_at(1.001 * p), pd.nodes);
+  const auto below = periodic::refine_periodic_orbit(system_at(0.999 * p), pd.nodes);
+  ASSERT_TRUE(above.converged() && below.converged());
+  EXPECT_GT(flip_multiplier(above), -1.0);
+  EXPECT_LT(flip_multiplier(below), -1.0);
+  // Hard: c < 0, so the doubled response is born on the stable side (the gain above the point),
+  // unstable, and turns back at a fold into the stable one the simulation jumps to.
+  ASSERT_TRUE(pd.period_doubling_coefficient);
+  EXPECT_LT(*pd.period_doubling_coefficient, 0.0);
+  EXPECT_EQ(pd.criticality, "subcritical");
+  ASSERT_EQ(r.doubled_branches.size(), 1u);
+  ASSERT_TRUE(r.doubled_branches.front().branch) << r.doubled_branches.front().failure;
+  const periodic::DoubledBranch& d = *r.doubled_branches.front().branch;
+  EXPECT_GT(d.start_parameter, p);
+  ASSERT_GE(d.branch.points.size(), 3u);
+  const periodic::BranchPoint& first = d.branch.points.front();
+  EXPECT_EQ(first.orbit.subharmonic, 2);
+  // Born from the multiplier at -1: as a response of period 2 T its square is near +1, and it is
+  // unstable (the subcritical side).
+  EXPECT_NEAR(first.orbit.max_multiplier_modulus, 1.0, 0.05);
+  EXPECT_NE(first.orbit.verdict, equilibria::Verdict::stable);
+  ASSERT_FALSE(d.branch.bifurcations.empty());
+  const periodic::Bifurcation& fold = d.branch.bifurcations.front();
+  EXPECT_EQ(fold.type, "fold");
+  EXPECT_GT(fold.parameter, p);
+  EXPECT_LT(fold.parameter, 1.01 * p);  // a hysteresis window of 0.5 %
+  const periodic::BranchPoint& last = d.branch.points.back();
+  EXPECT_EQ(last.orbit.verdict, equilibria::Verdict::stable);
+  EXPECT_NEAR(last.parameter, o.to, 1e-12);
+  EXPECT_EQ(d.branch.stop_reason, "reached the end");
+
+  SAILCONE_RELEASE_ONLY("the simulations (hundreds of orbits of the full simulator)");
+  // The full simulator kicked 0.1 deg off the period-T response: 10 % above the point the kick
+  // decays; 10 % below, the state leaves for the doubled response, a large one (hard).
+  const periodic::ReducedState z_above = periodic::refine_periodic_orbit(system_at(1.1 * p), pd.nodes).nodes.front();
+  const auto ends_above = simulate_from(1.1 * p, z_above, 150.0);
+  EXPECT_LT(angle(ends_above[2], z_above.n_L), 0.05 * constants::rad_per_deg);
+  const double k_below = 0.9 * p;
+  const periodic::ReducedState z_below = periodic::refine_periodic_orbit(system_at(k_below), pd.nodes).nodes.front();
+  const auto ends_below = simulate_from(k_below, z_below, 400.0);
+  EXPECT_GT(angle(ends_below[2], ends_below[1]), 10.0 * constants::rad_per_deg);  // two halves apart
+  EXPECT_LT(angle(ends_below[2], ends_below[0]), 1e-5);                           // period 2 T
+  // ... and it is the doubled branch's response there, solved at that gain from the branch's
+  // nearest point: the simulator at whole orbits is at one of its two nodes at orbit angle 0.
+  std::size_t nearest = 0;
+  for (std::size_t i = 0; i < d.branch.points.size(); ++i) {
+    if (d.branch.points[i].orbit.verdict == equilibria::Verdict::stable &&
+        std::abs(d.branch.points[i].parameter - k_below) < std::abs(d.branch.points[nearest].parameter - k_below))
+      nearest = i;
+  }
+  periodic::PeriodicOptions two;
+  two.subharmonic = 2;
+  const auto doubled = periodic::refine_periodic_orbit(system_at(k_below), d.branch.points[nearest].orbit.nodes, two);
+  ASSERT_TRUE(doubled.converged());
+  EXPECT_EQ(doubled.verdict, equilibria::Verdict::stable);
+  const std::size_t half = doubled.nodes.size() / 2;
+  const double to_doubled =
+      std::min(angle(ends_below[2], doubled.nodes.front().n_L), angle(ends_below[2], doubled.nodes[half].n_L));
+  EXPECT_LT(to_doubled, 1e-5);
+}
+
+TEST(PeriodDoublingBranch, WithoutACoefficientThereIsNoSwitchAndTheReasonIsGiven) {
+  periodic::Bifurcation fold;
+  fold.type = "fold";
+  std::string why;
+  periodic::BranchOptions bo;
+  bo.from = 0.0;
+  bo.to = 1.0;
+  const auto none =
+      periodic::follow_doubled_branch([](double) -> sim::Plant { throw std::logic_error("not called"); }, bo, fold,
+                                      Eigen::Vector3d::UnitY(), periodic::RhsBudget(1e6, "k", "t"), why);
+  EXPECT_FALSE(none);
+  EXPECT_NE(why.find("no normal-form coefficient"), std::string::npos) << why;
+}
+
+}  // namespace
+}  // namespace sailcone
