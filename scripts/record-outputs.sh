@@ -86,6 +86,9 @@ run ns_curve_fig10 continue "$a/fig10-rotation-only.json" --parameter simulation
 run cycle_fold_fig8 continue "$a/fig8-robust-sun-offset-spin-error.json" --parameter \
     simulation.imperfections.spin_setpoint_error --from 2.0 --to 2.4 --parameter2 simulation.imperfections.sun_offset_deg \
     --follow fold --from2 39.5 --to2 40.5 --json --out cycle_fold_fig8 --force
+run periodic_pd periodic "$a/period-doubling-slow-spin.json" --json --out periodic_pd --force
+run continue_pd continue "$a/period-doubling-slow-spin.json" --parameter simulation.controls.damping_gain --from 1e-3 \
+    --to 2e-4 --switch-at-period-doubling --json --out continue_pd --force
 run min_damping_fig7 min-damping "$a/fig7-potential-control.json" --rotation-from -6 --rotation-to 6 --points 3 --json \
     --out min_damping_fig7 --force
 run min_damping_fig7_single min-damping "$a/fig7-potential-control.json" --gain-to 1e-2 --out min_damping_fig7_single --force

@@ -413,7 +413,8 @@ def periodic(config, progress=None, threads=None):
 
 @_fields(**{"from": "from_"})
 def continue_response(config, parameter, from_, to, start=None, max_points=None, max_step=None, progress=None,
-                      all_branches=False, parameter2=None, follow=None, from2=None, to2=None):
+                      all_branches=False, parameter2=None, follow=None, from2=None, to2=None,
+                      switch_at_period_doubling=False):
     """One periodic response (or, with the sun on the normal, one equilibrium) followed in one
     config key, as ``sailcone continue FILE --parameter KEY --from A --to B --json``:
     pseudo-arclength continuation with folds, period doublings, Neimark-Sacker and Hopf points
@@ -442,6 +443,10 @@ def continue_response(config, parameter, from_, to, start=None, max_points=None,
         ``"neimark_sacker"`` with it off; ``"fold"`` in either case) on the branch in ``parameter``,
         followed in both keys (``from2``, ``to2``: the second key's range; default its config
         value v +- max(|v|, 1)). Default 100 points each way, steps of at most 0.05.
+    switch_at_period_doubling : bool
+        As ``--switch-at-period-doubling``: at every period doubling found, the branch of
+        responses of twice the period born there, followed over the range with its own Floquet
+        multipliers (the document's ``doubled_branches``; ``to_frame()`` gains ``period_orbits``).
 
     Returns a ContinuationResult: the ``sailcone.continuation`` document (a dict), printed as
     the command prints it, ``to_frame()`` its continuation.csv; with ``all_branches`` an
@@ -455,18 +460,23 @@ def continue_response(config, parameter, from_, to, start=None, max_points=None,
             raise ValueError("parameter2: follow, from2 and to2 need it")
         if all_branches:
             raise ValueError("all_branches: not with parameter2")
+        if switch_at_period_doubling:
+            raise ValueError("switch_at_period_doubling: on one branch of periodic responses only, not with parameter2")
         return BifurcationCurveResult(_sailcone._continue_bifurcation_curve(
             config, parameter, from_, to, parameter2, "hopf" if follow is None else follow, from2, to2, start_text,
             100 if max_points is None else max_points, 0.05 if max_step is None else max_step, progress))
     if max_step is None:
         max_step = 0.1
     if all_branches:
+        if switch_at_period_doubling:
+            raise ValueError("switch_at_period_doubling: on one branch of periodic responses only, not with "
+                             "all_branches")
         return EquilibriumBranchesResult(_sailcone._continue_all_branches(
             config, parameter, from_, to, start_text, 5000 if max_points is None else max_points, max_step,
             progress))
     return ContinuationResult(_sailcone._continue_response(config, parameter, from_, to, start_text,
                                                            200 if max_points is None else max_points, max_step,
-                                                           progress))
+                                                           progress, bool(switch_at_period_doubling)))
 
 
 def min_damping(config, gain_from=None, gain_to=None, rotation_from=None, rotation_to=None, points=13,

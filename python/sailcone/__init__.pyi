@@ -155,7 +155,8 @@ def periodic(config: Config, progress: Progress = ..., threads: int | None = ...
 def continue_response(config: Config, parameter: str, from_: float, to: float, start: str | int | None = ...,
                       max_points: int | None = ..., max_step: float | None = ..., progress: Progress = ...,
                       all_branches: Literal[False] = ..., parameter2: None = ..., follow: None = ...,
-                      from2: None = ..., to2: None = ...) -> ContinuationResult: ...
+                      from2: None = ..., to2: None = ...,
+                      switch_at_period_doubling: bool = ...) -> ContinuationResult: ...
 @overload
 def continue_response(config: Config, parameter: str, from_: float, to: float, start: str | int | None = ...,
                       max_points: int | None = ..., max_step: float | None = ..., progress: Progress = ...,

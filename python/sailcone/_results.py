@@ -78,8 +78,11 @@ class ContinuationResult(Result):
     ``pointing_error_mean_deg`` [deg], ``floquet_multipliers``, ``verdict``), ``bifurcations``
     (``type``: fold, period_doubling, neimark_sacker, hopf; ``parameter``; at a Hopf point
     ``lyapunov_coefficient`` and ``criticality``, at a Neimark-Sacker point
-    ``neimark_sacker_coefficient``, ``criticality`` and ``resonance``). ``to_frame()``:
-    continuation.csv.
+    ``neimark_sacker_coefficient``, ``criticality`` and ``resonance``, at a period doubling
+    ``period_doubling_coefficient`` (> 0 supercritical) and ``criticality``). With
+    ``switch_at_period_doubling``: ``doubled_branches`` (each ``bifurcation``, ``subharmonic`` 2,
+    ``start_parameter``, ``points``, ``bifurcations``, ``stop_reason``, or ``failure``).
+    ``to_frame()``: continuation.csv.
     """
 
 

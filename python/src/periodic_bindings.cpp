@@ -96,16 +96,18 @@ void bind_periodic(py::module_& m) {
   m.def(
       "_continue_response",
       [](const py::object& config, const std::string& parameter, double from, double to, const std::string& start,
-         std::size_t max_points, double max_step, const py::object& progress) {
+         std::size_t max_points, double max_step, const py::object& progress, bool switch_at_period_doubling) {
         const ContinuationCall call(config, parameter, from, to, start, max_points, max_step, progress);
         (void)periodic::ForcedSystem(call.spec.plant);
-        const ContinuationOptions& o = call.options;
+        ContinuationOptions o = call.options;
+        o.switch_at_period_doubling = switch_at_period_doubling;
         const ContinuationResult r = released([&] { return continue_response(call.doc, o); });
         return job_parts(to_python(output::continuation_document(call.spec, o, r)), output::continuation_text(o, r),
                          written([&](std::ostream& out) { output::write_continuation_csv(out, o, r); }));
       },
       py::arg("config"), py::arg("parameter"), py::arg("from_"), py::arg("to"), py::arg("start") = "",
-      py::arg("max_points") = 200, py::arg("max_step") = 0.1, py::arg("progress") = py::none());
+      py::arg("max_points") = 200, py::arg("max_step") = 0.1, py::arg("progress") = py::none(),
+      py::arg("switch_at_period_doubling") = false);
 
   m.def(
       "_continue_all_branches",

@@ -63,6 +63,24 @@ def test_continue_response_is_the_commands_document(analysis):
     assert py["bifurcations"][0]["parameter"] == pytest.approx(3.9226e-3, rel=1e-4)
 
 
+def test_switching_at_a_period_doubling_is_the_commands_document_with_its_doubled_branch(analysis):
+    cfg = analysis / "period-doubling-slow-spin.json"
+    key = "simulation.controls.damping_gain"
+    py = sailcone.continue_response(str(cfg), key, 1e-3, 2e-4, switch_at_period_doubling=True)
+    same(py, cli_json("continue", cfg, "--parameter", key, "--from", "1e-3", "--to", "2e-4",
+                      "--switch-at-period-doubling", "--json"))
+    (pd,) = py["bifurcations"]
+    assert pd["type"] == "period_doubling" and pd["criticality"] == "subcritical"
+    (doubled,) = py["doubled_branches"]
+    assert doubled["subharmonic"] == 2 and doubled["stop_reason"] == "reached the end"
+    assert [b["type"] for b in doubled["bifurcations"]] == ["fold"]
+    frame = py.to_frame()
+    assert sorted(set(frame["period_orbits"])) == [1, 2]
+    assert (frame["period_orbits"] == 2).sum() == len(doubled["points"])
+    with pytest.raises(ValueError, match="switch_at_period_doubling"):
+        sailcone.continue_response(str(cfg), key, 1e-3, 2e-4, all_branches=True, switch_at_period_doubling=True)
+
+
 def test_min_damping_is_the_commands_document_in_radians_or_degrees(analysis):
     cfg = analysis / "fig7-potential-control.json"
     doc = cli_json("min-damping", cfg, "--rotation-from", "-6", "--rotation-to", "6", "--points", "3", "--json")

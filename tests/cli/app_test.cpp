@@ -604,6 +604,51 @@ TEST_F(Cli, ContinueInTwoParametersFollowsAFoldOfPeriodicResponses) {
             "n_L_r,n_L_v,n_L_o");
 }
 
+TEST_F(Cli, ContinueSwitchesAtAPeriodDoublingAndWritesTheDoubledBranch) {
+  // `--switch-at-period-doubling` on the shipped case with a period doubling: the document's
+  // doubled_branches, the period_orbits column of the CSV (1 and 2), the text's line for the
+  // branch, and the diagram; refused with --all-branches before any work.
+  const std::string cfg = std::string(SAILCONE_SOURCE_DIR) + "/analysis/period-doubling-slow-spin.json";
+  const auto out = dir / "pd";
+  const std::vector<std::string> args{"continue", cfg, "--parameter", "simulation.controls.damping_gain", "--from",
+                                      "1e-3", "--to", "2e-4", "--switch-at-period-doubling"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> v = args;
+    v.insert(v.end(), extra.begin(), extra.end());
+    return v;
+  };
+  const auto r = call(with({"--json", "--out", out.string()}));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  ASSERT_EQ(doc["bifurcations"].size(), 1u);
+  EXPECT_EQ(doc["bifurcations"][0]["type"], "period_doubling");
+  EXPECT_LT(doc["bifurcations"][0]["period_doubling_coefficient"].get<double>(), 0.0);
+  ASSERT_EQ(doc["doubled_branches"].size(), 1u);
+  const auto& d = doc["doubled_branches"][0];
+  EXPECT_EQ(d["bifurcation"], 0);
+  EXPECT_EQ(d["subharmonic"], 2);
+  ASSERT_GE(d["points"].size(), 3u);
+  std::ifstream csv(out / "continuation.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.substr(header.rfind(',') + 1), "period_orbits");
+  std::size_t doubled_rows = 0, rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    if (line.substr(line.rfind(',') + 1) == "2") ++doubled_rows;
+  }
+  EXPECT_EQ(doubled_rows, d["points"].size());
+  EXPECT_EQ(rows, doc["points"].size() + doubled_rows);
+  EXPECT_TRUE(fs::exists(out / "continuation.png"));
+  const auto text = call(args);
+  ASSERT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.out.find("subcritical: period-doubling coefficient c = "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("branch of period 2 T from the period doubling at 0.0007141"), std::string::npos) << text.out;
+  const auto refused = call(with({"--all-branches"}));
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("--switch-at-period-doubling"), std::string::npos) << refused.err;
+}
+
 TEST_F(Cli, MinDampingGivesTheBoundaryAndRefusesBadRangesBeforeWriting) {
   // `sailcone min-damping FILE --rotation-from A --rotation-to B --points N`: schema
   // sailcone.min_damping, one point per rotation; k_min on the (rotation, k_d) boundary.
