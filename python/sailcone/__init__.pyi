@@ -161,12 +161,14 @@ def continue_response(config: Config, parameter: str, from_: float, to: float, s
 def continue_response(config: Config, parameter: str, from_: float, to: float, start: str | int | None = ...,
                       max_points: int | None = ..., max_step: float | None = ..., progress: Progress = ...,
                       *, all_branches: Literal[True], parameter2: None = ..., follow: None = ...,
-                      from2: None = ..., to2: None = ...) -> EquilibriumBranchesResult: ...
+                      from2: None = ..., to2: None = ...,
+                      switch_at_period_doubling: Literal[False] = ...) -> EquilibriumBranchesResult: ...
 @overload
 def continue_response(config: Config, parameter: str, from_: float, to: float, start: str | int | None = ...,
                       max_points: int | None = ..., max_step: float | None = ..., progress: Progress = ...,
                       all_branches: Literal[False] = ..., *, parameter2: str, follow: str | None = ...,
-                      from2: float | None = ..., to2: float | None = ...) -> BifurcationCurveResult: ...
+                      from2: float | None = ..., to2: float | None = ...,
+                      switch_at_period_doubling: Literal[False] = ...) -> BifurcationCurveResult: ...
 def min_damping(config: Config, gain_from: float | None = ..., gain_to: float | None = ...,
                 rotation_from: float | None = ..., rotation_to: float | None = ..., points: int = ...,
                 max_points: int = ..., rotation_from_deg: float | None = ..., rotation_to_deg: float | None = ...,

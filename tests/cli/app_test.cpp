@@ -610,8 +610,8 @@ TEST_F(Cli, ContinueSwitchesAtAPeriodDoublingAndWritesTheDoubledBranch) {
   // branch, and the diagram; refused with --all-branches before any work.
   const std::string cfg = std::string(SAILCONE_SOURCE_DIR) + "/analysis/period-doubling-slow-spin.json";
   const auto out = dir / "pd";
-  const std::vector<std::string> args{"continue", cfg, "--parameter", "simulation.controls.damping_gain", "--from",
-                                      "1e-3", "--to", "2e-4", "--switch-at-period-doubling"};
+  const std::vector<std::string> args{"continue", cfg,    "--parameter", "simulation.controls.damping_gain", "--from",
+                                      "1e-3",     "--to", "2e-4",        "--switch-at-period-doubling"};
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> v = args;
     v.insert(v.end(), extra.begin(), extra.end());

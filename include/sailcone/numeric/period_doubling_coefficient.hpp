@@ -1,8 +1,8 @@
 // sailcone — whether a period doubling (flip) of a map is soft or hard: a real multiplier of the
 // period map of a forced periodic response crosses -1, and a response of twice the period is
 // born there. The coefficient c of the map's normal form eta -> -eta + c eta^3 (Kuznetsov,
-// Elements of Applied Bifurcation Theory, 3rd ed.: §4.4, and the n-dimensional formula of Ch. 5
-// for maps):
+// Elements of Applied Bifurcation Theory, 3rd ed.: the generic flip of Ch. 4, and the n-dimensional
+// formula of Ch. 5 for maps):
 //   c = 1/6 <p, C(q,q,q)> - 1/2 <p, B(q, (A - I)^-1 B(q,q))>
 // with A q = -q, A^T p = -p, <p, q> = 1, <q, q> = 1, and B, C the second and third derivatives
 // of the map at its fixed point. Then the map's second iterate is eta -> eta - 2 c eta^3 + ...

@@ -2,7 +2,7 @@
 // multiplier through -1, located by periodic/branch_continuation): the branch of responses of
 // twice the period born there, followed with its own multipliers. As AUTO-07p and
 // BifurcationKit switch at a period doubling (Kuznetsov, Elements of Applied Bifurcation
-// Theory, 3rd ed., §4.4 and §10.3; BifurcationKit's `continuation` from a PD point):
+// Theory, 3rd ed., Ch. 4 (the flip) and Ch. 10 (cycles); BifurcationKit's `continuation` from a PD point):
 //  * the doubled response's side comes from the flip normal form eta -> -eta + c eta^3
 //    (numeric/period_doubling_coefficient): past the point (where the multiplier is below -1)
 //    when c > 0, before it when c < 0;
