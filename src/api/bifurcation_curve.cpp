@@ -77,13 +77,12 @@ void BifurcationCurveOptions::validate() const {
 BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocument& config,
                                                   const BifurcationCurveOptions& options) {
   options.validate();
-  if (options.follow == "period_doubling" || options.follow == "branch_point") {
+  if (options.follow == "branch_point") {
     throw input_error(
-        fmt::format("follow: {} curves are not traced in two parameters (hopf and fold curves of the autonomous case, "
-                    "neimark_sacker curves of the forced case are), got '{}'",
-                    options.follow == "branch_point" ? "branch-point" : "period-doubling", options.follow));
+        "follow: branch-point curves are not traced in two parameters (hopf and fold curves of the autonomous case, "
+        "neimark_sacker, period_doubling and fold curves of the forced case are), got 'branch_point'");
   }
-  const bool forced_type = options.follow == "neimark_sacker";
+  const bool forced_type = options.follow == "neimark_sacker" || options.follow == "period_doubling";
   const std::optional<double> v2 = config_value(config.json(), options.parameter2);
   if (!v2 && !options.from2) {
     throw input_error(fmt::format("parameter2: {} is not set in the config; set it or give from2 and to2",
@@ -115,10 +114,11 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
         options.follow));
   }
   if (run.autonomous && forced_type) {
-    throw input_error(
-        "simulation.imperfections.sun_offset_deg: neimark_sacker curves need the forced case (the sun off the "
+    throw input_error(fmt::format(
+        "simulation.imperfections.sun_offset_deg: {} curves need the forced case (the sun off the "
         "normal); with the sun on the normal the responses are equilibria and lose stability in Hopf points "
-        "(follow hopf)");
+        "(follow hopf)",
+        options.follow));
   }
   const auto hopf = std::find_if(run.bifurcations.begin(), run.bifurcations.end(),
                                  [&](const Bifurcation& b) { return b.type == options.follow; });
@@ -157,6 +157,11 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
         curve_options<periodic::CycleFoldCurveOptions>(p1_min, p1_max, p2_min, p2_max, options);
     r.cycle_fold_curve = periodic::continue_cycle_fold_curve(forced_plant_at, run.points[before].orbit.nodes,
                                                              r.start_p1, r.start_p2, fo);
+  } else if (options.follow == "period_doubling") {
+    periodic::PeriodDoublingCurveOptions po =
+        curve_options<periodic::PeriodDoublingCurveOptions>(p1_min, p1_max, p2_min, p2_max, options);
+    r.period_doubling_curve = periodic::continue_period_doubling_curve(forced_plant_at, run.points[before].orbit.nodes,
+                                                                       r.start_p1, r.start_p2, po);
   } else if (forced_type) {
     periodic::NeimarkSackerCurveOptions no =
         curve_options<periodic::NeimarkSackerCurveOptions>(p1_min, p1_max, p2_min, p2_max, options);
@@ -174,6 +179,18 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
   }
   if (options.progress) options.progress(1000, 1000);
   return r;
+}
+
+const std::vector<periodic::Codim2Point>& curve_codim2(const BifurcationCurveResult& r) {
+  if (r.follow == "neimark_sacker") return r.neimark_sacker_curve.codim2;
+  if (r.follow == "period_doubling") return r.period_doubling_curve.codim2;
+  return r.follow == "fold" && r.forced ? r.cycle_fold_curve.codim2 : r.curve.codim2;
+}
+
+const std::string& curve_stop_reason(const BifurcationCurveResult& r) {
+  if (r.follow == "neimark_sacker") return r.neimark_sacker_curve.stop_reason;
+  if (r.follow == "period_doubling") return r.period_doubling_curve.stop_reason;
+  return r.follow == "fold" && r.forced ? r.cycle_fold_curve.stop_reason : r.curve.stop_reason;
 }
 
 }  // namespace sailcone

@@ -14,10 +14,21 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
   j["start"] = {{"response", r.start}, {"p1", r.start_p1}, {"p2", r.start_p2}};
   const bool fold = r.follow == "fold";
   const bool ns = r.follow == "neimark_sacker";
+  const bool pd = r.follow == "period_doubling";
   const bool cycle_fold = fold && r.forced;
-  j["stop_reason"] =
-      ns ? r.neimark_sacker_curve.stop_reason : (cycle_fold ? r.cycle_fold_curve.stop_reason : r.curve.stop_reason);
-  if (cycle_fold) {
+  j["stop_reason"] = curve_stop_reason(r);
+  if (pd) {
+    j["method"] = {
+        {"curve",
+         "pseudo-arclength on the zero set of the test function |mu| - 1 of the real Floquet multiplier at -1 "
+         "(each point's response solved by the shooting Newton), in the box's scaled coordinates; gradient by "
+         "forward differences, secant corrector orthogonal to the tangent"},
+        {"codim2",
+         "generalized_period_doubling: the flip coefficient c changes sign; resonance_1_2: a second multiplier "
+         "reaches -1 (or the real one meets another and leaves the axis: the curve ends); fold_flip, "
+         "flip_neimark_sacker: another multiplier crosses the unit circle at +1, or as a complex pair; located by "
+         "linear interpolation"}};
+  } else if (cycle_fold) {
     j["method"] = {
         {"curve",
          "pseudo-arclength on the multiple-shooting equations of the periodic response bordered by the fold condition "
@@ -79,6 +90,17 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
                    {"criticality", p.criticality},
                    {"n_L", ojson::array({n.x(), n.y(), n.z()})}});
   }
+  for (const periodic::PeriodDoublingCurvePoint& p : r.period_doubling_curve.points) {
+    const Eigen::Vector3d& n = p.nodes.front().n_L;
+    pts.push_back({{"p1", p.p1},
+                   {"p2", p.p2},
+                   {"type", r.follow},
+                   {"multipliers", complex_list_json(p.multipliers)},
+                   {"multiplier", p.critical},
+                   {"lyapunov_coefficient", p.coefficient ? ojson(*p.coefficient) : ojson(nullptr)},
+                   {"criticality", p.criticality},
+                   {"n_L", ojson::array({n.x(), n.y(), n.z()})}});
+  }
   for (const periodic::HopfCurvePoint& p : r.curve.points) {
     ojson pt = {{"p1", p.p1},
                 {"p2", p.p2},
@@ -92,8 +114,7 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
   }
   j["points"] = std::move(pts);
   ojson c2 = ojson::array();
-  for (const periodic::Codim2Point& c :
-       ns ? r.neimark_sacker_curve.codim2 : (cycle_fold ? r.cycle_fold_curve.codim2 : r.curve.codim2)) {
+  for (const periodic::Codim2Point& c : curve_codim2(r)) {
     c2.push_back({{"type", c.type}, {"p1", c.p1}, {"p2", c.p2}, {"point", c.point}});
   }
   j["codim2"] = std::move(c2);
@@ -111,6 +132,16 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
         {"fold_coefficient",
          "a of the shooting equations (chart coordinates): only its sign is physical (it changes at a cusp)"}};
   }
+  if (pd) {
+    j["units"] = {{"p1", "the parameter's own unit"},
+                  {"p2", "the parameter2's own unit"},
+                  {"multipliers", "[re, im], |mu| descending"},
+                  {"multiplier", "the real multiplier at -1"},
+                  {"lyapunov_coefficient",
+                   "c of the period map's flip normal form eta -> -eta + c eta^3 "
+                   "(numeric/period_doubling_coefficient), in the chart at node 0: c > 0 supercritical, c < 0 "
+                   "subcritical; only its sign is physical"}};
+  }
   if (ns) {
     j["units"] = {{"p1", "the parameter's own unit"},
                   {"p2", "the parameter2's own unit"},
@@ -124,6 +155,15 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
 }
 
 void write_bifurcation_curve_csv(std::ostream& out, const BifurcationCurveResult& r) {
+  if (r.follow == "period_doubling") {
+    out << fmt::format("{},{},mu,lyapunov_coefficient,n_L_r,n_L_v,n_L_o\n", r.parameter, r.parameter2);
+    for (const periodic::PeriodDoublingCurvePoint& p : r.period_doubling_curve.points) {
+      const Eigen::Vector3d& n = p.nodes.front().n_L;
+      out << fmt::format("{},{},{},{},{},{},{}\n", p.p1, p.p2, p.critical,
+                         p.coefficient ? fmt::format("{}", *p.coefficient) : std::string(), n.x(), n.y(), n.z());
+    }
+    return;
+  }
   if (r.follow == "neimark_sacker") {
     out << fmt::format("{},{},theta_rad,mu_modulus,lyapunov_coefficient,n_L_r,n_L_v,n_L_o\n", r.parameter,
                        r.parameter2);
@@ -154,16 +194,23 @@ void write_bifurcation_curve_csv(std::ostream& out, const BifurcationCurveResult
 
 std::string bifurcation_curve_text(const BifurcationCurveResult& r) {
   const bool ns = r.follow == "neimark_sacker";
+  const bool pd = r.follow == "period_doubling";
   const bool cycle_fold = r.follow == "fold" && r.forced;
   const std::size_t n = ns           ? r.neimark_sacker_curve.points.size()
+                        : pd         ? r.period_doubling_curve.points.size()
                         : cycle_fold ? r.cycle_fold_curve.points.size()
                                      : r.curve.points.size();
-  std::string s = fmt::format("{} curve in ({}, {}) through {} = {:.8g}, {} = {} ({}): {} points; {}\n", r.follow,
-                              r.parameter, r.parameter2, r.parameter, r.start_p1, r.parameter2, r.start_p2, r.start, n,
-                              ns           ? r.neimark_sacker_curve.stop_reason
-                              : cycle_fold ? r.cycle_fold_curve.stop_reason
-                                           : r.curve.stop_reason);
-  if (cycle_fold && n > 0) {
+  std::string s =
+      fmt::format("{} curve in ({}, {}) through {} = {:.8g}, {} = {} ({}): {} points; {}\n", r.follow, r.parameter,
+                  r.parameter2, r.parameter, r.start_p1, r.parameter2, r.start_p2, r.start, n, curve_stop_reason(r));
+  if (pd && n > 0) {
+    for (const auto* p : {&r.period_doubling_curve.points.front(), &r.period_doubling_curve.points.back()}) {
+      s += fmt::format(
+          "  end: {} = {:.8g}, {} = {:.8g}, multiplier {:.8g}{}\n", r.parameter, p->p1, r.parameter2, p->p2,
+          p->critical,
+          p->coefficient ? fmt::format(", {} (c = {:.4g})", p->criticality, *p->coefficient) : std::string());
+    }
+  } else if (cycle_fold && n > 0) {
     for (const auto* p : {&r.cycle_fold_curve.points.front(), &r.cycle_fold_curve.points.back()}) {
       s += fmt::format("  end: {} = {:.8g}, {} = {:.8g}, fold coefficient {:.4g}\n", r.parameter, p->p1, r.parameter2,
                        p->p2, p->fold_coefficient);
@@ -185,7 +232,7 @@ std::string bifurcation_curve_text(const BifurcationCurveResult& r) {
               : std::string());
     }
   }
-  const auto& codim2 = ns ? r.neimark_sacker_curve.codim2 : (cycle_fold ? r.cycle_fold_curve.codim2 : r.curve.codim2);
+  const auto& codim2 = curve_codim2(r);
   for (const periodic::Codim2Point& c : codim2) {
     s += fmt::format("  {} at {} = {:.8g}, {} = {:.8g}\n", c.type, r.parameter, c.p1, r.parameter2, c.p2);
   }

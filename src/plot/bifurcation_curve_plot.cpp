@@ -27,6 +27,7 @@ std::string codim2_label(const std::string& type) {
   if (type == "flip_neimark_sacker") return "PDNS";
   if (type == "double_neimark_sacker") return "NSNS";
   if (type == "fold_flip") return "LPPD";
+  if (type == "generalized_period_doubling") return "GPD";
   return type;
 }
 
@@ -49,6 +50,11 @@ void write_bifurcation_curve_plot(const BifurcationCurveResult& r, const std::st
     for (const auto& p : r.curve.points) pts.push_back({p.p1, p.p2, p.lyapunov_coefficient});
     for (const auto& p : r.neimark_sacker_curve.points) pts.push_back({p.p1, p.p2, p.coefficient});
     for (const auto& p : r.cycle_fold_curve.points) pts.push_back({p.p1, p.p2, std::nullopt});
+    // The flip coefficient is supercritical when positive: negated, so that > 0 is subcritical
+    // for every kind in the columns below.
+    for (const auto& p : r.period_doubling_curve.points) {
+      pts.push_back({p.p1, p.p2, p.coefficient ? std::optional<double>(-*p.coefficient) : std::nullopt});
+    }
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const bool sub = pts[i].c && *pts[i].c > 0.0;
       const bool change = i + 1 < pts.size() && pts[i + 1].c && (*pts[i + 1].c > 0.0) != sub;
@@ -57,9 +63,7 @@ void write_bifurcation_curve_plot(const BifurcationCurveResult& r, const std::st
     }
     if (pts.empty()) s << "NaN NaN NaN\n";
     s << "EOD\n$z << EOD\n";
-    for (const periodic::Codim2Point& c : r.follow == "neimark_sacker"
-                                              ? r.neimark_sacker_curve.codim2
-                                              : (r.forced ? r.cycle_fold_curve.codim2 : r.curve.codim2)) {
+    for (const periodic::Codim2Point& c : curve_codim2(r)) {
       s << fmt::format("{} {} \"{}\"\n", c.p1, c.p2, codim2_label(c.type));
     }
     s << fmt::format("{} {} \"start\"\n", r.start_p1, r.start_p2);
@@ -83,6 +87,13 @@ void write_bifurcation_curve_plot(const BifurcationCurveResult& r, const std::st
                    "     $z using 1:2 with points pt 7 ps 1.0 lc rgb '#D55E00' title 'start; CP, BT, ZH: codimension "
                    "two', \\\n";
       cmd += "     $z using 1:2:3 with labels offset 0,0.9 font ',10' tc rgb '#D55E00' notitle\n";
+    } else if (r.follow == "period_doubling") {
+      cmd +=
+          "plot $c using 1:2 with lines lw 2.4 lc rgb '#000000' title 'supercritical (c > 0)', \\\n"
+          "     $c using 1:3 with lines lw 1.6 dt 2 lc rgb '#888888' title 'subcritical (c < 0)', \\\n"
+          "     $z using 1:2 with points pt 7 ps 1.0 lc rgb '#D55E00' title 'start; GPD, R2, LPPD, PDNS: "
+          "codimension two', \\\n"
+          "     $z using 1:2:3 with labels offset 0,0.9 font ',10' tc rgb '#D55E00' notitle\n";
     } else if (r.follow == "neimark_sacker") {
       cmd +=
           "plot $c using 1:2 with lines lw 2.4 lc rgb '#000000' title 'supercritical (d < 0)', \\\n"

@@ -16,6 +16,7 @@
 #include "sailcone/periodic/cycle_fold_curve.hpp"
 #include "sailcone/periodic/hopf_curve.hpp"
 #include "sailcone/periodic/neimark_sacker_curve.hpp"
+#include "sailcone/periodic/period_doubling_curve.hpp"
 
 namespace sailcone {
 
@@ -45,6 +46,8 @@ struct BifurcationCurveResult {
   periodic::NeimarkSackerCurve neimark_sacker_curve;
   /// follow = fold in the forced case: folds of periodic responses; `curve` is then empty.
   periodic::CycleFoldCurve cycle_fold_curve;
+  /// follow = period_doubling (the forced case); `curve` is then empty.
+  periodic::PeriodDoublingCurve period_doubling_curve;
   /// The forced case (the sun off the normal): the curve is neimark_sacker_curve or
   /// cycle_fold_curve.
   bool forced = false;
@@ -56,5 +59,9 @@ struct BifurcationCurveResult {
 /// point of that type in [from, to] (naming what it found).
 [[nodiscard]] BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocument& config,
                                                                 const BifurcationCurveOptions& options);
+
+/// The codimension-two points and the stop reason of whichever curve `r.follow` traced.
+[[nodiscard]] const std::vector<periodic::Codim2Point>& curve_codim2(const BifurcationCurveResult& r);
+[[nodiscard]] const std::string& curve_stop_reason(const BifurcationCurveResult& r);
 
 }  // namespace sailcone
