@@ -151,4 +151,31 @@ void BM_neimark_sacker_curve_100_points(benchmark::State& state) {
 }
 BENCHMARK(BM_neimark_sacker_curve_100_points)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
+/// A period-doubling curve of about 100 points (`continue --parameter2 ... --follow
+/// period_doubling`): the slowly spinning sail's doubling (analysis/period-doubling-slow-spin.json)
+/// followed in (k_d, sun offset) in [2e-4, 1.2e-3] x [20, 80] deg in steps of at most 0.01, with
+/// the flip coefficient c at every point; the one-parameter run included.
+void BM_period_doubling_curve_100_points(benchmark::State& state) {
+  std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/period-doubling-slow-spin.json");
+  const nlohmann::json config = nlohmann::json::parse(in);
+  BifurcationCurveOptions o;
+  o.parameter = "simulation.controls.damping_gain";
+  o.from = 1.2e-3;
+  o.to = 2e-4;
+  o.parameter2 = "simulation.imperfections.sun_offset_deg";
+  o.from2 = 20.0;
+  o.to2 = 80.0;
+  o.follow = "period_doubling";
+  o.max_points = 100;
+  o.max_step = 0.01;
+  std::size_t points = 0;
+  for (auto _ : state) {
+    const BifurcationCurveResult r = continue_bifurcation_curve(config::SimulationDocument(config, "pd"), o);
+    points = r.period_doubling_curve.points.size();
+    benchmark::DoNotOptimize(r.period_doubling_curve.points.data());
+  }
+  state.counters["points"] = static_cast<double>(points);
+}
+BENCHMARK(BM_period_doubling_curve_100_points)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+
 }  // namespace

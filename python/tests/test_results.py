@@ -132,6 +132,25 @@ def test_neimark_sacker_curve(analysis, tmp_path):
     assert c.to_frame().columns[2] == "theta_rad"
 
 
+def test_period_doubling_curve(analysis, tmp_path):
+    # `continue --follow period_doubling` through Python: the shipped doubling of the slowly
+    # spinning sail followed in (k_d, sun offset), through its generalized period doubling.
+    f = analysis / "period-doubling-slow-spin.json"
+    c = sailcone.continue_response(f, "simulation.controls.damping_gain", 1e-3, 2e-4,
+                                   parameter2="simulation.imperfections.sun_offset_deg",
+                                   follow="period_doubling", from2=38.5, to2=40.5)
+    check(c, sailcone.BifurcationCurveResult,
+          ("continue", f, "--parameter", "simulation.controls.damping_gain", "--from", "1e-3", "--to", "2e-4",
+           "--parameter2", "simulation.imperfections.sun_offset_deg", "--follow", "period_doubling",
+           "--from2", "38.5", "--to2", "40.5"), tmp_path / "pdc", "bifurcation_curve.csv")
+    assert len(c.points) >= 3
+    for p in c.points:
+        assert p["type"] == "period_doubling" and p["multiplier"] == pytest.approx(-1, abs=1e-7)
+        assert p["criticality"] == ("supercritical" if p["lyapunov_coefficient"] > 0 else "subcritical")
+    assert [x["type"] for x in c.codim2] == ["generalized_period_doubling"]
+    assert c.to_frame().columns[2] == "mu"
+
+
 def test_cycle_fold_curve(analysis, tmp_path):
     # `continue --follow fold` in the forced case through Python: Fig. 8's fold of its
     # response in the spin set point error, followed in the sun offset.

@@ -87,9 +87,12 @@ TEST(BifurcationCurve, RefusesWhatItCannotFollowNamingTheField) {
   BifurcationCurveOptions o = fig7_hopf_curve();
   o.follow = "branch_point";
   EXPECT_EQ(message(o).rfind("follow: branch-point curves are not traced in two parameters", 0), 0u) << message(o);
+  // The autonomous case has no Neimark-Sacker point or period doubling to follow: its responses
+  // are equilibria.
   o.follow = "period_doubling";
-  EXPECT_EQ(message(o).rfind("follow: period-doubling curves are not traced in two parameters", 0), 0u) << message(o);
-  // The autonomous case has no Neimark-Sacker point to follow: its responses are equilibria.
+  EXPECT_EQ(message(o).rfind("simulation.imperfections.sun_offset_deg: period_doubling curves need the forced case", 0),
+            0u)
+      << message(o);
   o.follow = "neimark_sacker";
   EXPECT_EQ(message(o).rfind("simulation.imperfections.sun_offset_deg: neimark_sacker curves need the forced case", 0),
             0u)

@@ -514,7 +514,7 @@ TEST_F(Cli, ContinueInTwoParametersFollowsTheHopfPoint) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto fold = with({"--follow", "period_doubling", "--out", (dir / "never").string()});
   EXPECT_EQ(fold.code, 2);
-  EXPECT_EQ(fold.err.rfind("sailcone: error: --follow: period-doubling curves are not traced in two parameters", 0), 0u)
+  EXPECT_NE(fold.err.find("period_doubling curves need the forced case (the sun off the normal)"), std::string::npos)
       << fold.err;
   const auto alone = call({"continue", cfg, "--parameter", "simulation.controls.damping_gain", "--from", "6e-3", "--to",
                            "1e-3", "--follow", "hopf"});

@@ -18,38 +18,20 @@
 #include "sailcone/constants.hpp"
 #include "sailcone/sim/simulator.hpp"
 #include "support/sanitizer_scale.hpp"
-#include "support/shipped_config.hpp"
+#include "support/slow_spin_case.hpp"
 
 namespace sailcone {
 namespace {
 
-constexpr const char* gain = "simulation.controls.damping_gain";
-
-nlohmann::json slow_spin() {
-  return test::shipped_config("period-doubling-slow-spin.json");
-}
-
-periodic::ForcedSystem system_at(double k_d) {
-  return periodic::ForcedSystem(config::parse_simulation(config::with_parameter(slow_spin(), gain, k_d), "pd").plant);
-}
-
-/// The real negative multiplier nearest -1.
-double flip_multiplier(const periodic::PeriodicOrbit& o) {
-  double best = 0.0;
-  for (const auto& m : o.multipliers) {
-    if (m.real() < 0.0 && std::abs(m.imag()) < 1e-9 && (best == 0.0 || std::abs(m.real() + 1.0) < std::abs(best + 1.0)))
-      best = m.real();
-  }
-  return best;
-}
-
-double angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b));
-}
+using test::angle_between;
+using test::flip_multiplier;
+using test::half_gap;
+using test::slow_spin;
+using test::slow_spin_system;
 
 /// The simulator from `z0` kicked by 0.1 deg, for `orbits` whole orbits: n_L at the last three.
 std::array<Eigen::Vector3d, 3> simulate_from(double k_d, const periodic::ReducedState& z0, double orbits) {
-  const auto spec = config::parse_simulation(config::with_parameter(slow_spin(), gain, k_d), "kick");
+  const auto spec = config::parse_simulation(config::with_parameter(slow_spin(), test::damping_gain_key, k_d), "kick");
   const Eigen::Vector3d axis = z0.n_L.cross(Eigen::Vector3d(0.3, -0.5, 0.8)).normalized();
   const Eigen::Vector3d n = Eigen::AngleAxisd(0.1 * constants::rad_per_deg, axis) * z0.n_L;
   const sim::State x0 = sim::initial_state(spec.plant, std::atan2(std::hypot(n.x(), n.y()), n.z()),
@@ -64,7 +46,7 @@ std::array<Eigen::Vector3d, 3> simulate_from(double k_d, const periodic::Reduced
 
 TEST(PeriodDoublingBranch, TheSlowSpinCasesDoublingIsSubcriticalAndItsBranchIsWhereTheSimulationGoes) {
   ContinuationOptions o;
-  o.parameter = gain;
+  o.parameter = test::damping_gain_key;
   o.from = 1e-3;
   o.to = 2e-4;
   o.switch_at_period_doubling = true;
@@ -77,8 +59,8 @@ TEST(PeriodDoublingBranch, TheSlowSpinCasesDoublingIsSubcriticalAndItsBranchIsWh
   EXPECT_NEAR(p, 7.142e-4, 1e-7);
   // Independent: the period-T response solved at fixed gains 0.1 % either side has its real
   // multiplier above -1 on the stable side and below it past the point.
-  const auto above = periodic::refine_periodic_orbit(system_at(1.001 * p), pd.nodes);
-  const auto below = periodic::refine_periodic_orbit(system_at(0.999 * p), pd.nodes);
+  const auto above = periodic::refine_periodic_orbit(slow_spin_system(1.001 * p), pd.nodes);
+  const auto below = periodic::refine_periodic_orbit(slow_spin_system(0.999 * p), pd.nodes);
   ASSERT_TRUE(above.converged() && below.converged());
   EXPECT_GT(flip_multiplier(above), -1.0);
   EXPECT_LT(flip_multiplier(below), -1.0);
@@ -111,14 +93,16 @@ TEST(PeriodDoublingBranch, TheSlowSpinCasesDoublingIsSubcriticalAndItsBranchIsWh
   SAILCONE_RELEASE_ONLY("the simulations (hundreds of orbits of the full simulator)");
   // The full simulator kicked 0.1 deg off the period-T response: 10 % above the point the kick
   // decays; 10 % below, the state leaves for the doubled response, a large one (hard).
-  const periodic::ReducedState z_above = periodic::refine_periodic_orbit(system_at(1.1 * p), pd.nodes).nodes.front();
+  const periodic::ReducedState z_above =
+      periodic::refine_periodic_orbit(slow_spin_system(1.1 * p), pd.nodes).nodes.front();
   const auto ends_above = simulate_from(1.1 * p, z_above, 150.0);
-  EXPECT_LT(angle(ends_above[2], z_above.n_L), 0.05 * constants::rad_per_deg);
+  EXPECT_LT(angle_between(ends_above[2], z_above.n_L), 0.05 * constants::rad_per_deg);
   const double k_below = 0.9 * p;
-  const periodic::ReducedState z_below = periodic::refine_periodic_orbit(system_at(k_below), pd.nodes).nodes.front();
+  const periodic::ReducedState z_below =
+      periodic::refine_periodic_orbit(slow_spin_system(k_below), pd.nodes).nodes.front();
   const auto ends_below = simulate_from(k_below, z_below, 400.0);
-  EXPECT_GT(angle(ends_below[2], ends_below[1]), 10.0 * constants::rad_per_deg);  // two halves apart
-  EXPECT_LT(angle(ends_below[2], ends_below[0]), 1e-5);                           // period 2 T
+  EXPECT_GT(angle_between(ends_below[2], ends_below[1]), 10.0 * constants::rad_per_deg);  // two halves apart
+  EXPECT_LT(angle_between(ends_below[2], ends_below[0]), 1e-5);                           // period 2 T
   // ... and it is the doubled branch's response there, solved at that gain from the branch's
   // nearest point: the simulator at whole orbits is at one of its two nodes at orbit angle 0.
   std::size_t nearest = 0;
@@ -129,12 +113,13 @@ TEST(PeriodDoublingBranch, TheSlowSpinCasesDoublingIsSubcriticalAndItsBranchIsWh
   }
   periodic::PeriodicOptions two;
   two.subharmonic = 2;
-  const auto doubled = periodic::refine_periodic_orbit(system_at(k_below), d.branch.points[nearest].orbit.nodes, two);
+  const auto doubled =
+      periodic::refine_periodic_orbit(slow_spin_system(k_below), d.branch.points[nearest].orbit.nodes, two);
   ASSERT_TRUE(doubled.converged());
   EXPECT_EQ(doubled.verdict, equilibria::Verdict::stable);
   const std::size_t half = doubled.nodes.size() / 2;
-  const double to_doubled =
-      std::min(angle(ends_below[2], doubled.nodes.front().n_L), angle(ends_below[2], doubled.nodes[half].n_L));
+  const double to_doubled = std::min(angle_between(ends_below[2], doubled.nodes.front().n_L),
+                                     angle_between(ends_below[2], doubled.nodes[half].n_L));
   EXPECT_LT(to_doubled, 1e-5);
 }
 

@@ -30,8 +30,13 @@
 namespace sailcone::periodic {
 
 /// The box, the steps and the shooting, as for a Neimark-Sacker curve; `coefficient` is the flip
-/// coefficient c here.
-struct PeriodDoublingCurveOptions : NeimarkSackerCurveOptions {};
+/// coefficient c here. The tolerance on |mu_c| - 1 is 1e-8: the real multiplier of the slowly
+/// spinning sail's responses is reproduced to about 1e-9 from one shooting solve to the next
+/// (the monodromy's columns carry the integrator's error), so 1e-9 is at the noise and the
+/// corrector stalls there.
+struct PeriodDoublingCurveOptions : NeimarkSackerCurveOptions {
+  PeriodDoublingCurveOptions() { tolerance = 1e-8; }
+};
 
 struct PeriodDoublingCurvePoint {
   double p1 = 0.0, p2 = 0.0;                      ///< each in its unit
