@@ -89,6 +89,9 @@ run cycle_fold_fig8 continue "$a/fig8-robust-sun-offset-spin-error.json" --param
 run periodic_pd periodic "$a/period-doubling-slow-spin.json" --json --out periodic_pd --force
 run continue_pd continue "$a/period-doubling-slow-spin.json" --parameter simulation.controls.damping_gain --from 1e-3 \
     --to 2e-4 --switch-at-period-doubling --json --out continue_pd --force
+run pd_curve continue "$a/period-doubling-slow-spin.json" --parameter simulation.controls.damping_gain --from 1e-3 \
+    --to 2e-4 --parameter2 simulation.imperfections.sun_offset_deg --follow period_doubling --from2 35 --to2 42 \
+    --json --out pd_curve --force
 run min_damping_fig7 min-damping "$a/fig7-potential-control.json" --rotation-from -6 --rotation-to 6 --points 3 --json \
     --out min_damping_fig7 --force
 run min_damping_fig7_single min-damping "$a/fig7-potential-control.json" --gain-to 1e-2 --out min_damping_fig7_single --force
