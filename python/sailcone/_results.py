@@ -76,7 +76,7 @@ class ContinuationResult(Result):
 
     Fields: ``parameter``, ``points`` (each ``parameter`` in the key's unit,
     ``pointing_error_mean_deg`` [deg], ``floquet_multipliers``, ``verdict``), ``bifurcations``
-    (``type``: fold, period_doubling, neimark_sacker, hopf; ``parameter``; at a Hopf point
+    (``type``: fold, branch_point, period_doubling, neimark_sacker, hopf; ``parameter``; at a Hopf point
     ``lyapunov_coefficient`` and ``criticality``, at a Neimark-Sacker point
     ``neimark_sacker_coefficient``, ``criticality`` and ``resonance``, at a period doubling
     ``period_doubling_coefficient`` (> 0 supercritical) and ``criticality``). With

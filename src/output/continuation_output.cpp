@@ -89,7 +89,8 @@ ojson continuation_document(const config::SimulationSpec& spec, const Continuati
                   "pseudo-arclength in the parameter scaled by |to - from|, secant-free: tangent from the "
                   "bordered Jacobian; corrector Newton on the multiple-shooting equations"},
                  {"bifurcations",
-                  "fold: dp/ds changes sign; period doubling: a real multiplier through -1; "
+                  "fold: dp/ds changes sign; branch point: a real multiplier through +1 with dp/ds of one sign; "
+                  "period doubling: a real multiplier through -1; "
                   "Neimark-Sacker (Hopf when autonomous): a complex pair through |mu| = 1; located by "
                   "bisection in arclength to 1/1024 of the step, then by linear interpolation of the test function"},
                  {"marginal_tolerance", o.solver.marginal_tolerance}};

@@ -242,7 +242,10 @@ std::string crossing_type(const PeriodicOrbit& b, bool autonomous) {
     return std::abs(std::abs(x) - 1.0) < std::abs(std::abs(y) - 1.0);
   });
   if (std::abs(m.imag()) > 1e-6 * std::abs(m)) return autonomous ? "hopf" : "neimark_sacker";
-  return m.real() > 0.0 ? "fold" : "period_doubling";
+  // Through +1 while the branch keeps going the same way (a fold turns it, and is found by its
+  // tangent before this): a branch point, where another branch crosses (a pitchfork where a
+  // symmetry holds, as the reflection r -> -r of Fig. 7's case with the target in the plane).
+  return m.real() > 0.0 ? "branch_point" : "period_doubling";
 }
 
 BranchPoint branch_point(const ForcedSystem& sys, double p, const PeriodicOrbit& o, const Eigen::Vector3d& ref,

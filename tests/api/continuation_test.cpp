@@ -3,6 +3,7 @@
 // is where a plain sweep sees the multipliers leave the unit circle, the kick test confirms
 // the change of stability on either side, and bad parameters are refused naming them.
 #include "sailcone/api/continuation.hpp"
+#include "sailcone/api/equilibrium_diagram.hpp"
 #include "sailcone/api/min_damping.hpp"
 #include "sailcone/api/periodic_analysis.hpp"
 #include "sailcone/config/simulation_document.hpp"
@@ -34,6 +35,42 @@ nlohmann::json misaligned_fig7() {
   nlohmann::json j = shipped_config("fig7-potential-control.json");
   j["simulation"]["imperfections"] = {{"misalign_rotation_deg", -6.0}};
   return j;
+}
+
+TEST(Continuation, AMultiplierThroughPlusOneWithoutATurnIsABranchPointWhereTheDiagramHasOne) {
+  // Fig. 7's potential-controlled case in sailcraft.cm_offset: an in-plane branch continuing
+  // III.A.2- passes through a pitchfork near 0.1945 m (the reflection r -> -r is a symmetry
+  // while the target is in the plane n.r = 0). The branch does not turn there, so it is a branch
+  // point, not a fold; --all-branches (the equilibrium engine, numeric/equilibrium_branches)
+  // finds the same point as a branch point with two branches leaving it.
+  const config::SimulationDocument doc(shipped_config("fig7-potential-control.json"), "fig7");
+  ContinuationOptions o;
+  o.parameter = "sailcraft.cm_offset";
+  o.from = 0.3;
+  o.to = 0.1;
+  o.start = "5";  // `sailcone periodic`'s list at 0.3 m: the second response continuing III.A.2-
+  const ContinuationResult r = continue_response(doc, o);
+  EXPECT_NE(r.start.find("III.A.2-"), std::string::npos) << r.start;
+  ASSERT_EQ(r.bifurcations.size(), 1u) << r.stop_reason;
+  const Bifurcation& bp = r.bifurcations.front();
+  EXPECT_EQ(bp.type, "branch_point");
+  // A real multiplier at +1 there, and the branch's parameter monotone through it.
+  double nearest = 1e9;
+  for (const auto& m : bp.multipliers) nearest = std::min(nearest, std::abs(m - 1.0));
+  EXPECT_LT(nearest, 1e-6);
+  for (std::size_t i = 1; i < r.points.size(); ++i) EXPECT_LT(r.points[i].parameter, r.points[i - 1].parameter) << i;
+
+  SAILCONE_RELEASE_ONLY(
+      "the whole diagram in EquilibriumDiagram.ABranchPointOfAShippedCaseIsWhereTheSimulationLeavesThePlane");
+  ContinuationOptions all = o;
+  all.start.clear();  // every equilibrium at 0.3 m
+  all.max_points = 5000;
+  const EquilibriumDiagramResult d = continue_all_branches(doc, all);
+  double closest = 1e9;
+  for (const numeric::BranchEvent& e : d.diagram.events) {
+    if (e.type == "branch_point") closest = std::min(closest, std::abs(e.parameter - bp.parameter));
+  }
+  EXPECT_LT(closest, 1e-6 * bp.parameter);
 }
 
 TEST(Continuation, TheSunOffsetBranchPassesThroughTheFixedParameterResponses) {

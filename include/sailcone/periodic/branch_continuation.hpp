@@ -3,6 +3,9 @@
 // AUTO-07p and BifurcationKit do for periodic orbits, here on the sphere):
 //  * fold: the parameter's component of the branch tangent changes sign (a multiplier
 //    through +1); the branch is followed through it;
+//  * branch point: a real multiplier through +1 while the parameter's component of the tangent
+//    keeps its sign (the branch passes through: another branch crosses it there, a pitchfork
+//    where a symmetry holds; the branches that cross are traced by `continue --all-branches`);
 //  * period doubling: a real multiplier through -1;
 //  * Neimark-Sacker: a complex pair through the unit circle; with the sun on the normal the
 //    responses are equilibria and this is a Hopf point (mu = exp(lambda T): a complex pair of
@@ -63,7 +66,7 @@ struct BranchPoint {
 };
 
 struct Bifurcation {
-  std::string type;                               ///< fold, period_doubling, neimark_sacker, hopf
+  std::string type;                               ///< fold, branch_point, period_doubling, neimark_sacker, hopf
   double parameter;                               ///< where it was located
   std::size_t point;                              ///< it lies between branch points point - 1 and point
   std::vector<std::complex<double>> multipliers;  ///< at the located point
