@@ -92,6 +92,9 @@ run continue_pd continue "$a/period-doubling-slow-spin.json" --parameter simulat
 run pd_curve continue "$a/period-doubling-slow-spin.json" --parameter simulation.controls.damping_gain --from 1e-3 \
     --to 2e-4 --parameter2 simulation.imperfections.sun_offset_deg --follow period_doubling --from2 35 --to2 42 \
     --json --out pd_curve --force
+run bp_curve continue "$a/fig7-potential-control.json" --parameter sailcraft.cm_offset --from 0.3 --to 0.1 --start 5 \
+    --parameter2 simulation.controls.potential_gain --follow branch_point --from2 2e-5 --to2 5e-4 --json --out bp_curve \
+    --force
 run min_damping_fig7 min-damping "$a/fig7-potential-control.json" --rotation-from -6 --rotation-to 6 --points 3 --json \
     --out min_damping_fig7 --force
 run min_damping_fig7_single min-damping "$a/fig7-potential-control.json" --gain-to 1e-2 --out min_damping_fig7_single --force

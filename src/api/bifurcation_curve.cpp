@@ -77,11 +77,6 @@ void BifurcationCurveOptions::validate() const {
 BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocument& config,
                                                   const BifurcationCurveOptions& options) {
   options.validate();
-  if (options.follow == "branch_point") {
-    throw input_error(
-        "follow: branch-point curves are not traced in two parameters (hopf and fold curves of the autonomous case, "
-        "neimark_sacker, period_doubling and fold curves of the forced case are), got 'branch_point'");
-  }
   const bool forced_type = options.follow == "neimark_sacker" || options.follow == "period_doubling";
   const std::optional<double> v2 = config_value(config.json(), options.parameter2);
   if (!v2 && !options.from2) {
@@ -107,6 +102,12 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
   co.start = options.start;
   co.max_points = 400;
   const ContinuationResult run = continue_response(config, co);
+  if (!run.autonomous && options.follow == "branch_point") {
+    throw input_error(
+        "follow: branch-point curves of periodic responses (the forced case: the sun off the normal) are not traced in "
+        "two parameters; branch-point curves of equilibria (the sun on the normal) are, and so are neimark_sacker, "
+        "period_doubling and fold curves of the forced case");
+  }
   if (!run.autonomous && options.follow == "hopf") {
     throw input_error(fmt::format(
         "simulation.imperfections.sun_offset_deg: {} curves need the autonomous case (the sun on the "
@@ -169,7 +170,9 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
                                                                      r.start_p1, r.start_p2, no);
   } else {
     periodic::HopfCurveOptions ho = curve_options<periodic::HopfCurveOptions>(p1_min, p1_max, p2_min, p2_max, options);
-    ho.type = options.follow == "fold" ? periodic::CurveType::fold : periodic::CurveType::hopf;
+    ho.type = options.follow == "fold"           ? periodic::CurveType::fold
+              : options.follow == "branch_point" ? periodic::CurveType::branch_point
+                                                 : periodic::CurveType::hopf;
     const periodic::PlantAt2 plant_at = [&](double a, double b) {
       const config::SimulationSpec spec = config.with(options.parameter, a).with(options.parameter2, b).spec();
       return periodic::PlantWithSpin{spec.plant, spin_of(spec)};

@@ -49,6 +49,16 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
          "the pair meets the real axis at +1, -1 (the curve ends); chenciner: the normal-form coefficient d changes "
          "sign; fold_neimark_sacker, flip_neimark_sacker, double_neimark_sacker: another multiplier crosses the "
          "unit circle at +1, at -1, or as a second pair; located by linear interpolation"}};
+  } else if (r.follow == "branch_point") {
+    j["method"] = {
+        {"curve",
+         "pseudo-arclength on the equilibrium and the real eigenvalue nearest zero (the fold's minimally augmented "
+         "system), which at a symmetric branch point is the eigenvalue of the antisymmetric direction; Jacobian by "
+         "central differences, the chart re-centred on every point"},
+        {"codim2",
+         "bogdanov_takens: the product of the other eigenvalues changes sign, or the zero eigenvalue stops being "
+         "simple and real; zero_hopf: the other pair's real part changes sign; no cusp (a = 1/2 w^T D^2 f(v, v) is "
+         "zero at a symmetric branch point: fold_coefficient is the check); located by linear interpolation"}};
   } else if (fold) {
     j["method"] = {
         {"curve",
@@ -109,7 +119,9 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
                 {"frequency", p.frequency},
                 {"lyapunov_coefficient", p.lyapunov_coefficient ? ojson(*p.lyapunov_coefficient) : ojson(nullptr)},
                 {"n_L", ojson::array({p.n_L.x(), p.n_L.y(), p.n_L.z()})}};
-    if (fold) pt["fold_coefficient"] = p.fold_coefficient ? ojson(*p.fold_coefficient) : ojson(nullptr);
+    if (fold || r.follow == "branch_point") {
+      pt["fold_coefficient"] = p.fold_coefficient ? ojson(*p.fold_coefficient) : ojson(nullptr);
+    }
     pts.push_back(std::move(pt));
   }
   j["points"] = std::move(pts);
@@ -124,6 +136,9 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
                 {"frequency", "rad/s"},
                 {"lyapunov_coefficient", "the chart's (periodic/hopf_criticality): only its sign is physical"}};
   if (fold) j["units"]["fold_coefficient"] = "the chart's: only its sign is physical (it changes at a cusp)";
+  if (r.follow == "branch_point") {
+    j["units"]["fold_coefficient"] = "the chart's: zero at a symmetric branch point (its size is the symmetry's check)";
+  }
   if (cycle_fold) {
     j["units"] = {
         {"p1", "the parameter's own unit"},
@@ -183,10 +198,11 @@ void write_bifurcation_curve_csv(std::ostream& out, const BifurcationCurveResult
     }
     return;
   }
+  const bool real = fold || r.follow == "branch_point";
   out << fmt::format("{},{},frequency_rad_s,{},n_L_r,n_L_v,n_L_o\n", r.parameter, r.parameter2,
-                     fold ? "fold_coefficient" : "lyapunov_coefficient");
+                     real ? "fold_coefficient" : "lyapunov_coefficient");
   for (const periodic::HopfCurvePoint& p : r.curve.points) {
-    const std::optional<double>& c = fold ? p.fold_coefficient : p.lyapunov_coefficient;
+    const std::optional<double>& c = real ? p.fold_coefficient : p.lyapunov_coefficient;
     out << fmt::format("{},{},{},{},{},{},{}\n", p.p1, p.p2, p.frequency, c ? fmt::format("{}", *c) : std::string(),
                        p.n_L.x(), p.n_L.y(), p.n_L.z());
   }

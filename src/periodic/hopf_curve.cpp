@@ -136,9 +136,9 @@ class Tracer {
     p.p1 = p1(z(4));
     p.p2 = p2(z(5));
     p.n_L = n_out;
-    p.frequency = o_.type == CurveType::fold ? 0.0 : lambda_out.imag() * sys.coefficients().orbit_rate;
+    p.frequency = o_.type != CurveType::hopf ? 0.0 : lambda_out.imag() * sys.coefficients().orbit_rate;
     for (int i = 0; i < 4; ++i) p.eigenvalues.push_back(s.values(i));
-    if (o_.type == CurveType::fold) {
+    if (o_.type != CurveType::hopf) {
       Eigen::Vector4d v;
       p.fold_coefficient = fold_coefficient(chart, z.head<4>(), v);
       p.fold_null_vector_L << v(0) * chart.e1_L() + v(1) * chart.e2_L(), v(2) * chart.e1_L() + v(3) * chart.e2_L();
@@ -342,11 +342,11 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
   const auto n0 = equilibrium_near(sys, near_L, ps.omega_n);
   if (!n0) throw input_error("start: no equilibrium near the given normal at the Hopf point's parameters");
   const Eigen::Matrix4d a0 = EquilibriumChart(sys, *n0, ps.omega_n).jacobian(1e-6);
-  const bool fold = options.type == CurveType::fold;
+  const bool fold = options.type != CurveType::hopf;  // a real eigenvalue at zero: fold or branch point
   const Spectrum s0 =
       spectrum(a0, fold ? std::complex<double>(0.0, 0.0) : std::complex<double>(0.0, 1.0), options.type);
   if (s0.critical < 0) {
-    throw input_error(fold ? "start: the equilibrium has no real eigenvalue (not a fold point)"
+    throw input_error(fold ? "start: the equilibrium has no real eigenvalue (not a fold or branch point)"
                            : "start: the equilibrium has no complex pair (not a Hopf point)");
   }
   // The critical eigenvalue nearest the axis.
@@ -363,7 +363,7 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
   pin(5) = 1.0;
   Vec6 z_start = z;
   if (!tr.correct(z_start, z, pin, 0.0, *n0, lambda)) {
-    throw input_error(fold ? "start: Newton on the fold system does not converge from the located fold point"
+    throw input_error(fold ? "start: Newton on the fold system does not converge from the located point"
                            : "start: Newton on the Hopf system does not converge from the located Hopf point");
   }
   const auto j0 = tr.jacobian(z_start, *n0, lambda);
@@ -411,7 +411,10 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
     const HopfCurvePoint& a = out.points[i - 1];
     const HopfCurvePoint& b = out.points[i];
     if (fold) {
-      if (a.fold_coefficient && b.fold_coefficient) between(i, *a.fold_coefficient, *b.fold_coefficient, "cusp");
+      // On a branch-point curve a is zero by the symmetry: its sign is noise, not a cusp.
+      if (options.type == CurveType::fold && a.fold_coefficient && b.fold_coefficient) {
+        between(i, *a.fold_coefficient, *b.fold_coefficient, "cusp");
+      }
       between(i, fold_other(a, false), fold_other(b, false), "bogdanov_takens");
       between(i, fold_other(a, true), fold_other(b, true), "zero_hopf");
       continue;

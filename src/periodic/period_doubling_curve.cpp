@@ -6,18 +6,19 @@
 #include <fmt/format.h>
 
 #include "sailcone/exceptions.hpp"
-#include "sailcone/internal/cycle_curve_tracer.hpp"
 #include "sailcone/internal/parallel_for.hpp"
 #include "sailcone/numeric/period_doubling_coefficient.hpp"
+
+#include "cycle_curve_tracer.hpp"
 
 namespace sailcone::periodic {
 
 namespace {
 
-using sailcone::internal::CriticalKind;
-using sailcone::internal::CycleCurveState;
-using sailcone::internal::CycleCurveTracer;
-using sailcone::internal::Vec2;
+using detail::CriticalKind;
+using detail::CycleCurveState;
+using detail::CycleCurveTracer;
+using detail::Vec2;
 
 /// A curve point with its flip coefficient c.
 PeriodDoublingCurvePoint pd_record(const CycleCurveTracer& tr, const CycleCurveState& x) {

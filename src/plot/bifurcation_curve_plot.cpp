@@ -77,7 +77,12 @@ void write_bifurcation_curve_plot(const BifurcationCurveResult& r, const std::st
     cmd += fmt::format("set xlabel \"{}\" noenhanced font ',12'\n", noenhanced_safe_text(r.parameter));
     cmd += fmt::format("set ylabel \"{}\" noenhanced font ',12'\n", noenhanced_safe_text(r.parameter2));
     cmd += "set key at screen 0.5,screen 0.07 center center horizontal Left reverse box lw 0.5 font ',10'\n";
-    if (r.follow == "fold") {
+    if (r.follow == "branch_point") {
+      cmd +=
+          "plot $c using 1:2 with lines lw 2.4 lc rgb '#000000' title 'branch-point (pitchfork) curve', \\\n"
+          "     $z using 1:2 with points pt 7 ps 1.0 lc rgb '#D55E00' title 'start; BT, ZH: codimension two', \\\n"
+          "     $z using 1:2:3 with labels offset 0,0.9 font ',10' tc rgb '#D55E00' notitle\n";
+    } else if (r.follow == "fold") {
       // A fold has no criticality: one style; its codimension-two points are others.
       cmd += r.forced
                  ? "plot $c using 1:2 with lines lw 2.4 lc rgb '#000000' title 'fold of periodic responses', \\\n"

@@ -85,8 +85,9 @@ TEST(BifurcationCurve, RefusesWhatItCannotFollowNamingTheField) {
     return std::string("no error");
   };
   BifurcationCurveOptions o = fig7_hopf_curve();
+  // The misaligned case has no symmetry and its branch no branch point.
   o.follow = "branch_point";
-  EXPECT_EQ(message(o).rfind("follow: branch-point curves are not traced in two parameters", 0), 0u) << message(o);
+  EXPECT_EQ(message(o).rfind("follow: no branch_point point on", 0), 0u) << message(o);
   // The autonomous case has no Neimark-Sacker point or period doubling to follow: its responses
   // are equilibria.
   o.follow = "period_doubling";
@@ -158,6 +159,56 @@ TEST(BifurcationCurve, LowPotentialGainMakesTheTargetsHopfPointSubcriticalThroug
     if (std::abs(p.p2 - gh.p2) > 0.2 * gh.p2) {
       EXPECT_EQ(*p.lyapunov_coefficient > 0.0, p.p2 < gh.p2) << p.p2;
     }
+  }
+}
+
+TEST(BifurcationCurve, TheBranchPointsOfFig7sPitchforkAreACurveInTheSymmetryPlane) {
+  // Issue 27 item 4, branch-point curves: Fig. 7's potential-controlled case has a pitchfork of
+  // its in-plane branch (continuing III.A.2-) at cm_offset 0.19445 m, a branch point of
+  // `continue` (Continuation.AMultiplierThroughPlusOne...) because the reflection r -> -r is a
+  // symmetry while the target lies in the plane n.r = 0. Followed in (cm_offset, potential
+  // gain), every point is an equilibrium in that plane with a zero eigenvalue, the fold's
+  // quadratic coefficient zero by the symmetry, and (checked at two points) a branch point of a
+  // separate one-parameter run at its own gain.
+  const config::SimulationDocument doc(test::shipped_config("fig7-potential-control.json"), "fig7");
+  BifurcationCurveOptions o;
+  o.parameter = "sailcraft.cm_offset";
+  o.from = 0.3;
+  o.to = 0.1;
+  o.start = "5";
+  o.parameter2 = "simulation.controls.potential_gain";
+  o.follow = "branch_point";
+  o.from2 = 2e-5;
+  o.to2 = 5e-4;
+  const BifurcationCurveResult r = continue_bifurcation_curve(doc, o);
+  EXPECT_NEAR(r.start_p1, 0.1944515, 1e-6);  // --all-branches' branch point (EquilibriumDiagram: 0.19445)
+  ASSERT_GE(r.curve.points.size(), 5u) << r.curve.stop_reason;
+  for (const periodic::Codim2Point& c : r.curve.codim2) EXPECT_NE(c.type, "cusp") << c.p1 << " " << c.p2;
+  for (const auto& p : r.curve.points) {
+    // In the symmetry plane to the conditioning of a pitchfork: the equilibrium equations are
+    // flat to second order in the symmetry-breaking direction, so Newton's residual of ~1e-11
+    // leaves the point there to a few 1e-6 rad (measured: 5e-6 at most), and a with it.
+    EXPECT_LT(std::abs(p.n_L.x()), 1e-5) << "n.r = 0 at " << p.p1 << " " << p.p2;
+    ASSERT_TRUE(p.fold_coefficient.has_value());
+    EXPECT_LT(std::abs(*p.fold_coefficient), 5e-5) << p.p1 << " " << p.p2;
+    const double nearest = std::min_element(p.eigenvalues.begin(), p.eigenvalues.end(), [](auto a, auto b) {
+                             return std::abs(a) < std::abs(b);
+                           })->real();
+    EXPECT_LT(std::abs(nearest), 1e-8) << p.p1 << " " << p.p2;
+  }
+  SAILCONE_RELEASE_ONLY("two more one-parameter continuations");
+  for (const std::size_t i : {r.curve.points.size() / 4, 3 * r.curve.points.size() / 4}) {
+    const auto& p = r.curve.points[i];
+    ContinuationOptions co;
+    co.parameter = o.parameter;
+    co.from = 0.3;
+    co.to = 0.1;
+    co.start = "5";
+    const ContinuationResult one = continue_response(doc.with(o.parameter2, p.p2), co);
+    const auto bp = std::find_if(one.bifurcations.begin(), one.bifurcations.end(),
+                                 [](const Bifurcation& b) { return b.type == "branch_point"; });
+    ASSERT_NE(bp, one.bifurcations.end()) << p.p2;
+    EXPECT_NEAR(bp->parameter, p.p1, 1e-6 * p.p1) << p.p2;
   }
 }
 

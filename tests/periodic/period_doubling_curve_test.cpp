@@ -171,7 +171,7 @@ TEST(PeriodDoublingCurve, PastTheGeneralizedPointTheFlipIsSoftAsTheSimulatorShow
             1e-5);
 }
 
-TEST(PeriodDoublingCurve, IsRefusedWhereThereIsNoDoublingAndBranchPointCurvesAreNotTraced) {
+TEST(PeriodDoublingCurve, IsRefusedWhereThereIsNoDoublingAndBranchPointCurvesOfResponsesAreNotTraced) {
   BifurcationCurveOptions o;
   o.parameter = test::damping_gain_key;
   o.from = 1e-3;
@@ -191,7 +191,9 @@ TEST(PeriodDoublingCurve, IsRefusedWhereThereIsNoDoublingAndBranchPointCurvesAre
     (void)continue_bifurcation_curve(config::SimulationDocument(slow_spin(), "pd"), o);
     ADD_FAILURE() << "branch-point curves";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("branch-point curves are not traced"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("branch-point curves of periodic responses (the forced case"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -22,6 +22,14 @@
 //  * bogdanov_takens: the product of the other eigenvalues changes sign (a second one through
 //    zero), or the zero eigenvalue stops being simple and real (the curve ends);
 //  * zero_hopf: the other complex pair's real part changes sign.
+//
+// And a branch-point curve (`CurveType::branch_point`): where a symmetry holds (the reflection
+// r -> -r of Fig. 7's case while the target lies in the plane n.r = 0), the branch points of the
+// symmetric branch (pitchforks) are where its eigenvalue of the antisymmetric direction is zero:
+// the same augmenting function as a fold, codimension one because of the symmetry. The points
+// stay on the symmetric branch; a = 1/2 w^T D^2 f(v, v) is zero there by the symmetry (v and w
+// antisymmetric, D^2 f(v, v) symmetric), so it is reported as the check of the symmetry and no
+// cusp is sought; bogdanov_takens and zero_hopf as on a fold curve.
 #pragma once
 
 #include <complex>
@@ -43,7 +51,7 @@ struct PlantWithSpin {
 };
 using PlantAt2 = std::function<PlantWithSpin(double, double)>;
 
-enum class CurveType { hopf, fold };
+enum class CurveType { hopf, fold, branch_point };
 
 /// The checks every two-parameter curve's options share (Hopf, fold, Neimark-Sacker, folds of
 /// responses): a finite box with p1_min < p1_max and p2_min < p2_max, max_points in [2, 10000],
@@ -69,7 +77,7 @@ struct HopfCurvePoint {
   double frequency;                               ///< [rad/s] of the critical pair (0 on a fold curve)
   std::vector<std::complex<double>> eigenvalues;  ///< [-] / omega_o
   std::optional<double> lyapunov_coefficient;     ///< [-] (periodic/hopf_criticality), Hopf curves
-  std::optional<double> fold_coefficient;         ///< [-] a = 1/2 w^T D^2 f(v, v) in the chart, fold curves
+  std::optional<double> fold_coefficient;  ///< [-] a = 1/2 w^T D^2 f(v, v) in the chart, fold and branch-point curves
   /// [-] fold curves: v in L components (dn_L, d omega_L / omega_o), oriented continuously along
   /// the curve: a's sign depends on v's, so only an oriented v makes a sign change a cusp.
   Eigen::Matrix<double, 6, 1> fold_null_vector_L = Eigen::Matrix<double, 6, 1>::Zero();

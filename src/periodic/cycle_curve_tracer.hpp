@@ -1,10 +1,10 @@
-// sailcone internal — the tracer of a curve of periodic responses of the forced case on which
+// sailcone periodic, private — the tracer of a curve of periodic responses of the forced case on which
 // one Floquet multiplier sits on the unit circle, in two plant parameters: a complex pair
 // (periodic/neimark_sacker_curve) or a real one at -1 (periodic/period_doubling_curve). Both
 // are the zero set of g = |mu_c| - 1 on the response manifold (the shooting Jacobian is regular
 // there: no multiplier at +1), traced by pseudo-arclength in the box's scaled coordinates with
 // a secant corrector; the followed multiplier is kept by continuity of its position (the
-// method is described in periodic/neimark_sacker_curve.hpp). Not installed.
+// method is described in periodic/neimark_sacker_curve.hpp). A header of src/, not installed.
 #pragma once
 
 #include <algorithm>
@@ -24,7 +24,7 @@
 #include "sailcone/periodic/neimark_sacker_curve.hpp"
 #include "sailcone/periodic/periodic_orbit.hpp"
 
-namespace sailcone::internal {
+namespace sailcone::periodic::detail {
 
 using Vec2 = Eigen::Vector2d;
 
@@ -34,7 +34,7 @@ enum class CriticalKind { complex_pair, real_negative };
 /// A response on (or near) the curve, in the box's scaled coordinates.
 struct CycleCurveState {
   Vec2 s;
-  periodic::PeriodicOrbit orbit;
+  PeriodicOrbit orbit;
   /// The followed member of the pair, by continuity: it may be the one with Im < 0, past a point
   /// where the pair went through -1 or +1 together (a 1:2 or 1:1 resonance on the curve).
   std::complex<double> mu;
@@ -44,8 +44,7 @@ struct CycleCurveState {
 class CycleCurveTracer {
  public:
   /// `kind`: the multiplier followed (a complex pair, or a real one on the negative axis).
-  CycleCurveTracer(const periodic::ForcedPlantAt2& plant_at, const periodic::NeimarkSackerCurveOptions& o,
-                   CriticalKind kind)
+  CycleCurveTracer(const ForcedPlantAt2& plant_at, const NeimarkSackerCurveOptions& o, CriticalKind kind)
       : plant_at_(plant_at), o_(o), kind_(kind) {}
 
   [[nodiscard]] double p1(double s1) const { return o_.p1_min + s1 * (o_.p1_max - o_.p1_min); }
@@ -55,13 +54,13 @@ class CycleCurveTracer {
   /// (of a pair, either member). nullopt: the plant refuses s, Newton fails, or there is no
   /// multiplier of that kind (`lost` is then set: a pair met on the real axis, or the real one
   /// left it).
-  std::optional<CycleCurveState> at(const Vec2& s, const std::vector<periodic::ReducedState>& nodes,
-                                    std::complex<double> near, bool* lost = nullptr) const {
+  std::optional<CycleCurveState> at(const Vec2& s, const std::vector<ReducedState>& nodes, std::complex<double> near,
+                                    bool* lost = nullptr) const {
     CycleCurveState st;
     st.s = s;
     try {
-      const periodic::ForcedSystem sys(plant_at_(p1(s(0)), p2(s(1))));
-      st.orbit = periodic::refine_periodic_orbit(sys, nodes, o_.solver);
+      const ForcedSystem sys(plant_at_(p1(s(0)), p2(s(1))));
+      st.orbit = refine_periodic_orbit(sys, nodes, o_.solver);
     } catch (const std::invalid_argument&) {
       return std::nullopt;
     }
@@ -128,13 +127,13 @@ class CycleCurveTracer {
     return kind_ == CriticalKind::complex_pair ? !on_axis : on_axis && m.real() < 0.0;
   }
 
-  [[nodiscard]] const periodic::ForcedPlantAt2& plant_at() const { return plant_at_; }
-  [[nodiscard]] const periodic::NeimarkSackerCurveOptions& options() const { return o_; }
+  [[nodiscard]] const ForcedPlantAt2& plant_at() const { return plant_at_; }
+  [[nodiscard]] const NeimarkSackerCurveOptions& options() const { return o_; }
 
   /// The curve's point at fixed p2 from a response at or near (p1, p2) (`nodes`): its multiplier
   /// of the followed kind nearest the unit circle (of a pair, the member with Im > 0), corrected
   /// onto the circle in p1. Throws input_error saying which step failed.
-  [[nodiscard]] CycleCurveState start(const std::vector<periodic::ReducedState>& nodes, double p1, double p2) const {
+  [[nodiscard]] CycleCurveState start(const std::vector<ReducedState>& nodes, double p1, double p2) const {
     const bool pair = kind_ == CriticalKind::complex_pair;
     const Vec2 s0((p1 - o_.p1_min) / (o_.p1_max - o_.p1_min), (p2 - o_.p2_min) / (o_.p2_max - o_.p2_min));
     // The start: the response there, its multiplier nearest the unit circle.
@@ -144,8 +143,8 @@ class CycleCurveTracer {
       probe.orbit.nodes = nodes;
       double best = std::numeric_limits<double>::infinity();
       try {
-        const periodic::ForcedSystem sys(plant_at_(p1, p2));
-        probe.orbit = periodic::refine_periodic_orbit(sys, nodes, o_.solver);
+        const ForcedSystem sys(plant_at_(p1, p2));
+        probe.orbit = refine_periodic_orbit(sys, nodes, o_.solver);
       } catch (const std::invalid_argument&) {
         throw input_error(fmt::format("start: the plant refuses ({}, {})", p1, p2));
       }
@@ -195,15 +194,14 @@ class CycleCurveTracer {
       auto y = correct(pred, normal, grad.dot(normal), x, x.mu * std::polar(1.0, turn * h));
       // A step that turns the pair by more than 0.3 rad could confuse its members: shorter.
       if (y && std::abs(std::arg(y->mu / x.mu)) > 0.3) y.reset();
-      if (y && !periodic::inside_box(y->s)) {
+      if (y && !inside_box(y->s)) {
         // Land on the side crossed first: the corrector on that side of the box.
-        const auto [side, bound, f] = periodic::box_exit(x.s, y->s);
+        const auto [side, bound, f] = box_exit(x.s, y->s);
         Vec2 base = x.s + f * (y->s - x.s);
         base(side) = bound;
         Vec2 along = Vec2::Zero();
         along(1 - side) = 1.0;
-        if (auto e = correct(base, along, grad(1 - side), x); e && periodic::inside_box(e->s))
-          out.push_back(std::move(*e));
+        if (auto e = correct(base, along, grad(1 - side), x); e && inside_box(e->s)) out.push_back(std::move(*e));
         return "reached the parameters' box";
       }
       std::optional<Vec2> grad_next;
@@ -238,9 +236,9 @@ class CycleCurveTracer {
   }
 
  private:
-  const periodic::ForcedPlantAt2& plant_at_;
-  const periodic::NeimarkSackerCurveOptions& o_;
+  const ForcedPlantAt2& plant_at_;
+  const NeimarkSackerCurveOptions& o_;
   CriticalKind kind_;
 };
 
-}  // namespace sailcone::internal
+}  // namespace sailcone::periodic::detail
