@@ -179,6 +179,11 @@ class CycleCurveTracer {
     return *on;
   }
 
+  /// The whole curve through the start found from `nodes` at (p1, p2): both directions and why
+  /// each stopped (see Traced).
+  struct Traced;
+  [[nodiscard]] Traced trace_both(const std::vector<ReducedState>& nodes, double p1, double p2) const;
+
   static Vec2 tangent_of(const Vec2& grad) { return Vec2(-grad(1), grad(0)).normalized(); }
 
   /// One direction from `x` along `t`: the points after it, and why it stopped.
@@ -240,5 +245,33 @@ class CycleCurveTracer {
   const NeimarkSackerCurveOptions& o_;
   CriticalKind kind_;
 };
+
+/// A traced curve: the start, the points either side of it, and how each end stopped.
+struct CycleCurveTracer::Traced {
+  CycleCurveState start;
+  std::vector<CycleCurveState> back, fwd;  ///< outward from the start
+  std::string why_back, why_fwd;
+  /// The points in order along the curve (pointers into this object).
+  [[nodiscard]] std::vector<const CycleCurveState*> along() const {
+    std::vector<const CycleCurveState*> out;
+    for (auto it = back.rbegin(); it != back.rend(); ++it) out.push_back(&*it);
+    out.push_back(&start);
+    for (const CycleCurveState& x : fwd) out.push_back(&x);
+    return out;
+  }
+  [[nodiscard]] std::string stop_reason() const { return fmt::format("one end: {}; the other: {}", why_back, why_fwd); }
+};
+
+inline CycleCurveTracer::Traced CycleCurveTracer::trace_both(const std::vector<ReducedState>& nodes, double p1,
+                                                             double p2) const {
+  if (nodes.empty()) throw input_error("start: no response nodes given");
+  Traced t{start(nodes, p1, p2), {}, {}, {}, {}};
+  const auto grad = gradient(t.start);
+  if (!grad) throw input_error("start: |mu| - 1 has no gradient on the curve");
+  const Vec2 t0 = tangent_of(*grad);
+  t.why_back = trace(t.start, *grad, -t0, t.back);
+  t.why_fwd = trace(t.start, *grad, t0, t.fwd);
+  return t;
+}
 
 }  // namespace sailcone::periodic::detail

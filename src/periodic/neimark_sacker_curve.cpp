@@ -21,7 +21,6 @@ namespace {
 using detail::CriticalKind;
 using detail::CycleCurveState;
 using detail::CycleCurveTracer;
-using detail::Vec2;
 
 /// A curve point with its normal-form coefficient d.
 NeimarkSackerCurvePoint ns_record(const CycleCurveTracer& tr, const CycleCurveState& x) {
@@ -79,25 +78,15 @@ void NeimarkSackerCurveOptions::validate() const {
 NeimarkSackerCurve continue_neimark_sacker_curve(const ForcedPlantAt2& plant_at, const std::vector<ReducedState>& nodes,
                                                  double p1, double p2, const NeimarkSackerCurveOptions& options) {
   options.validate();
-  if (nodes.empty()) throw input_error("start: no response nodes given");
   const CycleCurveTracer tr(plant_at, options, CriticalKind::complex_pair);
-  const CycleCurveState start = tr.start(nodes, p1, p2);
-  const auto grad = tr.gradient(start);
-  if (!grad) throw input_error("start: |mu| - 1 has no gradient on the curve");
-  const Vec2 t0 = CycleCurveTracer::tangent_of(*grad);
-  std::vector<CycleCurveState> back, fwd;
-  const std::string why_back = tr.trace(start, *grad, -t0, back);
-  const std::string why_fwd = tr.trace(start, *grad, t0, fwd);
+  const CycleCurveTracer::Traced traced = tr.trace_both(nodes, p1, p2);
+  const std::vector<const CycleCurveState*> along = traced.along();
   NeimarkSackerCurve out;
-  std::vector<const CycleCurveState*> along;
-  for (auto it = back.rbegin(); it != back.rend(); ++it) along.push_back(&*it);
-  along.push_back(&start);
-  for (const CycleCurveState& x : fwd) along.push_back(&x);
   // Each point's d is independent of the others (and most of the work: the period map's third
   // derivatives), so the points are recorded side by side, each into its own slot.
   out.points.resize(along.size());
   internal::parallel_for_nested(along.size(), [&](std::size_t i) { out.points[i] = ns_record(tr, *along[i]); });
-  out.stop_reason = fmt::format("one end: {}; the other: {}", why_back, why_fwd);
+  out.stop_reason = traced.stop_reason();
 
   auto between = [&](std::size_t i, double f0, double f1, const char* type) {
     const NeimarkSackerCurvePoint& a = out.points[i - 1];
@@ -131,7 +120,7 @@ NeimarkSackerCurve continue_neimark_sacker_curve(const ForcedPlantAt2& plant_at,
   }
   // A pair that met the axis: the end where it did, 1:1 at +1, 1:2 at -1.
   for (const bool front : {true, false}) {
-    const std::string& why = front ? why_back : why_fwd;
+    const std::string& why = front ? traced.why_back : traced.why_fwd;
     if (why.find("real axis") == std::string::npos || out.points.empty()) continue;
     const NeimarkSackerCurvePoint& e = front ? out.points.front() : out.points.back();
     out.codim2.push_back(

@@ -18,7 +18,6 @@ namespace {
 using detail::CriticalKind;
 using detail::CycleCurveState;
 using detail::CycleCurveTracer;
-using detail::Vec2;
 
 /// A curve point with its flip coefficient c.
 PeriodDoublingCurvePoint pd_record(const CycleCurveTracer& tr, const CycleCurveState& x) {
@@ -75,25 +74,15 @@ PeriodDoublingCurve continue_period_doubling_curve(const ForcedPlantAt2& plant_a
                                                    const std::vector<ReducedState>& nodes, double p1, double p2,
                                                    const PeriodDoublingCurveOptions& options) {
   options.validate();
-  if (nodes.empty()) throw input_error("start: no response nodes given");
   const CycleCurveTracer tr(plant_at, options, CriticalKind::real_negative);
-  const CycleCurveState start = tr.start(nodes, p1, p2);
-  const auto grad = tr.gradient(start);
-  if (!grad) throw input_error("start: |mu| - 1 has no gradient on the curve");
-  const Vec2 t0 = CycleCurveTracer::tangent_of(*grad);
-  std::vector<CycleCurveState> back, fwd;
-  const std::string why_back = tr.trace(start, *grad, -t0, back);
-  const std::string why_fwd = tr.trace(start, *grad, t0, fwd);
+  const CycleCurveTracer::Traced traced = tr.trace_both(nodes, p1, p2);
+  const std::vector<const CycleCurveState*> along = traced.along();
   PeriodDoublingCurve out;
-  std::vector<const CycleCurveState*> along;
-  for (auto it = back.rbegin(); it != back.rend(); ++it) along.push_back(&*it);
-  along.push_back(&start);
-  for (const CycleCurveState& x : fwd) along.push_back(&x);
   // The coefficients are independent of each other: side by side, each into its own slot.
   out.points.resize(along.size());
   sailcone::internal::parallel_for_nested(along.size(),
                                           [&](std::size_t i) { out.points[i] = pd_record(tr, *along[i]); });
-  out.stop_reason = fmt::format("one end: {}; the other: {}", why_back, why_fwd);
+  out.stop_reason = traced.stop_reason();
   for (std::size_t i = 1; i < out.points.size(); ++i) {
     const PeriodDoublingCurvePoint& a = out.points[i - 1];
     const PeriodDoublingCurvePoint& b = out.points[i];
@@ -108,7 +97,7 @@ PeriodDoublingCurve continue_period_doubling_curve(const ForcedPlantAt2& plant_a
   }
   // The multiplier met another real one and left the axis: a 1:2 resonance at that end.
   for (const bool front : {true, false}) {
-    const std::string& why = front ? why_back : why_fwd;
+    const std::string& why = front ? traced.why_back : traced.why_fwd;
     if (why.find("left the real axis") == std::string::npos || out.points.empty()) continue;
     const PeriodDoublingCurvePoint& e = front ? out.points.front() : out.points.back();
     out.codim2.push_back({"resonance_1_2", e.p1, e.p2, front ? 0 : out.points.size() - 1});

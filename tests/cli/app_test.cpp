@@ -605,6 +605,7 @@ TEST_F(Cli, ContinueInTwoParametersFollowsAFoldOfPeriodicResponses) {
 }
 
 TEST_F(Cli, ContinueSwitchesAtAPeriodDoublingAndWritesTheDoubledBranch) {
+  SAILCONE_RELEASE_ONLY("the switch itself in PeriodDoublingBranch.*; the command writes what the document holds");
   // `--switch-at-period-doubling` on the shipped case with a period doubling: the document's
   // doubled_branches, the period_orbits column of the CSV (1 and 2), the text's line for the
   // branch, and the diagram; refused with --all-branches before any work.

@@ -48,7 +48,7 @@ TEST(PeriodDoublingBranch, TheSlowSpinCasesDoublingIsSubcriticalAndItsBranchIsWh
   ContinuationOptions o;
   o.parameter = test::damping_gain_key;
   o.from = 1e-3;
-  o.to = 2e-4;
+  o.to = test::statistical_scale == 1 ? 2e-4 : 6.5e-4;  // past the fold either way; shorter under the sanitizers
   o.switch_at_period_doubling = true;
   const ContinuationResult r = continue_response(config::SimulationDocument(slow_spin(), "pd"), o);
   ASSERT_EQ(r.bifurcations.size(), 1u) << r.stop_reason;

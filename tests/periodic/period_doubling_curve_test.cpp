@@ -43,8 +43,8 @@ BifurcationCurveResult the_curve() {
   o.to = 2e-4;
   o.parameter2 = sun;
   o.follow = "period_doubling";
-  o.from2 = test::statistical_scale == 1 ? 35.0 : 38.5;  // a shorter piece under the sanitizers
-  o.to2 = test::statistical_scale == 1 ? 42.0 : 40.5;
+  o.from2 = test::statistical_scale == 1 ? 35.0 : 39.0;  // a shorter piece under the sanitizers
+  o.to2 = test::statistical_scale == 1 ? 42.0 : 40.2;
   return continue_bifurcation_curve(config::SimulationDocument(slow_spin(), "pd"), o);
 }
 
@@ -97,7 +97,7 @@ TEST(PeriodDoublingCurve, PastTheGeneralizedPointTheFlipIsSoftAsTheSimulatorShow
   ContinuationOptions o;
   o.parameter = test::damping_gain_key;
   o.from = 1.2e-3;
-  o.to = 2e-4;
+  o.to = test::statistical_scale == 1 ? 2e-4 : 8e-4;  // shorter under the sanitizers, past 2 % either way
   o.switch_at_period_doubling = true;
   const ContinuationResult r = continue_response(config::SimulationDocument(slow_spin(37.0), "37 deg"), o);
   ASSERT_EQ(r.bifurcations.size(), 1u);
@@ -186,6 +186,7 @@ TEST(PeriodDoublingCurve, IsRefusedWhereThereIsNoDoublingAndBranchPointCurvesOfR
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("follow: no period_doubling point"), std::string::npos) << e.what();
   }
+  SAILCONE_RELEASE_ONLY("a second one-parameter continuation");
   o.follow = "branch_point";
   try {
     (void)continue_bifurcation_curve(config::SimulationDocument(slow_spin(), "pd"), o);
