@@ -42,7 +42,16 @@ std::size_t pick_start(const PeriodicAnalysis& a, const std::string& start, cons
     const PeriodicResponse& x = a.responses[i];
     if (is_index ? start == std::to_string(i) : (x.continues && *x.continues == start)) named.push_back(i);
   }
-  if (named.size() == 1) return named.front();
+  if (named.size() == 1) {
+    const periodic::PeriodicOrbit& o = a.responses[named.front()].orbit;
+    if (o.subharmonic != 1) {
+      throw input_error(fmt::format(
+          "start: response {} at {} = {} has period {} T; continue follows responses of period T (a branch of period "
+          "2 T is followed from its period doubling with switch_at_period_doubling)",
+          named.front(), parameter, from, o.subharmonic));
+    }
+    return named.front();
+  }
   if (named.size() > 1) {
     // The perturbation can split one equilibrium into several responses: the index decides.
     std::string which;
@@ -131,7 +140,14 @@ ContinuationResult continue_response(const config::SimulationDocument& config, c
         }
       }
     }
-    if (pick == a.responses.end()) pick = a.responses.begin() + static_cast<std::ptrdiff_t>(settled_response(a)->first);
+    if (pick == a.responses.end()) {
+      const auto settled = settled_response(a);
+      if (!settled) {
+        throw analysis_error(fmt::format("{}: no periodic response of period T to continue at {} = {}", origin,
+                                         options.parameter, options.from));
+      }
+      pick = a.responses.begin() + static_cast<std::ptrdiff_t>(settled->first);
+    }
     r.start = fmt::format("the response {} ({})",
                           pick->continues ? "continued from " + *pick->continues : "of the simulation",
                           pick->found_from.front());

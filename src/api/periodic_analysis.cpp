@@ -166,6 +166,28 @@ PeriodicAnalysis periodic_responses(const config::SimulationSpec& spec, const Pe
       const double u_next = 2.0 * constants::pi * std::ceil(last.t_orbits - 1e-9);
       if (u_next > u_end) z = periodic::propagate(full, z, u_end, u_next, options.solver);
       PeriodicOrbit o = periodic::find_periodic_orbit(full, z, options.solver);
+      // The simulation cannot settle on an unstable response: where Newton from its end state
+      // finds one (or none), the end state may repeat only every k orbits (past a period
+      // doubling, analysis/period-doubling-slow-spin.json): the stable response of period k T
+      // through it, k = 2 to 4, whose node k' T differs from node 0 for every k' < k.
+      if (!(o.converged() && o.verdict == equilibria::Verdict::stable) && options.solver.subharmonic == 1) {
+        for (int k = 2; k <= 4; ++k) {
+          periodic::PeriodicOptions sub = options.solver;
+          sub.subharmonic = k;
+          PeriodicOrbit ok = periodic::find_periodic_orbit(full, z, sub);
+          if (!ok.converged() || ok.verdict != equilibria::Verdict::stable) continue;
+          const std::size_t m = ok.nodes.size() / static_cast<std::size_t>(k);
+          bool proper = true;
+          for (int j = 1; j < k; ++j) {
+            const std::size_t at = m * static_cast<std::size_t>(j);
+            if ((ok.nodes[at].n_L - ok.nodes.front().n_L).norm() < 1e-6) proper = false;
+          }
+          if (proper) {
+            o = std::move(ok);
+            break;
+          }
+        }
+      }
       if (o.converged()) candidates[i] = Candidate{o, std::nullopt, std::nullopt, "simulation end state"};
     }
     if (options.progress) {
@@ -220,15 +242,22 @@ PeriodicAnalysis periodic_responses(const config::SimulationSpec& spec, const Pe
 
 std::optional<std::pair<std::size_t, SettledBy>> settled_response(const PeriodicAnalysis& a) {
   const auto& v = a.responses;
+  // A response of period k T (the simulation settling past a period doubling) is not a start
+  // for what follows responses of period T.
   for (std::size_t i = 0; i < v.size(); ++i) {
+    if (v[i].orbit.subharmonic != 1) continue;
     if (std::find(v[i].found_from.begin(), v[i].found_from.end(), "simulation end state") != v[i].found_from.end()) {
       return std::pair{i, SettledBy::simulation};
     }
   }
   for (std::size_t i = 0; i < v.size(); ++i) {
-    if (v[i].orbit.verdict == equilibria::Verdict::stable) return std::pair{i, SettledBy::first_stable};
+    if (v[i].orbit.subharmonic == 1 && v[i].orbit.verdict == equilibria::Verdict::stable) {
+      return std::pair{i, SettledBy::first_stable};
+    }
   }
-  if (!v.empty()) return std::pair{std::size_t{0}, SettledBy::first};
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (v[i].orbit.subharmonic == 1) return std::pair{i, SettledBy::first};
+  }
   return std::nullopt;
 }
 

@@ -20,7 +20,7 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
     const PeriodicAnalysis a0 = periodic_responses(first, po);
     season::SeasonStart s;
     s.period = a0.period;
-    if (a0.responses.empty()) {
+    if (a0.responses.empty() || !settled_response(a0)) {
       s.start = "none: no periodic response at the first date";
       s.reference_L = first.metrics.reference_L;
       s.reference_source = "simulation.metrics.reference (or the control target)";

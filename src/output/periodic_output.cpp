@@ -136,14 +136,15 @@ std::string periodic_text(const PeriodicAnalysis& a) {
   s += fmt::format("  #  {:<{}} mean[deg]  max[deg]   p-p[deg]  max|mu|      verdict\n", "continues", width);
   for (std::size_t i = 0; i < a.responses.size(); ++i) {
     const PeriodicResponse& r = a.responses[i];
-    s += fmt::format("  {:<2} {:<{}} {:>9.4f} {:>9.4f} {:>10.4f}  {:<11.4g}  {}{}\n", i,
+    s += fmt::format("  {:<2} {:<{}} {:>9.4f} {:>9.4f} {:>10.4f}  {:<11.4g}  {}{}{}\n", i,
                      r.continues ? *r.continues : std::string("-"), width,
                      r.pointing_error_mean * constants::deg_per_rad, r.pointing_error_max * constants::deg_per_rad,
                      r.pointing_error_peak_to_peak * constants::deg_per_rad, r.orbit.max_multiplier_modulus,
                      equilibria::verdict_label(r.orbit.verdict),
                      std::find(r.found_from.begin(), r.found_from.end(), "simulation end state") != r.found_from.end()
                          ? "  (the simulation settles here)"
-                         : "");
+                         : "",
+                     r.orbit.subharmonic != 1 ? fmt::format("  (period {} T)", r.orbit.subharmonic) : "");
   }
   for (const LostResponse& l : a.lost) {
     s += fmt::format("  lost: {} at perturbation {:.4f} of the config's: {}\n", l.continues, l.lost_at, l.reason);

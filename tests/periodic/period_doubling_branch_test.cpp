@@ -6,6 +6,7 @@
 // against the doubled branch's response at the same gain.
 #include "sailcone/periodic/period_doubling_branch.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
@@ -13,9 +14,11 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/api/continuation.hpp"
+#include "sailcone/api/periodic_analysis.hpp"
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/config/simulation_document.hpp"
 #include "sailcone/constants.hpp"
+#include "sailcone/output/periodic_output.hpp"
 #include "sailcone/sim/simulator.hpp"
 #include "support/sanitizer_scale.hpp"
 #include "support/slow_spin_case.hpp"
@@ -121,6 +124,48 @@ TEST(PeriodDoublingBranch, TheSlowSpinCasesDoublingIsSubcriticalAndItsBranchIsWh
   const double to_doubled = std::min(angle_between(ends_below[2], doubled.nodes.front().n_L),
                                      angle_between(ends_below[2], doubled.nodes[half].n_L));
   EXPECT_LT(to_doubled, 1e-5);
+}
+
+TEST(PeriodDoublingBranch, PastTheDoublingPeriodicFindsTheResponseOfPeriod2TTheSimulationSettlesOn) {
+  // 10 % below the doubling the period-T response is unstable, so the simulation cannot settle
+  // on it: `periodic` solves the response of period 2 T through the simulation's end state and
+  // lists it as the one the simulation settles on (stable, its two nodes at orbit angle 0 apart),
+  // while what follows responses of period T (continue, season) keeps starting on one of those.
+  const double p = 7.1418e-4;  // PeriodDoublingBranch.TheSlowSpinCases...
+  const config::SimulationDocument doc(config::with_parameter(slow_spin(), test::damping_gain_key, 0.9 * p), "0.9 p");
+  const PeriodicAnalysis a = periodic_responses(doc.spec(), {});
+  std::size_t doubled = a.responses.size();
+  for (std::size_t i = 0; i < a.responses.size(); ++i) {
+    const auto& r = a.responses[i];
+    if (r.orbit.subharmonic == 2) doubled = i;
+    if (r.orbit.subharmonic == 1) {
+      EXPECT_NE(r.orbit.verdict, equilibria::Verdict::stable) << i;
+    }
+  }
+  ASSERT_LT(doubled, a.responses.size());
+  const PeriodicResponse& d = a.responses[doubled];
+  EXPECT_EQ(d.orbit.verdict, equilibria::Verdict::stable);
+  EXPECT_NE(std::find(d.found_from.begin(), d.found_from.end(), "simulation end state"), d.found_from.end());
+  EXPECT_GT(angle_between(d.orbit.nodes.front().n_L, d.orbit.nodes[d.orbit.nodes.size() / 2].n_L),
+            10.0 * constants::rad_per_deg);
+  EXPECT_NEAR(d.orbit.period, 2.0 * a.period, 1e-9 * a.period);
+  const auto settled = settled_response(a);
+  ASSERT_TRUE(settled);
+  EXPECT_EQ(a.responses[settled->first].orbit.subharmonic, 1);
+  EXPECT_NE(output::periodic_text(a).find("(the simulation settles here)  (period 2 T)"), std::string::npos);
+  // continue refuses it as a start, naming the way to its branch.
+  ContinuationOptions o;
+  o.parameter = test::damping_gain_key;
+  o.from = 0.9 * p;
+  o.to = 0.8 * p;
+  o.start = std::to_string(doubled);
+  try {
+    (void)continue_response(doc, o);
+    ADD_FAILURE() << "a start of period 2 T";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("has period 2 T; continue follows responses of period T"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(PeriodDoublingBranch, WithoutACoefficientThereIsNoSwitchAndTheReasonIsGiven) {

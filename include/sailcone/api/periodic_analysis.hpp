@@ -92,8 +92,9 @@ struct PeriodicCost {
 
 /// How settled_response chose.
 enum class SettledBy { simulation, first_stable, first };
-/// The response a config "settles on", as continue and season start from it: the one its
-/// simulation ends on, else the first stable one, else the first. Nothing when there is none.
+/// The response of period T a config "settles on", as continue and season start from it: the one
+/// its simulation ends on, else the first stable one, else the first. Nothing when there is none.
+/// A response of period k T (the simulation's end state past a period doubling) is never it.
 [[nodiscard]] std::optional<std::pair<std::size_t, SettledBy>> settled_response(const PeriodicAnalysis& a);
 
 }  // namespace sailcone
