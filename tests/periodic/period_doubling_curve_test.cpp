@@ -111,9 +111,11 @@ TEST(PeriodDoublingCurve, PastTheGeneralizedPointTheFlipIsSoftAsTheSimulatorShow
   const double p = pd.parameter;
   EXPECT_LT(d.start_parameter, p);
   EXPECT_EQ(d.branch.points.front().orbit.verdict, equilibria::Verdict::stable);
-  // Along the branch, within 2 % of the point: its two halves apart by g with g^2 / distance the
-  // same at the nearest and the farthest point (the square-root law), and small near the point.
-  double nearest_delta = 1.0, farthest_delta = 0.0, nearest_ratio = 0.0, farthest_ratio = 0.0, nearest_gap = 0.0;
+  // Along the branch, within 2 % of the point: its two halves apart by g growing like the square
+  // root of the distance delta, the log-slope of g against delta between the nearest and the
+  // farthest point 1/2 (the next order, g = a sqrt(delta) (1 + k sqrt(delta)), moves it to about
+  // 0.47 here; a jump would give about 0 and a linear growth 1).
+  double nearest_delta = 1.0, farthest_delta = 0.0, nearest_gap = 0.0, farthest_gap = 0.0;
   for (const periodic::BranchPoint& b : d.branch.points) {
     const double delta = (p - b.parameter) / p;
     if (!(delta > 0.0 && delta < 0.02)) continue;
@@ -121,16 +123,16 @@ TEST(PeriodDoublingCurve, PastTheGeneralizedPointTheFlipIsSoftAsTheSimulatorShow
     const double g = half_gap(b.orbit);
     if (delta < nearest_delta) {
       nearest_delta = delta;
-      nearest_ratio = g * g / delta;
       nearest_gap = g;
     }
     if (delta > farthest_delta) {
       farthest_delta = delta;
-      farthest_ratio = g * g / delta;
+      farthest_gap = g;
     }
   }
-  ASSERT_GT(farthest_delta, 4.0 * nearest_delta);
-  EXPECT_NEAR(farthest_ratio / nearest_ratio, 1.0, 0.2) << nearest_delta << " " << farthest_delta;
+  ASSERT_GT(farthest_delta, 8.0 * nearest_delta);
+  const double slope = std::log(farthest_gap / nearest_gap) / std::log(farthest_delta / nearest_delta);
+  EXPECT_NEAR(slope, 0.5, 0.05) << nearest_delta << " " << farthest_delta;
   EXPECT_LT(nearest_gap, 0.1);
   periodic::PeriodicOptions two;
   two.subharmonic = 2;
