@@ -170,7 +170,10 @@ PeriodicAnalysis periodic_responses(const config::SimulationSpec& spec, const Pe
       // finds one (or none), the end state may repeat only every k orbits (past a period
       // doubling, analysis/period-doubling-slow-spin.json): the stable response of period k T
       // through it, k = 2 to 4, whose node k' T differs from node 0 for every k' < k.
-      if (!(o.converged() && o.verdict == equilibria::Verdict::stable) && options.solver.subharmonic == 1) {
+      // Forced case only: with the sun on the normal the responses are equilibria, and a motion
+      // that repeats has its own period, not a multiple of T.
+      if (!full.autonomous() && !(o.converged() && o.verdict == equilibria::Verdict::stable) &&
+          options.solver.subharmonic == 1) {
         for (int k = 2; k <= 4; ++k) {
           periodic::PeriodicOptions sub = options.solver;
           sub.subharmonic = k;
