@@ -32,11 +32,28 @@ std::map<double, double> half_widths(std::vector<double> v) {
   return out;
 }
 
+constexpr int map_png_width = 1300;  ///< [px]
+constexpr int map_png_height = 900;  ///< [px]
+
 std::string map_terminals(const std::string& cmd, const std::filesystem::path& png, const std::filesystem::path& svg) {
   // The SVG at 0.8 of the PNG's size, as every other figure: drawn at the PNG's size, its text
   // (in points, like the PNG's) came out a quarter smaller than the PNG's.
-  return png_and_svg_passes(cmd, png, svg, 1300, 900, 1040, 720);
+  return png_and_svg_passes(cmd, png, svg, map_png_width, map_png_height, 1040, 720);
 }
+
+/// A map's plot area in fractions of the figure, fixed (set at screen): placed by each terminal's
+/// font metrics, it moved between the PNG and the SVG.
+struct PlotFrame {
+  double left, right, bottom, top;  ///< [-] of the figure's width and height
+  [[nodiscard]] std::string margins() const {
+    return fmt::format(
+        "set lmargin at screen {}\nset rmargin at screen {}\nset tmargin at screen {}\n"
+        "set bmargin at screen {}\n",
+        left, right, top, bottom);
+  }
+};
+constexpr PlotFrame categorical_frame{0.09, 0.74, 0.1, 0.88};  ///< the key to the right
+constexpr PlotFrame field_frame{0.09, 0.84, 0.2, 0.9};         ///< the colour bar right, the key below
 
 std::string label_text(std::string_view id) {
   // Enhanced text would make '_' a subscript; the ids have none, but keep '+'/'-' readable.
@@ -87,13 +104,19 @@ namespace {
 struct MapGrid {
   std::vector<double> x, y;         ///< ascending, unique
   std::map<double, double> hx, hy;  ///< half widths of the cells
+  /// One pixel of the PNG in plotted units: how far each box reaches over its neighbours.
+  /// Boxes that only meet leave a light seam where both edges are anti-aliased; overlapping by a
+  /// pixel, the box drawn later covers the fringe of the one before (and moves the edge by at
+  /// most a pixel).
+  double pad_x = 0.0, pad_y = 0.0;
   [[nodiscard]] double x_lo() const { return x.front() - hx.at(x.front()); }
   [[nodiscard]] double x_hi() const { return x.back() + hx.at(x.back()); }
   [[nodiscard]] double y_lo() const { return y.front() - hy.at(y.front()); }
   [[nodiscard]] double y_hi() const { return y.back() + hy.at(y.back()); }
 };
 
-MapGrid map_grid(const std::vector<trade::MapCell>& cells, const AxisStyle& xs, const AxisStyle& ys) {
+MapGrid map_grid(const std::vector<trade::MapCell>& cells, const AxisStyle& xs, const AxisStyle& ys,
+                 const PlotFrame& frame) {
   MapGrid g;
   for (const auto& c : cells) {
     g.x.push_back(c.x * xs.scale);
@@ -105,7 +128,57 @@ MapGrid map_grid(const std::vector<trade::MapCell>& cells, const AxisStyle& xs, 
     std::sort(v->begin(), v->end());
     v->erase(std::unique(v->begin(), v->end()), v->end());
   }
+  if (!g.x.empty()) {
+    g.pad_x = (g.x_hi() - g.x_lo()) / ((frame.right - frame.left) * map_png_width);
+    g.pad_y = (g.y_hi() - g.y_lo()) / ((frame.top - frame.bottom) * map_png_height);
+  }
   return g;
+}
+
+/// Each cell's kind on the grid (x index major), -1 where no cell is.
+struct KindGrid {
+  std::size_t nx = 0, ny = 0;
+  std::vector<int> kind;
+  [[nodiscard]] int at(std::size_t i, std::size_t j) const { return kind[i * ny + j]; }
+};
+
+KindGrid kind_grid(const MapGrid& g) {
+  return {g.x.size(), g.y.size(), std::vector<int>(g.x.size() * g.y.size(), -1)};
+}
+
+void set_kind(KindGrid& kinds, const MapGrid& g, double px, double py, int k) {
+  const auto index = [](const std::vector<double>& axis, double v) {
+    return static_cast<std::size_t>(std::lower_bound(axis.begin(), axis.end(), v) - axis.begin());
+  };
+  kinds.kind[index(g.x, px) * kinds.ny + index(g.y, py)] = k;
+}
+
+/// The boxes of the cells of kind k, merged along x into runs of neighbouring cells: one box per
+/// run, from the first cell's left edge to the last one's right edge. Drawn cell by cell, the 6,800
+/// missing cells of a 100 x 100 map took pngcairo 0.08 s for their pattern fill alone, more than
+/// the rest of the figure; a run is the same area in a single box and leaves no seams inside it.
+std::string run_boxes(const MapGrid& g, const KindGrid& kinds, int k) {
+  std::string out;
+  for (std::size_t j = 0; j < kinds.ny; ++j) {
+    for (std::size_t i = 0; i < kinds.nx;) {
+      if (kinds.at(i, j) != k) {
+        ++i;
+        continue;
+      }
+      std::size_t e = i;
+      while (e + 1 < kinds.nx && kinds.at(e + 1, j) == k) ++e;
+      const double hy = g.hy.at(g.y[j]) + g.pad_y;
+      if (i == e) {
+        out += fmt::format("{} {} {} {}\n", g.x[i], g.y[j], g.hx.at(g.x[i]) + g.pad_x, hy);
+      } else {
+        const double lo = g.x[i] - g.hx.at(g.x[i]) - g.pad_x;
+        const double hi = g.x[e] + g.hx.at(g.x[e]) + g.pad_x;
+        out += fmt::format("{} {} {} {}\n", 0.5 * (lo + hi), g.y[j], 0.5 * (hi - lo), hy);
+      }
+      i = e + 1;
+    }
+  }
+  return out;
 }
 
 /// The axes span exactly the swept cells (autoscale would pad 500-1000 km out to 400-1100).
@@ -144,7 +217,7 @@ std::string categorical_map(const std::vector<Category>& categories, const MapGr
   s << embedded_plot_style();
   s << fmt::format("set key at screen 0.76,screen 0.88 left top vertical Left reverse box font ',10' title '{}'\n",
                    key_title);
-  s << "set lmargin at screen 0.09\nset rmargin at screen 0.74\nset tmargin at screen 0.88\nset bmargin at screen 0.1\n";
+  s << categorical_frame.margins();
   s << fmt::format("set xlabel \"{}\" font ',12'\nset ylabel \"{}\" font ',12'\n", xs.title, ys.title);
   s << fmt::format("set title \"{}\" font ',12'\n", title);
   if (any_cell) s << trimmed_ranges(g) << "unset grid\n";
@@ -168,33 +241,44 @@ std::string categorical_map(const std::vector<Category>& categories, const MapGr
 std::string class_map_script(const std::vector<trade::MapCell>& cells, trade::Axis x, trade::Axis y,
                              const std::filesystem::path& png, const std::filesystem::path& svg) {
   const AxisStyle xs = axis_style(x), ys = axis_style(y);
-  const MapGrid g = cells.empty() ? MapGrid{} : map_grid(cells, xs, ys);
+  const MapGrid g = cells.empty() ? MapGrid{} : map_grid(cells, xs, ys, categorical_frame);
   // Each stable class twice: where its best equilibrium raises the orbit (the class's colour)
   // and where it lowers it (the same colour, lighter); gray for none, black for an error.
-  std::map<std::string, std::pair<std::string, std::string>> by_class;  // class -> rows raising, lowering
+  std::map<std::string, std::pair<bool, bool>> by_class;  // class -> any cell raising, lowering
+  KindGrid kinds = kind_grid(g);
+  std::vector<std::pair<std::string, bool>> keys;  // the kind of each cell: (class, raises)
+  std::vector<int> kind_of_cell;
   for (const auto& c : cells) {
-    const double px = c.x * xs.scale, py = c.y * ys.scale;
     const bool raises = std::isfinite(c.km_per_day) && c.km_per_day > 0.0;
-    // A hair wider than half the gap: neighbouring boxes overlap instead of leaving light seams.
-    auto& rows = by_class[c.stable_class];
-    (raises ? rows.first : rows.second) += fmt::format("{} {} {} {}\n", px, py, 1.01 * g.hx.at(px), 1.01 * g.hy.at(py));
+    auto& any = by_class[c.stable_class];
+    (raises ? any.first : any.second) = true;
+    const auto key = std::make_pair(c.stable_class, raises);
+    const auto it = std::find(keys.begin(), keys.end(), key);
+    kind_of_cell.push_back(static_cast<int>(it - keys.begin()));
+    if (it == keys.end()) keys.push_back(key);
   }
+  for (std::size_t n = 0; n < cells.size(); ++n)
+    set_kind(kinds, g, cells[n].x * xs.scale, cells[n].y * ys.scale, kind_of_cell[n]);
+  const auto rows_of = [&](const std::string& cls, bool raises) {
+    const auto it = std::find(keys.begin(), keys.end(), std::make_pair(cls, raises));
+    return it == keys.end() ? std::string() : run_boxes(g, kinds, static_cast<int>(it - keys.begin()));
+  };
   // Okabe-Ito for the classes (categorical).
   const std::array<std::string_view, 7> colors{okabe_ito::blue,   okabe_ito::vermillion,     okabe_ito::bluish_green,
                                                okabe_ito::orange, okabe_ito::reddish_purple, okabe_ito::sky_blue,
                                                okabe_ito::yellow};
   std::vector<Category> cats;
   std::size_t coloured = 0;
-  for (const auto& [cls, rows] : by_class) {
+  for (const auto& [cls, any] : by_class) {
     if (cls == "none" || cls == "error") {
       const std::string what = cls == "none" ? "none: no stable equilibrium" : "error: not evaluated";
-      cats.push_back(
-          {what, cls == "none" ? std::string("#dddddd") : std::string(okabe_ito::black), rows.first + rows.second});
+      cats.push_back({what, cls == "none" ? std::string("#dddddd") : std::string(okabe_ito::black),
+                      rows_of(cls, true) + rows_of(cls, false)});
       continue;
     }
     const std::string_view colour = colors[coloured++ % colors.size()];
-    cats.push_back({cls + " raises", std::string(colour), rows.first});
-    cats.push_back({cls + " lowers", lighter(colour, 0.6), rows.second});
+    cats.push_back({cls + " raises", std::string(colour), rows_of(cls, true)});
+    cats.push_back({cls + " lowers", lighter(colour, 0.6), rows_of(cls, false)});
   }
   return categorical_map(cats, g, !cells.empty(), xs, ys,
                          "Stability regions: best stable orbit-raising equilibrium without control, else the first "
@@ -205,18 +289,15 @@ std::string class_map_script(const std::vector<trade::MapCell>& cells, trade::Ax
 std::string season_stable_map_script(const std::vector<trade::MapCell>& cells, trade::Axis x, trade::Axis y,
                                      const std::filesystem::path& png, const std::filesystem::path& svg) {
   const AxisStyle xs = axis_style(x), ys = axis_style(y);
-  const MapGrid g = cells.empty() ? MapGrid{} : map_grid(cells, xs, ys);
+  const MapGrid g = cells.empty() ? MapGrid{} : map_grid(cells, xs, ys, categorical_frame);
   std::vector<Category> cats{{"stable at its worst date", std::string(okabe_ito::blue), {}},
                              {"unstable at its worst date", std::string(okabe_ito::vermillion), {}},
                              {"not found at its worst date", "#dddddd", {}}};
+  KindGrid kinds = kind_grid(g);
   for (const auto& c : cells) {
-    if (!c.has_season) continue;
-    const double px = c.x * xs.scale, py = c.y * ys.scale;
-    cats[!c.season_found   ? 2
-         : c.season_stable ? 0
-                           : 1]
-        .rows += fmt::format("{} {} {} {}\n", px, py, 1.01 * g.hx.at(px), 1.01 * g.hy.at(py));
+    if (c.has_season) set_kind(kinds, g, c.x * xs.scale, c.y * ys.scale, !c.season_found ? 2 : c.season_stable ? 0 : 1);
   }
+  for (std::size_t k = 0; k < cats.size(); ++k) cats[k].rows = run_boxes(g, kinds, static_cast<int>(k));
   return categorical_map(cats, g, !cells.empty(), xs, ys,
                          "The target's periodic response at each design's worst date of the season (Floquet)",
                          "worst date", png, svg);
@@ -256,48 +337,46 @@ std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Ax
                                                                      : "no value: the target is no equilibrium here";
   s << fmt::format("set title \"{}\" font ',12'\n", title);
   s << fmt::format("set cblabel \"{}\" font ',11'\n", log_scale ? "k_{min} [N m/rad]" : "rate [km/day]");
-  // Fixed margins and the key under the plot: placed by each terminal's font metrics they
-  // moved the plot between the PNG and the SVG.
-  s << "set lmargin at screen 0.09\nset rmargin at screen 0.84\nset tmargin at screen 0.9\n"
-       "set bmargin at screen 0.2\n";
+  s << field_frame.margins();
   if (cells.empty()) {
     s << map_terminals(
         "set label 'no value anywhere on this slice' at graph 0.5, graph 0.5 center\nunset colorbox\nplot NaN notitle\n",
         png, svg);
     return s.str();
   }
-  const MapGrid g = map_grid(cells, xs, ys);
+  const MapGrid g = map_grid(cells, xs, ys, field_frame);
   std::map<std::pair<double, double>, double> at;
   for (const auto& c : cells) at[{c.x * xs.scale, c.y * ys.scale}] = value(c);
-  std::ostringstream shown, zeros, missing;
+  std::ostringstream shown;
+  KindGrid kinds = kind_grid(g);  // 0 shown, 1 zero (k_min), 2 missing
+  constexpr int zero_kind = 1, missing_kind = 2;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   std::vector<std::vector<double>> z(g.x.size(), std::vector<double>(g.y.size(), std::nan("")));
   for (std::size_t i = 0; i < g.x.size(); ++i) {
     for (std::size_t j = 0; j < g.y.size(); ++j) {
       const auto it = at.find({g.x[i], g.y[j]});
       const double v = it == at.end() ? std::nan("") : it->second;
-      // A hair wider than half the gap: neighbouring boxes overlap instead of leaving seams.
-      const std::string box =
-          fmt::format("{} {} {} {}", g.x[i], g.y[j], 1.01 * g.hx.at(g.x[i]), 1.01 * g.hy.at(g.y[j]));
+      int& kind = kinds.kind[i * kinds.ny + j];
       if (!std::isfinite(v)) {
-        missing << box << "\n";
+        kind = missing_kind;
       } else if (log_scale && v <= 0.0) {
-        zeros << box << "\n";
+        kind = zero_kind;
       } else {
-        shown << box << ' ' << v << "\n";
+        kind = 0;
+        shown << fmt::format("{} {} {} {} ", g.x[i], g.y[j], g.hx.at(g.x[i]) + g.pad_x, g.hy.at(g.y[j]) + g.pad_y) << v
+              << "\n";
         lo = std::min(lo, v), hi = std::max(hi, v);
         z[i][j] = log_scale ? std::log10(v) : v;
       }
     }
   }
-  const auto block = [&](const char* name, const std::ostringstream& rows) {
-    const std::string r = rows.str();
+  const auto block = [&](const char* name, const std::string& r) {
     s << '$' << name << " << EOD\n" << (r.empty() ? "NaN NaN NaN NaN NaN\n" : r) << "EOD\n";
     return !r.empty();
   };
-  const bool any = block("cells", shown);
-  const bool any_zero = block("zero", zeros);
-  const bool any_missing = block("missing", missing);
+  const bool any = block("cells", shown.str());
+  const bool any_zero = block("zero", run_boxes(g, kinds, zero_kind));
+  const bool any_missing = block("missing", run_boxes(g, kinds, missing_kind));
   const bool single = any && !(hi > lo);
   if (log_scale || !any) {
     s << viridis_palette();

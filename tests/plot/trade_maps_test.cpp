@@ -5,8 +5,12 @@
 // the torque profile marks every crossover.
 #include "sailcone/plot/trade_maps.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -23,6 +27,22 @@ std::vector<trade::MapCell> cells() {
           {800e3, 0.5, "III.A.2+", 2e-6, 0.3, 0.4, 1},
           {600e3, 1.0, "none", nan, nan, -0.1, 2},
           {800e3, 1.0, "I.A", 3e-6, nan, 0.5, 3}};
+}
+
+/// One PNG pixel in plotted units, the overlap of neighbouring boxes: the categorical maps' plot
+/// area is 0.65 x 0.78 of 1300 x 900 px, the field maps' 0.75 x 0.7.
+constexpr double class_pad_km = 400.0 / (0.65 * 1300.0), class_pad_y = 1.0 / (0.78 * 900.0);
+constexpr double field_pad_km = 400.0 / (0.75 * 1300.0), field_pad_y = 1.0 / (0.7 * 900.0);
+
+/// Expects the block to hold exactly these boxes (x, y, half width, half height), to 1e-9.
+void expect_boxes(const std::string& script, const std::string& block,
+                  const std::vector<std::array<double, 4>>& boxes) {
+  const auto rows = test::block_rows(script, block);
+  ASSERT_EQ(rows.size(), boxes.size()) << script;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    ASSERT_GE(rows[i].size(), 4u);
+    for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(rows[i][k], boxes[i][k], 1e-9) << block << " row " << i;
+  }
 }
 
 /// Altitude x c.m. offset, 3 x 3: the target's rate from -1 to +1 km/day across altitude.
@@ -43,10 +63,12 @@ TEST(TradeMaps, AxisStylesConvertToThePlottedUnits) {
 
 TEST(TradeMaps, ClassMapHasOneBlockPerClassWithHalfGapBoxes) {
   const std::string s = class_map_script(cells(), trade::Axis::altitude, trade::Axis::cm_offset, "m.png", "m.svg");
-  // Classes in sorted order: I.A, III.A.2+, none.
-  EXPECT_NE(s.find("$b0 << EOD\n800 1 101 0.2525\nEOD\n"), std::string::npos) << s;
-  EXPECT_NE(s.find("$b1 << EOD\n600 0.5 101 0.2525\n800 0.5 101 0.2525\nEOD\n"), std::string::npos);
-  EXPECT_NE(s.find("$b2 << EOD\n600 1 101 0.2525\nEOD\n"), std::string::npos);
+  // Classes in sorted order: I.A, III.A.2+, none. Each cell's box reaches half the gap to its
+  // neighbours and a pixel more; the two III.A.2+ cells side by side are one box from 500 to 900.
+  const double hx = 100.0 + class_pad_km, hy = 0.25 + class_pad_y;
+  expect_boxes(s, "b0", {{800, 1, hx, hy}});
+  expect_boxes(s, "b1", {{700, 0.5, 100.0 + hx, hy}});
+  expect_boxes(s, "b2", {{600, 1, hx, hy}});
   EXPECT_NE(s.find("lc rgb '#dddddd' title 'none: no stable equilibrium'"), std::string::npos);  // gray
   // Raising and lowering apart (issue 31 item 4): a class in its Okabe-Ito colour where its
   // best equilibrium raises the orbit, lighter where it lowers it (I.A has no raising rate).
@@ -62,9 +84,11 @@ using test::block_lines;
 TEST(TradeMaps, FieldMapsColourTheCellsAndSetMissingOnesApart) {
   const std::string s =
       field_map_script(cells(), trade::Axis::altitude, trade::Axis::cm_offset, MapField::km_per_day, "f.png", "f.svg");
-  EXPECT_EQ(block_lines(s, "cells"), (std::vector<std::string>{"600 0.5 101 0.2525 0.1", "800 0.5 101 0.2525 0.3"}))
-      << s;
-  EXPECT_EQ(block_lines(s, "missing").size(), 2u);
+  const double hx = 100.0 + field_pad_km, hy = 0.25 + field_pad_y;
+  expect_boxes(s, "cells", {{600, 0.5, hx, hy}, {800, 0.5, hx, hy}});
+  EXPECT_EQ(test::block_rows(s, "cells")[0].back(), 0.1);
+  EXPECT_EQ(test::block_rows(s, "cells")[1].back(), 0.3);
+  expect_boxes(s, "missing", {{700, 1, 100.0 + hx, hy}});  // the two cells of the upper row: one box
   // The axes end at the swept cells' edges, not at autoscaled round numbers.
   EXPECT_NE(s.find("set xrange [500:900]\nset yrange [0.25:1.25]"), std::string::npos) << s;
   EXPECT_EQ(s.find("rgbformulae 33,13,10"), std::string::npos);  // not the rainbow
@@ -97,7 +121,7 @@ TEST(TradeMaps, KMinIsOnALogScaleWithTheStableCellsApart) {
   const std::string s =
       field_map_script(c, trade::Axis::altitude, trade::Axis::cm_offset, MapField::k_min, "f.png", "f.svg");
   EXPECT_NE(s.find("set logscale cb\nset cbrange [2e-06:3e-06]"), std::string::npos) << s;
-  EXPECT_EQ(block_lines(s, "zero"), std::vector<std::string>{"600 0.5 101 0.2525"});
+  expect_boxes(s, "zero", {{600, 0.5, 100.0 + field_pad_km, 0.25 + field_pad_y}});
   EXPECT_NE(s.find("k_{min} = 0: stable without control"), std::string::npos);
 }
 
@@ -164,15 +188,65 @@ TEST(TradeMaps, TheSeasonMapsShowTheWorstDate) {
     c[i].season_km_per_day = i == 2 ? nan : -0.5 + 0.4 * static_cast<double>(i);
   }
   const std::string st = season_stable_map_script(c, trade::Axis::altitude, trade::Axis::ltan_hours, "s.png", "s.svg");
-  EXPECT_NE(st.find("$b0 << EOD\n600 0.5 101 0.2525\nEOD\n"), std::string::npos) << st;              // stable
-  EXPECT_NE(st.find("$b1 << EOD\n800 0.5 101 0.2525\n800 1 101 0.2525\nEOD\n"), std::string::npos);  // unstable
-  EXPECT_NE(st.find("$b2 << EOD\n600 1 101 0.2525\nEOD\n"), std::string::npos);                      // not found
+  const double hx = 100.0 + class_pad_km, hy = 0.25 + class_pad_y;
+  expect_boxes(st, "b0", {{600, 0.5, hx, hy}});                    // stable
+  expect_boxes(st, "b1", {{800, 0.5, hx, hy}, {800, 1, hx, hy}});  // unstable
+  expect_boxes(st, "b2", {{600, 1, hx, hy}});                      // not found
   EXPECT_NE(st.find("title 'unstable at its worst date'"), std::string::npos);
   const std::string r = field_map_script(c, trade::Axis::altitude, trade::Axis::ltan_hours, MapField::season_km_per_day,
                                          "r.png", "r.svg");
   EXPECT_NE(r.find("worst date of the season"), std::string::npos);
-  EXPECT_EQ(block_lines(r, "missing"), std::vector<std::string>{"600 1 101 0.2525"});
+  expect_boxes(r, "missing", {{600, 1, 100.0 + field_pad_km, 0.25 + field_pad_y}});
   EXPECT_NE(r.find("title 'no value: no response found at the worst date'"), std::string::npos);
+}
+
+TEST(TradeMaps, EveryCellIsCoveredByABoxOfItsClassAndNoOther) {
+  // Runs of neighbouring cells of one class are drawn as one box: on a random 9 x 6 grid of three
+  // classes with uneven spacing, each cell's centre lies in exactly one box, of its own class.
+  std::mt19937 rng(11);
+  const std::vector<double> xs{500e3, 520e3, 560e3, 600e3, 610e3, 700e3, 720e3, 800e3, 900e3};
+  const std::vector<double> ys{0.01, 0.02, 0.05, 0.06, 0.1, 0.2};
+  const std::array<std::string, 3> classes{"I.A", "III.A.2+", "none"};
+  std::vector<trade::MapCell> c;
+  std::map<std::pair<double, double>, std::size_t> class_at;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    for (double y : ys) {
+      // Mostly the class of the cell before it along x, so that there are runs to merge.
+      const std::size_t k = i > 0 && std::uniform_int_distribution<int>(0, 3)(rng) < 3
+                                ? class_at[{xs[i - 1] * 1e-3, y}]
+                                : std::uniform_int_distribution<std::size_t>(0, 2)(rng);
+      class_at[{xs[i] * 1e-3, y}] = k;
+      c.push_back({xs[i], y, classes[k], nan, -1.0, nan, c.size()});
+    }
+  }
+  const std::string s = class_map_script(c, trade::Axis::altitude, trade::Axis::cm_offset, "m.png", "m.svg");
+  // Sorted classes, each "lowers" (every km_per_day is -1); "none" holds both of its halves.
+  const std::array<std::string, 3> title{"'I.A lowers'", "'III.A.2+ lowers'", "'none: no stable equilibrium'"};
+  std::map<std::size_t, std::vector<std::vector<double>>> boxes;  // class -> boxes
+  std::size_t drawn = 0;
+  for (std::size_t b = 0; b < 3; ++b) {
+    const std::string name = "b" + std::to_string(b);
+    const auto at = s.find("$" + name + " using");
+    ASSERT_NE(at, std::string::npos) << s;
+    const std::size_t k =
+        static_cast<std::size_t>(std::find_if(title.begin(), title.end(),
+                                              [&](const std::string& t) { return s.find(t, at) < s.find('\n', at); }) -
+                                 title.begin());
+    ASSERT_LT(k, 3u) << s.substr(at, 200);
+    boxes[k] = test::block_rows(s, name);
+  }
+  for (const auto& [xy, k] : class_at) {
+    std::size_t own = 0, other = 0;
+    for (const auto& [kk, list] : boxes) {
+      for (const auto& b : list) {
+        if (std::abs(xy.first - b[0]) < b[2] && std::abs(xy.second - b[1]) < b[3]) ++(kk == k ? own : other);
+      }
+    }
+    EXPECT_EQ(own, 1u) << xy.first << " " << xy.second;
+    EXPECT_EQ(other, 0u) << xy.first << " " << xy.second;
+  }
+  for (const auto& [k, list] : boxes) drawn += list.size();
+  EXPECT_LT(drawn, c.size() / 2);  // the runs were merged
 }
 
 TEST(TradeMaps, TorqueProfileMarksTheCrossovers) {
