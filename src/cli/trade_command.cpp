@@ -2,7 +2,6 @@
 // mpirun the points are split across the ranks.
 #include <cstdlib>
 #include <filesystem>
-#include <future>
 #include <map>
 #include <memory>
 #include <string>
@@ -15,7 +14,6 @@
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/parse.hpp"
 #include "sailcone/exceptions.hpp"
-#include "sailcone/internal/sha256.hpp"
 #include "sailcone/jobs/trade_study.hpp"
 #include "sailcone/output/manifest.hpp"
 #include "sailcone/output/trade_output.hpp"
@@ -72,20 +70,17 @@ Command add_trade_command(CLI::App& app, RunContext& ctx) {
       if (resumed > 0) out << fmt::format("resuming: {} of {} points already recorded\n", resumed, total);
     };
     options.mpi_abort_status = exit_analysis_failure;
+    // The maps are drawn while the study syncs its two large files to disk.
+    std::vector<std::string> plots;
+    options.on_summary = [&](const trade::TradeSummary& summary, const trade::TorqueProfile& profile) {
+      plots = plot::write_trade_plots(tc, summary, profile, options.out_dir);
+    };
     const jobs::TradeStudyResult r = jobs::trade_study(tc, options);
     if (r.setup_failed_on_root) return exit_bad_input;
     if (!r.root) return exit_success;
-    // The two large files are final: hashed for the manifest while gnuplot draws the maps.
-    auto hash = [&](const char* name) {
-      return std::async(std::launch::async,
-                        [dir = options.out_dir, name] { return output::sha256_file_hex(dir / name); });
-    };
-    std::future<std::string> records_hash = hash("points.jsonl"), table_hash = hash("points.csv");
-    const std::vector<std::string> plots = plot::write_trade_plots(tc, *r.summary, *r.profile, options.out_dir);
     std::vector<std::string> files{"points.jsonl", "points.csv", "summary.json"};
     for (const auto& n : plots) files.insert(files.end(), {n + ".png", n + ".svg"});
-    const std::map<std::string, std::string> hashed{{"points.jsonl", records_hash.get()},
-                                                    {"points.csv", table_hash.get()}};
+    const std::map<std::string, std::string> hashed{{"points.jsonl", r.records_sha256}, {"points.csv", r.table_sha256}};
     output::write_manifest(options.out_dir, files, ctx.command, hashed);
     out << output::trade_summary_text(tc, *r.summary, *r.profile);
     out << fmt::format("evaluated {} points in {:.3f} s ({} process{}, {} threads each)\n", r.evaluated, r.seconds,

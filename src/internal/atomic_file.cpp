@@ -252,6 +252,23 @@ void AtomicFile::commit() {
   sync_directory(target_.has_parent_path() ? target_.parent_path() : fs::path("."), target_);
 }
 
+void start_writeback(int fd) {
+#ifdef SYNC_FILE_RANGE_WRITE
+  (void)::sync_file_range(fd, 0, 0, SYNC_FILE_RANGE_WRITE);
+#else
+  (void)fd;
+#endif
+}
+
+void AtomicFile::start_writeback() {
+  if (!out_.is_open()) return;
+  out_.flush();
+  const int fd = ::open(temp_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return;  // a hint: commit() reports what is wrong with the file
+  output::start_writeback(fd);
+  ::close(fd);
+}
+
 void require_free_space(const fs::path& dir, std::uintmax_t bytes, std::string_view what) {
   std::error_code ec;
   const fs::space_info sp = fs::space(dir, ec);

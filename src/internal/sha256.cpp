@@ -12,34 +12,30 @@
 
 namespace sailcone::output {
 
-namespace {
+// OpenSSL's SHA-256 (libcrypto's EVP interface): a maintained, tested implementation.
+void Sha256::Free::operator()(evp_md_ctx_st* ctx) const {
+  EVP_MD_CTX_free(ctx);
+}
 
-/// OpenSSL's SHA-256 (libcrypto's EVP interface): a maintained, tested implementation.
-class Sha256 {
- public:
-  Sha256() : ctx_(EVP_MD_CTX_new(), &EVP_MD_CTX_free) {
-    if (!ctx_ || EVP_DigestInit_ex(ctx_.get(), EVP_sha256(), nullptr) != 1) {
-      throw io_error("cannot start a SHA-256 digest (OpenSSL's libcrypto)");
-    }
+Sha256::Sha256() : ctx_(EVP_MD_CTX_new()) {
+  if (!ctx_ || EVP_DigestInit_ex(ctx_.get(), EVP_sha256(), nullptr) != 1) {
+    throw io_error("cannot start a SHA-256 digest (OpenSSL's libcrypto)");
   }
-  void update(const void* data, std::size_t n) {
-    if (n > 0 && EVP_DigestUpdate(ctx_.get(), data, n) != 1) throw io_error("SHA-256 digest update failed (OpenSSL)");
-  }
-  std::string hex() {
-    std::array<unsigned char, EVP_MAX_MD_SIZE> md{};
-    unsigned int len = 0;
-    if (EVP_DigestFinal_ex(ctx_.get(), md.data(), &len) != 1) throw io_error("SHA-256 digest failed (OpenSSL)");
-    std::string out;
-    out.reserve(2 * len);
-    for (unsigned int i = 0; i < len; ++i) out += fmt::format("{:02x}", md[i]);
-    return out;
-  }
+}
 
- private:
-  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx_;
-};
+void Sha256::update(const void* data, std::size_t n) {
+  if (n > 0 && EVP_DigestUpdate(ctx_.get(), data, n) != 1) throw io_error("SHA-256 digest update failed (OpenSSL)");
+}
 
-}  // namespace
+std::string Sha256::hex() {
+  std::array<unsigned char, EVP_MAX_MD_SIZE> md{};
+  unsigned int len = 0;
+  if (EVP_DigestFinal_ex(ctx_.get(), md.data(), &len) != 1) throw io_error("SHA-256 digest failed (OpenSSL)");
+  std::string out;
+  out.reserve(2 * len);
+  for (unsigned int i = 0; i < len; ++i) out += fmt::format("{:02x}", md[i]);
+  return out;
+}
 
 std::string sha256_hex(std::string_view bytes) {
   Sha256 s;

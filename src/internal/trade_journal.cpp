@@ -185,7 +185,10 @@ TradeJournal::TradeJournal(const fs::path& dir, const std::string& config_hash, 
   const bool fresh = done_ == 0 && !(resume && fs::exists(partial_, ec));
   fd_ = ::open(partial_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | (fresh ? O_TRUNC : 0), 0644);
   if (fd_ < 0) throw io_error(fmt::format("cannot open '{}' for writing: {}", partial_.string(), std::strerror(errno)));
-  if (fresh) append(header + "\n");
+  if (fresh) {
+    running_.emplace();
+    append(header + "\n");
+  }
 }
 
 TradeJournal::~TradeJournal() {
@@ -203,6 +206,14 @@ void TradeJournal::append(const std::string& text) {
     }
     rest.remove_prefix(static_cast<std::size_t>(n));
   }
+  if (running_) running_->update(text);
+  unflushed_bytes_ += text.size();
+  // Every 8 MiB the kernel starts writing what is in the page cache, so that finish()'s fsync
+  // has little left to wait for.
+  if (unflushed_bytes_ >= (std::uintmax_t{8} << 20)) {
+    start_writeback(fd_);
+    unflushed_bytes_ = 0;
+  }
 }
 
 fs::path TradeJournal::finish() {
@@ -215,6 +226,8 @@ fs::path TradeJournal::finish() {
   if (ec)
     throw io_error(fmt::format("cannot rename '{}' to '{}': {}", partial_.string(), final_.string(), ec.message()));
   complete_ = true;
+  if (running_) sha256_ = running_->hex();
+  running_.reset();
   return final_;
 }
 

@@ -1,7 +1,9 @@
 #include "sailcone/jobs/trade_study.hpp"
 
 #include <chrono>
+#include <cstdint>
 #include <exception>
+#include <future>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -13,6 +15,7 @@
 
 #include "sailcone/exceptions.hpp"
 #include "sailcone/internal/atomic_file.hpp"
+#include "sailcone/internal/sha256.hpp"
 #include "sailcone/internal/trade_journal.hpp"
 #include "sailcone/output/json_output.hpp"
 #include "sailcone/output/manifest.hpp"
@@ -117,10 +120,15 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
   // written in order by the sink, the same bytes as rows made from the finished file. A resumed
   // study makes the whole table from the file at the end.
   std::optional<output::AtomicFile> streamed_csv;
+  std::optional<output::Sha256> csv_hash;  // of the streamed table's bytes, for the manifest
+  std::uintmax_t csv_unflushed = 0;        // [B] written since the table's last writeback
   std::vector<std::string> rows;
   if (root && first == 0) {
     streamed_csv.emplace(dir / "points.csv");
-    streamed_csv->stream() << output::points_csv_header(with_season, with_robust);
+    const std::string header = output::points_csv_header(with_season, with_robust);
+    streamed_csv->stream() << header;
+    csv_hash.emplace();
+    csv_hash->update(header);
     rows.resize(r.total);
   }
   const bool stream_rows = streamed_csv.has_value();
@@ -145,9 +153,16 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
           rows[i] =
               output::points_csv_row_of_line(std::string_view(text).substr(pos, end - pos), with_season, with_robust);
         streamed_csv->stream() << rows[i];
+        csv_hash->update(rows[i]);
+        csv_unflushed += rows[i].size();
         std::string().swap(rows[i]);  // written: its memory goes back
       }
       pos = end + 1;
+    }
+    if (csv_unflushed >= (std::uintmax_t{8} << 20)) {
+      // As the journal does: the table is mostly on disk when it is committed.
+      streamed_csv->start_writeback();
+      csv_unflushed = 0;
     }
   };
   try {
@@ -167,14 +182,30 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!root) return r;
-  r.records = journal->finish();
+  // The two large files are whole now. A fresh study's are synced and renamed while the summary
+  // is made and the caller draws the maps (on_summary): their fsync (0.11 s for the 206 MB of a
+  // 10^5-point study) only waits for the disk, and their digests were taken as they were written.
+  // A resumed study reads its records back for the table and the earlier digests, so it finishes
+  // them first, and hashes the two files while the maps are drawn.
+  std::future<void> durable;
   if (streamed_csv) {
-    streamed_csv->commit();
+    durable = std::async(std::launch::async, [&] {
+      r.records = journal->finish();
+      streamed_csv->commit();
+      // A resume whose journal held only its header starts from point 0 but did not write it.
+      r.records_sha256 = journal->sha256() ? *journal->sha256() : output::sha256_file_hex(r.records);
+      r.table_sha256 = csv_hash->hex();
+    });
   } else {
+    r.records = journal->finish();
     // The flat table, from the finished record file: the same bytes however the study ran.
     output::AtomicFile csv(dir / "points.csv");
     output::write_points_csv(r.records, csv.stream(), with_season, with_robust);
     csv.commit();
+    durable = std::async(std::launch::async, [&] {
+      r.records_sha256 = output::sha256_file_hex(r.records);
+      r.table_sha256 = output::sha256_file_hex(dir / "points.csv");
+    });
   }
   if (first > 0) {
     std::vector<trade::PointDigest> earlier = output::digests_from_file(r.records, first, options.threads);
@@ -183,9 +214,12 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
   TradeSummaryParts parts = summarize_trade(tc, digests);
   r.profile = std::move(parts.profile);
   r.summary = std::move(parts.summary);
+  // summary.json after the maps: its fsync would wait for the large files' (ext4 commits in order).
+  if (options.on_summary) options.on_summary(*r.summary, *r.profile);
   output::write_file_atomically(
       dir / "summary.json",
       output::document_text(output::trade_summary_document(tc, *r.summary, *r.profile), "summary.json"));
+  durable.get();
   return r;
 }
 

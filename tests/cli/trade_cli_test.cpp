@@ -18,6 +18,7 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include "sailcone/internal/sha256.hpp"
 #include "support/temp_dir.hpp"
 
 #include "support/cli_call.hpp"
@@ -38,6 +39,21 @@ fs::path write_config(const fs::path& dir, const nlohmann::json& j) {
   const fs::path p = dir / "trade.json";
   std::ofstream(p) << j.dump(2);
   return p;
+}
+
+/// The manifest's SHA-256 of the two large files is theirs: taken while they were written on a
+/// fresh run, read back from them on a resumed one.
+void expect_manifest_digests_match(const fs::path& out) {
+  const auto m = nlohmann::json::parse(slurp(out / "manifest.json"));
+  std::size_t checked = 0;
+  for (const auto& f : m["files"]) {
+    const std::string name = f["file"];
+    if (name != "points.jsonl" && name != "points.csv") continue;
+    EXPECT_EQ(f["sha256"], output::sha256_file_hex(out / name)) << name;
+    EXPECT_EQ(f["bytes"], fs::file_size(out / name)) << name;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2u);
 }
 
 std::size_t lines_in(const fs::path& p) {
@@ -62,6 +78,7 @@ TEST(TradeCli, WritesRecordsSummaryAndMaps) {
     EXPECT_GT(fs::file_size(d / "out" / f), 100u) << f;
   }
   EXPECT_FALSE(fs::exists(d / "out" / "points.jsonl.partial"));
+  expect_manifest_digests_match(d / "out");
   const auto s = nlohmann::json::parse(slurp(d / "out" / "summary.json"));
   EXPECT_EQ(s["schema"], "sailcone.trade.summary");
   EXPECT_EQ(s["points"], 30);
@@ -83,6 +100,15 @@ TEST(TradeCli, WritesRecordsSummaryAndMaps) {
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_NE(resumed.out.find("resuming: 30 of 30 points already recorded"), std::string::npos);
   EXPECT_EQ(slurp(d / "out" / "points.jsonl"), before);
+  expect_manifest_digests_match(d / "out");
+  // A study killed right after its header: the resume starts from point 0 on a file it did
+  // not write whole.
+  std::ofstream(d / "out" / "points.jsonl.partial") << before.substr(0, before.find('\n') + 1);
+  fs::remove(d / "out" / "points.jsonl");
+  const auto from_header = call_cli({"trade", cfg.string(), "--out", (d / "out").string(), "--resume"});
+  ASSERT_EQ(from_header.code, 0) << from_header.err;
+  EXPECT_EQ(slurp(d / "out" / "points.jsonl"), before);
+  expect_manifest_digests_match(d / "out");
   fs::remove_all(d);
 }
 
@@ -255,6 +281,8 @@ TEST(TradeCli, ResumeAfterKillLosesNothing) {
   ASSERT_EQ(clean.code, 0) << clean.err;
   EXPECT_EQ(slurp(killed / "points.jsonl"), slurp(d / "clean" / "points.jsonl"));
   EXPECT_EQ(slurp(killed / "summary.json"), slurp(d / "clean" / "summary.json"));
+  expect_manifest_digests_match(killed);
+  expect_manifest_digests_match(d / "clean");
   fs::remove_all(d);
 }
 

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "sailcone/internal/record_seal.hpp"
+#include "sailcone/internal/sha256.hpp"
 #include "support/temp_dir.hpp"
 
 namespace sailcone::output {
@@ -117,6 +118,30 @@ TEST(TradeJournal, ResumeDropsATornLineAndContinues) {
   TradeJournal again(d, "abc", 4, true, false);
   EXPECT_EQ(again.done(), 4u);
   fs::remove_all(d);
+}
+
+TEST(TradeJournal, AFreshJournalKnowsTheDigestOfWhatItWrote) {
+  // The manifest takes points.jsonl's SHA-256 from the journal instead of reading the file
+  // back. More than 8 MiB of records, so the writeback hint runs too.
+  const fs::path d = fresh("digest");
+  constexpr std::size_t n = 200000;
+  {
+    TradeJournal j(d, "abc", n, false, false);
+    for (std::size_t i = 0; i < n; i += 1000) j.append(recs(i, i + 1000));
+    EXPECT_FALSE(j.sha256().has_value());  // not before finish
+    j.finish();
+    ASSERT_TRUE(j.sha256().has_value());
+    ASSERT_GT(fs::file_size(d / "points.jsonl"), std::uintmax_t{8} << 20);
+    EXPECT_EQ(*j.sha256(), sha256_file_hex(d / "points.jsonl"));
+  }
+  // A journal that continues an earlier run's file did not see all of it: no digest.
+  const fs::path r = partial_with("digest_resumed", recs(0, 2), 4);
+  TradeJournal j(r, "abc", 4, true, false);
+  j.append(recs(2, 4));
+  j.finish();
+  EXPECT_FALSE(j.sha256().has_value());
+  fs::remove_all(d);
+  fs::remove_all(r);
 }
 
 TEST(TradeJournal, ResumeRecomputesFromAnOutOfSequenceRecord) {

@@ -31,6 +31,10 @@ class AtomicFile {
   /// Flushes, checks that the data reached the file (fsync), renames it over the target and
   /// syncs the directory, so that the new name survives a power cut.
   void commit();
+  /// Flushes the stream and asks the kernel to start writing the file to disk now, without
+  /// waiting (start_writeback): a large file written in steps is then mostly on disk when
+  /// commit() syncs it.
+  void start_writeback();
 
  private:
   std::filesystem::path target_;
@@ -39,6 +43,12 @@ class AtomicFile {
   bool committed_ = false;
   int slot_ = -1;  ///< in the table of temporaries removed on a signal
 };
+
+/// Asks the kernel to start writing the open file `fd` to disk without waiting for it (Linux
+/// sync_file_range): the fsync that makes it durable then waits only for what was written since.
+/// The 206 MB record file of a 10^5-point study took 0.15 s to sync at its end, during which
+/// nothing else ran. A hint only: a failure shows in that fsync, which reports it.
+void start_writeback(int fd);
 
 /// Throws output::io_error, before anything is written, when the file system of `dir` has
 /// less than `bytes` free for this user: the message says how much `what` needs and how

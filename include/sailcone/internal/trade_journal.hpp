@@ -9,8 +9,12 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
+
+#include "sailcone/internal/sha256.hpp"
 
 namespace sailcone::output {
 
@@ -37,6 +41,9 @@ class TradeJournal {
   void append(const std::string& text);
   /// Syncs and renames to points.jsonl; returns its path.
   std::filesystem::path finish();
+  /// After finish(): the SHA-256 of points.jsonl, taken as it was written, when this journal
+  /// wrote all of it (a fresh start); nullopt when it continued an earlier run's file.
+  [[nodiscard]] const std::optional<std::string>& sha256() const { return sha256_; }
 
   [[nodiscard]] static std::string header_line(const std::string& config_hash, std::size_t points, int version = 2);
 
@@ -47,7 +54,10 @@ class TradeJournal {
   std::size_t done_ = 0;
   std::size_t dropped_ = 0;
   std::string drop_reason_;
-  bool complete_ = false;  ///< resume found the finished file
+  bool complete_ = false;               ///< resume found the finished file
+  std::optional<Sha256> running_;       ///< of every byte written, on a fresh start
+  std::optional<std::string> sha256_;   ///< its digest, after finish()
+  std::uintmax_t unflushed_bytes_ = 0;  ///< [B] appended since the last start_writeback
 };
 
 }  // namespace sailcone::output

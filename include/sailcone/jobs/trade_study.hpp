@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include "sailcone/config/trade_config.hpp"
@@ -34,6 +35,10 @@ struct TradeStudyOptions {
   /// Called on the root rank when a resume dropped records that could not be verified:
   /// (records dropped, why the first was refused). They are recomputed.
   std::function<void(std::size_t, const std::string&)> on_dropped;
+  /// Called on the root rank with the summary and the torque profile while points.jsonl and
+  /// points.csv are synced to disk (or, resumed, hashed): what it does (the CLI draws the maps)
+  /// overlaps that wait. The two files may not have their final names yet.
+  std::function<void(const trade::TradeSummary&, const trade::TorqueProfile&)> on_summary;
   std::ostream* error_stream = nullptr;  ///< where a failing MPI rank says why before the abort
   int mpi_abort_status = 1;              ///< status MPI_Abort ends every rank with
   void validate() const;                 ///< throws std::invalid_argument naming the field
@@ -48,6 +53,9 @@ struct TradeStudyResult {
   double seconds = 0.0;               ///< [s] wall time of the evaluation
   unsigned ranks = 1;                 ///< MPI processes
   std::filesystem::path records;      ///< DIR/points.jsonl
+  /// [hex] SHA-256 of DIR/points.jsonl and of DIR/points.csv, for the manifest: taken while they
+  /// were written on a fresh study, read back from the files on a resumed one.
+  std::string records_sha256, table_sha256;
   std::optional<trade::TorqueProfile> profile;
   std::optional<trade::TradeSummary> summary;  ///< also written to DIR/summary.json
   /// The root's lock on DIR (internal/directory_lock): whoever writes more there (the maps) does
