@@ -1,7 +1,11 @@
 #include "sailcone/equilibria/closed_form.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/stability.hpp"
@@ -121,8 +125,35 @@ EquilibriumSet closed_form_equilibria(const model::Coefficients& k, double omega
   return set;
 }
 
+namespace {
+
+/// sin and cos of each type III clock angle, taken once: the design optimization places 2,000
+/// points a design on these branches, and their sincos was a fifth of its time.
+struct ClockSinCos {
+  double sin_phi, cos_phi;
+};
+const ClockSinCos& clock_sincos(EquilibriumType type) {
+  static const std::array<ClockSinCos, 4> table = [] {
+    std::array<ClockSinCos, 4> out{};
+    for (std::size_t i = 0; i < type_iii.size(); ++i) {
+      const double phi = type_clock_angle(type_iii[i]);
+      out[i] = {std::sin(phi), std::cos(phi)};
+    }
+    return out;
+  }();
+  for (std::size_t i = 0; i < type_iii.size(); ++i) {
+    if (type_iii[i] == type) return table[i];
+  }
+  throw std::invalid_argument(
+      fmt::format("type_iii_equilibrium_at: '{}' is not a type III equilibrium", type_id(type)));
+}
+
+}  // namespace
+
 Equilibrium type_iii_equilibrium_at(const model::Coefficients& k, EquilibriumType type, double beta) {
+  const ClockSinCos& clock = clock_sincos(type);
   const double c = std::cos(beta);
+  const double sb = std::sin(beta);
   const int s = c > 0 ? 1 : -1;
   // Eqs. (28)-(30): omega_no = cos b K / (I_n omega_o) makes this point an equilibrium.
   const double w = c * branch_stiffness(k, type, s) / (k.inertia_normal * k.orbit_rate);
@@ -131,7 +162,8 @@ Equilibrium type_iii_equilibrium_at(const model::Coefficients& k, EquilibriumTyp
   e.cos_beta_sign = s;
   e.beta = beta;
   e.phi = type_clock_angle(type);
-  e.n_L = model::normal_from_angles(beta, e.phi);
+  // model::normal_from_angles(beta, phi), with the clock angle's sine and cosine from the table.
+  e.n_L = {-sb * clock.sin_phi, sb * clock.cos_phi, c};
   e.omega_n = w;
   e.margins = closed_form_margins(k, type, s, w);
   return e;

@@ -28,6 +28,7 @@ namespace sailcone::equilibria {
 
 /// The type III equilibrium of `type` at cone angle beta [rad] (sin b cos b != 0; the
 /// sign of cos b picks the branch), at the spin Eqs. (28)-(30) give it, with its margins.
+/// Throws std::invalid_argument when `type` is not a type III type.
 [[nodiscard]] Equilibrium type_iii_equilibrium_at(const model::Coefficients& k, EquilibriumType type, double beta);
 
 /// Every equilibrium at inertial spin omega_n [rad/s], with its closed-form margins.
