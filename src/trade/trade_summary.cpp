@@ -44,7 +44,10 @@ std::vector<std::string> constant_map_warnings(const MapSlice& m, bool season, b
     }
     if (values.size() < 2) continue;
     std::vector<std::string> flat;
-    for (const auto& [name, get] : fields) {
+    for (const auto& field : fields) {
+      // Plain names, not a structured binding: clang 14 cannot capture those.
+      const auto& name = field.first;
+      const auto& get = field.second;
       const bool constant = std::all_of(groups.begin(), groups.end(), [&](const auto& g) {
         return std::all_of(g.second.begin(), g.second.end(),
                            [&](const MapCell* c) { return get(*c) == get(*g.second.front()); });
