@@ -23,13 +23,26 @@ CriticalPair critical_pair(const Eigen::MatrixXd& a, const CVec& eigenvector, st
   return r;
 }
 
+Vec MultilinearForms::at(const Vec& x) const {
+  // Equal element by element, not bit by bit: a stencil of the zero vector meets g at -0, whose
+  // value is g(0)'s (g adds its argument to a state).
+  for (const auto& [arg, value] : memo_) {
+    if (arg.size() == x.size() && (arg.array() == x.array()).all()) return value;
+  }
+  memo_.emplace_back(x, g_(x));
+  return memo_.back().second;
+}
+
 Vec MultilinearForms::b(const Vec& x) const {
-  if (!g0_) g0_ = g_(Vec::Zero(x.size()));
-  return (g_(h_ * x) + g_(-h_ * x) - 2.0 * *g0_) / (h_ * h_);
+  const Vec g0 = at(Vec::Zero(x.size()));
+  // Each g(...) is its own named value, so that the sums are formed as before, in this order.
+  const Vec plus = at(h_ * x), minus = at(-h_ * x);
+  return (plus + minus - 2.0 * g0) / (h_ * h_);
 }
 
 Vec MultilinearForms::c(const Vec& x) const {
-  return (g_(2.0 * h_ * x) - 2.0 * g_(h_ * x) + 2.0 * g_(-h_ * x) - g_(-2.0 * h_ * x)) / (2.0 * h_ * h_ * h_);
+  const Vec p2 = at(2.0 * h_ * x), p1 = at(h_ * x), m1 = at(-h_ * x), m2 = at(-2.0 * h_ * x);
+  return (p2 - 2.0 * p1 + 2.0 * m1 - m2) / (2.0 * h_ * h_ * h_);
 }
 
 Vec MultilinearForms::b(const Vec& u, const Vec& v) const {

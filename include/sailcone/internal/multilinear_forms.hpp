@@ -6,8 +6,10 @@
 #pragma once
 
 #include <complex>
+#include <cstddef>
 #include <functional>
-#include <optional>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -26,7 +28,7 @@ class MultilinearForms {
  public:
   using Function = std::function<Eigen::VectorXd(const Eigen::VectorXd&)>;
   /// `g` is kept by reference; `h` the step along each line (g's argument should be O(1)). One
-  /// object is used on one thread: it keeps g(0), which every second-derivative stencil needs.
+  /// object is used on one thread: it keeps every value of g it took (see evaluations()).
   MultilinearForms(const Function& g, double h) : g_(g), h_(h) {}
   /// B(x, x) = d^2/ds^2 g(s x) at 0, by the 3-point stencil (g(0) = 0 need not hold).
   [[nodiscard]] Eigen::VectorXd b(const Eigen::VectorXd& x) const;
@@ -39,11 +41,20 @@ class MultilinearForms {
   /// C(q, q, conj q) = C(a,a,a) + C(a,b,b) + i (C(a,a,b) + C(b,b,b)), q = a + i b, the mixed terms
   /// by polarization of the cubic form.
   [[nodiscard]] Eigen::VectorXcd c_qqqbar(const Eigen::VectorXcd& q) const;
+  /// Values of g taken so far. The stencils of one normal form meet at the same points again
+  /// (B(q, q) and B(q, conj q) polarize over the same lines, B(u, 0) takes g at u's stencil twice,
+  /// C's stencil along 2 h x is B's along h (2 x), and every B needs g(0)): each distinct argument is
+  /// evaluated once, so the forms are the same bits at about half the evaluations of g (for the
+  /// Neimark-Sacker coefficient, 41 period maps where there were 81).
+  [[nodiscard]] std::size_t evaluations() const { return memo_.size(); }
 
  private:
+  /// g(x), from the values already taken when x equals one of their arguments element by element.
+  [[nodiscard]] Eigen::VectorXd at(const Eigen::VectorXd& x) const;
+
   const Function& g_;
   double h_;
-  mutable std::optional<Eigen::VectorXd> g0_;  ///< g(0), evaluated once (each b(x) needs it)
+  mutable std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> memo_;  ///< (x, g(x))
 };
 
 }  // namespace sailcone::internal
