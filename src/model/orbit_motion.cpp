@@ -38,6 +38,15 @@ double place_sun(OrbitMotion& o, const astro::SeasonGeometry& g) {
   return g.sun_angle_to_orbit_normal;
 }
 
+namespace {
+/// ratio^variation. The variation is 1 but while a continuation turns the profile on: pow(x, 1)
+/// is x to the bit, and taking it by pow was a tenth of the right-hand side's time on the
+/// NRLMSISE-00 cases.
+double density_power(double ratio, double variation) {
+  return variation == 1.0 ? ratio : std::pow(ratio, variation);
+}
+}  // namespace
+
 OrbitPoint orbit_point(const OrbitMotion& o, double m, double n) {
   OrbitPoint p{};
   const double e = o.eccentricity;
@@ -50,7 +59,7 @@ OrbitPoint orbit_point(const OrbitMotion& o, double m, double n) {
     p.radius_ratio = 1.0;
     p.v_hat_L = v_hat_L;
     p.aero_scale = o.density_profile && o.reference_density > 0.0
-                       ? std::pow(o.density_profile->at(m) / o.reference_density, o.density_variation)
+                       ? density_power(o.density_profile->at(m) / o.reference_density, o.density_variation)
                        : 1.0;
     p.gravity_scale = 1.0;
     return p;
@@ -70,7 +79,7 @@ OrbitPoint orbit_point(const OrbitMotion& o, double m, double n) {
   p.v_hat_L = Eigen::Vector3d(e * s, one_ec, 0.0).normalized();
   double rho_ratio = 1.0;
   if (o.density_profile && o.reference_density > 0.0) {
-    rho_ratio = std::pow(o.density_profile->at(m) / o.reference_density, o.density_variation);
+    rho_ratio = density_power(o.density_profile->at(m) / o.reference_density, o.density_variation);
   } else if (o.atmosphere && o.reference_density > 0.0) {
     const double r = p.radius_ratio * o.semi_major_axis;
     rho_ratio =

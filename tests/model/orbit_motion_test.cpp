@@ -8,10 +8,12 @@
 #include "sailcone/model/orbit_motion.hpp"
 
 #include <cmath>
+#include <memory>
 
 #include <gtest/gtest.h>
 
 #include "sailcone/astro/eclipse.hpp"
+#include "sailcone/atmosphere/orbit_density.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/model/torques.hpp"
 
@@ -42,6 +44,28 @@ Eigen::Vector3d position_A(const OrbitMotion& o, double m) {
   const double w = o.argument_of_perigee;
   return {std::cos(w) * perifocal.x() - std::sin(w) * perifocal.y(),
           std::sin(w) * perifocal.x() + std::cos(w) * perifocal.y(), 0.0};
+}
+
+TEST(OrbitMotion, TheDensityAlongTheOrbitScalesTheDragByItsRatioToThePowerOfTheVariation) {
+  // tau_am's scale on the circle is (rho(M) / rho_ref)^variation: the ratio itself at variation 1
+  // (to the bit: pow is not taken there), its power while a continuation turns the profile on.
+  auto profile = std::make_shared<atmosphere::OrbitDensityProfile>();
+  for (int k = 0; k < 12; ++k) profile->log_density.push_back(std::log(1e-13) + 0.7 * std::sin(0.5 * k));
+  OrbitMotion o;
+  o.density_profile = profile;
+  o.reference_density = 2e-13;
+  const double n = 1.06e-3;
+  for (double m : {0.0, 0.4, 3.3, 6.1}) {
+    const double ratio = profile->at(m) / o.reference_density;
+    o.density_variation = 1.0;
+    EXPECT_EQ(orbit_point(o, m, n).aero_scale, ratio) << m;
+    EXPECT_EQ(orbit_point(o, m, n).aero_scale, std::pow(ratio, 1.0)) << m;
+    for (double v : {0.0, 0.37, 0.999}) {
+      o.density_variation = v;
+      EXPECT_EQ(orbit_point(o, m, n).aero_scale, std::pow(ratio, v)) << m << " " << v;
+    }
+    EXPECT_EQ(orbit_point(o, m, n).gravity_scale, 1.0);
+  }
 }
 
 TEST(OrbitMotion, CircleIsExactlyThePapers) {
