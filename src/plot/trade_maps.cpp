@@ -181,6 +181,16 @@ std::string run_boxes(const MapGrid& g, const KindGrid& kinds, int k) {
   return out;
 }
 
+/// Whether at least two values are evenly spaced, to 1e-6 of their step.
+bool evenly_spaced(const std::vector<double>& v) {
+  if (v.size() < 2) return false;
+  const double step = (v.back() - v.front()) / static_cast<double>(v.size() - 1);
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    if (!(std::abs(v[i] - v[i - 1] - step) <= 1e-6 * step)) return false;
+  }
+  return step > 0.0;
+}
+
 /// The axes span exactly the swept cells (autoscale would pad 500-1000 km out to 400-1100).
 std::string trimmed_ranges(const MapGrid& g) {
   return fmt::format("set xrange [{}:{}]\nset yrange [{}:{}]\nset autoscale noextend\n", g.x_lo(), g.x_hi(), g.y_lo(),
@@ -347,7 +357,13 @@ std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Ax
   const MapGrid g = map_grid(cells, xs, ys, field_frame);
   std::map<std::pair<double, double>, double> at;
   for (const auto& c : cells) at[{c.x * xs.scale, c.y * ys.scale}] = value(c);
+  // On an even grid (a sweep's) the coloured cells are an image, one pixel a cell: pngcairo draws
+  // it in a fraction of the time 10^4 boxes take, and the SVG holds it as one embedded PNG (57 kB
+  // where the boxes made 1 MB). Cells without a colour are NaN pixels, which gnuplot leaves
+  // undrawn. An uneven grid keeps a box per cell.
+  const bool as_image = evenly_spaced(g.x) && evenly_spaced(g.y);
   std::ostringstream shown;
+  std::vector<std::vector<std::string>> pixel(g.y.size(), std::vector<std::string>(g.x.size(), "NaN"));
   KindGrid kinds = kind_grid(g);  // 0 shown, 1 zero (k_min), 2 missing
   constexpr int zero_kind = 1, missing_kind = 2;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -363,8 +379,14 @@ std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Ax
         kind = zero_kind;
       } else {
         kind = 0;
-        shown << fmt::format("{} {} {} {} ", g.x[i], g.y[j], g.hx.at(g.x[i]) + g.pad_x, g.hy.at(g.y[j]) + g.pad_y) << v
-              << "\n";
+        std::ostringstream value;
+        value << v;
+        if (as_image) {
+          pixel[j][i] = value.str();
+        } else {
+          shown << fmt::format("{} {} {} {} ", g.x[i], g.y[j], g.hx.at(g.x[i]) + g.pad_x, g.hy.at(g.y[j]) + g.pad_y)
+                << value.str() << "\n";
+        }
         lo = std::min(lo, v), hi = std::max(hi, v);
         z[i][j] = log_scale ? std::log10(v) : v;
       }
@@ -374,7 +396,15 @@ std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Ax
     s << '$' << name << " << EOD\n" << (r.empty() ? "NaN NaN NaN NaN NaN\n" : r) << "EOD\n";
     return !r.empty();
   };
-  const bool any = block("cells", shown.str());
+  const bool any = lo <= hi;
+  if (as_image && any) {
+    // Rows of constant y, x fastest, as gnuplot's image reads a grid.
+    for (std::size_t j = 0; j < g.y.size(); ++j) {
+      for (std::size_t i = 0; i < g.x.size(); ++i) shown << fmt::format("{} {} {}\n", g.x[i], g.y[j], pixel[j][i]);
+      shown << '\n';
+    }
+  }
+  block("cells", shown.str());
   const bool any_zero = block("zero", run_boxes(g, kinds, zero_kind));
   const bool any_missing = block("missing", run_boxes(g, kinds, missing_kind));
   const bool single = any && !(hi > lo);
@@ -442,7 +472,8 @@ std::string field_map_script(const std::vector<trade::MapCell>& cells, trade::Ax
   std::string cmd;
   if (!any && !any_zero)
     cmd += "set label 'no value anywhere on this slice' at graph 0.5, graph 0.5 center\nunset colorbox\n";
-  cmd += "plot $cells using 1:2:3:4:5 with boxxyerror fs solid 1.0 noborder lc palette notitle";
+  cmd += as_image && any ? "plot $cells using 1:2:3 with image notitle"
+                         : "plot $cells using 1:2:3:4:5 with boxxyerror fs solid 1.0 noborder lc palette notitle";
   if (any_zero) {
     cmd += fmt::format(
         ", \\\n     $zero using 1:2:3:4 with boxxyerror fs solid 1.0 noborder lc rgb '{}' title "

@@ -85,9 +85,24 @@ TEST(TradeMaps, FieldMapsColourTheCellsAndSetMissingOnesApart) {
   const std::string s =
       field_map_script(cells(), trade::Axis::altitude, trade::Axis::cm_offset, MapField::km_per_day, "f.png", "f.svg");
   const double hx = 100.0 + field_pad_km, hy = 0.25 + field_pad_y;
-  expect_boxes(s, "cells", {{600, 0.5, hx, hy}, {800, 0.5, hx, hy}});
-  EXPECT_EQ(test::block_rows(s, "cells")[0].back(), 0.1);
-  EXPECT_EQ(test::block_rows(s, "cells")[1].back(), 0.3);
+  // An even grid: the coloured cells are an image, a pixel a cell, rows of constant y with x
+  // fastest, NaN where a cell has no colour.
+  EXPECT_EQ(block_lines(s, "cells"),
+            (std::vector<std::string>{"600 0.5 0.1", "800 0.5 0.3", "", "600 1 NaN", "800 1 NaN", ""}));
+  EXPECT_NE(s.find("plot $cells using 1:2:3 with image notitle"), std::string::npos) << s;
+  // An uneven one keeps a box per cell.
+  std::vector<trade::MapCell> uneven = cells();
+  uneven.push_back({1100e3, 0.5, "I.A", 4e-6, 0.2, 0.1, 4});
+  const std::string u =
+      field_map_script(uneven, trade::Axis::altitude, trade::Axis::cm_offset, MapField::km_per_day, "f.png", "f.svg");
+  EXPECT_EQ(u.find("with image"), std::string::npos);
+  const auto rows = test::block_rows(u, "cells");
+  ASSERT_EQ(rows.size(), 3u) << u;
+  EXPECT_EQ(rows[0][0], 600.0);
+  EXPECT_EQ(rows[0].back(), 0.1);
+  EXPECT_EQ(rows[2][0], 1100.0);
+  EXPECT_EQ(rows[2].back(), 0.2);
+  EXPECT_NE(u.find("plot $cells using 1:2:3:4:5 with boxxyerror"), std::string::npos);
   expect_boxes(s, "missing", {{700, 1, 100.0 + hx, hy}});  // the two cells of the upper row: one box
   // The axes end at the swept cells' edges, not at autoscaled round numbers.
   EXPECT_NE(s.find("set xrange [500:900]\nset yrange [0.25:1.25]"), std::string::npos) << s;
