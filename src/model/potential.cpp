@@ -137,11 +137,15 @@ Eigen::Matrix3d Potential::sphere_hessian(const Eigen::Vector3d& n, const Branch
   return p * hessian(n, b) * p - n.dot(gradient(n, b)) * p;
 }
 
-Potential environment_potential(const Coefficients& k, const Eigen::Vector3d& s_L) {
-  Potential u;
+void add_environment_terms(Potential& u, const Coefficients& k, const Eigen::Vector3d& s_L) {
   u.add(TermKind::signed_quadratic, v_L, k.tau_am);
   u.add(TermKind::signed_quadratic, s_L, k.tau_sm);
   u.add(TermKind::quadratic, r_L, 3.0 * k.tau_gm());
+}
+
+Potential environment_potential(const Coefficients& k, const Eigen::Vector3d& s_L) {
+  Potential u;
+  add_environment_terms(u, k, s_L);
   return u;
 }
 

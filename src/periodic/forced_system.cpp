@@ -111,7 +111,7 @@ Vector7 ForcedSystem::evaluate(double u, const Vector7& x, const Eigen::Matrix<d
     env.add(model::TermKind::signed_quadratic, model::v_hat_L, k_.tau_am);
     env.add(model::TermKind::quadratic, model::r_hat_L, 3.0 * k_.tau_gm());
   } else {
-    env = model::environment_potential(k_, s_L);
+    model::add_environment_terms(env, k_, s_L);
   }
   const Eigen::Vector3d t_env = env.torque(n);
   const double setpoint = c.spin_setpoint * (1.0 + plant_.imperfections.spin_setpoint_error);

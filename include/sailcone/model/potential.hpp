@@ -70,6 +70,11 @@ inline constexpr std::size_t gravity_term = 2;
 
 /// Psi_a + Psi_s + Psi_g (Eqs. 35-37, docs/corrections.md §7), constants dropped.
 [[nodiscard]] Potential environment_potential(const Coefficients& k, const Eigen::Vector3d& s_L);
+/// Adds environment_potential's three terms, in its order, to `u` (empty on entry for the same
+/// term indices): the periodic engine's right-hand side builds them in place. Building a second
+/// Potential and copying it over cost 5-10 % of the engine's time (Fig. 8's response, the season,
+/// the Neimark-Sacker curve).
+void add_environment_terms(Potential& u, const Coefficients& k, const Eigen::Vector3d& s_L);
 /// U = Psi_a + Psi_s + Psi_g + 1/2 omega_o^2 I_T (o.n)^2 - omega_o omega_n I_n (o.n): V_2 of
 /// Eq. (34) at fixed omega_n [rad/s] (docs/corrections.md §7-8), up to a constant. Its critical points on
 /// the sphere are the equilibria in L; its torque is the residual of Eq. (16).
