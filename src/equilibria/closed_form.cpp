@@ -151,9 +151,14 @@ const ClockSinCos& clock_sincos(EquilibriumType type) {
 }  // namespace
 
 Equilibrium type_iii_equilibrium_at(const model::Coefficients& k, EquilibriumType type, double beta) {
+  return type_iii_equilibrium_at(k, type, beta, std::cos(beta), std::sin(beta));
+}
+
+Equilibrium type_iii_equilibrium_at(const model::Coefficients& k, EquilibriumType type, double beta, double cos_beta,
+                                    double sin_beta) {
   const ClockSinCos& clock = clock_sincos(type);
-  const double c = std::cos(beta);
-  const double sb = std::sin(beta);
+  const double c = cos_beta;
+  const double sb = sin_beta;
   const int s = c > 0 ? 1 : -1;
   // Eqs. (28)-(30): omega_no = cos b K / (I_n omega_o) makes this point an equilibrium.
   const double w = c * branch_stiffness(k, type, s) / (k.inertia_normal * k.orbit_rate);

@@ -1,6 +1,8 @@
 #include "sailcone/trade/design_optimization.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 
 #include "sailcone/constants.hpp"
 #include "sailcone/control/controlled_margins.hpp"
@@ -23,15 +25,41 @@ struct Evaluation {
   double spin_ratio;
 };
 
-Evaluation evaluate(const model::Coefficients& k, const model::OrbitEffectInputs& in, EquilibriumType t, double beta) {
+/// The equilibrium's k_min, raising rate and spin.
+Evaluation evaluate(const model::Coefficients& k, const model::OrbitEffectInputs& in,
+                    const equilibria::Equilibrium& e) {
   Evaluation v{};
-  v.e = equilibria::type_iii_equilibrium_at(k, t, beta);
+  v.e = e;
   const auto g = control::closed_form_min_gain(k, v.e);
   v.k_min = g.k_min;
   v.binding = g.binding;
   v.effect = model::orbit_effect(in, v.e.n_L, Eigen::Vector3d(0.0, 0.0, 1.0));
   v.spin_ratio = v.e.omega_n / k.orbit_rate;
   return v;
+}
+
+Evaluation evaluate(const model::Coefficients& k, const model::OrbitEffectInputs& in, EquilibriumType t, double beta) {
+  return evaluate(k, in, equilibria::type_iii_equilibrium_at(k, t, beta));
+}
+
+/// The scan's angles on one sign of cos beta, with their cosines and sines: the four branch types
+/// share them (their sincos was a fifth of the optimization's time).
+struct ScanAngles {
+  std::array<double, scan_points> beta, cos_beta, sin_beta;
+  double lo, hi;
+};
+ScanAngles scan_angles(int sign) {
+  ScanAngles a{};
+  // The open interval of beta with this sign of cos beta, kept off the type I/II ends.
+  a.lo = sign > 0 ? 1e-6 : pi / 2 + 1e-6;
+  a.hi = sign > 0 ? pi / 2 - 1e-6 : pi - 1e-6;
+  for (int j = 0; j < scan_points; ++j) {
+    const double b = a.lo + (a.hi - a.lo) * (j + 0.5) / scan_points;
+    a.beta[j] = b;
+    a.cos_beta[j] = std::cos(b);
+    a.sin_beta[j] = std::sin(b);
+  }
+  return a;
 }
 
 bool feasible(const Evaluation& v, const OptimizationSpec& lim) {
@@ -45,18 +73,19 @@ RaisingOptimum optimize_raising(const model::Coefficients& k, const model::Orbit
                                 const OptimizationSpec& lim) {
   RaisingOptimum best;
   double best_rate = 0.0;
+  const std::array<ScanAngles, 2> angles{scan_angles(1), scan_angles(-1)};
   for (const EquilibriumType t : {EquilibriumType::iii_a_1, EquilibriumType::iii_a_2, EquilibriumType::iii_b_plus,
                                   EquilibriumType::iii_b_minus}) {
     for (const int sign : {1, -1}) {
-      // The open interval of beta with this sign of cos beta, kept off the type I/II ends.
-      const double lo = sign > 0 ? 1e-6 : pi / 2 + 1e-6;
-      const double hi = sign > 0 ? pi / 2 - 1e-6 : pi - 1e-6;
+      const ScanAngles& a = angles[sign > 0 ? 0 : 1];
+      const double lo = a.lo, hi = a.hi;
       if (equilibria::branch_stiffness(k, t, sign) == 0.0) continue;  // a degenerate continuum
       double scan_best_rate = 0.0;
       std::optional<double> scan_best;
-      for (int j = 0; j < scan_points; ++j) {
-        const double b = lo + (hi - lo) * (j + 0.5) / scan_points;
-        const Evaluation v = evaluate(k, in, t, b);
+      for (std::size_t j = 0; j < scan_points; ++j) {
+        const double b = a.beta[j];
+        const Evaluation v =
+            evaluate(k, in, equilibria::type_iii_equilibrium_at(k, t, b, a.cos_beta[j], a.sin_beta[j]));
         ++best.evaluations;
         if (feasible(v, lim) && v.effect.semimajor_rate > scan_best_rate) {
           scan_best_rate = v.effect.semimajor_rate;

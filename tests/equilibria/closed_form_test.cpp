@@ -4,12 +4,15 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/equilibria/bifurcation.hpp"
+#include "sailcone/model/potential.hpp"
+#include "sailcone/model/sun.hpp"
 #include "sailcone/model/torques.hpp"
 #include "support/paper_reference.hpp"
 #include "support/random_cases.hpp"
@@ -240,6 +243,32 @@ TEST(ClosedForm, SpinAtABranchEndGivesNoDuplicateOfTypeI) {
   const auto set = closed_form_equilibria(k, end);
   EXPECT_EQ(set.find(T::iii_a_1, +1), nullptr);
   for (const auto& e : set) EXPECT_TRUE(std::isfinite(e.beta));
+}
+
+TEST(ClosedForm, ATypeIIIPointIsAnEquilibriumOfTheFullTorqueBalanceWhicheverWayItsAnglesAreGiven) {
+  // type_iii_equilibrium_at(k, t, beta) at the spin of Eqs. (28)-(30): the residual of the torque
+  // balance (Eq. 16, the potential's torque at that spin) vanishes, n lies on the clock angle's
+  // plane, and the overload given cos beta and sin beta (the design optimization's shared scan)
+  // returns the same bits. A type that is not type III is refused.
+  const model::Coefficients k = paper();
+  for (T t : {T::iii_a_1, T::iii_a_2, T::iii_b_plus, T::iii_b_minus}) {
+    for (double beta : {0.3, 0.9, 1.4, 1.8, 2.5, 3.0}) {
+      const Equilibrium e = type_iii_equilibrium_at(k, t, beta);
+      const Equilibrium f = type_iii_equilibrium_at(k, t, beta, std::cos(beta), std::sin(beta));
+      for (int i = 0; i < 3; ++i) EXPECT_EQ(e.n_L(i), f.n_L(i));
+      EXPECT_EQ(e.omega_n, f.omega_n);
+      EXPECT_EQ(e.margins.conditions[0].value, f.margins.conditions[0].value);
+      EXPECT_EQ(e.margins.conditions[1].value, f.margins.conditions[1].value);
+      EXPECT_EQ(e.cos_beta_sign, std::cos(beta) > 0 ? 1 : -1);
+      EXPECT_NEAR(e.n_L.norm(), 1.0, 1e-15);
+      EXPECT_NEAR(e.n_L.z(), std::cos(beta), 1e-15);
+      const Eigen::Vector3d residual =
+          model::effective_potential_terms(k, model::sun_vector_L(model::SunDirection::orbit_normal), e.omega_n)
+              .torque(e.n_L);
+      EXPECT_LT(residual.norm(), 1e-12 * k.torque_scale()) << type_id(t) << " " << beta;
+    }
+  }
+  EXPECT_THROW((void)type_iii_equilibrium_at(k, T::i_a, 0.5), std::invalid_argument);
 }
 
 }  // namespace

@@ -30,6 +30,10 @@ namespace sailcone::equilibria {
 /// sign of cos b picks the branch), at the spin Eqs. (28)-(30) give it, with its margins.
 /// Throws std::invalid_argument when `type` is not a type III type.
 [[nodiscard]] Equilibrium type_iii_equilibrium_at(const model::Coefficients& k, EquilibriumType type, double beta);
+/// The same with cos_beta = std::cos(beta) and sin_beta = std::sin(beta) given, for callers that
+/// place points of several branches on the same angles (the design optimization's scan).
+[[nodiscard]] Equilibrium type_iii_equilibrium_at(const model::Coefficients& k, EquilibriumType type, double beta,
+                                                  double cos_beta, double sin_beta);
 
 /// Every equilibrium at inertial spin omega_n [rad/s], with its closed-form margins.
 /// Type II appear only when omega_n == 0 exactly; a type III branch whose K is zero
