@@ -210,7 +210,7 @@ void TradeJournal::append(const std::string& text) {
   unflushed_bytes_ += text.size();
   // Every 8 MiB the kernel starts writing what is in the page cache, so that finish()'s fsync
   // has little left to wait for.
-  if (unflushed_bytes_ >= (std::uintmax_t{8} << 20)) {
+  if (unflushed_bytes_ >= writeback_step) {
     start_writeback(fd_);
     unflushed_bytes_ = 0;
   }

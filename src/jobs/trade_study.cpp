@@ -159,7 +159,7 @@ TradeStudyResult trade_study(const config::TradeConfig& tc, const TradeStudyOpti
       }
       pos = end + 1;
     }
-    if (csv_unflushed >= (std::uintmax_t{8} << 20)) {
+    if (csv_unflushed >= output::writeback_step) {
       // As the journal does: the table is mostly on disk when it is committed.
       streamed_csv->start_writeback();
       csv_unflushed = 0;

@@ -7,6 +7,7 @@
 
 #include <sys/types.h>
 #include <csignal>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string_view>
@@ -49,6 +50,8 @@ class AtomicFile {
 /// The 206 MB record file of a 10^5-point study took 0.15 s to sync at its end, during which
 /// nothing else ran. A hint only: a failure shows in that fsync, which reports it.
 void start_writeback(int fd);
+/// [B] how much a large file's writer appends between two start_writeback calls.
+inline constexpr std::uintmax_t writeback_step = std::uintmax_t{8} << 20;
 
 /// Throws output::io_error, before anything is written, when the file system of `dir` has
 /// less than `bytes` free for this user: the message says how much `what` needs and how
