@@ -399,8 +399,9 @@ def periodic(config, progress=None, threads=None):
     Returns a PeriodicResult: the ``sailcone.periodic`` document (a dict: the same keys and
     numbers the command prints with --json), printed as the command prints it, ``to_frame()``
     its periodic.csv. A tilted misalignment or an asymmetric body has no orbit-periodic
-    response: then a QuasiPeriodicResult (``sailcone.quasi_periodic``: a long simulation's
-    statistics and the largest Lyapunov exponent), as the command gives.
+    response: then a QuasiPeriodicResult (``sailcone.quasi_periodic``: the invariant torus, with
+    its normal Lyapunov exponents and statistics, and a long simulation's statistics and largest
+    Lyapunov exponent), as the command gives.
     ``progress(done, total)``, when given, is called between the starts (from the thread that
     finished one). ``threads``: how many threads the starts run on (default: every core; the
     result is the same for any count), as ``--threads``.

@@ -63,11 +63,16 @@ class PeriodicResult(Result):
 
 class QuasiPeriodicResult(Result):
     """``sailcone periodic`` on a config whose response is not orbit-periodic (a tilted control
-    torque, a body that is not axisymmetric): a long simulation, not an invariant torus, and it
-    says so in ``method``. Fields: ``converged``, ``verdict`` (stable, chaotic, not_converged),
-    ``pointing_error_mean_deg``, ``pointing_error_max_deg``, ``pointing_error_peak_to_peak_deg``
-    [deg], ``lyapunov_exponent_per_orbit`` [1/orbit], ``windows``. ``to_frame()``: periodic.csv
-    (the last window's samples).
+    torque, a body that is not axisymmetric): the invariant torus and a long simulation, as
+    ``method`` says. The long simulation's fields: ``converged``, ``verdict`` (stable, chaotic,
+    not_converged), ``pointing_error_mean_deg``, ``pointing_error_max_deg``,
+    ``pointing_error_peak_to_peak_deg`` [deg], ``lyapunov_exponent_per_orbit`` [1/orbit],
+    ``windows``. ``torus`` (a dict): ``termination`` (converged, newton_failed, not_resolved),
+    ``converged``, ``nodes``, ``residual``, ``off_node_error``, ``rotation_number_turns_per_orbit``,
+    ``spin_frequency_rad_per_s``, ``normal_exponents_per_orbit``, ``normal_multiplier_moduli``,
+    ``stable``, ``pointing_error_mean_deg``, ``pointing_error_max_deg``,
+    ``pointing_error_peak_to_peak_deg`` [deg] and ``circle`` (each node's ``theta_rad``, ``n_L``).
+    ``to_frame()``: periodic.csv (the last window's samples).
     """
 
 

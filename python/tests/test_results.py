@@ -39,14 +39,20 @@ def test_periodic(analysis, tmp_path):
         r.orbits
 
 
-def test_periodic_of_a_tilt_is_the_quasi_periodic_long_simulation(analysis, tmp_path):
+def test_periodic_of_a_tilt_is_the_invariant_torus_and_the_long_simulation(analysis, tmp_path):
     f = analysis / "fig10-torque-misalignment.json"
     r = sailcone.periodic(f)
     check(r, sailcone.QuasiPeriodicResult, ("periodic", f), tmp_path / "q", "periodic.csv")
     assert r.schema == "sailcone.quasi_periodic"
     assert r.converged and r.verdict == "stable"
-    assert "not an invariant torus" in r.method["summary"]
-    assert "not an invariant torus" in repr(r)
+    assert "invariant torus" in r.method["summary"] and "long simulation" in r.method["summary"]
+    assert "invariant torus: converged" in repr(r)
+    t = r.torus
+    assert t["converged"] and t["stable"] and t["termination"] == "converged"
+    assert len(t["normal_exponents_per_orbit"]) == 5 and max(t["normal_exponents_per_orbit"]) < 0
+    assert len(t["circle"]) == t["nodes"]
+    # the torus's statistics are the long simulation's (the C++ tests state the tolerances)
+    assert abs(t["pointing_error_mean_deg"] - r.pointing_error_mean_deg) < 0.01
 
 
 def test_continuation_min_damping_season_monte_carlo(analysis, tmp_path):

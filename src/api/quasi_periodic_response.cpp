@@ -46,6 +46,7 @@ void QuasiPeriodicOptions::validate() const {
   check_range("lyapunov_orbits", lyapunov_orbits, 2, 100000);
   check_range("lyapunov_separation", lyapunov_separation, 1e-12, 1e-3);
   check_range("lyapunov_stable_limit", lyapunov_stable_limit, 0.0, 10.0);
+  if (torus) torus_options.validate();
   if (window_orbits != std::floor(window_orbits) || transient_orbits != std::floor(transient_orbits)) {
     // Whole orbits: each run restarts the clock at t = 0, which is the same forcing only after
     // whole orbits (the sun and the orbit are T-periodic in L).
@@ -81,8 +82,13 @@ QuasiPeriodicResponse quasi_periodic_response(const config::SimulationSpec& spec
   const double w_o = plant.coefficients.orbit_rate;
   QuasiPeriodicResponse r{};
   r.method =
-      "long simulation of the full rigid body (a first step, not an invariant torus): pointing-error statistics in "
-      "successive windows after a transient, and the largest Lyapunov exponent (Benettin) for stability";
+      options.torus
+          ? "invariant torus: the invariant circle of the once-per-orbit map of the full rigid body, a graph over the "
+            "spin angle, by trigonometric collocation (its normal Lyapunov exponents for stability); cross-checked by a "
+            "long simulation: pointing-error statistics in successive windows after a transient, and the largest "
+            "Lyapunov exponent (Benettin)"
+          : "long simulation of the full rigid body (not an invariant torus): pointing-error statistics in "
+            "successive windows after a transient, and the largest Lyapunov exponent (Benettin) for stability";
   r.why = quasi_periodic_reason(plant);
   r.transient_orbits = options.transient_orbits;
   r.tolerance = options.tolerance;
@@ -173,6 +179,11 @@ QuasiPeriodicResponse quasi_periodic_response(const config::SimulationSpec& spec
   lo_opt.separation = options.lyapunov_separation;
   const numeric::LyapunovEstimate le =
       numeric::largest_lyapunov_exponent(flow, scaled(x, w_o), lo_opt, unit_quaternion);
+  // The windows end on whole orbits, so x is a point of the once-per-orbit map near the torus.
+  if (options.torus) {
+    r.torus = periodic::invariant_torus(plant, x, r.reference_L, options.torus_options);
+    rhs += r.torus->rhs_evaluations;
+  }
   r.lyapunov_exponent = le.exponent;
   r.lyapunov_exponent_first_half = le.exponent_first_half;
   r.lyapunov_exponent_per_second = le.exponent * w_o / (2.0 * constants::pi);

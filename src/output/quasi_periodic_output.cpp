@@ -1,5 +1,7 @@
 #include "sailcone/output/quasi_periodic_output.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -10,6 +12,47 @@ namespace sailcone::output {
 
 namespace {
 constexpr double to_deg = constants::deg_per_rad;
+
+ojson torus_json(const periodic::InvariantTorus& t, const periodic::InvariantTorusOptions& o) {
+  ojson j;
+  j["method"] =
+      "the invariant circle of the once-per-orbit map of the full rigid body, a graph over the spin angle theta about "
+      "n (attitude R(a, b) R_c R_z(theta), y = (a, b, omega_A / omega_o)); trigonometric collocation at the nodes, "
+      "Newton with central differences of the map; more nodes while the invariance error halfway between them is "
+      "over off_node_tolerance. Stability: the normal Lyapunov exponents of the map linearized along the circle "
+      "(QR, the tangent held first). Statistics: the per-orbit mean averaged over the circle map's iterates; the "
+      "maximum and minimum over one orbit from each of 3 x nodes points of the circle";
+  j["termination"] = to_string(t.termination);
+  j["message"] = t.message;
+  j["converged"] = t.termination == periodic::TorusTermination::converged;
+  j["nodes"] = t.nodes;
+  j["newton_iterations"] = t.newton_iterations;
+  j["residual"] = t.residual;
+  j["off_node_error"] = t.off_node_error;
+  j["tolerance"] = o.tolerance;
+  j["off_node_tolerance"] = o.off_node_tolerance;
+  j["integrator_relative_tolerance"] = o.relative_tolerance;
+  if (t.termination != periodic::TorusTermination::newton_failed) {
+    j["rotation_number_turns_per_orbit"] = t.rotation_number;
+    j["spin_frequency_rad_per_s"] = t.spin_frequency;
+    j["tangent_exponent_per_orbit"] = t.tangent_exponent;
+    j["normal_exponents_per_orbit"] = t.normal_exponents;
+    ojson moduli = ojson::array();
+    for (double e : t.normal_exponents) moduli.push_back(std::exp(e));
+    j["normal_multiplier_moduli"] = std::move(moduli);
+    j["stable"] = t.stable;
+    j["pointing_error_mean_deg"] = t.pointing_error_mean * to_deg;
+    j["pointing_error_max_deg"] = t.pointing_error_max * to_deg;
+    j["pointing_error_peak_to_peak_deg"] = t.pointing_error_peak_to_peak * to_deg;
+    ojson nodes = ojson::array();
+    for (std::size_t i = 0; i < t.theta.size(); ++i) {
+      nodes.push_back({{"theta_rad", t.theta[i]}, {"n_L", {t.n_L[i].x(), t.n_L[i].y(), t.n_L[i].z()}}});
+    }
+    j["circle"] = std::move(nodes);
+  }
+  j["rhs_evaluations"] = t.rhs_evaluations;
+  return j;
+}
 }  // namespace
 
 ojson quasi_periodic_document(const config::SimulationSpec& spec, const QuasiPeriodicResponse& r,
@@ -61,6 +104,7 @@ ojson quasi_periodic_document(const config::SimulationSpec& spec, const QuasiPer
                        {"pointing_error_peak_to_peak_deg", w.peak_to_peak * to_deg}});
   }
   j["windows"] = std::move(windows);
+  if (r.torus) j["torus"] = torus_json(*r.torus, options.torus_options);
   j["rhs_evaluations"] = r.rhs_evaluations;
   return j;
 }
@@ -77,7 +121,7 @@ void write_quasi_periodic_csv(std::ostream& out, const QuasiPeriodicResponse& r)
 
 std::string quasi_periodic_text(const QuasiPeriodicResponse& r) {
   std::string s = fmt::format(
-      "quasi-periodic response ({}):\n  by a long simulation, not an invariant torus: {} windows of {:.0f} orbits "
+      "quasi-periodic response ({}):\n  by a long simulation: {} windows of {:.0f} orbits "
       "after {:.0f}, {}\n",
       r.why.substr(0, r.why.find(':')), r.windows.size(),
       r.windows.empty() ? 0.0 : r.windows.front().to_orbit - r.windows.front().from_orbit, r.transient_orbits,
@@ -88,6 +132,21 @@ std::string quasi_periodic_text(const QuasiPeriodicResponse& r) {
                    r.pointing_error_peak_to_peak * to_deg, r.reference_source);
   s += fmt::format("  largest Lyapunov exponent: {:.4g} per orbit ({:.4g} over the first half of {} orbits): {}\n",
                    r.lyapunov_exponent, r.lyapunov_exponent_first_half, r.lyapunov_orbits, to_string(r.verdict));
+  if (r.torus) {
+    const periodic::InvariantTorus& t = *r.torus;
+    if (t.termination == periodic::TorusTermination::newton_failed) {
+      s += fmt::format("  invariant torus: not found ({})\n", t.message);
+    } else {
+      s += fmt::format("  invariant torus: {} ({}); rotation number {:.6f} turns per orbit\n", to_string(t.termination),
+                       t.message, t.rotation_number);
+      s += fmt::format("    pointing error [deg]: mean {:.4f}, max {:.4f}, peak-to-peak {:.4f}\n",
+                       t.pointing_error_mean * to_deg, t.pointing_error_max * to_deg,
+                       t.pointing_error_peak_to_peak * to_deg);
+      s += fmt::format("    largest normal Lyapunov exponent {:.4g} per orbit (multiplier modulus {:.4f}): {}\n",
+                       t.normal_exponents.front(), std::exp(t.normal_exponents.front()),
+                       t.stable ? "stable" : "unstable");
+    }
+  }
   return s;
 }
 

@@ -47,21 +47,41 @@ std::string quasi_periodic_path_script(const QuasiPeriodicResponse& q, const std
   const double rx = beta * std::cos(phi), ry = beta * std::sin(phi);
   extend(rx, ry);  // the error is measured from it: the zoom shows it beside the path
   s << fmt::format("$ref << EOD\n{} {}\nEOD\n", rx, ry);
+  // The torus's invariant circle at whole orbits (its nodes): the path passes through it once an orbit.
+  const bool circle = q.torus && !q.torus->n_L.empty();
+  if (circle) {
+    s << "$circle << EOD\n";
+    // Closed: the first node again at the end.
+    for (std::size_t i = 0; i <= q.torus->n_L.size(); ++i) {
+      const Eigen::Vector3d& c = q.torus->n_L[i % q.torus->n_L.size()];
+      const double b = std::atan2(std::hypot(c.x(), c.y()), c.z()), f = std::atan2(-c.x(), c.y());
+      extend(b * std::cos(f), b * std::sin(f));
+      s << fmt::format("{} {}\n", b * std::cos(f), b * std::sin(f));
+    }
+    s << "EOD\n";
+  }
   if (q.last_window.empty()) lo_x = lo_y = -3.0, hi_x = hi_y = 3.0;
   // A square window with a 15 % margin (at least 0.05 rad), as the periodic path plot.
   const double cx = 0.5 * (lo_x + hi_x), cy = 0.5 * (lo_y + hi_y);
   const double half = std::max({0.5 * (hi_x - lo_x), 0.5 * (hi_y - lo_y), 0.05}) * 1.15;
   s << fmt::format(
-      "set title \"Quasi-periodic response of n in L ({} of a long simulation, not an invariant torus): {}\" "
+      "set title \"Quasi-periodic response of n in L ({} of the long simulation{}): {}\" "
       "noenhanced font ',13'\n",
-      window_text(q), enhanced_safe_text(title));
+      window_text(q), circle ? "; the torus's circle at whole orbits" : ", no torus", enhanced_safe_text(title));
   s << fmt::format("set size square\nset xrange [{}:{}]\nset yrange [{}:{}]\n", cx - half, cx + half, cy - half,
                    cy + half);
   s << azimuthal_view_with_side_key();
-  const std::string cmd = fmt::format(
+  std::string cmd = fmt::format(
       "plot $path using 1:2 with lines lw 1.2 lc rgb '{}' title \"n over {} ({})\", \\\n"
-      "     $ref using 1:2 with points pt 2 ps 1.4 lw 2 lc rgb '{}' title '{}'\n",
+      "     $ref using 1:2 with points pt 2 ps 1.4 lw 2 lc rgb '{}' title '{}'",
       okabe_ito::blue, window_text(q), enhanced_safe_text(to_string(q.verdict)), okabe_ito::black, "reference");
+  if (circle) {
+    cmd += fmt::format(
+        ", \\\n     $circle using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 lc rgb '{}' title \"invariant torus at whole "
+        "orbits ({} nodes, {})\"",
+        okabe_ito::vermillion, q.torus->n_L.size(), q.torus->stable ? "stable" : "unstable");
+  }
+  cmd += "\n";
   s << png_and_svg_passes(cmd, png, svg, 1400, 900, 1100, 700);
   return s.str();
 }

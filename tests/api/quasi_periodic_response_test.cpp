@@ -1,5 +1,5 @@
-// The quasi-periodic first step: a long simulation's statistics and the largest Lyapunov
-// exponent. Independent checks: on a config the periodic engine takes (Fig. 8: no tilt) the
+// The quasi-periodic response's long simulation (the torus's cross-check): its statistics and
+// the largest Lyapunov exponent. Independent checks: on a config the periodic engine takes (Fig. 8: no tilt) the
 // long simulation's statistics are the periodic response's; on Fig. 10 (rotation and tilt)
 // the statistics converge window by window and the exponent is zero within its resolution.
 #include "sailcone/api/quasi_periodic_response.hpp"
@@ -58,7 +58,8 @@ TEST(QuasiPeriodic, Fig10sFullMisalignmentConvergesAndIsStable) {
   const QuasiPeriodicResponse q = quasi_periodic_response(spec);
   ASSERT_TRUE(q.converged);
   ASSERT_GE(q.windows.size(), 2U);
-  EXPECT_NE(q.method.find("not an invariant torus"), std::string::npos);
+  EXPECT_NE(q.method.find("invariant torus"), std::string::npos);
+  EXPECT_NE(q.method.find("long simulation"), std::string::npos);
   const PointingWindow& a = q.windows[q.windows.size() - 2];
   const PointingWindow& b = q.windows.back();
   EXPECT_LE(std::abs(a.mean - b.mean), q.tolerance);

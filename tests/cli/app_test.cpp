@@ -701,7 +701,8 @@ TEST_F(Cli, PeriodicTakesATorqueTiltByALongSimulation) {
   const auto r = call({"periodic", std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json",
                        "--out", out.string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("by a long simulation, not an invariant torus"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("by a long simulation:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("invariant torus: converged"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("largest Lyapunov exponent"), std::string::npos) << r.out;
   std::ifstream in(out / "periodic.json");
   const auto doc = nlohmann::json::parse(in);
@@ -713,6 +714,9 @@ TEST_F(Cli, PeriodicTakesATorqueTiltByALongSimulation) {
     EXPECT_TRUE(doc[k].is_number()) << k;
   }
   EXPECT_NE(doc["method"]["why_not_periodic"].get<std::string>().find("misalign_tilt_deg"), std::string::npos);
+  EXPECT_TRUE(doc["torus"]["converged"].get<bool>());
+  EXPECT_TRUE(doc["torus"]["stable"].get<bool>());
+  EXPECT_EQ(doc["torus"]["circle"].size(), doc["torus"]["nodes"].get<std::size_t>());
   EXPECT_TRUE(fs::exists(out / "periodic.csv"));
   EXPECT_TRUE(fs::exists(out / "manifest.json"));
   // The figures of the periodic set, from the last window, whole and listed in the manifest.

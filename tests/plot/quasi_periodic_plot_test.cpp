@@ -61,9 +61,35 @@ TEST(QuasiPeriodicPlot, ThePathIsTheLastWindowInTheAzimuthalViewWithTheReference
   ASSERT_EQ(std::sscanf(s.c_str() + at, "set xrange [%lf:%lf]", &lo, &hi), 2);
   EXPECT_NEAR(lo, 0.05 - 0.115, 1e-12);
   EXPECT_NEAR(hi, 0.05 + 0.115, 1e-12);
-  EXPECT_NE(s.find("orbits 140-160 of a long simulation, not an invariant torus"), std::string::npos);
+  EXPECT_NE(s.find("orbits 140-160 of the long simulation, no torus"), std::string::npos);
   EXPECT_NE(s.find("set output 'p.png'"), std::string::npos);
   EXPECT_NE(s.find("set output 'p.svg'"), std::string::npos);
+}
+
+TEST(QuasiPeriodicPlot, TheTorussCircleIsDrawnAtItsNodesInTheSameView) {
+  QuasiPeriodicResponse q = three_samples();
+  periodic::InvariantTorus t;
+  t.termination = periodic::TorusTermination::converged;
+  t.stable = true;
+  // beta 0.1 at phi 0, pi/2, pi: in the view (beta cos phi, beta sin phi), with n = (-sin b sin f, sin b cos f, cos b).
+  for (double f : {0.0, constants::pi / 2, constants::pi}) {
+    t.n_L.emplace_back(-std::sin(0.1) * std::sin(f), std::sin(0.1) * std::cos(f), std::cos(0.1));
+  }
+  q.torus = t;
+  const std::string s = quasi_periodic_path_script(q, "Fig. 10", "p.png", "p.svg");
+  const auto c = block_rows(s, "circle");
+  ASSERT_EQ(c.size(), 4u);  // closed
+  EXPECT_EQ(c[3], c[0]);
+  EXPECT_NEAR(c[0][0], 0.1, 1e-15);
+  EXPECT_NEAR(c[0][1], 0.0, 1e-15);
+  EXPECT_NEAR(c[1][0], 0.0, 1e-15);
+  EXPECT_NEAR(c[1][1], 0.1, 1e-15);
+  EXPECT_NEAR(c[2][0], -0.1, 1e-15);
+  EXPECT_NE(s.find("invariant torus at whole orbits (3 nodes, stable)"), std::string::npos);
+  EXPECT_NE(s.find("the torus's circle at whole orbits"), std::string::npos);
+  // Without a torus, no circle.
+  EXPECT_EQ(quasi_periodic_path_script(three_samples(), "Fig. 10", "p.png", "p.svg").find("$circle"),
+            std::string::npos);
 }
 
 TEST(QuasiPeriodicPlot, TheErrorIsInDegreesWithTheStatedMeanAndMaximum) {

@@ -1,19 +1,23 @@
 // sailcone façade — the steady attitude response of a config whose response is not
 // orbit-periodic: a control torque tilted away from n (misalign_tilt: the torque turns with the
 // spin angle, a second frequency) or a body that is not axisymmetric. The periodic engine
-// (periodic/periodic_orbit) cannot take these; this is a first step, and says so in every
-// output: a long simulation of the full rigid body (sim/simulator, the equations behind Figs.
-// 5-11) with
-//  * statistics of the pointing error in successive windows after a transient, converged when
-//    two successive windows' mean, maximum and peak-to-peak agree to a tolerance;
-//  * the largest Lyapunov exponent of the full state by Benettin's method
-//    (numeric/lyapunov_exponent), one orbit per interval, the companion's quaternion kept unit:
-//    stable when perturbations do not grow exponentially (the exponent within its resolution of
-//    zero or below), chaotic when they do.
-// It is not an invariant-torus computation: no torus, no frequencies, no Floquet-like
-// multipliers of the torus. Paper: Fig. 10 (rotation and tilt together) is the case.
+// (periodic/periodic_orbit) cannot take these. Two answers, each saying what it is:
+//  * the invariant torus (periodic/invariant_torus): the invariant circle of the once-per-orbit
+//    map as a graph over the spin angle, by collocation, with its rotation number, its normal
+//    Lyapunov exponents (stability) and the pointing error's mean, maximum and peak-to-peak over
+//    it; started from the long simulation's last state;
+//  * a long simulation of the full rigid body (sim/simulator, the equations behind Figs. 5-11),
+//    the cross-check and the fallback where the torus does not converge, with
+//    - statistics of the pointing error in successive windows after a transient, converged when
+//      two successive windows' mean, maximum and peak-to-peak agree to a tolerance;
+//    - the largest Lyapunov exponent of the full state by Benettin's method
+//      (numeric/lyapunov_exponent), one orbit per interval, the companion's quaternion kept unit:
+//      stable when perturbations do not grow exponentially (the exponent within its resolution
+//      of zero or below), chaotic when they do.
+// Paper: Fig. 10 (rotation and tilt together) is the case.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +25,7 @@
 
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/numeric/lyapunov_exponent.hpp"
+#include "sailcone/periodic/invariant_torus.hpp"
 
 namespace sailcone {
 
@@ -32,7 +37,9 @@ struct QuasiPeriodicOptions {
   int lyapunov_orbits = 60;             ///< [-] Benettin intervals of one orbit each
   double lyapunov_separation = 1e-7;    ///< [-] the companion's distance in (q, omega / omega_o)
   double lyapunov_stable_limit = 0.02;  ///< [1/orbit] exponents up to this are "no exponential growth"
-  void validate() const;                ///< throws std::invalid_argument naming the field, its range and the value
+  bool torus = true;                    ///< also compute the invariant torus from the long simulation's last state
+  periodic::InvariantTorusOptions torus_options;  ///< its collocation, Newton and statistics
+  void validate() const;  ///< throws std::invalid_argument naming the field, its range and the value
 };
 
 /// One window's pointing-error statistics.
@@ -48,7 +55,7 @@ enum class QuasiPeriodicVerdict { stable, chaotic, not_converged };
 [[nodiscard]] const char* to_string(QuasiPeriodicVerdict v);
 
 struct QuasiPeriodicResponse {
-  std::string method;            ///< says what it is: the long-simulation first step
+  std::string method;            ///< says what it is: the torus and the long simulation
   std::string why;               ///< why the periodic engine does not apply (the key)
   Eigen::Vector3d reference_L;   ///< [-] what the pointing error is measured from
   std::string reference_source;  ///< "simulation.metrics.reference (or the control target)", ...
@@ -64,9 +71,10 @@ struct QuasiPeriodicResponse {
   double lyapunov_exponent_per_second;  ///< [1/s]
   int lyapunov_orbits;                  ///< [-]
   QuasiPeriodicVerdict verdict;
-  std::vector<sim::Sample> last_window;   ///< the samples of the last window (for the table and the plots)
-  std::vector<double> last_window_error;  ///< [rad] their pointing errors
-  long rhs_evaluations;                   ///< right-hand sides of every run together
+  std::vector<sim::Sample> last_window;           ///< the samples of the last window (for the table and the plots)
+  std::vector<double> last_window_error;          ///< [rad] their pointing errors
+  long rhs_evaluations;                           ///< right-hand sides of every run together (the torus's included)
+  std::optional<periodic::InvariantTorus> torus;  ///< when options.torus: its own termination says whether it converged
 };
 
 /// Why the periodic engine refuses a plant (the key and the reason), or empty when it takes it.

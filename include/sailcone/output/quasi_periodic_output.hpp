@@ -1,7 +1,7 @@
 // sailcone — the documents of `sailcone periodic` for a quasi-periodic response
 // (api/quasi_periodic_response): the JSON document (schema sailcone.quasi_periodic, written to
 // periodic.json), a CSV of the last window's samples, and the terminal summary. Each states
-// its method: a long simulation, not an invariant torus. Units: statistics in deg (keys say
+// its method: the invariant torus (the `torus` object) and the long simulation. Units: statistics in deg (keys say
 // so), exponents per orbit and per second, samples' angles in rad.
 #pragma once
 

@@ -1,7 +1,8 @@
 // sailcone — plots of a quasi-periodic response (api/quasi_periodic_response: a tilted control
 // torque or an asymmetric body, Fig. 10): the path of the sail normal in L over the last window
 // of the long simulation (the projection of the invariant torus it winds on; azimuthal view
-// from the orbit normal, as the periodic and simulation path plots, with the reference marked),
+// from the orbit normal, as the periodic and simulation path plots, with the reference marked,
+// and the torus's invariant circle at whole orbits, its nodes, when the torus was found),
 // and the pointing error against time over that window with the statistics of the last two
 // windows and the verdict of the largest Lyapunov exponent. No equations of the paper here.
 #pragma once
