@@ -104,6 +104,7 @@ add_library(sailcone
   src/api/simulation_run.cpp
   src/api/periodic_analysis.cpp
   src/api/quasi_periodic_response.cpp
+  src/api/torus_continuation.cpp
   src/api/season_analysis.cpp
   src/season/season_sweep.cpp
   src/api/bifurcation_curve.cpp
@@ -198,6 +199,7 @@ add_library(sailcone
   src/output/html_report.cpp
   src/output/periodic_output.cpp
   src/output/quasi_periodic_output.cpp
+  src/output/torus_continuation_output.cpp
   src/output/season_output.cpp
   src/output/bifurcation_table.cpp
   src/output/bifurcation_curve_output.cpp
@@ -216,6 +218,7 @@ add_library(sailcone
   src/plot/trade_maps.cpp
   src/plot/periodic_plot.cpp
   src/plot/quasi_periodic_plot.cpp
+  src/plot/torus_continuation_plot.cpp
   src/plot/season_plot.cpp
   src/plot/bifurcation_curve_plot.cpp
   src/plot/equilibrium_diagram_plot.cpp

@@ -59,6 +59,7 @@ add_executable(sailcone_tests
   periodic/invariant_torus_test.cpp
   api/periodic_analysis_test.cpp
   api/quasi_periodic_response_test.cpp
+  api/torus_continuation_test.cpp
   api/bifurcation_curve_test.cpp
   api/continuation_test.cpp
   api/equilibrium_diagram_test.cpp
@@ -72,6 +73,7 @@ add_executable(sailcone_tests
   output/bifurcation_table_test.cpp
   output/min_damping_output_test.cpp
   output/periodic_output_test.cpp
+  output/torus_continuation_output_test.cpp
   model/solar_force_test.cpp
   atmosphere/atmosphere_test.cpp
   atmosphere/nrlmsise00_test.cpp
@@ -111,6 +113,7 @@ add_executable(sailcone_tests
   plot/linear_plot_test.cpp
   plot/simulation_plot_test.cpp
   plot/quasi_periodic_plot_test.cpp
+  plot/torus_continuation_plot_test.cpp
   plot/trade_maps_test.cpp
   output/control_json_test.cpp
   output/simulation_output_test.cpp

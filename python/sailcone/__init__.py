@@ -33,13 +33,13 @@ from ._sailcone import (AnalysisError, Case, Equilibrium, EQUILIBRIUM_IDS, __ver
 from ._tables import EquilibriumTable, Table, csv_columns as _csv_columns, records_frame  # noqa: F401
 from ._results import (BifurcationCurveResult, ContinuationResult, EquilibriumBranchesResult, MinDampingResult, MinGainResult, MonteCarloResult,  # noqa: F401
                        Linearization, Params, PeriodicResult, QuasiPeriodicResult, Result, RootLocus, SeasonResult, Simulation,
-                       TradeSummary, VerificationResult)
+                       TorusContinuationResult, TradeSummary, VerificationResult)
 
 __all__ = ["AnalysisError", "Bifurcation", "BifurcationCurveResult", "Case", "ContinuationResult", "Equilibrium",
            "EquilibriaResult", "EquilibriumBranchesResult",
            "EQUILIBRIUM_IDS",
            "EquilibriumTable", "Linearization", "MinDampingResult", "MinGainResult", "MonteCarloResult", "Params",
-           "PeriodicResult", "QuasiPeriodicResult", "Result", "RootLocus", "SeasonResult", "Simulation", "Table", "TradeSummary", "VerificationResult",
+           "PeriodicResult", "QuasiPeriodicResult", "Result", "RootLocus", "SeasonResult", "Simulation", "Table", "TorusContinuationResult", "TradeSummary", "VerificationResult",
            "bifurcation", "continue_response", "equilibria", "equilibria_grid", "init", "linearize", "min_damping",
            "min_gain", "monte_carlo", "paper_example", "params", "periodic", "records_frame", "report",
            "root_locus", "robust_gain", "season", "simulate", "trade", "verify", "__version__"]
@@ -415,7 +415,7 @@ def periodic(config, progress=None, threads=None):
 @_fields(**{"from": "from_"})
 def continue_response(config, parameter, from_, to, start=None, max_points=None, max_step=None, progress=None,
                       all_branches=False, parameter2=None, follow=None, from2=None, to2=None,
-                      switch_at_period_doubling=False):
+                      switch_at_period_doubling=False, points=None):
     """One periodic response (or, with the sun on the normal, one equilibrium) followed in one
     config key, as ``sailcone continue FILE --parameter KEY --from A --to B --json``:
     pseudo-arclength continuation with folds, period doublings, Neimark-Sacker and Hopf points
@@ -444,6 +444,9 @@ def continue_response(config, parameter, from_, to, start=None, max_points=None,
         ``"neimark_sacker"`` with it off; ``"fold"`` in either case) on the branch in ``parameter``,
         followed in both keys (``from2``, ``to2``: the second key's range; default its config
         value v +- max(|v|, 1)). Default 100 points each way, steps of at most 0.05.
+    points : int, optional
+        As ``--points``: on a quasi-periodic config (a torque tilt), the tori, equally spaced from
+        ``from_`` to ``to`` (default 41); then a TorusContinuationResult is returned.
     switch_at_period_doubling : bool
         As ``--switch-at-period-doubling``: at every period doubling found, the branch of
         responses of twice the period born there, followed over the range with its own Floquet
@@ -475,9 +478,12 @@ def continue_response(config, parameter, from_, to, start=None, max_points=None,
         return EquilibriumBranchesResult(_sailcone._continue_all_branches(
             config, parameter, from_, to, start_text, 5000 if max_points is None else max_points, max_step,
             progress))
-    return ContinuationResult(_sailcone._continue_response(config, parameter, from_, to, start_text,
-                                                           200 if max_points is None else max_points, max_step,
-                                                           progress, bool(switch_at_period_doubling)))
+    parts = _sailcone._continue_response(config, parameter, from_, to, start_text,
+                                         200 if max_points is None else max_points, max_step,
+                                         progress, bool(switch_at_period_doubling), 41 if points is None else points)
+    if parts["document"].get("schema") == "sailcone.torus_continuation":
+        return TorusContinuationResult(parts)
+    return ContinuationResult(parts)
 
 
 def min_damping(config, gain_from=None, gain_to=None, rotation_from=None, rotation_to=None, points=13,

@@ -76,6 +76,18 @@ class QuasiPeriodicResult(Result):
     """
 
 
+class TorusContinuationResult(Result):
+    """``sailcone continue`` on a quasi-periodic config (a torque tilt): the invariant torus
+    followed in one config key. Fields: ``parameter``, ``from``, ``to``, ``start`` (the long
+    simulation it began from), ``points`` (each ``parameter``, ``termination``, ``nodes``,
+    ``rotation_number_turns_per_orbit``, ``normal_exponents_per_orbit`` [1/orbit], ``stable``,
+    ``pointing_error_mean_deg``, ``pointing_error_max_deg``, ``pointing_error_peak_to_peak_deg``
+    [deg]), ``stability_changes`` (each ``type``: torus_neimark_sacker or torus_real_multiplier;
+    ``parameter``, ``loses_stability``, ``exponents_at_zero``), ``stop_reason``. ``to_frame()``:
+    continuation.csv.
+    """
+
+
 class ContinuationResult(Result):
     """``sailcone continue``: a response (or an equilibrium) followed in one config key.
 

@@ -15,6 +15,7 @@
 #include "sailcone/api/periodic_analysis.hpp"
 #include "sailcone/api/quasi_periodic_response.hpp"
 #include "sailcone/api/season_analysis.hpp"
+#include "sailcone/api/torus_continuation.hpp"
 #include "sailcone/astro/calendar.hpp"
 #include "sailcone/config/simulation_document.hpp"
 #include "sailcone/config/templates.hpp"
@@ -30,6 +31,7 @@
 #include "sailcone/output/quasi_periodic_output.hpp"
 #include "sailcone/output/season_output.hpp"
 #include "sailcone/output/text_report.hpp"
+#include "sailcone/output/torus_continuation_output.hpp"
 #include "sailcone/periodic/forced_system.hpp"
 
 namespace sailcone::python {
@@ -96,8 +98,27 @@ void bind_periodic(py::module_& m) {
   m.def(
       "_continue_response",
       [](const py::object& config, const std::string& parameter, double from, double to, const std::string& start,
-         std::size_t max_points, double max_step, const py::object& progress, bool switch_at_period_doubling) {
+         std::size_t max_points, double max_step, const py::object& progress, bool switch_at_period_doubling,
+         std::size_t points) {
         const ContinuationCall call(config, parameter, from, to, start, max_points, max_step, progress);
+        if (!quasi_periodic_reason(call.spec.plant).empty()) {
+          // A tilt or an asymmetric body: the invariant torus followed, as the command does.
+          if (!start.empty()) throw sailcone::input_error("start: a quasi-periodic config has no responses to choose");
+          if (switch_at_period_doubling) {
+            throw sailcone::input_error("switch_at_period_doubling: not for a quasi-periodic config's torus");
+          }
+          TorusContinuationOptions to_opt;
+          to_opt.parameter = parameter;
+          to_opt.from = from;
+          to_opt.to = to;
+          to_opt.points = points;
+          to_opt.progress = call.options.progress;
+          to_opt.validate();
+          const TorusContinuationResult r = released([&] { return continue_torus(call.doc, to_opt); });
+          return job_parts(to_python(output::torus_continuation_document(call.spec, to_opt, r)),
+                           output::torus_continuation_text(to_opt, r),
+                           written([&](std::ostream& out) { output::write_torus_continuation_csv(out, r); }));
+        }
         (void)periodic::ForcedSystem(call.spec.plant);
         ContinuationOptions o = call.options;
         o.switch_at_period_doubling = switch_at_period_doubling;
@@ -107,7 +128,7 @@ void bind_periodic(py::module_& m) {
       },
       py::arg("config"), py::arg("parameter"), py::arg("from_"), py::arg("to"), py::arg("start") = "",
       py::arg("max_points") = 200, py::arg("max_step") = 0.1, py::arg("progress") = py::none(),
-      py::arg("switch_at_period_doubling") = false);
+      py::arg("switch_at_period_doubling") = false, py::arg("points") = 41);
 
   m.def(
       "_continue_all_branches",

@@ -55,6 +55,20 @@ def test_periodic_of_a_tilt_is_the_invariant_torus_and_the_long_simulation(analy
     assert abs(t["pointing_error_mean_deg"] - r.pointing_error_mean_deg) < 0.01
 
 
+def test_continue_of_a_tilt_follows_the_invariant_torus(analysis, tmp_path):
+    f = analysis / "fig10-torque-misalignment.json"
+    key = "simulation.controls.damping_gain"
+    r = sailcone.continue_response(f, key, 5e-3, 4e-3, points=3)
+    check(r, sailcone.TorusContinuationResult,
+          ("continue", f, "--parameter", key, "--from", "5e-3", "--to", "4e-3", "--points", "3"),
+          tmp_path / "t", "continuation.csv")
+    assert r.schema == "sailcone.torus_continuation"
+    assert [p["parameter"] for p in r.points] == pytest.approx([5e-3, 4.5e-3, 4e-3])
+    assert all(p["stable"] for p in r.points) and r.stability_changes == []
+    frame = r.to_frame()
+    assert list(frame["nodes"]) == [p["nodes"] for p in r.points]
+
+
 def test_continuation_min_damping_season_monte_carlo(analysis, tmp_path):
     f8 = analysis / "fig8-robust-sun-offset-spin-error.json"
     c = sailcone.continue_response(f8, "simulation.imperfections.sun_offset_deg", 40, 50)

@@ -13,6 +13,8 @@
 #include "sailcone/api/bifurcation_curve.hpp"
 #include "sailcone/api/continuation.hpp"
 #include "sailcone/api/equilibrium_diagram.hpp"
+#include "sailcone/api/quasi_periodic_response.hpp"
+#include "sailcone/api/torus_continuation.hpp"
 #include "sailcone/cli/command.hpp"
 #include "sailcone/cli/exit_status.hpp"
 #include "sailcone/cli/output_set.hpp"
@@ -25,9 +27,11 @@
 #include "sailcone/output/bifurcation_curve_output.hpp"
 #include "sailcone/output/continuation_output.hpp"
 #include "sailcone/output/equilibrium_diagram_output.hpp"
+#include "sailcone/output/torus_continuation_output.hpp"
 #include "sailcone/plot/bifurcation_curve_plot.hpp"
 #include "sailcone/plot/equilibrium_diagram_plot.hpp"
 #include "sailcone/plot/periodic_plot.hpp"
+#include "sailcone/plot/torus_continuation_plot.hpp"
 
 namespace sailcone::cli {
 
@@ -40,6 +44,7 @@ struct ContinueArgs {
   std::string to;
   std::string max_points = "200";
   std::string max_step = "0.1";
+  std::string points = "41";
   std::string out_dir;
   std::string y = "error";
   std::string start;
@@ -105,6 +110,10 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
   sub->add_option("--from", a->from, "Start value (the key's unit)")->required();
   sub->add_option("--to", a->to, "End value")->required();
   sub->add_option("--max-points", a->max_points, "Branch points, 2 to 10000")->capture_default_str();
+  sub->add_option("--points", a->points,
+                  "On a quasi-periodic config (a torque tilt): the tori, equally spaced from --from to --to, 2 to "
+                  "2001")
+      ->capture_default_str();
   sub->add_option("--max-step", a->max_step, "Longest step, a fraction of |to - from| in [0.0001, 1]")
       ->capture_default_str();
   sub->add_option("--start", a->start,
@@ -140,6 +149,7 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
              {"to", "--to"},
              {"max_points", "--max-points"},
              {"max_step", "--max-step"},
+             {"points", "--points"},
              {"start", "--start"},
              {"y", "--y"},
              {"json", "--json"},
@@ -225,6 +235,42 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
     const config::SimulationFamily family = config.family(o.parameter);
     const config::SimulationSpec spec = family(o.from);
     (void)family(o.to);
+    if (!a->all_branches && !quasi_periodic_reason(spec.plant).empty()) {
+      // A torque tilt or an asymmetric body: no periodic response; the invariant torus is followed.
+      if (!a->start.empty()) {
+        throw input_error(fmt::format(
+            "--start: a quasi-periodic config ({}) has no periodic responses to choose from; its torus is the one the "
+            "simulation settles on, got '{}'",
+            quasi_periodic_reason(spec.plant).substr(0, quasi_periodic_reason(spec.plant).find(':')), a->start));
+      }
+      if (a->switch_at_period_doubling) {
+        throw input_error(
+            "--switch-at-period-doubling: for periodic responses, not for a quasi-periodic config's torus");
+      }
+      if (a->y != "error")
+        throw input_error(fmt::format("--y: a torus continuation draws the error only, got '{}'", a->y));
+      TorusContinuationOptions to;
+      to.parameter = o.parameter;
+      to.from = o.from;
+      to.to = o.to;
+      to.points = static_cast<std::size_t>(parse_count("--points", a->points, 2, 2001));
+      to.validate();
+      OutputSet set(a->out_dir, continuation_outputs, ctx);
+      if (ctx.validate_only) return exit_success;
+      set.open();
+      to.progress = progress_bar(err);  // on a terminal only
+      const TorusContinuationResult tr = continue_torus(config, to);
+      finish(set,
+             {"continuation",
+              output::document_text(output::torus_continuation_document(spec, to, tr), "continuation.json"),
+              output::torus_continuation_text(to, tr),
+              [&](std::ostream& os) { output::write_torus_continuation_csv(os, tr); },
+              [&](const std::filesystem::path& dir) {
+                plot::write_torus_continuation_plot(tr, to.parameter, plot_title(spec.c.description, a->file), dir);
+              }},
+             *a, out);
+      return tr.points.size() >= 2 ? exit_success : exit_analysis_failure;
+    }
     (void)periodic::ForcedSystem(spec.plant);
     if (a->all_branches) {
       (void)equilibrium_problem(spec);  // refuses the forced and the misaligned case, naming the key

@@ -334,31 +334,16 @@ const char* to_string(TorusTermination t) {
   return "?";
 }
 
-InvariantTorus invariant_torus(const sim::Plant& plant, const sim::State& near_torus,
-                               const Eigen::Vector3d& reference_L, const InvariantTorusOptions& o) {
-  o.validate();
-  const double w_o = plant.coefficients.orbit_rate;
-  const TorusChart chart = torus_chart_at(near_torus, w_o);
-  const StroboscopicMap map(plant, chart, o);
-  InvariantTorus r;
-  r.reference_AC = Eigen::Quaterniond(chart.r_c);
-  r.orbit_rate = w_o;
+namespace {
 
-  // The first guess: the map's iterates from the given state, fitted.
-  std::vector<CirclePoint> pts;
-  {
-    sim::IntegrationOptions io;
-    io.duration_orbits = o.guess_orbits;
-    io.samples_per_orbit = 1.0;
-    io.relative_tolerance = o.relative_tolerance;
-    io.absolute_tolerance = o.absolute_tolerance;
-    const sim::Trajectory t = sim::simulate(plant, near_torus, io);
-    for (const sim::Sample& s : t.samples) pts.push_back(torus_decode(chart, s.state));
-    r.rhs_evaluations += t.rhs_calls;
-  }
-  int m = o.nodes;
+/// Newton from node values y on the chart, more nodes while needed, then the circle's
+/// stability and statistics. r carries what was spent before.
+InvariantTorus solve_torus(const sim::Plant& plant, const TorusChart& chart, std::vector<Vec5> y,
+                           const Eigen::Vector3d& reference_L, const InvariantTorusOptions& o, InvariantTorus r) {
+  const double w_o = chart.w_o;
+  const StroboscopicMap map(plant, chart, o);
+  int m = static_cast<int>(y.size());
   std::vector<double> theta = torus_nodes(m);
-  std::vector<Vec5> y = fitted_circle(pts, m);
 
   const double h = o.difference_step;
   NodeImages maps;
@@ -556,6 +541,51 @@ InvariantTorus invariant_torus(const sim::Plant& plant, const sim::State& near_t
   r.pointing_error_peak_to_peak = r.pointing_error_max - *std::min_element(min_of.begin(), min_of.end());
   r.rhs_evaluations += map.rhs();
   return r;
+}
+
+}  // namespace
+
+InvariantTorus invariant_torus(const sim::Plant& plant, const sim::State& near_torus,
+                               const Eigen::Vector3d& reference_L, const InvariantTorusOptions& o) {
+  o.validate();
+  const double w_o = plant.coefficients.orbit_rate;
+  const TorusChart chart = torus_chart_at(near_torus, w_o);
+  InvariantTorus r;
+  r.reference_AC = Eigen::Quaterniond(chart.r_c);
+  r.orbit_rate = w_o;
+
+  // The first guess: the map's iterates from the given state, fitted.
+  std::vector<CirclePoint> pts;
+  {
+    sim::IntegrationOptions io;
+    io.duration_orbits = o.guess_orbits;
+    io.samples_per_orbit = 1.0;
+    io.relative_tolerance = o.relative_tolerance;
+    io.absolute_tolerance = o.absolute_tolerance;
+    const sim::Trajectory t = sim::simulate(plant, near_torus, io);
+    for (const sim::Sample& s : t.samples) pts.push_back(torus_decode(chart, s.state));
+    r.rhs_evaluations += t.rhs_calls;
+  }
+  return solve_torus(plant, chart, fitted_circle(pts, o.nodes), reference_L, o, std::move(r));
+}
+
+InvariantTorus invariant_torus_from(const sim::Plant& plant, const InvariantTorus& guess,
+                                    const Eigen::Vector3d& reference_L, const InvariantTorusOptions& o) {
+  o.validate();
+  if (guess.y.size() < 5 || guess.y.size() % 2 == 0) {
+    throw input_error(
+        fmt::format("invariant_torus_from: the guess must have an odd number (>= 5) of nodes, got {}", guess.y.size()));
+  }
+  sim::State ref{};
+  ref[0] = guess.reference_AC.w();
+  ref[1] = guess.reference_AC.x();
+  ref[2] = guess.reference_AC.y();
+  ref[3] = guess.reference_AC.z();
+  const TorusChart chart = torus_chart_at(ref, plant.coefficients.orbit_rate);
+  InvariantTorus r;
+  r.reference_AC = guess.reference_AC;
+  r.orbit_rate = chart.w_o;
+  return solve_torus(plant, chart, guess.y, reference_L, o, std::move(r));
 }
 
 }  // namespace sailcone::periodic

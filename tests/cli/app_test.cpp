@@ -694,6 +694,33 @@ TEST_F(Cli, MinDampingGivesTheBoundaryAndRefusesBadRangesBeforeWriting) {
   EXPECT_EQ(both.err, "sailcone: error: --beta-deg: give --beta or --beta-deg, not both\n");
 }
 
+TEST_F(Cli, ContinueFollowsATorqueTiltsInvariantTorus) {
+  // Fig. 10's tilt: no periodic response to continue; the invariant torus is followed instead.
+  const std::string f = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json";
+  const auto out = dir / "continue_tilt";
+  const auto r = call({"continue", f, "--parameter", "simulation.controls.damping_gain", "--from", "5e-3", "--to",
+                       "4.5e-3", "--points", "2", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("invariant torus continued in simulation.controls.damping_gain"), std::string::npos) << r.out;
+  std::ifstream in(out / "continuation.json");
+  const auto doc = nlohmann::json::parse(in);
+  EXPECT_EQ(doc["schema"], "sailcone.torus_continuation");
+  ASSERT_EQ(doc["points"].size(), 2U);
+  EXPECT_TRUE(doc["points"][1]["stable"].get<bool>());
+  for (const char* file : {"continuation.csv", "continuation.png", "continuation.svg", "manifest.json"}) {
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  }
+  // A start to choose, or a doubling to switch at, does not exist on a torus: refused, exit 2.
+  const auto s = call({"continue", f, "--parameter", "simulation.controls.damping_gain", "--from", "5e-3", "--to",
+                       "4.5e-3", "--start", "III.A.2+"});
+  EXPECT_EQ(s.code, 2);
+  EXPECT_NE(s.err.find("--start: a quasi-periodic config"), std::string::npos) << s.err;
+  const auto p = call({"continue", f, "--parameter", "simulation.controls.damping_gain", "--from", "5e-3", "--to",
+                       "4.5e-3", "--points", "1"});
+  EXPECT_EQ(p.code, 2);
+  EXPECT_NE(p.err.find("--points"), std::string::npos) << p.err;
+}
+
 TEST_F(Cli, PeriodicTakesATorqueTiltByALongSimulation) {
   // Fig. 10's tilt was refused: the response is quasi-periodic. Now the long simulation's
   // statistics and the largest Lyapunov exponent, saying what they are (issue 27 item 7).

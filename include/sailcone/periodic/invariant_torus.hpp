@@ -94,6 +94,14 @@ struct InvariantTorus {
                                              const Eigen::Vector3d& reference_L,
                                              const InvariantTorusOptions& options = {});
 
+/// The circle of `plant` by Newton from `guess` (a torus of a neighbouring plant, or its nodes
+/// extrapolated): on guess's chart (reference_AC) from its node values y, with its node count to
+/// start. No simulation first: the continuation's step. Throws std::invalid_argument for bad
+/// options or a guess without an odd number (>= 5) of nodes.
+[[nodiscard]] InvariantTorus invariant_torus_from(const sim::Plant& plant, const InvariantTorus& guess,
+                                                  const Eigen::Vector3d& reference_L,
+                                                  const InvariantTorusOptions& options = {});
+
 /// The state on the circle (t = 0) at spin angle theta [rad]: K(theta) interpolated.
 [[nodiscard]] sim::State torus_state(const InvariantTorus& torus, double theta);
 /// The spin angle [rad] of a state in the torus's chart: its attitude's rotation about n.

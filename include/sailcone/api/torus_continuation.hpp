@@ -1,0 +1,66 @@
+// sailcone façade — the invariant torus of a quasi-periodic response (a control torque tilted
+// away from n, Fig. 10) followed in any scalar config key: `continue` on a config the periodic
+// engine refuses. The first torus is found as `periodic` finds it (api/quasi_periodic_response:
+// a long simulation, then the invariant circle of the once-per-orbit map from its last state);
+// each next one by Newton from the one before (periodic/invariant_torus, warm-started on the
+// same chart, the nodes extrapolated from the last two tori). Newton does not need the torus to
+// attract, so the branch is followed through a loss of normal stability, which is reported
+// where the largest normal Lyapunov exponent crosses zero (located by the secant method).
+// Natural-parameter steps: a fold of tori ends the branch (Newton fails, the step is halved, and
+// the reason is given). Paper: Fig. 10's case; the method is the torus module's.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sailcone/api/quasi_periodic_response.hpp"
+#include "sailcone/config/simulation_document.hpp"
+#include "sailcone/periodic/invariant_torus.hpp"
+
+namespace sailcone {
+
+struct TorusContinuationOptions {
+  std::string parameter;           ///< config key path, e.g. simulation.controls.damping_gain
+  double from = 0.0;               ///< in the key's own unit
+  double to = 0.0;                 ///< in the key's own unit
+  std::size_t points = 41;         ///< [-] equally spaced values from `from` to `to`, 2 to 2001
+  int max_halvings = 6;            ///< [-] halvings of a step whose Newton fails before the branch ends
+  double locate_tolerance = 1e-6;  ///< [1/orbit] |largest normal exponent| at a located stability change
+  QuasiPeriodicOptions
+      start;  ///< the first torus's long simulation and options (its `torus_options` serve every point)
+  /// Called with (points done, points) after each point; optional (the CLI's progress bar).
+  std::function<void(std::size_t, std::size_t)> progress;
+  void validate() const;  ///< throws std::invalid_argument naming the field, its range and the value
+};
+
+struct TorusBranchPoint {
+  double parameter;  ///< in the key's own unit
+  periodic::InvariantTorus torus;
+};
+
+/// Where the torus gains or loses normal stability: the largest normal exponent crosses zero.
+struct TorusStabilityChange {
+  double parameter;         ///< in the key's own unit, located
+  bool loses;               ///< stable before (in the direction of the continuation), unstable after
+  int exponents_at_zero;    ///< [-] 2 when the largest two are a pair (a complex pair of normal multipliers: a torus
+                            ///< Neimark-Sacker point), else 1 (a real multiplier: +1 or -1)
+  double largest_exponent;  ///< [1/orbit] at the located point
+};
+
+struct TorusContinuationResult {
+  std::vector<TorusBranchPoint> points;
+  std::vector<TorusStabilityChange> changes;
+  QuasiPeriodicResponse start;  ///< the long simulation at `from` that the first torus came from
+  std::string stop_reason;      ///< "reached the end" or why the branch ended
+  Eigen::Vector3d reference_L;  ///< [-] the pointing errors' reference
+};
+
+/// Follows the invariant torus of the simulate config `config` in options.parameter. Throws
+/// std::invalid_argument for a key that does not exist or is not a number, a value outside the
+/// key's range, or bad options; std::runtime_error when no torus is found at `from`.
+[[nodiscard]] TorusContinuationResult continue_torus(const config::SimulationDocument& config,
+                                                     const TorusContinuationOptions& options);
+
+}  // namespace sailcone

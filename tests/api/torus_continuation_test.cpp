@@ -1,0 +1,135 @@
+// The invariant torus followed in a config key. Independent checks: as the tilt vanishes, the
+// damping gain where the torus loses normal stability is the one where the periodic engine's
+// response does (min-damping: another state, another integrator, exact variational equations,
+// a Neimark-Sacker point located on a pseudo-arclength branch); the ordinary simulator, kicked
+// off the torus, comes back above the located gain and leaves below it.
+#include "sailcone/api/torus_continuation.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "sailcone/api/min_damping.hpp"
+#include "support/sanitizer_scale.hpp"
+
+namespace sailcone {
+namespace {
+
+nlohmann::json fig10_torus_json() {
+  std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json");
+  return nlohmann::json::parse(in);
+}
+
+TorusContinuationOptions damping_down(double from, double to, std::size_t points) {
+  TorusContinuationOptions o;
+  o.parameter = "simulation.controls.damping_gain";
+  o.from = from;
+  o.to = to;
+  o.points = points;
+  return o;
+}
+
+/// The largest distance from the torus over `orbits` once-per-orbit points of a run kicked by
+/// `kick` in the body rates from the torus at spin angle 1 rad: the ordinary simulator, its own
+/// tolerances.
+double distance_after(const config::SimulationSpec& spec, const periodic::InvariantTorus& t, double kick, int orbits) {
+  sim::State x = periodic::torus_state(t, 1.0);
+  const double w_o = spec.plant.coefficients.orbit_rate;
+  x[4] += kick * w_o;
+  x[5] -= 0.5 * kick * w_o;
+  sim::IntegrationOptions io = spec.integration;
+  io.duration_orbits = orbits;
+  io.samples_per_orbit = 1.0;
+  const sim::State end = sim::simulate(spec.plant, x, io).samples.back().state;
+  const sim::State on = periodic::torus_state(t, periodic::torus_angle(t, end));
+  double d = 0.0;
+  for (int i = 4; i < 7; ++i) {
+    d = std::max(d, std::abs(end[static_cast<std::size_t>(i)] - on[static_cast<std::size_t>(i)]) / w_o);
+  }
+  return d;
+}
+
+TEST(TorusContinuation, OptionsAreCheckedNamingTheField) {
+  TorusContinuationOptions o = damping_down(5e-3, 5e-3, 5);
+  EXPECT_THROW(o.validate(), std::invalid_argument);  // from == to
+  o = damping_down(5e-3, 1e-3, 1);
+  try {
+    o.validate();
+    FAIL() << "one point was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'points' must be in [2, 2001], got 1"), std::string::npos) << e.what();
+  }
+  o = damping_down(5e-3, 1e-3, 5);
+  o.parameter.clear();
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+}
+
+TEST(TorusContinuation, Fig10sTorusLosesStabilityThroughATorusNeimarkSackerPoint) {
+  SAILCONE_RELEASE_ONLY("ten tori and their stability change, hundreds of orbit integrations each");
+  const config::SimulationDocument doc(fig10_torus_json(), "fig10");
+  const TorusContinuationResult r = continue_torus(doc, damping_down(5e-3, 5e-4, 10));
+  EXPECT_EQ(r.stop_reason, "reached the end");
+  ASSERT_EQ(r.points.size(), 10U);
+  EXPECT_TRUE(r.points.front().torus.stable);
+  EXPECT_FALSE(r.points.back().torus.stable);
+  for (const TorusBranchPoint& p : r.points) {
+    EXPECT_EQ(p.torus.termination, periodic::TorusTermination::converged) << p.parameter << " " << p.torus.message;
+  }
+  ASSERT_EQ(r.changes.size(), 1U);
+  const TorusStabilityChange& c = r.changes.front();
+  EXPECT_TRUE(c.loses);
+  EXPECT_EQ(c.exponents_at_zero, 2);  // a complex pair of normal multipliers: a torus Neimark-Sacker point
+  EXPECT_LE(std::abs(c.largest_exponent), 1e-6);
+  EXPECT_GT(c.parameter, 1e-3);
+  EXPECT_LT(c.parameter, 2e-3);
+
+  // The simulator's verdict on both sides: kicked by 1e-4 (rates / omega_o), 40 orbits. The
+  // normal multipliers' moduli there are about 0.9 and 1.1 per orbit.
+  const config::SimulationFamily family = doc.family("simulation.controls.damping_gain");
+  for (const double f : {0.8, 1.2}) {
+    const double kd = f * c.parameter;
+    const config::SimulationSpec s = family(kd);
+    // From the branch's nearest torus (not from the change itself, where the torus is not
+    // normally hyperbolic and the collocation is ill-conditioned).
+    const TorusBranchPoint* near = &r.points.front();
+    for (const TorusBranchPoint& p : r.points) {
+      if (std::abs(p.parameter - kd) < std::abs(near->parameter - kd)) near = &p;
+    }
+    const periodic::InvariantTorus t = periodic::invariant_torus_from(s.plant, near->torus, r.reference_L);
+    ASSERT_EQ(t.termination, periodic::TorusTermination::converged) << kd << " " << t.message;
+    EXPECT_EQ(t.stable, f > 1.0);
+    const double d = distance_after(s, t, 1e-4, 40);
+    if (f < 1.0) {
+      EXPECT_GT(d, 1e-3) << "k_d " << kd << ": the unstable torus should be left";
+    } else {
+      EXPECT_LT(d, 1e-5) << "k_d " << kd << ": the stable torus should be regained";
+    }
+  }
+}
+
+TEST(TorusContinuation, AsTheTiltVanishesTheStabilityChangeIsTheMinimumDampingGain) {
+  SAILCONE_RELEASE_ONLY("a torus continuation and a min-damping search");
+  nlohmann::json j = fig10_torus_json();
+  j["simulation"]["imperfections"]["misalign_tilt_deg"] = 0.01;
+  const TorusContinuationResult r =
+      continue_torus(config::SimulationDocument(j, "fig10 small tilt"), damping_down(2e-3, 1e-3, 5));
+  ASSERT_EQ(r.changes.size(), 1U);
+  j["simulation"]["imperfections"]["misalign_tilt_deg"] = 0.0;
+  MinDampingOptions mo;
+  mo.gain_from = 1e-4;
+  mo.gain_to = 5e-3;
+  const MinDampingResult m = minimum_damping_gain(config::SimulationDocument(j, "fig10 rotation"), mo);
+  ASSERT_EQ(m.points.front().status, MinDampingStatus::located);
+  EXPECT_EQ(m.points.front().loss, "neimark_sacker");
+  // Two engines: the torus's QR exponents (2e-5 per orbit) against the Neimark-Sacker point's
+  // location on the periodic branch; the 0.01 deg tilt moves the boundary by far less.
+  EXPECT_NEAR(r.changes.front().parameter, *m.points.front().damping_gain_min,
+              1e-3 * *m.points.front().damping_gain_min);
+}
+
+}  // namespace
+}  // namespace sailcone
