@@ -503,6 +503,9 @@ def min_damping(config, gain_from=None, gain_to=None, rotation_from=None, rotati
         Called as ``progress(done, total)`` between the steps (on the calling thread, with the
         GIL); an exception it raises stops the call and is raised.
 
+    On a config with a torque tilt the target is the invariant torus (``target_kind``
+    ``invariant_torus``), lost where its largest normal Lyapunov exponent crosses zero.
+
     Returns a MinDampingResult: the ``sailcone.min_damping`` document (a dict), printed as the
     command prints it, ``to_frame()`` its min_damping.csv.
     """

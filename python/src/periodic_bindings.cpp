@@ -189,8 +189,7 @@ void bind_periodic(py::module_& m) {
         const ConfigSource src = config_source(config);
         const config::SimulationDocument doc(src.json, src.origin);
         const config::SimulationSpec spec = doc.spec();
-        (void)periodic::ForcedSystem(spec.plant);
-        (void)damping_gain_range(spec, o);
+        (void)damping_gain_range(spec, o);  // a tilt is taken: its invariant torus is the target
         o.progress = progress_hook(progress);
         const MinDampingResult r = released([&] { return minimum_damping_gain(doc, o); });
         return job_parts(to_python(output::min_damping_document(spec, r)), output::min_damping_text(r),

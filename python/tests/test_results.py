@@ -69,6 +69,16 @@ def test_continue_of_a_tilt_follows_the_invariant_torus(analysis, tmp_path):
     assert list(frame["nodes"]) == [p["nodes"] for p in r.points]
 
 
+def test_min_damping_of_a_tilt_is_its_torus(analysis, tmp_path):
+    f = analysis / "fig10-torque-misalignment.json"
+    m = sailcone.min_damping(f, gain_from=1e-3, gain_to=2e-3)
+    check(m, sailcone.MinDampingResult, ("min-damping", f, "--gain-from", "1e-3", "--gain-to", "2e-3"),
+          tmp_path / "m", "min_damping.csv")
+    p = m.points[0]
+    assert p["target_kind"] == "invariant_torus" and p["status"] == "located"
+    assert p["loss"] == "torus_neimark_sacker" and 1e-3 < p["damping_gain_min"] < 2e-3
+
+
 def test_continuation_min_damping_season_monte_carlo(analysis, tmp_path):
     f8 = analysis / "fig8-robust-sun-offset-spin-error.json"
     c = sailcone.continue_response(f8, "simulation.imperfections.sun_offset_deg", 40, 50)

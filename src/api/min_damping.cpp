@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "sailcone/api/quasi_periodic_response.hpp"
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
@@ -16,6 +17,46 @@ namespace {
 
 constexpr const char* damping_key = "simulation.controls.damping_gain";
 constexpr const char* rotation_key = "simulation.imperfections.misalign_rotation_deg";
+
+/// The torus's loss, for a quasi-periodic config: its continuation from the top gain down.
+MinDampingPoint torus_min_damping(const config::SimulationDocument& c, const config::SimulationSpec& s,
+                                  const MinDampingResult& out, const MinDampingOptions& options) {
+  TorusContinuationOptions to;
+  to.parameter = damping_key;
+  to.from = out.gain_to;
+  to.to = out.gain_from;
+  to.points = options.torus_points;
+  to.stop_at_first_loss = true;
+  MinDampingPoint p;
+  p.misalign_rotation = s.plant.imperfections.misalign_rotation;
+  p.torus_branch = continue_torus(c, to);
+  const TorusContinuationResult& tb = *p.torus_branch;
+  p.branch.start = "the invariant torus the simulation settles on at the top gain";
+  p.branch.stop_reason = tb.stop_reason;
+  p.branch.autonomous = false;
+  p.branch.reference_L = tb.reference_L;
+  const periodic::InvariantTorus& top = tb.points.front().torus;
+  p.max_multiplier_at_top = std::exp(top.normal_exponents.front());
+  const TorusStabilityChange* loss = nullptr;
+  for (const TorusStabilityChange& ch : tb.changes) {
+    if (ch.loses) {
+      loss = &ch;
+      break;
+    }
+  }
+  if (!top.stable) {
+    p.status = MinDampingStatus::unstable_at_top;
+  } else if (loss != nullptr) {
+    p.status = MinDampingStatus::located;
+    p.damping_gain_min = loss->parameter;
+    p.loss = loss->exponents_at_zero == 2 ? "torus_neimark_sacker" : "torus_real_multiplier";
+  } else if (tb.stop_reason == "reached the end") {
+    p.status = MinDampingStatus::stable_over_range;
+  } else {
+    p.status = MinDampingStatus::branch_ended;
+  }
+  return p;
+}
 
 }  // namespace
 
@@ -41,6 +82,9 @@ void MinDampingOptions::validate() const {
   }
   if (max_points < 2 || max_points > 10000) {
     throw input_error(fmt::format("max_points: must be an integer in [2, 10000], got {}", max_points));
+  }
+  if (torus_points < 2 || torus_points > 2001) {
+    throw input_error(fmt::format("torus_points: must be in [2, 2001], got {}", torus_points));
   }
   solver.validate();
 }
@@ -88,6 +132,11 @@ MinDampingResult minimum_damping_gain(const config::SimulationDocument& config, 
     if (options.progress) options.progress(done++, rotations.size());
     const config::SimulationDocument c = rot ? config.with(rotation_key, *rot * constants::deg_per_rad) : config;
     const config::SimulationSpec s = c.spec();
+    if (!quasi_periodic_reason(s.plant).empty()) {
+      out.points.push_back(torus_min_damping(c, s, out, options));
+      out.autonomous = false;  // a torus: the sun's and the spin's two frequencies
+      continue;
+    }
     ContinuationOptions co;
     co.parameter = damping_key;
     co.from = out.gain_to;

@@ -145,6 +145,10 @@ TorusContinuationResult continue_torus(const config::SimulationDocument& config,
     TorusBranchPoint q{next, t};
     if (q.torus.stable != r.points.back().torus.stable) r.changes.push_back(locate(r.points.back(), q));
     r.points.push_back(std::move(q));
+    if (o.stop_at_first_loss && !r.changes.empty() && r.changes.back().loses) {
+      r.stop_reason = "stopped at the first loss of stability";
+      break;
+    }
     halvings = 0;
     step = std::abs(step * 2.0) <= std::abs(full) ? step * 2.0 : full;
     if (o.progress) {

@@ -83,8 +83,7 @@ Command add_min_damping_command(CLI::App& app, RunContext& ctx) {
     o.validate();
     const config::SimulationDocument config(config::read_json_file(a->file, "file"), a->file);
     const config::SimulationSpec spec = config.spec();
-    (void)periodic::ForcedSystem(spec.plant);  // refuses a tilt or an asymmetric body, naming the key
-    (void)damping_gain_range(spec, o);         // an empty range is refused before anything is written
+    (void)damping_gain_range(spec, o);  // an empty range is refused before anything is written
     OutputSet set(a->out_dir, min_damping_outputs, ctx);
     if (ctx.validate_only) return exit_success;
     set.open();

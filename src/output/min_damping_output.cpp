@@ -42,7 +42,11 @@ ojson min_damping_document(const config::SimulationSpec& spec, const MinDampingR
       {"search",
        "pseudo-arclength continuation in simulation.controls.damping_gain from damping_gain_to down; the "
        "first bifurcation is where the target stops being stable, located by bisection to 1/1024 of the step, then by linear interpolation of |mu| - 1"},
-      {"boundary", "rotations in order, each started from the previous one's target at damping_gain_to"}};
+      {"boundary", "rotations in order, each started from the previous one's target at damping_gain_to"},
+      {"torus",
+       "on a quasi-periodic config (a torque tilt) the target is the invariant torus the simulation settles on at "
+       "damping_gain_to, continued down at equally spaced gains; lost where its largest normal Lyapunov exponent "
+       "crosses zero (regula falsi to 1e-6 per orbit)"}};
   ojson pts = ojson::array();
   for (const MinDampingPoint& p : r.points) {
     ojson x;
@@ -54,7 +58,8 @@ ojson min_damping_document(const config::SimulationSpec& spec, const MinDampingR
     x["criticality"] = p.criticality.empty() ? ojson(nullptr) : ojson(p.criticality);
     x["max_multiplier_at_top"] = p.max_multiplier_at_top;
     x["target"] = p.branch.start;
-    x["branch_points"] = p.branch.points.size();
+    x["target_kind"] = p.torus_branch ? "invariant_torus" : "periodic_response";
+    x["branch_points"] = p.torus_branch ? p.torus_branch->points.size() : p.branch.points.size();
     x["stop_reason"] = p.branch.stop_reason;
     pts.push_back(std::move(x));
   }

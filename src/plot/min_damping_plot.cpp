@@ -1,5 +1,7 @@
 #include "sailcone/plot/min_damping_plot.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -49,15 +51,32 @@ void boundary(std::ostringstream& s, const MinDampingResult& r, const std::strin
   }
 }
 
+/// "neimark_sacker" as words: an underscore in the enhanced-text label would be a subscript.
+std::string loss_words(std::string loss) {
+  std::replace(loss.begin(), loss.end(), '_', ' ');
+  return loss;
+}
+
 void single(std::ostringstream& s, const MinDampingResult& r, const std::string& title) {
   const MinDampingPoint& p = r.points.front();
   s << "$m << EOD\n";
-  for (const BranchPoint& b : p.branch.points) s << fmt::format("{} {}\n", b.parameter, b.orbit.max_multiplier_modulus);
+  if (p.torus_branch) {
+    // The torus's largest normal multiplier modulus, exp of its largest normal exponent.
+    for (const TorusBranchPoint& b : p.torus_branch->points) {
+      s << fmt::format("{} {}\n", b.parameter, std::exp(b.torus.normal_exponents.front()));
+    }
+  } else {
+    for (const BranchPoint& b : p.branch.points) {
+      s << fmt::format("{} {}\n", b.parameter, b.orbit.max_multiplier_modulus);
+    }
+  }
   s << "EOD\n";
   s << fmt::format("set title \"Target's largest |μ| against k_d, rotation {:.3g} deg: {}\" noenhanced font ',13'\n",
                    p.misalign_rotation * constants::deg_per_rad, noenhanced_safe_text(title));
-  s << "set xlabel \"k_d [N m s/rad]\" font ',12'\nset ylabel \"largest non-trivial |μ|\" font ',12'\n"
-       "set logscale x\nset logscale y\nset format x '10^{%L}'\nset key outside right top font ',10'\n";
+  s << "set xlabel \"k_d [N m s/rad]\" font ',12'\n"
+    << (p.torus_branch ? "set ylabel \"the torus's largest normal |μ|\" font ',12'\n"
+                       : "set ylabel \"largest non-trivial |μ|\" font ',12'\n")
+    << "set logscale x\nset logscale y\nset format x '10^{%L}'\nset key outside right top font ',10'\n";
   if (r.design_damping_gain > 0.0) {
     s << fmt::format(
         "set arrow 3 from {0}, graph 0 to {0}, graph 1 nohead lw 1.5 dt 2 lc rgb '#000000'\n"
@@ -68,7 +87,7 @@ void single(std::ostringstream& s, const MinDampingResult& r, const std::string&
     s << fmt::format(
         "set arrow 1 from {0}, graph 0 to {0}, graph 1 nohead lw 1.5 dt 3 lc rgb '#D55E00'\n"
         "set label 2 'k_{{d,min}} = {0:.4g} ({1})' at {0}, graph 0.92 offset 0.5,0 font ',11' tc rgb '#D55E00'\n",
-        *p.damping_gain_min, p.loss);
+        *p.damping_gain_min, loss_words(p.loss));
   }
 }
 

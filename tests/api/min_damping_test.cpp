@@ -177,6 +177,39 @@ TEST(MinDamping, Fig10sGainIsJustAboveTheBoundaryOfItsMinus6DegreeRotation) {
   EXPECT_LT(*p.damping_gain_min, 5e-3);
 }
 
+TEST(MinDamping, Fig10sFullMisalignmentLosesItsTorusWhereTheTorusContinuationDoes) {
+  SAILCONE_RELEASE_ONLY("a torus continuation");
+  // With the tilt the target is the invariant torus; its loss is the torus continuation's first
+  // stability change (api/torus_continuation, itself checked against the periodic engine and the
+  // simulator), found here on other brackets: the same gain to the location's resolution.
+  std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const config::SimulationDocument doc(j, "fig10");
+  MinDampingOptions o;
+  o.gain_from = 1e-3;
+  o.gain_to = 5e-3;
+  o.torus_points = 5;
+  const MinDampingResult r = minimum_damping_gain(doc, o);
+  ASSERT_EQ(r.points.size(), 1U);
+  const MinDampingPoint& p = r.points.front();
+  ASSERT_EQ(p.status, MinDampingStatus::located) << p.branch.stop_reason;
+  ASSERT_TRUE(p.torus_branch.has_value());
+  EXPECT_FALSE(r.autonomous);
+  EXPECT_EQ(p.loss, "torus_neimark_sacker");
+  EXPECT_EQ(p.torus_branch->stop_reason, "stopped at the first loss of stability");
+  TorusContinuationOptions to;
+  to.parameter = "simulation.controls.damping_gain";
+  to.from = 5e-3;
+  to.to = 5e-4;
+  to.points = 10;
+  const TorusContinuationResult c = continue_torus(doc, to);
+  ASSERT_EQ(c.changes.size(), 1U);
+  EXPECT_NEAR(*p.damping_gain_min, c.changes.front().parameter, 1e-5 * c.changes.front().parameter);
+  EXPECT_LT(p.max_multiplier_at_top, 0.1);
+  o.torus_points = 1;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+}
+
 TEST(MinDamping, ABoundaryAgreesWithTheSingleRotationSearches) {
   SAILCONE_RELEASE_ONLY("the rotation sweep in MinDamping.ProgressCountsTheRotationsAndTheSweepIsTheCommandsFormula");
   const nlohmann::json j = fig7_misaligned(0.0);

@@ -694,6 +694,23 @@ TEST_F(Cli, MinDampingGivesTheBoundaryAndRefusesBadRangesBeforeWriting) {
   EXPECT_EQ(both.err, "sailcone: error: --beta-deg: give --beta or --beta-deg, not both\n");
 }
 
+TEST_F(Cli, MinDampingTakesATorqueTiltByItsInvariantTorus) {
+  const auto out = dir / "min_damping_tilt";
+  const auto r = call({"min-damping", std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json",
+                       "--gain-from", "1e-3", "--gain-to", "2e-3", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("torus_neimark_sacker"), std::string::npos) << r.out;
+  std::ifstream in(out / "min_damping.json");
+  const auto doc = nlohmann::json::parse(in);
+  EXPECT_EQ(doc["points"][0]["target_kind"], "invariant_torus");
+  EXPECT_EQ(doc["points"][0]["status"], "located");
+  // Inside the searched range; its value is checked against the periodic engine and the
+  // simulator in TorusContinuation.*.
+  EXPECT_GT(doc["points"][0]["damping_gain_min"].get<double>(), 1e-3);
+  EXPECT_LT(doc["points"][0]["damping_gain_min"].get<double>(), 2e-3);
+  EXPECT_TRUE(fs::exists(out / "min_damping.png"));
+}
+
 TEST_F(Cli, ContinueFollowsATorqueTiltsInvariantTorus) {
   // Fig. 10's tilt: no periodic response to continue; the invariant torus is followed instead.
   const std::string f = std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json";

@@ -3,6 +3,7 @@
 #include "sailcone/plot/min_damping_plot.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -10,7 +11,7 @@ namespace sailcone::plot {
 namespace {
 
 MinDampingPoint point(double rotation_deg, MinDampingStatus status, std::optional<double> k) {
-  MinDampingPoint p{rotation_deg * M_PI / 180.0, status, k, k ? "hopf" : "", 0.5, {}, ""};
+  MinDampingPoint p{rotation_deg * M_PI / 180.0, status, k, k ? "hopf" : "", 0.5, {}, "", std::nullopt};
   return p;
 }
 

@@ -12,6 +12,10 @@
 // ceases to exist. It is located by bisection to 1/1024 of the continuation step and linear
 // interpolation of |mu| - 1 inside the last bracket. "Minimum"
 // means: stable for every gain from it up to the top of the range.
+// On a quasi-periodic config (a torque tilt: Fig. 10's full misalignment) the target is the
+// invariant torus the simulation settles on at the top gain, continued down in equally spaced
+// steps (api/torus_continuation); it is lost where its largest normal Lyapunov exponent
+// crosses zero (regula falsi), through a torus Neimark-Sacker point or a real normal multiplier.
 // For a boundary, the rotations are taken in order and each one starts from the previous
 // one's target response at the top gain (Newton), so the target is followed continuously.
 #pragma once
@@ -24,6 +28,7 @@
 #include <vector>
 
 #include "sailcone/api/continuation.hpp"
+#include "sailcone/api/torus_continuation.hpp"
 #include "sailcone/config/simulation_config.hpp"
 
 namespace sailcone {
@@ -34,6 +39,9 @@ struct MinDampingOptions {
   /// [rad] misalignment rotations about n to sweep (a boundary), in order; empty: the config's own.
   std::vector<double> rotations;
   std::size_t max_points = 400;  ///< [-] branch points per continuation, 2 to 10000
+  /// [-] on a quasi-periodic config (a torque tilt): the tori, equally spaced from the top gain
+  /// down (api/torus_continuation), 2 to 2001
+  std::size_t torus_points = 41;
   periodic::PeriodicOptions solver;
   /// Called with (rotations done, rotations) before each rotation and at the end; optional (the
   /// CLI's progress bar; Python's Ctrl-C check).
@@ -55,10 +63,13 @@ struct MinDampingPoint {
   std::optional<double> damping_gain_min;  ///< [N m s/rad] when located
   std::string loss;                        ///< how it is lost: hopf, neimark_sacker, period_doubling, fold
   double max_multiplier_at_top;            ///< [-] the target's largest non-trivial |mu| at gain_to
-  ContinuationResult branch;               ///< the target continued from gain_to down
+  ContinuationResult branch;  ///< the target continued from gain_to down (for a torus: its start and stop_reason)
   /// Soft or hard, at a Hopf or Neimark-Sacker loss: supercritical (a small stable cycle or torus
   /// appears below the boundary), subcritical, degenerate, or resonance 1:k; empty otherwise.
   std::string criticality;
+  /// On a quasi-periodic config: the target's invariant torus continued from gain_to down. (Last,
+  /// so that the fields before it keep their order.)
+  std::optional<TorusContinuationResult> torus_branch;
 };
 
 struct MinDampingResult {

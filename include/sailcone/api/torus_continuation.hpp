@@ -22,14 +22,15 @@
 namespace sailcone {
 
 struct TorusContinuationOptions {
-  std::string parameter;           ///< config key path, e.g. simulation.controls.damping_gain
-  double from = 0.0;               ///< in the key's own unit
-  double to = 0.0;                 ///< in the key's own unit
-  std::size_t points = 41;         ///< [-] equally spaced values from `from` to `to`, 2 to 2001
-  int max_halvings = 6;            ///< [-] halvings of a step whose Newton fails before the branch ends
-  double locate_tolerance = 1e-6;  ///< [1/orbit] |largest normal exponent| at a located stability change
-  QuasiPeriodicOptions
-      start;  ///< the first torus's long simulation and options (its `torus_options` serve every point)
+  std::string parameter;            ///< config key path, e.g. simulation.controls.damping_gain
+  double from = 0.0;                ///< in the key's own unit
+  double to = 0.0;                  ///< in the key's own unit
+  std::size_t points = 41;          ///< [-] equally spaced values from `from` to `to`, 2 to 2001
+  int max_halvings = 6;             ///< [-] halvings of a step whose Newton fails before the branch ends
+  double locate_tolerance = 1e-6;   ///< [1/orbit] |largest normal exponent| at a located stability change
+  bool stop_at_first_loss = false;  ///< end the branch once a loss of stability is located (min-damping)
+  /// The first torus's long simulation and options (its `torus_options` serve every point).
+  QuasiPeriodicOptions start;
   /// Called with (points done, points) after each point; optional (the CLI's progress bar).
   std::function<void(std::size_t, std::size_t)> progress;
   void validate() const;  ///< throws std::invalid_argument naming the field, its range and the value
