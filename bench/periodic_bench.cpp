@@ -12,6 +12,8 @@
 #include "sailcone/api/continuation.hpp"
 #include "sailcone/api/equilibrium_diagram.hpp"
 #include "sailcone/api/periodic_analysis.hpp"
+#include "sailcone/api/quasi_periodic_response.hpp"
+#include "sailcone/api/torus_continuation.hpp"
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/config/simulation_document.hpp"
 
@@ -177,5 +179,45 @@ void BM_period_doubling_curve_100_points(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(points);
 }
 BENCHMARK(BM_period_doubling_curve_100_points)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+
+/// Fig. 10's full misalignment (rotation and tilt): the invariant torus alone, from a state after
+/// the long simulation's 80 orbits (collocation at 11 nodes, the normal exponents over 40000
+/// iterates, the statistics over 33 orbits): what `periodic` adds to the long simulation.
+void BM_invariant_torus_fig10(benchmark::State& state) {
+  const config::SimulationSpec spec =
+      config::load_simulation_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json");
+  sim::IntegrationOptions io = spec.integration;
+  io.duration_orbits = 80.0;
+  io.samples_per_orbit = 1.0;
+  const sim::State x = sim::simulate(spec.plant, spec.initial, io).samples.back().state;
+  long rhs = 0;
+  for (auto _ : state) {
+    const periodic::InvariantTorus t = periodic::invariant_torus(spec.plant, x, spec.metrics.reference_L);
+    rhs = t.rhs_evaluations;
+    benchmark::DoNotOptimize(t.normal_exponents.data());
+  }
+  state.counters["rhs"] = static_cast<double>(rhs);
+}
+BENCHMARK(BM_invariant_torus_fig10)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+
+/// `continue` on Fig. 10's full misalignment: the torus in k_d from 5e-3 to 5e-4 in 10 points,
+/// with its torus Neimark-Sacker point located (the long simulation at the start included).
+void BM_torus_continuation_fig10_10_points(benchmark::State& state) {
+  std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json");
+  const nlohmann::json config = nlohmann::json::parse(in);
+  TorusContinuationOptions o;
+  o.parameter = "simulation.controls.damping_gain";
+  o.from = 5e-3;
+  o.to = 5e-4;
+  o.points = 10;
+  std::size_t changes = 0;
+  for (auto _ : state) {
+    const TorusContinuationResult r = continue_torus(config::SimulationDocument(config, "fig10"), o);
+    changes = r.changes.size();
+    benchmark::DoNotOptimize(r.points.data());
+  }
+  state.counters["changes"] = static_cast<double>(changes);
+}
+BENCHMARK(BM_torus_continuation_fig10_10_points)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 }  // namespace

@@ -350,12 +350,14 @@ InvariantTorus solve_torus(const sim::Plant& plant, const TorusChart& chart, std
   bool resolved = false;
   while (true) {
     // Newton on the collocation equations y'(K(theta_j), theta_j) - K(theta_j') = 0.
-    maps = map_torus_nodes(map, y, theta, true, false, h);
+    // The images first: from a settled state the fitted guess often meets the tolerance
+    // already, and the differences (ten maps a node) are then not needed.
+    maps = map_torus_nodes(map, y, theta, false, false, h);
     Eigen::VectorXd res;
     double worst = largest_collocation_residual(maps.image, TrigInterpolant(m, node_matrix(y)), &res);
     int it = 0;
     while (worst > o.tolerance && it < o.max_newton) {
-      const TrigInterpolant k(m, node_matrix(y));
+      maps = map_torus_nodes(map, y, theta, true, false, h);  // the same images, with their differences
       const auto n5 = static_cast<Eigen::Index>(5 * m);
       Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(n5, n5);
       Eigen::VectorXd w, dw;
@@ -387,13 +389,7 @@ InvariantTorus solve_torus(const sim::Plant& plant, const TorusChart& chart, std
       ++r.newton_iterations;
       if (!(tw < worst)) break;
       y = trial;
-      worst = tw;
-      if (worst <= o.tolerance) {
-        maps.image = tm.image;
-        break;
-      }
-      maps = map_torus_nodes(map, y, theta, true, false, h);
-      worst = largest_collocation_residual(maps.image, TrigInterpolant(m, node_matrix(y)), &res);
+      worst = largest_collocation_residual(tm.image, TrigInterpolant(m, node_matrix(y)), &res);
     }
     r.nodes = m;
     r.residual = worst;

@@ -37,6 +37,7 @@ TEST(QuasiPeriodic, OnAPeriodicCaseTheLongSimulationIsThePeriodicResponse) {
   const PeriodicResponse& p = pa.responses.front();
   QuasiPeriodicOptions o;
   o.lyapunov_orbits = 20;
+  o.torus = false;  // the long simulation's own check (the torus's is in InvariantTorus.*)
   const QuasiPeriodicResponse q = quasi_periodic_response(spec, o);
   ASSERT_TRUE(q.converged);
   EXPECT_EQ(q.verdict, QuasiPeriodicVerdict::stable);
@@ -93,6 +94,7 @@ TEST(QuasiPeriodic, AsTheTiltVanishesTheResponseIsTheRotationOnlyPeriodicOne) {
   ASSERT_EQ(pa.responses.size(), 1U);
   QuasiPeriodicOptions o;
   o.lyapunov_orbits = 10;
+  o.torus = false;
   const QuasiPeriodicResponse q = quasi_periodic_response(tilted, o);
   ASSERT_TRUE(q.converged);
   EXPECT_NEAR(q.pointing_error_mean, pa.responses[0].pointing_error_mean, 3e-4);
@@ -107,6 +109,7 @@ TEST(QuasiPeriodic, ConvergenceIsTestedNotAssumed) {
   o.max_windows = 3;
   o.window_orbits = 5;
   o.lyapunov_orbits = 4;
+  o.torus = false;
   const QuasiPeriodicResponse q = quasi_periodic_response(spec, o);
   EXPECT_FALSE(q.converged);
   EXPECT_EQ(q.windows.size(), 3U);
@@ -118,6 +121,7 @@ TEST(QuasiPeriodic, ConvergenceIsTestedNotAssumed) {
   o.window_orbits = 2;
   o.max_windows = 2;
   o.lyapunov_orbits = 2;
+  o.torus = false;
   const QuasiPeriodicResponse early = quasi_periodic_response(spec, o);
   EXPECT_FALSE(early.converged);
 }

@@ -695,6 +695,7 @@ TEST_F(Cli, MinDampingGivesTheBoundaryAndRefusesBadRangesBeforeWriting) {
 }
 
 TEST_F(Cli, MinDampingTakesATorqueTiltByItsInvariantTorus) {
+  SAILCONE_RELEASE_ONLY("41 tori, hundreds of orbit integrations each");
   const auto out = dir / "min_damping_tilt";
   const auto r = call({"min-damping", std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig10-torque-misalignment.json",
                        "--gain-from", "1e-3", "--gain-to", "2e-3", "--out", out.string()});

@@ -127,6 +127,24 @@ TEST(InvariantTorus, NewtonFindsTheSameCircleFromAPoorGuess) {
   for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(t.normal_exponents[i], settled.normal_exponents[i], 1e-4) << i;
 }
 
+TEST(InvariantTorus, ATorusNewtonCannotReachIsAResultThatSaysSo) {
+  // A residual below the map's own integration error: Newton stops, and the result says why
+  // instead of throwing (the long simulation still answers in `periodic`).
+  const config::SimulationSpec spec = torus_case("fig10-torque-misalignment.json");
+  InvariantTorusOptions o;
+  o.tolerance = 1e-14;
+  o.off_node_tolerance = 1e-14;
+  o.max_newton = 1;
+  o.guess_orbits = 10;
+  const InvariantTorus t = invariant_torus(spec.plant, spec.initial, spec.metrics.reference_L, o);
+  EXPECT_EQ(t.termination, TorusTermination::newton_failed);
+  EXPECT_NE(t.message.find("Newton stopped at a node residual"), std::string::npos) << t.message;
+  EXPECT_GT(t.residual, o.tolerance);
+  EXPECT_TRUE(t.y.empty());
+  EXPECT_THROW((void)torus_state(t, 0.0), std::invalid_argument);
+  EXPECT_STREQ(to_string(t.termination), "newton_failed");
+}
+
 TEST(InvariantTorus, AsTheTiltVanishesTheNormalExponentsAreTheFloquetMultipliers) {
   SAILCONE_RELEASE_ONLY("hundreds of one-orbit integrations");
   config::SimulationSpec spec = torus_case("fig10-torque-misalignment.json");
