@@ -190,5 +190,24 @@ TEST(InvariantTorus, Fig10sStatisticsAreTheLongSimulations) {
   EXPECT_EQ(q.verdict, QuasiPeriodicVerdict::stable);
 }
 
+TEST(InvariantTorus, ANonAxisymmetricBodysTorusIsTheLongSimulations) {
+  SAILCONE_RELEASE_ONLY("a long simulation and a torus of 23 nodes");
+  // Fig. 8 (no tilt) with transverse inertias 5 % apart: the spin angle enters the inertia, the
+  // response is quasi-periodic, and the same graph over the spin angle holds (23 nodes here).
+  config::SimulationSpec spec = torus_case("fig8-robust-sun-offset-spin-error.json");
+  const double it = spec.plant.inertia_C(0, 0);
+  spec.plant.inertia_C(0, 0) = 1.05 * it;
+  spec.plant.inertia_C(1, 1) = 0.95 * it;
+  const QuasiPeriodicResponse q = quasi_periodic_response(spec);
+  ASSERT_TRUE(q.converged);
+  ASSERT_TRUE(q.torus.has_value());
+  const InvariantTorus& t = *q.torus;
+  ASSERT_EQ(t.termination, TorusTermination::converged) << t.message;
+  EXPECT_GT(t.nodes, 11);  // 11 nodes leave an error between them over 1e-6
+  EXPECT_NEAR(t.pointing_error_mean, q.pointing_error_mean, 1e-4);
+  EXPECT_NEAR(t.pointing_error_max, q.pointing_error_max, 2e-4);
+  EXPECT_TRUE(t.stable);
+}
+
 }  // namespace
 }  // namespace sailcone::periodic
