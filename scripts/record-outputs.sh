@@ -98,6 +98,11 @@ run bp_curve continue "$a/fig7-potential-control.json" --parameter sailcraft.cm_
 run min_damping_fig7 min-damping "$a/fig7-potential-control.json" --rotation-from -6 --rotation-to 6 --points 3 --json \
     --out min_damping_fig7 --force
 run min_damping_fig7_single min-damping "$a/fig7-potential-control.json" --gain-to 1e-2 --out min_damping_fig7_single --force
+# The invariant torus of Fig. 10's full misalignment followed in k_d, and its loss.
+run torus_continue_fig10 continue "$a/fig10-torque-misalignment.json" --parameter simulation.controls.damping_gain \
+    --from 5e-3 --to 5e-4 --points 10 --json --out torus_continue_fig10 --force
+run torus_min_damping_fig10 min-damping "$a/fig10-torque-misalignment.json" --gain-from 1e-3 --gain-to 2e-3 --json \
+    --out torus_min_damping_fig10 --force
 # Anti-sun: the numerical engine's diagram and verification.
 python3 - "$a/paper-example.json" > anti_sun.json <<'EOF'
 import json, sys
