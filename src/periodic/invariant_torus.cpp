@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <complex>
 #include <functional>
 #include <limits>
 
@@ -137,6 +138,8 @@ class TrigInterpolant {
     trig_weights(m_, theta, w, dw);
     return values_ * dw;
   }
+  /// With the weights (or their derivatives) at some theta already taken.
+  [[nodiscard]] Eigen::VectorXd with(const Eigen::VectorXd& weights) const { return values_ * weights; }
 
  private:
   int m_;
@@ -270,16 +273,22 @@ std::vector<double> spin_advances(const std::vector<CirclePoint>& image, const s
 }  // namespace
 
 void trig_weights(int m, double theta, Eigen::VectorXd& w, Eigen::VectorXd& dw) {
+  // w_j = (1 + 2 sum_k cos k d_j) / M with d_j = theta - 2 pi j / M; the cos and sin of k d_j by
+  // rotation, e^{i k d} = e^{i (k-1) d} e^{i d}: one sincos a node instead of (M - 1) / 2 (the
+  // sincos were half of a torus's time). The recurrence loses about k eps, under 1e-13 for
+  // any node count the options allow.
   const int nh = (m - 1) / 2;
   w.resize(m);
   dw.resize(m);
   for (int j = 0; j < m; ++j) {
-    const double d = theta - torus_two_pi * j / m;
+    const std::complex<double> e = std::polar(1.0, theta - torus_two_pi * j / m);
     double s = 0.5;
     double ds = 0.0;
+    std::complex<double> ek = e;
     for (int k = 1; k <= nh; ++k) {
-      s += std::cos(k * d);
-      ds -= k * std::sin(k * d);
+      s += ek.real();
+      ds -= k * ek.imag();
+      ek *= e;
     }
     w(j) = 2.0 * s / m;
     dw(j) = 2.0 * ds / m;
@@ -458,9 +467,11 @@ InvariantTorus solve_torus(const sim::Plant& plant, const TorusChart& chart, std
   const TrigInterpolant jac_of(m, jac_values);
   const TrigInterpolant adv_of(m, adv_values);
   const TrigInterpolant k(m, node_matrix(y));
-  const auto tangent = [&](double t) {
+  // The weights at one theta serve the Jacobian, the advance and the tangent there.
+  Eigen::VectorXd wt, dwt;
+  const auto tangent = [&](const Eigen::VectorXd& dweights) {
     Vec6 v;
-    v.head<5>() = k.slope(t);
+    v.head<5>() = k.with(dweights);
     v(5) = 1.0;
     return Vec6(v.normalized());
   };
@@ -468,7 +479,8 @@ InvariantTorus solve_torus(const sim::Plant& plant, const TorusChart& chart, std
   // QR along the circle map's iterates, the tangent held as the first direction.
   double t = 0.0;
   double lift = 0.0;
-  Vec6 v = tangent(t);
+  trig_weights(m, t, wt, dwt);
+  Vec6 v = tangent(dwt);
   Eigen::Matrix<double, 6, 5> u = Eigen::Matrix<double, 6, 5>::Identity();
   u -= v * (v.transpose() * u);
   u = Eigen::HouseholderQR<Eigen::Matrix<double, 6, 5>>(u).householderQ() * Eigen::Matrix<double, 6, 5>::Identity();
@@ -479,12 +491,13 @@ InvariantTorus solve_torus(const sim::Plant& plant, const TorusChart& chart, std
   orbit_theta.reserve(static_cast<std::size_t>(iters));
   for (int i = 0; i < iters; ++i) {
     orbit_theta.push_back(t);
-    const Eigen::VectorXd jv = jac_of.at(t);
+    const Eigen::VectorXd jv = jac_of.with(wt);
     const Mat6 jt = Eigen::Map<const Mat6>(jv.data());
-    const double d = adv_of.at(t)(0);
+    const double d = adv_of.with(wt)(0);
     lift += d;
     const double t2 = wrap_angle(t + d);
-    const Vec6 v2 = tangent(t2);
+    trig_weights(m, t2, wt, dwt);  // for the tangent at t2, and the next step's Jacobian and advance
+    const Vec6 v2 = tangent(dwt);
     tangent_sum += std::log(std::abs(v2.dot(jt * v)));
     Eigen::Matrix<double, 6, 5> z = jt * u;
     z -= v2 * (v2.transpose() * z);

@@ -47,6 +47,23 @@ TEST(InvariantTorus, TheInterpolantReproducesTrigonometricPolynomialsAndTheirSlo
   for (int j = 0; j < m; ++j) EXPECT_NEAR(w(j), j == 3 ? 1.0 : 0.0, 1e-14);
 }
 
+TEST(InvariantTorus, TheWeightsRecurrencesHoldAtTheLargestNodeCount) {
+  // The weights turn e^{i d} harmonic by harmonic: at 401 nodes (the most the options allow,
+  // 200 harmonics) the rounding of that recurrence must stay far below the tolerances.
+  const int m = 401;
+  Eigen::VectorXd values(m);
+  for (int j = 0; j < m; ++j) values(j) = std::cos(150.0 * 2.0 * constants::pi * j / m);
+  Eigen::VectorXd w, dw;
+  for (double t : {0.3, 2.0, -1.1}) {
+    trig_weights(m, t, w, dw);
+    EXPECT_NEAR(w.dot(values), std::cos(150.0 * t), 1e-11) << t;
+    EXPECT_NEAR(dw.dot(values), -150.0 * std::sin(150.0 * t), 1e-8) << t;
+    EXPECT_NEAR(w.sum(), 1.0, 1e-12);
+  }
+  trig_weights(m, 2.0 * constants::pi * 400 / m, w, dw);  // at a node: the Kronecker delta
+  for (int j = 0; j < m; ++j) EXPECT_NEAR(w(j), j == 400 ? 1.0 : 0.0, 1e-12) << j;
+}
+
 TEST(InvariantTorus, OptionsAreCheckedNamingTheField) {
   InvariantTorusOptions o;
   o.nodes = 12;
