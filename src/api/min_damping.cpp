@@ -27,6 +27,7 @@ MinDampingPoint torus_min_damping(const config::SimulationDocument& c, const con
   to.to = out.gain_from;
   to.points = options.torus_points;
   to.stop_at_first_loss = true;
+  to.geometric = true;  // the range spans decades (by default a factor 1000), as the search's own log axis
   MinDampingPoint p;
   p.misalign_rotation = s.plant.imperfections.misalign_rotation;
   p.torus_branch = continue_torus(c, to);

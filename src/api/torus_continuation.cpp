@@ -49,6 +49,9 @@ void TorusContinuationOptions::validate() const {
     throw input_error(fmt::format("'from' and 'to' must be finite and differ, got {} and {}", from, to));
   }
   if (points < 2 || points > 2001) throw input_error(fmt::format("'points' must be in [2, 2001], got {}", points));
+  if (geometric && !(from > 0.0 && to > 0.0)) {
+    throw input_error(fmt::format("'geometric': both ends must be positive, got {} and {}", from, to));
+  }
   if (max_halvings < 0 || max_halvings > 20) {
     throw input_error(fmt::format("'max_halvings' must be in [0, 20], got {}", max_halvings));
   }
@@ -115,18 +118,22 @@ TorusContinuationResult continue_torus(const config::SimulationDocument& config,
     return c;
   };
 
-  const double full = (o.to - o.from) / static_cast<double>(o.points - 1);
+  // Steps in s = the key (equal spacing) or s = ln(key) (geometric).
+  const auto s_of = [&](double p) { return o.geometric ? std::log(p) : p; };
+  const auto p_of = [&](double s) { return o.geometric ? std::exp(s) : s; };
+  const double s_from = s_of(o.from), s_to = s_of(o.to);
+  const double full = (s_to - s_from) / static_cast<double>(o.points - 1);
   double step = full;
   int halvings = 0;
-  const double span = std::abs(o.to - o.from);
+  const double span = std::abs(s_to - s_from);
   while (true) {
-    const double p = r.points.back().parameter;
-    const double left = o.to - p;
-    if (std::abs(left) <= 1e-12 * span) {
+    const double sp = s_of(r.points.back().parameter);
+    const double left = s_to - sp;
+    if (r.points.back().parameter == o.to || std::abs(left) <= 1e-12 * span) {
       r.stop_reason = "reached the end";
       break;
     }
-    const double next = std::abs(left) <= std::abs(step) * (1.0 + 1e-9) ? o.to : p + step;
+    const double next = std::abs(left) <= std::abs(step) * (1.0 + 1e-9) ? o.to : p_of(sp + step);
     const config::SimulationSpec s = family(next);
     const periodic::InvariantTorus t =
         periodic::invariant_torus_from(s.plant, predicted(r.points, next), reference_at(s, r.reference_L), to);
@@ -152,7 +159,7 @@ TorusContinuationResult continue_torus(const config::SimulationDocument& config,
     halvings = 0;
     step = std::abs(step * 2.0) <= std::abs(full) ? step * 2.0 : full;
     if (o.progress) {
-      o.progress(static_cast<std::size_t>(std::lround(1000.0 * std::abs(next - o.from) / span)), 1000);
+      o.progress(static_cast<std::size_t>(std::lround(1000.0 * std::abs(s_of(next) - s_from) / span)), 1000);
     }
   }
   return r;

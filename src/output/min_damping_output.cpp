@@ -45,7 +45,7 @@ ojson min_damping_document(const config::SimulationSpec& spec, const MinDampingR
       {"boundary", "rotations in order, each started from the previous one's target at damping_gain_to"},
       {"torus",
        "on a quasi-periodic config (a torque tilt) the target is the invariant torus the simulation settles on at "
-       "damping_gain_to, continued down at equally spaced gains; lost where its largest normal Lyapunov exponent "
+       "damping_gain_to, continued down at geometrically spaced gains; lost where its largest normal Lyapunov exponent "
        "crosses zero (regula falsi to 1e-6 per orbit)"}};
   ojson pts = ojson::array();
   for (const MinDampingPoint& p : r.points) {

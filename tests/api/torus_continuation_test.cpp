@@ -66,6 +66,21 @@ TEST(TorusContinuation, OptionsAreCheckedNamingTheField) {
   o = damping_down(5e-3, 1e-3, 5);
   o.parameter.clear();
   EXPECT_THROW(o.validate(), std::invalid_argument);
+  o = damping_down(5e-3, -1e-3, 5);
+  o.geometric = true;
+  EXPECT_THROW(o.validate(), std::invalid_argument);  // a ratio needs two positive ends
+}
+
+TEST(TorusContinuation, GeometricStepsAreAConstantRatio) {
+  SAILCONE_RELEASE_ONLY("four tori");
+  TorusContinuationOptions o = damping_down(8e-3, 1e-3, 4);
+  o.geometric = true;
+  const TorusContinuationResult r = continue_torus(config::SimulationDocument(fig10_torus_json(), "fig10"), o);
+  ASSERT_EQ(r.points.size(), 4U);
+  EXPECT_NEAR(r.points[1].parameter, 4e-3, 1e-15);  // 8e-3 * (1/8)^(1/3) = 4e-3
+  EXPECT_NEAR(r.points[2].parameter, 2e-3, 1e-15);
+  EXPECT_EQ(r.points[3].parameter, 1e-3);  // the end exactly
+  EXPECT_EQ(r.stop_reason, "reached the end");
 }
 
 TEST(TorusContinuation, Fig10sTorusLosesStabilityThroughATorusNeimarkSackerPoint) {

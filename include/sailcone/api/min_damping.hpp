@@ -13,7 +13,7 @@
 // interpolation of |mu| - 1 inside the last bracket. "Minimum"
 // means: stable for every gain from it up to the top of the range.
 // On a quasi-periodic config (a torque tilt: Fig. 10's full misalignment) the target is the
-// invariant torus the simulation settles on at the top gain, continued down in equally spaced
+// invariant torus the simulation settles on at the top gain, continued down in geometrically spaced
 // steps (api/torus_continuation); it is lost where its largest normal Lyapunov exponent
 // crosses zero (regula falsi), through a torus Neimark-Sacker point or a real normal multiplier.
 // For a boundary, the rotations are taken in order and each one starts from the previous
@@ -39,7 +39,7 @@ struct MinDampingOptions {
   /// [rad] misalignment rotations about n to sweep (a boundary), in order; empty: the config's own.
   std::vector<double> rotations;
   std::size_t max_points = 400;  ///< [-] branch points per continuation, 2 to 10000
-  /// [-] on a quasi-periodic config (a torque tilt): the tori, equally spaced from the top gain
+  /// [-] on a quasi-periodic config (a torque tilt): the tori, geometrically spaced from the top gain
   /// down (api/torus_continuation), 2 to 2001
   std::size_t torus_points = 41;
   periodic::PeriodicOptions solver;

@@ -22,12 +22,13 @@
 namespace sailcone {
 
 struct TorusContinuationOptions {
-  std::string parameter;            ///< config key path, e.g. simulation.controls.damping_gain
-  double from = 0.0;                ///< in the key's own unit
-  double to = 0.0;                  ///< in the key's own unit
-  std::size_t points = 41;          ///< [-] equally spaced values from `from` to `to`, 2 to 2001
-  int max_halvings = 6;             ///< [-] halvings of a step whose Newton fails before the branch ends
-  double locate_tolerance = 1e-6;   ///< [1/orbit] |largest normal exponent| at a located stability change
+  std::string parameter;           ///< config key path, e.g. simulation.controls.damping_gain
+  double from = 0.0;               ///< in the key's own unit
+  double to = 0.0;                 ///< in the key's own unit
+  std::size_t points = 41;         ///< [-] equally spaced values from `from` to `to`, 2 to 2001
+  int max_halvings = 6;            ///< [-] halvings of a step whose Newton fails before the branch ends
+  double locate_tolerance = 1e-6;  ///< [1/orbit] |largest normal exponent| at a located stability change
+  bool geometric = false;          ///< the values spaced by a constant ratio, not a constant difference (both ends > 0)
   bool stop_at_first_loss = false;  ///< end the branch once a loss of stability is located (min-damping)
   /// The first torus's long simulation and options (its `torus_options` serve every point).
   QuasiPeriodicOptions start;
