@@ -34,7 +34,7 @@ ojson torus_json(const periodic::InvariantTorus& t, const periodic::InvariantTor
   j["integrator_relative_tolerance"] = o.relative_tolerance;
   if (t.termination != periodic::TorusTermination::newton_failed) {
     j["rotation_number_turns_per_orbit"] = t.rotation_number;
-    j["spin_frequency_rad_per_s"] = t.spin_frequency;
+    j["spin_frequency_rad_per_s"] = periodic::spin_frequency(t);
     j["tangent_exponent_per_orbit"] = t.tangent_exponent;
     j["normal_exponents_per_orbit"] = t.normal_exponents;
     ojson moduli = ojson::array();

@@ -43,8 +43,8 @@ struct TorusChart {
   double w_o;  ///< [rad/s] the scale of the rates
 };
 
-TorusChart torus_chart_at(const sim::State& x, double w_o) {
-  Eigen::Quaterniond q(x[0], x[1], x[2], x[3]);
+/// The chart whose reference attitude is q_AC (normalized here).
+TorusChart torus_chart_of(Eigen::Quaterniond q, double w_o) {
   q.normalize();
   TorusChart c{};
   c.r_c = q.toRotationMatrix();
@@ -53,6 +53,11 @@ TorusChart torus_chart_at(const sim::State& x, double w_o) {
   c.n_c = c.r_c.col(2);
   c.w_o = w_o;
   return c;
+}
+
+/// The chart centred on a state's attitude.
+TorusChart torus_chart_at(const sim::State& x, double w_o) {
+  return torus_chart_of(Eigen::Quaterniond(x[0], x[1], x[2], x[3]), w_o);
 }
 
 Eigen::Matrix3d off_reference_rotation(const Eigen::Vector3d& rv) {
@@ -297,23 +302,13 @@ void trig_weights(int m, double theta, Eigen::VectorXd& w, Eigen::VectorXd& dw) 
 
 sim::State torus_state(const InvariantTorus& torus, double theta) {
   if (torus.y.empty()) throw input_error("torus_state: the torus has no nodes (it did not converge)");
-  sim::State x{};
-  x[0] = torus.reference_AC.w();
-  x[1] = torus.reference_AC.x();
-  x[2] = torus.reference_AC.y();
-  x[3] = torus.reference_AC.z();
-  const TorusChart c = torus_chart_at(x, torus.orbit_rate);
+  const TorusChart c = torus_chart_of(torus.reference_AC, torus.orbit_rate);
   const TrigInterpolant k(static_cast<int>(torus.y.size()), node_matrix(torus.y));
   return torus_encode(c, Vec5(k.at(theta)), theta);
 }
 
 double torus_angle(const InvariantTorus& torus, const sim::State& x) {
-  sim::State ref{};
-  ref[0] = torus.reference_AC.w();
-  ref[1] = torus.reference_AC.x();
-  ref[2] = torus.reference_AC.y();
-  ref[3] = torus.reference_AC.z();
-  return torus_decode(torus_chart_at(ref, torus.orbit_rate), x).theta;
+  return torus_decode(torus_chart_of(torus.reference_AC, torus.orbit_rate), x).theta;
 }
 
 void InvariantTorusOptions::validate() const {
@@ -522,7 +517,6 @@ InvariantTorus solve_torus(const sim::Plant& plant, const TorusChart& chart, std
   Eigen::Quaterniond q0(x0[0], x0[1], x0[2], x0[3]);
   const double spin_turns = w_A.dot(q0.toRotationMatrix().col(2)) / w_o;  // omega_n T / 2 pi
   r.rotation_number = frac_turns + std::round(spin_turns - frac_turns);
-  r.spin_frequency = r.rotation_number * w_o;
 
   // The pointing error over the torus: one orbit from each of 3M points of the circle.
   const int s = 3 * m;
@@ -585,12 +579,7 @@ InvariantTorus invariant_torus_from(const sim::Plant& plant, const InvariantToru
     throw input_error(
         fmt::format("invariant_torus_from: the guess must have an odd number (>= 5) of nodes, got {}", guess.y.size()));
   }
-  sim::State ref{};
-  ref[0] = guess.reference_AC.w();
-  ref[1] = guess.reference_AC.x();
-  ref[2] = guess.reference_AC.y();
-  ref[3] = guess.reference_AC.z();
-  const TorusChart chart = torus_chart_at(ref, plant.coefficients.orbit_rate);
+  const TorusChart chart = torus_chart_of(guess.reference_AC, plant.coefficients.orbit_rate);
   InvariantTorus r;
   r.reference_AC = guess.reference_AC;
   r.orbit_rate = chart.w_o;

@@ -76,7 +76,6 @@ struct InvariantTorus {
   std::vector<Eigen::Matrix<double, 5, 1>> y;           ///< [rad; -] K at the nodes: (a, b, omega_A / omega_o)
   std::vector<Eigen::Vector3d> n_L;                     ///< [-] the sail normal at each node (t = 0)
   double rotation_number = 0.0;              ///< [turns/orbit] the spin angle's mean advance per orbit (a lift)
-  double spin_frequency = 0.0;               ///< [rad/s] 2 pi rotation_number / T: the torus's second frequency
   double tangent_exponent = 0.0;             ///< [1/orbit] along the circle (0 unless the circle is phase-locked)
   std::vector<double> normal_exponents;      ///< [1/orbit] the five normal Lyapunov exponents, largest first
   bool stable = false;                       ///< every normal exponent below zero
@@ -101,6 +100,11 @@ struct InvariantTorus {
 [[nodiscard]] InvariantTorus invariant_torus_from(const sim::Plant& plant, const InvariantTorus& guess,
                                                   const Eigen::Vector3d& reference_L,
                                                   const InvariantTorusOptions& options = {});
+
+/// [rad/s] the torus's second frequency, the spin angle's: 2 pi rotation_number / T.
+[[nodiscard]] inline double spin_frequency(const InvariantTorus& t) {
+  return t.rotation_number * t.orbit_rate;
+}
 
 /// The state on the circle (t = 0) at spin angle theta [rad]: K(theta) interpolated.
 [[nodiscard]] sim::State torus_state(const InvariantTorus& torus, double theta);
