@@ -55,25 +55,25 @@ enum class QuasiPeriodicVerdict { stable, chaotic, not_converged };
 [[nodiscard]] const char* to_string(QuasiPeriodicVerdict v);
 
 struct QuasiPeriodicResponse {
-  std::string method;            ///< says what it is: the torus and the long simulation
-  std::string why;               ///< why the periodic engine does not apply (the key)
-  Eigen::Vector3d reference_L;   ///< [-] what the pointing error is measured from
-  std::string reference_source;  ///< "simulation.metrics.reference (or the control target)", ...
-  double transient_orbits;       ///< [orbits] discarded
+  std::string method;                                     ///< says what it is: the torus and the long simulation
+  std::string why;                                        ///< why the periodic engine does not apply (the key)
+  Eigen::Vector3d reference_L = Eigen::Vector3d::Zero();  ///< [-] what the pointing error is measured from
+  std::string reference_source;   ///< "simulation.metrics.reference (or the control target)", ...
+  double transient_orbits = 0.0;  ///< [orbits] discarded
   std::vector<PointingWindow> windows;
-  bool converged;                       ///< the last two windows agree to the tolerance
-  double tolerance;                     ///< [rad] that tolerance
-  double pointing_error_mean;           ///< [rad] over the last two windows
-  double pointing_error_max;            ///< [rad] over the last two windows
-  double pointing_error_peak_to_peak;   ///< [rad] over the last two windows
-  double lyapunov_exponent;             ///< [1/orbit] the largest, over all intervals
-  double lyapunov_exponent_first_half;  ///< [1/orbit] over the first half of them (its convergence)
-  double lyapunov_exponent_per_second;  ///< [1/s]
-  int lyapunov_orbits;                  ///< [-]
-  QuasiPeriodicVerdict verdict;
+  bool converged = false;                     ///< the last two windows agree to the tolerance
+  double tolerance = 0.0;                     ///< [rad] that tolerance
+  double pointing_error_mean = 0.0;           ///< [rad] over the last two windows
+  double pointing_error_max = 0.0;            ///< [rad] over the last two windows
+  double pointing_error_peak_to_peak = 0.0;   ///< [rad] over the last two windows
+  double lyapunov_exponent = 0.0;             ///< [1/orbit] the largest, over all intervals
+  double lyapunov_exponent_first_half = 0.0;  ///< [1/orbit] over the first half of them (its convergence)
+  double lyapunov_exponent_per_second = 0.0;  ///< [1/s]
+  int lyapunov_orbits = 0;                    ///< [-]
+  QuasiPeriodicVerdict verdict = QuasiPeriodicVerdict::not_converged;
   std::vector<sim::Sample> last_window;           ///< the samples of the last window (for the table and the plots)
   std::vector<double> last_window_error;          ///< [rad] their pointing errors
-  long rhs_evaluations;                           ///< right-hand sides of every run together (the torus's included)
+  long rhs_evaluations = 0;                       ///< right-hand sides of every run together (the torus's included)
   std::optional<periodic::InvariantTorus> torus;  ///< when options.torus: its own termination says whether it converged
 };
 

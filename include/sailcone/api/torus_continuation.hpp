@@ -38,17 +38,17 @@ struct TorusContinuationOptions {
 };
 
 struct TorusBranchPoint {
-  double parameter;  ///< in the key's own unit
+  double parameter = 0.0;  ///< in the key's own unit
   periodic::InvariantTorus torus;
 };
 
 /// Where the torus gains or loses normal stability: the largest normal exponent crosses zero.
 struct TorusStabilityChange {
-  double parameter;         ///< in the key's own unit, located
-  bool loses;               ///< stable before (in the direction of the continuation), unstable after
-  int exponents_at_zero;    ///< [-] 2 when the largest two are a pair (a complex pair of normal multipliers: a torus
-                            ///< Neimark-Sacker point), else 1 (a real multiplier: +1 or -1)
-  double largest_exponent;  ///< [1/orbit] at the located point
+  double parameter = 0.0;     ///< in the key's own unit, located
+  bool loses = false;         ///< stable before (in the direction of the continuation), unstable after
+  int exponents_at_zero = 1;  ///< [-] 2 when the largest two are a pair (a complex pair of normal multipliers: a torus
+                              ///< Neimark-Sacker point), else 1 (a real multiplier: +1 or -1)
+  double largest_exponent = 0.0;  ///< [1/orbit] at the located point
 };
 
 struct TorusContinuationResult {
@@ -56,7 +56,7 @@ struct TorusContinuationResult {
   std::vector<TorusStabilityChange> changes;
   QuasiPeriodicResponse start;  ///< the long simulation at `from` that the first torus came from
   std::string stop_reason;      ///< "reached the end" or why the branch ended
-  Eigen::Vector3d reference_L;  ///< [-] the pointing errors' reference
+  Eigen::Vector3d reference_L = Eigen::Vector3d::Zero();  ///< [-] the pointing errors' reference
 };
 
 /// Follows the invariant torus of the simulate config `config` in options.parameter. Throws
