@@ -1,8 +1,10 @@
 #include "sailcone/periodic/forced_system.hpp"
 #include "sailcone/periodic/rhs_budget.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -39,6 +41,69 @@ ForcedSystem::ForcedSystem(const sim::Plant& plant) : plant_(plant), k_(plant.co
   sun_A_ = model::sun_A(plant.orbit, plant.imperfections.sun_offset);
   cos_rho_ = std::cos(plant.imperfections.misalign_rotation);
   sin_rho_ = std::sin(plant.imperfections.misalign_rotation);
+  if (plant_.orbit.shadow) find_light_switches();
+}
+
+void ForcedSystem::find_light_switches() {
+  constexpr double two_pi = 2.0 * constants::pi;
+  // The switch between lo (on `from`'s side) and hi, narrowed to adjacent doubles; the side
+  // of hi is the other one.
+  const auto narrow = [this](double lo, double hi, bool from) {
+    for (int k = 0; k < 200 && std::nextafter(lo, hi) != hi; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (shadowed(mid) == from ? lo : hi) = mid;
+    }
+    return hi;
+  };
+  const auto wrap = [](double u) { return u - two_pi * std::floor(u / two_pi); };
+  // A cylinder shadow on the circle is the arc about the anti-sun point (r.s least, at the
+  // latitude argument atan2(-s_y, -s_x)), inside the quarter orbits either side of it (where
+  // r.s < 0): it is found however short it is.
+  const double anti_sun = std::atan2(-sun_A_.y(), -sun_A_.x()) - plant_.orbit.argument_of_perigee;
+  if (!plant_.orbit.eccentric()) {
+    if (!shadowed(anti_sun)) return;
+    light_switches_ = {wrap(narrow(anti_sun, anti_sun - constants::pi / 2.0, true)),
+                       wrap(narrow(anti_sun, anti_sun + constants::pi / 2.0, true))};
+    std::sort(light_switches_.begin(), light_switches_.end());
+    return;
+  }
+  // An ellipse: the arc is still one, near the anti-sun point (in mean anomaly only roughly):
+  // 720 samples and that point bracket its ends.
+  std::vector<double> grid(721);
+  for (int i = 0; i <= 720; ++i) grid[static_cast<std::size_t>(i)] = two_pi * i / 720.0;
+  grid.push_back(wrap(anti_sun));
+  std::sort(grid.begin(), grid.end());
+  bool before = shadowed(grid.front());
+  for (std::size_t i = 1; i < grid.size(); ++i) {
+    const bool after = shadowed(grid[i]);
+    if (after != before) {
+      const double at = narrow(grid[i - 1], grid[i], before);
+      if (at < two_pi) light_switches_.push_back(at);
+    }
+    before = after;
+  }
+}
+
+bool ForcedSystem::smooth_in_time() const {
+  const model::OrbitMotion& o = plant_.orbit;
+  const bool profile = o.density_profile && o.density_variation != 0.0 && o.reference_density > 0.0;
+  const bool table = o.eccentric() && (o.density_profile || o.atmosphere) && o.reference_density > 0.0;
+  return !profile && !table;
+}
+
+unsigned ForcedSystem::kink_sides(double u, const Vector7& x) const {
+  const Eigen::Vector3d n = x.head<3>();
+  const model::OrbitPoint p = model::orbit_point(plant_.orbit, u, k_.orbit_rate);
+  const Eigen::Vector3d& v = plant_.orbit.varying_drag() ? p.v_hat_L : model::v_hat_L;
+  unsigned sides = n.dot(v) > 0.0 ? 1u : 0u;
+  if (n.dot(model::sun_L(sun_A_, p.latitude_argument)) > 0.0) sides |= 2u;
+  if (plant_.controls.potential_gain > 0.0 && n.dot(plant_.controls.target_L) > 0.0) sides |= 4u;
+  return sides;
+}
+
+bool ForcedSystem::shadowed(double u) const {
+  const model::OrbitPoint p = model::orbit_point(plant_.orbit, u, k_.orbit_rate);
+  return model::in_shadow(plant_.orbit, p, model::sun_L(sun_A_, p.latitude_argument));
 }
 
 double ForcedSystem::period() const {
@@ -73,22 +138,22 @@ ReducedState ForcedSystem::from_vector(const Vector7& x) const {
   return z;
 }
 
-Vector7 ForcedSystem::rate(double u, const Vector7& x) const {
-  return evaluate<1>(u, x, nullptr, nullptr);
+Vector7 ForcedSystem::rate(double u, const Vector7& x, Light light) const {
+  return evaluate<1>(u, x, nullptr, nullptr, light);
 }
 
-Vector7 ForcedSystem::rate(double u, const Vector7& x, Matrix7& jacobian) const {
+Vector7 ForcedSystem::rate(double u, const Vector7& x, Matrix7& jacobian, Light light) const {
   const Matrix7 identity = Matrix7::Identity();
-  return evaluate<7>(u, x, &identity, &jacobian);
+  return evaluate<7>(u, x, &identity, &jacobian, light);
 }
 
-Vector7 ForcedSystem::rate(double u, const Vector7& x, const Tangents& v, Tangents& jv) const {
-  return evaluate<max_tangents>(u, x, &v, &jv);
+Vector7 ForcedSystem::rate(double u, const Vector7& x, const Tangents& v, Tangents& jv, Light light) const {
+  return evaluate<max_tangents>(u, x, &v, &jv, light);
 }
 
 template <int N>
 Vector7 ForcedSystem::evaluate(double u, const Vector7& x, const Eigen::Matrix<double, 7, N>* v,
-                               Eigen::Matrix<double, 7, N>* jv) const {
+                               Eigen::Matrix<double, 7, N>* jv, Light light) const {
   using Block = Eigen::Matrix<double, 3, N>;  // d(3-vector) along the N directions
   using Row = Eigen::Matrix<double, 1, N>;    // d(scalar) along them
   const bool tangents = jv != nullptr;
@@ -102,14 +167,15 @@ Vector7 ForcedSystem::evaluate(double u, const Vector7& x, const Eigen::Matrix<d
 
   const model::OrbitPoint p = model::orbit_point(plant_.orbit, u, w_o);
   const Eigen::Vector3d s_L = model::sun_L(sun_A_, p.latitude_argument);
+  const bool dark = light == Light::geometry ? model::in_shadow(plant_.orbit, p, s_L) : light == Light::shadowed;
   // The environment as its potential terms: the torque is theirs (the sum in the order
   // environment_torque_L adds them, so the same bits), and so is its Jacobian.
   model::Potential env;
   if (plant_.orbit.varying_drag()) {
     env.add(model::TermKind::signed_quadratic, p.v_hat_L, k_.tau_am * p.aero_scale);
     env.add(model::TermKind::quadratic, model::r_hat_L, 3.0 * k_.tau_gm() * p.gravity_scale);
-    if (!model::in_shadow(plant_.orbit, p, s_L)) env.add(model::TermKind::signed_quadratic, s_L, k_.tau_sm);
-  } else if (model::in_shadow(plant_.orbit, p, s_L)) {
+    if (!dark) env.add(model::TermKind::signed_quadratic, s_L, k_.tau_sm);
+  } else if (dark) {
     env.add(model::TermKind::signed_quadratic, model::v_hat_L, k_.tau_am);
     env.add(model::TermKind::quadratic, model::r_hat_L, 3.0 * k_.tau_gm());
   } else {

@@ -12,7 +12,12 @@
 #include <fmt/format.h>
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+// GCC 12 reports a false -Wmaybe-uninitialized inside odeint's RKF78 (its stage arrays are
+// copied before their first write when a controlled stepper is built); it is odeint's code.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <boost/numeric/odeint.hpp>
+#pragma GCC diagnostic pop
 
 #include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
@@ -81,13 +86,85 @@ Vector7 plain_vector(const Plain& a) {
   return Eigen::Map<const Vector7>(a.data());
 }
 
-/// Dormand-Prince 5(4) with error control. (Tried and dropped: Runge-Kutta-Fehlberg 7(8) is 4x cheaper on Fig. 8's
-/// stable response, but on the strongly unstable responses Newton then stalls at a residual of 1e-8, with the error
-/// measured on all components or on the state alone.)
+/// Dormand-Prince 5(4) with error control.
 template <class State, class Rhs>
 void integrate_dopri5(const Rhs& rhs, State& x, double u0, double u1, double atol, double rtol) {
   odeint::integrate_adaptive(odeint::make_controlled(atol, rtol, odeint::runge_kutta_dopri5<State>()), rhs, x, u0, u1,
                              (u1 - u0) / 64.0);
+}
+
+/// Runge-Kutta-Fehlberg 7(8) with error control where the right-hand side is smooth, and
+/// Dormand-Prince 5(4) over each step that crosses a kink of the torques. RKF78's error
+/// estimate reads four of its thirteen stages (41/840 (k1 + k11 - k12 - k13)): a kink or a
+/// jump between those stages goes unseen and the step is accepted with an error far above
+/// the tolerance, so Newton stalled on a residual that was noise (1e-6 on Fig. 8's starts,
+/// 1e-4 on the eclipse dates of a season). Dopri5's estimate reads every stage and rejects
+/// such a step. Light switches (jumps at known angles) are cut out beforehand (light_pieces);
+/// a kink depends on the state and is seen as a change of kink_sides over an accepted step,
+/// which is then taken again by dopri5 from its start (a graze inside one step and back is
+/// not seen). `robust` makes a fresh dopri5 stepper (FSAL: it must not carry a derivative
+/// across the kink).
+template <class Smooth, class MakeRobust, class State, class Rhs>
+void integrate_hybrid(Smooth& smooth, const MakeRobust& robust, const ForcedSystem& sys, const Rhs& rhs, State& x,
+                      double u0, double u1) {
+  const auto sides = [&](const State& s, double u) { return sys.kink_sides(u, Eigen::Map<const Vector7>(s.data())); };
+  double u = u0;
+  double dt = (u1 - u0) / 64.0;
+  unsigned at = sides(x, u);
+  int failures = 0;
+  State next;
+  while (u1 - u > 1e-14 * (1.0 + std::abs(u1))) {
+    dt = std::min(dt, u1 - u);
+    double t = u;
+    const bool last = dt >= u1 - u;
+    if (smooth.try_step(rhs, x, t, next, dt) == odeint::fail) {
+      // odeint's own bound on rejected steps in a row; then dopri5 takes the rest.
+      if (++failures > 500) break;
+      continue;
+    }
+    failures = 0;
+    const double reached = last ? u1 : t;
+    const unsigned now = sides(next, reached);
+    if (now != at) {
+      auto r = robust();
+      odeint::integrate_adaptive(r, rhs, x, u, reached, (reached - u) / 8.0);
+      at = sides(x, reached);
+    } else {
+      x = next;
+    }
+    u = reached;
+  }
+  if (u1 - u > 1e-14 * (1.0 + std::abs(u1))) {
+    auto r = robust();
+    odeint::integrate_adaptive(r, rhs, x, u, u1, (u1 - u) / 64.0);
+  }
+}
+
+/// [u0, u1] cut at the system's light switches (the shadow's ends, repeated every 2 pi), each
+/// piece with the side of the shadow it lies on; one piece, with the light from the geometry
+/// as before, when no switch falls inside.
+struct Piece {
+  double u0, u1;  ///< [rad]
+  ForcedSystem::Light light;
+};
+std::vector<Piece> light_pieces(const ForcedSystem& sys, double u0, double u1) {
+  std::vector<double> cuts;
+  const double margin = 1e-12 * (1.0 + std::abs(u1 - u0));
+  for (const double s : sys.light_switches()) {
+    for (double c = s + 2.0 * pi * std::floor((u0 - s) / (2.0 * pi)); c < u1; c += 2.0 * pi) {
+      if (c > u0 + margin && c < u1 - margin) cuts.push_back(c);
+    }
+  }
+  if (cuts.empty()) return {{u0, u1, ForcedSystem::Light::geometry}};
+  std::sort(cuts.begin(), cuts.end());
+  std::vector<Piece> out;
+  double a = u0;
+  cuts.push_back(u1);
+  for (const double b : cuts) {
+    out.push_back({a, b, sys.shadowed(0.5 * (a + b)) ? ForcedSystem::Light::shadowed : ForcedSystem::Light::lit});
+    a = b;
+  }
+  return out;
 }
 
 /// The variational columns' error tolerance relative to the state's: 3e-9 relative against
@@ -126,8 +203,9 @@ double pointing_error_of(const Eigen::Vector3d& n_L, const Eigen::Vector3d& refe
 
 struct PlainRhs {
   const ForcedSystem* sys;
+  ForcedSystem::Light light = ForcedSystem::Light::geometry;
   void operator()(const Plain& x, Plain& dxdt, double u) const {
-    const Vector7 d = sys->rate(u, plain_vector(x));
+    const Vector7 d = sys->rate(u, plain_vector(x), light);
     Eigen::Map<Vector7>(dxdt.data()) = d;
   }
 };
@@ -137,12 +215,13 @@ struct PlainRhs {
 struct AugmentedRhs {
   const ForcedSystem* sys;
   int dim;
+  ForcedSystem::Light light = ForcedSystem::Light::geometry;
   void operator()(const Augmented& s, Augmented& ds, double u) const {
     static_assert(max_dim == max_tangents);
     const Vector7 x = Eigen::Map<const Vector7>(s.data());
     const Tangents v = Eigen::Map<const Tangents>(s.data() + 7);  // columns past dim are zero
     Tangents jv;
-    Eigen::Map<Vector7>(ds.data()) = sys->rate(u, x, v, jv);
+    Eigen::Map<Vector7>(ds.data()) = sys->rate(u, x, v, jv, light);
     Eigen::Map<Tangents>(ds.data() + 7) = jv;
     for (int c = dim; c < max_dim; ++c) Eigen::Map<Vector7>(ds.data() + 7 * (c + 1)).setZero();
   }
@@ -167,7 +246,19 @@ class Shooter {
   ReducedState propagate(const ReducedState& z, double u0, double u1) const {
     Plain x{};
     Eigen::Map<Vector7>(x.data()) = sys_.to_vector(z);
-    integrate_dopri5(PlainRhs{&sys_}, x, u0, u1, opt_.absolute_tolerance * loosen_, opt_.relative_tolerance * loosen_);
+    const double atol = opt_.absolute_tolerance * loosen_, rtol = opt_.relative_tolerance * loosen_;
+    using Smooth = odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<Plain>>;
+    using Robust = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<Plain>>;
+    using Checker = Smooth::error_checker_type;
+    const auto robust = [&] { return Robust(Robust::error_checker_type(atol, rtol)); };
+    for (const Piece& p : light_pieces(sys_, u0, u1)) {
+      if (!sys_.smooth_in_time()) {
+        integrate_dopri5(PlainRhs{&sys_, p.light}, x, p.u0, p.u1, atol, rtol);
+        continue;
+      }
+      Smooth smooth(Checker(atol, rtol));
+      integrate_hybrid(smooth, robust, sys_, PlainRhs{&sys_, p.light}, x, p.u0, p.u1);
+    }
     return sys_.from_vector(plain_vector(x));
   }
 
@@ -194,10 +285,20 @@ class Shooter {
     // one tolerance on all 42 components dopri5 took 3x the steps of the state alone (the
     // Jacobian cost 35 plain residuals), and with none the columns drift wherever the state
     // is steady (an equilibrium: any step is exact for it, not for its linearization).
-    using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<Augmented>, SplitErrorChecker>;
-    Controlled controlled(SplitErrorChecker(opt_.absolute_tolerance * loosen_, opt_.relative_tolerance * loosen_,
-                                            variational_tolerance_weight));
-    odeint::integrate_adaptive(controlled, AugmentedRhs{&sys_, dim_}, a, u0, u1, (u1 - u0) / 64.0);
+    const SplitErrorChecker checker(opt_.absolute_tolerance * loosen_, opt_.relative_tolerance * loosen_,
+                                    variational_tolerance_weight);
+    using Smooth = odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<Augmented>, SplitErrorChecker>;
+    using Robust = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<Augmented>, SplitErrorChecker>;
+    const auto robust = [&] { return Robust(checker); };
+    for (const Piece& p : light_pieces(sys_, u0, u1)) {
+      if (!sys_.smooth_in_time()) {
+        Robust r = robust();
+        odeint::integrate_adaptive(r, AugmentedRhs{&sys_, dim_, p.light}, a, p.u0, p.u1, (p.u1 - p.u0) / 64.0);
+        continue;
+      }
+      Smooth smooth(checker);
+      integrate_hybrid(smooth, robust, sys_, AugmentedRhs{&sys_, dim_, p.light}, a, p.u0, p.u1);
+    }
     const Vector7 x = Eigen::Map<const Vector7>(a.data());
     s.end = sys_.from_vector(x);
     s.finite = x.allFinite();

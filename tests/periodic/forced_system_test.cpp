@@ -165,5 +165,66 @@ TEST(ForcedSystem, ATiltOrAnAsymmetricBodyIsRefusedNamingTheKey) {
   }
 }
 
+TEST(ForcedSystem, LightSwitchesAreTheCylinderShadowsEntryAndExit) {
+  // The circle at a = 7078 km, R = 6378 km, the sun at d = 80 deg from the orbit normal toward
+  // x_A. With r = (cos u, sin u, 0) and s = (sin d, 0, cos d) in A, the cylinder shadow is
+  // r.s < 0 and a sqrt(1 - (r.s)^2) < R: |cos u| sin d > sqrt(1 - (R/a)^2) with cos u < 0, the
+  // arc pi -+ u_e, cos u_e = sqrt(1 - (R/a)^2) / sin d.
+  const auto k = config::default_case().coefficients;
+  sim::Plant p{k, sim::axisymmetric_inertia(k.inertia_normal, k.inertia_transverse), {}, {}, {}};
+  const double a = 7078e3, r = 6378e3, d = 80.0 * pi / 180.0;
+  p.orbit.shadow = true;
+  p.orbit.semi_major_axis = a;
+  p.orbit.body_radius = r;
+  p.imperfections.sun_offset = d;
+  const ForcedSystem sys(p);
+  const double u_e = std::acos(std::sqrt(1.0 - (r / a) * (r / a)) / std::sin(d));
+  ASSERT_EQ(sys.light_switches().size(), 2u);
+  EXPECT_NEAR(sys.light_switches()[0], pi - u_e, 1e-12);
+  EXPECT_NEAR(sys.light_switches()[1], pi + u_e, 1e-12);
+  for (const double s : sys.light_switches()) {
+    EXPECT_NE(sys.shadowed(s - 1e-9), sys.shadowed(s + 1e-9)) << s;
+  }
+  EXPECT_TRUE(sys.shadowed(pi));
+  EXPECT_FALSE(sys.shadowed(0.0));
+  // The sun on the normal: never a shadow, and none without the switch.
+  p.imperfections.sun_offset = 0.0;
+  EXPECT_TRUE(ForcedSystem(p).light_switches().empty());
+  p.imperfections.sun_offset = d;
+  p.orbit.shadow = false;
+  EXPECT_TRUE(ForcedSystem(p).light_switches().empty());
+}
+
+TEST(ForcedSystem, HeldLightIsTheGeometrysOnItsSideAndKinkSidesAreTheSigns) {
+  const auto k = config::default_case().coefficients;
+  sim::Plant p{k, sim::axisymmetric_inertia(k.inertia_normal, k.inertia_transverse), {}, {}, {}};
+  p.orbit.shadow = true;
+  p.orbit.semi_major_axis = 7078e3;
+  p.orbit.body_radius = 6378e3;
+  p.imperfections.sun_offset = 80.0 * pi / 180.0;
+  p.controls.potential_gain = 1e-4;
+  p.controls.target_L = model::normal_from_angles(0.524, pi);
+  const ForcedSystem sys(p);
+  const double w_o = k.orbit_rate;
+  ReducedState z{model::normal_from_angles(1.1, 0.7), Eigen::Vector3d(0.1, -0.2, 0.05) * w_o, 1.3 * w_o};
+  z.omega_BL_L -= z.n_L.dot(z.omega_BL_L) * z.n_L;
+  const Vector7 x = sys.to_vector(z);
+  for (const double u : {0.3, pi, 4.0}) {
+    const ForcedSystem::Light side = sys.shadowed(u) ? ForcedSystem::Light::shadowed : ForcedSystem::Light::lit;
+    EXPECT_EQ(sys.rate(u, x, side), sys.rate(u, x)) << u;
+  }
+  // In the shadow the solar torque is off: holding the light on changes the rate there.
+  EXPECT_NE(sys.rate(pi, x, ForcedSystem::Light::lit), sys.rate(pi, x));
+  const Eigen::Vector3d n = z.n_L;
+  for (const double u : {0.3, 2.0}) {
+    const unsigned want =
+        (n.y() > 0.0 ? 1u : 0u) | (n.dot(sys.sun_L(u)) > 0.0 ? 2u : 0u) | (n.dot(p.controls.target_L) > 0.0 ? 4u : 0u);
+    EXPECT_EQ(sys.kink_sides(u, x), want) << u;
+    Vector7 mirrored = x;
+    mirrored.head<3>() = -n;
+    EXPECT_EQ(sys.kink_sides(u, mirrored), 7u - want) << u;
+  }
+}
+
 }  // namespace
 }  // namespace sailcone::periodic

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
+#include <boost/numeric/odeint.hpp>
 
 #include "support/sanitizer_scale.hpp"
 
@@ -46,6 +47,67 @@ sim::State full_state(const sim::Plant& p, const ReducedState& z) {
 struct Stats {
   double mean = 0.0, max = -1.0, min = 1e9;
 };
+
+/// A plant whose orbit has a shadow (a jump of the solar torque at two known angles) and a
+/// state whose path crosses the kinks of |n.v| and |n.n_o| during the orbit.
+sim::Plant kinked_plant() {
+  const auto k = config::default_case().coefficients;
+  sim::Plant p{k, sim::axisymmetric_inertia(k.inertia_normal, k.inertia_transverse), {}, {}, {}};
+  p.orbit.shadow = true;
+  p.orbit.semi_major_axis = 7078e3;
+  p.orbit.body_radius = 6378e3;
+  p.imperfections.sun_offset = 80.0 * constants::pi / 180.0;
+  p.controls.damping_gain = 3e-3;
+  p.controls.potential_gain = 1e-4;
+  p.controls.target_L = model::normal_from_angles(constants::pi / 2.0 - 0.05, 0.0);
+  return p;
+}
+
+TEST(PeriodicOrbit, APathAcrossKinksAndTheShadowIsIntegratedToItsTolerance) {
+  // The shooting integrates with RKF78 where the torques are smooth, cuts at the shadow's ends,
+  // and takes every step over a kink again with dopri5 (RKF78's error estimate misses a kink
+  // between its stages). Reference: dopri5 alone over the whole orbit at 1e-13, jumps and kinks
+  // stepped across under its own error control (which sees them: its steps shrink there).
+  const sim::Plant p = kinked_plant();
+  const ForcedSystem sys(p);
+  ASSERT_EQ(sys.light_switches().size(), 2u);
+  const double w_o = p.coefficients.orbit_rate;
+  ReducedState z{model::normal_from_angles(1.0, constants::pi / 2.0 + 0.02), Eigen::Vector3d(0.3, 0.0, 0.2) * w_o,
+                 0.5 * w_o};
+  z.omega_BL_L -= z.n_L.dot(z.omega_BL_L) * z.n_L;
+  using Plain7 = std::array<double, 7>;
+  Plain7 x{};
+  Eigen::Map<Vector7>(x.data()) = sys.to_vector(z);
+  int changes = 0;
+  unsigned sides = sys.kink_sides(0.0, sys.to_vector(z));
+  namespace odeint = boost::numeric::odeint;
+  odeint::integrate_adaptive(
+      odeint::make_controlled(1e-15, 1e-13, odeint::runge_kutta_dopri5<Plain7>()),
+      [&](const Plain7& s, Plain7& ds, double u) {
+        Eigen::Map<Vector7>(ds.data()) = sys.rate(u, Eigen::Map<const Vector7>(s.data()));
+      },
+      x, 0.0, 2.0 * constants::pi, 1e-3,
+      [&](const Plain7& s, double u) {
+        const unsigned now = sys.kink_sides(u, Eigen::Map<const Vector7>(s.data()));
+        changes += now != sides ? 1 : 0;
+        sides = now;
+      });
+  ASSERT_GE(changes, 2) << "the path must cross kinks for the check to mean anything";
+  const Vector7 want = Eigen::Map<const Vector7>(x.data());
+  const PeriodicOptions o;
+  const ReducedState end = propagate(sys, z, 0.0, 2.0 * constants::pi, o);
+  const Vector7 got = sys.to_vector(end);
+  EXPECT_LT((got.head<3>() - want.head<3>().normalized()).lpNorm<Eigen::Infinity>(), 2e-9);
+  EXPECT_LT((sys.to_vector(end).tail<4>() - sys.to_vector(sys.from_vector(want)).tail<4>()).lpNorm<Eigen::Infinity>(),
+            2e-9);
+  // The variational integration carries the same state: its residual equals the plain one's.
+  PeriodicOptions one;
+  one.segments = 1;
+  const ShootingEquations plain = shooting_equations(sys, {z}, one, false);
+  const ShootingEquations full = shooting_equations(sys, {z}, one, true);
+  ASSERT_TRUE(plain.finite && full.finite);
+  EXPECT_LT((plain.residual - full.residual).lpNorm<Eigen::Infinity>(), 2e-9);
+}
 
 TEST(PeriodicOrbit, Fig8ResponseIsTheSteadyStateOfALongSimulation) {
   // Sec. V.D, Fig. 8: "pointing error offset about 4 deg, orbit-periodic ripple below 2 deg".

@@ -17,7 +17,14 @@
 // A tilt of the torque away from n (`misalign_tilt`) makes the torque depend on the spin
 // angle, which then turns at the spin rate: the response is quasi-periodic (two
 // frequencies), not T-periodic, and this system refuses it (use `simulate`).
+// The Earth's shadow switches the solar torque off and on: a jump of the right-hand side at
+// orbit angles known in advance (`light_switches`). An integrator that steps across a jump
+// loses its order there (and an embedded error estimate that reads few stages may not see
+// it), so the shooting integrates up to each switch and on from it, with the side of the
+// shadow held for each piece (`Light`).
 #pragma once
+
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -48,15 +55,38 @@ class ForcedSystem {
   /// inertia tensor that is not axisymmetric about n (the spin angle would matter).
   explicit ForcedSystem(const sim::Plant& plant);
 
+  /// Where the solar torque is taken from: the shadow geometry at u (the default), or held on
+  /// one side of a light switch for a piece of an integration that ends on it (the stepper's
+  /// last stages at the switch itself then stay on the piece's side of the jump).
+  enum class Light { geometry, lit, shadowed };
+
   /// d x / du at orbit angle u [rad].
-  [[nodiscard]] Vector7 rate(double u, const Vector7& x) const;
+  [[nodiscard]] Vector7 rate(double u, const Vector7& x, Light light = Light::geometry) const;
   /// d x / du and, in `jacobian`, its exact derivative d(rate)/dx [-]: the matrix of the
   /// variational equations (one evaluation instead of a difference quotient per direction).
   /// On a kink of |n.v|, |n.s| or |n.n_o| it is the one-sided derivative of the sign rate uses.
-  [[nodiscard]] Vector7 rate(double u, const Vector7& x, Matrix7& jacobian) const;
+  [[nodiscard]] Vector7 rate(double u, const Vector7& x, Matrix7& jacobian, Light light = Light::geometry) const;
   /// d x / du and, in `jv`, J v for the columns of v: the variational equations' rates
   /// without forming J (the directional derivatives, exactly).
-  [[nodiscard]] Vector7 rate(double u, const Vector7& x, const Tangents& v, Tangents& jv) const;
+  [[nodiscard]] Vector7 rate(double u, const Vector7& x, const Tangents& v, Tangents& jv,
+                             Light light = Light::geometry) const;
+  /// [rad] the orbit angles in [0, 2 pi) where the shadow begins or ends, ascending (empty
+  /// without a shadow): the first angle past the switch (to adjacent doubles, by bisection).
+  /// On the circle the arc is bracketed from the anti-sun point, so any shadow is found; on an
+  /// ellipse by 720 samples and that point (a shadow shorter than 0.5 deg of orbit that misses
+  /// it could be missed: its jump is then stepped across).
+  [[nodiscard]] const std::vector<double>& light_switches() const { return light_switches_; }
+  /// In the Earth's shadow at orbit angle u [rad] (the solar torque off).
+  [[nodiscard]] bool shadowed(double u) const;
+  /// The sides of the torques' kinks at (u, x) (docs/corrections.md §11), one bit each: n.v > 0,
+  /// n.s > 0, and, with the control potential on, n.n_o > 0. Where these bits stay the same
+  /// the right-hand side is smooth in x.
+  [[nodiscard]] unsigned kink_sides(double u, const Vector7& x) const;
+  /// The right-hand side is smooth in u between light switches: the density does not vary
+  /// along the orbit through a table (an NRLMSISE-00 profile, linear in log density between
+  /// its samples; an eccentric orbit through a tabulated atmosphere), whose kinks in u a
+  /// high-order step would cross unseen.
+  [[nodiscard]] bool smooth_in_time() const;
   /// [-] the sun direction in L at orbit angle u [rad].
   [[nodiscard]] Eigen::Vector3d sun_L(double u) const;
 
@@ -76,13 +106,15 @@ class ForcedSystem {
  private:
   template <int N>
   [[nodiscard]] Vector7 evaluate(double u, const Vector7& x, const Eigen::Matrix<double, 7, N>* v,
-                                 Eigen::Matrix<double, 7, N>* jv) const;
+                                 Eigen::Matrix<double, 7, N>* jv, Light light) const;
 
   sim::Plant plant_;
   model::Coefficients k_;  ///< with I_n, I_T from the plant's tensor
   Eigen::Vector3d sun_A_;  ///< [-] the sun in the inertial frame A
   double cos_rho_ = 1.0;   ///< [-] cos of the misalignment rotation (evaluated once: it is per call otherwise)
   double sin_rho_ = 0.0;   ///< [-] its sine
+  void find_light_switches();
+  std::vector<double> light_switches_;  ///< [rad] see light_switches()
 };
 
 }  // namespace sailcone::periodic

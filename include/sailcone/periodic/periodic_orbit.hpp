@@ -10,10 +10,14 @@
 //    singularity at beta = 0 or pi; omega_BL by its coordinates in the tangent plane; the
 //    spin omega_n when the spin control (65) makes it a state. Newton on the block-cyclic
 //    matching conditions, with a backtracking line search.
-//  * The segment Jacobians from the variational equations, integrated with the state by the
-//    same error-controlled Dormand-Prince 5(4) stepper (the right-hand side's derivative in
-//    each direction by central differences; the columns' error held to 300x the state's
-//    tolerance); the monodromy matrix is their product.
+//  * The segment Jacobians from the variational equations, integrated with the state (the
+//    right-hand side's exact directional derivatives; the columns' error held to 300x the
+//    state's tolerance); the monodromy matrix is their product.
+//  * The integrator: Runge-Kutta-Fehlberg 7(8) where the torques are smooth, each step that
+//    crosses a kink of |n.v|, |n.s|, |n.n_o| taken again by Dormand-Prince 5(4) (RKF78's error
+//    estimate, from four of its stages, does not see a kink), and every segment cut at the
+//    shadow's entry and exit (a jump of the solar torque). Dopri5 alone where the density
+//    varies along the orbit through a table (docs/explanation/periodic.md).
 //  * Newton is inexact and chord: far from the solution the integrator's tolerances follow the
 //    residual, and a factorized Jacobian is reused while each step halves the residual; the
 //    monodromy is always evaluated at the converged nodes to the full tolerances.
