@@ -680,6 +680,12 @@ Eigen::VectorXd period_map(const ForcedSystem& system, const PeriodicOrbit& orbi
   if (orbit.nodes.empty()) throw input_error("period_map: the response has no nodes");
   PeriodicOptions o = options;
   o.subharmonic = orbit.subharmonic;
+  // The normal-form coefficients take third differences of this map at steps of ~1e-3: its
+  // integration error is amplified ~1e9, so the map is integrated 100x tighter than the
+  // shooting (the flip coefficient of the shipped period doubling: -0.1307 at the shooting's
+  // 1e-11, -0.12972 at 1e-13 and -0.12975 at 1e-12).
+  o.relative_tolerance = std::max(1e-14, 1e-2 * options.relative_tolerance);
+  o.absolute_tolerance = std::max(1e-16, 1e-2 * options.absolute_tolerance);
   const Shooter sh(system, o);
   const Chart c0(orbit.nodes.front(), sh.dim(), system.coefficients().orbit_rate);
   if (y.size() != sh.dim()) {

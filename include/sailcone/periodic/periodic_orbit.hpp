@@ -126,7 +126,8 @@ struct PointingStatistics {
 /// The period map of a response in the chart at its node 0 (the coordinates its monodromy is
 /// in): y -> the chart coordinates, one period (k T) later, of node 0 displaced by y. Its fixed
 /// point is y = 0 and its Jacobian there the monodromy (what the Neimark-Sacker coefficient
-/// differentiates further).
+/// differentiates further). Integrated at 1/100 of the options' tolerances (third differences
+/// of it amplify its error).
 [[nodiscard]] Eigen::VectorXd period_map(const ForcedSystem& system, const PeriodicOrbit& orbit,
                                          const Eigen::VectorXd& y, const PeriodicOptions& options = {});
 
