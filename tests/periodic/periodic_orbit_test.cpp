@@ -9,6 +9,7 @@
 #include <cmath>
 #include <complex>
 #include <map>
+#include <memory>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -18,6 +19,7 @@
 #include "support/sanitizer_scale.hpp"
 
 #include "sailcone/api/simulation_run.hpp"
+#include "sailcone/atmosphere/orbit_density.hpp"
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/constants.hpp"
@@ -107,6 +109,38 @@ TEST(PeriodicOrbit, APathAcrossKinksAndTheShadowIsIntegratedToItsTolerance) {
   const ShootingEquations full = shooting_equations(sys, {z}, one, true);
   ASSERT_TRUE(plain.finite && full.finite);
   EXPECT_LT((plain.residual - full.residual).lpNorm<Eigen::Infinity>(), 2e-9);
+}
+
+TEST(PeriodicOrbit, APathThroughADensityTablesKinksIsIntegratedToItsTolerance) {
+  // An NRLMSISE-00 profile is linear in ln(rho) between its samples: a kink of the drag torque
+  // at each sample angle, which the shooting cuts at (time_breaks) so that RKF78 steps only
+  // where the torque is smooth. Here a coarse profile (12 samples, the density varying 3x
+  // around the orbit) on the kinked plant, against dopri5 alone at 1e-13.
+  sim::Plant p = kinked_plant();
+  auto profile = std::make_shared<atmosphere::OrbitDensityProfile>();
+  for (int k = 0; k < 12; ++k) profile->log_density.push_back(std::log(1e-13) + 0.55 * std::sin(0.9 * k));
+  p.orbit.density_profile = profile;
+  p.orbit.reference_density = 1e-13;
+  const ForcedSystem sys(p);
+  ASSERT_TRUE(sys.smooth_in_time());
+  ASSERT_EQ(sys.time_breaks().size(), 14u);  // 12 samples and the shadow's two ends
+  const double w_o = p.coefficients.orbit_rate;
+  ReducedState z{model::normal_from_angles(1.0, constants::pi / 2.0 + 0.02), Eigen::Vector3d(0.3, 0.0, 0.2) * w_o,
+                 0.5 * w_o};
+  z.omega_BL_L -= z.n_L.dot(z.omega_BL_L) * z.n_L;
+  using Plain7 = std::array<double, 7>;
+  Plain7 x{};
+  Eigen::Map<Vector7>(x.data()) = sys.to_vector(z);
+  namespace odeint = boost::numeric::odeint;
+  odeint::integrate_adaptive(
+      odeint::make_controlled(1e-15, 1e-13, odeint::runge_kutta_dopri5<Plain7>()),
+      [&](const Plain7& s, Plain7& ds, double u) {
+        Eigen::Map<Vector7>(ds.data()) = sys.rate(u, Eigen::Map<const Vector7>(s.data()));
+      },
+      x, 0.0, 2.0 * constants::pi, 1e-3);
+  const Vector7 want = sys.to_vector(sys.from_vector(Eigen::Map<const Vector7>(x.data())));
+  const Vector7 got = sys.to_vector(propagate(sys, z, 0.0, 2.0 * constants::pi, PeriodicOptions{}));
+  EXPECT_LT((got - want).lpNorm<Eigen::Infinity>(), 2e-9);
 }
 
 TEST(PeriodicOrbit, Fig8ResponseIsTheSteadyStateOfALongSimulation) {

@@ -82,10 +82,13 @@ class ForcedSystem {
   /// n.s > 0, and, with the control potential on, n.n_o > 0. Where these bits stay the same
   /// the right-hand side is smooth in x.
   [[nodiscard]] unsigned kink_sides(double u, const Vector7& x) const;
-  /// The right-hand side is smooth in u between light switches: the density does not vary
-  /// along the orbit through a table (an NRLMSISE-00 profile, linear in log density between
-  /// its samples; an eccentric orbit through a tabulated atmosphere), whose kinks in u a
-  /// high-order step would cross unseen.
+  /// [rad] the orbit angles in [0, 2 pi) where the right-hand side is not smooth in u,
+  /// ascending: the light switches, and the samples of an NRLMSISE-00 density profile (linear
+  /// in ln rho between them, so the density has a kink at each).
+  [[nodiscard]] const std::vector<double>& time_breaks() const { return time_breaks_; }
+  /// Between its time_breaks the right-hand side is smooth in u. False only for an eccentric
+  /// orbit through an altitude-tabulated atmosphere (Vallado's, Harris-Priester's), whose kinks
+  /// fall at angles that are not worked out here.
   [[nodiscard]] bool smooth_in_time() const;
   /// [-] the sun direction in L at orbit angle u [rad].
   [[nodiscard]] Eigen::Vector3d sun_L(double u) const;
@@ -115,6 +118,7 @@ class ForcedSystem {
   double sin_rho_ = 0.0;   ///< [-] its sine
   void find_light_switches();
   std::vector<double> light_switches_;  ///< [rad] see light_switches()
+  std::vector<double> time_breaks_;     ///< [rad] see time_breaks()
 };
 
 }  // namespace sailcone::periodic
