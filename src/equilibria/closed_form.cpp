@@ -150,6 +150,11 @@ const ClockSinCos& clock_sincos(EquilibriumType type) {
 
 }  // namespace
 
+Eigen::Vector3d type_iii_normal_L(EquilibriumType type, double cos_beta, double sin_beta) {
+  const ClockSinCos& clock = clock_sincos(type);
+  return {-sin_beta * clock.sin_phi, sin_beta * clock.cos_phi, cos_beta};
+}
+
 Equilibrium type_iii_equilibrium_at(const model::Coefficients& k, EquilibriumType type, double beta) {
   return type_iii_equilibrium_at(k, type, beta, std::cos(beta), std::sin(beta));
 }

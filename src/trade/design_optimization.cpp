@@ -73,7 +73,8 @@ RaisingOptimum optimize_raising(const model::Coefficients& k, const model::Orbit
                                 const OptimizationSpec& lim) {
   RaisingOptimum best;
   double best_rate = 0.0;
-  const std::array<ScanAngles, 2> angles{scan_angles(1), scan_angles(-1)};
+  // The same angles for every design: taken once (their 1024 sin and cos were a sixth of a point).
+  static const std::array<ScanAngles, 2> angles{scan_angles(1), scan_angles(-1)};
   for (const EquilibriumType t : {EquilibriumType::iii_a_1, EquilibriumType::iii_a_2, EquilibriumType::iii_b_plus,
                                   EquilibriumType::iii_b_minus}) {
     for (const int sign : {1, -1}) {
@@ -84,11 +85,15 @@ RaisingOptimum optimize_raising(const model::Coefficients& k, const model::Orbit
       std::optional<double> scan_best;
       for (std::size_t j = 0; j < scan_points; ++j) {
         const double b = a.beta[j];
-        const Evaluation v =
-            evaluate(k, in, equilibria::type_iii_equilibrium_at(k, t, b, a.cos_beta[j], a.sin_beta[j]));
+        // The rate first: a point that does not beat the best so far needs no k_min (the same
+        // choice as evaluating everything, at a fraction of the cost).
         ++best.evaluations;
-        if (feasible(v, lim) && v.effect.semimajor_rate > scan_best_rate) {
-          scan_best_rate = v.effect.semimajor_rate;
+        const Eigen::Vector3d n_L = equilibria::type_iii_normal_L(t, a.cos_beta[j], a.sin_beta[j]);
+        const double rate = model::orbit_effect(in, n_L, Eigen::Vector3d(0.0, 0.0, 1.0)).semimajor_rate;
+        if (!(rate > scan_best_rate)) continue;
+        if (feasible(evaluate(k, in, equilibria::type_iii_equilibrium_at(k, t, b, a.cos_beta[j], a.sin_beta[j])),
+                     lim)) {
+          scan_best_rate = rate;
           scan_best = b;
         }
       }
@@ -100,21 +105,24 @@ RaisingOptimum optimize_raising(const model::Coefficients& k, const model::Orbit
       opt.set_relative_x_tolerance(1e-12);
       opt.set_max_evaluations(400);
       const double rate_scale = std::abs(scan_best_rate);
+      // COBYLA asks the objective and each constraint at the same x: one evaluation serves them.
+      double memo_x = std::nan("");
+      Evaluation memo{};
+      const auto at = [&](double x) -> const Evaluation& {
+        if (!(x == memo_x)) {
+          memo = evaluate(k, in, t, x);
+          memo_x = x;
+        }
+        return memo;
+      };
       opt.add_inequality_constraint(
-          [&](const std::vector<double>& x) {
-            return (evaluate(k, in, t, x[0]).k_min - lim.gain_bound) / lim.gain_bound;
-          },
-          1e-12);
+          [&](const std::vector<double>& x) { return (at(x[0]).k_min - lim.gain_bound) / lim.gain_bound; }, 1e-12);
       if (lim.max_spin_ratio) {
         opt.add_inequality_constraint(
-            [&](const std::vector<double>& x) {
-              return std::abs(evaluate(k, in, t, x[0]).spin_ratio) - *lim.max_spin_ratio;
-            },
-            1e-12);
+            [&](const std::vector<double>& x) { return std::abs(at(x[0]).spin_ratio) - *lim.max_spin_ratio; }, 1e-12);
       }
       const auto r = opt.maximize(
-          [&](const std::vector<double>& x) { return evaluate(k, in, t, x[0]).effect.semimajor_rate / rate_scale; },
-          {*scan_best});
+          [&](const std::vector<double>& x) { return at(x[0]).effect.semimajor_rate / rate_scale; }, {*scan_best});
       best.evaluations += r.evaluations;
       double b = *scan_best;
       const Evaluation polished = evaluate(k, in, t, r.x[0]);
