@@ -271,5 +271,23 @@ TEST(ClosedForm, ATypeIIIPointIsAnEquilibriumOfTheFullTorqueBalanceWhicheverWayI
   EXPECT_THROW((void)type_iii_equilibrium_at(k, T::i_a, 0.5), std::invalid_argument);
 }
 
+TEST(ClosedForm, TypeIIINormalIsTheEquilibriumsNormalToTheBit) {
+  // The design optimization's scan ranks points by n_L alone; the point it keeps must be the
+  // one type_iii_equilibrium_at gives, so the two normals must be the same bits. And each is
+  // the unit normal at (beta, the type's clock angle) of Eq. (14).
+  const auto k = paper();
+  for (const EquilibriumType t : {EquilibriumType::iii_a_1, EquilibriumType::iii_a_2, EquilibriumType::iii_b_plus,
+                                  EquilibriumType::iii_b_minus}) {
+    for (int j = 1; j < 64; ++j) {
+      const double beta = constants::pi * j / 64.0;
+      if (j == 32) continue;  // cos beta = 0: type II
+      const Eigen::Vector3d n = type_iii_normal_L(t, std::cos(beta), std::sin(beta));
+      const Equilibrium e = type_iii_equilibrium_at(k, t, beta, std::cos(beta), std::sin(beta));
+      EXPECT_EQ(n, e.n_L) << type_id(t) << " " << beta;
+      EXPECT_NEAR((n - model::normal_from_angles(beta, type_clock_angle(t))).norm(), 0.0, 1e-15);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sailcone::equilibria
