@@ -65,22 +65,23 @@ sim::Plant kinked_plant() {
   return p;
 }
 
-TEST(PeriodicOrbit, APathAcrossKinksAndTheShadowIsIntegratedToItsTolerance) {
-  // The shooting integrates with RKF78 where the torques are smooth, cuts at the shadow's ends,
-  // and takes every step over a kink again with dopri5 (RKF78's error estimate misses a kink
-  // between its stages). Reference: dopri5 alone over the whole orbit at 1e-13, jumps and kinks
-  // stepped across under its own error control (which sees them: its steps shrink there).
-  const sim::Plant p = kinked_plant();
-  const ForcedSystem sys(p);
-  ASSERT_EQ(sys.light_switches().size(), 2u);
+/// A start whose path over one orbit of kinked_plant crosses its kinks (n.v, n.s, n.n_o).
+ReducedState kinked_start(const sim::Plant& p) {
   const double w_o = p.coefficients.orbit_rate;
   ReducedState z{model::normal_from_angles(1.0, constants::pi / 2.0 + 0.02), Eigen::Vector3d(0.3, 0.0, 0.2) * w_o,
                  0.5 * w_o};
   z.omega_BL_L -= z.n_L.dot(z.omega_BL_L) * z.n_L;
+  return z;
+}
+
+/// The reference: dopri5 alone over one orbit at 1e-13, jumps and kinks stepped across under
+/// its own error control (which sees them: its steps shrink there); `kink_changes` counts the
+/// changes of kink_sides between its steps. Normalized as from_vector does.
+Vector7 tight_reference(const ForcedSystem& sys, const ReducedState& z, int& kink_changes) {
   using Plain7 = std::array<double, 7>;
   Plain7 x{};
   Eigen::Map<Vector7>(x.data()) = sys.to_vector(z);
-  int changes = 0;
+  kink_changes = 0;
   unsigned sides = sys.kink_sides(0.0, sys.to_vector(z));
   namespace odeint = boost::numeric::odeint;
   odeint::integrate_adaptive(
@@ -91,17 +92,25 @@ TEST(PeriodicOrbit, APathAcrossKinksAndTheShadowIsIntegratedToItsTolerance) {
       x, 0.0, 2.0 * constants::pi, 1e-3,
       [&](const Plain7& s, double u) {
         const unsigned now = sys.kink_sides(u, Eigen::Map<const Vector7>(s.data()));
-        changes += now != sides ? 1 : 0;
+        kink_changes += now != sides ? 1 : 0;
         sides = now;
       });
+  return sys.to_vector(sys.from_vector(Eigen::Map<const Vector7>(x.data())));
+}
+
+TEST(PeriodicOrbit, APathAcrossKinksAndTheShadowIsIntegratedToItsTolerance) {
+  // The shooting integrates with RKF78 where the torques are smooth, cuts at the shadow's ends,
+  // and takes every step over a kink again with dopri5 (RKF78's error estimate misses a kink
+  // between its stages). Without the second pass the error here is 3e-6.
+  const sim::Plant p = kinked_plant();
+  const ForcedSystem sys(p);
+  ASSERT_EQ(sys.light_switches().size(), 2u);
+  const ReducedState z = kinked_start(p);
+  int changes = 0;
+  const Vector7 want = tight_reference(sys, z, changes);
   ASSERT_GE(changes, 2) << "the path must cross kinks for the check to mean anything";
-  const Vector7 want = Eigen::Map<const Vector7>(x.data());
-  const PeriodicOptions o;
-  const ReducedState end = propagate(sys, z, 0.0, 2.0 * constants::pi, o);
-  const Vector7 got = sys.to_vector(end);
-  EXPECT_LT((got.head<3>() - want.head<3>().normalized()).lpNorm<Eigen::Infinity>(), 2e-9);
-  EXPECT_LT((sys.to_vector(end).tail<4>() - sys.to_vector(sys.from_vector(want)).tail<4>()).lpNorm<Eigen::Infinity>(),
-            2e-9);
+  const Vector7 got = sys.to_vector(propagate(sys, z, 0.0, 2.0 * constants::pi, PeriodicOptions{}));
+  EXPECT_LT((got - want).lpNorm<Eigen::Infinity>(), 2e-9);
   // The variational integration carries the same state: its residual equals the plain one's.
   PeriodicOptions one;
   one.segments = 1;
@@ -115,7 +124,7 @@ TEST(PeriodicOrbit, APathThroughADensityTablesKinksIsIntegratedToItsTolerance) {
   // An NRLMSISE-00 profile is linear in ln(rho) between its samples: a kink of the drag torque
   // at each sample angle, which the shooting cuts at (time_breaks) so that RKF78 steps only
   // where the torque is smooth. Here a coarse profile (12 samples, the density varying 3x
-  // around the orbit) on the kinked plant, against dopri5 alone at 1e-13.
+  // around the orbit) on the kinked plant. Without the cuts the error here is 8e-7.
   sim::Plant p = kinked_plant();
   auto profile = std::make_shared<atmosphere::OrbitDensityProfile>();
   for (int k = 0; k < 12; ++k) profile->log_density.push_back(std::log(1e-13) + 0.55 * std::sin(0.9 * k));
@@ -124,21 +133,9 @@ TEST(PeriodicOrbit, APathThroughADensityTablesKinksIsIntegratedToItsTolerance) {
   const ForcedSystem sys(p);
   ASSERT_TRUE(sys.smooth_in_time());
   ASSERT_EQ(sys.time_breaks().size(), 14u);  // 12 samples and the shadow's two ends
-  const double w_o = p.coefficients.orbit_rate;
-  ReducedState z{model::normal_from_angles(1.0, constants::pi / 2.0 + 0.02), Eigen::Vector3d(0.3, 0.0, 0.2) * w_o,
-                 0.5 * w_o};
-  z.omega_BL_L -= z.n_L.dot(z.omega_BL_L) * z.n_L;
-  using Plain7 = std::array<double, 7>;
-  Plain7 x{};
-  Eigen::Map<Vector7>(x.data()) = sys.to_vector(z);
-  namespace odeint = boost::numeric::odeint;
-  odeint::integrate_adaptive(
-      odeint::make_controlled(1e-15, 1e-13, odeint::runge_kutta_dopri5<Plain7>()),
-      [&](const Plain7& s, Plain7& ds, double u) {
-        Eigen::Map<Vector7>(ds.data()) = sys.rate(u, Eigen::Map<const Vector7>(s.data()));
-      },
-      x, 0.0, 2.0 * constants::pi, 1e-3);
-  const Vector7 want = sys.to_vector(sys.from_vector(Eigen::Map<const Vector7>(x.data())));
+  const ReducedState z = kinked_start(p);
+  int changes = 0;
+  const Vector7 want = tight_reference(sys, z, changes);
   const Vector7 got = sys.to_vector(propagate(sys, z, 0.0, 2.0 * constants::pi, PeriodicOptions{}));
   EXPECT_LT((got - want).lpNorm<Eigen::Infinity>(), 2e-9);
 }
