@@ -43,10 +43,9 @@ ForcedSystem::ForcedSystem(const sim::Plant& plant) : plant_(plant), k_(plant.co
   sin_rho_ = std::sin(plant.imperfections.misalign_rotation);
   if (plant_.orbit.shadow) find_light_switches();
   time_breaks_ = light_switches_;
-  const model::OrbitMotion& o = plant_.orbit;
-  if (o.density_profile && o.density_variation != 0.0 && o.reference_density > 0.0) {
+  if (profile_varies()) {
     // OrbitDensityProfile::at: the samples at M = 2 pi k / n, and u is M.
-    const std::size_t n = o.density_profile->log_density.size();
+    const std::size_t n = plant_.orbit.density_profile->log_density.size();
     for (std::size_t k = 0; k < n; ++k) {
       time_breaks_.push_back(2.0 * constants::pi * static_cast<double>(k) / static_cast<double>(n));
     }
@@ -94,10 +93,14 @@ void ForcedSystem::find_light_switches() {
   }
 }
 
+bool ForcedSystem::profile_varies() const {
+  const model::OrbitMotion& o = plant_.orbit;
+  return o.density_profile && o.density_variation != 0.0 && o.reference_density > 0.0;
+}
+
 bool ForcedSystem::smooth_in_time() const {
   const model::OrbitMotion& o = plant_.orbit;
-  const bool profile = o.density_profile && o.density_variation != 0.0 && o.reference_density > 0.0;
-  return profile || !(o.eccentric() && o.atmosphere && o.reference_density > 0.0);
+  return profile_varies() || !(o.eccentric() && o.atmosphere && o.reference_density > 0.0);
 }
 
 unsigned ForcedSystem::kink_sides(double u, const Vector7& x) const {

@@ -117,6 +117,8 @@ class ForcedSystem {
   double cos_rho_ = 1.0;   ///< [-] cos of the misalignment rotation (evaluated once: it is per call otherwise)
   double sin_rho_ = 0.0;   ///< [-] its sine
   void find_light_switches();
+  /// An NRLMSISE-00 profile sets the density along the orbit (its samples are time breaks).
+  [[nodiscard]] bool profile_varies() const;
   std::vector<double> light_switches_;  ///< [rad] see light_switches()
   std::vector<double> time_breaks_;     ///< [rad] see time_breaks()
 };
