@@ -147,6 +147,7 @@ add_library(sailcone
   src/astro/orbit_precession.cpp
   src/astro/mission_orbit.cpp
   src/model/orbit_motion.cpp
+  src/model/time_breaks.cpp
   src/astro/solar_ephemeris.cpp
   src/model/case.cpp
   src/model/coefficients.cpp

@@ -14,6 +14,7 @@ add_executable(sailcone_tests
   cli/option_types_test.cpp
   cli/translate_fields_test.cpp
   internal/hash_test.cpp
+  internal/hybrid_integration_test.cpp
   internal/multilinear_forms_test.cpp
   internal/parallel_for_test.cpp
   internal/utf8_test.cpp
@@ -85,6 +86,7 @@ add_executable(sailcone_tests
   astro/orbit_precession_test.cpp
   astro/mission_orbit_test.cpp
   model/orbit_motion_test.cpp
+  model/time_breaks_test.cpp
   astro/solar_ephemeris_test.cpp
   model/orbit_effect_test.cpp
   config/case_config_test.cpp

@@ -17,7 +17,11 @@
 
 namespace sailcone::periodic {
 
-ForcedSystem::ForcedSystem(const sim::Plant& plant) : plant_(plant), k_(plant.coefficients) {
+ForcedSystem::ForcedSystem(const sim::Plant& plant)
+    : plant_(plant),
+      k_(plant.coefficients),
+      sun_A_(model::sun_A(plant.orbit, plant.imperfections.sun_offset)),
+      breaks_(plant.orbit, sun_A_, plant.coefficients.orbit_rate) {
   if (plant.imperfections.misalign_tilt != 0.0) {
     throw input_error(fmt::format(
         "simulation.imperfections.misalign_tilt_deg: a tilt of the control torque away from n ({} deg) makes the torque "
@@ -38,69 +42,8 @@ ForcedSystem::ForcedSystem(const sim::Plant& plant) : plant_(plant), k_(plant.co
   }
   k_.inertia_transverse = i(0, 0);
   k_.inertia_normal = i(2, 2);
-  sun_A_ = model::sun_A(plant.orbit, plant.imperfections.sun_offset);
   cos_rho_ = std::cos(plant.imperfections.misalign_rotation);
   sin_rho_ = std::sin(plant.imperfections.misalign_rotation);
-  if (plant_.orbit.shadow) find_light_switches();
-  time_breaks_ = light_switches_;
-  if (profile_varies()) {
-    // OrbitDensityProfile::at: the samples at M = 2 pi k / n, and u is M.
-    const std::size_t n = plant_.orbit.density_profile->log_density.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      time_breaks_.push_back(2.0 * constants::pi * static_cast<double>(k) / static_cast<double>(n));
-    }
-    std::sort(time_breaks_.begin(), time_breaks_.end());
-  }
-}
-
-void ForcedSystem::find_light_switches() {
-  constexpr double two_pi = 2.0 * constants::pi;
-  // The switch between lo (on `from`'s side) and hi, narrowed to adjacent doubles; the side
-  // of hi is the other one.
-  const auto narrow = [this](double lo, double hi, bool from) {
-    for (int k = 0; k < 200 && std::nextafter(lo, hi) != hi; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      (shadowed(mid) == from ? lo : hi) = mid;
-    }
-    return hi;
-  };
-  const auto wrap = [](double u) { return u - two_pi * std::floor(u / two_pi); };
-  // A cylinder shadow on the circle is the arc about the anti-sun point (r.s least, at the
-  // latitude argument atan2(-s_y, -s_x)), inside the quarter orbits either side of it (where
-  // r.s < 0): it is found however short it is.
-  const double anti_sun = std::atan2(-sun_A_.y(), -sun_A_.x()) - plant_.orbit.argument_of_perigee;
-  if (!plant_.orbit.eccentric()) {
-    if (!shadowed(anti_sun)) return;
-    light_switches_ = {wrap(narrow(anti_sun, anti_sun - constants::pi / 2.0, true)),
-                       wrap(narrow(anti_sun, anti_sun + constants::pi / 2.0, true))};
-    std::sort(light_switches_.begin(), light_switches_.end());
-    return;
-  }
-  // An ellipse: the arc is still one, near the anti-sun point (in mean anomaly only roughly):
-  // 720 samples and that point bracket its ends.
-  std::vector<double> grid(721);
-  for (int i = 0; i <= 720; ++i) grid[static_cast<std::size_t>(i)] = two_pi * i / 720.0;
-  grid.push_back(wrap(anti_sun));
-  std::sort(grid.begin(), grid.end());
-  bool before = shadowed(grid.front());
-  for (std::size_t i = 1; i < grid.size(); ++i) {
-    const bool after = shadowed(grid[i]);
-    if (after != before) {
-      const double at = narrow(grid[i - 1], grid[i], before);
-      if (at < two_pi) light_switches_.push_back(at);
-    }
-    before = after;
-  }
-}
-
-bool ForcedSystem::profile_varies() const {
-  const model::OrbitMotion& o = plant_.orbit;
-  return o.density_profile && o.density_variation != 0.0 && o.reference_density > 0.0;
-}
-
-bool ForcedSystem::smooth_in_time() const {
-  const model::OrbitMotion& o = plant_.orbit;
-  return profile_varies() || !(o.eccentric() && o.atmosphere && o.reference_density > 0.0);
 }
 
 unsigned ForcedSystem::kink_sides(double u, const Vector7& x) const {
@@ -114,8 +57,7 @@ unsigned ForcedSystem::kink_sides(double u, const Vector7& x) const {
 }
 
 bool ForcedSystem::shadowed(double u) const {
-  const model::OrbitPoint p = model::orbit_point(plant_.orbit, u, k_.orbit_rate);
-  return model::in_shadow(plant_.orbit, p, model::sun_L(sun_A_, p.latitude_argument));
+  return breaks_.shadowed(u);
 }
 
 double ForcedSystem::period() const {

@@ -12,15 +12,10 @@
 #include <fmt/format.h>
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
-// GCC 12 reports a false -Wmaybe-uninitialized inside odeint's RKF78 (its stage arrays are
-// copied before their first write when a controlled stepper is built); it is odeint's code.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <boost/numeric/odeint.hpp>
-#pragma GCC diagnostic pop
 
 #include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/internal/hybrid_integration.hpp"
 #include "sailcone/internal/parallel_for.hpp"
 #include "sailcone/model/cone_clock.hpp"
 #include "sailcone/periodic/rhs_budget.hpp"
@@ -93,85 +88,14 @@ void integrate_dopri5(const Rhs& rhs, State& x, double u0, double u1, double ato
                              (u1 - u0) / 64.0);
 }
 
-/// Runge-Kutta-Fehlberg 7(8) with error control where the right-hand side is smooth, and
-/// Dormand-Prince 5(4) over each step that crosses a kink of the torques. RKF78's error
-/// estimate reads four of its thirteen stages (41/840 (k1 + k11 - k12 - k13)): a kink or a
-/// jump between those stages goes unseen and the step is accepted with an error far above
-/// the tolerance, so Newton stalled on a residual that was noise (1e-6 on Fig. 8's starts,
-/// 1e-4 on the eclipse dates of a season). Dopri5's estimate reads every stage and rejects
-/// such a step. Light switches and a density table's kinks (at known angles) are cut out beforehand (smooth_pieces);
-/// a kink depends on the state and is seen as a change of kink_sides over an accepted step,
-/// which is then taken again by dopri5 from its start (a graze inside one step and back is
-/// not seen). `robust` makes a fresh dopri5 stepper (FSAL: it must not carry a derivative
-/// across the kink). `dt` [rad] is the first step tried, and on return the next one suggested
-/// (a segment cut into pieces carries it from one to the next).
-template <class Smooth, class MakeRobust, class State, class Rhs>
-void integrate_hybrid(Smooth& smooth, const MakeRobust& robust, const ForcedSystem& sys, const Rhs& rhs, State& x,
-                      double u0, double u1, double& dt) {
-  const auto sides = [&](const State& s, double u) { return sys.kink_sides(u, Eigen::Map<const Vector7>(s.data())); };
-  double u = u0;
-  unsigned at = sides(x, u);
-  int failures = 0;
-  State next;
-  while (u1 - u > 1e-14 * (1.0 + std::abs(u1))) {
-    const double uncapped = dt;
-    dt = std::min(dt, u1 - u);
-    double t = u;
-    const bool last = dt >= u1 - u;
-    if (smooth.try_step(rhs, x, t, next, dt) == odeint::fail) {
-      // odeint's own bound on rejected steps in a row; then dopri5 takes the rest.
-      if (++failures > 500) break;
-      continue;
-    }
-    failures = 0;
-    // A step cut short by the end of the piece says little of the next piece's: keep the longer.
-    if (last) dt = std::max(dt, uncapped);
-    const double reached = last ? u1 : t;
-    const unsigned now = sides(next, reached);
-    if (now != at) {
-      auto r = robust();
-      odeint::integrate_adaptive(r, rhs, x, u, reached, (reached - u) / 8.0);
-      at = sides(x, reached);
-    } else {
-      x = next;
-    }
-    u = reached;
+/// The sides of the torques' kinks along a propagation: integrate_hybrid's `sides`.
+struct KinkSides {
+  const ForcedSystem* sys;
+  template <class State>
+  unsigned operator()(const State& s, double u) const {
+    return sys->kink_sides(u, Eigen::Map<const Vector7>(s.data()));
   }
-  if (u1 - u > 1e-14 * (1.0 + std::abs(u1))) {
-    auto r = robust();
-    odeint::integrate_adaptive(r, rhs, x, u, u1, (u1 - u) / 64.0);
-  }
-}
-
-/// [u0, u1] cut at the system's time breaks (the shadow's ends and a density table's kinks,
-/// repeated every 2 pi), each piece with the side of the shadow it lies on held when there is
-/// a shadow; one piece, with the light from the geometry as before, when no break falls inside.
-struct Piece {
-  double u0, u1;  ///< [rad]
-  ForcedSystem::Light light;
 };
-std::vector<Piece> smooth_pieces(const ForcedSystem& sys, double u0, double u1) {
-  std::vector<double> cuts;
-  const double margin = 1e-12 * (1.0 + std::abs(u1 - u0));
-  for (const double s : sys.time_breaks()) {
-    for (double c = s + 2.0 * pi * std::floor((u0 - s) / (2.0 * pi)); c < u1; c += 2.0 * pi) {
-      if (c > u0 + margin && c < u1 - margin) cuts.push_back(c);
-    }
-  }
-  if (cuts.empty()) return {{u0, u1, ForcedSystem::Light::geometry}};
-  std::sort(cuts.begin(), cuts.end());
-  const bool hold = !sys.light_switches().empty();
-  std::vector<Piece> out;
-  double a = u0;
-  cuts.push_back(u1);
-  for (const double b : cuts) {
-    ForcedSystem::Light light = ForcedSystem::Light::geometry;
-    if (hold) light = sys.shadowed(0.5 * (a + b)) ? ForcedSystem::Light::shadowed : ForcedSystem::Light::lit;
-    out.push_back({a, b, light});
-    a = b;
-  }
-  return out;
-}
 
 /// The variational columns' error tolerance relative to the state's: 3e-9 relative against
 /// the state's 1e-11. At zero perturbation the multipliers then match exp(lambda T) to 1.7e-9
@@ -258,13 +182,13 @@ class Shooter {
     using Checker = Smooth::error_checker_type;
     const auto robust = [&] { return Robust(Robust::error_checker_type(atol, rtol)); };
     double dt = (u1 - u0) / 64.0;
-    for (const Piece& p : smooth_pieces(sys_, u0, u1)) {
+    for (const model::TimePiece& p : sys_.smooth_pieces(u0, u1)) {
       if (!sys_.smooth_in_time()) {
         integrate_dopri5(PlainRhs{&sys_, p.light}, x, p.u0, p.u1, atol, rtol);
         continue;
       }
       Smooth smooth(Checker(atol, rtol));
-      integrate_hybrid(smooth, robust, sys_, PlainRhs{&sys_, p.light}, x, p.u0, p.u1, dt);
+      internal::integrate_hybrid(smooth, robust, KinkSides{&sys_}, PlainRhs{&sys_, p.light}, x, p.u0, p.u1, dt);
     }
     return sys_.from_vector(plain_vector(x));
   }
@@ -298,14 +222,15 @@ class Shooter {
     using Robust = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<Augmented>, SplitErrorChecker>;
     const auto robust = [&] { return Robust(checker); };
     double dt = (u1 - u0) / 64.0;
-    for (const Piece& p : smooth_pieces(sys_, u0, u1)) {
+    for (const model::TimePiece& p : sys_.smooth_pieces(u0, u1)) {
       if (!sys_.smooth_in_time()) {
         Robust r = robust();
         odeint::integrate_adaptive(r, AugmentedRhs{&sys_, dim_, p.light}, a, p.u0, p.u1, (p.u1 - p.u0) / 64.0);
         continue;
       }
       Smooth smooth(checker);
-      integrate_hybrid(smooth, robust, sys_, AugmentedRhs{&sys_, dim_, p.light}, a, p.u0, p.u1, dt);
+      internal::integrate_hybrid(smooth, robust, KinkSides{&sys_}, AugmentedRhs{&sys_, dim_, p.light}, a, p.u0, p.u1,
+                                 dt);
     }
     const Vector7 x = Eigen::Map<const Vector7>(a.data());
     s.end = sys_.from_vector(x);

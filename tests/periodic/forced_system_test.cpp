@@ -165,34 +165,20 @@ TEST(ForcedSystem, ATiltOrAnAsymmetricBodyIsRefusedNamingTheKey) {
   }
 }
 
-TEST(ForcedSystem, LightSwitchesAreTheCylinderShadowsEntryAndExit) {
-  // The circle at a = 7078 km, R = 6378 km, the sun at d = 80 deg from the orbit normal toward
-  // x_A. With r = (cos u, sin u, 0) and s = (sin d, 0, cos d) in A, the cylinder shadow is
-  // r.s < 0 and a sqrt(1 - (r.s)^2) < R: |cos u| sin d > sqrt(1 - (R/a)^2) with cos u < 0, the
-  // arc pi -+ u_e, cos u_e = sqrt(1 - (R/a)^2) / sin d.
+TEST(ForcedSystem, ItsTimeBreaksAreTheOrbitsShadowEnds) {
+  // The shooting cuts at these (model/time_breaks tests the angles themselves).
   const auto k = config::default_case().coefficients;
   sim::Plant p{k, sim::axisymmetric_inertia(k.inertia_normal, k.inertia_transverse), {}, {}, {}};
-  const double a = 7078e3, r = 6378e3, d = 80.0 * pi / 180.0;
   p.orbit.shadow = true;
-  p.orbit.semi_major_axis = a;
-  p.orbit.body_radius = r;
-  p.imperfections.sun_offset = d;
+  p.orbit.semi_major_axis = 7078e3;
+  p.orbit.body_radius = 6378e3;
+  p.imperfections.sun_offset = 80.0 * pi / 180.0;
   const ForcedSystem sys(p);
-  const double u_e = std::acos(std::sqrt(1.0 - (r / a) * (r / a)) / std::sin(d));
+  const model::TimeBreaks breaks(p.orbit, model::sun_A(p.orbit, p.imperfections.sun_offset), k.orbit_rate);
   ASSERT_EQ(sys.light_switches().size(), 2u);
-  EXPECT_NEAR(sys.light_switches()[0], pi - u_e, 1e-12);
-  EXPECT_NEAR(sys.light_switches()[1], pi + u_e, 1e-12);
-  for (const double s : sys.light_switches()) {
-    EXPECT_NE(sys.shadowed(s - 1e-9), sys.shadowed(s + 1e-9)) << s;
-  }
-  EXPECT_TRUE(sys.shadowed(pi));
-  EXPECT_FALSE(sys.shadowed(0.0));
-  // The sun on the normal: never a shadow, and none without the switch.
-  p.imperfections.sun_offset = 0.0;
-  EXPECT_TRUE(ForcedSystem(p).light_switches().empty());
-  p.imperfections.sun_offset = d;
-  p.orbit.shadow = false;
-  EXPECT_TRUE(ForcedSystem(p).light_switches().empty());
+  EXPECT_EQ(sys.light_switches(), breaks.light_switches());
+  EXPECT_EQ(sys.time_breaks(), breaks.breaks());
+  for (const double u : {0.0, 1.0, pi, 4.0}) EXPECT_EQ(sys.shadowed(u), breaks.shadowed(u)) << u;
 }
 
 TEST(ForcedSystem, HeldLightIsTheGeometrysOnItsSideAndKinkSidesAreTheSigns) {

@@ -29,6 +29,7 @@
 #include <Eigen/Core>
 
 #include "sailcone/model/coefficients.hpp"
+#include "sailcone/model/time_breaks.hpp"
 #include "sailcone/sim/attitude_dynamics.hpp"
 
 namespace sailcone::periodic {
@@ -58,7 +59,7 @@ class ForcedSystem {
   /// Where the solar torque is taken from: the shadow geometry at u (the default), or held on
   /// one side of a light switch for a piece of an integration that ends on it (the stepper's
   /// last stages at the switch itself then stay on the piece's side of the jump).
-  enum class Light { geometry, lit, shadowed };
+  using Light = model::Light;
 
   /// d x / du at orbit angle u [rad].
   [[nodiscard]] Vector7 rate(double u, const Vector7& x, Light light = Light::geometry) const;
@@ -70,26 +71,23 @@ class ForcedSystem {
   /// without forming J (the directional derivatives, exactly).
   [[nodiscard]] Vector7 rate(double u, const Vector7& x, const Tangents& v, Tangents& jv,
                              Light light = Light::geometry) const;
-  /// [rad] the orbit angles in [0, 2 pi) where the shadow begins or ends, ascending (empty
-  /// without a shadow): the first angle past the switch (to adjacent doubles, by bisection).
-  /// On the circle the arc is bracketed from the anti-sun point, so any shadow is found; on an
-  /// ellipse by 720 samples and that point (a shadow shorter than 0.5 deg of orbit that misses
-  /// it could be missed: its jump is then stepped across).
-  [[nodiscard]] const std::vector<double>& light_switches() const { return light_switches_; }
+  /// [rad] the orbit angles in [0, 2 pi) where the shadow begins or ends (model::TimeBreaks).
+  [[nodiscard]] const std::vector<double>& light_switches() const { return breaks_.light_switches(); }
   /// In the Earth's shadow at orbit angle u [rad] (the solar torque off).
   [[nodiscard]] bool shadowed(double u) const;
   /// The sides of the torques' kinks at (u, x) (docs/corrections.md §11), one bit each: n.v > 0,
   /// n.s > 0, and, with the control potential on, n.n_o > 0. Where these bits stay the same
   /// the right-hand side is smooth in x.
   [[nodiscard]] unsigned kink_sides(double u, const Vector7& x) const;
-  /// [rad] the orbit angles in [0, 2 pi) where the right-hand side is not smooth in u,
-  /// ascending: the light switches, and the samples of an NRLMSISE-00 density profile (linear
-  /// in ln rho between them, so the density has a kink at each).
-  [[nodiscard]] const std::vector<double>& time_breaks() const { return time_breaks_; }
-  /// Between its time_breaks the right-hand side is smooth in u. False only for an eccentric
-  /// orbit through an altitude-tabulated atmosphere (Vallado's, Harris-Priester's), whose kinks
-  /// fall at angles that are not worked out here.
-  [[nodiscard]] bool smooth_in_time() const;
+  /// [rad] the orbit angles in [0, 2 pi), ascending, where the right-hand side is not smooth
+  /// in u: the light switches and a density profile's samples (model::TimeBreaks::breaks).
+  [[nodiscard]] const std::vector<double>& time_breaks() const { return breaks_.breaks(); }
+  /// Between its time_breaks the right-hand side is smooth in u (model::TimeBreaks::smooth_between).
+  [[nodiscard]] bool smooth_in_time() const { return breaks_.smooth_between(); }
+  /// [u0, u1] [rad] cut at the time breaks, each piece with its side of the shadow held.
+  [[nodiscard]] std::vector<model::TimePiece> smooth_pieces(double u0, double u1) const {
+    return breaks_.pieces(u0, u1);
+  }
   /// [-] the sun direction in L at orbit angle u [rad].
   [[nodiscard]] Eigen::Vector3d sun_L(double u) const;
 
@@ -112,15 +110,11 @@ class ForcedSystem {
                                  Eigen::Matrix<double, 7, N>* jv, Light light) const;
 
   sim::Plant plant_;
-  model::Coefficients k_;  ///< with I_n, I_T from the plant's tensor
-  Eigen::Vector3d sun_A_;  ///< [-] the sun in the inertial frame A
-  double cos_rho_ = 1.0;   ///< [-] cos of the misalignment rotation (evaluated once: it is per call otherwise)
-  double sin_rho_ = 0.0;   ///< [-] its sine
-  void find_light_switches();
-  /// An NRLMSISE-00 profile sets the density along the orbit (its samples are time breaks).
-  [[nodiscard]] bool profile_varies() const;
-  std::vector<double> light_switches_;  ///< [rad] see light_switches()
-  std::vector<double> time_breaks_;     ///< [rad] see time_breaks()
+  model::Coefficients k_;     ///< with I_n, I_T from the plant's tensor
+  Eigen::Vector3d sun_A_;     ///< [-] the sun in the inertial frame A
+  double cos_rho_ = 1.0;      ///< [-] cos of the misalignment rotation (evaluated once: it is per call otherwise)
+  double sin_rho_ = 0.0;      ///< [-] its sine
+  model::TimeBreaks breaks_;  ///< the shadow's ends and a density profile's samples
 };
 
 }  // namespace sailcone::periodic
