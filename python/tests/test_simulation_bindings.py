@@ -82,7 +82,8 @@ def test_the_gil_is_released(analysis):
     th = threading.Thread(target=count)
     th.start()
     t0 = time.monotonic()
-    sailcone.monte_carlo(cfg, runs=300, threads=1)
+    # Long enough that the counter's ticks say something (0.15 s for 300 runs with RKF78).
+    sailcone.monte_carlo(cfg, runs=1000, threads=1)
     elapsed = time.monotonic() - t0
     stop.set()
     th.join()

@@ -56,7 +56,7 @@ Eigen::Matrix3d AttitudeDynamics::lvlh_from_inertial(double t) const {
 }
 
 Eigen::Vector3d AttitudeDynamics::body_torque(const Eigen::Matrix3d& r_ac, const Eigen::Vector3d& w_c, double t,
-                                              Snapshot* out) const {
+                                              model::Light light, Snapshot* out) const {
   const model::Coefficients& k = plant_.coefficients;
   const Controls& c = plant_.controls;
   const model::OrbitMotion& orbit = plant_.orbit;
@@ -71,7 +71,7 @@ Eigen::Vector3d AttitudeDynamics::body_torque(const Eigen::Matrix3d& r_ac, const
   const Eigen::Vector3d w_bl_L = w_lc_L - n_L.dot(w_lc_L) * n_L;
   const double omega_n = w_c.z();
 
-  const bool dark = model::in_shadow(orbit, p, s_L);
+  const bool dark = light == model::Light::geometry ? model::in_shadow(orbit, p, s_L) : light == model::Light::shadowed;
   const Eigen::Vector3d t_aero =
       orbit.varying_drag()
           ? model::term_torque({model::TermKind::signed_quadratic, p.v_hat_L, k.tau_am * p.aero_scale}, n_L)
@@ -113,7 +113,7 @@ void AttitudeDynamics::operator()(const State& x, State& dxdt, double t) {
   ++calls_;
   const Eigen::Quaterniond q = quat(x);
   const Eigen::Vector3d w(x[4], x[5], x[6]);
-  const Eigen::Vector3d tau = body_torque(q.toRotationMatrix(), w, t, nullptr);
+  const Eigen::Vector3d tau = body_torque(q.toRotationMatrix(), w, t, light_, nullptr);
   const Eigen::Vector3d w_dot = inertia_inv_ * (tau - w.cross(plant_.inertia_C * w));
   // dq/dt = 1/2 q (0, w), with the raw (unnormalized) components so the flow is smooth.
   const Eigen::Quaterniond qr(x[0], x[1], x[2], x[3]);
@@ -123,8 +123,21 @@ void AttitudeDynamics::operator()(const State& x, State& dxdt, double t) {
 
 Snapshot AttitudeDynamics::snapshot(const State& x, double t) const {
   Snapshot s{};
-  (void)body_torque(quat(x).toRotationMatrix(), Eigen::Vector3d(x[4], x[5], x[6]), t, &s);
+  (void)body_torque(quat(x).toRotationMatrix(), Eigen::Vector3d(x[4], x[5], x[6]), t, model::Light::geometry, &s);
   return s;
+}
+
+unsigned AttitudeDynamics::kink_sides(const State& x, double t) const {
+  const model::Coefficients& k = plant_.coefficients;
+  const model::OrbitPoint p = model::orbit_point(plant_.orbit, k.orbit_rate * t, k.orbit_rate);
+  const Eigen::Matrix3d r_la = lvlh_at(p.latitude_argument);
+  const Eigen::Vector3d n_L = r_la * quat(x).toRotationMatrix().col(2);
+  // As body_torque: the drag's direction is v only where the orbit makes it vary.
+  const Eigen::Vector3d& v_L = plant_.orbit.varying_drag() ? p.v_hat_L : model::v_hat_L;
+  unsigned sides = n_L.dot(v_L) > 0.0 ? 1u : 0u;
+  if (n_L.dot(r_la * sun_A_) > 0.0) sides |= 2u;
+  if (plant_.controls.potential_gain > 0.0 && n_L.dot(plant_.controls.target_L) > 0.0) sides |= 4u;
+  return sides;
 }
 
 State initial_state(const Plant& plant, double beta, double phi, const Eigen::Vector3d& omega_BL_L, double omega_n) {

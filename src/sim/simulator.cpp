@@ -9,11 +9,11 @@
 #include <stdexcept>
 #include <tuple>
 
-#include <boost/numeric/odeint.hpp>
-
 #include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/internal/hybrid_integration.hpp"
 #include "sailcone/model/cone_clock.hpp"
+#include "sailcone/model/time_breaks.hpp"
 
 namespace sailcone::sim {
 
@@ -45,6 +45,59 @@ State scaled_state(State y, double w_o) {
   return y;
 }
 
+/// The integration of a run: RKF78, with dopri5 over each step that crosses a kink of the
+/// torques (internal/hybrid_integration), and every interval cut at the shadow's ends and a
+/// density profile's samples with the side of the shadow held (model/time_breaks). At the
+/// tolerances of Figs. 5-11 it takes half of dopri5's evaluations (Fig. 5: 17 k against
+/// 34 k). Where the breaks in time are not worked out (an ellipse through an
+/// altitude-tabulated atmosphere) dopri5 steps alone, its error estimate seeing every stage.
+class Integrator {
+ public:
+  Integrator(AttitudeDynamics& dyn, const IntegrationOptions& opt)
+      : dyn_(&dyn),
+        w_o_(dyn.plant().coefficients.orbit_rate),
+        breaks_(dyn.plant().orbit, model::sun_A(dyn.plant().orbit, dyn.plant().imperfections.sun_offset), w_o_),
+        atol_(opt.absolute_tolerance),
+        rtol_(opt.relative_tolerance),
+        smooth_(Smooth::error_checker_type(atol_, rtol_)) {}
+
+  /// From t0 to t1 [s], the state scaled (w / omega_o); `dt` [s] carried from call to call.
+  /// Returns the time reached: t1, or earlier where `stop(t)` said so after a step.
+  template <class Rhs, class Stop = internal::NeverStop>
+  double advance(const Rhs& rhs, State& y, double t0, double t1, double& dt, const Stop& stop = Stop{}) {
+    const auto robust = [this] { return Robust(Robust::error_checker_type(atol_, rtol_)); };
+    if (!breaks_.smooth_between()) {
+      auto r = robust();
+      odeint::integrate_adaptive(r, rhs, y, t0, t1, dt);
+      return t1;
+    }
+    const auto sides = [this](const State& x, double t) { return dyn_->kink_sides(x, t); };
+    const std::vector<model::TimePiece> pieces = breaks_.pieces(w_o_ * t0, w_o_ * t1);
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      // The ends exactly: a piece's angle divided back by omega_o need not give t0 or t1.
+      const double a = i == 0 ? t0 : pieces[i].u0 / w_o_;
+      const double b = i + 1 == pieces.size() ? t1 : pieces[i].u1 / w_o_;
+      dyn_->hold_light(pieces[i].light);
+      const double reached = internal::integrate_hybrid(smooth_, robust, sides, rhs, y, a, b, dt, stop);
+      if (reached < b) {
+        dyn_->hold_light(model::Light::geometry);
+        return reached;
+      }
+    }
+    dyn_->hold_light(model::Light::geometry);
+    return t1;
+  }
+
+ private:
+  using Smooth = odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>>;
+  using Robust = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<State>>;
+  AttitudeDynamics* dyn_;
+  double w_o_;  ///< [rad/s]
+  model::TimeBreaks breaks_;
+  double atol_, rtol_;
+  Smooth smooth_;
+};
+
 }  // namespace
 
 CostEstimate estimate_cost(const Plant& plant, const State& initial, const IntegrationOptions& opt) {
@@ -56,14 +109,14 @@ CostEstimate estimate_cost(const Plant& plant, const State& initial, const Integ
   const double t_total = opt.duration_orbits * period;
   const double t_pilot = std::min(t_total, pilot_orbits * period);
   State y = scaled_state(initial, w_o);
-  auto stepper =
-      odeint::make_dense_output(opt.absolute_tolerance, opt.relative_tolerance, odeint::runge_kutta_dopri5<State>());
   const Scaled rhs{&dyn, w_o};
+  // The run's own integrator, so that the estimate is of the run.
+  Integrator integrator(dyn, opt);
   const auto start = std::chrono::steady_clock::now();
-  stepper.initialize(y, 0.0, 1e-3 * period);
   double t = 0.0;
+  double dt = 1e-3 * period;
   try {
-    while (t < t_pilot && dyn.calls() < pilot_calls) t = stepper.do_step(rhs).second;
+    t = integrator.advance(rhs, y, 0.0, t_pilot, dt, [&](double) { return dyn.calls() >= pilot_calls; });
   } catch (const odeint::step_adjustment_error&) {
     // The run itself reports this, with the time; the estimate is what was reached.
   }
@@ -150,11 +203,15 @@ Trajectory simulate(const Plant& plant, const State& initial, const IntegrationO
     std::tie(s.beta, s.phi) = model::cone_and_clock(s.snapshot.n_L);
     traj.samples.push_back(s);
   };
-  auto stepper =
-      odeint::make_dense_output(opt.absolute_tolerance, opt.relative_tolerance, odeint::runge_kutta_dopri5<State>());
   const Scaled rhs{&dyn, w_o, 4.0 * opt.max_rhs_evaluations};
+  Integrator integrator(dyn, opt);
   try {
-    odeint::integrate_times(stepper, rhs, y, times.begin(), times.end(), 1e-3 * period, observe);
+    double dt = 1e-3 * period;
+    observe(y, times.front());
+    for (std::size_t i = 1; i < times.size(); ++i) {
+      (void)integrator.advance(rhs, y, times[i - 1], times[i], dt);
+      observe(y, times[i]);
+    }
   } catch (const odeint::step_adjustment_error& e) {
     const double t_last = traj.samples.empty() ? 0.0 : traj.samples.back().t_orbits;
     throw analysis_error(fmt::format("simulate: the integrator cannot meet its tolerance after t = {:.6g} orbits ({})",

@@ -3,11 +3,13 @@
 // at the rate of the damped linearization's slowest eigenvalue (numeric/stability).
 #include "sailcone/sim/simulator.hpp"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <boost/numeric/odeint.hpp>
 
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/constants.hpp"
@@ -113,6 +115,62 @@ Sample run_figure(const FigureRun& f) {
   o.samples_per_orbit = 20.0;
   return simulate(p, initial_state(p, f.beta0, f.phi0, Eigen::Vector3d::Zero(), f.spin_ratio * k.orbit_rate), o)
       .samples.back();
+}
+
+/// A plant whose motion crosses every kind of break the integrator has to handle: the shadow
+/// (the sun 80 deg off the normal, the orbit at 700 km), and the kinks of |n.v|, |n.s| and,
+/// with the control potential on, |n.n_o| (docs/corrections.md §11).
+Plant kinked_plant() {
+  Plant p = damped_paper_plant(3e-3);
+  p.orbit.shadow = true;
+  p.orbit.semi_major_axis = 7078e3;
+  p.orbit.body_radius = 6378e3;
+  p.imperfections.sun_offset = 80.0 * pi / 180.0;
+  p.controls.potential_gain = 1e-4;
+  p.controls.target_L = model::normal_from_angles(pi / 2.0 - 0.05, 0.0);
+  return p;
+}
+
+TEST(Simulator, ARunAcrossKinksAndTheShadowMeetsItsTolerance) {
+  // The simulator steps with RKF78, whose error estimate does not see a kink or a jump, and
+  // redoes with dopri5 any step that crosses a kink; it ends its steps on the shadow's ends.
+  // The reference: dopri5 alone at 1e-13 (its error estimate sees every kink and jump: its
+  // steps shrink there), through odeint directly on the same right-hand side. Two orbits
+  // from a start that tumbles through the kinks.
+  const Plant p = kinked_plant();
+  const double w_o = p.coefficients.orbit_rate;
+  const State x0 = initial_state(p, 1.0, pi / 2.0 + 0.02, Eigen::Vector3d(0.3, 0.0, 0.2) * w_o, 0.5 * w_o);
+  IntegrationOptions o;
+  o.duration_orbits = 2.0;
+  o.samples_per_orbit = 10.0;
+  const Trajectory run = simulate(p, x0, o);
+  AttitudeDynamics dyn(p);
+  const model::Coefficients& k = p.coefficients;
+  State x = x0;
+  int kink_changes = 0;
+  unsigned sides = dyn.kink_sides(x, 0.0);
+  bool dark_seen = false;
+  namespace odeint = boost::numeric::odeint;
+  const double t1 = 2.0 * 2.0 * pi / k.orbit_rate;
+  odeint::integrate_adaptive(
+      odeint::make_controlled(1e-15, 1e-13, odeint::runge_kutta_dopri5<State>()),
+      [&](const State& s, State& ds, double t) { dyn(s, ds, t); }, x, 0.0, t1, 1.0,
+      [&](const State& s, double t) {
+        const unsigned now = dyn.kink_sides(s, t);
+        kink_changes += now != sides ? 1 : 0;
+        sides = now;
+        dark_seen = dark_seen || dyn.snapshot(s, t).in_shadow;
+      });
+  ASSERT_GE(kink_changes, 3) << "the path must cross kinks for the check to mean anything";
+  ASSERT_TRUE(dark_seen);
+  const State& got = run.samples.back().state;
+  double q_err = 0.0, w_err = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) q_err = std::max(q_err, std::abs(got[i] - x[i]));
+  for (std::size_t i = 4; i < 7; ++i) w_err = std::max(w_err, std::abs(got[i] - x[i]) / w_o);
+  // The run's tolerances are 1e-10 relative per step; two orbits of a tumbling start.
+  // Measured: 1.2e-9 and 2.4e-9; 4e-7 and 1e-6 with the steps across kinks not redone.
+  EXPECT_LT(q_err, 1e-8);
+  EXPECT_LT(w_err, 1e-8);
 }
 
 TEST(Simulator, Fig5ConvergesToIAfromNearIB) {

@@ -25,6 +25,7 @@
 
 #include "sailcone/model/coefficients.hpp"
 #include "sailcone/model/orbit_motion.hpp"
+#include "sailcone/model/time_breaks.hpp"
 
 namespace sailcone::sim {
 
@@ -76,18 +77,29 @@ class AttitudeDynamics {
   void operator()(const State& x, State& dxdt, double t);
   [[nodiscard]] Snapshot snapshot(const State& x, double t) const;
   [[nodiscard]] long calls() const { return calls_; }
+  /// The side of the shadow the right-hand side takes the solar torque from, held for a
+  /// piece of the integration that ends on a light switch (model/time_breaks); snapshots
+  /// always take it from the geometry.
+  void hold_light(model::Light light) { light_ = light; }
+  /// The sides of the torques' kinks at (x, t) [s], one bit each (docs/corrections.md §11):
+  /// n.v > 0, n.s > 0 and, with the control potential on, n.n_o > 0. Only the attitude
+  /// (the quaternion) is read. Where these bits stay the same the right-hand side is smooth
+  /// in x.
+  [[nodiscard]] unsigned kink_sides(const State& x, double t) const;
   [[nodiscard]] const Plant& plant() const { return plant_; }
 
   /// R_LA (A to L components) at time t [s].
   [[nodiscard]] Eigen::Matrix3d lvlh_from_inertial(double t) const;
 
  private:
-  Eigen::Vector3d body_torque(const Eigen::Matrix3d& r_ac, const Eigen::Vector3d& w_c, double t, Snapshot* out) const;
+  Eigen::Vector3d body_torque(const Eigen::Matrix3d& r_ac, const Eigen::Vector3d& w_c, double t, model::Light light,
+                              Snapshot* out) const;
   Plant plant_;
   Eigen::Matrix3d inertia_inv_;
   Eigen::Matrix3d misalign_;
   Eigen::Vector3d sun_A_;
   long calls_ = 0;
+  model::Light light_ = model::Light::geometry;
 };
 
 /// A state with n at (beta, phi) in L at t = 0 [rad], ^L omega_B given in L [rad/s], and

@@ -1,6 +1,11 @@
-// sailcone — integration of the attitude dynamics (sim/attitude_dynamics) with Boost.Odeint:
-// an adaptive, error-controlled Dormand-Prince 5(4) stepper with dense output, sampled on a
-// fixed grid in time (no hand-written integrator). Figs. 5-11 are runs of this.
+// sailcone — integration of the attitude dynamics (sim/attitude_dynamics) with Boost.Odeint,
+// sampled on a fixed grid in time (no hand-written integrator). Figs. 5-11 are runs of this.
+// Runge-Kutta-Fehlberg 7(8) with error control where the torques are smooth; each step that
+// crosses a kink of |n.v|, |n.s| or |n.n_o| (docs/corrections.md §11) is taken again by
+// Dormand-Prince 5(4), whose error estimate sees it (internal/hybrid_integration); every sample
+// interval is cut at the shadow's ends and a density profile's samples, with the side of the
+// shadow held on each piece (model/time_breaks). Where those breaks are not worked out (an
+// ellipse through an altitude-tabulated atmosphere) dopri5 steps alone.
 #pragma once
 
 #include <vector>
