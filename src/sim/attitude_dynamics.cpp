@@ -48,6 +48,7 @@ AttitudeDynamics::AttitudeDynamics(const Plant& plant) : plant_(plant) {
   misalign_ = Eigen::AngleAxisd(im.misalign_tilt, Eigen::Vector3d::UnitX()).toRotationMatrix() *
               Eigen::AngleAxisd(im.misalign_rotation, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   sun_A_ = model::sun_A(plant_.orbit, im.sun_offset);
+  misaligned_ = im.misalign_tilt != 0.0 || im.misalign_rotation != 0.0;
 }
 
 Eigen::Matrix3d AttitudeDynamics::lvlh_from_inertial(double t) const {
@@ -90,22 +91,28 @@ Eigen::Vector3d AttitudeDynamics::body_torque(const Eigen::Matrix3d& r_ac, const
       c.potential_gain > 0.0 ? control::control_torque_L(n_L, c.target_L, c.potential_gain) : Eigen::Vector3d::Zero();
   // The actuators' error acts in the body frame.
   const Eigen::Matrix3d r_cl = r_lc.transpose();
+  if (!out) {
+    // The integrator's path: the control torques summed before they change frames (one product
+    // with R_CL and the misalignment instead of three; the misalignment skipped when there is
+    // none). The snapshot below keeps each torque apart.
+    const Eigen::Vector3d control_L = t_spin_L + t_damp_L + t_pot_L;
+    if (misaligned_) return r_cl * (t_aero + t_solar) + t_grav_C + misalign_ * (r_cl * control_L);
+    return r_cl * (t_aero + t_solar + control_L) + t_grav_C;
+  }
   const Eigen::Vector3d spin_C = misalign_ * (r_cl * t_spin_L);
   const Eigen::Vector3d damp_C = misalign_ * (r_cl * t_damp_L);
   const Eigen::Vector3d pot_C = misalign_ * (r_cl * t_pot_L);
-  if (out) {
-    out->n_L = n_L;
-    out->omega_BL_L = w_bl_L;
-    out->omega_n = omega_n;
-    out->tau_aero_L = t_aero;
-    out->tau_solar_L = t_solar;
-    out->tau_gravity_L = r_lc * t_grav_C;
-    out->tau_spin_L = r_lc * spin_C;
-    out->tau_damping_L = r_lc * damp_C;
-    out->tau_potential_L = r_lc * pot_C;
-    out->s_L = s_L;
-    out->in_shadow = dark;
-  }
+  out->n_L = n_L;
+  out->omega_BL_L = w_bl_L;
+  out->omega_n = omega_n;
+  out->tau_aero_L = t_aero;
+  out->tau_solar_L = t_solar;
+  out->tau_gravity_L = r_lc * t_grav_C;
+  out->tau_spin_L = r_lc * spin_C;
+  out->tau_damping_L = r_lc * damp_C;
+  out->tau_potential_L = r_lc * pot_C;
+  out->s_L = s_L;
+  out->in_shadow = dark;
   return r_cl * (t_aero + t_solar) + t_grav_C + spin_C + damp_C + pot_C;
 }
 

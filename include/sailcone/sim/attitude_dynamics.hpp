@@ -97,6 +97,7 @@ class AttitudeDynamics {
   Plant plant_;
   Eigen::Matrix3d inertia_inv_;
   Eigen::Matrix3d misalign_;
+  bool misaligned_ = false;  ///< misalign_ is not the identity
   Eigen::Vector3d sun_A_;
   long calls_ = 0;
   model::Light light_ = model::Light::geometry;
