@@ -18,6 +18,14 @@ Eigen::Vector3d aero_torque_L(const Coefficients& k, const Eigen::Vector3d& n_L)
   return term_torque({TermKind::signed_quadratic, v_hat_L, k.tau_am}, n_L);
 }
 
+unsigned kink_sides(const Eigen::Vector3d& n_L, const Eigen::Vector3d& v_L, const Eigen::Vector3d& s_L,
+                    const Eigen::Vector3d* target_L) {
+  unsigned sides = n_L.dot(v_L) > 0.0 ? 1u : 0u;
+  if (n_L.dot(s_L) > 0.0) sides |= 2u;
+  if (target_L && n_L.dot(*target_L) > 0.0) sides |= 4u;
+  return sides;
+}
+
 Eigen::Vector3d solar_torque_L(const Coefficients& k, const Eigen::Vector3d& n_L, const Eigen::Vector3d& s_L) {
   return term_torque({TermKind::signed_quadratic, s_L, k.tau_sm}, n_L);
 }

@@ -50,10 +50,9 @@ unsigned ForcedSystem::kink_sides(double u, const Vector7& x) const {
   const Eigen::Vector3d n = x.head<3>();
   const model::OrbitPoint p = model::orbit_point(plant_.orbit, u, k_.orbit_rate);
   const Eigen::Vector3d& v = plant_.orbit.varying_drag() ? p.v_hat_L : model::v_hat_L;
-  unsigned sides = n.dot(v) > 0.0 ? 1u : 0u;
-  if (n.dot(model::sun_L(sun_A_, p.latitude_argument)) > 0.0) sides |= 2u;
-  if (plant_.controls.potential_gain > 0.0 && n.dot(plant_.controls.target_L) > 0.0) sides |= 4u;
-  return sides;
+  const bool potential = plant_.controls.potential_gain > 0.0;
+  return model::kink_sides(n, v, model::sun_L(sun_A_, p.latitude_argument),
+                           potential ? &plant_.controls.target_L : nullptr);
 }
 
 bool ForcedSystem::shadowed(double u) const {

@@ -141,10 +141,8 @@ unsigned AttitudeDynamics::kink_sides(const State& x, double t) const {
   const Eigen::Vector3d n_L = r_la * quat(x).toRotationMatrix().col(2);
   // As body_torque: the drag's direction is v only where the orbit makes it vary.
   const Eigen::Vector3d& v_L = plant_.orbit.varying_drag() ? p.v_hat_L : model::v_hat_L;
-  unsigned sides = n_L.dot(v_L) > 0.0 ? 1u : 0u;
-  if (n_L.dot(r_la * sun_A_) > 0.0) sides |= 2u;
-  if (plant_.controls.potential_gain > 0.0 && n_L.dot(plant_.controls.target_L) > 0.0) sides |= 4u;
-  return sides;
+  const bool potential = plant_.controls.potential_gain > 0.0;
+  return model::kink_sides(n_L, v_L, r_la * sun_A_, potential ? &plant_.controls.target_L : nullptr);
 }
 
 State initial_state(const Plant& plant, double beta, double phi, const Eigen::Vector3d& omega_BL_L, double omega_n) {

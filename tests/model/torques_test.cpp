@@ -84,5 +84,16 @@ TEST(Torques, TorquesAreTransverse) {
   }
 }
 
+TEST(Torques, KinkSidesAreTheSignsOfNvNsAndNnoOneBitEach) {
+  // docs/corrections.md §11: |n.v| in Eq. (17), |n.s| in Eq. (19) and the control potential's
+  // kink at n.n_o = 0 (Eq. 70); the bits say which side of each n is on.
+  const Eigen::Vector3d s(0.0, 0.6, 0.8), target(1.0, 0.0, 0.0);
+  EXPECT_EQ(kink_sides(Eigen::Vector3d(0.0, 0.0, 1.0), v_hat_L, s, nullptr), 2u);  // n.v = 0 is not > 0
+  EXPECT_EQ(kink_sides(Eigen::Vector3d(0.0, 1.0, 0.0), v_hat_L, s, nullptr), 3u);
+  EXPECT_EQ(kink_sides(Eigen::Vector3d(0.0, -1.0, 0.0), v_hat_L, s, nullptr), 0u);
+  EXPECT_EQ(kink_sides(Eigen::Vector3d(0.6, 0.0, 0.8), v_hat_L, s, &target), 6u);
+  EXPECT_EQ(kink_sides(Eigen::Vector3d(-0.6, 0.0, 0.8), v_hat_L, s, &target), 2u);
+}
+
 }  // namespace
 }  // namespace sailcone::model

@@ -54,6 +54,13 @@ struct KinkBranch {
   int sign_ns = 0;  ///< branch of sign(n.s) in Psi_s
 };
 
+/// The sides of the torques' kinks at n_L, one bit each (docs/corrections.md §11): n.v > 0
+/// (bit 1, v_L the drag's direction), n.s > 0 (bit 2), and, when `target_L` is given (the
+/// control potential on, Eq. 70), n.n_o > 0 (bit 4). Where these bits stay the same the
+/// torques are smooth in n: an integrator compares them before and after a step.
+[[nodiscard]] unsigned kink_sides(const Eigen::Vector3d& n_L, const Eigen::Vector3d& v_L, const Eigen::Vector3d& s_L,
+                                  const Eigen::Vector3d* target_L);
+
 /// [N m] the effective potential U(n) above, at spin omega_n [rad/s].
 [[nodiscard]] double effective_potential(const Coefficients& k, const Eigen::Vector3d& n_L, double omega_n,
                                          const Eigen::Vector3d& s_L, KinkBranch branch = {});
