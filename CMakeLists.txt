@@ -239,6 +239,7 @@ add_library(sailcone
   src/trade/trade_summary.cpp
   src/trade/trade_runner.cpp
   src/internal/hash.cpp
+  src/internal/eigen_solvers.cpp
   src/internal/multilinear_forms.cpp
   src/internal/parallel_for.cpp
   src/internal/utf8.cpp

@@ -14,6 +14,7 @@ add_executable(sailcone_tests
   cli/option_types_test.cpp
   cli/translate_fields_test.cpp
   internal/hash_test.cpp
+  internal/eigen_solvers_test.cpp
   internal/hybrid_integration_test.cpp
   internal/multilinear_forms_test.cpp
   internal/parallel_for_test.cpp

@@ -4,6 +4,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "sailcone/internal/eigen_solvers.hpp"
+
 namespace sailcone::internal {
 
 using Vec = Eigen::VectorXd;
@@ -13,7 +15,7 @@ CriticalPair critical_pair(const Eigen::MatrixXd& a, const CVec& eigenvector, st
   CriticalPair r;
   r.q = eigenvector;
   r.q /= r.q.norm();
-  const Eigen::EigenSolver<Eigen::MatrixXd> et(a.transpose());
+  const Eigen::EigenSolver<Eigen::MatrixXd> et(Eigen::MatrixXd(a.transpose()));
   Eigen::Index kp = 0;
   for (Eigen::Index i = 1; i < a.rows(); ++i) {
     if (std::abs(et.eigenvalues()(i) - std::conj(lambda)) < std::abs(et.eigenvalues()(kp) - std::conj(lambda))) kp = i;

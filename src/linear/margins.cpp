@@ -10,6 +10,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include "sailcone/internal/eigen_solvers.hpp"
 #include "sailcone/linear/modal_table.hpp"
 
 namespace sailcone::linear {

@@ -7,6 +7,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "sailcone/internal/eigen_solvers.hpp"
+
 namespace sailcone::linear {
 
 namespace {

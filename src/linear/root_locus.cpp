@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "sailcone/exceptions.hpp"
+#include "sailcone/internal/eigen_solvers.hpp"
 #include "sailcone/linear/modal_table.hpp"
 
 namespace sailcone::linear {

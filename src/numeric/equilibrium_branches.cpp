@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include "sailcone/exceptions.hpp"
+#include "sailcone/internal/eigen_solvers.hpp"
 #include "sailcone/numeric/sphere_roots.hpp"
 #include "sailcone/numeric/stability.hpp"
 

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <Eigen/Dense>
 
+#include "sailcone/internal/eigen_solvers.hpp"
 #include "sailcone/internal/multilinear_forms.hpp"
 
 namespace sailcone::numeric {

@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include "sailcone/internal/eigen_solvers.hpp"
 #include "sailcone/internal/multilinear_forms.hpp"
 
 namespace sailcone::numeric {
@@ -30,7 +31,7 @@ std::optional<PeriodDoublingCoefficient> period_doubling_coefficient(const Point
   Vec q = (qc * std::conj(qc(big)) / std::abs(qc(big))).real();
   q.normalize();
   // p: A^T p = mu p, scaled to <p, q> = 1 (the left eigenvector of the same real eigenvalue).
-  const Eigen::EigenSolver<Eigen::MatrixXd> left(a.transpose());
+  const Eigen::EigenSolver<Eigen::MatrixXd> left(Eigen::MatrixXd(a.transpose()));
   Eigen::Index kl = 0;
   for (Eigen::Index i = 1; i < n; ++i) {
     if (std::abs(left.eigenvalues()(i) - es.eigenvalues()(k)) < std::abs(left.eigenvalues()(kl) - es.eigenvalues()(k)))

@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "sailcone/internal/eigen_solvers.hpp"
 #include "sailcone/model/reduced_dynamics.hpp"
 #include "sailcone/numeric/sphere_roots.hpp"
 

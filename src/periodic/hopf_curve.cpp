@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "sailcone/exceptions.hpp"
+#include "sailcone/internal/eigen_solvers.hpp"
 #include "sailcone/periodic/equilibrium_chart.hpp"
 #include "sailcone/periodic/hopf_criticality.hpp"
 

@@ -15,6 +15,7 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/internal/eigen_solvers.hpp"
 #include "sailcone/internal/hybrid_integration.hpp"
 #include "sailcone/internal/parallel_for.hpp"
 #include "sailcone/model/cone_clock.hpp"

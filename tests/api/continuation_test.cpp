@@ -16,6 +16,7 @@
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
+#include "sailcone/internal/eigen_solvers.hpp"
 #include "support/shipped_config.hpp"
 
 #include "support/sanitizer_scale.hpp"

@@ -20,6 +20,7 @@
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
+#include "sailcone/internal/eigen_solvers.hpp"
 #include "support/sanitizer_scale.hpp"
 
 #include "sailcone/config/simulation_config.hpp"

@@ -19,6 +19,7 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/control/potential_control.hpp"
+#include "sailcone/internal/eigen_solvers.hpp"
 #include "sailcone/numeric/sphere_roots.hpp"
 #include "sailcone/numeric/stability.hpp"
 #include "sailcone/numeric/verification.hpp"

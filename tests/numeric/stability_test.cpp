@@ -10,6 +10,7 @@
 
 #include "sailcone/config/case_config.hpp"
 #include "sailcone/equilibria/stability.hpp"
+#include "sailcone/internal/eigen_solvers.hpp"
 #include "sailcone/model/potential.hpp"
 #include "sailcone/model/torques.hpp"
 

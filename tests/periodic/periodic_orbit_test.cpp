@@ -16,6 +16,7 @@
 #include <Eigen/Eigenvalues>
 #include <boost/numeric/odeint.hpp>
 
+#include "sailcone/internal/eigen_solvers.hpp"
 #include "support/sanitizer_scale.hpp"
 
 #include "sailcone/api/simulation_run.hpp"
