@@ -17,6 +17,7 @@
 #include "sailcone/cli/app.hpp"
 #include "sailcone/config/case_config.hpp"
 #include "support/cli_call.hpp"
+#include "support/temp_dir.hpp"
 
 namespace sailcone::cli {
 namespace {
@@ -35,6 +36,7 @@ fs::path scratch() {
     fs::remove_all(d);
     fs::create_directories(d);
     fs::permissions(d, fs::perms::all);  // traversable by the unprivileged child below
+    test::ScratchFolders::instance().add(d);
     return d;
   }();
   return dir;
