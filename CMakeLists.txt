@@ -270,6 +270,17 @@ set_target_properties(sailcone PROPERTIES EXPORT_NAME sailcone)
 if(SAILCONE_PCH)
   target_precompile_headers(sailcone PRIVATE ${SAILCONE_PCH_HEADERS})
 endif()
+if(SAILCONE_SANITIZE)
+  # The right-hand sides every integration calls: under the sanitizers' -O1, Eigen's fixed-size
+  # expressions in them stay out-of-line calls, and the periodic engine's tests ran 15-25 times
+  # slower than in Release (against 2-4 times elsewhere). -O2 inlines them; every line is still
+  # instrumented. Such files leave the unity batches and compile alone.
+  set_source_files_properties(
+    src/model/orbit_motion.cpp src/model/potential.cpp src/model/reduced_dynamics.cpp
+    src/model/solar_force.cpp src/model/sun.cpp src/model/torques.cpp src/model/time_breaks.cpp
+    src/periodic/forced_system.cpp src/sim/attitude_dynamics.cpp src/control/potential_control.cpp
+    PROPERTIES COMPILE_OPTIONS -O2)
+endif()
 
 if(SAILCONE_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
