@@ -132,9 +132,10 @@ TEST(Outputs, SigtermWhilePlottingEndsGnuplotAndLeavesNoTemporary) {
   const pid_t pid = ::fork();
   if (pid == 0) {
     const std::string out = dir.string();
-    // Enough points that the plots take a while; a quarter under the sanitizers, where the
-    // sweep before them is 5-10 times slower.
-    const std::string points = std::to_string(400000 / test::statistical_scale);
+    // Enough points that gnuplot is still drawing when it is found (polled every 2 ms; its
+    // start alone is tens of ms); a quarter under the sanitizers, where the sweep before the
+    // plots is 5-10 times slower. More points only lengthen that sweep: 400 000 took 7.5 s.
+    const std::string points = std::to_string(100000 / test::statistical_scale);
     ::execl(SAILCONE_CLI_PATH, "sailcone", "bifurcation", "--points", points.c_str(), "--out", out.c_str(),
             static_cast<char*>(nullptr));
     ::_exit(127);
