@@ -56,7 +56,7 @@ if(SAILCONE_BUILD_TESTS)
   # pytest on the built package; the examples run headless (Agg) into a temporary directory.
   add_test(NAME Python.pytest
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(Python.pytest PROPERTIES TIMEOUT 600 ENVIRONMENT
+  set_tests_properties(Python.pytest PROPERTIES TIMEOUT 600 COST 50 ENVIRONMENT
     "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SAILCONE_CLI=$<TARGET_FILE:sailcone_cli>;SAILCONE_SOURCE_DIR=${PROJECT_SOURCE_DIR};SAILCONE_BUILD_DIR=${PROJECT_BINARY_DIR};SAILCONE_PYTHON_INSTALL_DIR=${SAILCONE_PYTHON_INSTALL_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
   # The stubs: mypy --strict on examples/python against sailcone/__init__.pyi (skipped, with
   # the reason, without mypy: Debian python3-mypy).
@@ -68,6 +68,6 @@ if(SAILCONE_BUILD_TESTS)
   # error fails the test (skipped, with the reason, without nbclient or ipykernel).
   add_test(NAME Python.Notebooks
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_notebooks.py ${PROJECT_SOURCE_DIR})
-  set_tests_properties(Python.Notebooks PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 ENVIRONMENT
+  set_tests_properties(Python.Notebooks PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 COST 9 ENVIRONMENT
     "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;PYDEVD_DISABLE_FILE_VALIDATION=1")
 endif()

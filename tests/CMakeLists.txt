@@ -161,7 +161,10 @@ endif()
 target_compile_definitions(sailcone_tests PRIVATE
   SAILCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SAILCONE_CLI_PATH="$<TARGET_FILE:sailcone_cli>")
-add_dependencies(sailcone_tests sailcone_cli)
+# The tests run the command line (SAILCONE_CLI_PATH), so linking them waits for it. A file
+# dependency of the link step, not add_dependencies: that made every test object wait for the
+# whole library and the CLI, and left a core idle for half a minute of each build.
+set_property(TARGET sailcone_tests APPEND PROPERTY LINK_DEPENDS $<TARGET_FILE:sailcone_cli>)
 if(SAILCONE_MPI)
   target_compile_definitions(sailcone_tests PRIVATE SAILCONE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
@@ -211,7 +214,10 @@ set_tests_properties(Report.RendersInChromium PROPERTIES TIMEOUT 300 SKIP_RETURN
 add_test(NAME Plot.PngAndSvgLookTheSame
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot/png_svg_test.sh $<TARGET_FILE:sailcone_cli>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/png_svg ${sailcone_test_python})
-set_tests_properties(Plot.PngAndSvgLookTheSame PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+# COST (seconds measured in CI): CTest starts the costliest tests first, so that on a clean
+# clone, with no timings of an earlier run, the four half-minute scripts do not start last and
+# leave one core idle at the end of the suite.
+set_tests_properties(Plot.PngAndSvgLookTheSame PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 COST 35)
 
 # linear.mat against GNU Octave's control package (skipped, with the reason, without Octave).
 add_test(NAME Linear.OctavePeer
@@ -229,12 +235,12 @@ if(SAILCONE_CLANG_FORMAT AND NOT SAILCONE_SANITIZE)
 endif()
 if(SAILCONE_CLANG_TIDY AND NOT SAILCONE_SANITIZE)
   add_test(NAME Lint.ClangTidy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/clang_tidy.sh ${PROJECT_SOURCE_DIR})
-  set_tests_properties(Lint.ClangTidy PROPERTIES TIMEOUT 600)
+  set_tests_properties(Lint.ClangTidy PROPERTIES TIMEOUT 600 COST 60)
 endif()
 
 if(NOT SAILCONE_SANITIZE)
 add_test(NAME Docs.ExamplesRun
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/examples_test.sh $<TARGET_FILE:sailcone_cli>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/docs_examples)
-set_tests_properties(Docs.ExamplesRun PROPERTIES TIMEOUT 600)
+set_tests_properties(Docs.ExamplesRun PROPERTIES TIMEOUT 600 COST 34)
 endif()
