@@ -42,4 +42,15 @@ OrbitEffect orbit_effect(const OrbitEffectInputs& in, const Eigen::Vector3d& n_L
   return e;
 }
 
+double semimajor_rate(const OrbitEffectInputs& in, const Eigen::Vector3d& n_L, const Eigen::Vector3d& s_L) {
+  // orbit_effect's expressions, kept in its order: the tests ask for equal bits.
+  const Eigen::Vector3d v_hat_L(0.0, 1.0, 0.0);
+  const Eigen::Vector3d solar = solar_force_L(n_L, s_L, in.solar_pressure, in.sail_area, in.specular_fraction);
+  const double q = 0.5 * in.density * in.drag_coefficient * in.speed * in.speed * in.sail_area;
+  const double projected = std::abs(v_hat_L.dot(n_L));
+  const Eigen::Vector3d drag = projected > 0.0 ? Eigen::Vector3d(-q * projected * v_hat_L) : Eigen::Vector3d::Zero();
+  const double accel = (solar.dot(v_hat_L) + drag.dot(v_hat_L)) / in.mass;
+  return 2.0 * accel / in.orbit_rate;
+}
+
 }  // namespace sailcone::model

@@ -81,20 +81,47 @@ RaisingOptimum optimize_raising(const model::Coefficients& k, const model::Orbit
       const ScanAngles& a = angles[sign > 0 ? 0 : 1];
       const double lo = a.lo, hi = a.hi;
       if (equilibria::branch_stiffness(k, t, sign) == 0.0) continue;  // a degenerate continuum
+      // The scan's answer: the feasible point of greatest rate > 0 (the first of equal ones).
+      // The rates first, for every point; then k_min only where it can change the answer.
+      std::array<double, scan_points> rate{};
+      for (std::size_t j = 0; j < scan_points; ++j) {
+        ++best.evaluations;
+        rate[j] = model::semimajor_rate(in, equilibria::type_iii_normal_L(t, a.cos_beta[j], a.sin_beta[j]),
+                                        Eigen::Vector3d(0.0, 0.0, 1.0));
+      }
+      const auto feasible_at = [&](std::size_t j) {
+        return feasible(
+            evaluate(k, in, equilibria::type_iii_equilibrium_at(k, t, a.beta[j], a.cos_beta[j], a.sin_beta[j])), lim);
+      };
       double scan_best_rate = 0.0;
       std::optional<double> scan_best;
-      for (std::size_t j = 0; j < scan_points; ++j) {
-        const double b = a.beta[j];
-        // The rate first: a point that does not beat the best so far needs no k_min (the same
-        // choice as evaluating everything, at a fraction of the cost).
-        ++best.evaluations;
-        const Eigen::Vector3d n_L = equilibria::type_iii_normal_L(t, a.cos_beta[j], a.sin_beta[j]);
-        const double rate = model::orbit_effect(in, n_L, Eigen::Vector3d(0.0, 0.0, 1.0)).semimajor_rate;
-        if (!(rate > scan_best_rate)) continue;
-        if (feasible(evaluate(k, in, equilibria::type_iii_equilibrium_at(k, t, b, a.cos_beta[j], a.sin_beta[j])),
-                     lim)) {
-          scan_best_rate = rate;
-          scan_best = b;
+      // Points in decreasing rate (the first of equal ones first): the first feasible one is
+      // the answer, and where the bound does not bind it is the first tried. A few tries, then
+      // the plain pass, which asks k_min of each point that beats the best so far: the same
+      // answer either way.
+      constexpr int ranked_tries = 8;
+      std::array<bool, scan_points> tried{};
+      bool settled = false;
+      for (int n = 0; n < ranked_tries && !settled; ++n) {
+        std::size_t top = scan_points;
+        for (std::size_t j = 0; j < scan_points; ++j) {
+          if (!tried[j] && rate[j] > 0.0 && (top == scan_points || rate[j] > rate[top])) top = j;
+        }
+        if (top == scan_points) {
+          settled = true;  // no untried point raises the orbit
+          break;
+        }
+        tried[top] = true;
+        if (feasible_at(top)) {
+          scan_best_rate = rate[top];
+          scan_best = a.beta[top];
+          settled = true;
+        }
+      }
+      for (std::size_t j = 0; !settled && j < scan_points; ++j) {
+        if (rate[j] > scan_best_rate && feasible_at(j)) {
+          scan_best_rate = rate[j];
+          scan_best = a.beta[j];
         }
       }
       if (!scan_best) continue;

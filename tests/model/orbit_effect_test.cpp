@@ -2,6 +2,7 @@
 #include "sailcone/model/orbit_effect.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 #include <gtest/gtest.h>
 
@@ -81,6 +82,31 @@ TEST(OrbitEffect, RaiseOrLowerFollowsTheForceNotTheLabel) {
   const Eigen::Vector3d phipi(0.0, -std::sin(b), std::cos(b));
   EXPECT_EQ(orbit_effect(in, phi0, Eigen::Vector3d(0, 0, 1)).raises, -1);
   EXPECT_EQ(orbit_effect(in, phipi, Eigen::Vector3d(0, 0, 1)).raises, 1);
+}
+
+TEST(OrbitEffect, SemimajorRateAloneIsOrbitEffectsToTheBit) {
+  // The design optimization ranks its scan by semimajor_rate and reports orbit_effect: the
+  // two must not drift apart by a rounding, or the optimum moves with the refactor.
+  OrbitEffectInputs in = perfect_sail(700e3);
+  in.specular_fraction = 0.83;
+  in.density = 3.1e-14;
+  std::uint32_t seed = 12345u;  // a fixed LCG: the same normals every run
+  const auto uniform = [&seed] {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) / 16777216.0 * 2.0 - 1.0;
+  };
+  int compared = 0;
+  for (int i = 0; i < 2000; ++i) {
+    Eigen::Vector3d n(uniform(), uniform(), uniform()), s(uniform(), uniform(), uniform());
+    if (i % 10 == 0) n.y() = 0.0;  // edge-on to the flow: no drag
+    if (i % 7 == 0) s = Eigen::Vector3d(0.0, 0.0, 1.0);
+    if (n.norm() < 1e-3 || s.norm() < 1e-3) continue;
+    n.normalize();
+    s.normalize();
+    EXPECT_EQ(semimajor_rate(in, n, s), orbit_effect(in, n, s).semimajor_rate) << i;
+    ++compared;
+  }
+  EXPECT_GT(compared, 1900);
 }
 
 }  // namespace

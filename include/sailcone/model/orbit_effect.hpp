@@ -45,6 +45,11 @@ struct OrbitEffect {
 [[nodiscard]] OrbitEffect orbit_effect(const OrbitEffectInputs& in, const Eigen::Vector3d& n_L,
                                        const Eigen::Vector3d& s_L);
 
+/// [m/s] orbit_effect(in, n_L, s_L).semimajor_rate alone, by the same operations (the same
+/// bits, tested), for scans that rank thousands of normals by it before they need the rest.
+[[nodiscard]] double semimajor_rate(const OrbitEffectInputs& in, const Eigen::Vector3d& n_L,
+                                    const Eigen::Vector3d& s_L);
+
 /// [s] the seconds in the day of the per-day rate.
 inline constexpr double seconds_per_day = 86400.0;
 

@@ -3,9 +3,11 @@
 // control-potential gain k_n <= a bound (Sec. V.C; the paper stops at one design).
 // On each type III branch (Eqs. 28-30) the spin is a function of beta, omega_no = cos b K /
 // (I_n omega_o), so the search is over beta branch by branch: a 256-point scan of the open
-// interval, then NLopt LN_COBYLA from the best feasible scan point with the constraints
-// k_min(beta) - bound <= 0 (closed form, control/controlled_margins) and, if given,
-// |omega_no/omega_o| - max <= 0. The rate is da/dt of model/orbit_effect, solar plus drag.
+// interval (every point's rate first, model::semimajor_rate; k_min then only for points in
+// decreasing rate until one is feasible), then NLopt LN_COBYLA from the best feasible scan
+// point with the constraints k_min(beta) - bound <= 0 (closed form, control/
+// controlled_margins) and, if given, |omega_no/omega_o| - max <= 0. The rate is da/dt of
+// model/orbit_effect, solar plus drag.
 // Numerical (an optimizer), on closed-form equilibria and margins.
 #pragma once
 
