@@ -1,6 +1,9 @@
 #include "sailcone/model/orbit_effect.hpp"
 
 #include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "sailcone/constants.hpp"
 #include "sailcone/model/coefficients.hpp"
@@ -42,15 +45,39 @@ OrbitEffect orbit_effect(const OrbitEffectInputs& in, const Eigen::Vector3d& n_L
   return e;
 }
 
-double semimajor_rate(const OrbitEffectInputs& in, const Eigen::Vector3d& n_L, const Eigen::Vector3d& s_L) {
-  // orbit_effect's expressions, kept in its order: the tests ask for equal bits.
+namespace {
+
+/// orbit_effect's expressions for the rate, in its order (the tests ask for equal bits), with
+/// solar_force_L written out so that a loop over normals keeps it inline.
+double rate_at(const OrbitEffectInputs& in, double q, const Eigen::Vector3d& n_L, const Eigen::Vector3d& s_L) {
   const Eigen::Vector3d v_hat_L(0.0, 1.0, 0.0);
-  const Eigen::Vector3d solar = solar_force_L(n_L, s_L, in.solar_pressure, in.sail_area, in.specular_fraction);
-  const double q = 0.5 * in.density * in.drag_coefficient * in.speed * in.speed * in.sail_area;
+  const double c = s_L.dot(n_L);
+  const Eigen::Vector3d solar = -in.solar_pressure * in.sail_area * std::abs(c) *
+                                ((1.0 - in.specular_fraction) * s_L + 2.0 * in.specular_fraction * c * n_L);
   const double projected = std::abs(v_hat_L.dot(n_L));
   const Eigen::Vector3d drag = projected > 0.0 ? Eigen::Vector3d(-q * projected * v_hat_L) : Eigen::Vector3d::Zero();
   const double accel = (solar.dot(v_hat_L) + drag.dot(v_hat_L)) / in.mass;
   return 2.0 * accel / in.orbit_rate;
+}
+
+double drag_pressure_area(const OrbitEffectInputs& in) {  // [N] q of orbit_effect
+  return 0.5 * in.density * in.drag_coefficient * in.speed * in.speed * in.sail_area;
+}
+
+}  // namespace
+
+double semimajor_rate(const OrbitEffectInputs& in, const Eigen::Vector3d& n_L, const Eigen::Vector3d& s_L) {
+  return rate_at(in, drag_pressure_area(in), n_L, s_L);
+}
+
+void semimajor_rates(const OrbitEffectInputs& in, std::span<const Eigen::Vector3d> n_L, const Eigen::Vector3d& s_L,
+                     std::span<double> rates) {
+  if (rates.size() != n_L.size()) {
+    throw std::invalid_argument(
+        fmt::format("semimajor_rates: {} normals but room for {} rates", n_L.size(), rates.size()));
+  }
+  const double q = drag_pressure_area(in);
+  for (std::size_t i = 0; i < n_L.size(); ++i) rates[i] = rate_at(in, q, n_L[i], s_L);
 }
 
 }  // namespace sailcone::model

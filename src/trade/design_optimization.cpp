@@ -83,12 +83,13 @@ RaisingOptimum optimize_raising(const model::Coefficients& k, const model::Orbit
       if (equilibria::branch_stiffness(k, t, sign) == 0.0) continue;  // a degenerate continuum
       // The scan's answer: the feasible point of greatest rate > 0 (the first of equal ones).
       // The rates first, for every point; then k_min only where it can change the answer.
-      std::array<double, scan_points> rate{};
+      std::array<Eigen::Vector3d, scan_points> normal_L;
       for (std::size_t j = 0; j < scan_points; ++j) {
-        ++best.evaluations;
-        rate[j] = model::semimajor_rate(in, equilibria::type_iii_normal_L(t, a.cos_beta[j], a.sin_beta[j]),
-                                        Eigen::Vector3d(0.0, 0.0, 1.0));
+        normal_L[j] = equilibria::type_iii_normal_L(t, a.cos_beta[j], a.sin_beta[j]);
       }
+      std::array<double, scan_points> rate{};
+      model::semimajor_rates(in, normal_L, Eigen::Vector3d(0.0, 0.0, 1.0), rate);
+      best.evaluations += scan_points;
       const auto feasible_at = [&](std::size_t j) {
         return feasible(
             evaluate(k, in, equilibria::type_iii_equilibrium_at(k, t, a.beta[j], a.cos_beta[j], a.sin_beta[j])), lim);

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -107,6 +109,21 @@ TEST(OrbitEffect, SemimajorRateAloneIsOrbitEffectsToTheBit) {
     ++compared;
   }
   EXPECT_GT(compared, 1900);
+}
+
+TEST(OrbitEffect, SemimajorRatesOverManyNormalsAreEachNormalsRate) {
+  const OrbitEffectInputs in = perfect_sail(1000e3);
+  std::vector<Eigen::Vector3d> n;
+  for (int i = 0; i < 301; ++i) {
+    const double b = 0.01 * i, p = 0.7 * i;
+    n.emplace_back(std::sin(b) * std::cos(p), std::sin(b) * std::sin(p), std::cos(b));
+  }
+  const Eigen::Vector3d s(0.0, 0.0, 1.0);
+  std::vector<double> rates(n.size());
+  semimajor_rates(in, n, s, rates);
+  for (std::size_t i = 0; i < n.size(); ++i) EXPECT_EQ(rates[i], orbit_effect(in, n[i], s).semimajor_rate) << i;
+  std::vector<double> short_of_room(n.size() - 1);
+  EXPECT_THROW(semimajor_rates(in, n, s, short_of_room), std::invalid_argument);
 }
 
 }  // namespace

@@ -10,6 +10,8 @@
 // Omega, not a, and are reported but not integrated.
 #pragma once
 
+#include <span>
+
 #include <Eigen/Core>
 
 #include "sailcone/model/design.hpp"
@@ -49,6 +51,9 @@ struct OrbitEffect {
 /// bits, tested), for scans that rank thousands of normals by it before they need the rest.
 [[nodiscard]] double semimajor_rate(const OrbitEffectInputs& in, const Eigen::Vector3d& n_L,
                                     const Eigen::Vector3d& s_L);
+/// semimajor_rate at each of `n_L` into `rates` (the same size; std::invalid_argument if not).
+void semimajor_rates(const OrbitEffectInputs& in, std::span<const Eigen::Vector3d> n_L, const Eigen::Vector3d& s_L,
+                     std::span<double> rates);
 
 /// [s] the seconds in the day of the per-day rate.
 inline constexpr double seconds_per_day = 86400.0;
