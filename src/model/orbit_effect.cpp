@@ -25,11 +25,19 @@ OrbitEffectInputs orbit_effect_inputs(const Design& d) {
   return in;
 }
 
+namespace {
+
+double drag_pressure_area(const OrbitEffectInputs& in) {  // [N] q of orbit_effect
+  return 0.5 * in.density * in.drag_coefficient * in.speed * in.speed * in.sail_area;
+}
+
+}  // namespace
+
 OrbitEffect orbit_effect(const OrbitEffectInputs& in, const Eigen::Vector3d& n_L, const Eigen::Vector3d& s_L) {
   const Eigen::Vector3d v_hat_L(0.0, 1.0, 0.0);
   OrbitEffect e{};
   e.solar_force_L = solar_force_L(n_L, s_L, in.solar_pressure, in.sail_area, in.specular_fraction);
-  const double q = 0.5 * in.density * in.drag_coefficient * in.speed * in.speed * in.sail_area;
+  const double q = drag_pressure_area(in);
   const double projected = std::abs(v_hat_L.dot(n_L));
   // No -0.0 in the outputs when the sail is edge-on to the flow.
   e.drag_force_L = projected > 0.0 ? Eigen::Vector3d(-q * projected * v_hat_L) : Eigen::Vector3d::Zero();
@@ -47,21 +55,14 @@ OrbitEffect orbit_effect(const OrbitEffectInputs& in, const Eigen::Vector3d& n_L
 
 namespace {
 
-/// orbit_effect's expressions for the rate, in its order (the tests ask for equal bits), with
-/// solar_force_L written out so that a loop over normals keeps it inline.
+/// orbit_effect's expressions for the rate, in its order (the tests ask for equal bits).
 double rate_at(const OrbitEffectInputs& in, double q, const Eigen::Vector3d& n_L, const Eigen::Vector3d& s_L) {
   const Eigen::Vector3d v_hat_L(0.0, 1.0, 0.0);
-  const double c = s_L.dot(n_L);
-  const Eigen::Vector3d solar = -in.solar_pressure * in.sail_area * std::abs(c) *
-                                ((1.0 - in.specular_fraction) * s_L + 2.0 * in.specular_fraction * c * n_L);
+  const Eigen::Vector3d solar = solar_force_L(n_L, s_L, in.solar_pressure, in.sail_area, in.specular_fraction);
   const double projected = std::abs(v_hat_L.dot(n_L));
   const Eigen::Vector3d drag = projected > 0.0 ? Eigen::Vector3d(-q * projected * v_hat_L) : Eigen::Vector3d::Zero();
   const double accel = (solar.dot(v_hat_L) + drag.dot(v_hat_L)) / in.mass;
   return 2.0 * accel / in.orbit_rate;
-}
-
-double drag_pressure_area(const OrbitEffectInputs& in) {  // [N] q of orbit_effect
-  return 0.5 * in.density * in.drag_coefficient * in.speed * in.speed * in.sail_area;
 }
 
 }  // namespace

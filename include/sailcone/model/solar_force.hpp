@@ -7,13 +7,19 @@
 // (docs/corrections.md §12): with s = o the along-track part is -2 P A f_s |cos b| cos b sin b cos phi.
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 namespace sailcone::model {
 
-/// [N] force in L for pressure P [N/m^2], area A [m^2], specular fraction f_s.
-[[nodiscard]] Eigen::Vector3d solar_force_L(const Eigen::Vector3d& n_L, const Eigen::Vector3d& s_L, double pressure,
-                                            double area, double specular_fraction);
+/// [N] force in L for pressure P [N/m^2], area A [m^2], specular fraction f_s. Inline: the
+/// design optimization's scan (model::semimajor_rates) evaluates it for 2048 normals a point.
+[[nodiscard]] inline Eigen::Vector3d solar_force_L(const Eigen::Vector3d& n_L, const Eigen::Vector3d& s_L,
+                                                   double pressure, double area, double specular_fraction) {
+  const double c = s_L.dot(n_L);
+  return -pressure * area * std::abs(c) * ((1.0 - specular_fraction) * s_L + 2.0 * specular_fraction * c * n_L);
+}
 
 /// Sign of the along-track (v) solar thrust: +1 raises the orbit, -1 lowers it, 0 none (to
 /// rounding). With s = o it is the sign of -cos b cos phi for any f_s > 0.
