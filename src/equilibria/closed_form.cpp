@@ -16,7 +16,7 @@ namespace sailcone::equilibria {
 namespace {
 constexpr double pi = constants::pi;
 
-void push(EquilibriumSet& set, const model::Coefficients& k, EquilibriumType type, int sign, double beta,
+void push(EquilibriumSet& set, const MarginTerms& k, EquilibriumType type, int sign, double beta,
           const Eigen::Vector3d& n_L, double omega_n) {
   Equilibrium& e = set.items[set.count++];
   e.type = type;
@@ -85,13 +85,14 @@ EquilibriumType type_ii_partner(EquilibriumType type) {
 
 EquilibriumSet closed_form_equilibria(const model::Coefficients& k, double omega_n) {
   EquilibriumSet set;
-  push(set, k, EquilibriumType::i_a, +1, 0.0, {0.0, 0.0, 1.0}, omega_n);
-  push(set, k, EquilibriumType::i_b, -1, pi, {0.0, 0.0, -1.0}, omega_n);
+  const MarginTerms terms = margin_terms(k);
+  push(set, terms, EquilibriumType::i_a, +1, 0.0, {0.0, 0.0, 1.0}, omega_n);
+  push(set, terms, EquilibriumType::i_b, -1, pi, {0.0, 0.0, -1.0}, omega_n);
   if (omega_n == 0.0) {
-    push(set, k, EquilibriumType::ii_a_1, 0, pi / 2, {0.0, 1.0, 0.0}, omega_n);
-    push(set, k, EquilibriumType::ii_a_2, 0, pi / 2, {0.0, -1.0, 0.0}, omega_n);
-    push(set, k, EquilibriumType::ii_b_nadir, 0, pi / 2, {-1.0, 0.0, 0.0}, omega_n);
-    push(set, k, EquilibriumType::ii_b_antinadir, 0, pi / 2, {1.0, 0.0, 0.0}, omega_n);
+    push(set, terms, EquilibriumType::ii_a_1, 0, pi / 2, {0.0, 1.0, 0.0}, omega_n);
+    push(set, terms, EquilibriumType::ii_a_2, 0, pi / 2, {0.0, -1.0, 0.0}, omega_n);
+    push(set, terms, EquilibriumType::ii_b_nadir, 0, pi / 2, {-1.0, 0.0, 0.0}, omega_n);
+    push(set, terms, EquilibriumType::ii_b_antinadir, 0, pi / 2, {1.0, 0.0, 0.0}, omega_n);
     return set;
   }
   const double w = omega_n * k.inertia_normal * k.orbit_rate;  // [N m] = cos b K
@@ -119,7 +120,7 @@ EquilibriumSet closed_form_equilibria(const model::Coefficients& k, double omega
           n_L = {sb, 0.0, c};
           break;
       }
-      push(set, k, t, sign, std::atan2(sb, c), n_L, omega_n);
+      push(set, terms, t, sign, std::atan2(sb, c), n_L, omega_n);
     }
   }
   return set;

@@ -79,7 +79,9 @@ struct Equilibrium {
 inline constexpr std::size_t max_equilibria = 10;
 
 struct EquilibriumSet {
-  std::array<Equilibrium, max_equilibria> items{};
+  // Not value-initialized: only the first `count` are read, and zeroing all ten was a sixth of
+  // the closed-form sweep's time.
+  std::array<Equilibrium, max_equilibria> items;
   std::size_t count = 0;
 
   [[nodiscard]] const Equilibrium* begin() const { return items.data(); }
