@@ -52,6 +52,7 @@ add_executable(sailcone_tests
   sim/sample_statistics_test.cpp
   periodic/forced_system_test.cpp
   periodic/periodic_orbit_test.cpp
+  periodic/perturbation_continuation_test.cpp
   periodic/rhs_budget_test.cpp
   periodic/branch_continuation_test.cpp
   periodic/neimark_sacker_curve_test.cpp

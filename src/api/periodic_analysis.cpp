@@ -65,9 +65,11 @@ std::vector<Start> unperturbed_starts(const config::SimulationSpec& spec, const 
 }
 
 /// Orbits of integration a start takes: the right-hand sides a start used over those of one
-/// orbit of the pilot were 44 (Fig. 8), 26 (Fig. 9), 19 (Fig. 7), 10 (Fig. 6) and 14 (Fig. 7 at
-/// a spin of 100 omega_o). The estimate is for a refusal before the work, not a forecast.
-constexpr double orbits_per_start = 40.0;
+/// orbit of the pilot were 9.7 (Fig. 8), 6.4 (Fig. 9), 0.8 (Fig. 7), 0.6 (Fig. 6) and 1.6 (Fig. 7
+/// at a spin of 100 omega_o), measured once the continuation's points on the way were solved
+/// without their monodromy and samples (44, 26, 19, 10 and 14 before). The estimate is for a
+/// refusal before the work, not a forecast.
+constexpr double orbits_per_start = 10.0;
 
 PeriodicCost cost_of(const config::SimulationSpec& spec, const ForcedSystem& full, const std::vector<Start>& starts,
                      const PeriodicAnalysisOptions& options) {
@@ -234,7 +236,9 @@ PeriodicAnalysis periodic_responses(const config::SimulationSpec& spec, const Pe
       r.reference_L = r.orbit.nodes.front().n_L;
       r.reference_source = "its own state at orbit angle 0 (no reference given)";
     }
-    r.samples = periodic::sample_response(full, r.orbit, r.reference_L, options.solver);
+    // Every response here was solved on `full` with options.solver (or its subharmonic, which
+    // samples the same way): its own samples are sample_response's, measured from the reference.
+    r.samples = periodic::referenced_samples(r.orbit, r.reference_L);
     const periodic::PointingStatistics st = periodic::pointing_statistics(r.samples);
     r.pointing_error_mean = st.mean;
     r.pointing_error_max = st.max;

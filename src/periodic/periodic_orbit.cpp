@@ -170,6 +170,10 @@ class Shooter {
   Shooter(const ForcedSystem& s, const PeriodicOptions& o)
       : sys_(s), opt_(o), dim_(s.spin_controlled() ? 5 : 4), w_o_(s.coefficients().orbit_rate) {}
 
+  /// Whether solve ends with the monodromy at the converged nodes (a Jacobian evaluation of
+  /// its own when Newton converged on a plain residual); without it only the nodes are found.
+  void want_monodromy(bool on) { monodromy_ = on; }
+
   [[nodiscard]] int dim() const { return dim_; }
   [[nodiscard]] int nodes() const { return opt_.segments * opt_.subharmonic; }
   [[nodiscard]] double angle(int i) const { return 2.0 * pi * opt_.subharmonic * i / nodes(); }
@@ -348,7 +352,7 @@ class Shooter {
       orbit.iterations = it;
       orbit.nodes = z;
       if (opt_.trace) opt_.trace(it, res);
-      if (res <= opt_.tolerance && tight && !with_jacobian) {
+      if (res <= opt_.tolerance && tight && !with_jacobian && monodromy_) {
         // Converged on a plain residual (integrated to 1/10 of the tolerances): the Jacobians
         // and the monodromy at these nodes, to the tolerances themselves. The residual stays
         // the plain one, the more accurate of the two.
@@ -370,6 +374,10 @@ class Shooter {
         r = stack(seg);
         res = r.lpNorm<Eigen::Infinity>();
         continue;
+      }
+      if (res <= opt_.tolerance && !monodromy_) {
+        orbit.termination = Termination::converged;
+        return orbit;
       }
       if (res <= opt_.tolerance) {
         orbit.termination = Termination::converged;
@@ -447,6 +455,7 @@ class Shooter {
   int dim_;
   double w_o_;
   mutable double loosen_ = 1.0;  ///< [-] the tolerance factor of the current evaluation
+  bool monodromy_ = true;
 };
 
 void classify(const ForcedSystem& sys, const PeriodicOptions& opt, PeriodicOrbit& o) {
@@ -574,6 +583,18 @@ PeriodicOrbit refine_periodic_orbit(const ForcedSystem& system, const std::vecto
     z.assign(static_cast<std::size_t>(sh.nodes()), nodes.front());
   }
   return solve_and_classify(system, sh, z, options);
+}
+
+PeriodicOrbit converge_nodes(const ForcedSystem& system, const std::vector<ReducedState>& nodes,
+                             const PeriodicOptions& options) {
+  options.validate();
+  Shooter sh(system, options);
+  sh.want_monodromy(false);
+  if (nodes.empty()) throw input_error("converge_nodes: no nodes");
+  std::vector<ReducedState> z = nodes;
+  // As refine_periodic_orbit: a lone node stands for every node.
+  if (static_cast<int>(z.size()) != sh.nodes()) z.assign(static_cast<std::size_t>(sh.nodes()), nodes.front());
+  return sh.solve(z);
 }
 
 PeriodicOrbit find_periodic_orbit(const ForcedSystem& system, const ReducedState& guess,

@@ -49,10 +49,12 @@ ContinuedResponse continue_in_perturbation(const sim::Plant& plant, const Reduce
   loose.max_iterations = std::min(opt.max_iterations, 8);
   while (lambda < 1.0) {
     const double next = std::min(1.0, lambda + step);
-    const ForcedSystem sys(scaled_perturbation(plant, next));
+    // The last point on the plant itself (its samples and multipliers are the response's).
+    const ForcedSystem sys(next < 1.0 ? scaled_perturbation(plant, next) : plant);
     const std::vector<ReducedState> guess =
         last_step > 0.0 ? extrapolate(previous, nodes, (next - lambda) / last_step) : nodes;
-    PeriodicOrbit o = refine_periodic_orbit(sys, guess, next < 1.0 ? loose : opt);
+    // The points on the way carry only their nodes to the next: no monodromy, no samples.
+    PeriodicOrbit o = next < 1.0 ? converge_nodes(sys, guess, loose) : refine_periodic_orbit(sys, guess, opt);
     // A Newton that lands far from where it started has jumped to another response.
     const bool jumped = o.converged() && (o.nodes.front().n_L - nodes.front().n_L).norm() > 0.3;
     if (o.converged() && !jumped) {

@@ -78,8 +78,9 @@ SeasonOutcome worst_season(const TradeSpec& spec, const DesignPoint& point, cons
         fmt::format("the target's response is lost at {:.4f} of the way to the worst date: {}", c.reached, c.reason);
     return out;
   }
-  const periodic::ForcedSystem sys(plant);
-  const auto samples = periodic::sample_response(sys, *c.orbit, plant.controls.target_L);
+  // The response was solved on this plant with the default options: its own samples are
+  // sample_response's, without integrating the period again.
+  const auto samples = periodic::referenced_samples(*c.orbit, plant.controls.target_L);
   const periodic::PointingStatistics st = periodic::pointing_statistics(samples);
   out.found = true;
   out.pointing_error_mean = st.mean;

@@ -128,13 +128,13 @@ TEST(PeriodicAnalysis, ATorqueTiltIsRefusedNamingTheKey) {
 TEST(PeriodicAnalysis, AFastSpinIsRefusedBeforeTheWorkWithItsEstimate) {
   // Issue 32 item 12: Fig. 7 at initial.spin_ratio 1e4 ran for minutes. The pilot (1/100 orbit
   // with the nutation excited) puts one orbit at a number of right-hand sides that grows with
-  // the spin; at 1e4 the analysis' starts now need ~7e8 (RKF78 where the torques are smooth),
-  // under the default limit of 1e9, and run; at 3e4 they need over 1e9: refused at once,
-  // naming the key and the spin.
+  // the spin; at 3e4 the analysis' starts now need ~5e8 (RKF78 where the torques are smooth,
+  // the continuation's points on the way without their monodromy), under the default limit of
+  // 1e9, and run; at 1e5 they need over 1e9: refused at once, naming the key and the spin.
   auto spec = shipped("fig7-potential-control.json");
-  spec.initial_spin_ratio = 3e4;
+  spec.initial_spin_ratio = 1e5;
   const PeriodicCost c = periodic_analysis_cost(spec);
-  EXPECT_NEAR(c.spin_ratio, 3e4, 1e-6);
+  EXPECT_NEAR(c.spin_ratio, 1e5, 1e-6);
   EXPECT_GT(c.rhs_evaluations, 1e9);
   try {
     (void)periodic_responses(spec);
@@ -142,10 +142,10 @@ TEST(PeriodicAnalysis, AFastSpinIsRefusedBeforeTheWorkWithItsEstimate) {
   } catch (const std::invalid_argument& e) {
     const std::string m = e.what();
     EXPECT_EQ(m.rfind("simulation.max_rhs_evaluations: this periodic analysis needs about ", 0), 0u) << m;
-    EXPECT_NE(m.find("spins at 3e+04 omega_o"), std::string::npos) << m;
+    EXPECT_NE(m.find("spins at 1e+05 omega_o"), std::string::npos) << m;
   }
   // The paper's spin is far inside the limit, and the estimate is within a factor of 4 of
-  // what the analysis uses (Fig. 8: 3.5e6 estimated, 3.8e6 used, measured).
+  // what the analysis uses (Fig. 8: 5.2e5 estimated, 5.0e5 used, measured).
   const auto fig8 = shipped("fig8-robust-sun-offset-spin-error.json");
   const PeriodicCost c8 = periodic_analysis_cost(fig8);
   EXPECT_LT(c8.rhs_evaluations, 1e-2 * fig8.integration.max_rhs_evaluations);

@@ -102,6 +102,13 @@ struct PeriodicOrbit {
 [[nodiscard]] PeriodicOrbit refine_periodic_orbit(const ForcedSystem& system, const std::vector<ReducedState>& nodes,
                                                   const PeriodicOptions& options = {});
 
+/// refine_periodic_orbit's Newton alone: the same nodes, termination and residual, without the
+/// monodromy, the multipliers, the verdict and the samples (empty or default). For the points
+/// of a continuation that only carry the nodes to the next one: at a converged point the
+/// monodromy costs a Jacobian evaluation, and the samples an integration of the period.
+[[nodiscard]] PeriodicOrbit converge_nodes(const ForcedSystem& system, const std::vector<ReducedState>& nodes,
+                                           const PeriodicOptions& options = {});
+
 /// Uniform samples over one period of a converged response, with the pointing error from
 /// reference_L [-].
 [[nodiscard]] std::vector<ResponseSample> sample_response(const ForcedSystem& system, const PeriodicOrbit& orbit,

@@ -30,6 +30,8 @@ struct ContinuedResponse {
 };
 
 /// `start` (a state of the unperturbed case, e.g. an equilibrium) continued from lambda = 0 to 1.
+/// The response at lambda = 1 is solved on ForcedSystem(plant) with `options`, so its samples
+/// are sample_response's on that system (referenced_samples re-measures them).
 [[nodiscard]] ContinuedResponse continue_from_unperturbed(const sim::Plant& plant, const ReducedState& start,
                                                           const PeriodicOptions& options = {});
 
