@@ -46,6 +46,9 @@ struct Context {
   nlopt_opt opt;
   int evaluations;
   std::exception_ptr error;
+  /// The point handed to the callable, its storage kept from call to call (a new vector at
+  /// each call was a 20th of the design optimization's time, in malloc and free).
+  std::vector<double> x{};
 };
 
 double trampoline(unsigned n, const double* x, double* grad, void* data) {
@@ -54,7 +57,8 @@ double trampoline(unsigned n, const double* x, double* grad, void* data) {
   ++ctx->evaluations;
   // An exception must not unwind through NLopt's C frames: keep it, stop, rethrow after.
   try {
-    return (*ctx->f)(std::vector<double>(x, x + n));
+    ctx->x.assign(x, x + n);
+    return (*ctx->f)(ctx->x);
   } catch (...) {
     ctx->error = std::current_exception();
     nlopt_force_stop(ctx->opt);
@@ -105,7 +109,7 @@ void NloptOptimizer::set_max_time(double seconds) {
 }
 
 void NloptOptimizer::add_inequality_constraint(Objective c, double tol) {
-  auto k = std::make_shared<Constraint>(Constraint{std::move(c), Context{nullptr, opt_.get(), 0, nullptr}});
+  auto k = std::make_shared<Constraint>(Constraint{std::move(c), Context{nullptr, opt_.get(), 0, nullptr, {}}});
   k->ctx.f = &k->c;
   check(nlopt_add_inequality_constraint(opt_.get(), &trampoline, &k->ctx, tol), "add_inequality_constraint");
   constraints_.push_back(std::move(k));
@@ -117,7 +121,7 @@ std::string NloptOptimizer::algorithm_name() const {
 
 OptimizationResult NloptOptimizer::maximize(const Objective& f, std::vector<double> x0) {
   if (x0.size() != dimension_) throw input_error("NLopt start point: dimension mismatch");
-  Context ctx{&f, opt_.get(), 0, nullptr};
+  Context ctx{&f, opt_.get(), 0, nullptr, {}};
   check(nlopt_set_max_objective(opt_.get(), &trampoline, &ctx), "set_max_objective");
   double value = 0.0;
   const nlopt_result r = nlopt_optimize(opt_.get(), x0.data(), &value);

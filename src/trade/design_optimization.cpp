@@ -42,6 +42,21 @@ Evaluation evaluate(const model::Coefficients& k, const model::OrbitEffectInputs
   return evaluate(k, in, equilibria::type_iii_equilibrium_at(k, t, beta));
 }
 
+/// What the polish's objective and constraints read at one angle: evaluate's k_min, rate and
+/// spin ratio by the same operations (the rate by model::semimajor_rate, orbit_effect's to the
+/// bit), without the rest of the orbit effect.
+struct Probe {
+  double k_min;
+  double rate;  ///< [m/s]
+  double spin_ratio;
+};
+
+Probe probe(const model::Coefficients& k, const model::OrbitEffectInputs& in, EquilibriumType t, double beta) {
+  const equilibria::Equilibrium e = equilibria::type_iii_equilibrium_at(k, t, beta);
+  return {control::closed_form_min_gain(k, e).k_min, model::semimajor_rate(in, e.n_L, Eigen::Vector3d(0.0, 0.0, 1.0)),
+          e.omega_n / k.orbit_rate};
+}
+
 /// The scan's angles on one sign of cos beta, with their cosines and sines: the four branch types
 /// share them (their sincos was a fifth of the optimization's time).
 struct ScanAngles {
@@ -135,10 +150,10 @@ RaisingOptimum optimize_raising(const model::Coefficients& k, const model::Orbit
       const double rate_scale = std::abs(scan_best_rate);
       // COBYLA asks the objective and each constraint at the same x: one evaluation serves them.
       double memo_x = std::nan("");
-      Evaluation memo{};
-      const auto at = [&](double x) -> const Evaluation& {
+      Probe memo{};
+      const auto at = [&](double x) -> const Probe& {
         if (!(x == memo_x)) {
-          memo = evaluate(k, in, t, x);
+          memo = probe(k, in, t, x);
           memo_x = x;
         }
         return memo;
@@ -149,8 +164,8 @@ RaisingOptimum optimize_raising(const model::Coefficients& k, const model::Orbit
         opt.add_inequality_constraint(
             [&](const std::vector<double>& x) { return std::abs(at(x[0]).spin_ratio) - *lim.max_spin_ratio; }, 1e-12);
       }
-      const auto r = opt.maximize(
-          [&](const std::vector<double>& x) { return at(x[0]).effect.semimajor_rate / rate_scale; }, {*scan_best});
+      const auto r =
+          opt.maximize([&](const std::vector<double>& x) { return at(x[0]).rate / rate_scale; }, {*scan_best});
       best.evaluations += r.evaluations;
       double b = *scan_best;
       const Evaluation polished = evaluate(k, in, t, r.x[0]);
