@@ -71,6 +71,11 @@ double semimajor_rate(const OrbitEffectInputs& in, const Eigen::Vector3d& n_L, c
   return rate_at(in, drag_pressure_area(in), n_L, s_L);
 }
 
+double semimajor_rate_lipschitz(const OrbitEffectInputs& in) {
+  const double solar = in.solar_pressure * in.sail_area * (1.0 + 5.0 * in.specular_fraction);
+  return 2.0 * (solar + drag_pressure_area(in)) / (in.mass * in.orbit_rate);
+}
+
 void semimajor_rates(const OrbitEffectInputs& in, std::span<const Eigen::Vector3d> n_L, const Eigen::Vector3d& s_L,
                      std::span<double> rates) {
   if (rates.size() != n_L.size()) {

@@ -90,6 +90,19 @@ RaisingOptimum optimize_raising(const model::Coefficients& k, const model::Orbit
   double best_rate = 0.0;
   // The same angles for every design: taken once (their 1024 sin and cos were a sixth of a point).
   static const std::array<ScanAngles, 2> angles{scan_angles(1), scan_angles(-1)};
+  // The scans first, every branch: each one's best feasible point. A branch whose best point,
+  // plus the most its rate can gain within the polish's reach (model::semimajor_rate_lipschitz
+  // times two cells), stays below another branch's best point cannot be the answer, and its
+  // polish is skipped: the same optimum, fewer COBYLA runs.
+  struct Scanned {
+    EquilibriumType t;
+    double lo, hi;  ///< [rad] the branch's interval of beta
+    double beta;    ///< [rad] its best feasible scan point
+    double rate;    ///< [m/s] the semimajor rate there
+  };
+  std::array<Scanned, 8> scanned{};
+  std::size_t n_scanned = 0;
+  double top_rate = 0.0;
   for (const EquilibriumType t : {EquilibriumType::iii_a_1, EquilibriumType::iii_a_2, EquilibriumType::iii_b_plus,
                                   EquilibriumType::iii_b_minus}) {
     for (const int sign : {1, -1}) {
@@ -141,48 +154,60 @@ RaisingOptimum optimize_raising(const model::Coefficients& k, const model::Orbit
         }
       }
       if (!scan_best) continue;
-      // Polish within one scan cell either side: the optimum may sit on a constraint.
-      const double cell = (hi - lo) / scan_points;
-      numeric::NloptOptimizer opt(NLOPT_LN_COBYLA, 1);
-      opt.set_bounds({std::max(lo, *scan_best - 2 * cell)}, {std::min(hi, *scan_best + 2 * cell)});
-      opt.set_relative_x_tolerance(1e-12);
-      opt.set_max_evaluations(400);
-      const double rate_scale = std::abs(scan_best_rate);
-      // COBYLA asks the objective and each constraint at the same x: one evaluation serves them.
-      double memo_x = std::nan("");
-      Probe memo{};
-      const auto at = [&](double x) -> const Probe& {
-        if (!(x == memo_x)) {
-          memo = probe(k, in, t, x);
-          memo_x = x;
-        }
-        return memo;
-      };
+      scanned[n_scanned++] = {t, lo, hi, *scan_best, scan_best_rate};
+      top_rate = std::max(top_rate, scan_best_rate);
+    }
+  }
+  const double slope = model::semimajor_rate_lipschitz(in);
+  for (std::size_t i = 0; i < n_scanned; ++i) {
+    const EquilibriumType t = scanned[i].t;
+    const double lo = scanned[i].lo, hi = scanned[i].hi;
+    const double scan_best = scanned[i].beta;
+    const double scan_best_rate = scanned[i].rate;
+    // Polish within two scan cells either side: the optimum may sit on a constraint.
+    const double cell = (hi - lo) / scan_points;
+    // The most this branch can reach within the polish's bounds (2 cells either side). The
+    // margin covers the rates' rounding: slope times one radian bounds the forces' terms.
+    const double reach = slope * 2.0 * cell;
+    if (scan_best_rate + reach + 1e-9 * slope < top_rate) continue;
+    numeric::NloptOptimizer opt(NLOPT_LN_COBYLA, 1);
+    opt.set_bounds({std::max(lo, scan_best - 2 * cell)}, {std::min(hi, scan_best + 2 * cell)});
+    opt.set_relative_x_tolerance(1e-12);
+    opt.set_max_evaluations(400);
+    const double rate_scale = std::abs(scan_best_rate);
+    // COBYLA asks the objective and each constraint at the same x: one evaluation serves them.
+    double memo_x = std::nan("");
+    Probe memo{};
+    const auto at = [&](double x) -> const Probe& {
+      if (!(x == memo_x)) {
+        memo = probe(k, in, t, x);
+        memo_x = x;
+      }
+      return memo;
+    };
+    opt.add_inequality_constraint(
+        [&](const std::vector<double>& x) { return (at(x[0]).k_min - lim.gain_bound) / lim.gain_bound; }, 1e-12);
+    if (lim.max_spin_ratio) {
       opt.add_inequality_constraint(
-          [&](const std::vector<double>& x) { return (at(x[0]).k_min - lim.gain_bound) / lim.gain_bound; }, 1e-12);
-      if (lim.max_spin_ratio) {
-        opt.add_inequality_constraint(
-            [&](const std::vector<double>& x) { return std::abs(at(x[0]).spin_ratio) - *lim.max_spin_ratio; }, 1e-12);
-      }
-      const auto r =
-          opt.maximize([&](const std::vector<double>& x) { return at(x[0]).rate / rate_scale; }, {*scan_best});
-      best.evaluations += r.evaluations;
-      double b = *scan_best;
-      const Evaluation polished = evaluate(k, in, t, r.x[0]);
-      if (feasible(polished, lim) && polished.effect.semimajor_rate > scan_best_rate) b = r.x[0];
-      const Evaluation v = evaluate(k, in, t, b);
-      if (v.effect.semimajor_rate > best_rate) {
-        best_rate = v.effect.semimajor_rate;
-        best.found = true;
-        best.equilibrium = v.e;
-        best.spin_ratio = v.spin_ratio;
-        best.k_min = v.k_min;
-        best.binding = std::string(v.binding);
-        best.effect = v.effect;
-        const bool on_gain = v.k_min >= lim.gain_bound * (1.0 - 1e-6);
-        const bool on_spin = lim.max_spin_ratio && std::abs(v.spin_ratio) >= *lim.max_spin_ratio * (1.0 - 1e-6);
-        best.active_constraint = on_gain ? "gain_bound" : (on_spin ? "max_spin_ratio" : "none (interior maximum)");
-      }
+          [&](const std::vector<double>& x) { return std::abs(at(x[0]).spin_ratio) - *lim.max_spin_ratio; }, 1e-12);
+    }
+    const auto r = opt.maximize([&](const std::vector<double>& x) { return at(x[0]).rate / rate_scale; }, {scan_best});
+    best.evaluations += r.evaluations;
+    double b = scan_best;
+    const Evaluation polished = evaluate(k, in, t, r.x[0]);
+    if (feasible(polished, lim) && polished.effect.semimajor_rate > scan_best_rate) b = r.x[0];
+    const Evaluation v = evaluate(k, in, t, b);
+    if (v.effect.semimajor_rate > best_rate) {
+      best_rate = v.effect.semimajor_rate;
+      best.found = true;
+      best.equilibrium = v.e;
+      best.spin_ratio = v.spin_ratio;
+      best.k_min = v.k_min;
+      best.binding = std::string(v.binding);
+      best.effect = v.effect;
+      const bool on_gain = v.k_min >= lim.gain_bound * (1.0 - 1e-6);
+      const bool on_spin = lim.max_spin_ratio && std::abs(v.spin_ratio) >= *lim.max_spin_ratio * (1.0 - 1e-6);
+      best.active_constraint = on_gain ? "gain_bound" : (on_spin ? "max_spin_ratio" : "none (interior maximum)");
     }
   }
   if (!best.found) {

@@ -1,6 +1,7 @@
 // Orbit effect of an attitude (model/orbit_effect): the Sec. I figures and Gauss' equation.
 #include "sailcone/model/orbit_effect.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -124,6 +125,47 @@ TEST(OrbitEffect, SemimajorRatesOverManyNormalsAreEachNormalsRate) {
   for (std::size_t i = 0; i < n.size(); ++i) EXPECT_EQ(rates[i], orbit_effect(in, n[i], s).semimajor_rate) << i;
   std::vector<double> short_of_room(n.size() - 1);
   EXPECT_THROW(semimajor_rates(in, n, s, short_of_room), std::invalid_argument);
+}
+
+TEST(OrbitEffect, TheRatesSlopeBoundHoldsAlongEveryGreatCircle) {
+  // semimajor_rate_lipschitz bounds |d rate / d theta| for n turning at unit rate: the design
+  // optimization skips a branch's polish when its best scan point plus this bound times the
+  // polish's reach cannot beat another branch, so a bound that fails would move the optimum.
+  OrbitEffectInputs in = perfect_sail(400e3);
+  in.density = 2.5e-12;  // drag and solar force of one order here
+  double worst_ratio = 0.0;
+  std::uint32_t seed = 777u;
+  const auto uniform = [&seed] {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) / 16777216.0 * 2.0 - 1.0;
+  };
+  for (const double f : {0.0, 0.45, 1.0}) {
+    in.specular_fraction = f;
+    const double bound = semimajor_rate_lipschitz(in);
+    for (int c = 0; c < 200; ++c) {
+      Eigen::Vector3d a(uniform(), uniform(), uniform()), b(uniform(), uniform(), uniform()),
+          s(uniform(), uniform(), uniform());
+      if (c % 5 == 0) s = Eigen::Vector3d(0.0, 0.0, 1.0);  // the optimization's sun
+      if (a.norm() < 1e-3 || s.norm() < 1e-3) continue;
+      a.normalize();
+      s.normalize();
+      b = (b - b.dot(a) * a).normalized();  // n(theta) = a cos theta + b sin theta: |dn/dtheta| = 1
+      const double h = 1e-4;
+      for (int k = 0; k < 64; ++k) {
+        const double th = 2.0 * pi * k / 64.0;
+        const auto n_at = [&](double t) { return Eigen::Vector3d(std::cos(t) * a + std::sin(t) * b); };
+        const double slope = std::abs(semimajor_rate(in, n_at(th + h), s) - semimajor_rate(in, n_at(th), s)) / h;
+        EXPECT_LE(slope, bound) << "f_s " << f << " circle " << c << " theta " << th;
+        worst_ratio = std::max(worst_ratio, slope / bound);
+      }
+    }
+  }
+  // Not vacuous: some circle comes within a factor of 3 of it.
+  EXPECT_GT(worst_ratio, 1.0 / 3.0);
+  // The hand value for the perfect sail without drag: 2 * 6 P A / (m omega_o).
+  const OrbitEffectInputs vac = perfect_sail(1000e3);
+  EXPECT_NEAR(semimajor_rate_lipschitz(vac), 12.0 * 4.56e-6 * 40.0 / (3.0 * vac.orbit_rate),
+              1e-14 * semimajor_rate_lipschitz(vac));
 }
 
 }  // namespace

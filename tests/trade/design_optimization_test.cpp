@@ -22,11 +22,12 @@ struct Best {
 };
 
 /// Brute force over 40 000 cone angles per branch, from the closed forms alone.
-Best brute_force(const model::Coefficients& k, const model::OrbitEffectInputs& in, const OptimizationSpec& lim) {
+Best brute_force(const model::Coefficients& k, const model::OrbitEffectInputs& in, const OptimizationSpec& lim,
+                 int points = 40000) {
   Best b;
   for (const EquilibriumType t : {EquilibriumType::iii_a_1, EquilibriumType::iii_a_2}) {
-    for (int j = 1; j < 40000; ++j) {
-      const double beta = 3.141592653589793 * j / 40000.0;
+    for (int j = 1; j < points; ++j) {
+      const double beta = 3.141592653589793 * j / points;
       if (std::abs(std::cos(beta)) < 1e-6) continue;
       const auto e = equilibria::type_iii_equilibrium_at(k, t, beta);
       if (control::closed_form_min_gain(k, e).k_min > lim.gain_bound) continue;
@@ -43,12 +44,17 @@ struct Case1000 {
   model::OrbitEffectInputs in;
 };
 
-Case1000 paper_craft_at_1000km() {
+Case1000 paper_craft_at(double altitude, double cm_offset = 0.095) {
   nlohmann::json j = nlohmann::json::parse(config::embedded_default_config());
-  j["orbit"]["altitude"] = 1000e3;
+  j["orbit"]["altitude"] = altitude;
+  j["sailcraft"]["cm_offset"] = cm_offset;
   j["environment"] = {{"atmosphere", "harris_priester_orbit_average"}};
   const model::Case c = config::parse_case(j, "t");
   return {c.coefficients, model::orbit_effect_inputs(*c.design)};
+}
+
+Case1000 paper_craft_at_1000km() {
+  return paper_craft_at(1000e3);
 }
 
 TEST(DesignOptimization, NoDenseScanPointBeatsTheOptimum) {
@@ -62,6 +68,27 @@ TEST(DesignOptimization, NoDenseScanPointBeatsTheOptimum) {
     EXPECT_GT(o.effect.along_track_total, 0.0);
     // Tolerance: 1e-6 relative (the scan's own resolution is finer than that near a smooth maximum).
     EXPECT_GE(o.effect.semimajor_rate, b.rate * (1.0 - 1e-6)) << bound << " scan beta " << b.beta;
+  }
+}
+
+TEST(DesignOptimization, NoBranchLeftUnpolishedBeatsTheOptimumOverManyDesigns) {
+  // The polish is skipped on a branch whose best scan point plus the rate's slope bound times
+  // the polish's reach stays below another branch's: over designs where drag or the sun
+  // dominates and the two III.A branches trade places, an independent scan never beats the
+  // optimum. Tolerance 1e-6 relative, as above; a wrongly skipped winner loses by far more.
+  for (const double altitude : {450e3, 600e3, 800e3, 1000e3}) {
+    for (const double cm_offset : {0.02, 0.095, 0.3}) {
+      const Case1000 c = paper_craft_at(altitude, cm_offset);
+      for (const double bound : {1e-6, 1e-4}) {
+        const OptimizationSpec lim{bound, std::nullopt};
+        const RaisingOptimum o = optimize_raising(c.k, c.in, lim);
+        const Best b = brute_force(c.k, c.in, lim, 10000);
+        if (b.rate <= 0.0) continue;
+        ASSERT_TRUE(o.found) << altitude << " " << cm_offset << " " << bound;
+        EXPECT_GE(o.effect.semimajor_rate, b.rate * (1.0 - 1e-6))
+            << altitude << " m, r_c " << cm_offset << ", bound " << bound << ", scan beta " << b.beta;
+      }
+    }
   }
 }
 

@@ -55,6 +55,14 @@ struct OrbitEffect {
 void semimajor_rates(const OrbitEffectInputs& in, std::span<const Eigen::Vector3d> n_L, const Eigen::Vector3d& s_L,
                      std::span<double> rates);
 
+/// [m/s per rad] a bound on |d semimajor_rate / d theta| for a normal n_L(theta) turning at unit
+/// rate (|dn/dtheta| = 1, as a type III branch in beta) and a unit s_L:
+///   2 (P A (1 + 5 f_s) + q) / (m omega_o),   q = 1/2 rho C_D v^2 A,
+/// since |d|s.n|/dtheta|, |d(s.n)/dtheta| and |dn_v/dtheta| are at most 1: the absorbed part of
+/// the solar force contributes P A (1 - f_s), the specular part 2 P A f_s (1 + 1 + 1), the drag q.
+/// What lets a scan tell that a branch cannot win within a few cells of its best point.
+[[nodiscard]] double semimajor_rate_lipschitz(const OrbitEffectInputs& in);
+
 /// [s] the seconds in the day of the per-day rate.
 inline constexpr double seconds_per_day = 86400.0;
 
