@@ -571,18 +571,22 @@ std::string_view termination_text(Termination t) {
   return "?";
 }
 
+namespace {
+/// The nodes a Newton from known nodes starts at. A lone node (an equilibrium, constant in L)
+/// stands for every node: integrating from it would carry an unstable one far away before
+/// Newton starts. `who` names the caller in the refusal of no nodes.
+std::vector<ReducedState> starting_nodes(const Shooter& sh, const std::vector<ReducedState>& nodes, const char* who) {
+  if (nodes.empty()) throw input_error(fmt::format("{}: no nodes", who));
+  if (static_cast<int>(nodes.size()) == sh.nodes()) return nodes;
+  return std::vector<ReducedState>(static_cast<std::size_t>(sh.nodes()), nodes.front());
+}
+}  // namespace
+
 PeriodicOrbit refine_periodic_orbit(const ForcedSystem& system, const std::vector<ReducedState>& nodes,
                                     const PeriodicOptions& options) {
   options.validate();
   const Shooter sh(system, options);
-  if (nodes.empty()) throw input_error("refine_periodic_orbit: no nodes");
-  std::vector<ReducedState> z = nodes;
-  if (static_cast<int>(z.size()) != sh.nodes()) {
-    // A lone node (an equilibrium, constant in L) stands for every node: integrating from it
-    // would carry an unstable one far away before Newton starts.
-    z.assign(static_cast<std::size_t>(sh.nodes()), nodes.front());
-  }
-  return solve_and_classify(system, sh, z, options);
+  return solve_and_classify(system, sh, starting_nodes(sh, nodes, "refine_periodic_orbit"), options);
 }
 
 PeriodicOrbit converge_nodes(const ForcedSystem& system, const std::vector<ReducedState>& nodes,
@@ -590,11 +594,7 @@ PeriodicOrbit converge_nodes(const ForcedSystem& system, const std::vector<Reduc
   options.validate();
   Shooter sh(system, options);
   sh.want_monodromy(false);
-  if (nodes.empty()) throw input_error("converge_nodes: no nodes");
-  std::vector<ReducedState> z = nodes;
-  // As refine_periodic_orbit: a lone node stands for every node.
-  if (static_cast<int>(z.size()) != sh.nodes()) z.assign(static_cast<std::size_t>(sh.nodes()), nodes.front());
-  return sh.solve(z);
+  return sh.solve(starting_nodes(sh, nodes, "converge_nodes"));
 }
 
 PeriodicOrbit find_periodic_orbit(const ForcedSystem& system, const ReducedState& guess,

@@ -2,6 +2,8 @@
 // way are Newton alone (converge_nodes), which finds refine_periodic_orbit's nodes to the bit
 // without the monodromy and the samples; the response it ends on is solved on the plant
 // itself, so its own samples are sample_response's there (what the season trade reuses).
+// The case is Fig. 8's (Sec. V.D: sun 40 deg off the normal, spin set point error 50 %),
+// continued from the control target III.A.2 at beta = 0.524 rad; equality is to the bit.
 #include "sailcone/periodic/perturbation_continuation.hpp"
 
 #include <cmath>
