@@ -471,8 +471,8 @@ TEST(Continuation, TheHopfPointsCriticalityIsWhatTheSimulationShows) {
   EXPECT_EQ(h.criticality, "supercritical");
   EXPECT_LT(*h.lyapunov_coefficient, 0.0);
   const Eigen::Vector3d n_eq = r.points[h.point].orbit.nodes.front().n_L;
-  const auto [beta, phi] =
-      std::pair{std::atan2(std::hypot(n_eq.x(), n_eq.y()), n_eq.z()), std::atan2(-n_eq.x(), n_eq.y())};
+  const double beta = std::atan2(std::hypot(n_eq.x(), n_eq.y()), n_eq.z());
+  const double phi = std::atan2(-n_eq.x(), n_eq.y());
   // Started 0.1 rad off (about the cycle's size, so that it is reached in a few hundred orbits
   // although the growth rate vanishes at the point), beta's peak-to-peak over the last 20 of
   // 600 orbits.

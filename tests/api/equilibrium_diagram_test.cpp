@@ -242,7 +242,8 @@ TEST(EquilibriumDiagram, TheShippedFoldIsWhereTwoEquilibriaMeetAndTheSimulationS
   EXPECT_EQ(near_fold(roots(p_f - dp)), 0) << "none below it";
   const Eigen::Vector3d stable = above->n_L;
   const double p_above = above->parameter;
-  const auto [beta, phi] = model::cone_and_clock(stable);
+  const double beta = model::cone_and_clock(stable).first;
+  const double phi = model::cone_and_clock(stable).second;
   auto final_normal = [&](double p) { return simulated_normal(doc, o.parameter, p, beta + 1e-3, phi, 30.0); };
   EXPECT_LT((final_normal(p_above) - stable).norm(), 0.01) << "the simulation stays above the fold";
   EXPECT_GT((final_normal(p_f - dp) - stable).norm(), 0.3) << "and leaves below it";
@@ -279,7 +280,8 @@ TEST(EquilibriumDiagram, ABranchPointOfAShippedCaseIsWhereTheSimulationLeavesThe
   };
   const Eigen::Vector3d in_plane = on_branch(bp->branch, bp->parameter);
   EXPECT_LT(std::abs(in_plane.x()), 1e-9) << "n.r = 0";
-  const auto [beta, phi] = model::cone_and_clock(in_plane);
+  const double beta = model::cone_and_clock(in_plane).first;
+  const double phi = model::cone_and_clock(in_plane).second;
   auto final_normal = [&](double p) { return simulated_normal(doc, o.parameter, p, beta, phi + 0.01, 80.0); };
   const Eigen::Vector3d before = final_normal(bp->parameter - dp);
   EXPECT_LT((before - on_branch(bp->branch, bp->parameter - dp)).norm(), 0.01) << "back to the plane before it";

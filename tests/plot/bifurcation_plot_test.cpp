@@ -107,7 +107,11 @@ TEST(BifurcationPlot, LabelsStayClearOfTheOtherBranchesAndTypeIIAreSetApart) {
     const bool iii_b = b.type == equilibria::EquilibriumType::iii_b_plus;
     const std::string name =
         std::string(iii_b ? "III.B(±π/2)" : equilibria::type_label(b.type)) + (b.cos_beta_sign > 0 ? "+" : "−");
-    const auto [lx, ly] = label_at(s, name);
+    // Named, not a structured binding: the lambda below captures them (clang 14 cannot capture
+    // a binding).
+    const std::pair<double, double> label = label_at(s, name);
+    const double lx = label.first;
+    const double ly = label.second;
     ASSERT_FALSE(std::isnan(lx)) << name;
     ASSERT_NE(s.find(fmt::format("at {},{} center", lx, ly)), std::string::npos) << name;
     // The text box's ends and centre: about 0.0072 of the plot's width per character.

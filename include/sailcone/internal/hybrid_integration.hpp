@@ -16,7 +16,9 @@
 // GCC 12 reports a false -Wmaybe-uninitialized inside odeint's RKF78 (its stage arrays are
 // copied before their first write when a controlled stepper is built); it is odeint's code.
 #pragma GCC diagnostic push
+#if !defined(__clang__)  // a GCC-only warning: clang would warn of an unknown option
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #include <boost/numeric/odeint.hpp>
 #pragma GCC diagnostic pop
