@@ -156,6 +156,10 @@ target_link_libraries(sailcone_tests PRIVATE sailcone_command_line fmt::fmt GTes
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(sailcone_tests PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
 endif()
+# The tests are glue around the library: at -O1 they compile in a little over half the time of
+# -O3 (one batch of sixteen test files: 24 s against 42 s) and the suite runs as fast, its time
+# being spent in the library, which keeps the build type's -O3. The sanitizer build is -O1 already.
+target_compile_options(sailcone_tests PRIVATE $<$<CONFIG:Release>:-O1>)
 if(SAILCONE_PCH)
   target_precompile_headers(sailcone_tests PRIVATE ${SAILCONE_PCH_HEADERS} <gtest/gtest.h>)
 endif()

@@ -27,11 +27,13 @@ Vec mapped(const Vec& y, double alpha, double sign_b = 1.0) {
     x(1) += 0.7 * x(0) * x(0);
     return x;
   };
-  const auto h_inverse = [](Vec x) {
-    x(1) -= 0.7 * x(0) * x(0);
+  // Into a new vector, not in place on a copy: GCC 12 at -O1 saw the copy as uninitialized.
+  const auto h_inverse = [](const Vec& x) {
+    Vec u(2);
+    u(1) = x(1) - 0.7 * x(0) * x(0);
     // x0 = u + 0.5 y2^2 + 0.4 u y2 for the known y2: u = (x0 - 0.5 y2^2) / (1 + 0.4 y2).
-    x(0) = (x(0) - 0.5 * x(1) * x(1)) / (1.0 + 0.4 * x(1));
-    return x;
+    u(0) = (x(0) - 0.5 * u(1) * u(1)) / (1.0 + 0.4 * u(1));
+    return u;
   };
   const Vec x = h(y);
   Vec fx(2);
