@@ -55,13 +55,19 @@ OrbitEffect orbit_effect(const OrbitEffectInputs& in, const Eigen::Vector3d& n_L
 
 namespace {
 
-/// orbit_effect's expressions for the rate, in its order (the tests ask for equal bits).
+/// orbit_effect's rate from the forces' along-track (y) components alone, each by the operations
+/// and in the order orbit_effect's vectors compute it (model/solar_force's expression, taken at
+/// its y component), so the tests' equal bits hold. Their dots with v = (0, 1, 0) add only
+/// 0 f_x and 0 f_z, signed zeros: leaving them out can change nothing but the sign of a rate
+/// that is zero. (rate_at, with the whole vectors, was 28 % of a design optimization in perf.)
 double rate_at(const OrbitEffectInputs& in, double q, const Eigen::Vector3d& n_L, const Eigen::Vector3d& s_L) {
-  const Eigen::Vector3d v_hat_L(0.0, 1.0, 0.0);
-  const Eigen::Vector3d solar = solar_force_L(n_L, s_L, in.solar_pressure, in.sail_area, in.specular_fraction);
-  const double projected = std::abs(v_hat_L.dot(n_L));
-  const Eigen::Vector3d drag = projected > 0.0 ? Eigen::Vector3d(-q * projected * v_hat_L) : Eigen::Vector3d::Zero();
-  const double accel = (solar.dot(v_hat_L) + drag.dot(v_hat_L)) / in.mass;
+  const double c = s_L.dot(n_L);
+  const double f_s = in.specular_fraction;
+  const double solar_y =
+      -in.solar_pressure * in.sail_area * std::abs(c) * ((1.0 - f_s) * s_L.y() + 2.0 * f_s * c * n_L.y());
+  const double projected = std::abs(n_L.y());
+  const double drag_y = projected > 0.0 ? -q * projected : 0.0;
+  const double accel = (solar_y + drag_y) / in.mass;
   return 2.0 * accel / in.orbit_rate;
 }
 
