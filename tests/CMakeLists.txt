@@ -157,8 +157,10 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(sailcone_tests PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
 endif()
 # The tests are glue around the library: at -O1 they compile in a little over half the time of
-# -O3 (one batch of sixteen test files: 24 s against 42 s) and the suite runs as fast, its time
-# being spent in the library, which keeps the build type's -O3. The sanitizer build is -O1 already.
+# -O3 (one batch of sixteen test files: 24 s against 42 s), and the heaviest gtest cases, whose
+# time is spent in the library (which keeps the build type's -O3), run 12-15 % longer. Not -O0:
+# the static library then takes the tests' unoptimized copies of the Eigen templates they share,
+# and one test ran 13 times longer. The sanitizer build is -O1 already.
 target_compile_options(sailcone_tests PRIVATE $<$<CONFIG:Release>:-O1>)
 if(SAILCONE_PCH)
   target_precompile_headers(sailcone_tests PRIVATE ${SAILCONE_PCH_HEADERS} <gtest/gtest.h>)
