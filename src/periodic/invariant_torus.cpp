@@ -340,6 +340,44 @@ const char* to_string(TorusTermination t) {
 
 namespace {
 
+/// The mean cone angle beta over one orbit's samples, the first (the orbit before's last) left out.
+double orbit_mean_cone(const sim::Trajectory& tr) {
+  double sum = 0.0;
+  for (std::size_t i = 1; i < tr.samples.size(); ++i) sum += tr.samples[i].beta;
+  return sum / static_cast<double>(tr.samples.size() - 1);
+}
+
+/// The Birkhoff average over the circle map's iterates `orbit_theta` of a quantity known at
+/// equally spaced points of the circle (interpolated between them).
+double birkhoff_mean(const std::vector<double>& at_points, const std::vector<double>& orbit_theta) {
+  const auto s = static_cast<Eigen::Index>(at_points.size());
+  Eigen::MatrixXd values(1, s);
+  for (Eigen::Index i = 0; i < s; ++i) values(0, i) = at_points[static_cast<std::size_t>(i)];
+  const TrigInterpolant on(static_cast<int>(s), values);
+  double sum = 0.0;
+  for (double ti : orbit_theta) sum += on.at(ti)(0);
+  return sum / static_cast<double>(orbit_theta.size());
+}
+
+/// The circle map's iterates from theta = 0, with the increment interpolated from the nodes'
+/// (the same weights, so the same bits, as the stability's QR iteration).
+std::vector<double> circle_iterates(const std::vector<double>& advance, int iters) {
+  const int m = static_cast<int>(advance.size());
+  Eigen::MatrixXd adv_values(1, m);
+  for (int j = 0; j < m; ++j) adv_values(0, j) = advance[static_cast<std::size_t>(j)];
+  const TrigInterpolant adv_of(m, adv_values);
+  std::vector<double> out;
+  out.reserve(static_cast<std::size_t>(iters));
+  Eigen::VectorXd wt, dwt;
+  double t = 0.0;
+  for (int i = 0; i < iters; ++i) {
+    out.push_back(t);
+    trig_weights(m, t, wt, dwt);
+    t = wrap_angle(t + adv_of.with(wt)(0));
+  }
+  return out;
+}
+
 /// Newton from node values y on the chart, more nodes while needed, then the circle's
 /// stability and statistics. r carries what was spent before.
 InvariantTorus solve_torus(const sim::Plant& plant, const TorusChart& chart, std::vector<Vec5> y,
@@ -518,11 +556,14 @@ InvariantTorus solve_torus(const sim::Plant& plant, const TorusChart& chart, std
   const double spin_turns = w_A.dot(q0.toRotationMatrix().col(2)) / w_o;  // omega_n T / 2 pi
   r.rotation_number = frac_turns + std::round(spin_turns - frac_turns);
 
+  r.spin_advance = adv;
+
   // The pointing error over the torus: one orbit from each of 3M points of the circle.
   const int s = 3 * m;
   std::vector<double> mean_of(static_cast<std::size_t>(s));
   std::vector<double> max_of(static_cast<std::size_t>(s));
   std::vector<double> min_of(static_cast<std::size_t>(s));
+  std::vector<double> cone_of(static_cast<std::size_t>(s));
   internal::parallel_for_nested(static_cast<std::size_t>(s), [&](std::size_t i) {
     const double ts = torus_two_pi * static_cast<double>(i) / s;
     const sim::Trajectory tr = map.orbit(Vec5(k.at(ts)), ts, o.samples_per_orbit);
@@ -533,13 +574,10 @@ InvariantTorus solve_torus(const sim::Plant& plant, const TorusChart& chart, std
     mean_of[i] = sum / static_cast<double>(err.size());
     max_of[i] = *std::max_element(err.begin(), err.end());
     min_of[i] = *std::min_element(err.begin(), err.end());
+    cone_of[i] = orbit_mean_cone(tr);
   });
-  Eigen::MatrixXd mean_values(1, s);
-  for (int i = 0; i < s; ++i) mean_values(0, i) = mean_of[static_cast<std::size_t>(i)];
-  const TrigInterpolant mean_on(s, mean_values);
-  double sum = 0.0;
-  for (double ti : orbit_theta) sum += mean_on.at(ti)(0);
-  r.pointing_error_mean = sum / static_cast<double>(orbit_theta.size());
+  r.pointing_error_mean = birkhoff_mean(mean_of, orbit_theta);
+  r.cone_mean = birkhoff_mean(cone_of, orbit_theta);
   r.pointing_error_max = *std::max_element(max_of.begin(), max_of.end());
   r.pointing_error_peak_to_peak = r.pointing_error_max - *std::min_element(min_of.begin(), min_of.end());
   r.rhs_evaluations += map.rhs();
@@ -584,6 +622,32 @@ InvariantTorus invariant_torus_from(const sim::Plant& plant, const InvariantToru
   r.reference_AC = guess.reference_AC;
   r.orbit_rate = chart.w_o;
   return solve_torus(plant, chart, guess.y, reference_L, o, std::move(r));
+}
+
+TorusAverage torus_time_average(const sim::Plant& plant, const InvariantTorus& torus, const InvariantTorusOptions& o,
+                                const std::function<double(const sim::Trajectory&)>& per_orbit) {
+  o.validate();
+  const std::size_t m = torus.y.size();
+  if (torus.termination == TorusTermination::newton_failed || m < 5 || m % 2 == 0 || torus.theta.size() != m ||
+      torus.spin_advance.size() != m) {
+    throw input_error(fmt::format(
+        "torus_time_average: the torus must have converged, with an odd number (>= 5) of nodes and their spin "
+        "advances; got {} nodes, {} advances ({})",
+        m, torus.spin_advance.size(), to_string(torus.termination)));
+  }
+  const TorusChart chart = torus_chart_of(torus.reference_AC, torus.orbit_rate);
+  const StroboscopicMap map(plant, chart, o);
+  const TrigInterpolant k(static_cast<int>(m), node_matrix(torus.y));
+  const int s = 3 * static_cast<int>(m);
+  std::vector<double> at(static_cast<std::size_t>(s));
+  internal::parallel_for_nested(static_cast<std::size_t>(s), [&](std::size_t i) {
+    const double ts = torus_two_pi * static_cast<double>(i) / s;
+    at[i] = per_orbit(map.orbit(Vec5(k.at(ts)), ts, o.samples_per_orbit));
+  });
+  TorusAverage r;
+  r.value = birkhoff_mean(at, circle_iterates(torus.spin_advance, o.lyapunov_iterates));
+  r.rhs_evaluations = map.rhs();
+  return r;
 }
 
 }  // namespace sailcone::periodic

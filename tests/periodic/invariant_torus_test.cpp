@@ -19,6 +19,7 @@
 #include "sailcone/api/quasi_periodic_response.hpp"
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/constants.hpp"
+#include "sailcone/sim/metrics.hpp"
 #include "support/sanitizer_scale.hpp"
 
 namespace sailcone::periodic {
@@ -224,6 +225,49 @@ TEST(InvariantTorus, ANonAxisymmetricBodysTorusIsTheLongSimulations) {
   EXPECT_NEAR(t.pointing_error_mean, q.pointing_error_mean, 1e-4);
   EXPECT_NEAR(t.pointing_error_max, q.pointing_error_max, 2e-4);
   EXPECT_TRUE(t.stable);
+}
+
+// The time average over the torus (torus_time_average) iterates the same circle map from the
+// nodes' stored advances as the torus's own statistics: given the per-orbit pointing-error mean
+// it gives the torus's mean (to rounding); a constant averages to itself; and a torus that did not
+// converge has no circle map and is refused.
+TEST(InvariantTorus, ATimeAverageOverTheTorusIsItsOwnStatisticsBirkhoffAverage) {
+  SAILCONE_RELEASE_ONLY("hundreds of one-orbit integrations and a long simulation");
+  const config::SimulationSpec spec = torus_case("fig10-torque-misalignment.json");
+  const QuasiPeriodicResponse q = quasi_periodic_response(spec);
+  ASSERT_TRUE(q.torus.has_value());
+  const InvariantTorus& t = *q.torus;
+  ASSERT_EQ(t.termination, TorusTermination::converged) << t.message;
+  ASSERT_EQ(t.spin_advance.size(), t.y.size());
+  const InvariantTorusOptions o;
+  const TorusAverage mean = torus_time_average(spec.plant, t, o, [&](const sim::Trajectory& tr) {
+    std::vector<double> err = sim::pointing_errors(tr, q.reference_L);
+    double sum = 0.0;
+    for (std::size_t i = 1; i < err.size(); ++i) sum += err[i];
+    return sum / static_cast<double>(err.size() - 1);
+  });
+  // Not to the bit: the chart is rebuilt from the stored quaternion, so the orbits start within
+  // rounding of the statistics' own.
+  EXPECT_NEAR(mean.value, t.pointing_error_mean, 1e-12);
+  EXPECT_GT(mean.rhs_evaluations, 0);
+  const TorusAverage one = torus_time_average(spec.plant, t, o, [](const sim::Trajectory&) { return 1.0; });
+  EXPECT_NEAR(one.value, 1.0, 1e-12);
+  // The cone angle's time average lies within its range over the torus, near the target's 0.524 rad.
+  EXPECT_GT(t.cone_mean, 0.4);
+  EXPECT_LT(t.cone_mean, 0.65);
+
+  InvariantTorus failed = t;
+  failed.termination = TorusTermination::newton_failed;
+  EXPECT_THROW((void)torus_time_average(spec.plant, failed, o, [](const sim::Trajectory&) { return 1.0; }),
+               std::invalid_argument);
+  InvariantTorus no_advances = t;
+  no_advances.spin_advance.clear();
+  try {
+    (void)torus_time_average(spec.plant, no_advances, o, [](const sim::Trajectory&) { return 1.0; });
+    ADD_FAILURE() << "a torus without its advances was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("torus_time_average"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

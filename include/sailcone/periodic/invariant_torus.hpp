@@ -29,6 +29,7 @@
 // here in the graph form a spin angle allows.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,9 @@ struct InvariantTorus {
   double pointing_error_mean = 0.0;          ///< [rad] time average over the torus
   double pointing_error_max = 0.0;           ///< [rad] over the torus
   double pointing_error_peak_to_peak = 0.0;  ///< [rad] max - min over the torus
+  double cone_mean = 0.0;                    ///< [rad] time average over the torus of the cone angle beta of n in L
+  std::vector<double> spin_advance;          ///< [rad] theta' - theta at the nodes (continuous from node to node):
+                                             ///< the circle map's increment, which torus_time_average iterates
   long rhs_evaluations = 0;                  ///< [-] right-hand sides of every orbit integrated
 };
 
@@ -100,6 +104,24 @@ struct InvariantTorus {
 [[nodiscard]] InvariantTorus invariant_torus_from(const sim::Plant& plant, const InvariantTorus& guess,
                                                   const Eigen::Vector3d& reference_L,
                                                   const InvariantTorusOptions& options = {});
+
+/// A time average over the torus, and its cost.
+struct TorusAverage {
+  double value = 0.0;        ///< in per_orbit's unit
+  long rhs_evaluations = 0;  ///< [-] of the 3M orbits it integrated
+};
+
+/// The time average along the torus of a quantity whose mean over one orbit is
+/// per_orbit(trajectory): the trajectory of one orbit from a point of the circle at t = 0, with
+/// options.samples_per_orbit + 1 samples uniform in time (the first is the start's, which is the
+/// last of the orbit before). It is evaluated at 3M points of the circle, interpolated, and
+/// averaged over options.lyapunov_iterates iterates of the circle map from theta = 0: the
+/// Birkhoff average that gives the torus's own pointing-error mean. per_orbit is called from
+/// several threads at once. Throws std::invalid_argument for bad options or a torus that did not
+/// converge (it has no circle map).
+[[nodiscard]] TorusAverage torus_time_average(const sim::Plant& plant, const InvariantTorus& torus,
+                                              const InvariantTorusOptions& options,
+                                              const std::function<double(const sim::Trajectory&)>& per_orbit);
 
 /// [rad/s] the torus's second frequency, the spin angle's: 2 pi rotation_number / T.
 [[nodiscard]] inline double spin_frequency(const InvariantTorus& t) {
