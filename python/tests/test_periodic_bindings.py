@@ -97,6 +97,15 @@ def test_season_is_the_commands_document(analysis):
          cli_json("season", cfg, *args, "--json"))
 
 
+def test_season_of_a_tilted_torque_is_the_commands_tori(analysis):
+    cfg = analysis / "season-fig10-dawn-dusk.json"
+    args = ("--from", "2027-03-20", "--to", "2027-04-19", "--step-days", "30")
+    doc = sailcone.season(str(cfg), step_days=30, from_="2027-03-20", to="2027-04-19")
+    same(doc, cli_json("season", cfg, *args, "--json"))
+    assert doc["quasi_periodic"] is True
+    assert [r["torus"]["termination"] for r in doc["records"]] == ["converged", "converged"]
+
+
 def test_params_and_init_are_the_commands(analysis):
     case = sailcone.Case.from_file(str(analysis / "paper-example.json"))
     same(sailcone.params(case), cli_json("params", "--config", analysis / "paper-example.json", "--json"))

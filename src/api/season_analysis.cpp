@@ -9,16 +9,35 @@
 #include <algorithm>
 
 #include "sailcone/api/periodic_analysis.hpp"
+#include "sailcone/api/quasi_periodic_response.hpp"
+#include "sailcone/constants.hpp"
 
 namespace sailcone {
 
 SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOptions& options) {
   // The first date's response: a full periodic analysis there.
   const season::StartFinder start = [&options](const config::SimulationSpec& first) {
+    season::SeasonStart s;
+    s.quasi_periodic_reason = quasi_periodic_reason(first.plant);
+    if (!s.quasi_periodic_reason.empty()) {
+      // The first date's torus, as `periodic` finds it: from the config's long simulation.
+      s.quasi_periodic = true;
+      s.period = 2.0 * constants::pi / first.plant.coefficients.orbit_rate;
+      QuasiPeriodicOptions qo;
+      qo.torus_options = options.torus;
+      const QuasiPeriodicResponse q = quasi_periodic_response(first, qo);
+      s.reference_L = q.reference_L;
+      s.reference_source = q.reference_source;
+      s.torus = q.torus;
+      s.start = q.torus && q.torus->termination == periodic::TorusTermination::converged
+                    ? "the invariant torus the config's simulation settles on at the first date"
+                    : "none: no invariant torus at the first date (" +
+                          (q.torus ? q.torus->message : std::string("not computed")) + ")";
+      return s;
+    }
     PeriodicAnalysisOptions po;
     po.solver = options.solver;
     const PeriodicAnalysis a0 = periodic_responses(first, po);
-    season::SeasonStart s;
     s.period = a0.period;
     if (a0.responses.empty() || !settled_response(a0)) {
       s.start = "none: no periodic response at the first date";

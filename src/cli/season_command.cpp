@@ -92,7 +92,6 @@ Command add_season_command(CLI::App& app, RunContext& ctx) {
                              options);
     }
     options = resolved_season_dates(spec, options);
-    (void)periodic::ForcedSystem(plant_at_date(spec, *options.from_jd, "from"));
     OutputSet set(a->out_dir, season_outputs, ctx);
     if (ctx.validate_only) return exit_success;
     (void)check_simulation_cost(spec);

@@ -448,7 +448,9 @@ void season_section(output::HtmlReport& h, const config::SimulationSpec& spec, c
     verdict.worst_source = fmt::format("the season's worst date, {} dates", a.records.size());
     if (verdict.stable.has_value() || !verdict.target.empty()) {
       verdict.stable = w.dates_stable == w.dates_found && w.dates_found == a.records.size();
-      verdict.stable_source = fmt::format("Floquet, stable at {} of {} dates", w.dates_stable, a.records.size());
+      verdict.stable_source = fmt::format("{}, stable at {} of {} dates",
+                                          a.quasi_periodic ? "the tori's normal Lyapunov exponents" : "Floquet",
+                                          w.dates_stable, a.records.size());
     }
   }
 }

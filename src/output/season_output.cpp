@@ -37,10 +37,20 @@ ojson record_json(const season::SeasonRecord& r) {
   j["pointing_error_peak_to_peak_deg"] = or_null(r.found, r.pointing_error_peak_to_peak * deg);
   j["cone_angle_mean_deg"] = or_null(r.found, r.cone_mean * deg);
   j["stable"] = r.found ? ojson(r.stable) : ojson(nullptr);
-  j["verdict"] = r.found ? ojson(equilibria::verdict_label(r.orbit.verdict)) : ojson("lost");
-  j["max_multiplier_modulus"] = or_null(r.found, r.orbit.max_multiplier_modulus);
+  j["verdict"] = r.found ? ojson(equilibria::verdict_label(season::record_verdict(r))) : ojson("lost");
+  j["max_multiplier_modulus"] = or_null(r.found, season::record_max_multiplier_modulus(r));
   j["raise_rate_km_per_day"] = or_null(r.found && std::isfinite(r.raise_rate_km_per_day), r.raise_rate_km_per_day);
-  j["subharmonic"] = r.found ? ojson(r.orbit.subharmonic) : ojson(nullptr);
+  j["subharmonic"] = r.found && !r.torus ? ojson(r.orbit.subharmonic) : ojson(nullptr);
+  if (r.torus) {
+    const periodic::InvariantTorus& t = *r.torus;
+    j["torus"] = {{"termination", periodic::to_string(t.termination)},
+                  {"nodes", t.nodes},
+                  {"residual", t.residual},
+                  {"off_node_error", t.off_node_error},
+                  {"rotation_number", t.rotation_number},
+                  {"normal_exponents_per_orbit", t.normal_exponents},
+                  {"tangent_exponent_per_orbit", t.tangent_exponent}};
+  }
   j["newton_substeps"] = r.substeps;
   j["jumped"] = r.jumped;
   if (r.activity) {
@@ -79,23 +89,42 @@ ojson season_document(const config::SimulationSpec& spec, const season::SeasonAn
                       const season::SeasonOptions& options) {
   ojson j = document_header("sailcone.season");
   j["case"] = case_json(spec.c);
+  const std::string response =
+      a.quasi_periodic
+          ? "the invariant torus of the quasi-periodic response (the invariant circle of the full rigid body's "
+            "once-per-orbit map, a graph over the spin angle, by trigonometric collocation; stability from its "
+            "normal Lyapunov exponents; statistics as time averages over the torus) continued from date to date by "
+            "Newton from the previous date's torus (date step halved to 1/32 when it fails); a lost torus is "
+            "re-acquired by simulating the full rigid body " +
+                std::to_string(options.settle_orbits) + " orbits and computing the torus from there"
+          : "the orbit-periodic response (multiple shooting on the reduced dynamics, Floquet multipliers) "
+            "continued from date to date by Newton from the previous date's nodes (date step halved to 1/32 "
+            "when it fails); a lost response is re-acquired by propagating the attitude " +
+                std::to_string(options.settle_orbits) + " orbits and shooting from there";
   j["method"] = {{"geometry",
                   "low-precision solar ephemeris (Astronomical Almanac); J2 drift of the node and perigee from "
                   "orbit.epoch; cylindrical Earth shadow"},
-                 {"response",
-                  "the orbit-periodic response (multiple shooting on the reduced dynamics, Floquet multipliers) "
-                  "continued from date to date by Newton from the previous date's nodes (date step halved to 1/32 "
-                  "when it fails); a lost response is re-acquired by propagating the attitude " +
-                      std::to_string(options.settle_orbits) + " orbits and shooting from there"},
+                 {"response", response},
                  {"raise_rate",
-                  "Gauss' equation for da/dt with the flat-plate solar force (off in shadow) and drag, averaged "
-                  "over the response's period"},
+                  a.quasi_periodic
+                      ? "Gauss' equation for da/dt with the flat-plate solar force (off in shadow) and drag, averaged "
+                        "over one orbit from each of 3M points of the torus and then over the circle map's iterates "
+                        "(the time average over the torus)"
+                      : "Gauss' equation for da/dt with the flat-plate solar force (off in shadow) and drag, averaged "
+                        "over the response's period"},
                  {"frozen_within_a_date", "the sun and the node over one period"},
                  {"solar_pressure", "the 1 AU value on every date"},
                  {"step_days", options.step_days},
                  {"newton_tolerance", options.solver.tolerance},
                  {"marginal_tolerance", options.solver.marginal_tolerance}};
   j["start"] = a.start;
+  if (a.quasi_periodic) {
+    j["quasi_periodic"] = true;
+    j["quasi_periodic_reason"] = a.quasi_periodic_reason;
+    j["max_multiplier_modulus_of_a_torus"] =
+        "exp of the largest normal Lyapunov exponent per orbit: the modulus of the per-orbit multiplier whose growth "
+        "that exponent is";
+  }
   j["reference_n_L"] = ojson::array({a.reference_L.x(), a.reference_L.y(), a.reference_L.z()});
   j["reference_source"] = a.reference_source;
   j["orbit_period"] = a.period;
@@ -139,7 +168,7 @@ ojson season_document(const config::SimulationSpec& spec, const season::SeasonAn
        at(w.raise_rate, [](const season::SeasonRecord& r) { return r.raise_rate_km_per_day; })},
       {"worst_raise_rate_date", date(w.raise_rate)},
       {"worst_max_multiplier_modulus",
-       at(w.max_multiplier, [](const season::SeasonRecord& r) { return r.orbit.max_multiplier_modulus; })},
+       at(w.max_multiplier, [](const season::SeasonRecord& r) { return season::record_max_multiplier_modulus(r); })},
       {"worst_max_multiplier_date", date(w.max_multiplier)},
       {"largest_sun_angle_to_orbit_normal_deg",
        at(w.sun_angle, [](const season::SeasonRecord& r) { return r.sun_angle_to_orbit_normal * deg; })},
@@ -167,7 +196,7 @@ void write_season_csv(std::ostream& out, const season::SeasonAnalysis& a) {
     if (r.found) {
       out << fmt::format(",{},{},{},{},{},{},{}", r.pointing_error_mean * deg, r.pointing_error_max * deg,
                          r.pointing_error_peak_to_peak * deg, r.cone_mean * deg, r.stable ? "true" : "false",
-                         r.orbit.max_multiplier_modulus,
+                         season::record_max_multiplier_modulus(r),
                          std::isfinite(r.raise_rate_km_per_day) ? fmt::format("{}", r.raise_rate_km_per_day) : "");
     } else {
       out << ",,,,,,,";
@@ -198,6 +227,10 @@ std::string season_text(const season::SeasonAnalysis& a) {
   std::string s = fmt::format("season: {} dates from {} to {}; response found on {}, stable on {}\n", a.records.size(),
                               a.records.front().date.substr(0, 10), a.records.back().date.substr(0, 10), found, stable);
   s += fmt::format("  start: {}\n", a.start);
+  if (a.quasi_periodic) {
+    s += "  responses: invariant tori (quasi-periodic; verdicts from the normal Lyapunov exponents, max|mu| = exp of "
+         "the largest)\n";
+  }
   s += "  date        sun-normal[deg]  eclipse  mean[deg]  p-p[deg]  verdict    raise[km/day]\n";
   // Every date would drown the terminal: the first, the last, every event's and about 12 between.
   const std::size_t n = a.records.size();
@@ -210,7 +243,7 @@ std::string season_text(const season::SeasonAnalysis& a) {
     if (r.found) {
       s += fmt::format("  {}  {:>15.3f}  {:>7.4f}  {:>9.4f}  {:>8.4f}  {:<9}  {:>12.5f}\n", r.date.substr(0, 10),
                        r.sun_angle_to_orbit_normal * deg, r.eclipse_fraction, r.pointing_error_mean * deg,
-                       r.pointing_error_peak_to_peak * deg, equilibria::verdict_label(r.orbit.verdict),
+                       r.pointing_error_peak_to_peak * deg, equilibria::verdict_label(season::record_verdict(r)),
                        r.raise_rate_km_per_day);
     } else {
       s += fmt::format("  {}  {:>15.3f}  {:>7.4f}  {:>9}  {:>8}  {:<9}  {:>12}\n", r.date.substr(0, 10),
@@ -227,8 +260,8 @@ std::string season_text(const season::SeasonAnalysis& a) {
     s += fmt::format("  worst date (largest sun angle to the orbit normal): {}, {:.3f} deg, eclipse {:.4f}{}\n",
                      r.date.substr(0, 10), r.sun_angle_to_orbit_normal * deg, r.eclipse_fraction,
                      r.found ? fmt::format("; there {}, mean error {:.4f} deg, raise {:.5f} km/day",
-                                           equilibria::verdict_label(r.orbit.verdict), r.pointing_error_mean * deg,
-                                           r.raise_rate_km_per_day)
+                                           equilibria::verdict_label(season::record_verdict(r)),
+                                           r.pointing_error_mean * deg, r.raise_rate_km_per_day)
                              : std::string("; no response there"));
   }
   if (w.pointing_error_mean) {
@@ -242,7 +275,8 @@ std::string season_text(const season::SeasonAnalysis& a) {
   }
   if (w.max_multiplier) {
     const season::SeasonRecord& r = a.records[*w.max_multiplier];
-    s += fmt::format("  least stable: {}, max|mu| = {:.6f}\n", r.date.substr(0, 10), r.orbit.max_multiplier_modulus);
+    s += fmt::format("  least stable: {}, max|mu| = {:.6f}\n", r.date.substr(0, 10),
+                     season::record_max_multiplier_modulus(r));
   }
   // The one line that is not reproducible, last and on its own (scripts drop it).
   s += fmt::format("season computed in {:.2f} s\n", a.seconds);

@@ -26,8 +26,8 @@ ForcedSystem::ForcedSystem(const sim::Plant& plant)
     throw input_error(fmt::format(
         "simulation.imperfections.misalign_tilt_deg: a tilt of the control torque away from n ({} deg) makes the torque "
         "turn with the spin angle, so the response is quasi-periodic (orbit and spin frequencies), not orbit-periodic; "
-        "the periodic engine takes misalign_rotation_deg only (periodic, continue and min-damping take a tilt by its "
-        "invariant torus; simulate runs it)",
+        "the periodic engine takes misalign_rotation_deg only (periodic, continue, min-damping and season take a tilt "
+        "by its invariant torus; simulate runs it)",
         plant.imperfections.misalign_tilt * 180.0 / constants::pi));
   }
   const Eigen::Matrix3d& i = plant.inertia_C;
@@ -37,8 +37,8 @@ ForcedSystem::ForcedSystem(const sim::Plant& plant)
   if (!axisymmetric) {
     throw input_error(
         "simulation.inertia_tensor: the periodic engine needs a body axisymmetric about n (I_xx = I_yy, no products of "
-        "inertia); with another tensor the spin angle enters the gravity-gradient torque (periodic, continue and "
-        "min-damping take it by its invariant torus; simulate runs it)");
+        "inertia); with another tensor the spin angle enters the gravity-gradient torque (periodic, continue, "
+        "min-damping and season take it by its invariant torus; simulate runs it)");
   }
   k_.inertia_transverse = i(0, 0);
   k_.inertia_normal = i(2, 2);

@@ -17,8 +17,10 @@
 #include "sailcone/model/orbit_effect.hpp"
 #include "sailcone/model/orbit_motion.hpp"
 #include "sailcone/model/solar_force.hpp"
+#include "sailcone/periodic/invariant_torus.hpp"
 #include "sailcone/periodic/perturbation_continuation.hpp"
 #include "sailcone/periodic/rhs_budget.hpp"
+#include "sailcone/sim/simulator.hpp"
 
 namespace sailcone::season {
 
@@ -51,6 +53,29 @@ std::string crossing_type(const PeriodicOrbit& before, const PeriodicOrbit& afte
   const std::complex<double> mu = after.verdict == equilibria::Verdict::stable ? leading(before) : leading(after);
   if (std::abs(mu.imag()) > 1e-9 * std::max(1.0, std::abs(mu))) return "neimark_sacker";
   return mu.real() < 0.0 ? "period_doubling" : "fold";
+}
+
+/// A stability change of a torus, named by the unstable side's normal exponents: a pair at the
+/// top (to 1e-3 per orbit) is a complex pair of multipliers leaving the circle.
+std::string torus_crossing_type(const periodic::InvariantTorus& before, const periodic::InvariantTorus& after) {
+  const std::vector<double>& e = after.stable ? before.normal_exponents : after.normal_exponents;
+  return e.size() >= 2 && std::abs(e[0] - e[1]) <= 1e-3 ? "torus_neimark_sacker" : "torus_real_multiplier";
+}
+
+double angle_of(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+/// The mean over one orbit (from a point of the torus) of the raising rate: the orbit's samples
+/// after the first (the orbit before's last) stand for the period's uniform samples.
+double orbit_raise_rate(const model::Design& design, const sim::Plant& plant, const sim::Trajectory& tr) {
+  std::vector<periodic::ResponseSample> samples;
+  samples.reserve(tr.samples.size());
+  for (std::size_t i = 1; i < tr.samples.size(); ++i) {
+    const sim::Sample& x = tr.samples[i];
+    samples.push_back({x.t, x.beta, x.phi, x.snapshot.n_L, 0.0});
+  }
+  return periodic::response_raise_rate(design, plant, samples);
 }
 
 double max_angle(const std::vector<ReducedState>& a, const std::vector<ReducedState>& b) {
@@ -202,20 +227,34 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
   out.reference_L = s0.reference_L;
   out.reference_source = s0.reference_source;
   out.start = s0.start;
+  out.quasi_periodic = s0.quasi_periodic;
+  out.quasi_periodic_reason = s0.quasi_periodic_reason;
+  std::optional<periodic::InvariantTorus> last_torus;
+  if (s0.quasi_periodic && s0.torus && s0.torus->termination == periodic::TorusTermination::converged) {
+    last_torus = s0.torus;
+  }
 
   // The whole sweep is bounded: the estimate from its first dates refuses a span that would need
   // more than the limit, and the work itself stops at 4 times it.
   const double limit = spec.integration.max_rhs_evaluations;
   const periodic::RhsBudget budget(4.0 * limit, "simulation.max_rhs_evaluations", "the season");
+  // The tori are integrated by the full rigid body, which the budget does not count: their
+  // right-hand sides are added here, and held to the same 4 times the limit.
+  std::uint64_t torus_rhs = 0;
+  const auto spent = [&] { return budget.used() + torus_rhs; };
+  const auto charge = [&](long rhs) {
+    torus_rhs += static_cast<std::uint64_t>(rhs);
+    if (static_cast<double>(spent()) > budget.limit()) budget.exceeded(spent());
+  };
   std::uint64_t used_at_second = 0;
   std::vector<ReducedState> last_good = nodes;
   double last_jd = dates.front();
   for (std::size_t i = 0; i < dates.size(); ++i) {
-    if (i == 1) used_at_second = budget.used();
+    if (i == 1) used_at_second = spent();
     if (i == 3) {
       // The cost of a date from the two after the first (which held the full analysis).
-      const double per_date = static_cast<double>(budget.used() - used_at_second) / 2.0;
-      const double estimate = static_cast<double>(budget.used()) + per_date * static_cast<double>(dates.size() - 3);
+      const double per_date = static_cast<double>(spent() - used_at_second) / 2.0;
+      const double estimate = static_cast<double>(spent()) + per_date * static_cast<double>(dates.size() - 3);
       if (estimate > limit) {
         throw input_error(fmt::format(
             "simulation.max_rhs_evaluations: this season needs about {:.2g} right-hand-side evaluations ({} dates at "
@@ -243,6 +282,72 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
       r.density = plant.orbit.density_profile->mean;
     }
     if (options.uncertainty) r.robust = robust_at_date(spec, jd, options);
+    if (out.quasi_periodic) {
+      std::optional<periodic::InvariantTorus> torus;
+      if (i == 0) {
+        torus = last_torus;  // the StartFinder's, on this date's plant
+      } else if (last_torus) {
+        // Newton from the previous date's torus, with the step halved while it fails, as for
+        // an orbit-periodic response.
+        periodic::InvariantTorus at = *last_torus;
+        double reached = last_jd;
+        double h = jd - last_jd;
+        int steps = 0;
+        const bool prev_found = out.records.back().found;
+        const double h_min = prev_found ? (jd - last_jd) / 32.0 : jd - last_jd;
+        while (reached < jd - 1e-12 && h >= h_min * (1.0 - 1e-9)) {
+          const double next = std::min(jd, reached + h);
+          periodic::InvariantTorus t =
+              periodic::invariant_torus_from(plant_at_date(spec, next, "to"), at, out.reference_L, options.torus);
+          charge(t.rhs_evaluations);
+          ++steps;
+          if (t.termination == periodic::TorusTermination::converged) {
+            at = t;
+            reached = next;
+            if (reached >= jd - 1e-12) torus = std::move(t);
+          } else {
+            h *= 0.5;
+          }
+        }
+        r.substeps = std::max(steps, 1);
+        if (!torus) {
+          // Lost: where does the attitude go? Simulate from the last torus under today's torques.
+          sim::IntegrationOptions io = spec.integration;
+          io.duration_orbits = options.settle_orbits;
+          io.samples_per_orbit = 1.0;
+          const sim::Trajectory tr = sim::simulate(plant, periodic::torus_state(*last_torus, 0.0), io);
+          charge(tr.rhs_calls);
+          periodic::InvariantTorus t =
+              periodic::invariant_torus(plant, tr.samples.back().state, out.reference_L, options.torus);
+          charge(t.rhs_evaluations);
+          if (t.termination == periodic::TorusTermination::converged) {
+            r.jumped = true;
+            torus = std::move(t);
+          }
+        }
+      }
+      if (torus) {
+        r.found = true;
+        r.pointing_error_mean = torus->pointing_error_mean;
+        r.pointing_error_max = torus->pointing_error_max;
+        r.pointing_error_peak_to_peak = torus->pointing_error_peak_to_peak;
+        r.cone_mean = torus->cone_mean;
+        r.stable = torus->stable;
+        const model::Design& design = *spec.c.design;
+        const periodic::TorusAverage raise = periodic::torus_time_average(
+            plant, *torus, options.torus,
+            [&](const sim::Trajectory& tr) { return orbit_raise_rate(design, plant, tr); });
+        charge(raise.rhs_evaluations);
+        r.raise_rate_km_per_day = raise.value;
+        last_torus = torus;
+        last_jd = jd;
+        r.torus = std::move(torus);
+      } else {
+        r.raise_rate_km_per_day = std::nan("");
+      }
+      out.records.push_back(std::move(r));
+      continue;
+    }
     const ForcedSystem sys(plant);
 
     std::optional<PeriodicOrbit> orbit;
@@ -323,13 +428,24 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
     }
     if (!a.found && b.found && !b.jumped) add("found", "a response is found again");
     if (a.found && b.found && !b.jumped && a.stable != b.stable) {
-      const std::string t = crossing_type(a.orbit, b.orbit);
-      add(b.stable ? "stabilized" : t,
-          fmt::format("{} -> {}: max |mu| {:.4g} -> {:.4g}{}", a.stable ? "stable" : "not stable",
-                      b.stable ? "stable" : "not stable", a.orbit.max_multiplier_modulus,
-                      b.orbit.max_multiplier_modulus, b.stable ? fmt::format(" ({} crossing)", t) : ""));
+      if (a.torus && b.torus) {
+        const std::string t = torus_crossing_type(*a.torus, *b.torus);
+        add(b.stable ? "stabilized" : t,
+            fmt::format("{} -> {}: largest normal Lyapunov exponent {:.4g} -> {:.4g} per orbit{}",
+                        a.stable ? "stable" : "not stable", b.stable ? "stable" : "not stable",
+                        a.torus->normal_exponents.front(), b.torus->normal_exponents.front(),
+                        b.stable ? fmt::format(" ({} crossing)", t) : ""));
+      } else {
+        const std::string t = crossing_type(a.orbit, b.orbit);
+        add(b.stable ? "stabilized" : t,
+            fmt::format("{} -> {}: max |mu| {:.4g} -> {:.4g}{}", a.stable ? "stable" : "not stable",
+                        b.stable ? "stable" : "not stable", a.orbit.max_multiplier_modulus,
+                        b.orbit.max_multiplier_modulus, b.stable ? fmt::format(" ({} crossing)", t) : ""));
+      }
     }
-    if (a.found && b.found && !b.jumped && max_angle(a.orbit.nodes, b.orbit.nodes) > 10.0 * constants::rad_per_deg) {
+    const double moved = a.torus && b.torus ? angle_of(a.torus->n_L.front(), b.torus->n_L.front())
+                                            : max_angle(a.orbit.nodes, b.orbit.nodes);
+    if (a.found && b.found && !b.jumped && moved > 10.0 * constants::rad_per_deg) {
       add("jump", "the continued response moved by more than 10 deg between dates");
     }
   }
@@ -351,6 +467,16 @@ SeasonAnalysis season_sweep(const config::SimulationSpec& spec, const SeasonOpti
   return out;
 }
 
+equilibria::Verdict record_verdict(const SeasonRecord& r) {
+  if (r.torus) return r.torus->stable ? equilibria::Verdict::stable : equilibria::Verdict::unstable;
+  return r.orbit.verdict;
+}
+
+double record_max_multiplier_modulus(const SeasonRecord& r) {
+  if (r.torus) return r.torus->normal_exponents.empty() ? 0.0 : std::exp(r.torus->normal_exponents.front());
+  return r.orbit.max_multiplier_modulus;
+}
+
 SeasonWorst season_worst(const SeasonAnalysis& a) {
   SeasonWorst w;
   const auto more = [&](std::optional<std::size_t>& at, std::size_t i, double v, auto value_of) {
@@ -370,8 +496,8 @@ SeasonWorst season_worst(const SeasonAnalysis& a) {
     more(w.pointing_error_mean, i, r.pointing_error_mean, [](const SeasonRecord& x) { return x.pointing_error_mean; });
     more(w.pointing_error_peak_to_peak, i, r.pointing_error_peak_to_peak,
          [](const SeasonRecord& x) { return x.pointing_error_peak_to_peak; });
-    more(w.max_multiplier, i, r.orbit.max_multiplier_modulus,
-         [](const SeasonRecord& x) { return x.orbit.max_multiplier_modulus; });
+    more(w.max_multiplier, i, record_max_multiplier_modulus(r),
+         [](const SeasonRecord& x) { return record_max_multiplier_modulus(x); });
     if (std::isfinite(r.raise_rate_km_per_day) &&
         (!w.raise_rate || r.raise_rate_km_per_day < a.records[*w.raise_rate].raise_rate_km_per_day))
       w.raise_rate = i;

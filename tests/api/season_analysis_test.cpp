@@ -7,7 +7,10 @@
 //    the eclipse season;
 //  * the raising rate of an attitude held fixed on the circle is Gauss' along-track rate of
 //    model/orbit_effect (the trade's figure);
-//  * bad dates and unplaced orbits are refused naming the flag or key.
+//  * bad dates and unplaced orbits are refused naming the flag or key;
+//  * a tilted control torque's season follows the invariant torus, checked against long
+//    simulations on two eclipse-season dates, and a season of tori at zero tilt is the periodic
+//    season.
 #include "sailcone/api/season_analysis.hpp"
 
 #include <cmath>
@@ -18,11 +21,13 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/api/periodic_analysis.hpp"
+#include "sailcone/api/quasi_periodic_response.hpp"
 #include "sailcone/api/simulation_run.hpp"
 #include "sailcone/astro/calendar.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/model/orbit_effect.hpp"
 #include "sailcone/model/torques.hpp"
+#include "sailcone/periodic/perturbation_continuation.hpp"
 #include "support/sanitizer_scale.hpp"
 
 namespace sailcone {
@@ -318,6 +323,111 @@ TEST(MissionGeometry, AContinuedDateEqualsTheSameDateRunAlone) {
   epoch.orbit.density_profile = spec.plant.orbit.density_profile;
   const periodic::PointingStatistics wrong = stats(epoch);
   EXPECT_GT(std::abs(wrong.peak_to_peak - alone.peak_to_peak) * deg, 1e-6);
+}
+
+// A control torque tilted away from n (Fig. 10's full misalignment) makes every date's response
+// quasi-periodic: the season follows its invariant torus. Checked against what does not share
+// the season's torus path: on two dates (one in the eclipse season) the long simulation of the
+// full rigid body at that date's plant (api/quasi_periodic_response: windows of pointing-error
+// statistics, converged), and its raising rate averaged over the simulation's last window.
+TEST(MissionGeometry, ATiltedTorquesSeasonFollowsTheTorusAndMatchesLongSimulations) {
+  SAILCONE_RELEASE_ONLY("a torus per date and two long simulations");
+  const config::SimulationSpec spec = config::parse_simulation(load("season-fig10-dawn-dusk.json"), "season");
+  SeasonOptions o;
+  o.from_jd = astro::julian_date(2027, 5, 19);
+  o.to_jd = astro::julian_date(2027, 6, 18);
+  o.step_days = 15.0;
+  const SeasonAnalysis s = season_sweep(spec, o);
+  ASSERT_TRUE(s.quasi_periodic);
+  EXPECT_NE(s.quasi_periodic_reason.find("misalign_tilt_deg"), std::string::npos) << s.quasi_periodic_reason;
+  ASSERT_EQ(s.records.size(), 3u);
+  for (const std::size_t i : {std::size_t{0}, std::size_t{2}}) {  // May 19 (eclipse 0.12), Jun 18 (0.19)
+    const SeasonRecord& r = s.records[i];
+    ASSERT_TRUE(r.found) << r.date;
+    ASSERT_TRUE(r.torus.has_value()) << r.date;
+    EXPECT_EQ(r.torus->termination, periodic::TorusTermination::converged) << r.torus->message;
+    EXPECT_GT(r.eclipse_fraction, 0.1) << r.date;
+    config::SimulationSpec at = spec;
+    at.plant = plant_at_date(spec, r.jd, "date");
+    at.initial = sim::initial_state(at.plant, spec.initial_beta, spec.initial_phi, spec.initial_omega_BL_L,
+                                    spec.initial_spin_ratio * spec.c.coefficients.orbit_rate);
+    QuasiPeriodicOptions qo;
+    qo.torus = false;  // the long simulation alone: the cross-check
+    const QuasiPeriodicResponse q = quasi_periodic_response(at, qo);
+    ASSERT_TRUE(q.converged) << r.date;
+    // [rad] Measured: 5e-6 in the mean, 4e-5 in the maximum and 5e-5 in the peak-to-peak (the
+    // long simulation's are over the spin phases and sample instants its 40 orbits met; the
+    // eclipse gives a 6 deg ripple here).
+    EXPECT_NEAR(r.pointing_error_mean, q.pointing_error_mean, 5e-5) << r.date;
+    EXPECT_NEAR(r.pointing_error_max, q.pointing_error_max, 2e-4) << r.date;
+    EXPECT_NEAR(r.pointing_error_peak_to_peak, q.pointing_error_peak_to_peak, 2e-4) << r.date;
+    EXPECT_TRUE(r.stable);
+    EXPECT_EQ(q.verdict, QuasiPeriodicVerdict::stable);
+    // The raising rate: Gauss' rate over the long simulation's last window (20 orbits), each
+    // sample standing for its cell of time, as in the periodic engine.
+    std::vector<periodic::ResponseSample> samples;
+    for (const sim::Sample& x : q.last_window) samples.push_back({x.t, x.beta, x.phi, x.snapshot.n_L, 0.0});
+    const double sim_rate = periodic::response_raise_rate(*spec.c.design, at.plant, samples);
+    // Measured 1.6e-5 and 1.1e-4 relative: 20 orbits of a two-frequency motion.
+    EXPECT_NEAR(r.raise_rate_km_per_day, sim_rate, 5e-4 * std::abs(sim_rate)) << r.date;
+    EXPECT_LT(r.raise_rate_km_per_day, 0.0);
+  }
+}
+
+// At zero tilt the torus is the periodic response, the same for every spin phase: a season made
+// to follow tori (the start given as a torus) has the periodic season's numbers, from another
+// engine (the full rigid body's once-per-orbit map, not the reduced dynamics' shooting).
+TEST(MissionGeometry, ASeasonOfToriAtZeroTiltIsThePeriodicSeason) {
+  SAILCONE_RELEASE_ONLY("a torus per date");
+  config::SimulationSpec spec = config::parse_simulation(load("season-fig10-dawn-dusk.json"), "season");
+  spec.plant.imperfections.misalign_tilt = 0.0;
+  SeasonOptions o;
+  o.from_jd = astro::julian_date(2027, 5, 19);
+  o.to_jd = astro::julian_date(2027, 8, 17);
+  o.step_days = 30.0;
+  const SeasonAnalysis periodic_season = season_sweep(spec, o);
+  ASSERT_FALSE(periodic_season.quasi_periodic);
+  // The periodic engine's 360 samples a period for the statistics and the raising rate (the
+  // torus's default is 100): the shadow's cut cells then weigh the same instants.
+  o.torus.samples_per_orbit = static_cast<double>(o.solver.samples);
+  const season::StartFinder torus_start = [&](const config::SimulationSpec& first) {
+    QuasiPeriodicOptions qo;
+    qo.torus_options = o.torus;
+    const QuasiPeriodicResponse q = quasi_periodic_response(first, qo);
+    season::SeasonStart st;
+    st.quasi_periodic = true;
+    st.quasi_periodic_reason = "the test's";
+    st.period = periodic_season.period;
+    st.torus = q.torus;
+    st.reference_L = periodic_season.reference_L;  // the same reference for both seasons
+    st.reference_source = "the periodic season's";
+    st.start = "the test's torus";
+    return st;
+  };
+  const SeasonAnalysis tori = season::season_sweep(spec, o, torus_start);
+  ASSERT_TRUE(tori.quasi_periodic);
+  ASSERT_EQ(tori.records.size(), periodic_season.records.size());
+  ASSERT_EQ(tori.records.size(), 4u);
+  for (std::size_t i = 0; i < tori.records.size(); ++i) {
+    const SeasonRecord& t = tori.records[i];
+    const SeasonRecord& p = periodic_season.records[i];
+    ASSERT_TRUE(t.found && p.found) << p.date;
+    ASSERT_TRUE(t.torus.has_value());
+    // [rad] The same 360 instants of the same motion by two integrations: measured within 1.2e-11
+    // (and the raising rate within 1.2e-11 km/day).
+    EXPECT_NEAR(t.pointing_error_mean, p.pointing_error_mean, 1e-9) << p.date;
+    EXPECT_NEAR(t.pointing_error_max, p.pointing_error_max, 1e-9) << p.date;
+    EXPECT_NEAR(t.cone_mean, p.cone_mean, 1e-9) << p.date;
+    EXPECT_NEAR(t.raise_rate_km_per_day, p.raise_rate_km_per_day, 1e-9 * std::abs(p.raise_rate_km_per_day)) << p.date;
+    EXPECT_EQ(t.stable, p.stable) << p.date;
+    // exp(largest normal exponent) against max |mu|: a complex pair's exponents converge to
+    // about 2e-5 in 40000 iterates (measured 2.0e-5 to 2.1e-5 here).
+    EXPECT_NEAR(std::log(season::record_max_multiplier_modulus(t)), std::log(season::record_max_multiplier_modulus(p)),
+                6e-5)
+        << p.date;
+    EXPECT_EQ(season::record_verdict(t), season::record_verdict(p)) << p.date;
+  }
+  EXPECT_EQ(tori.events.size(), periodic_season.events.size());
 }
 
 }  // namespace

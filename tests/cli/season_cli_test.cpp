@@ -2,6 +2,7 @@
 // the per-date fields the issue names, a CSV row per date, the figure) and its bad input: a
 // one-line message naming the flag or key, the range and the value; exit 2; nothing written
 // (an existing output kept).
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -84,6 +85,39 @@ TEST(SeasonCli, BadInputIsOneLineExitTwoAndWritesNothing) {
   const auto r = test::call_cli({"season", season_config, "--step-days", "-1", "--out", kept.string(), "--force"});
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(test::slurp(kept / "season.json"), "previous");
+}
+
+// A tilted control torque (Fig. 10's full misalignment) is no longer refused: the records carry
+// the invariant torus (its termination, nodes, rotation number and normal exponents), the
+// verdict from the exponents and no subharmonic, and the document says the responses are tori.
+TEST(SeasonCli, ATiltedTorquesSeasonRecordsItsTori) {
+  const fs::path dir = test::fresh_dir("season_cli_tilt") / "out";
+  const std::string tilted = std::string(SAILCONE_SOURCE_DIR) + "/analysis/season-fig10-dawn-dusk.json";
+  const auto r = test::call_cli(
+      {"season", tilted, "--from", "2027-03-20", "--to", "2027-04-19", "--step-days", "30", "--out", dir.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("responses: invariant tori"), std::string::npos) << r.out;
+  const json doc = json::parse(test::slurp(dir / "season.json"));
+  EXPECT_EQ(doc["quasi_periodic"], true);
+  EXPECT_NE(doc["quasi_periodic_reason"].get<std::string>().find("simulation.imperfections.misalign_tilt_deg"),
+            std::string::npos);
+  EXPECT_NE(doc["method"]["response"].get<std::string>().find("invariant torus"), std::string::npos);
+  ASSERT_EQ(doc["records"].size(), 2u);
+  for (const auto& rec : doc["records"]) {
+    ASSERT_EQ(rec["found"], true) << rec.dump();
+    EXPECT_EQ(rec["torus"]["termination"], "converged");
+    EXPECT_GE(rec["torus"]["nodes"].get<int>(), 11);
+    EXPECT_EQ(rec["torus"]["normal_exponents_per_orbit"].size(), 5u);
+    EXPECT_TRUE(rec["subharmonic"].is_null());
+    EXPECT_EQ(rec["verdict"], "stable");
+    // The largest normal exponent's multiplier modulus.
+    EXPECT_NEAR(rec["max_multiplier_modulus"].get<double>(),
+                std::exp(rec["torus"]["normal_exponents_per_orbit"][0].get<double>()), 1e-15);
+    // The tilt's ripple over Fig. 8's orbit-periodic response (0.34 deg on March 20 with the rotation alone).
+    EXPECT_GT(rec["pointing_error_peak_to_peak_deg"].get<double>(), 0.4);
+  }
+  const std::string csv = test::slurp(dir / "season.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
 }
 
 TEST(SeasonCli, ClosedFormCommandsSayWhenTheOrbitIsOutsideTheirQuestion) {

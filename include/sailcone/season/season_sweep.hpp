@@ -15,6 +15,16 @@
 // The raising rate: Gauss' equation da/dt = (2 a^2 / h)(e sin nu F_r + (p / r) F_t) / m for the
 // flat-plate solar force (model/solar_force, off in shadow) plus drag at rho(r) (model/
 // orbit_effect's drag), averaged over the response's period (uniform samples in time).
+// A config whose response is quasi-periodic (a control torque tilted away from n, or a body that
+// is not axisymmetric) is followed the same way as its invariant torus (periodic/
+// invariant_torus): at the first date the one the caller's StartFinder gives (the façade: from
+// the config's long simulation, api/quasi_periodic_response), after that by Newton from the
+// previous date's torus on its chart, the date step halved while it fails; a lost torus is
+// re-acquired by simulating the full rigid body settle_orbits from the last one and computing
+// the torus from there. Its statistics are time averages over the torus (Birkhoff averages over
+// the circle map), the raising rate among them; its stability is that of its normal Lyapunov
+// exponents, and a change of it is named torus_neimark_sacker (the two largest exponents a pair)
+// or torus_real_multiplier.
 // The sun and the node are frozen within each date's period (they move < 1.1 deg per orbit).
 // Solar pressure is the 1 AU value on every date (the +-3.4 % annual variation is left out).
 #pragma once
@@ -29,6 +39,7 @@
 
 #include "sailcone/config/simulation_config.hpp"
 #include "sailcone/control/robust_gain.hpp"
+#include "sailcone/periodic/invariant_torus.hpp"
 #include "sailcone/periodic/periodic_orbit.hpp"
 #include "sailcone/periodic/perturbation_continuation.hpp"
 
@@ -48,6 +59,9 @@ struct SeasonOptions {
   double pointing_tolerance = 0.0;
   int settle_orbits = 20;  ///< [-] orbits propagated to re-acquire a lost response
   periodic::PeriodicOptions solver;
+  /// The invariant torus's options, for a config whose response is quasi-periodic (the dates
+  /// after the first; the first date's torus is the StartFinder's).
+  periodic::InvariantTorusOptions torus;
   /// Called with (dates done, dates) before each date and at the end; optional (the CLI's progress bar).
   std::function<void(std::size_t, std::size_t)> progress;
   void validate() const;  ///< throws std::invalid_argument naming the field (from, to, step_days)
@@ -67,21 +81,22 @@ struct SeasonRobust {
 };
 
 struct SeasonRecord {
-  double jd;                                 ///< [d]
-  std::string date;                          ///< ISO 8601 UTC
-  double sun_angle_to_orbit_normal;          ///< [rad]
-  double beta;                               ///< [rad] sun angle to the orbit plane
-  double sun_azimuth;                        ///< [rad] the sun's projection on the orbit plane, from the node
-  double raan;                               ///< [rad] at the date
-  double eclipse_fraction;                   ///< [-]
-  double eclipse_entry;                      ///< [rad] argument of latitude where the shadow begins (NaN: none)
-  double eclipse_exit;                       ///< [rad] and ends
-  bool found = false;                        ///< a response was followed to this date
-  periodic::PeriodicOrbit orbit;             ///< when found
-  double pointing_error_mean = 0.0;          ///< [rad]
-  double pointing_error_max = 0.0;           ///< [rad]
-  double pointing_error_peak_to_peak = 0.0;  ///< [rad]
-  double cone_mean = 0.0;                    ///< [rad] mean cone angle beta of n in L
+  double jd;                                      ///< [d]
+  std::string date;                               ///< ISO 8601 UTC
+  double sun_angle_to_orbit_normal;               ///< [rad]
+  double beta;                                    ///< [rad] sun angle to the orbit plane
+  double sun_azimuth;                             ///< [rad] the sun's projection on the orbit plane, from the node
+  double raan;                                    ///< [rad] at the date
+  double eclipse_fraction;                        ///< [-]
+  double eclipse_entry;                           ///< [rad] argument of latitude where the shadow begins (NaN: none)
+  double eclipse_exit;                            ///< [rad] and ends
+  bool found = false;                             ///< a response was followed to this date
+  periodic::PeriodicOrbit orbit;                  ///< when found (an orbit-periodic response)
+  std::optional<periodic::InvariantTorus> torus;  ///< when found on a quasi-periodic config, in place of `orbit`
+  double pointing_error_mean = 0.0;               ///< [rad]
+  double pointing_error_max = 0.0;                ///< [rad]
+  double pointing_error_peak_to_peak = 0.0;       ///< [rad]
+  double cone_mean = 0.0;                         ///< [rad] mean cone angle beta of n in L
   bool stable = false;
   double raise_rate_km_per_day = 0.0;  ///< [km/day] orbit average along the response
   int substeps = 1;                    ///< [-] date steps Newton needed to reach it
@@ -92,8 +107,15 @@ struct SeasonRecord {
   std::optional<SeasonRobust> robust;  ///< with SeasonOptions::uncertainty
 };
 
+/// A record's verdict: its orbit's, or for a torus stable or unstable by its normal exponents.
+[[nodiscard]] equilibria::Verdict record_verdict(const SeasonRecord& r);
+/// [-] A record's largest Floquet multiplier modulus; for a torus exp(largest normal exponent),
+/// the modulus of the per-orbit multiplier whose growth that exponent is.
+[[nodiscard]] double record_max_multiplier_modulus(const SeasonRecord& r);
+
 struct SeasonEvent {
-  std::string type;   ///< lost, jump, fold, period_doubling, neimark_sacker, stabilized
+  std::string type;   ///< lost, jump, found, fold, period_doubling, neimark_sacker, torus_neimark_sacker,
+                      ///< torus_real_multiplier, stabilized
   std::size_t index;  ///< between records index - 1 and index
   std::string from_date, to_date;
   std::string detail;
@@ -110,9 +132,11 @@ struct SeasonAnalysis {
   std::vector<SeasonInterval> unstable;  ///< runs of dates with an unstable (or marginal) one
   Eigen::Vector3d reference_L;           ///< [-] what the pointing error is measured from
   std::string reference_source;
-  std::string start;  ///< how the first date's response was chosen
-  double period;      ///< [s] anomalistic period
-  double seconds;     ///< [s] wall time
+  std::string start;                  ///< how the first date's response was chosen
+  bool quasi_periodic = false;        ///< the responses are invariant tori (records' `torus`), not orbit-periodic
+  std::string quasi_periodic_reason;  ///< why (the key), when quasi_periodic
+  double period;                      ///< [s] anomalistic period
+  double seconds;                     ///< [s] wall time
 };
 
 /// The worst of a season, each with the record where it happens (an index into `records`):
@@ -133,8 +157,13 @@ struct SeasonWorst {
 
 /// The first date's response, as the caller chose it.
 struct SeasonStart {
-  double period = 0.0;                                    ///< [s] anomalistic period
-  std::vector<periodic::ReducedState> nodes;              ///< empty: no response at the first date
+  double period = 0.0;                        ///< [s] anomalistic period
+  std::vector<periodic::ReducedState> nodes;  ///< empty: no response at the first date
+  /// A quasi-periodic config: its responses are tori, and `torus` is the first date's (none, or
+  /// one that did not converge: no response at the first date); `nodes` is then unused.
+  bool quasi_periodic = false;
+  std::string quasi_periodic_reason;  ///< why (the key and the reason), when quasi_periodic
+  std::optional<periodic::InvariantTorus> torus;
   Eigen::Vector3d reference_L = Eigen::Vector3d::Zero();  ///< [-] what the pointing error is measured from
   std::string reference_source;
   std::string start;  ///< how it was chosen, in words
