@@ -340,6 +340,27 @@ const char* to_string(TorusTermination t) {
 
 namespace {
 
+/// d(residuals)/d(node values) of the collocation equations y'(K(theta_j), theta_j) - K(theta_j')
+/// = 0, from the maps' differences at the nodes.
+Eigen::MatrixXd collocation_jacobian(const NodeImages& maps, const std::vector<Vec5>& y) {
+  const int m = static_cast<int>(y.size());
+  const auto n5 = static_cast<Eigen::Index>(5 * m);
+  Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(n5, n5);
+  Eigen::VectorXd w, dw;
+  for (int j = 0; j < m; ++j) {
+    const CirclePoint& p = maps.image[static_cast<std::size_t>(j)];
+    trig_weights(m, p.theta, w, dw);
+    const Vec5 slope = node_matrix(y) * dw;
+    const auto rj = static_cast<Eigen::Index>(5 * j);
+    for (int i = 0; i < m; ++i) {
+      jac.block<5, 5>(rj, 5 * i).diagonal().array() -= w(i);
+    }
+    jac.block<5, 5>(rj, rj) +=
+        maps.dy_dy[static_cast<std::size_t>(j)] - slope * maps.dt_dy[static_cast<std::size_t>(j)].transpose();
+  }
+  return jac;
+}
+
 /// The mean cone angle beta over one orbit's samples, the first (the orbit before's last) left out.
 double orbit_mean_cone(const sim::Trajectory& tr) {
   double sum = 0.0;
@@ -378,100 +399,14 @@ std::vector<double> circle_iterates(const std::vector<double>& advance, int iter
   return out;
 }
 
-/// Newton from node values y on the chart, more nodes while needed, then the circle's
-/// stability and statistics. r carries what was spent before.
-InvariantTorus solve_torus(const sim::Plant& plant, const TorusChart& chart, std::vector<Vec5> y,
-                           const Eigen::Vector3d& reference_L, const InvariantTorusOptions& o, InvariantTorus r) {
+/// A solved circle's nodes, stability (the normal exponents), rotation number and statistics,
+/// into r.
+void finish_torus(const sim::Plant& plant, const TorusChart& chart, const StroboscopicMap& map,
+                  const std::vector<Vec5>& y, const std::vector<double>& theta, const Eigen::Vector3d& reference_L,
+                  const InvariantTorusOptions& o, InvariantTorus& r) {
   const double w_o = chart.w_o;
-  const StroboscopicMap map(plant, chart, o);
-  int m = static_cast<int>(y.size());
-  std::vector<double> theta = torus_nodes(m);
-
+  const int m = static_cast<int>(y.size());
   const double h = o.difference_step;
-  NodeImages maps;
-  bool resolved = false;
-  while (true) {
-    // Newton on the collocation equations y'(K(theta_j), theta_j) - K(theta_j') = 0.
-    // The images first: from a settled state the fitted guess often meets the tolerance
-    // already, and the differences (ten maps a node) are then not needed.
-    maps = map_torus_nodes(map, y, theta, false, false, h);
-    Eigen::VectorXd res;
-    double worst = largest_collocation_residual(maps.image, TrigInterpolant(m, node_matrix(y)), &res);
-    int it = 0;
-    while (worst > o.tolerance && it < o.max_newton) {
-      maps = map_torus_nodes(map, y, theta, true, false, h);  // the same images, with their differences
-      const auto n5 = static_cast<Eigen::Index>(5 * m);
-      Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(n5, n5);
-      Eigen::VectorXd w, dw;
-      for (int j = 0; j < m; ++j) {
-        const CirclePoint& p = maps.image[static_cast<std::size_t>(j)];
-        trig_weights(m, p.theta, w, dw);
-        const Vec5 slope = node_matrix(y) * dw;
-        const auto rj = static_cast<Eigen::Index>(5 * j);
-        for (int i = 0; i < m; ++i) {
-          jac.block<5, 5>(rj, 5 * i).diagonal().array() -= w(i);
-        }
-        jac.block<5, 5>(rj, rj) +=
-            maps.dy_dy[static_cast<std::size_t>(j)] - slope * maps.dt_dy[static_cast<std::size_t>(j)].transpose();
-      }
-      const Eigen::VectorXd step = -jac.partialPivLu().solve(res);
-      // Backtrack while the largest residual does not fall.
-      double lambda = 1.0;
-      std::vector<Vec5> trial;
-      NodeImages tm;
-      double tw = std::numeric_limits<double>::infinity();
-      for (int b = 0; b < 6; ++b, lambda *= 0.5) {
-        trial = y;
-        for (int j = 0; j < m; ++j) trial[static_cast<std::size_t>(j)] += lambda * step.segment<5>(5 * j);
-        tm = map_torus_nodes(map, trial, theta, false, false, h);
-        tw = largest_collocation_residual(tm.image, TrigInterpolant(m, node_matrix(trial)));
-        if (std::isfinite(tw) && tw < worst) break;
-      }
-      ++it;
-      ++r.newton_iterations;
-      if (!(tw < worst)) break;
-      y = trial;
-      worst = largest_collocation_residual(tm.image, TrigInterpolant(m, node_matrix(y)), &res);
-    }
-    r.nodes = m;
-    r.residual = worst;
-    if (worst > o.tolerance) {
-      r.termination = TorusTermination::newton_failed;
-      r.message = fmt::format(
-          "Newton stopped at a node residual {:.3g} (tolerance {:.3g}) with {} nodes after {} iterations: the torus may "
-          "not be a graph over the spin angle, or may not exist here",
-          worst, o.tolerance, m, it);
-      r.rhs_evaluations += map.rhs();
-      return r;
-    }
-    // The invariance error halfway between the nodes: is M enough?
-    std::vector<double> mid(static_cast<std::size_t>(m));
-    std::vector<Vec5> ymid(static_cast<std::size_t>(m));
-    const TrigInterpolant k(m, node_matrix(y));
-    for (int j = 0; j < m; ++j) {
-      mid[static_cast<std::size_t>(j)] = torus_two_pi * (j + 0.5) / m;
-      ymid[static_cast<std::size_t>(j)] = k.at(mid[static_cast<std::size_t>(j)]);
-    }
-    const NodeImages mm = map_torus_nodes(map, ymid, mid, false, false, h);
-    r.off_node_error = largest_collocation_residual(mm.image, k);
-    if (r.off_node_error <= o.off_node_tolerance) {
-      resolved = true;
-      break;
-    }
-    if (2 * m + 1 > o.max_nodes) break;
-    const int m2 = 2 * m + 1;
-    std::vector<double> theta2 = torus_nodes(m2);
-    std::vector<Vec5> y2(static_cast<std::size_t>(m2));
-    for (int j = 0; j < m2; ++j) y2[static_cast<std::size_t>(j)] = k.at(theta2[static_cast<std::size_t>(j)]);
-    m = m2;
-    theta.swap(theta2);
-    y.swap(y2);
-  }
-  r.termination = resolved ? TorusTermination::converged : TorusTermination::not_resolved;
-  r.message = resolved ? fmt::format("converged with {} nodes: residual {:.2g} at the nodes, {:.2g} between them", m,
-                                     r.residual, r.off_node_error)
-                       : fmt::format("converged at {} nodes, but the error between them, {:.2g}, is over {:.2g}", m,
-                                     r.off_node_error, o.off_node_tolerance);
   r.theta = theta;
   r.y = y;
   // At t = 0, L is A turned by the orbit's argument of latitude there.
@@ -580,6 +515,89 @@ InvariantTorus solve_torus(const sim::Plant& plant, const TorusChart& chart, std
   r.cone_mean = birkhoff_mean(cone_of, orbit_theta);
   r.pointing_error_max = *std::max_element(max_of.begin(), max_of.end());
   r.pointing_error_peak_to_peak = r.pointing_error_max - *std::min_element(min_of.begin(), min_of.end());
+}
+
+/// Newton from node values y on the chart, more nodes while needed, then the circle's
+/// stability and statistics. r carries what was spent before.
+InvariantTorus solve_torus(const sim::Plant& plant, const TorusChart& chart, std::vector<Vec5> y,
+                           const Eigen::Vector3d& reference_L, const InvariantTorusOptions& o, InvariantTorus r) {
+  const StroboscopicMap map(plant, chart, o);
+  int m = static_cast<int>(y.size());
+  std::vector<double> theta = torus_nodes(m);
+
+  const double h = o.difference_step;
+  NodeImages maps;
+  bool resolved = false;
+  while (true) {
+    // Newton on the collocation equations y'(K(theta_j), theta_j) - K(theta_j') = 0.
+    // The images first: from a settled state the fitted guess often meets the tolerance
+    // already, and the differences (ten maps a node) are then not needed.
+    maps = map_torus_nodes(map, y, theta, false, false, h);
+    Eigen::VectorXd res;
+    double worst = largest_collocation_residual(maps.image, TrigInterpolant(m, node_matrix(y)), &res);
+    int it = 0;
+    while (worst > o.tolerance && it < o.max_newton) {
+      maps = map_torus_nodes(map, y, theta, true, false, h);  // the same images, with their differences
+      const Eigen::MatrixXd jac = collocation_jacobian(maps, y);
+      const Eigen::VectorXd step = -jac.partialPivLu().solve(res);
+      // Backtrack while the largest residual does not fall.
+      double lambda = 1.0;
+      std::vector<Vec5> trial;
+      NodeImages tm;
+      double tw = std::numeric_limits<double>::infinity();
+      for (int b = 0; b < 6; ++b, lambda *= 0.5) {
+        trial = y;
+        for (int j = 0; j < m; ++j) trial[static_cast<std::size_t>(j)] += lambda * step.segment<5>(5 * j);
+        tm = map_torus_nodes(map, trial, theta, false, false, h);
+        tw = largest_collocation_residual(tm.image, TrigInterpolant(m, node_matrix(trial)));
+        if (std::isfinite(tw) && tw < worst) break;
+      }
+      ++it;
+      ++r.newton_iterations;
+      if (!(tw < worst)) break;
+      y = trial;
+      worst = largest_collocation_residual(tm.image, TrigInterpolant(m, node_matrix(y)), &res);
+    }
+    r.nodes = m;
+    r.residual = worst;
+    if (worst > o.tolerance) {
+      r.termination = TorusTermination::newton_failed;
+      r.message = fmt::format(
+          "Newton stopped at a node residual {:.3g} (tolerance {:.3g}) with {} nodes after {} iterations: the torus may "
+          "not be a graph over the spin angle, or may not exist here",
+          worst, o.tolerance, m, it);
+      r.rhs_evaluations += map.rhs();
+      return r;
+    }
+    // The invariance error halfway between the nodes: is M enough?
+    std::vector<double> mid(static_cast<std::size_t>(m));
+    std::vector<Vec5> ymid(static_cast<std::size_t>(m));
+    const TrigInterpolant k(m, node_matrix(y));
+    for (int j = 0; j < m; ++j) {
+      mid[static_cast<std::size_t>(j)] = torus_two_pi * (j + 0.5) / m;
+      ymid[static_cast<std::size_t>(j)] = k.at(mid[static_cast<std::size_t>(j)]);
+    }
+    const NodeImages mm = map_torus_nodes(map, ymid, mid, false, false, h);
+    r.off_node_error = largest_collocation_residual(mm.image, k);
+    if (r.off_node_error <= o.off_node_tolerance) {
+      resolved = true;
+      break;
+    }
+    if (2 * m + 1 > o.max_nodes) break;
+    const int m2 = 2 * m + 1;
+    std::vector<double> theta2 = torus_nodes(m2);
+    std::vector<Vec5> y2(static_cast<std::size_t>(m2));
+    for (int j = 0; j < m2; ++j) y2[static_cast<std::size_t>(j)] = k.at(theta2[static_cast<std::size_t>(j)]);
+    m = m2;
+    theta.swap(theta2);
+    y.swap(y2);
+  }
+  r.termination = resolved ? TorusTermination::converged : TorusTermination::not_resolved;
+  r.message = resolved ? fmt::format("converged with {} nodes: residual {:.2g} at the nodes, {:.2g} between them", m,
+                                     r.residual, r.off_node_error)
+                       : fmt::format("converged at {} nodes, but the error between them, {:.2g}, is over {:.2g}", m,
+                                     r.off_node_error, o.off_node_tolerance);
+  finish_torus(plant, chart, map, y, theta, reference_L, o, r);
   r.rhs_evaluations += map.rhs();
   return r;
 }
