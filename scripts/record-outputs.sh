@@ -101,6 +101,8 @@ run min_damping_fig7_single min-damping "$a/fig7-potential-control.json" --gain-
 # The invariant torus of Fig. 10's full misalignment followed in k_d, and its loss.
 run torus_continue_fig10 continue "$a/fig10-torque-misalignment.json" --parameter simulation.controls.damping_gain \
     --from 5e-3 --to 5e-4 --points 10 --json --out torus_continue_fig10 --force
+run torus_folds_fig8 continue "$a/fold-of-tori-fig8-tilt.json" --parameter simulation.imperfections.spin_setpoint_error \
+    --from 2.13 --to 2.21 --points 3 --json --out torus_folds_fig8 --force
 run torus_min_damping_fig10 min-damping "$a/fig10-torque-misalignment.json" --gain-from 1e-3 --gain-to 2e-3 --json \
     --out torus_min_damping_fig10 --force
 # Anti-sun: the numerical engine's diagram and verification.

@@ -12,10 +12,12 @@ namespace sailcone::output {
 namespace {
 constexpr double torus_to_deg = constants::deg_per_rad;
 
+/// "torus_fold" (where the branch turns back: a real normal multiplier at +1), else
 /// "torus_neimark_sacker" (a complex pair of normal multipliers leaves the unit circle) or
-/// "torus_real_multiplier" (one real normal multiplier passes +1 or -1: a fold or a doubling of
-/// tori; the exponents do not tell which).
+/// "torus_real_multiplier" (one real normal multiplier passes +1 or -1 with the branch going on:
+/// the exponents do not tell which).
 const char* change_kind(const TorusStabilityChange& c) {
+  if (c.at_fold) return "torus_fold";
   return c.exponents_at_zero == 2 ? "torus_neimark_sacker" : "torus_real_multiplier";
 }
 }  // namespace
@@ -28,8 +30,10 @@ ojson torus_continuation_document(const config::SimulationSpec& spec, const Toru
       {"summary",
        "the invariant torus of the quasi-periodic response followed in one config key: the first torus from a long "
        "simulation (as periodic), each next one by Newton from the one before (its nodes extrapolated linearly), at "
-       "equally spaced values, a step halved when Newton fails; stability changes where the largest normal "
-       "Lyapunov exponent crosses zero, located by regula falsi"},
+       "equally spaced values; where a step fails, pseudo-arclength steps (the parameter an unknown, Keller's "
+       "arclength condition) from the tangent there, which pass a fold of tori, located where the tangent's "
+       "parameter component vanishes; stability changes where the largest normal Lyapunov exponent crosses zero, "
+       "located by regula falsi"},
       {"why_not_periodic", r.start.why},
       {"points", o.points},
       {"max_halvings", o.max_halvings},
@@ -74,6 +78,17 @@ ojson torus_continuation_document(const config::SimulationSpec& spec, const Toru
                        {"largest_normal_exponent_per_orbit", c.largest_exponent}});
   }
   j["stability_changes"] = std::move(changes);
+  if (r.arclength_from) {
+    // Present where pseudo-arclength steps were taken (a natural step failed).
+    ojson folds = ojson::array();
+    for (const TorusFold& f : r.folds) {
+      folds.push_back({{"parameter", f.parameter},
+                       {"tangent_parameter_component", f.tangent_parameter},
+                       {"after_point", f.after_point}});
+    }
+    j["folds"] = std::move(folds);
+    j["pseudo_arclength_from_point"] = *r.arclength_from;
+  }
   j["stop_reason"] = r.stop_reason;
   return j;
 }
@@ -106,6 +121,13 @@ std::string torus_continuation_text(const TorusContinuationOptions& o, const Tor
   for (const TorusStabilityChange& c : r.changes) {
     s += fmt::format("  {} at {} = {:.8g}: the torus {} stability (largest normal exponent {:.2g} per orbit)\n",
                      change_kind(c), o.parameter, c.parameter, c.loses ? "loses" : "gains", c.largest_exponent);
+  }
+  if (r.arclength_from && *r.arclength_from > 0 && *r.arclength_from <= r.points.size()) {
+    s += fmt::format("  pseudo-arclength steps after point {} ({} = {:.8g}), where a natural step failed\n",
+                     *r.arclength_from - 1, o.parameter, r.points[*r.arclength_from - 1].parameter);
+  }
+  for (const TorusFold& f : r.folds) {
+    s += fmt::format("  fold of tori at {} = {:.10g}: the branch turns back\n", o.parameter, f.parameter);
   }
   return s;
 }

@@ -668,4 +668,208 @@ TorusAverage torus_time_average(const sim::Plant& plant, const InvariantTorus& t
   return r;
 }
 
+namespace {
+
+/// The node values as one vector (5M) and back.
+Eigen::VectorXd flat_nodes(const std::vector<Vec5>& y) {
+  Eigen::VectorXd z(static_cast<Eigen::Index>(5 * y.size()));
+  for (std::size_t j = 0; j < y.size(); ++j) z.segment<5>(static_cast<Eigen::Index>(5 * j)) = y[j];
+  return z;
+}
+
+std::vector<Vec5> node_values(const Eigen::VectorXd& z, std::size_t m) {
+  std::vector<Vec5> y(m);
+  for (std::size_t j = 0; j < m; ++j) y[j] = z.segment<5>(static_cast<Eigen::Index>(5 * j));
+  return y;
+}
+
+/// The weights of the arclength norm: 1/M on the node values, 1 on q.
+Eigen::VectorXd arclength_weights(std::size_t m) {
+  Eigen::VectorXd w = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(5 * m + 1), 1.0 / static_cast<double>(m));
+  w(w.size() - 1) = 1.0;
+  return w;
+}
+
+void check_arclength_torus(const InvariantTorus& t, const Eigen::VectorXd* v, const char* what) {
+  const std::size_t m = t.y.size();
+  if (m < 5 || m % 2 == 0) {
+    throw input_error(fmt::format("{}: the torus must have an odd number (>= 5) of nodes, got {}", what, m));
+  }
+  if (v != nullptr && v->size() != static_cast<Eigen::Index>(5 * m + 1)) {
+    throw input_error(
+        fmt::format("{}: the tangent must have 5M + 1 = {} components, got {}", what, 5 * m + 1, v->size()));
+  }
+}
+
+/// The collocation residuals of node values y at parameter p and, with `jacobian`, their
+/// derivatives in (y, q): the maps' central differences in y, and in q by the plants at
+/// p +- h parameter_scale.
+struct ArclengthSystem {
+  Eigen::VectorXd res;
+  double worst = 0.0;
+  Eigen::MatrixXd jac;  ///< 5M x (5M + 1)
+  long rhs = 0;
+};
+
+ArclengthSystem arclength_system(const TorusFamily& f, const TorusChart& chart, const std::vector<Vec5>& y,
+                                 const std::vector<double>& theta, double p, double scale, bool jacobian,
+                                 const InvariantTorusOptions& o) {
+  const int m = static_cast<int>(y.size());
+  const double h = o.difference_step;
+  const TrigInterpolant k(m, node_matrix(y));
+  ArclengthSystem s;
+  const sim::Plant plant = f.plant_at(p);
+  const StroboscopicMap map(plant, chart, o);
+  const NodeImages maps = map_torus_nodes(map, y, theta, jacobian, false, h);
+  s.worst = largest_collocation_residual(maps.image, k, &s.res);
+  s.rhs += map.rhs();
+  if (!jacobian) return s;
+  const auto n5 = static_cast<Eigen::Index>(5 * m);
+  s.jac.resize(n5, n5 + 1);
+  s.jac.leftCols(n5) = collocation_jacobian(maps, y);
+  Eigen::VectorXd plus, minus;
+  for (const double sign : {1.0, -1.0}) {
+    const sim::Plant pp = f.plant_at(p + sign * h * scale);
+    const StroboscopicMap mp(pp, chart, o);
+    const NodeImages im = map_torus_nodes(mp, y, theta, false, false, h);
+    (void)largest_collocation_residual(im.image, k, sign > 0.0 ? &plus : &minus);
+    s.rhs += mp.rhs();
+  }
+  s.jac.col(n5) = (plus - minus) / (2.0 * h);
+  return s;
+}
+
+/// The unit tangent from the Jacobian in (y, q), bordered by `orient`.
+Eigen::VectorXd bordered_tangent(const Eigen::MatrixXd& jac, const Eigen::VectorXd& orient, const Eigen::VectorXd& w) {
+  const Eigen::Index n = jac.cols();
+  Eigen::MatrixXd a(n, n);
+  a.topRows(n - 1) = jac;
+  a.row(n - 1) = w.cwiseProduct(orient).transpose();
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+  rhs(n - 1) = 1.0;
+  Eigen::VectorXd t = a.partialPivLu().solve(rhs);
+  return t / std::sqrt(t.dot(w.cwiseProduct(t)));
+}
+
+}  // namespace
+
+Eigen::VectorXd torus_branch_point(const InvariantTorus& t, double p, double parameter_scale) {
+  Eigen::VectorXd z(static_cast<Eigen::Index>(5 * t.y.size() + 1));
+  z.head(z.size() - 1) = flat_nodes(t.y);
+  z(z.size() - 1) = p / parameter_scale;
+  return z;
+}
+
+Eigen::VectorXd torus_branch_tangent(const TorusFamily& family, const InvariantTorus& at, double p,
+                                     double parameter_scale, const Eigen::VectorXd& orient,
+                                     const InvariantTorusOptions& o) {
+  o.validate();
+  check_arclength_torus(at, &orient, "torus_branch_tangent");
+  check_torus_option("parameter_scale", std::abs(parameter_scale), 1e-300, 1e300);
+  const std::size_t m = at.y.size();
+  const TorusChart chart = torus_chart_of(at.reference_AC, at.orbit_rate);
+  const ArclengthSystem s =
+      arclength_system(family, chart, at.y, torus_nodes(static_cast<int>(m)), p, parameter_scale, true, o);
+  return bordered_tangent(s.jac, orient, arclength_weights(m));
+}
+
+TorusArclengthPoint torus_arclength_step(const TorusFamily& family, const InvariantTorus& from, double p_from,
+                                         const Eigen::VectorXd& tangent, double ds, double parameter_scale, bool finish,
+                                         const InvariantTorusOptions& o) {
+  o.validate();
+  check_arclength_torus(from, &tangent, "torus_arclength_step");
+  check_torus_option("parameter_scale", std::abs(parameter_scale), 1e-300, 1e300);
+  check_torus_option("ds", std::abs(ds), 0.0, 1e3);
+  const std::size_t m = from.y.size();
+  const auto n5 = static_cast<Eigen::Index>(5 * m);
+  const std::vector<double> theta = torus_nodes(static_cast<int>(m));
+  const TorusChart chart = torus_chart_of(from.reference_AC, from.orbit_rate);
+  const Eigen::VectorXd w = arclength_weights(m);
+  const Eigen::VectorXd wt = w.cwiseProduct(tangent);
+
+  Eigen::VectorXd z0(n5 + 1);
+  z0.head(n5) = flat_nodes(from.y);
+  z0(n5) = p_from / parameter_scale;
+  Eigen::VectorXd z = z0 + ds * tangent;  // the predictor
+  TorusArclengthPoint out;
+  InvariantTorus& r = out.torus;
+  r.reference_AC = from.reference_AC;
+  r.orbit_rate = from.orbit_rate;
+  long rhs = 0;
+  double first_worst = -1.0;
+  ArclengthSystem sys;
+  bool converged = false;
+  for (int it = 0; it <= o.max_newton; ++it) {
+    sys = arclength_system(family, chart, node_values(z.head(n5), m), theta, z(n5) * parameter_scale, parameter_scale,
+                           false, o);
+    rhs += sys.rhs;
+    const double g = wt.dot(z - z0) - ds;
+    if (!std::isfinite(sys.worst)) break;
+    if (sys.worst <= o.tolerance && std::abs(g) <= o.tolerance) {
+      converged = true;
+      break;
+    }
+    if (first_worst < 0.0) first_worst = sys.worst;
+    if (sys.worst > 1e3 * std::max(first_worst, o.tolerance) || it == o.max_newton) break;
+    sys = arclength_system(family, chart, node_values(z.head(n5), m), theta, z(n5) * parameter_scale, parameter_scale,
+                           true, o);
+    rhs += sys.rhs;
+    Eigen::MatrixXd a(n5 + 1, n5 + 1);
+    a.topRows(n5) = sys.jac;
+    a.row(n5) = wt.transpose();
+    Eigen::VectorXd b(n5 + 1);
+    b.head(n5) = -sys.res;
+    b(n5) = -g;
+    z += a.partialPivLu().solve(b);
+    ++out.iterations;
+  }
+  out.parameter = z(n5) * parameter_scale;
+  r.nodes = static_cast<int>(m);
+  r.newton_iterations = out.iterations;
+  r.residual = sys.worst;
+  if (!converged) {
+    r.termination = TorusTermination::newton_failed;
+    r.message = out.message = fmt::format(
+        "the pseudo-arclength corrector stopped at a node residual {:.3g} (tolerance {:.3g}) after {} iterations",
+        sys.worst, o.tolerance, out.iterations);
+    r.rhs_evaluations = rhs;
+    return out;
+  }
+  out.converged = true;
+  const std::vector<Vec5> y = node_values(z.head(n5), m);
+  // The tangent at the converged point, bordered by the step's.
+  const ArclengthSystem at = arclength_system(family, chart, y, theta, out.parameter, parameter_scale, true, o);
+  rhs += at.rhs;
+  out.tangent = bordered_tangent(at.jac, tangent, w);
+
+  const sim::Plant plant = family.plant_at(out.parameter);
+  const StroboscopicMap map(plant, chart, o);
+  // Is M still enough? The invariance error halfway between the nodes.
+  {
+    std::vector<double> mid(m);
+    std::vector<Vec5> ymid(m);
+    const TrigInterpolant k(static_cast<int>(m), node_matrix(y));
+    for (std::size_t j = 0; j < m; ++j) {
+      mid[j] = torus_two_pi * (static_cast<double>(j) + 0.5) / static_cast<double>(m);
+      ymid[j] = k.at(mid[j]);
+    }
+    const NodeImages mm = map_torus_nodes(map, ymid, mid, false, false, o.difference_step);
+    r.off_node_error = largest_collocation_residual(mm.image, k);
+  }
+  const bool resolved = r.off_node_error <= o.off_node_tolerance;
+  r.termination = resolved ? TorusTermination::converged : TorusTermination::not_resolved;
+  r.message = out.message = fmt::format(
+      "pseudo-arclength step: {} with {} nodes after {} iterations: residual {:.2g} at the nodes, {:.2g} "
+      "between them",
+      resolved ? "converged" : "converged at the nodes only", m, out.iterations, r.residual, r.off_node_error);
+  if (finish) {
+    finish_torus(plant, chart, map, y, theta, family.reference_at(out.parameter), o, r);
+  } else {
+    r.theta = theta;
+    r.y = y;
+  }
+  r.rhs_evaluations = rhs + map.rhs();
+  return out;
+}
+
 }  // namespace sailcone::periodic

@@ -52,7 +52,10 @@ std::string torus_continuation_script(const TorusContinuationResult& r, const st
   if (any_change) {
     s << "$c << EOD\n";
     for (const TorusStabilityChange& c : r.changes) {
-      s << fmt::format("{} \"{}\"\n", c.parameter, c.exponents_at_zero == 2 ? "torus NS" : "real multiplier");
+      s << fmt::format("{} \"{}\"\n", c.parameter,
+                       c.at_fold                  ? "fold"
+                       : c.exponents_at_zero == 2 ? "torus NS"
+                                                  : "real multiplier");
     }
     s << "EOD\n";
   }

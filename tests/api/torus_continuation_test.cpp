@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sailcone/api/min_damping.hpp"
+#include "sailcone/constants.hpp"
 #include "support/sanitizer_scale.hpp"
 
 namespace sailcone {
@@ -69,6 +70,15 @@ TEST(TorusContinuation, OptionsAreCheckedNamingTheField) {
   o = damping_down(5e-3, -1e-3, 5);
   o.geometric = true;
   EXPECT_THROW(o.validate(), std::invalid_argument);  // a ratio needs two positive ends
+  o = damping_down(5e-3, 1e-3, 5);
+  o.max_arclength_points = 0;
+  try {
+    o.validate();
+    FAIL() << "no arclength points were taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'max_arclength_points' must be in [1, 100000], got 0"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(TorusContinuation, GeometricStepsAreAConstantRatio) {
@@ -144,6 +154,91 @@ TEST(TorusContinuation, AsTheTiltVanishesTheStabilityChangeIsTheMinimumDampingGa
   // location on the periodic branch; the 0.01 deg tilt moves the boundary by far less.
   EXPECT_NEAR(r.changes.front().parameter, *m.points.front().damping_gain_min,
               1e-3 * *m.points.front().damping_gain_min);
+}
+
+// Fig. 8's response folds twice in the spin set point error (2.2042 and 2.1344 with the sun 40
+// deg off: periodic/cycle_fold_curve), a hysteresis loop. A small tilt (0.5 deg) makes each
+// response a torus, and the folds folds of tori. Natural steps cannot pass them; the
+// pseudo-arclength steps do, and trace the loop: stable, a fold, the saddle branch back, a
+// second fold, stable again. Independent checks: the folds lie within the tilt's shift of the
+// periodic engine's; on the near side of the first fold two tori exist near it (one stable, one
+// not), on the far side Newton finds none there; and the ordinary simulator started on the
+// stable torus stays on the near side and leaves on the far side.
+TEST(TorusContinuation, PseudoArclengthPassesTheFoldsOfToriOfFig8sHysteresis) {
+  SAILCONE_RELEASE_ONLY("about fifteen tori and the folds' location");
+  std::ifstream in(std::string(SAILCONE_SOURCE_DIR) + "/analysis/fig8-robust-sun-offset-spin-error.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["simulation"]["imperfections"]["misalign_tilt_deg"] = 0.5;
+  const config::SimulationDocument doc(j, "fig8 tilted 0.5 deg");
+  TorusContinuationOptions o;
+  o.parameter = "simulation.imperfections.spin_setpoint_error";
+  o.from = 2.13;
+  o.to = 2.21;
+  o.points = 3;  // natural steps of 0.04: the arclength's largest
+  const TorusContinuationResult r = continue_torus(doc, o);
+  EXPECT_EQ(r.stop_reason, "reached the end");
+  ASSERT_TRUE(r.arclength_from.has_value());
+  ASSERT_LT(*r.arclength_from, r.points.size());
+  ASSERT_EQ(r.folds.size(), 2u);
+  // [-] The periodic folds (tilt 0) are 2.2042 and 2.1344 to 1e-4; the 0.5 deg tilt moves them
+  // by less than 2e-4 (measured 4e-5 and 1.4e-4).
+  EXPECT_NEAR(r.folds[0].parameter, 2.2042, 3e-4);
+  EXPECT_NEAR(r.folds[1].parameter, 2.1344, 3e-4);
+  EXPECT_LT(r.folds[0].tangent_parameter, 1e-6);
+  ASSERT_EQ(r.changes.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_TRUE(r.changes[i].at_fold) << i;
+    EXPECT_EQ(r.changes[i].parameter, r.folds[i].parameter) << i;
+  }
+  EXPECT_TRUE(r.changes[0].loses);
+  EXPECT_FALSE(r.changes[1].loses);
+  // Up to the first fold, back to the second, up to the end: and the saddle branch between
+  // them is unstable, every point of it.
+  const std::size_t f0 = r.folds[0].after_point, f1 = r.folds[1].after_point;
+  ASSERT_LT(f0, f1);
+  for (std::size_t i = 1; i < r.points.size(); ++i) {
+    const double dp = r.points[i].parameter - r.points[i - 1].parameter;
+    if (i == f0 + 1 || i == f1 + 1) continue;  // the fold lies between: either sign
+    if (i <= f0 || i > f1 + 1) {
+      EXPECT_GT(dp, 0.0) << i;
+    } else {
+      EXPECT_LT(dp, 0.0) << i;
+    }
+  }
+  // The points next to a fold have their exponent within its resolution of zero.
+  for (std::size_t i = f0 + 2; i + 1 < f1; ++i) EXPECT_FALSE(r.points[i].torus.stable) << i;
+  EXPECT_TRUE(r.points.front().torus.stable);
+  EXPECT_TRUE(r.points.back().torus.stable);
+
+  // Near the first fold: a stable point before it and a saddle point after it.
+  const TorusBranchPoint& below = r.points[f0 - 1];
+  const TorusBranchPoint& saddle = r.points[f0 + 2];
+  ASSERT_TRUE(below.torus.stable);
+  ASSERT_FALSE(saddle.torus.stable);
+  ASSERT_LT(r.folds[0].parameter - below.parameter, 0.02);
+  ASSERT_LT(r.folds[0].parameter - saddle.parameter, 0.02);
+  const config::SimulationFamily family = doc.family(o.parameter);
+  const double near_side = r.folds[0].parameter - 2e-3, far_side = r.folds[0].parameter + 2e-3;
+  const config::SimulationSpec at_near = family(near_side), at_far = family(far_side);
+  const periodic::InvariantTorus t_stable =
+      periodic::invariant_torus_from(at_near.plant, below.torus, r.reference_L, o.start.torus_options);
+  const periodic::InvariantTorus t_saddle =
+      periodic::invariant_torus_from(at_near.plant, saddle.torus, r.reference_L, o.start.torus_options);
+  ASSERT_EQ(t_stable.termination, periodic::TorusTermination::converged) << t_stable.message;
+  ASSERT_EQ(t_saddle.termination, periodic::TorusTermination::converged) << t_saddle.message;
+  EXPECT_TRUE(t_stable.stable);
+  EXPECT_FALSE(t_saddle.stable);
+  EXPECT_GT(std::abs(t_saddle.pointing_error_mean - t_stable.pointing_error_mean), 1e-3);  // two tori, not one
+  const periodic::InvariantTorus t_far =
+      periodic::invariant_torus_from(at_far.plant, below.torus, r.reference_L, o.start.torus_options);
+  // None there: Newton fails, or converges on a torus far from the fold's (the other stable one).
+  if (t_far.termination != periodic::TorusTermination::newton_failed) {
+    EXPECT_GT(std::abs(t_far.pointing_error_mean - below.torus.pointing_error_mean), 3.0 * constants::rad_per_deg);
+  }
+  // The simulator from the stable torus: it stays on the near side; on the far side the torus it
+  // sat on is gone, and it goes (far from the fold's, beyond 3 deg in the distance measure).
+  EXPECT_LT(distance_after(at_near, t_stable, 0.0, 60), 1e-3);
+  EXPECT_GT(distance_after(at_far, t_stable, 0.0, 60), 0.05);
 }
 
 }  // namespace

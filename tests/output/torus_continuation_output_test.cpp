@@ -68,5 +68,37 @@ TEST(TorusContinuationOutput, TheDocumentHasEveryPointAndChangeInItsUnits) {
   EXPECT_NE(text.find("loses stability"), std::string::npos);
 }
 
+TEST(TorusContinuationOutput, FoldsOfToriAreListedWhereArclengthStepsWereTaken) {
+  TorusContinuationOptions o;
+  o.parameter = "simulation.imperfections.spin_setpoint_error";
+  o.from = 2.13;
+  o.to = 2.21;
+  o.points = 3;
+  TorusContinuationResult r = two_tori();
+  config::SimulationSpec spec{};
+  spec.c = paper_example();
+  // Natural steps only: no folds block, and the text says nothing of them.
+  auto j = nlohmann::json::parse(torus_continuation_document(spec, o, r).dump());
+  EXPECT_FALSE(j.contains("folds"));
+  EXPECT_EQ(torus_continuation_text(o, r).find("fold"), std::string::npos);
+  r.arclength_from = 1;
+  r.folds.push_back({2.2041583917, 2e-7, 0});
+  TorusStabilityChange c{};
+  c.parameter = 2.2041583917;
+  c.loses = true;
+  c.at_fold = true;
+  r.changes = {c};
+  j = nlohmann::json::parse(torus_continuation_document(spec, o, r).dump());
+  ASSERT_EQ(j["folds"].size(), 1U);
+  EXPECT_EQ(j["folds"][0]["parameter"].get<double>(), 2.2041583917);
+  EXPECT_EQ(j["folds"][0]["after_point"].get<std::size_t>(), 0U);
+  EXPECT_EQ(j["pseudo_arclength_from_point"].get<std::size_t>(), 1U);
+  EXPECT_EQ(j["stability_changes"][0]["type"], "torus_fold");
+  const std::string text = torus_continuation_text(o, r);
+  EXPECT_NE(text.find("fold of tori at simulation.imperfections.spin_setpoint_error = 2.204158392"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("torus_fold at"), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace sailcone::output

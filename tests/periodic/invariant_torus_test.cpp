@@ -270,5 +270,30 @@ TEST(InvariantTorus, ATimeAverageOverTheTorusIsItsOwnStatisticsBirkhoffAverage) 
   }
 }
 
+// The pseudo-arclength step and tangent refuse, before any work, a torus without an odd node
+// count and a tangent of the wrong size, naming the function.
+TEST(InvariantTorus, TheArclengthStepRefusesAMalformedTorusOrTangent) {
+  const config::SimulationSpec spec = torus_case("fig10-torque-misalignment.json");
+  const TorusFamily family{[&](double) { return spec.plant; }, [&](double) { return spec.metrics.reference_L; }};
+  InvariantTorus t;
+  t.y.assign(11, Eigen::Matrix<double, 5, 1>::Zero());
+  t.orbit_rate = spec.plant.coefficients.orbit_rate;
+  const Eigen::VectorXd wrong = Eigen::VectorXd::Zero(10);
+  try {
+    (void)torus_arclength_step(family, t, 0.0, wrong, 0.1, 1.0, false);
+    ADD_FAILURE() << "a tangent of 10 components was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("torus_arclength_step: the tangent must have 5M + 1 = 56 components, got 10"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW((void)torus_branch_tangent(family, t, 0.0, 1.0, wrong), std::invalid_argument);
+  t.y.resize(10);
+  EXPECT_THROW((void)torus_arclength_step(family, t, 0.0, Eigen::VectorXd::Zero(51), 0.1, 1.0, false),
+               std::invalid_argument);
+  EXPECT_EQ(torus_branch_point(InvariantTorus{}, 3.0, 2.0).size(), 1);
+  EXPECT_EQ(torus_branch_point(InvariantTorus{}, 3.0, 2.0)(0), 1.5);
+}
+
 }  // namespace
 }  // namespace sailcone::periodic

@@ -123,6 +123,50 @@ struct TorusAverage {
                                               const InvariantTorusOptions& options,
                                               const std::function<double(const sim::Trajectory&)>& per_orbit);
 
+/// A family of plants along a scalar parameter p (in its own unit), and the reference the
+/// pointing error is measured from at each value: what a continuation of tori in p changes.
+struct TorusFamily {
+  std::function<sim::Plant(double)> plant_at;
+  std::function<Eigen::Vector3d(double)> reference_at;
+};
+
+/// One point of a pseudo-arclength continuation of tori. The unknowns are the node values y (5M,
+/// on the chart of the torus the step started from) and q = p / parameter_scale; the tangent is
+/// in that order, a unit vector in the weighted norm |z|^2 = |y|^2 / M + q^2 (the nodes' mean
+/// square against the parameter, so that M does not weigh the shape against p).
+struct TorusArclengthPoint {
+  bool converged = false;
+  std::string message;      ///< what happened, in words
+  double parameter = 0.0;   ///< p, in the family's own unit
+  InvariantTorus torus;     ///< when converged; with its stability and statistics when the step was asked to finish
+  Eigen::VectorXd tangent;  ///< [-] the unit tangent there, oriented along the branch (5M + 1)
+  int iterations = 0;       ///< [-] Newton iterations
+};
+
+/// The arclength unknowns of torus t at parameter p: (its node values y, flattened; p / parameter_scale).
+[[nodiscard]] Eigen::VectorXd torus_branch_point(const InvariantTorus& t, double p, double parameter_scale);
+
+/// The branch's unit tangent at torus `at` of family.plant_at(p): the null vector of the
+/// collocation equations' Jacobian in (y, q), bordered by `orient` (5M + 1: a previous tangent
+/// or a secant), which fixes its sign (a positive weighted product with `orient`). Throws
+/// std::invalid_argument for bad options, a torus without an odd number (>= 5) of nodes, or an
+/// `orient` of the wrong size.
+[[nodiscard]] Eigen::VectorXd torus_branch_tangent(const TorusFamily& family, const InvariantTorus& at, double p,
+                                                   double parameter_scale, const Eigen::VectorXd& orient,
+                                                   const InvariantTorusOptions& options = {});
+
+/// One pseudo-arclength step from torus `from` at p_from along `tangent`, of length ds in the
+/// weighted norm: Newton on the collocation equations and the arclength condition
+/// tangent . (z - z_from) = ds (Keller's), the parameter an unknown, so that it passes a fold of
+/// tori, where a natural-parameter step cannot. The node count stays that of `from` (the error
+/// between the nodes is measured: not_resolved when over options.off_node_tolerance). With
+/// `finish`, a converged torus gets its stability and statistics (the costly part); without, its
+/// nodes, residual and tangent only. Throws std::invalid_argument as torus_branch_tangent.
+[[nodiscard]] TorusArclengthPoint torus_arclength_step(const TorusFamily& family, const InvariantTorus& from,
+                                                       double p_from, const Eigen::VectorXd& tangent, double ds,
+                                                       double parameter_scale, bool finish,
+                                                       const InvariantTorusOptions& options = {});
+
 /// [rad/s] the torus's second frequency, the spin angle's: 2 pi rotation_number / T.
 [[nodiscard]] inline double spin_frequency(const InvariantTorus& t) {
   return t.rotation_number * t.orbit_rate;
