@@ -222,7 +222,6 @@ void bind_periodic(py::module_& m) {
           set_season_uncertainty(spec, config_source(uncertainty).json, *pointing_tolerance, o);
         }
         o = resolved_season_dates(spec, o);
-        (void)periodic::ForcedSystem(plant_at_date(spec, *o.from_jd, "from"));
         o.progress = progress_hook(progress);
         const SeasonAnalysis r = released([&] { return season_sweep(spec, o); });
         return job_parts(to_python(output::season_document(spec, r, o)), output::season_text(r),
