@@ -527,7 +527,9 @@ def season(config, step_days=1.0, from_=None, to=None, uncertainty=None, pointin
            pointing_tol_deg=None, progress=None):
     """A mission's season, as ``sailcone season FILE --json``: the config's placed orbit over
     a span of dates (the real sun, J2 node drift, eclipses), the response followed from date to
-    date with its stability, pointing error [deg] and raising rate [km/day].
+    date with its stability, pointing error [deg] and raising rate [km/day]. A quasi-periodic
+    config (a torque tilt, a body that is not axisymmetric) is followed by its invariant torus:
+    the document then has ``quasi_periodic`` and each record its ``torus``.
 
     Parameters
     ----------
