@@ -249,6 +249,11 @@ void continue_by_arclength(const config::SimulationFamily& family, const TorusCo
       change_pair = r.points.size() - 1;
     }
     r.points.push_back(q);
+    if (o.stop_at_first_loss &&
+        std::any_of(r.changes.begin(), r.changes.end(), [](const TorusStabilityChange& c) { return c.loses; })) {
+      r.stop_reason = "stopped at the first loss of stability";
+      return;
+    }
     b = q;
     t = pt.tangent;
     if (pt.iterations <= 3) ds = std::min(1.5 * ds, ds_max);

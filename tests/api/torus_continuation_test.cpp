@@ -239,6 +239,14 @@ TEST(TorusContinuation, PseudoArclengthPassesTheFoldsOfToriOfFig8sHysteresis) {
   // sat on is gone, and it goes (far from the fold's, beyond 3 deg in the distance measure).
   EXPECT_LT(distance_after(at_near, t_stable, 0.0, 60), 1e-3);
   EXPECT_GT(distance_after(at_far, t_stable, 0.0, 60), 0.05);
+
+  // min-damping's way (stop at the first loss) stops at the first fold, on the arclength steps too.
+  o.stop_at_first_loss = true;
+  const TorusContinuationResult first = continue_torus(doc, o);
+  EXPECT_EQ(first.stop_reason, "stopped at the first loss of stability");
+  ASSERT_EQ(first.changes.size(), 1u);
+  EXPECT_TRUE(first.changes[0].at_fold);
+  EXPECT_NEAR(first.changes[0].parameter, r.folds[0].parameter, 1e-9);
 }
 
 }  // namespace
