@@ -68,6 +68,29 @@ void TorusContinuationOptions::validate() const {
 
 namespace {
 
+/// Regula falsi, the Illinois variant: a bracket [x_lo, x_hi] with f of opposite signs at its ends.
+struct IllinoisBracket {
+  double x_lo, x_hi, f_lo, f_hi;
+  int side = 0;
+  [[nodiscard]] double next() const { return x_hi - f_hi * (x_hi - x_lo) / (f_hi - f_lo); }
+  /// The end whose sign f(x) shares moves to x, and the other end's value is halved when the same
+  /// end moves twice running (what keeps regula falsi from stalling). True when the low end moved.
+  bool update(double x, double fx) {
+    if ((fx < 0.0) == (f_lo < 0.0)) {
+      x_lo = x;
+      f_lo = fx;
+      if (side == -1) f_hi *= 0.5;
+      side = -1;
+      return true;
+    }
+    x_hi = x;
+    f_hi = fx;
+    if (side == 1) f_lo *= 0.5;
+    side = 1;
+    return false;
+  }
+};
+
 /// Where the largest normal exponent changes sign between two points: regula falsi (Illinois),
 /// each evaluation warm-started from the nearer end.
 TorusStabilityChange locate_change(const config::SimulationFamily& family, const TorusContinuationOptions& o,
@@ -75,29 +98,17 @@ TorusStabilityChange locate_change(const config::SimulationFamily& family, const
                                    const TorusBranchPoint& b) {
   const periodic::InvariantTorusOptions& to = o.start.torus_options;
   TorusBranchPoint lo = a, hi = b;
-  double flo = largest(lo.torus), fhi = largest(hi.torus);
-  TorusBranchPoint best = std::abs(flo) < std::abs(fhi) ? lo : hi;
-  int side = 0;
+  IllinoisBracket br{lo.parameter, hi.parameter, largest(lo.torus), largest(hi.torus)};
+  TorusBranchPoint best = std::abs(br.f_lo) < std::abs(br.f_hi) ? lo : hi;
   for (int it = 0; it < 12 && std::abs(largest(best.torus)) > o.locate_tolerance; ++it) {
-    const double p = hi.parameter - fhi * (hi.parameter - lo.parameter) / (fhi - flo);
+    const double p = br.next();
     const config::SimulationSpec s = family(p);
     const TorusBranchPoint& near = std::abs(p - lo.parameter) < std::abs(p - hi.parameter) ? lo : hi;
     const periodic::InvariantTorus t =
         periodic::invariant_torus_from(s.plant, near.torus, reference_at(s, start_reference), to);
     if (!solved(t)) break;
     const TorusBranchPoint m{p, t};
-    const double fm = largest(t);
-    if ((fm < 0.0) == (flo < 0.0)) {
-      lo = m;
-      flo = fm;
-      if (side == -1) fhi *= 0.5;
-      side = -1;
-    } else {
-      hi = m;
-      fhi = fm;
-      if (side == 1) flo *= 0.5;
-      side = 1;
-    }
+    (br.update(p, largest(t)) ? lo : hi) = m;
     best = m;
   }
   TorusStabilityChange c{};
@@ -191,33 +202,19 @@ void continue_by_arclength(const config::SimulationFamily& family, const TorusCo
     if (fold) {
       // Where the tangent's parameter component vanishes: regula falsi (Illinois) on the step
       // length from b, each step without the costly finish.
-      double lo = 0.0, hi = ds, flo = q_of(t), fhi = q_of(pt.tangent);
-      double best_s = std::abs(flo) < std::abs(fhi) ? lo : hi;
-      double best_p = std::abs(flo) < std::abs(fhi) ? b.parameter : pt.parameter;
-      double best_f = std::min(std::abs(flo), std::abs(fhi));
-      int side = 0;
+      IllinoisBracket br{0.0, ds, q_of(t), q_of(pt.tangent)};
+      double best_p = std::abs(br.f_lo) < std::abs(br.f_hi) ? b.parameter : pt.parameter;
+      double best_f = std::min(std::abs(br.f_lo), std::abs(br.f_hi));
       for (int it = 0; it < 10 && best_f > 1e-6; ++it) {
-        const double sm = hi - fhi * (hi - lo) / (fhi - flo);
+        const double sm = br.next();
         const periodic::TorusArclengthPoint mp =
             periodic::torus_arclength_step(fam, b.torus, b.parameter, t, sm, scale, false, to);
         if (!mp.converged) break;
         const double fm = q_of(mp.tangent);
-        best_s = sm;
         best_p = mp.parameter;
         best_f = std::abs(fm);
-        if ((fm < 0.0) == (flo < 0.0)) {
-          lo = sm;
-          flo = fm;
-          if (side == -1) fhi *= 0.5;
-          side = -1;
-        } else {
-          hi = sm;
-          fhi = fm;
-          if (side == 1) flo *= 0.5;
-          side = 1;
-        }
+        (void)br.update(sm, fm);
       }
-      (void)best_s;
       r.folds.push_back({best_p, best_f, r.points.size() - 1});
       // At a fold one real multiplier is at +1: a real crossing located at the pair before is
       // this one (the exponents' sign settles within their resolution of the fold).
