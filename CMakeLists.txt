@@ -183,6 +183,7 @@ add_library(sailcone
   src/periodic/period_doubling_branch.cpp
   src/periodic/period_doubling_curve.cpp
   src/periodic/invariant_torus.cpp
+  src/periodic/kink_grazing.cpp
   src/periodic/perturbation_continuation.cpp
   src/periodic/rhs_budget.cpp
   src/internal/atomic_file.cpp

@@ -60,6 +60,7 @@ add_executable(sailcone_tests
   periodic/period_doubling_branch_test.cpp
   periodic/period_doubling_curve_test.cpp
   periodic/invariant_torus_test.cpp
+  periodic/kink_grazing_test.cpp
   api/periodic_analysis_test.cpp
   api/quasi_periodic_response_test.cpp
   api/torus_continuation_test.cpp

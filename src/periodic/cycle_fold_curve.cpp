@@ -178,6 +178,7 @@ class FoldTracer {
   /// One direction from `x` along `t`: the points after it, and why it stopped.
   std::string trace(FoldState x, VecX t, std::vector<FoldState>& out) const {
     double h = std::min(0.02, o_.max_step);
+    int creeping = 0;  // accepted steps running shorter than kCreep: the curve is not getting on
     while (out.size() < o_.max_points) {
       std::optional<FoldState> y;
       Vec2 s_pred = x.s + h * t.tail(2);
@@ -209,10 +210,16 @@ class FoldTracer {
       t = y->tangent;
       x = *y;
       out.push_back(std::move(*y));
+      creeping = h < kCreep ? creeping + 1 : 0;
+      if (creeping >= kCreepSteps) return kStalled;
       h = std::min(1.3 * h, o_.max_step);
     }
     return "max_points";
   }
+
+  static constexpr const char* kStalled = "the steps collapsed (10 running under 1e-4 of the box)";
+  static constexpr double kCreep = 1e-4;  // [-] arclength, of the box's sides
+  static constexpr int kCreepSteps = 10;
 
   static constexpr double kEpsX = 1e-3;   // [-] chart coordinates, for the mixed differences
   static constexpr double kEpsS = 1e-5;   // [-] of the box's sides
@@ -278,13 +285,31 @@ CycleFoldCurve continue_cycle_fold_curve(const ForcedPlantAt2& plant_at, const s
     p.nodes = x.nodes;
     p.multipliers = x.orbit.multipliers;
     p.fold_coefficient = x.a;
+    // Its samples over the period, for the kinks it crosses or touches.
+    const ForcedSystem sys = tr.system(x.s);
+    p.kinks = kink_extremes(sys, sample_response(sys, x.orbit, Eigen::Vector3d::UnitY(), options.solver));
     out.points.push_back(std::move(p));
   };
   // The back direction's a and v are oriented from the start's bordering as well: continuous.
   for (auto it = back.rbegin(); it != back.rend(); ++it) record(*it);
   record(*start);
   for (const FoldState& x : fwd) record(x);
-  out.stop_reason = fmt::format("one end: {}; the other: {}", why_back, why_fwd);
+  static constexpr const char* grazing_types[3] = {"grazing_aerodynamic", "grazing_solar", "grazing_potential"};
+  // An end where the smooth corrector gave up next to a kink surface: the fold meets a grazing.
+  constexpr double grazing_tolerance = 2e-3;
+  const auto at_end = [&](const std::string& why, const CycleFoldCurvePoint& p, std::size_t index) {
+    if (why != "the corrector failed at the smallest step" && why != FoldTracer::kStalled) return why;
+    const std::optional<NearestKink> k = nearest_kink(p.kinks, grazing_tolerance);
+    if (!k) return why;
+    out.codim2.push_back({grazing_types[k->kink], p.p1, p.p2, index});
+    return fmt::format(
+        "{}, where the response grazes the {} kink {} = 0 (its {} over the period {:.2g}): the shooting equations are "
+        "not smooth there, and the smooth fold condition does not carry the curve past it",
+        why, kink_name(k->kink), kink_function_name(k->kink), k->at_min ? "least value" : "largest value", k->value);
+  };
+  const std::string end_back = at_end(why_back, out.points.front(), 0);
+  const std::string end_fwd = at_end(why_fwd, out.points.back(), out.points.size() - 1);
+  out.stop_reason = fmt::format("one end: {}; the other: {}", end_back, end_fwd);
   for (std::size_t i = 1; i < out.points.size(); ++i) {
     const CycleFoldCurvePoint& a = out.points[i - 1];
     const CycleFoldCurvePoint& b = out.points[i];
@@ -303,6 +328,17 @@ CycleFoldCurve continue_cycle_fold_curve(const ForcedPlantAt2& plant_at, const s
                          : m.real() > 0.0                        ? "resonance_1_1"
                                                                  : "fold_flip";
       out.codim2.push_back({type, 0.5 * (a.p1 + b.p1), 0.5 * (a.p2 + b.p2), i});
+    }
+    // A kink function's extreme through zero between the two points: the response starts or
+    // stops crossing that kink surface.
+    for (int k = 0; k < 3; ++k) {
+      for (const bool at_min : {true, false}) {
+        const double fa = at_min ? a.kinks.min(k) : a.kinks.max(k);
+        const double fb = at_min ? b.kinks.min(k) : b.kinks.max(k);
+        if (auto c = sign_change(grazing_types[k], i, fa, fb, a.p1, a.p2, b.p1, b.p2)) {
+          out.codim2.push_back(*c);
+        }
+      }
     }
   }
   return out;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -53,6 +54,14 @@ unsigned ForcedSystem::kink_sides(double u, const Vector7& x) const {
   const bool potential = plant_.controls.potential_gain > 0.0;
   return model::kink_sides(n, v, model::sun_L(sun_A_, p.latitude_argument),
                            potential ? &plant_.controls.target_L : nullptr);
+}
+
+Eigen::Vector3d ForcedSystem::kink_functions(double u, const Eigen::Vector3d& n_L) const {
+  const model::OrbitPoint p = model::orbit_point(plant_.orbit, u, k_.orbit_rate);
+  const Eigen::Vector3d& v = plant_.orbit.varying_drag() ? p.v_hat_L : model::v_hat_L;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return {n_L.dot(v), shadowed(u) ? nan : n_L.dot(model::sun_L(sun_A_, p.latitude_argument)),
+          plant_.controls.potential_gain > 0.0 ? n_L.dot(plant_.controls.target_L) : nan};
 }
 
 bool ForcedSystem::shadowed(double u) const {

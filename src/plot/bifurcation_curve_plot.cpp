@@ -28,6 +28,7 @@ std::string codim2_label(const std::string& type) {
   if (type == "double_neimark_sacker") return "NSNS";
   if (type == "fold_flip") return "LPPD";
   if (type == "generalized_period_doubling") return "GPD";
+  if (type.rfind("grazing_", 0) == 0) return "GR";
   return type;
 }
 

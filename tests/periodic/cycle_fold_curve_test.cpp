@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <optional>
 #include <vector>
 
@@ -142,6 +143,56 @@ TEST(CycleFoldCurve, RefusesBadOptionsAndAStartTheSetterRefuses) {
   EXPECT_EQ(message(o, none, 2.2), "start: no response nodes given");
   const std::vector<ReducedState> one{ReducedState{Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero(), 0.0}};
   EXPECT_EQ(message(o, one, -2.0), "start: the plant refuses (-2, 0.7)");
+}
+
+// Below the cusp (31.46 deg) the curve's other fold comes back up and stops near 31.78 deg: there
+// the fold's response starts to cross the solar kink n.s = 0 (the sail edge-on to the sun twice an
+// orbit), the shooting equations lose their smoothness, and the smooth fold condition cannot
+// carry the curve on. The tracer says so (a grazing_solar point at that end, and its reason).
+// Independent check, by the periodic engine alone: the end's response, solved again and sampled
+// ten times as densely, is a fold and touches n.s = 0.
+TEST(CycleFoldCurve, BelowTheCuspTheCurveEndsWhereItsResponseGrazesTheSolarKink) {
+  SAILCONE_RELEASE_ONLY("a fold curve of about fifty points");
+  std::vector<ReducedState> nodes;
+  const std::vector<double> f40 = folds_at(40.0, &nodes);
+  ASSERT_FALSE(f40.empty());
+  CycleFoldCurveOptions o;
+  o.p1_min = 2.0;
+  o.p1_max = 2.4;
+  o.p2_min = 31.0 * constants::rad_per_deg;
+  o.p2_max = 41.0 * constants::rad_per_deg;
+  o.max_points = 200;
+  const ForcedPlantAt2 plant_at = setter();
+  const CycleFoldCurve c = continue_cycle_fold_curve(plant_at, nodes, f40[0], 40.0 * constants::rad_per_deg, o);
+  EXPECT_NE(c.stop_reason.find("grazes the solar kink n.s = 0"), std::string::npos) << c.stop_reason;
+  const auto g =
+      std::find_if(c.codim2.begin(), c.codim2.end(), [](const Codim2Point& p) { return p.type == "grazing_solar"; });
+  ASSERT_NE(g, c.codim2.end());
+  EXPECT_GT(g->p2 * constants::deg_per_rad, 31.70);
+  EXPECT_LT(g->p2 * constants::deg_per_rad, 31.85);
+  const auto cusp =
+      std::find_if(c.codim2.begin(), c.codim2.end(), [](const Codim2Point& p) { return p.type == "cusp"; });
+  ASSERT_NE(cusp, c.codim2.end());
+  EXPECT_NEAR(cusp->p2 * constants::deg_per_rad, 31.46, 0.02);
+  // The end point is the one next to the kink (the first or the last).
+  const CycleFoldCurvePoint& end = g->point == 0 ? c.points.front() : c.points.back();
+  ASSERT_TRUE(nearest_kink(end.kinks, 2e-3).has_value());
+  // The end's response, solved again by the periodic engine alone at the end's parameters and
+  // sampled ten times as densely: it is a fold (a multiplier at +1) and it touches n.s = 0.
+  PeriodicOptions dense = o.solver;
+  dense.samples = 3600;
+  const ForcedSystem sys(plant_at(end.p1, end.p2));
+  const PeriodicOrbit r = refine_periodic_orbit(sys, end.nodes, dense);
+  ASSERT_TRUE(r.converged());
+  double nearest_one = 1.0;
+  for (const std::complex<double>& mu : r.multipliers) nearest_one = std::min(nearest_one, std::abs(mu - 1.0));
+  EXPECT_LT(nearest_one, 1e-3);
+  EXPECT_LT(std::abs(kink_extremes(sys, sample_response(sys, r, Eigen::Vector3d::UnitY(), dense)).min(1)), 5e-4);
+  // And the curve's points come to the kink surface: n.s's least value falls toward zero over
+  // the last ten points before the end.
+  const std::size_t k = g->point;
+  const CycleFoldCurvePoint& ten_before = k == 0 ? c.points[10] : c.points[c.points.size() - 11];
+  EXPECT_GT(std::abs(ten_before.kinks.min(1)), std::abs(end.kinks.min(1)));
 }
 
 }  // namespace

@@ -17,7 +17,12 @@
 //  * cusp: the fold's quadratic coefficient a = 1/2 w^T D^2F(v, v) changes sign (v, w oriented
 //    continuously along the curve by the bordering: c^T v = b^T w = 1);
 //  * resonance_1_1 / fold_flip / fold_neimark_sacker: another multiplier crosses the unit
-//    circle (real at +1, real at -1, or a complex pair).
+//    circle (real at +1, real at -1, or a complex pair);
+//  * grazing_aerodynamic / grazing_solar / grazing_potential: the fold's response touches a kink
+//    surface of the torques (periodic/kink_grazing: the extreme over the period of n.v, n.s or
+//    n.n_o passes through zero). There the shooting equations are not smooth, and the smooth
+//    corrector may not pass: an end where it fails at its smallest step next to such a surface
+//    (within 2e-3) is reported as a grazing, with the kink it meets.
 #pragma once
 
 #include <complex>
@@ -26,6 +31,7 @@
 #include <vector>
 
 #include "sailcone/periodic/hopf_curve.hpp"
+#include "sailcone/periodic/kink_grazing.hpp"
 #include "sailcone/periodic/neimark_sacker_curve.hpp"
 #include "sailcone/periodic/periodic_orbit.hpp"
 
@@ -47,6 +53,7 @@ struct CycleFoldCurvePoint {
   std::vector<ReducedState> nodes;                ///< the response there
   std::vector<std::complex<double>> multipliers;  ///< [-] every non-trivial one, |mu| descending
   double fold_coefficient = 0.0;                  ///< [-] a = 1/2 w^T D^2F(v, v): only its sign is physical
+  KinkExtremes kinks;                             ///< the kink functions' extremes over the response's period
 };
 
 struct CycleFoldCurve {

@@ -79,6 +79,10 @@ class ForcedSystem {
   /// n.s > 0, and, with the control potential on, n.n_o > 0. Where these bits stay the same
   /// the right-hand side is smooth in x.
   [[nodiscard]] unsigned kink_sides(double u, const Vector7& x) const;
+  /// [-] The kink functions whose signs are kink_sides' bits, at orbit angle u [rad] and normal
+  /// n_L: (n.v, n.s, n.n_o); n.s is NaN in the shadow (the solar torque is off there) and n.n_o
+  /// NaN without the control potential.
+  [[nodiscard]] Eigen::Vector3d kink_functions(double u, const Eigen::Vector3d& n_L) const;
   /// [rad] the orbit angles in [0, 2 pi), ascending, where the right-hand side is not smooth
   /// in u: the light switches and a density profile's samples (model::TimeBreaks::breaks).
   [[nodiscard]] const std::vector<double>& time_breaks() const { return breaks_.breaks(); }
