@@ -105,6 +105,7 @@ void SeasonOptions::validate() const {
     throw input_error(fmt::format("settle_orbits: must be in [1, 1000], got {}", settle_orbits));
   }
   solver.validate();
+  torus.validate();
 }
 
 namespace {

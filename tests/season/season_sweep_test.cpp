@@ -3,6 +3,10 @@
 // longer eclipse), and nothing where no date has one.
 #include "sailcone/season/season_sweep.hpp"
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 #include <gtest/gtest.h>
 
 namespace sailcone::season {
@@ -49,6 +53,31 @@ TEST(SeasonWorst, NoResponseLeavesOnlyTheSunAngle) {
   EXPECT_FALSE(w.raise_rate);
   EXPECT_FALSE(w.max_multiplier);
   EXPECT_EQ(w.sun_angle, 1u);
+}
+
+TEST(SeasonOptions, TheTorusOptionsAreCheckedNamingTheField) {
+  SeasonOptions o;
+  EXPECT_NO_THROW(o.validate());
+  o.torus.nodes = 6;
+  try {
+    o.validate();
+    ADD_FAILURE() << "an even node count was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'nodes' must be odd, got 6"), std::string::npos) << e.what();
+  }
+}
+
+// A record's verdict and largest multiplier: its orbit's, or its torus's from the normal exponents.
+TEST(SeasonRecord, ATorusRecordsVerdictAndMultiplierComeFromItsExponents) {
+  SeasonRecord r = record("2027-01-01", 0.2, 0.0, true, 0.01, 1.0, 0.5);
+  r.orbit.verdict = equilibria::Verdict::stable;
+  EXPECT_EQ(record_verdict(r), equilibria::Verdict::stable);
+  EXPECT_EQ(record_max_multiplier_modulus(r), 0.5);
+  r.torus = periodic::InvariantTorus{};
+  r.torus->normal_exponents = {0.1, -0.3, -1.0, -1.0, -2.0};
+  r.torus->stable = false;
+  EXPECT_EQ(record_verdict(r), equilibria::Verdict::unstable);
+  EXPECT_DOUBLE_EQ(record_max_multiplier_modulus(r), std::exp(0.1));
 }
 
 }  // namespace
