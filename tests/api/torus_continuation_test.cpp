@@ -175,6 +175,10 @@ TEST(TorusContinuation, PseudoArclengthPassesTheFoldsOfToriOfFig8sHysteresis) {
   o.from = 2.13;
   o.to = 2.21;
   o.points = 3;  // natural steps of 0.04: the arclength's largest
+  // The folds and the stability signs do not need the default statistics: 8000 iterates give the
+  // exponents to about 1e-4 per orbit (their sign away from the folds), 50 samples an orbit the means.
+  o.start.torus_options.lyapunov_iterates = 8000;
+  o.start.torus_options.samples_per_orbit = 50.0;
   const TorusContinuationResult r = continue_torus(doc, o);
   EXPECT_EQ(r.stop_reason, "reached the end");
   ASSERT_TRUE(r.arclength_from.has_value());
