@@ -63,6 +63,15 @@ Steady last_orbit(const SimulationResult& r, const Eigen::Vector3d& reference) {
   return {sum / n * deg, (hi - lo) * deg};
 }
 
+/// The config at a date of its season: that date's plant, and the config's initial state on it.
+config::SimulationSpec spec_at_date(const config::SimulationSpec& spec, double jd) {
+  config::SimulationSpec at = spec;
+  at.plant = plant_at_date(spec, jd, "date");
+  at.initial = sim::initial_state(at.plant, spec.initial_beta, spec.initial_phi, spec.initial_omega_BL_L,
+                                  spec.initial_spin_ratio * spec.c.coefficients.orbit_rate);
+  return at;
+}
+
 Steady response_stats(const PeriodicResponse& r) {
   return {r.pointing_error_mean * deg, r.pointing_error_peak_to_peak * deg};
 }
@@ -132,12 +141,9 @@ TEST(MissionGeometry, SeasonResponsesMatchLongSimulationsOnThreeDates) {
   for (const std::size_t i : {std::size_t{0}, std::size_t{9}, s.records.size() - 1}) {  // Mar 20, Jun 18, Oct 16
     const SeasonRecord& r = s.records[i];
     ASSERT_TRUE(r.found) << r.date;
-    config::SimulationSpec at = spec;
-    at.plant = plant_at_date(spec, r.jd, "date");
+    config::SimulationSpec at = spec_at_date(spec, r.jd);
     at.integration.duration_orbits = 60;
     at.integration.samples_per_orbit = 360;
-    at.initial = sim::initial_state(at.plant, spec.initial_beta, spec.initial_phi, spec.initial_omega_BL_L,
-                                    spec.initial_spin_ratio * spec.c.coefficients.orbit_rate);
     const Steady sim = last_orbit(simulate(at), s.reference_L);
     EXPECT_NEAR(r.pointing_error_mean * deg, sim.mean, tolerance_deg) << r.date;
     EXPECT_NEAR(r.pointing_error_peak_to_peak * deg, sim.p2p, tolerance_deg) << r.date;
@@ -347,10 +353,7 @@ TEST(MissionGeometry, ATiltedTorquesSeasonFollowsTheTorusAndMatchesLongSimulatio
     ASSERT_TRUE(r.torus.has_value()) << r.date;
     EXPECT_EQ(r.torus->termination, periodic::TorusTermination::converged) << r.torus->message;
     EXPECT_GT(r.eclipse_fraction, 0.1) << r.date;
-    config::SimulationSpec at = spec;
-    at.plant = plant_at_date(spec, r.jd, "date");
-    at.initial = sim::initial_state(at.plant, spec.initial_beta, spec.initial_phi, spec.initial_omega_BL_L,
-                                    spec.initial_spin_ratio * spec.c.coefficients.orbit_rate);
+    const config::SimulationSpec at = spec_at_date(spec, r.jd);
     QuasiPeriodicOptions qo;
     qo.torus = false;  // the long simulation alone: the cross-check
     const QuasiPeriodicResponse q = quasi_periodic_response(at, qo);
