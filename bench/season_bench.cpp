@@ -3,6 +3,7 @@
 // <= 10 s on one core. The sweep is serial; this measures it whole, the first date's full
 // periodic analysis (with its simulation) included.
 // Wall time (UseRealTime): the engine integrates its starts and segments on every core.
+// Also: the same orbit's season with Fig. 10's tilted torque, by its invariant torus (issue 27).
 #include <benchmark/benchmark.h>
 
 #include "sailcone/api/season_analysis.hpp"
@@ -24,6 +25,22 @@ void BM_season_year_daily_fig8(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_season_year_daily_fig8)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// The season of a quasi-periodic response: Fig. 10's full misalignment (a tilted torque) on the
+// same orbit (analysis/season-fig10-dawn-dusk.json), its invariant torus followed from date to
+// date. Monthly dates over the year (14), the first date's long simulation and torus included.
+void BM_season_year_monthly_fig10_torus(benchmark::State& state) {
+  const config::SimulationSpec spec =
+      config::load_simulation_file(std::string(SAILCONE_SOURCE_DIR) + "/analysis/season-fig10-dawn-dusk.json");
+  SeasonOptions o;
+  o.step_days = 30.0;
+  for (auto _ : state) {
+    const SeasonAnalysis s = season_sweep(spec, o);
+    if (!s.quasi_periodic || s.records.size() != 14) state.SkipWithError("expected 14 dates of tori");
+    benchmark::DoNotOptimize(s.records.data());
+  }
+}
+BENCHMARK(BM_season_year_monthly_fig10_torus)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 
