@@ -47,7 +47,7 @@ ojson record_json(const season::SeasonRecord& r) {
                   {"nodes", t.nodes},
                   {"residual", t.residual},
                   {"off_node_error", t.off_node_error},
-                  {"rotation_number", t.rotation_number},
+                  {"rotation_number_turns_per_orbit", t.rotation_number},
                   {"normal_exponents_per_orbit", t.normal_exponents},
                   {"tangent_exponent_per_orbit", t.tangent_exponent}};
   }

@@ -108,6 +108,8 @@ TEST(SeasonCli, ATiltedTorquesSeasonRecordsItsTori) {
     EXPECT_EQ(rec["torus"]["termination"], "converged");
     EXPECT_GE(rec["torus"]["nodes"].get<int>(), 11);
     EXPECT_EQ(rec["torus"]["normal_exponents_per_orbit"].size(), 5u);
+    // The torus's field names are those of periodic's and continue's torus documents.
+    EXPECT_NEAR(rec["torus"]["rotation_number_turns_per_orbit"].get<double>(), -1.3846, 0.05);
     EXPECT_TRUE(rec["subharmonic"].is_null());
     EXPECT_EQ(rec["verdict"], "stable");
     // The largest normal exponent's multiplier modulus.
