@@ -35,6 +35,7 @@ ojson bifurcations_json(const std::vector<Bifurcation>& bifurcations) {
                 {"parameter", b.parameter},
                 {"point", b.point},
                 {"floquet_multipliers", complex_list_json(b.multipliers)}};
+    if (!b.kink.empty()) bj["kink"] = b.kink;
     if (b.lyapunov_coefficient) {
       bj["lyapunov_coefficient"] = *b.lyapunov_coefficient;
       bj["criticality"] = b.criticality;
@@ -58,6 +59,9 @@ std::string bifurcation_lines(const std::string& parameter, const std::vector<Bi
   std::string s;
   for (const Bifurcation& b : bifurcations) {
     s += fmt::format("{}{} at {} = {:.8g}", indent, b.type, parameter, b.parameter);
+    if (!b.kink.empty()) {
+      s += fmt::format(" (the branch turns where its response reaches the kink {} = 0; no multiplier at +1)", b.kink);
+    }
     if (b.lyapunov_coefficient) {
       s += fmt::format(" ({}: first Lyapunov coefficient {:.4g})", b.criticality, *b.lyapunov_coefficient);
     }
@@ -89,7 +93,9 @@ ojson continuation_document(const config::SimulationSpec& spec, const Continuati
                   "pseudo-arclength in the parameter scaled by |to - from|, secant-free: tangent from the "
                   "bordered Jacobian; corrector Newton on the multiple-shooting equations"},
                  {"bifurcations",
-                  "fold: dp/ds changes sign; branch point: a real multiplier through +1 with dp/ds of one sign; "
+                  "fold: dp/ds changes sign; nonsmooth_fold: dp/ds changes sign where the response reaches a kink "
+                  "of the torques (a kink function's least or largest value over the period changes sign in the "
+                  "bracket; `kink` names it); branch point: a real multiplier through +1 with dp/ds of one sign; "
                   "period doubling: a real multiplier through -1; "
                   "Neimark-Sacker (Hopf when autonomous): a complex pair through |mu| = 1; located by "
                   "bisection in arclength to 1/1024 of the step, then by linear interpolation of the test function"},

@@ -15,6 +15,7 @@
 
 #include "sailcone/exceptions.hpp"
 #include "sailcone/periodic/forced_system.hpp"
+#include "sailcone/periodic/kink_grazing.hpp"
 
 namespace sailcone::periodic {
 
@@ -47,16 +48,40 @@ class Continuer {
     if (chord) {
       if (auto s = chord_correct(nodes, q, tangent, *chord)) return s;
     }
-    if (!varying_drag_) return newton_correct(std::move(nodes), q, tangent, opt_.solver);
+    // The tangent of a step is in the charts of the point it starts from (`chord`).
+    const std::vector<ReducedState>* t_nodes = tangent && chord ? &chord->nodes : nullptr;
+    if (!varying_drag_) return newton_correct(std::move(nodes), q, tangent, opt_.solver, t_nodes);
     // The NRLMSISE-00 density along the orbit is a tabulated profile: the integration's error
     // floor sits near the matching tolerance, and a Newton evaluated at the options' own
     // tolerances can stall just above it. Once that fails, the integrator goes to 1/10 of them,
     // as the periodic engine does near convergence.
-    if (auto s = newton_correct(nodes, q, tangent, opt_.solver)) return s;
+    if (auto s = newton_correct(nodes, q, tangent, opt_.solver, t_nodes)) return s;
     periodic::PeriodicOptions tight = opt_.solver;
     tight.relative_tolerance = std::max(1e-14, 0.1 * tight.relative_tolerance);
     tight.absolute_tolerance = std::max(1e-16, 0.1 * tight.absolute_tolerance);
-    return newton_correct(std::move(nodes), q, tangent, tight);
+    return newton_correct(std::move(nodes), q, tangent, tight, t_nodes);
+  }
+
+  /// The arclength condition's row (in the iterate's charts) and value at `nodes`, q, for the
+  /// tangent t given in the charts of `t_nodes`, from the prediction (`predicted`, q_pred).
+  /// Where every node keeps its chart's axis it is t . moved, `moved` the corrector's
+  /// displacements summed, as the charts then differ by a turn of the order of the step. Where a
+  /// chart's basis jumped (n passing where two of its components are equal in size), that sum
+  /// and t are in different bases, and a tangent read in the wrong one turned the branch back on
+  /// itself (a fold reported where there was none): t is carried into the iterate's charts, and
+  /// the distance from the prediction measured in t's own.
+  std::pair<Eigen::VectorXd, double> arclength_row(const Eigen::VectorXd& t, const std::vector<ReducedState>* t_nodes,
+                                                   const std::vector<ReducedState>& predicted,
+                                                   const std::vector<ReducedState>& nodes, const Eigen::VectorXd& moved,
+                                                   double q, double q_pred) const {
+    const Eigen::Index n = t.size() - 1;
+    const Eigen::VectorXd t_y = t.head(n);
+    if (!t_nodes || (same_chart_axes(*t_nodes, nodes) && same_chart_axes(*t_nodes, predicted))) {
+      return {t_y, t_y.dot(moved) + t(n) * (q - q_pred)};
+    }
+    const ForcedSystem sys(plant(q));
+    const Eigen::VectorXd away = chart_coordinates(sys, *t_nodes, nodes) - chart_coordinates(sys, *t_nodes, predicted);
+    return {transport_displacement(sys, *t_nodes, nodes, t_y), t_y.dot(away) + t(n) * (q - q_pred)};
   }
 
   /// The corrector with the previous point's Jacobian, factorized once: each iteration costs
@@ -68,6 +93,8 @@ class Continuer {
     const double q_pred = q;
     const int n = static_cast<int>(nodes.size()) * dim_;
     if (base.j_y.rows() != n) return std::nullopt;
+    // Its one factorization holds the tangent's row in one set of charts (arclength_row).
+    if (tangent && !same_chart_axes(base.nodes, nodes)) return std::nullopt;
     Eigen::MatrixXd a;
     if (tangent) {
       a.resize(n + 1, n + 1);
@@ -127,6 +154,7 @@ class Continuer {
       }
       if (!delta.allFinite() || !std::isfinite(dq)) return std::nullopt;
       nodes = periodic::displace_nodes(sys, nodes, delta);
+      if (tangent && !same_chart_axes(base.nodes, nodes)) return std::nullopt;
       moved += delta;
       q += dq;
       if (std::abs(parameter(q) - parameter(q_pred)) > 0.5 * std::abs(span_)) return std::nullopt;
@@ -135,8 +163,10 @@ class Continuer {
   }
 
   std::optional<State> newton_correct(std::vector<ReducedState> nodes, double q, const Eigen::VectorXd* tangent,
-                                      const periodic::PeriodicOptions& solver) const {
+                                      const periodic::PeriodicOptions& solver,
+                                      const std::vector<ReducedState>* t_nodes = nullptr) const {
     const double q_pred = q;
+    const std::vector<ReducedState> predicted = nodes;
     const int n = static_cast<int>(nodes.size()) * dim_;
     Eigen::VectorXd moved = Eigen::VectorXd::Zero(n);  // displacement from the prediction
     for (int it = 0; it < 10; ++it) {
@@ -152,14 +182,15 @@ class Continuer {
       Eigen::VectorXd delta;
       double dq = 0.0;
       if (tangent) {
+        const auto [row, arclength] = arclength_row(*tangent, t_nodes, predicted, nodes, moved, q, q_pred);
         Eigen::MatrixXd a(n + 1, n + 1);
         a.topLeftCorner(n, n) = e.jacobian;
         a.topRightCorner(n, 1) = jq;
-        a.bottomLeftCorner(1, n) = tangent->head(n).transpose();
+        a.bottomLeftCorner(1, n) = row.transpose();
         a(n, n) = (*tangent)(n);
         Eigen::VectorXd rhs(n + 1);
         rhs.head(n) = -e.residual;
-        rhs(n) = -(tangent->head(n).dot(moved) + (*tangent)(n) * (q - q_pred));
+        rhs(n) = -arclength;
         const Eigen::VectorXd x = a.fullPivLu().solve(rhs);
         delta = x.head(n);
         dq = x(n);
@@ -185,9 +216,18 @@ class Continuer {
     return (shifted.residual - residual) / h;
   }
 
-  /// The unit tangent of the branch at `s`, oriented along `previous` (or toward q > 0).
-  Eigen::VectorXd tangent(const State& s, const Eigen::VectorXd* previous) const {
+  /// The unit tangent of the branch at `s`, oriented along `previous` (or toward q > 0), which
+  /// is in the charts of `previous_nodes` (s's when not given): carried into s's where a
+  /// chart's basis jumped between them (arclength_row).
+  Eigen::VectorXd tangent(const State& s, const Eigen::VectorXd* previous,
+                          const std::vector<ReducedState>* previous_nodes = nullptr) const {
     const int n = static_cast<int>(s.j_y.rows());
+    Eigen::VectorXd carried;
+    if (previous && previous_nodes && !same_chart_axes(*previous_nodes, s.nodes)) {
+      carried = *previous;
+      carried.head(n) = transport_displacement(ForcedSystem(plant(s.q)), *previous_nodes, s.nodes, previous->head(n));
+      previous = &carried;
+    }
     Eigen::MatrixXd a(n + 1, n + 1);
     a.topLeftCorner(n, n) = s.j_y;
     a.topRightCorner(n, 1) = s.j_q;
@@ -246,6 +286,23 @@ std::string crossing_type(const PeriodicOrbit& b, bool autonomous) {
   // tangent before this): a branch point, where another branch crosses (a pitchfork where a
   // symmetry holds, as the reflection r -> -r of Fig. 7's case with the target in the plane).
   return m.real() > 0.0 ? "branch_point" : "period_doubling";
+}
+
+/// The kink function whose zero lies between two responses a turn was bracketed by: one whose
+/// least or largest value over the period changes sign between them (for an equilibrium, its
+/// value). Empty when none does: a smooth fold.
+std::string turning_kink(const ForcedSystem& sys_a, const PeriodicOrbit& a, const ForcedSystem& sys_b,
+                         const PeriodicOrbit& b, const Eigen::Vector3d& ref, const periodic::PeriodicOptions& opt) {
+  const KinkExtremes ea = kink_extremes(sys_a, periodic::sample_response(sys_a, a, ref, opt));
+  const KinkExtremes eb = kink_extremes(sys_b, periodic::sample_response(sys_b, b, ref, opt));
+  for (int k = 0; k < 3; ++k) {
+    const bool min_changes = (ea.min(k) > 0.0) != (eb.min(k) > 0.0);
+    const bool max_changes = (ea.max(k) > 0.0) != (eb.max(k) > 0.0);
+    if (std::isfinite(ea.min(k)) && std::isfinite(eb.min(k)) && (min_changes || max_changes)) {
+      return kink_function_name(k);
+    }
+  }
+  return {};
 }
 
 BranchPoint branch_point(const ForcedSystem& sys, double p, const PeriodicOrbit& o, const Eigen::Vector3d& ref,
@@ -372,7 +429,7 @@ Branch BranchContinuation::follow(const Eigen::Vector3d& reference_L, const RhsB
                                   options.parameter, c.parameter(next->q));
       break;
     }
-    const Eigen::VectorXd t_next = c.tangent(*next, &t);
+    const Eigen::VectorXd t_next = c.tangent(*next, &t, &cur->nodes);
     // Bifurcations between cur and next.
     const bool fold = (t(n) > 0.0) != (t_next(n) > 0.0);
     const bool stability = unstable_count(cur->orbit, tol) != unstable_count(next->orbit, tol);
@@ -386,7 +443,7 @@ Branch BranchContinuation::follow(const Eigen::Vector3d& reference_L, const RhsB
       // unstable count).
       const int k_cross = std::min(unstable_count(cur->orbit, tol), unstable_count(next->orbit, tol));
       auto test_function = [&](const State& x) {
-        if (fold) return c.tangent(x, &t)(n);
+        if (fold) return c.tangent(x, &t, &cur->nodes)(n);
         const auto& mu = x.orbit.multipliers;
         return static_cast<std::size_t>(k_cross) < mu.size() ? std::abs(mu[static_cast<std::size_t>(k_cross)]) - 1.0
                                                              : 0.0;
@@ -395,7 +452,7 @@ Branch BranchContinuation::follow(const Eigen::Vector3d& reference_L, const RhsB
         const double mid = 0.5 * (lo + hi);
         auto m = c.step(*cur, t, mid);
         if (!m) break;
-        const bool changed = fold ? (t(n) > 0.0) != (c.tangent(*m, &t)(n) > 0.0)
+        const bool changed = fold ? (t(n) > 0.0) != (c.tangent(*m, &t, &cur->nodes)(n) > 0.0)
                                   : unstable_count(cur->orbit, tol) != unstable_count(m->orbit, tol);
         if (changed) {
           hi = mid;
@@ -426,7 +483,12 @@ Branch BranchContinuation::follow(const Eigen::Vector3d& reference_L, const RhsB
         }
       }
       Bifurcation found;
-      found.type = fold ? std::string("fold") : crossing_type(at->orbit, impl_->autonomous);
+      if (fold) {
+        found.kink = turning_kink(ForcedSystem(c.plant(before.q)), before.orbit, ForcedSystem(c.plant(at->q)),
+                                  at->orbit, reference_L, options.solver);
+      }
+      found.type = fold ? std::string(found.kink.empty() ? "fold" : "nonsmooth_fold")
+                        : crossing_type(at->orbit, impl_->autonomous);
       found.parameter = c.parameter(q_located);
       found.point = r.points.size();
       found.multipliers = mu;

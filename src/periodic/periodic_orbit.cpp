@@ -43,12 +43,17 @@ struct Chart {
 
   Chart(const ReducedState& z, int d, double orbit_rate) : base(z), dim(d), w_o(orbit_rate) {
     const Eigen::Vector3d& n = z.n_L;
-    // The axis least aligned with n: a well-conditioned basis wherever n is.
-    Eigen::Index least = 0;
-    n.cwiseAbs().minCoeff(&least);
-    const Eigen::Vector3d ref = Eigen::Vector3d::Unit(least);
+    const Eigen::Vector3d ref = Eigen::Vector3d::Unit(axis(n));
     e1 = (ref - n.dot(ref) * n).normalized();
     e2 = n.cross(e1);
+  }
+
+  /// The axis least aligned with n: a well-conditioned basis wherever n is (and a jump of the
+  /// basis where two of n's components pass each other in size).
+  static Eigen::Index axis(const Eigen::Vector3d& n) {
+    Eigen::Index least = 0;
+    n.cwiseAbs().minCoeff(&least);
+    return least;
   }
 
   [[nodiscard]] ReducedState point(const Eigen::VectorXd& c) const {
@@ -540,6 +545,52 @@ std::vector<ReducedState> displace_nodes(const ForcedSystem& system, const std::
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     out[i] =
         Chart(nodes[i], d, system.coefficients().orbit_rate).point(delta.segment(static_cast<Eigen::Index>(i) * d, d));
+  }
+  return out;
+}
+
+bool same_chart_axes(const std::vector<ReducedState>& a, const std::vector<ReducedState>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (Chart::axis(a[i].n_L) != Chart::axis(b[i].n_L)) return false;
+  }
+  return true;
+}
+
+Eigen::VectorXd transport_displacement(const ForcedSystem& system, const std::vector<ReducedState>& from,
+                                       const std::vector<ReducedState>& to, const Eigen::VectorXd& delta) {
+  const int d = shooting_dimension(system);
+  const double w_o = system.coefficients().orbit_rate;
+  if (from.size() != to.size() || delta.size() != static_cast<Eigen::Index>(from.size()) * d) {
+    throw std::invalid_argument(fmt::format("transport_displacement: {} and {} nodes, {} values for dimension {}",
+                                            from.size(), to.size(), delta.size(), d));
+  }
+  Eigen::VectorXd out(delta.size());
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    const Chart a(from[i], d, w_o), b(to[i], d, w_o);
+    const auto k = static_cast<Eigen::Index>(i) * d;
+    const Eigen::Vector3d dn = delta(k) * a.e1 + delta(k + 1) * a.e2;
+    const Eigen::Vector3d dw = delta(k + 2) * a.e1 + delta(k + 3) * a.e2;
+    out(k) = dn.dot(b.e1);
+    out(k + 1) = dn.dot(b.e2);
+    out(k + 2) = dw.dot(b.e1);
+    out(k + 3) = dw.dot(b.e2);
+    if (d == 5) out(k + 4) = delta(k + 4);
+  }
+  return out;
+}
+
+Eigen::VectorXd chart_coordinates(const ForcedSystem& system, const std::vector<ReducedState>& base,
+                                  const std::vector<ReducedState>& nodes) {
+  const int d = shooting_dimension(system);
+  if (base.size() != nodes.size()) {
+    throw std::invalid_argument(
+        fmt::format("chart_coordinates: {} base nodes and {} nodes", base.size(), nodes.size()));
+  }
+  Eigen::VectorXd out(static_cast<Eigen::Index>(nodes.size()) * d);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    out.segment(static_cast<Eigen::Index>(i) * d, d) =
+        Chart(base[i], d, system.coefficients().orbit_rate).coords(nodes[i]);
   }
   return out;
 }

@@ -74,6 +74,68 @@ TEST(Continuation, AMultiplierThroughPlusOneWithoutATurnIsABranchPointWhereTheDi
   EXPECT_LT(closest, 1e-6 * bp.parameter);
 }
 
+TEST(Continuation, ABranchGoesOnWhereItsChartTurnsAndTurnsBackAtTheDragKinkInANonsmoothFold) {
+  // The shipped fold's case in the misalignment's rotation. The stable equilibrium continued from
+  // 0 deg loses stability in a Hopf point near -18.48 deg. Near -23.91 deg its n passes
+  // |n_y| = |n_z|, where the shooting charts build their basis on another axis of L: the
+  // continuation read the last tangent in the old basis there, turned back on itself and
+  // reported folds that had no multiplier at +1, again and again at any step. Near -29.96 deg the
+  // equilibrium reaches n.v = n_y = 0, the kink of the drag torque |n.v|, and meets there the
+  // equilibrium of the far side (n_y > 0), which the branch then follows back: a nonsmooth fold.
+  const nlohmann::json j = shipped_config("fold-target-off-plane.json");
+  const config::SimulationDocument doc(j, "fold target off plane");
+  ContinuationOptions o;
+  o.parameter = "simulation.imperfections.misalign_rotation_deg";
+  o.from = 0.0;
+  o.to = -40.0;
+  const ContinuationResult r = continue_response(doc, o);
+  ASSERT_TRUE(r.autonomous);
+  ASSERT_EQ(r.bifurcations.size(), 2u) << r.stop_reason;
+  EXPECT_EQ(r.bifurcations[0].type, "hopf");
+  EXPECT_NEAR(r.bifurcations[0].parameter, -18.477, 1e-3);
+  const Bifurcation& nf = r.bifurcations[1];
+  EXPECT_EQ(nf.type, "nonsmooth_fold");
+  EXPECT_EQ(nf.kink, "n.v");
+  for (const auto& m : nf.multipliers) EXPECT_GT(std::abs(m - 1.0), 0.1) << m;
+  // The parameter only decreases up to the turn, through the change of basis, and then only
+  // increases; the turn (between points turn - 1 and turn) is the branch's extreme.
+  const std::size_t turn = nf.point;
+  ASSERT_GT(turn, 2u);
+  ASSERT_LT(turn + 1, r.points.size());
+  bool basis_changed = false;
+  for (std::size_t i = 1; i < turn; ++i) {
+    EXPECT_LT(r.points[i].parameter, r.points[i - 1].parameter) << i;
+    const Eigen::Vector3d& n0 = r.points[i - 1].orbit.nodes.front().n_L;
+    const Eigen::Vector3d& n1 = r.points[i].orbit.nodes.front().n_L;
+    if ((std::abs(n0.y()) < std::abs(n0.z())) != (std::abs(n1.y()) < std::abs(n1.z()))) basis_changed = true;
+  }
+  EXPECT_TRUE(basis_changed);
+  for (std::size_t i = turn + 1; i < r.points.size(); ++i) EXPECT_GT(r.points[i].parameter, r.points[i - 1].parameter);
+  EXPECT_LT(nf.parameter, std::min(r.points[turn - 1].parameter, r.points[turn].parameter));
+  // Newton at fixed rotation, from the last point before the turn (n_y < 0) and the first after
+  // it (n_y > 0): just short of the turn both sides have their equilibrium, near the kink and on
+  // its own side of it; just past the turn neither Newton finds one near.
+  const auto& near_side = r.points[turn - 1].orbit.nodes;
+  const auto& far_side = r.points[turn].orbit.nodes;
+  ASSERT_LT(near_side.front().n_L.y(), 0.0);
+  ASSERT_GT(far_side.front().n_L.y(), 0.0);
+  auto solve_at = [&](double rotation, const std::vector<periodic::ReducedState>& seed) {
+    const auto spec = config::parse_simulation(config::with_parameter(j, o.parameter, rotation), "fixed rotation");
+    return periodic::refine_periodic_orbit(periodic::ForcedSystem(spec.plant), seed);
+  };
+  const double short_of = nf.parameter + 0.02, past = nf.parameter - 0.02;
+  const periodic::PeriodicOrbit a = solve_at(short_of, near_side), b = solve_at(short_of, far_side);
+  ASSERT_TRUE(a.converged());
+  ASSERT_TRUE(b.converged());
+  EXPECT_LT(a.nodes.front().n_L.y(), 0.0);
+  EXPECT_GT(b.nodes.front().n_L.y(), 0.0);
+  EXPECT_LT((a.nodes.front().n_L - b.nodes.front().n_L).norm(), 0.02);
+  for (const auto* seed : {&near_side, &far_side}) {
+    const periodic::PeriodicOrbit gone = solve_at(past, *seed);
+    EXPECT_TRUE(!gone.converged() || (gone.nodes.front().n_L - a.nodes.front().n_L).norm() > 0.05);
+  }
+}
+
 TEST(Continuation, TheSunOffsetBranchPassesThroughTheFixedParameterResponses) {
   SAILCONE_RELEASE_ONLY(
       "the forced case's continuation in Continuation.AHopfPointIsWhereAPlainSweepSeesTheMultipliersLeaveTheCircle and BranchContinuation.*");

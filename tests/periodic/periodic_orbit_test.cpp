@@ -408,6 +408,45 @@ TEST(PeriodicOrbit, TheSecondSubharmonicOfAResponseIsItselfWithSquaredMultiplier
   }
 }
 
+TEST(PeriodicOrbit, ChartCoordinatesInvertDisplacementsAndAreCarriedAcrossABasisJump) {
+  const auto k = config::default_case().coefficients;
+  sim::Plant p{k, sim::axisymmetric_inertia(k.inertia_normal, k.inertia_transverse), {}, {}, {}};
+  p.controls.spin_gain = 1e-3;  // omega_n a state: five coordinates a node
+  p.controls.spin_setpoint = -1.036 * k.orbit_rate;
+  p.imperfections.sun_offset = 0.5;
+  const ForcedSystem sys(p);
+  ASSERT_EQ(shooting_dimension(sys), 5);
+  const double w_o = k.orbit_rate;
+  // Two nodes whose n lie on either side of |n_y| = |n_z|, where the chart's basis is built on
+  // another axis of L (z on one side, y on the other): 1e-6 rad apart.
+  const Eigen::Vector3d n_a = Eigen::Vector3d(0.98, -0.1400005, -0.14).normalized();
+  const Eigen::Vector3d n_b = Eigen::Vector3d(0.98, -0.1399995, -0.14).normalized();
+  const Eigen::Vector3d w = Eigen::Vector3d(0.1, 0.3, 0.2) * w_o;
+  const std::vector<ReducedState> a{{n_a, w - n_a.dot(w) * n_a, -1.0 * w_o}};
+  const std::vector<ReducedState> b{{n_b, w - n_b.dot(w) * n_b, -1.0 * w_o}};
+  EXPECT_TRUE(same_chart_axes(a, a));
+  EXPECT_FALSE(same_chart_axes(a, b));
+  // displace_nodes and chart_coordinates are each other's inverse (gnomonic in n, linear in
+  // omega), in any chart.
+  Eigen::VectorXd delta(5);
+  delta << 2e-3, -1e-3, 0.05, -0.02, 0.01;
+  const auto moved = displace_nodes(sys, a, delta);
+  EXPECT_LT((chart_coordinates(sys, a, moved) - delta).lpNorm<Eigen::Infinity>(), 1e-13);
+  EXPECT_LT((moved.front().n_L - displace_nodes(sys, a, chart_coordinates(sys, a, moved)).front().n_L).norm(), 1e-15);
+  // In b's chart the same displacement has other coordinates (the basis jumped: not a small
+  // change), and transport_displacement gives them: displacing b by the carried coordinates
+  // moves it as displacing a by delta does, to the 1e-6 rad between a and b.
+  const Eigen::VectorXd carried = transport_displacement(sys, a, b, delta);
+  EXPECT_GT((carried - delta).norm(), 1e-3);
+  const auto moved_b = displace_nodes(sys, b, carried);
+  EXPECT_LT((moved_b.front().n_L - moved.front().n_L).norm(), 3e-6);
+  EXPECT_LT((moved_b.front().omega_BL_L - moved.front().omega_BL_L).norm(), 3e-6 * w_o);
+  EXPECT_DOUBLE_EQ(moved_b.front().omega_n, moved.front().omega_n);
+  // Read in b's chart as they are, a's coordinates move n elsewhere: by about |delta|.
+  EXPECT_GT((displace_nodes(sys, b, delta).front().n_L - moved.front().n_L).norm(), 1e-3);
+  EXPECT_THROW((void)transport_displacement(sys, a, b, Eigen::VectorXd::Zero(4)), std::invalid_argument);
+}
+
 TEST(PeriodicOrbit, OptionsOutsideTheirRangesAreRefusedNamingThem) {
   PeriodicOptions o;
   o.segments = 0;

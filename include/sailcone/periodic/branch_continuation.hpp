@@ -66,10 +66,15 @@ struct BranchPoint {
 };
 
 struct Bifurcation {
-  std::string type;                               ///< fold, branch_point, period_doubling, neimark_sacker, hopf
-  double parameter;                               ///< where it was located
-  std::size_t point;                              ///< it lies between branch points point - 1 and point
+  std::string type;   ///< fold, nonsmooth_fold, branch_point, period_doubling, neimark_sacker, hopf
+  double parameter;   ///< where it was located
+  std::size_t point;  ///< it lies between branch points point - 1 and point
   std::vector<std::complex<double>> multipliers;  ///< at the located point
+  /// A nonsmooth fold: the kink function ("n.v", "n.s", "n.n_o") whose zero the response
+  /// reaches where the branch turns. A turn there has no multiplier at +1: the shooting
+  /// equations are not smooth on the kink, and the branch on its far side is the one that comes
+  /// back (a piecewise-smooth fold, di Bernardo et al. 2008, Ch. 5). Empty otherwise.
+  std::string kink;
   /// A Hopf point of the autonomous case: the first Lyapunov coefficient there
   /// (periodic/hopf_criticality) and its verdict (supercritical, subcritical, degenerate).
   std::optional<double> lyapunov_coefficient;

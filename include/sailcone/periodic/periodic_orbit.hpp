@@ -161,6 +161,20 @@ struct ShootingEquations {
 [[nodiscard]] std::vector<ReducedState> displace_nodes(const ForcedSystem& system,
                                                        const std::vector<ReducedState>& nodes,
                                                        const Eigen::VectorXd& delta);
+/// Whether each node of `a` has its chart built on the same axis of L as the node of `b` at its
+/// place (the axis least aligned with n). Where one does not, the chart's basis has jumped (a
+/// quarter turn, or a swap) between them, and chart coordinates of one are not those of the
+/// other: a vector is carried across with transport_displacement.
+[[nodiscard]] bool same_chart_axes(const std::vector<ReducedState>& a, const std::vector<ReducedState>& b);
+/// delta (dim per node), a displacement in the charts of `from`'s nodes, as the same
+/// displacements of n, omega_BL and omega_n in the charts of `to`'s nodes (projected on their
+/// tangent planes).
+[[nodiscard]] Eigen::VectorXd transport_displacement(const ForcedSystem& system, const std::vector<ReducedState>& from,
+                                                     const std::vector<ReducedState>& to, const Eigen::VectorXd& delta);
+/// The chart coordinates of `nodes` in the charts of `base`'s nodes: the inverse of
+/// displace_nodes (displace_nodes(base, chart_coordinates(base, x)) is x).
+[[nodiscard]] Eigen::VectorXd chart_coordinates(const ForcedSystem& system, const std::vector<ReducedState>& base,
+                                                const std::vector<ReducedState>& nodes);
 /// The converged response at `nodes`, from equations evaluated there with the Jacobian:
 /// multipliers, verdict, kink flag.
 [[nodiscard]] PeriodicOrbit orbit_at(const ForcedSystem& system, const std::vector<ReducedState>& nodes,
