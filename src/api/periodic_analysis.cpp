@@ -156,7 +156,9 @@ PeriodicAnalysis periodic_responses(const config::SimulationSpec& spec, const Pe
       const Start& s = starts[i];
       const periodic::ContinuedResponse r = periodic::continue_from_unperturbed(spec.plant, s.state, options.solver);
       if (r.orbit) {
-        candidates[i] = Candidate{*r.orbit, s.id, s.n_L, "equilibrium " + s.id + " of the unperturbed case, continued"};
+        // An id that is not a type's ("equilibrium at beta = ...") names itself as one already.
+        const std::string what = s.id.starts_with("equilibrium ") ? s.id : "equilibrium " + s.id;
+        candidates[i] = Candidate{*r.orbit, s.id, s.n_L, what + " of the unperturbed case, continued"};
       } else {
         lost[i] = LostResponse{s.id, s.n_L, r.reached, r.reason};
       }

@@ -112,6 +112,10 @@ TEST(PeriodicAnalysis, WithTheSunOnTheNormalTheResponsesAreTheEquilibria) {
       return (x.n_L - *r.continues_n_L).norm() < (y.n_L - *r.continues_n_L).norm();
     });
     EXPECT_EQ(r.orbit.verdict, e->eigen.verdict) << *r.continues;
+    // Named once: an untyped equilibrium's id ("equilibrium at beta = ...") is not prefixed again.
+    ASSERT_FALSE(r.found_from.empty());
+    const std::string named = r.continues->starts_with("equilibrium ") ? *r.continues : "equilibrium " + *r.continues;
+    EXPECT_EQ(r.found_from.front(), named + " of the unperturbed case, continued");
   }
 }
 
