@@ -97,21 +97,44 @@ class FoldTracer {
     return row;
   }
 
+  /// v (n_ node coordinates, or a tangent's n_ + 2) given in the charts of `from` as the same
+  /// displacements in the charts of `to`: itself where every node keeps its chart's axis (the
+  /// charts then differ by a turn of the order of a step), carried across where a chart's basis
+  /// jumped (periodic/branch_continuation's arclength_row says why).
+  [[nodiscard]] VecX carried(const VecX& v, const std::vector<ReducedState>& from, const std::vector<ReducedState>& to,
+                             const Vec2& s) const {
+    if (same_chart_axes(from, to)) return v;
+    VecX out = v;
+    out.head(n_) = transport_displacement(system(s), from, to, v.head(n_));
+    return out;
+  }
+
   /// Newton on [F; g; constraint] from (nodes, s). The constraint: t^T (dz) = 0 along the
-  /// predicted step's hyperplane, or, with `pin`, s(pin->first) = pin->second.
+  /// predicted step's hyperplane, or, with `pin`, s(pin->first) = pin->second. t and the
+  /// bordering vectors b, c are in the charts of `basis` (the nodes the step started from).
   std::optional<FoldState> correct(std::vector<ReducedState> nodes, Vec2 s, const VecX* t,
-                                   std::optional<std::pair<int, double>> pin, const VecX& b, const VecX& c) const {
+                                   std::optional<std::pair<int, double>> pin, const VecX& b_basis, const VecX& c_basis,
+                                   const std::vector<ReducedState>& basis) const {
     const Vec2 s_pred = s;
+    const std::vector<ReducedState> predicted = nodes;
     VecX moved = VecX::Zero(n_);
     VecX row;
+    std::vector<ReducedState> row_nodes;
     try {
       for (int it = 0; it < 12; ++it) {
         const ForcedSystem sys = system(s);
         const auto e = shooting_equations(sys, nodes, o_.solver, true);
         if (!e.finite) return std::nullopt;
+        const bool jumped = !same_chart_axes(basis, nodes) || !same_chart_axes(basis, predicted);
+        const VecX b = carried(b_basis, basis, nodes, s), c = carried(c_basis, basis, nodes, s);
+        const VecX t_here = t ? carried(*t, basis, nodes, s) : VecX();
         const Bordered bd = bordered(e.jacobian, b, c);
         const double res = e.residual.lpNorm<Eigen::Infinity>();
-        if (row.size() == 0) row = g_row(nodes, s, e.residual, bd.v, bd.w);
+        // Taken once (a chord in its last row), again where the iterate's charts changed basis.
+        if (row.size() == 0 || !same_chart_axes(row_nodes, nodes)) {
+          row = g_row(nodes, s, e.residual, bd.v, bd.w);
+          row_nodes = nodes;
+        }
         if (res <= o_.solver.tolerance && std::abs(bd.g) <= kTolG) {
           FoldState st;
           st.nodes = nodes;
@@ -130,7 +153,7 @@ class FoldTracer {
           if (t) {
             MatX a(n_ + 2, n_ + 2);
             a.topRows(n_ + 1) = k;
-            a.row(n_ + 1) = t->transpose();
+            a.row(n_ + 1) = t_here.transpose();
             VecX rhs = VecX::Zero(n_ + 2);
             rhs(n_ + 1) = 1.0;
             st.tangent = a.fullPivLu().solve(rhs);
@@ -140,7 +163,7 @@ class FoldTracer {
           }
           if (!st.tangent.allFinite() || st.tangent.norm() == 0.0) return std::nullopt;
           st.tangent.normalize();
-          if (t && st.tangent.dot(*t) < 0.0) st.tangent = -st.tangent;
+          if (t && st.tangent.dot(t_here) < 0.0) st.tangent = -st.tangent;
           const VecX dv = kDelta * bd.v;
           const VecX d2 = (residual(nodes, s, dv) + residual(nodes, s, -dv) - 2.0 * e.residual) / (kDelta * kDelta);
           st.a = 0.5 * bd.w.dot(d2);
@@ -158,9 +181,14 @@ class FoldTracer {
         if (pin) {
           a(n_ + 1, n_ + pin->first) = 1.0;
           rhs(n_ + 1) = -(s(pin->first) - pin->second);
-        } else {
+        } else if (!jumped) {
           a.row(n_ + 1) = t->transpose();
           rhs(n_ + 1) = -(t->head(n_).dot(moved) + t->tail(2).dot(s - s_pred));
+        } else {
+          // Keller's condition measured in t's own charts, its row carried into the iterate's.
+          const VecX away = chart_coordinates(sys, basis, nodes) - chart_coordinates(sys, basis, predicted);
+          a.row(n_ + 1) = t_here.transpose();
+          rhs(n_ + 1) = -(t->head(n_).dot(away) + t->tail(2).dot(s - s_pred));
         }
         const VecX x = a.fullPivLu().solve(rhs);
         if (!x.allFinite()) return std::nullopt;
@@ -184,7 +212,7 @@ class FoldTracer {
       Vec2 s_pred = x.s + h * t.tail(2);
       try {
         const ForcedSystem sys = system(x.s);
-        y = correct(displace_nodes(sys, x.nodes, h * t.head(n_)), s_pred, &t, std::nullopt, x.w, x.v);
+        y = correct(displace_nodes(sys, x.nodes, h * t.head(n_)), s_pred, &t, std::nullopt, x.w, x.v, x.nodes);
       } catch (const std::invalid_argument&) {
         y.reset();
       }
@@ -195,14 +223,15 @@ class FoldTracer {
         try {
           const ForcedSystem sys = system(x.s);
           e = correct(displace_nodes(sys, x.nodes, f * h * t.head(n_)), x.s + f * h * t.tail(2), &t,
-                      std::make_pair(side, bound), x.w, x.v);
+                      std::make_pair(side, bound), x.w, x.v, x.nodes);
         } catch (const std::invalid_argument&) {
           e.reset();
         }
         if (e && inside_box(e->s)) out.push_back(std::move(*e));
         return "reached the parameters' box";
       }
-      if (!y || y->tangent.dot(t) < 0.9) {
+      // The turn of the tangent, both in y's charts.
+      if (!y || y->tangent.dot(carried(t, x.nodes, y->nodes, y->s)) < 0.9) {
         h *= 0.5;
         if (h < 1e-6) return "the corrector failed at the smallest step";
         continue;
@@ -272,7 +301,7 @@ CycleFoldCurve continue_cycle_fold_curve(const ForcedPlantAt2& plant_at, const s
   const VecX c0 = svd.matrixV().col(n - 1);
   const VecX b0 = svd.matrixU().col(n - 1);
   // Onto the fold at fixed p2 (the start was located to the one-parameter run's accuracy).
-  const auto start = tr.correct(nodes, s0, nullptr, std::make_pair(1, s0(1)), b0, c0);
+  const auto start = tr.correct(nodes, s0, nullptr, std::make_pair(1, s0(1)), b0, c0, nodes);
   if (!start) throw input_error("start: Newton on the fold system does not converge from the located fold");
   std::vector<FoldState> back, fwd;
   const std::string why_back = tr.trace(*start, -start->tangent, back);

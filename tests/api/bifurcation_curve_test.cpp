@@ -14,6 +14,7 @@
 #include "sailcone/api/min_damping.hpp"
 #include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/periodic/periodic_orbit.hpp"
 #include "support/sanitizer_scale.hpp"
 #include "support/shipped_config.hpp"
 
@@ -259,6 +260,60 @@ TEST(BifurcationCurve, TheFoldCurveEndsItsFoldsInACuspAtTheSymmetricTarget) {
                                  [](const Bifurcation& b) { return b.type == "fold"; });
   ASSERT_NE(fold, one.bifurcations.end());
   EXPECT_NEAR(fold->parameter, mid->p1, 1e-6);
+}
+
+TEST(BifurcationCurve, AFoldCurveOfResponsesGoesOnWhereItsNodesChartsChangeTheirBasis) {
+  // The same fold with the sun 5 deg off the normal: a fold of periodic responses, followed in
+  // (cm_offset, target phi) by the minimally augmented shooting system (periodic/cycle_fold_curve).
+  // On the way the nodes' n pass where two of their components are equal in size, and their
+  // charts change basis; the tracer read its last tangent and bordering vectors in the old basis
+  // there, saw the tangent turn by the same angle at every step size, and stopped ("the corrector
+  // failed at the smallest step") near (0.2158, 3.26). Now it reaches the box at both ends.
+  SAILCONE_RELEASE_ONLY(
+      "a fold curve of about seventy points; the carried charts run under the sanitizers in "
+      "PeriodicOrbit.ChartCoordinatesInvertDisplacementsAndAreCarriedAcrossABasisJump and "
+      "Continuation.ABranchGoesOnWhereItsChartTurnsAndTurnsBackAtTheDragKinkInANonsmoothFold");
+  nlohmann::json j = test::shipped_config("fold-target-off-plane.json");
+  j["simulation"]["imperfections"] = {{"sun_offset_deg", 5.0}};
+  const config::SimulationDocument doc(j, "forced fold");
+  BifurcationCurveOptions o;
+  o.parameter = "sailcraft.cm_offset";
+  o.from = 0.22;
+  o.to = 0.18;
+  o.parameter2 = "simulation.controls.target.phi";
+  o.follow = "fold";
+  o.from2 = 2.0;
+  o.to2 = 4.0;
+  o.max_points = 300;
+  const BifurcationCurveResult r = continue_bifurcation_curve(doc, o);
+  ASSERT_TRUE(r.forced);
+  const auto& pts = r.cycle_fold_curve.points;
+  EXPECT_EQ(r.cycle_fold_curve.stop_reason,
+            "one end: reached the parameters' box; the other: reached the parameters' box");
+  std::size_t changed = 0;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    if (!periodic::same_chart_axes(pts[i - 1].nodes, pts[i].nodes)) changed = changed ? changed : i;
+  }
+  ASSERT_GT(changed, 0u);
+  ASSERT_LT(changed + 1, pts.size());
+  // A point past the change is a fold of an independent one-parameter run at its own phi, and
+  // every point has its multiplier at +1.
+  const auto& past = pts[changed + 1];
+  ContinuationOptions co;
+  co.parameter = "sailcraft.cm_offset";
+  co.from = 0.22;
+  co.to = 0.18;
+  const ContinuationResult one = continue_response(doc.with("simulation.controls.target.phi", past.p2), co);
+  double nearest = 1e9;
+  for (const Bifurcation& b : one.bifurcations) {
+    if (b.type == "fold") nearest = std::min(nearest, std::abs(b.parameter - past.p1));
+  }
+  EXPECT_LT(nearest, 1e-6) << past.p1 << " " << past.p2;
+  for (const auto& p : pts) {
+    double at_one = 1e9;
+    for (const auto& m : p.multipliers) at_one = std::min(at_one, std::abs(m - 1.0));
+    EXPECT_LT(at_one, 1e-6) << p.p1 << " " << p.p2;
+  }
 }
 
 }  // namespace
