@@ -213,6 +213,20 @@ TEST(BifurcationCurve, TheBranchPointsOfFig7sPitchforkAreACurveInTheSymmetryPlan
   }
 }
 
+/// The shipped fold (analysis/fold-target-off-plane.json), found from cm_offset 0.22 down to
+/// 0.18 and followed in (cm_offset, target phi) over phi in [from2, to2] [rad].
+BifurcationCurveOptions shipped_fold_in_cm_and_target_phi(double from2, double to2) {
+  BifurcationCurveOptions o;
+  o.parameter = "sailcraft.cm_offset";
+  o.from = 0.22;
+  o.to = 0.18;
+  o.parameter2 = "simulation.controls.target.phi";
+  o.follow = "fold";
+  o.from2 = from2;
+  o.to2 = to2;
+  return o;
+}
+
 TEST(BifurcationCurve, TheFoldCurveEndsItsFoldsInACuspAtTheSymmetricTarget) {
   // Issue 27 item 4, fold curves: the shipped fold (analysis/fold-target-off-plane.json, target
   // at phi = 3.0) followed in (cm_offset, target phi). At phi = pi the reflection r -> -r is a
@@ -221,14 +235,7 @@ TEST(BifurcationCurve, TheFoldCurveEndsItsFoldsInACuspAtTheSymmetricTarget) {
   // equilibrium-branch engine finds (EquilibriumDiagram tests: 0.19445 m). The curve is the
   // mirror image of itself about phi = pi.
   const config::SimulationDocument doc(test::shipped_config("fold-target-off-plane.json"), "fold");
-  BifurcationCurveOptions o;
-  o.parameter = "sailcraft.cm_offset";
-  o.from = 0.22;
-  o.to = 0.18;
-  o.parameter2 = "simulation.controls.target.phi";
-  o.follow = "fold";
-  o.from2 = 2.9;
-  o.to2 = 3.4;
+  const BifurcationCurveOptions o = shipped_fold_in_cm_and_target_phi(2.9, 3.4);
   const BifurcationCurveResult r = continue_bifurcation_curve(doc, o);
   EXPECT_NEAR(r.start_p1, 0.21367, 1e-5);  // the one-parameter run's fold (EquilibriumDiagram: 0.21367)
   ASSERT_EQ(r.curve.codim2.size(), 1u);
@@ -276,14 +283,7 @@ TEST(BifurcationCurve, AFoldCurveOfResponsesGoesOnWhereItsNodesChartsChangeTheir
   nlohmann::json j = test::shipped_config("fold-target-off-plane.json");
   j["simulation"]["imperfections"] = {{"sun_offset_deg", 5.0}};
   const config::SimulationDocument doc(j, "forced fold");
-  BifurcationCurveOptions o;
-  o.parameter = "sailcraft.cm_offset";
-  o.from = 0.22;
-  o.to = 0.18;
-  o.parameter2 = "simulation.controls.target.phi";
-  o.follow = "fold";
-  o.from2 = 2.0;
-  o.to2 = 4.0;
+  BifurcationCurveOptions o = shipped_fold_in_cm_and_target_phi(2.0, 4.0);
   o.max_points = 300;
   const BifurcationCurveResult r = continue_bifurcation_curve(doc, o);
   ASSERT_TRUE(r.forced);
