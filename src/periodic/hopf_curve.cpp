@@ -264,6 +264,32 @@ double fold_other(const HopfCurvePoint& p, bool pair) {
   return pair ? pair_real : product.real();
 }
 
+/// On a fold curve: the real eigenvalue nearest zero other than the critical (fold's) one, or
+/// NaN when there is none.
+double second_real_eigenvalue(const HopfCurvePoint& p) {
+  std::vector<double> real;
+  for (const auto& l : p.eigenvalues) {
+    if (std::abs(l.imag()) <= 1e-9) real.push_back(l.real());
+  }
+  if (real.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(real.begin(), real.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+  return real[1];
+}
+
+/// A fold curve's end where the corrector gave up, approaching a Bogdanov-Takens point: the
+/// augmenting function (the real eigenvalue nearest zero) is not smooth where a second real
+/// eigenvalue meets the fold's, so the curve stops short of it. `pts` ends at the end (its
+/// last three points in the order the curve came). The second real eigenvalue at the end is
+/// within kNear [omega_o] of zero and has shrunk over the last three points.
+bool approaches_bogdanov_takens(const std::vector<const HopfCurvePoint*>& last) {
+  constexpr double kNear = 0.02;  // [omega_o]: a time scale of 8 orbits and more
+  if (last.size() < 3) return false;
+  const double a = second_real_eigenvalue(*last[0]), b = second_real_eigenvalue(*last[1]),
+               c = second_real_eigenvalue(*last[2]);
+  return std::isfinite(a) && std::isfinite(b) && std::isfinite(c) && std::abs(c) < kNear && std::abs(c) < std::abs(b) &&
+         std::abs(b) < std::abs(a);
+}
+
 double bialternate_other(const HopfCurvePoint& p, bool pair) {
   // The eigenvalues other than the critical pair: their product (zero-Hopf) or, if they are a
   // complex pair, their real part (double Hopf).
@@ -426,12 +452,30 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
     between(i, bialternate_other(a, false), bialternate_other(b, false), "zero_hopf");
     between(i, bialternate_other(a, true), bialternate_other(b, true), "double_hopf");
   }
-  for (const std::string& why : {why_back, why_fwd}) {
+  std::string why_ends[2] = {why_back, why_fwd};
+  for (int k = 0; k < 2; ++k) {
+    std::string& why = why_ends[k];
+    const bool back_end = k == 0;
+    const HopfCurvePoint& end = back_end ? out.points.front() : out.points.back();
+    const std::size_t index = back_end ? 0 : out.points.size() - 1;
     if (why.rfind("no complex pair", 0) == 0 || why.rfind("no simple real eigenvalue", 0) == 0) {
-      const HopfCurvePoint& end = why == why_back ? out.points.front() : out.points.back();
-      out.codim2.push_back({"bogdanov_takens", end.p1, end.p2, why == why_back ? 0 : out.points.size() - 1});
+      out.codim2.push_back({"bogdanov_takens", end.p1, end.p2, index});
+      continue;
+    }
+    if (!fold || why.rfind("the corrector failed", 0) != 0 || out.points.size() < 3) continue;
+    const std::size_t m = out.points.size();
+    const std::vector<const HopfCurvePoint*> last =
+        back_end ? std::vector<const HopfCurvePoint*>{&out.points[2], &out.points[1], &out.points[0]}
+                 : std::vector<const HopfCurvePoint*>{&out.points[m - 3], &out.points[m - 2], &out.points[m - 1]};
+    if (approaches_bogdanov_takens(last)) {
+      why += fmt::format(
+          ", where a second real eigenvalue ({:.3g} omega_o) is going to zero to meet the fold's (a Bogdanov-Takens "
+          "point near)",
+          second_real_eigenvalue(end));
+      out.codim2.push_back({"bogdanov_takens", end.p1, end.p2, index});
     }
   }
+  out.stop_reason = fmt::format("one end: {}; the other: {}", why_ends[0], why_ends[1]);
   return out;
 }
 

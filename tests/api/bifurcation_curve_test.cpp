@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -267,6 +270,104 @@ TEST(BifurcationCurve, TheFoldCurveEndsItsFoldsInACuspAtTheSymmetricTarget) {
                                  [](const Bifurcation& b) { return b.type == "fold"; });
   ASSERT_NE(fold, one.bifurcations.end());
   EXPECT_NEAR(fold->parameter, mid->p1, 1e-6);
+}
+
+TEST(BifurcationCurve, TheShippedFoldInCmOffsetAndRotationMeetsAZeroHopfAndABogdanovTakensPoint) {
+  // Issue 27 item 4, on a fold curve of equilibria: the shipped fold followed in (cm_offset,
+  // misalignment rotation) from the stable equilibrium at 0.6 m (response 8 of `periodic` there).
+  // Toward positive rotations the complex pair's real part changes sign on the curve (zero-Hopf);
+  // toward negative ones a second real eigenvalue goes to zero to meet the fold's (Bogdanov-
+  // Takens), where the augmenting function (the real eigenvalue nearest zero) stops being smooth
+  // and the curve ends. The references are independent one-parameter runs in cm_offset at fixed
+  // rotations (multiple shooting of the branch, its folds and Hopf points located on the way).
+  SAILCONE_RELEASE_ONLY("eight continuations; hopf_curve's fold tracer runs under the sanitizers in the tests above");
+  const nlohmann::json j = test::shipped_config("fold-target-off-plane.json");
+  const config::SimulationDocument doc(j, "fold");
+  BifurcationCurveOptions o;
+  o.parameter = "sailcraft.cm_offset";
+  o.from = 0.6;
+  o.to = 0.1;
+  o.start = "8";
+  o.parameter2 = "simulation.imperfections.misalign_rotation_deg";
+  o.follow = "fold";
+  o.from2 = -179.0;
+  o.to2 = 179.0;
+  o.max_points = 2000;
+  const BifurcationCurveResult r = continue_bifurcation_curve(doc, o);
+  const auto find = [&](const std::string& type) {
+    return std::find_if(r.curve.codim2.begin(), r.curve.codim2.end(), [&](const auto& c) { return c.type == type; });
+  };
+  const auto zh = find("zero_hopf"), bt = find("bogdanov_takens");
+  ASSERT_NE(zh, r.curve.codim2.end());
+  ASSERT_NE(bt, r.curve.codim2.end());
+  EXPECT_NE(r.curve.stop_reason.find("a Bogdanov-Takens point near"), std::string::npos) << r.curve.stop_reason;
+  // The one-parameter run's folds and Hopf points at a fixed rotation [deg].
+  struct Found {
+    std::optional<Bifurcation> fold, hopf;
+  };
+  const auto at_rotation = [&](double rotation) {
+    ContinuationOptions co;
+    co.parameter = o.parameter;
+    co.from = o.from;
+    co.to = o.to;
+    co.start = o.start;
+    const ContinuationResult one = continue_response(doc.with(o.parameter2, rotation), co);
+    Found f;
+    for (const Bifurcation& b : one.bifurcations) {
+      if (b.type == "fold" && !f.fold) f.fold = b;
+      if (b.type == "hopf" && !f.hopf) f.hopf = b;
+    }
+    return f;
+  };
+  const auto moduli = [](const Bifurcation& b) {
+    std::vector<double> m;
+    for (const auto& mu : b.multipliers) m.push_back(std::abs(mu));
+    return m;
+  };
+  // Zero-Hopf near 26.25 deg: the fold's complex pair inside the unit circle at 25 deg, outside
+  // at 27.5 deg.
+  EXPECT_GT(zh->p2, 25.0);
+  EXPECT_LT(zh->p2, 27.5);
+  const Found z25 = at_rotation(25.0), z27 = at_rotation(27.5);
+  ASSERT_TRUE(z25.fold && z27.fold);
+  const auto pair_modulus = [](const Bifurcation& b) {
+    for (const auto& mu : b.multipliers) {
+      if (std::abs(mu.imag()) > 1e-6) return std::abs(mu);
+    }
+    return std::nan("");
+  };
+  EXPECT_LT(pair_modulus(*z25.fold), 1.0);
+  EXPECT_GT(pair_modulus(*z27.fold), 1.0);
+  // Bogdanov-Takens beyond -35.5 deg: there and at -34 deg each run finds a fold (a multiplier
+  // at +1 and a second real one below it) and then a Hopf point, nearer the fold the nearer the
+  // point; at -38 deg the fold's second real multiplier has passed +1 (its eigenvalue through
+  // zero): the point lies between.
+  EXPECT_LT(bt->p2, -35.5);
+  EXPECT_GT(bt->p2, -38.0);
+  const Found b34 = at_rotation(-34.0), b35 = at_rotation(-35.5), b38 = at_rotation(-38.0);
+  ASSERT_TRUE(b34.fold && b34.hopf && b35.fold && b35.hopf && b38.fold);
+  const double gap34 = std::abs(b34.hopf->parameter - b34.fold->parameter);
+  const double gap35 = std::abs(b35.hopf->parameter - b35.fold->parameter);
+  EXPECT_LT(gap35, gap34 / 3.0);
+  const auto second_real = [&](const Bifurcation& b) {
+    std::vector<double> m = moduli(b);
+    std::sort(m.begin(), m.end(), [](double x, double y) { return std::abs(x - 1.0) < std::abs(y - 1.0); });
+    return m.at(1);
+  };
+  EXPECT_LT(second_real(*b34.fold), second_real(*b35.fold));
+  EXPECT_LT(second_real(*b35.fold), 1.0);
+  EXPECT_GT(second_real(*b38.fold), 1.0);
+  // And the curve passes through the one-parameter folds at -34 and -35.5 deg.
+  for (const auto* f : {&b34, &b35}) {
+    const double rot = f == &b34 ? -34.0 : -35.5;
+    const auto& pts = r.curve.points;
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+      if ((pts[i - 1].p2 - rot) * (pts[i].p2 - rot) > 0.0) continue;
+      const double w = (rot - pts[i - 1].p2) / (pts[i].p2 - pts[i - 1].p2);
+      EXPECT_NEAR(pts[i - 1].p1 + w * (pts[i].p1 - pts[i - 1].p1), f->fold->parameter, 1e-4) << rot;
+      break;
+    }
+  }
 }
 
 TEST(BifurcationCurve, AFoldCurveOfResponsesGoesOnWhereItsNodesChartsChangeTheirBasis) {
