@@ -290,6 +290,33 @@ bool approaches_bogdanov_takens(const std::vector<const HopfCurvePoint*>& last) 
          std::abs(b) < std::abs(a);
 }
 
+/// On a Hopf curve: the critical pair's frequency over omega_o (the pair with Im > 0 nearest the
+/// imaginary axis), NaN when there is none.
+double pair_frequency(const HopfCurvePoint& p) {
+  double best = std::numeric_limits<double>::infinity(), w = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& l : p.eigenvalues) {
+    if (l.imag() > 1e-9 && std::abs(l.real()) < best) {
+      best = std::abs(l.real());
+      w = l.imag();
+    }
+  }
+  return w;
+}
+
+/// [omega_o] Below this frequency a Hopf curve is taken to be near a Bogdanov-Takens point: its
+/// first Lyapunov coefficient grows like a power of 1/omega there (the normal form's scaling), so
+/// its sign is no test of a generalized Hopf point, and an end the tracer reaches with the
+/// frequency still shrinking is that point.
+constexpr double kNearBogdanovTakens = 0.05;
+
+/// A Hopf curve's end approaching a Bogdanov-Takens point: the frequency below
+/// kNearBogdanovTakens and shrinking over the last three points (in the order the curve came).
+bool frequency_goes_to_zero(const std::vector<const HopfCurvePoint*>& last) {
+  if (last.size() < 3) return false;
+  const double a = pair_frequency(*last[0]), b = pair_frequency(*last[1]), c = pair_frequency(*last[2]);
+  return std::isfinite(a) && std::isfinite(b) && std::isfinite(c) && c < kNearBogdanovTakens && c < b && b < a;
+}
+
 double bialternate_other(const HopfCurvePoint& p, bool pair) {
   // The eigenvalues other than the critical pair: their product (zero-Hopf) or, if they are a
   // complex pair, their real part (double Hopf).
@@ -446,7 +473,8 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
       between(i, fold_other(a, true), fold_other(b, true), "zero_hopf");
       continue;
     }
-    if (a.lyapunov_coefficient && b.lyapunov_coefficient) {
+    if (a.lyapunov_coefficient && b.lyapunov_coefficient && pair_frequency(a) > kNearBogdanovTakens &&
+        pair_frequency(b) > kNearBogdanovTakens) {
       between(i, *a.lyapunov_coefficient, *b.lyapunov_coefficient, "generalized_hopf");
     }
     between(i, bialternate_other(a, false), bialternate_other(b, false), "zero_hopf");
@@ -462,12 +490,18 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
       out.codim2.push_back({"bogdanov_takens", end.p1, end.p2, index});
       continue;
     }
-    if (!fold || why.rfind("the corrector failed", 0) != 0 || out.points.size() < 3) continue;
+    const bool gave_up = why.rfind("the corrector failed", 0) == 0 || why.rfind("the curve turns too sharply", 0) == 0;
+    if (!gave_up || out.points.size() < 3) continue;
     const std::size_t m = out.points.size();
     const std::vector<const HopfCurvePoint*> last =
         back_end ? std::vector<const HopfCurvePoint*>{&out.points[2], &out.points[1], &out.points[0]}
                  : std::vector<const HopfCurvePoint*>{&out.points[m - 3], &out.points[m - 2], &out.points[m - 1]};
-    if (approaches_bogdanov_takens(last)) {
+    if (!fold && frequency_goes_to_zero(last)) {
+      why +=
+          fmt::format(", where the pair's frequency ({:.3g} omega_o) is going to zero (a Bogdanov-Takens point near)",
+                      pair_frequency(end));
+      out.codim2.push_back({"bogdanov_takens", end.p1, end.p2, index});
+    } else if (fold && approaches_bogdanov_takens(last)) {
       why += fmt::format(
           ", where a second real eigenvalue ({:.3g} omega_o) is going to zero to meet the fold's (a Bogdanov-Takens "
           "point near)",

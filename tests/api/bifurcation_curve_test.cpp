@@ -370,6 +370,53 @@ TEST(BifurcationCurve, TheShippedFoldInCmOffsetAndRotationMeetsAZeroHopfAndABogd
   }
 }
 
+TEST(BifurcationCurve, TheHopfCurveFromTheSameBranchEndsInTheBogdanovTakensPointOnTheFoldCurve) {
+  // The Hopf point a one-parameter run in cm_offset finds at -34 deg, followed in (cm_offset,
+  // rotation): its frequency goes to zero where it meets the fold curve of the test above (a
+  // Bogdanov-Takens point: the two meet tangentially), and its first Lyapunov coefficient grows
+  // like a power of 1/omega on the way; the sign it takes below 0.05 omega_o (there it flipped
+  // at 0.03) is no generalized Hopf point.
+  SAILCONE_RELEASE_ONLY("two curves; hopf_curve's tracer runs under the sanitizers in the tests above");
+  nlohmann::json j = test::shipped_config("fold-target-off-plane.json");
+  BifurcationCurveOptions o;
+  o.parameter = "sailcraft.cm_offset";
+  o.from = 0.6;
+  o.to = 0.1;
+  o.start = "8";
+  o.parameter2 = "simulation.imperfections.misalign_rotation_deg";
+  o.from2 = -179.0;
+  o.to2 = 179.0;
+  o.max_points = 2000;
+  o.follow = "fold";
+  const BifurcationCurveResult fold = continue_bifurcation_curve(config::SimulationDocument(j, "fold"), o);
+  j["simulation"]["imperfections"] = {{"misalign_rotation_deg", -34.0}};
+  o.follow = "hopf";
+  const BifurcationCurveResult hopf = continue_bifurcation_curve(config::SimulationDocument(j, "hopf"), o);
+  EXPECT_NEAR(hopf.start_p1, 0.30886, 1e-5);  // the one-parameter run's Hopf point at -34 deg
+  const auto bt = std::find_if(hopf.curve.codim2.begin(), hopf.curve.codim2.end(),
+                               [](const auto& c) { return c.type == "bogdanov_takens"; });
+  ASSERT_NE(bt, hopf.curve.codim2.end()) << hopf.curve.stop_reason;
+  for (const auto& c : hopf.curve.codim2) EXPECT_NE(c.type, "generalized_hopf") << c.p1 << " " << c.p2;
+  const auto& end = bt->point == 0 ? hopf.curve.points.front() : hopf.curve.points.back();
+  double pair = 1e9;  // the critical pair's frequency over omega_o: the eigenvalues' unit
+  for (const auto& l : end.eigenvalues) {
+    if (l.imag() > 0.0 && std::abs(l.real()) < 1e-6) pair = std::min(pair, l.imag());
+  }
+  EXPECT_LT(pair, 0.01);
+  // On the fold curve: its last points (toward the Bogdanov-Takens end) extrapolated linearly to
+  // the Hopf curve's end rotation give its cm offset.
+  const auto fbt = std::find_if(fold.curve.codim2.begin(), fold.curve.codim2.end(),
+                                [](const auto& c) { return c.type == "bogdanov_takens"; });
+  ASSERT_NE(fbt, fold.curve.codim2.end());
+  const auto& fp = fold.curve.points;
+  const auto& f1 = fbt->point == 0 ? fp[0] : fp[fp.size() - 1];
+  const auto& f0 = fbt->point == 0 ? fp[3] : fp[fp.size() - 4];
+  const double cm_on_fold = f1.p1 + (bt->p2 - f1.p2) * (f1.p1 - f0.p1) / (f1.p2 - f0.p2);
+  EXPECT_NEAR(bt->p1, cm_on_fold, 1e-3) << bt->p2;
+  EXPECT_LT(bt->p2, fbt->p2);  // the fold curve's corrector stopped short of it
+  EXPECT_GT(bt->p2, -38.0);    // the one-parameter runs of the test above bracket it
+}
+
 TEST(BifurcationCurve, AFoldCurveOfResponsesGoesOnWhereItsNodesChartsChangeTheirBasis) {
   // The same fold with the sun 5 deg off the normal: a fold of periodic responses, followed in
   // (cm_offset, target phi) by the minimally augmented shooting system (periodic/cycle_fold_curve).
