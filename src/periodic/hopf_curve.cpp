@@ -278,9 +278,9 @@ double second_real_eigenvalue(const HopfCurvePoint& p) {
 
 /// A fold curve's end where the corrector gave up, approaching a Bogdanov-Takens point: the
 /// augmenting function (the real eigenvalue nearest zero) is not smooth where a second real
-/// eigenvalue meets the fold's, so the curve stops short of it. `pts` ends at the end (its
-/// last three points in the order the curve came). The second real eigenvalue at the end is
-/// within kNear [omega_o] of zero and has shrunk over the last three points.
+/// eigenvalue meets the fold's, so the curve stops short of it. `last` holds the curve's last
+/// three points in the order it came, the end last: the second real eigenvalue at the end is
+/// within kNear [omega_o] of zero and has shrunk over them.
 bool approaches_bogdanov_takens(const std::vector<const HopfCurvePoint*>& last) {
   constexpr double kNear = 0.02;  // [omega_o]: a time scale of 8 orbits and more
   if (last.size() < 3) return false;
