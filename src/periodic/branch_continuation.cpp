@@ -225,7 +225,7 @@ class Continuer {
     Eigen::VectorXd carried;
     if (previous && previous_nodes && !same_chart_axes(*previous_nodes, s.nodes)) {
       carried = *previous;
-      carried.head(n) = transport_displacement(ForcedSystem(plant(s.q)), *previous_nodes, s.nodes, previous->head(n));
+      carried.head(n) = carry_displacement(ForcedSystem(plant(s.q)), *previous_nodes, s.nodes, previous->head(n));
       previous = &carried;
     }
     Eigen::MatrixXd a(n + 1, n + 1);

@@ -103,9 +103,8 @@ class FoldTracer {
   /// jumped (periodic/branch_continuation's arclength_row says why).
   [[nodiscard]] VecX carried(const VecX& v, const std::vector<ReducedState>& from, const std::vector<ReducedState>& to,
                              const Vec2& s) const {
-    if (same_chart_axes(from, to)) return v;
     VecX out = v;
-    out.head(n_) = transport_displacement(system(s), from, to, v.head(n_));
+    out.head(n_) = carry_displacement(system(s), from, to, v.head(n_));
     return out;
   }
 

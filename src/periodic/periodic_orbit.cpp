@@ -580,6 +580,11 @@ Eigen::VectorXd transport_displacement(const ForcedSystem& system, const std::ve
   return out;
 }
 
+Eigen::VectorXd carry_displacement(const ForcedSystem& system, const std::vector<ReducedState>& from,
+                                   const std::vector<ReducedState>& to, const Eigen::VectorXd& delta) {
+  return same_chart_axes(from, to) ? delta : transport_displacement(system, from, to, delta);
+}
+
 Eigen::VectorXd chart_coordinates(const ForcedSystem& system, const std::vector<ReducedState>& base,
                                   const std::vector<ReducedState>& nodes) {
   const int d = shooting_dimension(system);

@@ -216,17 +216,35 @@ TEST(BifurcationCurve, TheBranchPointsOfFig7sPitchforkAreACurveInTheSymmetryPlan
   }
 }
 
-/// The shipped fold (analysis/fold-target-off-plane.json), found from cm_offset 0.22 down to
-/// 0.18 and followed in (cm_offset, target phi) over phi in [from2, to2] [rad].
-BifurcationCurveOptions shipped_fold_in_cm_and_target_phi(double from2, double to2) {
+/// The shipped fold (analysis/fold-target-off-plane.json): the `follow` point the one-parameter
+/// run in cm_offset from `from` to `to` [m] finds on response `start` (empty: the one the
+/// simulation settles on), followed in (cm_offset, parameter2) over [from2, to2].
+BifurcationCurveOptions shipped_fold_curve(double from, double to, const std::string& start,
+                                           const std::string& parameter2, const std::string& follow, double from2,
+                                           double to2) {
   BifurcationCurveOptions o;
   o.parameter = "sailcraft.cm_offset";
-  o.from = 0.22;
-  o.to = 0.18;
-  o.parameter2 = "simulation.controls.target.phi";
-  o.follow = "fold";
+  o.from = from;
+  o.to = to;
+  o.start = start;
+  o.parameter2 = parameter2;
+  o.follow = follow;
   o.from2 = from2;
   o.to2 = to2;
+  return o;
+}
+
+/// That fold followed in (cm_offset, target phi) over phi in [from2, to2] [rad].
+BifurcationCurveOptions shipped_fold_in_cm_and_target_phi(double from2, double to2) {
+  return shipped_fold_curve(0.22, 0.18, "", "simulation.controls.target.phi", "fold", from2, to2);
+}
+
+/// From the stable equilibrium at 0.6 m (response 8 of `periodic` there), in (cm_offset,
+/// misalignment rotation) over the whole circle.
+BifurcationCurveOptions shipped_fold_in_cm_and_rotation(const std::string& follow) {
+  BifurcationCurveOptions o =
+      shipped_fold_curve(0.6, 0.1, "8", "simulation.imperfections.misalign_rotation_deg", follow, -179.0, 179.0);
+  o.max_points = 2000;
   return o;
 }
 
@@ -283,16 +301,7 @@ TEST(BifurcationCurve, TheShippedFoldInCmOffsetAndRotationMeetsAZeroHopfAndABogd
   SAILCONE_RELEASE_ONLY("eight continuations; hopf_curve's fold tracer runs under the sanitizers in the tests above");
   const nlohmann::json j = test::shipped_config("fold-target-off-plane.json");
   const config::SimulationDocument doc(j, "fold");
-  BifurcationCurveOptions o;
-  o.parameter = "sailcraft.cm_offset";
-  o.from = 0.6;
-  o.to = 0.1;
-  o.start = "8";
-  o.parameter2 = "simulation.imperfections.misalign_rotation_deg";
-  o.follow = "fold";
-  o.from2 = -179.0;
-  o.to2 = 179.0;
-  o.max_points = 2000;
+  const BifurcationCurveOptions o = shipped_fold_in_cm_and_rotation("fold");
   const BifurcationCurveResult r = continue_bifurcation_curve(doc, o);
   const auto find = [&](const std::string& type) {
     return std::find_if(r.curve.codim2.begin(), r.curve.codim2.end(), [&](const auto& c) { return c.type == type; });
@@ -378,20 +387,11 @@ TEST(BifurcationCurve, TheHopfCurveFromTheSameBranchEndsInTheBogdanovTakensPoint
   // at 0.03) is no generalized Hopf point.
   SAILCONE_RELEASE_ONLY("two curves; hopf_curve's tracer runs under the sanitizers in the tests above");
   nlohmann::json j = test::shipped_config("fold-target-off-plane.json");
-  BifurcationCurveOptions o;
-  o.parameter = "sailcraft.cm_offset";
-  o.from = 0.6;
-  o.to = 0.1;
-  o.start = "8";
-  o.parameter2 = "simulation.imperfections.misalign_rotation_deg";
-  o.from2 = -179.0;
-  o.to2 = 179.0;
-  o.max_points = 2000;
-  o.follow = "fold";
-  const BifurcationCurveResult fold = continue_bifurcation_curve(config::SimulationDocument(j, "fold"), o);
+  const BifurcationCurveResult fold =
+      continue_bifurcation_curve(config::SimulationDocument(j, "fold"), shipped_fold_in_cm_and_rotation("fold"));
   j["simulation"]["imperfections"] = {{"misalign_rotation_deg", -34.0}};
-  o.follow = "hopf";
-  const BifurcationCurveResult hopf = continue_bifurcation_curve(config::SimulationDocument(j, "hopf"), o);
+  const BifurcationCurveResult hopf =
+      continue_bifurcation_curve(config::SimulationDocument(j, "hopf"), shipped_fold_in_cm_and_rotation("hopf"));
   EXPECT_NEAR(hopf.start_p1, 0.30886, 1e-5);  // the one-parameter run's Hopf point at -34 deg
   const auto bt = std::find_if(hopf.curve.codim2.begin(), hopf.curve.codim2.end(),
                                [](const auto& c) { return c.type == "bogdanov_takens"; });

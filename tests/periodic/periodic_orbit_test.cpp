@@ -445,6 +445,9 @@ TEST(PeriodicOrbit, ChartCoordinatesInvertDisplacementsAndAreCarriedAcrossABasis
   // Read in b's chart as they are, a's coordinates move n elsewhere: by about |delta|.
   EXPECT_GT((displace_nodes(sys, b, delta).front().n_L - moved.front().n_L).norm(), 1e-3);
   EXPECT_THROW((void)transport_displacement(sys, a, b, Eigen::VectorXd::Zero(4)), std::invalid_argument);
+  // What a continuation carries: unchanged within one chart axis, transported across a jump.
+  EXPECT_EQ(carry_displacement(sys, a, a, delta), delta);
+  EXPECT_EQ(carry_displacement(sys, a, b, delta), carried);
 }
 
 TEST(PeriodicOrbit, OptionsOutsideTheirRangesAreRefusedNamingThem) {

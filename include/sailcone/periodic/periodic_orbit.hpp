@@ -171,6 +171,11 @@ struct ShootingEquations {
 /// tangent planes).
 [[nodiscard]] Eigen::VectorXd transport_displacement(const ForcedSystem& system, const std::vector<ReducedState>& from,
                                                      const std::vector<ReducedState>& to, const Eigen::VectorXd& delta);
+/// delta itself where every node of `from` and `to` has its chart on the same axis (the charts
+/// then differ by a turn of the order of a step, which a predictor-corrector absorbs), else
+/// transport_displacement: what a continuation does with a vector it carries from point to point.
+[[nodiscard]] Eigen::VectorXd carry_displacement(const ForcedSystem& system, const std::vector<ReducedState>& from,
+                                                 const std::vector<ReducedState>& to, const Eigen::VectorXd& delta);
 /// The chart coordinates of `nodes` in the charts of `base`'s nodes: the inverse of
 /// displace_nodes (displace_nodes(base, chart_coordinates(base, x)) is x).
 [[nodiscard]] Eigen::VectorXd chart_coordinates(const ForcedSystem& system, const std::vector<ReducedState>& base,
