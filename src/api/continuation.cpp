@@ -111,9 +111,12 @@ ContinuationResult continue_response(const config::SimulationDocument& config, c
     const PeriodicAnalysis a = periodic_responses(start_spec, po);
     const std::size_t pick = pick_start(a, options.start, options.parameter, options.from);
     const PeriodicResponse& chosen = a.responses[pick];
+    // found_from names the equilibrium the response continues where the λ continuation found it:
+    // then "continued from" would say it twice.
+    const std::string& found = chosen.found_from.front();
+    const bool named = !chosen.continues || found.find(*chosen.continues) != std::string::npos;
     r.start = fmt::format("response {} of the periodic analysis ({}{})", pick,
-                          chosen.continues ? "continued from " + *chosen.continues + ", " : std::string(),
-                          chosen.found_from.front());
+                          named ? std::string() : "continued from " + *chosen.continues + ", ", found);
     r.reference_L = chosen.reference_L;
     started = c.start(chosen.orbit.nodes);
   }

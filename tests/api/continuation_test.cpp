@@ -429,7 +429,10 @@ TEST(Continuation, StartChoosesTheTargetInsteadOfTheSimulationsResponse) {
   EXPECT_NEAR(plain.points.front().pointing_error_mean * constants::deg_per_rad, 99.0208, 1e-3);
   o.start = "III.A.2+";
   const ContinuationResult target = continue_response(doc, o);
-  EXPECT_NE(target.start.find("continued from III.A.2+"), std::string::npos) << target.start;
+  // Named once: "continued from III.A.2+" beside found_from's "equilibrium III.A.2+ ..." said it twice.
+  const std::size_t named = target.start.find("III.A.2+");
+  ASSERT_NE(named, std::string::npos) << target.start;
+  EXPECT_EQ(target.start.find("III.A.2+", named + 1), std::string::npos) << target.start;
   EXPECT_LT(target.points.front().pointing_error_mean, 1e-8);  // on the target itself
   // Unstable at 3e-3, stabilized by more damping: the Hopf point is min-damping's k_d,min for
   // the same target (an independent search, from the top of its range downward), to 1e-6.
