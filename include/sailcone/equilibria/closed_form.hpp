@@ -35,14 +35,14 @@ namespace sailcone::equilibria {
 [[nodiscard]] Equilibrium type_iii_equilibrium_at(const model::Coefficients& k, EquilibriumType type, double beta,
                                                   double cos_beta, double sin_beta);
 
-/// Every equilibrium at inertial spin omega_n [rad/s], with its closed-form margins.
-/// Type II appear only when omega_n == 0 exactly; a type III branch whose K is zero
-/// (a continuum at zero spin, excluded by the paper as non-generic) is not listed.
 /// [-] n_L of the type III equilibrium `type` at cone angle beta, from cos and sin of beta: the
 /// n_L of type_iii_equilibrium_at (the same bits) without its spin and margins (a scan that
 /// needs only the attitude).
 [[nodiscard]] Eigen::Vector3d type_iii_normal_L(EquilibriumType type, double cos_beta, double sin_beta);
 
+/// Every equilibrium at inertial spin omega_n [rad/s], with its closed-form margins.
+/// Type II appear only when omega_n == 0 exactly; a type III branch whose K is zero
+/// (a continuum at zero spin, excluded by the paper as non-generic) is not listed.
 [[nodiscard]] EquilibriumSet closed_form_equilibria(const model::Coefficients& k, double omega_n);
 
 }  // namespace sailcone::equilibria
