@@ -42,6 +42,50 @@ Spectrum spectrum(const Eigen::Matrix4d& a, std::complex<double> guess, CurveTyp
   return s;
 }
 
+/// What a step of the tracer holds fixed besides the chart: the critical eigenvalue it follows
+/// (a Hopf curve), and the bordering vectors of the fold function (fold and branch-point curves):
+/// b and c, the left and right null vectors of the chart Jacobian at the step's start.
+struct Anchor {
+  std::complex<double> lambda;
+  Eigen::Vector4d b = Eigen::Vector4d::Zero(), c = Eigen::Vector4d::Zero();
+};
+
+/// The bordering vectors at a chart Jacobian: its left and right singular vectors of the least
+/// singular value (Govaerts' choice, as MatCont updates them after each point).
+void set_border(Anchor& anchor, const Eigen::Matrix4d& a) {
+  const Eigen::JacobiSVD<Eigen::Matrix4d> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  anchor.b = svd.matrixU().col(3);
+  anchor.c = svd.matrixV().col(3);
+}
+
+/// The minimally augmented fold function (Govaerts 2000; MatCont's LP curve): g of
+///   [A b; c^T 0] [v; g] = [0; 1],
+/// zero exactly where A is singular, and smooth there while A's rank is 3, through a
+/// Bogdanov-Takens point (a double zero eigenvalue), where the real eigenvalue nearest zero is not.
+double fold_function(const Eigen::Matrix4d& a, const Anchor& anchor) {
+  Eigen::Matrix<double, 5, 5> m;
+  m.topLeftCorner<4, 4>() = a;
+  m.topRightCorner<4, 1>() = anchor.b;
+  m.bottomLeftCorner<1, 4>() = anchor.c.transpose();
+  m(4, 4) = 0.0;
+  Eigen::Matrix<double, 5, 1> rhs = Eigen::Matrix<double, 5, 1>::Zero();
+  rhs(4) = 1.0;
+  return m.partialPivLu().solve(rhs)(4);
+}
+
+/// On a Hopf curve: the critical pair's frequency over omega_o (the pair with Im > 0 nearest the
+/// imaginary axis), NaN when there is none.
+double pair_frequency(const HopfCurvePoint& p) {
+  double best = std::numeric_limits<double>::infinity(), w = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& l : p.eigenvalues) {
+    if (l.imag() > 1e-9 && std::abs(l.real()) < best) {
+      best = std::abs(l.real());
+      w = l.imag();
+    }
+  }
+  return w;
+}
+
 class Tracer {
  public:
   Tracer(const PlantAt2& plant_at, const HopfCurveOptions& o) : plant_at_(plant_at), o_(o) {}
@@ -50,8 +94,7 @@ class Tracer {
   [[nodiscard]] double p2(double s2) const { return o_.p2_min + s2 * (o_.p2_max - o_.p2_min); }
 
   /// The augmented residual at z = (y, s1, s2) in the chart at `center`.
-  std::optional<Vec5> residual(const Vec6& z, const Eigen::Vector3d& center, std::complex<double> guess,
-                               Spectrum* spec = nullptr) const {
+  std::optional<Vec5> residual(const Vec6& z, const Eigen::Vector3d& center, const Anchor& anchor) const {
     PlantWithSpin ps;
     try {
       ps = plant_at_(p1(z(4)), p2(z(5)));
@@ -62,31 +105,73 @@ class Tracer {
     const EquilibriumChart chart(sys, center, ps.omega_n);
     const Eigen::Vector4d y = z.head<4>();
     const Eigen::Vector4d f = chart.field(y);
+    const Eigen::Matrix4d a = chart_jacobian(chart, y);
+    Vec5 r;
+    if (o_.type == CurveType::hopf) {
+      const Spectrum s = spectrum(a, anchor.lambda, o_.type);
+      if (s.critical < 0) return std::nullopt;
+      r << f, s.values(s.critical).real();
+    } else {
+      r << f, fold_function(a, anchor);
+    }
+    return r;
+  }
+
+  /// The chart Jacobian at y by central differences.
+  static Eigen::Matrix4d chart_jacobian(const EquilibriumChart& chart, const Eigen::Vector4d& y) {
     Eigen::Matrix4d a;
     for (int k = 0; k < 4; ++k) {
       Eigen::Vector4d e = Eigen::Vector4d::Zero();
       e(k) = 1e-6;
       a.col(k) = (chart.field(y + e) - chart.field(y - e)) / 2e-6;
     }
-    const Spectrum s = spectrum(a, guess, o_.type);
-    if (s.critical < 0) return std::nullopt;
-    if (spec) *spec = s;
-    Vec5 r;
-    r << f, s.values(s.critical).real();
-    return r;
+    return a;
   }
 
-  std::optional<Mat56> jacobian(const Vec6& z, const Eigen::Vector3d& center, std::complex<double> guess) const {
+  /// The spectrum at a converged z, with the critical eigenvalue nearest the anchor's (a Hopf
+  /// curve) or the real one nearest zero (a fold or branch-point curve).
+  Spectrum spectrum_at(const Vec6& z, const Eigen::Vector3d& center, const Anchor& anchor) const {
+    const PlantWithSpin ps = plant_at_(p1(z(4)), p2(z(5)));
+    const ForcedSystem sys(ps.plant);
+    const EquilibriumChart chart(sys, center, ps.omega_n);
+    const bool fold = o_.type != CurveType::hopf;
+    Spectrum s =
+        spectrum(chart_jacobian(chart, z.head<4>()), fold ? std::complex<double>(0.0, 0.0) : anchor.lambda, o_.type);
+    if (fold && s.critical < 0) {
+      // At a Bogdanov-Takens point the double zero eigenvalue may come out of the solver as a
+      // pair a rounding apart from the real axis: the eigenvalue nearest zero is the fold's.
+      s.critical = 0;
+      for (int i = 1; i < 4; ++i) {
+        if (std::abs(s.values(i)) < std::abs(s.values(s.critical))) s.critical = i;
+      }
+    }
+    return s;
+  }
+
+  /// The anchor for steps from the converged z: the critical eigenvalue there and, on a fold or
+  /// branch-point curve, the bordering vectors of the chart Jacobian at z in the chart at `center`.
+  Anchor anchor_at(const Vec6& z, const Eigen::Vector3d& center, std::complex<double> lambda) const {
+    Anchor anchor{lambda};
+    if (o_.type != CurveType::hopf) {
+      const PlantWithSpin ps = plant_at_(p1(z(4)), p2(z(5)));
+      const ForcedSystem sys(ps.plant);
+      const EquilibriumChart chart(sys, center, ps.omega_n);
+      set_border(anchor, chart_jacobian(chart, z.head<4>()));
+    }
+    return anchor;
+  }
+
+  std::optional<Mat56> jacobian(const Vec6& z, const Eigen::Vector3d& center, const Anchor& anchor) const {
     Mat56 j;
     for (int k = 0; k < 6; ++k) {
       Vec6 e = Vec6::Zero();
       e(k) = 1e-6;
-      const auto rp = residual(z + e, center, guess);
-      const auto rm = residual(z - e, center, guess);
+      const auto rp = residual(z + e, center, anchor);
+      const auto rm = residual(z - e, center, anchor);
       if (rp && rm) {
         j.col(k) = (*rp - *rm) / 2e-6;
       } else if (rp || rm) {
-        const auto r0 = residual(z, center, guess);
+        const auto r0 = residual(z, center, anchor);
         if (!r0) return std::nullopt;
         j.col(k) = rp ? Vec5((*rp - *r0) / 1e-6) : Vec5((*r0 - *rm) / 1e-6);
       } else {
@@ -98,10 +183,10 @@ class Tracer {
 
   /// Newton on (residual, t.(z - base) - h) from z.
   bool correct(Vec6& z, const Vec6& base, const Vec6& t, double h, const Eigen::Vector3d& center,
-               std::complex<double> guess) const {
+               const Anchor& anchor) const {
     for (int it = 0; it < 20; ++it) {
-      const auto r = residual(z, center, guess);
-      const auto j = jacobian(z, center, guess);
+      const auto r = residual(z, center, anchor);
+      const auto j = jacobian(z, center, anchor);
       if (!r || !j) return false;
       Eigen::Matrix<double, 6, 6> m;
       m.topRows<5>() = *j;
@@ -111,8 +196,8 @@ class Tracer {
       const Vec6 step = m.fullPivLu().solve(rhs);
       if (!step.allFinite() || step.norm() > 0.5) return false;
       z += step;
-      // The critical real part comes from differences of differences: its noise floor is about
-      // 1e-11, where Newton stops gaining.
+      // The critical real part (or the fold function) comes from differences of differences: its
+      // noise floor is about 1e-11, where Newton stops gaining.
       if (step.norm() < 1e-8 && r->norm() < 1e-9) return true;
     }
     return false;
@@ -124,10 +209,9 @@ class Tracer {
   }
 
   /// A converged point: its curve record, with the chart's state.
-  HopfCurvePoint record(const Vec6& z, const Eigen::Vector3d& center, std::complex<double> guess,
-                        Eigen::Vector3d& n_out, std::complex<double>& lambda_out) const {
-    Spectrum s;
-    (void)residual(z, center, guess, &s);
+  HopfCurvePoint record(const Vec6& z, const Eigen::Vector3d& center, const Anchor& anchor, Eigen::Vector3d& n_out,
+                        std::complex<double>& lambda_out) const {
+    const Spectrum s = spectrum_at(z, center, anchor);
     const PlantWithSpin ps = plant_at_(p1(z(4)), p2(z(5)));
     const ForcedSystem sys(ps.plant);
     const EquilibriumChart chart(sys, center, ps.omega_n);
@@ -178,14 +262,92 @@ class Tracer {
     return out / out.norm();
   }
 
+  /// Where the test function `test` changes sign on the curve between its consecutive points a
+  /// and b (test(a) and test(b) of opposite signs): the curve is followed from a toward b by the
+  /// same corrector, and the Illinois variant of regula falsi in the arclength h from a brackets
+  /// the zero (MatCont locates its test functions' zeros so, on the curve, not between its
+  /// points). Returns (p1, p2) there, or nothing when the bracket cannot be followed (then the
+  /// caller keeps the linear interpolation).
+  std::optional<Eigen::Vector2d> locate(const HopfCurvePoint& a, const HopfCurvePoint& b,
+                                        const std::function<double(const HopfCurvePoint&)>& test) const {
+    const double fa = test(a), fb = test(b);
+    if (!std::isfinite(fa) || !std::isfinite(fb) || (fa > 0.0) == (fb > 0.0)) return std::nullopt;
+    Vec6 za = Vec6::Zero();
+    za(4) = (a.p1 - o_.p1_min) / (o_.p1_max - o_.p1_min);
+    za(5) = (a.p2 - o_.p2_min) / (o_.p2_max - o_.p2_min);
+    const Eigen::Vector2d sb((b.p1 - o_.p1_min) / (o_.p1_max - o_.p1_min),
+                             (b.p2 - o_.p2_min) / (o_.p2_max - o_.p2_min));
+    const Eigen::Vector3d center = a.n_L;
+    std::complex<double> lambda(0.0, 0.0);
+    if (o_.type == CurveType::hopf) lambda = {0.0, pair_frequency(a)};
+    if (!std::isfinite(lambda.imag())) return std::nullopt;
+    const Anchor anchor = anchor_at(za, center, lambda);
+    const auto j = jacobian(za, center, anchor);
+    if (!j) return std::nullopt;
+    Vec6 t = null_vector(*j);
+    const Eigen::Vector2d ds = sb - za.tail<2>();
+    if (t.tail<2>().dot(ds) < 0.0) t = -t;
+    const double tp = t.tail<2>().squaredNorm();
+    if (tp < 1e-12) return std::nullopt;
+    // The arclength to b: at least the parameters' part of a straight chord, lengthened while the
+    // point it lands on is short of the sign change and not well past b.
+    double h_hi = t.tail<2>().dot(ds) / tp;
+    auto at = [&](double h, Vec6& z, double& f) {
+      z = za + h * t;
+      if (!correct(z, za, t, h, center, anchor)) return false;
+      Eigen::Vector3d n;
+      std::complex<double> l;
+      HopfCurvePoint q = record(z, center, anchor, n, l);
+      // Orient q's null vector as a's: the cusp's a takes its sign from it.
+      if (q.fold_null_vector_L.dot(a.fold_null_vector_L) < 0.0) {
+        q.fold_null_vector_L = -q.fold_null_vector_L;
+        if (q.fold_coefficient) q.fold_coefficient = -*q.fold_coefficient;
+      }
+      f = test(q);
+      return std::isfinite(f);
+    };
+    Vec6 z_hi;
+    double f_hi = 0.0;
+    for (int grow = 0;; ++grow) {
+      if (!at(h_hi, z_hi, f_hi)) return std::nullopt;
+      if ((f_hi > 0.0) != (fa > 0.0)) break;
+      if (grow == 8 || (z_hi.tail<2>() - za.tail<2>()).dot(ds) > 2.0 * ds.squaredNorm()) return std::nullopt;
+      h_hi *= 1.5;
+    }
+    double h_lo = 0.0, f_lo = fa;
+    Vec6 z_best = z_hi;
+    int side = 0;
+    for (int it = 0; it < 40 && h_hi - h_lo > 1e-9; ++it) {
+      const double h = (h_lo * f_hi - h_hi * f_lo) / (f_hi - f_lo);
+      Vec6 z;
+      double f = 0.0;
+      if (!at(h, z, f)) return std::nullopt;
+      z_best = z;
+      if (f == 0.0) break;
+      if ((f > 0.0) == (f_lo > 0.0)) {
+        h_lo = h;
+        f_lo = f;
+        if (side == -1) f_hi *= 0.5;
+        side = -1;
+      } else {
+        h_hi = h;
+        f_hi = f;
+        if (side == 1) f_lo *= 0.5;
+        side = 1;
+      }
+    }
+    return Eigen::Vector2d(p1(z_best(4)), p2(z_best(5)));
+  }
+
   /// One direction from the start; the points after the start, in order, and why it stopped.
   std::string trace(Eigen::Vector3d center, std::complex<double> lambda, Vec6 t, std::vector<HopfCurvePoint>& pts,
                     Vec6 z0) const {
     double h = std::min(0.02, o_.max_step);
     Vec6 z = z0;  // in the chart at `center`: y = 0 there
+    Anchor anchor = anchor_at(z, center, lambda);
     while (pts.size() < o_.max_points) {
       Vec6 pred = z + h * t;
-      if (!correct(pred, z, t, h, center, lambda)) {
+      if (!correct(pred, z, t, h, center, anchor)) {
         h *= 0.5;
         if (h < 1e-6) return "the corrector failed at the smallest step";
         continue;
@@ -199,14 +361,14 @@ class Tracer {
           if (pred(k) < 0.0) f = std::min(f, (0.0 - z(k)) / (pred(k) - z(k)));
         }
         Vec6 edge = z + f * h * t;
-        if (f > 1e-9 && correct(edge, z, t, f * h, center, lambda)) {
+        if (f > 1e-9 && correct(edge, z, t, f * h, center, anchor)) {
           Eigen::Vector3d n;
           std::complex<double> l;
-          pts.push_back(record(edge, center, lambda, n, l));
+          pts.push_back(record(edge, center, anchor, n, l));
         }
         return "reached the parameters' box";
       }
-      const auto j = jacobian(pred, center, lambda);
+      const auto j = jacobian(pred, center, anchor);
       if (!j) {
         return o_.type == CurveType::hopf
                    ? "no complex pair: the frequency went to zero (a Bogdanov-Takens point near)"
@@ -221,7 +383,7 @@ class Tracer {
       }
       Eigen::Vector3d n;
       std::complex<double> l;
-      pts.push_back(record(pred, center, lambda, n, l));
+      pts.push_back(record(pred, center, anchor, n, l));
       // Re-centre the chart on the new equilibrium.
       const PlantWithSpin ps = plant_at_(p1(pred(4)), p2(pred(5)));
       const ForcedSystem sys(ps.plant);
@@ -229,9 +391,9 @@ class Tracer {
       const EquilibriumChart new_chart(sys, n, ps.omega_n);
       t = rechart(tn, old_chart, new_chart);
       center = n;
-      lambda = l;
       z = pred;
       z.head<4>().setZero();
+      anchor = anchor_at(z, center, l);
       h = std::min(1.3 * h, o_.max_step);
     }
     return "max_points";
@@ -288,19 +450,6 @@ bool approaches_bogdanov_takens(const std::vector<const HopfCurvePoint*>& last) 
                c = second_real_eigenvalue(*last[2]);
   return std::isfinite(a) && std::isfinite(b) && std::isfinite(c) && std::abs(c) < kNear && std::abs(c) < std::abs(b) &&
          std::abs(b) < std::abs(a);
-}
-
-/// On a Hopf curve: the critical pair's frequency over omega_o (the pair with Im > 0 nearest the
-/// imaginary axis), NaN when there is none.
-double pair_frequency(const HopfCurvePoint& p) {
-  double best = std::numeric_limits<double>::infinity(), w = std::numeric_limits<double>::quiet_NaN();
-  for (const auto& l : p.eigenvalues) {
-    if (l.imag() > 1e-9 && std::abs(l.real()) < best) {
-      best = std::abs(l.real());
-      w = l.imag();
-    }
-  }
-  return w;
 }
 
 /// [omega_o] Below this frequency a Hopf curve is taken to be near a Bogdanov-Takens point: its
@@ -416,17 +565,18 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
   Vec6 pin = Vec6::Zero();
   pin(5) = 1.0;
   Vec6 z_start = z;
-  if (!tr.correct(z_start, z, pin, 0.0, *n0, lambda)) {
+  const Anchor anchor0 = tr.anchor_at(z, *n0, lambda);
+  if (!tr.correct(z_start, z, pin, 0.0, *n0, anchor0)) {
     throw input_error(fold ? "start: Newton on the fold system does not converge from the located point"
                            : "start: Newton on the Hopf system does not converge from the located Hopf point");
   }
-  const auto j0 = tr.jacobian(z_start, *n0, lambda);
+  const auto j0 = tr.jacobian(z_start, *n0, anchor0);
   if (!j0) throw input_error("start: the augmented system is undefined at the start");
   const Vec6 t0 = Tracer::null_vector(*j0);
   HopfCurve out;
   Eigen::Vector3d n_start;
   std::complex<double> l_start;
-  const HopfCurvePoint first = tr.record(z_start, *n0, lambda, n_start, l_start);
+  const HopfCurvePoint first = tr.record(z_start, *n0, anchor0, n_start, l_start);
   Vec6 zc = z_start;
   zc.head<4>().setZero();
   const EquilibriumChart c0(sys, *n0, ps.omega_n);
@@ -440,14 +590,31 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
   out.points.push_back(first);
   out.points.insert(out.points.end(), fwd.begin(), fwd.end());
   out.stop_reason = fmt::format("one end: {}; the other: {}", why_back, why_fwd);
-  // Codimension-two points between consecutive points, by linear interpolation.
-  auto between = [&](std::size_t i, double f0, double f1, const char* type) {
-    if (!std::isfinite(f0) || !std::isfinite(f1) || (f0 > 0.0) == (f1 > 0.0)) return;
-    const double w = f0 / (f0 - f1);
+  // Codimension-two points between consecutive points where a test function changes sign,
+  // located on the curve (Tracer::locate), or by linear interpolation where that fails.
+  using Test = std::function<double(const HopfCurvePoint&)>;
+  auto between = [&](std::size_t i, const Test& test, const char* type) {
     const HopfCurvePoint& a = out.points[i - 1];
     const HopfCurvePoint& b = out.points[i];
-    out.codim2.push_back({type, a.p1 + w * (b.p1 - a.p1), a.p2 + w * (b.p2 - a.p2), i});
+    const double f0 = test(a), f1 = test(b);
+    if (!std::isfinite(f0) || !std::isfinite(f1) || (f0 > 0.0) == (f1 > 0.0)) return false;
+    if (const auto at = tr.locate(a, b, test)) {
+      out.codim2.push_back({type, (*at)(0), (*at)(1), i});
+    } else {
+      const double w = f0 / (f0 - f1);
+      out.codim2.push_back({type, a.p1 + w * (b.p1 - a.p1), a.p2 + w * (b.p2 - a.p2), i});
+    }
+    return true;
   };
+  const auto nan = std::numeric_limits<double>::quiet_NaN();
+  const Test product_of_others = [](const HopfCurvePoint& p) { return fold_other(p, false); };
+  const Test other_pair = [](const HopfCurvePoint& p) { return fold_other(p, true); };
+  const Test fold_coefficient = [nan](const HopfCurvePoint& p) { return p.fold_coefficient.value_or(nan); };
+  const Test lyapunov = [nan](const HopfCurvePoint& p) {
+    return pair_frequency(p) > kNearBogdanovTakens ? p.lyapunov_coefficient.value_or(nan) : nan;
+  };
+  const Test zero_hopf = [](const HopfCurvePoint& p) { return bialternate_other(p, false); };
+  const Test double_hopf = [](const HopfCurvePoint& p) { return bialternate_other(p, true); };
   if (fold) {
     // Orient v continuously along the curve (outward from the start), and a with it.
     const std::size_t s0 = back.size();
@@ -462,23 +629,18 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
     for (std::size_t i = s0; i-- > 0;) orient(i + 1, i);
   }
   for (std::size_t i = 1; i < out.points.size(); ++i) {
-    const HopfCurvePoint& a = out.points[i - 1];
-    const HopfCurvePoint& b = out.points[i];
     if (fold) {
-      // On a branch-point curve a is zero by the symmetry: its sign is noise, not a cusp.
-      if (options.type == CurveType::fold && a.fold_coefficient && b.fold_coefficient) {
-        between(i, *a.fold_coefficient, *b.fold_coefficient, "cusp");
-      }
-      between(i, fold_other(a, false), fold_other(b, false), "bogdanov_takens");
-      between(i, fold_other(a, true), fold_other(b, true), "zero_hopf");
+      const bool bogdanov_takens = between(i, product_of_others, "bogdanov_takens");
+      // On a branch-point curve a is zero by the symmetry: its sign is noise, not a cusp. At a
+      // Bogdanov-Takens point w^T v goes through zero (v is then in A's range), so a, normalized
+      // by it, changes sign through a pole: that is the Bogdanov-Takens point, not a cusp.
+      if (options.type == CurveType::fold && !bogdanov_takens) between(i, fold_coefficient, "cusp");
+      between(i, other_pair, "zero_hopf");
       continue;
     }
-    if (a.lyapunov_coefficient && b.lyapunov_coefficient && pair_frequency(a) > kNearBogdanovTakens &&
-        pair_frequency(b) > kNearBogdanovTakens) {
-      between(i, *a.lyapunov_coefficient, *b.lyapunov_coefficient, "generalized_hopf");
-    }
-    between(i, bialternate_other(a, false), bialternate_other(b, false), "zero_hopf");
-    between(i, bialternate_other(a, true), bialternate_other(b, true), "double_hopf");
+    between(i, lyapunov, "generalized_hopf");
+    between(i, zero_hopf, "zero_hopf");
+    between(i, double_hopf, "double_hopf");
   }
   std::string why_ends[2] = {why_back, why_fwd};
   for (int k = 0; k < 2; ++k) {

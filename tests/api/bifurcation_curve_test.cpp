@@ -262,8 +262,11 @@ TEST(BifurcationCurve, TheFoldCurveEndsItsFoldsInACuspAtTheSymmetricTarget) {
   ASSERT_EQ(r.curve.codim2.size(), 1u);
   const periodic::Codim2Point& cusp = r.curve.codim2.front();
   EXPECT_EQ(cusp.type, "cusp");
-  EXPECT_NEAR(cusp.p2, constants::pi, 1e-4);  // linear interpolation between points ~0.01 apart
-  EXPECT_NEAR(cusp.p1, 0.19445, 2e-4);
+  // Located on the curve, not interpolated between its points ~0.01 apart (which put it 1.2e-5
+  // from pi): at pi to 1e-8, and at --all-branches' branch point of Fig. 7's case (an
+  // independent engine, 0.1944515 to 1e-6 in the test of the branch-point curve above).
+  EXPECT_NEAR(cusp.p2, constants::pi, 1e-8);
+  EXPECT_NEAR(cusp.p1, 0.1944515, 2e-6);
   for (const auto& p : r.curve.points) {
     EXPECT_EQ(p.frequency, 0.0);
     ASSERT_TRUE(p.fold_coefficient.has_value());
@@ -294,10 +297,12 @@ TEST(BifurcationCurve, TheShippedFoldInCmOffsetAndRotationMeetsAZeroHopfAndABogd
   // Issue 27 item 4, on a fold curve of equilibria: the shipped fold followed in (cm_offset,
   // misalignment rotation) from the stable equilibrium at 0.6 m (response 8 of `periodic` there).
   // Toward positive rotations the complex pair's real part changes sign on the curve (zero-Hopf);
-  // toward negative ones a second real eigenvalue goes to zero to meet the fold's (Bogdanov-
-  // Takens), where the augmenting function (the real eigenvalue nearest zero) stops being smooth
-  // and the curve ends. The references are independent one-parameter runs in cm_offset at fixed
-  // rotations (multiple shooting of the branch, its folds and Hopf points located on the way).
+  // toward negative ones a second real eigenvalue goes through zero where it meets the fold's
+  // (Bogdanov-Takens). The minimally augmented fold function stays smooth there (the real
+  // eigenvalue nearest zero, the augmenting function before it, did not, and the curve ended
+  // 0.48 deg short), so the curve goes on to the box and the point is located on it. The
+  // references are independent one-parameter runs in cm_offset at fixed rotations (multiple
+  // shooting of the branch, its folds and Hopf points located on the way).
   SAILCONE_RELEASE_ONLY("eight continuations; hopf_curve's fold tracer runs under the sanitizers in the tests above");
   const nlohmann::json j = test::shipped_config("fold-target-off-plane.json");
   const config::SimulationDocument doc(j, "fold");
@@ -309,7 +314,7 @@ TEST(BifurcationCurve, TheShippedFoldInCmOffsetAndRotationMeetsAZeroHopfAndABogd
   const auto zh = find("zero_hopf"), bt = find("bogdanov_takens");
   ASSERT_NE(zh, r.curve.codim2.end());
   ASSERT_NE(bt, r.curve.codim2.end());
-  EXPECT_NE(r.curve.stop_reason.find("a Bogdanov-Takens point near"), std::string::npos) << r.curve.stop_reason;
+  EXPECT_EQ(r.curve.stop_reason, "one end: reached the parameters' box; the other: reached the parameters' box");
   // The one-parameter run's folds and Hopf points at a fixed rotation [deg].
   struct Found {
     std::optional<Bifurcation> fold, hopf;
@@ -366,14 +371,28 @@ TEST(BifurcationCurve, TheShippedFoldInCmOffsetAndRotationMeetsAZeroHopfAndABogd
   EXPECT_LT(second_real(*b34.fold), second_real(*b35.fold));
   EXPECT_LT(second_real(*b35.fold), 1.0);
   EXPECT_GT(second_real(*b38.fold), 1.0);
-  // And the curve passes through the one-parameter folds at -34 and -35.5 deg.
+  // Located, not stepped over: the second real multiplier is below +1 at 0.2 deg on one side of
+  // it and above on the other (0.993 and 1.007 expected from the 0.932 at 1 deg).
+  const Found near_a = at_rotation(bt->p2 + 0.2), near_b = at_rotation(bt->p2 - 0.2);
+  ASSERT_TRUE(near_a.fold && near_b.fold);
+  EXPECT_LT(second_real(*near_a.fold), 1.0);
+  EXPECT_GT(second_real(*near_b.fold), 1.0);
+  // And the curve passes through the one-parameter folds at -34 and -35.5 deg: its cm offset
+  // there by quadratic interpolation in the rotation through the bracketing points and the next
+  // (the curve takes steps of up to 5 deg here, where a chord is 1e-4 m off).
   for (const auto* f : {&b34, &b35}) {
     const double rot = f == &b34 ? -34.0 : -35.5;
     const auto& pts = r.curve.points;
     for (std::size_t i = 1; i < pts.size(); ++i) {
       if ((pts[i - 1].p2 - rot) * (pts[i].p2 - rot) > 0.0) continue;
-      const double w = (rot - pts[i - 1].p2) / (pts[i].p2 - pts[i - 1].p2);
-      EXPECT_NEAR(pts[i - 1].p1 + w * (pts[i].p1 - pts[i - 1].p1), f->fold->parameter, 1e-4) << rot;
+      const std::size_t k = i + 1 < pts.size() ? i - 1 : i - 2;
+      const auto& a = pts[k];
+      const auto& b = pts[k + 1];
+      const auto& c = pts[k + 2];
+      const double cm = a.p1 * (rot - b.p2) * (rot - c.p2) / ((a.p2 - b.p2) * (a.p2 - c.p2)) +
+                        b.p1 * (rot - a.p2) * (rot - c.p2) / ((b.p2 - a.p2) * (b.p2 - c.p2)) +
+                        c.p1 * (rot - a.p2) * (rot - b.p2) / ((c.p2 - a.p2) * (c.p2 - b.p2));
+      EXPECT_NEAR(cm, f->fold->parameter, 1e-4) << rot;
       break;
     }
   }
@@ -403,17 +422,16 @@ TEST(BifurcationCurve, TheHopfCurveFromTheSameBranchEndsInTheBogdanovTakensPoint
     if (l.imag() > 0.0 && std::abs(l.real()) < 1e-6) pair = std::min(pair, l.imag());
   }
   EXPECT_LT(pair, 0.01);
-  // On the fold curve: its last points (toward the Bogdanov-Takens end) extrapolated linearly to
-  // the Hopf curve's end rotation give its cm offset.
+  // The fold curve's Bogdanov-Takens point, located on it by its own test function (the product
+  // of the eigenvalues other than the fold's), is where the Hopf curve ends: the Hopf curve stops
+  // short of it, its pair's frequency gone to 0.0036 omega_o, so within 0.01 deg and 1e-4 m
+  // (the Hopf curve's slope there is about 0.005 m/deg).
   const auto fbt = std::find_if(fold.curve.codim2.begin(), fold.curve.codim2.end(),
                                 [](const auto& c) { return c.type == "bogdanov_takens"; });
   ASSERT_NE(fbt, fold.curve.codim2.end());
-  const auto& fp = fold.curve.points;
-  const auto& f1 = fbt->point == 0 ? fp[0] : fp[fp.size() - 1];
-  const auto& f0 = fbt->point == 0 ? fp[3] : fp[fp.size() - 4];
-  const double cm_on_fold = f1.p1 + (bt->p2 - f1.p2) * (f1.p1 - f0.p1) / (f1.p2 - f0.p2);
-  EXPECT_NEAR(bt->p1, cm_on_fold, 1e-3) << bt->p2;
-  EXPECT_LT(bt->p2, fbt->p2);  // the fold curve's corrector stopped short of it
+  EXPECT_NEAR(bt->p2, fbt->p2, 0.01);
+  EXPECT_NEAR(bt->p1, fbt->p1, 1e-4);
+  EXPECT_GT(bt->p2, fbt->p2);  // the Hopf curve's end is short of the point
   EXPECT_GT(bt->p2, -38.0);    // the one-parameter runs of the test above bracket it
 }
 

@@ -14,13 +14,17 @@
 //  * double_hopf: the other pair's real part changes sign.
 // Each is located by linear interpolation of its test function between the two points.
 //
-// The same tracer follows a fold curve (`CurveType::fold`): the augmenting function is then the
-// real eigenvalue nearest zero (a limit point of equilibria, MatCont's LP curve, Kuznetsov
-// Sec. 8.2), and it monitors
+// The same tracer follows a fold curve (`CurveType::fold`, a limit point of equilibria, MatCont's
+// LP curve, Kuznetsov Sec. 8.2): the augmenting function is then the minimally augmented fold
+// function g of [A b; c^T 0] [v; g] = [0; 1] (Govaerts 2000), A the chart Jacobian, b and c its
+// left and right null vectors at the step's start. g is zero exactly where A is singular and stays
+// smooth through a Bogdanov-Takens point (where the real eigenvalue nearest zero does not, two
+// real eigenvalues meeting there), so the curve goes on through it. It monitors
 //  * cusp: the fold's quadratic coefficient a = 1/2 w^T D^2 f(v, v) changes sign (v, w the right
-//    and left null vectors, w^T v = 1; Kuznetsov Sec. 8.2.1);
+//    and left null vectors, w^T v = 1; Kuznetsov Sec. 8.2.1), except where it does so through the
+//    pole of a Bogdanov-Takens point;
 //  * bogdanov_takens: the product of the other eigenvalues changes sign (a second one through
-//    zero), or the zero eigenvalue stops being simple and real (the curve ends);
+//    zero), or, where the curve ends short of it, the second real eigenvalue shrinking to zero;
 //  * zero_hopf: the other complex pair's real part changes sign.
 //
 // And a branch-point curve (`CurveType::branch_point`): where a symmetry holds (the reflection
@@ -29,7 +33,7 @@
 // the same augmenting function as a fold, codimension one because of the symmetry. The points
 // stay on the symmetric branch; a = 1/2 w^T D^2 f(v, v) is zero there by the symmetry (v and w
 // antisymmetric, D^2 f(v, v) symmetric), so it is reported as the check of the symmetry and no
-// cusp is sought; bogdanov_takens and zero_hopf as on a fold curve.
+// cusp is sought; the same fold function, bogdanov_takens and zero_hopf as on a fold curve.
 #pragma once
 
 #include <complex>
