@@ -1,9 +1,18 @@
 #include "sailcone/output/bifurcation_curve_output.hpp"
 
+#include <string>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 namespace sailcone::output {
+
+namespace {
+/// How the equilibrium curves (Hopf, fold, branch point) locate their codimension-two points.
+const std::string kLocated =
+    "located on the curve (regula falsi in the arclength from the point before, by the same corrector; linear "
+    "interpolation between the two points where that fails)";
+}  // namespace
 
 ojson bifurcation_curve_document(const config::SimulationSpec& spec, const BifurcationCurveResult& r) {
   ojson j = document_header("sailcone.bifurcation_curve");
@@ -55,22 +64,27 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
   } else if (r.follow == "branch_point") {
     j["method"] = {
         {"curve",
-         "pseudo-arclength on the equilibrium and the real eigenvalue nearest zero (the fold's minimally augmented "
-         "system), which at a symmetric branch point is the eigenvalue of the antisymmetric direction; Jacobian by "
-         "central differences, the chart re-centred on every point"},
+         "pseudo-arclength on the equilibrium and the minimally augmented fold function g of [A b; c^T 0] [v; g] = "
+         "[0; 1] (Govaerts; A the chart Jacobian, b and c its left and right null vectors at the step's start), which "
+         "at a symmetric branch point is zero through the antisymmetric direction; Jacobian by central differences, "
+         "the chart re-centred on every point"},
         {"codim2",
-         "bogdanov_takens: the product of the other eigenvalues changes sign, or the zero eigenvalue stops being "
-         "simple and real; zero_hopf: the other pair's real part changes sign; no cusp (a = 1/2 w^T D^2 f(v, v) is "
-         "zero at a symmetric branch point: fold_coefficient is the check); located by linear interpolation"}};
+         "bogdanov_takens: the product of the other eigenvalues changes sign, or the curve ends with a second real "
+         "eigenvalue going to zero; zero_hopf: the other pair's real part changes sign; no cusp (a = 1/2 w^T D^2 f(v, "
+         "v) is zero at a symmetric branch point: fold_coefficient is the check); " +
+             kLocated}};
   } else if (fold) {
     j["method"] = {
         {"curve",
-         "pseudo-arclength on the equilibrium and the real eigenvalue nearest zero (a minimally augmented "
-         "limit-point system), Jacobian by central differences, the chart re-centred on every point"},
+         "pseudo-arclength on the equilibrium and the minimally augmented fold function g of [A b; c^T 0] [v; g] = "
+         "[0; 1] (Govaerts, MatCont's LP curve; A the chart Jacobian, b and c its left and right null vectors at the "
+         "step's start: smooth through a Bogdanov-Takens point), Jacobian by central differences, the chart "
+         "re-centred on every point"},
         {"codim2",
-         "cusp: the fold's quadratic coefficient a = 1/2 w^T D^2 f(v, v) changes sign; bogdanov_takens: the product "
-         "of the other eigenvalues changes sign, or the zero eigenvalue stops being simple and real; zero_hopf: the "
-         "other pair's real part changes sign; located by linear interpolation"}};
+         "cusp: the fold's quadratic coefficient a = 1/2 w^T D^2 f(v, v) changes sign (not through the pole at a "
+         "Bogdanov-Takens point); bogdanov_takens: the product of the other eigenvalues changes sign, or the curve "
+         "ends with a second real eigenvalue going to zero; zero_hopf: the other pair's real part changes sign; " +
+             kLocated}};
   } else {
     j["method"] = {
         {"curve",
@@ -79,7 +93,8 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
         {"codim2",
          "generalized_hopf: the first Lyapunov coefficient changes sign; bogdanov_takens: the pair's frequency goes "
          "to zero; zero_hopf: the product of the other eigenvalues changes sign; double_hopf: the other pair's real "
-         "part changes sign; located by linear interpolation"}};
+         "part changes sign; " +
+             kLocated}};
   }
   ojson pts = ojson::array();
   for (const periodic::CycleFoldCurvePoint& p : r.cycle_fold_curve.points) {
