@@ -151,9 +151,13 @@ ContinuationResult continue_response(const config::SimulationDocument& config, c
       }
       pick = a.responses.begin() + static_cast<std::ptrdiff_t>(settled->first);
     }
-    r.start = fmt::format("the response {} ({})",
-                          pick->continues ? "continued from " + *pick->continues : "of the simulation",
-                          pick->found_from.front());
+    const std::string& found = pick->found_from.front();
+    if (pick->continues && found.find(*pick->continues) != std::string::npos) {
+      r.start = fmt::format("the response ({})", found);  // found_from names what it continues
+    } else {
+      r.start = fmt::format("the response {} ({})",
+                            pick->continues ? "continued from " + *pick->continues : "of the simulation", found);
+    }
     r.reference_L = pick->reference_L;
     started = c.start(pick->orbit.nodes);
   }
