@@ -79,6 +79,9 @@ run hopf_curve_fig7 continue "$a/fig7-misaligned-minus-6deg.json" --parameter si
     --from2 -8 --to2 -2 --json --out hopf_curve_fig7 --force
 run fold_curve continue "$a/fold-target-off-plane.json" --parameter sailcraft.cm_offset --from 0.22 --to 0.18 \
     --parameter2 simulation.controls.target.phi --follow fold --from2 2.9 --to2 3.4 --json --out fold_curve --force
+run nonsmooth_fold_curve continue "$a/fold-target-off-plane.json" --parameter simulation.imperfections.misalign_rotation_deg \
+    --from 0 --to -40 --parameter2 sailcraft.cm_offset --follow nonsmooth_fold --from2 0.1 --to2 0.6 --json \
+    --out nonsmooth_fold_curve --force
 run periodic_fig10_rotation periodic "$a/fig10-rotation-only.json" --json --out periodic_fig10_rotation --force
 run ns_curve_fig10 continue "$a/fig10-rotation-only.json" --parameter simulation.controls.damping_gain --from 1e-2 \
     --to 1e-3 --parameter2 simulation.imperfections.misalign_rotation_deg --follow neimark_sacker --from2 -9 --to2 -3 \

@@ -114,8 +114,11 @@ class BifurcationCurveResult(Result):
     and ``criticality``; its ``codim2`` types are resonance_1_1 ... resonance_1_4, chenciner,
     fold_neimark_sacker, flip_neimark_sacker, double_neimark_sacker. A fold curve of the forced
     case's points have ``multipliers`` (one at +1) and ``fold_coefficient``; its ``codim2``
-    types are cusp, resonance_1_1, fold_flip, fold_neimark_sacker. ``to_frame()``:
-    bifurcation_curve.csv.
+    types are cusp, resonance_1_1, fold_flip, fold_neimark_sacker. A nonsmooth-fold curve
+    (``follow="nonsmooth_fold"``, equilibria on a kink of the torques) has points of ``type``
+    nonsmooth_fold or border_crossing (Feigin's condition), with ``eigenvalues`` (the side where
+    the kink function is positive) and ``eigenvalues_negative_side``; its ``codim2`` types are
+    boundary_fold and boundary_hopf. ``to_frame()``: bifurcation_curve.csv.
     """
 
 

@@ -143,6 +143,26 @@ def test_fold_curve(analysis, tmp_path):
     assert all(p["fold_coefficient"] is not None and p["lyapunov_coefficient"] is None for p in c.points)
 
 
+def test_nonsmooth_fold_curve(analysis, tmp_path):
+    # `continue --follow nonsmooth_fold` through Python: the shipped fold's case turns back on the
+    # drag kink near -29.95 deg of rotation; followed in (rotation, cm offset) it is a curve of
+    # equilibria on n.v = 0, nonsmooth folds above a boundary fold at 0.1544 m, border crossings below.
+    f = analysis / "fold-target-off-plane.json"
+    c = sailcone.continue_response(f, "simulation.imperfections.misalign_rotation_deg", 0, -40,
+                                   parameter2="sailcraft.cm_offset", follow="nonsmooth_fold", from2=0.1, to2=0.6)
+    check(c, sailcone.BifurcationCurveResult,
+          ("continue", f, "--parameter", "simulation.imperfections.misalign_rotation_deg", "--from", "0", "--to",
+           "-40", "--parameter2", "sailcraft.cm_offset", "--follow", "nonsmooth_fold", "--from2", "0.1", "--to2",
+           "0.6"),
+          tmp_path / "nf", "bifurcation_curve.csv")
+    assert [x["type"] for x in c.codim2] == ["boundary_fold"]
+    cm = c.codim2[0]["p2"]
+    assert cm == pytest.approx(0.15439, abs=1e-4)
+    assert all(p["type"] == ("nonsmooth_fold" if p["p2"] > cm else "border_crossing") for p in c.points)
+    assert all(len(p["eigenvalues_negative_side"]) == 4 for p in c.points)
+    assert set(c.to_frame()["kind"]) == {"nonsmooth_fold", "border_crossing"}
+
+
 def test_neimark_sacker_curve(analysis, tmp_path):
     # `continue --follow neimark_sacker` through Python: Fig. 10's forced case with the rotation
     # alone, its target's Neimark-Sacker point followed in (k_d, rotation).

@@ -51,7 +51,8 @@ CurveOptions curve_options(double p1_min, double p1_max, double p2_min, double p
 }  // namespace
 
 void BifurcationCurveOptions::validate() const {
-  static const std::vector<std::string> kinds{"fold", "hopf", "neimark_sacker", "period_doubling", "branch_point"};
+  static const std::vector<std::string> kinds{"fold",         "hopf",          "neimark_sacker", "period_doubling",
+                                              "branch_point", "nonsmooth_fold"};
   if (std::find(kinds.begin(), kinds.end(), follow) == kinds.end()) {
     throw input_error(
         fmt::format("follow: must be one of {}, got '{}'", fmt::join(kinds, ", "), follow.substr(0, 100)));
@@ -107,6 +108,11 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
         "follow: branch-point curves of periodic responses (the forced case: the sun off the normal) are not traced in "
         "two parameters; branch-point curves of equilibria (the sun on the normal) are, and so are neimark_sacker, "
         "period_doubling and fold curves of the forced case");
+  }
+  if (!run.autonomous && options.follow == "nonsmooth_fold") {
+    throw input_error(
+        "follow: nonsmooth-fold curves of periodic responses (the forced case: the sun off the normal) are not traced "
+        "in two parameters; nonsmooth-fold curves of equilibria (the sun on the normal) are");
   }
   if (!run.autonomous && options.follow == "hopf") {
     throw input_error(fmt::format(
@@ -170,9 +176,12 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
                                                                      r.start_p1, r.start_p2, no);
   } else {
     periodic::HopfCurveOptions ho = curve_options<periodic::HopfCurveOptions>(p1_min, p1_max, p2_min, p2_max, options);
-    ho.type = options.follow == "fold"           ? periodic::CurveType::fold
-              : options.follow == "branch_point" ? periodic::CurveType::branch_point
-                                                 : periodic::CurveType::hopf;
+    ho.type = options.follow == "fold"             ? periodic::CurveType::fold
+              : options.follow == "branch_point"   ? periodic::CurveType::branch_point
+              : options.follow == "nonsmooth_fold" ? periodic::CurveType::nonsmooth_fold
+                                                   : periodic::CurveType::hopf;
+    // The kink the one-parameter run's nonsmooth fold turned at (its `kink`: n.v, n.s, n.n_o).
+    ho.kink = hopf->kink == "n.s" ? 1 : hopf->kink == "n.n_o" ? 2 : 0;
     const periodic::PlantAt2 plant_at = [&](double a, double b) {
       const config::SimulationSpec spec = config.with(options.parameter, a).with(options.parameter2, b).spec();
       return periodic::PlantWithSpin{spec.plant, spin_of(spec)};

@@ -127,8 +127,8 @@ Command add_continue_command(CLI::App& app, RunContext& ctx) {
                   "A second config key: follow the bifurcation --follow names, found on the branch in --parameter, "
                   "in both keys (writes bifurcation_curve.json/.csv/.png/.svg)");
   sub->add_option("--follow", a->follow,
-                  "With --parameter2: the bifurcation to follow (hopf or branch_point with the sun on the normal, "
-                  "neimark_sacker or period_doubling with it off, fold in either case)");
+                  "With --parameter2: the bifurcation to follow (hopf, branch_point or nonsmooth_fold with the sun on "
+                  "the normal, neimark_sacker or period_doubling with it off, fold in either case)");
   sub->add_option("--from2", a->from2, "With --parameter2: its range (default: its config value v +- max(|v|, 1))");
   sub->add_option("--to2", a->to2, "With --parameter2: the other end of its range");
   sub->add_flag("--all-branches", a->all_branches,

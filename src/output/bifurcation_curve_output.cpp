@@ -61,6 +61,18 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
          "the pair meets the real axis at +1, -1 (the curve ends); chenciner: the normal-form coefficient d changes "
          "sign; fold_neimark_sacker, flip_neimark_sacker, double_neimark_sacker: another multiplier crosses the "
          "unit circle at +1, at -1, or as a second pair; located by linear interpolation"}};
+  } else if (r.follow == "nonsmooth_fold") {
+    j["method"] = {
+        {"curve",
+         "pseudo-arclength on the equilibrium and the kink function it lies on (n.v, n.s or n.n_o: a boundary "
+         "equilibrium of the piecewise-smooth field), Jacobian by central differences, the chart re-centred on every "
+         "point; each point's kind by Feigin's condition on the one-sided Jacobians J+ and J- (differences 1e-5 into "
+         "each side): nonsmooth_fold where det J+ det J- < 0, border_crossing where > 0"},
+        {"codim2",
+         "boundary_fold: det J+ or det J- changes sign (a smooth fold curve of that side ends on the kink); "
+         "boundary_hopf: a complex pair of J+ or J- crosses the imaginary axis (a Hopf curve of that side ends on "
+         "the kink); " +
+             kLocated}};
   } else if (r.follow == "branch_point") {
     j["method"] = {
         {"curve",
@@ -129,10 +141,11 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
                    {"criticality", p.criticality},
                    {"n_L", ojson::array({n.x(), n.y(), n.z()})}});
   }
+  const bool boundary = r.follow == "nonsmooth_fold";
   for (const periodic::HopfCurvePoint& p : r.curve.points) {
     ojson pt = {{"p1", p.p1},
                 {"p2", p.p2},
-                {"type", r.follow},
+                {"type", boundary ? p.border : r.follow},
                 {"eigenvalues", complex_list_json(p.eigenvalues)},
                 {"frequency", p.frequency},
                 {"lyapunov_coefficient", p.lyapunov_coefficient ? ojson(*p.lyapunov_coefficient) : ojson(nullptr)},
@@ -140,6 +153,7 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
     if (fold || r.follow == "branch_point") {
       pt["fold_coefficient"] = p.fold_coefficient ? ojson(*p.fold_coefficient) : ojson(nullptr);
     }
+    if (boundary) pt["eigenvalues_negative_side"] = complex_list_json(p.eigenvalues_negative_side);
     pts.push_back(std::move(pt));
   }
   j["points"] = std::move(pts);
@@ -156,6 +170,10 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
   if (fold) j["units"]["fold_coefficient"] = "the chart's: only its sign is physical (it changes at a cusp)";
   if (r.follow == "branch_point") {
     j["units"]["fold_coefficient"] = "the chart's: zero at a symmetric branch point (its size is the symmetry's check)";
+  }
+  if (boundary) {
+    j["units"]["eigenvalues"] = "lambda / omega_o, of the one-sided Jacobian where the kink function is positive";
+    j["units"]["eigenvalues_negative_side"] = "lambda / omega_o, of the one-sided Jacobian where it is negative";
   }
   if (cycle_fold) {
     j["units"] = {
@@ -216,6 +234,13 @@ void write_bifurcation_curve_csv(std::ostream& out, const BifurcationCurveResult
     }
     return;
   }
+  if (r.follow == "nonsmooth_fold") {
+    out << fmt::format("{},{},kind,n_L_r,n_L_v,n_L_o\n", r.parameter, r.parameter2);
+    for (const periodic::HopfCurvePoint& p : r.curve.points) {
+      out << fmt::format("{},{},{},{},{},{}\n", p.p1, p.p2, p.border, p.n_L.x(), p.n_L.y(), p.n_L.z());
+    }
+    return;
+  }
   const bool real = fold || r.follow == "branch_point";
   out << fmt::format("{},{},frequency_rad_s,{},n_L_r,n_L_v,n_L_o\n", r.parameter, r.parameter2,
                      real ? "fold_coefficient" : "lyapunov_coefficient");
@@ -254,6 +279,10 @@ std::string bifurcation_curve_text(const BifurcationCurveResult& r) {
       s += fmt::format(
           "  end: {} = {:.8g}, {} = {:.8g}, multipliers at {:.4g} rad{}\n", r.parameter, p->p1, r.parameter2, p->p2,
           p->theta, p->coefficient ? fmt::format(", {} (d = {:.4g})", p->criticality, *p->coefficient) : std::string());
+    }
+  } else if (r.follow == "nonsmooth_fold" && n > 0) {
+    for (const auto* p : {&r.curve.points.front(), &r.curve.points.back()}) {
+      s += fmt::format("  end: {} = {:.8g}, {} = {:.8g}, {}\n", r.parameter, p->p1, r.parameter2, p->p2, p->border);
     }
   } else if (n > 0) {
     for (const auto* p : {&r.curve.points.front(), &r.curve.points.back()}) {

@@ -107,7 +107,9 @@ class Tracer {
     const Eigen::Vector4d f = chart.field(y);
     const Eigen::Matrix4d a = chart_jacobian(chart, y);
     Vec5 r;
-    if (o_.type == CurveType::hopf) {
+    if (o_.type == CurveType::nonsmooth_fold) {
+      r << f, kink_value(sys, chart, y);
+    } else if (o_.type == CurveType::hopf) {
       const Spectrum s = spectrum(a, anchor.lambda, o_.type);
       if (s.critical < 0) return std::nullopt;
       r << f, s.values(s.critical).real();
@@ -126,6 +128,27 @@ class Tracer {
       a.col(k) = (chart.field(y + e) - chart.field(y - e)) / 2e-6;
     }
     return a;
+  }
+
+  /// [-] the followed kink function at chart coordinates y (the autonomous case: no time).
+  [[nodiscard]] double kink_value(const ForcedSystem& sys, const EquilibriumChart& chart,
+                                  const Eigen::Vector4d& y) const {
+    return sys.kink_functions(0.0, chart.state(y).n_L)(o_.kink);
+  }
+
+  /// The one-sided chart Jacobian at y on the side where the kink function has the sign of
+  /// `side`: central differences (1e-6) about a point 1e-5 into that side along the kink
+  /// function's gradient, so that no difference crosses the kink.
+  [[nodiscard]] Eigen::Matrix4d one_sided_jacobian(const ForcedSystem& sys, const EquilibriumChart& chart,
+                                                   const Eigen::Vector4d& y, double side) const {
+    Eigen::Vector4d grad;
+    for (int k = 0; k < 4; ++k) {
+      Eigen::Vector4d e = Eigen::Vector4d::Zero();
+      e(k) = 1e-7;
+      grad(k) = (kink_value(sys, chart, y + e) - kink_value(sys, chart, y - e)) / 2e-7;
+    }
+    if (!(grad.norm() > 0.0)) return chart_jacobian(chart, y);
+    return chart_jacobian(chart, y + side * 1e-5 * grad.normalized());
   }
 
   /// The spectrum at a converged z, with the critical eigenvalue nearest the anchor's (a Hopf
@@ -152,7 +175,7 @@ class Tracer {
   /// branch-point curve, the bordering vectors of the chart Jacobian at z in the chart at `center`.
   Anchor anchor_at(const Vec6& z, const Eigen::Vector3d& center, std::complex<double> lambda) const {
     Anchor anchor{lambda};
-    if (o_.type != CurveType::hopf) {
+    if (o_.type == CurveType::fold || o_.type == CurveType::branch_point) {
       const PlantWithSpin ps = plant_at_(p1(z(4)), p2(z(5)));
       const ForcedSystem sys(ps.plant);
       const EquilibriumChart chart(sys, center, ps.omega_n);
@@ -211,6 +234,7 @@ class Tracer {
   /// A converged point: its curve record, with the chart's state.
   HopfCurvePoint record(const Vec6& z, const Eigen::Vector3d& center, const Anchor& anchor, Eigen::Vector3d& n_out,
                         std::complex<double>& lambda_out) const {
+    if (o_.type == CurveType::nonsmooth_fold) return record_boundary(z, center, n_out, lambda_out);
     const Spectrum s = spectrum_at(z, center, anchor);
     const PlantWithSpin ps = plant_at_(p1(z(4)), p2(z(5)));
     const ForcedSystem sys(ps.plant);
@@ -231,6 +255,33 @@ class Tracer {
       if (const auto h = hopf_criticality(ps.plant, chart.state(z.head<4>())))
         p.lyapunov_coefficient = h->lyapunov_coefficient;
     }
+    return p;
+  }
+
+  /// A point of a nonsmooth-fold curve: the eigenvalues of both one-sided Jacobians, and the
+  /// kind of boundary equilibrium by the signs of their determinants (Feigin's condition).
+  HopfCurvePoint record_boundary(const Vec6& z, const Eigen::Vector3d& center, Eigen::Vector3d& n_out,
+                                 std::complex<double>& lambda_out) const {
+    const PlantWithSpin ps = plant_at_(p1(z(4)), p2(z(5)));
+    const ForcedSystem sys(ps.plant);
+    const EquilibriumChart chart(sys, center, ps.omega_n);
+    const Eigen::Vector4d y = z.head<4>();
+    n_out = chart.state(y).n_L;
+    lambda_out = 0.0;
+    HopfCurvePoint p;
+    p.p1 = p1(z(4));
+    p.p2 = p2(z(5));
+    p.n_L = n_out;
+    p.frequency = 0.0;
+    const Eigen::Matrix4d plus = one_sided_jacobian(sys, chart, y, 1.0);
+    const Eigen::Matrix4d minus = one_sided_jacobian(sys, chart, y, -1.0);
+    const Eigen::Vector4cd ep = Eigen::EigenSolver<Eigen::Matrix4d>(plus, false).eigenvalues();
+    const Eigen::Vector4cd em = Eigen::EigenSolver<Eigen::Matrix4d>(minus, false).eigenvalues();
+    for (int i = 0; i < 4; ++i) {
+      p.eigenvalues.push_back(ep(i));
+      p.eigenvalues_negative_side.push_back(em(i));
+    }
+    p.border = plus.determinant() * minus.determinant() < 0.0 ? "nonsmooth_fold" : "border_crossing";
     return p;
   }
 
@@ -458,6 +509,10 @@ bool approaches_bogdanov_takens(const std::vector<const HopfCurvePoint*>& last) 
 /// frequency still shrinking is that point.
 constexpr double kNearBogdanovTakens = 0.05;
 
+/// [-] A fold curve's end where the corrector stalls with a kink function within this of zero is
+/// on that kink (the cycle fold curve's grazing ends take the same bound).
+constexpr double kBoundaryNear = 2e-3;
+
 /// A Hopf curve's end approaching a Bogdanov-Takens point: the frequency below
 /// kNearBogdanovTakens and shrinking over the last three points (in the order the curve came).
 bool frequency_goes_to_zero(const std::vector<const HopfCurvePoint*>& last) {
@@ -534,6 +589,7 @@ std::optional<Codim2Point> sign_change(const char* type, std::size_t i, double f
 
 void HopfCurveOptions::validate() const {
   validate_curve_box(p1_min, p1_max, p2_min, p2_max, max_points, max_step);
+  if (kink < 0 || kink > 2) throw input_error(fmt::format("kink: must be 0 (n.v), 1 (n.s) or 2 (n.n_o), got {}", kink));
 }
 
 HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& near_L, double p1, double p2,
@@ -545,18 +601,20 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
   const auto n0 = equilibrium_near(sys, near_L, ps.omega_n);
   if (!n0) throw input_error("start: no equilibrium near the given normal at the Hopf point's parameters");
   const Eigen::Matrix4d a0 = EquilibriumChart(sys, *n0, ps.omega_n).jacobian(1e-6);
-  const bool fold = options.type != CurveType::hopf;  // a real eigenvalue at zero: fold or branch point
-  const Spectrum s0 =
-      spectrum(a0, fold ? std::complex<double>(0.0, 0.0) : std::complex<double>(0.0, 1.0), options.type);
-  if (s0.critical < 0) {
+  const bool boundary = options.type == CurveType::nonsmooth_fold;
+  const bool fold = !boundary && options.type != CurveType::hopf;  // a real eigenvalue at zero: fold or branch point
+  const Spectrum s0 = spectrum(a0, fold ? std::complex<double>(0.0, 0.0) : std::complex<double>(0.0, 1.0),
+                               boundary ? CurveType::fold : options.type);
+  if (s0.critical < 0 && !boundary) {
     throw input_error(fold ? "start: the equilibrium has no real eigenvalue (not a fold or branch point)"
                            : "start: the equilibrium has no complex pair (not a Hopf point)");
   }
-  // The critical eigenvalue nearest the axis.
-  std::complex<double> lambda = s0.values(s0.critical);
+  // The critical eigenvalue nearest the axis (none on a nonsmooth-fold curve: its augmenting
+  // function is the kink function).
+  std::complex<double> lambda = boundary || s0.critical < 0 ? std::complex<double>(0.0, 0.0) : s0.values(s0.critical);
   for (int i = 0; i < 4; ++i) {
     const bool kind = fold ? std::abs(s0.values(i).imag()) <= 1e-9 : s0.values(i).imag() > 1e-9;
-    if (kind && std::abs(s0.values(i).real()) < std::abs(lambda.real())) lambda = s0.values(i);
+    if (!boundary && kind && std::abs(s0.values(i).real()) < std::abs(lambda.real())) lambda = s0.values(i);
   }
   Vec6 z = Vec6::Zero();
   z(4) = (p1 - options.p1_min) / (options.p1_max - options.p1_min);
@@ -567,8 +625,10 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
   Vec6 z_start = z;
   const Anchor anchor0 = tr.anchor_at(z, *n0, lambda);
   if (!tr.correct(z_start, z, pin, 0.0, *n0, anchor0)) {
-    throw input_error(fold ? "start: Newton on the fold system does not converge from the located point"
-                           : "start: Newton on the Hopf system does not converge from the located Hopf point");
+    throw input_error(boundary ? "start: Newton on the boundary-equilibrium system does not converge from the "
+                                 "located nonsmooth fold"
+                      : fold   ? "start: Newton on the fold system does not converge from the located point"
+                               : "start: Newton on the Hopf system does not converge from the located Hopf point");
   }
   const auto j0 = tr.jacobian(z_start, *n0, anchor0);
   if (!j0) throw input_error("start: the augmented system is undefined at the start");
@@ -628,7 +688,54 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
     for (std::size_t i = s0 + 1; i < out.points.size(); ++i) orient(i - 1, i);
     for (std::size_t i = s0; i-- > 0;) orient(i + 1, i);
   }
+  // Nonsmooth-fold curves: each side's determinant (a smooth fold of that side on the kink) and
+  // the product of its complex pairs' real parts (a Hopf point of that side on the kink).
+  const auto side_eigenvalues = [](const HopfCurvePoint& p, bool plus) -> const std::vector<std::complex<double>>& {
+    return plus ? p.eigenvalues : p.eigenvalues_negative_side;
+  };
+  const auto side_det = [&](bool plus) {
+    return Test([&, plus](const HopfCurvePoint& p) {
+      std::complex<double> d = 1.0;
+      for (const auto& l : side_eigenvalues(p, plus)) d *= l;
+      return side_eigenvalues(p, plus).empty() ? nan : d.real();
+    });
+  };
+  const auto side_pairs = [&](bool plus) {
+    return Test([&, plus](const HopfCurvePoint& p) {
+      double prod = 1.0;
+      bool any = false;
+      for (const auto& l : side_eigenvalues(p, plus)) {
+        if (l.imag() > 1e-9) {
+          prod *= l.real();
+          any = true;
+        }
+      }
+      return any ? prod : nan;
+    });
+  };
+  // Fold curves: the kink functions at a point (NaN where one is absent), for a fold whose
+  // equilibrium reaches a kink of the torques (a boundary fold: the smooth fold curve ends there).
+  const auto kink_at = [&](int k) {
+    return Test([&, k](const HopfCurvePoint& p) {
+      try {
+        const ForcedSystem s(plant_at(p.p1, p.p2).plant);
+        return s.kink_functions(0.0, p.n_L)(k);
+      } catch (const std::invalid_argument&) {
+        return nan;
+      }
+    });
+  };
   for (std::size_t i = 1; i < out.points.size(); ++i) {
+    if (options.type == CurveType::fold) {
+      for (int k = 0; k < 3; ++k) between(i, kink_at(k), "boundary_fold");
+    }
+    if (boundary) {
+      for (const bool plus : {true, false}) {
+        between(i, side_det(plus), "boundary_fold");
+        between(i, side_pairs(plus), "boundary_hopf");
+      }
+      continue;
+    }
     if (fold) {
       const bool bogdanov_takens = between(i, product_of_others, "bogdanov_takens");
       // On a branch-point curve a is zero by the symmetry: its sign is noise, not a cusp. At a
@@ -653,12 +760,30 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
       continue;
     }
     const bool gave_up = why.rfind("the corrector failed", 0) == 0 || why.rfind("the curve turns too sharply", 0) == 0;
+    if (gave_up && options.type == CurveType::fold) {
+      // The field is not smooth on a kink, and the smooth corrector stalls where the fold's
+      // equilibrium reaches one: that end is a boundary fold, the end of this smooth fold curve.
+      static constexpr const char* kink_names[3] = {"n.v", "n.s", "n.n_o"};
+      bool on_kink = false;
+      for (int k = 0; k < 3 && !on_kink; ++k) {
+        const double h = kink_at(k)(end);
+        if (std::isfinite(h) && std::abs(h) < kBoundaryNear) {
+          why += fmt::format(
+              ", where the fold's equilibrium reaches the kink {} = 0 ({:.2g}): a boundary fold, where "
+              "the curve of nonsmooth folds (follow nonsmooth_fold) goes on",
+              kink_names[k], h);
+          out.codim2.push_back({"boundary_fold", end.p1, end.p2, index});
+          on_kink = true;
+        }
+      }
+      if (on_kink) continue;
+    }
     if (!gave_up || out.points.size() < 3) continue;
     const std::size_t m = out.points.size();
     const std::vector<const HopfCurvePoint*> last =
         back_end ? std::vector<const HopfCurvePoint*>{&out.points[2], &out.points[1], &out.points[0]}
                  : std::vector<const HopfCurvePoint*>{&out.points[m - 3], &out.points[m - 2], &out.points[m - 1]};
-    if (!fold && frequency_goes_to_zero(last)) {
+    if (!fold && !boundary && frequency_goes_to_zero(last)) {
       why +=
           fmt::format(", where the pair's frequency ({:.3g} omega_o) is going to zero (a Bogdanov-Takens point near)",
                       pair_frequency(end));

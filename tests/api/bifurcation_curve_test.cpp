@@ -537,3 +537,159 @@ TEST(BifurcationCurve, TheNeimarkSackerCurveIsTheForcedCasesMinimumDampingBounda
 
 }  // namespace
 }  // namespace sailcone
+
+namespace sailcone {
+namespace {
+
+/// The shipped fold's case with the cm offset set [m].
+config::SimulationDocument fold_case_at_cm(double cm) {
+  nlohmann::json j = test::shipped_config("fold-target-off-plane.json");
+  j["sailcraft"]["cm_offset"] = cm;
+  return config::SimulationDocument(j, "fold target off plane");
+}
+
+/// The nonsmooth fold at -29.95 deg in the misalignment rotation (Continuation tests) followed in
+/// (rotation, cm offset).
+BifurcationCurveOptions nonsmooth_fold_in_rotation_and_cm(const std::string& follow) {
+  BifurcationCurveOptions o;
+  o.parameter = "simulation.imperfections.misalign_rotation_deg";
+  o.from = 0.0;
+  o.to = -40.0;
+  o.parameter2 = "sailcraft.cm_offset";
+  o.from2 = 0.1;
+  o.to2 = 0.6;
+  o.follow = follow;
+  return o;
+}
+
+/// The rotation [deg] on a nonsmooth-fold curve at a cm offset [m], by linear interpolation.
+double rotation_on(const periodic::HopfCurve& c, double cm) {
+  for (std::size_t i = 1; i < c.points.size(); ++i) {
+    const auto& a = c.points[i - 1];
+    const auto& b = c.points[i];
+    if ((a.p2 - cm) * (b.p2 - cm) <= 0.0 && a.p2 != b.p2) return a.p1 + (cm - a.p2) / (b.p2 - a.p2) * (b.p1 - a.p1);
+  }
+  return std::nan("");
+}
+
+TEST(BifurcationCurve, TheNonsmoothFoldIsACurveOfBoundaryEquilibriaThatBecomesABorderCrossing) {
+  // Issue 27 items 2 and 4 (the kinks as piecewise-smooth events, in two parameters): the shipped
+  // fold's case turns back at the drag kink n.v = 0 near -29.95 deg of rotation (a nonsmooth fold:
+  // the equilibria of the two sides meet on the kink). Followed in (rotation, cm offset) it is a
+  // curve of boundary equilibria. Feigin's condition on the one-sided Jacobians names each point:
+  // a nonsmooth fold above cm = 0.1544 m, a border crossing below (det J- changes sign there: a
+  // boundary fold).
+  const BifurcationCurveResult r =
+      continue_bifurcation_curve(fold_case_at_cm(0.22), nonsmooth_fold_in_rotation_and_cm("nonsmooth_fold"));
+  EXPECT_EQ(r.curve.stop_reason, "one end: reached the parameters' box; the other: reached the parameters' box");
+  ASSERT_GE(r.curve.points.size(), 10u);
+  ASSERT_EQ(r.curve.codim2.size(), 1u);
+  const periodic::Codim2Point& bf = r.curve.codim2.front();
+  EXPECT_EQ(bf.type, "boundary_fold");
+  EXPECT_NEAR(bf.p2, 0.15439, 1e-4);
+  for (const auto& p : r.curve.points) {
+    EXPECT_NEAR(p.n_L.y(), 0.0, 1e-9);  // on the kink n.v = n_y = 0
+    EXPECT_EQ(p.border, p.p2 > bf.p2 ? "nonsmooth_fold" : "border_crossing") << p.p2;
+    ASSERT_EQ(p.eigenvalues.size(), 4u);
+    ASSERT_EQ(p.eigenvalues_negative_side.size(), 4u);
+  }
+}
+
+TEST(BifurcationCurve, TheNonsmoothFoldCurveAgreesWithNewtonAtFixedParametersAndMeetsTheSmoothFoldCurve) {
+  // The curve of the test above, checked by independent computations:
+  //  * at cm 0.17 m (a nonsmooth fold), multiple-shooting Newton at fixed parameters from the
+  //    one-parameter branch's points on each side of the kink finds an equilibrium on each side
+  //    0.01 deg short of the curve, and neither 0.01 deg past it;
+  //  * at cm 0.12 m (a border crossing), the one-parameter branch crosses the kink without
+  //    turning there, at the curve's rotation;
+  //  * the smooth fold curve from the one-parameter run's fold at cm 0.14 m (the side n_y < 0,
+  //    reached after the crossing) ends where its equilibrium reaches the kink: at the boundary
+  //    fold of this curve, to 1e-5 in both parameters (two tracers, two augmenting functions).
+  SAILCONE_RELEASE_ONLY("three continuations and a second curve; the nonsmooth-fold tracer runs in the test above");
+  const BifurcationCurveResult r =
+      continue_bifurcation_curve(fold_case_at_cm(0.22), nonsmooth_fold_in_rotation_and_cm("nonsmooth_fold"));
+  ASSERT_EQ(r.curve.codim2.size(), 1u);
+  const periodic::Codim2Point& bf = r.curve.codim2.front();
+  const std::string key = "simulation.imperfections.misalign_rotation_deg";
+  ContinuationOptions co;
+  co.parameter = key;
+  co.from = 0.0;
+  co.to = -40.0;
+  // A nonsmooth fold at 0.17 m.
+  {
+    const double cm = 0.17, rho = rotation_on(r.curve, cm);
+    const config::SimulationDocument doc = fold_case_at_cm(cm);
+    const ContinuationResult one = continue_response(doc, co);
+    const auto nf = std::find_if(one.bifurcations.begin(), one.bifurcations.end(),
+                                 [](const Bifurcation& b) { return b.type == "nonsmooth_fold"; });
+    ASSERT_NE(nf, one.bifurcations.end());
+    EXPECT_NEAR(nf->parameter, rho, 2e-3);  // the one-parameter run locates its turn to about 1e-3 deg
+    const auto& near_side = one.points[nf->point - 1].orbit.nodes;
+    const auto& far_side = one.points[nf->point].orbit.nodes;
+    const auto solve_at = [&](double rotation, const std::vector<periodic::ReducedState>& seed) {
+      return periodic::refine_periodic_orbit(periodic::ForcedSystem(doc.with(key, rotation).spec().plant), seed);
+    };
+    const periodic::PeriodicOrbit a = solve_at(rho + 0.01, near_side), b = solve_at(rho + 0.01, far_side);
+    ASSERT_TRUE(a.converged() && b.converged());
+    EXPECT_LT(a.nodes.front().n_L.y() * b.nodes.front().n_L.y(), 0.0);  // one on each side of the kink
+    EXPECT_LT((a.nodes.front().n_L - b.nodes.front().n_L).norm(), 0.02);
+    for (const auto* seed : {&near_side, &far_side}) {
+      const periodic::PeriodicOrbit gone = solve_at(rho - 0.01, *seed);
+      EXPECT_TRUE(!gone.converged() || (gone.nodes.front().n_L - a.nodes.front().n_L).norm() > 0.05);
+    }
+  }
+  // A border crossing at 0.12 m: the branch (after its smooth fold at -34.67 deg, on its way
+  // back) changes the sign of n_y between two points whose rotations bracket the curve's, and
+  // goes on in the same direction: no turn there.
+  {
+    const double cm = 0.12, rho = rotation_on(r.curve, cm);
+    const ContinuationResult one = continue_response(fold_case_at_cm(cm), co);
+    bool crossed = false;
+    for (std::size_t i = 1; i < one.points.size() && !crossed; ++i) {
+      const double y0 = one.points[i - 1].orbit.nodes.front().n_L.y(), y1 = one.points[i].orbit.nodes.front().n_L.y();
+      if (y0 * y1 >= 0.0) continue;
+      crossed = true;
+      EXPECT_GE(rho, std::min(one.points[i - 1].parameter, one.points[i].parameter));
+      EXPECT_LE(rho, std::max(one.points[i - 1].parameter, one.points[i].parameter));
+      ASSERT_GE(i, 2u);
+      ASSERT_LT(i + 1, one.points.size());
+      const double step = one.points[i].parameter - one.points[i - 1].parameter;
+      EXPECT_GT(step * (one.points[i - 1].parameter - one.points[i - 2].parameter), 0.0);
+      EXPECT_GT(step * (one.points[i + 1].parameter - one.points[i].parameter), 0.0);
+    }
+    EXPECT_TRUE(crossed);
+    for (const Bifurcation& b : one.bifurcations) {
+      if (b.type == "nonsmooth_fold") {
+        EXPECT_GT(std::abs(b.parameter - rho), 0.5) << b.parameter;
+      }
+    }
+  }
+  // The smooth fold curve ends on the kink, at the boundary fold.
+  const BifurcationCurveResult fold =
+      continue_bifurcation_curve(fold_case_at_cm(0.14), nonsmooth_fold_in_rotation_and_cm("fold"));
+  EXPECT_NEAR(fold.start_p1, -31.0152, 1e-3);
+  const auto end = std::find_if(fold.curve.codim2.begin(), fold.curve.codim2.end(),
+                                [](const auto& c) { return c.type == "boundary_fold"; });
+  ASSERT_NE(end, fold.curve.codim2.end()) << fold.curve.stop_reason;
+  EXPECT_NE(fold.curve.stop_reason.find("reaches the kink n.v = 0"), std::string::npos) << fold.curve.stop_reason;
+  EXPECT_NEAR(end->p1, bf.p1, 1e-5);
+  EXPECT_NEAR(end->p2, bf.p2, 1e-5);
+}
+
+TEST(BifurcationCurve, NonsmoothFoldCurvesNeedTheAutonomousCase) {
+  nlohmann::json j = test::shipped_config("fold-target-off-plane.json");
+  j["simulation"]["imperfections"]["sun_offset_deg"] = 5.0;
+  BifurcationCurveOptions o = nonsmooth_fold_in_rotation_and_cm("nonsmooth_fold");
+  o.to = -1.0;
+  try {
+    (void)continue_bifurcation_curve(config::SimulationDocument(j, "sun off"), o);
+    FAIL() << "not refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("nonsmooth-fold curves of equilibria (the sun on the normal)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace sailcone

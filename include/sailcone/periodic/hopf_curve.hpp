@@ -27,6 +27,20 @@
 //    zero), or, where the curve ends short of it, the second real eigenvalue shrinking to zero;
 //  * zero_hopf: the other complex pair's real part changes sign.
 //
+// And a nonsmooth-fold curve (`CurveType::nonsmooth_fold`), the piecewise-smooth counterpart of a
+// fold curve: the equilibria that lie on a kink of the torques (n.v = 0, n.s = 0 or n.n_o = 0,
+// docs/corrections.md §11), boundary equilibria, the augmenting function being the kink function
+// itself. The field is continuous but not smooth there, so each point carries the two one-sided
+// Jacobians J+ and J- (differences taken 1e-5 into each side). By Feigin's condition for
+// continuous piecewise-smooth systems (di Bernardo et al., Piecewise-smooth Dynamical Systems,
+// 2008, Sec. 5.2), a boundary equilibrium is a nonsmooth fold where det J+ det J- < 0 (the
+// equilibria of the two sides meet and vanish) and a border crossing where it is > 0. It
+// monitors
+//  * boundary_fold: det J+ or det J- changes sign (a smooth fold curve of that side ends on the
+//    kink, and the point's kind changes);
+//  * boundary_hopf: a complex pair of J+ or J- crosses the imaginary axis (a Hopf curve of that
+//    side ends on the kink).
+//
 // And a branch-point curve (`CurveType::branch_point`): where a symmetry holds (the reflection
 // r -> -r of Fig. 7's case while the target lies in the plane n.r = 0), the branch points of the
 // symmetric branch (pitchforks) are where its eigenvalue of the antisymmetric direction is zero:
@@ -55,7 +69,7 @@ struct PlantWithSpin {
 };
 using PlantAt2 = std::function<PlantWithSpin(double, double)>;
 
-enum class CurveType { hopf, fold, branch_point };
+enum class CurveType { hopf, fold, branch_point, nonsmooth_fold };
 
 /// The checks every two-parameter curve's options share (Hopf, fold, Neimark-Sacker, folds of
 /// responses): a finite box with p1_min < p1_max and p2_min < p2_max, max_points in [2, 10000],
@@ -72,6 +86,9 @@ struct HopfCurveOptions {
   /// as a fraction of its side of the box.
   double max_step = 0.05;
   bool lyapunov = true;  ///< the first Lyapunov coefficient at every point
+  /// [-] nonsmooth-fold curves: the kink the equilibria lie on, an index of
+  /// ForcedSystem::kink_functions (0: n.v, 1: n.s, 2: n.n_o).
+  int kink = 0;
   void validate() const;
 };
 
@@ -85,6 +102,13 @@ struct HopfCurvePoint {
   /// [-] fold curves: v in L components (dn_L, d omega_L / omega_o), oriented continuously along
   /// the curve: a's sign depends on v's, so only an oriented v makes a sign change a cusp.
   Eigen::Matrix<double, 6, 1> fold_null_vector_L = Eigen::Matrix<double, 6, 1>::Zero();
+  /// [-] / omega_o nonsmooth-fold curves: `eigenvalues` are the one-sided Jacobian's on the side
+  /// where the kink function is positive, these on the side where it is negative.
+  std::vector<std::complex<double>> eigenvalues_negative_side;
+  /// Nonsmooth-fold curves: "nonsmooth_fold" where the one-sided Jacobians' determinants have
+  /// opposite signs (the equilibria of the two sides meet on the kink and vanish), else
+  /// "border_crossing" (one equilibrium crosses the kink).
+  std::string border;
 };
 
 struct Codim2Point {
