@@ -46,10 +46,12 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
         {"codim2",
          "cusp: the fold's quadratic coefficient a = 1/2 w^T D^2F(v, v) of the shooting equations changes sign (v, w "
          "oriented continuously by the bordering); resonance_1_1, fold_flip, fold_neimark_sacker: another multiplier "
-         "crosses the unit circle at +1, at -1, or as a complex pair; located by linear interpolation; "
+         "crosses the unit circle at +1, at -1, or as a complex pair; "
          "grazing_aerodynamic, grazing_solar, grazing_potential: the fold's response touches a kink surface of the "
          "torques (the least or largest value over the period of n.v, n.s or n.n_o passes through zero, or an end "
-         "stalls within 2e-3 of it), where the shooting equations are not smooth"}};
+         "stalls within 2e-3 of it), where the shooting equations are not smooth; each (but an end) located on the "
+         "curve: the curve followed again from the point before by the same corrector, regula falsi in the arclength "
+         "(linear interpolation between the two points where that fails)"}};
   } else if (ns) {
     j["method"] = {
         {"curve",

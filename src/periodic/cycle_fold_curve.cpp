@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 
@@ -245,6 +246,67 @@ class FoldTracer {
     return "max_points";
   }
 
+  /// Where `test` changes sign between the consecutive curve points a and b: the curve is
+  /// followed again from a toward b by the same corrector, at arclengths h chosen by the Illinois
+  /// variant of regula falsi (as MatCont locates its test functions' zeros on the curve). Nothing
+  /// where the bracket cannot be followed: the caller then interpolates between a and b.
+  std::optional<FoldState> locate(const FoldState& a, const FoldState& b,
+                                  const std::function<double(const FoldState&)>& test) const {
+    const double fa = test(a), fb = test(b);
+    if (!std::isfinite(fa) || !std::isfinite(fb) || (fa > 0.0) == (fb > 0.0)) return std::nullopt;
+    try {
+      const ForcedSystem sys = system(a.s);
+      VecX chord(n_ + 2);
+      chord.head(n_) = chart_coordinates(sys, a.nodes, b.nodes);
+      chord.tail(2) = b.s - a.s;
+      VecX t = a.tangent;
+      if (t.dot(chord) < 0.0) t = -t;
+      double h_hi = t.dot(chord);
+      if (!(h_hi > 0.0)) return std::nullopt;
+      const auto at = [&](double h) {
+        return correct(displace_nodes(sys, a.nodes, h * t.head(n_)), a.s + h * t.tail(2), &t, std::nullopt, a.w, a.v,
+                       a.nodes);
+      };
+      std::optional<FoldState> hi;
+      double f_hi = 0.0;
+      for (int grow = 0;; ++grow) {
+        hi = at(h_hi);
+        if (!hi) return std::nullopt;
+        f_hi = test(*hi);
+        if (!std::isfinite(f_hi)) return std::nullopt;
+        if ((f_hi > 0.0) != (fa > 0.0)) break;
+        if (grow == 4) return std::nullopt;
+        h_hi *= 1.5;
+      }
+      double h_lo = 0.0, f_lo = fa;
+      std::optional<FoldState> best = hi;
+      int side = 0;
+      for (int it = 0; it < 16 && h_hi - h_lo > 1e-7 * h_hi; ++it) {
+        const double h = (h_lo * f_hi - h_hi * f_lo) / (f_hi - f_lo);
+        auto y = at(h);
+        if (!y) return std::nullopt;
+        const double f = test(*y);
+        if (!std::isfinite(f)) return std::nullopt;
+        best = std::move(y);
+        if (f == 0.0) break;
+        if ((f > 0.0) == (f_lo > 0.0)) {
+          h_lo = h;
+          f_lo = f;
+          if (side == -1) f_hi *= 0.5;
+          side = -1;
+        } else {
+          h_hi = h;
+          f_hi = f;
+          if (side == 1) f_lo *= 0.5;
+          side = 1;
+        }
+      }
+      return best;
+    } catch (const std::invalid_argument&) {
+      return std::nullopt;
+    }
+  }
+
   static constexpr const char* kStalled = "the steps collapsed (10 running under 1e-4 of the box)";
   static constexpr double kCreep = 1e-4;  // [-] arclength, of the box's sides
   static constexpr int kCreepSteps = 10;
@@ -262,8 +324,8 @@ class FoldTracer {
 
 /// The multipliers other than the fold's (the real one nearest +1): how many lie outside the
 /// unit circle, and which kind is nearest it.
-std::vector<std::complex<double>> others(const CycleFoldCurvePoint& p) {
-  std::vector<std::complex<double>> r = p.multipliers;
+std::vector<std::complex<double>> others(const std::vector<std::complex<double>>& multipliers) {
+  std::vector<std::complex<double>> r = multipliers;
   auto fold = std::min_element(r.begin(), r.end(),
                                [](const auto& x, const auto& y) { return std::abs(x - 1.0) < std::abs(y - 1.0); });
   if (fold != r.end()) r.erase(fold);
@@ -319,9 +381,11 @@ CycleFoldCurve continue_cycle_fold_curve(const ForcedPlantAt2& plant_at, const s
     out.points.push_back(std::move(p));
   };
   // The back direction's a and v are oriented from the start's bordering as well: continuous.
-  for (auto it = back.rbegin(); it != back.rend(); ++it) record(*it);
-  record(*start);
-  for (const FoldState& x : fwd) record(x);
+  std::vector<const FoldState*> states;  // out.points' states, in their order
+  for (auto it = back.rbegin(); it != back.rend(); ++it) states.push_back(&*it);
+  states.push_back(&*start);
+  for (const FoldState& x : fwd) states.push_back(&x);
+  for (const FoldState* x : states) record(*x);
   static constexpr const char* grazing_types[3] = {"grazing_aerodynamic", "grazing_solar", "grazing_potential"};
   // An end where the smooth corrector gave up next to a kink surface: the fold meets a grazing.
   constexpr double grazing_tolerance = 2e-3;
@@ -338,16 +402,39 @@ CycleFoldCurve continue_cycle_fold_curve(const ForcedPlantAt2& plant_at, const s
   const std::string end_back = at_end(why_back, out.points.front(), 0);
   const std::string end_fwd = at_end(why_fwd, out.points.back(), out.points.size() - 1);
   out.stop_reason = fmt::format("one end: {}; the other: {}", end_back, end_fwd);
+  // Codimension-two points where a test function changes sign between two points, located on
+  // the curve (FoldTracer::locate), by linear interpolation where that fails.
+  using StateTest = std::function<double(const FoldState&)>;
+  const auto kinks_of = [&](const FoldState& x) {
+    const ForcedSystem sys = tr.system(x.s);
+    return kink_extremes(sys, sample_response(sys, x.orbit, Eigen::Vector3d::UnitY(), options.solver));
+  };
+  const auto between = [&](std::size_t i, const char* type, double fa, double fb, const StateTest& test) {
+    const CycleFoldCurvePoint& a = out.points[i - 1];
+    const CycleFoldCurvePoint& b = out.points[i];
+    const auto c = sign_change(type, i, fa, fb, a.p1, a.p2, b.p1, b.p2);
+    if (!c) return;
+    if (const auto y = tr.locate(*states[i - 1], *states[i], test)) {
+      out.codim2.push_back({type, tr.p1(y->s(0)), tr.p2(y->s(1)), i});
+    } else {
+      out.codim2.push_back(*c);
+    }
+  };
+  // The product of |mu| - 1 over the multipliers other than the fold's: its sign changes where
+  // one of them crosses the unit circle.
+  const auto circle_test = [](const std::vector<std::complex<double>>& multipliers) {
+    double p = 1.0;
+    for (const auto& m : others(multipliers)) p *= std::abs(m) - 1.0;
+    return p;
+  };
   for (std::size_t i = 1; i < out.points.size(); ++i) {
     const CycleFoldCurvePoint& a = out.points[i - 1];
     const CycleFoldCurvePoint& b = out.points[i];
-    if (auto c = sign_change("cusp", i, a.fold_coefficient, b.fold_coefficient, a.p1, a.p2, b.p1, b.p2)) {
-      out.codim2.push_back(*c);
-    }
+    between(i, "cusp", a.fold_coefficient, b.fold_coefficient, [](const FoldState& x) { return x.a; });
     auto outside = [](const std::vector<std::complex<double>>& m) {
       return std::count_if(m.begin(), m.end(), [](const auto& x) { return std::abs(x) > 1.0; });
     };
-    const auto oa = others(a), ob = others(b);
+    const auto oa = others(a.multipliers), ob = others(b.multipliers);
     if (outside(oa) != outside(ob) && !ob.empty()) {
       const auto m = *std::min_element(ob.begin(), ob.end(), [](const auto& x, const auto& y) {
         return std::abs(std::abs(x) - 1.0) < std::abs(std::abs(y) - 1.0);
@@ -355,7 +442,13 @@ CycleFoldCurve continue_cycle_fold_curve(const ForcedPlantAt2& plant_at, const s
       const char* type = std::abs(m.imag()) > 1e-7 * std::abs(m) ? "fold_neimark_sacker"
                          : m.real() > 0.0                        ? "resonance_1_1"
                                                                  : "fold_flip";
-      out.codim2.push_back({type, 0.5 * (a.p1 + b.p1), 0.5 * (a.p2 + b.p2), i});
+      const double ca = circle_test(a.multipliers), cb = circle_test(b.multipliers);
+      const auto y = (ca > 0.0) != (cb > 0.0)
+                         ? tr.locate(*states[i - 1], *states[i],
+                                     [&](const FoldState& x) { return circle_test(x.orbit.multipliers); })
+                         : std::nullopt;
+      out.codim2.push_back(y ? Codim2Point{type, tr.p1(y->s(0)), tr.p2(y->s(1)), i}
+                             : Codim2Point{type, 0.5 * (a.p1 + b.p1), 0.5 * (a.p2 + b.p2), i});
     }
     // A kink function's extreme through zero between the two points: the response starts or
     // stops crossing that kink surface.
@@ -363,9 +456,10 @@ CycleFoldCurve continue_cycle_fold_curve(const ForcedPlantAt2& plant_at, const s
       for (const bool at_min : {true, false}) {
         const double fa = at_min ? a.kinks.min(k) : a.kinks.max(k);
         const double fb = at_min ? b.kinks.min(k) : b.kinks.max(k);
-        if (auto c = sign_change(grazing_types[k], i, fa, fb, a.p1, a.p2, b.p1, b.p2)) {
-          out.codim2.push_back(*c);
-        }
+        between(i, grazing_types[k], fa, fb, [&, k, at_min](const FoldState& x) {
+          const KinkExtremes e = kinks_of(x);
+          return at_min ? e.min(k) : e.max(k);
+        });
       }
     }
   }

@@ -98,6 +98,11 @@ TEST(CycleFoldCurve, TheTwoFoldsOfFig8sLoopAreOneCurveThroughACusp) {
   EXPECT_GT(cusp.p2 * constants::deg_per_rad, 50.0);
   EXPECT_LT(cusp.p2 * constants::deg_per_rad, 60.0);
   EXPECT_NEAR(cusp.p2 * constants::deg_per_rad, 56.06, 0.03);
+  // Located on the curve, not interpolated between its points (which put it at 56.054, 0.015 deg
+  // short): one-parameter runs 0.01 deg below it find the two folds, 0.01 deg above it none.
+  const double cusp_deg = cusp.p2 * constants::deg_per_rad;
+  EXPECT_EQ(folds_at(cusp_deg - 0.01).size(), 2u) << cusp_deg;
+  EXPECT_EQ(folds_at(cusp_deg + 0.01).size(), 0u) << cusp_deg;
   // At 40 and 50 deg the curve passes through both folds of the one-parameter run.
   for (const double deg : {40.0, 50.0}) {
     const std::vector<double> f = folds_at(deg);

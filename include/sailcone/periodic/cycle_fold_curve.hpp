@@ -13,7 +13,9 @@
 // curve is traced by pseudo-arclength in (X, p1, p2) (the box's scaled coordinates, each side 1),
 // Newton on [F; g; tangent], the gradient of g evaluated once per corrector (a chord row). The
 // curve goes through a cusp, where it turns in the parameter plane, as a smooth point.
-// Codimension-two points, located by linear interpolation between two curve points:
+// Codimension-two points, where a test function changes sign between two curve points, each
+// located on the curve (the curve followed again from the point before by the same corrector,
+// regula falsi in the arclength; linear interpolation between the points where that fails):
 //  * cusp: the fold's quadratic coefficient a = 1/2 w^T D^2F(v, v) changes sign (v, w oriented
 //    continuously along the curve by the bordering: c^T v = b^T w = 1);
 //  * resonance_1_1 / fold_flip / fold_neimark_sacker: another multiplier crosses the unit

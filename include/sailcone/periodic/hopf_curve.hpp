@@ -12,7 +12,10 @@
 //  * zero_hopf (fold-Hopf): the product of the other two eigenvalues changes sign (a real one
 //    through zero);
 //  * double_hopf: the other pair's real part changes sign.
-// Each is located by linear interpolation of its test function between the two points.
+// Each is located on the curve, as MatCont locates its test functions' zeros: the curve is
+// followed again from the point before the sign change by the same corrector, at arclengths
+// chosen by the Illinois variant of regula falsi (linear interpolation between the two points
+// only where that fails).
 //
 // The same tracer follows a fold curve (`CurveType::fold`, a limit point of equilibria, MatCont's
 // LP curve, Kuznetsov Sec. 8.2): the augmenting function is then the minimally augmented fold
