@@ -35,8 +35,9 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
         {"codim2",
          "generalized_period_doubling: the flip coefficient c changes sign; resonance_1_2: a second multiplier "
          "reaches -1 (or the real one meets another and leaves the axis: the curve ends); fold_flip, "
-         "flip_neimark_sacker: another multiplier crosses the unit circle at +1, or as a complex pair; located by "
-         "linear interpolation"}};
+         "flip_neimark_sacker: another multiplier crosses the unit circle at +1, or as a complex pair; each (but an "
+         "end) located on the curve: the point on the chord's normal corrected onto the curve, regula falsi along the "
+         "chord (linear interpolation where that fails)"}};
   } else if (cycle_fold) {
     j["method"] = {
         {"curve",
@@ -62,7 +63,9 @@ ojson bifurcation_curve_document(const config::SimulationSpec& spec, const Bifur
          "resonance_1_3, resonance_1_4: the pair's argument passes 2 pi/3, pi/2; resonance_1_1, resonance_1_2: "
          "the pair meets the real axis at +1, -1 (the curve ends); chenciner: the normal-form coefficient d changes "
          "sign; fold_neimark_sacker, flip_neimark_sacker, double_neimark_sacker: another multiplier crosses the "
-         "unit circle at +1, at -1, or as a second pair; located by linear interpolation"}};
+         "unit circle at +1, at -1, or as a second pair; each located on the curve (the point on the chord's normal "
+         "corrected onto the curve, regula falsi along the chord), but resonance_1_1 and resonance_1_2 where Im mu "
+         "changes sign between two points, by linear interpolation"}};
   } else if (r.follow == "nonsmooth_fold") {
     j["method"] = {
         {"curve",

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -125,6 +126,63 @@ class CycleCurveTracer {
   [[nodiscard]] bool of_kind(const std::complex<double>& m) const {
     const bool on_axis = std::abs(m.imag()) <= 1e-7 * std::abs(m);
     return kind_ == CriticalKind::complex_pair ? !on_axis : on_axis && m.real() < 0.0;
+  }
+
+  /// Where `test` changes sign between the consecutive curve points a and b: the curve's point
+  /// on the chord's normal through a + l (b - a), by the same secant corrector, with l chosen by
+  /// the Illinois variant of regula falsi (MatCont locates its test functions' zeros on the curve
+  /// so). Nothing where a correction fails: the caller then interpolates between a and b.
+  [[nodiscard]] std::optional<CycleCurveState> locate(const CycleCurveState& a, const CycleCurveState& b,
+                                                      const std::function<double(const CycleCurveState&)>& test) const {
+    const double fa = test(a), fb = test(b);
+    if (!std::isfinite(fa) || !std::isfinite(fb) || (fa > 0.0) == (fb > 0.0)) return std::nullopt;
+    const Vec2 chord = b.s - a.s;
+    if (!(chord.norm() > 0.0)) return std::nullopt;
+    const Vec2 normal = Vec2(-chord(1), chord(0)).normalized();
+    const auto grad = gradient(a);
+    if (!grad) return std::nullopt;
+    const double slope = grad->dot(normal);
+    double l_lo = 0.0, l_hi = 1.0, f_lo = fa, f_hi = fb;
+    std::optional<CycleCurveState> best;
+    int side = 0;
+    for (int it = 0; it < 16 && l_hi - l_lo > 1e-8; ++it) {
+      const double l = (l_lo * f_hi - l_hi * f_lo) / (f_hi - f_lo);
+      // The followed multiplier expected between its places at a and b.
+      auto y = correct(a.s + l * chord, normal, slope, a, a.mu + l * (b.mu - a.mu));
+      if (!y) return std::nullopt;
+      const double f = test(*y);
+      if (!std::isfinite(f)) return std::nullopt;
+      best = std::move(y);
+      if (f == 0.0) break;
+      if ((f > 0.0) == (f_lo > 0.0)) {
+        l_lo = l;
+        f_lo = f;
+        if (side == -1) f_hi *= 0.5;
+        side = -1;
+      } else {
+        l_hi = l;
+        f_hi = f;
+        if (side == 1) f_lo *= 0.5;
+        side = 1;
+      }
+    }
+    return best;
+  }
+
+  /// The product of |m| - 1 over the multipliers of x other than the followed one (and, of a pair,
+  /// its conjugate): its sign changes where one of them crosses the unit circle.
+  [[nodiscard]] static double others_on_circle(const CycleCurveState& x) {
+    double p = 1.0;
+    bool skipped = false;
+    for (const auto& m : x.orbit.multipliers) {
+      if (std::abs(m - x.mu) < 1e-12 * std::max(1.0, std::abs(m)) && !skipped) {
+        skipped = true;
+        continue;
+      }
+      if (x.mu.imag() != 0.0 && std::abs(m - std::conj(x.mu)) < 1e-12 * std::max(1.0, std::abs(m))) continue;
+      p *= std::abs(m) - 1.0;
+    }
+    return p;
   }
 
   [[nodiscard]] const ForcedPlantAt2& plant_at() const { return plant_at_; }

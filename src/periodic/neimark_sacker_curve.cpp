@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 
@@ -88,23 +89,39 @@ NeimarkSackerCurve continue_neimark_sacker_curve(const ForcedPlantAt2& plant_at,
   internal::parallel_for_nested(along.size(), [&](std::size_t i) { out.points[i] = ns_record(tr, *along[i]); });
   out.stop_reason = traced.stop_reason();
 
-  auto between = [&](std::size_t i, double f0, double f1, const char* type) {
+  // Each sign change of a test function between two points is located on the curve
+  // (CycleCurveTracer::locate), by linear interpolation where that fails.
+  using Test = std::function<double(const CycleCurveState&)>;
+  auto between = [&](std::size_t i, double f0, double f1, const char* type, const Test& test) {
     const NeimarkSackerCurvePoint& a = out.points[i - 1];
     const NeimarkSackerCurvePoint& b = out.points[i];
-    if (auto c = sign_change(type, i, f0, f1, a.p1, a.p2, b.p1, b.p2)) out.codim2.push_back(*c);
+    const auto c = sign_change(type, i, f0, f1, a.p1, a.p2, b.p1, b.p2);
+    if (!c) return;
+    const auto y = tr.locate(*along[i - 1], *along[i], test);
+    out.codim2.push_back(y ? Codim2Point{type, tr.p1(y->s(0)), tr.p2(y->s(1)), i} : *c);
   };
   constexpr double pi = std::numbers::pi;
+  const auto theta_of = [](const CycleCurveState& x) { return std::arg(x.mu.imag() > 0.0 ? x.mu : std::conj(x.mu)); };
+  const auto coefficient_of = [&](const CycleCurveState& x) {
+    const NeimarkSackerCurvePoint p = ns_record(tr, x);
+    return p.coefficient && p.criticality.rfind("resonance", 0) != 0 ? *p.coefficient
+                                                                     : std::numeric_limits<double>::quiet_NaN();
+  };
   for (std::size_t i = 1; i < out.points.size(); ++i) {
     const NeimarkSackerCurvePoint& a = out.points[i - 1];
     const NeimarkSackerCurvePoint& b = out.points[i];
-    between(i, a.theta - 2.0 * pi / 3.0, b.theta - 2.0 * pi / 3.0, "resonance_1_3");
-    between(i, a.theta - pi / 2.0, b.theta - pi / 2.0, "resonance_1_4");
+    between(i, a.theta - 2.0 * pi / 3.0, b.theta - 2.0 * pi / 3.0, "resonance_1_3",
+            [&](const CycleCurveState& x) { return theta_of(x) - 2.0 * pi / 3.0; });
+    between(i, a.theta - pi / 2.0, b.theta - pi / 2.0, "resonance_1_4",
+            [&](const CycleCurveState& x) { return theta_of(x) - pi / 2.0; });
     if (a.coefficient && b.coefficient && a.criticality.rfind("resonance", 0) != 0 &&
         b.criticality.rfind("resonance", 0) != 0) {
-      between(i, *a.coefficient, *b.coefficient, "chenciner");
+      between(i, *a.coefficient, *b.coefficient, "chenciner", coefficient_of);
     }
     if (others_outside(a) != others_outside(b)) {
-      out.codim2.push_back({other_crossing(b), 0.5 * (a.p1 + b.p1), 0.5 * (a.p2 + b.p2), i});
+      const auto y = tr.locate(*along[i - 1], *along[i], CycleCurveTracer::others_on_circle);
+      out.codim2.push_back(y ? Codim2Point{other_crossing(b), tr.p1(y->s(0)), tr.p2(y->s(1)), i}
+                             : Codim2Point{other_crossing(b), 0.5 * (a.p1 + b.p1), 0.5 * (a.p2 + b.p2), i});
     }
   }
   // The followed member changes half-plane: the pair went through -1 (1:2) or +1 (1:1) together,

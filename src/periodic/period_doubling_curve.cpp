@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -83,16 +84,26 @@ PeriodDoublingCurve continue_period_doubling_curve(const ForcedPlantAt2& plant_a
   sailcone::internal::parallel_for_nested(along.size(),
                                           [&](std::size_t i) { out.points[i] = pd_record(tr, *along[i]); });
   out.stop_reason = traced.stop_reason();
+  // Each sign change between two points is located on the curve (CycleCurveTracer::locate), by
+  // interpolation where that fails.
+  const auto coefficient_of = [&](const CycleCurveState& x) {
+    const PeriodDoublingCurvePoint p = pd_record(tr, x);
+    return p.coefficient ? *p.coefficient : std::numeric_limits<double>::quiet_NaN();
+  };
   for (std::size_t i = 1; i < out.points.size(); ++i) {
     const PeriodDoublingCurvePoint& a = out.points[i - 1];
     const PeriodDoublingCurvePoint& b = out.points[i];
     if (a.coefficient && b.coefficient) {
       if (auto c =
-              sign_change("generalized_period_doubling", i, *a.coefficient, *b.coefficient, a.p1, a.p2, b.p1, b.p2))
-        out.codim2.push_back(*c);
+              sign_change("generalized_period_doubling", i, *a.coefficient, *b.coefficient, a.p1, a.p2, b.p1, b.p2)) {
+        const auto y = tr.locate(*along[i - 1], *along[i], coefficient_of);
+        out.codim2.push_back(y ? Codim2Point{c->type, tr.p1(y->s(0)), tr.p2(y->s(1)), i} : *c);
+      }
     }
     if (others_outside(a) != others_outside(b)) {
-      out.codim2.push_back({other_crossing(b), 0.5 * (a.p1 + b.p1), 0.5 * (a.p2 + b.p2), i});
+      const auto y = tr.locate(*along[i - 1], *along[i], CycleCurveTracer::others_on_circle);
+      out.codim2.push_back(y ? Codim2Point{other_crossing(b), tr.p1(y->s(0)), tr.p2(y->s(1)), i}
+                             : Codim2Point{other_crossing(b), 0.5 * (a.p1 + b.p1), 0.5 * (a.p2 + b.p2), i});
     }
   }
   // The multiplier met another real one and left the axis: a 1:2 resonance at that end.

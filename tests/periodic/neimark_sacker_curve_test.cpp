@@ -128,8 +128,8 @@ TEST(NeimarkSackerCurve, TheStrongResonancesAreWhereThePairIsAQuarterAThirdAndAH
   // Farther along (larger rotations need larger k_d), the critical pair turns round the circle:
   // the curve passes the strong resonances 1:4 (multipliers +-i), 1:3 (e^{+-2 pi i / 3}) and 1:2
   // (both at -1; the pair goes through -1 on the circle, so only the follower's continuity tells
-  // it from a turn back), where the Neimark-Sacker normal form no longer holds. Each is located
-  // between two curve points; solved again there, the response's pair is on the circle at that
+  // it from a turn back), where the Neimark-Sacker normal form no longer holds. Each is found
+  // between two curve points (1:4 and 1:3 then located on the curve); solved again there, the response's pair is on the circle at that
   // argument. A one-parameter run in k_d at fixed rotations finds the pair's argument nearest pi
   // (3.1408 rad) at -37.15 deg.
   SAILCONE_RELEASE_ONLY(
@@ -165,9 +165,12 @@ TEST(NeimarkSackerCurve, TheStrongResonancesAreWhereThePairIsAQuarterAThirdAndAH
     for (const auto& m : at.multipliers) {
       if (std::abs(m.imag()) > 1e-9 && std::abs(std::abs(m) - 1.0) < std::abs(std::abs(pair) - 1.0)) pair = m;
     }
-    // Linear interpolation between points up to 0.3 rad of the pair's turn apart.
-    EXPECT_NEAR(std::abs(pair), 1.0, 1e-3) << type;
-    EXPECT_NEAR(std::abs(std::arg(pair)), theta, 5e-3) << type;
+    // 1:4 and 1:3 are located on the curve (regula falsi along the chord, each iterate corrected
+    // onto |mu| = 1): there to 1e-6. 1:2 by linear interpolation of Im mu between points up to 0.3
+    // rad of the pair's turn apart.
+    const double tol_modulus = k < 2 ? 1e-6 : 1e-3, tol_arg = k < 2 ? 1e-6 : 5e-3;
+    EXPECT_NEAR(std::abs(pair), 1.0, tol_modulus) << type;
+    EXPECT_NEAR(std::abs(std::arg(pair)), theta, tol_arg) << type;
   }
   EXPECT_NEAR(c.codim2[0].p2 * constants::deg_per_rad, -24.6, 0.5);
   EXPECT_NEAR(c.codim2[2].p2 * constants::deg_per_rad, -37.15, 0.05);
