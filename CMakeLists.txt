@@ -169,6 +169,7 @@ add_library(sailcone
   src/numeric/period_doubling_coefficient.cpp
   src/numeric/lyapunov_exponent.cpp
   src/numeric/nlopt_optimizer.cpp
+  src/numeric/regula_falsi.cpp
   src/numeric/sphere_roots.cpp
   src/numeric/stability.cpp
   src/numeric/verification.cpp

@@ -38,6 +38,7 @@ add_executable(sailcone_tests
   numeric/stability_test.cpp
   numeric/verification_test.cpp
   numeric/nlopt_optimizer_test.cpp
+  numeric/regula_falsi_test.cpp
   numeric/lyapunov_coefficient_test.cpp
   numeric/neimark_sacker_coefficient_test.cpp
   numeric/period_doubling_coefficient_test.cpp

@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include "sailcone/exceptions.hpp"
+#include "sailcone/numeric/regula_falsi.hpp"
 
 #include "sailcone/periodic/hopf_curve.hpp"
 #include "sailcone/periodic/neimark_sacker_curve.hpp"
@@ -130,7 +131,7 @@ class CycleCurveTracer {
 
   /// Where `test` changes sign between the consecutive curve points a and b: the curve's point
   /// on the chord's normal through a + l (b - a), by the same secant corrector, with l chosen by
-  /// the Illinois variant of regula falsi (MatCont locates its test functions' zeros on the curve
+  /// numeric::regula_falsi (MatCont locates its test functions' zeros on the curve
   /// so). Nothing where a correction fails: the caller then interpolates between a and b.
   [[nodiscard]] std::optional<CycleCurveState> locate(const CycleCurveState& a, const CycleCurveState& b,
                                                       const std::function<double(const CycleCurveState&)>& test) const {
@@ -142,30 +143,16 @@ class CycleCurveTracer {
     const auto grad = gradient(a);
     if (!grad) return std::nullopt;
     const double slope = grad->dot(normal);
-    double l_lo = 0.0, l_hi = 1.0, f_lo = fa, f_hi = fb;
     std::optional<CycleCurveState> best;
-    int side = 0;
-    for (int it = 0; it < 16 && l_hi - l_lo > 1e-8; ++it) {
-      const double l = (l_lo * f_hi - l_hi * f_lo) / (f_hi - f_lo);
+    const auto f_at = [&](double l) -> std::optional<double> {
       // The followed multiplier expected between its places at a and b.
       auto y = correct(a.s + l * chord, normal, slope, a, a.mu + l * (b.mu - a.mu));
       if (!y) return std::nullopt;
       const double f = test(*y);
-      if (!std::isfinite(f)) return std::nullopt;
       best = std::move(y);
-      if (f == 0.0) break;
-      if ((f > 0.0) == (f_lo > 0.0)) {
-        l_lo = l;
-        f_lo = f;
-        if (side == -1) f_hi *= 0.5;
-        side = -1;
-      } else {
-        l_hi = l;
-        f_hi = f;
-        if (side == 1) f_lo *= 0.5;
-        side = 1;
-      }
-    }
+      return f;
+    };
+    if (!numeric::regula_falsi(f_at, 0.0, 1.0, fa, fb, {16, 1e-8})) return std::nullopt;
     return best;
   }
 

@@ -11,6 +11,7 @@
 
 #include "sailcone/constants.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/numeric/regula_falsi.hpp"
 
 namespace sailcone::periodic {
 
@@ -247,8 +248,8 @@ class FoldTracer {
   }
 
   /// Where `test` changes sign between the consecutive curve points a and b: the curve is
-  /// followed again from a toward b by the same corrector, at arclengths h chosen by the Illinois
-  /// variant of regula falsi (as MatCont locates its test functions' zeros on the curve). Nothing
+  /// followed again from a toward b by the same corrector, at arclengths h chosen by
+  /// numeric::regula_falsi (as MatCont locates its test functions' zeros on the curve). Nothing
   /// where the bracket cannot be followed: the caller then interpolates between a and b.
   std::optional<FoldState> locate(const FoldState& a, const FoldState& b,
                                   const std::function<double(const FoldState&)>& test) const {
@@ -278,29 +279,15 @@ class FoldTracer {
         if (grow == 4) return std::nullopt;
         h_hi *= 1.5;
       }
-      double h_lo = 0.0, f_lo = fa;
       std::optional<FoldState> best = hi;
-      int side = 0;
-      for (int it = 0; it < 16 && h_hi - h_lo > 1e-7 * h_hi; ++it) {
-        const double h = (h_lo * f_hi - h_hi * f_lo) / (f_hi - f_lo);
+      const auto f_at = [&](double h) -> std::optional<double> {
         auto y = at(h);
         if (!y) return std::nullopt;
         const double f = test(*y);
-        if (!std::isfinite(f)) return std::nullopt;
         best = std::move(y);
-        if (f == 0.0) break;
-        if ((f > 0.0) == (f_lo > 0.0)) {
-          h_lo = h;
-          f_lo = f;
-          if (side == -1) f_hi *= 0.5;
-          side = -1;
-        } else {
-          h_hi = h;
-          f_hi = f;
-          if (side == 1) f_lo *= 0.5;
-          side = 1;
-        }
-      }
+        return f;
+      };
+      if (!numeric::regula_falsi(f_at, 0.0, h_hi, fa, f_hi, {16, 1e-7})) return std::nullopt;
       return best;
     } catch (const std::invalid_argument&) {
       return std::nullopt;

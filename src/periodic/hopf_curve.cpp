@@ -9,6 +9,7 @@
 
 #include "sailcone/exceptions.hpp"
 #include "sailcone/internal/eigen_solvers.hpp"
+#include "sailcone/numeric/regula_falsi.hpp"
 #include "sailcone/periodic/equilibrium_chart.hpp"
 #include "sailcone/periodic/hopf_criticality.hpp"
 
@@ -315,10 +316,9 @@ class Tracer {
 
   /// Where the test function `test` changes sign on the curve between its consecutive points a
   /// and b (test(a) and test(b) of opposite signs): the curve is followed from a toward b by the
-  /// same corrector, and the Illinois variant of regula falsi in the arclength h from a brackets
-  /// the zero (MatCont locates its test functions' zeros so, on the curve, not between its
-  /// points). Returns (p1, p2) there, or nothing when the bracket cannot be followed (then the
-  /// caller keeps the linear interpolation).
+  /// same corrector, and numeric::regula_falsi in the arclength h from a brackets the zero (MatCont locates its test
+  /// functions' zeros so, on the curve, not between its points). Returns (p1, p2) there, or nothing when the bracket
+  /// cannot be followed (then the caller keeps the linear interpolation).
   std::optional<Eigen::Vector2d> locate(const HopfCurvePoint& a, const HopfCurvePoint& b,
                                         const std::function<double(const HopfCurvePoint&)>& test) const {
     const double fa = test(a), fb = test(b);
@@ -365,28 +365,15 @@ class Tracer {
       if (grow == 8 || (z_hi.tail<2>() - za.tail<2>()).dot(ds) > 2.0 * ds.squaredNorm()) return std::nullopt;
       h_hi *= 1.5;
     }
-    double h_lo = 0.0, f_lo = fa;
     Vec6 z_best = z_hi;
-    int side = 0;
-    for (int it = 0; it < 40 && h_hi - h_lo > 1e-9; ++it) {
-      const double h = (h_lo * f_hi - h_hi * f_lo) / (f_hi - f_lo);
+    const auto f_at = [&](double h) -> std::optional<double> {
       Vec6 z;
       double f = 0.0;
       if (!at(h, z, f)) return std::nullopt;
       z_best = z;
-      if (f == 0.0) break;
-      if ((f > 0.0) == (f_lo > 0.0)) {
-        h_lo = h;
-        f_lo = f;
-        if (side == -1) f_hi *= 0.5;
-        side = -1;
-      } else {
-        h_hi = h;
-        f_hi = f;
-        if (side == 1) f_lo *= 0.5;
-        side = 1;
-      }
-    }
+      return f;
+    };
+    if (!numeric::regula_falsi(f_at, 0.0, h_hi, fa, f_hi, {40, 1e-8})) return std::nullopt;
     return Eigen::Vector2d(p1(z_best(4)), p2(z_best(5)));
   }
 
