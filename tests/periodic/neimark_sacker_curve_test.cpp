@@ -129,9 +129,9 @@ TEST(NeimarkSackerCurve, TheStrongResonancesAreWhereThePairIsAQuarterAThirdAndAH
   // the curve passes the strong resonances 1:4 (multipliers +-i), 1:3 (e^{+-2 pi i / 3}) and 1:2
   // (both at -1; the pair goes through -1 on the circle, so only the follower's continuity tells
   // it from a turn back), where the Neimark-Sacker normal form no longer holds. Each is found
-  // between two curve points (1:4 and 1:3 then located on the curve); solved again there, the response's pair is on the circle at that
-  // argument. A one-parameter run in k_d at fixed rotations finds the pair's argument nearest pi
-  // (3.1408 rad) at -37.15 deg.
+  // between two curve points (1:4 and 1:3 then located on the curve); solved again there, the
+  // response's pair is on the circle at that argument. A one-parameter run in k_d at fixed
+  // rotations finds the pair's argument nearest pi (3.1408 rad) at -37.15 deg.
   SAILCONE_RELEASE_ONLY(
       "the tracer and its codimension-two tests along the curve in "
       "NeimarkSackerCurve.EveryPointSolvedAgainHasItsPairOnTheCircleAndTheVerdictChangesAcrossIt");
