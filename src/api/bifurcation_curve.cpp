@@ -9,6 +9,7 @@
 
 #include "sailcone/api/continuation.hpp"
 #include "sailcone/exceptions.hpp"
+#include "sailcone/periodic/kink_grazing.hpp"
 
 namespace sailcone {
 
@@ -181,7 +182,9 @@ BifurcationCurveResult continue_bifurcation_curve(const config::SimulationDocume
               : options.follow == "nonsmooth_fold" ? periodic::CurveType::nonsmooth_fold
                                                    : periodic::CurveType::hopf;
     // The kink the one-parameter run's nonsmooth fold turned at (its `kink`: n.v, n.s, n.n_o).
-    ho.kink = hopf->kink == "n.s" ? 1 : hopf->kink == "n.n_o" ? 2 : 0;
+    for (int k = 0; k < 3; ++k) {
+      if (hopf->kink == periodic::kink_function_name(k)) ho.kink = k;
+    }
     const periodic::PlantAt2 plant_at = [&](double a, double b) {
       const config::SimulationSpec spec = config.with(options.parameter, a).with(options.parameter2, b).spec();
       return periodic::PlantWithSpin{spec.plant, spin_of(spec)};

@@ -12,6 +12,7 @@
 #include "sailcone/numeric/regula_falsi.hpp"
 #include "sailcone/periodic/equilibrium_chart.hpp"
 #include "sailcone/periodic/hopf_criticality.hpp"
+#include "sailcone/periodic/kink_grazing.hpp"
 
 namespace sailcone::periodic {
 
@@ -750,7 +751,6 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
     if (gave_up && options.type == CurveType::fold) {
       // The field is not smooth on a kink, and the smooth corrector stalls where the fold's
       // equilibrium reaches one: that end is a boundary fold, the end of this smooth fold curve.
-      static constexpr const char* kink_names[3] = {"n.v", "n.s", "n.n_o"};
       bool on_kink = false;
       for (int k = 0; k < 3 && !on_kink; ++k) {
         const double h = kink_at(k)(end);
@@ -758,7 +758,7 @@ HopfCurve continue_hopf_curve(const PlantAt2& plant_at, const Eigen::Vector3d& n
           why += fmt::format(
               ", where the fold's equilibrium reaches the kink {} = 0 ({:.2g}): a boundary fold, where "
               "the curve of nonsmooth folds (follow nonsmooth_fold) goes on",
-              kink_names[k], h);
+              kink_function_name(k), h);
           out.codim2.push_back({"boundary_fold", end.p1, end.p2, index});
           on_kink = true;
         }
